@@ -1,0 +1,11 @@
+/*
+ * meo: iterative motion editing with natural language. Umbrella header of the C ABI.
+ * See meo_common.h for the conventions every function follows.
+ */
+#ifndef MEO_H
+#define MEO_H
+
+#include "meo_common.h"
+#include "meo_motion.h"
+
+#endif /* MEO_H */

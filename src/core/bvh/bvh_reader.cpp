@@ -1,0 +1,424 @@
+#include "meo/core/bvh/bvh_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "meo/core/fk.hpp"
+
+namespace meo {
+namespace {
+
+constexpr int kMaxJoints = 10000;
+constexpr double kCmuUnit = 0.056444;
+
+struct Token {
+  std::string_view text;
+  int line = 0;
+};
+
+// Whitespace-separated tokens; '{' and '}' are tokens of their own even when glued to a word.
+class Lexer {
+ public:
+  explicit Lexer(std::string_view text) : text_(text) {}
+
+  bool at_end() {
+    skip_space();
+    return pos_ >= text_.size();
+  }
+  int line() const { return line_; }
+  size_t position() const { return pos_; }
+
+  Token next() {
+    skip_space();
+    Token t;
+    t.line = line_;
+    if (pos_ >= text_.size()) return t;
+    const size_t start = pos_;
+    if (text_[pos_] == '{' || text_[pos_] == '}') {
+      ++pos_;
+    } else {
+      while (pos_ < text_.size() && !is_space(text_[pos_]) && text_[pos_] != '{' && text_[pos_] != '}') ++pos_;
+    }
+    t.text = text_.substr(start, pos_ - start);
+    return t;
+  }
+
+  // The rest of the current line, trimmed (joint names may contain spaces).
+  Token rest_of_line() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t')) ++pos_;
+    Token t;
+    t.line = line_;
+    const size_t start = pos_;
+    while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r' && text_[pos_] != '{') ++pos_;
+    std::string_view s = text_.substr(start, pos_ - start);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    t.text = s;
+    return t;
+  }
+
+  // Next non-empty physical line (for frame data).
+  bool next_line(std::string_view* out, int* line_no) {
+    while (pos_ < text_.size()) {
+      const size_t start = pos_;
+      while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      std::string_view l = text_.substr(start, pos_ - start);
+      const int this_line = line_;
+      if (pos_ < text_.size()) {
+        ++pos_;
+        ++line_;
+      }
+      if (l.find_first_not_of(" \t\r") != std::string_view::npos) {
+        *out = l;
+        *line_no = this_line;
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+  void skip_space() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+  }
+
+  std::string_view text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+};
+
+bool parse_double(std::string_view s, double* out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(s.data(), end, *out);
+  return ec == std::errc() && ptr == end;
+}
+
+bool parse_channel(std::string_view s, Channel* out) {
+  static const struct {
+    const char* name;
+    Channel c;
+  } kNames[] = {{"Xposition", Channel::kXpos}, {"Yposition", Channel::kYpos}, {"Zposition", Channel::kZpos},
+                {"Xrotation", Channel::kXrot}, {"Yrotation", Channel::kYrot}, {"Zrotation", Channel::kZrot}};
+  for (const auto& n : kNames) {
+    if (s.size() == std::char_traits<char>::length(n.name) &&
+        std::equal(s.begin(), s.end(), n.name, [](char a, char b) { return std::tolower(a) == std::tolower(b); })) {
+      *out = n.c;
+      return true;
+    }
+  }
+  return false;
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, const BvhReadOptions& options, std::string name)
+      : lex_(text), options_(options), name_(std::move(name)), text_size_(text.size()) {}
+
+  Expected<Motion> run() {
+    Token t = lex_.next();
+    if (t.text != "HIERARCHY") return error(t.line, "expected HIERARCHY at the start of the file, found " + quote(t));
+    t = lex_.next();
+    if (t.text != "ROOT") return error(t.line, "expected ROOT, found " + quote(t));
+    if (Status s = parse_joint(-1, t.line); !s.ok()) return s;
+    t = lex_.next();
+    if (t.text.empty()) return error(t.line, "the file ends after the hierarchy: missing MOTION section");
+    if (t.text == "ROOT") return error(t.line, "more than one ROOT; only one skeleton per file is supported");
+    if (t.text != "MOTION") return error(t.line, "expected MOTION after the hierarchy, found " + quote(t));
+    return parse_motion();
+  }
+
+ private:
+  Status error(int line, const std::string& what) const {
+    return ParseError(name_ + ":" + std::to_string(line) + ": " + what);
+  }
+  static std::string quote(const Token& t) {
+    if (t.text.empty()) return "the end of the file";
+    return "'" + std::string(t.text.substr(0, 40)) + "'";
+  }
+
+  Status expect(std::string_view word) {
+    Token t = lex_.next();
+    if (t.text != word) return error(t.line, "expected '" + std::string(word) + "', found " + quote(t));
+    return Status::Ok();
+  }
+
+  Status parse_offset(Vec3* out) {
+    Token t = lex_.next();
+    if (t.text != "OFFSET") return error(t.line, "expected OFFSET, found " + quote(t));
+    for (int k = 0; k < 3; ++k) {
+      Token v = lex_.next();
+      double d = 0;
+      if (!parse_double(v.text, &d)) return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
+      if (!std::isfinite(d)) return error(v.line, "OFFSET value " + quote(v) + " is not finite");
+      (*out)[k] = d;
+    }
+    return Status::Ok();
+  }
+
+  Status parse_joint(int parent, int line) {
+    Token name = lex_.rest_of_line();
+    if (name.text.empty()) return error(line, "joint without a name");
+    if (skeleton_.joint_count() >= kMaxJoints) return error(line, "more than 10000 joints");
+    if (Status s = expect("{"); !s.ok()) return s;
+    Joint j;
+    j.name = std::string(name.text);
+    j.parent = parent;
+    if (skeleton_.find(j.name) >= 0) return error(name.line, "duplicate joint name '" + j.name + "'");
+    if (Status s = parse_offset(&j.offset); !s.ok()) return s;
+    Token t = lex_.next();
+    if (t.text != "CHANNELS") return error(t.line, "expected CHANNELS for joint '" + j.name + "', found " + quote(t));
+    Token count = lex_.next();
+    double n = 0;
+    if (!parse_double(count.text, &n) || n != std::floor(n) || n < 0 || n > 6) {
+      return error(count.line, "CHANNELS count must be a whole number from 0 to 6, found " + quote(count));
+    }
+    for (int k = 0; k < static_cast<int>(n); ++k) {
+      Token c = lex_.next();
+      Channel ch;
+      if (!parse_channel(c.text, &ch)) {
+        return error(c.line, "joint '" + j.name + "' declares " + std::to_string(static_cast<int>(n)) +
+                                 " channels but " + quote(c) +
+                                 " is not a channel name (Xposition ... Zrotation)");
+      }
+      if (std::find(j.channels.begin(), j.channels.end(), ch) != j.channels.end()) {
+        return error(c.line, "joint '" + j.name + "' lists channel " + quote(c) + " twice");
+      }
+      j.channels.push_back(ch);
+    }
+    const std::string joint_name = j.name;
+    const int index = skeleton_.add_joint(std::move(j));
+    channel_total_ += static_cast<int>(n);
+    int end_sites = 0;
+    for (;;) {
+      t = lex_.next();
+      if (t.text == "}") return Status::Ok();
+      if (t.text == "JOINT") {
+        if (Status s = parse_joint(index, t.line); !s.ok()) return s;
+      } else if (t.text == "End") {
+        if (Status s = expect("Site"); !s.ok()) return s;
+        if (Status s = expect("{"); !s.ok()) return s;
+        Joint e;
+        e.name = joint_name + (end_sites == 0 ? "_End" : "_End" + std::to_string(end_sites + 1));
+        ++end_sites;
+        e.parent = index;
+        e.end_site = true;
+        if (Status s = parse_offset(&e.offset); !s.ok()) return s;
+        if (Status s = expect("}"); !s.ok()) return s;
+        if (skeleton_.joint_count() >= kMaxJoints) return error(t.line, "more than 10000 joints");
+        skeleton_.add_joint(std::move(e));
+      } else {
+        return error(t.line, "expected JOINT, End Site or '}' inside joint '" + joint_name + "', found " + quote(t));
+      }
+    }
+  }
+
+  Expected<Motion> parse_motion() {
+    Token t = lex_.next();
+    if (t.text != "Frames:") {
+      if (t.text == "Frames") {
+        if (Status s = expect(":"); !s.ok()) return s;
+      } else {
+        return error(t.line, "expected 'Frames:' after MOTION, found " + quote(t));
+      }
+    }
+    Token fc = lex_.next();
+    double frames_d = 0;
+    if (!parse_double(fc.text, &frames_d) || frames_d != std::floor(frames_d) || frames_d < 0) {
+      return error(fc.line, "frame count must be a whole number, found " + quote(fc));
+    }
+    if (frames_d > options_.max_frames) {
+      return error(fc.line, "frame count " + std::string(fc.text) + " is absurd (limit " +
+                                std::to_string(options_.max_frames) + ")");
+    }
+    const int frames = static_cast<int>(frames_d);
+    // Every value takes at least two bytes ("0 "); reject counts the file cannot possibly hold.
+    const size_t remaining = text_size_ - lex_.position();
+    if (channel_total_ > 0 && static_cast<double>(frames) * channel_total_ * 2 > static_cast<double>(remaining) + 2) {
+      return error(fc.line, "the header declares " + std::to_string(frames) +
+                                " frames but the file is too short to hold them (truncated?)");
+    }
+    t = lex_.next();
+    if (t.text != "Frame") return error(t.line, "expected 'Frame Time:', found " + quote(t));
+    t = lex_.next();
+    if (t.text != "Time:") return error(t.line, "expected 'Frame Time:', found 'Frame " + std::string(t.text) + "'");
+    Token ft = lex_.next();
+    double frame_time = 0;
+    if (!parse_double(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0 || frame_time > 60) {
+      return error(ft.line, "Frame Time must be a positive number of seconds, found " + quote(ft));
+    }
+    double fps = 1.0 / frame_time;
+    // Headers store Frame Time rounded (0.0083333); snap to the whole rate it stands for.
+    if (std::abs(fps - std::round(fps)) < 0.01) fps = std::round(fps);
+    if (options_.fps_override > 0) fps = options_.fps_override;
+
+    double scale = options_.unit_scale;
+    if (scale <= 0) scale = detect_unit_scale(skeleton_);
+    Skeleton sk = skeleton_;
+    for (int j = 0; j < sk.joint_count(); ++j) sk.joint(j).offset *= scale;
+
+    Motion motion(sk, fps, frames);
+    motion.set_source_unit_scale(scale);
+    motion.set_source_name(name_);
+    std::vector<double> values(static_cast<size_t>(channel_total_));
+    for (int f = 0; f < frames; ++f) {
+      std::string_view line;
+      int line_no = 0;
+      if (!lex_.next_line(&line, &line_no)) {
+        return error(lex_.line(), "the file ends after " + std::to_string(f) + " of the " + std::to_string(frames) +
+                                      " frames the header declares (truncated file)");
+      }
+      if (Status s = parse_frame_line(line, line_no, f, &values); !s.ok()) return s;
+      apply_frame(values, scale, f, &motion);
+    }
+    std::string_view extra;
+    int extra_line = 0;
+    if (lex_.next_line(&extra, &extra_line)) {
+      return error(extra_line, "more frame lines than the " + std::to_string(frames) + " the header declares");
+    }
+    return motion;
+  }
+
+  Status parse_frame_line(std::string_view line, int line_no, int frame, std::vector<double>* values) const {
+    size_t pos = 0;
+    int k = 0;
+    while (pos < line.size()) {
+      while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r')) ++pos;
+      if (pos >= line.size()) break;
+      size_t end = pos;
+      while (end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r') ++end;
+      std::string_view tok = line.substr(pos, end - pos);
+      if (k >= channel_total_) {
+        return error(line_no, "frame " + std::to_string(frame) + " has more than the " + std::to_string(channel_total_) +
+                                  " values the hierarchy's channels need");
+      }
+      double d = 0;
+      if (!parse_double(tok, &d)) {
+        return error(line_no, "frame " + std::to_string(frame) + ", value " + std::to_string(k + 1) + ": '" +
+                                  std::string(tok.substr(0, 40)) + "' is not a number");
+      }
+      if (!std::isfinite(d)) {
+        return error(line_no, "frame " + std::to_string(frame) + ", value " + std::to_string(k + 1) + ": '" +
+                                  std::string(tok.substr(0, 40)) + "' is not finite");
+      }
+      (*values)[static_cast<size_t>(k++)] = d;
+      pos = end;
+    }
+    if (k != channel_total_) {
+      return error(line_no, "frame " + std::to_string(frame) + " has " + std::to_string(k) + " values, but the hierarchy's channels need " +
+                                std::to_string(channel_total_));
+    }
+    return Status::Ok();
+  }
+
+  static void apply_frame(const std::vector<double>& values, double scale, int frame, Motion* motion) {
+    const Skeleton& sk = motion->skeleton();
+    size_t k = 0;
+    for (int j = 0; j < sk.joint_count(); ++j) {
+      const Joint& joint = sk.joint(j);
+      if (joint.channels.empty()) continue;
+      Vec3 t = joint.offset;
+      Quat q = Quat::Identity();
+      for (Channel c : joint.channels) {
+        const double v = values[k++];
+        switch (c) {
+          case Channel::kXpos: t.x() = v * scale; break;
+          case Channel::kYpos: t.y() = v * scale; break;
+          case Channel::kZpos: t.z() = v * scale; break;
+          case Channel::kXrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitX())); break;
+          case Channel::kYrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitY())); break;
+          case Channel::kZrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitZ())); break;
+        }
+      }
+      motion->rotation(frame, j) = q.normalized();
+      if (joint.has_translation()) motion->set_translation(frame, j, t);
+    }
+  }
+
+  Lexer lex_;
+  BvhReadOptions options_;
+  std::string name_;
+  size_t text_size_;
+  Skeleton skeleton_;
+  int channel_total_ = 0;
+};
+
+// Longest leaf-to-leaf path through the tree, weighting each bone by its offset length.
+double tree_diameter(const Skeleton& sk) {
+  const int n = sk.joint_count();
+  std::vector<double> down(static_cast<size_t>(n), 0.0);  // longest path from joint into its subtree
+  double best = 0;
+  for (int j = n - 1; j >= 0; --j) {
+    double first = 0, second = 0;
+    for (int c = j + 1; c < n; ++c) {
+      if (sk.parent(c) != j) continue;
+      const double len = down[static_cast<size_t>(c)] + sk.joint(c).offset.norm();
+      if (len > first) {
+        second = first;
+        first = len;
+      } else if (len > second) {
+        second = len;
+      }
+    }
+    down[static_cast<size_t>(j)] = first;
+    best = std::max(best, first + second);
+  }
+  return best;
+}
+
+}  // namespace
+
+double detect_unit_scale(const Skeleton& skeleton_in_file_units) {
+  const double d = tree_diameter(skeleton_in_file_units);
+  if (d <= 0) return 1.0;
+  static const double kCandidates[] = {1.0, 0.01, 0.001, 0.0254, kCmuUnit};
+  double best = 1.0, best_err = 1e300;
+  for (double s : kCandidates) {
+    const double err = std::abs(std::log(d * s / 1.9));
+    if (err < best_err) {
+      best_err = err;
+      best = s;
+    }
+  }
+  return best;
+}
+
+double parse_unit_scale(const std::string& text) {
+  if (text == "m" || text == "metres" || text == "meters") return 1.0;
+  if (text == "cm") return 0.01;
+  if (text == "mm") return 0.001;
+  if (text == "inch" || text == "in") return 0.0254;
+  if (text == "cmu") return kCmuUnit;
+  double v = 0;
+  if (parse_double(text, &v) && std::isfinite(v) && v > 0) return v;
+  return 0.0;
+}
+
+Expected<Motion> read_bvh_string(std::string_view text, const BvhReadOptions& options, const std::string& name) {
+  if (options.fps_override < 0 || !std::isfinite(options.fps_override)) {
+    return InvalidArgument(name + ": frame-rate override must be positive");
+  }
+  if (options.unit_scale < 0 || !std::isfinite(options.unit_scale)) {
+    return InvalidArgument(name + ": unit scale must be positive");
+  }
+  return Parser(text, options, name).run();
+}
+
+Expected<Motion> read_bvh_file(const std::string& path, const BvhReadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return IoError(path + ": cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return IoError(path + ": read error");
+  const std::string text = ss.str();
+  if (text.empty()) return ParseError(path + ":1: the file is empty");
+  return read_bvh_string(text, options, path);
+}
+
+}  // namespace meo
