@@ -104,3 +104,68 @@ TEST(Retarget, EveryManifestFile) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+bool descends_from(const Skeleton& sk, int j, int ancestor) {
+  for (int k = j; k >= 0; k = sk.parent(k)) {
+    if (k == ancestor) return true;
+  }
+  return false;
+}
+
+// Bending the canonical left elbow moves the source's left forearm chain (hand, fingers) and
+// nothing else, on every rig.
+TEST(Retarget, EditedMotionMovesOnlyTheEditedChain) {
+  const char* files[] = {"cmu-cc/002_01.bvh", "cmu-daz/martial/03.bvh", "cmu-mb/131_01.bvh",
+                         "bandai-eval/dataset-1_bow_normal_001.bvh"};
+  for (const char* file : files) {
+    SCOPED_TRACE(file);
+    auto src = read_bvh_file(test::mocap_file(file));
+    ASSERT_TRUE(src.ok());
+    auto r = retarget_to_canonical(*src);
+    ASSERT_TRUE(r.ok());
+    Motion edited = r->motion;
+    const Quat bend(Eigen::AngleAxisd(0.6, Vec3::UnitY()));
+    for (int f = 0; f < edited.frame_count(); ++f) edited.rotation(f, kLeftElbow) = edited.rotation(f, kLeftElbow) * bend;
+    auto back = transfer_to_source(*src, r->binding, r->motion, edited);
+    ASSERT_TRUE(back.ok()) << back.status().message();
+    const int elbow_src = r->binding.map.source_joint[kLeftElbow];
+    const int wrist_src = r->binding.map.source_joint[kLeftWrist];
+    WorldPose a, b, ce;
+    double unchanged = 0, wrist_moved = 1e9, wrist_vs_canon = 0;
+    for (int f = 0; f < src->frame_count(); f += 10) {
+      compute_world_pose(*src, f, &a);
+      compute_world_pose(*back, f, &b);
+      compute_world_pose(edited, f, &ce);
+      for (int s = 0; s < src->joint_count(); ++s) {
+        if (!descends_from(src->skeleton(), s, elbow_src)) unchanged = std::max(unchanged, (a.positions[s] - b.positions[s]).norm());
+      }
+      wrist_moved = std::min(wrist_moved, (a.positions[wrist_src] - b.positions[wrist_src]).norm());
+      wrist_vs_canon = std::max(wrist_vs_canon, (source_position_in_canonical_world(r->binding, b.positions[wrist_src]) -
+                                                 ce.positions[kLeftWrist]).norm());
+    }
+    EXPECT_LT(unchanged, 1e-6);
+    EXPECT_GT(wrist_moved, 0.05);
+    // The source's hand lands where the edited canonical hand is.
+    EXPECT_LT(wrist_vs_canon, 0.02);
+  }
+}
+
+TEST(Retarget, BandaiRestIsNotATPoseButCanonicalRestIs) {
+  auto src = read_bvh_file(test::mocap_file("bandai-eval/dataset-1_bow_normal_001.bvh"));
+  ASSERT_TRUE(src.ok());
+  auto r = retarget_to_canonical(*src);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->binding.reference_is_rest);
+  const WorldPose rest = rest_pose(r->binding.canonical_skeleton);
+  const Vec3 arm = (rest.positions[kLeftWrist] - rest.positions[kLeftShoulder]).normalized();
+  const Vec3 leg = (rest.positions[kLeftAnkle] - rest.positions[kLeftHip]).normalized();
+  EXPECT_GT(arm.x(), 0.95);  // left arm out along +X
+  EXPECT_LT(leg.y(), -0.95);  // legs straight down
+  EXPECT_GT(rest.positions[kHead].y(), rest.positions[kPelvis].y() + 0.4);
+}
+
+}  // namespace
+}  // namespace meo
