@@ -278,7 +278,8 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
   const WorldPose rest = rest_pose(canon);
   const double low = std::min({rest.positions[kLeftFoot].y(), rest.positions[kRightFoot].y(),
                                rest.positions[kLeftAnkle].y(), rest.positions[kRightAnkle].y()});
-  b.body_height = rest.positions[kHead].y() - low + canon.joint(kHead).offset.norm();
+  // The head joint sits at the base of the skull in these rigs; add 0.12 m for the crown.
+  b.body_height = rest.positions[kHead].y() - low + 0.12;
   b.leg_length = canon.joint(kLeftKnee).offset.norm() + canon.joint(kLeftAnkle).offset.norm();
   return Retargeted{std::move(out), std::move(b)};
 }

@@ -49,7 +49,8 @@ struct RigBinding {
   // Height of the floor in source world coordinates (metres); the canonical motion is the
   // source moved down by this much.
   double floor_height = 0.0;
-  // Body measures of the canonical rest pose, metres.
+  // Body measures of the canonical rest pose, metres. Height: the head joint over the lowest
+  // foot joint, plus 0.12 m from the head joint (skull base) to the crown. Leg: hip to ankle.
   double body_height = 0.0;
   double leg_length = 0.0;
 

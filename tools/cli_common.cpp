@@ -1,0 +1,117 @@
+#include "cli_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace meo::cli {
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+  const auto it = options.find(name);
+  return it == options.end() ? fallback : it->second;
+}
+
+bool parse_args(int argc, char** argv, const std::vector<std::string>& flags, const std::vector<std::string>& valued,
+                Args* out) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.size() > 1 && a[0] == '-' && a[1] == '-') {
+      std::string name = a.substr(2);
+      std::string value;
+      const size_t eq = name.find('=');
+      if (eq != std::string::npos) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+      }
+      if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
+        out->options[name] = "1";
+      } else if (std::find(valued.begin(), valued.end(), name) != valued.end()) {
+        if (eq == std::string::npos) {
+          if (i + 1 >= argc) {
+            std::fprintf(stderr, "meo: option --%s needs a value\n", name.c_str());
+            return false;
+          }
+          value = argv[++i];
+        }
+        out->options[name] = value;
+      } else {
+        std::fprintf(stderr, "meo: unknown option %s\n", a.c_str());
+        return false;
+      }
+    } else if (a == "-o") {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "meo: option -o needs a file name\n");
+        return false;
+      }
+      out->options["output"] = argv[++i];
+    } else {
+      out->positional.push_back(a);
+    }
+  }
+  return true;
+}
+
+bool number_option(const Args& args, const std::string& name, double* out) {
+  if (!args.has(name)) return true;
+  const std::string v = args.get(name);
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d)) {
+    std::fprintf(stderr, "meo: --%s expects a number, got '%s'\n", name.c_str(), v.c_str());
+    return false;
+  }
+  *out = d;
+  return true;
+}
+
+bool read_options(const Args& args, BvhReadOptions* out) {
+  if (!number_option(args, "input-fps", &out->fps_override)) return false;
+  if (args.has("input-fps") && out->fps_override <= 0) {
+    std::fprintf(stderr, "meo: --input-fps must be positive\n");
+    return false;
+  }
+  if (args.has("units")) {
+    out->unit_scale = parse_unit_scale(args.get("units"));
+    if (out->unit_scale <= 0) {
+      std::fprintf(stderr, "meo: --units expects m, cm, mm, inch, cmu or metres per unit, got '%s'\n",
+                   args.get("units").c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+bool load_motion(const std::string& path, const BvhReadOptions& options, Motion* out) {
+  auto m = read_bvh_file(path, options);
+  if (!m) {
+    std::fprintf(stderr, "meo: %s\n", m.status().message().c_str());
+    return false;
+  }
+  *out = std::move(m).value();
+  return true;
+}
+
+bool retarget(const Motion& source, const Args& args, Retargeted* out) {
+  RetargetOptions o;
+  Expected<RigMap> map = InvalidArgument("unset");
+  if (args.has("rig")) {
+    const std::string rig = args.get("rig");
+    const bool is_file = rig.size() > 5 && rig.substr(rig.size() - 5) == ".json";
+    map = is_file ? read_rig_map_json(rig) : builtin_rig_map(rig);
+    if (!map) {
+      std::fprintf(stderr, "meo: %s\n", map.status().message().c_str());
+      return false;
+    }
+    o.rig_map = &*map;
+  }
+  auto r = retarget_to_canonical(source, o);
+  if (!r) {
+    std::fprintf(stderr, "meo: %s: %s\n", source.source_name().c_str(), r.status().message().c_str());
+    return false;
+  }
+  *out = std::move(r).value();
+  return true;
+}
+
+}  // namespace meo::cli

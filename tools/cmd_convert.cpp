@@ -1,0 +1,51 @@
+// meo convert IN OUT [--fps N] [--canonical]
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/resample.hpp"
+
+namespace meo::cli {
+
+int cmd_convert(int argc, char** argv) {
+  Args args;
+  if (!parse_args(argc, argv, {"canonical"}, {"fps", "input-fps", "units", "rig", "output"}, &args)) return 2;
+  if (args.has("output")) args.positional.push_back(args.get("output"));
+  if (args.positional.size() != 2) {
+    std::fprintf(stderr, "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--input-fps N] [--units U]\n");
+    return 2;
+  }
+  BvhReadOptions ro;
+  if (!read_options(args, &ro)) return 2;
+  double fps = 0;
+  if (!number_option(args, "fps", &fps)) return 2;
+  if (args.has("fps") && fps <= 0) {
+    std::fprintf(stderr, "meo: --fps must be positive\n");
+    return 2;
+  }
+  Motion m;
+  if (!load_motion(args.positional[0], ro, &m)) return 1;
+  if (args.has("canonical")) {
+    Retargeted r;
+    if (!retarget(m, args, &r)) return 1;
+    m = std::move(r.motion);
+  }
+  if (fps > 0) {
+    auto re = resample(m, fps);
+    if (!re) {
+      std::fprintf(stderr, "meo: %s\n", re.status().message().c_str());
+      return 1;
+    }
+    m = std::move(re).value();
+  }
+  const Status s = write_bvh_file(m, args.positional[1]);
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+    return 1;
+  }
+  std::printf("wrote %s: %d joints, %d frames at %g fps\n", args.positional[1].c_str(), m.joint_count(), m.frame_count(),
+              m.fps());
+  return 0;
+}
+
+}  // namespace meo::cli

@@ -1,0 +1,47 @@
+// meo info FILE: what a user wants to know about a clip before editing it.
+#include <cstdio>
+
+#include "cli_common.hpp"
+
+namespace meo::cli {
+
+int cmd_info(int argc, char** argv) {
+  Args args;
+  if (!parse_args(argc, argv, {}, {"input-fps", "units", "rig"}, &args)) return 2;
+  if (args.positional.size() != 1) {
+    std::fprintf(stderr, "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig R]\n");
+    return 2;
+  }
+  BvhReadOptions ro;
+  if (!read_options(args, &ro)) return 2;
+  Motion m;
+  if (!load_motion(args.positional[0], ro, &m)) return 1;
+  int end_sites = 0;
+  for (const Joint& j : m.skeleton().joints()) end_sites += j.end_site ? 1 : 0;
+  std::printf("file         %s\n", args.positional[0].c_str());
+  std::printf("joints       %d (%d with channels, %d end sites)\n", m.joint_count(), m.joint_count() - end_sites,
+              end_sites);
+  std::printf("frames       %d at %g fps%s (%.2f s)\n", m.frame_count(), m.fps(),
+              args.has("input-fps") ? " (--input-fps)" : "", m.duration());
+  std::printf("units        %g m per file unit%s\n", m.source_unit_scale(), args.has("units") ? "" : " (detected)");
+  Retargeted r;
+  if (!retarget(m, args, &r)) return 1;
+  const RigBinding& b = r.binding;
+  std::printf("rig          %s (%d of %d canonical joints mapped)\n", b.map.name.c_str(), b.map.mapped_count(),
+              canonical::kJointCount);
+  std::printf("body height  %.2f m (leg %.2f m)\n", b.body_height, b.leg_length);
+  std::printf("floor        y = %.3f m in the file; the canonical motion is grounded at 0\n", b.floor_height);
+  std::printf("reference    %s\n", b.reference_is_rest ? "the rest pose (a T-pose)" : "frame 0 (the rest pose is not a T-pose)");
+  if (b.lead_in_frames > 0) {
+    std::printf("lead-in      frames 0-%d blend from the rest pose into the capture\n", b.lead_in_frames - 1);
+  }
+  std::printf("canonical    joint <- source joint\n");
+  for (int j = 0; j < canonical::kJointCount; ++j) {
+    const int s = b.map.source_joint[static_cast<size_t>(j)];
+    std::printf("  %-15s %s\n", canonical::kNames[static_cast<size_t>(j)],
+                s >= 0 ? m.skeleton().joint(s).name.c_str() : "(not in this rig: placed between its neighbours)");
+  }
+  return 0;
+}
+
+}  // namespace meo::cli

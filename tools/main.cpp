@@ -1,0 +1,52 @@
+// meo: command-line front end. Each subcommand lives in its own cmd_*.cpp.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "meo/meo_common.h"
+
+namespace meo::cli {
+int cmd_info(int argc, char** argv);
+int cmd_convert(int argc, char** argv);
+int cmd_render(int argc, char** argv);
+}  // namespace meo::cli
+
+namespace {
+
+void usage(FILE* out) {
+  std::fprintf(out,
+               "meo %s: iterative motion editing\n\n"
+               "usage:\n"
+               "  meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+               "      rig, joints, frame rate, duration, body height and the canonical joints mapped\n"
+               "  meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--input-fps N] [--units U] [--rig R]\n"
+               "      rewrite a BVH, optionally resampled and/or mapped onto the canonical 22-joint body\n"
+               "  meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n"
+               "                [--peaks feet|hands] [--size PX] [--title T]\n"
+               "      filmstrip picture, side and front views; the source in grey, a second motion in colour\n\n"
+               "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
+               "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
+               "bandai, mixamo, smpl) or reads a JSON rig map.\n",
+               MEO_VERSION_STRING);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--version" || cmd == "version") {
+    std::printf("meo %s\n", MEO_VERSION_STRING);
+    return 0;
+  }
+  if (cmd == "info") return meo::cli::cmd_info(argc - 2, argv + 2);
+  if (cmd == "convert") return meo::cli::cmd_convert(argc - 2, argv + 2);
+  if (cmd == "render") return meo::cli::cmd_render(argc - 2, argv + 2);
+  std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
+  usage(stderr);
+  return 2;
+}

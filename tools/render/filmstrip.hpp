@@ -1,0 +1,27 @@
+// Filmstrip picture of canonical motions: evenly spaced (or chosen) frames in columns, a side
+// view and a front view in rows, a reference motion in grey under a second one in colour.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meo/core/motion.hpp"
+#include "meo/core/status.hpp"
+
+namespace meo::render {
+
+struct FilmstripOptions {
+  std::vector<int> frames;       // frames of the first motion to show
+  std::string title;
+  std::string reference_label;   // legend text for the grey motion
+  std::string overlay_label;     // legend text for the coloured one
+  int panel_size = 220;          // pixels per panel (square)
+};
+
+// `reference` (grey; may be null) and `overlay` (colour; may be null) are canonical motions.
+// Frame f of the reference is matched with the overlay frame at the same time in seconds.
+// Errors: kIoError when the PNG cannot be written.
+Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
+                           const std::string& path);
+
+}  // namespace meo::render
