@@ -22,6 +22,10 @@ include(cmake/Dependencies.cmake)
 # Where the shared test data lives (read at run time, never copied).
 set(MEO_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with data/mocap")
 
+if(MEO_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src/core)
 add_subdirectory(capi)
 if(MEO_BUILD_TOOLS)
@@ -29,7 +33,6 @@ if(MEO_BUILD_TOOLS)
 endif()
 add_subdirectory(examples/c)
 if(MEO_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(MEO_BUILD_FUZZERS)

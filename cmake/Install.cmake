@@ -1,1 +1,20 @@
+# cmake --install: headers, libmeo.so, the meo::meo CMake package and a pkg-config file.
+include(CMakePackageConfigHelpers)
 
+install(TARGETS meo EXPORT meoTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_motion.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meo)
+install(EXPORT meoTargets NAMESPACE meo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
+
+configure_package_config_file(cmake/meoConfig.cmake.in ${PROJECT_BINARY_DIR}/meoConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/meoConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/meoConfig.cmake ${PROJECT_BINARY_DIR}/meoConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
+
+configure_file(cmake/meo.pc.in ${PROJECT_BINARY_DIR}/meo.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/meo.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

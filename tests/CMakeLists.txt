@@ -29,3 +29,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
+
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${MEO_SHARED_DIR}/data/mocap/cmu-daz/standard.bvh)
+set_tests_properties(install_consumer PROPERTIES LABELS "install"
+                     PASS_REGULAR_EXPRESSION "both ran")

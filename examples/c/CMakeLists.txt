@@ -1,1 +1,10 @@
-
+add_executable(example_c_summary summary.c)
+target_link_libraries(example_c_summary PRIVATE meo)
+set_target_properties(example_c_summary PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_compile_options(example_c_summary PRIVATE -Wall -Wextra -pedantic -Werror)
+if(MEO_BUILD_TESTS)
+  add_test(NAME example_c_summary
+           COMMAND example_c_summary ${MEO_SHARED_DIR}/data/mocap/cmu-daz/martial/03.bvh)
+  set_tests_properties(example_c_summary PROPERTIES LABELS "example"
+                       PASS_REGULAR_EXPRESSION "rig: daz;.*left_wrist")
+endif()
