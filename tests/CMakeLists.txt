@@ -35,3 +35,19 @@ add_test(NAME install_consumer
                  ${MEO_SHARED_DIR}/data/mocap/cmu-daz/standard.bvh)
 set_tests_properties(install_consumer PROPERTIES LABELS "install"
                      PASS_REGULAR_EXPRESSION "both ran")
+
+# Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
+find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MEO_SYSTEM_PYTHON)
+  add_test(NAME python_binding
+           COMMAND ${MEO_SYSTEM_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/bindings/python/tests)
+  set_tests_properties(python_binding PROPERTIES LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The CLI on real data: info, convert (canonical, resampled), render.
+if(TARGET meo_cli)
+  add_test(NAME cli_smoke
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
+endif()
