@@ -1,6 +1,8 @@
 #include "meo/core/bvh/bvh_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -22,11 +24,14 @@ const char* channel_name(Channel c) {
 void append_number(std::string* out, double v) {
   char buf[64];
   if (std::abs(v) < 5e-7) v = 0.0;  // avoid "-0.000000"
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, 6);
-  if (ec != std::errc()) {
-    const int n = std::snprintf(buf, sizeof(buf), "%.6f", v);
-    ptr = buf + n;
+  if (std::abs(v) >= 1e15) {
+    // Fixed notation would need hundreds of digits; exponent form reads back exactly.
+    auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
+    out->append(buf, ec == std::errc() ? ptr : buf);
+    return;
   }
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, 6);
+  if (ec != std::errc()) ptr = buf;
   // Trim trailing zeros to keep files small ("12.500000" -> "12.5").
   char* end = ptr;
   char* dot = std::find(buf, end, '.');

@@ -214,3 +214,24 @@ TEST(BvhReader, UnitNames) {
 
 }  // namespace
 }  // namespace meo
+
+#include "meo/core/bvh/bvh_writer.hpp"
+
+namespace meo {
+namespace {
+
+// Found by the fuzzer: huge (but finite) values overflowed the writer's number buffer.
+TEST(BvhReader, HugeValuesWriteAndReadBack) {
+  std::string text = with_motion(kGoodMotion);
+  text.replace(text.find("OFFSET 0 10 0"), 13, "OFFSET 0 1e300 0");
+  BvhReadOptions o;
+  o.unit_scale = 1;
+  auto m = read_bvh_string(text, o);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  auto back = read_bvh_string(write_bvh_string(*m), o);
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_DOUBLE_EQ(back->skeleton().joint(1).offset.y(), 1e300);
+}
+
+}  // namespace
+}  // namespace meo
