@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <vector>
 
 namespace meo {
 namespace {
@@ -85,6 +86,16 @@ void rotation_values(const Joint& joint, const Quat& q, double out[3], int* coun
   for (int k = 0; k < n; ++k) out[k] = rad_to_deg(e[k]);
 }
 
+// Joints in the order the hierarchy is written (depth-first from the root). A skeleton only
+// promises parents before children, so this can differ from index order (the canonical body
+// uses SMPL order); frame values must follow the written order.
+void depth_first(const Skeleton& sk, int j, std::vector<int>* out) {
+  out->push_back(j);
+  for (int c = j + 1; c < sk.joint_count(); ++c) {
+    if (sk.parent(c) == j) depth_first(sk, c, out);
+  }
+}
+
 }  // namespace
 
 std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& options) {
@@ -98,9 +109,11 @@ std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& option
   std::snprintf(buf, sizeof(buf), "%.9g\n", 1.0 / motion.fps());
   out += buf;
   out.reserve(out.size() + static_cast<size_t>(motion.frame_count()) * static_cast<size_t>(sk.joint_count()) * 30);
+  std::vector<int> order;
+  if (sk.joint_count() > 0) depth_first(sk, 0, &order);
   for (int f = 0; f < motion.frame_count(); ++f) {
     bool first = true;
-    for (int j = 0; j < sk.joint_count(); ++j) {
+    for (int j : order) {
       const Joint& joint = sk.joint(j);
       if (joint.channels.empty()) continue;
       const Vec3 t = motion.translation(f, j) * inv;

@@ -169,3 +169,36 @@ TEST(Retarget, BandaiRestIsNotATPoseButCanonicalRestIs) {
 
 }  // namespace
 }  // namespace meo
+
+#include "meo/core/bvh/bvh_writer.hpp"
+
+namespace meo {
+namespace {
+
+// The canonical body is stored in SMPL order, not depth-first; writing it as BVH and reading it
+// back must still give the same poses (frame values follow the written hierarchy).
+TEST(Retarget, CanonicalBodyWritesAndReadsBack) {
+  auto src = read_bvh_file(test::mocap_file("cmu-daz/martial/03.bvh"));
+  ASSERT_TRUE(src.ok());
+  auto r = retarget_to_canonical(*src);
+  ASSERT_TRUE(r.ok());
+  BvhReadOptions o;
+  o.unit_scale = r->motion.source_unit_scale();
+  auto back = read_bvh_string(write_bvh_string(r->motion), o, "canonical.bvh");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  WorldPose a, b;
+  double err = 0;
+  for (int f = 0; f < r->motion.frame_count(); f += 25) {
+    compute_world_pose(r->motion, f, &a);
+    compute_world_pose(*back, f, &b);
+    for (int j = 0; j < kJointCount; ++j) {
+      const int k = back->skeleton().find(kNames[static_cast<size_t>(j)]);
+      ASSERT_GE(k, 0);
+      err = std::max(err, (a.positions[static_cast<size_t>(j)] - b.positions[static_cast<size_t>(k)]).norm());
+    }
+  }
+  EXPECT_LT(err, 1e-4);
+}
+
+}  // namespace
+}  // namespace meo
