@@ -13,14 +13,22 @@ meo_status to_c(const Status& s) {
   if (s.ok()) return MEO_OK;
   set_error(s.message());
   switch (s.code()) {
-    case StatusCode::kOk: return MEO_OK;
-    case StatusCode::kInvalidArgument: return MEO_ERROR_INVALID_ARGUMENT;
-    case StatusCode::kIoError: return MEO_ERROR_IO;
-    case StatusCode::kParseError: return MEO_ERROR_PARSE;
-    case StatusCode::kUnsupported: return MEO_ERROR_UNSUPPORTED;
-    case StatusCode::kOutOfRange: return MEO_ERROR_OUT_OF_RANGE;
-    case StatusCode::kRigError: return MEO_ERROR_RIG;
-    case StatusCode::kInternal: return MEO_ERROR_INTERNAL;
+    case StatusCode::kOk:
+      return MEO_OK;
+    case StatusCode::kInvalidArgument:
+      return MEO_ERROR_INVALID_ARGUMENT;
+    case StatusCode::kIoError:
+      return MEO_ERROR_IO;
+    case StatusCode::kParseError:
+      return MEO_ERROR_PARSE;
+    case StatusCode::kUnsupported:
+      return MEO_ERROR_UNSUPPORTED;
+    case StatusCode::kOutOfRange:
+      return MEO_ERROR_OUT_OF_RANGE;
+    case StatusCode::kRigError:
+      return MEO_ERROR_RIG;
+    case StatusCode::kInternal:
+      return MEO_ERROR_INTERNAL;
   }
   return MEO_ERROR_INTERNAL;
 }
@@ -37,16 +45,23 @@ MEO_API const char* meo_last_error_message(void) { return meo::capi::last_error(
 
 MEO_API const char* meo_status_name(meo_status status) {
   switch (status) {
-    case MEO_OK: return "MEO_OK";
-    case MEO_ERROR_INVALID_ARGUMENT: return "MEO_ERROR_INVALID_ARGUMENT";
-    case MEO_ERROR_IO: return "MEO_ERROR_IO";
-    case MEO_ERROR_PARSE: return "MEO_ERROR_PARSE";
-    case MEO_ERROR_UNSUPPORTED: return "MEO_ERROR_UNSUPPORTED";
-    case MEO_ERROR_OUT_OF_RANGE: return "MEO_ERROR_OUT_OF_RANGE";
-    case MEO_ERROR_RIG: return "MEO_ERROR_RIG";
-    case MEO_ERROR_INTERNAL: return "MEO_ERROR_INTERNAL";
+    case MEO_OK:
+      return "MEO_OK";
+    case MEO_ERROR_INVALID_ARGUMENT:
+      return "MEO_ERROR_INVALID_ARGUMENT";
+    case MEO_ERROR_IO:
+      return "MEO_ERROR_IO";
+    case MEO_ERROR_PARSE:
+      return "MEO_ERROR_PARSE";
+    case MEO_ERROR_UNSUPPORTED:
+      return "MEO_ERROR_UNSUPPORTED";
+    case MEO_ERROR_OUT_OF_RANGE:
+      return "MEO_ERROR_OUT_OF_RANGE";
+    case MEO_ERROR_RIG:
+      return "MEO_ERROR_RIG";
+    case MEO_ERROR_INTERNAL:
+      return "MEO_ERROR_INTERNAL";
   }
   return "MEO_ERROR_UNKNOWN";
 }
-
 }

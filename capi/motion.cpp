@@ -146,5 +146,4 @@ MEO_API const char* meo_motion_rig_name(const meo_motion* motion) {
   if (motion == nullptr || !motion->binding) return "";
   return motion->binding->map.name.c_str();
 }
-
 }

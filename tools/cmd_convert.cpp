@@ -43,8 +43,8 @@ int cmd_convert(int argc, char** argv) {
     std::fprintf(stderr, "meo: %s\n", s.message().c_str());
     return 1;
   }
-  std::printf("wrote %s: %d joints, %d frames at %g fps\n", args.positional[1].c_str(), m.joint_count(), m.frame_count(),
-              m.fps());
+  std::printf("wrote %s: %d joints, %d frames at %g fps\n", args.positional[1].c_str(), m.joint_count(),
+              m.frame_count(), m.fps());
   return 0;
 }
 

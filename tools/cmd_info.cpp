@@ -31,7 +31,8 @@ int cmd_info(int argc, char** argv) {
               canonical::kJointCount);
   std::printf("body height  %.2f m (leg %.2f m)\n", b.body_height, b.leg_length);
   std::printf("floor        y = %.3f m in the file; the canonical motion is grounded at 0\n", b.floor_height);
-  std::printf("reference    %s\n", b.reference_is_rest ? "the rest pose (a T-pose)" : "frame 0 (the rest pose is not a T-pose)");
+  std::printf("reference    %s\n",
+              b.reference_is_rest ? "the rest pose (a T-pose)" : "frame 0 (the rest pose is not a T-pose)");
   if (b.lead_in_frames > 0) {
     std::printf("lead-in      frames 0-%d blend from the rest pose into the capture\n", b.lead_in_frames - 1);
   }

@@ -1,6 +1,6 @@
 // meo render IN [EDITED] -o out.png
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -26,11 +26,13 @@ std::vector<int> peak_frames(const Motion& m, bool hands, int count) {
   WorldPose p;
   for (int f = 0; f < m.frame_count(); ++f) {
     compute_world_pose(m, f, &p);
-    h[static_cast<size_t>(f)] = std::max(p.positions[static_cast<size_t>(a)].y(), p.positions[static_cast<size_t>(b)].y());
+    h[static_cast<size_t>(f)] =
+        std::max(p.positions[static_cast<size_t>(a)].y(), p.positions[static_cast<size_t>(b)].y());
   }
   std::vector<int> order(h.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return h[static_cast<size_t>(x)] > h[static_cast<size_t>(y)]; });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return h[static_cast<size_t>(x)] > h[static_cast<size_t>(y)]; });
   const int gap = static_cast<int>(0.5 * m.fps());
   std::vector<int> picked;
   for (int f : order) {
@@ -47,13 +49,14 @@ std::vector<int> peak_frames(const Motion& m, bool hands, int count) {
 
 int cmd_render(int argc, char** argv) {
   Args args;
-  if (!parse_args(argc, argv, {}, {"frames", "start", "end", "at", "input-fps", "units", "rig", "output", "title", "size", "peaks"},
+  if (!parse_args(argc, argv, {},
+                  {"frames", "start", "end", "at", "input-fps", "units", "rig", "output", "title", "size", "peaks"},
                   &args)) {
     return 2;
   }
   if (args.positional.empty() || args.positional.size() > 2 || !args.has("output")) {
-    std::fprintf(stderr,
-                 "usage: meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n");
+    std::fprintf(
+        stderr, "usage: meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n");
     return 2;
   }
   BvhReadOptions ro;
@@ -96,8 +99,8 @@ int cmd_render(int argc, char** argv) {
       char* e = nullptr;
       const long f = std::strtol(item.c_str(), &e, 10);
       if (item.empty() || *e != '\0' || f < 0 || f >= first.frame_count()) {
-        std::fprintf(stderr, "meo: --at: '%s' is not a frame of %s (0-%d)\n", item.c_str(),
-                     args.positional[0].c_str(), first.frame_count() - 1);
+        std::fprintf(stderr, "meo: --at: '%s' is not a frame of %s (0-%d)\n", item.c_str(), args.positional[0].c_str(),
+                     first.frame_count() - 1);
         return 2;
       }
       o.frames.push_back(static_cast<int>(f));

@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
   }
   joints = meo_motion_joint_count(body);
   positions = (double*)malloc(sizeof(double) * 3 * (size_t)joints);
-  if (positions == NULL ||
-      meo_motion_joint_positions(positions, 3 * (size_t)joints, body, 0, 1) != MEO_OK) {
+  if (positions == NULL || meo_motion_joint_positions(positions, 3 * (size_t)joints, body, 0, 1) != MEO_OK) {
     fprintf(stderr, "error: %s\n", meo_last_error_message());
     goto done;
   }

@@ -22,14 +22,15 @@ typedef struct meo_motion meo_motion;
 #define MEO_MOTION_LOAD_OPTIONS_VERSION 1
 
 typedef struct meo_motion_load_options {
-  unsigned int version;  /* MEO_MOTION_LOAD_OPTIONS_VERSION */
+  unsigned int version; /* MEO_MOTION_LOAD_OPTIONS_VERSION */
   /* Frame rate to use instead of the file header's (some files state it wrongly). 0 = header. */
   double fps_override;
   /* Metres per file unit (0.01 for centimetres). 0 = detect from the skeleton's size. */
   double unit_scale;
 } meo_motion_load_options;
 
-#define MEO_MOTION_LOAD_OPTIONS_INIT {MEO_MOTION_LOAD_OPTIONS_VERSION, 0.0, 0.0}
+#define MEO_MOTION_LOAD_OPTIONS_INIT \
+  { MEO_MOTION_LOAD_OPTIONS_VERSION, 0.0, 0.0 }
 
 /* Fills `opts` with defaults. Returns MEO_ERROR_INVALID_ARGUMENT for NULL or an unknown version. */
 MEO_API meo_status meo_motion_load_options_init(meo_motion_load_options* opts, unsigned int version);
@@ -80,7 +81,8 @@ typedef struct meo_retarget_options {
   int ground;
 } meo_retarget_options;
 
-#define MEO_RETARGET_OPTIONS_INIT {MEO_RETARGET_OPTIONS_VERSION, NULL, NULL, 1}
+#define MEO_RETARGET_OPTIONS_INIT \
+  { MEO_RETARGET_OPTIONS_VERSION, NULL, NULL, 1 }
 
 MEO_API meo_status meo_retarget_options_init(meo_retarget_options* opts, unsigned int version);
 

@@ -30,8 +30,7 @@ void sample_at_time(const Motion& motion, double seconds, Motion* dst, int dst_f
     dst->rotation(dst_frame, j) = slerp(motion.rotation(f0, j), motion.rotation(f1, j), t);
   }
   for (int j : motion.skeleton().translating_joints()) {
-    dst->set_translation(dst_frame, j,
-                         (1 - t) * motion.translation(f0, j) + t * motion.translation(f1, j));
+    dst->set_translation(dst_frame, j, (1 - t) * motion.translation(f0, j) + t * motion.translation(f1, j));
   }
 }
 

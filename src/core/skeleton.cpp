@@ -36,8 +36,7 @@ bool Skeleton::same_topology(const Skeleton& other) const {
   for (int i = 0; i < joint_count(); ++i) {
     const Joint& a = joint(i);
     const Joint& b = other.joint(i);
-    if (a.name != b.name || a.parent != b.parent || a.channels != b.channels ||
-        a.end_site != b.end_site) {
+    if (a.name != b.name || a.parent != b.parent || a.channels != b.channels || a.end_site != b.end_site) {
       return false;
     }
   }

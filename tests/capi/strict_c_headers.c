@@ -1,8 +1,8 @@
 /* Compiled as strict C99 (-std=c99 -Wall -Wextra -pedantic -Werror): the public headers must be
  * plain C. Each header is included on its own first, then the umbrella. */
+#include "meo/meo.h"
 #include "meo/meo_common.h"
 #include "meo/meo_motion.h"
-#include "meo/meo.h"
 
 int main(void) {
   meo_motion_load_options load = MEO_MOTION_LOAD_OPTIONS_INIT;

@@ -11,11 +11,11 @@
 namespace meo::render {
 
 struct FilmstripOptions {
-  std::vector<int> frames;       // frames of the first motion to show
+  std::vector<int> frames;  // frames of the first motion to show
   std::string title;
-  std::string reference_label;   // legend text for the grey motion
-  std::string overlay_label;     // legend text for the coloured one
-  int panel_size = 220;          // pixels per panel (square)
+  std::string reference_label;  // legend text for the grey motion
+  std::string overlay_label;    // legend text for the coloured one
+  int panel_size = 220;         // pixels per panel (square)
 };
 
 // `reference` (grey; may be null) and `overlay` (colour; may be null) are canonical motions.

@@ -15,10 +15,10 @@ enum class Channel : uint8_t { kXpos, kYpos, kZpos, kXrot, kYrot, kZrot };
 
 struct Joint {
   std::string name;
-  int parent = -1;           // -1 only for the root (index 0)
+  int parent = -1;             // -1 only for the root (index 0)
   Vec3 offset = Vec3::Zero();  // rest translation from the parent, metres
   std::vector<Channel> channels;
-  bool end_site = false;     // a BVH "End Site": a position only, no channels
+  bool end_site = false;  // a BVH "End Site": a position only, no channels
 
   bool has_translation() const;
   bool has_rotation() const;

@@ -49,7 +49,7 @@ inline Status RigError(std::string m) { return {StatusCode::kRigError, std::move
 template <typename T>
 class Expected {
  public:
-  Expected(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Expected(T value) : value_(std::move(value)) {}                                  // NOLINT: implicit by design
   Expected(Status status) : status_(std::move(status)) { assert(!status_.ok()); }  // NOLINT
 
   bool ok() const { return value_.has_value(); }

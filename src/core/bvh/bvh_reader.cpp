@@ -184,8 +184,7 @@ class Parser {
       Channel ch;
       if (!parse_channel(c.text, &ch)) {
         return error(c.line, "joint '" + j.name + "' declares " + std::to_string(static_cast<int>(n)) +
-                                 " channels but " + quote(c) +
-                                 " is not a channel name (Xposition ... Zrotation)");
+                                 " channels but " + quote(c) + " is not a channel name (Xposition ... Zrotation)");
       }
       if (std::find(j.channels.begin(), j.channels.end(), ch) != j.channels.end()) {
         return error(c.line, "joint '" + j.name + "' lists channel " + quote(c) + " twice");
@@ -295,8 +294,8 @@ class Parser {
       while (end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r') ++end;
       std::string_view tok = line.substr(pos, end - pos);
       if (k >= channel_total_) {
-        return error(line_no, "frame " + std::to_string(frame) + " has more than the " + std::to_string(channel_total_) +
-                                  " values the hierarchy's channels need");
+        return error(line_no, "frame " + std::to_string(frame) + " has more than the " +
+                                  std::to_string(channel_total_) + " values the hierarchy's channels need");
       }
       double d = 0;
       if (!parse_double(tok, &d)) {
@@ -311,8 +310,8 @@ class Parser {
       pos = end;
     }
     if (k != channel_total_) {
-      return error(line_no, "frame " + std::to_string(frame) + " has " + std::to_string(k) + " values, but the hierarchy's channels need " +
-                                std::to_string(channel_total_));
+      return error(line_no, "frame " + std::to_string(frame) + " has " + std::to_string(k) +
+                                " values, but the hierarchy's channels need " + std::to_string(channel_total_));
     }
     return Status::Ok();
   }
@@ -328,12 +327,24 @@ class Parser {
       for (Channel c : joint.channels) {
         const double v = values[k++];
         switch (c) {
-          case Channel::kXpos: t.x() = v * scale; break;
-          case Channel::kYpos: t.y() = v * scale; break;
-          case Channel::kZpos: t.z() = v * scale; break;
-          case Channel::kXrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitX())); break;
-          case Channel::kYrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitY())); break;
-          case Channel::kZrot: q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitZ())); break;
+          case Channel::kXpos:
+            t.x() = v * scale;
+            break;
+          case Channel::kYpos:
+            t.y() = v * scale;
+            break;
+          case Channel::kZpos:
+            t.z() = v * scale;
+            break;
+          case Channel::kXrot:
+            q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitX()));
+            break;
+          case Channel::kYrot:
+            q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitY()));
+            break;
+          case Channel::kZrot:
+            q = q * Quat(Eigen::AngleAxisd(deg_to_rad(v), Vec3::UnitZ()));
+            break;
         }
       }
       motion->rotation(frame, j) = q.normalized();

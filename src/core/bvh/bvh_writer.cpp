@@ -12,12 +12,18 @@ namespace {
 
 const char* channel_name(Channel c) {
   switch (c) {
-    case Channel::kXpos: return "Xposition";
-    case Channel::kYpos: return "Yposition";
-    case Channel::kZpos: return "Zposition";
-    case Channel::kXrot: return "Xrotation";
-    case Channel::kYrot: return "Yrotation";
-    case Channel::kZrot: return "Zrotation";
+    case Channel::kXpos:
+      return "Xposition";
+    case Channel::kYpos:
+      return "Yposition";
+    case Channel::kZpos:
+      return "Zposition";
+    case Channel::kXrot:
+      return "Xrotation";
+    case Channel::kYrot:
+      return "Yrotation";
+    case Channel::kZrot:
+      return "Zrotation";
   }
   return "?";
 }
@@ -49,7 +55,8 @@ void write_joint(const Skeleton& sk, int j, double inv_scale, int depth, std::st
   if (joint.end_site) {
     *out += indent + "End Site\n" + indent + "{\n" + indent + "  OFFSET ";
   } else {
-    *out += indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n" + indent + "{\n" + indent + "  OFFSET ";
+    *out +=
+        indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n" + indent + "{\n" + indent + "  OFFSET ";
   }
   for (int k = 0; k < 3; ++k) {
     append_number(out, joint.offset[k] * inv_scale);

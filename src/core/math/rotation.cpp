@@ -7,9 +7,7 @@
 namespace meo {
 namespace {
 
-Quat axis_rotation(int axis, double angle) {
-  return Quat(Eigen::AngleAxisd(angle, Vec3::Unit(axis)));
-}
+Quat axis_rotation(int axis, double angle) { return Quat(Eigen::AngleAxisd(angle, Vec3::Unit(axis))); }
 
 // +1 for cyclic orders (XYZ, YZX, ZXY), -1 for the others.
 double order_parity(const EulerOrder& o) { return ((o[1] - o[0] + 3) % 3 == 1) ? 1.0 : -1.0; }
@@ -17,8 +15,7 @@ double order_parity(const EulerOrder& o) { return ((o[1] - o[0] + 3) % 3 == 1) ?
 }  // namespace
 
 Quat quat_from_euler(const Vec3& angles, const EulerOrder& order) {
-  return (axis_rotation(order[0], angles[0]) * axis_rotation(order[1], angles[1]) *
-          axis_rotation(order[2], angles[2]))
+  return (axis_rotation(order[0], angles[0]) * axis_rotation(order[1], angles[1]) * axis_rotation(order[2], angles[2]))
       .normalized();
 }
 
@@ -74,8 +71,7 @@ Quat rotation_between(const Vec3& from, const Vec3& to) {
   return Quat::FromTwoVectors(from, to).normalized();
 }
 
-Quat best_fit_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
-                       const std::vector<double>& weights) {
+Quat best_fit_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<double>& weights) {
   Mat3 h = Mat3::Zero();
   size_t heaviest = 0;
   for (size_t n = 0; n < a.size(); ++n) {

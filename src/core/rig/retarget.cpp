@@ -245,14 +245,16 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
     compute_targets(b, pose.positions, &target, &has);
     pos[0] = target[0];
     for (int j = 0; j < kJointCount; ++j) {
-      const Quat predicted = pose.rotations[static_cast<size_t>(b.driver[static_cast<size_t>(j)])] *
-                             b.correction[static_cast<size_t>(j)];
+      const Quat predicted =
+          pose.rotations[static_cast<size_t>(b.driver[static_cast<size_t>(j)])] * b.correction[static_cast<size_t>(j)];
       world[static_cast<size_t>(j)] = aim(j, predicted, pos[static_cast<size_t>(j)], canon, target, has);
       for (int c : children_of(j)) {
-        pos[static_cast<size_t>(c)] = pos[static_cast<size_t>(j)] + world[static_cast<size_t>(j)] * canon.joint(c).offset;
+        pos[static_cast<size_t>(c)] =
+            pos[static_cast<size_t>(j)] + world[static_cast<size_t>(j)] * canon.joint(c).offset;
       }
       const int p = kParents[static_cast<size_t>(j)];
-      out.rotation(f, j) = p < 0 ? world[0] : (world[static_cast<size_t>(p)].conjugate() * world[static_cast<size_t>(j)]).normalized();
+      out.rotation(f, j) =
+          p < 0 ? world[0] : (world[static_cast<size_t>(p)].conjugate() * world[static_cast<size_t>(j)]).normalized();
     }
     out.set_root_translation(f, pos[0]);
   }
@@ -266,7 +268,8 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
     double floor = 1e300;
     for (int f = std::min(b.lead_in_frames, out.frame_count() - 1); f < out.frame_count(); ++f) {
       compute_world_pose(out, f, &pose);
-      for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) floor = std::min(floor, pose.positions[static_cast<size_t>(j)].y());
+      for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot})
+        floor = std::min(floor, pose.positions[static_cast<size_t>(j)].y());
     }
     b.floor_height = floor;
     for (int f = 0; f < out.frame_count(); ++f) {
@@ -288,8 +291,8 @@ Expected<Motion> transfer_to_source(const Motion& source, const RigBinding& bind
                                     const Motion& edited) {
   if (original.frame_count() != source.frame_count() || edited.frame_count() != source.frame_count()) {
     return InvalidArgument("transfer: source, original and edited motions must have the same frame count (" +
-                           std::to_string(source.frame_count()) + ", " + std::to_string(original.frame_count()) +
-                           ", " + std::to_string(edited.frame_count()) + "); resample first");
+                           std::to_string(source.frame_count()) + ", " + std::to_string(original.frame_count()) + ", " +
+                           std::to_string(edited.frame_count()) + "); resample first");
   }
   if (original.joint_count() != kJointCount || edited.joint_count() != kJointCount) {
     return InvalidArgument("transfer: original and edited motions must be canonical (22 joints)");
@@ -314,12 +317,16 @@ Expected<Motion> transfer_to_source(const Motion& source, const RigBinding& bind
       const int c = canon_of[static_cast<size_t>(s)];
       const int p = sk.parent(s);
       if (c >= 0) {
-        const Quat delta = edit_pose.rotations[static_cast<size_t>(c)] * orig_pose.rotations[static_cast<size_t>(c)].conjugate();
+        const Quat delta =
+            edit_pose.rotations[static_cast<size_t>(c)] * orig_pose.rotations[static_cast<size_t>(c)].conjugate();
         new_world[static_cast<size_t>(s)] = (delta * src_pose.rotations[static_cast<size_t>(s)]).normalized();
       } else {
-        new_world[static_cast<size_t>(s)] = p < 0 ? source.rotation(f, s) : new_world[static_cast<size_t>(p)] * source.rotation(f, s);
+        new_world[static_cast<size_t>(s)] =
+            p < 0 ? source.rotation(f, s) : new_world[static_cast<size_t>(p)] * source.rotation(f, s);
       }
-      out.rotation(f, s) = p < 0 ? new_world[0] : (new_world[static_cast<size_t>(p)].conjugate() * new_world[static_cast<size_t>(s)]).normalized();
+      out.rotation(f, s) =
+          p < 0 ? new_world[0]
+                : (new_world[static_cast<size_t>(p)].conjugate() * new_world[static_cast<size_t>(s)]).normalized();
     }
     // Move the root so the pelvis follows the edited pelvis.
     WorldPose now;

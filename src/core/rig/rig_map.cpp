@@ -139,10 +139,10 @@ std::vector<RigMap> make_builtins() {
                                      {kRightWrist, {"RightHand"}}}));
   RigMap smpl;
   smpl.name = "smpl";
-  static const char* kSmplNames[] = {"Pelvis",     "L_Hip",      "R_Hip",      "Spine1",     "L_Knee",     "R_Knee",
-                                     "Spine2",     "L_Ankle",    "R_Ankle",    "Spine3",     "L_Foot",     "R_Foot",
-                                     "Neck",       "L_Collar",   "R_Collar",   "Head",       "L_Shoulder", "R_Shoulder",
-                                     "L_Elbow",    "R_Elbow",    "L_Wrist",    "R_Wrist"};
+  static const char* kSmplNames[] = {"Pelvis",  "L_Hip",    "R_Hip",    "Spine1", "L_Knee",     "R_Knee",
+                                     "Spine2",  "L_Ankle",  "R_Ankle",  "Spine3", "L_Foot",     "R_Foot",
+                                     "Neck",    "L_Collar", "R_Collar", "Head",   "L_Shoulder", "R_Shoulder",
+                                     "L_Elbow", "R_Elbow",  "L_Wrist",  "R_Wrist"};
   for (int j = 0; j < kJointCount; ++j) {
     smpl.candidates[static_cast<size_t>(j)] = {kSmplNames[j], kNames[static_cast<size_t>(j)]};
   }
@@ -184,9 +184,9 @@ int ResolvedRigMap::mapped_count() const {
 }
 
 const std::vector<int>& required_canonical_joints() {
-  static const std::vector<int> kRequired = {kPelvis,     kLeftHip,       kRightHip,      kLeftKnee,  kRightKnee,
-                                             kLeftAnkle,  kRightAnkle,    kNeck,          kHead,      kLeftShoulder,
-                                             kRightShoulder, kLeftElbow,  kRightElbow,    kLeftWrist, kRightWrist};
+  static const std::vector<int> kRequired = {kPelvis,        kLeftHip,    kRightHip,   kLeftKnee,  kRightKnee,
+                                             kLeftAnkle,     kRightAnkle, kNeck,       kHead,      kLeftShoulder,
+                                             kRightShoulder, kLeftElbow,  kRightElbow, kLeftWrist, kRightWrist};
   return kRequired;
 }
 
@@ -201,8 +201,7 @@ Expected<RigMap> builtin_rig_map(const std::string& name) {
     if (m.name == name) return m;
     known += (known.empty() ? "" : ", ") + m.name;
   }
-  return InvalidArgument("unknown rig '" + name + "'; built-in rigs are: " + known +
-                         " (or give a JSON rig map file)");
+  return InvalidArgument("unknown rig '" + name + "'; built-in rigs are: " + known + " (or give a JSON rig map file)");
 }
 
 Expected<RigMap> parse_rig_map_json(const std::string& text, const std::string& name) {

@@ -38,7 +38,8 @@ void expect_error(const std::string& text, std::initializer_list<const char*> fr
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.status().code(), code);
   for (const char* f : fragments) {
-    EXPECT_NE(m.status().message().find(f), std::string::npos) << "message: " << m.status().message() << "\nmissing: " << f;
+    EXPECT_NE(m.status().message().find(f), std::string::npos)
+        << "message: " << m.status().message() << "\nmissing: " << f;
   }
 }
 
@@ -54,7 +55,8 @@ TEST(BvhReader, TruncatedFrames) {
 }
 
 TEST(BvhReader, TruncatedHierarchy) {
-  expect_error("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition", {"test.bvh:5", "not a channel name"});
+  expect_error("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition",
+               {"test.bvh:5", "not a channel name"});
 }
 
 TEST(BvhReader, TooFewValuesOnAFrameLine) {
@@ -73,11 +75,13 @@ TEST(BvhReader, NotANumber) {
 }
 
 TEST(BvhReader, NanValue) {
-  expect_error(with_motion("MOTION\nFrames: 1\nFrame Time: 0.05\n0 90 0 nan 0 0 0 0 0\n"), {"test.bvh:19", "not finite"});
+  expect_error(with_motion("MOTION\nFrames: 1\nFrame Time: 0.05\n0 90 0 nan 0 0 0 0 0\n"),
+               {"test.bvh:19", "not finite"});
 }
 
 TEST(BvhReader, InfValue) {
-  expect_error(with_motion("MOTION\nFrames: 1\nFrame Time: 0.05\n0 90 0 0 0 0 inf 0 0\n"), {"test.bvh:19", "not finite"});
+  expect_error(with_motion("MOTION\nFrames: 1\nFrame Time: 0.05\n0 90 0 0 0 0 inf 0 0\n"),
+               {"test.bvh:19", "not finite"});
 }
 
 TEST(BvhReader, NanOffset) {
@@ -87,7 +91,8 @@ TEST(BvhReader, NanOffset) {
 }
 
 TEST(BvhReader, AbsurdFrameCount) {
-  expect_error(with_motion("MOTION\nFrames: 99999999999\nFrame Time: 0.05\n0 0 0 0 0 0 0 0 0\n"), {"test.bvh:17", "absurd"});
+  expect_error(with_motion("MOTION\nFrames: 99999999999\nFrame Time: 0.05\n0 0 0 0 0 0 0 0 0\n"),
+               {"test.bvh:17", "absurd"});
 }
 
 TEST(BvhReader, FrameCountTheFileCannotHold) {

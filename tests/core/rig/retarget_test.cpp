@@ -128,7 +128,8 @@ TEST(Retarget, EditedMotionMovesOnlyTheEditedChain) {
     ASSERT_TRUE(r.ok());
     Motion edited = r->motion;
     const Quat bend(Eigen::AngleAxisd(0.6, Vec3::UnitY()));
-    for (int f = 0; f < edited.frame_count(); ++f) edited.rotation(f, kLeftElbow) = edited.rotation(f, kLeftElbow) * bend;
+    for (int f = 0; f < edited.frame_count(); ++f)
+      edited.rotation(f, kLeftElbow) = edited.rotation(f, kLeftElbow) * bend;
     auto back = transfer_to_source(*src, r->binding, r->motion, edited);
     ASSERT_TRUE(back.ok()) << back.status().message();
     const int elbow_src = r->binding.map.source_joint[kLeftElbow];
@@ -140,11 +141,13 @@ TEST(Retarget, EditedMotionMovesOnlyTheEditedChain) {
       compute_world_pose(*back, f, &b);
       compute_world_pose(edited, f, &ce);
       for (int s = 0; s < src->joint_count(); ++s) {
-        if (!descends_from(src->skeleton(), s, elbow_src)) unchanged = std::max(unchanged, (a.positions[s] - b.positions[s]).norm());
+        if (!descends_from(src->skeleton(), s, elbow_src))
+          unchanged = std::max(unchanged, (a.positions[s] - b.positions[s]).norm());
       }
       wrist_moved = std::min(wrist_moved, (a.positions[wrist_src] - b.positions[wrist_src]).norm());
-      wrist_vs_canon = std::max(wrist_vs_canon, (source_position_in_canonical_world(r->binding, b.positions[wrist_src]) -
-                                                 ce.positions[kLeftWrist]).norm());
+      wrist_vs_canon = std::max(
+          wrist_vs_canon,
+          (source_position_in_canonical_world(r->binding, b.positions[wrist_src]) - ce.positions[kLeftWrist]).norm());
     }
     EXPECT_LT(unchanged, 1e-6);
     EXPECT_GT(wrist_moved, 0.05);
@@ -162,7 +165,7 @@ TEST(Retarget, BandaiRestIsNotATPoseButCanonicalRestIs) {
   const WorldPose rest = rest_pose(r->binding.canonical_skeleton);
   const Vec3 arm = (rest.positions[kLeftWrist] - rest.positions[kLeftShoulder]).normalized();
   const Vec3 leg = (rest.positions[kLeftAnkle] - rest.positions[kLeftHip]).normalized();
-  EXPECT_GT(arm.x(), 0.95);  // left arm out along +X
+  EXPECT_GT(arm.x(), 0.95);   // left arm out along +X
   EXPECT_LT(leg.y(), -0.95);  // legs straight down
   EXPECT_GT(rest.positions[kHead].y(), rest.positions[kPelvis].y() + 0.4);
 }

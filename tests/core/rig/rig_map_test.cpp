@@ -48,9 +48,12 @@ TEST(RigMap, MixamoNamesWithNamespace) {
   Skeleton sk;
   for (const Joint& j : m->skeleton().joints()) {
     Joint c = j;
-    if (c.name == "LowerBack") c.name = "Spine";
-    else if (c.name == "Spine") c.name = "Spine1";
-    else if (c.name == "Spine1") c.name = "Spine2";
+    if (c.name == "LowerBack")
+      c.name = "Spine";
+    else if (c.name == "Spine")
+      c.name = "Spine1";
+    else if (c.name == "Spine1")
+      c.name = "Spine2";
     c.name = "mixamorig:" + c.name;
     sk.add_joint(c);
   }

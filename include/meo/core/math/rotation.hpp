@@ -39,8 +39,7 @@ Quat rotation_between(const Vec3& from, const Vec3& to);
 
 // Rotation R minimising sum w_i |R a_i - b_i|^2 (Kabsch / Wahba). With fewer than two
 // non-parallel pairs it falls back to rotation_between on the heaviest pair.
-Quat best_fit_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
-                       const std::vector<double>& weights);
+Quat best_fit_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<double>& weights);
 
 // Rotation taking the frame (primary_from, secondary_from) onto (primary_to, secondary_to): the
 // primary directions are matched exactly, the secondary ones as well as possible around it.
