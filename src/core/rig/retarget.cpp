@@ -23,12 +23,14 @@ Skeleton make_canonical_skeleton() {
   return sk;
 }
 
-std::vector<int> children_of(int j) {
-  std::vector<int> kids;
-  for (int c = 0; c < kJointCount; ++c) {
-    if (kParents[static_cast<size_t>(c)] == j) kids.push_back(c);
-  }
-  return kids;
+// Children of each canonical joint, computed once (used per joint per frame).
+const std::vector<int>& children_of(int j) {
+  static const auto kChildren = [] {
+    std::array<std::vector<int>, kJointCount> table;
+    for (int c = 1; c < kJointCount; ++c) table[static_cast<size_t>(kParents[static_cast<size_t>(c)])].push_back(c);
+    return table;
+  }();
+  return kChildren[static_cast<size_t>(j)];
 }
 
 // Source-side target positions of every canonical joint that has one.
@@ -69,14 +71,13 @@ Quat aim(int j, const Quat& predicted, const Vec3& origin, const Skeleton& canon
   return (best_fit_rotation(from, to, w) * predicted).normalized();
 }
 
-bool looks_like_tpose(const RigBinding& b, const std::array<Vec3, kJointCount>& t) {
+bool looks_like_tpose(const std::array<Vec3, kJointCount>& t) {
   auto dir = [&](int a, int c) { return (t[static_cast<size_t>(c)] - t[static_cast<size_t>(a)]).normalized(); };
   const Vec3 up = Vec3::UnitY();
   const bool arms = std::abs(dir(kLeftShoulder, kLeftWrist).dot(up)) < 0.3 &&
                     std::abs(dir(kRightShoulder, kRightWrist).dot(up)) < 0.3;
   const bool legs = dir(kLeftHip, kLeftAnkle).dot(up) < -0.9 && dir(kRightHip, kRightAnkle).dot(up) < -0.9;
   const bool spine = dir(kPelvis, kNeck).dot(up) > 0.9;
-  (void)b;
   return arms && legs && spine;
 }
 
@@ -151,7 +152,7 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
     int d = j;
     int down_steps = 0;
     while (d >= 0 && b.map.source_joint[static_cast<size_t>(d)] < 0) {
-      const auto kids = children_of(d);
+      const auto& kids = children_of(d);
       d = kids.empty() ? -1 : kids.front();
       ++down_steps;
     }
@@ -166,7 +167,7 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
   std::array<bool, kJointCount> has0;
   WorldPose ref = rest_pose(src);
   compute_targets(b, ref.positions, &t0, &has0);
-  b.reference_is_rest = looks_like_tpose(b, t0);
+  b.reference_is_rest = looks_like_tpose(t0);
   if (!b.reference_is_rest) {
     compute_world_pose(source, 0, &ref);
     compute_targets(b, ref.positions, &t0, &has0);

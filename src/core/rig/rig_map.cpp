@@ -259,7 +259,6 @@ Expected<ResolvedRigMap> resolve_rig_map(const RigMap& map, const Skeleton& skel
 }
 
 Expected<ResolvedRigMap> detect_rig(const Skeleton& skeleton) {
-  const ResolvedRigMap* best = nullptr;
   ResolvedRigMap best_complete;
   bool found = false;
   std::vector<int> closest_missing;
@@ -277,7 +276,6 @@ Expected<ResolvedRigMap> detect_rig(const Skeleton& skeleton) {
       closest_name = m.name;
     }
   }
-  (void)best;
   if (found) return best_complete;
   std::string sample;
   for (int j = 0; j < std::min(skeleton.joint_count(), 12); ++j) {
