@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "meo/core/resample.hpp"
+
 namespace meo::cli {
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
@@ -92,25 +94,50 @@ bool load_motion(const std::string& path, const BvhReadOptions& options, Motion*
   return true;
 }
 
+bool rig_option(const Args& args, std::optional<RigMap>* out) {
+  out->reset();
+  if (!args.has("rig")) return true;
+  const std::string rig = args.get("rig");
+  const bool is_file = rig.size() > 5 && rig.substr(rig.size() - 5) == ".json";
+  Expected<RigMap> map = is_file ? read_rig_map_json(rig) : builtin_rig_map(rig);
+  if (!map) {
+    std::fprintf(stderr, "meo: %s\n", map.status().message().c_str());
+    return false;
+  }
+  *out = std::move(map).value();
+  return true;
+}
+
 bool retarget(const Motion& source, const Args& args, Retargeted* out) {
   RetargetOptions o;
-  Expected<RigMap> map = InvalidArgument("unset");
-  if (args.has("rig")) {
-    const std::string rig = args.get("rig");
-    const bool is_file = rig.size() > 5 && rig.substr(rig.size() - 5) == ".json";
-    map = is_file ? read_rig_map_json(rig) : builtin_rig_map(rig);
-    if (!map) {
-      std::fprintf(stderr, "meo: %s\n", map.status().message().c_str());
-      return false;
-    }
-    o.rig_map = &*map;
-  }
+  std::optional<RigMap> map;
+  if (!rig_option(args, &map)) return false;
+  if (map) o.rig_map = &*map;
   auto r = retarget_to_canonical(source, o);
   if (!r) {
     std::fprintf(stderr, "meo: %s: %s\n", source.source_name().c_str(), r.status().message().c_str());
     return false;
   }
   *out = std::move(r).value();
+  return true;
+}
+
+bool trim_option(const Args& args, Motion* m) {
+  double start = 0, end = m->duration();
+  if (!number_option(args, "start", &start) || !number_option(args, "end", &end)) return false;
+  if (!args.has("start") && !args.has("end")) return true;
+  const int a = static_cast<int>(std::lround(start * m->fps()));
+  const int b = static_cast<int>(std::lround(end * m->fps()));
+  if (a < 0 || b >= m->frame_count() || b <= a) {
+    std::fprintf(stderr, "meo: --start/--end must lie inside the clip (0 to %.2f s) with start < end\n", m->duration());
+    return false;
+  }
+  auto c = clip(*m, a, b - a + 1);
+  if (!c.ok()) {
+    std::fprintf(stderr, "meo: %s\n", c.status().message().c_str());
+    return false;
+  }
+  *m = std::move(c).value();
   return true;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ bool read_options(const Args& args, BvhReadOptions* out);
 
 // Loads a BVH and prints the error to stderr on failure.
 bool load_motion(const std::string& path, const BvhReadOptions& options, Motion* out);
+
+// --rig NAME|map.json as a rig map (empty when not given); prints errors.
+bool rig_option(const Args& args, std::optional<RigMap>* out);
+
+// Trims a motion to --start/--end seconds when given; prints errors.
+bool trim_option(const Args& args, Motion* motion);
 
 // Retargets with --rig NAME|map.json when given, otherwise detection; prints errors.
 bool retarget(const Motion& source, const Args& args, Retargeted* out);

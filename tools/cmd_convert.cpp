@@ -1,4 +1,4 @@
-// meo convert IN OUT [--fps N] [--canonical]
+// meo convert IN OUT [--fps N] [--canonical] [--start S] [--end S]
 #include <cstdio>
 
 #include "cli_common.hpp"
@@ -9,10 +9,13 @@ namespace meo::cli {
 
 int cmd_convert(int argc, char** argv) {
   Args args;
-  if (!parse_args(argc, argv, {"canonical"}, {"fps", "input-fps", "units", "rig", "output"}, &args)) return 2;
+  if (!parse_args(argc, argv, {"canonical"}, {"fps", "input-fps", "units", "rig", "output", "start", "end"}, &args))
+    return 2;
   if (args.has("output")) args.positional.push_back(args.get("output"));
   if (args.positional.size() != 2) {
-    std::fprintf(stderr, "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--input-fps N] [--units U]\n");
+    std::fprintf(stderr,
+                 "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S] [--input-fps N] "
+                 "[--units U]\n");
     return 2;
   }
   BvhReadOptions ro;
@@ -25,6 +28,7 @@ int cmd_convert(int argc, char** argv) {
   }
   Motion m;
   if (!load_motion(args.positional[0], ro, &m)) return 1;
+  if (!trim_option(args, &m)) return 2;
   if (args.has("canonical")) {
     Retargeted r;
     if (!retarget(m, args, &r)) return 1;

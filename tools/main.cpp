@@ -9,25 +9,33 @@ namespace meo::cli {
 int cmd_info(int argc, char** argv);
 int cmd_convert(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+int cmd_run(int argc, char** argv);
+int cmd_query(int argc, char** argv);
 }  // namespace meo::cli
 
 namespace {
 
 void usage(FILE* out) {
-  std::fprintf(out,
-               "meo %s: iterative motion editing\n\n"
-               "usage:\n"
-               "  meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
-               "      rig, joints, frame rate, duration, body height and the canonical joints mapped\n"
-               "  meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--input-fps N] [--units U] [--rig R]\n"
-               "      rewrite a BVH, optionally resampled and/or mapped onto the canonical 22-joint body\n"
-               "  meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n"
-               "                [--peaks feet|hands] [--size PX] [--title T]\n"
-               "      filmstrip picture, side and front views; the source in grey, a second motion in colour\n\n"
-               "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
-               "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
-               "bandai, mixamo, smpl) or reads a JSON rig map.\n",
-               MEO_VERSION_STRING);
+  std::fprintf(
+      out,
+      "meo %s: iterative motion editing\n\n"
+      "usage:\n"
+      "  meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+      "      rig, joints, frame rate, duration, body height and the canonical joints mapped\n"
+      "  meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S] [--input-fps N] [--units U]\n"
+      "      rewrite a BVH, optionally resampled and/or mapped onto the canonical 22-joint body\n"
+      "  meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n"
+      "                [--peaks feet|hands] [--size PX] [--title T]\n"
+      "      filmstrip picture, side and front views; the source in grey, a second motion in colour\n"
+      "  meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report R.json] [--canonical]\n"
+      "                [--playhead F] [--start S] [--end S] [--window SECONDS]\n"
+      "      run an MEO program on a BVH; writes the edit on the file's own rig (docs/MEO_LANGUAGE.md)\n"
+      "  meo query IN.bvh --joint J --moment M [--verb] | --contacts | --important\n"
+      "      the frames a program's time functions resolve to\n\n"
+      "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
+      "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
+      "bandai, mixamo, smpl) or reads a JSON rig map.\n",
+      MEO_VERSION_STRING);
 }
 
 }  // namespace
@@ -46,6 +54,8 @@ int main(int argc, char** argv) {
   if (cmd == "info") return meo::cli::cmd_info(argc - 2, argv + 2);
   if (cmd == "convert") return meo::cli::cmd_convert(argc - 2, argv + 2);
   if (cmd == "render") return meo::cli::cmd_render(argc - 2, argv + 2);
+  if (cmd == "run") return meo::cli::cmd_run(argc - 2, argv + 2);
+  if (cmd == "query") return meo::cli::cmd_query(argc - 2, argv + 2);
   std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
   usage(stderr);
   return 2;

@@ -1,0 +1,35 @@
+// The rotation MEO's notion of "how flexed is this joint", one definition per joint and direction,
+// used both to make the edit and to check it (Fidelity-Auto). Every measure is an angle in degrees
+// with an anatomical limit; do_rotate moves the measure a fraction of the way to the limit:
+//   knees, elbows     bend between the two bones; flex limit 150 (knee) / 145 (elbow), extend 0.
+//   hips, shoulders   angle between the bone and a limit direction in the pelvis / chest frame
+//                     (flex: forward-up, extend: backward, abduct: out to the side, adduct: across);
+//                     the limit is 0 (the bone points along the limit direction).
+//   waist             trunk pitch in the pelvis frame, forward positive; flex 90, extend -30. Applied
+//                     to the three spine joints, so the legs do not move.
+//   head              head pitch in the chest frame, chin-down positive; flex 55, extend -50.
+// Left and right use the same table, mirrored.
+#pragma once
+
+#include <string>
+
+#include "meo/core/engine/pose_editor.hpp"
+
+namespace meo {
+
+struct RotationMeasure {
+  double value = 0;  // degrees
+  double limit = 0;  // degrees
+  double distance() const { return value > limit ? value - limit : limit - value; }
+};
+
+// `joint` is a canonical id (kLeftKnee, ...); `direction` flex/extend/abduct/adduct.
+RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::string& direction);
+
+// Moves the measure `fraction` of the way to the limit. Returns the measure after the edit.
+RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& direction, double fraction);
+
+// slightly 0.25, normal 0.5, a_lot 0.85.
+double rotation_fraction(const std::string& amount);
+
+}  // namespace meo

@@ -1,0 +1,40 @@
+// Runs one MEO program on a canonical motion (DESIGN.md section 4): resolve times, edit keyframes,
+// build constraints, infill, clean up feet, retime, check fidelity, report. The loaded motion is never
+// modified; the result is a new motion.
+#pragma once
+
+#include <vector>
+
+#include "meo/core/engine/constraints.hpp"
+#include "meo/core/engine/edit_report.hpp"
+#include "meo/core/motion.hpp"
+#include "meo/core/program/program.hpp"
+
+namespace meo {
+
+struct EngineOptions {
+  double window_seconds = 0.75;
+  bool foot_cleanup = true;
+  bool preserve_extrema = true;  // pin significant hand/foot extrema outside the edit
+  Infiller* infiller = nullptr;  // nullptr: SplineInfiller
+};
+
+struct EditInput {
+  const Motion* loaded = nullptr;  // canonical
+  std::string loaded_name = "motion_0";
+  double body_height = 0;          // metres; <= 0 estimates it from the skeleton
+  int playhead = 0;                // get_current_frame()
+  std::vector<int> earlier_edits;  // frames of `loaded` edited earlier in the session (preserved)
+};
+
+struct EditResult {
+  Motion motion;
+  EditReport report;
+  std::vector<int> edited_frames;  // frames of `motion` this and earlier edits set (to preserve next time)
+  std::vector<double> time_map;    // per output frame, the time (seconds) of `loaded` it shows
+};
+
+Expected<EditResult> run_program(const program::Program& program, const EditInput& input,
+                                 const EngineOptions& options = {});
+
+}  // namespace meo

@@ -1,0 +1,49 @@
+// The spatial MEOs (rotate, translate, relative translate, fix joint) applied to the keyframes of a
+// working copy of the loaded motion (DESIGN.md section 4, step 2). Each call resolves its times, edits
+// the frames it names in place, and records what it did in an OpOutcome for the report and the
+// fidelity checks. Magnitudes scale with the body (MotionAnalysis::body().scale).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meo/core/engine/time_resolver.hpp"
+#include "meo/core/motion.hpp"
+#include "meo/core/program/program.hpp"
+#include "meo/core/query/motion_query.hpp"
+
+namespace meo {
+
+struct OpOutcome {
+  int index = 0;  // position in the program
+  program::Op op;
+  std::string text;           // the call as canonical Python
+  std::vector<int> frames;    // keyframes this op edited (frames of the loaded motion)
+  int first = -1, last = -1;  // the resolved time or interval
+  int joint = -1;             // canonical id of the edited joint (-1 for speed)
+  bool moves_root = false;
+  bool left_leg = false, right_leg = false;  // legs this op moves on purpose (no foot clean-up)
+  double magnitude = 0;                      // metres (translations) or degrees (rotations) intended
+  // Fidelity-Auto (filled by check_fidelity / the speed stage).
+  bool passed = false;
+  std::string check;  // what was tested, with the measured value
+  // Speed ops: the segment in output seconds and its source length.
+  double source_seconds = 0, output_seconds = 0, hold_seconds = 0;
+};
+
+struct SpatialContext {
+  const MotionAnalysis* loaded = nullptr;  // analysis of the loaded (unedited) motion
+  TimeContext time;
+};
+
+// Rotate, translate, relative translate, fix joint. `work` has the loaded motion's frame count.
+Status apply_spatial_op(const program::Op& op, const SpatialContext& ctx, Motion* work, OpOutcome* out);
+
+// Offset a translate MEO asks for at a frame (facing frame, scaled to the body).
+Vec3 translate_offset(const std::string& joint, const std::string& direction, const std::string& amount,
+                      const MotionAnalysis& analysis, int frame);
+
+// slightly 0.5, normal 1, a_lot 1.8.
+double translate_factor(const std::string& amount);
+
+}  // namespace meo

@@ -1,0 +1,43 @@
+// Retiming for do_change_speed (DESIGN.md section 4, step 5): a monotone cubic (Fritsch-Carlson) map
+// from output time to source time, then slerp resampling. Outside the changed segment and its short
+// ramps the map is the identity shifted by whole frames, so those frames are copied unchanged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meo/core/motion.hpp"
+
+namespace meo {
+
+class TimeWarp {
+ public:
+  // Knots (output seconds, source seconds), strictly increasing in output time, non-decreasing in source.
+  explicit TimeWarp(std::vector<std::pair<double, double>> knots);
+  double source_time(double output_time) const;
+  double output_duration() const { return knots_.empty() ? 0 : knots_.back().first; }
+
+ private:
+  std::vector<std::pair<double, double>> knots_;
+  std::vector<double> slopes_;
+};
+
+struct SpeedChange {
+  std::string speed;          // fast, slow, pause
+  double start = 0, end = 0;  // source seconds
+  double factor = 1;          // segment duration multiplier (fast/slow)
+  double hold = 0;            // seconds held (pause)
+};
+
+// The warp for one speed change on a clip of `duration` seconds at `fps`; segment lengths are rounded
+// to whole frames.
+TimeWarp make_speed_warp(const SpeedChange& change, double duration, double fps);
+
+// Resamples `motion` through the warp: output frame i shows source time warp(i / fps).
+Motion apply_time_warp(const Motion& motion, const TimeWarp& warp);
+
+// Duration multiplier or hold length of a speed for an amount.
+double speed_factor(const std::string& speed, const std::string& amount);
+double pause_seconds(const std::string& amount);
+
+}  // namespace meo

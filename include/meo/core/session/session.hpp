@@ -1,0 +1,69 @@
+// An editing session: the motion stack, the history, the playhead. motion_0 is the source; every
+// edit loads any earlier motion and saves the result as the next index, so "no, the other hand" is a
+// program that loads motion_0 again. Nothing on the stack is ever modified or removed: a failed edit
+// leaves the session exactly as it was. Not thread-safe: use one session from one thread at a time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meo/core/engine/engine.hpp"
+#include "meo/core/rig/retarget.hpp"
+
+namespace meo {
+
+struct SessionEntry {
+  Motion motion;         // canonical body
+  int loaded_from = -1;  // -1 for motion_0
+  std::string instruction;
+  std::string program;  // canonical Python
+  std::optional<EditReport> report;
+  std::vector<int> edited_frames;    // frames edited in this motion's history (preserved by later edits)
+  std::vector<double> source_times;  // per frame, the time in motion_0 it shows (seconds)
+};
+
+class Session {
+ public:
+  // From a motion on the user's rig: retargets to the canonical body and keeps the binding, so every
+  // result can be written back onto that rig.
+  static Expected<Session> from_source(const Motion& source, const RetargetOptions& options = {});
+  // From a canonical motion (22 joints); results stay canonical.
+  static Expected<Session> from_canonical(const Motion& canonical, double body_height = 0);
+
+  int motion_count() const { return static_cast<int>(entries_.size()); }
+  const SessionEntry& entry(int index) const { return entries_[static_cast<size_t>(index)]; }
+  const Motion& motion(int index) const { return entry(index).motion; }
+  std::string next_name() const { return "motion_" + std::to_string(motion_count()); }
+  double body_height() const { return body_height_; }
+  bool has_source_rig() const { return binding_.has_value(); }
+  const std::optional<RigBinding>& binding() const { return binding_; }
+
+  // Motion `index` on the user's rig (or canonical when the session has no source rig).
+  Expected<Motion> motion_on_source_rig(int index) const;
+
+  void set_playhead(int frame) { playhead_ = frame; }
+  int playhead() const { return playhead_; }
+
+  EngineOptions& engine_options() { return engine_; }
+
+  // Runs a program (Python text or JSON). On success the result is the new last motion and its report
+  // is returned; on failure nothing changes.
+  Expected<EditReport> run(const std::string& program_text, const std::string& instruction = "");
+  Expected<EditReport> run(const program::Program& program, const std::string& instruction = "");
+
+  // Checks the load/save names against the stack.
+  Status check_names(const program::Program& program) const;
+
+ private:
+  Session() = default;
+
+  std::vector<SessionEntry> entries_;
+  std::optional<RigBinding> binding_;
+  Motion source_;  // the user's rig motion (empty without one)
+  double body_height_ = 0;
+  int playhead_ = 0;
+  EngineOptions engine_;
+};
+
+}  // namespace meo

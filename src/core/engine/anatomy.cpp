@@ -1,0 +1,189 @@
+#include "meo/core/engine/anatomy.hpp"
+
+#include <cmath>
+
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+using namespace canonical;
+
+namespace {
+
+bool is_left(int joint) {
+  return joint == kLeftHip || joint == kLeftShoulder || joint == kLeftKnee || joint == kLeftElbow;
+}
+
+int child_of(int joint) {
+  switch (joint) {
+    case kLeftHip:
+      return kLeftKnee;
+    case kRightHip:
+      return kRightKnee;
+    case kLeftKnee:
+      return kLeftAnkle;
+    case kRightKnee:
+      return kRightAnkle;
+    case kLeftShoulder:
+      return kLeftElbow;
+    case kRightShoulder:
+      return kRightElbow;
+    case kLeftElbow:
+      return kLeftWrist;
+    case kRightElbow:
+      return kRightWrist;
+    default:
+      return -1;
+  }
+}
+
+Vec3 polar(double elevation_deg, bool sagittal, bool left) {
+  const double e = deg_to_rad(elevation_deg);
+  if (sagittal) return Vec3(0, -std::cos(e), std::sin(e));
+  return Vec3((left ? 1 : -1) * std::sin(e), -std::cos(e), 0);
+}
+
+// Limit direction of a ball joint in its body frame (pelvis for hips, chest for shoulders).
+Vec3 limit_direction(int joint, const std::string& dir) {
+  const bool left = is_left(joint);
+  const bool hip = joint == kLeftHip || joint == kRightHip;
+  if (dir == "flex") return polar(hip ? 110 : 170, true, left);
+  if (dir == "extend") return polar(hip ? -30 : -50, true, left);
+  if (dir == "abduct") return polar(hip ? 50 : 170, false, left);
+  // adduct: the thigh crosses the other leg; the arm comes down across the front of the body.
+  if (hip) return polar(-20, false, left);
+  return Vec3((left ? -1 : 1) * 0.2, -0.9, 0.4).normalized();
+}
+
+Quat body_frame(const PoseEditor& pose, int joint) {
+  const bool hip = joint == kLeftHip || joint == kRightHip;
+  return pose.world_rotation(hip ? kPelvis : kSpine3);
+}
+
+double hinge_limit(int joint, const std::string& dir) {
+  const bool knee = joint == kLeftKnee || joint == kRightKnee;
+  if (dir == "flex") return knee ? 150 : 145;
+  return 0;
+}
+
+double bend_of(const PoseEditor& pose, int mid) {
+  const int upper = kParents[static_cast<size_t>(mid)];
+  const int end = child_of(mid);
+  const Vec3 u = pose.position(mid) - pose.position(upper);
+  const Vec3 l = pose.position(end) - pose.position(mid);
+  const Vec3 axis = default_hinge_axis(pose, mid);
+  const double angle = rad_to_deg(std::atan2(u.cross(l).norm(), u.dot(l)));
+  // Hyperextension (bending the wrong way) counts as negative.
+  return u.cross(l).dot(axis) < -1e-9 && angle > 1.0 ? -angle : angle;
+}
+
+double trunk_pitch(const PoseEditor& pose) {
+  const Vec3 t = pose.world_rotation(kPelvis).conjugate() * (pose.position(kNeck) - pose.position(kSpine1));
+  return rad_to_deg(std::atan2(t.z(), t.y()));
+}
+
+double head_pitch(const PoseEditor& pose) {
+  const Vec3 f = pose.world_rotation(kSpine3).conjugate() * (pose.world_rotation(kHead) * Vec3::UnitZ());
+  return rad_to_deg(std::atan2(-f.y(), f.z()));
+}
+
+}  // namespace
+
+double rotation_fraction(const std::string& amount) {
+  if (amount == "slightly") return 0.25;
+  if (amount == "a_lot") return 0.85;
+  return 0.5;
+}
+
+RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::string& dir) {
+  RotationMeasure m;
+  switch (joint) {
+    case kLeftKnee:
+    case kRightKnee:
+    case kLeftElbow:
+    case kRightElbow:
+      m.value = bend_of(pose, joint);
+      m.limit = hinge_limit(joint, dir);
+      return m;
+    case kLeftHip:
+    case kRightHip:
+    case kLeftShoulder:
+    case kRightShoulder: {
+      const Vec3 bone = (pose.position(child_of(joint)) - pose.position(joint)).normalized();
+      const Vec3 local = body_frame(pose, joint).conjugate() * bone;
+      m.value = rad_to_deg(std::acos(std::clamp(local.dot(limit_direction(joint, dir)), -1.0, 1.0)));
+      m.limit = 0;
+      return m;
+    }
+    case kPelvis:
+      m.value = trunk_pitch(pose);
+      m.limit = dir == "flex" ? 90 : -30;
+      return m;
+    case kHead:
+      m.value = head_pitch(pose);
+      m.limit = dir == "flex" ? 55 : -50;
+      return m;
+    default:
+      return m;
+  }
+}
+
+RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+  const RotationMeasure before = measure_rotation(*pose, joint, dir);
+  switch (joint) {
+    case kLeftKnee:
+    case kRightKnee:
+    case kLeftElbow:
+    case kRightElbow: {
+      const int upper = kParents[static_cast<size_t>(joint)];
+      const Vec3 u = pose->position(joint) - pose->position(upper);
+      const Vec3 l = pose->position(child_of(joint)) - pose->position(joint);
+      Vec3 axis = default_hinge_axis(*pose, joint);
+      const Vec3 plane = u.cross(l);
+      if (std::fabs(before.value) > 15.0 && plane.norm() > 1e-9)
+        axis = plane.normalized() * (before.value < 0 ? -1 : 1);
+      const double delta = fraction * (before.limit - before.value);
+      pose->rotate_world(joint, Quat(Eigen::AngleAxisd(deg_to_rad(delta), axis.normalized())));
+      break;
+    }
+    case kLeftHip:
+    case kRightHip:
+    case kLeftShoulder:
+    case kRightShoulder: {
+      const Quat frame = body_frame(*pose, joint);
+      const Vec3 bone = (pose->position(child_of(joint)) - pose->position(joint)).normalized();
+      const Vec3 goal = frame * limit_direction(joint, dir);
+      Vec3 axis = bone.cross(goal);
+      if (axis.norm() < 1e-9) {
+        if (bone.dot(goal) > 0) break;  // already at the limit
+        axis = frame * Vec3::UnitZ();
+      }
+      const double angle = std::atan2(bone.cross(goal).norm(), bone.dot(goal));
+      pose->rotate_world(joint, Quat(Eigen::AngleAxisd(fraction * angle, axis.normalized())));
+      break;
+    }
+    case kPelvis: {
+      const double delta = deg_to_rad(fraction * (before.limit - before.value));
+      const Vec3 axis = pose->world_rotation(kPelvis) * Vec3::UnitX();
+      // Spread over the spine so the back curves; the neck keeps its world orientation change.
+      pose->rotate_world(kSpine1, Quat(Eigen::AngleAxisd(0.4 * delta, axis)));
+      pose->rotate_world(kSpine2, Quat(Eigen::AngleAxisd(0.3 * delta, axis)));
+      pose->rotate_world(kSpine3, Quat(Eigen::AngleAxisd(0.3 * delta, axis)));
+      // Correct the remainder (the trunk vector starts below spine2 and spine3).
+      const double rest = deg_to_rad(before.value + fraction * (before.limit - before.value) - trunk_pitch(*pose));
+      pose->rotate_world(kSpine1, Quat(Eigen::AngleAxisd(rest, axis)));
+      break;
+    }
+    case kHead: {
+      const double delta = deg_to_rad(fraction * (before.limit - before.value));
+      const Vec3 axis = pose->world_rotation(kSpine3) * Vec3::UnitX();
+      pose->rotate_world(kNeck, Quat(Eigen::AngleAxisd(0.5 * delta, axis)));
+      pose->rotate_world(kHead, Quat(Eigen::AngleAxisd(0.5 * delta, axis)));
+      break;
+    }
+    default:
+      break;
+  }
+  return measure_rotation(*pose, joint, dir);
+}
+
+}  // namespace meo

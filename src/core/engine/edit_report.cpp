@@ -1,0 +1,72 @@
+#include "meo/core/engine/edit_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "meo/core/program/program.hpp"
+
+namespace meo {
+
+std::string report_to_json(const EditReport& r, int indent) {
+  using nlohmann::json;
+  const double fps = r.fps > 0 ? r.fps : 1.0;
+  json ops = json::array();
+  for (const OpOutcome& o : r.ops) {
+    json frames = json::array();
+    // Long intervals are summarised by their ends.
+    if (o.frames.size() <= 16) {
+      for (int f : o.frames) frames.push_back(f);
+    }
+    json j = {{"index", o.index},
+              {"call", o.text},
+              {"op", program::op_name(o.op.kind)},
+              {"first_frame", o.first},
+              {"last_frame", o.last},
+              {"first_seconds", o.first / fps},
+              {"last_seconds", o.last / fps},
+              {"frame_count", o.frames.size()},
+              {"frames", frames},
+              {"fidelity", {{"passed", o.passed}, {"check", o.check}}}};
+    if (o.op.kind == program::OpKind::kChangeSpeed) {
+      j["source_seconds"] = o.source_seconds;
+      j["output_seconds"] = o.output_seconds;
+      if (o.op.speed == "pause") j["hold_seconds"] = o.hold_seconds;
+    } else {
+      j["magnitude"] = o.magnitude;
+    }
+    ops.push_back(j);
+  }
+  json windows = json::array();
+  for (const Window& w : r.windows) {
+    windows.push_back({{"first", w.first}, {"last", w.last}, {"open_start", w.open_start}, {"open_end", w.open_end}});
+  }
+  json j = {{"format", "meo-edit-report"},
+            {"version", 1},
+            {"instruction", r.instruction},
+            {"program", r.program},
+            {"load", r.load},
+            {"save", r.save},
+            {"infiller", r.infiller},
+            {"fps", r.fps},
+            {"frames_in", r.frames_in},
+            {"frames_out", r.frames_out},
+            {"seconds_in", r.frames_in > 0 ? (r.frames_in - 1) / fps : 0.0},
+            {"seconds_out", r.frames_out > 0 ? (r.frames_out - 1) / fps : 0.0},
+            {"ops", ops},
+            {"keyframes", r.keyframes.size() <= 64 ? json(r.keyframes) : json(r.keyframes.size())},
+            {"preserved_frames", r.preserved},
+            {"windows", windows},
+            {"foot_cleanup_frames", r.foot_cleanup_frames},
+            {"g_mpjpe", r.g_mpjpe},
+            {"fidelity", {{"passed", r.fidelity_passed}, {"total", r.fidelity_total}, {"score", r.fidelity_score()}}},
+            {"warnings", r.warnings},
+            {"milliseconds",
+             {{"resolve_and_edit", r.times.resolve_and_edit},
+              {"infill", r.times.infill},
+              {"foot_cleanup", r.times.foot_cleanup},
+              {"retime", r.times.retime},
+              {"metrics", r.times.metrics},
+              {"total", r.times.total}}}};
+  return j.dump(indent);
+}
+
+}  // namespace meo

@@ -1,0 +1,269 @@
+#include "meo/core/engine/engine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "meo/core/engine/foot_cleanup.hpp"
+#include "meo/core/engine/operators.hpp"
+#include "meo/core/engine/spline_infiller.hpp"
+#include "meo/core/engine/time_warp.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/metrics/fidelity.hpp"
+#include "meo/core/metrics/metrics.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+using program::Op;
+using program::OpKind;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Output frame showing loaded time t (the first frame at or after it).
+int output_frame_of(const std::vector<double>& time_map, double t) {
+  auto it = std::lower_bound(time_map.begin(), time_map.end(), t - 1e-9);
+  if (it == time_map.end()) return static_cast<int>(time_map.size()) - 1;
+  return static_cast<int>(it - time_map.begin());
+}
+
+double interp(const std::vector<double>& table, double x) {
+  if (table.empty()) return 0;
+  if (x <= 0) return table.front();
+  const double last = static_cast<double>(table.size() - 1);
+  if (x >= last) return table.back();
+  const size_t i = static_cast<size_t>(std::floor(x));
+  const double t = x - static_cast<double>(i);
+  return table[i] + t * (table[i + 1] - table[i]);
+}
+
+// Frames where every joint stays within `tol` of the pose at `center`, as one contiguous run.
+int held_frames(const Motion& m, int center, double tol) {
+  WorldPose ref, cur;
+  compute_world_pose(m, center, &ref);
+  auto same = [&](int f) {
+    compute_world_pose(m, f, &cur);
+    for (size_t j = 0; j < ref.positions.size(); ++j) {
+      if ((cur.positions[j] - ref.positions[j]).norm() > tol) return false;
+    }
+    return true;
+  };
+  int a = center, b = center;
+  while (a > 0 && same(a - 1)) --a;
+  while (b + 1 < m.frame_count() && same(b + 1)) ++b;
+  return b - a + 1;
+}
+
+Status check_input(const program::Program& p, const EditInput& in) {
+  if (!in.loaded) return InvalidArgument("run_program: no motion given");
+  if (in.loaded->joint_count() != canonical::kJointCount) {
+    return InvalidArgument("run_program: the motion must be on the canonical body (22 joints); retarget it first");
+  }
+  if (in.loaded->frame_count() < 2) return InvalidArgument("run_program: the motion needs at least 2 frames");
+  if (p.ops.empty()) return InvalidArgument("run_program: the program has no edits");
+  return Status::Ok();
+}
+
+}  // namespace
+
+Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
+  Status s = check_input(program, in);
+  if (!s.ok()) return s;
+  const auto t_start = Clock::now();
+  const Motion& loaded = *in.loaded;
+  const int n = loaded.frame_count();
+  const double fps = loaded.fps();
+  EditResult result;
+  EditReport& report = result.report;
+  report.program = program::print_program(program);
+  report.load = program.load;
+  report.save = program.save;
+  report.fps = fps;
+  report.frames_in = n;
+
+  // 1-2. Resolve times and edit keyframes on a working copy.
+  auto t = Clock::now();
+  MotionAnalysis before(loaded, in.body_height);
+  SpatialContext ctx;
+  ctx.loaded = &before;
+  ctx.time.analysis = &before;
+  ctx.time.playhead = in.playhead;
+  ctx.time.motion_name = in.loaded_name;
+  Motion keyed = loaded;
+  std::vector<int> keyframes;
+  std::vector<OpOutcome> speed_ops;
+  bool left_leg = false, right_leg = false;
+  for (size_t i = 0; i < program.ops.size(); ++i) {
+    const Op& op = program.ops[i];
+    OpOutcome out;
+    out.index = static_cast<int>(i);
+    if (op.kind == OpKind::kChangeSpeed) {
+      out.op = op;
+      out.text = program::print_op(op);
+      auto start = resolve_time(op.time, ctx.time, -1);
+      if (!start.ok()) return start.status();
+      if (*start == kEntireMotion) {
+        out.first = 0;
+        out.last = n - 1;
+      } else {
+        int e = *start;
+        if (op.end) {
+          auto r = resolve_time(*op.end, ctx.time, -1);
+          if (!r.ok()) return r.status();
+          e = *r == kEntireMotion ? n - 1 : *r;
+        }
+        out.first = std::min(*start, e);
+        out.last = std::max(*start, e);
+      }
+      if (op.speed != "pause" && out.first == out.last) {
+        // A speed change at one moment affects the movement around it: 0.5 s on each side.
+        out.first = before.clamp_frame(out.first - before.seconds_to_frames(0.5));
+        out.last = before.clamp_frame(out.last + before.seconds_to_frames(0.5));
+      }
+      report.ops.push_back(out);
+      continue;
+    }
+    s = apply_spatial_op(op, ctx, &keyed, &out);
+    if (!s.ok()) {
+      return Status(s.code(), s.message().rfind("line ", 0) == 0 || op.line == 0
+                                  ? s.message()
+                                  : "line " + std::to_string(op.line) + ": " + s.message());
+    }
+    keyframes.insert(keyframes.end(), out.frames.begin(), out.frames.end());
+    left_leg = left_leg || out.left_leg;
+    right_leg = right_leg || out.right_leg;
+    report.ops.push_back(std::move(out));
+  }
+  report.times.resolve_and_edit = ms_since(t);
+
+  // 3-4. Constraints and infill.
+  Motion edited = loaded;
+  if (!keyframes.empty()) {
+    t = Clock::now();
+    std::vector<int> candidates = in.earlier_edits;
+    if (options.preserve_extrema) {
+      const auto extrema = before.important_frames();
+      candidates.insert(candidates.end(), extrema.begin(), extrema.end());
+    }
+    ConstraintOptions co;
+    co.window_seconds = options.window_seconds;
+    const ConstraintSet c = build_constraints(loaded, keyed, keyframes, candidates, co);
+    SplineInfiller spline;
+    Infiller* infiller = options.infiller ? options.infiller : &spline;
+    report.infiller = infiller->name();
+    auto filled = infiller->infill(c);
+    if (!filled.ok()) return filled.status();
+    if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
+      return Status(StatusCode::kInternal,
+                    std::string("infiller '") + infiller->name() + "' returned a motion of the wrong shape");
+    }
+    edited = std::move(filled.value());
+    // Known frames are enforced exactly, whatever the infiller did.
+    for (int f = 0; f < n; ++f) {
+      const Motion& from = c.is_keyframe(f) ? keyed : (c.in_window(f) ? edited : loaded);
+      if (&from == &edited) continue;
+      for (int j = 0; j < loaded.joint_count(); ++j) edited.rotation(f, j) = from.rotation(f, j);
+      edited.set_root_translation(f, from.root_translation(f));
+    }
+    report.times.infill = ms_since(t);
+    t = Clock::now();
+    if (options.foot_cleanup) {
+      FootCleanupOptions fo;
+      fo.left = !left_leg;
+      fo.right = !right_leg;
+      report.foot_cleanup_frames = clean_up_feet(c, before, &edited, fo);
+    }
+    report.times.foot_cleanup = ms_since(t);
+    report.keyframes = c.keyframes;
+    report.preserved = c.preserved;
+    report.windows = c.windows;
+  } else {
+    report.infiller = "none";
+  }
+
+  // Fidelity of the spatial ops, on the edited motion before retiming.
+  t = Clock::now();
+  {
+    MotionAnalysis after(edited, before.body().height);
+    for (OpOutcome& o : report.ops) {
+      if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
+    }
+  }
+  report.times.metrics = ms_since(t);
+
+  // 5. Retiming, in program order; each segment is found through the earlier warps.
+  t = Clock::now();
+  std::vector<double> time_map(static_cast<size_t>(n));
+  for (int f = 0; f < n; ++f) time_map[static_cast<size_t>(f)] = f / fps;
+  for (OpOutcome& o : report.ops) {
+    if (o.op.kind != OpKind::kChangeSpeed) continue;
+    const double s0 = o.first / fps, e0 = o.last / fps;
+    SpeedChange change;
+    change.speed = o.op.speed;
+    const int a = output_frame_of(time_map, s0), b = output_frame_of(time_map, e0);
+    change.start = a / fps;
+    change.end = b / fps;
+    change.factor = speed_factor(o.op.speed, o.op.amount);
+    change.hold = o.op.speed == "pause" ? (o.last > o.first ? e0 - s0 : pause_seconds(o.op.amount)) : 0.0;
+    if (o.op.speed == "pause") change.end = change.start;
+    const TimeWarp warp = make_speed_warp(change, edited.duration(), fps);
+    Motion retimed = apply_time_warp(edited, warp);
+    std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
+    for (int i = 0; i < retimed.frame_count(); ++i) {
+      new_map[static_cast<size_t>(i)] = interp(time_map, warp.source_time(i / fps) * fps);
+    }
+    o.source_seconds = change.end - change.start;
+    if (o.op.speed == "pause") {
+      o.hold_seconds = change.hold;
+      const int center = static_cast<int>(std::lround((change.start + 0.5 * change.hold) * fps));
+      const double held = (held_frames(retimed, std::min(center, retimed.frame_count() - 1), 0.01) - 1) / fps;
+      o.output_seconds = held;
+      o.passed = held >= 0.8 * change.hold;
+      o.check = "the pose holds for " + std::to_string(held).substr(0, 5) + " s (asked " +
+                std::to_string(change.hold).substr(0, 5) + " s)";
+      o.first = a;
+      o.last = a;
+    } else {
+      o.output_seconds = warp.output_duration() - (edited.duration() - (change.end - change.start));
+      const double ratio = o.source_seconds > 0 ? o.output_seconds / o.source_seconds : 1.0;
+      o.passed = o.op.speed == "fast" ? ratio <= 0.8 : ratio >= 1.25;
+      o.check = "segment lasts " + std::to_string(o.output_seconds).substr(0, 5) + " s instead of " +
+                std::to_string(o.source_seconds).substr(0, 5) + " s";
+    }
+    o.frames = {o.first, o.last};
+    edited = std::move(retimed);
+    time_map = std::move(new_map);
+  }
+  report.times.retime = ms_since(t);
+
+  // Frames to preserve in later edits: earlier edits and this edit's keyframes (run ends for intervals).
+  std::vector<int> marks = in.earlier_edits;
+  for (size_t i = 0; i < keyframes.size(); ++i) {
+    const bool run_start = i == 0 || keyframes[i - 1] != keyframes[i] - 1;
+    const bool run_end = i + 1 == keyframes.size() || keyframes[i + 1] != keyframes[i] + 1;
+    if (run_start || run_end) marks.push_back(keyframes[i]);
+  }
+  for (int f : marks) result.edited_frames.push_back(output_frame_of(time_map, f / fps));
+  std::sort(result.edited_frames.begin(), result.edited_frames.end());
+  result.edited_frames.erase(std::unique(result.edited_frames.begin(), result.edited_frames.end()),
+                             result.edited_frames.end());
+
+  t = Clock::now();
+  auto d = g_mpjpe(sample_at_times(loaded, time_map), edited);
+  report.g_mpjpe = d.ok() ? *d : 0.0;
+  for (const OpOutcome& o : report.ops) {
+    ++report.fidelity_total;
+    if (o.passed) ++report.fidelity_passed;
+  }
+  report.times.metrics += ms_since(t);
+  report.frames_out = edited.frame_count();
+  result.motion = std::move(edited);
+  result.time_map = std::move(time_map);
+  report.times.total = ms_since(t_start);
+  return result;
+}
+
+}  // namespace meo

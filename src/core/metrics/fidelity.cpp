@@ -1,0 +1,137 @@
+#include "meo/core/metrics/fidelity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "meo/core/engine/anatomy.hpp"
+#include "meo/core/program/vocabulary.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+using program::OpKind;
+
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+// Up to 60 evenly spread frames of the op.
+std::vector<int> sample_frames(const OpOutcome& op) {
+  std::vector<int> out;
+  const size_t n = op.frames.size();
+  const size_t step = std::max<size_t>(1, n / 60);
+  for (size_t i = 0; i < n; i += step) out.push_back(op.frames[i]);
+  return out;
+}
+
+double joint_floor(const MotionAnalysis& a, int joint) {
+  if (joint == canonical::kLeftAnkle || joint == canonical::kRightAnkle) {
+    double y = 1e9;
+    for (int f = 0; f < a.frame_count(); ++f) y = std::min(y, a.position(f, joint).y());
+    return y;
+  }
+  return a.body().floor;
+}
+
+}  // namespace
+
+void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
+  const double s = before.body().scale;
+  const int j = op->joint;
+  const auto frames = sample_frames(*op);
+  int good = 0;
+  const program::Op& p = op->op;
+  double worst = 0;
+  switch (p.kind) {
+    case OpKind::kRotate: {
+      const double fraction = rotation_fraction(p.amount);
+      double moved_sum = 0;
+      for (int f : frames) {
+        const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction).distance();
+        const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction).distance();
+        moved_sum += d0 - d1;
+        if (d0 < 4.0 || d0 - d1 >= std::max(2.0, 0.5 * fraction * d0)) ++good;
+      }
+      op->check =
+          fmt("moved %.1f deg toward the ", moved_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
+          p.direction + " limit on average";
+      break;
+    }
+    case OpKind::kTranslate: {
+      double along_sum = 0;
+      for (int f : frames) {
+        const Vec3 want = translate_offset(p.joint, p.direction, p.amount, before, f);
+        const Vec3 moved = after.position(f, j) - before.position(f, j);
+        const double along = want.norm() > 0 ? moved.dot(want.normalized()) : 0;
+        along_sum += along;
+        if (along >= 0.5 * want.norm()) ++good;
+      }
+      op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
+                  p.direction + " on average";
+      break;
+    }
+    case OpKind::kRelativeTranslate:
+    case OpKind::kFixJoint: {
+      const bool ground = p.target == "ground";
+      const bool in_place = p.target == "in_place";
+      const int other = ground || in_place ? -1 : program::canonical_joint(p.target);
+      const double floor = joint_floor(before, j);
+      const Vec3 pin = after.position(op->first, j);
+      for (int f : frames) {
+        const Vec3 a = after.position(f, j);
+        const Vec3 a0 = before.position(f, j);
+        bool ok = false;
+        double measure = 0;
+        if (p.kind == OpKind::kFixJoint) {
+          if (ground || in_place) {
+            measure = (a - pin).norm();
+            ok = measure <= 0.03 * s && (!ground || a.y() - floor <= 0.05 * s);
+          } else {
+            measure = (a - after.position(f, other)).norm();
+            ok = measure <= 0.15 * s;
+          }
+        } else if (ground) {
+          const double h = a.y() - floor, h0 = a0.y() - floor;
+          if (p.direction == "above") ok = h >= 0.15 * s || h - h0 >= 0.1 * s;
+          if (p.direction == "contact") ok = h <= 0.05 * s;
+          if (p.direction == "towards") ok = h <= h0 - 0.05 * s || h <= 0.05 * s;
+          if (p.direction == "away") ok = h >= h0 + 0.05 * s;
+          measure = h;
+        } else {
+          const Vec3 b = after.position(f, other);
+          const Vec3 b0 = before.position(f, other);
+          const Vec3 fwd = after.forward(f);
+          const Vec3 side = p.joint.rfind("left_", 0) == 0 ? after.left(f) : Vec3(-after.left(f));
+          const double dist = (a - b).norm(), dist0 = (a0 - b0).norm();
+          measure = dist;
+          if (p.direction == "above") ok = a.y() >= b.y() + 0.05 * s;
+          if (p.direction == "below") ok = a.y() <= b.y() - 0.05 * s;
+          if (p.direction == "in_front") ok = (a - b).dot(fwd) >= 0.05 * s;
+          if (p.direction == "behind") ok = (a - b).dot(fwd) <= -0.05 * s;
+          if (p.direction == "contact") ok = dist <= 0.15 * s;
+          if (p.direction == "next_to") ok = dist <= 0.35 * s && (a - b).dot(side) >= 0;
+          if (p.direction == "towards") ok = dist <= dist0 - 0.05 * s || dist <= 0.15 * s;
+          if (p.direction == "away") ok = dist >= dist0 + 0.05 * s;
+        }
+        worst = std::max(worst, measure);
+        if (ok) ++good;
+      }
+      if (p.kind == OpKind::kFixJoint) op->check = fmt("largest distance from the target %.3f m", worst);
+      break;
+    }
+    case OpKind::kChangeSpeed:
+      return;  // checked by the engine on the retimed motion
+  }
+  const double share = frames.empty() ? 0.0 : static_cast<double>(good) / static_cast<double>(frames.size());
+  const double need = p.kind == OpKind::kFixJoint ? 0.9 : 0.8;
+  op->passed = share >= need;
+  if (p.kind == OpKind::kRelativeTranslate) op->check = fmt("relation held on %.0f%% of the interval", 100 * share);
+  if (p.kind == OpKind::kRotate || p.kind == OpKind::kTranslate)
+    op->check += fmt("; passed on %.0f%% of its frames", 100 * share);
+}
+
+}  // namespace meo

@@ -1,0 +1,192 @@
+#include "meo/core/program/validator.hpp"
+
+#include <map>
+
+#include "meo/core/program/vocabulary.hpp"
+
+namespace meo::program {
+namespace {
+
+std::string at_line(int line) { return line > 0 ? "line " + std::to_string(line) + ": " : ""; }
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+void normalize_word(const std::map<std::string, std::string>& aliases, std::string* w) {
+  auto it = aliases.find(*w);
+  if (it != aliases.end()) *w = it->second;
+}
+
+const std::map<std::string, std::string>& joint_aliases() {
+  static const std::map<std::string, std::string> m = {{"pelvis", "waist"},
+                                                       {"hips", "waist"},
+                                                       {"root", "waist"},
+                                                       {"torso", "chest"},
+                                                       {"spine", "chest"},
+                                                       {"left_wrist", "left_hand"},
+                                                       {"right_wrist", "right_hand"},
+                                                       {"left_ankle", "left_foot"},
+                                                       {"right_ankle", "right_foot"},
+                                                       {"neck", "head"},
+                                                       {"floor", "ground"}};
+  return m;
+}
+
+const std::map<std::string, std::string>& direction_aliases() {
+  static const std::map<std::string, std::string> m = {
+      {"out", "outward"},      {"outwards", "outward"},   {"in", "inward"},        {"inwards", "inward"},
+      {"back", "backward"},    {"backwards", "backward"}, {"forwards", "forward"}, {"toward", "towards"},
+      {"infront", "in_front"}, {"in front", "in_front"},  {"flexion", "flex"},     {"extension", "extend"},
+      {"abduction", "abduct"}, {"adduction", "adduct"},   {"away_from", "away"},   {"next to", "next_to"},
+      {"higher", "up"},        {"lower", "down"}};
+  return m;
+}
+
+void normalize_time(TimeExpr* t) {
+  normalize_word(joint_aliases(), &t->joint);
+  static const std::map<std::string, std::string> moments = {
+      {"start", "start_of_motion"}, {"middle", "middle_of_motion"},    {"end", "end_of_motion"},
+      {"entire", "entire_motion"},  {"whole_motion", "entire_motion"}, {"highest_point", "highest"},
+      {"lowest_point", "lowest"}};
+  normalize_word(moments, &t->moment);
+}
+
+Status check_time(const TimeExpr& t, const Op& op, const char* role) {
+  const std::string where = at_line(t.line ? t.line : op.line) + op_name(op.kind) + "(): ";
+  switch (t.fn) {
+    case TimeFn::kAtFrame:
+    case TimeFn::kCurrentFrame:
+      return Status::Ok();
+    case TimeFn::kGlobalMoment:
+      if (!contains(global_moments(), t.moment)) {
+        return InvalidArgument(where + quoted(t.moment) + " is not a moment of at_global_moment; use " +
+                               join_words(global_moments()));
+      }
+      if (std::string(role) == "end" && t.moment == "entire_motion") {
+        return InvalidArgument(where + "\"entire_motion\" can only be the start time (it covers the whole clip)");
+      }
+      return Status::Ok();
+    default:
+      if (!contains(joint_names(), t.joint)) {
+        return InvalidArgument(where + quoted(t.joint) + " is not a joint for " + time_fn_name(t.fn) +
+                               "(); joints are " + join_words(joint_names()));
+      }
+      if (!contains(joint_moments(), t.moment)) {
+        return InvalidArgument(where + quoted(t.moment) + " is not a moment for " + time_fn_name(t.fn) +
+                               "(); moments are " + join_words(joint_moments()));
+      }
+      if ((t.moment == "touches_ground" || t.moment == "leaves_ground") && t.joint != "left_foot" &&
+          t.joint != "right_foot") {
+        return InvalidArgument(where + quoted(t.moment) + " needs a foot; use left_foot or right_foot");
+      }
+      if ((t.moment == "furthest_from_body" || t.moment == "closest_to_body") && t.joint == "waist") {
+        return InvalidArgument(where + "the waist is the body's centre, so \"" + t.moment + "\" is not defined for it");
+      }
+      return Status::Ok();
+  }
+}
+
+}  // namespace
+
+void normalize_program(Program* p) {
+  for (Op& op : p->ops) {
+    normalize_word(joint_aliases(), &op.joint);
+    normalize_word(joint_aliases(), &op.target);
+    normalize_word(direction_aliases(), &op.direction);
+    if (op.target == "in place" || op.target == "inplace" || op.target == "itself") op.target = "in_place";
+    static const std::map<std::string, std::string> amount_aliases = {
+        {"slight", "slightly"}, {"a_little", "slightly"}, {"little", "slightly"}, {"lot", "a_lot"},
+        {"much", "a_lot"},      {"very", "a_lot"},        {"default", "normal"},  {"medium", "normal"}};
+    normalize_word(amount_aliases, &op.amount);
+    static const std::map<std::string, std::string> speed_aliases = {
+        {"faster", "fast"}, {"slower", "slow"}, {"stop", "pause"}, {"hold", "pause"}, {"freeze", "pause"}};
+    normalize_word(speed_aliases, &op.speed);
+    normalize_time(&op.time);
+    if (op.end) normalize_time(&*op.end);
+  }
+}
+
+Status validate_program(const Program& p) {
+  if (!motion_index(p.load)) {
+    return InvalidArgument(at_line(p.load_line) + "load_motion(" + quoted(p.load) + "): motion names are \"motion_N\"");
+  }
+  if (!motion_index(p.save)) {
+    return InvalidArgument(at_line(p.save_line) + "save_motion(" + quoted(p.save) + "): motion names are \"motion_N\"");
+  }
+  if (p.ops.empty()) return InvalidArgument("the program makes no edit; add at least one do_... call");
+  if (p.ops.size() > 64)
+    return InvalidArgument("the program has " + std::to_string(p.ops.size()) + " edits; the limit is 64");
+  for (const Op& op : p.ops) {
+    const std::string where = at_line(op.line) + op_name(op.kind) + "(): ";
+    if (!contains(amounts(), op.amount)) {
+      return InvalidArgument(where + "amount " + quoted(op.amount) + " is not one of " + join_words(amounts()));
+    }
+    if (op.kind == OpKind::kChangeSpeed) {
+      if (!contains(speeds(), op.speed)) {
+        return InvalidArgument(where + quoted(op.speed) + " is not a speed; use " + join_words(speeds()));
+      }
+    } else {
+      const auto& editable = editable_joints(op.kind);
+      if (!contains(editable, op.joint)) {
+        const bool known = contains(joint_names(), op.joint);
+        std::string what = known ? op.joint + " cannot be " +
+                                       (op.kind == OpKind::kRotate     ? std::string("rotated")
+                                        : op.kind == OpKind::kFixJoint ? std::string("fixed")
+                                                                       : std::string("translated"))
+                                 : quoted(op.joint) + " is not a joint";
+        return InvalidArgument(where + what + "; joints that " +
+                               (op.kind == OpKind::kRotate     ? "rotate"
+                                : op.kind == OpKind::kFixJoint ? "can be fixed"
+                                                               : "translate") +
+                               " are: " + join_words(editable));
+      }
+      if (op.kind != OpKind::kFixJoint) {
+        const auto dirs = directions_for(op.kind, op.joint);
+        if (!contains(dirs, op.direction)) {
+          return InvalidArgument(where + quoted(op.direction) + " is not a direction for " + op.joint + " in " +
+                                 op_name(op.kind) + "; use " + join_words(dirs));
+        }
+      }
+      if (op.kind == OpKind::kRelativeTranslate || op.kind == OpKind::kFixJoint) {
+        const auto targets = targets_for(op.kind);
+        if (!contains(targets, op.target)) {
+          return InvalidArgument(where + quoted(op.target) + " is not a " +
+                                 (op.kind == OpKind::kFixJoint ? "location" : "target") + "; use " +
+                                 join_words(targets));
+        }
+        if (op.target == op.joint) {
+          return InvalidArgument(
+              where + op.joint + " cannot be placed relative to itself" +
+              (op.kind == OpKind::kFixJoint ? std::string("; to pin it where it is, use \"in_place\"") : ""));
+        }
+        if (op.target == "ground" && op.kind == OpKind::kRelativeTranslate &&
+            !(op.direction == "above" || op.direction == "contact" || op.direction == "towards" ||
+              op.direction == "away")) {
+          return InvalidArgument(where + "\"" + op.direction +
+                                 "\" the ground is not defined; with \"ground\" use above, contact, towards or away");
+        }
+        if (op.target == "ground" && op.joint == "waist") {
+          return InvalidArgument(where + "the waist cannot be " +
+                                 (op.kind == OpKind::kFixJoint ? "fixed to" : "moved relative to") +
+                                 " the ground; translate it down, or fix it in_place");
+        }
+        if (op.joint == "waist" && op.kind == OpKind::kFixJoint && op.target != "in_place") {
+          return InvalidArgument(where + "the waist can only be fixed \"in_place\"");
+        }
+      }
+    }
+    const char* start_role = is_interval_op(op.kind) ? "start" : "time";
+    Status s = check_time(op.time, op, start_role);
+    if (!s.ok()) return s;
+    if (op.end) {
+      s = check_time(*op.end, op, "end");
+      if (!s.ok()) return s;
+      if (op.time.fn == TimeFn::kGlobalMoment && op.time.moment == "entire_motion") {
+        return InvalidArgument(where + "an end time is given but the start is \"entire_motion\"; drop the end time");
+      }
+    }
+    if (!is_interval_op(op.kind) && op.end) return InvalidArgument(where + "takes one time, not a start and an end");
+  }
+  return Status::Ok();
+}
+
+}  // namespace meo::program

@@ -1,0 +1,132 @@
+#include "meo/core/session/session.hpp"
+
+#include <cmath>
+
+#include "meo/core/metrics/metrics.hpp"
+#include "meo/core/program/program_json.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+
+namespace {
+
+std::vector<double> identity_times(const Motion& m) {
+  std::vector<double> t(static_cast<size_t>(m.frame_count()));
+  for (int f = 0; f < m.frame_count(); ++f) t[static_cast<size_t>(f)] = f / m.fps();
+  return t;
+}
+
+double interp_times(const std::vector<double>& table, double seconds, double fps) {
+  double x = seconds * fps;
+  if (std::fabs(x - std::round(x)) < 1e-9) x = std::round(x);
+  if (x <= 0) return table.front();
+  const double last = static_cast<double>(table.size() - 1);
+  if (x >= last) return table.back();
+  const size_t i = static_cast<size_t>(x);
+  const double t = x - static_cast<double>(i);
+  return table[i] + t * (table[i + 1] - table[i]);
+}
+
+}  // namespace
+
+Expected<Session> Session::from_source(const Motion& source, const RetargetOptions& options) {
+  auto r = retarget_to_canonical(source, options);
+  if (!r.ok()) return r.status();
+  Session s;
+  s.source_ = source;
+  s.binding_ = r->binding;
+  s.body_height_ = r->binding.body_height;
+  SessionEntry e;
+  e.source_times = identity_times(r->motion);
+  e.motion = std::move(r->motion);
+  s.entries_.push_back(std::move(e));
+  return s;
+}
+
+Expected<Session> Session::from_canonical(const Motion& canonical_motion, double body_height) {
+  if (canonical_motion.joint_count() != canonical::kJointCount) {
+    return InvalidArgument("session: the motion must be on the canonical body (22 joints)");
+  }
+  if (canonical_motion.frame_count() < 2) return InvalidArgument("session: the motion needs at least 2 frames");
+  Session s;
+  s.body_height_ = body_height > 0 ? body_height : estimate_body_height(canonical_motion.skeleton());
+  SessionEntry e;
+  e.motion = canonical_motion;
+  e.source_times = identity_times(canonical_motion);
+  s.entries_.push_back(std::move(e));
+  return s;
+}
+
+Expected<Motion> Session::motion_on_source_rig(int index) const {
+  if (index < 0 || index >= motion_count()) {
+    return OutOfRange("session: motion_" + std::to_string(index) +
+                      " does not exist (the session has motion_0 to motion_" + std::to_string(motion_count() - 1) +
+                      ")");
+  }
+  const SessionEntry& e = entry(index);
+  if (!binding_) return e.motion;
+  const Motion& canon0 = entries_.front().motion;
+  bool identity = e.motion.frame_count() == canon0.frame_count();
+  for (int f = 0; identity && f < e.motion.frame_count(); ++f) {
+    identity = e.source_times[static_cast<size_t>(f)] == f / canon0.fps();
+  }
+  if (identity) return transfer_to_source(source_, *binding_, canon0, e.motion);
+  Motion warped_source = sample_at_times(source_, e.source_times);
+  warped_source.set_source_unit_scale(source_.source_unit_scale());
+  warped_source.set_source_name(source_.source_name());
+  return transfer_to_source(warped_source, *binding_, sample_at_times(canon0, e.source_times), e.motion);
+}
+
+Status Session::check_names(const program::Program& p) const {
+  const auto load = program::motion_index(p.load);
+  const std::string have = "the session has motion_0 to motion_" + std::to_string(motion_count() - 1);
+  if (!load || *load >= motion_count()) {
+    return OutOfRange((p.load_line ? "line " + std::to_string(p.load_line) + ": " : std::string()) + "load_motion(\"" +
+                      p.load + "\"): " + have);
+  }
+  if (p.save != next_name()) {
+    return InvalidArgument((p.save_line ? "line " + std::to_string(p.save_line) + ": " : std::string()) +
+                           "save_motion(\"" + p.save + "\"): the result is always saved as the next motion, \"" +
+                           next_name() + "\"");
+  }
+  return Status::Ok();
+}
+
+Expected<EditReport> Session::run(const std::string& text, const std::string& instruction) {
+  auto p = program::parse_any(text);
+  if (!p.ok()) return p.status();
+  return run(*p, instruction);
+}
+
+Expected<EditReport> Session::run(const program::Program& p, const std::string& instruction) {
+  Status s = check_names(p);
+  if (!s.ok()) return s;
+  const int from = *program::motion_index(p.load);
+  const SessionEntry& loaded = entries_[static_cast<size_t>(from)];
+  EditInput in;
+  in.loaded = &loaded.motion;
+  in.loaded_name = p.load;
+  in.body_height = body_height_;
+  in.playhead = playhead_;
+  in.earlier_edits = loaded.edited_frames;
+  auto r = run_program(p, in, engine_);
+  if (!r.ok()) return r.status();
+  SessionEntry e;
+  e.loaded_from = from;
+  e.instruction = instruction;
+  e.program = r->report.program;
+  r->report.instruction = instruction;
+  e.report = r->report;
+  e.edited_frames = r->edited_frames;
+  e.source_times.resize(r->time_map.size());
+  for (size_t i = 0; i < r->time_map.size(); ++i) {
+    e.source_times[i] = interp_times(loaded.source_times, r->time_map[i], loaded.motion.fps());
+  }
+  e.motion = std::move(r->motion);
+  EditReport report = *e.report;
+  entries_.push_back(std::move(e));
+  return report;
+}
+
+}  // namespace meo
