@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 
-add_library(meo_test_support STATIC support/manifest.cpp)
+add_library(meo_test_support STATIC support/manifest.cpp support/clips.cpp)
+target_link_libraries(meo_test_support PUBLIC meo_core)
 target_include_directories(meo_test_support PUBLIC support)
 target_compile_definitions(meo_test_support PUBLIC MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 
@@ -51,3 +52,6 @@ if(TARGET meo_cli)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
 endif()
+
+# The MEO engine.
+meo_add_test(engine_combinations_test LABELS data SOURCES core/engine/engine_combinations_test.cpp)

@@ -51,29 +51,65 @@ double floor_for(const MotionAnalysis& a, int joint) {
   return a.body().floor + 0.05 * a.body().scale;
 }
 
-double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a) {
-  target.y() = std::max(target.y(), floor_for(a, end));
-  const Chain c = chain_of(end);
-  return pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
+double chain_reach(const PoseEditor& pose, const Chain& c) {
+  return (pose.position(c.mid) - pose.position(c.upper)).norm() + (pose.position(c.end) - pose.position(c.mid)).norm();
 }
 
-// Moves the root by `delta`, re-solving each planted foot back onto its pre-move position. The move
-// is shortened if a planted leg could not reach.
-Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a) {
+// A hand that cannot reach its target bends the trunk toward it (at most 70 degrees at the lower back).
+void reach_with_spine(PoseEditor* pose, const Chain& c, const Vec3& target) {
+  const double reach = 0.98 * chain_reach(*pose, c);
+  const Vec3 pivot = pose->position(kSpine1);
+  const Vec3 u = pose->position(c.upper) - pivot;
+  const Vec3 v = target - pivot;
+  if ((target - pose->position(c.upper)).norm() <= reach) return;
+  Vec3 axis = u.cross(v);
+  if (axis.norm() < 1e-9) return;
+  axis.normalize();
+  const double full = std::min(std::atan2(u.cross(v).norm(), u.dot(v)), deg_to_rad(70.0));
+  auto dist = [&](double th) { return (pivot + Eigen::AngleAxisd(th, axis) * u - target).norm(); };
+  double lo = 0, hi = full;
+  if (dist(hi) > reach) {
+    lo = hi;  // the trunk bends as far as allowed
+  } else {
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (dist(mid) > reach ? lo : hi) = mid;
+    }
+    lo = hi;
+  }
+  pose->rotate_world(kSpine1, Quat(Eigen::AngleAxisd(lo, axis)));
+}
+
+// Moves the root by `delta`, re-solving each planted foot back onto its pre-move position. With
+// `shorten`, the move is cut so that planted legs still reach; otherwise a planted foot that cannot
+// reach comes along with the body.
+Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a, bool shorten = true, int skip = -1) {
   std::array<int, 2> ankles = {kLeftAnkle, kRightAnkle};
-  std::array<bool, 2> planted = {a.in_contact(frame, kLeftAnkle), a.in_contact(frame, kRightAnkle)};
+  std::array<bool, 2> planted = {a.in_contact(frame, kLeftAnkle) && skip != kLeftAnkle,
+                                 a.in_contact(frame, kRightAnkle) && skip != kRightAnkle};
   std::array<Vec3, 2> keep = {pose->position(kLeftAnkle), pose->position(kRightAnkle)};
+  auto reaches = [&](int side, const Vec3& d) {
+    const Chain c = chain_of(ankles[static_cast<size_t>(side)]);
+    return (keep[static_cast<size_t>(side)] - (pose->position(c.upper) + d)).norm() <= 0.995 * chain_reach(*pose, c);
+  };
   auto reachable = [&](const Vec3& d) {
     for (int s = 0; s < 2; ++s) {
-      if (!planted[static_cast<size_t>(s)]) continue;
-      const Chain c = chain_of(ankles[static_cast<size_t>(s)]);
-      const double l1 = (pose->position(c.mid) - pose->position(c.upper)).norm();
-      const double l2 = (pose->position(c.end) - pose->position(c.mid)).norm();
-      if ((keep[static_cast<size_t>(s)] - (pose->position(c.upper) + d)).norm() > 0.995 * (l1 + l2)) return false;
+      if (planted[static_cast<size_t>(s)] && !reaches(s, d)) return false;
     }
     return true;
   };
-  if (!reachable(delta)) {
+  if (shorten && !reachable(delta) && Vec3(delta.x(), 0, delta.z()).norm() > 0.01) {
+    // A weight shift bends the knees: lower the hips (up to 15 cm) until the planted feet reach.
+    const double scale = a.body().scale;
+    for (double drop = 0.01 * scale; drop <= 0.15 * scale + 1e-9; drop += 0.01 * scale) {
+      const Vec3 lowered = delta - Vec3(0, drop, 0);
+      if (reachable(lowered)) {
+        delta = lowered;
+        break;
+      }
+    }
+  }
+  if (shorten && !reachable(delta)) {
     double lo = 0, hi = 1;
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (lo + hi);
@@ -81,9 +117,12 @@ Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a)
     }
     delta *= lo;
   }
+  std::array<bool, 2> resolve = planted;
+  for (int s = 0; s < 2; ++s)
+    resolve[static_cast<size_t>(s)] = planted[static_cast<size_t>(s)] && (shorten || reaches(s, delta));
   pose->translate_root(delta);
   for (int s = 0; s < 2; ++s) {
-    if (!planted[static_cast<size_t>(s)]) continue;
+    if (!resolve[static_cast<size_t>(s)]) continue;
     const Chain c = chain_of(ankles[static_cast<size_t>(s)]);
     const Quat foot = pose->world_rotation(c.end);
     pose->solve_two_bone(c.upper, c.mid, c.end, keep[static_cast<size_t>(s)], default_hinge_axis(*pose, c.mid));
@@ -92,11 +131,26 @@ Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a)
   return delta;
 }
 
-void move_joint_to(PoseEditor* pose, int joint, const Vec3& target, int frame, const MotionAnalysis& a) {
+// Moves a hand or foot to `target` with two-bone IK. Hands bend the trunk when out of reach. With
+// `drag`, a target still out of reach pulls the whole body toward it (a pinned limb holds the body).
+double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag) {
+  target.y() = std::max(target.y(), floor_for(a, end));
+  const Chain c = chain_of(end);
+  if (end == kLeftWrist || end == kRightWrist) reach_with_spine(pose, c, target);
+  if (drag) {
+    const Vec3 to = target - pose->position(c.upper);
+    const double reach = 0.97 * chain_reach(*pose, c);
+    if (to.norm() > reach) move_root(pose, to * (1.0 - reach / to.norm()), frame, a, false, end);
+  }
+  return pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
+}
+
+void move_joint_to(PoseEditor* pose, int joint, const Vec3& target, int frame, const MotionAnalysis& a, bool drag) {
   if (joint == kPelvis) {
-    move_root(pose, target - pose->position(kPelvis), frame, a);
+    // A pinned waist carries the feet along when they cannot stay; a relative move keeps them planted.
+    move_root(pose, target - pose->position(kPelvis), frame, a, !drag);
   } else {
-    move_limb(pose, joint, target, a);
+    move_limb(pose, joint, target, a, frame, drag);
   }
 }
 
@@ -110,7 +164,6 @@ double amount_factor_relative(const std::string& amount) {
 Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Vec3& pb, bool ground, int frame,
                      const std::string& amount, const MotionAnalysis& a) {
   const double s = a.body().scale * amount_factor_relative(amount);
-  const Vec3 up = Vec3::UnitY();
   const Vec3 fwd = a.forward(frame);
   const Vec3 side = is_left_joint(joint) ? a.left(frame) : Vec3(-a.left(frame));
   if (ground) {
@@ -120,8 +173,20 @@ Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Ve
     if (dir == "towards") return Vec3(pa.x(), pa.y() - 0.5 * (pa.y() - floor), pa.z());
     return Vec3(pa.x(), pa.y() + 0.2 * s, pa.z());  // away
   }
-  if (dir == "above") return pb + 0.2 * s * up;
-  if (dir == "below") return pb - 0.2 * s * up;
+  // Above / below: over (under) the other joint, at least 0.2 m higher (lower) than it.
+  if (dir == "above") return Vec3(pb.x(), std::max(pa.y(), pb.y() + 0.2 * s), pb.z());
+  if (dir == "below") return Vec3(pb.x(), std::min(pa.y(), pb.y() - 0.2 * s), pb.z());
+  if (joint == kPelvis) {
+    // The body shifts its weight: the waist's relations to other joints are horizontal.
+    Vec3 ab = pb - pa;
+    ab.y() = 0;
+    const double d = ab.norm();
+    const Vec3 dirn = d > 1e-6 ? Vec3(ab / d) : fwd;
+    if (dir == "in_front") return Vec3(pb.x(), pa.y(), pb.z()) + 0.15 * s * fwd;
+    if (dir == "behind") return Vec3(pb.x(), pa.y(), pb.z()) - 0.15 * s * fwd;
+    if (dir == "towards") return pa + dirn * std::min(0.15 * s, 0.8 * d);
+    return pa - dirn * 0.15 * s;  // away
+  }
   if (dir == "in_front") return pb + 0.25 * s * fwd;
   if (dir == "behind") return pb - 0.25 * s * fwd;
   if (dir == "next_to") return pb + 0.2 * s * side;
@@ -221,7 +286,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
         if (joint == kPelvis) {
           move_root(&pose, offset, frame, a);
         } else {
-          move_limb(&pose, joint, pose.position(joint) + offset, a);
+          move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false);
         }
       }
     }
@@ -256,7 +321,20 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
           relative_target(op.direction, joint, pa, ground ? pa : pose.position(other), ground, frame, op.amount, a);
       out->magnitude = std::max(out->magnitude, (target - pa).norm());
     }
-    move_joint_to(&pose, joint, target, frame, a);
+    const bool hands_meet = (joint == kLeftWrist || joint == kRightWrist) &&
+                            (other == kLeftWrist || other == kRightWrist) &&
+                            (op.kind == OpKind::kFixJoint || op.direction == "contact");
+    if (hands_meet) {
+      // Two hands meet halfway: both move, each stopping a few centimetres short of the middle.
+      const Vec3 pb = pose.position(other);
+      const Vec3 mid = 0.5 * (pa + pb);
+      const Vec3 gap = (pa - pb).norm() > 1e-6 ? Vec3((pa - pb).normalized() * 0.04 * a.body().scale) : Vec3::Zero();
+      move_limb(&pose, other, mid - gap, a, frame, false);
+      target = mid + gap;
+    }
+    // Pins and contacts hold the body when out of reach; other relations only move the limb.
+    const bool drag = op.kind == OpKind::kFixJoint || op.direction == "contact";
+    move_joint_to(&pose, joint, target, frame, a, drag);
   }
   return Status::Ok();
 }

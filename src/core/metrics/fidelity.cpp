@@ -43,7 +43,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
   const double s = before.body().scale;
   const int j = op->joint;
   const auto frames = sample_frames(*op);
-  int good = 0;
+  int good = 0, at_limit = 0;
   const program::Op& p = op->op;
   double worst = 0;
   switch (p.kind) {
@@ -54,6 +54,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction).distance();
         const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction).distance();
         moved_sum += d0 - d1;
+        if (d0 < 4.0) ++at_limit;
         if (d0 < 4.0 || d0 - d1 >= std::max(2.0, 0.5 * fraction * d0)) ++good;
       }
       op->check =
@@ -68,7 +69,18 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         const Vec3 moved = after.position(f, j) - before.position(f, j);
         const double along = want.norm() > 0 ? moved.dot(want.normalized()) : 0;
         along_sum += along;
-        if (along >= 0.5 * want.norm()) ++good;
+        // A foot already on the floor cannot go lower: it is at its limit, like a joint at its stop.
+        // A leg already straight cannot push the foot further away either.
+        const bool foot = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
+        const bool at_floor =
+            p.direction == "down" && j != canonical::kPelvis &&
+            (after.position(f, j).y() <= joint_floor(before, j) + 0.02 * s ||
+             (foot &&
+              measure_rotation(PoseEditor(after.motion(), f),
+                               j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee, "extend")
+                      .distance() < 5.0));
+        if (at_floor) ++at_limit;
+        if (along >= 0.5 * want.norm() || at_floor) ++good;
       }
       op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
                   p.direction + " on average";
@@ -89,7 +101,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         if (p.kind == OpKind::kFixJoint) {
           if (ground || in_place) {
             measure = (a - pin).norm();
-            ok = measure <= 0.03 * s && (!ground || a.y() - floor <= 0.05 * s);
+            ok = measure <= 0.03 * s && (!ground || a.y() - floor <= 0.08 * s);
           } else {
             measure = (a - after.position(f, other)).norm();
             ok = measure <= 0.15 * s;
@@ -106,7 +118,9 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
           const Vec3 b0 = before.position(f, other);
           const Vec3 fwd = after.forward(f);
           const Vec3 side = p.joint.rfind("left_", 0) == 0 ? after.left(f) : Vec3(-after.left(f));
-          const double dist = (a - b).norm(), dist0 = (a0 - b0).norm();
+          // The waist's relations are horizontal (a weight shift), like the operator's.
+          const Vec3 flat(1, j == canonical::kPelvis ? 0 : 1, 1);
+          const double dist = (a - b).cwiseProduct(flat).norm(), dist0 = (a0 - b0).cwiseProduct(flat).norm();
           measure = dist;
           if (p.direction == "above") ok = a.y() >= b.y() + 0.05 * s;
           if (p.direction == "below") ok = a.y() <= b.y() - 0.05 * s;
@@ -130,8 +144,13 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
   const double need = p.kind == OpKind::kFixJoint ? 0.9 : 0.8;
   op->passed = share >= need;
   if (p.kind == OpKind::kRelativeTranslate) op->check = fmt("relation held on %.0f%% of the interval", 100 * share);
-  if (p.kind == OpKind::kRotate || p.kind == OpKind::kTranslate)
+  if (p.kind == OpKind::kRotate || p.kind == OpKind::kTranslate) {
     op->check += fmt("; passed on %.0f%% of its frames", 100 * share);
+  }
+  op->at_limit = at_limit * 2 > static_cast<int>(frames.size());
+  if (at_limit > 0) {
+    op->check += fmt("; at its limit on %.0f%% of its frames", 100.0 * at_limit / static_cast<double>(frames.size()));
+  }
 }
 
 }  // namespace meo

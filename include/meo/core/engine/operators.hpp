@@ -26,7 +26,8 @@ struct OpOutcome {
   double magnitude = 0;                      // metres (translations) or degrees (rotations) intended
   // Fidelity-Auto (filled by check_fidelity / the speed stage).
   bool passed = false;
-  std::string check;  // what was tested, with the measured value
+  bool at_limit = false;  // passed mostly because the joint was already at its limit (floor, joint stop)
+  std::string check;      // what was tested, with the measured value
   // Speed ops: the segment in output seconds and its source length.
   double source_seconds = 0, output_seconds = 0, hold_seconds = 0;
 };
