@@ -55,3 +55,7 @@ endif()
 
 # The MEO engine.
 meo_add_test(engine_combinations_test LABELS data SOURCES core/engine/engine_combinations_test.cpp)
+meo_add_test(program_test LABELS unit SOURCES core/program/program_test.cpp)
+meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guarantees_test.cpp)
+meo_add_test(motion_query_test LABELS data SOURCES core/query/motion_query_test.cpp)
+meo_add_test(session_test LABELS data SOURCES core/session/session_test.cpp)

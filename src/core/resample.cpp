@@ -18,7 +18,9 @@ void copy_frame(const Motion& src, int src_frame, Motion* dst, int dst_frame) {
 
 void sample_at_time(const Motion& motion, double seconds, Motion* dst, int dst_frame) {
   const int n = motion.frame_count();
-  const double x = std::clamp(seconds * motion.fps(), 0.0, static_cast<double>(n - 1));
+  double x = std::clamp(seconds * motion.fps(), 0.0, static_cast<double>(n - 1));
+  // (f / fps) * fps is not always f in floating point: snap so whole frames are copied exactly.
+  if (std::fabs(x - std::round(x)) < 1e-9) x = std::round(x);
   const int f0 = std::min(static_cast<int>(std::floor(x)), n - 1);
   const int f1 = std::min(f0 + 1, n - 1);
   const double t = x - f0;

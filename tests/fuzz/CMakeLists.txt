@@ -7,3 +7,7 @@ target_compile_options(bvh_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -
 target_link_options(bvh_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(bvh_fuzz PRIVATE meo_core)
 target_compile_options(meo_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+add_executable(program_fuzz program_fuzz.cpp)
+target_compile_options(program_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+target_link_options(program_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(program_fuzz PRIVATE meo_core)

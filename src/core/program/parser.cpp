@@ -297,6 +297,9 @@ class Parser {
           if (is_punct(",")) {
             next();
           } else if (!is_punct(")")) {
+            if (peek().kind == Tok::kEnd) {
+              return ParseError(at_line(t.line) + "unclosed '(' in the call of " + name + "()");
+            }
             if (peek().kind == Tok::kPunct && peek().text == ".") {
               return ParseError(at_line(peek().line) + "attribute access ('.') is not allowed");
             }

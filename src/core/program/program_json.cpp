@@ -117,11 +117,13 @@ std::string program_to_json(const Program& p, int indent) {
   return j.dump(indent);
 }
 
-Expected<Program> program_from_json(const std::string& text) {
+namespace {
+
+Expected<Program> program_from_json_unguarded(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     return ParseError(std::string("program JSON: ") + e.what());
   }
   if (!j.is_object()) return InvalidArgument("program JSON: the top level must be an object");
@@ -186,6 +188,17 @@ Expected<Program> program_from_json(const std::string& text) {
   s = validate_program(p);
   if (!s.ok()) return s;
   return p;
+}
+
+}  // namespace
+
+Expected<Program> program_from_json(const std::string& text) {
+  // nlohmann reports some bad documents (numbers out of range, ...) by exceptions of other types.
+  try {
+    return program_from_json_unguarded(text);
+  } catch (const json::exception& e) {
+    return ParseError(std::string("program JSON: ") + e.what());
+  }
 }
 
 Expected<Program> parse_any(const std::string& text) {

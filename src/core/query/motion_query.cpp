@@ -200,7 +200,7 @@ std::vector<int> MotionAnalysis::important_frames() const {
       if (d < lo_d) lo_d = d, f_lo_d = f;
       if (d > hi_d) hi_d = d, f_hi_d = f;
     }
-    const double significant = 0.4 * body_.scale;
+    const double significant = 0.3 * body_.scale;
     if (hi_y - lo_y >= significant) {
       out.push_back(f_lo_y);
       out.push_back(f_hi_y);

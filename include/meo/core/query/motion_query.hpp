@@ -58,7 +58,7 @@ class MotionAnalysis {
   int next_significant_extremum(int joint, int frame) const;
 
   // Frames to preserve: the highest/lowest and furthest/closest frames of each hand and foot whose
-  // root-relative range is at least 0.4 m x scale.
+  // root-relative range is at least 0.3 m x scale.
   std::vector<int> important_frames() const;
 
   int seconds_to_frames(double s) const;

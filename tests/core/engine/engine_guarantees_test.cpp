@@ -1,0 +1,217 @@
+// The guarantees of DESIGN.md section 4 on real clips, each tested directly: frames outside every
+// window are bit-identical, edited joints reach their targets within 1 cm, no velocity jump at the
+// window seams, planted feet stay planted; retiming changes exactly the segment asked for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "clips.hpp"
+#include "meo/core/engine/engine.hpp"
+#include "meo/core/engine/operators.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/program/parser.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+namespace {
+using namespace canonical;
+
+std::string wrap(const std::string& calls) {
+  return "def edit():\n    load_motion(\"motion_0\")\n" + calls + "    save_motion(\"motion_1\")\n";
+}
+
+EditResult run(const test::Clip& clip, const std::string& calls) {
+  auto p = program::parse_program(wrap(calls));
+  EXPECT_TRUE(p.ok()) << p.status().message();
+  EditInput in;
+  in.loaded = &clip.canonical;
+  in.body_height = clip.body_height;
+  auto r = run_program(*p, in);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  return std::move(r).value();
+}
+
+bool frame_identical(const Motion& a, const Motion& b, int fa, int fb) {
+  for (int j = 0; j < a.joint_count(); ++j) {
+    if (!(a.rotation(fa, j).coeffs() == b.rotation(fb, j).coeffs())) return false;
+  }
+  return a.root_translation(fa) == b.root_translation(fb);
+}
+
+bool in_windows(const EditReport& r, int f) {
+  for (const auto& w : r.windows) {
+    if (f >= w.first && f <= w.last) return true;
+  }
+  return false;
+}
+
+class Guarantees : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    kick_ = new test::Clip(test::kick_clip());
+    walk_ = new test::Clip(test::walk_clip());
+  }
+  static void TearDownTestSuite() {
+    delete kick_;
+    delete walk_;
+  }
+  static test::Clip* kick_;
+  static test::Clip* walk_;
+};
+test::Clip* Guarantees::kick_ = nullptr;
+test::Clip* Guarantees::walk_ = nullptr;
+
+TEST_F(Guarantees, FramesOutsideWindowsAreBitIdentical) {
+  for (const auto* clip : {kick_, walk_}) {
+    const EditResult r = run(*clip,
+                             "    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\"))\n"
+                             "    do_rotate(\"right_shoulder\", \"abduct\", at_frame(40))\n");
+    ASSERT_FALSE(r.report.windows.empty());
+    int outside = 0, changed_inside = 0;
+    for (int f = 0; f < clip->canonical.frame_count(); ++f) {
+      if (in_windows(r.report, f)) {
+        changed_inside += frame_identical(r.motion, clip->canonical, f, f) ? 0 : 1;
+        continue;
+      }
+      ++outside;
+      EXPECT_TRUE(frame_identical(r.motion, clip->canonical, f, f)) << clip->name << " frame " << f;
+    }
+    EXPECT_GT(outside, 0) << clip->name;
+    EXPECT_GT(changed_inside, 0) << clip->name;
+  }
+}
+
+TEST_F(Guarantees, EditedJointsReachTheirTargets) {
+  const test::Clip& c = *walk_;
+  const MotionAnalysis before(c.canonical, c.body_height);
+  const int f = c.canonical.frame_count() / 2;
+  const EditResult r = run(c, "    do_translate(\"left_hand\", \"forward\", at_frame(" + std::to_string(f) + "))\n");
+  const MotionAnalysis after(r.motion, c.body_height);
+  const Vec3 target = before.position(f, kLeftWrist) + translate_offset("left_hand", "forward", "normal", before, f);
+  EXPECT_LT((after.position(f, kLeftWrist) - target).norm(), 0.01);
+
+  // A foot fixed in place over a contact run stays on its pin at every frame of it.
+  const auto runs = before.contact_runs(kRightAnkle);
+  ASSERT_FALSE(runs.empty());
+  const auto& run_ = runs[runs.size() / 2];
+  const EditResult fixed = run(c, "    do_fix_joint(\"right_foot\", \"in_place\", at_frame(" +
+                                      std::to_string(run_.first) + "), at_frame(" + std::to_string(run_.last) + "))\n");
+  const MotionAnalysis pinned(fixed.motion, c.body_height);
+  for (int k = run_.first; k <= run_.last; ++k) {
+    EXPECT_LT((pinned.position(k, kRightAnkle) - pinned.position(run_.first, kRightAnkle)).norm(), 0.01)
+        << "frame " << k;
+  }
+}
+
+TEST_F(Guarantees, NoVelocityJumpAtWindowSeams) {
+  // The change of velocity from one frame to the next (second difference), edit minus source, at a
+  // seam must be of the same size as just inside the window: a C1 blend has no spike there, while a
+  // velocity jump (a linear tent blend, say) gives a seam value many times the interior one.
+  for (const auto* clip : {kick_, walk_}) {
+    const EditResult r = run(
+        *clip, "    do_translate(\"right_hand\", \"up\", at_global_moment(\"middle_of_motion\"), amount=\"a_lot\")\n");
+    const auto src = compute_world_positions(clip->canonical, 0, clip->canonical.frame_count());
+    const auto out = compute_world_positions(r.motion, 0, r.motion.frame_count());
+    const double dt = 1.0 / clip->canonical.fps();
+    int seams = 0;
+    for (const auto& w : r.report.windows) {
+      for (int side = 0; side < 2; ++side) {
+        const int b = side == 0 ? w.first : w.last;
+        const int in = side == 0 ? 1 : -1;  // direction into the window
+        if (b <= 2 || b >= clip->canonical.frame_count() - 3) continue;
+        ++seams;
+        for (int j = 0; j < kJointCount; ++j) {
+          auto dv = [&](int f) {
+            auto at = [&](const std::vector<Vec3>& p, int k) {
+              return p[static_cast<size_t>(k) * kJointCount + static_cast<size_t>(j)];
+            };
+            const Vec3 e = at(out, f + 1) - 2 * at(out, f) + at(out, f - 1);
+            const Vec3 s = at(src, f + 1) - 2 * at(src, f) + at(src, f - 1);
+            return (e - s).norm() / dt;  // m/s gained or lost in one frame
+          };
+          const double seam = dv(b);
+          const double inside = std::max(dv(b + in), dv(b + 2 * in));
+          EXPECT_LE(seam, 0.02 + 1.5 * inside) << clip->name << " joint " << j << " seam frame " << b;
+          EXPECT_LT(seam, 0.5) << clip->name << " joint " << j << " seam frame " << b;
+        }
+      }
+    }
+    EXPECT_GT(seams, 0) << clip->name;
+  }
+}
+
+TEST_F(Guarantees, PlantedFeetStayPlanted) {
+  const test::Clip& c = *walk_;
+  const MotionAnalysis before(c.canonical, c.body_height);
+  const int f = c.canonical.frame_count() / 2;
+  for (const std::string& calls :
+       {"    do_translate(\"waist\", \"down\", at_frame(" + std::to_string(f) + "))\n",
+        "    do_rotate(\"waist\", \"flex\", at_frame(" + std::to_string(f) + "), amount=\"a_lot\")\n",
+        "    do_translate(\"left_hand\", \"up\", at_frame(" + std::to_string(f) + "))\n"}) {
+    const EditResult r = run(c, calls);
+    const MotionAnalysis after(r.motion, c.body_height);
+    int checked = 0;
+    for (int k = 0; k < c.canonical.frame_count(); ++k) {
+      for (int ankle : {kLeftAnkle, kRightAnkle}) {
+        if (!before.in_contact(k, ankle)) continue;
+        ++checked;
+        EXPECT_LT((after.position(k, ankle) - before.position(k, ankle)).norm(), 0.01) << calls << " frame " << k;
+      }
+    }
+    EXPECT_GT(checked, 20);
+  }
+}
+
+TEST_F(Guarantees, SpeedChangesTouchOnlyTheirSegment) {
+  const test::Clip& c = *walk_;
+  const Motion& src = c.canonical;
+  const double fps = src.fps();
+  const int a = 40, b = 100;
+  const EditResult fast = run(c, "    do_change_speed(\"fast\", at_frame(40), at_frame(100))\n");
+  // The segment lasts half as long, so the clip is 30 frames shorter.
+  EXPECT_EQ(fast.motion.frame_count(), src.frame_count() - (b - a) / 2);
+  const int ramp = static_cast<int>(std::lround(0.15 * fps));
+  for (int f = 0; f <= a - ramp; ++f) EXPECT_TRUE(frame_identical(fast.motion, src, f, f)) << "before, frame " << f;
+  const int shift = (b - a) / 2;
+  for (int f = b + ramp; f < src.frame_count(); ++f) {
+    EXPECT_TRUE(frame_identical(fast.motion, src, f - shift, f)) << "after, source frame " << f;
+  }
+  EXPECT_TRUE(fast.report.ops[0].passed) << fast.report.ops[0].check;
+
+  const EditResult slow = run(c, "    do_change_speed(\"slow\", at_frame(40), at_frame(100))\n");
+  EXPECT_EQ(slow.motion.frame_count(), src.frame_count() + (b - a));
+  EXPECT_TRUE(slow.report.ops[0].passed) << slow.report.ops[0].check;
+
+  const EditResult pause = run(c, "    do_change_speed(\"pause\", at_frame(60))\n");
+  EXPECT_EQ(pause.motion.frame_count(), src.frame_count() + static_cast<int>(std::lround(fps)));
+  for (int f = 60; f <= 60 + static_cast<int>(fps); ++f) {
+    EXPECT_TRUE(frame_identical(pause.motion, src, f, 60)) << "hold frame " << f;
+  }
+  EXPECT_TRUE(pause.report.ops[0].passed) << pause.report.ops[0].check;
+  // The time map says which source moment each output frame shows, and only goes forward.
+  for (size_t i = 1; i < pause.time_map.size(); ++i) EXPECT_GE(pause.time_map[i], pause.time_map[i - 1]);
+}
+
+TEST_F(Guarantees, TheLoadedMotionIsNeverModified) {
+  const test::Clip& c = *kick_;
+  const Motion copy = c.canonical;
+  run(c,
+      "    do_translate(\"waist\", \"down\", at_global_moment(\"entire_motion\"))\n    do_change_speed(\"slow\", "
+      "at_frame(10), at_frame(90))\n");
+  for (int f = 0; f < copy.frame_count(); ++f) ASSERT_TRUE(frame_identical(copy, c.canonical, f, f));
+}
+
+TEST_F(Guarantees, ErrorsNameTheProblem) {
+  auto p = program::parse_program(wrap("    do_rotate(\"right_knee\", \"flex\", at_frame(5000))\n"));
+  ASSERT_TRUE(p.ok());
+  EditInput in;
+  in.loaded = &walk_->canonical;
+  auto r = run_program(*p, in);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("at_frame(5000)"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("171 frames"), std::string::npos) << r.status().message();
+}
+
+}  // namespace
+}  // namespace meo

@@ -1,0 +1,128 @@
+// Sessions: the motion stack, loading earlier motions (undo, "no, the other hand"), errors that leave
+// the session untouched, the playhead, earlier edits preserved, and results on the user's own rig.
+#include "meo/core/session/session.hpp"
+
+#include <gtest/gtest.h>
+
+#include "manifest.hpp"
+#include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+namespace {
+using namespace canonical;
+
+std::string program(int load, int save, const std::string& calls) {
+  return "def edit():\n    load_motion(\"motion_" + std::to_string(load) + "\")\n" + calls +
+         "    save_motion(\"motion_" + std::to_string(save) + "\")\n";
+}
+
+Session walk_session() {
+  auto src = read_bvh_file(test::mocap_file("cmu-cc/002_01.bvh"));
+  EXPECT_TRUE(src.ok());
+  auto s = Session::from_source(*src);
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  return std::move(s).value();
+}
+
+double wrist_height(const Motion& m, int frame, int wrist) {
+  WorldPose p;
+  compute_world_pose(m, frame, &p);
+  return p.positions[static_cast<size_t>(wrist)].y();
+}
+
+TEST(Session, StackGrowsAndEarlierMotionsCanBeLoaded) {
+  Session s = walk_session();
+  ASSERT_EQ(s.motion_count(), 1);
+  auto r1 = s.run(program(0, 1, "    do_translate(\"left_hand\", \"up\", at_frame(80))\n"), "raise your left hand");
+  ASSERT_TRUE(r1.ok()) << r1.status().message();
+  EXPECT_EQ(s.motion_count(), 2);
+  EXPECT_EQ(s.entry(1).loaded_from, 0);
+  EXPECT_EQ(s.entry(1).instruction, "raise your left hand");
+  EXPECT_GT(wrist_height(s.motion(1), 80, kLeftWrist), wrist_height(s.motion(0), 80, kLeftWrist) + 0.1);
+
+  // "No, the other hand": load motion_0 again; the result is motion_2 and the left hand is as in the source.
+  auto r2 = s.run(program(0, 2, "    do_translate(\"right_hand\", \"up\", at_frame(80))\n"), "no, the other hand");
+  ASSERT_TRUE(r2.ok()) << r2.status().message();
+  EXPECT_EQ(s.entry(2).loaded_from, 0);
+  EXPECT_NEAR(wrist_height(s.motion(2), 80, kLeftWrist), wrist_height(s.motion(0), 80, kLeftWrist), 1e-9);
+  EXPECT_GT(wrist_height(s.motion(2), 80, kRightWrist), wrist_height(s.motion(0), 80, kRightWrist) + 0.1);
+  // Building on motion_1 keeps its edit.
+  auto r3 = s.run(program(1, 3, "    do_change_speed(\"fast\", at_global_moment(\"entire_motion\"))\n"));
+  ASSERT_TRUE(r3.ok()) << r3.status().message();
+  EXPECT_LT(s.motion(3).frame_count(), s.motion(1).frame_count());
+}
+
+TEST(Session, FailedEditsLeaveTheSessionUnchanged) {
+  Session s = walk_session();
+  ASSERT_TRUE(s.run(program(0, 1, "    do_translate(\"left_hand\", \"up\", at_frame(80))\n")).ok());
+  const Motion before = s.motion(1);
+  const char* bad[] = {"def edit():\n    load_motion(\"motion_1\")\n", "not a program at all"};
+  for (const char* text : bad) EXPECT_FALSE(s.run(text).ok());
+  auto wrong_save = s.run(program(1, 5, "    do_rotate(\"left_knee\", \"flex\", at_frame(3))\n"));
+  ASSERT_FALSE(wrong_save.ok());
+  EXPECT_NE(wrong_save.status().message().find("\"motion_2\""), std::string::npos) << wrong_save.status().message();
+  auto missing = s.run(program(7, 2, "    do_rotate(\"left_knee\", \"flex\", at_frame(3))\n"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("motion_0 to motion_1"), std::string::npos) << missing.status().message();
+  auto late = s.run(program(1, 2, "    do_rotate(\"left_knee\", \"flex\", at_frame(100000))\n"));
+  ASSERT_FALSE(late.ok());
+  EXPECT_EQ(s.motion_count(), 2);
+  for (int f = 0; f < before.frame_count(); ++f) {
+    for (int j = 0; j < before.joint_count(); ++j) {
+      ASSERT_TRUE(before.rotation(f, j).coeffs() == s.motion(1).rotation(f, j).coeffs());
+    }
+  }
+}
+
+TEST(Session, PlayheadDrivesGetCurrentFrame) {
+  Session s = walk_session();
+  s.set_playhead(120);
+  auto r = s.run(program(0, 1, "    do_rotate(\"right_elbow\", \"flex\", get_current_frame())\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->ops[0].first, 120);
+  s.set_playhead(99999);  // clamped to the last frame
+  auto r2 = s.run(program(1, 2, "    do_rotate(\"right_elbow\", \"flex\", get_current_frame())\n"));
+  ASSERT_TRUE(r2.ok());
+  EXPECT_EQ(r2->ops[0].first, s.motion(1).frame_count() - 1);
+}
+
+TEST(Session, EarlierEditsArePreserved) {
+  Session s = walk_session();
+  ASSERT_TRUE(s.run(program(0, 1, "    do_translate(\"left_hand\", \"up\", at_frame(60))\n")).ok());
+  // A second edit 0.5 s later: its window would cover frame 60, which stays as the first edit left it.
+  auto r = s.run(program(1, 2, "    do_translate(\"left_hand\", \"forward\", at_frame(90))\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_NE(std::find(r->preserved.begin(), r->preserved.end(), 60), r->preserved.end());
+  for (int j = 0; j < s.motion(1).joint_count(); ++j) {
+    EXPECT_TRUE(s.motion(2).rotation(60, j).coeffs() == s.motion(1).rotation(60, j).coeffs()) << "joint " << j;
+  }
+}
+
+TEST(Session, ResultsComeBackOnTheUsersRig) {
+  Session s = walk_session();
+  ASSERT_TRUE(s.has_source_rig());
+  ASSERT_TRUE(s.run(program(0, 1, "    do_change_speed(\"slow\", at_frame(40), at_frame(100))\n")).ok());
+  auto rig = s.motion_on_source_rig(1);
+  ASSERT_TRUE(rig.ok()) << rig.status().message();
+  EXPECT_EQ(rig->frame_count(), s.motion(1).frame_count());
+  EXPECT_GT(rig->joint_count(), 90);  // the Character Creator skeleton, fingers included
+  auto zero = s.motion_on_source_rig(0);
+  ASSERT_TRUE(zero.ok());
+  EXPECT_FALSE(s.motion_on_source_rig(9).ok());
+}
+
+TEST(Session, JsonProgramsRunToo) {
+  Session s = walk_session();
+  auto r = s.run(
+      "{\"format\":\"meo-program\",\"version\":1,\"load\":\"motion_0\",\"save\":\"motion_1\",\"ops\":[{\"op\":"
+      "\"rotate\","
+      "\"joint\":\"head\",\"direction\":\"flex\",\"time\":{\"fn\":\"at_global_moment\",\"moment\":\"entire_motion\"}}]"
+      "}");
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->fidelity_passed, 1);
+}
+
+}  // namespace
+}  // namespace meo
