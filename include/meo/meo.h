@@ -7,5 +7,6 @@
 
 #include "meo_common.h"
 #include "meo_motion.h"
+#include "meo_session.h"
 
 #endif /* MEO_H */

@@ -5,6 +5,16 @@
         body = clip.retarget()          # canonical 22-joint body
         xyz = body.positions()          # numpy (frames, joints, 3), metres, Y up
         body.save("clip_canonical.bvh")
+
+        session = meo.Session(clip)
+        edit = session.run('''
+    def edit():
+        load_motion("motion_0")
+        do_translate("right_foot", "up", when_joint("right_foot", "highest"))
+        save_motion("motion_1")
+    ''')
+        edit.report["fidelity"]         # which checks passed
+        edit.motion().save("kick_higher.bvh")   # on the clip's own rig
 """
 import ctypes
 
@@ -13,8 +23,9 @@ import numpy as np
 from . import _lib
 from ._handles import MeoError, MotionHandle
 from . import _handles
+from . import _session
 
-__all__ = ["Motion", "MeoError", "load", "version"]
+__all__ = ["Edit", "Motion", "MeoError", "Session", "load", "normalize_program", "version"]
 
 
 def version():
@@ -93,3 +104,90 @@ class Motion:
 def load(path, fps=None, unit_scale=None):
     """Loads a BVH file. `fps` overrides a wrong header frame rate; `unit_scale` is metres per unit."""
     return Motion(_handles.load(path, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0))
+
+
+class Edit:
+    """The result of Session.run: the new motion's index on the session's stack and its report."""
+
+    def __init__(self, session, index):
+        self.session = session
+        self.index = index
+        self.report = session.report(index)
+
+    @property
+    def name(self):
+        return f"motion_{self.index}"
+
+    @property
+    def passed(self):
+        """True when every MEO's Fidelity-Auto check passed."""
+        f = self.report["fidelity"]
+        return f["passed"] == f["total"]
+
+    def motion(self, on_source_rig=True):
+        return self.session.motion(self.index, on_source_rig=on_source_rig)
+
+    def __repr__(self):
+        f = self.report["fidelity"]
+        return f"<meo.Edit {self.name}: {f['passed']}/{f['total']} checks passed, G-MPJPE {self.report['g_mpjpe']:.3f} m>"
+
+
+class Session:
+    """An editing session on a motion (motion_0). Programs load any earlier motion and save the next
+    one; a failed run raises MeoError and leaves the session unchanged. Not thread-safe."""
+
+    def __init__(self, motion, rig=None, rig_map=None, window=0.75, foot_cleanup=True, preserve_extrema=True):
+        self._h = _session.SessionHandle(motion._h, rig=rig, rig_map_path=rig_map, window=window,
+                                         foot_cleanup=foot_cleanup, preserve_extrema=preserve_extrema)
+
+    def close(self):
+        self._h.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __len__(self):
+        return self._h.count()
+
+    @property
+    def next_name(self):
+        return f"motion_{len(self)}"
+
+    def _index(self, index):
+        return index + len(self) if index < 0 else index
+
+    def run(self, program, instruction=None):
+        """Runs an MEO program (Python text or JSON) and returns an Edit."""
+        return Edit(self, self._h.run(program, instruction))
+
+    def motion(self, index=-1, on_source_rig=True):
+        """Motion `index` (default the latest), on the source's own rig unless on_source_rig=False."""
+        return Motion(self._h.motion(self._index(index), on_source_rig))
+
+    def report(self, index=-1):
+        """The edit report (a dict) of motion `index` >= 1."""
+        return self._h.report(self._index(index))
+
+    def program(self, index=-1):
+        """The program (canonical Python) that made motion `index` >= 1."""
+        return self._h.program(self._index(index))
+
+    def set_playhead(self, frame):
+        """The frame get_current_frame() returns."""
+        self._h.set_playhead(frame)
+
+    def query(self, joint, moment, is_verb=False, index=0):
+        """The frame where `joint` reaches `moment` in motion `index`, as programs resolve it."""
+        return self._h.query(self._index(index), joint, moment, is_verb)
+
+    def contacts(self, foot, index=0):
+        """Ground-contact runs of "left_foot" or "right_foot" as (first, last) frame pairs."""
+        return self._h.contacts(self._index(index), foot)
+
+
+def normalize_program(text, as_json=False):
+    """Parses and validates a program; returns it as canonical Python, or JSON with as_json=True."""
+    return _session.normalize_program(text, as_json)

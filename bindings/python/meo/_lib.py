@@ -18,6 +18,7 @@ MEO_ERROR_INTERNAL = -100
 
 MEO_MOTION_LOAD_OPTIONS_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
+MEO_SESSION_OPTIONS_VERSION = 1
 
 # The C ABI version this binding was written for.
 BINDING_VERSION = "0.1.0"
@@ -36,7 +37,21 @@ class meo_retarget_options(ctypes.Structure):
     ]
 
 
+class meo_session_options(ctypes.Structure):
+    _fields_ = [
+        ("version", ctypes.c_uint),
+        ("rig", ctypes.c_char_p),
+        ("rig_map_path", ctypes.c_char_p),
+        ("window_seconds", ctypes.c_double),
+        ("foot_cleanup", ctypes.c_int),
+        ("preserve_extrema", ctypes.c_int),
+    ]
+
+
 motion_p = ctypes.c_void_p
+session_p = ctypes.c_void_p
+# Strings meo allocates come back as raw pointers so they can be released with meo_string_free.
+string_p = ctypes.c_void_p
 
 
 def _candidates():
@@ -91,6 +106,38 @@ PROTOTYPES = {
         [ctypes.POINTER(motion_p), motion_p, ctypes.POINTER(meo_retarget_options)],
     ),
     "meo_motion_rig_name": (ctypes.c_char_p, [motion_p]),
+    "meo_session_options_init": (ctypes.c_int, [ctypes.POINTER(meo_session_options), ctypes.c_uint]),
+    "meo_session_create": (
+        ctypes.c_int,
+        [ctypes.POINTER(session_p), motion_p, ctypes.POINTER(meo_session_options)],
+    ),
+    "meo_session_free": (None, [session_p]),
+    "meo_session_motion_count": (ctypes.c_int32, [session_p]),
+    "meo_session_set_playhead": (ctypes.c_int, [session_p, ctypes.c_int32]),
+    "meo_session_run": (
+        ctypes.c_int,
+        [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p],
+    ),
+    "meo_session_motion": (ctypes.c_int, [ctypes.POINTER(motion_p), session_p, ctypes.c_int32, ctypes.c_int]),
+    "meo_session_report_json": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),
+    "meo_session_program": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),
+    "meo_session_query": (
+        ctypes.c_int,
+        [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_int32, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int],
+    ),
+    "meo_session_contacts": (
+        ctypes.c_int,
+        [
+            ctypes.POINTER(ctypes.c_int32),
+            ctypes.c_size_t,
+            ctypes.POINTER(ctypes.c_int32),
+            session_p,
+            ctypes.c_int32,
+            ctypes.c_char_p,
+        ],
+    ),
+    "meo_program_normalize": (ctypes.c_int, [ctypes.POINTER(string_p), ctypes.c_char_p, ctypes.c_int]),
+    "meo_string_free": (None, [string_p]),
 }
 
 for _name, (_res, _args) in PROTOTYPES.items():

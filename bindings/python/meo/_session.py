@@ -1,0 +1,99 @@
+"""Layer 2 for sessions: an owning handle and the string/array plumbing of meo_session.h."""
+import ctypes
+import json
+
+from . import _lib
+from ._handles import MotionHandle, check
+
+
+def _take_string(ptr):
+    """Copies a string meo allocated and releases it."""
+    try:
+        return ctypes.string_at(ptr.value).decode("utf-8", "replace") if ptr.value else ""
+    finally:
+        _lib.meo_string_free(ptr)
+
+
+class SessionHandle:
+    """Owns one meo_session*."""
+
+    def __init__(self, motion_handle, rig=None, rig_map_path=None, window=0.75, foot_cleanup=True,
+                 preserve_extrema=True):
+        opts = _lib.meo_session_options()
+        check(_lib.meo_session_options_init(ctypes.byref(opts), _lib.MEO_SESSION_OPTIONS_VERSION))
+        opts.rig = rig.encode() if rig else None
+        opts.rig_map_path = str(rig_map_path).encode() if rig_map_path else None
+        opts.window_seconds = float(window)
+        opts.foot_cleanup = 1 if foot_cleanup else 0
+        opts.preserve_extrema = 1 if preserve_extrema else 0
+        out = _lib.session_p()
+        check(_lib.meo_session_create(ctypes.byref(out), motion_handle.ptr, ctypes.byref(opts)))
+        self._ptr = out
+
+    @property
+    def ptr(self):
+        if self._ptr is None:
+            raise ValueError("the session is closed")
+        return self._ptr
+
+    def close(self):
+        if self._ptr is not None:
+            _lib.meo_session_free(self._ptr)
+            self._ptr = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def count(self):
+        return _lib.meo_session_motion_count(self.ptr)
+
+    def run(self, program, instruction=None):
+        index = ctypes.c_int32(-1)
+        check(_lib.meo_session_run(ctypes.byref(index), self.ptr, program.encode(),
+                                   instruction.encode() if instruction else None))
+        return index.value
+
+    def motion(self, index, on_source_rig):
+        out = _lib.motion_p()
+        check(_lib.meo_session_motion(ctypes.byref(out), self.ptr, index, 1 if on_source_rig else 0))
+        return MotionHandle(out)
+
+    def report(self, index):
+        out = _lib.string_p()
+        check(_lib.meo_session_report_json(ctypes.byref(out), self.ptr, index))
+        return json.loads(_take_string(out))
+
+    def program(self, index):
+        out = _lib.string_p()
+        check(_lib.meo_session_program(ctypes.byref(out), self.ptr, index))
+        return _take_string(out)
+
+    def set_playhead(self, frame):
+        check(_lib.meo_session_set_playhead(self.ptr, int(frame)))
+
+    def query(self, index, joint, moment, is_verb):
+        out = ctypes.c_int32(-1)
+        check(_lib.meo_session_query(ctypes.byref(out), self.ptr, index, joint.encode(), moment.encode(),
+                                     1 if is_verb else 0))
+        return out.value
+
+    def contacts(self, index, foot):
+        count = ctypes.c_int32(0)
+        capacity = 256
+        while True:
+            buf = (ctypes.c_int32 * capacity)()
+            status = _lib.meo_session_contacts(buf, capacity, ctypes.byref(count), self.ptr, index, foot.encode())
+            if status == _lib.MEO_ERROR_OUT_OF_RANGE and 2 * count.value > capacity:
+                capacity = 2 * count.value
+                continue
+            check(status)
+            return [(buf[2 * i], buf[2 * i + 1]) for i in range(count.value)]
+
+
+def normalize_program(text, as_json):
+    out = _lib.string_p()
+    check(_lib.meo_program_normalize(ctypes.byref(out), text.encode(), 1 if as_json else 0))
+    return _take_string(out)

@@ -1,0 +1,81 @@
+"""meo.Session on a real kick: run programs, undo by loading an earlier motion, reports, queries."""
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import meo
+
+MOCAP = pathlib.Path(os.environ.get("MEO_MOCAP_DIR", pathlib.Path(__file__).resolve().parents[4] / "shared/data/mocap"))
+
+
+def program(load, save, *calls):
+    body = "".join(f"    {c}\n" for c in calls)
+    return f'def edit():\n    load_motion("motion_{load}")\n{body}    save_motion("motion_{save}")\n'
+
+
+@pytest.fixture(scope="module")
+def walk():
+    clip = meo.load(MOCAP / "cmu-cc/002_01.bvh")
+    yield clip
+    clip.close()
+
+
+def test_run_edit_and_read_back(walk, tmp_path):
+    with meo.Session(walk) as s:
+        assert len(s) == 1 and s.next_name == "motion_1"
+        peak = s.query("left_hand", "highest")
+        edit = s.run(program(0, 1, f'do_translate("left_hand", "up", at_frame({peak}))'), "raise your left hand")
+        assert edit.index == 1 and edit.passed, edit.report
+        assert edit.report["instruction"] == "raise your left hand"
+        assert edit.report["ops"][0]["first_frame"] == peak
+        before = s.motion(0, on_source_rig=False).positions()
+        after = edit.motion(on_source_rig=False).positions()
+        wrist = 20  # canonical left_wrist
+        assert after[peak, wrist, 1] > before[peak, wrist, 1] + 0.1
+        on_rig = edit.motion()
+        assert on_rig.joint_names == walk.joint_names
+        on_rig.save(tmp_path / "raised.bvh")
+        assert meo.load(tmp_path / "raised.bvh").frame_count == walk.frame_count
+        assert 'do_translate("left_hand", "up"' in s.program(1)
+
+
+def test_undo_by_loading_motion_0_and_speed(walk):
+    with meo.Session(walk) as s:
+        s.run(program(0, 1, 'do_rotate("right_elbow", "flex", at_global_moment("middle_of_motion"))'))
+        fixed = s.run(program(0, 2, 'do_rotate("left_elbow", "flex", at_global_moment("middle_of_motion"))'))
+        assert fixed.index == 2
+        zero = s.motion(0, on_source_rig=False).positions()
+        two = s.motion(2, on_source_rig=False).positions()
+        assert np.allclose(zero[:, 21], two[:, 21])  # the right wrist is back to the source
+        fast = s.run(program(2, 3, 'do_change_speed("fast", at_global_moment("entire_motion"))'))
+        assert fast.passed
+        assert s.motion(3).frame_count < s.motion(2).frame_count
+
+
+def test_errors_leave_the_session_unchanged(walk):
+    with meo.Session(walk) as s:
+        with pytest.raises(meo.MeoError, match="right_elbow cannot be translated"):
+            s.run(program(0, 1, 'do_translate("right_elbow", "up", at_frame(3))'))
+        with pytest.raises(meo.MeoError, match="imports are not allowed"):
+            s.run("def edit():\n    import os\n")
+        with pytest.raises(meo.MeoError, match="motion_1"):
+            s.run(program(0, 4, 'do_rotate("head", "flex", at_frame(3))'))
+        assert len(s) == 1
+        with pytest.raises(meo.MeoError, match="171 frames"):
+            s.run(program(0, 1, 'do_rotate("head", "flex", at_frame(100000))'))
+        assert len(s) == 1
+
+
+def test_playhead_contacts_and_normalize(walk):
+    with meo.Session(walk) as s:
+        s.set_playhead(90)
+        edit = s.run(program(0, 1, 'do_change_speed("pause", get_current_frame())'))
+        assert edit.report["ops"][0]["first_frame"] == 90 and edit.passed
+        runs = s.contacts("left_foot")
+        assert len(runs) >= 2 and all(a <= b for a, b in runs)
+    text = program(0, 1, 'do_translate("waist", "down", at_global_moment("entire_motion"))')
+    as_json = meo.normalize_program(text, as_json=True)
+    assert '"meo-program"' in as_json
+    assert meo.normalize_program(as_json) == text

@@ -1,0 +1,252 @@
+// C shims over meo::Session, the program parser and the motion queries.
+#include "meo/core/session/session.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#include "capi_internal.hpp"
+#include "meo/core/engine/edit_report.hpp"
+#include "meo/core/program/parser.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/program/program_json.hpp"
+#include "meo/core/program/vocabulary.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+struct meo_session {
+  meo::Session session;
+};
+
+namespace {
+
+using meo::capi::guarded;
+using meo::capi::null_argument;
+using meo::capi::set_error;
+using meo::capi::to_c;
+
+meo_status copy_string(char** out, const std::string& s) {
+  char* p = static_cast<char*>(std::malloc(s.size() + 1));
+  if (p == nullptr) {
+    set_error("out of memory");
+    return MEO_ERROR_INTERNAL;
+  }
+  std::memcpy(p, s.c_str(), s.size() + 1);
+  *out = p;
+  return MEO_OK;
+}
+
+meo_status check_index(const char* fn, const meo_session* s, int32_t index, int32_t first = 0) {
+  if (index < first || index >= s->session.motion_count()) {
+    set_error(std::string(fn) + ": motion_" + std::to_string(index) + " is not available (the session has motion_" +
+              std::to_string(first) + " to motion_" + std::to_string(s->session.motion_count() - 1) + ")");
+    return MEO_ERROR_OUT_OF_RANGE;
+  }
+  return MEO_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version) {
+  if (opts == nullptr) return null_argument("meo_session_options_init", "opts");
+  if (version != MEO_SESSION_OPTIONS_VERSION) {
+    set_error("meo_session_options_init: options version " + std::to_string(version) + " is not supported");
+    return MEO_ERROR_UNSUPPORTED;
+  }
+  *opts = meo_session_options MEO_SESSION_OPTIONS_INIT;
+  return MEO_OK;
+}
+
+MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motion, const meo_session_options* opts) {
+  return guarded("meo_session_create", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_session_create", "out");
+    *out = nullptr;
+    if (motion == nullptr) return null_argument("meo_session_create", "motion");
+    meo_session_options o = MEO_SESSION_OPTIONS_INIT;
+    if (opts != nullptr) {
+      if (opts->version != MEO_SESSION_OPTIONS_VERSION) {
+        set_error("meo_session_create: options version " + std::to_string(opts->version) + " is not supported");
+        return MEO_ERROR_UNSUPPORTED;
+      }
+      o = *opts;
+    }
+    if (!(o.window_seconds > 0 && o.window_seconds <= 10)) {
+      set_error("meo_session_create: window_seconds must be in (0, 10], got " + std::to_string(o.window_seconds));
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    std::optional<meo::Session> s;
+    // Canonical: made by meo_motion_retarget, or a saved canonical body (all 22 names in order).
+    bool canonical = motion->binding.has_value();
+    if (!canonical && motion->motion.joint_count() == meo::canonical::kJointCount) {
+      canonical = true;
+      for (int j = 0; j < meo::canonical::kJointCount; ++j) {
+        canonical =
+            canonical && motion->motion.skeleton().joint(j).name == meo::canonical::kNames[static_cast<size_t>(j)];
+      }
+    }
+    if (canonical) {
+      auto c = meo::Session::from_canonical(motion->motion, motion->binding ? motion->binding->body_height : 0.0);
+      if (!c) return to_c(c.status());
+      s = std::move(c).value();
+    } else {
+      meo::RetargetOptions ro;
+      std::optional<meo::RigMap> map;
+      if (o.rig_map_path != nullptr) {
+        auto m = meo::read_rig_map_json(o.rig_map_path);
+        if (!m) return to_c(m.status());
+        map = std::move(m).value();
+      } else if (o.rig != nullptr) {
+        auto m = meo::builtin_rig_map(o.rig);
+        if (!m) return to_c(m.status());
+        map = std::move(m).value();
+      }
+      if (map) ro.rig_map = &*map;
+      auto c = meo::Session::from_source(motion->motion, ro);
+      if (!c) return to_c(c.status());
+      s = std::move(c).value();
+    }
+    s->engine_options().window_seconds = o.window_seconds;
+    s->engine_options().foot_cleanup = o.foot_cleanup != 0;
+    s->engine_options().preserve_extrema = o.preserve_extrema != 0;
+    *out = new meo_session{std::move(*s)};
+    return MEO_OK;
+  });
+}
+
+MEO_API void meo_session_free(meo_session* session) { delete session; }
+
+MEO_API int32_t meo_session_motion_count(const meo_session* session) {
+  return session ? session->session.motion_count() : 0;
+}
+
+MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame) {
+  if (session == nullptr) return null_argument("meo_session_set_playhead", "session");
+  if (frame < 0) {
+    set_error("meo_session_set_playhead: frame must not be negative, got " + std::to_string(frame));
+    return MEO_ERROR_INVALID_ARGUMENT;
+  }
+  meo::capi::clear_error();
+  session->session.set_playhead(frame);
+  return MEO_OK;
+}
+
+MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
+                                   const char* instruction) {
+  return guarded("meo_session_run", [&]() -> meo_status {
+    if (session == nullptr) return null_argument("meo_session_run", "session");
+    if (program == nullptr) return null_argument("meo_session_run", "program");
+    auto r = session->session.run(program, instruction ? instruction : "");
+    if (!r) return to_c(r.status());
+    if (out_index) *out_index = session->session.motion_count() - 1;
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_session_motion(meo_motion** out, const meo_session* session, int32_t index, int on_source_rig) {
+  return guarded("meo_session_motion", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_session_motion", "out");
+    *out = nullptr;
+    if (session == nullptr) return null_argument("meo_session_motion", "session");
+    if (meo_status st = check_index("meo_session_motion", session, index); st != MEO_OK) return st;
+    if (on_source_rig && session->session.has_source_rig()) {
+      auto m = session->session.motion_on_source_rig(index);
+      if (!m) return to_c(m.status());
+      *out = new meo_motion{std::move(m).value(), std::nullopt};
+    } else {
+      *out = new meo_motion{session->session.motion(index), std::nullopt};
+    }
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_session_report_json(char** out, const meo_session* session, int32_t index) {
+  return guarded("meo_session_report_json", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_session_report_json", "out");
+    *out = nullptr;
+    if (session == nullptr) return null_argument("meo_session_report_json", "session");
+    if (meo_status st = check_index("meo_session_report_json", session, index, 1); st != MEO_OK) return st;
+    return copy_string(out, meo::report_to_json(*session->session.entry(index).report));
+  });
+}
+
+MEO_API meo_status meo_session_program(char** out, const meo_session* session, int32_t index) {
+  return guarded("meo_session_program", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_session_program", "out");
+    *out = nullptr;
+    if (session == nullptr) return null_argument("meo_session_program", "session");
+    if (meo_status st = check_index("meo_session_program", session, index, 1); st != MEO_OK) return st;
+    return copy_string(out, session->session.entry(index).program);
+  });
+}
+
+MEO_API meo_status meo_session_query(int32_t* out_frame, const meo_session* session, int32_t index, const char* joint,
+                                     const char* moment, int is_verb) {
+  return guarded("meo_session_query", [&]() -> meo_status {
+    if (out_frame == nullptr) return null_argument("meo_session_query", "out_frame");
+    if (session == nullptr) return null_argument("meo_session_query", "session");
+    if (joint == nullptr) return null_argument("meo_session_query", "joint");
+    if (moment == nullptr) return null_argument("meo_session_query", "moment");
+    if (meo_status st = check_index("meo_session_query", session, index); st != MEO_OK) return st;
+    const int j = meo::program::canonical_joint(joint);
+    if (j < 0) {
+      set_error(std::string("meo_session_query: \"") + joint + "\" is not a joint; joints are " +
+                meo::program::join_words(meo::program::joint_names()));
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    if (!meo::program::contains(meo::program::joint_moments(), moment)) {
+      set_error(std::string("meo_session_query: \"") + moment + "\" is not a moment; moments are " +
+                meo::program::join_words(meo::program::joint_moments()));
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    const meo::MotionAnalysis a(session->session.motion(index), session->session.body_height());
+    auto f = a.moment_frame(j, moment);
+    if (!f) return to_c(f.status());
+    *out_frame = is_verb ? a.next_significant_extremum(j, *f) : *f;
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int32_t* out_count,
+                                        const meo_session* session, int32_t index, const char* foot) {
+  return guarded("meo_session_contacts", [&]() -> meo_status {
+    if (out_count == nullptr) return null_argument("meo_session_contacts", "out_count");
+    if (session == nullptr) return null_argument("meo_session_contacts", "session");
+    if (foot == nullptr) return null_argument("meo_session_contacts", "foot");
+    if (capacity > 0 && out_pairs == nullptr) return null_argument("meo_session_contacts", "out_pairs");
+    if (meo_status st = check_index("meo_session_contacts", session, index); st != MEO_OK) return st;
+    const std::string f = foot;
+    if (f != "left_foot" && f != "right_foot") {
+      set_error("meo_session_contacts: foot must be \"left_foot\" or \"right_foot\", got \"" + f + "\"");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    const meo::MotionAnalysis a(session->session.motion(index), session->session.body_height());
+    const auto runs = a.contact_runs(f == "left_foot" ? meo::canonical::kLeftAnkle : meo::canonical::kRightAnkle);
+    *out_count = static_cast<int32_t>(runs.size());
+    for (size_t i = 0; i < runs.size() && 2 * i + 1 < capacity; ++i) {
+      out_pairs[2 * i] = runs[i].first;
+      out_pairs[2 * i + 1] = runs[i].last;
+    }
+    if (2 * runs.size() > capacity) {
+      set_error("meo_session_contacts: " + std::to_string(runs.size()) + " runs need " +
+                std::to_string(2 * runs.size()) + " values; capacity is " + std::to_string(capacity));
+      return MEO_ERROR_OUT_OF_RANGE;
+    }
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_program_normalize(char** out, const char* program, int as_json) {
+  return guarded("meo_program_normalize", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_program_normalize", "out");
+    *out = nullptr;
+    if (program == nullptr) return null_argument("meo_program_normalize", "program");
+    auto p = meo::program::parse_any(program);
+    if (!p) return to_c(p.status());
+    return copy_string(out, as_json ? meo::program::program_to_json(*p) : meo::program::print_program(*p));
+  });
+}
+
+MEO_API void meo_string_free(char* s) { std::free(s); }
+
+}  // extern "C"

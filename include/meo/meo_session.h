@@ -1,0 +1,99 @@
+/*
+ * meo: editing sessions (run MEO programs, keep the motion stack, query the motion).
+ *
+ * A session starts from one motion (motion_0) and keeps every result: a program loads any earlier
+ * motion ("motion_N") and its result is always saved as the next index, so undo, corrections and
+ * branches are programs that load an earlier motion. A failed run leaves the session unchanged.
+ * Programs are the Python subset of docs/MEO_LANGUAGE.md or its JSON form; they are data, never
+ * executed.
+ *
+ * Thread safety: a meo_session is not thread-safe; use each session from one thread at a time.
+ * Different sessions may be used from different threads at once.
+ */
+#ifndef MEO_SESSION_H
+#define MEO_SESSION_H
+
+#include "meo_common.h"
+#include "meo_motion.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct meo_session meo_session;
+
+#define MEO_SESSION_OPTIONS_VERSION 1
+
+typedef struct meo_session_options {
+  unsigned int version; /* MEO_SESSION_OPTIONS_VERSION */
+  /* Rig of the source motion, as in meo_retarget_options (NULL: detect). */
+  const char* rig;
+  const char* rig_map_path;
+  /* Transition length on each side of an edit, seconds (default 0.75). */
+  double window_seconds;
+  /* Non-zero: re-plant feet that were planted in the source (default 1). */
+  int foot_cleanup;
+  /* Non-zero: keep significant hand and foot extrema outside the edit (default 1). */
+  int preserve_extrema;
+} meo_session_options;
+
+#define MEO_SESSION_OPTIONS_INIT \
+  { MEO_SESSION_OPTIONS_VERSION, NULL, NULL, 0.75, 1, 1 }
+
+MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version);
+
+/* Starts a session on `motion`: a motion on the user's own rig (it is retargeted, and results can
+ * be read back on that rig) or a canonical motion from meo_motion_retarget. `opts` may be NULL. */
+MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motion, const meo_session_options* opts);
+
+/* Releases a session and every motion on its stack. Accepts NULL. */
+MEO_API void meo_session_free(meo_session* session);
+
+/* Number of motions on the stack (motion_0 included); 0 for NULL. */
+MEO_API int32_t meo_session_motion_count(const meo_session* session);
+
+/* The frame get_current_frame() returns (the host's playhead); clamped to the loaded motion. */
+MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame);
+
+/* Runs a program (Python text or JSON). `instruction` (may be NULL) is recorded in the history.
+ * On success *out_index (may be NULL) receives the new motion's index. Errors name the line and
+ * the problem, in words meant to be shown to a user or fed back to an LLM. */
+MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
+                                   const char* instruction);
+
+/* A new handle on motion `index` (free with meo_motion_free): on the source rig when
+ * `on_source_rig` is non-zero and the session has one, else on the canonical body. */
+MEO_API meo_status meo_session_motion(meo_motion** out, const meo_session* session, int32_t index, int on_source_rig);
+
+/* The edit report of motion `index` (>= 1) as JSON ("meo-edit-report", version 1): resolved frames
+ * and fidelity check per MEO, windows, preserved frames, G-MPJPE, timings. Free with meo_string_free. */
+MEO_API meo_status meo_session_report_json(char** out, const meo_session* session, int32_t index);
+
+/* The program that made motion `index` (>= 1), as canonical Python. Free with meo_string_free. */
+MEO_API meo_status meo_session_program(char** out, const meo_session* session, int32_t index);
+
+/* The frame of motion `index` where `joint` reaches `moment` (highest, lowest, midrange_height,
+ * furthest_from_body, closest_to_body, touches_ground, leaves_ground); with `is_verb`, the next
+ * significant extremum after it, as a program's time functions resolve it. */
+MEO_API meo_status meo_session_query(int32_t* out_frame, const meo_session* session, int32_t index, const char* joint,
+                                     const char* moment, int is_verb);
+
+/* Ground-contact runs of `foot` ("left_foot" or "right_foot") in motion `index`, as pairs of
+ * inclusive frames: out_pairs[2k], out_pairs[2k+1]. `capacity` is the number of int32 `out_pairs`
+ * holds; *out_count receives the number of runs (even when they do not all fit: then
+ * MEO_ERROR_OUT_OF_RANGE). */
+MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int32_t* out_count,
+                                        const meo_session* session, int32_t index, const char* foot);
+
+/* Parses and validates a program without running it; *out receives it as canonical Python
+ * (as_json = 0) or JSON (as_json != 0). Free with meo_string_free. */
+MEO_API meo_status meo_program_normalize(char** out, const char* program, int as_json);
+
+/* Releases a string returned by meo. Accepts NULL. */
+MEO_API void meo_string_free(char* s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MEO_SESSION_H */

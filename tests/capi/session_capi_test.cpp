@@ -1,0 +1,140 @@
+// The session C ABI on a real clip: run programs, read motions back on the user's rig and on the
+// canonical body, reports and programs as strings, queries, and errors that name the problem.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "manifest.hpp"
+#include "meo/meo.h"
+
+namespace {
+
+const char* kKickHigher =
+    "def edit():\n"
+    "    load_motion(\"motion_0\")\n"
+    "    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\"))\n"
+    "    save_motion(\"motion_1\")\n";
+
+meo_motion* load_walk() {
+  meo_motion* m = nullptr;
+  EXPECT_EQ(meo_motion_load(&m, meo::test::mocap_file("cmu-cc/002_01.bvh").c_str(), nullptr), MEO_OK)
+      << meo_last_error_message();
+  return m;
+}
+
+TEST(SessionCApi, RunReadBackReportQuery) {
+  meo_motion* walk = load_walk();
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK) << meo_last_error_message();
+  EXPECT_EQ(meo_session_motion_count(s), 1);
+  int32_t index = -1;
+  ASSERT_EQ(meo_session_run(&index, s, kKickHigher, "lift the left foot higher"), MEO_OK) << meo_last_error_message();
+  EXPECT_EQ(index, 1);
+  EXPECT_EQ(meo_session_motion_count(s), 2);
+
+  meo_motion* on_rig = nullptr;
+  ASSERT_EQ(meo_session_motion(&on_rig, s, 1, 1), MEO_OK);
+  EXPECT_EQ(meo_motion_joint_count(on_rig), meo_motion_joint_count(walk));
+  EXPECT_EQ(meo_motion_frame_count(on_rig), meo_motion_frame_count(walk));
+  meo_motion* canonical = nullptr;
+  ASSERT_EQ(meo_session_motion(&canonical, s, 1, 0), MEO_OK);
+  EXPECT_EQ(meo_motion_joint_count(canonical), 22);
+
+  char* report = nullptr;
+  ASSERT_EQ(meo_session_report_json(&report, s, 1), MEO_OK);
+  const std::string r = report;
+  EXPECT_NE(r.find("\"meo-edit-report\""), std::string::npos);
+  EXPECT_NE(r.find("\"instruction\": \"lift the left foot higher\""), std::string::npos) << r;
+  EXPECT_NE(r.find("\"passed\": true"), std::string::npos) << r;
+  meo_string_free(report);
+  char* program = nullptr;
+  ASSERT_EQ(meo_session_program(&program, s, 1), MEO_OK);
+  EXPECT_NE(std::string(program).find("do_translate(\"left_foot\", \"up\""), std::string::npos);
+  meo_string_free(program);
+
+  int32_t frame = -1;
+  ASSERT_EQ(meo_session_query(&frame, s, 0, "left_foot", "highest", 0), MEO_OK);
+  EXPECT_GE(frame, 0);
+  EXPECT_LT(frame, meo_motion_frame_count(walk));
+  int32_t pairs[64];
+  int32_t count = 0;
+  ASSERT_EQ(meo_session_contacts(pairs, 64, &count, s, 0, "right_foot"), MEO_OK);
+  EXPECT_GE(count, 2);
+  EXPECT_LE(pairs[0], pairs[1]);
+  EXPECT_EQ(meo_session_contacts(pairs, 1, &count, s, 0, "right_foot"), MEO_ERROR_OUT_OF_RANGE);
+  EXPECT_GE(count, 2);  // the count is reported even when the runs do not fit
+
+  meo_motion_free(on_rig);
+  meo_motion_free(canonical);
+  meo_session_free(s);
+  meo_motion_free(walk);
+}
+
+TEST(SessionCApi, ErrorsLeaveTheSessionUnchanged) {
+  meo_motion* walk = load_walk();
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK);
+  EXPECT_EQ(meo_session_run(nullptr, s, "def edit():\n    import os\n", nullptr), MEO_ERROR_PARSE);
+  EXPECT_NE(std::string(meo_last_error_message()).find("imports are not allowed"), std::string::npos);
+  EXPECT_EQ(meo_session_run(nullptr, s,
+                            "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_hand\", \"flex\", "
+                            "at_frame(0))\n    save_motion(\"motion_1\")\n",
+                            nullptr),
+            MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(meo_last_error_message()).find("left_hand cannot be rotated"), std::string::npos);
+  EXPECT_EQ(meo_session_run(nullptr, s, nullptr, nullptr), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_motion_count(s), 1);
+  meo_motion* m = nullptr;
+  EXPECT_EQ(meo_session_motion(&m, s, 3, 1), MEO_ERROR_OUT_OF_RANGE);
+  EXPECT_EQ(m, nullptr);
+  char* report = nullptr;
+  EXPECT_EQ(meo_session_report_json(&report, s, 0), MEO_ERROR_OUT_OF_RANGE);  // motion_0 has no edit
+  int32_t frame = 0;
+  EXPECT_EQ(meo_session_query(&frame, s, 0, "left_pinky", "highest", 0), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_set_playhead(s, -1), MEO_ERROR_INVALID_ARGUMENT);
+  meo_session_options o;
+  EXPECT_EQ(meo_session_options_init(&o, 99), MEO_ERROR_UNSUPPORTED);
+  ASSERT_EQ(meo_session_options_init(&o, MEO_SESSION_OPTIONS_VERSION), MEO_OK);
+  o.window_seconds = -1;
+  meo_session* bad = nullptr;
+  EXPECT_EQ(meo_session_create(&bad, walk, &o), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(bad, nullptr);
+  meo_session_free(nullptr);
+  meo_string_free(nullptr);
+  meo_session_free(s);
+  meo_motion_free(walk);
+}
+
+TEST(SessionCApi, CanonicalMotionsAndProgramNormalisation) {
+  meo_motion* walk = load_walk();
+  meo_motion* canonical = nullptr;
+  ASSERT_EQ(meo_motion_retarget(&canonical, walk, nullptr), MEO_OK);
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, canonical, nullptr), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_set_playhead(s, 50), MEO_OK);
+  ASSERT_EQ(meo_session_run(
+                nullptr, s,
+                "def edit():\n    load_motion(\"motion_0\")\n    do_change_speed(\"pause\", get_current_frame())\n"
+                "    save_motion(\"motion_1\")\n",
+                nullptr),
+            MEO_OK)
+      << meo_last_error_message();
+  meo_motion* out = nullptr;
+  ASSERT_EQ(meo_session_motion(&out, s, 1, 1), MEO_OK);  // no source rig: canonical
+  EXPECT_EQ(meo_motion_joint_count(out), 22);
+  EXPECT_GT(meo_motion_frame_count(out), meo_motion_frame_count(canonical));
+  char* json = nullptr;
+  ASSERT_EQ(meo_program_normalize(&json, kKickHigher, 1), MEO_OK);
+  char* python = nullptr;
+  ASSERT_EQ(meo_program_normalize(&python, json, 0), MEO_OK);
+  EXPECT_EQ(std::string(python), kKickHigher);
+  meo_string_free(json);
+  meo_string_free(python);
+  meo_motion_free(out);
+  meo_session_free(s);
+  meo_motion_free(canonical);
+  meo_motion_free(walk);
+}
+
+}  // namespace
