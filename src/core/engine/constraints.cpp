@@ -48,8 +48,12 @@ ConstraintSet build_constraints(const Motion& source, const Motion& keyed, std::
       if (p < a && p >= lo) lo = p;
       if (p > b && p <= hi) hi = p;
     }
-    win.open_start = lo <= 0 && a - w < 0 && !std::binary_search(c.preserved.begin(), c.preserved.end(), 0);
-    win.open_end = hi >= n - 1 && b + w > n - 1 && !std::binary_search(c.preserved.begin(), c.preserved.end(), n - 1);
+    // An edit close to a clip end (within a third of the window) is held to that end; one further
+    // in fades out at the end frame like anywhere else.
+    const int near_end = std::max(1, w / 3);
+    win.open_start = lo <= 0 && a < near_end && !std::binary_search(c.preserved.begin(), c.preserved.end(), 0);
+    win.open_end =
+        hi >= n - 1 && b > n - 1 - near_end && !std::binary_search(c.preserved.begin(), c.preserved.end(), n - 1);
     win.first = std::max(0, lo);
     win.last = std::min(n - 1, hi);
     raw.push_back(win);

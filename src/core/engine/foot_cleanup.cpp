@@ -19,6 +19,25 @@ bool frame_equal(const Motion& a, const Motion& b, int f) {
   return a.root_translation(f) == b.root_translation(f);
 }
 
+// No foot goes below the lowest point it reaches in the source: IK lifts it back onto that floor.
+void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle, Motion* out, int* touched) {
+  double floor = 1e9;
+  for (int f = 0; f < src.frame_count(); ++f) floor = std::min(floor, src.position(f, ankle).y());
+  const int knee = ankle == kLeftAnkle ? kLeftKnee : kRightKnee;
+  const int hip = ankle == kLeftAnkle ? kLeftHip : kRightHip;
+  for (const Window& w : c.windows) {
+    for (int f = w.first; f <= w.last; ++f) {
+      PoseEditor pose(out, f);
+      const Vec3 p = pose.position(ankle);
+      if (p.y() >= floor - 1e-3) continue;
+      const Quat foot = pose.world_rotation(ankle);
+      pose.solve_two_bone(hip, knee, ankle, Vec3(p.x(), floor, p.z()), default_hinge_axis(pose, knee));
+      pose.set_world_rotation(ankle, foot);
+      ++*touched;
+    }
+  }
+}
+
 }  // namespace
 
 int clean_up_feet(const ConstraintSet& c, const MotionAnalysis& src, Motion* out, const FootCleanupOptions& o) {
@@ -27,6 +46,7 @@ int clean_up_feet(const ConstraintSet& c, const MotionAnalysis& src, Motion* out
   int touched = 0;
   WorldPose source_pose;
   for (int side = 0; side < 2; ++side) {
+    clamp_to_floor(c, src, side == 0 ? kLeftAnkle : kRightAnkle, out, &touched);
     if ((side == 0 && !o.left) || (side == 1 && !o.right)) continue;
     const int hip = side == 0 ? kLeftHip : kRightHip;
     const int knee = side == 0 ? kLeftKnee : kRightKnee;

@@ -117,9 +117,14 @@ Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a,
     }
     delta *= lo;
   }
+  // Planted feet stay where they are; a foot in the air also keeps its place when it can (a squat
+  // lowers the body, not the swinging foot through the floor).
   std::array<bool, 2> resolve = planted;
-  for (int s = 0; s < 2; ++s)
-    resolve[static_cast<size_t>(s)] = planted[static_cast<size_t>(s)] && (shorten || reaches(s, delta));
+  for (int s = 0; s < 2; ++s) {
+    const bool own = ankles[static_cast<size_t>(s)] == skip;
+    resolve[static_cast<size_t>(s)] =
+        !own && (planted[static_cast<size_t>(s)] ? (shorten || reaches(s, delta)) : reaches(s, delta));
+  }
   pose->translate_root(delta);
   for (int s = 0; s < 2; ++s) {
     if (!resolve[static_cast<size_t>(s)]) continue;
@@ -280,6 +285,15 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
         const RotationMeasure before = measure_rotation(pose, joint, op.direction);
         const RotationMeasure after = apply_rotation(&pose, joint, op.direction, rotation_fraction(op.amount));
         out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
+        // A leg that straightens against the floor lifts the body instead of pushing the foot into it.
+        if (joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee) {
+          const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
+          const double below = floor_for(a, ankle) - pose.position(ankle).y();
+          if (below > 0) {
+            move_root(&pose, Vec3(0, below, 0), frame, a, false, ankle);
+            out->moves_root = true;
+          }
+        }
       } else {
         const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
         out->magnitude = offset.norm();

@@ -169,8 +169,10 @@ int MotionAnalysis::next_significant_extremum(int joint, int frame) const {
   const int a = clamp_frame(frame + seconds_to_frames(0.25));
   const int b = clamp_frame(frame + seconds_to_frames(1.5));
   if (a <= frame) return frame;
+  // Limbs move relative to the pelvis; the pelvis itself moves up and down (a jump, a squat), so
+  // its walking travel does not count.
   auto rel = [&](int f) {
-    return joint == kPelvis ? position(f, joint) : Vec3(position(f, joint) - position(f, kPelvis));
+    return joint == kPelvis ? Vec3(0, position(f, joint).y(), 0) : Vec3(position(f, joint) - position(f, kPelvis));
   };
   const Vec3 p0 = rel(frame);
   auto disp = [&](int f) { return (rel(f) - p0).norm(); };

@@ -52,8 +52,8 @@ class MotionAnalysis {
   bool in_contact(int frame, int ankle) const { return contacts(ankle)[static_cast<size_t>(frame)]; }
 
   // The next significant extremum of `joint` 0.25-1.5 s after `frame` (is_verb=True): the earliest
-  // frame where its displacement from its pose at `frame`, relative to the pelvis (world for the
-  // pelvis), peaks by at least 0.12 m x scale; else the largest displacement in the window; else
+  // frame where its displacement from its pose at `frame`, relative to the pelvis (height only for
+  // the pelvis), peaks by at least 0.12 m x scale; else the largest displacement in the window; else
   // frame + 0.5 s. Clamped to the clip.
   int next_significant_extremum(int joint, int frame) const;
 
