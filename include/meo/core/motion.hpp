@@ -3,6 +3,7 @@
 // Storage is frame-major and dense; end sites carry identity rotations.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,16 +25,15 @@ class Motion {
   // Seconds from the first to the last frame.
   double duration() const { return frames_ > 1 ? (frames_ - 1) / fps_ : 0.0; }
 
-  Quat& rotation(int frame, int joint) { return rotations_[index(frame, joint)]; }
-  const Quat& rotation(int frame, int joint) const { return rotations_[index(frame, joint)]; }
+  // Non-const access copies the frame's storage block first when another motion shares it.
+  Quat& rotation(int frame, int joint) { return mutable_block(frame)->rotations[offset(frame, joint)]; }
+  const Quat& rotation(int frame, int joint) const {
+    return blocks_[static_cast<size_t>(frame / kBlockFrames)]->rotations[offset(frame, joint)];
+  }
 
-  // Local translation of `joint` at `frame`: the animated value for translating joints, the rest
-  // offset otherwise.
   Vec3 translation(int frame, int joint) const;
-  // Sets the animated translation; `joint` must be a translating joint.
   void set_translation(int frame, int joint, const Vec3& t);
 
-  // Root translation (joint 0) in metres.
   Vec3 root_translation(int frame) const { return translation(frame, 0); }
   void set_root_translation(int frame, const Vec3& t) { set_translation(frame, 0, t); }
 
@@ -47,15 +47,22 @@ class Motion {
   void set_source_name(std::string s) { source_name_ = std::move(s); }
 
  private:
-  size_t index(int frame, int joint) const {
-    return static_cast<size_t>(frame) * static_cast<size_t>(joint_count()) + static_cast<size_t>(joint);
+  // Frames live in blocks shared between copies (copy-on-write): copying a motion is cheap, and an
+  // edit of a few seconds of a long clip copies only the blocks it changes.
+  static constexpr int kBlockFrames = 128;
+  struct Block {
+    std::vector<Quat> rotations;     // block frames x joints
+    std::vector<Vec3> translations;  // block frames x translating joints
+  };
+  size_t offset(int frame, int joint) const {
+    return static_cast<size_t>(frame % kBlockFrames) * static_cast<size_t>(joint_count()) + static_cast<size_t>(joint);
   }
+  Block* mutable_block(int frame);
 
   Skeleton skeleton_;
   double fps_ = 30.0;
   int frames_ = 0;
-  std::vector<Quat> rotations_;     // frames x joints
-  std::vector<Vec3> translations_;  // frames x translating joints
+  std::vector<std::shared_ptr<Block>> blocks_;
   double source_unit_scale_ = 1.0;
   std::string source_name_;
 };

@@ -49,6 +49,7 @@ std::string report_to_json(const EditReport& r, int indent) {
             {"fps", r.fps},
             {"frames_in", r.frames_in},
             {"frames_out", r.frames_out},
+            {"edited_stretch", {r.edited_from, r.edited_to}},
             {"seconds_in", r.frames_in > 0 ? (r.frames_in - 1) / fps : 0.0},
             {"seconds_out", r.frames_out > 0 ? (r.frames_out - 1) / fps : 0.0},
             {"ops", ops},

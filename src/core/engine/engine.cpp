@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "meo/core/engine/foot_cleanup.hpp"
 #include "meo/core/engine/operators.hpp"
@@ -12,6 +13,7 @@
 #include "meo/core/metrics/fidelity.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/printer.hpp"
+#include "meo/core/resample.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
@@ -69,9 +71,9 @@ Status check_input(const program::Program& p, const EditInput& in) {
 
 }  // namespace
 
-Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
-  Status s = check_input(program, in);
-  if (!s.ok()) return s;
+// The whole pipeline on a motion whose times are already frames of it (or entire_motion).
+Expected<EditResult> run_local(const program::Program& program, const EditInput& in, const EngineOptions& options) {
+  Status s;
   const auto t_start = Clock::now();
   const Motion& loaded = *in.loaded;
   const int n = loaded.frame_count();
@@ -86,7 +88,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
 
   // 1-2. Resolve times and edit keyframes on a working copy.
   auto t = Clock::now();
-  MotionAnalysis before(loaded, in.body_height);
+  MotionAnalysis before(loaded, in.body_height, in.floor);
   SpatialContext ctx;
   ctx.loaded = &before;
   ctx.time.analysis = &before;
@@ -187,7 +189,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   // Fidelity of the spatial ops, on the edited motion before retiming.
   t = Clock::now();
   {
-    MotionAnalysis after(edited, before.body().height);
+    MotionAnalysis after(edited, before.body().height, before.body().floor);
     for (OpOutcome& o : report.ops) {
       if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
     }
@@ -264,6 +266,218 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   result.time_map = std::move(time_map);
   report.times.total = ms_since(t_start);
   return result;
+}
+
+namespace {
+
+struct Resolved {
+  bool entire = false;
+  int start = 0, end = 0;
+  bool has_end = false;
+};
+
+// Times that need no search: at_frame, the global moments, the playhead.
+Expected<int> resolve_simple(const program::TimeExpr& t, int n, int playhead, const std::string& name) {
+  using program::TimeFn;
+  if (t.fn == TimeFn::kAtFrame) {
+    if (t.frame >= n) {
+      return OutOfRange((t.line > 0 ? "line " + std::to_string(t.line) + ": " : std::string()) +
+                        program::print_time(t) + ": " + name + " has " + std::to_string(n) + " frames (0 to " +
+                        std::to_string(n - 1) + ")");
+    }
+    return static_cast<int>(t.frame);
+  }
+  if (t.fn == TimeFn::kCurrentFrame) return std::clamp(playhead, 0, n - 1);
+  if (t.moment == "entire_motion") return kEntireMotion;
+  if (t.moment == "start_of_motion") return 0;
+  if (t.moment == "middle_of_motion") return (n - 1) / 2;
+  return n - 1;
+}
+
+class Resolver {
+ public:
+  Resolver(const EditInput& in) : in_(in), n_(in.loaded->frame_count()) {}
+
+  Expected<int> resolve(const program::TimeExpr& t0, int verb_joint) {
+    program::TimeExpr t = t0;
+    t.is_verb = false;
+    Expected<int> f = kEntireMotion;
+    if (t.fn == program::TimeFn::kAtFrame || t.fn == program::TimeFn::kGlobalMoment ||
+        t.fn == program::TimeFn::kCurrentFrame) {
+      f = resolve_simple(t, n_, in_.playhead, in_.loaded_name);
+    } else {
+      // Searching the clip for a moment needs the whole clip's positions (built once, on demand).
+      if (!full_) full_ = std::make_unique<MotionAnalysis>(*in_.loaded, in_.body_height, in_.floor);
+      TimeContext ctx;
+      ctx.analysis = full_.get();
+      ctx.playhead = in_.playhead;
+      ctx.motion_name = in_.loaded_name;
+      f = resolve_time(t, ctx, -1);
+    }
+    if (!f.ok() || *f == kEntireMotion || !t0.is_verb || verb_joint < 0) return f;
+    // is_verb: the next significant extremum, searched in the 1.5 s after the frame only.
+    const int last = std::min(n_ - 1, *f + static_cast<int>(std::ceil(1.5 * in_.loaded->fps())) + 1);
+    auto part = clip(*in_.loaded, *f, last - *f + 1);
+    if (!part.ok()) return part.status();
+    const MotionAnalysis local(*part, in_.body_height, floor());
+    return *f + local.next_significant_extremum(verb_joint, 0);
+  }
+
+  double floor() {
+    if (std::isfinite(in_.floor)) return in_.floor;
+    if (!full_) full_ = std::make_unique<MotionAnalysis>(*in_.loaded, in_.body_height, in_.floor);
+    return full_->body().floor;
+  }
+
+ private:
+  const EditInput& in_;
+  int n_;
+  std::unique_ptr<MotionAnalysis> full_;
+};
+
+program::TimeExpr frame_time(int frame) {
+  program::TimeExpr t;
+  t.fn = program::TimeFn::kAtFrame;
+  t.frame = frame;
+  return t;
+}
+
+void shift_outcome(OpOutcome* o, int by) {
+  o->first += by;
+  o->last += by;
+  for (int& f : o->frames) f += by;
+}
+
+}  // namespace
+
+Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
+  Status s = check_input(program, in);
+  if (!s.ok()) return s;
+  const auto t_start = Clock::now();
+  const Motion& full = *in.loaded;
+  const int n = full.frame_count();
+  const double fps = full.fps();
+
+  // Resolve every time on the whole clip, then edit only the stretch the edit can reach: the
+  // resolved frames, their transition windows and a margin. Cost then follows the edit, not the clip.
+  Resolver resolver(in);
+  std::vector<Resolved> times(program.ops.size());
+  int lo = n - 1, hi = 0;
+  for (size_t i = 0; i < program.ops.size(); ++i) {
+    const program::Op& op = program.ops[i];
+    const bool single = !program::is_interval_op(op.kind);
+    auto a = resolver.resolve(op.time, single ? moving_joint(op.joint) : -1);
+    if (!a.ok()) return a.status();
+    Resolved& r = times[i];
+    if (*a == kEntireMotion) {
+      r.entire = true;
+      lo = 0;
+      hi = n - 1;
+      continue;
+    }
+    r.start = r.end = *a;
+    if (op.end) {
+      auto b = resolver.resolve(*op.end, -1);
+      if (!b.ok()) return b.status();
+      r.end = *b == kEntireMotion ? n - 1 : *b;
+      r.has_end = true;
+    }
+    lo = std::min({lo, r.start, r.end});
+    hi = std::max({hi, r.start, r.end});
+  }
+  const int margin = static_cast<int>(std::ceil((options.window_seconds + 0.75) * fps));
+  lo = std::max(0, lo - margin);
+  hi = std::min(n - 1, hi + margin);
+
+  program::Program local = program;
+  for (size_t i = 0; i < local.ops.size(); ++i) {
+    program::Op& op = local.ops[i];
+    const Resolved& r = times[i];
+    if (r.entire) continue;  // kept as entire_motion: the stretch is then the whole clip
+    const int line = op.time.line;
+    op.time = frame_time(r.start - lo);
+    op.time.line = line;
+    if (r.has_end) op.end = frame_time(r.end - lo);
+  }
+  auto part = lo == 0 && hi == n - 1 ? Expected<Motion>(full) : clip(full, lo, hi - lo + 1);
+  if (!part.ok()) return part.status();
+  EditInput li = in;
+  li.loaded = &*part;
+  li.floor = resolver.floor();
+  li.earlier_edits.clear();
+  for (int f : in.earlier_edits) {
+    if (f >= lo && f <= hi) li.earlier_edits.push_back(f - lo);
+  }
+  auto r = run_local(local, li, options);
+  if (!r.ok()) return r.status();
+  EditResult out;
+  EditResult& lr = *r;
+  const int local_in = hi - lo + 1, local_out = lr.motion.frame_count();
+  const int total = n - local_in + local_out;
+  // Splice: untouched frames are copied as they are. With the length unchanged the result shares
+  // the loaded motion's storage, and only the blocks holding changed frames are copied.
+  if (local_in == n) {
+    out.motion = std::move(lr.motion);
+  } else if (local_out == local_in) {
+    out.motion = full;
+    for (int f = 0; f < local_out; ++f) {
+      bool same = lr.motion.root_translation(f) == full.root_translation(lo + f);
+      for (int j = 0; same && j < full.joint_count(); ++j) {
+        same = lr.motion.rotation(f, j).coeffs() == full.rotation(lo + f, j).coeffs();
+      }
+      if (same) continue;
+      for (int j = 0; j < full.joint_count(); ++j) out.motion.rotation(lo + f, j) = lr.motion.rotation(f, j);
+      for (int j : full.skeleton().translating_joints())
+        out.motion.set_translation(lo + f, j, lr.motion.translation(f, j));
+    }
+  } else {
+    out.motion = Motion(full.skeleton(), fps, total);
+    out.motion.set_source_unit_scale(full.source_unit_scale());
+    out.motion.set_source_name(full.source_name());
+    auto copy = [&](const Motion& from, int ff, int tf) {
+      for (int j = 0; j < full.joint_count(); ++j) out.motion.rotation(tf, j) = from.rotation(ff, j);
+      for (int j : full.skeleton().translating_joints()) out.motion.set_translation(tf, j, from.translation(ff, j));
+    };
+    for (int f = 0; f < lo; ++f) copy(full, f, f);
+    for (int f = 0; f < local_out; ++f) copy(lr.motion, f, lo + f);
+    for (int f = hi + 1; f < n; ++f) copy(full, f, f - local_in + local_out);
+  }
+  out.time_map.resize(static_cast<size_t>(total));
+  for (int f = 0; f < lo; ++f) out.time_map[static_cast<size_t>(f)] = f / fps;
+  for (int f = 0; f < local_out; ++f)
+    out.time_map[static_cast<size_t>(lo + f)] = lo / fps + lr.time_map[static_cast<size_t>(f)];
+  for (int f = hi + 1; f < n; ++f) out.time_map[static_cast<size_t>(f - local_in + local_out)] = f / fps;
+  for (int f : in.earlier_edits) {
+    if (f < lo) out.edited_frames.push_back(f);
+    if (f > hi) out.edited_frames.push_back(f - local_in + local_out);
+  }
+  for (int f : lr.edited_frames) out.edited_frames.push_back(f + lo);
+  std::sort(out.edited_frames.begin(), out.edited_frames.end());
+  out.edited_frames.erase(std::unique(out.edited_frames.begin(), out.edited_frames.end()), out.edited_frames.end());
+
+  out.report = std::move(lr.report);
+  EditReport& rep = out.report;
+  rep.program = program::print_program(program);
+  rep.frames_in = n;
+  rep.frames_out = total;
+  for (size_t i = 0; i < rep.ops.size(); ++i) {
+    OpOutcome& o = rep.ops[i];
+    o.op = program.ops[static_cast<size_t>(o.index)];
+    o.text = program::print_op(o.op);
+    shift_outcome(&o, lo);
+  }
+  for (int& f : rep.keyframes) f += lo;
+  for (int& f : rep.preserved) f += lo;
+  for (Window& w : rep.windows) {
+    w.first += lo;
+    w.last += lo;
+  }
+  // Frames outside the stretch are identical, so they add nothing to the error sum.
+  rep.g_mpjpe = lr.report.g_mpjpe * local_out / static_cast<double>(total);
+  rep.edited_from = lo;
+  rep.edited_to = hi;
+  rep.times.total = ms_since(t_start);
+  return out;
 }
 
 }  // namespace meo

@@ -21,8 +21,7 @@ bool frame_equal(const Motion& a, const Motion& b, int f) {
 
 // No foot goes below the lowest point it reaches in the source: IK lifts it back onto that floor.
 void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle, Motion* out, int* touched) {
-  double floor = 1e9;
-  for (int f = 0; f < src.frame_count(); ++f) floor = std::min(floor, src.position(f, ankle).y());
+  const double floor = src.lowest(ankle);
   const int knee = ankle == kLeftAnkle ? kLeftKnee : kRightKnee;
   const int hip = ankle == kLeftAnkle ? kLeftHip : kRightHip;
   for (const Window& w : c.windows) {

@@ -39,15 +39,9 @@ Chain chain_of(int end) {
   }
 }
 
-double lowest(const MotionAnalysis& a, int joint) {
-  double y = 1e9;
-  for (int f = 0; f < a.frame_count(); ++f) y = std::min(y, a.position(f, joint).y());
-  return y;
-}
-
 // Height a joint may not go below: its lowest point in the clip for feet, a hand's width above the floor.
 double floor_for(const MotionAnalysis& a, int joint) {
-  if (joint == kLeftAnkle || joint == kRightAnkle) return lowest(a, joint);
+  if (joint == kLeftAnkle || joint == kRightAnkle) return a.lowest(joint);
   return a.body().floor + 0.05 * a.body().scale;
 }
 

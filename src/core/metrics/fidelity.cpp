@@ -29,11 +29,7 @@ std::vector<int> sample_frames(const OpOutcome& op) {
 }
 
 double joint_floor(const MotionAnalysis& a, int joint) {
-  if (joint == canonical::kLeftAnkle || joint == canonical::kRightAnkle) {
-    double y = 1e9;
-    for (int f = 0; f < a.frame_count(); ++f) y = std::min(y, a.position(f, joint).y());
-    return y;
-  }
+  if (joint == canonical::kLeftAnkle || joint == canonical::kRightAnkle) return a.lowest(joint);
   return a.body().floor;
 }
 

@@ -24,15 +24,25 @@ double estimate_body_height(const Skeleton& sk) {
   return h > 0.5 ? h : 1.75;
 }
 
-MotionAnalysis::MotionAnalysis(const Motion& motion, double height) : motion_(&motion), frames_(motion.frame_count()) {
+MotionAnalysis::MotionAnalysis(const Motion& motion, double height, double floor)
+    : motion_(&motion), frames_(motion.frame_count()) {
   positions_ = compute_world_positions(motion, 0, frames_);
   body_.height = height > 0 ? height : estimate_body_height(motion.skeleton());
   body_.scale = body_.height / 1.75;
-  double floor = 1e9;
+  lowest_.fill(frames_ > 0 ? 1e9 : 0.0);
   for (int f = 0; f < frames_; ++f) {
-    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) floor = std::min(floor, position(f, j).y());
+    for (int j = 0; j < kJointCount; ++j)
+      lowest_[static_cast<size_t>(j)] = std::min(lowest_[static_cast<size_t>(j)], position(f, j).y());
   }
-  body_.floor = frames_ > 0 ? floor : 0.0;
+  double own_floor = 1e9;
+  for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot})
+    own_floor = std::min(own_floor, lowest_[static_cast<size_t>(j)]);
+  body_.floor = std::isfinite(floor) ? floor : (frames_ > 0 ? own_floor : 0.0);
+  // A foot that never comes down in this stretch still has the floor below it.
+  for (int j : {kLeftAnkle, kRightAnkle}) {
+    double& low = lowest_[static_cast<size_t>(j)];
+    if (low > body_.floor + 0.15 * body_.scale) low = body_.floor + 0.08 * body_.scale;
+  }
   compute_contacts();
 }
 

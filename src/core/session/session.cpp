@@ -37,6 +37,7 @@ Expected<Session> Session::from_source(const Motion& source, const RetargetOptio
   s.source_ = source;
   s.binding_ = r->binding;
   s.body_height_ = r->binding.body_height;
+  s.floor_ = MotionAnalysis(r->motion, s.body_height_).body().floor;
   SessionEntry e;
   e.source_times = identity_times(r->motion);
   e.motion = std::move(r->motion);
@@ -51,6 +52,7 @@ Expected<Session> Session::from_canonical(const Motion& canonical_motion, double
   if (canonical_motion.frame_count() < 2) return InvalidArgument("session: the motion needs at least 2 frames");
   Session s;
   s.body_height_ = body_height > 0 ? body_height : estimate_body_height(canonical_motion.skeleton());
+  s.floor_ = MotionAnalysis(canonical_motion, s.body_height_).body().floor;
   SessionEntry e;
   e.motion = canonical_motion;
   e.source_times = identity_times(canonical_motion);
@@ -108,6 +110,7 @@ Expected<EditReport> Session::run(const program::Program& p, const std::string& 
   in.loaded = &loaded.motion;
   in.loaded_name = p.load;
   in.body_height = body_height_;
+  in.floor = floor_;
   in.playhead = playhead_;
   in.earlier_edits = loaded.edited_frames;
   auto r = run_program(p, in, engine_);

@@ -11,6 +11,7 @@
 #include "meo/core/fk.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/query/motion_query.hpp"
+#include "meo/core/resample.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
@@ -200,6 +201,32 @@ TEST_F(Guarantees, TheLoadedMotionIsNeverModified) {
       "    do_translate(\"waist\", \"down\", at_global_moment(\"entire_motion\"))\n    do_change_speed(\"slow\", "
       "at_frame(10), at_frame(90))\n");
   for (int f = 0; f < copy.frame_count(); ++f) ASSERT_TRUE(frame_identical(copy, c.canonical, f, f));
+}
+
+TEST_F(Guarantees, ALongClipGetsTheSameLocalEdit) {
+  // The kick, then 30 s more: the same edit at the same frame changes the same frames the same way,
+  // and the result shares every untouched storage block with the source.
+  const test::Clip& c = *kick_;
+  Motion long_clip = c.canonical;
+  while (long_clip.duration() < 30) long_clip = *concatenate(long_clip, c.canonical);
+  const std::string calls = "    do_translate(\"left_foot\", \"up\", at_frame(166))\n";
+  const EditResult a = run(c, calls);
+  test::Clip long_c{c.name, long_clip, c.body_height};
+  EditInput in;
+  auto p = program::parse_program(wrap(calls));
+  ASSERT_TRUE(p.ok());
+  in.loaded = &long_c.canonical;
+  in.body_height = c.body_height;
+  in.floor = MotionAnalysis(c.canonical, c.body_height).body().floor;
+  auto b = run_program(*p, in);
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  ASSERT_EQ(b->motion.frame_count(), long_clip.frame_count());
+  for (int f = 0; f < c.canonical.frame_count(); ++f) EXPECT_TRUE(frame_identical(a.motion, b->motion, f, f)) << f;
+  for (int f = c.canonical.frame_count(); f < long_clip.frame_count(); ++f) {
+    ASSERT_TRUE(frame_identical(long_clip, b->motion, f, f)) << f;
+  }
+  EXPECT_EQ(a.report.keyframes, b->report.keyframes);
+  EXPECT_LE(b->report.edited_to, c.canonical.frame_count());
 }
 
 TEST_F(Guarantees, ErrorsNameTheProblem) {

@@ -22,6 +22,7 @@ struct EditReport {
   std::string infiller;
   double fps = 0;
   int frames_in = 0, frames_out = 0;
+  int edited_from = 0, edited_to = 0;  // the stretch of the loaded motion the edit worked on
   std::vector<OpOutcome> ops;
   std::vector<int> keyframes;
   std::vector<int> preserved;

@@ -1,8 +1,12 @@
 // Runs one MEO program on a canonical motion (DESIGN.md section 4): resolve times, edit keyframes,
 // build constraints, infill, clean up feet, retime, check fidelity, report. The loaded motion is never
-// modified; the result is a new motion.
+// modified; the result is a new motion. Times are resolved on the whole clip; the edit itself runs
+// on the stretch it can reach (the resolved frames, +- the window and 0.75 s), so its cost follows
+// the edit, not the clip length. Searching time functions (when_joint, ...) and entire_motion scan
+// the whole clip.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "meo/core/engine/constraints.hpp"
@@ -22,8 +26,9 @@ struct EngineOptions {
 struct EditInput {
   const Motion* loaded = nullptr;  // canonical
   std::string loaded_name = "motion_0";
-  double body_height = 0;          // metres; <= 0 estimates it from the skeleton
-  int playhead = 0;                // get_current_frame()
+  double body_height = 0;                                   // metres; <= 0 estimates it from the skeleton
+  double floor = std::numeric_limits<double>::quiet_NaN();  // floor height; NaN: found from the motion
+  int playhead = 0;                                         // get_current_frame()
   std::vector<int> earlier_edits;  // frames of `loaded` edited earlier in the session (preserved)
 };
 

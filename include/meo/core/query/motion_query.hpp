@@ -4,6 +4,8 @@
 // frame rate (all thresholds are seconds and metres scaled to the body) and defined at the clip ends.
 #pragma once
 
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,8 +29,10 @@ struct ContactRun {
 
 class MotionAnalysis {
  public:
-  // `motion` must be canonical (22 joints). `height` <= 0 estimates it from the rest pose.
-  explicit MotionAnalysis(const Motion& motion, double height = 0.0);
+  // `motion` must be canonical (22 joints). `height` <= 0 estimates it from the rest pose. `floor`
+  // (NaN: the lowest ankle or toe of this motion) is the floor height, for parts of a longer clip.
+  explicit MotionAnalysis(const Motion& motion, double height = 0.0,
+                          double floor = std::numeric_limits<double>::quiet_NaN());
 
   const Motion& motion() const { return *motion_; }
   int frame_count() const { return frames_; }
@@ -41,6 +45,8 @@ class MotionAnalysis {
   Vec3 left(int frame) const;
 
   double height_of(int frame, int joint) const { return position(frame, joint).y(); }
+  // The lowest height `joint` reaches in the motion (for ankles: never above the floor + 15 cm x scale).
+  double lowest(int joint) const { return lowest_[static_cast<size_t>(joint)]; }
   double distance_from_body(int frame, int joint) const;  // horizontal distance to the pelvis
 
   // Moments (vocabulary.hpp joint_moments()). Errors when a foot event never happens.
@@ -73,6 +79,7 @@ class MotionAnalysis {
   BodyMetrics body_;
   std::vector<Vec3> positions_;
   std::vector<bool> contacts_left_, contacts_right_;
+  std::array<double, 22> lowest_{};
 };
 
 // Height estimate of a canonical skeleton in its rest pose: head height over the lowest foot + 0.12 m.

@@ -62,6 +62,7 @@ class Session {
   std::optional<RigBinding> binding_;
   Motion source_;  // the user's rig motion (empty without one)
   double body_height_ = 0;
+  double floor_ = 0;  // of motion_0, found once; edits keep it
   int playhead_ = 0;
   EngineOptions engine_;
 };
