@@ -13,6 +13,7 @@
 #include "meo/core/metrics/fidelity.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/printer.hpp"
+#include "meo/core/program/vocabulary.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
@@ -305,8 +306,17 @@ class Resolver {
     if (t.fn == program::TimeFn::kAtFrame || t.fn == program::TimeFn::kGlobalMoment ||
         t.fn == program::TimeFn::kCurrentFrame) {
       f = resolve_simple(t, n_, in_.playhead, in_.loaded_name);
+    } else if (t.moment != "touches_ground" && t.moment != "leaves_ground") {
+      // Height and distance moments stream FK over the clip.
+      const int joint = program::canonical_joint(t.joint);
+      auto m = scan_moment(*in_.loaded, joint, t.moment);
+      if (!m.ok()) return m.status();
+      f = *m;
+      const int beat = static_cast<int>(std::lround(0.4 * in_.loaded->fps()));
+      if (t.fn == program::TimeFn::kBeforeJoint) f = std::max(0, *f - beat);
+      if (t.fn == program::TimeFn::kAfterJoint) f = std::min(n_ - 1, *f + beat);
     } else {
-      // Searching the clip for a moment needs the whole clip's positions (built once, on demand).
+      // Foot events need contacts, so the whole clip's analysis (built once, on demand).
       if (!full_) full_ = std::make_unique<MotionAnalysis>(*in_.loaded, in_.body_height, in_.floor);
       TimeContext ctx;
       ctx.analysis = full_.get();

@@ -24,6 +24,53 @@ double estimate_body_height(const Skeleton& sk) {
   return h > 0.5 ? h : 1.75;
 }
 
+Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment) {
+  const int n = m.frame_count();
+  if (n <= 0) return InvalidArgument("the motion has no frames");
+  WorldPose pose;
+  auto height = [&](int f) {
+    compute_world_pose(m, f, &pose);
+    return pose.positions[static_cast<size_t>(joint)].y();
+  };
+  auto distance = [&](int f) {
+    compute_world_pose(m, f, &pose);
+    return horizontal(pose.positions[static_cast<size_t>(joint)] - pose.positions[kPelvis]).norm();
+  };
+  auto arg_best = [&](auto score) {
+    int best = 0;
+    double best_v = score(0);
+    for (int f = 1; f < n; ++f) {
+      const double v = score(f);
+      if (v > best_v + 1e-12) {
+        best_v = v;
+        best = f;
+      }
+    }
+    return best;
+  };
+  if (moment == "highest") return arg_best(height);
+  if (moment == "lowest") return arg_best([&](int f) { return -height(f); });
+  if (moment == "furthest_from_body") return arg_best(distance);
+  if (moment == "closest_to_body") return arg_best([&](int f) { return -distance(f); });
+  if (moment == "midrange_height") {
+    const int lo = arg_best([&](int f) { return -height(f); });
+    const int hi = arg_best(height);
+    const double mid = 0.5 * (height(lo) + height(hi));
+    const int a = std::min(lo, hi), b = std::max(lo, hi);
+    int best = a;
+    double best_d = std::fabs(height(a) - mid);
+    for (int f = a + 1; f <= b; ++f) {
+      const double d = std::fabs(height(f) - mid);
+      if (d < best_d) {
+        best_d = d;
+        best = f;
+      }
+    }
+    return best;
+  }
+  return InvalidArgument("scan_moment: \"" + moment + "\" needs MotionAnalysis (foot contacts)");
+}
+
 MotionAnalysis::MotionAnalysis(const Motion& motion, double height, double floor)
     : motion_(&motion), frames_(motion.frame_count()) {
   positions_ = compute_world_positions(motion, 0, frames_);

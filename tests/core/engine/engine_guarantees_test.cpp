@@ -205,7 +205,7 @@ TEST_F(Guarantees, TheLoadedMotionIsNeverModified) {
 
 TEST_F(Guarantees, ALongClipGetsTheSameLocalEdit) {
   // The kick, then 30 s more: the same edit at the same frame changes the same frames the same way,
-  // and the result shares every untouched storage block with the source.
+  // and every later frame is the source's.
   const test::Clip& c = *kick_;
   Motion long_clip = c.canonical;
   while (long_clip.duration() < 30) long_clip = *concatenate(long_clip, c.canonical);

@@ -45,6 +45,17 @@ TEST(MotionQuery, ExtremaMatchABruteForceScan) {
   }
 }
 
+TEST(MotionQuery, StreamingScanAgreesWithTheAnalysis) {
+  const test::Clip c = test::dance_clip();
+  const MotionAnalysis a(c.canonical, c.body_height);
+  for (int j : {kLeftWrist, kRightAnkle, kHead}) {
+    for (const char* m : {"highest", "lowest", "midrange_height", "furthest_from_body", "closest_to_body"}) {
+      EXPECT_EQ(*scan_moment(c.canonical, j, m), *a.moment_frame(j, m)) << m << " joint " << j;
+    }
+  }
+  EXPECT_FALSE(scan_moment(c.canonical, kLeftAnkle, "touches_ground").ok());
+}
+
 TEST(MotionQuery, WalkContactsAreLowAndStill) {
   const test::Clip c = test::walk_clip();
   const MotionAnalysis a(c.canonical, c.body_height);

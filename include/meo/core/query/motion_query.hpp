@@ -82,6 +82,11 @@ class MotionAnalysis {
   std::array<double, 22> lowest_{};
 };
 
+// The frame of a height or distance moment (highest, lowest, midrange_height, furthest_from_body,
+// closest_to_body) found by streaming FK over the clip, without storing positions: the same answer as
+// MotionAnalysis::moment_frame, for long clips.
+Expected<int> scan_moment(const Motion& canonical_motion, int joint, const std::string& moment);
+
 // Height estimate of a canonical skeleton in its rest pose: head height over the lowest foot + 0.12 m.
 double estimate_body_height(const Skeleton& canonical_skeleton);
 
