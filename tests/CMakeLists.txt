@@ -44,6 +44,12 @@ if(MEO_SYSTEM_PYTHON)
            COMMAND ${MEO_SYSTEM_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/bindings/python/tests)
   set_tests_properties(python_binding PROPERTIES LABELS "python"
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap;PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME example_python_session
+           COMMAND ${MEO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/edit_session.py
+                   ${MEO_SHARED_DIR}/data/mocap/cmu-cc/002_01.bvh ${PROJECT_BINARY_DIR}/example_python_session)
+  set_tests_properties(example_python_session PROPERTIES LABELS "example"
+    PASS_REGULAR_EXPRESSION "no, the other hand.*1/1 checks passed"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
 # The CLI on real data: info, convert (canonical, resampled), render.

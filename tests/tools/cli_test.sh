@@ -20,7 +20,37 @@ grep -q "left_wrist      lHand" <<<"$info" || fail "info mapping table"
 "$meo" render "$mocap/cmu-daz/martial/03.bvh" "$work/c.bvh" -o "$work/p.png" --frames 4 >/dev/null
 head -c 8 "$work/p.png" | od -An -c | grep -q "P   N   G" || fail "render did not write a PNG"
 
+# meo run: a program edits a clip and writes it on the clip's own rig, with a report.
+cat >"$work/kick.py" <<'P'
+def edit():
+    # kick higher
+    load_motion("motion_0")
+    do_translate("left_foot", "up", when_joint("left_foot", "highest"), amount="a_lot")
+    save_motion("motion_1")
+P
+"$meo" run "$work/kick.py" "$mocap/cmu-daz/martial/03.bvh" --start 13.5 --end 16.5 -o "$work/kick.bvh" \
+  --report "$work/kick.json" >"$work/out" || fail "meo run"
+grep -q "ok   do_translate(\"left_foot\", \"up\"" "$work/out" || fail "meo run summary: $(cat "$work/out")"
+grep -q '"format": "meo-edit-report"' "$work/kick.json" || fail "edit report"
+"$meo" info "$work/kick.bvh" | grep -q "rig          daz" || fail "meo run did not write the daz rig"
+"$meo" info "$work/kick.bvh" | grep -q "361 at 120 fps" || fail "meo run frame count"
+# The same program as JSON, from stdin; a speed change changes the length.
+printf '{"format":"meo-program","version":1,"load":"motion_0","save":"motion_1","ops":[{"op":"change_speed","speed":"slow","start":{"fn":"at_global_moment","moment":"entire_motion"}}]}' |
+  "$meo" run - "$mocap/cmu-cc/002_01.bvh" -o "$work/slow.bvh" --quiet >/dev/null || fail "meo run with a JSON program"
+"$meo" info "$work/slow.bvh" | grep -q "341 at 60 fps" || fail "slow motion frame count: $("$meo" info "$work/slow.bvh" | grep frames)"
+
+# meo query: the frames time functions resolve to.
+"$meo" query "$mocap/cmu-daz/martial/03.bvh" --joint left_foot --moment highest | grep -q "frame 1786 (14.883 s)" ||
+  fail "meo query highest"
+"$meo" query "$mocap/cmu-cc/002_01.bvh" --contacts | grep -q "^right_foot on the ground: 0.00-" || fail "meo query contacts"
+
 # Errors: non-zero exit and a message naming the problem; nothing written.
+printf 'def edit():\n    load_motion("motion_0")\n    do_translate("right_elbow", "up", at_frame(0))\n    save_motion("motion_1")\n' >"$work/bad.py"
+if "$meo" run "$work/bad.py" "$mocap/cmu-cc/002_01.bvh" -o "$work/bad.bvh" 2>"$work/err"; then fail "bad program accepted"; fi
+grep -q "line 3: do_translate(): right_elbow cannot be translated" "$work/err" || fail "bad-program message: $(cat "$work/err")"
+[ ! -e "$work/bad.bvh" ] || fail "an output file was written for a bad program"
+if "$meo" query "$mocap/cmu-cc/002_01.bvh" --joint left_pinky --moment highest 2>"$work/err"; then fail "bad joint accepted"; fi
+grep -q "'left_pinky' is not a joint" "$work/err" || fail "bad-joint message"
 if "$meo" info /no/such.bvh 2>"$work/err"; then fail "missing file accepted"; fi
 grep -q "/no/such.bvh: cannot open" "$work/err" || fail "missing-file message"
 printf 'HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n0\n' >"$work/t.bvh"
