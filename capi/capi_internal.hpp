@@ -43,6 +43,9 @@ meo_status guarded(const char* function, F&& body) noexcept {
   }
 }
 
+// A rig map from a JSON path (preferred) or a built-in name; none when both are NULL.
+meo_status rig_map_option(const char* rig, const char* rig_map_path, std::optional<meo::RigMap>* out);
+
 inline meo_status null_argument(const char* function, const char* name) {
   set_error(std::string(function) + ": argument '" + name + "' must not be NULL");
   return MEO_ERROR_INVALID_ARGUMENT;

@@ -65,3 +65,16 @@ MEO_API const char* meo_status_name(meo_status status) {
   return "MEO_ERROR_UNKNOWN";
 }
 }
+
+namespace meo::capi {
+
+meo_status rig_map_option(const char* rig, const char* rig_map_path, std::optional<meo::RigMap>* out) {
+  out->reset();
+  if (rig_map_path == nullptr && rig == nullptr) return MEO_OK;
+  auto m = rig_map_path != nullptr ? meo::read_rig_map_json(rig_map_path) : meo::builtin_rig_map(rig);
+  if (!m) return to_c(m.status());
+  *out = std::move(m).value();
+  return MEO_OK;
+}
+
+}  // namespace meo::capi

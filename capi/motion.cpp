@@ -124,15 +124,7 @@ MEO_API meo_status meo_motion_retarget(meo_motion** out, const meo_motion* sourc
         return MEO_ERROR_UNSUPPORTED;
       }
       o.ground = opts->ground != 0;
-      if (opts->rig_map_path != nullptr) {
-        auto m = meo::read_rig_map_json(opts->rig_map_path);
-        if (!m) return to_c(m.status());
-        map = std::move(m).value();
-      } else if (opts->rig != nullptr) {
-        auto m = meo::builtin_rig_map(opts->rig);
-        if (!m) return to_c(m.status());
-        map = std::move(m).value();
-      }
+      if (meo_status st = meo::capi::rig_map_option(opts->rig, opts->rig_map_path, &map); st != MEO_OK) return st;
     }
     if (map) o.rig_map = &*map;
     auto r = meo::retarget_to_canonical(source->motion, o);

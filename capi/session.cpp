@@ -92,15 +92,7 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     } else {
       meo::RetargetOptions ro;
       std::optional<meo::RigMap> map;
-      if (o.rig_map_path != nullptr) {
-        auto m = meo::read_rig_map_json(o.rig_map_path);
-        if (!m) return to_c(m.status());
-        map = std::move(m).value();
-      } else if (o.rig != nullptr) {
-        auto m = meo::builtin_rig_map(o.rig);
-        if (!m) return to_c(m.status());
-        map = std::move(m).value();
-      }
+      if (meo_status st = meo::capi::rig_map_option(o.rig, o.rig_map_path, &map); st != MEO_OK) return st;
       if (map) ro.rig_map = &*map;
       auto c = meo::Session::from_source(motion->motion, ro);
       if (!c) return to_c(c.status());

@@ -90,11 +90,15 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
   // 1-2. Resolve times and edit keyframes on a working copy.
   auto t = Clock::now();
   MotionAnalysis before(loaded, in.body_height, in.floor);
+  TimeContext tc;
+  tc.motion = &loaded;
+  tc.analysis = &before;
+  tc.playhead = in.playhead;
+  tc.motion_name = in.loaded_name;
+  TimeResolver times(tc);
   SpatialContext ctx;
   ctx.loaded = &before;
-  ctx.time.analysis = &before;
-  ctx.time.playhead = in.playhead;
-  ctx.time.motion_name = in.loaded_name;
+  ctx.times = &times;
   Motion keyed = loaded;
   std::vector<int> keyframes;
   std::vector<OpOutcome> speed_ops;
@@ -106,21 +110,8 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     if (op.kind == OpKind::kChangeSpeed) {
       out.op = op;
       out.text = program::print_op(op);
-      auto start = resolve_time(op.time, ctx.time, -1);
-      if (!start.ok()) return start.status();
-      if (*start == kEntireMotion) {
-        out.first = 0;
-        out.last = n - 1;
-      } else {
-        int e = *start;
-        if (op.end) {
-          auto r = resolve_time(*op.end, ctx.time, -1);
-          if (!r.ok()) return r.status();
-          e = *r == kEntireMotion ? n - 1 : *r;
-        }
-        out.first = std::min(*start, e);
-        out.last = std::max(*start, e);
-      }
+      s = times.resolve_interval(op.time, op.end, &out.first, &out.last);
+      if (!s.ok()) return s;
       if (op.speed != "pause" && out.first == out.last) {
         // A speed change at one moment affects the movement around it: 0.5 s on each side.
         out.first = before.clamp_frame(out.first - before.seconds_to_frames(0.5));
@@ -277,74 +268,6 @@ struct Resolved {
   bool has_end = false;
 };
 
-// Times that need no search: at_frame, the global moments, the playhead.
-Expected<int> resolve_simple(const program::TimeExpr& t, int n, int playhead, const std::string& name) {
-  using program::TimeFn;
-  if (t.fn == TimeFn::kAtFrame) {
-    if (t.frame >= n) {
-      return OutOfRange((t.line > 0 ? "line " + std::to_string(t.line) + ": " : std::string()) +
-                        program::print_time(t) + ": " + name + " has " + std::to_string(n) + " frames (0 to " +
-                        std::to_string(n - 1) + ")");
-    }
-    return static_cast<int>(t.frame);
-  }
-  if (t.fn == TimeFn::kCurrentFrame) return std::clamp(playhead, 0, n - 1);
-  if (t.moment == "entire_motion") return kEntireMotion;
-  if (t.moment == "start_of_motion") return 0;
-  if (t.moment == "middle_of_motion") return (n - 1) / 2;
-  return n - 1;
-}
-
-class Resolver {
- public:
-  Resolver(const EditInput& in) : in_(in), n_(in.loaded->frame_count()) {}
-
-  Expected<int> resolve(const program::TimeExpr& t0, int verb_joint) {
-    program::TimeExpr t = t0;
-    t.is_verb = false;
-    Expected<int> f = kEntireMotion;
-    if (t.fn == program::TimeFn::kAtFrame || t.fn == program::TimeFn::kGlobalMoment ||
-        t.fn == program::TimeFn::kCurrentFrame) {
-      f = resolve_simple(t, n_, in_.playhead, in_.loaded_name);
-    } else if (t.moment != "touches_ground" && t.moment != "leaves_ground") {
-      // Height and distance moments stream FK over the clip.
-      const int joint = program::canonical_joint(t.joint);
-      auto m = scan_moment(*in_.loaded, joint, t.moment);
-      if (!m.ok()) return m.status();
-      f = *m;
-      const int beat = static_cast<int>(std::lround(0.4 * in_.loaded->fps()));
-      if (t.fn == program::TimeFn::kBeforeJoint) f = std::max(0, *f - beat);
-      if (t.fn == program::TimeFn::kAfterJoint) f = std::min(n_ - 1, *f + beat);
-    } else {
-      // Foot events need contacts, so the whole clip's analysis (built once, on demand).
-      if (!full_) full_ = std::make_unique<MotionAnalysis>(*in_.loaded, in_.body_height, in_.floor);
-      TimeContext ctx;
-      ctx.analysis = full_.get();
-      ctx.playhead = in_.playhead;
-      ctx.motion_name = in_.loaded_name;
-      f = resolve_time(t, ctx, -1);
-    }
-    if (!f.ok() || *f == kEntireMotion || !t0.is_verb || verb_joint < 0) return f;
-    // is_verb: the next significant extremum, searched in the 1.5 s after the frame only.
-    const int last = std::min(n_ - 1, *f + static_cast<int>(std::ceil(1.5 * in_.loaded->fps())) + 1);
-    auto part = clip(*in_.loaded, *f, last - *f + 1);
-    if (!part.ok()) return part.status();
-    const MotionAnalysis local(*part, in_.body_height, floor());
-    return *f + local.next_significant_extremum(verb_joint, 0);
-  }
-
-  double floor() {
-    if (std::isfinite(in_.floor)) return in_.floor;
-    if (!full_) full_ = std::make_unique<MotionAnalysis>(*in_.loaded, in_.body_height, in_.floor);
-    return full_->body().floor;
-  }
-
- private:
-  const EditInput& in_;
-  int n_;
-  std::unique_ptr<MotionAnalysis> full_;
-};
-
 program::TimeExpr frame_time(int frame) {
   program::TimeExpr t;
   t.fn = program::TimeFn::kAtFrame;
@@ -370,7 +293,13 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
 
   // Resolve every time on the whole clip, then edit only the stretch the edit can reach: the
   // resolved frames, their transition windows and a margin. Cost then follows the edit, not the clip.
-  Resolver resolver(in);
+  TimeContext tc;
+  tc.motion = &full;
+  tc.body_height = in.body_height;
+  tc.floor = in.floor;
+  tc.playhead = in.playhead;
+  tc.motion_name = in.loaded_name;
+  TimeResolver resolver(tc);
   std::vector<Resolved> times(program.ops.size());
   int lo = n - 1, hi = 0;
   for (size_t i = 0; i < program.ops.size(); ++i) {

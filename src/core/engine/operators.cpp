@@ -202,26 +202,6 @@ Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Ve
   return pb + from * 0.08 * a.body().scale;
 }
 
-Status resolve_interval(const Op& op, const SpatialContext& ctx, OpOutcome* out) {
-  const int n = ctx.loaded->frame_count();
-  auto s = resolve_time(op.time, ctx.time, -1);
-  if (!s.ok()) return s.status();
-  if (*s == kEntireMotion) {
-    out->first = 0;
-    out->last = n - 1;
-    return Status::Ok();
-  }
-  int e = *s;
-  if (op.end) {
-    auto r = resolve_time(*op.end, ctx.time, -1);
-    if (!r.ok()) return r.status();
-    e = *r == kEntireMotion ? n - 1 : *r;
-  }
-  out->first = std::min(*s, e);
-  out->last = std::max(*s, e);
-  return Status::Ok();
-}
-
 void mark_legs(int joint, OpOutcome* out) {
   if (joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle) out->left_leg = true;
   if (joint == kRightHip || joint == kRightKnee || joint == kRightAnkle) out->right_leg = true;
@@ -263,7 +243,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
   mark_legs(joint, out);
 
   if (op.kind == OpKind::kRotate || op.kind == OpKind::kTranslate) {
-    auto f = resolve_time(op.time, ctx.time, moving_joint(op.joint));
+    auto f = ctx.times->resolve(op.time, moving_joint(op.joint));
     if (!f.ok()) return f.status();
     if (*f == kEntireMotion) {
       for (int i = 0; i < n; ++i) out->frames.push_back(i);
@@ -301,7 +281,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
     return Status::Ok();
   }
 
-  Status s = resolve_interval(op, ctx, out);
+  Status s = ctx.times->resolve_interval(op.time, op.end, &out->first, &out->last);
   if (!s.ok()) return s;
   for (int i = out->first; i <= out->last; ++i) out->frames.push_back(i);
   const bool ground = op.target == "ground";

@@ -34,7 +34,7 @@ struct OpOutcome {
 
 struct SpatialContext {
   const MotionAnalysis* loaded = nullptr;  // analysis of the loaded (unedited) motion
-  TimeContext time;
+  TimeResolver* times = nullptr;           // resolves the op's times on that motion
 };
 
 // Rotate, translate, relative translate, fix joint. `work` has the loaded motion's frame count.

@@ -1,5 +1,5 @@
 // Turns the time expressions of a program into frames of the loaded motion (DESIGN.md section 4,
-// step 1; the rules are listed in docs/MEO_LANGUAGE.md):
+// step 1; docs/MEO_LANGUAGE.md section 2 lists the rules):
 //   at_frame(n)                 frame n (an error past the last frame)
 //   at_global_moment(...)       start 0, middle (N-1)/2, end N-1, entire_motion = every frame
 //   when_joint / as_joint       the frame of the joint's moment (highest, lowest, ...)
@@ -7,7 +7,15 @@
 //   get_current_frame()         the session's playhead, clamped
 //   is_verb=True                (rotate/translate) the next significant extremum of the edited limb
 //                               0.25-1.5 s later (MotionAnalysis::next_significant_extremum)
+// With an analysis of the motion at hand it answers from it; without one it computes only what each
+// question needs (a streaming scan for heights and distances, the 1.5 s after a frame for is_verb),
+// so resolving a local edit of a long clip stays cheap.
 #pragma once
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "meo/core/program/program.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -18,14 +26,34 @@ namespace meo {
 constexpr int kEntireMotion = -1;
 
 struct TimeContext {
-  const MotionAnalysis* analysis = nullptr;
+  const Motion* motion = nullptr;            // canonical; the frames answered are its frames
+  const MotionAnalysis* analysis = nullptr;  // optional analysis of `motion`
+  double body_height = 0;
+  double floor = std::numeric_limits<double>::quiet_NaN();
   int playhead = 0;
   std::string motion_name = "the motion";  // for messages
 };
 
-// A frame, or kEntireMotion. `verb_joint` is the canonical joint whose extremum is_verb looks for
-// (-1: is_verb is ignored).
-Expected<int> resolve_time(const program::TimeExpr& time, const TimeContext& ctx, int verb_joint);
+class TimeResolver {
+ public:
+  explicit TimeResolver(TimeContext ctx);
+  ~TimeResolver();
+
+  // A frame, or kEntireMotion. `verb_joint` is the canonical joint whose extremum is_verb looks
+  // for (-1: is_verb is ignored).
+  Expected<int> resolve(const program::TimeExpr& time, int verb_joint);
+  // An interval: entire_motion is the whole clip, a missing end is the start, ends come in order.
+  Status resolve_interval(const program::TimeExpr& start, const std::optional<program::TimeExpr>& end, int* first,
+                          int* last);
+  // The floor height: the context's, else the motion's lowest ankle or toe.
+  double floor();
+
+ private:
+  const MotionAnalysis& full();
+
+  TimeContext ctx_;
+  std::unique_ptr<MotionAnalysis> own_;
+};
 
 // The limb end that moves when `meo_joint` is edited (wrist for shoulder/elbow, ankle for hip/knee, ...).
 int moving_joint(const std::string& meo_joint);
