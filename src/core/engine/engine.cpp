@@ -180,11 +180,19 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
 
   // Fidelity of the spatial ops, on the edited motion before retiming.
   t = Clock::now();
+  bool retimed = false;
+  double unretimed_error = 0;  // G-MPJPE before retiming, from the analyses' positions
   {
     MotionAnalysis after(edited, before.body().height, before.body().floor);
     for (OpOutcome& o : report.ops) {
       if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
+      retimed = retimed || o.op.kind == OpKind::kChangeSpeed;
     }
+    for (int f = 0; f < n; ++f) {
+      for (int j = 0; j < canonical::kJointCount; ++j)
+        unretimed_error += (after.position(f, j) - before.position(f, j)).norm();
+    }
+    unretimed_error /= static_cast<double>(n) * canonical::kJointCount;
   }
   report.times.metrics = ms_since(t);
 
@@ -246,8 +254,12 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
                              result.edited_frames.end());
 
   t = Clock::now();
-  auto d = g_mpjpe(sample_at_times(loaded, time_map), edited);
-  report.g_mpjpe = d.ok() ? *d : 0.0;
+  if (retimed) {
+    auto d = g_mpjpe(sample_at_times(loaded, time_map), edited);
+    report.g_mpjpe = d.ok() ? *d : 0.0;
+  } else {
+    report.g_mpjpe = unretimed_error;
+  }
   for (const OpOutcome& o : report.ops) {
     ++report.fidelity_total;
     if (o.passed) ++report.fidelity_passed;
