@@ -54,6 +54,11 @@ endif()
 
 # The CLI on real data: info, convert (canonical, resampled), render.
 if(TARGET meo_cli)
+  # The paper's example programs run through meo run and render (pictures into the build tree).
+  add_test(NAME paper_examples
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/paper_examples.sh ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/paper_examples)
+  set_tests_properties(paper_examples PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "paper examples: ok"
+                       ENVIRONMENT "MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap")
   add_test(NAME cli_smoke
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
