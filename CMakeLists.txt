@@ -27,6 +27,7 @@ if(MEO_BUILD_TESTS)
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/llm)
 add_subdirectory(capi)
 if(MEO_BUILD_TOOLS)
   add_subdirectory(tools)

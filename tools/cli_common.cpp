@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "meo/core/engine/edit_report.hpp"
 #include "meo/core/resample.hpp"
 
 namespace meo::cli {
@@ -139,6 +140,16 @@ bool trim_option(const Args& args, Motion* m) {
   }
   *m = std::move(c).value();
   return true;
+}
+
+void print_summary(const EditReport& r) {
+  std::printf("%s -> %s: %d -> %d frames at %g fps, infill %s, G-MPJPE %.3f m, fidelity %d/%d\n", r.load.c_str(),
+              r.save.c_str(), r.frames_in, r.frames_out, r.fps, r.infiller.c_str(), r.g_mpjpe, r.fidelity_passed,
+              r.fidelity_total);
+  for (const auto& o : r.ops) {
+    std::printf("  %s %s\n    frames %d-%d (%.2f-%.2f s): %s\n", o.passed ? "ok  " : "FAIL", o.text.c_str(), o.first,
+                o.last, o.first / r.fps, o.last / r.fps, o.check.c_str());
+  }
 }
 
 }  // namespace meo::cli

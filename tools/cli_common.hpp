@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/engine/edit_report.hpp"
 #include "meo/core/rig/retarget.hpp"
 
 namespace meo::cli {
@@ -41,5 +42,8 @@ bool retarget(const Motion& source, const Args& args, Retargeted* out);
 
 // Parses a number option; prints an error naming the option on failure.
 bool number_option(const Args& args, const std::string& name, double* out);
+
+// One line per edit and one per MEO with its resolved frames and its Fidelity-Auto check.
+void print_summary(const EditReport& report);
 
 }  // namespace meo::cli

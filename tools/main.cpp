@@ -11,6 +11,8 @@ int cmd_convert(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_query(int argc, char** argv);
+int cmd_edit(int argc, char** argv);
+int cmd_chat(int argc, char** argv);
 }  // namespace meo::cli
 
 namespace {
@@ -56,6 +58,8 @@ int main(int argc, char** argv) {
   if (cmd == "render") return meo::cli::cmd_render(argc - 2, argv + 2);
   if (cmd == "run") return meo::cli::cmd_run(argc - 2, argv + 2);
   if (cmd == "query") return meo::cli::cmd_query(argc - 2, argv + 2);
+  if (cmd == "edit") return meo::cli::cmd_edit(argc - 2, argv + 2);
+  if (cmd == "chat") return meo::cli::cmd_chat(argc - 2, argv + 2);
   std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
   usage(stderr);
   return 2;

@@ -132,4 +132,59 @@ Expected<EditReport> Session::run(const program::Program& p, const std::string& 
   return report;
 }
 
+Expected<EditReport> Session::restore(int index, const std::string& instruction) {
+  if (index < 0 || index >= motion_count()) {
+    return OutOfRange("restore: motion_" + std::to_string(index) +
+                      " does not exist (the session has motion_0 to motion_" + std::to_string(motion_count() - 1) +
+                      ")");
+  }
+  const SessionEntry& from = entries_[static_cast<size_t>(index)];
+  SessionEntry e;
+  e.motion = from.motion;  // storage is shared, nothing is copied
+  e.loaded_from = index;
+  e.instruction = instruction;
+  e.edited_frames = from.edited_frames;
+  e.source_times = from.source_times;
+  EditReport r;
+  r.instruction = instruction;
+  r.load = "motion_" + std::to_string(index);
+  r.save = next_name();
+  r.infiller = "none";
+  r.fps = from.motion.fps();
+  r.frames_in = r.frames_out = from.motion.frame_count();
+  r.edited_to = r.frames_in - 1;
+  e.report = r;
+  e.reading = "back to motion_" + std::to_string(index);
+  entries_.push_back(std::move(e));
+  return r;
+}
+
+Expected<EditReport> Session::edit(const std::string& instruction, Translator& translator, const std::string& context) {
+  TranslationRequest req;
+  req.instruction = instruction;
+  req.context = context;
+  req.session = this;
+  auto t = translator.translate(req);
+  if (!t.ok()) return t.status();
+  switch (t->kind) {
+    case Translation::Kind::kNotUnderstood:
+      return InvalidArgument(t->message);
+    case Translation::Kind::kRestore: {
+      auto r = restore(t->restore, instruction);
+      if (r.ok()) {
+        entries_.back().context = context;
+        entries_.back().reading = t->message;
+      }
+      return r;
+    }
+    case Translation::Kind::kProgram:
+      break;
+  }
+  auto r = run(t->program, instruction);
+  if (!r.ok()) return r;
+  entries_.back().context = context;
+  entries_.back().reading = t->message;
+  return r;
+}
+
 }  // namespace meo

@@ -10,6 +10,7 @@
 
 #include "meo/core/engine/engine.hpp"
 #include "meo/core/rig/retarget.hpp"
+#include "meo/core/session/translator.hpp"
 
 namespace meo {
 
@@ -17,7 +18,9 @@ struct SessionEntry {
   Motion motion;         // canonical body
   int loaded_from = -1;  // -1 for motion_0
   std::string instruction;
-  std::string program;  // canonical Python
+  std::string context;  // the context string the instruction came with
+  std::string program;  // canonical Python ("" for a restored copy)
+  std::string reading;  // how the translator read the instruction
   std::optional<EditReport> report;
   std::vector<int> edited_frames;    // frames edited in this motion's history (preserved by later edits)
   std::vector<double> source_times;  // per frame, the time in motion_0 it shows (seconds)
@@ -51,6 +54,14 @@ class Session {
   // is returned; on failure nothing changes.
   Expected<EditReport> run(const std::string& program_text, const std::string& instruction = "");
   Expected<EditReport> run(const program::Program& program, const std::string& instruction = "");
+
+  // Translates an instruction and runs the result: a program, or for "undo" a copy of an earlier
+  // motion as the next one. An instruction the translator does not understand is an error whose
+  // message says what it did not understand; the session is then unchanged.
+  Expected<EditReport> edit(const std::string& instruction, Translator& translator, const std::string& context = "");
+
+  // The next motion is a copy of motion `index` (undo, or going back to branch).
+  Expected<EditReport> restore(int index, const std::string& instruction = "undo");
 
   // Checks the load/save names against the stack.
   Status check_names(const program::Program& program) const;

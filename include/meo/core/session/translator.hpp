@@ -1,0 +1,40 @@
+// The Translator interface (DESIGN.md section 1): turns an instruction in plain language, with the
+// session so far, into a program. RuleTranslator (offline, deterministic) and, later, an LLM
+// translator implement it in src/llm; Session::edit runs what they produce.
+#pragma once
+
+#include <string>
+
+#include "meo/core/program/program.hpp"
+#include "meo/core/status.hpp"
+
+namespace meo {
+
+class Session;
+
+struct TranslationRequest {
+  std::string instruction;  // "kick higher"
+  std::string context;      // "a person kicks with the right leg" (may be empty)
+  const Session* session = nullptr;
+};
+
+struct Translation {
+  enum class Kind {
+    kProgram,        // run `program`
+    kRestore,        // undo: the next motion is a copy of motion `restore`
+    kNotUnderstood,  // `message` says, in one sentence, what was not understood
+  };
+  Kind kind = Kind::kProgram;
+  program::Program program;
+  int restore = 0;
+  std::string message;  // how the instruction was read, or what was not understood
+};
+
+class Translator {
+ public:
+  virtual ~Translator() = default;
+  virtual const char* name() const = 0;
+  virtual Expected<Translation> translate(const TranslationRequest& request) = 0;
+};
+
+}  // namespace meo

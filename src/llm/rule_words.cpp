@@ -1,0 +1,195 @@
+#include "rule_words.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace meo::llm::detail {
+
+std::vector<std::string> tokenize(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  auto flush = [&] {
+    if (!cur.empty()) out.push_back(cur);
+    cur.clear();
+  };
+  for (char c0 : text) {
+    const unsigned char c = static_cast<unsigned char>(c0);
+    if (std::isalnum(c) || c == '_') {
+      cur += static_cast<char>(std::tolower(c));
+    } else if (c == '\'') {
+      // don't -> dont
+    } else if (c == '-') {
+      flush();
+    } else {
+      flush();
+      if (c == ',' || c == ';' || c == '.' || c == ':') {
+        if (!out.empty() && out.back() != ",") out.push_back(",");
+      }
+    }
+  }
+  flush();
+  while (!out.empty() && out.back() == ",") out.pop_back();
+  return out;
+}
+
+bool has(const std::vector<std::string>& w, const std::string& word) {
+  return std::find(w.begin(), w.end(), word) != w.end();
+}
+
+bool has_any(const std::vector<std::string>& w, std::initializer_list<const char*> words) {
+  for (const char* x : words) {
+    if (has(w, x)) return true;
+  }
+  return false;
+}
+
+bool has_phrase(const std::vector<std::string>& w, const std::string& phrase) {
+  const auto p = tokenize(phrase);
+  if (p.empty() || p.size() > w.size()) return false;
+  for (size_t i = 0; i + p.size() <= w.size(); ++i) {
+    if (std::equal(p.begin(), p.end(), w.begin() + static_cast<long>(i))) return true;
+  }
+  return false;
+}
+
+int find_any(const std::vector<std::string>& w, std::initializer_list<const char*> words, size_t from) {
+  for (size_t i = from; i < w.size(); ++i) {
+    for (const char* x : words) {
+      if (w[i] == x) return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+namespace {
+
+struct PartWord {
+  const char* word;
+  Part part;
+  bool plural;
+};
+
+const PartWord kPartWords[] = {
+    {"hand", Part::kHand, false},         {"hands", Part::kHand, true},         {"arm", Part::kHand, false},
+    {"arms", Part::kHand, true},          {"fist", Part::kHand, false},         {"fists", Part::kHand, true},
+    {"wrist", Part::kHand, false},        {"wrists", Part::kHand, true},        {"foot", Part::kFoot, false},
+    {"feet", Part::kFoot, true},          {"leg", Part::kFoot, false},          {"legs", Part::kFoot, true},
+    {"ankle", Part::kFoot, false},        {"ankles", Part::kFoot, true},        {"knee", Part::kKnee, false},
+    {"knees", Part::kKnee, true},         {"elbow", Part::kElbow, false},       {"elbows", Part::kElbow, true},
+    {"shoulder", Part::kShoulder, false}, {"shoulders", Part::kShoulder, true}, {"hip", Part::kHip, false},
+    {"hips", Part::kHip, true},           {"head", Part::kHead, false},         {"face", Part::kHead, false},
+    {"chin", Part::kHead, false},         {"chest", Part::kChest, false},       {"torso", Part::kChest, false},
+    {"waist", Part::kWaist, false},       {"body", Part::kWaist, false},        {"pelvis", Part::kWaist, false},
+    {"butt", Part::kWaist, false},        {"ground", Part::kGround, false},     {"floor", Part::kGround, false},
+};
+
+}  // namespace
+
+std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
+  std::vector<PartRef> out;
+  for (size_t i = 0; i < w.size(); ++i) {
+    for (const PartWord& p : kPartWords) {
+      if (w[i] != p.word) continue;
+      PartRef r;
+      r.part = p.part;
+      r.plural = p.plural;
+      r.index = static_cast<int>(i);
+      // A side word just before (skipping "your", "the").
+      for (size_t k = i; k > 0 && i - k < 3; --k) {
+        const std::string& s = w[k - 1];
+        if (s == "left") r.side = Side::kLeft;
+        if (s == "right") r.side = Side::kRight;
+        if (s == "both") r.side = Side::kBoth;
+        if (r.side != Side::kUnknown || (s != "your" && s != "the" && s != "his" && s != "her" && s != "their")) break;
+      }
+      if (r.side == Side::kUnknown && p.plural) r.side = Side::kBoth;
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::string amount_of(const std::vector<std::string>& w) {
+  if (has_phrase(w, "a bit") || has_phrase(w, "a little") ||
+      has_any(w, {"slightly", "somewhat", "little", "bit", "tad"})) {
+    return "slightly";
+  }
+  if (has_phrase(w, "a lot") ||
+      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard"})) {
+    return "a_lot";
+  }
+  return "normal";
+}
+
+Action action_of(const std::string& x) {
+  if (x == "kick" || x == "kicks" || x == "kicking" || x == "kicked") return Action::kKick;
+  if (x == "punch" || x == "punches" || x == "punching" || x == "swing" || x == "swings" || x == "strike" ||
+      x == "strikes" || x == "jab" || x == "hit" || x == "throw") {
+    return Action::kPunch;
+  }
+  if (x == "jump" || x == "jumps" || x == "jumping" || x == "hop" || x == "leap") return Action::kJump;
+  if (x == "land" || x == "lands" || x == "landing") return Action::kLand;
+  if (x == "step" || x == "steps" || x == "stepping") return Action::kStep;
+  if (x == "squat" || x == "squats" || x == "crouch" || x == "duck") return Action::kSquat;
+  if (x == "wave" || x == "waves" || x == "waving") return Action::kWave;
+  return Action::kNone;
+}
+
+Action first_action(const std::vector<std::string>& w, size_t from, size_t to) {
+  for (size_t i = from; i < w.size() && i < to; ++i) {
+    const Action a = action_of(w[i]);
+    if (a != Action::kNone) return a;
+  }
+  return Action::kNone;
+}
+
+Side side_from_context(const std::string& context, Action action) {
+  const auto w = tokenize(context);
+  const bool legs = action == Action::kKick || action == Action::kStep || action == Action::kLand;
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    if (w[i] != "left" && w[i] != "right") continue;
+    const std::string& next = w[i + 1];
+    const bool limb_leg = next == "leg" || next == "foot" || next == "kick" || next == "knee";
+    const bool limb_arm = next == "hand" || next == "arm" || next == "fist" || next == "handed" || next == "punch" ||
+                          next == "hook" || next == "jab";
+    if ((legs && limb_leg) || (!legs && limb_arm)) return w[i] == "left" ? Side::kLeft : Side::kRight;
+  }
+  return Side::kUnknown;
+}
+
+std::string joint_name(Part part, Side side) {
+  const std::string s = side == Side::kLeft ? "left_" : "right_";
+  switch (part) {
+    case Part::kHand:
+      return s + "hand";
+    case Part::kFoot:
+      return s + "foot";
+    case Part::kKnee:
+      return s + "knee";
+    case Part::kElbow:
+      return s + "elbow";
+    case Part::kShoulder:
+      return s + "shoulder";
+    case Part::kHip:
+      return s + "hip";
+    case Part::kHead:
+      return "head";
+    case Part::kChest:
+      return "chest";
+    case Part::kWaist:
+      return "waist";
+    case Part::kGround:
+      return "ground";
+    case Part::kNone:
+      return "";
+  }
+  return "";
+}
+
+Side other(Side s) {
+  if (s == Side::kLeft) return Side::kRight;
+  if (s == Side::kRight) return Side::kLeft;
+  return s;
+}
+
+}  // namespace meo::llm::detail

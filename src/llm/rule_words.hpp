@@ -1,0 +1,49 @@
+// Word-level pieces of the RuleTranslator: tokens, body parts, sides, amounts, actions, and what a
+// context string says about which limb performs an action. Private to src/llm.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// Lower-case words; commas kept as "," tokens; other punctuation dropped; "don't" -> "dont".
+std::vector<std::string> tokenize(const std::string& text);
+
+bool has(const std::vector<std::string>& w, const std::string& word);
+bool has_any(const std::vector<std::string>& w, std::initializer_list<const char*> words);
+// A run of consecutive words ("to the side").
+bool has_phrase(const std::vector<std::string>& w, const std::string& phrase);
+// Index of the first word of `words` in w at or after `from`, or -1.
+int find_any(const std::vector<std::string>& w, std::initializer_list<const char*> words, size_t from = 0);
+
+enum class Part { kNone, kHand, kFoot, kKnee, kElbow, kShoulder, kHip, kHead, kChest, kWaist, kGround };
+enum class Side { kUnknown, kLeft, kRight, kBoth };
+
+struct PartRef {
+  Part part = Part::kNone;
+  Side side = Side::kUnknown;
+  bool plural = false;
+  int index = -1;  // word index
+};
+
+// Body parts in order of appearance.
+std::vector<PartRef> find_parts(const std::vector<std::string>& w);
+
+// slightly / normal / a_lot from intensity words ("a bit", "way", "even", ...).
+std::string amount_of(const std::vector<std::string>& w);
+
+// Actions whose moment a time phrase or an edit refers to.
+enum class Action { kNone, kKick, kPunch, kJump, kLand, kStep, kSquat, kWave };
+Action action_of(const std::string& word);
+Action first_action(const std::vector<std::string>& w, size_t from = 0, size_t to = std::string::npos);
+
+// Which side performs `action` according to the context ("a person kicks with the right leg").
+Side side_from_context(const std::string& context, Action action);
+
+// "left_" / "right_" + joint, for a part on one side.
+std::string joint_name(Part part, Side side);
+Side other(Side s);
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,40 @@
+// meo edit IN.bvh "instruction" [--context "..."] -o OUT.bvh [--report R.json] [--canonical]
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "meo/llm/rule_translator.hpp"
+#include "session_setup.hpp"
+
+namespace meo::cli {
+
+int cmd_edit(int argc, char** argv) {
+  Args args;
+  std::vector<std::string> valued = kSessionOptions;
+  valued.insert(valued.end(), {"output", "report", "context"});
+  if (!parse_args(argc, argv, {"canonical", "quiet"}, valued, &args)) return 2;
+  if (args.positional.size() != 2 || !args.has("output")) {
+    std::fprintf(stderr,
+                 "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
+                 "                [--report REPORT.json] [--canonical] [--playhead F] [--start S] [--end S]\n");
+    return 2;
+  }
+  auto session = open_session(args.positional[0], args);
+  if (!session) return 1;
+  llm::RuleTranslator rules;
+  auto report = session->edit(args.positional[1], rules, args.get("context"));
+  if (!report.ok()) {
+    std::fprintf(stderr, "meo: %s\n", report.status().message().c_str());
+    return 1;
+  }
+  const int last = session->motion_count() - 1;
+  if (!write_motion(*session, last, args.get("output"), args.has("canonical"))) return 1;
+  if (args.has("report") && !write_report(*report, args.get("report"))) return 1;
+  if (!args.has("quiet")) {
+    std::printf("reading: %s\n%s\n", session->entry(last).reading.c_str(), session->entry(last).program.c_str());
+    print_summary(*report);
+  }
+  std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), report->frames_out);
+  return 0;
+}
+
+}  // namespace meo::cli

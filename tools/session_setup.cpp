@@ -1,0 +1,66 @@
+#include "session_setup.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include "meo/core/bvh/bvh_writer.hpp"
+
+namespace meo::cli {
+
+const std::vector<std::string> kSessionOptions = {"input-fps", "units", "rig", "start", "end", "playhead", "window"};
+
+std::optional<Session> open_session(const std::string& path, const Args& args) {
+  BvhReadOptions ro;
+  if (!read_options(args, &ro)) return std::nullopt;
+  Motion source;
+  if (!load_motion(path, ro, &source)) return std::nullopt;
+  if (!trim_option(args, &source)) return std::nullopt;
+  RetargetOptions opts;
+  std::optional<RigMap> map;
+  if (!rig_option(args, &map)) return std::nullopt;
+  if (map) opts.rig_map = &*map;
+  auto session = Session::from_source(source, opts);
+  if (!session.ok()) {
+    std::fprintf(stderr, "meo: %s\n", session.status().message().c_str());
+    return std::nullopt;
+  }
+  double playhead = 0, window = 0.75;
+  if (!number_option(args, "playhead", &playhead) || !number_option(args, "window", &window)) return std::nullopt;
+  if (playhead < 0) {
+    std::fprintf(stderr, "meo: --playhead must not be negative\n");
+    return std::nullopt;
+  }
+  if (window <= 0 || window > 10) {
+    std::fprintf(stderr, "meo: --window must be between 0 and 10 seconds\n");
+    return std::nullopt;
+  }
+  session->set_playhead(static_cast<int>(playhead));
+  session->engine_options().window_seconds = window;
+  return std::move(session).value();
+}
+
+bool write_motion(const Session& session, int index, const std::string& path, bool canonical) {
+  Expected<Motion> out = canonical ? Expected<Motion>(session.motion(index)) : session.motion_on_source_rig(index);
+  if (!out.ok()) {
+    std::fprintf(stderr, "meo: %s\n", out.status().message().c_str());
+    return false;
+  }
+  const Status s = write_bvh_file(*out, path);
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+    return false;
+  }
+  return true;
+}
+
+bool write_report(const EditReport& report, const std::string& path) {
+  std::ofstream out(path);
+  out << report_to_json(report) << "\n";
+  if (!out) {
+    std::fprintf(stderr, "meo: cannot write report '%s'\n", path.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace meo::cli

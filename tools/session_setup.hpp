@@ -1,0 +1,24 @@
+// Opening a session from the command line: load a BVH (with --input-fps, --units, --start/--end,
+// --rig), retarget it, apply --playhead and --window. Shared by meo run, edit and chat.
+#pragma once
+
+#include <optional>
+
+#include "cli_common.hpp"
+#include "meo/core/session/session.hpp"
+
+namespace meo::cli {
+
+// The option names the session setup reads (add them to a command's valued options).
+extern const std::vector<std::string> kSessionOptions;
+
+// Prints errors and returns nothing on failure.
+std::optional<Session> open_session(const std::string& path, const Args& args);
+
+// Writes motion `index` on the source rig (or canonical with --canonical); prints errors.
+bool write_motion(const Session& session, int index, const std::string& path, bool canonical);
+
+// Writes an edit report as JSON; prints errors.
+bool write_report(const EditReport& report, const std::string& path);
+
+}  // namespace meo::cli
