@@ -71,3 +71,9 @@ meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guara
 meo_add_test(motion_query_test LABELS data SOURCES core/query/motion_query_test.cpp)
 meo_add_test(session_test LABELS data SOURCES core/session/session_test.cpp)
 meo_add_test(metrics_test LABELS data SOURCES core/metrics/metrics_test.cpp)
+
+# The natural-language layer.
+meo_add_test(rule_translator_test LABELS data SOURCES llm/rule_translator_test.cpp)
+if(TARGET rule_translator_test)
+  target_link_libraries(rule_translator_test PRIVATE meo_llm)
+endif()

@@ -56,21 +56,23 @@ class Reader {
   explicit Reader(const TranslationRequest& r) : req_(r), s_(*r.session), w_(tokenize(r.instruction)) {}
 
   Expected<Translation> read() {
-    if (w_.empty()) return not_understood("The instruction is empty; say what to change, e.g. \"kick higher\".");
+    if (w_.empty()) return not_understood("The instruction is empty; say what to change, for example \"kick higher\".");
     latest_ = s_.motion_count() - 1;
     if (auto meta = read_meta()) return *meta;
     split_time_clause();
     when_ = read_when();
     if (when_.kind == When::kAction && when_.action == Action::kNone) {
-      return not_understood("I did not understand the moment \"" + time_words_ + "\"; say e.g. \"after you kick\".");
+      return not_understood("I did not understand the moment \"" + time_words_ +
+                            "\"; say for example \"after you kick\".");
     }
     amount_ = amount_of(w_);
     std::vector<Op> ops;
     std::string problem;
     if (!read_main(&ops, &problem)) {
-      return not_understood(problem.empty() ? "I did not understand \"" + req_.instruction +
-                                                  "\"; name a body part and a change, e.g. \"raise your left hand\"."
-                                            : problem);
+      return not_understood(problem.empty()
+                                ? "I did not understand \"" + req_.instruction +
+                                      "\"; name a body part and a change, for example \"raise your left hand\"."
+                                : problem);
     }
     return make(ops, latest_,
                 grounded_.empty() ? "read as written" : "the " + action_word_ + " is done with " + grounded_);
@@ -79,14 +81,28 @@ class Reader {
  private:
   // ---- session history ----
 
-  std::optional<program::Program> last_program() const {
-    for (int i = latest_; i >= 1; --i) {
+  // The program that made the current state: follow the latest motion back through undos (copies)
+  // to the edit it shows. With `limb` set, keep going back to one with a left or right joint of it.
+  std::optional<program::Program> last_program(const std::string* limb = nullptr) const {
+    int i = latest_;
+    while (i >= 1) {
       const SessionEntry& e = s_.entry(i);
-      if (e.program.empty()) continue;
-      auto p = program::parse_program(e.program);
-      if (p.ok()) return *p;
+      if (!e.program.empty()) {
+        auto p = program::parse_program(e.program);
+        if (p.ok() && (!limb || has_side(*p, *limb))) return *p;
+      }
+      i = e.loaded_from;
     }
     return std::nullopt;
+  }
+
+  static bool has_side(const program::Program& p, const std::string& limb) {
+    for (const Op& op : p.ops) {
+      for (const std::string* j : {&op.joint, &op.target, &op.time.joint}) {
+        if ((j->rfind("left_", 0) == 0 || j->rfind("right_", 0) == 0) && of_limb(*j, limb)) return true;
+      }
+    }
+    return false;
   }
 
   Translation make(std::vector<Op> ops, int load, const std::string& reading) const {
@@ -118,14 +134,19 @@ class Reader {
     const bool correction =
         has_any(w_, {"other", "opposite"}) && (has_any(w_, {"no", "not", "wrong", "instead"}) || w_.size() <= 5);
     if (correction) {
-      if (!last) return not_understood("There is no earlier edit to switch to the other side.");
-      program::Program p = *last;
       // "the other leg" switches the legs only; "the other side" everything.
       std::string limb;
       for (const PartRef& part : find_parts(w_)) {
         if (part.part == Part::kFoot || part.part == Part::kKnee || part.part == Part::kHip) limb = "leg";
         if (part.part == Part::kHand || part.part == Part::kElbow || part.part == Part::kShoulder) limb = "arm";
       }
+      auto sided = last_program(&limb);
+      if (!sided) {
+        return not_understood(last ? "No earlier edit has a left or right " +
+                                         (limb.empty() ? std::string("side") : limb) + " to switch."
+                                   : "There is no earlier edit to switch to the other side.");
+      }
+      program::Program p = *sided;
       bool changed = false;
       for (Op& op : p.ops) changed = mirror(&op, limb) || changed;
       if (!changed) return not_understood("The last edit has no left or right side to switch.");
@@ -135,8 +156,16 @@ class Reader {
     }
     const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
                        has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
-    const bool comparative_only = w_.size() <= 4 && find_parts(w_).empty() && first_action(w_) == Action::kNone &&
-                                  has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"});
+    // "higher", "even higher", "a bit more": only comparatives and intensity words.
+    static const char* kComparative[] = {"higher", "lower",    "further", "farther", "more", "wider",
+                                         "even",   "a",        "bit",     "little",  "lot",  "much",
+                                         "way",    "slightly", "still",   "again",   ","};
+    bool comparative_only = !w_.empty() && has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"});
+    for (const auto& x : w_) {
+      bool ok = false;
+      for (const char* c : kComparative) ok = ok || x == c;
+      comparative_only = comparative_only && ok;
+    }
     if ((again || comparative_only) && !has_any(w_, {"faster", "slower", "quicker"})) {
       if (!last) return not_understood("There is no earlier edit to repeat.");
       program::Program p = *last;
@@ -439,7 +468,9 @@ class Reader {
   bool read_main(std::vector<Op>* ops, std::string* problem) {
     const auto& m = main_;
     const auto parts = find_parts(m);
-    const Action action = first_action(m);
+    Action action = first_action(m);
+    // "swing your arms" is a movement of the arms, not the strike called a swing.
+    if (action == Action::kPunch && has(m, "swing") && !parts.empty()) action = Action::kNone;
     reading_ = join(w_);
 
     // Speed.
@@ -518,6 +549,36 @@ class Reader {
       return true;
     }
 
+    // Rotations by name.
+    auto rotate_parts = [&](Part part, const std::string& dir, Action fallback) -> bool {
+      const bool sided = part != Part::kWaist && part != Part::kHead && part != Part::kChest;
+      std::vector<Side> ss = sided ? std::vector<Side>{Side::kLeft, Side::kRight} : std::vector<Side>{Side::kLeft};
+      for (const PartRef& p : parts) {
+        if (!sided) break;
+        if (p.part == part || (part == Part::kShoulder && p.part == Part::kHand) ||
+            (part == Part::kHip && (p.part == Part::kFoot || p.part == Part::kKnee)) ||
+            (part == Part::kKnee && p.part == Part::kFoot) || (part == Part::kElbow && p.part == Part::kHand)) {
+          if (!sides(p, fallback, &ss, problem)) return false;
+          break;
+        }
+      }
+      for (Side s : ss) {
+        Op o = op(OpKind::kRotate, joint_name(part, s), dir);
+        if (!single_time(&o.time, problem, fallback)) return false;
+        ops->push_back(o);
+      }
+      return true;
+    };
+    auto named = [&](Part q) {
+      return std::any_of(parts.begin(), parts.end(), [q](const PartRef& p) { return p.part == q; });
+    };
+    // A knee up (to the chest) is the hip flexing (and the knee folding).
+    if (named(Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
+      if (!rotate_parts(Part::kHip, "flex", action)) return false;
+      if (has(m, "chest") && !rotate_parts(Part::kKnee, "flex", action)) return false;
+      return true;
+    }
+
     // Relative placement: "<part> above / on / in front of / next to / towards <target>".
     struct Rel {
       const char* phrase;
@@ -583,27 +644,6 @@ class Reader {
       }
     }
 
-    // Rotations by name.
-    auto rotate_parts = [&](Part part, const std::string& dir, Action fallback) -> bool {
-      std::vector<Side> ss = {Side::kLeft, Side::kRight};
-      for (const PartRef& p : parts) {
-        if (p.part == part || (part == Part::kShoulder && p.part == Part::kHand) ||
-            (part == Part::kHip && (p.part == Part::kFoot || p.part == Part::kKnee)) ||
-            (part == Part::kKnee && p.part == Part::kFoot) || (part == Part::kElbow && p.part == Part::kHand)) {
-          if (!sides(p, fallback, &ss, problem)) return false;
-          break;
-        }
-      }
-      for (Side s : ss) {
-        Op o = op(OpKind::kRotate, joint_name(part, s), dir);
-        if (!single_time(&o.time, problem, fallback)) return false;
-        ops->push_back(o);
-      }
-      return true;
-    };
-    auto named = [&](Part q) {
-      return std::any_of(parts.begin(), parts.end(), [q](const PartRef& p) { return p.part == q; });
-    };
     if (has_any(m, {"bend", "bent", "flex"}) && named(Part::kKnee)) return rotate_parts(Part::kKnee, "flex", action);
     if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(Part::kKnee) || named(Part::kFoot))) {
       return rotate_parts(Part::kKnee, "extend", action);
@@ -639,12 +679,6 @@ class Reader {
     if (arms && has_any(m, {"raise", "lift", "up", "higher", "forward"}))
       return rotate_parts(Part::kShoulder, "flex", action);
     if (arms && has_any(m, {"back", "backward", "behind"})) return rotate_parts(Part::kShoulder, "extend", action);
-    if (named(Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
-      if (!rotate_parts(Part::kHip, "flex", action)) return false;
-      if (has(m, "chest") && !rotate_parts(Part::kKnee, "flex", action)) return false;
-      return true;
-    }
-
     // The whole body up or down.
     if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
         has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") ||
@@ -683,7 +717,7 @@ class Reader {
                                : action == Action::kPunch ? "punch"
                                : action == Action::kJump  ? "jump"
                                                           : "movement") +
-                   "; say e.g. higher, lower, further or faster.";
+                   "; say for example higher, lower, further or faster.";
         return false;
       }
       std::string joint, moment;
@@ -736,7 +770,7 @@ class Reader {
     }
     if (!parts.empty() && dir.empty()) {
       *problem = "I did not understand what to do with the " + m[static_cast<size_t>(parts[0].index)] +
-                 "; say e.g. higher, lower, forward, back, out or in.";
+                 "; say for example higher, lower, forward, back, out or in.";
     }
     return false;
   }

@@ -115,7 +115,7 @@ std::string amount_of(const std::vector<std::string>& w) {
     return "slightly";
   }
   if (has_phrase(w, "a lot") ||
-      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard"})) {
+      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard", "harder", "more"})) {
     return "a_lot";
   }
   return "normal";

@@ -1,0 +1,392 @@
+// The RuleTranslator on a table of instructions with context strings: each must map to the expected
+// program (the MEO calls, in order), or be refused with a message naming what was not understood.
+// Then, end to end on real clips, the translated edits must pass Fidelity-Auto. Coverage and
+// accuracy are printed (docs/BENCHMARKS.md records them).
+#include "meo/llm/rule_translator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "clips.hpp"
+#include "manifest.hpp"
+#include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/session/session.hpp"
+
+namespace meo {
+namespace {
+
+struct Row {
+  std::string instruction;
+  std::string context;
+  std::string expected;  // op calls joined by "; ", or "?" + words the refusal must contain
+};
+
+const char* kRightKick = "a person kicks with the right leg";
+const char* kLeftKick = "a person does a front kick with the left leg";
+const char* kPunch = "a boxer throws a punch with the right hand";
+const char* kWalk = "a person walks forward";
+
+std::string at(const std::string& j, const std::string& m, const char* fn = "when_joint") {
+  return std::string(fn) + "(\"" + j + "\", \"" + m + "\")";
+}
+const std::string kEntire = "at_global_moment(\"entire_motion\")";
+const std::string kStart = "at_global_moment(\"start_of_motion\")";
+const std::string kMiddle = "at_global_moment(\"middle_of_motion\")";
+const std::string kEnd = "at_global_moment(\"end_of_motion\")";
+
+std::string tr(const std::string& j, const std::string& d, const std::string& t, const std::string& amount = "") {
+  return "do_translate(\"" + j + "\", \"" + d + "\", " + t + (amount.empty() ? "" : ", amount=\"" + amount + "\"") +
+         ")";
+}
+std::string rot(const std::string& j, const std::string& d, const std::string& t, const std::string& amount = "") {
+  return "do_rotate(\"" + j + "\", \"" + d + "\", " + t + (amount.empty() ? "" : ", amount=\"" + amount + "\"") + ")";
+}
+std::string rel(const std::string& j, const std::string& target, const std::string& d, const std::string& times) {
+  return "do_relative_translate(\"" + j + "\", \"" + target + "\", \"" + d + "\", " + times + ")";
+}
+std::string fix(const std::string& j, const std::string& loc, const std::string& times) {
+  return "do_fix_joint(\"" + j + "\", \"" + loc + "\", " + times + ")";
+}
+std::string speed(const std::string& s, const std::string& times, const std::string& amount = "") {
+  return "do_change_speed(\"" + s + "\", " + times + (amount.empty() ? "" : ", amount=\"" + amount + "\"") + ")";
+}
+
+std::vector<Row> table() {
+  std::vector<Row> rows = {
+      // Kicks: the leg from the context.
+      {"kick higher", kRightKick, tr("right_foot", "up", at("right_foot", "highest"))},
+      {"kick higher", kLeftKick, tr("left_foot", "up", at("left_foot", "highest"))},
+      {"Can you get that kick higher?", kRightKick, tr("right_foot", "up", at("right_foot", "highest"))},
+      {"kick a lot higher", kRightKick, tr("right_foot", "up", at("right_foot", "highest"), "a_lot")},
+      {"kick slightly higher", kRightKick, tr("right_foot", "up", at("right_foot", "highest"), "slightly")},
+      {"kick way higher", kLeftKick, tr("left_foot", "up", at("left_foot", "highest"), "a_lot")},
+      {"kick lower", kRightKick, tr("right_foot", "down", at("right_foot", "highest"))},
+      {"kick further forward", kRightKick, tr("right_foot", "forward", at("right_foot", "highest"))},
+      {"kick out to the side", kLeftKick, tr("left_foot", "outward", at("left_foot", "highest"))},
+      {"kick wider", kRightKick, tr("right_foot", "outward", at("right_foot", "highest"))},
+      {"kick faster", kRightKick,
+       speed("fast", at("right_foot", "highest", "before_joint") + ", " + at("right_foot", "highest", "after_joint"))},
+      {"kick slower", kLeftKick,
+       speed("slow", at("left_foot", "highest", "before_joint") + ", " + at("left_foot", "highest", "after_joint"))},
+      {"kick a bit faster", kRightKick,
+       speed("fast", at("right_foot", "highest", "before_joint") + ", " + at("right_foot", "highest", "after_joint"),
+             "slightly")},
+      {"pause at the top of the kick", kRightKick, speed("pause", at("right_foot", "highest"))},
+      {"after you kick, guard your face with your hands", kRightKick,
+       rel("left_hand", "head", "in_front", at("right_foot", "highest", "after_joint") + ", " + kEnd) + "; " +
+           rel("right_hand", "head", "in_front", at("right_foot", "highest", "after_joint") + ", " + kEnd)},
+      {"before you kick, cover your face with your left hand", kLeftKick,
+       rel("left_hand", "head", "in_front",
+           at("left_foot", "highest", "before_joint") + ", " + at("left_foot", "highest"))},
+      {"guard your face the whole time", kRightKick,
+       rel("left_hand", "head", "in_front", kEntire) + "; " + rel("right_hand", "head", "in_front", kEntire)},
+      {"when you kick, lean back", kRightKick, rot("waist", "extend", at("right_foot", "highest"))},
+      {"as you kick, throw your arms out to the side", kRightKick,
+       rot("left_shoulder", "abduct", at("right_foot", "highest", "as_joint")) + "; " +
+           rot("right_shoulder", "abduct", at("right_foot", "highest", "as_joint"))},
+      {"bend your knee more when you kick", kRightKick,
+       rot("right_knee", "flex", at("right_foot", "highest"), "a_lot")},
+      {"lift your knee higher when you kick", kLeftKick, rot("left_hip", "flex", at("left_foot", "highest"))},
+      // Punches.
+      {"punch higher", kPunch, tr("right_hand", "up", at("right_hand", "furthest_from_body"))},
+      {"punch further", kPunch, tr("right_hand", "forward", at("right_hand", "furthest_from_body"))},
+      {"punch harder", kPunch, tr("right_hand", "forward", at("right_hand", "furthest_from_body"), "a_lot")},
+      {"punch lower", kPunch, tr("right_hand", "down", at("right_hand", "furthest_from_body"))},
+      {"punch faster", kPunch,
+       speed("fast", at("right_hand", "furthest_from_body", "before_joint") + ", " +
+                         at("right_hand", "furthest_from_body", "after_joint"))},
+      {"before you punch, block your face with your left hand", kPunch,
+       rel("left_hand", "head", "in_front",
+           at("right_hand", "furthest_from_body", "before_joint") + ", " + at("right_hand", "furthest_from_body"))},
+      {"after the punch, bring your hands up to your face", kPunch,
+       rel("left_hand", "head", "contact", at("right_hand", "furthest_from_body", "after_joint") + ", " + kEnd) + "; " +
+           rel("right_hand", "head", "contact", at("right_hand", "furthest_from_body", "after_joint") + ", " + kEnd)},
+      // Jumps.
+      {"jump higher", "a person jumps", tr("waist", "up", at("waist", "highest"))},
+      {"jump a lot higher", "", tr("waist", "up", at("waist", "highest"), "a_lot")},
+      {"at the top of the jump, bring your right knee to your chest", "",
+       rot("right_hip", "flex", at("waist", "highest")) + "; " + rot("right_knee", "flex", at("waist", "highest"))},
+      {"as you jump, spread your arms", "",
+       rot("left_shoulder", "abduct", at("waist", "highest", "as_joint")) + "; " +
+           rot("right_shoulder", "abduct", at("waist", "highest", "as_joint"))},
+      {"when you jump, raise your arms", "",
+       rot("left_shoulder", "flex", at("waist", "highest")) + "; " +
+           rot("right_shoulder", "flex", at("waist", "highest"))},
+      {"pause at the top of the jump", "", speed("pause", at("waist", "highest"))},
+      {"after you land, squat", "a person jumps and lands on the left foot",
+       tr("waist", "down", at("left_foot", "touches_ground", "after_joint"))},
+      // Posture over the whole motion.
+      {"squat the whole time", kWalk, tr("waist", "down", kEntire)},
+      {"stay low throughout", kWalk, tr("waist", "down", kEntire)},
+      {"crouch a little", kWalk, tr("waist", "down", kEntire, "slightly")},
+      {"get lower", kWalk, tr("waist", "down", kEntire)},
+      {"stand taller", kWalk, tr("waist", "up", kEntire)},
+      {"lean forward", kWalk, rot("waist", "flex", kEntire)},
+      {"lean forward a lot", kWalk, rot("waist", "flex", kEntire, "a_lot")},
+      {"lean back at the end", kWalk, rot("waist", "extend", kEnd)},
+      {"bend over at the start", kWalk, rot("waist", "flex", kStart)},
+      {"look down", kWalk, rot("head", "flex", kEntire)},
+      {"look up at the end", kWalk, rot("head", "extend", kEnd)},
+      {"nod in the middle", kWalk, rot("head", "flex", kMiddle)},
+      {"bend your knees", kWalk, rot("left_knee", "flex", kEntire) + "; " + rot("right_knee", "flex", kEntire)},
+      {"bend your left knee at frame 40", kWalk, rot("left_knee", "flex", "at_frame(40)")},
+      {"straighten your legs", kWalk,
+       rot("left_knee", "extend", kEntire) + "; " + rot("right_knee", "extend", kEntire)},
+      {"bend your elbows", kWalk, rot("left_elbow", "flex", kEntire) + "; " + rot("right_elbow", "flex", kEntire)},
+      {"straighten your right arm", kWalk, rot("right_elbow", "extend", kEntire)},
+      {"arms out to the sides", kWalk,
+       rot("left_shoulder", "abduct", kEntire) + "; " + rot("right_shoulder", "abduct", kEntire)},
+      {"hold your arms out wide the whole time", kWalk,
+       rot("left_shoulder", "abduct", kEntire) + "; " + rot("right_shoulder", "abduct", kEntire)},
+      {"raise your arms at the start", kWalk,
+       rot("left_shoulder", "flex", kStart) + "; " + rot("right_shoulder", "flex", kStart)},
+      {"put your arms down", kWalk,
+       rot("left_shoulder", "adduct", kEntire) + "; " + rot("right_shoulder", "adduct", kEntire)},
+      {"swing your arms back", kWalk,
+       rot("left_shoulder", "extend", kEntire) + "; " + rot("right_shoulder", "extend", kEntire)},
+      {"lift your left knee at frame 60", kWalk, rot("left_hip", "flex", "at_frame(60)")},
+      // Hands and feet.
+      {"raise your left hand", kWalk, tr("left_hand", "up", kEntire)},
+      {"raise your right hand in the middle", kWalk, tr("right_hand", "up", kMiddle)},
+      {"lift your left foot at the start", kWalk, tr("left_foot", "up", kStart)},
+      {"lower your right hand", kWalk, tr("right_hand", "down", kEntire)},
+      {"move your left hand forward at frame 50", kWalk, tr("left_hand", "forward", "at_frame(50)")},
+      {"move your right foot back at the end", kWalk, tr("right_foot", "backward", kEnd)},
+      {"hands higher", kWalk, tr("left_hand", "up", kEntire) + "; " + tr("right_hand", "up", kEntire)},
+      {"feet apart", kWalk, tr("left_foot", "outward", kEntire) + "; " + tr("right_foot", "outward", kEntire)},
+      {"bring your hands in", kWalk, tr("left_hand", "inward", kEntire) + "; " + tr("right_hand", "inward", kEntire)},
+      {"left hand up right here", kWalk, tr("left_hand", "up", "get_current_frame()")},
+      {"raise your left hand now", kWalk, tr("left_hand", "up", "get_current_frame()")},
+      {"move your hips forward", kWalk, tr("waist", "forward", kEntire)},
+      {"hips down at the end", kWalk, tr("waist", "down", kEnd)},
+      // Relations.
+      {"put your right hand above your head", kWalk, rel("right_hand", "head", "above", kEntire)},
+      {"hold your left hand over your head at the end", kWalk,
+       rel("left_hand", "head", "above", kMiddle + ", " + kEnd)},
+      {"left hand on your hip the whole time", kWalk, fix("left_hand", "left_hip", kEntire)},
+      {"keep your hands on your hips", kWalk,
+       fix("left_hand", "left_hip", kEntire) + "; " + fix("right_hand", "right_hip", kEntire)},
+      {"touch your left knee with your left hand at frame 30", kWalk,
+       rel("left_hand", "left_knee", "contact", "at_frame(30)")},
+      {"right hand in front of your chest", kWalk, rel("right_hand", "chest", "in_front", kEntire)},
+      {"left hand behind your head", kWalk, rel("left_hand", "head", "behind", kEntire)},
+      {"put your right foot next to your left foot at the end", kWalk,
+       rel("right_foot", "left_foot", "next_to", kMiddle + ", " + kEnd)},
+      {"move your left hand towards your head", kWalk, rel("left_hand", "head", "towards", kEntire)},
+      {"right hand away from your head", kWalk, rel("right_hand", "head", "away", kEntire)},
+      {"clap your hands at frame 45", kWalk, rel("left_hand", "right_hand", "contact", "at_frame(45)")},
+      {"hands together at the end", kWalk, rel("left_hand", "right_hand", "contact", kMiddle + ", " + kEnd)},
+      {"keep your left foot planted", kWalk, fix("left_foot", "ground", kEntire)},
+      {"keep your right foot on the ground at the start", kWalk, fix("right_foot", "ground", kStart + ", " + kMiddle)},
+      {"keep your left hand still", kWalk, fix("left_hand", "in_place", kEntire)},
+      {"stay in place", kWalk, fix("waist", "in_place", kEntire)},
+      {"put your left hand on the ground at the end", kWalk,
+       rel("left_hand", "ground", "contact", kMiddle + ", " + kEnd)},
+      // Speed.
+      {"faster", kWalk, speed("fast", kEntire)},
+      {"go slower", kWalk, speed("slow", kEntire)},
+      {"a lot faster", kWalk, speed("fast", kEntire, "a_lot")},
+      {"slightly slower", kWalk, speed("slow", kEntire, "slightly")},
+      {"speed up at the start", kWalk, speed("fast", kStart + ", " + kMiddle)},
+      {"slow down at the end", kWalk, speed("slow", kMiddle + ", " + kEnd)},
+      {"pause at frame 90", kWalk, speed("pause", "at_frame(90)")},
+      {"pause here", kWalk, speed("pause", "get_current_frame()")},
+      {"stop for a second", kWalk, speed("pause", "get_current_frame()")},
+      {"freeze in the middle", kWalk, speed("pause", kMiddle)},
+      {"hold still for a bit at the end", kWalk, speed("pause", kEnd, "slightly")},
+      {"kick higher at frame 166", kLeftKick, tr("left_foot", "up", "at_frame(166)")},
+      {"take your kick up a lot", kRightKick, tr("right_foot", "up", at("right_foot", "highest"), "a_lot")},
+      {"when you punch, lean forward", kPunch, rot("waist", "flex", at("right_hand", "furthest_from_body"))},
+      {"look up when you jump", "", rot("head", "extend", at("waist", "highest"))},
+      {"squat at the end", kWalk, tr("waist", "down", kEnd)},
+      {"lean back slightly in the middle", kWalk, rot("waist", "extend", kMiddle, "slightly")},
+      // Refusals: one sentence naming what was not understood.
+      {"raise your hand", kWalk, "?which hand"},
+      {"bend your elbow", kWalk, "?which elbow"},
+      {"spin around", kWalk, "?spin around"},
+      {"wave", kWalk, "?how to change the movement"},
+      {"", kWalk, "?empty"},
+      {"make it more dramatic", kWalk, "?make it more dramatic"},
+      {"kick", kRightKick, "?how to change the kick"},
+      {"move your head up", kWalk, rot("head", "extend", kEntire)},
+      {"move your chest forward", kWalk, "?how to move the chest"},
+      {"do a backflip", kWalk, "?backflip"},
+      {"undo", kWalk, "?nothing to undo"},
+      {"again", kWalk, "?no earlier edit"},
+      {"no, the other hand", kWalk, "?no earlier edit"},
+  };
+  // Families written out by template: every side and part with every direction word.
+  const char* sides[] = {"left", "right"};
+  struct Dir {
+    const char* word;
+    const char* direction;
+  };
+  const Dir dirs[] = {{"higher", "up"},     {"lower", "down"},  {"forward", "forward"},
+                      {"back", "backward"}, {"out", "outward"}, {"in", "inward"}};
+  for (const char* side : sides) {
+    for (const char* part : {"hand", "foot"}) {
+      for (const Dir& d : dirs) {
+        rows.push_back({std::string("move your ") + side + " " + part + " " + d.word + " at the start", kWalk,
+                        tr(std::string(side) + "_" + part, d.direction, kStart)});
+      }
+    }
+    rows.push_back(
+        {std::string("bend your ") + side + " knee at the end", kWalk, rot(std::string(side) + "_knee", "flex", kEnd)});
+    rows.push_back({std::string("straighten your ") + side + " elbow in the middle", kWalk,
+                    rot(std::string(side) + "_elbow", "extend", kMiddle)});
+    rows.push_back({std::string("put your ") + side + " hand on your head", kWalk,
+                    rel(std::string(side) + "_hand", "head", "contact", kEntire)});
+    rows.push_back({std::string("put your ") + side + " hand in front of your face at frame 20", kWalk,
+                    rel(std::string(side) + "_hand", "head", "in_front", "at_frame(20)")});
+    rows.push_back({std::string("keep your ") + side + " foot planted at the end", kWalk,
+                    fix(std::string(side) + "_foot", "ground", kMiddle + ", " + kEnd)});
+    rows.push_back({std::string("raise your ") + side + " hand a lot when you jump", "",
+                    tr(std::string(side) + "_hand", "up", at("waist", "highest"), "a_lot")});
+  }
+  return rows;
+}
+
+Session session_on(const std::string& relative, double start, double end) {
+  const test::Clip c = test::load_clip(relative, relative, start, end);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  return std::move(s).value();
+}
+
+std::string ops_text(const program::Program& p) {
+  std::string out;
+  for (const auto& op : p.ops) out += (out.empty() ? "" : "; ") + program::print_op(op);
+  return out;
+}
+
+TEST(RuleTranslator, TableOfInstructions) {
+  const auto rows = table();
+  EXPECT_GE(rows.size(), 150u);
+  Session kick = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  int right = 0, understood = 0, refusals_expected = 0;
+  for (const Row& r : rows) {
+    TranslationRequest req{r.instruction, r.context, &kick};
+    auto t = rules.translate(req);
+    ASSERT_TRUE(t.ok()) << r.instruction << ": " << t.status().message();
+    if (r.expected[0] == '?') {
+      ++refusals_expected;
+      EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << r.instruction << " was read as " << ops_text(t->program);
+      if (t->kind == Translation::Kind::kNotUnderstood) {
+        const bool names = t->message.find(r.expected.substr(1)) != std::string::npos;
+        EXPECT_TRUE(names) << r.instruction << ": " << t->message;
+        EXPECT_EQ(std::count(t->message.begin(), t->message.end(), '.'), 1) << "one sentence: " << t->message;
+        if (names) ++right;
+      }
+      continue;
+    }
+    if (t->kind != Translation::Kind::kProgram) {
+      ADD_FAILURE() << r.instruction << " (" << r.context << "): not understood: " << t->message;
+      continue;
+    }
+    ++understood;
+    const std::string got = ops_text(t->program);
+    EXPECT_EQ(got, r.expected) << r.instruction << " (" << r.context << ")";
+    if (got == r.expected) ++right;
+    EXPECT_EQ(t->program.load, "motion_0");
+    EXPECT_EQ(t->program.save, "motion_1");
+  }
+  std::printf("RuleTranslator table: %zu instructions, %d to translate (%d understood), %d to refuse; %d / %zu right\n",
+              rows.size(), static_cast<int>(rows.size()) - refusals_expected, understood, refusals_expected, right,
+              rows.size());
+}
+
+TEST(RuleTranslator, ConversationUsesTheHistory) {
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  auto r1 = s.edit("kick higher", rules, kRightKick);
+  ASSERT_TRUE(r1.ok()) << r1.status().message();
+  // "even higher" builds on motion_1 with the same edit, a lot.
+  auto r2 = s.edit("even higher", rules, kRightKick);
+  ASSERT_TRUE(r2.ok()) << r2.status().message();
+  EXPECT_EQ(r2->load, "motion_1");
+  EXPECT_NE(s.entry(2).program.find("amount=\"a_lot\""), std::string::npos) << s.entry(2).program;
+  // "faster" on motion_2.
+  auto r3 = s.edit("faster", rules, kRightKick);
+  ASSERT_TRUE(r3.ok());
+  EXPECT_EQ(r3->load, "motion_2");
+  EXPECT_LT(s.motion(3).frame_count(), s.motion(2).frame_count());
+  // "undo" is a copy of motion_2.
+  auto r4 = s.edit("undo", rules, kRightKick);
+  ASSERT_TRUE(r4.ok());
+  EXPECT_EQ(r4->load, "motion_2");
+  EXPECT_EQ(s.motion(4).frame_count(), s.motion(2).frame_count());
+  // "no, the other leg" redoes the last program's edit with the left leg, on the motion it loaded.
+  auto r5 = s.edit("no, the other leg", rules, kRightKick);
+  ASSERT_TRUE(r5.ok()) << r5.status().message();
+  EXPECT_EQ(r5->load, "motion_1");
+  EXPECT_NE(s.entry(5).program.find("\"left_foot\""), std::string::npos) << s.entry(5).program;
+  EXPECT_EQ(s.entry(5).program.find("right_foot"), std::string::npos) << s.entry(5).program;
+  // Not understood: a clear error and the session unchanged.
+  auto bad = s.edit("do a cartwheel", rules, kRightKick);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("cartwheel"), std::string::npos);
+  EXPECT_EQ(s.motion_count(), 6);
+}
+
+TEST(RuleTranslator, KickWithoutContextUsesTheMotion) {
+  // In martial/03 13.5-16.5 s the left foot kicks highest.
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  auto t = rules.translate({"kick higher", "", &s});
+  ASSERT_TRUE(t.ok());
+  ASSERT_EQ(t->kind, Translation::Kind::kProgram);
+  EXPECT_EQ(ops_text(t->program), tr("left_foot", "up", at("left_foot", "highest")));
+  EXPECT_NE(t->message.find("left leg"), std::string::npos) << t->message;
+}
+
+TEST(RuleTranslator, TranslatedEditsPassFidelityOnRealClips) {
+  // Every understood row of the table, run on a clip that has the movement it names.
+  llm::RuleTranslator rules;
+  int ran = 0, passed = 0;
+  std::vector<std::string> failures;
+  struct ClipFor {
+    const char* path;
+    double a, b;
+  };
+  const std::map<std::string, ClipFor> clip_for = {
+      {kRightKick, {"cmu-daz/martial/03.bvh", 13.5, 16.5}},
+      {kLeftKick, {"cmu-daz/martial/03.bvh", 13.5, 16.5}},
+      {kPunch, {"cmu-cc/002_05.bvh", 11.5, 14.5}},
+      {kWalk, {"cmu-cc/002_01.bvh", 0, 0}},
+      {"a person jumps", {"cmu-cc/001_01.bvh", 2.4, 5.0}},
+      {"a person jumps and lands on the left foot", {"cmu-cc/001_01.bvh", 2.4, 5.0}},
+      {"", {"cmu-cc/001_01.bvh", 2.4, 5.0}}};
+  std::map<std::string, Session> sessions;
+  for (const auto& [ctx, c] : clip_for) sessions.emplace(ctx, session_on(c.path, c.a, c.b));
+  for (const Row& r : table()) {
+    if (r.expected[0] == '?') continue;
+    Session& base = sessions.at(r.context);
+    Session s = base;
+    auto e = s.edit(r.instruction, rules, r.context);
+    ++ran;
+    if (!e.ok()) {
+      failures.push_back(r.instruction + ": " + e.status().message());
+      continue;
+    }
+    if (e->fidelity_passed == e->fidelity_total) {
+      ++passed;
+    } else {
+      std::string why;
+      for (const auto& o : e->ops) {
+        if (!o.passed) why += " [" + o.text + ": " + o.check + "]";
+      }
+      failures.push_back(r.instruction + ":" + why);
+    }
+  }
+  for (const auto& f : failures) std::printf("  not passed: %s\n", f.c_str());
+  std::printf("RuleTranslator end to end: %d / %d edits pass Fidelity-Auto (%.1f%%)\n", passed, ran,
+              100.0 * passed / ran);
+  EXPECT_GE(static_cast<double>(passed) / ran, 0.9);
+}
+
+}  // namespace
+}  // namespace meo
