@@ -12,6 +12,7 @@
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "meo/llm/rule_translator.hpp"
 
 struct meo_session {
   meo::Session session;
@@ -129,6 +130,19 @@ MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, con
     if (session == nullptr) return null_argument("meo_session_run", "session");
     if (program == nullptr) return null_argument("meo_session_run", "program");
     auto r = session->session.run(program, instruction ? instruction : "");
+    if (!r) return to_c(r.status());
+    if (out_index) *out_index = session->session.motion_count() - 1;
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
+                                         const char* context) {
+  return guarded("meo_session_edit_text", [&]() -> meo_status {
+    if (session == nullptr) return null_argument("meo_session_edit_text", "session");
+    if (instruction == nullptr) return null_argument("meo_session_edit_text", "instruction");
+    meo::llm::RuleTranslator rules;
+    auto r = session->session.edit(instruction, rules, context ? context : "");
     if (!r) return to_c(r.status());
     if (out_index) *out_index = session->session.motion_count() - 1;
     return MEO_OK;

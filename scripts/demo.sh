@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The main job, on real data: import a CMU kick clip, print its summary, write it back as BVH
-# (its own rig) and as the canonical body at 20 fps, and draw filmstrip pictures of the kicks.
+# The main job, offline, on a real CMU kick: the Figure 1 session of the paper.
+#   "kick higher" -> "kick faster" -> "after you kick, guard your face with your hands"
+# Each instruction is read by the offline rule translator, becomes an MEO program and an edit of
+# the previous motion. Every motion is written as a BVH of the clip's own rig (the Daz skeleton,
+# fingers included) and the whole session as one picture, one row per motion.
 # Outputs go to out/ (or the folder given as the first argument).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,11 +17,19 @@ cmake --build build -j"$(nproc)" --target meo_cli >/dev/null
 mkdir -p "$out"
 meo=build/bin/meo
 
-"$meo" info "$clip"
-"$meo" convert "$clip" "$out/martial03.bvh"
-"$meo" convert "$clip" "$out/martial03_canonical_20fps.bvh" --canonical --fps 20
-"$meo" render "$clip" -o "$out/martial03_kicks.png" --frames 8 --peaks feet --size 170 \
-  --title "cmu-daz/martial/03.bvh: the 8 moments a foot is highest (kicks)"
-"$meo" render "$clip" "$out/martial03_canonical_20fps.bvh" -o "$out/martial03_source_vs_canonical.png" \
-  --frames 8 --start 14.2 --end 15.4 --size 150 --title "source rig (grey) vs canonical body at 20 fps (colour)"
-echo "demo outputs in $out/"
+"$meo" info "$clip" | head -8
+echo
+# 3 s around the take's highest kick; the context string names the kicking leg, as in the paper.
+"$meo" chat "$clip" --start 13.5 --end 16.5 --context "a person does a back kick with the left leg" <<CHAT
+kick higher
+kick faster
+after you kick, guard your face with your hands
+:history
+:save $out/motion_0.bvh 0
+:save $out/motion_1.bvh 1
+:save $out/motion_2.bvh 2
+:save $out/motion_3.bvh 3
+:strip $out/figure1_session.png
+:quit
+CHAT
+echo "demo outputs in $out/: motion_0..3.bvh (the Daz rig) and figure1_session.png"

@@ -5,6 +5,7 @@
 //   :undo               the next motion is the one before the last edit
 //   :save FILE [N]      write motion N (default the latest) on the clip's own rig
 //   :render FILE [N]    filmstrip of motion N over motion_0
+//   :strip FILE         every motion of the session, one row each
 //   :playhead F         the frame "right here" / get_current_frame() refers to
 //   :context TEXT       describe the motion ("a person kicks with the right leg")
 //   :run PROGRAM_FILE   run an MEO program from a file
@@ -26,7 +27,8 @@ namespace {
 void help() {
   std::printf(
       "type an instruction (\"kick higher\", \"faster\", \"no, the other leg\", \"undo\"), or a command:\n"
-      "  :history  :program [N]  :undo  :save FILE [N]  :render FILE [N]  :playhead F  :context TEXT\n"
+      "  :history  :program [N]  :undo  :save FILE [N]  :render FILE [N]  :strip FILE  :playhead F\n"
+      "  :context TEXT\n"
       "  :run PROGRAM_FILE  :help  :quit\n");
 }
 
@@ -130,6 +132,25 @@ int cmd_chat(int argc, char** argv) {
         } else if (write_motion(*session, index, path, false)) {
           std::printf("wrote %s (motion_%d)\n", path.c_str(), index);
         }
+      } else if (cmd == "strip") {
+        std::string path;
+        if (!(in >> path)) {
+          std::printf("usage: :strip FILE\n");
+          continue;
+        }
+        std::vector<const Motion*> ms;
+        std::vector<std::string> labels;
+        for (int i = 0; i < session->motion_count(); ++i) {
+          ms.push_back(&session->motion(i));
+          labels.push_back("motion_" + std::to_string(i) + ": " +
+                           (i == 0 ? std::string("the source") : "\"" + session->entry(i).instruction + "\""));
+        }
+        const std::string& in_path = args.positional[0];
+        const std::string title =
+            in_path.substr(in_path.find_last_of('/') == std::string::npos ? 0 : in_path.find_last_of('/') + 1) +
+            ": the session, one row per motion (grey: motion_0)";
+        const Status st = render::write_session_strip_png(ms, labels, title, 8, 150, path);
+        std::printf("%s\n", st.ok() ? ("wrote " + path).c_str() : st.message().c_str());
       } else if (cmd == "playhead") {
         long f = -1;
         if (!(in >> f) || f < 0) {
@@ -175,7 +196,10 @@ int cmd_chat(int argc, char** argv) {
       std::printf("%s: %s\n", r->save.c_str(), e.reading.c_str());
       continue;
     }
-    if (!args.has("quiet")) std::printf("(%s)\n%s", e.reading.c_str(), e.program.c_str());
+    if (!args.has("quiet")) {
+      if (!e.reading.empty()) std::printf("(%s)\n", e.reading.c_str());
+      std::printf("%s", e.program.c_str());
+    }
     print_summary(*r);
   }
   std::printf("\n");

@@ -30,7 +30,8 @@ int cmd_edit(int argc, char** argv) {
   if (!write_motion(*session, last, args.get("output"), args.has("canonical"))) return 1;
   if (args.has("report") && !write_report(*report, args.get("report"))) return 1;
   if (!args.has("quiet")) {
-    std::printf("reading: %s\n%s\n", session->entry(last).reading.c_str(), session->entry(last).program.c_str());
+    if (!session->entry(last).reading.empty()) std::printf("(%s)\n", session->entry(last).reading.c_str());
+    std::printf("%s\n", session->entry(last).program.c_str());
     print_summary(*report);
   }
   std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), report->frames_out);

@@ -61,6 +61,15 @@ MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame)
 MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
                                    const char* instruction);
 
+/* Edits from plain language with the offline rule translator (docs/NATURAL_LANGUAGE.md):
+ * "kick higher", "faster", "after you kick, guard your face with your hands", "no, the other leg",
+ * "undo". `context` (may be NULL) describes the motion ("a person kicks with the right leg"); it
+ * names the limb of a kick or a punch. On success *out_index (may be NULL) receives the new motion.
+ * An instruction the translator does not understand gives MEO_ERROR_INVALID_ARGUMENT with one
+ * sentence naming what it did not understand, and leaves the session unchanged. */
+MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
+                                         const char* context);
+
 /* A new handle on motion `index` (free with meo_motion_free): on the source rig when
  * `on_source_rig` is non-zero and the session has one, else on the canonical body. */
 MEO_API meo_status meo_session_motion(meo_motion** out, const meo_session* session, int32_t index, int on_source_rig);

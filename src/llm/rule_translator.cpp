@@ -74,8 +74,7 @@ class Reader {
                                       "\"; name a body part and a change, for example \"raise your left hand\"."
                                 : problem);
     }
-    return make(ops, latest_,
-                grounded_.empty() ? "read as written" : "the " + action_word_ + " is done with " + grounded_);
+    return make(ops, latest_, grounded_.empty() ? "" : "the " + action_word_ + " is done with " + grounded_);
   }
 
  private:

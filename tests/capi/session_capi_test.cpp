@@ -106,6 +106,32 @@ TEST(SessionCApi, ErrorsLeaveTheSessionUnchanged) {
   meo_motion_free(walk);
 }
 
+TEST(SessionCApi, EditFromPlainLanguage) {
+  meo_motion* walk = load_walk();
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK);
+  int32_t index = -1;
+  ASSERT_EQ(meo_session_edit_text(&index, s, "raise your left hand in the middle", NULL), MEO_OK)
+      << meo_last_error_message();
+  EXPECT_EQ(index, 1);
+  char* program = nullptr;
+  ASSERT_EQ(meo_session_program(&program, s, 1), MEO_OK);
+  EXPECT_NE(std::string(program).find("do_translate(\"left_hand\", \"up\", at_global_moment(\"middle_of_motion\"))"),
+            std::string::npos)
+      << program;
+  meo_string_free(program);
+  ASSERT_EQ(meo_session_edit_text(&index, s, "no, the other hand", NULL), MEO_OK) << meo_last_error_message();
+  EXPECT_EQ(index, 2);
+  ASSERT_EQ(meo_session_edit_text(&index, s, "undo", NULL), MEO_OK);
+  EXPECT_EQ(index, 3);
+  EXPECT_EQ(meo_session_edit_text(&index, s, "raise your hand", NULL), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(meo_last_error_message()).find("which hand"), std::string::npos) << meo_last_error_message();
+  EXPECT_EQ(meo_session_edit_text(&index, s, NULL, NULL), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_motion_count(s), 4);
+  meo_session_free(s);
+  meo_motion_free(walk);
+}
+
 TEST(SessionCApi, CanonicalMotionsAndProgramNormalisation) {
   meo_motion* walk = load_walk();
   meo_motion* canonical = nullptr;

@@ -39,6 +39,19 @@ printf '{"format":"meo-program","version":1,"load":"motion_0","save":"motion_1",
   "$meo" run - "$mocap/cmu-cc/002_01.bvh" -o "$work/slow.bvh" --quiet >/dev/null || fail "meo run with a JSON program"
 "$meo" info "$work/slow.bvh" | grep -q "341 at 60 fps" || fail "slow motion frame count: $("$meo" info "$work/slow.bvh" | grep frames)"
 
+# meo edit and meo chat: plain language, offline.
+"$meo" edit "$mocap/cmu-daz/martial/03.bvh" "kick higher" --context "a person kicks with the left leg" \
+  --start 13.5 --end 16.5 -o "$work/higher.bvh" >"$work/out" || fail "meo edit"
+grep -q 'do_translate("left_foot", "up", when_joint("left_foot", "highest"))' "$work/out" || fail "meo edit program"
+"$meo" info "$work/higher.bvh" | grep -q "rig          daz" || fail "meo edit rig"
+if "$meo" edit "$mocap/cmu-cc/002_01.bvh" "do a backflip" -o "$work/flip.bvh" 2>"$work/err"; then fail "backflip accepted"; fi
+grep -q 'did not understand "do a backflip"' "$work/err" || fail "refusal message: $(cat "$work/err")"
+[ ! -e "$work/flip.bvh" ] || fail "an output file was written for an instruction not understood"
+printf 'raise your left hand\nno, the other hand\nundo\n:history\n:save %s\n:strip %s\n:quit\n' "$work/chat.bvh" "$work/strip.png" |
+  "$meo" chat "$mocap/cmu-cc/002_01.bvh" >"$work/chat.txt" || fail "meo chat"
+grep -q 'motion_3  "undo" on motion_0' "$work/chat.txt" || fail "chat history: $(cat "$work/chat.txt")"
+[ -s "$work/chat.bvh" ] && [ -s "$work/strip.png" ] || fail "chat :save / :strip"
+
 # meo query: the frames time functions resolve to.
 "$meo" query "$mocap/cmu-daz/martial/03.bvh" --joint left_foot --moment highest | grep -q "frame 1786 (14.883 s)" ||
   fail "meo query highest"

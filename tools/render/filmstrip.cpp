@@ -189,4 +189,81 @@ Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const
   return Status::Ok();
 }
 
+Status write_session_strip_png(const std::vector<const Motion*>& motions, const std::vector<std::string>& labels,
+                               const std::string& title, int columns, int panel, const std::string& path) {
+  if (motions.empty() || columns < 1) return InvalidArgument("render: nothing to draw");
+  const int label_w = 250, header_h = 44;
+  const int rows = static_cast<int>(motions.size());
+  const int width = label_w + columns * panel + 10;
+  const int height = header_h + rows * panel + 10;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  double top = 0;
+  for (const Motion* m : motions) top = std::max(top, max_height(*m));
+  const double scale = (panel - 24) / std::max(top + 0.15, 0.5);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text(cr, 10, 26, 17, title, true);
+  const Motion& ref = *motions[0];
+  for (int r = 0; r < rows; ++r) {
+    const Motion& m = *motions[static_cast<size_t>(r)];
+    const double y0 = header_h + r * panel;
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    // Labels wrap at about 30 characters.
+    const std::string& label = labels[static_cast<size_t>(r)];
+    std::vector<std::string> lines;
+    std::string line;
+    for (size_t i = 0, start = 0; i <= label.size(); ++i) {
+      if (i == label.size() || label[i] == ' ') {
+        const std::string word = label.substr(start, i - start);
+        if (!line.empty() && line.size() + word.size() > 30) {
+          lines.push_back(line);
+          line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+        start = i + 1;
+      }
+    }
+    if (!line.empty()) lines.push_back(line);
+    for (size_t i = 0; i < lines.size(); ++i)
+      text(cr, 10, y0 + 24 + 17.0 * static_cast<double>(i), 13, lines[i], i == 0);
+    for (int c = 0; c < columns; ++c) {
+      const double phase = columns == 1 ? 0.0 : static_cast<double>(c) / (columns - 1);
+      const int f = static_cast<int>(std::lround(phase * (m.frame_count() - 1)));
+      const int g = static_cast<int>(std::lround(phase * (ref.frame_count() - 1)));
+      const double x0 = label_w + c * panel;
+      cairo_set_source_rgb(cr, 0.97, 0.97, 0.98);
+      cairo_rectangle(cr, x0 + 2, y0 + 2, panel - 4, panel - 4);
+      cairo_fill(cr);
+      const double floor_y = y0 + panel - 12;
+      cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+      cairo_set_line_width(cr, 1.0);
+      cairo_move_to(cr, x0 + 6, floor_y);
+      cairo_line_to(cr, x0 + panel - 6, floor_y);
+      cairo_stroke(cr);
+      Vec3 forward, left;
+      facing(ref, g, &forward, &left);
+      WorldPose p, q;
+      compute_world_pose(ref, g, &p);
+      compute_world_pose(m, f, &q);
+      const Vec3 centre = p.positions[kPelvis];
+      const double ox = x0 + panel / 2.0;
+      if (r > 0) draw_pose(cr, p, forward, centre, scale, ox, floor_y, true);
+      draw_pose(cr, q, forward, centre, scale, ox, floor_y, false);
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%.2f s", f / m.fps());
+      cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+      text(cr, x0 + 8, y0 + 18, 12, buf);
+    }
+  }
+  cairo_destroy(cr);
+  const cairo_status_t st = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_surface_destroy(surface);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    return IoError(path + ": cannot write PNG (" + std::string(cairo_status_to_string(st)) + ")");
+  }
+  return Status::Ok();
+}
+
 }  // namespace meo::render

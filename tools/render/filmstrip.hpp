@@ -24,4 +24,9 @@ struct FilmstripOptions {
 Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
                            const std::string& path);
 
+// One row per motion (side view), each sampled at `columns` evenly spaced moments of its own length,
+// drawn in colour over motion 0 (grey) at the same moment of its length: a whole session at a glance.
+Status write_session_strip_png(const std::vector<const Motion*>& motions, const std::vector<std::string>& labels,
+                               const std::string& title, int columns, int panel_size, const std::string& path);
+
 }  // namespace meo::render

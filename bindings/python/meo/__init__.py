@@ -15,6 +15,7 @@
     ''')
         edit.report["fidelity"]         # which checks passed
         edit.motion().save("kick_higher.bvh")   # on the clip's own rig
+        session.edit("faster")          # plain language, offline
 """
 import ctypes
 
@@ -162,6 +163,12 @@ class Session:
     def run(self, program, instruction=None):
         """Runs an MEO program (Python text or JSON) and returns an Edit."""
         return Edit(self, self._h.run(program, instruction))
+
+    def edit(self, instruction, context=None):
+        """Edits from plain language, offline: "kick higher", "faster", "no, the other leg", "undo".
+        `context` describes the motion ("a person kicks with the right leg"). Raises MeoError with one
+        sentence naming what was not understood."""
+        return Edit(self, self._h.edit(instruction, context))
 
     def motion(self, index=-1, on_source_rig=True):
         """Motion `index` (default the latest), on the source's own rig unless on_source_rig=False."""

@@ -118,6 +118,10 @@ PROTOTYPES = {
         ctypes.c_int,
         [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p],
     ),
+    "meo_session_edit_text": (
+        ctypes.c_int,
+        [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p],
+    ),
     "meo_session_motion": (ctypes.c_int, [ctypes.POINTER(motion_p), session_p, ctypes.c_int32, ctypes.c_int]),
     "meo_session_report_json": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),
     "meo_session_program": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),

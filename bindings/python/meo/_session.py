@@ -56,6 +56,12 @@ class SessionHandle:
                                    instruction.encode() if instruction else None))
         return index.value
 
+    def edit(self, instruction, context):
+        index = ctypes.c_int32(-1)
+        check(_lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
+                                         context.encode() if context else None))
+        return index.value
+
     def motion(self, index, on_source_rig):
         out = _lib.motion_p()
         check(_lib.meo_session_motion(ctypes.byref(out), self.ptr, index, 1 if on_source_rig else 0))

@@ -79,3 +79,17 @@ def test_playhead_contacts_and_normalize(walk):
     as_json = meo.normalize_program(text, as_json=True)
     assert '"meo-program"' in as_json
     assert meo.normalize_program(as_json) == text
+
+
+def test_edit_from_plain_language():
+    with meo.load(MOCAP / "cmu-daz/martial/03.bvh") as clip, meo.Session(clip) as s:
+        first = s.edit("kick higher", context="a person kicks with the left leg")
+        assert first.passed and first.report["instruction"] == "kick higher"
+        assert 'do_translate("left_foot", "up"' in s.program()
+        faster = s.edit("faster")
+        assert faster.report["load"] == "motion_1" and s.motion(2).frame_count < s.motion(1).frame_count
+        undo = s.edit("undo")
+        assert undo.report["load"] == "motion_1" and len(s) == 4
+        with pytest.raises(meo.MeoError, match="cartwheel"):
+            s.edit("do a cartwheel")
+        assert len(s) == 4
