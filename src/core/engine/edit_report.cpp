@@ -60,6 +60,7 @@ std::string report_to_json(const EditReport& r, int indent) {
             {"g_mpjpe", r.g_mpjpe},
             {"fidelity", {{"passed", r.fidelity_passed}, {"total", r.fidelity_total}, {"score", r.fidelity_score()}}},
             {"warnings", r.warnings},
+            {"translation", r.translation},
             {"milliseconds",
              {{"resolve_and_edit", r.times.resolve_and_edit},
               {"infill", r.times.infill},

@@ -101,7 +101,7 @@ Expected<EditReport> Session::run(const std::string& text, const std::string& in
   return run(*p, instruction);
 }
 
-Expected<EditReport> Session::run(const program::Program& p, const std::string& instruction) {
+Expected<SessionEntry> Session::compute(const program::Program& p, const std::string& instruction) const {
   Status s = check_names(p);
   if (!s.ok()) return s;
   const int from = *program::motion_index(p.load);
@@ -127,8 +127,14 @@ Expected<EditReport> Session::run(const program::Program& p, const std::string& 
     e.source_times[i] = interp_times(loaded.source_times, r->time_map[i], loaded.motion.fps());
   }
   e.motion = std::move(r->motion);
-  EditReport report = *e.report;
-  entries_.push_back(std::move(e));
+  return e;
+}
+
+Expected<EditReport> Session::run(const program::Program& p, const std::string& instruction) {
+  auto e = compute(p, instruction);
+  if (!e.ok()) return e.status();
+  EditReport report = *e->report;
+  entries_.push_back(std::move(e).value());
   return report;
 }
 
@@ -180,11 +186,34 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
     case Translation::Kind::kProgram:
       break;
   }
-  auto r = run(t->program, instruction);
-  if (!r.ok()) return r;
-  entries_.back().context = context;
-  entries_.back().reading = t->message;
-  return r;
+  auto e = compute(t->program, instruction);
+  if (!e.ok()) return e.status();
+  // A translator that can revise gets one chance to correct an edit whose checks failed.
+  if (translator.revises() && e->report->fidelity_passed < e->report->fidelity_total) {
+    std::string feedback;
+    for (const OpOutcome& o : e->report->ops) {
+      if (!o.passed) feedback += (feedback.empty() ? "" : "; ") + o.text + ": " + o.check;
+    }
+    auto revised = translator.revise(req, *t, "These checks of the intended change failed: " + feedback);
+    if (revised.ok() && revised->kind == Translation::Kind::kProgram) {
+      auto second = compute(revised->program, instruction);
+      if (second.ok() && second->report->fidelity_passed > e->report->fidelity_passed) {
+        t->tries.insert(t->tries.end(), revised->tries.begin(), revised->tries.end());
+        e = std::move(second);
+      } else {
+        t->tries.push_back("revision after failed checks: not better, the first program is kept");
+      }
+    } else {
+      t->tries.push_back("revision after failed checks: " +
+                         (revised.ok() ? revised->message : revised.status().message()));
+    }
+  }
+  e->context = context;
+  e->reading = t->message;
+  e->report->translation = t->tries;
+  EditReport report = *e->report;
+  entries_.push_back(std::move(e).value());
+  return report;
 }
 
 }  // namespace meo

@@ -32,6 +32,7 @@ struct EditReport {
   int fidelity_passed = 0, fidelity_total = 0;
   double fidelity_score() const { return fidelity_total ? static_cast<double>(fidelity_passed) / fidelity_total : 0.0; }
   std::vector<std::string> warnings;
+  std::vector<std::string> translation;  // what the translator tried (LLM tries, revisions)
   StageTimes times;
 };
 

@@ -68,6 +68,8 @@ class Session {
 
  private:
   Session() = default;
+  // Runs a program against the stack without changing it.
+  Expected<SessionEntry> compute(const program::Program& program, const std::string& instruction) const;
 
   std::vector<SessionEntry> entries_;
   std::optional<RigBinding> binding_;

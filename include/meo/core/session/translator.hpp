@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "meo/core/program/program.hpp"
 #include "meo/core/status.hpp"
@@ -27,7 +28,8 @@ struct Translation {
   Kind kind = Kind::kProgram;
   program::Program program;
   int restore = 0;
-  std::string message;  // how the instruction was read, or what was not understood
+  std::string message;             // how the instruction was read, or what was not understood
+  std::vector<std::string> tries;  // one line per attempt (LLM translators), for the edit report
 };
 
 class Translator {
@@ -35,6 +37,17 @@ class Translator {
   virtual ~Translator() = default;
   virtual const char* name() const = 0;
   virtual Expected<Translation> translate(const TranslationRequest& request) = 0;
+
+  // Translators that can correct themselves get the failed Fidelity-Auto checks of their program
+  // once (Session::edit keeps the better of the two edits).
+  virtual bool revises() const { return false; }
+  virtual Expected<Translation> revise(const TranslationRequest& request, const Translation& previous,
+                                       const std::string& feedback) {
+    (void)request;
+    (void)previous;
+    (void)feedback;
+    return Unsupported("this translator does not revise");
+  }
 };
 
 }  // namespace meo

@@ -1,0 +1,30 @@
+// The prompt an LLM translator sends (DESIGN.md section 6, the paper's section 4.2): the MEO API as
+// Python stubs with the allowed words, in-context examples written for this project (single edits,
+// refining, correcting by loading an earlier motion, undoing, branching), the session's history
+// (each instruction, its program, which motion it loaded and saved), the context string, and the
+// new instruction as a comment to complete with short reasoning comments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meo/core/session/session.hpp"
+
+namespace meo::llm {
+
+struct ChatMessage {
+  std::string role;  // "system", "user", "assistant"
+  std::string content;
+};
+
+// The API stubs and the allowed words, generated from the vocabulary the validator checks against.
+std::string api_stubs();
+
+// The in-context examples.
+std::string examples();
+
+// The full conversation for one instruction.
+std::vector<ChatMessage> build_prompt(const Session& session, const std::string& instruction,
+                                      const std::string& context);
+
+}  // namespace meo::llm

@@ -1,0 +1,184 @@
+// The only file of the project that includes curl.
+#include "meo/llm/chat_client.hpp"
+
+#include <curl/curl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace meo::llm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Transfer {
+  std::string body;
+  size_t limit = 0;
+  bool too_large = false;
+  long retry_after = -1;
+  const std::function<bool()>* cancelled = nullptr;
+};
+
+size_t on_body(char* data, size_t size, size_t n, void* user) {
+  auto* t = static_cast<Transfer*>(user);
+  const size_t bytes = size * n;
+  if (t->body.size() + bytes > t->limit) {
+    t->too_large = true;
+    return 0;  // aborts the transfer
+  }
+  t->body.append(data, bytes);
+  return bytes;
+}
+
+size_t on_header(char* data, size_t size, size_t n, void* user) {
+  auto* t = static_cast<Transfer*>(user);
+  std::string h(data, size * n);
+  const std::string key = "retry-after:";
+  if (h.size() > key.size()) {
+    std::string lower = h.substr(0, key.size());
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == key) t->retry_after = std::atol(h.c_str() + key.size());
+  }
+  return size * n;
+}
+
+int on_progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+  auto* t = static_cast<Transfer*>(user);
+  return (t->cancelled && *t->cancelled && (*t->cancelled)()) ? 1 : 0;
+}
+
+void global_init() {
+  static std::once_flag once;
+  std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+}
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+}  // namespace
+
+ChatOptions options_from_environment(ChatOptions o) {
+  if (!env("MEO_LLM_BASE_URL").empty()) o.base_url = env("MEO_LLM_BASE_URL");
+  if (!env("MEO_LLM_MODEL").empty()) o.model = env("MEO_LLM_MODEL");
+  if (!env("MEO_LLM_API_KEY").empty()) {
+    o.api_key = env("MEO_LLM_API_KEY");
+  } else if (o.api_key.empty() && !env("OPENAI_API_KEY").empty()) {
+    o.api_key = env("OPENAI_API_KEY");
+  }
+  return o;
+}
+
+ChatClient::ChatClient(ChatOptions options) : options_(std::move(options)) { global_init(); }
+ChatClient::~ChatClient() = default;
+
+Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messages) {
+  attempts_ = 0;
+  if (options_.base_url.empty()) {
+    return InvalidArgument("LLM: no endpoint: set MEO_LLM_BASE_URL (for example https://api.openai.com/v1)");
+  }
+  if (options_.model.empty()) return InvalidArgument("LLM: no model: set MEO_LLM_MODEL");
+  std::string url = options_.base_url;
+  while (!url.empty() && url.back() == '/') url.pop_back();
+  url += "/chat/completions";
+  nlohmann::json req = {
+      {"model", options_.model}, {"temperature", options_.temperature}, {"messages", nlohmann::json::array()}};
+  for (const ChatMessage& m : messages) req["messages"].push_back({{"role", m.role}, {"content", m.content}});
+  const std::string payload = req.dump();
+
+  const auto start = Clock::now();
+  auto left = [&] { return options_.deadline_seconds - std::chrono::duration<double>(Clock::now() - start).count(); };
+  double backoff = options_.initial_backoff_seconds;
+  std::string last_error;
+  while (attempts_ < options_.max_attempts) {
+    if (left() <= 0) break;
+    ++attempts_;
+    CURL* curl = curl_easy_init();
+    if (!curl) return IoError("LLM: cannot start a curl session");
+    Transfer t;
+    t.limit = options_.max_reply_bytes;
+    t.cancelled = &options_.cancelled;
+    curl_slist* headers = nullptr;
+    headers = curl_slist_append(headers, "Content-Type: application/json");
+    const std::string auth = "Authorization: Bearer " + options_.api_key;
+    if (!options_.api_key.empty()) headers = curl_slist_append(headers, auth.c_str());
+    const double timeout = std::min(options_.request_timeout_seconds, left());
+    curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+    curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.c_str());
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
+    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, on_body);
+    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &t);
+    curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, on_header);
+    curl_easy_setopt(curl, CURLOPT_HEADERDATA, &t);
+    curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, on_progress);
+    curl_easy_setopt(curl, CURLOPT_XFERINFODATA, &t);
+    curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
+    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(std::max(1.0, timeout * 1000)));
+    curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(std::max(1.0, std::min(timeout, 10.0) * 1000)));
+    curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+    if (!env("CURL_CA_BUNDLE").empty()) {
+      curl_easy_setopt(curl, CURLOPT_CAINFO, env("CURL_CA_BUNDLE").c_str());
+    } else if (!env("SSL_CERT_FILE").empty()) {
+      curl_easy_setopt(curl, CURLOPT_CAINFO, env("SSL_CERT_FILE").c_str());
+    }
+    const CURLcode rc = curl_easy_perform(curl);
+    long status = 0;
+    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+    curl_slist_free_all(headers);
+    curl_easy_cleanup(curl);
+
+    if (rc == CURLE_ABORTED_BY_CALLBACK) return Unsupported("LLM: cancelled");
+    if (t.too_large) {
+      return OutOfRange("LLM: the reply from " + url + " is larger than " + std::to_string(options_.max_reply_bytes) +
+                        " bytes");
+    }
+    bool retry = false;
+    if (rc != CURLE_OK) {
+      last_error = std::string(rc == CURLE_OPERATION_TIMEDOUT ? "no reply within the timeout" : curl_easy_strerror(rc));
+      retry = true;
+    } else if (status == 429 || status >= 500) {
+      last_error = "HTTP " + std::to_string(status);
+      retry = true;
+    } else if (status != 200) {
+      std::string detail;
+      try {
+        detail = nlohmann::json::parse(t.body).at("error").at("message").get<std::string>();
+      } catch (const std::exception&) {
+        detail = t.body.substr(0, 200);
+      }
+      return IoError("LLM: " + url + " answered HTTP " + std::to_string(status) +
+                     (detail.empty() ? "" : ": " + detail));
+    } else {
+      try {
+        const auto j = nlohmann::json::parse(t.body);
+        const auto& content = j.at("choices").at(0).at("message").at("content");
+        if (!content.is_string()) return ParseError("LLM: the reply's message has no text content");
+        return content.get<std::string>();
+      } catch (const nlohmann::json::exception& e) {
+        return ParseError("LLM: the reply from " + url + " is not a chat completion (" + std::string(e.what()) + ")");
+      }
+    }
+    if (!retry) break;
+    double wait = t.retry_after >= 0 ? static_cast<double>(t.retry_after) : backoff;
+    backoff *= 2;
+    if (wait >= left()) break;
+    // Sleep in small steps so cancellation stays responsive.
+    const auto until = Clock::now() + std::chrono::duration<double>(wait);
+    while (Clock::now() < until) {
+      if (options_.cancelled && options_.cancelled()) return Unsupported("LLM: cancelled");
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  return IoError("LLM: " + url + " gave no usable reply after " + std::to_string(attempts_) + " attempt" +
+                 (attempts_ == 1 ? "" : "s") + " in " +
+                 std::to_string(static_cast<int>(std::lround(options_.deadline_seconds - left()))) +
+                 " s (last: " + last_error + ")");
+}
+
+}  // namespace meo::llm

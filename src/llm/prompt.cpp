@@ -1,0 +1,127 @@
+#include "meo/llm/prompt.hpp"
+
+#include "meo/core/program/vocabulary.hpp"
+
+namespace meo::llm {
+namespace {
+
+std::string list(const std::vector<std::string>& words) {
+  std::string out = "[";
+  for (size_t i = 0; i < words.size(); ++i) out += (i ? ", \"" : "\"") + words[i] + "\"";
+  return out + "]";
+}
+
+}  // namespace
+
+std::string api_stubs() {
+  using namespace program;
+  std::string s;
+  s += "# The motion editing API. A program is one def: load_motion first, then MEO calls, then save_motion.\n";
+  s += "# No other Python is allowed: no imports, loops, conditions, arithmetic or attribute access.\n";
+  s += "JOINTS = " + list(joint_names()) + "\n";
+  s += "ROTATING_JOINTS = " + list(editable_joints(OpKind::kRotate)) + "\n";
+  s += "ROTATION_DIRECTIONS = [\"flex\", \"extend\", \"abduct\", \"adduct\"]  # abduct/adduct: shoulders and hips "
+       "only\n";
+  s += "MOVING_JOINTS = " + list(editable_joints(OpKind::kTranslate)) + "\n";
+  s += "TRANSLATION_DIRECTIONS = " + list(directions_for(OpKind::kTranslate, "left_hand")) +
+       "  # the waist: up, down, forward, backward\n";
+  s += "RELATIONS = " + list(directions_for(OpKind::kRelativeTranslate, "left_hand")) +
+       "  # the other joint may also be \"ground\"\n";
+  s += "FIX_LOCATIONS = [\"ground\", \"in_place\"] + JOINTS\n";
+  s += "SPEEDS = " + list(speeds()) + "\n";
+  s += "AMOUNTS = " + list(amounts()) + "  # optional, default \"normal\"\n";
+  s += "GLOBAL_MOMENTS = " + list(global_moments()) + "\n";
+  s += "JOINT_MOMENTS = " + list(joint_moments()) + "  # touches_ground / leaves_ground: feet only\n\n";
+  s += "def load_motion(name): ...   # \"motion_0\" is the source; any earlier motion may be loaded\n";
+  s += "def save_motion(name): ...   # always the next free motion_N\n";
+  s += "def do_rotate(joint, direction, time, amount=\"normal\"): ...\n";
+  s += "def do_translate(joint, direction, time, amount=\"normal\"): ...   # in the character's facing frame\n";
+  s += "def do_relative_translate(joint, target, direction, start_time, end_time=None, amount=\"normal\"): ...\n";
+  s += "def do_fix_joint(joint, location, start_time, end_time=None): ...\n";
+  s += "def do_change_speed(speed, start_time, end_time=None, amount=\"normal\"): ...\n";
+  s += "def at_frame(n, is_verb=False): ...\n";
+  s += "def at_global_moment(moment, is_verb=False): ...\n";
+  s += "def when_joint(joint, moment, is_verb=False): ...   # also as_joint, before_joint, after_joint\n";
+  s += "def get_current_frame(): ...   # the frame the user is looking at\n";
+  s += "# is_verb=True: the edit is a movement that starts at that time and ends in a pose.\n";
+  return s;
+}
+
+std::string examples() {
+  return R"(# Example 1. Context: a person steps forward and waves with the left hand.
+# Instruction: "wave higher"
+def edit():
+    # the wave is the left hand at its highest point; move it up there
+    load_motion("motion_0")
+    do_translate("left_hand", "up", when_joint("left_hand", "highest"))
+    save_motion("motion_1")
+
+# Example 2 (refining the previous edit). Instruction: "even higher, and do it faster"
+def edit():
+    # build on motion_1: the same hand a lot higher, then speed up the wave around its peak
+    load_motion("motion_1")
+    do_translate("left_hand", "up", when_joint("left_hand", "highest"), amount="a_lot")
+    do_change_speed("fast", before_joint("left_hand", "highest"), after_joint("left_hand", "highest"))
+    save_motion("motion_2")
+
+# Example 3 (correcting a misunderstanding). History: motion_1 raised the left hand.
+# Instruction: "no, I meant the right hand"
+def edit():
+    # the left-hand edit was wrong: start again from motion_0, which did not have it
+    load_motion("motion_0")
+    do_translate("right_hand", "up", when_joint("right_hand", "highest"))
+    save_motion("motion_2")
+
+# Example 4 (undo). History: motion_2 was made from motion_1. Instruction: "undo that, and lean back instead"
+def edit():
+    # undo = load the motion before the last edit (motion_1) and apply the new edit to it
+    load_motion("motion_1")
+    do_rotate("waist", "extend", at_global_moment("entire_motion"))
+    save_motion("motion_3")
+
+# Example 5 (branching and timing). Context: a person jumps. Instruction:
+# "from the original: after you land, keep your feet planted and put your hands on your hips"
+def edit():
+    # the original is motion_0; landing is when a foot touches the ground
+    load_motion("motion_0")
+    do_fix_joint("left_foot", "ground", after_joint("left_foot", "touches_ground"), at_global_moment("end_of_motion"))
+    do_fix_joint("right_foot", "ground", after_joint("right_foot", "touches_ground"), at_global_moment("end_of_motion"))
+    do_fix_joint("left_hand", "left_hip", after_joint("left_foot", "touches_ground"), at_global_moment("end_of_motion"))
+    do_fix_joint("right_hand", "right_hip", after_joint("right_foot", "touches_ground"), at_global_moment("end_of_motion"))
+    save_motion("motion_1")
+
+# Example 6. Context: a person kicks with the right leg. Instruction: "bring your knee to your chest as you kick"
+def edit():
+    # the knee goes up by flexing the hip; folding the knee brings the shin under it
+    load_motion("motion_0")
+    do_rotate("right_hip", "flex", as_joint("right_foot", "highest"), amount="a_lot")
+    do_rotate("right_knee", "flex", as_joint("right_foot", "highest"))
+    save_motion("motion_1")
+)";
+}
+
+std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context) {
+  std::vector<ChatMessage> out;
+  out.push_back({"system",
+                 "You edit character animation by writing short programs in a motion editing API. Complete the "
+                 "code: reply with one Python function in a ```python block, with short comments explaining your "
+                 "choice of joints, directions and times. Use only the functions and words listed."});
+  std::string u = api_stubs() + "\n" + examples() + "\n";
+  u += "# The session so far. motion_0 is the source motion (" + std::to_string(s.motion(0).frame_count()) +
+       " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps).\n";
+  for (int i = 1; i < s.motion_count(); ++i) {
+    const SessionEntry& e = s.entry(i);
+    u += "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
+         e.instruction + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
+    if (!e.program.empty()) u += e.program;
+  }
+  u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
+  u += "# Instruction: \"" + instruction + "\"\n";
+  u += "# Load any of motion_0 to motion_" + std::to_string(s.motion_count() - 1) + " and save the result as \"" +
+       s.next_name() + "\".\n";
+  u += "def edit():\n";
+  out.push_back({"user", u});
+  return out;
+}
+
+}  // namespace meo::llm

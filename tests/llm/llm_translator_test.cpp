@@ -1,0 +1,246 @@
+// The LLM path against a loopback OpenAI-compatible server that replays scripted replies: valid
+// programs, invalid ones (the error goes back to the model), prose around a fence, 429 and 5xx with
+// retries, timeouts, broken and huge bodies, and the fidelity feedback. Each test checks what the
+// client sent as well as the outcome, and that no failure changes the session.
+#include "meo/llm/llm_translator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "manifest.hpp"
+#include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/program/parser.hpp"
+#include "meo/core/session/session.hpp"
+#include "meo/llm/prompt.hpp"
+#include "scripted_llm_server.hpp"
+
+namespace meo {
+namespace {
+
+using test::chat_reply;
+using test::ScriptedLlmServer;
+using test::ScriptedReply;
+
+const char* kKey = "sk-test-never-print-me";
+
+std::string program(int load, int save, const std::string& call) {
+  return "def edit():\n    load_motion(\"motion_" + std::to_string(load) + "\")\n    " + call +
+         "\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
+}
+
+std::string fenced(const std::string& code) { return "```python\n" + code + "```\n"; }
+
+Session walk() {
+  auto m = read_bvh_file(test::mocap_file("cmu-cc/002_01.bvh"));
+  EXPECT_TRUE(m.ok());
+  auto s = Session::from_source(*m);
+  EXPECT_TRUE(s.ok());
+  return std::move(s).value();
+}
+
+llm::ChatOptions options(const ScriptedLlmServer& server) {
+  llm::ChatOptions o;
+  o.base_url = server.base_url();
+  o.model = "test-model";
+  o.api_key = kKey;
+  o.request_timeout_seconds = 5;
+  o.deadline_seconds = 10;
+  o.initial_backoff_seconds = 0.05;
+  return o;
+}
+
+// The last user message of a recorded request.
+std::string last_user(const std::string& request) {
+  const auto j = nlohmann::json::parse(request);
+  std::string out;
+  for (const auto& m : j.at("messages")) {
+    if (m.at("role") == "user") out = m.at("content").get<std::string>();
+  }
+  return out;
+}
+
+void expect_unchanged(const Session& s, int count) { EXPECT_EQ(s.motion_count(), count); }
+
+TEST(LlmTranslator, AValidProgramAndWhatWasSent) {
+  const std::string raise =
+      program(0, 1, "do_translate(\"left_hand\", \"up\", at_global_moment(\"middle_of_motion\"))");
+  const std::string lean = program(1, 2, "do_rotate(\"waist\", \"flex\", at_global_moment(\"entire_motion\"))");
+  ScriptedLlmServer server({{200, chat_reply(fenced(raise))}, {200, chat_reply(fenced(lean))}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("raise your left hand", t, "a person walks forward");
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(s.motion_count(), 2);
+  EXPECT_EQ(r->translation, std::vector<std::string>{"try 1: a valid program"});
+  auto r2 = s.edit("now lean forward", t, "a person walks forward");
+  ASSERT_TRUE(r2.ok()) << r2.status().message();
+  const auto reqs = server.requests();
+  ASSERT_EQ(reqs.size(), 2u);
+  const auto body = nlohmann::json::parse(reqs[0]);
+  EXPECT_EQ(body.at("model"), "test-model");
+  const std::string first = last_user(reqs[0]);
+  EXPECT_NE(first.find("def do_relative_translate(joint, target, direction"), std::string::npos) << "the API stubs";
+  EXPECT_NE(first.find("ROTATING_JOINTS = [\"waist\""), std::string::npos) << "the allowed words";
+  EXPECT_NE(first.find("# Instruction: \"raise your left hand\""), std::string::npos);
+  EXPECT_NE(first.find("# Motion context: a person walks forward"), std::string::npos);
+  EXPECT_NE(first.find("save the result as \"motion_1\""), std::string::npos);
+  // The second request carries the history: the first instruction and its program.
+  const std::string second = last_user(reqs[1]);
+  EXPECT_NE(second.find("motion_1 was made from motion_0 by \"raise your left hand\""), std::string::npos);
+  EXPECT_NE(second.find("do_translate(\"left_hand\", \"up\""), std::string::npos);
+  EXPECT_NE(second.find("save the result as \"motion_2\""), std::string::npos);
+  for (const auto& a : server.authorization_headers()) EXPECT_EQ(a, std::string("Bearer ") + kKey);
+}
+
+TEST(LlmTranslator, AnInvalidProgramIsSentBackWithItsError) {
+  ScriptedLlmServer server(
+      {{200, chat_reply(fenced(program(0, 1, "do_translate(\"right_elbow\", \"up\", at_frame(10))")))},
+       {200, chat_reply(fenced(program(0, 1, "do_translate(\"right_hand\", \"up\", at_frame(10))")))}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("raise your right arm", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto reqs = server.requests();
+  ASSERT_EQ(reqs.size(), 2u);
+  const std::string fix = last_user(reqs[1]);
+  EXPECT_NE(fix.find("right_elbow cannot be translated; joints that translate are"), std::string::npos) << fix;
+  // The rejected reply is part of the conversation the model sees.
+  EXPECT_NE(reqs[1].find("right_elbow"), std::string::npos);
+  ASSERT_EQ(r->translation.size(), 2u);
+  EXPECT_NE(r->translation[0].find("try 1: line 3"), std::string::npos) << r->translation[0];
+}
+
+TEST(LlmTranslator, ThreeInvalidProgramsFailClearly) {
+  const std::string bad = chat_reply(fenced("def edit():\n    import os\n"));
+  ScriptedLlmServer server({{200, bad}, {200, bad}, {200, bad}, {200, bad}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("do something", t);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("no valid program in 3 tries"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("imports are not allowed"), std::string::npos);
+  EXPECT_EQ(server.requests().size(), 3u);
+  expect_unchanged(s, 1);
+}
+
+TEST(LlmTranslator, ProseAroundTheFence) {
+  ScriptedLlmServer server(
+      {{200, chat_reply("Sure. The kick is on the right, so:\n\n" +
+                        fenced(program(0, 1, "do_rotate(\"right_knee\", \"flex\", at_frame(20))")) +
+                        "\nThis bends the knee at frame 20. Let me know!")}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("bend the right knee at frame 20", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->ops[0].first, 20);
+}
+
+TEST(LlmTranslator, RetriesOn429And5xx) {
+  ScriptedLlmServer server({{429, "{\"error\":{\"message\":\"slow down\"}}", 0, {{"Retry-After", "0"}}},
+                            {503, "busy"},
+                            {200, chat_reply(fenced(program(0, 1, "do_rotate(\"head\", \"flex\", at_frame(5))")))}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("look down", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(server.requests().size(), 3u);
+}
+
+TEST(LlmTranslator, ServerErrorsUntilTheDeadline) {
+  std::vector<ScriptedReply> errors(50, {500, "{\"error\":{\"message\":\"down\"}}"});
+  ScriptedLlmServer server(errors);
+  Session s = walk();
+  auto o = options(server);
+  o.deadline_seconds = 1.0;
+  o.max_attempts = 50;
+  o.initial_backoff_seconds = 0.1;
+  llm::LlmTranslator t(o);
+  auto r = s.edit("look down", t);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("HTTP 500"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("gave no usable reply"), std::string::npos);
+  EXPECT_EQ(r.status().message().find(kKey), std::string::npos) << "the key leaked";
+  EXPECT_GE(server.requests().size(), 2u);
+  EXPECT_LT(server.requests().size(), 20u);
+  expect_unchanged(s, 1);
+}
+
+TEST(LlmTranslator, AReplyThatNeverArrives) {
+  ScriptedLlmServer server({{200, chat_reply("late"), 2.0}});
+  Session s = walk();
+  auto o = options(server);
+  o.request_timeout_seconds = 0.3;
+  o.max_attempts = 1;
+  llm::LlmTranslator t(o);
+  auto r = s.edit("look down", t);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("no reply within the timeout"), std::string::npos) << r.status().message();
+  expect_unchanged(s, 1);
+}
+
+TEST(LlmTranslator, BrokenAndHugeBodies) {
+  const std::string truncated =
+      chat_reply(fenced(program(0, 1, "do_rotate(\"head\", \"flex\", at_frame(5))"))).substr(0, 40);
+  ScriptedLlmServer server({{200, truncated},
+                            {200, "<html>not json</html>"},
+                            {200, "{\"choices\":[]}"},
+                            {200, chat_reply(std::string(5 << 20, 'x'))}});
+  Session s = walk();
+  for (const char* expect :
+       {"not a chat completion", "not a chat completion", "not a chat completion", "larger than"}) {
+    llm::LlmTranslator t(options(server));
+    auto r = s.edit("look down", t);
+    ASSERT_FALSE(r.ok()) << expect;
+    EXPECT_NE(r.status().message().find(expect), std::string::npos) << r.status().message();
+    EXPECT_EQ(r.status().message().find(kKey), std::string::npos);
+  }
+  expect_unchanged(s, 1);
+}
+
+TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
+  // The first program moves a hanging hand "away" from the head, which a walk cannot do; the model
+  // then corrects it.
+  ScriptedLlmServer server(
+      {{200, chat_reply(fenced(program(0, 1,
+                                       "do_relative_translate(\"right_hand\", \"head\", \"away\", "
+                                       "at_global_moment(\"entire_motion\"))")))},
+       {200, chat_reply(fenced(program(0, 1, "do_translate(\"right_hand\", \"outward\", at_frame(80))")))}});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto r = s.edit("move your right hand away from your head", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto reqs = server.requests();
+  ASSERT_EQ(reqs.size(), 2u);
+  EXPECT_NE(last_user(reqs[1]).find("These checks of the intended change failed"), std::string::npos);
+  EXPECT_EQ(r->fidelity_passed, r->fidelity_total);
+  EXPECT_NE(s.entry(1).program.find("outward"), std::string::npos);
+  EXPECT_EQ(r->translation.size(), 2u);
+  EXPECT_EQ(s.motion_count(), 2);
+}
+
+TEST(LlmTranslator, MissingConfigurationIsAClearError) {
+  Session s = walk();
+  llm::LlmTranslator t(llm::ChatOptions{});
+  auto r = s.edit("look down", t);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("MEO_LLM_BASE_URL"), std::string::npos);
+}
+
+TEST(LlmPrompt, TheExamplesAreValidPrograms) {
+  const std::string ex = llm::examples();
+  size_t pos = 0;
+  int count = 0;
+  while ((pos = ex.find("def edit():", pos)) != std::string::npos) {
+    size_t end = ex.find("\n\n", pos);
+    const std::string block = ex.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    auto p = program::parse_program(block);
+    EXPECT_TRUE(p.ok()) << block << "\n" << p.status().message();
+    ++count;
+    pos += 10;
+  }
+  EXPECT_GE(count, 5);
+}
+
+}  // namespace
+}  // namespace meo
