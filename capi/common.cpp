@@ -1,4 +1,5 @@
 #include "capi_internal.hpp"
+#include "meo/core/log.hpp"
 
 namespace meo::capi {
 namespace {
@@ -78,3 +79,13 @@ meo_status rig_map_option(const char* rig, const char* rig_map_path, std::option
 }
 
 }  // namespace meo::capi
+
+extern "C" MEO_API void meo_set_log_callback(meo_log_fn callback, void* user_data) {
+  if (callback == nullptr) {
+    meo::set_log_sink(nullptr);
+    return;
+  }
+  meo::set_log_sink([callback, user_data](meo::LogLevel level, const std::string& message) {
+    callback(static_cast<int>(level), message.c_str(), user_data);
+  });
+}

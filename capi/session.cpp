@@ -13,6 +13,9 @@
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 #include "meo/llm/rule_translator.hpp"
+#ifdef MEO_HAVE_LLM
+#include "meo/llm/llm_translator.hpp"
+#endif
 
 struct meo_session {
   meo::Session session;
@@ -136,13 +139,57 @@ MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, con
   });
 }
 
+MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version) {
+  if (opts == nullptr) return null_argument("meo_edit_options_init", "opts");
+  if (version != MEO_EDIT_OPTIONS_VERSION) {
+    set_error("meo_edit_options_init: options version " + std::to_string(version) + " is not supported");
+    return MEO_ERROR_UNSUPPORTED;
+  }
+  *opts = meo_edit_options MEO_EDIT_OPTIONS_INIT;
+  return MEO_OK;
+}
+
 MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
-                                         const char* context) {
+                                         const char* context, const meo_edit_options* opts) {
   return guarded("meo_session_edit_text", [&]() -> meo_status {
     if (session == nullptr) return null_argument("meo_session_edit_text", "session");
     if (instruction == nullptr) return null_argument("meo_session_edit_text", "instruction");
-    meo::llm::RuleTranslator rules;
-    auto r = session->session.edit(instruction, rules, context ? context : "");
+    meo_edit_options o = MEO_EDIT_OPTIONS_INIT;
+    if (opts != nullptr) {
+      if (opts->version != MEO_EDIT_OPTIONS_VERSION) {
+        set_error("meo_session_edit_text: options version " + std::to_string(opts->version) + " is not supported");
+        return MEO_ERROR_UNSUPPORTED;
+      }
+      o = *opts;
+    }
+    const std::string which = o.translator ? o.translator : "rules";
+    std::unique_ptr<meo::Translator> translator;
+    if (which == "rules") {
+      translator = std::make_unique<meo::llm::RuleTranslator>();
+    } else if (which == "llm") {
+#ifdef MEO_HAVE_LLM
+      meo::llm::ChatOptions c = meo::llm::options_from_environment();
+      if (o.llm_base_url) c.base_url = o.llm_base_url;
+      if (o.llm_model) c.model = o.llm_model;
+      if (o.llm_api_key) c.api_key = o.llm_api_key;
+      if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
+      if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
+      if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+      if (o.cancel) {
+        const meo_cancel_fn fn = o.cancel;
+        void* user = o.cancel_user_data;
+        c.cancelled = [fn, user] { return fn(user) != 0; };
+      }
+      translator = std::make_unique<meo::llm::LlmTranslator>(c);
+#else
+      set_error("meo_session_edit_text: this libmeo was built without libcurl, so the \"llm\" translator is not available");
+      return MEO_ERROR_UNSUPPORTED;
+#endif
+    } else {
+      set_error("meo_session_edit_text: translator \"" + which + "\" is not one of \"rules\" or \"llm\"");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    auto r = session->session.edit(instruction, *translator, context ? context : "");
     if (!r) return to_c(r.status());
     if (out_index) *out_index = session->session.motion_count() - 1;
     return MEO_OK;

@@ -16,7 +16,6 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "meo/llm/rule_translator.hpp"
 #include "render/filmstrip.hpp"
 #include "session_setup.hpp"
 
@@ -81,7 +80,8 @@ int cmd_chat(int argc, char** argv) {
   Args args;
   std::vector<std::string> valued = kSessionOptions;
   valued.push_back("context");
-  if (!parse_args(argc, argv, {"quiet"}, valued, &args)) return 2;
+  valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
+  if (!parse_args(argc, argv, {"quiet", "llm"}, valued, &args)) return 2;
   if (args.positional.size() != 1) {
     std::fprintf(stderr,
                  "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n");
@@ -90,9 +90,11 @@ int cmd_chat(int argc, char** argv) {
   auto session = open_session(args.positional[0], args);
   if (!session) return 1;
   std::string context = args.get("context");
-  llm::RuleTranslator rules;
-  std::printf("meo chat: %s, %d frames at %g fps (motion_0). Offline rule translator. :help for commands.\n",
-              args.positional[0].c_str(), session->motion(0).frame_count(), session->motion(0).fps());
+  auto translator = make_translator(args);
+  if (!translator) return 2;
+  std::printf("meo chat: %s, %d frames at %g fps (motion_0). %s. :help for commands.\n", args.positional[0].c_str(),
+              session->motion(0).frame_count(), session->motion(0).fps(),
+              args.has("llm") ? "LLM translator" : "Offline rule translator");
   std::string line;
   while (true) {
     std::printf("> ");
@@ -186,7 +188,7 @@ int cmd_chat(int argc, char** argv) {
       }
       continue;
     }
-    auto r = session->edit(line, rules, context);
+    auto r = session->edit(line, *translator, context);
     if (!r.ok()) {
       std::printf("%s\n", r.status().message().c_str());
       continue;

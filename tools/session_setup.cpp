@@ -4,6 +4,11 @@
 #include <fstream>
 
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/log.hpp"
+#include "meo/llm/rule_translator.hpp"
+#ifdef MEO_HAVE_LLM
+#include "meo/llm/llm_translator.hpp"
+#endif
 
 namespace meo::cli {
 
@@ -51,6 +56,30 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
     return false;
   }
   return true;
+}
+
+const std::vector<std::string> kTranslatorOptions = {"llm-url", "llm-model"};
+
+std::unique_ptr<Translator> make_translator(const Args& args) {
+  if (!args.has("llm")) return std::make_unique<llm::RuleTranslator>();
+#ifdef MEO_HAVE_LLM
+  llm::ChatOptions o = llm::options_from_environment();
+  if (args.has("llm-url")) o.base_url = args.get("llm-url");
+  if (args.has("llm-model")) o.model = args.get("llm-model");
+  if (o.base_url.empty() || o.model.empty()) {
+    std::fprintf(stderr,
+                 "meo: --llm needs an endpoint and a model: --llm-url URL --llm-model NAME, or MEO_LLM_BASE_URL "
+                 "and MEO_LLM_MODEL (the key comes from MEO_LLM_API_KEY or OPENAI_API_KEY)\n");
+    return nullptr;
+  }
+  set_log_sink([](LogLevel level, const std::string& m) {
+    if (level >= LogLevel::kInfo) std::fprintf(stderr, "meo: %s\n", m.c_str());
+  });
+  return std::make_unique<llm::LlmTranslator>(o);
+#else
+  std::fprintf(stderr, "meo: this meo was built without libcurl, so --llm is not available\n");
+  return nullptr;
+#endif
 }
 
 bool write_report(const EditReport& report, const std::string& path) {

@@ -2,6 +2,7 @@
 // --rig), retarget it, apply --playhead and --window. Shared by meo run, edit and chat.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "cli_common.hpp"
@@ -17,6 +18,11 @@ std::optional<Session> open_session(const std::string& path, const Args& args);
 
 // Writes motion `index` on the source rig (or canonical with --canonical); prints errors.
 bool write_motion(const Session& session, int index, const std::string& path, bool canonical);
+
+// The translator a command uses: the offline rule translator, or with --llm an OpenAI-compatible
+// endpoint (--llm-url, --llm-model; MEO_LLM_* environment variables otherwise). Prints errors.
+extern const std::vector<std::string> kTranslatorOptions;  // valued options it reads
+std::unique_ptr<Translator> make_translator(const Args& args);
 
 // Writes an edit report as JSON; prints errors.
 bool write_report(const EditReport& report, const std::string& path);

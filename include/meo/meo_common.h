@@ -64,6 +64,19 @@ MEO_API const char* meo_last_error_message(void);
 /* Short name of a status code ("MEO_ERROR_PARSE"). Never NULL. */
 MEO_API const char* meo_status_name(meo_status status);
 
+/* Log levels passed to a log callback. */
+#define MEO_LOG_DEBUG 0
+#define MEO_LOG_INFO 1
+#define MEO_LOG_WARNING 2
+#define MEO_LOG_ERROR 3
+
+/* Receives progress of long work (LLM requests, retries) and warnings. `message` is valid during the
+ * call only. It may be called from the thread that called into meo; keep it short. */
+typedef void (*meo_log_fn)(int level, const char* message, void* user_data);
+
+/* Installs a process-wide log callback (NULL: no logging, the default). Thread-safe. */
+MEO_API void meo_set_log_callback(meo_log_fn callback, void* user_data);
+
 #ifdef __cplusplus
 }
 #endif

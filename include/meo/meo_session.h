@@ -61,14 +61,43 @@ MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame)
 MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
                                    const char* instruction);
 
-/* Edits from plain language with the offline rule translator (docs/NATURAL_LANGUAGE.md):
- * "kick higher", "faster", "after you kick, guard your face with your hands", "no, the other leg",
- * "undo". `context` (may be NULL) describes the motion ("a person kicks with the right leg"); it
- * names the limb of a kick or a punch. On success *out_index (may be NULL) receives the new motion.
- * An instruction the translator does not understand gives MEO_ERROR_INVALID_ARGUMENT with one
- * sentence naming what it did not understand, and leaves the session unchanged. */
+#define MEO_EDIT_OPTIONS_VERSION 1
+
+/* Returns non-zero to cancel a running LLM request. */
+typedef int (*meo_cancel_fn)(void* user_data);
+
+typedef struct meo_edit_options {
+  unsigned int version; /* MEO_EDIT_OPTIONS_VERSION */
+  /* "rules" (the offline rule translator, the default) or "llm" (an OpenAI-compatible endpoint). */
+  const char* translator;
+  /* LLM settings; NULL / 0 take MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (or
+   * OPENAI_API_KEY) from the environment, and the defaults below. The key is never logged. */
+  const char* llm_base_url;
+  const char* llm_model;
+  const char* llm_api_key;
+  double llm_temperature;         /* default 0.2 */
+  double llm_timeout_seconds;     /* per request, default 60 */
+  double llm_deadline_seconds;    /* all retries of one request, default 180 */
+  meo_cancel_fn cancel;           /* may be NULL */
+  void* cancel_user_data;
+} meo_edit_options;
+
+#define MEO_EDIT_OPTIONS_INIT \
+  { MEO_EDIT_OPTIONS_VERSION, "rules", NULL, NULL, NULL, 0.2, 60.0, 180.0, NULL, NULL }
+
+MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version);
+
+/* Edits from plain language: "kick higher", "faster", "after you kick, guard your face with your
+ * hands", "no, the other leg", "undo" (docs/NATURAL_LANGUAGE.md). `context` (may be NULL) describes
+ * the motion ("a person kicks with the right leg"). `opts` may be NULL: the offline rule translator.
+ * With the LLM translator a program that does not validate goes back to the model with the error (3
+ * tries in all), and a failed fidelity check once. On success *out_index (may be NULL) receives the
+ * new motion; its report's "translation" lists the tries. An instruction that is not understood gives
+ * MEO_ERROR_INVALID_ARGUMENT with one sentence naming what was not understood; endpoint failures
+ * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without libcurl, or when
+ * cancelled. The session is unchanged on any error. */
 MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
-                                         const char* context);
+                                         const char* context, const meo_edit_options* opts);
 
 /* A new handle on motion `index` (free with meo_motion_free): on the source rig when
  * `on_source_rig` is non-zero and the session has one, else on the canonical body. */

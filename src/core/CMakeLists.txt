@@ -1,4 +1,5 @@
 add_library(meo_core STATIC
+  log.cpp
   math/rotation.cpp
   skeleton.cpp
   motion.cpp

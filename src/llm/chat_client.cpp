@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "meo/core/log.hpp"
+
 namespace meo::llm {
 namespace {
 
@@ -168,6 +170,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     double wait = t.retry_after >= 0 ? static_cast<double>(t.retry_after) : backoff;
     backoff *= 2;
     if (wait >= left()) break;
+    log(LogLevel::kInfo, "LLM: " + last_error + "; retrying in " + std::to_string(wait).substr(0, 4) + " s");
     // Sleep in small steps so cancellation stays responsive.
     const auto until = Clock::now() + std::chrono::duration<double>(wait);
     while (Clock::now() < until) {

@@ -1,5 +1,6 @@
 #include "meo/llm/llm_translator.hpp"
 
+#include "meo/core/log.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/session/session.hpp"
 #include "meo/llm/prompt.hpp"
@@ -13,6 +14,8 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req) {
   Translation t;
   std::string last_error;
   for (int attempt = 1; attempt <= max_tries_; ++attempt) {
+    log(LogLevel::kInfo, "asking " + client_.options().model + " for a program (try " + std::to_string(attempt) +
+                             " of " + std::to_string(max_tries_) + ")");
     auto reply = client_.complete(conversation_);
     if (!reply.ok()) {
       return Status(reply.status().code(), reply.status().message() + " (try " + std::to_string(attempt) + " of " +
@@ -28,6 +31,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req) {
       return t;
     }
     last_error = s.message();
+    log(LogLevel::kWarning, "the model's program is not valid: " + last_error);
     t.tries.push_back("try " + std::to_string(attempt) + ": " + last_error);
     conversation_.push_back(
         {"user", "That program is not valid: " + last_error + "\nWrite the corrected function, in a ```python block."});

@@ -111,7 +111,7 @@ TEST(SessionCApi, EditFromPlainLanguage) {
   meo_session* s = nullptr;
   ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK);
   int32_t index = -1;
-  ASSERT_EQ(meo_session_edit_text(&index, s, "raise your left hand in the middle", NULL), MEO_OK)
+  ASSERT_EQ(meo_session_edit_text(&index, s, "raise your left hand in the middle", NULL, NULL), MEO_OK)
       << meo_last_error_message();
   EXPECT_EQ(index, 1);
   char* program = nullptr;
@@ -120,13 +120,13 @@ TEST(SessionCApi, EditFromPlainLanguage) {
             std::string::npos)
       << program;
   meo_string_free(program);
-  ASSERT_EQ(meo_session_edit_text(&index, s, "no, the other hand", NULL), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_edit_text(&index, s, "no, the other hand", NULL, NULL), MEO_OK) << meo_last_error_message();
   EXPECT_EQ(index, 2);
-  ASSERT_EQ(meo_session_edit_text(&index, s, "undo", NULL), MEO_OK);
+  ASSERT_EQ(meo_session_edit_text(&index, s, "undo", NULL, NULL), MEO_OK);
   EXPECT_EQ(index, 3);
-  EXPECT_EQ(meo_session_edit_text(&index, s, "raise your hand", NULL), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_edit_text(&index, s, "raise your hand", NULL, NULL), MEO_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(meo_last_error_message()).find("which hand"), std::string::npos) << meo_last_error_message();
-  EXPECT_EQ(meo_session_edit_text(&index, s, NULL, NULL), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_edit_text(&index, s, NULL, NULL, NULL), MEO_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(meo_session_motion_count(s), 4);
   meo_session_free(s);
   meo_motion_free(walk);

@@ -26,7 +26,7 @@ from ._handles import MeoError, MotionHandle
 from . import _handles
 from . import _session
 
-__all__ = ["Edit", "Motion", "MeoError", "Session", "load", "normalize_program", "version"]
+__all__ = ["Edit", "Motion", "MeoError", "Session", "load", "normalize_program", "set_log_callback", "version"]
 
 
 def version():
@@ -164,11 +164,13 @@ class Session:
         """Runs an MEO program (Python text or JSON) and returns an Edit."""
         return Edit(self, self._h.run(program, instruction))
 
-    def edit(self, instruction, context=None):
-        """Edits from plain language, offline: "kick higher", "faster", "no, the other leg", "undo".
-        `context` describes the motion ("a person kicks with the right leg"). Raises MeoError with one
-        sentence naming what was not understood."""
-        return Edit(self, self._h.edit(instruction, context))
+    def edit(self, instruction, context=None, llm=None):
+        """Edits from plain language: "kick higher", "faster", "no, the other leg", "undo".
+        `context` describes the motion ("a person kicks with the right leg"). Offline by default (the
+        rule translator); `llm={"base_url": ..., "model": ..., "api_key": ...}` uses an
+        OpenAI-compatible endpoint (missing keys come from MEO_LLM_* variables). Raises MeoError,
+        with one sentence naming what was not understood, and leaves the session unchanged."""
+        return Edit(self, self._h.edit(instruction, context, llm))
 
     def motion(self, index=-1, on_source_rig=True):
         """Motion `index` (default the latest), on the source's own rig unless on_source_rig=False."""
@@ -193,6 +195,11 @@ class Session:
     def contacts(self, foot, index=0):
         """Ground-contact runs of "left_foot" or "right_foot" as (first, last) frame pairs."""
         return self._h.contacts(self._index(index), foot)
+
+
+def set_log_callback(fn):
+    """fn(level, message) receives progress (LLM tries, retries) and warnings; None turns it off."""
+    _session.set_log_callback(fn)
 
 
 def normalize_program(text, as_json=False):

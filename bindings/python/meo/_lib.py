@@ -19,6 +19,7 @@ MEO_ERROR_INTERNAL = -100
 MEO_MOTION_LOAD_OPTIONS_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
 MEO_SESSION_OPTIONS_VERSION = 1
+MEO_EDIT_OPTIONS_VERSION = 1
 
 # The C ABI version this binding was written for.
 BINDING_VERSION = "0.1.0"
@@ -45,6 +46,25 @@ class meo_session_options(ctypes.Structure):
         ("window_seconds", ctypes.c_double),
         ("foot_cleanup", ctypes.c_int),
         ("preserve_extrema", ctypes.c_int),
+    ]
+
+
+cancel_fn = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p)
+log_fn = ctypes.CFUNCTYPE(None, ctypes.c_int, ctypes.c_char_p, ctypes.c_void_p)
+
+
+class meo_edit_options(ctypes.Structure):
+    _fields_ = [
+        ("version", ctypes.c_uint),
+        ("translator", ctypes.c_char_p),
+        ("llm_base_url", ctypes.c_char_p),
+        ("llm_model", ctypes.c_char_p),
+        ("llm_api_key", ctypes.c_char_p),
+        ("llm_temperature", ctypes.c_double),
+        ("llm_timeout_seconds", ctypes.c_double),
+        ("llm_deadline_seconds", ctypes.c_double),
+        ("cancel", cancel_fn),
+        ("cancel_user_data", ctypes.c_void_p),
     ]
 
 
@@ -118,10 +138,12 @@ PROTOTYPES = {
         ctypes.c_int,
         [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p],
     ),
+    "meo_edit_options_init": (ctypes.c_int, [ctypes.POINTER(meo_edit_options), ctypes.c_uint]),
     "meo_session_edit_text": (
         ctypes.c_int,
-        [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p],
+        [ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.POINTER(meo_edit_options)],
     ),
+    "meo_set_log_callback": (None, [log_fn, ctypes.c_void_p]),
     "meo_session_motion": (ctypes.c_int, [ctypes.POINTER(motion_p), session_p, ctypes.c_int32, ctypes.c_int]),
     "meo_session_report_json": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),
     "meo_session_program": (ctypes.c_int, [ctypes.POINTER(string_p), session_p, ctypes.c_int32]),

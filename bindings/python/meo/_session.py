@@ -56,10 +56,24 @@ class SessionHandle:
                                    instruction.encode() if instruction else None))
         return index.value
 
-    def edit(self, instruction, context):
+    def edit(self, instruction, context, llm=None):
+        """`llm`: None for the offline rule translator, or a dict with any of base_url, model, api_key,
+        temperature, timeout, deadline (the rest come from MEO_LLM_* environment variables)."""
+        opts = _lib.meo_edit_options()
+        check(_lib.meo_edit_options_init(ctypes.byref(opts), _lib.MEO_EDIT_OPTIONS_VERSION))
+        keep = []  # the encoded strings must outlive the call
+        if llm is not None:
+            opts.translator = b"llm"
+            for key, field in (("base_url", "llm_base_url"), ("model", "llm_model"), ("api_key", "llm_api_key")):
+                if llm.get(key):
+                    keep.append(str(llm[key]).encode())
+                    setattr(opts, field, keep[-1])
+            opts.llm_temperature = float(llm.get("temperature", opts.llm_temperature))
+            opts.llm_timeout_seconds = float(llm.get("timeout", opts.llm_timeout_seconds))
+            opts.llm_deadline_seconds = float(llm.get("deadline", opts.llm_deadline_seconds))
         index = ctypes.c_int32(-1)
         check(_lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
-                                         context.encode() if context else None))
+                                         context.encode() if context else None, ctypes.byref(opts)))
         return index.value
 
     def motion(self, index, on_source_rig):
@@ -103,3 +117,17 @@ def normalize_program(text, as_json):
     out = _lib.string_p()
     check(_lib.meo_program_normalize(ctypes.byref(out), text.encode(), 1 if as_json else 0))
     return _take_string(out)
+
+
+_log_callback = None  # the ctypes callback must stay alive while installed
+
+
+def set_log_callback(fn):
+    """fn(level, message) receives meo's progress and warnings; None turns logging off."""
+    global _log_callback
+    if fn is None:
+        _log_callback = None
+        _lib.meo_set_log_callback(_lib.log_fn(), None)
+        return
+    _log_callback = _lib.log_fn(lambda level, message, _user: fn(level, message.decode("utf-8", "replace")))
+    _lib.meo_set_log_callback(_log_callback, None)

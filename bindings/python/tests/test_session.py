@@ -93,3 +93,42 @@ def test_edit_from_plain_language():
         with pytest.raises(meo.MeoError, match="cartwheel"):
             s.edit("do a cartwheel")
         assert len(s) == 4
+
+
+def test_edit_through_a_loopback_llm():
+    import http.server
+    import json
+    import threading
+
+    reply = ('```python\ndef edit():\n    load_motion("motion_0")\n'
+             '    do_rotate("head", "flex", at_frame(10))\n    save_motion("motion_1")\n```')
+    seen = []
+
+    class Handler(http.server.BaseHTTPRequestHandler):
+        def do_POST(self):
+            seen.append(json.loads(self.rfile.read(int(self.headers["Content-Length"]))))
+            body = json.dumps({"choices": [{"message": {"role": "assistant", "content": reply}}]}).encode()
+            self.send_response(200)
+            self.send_header("Content-Type", "application/json")
+            self.send_header("Content-Length", str(len(body)))
+            self.end_headers()
+            self.wfile.write(body)
+
+        def log_message(self, *args):
+            pass
+
+    server = http.server.HTTPServer(("127.0.0.1", 0), Handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    lines = []
+    try:
+        meo.set_log_callback(lambda level, message: lines.append(message))
+        with meo.load(MOCAP / "cmu-cc/002_01.bvh") as clip, meo.Session(clip) as s:
+            edit = s.edit("look down", llm={"base_url": f"http://127.0.0.1:{server.server_port}/v1", "model": "m"})
+            assert edit.passed and edit.report["translation"] == ["try 1: a valid program"]
+        assert seen and seen[0]["model"] == "m"
+        assert '# Instruction: "look down"' in seen[0]["messages"][-1]["content"]
+        assert any("asking m for a program" in l for l in lines)
+    finally:
+        meo.set_log_callback(None)
+        server.shutdown()
