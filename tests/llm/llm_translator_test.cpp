@@ -62,6 +62,17 @@ std::string last_user(const std::string& request) {
 
 void expect_unchanged(const Session& s, int count) { EXPECT_EQ(s.motion_count(), count); }
 
+// Every request carries the API stubs, the instruction and the name to save.
+void expect_prompt(const std::vector<std::string>& requests, const std::string& instruction) {
+  ASSERT_FALSE(requests.empty());
+  for (const auto& r : requests) {
+    const std::string u = nlohmann::json::parse(r).at("messages").at(1).at("content").get<std::string>();
+    EXPECT_NE(u.find("def do_change_speed(speed, start_time"), std::string::npos);
+    EXPECT_NE(u.find("# Instruction: \"" + instruction + "\""), std::string::npos) << u.substr(u.size() - 300);
+    EXPECT_NE(u.find("save the result as \"motion_1\""), std::string::npos);
+  }
+}
+
 TEST(LlmTranslator, AValidProgramAndWhatWasSent) {
   const std::string raise =
       program(0, 1, "do_translate(\"left_hand\", \"up\", at_global_moment(\"middle_of_motion\"))");
@@ -121,6 +132,9 @@ TEST(LlmTranslator, ThreeInvalidProgramsFailClearly) {
   EXPECT_NE(r.status().message().find("no valid program in 3 tries"), std::string::npos) << r.status().message();
   EXPECT_NE(r.status().message().find("imports are not allowed"), std::string::npos);
   EXPECT_EQ(server.requests().size(), 3u);
+  expect_prompt(server.requests(), "do something");
+  // Each retry carries the previous error.
+  EXPECT_NE(last_user(server.requests()[2]).find("imports are not allowed"), std::string::npos);
   expect_unchanged(s, 1);
 }
 
@@ -134,6 +148,7 @@ TEST(LlmTranslator, ProseAroundTheFence) {
   auto r = s.edit("bend the right knee at frame 20", t);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->ops[0].first, 20);
+  expect_prompt(server.requests(), "bend the right knee at frame 20");
 }
 
 TEST(LlmTranslator, RetriesOn429And5xx) {
@@ -145,6 +160,9 @@ TEST(LlmTranslator, RetriesOn429And5xx) {
   auto r = s.edit("look down", t);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(server.requests().size(), 3u);
+  expect_prompt(server.requests(), "look down");
+  // A retried request is the same request.
+  EXPECT_EQ(server.requests()[0], server.requests()[2]);
 }
 
 TEST(LlmTranslator, ServerErrorsUntilTheDeadline) {
@@ -163,6 +181,7 @@ TEST(LlmTranslator, ServerErrorsUntilTheDeadline) {
   EXPECT_EQ(r.status().message().find(kKey), std::string::npos) << "the key leaked";
   EXPECT_GE(server.requests().size(), 2u);
   EXPECT_LT(server.requests().size(), 20u);
+  expect_prompt(server.requests(), "look down");
   expect_unchanged(s, 1);
 }
 
@@ -176,6 +195,7 @@ TEST(LlmTranslator, AReplyThatNeverArrives) {
   auto r = s.edit("look down", t);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no reply within the timeout"), std::string::npos) << r.status().message();
+  expect_prompt(server.requests(), "look down");
   expect_unchanged(s, 1);
 }
 
@@ -195,6 +215,8 @@ TEST(LlmTranslator, BrokenAndHugeBodies) {
     EXPECT_NE(r.status().message().find(expect), std::string::npos) << r.status().message();
     EXPECT_EQ(r.status().message().find(kKey), std::string::npos);
   }
+  EXPECT_EQ(server.requests().size(), 4u);
+  expect_prompt(server.requests(), "look down");
   expect_unchanged(s, 1);
 }
 
@@ -213,6 +235,8 @@ TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
   const auto reqs = server.requests();
   ASSERT_EQ(reqs.size(), 2u);
   EXPECT_NE(last_user(reqs[1]).find("These checks of the intended change failed"), std::string::npos);
+  EXPECT_NE(last_user(reqs[1]).find("do_relative_translate(\"right_hand\", \"head\", \"away\""), std::string::npos);
+  expect_prompt(reqs, "move your right hand away from your head");
   EXPECT_EQ(r->fidelity_passed, r->fidelity_total);
   EXPECT_NE(s.entry(1).program.find("outward"), std::string::npos);
   EXPECT_EQ(r->translation.size(), 2u);
