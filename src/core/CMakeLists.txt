@@ -31,6 +31,7 @@ add_library(meo_core STATIC
   session/session.cpp
   metrics/metrics.cpp
   metrics/fidelity.cpp
+  metrics/motion_features.cpp
 )
 target_include_directories(meo_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
