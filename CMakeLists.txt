@@ -28,6 +28,7 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/llm)
+add_subdirectory(src/diffusion)
 add_subdirectory(capi)
 if(MEO_BUILD_TOOLS)
   add_subdirectory(tools)

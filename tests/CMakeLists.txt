@@ -95,3 +95,9 @@ if(TARGET meo_llm AND MEO_WITH_CURL)
   endif()
 endif()
 meo_add_test(motion_features_test LABELS data SOURCES core/metrics/motion_features_test.cpp)
+
+# The diffusion layer.
+meo_add_test(dataset_test LABELS data SOURCES diffusion/dataset_test.cpp)
+if(TARGET dataset_test)
+  target_link_libraries(dataset_test PRIVATE meo_diffusion)
+endif()

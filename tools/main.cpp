@@ -13,6 +13,7 @@ int cmd_run(int argc, char** argv);
 int cmd_query(int argc, char** argv);
 int cmd_edit(int argc, char** argv);
 int cmd_chat(int argc, char** argv);
+int cmd_dataset(int argc, char** argv);
 }  // namespace meo::cli
 
 namespace {
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   if (cmd == "query") return meo::cli::cmd_query(argc - 2, argv + 2);
   if (cmd == "edit") return meo::cli::cmd_edit(argc - 2, argv + 2);
   if (cmd == "chat") return meo::cli::cmd_chat(argc - 2, argv + 2);
+  if (cmd == "dataset") return meo::cli::cmd_dataset(argc - 2, argv + 2);
   std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
   usage(stderr);
   return 2;

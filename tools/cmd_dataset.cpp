@@ -1,0 +1,51 @@
+// meo dataset --split train -o DIR [--manifest M] [--fps 20] [--window 60] [--stride 20]
+//             [--max-files N] [--no-mirror] [--normalisation-from DIR/dataset.json]
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "meo/diffusion/dataset.hpp"
+
+namespace meo::cli {
+
+int cmd_dataset(int argc, char** argv) {
+  Args args;
+  if (!parse_args(argc, argv, {"no-mirror", "quiet"},
+                  {"split", "output", "manifest", "fps", "window", "stride", "max-files", "normalisation-from"},
+                  &args)) {
+    return 2;
+  }
+  if (!args.has("output") || !args.positional.empty()) {
+    std::fprintf(stderr,
+                 "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
+                 "                   [--fps 20] [--window 60] [--stride 20] [--max-files N] [--no-mirror]\n"
+                 "                   [--normalisation-from TRAIN_DIR/dataset.json]\n");
+    return 2;
+  }
+  diffusion::DatasetOptions o;
+  o.split = args.get("split", "train");
+  o.output_dir = args.get("output");
+  o.manifest = args.get("manifest", "../shared/data/mocap/MANIFEST.tsv");
+  o.mirror = !args.has("no-mirror");
+  o.normalisation_from = args.get("normalisation-from");
+  double fps = o.fps, window = o.window, stride = o.stride, max_files = 0;
+  if (!number_option(args, "fps", &fps) || !number_option(args, "window", &window) ||
+      !number_option(args, "stride", &stride) || !number_option(args, "max-files", &max_files)) {
+    return 2;
+  }
+  o.fps = fps;
+  o.window = static_cast<int>(window);
+  o.stride = static_cast<int>(stride);
+  o.max_files = static_cast<int>(max_files);
+  if (!args.has("quiet")) o.progress = [](const std::string& line) { std::printf("  %s\n", line.c_str()); };
+  auto s = diffusion::build_dataset(o);
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s\n", s.status().message().c_str());
+    return 1;
+  }
+  for (const auto& skipped : s->skipped) std::printf("  skipped %s\n", skipped.c_str());
+  std::printf("wrote %s: %d files, %.0f s of motion, %d windows of %d frames at %g fps in %d shards\n",
+              o.output_dir.c_str(), s->files, s->seconds_of_motion, s->windows, o.window, o.fps, s->shards);
+  return 0;
+}
+
+}  // namespace meo::cli
