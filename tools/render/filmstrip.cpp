@@ -108,6 +108,30 @@ void text(cairo_t* cr, double x, double y, double size, const std::string& s, bo
   cairo_show_text(cr, s.c_str());
 }
 
+Status finish_png(cairo_surface_t* surface, cairo_t* cr, const std::string& path) {
+  cairo_destroy(cr);
+  const cairo_status_t st = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_surface_destroy(surface);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    return IoError(path + ": cannot write PNG (" + std::string(cairo_status_to_string(st)) + ")");
+  }
+  return Status::Ok();
+}
+
+// A panel's background and floor line; returns the floor's y.
+double draw_panel(cairo_t* cr, double x0, double y0, int panel, double shade_r, double shade_g, double shade_b) {
+  cairo_set_source_rgb(cr, shade_r, shade_g, shade_b);
+  cairo_rectangle(cr, x0 + 2, y0 + 2, panel - 4, panel - 4);
+  cairo_fill(cr);
+  const double floor_y = y0 + panel - 12;
+  cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+  cairo_set_line_width(cr, 1.0);
+  cairo_move_to(cr, x0 + 6, floor_y);
+  cairo_line_to(cr, x0 + panel - 6, floor_y);
+  cairo_stroke(cr);
+  return floor_y;
+}
+
 }  // namespace
 
 Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
@@ -153,15 +177,8 @@ Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const
       facing(*first, f, &forward, &left);
       const Vec3 axis = r == 0 ? forward : left;
       const double t = f / first->fps();
-      cairo_set_source_rgb(cr, r == 0 ? 0.97 : 0.95, r == 0 ? 0.97 : 0.96, r == 0 ? 0.98 : 0.97);
-      cairo_rectangle(cr, x0 + 2, y0 + 2, panel - 4, panel - 4);
-      cairo_fill(cr);
-      const double floor_y = y0 + panel - 12;
-      cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
-      cairo_set_line_width(cr, 1.0);
-      cairo_move_to(cr, x0 + 6, floor_y);
-      cairo_line_to(cr, x0 + panel - 6, floor_y);
-      cairo_stroke(cr);
+      const double floor_y =
+          draw_panel(cr, x0, y0, panel, r == 0 ? 0.97 : 0.95, r == 0 ? 0.97 : 0.96, r == 0 ? 0.98 : 0.97);
       WorldPose p;
       compute_world_pose(*first, f, &p);
       const Vec3 centre = p.positions[kPelvis];
@@ -180,13 +197,7 @@ Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const
       }
     }
   }
-  cairo_destroy(cr);
-  const cairo_status_t st = cairo_surface_write_to_png(surface, path.c_str());
-  cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    return IoError(path + ": cannot write PNG (" + std::string(cairo_status_to_string(st)) + ")");
-  }
-  return Status::Ok();
+  return finish_png(surface, cr, path);
 }
 
 Status write_session_strip_png(const std::vector<const Motion*>& motions, const std::vector<std::string>& labels,
@@ -233,15 +244,7 @@ Status write_session_strip_png(const std::vector<const Motion*>& motions, const 
       const int f = static_cast<int>(std::lround(phase * (m.frame_count() - 1)));
       const int g = static_cast<int>(std::lround(phase * (ref.frame_count() - 1)));
       const double x0 = label_w + c * panel;
-      cairo_set_source_rgb(cr, 0.97, 0.97, 0.98);
-      cairo_rectangle(cr, x0 + 2, y0 + 2, panel - 4, panel - 4);
-      cairo_fill(cr);
-      const double floor_y = y0 + panel - 12;
-      cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
-      cairo_set_line_width(cr, 1.0);
-      cairo_move_to(cr, x0 + 6, floor_y);
-      cairo_line_to(cr, x0 + panel - 6, floor_y);
-      cairo_stroke(cr);
+      const double floor_y = draw_panel(cr, x0, y0, panel, 0.97, 0.97, 0.98);
       Vec3 forward, left;
       facing(ref, g, &forward, &left);
       WorldPose p, q;
@@ -257,13 +260,7 @@ Status write_session_strip_png(const std::vector<const Motion*>& motions, const 
       text(cr, x0 + 8, y0 + 18, 12, buf);
     }
   }
-  cairo_destroy(cr);
-  const cairo_status_t st = cairo_surface_write_to_png(surface, path.c_str());
-  cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    return IoError(path + ": cannot write PNG (" + std::string(cairo_status_to_string(st)) + ")");
-  }
-  return Status::Ok();
+  return finish_png(surface, cr, path);
 }
 
 }  // namespace meo::render
