@@ -1,6 +1,10 @@
 #include "meo/llm/prompt.hpp"
 
+#include <cstdio>
+
 #include "meo/core/program/vocabulary.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
 
 namespace meo::llm {
 namespace {
@@ -100,6 +104,40 @@ def edit():
 )";
 }
 
+std::string motion_summary(const Motion& m, double body_height) {
+  const MotionAnalysis a(m, body_height);
+  const double fps = a.fps();
+  char buf[160];
+  std::string out;
+  struct Limb {
+    const char* name;
+    int joint;
+  };
+  const Limb limbs[] = {{"left_hand", canonical::kLeftWrist},
+                        {"right_hand", canonical::kRightWrist},
+                        {"left_foot", canonical::kLeftAnkle},
+                        {"right_foot", canonical::kRightAnkle},
+                        {"waist", canonical::kPelvis}};
+  for (const Limb& l : limbs) {
+    const int hi = *a.moment_frame(l.joint, "highest");
+    const int lo = *a.moment_frame(l.joint, "lowest");
+    std::snprintf(buf, sizeof buf, "#   %s: highest %.2f m at frame %d (%.2f s), lowest %.2f m at frame %d (%.2f s)\n",
+                  l.name, a.height_of(hi, l.joint), hi, hi / fps, a.height_of(lo, l.joint), lo, lo / fps);
+    out += buf;
+  }
+  for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
+    out += std::string("#   ") + (ankle == canonical::kLeftAnkle ? "left_foot" : "right_foot") + " on the ground:";
+    const auto runs = a.contact_runs(ankle);
+    if (runs.empty()) out += " never";
+    for (const auto& r : runs) {
+      std::snprintf(buf, sizeof buf, " frames %d-%d", r.first, r.last);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context) {
   std::vector<ChatMessage> out;
   out.push_back({"system",
@@ -116,6 +154,9 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
     if (!e.program.empty()) u += e.program;
   }
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
+  const int latest = s.motion_count() - 1;
+  u += "# What motion_" + std::to_string(latest) + " does (" + std::to_string(s.motion(latest).frame_count()) +
+       " frames; heights in metres above the floor):\n" + motion_summary(s.motion(latest), s.body_height());
   u += "# Instruction: \"" + instruction + "\"\n";
   u += "# Load any of motion_0 to motion_" + std::to_string(s.motion_count() - 1) + " and save the result as \"" +
        s.next_name() + "\".\n";

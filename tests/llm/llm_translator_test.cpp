@@ -96,6 +96,9 @@ TEST(LlmTranslator, AValidProgramAndWhatWasSent) {
   EXPECT_NE(first.find("# Instruction: \"raise your left hand\""), std::string::npos);
   EXPECT_NE(first.find("# Motion context: a person walks forward"), std::string::npos);
   EXPECT_NE(first.find("save the result as \"motion_1\""), std::string::npos);
+  // The motion itself is summarised: extrema and foot contacts of the latest motion.
+  EXPECT_NE(first.find("#   left_foot: highest"), std::string::npos);
+  EXPECT_NE(first.find("#   right_foot on the ground: frames 0-"), std::string::npos);
   // The second request carries the history: the first instruction and its program.
   const std::string second = last_user(reqs[1]);
   EXPECT_NE(second.find("motion_1 was made from motion_0 by \"raise your left hand\""), std::string::npos);

@@ -2,7 +2,8 @@
 // Python stubs with the allowed words, in-context examples written for this project (single edits,
 // refining, correcting by loading an earlier motion, undoing, branching), the session's history
 // (each instruction, its program, which motion it loaded and saved), the context string, and the
-// new instruction as a comment to complete with short reasoning comments.
+// new instruction as a comment to complete with short reasoning comments. A summary of the latest
+// motion's extrema and foot contacts comes with the context string.
 #pragma once
 
 #include <string>
@@ -22,6 +23,10 @@ std::string api_stubs();
 
 // The in-context examples.
 std::string examples();
+
+// What a motion does, as comment lines: when each hand, foot and the waist is highest and lowest,
+// and when each foot is on the ground. It grounds "kick higher" when the context string is missing.
+std::string motion_summary(const Motion& motion, double body_height);
 
 // The full conversation for one instruction.
 std::vector<ChatMessage> build_prompt(const Session& session, const std::string& instruction,
