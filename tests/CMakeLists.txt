@@ -99,5 +99,11 @@ meo_add_test(motion_features_test LABELS data SOURCES core/metrics/motion_featur
 # The diffusion layer.
 meo_add_test(dataset_test LABELS data SOURCES diffusion/dataset_test.cpp)
 if(TARGET dataset_test)
-  target_link_libraries(dataset_test PRIVATE meo_diffusion)
+  target_link_libraries(dataset_test PRIVATE meo_diffusion_data)
+endif()
+if(TARGET meo_diffusion)
+  meo_add_test(denoiser_test LABELS data SOURCES diffusion/denoiser_test.cpp)
+  if(TARGET denoiser_test)
+    target_link_libraries(denoiser_test PRIVATE meo_diffusion)
+  endif()
 endif()

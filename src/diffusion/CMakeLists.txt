@@ -1,8 +1,14 @@
-# libmeo_diffusion: the diffusion infill (issue 4). The dataset builder needs only the core; the
-# models, trainer and sampler (libtorch) are the only code of the project that may include torch.
-add_library(meo_diffusion STATIC
-  dataset.cpp
-)
-target_include_directories(meo_diffusion PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(meo_diffusion PUBLIC meo_core PRIVATE nlohmann_json::nlohmann_json)
-meo_warnings(meo_diffusion)
+# The diffusion infill (issue 4).
+# meo_diffusion_data: the dataset builder; needs only the core (the CLI links it without libtorch).
+add_library(meo_diffusion_data STATIC dataset.cpp)
+target_include_directories(meo_diffusion_data PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(meo_diffusion_data PUBLIC meo_core PRIVATE nlohmann_json::nlohmann_json)
+meo_warnings(meo_diffusion_data)
+
+# meo_diffusion: the models (libtorch). Only these files of the project may include torch.
+if(MEO_WITH_TORCH)
+  add_library(meo_diffusion STATIC denoiser.cpp)
+  target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data PRIVATE ${TORCH_LIBRARIES})
+  target_compile_definitions(meo_diffusion PUBLIC MEO_HAVE_TORCH=1)
+  meo_warnings(meo_diffusion)
+endif()

@@ -1,0 +1,68 @@
+// The denoiser of the diffusion infill (DESIGN.md section 5): a transformer over a window of frames
+// with an input branch (the noisy motion with the known entries imputed) and a conditioning branch
+// (the masked known motion and the mask), predicting the clean motion (x0), as in the paper.
+// libtorch stays behind this pimpl: only src/diffusion/*.cpp include it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "meo/core/status.hpp"
+
+namespace meo::diffusion {
+
+struct DenoiserConfig {
+  int channels = 137;
+  int frames = 60;
+  int width = 256;  // d_model
+  int layers = 4;
+  int heads = 4;
+  int diffusion_steps = 1000;
+  int seed = 1;
+};
+
+struct TrainOptions {
+  int batch = 64;
+  double learning_rate = 2e-4;
+  double window_seconds = 0.75;  // unknown frames on each side of a keyframe (the engine's)
+  double fps = 20;
+};
+
+// One step's numbers, for progress output and tests.
+struct StepReport {
+  int step = 0;
+  double loss = 0;
+};
+
+class Denoiser {
+ public:
+  explicit Denoiser(const DenoiserConfig& config);
+  ~Denoiser();
+  Denoiser(Denoiser&&) noexcept;
+  Denoiser& operator=(Denoiser&&) noexcept;
+
+  const DenoiserConfig& config() const;
+  int64_t parameter_count() const;
+
+  // One optimiser step on a random batch of windows from `data` (normalised, windows x frames x
+  // channels), with masks like the engine's: keyframes, their windows unknown, everything else known.
+  StepReport train_step(const std::vector<float>& data, int windows, const TrainOptions& options);
+
+  // Loss on fixed batches (deterministic for a seed) of `data`, without training.
+  double evaluate(const std::vector<float>& data, int windows, const TrainOptions& options, int seed);
+
+  // The model's x0 prediction for one window at diffusion step t (tests, the sampler).
+  std::vector<float> predict(const std::vector<float>& noisy, const std::vector<float>& known,
+                             const std::vector<float>& mask, int t) const;
+
+  // Weights (and the optimiser state) to / from a file; the JSON sidecar is the trainer's.
+  Status save(const std::string& path) const;
+  Status load(const std::string& path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace meo::diffusion

@@ -1,0 +1,202 @@
+// One of the few files that include libtorch (DESIGN.md section 1).
+#include "meo/diffusion/denoiser.hpp"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/torch.h>
+
+#include <cmath>
+
+namespace meo::diffusion {
+namespace {
+
+struct NetImpl : torch::nn::Module {
+  explicit NetImpl(const DenoiserConfig& c)
+      : input(register_module("input", torch::nn::Linear(c.channels, c.width))),
+        condition(register_module("condition", torch::nn::Linear(2 * c.channels, c.width))),
+        time(register_module("time", torch::nn::Embedding(c.diffusion_steps, c.width))),
+        encoder(register_module(
+            "encoder",
+            torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
+                torch::nn::TransformerEncoderLayerOptions(c.width, c.heads).dim_feedforward(2 * c.width).dropout(0.0),
+                c.layers)))),
+        output(register_module("output", torch::nn::Linear(c.width, c.channels))) {
+    position = register_parameter("position", torch::randn({1, c.frames, c.width}) * 0.02);
+  }
+
+  // x, known, mask: [B, F, C]; t: [B]. Returns the x0 prediction [B, F, C].
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& known, const torch::Tensor& mask,
+                        const torch::Tensor& t) {
+    auto h = input(x) + condition(torch::cat({known * mask, mask}, 2)) + time(t).unsqueeze(1) + position;
+    h = encoder(h.transpose(0, 1)).transpose(0, 1);  // the 1.13 encoder takes [F, B, width]
+    return output(h);
+  }
+
+  torch::nn::Linear input, condition;
+  torch::nn::Embedding time;
+  torch::nn::TransformerEncoder encoder;
+  torch::nn::Linear output;
+  torch::Tensor position;
+};
+TORCH_MODULE(Net);
+
+// Cosine schedule (Nichol & Dhariwal): alpha-bar for each step.
+torch::Tensor alpha_bar(int steps) {
+  auto t = torch::arange(steps, torch::kFloat64) / steps;
+  const double s = 0.008;
+  auto f = torch::cos((t + s) / (1 + s) * (M_PI / 2)).pow(2);
+  return (f / f[0]).clamp(1e-5, 1.0).to(torch::kFloat32);
+}
+
+}  // namespace
+
+struct Denoiser::Impl {
+  explicit Impl(const DenoiserConfig& c)
+      : config(c), net((torch::manual_seed(c.seed), Net(c))), bars(alpha_bar(c.diffusion_steps)) {
+    optimizer = std::make_unique<torch::optim::Adam>(net->parameters(), torch::optim::AdamOptions(2e-4));
+  }
+
+  // A batch of windows with the engine's masks: 1-3 keyframes, their neighbours unknown.
+  void batch(const std::vector<float>& data, int windows, const TrainOptions& o, torch::Tensor* x0, torch::Tensor* mask,
+             torch::Tensor* t, torch::Tensor* noise) const {
+    const int f = config.frames, c = config.channels, b = o.batch;
+    const auto index = torch::randint(windows, {b}, torch::kLong);
+    auto all = torch::from_blob(const_cast<float*>(data.data()), {windows, f, c}, torch::kFloat32);
+    *x0 = all.index_select(0, index).clone();
+    *mask = torch::ones({b, f, c});
+    const int w = std::max(1, static_cast<int>(std::lround(o.window_seconds * o.fps)));
+    auto keys = torch::randint(1, 4, {b}, torch::kLong);
+    auto where = torch::randint(f, {b, 3}, torch::kLong);
+    auto m = mask->accessor<float, 3>();
+    auto k = keys.accessor<int64_t, 1>();
+    auto at = where.accessor<int64_t, 2>();
+    for (int i = 0; i < b; ++i) {
+      for (int64_t j = 0; j < k[i]; ++j) {
+        const int key = static_cast<int>(at[i][j]);
+        for (int g = std::max(0, key - w); g <= std::min(f - 1, key + w); ++g) {
+          if (g == key) continue;
+          for (int ch = 0; ch < c; ++ch) m[i][g][ch] = 0.0f;
+        }
+      }
+    }
+    *t = torch::randint(config.diffusion_steps, {b}, torch::kLong);
+    *noise = torch::randn({b, f, c});
+  }
+
+  torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,
+                     const torch::Tensor& noise) {
+    auto ab = bars.index_select(0, t).view({-1, 1, 1});
+    auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * noise;
+    auto imputed = mask * x0 + (1 - mask) * xt;  // known entries imputed, as at inference
+    auto pred = net->forward(imputed, x0, mask, t);
+    auto unknown = 1 - mask;
+    return ((pred - x0).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
+  }
+
+  DenoiserConfig config;
+  Net net;
+  torch::Tensor bars;
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  int steps = 0;
+};
+
+Denoiser::Denoiser(const DenoiserConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Denoiser::~Denoiser() = default;
+Denoiser::Denoiser(Denoiser&&) noexcept = default;
+Denoiser& Denoiser::operator=(Denoiser&&) noexcept = default;
+
+const DenoiserConfig& Denoiser::config() const { return impl_->config; }
+
+int64_t Denoiser::parameter_count() const {
+  int64_t n = 0;
+  for (const auto& p : impl_->net->parameters()) n += p.numel();
+  return n;
+}
+
+StepReport Denoiser::train_step(const std::vector<float>& data, int windows, const TrainOptions& o) {
+  for (auto& g : impl_->optimizer->param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(g.options()).lr(o.learning_rate);
+  }
+  impl_->net->train();
+  torch::Tensor x0, mask, t, noise;
+  impl_->batch(data, windows, o, &x0, &mask, &t, &noise);
+  impl_->optimizer->zero_grad();
+  auto l = impl_->loss(x0, mask, t, noise);
+  l.backward();
+  impl_->optimizer->step();
+  ++impl_->steps;
+  return {impl_->steps, l.item<double>()};
+}
+
+double Denoiser::evaluate(const std::vector<float>& data, int windows, const TrainOptions& o, int seed) {
+  torch::NoGradGuard no_grad;
+  impl_->net->eval();
+  // A fixed evaluation set: the same batches for the same seed, whatever training did before.
+  auto generator = at::detail::getDefaultCPUGenerator();
+  const auto state = generator.get_state();
+  torch::manual_seed(seed);
+  double total = 0;
+  const int batches = 4;
+  for (int i = 0; i < batches; ++i) {
+    torch::Tensor x0, mask, t, noise;
+    impl_->batch(data, windows, o, &x0, &mask, &t, &noise);
+    total += impl_->loss(x0, mask, t, noise).item<double>();
+  }
+  generator.set_state(state);
+  return total / batches;
+}
+
+std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std::vector<float>& known,
+                                     const std::vector<float>& mask, int t) const {
+  torch::NoGradGuard no_grad;
+  impl_->net->eval();
+  const int f = impl_->config.frames, c = impl_->config.channels;
+  auto as = [&](const std::vector<float>& v) {
+    return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
+  };
+  auto out = impl_->net->forward(as(noisy), as(known), as(mask), torch::full({1}, t, torch::kLong)).contiguous();
+  return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
+}
+
+Status Denoiser::save(const std::string& path) const {
+  try {
+    torch::save(impl_->net, path);
+    torch::save(*impl_->optimizer, path + ".optimizer");
+  } catch (const std::exception& e) {
+    return IoError(path + ": cannot save the model (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  return Status::Ok();
+}
+
+Status Denoiser::load(const std::string& path) {
+  // Load into a fresh network first: torch::load replaces tensors whatever their shape, so the
+  // shapes are checked before the loaded weights replace the current ones.
+  Net fresh(impl_->config);
+  try {
+    torch::load(fresh, path);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    return IoError(path + ": not a model file, or a damaged one (" + what.substr(0, what.find('\n')) + ")");
+  }
+  Net expected(impl_->config);
+  const auto want = expected->named_parameters();
+  const auto got = fresh->named_parameters();
+  if (want.size() != got.size()) return InvalidArgument(path + ": the model has a different structure");
+  for (const auto& item : want) {
+    const torch::Tensor* g = got.find(item.key());
+    if (!g || g->sizes() != item.value().sizes()) {
+      return InvalidArgument(
+          path + ": parameter " + item.key() + " has another shape than this configuration's (width " +
+          std::to_string(impl_->config.width) + ", " + std::to_string(impl_->config.layers) + " layers)");
+    }
+  }
+  impl_->net = fresh;
+  impl_->optimizer = std::make_unique<torch::optim::Adam>(impl_->net->parameters(), torch::optim::AdamOptions(2e-4));
+  try {
+    torch::load(*impl_->optimizer, path + ".optimizer");
+  } catch (const std::exception&) {
+    // Weights alone are enough to predict; training then starts a fresh optimiser.
+  }
+  return Status::Ok();
+}
+
+}  // namespace meo::diffusion

@@ -1,0 +1,75 @@
+// The denoiser trains: on a tiny subset of the train split a few steps lower the held-fixed
+// evaluation loss, and a save/load round trip gives identical predictions. Missing or damaged model
+// files are clear errors.
+#include "meo/diffusion/denoiser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "manifest.hpp"
+#include "meo/diffusion/dataset.hpp"
+
+namespace meo::diffusion {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
+  const fs::path dir = fs::temp_directory_path() / "meo_denoiser_test";
+  fs::remove_all(dir);
+  DatasetOptions o;
+  o.manifest = test::mocap_dir() + "/MANIFEST.tsv";
+  o.output_dir = (dir / "data").string();
+  o.max_files = 1;
+  o.stride = 10;
+  ASSERT_TRUE(build_dataset(o).ok());
+  auto d = load_dataset(o.output_dir);
+  ASSERT_TRUE(d.ok()) << d.status().message();
+
+  DenoiserConfig c;
+  c.width = 64;
+  c.layers = 2;
+  c.heads = 4;
+  c.diffusion_steps = 100;
+  Denoiser model(c);
+  EXPECT_GT(model.parameter_count(), 10000);
+  TrainOptions t;
+  t.batch = 16;
+  t.learning_rate = 1e-3;
+  const double before = model.evaluate(d->data, d->windows, t, 7);
+  EXPECT_EQ(before, model.evaluate(d->data, d->windows, t, 7)) << "evaluation is deterministic";
+  double last = 0;
+  for (int i = 0; i < 60; ++i) last = model.train_step(d->data, d->windows, t).loss;
+  const double after = model.evaluate(d->data, d->windows, t, 7);
+  std::printf("denoiser test: evaluation loss %.4f -> %.4f after 60 steps (last batch %.4f)\n", before, after, last);
+  EXPECT_LT(after, 0.8 * before);
+
+  const std::string path = (dir / "model.pt").string();
+  ASSERT_TRUE(model.save(path).ok());
+  c.seed = 99;  // different initial weights, replaced by the file's
+  Denoiser again(c);
+  ASSERT_TRUE(again.load(path).ok());
+  const size_t n = static_cast<size_t>(c.frames) * static_cast<size_t>(c.channels);
+  std::vector<float> x(d->data.begin(), d->data.begin() + static_cast<long>(n)), mask(n, 1.0f);
+  for (size_t i = n / 3; i < n / 2; ++i) mask[i] = 0.0f;
+  EXPECT_EQ(model.predict(x, x, mask, 50), again.predict(x, x, mask, 50));
+
+  // Damaged files are errors, not crashes.
+  {
+    std::ofstream bad(dir / "bad.pt");
+    bad << "not a model";
+  }
+  auto s = again.load((dir / "bad.pt").string());
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("bad.pt"), std::string::npos);
+  EXPECT_FALSE(again.load((dir / "missing.pt").string()).ok());
+  DenoiserConfig other = c;
+  other.width = 32;
+  Denoiser small(other);
+  EXPECT_FALSE(small.load(path).ok()) << "a model of another shape";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace meo::diffusion
