@@ -1,7 +1,11 @@
 // meo: command-line front end. Each subcommand lives in its own cmd_*.cpp.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "meo/meo_common.h"
 
@@ -62,6 +66,19 @@ int main(int argc, char** argv) {
   if (cmd == "edit") return meo::cli::cmd_edit(argc - 2, argv + 2);
   if (cmd == "chat") return meo::cli::cmd_chat(argc - 2, argv + 2);
   if (cmd == "dataset") return meo::cli::cmd_dataset(argc - 2, argv + 2);
+  if (cmd == "train") {
+    // The trainer links libtorch, so it is a separate program next to this one.
+    std::string self = argv[0];
+    const size_t slash = self.find_last_of('/');
+    const std::string helper = (slash == std::string::npos ? std::string() : self.substr(0, slash + 1)) + "meo-train";
+    std::vector<char*> args(argv + 1, argv + argc);
+    args[0] = const_cast<char*>(helper.c_str());
+    args.push_back(nullptr);
+    execv(helper.c_str(), args.data());
+    if (slash == std::string::npos) execvp("meo-train", args.data());
+    std::fprintf(stderr, "meo: cannot run %s (built only with libtorch): %s\n", helper.c_str(), std::strerror(errno));
+    return 1;
+  }
   std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
   usage(stderr);
   return 2;

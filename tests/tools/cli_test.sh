@@ -52,6 +52,20 @@ printf 'raise your left hand\nno, the other hand\nundo\n:history\n:save %s\n:str
 grep -q 'motion_3  "undo" on motion_0' "$work/chat.txt" || fail "chat history: $(cat "$work/chat.txt")"
 [ -s "$work/chat.bvh" ] && [ -s "$work/strip.png" ] || fail "chat :save / :strip"
 
+# meo dataset (and meo train, where libtorch is there): a tiny set, a few resumable steps.
+"$meo" dataset --split train --manifest "$mocap/MANIFEST.tsv" -o "$work/ds" --max-files 2 --quiet >"$work/out" ||
+  fail "meo dataset: $(cat "$work/out")"
+grep -q '"format": "meo-dataset"' "$work/ds/dataset.json" || fail "dataset header"
+if "$meo" dataset --split eval-only --manifest "$mocap/MANIFEST.tsv" -o "$work/bad" 2>"$work/err"; then fail "eval-only accepted"; fi
+grep -q "never used" "$work/err" || fail "eval-only message"
+if [ -x "$(dirname "$meo")/meo-train" ]; then
+  "$meo" train --data "$work/ds" -o "$work/model" --steps 4 --every 2 --width 32 --layers 1 --batch 4 >"$work/out" ||
+    fail "meo train: $(cat "$work/out")"
+  grep -q "step      4/4" "$work/out" || fail "train progress: $(cat "$work/out")"
+  "$meo" train --data "$work/ds" -o "$work/model" --steps 6 --every 2 >"$work/out" || fail "meo train resume"
+  grep -q "resuming at step 4" "$work/out" || fail "train resume: $(cat "$work/out")"
+fi
+
 # meo query: the frames time functions resolve to.
 "$meo" query "$mocap/cmu-daz/martial/03.bvh" --joint left_foot --moment highest | grep -q "frame 1786 (14.883 s)" ||
   fail "meo query highest"

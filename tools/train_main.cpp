@@ -1,0 +1,149 @@
+// meo-train (run as `meo train`): trains the diffusion denoiser on a dataset from `meo dataset`.
+// Resumes from OUT/model.pt and OUT/model.json when they exist; checkpoints every --every steps;
+// prints the loss, the holdout loss and the time left; deterministic for a --seed.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "meo/diffusion/dataset.hpp"
+#include "meo/diffusion/denoiser.hpp"
+#include "meo/meo_common.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--holdout HOLDOUT_DIR] [--steps N] [--batch B]\n"
+               "                 [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
+               "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives model.pt and model.json,\n"
+               "  and training resumes from them when they are there.\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace meo;
+  cli::Args args;
+  if (!cli::parse_args(argc - 1, argv + 1, {},
+                       {"data", "holdout", "output", "steps", "batch", "lr", "width", "layers", "every", "seed"},
+                       &args)) {
+    return 2;
+  }
+  if (!args.has("data") || !args.has("output")) return usage();
+  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1;
+  for (auto [name, v] : {std::pair<const char*, double*>{"steps", &steps},
+                         {"batch", &batch},
+                         {"lr", &lr},
+                         {"width", &width},
+                         {"layers", &layers},
+                         {"every", &every},
+                         {"seed", &seed}}) {
+    if (!cli::number_option(args, name, v)) return 2;
+  }
+  auto train = diffusion::load_dataset(args.get("data"));
+  if (!train.ok()) {
+    std::fprintf(stderr, "meo: %s\n", train.status().message().c_str());
+    return 1;
+  }
+  std::optional<diffusion::Dataset> holdout;
+  if (args.has("holdout")) {
+    auto h = diffusion::load_dataset(args.get("holdout"));
+    if (!h.ok()) {
+      std::fprintf(stderr, "meo: %s\n", h.status().message().c_str());
+      return 1;
+    }
+    holdout = std::move(h).value();
+  }
+  const fs::path out = args.get("output");
+  fs::create_directories(out);
+  const fs::path weights = out / "model.pt", sidecar = out / "model.json";
+  diffusion::DenoiserConfig config;
+  config.channels = train->channels;
+  config.frames = train->frames;
+  config.width = static_cast<int>(width);
+  config.layers = static_cast<int>(layers);
+  config.seed = static_cast<int>(seed);
+  nlohmann::json meta = {{"format", "meo-model"}, {"version", 1}, {"history", nlohmann::json::array()}};
+  int done = 0;
+  double seconds_before = 0;
+  if (fs::exists(sidecar) && fs::exists(weights)) {
+    std::ifstream in(sidecar);
+    try {
+      meta = nlohmann::json::parse(in);
+      done = meta.at("steps").get<int>();
+      seconds_before = meta.value("training_seconds", 0.0);
+      config.width = meta.at("config").at("width").get<int>();
+      config.layers = meta.at("config").at("layers").get<int>();
+      config.heads = meta.at("config").at("heads").get<int>();
+      config.seed = meta.at("config").at("seed").get<int>();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "meo: %s: %s\n", sidecar.c_str(), e.what());
+      return 1;
+    }
+  }
+  diffusion::Denoiser model(config);
+  if (done > 0) {
+    const Status s = model.load(weights.string());
+    if (!s.ok()) {
+      std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+      return 1;
+    }
+    std::printf("resuming at step %d from %s\n", done, weights.c_str());
+  }
+  diffusion::TrainOptions t;
+  t.batch = static_cast<int>(batch);
+  t.learning_rate = lr;
+  t.fps = train->fps;
+  std::printf("training: %d windows of %d frames x %d channels, %lld parameters, batch %d, %d steps\n", train->windows,
+              train->frames, train->channels, static_cast<long long>(model.parameter_count()), t.batch,
+              static_cast<int>(steps));
+  const auto start = Clock::now();
+  double recent = 0;
+  int recent_n = 0;
+  auto save = [&](int step, double loss, double holdout_loss) {
+    const Status s = model.save(weights.string());
+    if (!s.ok()) {
+      std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+      return false;
+    }
+    meta["steps"] = step;
+    meta["training_seconds"] = seconds_before + std::chrono::duration<double>(Clock::now() - start).count();
+    meta["config"] = {{"channels", config.channels}, {"frames", config.frames},
+                      {"width", config.width},       {"layers", config.layers},
+                      {"heads", config.heads},       {"diffusion_steps", config.diffusion_steps},
+                      {"seed", config.seed}};
+    meta["features"] = {{"fps", train->fps}, {"mean", train->mean}, {"std", train->std}};
+    meta["data"] = {{"train", args.get("data")}, {"holdout", args.get("holdout")}, {"files", train->files}};
+    meta["meo_version"] = MEO_VERSION_STRING;
+    meta["history"].push_back({{"step", step}, {"loss", loss}, {"holdout_loss", holdout_loss}});
+    std::ofstream o(sidecar);
+    o << meta.dump(2) << "\n";
+    return static_cast<bool>(o);
+  };
+  for (int step = done + 1; step <= static_cast<int>(steps); ++step) {
+    recent += model.train_step(train->data, train->windows, t).loss;
+    ++recent_n;
+    if (step % static_cast<int>(every) == 0 || step == static_cast<int>(steps)) {
+      const double loss = recent / recent_n;
+      const double h = holdout ? model.evaluate(holdout->data, holdout->windows, t, 1234) : -1.0;
+      const double per_step = std::chrono::duration<double>(Clock::now() - start).count() / (step - done);
+      const double eta = per_step * (steps - step);
+      std::printf("step %6d/%d  loss %.4f  holdout %s  %.2f s/step  ETA %dm%02ds\n", step, static_cast<int>(steps),
+                  loss, h >= 0 ? std::to_string(h).substr(0, 6).c_str() : "-", per_step, static_cast<int>(eta) / 60,
+                  static_cast<int>(eta) % 60);
+      std::fflush(stdout);
+      if (!save(step, loss, h)) return 1;
+      recent = 0;
+      recent_n = 0;
+    }
+  }
+  std::printf("saved %s and %s\n", weights.c_str(), sidecar.c_str());
+  return 0;
+}
