@@ -75,10 +75,10 @@ typedef struct meo_edit_options {
   const char* llm_base_url;
   const char* llm_model;
   const char* llm_api_key;
-  double llm_temperature;         /* default 0.2 */
-  double llm_timeout_seconds;     /* per request, default 60 */
-  double llm_deadline_seconds;    /* all retries of one request, default 180 */
-  meo_cancel_fn cancel;           /* may be NULL */
+  double llm_temperature;      /* default 0.2 */
+  double llm_timeout_seconds;  /* per request, default 60 */
+  double llm_deadline_seconds; /* all retries of one request, default 180 */
+  meo_cancel_fn cancel;        /* may be NULL */
   void* cancel_user_data;
 } meo_edit_options;
 
