@@ -4,6 +4,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace meo::diffusion {
@@ -154,6 +155,44 @@ std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std:
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
   };
   auto out = impl_->net->forward(as(noisy), as(known), as(mask), torch::full({1}, t, torch::kLong)).contiguous();
+  return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
+}
+
+std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::vector<float>& mask,
+                                    const std::vector<float>* guide, int steps, double guide_weight, int seed) const {
+  torch::NoGradGuard no_grad;
+  impl_->net->eval();
+  const int f = impl_->config.frames, c = impl_->config.channels, total = impl_->config.diffusion_steps;
+  auto as = [&](const std::vector<float>& v) {
+    return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
+  };
+  const auto k = as(known), m = as(mask);
+  const auto g = guide ? as(*guide) : torch::Tensor();
+  auto generator = at::detail::createCPUGenerator(static_cast<uint64_t>(seed));
+  auto x = torch::randn({1, f, c}, generator);
+  steps = std::clamp(steps, 1, total);
+  // Evenly spaced steps from T-1 down to 0.
+  std::vector<int> ts;
+  for (int i = 0; i < steps; ++i) {
+    ts.push_back(
+        static_cast<int>(std::lround((total - 1) * (steps == 1 ? 1.0 : 1.0 - static_cast<double>(i) / (steps - 1)))));
+  }
+  torch::Tensor x0;
+  for (size_t i = 0; i < ts.size(); ++i) {
+    const int t = ts[i];
+    const auto input = m * k + (1 - m) * x;
+    x0 = impl_->net->forward(input, k, m, torch::full({1}, t, torch::kLong));
+    if (guide && guide_weight > 0) {
+      const double lambda = guide_weight * static_cast<double>(t) / total;
+      x0 = x0 + (1 - m) * lambda * (g - x0);
+    }
+    if (i + 1 == ts.size()) break;
+    const double ab = impl_->bars[t].item<double>();
+    const double ab_next = impl_->bars[ts[i + 1]].item<double>();
+    const auto eps = (x - std::sqrt(ab) * x0) / std::sqrt(std::max(1e-8, 1 - ab));
+    x = std::sqrt(ab_next) * x0 + std::sqrt(std::max(0.0, 1 - ab_next)) * eps;
+  }
+  const auto out = (m * k + (1 - m) * x0).contiguous();
   return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -54,6 +55,25 @@ TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
   std::vector<float> x(d->data.begin(), d->data.begin() + static_cast<long>(n)), mask(n, 1.0f);
   for (size_t i = n / 3; i < n / 2; ++i) mask[i] = 0.0f;
   EXPECT_EQ(model.predict(x, x, mask, 50), again.predict(x, x, mask, 50));
+
+  // Sampling: known entries come back exactly, the same seed gives the same motion, unknown entries
+  // are filled, and a full guide weight pulls them onto the guide.
+  const auto a = again.sample(x, mask, nullptr, 10, 0.0, 3);
+  EXPECT_EQ(a, again.sample(x, mask, nullptr, 10, 0.0, 3));
+  EXPECT_NE(a, again.sample(x, mask, nullptr, 10, 0.0, 4));
+  bool filled = false;
+  for (size_t i = 0; i < n; ++i) {
+    if (mask[i] == 1.0f) {
+      ASSERT_EQ(a[i], x[i]) << i;
+    } else {
+      ASSERT_TRUE(std::isfinite(a[i])) << i;
+      filled = filled || a[i] != x[i];
+    }
+  }
+  EXPECT_TRUE(filled);
+  std::vector<float> guide(n, 0.25f);
+  const auto guided = again.sample(x, mask, &guide, 1, 1.0, 3);  // one step at t = T-1: lambda ~ 1
+  for (size_t i = n / 3; i < n / 2; ++i) EXPECT_NEAR(guided[i], 0.25f, 0.05f) << i;
 
   // Damaged files are errors, not crashes.
   {

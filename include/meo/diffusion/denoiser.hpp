@@ -56,6 +56,13 @@ class Denoiser {
   std::vector<float> predict(const std::vector<float>& noisy, const std::vector<float>& known,
                              const std::vector<float>& mask, int t) const;
 
+  // DDIM sampling (deterministic, eta = 0) of one window with `steps` denoising steps. Known entries
+  // (mask 1) are imputed at every step and returned exactly. With a `guide` (the spline solution,
+  // normalised like the data), each step's x0 estimate is pulled toward it on the unknown entries
+  // with the weight guide_weight * t / T, which decreases to 0. Deterministic for a seed.
+  std::vector<float> sample(const std::vector<float>& known, const std::vector<float>& mask,
+                            const std::vector<float>* guide, int steps, double guide_weight, int seed) const;
+
   // Weights (and the optimiser state) to / from a file; the JSON sidecar is the trainer's.
   Status save(const std::string& path) const;
   Status load(const std::string& path);
