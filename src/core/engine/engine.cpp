@@ -33,16 +33,6 @@ int output_frame_of(const std::vector<double>& time_map, double t) {
   return static_cast<int>(it - time_map.begin());
 }
 
-double interp(const std::vector<double>& table, double x) {
-  if (table.empty()) return 0;
-  if (x <= 0) return table.front();
-  const double last = static_cast<double>(table.size() - 1);
-  if (x >= last) return table.back();
-  const size_t i = static_cast<size_t>(std::floor(x));
-  const double t = x - static_cast<double>(i);
-  return table[i] + t * (table[i + 1] - table[i]);
-}
-
 // Frames where every joint stays within `tol` of the pose at `center`, as one contiguous run.
 int held_frames(const Motion& m, int center, double tol) {
   WorldPose ref, cur;
@@ -215,7 +205,7 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     Motion retimed = apply_time_warp(edited, warp);
     std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
     for (int i = 0; i < retimed.frame_count(); ++i) {
-      new_map[static_cast<size_t>(i)] = interp(time_map, warp.source_time(i / fps) * fps);
+      new_map[static_cast<size_t>(i)] = interpolate_time_map(time_map, warp.source_time(i / fps) * fps);
     }
     o.source_seconds = change.end - change.start;
     if (o.op.speed == "pause") {

@@ -40,6 +40,17 @@ double TimeWarp::source_time(double t) const {
   return h00 * y0 + h10 * h * slopes_[i] + h01 * y1 + h11 * h * slopes_[i + 1];
 }
 
+double interpolate_time_map(const std::vector<double>& table, double x) {
+  if (table.empty()) return 0;
+  if (std::fabs(x - std::round(x)) < 1e-9) x = std::round(x);
+  if (x <= 0) return table.front();
+  const double last = static_cast<double>(table.size() - 1);
+  if (x >= last) return table.back();
+  const size_t i = static_cast<size_t>(std::floor(x));
+  const double t = x - static_cast<double>(i);
+  return table[i] + t * (table[i + 1] - table[i]);
+}
+
 double speed_factor(const std::string& speed, const std::string& amount) {
   if (speed == "fast") return amount == "slightly" ? 0.75 : amount == "a_lot" ? 0.35 : 0.5;
   if (speed == "slow") return amount == "slightly" ? 1.35 : amount == "a_lot" ? 3.0 : 2.0;

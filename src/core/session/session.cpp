@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "meo/core/engine/time_warp.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/program_json.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -15,17 +16,6 @@ std::vector<double> identity_times(const Motion& m) {
   std::vector<double> t(static_cast<size_t>(m.frame_count()));
   for (int f = 0; f < m.frame_count(); ++f) t[static_cast<size_t>(f)] = f / m.fps();
   return t;
-}
-
-double interp_times(const std::vector<double>& table, double seconds, double fps) {
-  double x = seconds * fps;
-  if (std::fabs(x - std::round(x)) < 1e-9) x = std::round(x);
-  if (x <= 0) return table.front();
-  const double last = static_cast<double>(table.size() - 1);
-  if (x >= last) return table.back();
-  const size_t i = static_cast<size_t>(x);
-  const double t = x - static_cast<double>(i);
-  return table[i] + t * (table[i + 1] - table[i]);
 }
 
 }  // namespace
@@ -124,7 +114,7 @@ Expected<SessionEntry> Session::compute(const program::Program& p, const std::st
   e.edited_frames = r->edited_frames;
   e.source_times.resize(r->time_map.size());
   for (size_t i = 0; i < r->time_map.size(); ++i) {
-    e.source_times[i] = interp_times(loaded.source_times, r->time_map[i], loaded.motion.fps());
+    e.source_times[i] = interpolate_time_map(loaded.source_times, r->time_map[i] * loaded.motion.fps());
   }
   e.motion = std::move(r->motion);
   return e;

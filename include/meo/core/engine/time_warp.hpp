@@ -36,6 +36,10 @@ TimeWarp make_speed_warp(const SpeedChange& change, double duration, double fps)
 // Resamples `motion` through the warp: output frame i shows source time warp(i / fps).
 Motion apply_time_warp(const Motion& motion, const TimeWarp& warp);
 
+// A per-frame time map (seconds of another motion, one entry per frame) read at fractional frame
+// `frame`, linearly, clamped to its ends; whole frames are read exactly.
+double interpolate_time_map(const std::vector<double>& table, double frame);
+
 // Duration multiplier or hold length of a speed for an amount.
 double speed_factor(const std::string& speed, const std::string& amount);
 double pause_seconds(const std::string& amount);
