@@ -28,16 +28,7 @@ int cmd_edit(int argc, char** argv) {
     std::fprintf(stderr, "meo: %s\n", report.status().message().c_str());
     return 1;
   }
-  const int last = session->motion_count() - 1;
-  if (!write_motion(*session, last, args.get("output"), args.has("canonical"))) return 1;
-  if (args.has("report") && !write_report(*report, args.get("report"))) return 1;
-  if (!args.has("quiet")) {
-    if (!session->entry(last).reading.empty()) std::printf("(%s)\n", session->entry(last).reading.c_str());
-    std::printf("%s\n", session->entry(last).program.c_str());
-    print_summary(*report);
-  }
-  std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), report->frames_out);
-  return 0;
+  return finish_edit(*session, *report, args, true);
 }
 
 }  // namespace meo::cli

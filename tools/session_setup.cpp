@@ -82,6 +82,20 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
 #endif
 }
 
+int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program) {
+  const int last = session.motion_count() - 1;
+  if (!write_motion(session, last, args.get("output"), args.has("canonical"))) return 1;
+  if (args.has("report") && !write_report(report, args.get("report"))) return 1;
+  if (!args.has("quiet")) {
+    const SessionEntry& e = session.entry(last);
+    if (show_program && !e.reading.empty()) std::printf("(%s)\n", e.reading.c_str());
+    if (show_program) std::printf("%s\n", e.program.c_str());
+    print_summary(report);
+  }
+  std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), report.frames_out);
+  return 0;
+}
+
 bool write_report(const EditReport& report, const std::string& path) {
   std::ofstream out(path);
   out << report_to_json(report) << "\n";

@@ -24,6 +24,11 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
 extern const std::vector<std::string> kTranslatorOptions;  // valued options it reads
 std::unique_ptr<Translator> make_translator(const Args& args);
 
+// After an edit: writes the latest motion to --output (canonical with --canonical), the report to
+// --report, prints the summary unless --quiet (with the program and the translator's reading when
+// `show_program`). Returns the exit code.
+int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program);
+
 // Writes an edit report as JSON; prints errors.
 bool write_report(const EditReport& report, const std::string& path);
 
