@@ -1,11 +1,14 @@
 // C shims over meo::Session, the program parser and the motion queries.
 #include "meo/core/session/session.hpp"
 
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 
 #include "capi_internal.hpp"
 #include "meo/core/engine/edit_report.hpp"
+#include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/program/program_json.hpp"
@@ -15,6 +18,9 @@
 #include "meo/llm/rule_translator.hpp"
 #ifdef MEO_HAVE_LLM
 #include "meo/llm/llm_translator.hpp"
+#endif
+#ifdef MEO_HAVE_TORCH
+#include "meo/diffusion/diffusion_infiller.hpp"
 #endif
 
 struct meo_session {
@@ -54,11 +60,14 @@ extern "C" {
 
 MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version) {
   if (opts == nullptr) return null_argument("meo_session_options_init", "opts");
-  if (version != MEO_SESSION_OPTIONS_VERSION) {
+  if (version != 1 && version != MEO_SESSION_OPTIONS_VERSION) {
     set_error("meo_session_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
-  *opts = meo_session_options MEO_SESSION_OPTIONS_INIT;
+  const meo_session_options defaults = MEO_SESSION_OPTIONS_INIT;
+  // A version 1 caller's struct ends before `infiller`.
+  std::memcpy(opts, &defaults, version == 1 ? offsetof(meo_session_options, infiller) : sizeof defaults);
+  opts->version = version;
   return MEO_OK;
 }
 
@@ -69,12 +78,40 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     if (motion == nullptr) return null_argument("meo_session_create", "motion");
     meo_session_options o = MEO_SESSION_OPTIONS_INIT;
     if (opts != nullptr) {
-      if (opts->version != MEO_SESSION_OPTIONS_VERSION) {
+      if (opts->version == 1) {
+        // Version 1 ends before `infiller`: copy only what such a caller allocated.
+        std::memcpy(&o, opts, offsetof(meo_session_options, infiller));
+        o.version = MEO_SESSION_OPTIONS_VERSION;
+      } else if (opts->version == MEO_SESSION_OPTIONS_VERSION) {
+        o = *opts;
+      } else {
         set_error("meo_session_create: options version " + std::to_string(opts->version) + " is not supported");
         return MEO_ERROR_UNSUPPORTED;
       }
-      o = *opts;
     }
+    if (o.diffusion_steps < 0 || o.diffusion_steps > 1000) {
+      set_error("meo_session_create: diffusion_steps must be in [0, 1000], got " + std::to_string(o.diffusion_steps));
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    const std::string kind = o.infiller ? o.infiller : "auto";
+    std::shared_ptr<meo::Infiller> infiller;
+#ifdef MEO_HAVE_TORCH
+    meo::diffusion::DiffusionOptions dopt;
+    if (o.diffusion_steps > 0) dopt.steps = o.diffusion_steps;
+    auto made = meo::diffusion::make_infiller(kind, o.model_dir ? o.model_dir : "", dopt);
+    if (!made.ok()) return to_c(meo::Status(made.status().code(), "meo_session_create: " + made.status().message()));
+    infiller = *made;
+#else
+    if (kind == "diffusion") {
+      set_error("meo_session_create: infiller \"diffusion\": this libmeo was built without libtorch");
+      return MEO_ERROR_UNSUPPORTED;
+    }
+    if (kind != "auto" && kind != "spline") {
+      set_error("meo_session_create: infiller must be auto, diffusion or spline, not \"" + kind + "\"");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    infiller = std::make_shared<meo::SplineInfiller>();
+#endif
     if (!(o.window_seconds > 0 && o.window_seconds <= 10)) {
       set_error("meo_session_create: window_seconds must be in (0, 10], got " + std::to_string(o.window_seconds));
       return MEO_ERROR_INVALID_ARGUMENT;
@@ -105,6 +142,7 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     s->engine_options().window_seconds = o.window_seconds;
     s->engine_options().foot_cleanup = o.foot_cleanup != 0;
     s->engine_options().preserve_extrema = o.preserve_extrema != 0;
+    s->set_infiller(std::move(infiller));
     *out = new meo_session{std::move(*s)};
     return MEO_OK;
   });

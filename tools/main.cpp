@@ -41,7 +41,9 @@ void usage(FILE* out) {
       "      the frames a program's time functions resolve to\n\n"
       "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
       "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
-      "bandai, mixamo, smpl) or reads a JSON rig map.\n",
+      "bandai, mixamo, smpl) or reads a JSON rig map.\n"
+      "edit options (run, edit, chat): --infiller auto|diffusion|spline (auto: the diffusion model in\n"
+      "models/ or $MEO_MODEL_DIR when it loads, else the spline), --model-dir DIR, --steps N (DDIM steps).\n",
       MEO_VERSION_STRING);
 }
 

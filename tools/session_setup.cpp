@@ -4,15 +4,41 @@
 #include <fstream>
 
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
 #include "meo/llm/rule_translator.hpp"
 #ifdef MEO_HAVE_LLM
 #include "meo/llm/llm_translator.hpp"
 #endif
+#ifdef MEO_HAVE_TORCH
+#include "meo/diffusion/diffusion_infiller.hpp"
+#endif
 
 namespace meo::cli {
 
-const std::vector<std::string> kSessionOptions = {"input-fps", "units", "rig", "start", "end", "playhead", "window"};
+const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",      "start",
+                                                  "end",       "playhead", "window", "infiller",
+                                                  "model-dir", "steps"};
+
+std::shared_ptr<Infiller> make_infiller(const Args& args) {
+  const std::string kind = args.has("infiller") ? args.get("infiller") : "auto";
+  double steps = 0;
+  if (!number_option(args, "steps", &steps)) return nullptr;
+#ifdef MEO_HAVE_TORCH
+  diffusion::DiffusionOptions o;
+  if (steps > 0) o.steps = static_cast<int>(steps);
+  auto made = diffusion::make_infiller(kind, args.get("model-dir"), o);
+  if (!made.ok()) {
+    std::fprintf(stderr, "meo: %s\n", made.status().message().c_str());
+    return nullptr;
+  }
+  return *made;
+#else
+  if (kind == "spline" || kind == "auto") return std::make_shared<SplineInfiller>();
+  std::fprintf(stderr, "meo: --infiller %s: this meo was built without libtorch (spline only)\n", kind.c_str());
+  return nullptr;
+#endif
+}
 
 std::optional<Session> open_session(const std::string& path, const Args& args) {
   BvhReadOptions ro;
@@ -41,6 +67,9 @@ std::optional<Session> open_session(const std::string& path, const Args& args) {
   }
   session->set_playhead(static_cast<int>(playhead));
   session->engine_options().window_seconds = window;
+  auto infiller = make_infiller(args);
+  if (!infiller) return std::nullopt;
+  session->set_infiller(std::move(infiller));
   return std::move(session).value();
 }
 

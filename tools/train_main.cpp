@@ -1,7 +1,9 @@
 // meo-train (run as `meo train`): trains the diffusion denoiser on a dataset from `meo dataset`.
-// Resumes from OUT/model.pt and OUT/model.json when they exist; checkpoints every --every steps;
+// Writes OUT/ROLE.pt and OUT/ROLE.json (ROLE: root, body or all) and resumes from them when they
+// exist; checkpoints every --every steps;
 // prints the loss, the holdout loss and the time left; deterministic for a --seed.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,10 +21,12 @@ namespace fs = std::filesystem;
 
 int usage() {
   std::fprintf(stderr,
-               "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--holdout HOLDOUT_DIR] [--steps N] [--batch B]\n"
-               "                 [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
-               "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives model.pt and model.json,\n"
-               "  and training resumes from them when they are there.\n");
+               "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--role root|body|all] [--holdout HOLDOUT_DIR]\n"
+               "                 [--steps N] [--batch B] [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
+               "                 [--threads T]\n"
+               "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives ROLE.pt and ROLE.json\n"
+               "  (the engine uses root.* then body.*), and training resumes from them when they are there.\n"
+               "  The learning rate decays along a cosine to a tenth of LR at step N.\n");
   return 2;
 }
 
@@ -32,21 +36,29 @@ int main(int argc, char** argv) {
   using namespace meo;
   cli::Args args;
   if (!cli::parse_args(argc - 1, argv + 1, {},
-                       {"data", "holdout", "output", "steps", "batch", "lr", "width", "layers", "every", "seed"},
+                       {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
+                        "threads"},
                        &args)) {
     return 2;
   }
   if (!args.has("data") || !args.has("output")) return usage();
-  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1;
+  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0;
   for (auto [name, v] : {std::pair<const char*, double*>{"steps", &steps},
                          {"batch", &batch},
                          {"lr", &lr},
                          {"width", &width},
                          {"layers", &layers},
                          {"every", &every},
-                         {"seed", &seed}}) {
+                         {"seed", &seed},
+                         {"threads", &threads}}) {
     if (!cli::number_option(args, name, v)) return 2;
   }
+  diffusion::Role role = diffusion::Role::kAll;
+  if (args.has("role") && !diffusion::parse_role(args.get("role"), &role)) {
+    std::fprintf(stderr, "meo: --role must be root, body or all, not \"%s\"\n", args.get("role").c_str());
+    return 2;
+  }
+  if (threads > 0) diffusion::set_threads(static_cast<int>(threads));
   auto train = diffusion::load_dataset(args.get("data"));
   if (!train.ok()) {
     std::fprintf(stderr, "meo: %s\n", train.status().message().c_str());
@@ -63,8 +75,10 @@ int main(int argc, char** argv) {
   }
   const fs::path out = args.get("output");
   fs::create_directories(out);
-  const fs::path weights = out / "model.pt", sidecar = out / "model.json";
+  const std::string stem = diffusion::role_name(role);
+  const fs::path weights = out / (stem + ".pt"), sidecar = out / (stem + ".json");
   diffusion::DenoiserConfig config;
+  config.role = role;
   config.channels = train->channels;
   config.frames = train->frames;
   config.width = static_cast<int>(width);
@@ -115,7 +129,8 @@ int main(int argc, char** argv) {
     }
     meta["steps"] = step;
     meta["training_seconds"] = seconds_before + std::chrono::duration<double>(Clock::now() - start).count();
-    meta["config"] = {{"channels", config.channels}, {"frames", config.frames},
+    meta["config"] = {{"role", stem},
+                      {"channels", config.channels}, {"frames", config.frames},
                       {"width", config.width},       {"layers", config.layers},
                       {"heads", config.heads},       {"diffusion_steps", config.diffusion_steps},
                       {"seed", config.seed}};
@@ -128,6 +143,7 @@ int main(int argc, char** argv) {
     return static_cast<bool>(o);
   };
   for (int step = done + 1; step <= static_cast<int>(steps); ++step) {
+    t.learning_rate = lr * (0.1 + 0.9 * 0.5 * (1 + std::cos(M_PI * (step - 1) / std::max(1.0, steps))));
     recent += model.train_step(train->data, train->windows, t).loss;
     ++recent_n;
     if (step % static_cast<int>(every) == 0 || step == static_cast<int>(steps)) {
@@ -140,6 +156,18 @@ int main(int argc, char** argv) {
                   static_cast<int>(eta) % 60);
       std::fflush(stdout);
       if (!save(step, loss, h)) return 1;
+      // The weights with the lowest holdout loss so far are kept beside the latest: ROLE.best.pt.
+      if (h >= 0 && (!meta.contains("best") || h < meta["best"]["holdout_loss"].get<double>())) {
+        std::error_code ec;
+        fs::copy_file(weights, out / (stem + ".best.pt"), fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+          std::fprintf(stderr, "meo: %s: %s\n", (out / (stem + ".best.pt")).c_str(), ec.message().c_str());
+          return 1;
+        }
+        meta["best"] = {{"step", step}, {"holdout_loss", h}};
+        std::ofstream o(sidecar);
+        o << meta.dump(2) << "\n";
+      }
       recent = 0;
       recent_n = 0;
     }

@@ -22,7 +22,7 @@ extern "C" {
 
 typedef struct meo_session meo_session;
 
-#define MEO_SESSION_OPTIONS_VERSION 1
+#define MEO_SESSION_OPTIONS_VERSION 2
 
 typedef struct meo_session_options {
   unsigned int version; /* MEO_SESSION_OPTIONS_VERSION */
@@ -35,15 +35,29 @@ typedef struct meo_session_options {
   int foot_cleanup;
   /* Non-zero: keep significant hand and foot extrema outside the edit (default 1). */
   int preserve_extrema;
+  /* Version 2. The infill (docs/DIFFUSION.md): "auto" (NULL, the default: the diffusion model when
+   * one loads, else the spline with a logged warning; the model loads at the first edit, once per
+   * process), "diffusion" (the model must load: meo_session_create fails with its error) or
+   * "spline". */
+  const char* infiller;
+  /* Version 2. The model folder (root.pt/.json, body.pt/.json); NULL: $MEO_MODEL_DIR, then the
+   * installed share/meo/models, then the source tree's models/. */
+  const char* model_dir;
+  /* Version 2. DDIM steps per model; 0: the default (20). */
+  int diffusion_steps;
 } meo_session_options;
 
 #define MEO_SESSION_OPTIONS_INIT \
-  { MEO_SESSION_OPTIONS_VERSION, NULL, NULL, 0.75, 1, 1 }
+  { MEO_SESSION_OPTIONS_VERSION, NULL, NULL, 0.75, 1, 1, NULL, NULL, 0 }
 
 MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version);
 
 /* Starts a session on `motion`: a motion on the user's own rig (it is retargeted, and results can
- * be read back on that rig) or a canonical motion from meo_motion_retarget. `opts` may be NULL. */
+ * be read back on that rig) or a canonical motion from meo_motion_retarget. `opts` may be NULL; a
+ * version 1 struct is still accepted (the version 2 fields then take their defaults). With
+ * infiller "diffusion", a missing, truncated or damaged model file is MEO_ERROR_IO, a model of
+ * another format version MEO_ERROR_UNSUPPORTED, one of another shape MEO_ERROR_INVALID_ARGUMENT,
+ * each naming the file; in a libmeo built without libtorch "diffusion" is MEO_ERROR_UNSUPPORTED. */
 MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motion, const meo_session_options* opts);
 
 /* Releases a session and every motion on its stack. Accepts NULL. */

@@ -7,8 +7,12 @@ meo_warnings(meo_diffusion_data)
 
 # meo_diffusion: the models (libtorch). Only these files of the project may include torch.
 if(MEO_WITH_TORCH)
-  add_library(meo_diffusion STATIC denoiser.cpp)
-  target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data PRIVATE ${TORCH_LIBRARIES})
+  add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp)
+  target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  # Where a model is found without configuration (default_model_dir): installed, then the source tree.
+  target_compile_definitions(meo_diffusion PRIVATE
+    MEO_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/meo/models"
+    MEO_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
   target_compile_definitions(meo_diffusion PUBLIC MEO_HAVE_TORCH=1)
   meo_warnings(meo_diffusion)
 endif()

@@ -119,6 +119,23 @@ std::vector<float> window_features(const Motion& m, int first, int frames, bool 
   return features(m, a.contacts(kLeftAnkle), a.contacts(kRightAnkle), first, frames, mirror);
 }
 
+WindowFrame window_frame(const Motion& m, int first) {
+  WindowFrame w;
+  WorldPose p;
+  compute_world_pose(m, first, &p);
+  w.heading = heading(p);
+  w.origin = Vec3(m.root_translation(first).x(), 0, m.root_translation(first).z());
+  return w;
+}
+
+void place_in_world(const WindowFrame& w, Motion* m) {
+  const Quat back(Eigen::AngleAxisd(w.heading, Vec3::UnitY()));
+  for (int f = 0; f < m->frame_count(); ++f) {
+    m->set_root_translation(f, back * m->root_translation(f) + w.origin);
+    m->rotation(f, 0) = back * m->rotation(f, 0);
+  }
+}
+
 Motion motion_from_features(const std::vector<float>& x, int frames, const Skeleton& sk, double fps) {
   Motion m(sk, fps, frames);
   auto six = [&](size_t at) {

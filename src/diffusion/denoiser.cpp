@@ -10,9 +10,11 @@
 namespace meo::diffusion {
 namespace {
 
+int generated_count(const DenoiserConfig& c) { return static_cast<int>(role_channels(c.role, c.channels).size()); }
+
 struct NetImpl : torch::nn::Module {
   explicit NetImpl(const DenoiserConfig& c)
-      : input(register_module("input", torch::nn::Linear(c.channels, c.width))),
+      : input(register_module("input", torch::nn::Linear(generated_count(c), c.width))),
         condition(register_module("condition", torch::nn::Linear(2 * c.channels, c.width))),
         time(register_module("time", torch::nn::Embedding(c.diffusion_steps, c.width))),
         encoder(register_module(
@@ -20,14 +22,16 @@ struct NetImpl : torch::nn::Module {
             torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
                 torch::nn::TransformerEncoderLayerOptions(c.width, c.heads).dim_feedforward(2 * c.width).dropout(0.0),
                 c.layers)))),
-        output(register_module("output", torch::nn::Linear(c.width, c.channels))) {
+        output(register_module("output", torch::nn::Linear(c.width, generated_count(c)))) {
     position = register_parameter("position", torch::randn({1, c.frames, c.width}) * 0.02);
   }
 
-  // x, known, mask: [B, F, C]; t: [B]. Returns the x0 prediction [B, F, C].
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& known, const torch::Tensor& mask,
+  // x: [B, F, G] (the generated channels); guide, mask: [B, F, C]; t: [B]. Returns x0 [B, F, G].
+  // `guide` is the known motion on known entries and a first guess elsewhere: an interpolation of
+  // the known frames in training, the spline solution in the engine.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& guide, const torch::Tensor& mask,
                         const torch::Tensor& t) {
-    auto h = input(x) + condition(torch::cat({known * mask, mask}, 2)) + time(t).unsqueeze(1) + position;
+    auto h = input(x) + condition(torch::cat({guide, mask}, 2)) + time(t).unsqueeze(1) + position;
     h = encoder(h.transpose(0, 1)).transpose(0, 1);  // the 1.13 encoder takes [F, B, width]
     return output(h);
   }
@@ -50,13 +54,55 @@ torch::Tensor alpha_bar(int steps) {
 
 }  // namespace
 
+const char* role_name(Role role) {
+  switch (role) {
+    case Role::kRoot:
+      return "root";
+    case Role::kBody:
+      return "body";
+    case Role::kAll:
+      break;
+  }
+  return "all";
+}
+
+bool parse_role(const std::string& name, Role* role) {
+  for (Role r : {Role::kAll, Role::kRoot, Role::kBody}) {
+    if (name == role_name(r)) {
+      *role = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+void set_threads(int threads) {
+  if (threads > 0) torch::set_num_threads(threads);
+}
+
+std::vector<int> role_channels(Role role, int channels) {
+  std::vector<int> out;
+  if (role == Role::kRoot) {
+    for (int c = 0; c < 9; ++c) out.push_back(c);
+    out.push_back(channels - 2);
+    out.push_back(channels - 1);
+  } else {
+    for (int c = 0; c < channels; ++c) out.push_back(c);
+  }
+  return out;
+}
+
 struct Denoiser::Impl {
   explicit Impl(const DenoiserConfig& c)
       : config(c), net((torch::manual_seed(c.seed), Net(c))), bars(alpha_bar(c.diffusion_steps)) {
+    const auto g = role_channels(c.role, c.channels);
+    generated = torch::tensor(std::vector<int64_t>(g.begin(), g.end()), torch::kLong);
     optimizer = std::make_unique<torch::optim::Adam>(net->parameters(), torch::optim::AdamOptions(2e-4));
   }
 
-  // A batch of windows with the engine's masks: 1-3 keyframes, their neighbours unknown.
+  // A batch of windows with the engine's masks: 1-3 keyframes or a run of keyframes (an interval
+  // edit), their neighbours unknown up to the window length, sometimes a preserved frame known inside
+  // the unknown span; for the body model the root channels are known everywhere.
   void batch(const std::vector<float>& data, int windows, const TrainOptions& o, torch::Tensor* x0, torch::Tensor* mask,
              torch::Tensor* t, torch::Tensor* noise) const {
     const int f = config.frames, c = config.channels, b = o.batch;
@@ -65,17 +111,47 @@ struct Denoiser::Impl {
     *x0 = all.index_select(0, index).clone();
     *mask = torch::ones({b, f, c});
     const int w = std::max(1, static_cast<int>(std::lround(o.window_seconds * o.fps)));
+    // All the random draws come from torch's generator, so a seed fixes the masks too.
     auto keys = torch::randint(1, 4, {b}, torch::kLong);
     auto where = torch::randint(f, {b, 3}, torch::kLong);
+    auto coin = torch::rand({b, 4});
+    auto run = torch::randint(2, std::max(3, f / 2), {b}, torch::kLong);
+    auto shorter = torch::randint(std::max(1, w / 2), w + 1, {b}, torch::kLong);
+    auto keep = torch::randint(f, {b, 2}, torch::kLong);
     auto m = mask->accessor<float, 3>();
     auto k = keys.accessor<int64_t, 1>();
     auto at = where.accessor<int64_t, 2>();
+    auto u = coin.accessor<float, 2>();
+    auto len = run.accessor<int64_t, 1>();
+    auto cut = shorter.accessor<int64_t, 1>();
+    auto kept = keep.accessor<int64_t, 2>();
+    auto clear = [&](int i, int g) {
+      for (int ch = 0; ch < c; ++ch) m[i][g][ch] = 0.0f;
+    };
     for (int i = 0; i < b; ++i) {
-      for (int64_t j = 0; j < k[i]; ++j) {
-        const int key = static_cast<int>(at[i][j]);
-        for (int g = std::max(0, key - w); g <= std::min(f - 1, key + w); ++g) {
-          if (g == key) continue;
-          for (int ch = 0; ch < c; ++ch) m[i][g][ch] = 0.0f;
+      const int wi = u[i][2] < 0.3f ? static_cast<int>(cut[i]) : w;  // windows cut short by preserved frames
+      std::vector<bool> key(static_cast<size_t>(f), false), unknown(static_cast<size_t>(f), false);
+      if (u[i][0] < o.interval_share) {
+        const int a = static_cast<int>(at[i][0]), e = std::min(f - 1, a + static_cast<int>(len[i]));
+        for (int g = a; g <= e; ++g) key[static_cast<size_t>(g)] = true;
+      } else {
+        for (int64_t j = 0; j < k[i]; ++j) key[static_cast<size_t>(at[i][j])] = true;
+      }
+      for (int g = 0; g < f; ++g) {
+        if (!key[static_cast<size_t>(g)]) continue;
+        for (int h = std::max(0, g - wi); h <= std::min(f - 1, g + wi); ++h) {
+          if (!key[static_cast<size_t>(h)]) unknown[static_cast<size_t>(h)] = true;
+        }
+      }
+      if (u[i][1] < o.preserved_share) {
+        for (int j = 0; j < 2; ++j) unknown[static_cast<size_t>(kept[i][j])] = false;
+      }
+      for (int g = 0; g < f; ++g) {
+        if (unknown[static_cast<size_t>(g)]) clear(i, g);
+      }
+      if (config.role == Role::kBody) {
+        for (int g = 0; g < f; ++g) {
+          for (int ch = 0; ch < 9; ++ch) m[i][g][ch] = 1.0f;
         }
       }
     }
@@ -83,20 +159,67 @@ struct Denoiser::Impl {
     *noise = torch::randn({b, f, c});
   }
 
+  // The training guide: known entries as they are; unknown frames a linear interpolation of the
+  // nearest known frames on each side (the nearest one at an open end), as a spline would give.
+  static torch::Tensor interpolated(const torch::Tensor& x0, const torch::Tensor& mask) {
+    const int64_t b = x0.size(0), f = x0.size(1);
+    auto frame_known = mask.select(2, mask.size(2) - 1).contiguous();  // a contact channel: never the root's
+    auto fk = frame_known.accessor<float, 2>();
+    auto prev = torch::zeros({b, f}, torch::kLong), next = torch::zeros({b, f}, torch::kLong);
+    auto weight = torch::zeros({b, f});
+    auto pa = prev.accessor<int64_t, 2>(), na = next.accessor<int64_t, 2>();
+    auto wa = weight.accessor<float, 2>();
+    for (int64_t i = 0; i < b; ++i) {
+      int64_t last = -1;
+      for (int64_t g = 0; g < f; ++g) {
+        if (fk[i][g] > 0.5f) last = g;
+        pa[i][g] = last;
+      }
+      last = -1;
+      for (int64_t g = f - 1; g >= 0; --g) {
+        if (fk[i][g] > 0.5f) last = g;
+        na[i][g] = last;
+      }
+      for (int64_t g = 0; g < f; ++g) {
+        if (pa[i][g] < 0 && na[i][g] < 0) {
+          pa[i][g] = na[i][g] = g;  // nothing known: the guide is the motion itself (never drawn)
+        } else if (pa[i][g] < 0) {
+          pa[i][g] = na[i][g];
+        } else if (na[i][g] < 0) {
+          na[i][g] = pa[i][g];
+        }
+        wa[i][g] = pa[i][g] == na[i][g] ? 0.0f
+                                        : static_cast<float>(g - pa[i][g]) / static_cast<float>(na[i][g] - pa[i][g]);
+      }
+    }
+    const int64_t c = x0.size(2);
+    auto at = [&](const torch::Tensor& idx) { return x0.gather(1, idx.unsqueeze(2).expand({b, f, c})); };
+    auto w = weight.unsqueeze(2);
+    auto line = at(prev) * (1 - w) + at(next) * w;
+    return mask * x0 + (1 - mask) * line;
+  }
+
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,
                      const torch::Tensor& noise) {
     auto ab = bars.index_select(0, t).view({-1, 1, 1});
-    auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * noise;
-    auto imputed = mask * x0 + (1 - mask) * xt;  // known entries imputed, as at inference
-    auto pred = net->forward(imputed, x0, mask, t);
-    auto unknown = 1 - mask;
-    return ((pred - x0).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
+    const auto target = x0.index_select(2, generated), m = mask.index_select(2, generated);
+    auto xt = ab.sqrt() * target + (1 - ab).sqrt() * noise.index_select(2, generated);
+    auto imputed = m * target + (1 - m) * xt;  // known entries imputed, as at inference
+    auto pred = net->forward(imputed, interpolated(x0, mask), mask, t);
+    auto unknown = 1 - m;
+    return ((pred - target).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
+  }
+
+  // The generated channels of x0 written into a copy of `full`.
+  torch::Tensor scatter(const torch::Tensor& full, const torch::Tensor& x0) const {
+    return full.index_copy(2, generated, x0);
   }
 
   DenoiserConfig config;
   Net net;
   torch::Tensor bars;
   std::unique_ptr<torch::optim::Adam> optimizer;
+  torch::Tensor generated;  // the role's channels
   int steps = 0;
 };
 
@@ -154,7 +277,12 @@ std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std:
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
   };
-  auto out = impl_->net->forward(as(noisy), as(known), as(mask), torch::full({1}, t, torch::kLong)).contiguous();
+  const auto g = impl_->generated;
+  const auto k = as(known);
+  const auto m = as(mask);
+  auto x0 = impl_->net->forward(as(noisy).index_select(2, g), m * k + (1 - m) * Impl::interpolated(k, m), m,
+                                torch::full({1}, t, torch::kLong));
+  const auto out = impl_->scatter(k, x0).contiguous();
   return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
 }
 
@@ -166,10 +294,14 @@ std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
   };
-  const auto k = as(known), m = as(mask);
-  const auto g = guide ? as(*guide) : torch::Tensor();
+  const auto& idx = impl_->generated;
+  const auto k = as(known), m_full = as(mask);
+  const auto m = m_full.index_select(2, idx), kg = k.index_select(2, idx);
+  const auto g = guide ? as(*guide).index_select(2, idx) : torch::Tensor();
+  // The conditioning guide: the known entries, and the guide (or an interpolation) elsewhere.
+  const auto cond = m_full * k + (1 - m_full) * (guide ? as(*guide) : Impl::interpolated(k, m_full));
   auto generator = at::detail::createCPUGenerator(static_cast<uint64_t>(seed));
-  auto x = torch::randn({1, f, c}, generator);
+  auto x = torch::randn({1, f, idx.size(0)}, generator);
   steps = std::clamp(steps, 1, total);
   // Evenly spaced steps from T-1 down to 0.
   std::vector<int> ts;
@@ -180,8 +312,8 @@ std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::
   torch::Tensor x0;
   for (size_t i = 0; i < ts.size(); ++i) {
     const int t = ts[i];
-    const auto input = m * k + (1 - m) * x;
-    x0 = impl_->net->forward(input, k, m, torch::full({1}, t, torch::kLong));
+    const auto input = m * kg + (1 - m) * x;
+    x0 = impl_->net->forward(input, cond, m_full, torch::full({1}, t, torch::kLong));
     if (guide && guide_weight > 0) {
       const double lambda = guide_weight * static_cast<double>(t) / total;
       x0 = x0 + (1 - m) * lambda * (g - x0);
@@ -192,7 +324,7 @@ std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::
     const auto eps = (x - std::sqrt(ab) * x0) / std::sqrt(std::max(1e-8, 1 - ab));
     x = std::sqrt(ab_next) * x0 + std::sqrt(std::max(0.0, 1 - ab_next)) * eps;
   }
-  const auto out = (m * k + (1 - m) * x0).contiguous();
+  const auto out = impl_->scatter(k, m * kg + (1 - m) * x0).contiguous();
   return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
 }
 

@@ -164,3 +164,51 @@ TEST(SessionCApi, CanonicalMotionsAndProgramNormalisation) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SessionCApi, InfillerChoiceAndModelErrors) {
+  meo_motion* walk = load_walk();
+  meo_session_options o;
+  ASSERT_EQ(meo_session_options_init(&o, MEO_SESSION_OPTIONS_VERSION), MEO_OK);
+  meo_session* s = nullptr;
+  o.infiller = "splines";
+  EXPECT_EQ(meo_session_create(&s, walk, &o), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(meo_last_error_message()).find("auto, diffusion or spline"), std::string::npos)
+      << meo_last_error_message();
+  // "diffusion" with no model there: a clear error naming the file, never a crash.
+  o.infiller = "diffusion";
+  o.model_dir = "/nonexistent/meo-models";
+  const meo_status st = meo_session_create(&s, walk, &o);
+#ifdef MEO_TEST_HAVE_TORCH
+  EXPECT_EQ(st, MEO_ERROR_IO);
+  EXPECT_NE(std::string(meo_last_error_message()).find("/nonexistent/meo-models/root.json"), std::string::npos)
+      << meo_last_error_message();
+#else
+  EXPECT_EQ(st, MEO_ERROR_UNSUPPORTED);
+#endif
+  EXPECT_EQ(s, nullptr);
+  // "auto" with no model: edits still work, on the spline.
+  o.infiller = "auto";
+  ASSERT_EQ(meo_session_create(&s, walk, &o), MEO_OK) << meo_last_error_message();
+  int32_t index = -1;
+  ASSERT_EQ(meo_session_run(&index, s, kKickHigher, nullptr), MEO_OK) << meo_last_error_message();
+  char* report = nullptr;
+  ASSERT_EQ(meo_session_report_json(&report, s, 1), MEO_OK);
+  EXPECT_NE(std::string(report).find("\"infiller\": \"spline\""), std::string::npos) << report;
+  meo_string_free(report);
+  meo_session_free(s);
+  // A version 1 struct (without the infill fields) is still accepted.
+  struct v1 {
+    unsigned int version;
+    const char *rig, *rig_map_path;
+    double window_seconds;
+    int foot_cleanup, preserve_extrema;
+  } old = {1, nullptr, nullptr, 0.75, 1, 1};
+  ASSERT_EQ(meo_session_create(&s, walk, reinterpret_cast<const meo_session_options*>(&old)), MEO_OK)
+      << meo_last_error_message();
+  meo_session_free(s);
+  meo_motion_free(walk);
+}
+
+}  // namespace

@@ -135,11 +135,18 @@ class Edit:
 
 class Session:
     """An editing session on a motion (motion_0). Programs load any earlier motion and save the next
-    one; a failed run raises MeoError and leaves the session unchanged. Not thread-safe."""
+    one; a failed run raises MeoError and leaves the session unchanged. Not thread-safe.
 
-    def __init__(self, motion, rig=None, rig_map=None, window=0.75, foot_cleanup=True, preserve_extrema=True):
+    infiller: "auto" (default: the diffusion model when one loads, else the spline with a logged
+    warning), "diffusion" (raises MeoError when the model cannot load) or "spline"; model_dir: the
+    model folder (default: $MEO_MODEL_DIR, the installed one, the source tree's models/); steps: DDIM
+    steps (0: the default)."""
+
+    def __init__(self, motion, rig=None, rig_map=None, window=0.75, foot_cleanup=True, preserve_extrema=True,
+                 infiller=None, model_dir=None, steps=0):
         self._h = _session.SessionHandle(motion._h, rig=rig, rig_map_path=rig_map, window=window,
-                                         foot_cleanup=foot_cleanup, preserve_extrema=preserve_extrema)
+                                         foot_cleanup=foot_cleanup, preserve_extrema=preserve_extrema,
+                                         infiller=infiller, model_dir=model_dir, steps=steps)
 
     def close(self):
         self._h.close()

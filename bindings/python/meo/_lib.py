@@ -18,7 +18,7 @@ MEO_ERROR_INTERNAL = -100
 
 MEO_MOTION_LOAD_OPTIONS_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
-MEO_SESSION_OPTIONS_VERSION = 1
+MEO_SESSION_OPTIONS_VERSION = 2
 MEO_EDIT_OPTIONS_VERSION = 1
 
 # The C ABI version this binding was written for.
@@ -46,6 +46,9 @@ class meo_session_options(ctypes.Structure):
         ("window_seconds", ctypes.c_double),
         ("foot_cleanup", ctypes.c_int),
         ("preserve_extrema", ctypes.c_int),
+        ("infiller", ctypes.c_char_p),
+        ("model_dir", ctypes.c_char_p),
+        ("diffusion_steps", ctypes.c_int),
     ]
 
 

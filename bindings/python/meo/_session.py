@@ -18,7 +18,7 @@ class SessionHandle:
     """Owns one meo_session*."""
 
     def __init__(self, motion_handle, rig=None, rig_map_path=None, window=0.75, foot_cleanup=True,
-                 preserve_extrema=True):
+                 preserve_extrema=True, infiller=None, model_dir=None, steps=0):
         opts = _lib.meo_session_options()
         check(_lib.meo_session_options_init(ctypes.byref(opts), _lib.MEO_SESSION_OPTIONS_VERSION))
         opts.rig = rig.encode() if rig else None
@@ -26,6 +26,9 @@ class SessionHandle:
         opts.window_seconds = float(window)
         opts.foot_cleanup = 1 if foot_cleanup else 0
         opts.preserve_extrema = 1 if preserve_extrema else 0
+        opts.infiller = infiller.encode() if infiller else None
+        opts.model_dir = str(model_dir).encode() if model_dir else None
+        opts.diffusion_steps = int(steps)
         out = _lib.session_p()
         check(_lib.meo_session_create(ctypes.byref(out), motion_handle.ptr, ctypes.byref(opts)))
         self._ptr = out

@@ -34,6 +34,15 @@ Expected<std::vector<ManifestEntry>> read_manifest(const std::string& manifest_p
 // `mirror` reflects it left/right first. Contacts come from the body's foot heights and speeds.
 std::vector<float> window_features(const Motion& canonical_20fps, int first, int frames, bool mirror);
 
+// Where window_features puts a window: its first frame's root on the floor at the origin, facing +Z.
+struct WindowFrame {
+  double heading = 0;  // radians about +Y of the first frame's facing
+  Vec3 origin = Vec3::Zero();
+};
+WindowFrame window_frame(const Motion& canonical, int first);
+// Undoes the canonicalisation of a motion made by motion_from_features: back where `frame` was.
+void place_in_world(const WindowFrame& frame, Motion* motion);
+
 // The inverse: a canonical motion (22 joints) from unnormalised channels, with `skeleton`'s bones.
 Motion motion_from_features(const std::vector<float>& features, int frames, const Skeleton& canonical_skeleton,
                             double fps);

@@ -12,7 +12,22 @@
 
 namespace meo::diffusion {
 
+// Which part of the motion a model generates (DESIGN.md section 5: root model first, then body).
+//  kRoot: the root trajectory (root position, root rotation, foot contacts), conditioned on all the
+//         known channels;
+//  kBody: every channel, with the root known on every frame (it comes from the root model);
+//  kAll:  every channel, nothing known beyond the engine's mask (tests, single-model experiments).
+enum class Role { kAll = 0, kRoot = 1, kBody = 2 };
+const char* role_name(Role role);
+bool parse_role(const std::string& name, Role* role);
+// The channels a role generates; the root channels are 0..8 and the contacts the last two.
+std::vector<int> role_channels(Role role, int channels);
+
+// Threads libtorch may use (0 keeps its default).
+void set_threads(int threads);
+
 struct DenoiserConfig {
+  Role role = Role::kAll;
   int channels = 137;
   int frames = 60;
   int width = 256;  // d_model
@@ -27,6 +42,10 @@ struct TrainOptions {
   double learning_rate = 2e-4;
   double window_seconds = 0.75;  // unknown frames on each side of a keyframe (the engine's)
   double fps = 20;
+  // Besides single keyframes, the share of masks with a run of keyframes (an interval edit) and the
+  // share with preserved frames (known single frames inside the unknown span), as the engine makes.
+  double interval_share = 0.3;
+  double preserved_share = 0.3;
 };
 
 // One step's numbers, for progress output and tests.
@@ -52,12 +71,14 @@ class Denoiser {
   // Loss on fixed batches (deterministic for a seed) of `data`, without training.
   double evaluate(const std::vector<float>& data, int windows, const TrainOptions& options, int seed);
 
-  // The model's x0 prediction for one window at diffusion step t (tests, the sampler).
+  // The model's x0 prediction for one window at diffusion step t (tests, the sampler); all channels
+  // in and out, the role's channels predicted, the others copied from `known`.
   std::vector<float> predict(const std::vector<float>& noisy, const std::vector<float>& known,
                              const std::vector<float>& mask, int t) const;
 
   // DDIM sampling (deterministic, eta = 0) of one window with `steps` denoising steps. Known entries
-  // (mask 1) are imputed at every step and returned exactly. With a `guide` (the spline solution,
+  // (mask 1) are imputed at every step and returned exactly. Only the role's channels are generated;
+  // the others are returned as `known` has them. With a `guide` (the spline solution,
   // normalised like the data), each step's x0 estimate is pulled toward it on the unknown entries
   // with the weight guide_weight * t / T, which decreases to 0. Deterministic for a seed.
   std::vector<float> sample(const std::vector<float>& known, const std::vector<float>& mask,

@@ -137,8 +137,8 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     const ConstraintSet c = build_constraints(loaded, keyed, keyframes, candidates, co);
     SplineInfiller spline;
     Infiller* infiller = options.infiller ? options.infiller : &spline;
-    report.infiller = infiller->name();
     auto filled = infiller->infill(c);
+    report.infiller = infiller->name();  // after the infill: an "auto" infiller chooses on first use
     if (!filled.ok()) return filled.status();
     if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
       return Status(StatusCode::kInternal,

@@ -4,6 +4,7 @@
 // leaves the session exactly as it was. Not thread-safe: use one session from one thread at a time.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,11 @@ class Session {
   int playhead() const { return playhead_; }
 
   EngineOptions& engine_options() { return engine_; }
+  // The infill every edit uses (nullptr: the spline); shared by copies of the session.
+  void set_infiller(std::shared_ptr<Infiller> infiller) {
+    infiller_ = std::move(infiller);
+    engine_.infiller = infiller_.get();
+  }
 
   // Runs a program (Python text or JSON). On success the result is the new last motion and its report
   // is returned; on failure nothing changes.
@@ -78,6 +84,7 @@ class Session {
   double floor_ = 0;  // of motion_0, found once; edits keep it
   int playhead_ = 0;
   EngineOptions engine_;
+  std::shared_ptr<Infiller> infiller_;
 };
 
 }  // namespace meo

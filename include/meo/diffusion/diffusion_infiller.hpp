@@ -1,0 +1,65 @@
+// The diffusion infill (DESIGN.md section 5): the engine's second Infiller. The spline solution is
+// computed first; the edited stretch is resampled to the models' 20 fps and cut into 3 s chunks
+// around each window; in each chunk the root model samples the root trajectory, then the body model
+// samples the body with that root known, both by DDIM guided toward the spline solution, with every
+// known frame (outside the windows, keyframes, preserved frames) imputed. The difference from the
+// spline at 20 fps is then laid back over the spline solution at the clip's frame rate, so known
+// frames stay exact and the seams stay smooth.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "meo/core/engine/constraints.hpp"
+#include "meo/diffusion/denoiser.hpp"
+
+namespace meo::diffusion {
+
+// A trained pair: DIR/root.pt + root.json, DIR/body.pt + body.json (from `meo train`).
+struct DiffusionModel {
+  std::unique_ptr<Denoiser> root, body;
+  std::vector<float> mean, std;  // feature normalisation (the training set's)
+  double fps = 20;
+  int frames = 60;
+  std::string dir;
+  int root_steps = 0, body_steps = 0;  // training steps, from the sidecars
+};
+
+// Loads a model pair, checking each sidecar's format, version, role and layout against the weights.
+// Errors name the file: missing, damaged or truncated (kIoError), another format version
+// (kUnsupported), another shape or role (kInvalidArgument), an unreadable sidecar (kParseError).
+Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir);
+
+// Where the engine looks for a model without configuration: $MEO_MODEL_DIR, then the installed
+// share/meo/models, then the source tree's models/ (the first that holds root.json).
+std::string default_model_dir();
+
+// load_model, once per directory per process; later calls return the same model or the same error.
+Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir);
+
+struct DiffusionOptions {
+  int steps = 20;             // DDIM steps per model
+  double guide_weight = 1.0;  // lambda(t) = guide_weight * t / T toward the spline solution
+  int seed = 1;
+  bool two_stage = true;       // false: the body model alone, on the spline solution's root
+  double context_seconds = 0.5;  // known motion kept on each side of a window inside its chunk
+};
+
+class DiffusionInfiller : public Infiller {
+ public:
+  DiffusionInfiller(std::shared_ptr<const DiffusionModel> model, DiffusionOptions options = {});
+  const char* name() const override { return options_.two_stage ? "diffusion" : "diffusion-single-stage"; }
+  Expected<Motion> infill(const ConstraintSet& constraints) override;
+
+ private:
+  std::shared_ptr<const DiffusionModel> model_;
+  DiffusionOptions options_;
+};
+
+// What an engine user asks for: "auto" (diffusion when a model loads, else the spline with a logged
+// warning, once), "diffusion" (a model must load: its error is returned), or "spline".
+// `model_dir` empty: default_model_dir(). Loading waits for the first edit in "auto".
+Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir = "",
+                                                  const DiffusionOptions& options = {});
+
+}  // namespace meo::diffusion

@@ -1,0 +1,284 @@
+#include "meo/diffusion/diffusion_infiller.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "meo/core/engine/spline_infiller.hpp"
+#include "meo/core/log.hpp"
+#include "meo/core/resample.hpp"
+#include "meo/diffusion/dataset.hpp"
+
+namespace meo::diffusion {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kModelVersion = 1;
+
+// One sidecar and its weights, checked against each other and against this build's features.
+Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out, nlohmann::json* meta) {
+  const std::string stem = role_name(role);
+  const fs::path sidecar = dir / (stem + ".json"), weights = dir / (stem + ".pt");
+  std::ifstream in(sidecar);
+  if (!in) return IoError(sidecar.string() + ": no model file here (train one with `meo train --role " + stem + "`)");
+  DenoiserConfig config;
+  try {
+    *meta = nlohmann::json::parse(in);
+    if (meta->value("format", "") != "meo-model") return ParseError(sidecar.string() + ": not a meo model sidecar");
+    const int version = meta->value("version", 0);
+    if (version != kModelVersion) {
+      return Unsupported(sidecar.string() + ": model format version " + std::to_string(version) +
+                         "; this meo reads version " + std::to_string(kModelVersion));
+    }
+    const auto& c = meta->at("config");
+    if (c.value("role", "all") != stem) {
+      return InvalidArgument(sidecar.string() + ": holds a \"" + c.value("role", "all") + "\" model, not \"" + stem +
+                             "\"");
+    }
+    config.role = role;
+    config.channels = c.at("channels").get<int>();
+    config.frames = c.at("frames").get<int>();
+    config.width = c.at("width").get<int>();
+    config.layers = c.at("layers").get<int>();
+    config.heads = c.at("heads").get<int>();
+    config.diffusion_steps = c.at("diffusion_steps").get<int>();
+    config.seed = c.at("seed").get<int>();
+    const auto& f = meta->at("features");
+    if (config.channels != kChannels || f.at("mean").size() != kChannels || f.at("std").size() != kChannels) {
+      return InvalidArgument(sidecar.string() + ": " + std::to_string(config.channels) +
+                             " channels; this meo's features have " + std::to_string(kChannels));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    return ParseError(sidecar.string() + ": " + e.what());
+  }
+  if (!fs::exists(weights)) return IoError(weights.string() + ": missing (its sidecar is " + sidecar.string() + ")");
+  auto d = std::make_unique<Denoiser>(config);
+  const Status s = d->load(weights.string());
+  if (!s.ok()) return s;
+  *out = std::move(d);
+  return Status::Ok();
+}
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+// Warn once per process that the spline stands in for a missing model.
+void warn_fallback(const std::string& why) {
+  static std::atomic<bool> warned{false};
+  if (!warned.exchange(true)) log(LogLevel::kWarning, "diffusion infill unavailable, using the spline infill: " + why);
+}
+
+// "auto": the diffusion model on first use, else the spline.
+class AutoInfiller : public Infiller {
+ public:
+  AutoInfiller(std::string dir, DiffusionOptions o) : dir_(std::move(dir)), options_(o) {}
+  const char* name() const override { return chosen_ ? chosen_->name() : "auto"; }
+  Expected<Motion> infill(const ConstraintSet& c) override {
+    if (!chosen_) {
+      auto m = shared_model(dir_);
+      if (m.ok()) {
+        chosen_ = std::make_unique<DiffusionInfiller>(*m, options_);
+      } else {
+        warn_fallback(m.status().message());
+        chosen_ = std::make_unique<SplineInfiller>();
+      }
+    }
+    return chosen_->infill(c);
+  }
+
+ private:
+  std::string dir_;
+  DiffusionOptions options_;
+  std::unique_ptr<Infiller> chosen_;
+};
+
+}  // namespace
+
+Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir) {
+  auto model = std::make_shared<DiffusionModel>();
+  model->dir = dir;
+  nlohmann::json root_meta, body_meta;
+  Status s = load_role(dir, Role::kRoot, &model->root, &root_meta);
+  if (!s.ok()) return s;
+  s = load_role(dir, Role::kBody, &model->body, &body_meta);
+  if (!s.ok()) return s;
+  const auto& rf = root_meta.at("features");
+  const auto& bf = body_meta.at("features");
+  if (rf != bf) return InvalidArgument(dir + ": root.json and body.json were trained on different features");
+  model->mean = rf.at("mean").get<std::vector<float>>();
+  model->std = rf.at("std").get<std::vector<float>>();
+  model->fps = rf.at("fps").get<double>();
+  model->frames = model->body->config().frames;
+  model->root_steps = root_meta.value("steps", 0);
+  model->body_steps = body_meta.value("steps", 0);
+  if (model->root->config().frames != model->frames) return InvalidArgument(dir + ": root and body windows differ");
+  return std::shared_ptr<const DiffusionModel>(model);
+}
+
+std::string default_model_dir() {
+  if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) return env;
+  for (const char* dir : {MEO_INSTALLED_MODEL_DIR, MEO_SOURCE_MODEL_DIR}) {
+    if (fs::exists(fs::path(dir) / "root.json")) return dir;
+  }
+  return MEO_SOURCE_MODEL_DIR;
+}
+
+Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir_in) {
+  static std::mutex mutex;
+  static std::map<std::string, Expected<std::shared_ptr<const DiffusionModel>>> loaded;
+  const std::string dir = dir_in.empty() ? default_model_dir() : dir_in;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(dir);
+  if (it == loaded.end()) it = loaded.emplace(dir, load_model(dir)).first;
+  return it->second;
+}
+
+DiffusionInfiller::DiffusionInfiller(std::shared_ptr<const DiffusionModel> model, DiffusionOptions options)
+    : model_(std::move(model)), options_(options) {}
+
+Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
+  SplineInfiller spline;
+  auto filled = spline.infill(c);
+  if (!filled.ok() || c.windows.empty()) return filled;
+  const Motion& S = *filled;
+  const DiffusionModel& model = *model_;
+  const double fps = S.fps(), mfps = model.fps;
+  const int L = model.frames, n = S.frame_count();
+  auto s20 = resample(S, mfps);
+  if (!s20.ok()) return s20.status();
+  const int N = s20->frame_count();
+  Motion D = *s20;
+
+  // Known 20 fps samples: outside the windows, and the two around every keyframe and preserved frame.
+  std::vector<char> known(static_cast<size_t>(N), 1);
+  auto sample_of = [&](int frame) { return frame / fps * mfps; };
+  for (const Window& w : c.windows) {
+    const double a = w.open_start ? -1.0 : sample_of(w.first - 1), b = w.open_end ? N + 1.0 : sample_of(w.last + 1);
+    for (int i = std::max(0, static_cast<int>(std::floor(a)) + 1); i < N && i < b; ++i) known[static_cast<size_t>(i)] = 0;
+  }
+  for (const auto* frames : {&c.keyframes, &c.preserved}) {
+    for (int f : *frames) {
+      const double u = sample_of(f);
+      for (int i : {static_cast<int>(std::floor(u)), static_cast<int>(std::ceil(u))}) {
+        if (i >= 0 && i < N) known[static_cast<size_t>(i)] = 1;
+      }
+    }
+  }
+
+  // Chunks of L samples over each run of unknown samples with its context, in order; a chunk sees
+  // what earlier chunks filled as known.
+  const int ctx = static_cast<int>(std::lround(options_.context_seconds * mfps));
+  const size_t C = kChannels;
+  int chunk_index = 0;
+  for (int i = 0; i < N;) {
+    if (known[static_cast<size_t>(i)]) {
+      ++i;
+      continue;
+    }
+    int end = i;
+    while (end + 1 < N && !known[static_cast<size_t>(end + 1)]) ++end;
+    int start = i;
+    if (end - i + 1 + 2 * ctx <= L) {
+      start = std::clamp((i + end + 1) / 2 - L / 2, 0, std::max(0, N - L));
+    } else {
+      start = std::max(0, i - ctx);
+    }
+    // The chunk (padded with its last sample, known, when the clip is shorter than L).
+    Motion chunk(D.skeleton(), mfps, L);
+    for (int k = 0; k < L; ++k) {
+      const int from = std::min(start + k, N - 1);
+      for (int j = 0; j < D.joint_count(); ++j) chunk.rotation(k, j) = D.rotation(from, j);
+      chunk.set_root_translation(k, D.root_translation(from));
+    }
+    const WindowFrame where = window_frame(chunk, 0);
+    std::vector<float> x = window_features(chunk, 0, L, false), mask(x.size(), 1.0f);
+    for (int k = 0; k < L; ++k) {
+      const bool is_known = start + k >= N || known[static_cast<size_t>(start + k)];
+      for (size_t ch = 0; ch < C; ++ch) {
+        const size_t at = static_cast<size_t>(k) * C + ch;
+        x[at] = (x[at] - model.mean[ch]) / model.std[ch];
+        if (!is_known) mask[at] = 0.0f;
+      }
+    }
+    // Stage 1: the root trajectory (or the spline's, single-stage); stage 2: the body on that root.
+    std::vector<float> with_root = x;
+    const int seed = options_.seed + 7919 * chunk_index++;
+    if (options_.two_stage) {
+      with_root = model.root->sample(x, mask, &x, options_.steps, options_.guide_weight, seed);
+    }
+    std::vector<float> body_mask = mask;
+    for (int k = 0; k < L; ++k) {
+      for (size_t ch = 0; ch < 9; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
+    }
+    std::vector<float> out = model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);
+    for (size_t at = 0; at < out.size(); ++at) out[at] = out[at] * model.std[at % C] + model.mean[at % C];
+    Motion decoded = motion_from_features(out, L, D.skeleton(), mfps);
+    place_in_world(where, &decoded);
+    const int last = std::min(N - 1, start + L - 1);
+    for (int s = start; s <= last; ++s) {
+      if (known[static_cast<size_t>(s)]) continue;
+      for (int j = 0; j < D.joint_count(); ++j) D.rotation(s, j) = decoded.rotation(s - start, j);
+      D.set_root_translation(s, decoded.root_translation(s - start));
+      known[static_cast<size_t>(s)] = 1;
+    }
+    i = last + 1;
+  }
+
+  // Lay the 20 fps difference from the spline over the spline at the clip's rate, faded in over
+  // 0.1 s from every known frame so seams, keyframes and preserved frames stay exact and smooth.
+  Motion result = S;
+  const int joints = S.joint_count();
+  const double ramp = std::max(1.0, 0.1 * fps);
+  for (const Window& w : c.windows) {
+    std::vector<int> anchors;
+    if (!w.open_start) anchors.push_back(w.first - 1);
+    if (!w.open_end) anchors.push_back(w.last + 1);
+    for (const auto* frames : {&c.keyframes, &c.preserved}) {
+      for (int f : *frames) {
+        if (f >= w.first && f <= w.last) anchors.push_back(f);
+      }
+    }
+    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
+      double dist = 1e9;
+      for (int a : anchors) dist = std::min(dist, std::abs(static_cast<double>(f - a)));
+      const double weight = smoothstep(dist / ramp);
+      if (weight <= 0) continue;
+      const double u = std::clamp(sample_of(f), 0.0, N - 1.0);
+      const int i0 = static_cast<int>(std::floor(u)), i1 = std::min(N - 1, i0 + 1);
+      const double a = u - i0;
+      for (int j = 0; j < joints; ++j) {
+        const Quat r0 = s20->rotation(i0, j).conjugate() * D.rotation(i0, j);
+        const Quat r1 = s20->rotation(i1, j).conjugate() * D.rotation(i1, j);
+        const Quat r = slerp(Quat::Identity(), slerp(r0, r1, a), weight);
+        result.rotation(f, j) = (S.rotation(f, j) * r).normalized();
+      }
+      const Vec3 d0 = D.root_translation(i0) - s20->root_translation(i0);
+      const Vec3 d1 = D.root_translation(i1) - s20->root_translation(i1);
+      result.set_root_translation(f, S.root_translation(f) + weight * ((1 - a) * d0 + a * d1));
+    }
+  }
+  return result;
+}
+
+Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir,
+                                                  const DiffusionOptions& options) {
+  if (kind == "spline") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
+  if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<AutoInfiller>(model_dir, options));
+  if (kind == "diffusion") {
+    auto m = shared_model(model_dir);
+    if (!m.ok()) return m.status();
+    return std::shared_ptr<Infiller>(std::make_shared<DiffusionInfiller>(*m, options));
+  }
+  return InvalidArgument("infiller must be auto, diffusion or spline, not \"" + kind + "\"");
+}
+
+}  // namespace meo::diffusion

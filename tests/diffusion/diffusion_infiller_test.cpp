@@ -1,0 +1,245 @@
+// The diffusion infill with the shipped model (models/, or $MEO_MODEL_DIR): on masked windows of the
+// holdout clips it must fill closer to the real motion than the spline does; known frames stay
+// exact; sampling is deterministic; bad model folders are clear errors; "auto" falls back.
+#include "meo/diffusion/diffusion_infiller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "clips.hpp"
+#include "manifest.hpp"
+#include "meo/core/engine/spline_infiller.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/log.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+#include "meo/diffusion/dataset.hpp"
+
+namespace meo::diffusion {
+namespace {
+namespace fs = std::filesystem;
+
+std::shared_ptr<const DiffusionModel> shipped() {
+  auto m = shared_model("");
+  EXPECT_TRUE(m.ok()) << m.status().message();
+  return m.ok() ? *m : nullptr;
+}
+
+// A masked window of a real clip: the source has the window's frames replaced by an interpolation
+// of its two ends (the motion there is unknown), the keyframe in its middle carries the real pose.
+struct Masked {
+  Motion truth, source, keyed;
+  ConstraintSet constraints;
+};
+
+Masked mask_window(const Motion& truth, int key, int half) {
+  Masked m{truth, truth, truth, {}};
+  const int a = key - half - 1, b = key + half + 1;
+  for (int f = a + 1; f < b; ++f) {
+    const double t = static_cast<double>(f - a) / (b - a);
+    for (int j = 0; j < truth.joint_count(); ++j) m.source.rotation(f, j) = slerp(truth.rotation(a, j), truth.rotation(b, j), t);
+    m.source.set_root_translation(f, (1 - t) * truth.root_translation(a) + t * truth.root_translation(b));
+  }
+  m.keyed = m.source;
+  for (int j = 0; j < truth.joint_count(); ++j) m.keyed.rotation(key, j) = truth.rotation(key, j);
+  m.keyed.set_root_translation(key, truth.root_translation(key));
+  ConstraintOptions o;
+  o.window_seconds = half / truth.fps();
+  m.constraints = build_constraints(m.source, m.keyed, {key}, {}, o);
+  return m;
+}
+
+// Mean joint position error (metres) over the window frames.
+double window_error(const Motion& truth, const Motion& filled, const Window& w) {
+  double sum = 0;
+  int count = 0;
+  WorldPose p, q;
+  for (int f = w.first; f <= w.last; ++f) {
+    compute_world_pose(truth, f, &p);
+    compute_world_pose(filled, f, &q);
+    for (int j = 0; j < truth.joint_count(); ++j) {
+      sum += (p.positions[static_cast<size_t>(j)] - q.positions[static_cast<size_t>(j)]).norm();
+      ++count;
+    }
+  }
+  return sum / std::max(1, count);
+}
+
+TEST(DiffusionInfiller, ShippedModelBeatsSplineOnMaskedHoldoutWindows) {
+  auto model = shipped();
+  ASSERT_TRUE(model);
+  DiffusionOptions o;
+  if (const char* e = std::getenv("DBG_STEPS")) o.steps = std::atoi(e);
+  if (const char* e = std::getenv("DBG_GUIDE")) o.guide_weight = std::atof(e);
+  if (std::getenv("DBG_SINGLE")) o.two_stage = false;
+  DiffusionInfiller diffusion(model, o);
+  SplineInfiller spline;
+  double spline_total = 0, diffusion_total = 0;
+  int windows = 0, diffusion_better = 0;
+  for (const auto& row : test::read_manifest()) {
+    if (row.split != "holdout") continue;
+    const auto clip = test::load_clip(row.path, fs::relative(row.path, test::mocap_dir()).string(), 0, 0);
+    const Motion& g = clip.canonical;
+    const int half = static_cast<int>(std::lround(0.75 * g.fps()));
+    // Windows every 1.5 s, a keyframe in the middle of each.
+    for (int key = half + 2; key + half + 2 < g.frame_count(); key += 2 * half) {
+      const Masked m = mask_window(g, key, half);
+      ASSERT_EQ(m.constraints.windows.size(), 1u);
+      const Window w = m.constraints.windows[0];
+      auto s = spline.infill(m.constraints);
+      auto d = diffusion.infill(m.constraints);
+      ASSERT_TRUE(s.ok() && d.ok());
+      const double es = window_error(g, *s, w), ed = window_error(g, *d, w);
+      spline_total += es;
+      diffusion_total += ed;
+      diffusion_better += ed < es;
+      ++windows;
+    }
+  }
+  ASSERT_GE(windows, 40);
+  std::printf("masked holdout windows: %d; mean joint error spline %.4f m, diffusion %.4f m; diffusion closer on %d\n",
+              windows, spline_total / windows, diffusion_total / windows, diffusion_better);
+  EXPECT_LT(diffusion_total, spline_total);
+}
+
+TEST(DiffusionInfiller, KnownFramesExactAndDeterministic) {
+  auto model = shipped();
+  ASSERT_TRUE(model);
+  const auto clip = test::kick_clip();
+  const Masked m = mask_window(clip.canonical, 180, 90);
+  DiffusionInfiller a(model), b(model);
+  auto x = a.infill(m.constraints), y = b.infill(m.constraints);
+  ASSERT_TRUE(x.ok() && y.ok());
+  const Window w = m.constraints.windows[0];
+  double moved = 0;
+  for (int f = 0; f < clip.canonical.frame_count(); ++f) {
+    const Motion& want = f == 180 ? m.keyed : m.source;
+    for (int j = 0; j < clip.canonical.joint_count(); ++j) {
+      ASSERT_EQ(x->rotation(f, j).coeffs(), y->rotation(f, j).coeffs()) << "frame " << f;
+      const double d = x->rotation(f, j).angularDistance(want.rotation(f, j));
+      if (f < w.first || f > w.last || f == 180) {
+        EXPECT_LT(d, 1e-9) << "known frame " << f << " joint " << j;
+      } else {
+        moved = std::max(moved, d);
+      }
+    }
+  }
+  EXPECT_GT(moved, 0.01) << "the diffusion infill changed nothing inside the window";
+}
+
+TEST(DiffusionInfiller, BadModelFoldersAreClearErrors) {
+  const fs::path dir = fs::temp_directory_path() / "meo_bad_model";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto missing = load_model(dir.string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.status().code(), StatusCode::kIoError);
+  EXPECT_NE(missing.status().message().find("root.json"), std::string::npos) << missing.status().message();
+
+  // A copy of the shipped model, then damaged three ways.
+  const std::string from = default_model_dir();
+  for (const char* f : {"root.json", "root.pt", "body.json", "body.pt"}) fs::copy_file(fs::path(from) / f, dir / f);
+  ASSERT_TRUE(load_model(dir.string()).ok());
+  {
+    const auto size = fs::file_size(dir / "body.pt");
+    fs::resize_file(dir / "body.pt", size / 2);
+    auto truncated = load_model(dir.string());
+    ASSERT_FALSE(truncated.ok());
+    EXPECT_EQ(truncated.status().code(), StatusCode::kIoError);
+    EXPECT_NE(truncated.status().message().find("body.pt"), std::string::npos) << truncated.status().message();
+  }
+  {
+    std::ifstream in(dir / "root.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find("\"version\": 1");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 12, "\"version\": 7");
+    std::ofstream(dir / "root.json") << text;
+    auto version = load_model(dir.string());
+    ASSERT_FALSE(version.ok());
+    EXPECT_EQ(version.status().code(), StatusCode::kUnsupported);
+    EXPECT_NE(version.status().message().find("version 7"), std::string::npos) << version.status().message();
+  }
+  auto made = make_infiller("diffusion", dir.string());
+  EXPECT_FALSE(made.ok());
+  EXPECT_FALSE(make_infiller("splines").ok());
+  fs::remove_all(dir);
+}
+
+TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
+  std::vector<std::string> warnings;
+  set_log_sink([&](LogLevel level, const std::string& m) {
+    if (level == LogLevel::kWarning) warnings.push_back(m);
+  });
+  auto made = make_infiller("auto", "/nonexistent/meo-models");
+  ASSERT_TRUE(made.ok());
+  const auto clip = test::kick_clip();
+  const Masked m = mask_window(clip.canonical, 180, 90);
+  auto out = (*made)->infill(m.constraints);
+  set_log_sink({});
+  ASSERT_TRUE(out.ok());
+  EXPECT_STREQ((*made)->name(), "spline");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("/nonexistent/meo-models"), std::string::npos) << warnings[0];
+  // The same as the spline infill itself.
+  SplineInfiller spline;
+  auto s = spline.infill(m.constraints);
+  for (int f = 0; f < clip.canonical.frame_count(); ++f) {
+    ASSERT_EQ(out->rotation(f, 3).coeffs(), s->rotation(f, 3).coeffs());
+  }
+}
+
+}  // namespace
+}  // namespace meo::diffusion
+namespace meo::diffusion {
+TEST(DiffusionDebug, FeatureSpace) {
+  auto model = shipped();
+  auto d = load_dataset("/work/data/holdout");
+  ASSERT_TRUE(d.ok());
+  const int F = 60, C = kChannels;
+  double lin = 0, root = 0, body = 0, lin_b = 0;
+  int n = 0;
+  for (int w = 0; w < d->windows; w += 5) {
+    std::vector<float> x(d->data.begin() + static_cast<long>(w) * F * C, d->data.begin() + static_cast<long>(w + 1) * F * C);
+    std::vector<float> mask(x.size(), 1.0f), guide = x;
+    const int key = 30, h = 15;
+    for (int f = key - h; f <= key + h; ++f) {
+      if (f == key) continue;
+      const int a = f < key ? key - h - 1 : key, b = f < key ? key : key + h + 1;
+      const float t = float(f - a) / float(b - a);
+      for (int c = 0; c < C; ++c) {
+        mask[size_t(f * C + c)] = 0;
+        guide[size_t(f * C + c)] = (1 - t) * x[size_t(a * C + c)] + t * x[size_t(b * C + c)];
+      }
+    }
+    const int steps = std::getenv("DBG_STEPS") ? std::atoi(std::getenv("DBG_STEPS")) : 20;
+    const double gw = std::getenv("DBG_GUIDE") ? std::atof(std::getenv("DBG_GUIDE")) : 1.0;
+    auto known = guide;
+    auto r = model->root->sample(known, mask, &guide, steps, gw, 1);
+    auto bm = mask;
+    for (int f = 0; f < F; ++f) for (int c = 0; c < 9; ++c) bm[size_t(f * C + c)] = 1;
+    auto truth_root = guide;
+    for (int f = 0; f < F; ++f) for (int c = 0; c < 9; ++c) truth_root[size_t(f * C + c)] = x[size_t(f * C + c)];
+    auto b = model->body->sample(truth_root, bm, &guide, steps, gw, 2);
+    for (int f = key - h; f <= key + h; ++f) {
+      for (int c = 0; c < 3; ++c) {
+        const size_t at = size_t(f * C + c);
+        const double s = d->std[size_t(c)];
+        root += std::pow((r[at] - x[at]) * s, 2);
+        lin += std::pow((guide[at] - x[at]) * s, 2);
+      }
+      for (int c = 9; c < C - 2; ++c) {
+        const size_t at = size_t(f * C + c);
+        body += std::pow((b[at] - x[at]), 2);
+        lin_b += std::pow((guide[at] - x[at]), 2);
+      }
+      ++n;
+    }
+  }
+  std::printf("root pos rms: linear %.4f m, root model %.4f m; body normalised mse: linear %.4f, body model %.4f\n",
+              std::sqrt(lin / n / 3), std::sqrt(root / n / 3), lin_b / n / (C - 11), body / n / (C - 11));
+}
+}  // namespace meo::diffusion
