@@ -54,9 +54,11 @@ int cmd_render(int argc, char** argv) {
                   &args)) {
     return 2;
   }
-  if (args.positional.empty() || args.positional.size() > 2 || !args.has("output")) {
+  if (args.positional.empty() || args.positional.size() > 4 || !args.has("output")) {
     std::fprintf(
-        stderr, "usage: meo render IN.bvh [EDITED.bvh] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n");
+        stderr,
+        "usage: meo render IN.bvh [EDITED.bvh ...] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n"
+        "  with two or three edited motions, one block of rows each over IN.bvh, to compare them\n");
     return 2;
   }
   BvhReadOptions ro;
@@ -116,6 +118,22 @@ int cmd_render(int argc, char** argv) {
                                   (args.positional.size() > 1 ? " vs " + base_name(args.positional[1]) : ""));
   o.reference_label = base_name(args.positional[0]);
   if (motions.size() > 1) o.overlay_label = base_name(args.positional[1]);
+  if (motions.size() > 2) {
+    std::vector<const Motion*> overlays;
+    std::vector<std::string> labels;
+    for (size_t i = 1; i < motions.size(); ++i) {
+      overlays.push_back(&motions[i].motion);
+      labels.push_back(base_name(args.positional[i]));
+    }
+    o.title = args.get("title", base_name(args.positional[0]) + ": " + std::to_string(overlays.size()) + " edits");
+    const Status s = render::write_comparison_png(first, overlays, labels, o, args.get("output"));
+    if (!s.ok()) {
+      std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%zu frames x %zu motions)\n", args.get("output").c_str(), o.frames.size(), overlays.size());
+    return 0;
+  }
   const Motion* reference = &first;
   const Motion* overlay = motions.size() > 1 ? &motions[1].motion : nullptr;
   if (overlay == nullptr) {

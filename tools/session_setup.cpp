@@ -16,9 +16,8 @@
 
 namespace meo::cli {
 
-const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",      "start",
-                                                  "end",       "playhead", "window", "infiller",
-                                                  "model-dir", "steps"};
+const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",      "start",     "end",
+                                                  "playhead",  "window", "infiller", "model-dir", "steps"};
 
 std::shared_ptr<Infiller> make_infiller(const Args& args) {
   const std::string kind = args.has("infiller") ? args.get("infiller") : "auto";

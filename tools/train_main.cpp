@@ -35,10 +35,10 @@ int usage() {
 int main(int argc, char** argv) {
   using namespace meo;
   cli::Args args;
-  if (!cli::parse_args(argc - 1, argv + 1, {},
-                       {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
-                        "threads"},
-                       &args)) {
+  if (!cli::parse_args(
+          argc - 1, argv + 1, {},
+          {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed", "threads"},
+          &args)) {
     return 2;
   }
   if (!args.has("data") || !args.has("output")) return usage();
@@ -130,9 +130,12 @@ int main(int argc, char** argv) {
     meta["steps"] = step;
     meta["training_seconds"] = seconds_before + std::chrono::duration<double>(Clock::now() - start).count();
     meta["config"] = {{"role", stem},
-                      {"channels", config.channels}, {"frames", config.frames},
-                      {"width", config.width},       {"layers", config.layers},
-                      {"heads", config.heads},       {"diffusion_steps", config.diffusion_steps},
+                      {"channels", config.channels},
+                      {"frames", config.frames},
+                      {"width", config.width},
+                      {"layers", config.layers},
+                      {"heads", config.heads},
+                      {"diffusion_steps", config.diffusion_steps},
                       {"seed", config.seed}};
     meta["features"] = {{"fps", train->fps}, {"mean", train->mean}, {"std", train->std}};
     meta["data"] = {{"train", args.get("data")}, {"holdout", args.get("holdout")}, {"files", train->files}};

@@ -24,6 +24,11 @@ struct NetImpl : torch::nn::Module {
                 c.layers)))),
         output(register_module("output", torch::nn::Linear(c.width, generated_count(c)))) {
     position = register_parameter("position", torch::randn({1, c.frames, c.width}) * 0.02);
+    const auto g = role_channels(c.role, c.channels);
+    generated = register_buffer("generated", torch::tensor(std::vector<int64_t>(g.begin(), g.end()), torch::kLong));
+    torch::NoGradGuard no_grad;
+    output->weight.zero_();
+    output->bias.zero_();
   }
 
   // x: [B, F, G] (the generated channels); guide, mask: [B, F, C]; t: [B]. Returns x0 [B, F, G].
@@ -33,7 +38,8 @@ struct NetImpl : torch::nn::Module {
                         const torch::Tensor& t) {
     auto h = input(x) + condition(torch::cat({guide, mask}, 2)) + time(t).unsqueeze(1) + position;
     h = encoder(h.transpose(0, 1)).transpose(0, 1);  // the 1.13 encoder takes [F, B, width]
-    return output(h);
+    // The network predicts a correction to the guide: untrained, it returns the guide itself.
+    return guide.index_select(2, generated) + output(h);
   }
 
   torch::nn::Linear input, condition;
@@ -41,6 +47,7 @@ struct NetImpl : torch::nn::Module {
   torch::nn::TransformerEncoder encoder;
   torch::nn::Linear output;
   torch::Tensor position;
+  torch::Tensor generated;  // the role's channels
 };
 TORCH_MODULE(Net);
 
@@ -188,8 +195,8 @@ struct Denoiser::Impl {
         } else if (na[i][g] < 0) {
           na[i][g] = pa[i][g];
         }
-        wa[i][g] = pa[i][g] == na[i][g] ? 0.0f
-                                        : static_cast<float>(g - pa[i][g]) / static_cast<float>(na[i][g] - pa[i][g]);
+        wa[i][g] =
+            pa[i][g] == na[i][g] ? 0.0f : static_cast<float>(g - pa[i][g]) / static_cast<float>(na[i][g] - pa[i][g]);
       }
     }
     const int64_t c = x0.size(2);

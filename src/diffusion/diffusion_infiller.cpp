@@ -163,7 +163,8 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
   auto sample_of = [&](int frame) { return frame / fps * mfps; };
   for (const Window& w : c.windows) {
     const double a = w.open_start ? -1.0 : sample_of(w.first - 1), b = w.open_end ? N + 1.0 : sample_of(w.last + 1);
-    for (int i = std::max(0, static_cast<int>(std::floor(a)) + 1); i < N && i < b; ++i) known[static_cast<size_t>(i)] = 0;
+    for (int i = std::max(0, static_cast<int>(std::floor(a)) + 1); i < N && i < b; ++i)
+      known[static_cast<size_t>(i)] = 0;
   }
   for (const auto* frames : {&c.keyframes, &c.preserved}) {
     for (int f : *frames) {
@@ -219,7 +220,8 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     for (int k = 0; k < L; ++k) {
       for (size_t ch = 0; ch < 9; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
     }
-    std::vector<float> out = model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);
+    std::vector<float> out =
+        model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);
     for (size_t at = 0; at < out.size(); ++at) out[at] = out[at] * model.std[at % C] + model.mean[at % C];
     Motion decoded = motion_from_features(out, L, D.skeleton(), mfps);
     place_in_world(where, &decoded);

@@ -16,7 +16,6 @@
 #include "meo/core/fk.hpp"
 #include "meo/core/log.hpp"
 #include "meo/core/rig/canonical_body.hpp"
-#include "meo/diffusion/dataset.hpp"
 
 namespace meo::diffusion {
 namespace {
@@ -40,7 +39,8 @@ Masked mask_window(const Motion& truth, int key, int half) {
   const int a = key - half - 1, b = key + half + 1;
   for (int f = a + 1; f < b; ++f) {
     const double t = static_cast<double>(f - a) / (b - a);
-    for (int j = 0; j < truth.joint_count(); ++j) m.source.rotation(f, j) = slerp(truth.rotation(a, j), truth.rotation(b, j), t);
+    for (int j = 0; j < truth.joint_count(); ++j)
+      m.source.rotation(f, j) = slerp(truth.rotation(a, j), truth.rotation(b, j), t);
     m.source.set_root_translation(f, (1 - t) * truth.root_translation(a) + t * truth.root_translation(b));
   }
   m.keyed = m.source;
@@ -71,11 +71,7 @@ double window_error(const Motion& truth, const Motion& filled, const Window& w) 
 TEST(DiffusionInfiller, ShippedModelBeatsSplineOnMaskedHoldoutWindows) {
   auto model = shipped();
   ASSERT_TRUE(model);
-  DiffusionOptions o;
-  if (const char* e = std::getenv("DBG_STEPS")) o.steps = std::atoi(e);
-  if (const char* e = std::getenv("DBG_GUIDE")) o.guide_weight = std::atof(e);
-  if (std::getenv("DBG_SINGLE")) o.two_stage = false;
-  DiffusionInfiller diffusion(model, o);
+  DiffusionInfiller diffusion(model);
   SplineInfiller spline;
   double spline_total = 0, diffusion_total = 0;
   int windows = 0, diffusion_better = 0;
@@ -193,53 +189,4 @@ TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
 }
 
 }  // namespace
-}  // namespace meo::diffusion
-namespace meo::diffusion {
-TEST(DiffusionDebug, FeatureSpace) {
-  auto model = shipped();
-  auto d = load_dataset("/work/data/holdout");
-  ASSERT_TRUE(d.ok());
-  const int F = 60, C = kChannels;
-  double lin = 0, root = 0, body = 0, lin_b = 0;
-  int n = 0;
-  for (int w = 0; w < d->windows; w += 5) {
-    std::vector<float> x(d->data.begin() + static_cast<long>(w) * F * C, d->data.begin() + static_cast<long>(w + 1) * F * C);
-    std::vector<float> mask(x.size(), 1.0f), guide = x;
-    const int key = 30, h = 15;
-    for (int f = key - h; f <= key + h; ++f) {
-      if (f == key) continue;
-      const int a = f < key ? key - h - 1 : key, b = f < key ? key : key + h + 1;
-      const float t = float(f - a) / float(b - a);
-      for (int c = 0; c < C; ++c) {
-        mask[size_t(f * C + c)] = 0;
-        guide[size_t(f * C + c)] = (1 - t) * x[size_t(a * C + c)] + t * x[size_t(b * C + c)];
-      }
-    }
-    const int steps = std::getenv("DBG_STEPS") ? std::atoi(std::getenv("DBG_STEPS")) : 20;
-    const double gw = std::getenv("DBG_GUIDE") ? std::atof(std::getenv("DBG_GUIDE")) : 1.0;
-    auto known = guide;
-    auto r = model->root->sample(known, mask, &guide, steps, gw, 1);
-    auto bm = mask;
-    for (int f = 0; f < F; ++f) for (int c = 0; c < 9; ++c) bm[size_t(f * C + c)] = 1;
-    auto truth_root = guide;
-    for (int f = 0; f < F; ++f) for (int c = 0; c < 9; ++c) truth_root[size_t(f * C + c)] = x[size_t(f * C + c)];
-    auto b = model->body->sample(truth_root, bm, &guide, steps, gw, 2);
-    for (int f = key - h; f <= key + h; ++f) {
-      for (int c = 0; c < 3; ++c) {
-        const size_t at = size_t(f * C + c);
-        const double s = d->std[size_t(c)];
-        root += std::pow((r[at] - x[at]) * s, 2);
-        lin += std::pow((guide[at] - x[at]) * s, 2);
-      }
-      for (int c = 9; c < C - 2; ++c) {
-        const size_t at = size_t(f * C + c);
-        body += std::pow((b[at] - x[at]), 2);
-        lin_b += std::pow((guide[at] - x[at]), 2);
-      }
-      ++n;
-    }
-  }
-  std::printf("root pos rms: linear %.4f m, root model %.4f m; body normalised mse: linear %.4f, body model %.4f\n",
-              std::sqrt(lin / n / 3), std::sqrt(root / n / 3), lin_b / n / (C - 11), body / n / (C - 11));
-}
 }  // namespace meo::diffusion

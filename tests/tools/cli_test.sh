@@ -34,6 +34,24 @@ grep -q "ok   do_translate(\"left_foot\", \"up\"" "$work/out" || fail "meo run s
 grep -q '"format": "meo-edit-report"' "$work/kick.json" || fail "edit report"
 "$meo" info "$work/kick.bvh" | grep -q "rig          daz" || fail "meo run did not write the daz rig"
 "$meo" info "$work/kick.bvh" | grep -q "361 at 120 fps" || fail "meo run frame count"
+# The infill choice: spline on request; a model that cannot load is a clear error with --infiller
+# diffusion; an unknown choice is refused.
+"$meo" run "$work/kick.py" "$mocap/cmu-daz/martial/03.bvh" --start 13.5 --end 16.5 -o "$work/kick_s.bvh" \
+  --infiller spline >"$work/out" || fail "meo run --infiller spline"
+grep -q "infill spline" "$work/out" || fail "infill spline summary: $(cat "$work/out")"
+if "$meo" run "$work/kick.py" "$mocap/cmu-daz/martial/03.bvh" -o "$work/x.bvh" --infiller diffusion \
+  --model-dir "$work/no-model" 2>"$work/err"; then
+  fail "a missing model was accepted"
+fi
+grep -Eq "no-model/root.json|built without libtorch" "$work/err" || fail "missing model message: $(cat "$work/err")"
+if "$meo" run "$work/kick.py" "$mocap/cmu-daz/martial/03.bvh" -o "$work/x.bvh" --infiller splines 2>"$work/err"; then
+  fail "--infiller splines accepted"
+fi
+grep -q "auto, diffusion or spline" "$work/err" || fail "infiller message: $(cat "$work/err")"
+# Two edits of the same clip over the source, one block each.
+"$meo" render "$work/kick.bvh" "$work/kick_s.bvh" "$work/kick.bvh" -o "$work/cmp.png" --frames 3 >/dev/null ||
+  fail "render comparison"
+head -c 8 "$work/cmp.png" | od -An -c | grep -q "P   N   G" || fail "comparison is not a PNG"
 # The same program as JSON, from stdin; a speed change changes the length.
 printf '{"format":"meo-program","version":1,"load":"motion_0","save":"motion_1","ops":[{"op":"change_speed","speed":"slow","start":{"fn":"at_global_moment","moment":"entire_motion"}}]}' |
   "$meo" run - "$mocap/cmu-cc/002_01.bvh" -o "$work/slow.bvh" --quiet >/dev/null || fail "meo run with a JSON program"

@@ -134,6 +134,50 @@ double draw_panel(cairo_t* cr, double x0, double y0, int panel, double shade_r, 
 
 }  // namespace
 
+namespace {
+
+// A side row and a front row of panels at y0: `reference` in grey (may be null) under `overlay`.
+void draw_rows(cairo_t* cr, const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
+               double scale, int label_w, double y0, const char* side_label, const char* front_label,
+               bool frame_headers, double header_y) {
+  const Motion* first = reference != nullptr ? reference : overlay;
+  const int panel = options.panel_size;
+  const char* rows[] = {side_label, front_label};
+  for (int r = 0; r < 2; ++r) {
+    const double y = y0 + r * panel;
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    text(cr, 10, y + panel / 2.0, 14, rows[r], true);
+    for (size_t c = 0; c < options.frames.size(); ++c) {
+      const double x0 = label_w + static_cast<double>(c) * panel;
+      const int f = std::clamp(options.frames[c], 0, first->frame_count() - 1);
+      Vec3 forward, left;
+      facing(*first, f, &forward, &left);
+      const Vec3 axis = r == 0 ? forward : left;
+      const double t = f / first->fps();
+      const double floor_y =
+          draw_panel(cr, x0, y, panel, r == 0 ? 0.97 : 0.95, r == 0 ? 0.97 : 0.96, r == 0 ? 0.98 : 0.97);
+      WorldPose p;
+      compute_world_pose(*first, f, &p);
+      const Vec3 centre = p.positions[kPelvis];
+      const double ox = x0 + panel / 2.0;
+      if (reference != nullptr) draw_pose(cr, p, axis, centre, scale, ox, floor_y, overlay != nullptr);
+      if (overlay != nullptr) {
+        WorldPose q;
+        compute_world_pose(*overlay, frame_at_time(*overlay, t), &q);
+        draw_pose(cr, q, axis, centre, scale, ox, floor_y, false);
+      }
+      if (r == 0 && frame_headers) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "frame %d  %.2f s", f, t);
+        cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+        text(cr, x0 + 8, header_y, 13, buf);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
                            const std::string& path) {
   const Motion* first = reference != nullptr ? reference : overlay;
@@ -164,38 +208,39 @@ Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const
     cairo_set_source_rgb(cr, 0.13, 0.42, 0.85);
     text(cr, lx, 52, 13, "colour: " + options.overlay_label + "  (blue = left, orange = right)");
   }
+  draw_rows(cr, reference, overlay, options, scale, label_w, header_h + col_header, "side", "front", true,
+            header_h + 18);
+  return finish_png(surface, cr, path);
+}
 
-  const char* rows[] = {"side", "front"};
-  for (int r = 0; r < 2; ++r) {
-    const double y0 = header_h + col_header + r * panel;
-    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    text(cr, 10, y0 + panel / 2.0, 14, rows[r], true);
-    for (int c = 0; c < cols; ++c) {
-      const double x0 = label_w + c * panel;
-      const int f = std::clamp(options.frames[static_cast<size_t>(c)], 0, first->frame_count() - 1);
-      Vec3 forward, left;
-      facing(*first, f, &forward, &left);
-      const Vec3 axis = r == 0 ? forward : left;
-      const double t = f / first->fps();
-      const double floor_y =
-          draw_panel(cr, x0, y0, panel, r == 0 ? 0.97 : 0.95, r == 0 ? 0.97 : 0.96, r == 0 ? 0.98 : 0.97);
-      WorldPose p;
-      compute_world_pose(*first, f, &p);
-      const Vec3 centre = p.positions[kPelvis];
-      const double ox = x0 + panel / 2.0;
-      if (reference != nullptr) draw_pose(cr, p, axis, centre, scale, ox, floor_y, overlay != nullptr);
-      if (overlay != nullptr) {
-        WorldPose q;
-        compute_world_pose(*overlay, frame_at_time(*overlay, t), &q);
-        draw_pose(cr, q, axis, centre, scale, ox, floor_y, false);
-      }
-      if (r == 0) {
-        char buf[64];
-        std::snprintf(buf, sizeof(buf), "frame %d  %.2f s", f, t);
-        cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-        text(cr, x0 + 8, header_h + 18, 13, buf);
-      }
-    }
+Status write_comparison_png(const Motion& reference, const std::vector<const Motion*>& overlays,
+                            const std::vector<std::string>& labels, const FilmstripOptions& options,
+                            const std::string& path) {
+  if (overlays.empty() || overlays.size() != labels.size() || options.frames.empty()) {
+    return InvalidArgument("render: a comparison needs motions, one label each, and frames");
+  }
+  const int cols = static_cast<int>(options.frames.size());
+  const int panel = options.panel_size;
+  const int label_w = 110, header_h = 70, col_header = 26, gap = 30;
+  const int blocks = static_cast<int>(overlays.size());
+  const int width = label_w + cols * panel + 10;
+  const int height = header_h + col_header + blocks * (2 * panel + gap) + 10;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  double top = max_height(reference);
+  for (const Motion* m : overlays) top = std::max(top, max_height(*m));
+  const double scale = (panel - 24) / std::max(top + 0.15, 0.5);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text(cr, 10, 26, 17, options.title, true);
+  cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+  text(cr, 10, 52, 13,
+       "grey: " + options.reference_label + "    colour: each row's motion (blue = left, orange = right)");
+  for (int b = 0; b < blocks; ++b) {
+    const double y0 = header_h + col_header + b * (2 * panel + gap);
+    draw_rows(cr, &reference, overlays[static_cast<size_t>(b)], options, scale, label_w, y0,
+              labels[static_cast<size_t>(b)].c_str(), "front", b == 0, header_h + 18);
   }
   return finish_png(surface, cr, path);
 }

@@ -24,6 +24,12 @@ struct FilmstripOptions {
 Status write_filmstrip_png(const Motion* reference, const Motion* overlay, const FilmstripOptions& options,
                            const std::string& path);
 
+// The same frames of several motions over one reference: a side and a front row per motion, each
+// block labelled, so the motions can be compared column by column (e.g. spline vs diffusion).
+Status write_comparison_png(const Motion& reference, const std::vector<const Motion*>& overlays,
+                            const std::vector<std::string>& labels, const FilmstripOptions& options,
+                            const std::string& path);
+
 // One row per motion (side view), each sampled at `columns` evenly spaced moments of its own length,
 // drawn in colour over motion 0 (grey) at the same moment of its length: a whole session at a glance.
 Status write_session_strip_png(const std::vector<const Motion*>& motions, const std::vector<std::string>& labels,

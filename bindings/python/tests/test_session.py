@@ -132,3 +132,15 @@ def test_edit_through_a_loopback_llm():
     finally:
         meo.set_log_callback(None)
         server.shutdown()
+
+
+def test_infiller_choice(walk, tmp_path):
+    edit_program = program(0, 1, 'do_translate("left_hand", "up", at_global_moment("middle_of_motion"))')
+    with meo.Session(walk, infiller="spline") as s:
+        assert s.run(edit_program).report["infiller"] == "spline"
+    with pytest.raises(meo.MeoError) as e:
+        meo.Session(walk, infiller="diffusion", model_dir=tmp_path / "no-model")
+    assert "no-model/root.json" in str(e.value) or "without libtorch" in str(e.value)
+    with pytest.raises(meo.MeoError) as e:
+        meo.Session(walk, infiller="splines")
+    assert "auto, diffusion or spline" in str(e.value)

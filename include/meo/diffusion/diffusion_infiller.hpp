@@ -41,7 +41,7 @@ struct DiffusionOptions {
   int steps = 20;             // DDIM steps per model
   double guide_weight = 1.0;  // lambda(t) = guide_weight * t / T toward the spline solution
   int seed = 1;
-  bool two_stage = true;       // false: the body model alone, on the spline solution's root
+  bool two_stage = true;         // false: the body model alone, on the spline solution's root
   double context_seconds = 0.5;  // known motion kept on each side of a window inside its chunk
 };
 

@@ -1,0 +1,277 @@
+// The diffusion ablation (issue 4, the paper's Table 2 in kind): MEO edits on 3 s clips of the
+// holdout split, 3 programs per clip drawn from every operator kind (1-3 MEOs each), run with the
+// spline infill, the diffusion engine (root model, then body model) and a single-stage variant (the
+// body model alone, on the spline's root). For each, and for the unedited sources: FID_g and FID_k
+// against 3 s windows of the holdout set (taken between the edit clips' starts), foot skating,
+// G-MPJPE to the source, Fidelity-Auto and latency per edit. Then the DDIM step sweep (1000 / 100 /
+// 50 / 20 / 10 steps): FID_g and time per edit. Prints Markdown; scripts/diffusion_bench.sh puts it
+// into docs/BENCHMARKS.md.
+// Usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--sweep-edits N] [--no-sweep]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/engine/engine.hpp"
+#include "meo/core/engine/spline_infiller.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/metrics/motion_features.hpp"
+#include "meo/core/program/parser.hpp"
+#include "meo/core/resample.hpp"
+#include "meo/core/rig/retarget.hpp"
+#include "meo/diffusion/dataset.hpp"
+#include "meo/diffusion/diffusion_infiller.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+struct Clip {
+  std::string name;
+  meo::Motion motion;
+  double height = 0;
+};
+
+// Each program is a list of MEO lines; clips take them in turn, so every kind appears.
+const std::vector<std::vector<std::string>> kPrograms = {
+    {R"(do_rotate("left_hip", "flex", when_joint("left_foot", "highest"), amount="a_lot"))"},
+    {R"(do_translate("right_hand", "up", at_global_moment("middle_of_motion")))"},
+    {R"(do_relative_translate("left_hand", "head", "above", at_frame(30), at_frame(60)))",
+     R"(do_rotate("head", "flex", at_global_moment("middle_of_motion")))"},
+    {R"(do_fix_joint("right_foot", "in_place", at_frame(20), at_frame(50)))",
+     R"(do_translate("left_hand", "forward", at_global_moment("middle_of_motion"), amount="a_lot"))"},
+    {R"(do_change_speed("slow", before_joint("right_hand", "highest"), after_joint("right_hand", "highest")))",
+     R"(do_rotate("right_shoulder", "abduct", when_joint("right_hand", "highest")))"},
+    {R"(do_translate("waist", "down", at_global_moment("middle_of_motion")))",
+     R"(do_rotate("left_elbow", "flex", at_global_moment("middle_of_motion")))",
+     R"(do_translate("right_foot", "forward", when_joint("right_foot", "highest")))"},
+    {R"(do_rotate("right_knee", "flex", when_joint("right_foot", "highest"), amount="a_lot"))"},
+    {R"(do_relative_translate("right_hand", "left_hand", "contact", at_global_moment("middle_of_motion")))",
+     R"(do_change_speed("fast", at_frame(10), at_frame(40)))"},
+    {R"(do_translate("left_foot", "up", when_joint("left_foot", "highest"), amount="a_lot"))",
+     R"(do_rotate("waist", "extend", at_global_moment("middle_of_motion")))"},
+};
+
+meo::program::Program parse(const std::vector<std::string>& lines) {
+  std::string text = "def edit():\n    load_motion(\"motion_0\")\n";
+  for (const auto& l : lines) text += "    " + l + "\n";
+  text += "    save_motion(\"motion_1\")\n";
+  auto p = meo::program::parse_program(text);
+  if (!p.ok()) {
+    std::fprintf(stderr, "bench program does not parse: %s\n%s", p.status().message().c_str(), text.c_str());
+    std::exit(1);
+  }
+  return *p;
+}
+
+struct Edit {
+  const Clip* clip;
+  meo::program::Program program;
+};
+
+struct Row {
+  std::string name;
+  std::vector<meo::Motion> motions;
+  double g_mpjpe = 0, latency_median = 0, latency_mean = 0;
+  int passed = 0, checked = 0, failed_edits = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* infiller) {
+  Row row;
+  row.name = name;
+  std::vector<double> times;
+  for (const Edit& e : edits) {
+    meo::EditInput in;
+    in.loaded = &e.clip->motion;
+    in.body_height = e.clip->height;
+    meo::EngineOptions o;
+    o.infiller = infiller;
+    const auto t0 = Clock::now();
+    auto r = meo::run_program(e.program, in, o);
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (!r.ok()) {
+      ++row.failed_edits;
+      row.motions.push_back(e.clip->motion);
+      continue;
+    }
+    row.g_mpjpe += r->report.g_mpjpe;
+    row.checked += r->report.fidelity_total;
+    row.passed += r->report.fidelity_passed;
+    row.motions.push_back(std::move(r->motion));
+  }
+  row.g_mpjpe /= std::max<size_t>(1, edits.size());
+  row.latency_median = median(times);
+  for (double t : times) row.latency_mean += t / static_cast<double>(times.size());
+  return row;
+}
+
+std::vector<const meo::Motion*> pointers(const std::vector<meo::Motion>& v) {
+  std::vector<const meo::Motion*> out;
+  for (const auto& m : v) out.push_back(&m);
+  return out;
+}
+
+// The fastest any joint moves between two frames (m/s): a glitch shows as tens of m/s.
+double peak_joint_speed(const meo::Motion& m) {
+  double peak = 0;
+  meo::WorldPose p, q;
+  meo::compute_world_pose(m, 0, &p);
+  for (int f = 1; f < m.frame_count(); ++f) {
+    meo::compute_world_pose(m, f, &q);
+    for (size_t j = 0; j < p.positions.size(); ++j) {
+      peak = std::max(peak, (q.positions[j] - p.positions[j]).norm() * m.fps());
+    }
+    std::swap(p, q);
+  }
+  return peak;
+}
+
+int count_glitches(const std::vector<meo::Motion>& v) {
+  int n = 0;
+  for (const auto& m : v) n += peak_joint_speed(m) > 15.0 ? 1 : 0;
+  return n;
+}
+
+double mean_skating(const std::vector<meo::Motion>& v) {
+  double s = 0;
+  for (const auto& m : v) s += meo::foot_skating(m);
+  return s / std::max<size_t>(1, v.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mocap = MEO_MOCAP_DIR, model_dir;
+  int sweep_edits = -1;
+  bool sweep = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--model-dir" && i + 1 < argc) {
+      model_dir = argv[++i];
+    } else if (a == "--mocap" && i + 1 < argc) {
+      mocap = argv[++i];
+    } else if (a == "--sweep-edits" && i + 1 < argc) {
+      sweep_edits = std::atoi(argv[++i]);
+    } else if (a == "--no-sweep") {
+      sweep = false;
+    } else {
+      std::fprintf(stderr, "usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--sweep-edits N] [--no-sweep]\n");
+      return 2;
+    }
+  }
+  auto model = meo::diffusion::shared_model(model_dir);
+  if (!model.ok()) {
+    std::fprintf(stderr, "diffusion_bench: %s\n", model.status().message().c_str());
+    return 1;
+  }
+  auto manifest = meo::diffusion::read_manifest(mocap + "/MANIFEST.tsv");
+  if (!manifest.ok()) {
+    std::fprintf(stderr, "diffusion_bench: %s\n", manifest.status().message().c_str());
+    return 1;
+  }
+  // 3 s edit clips every 3 s of each holdout file; reference windows of 3 s every 1 s from 0.5 s.
+  std::vector<Clip> clips;
+  std::vector<meo::Motion> reference;
+  for (const auto& e : *manifest) {
+    if (e.split != "holdout") continue;
+    meo::BvhReadOptions ro;
+    ro.fps_override = e.true_fps;
+    auto src = meo::read_bvh_file(mocap + "/" + e.path, ro);
+    if (!src.ok()) continue;
+    auto canon = meo::retarget_to_canonical(*src);
+    if (!canon.ok()) continue;
+    const meo::Motion& m = canon->motion;
+    const int lead = canon->binding.lead_in_frames;
+    const int len = static_cast<int>(std::lround(3.0 * m.fps()));
+    for (int first = lead; first + len <= m.frame_count(); first += len) {
+      auto c = meo::clip(m, first, len);
+      if (c.ok()) clips.push_back({e.path + "@" + std::to_string(first), *c, canon->binding.body_height});
+    }
+    const int step = static_cast<int>(std::lround(m.fps()));
+    for (int first = lead + step / 2; first + len <= m.frame_count(); first += step) {
+      auto c = meo::clip(m, first, len);
+      if (c.ok()) reference.push_back(*c);
+    }
+  }
+  std::vector<Edit> edits;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    for (size_t k = 0; k < 3; ++k) edits.push_back({&clips[i], parse(kPrograms[(3 * i + k) % kPrograms.size()])});
+  }
+  std::fprintf(stderr, "%zu clips, %zu edits, %zu reference windows\n", clips.size(), edits.size(), reference.size());
+
+  meo::SplineInfiller spline;
+  meo::diffusion::DiffusionOptions two, one;
+  one.two_stage = false;
+  meo::diffusion::DiffusionInfiller diffusion(*model, two), single(*model, one);
+  std::vector<Row> rows;
+  {
+    Row source;
+    source.name = "source motions";
+    for (const Edit& e : edits) source.motions.push_back(e.clip->motion);
+    rows.push_back(std::move(source));
+  }
+  rows.push_back(run("diffusion (root + body)", edits, &diffusion));
+  std::fprintf(stderr, "diffusion done\n");
+  rows.push_back(run("single-stage (body only)", edits, &single));
+  std::fprintf(stderr, "single-stage done\n");
+  rows.push_back(run("spline only", edits, &spline));
+
+  const auto ref = pointers(reference);
+  const double source_skating = mean_skating(rows[0].motions);
+  std::printf(
+      "%zu edits (%zu holdout clips of 3 s x 3 programs of 1-3 MEOs, every operator kind); FID against %zu\n"
+      "holdout windows of 3 s; model: %d root + %d body training steps, %d DDIM steps.\n\n",
+      edits.size(), clips.size(), reference.size(), (*model)->root_steps, (*model)->body_steps, two.steps);
+  std::printf(
+      "| motions | FID_g | FID_k | foot skating | G-MPJPE (m) | Fidelity-Auto | latency median / mean (ms) | joint > "
+      "15 m/s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    const auto set = pointers(r.motions);
+    const auto g = meo::fid_geometric(set, ref), k = meo::fid_kinetic(set, ref);
+    const double fg = g.ok() ? *g : -1, fk = k.ok() ? *k : -1;
+    const double sk = mean_skating(r.motions);
+    if (r.checked == 0) {
+      std::printf("| %s | %.3f | %.3f | %.4f (1.00x) | - | - | - | %d |\n", r.name.c_str(), fg, fk, sk,
+                  count_glitches(r.motions));
+    } else {
+      std::printf("| %s | %.3f | %.3f | %.4f (%.2fx) | %.4f | %.1f%% (%d/%d) | %.1f / %.1f | %d |\n", r.name.c_str(),
+                  fg, fk, sk, sk / std::max(1e-9, source_skating), r.g_mpjpe, 100.0 * r.passed / r.checked, r.passed,
+                  r.checked, r.latency_median, r.latency_mean, count_glitches(r.motions));
+    }
+    if (r.failed_edits) std::printf("\n(%s: %d edits failed and count as unedited)\n", r.name.c_str(), r.failed_edits);
+  }
+  std::fflush(stdout);
+  if (!sweep) return 0;
+
+  std::vector<Edit> subset = edits;
+  if (sweep_edits > 0 && sweep_edits < static_cast<int>(subset.size())) subset.resize(static_cast<size_t>(sweep_edits));
+  std::printf("\nDDIM step sweep on %zu of the edits (diffusion, root + body):\n\n", subset.size());
+  std::printf("| steps | FID_g | latency median (ms) | speed-up vs 1000 |\n|---|---|---|---|\n");
+  double base = 0;
+  for (int steps : {1000, 100, 50, 20, 10}) {
+    meo::diffusion::DiffusionOptions o;
+    o.steps = steps;
+    meo::diffusion::DiffusionInfiller d(*model, o);
+    const Row r = run(std::to_string(steps), subset, &d);
+    if (steps == 1000) base = r.latency_median;
+    const auto g = meo::fid_geometric(pointers(r.motions), ref);
+    std::printf("| %d | %.3f | %.1f | %.1fx |\n", steps, g.ok() ? *g : -1.0, r.latency_median,
+                base / std::max(1e-9, r.latency_median));
+    std::fflush(stdout);
+    std::fprintf(stderr, "sweep %d done\n", steps);
+  }
+  return 0;
+}
