@@ -6,7 +6,7 @@
 // G-MPJPE to the source, Fidelity-Auto and latency per edit. Then the DDIM step sweep (1000 / 100 /
 // 50 / 20 / 10 steps): FID_g and time per edit. Prints Markdown; scripts/diffusion_bench.sh puts it
 // into docs/BENCHMARKS.md.
-// Usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--sweep-edits N] [--no-sweep]
+// Usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N] [--no-sweep]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -78,7 +78,7 @@ struct Edit {
 struct Row {
   std::string name;
   std::vector<meo::Motion> motions;
-  double g_mpjpe = 0, latency_median = 0, latency_mean = 0;
+  double g_mpjpe = 0, latency_median = 0, latency_mean = 0, infill_median = 0;
   int passed = 0, checked = 0, failed_edits = 0;
 };
 
@@ -91,7 +91,7 @@ double median(std::vector<double> v) {
 Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* infiller) {
   Row row;
   row.name = name;
-  std::vector<double> times;
+  std::vector<double> times, infill;
   for (const Edit& e : edits) {
     meo::EditInput in;
     in.loaded = &e.clip->motion;
@@ -107,12 +107,14 @@ Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* 
       continue;
     }
     row.g_mpjpe += r->report.g_mpjpe;
+    infill.push_back(r->report.times.infill);
     row.checked += r->report.fidelity_total;
     row.passed += r->report.fidelity_passed;
     row.motions.push_back(std::move(r->motion));
   }
   row.g_mpjpe /= std::max<size_t>(1, edits.size());
   row.latency_median = median(times);
+  row.infill_median = median(infill);
   for (double t : times) row.latency_mean += t / static_cast<double>(times.size());
   return row;
 }
@@ -154,7 +156,8 @@ double mean_skating(const std::vector<meo::Motion>& v) {
 
 int main(int argc, char** argv) {
   std::string mocap = MEO_MOCAP_DIR, model_dir;
-  int sweep_edits = -1;
+  int sweep_edits = -1, steps = 0;
+  double guide = -1;
   bool sweep = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -164,10 +167,16 @@ int main(int argc, char** argv) {
       mocap = argv[++i];
     } else if (a == "--sweep-edits" && i + 1 < argc) {
       sweep_edits = std::atoi(argv[++i]);
+    } else if (a == "--steps" && i + 1 < argc) {
+      steps = std::atoi(argv[++i]);
+    } else if (a == "--guide" && i + 1 < argc) {
+      guide = std::atof(argv[++i]);
     } else if (a == "--no-sweep") {
       sweep = false;
     } else {
-      std::fprintf(stderr, "usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--sweep-edits N] [--no-sweep]\n");
+      std::fprintf(stderr,
+                   "usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N]"
+                   " [--no-sweep]\n");
       return 2;
     }
   }
@@ -213,6 +222,10 @@ int main(int argc, char** argv) {
 
   meo::SplineInfiller spline;
   meo::diffusion::DiffusionOptions two, one;
+  for (auto* o : {&two, &one}) {
+    if (steps > 0) o->steps = steps;
+    if (guide >= 0) o->guide_weight = guide;
+  }
   one.two_stage = false;
   meo::diffusion::DiffusionInfiller diffusion(*model, two), single(*model, one);
   std::vector<Row> rows;
@@ -259,19 +272,25 @@ int main(int argc, char** argv) {
   std::vector<Edit> subset = edits;
   if (sweep_edits > 0 && sweep_edits < static_cast<int>(subset.size())) subset.resize(static_cast<size_t>(sweep_edits));
   std::printf("\nDDIM step sweep on %zu of the edits (diffusion, root + body):\n\n", subset.size());
-  std::printf("| steps | FID_g | latency median (ms) | speed-up vs 1000 |\n|---|---|---|---|\n");
-  double base = 0;
-  for (int steps : {1000, 100, 50, 20, 10}) {
-    meo::diffusion::DiffusionOptions o;
-    o.steps = steps;
+  std::printf("| steps | FID_g | FID_g vs 1000 steps | sampler (infill stage) median ms | speed-up vs 1000 | whole edit median ms |\n"
+              "|---|---|---|---|---|---|\n");
+  double base = 0, base_fid = 0;
+  for (int sweep_steps : {1000, 100, 50, 20, 10}) {
+    meo::diffusion::DiffusionOptions o = two;
+    o.steps = sweep_steps;
     meo::diffusion::DiffusionInfiller d(*model, o);
-    const Row r = run(std::to_string(steps), subset, &d);
-    if (steps == 1000) base = r.latency_median;
+    const Row r = run(std::to_string(sweep_steps), subset, &d);
     const auto g = meo::fid_geometric(pointers(r.motions), ref);
-    std::printf("| %d | %.3f | %.1f | %.1fx |\n", steps, g.ok() ? *g : -1.0, r.latency_median,
-                base / std::max(1e-9, r.latency_median));
+    const double fid = g.ok() ? *g : -1.0;
+    if (sweep_steps == 1000) {
+      base = r.infill_median;
+      base_fid = fid;
+    }
+    std::printf("| %d | %.3f | %+.1f%% | %.1f | %.1fx | %.1f |\n", sweep_steps, fid,
+                100.0 * (fid - base_fid) / std::max(1e-12, base_fid), r.infill_median,
+                base / std::max(1e-9, r.infill_median), r.latency_median);
     std::fflush(stdout);
-    std::fprintf(stderr, "sweep %d done\n", steps);
+    std::fprintf(stderr, "sweep %d done\n", sweep_steps);
   }
   return 0;
 }

@@ -18,3 +18,11 @@ install(FILES ${PROJECT_BINARY_DIR}/meoConfig.cmake ${PROJECT_BINARY_DIR}/meoCon
 
 configure_file(cmake/meo.pc.in ${PROJECT_BINARY_DIR}/meo.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/meo.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The shipped diffusion model, where libmeo looks for it once installed (default_model_dir).
+if(TARGET meo_diffusion)
+  file(GLOB MEO_MODEL_FILES ${PROJECT_SOURCE_DIR}/models/*.pt ${PROJECT_SOURCE_DIR}/models/*.json)
+  if(MEO_MODEL_FILES)
+    install(FILES ${MEO_MODEL_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/meo/models)
+  endif()
+endif()

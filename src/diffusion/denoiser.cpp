@@ -206,13 +206,51 @@ struct Denoiser::Impl {
     return mask * x0 + (1 - mask) * line;
   }
 
+  // The guide in training, half of each kind. An interpolation of the known frames (a gap to fill).
+  // Or the motion itself plus a smooth random displacement that vanishes on the known frames: what
+  // the engine's spline solution is, the source with an edit's displacement bump that may not look
+  // natural (random channels, amplitude ~N(0, 0.5^2) in normalised units, a half sine over each run
+  // of unknown frames). Drawn from torch's generator, so seeded.
+  torch::Tensor training_guide(const torch::Tensor& x0, const torch::Tensor& mask) const {
+    const int64_t b = x0.size(0), f = x0.size(1), c = x0.size(2);
+    auto line = interpolated(x0, mask);
+    auto frame_known = mask.select(2, c - 1).contiguous();
+    auto fk = frame_known.accessor<float, 2>();
+    auto bump = torch::zeros({b, f});
+    auto ba = bump.accessor<float, 2>();
+    for (int64_t i = 0; i < b; ++i) {
+      for (int64_t g = 0; g < f;) {
+        if (fk[i][g] > 0.5f) {
+          ++g;
+          continue;
+        }
+        int64_t e = g;
+        while (e + 1 < f && fk[i][e + 1] <= 0.5f) ++e;
+        const bool open_start = g == 0, open_end = e == f - 1;
+        for (int64_t h = g; h <= e; ++h) {
+          // Half a sine between known ends; a quarter sine rising toward an open end.
+          const double span = static_cast<double>(e - g + 2);
+          double u = static_cast<double>(h - g + 1) / span;
+          if (open_start && !open_end) u = 0.5 * (1.0 - static_cast<double>(e + 1 - h) / (e - g + 2)) + 0.5;
+          if (open_end && !open_start) u = 0.5 * static_cast<double>(h - g + 1) / (e - g + 2);
+          ba[i][h] = static_cast<float>(std::sin(M_PI * (open_start && open_end ? 0.5 : u)));
+        }
+        g = e + 1;
+      }
+    }
+    auto amplitude = torch::randn({b, 1, c}) * 0.5 * (torch::rand({b, 1, c}) < 0.3).to(torch::kFloat32);
+    auto displaced = x0 + (1 - mask) * bump.unsqueeze(2) * amplitude;
+    auto kind = (torch::rand({b, 1, 1}) < 0.5).to(torch::kFloat32);
+    return kind * line + (1 - kind) * displaced;
+  }
+
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,
                      const torch::Tensor& noise) {
     auto ab = bars.index_select(0, t).view({-1, 1, 1});
     const auto target = x0.index_select(2, generated), m = mask.index_select(2, generated);
     auto xt = ab.sqrt() * target + (1 - ab).sqrt() * noise.index_select(2, generated);
     auto imputed = m * target + (1 - m) * xt;  // known entries imputed, as at inference
-    auto pred = net->forward(imputed, interpolated(x0, mask), mask, t);
+    auto pred = net->forward(imputed, training_guide(x0, mask), mask, t);
     auto unknown = 1 - m;
     return ((pred - target).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
   }
@@ -322,7 +360,7 @@ std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::
     const auto input = m * kg + (1 - m) * x;
     x0 = impl_->net->forward(input, cond, m_full, torch::full({1}, t, torch::kLong));
     if (guide && guide_weight > 0) {
-      const double lambda = guide_weight * static_cast<double>(t) / total;
+      const double lambda = std::min(1.0, guide_weight * static_cast<double>(t) / total);  // never past the guide
       x0 = x0 + (1 - m) * lambda * (g - x0);
     }
     if (i + 1 == ts.size()) break;

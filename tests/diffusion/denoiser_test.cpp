@@ -41,10 +41,12 @@ TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
   const double before = model.evaluate(d->data, d->windows, t, 7);
   EXPECT_EQ(before, model.evaluate(d->data, d->windows, t, 7)) << "evaluation is deterministic";
   double last = 0;
-  for (int i = 0; i < 60; ++i) last = model.train_step(d->data, d->windows, t).loss;
+  for (int i = 0; i < 100; ++i) last = model.train_step(d->data, d->windows, t).loss;
   const double after = model.evaluate(d->data, d->windows, t, 7);
-  std::printf("denoiser test: evaluation loss %.4f -> %.4f after 60 steps (last batch %.4f)\n", before, after, last);
-  EXPECT_LT(after, 0.8 * before);
+  std::printf("denoiser test: evaluation loss %.4f -> %.4f after 100 steps (last batch %.4f)\n", before, after, last);
+  // The untrained model already returns the guide (the loss starts at the guide's error): training
+  // must improve on it.
+  EXPECT_LT(after, 0.9 * before);
 
   const std::string path = (dir / "model.pt").string();
   ASSERT_TRUE(model.save(path).ok());

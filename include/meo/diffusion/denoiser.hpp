@@ -80,7 +80,7 @@ class Denoiser {
   // (mask 1) are imputed at every step and returned exactly. Only the role's channels are generated;
   // the others are returned as `known` has them. With a `guide` (the spline solution,
   // normalised like the data), each step's x0 estimate is pulled toward it on the unknown entries
-  // with the weight guide_weight * t / T, which decreases to 0. Deterministic for a seed.
+  // with the weight min(1, guide_weight * t / T), which decreases to 0. Deterministic for a seed.
   std::vector<float> sample(const std::vector<float>& known, const std::vector<float>& mask,
                             const std::vector<float>* guide, int steps, double guide_weight, int seed) const;
 
