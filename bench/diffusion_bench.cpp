@@ -272,8 +272,10 @@ int main(int argc, char** argv) {
   std::vector<Edit> subset = edits;
   if (sweep_edits > 0 && sweep_edits < static_cast<int>(subset.size())) subset.resize(static_cast<size_t>(sweep_edits));
   std::printf("\nDDIM step sweep on %zu of the edits (diffusion, root + body):\n\n", subset.size());
-  std::printf("| steps | FID_g | FID_g vs 1000 steps | sampler (infill stage) median ms | speed-up vs 1000 | whole edit median ms |\n"
-              "|---|---|---|---|---|---|\n");
+  std::printf(
+      "| steps | FID_g | FID_g vs 1000 steps | sampler (infill stage) median ms | speed-up vs 1000 | whole edit median "
+      "ms |\n"
+      "|---|---|---|---|---|---|\n");
   double base = 0, base_fid = 0;
   for (int sweep_steps : {1000, 100, 50, 20, 10}) {
     meo::diffusion::DiffusionOptions o = two;

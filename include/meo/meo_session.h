@@ -43,7 +43,7 @@ typedef struct meo_session_options {
   /* Version 2. The model folder (root.pt/.json, body.pt/.json); NULL: $MEO_MODEL_DIR, then the
    * installed share/meo/models, then the source tree's models/. */
   const char* model_dir;
-  /* Version 2. DDIM steps per model; 0: the default (20). */
+  /* Version 2. DDIM steps per model; 0: the default (10). */
   int diffusion_steps;
 } meo_session_options;
 

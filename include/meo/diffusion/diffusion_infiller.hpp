@@ -38,7 +38,7 @@ std::string default_model_dir();
 Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir);
 
 struct DiffusionOptions {
-  int steps = 20;             // DDIM steps per model
+  int steps = 10;             // DDIM steps per model (the sweep in docs/BENCHMARKS.md chose it)
   double guide_weight = 1.0;  // lambda(t) = guide_weight * t / T toward the spline solution
   int seed = 1;
   bool two_stage = true;         // false: the body model alone, on the spline solution's root
