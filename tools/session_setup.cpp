@@ -20,6 +20,10 @@ const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig", 
                                                   "playhead",  "window", "infiller", "model-dir", "steps"};
 
 std::shared_ptr<Infiller> make_infiller(const Args& args) {
+  // Warnings (the spline standing in for a model that did not load) reach the user.
+  set_log_sink([](LogLevel level, const std::string& m) {
+    if (level >= LogLevel::kWarning) std::fprintf(stderr, "meo: warning: %s\n", m.c_str());
+  });
   const std::string kind = args.has("infiller") ? args.get("infiller") : "auto";
   double steps = 0;
   if (!number_option(args, "steps", &steps)) return nullptr;
