@@ -198,6 +198,15 @@ TEST(SessionCApi, InfillerChoiceAndModelErrors) {
   EXPECT_NE(std::string(report).find("\"infiller\": \"spline\""), std::string::npos) << report;
   meo_string_free(report);
   meo_session_free(s);
+#ifdef MEO_TEST_HAVE_TORCH
+  // The default finds the shipped model (models/) and uses it.
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_run(&index, s, kKickHigher, nullptr), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_report_json(&report, s, 1), MEO_OK);
+  EXPECT_NE(std::string(report).find("\"infiller\": \"diffusion\""), std::string::npos) << report;
+  meo_string_free(report);
+  meo_session_free(s);
+#endif
   // A version 1 struct (without the infill fields) is still accepted.
   struct v1 {
     unsigned int version;
