@@ -1,8 +1,5 @@
 add_library(meo SHARED common.cpp motion.cpp session.cpp)
-target_link_libraries(meo PRIVATE meo_core meo_llm)
-if(TARGET meo_diffusion)
-  target_link_libraries(meo PRIVATE meo_diffusion)  # the default infill
-endif()
+target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice)
 target_include_directories(meo PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,19 +8,16 @@
 
 #include "capi_internal.hpp"
 #include "meo/core/engine/edit_report.hpp"
-#include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/program/program_json.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "meo/diffusion/infiller_choice.hpp"
 #include "meo/llm/rule_translator.hpp"
 #ifdef MEO_HAVE_LLM
 #include "meo/llm/llm_translator.hpp"
-#endif
-#ifdef MEO_HAVE_TORCH
-#include "meo/diffusion/diffusion_infiller.hpp"
 #endif
 
 struct meo_session {
@@ -89,32 +86,14 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
         return MEO_ERROR_UNSUPPORTED;
       }
     }
-    if (o.diffusion_steps < 0 || o.diffusion_steps > 1000) {
-      set_error("meo_session_create: diffusion_steps must be in [0, 1000], got " + std::to_string(o.diffusion_steps));
-      return MEO_ERROR_INVALID_ARGUMENT;
-    }
-    const std::string kind = o.infiller ? o.infiller : "auto";
-    std::shared_ptr<meo::Infiller> infiller;
-#ifdef MEO_HAVE_TORCH
-    meo::diffusion::DiffusionOptions dopt;
-    if (o.diffusion_steps > 0) dopt.steps = o.diffusion_steps;
-    auto made = meo::diffusion::make_infiller(kind, o.model_dir ? o.model_dir : "", dopt);
-    if (!made.ok()) return to_c(meo::Status(made.status().code(), "meo_session_create: " + made.status().message()));
-    infiller = *made;
-#else
-    if (kind == "diffusion") {
-      set_error("meo_session_create: infiller \"diffusion\": this libmeo was built without libtorch");
-      return MEO_ERROR_UNSUPPORTED;
-    }
-    if (kind != "auto" && kind != "spline") {
-      set_error("meo_session_create: infiller must be auto, diffusion or spline, not \"" + kind + "\"");
-      return MEO_ERROR_INVALID_ARGUMENT;
-    }
-    infiller = std::make_shared<meo::SplineInfiller>();
-#endif
     if (!(o.window_seconds > 0 && o.window_seconds <= 10)) {
       set_error("meo_session_create: window_seconds must be in (0, 10], got " + std::to_string(o.window_seconds));
       return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    auto infiller = meo::diffusion::make_infiller(o.infiller ? o.infiller : "auto", o.model_dir ? o.model_dir : "",
+                                                  o.diffusion_steps);
+    if (!infiller.ok()) {
+      return to_c(meo::Status(infiller.status().code(), "meo_session_create: " + infiller.status().message()));
     }
     std::optional<meo::Session> s;
     // Canonical: made by meo_motion_retarget, or a saved canonical body (all 22 names in order).
@@ -142,7 +121,7 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     s->engine_options().window_seconds = o.window_seconds;
     s->engine_options().foot_cleanup = o.foot_cleanup != 0;
     s->engine_options().preserve_extrema = o.preserve_extrema != 0;
-    s->set_infiller(std::move(infiller));
+    s->set_infiller(std::move(infiller).value());
     *out = new meo_session{std::move(*s)};
     return MEO_OK;
   });

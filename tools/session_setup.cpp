@@ -4,15 +4,12 @@
 #include <fstream>
 
 #include "meo/core/bvh/bvh_writer.hpp"
-#include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
 #include "meo/llm/rule_translator.hpp"
 #ifdef MEO_HAVE_LLM
 #include "meo/llm/llm_translator.hpp"
 #endif
-#ifdef MEO_HAVE_TORCH
-#include "meo/diffusion/diffusion_infiller.hpp"
-#endif
+#include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::cli {
 
@@ -24,23 +21,15 @@ std::shared_ptr<Infiller> make_infiller(const Args& args) {
   set_log_sink([](LogLevel level, const std::string& m) {
     if (level >= LogLevel::kWarning) std::fprintf(stderr, "meo: warning: %s\n", m.c_str());
   });
-  const std::string kind = args.has("infiller") ? args.get("infiller") : "auto";
   double steps = 0;
   if (!number_option(args, "steps", &steps)) return nullptr;
-#ifdef MEO_HAVE_TORCH
-  diffusion::DiffusionOptions o;
-  if (steps > 0) o.steps = static_cast<int>(steps);
-  auto made = diffusion::make_infiller(kind, args.get("model-dir"), o);
+  auto made = diffusion::make_infiller(args.has("infiller") ? args.get("infiller") : "auto", args.get("model-dir"),
+                                       static_cast<int>(steps));
   if (!made.ok()) {
     std::fprintf(stderr, "meo: %s\n", made.status().message().c_str());
     return nullptr;
   }
   return *made;
-#else
-  if (kind == "spline" || kind == "auto") return std::make_shared<SplineInfiller>();
-  std::fprintf(stderr, "meo: --infiller %s: this meo was built without libtorch (spline only)\n", kind.c_str());
-  return nullptr;
-#endif
 }
 
 std::optional<Session> open_session(const std::string& path, const Args& args) {

@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "meo/diffusion/dataset.hpp"
 #include "meo/diffusion/denoiser.hpp"
+#include "meo/diffusion/model_file.hpp"
 #include "meo/meo_common.h"
 
 namespace {
@@ -84,23 +85,30 @@ int main(int argc, char** argv) {
   config.width = static_cast<int>(width);
   config.layers = static_cast<int>(layers);
   config.seed = static_cast<int>(seed);
-  nlohmann::json meta = {{"format", "meo-model"}, {"version", 1}, {"history", nlohmann::json::array()}};
+  nlohmann::json meta = diffusion::new_sidecar();
   int done = 0;
   double seconds_before = 0;
   if (fs::exists(sidecar) && fs::exists(weights)) {
     std::ifstream in(sidecar);
+    Status s = Status::Ok();
     try {
       meta = nlohmann::json::parse(in);
       done = meta.at("steps").get<int>();
       seconds_before = meta.value("training_seconds", 0.0);
-      config.width = meta.at("config").at("width").get<int>();
-      config.layers = meta.at("config").at("layers").get<int>();
-      config.heads = meta.at("config").at("heads").get<int>();
-      config.seed = meta.at("config").at("seed").get<int>();
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "meo: %s: %s\n", sidecar.c_str(), e.what());
+      s = ParseError(sidecar.string() + ": " + e.what());
+    }
+    // The run's own config wins over the command line's (the weights have its shapes).
+    if (s.ok()) s = diffusion::config_from_sidecar(meta, sidecar.string(), &config);
+    if (!s.ok()) {
+      std::fprintf(stderr, "meo: %s\n", s.message().c_str());
       return 1;
     }
+  }
+  if (config.channels != train->channels || config.frames != train->frames) {
+    std::fprintf(stderr, "meo: %s was trained on windows of %d frames x %d channels; %s has %d x %d\n", sidecar.c_str(),
+                 config.frames, config.channels, args.get("data").c_str(), train->frames, train->channels);
+    return 1;
   }
   diffusion::Denoiser model(config);
   if (done > 0) {
@@ -121,22 +129,25 @@ int main(int argc, char** argv) {
   const auto start = Clock::now();
   double recent = 0;
   int recent_n = 0;
+  // Weights, then (for the lowest holdout loss so far) a copy as ROLE.best.pt, then the sidecar once.
   auto save = [&](int step, double loss, double holdout_loss) {
-    const Status s = model.save(weights.string());
+    Status s = model.save(weights.string());
+    const bool best =
+        holdout_loss >= 0 && (!meta.contains("best") || holdout_loss < meta["best"]["holdout_loss"].get<double>());
+    if (s.ok() && best) {
+      std::error_code ec;
+      const fs::path copy = out / (stem + ".best.pt");
+      fs::copy_file(weights, copy, fs::copy_options::overwrite_existing, ec);
+      if (ec) s = IoError(copy.string() + ": " + ec.message());
+    }
     if (!s.ok()) {
       std::fprintf(stderr, "meo: %s\n", s.message().c_str());
       return false;
     }
+    if (best) meta["best"] = {{"step", step}, {"holdout_loss", holdout_loss}};
     meta["steps"] = step;
     meta["training_seconds"] = seconds_before + std::chrono::duration<double>(Clock::now() - start).count();
-    meta["config"] = {{"role", stem},
-                      {"channels", config.channels},
-                      {"frames", config.frames},
-                      {"width", config.width},
-                      {"layers", config.layers},
-                      {"heads", config.heads},
-                      {"diffusion_steps", config.diffusion_steps},
-                      {"seed", config.seed}};
+    meta["config"] = diffusion::config_to_json(config);
     meta["features"] = {{"fps", train->fps}, {"mean", train->mean}, {"std", train->std}};
     meta["data"] = {{"train", args.get("data")}, {"holdout", args.get("holdout")}, {"files", train->files}};
     meta["meo_version"] = MEO_VERSION_STRING;
@@ -159,18 +170,6 @@ int main(int argc, char** argv) {
                   static_cast<int>(eta) % 60);
       std::fflush(stdout);
       if (!save(step, loss, h)) return 1;
-      // The weights with the lowest holdout loss so far are kept beside the latest: ROLE.best.pt.
-      if (h >= 0 && (!meta.contains("best") || h < meta["best"]["holdout_loss"].get<double>())) {
-        std::error_code ec;
-        fs::copy_file(weights, out / (stem + ".best.pt"), fs::copy_options::overwrite_existing, ec);
-        if (ec) {
-          std::fprintf(stderr, "meo: %s: %s\n", (out / (stem + ".best.pt")).c_str(), ec.message().c_str());
-          return 1;
-        }
-        meta["best"] = {{"step", step}, {"holdout_loss", h}};
-        std::ofstream o(sidecar);
-        o << meta.dump(2) << "\n";
-      }
       recent = 0;
       recent_n = 0;
     }

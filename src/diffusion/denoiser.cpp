@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meo/diffusion/dataset.hpp"
+
 namespace meo::diffusion {
 namespace {
 
@@ -90,7 +92,7 @@ void set_threads(int threads) {
 std::vector<int> role_channels(Role role, int channels) {
   std::vector<int> out;
   if (role == Role::kRoot) {
-    for (int c = 0; c < 9; ++c) out.push_back(c);
+    for (int c = 0; c < kRootChannels; ++c) out.push_back(c);
     out.push_back(channels - 2);
     out.push_back(channels - 1);
   } else {
@@ -102,8 +104,6 @@ std::vector<int> role_channels(Role role, int channels) {
 struct Denoiser::Impl {
   explicit Impl(const DenoiserConfig& c)
       : config(c), net((torch::manual_seed(c.seed), Net(c))), bars(alpha_bar(c.diffusion_steps)) {
-    const auto g = role_channels(c.role, c.channels);
-    generated = torch::tensor(std::vector<int64_t>(g.begin(), g.end()), torch::kLong);
     optimizer = std::make_unique<torch::optim::Adam>(net->parameters(), torch::optim::AdamOptions(2e-4));
   }
 
@@ -158,7 +158,7 @@ struct Denoiser::Impl {
       }
       if (config.role == Role::kBody) {
         for (int g = 0; g < f; ++g) {
-          for (int ch = 0; ch < 9; ++ch) m[i][g][ch] = 1.0f;
+          for (int ch = 0; ch < kRootChannels; ++ch) m[i][g][ch] = 1.0f;
         }
       }
     }
@@ -247,6 +247,7 @@ struct Denoiser::Impl {
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,
                      const torch::Tensor& noise) {
     auto ab = bars.index_select(0, t).view({-1, 1, 1});
+    const auto& generated = net->generated;
     const auto target = x0.index_select(2, generated), m = mask.index_select(2, generated);
     auto xt = ab.sqrt() * target + (1 - ab).sqrt() * noise.index_select(2, generated);
     auto imputed = m * target + (1 - m) * xt;  // known entries imputed, as at inference
@@ -257,14 +258,13 @@ struct Denoiser::Impl {
 
   // The generated channels of x0 written into a copy of `full`.
   torch::Tensor scatter(const torch::Tensor& full, const torch::Tensor& x0) const {
-    return full.index_copy(2, generated, x0);
+    return full.index_copy(2, net->generated, x0);
   }
 
   DenoiserConfig config;
   Net net;
   torch::Tensor bars;
   std::unique_ptr<torch::optim::Adam> optimizer;
-  torch::Tensor generated;  // the role's channels
   int steps = 0;
 };
 
@@ -322,7 +322,7 @@ std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std:
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
   };
-  const auto g = impl_->generated;
+  const auto g = impl_->net->generated;
   const auto k = as(known);
   const auto m = as(mask);
   auto x0 = impl_->net->forward(as(noisy).index_select(2, g), m * k + (1 - m) * Impl::interpolated(k, m), m,
@@ -339,7 +339,7 @@ std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
   };
-  const auto& idx = impl_->generated;
+  const auto& idx = impl_->net->generated;
   const auto k = as(known), m_full = as(mask);
   const auto m = m_full.index_select(2, idx), kg = k.index_select(2, idx);
   const auto g = guide ? as(*guide).index_select(2, idx) : torch::Tensor();

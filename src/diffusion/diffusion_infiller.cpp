@@ -1,7 +1,6 @@
 #include "meo/diffusion/diffusion_infiller.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,13 +13,12 @@
 #include "meo/core/log.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/diffusion/dataset.hpp"
+#include "meo/diffusion/model_file.hpp"
 
 namespace meo::diffusion {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr int kModelVersion = 1;
 
 // One sidecar and its weights, checked against each other and against this build's features.
 Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out, nlohmann::json* meta) {
@@ -31,32 +29,21 @@ Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out,
   DenoiserConfig config;
   try {
     *meta = nlohmann::json::parse(in);
-    if (meta->value("format", "") != "meo-model") return ParseError(sidecar.string() + ": not a meo model sidecar");
-    const int version = meta->value("version", 0);
-    if (version != kModelVersion) {
-      return Unsupported(sidecar.string() + ": model format version " + std::to_string(version) +
-                         "; this meo reads version " + std::to_string(kModelVersion));
-    }
-    const auto& c = meta->at("config");
-    if (c.value("role", "all") != stem) {
-      return InvalidArgument(sidecar.string() + ": holds a \"" + c.value("role", "all") + "\" model, not \"" + stem +
-                             "\"");
-    }
-    config.role = role;
-    config.channels = c.at("channels").get<int>();
-    config.frames = c.at("frames").get<int>();
-    config.width = c.at("width").get<int>();
-    config.layers = c.at("layers").get<int>();
-    config.heads = c.at("heads").get<int>();
-    config.diffusion_steps = c.at("diffusion_steps").get<int>();
-    config.seed = c.at("seed").get<int>();
-    const auto& f = meta->at("features");
-    if (config.channels != kChannels || f.at("mean").size() != kChannels || f.at("std").size() != kChannels) {
-      return InvalidArgument(sidecar.string() + ": " + std::to_string(config.channels) +
-                             " channels; this meo's features have " + std::to_string(kChannels));
-    }
   } catch (const nlohmann::json::exception& e) {
     return ParseError(sidecar.string() + ": " + e.what());
+  }
+  const Status read = config_from_sidecar(*meta, sidecar.string(), &config);
+  if (!read.ok()) return read;
+  if (config.role != role) {
+    return InvalidArgument(sidecar.string() + ": holds a \"" + role_name(config.role) + "\" model, not \"" + stem +
+                           "\"");
+  }
+  const auto features = meta->find("features");
+  if (config.channels != kChannels || features == meta->end() || !features->contains("mean") ||
+      !features->contains("std") || features->at("mean").size() != kChannels ||
+      features->at("std").size() != kChannels) {
+    return InvalidArgument(sidecar.string() + ": " + std::to_string(config.channels) +
+                           " channels; this meo's features have " + std::to_string(kChannels));
   }
   if (!fs::exists(weights)) return IoError(weights.string() + ": missing (its sidecar is " + sidecar.string() + ")");
   auto d = std::make_unique<Denoiser>(config);
@@ -70,36 +57,6 @@ double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3 - 2 * x);
 }
-
-// Warn once per process that the spline stands in for a missing model.
-void warn_fallback(const std::string& why) {
-  static std::atomic<bool> warned{false};
-  if (!warned.exchange(true)) log(LogLevel::kWarning, "diffusion infill unavailable, using the spline infill: " + why);
-}
-
-// "auto": the diffusion model on first use, else the spline.
-class AutoInfiller : public Infiller {
- public:
-  AutoInfiller(std::string dir, DiffusionOptions o) : dir_(std::move(dir)), options_(o) {}
-  const char* name() const override { return chosen_ ? chosen_->name() : "auto"; }
-  Expected<Motion> infill(const ConstraintSet& c) override {
-    if (!chosen_) {
-      auto m = shared_model(dir_);
-      if (m.ok()) {
-        chosen_ = std::make_unique<DiffusionInfiller>(*m, options_);
-      } else {
-        warn_fallback(m.status().message());
-        chosen_ = std::make_unique<SplineInfiller>();
-      }
-    }
-    return chosen_->infill(c);
-  }
-
- private:
-  std::string dir_;
-  DiffusionOptions options_;
-  std::unique_ptr<Infiller> chosen_;
-};
 
 }  // namespace
 
@@ -218,7 +175,7 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     }
     std::vector<float> body_mask = mask;
     for (int k = 0; k < L; ++k) {
-      for (size_t ch = 0; ch < 9; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
+      for (size_t ch = 0; ch < kRootChannels; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
     }
     std::vector<float> out =
         model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);
@@ -269,18 +226,6 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     }
   }
   return result;
-}
-
-Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir,
-                                                  const DiffusionOptions& options) {
-  if (kind == "spline") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
-  if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<AutoInfiller>(model_dir, options));
-  if (kind == "diffusion") {
-    auto m = shared_model(model_dir);
-    if (!m.ok()) return m.status();
-    return std::shared_ptr<Infiller>(std::make_shared<DiffusionInfiller>(*m, options));
-  }
-  return InvalidArgument("infiller must be auto, diffusion or spline, not \"" + kind + "\"");
 }
 
 }  // namespace meo::diffusion

@@ -16,6 +16,7 @@
 #include "meo/core/fk.hpp"
 #include "meo/core/log.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::diffusion {
 namespace {

@@ -19,7 +19,8 @@
 
 namespace meo::diffusion {
 
-constexpr int kChannels = 3 + 6 + 21 * 6 + 2;
+constexpr int kRootChannels = 3 + 6;  // root position and rotation, the first channels
+constexpr int kChannels = kRootChannels + 21 * 6 + 2;
 
 struct ManifestEntry {
   std::string path;  // relative to the manifest's folder

@@ -56,10 +56,4 @@ class DiffusionInfiller : public Infiller {
   DiffusionOptions options_;
 };
 
-// What an engine user asks for: "auto" (diffusion when a model loads, else the spline with a logged
-// warning, once), "diffusion" (a model must load: its error is returned), or "spline".
-// `model_dir` empty: default_model_dir(). Loading waits for the first edit in "auto".
-Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir = "",
-                                                  const DiffusionOptions& options = {});
-
 }  // namespace meo::diffusion
