@@ -63,7 +63,7 @@ Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const
 #else
   (void)model_dir;
   if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
-  return Unsupported("infiller \"diffusion\": this build of meo has no libtorch (the spline infill only)");
+  return Unsupported("infiller \"diffusion\": this meo was built without libtorch (the spline infill only)");
 #endif
 }
 
