@@ -7,6 +7,7 @@
 // 50 / 20 / 10 steps): FID_g and time per edit. Prints Markdown; scripts/diffusion_bench.sh puts it
 // into docs/BENCHMARKS.md.
 // Usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N] [--no-sweep]
+//                        [--features DIR]   (DIR/ROW.tsv: each motion's 32 geometric features, for a closer look)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -155,7 +156,7 @@ double mean_skating(const std::vector<meo::Motion>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mocap = MEO_MOCAP_DIR, model_dir;
+  std::string mocap = MEO_MOCAP_DIR, model_dir, features_dir;
   int sweep_edits = -1, steps = 0;
   double guide = -1;
   bool sweep = true;
@@ -171,12 +172,14 @@ int main(int argc, char** argv) {
       steps = std::atoi(argv[++i]);
     } else if (a == "--guide" && i + 1 < argc) {
       guide = std::atof(argv[++i]);
+    } else if (a == "--features" && i + 1 < argc) {
+      features_dir = argv[++i];
     } else if (a == "--no-sweep") {
       sweep = false;
     } else {
       std::fprintf(stderr,
                    "usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N]"
-                   " [--no-sweep]\n");
+                   " [--no-sweep] [--features DIR]\n");
       return 2;
     }
   }
@@ -242,6 +245,22 @@ int main(int argc, char** argv) {
   rows.push_back(run("spline only", edits, &spline));
 
   const auto ref = pointers(reference);
+  if (!features_dir.empty()) {
+    fs::create_directories(features_dir);
+    auto dump = [&](const std::string& name, const std::vector<meo::Motion>& set) {
+      FILE* f = std::fopen((fs::path(features_dir) / (name + ".tsv")).c_str(), "w");
+      if (!f) return;
+      for (const auto& m : set) {
+        const Eigen::VectorXd v = meo::geometric_features(m);
+        for (int k = 0; k < v.size(); ++k) std::fprintf(f, k ? "\t%.5f" : "%.5f", v[k]);
+        std::fprintf(f, "\n");
+      }
+      std::fclose(f);
+    };
+    dump("reference", reference);
+    const char* names[] = {"source", "diffusion", "single", "spline"};
+    for (size_t r = 0; r < rows.size() && r < 4; ++r) dump(names[r], rows[r].motions);
+  }
   const double source_skating = mean_skating(rows[0].motions);
   std::printf(
       "%zu edits (%zu holdout clips of 3 s x 3 programs of 1-3 MEOs, every operator kind); FID against %zu\n"

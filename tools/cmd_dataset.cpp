@@ -1,6 +1,8 @@
 // meo dataset --split train -o DIR [--manifest M] [--fps 20] [--window 60] [--stride 20]
-//             [--max-files N] [--no-mirror] [--normalisation-from DIR/dataset.json]
+//             [--speeds 0.8,1,1.25] [--max-files N] [--no-mirror] [--normalisation-from DIR/dataset.json]
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli_common.hpp"
 #include "meo/diffusion/dataset.hpp"
@@ -9,16 +11,18 @@ namespace meo::cli {
 
 int cmd_dataset(int argc, char** argv) {
   Args args;
-  if (!parse_args(argc, argv, {"no-mirror", "quiet"},
-                  {"split", "output", "manifest", "fps", "window", "stride", "max-files", "normalisation-from"},
-                  &args)) {
+  if (!parse_args(
+          argc, argv, {"no-mirror", "quiet"},
+          {"split", "output", "manifest", "fps", "window", "stride", "speeds", "max-files", "normalisation-from"},
+          &args)) {
     return 2;
   }
   if (!args.has("output") || !args.positional.empty()) {
     std::fprintf(stderr,
                  "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
-                 "                   [--fps 20] [--window 60] [--stride 20] [--max-files N] [--no-mirror]\n"
-                 "                   [--normalisation-from TRAIN_DIR/dataset.json]\n");
+                 "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
+                 "                   [--no-mirror] [--normalisation-from TRAIN_DIR/dataset.json]\n"
+                 "  --speeds 0.8,1,1.25 also adds each file played 0.8x and 1.25x as fast (train sets)\n");
     return 2;
   }
   diffusion::DatasetOptions o;
@@ -36,6 +40,22 @@ int cmd_dataset(int argc, char** argv) {
   o.window = static_cast<int>(window);
   o.stride = static_cast<int>(stride);
   o.max_files = static_cast<int>(max_files);
+  if (args.has("speeds")) {
+    o.speeds.clear();
+    const std::string list = args.get("speeds");
+    for (size_t at = 0; at <= list.size();) {
+      const size_t comma = std::min(list.find(',', at), list.size());
+      const std::string item = list.substr(at, comma - at);
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size()) {
+        std::fprintf(stderr, "meo: --speeds takes numbers separated by commas, not \"%s\"\n", list.c_str());
+        return 2;
+      }
+      o.speeds.push_back(v);
+      at = comma + 1;
+    }
+  }
   if (!args.has("quiet")) o.progress = [](const std::string& line) { std::printf("  %s\n", line.c_str()); };
   auto s = diffusion::build_dataset(o);
   if (!s.ok()) {

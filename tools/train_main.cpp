@@ -24,7 +24,7 @@ int usage() {
   std::fprintf(stderr,
                "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--role root|body|all] [--holdout HOLDOUT_DIR]\n"
                "                 [--steps N] [--batch B] [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
-               "                 [--threads T]\n"
+               "                 [--threads T] [--dropout P]\n"
                "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives ROLE.pt and ROLE.json\n"
                "  (the engine uses root.* then body.*), and training resumes from them when they are there.\n"
                "  The learning rate decays along a cosine to a tenth of LR at step N.\n");
@@ -36,14 +36,14 @@ int usage() {
 int main(int argc, char** argv) {
   using namespace meo;
   cli::Args args;
-  if (!cli::parse_args(
-          argc - 1, argv + 1, {},
-          {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed", "threads"},
-          &args)) {
+  if (!cli::parse_args(argc - 1, argv + 1, {},
+                       {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
+                        "threads", "dropout"},
+                       &args)) {
     return 2;
   }
   if (!args.has("data") || !args.has("output")) return usage();
-  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0;
+  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0, dropout = 0;
   for (auto [name, v] : {std::pair<const char*, double*>{"steps", &steps},
                          {"batch", &batch},
                          {"lr", &lr},
@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
                          {"layers", &layers},
                          {"every", &every},
                          {"seed", &seed},
-                         {"threads", &threads}}) {
+                         {"threads", &threads},
+                         {"dropout", &dropout}}) {
     if (!cli::number_option(args, name, v)) return 2;
   }
   diffusion::Role role = diffusion::Role::kAll;
@@ -104,6 +105,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "meo: %s\n", s.message().c_str());
       return 1;
     }
+  }
+  // Dropout changes no shape, so --dropout applies to a resumed run too.
+  if (args.has("dropout")) config.dropout = dropout;
+  if (!(config.dropout >= 0 && config.dropout < 1)) {
+    std::fprintf(stderr, "meo: --dropout must be in [0, 1)\n");
+    return 2;
   }
   if (config.channels != train->channels || config.frames != train->frames) {
     std::fprintf(stderr, "meo: %s was trained on windows of %d frames x %d channels; %s has %d x %d\n", sidecar.c_str(),

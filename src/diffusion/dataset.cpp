@@ -156,6 +156,10 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
   if (o.split == "eval-only") return InvalidArgument("dataset: the eval-only split is never used for training data");
   if (o.window < 2 || o.stride < 1 || !(o.fps > 0))
     return InvalidArgument("dataset: window, stride and fps must be positive");
+  if (o.speeds.empty()) return InvalidArgument("dataset: no playback speed given");
+  for (double v : o.speeds) {
+    if (!(v >= 0.25 && v <= 4)) return InvalidArgument("dataset: speed " + std::to_string(v) + " is outside 0.25-4");
+  }
   auto manifest = read_manifest(o.manifest);
   if (!manifest.ok()) return manifest.status();
   const fs::path root = fs::path(o.manifest).parent_path();
@@ -183,26 +187,32 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
       summary.skipped.push_back(e.path + ": " + body.status().message());
       continue;
     }
-    auto m = resample(*body, o.fps);
-    if (!m.ok() || m->frame_count() < o.window) {
+    int windows = 0;
+    double seconds = 0;
+    for (double speed : o.speeds) {
+      auto m = resample(*body, o.fps / speed);
+      if (!m.ok() || m->frame_count() < o.window) continue;
+      m->set_fps(o.fps);
+      const MotionAnalysis a(*m, canon->binding.body_height);
+      for (int first = 0; first + o.window <= m->frame_count(); first += o.stride) {
+        for (int mirrored = 0; mirrored < (o.mirror ? 2 : 1); ++mirrored) {
+          const auto w = features(*m, a.contacts(kLeftAnkle), a.contacts(kRightAnkle), first, o.window, mirrored == 1);
+          all.insert(all.end(), w.begin(), w.end());
+          ++windows;
+        }
+      }
+      seconds += m->duration();
+    }
+    if (windows == 0) {
       summary.skipped.push_back(e.path + ": shorter than one window");
       continue;
     }
-    const MotionAnalysis a(*m, canon->binding.body_height);
-    int windows = 0;
-    for (int first = 0; first + o.window <= m->frame_count(); first += o.stride) {
-      for (int mirrored = 0; mirrored < (o.mirror ? 2 : 1); ++mirrored) {
-        const auto w = features(*m, a.contacts(kLeftAnkle), a.contacts(kRightAnkle), first, o.window, mirrored == 1);
-        all.insert(all.end(), w.begin(), w.end());
-        ++windows;
-      }
-    }
     ++summary.files;
     summary.windows += windows;
-    summary.seconds_of_motion += m->duration();
+    summary.seconds_of_motion += seconds;
     used.push_back(e.path);
     if (o.progress) {
-      o.progress(e.path + ": " + std::to_string(m->frame_count()) + " frames, " + std::to_string(windows) + " windows");
+      o.progress(e.path + ": " + std::to_string(std::lround(seconds)) + " s, " + std::to_string(windows) + " windows");
     }
   }
   if (summary.windows == 0)
@@ -270,6 +280,7 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
                            {"frames", o.window},
                            {"stride", o.stride},
                            {"mirrored", o.mirror},
+                           {"speeds", o.speeds},
                            {"channels", kChannels},
                            {"layout", layout_text()},
                            {"dtype", "float32-le"},

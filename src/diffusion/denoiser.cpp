@@ -19,11 +19,11 @@ struct NetImpl : torch::nn::Module {
       : input(register_module("input", torch::nn::Linear(generated_count(c), c.width))),
         condition(register_module("condition", torch::nn::Linear(2 * c.channels, c.width))),
         time(register_module("time", torch::nn::Embedding(c.diffusion_steps, c.width))),
-        encoder(register_module(
-            "encoder",
-            torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
-                torch::nn::TransformerEncoderLayerOptions(c.width, c.heads).dim_feedforward(2 * c.width).dropout(0.0),
-                c.layers)))),
+        encoder(register_module("encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
+                                               torch::nn::TransformerEncoderLayerOptions(c.width, c.heads)
+                                                   .dim_feedforward(2 * c.width)
+                                                   .dropout(c.dropout),
+                                               c.layers)))),
         output(register_module("output", torch::nn::Linear(c.width, generated_count(c)))) {
     position = register_parameter("position", torch::randn({1, c.frames, c.width}) * 0.02);
     const auto g = role_channels(c.role, c.channels);
@@ -166,12 +166,12 @@ struct Denoiser::Impl {
     *noise = torch::randn({b, f, c});
   }
 
-  // The training guide: known entries as they are; unknown frames a linear interpolation of the
-  // nearest known frames on each side (the nearest one at an open end), as a spline would give.
-  static torch::Tensor interpolated(const torch::Tensor& x0, const torch::Tensor& mask) {
-    const int64_t b = x0.size(0), f = x0.size(1);
-    auto frame_known = mask.select(2, mask.size(2) - 1).contiguous();  // a contact channel: never the root's
-    auto fk = frame_known.accessor<float, 2>();
+  // x on the nearest anchor frames before and after each frame (the nearest one at an open end),
+  // blended along the line between them, or along a smoothstep (the spline infill's Hermite curve
+  // with zero slopes). anchor: [B, F], 1 on anchor frames. A row with no anchor keeps x.
+  static torch::Tensor between(const torch::Tensor& x, const torch::Tensor& anchor, bool smooth) {
+    const int64_t b = x.size(0), f = x.size(1);
+    auto fk = anchor.accessor<float, 2>();
     auto prev = torch::zeros({b, f}, torch::kLong), next = torch::zeros({b, f}, torch::kLong);
     auto weight = torch::zeros({b, f});
     auto pa = prev.accessor<int64_t, 2>(), na = next.accessor<int64_t, 2>();
@@ -189,32 +189,76 @@ struct Denoiser::Impl {
       }
       for (int64_t g = 0; g < f; ++g) {
         if (pa[i][g] < 0 && na[i][g] < 0) {
-          pa[i][g] = na[i][g] = g;  // nothing known: the guide is the motion itself (never drawn)
+          pa[i][g] = na[i][g] = g;
         } else if (pa[i][g] < 0) {
           pa[i][g] = na[i][g];
         } else if (na[i][g] < 0) {
           na[i][g] = pa[i][g];
         }
-        wa[i][g] =
+        float w =
             pa[i][g] == na[i][g] ? 0.0f : static_cast<float>(g - pa[i][g]) / static_cast<float>(na[i][g] - pa[i][g]);
+        if (smooth) w = w * w * (3 - 2 * w);
+        wa[i][g] = w;
       }
     }
-    const int64_t c = x0.size(2);
-    auto at = [&](const torch::Tensor& idx) { return x0.gather(1, idx.unsqueeze(2).expand({b, f, c})); };
+    const int64_t c = x.size(2);
+    auto at = [&](const torch::Tensor& idx) { return x.gather(1, idx.unsqueeze(2).expand({b, f, c})); };
     auto w = weight.unsqueeze(2);
-    auto line = at(prev) * (1 - w) + at(next) * w;
-    return mask * x0 + (1 - mask) * line;
+    return at(prev) * (1 - w) + at(next) * w;
   }
 
-  // The guide in training, half of each kind. An interpolation of the known frames (a gap to fill).
-  // Or the motion itself plus a smooth random displacement that vanishes on the known frames: what
-  // the engine's spline solution is, the source with an edit's displacement bump that may not look
-  // natural (random channels, amplitude ~N(0, 0.5^2) in normalised units, a half sine over each run
-  // of unknown frames). Drawn from torch's generator, so seeded.
+  // Frames whose entries are known ([B, F]): read from a contact channel, never the root's, which
+  // the body model always knows.
+  static torch::Tensor known_frames(const torch::Tensor& mask) { return mask.select(2, mask.size(2) - 1).contiguous(); }
+
+  // The training guide: known entries as they are; unknown frames a linear interpolation of the
+  // nearest known frames on each side (the nearest one at an open end).
+  static torch::Tensor interpolated(const torch::Tensor& x0, const torch::Tensor& mask) {
+    return mask * x0 + (1 - mask) * between(x0, known_frames(mask), false);
+  }
+
+  // What the spline infill gives when the motion under a window is the line between the window's
+  // ends (a gap with a keyframe in it): that line, drawn between the long known runs (3 frames or
+  // more: context and interval edits), plus each short known run's (a keyframe's) offset from it,
+  // spread to its neighbours along smoothsteps.
+  static torch::Tensor engine_gap(const torch::Tensor& x0, const torch::Tensor& mask) {
+    auto known = known_frames(mask);
+    auto anchors = torch::zeros_like(known);
+    auto k = known.accessor<float, 2>();
+    auto an = anchors.accessor<float, 2>();
+    const int64_t b = known.size(0), f = known.size(1);
+    for (int64_t i = 0; i < b; ++i) {
+      bool any = false;
+      for (int64_t g = 0; g < f;) {
+        if (k[i][g] <= 0.5f) {
+          ++g;
+          continue;
+        }
+        int64_t e = g;
+        while (e + 1 < f && k[i][e + 1] > 0.5f) ++e;
+        if (e - g + 1 >= 3) {
+          for (int64_t h = g; h <= e; ++h) an[i][h] = 1.0f;
+          any = true;
+        }
+        g = e + 1;
+      }
+      if (!any) {
+        for (int64_t g = 0; g < f; ++g) an[i][g] = k[i][g];
+      }
+    }
+    auto base = between(x0, anchors, false);
+    auto guide = base + between(x0 - base, known, true);
+    return mask * x0 + (1 - mask) * guide;
+  }
+
+  // The guide in training, of three kinds. An interpolation of the known frames (a gap to fill; a
+  // fifth), or the spline infill's solution for a gap (engine_gap; a third). Or (the rest) the motion itself plus a
+  // smooth random displacement that vanishes on the known frames: what the engine's spline solution is, the source with
+  // an edit's displacement bump that may not look natural (random channels, amplitude ~N(0, 0.5^2) in normalised units,
+  // a half sine over each run of unknown frames). Drawn from torch's generator, so seeded.
   torch::Tensor training_guide(const torch::Tensor& x0, const torch::Tensor& mask) const {
     const int64_t b = x0.size(0), f = x0.size(1), c = x0.size(2);
-    auto line = interpolated(x0, mask);
-    auto frame_known = mask.select(2, c - 1).contiguous();
+    auto frame_known = known_frames(mask);
     auto fk = frame_known.accessor<float, 2>();
     auto bump = torch::zeros({b, f});
     auto ba = bump.accessor<float, 2>();
@@ -240,8 +284,9 @@ struct Denoiser::Impl {
     }
     auto amplitude = torch::randn({b, 1, c}) * 0.5 * (torch::rand({b, 1, c}) < 0.3).to(torch::kFloat32);
     auto displaced = x0 + (1 - mask) * bump.unsqueeze(2) * amplitude;
-    auto kind = (torch::rand({b, 1, 1}) < 0.5).to(torch::kFloat32);
-    return kind * line + (1 - kind) * displaced;
+    auto kind = torch::rand({b, 1, 1});
+    auto line = (kind < 0.2).to(torch::kFloat32), gap = (kind >= 0.2).logical_and(kind < 0.55).to(torch::kFloat32);
+    return line * interpolated(x0, mask) + gap * engine_gap(x0, mask) + (1 - line - gap) * displaced;
   }
 
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,

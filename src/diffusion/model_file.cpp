@@ -14,7 +14,8 @@ nlohmann::json config_to_json(const DenoiserConfig& c) {
           {"layers", c.layers},
           {"heads", c.heads},
           {"diffusion_steps", c.diffusion_steps},
-          {"seed", c.seed}};
+          {"seed", c.seed},
+          {"dropout", c.dropout}};
 }
 
 Status config_from_sidecar(const nlohmann::json& j, const std::string& path, DenoiserConfig* out) {
@@ -37,6 +38,7 @@ Status config_from_sidecar(const nlohmann::json& j, const std::string& path, Den
     config.heads = c.at("heads").get<int>();
     config.diffusion_steps = c.at("diffusion_steps").get<int>();
     config.seed = c.at("seed").get<int>();
+    config.dropout = c.value("dropout", 0.0);
     *out = config;
   } catch (const nlohmann::json::exception& e) {
     return ParseError(path + ": " + e.what());

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -77,6 +78,55 @@ TEST(Dataset, BuildsNormalisedWindowsOfTheTrainSplit) {
   EXPECT_EQ(hd->std, d->std);
   fs::remove_all(o.output_dir);
   fs::remove_all(h.output_dir);
+}
+
+// Playback speeds: each file again at 1.25x, as 4/5 the seconds of motion, whose windows cover more
+// of the take (in the first train file, forward jumps, the root travels about 1.2x further).
+TEST(Dataset, AddsEachFileAtOtherSpeeds) {
+  DatasetOptions o;
+  o.manifest = test::mocap_dir() + "/MANIFEST.tsv";
+  o.output_dir = temp_dir("speeds").string();
+  o.max_files = 1;
+  o.mirror = false;
+  auto one = build_dataset(o);
+  ASSERT_TRUE(one.ok()) << one.status().message();
+  auto plain = load_dataset(o.output_dir);
+  ASSERT_TRUE(plain.ok());
+  o.speeds = {1.0, 1.25};
+  o.normalisation_from = o.output_dir + "/dataset.json";
+  o.output_dir = temp_dir("speeds2").string();
+  auto two = build_dataset(o);
+  ASSERT_TRUE(two.ok()) << two.status().message();
+  EXPECT_NEAR(two->seconds_of_motion, one->seconds_of_motion * (1 + 1 / 1.25), 0.2);
+  EXPECT_GT(two->windows, one->windows);
+  EXPECT_LT(two->windows, 2 * one->windows);
+  auto both = load_dataset(o.output_dir);
+  ASSERT_TRUE(both.ok());
+  // The first windows are the plain ones, unchanged; the faster copy's windows travel further.
+  const size_t per = 60 * kChannels;
+  ASSERT_GE(both->data.size(), plain->data.size());
+  EXPECT_TRUE(std::equal(plain->data.begin(), plain->data.end(), both->data.begin()));
+  auto travel = [&](const Dataset& d, int from, int to) {
+    double sum = 0;
+    for (int w = from; w < to; ++w) {
+      const float* x = d.data.data() + static_cast<size_t>(w) * per;
+      double dx = 0, dz = 0;
+      for (int c : {0, 2}) {
+        const double a = x[c] * d.std[c] + d.mean[c], b = x[59 * kChannels + c] * d.std[c] + d.mean[c];
+        (c == 0 ? dx : dz) = b - a;
+      }
+      sum += std::hypot(dx, dz);
+    }
+    return sum / std::max(1, to - from);
+  };
+  const double slow = travel(*both, 0, one->windows), fast = travel(*both, one->windows, both->windows);
+  EXPECT_GT(fast, 1.1 * slow) << "plain " << slow << " m per window, 1.25x " << fast << " m";
+  o.speeds = {0.0};
+  auto bad = build_dataset(o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("speed"), std::string::npos);
+  fs::remove_all(o.output_dir);
+  fs::remove_all(temp_dir("speeds"));
 }
 
 TEST(Dataset, RefusesEvalOnlyAndReportsBadInput) {

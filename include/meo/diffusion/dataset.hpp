@@ -56,6 +56,9 @@ struct DatasetOptions {
   int window = 60;
   int stride = 20;
   bool mirror = true;
+  // Each file also played at these speeds (resampled, then read as fps again): 1.25 is a quarter
+  // faster. Augments the small train split with plausible faster and slower takes.
+  std::vector<double> speeds = {1.0};
   int max_files = 0;               // 0: all files of the split
   std::string normalisation_from;  // another dataset.json whose mean/std to use (holdout sets)
   int windows_per_shard = 1024;

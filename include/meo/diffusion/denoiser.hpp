@@ -35,6 +35,7 @@ struct DenoiserConfig {
   int heads = 4;
   int diffusion_steps = 1000;
   int seed = 1;
+  double dropout = 0.0;  // in the transformer layers, while training only
 };
 
 struct TrainOptions {
