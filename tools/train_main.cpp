@@ -24,10 +24,11 @@ int usage() {
   std::fprintf(stderr,
                "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--role root|body|all] [--holdout HOLDOUT_DIR]\n"
                "                 [--steps N] [--batch B] [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
-               "                 [--threads T] [--dropout P]\n"
+               "                 [--threads T] [--dropout P] [--loss l2|l1]\n"
                "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives ROLE.pt and ROLE.json\n"
                "  (the engine uses root.* then body.*), and training resumes from them when they are there.\n"
-               "  The learning rate decays along a cosine to a tenth of LR at step N.\n");
+               "  The learning rate decays along a cosine to a tenth of LR at step N. --loss l1: absolute error in\n"
+               "  the motion's own units instead of the squared error of normalised channels.\n");
   return 2;
 }
 
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   cli::Args args;
   if (!cli::parse_args(argc - 1, argv + 1, {},
                        {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
-                        "threads", "dropout"},
+                        "threads", "dropout", "loss"},
                        &args)) {
     return 2;
   }
@@ -130,6 +131,21 @@ int main(int argc, char** argv) {
   t.batch = static_cast<int>(batch);
   t.learning_rate = lr;
   t.fps = train->fps;
+  // l2: squared error of the normalised channels; l1: absolute error in the motion's units (each
+  // channel weighted by its standard deviation). A resumed run keeps its loss unless told.
+  const std::string loss_kind = args.get("loss", meta.value("loss", "l2"));
+  if (loss_kind == "l1") {
+    t.channel_weight = train->std;
+  } else if (loss_kind != "l2") {
+    std::fprintf(stderr, "meo: --loss must be l2 or l1, not \"%s\"\n", loss_kind.c_str());
+    return 2;
+  }
+  if (done > 0 && meta.value("loss", "l2") != loss_kind) {
+    // Losses of another kind are not comparable: the best so far starts again.
+    meta.erase("best");
+    meta["loss_change_at_step"] = done;
+  }
+  meta["loss"] = loss_kind;
   std::printf("training: %d windows of %d frames x %d channels, %lld parameters, batch %d, %d steps\n", train->windows,
               train->frames, train->channels, static_cast<long long>(model.parameter_count()), t.batch,
               static_cast<int>(steps));

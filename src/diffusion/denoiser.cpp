@@ -289,8 +289,23 @@ struct Denoiser::Impl {
     return line * interpolated(x0, mask) + gap * engine_gap(x0, mask) + (1 - line - gap) * displaced;
   }
 
-  torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& mask, const torch::Tensor& t,
-                     const torch::Tensor& noise) {
+  // The body model's root on unknown frames: in the engine it is a guess there (the spline's, or the
+  // root model's sample), never the real one, and a body model trained on real roots only leans on
+  // them. So most training windows carry a guess: the root channels of a training guide drawn as if
+  // the root were unknown on those frames.
+  torch::Tensor with_guessed_root(const torch::Tensor& x0, const torch::Tensor& mask) const {
+    const int64_t b = x0.size(0), c = x0.size(2);
+    auto frame_known = known_frames(mask).unsqueeze(2);
+    auto root = torch::zeros({1, 1, c});
+    root.slice(2, 0, kRootChannels).fill_(1.0f);
+    auto guess = training_guide(x0, mask * (1 - root) + frame_known * root);
+    auto use = (torch::rand({b, 1, 1}) < 0.6).to(torch::kFloat32) * (1 - frame_known) * root;
+    return x0 * (1 - use) + guess * use;
+  }
+
+  torch::Tensor loss(const torch::Tensor& x0_in, const torch::Tensor& mask, const torch::Tensor& t,
+                     const torch::Tensor& noise, const std::vector<float>& channel_weight) {
+    const auto x0 = config.role == Role::kBody ? with_guessed_root(x0_in, mask) : x0_in;
     auto ab = bars.index_select(0, t).view({-1, 1, 1});
     const auto& generated = net->generated;
     const auto target = x0.index_select(2, generated), m = mask.index_select(2, generated);
@@ -298,7 +313,10 @@ struct Denoiser::Impl {
     auto imputed = m * target + (1 - m) * xt;  // known entries imputed, as at inference
     auto pred = net->forward(imputed, training_guide(x0, mask), mask, t);
     auto unknown = 1 - m;
-    return ((pred - target).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
+    if (channel_weight.empty()) return ((pred - target).pow(2) * unknown).sum() / unknown.sum().clamp_min(1.0);
+    auto w = torch::tensor(channel_weight).index_select(0, generated);
+    w = (w / w.mean()).view({1, 1, -1});
+    return ((pred - target).abs() * w * unknown).sum() / unknown.sum().clamp_min(1.0);
   }
 
   // The generated channels of x0 written into a copy of `full`.
@@ -334,7 +352,7 @@ StepReport Denoiser::train_step(const std::vector<float>& data, int windows, con
   torch::Tensor x0, mask, t, noise;
   impl_->batch(data, windows, o, &x0, &mask, &t, &noise);
   impl_->optimizer->zero_grad();
-  auto l = impl_->loss(x0, mask, t, noise);
+  auto l = impl_->loss(x0, mask, t, noise, o.channel_weight);
   l.backward();
   impl_->optimizer->step();
   ++impl_->steps;
@@ -353,7 +371,7 @@ double Denoiser::evaluate(const std::vector<float>& data, int windows, const Tra
   for (int i = 0; i < batches; ++i) {
     torch::Tensor x0, mask, t, noise;
     impl_->batch(data, windows, o, &x0, &mask, &t, &noise);
-    total += impl_->loss(x0, mask, t, noise).item<double>();
+    total += impl_->loss(x0, mask, t, noise, o.channel_weight).item<double>();
   }
   generator.set_state(state);
   return total / batches;

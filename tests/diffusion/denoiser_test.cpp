@@ -93,5 +93,40 @@ TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
   fs::remove_all(dir);
 }
 
+// The body model as shipped is trained: absolute error in the motion's units (channel weights), the
+// root a guess on unknown frames, dropout. Its loss falls too.
+TEST(Denoiser, BodyModelWithAbsoluteErrorLossTrains) {
+  const fs::path dir = fs::temp_directory_path() / "meo_denoiser_test_body";
+  fs::remove_all(dir);
+  DatasetOptions o;
+  o.manifest = test::mocap_dir() + "/MANIFEST.tsv";
+  o.output_dir = (dir / "data").string();
+  o.max_files = 1;
+  o.stride = 10;
+  ASSERT_TRUE(build_dataset(o).ok());
+  auto d = load_dataset(o.output_dir);
+  ASSERT_TRUE(d.ok()) << d.status().message();
+  DenoiserConfig c;
+  c.role = Role::kBody;
+  c.width = 64;
+  c.layers = 2;
+  c.diffusion_steps = 100;
+  c.dropout = 0.1;
+  Denoiser model(c);
+  TrainOptions t;
+  t.batch = 16;
+  t.learning_rate = 1e-3;
+  t.channel_weight = d->std;
+  const double before = model.evaluate(d->data, d->windows, t, 7);
+  TrainOptions squared = t;
+  squared.channel_weight.clear();
+  EXPECT_NE(before, model.evaluate(d->data, d->windows, squared, 7)) << "the weights change the loss";
+  for (int i = 0; i < 200; ++i) model.train_step(d->data, d->windows, t);
+  const double after = model.evaluate(d->data, d->windows, t, 7);
+  std::printf("body model, absolute error: evaluation loss %.4f -> %.4f after 200 steps\n", before, after);
+  EXPECT_LT(after, 0.9 * before);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace meo::diffusion

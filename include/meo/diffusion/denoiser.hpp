@@ -47,6 +47,13 @@ struct TrainOptions {
   // share with preserved frames (known single frames inside the unknown span), as the engine makes.
   double interval_share = 0.3;
   double preserved_share = 0.3;
+  // The loss on the unknown entries: the mean squared error of the normalised channels (empty
+  // weights), or, given one weight per channel, the weighted mean absolute error. With the channels'
+  // standard deviations as weights that is the absolute error in the motion's own units (radians of
+  // 6D rotation, metres), which the error of an infill is judged in: it predicts the median and
+  // leaves the guide alone where the motion is uncertain, where squared error trades many small
+  // errors for a few large ones.
+  std::vector<float> channel_weight;
 };
 
 // One step's numbers, for progress output and tests.
