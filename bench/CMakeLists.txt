@@ -11,3 +11,8 @@ if(TARGET meo_diffusion)
   target_link_libraries(diffusion_bench PRIVATE meo_core meo_diffusion)
   target_compile_definitions(diffusion_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 endif()
+
+if(TARGET meo_diffusion)
+  add_executable(denoiser_probe denoiser_probe.cpp)
+  target_link_libraries(denoiser_probe PRIVATE meo_diffusion)
+endif()

@@ -24,12 +24,29 @@ import json
 for role in ("root", "body"):
     m = json.load(open(f"models/{role}.json"))
     c, h = m["config"], m["history"]
-    best = m.get("best", {})
-    first, last = h[0], h[-1]
-    print(f"- {role}: width {c['width']}, {c['layers']} layers, {m['steps']} steps of batch 64 in "
-          f"{m['training_seconds'] / 60:.0f} min; holdout loss {first['holdout_loss']:.4f} at step {first['step']} -> "
-          f"{last['holdout_loss']:.4f} at step {last['step']}; shipped: step {best.get('step', m['steps'])} "
-          f"(holdout {best.get('holdout_loss', last['holdout_loss']):.4f})")
+    best = m.get("shipped", m.get("best", {}))
+    print(f"- {role}: width {c['width']}, {c['layers']} layers, dropout {c.get('dropout', 0)}, {m['steps']} steps of "
+          f"batch 64 in {m['training_seconds'] / 60:.0f} min in all; shipped: step {best.get('step', m['steps'])} "
+          f"(holdout {best.get('holdout_loss', h[-1]['holdout_loss']):.4f}, {m.get('loss', 'l2')} loss)")
+    # Phases: each change of guides, data, loss or root inputs restarts what the holdout loss means.
+    cuts = {0: "first training (l2 loss, linear-interpolation guides)"}
+    if "guide_change_at_step" in m:
+        cuts[m["guide_change_at_step"]] = "guides: half interpolations, half displaced real motion"
+    if "fine_tune" in m:
+        cuts[m["fine_tune"]["from_step"]] = "fine-tuning: " + m["fine_tune"]["changes"]
+    if "loss_change_at_step" in m:
+        cuts[m["loss_change_at_step"]] = "loss: l1 (absolute error in the motion's units)"
+    if "root_guess_from_step" in m:
+        cuts[m["root_guess_from_step"]] = "a guessed root on unknown frames in 60% of windows"
+    starts = sorted(cuts)
+    for i, s in enumerate(starts):
+        end = starts[i + 1] if i + 1 < len(starts) else 10**9
+        part = [e for e in h if s < e["step"] <= end]
+        if not part:
+            continue
+        low = min(part, key=lambda e: e["holdout_loss"])
+        print(f"  - steps {s}-{part[-1]['step']}, {cuts[s]}: holdout {part[0]['holdout_loss']:.4f} -> "
+              f"{part[-1]['holdout_loss']:.4f} (lowest {low['holdout_loss']:.4f} at {low['step']})")
 PY
   echo "<!-- diffusion-bench:end -->"
 } >"$out"
