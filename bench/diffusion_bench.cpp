@@ -153,6 +153,17 @@ double mean_skating(const std::vector<meo::Motion>& v) {
   return s / std::max<size_t>(1, v.size());
 }
 
+// The part of FID_g that the feature means make, |mean_a - mean_b|^2 (the rest is the covariances'):
+// what an edit changes in the body relations it holds, whatever the infill.
+double mean_term(const std::vector<meo::Motion>& a, const std::vector<meo::Motion>& b) {
+  auto mean = [](const std::vector<meo::Motion>& set) {
+    Eigen::VectorXd m = Eigen::VectorXd::Zero(meo::kGeometricFeatures);
+    for (const auto& x : set) m += meo::geometric_features(x);
+    return Eigen::VectorXd(m / static_cast<double>(std::max<size_t>(1, set.size())));
+  };
+  return (mean(a) - mean(b)).squaredNorm();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -267,21 +278,24 @@ int main(int argc, char** argv) {
       "holdout windows of 3 s; model: %d root + %d body training steps, %d DDIM steps.\n\n",
       edits.size(), clips.size(), reference.size(), (*model)->root_steps, (*model)->body_steps, two.steps);
   std::printf(
-      "| motions | FID_g | FID_k | foot skating | G-MPJPE (m) | Fidelity-Auto | latency median / mean (ms) | joint > "
+      "| motions | FID_g (of it, means) | FID_k | foot skating | G-MPJPE (m) | Fidelity-Auto | latency median / mean "
+      "(ms) | joint > "
       "15 m/s |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     const auto set = pointers(r.motions);
     const auto g = meo::fid_geometric(set, ref), k = meo::fid_kinetic(set, ref);
     const double fg = g.ok() ? *g : -1, fk = k.ok() ? *k : -1;
+    const double means = mean_term(r.motions, reference);
     const double sk = mean_skating(r.motions);
     if (r.checked == 0) {
-      std::printf("| %s | %.3f | %.3f | %.4f (1.00x) | - | - | - | %d |\n", r.name.c_str(), fg, fk, sk,
+      std::printf("| %s | %.4f (%.4f) | %.1f | %.4f (1.00x) | - | - | - | %d |\n", r.name.c_str(), fg, means, fk, sk,
                   count_glitches(r.motions));
     } else {
-      std::printf("| %s | %.3f | %.3f | %.4f (%.2fx) | %.4f | %.1f%% (%d/%d) | %.1f / %.1f | %d |\n", r.name.c_str(),
-                  fg, fk, sk, sk / std::max(1e-9, source_skating), r.g_mpjpe, 100.0 * r.passed / r.checked, r.passed,
-                  r.checked, r.latency_median, r.latency_mean, count_glitches(r.motions));
+      std::printf("| %s | %.4f (%.4f) | %.1f | %.4f (%.2fx) | %.4f | %.1f%% (%d/%d) | %.1f / %.1f | %d |\n",
+                  r.name.c_str(), fg, means, fk, sk, sk / std::max(1e-9, source_skating), r.g_mpjpe,
+                  100.0 * r.passed / r.checked, r.passed, r.checked, r.latency_median, r.latency_mean,
+                  count_glitches(r.motions));
     }
     if (r.failed_edits) std::printf("\n(%s: %d edits failed and count as unedited)\n", r.name.c_str(), r.failed_edits);
   }
@@ -307,7 +321,7 @@ int main(int argc, char** argv) {
       base = r.infill_median;
       base_fid = fid;
     }
-    std::printf("| %d | %.3f | %+.1f%% | %.1f | %.1fx | %.1f |\n", sweep_steps, fid,
+    std::printf("| %d | %.4f | %+.1f%% | %.1f | %.1fx | %.1f |\n", sweep_steps, fid,
                 100.0 * (fid - base_fid) / std::max(1e-12, base_fid), r.infill_median,
                 base / std::max(1e-9, r.infill_median), r.latency_median);
     std::fflush(stdout);
