@@ -4,7 +4,8 @@
 // of a 10-step DDIM sample and of the one-step estimate (at t = T, no guide weight: the model's own
 // answer), as the squared error of normalised channels and as the mean per-joint error in the motion's
 // units, with the real root known on every frame and with the guide's root on the gap's frames (as
-// in the engine, where the root there is a guess).
+// in the engine, where the root there is a guess), and with the root model's root; and the root
+// model's root position error against the guide's.
 // Usage: denoiser_probe --data DATASET_DIR [--model-dir DIR] [--windows N]
 #include <cmath>
 #include <cstdio>
@@ -85,7 +86,9 @@ int main(int argc, char** argv) {
   const int F = ds->frames, C = kChannels, a = F / 2 - 16, k = F / 2, b = F / 2 + 16;
   const auto& sd = (*model)->std;
   const int count = std::min(ds->windows, windows);
-  Errors guide_e, sample_e[2], mean_e[2];
+  Errors guide_e, sample_e[3], mean_e[3];
+  double root_guide = 0, root_model = 0;  // mean root position error on the gap (m)
+  int root_n = 0;
   for (int w = 0; w < count; ++w) {
     const auto first = ds->data.begin() + static_cast<long>(w) * F * C;
     const std::vector<float> x(first, first + F * C);
@@ -102,11 +105,32 @@ int main(int argc, char** argv) {
       }
     }
     add(guide, x, sd, a, k, b, &guide_e);
-    for (int guessed = 0; guessed < 2; ++guessed) {
+    // The root model's root: every channel unknown on the gap.
+    std::vector<float> root_mask(x.size(), 1.0f);
+    for (int f = a + 1; f < b; ++f) {
+      if (f == k) continue;
+      for (int c = 0; c < C; ++c) root_mask[static_cast<size_t>(f * C + c)] = 0;
+    }
+    const auto rooted = (*model)->root->sample(x, root_mask, &guide, 10, 1.0, 7 + w);
+    for (int f = a + 1; f < b; ++f) {
+      if (f == k) continue;
+      auto dist = [&](const std::vector<float>& y) {
+        double s2 = 0;
+        for (int c = 0; c < 3; ++c) {
+          const double d = (y[f * C + c] - x[f * C + c]) * sd[static_cast<size_t>(c)];
+          s2 += d * d;
+        }
+        return std::sqrt(s2);
+      };
+      root_guide += dist(guide);
+      root_model += dist(rooted);
+      ++root_n;
+    }
+    for (int guessed = 0; guessed < 3; ++guessed) {
       std::vector<float> known = x;
       if (guessed) {
         for (int f = a + 1; f < b; ++f) {
-          for (int c = 0; c < kRootChannels; ++c) known[f * C + c] = guide[f * C + c];
+          for (int c = 0; c < kRootChannels; ++c) known[f * C + c] = (guessed == 1 ? guide : rooted)[f * C + c];
         }
       }
       add((*model)->body->sample(known, mask, &guide, 10, 1.0, 1 + w), x, sd, a, k, b, &sample_e[guessed]);
@@ -121,10 +145,12 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %.4f | %.4f |\n", root, what, e.squared / e.entries, e.per_joint / e.joints);
   };
   row("-", "guide", guide_e);
-  for (int g = 0; g < 2; ++g) {
-    const char* root = g ? "the guide's" : "real";
+  for (int g = 0; g < 3; ++g) {
+    const char* root = g == 0 ? "real" : g == 1 ? "the guide's" : "the root model's";
     row(root, "10-step sample", sample_e[g]);
     row(root, "one-step estimate", mean_e[g]);
   }
+  std::printf("\nroot position error on the gap: guide %.4f m, root model (10-step sample) %.4f m\n",
+              root_guide / root_n, root_model / root_n);
   return 0;
 }
