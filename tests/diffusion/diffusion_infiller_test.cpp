@@ -82,11 +82,11 @@ double window_error(const Motion& truth, const Motion& filled, const Window& w) 
   return sum / std::max(1, count);
 }
 
-// Issue 4 asks the shipped model to beat the spline here. The model trained on this machine does
-// not yet (docs/DIFFUSION.md, "Where it stands"): this test holds it to within 5% of the spline's
-// error, which a poor model misses by far (our first design, conditioned on the masked motion
-// instead of the guide, scored 2.3x the spline's error), and prints both errors.
-TEST(DiffusionInfiller, ShippedModelOnMaskedHoldoutWindowsIsWithinFivePercentOfSpline) {
+// Issue 4 asks the shipped model to beat the spline here, and it does, by a thin margin: 0.3% in
+// mean joint error, with the rotation error level (docs/DIFFUSION.md, "Where it stands"). A poor
+// model misses by far: our first design, conditioned on the masked motion instead of the guide,
+// scored 2.3x the spline's error, and the l2-trained models of the first training 3.5% above it.
+TEST(DiffusionInfiller, ShippedModelOnMaskedHoldoutWindowsBeatsSpline) {
   auto model = shipped();
   ASSERT_TRUE(model);
   DiffusionInfiller diffusion(model);
@@ -119,7 +119,7 @@ TEST(DiffusionInfiller, ShippedModelOnMaskedHoldoutWindowsIsWithinFivePercentOfS
   std::printf("rotation error: spline %.4f rad, diffusion %.4f rad\n", rs / windows, rd / windows);
   std::printf("masked holdout windows: %d; mean joint error spline %.4f m, diffusion %.4f m; diffusion closer on %d\n",
               windows, spline_total / windows, diffusion_total / windows, diffusion_better);
-  EXPECT_LT(diffusion_total, 1.05 * spline_total);
+  EXPECT_LT(diffusion_total, spline_total);
 }
 
 TEST(DiffusionInfiller, KnownFramesExactAndDeterministic) {
