@@ -16,16 +16,22 @@ namespace meo::diffusion {
 namespace {
 namespace fs = std::filesystem;
 
-TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
-  const fs::path dir = fs::temp_directory_path() / "meo_denoiser_test";
+// One train file's windows (every 10 frames), built afresh under DIR/data.
+Expected<Dataset> tiny_dataset(const fs::path& dir) {
   fs::remove_all(dir);
   DatasetOptions o;
   o.manifest = test::mocap_dir() + "/MANIFEST.tsv";
   o.output_dir = (dir / "data").string();
   o.max_files = 1;
   o.stride = 10;
-  ASSERT_TRUE(build_dataset(o).ok());
-  auto d = load_dataset(o.output_dir);
+  auto built = build_dataset(o);
+  if (!built.ok()) return built.status();
+  return load_dataset(o.output_dir);
+}
+
+TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
+  const fs::path dir = fs::temp_directory_path() / "meo_denoiser_test";
+  auto d = tiny_dataset(dir);
   ASSERT_TRUE(d.ok()) << d.status().message();
 
   DenoiserConfig c;
@@ -97,14 +103,7 @@ TEST(Denoiser, LossFallsAndSaveLoadRoundTrips) {
 // root a guess on unknown frames, dropout. Its loss falls too.
 TEST(Denoiser, BodyModelWithAbsoluteErrorLossTrains) {
   const fs::path dir = fs::temp_directory_path() / "meo_denoiser_test_body";
-  fs::remove_all(dir);
-  DatasetOptions o;
-  o.manifest = test::mocap_dir() + "/MANIFEST.tsv";
-  o.output_dir = (dir / "data").string();
-  o.max_files = 1;
-  o.stride = 10;
-  ASSERT_TRUE(build_dataset(o).ok());
-  auto d = load_dataset(o.output_dir);
+  auto d = tiny_dataset(dir);
   ASSERT_TRUE(d.ok()) << d.status().message();
   DenoiserConfig c;
   c.role = Role::kBody;
