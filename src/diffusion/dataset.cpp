@@ -158,7 +158,11 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
     return InvalidArgument("dataset: window, stride and fps must be positive");
   if (o.speeds.empty()) return InvalidArgument("dataset: no playback speed given");
   for (double v : o.speeds) {
-    if (!(v >= 0.25 && v <= 4)) return InvalidArgument("dataset: speed " + std::to_string(v) + " is outside 0.25-4");
+    if (!(v >= 0.25 && v <= 4)) {
+      char text[64];
+      std::snprintf(text, sizeof text, "dataset: speed %g is outside 0.25-4", v);
+      return InvalidArgument(text);
+    }
   }
   auto manifest = read_manifest(o.manifest);
   if (!manifest.ok()) return manifest.status();
