@@ -207,6 +207,21 @@ struct Denoiser::Impl {
     return at(prev) * (1 - w) + at(next) * w;
   }
 
+  // Calls fn(first, last) for each run of frames of one row whose known flag is `known`.
+  template <typename Row, typename Fn>
+  static void for_each_run(const Row& row, int64_t f, bool known, Fn fn) {
+    for (int64_t g = 0; g < f;) {
+      if ((row[g] > 0.5f) != known) {
+        ++g;
+        continue;
+      }
+      int64_t e = g;
+      while (e + 1 < f && (row[e + 1] > 0.5f) == known) ++e;
+      fn(g, e);
+      g = e + 1;
+    }
+  }
+
   // Frames whose entries are known ([B, F]): read from a contact channel, never the root's, which
   // the body model always knows.
   static torch::Tensor known_frames(const torch::Tensor& mask) { return mask.select(2, mask.size(2) - 1).contiguous(); }
@@ -229,19 +244,11 @@ struct Denoiser::Impl {
     const int64_t b = known.size(0), f = known.size(1);
     for (int64_t i = 0; i < b; ++i) {
       bool any = false;
-      for (int64_t g = 0; g < f;) {
-        if (k[i][g] <= 0.5f) {
-          ++g;
-          continue;
-        }
-        int64_t e = g;
-        while (e + 1 < f && k[i][e + 1] > 0.5f) ++e;
-        if (e - g + 1 >= 3) {
-          for (int64_t h = g; h <= e; ++h) an[i][h] = 1.0f;
-          any = true;
-        }
-        g = e + 1;
-      }
+      for_each_run(k[i], f, true, [&](int64_t g, int64_t e) {
+        if (e - g + 1 < 3) return;
+        for (int64_t h = g; h <= e; ++h) an[i][h] = 1.0f;
+        any = true;
+      });
       if (!any) {
         for (int64_t g = 0; g < f; ++g) an[i][g] = k[i][g];
       }
@@ -263,13 +270,7 @@ struct Denoiser::Impl {
     auto bump = torch::zeros({b, f});
     auto ba = bump.accessor<float, 2>();
     for (int64_t i = 0; i < b; ++i) {
-      for (int64_t g = 0; g < f;) {
-        if (fk[i][g] > 0.5f) {
-          ++g;
-          continue;
-        }
-        int64_t e = g;
-        while (e + 1 < f && fk[i][e + 1] <= 0.5f) ++e;
+      for_each_run(fk[i], f, false, [&](int64_t g, int64_t e) {
         const bool open_start = g == 0, open_end = e == f - 1;
         for (int64_t h = g; h <= e; ++h) {
           // Half a sine between known ends; a quarter sine rising toward an open end.
@@ -279,8 +280,7 @@ struct Denoiser::Impl {
           if (open_end && !open_start) u = 0.5 * static_cast<double>(h - g + 1) / (e - g + 2);
           ba[i][h] = static_cast<float>(std::sin(M_PI * (open_start && open_end ? 0.5 : u)));
         }
-        g = e + 1;
-      }
+      });
     }
     auto amplitude = torch::randn({b, 1, c}) * 0.5 * (torch::rand({b, 1, c}) < 0.3).to(torch::kFloat32);
     auto displaced = x0 + (1 - mask) * bump.unsqueeze(2) * amplitude;
