@@ -95,6 +95,7 @@ if(TARGET meo_llm AND MEO_WITH_CURL)
   endif()
 endif()
 meo_add_test(motion_features_test LABELS data SOURCES core/metrics/motion_features_test.cpp)
+meo_add_test(masked_gap_test LABELS data SOURCES core/metrics/masked_gap_test.cpp)
 
 # The diffusion layer.
 meo_add_test(dataset_test LABELS data SOURCES diffusion/dataset_test.cpp)

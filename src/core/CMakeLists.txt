@@ -32,6 +32,7 @@ add_library(meo_core STATIC
   metrics/metrics.cpp
   metrics/fidelity.cpp
   metrics/motion_features.cpp
+  metrics/masked_gap.cpp
 )
 target_include_directories(meo_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -15,6 +15,7 @@
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/log.hpp"
+#include "meo/core/metrics/masked_gap.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 
@@ -26,31 +27,6 @@ std::shared_ptr<const DiffusionModel> shipped() {
   auto m = shared_model("");
   EXPECT_TRUE(m.ok()) << m.status().message();
   return m.ok() ? *m : nullptr;
-}
-
-// A masked window of a real clip: the source has the window's frames replaced by an interpolation
-// of its two ends (the motion there is unknown), the keyframe in its middle carries the real pose.
-struct Masked {
-  Motion truth, source, keyed;
-  ConstraintSet constraints;
-};
-
-Masked mask_window(const Motion& truth, int key, int half) {
-  Masked m{truth, truth, truth, {}};
-  const int a = key - half - 1, b = key + half + 1;
-  for (int f = a + 1; f < b; ++f) {
-    const double t = static_cast<double>(f - a) / (b - a);
-    for (int j = 0; j < truth.joint_count(); ++j)
-      m.source.rotation(f, j) = slerp(truth.rotation(a, j), truth.rotation(b, j), t);
-    m.source.set_root_translation(f, (1 - t) * truth.root_translation(a) + t * truth.root_translation(b));
-  }
-  m.keyed = m.source;
-  for (int j = 0; j < truth.joint_count(); ++j) m.keyed.rotation(key, j) = truth.rotation(key, j);
-  m.keyed.set_root_translation(key, truth.root_translation(key));
-  ConstraintOptions o;
-  o.window_seconds = half / truth.fps();
-  m.constraints = build_constraints(m.source, m.keyed, {key}, {}, o);
-  return m;
 }
 
 // Mean local rotation error (radians) over the window frames and the 21 non-root joints.
@@ -100,11 +76,12 @@ TEST(DiffusionInfiller, ShippedModelOnMaskedHoldoutWindowsBeatsSpline) {
     const int half = static_cast<int>(std::lround(0.75 * g.fps()));
     // Windows every 1.5 s, a keyframe in the middle of each.
     for (int key = half + 2; key + half + 2 < g.frame_count(); key += 2 * half) {
-      const Masked m = mask_window(g, key, half);
-      ASSERT_EQ(m.constraints.windows.size(), 1u);
-      const Window w = m.constraints.windows[0];
-      auto s = spline.infill(m.constraints);
-      auto d = diffusion.infill(m.constraints);
+      const auto gap = mask_gap(g, key, half);
+      ASSERT_TRUE(gap.ok()) << gap.status().message();
+      const ConstraintSet constraints = gap->constraints();
+      const Window w = constraints.windows[0];
+      auto s = spline.infill(constraints);
+      auto d = diffusion.infill(constraints);
       ASSERT_TRUE(s.ok() && d.ok());
       const double es = window_error(g, *s, w), ed = window_error(g, *d, w);
       rs += rotation_error(g, *s, w);
@@ -126,14 +103,16 @@ TEST(DiffusionInfiller, KnownFramesExactAndDeterministic) {
   auto model = shipped();
   ASSERT_TRUE(model);
   const auto clip = test::kick_clip();
-  const Masked m = mask_window(clip.canonical, 180, 90);
+  const auto m = mask_gap(clip.canonical, 180, 90);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  const ConstraintSet constraints = m->constraints();
   DiffusionInfiller a(model), b(model);
-  auto x = a.infill(m.constraints), y = b.infill(m.constraints);
+  auto x = a.infill(constraints), y = b.infill(constraints);
   ASSERT_TRUE(x.ok() && y.ok());
-  const Window w = m.constraints.windows[0];
+  const Window w = constraints.windows[0];
   double moved = 0;
   for (int f = 0; f < clip.canonical.frame_count(); ++f) {
-    const Motion& want = f == 180 ? m.keyed : m.source;
+    const Motion& want = f == 180 ? m->keyed : m->source;
     for (int j = 0; j < clip.canonical.joint_count(); ++j) {
       ASSERT_EQ(x->rotation(f, j).coeffs(), y->rotation(f, j).coeffs()) << "frame " << f;
       const double d = x->rotation(f, j).angularDistance(want.rotation(f, j));
@@ -194,8 +173,10 @@ TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
   auto made = make_infiller("auto", "/nonexistent/meo-models");
   ASSERT_TRUE(made.ok());
   const auto clip = test::kick_clip();
-  const Masked m = mask_window(clip.canonical, 180, 90);
-  auto out = (*made)->infill(m.constraints);
+  const auto m = mask_gap(clip.canonical, 180, 90);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  const ConstraintSet constraints = m->constraints();
+  auto out = (*made)->infill(constraints);
   set_log_sink({});
   ASSERT_TRUE(out.ok());
   EXPECT_STREQ((*made)->name(), "spline");
@@ -203,7 +184,7 @@ TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
   EXPECT_NE(warnings[0].find("/nonexistent/meo-models"), std::string::npos) << warnings[0];
   // The same as the spline infill itself.
   SplineInfiller spline;
-  auto s = spline.infill(m.constraints);
+  auto s = spline.infill(constraints);
   for (int f = 0; f < clip.canonical.frame_count(); ++f) {
     ASSERT_EQ(out->rotation(f, 3).coeffs(), s->rotation(f, 3).coeffs());
   }
