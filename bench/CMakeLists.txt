@@ -7,7 +7,7 @@ target_link_libraries(edit_bench PRIVATE meo_core)
 target_compile_definitions(edit_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 
 if(TARGET meo_diffusion)
-  add_executable(diffusion_bench diffusion_bench.cpp)
+  add_executable(diffusion_bench diffusion_bench.cpp fid_bootstrap.cpp)
   target_link_libraries(diffusion_bench PRIVATE meo_core meo_diffusion)
   target_compile_definitions(diffusion_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 endif()

@@ -13,10 +13,8 @@
 #include "clips.hpp"
 #include "manifest.hpp"
 #include "meo/core/engine/spline_infiller.hpp"
-#include "meo/core/fk.hpp"
 #include "meo/core/log.hpp"
 #include "meo/core/metrics/masked_gap.hpp"
-#include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::diffusion {
@@ -27,35 +25,6 @@ std::shared_ptr<const DiffusionModel> shipped() {
   auto m = shared_model("");
   EXPECT_TRUE(m.ok()) << m.status().message();
   return m.ok() ? *m : nullptr;
-}
-
-// Mean local rotation error (radians) over the window frames and the 21 non-root joints.
-double rotation_error(const Motion& truth, const Motion& filled, const Window& w) {
-  double sum = 0;
-  int count = 0;
-  for (int f = w.first; f <= w.last; ++f) {
-    for (int j = 1; j < truth.joint_count(); ++j) {
-      sum += truth.rotation(f, j).angularDistance(filled.rotation(f, j));
-      ++count;
-    }
-  }
-  return sum / std::max(1, count);
-}
-
-// Mean joint position error (metres) over the window frames.
-double window_error(const Motion& truth, const Motion& filled, const Window& w) {
-  double sum = 0;
-  int count = 0;
-  WorldPose p, q;
-  for (int f = w.first; f <= w.last; ++f) {
-    compute_world_pose(truth, f, &p);
-    compute_world_pose(filled, f, &q);
-    for (int j = 0; j < truth.joint_count(); ++j) {
-      sum += (p.positions[static_cast<size_t>(j)] - q.positions[static_cast<size_t>(j)]).norm();
-      ++count;
-    }
-  }
-  return sum / std::max(1, count);
 }
 
 // Issue 4 asks the shipped model to beat the spline here, and it does, by a thin margin: 0.3% in
@@ -83,9 +52,9 @@ TEST(DiffusionInfiller, ShippedModelOnMaskedHoldoutWindowsBeatsSpline) {
       auto s = spline.infill(constraints);
       auto d = diffusion.infill(constraints);
       ASSERT_TRUE(s.ok() && d.ok());
-      const double es = window_error(g, *s, w), ed = window_error(g, *d, w);
-      rs += rotation_error(g, *s, w);
-      rd += rotation_error(g, *d, w);
+      const double es = gap_joint_error(g, *s, w), ed = gap_joint_error(g, *d, w);
+      rs += gap_rotation_error(g, *s, w);
+      rd += gap_rotation_error(g, *d, w);
       spline_total += es;
       diffusion_total += ed;
       diffusion_better += ed < es;

@@ -1,6 +1,9 @@
 #include "meo/core/metrics/masked_gap.hpp"
 
+#include <algorithm>
 #include <string>
+
+#include "meo/core/fk.hpp"
 
 #include "meo/core/math/rotation.hpp"
 
@@ -27,6 +30,33 @@ Expected<MaskedGap> mask_gap(const Motion& truth, int key, int half) {
   m.keyed.set_root_translation(key, truth.root_translation(key));
   m.options.window_seconds = half / truth.fps();
   return m;
+}
+
+double gap_joint_error(const Motion& truth, const Motion& filled, const Window& window) {
+  double sum = 0;
+  int count = 0;
+  WorldPose p, q;
+  for (int f = window.first; f <= window.last; ++f) {
+    compute_world_pose(truth, f, &p);
+    compute_world_pose(filled, f, &q);
+    for (size_t j = 0; j < p.positions.size(); ++j) {
+      sum += (p.positions[j] - q.positions[j]).norm();
+      ++count;
+    }
+  }
+  return sum / std::max(1, count);
+}
+
+double gap_rotation_error(const Motion& truth, const Motion& filled, const Window& window) {
+  double sum = 0;
+  int count = 0;
+  for (int f = window.first; f <= window.last; ++f) {
+    for (int j = 1; j < truth.joint_count(); ++j) {
+      sum += truth.rotation(f, j).angularDistance(filled.rotation(f, j));
+      ++count;
+    }
+  }
+  return sum / std::max(1, count);
 }
 
 }  // namespace meo

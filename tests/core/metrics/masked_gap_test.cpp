@@ -1,6 +1,6 @@
 // A gap cut into a real walk: one window of the asked size, the truth kept outside it and at its
-// keyframe, the motion inside it unknown (interpolated between its ends); a gap that does not fit is
-// an error that says so.
+// keyframe, the motion inside it unknown (interpolated between its ends) and measurably off the
+// truth; a gap that does not fit is an error that says so.
 #include "meo/core/metrics/masked_gap.hpp"
 
 #include <gtest/gtest.h>
@@ -33,6 +33,11 @@ TEST(MaskedGap, OneWindowAroundTheRealKeyframe) {
   const Quat line = slerp(truth.rotation(key - half - 1, knee), truth.rotation(key + half + 1, knee), t);
   EXPECT_TRUE(gap->keyed.rotation(f, knee).isApprox(line));
   EXPECT_GT(truth.rotation(f, knee).angularDistance(line), 0.05);
+  // So the interpolation is measurably off the truth over the window, and the truth is not.
+  EXPECT_EQ(gap_joint_error(truth, truth, c.windows[0]), 0.0);
+  EXPECT_EQ(gap_rotation_error(truth, truth, c.windows[0]), 0.0);
+  EXPECT_GT(gap_joint_error(truth, gap->keyed, c.windows[0]), 0.02);
+  EXPECT_GT(gap_rotation_error(truth, gap->keyed, c.windows[0]), 0.02);
 }
 
 TEST(MaskedGap, AGapThatDoesNotFitIsAnError) {

@@ -25,4 +25,9 @@ struct MaskedGap {
 // known ends and must lie inside the clip (kInvalidArgument otherwise).
 Expected<MaskedGap> mask_gap(const Motion& truth, int key, int half);
 
+// How far an infill is from the truth over a window's frames: the mean world joint position error
+// (metres, every joint) and the mean local rotation error (radians, the joints below the root).
+double gap_joint_error(const Motion& truth, const Motion& filled, const Window& window);
+double gap_rotation_error(const Motion& truth, const Motion& filled, const Window& window);
+
 }  // namespace meo
