@@ -3,10 +3,15 @@
 // spline infill, the diffusion engine (root model, then body model) and a single-stage variant (the
 // body model alone, on the spline's root). For each, and for the unedited sources: FID_g and FID_k
 // against 3 s windows of the holdout set (taken between the edit clips' starts), foot skating,
-// G-MPJPE to the source, Fidelity-Auto and latency per edit. Then the DDIM step sweep (1000 / 100 /
-// 50 / 20 / 10 steps): FID_g and time per edit. Prints Markdown; scripts/diffusion_bench.sh puts it
-// into docs/BENCHMARKS.md.
+// G-MPJPE to the source, Fidelity-Auto and latency per edit; a "keyframes only" row (the edited
+// poses at the keyframes, the source everywhere else: no infill at all) shows what the edits alone do
+// to FID_g. A paired bootstrap gives the spread of the FID_g comparisons at this sample size. Then
+// the same infills on gaps cut into the holdout clips, where the truth is known (mask_gap): how far
+// each is from the truth, and FID_g / FID_k / foot skating with no edit content in the way. Then the
+// DDIM step sweep (1000 / 100 / 50 / 20 / 10 steps): FID_g and time per edit. Prints Markdown;
+// scripts/diffusion_bench.sh puts it into docs/BENCHMARKS.md.
 // Usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N] [--no-sweep]
+//                        [--draws N]        (bootstrap draws, default 1000)
 //                        [--features DIR]   (DIR/ROW.tsv: each motion's 32 geometric features, for a closer look)
 #include <algorithm>
 #include <chrono>
@@ -17,10 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "fid_bootstrap.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/engine/engine.hpp"
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/fk.hpp"
+#include "meo/core/metrics/masked_gap.hpp"
 #include "meo/core/metrics/motion_features.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/resample.hpp"
@@ -164,11 +171,123 @@ double mean_term(const std::vector<meo::Motion>& a, const std::vector<meo::Motio
   return (mean(a) - mean(b)).squaredNorm();
 }
 
+// No infill: the edited poses at the keyframes and the source everywhere else (a motion that jumps).
+// What the edits alone do to the features, whatever fills the windows.
+class KeyframesOnly : public meo::Infiller {
+ public:
+  const char* name() const override { return "keyframes only"; }
+  meo::Expected<meo::Motion> infill(const meo::ConstraintSet& c) override { return *c.keyed; }
+};
+
+Eigen::MatrixXd geometric_matrix(const std::vector<meo::Motion>& set) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(set.size()), meo::kGeometricFeatures);
+  for (size_t i = 0; i < set.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = meo::geometric_features(set[i]);
+  return m;
+}
+
+// The bootstrap's spread for each row: its FID_g minus the `base` row's, and its ratio to the
+// `source` row's (the 1.3 the issue asks for).
+void print_spread(const std::vector<std::string>& names, const std::vector<std::vector<meo::Motion>>& sets,
+                  const std::vector<meo::Motion>& reference, size_t base, size_t source, int draws) {
+  std::vector<Eigen::MatrixXd> features;
+  for (const auto& set : sets) features.push_back(geometric_matrix(set));
+  const Eigen::MatrixXd ref = geometric_matrix(reference);
+  const auto boot = bench::bootstrap_fid(features, ref, draws, 1);
+  std::vector<double> point;
+  for (const auto& f : features) {
+    const auto d = meo::frechet_distance(f, ref);
+    point.push_back(d.ok() ? *d : 0.0);
+  }
+  std::printf(
+      "| FID_g of | minus %s: measured | bootstrap 5%% / median / 95%% | draws below | ratio to %s: measured "
+      "| bootstrap 5%% / median / 95%% | draws at most 1.3 |\n|---|---|---|---|---|---|---|\n",
+      names[base].c_str(), names[source].c_str());
+  for (size_t r = 0; r < sets.size(); ++r) {
+    if (r == base || r == source) continue;
+    const auto d = bench::interval(bench::differences(boot[r], boot[base]), 0.0);
+    const auto q = bench::interval(bench::ratios(boot[r], boot[source]), 1.3 + 1e-12);
+    std::printf("| %s | %+.4f | %+.4f / %+.4f / %+.4f | %.0f%% | %.2f | %.2f / %.2f / %.2f | %.0f%% |\n",
+                names[r].c_str(), point[r] - point[base], d.low, d.median, d.high, 100 * d.share_below,
+                point[r] / std::max(1e-12, point[source]), q.low, q.median, q.high, 100 * q.share_below);
+  }
+}
+
+// Gaps of 1.5 s cut into each clip (mask_gap), centred at 1, 1.5 and 2 s, the real pose keyed in the
+// middle: the infills against the truth they should bring back.
+void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& reference,
+               const std::vector<std::pair<std::string, meo::Infiller*>>& infillers, int draws) {
+  struct GapRow {
+    std::string name;
+    meo::Infiller* infiller = nullptr;
+    std::vector<meo::Motion> motions;
+    std::vector<double> ms;
+    double joint = 0, rotation = 0;
+  };
+  std::vector<GapRow> rows = {{"truth (the holdout clips)", nullptr, {}, {}, 0, 0},
+                              {"straight interpolation (no keyframe)", nullptr, {}, {}, 0, 0}};
+  for (const auto& [name, infiller] : infillers) rows.push_back({name, infiller, {}, {}, 0, 0});
+  int gaps = 0;
+  for (const Clip& c : clips) {
+    const double fps = c.motion.fps();
+    for (double centre : {1.0, 1.5, 2.0}) {
+      const auto gap = meo::mask_gap(c.motion, static_cast<int>(std::lround(centre * fps)),
+                                     static_cast<int>(std::lround(0.75 * fps)));
+      if (!gap.ok()) continue;
+      const meo::ConstraintSet constraints = gap->constraints();
+      const meo::Window w = constraints.windows[0];
+      ++gaps;
+      rows[0].motions.push_back(c.motion);
+      rows[1].motions.push_back(gap->source);
+      for (GapRow& r : rows) {
+        if (r.infiller) {
+          const auto t0 = Clock::now();
+          auto filled = r.infiller->infill(constraints);
+          r.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+          r.motions.push_back(filled.ok() ? std::move(*filled) : gap->source);
+        }
+        r.joint += meo::gap_joint_error(c.motion, r.motions.back(), w);
+        r.rotation += meo::gap_rotation_error(c.motion, r.motions.back(), w);
+      }
+    }
+  }
+  std::printf(
+      "\nGaps with the truth known: %d gaps of 1.5 s (mask_gap) in the same clips, centred at 1, 1.5 and 2 s, the "
+      "real pose keyed in the middle; no edit, so FID_g here measures only the infill.\n\n"
+      "| motions | joint error in the gap (m) | rotation error (rad) | FID_g (of it, means) | FID_k | foot skating | "
+      "infill median ms |\n|---|---|---|---|---|---|---|\n",
+      gaps);
+  const double truth_skating = mean_skating(rows[0].motions);
+  const auto ref = pointers(reference);
+  for (const GapRow& r : rows) {
+    const auto set = pointers(r.motions);
+    const auto g = meo::fid_geometric(set, ref), k = meo::fid_kinetic(set, ref);
+    const double sk = mean_skating(r.motions);
+    if (&r == &rows[0]) {
+      std::printf("| %s | - | - | %.4f (%.4f) | %.1f | %.4f (1.00x) | - |\n", r.name.c_str(), g.ok() ? *g : -1,
+                  mean_term(r.motions, reference), k.ok() ? *k : -1, sk);
+      continue;
+    }
+    char ms[32] = "-";
+    if (!r.ms.empty()) std::snprintf(ms, sizeof ms, "%.1f", median(r.ms));
+    std::printf("| %s | %.4f | %.4f | %.4f (%.4f) | %.1f | %.4f (%.2fx) | %s |\n", r.name.c_str(), r.joint / gaps,
+                r.rotation / gaps, g.ok() ? *g : -1, mean_term(r.motions, reference), k.ok() ? *k : -1, sk,
+                sk / std::max(1e-9, truth_skating), ms);
+  }
+  std::printf("\nThe gap table's FID_g comparisons over %d bootstrap draws:\n\n", draws);
+  std::vector<std::string> names;
+  std::vector<std::vector<meo::Motion>> sets;
+  for (const GapRow& r : rows) {
+    names.push_back(r.name);
+    sets.push_back(r.motions);
+  }
+  print_spread(names, sets, reference, 2, 0, draws);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string mocap = MEO_MOCAP_DIR, model_dir, features_dir;
-  int sweep_edits = -1, steps = 0;
+  int sweep_edits = -1, steps = 0, draws = 1000;
   double guide = -1;
   bool sweep = true;
   for (int i = 1; i < argc; ++i) {
@@ -183,6 +302,8 @@ int main(int argc, char** argv) {
       steps = std::atoi(argv[++i]);
     } else if (a == "--guide" && i + 1 < argc) {
       guide = std::atof(argv[++i]);
+    } else if (a == "--draws" && i + 1 < argc) {
+      draws = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--features" && i + 1 < argc) {
       features_dir = argv[++i];
     } else if (a == "--no-sweep") {
@@ -190,7 +311,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: diffusion_bench [--model-dir DIR] [--mocap DIR] [--steps N] [--guide W] [--sweep-edits N]"
-                   " [--no-sweep] [--features DIR]\n");
+                   " [--no-sweep] [--draws N] [--features DIR]\n");
       return 2;
     }
   }
@@ -254,6 +375,8 @@ int main(int argc, char** argv) {
   rows.push_back(run("single-stage (body only)", edits, &single));
   std::fprintf(stderr, "single-stage done\n");
   rows.push_back(run("spline only", edits, &spline));
+  KeyframesOnly keyframes;
+  rows.push_back(run("keyframes only (no infill)", edits, &keyframes));
 
   const auto ref = pointers(reference);
   if (!features_dir.empty()) {
@@ -269,8 +392,8 @@ int main(int argc, char** argv) {
       std::fclose(f);
     };
     dump("reference", reference);
-    const char* names[] = {"source", "diffusion", "single", "spline"};
-    for (size_t r = 0; r < rows.size() && r < 4; ++r) dump(names[r], rows[r].motions);
+    const char* names[] = {"source", "diffusion", "single", "spline", "keyframes"};
+    for (size_t r = 0; r < rows.size() && r < 5; ++r) dump(names[r], rows[r].motions);
   }
   const double source_skating = mean_skating(rows[0].motions);
   std::printf(
@@ -299,6 +422,20 @@ int main(int argc, char** argv) {
     }
     if (r.failed_edits) std::printf("\n(%s: %d edits failed and count as unedited)\n", r.name.c_str(), r.failed_edits);
   }
+  std::printf("\nThe FID_g comparisons over %d bootstrap draws of the edits and the reference windows:\n\n", draws);
+  {
+    std::vector<std::string> names;
+    std::vector<std::vector<meo::Motion>> sets;
+    for (const Row& r : rows) {
+      names.push_back(r.name);
+      sets.push_back(r.motions);
+    }
+    print_spread(names, sets, reference, 3, 0, draws);
+  }
+  std::fflush(stdout);
+  gap_table(clips, reference,
+            {{"spline only", &spline}, {"diffusion (root + body)", &diffusion}, {"single-stage (body only)", &single}},
+            draws);
   std::fflush(stdout);
   if (!sweep) return 0;
 

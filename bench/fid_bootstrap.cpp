@@ -24,8 +24,8 @@ std::vector<int> draw(std::mt19937& rng, int n) {
 
 }  // namespace
 
-std::vector<std::vector<double>> bootstrap_fid(const std::vector<Eigen::MatrixXd>& rows, const Eigen::MatrixXd& reference,
-                                               int draws, unsigned seed) {
+std::vector<std::vector<double>> bootstrap_fid(const std::vector<Eigen::MatrixXd>& rows,
+                                               const Eigen::MatrixXd& reference, int draws, unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<std::vector<double>> out(rows.size());
   if (rows.empty()) return out;
@@ -49,8 +49,8 @@ Interval interval(std::vector<double> v, double threshold) {
   i.low = at(0.05);
   i.median = at(0.5);
   i.high = at(0.95);
-  i.share_below = static_cast<double>(std::lower_bound(v.begin(), v.end(), threshold) - v.begin()) /
-                  static_cast<double>(v.size());
+  i.share_below =
+      static_cast<double>(std::lower_bound(v.begin(), v.end(), threshold) - v.begin()) / static_cast<double>(v.size());
   return i;
 }
 

@@ -12,8 +12,8 @@ namespace bench {
 
 // rows: one feature matrix per row of the table, all with the same number of samples (rows of the
 // matrix). Returns [row][draw].
-std::vector<std::vector<double>> bootstrap_fid(const std::vector<Eigen::MatrixXd>& rows, const Eigen::MatrixXd& reference,
-                                               int draws, unsigned seed);
+std::vector<std::vector<double>> bootstrap_fid(const std::vector<Eigen::MatrixXd>& rows,
+                                               const Eigen::MatrixXd& reference, int draws, unsigned seed);
 
 struct Interval {
   double low = 0, median = 0, high = 0;  // 5th, 50th and 95th percentiles

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "meo/core/fk.hpp"
-
 #include "meo/core/math/rotation.hpp"
 
 namespace meo {
@@ -15,8 +14,8 @@ Expected<MaskedGap> mask_gap(const Motion& truth, int key, int half) {
   const int a = key - half - 1, b = key + half + 1;
   if (half < 1 || a < 0 || b >= truth.frame_count()) {
     return InvalidArgument("mask_gap: a gap of " + std::to_string(half) + " frames each side of frame " +
-                           std::to_string(key) + " does not fit in a clip of " +
-                           std::to_string(truth.frame_count()) + " frames with a known frame at each end");
+                           std::to_string(key) + " does not fit in a clip of " + std::to_string(truth.frame_count()) +
+                           " frames with a known frame at each end");
   }
   MaskedGap m{truth, truth, key, {}};
   for (int f = a + 1; f < b; ++f) {
