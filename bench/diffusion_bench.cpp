@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -171,6 +172,38 @@ double mean_term(const std::vector<meo::Motion>& a, const std::vector<meo::Motio
   return (mean(a) - mean(b)).squaredNorm();
 }
 
+// A control for the gap table: the spline infill plus a random change of the size the diffusion's
+// is (a fixed random rotation per joint, faded in and out by sin^2(2 pi t) over each window, so zero
+// at its ends and at the gap's middle keyframe). If FID_g fell for any change of that size, it
+// would say nothing about the diffusion's.
+class RandomOffsets : public meo::Infiller {
+ public:
+  RandomOffsets(double sigma, unsigned seed) : sigma_(sigma), rng_(seed) {}
+  const char* name() const override { return "spline + random offsets"; }
+  meo::Expected<meo::Motion> infill(const meo::ConstraintSet& c) override {
+    auto m = spline_.infill(c);
+    if (!m.ok()) return m;
+    std::normal_distribution<double> normal(0, sigma_);
+    for (const auto& w : c.windows) {
+      for (int j = 1; j < m->joint_count(); ++j) {
+        const meo::Vec3 v(normal(rng_), normal(rng_), normal(rng_));
+        for (int f = w.first; f <= w.last; ++f) {
+          const double t = static_cast<double>(f - w.first + 1) / (w.last - w.first + 2);
+          const double e = std::pow(std::sin(2 * M_PI * t), 2);
+          if (v.norm() * e > 1e-12)
+            m->rotation(f, j) = meo::Quat(Eigen::AngleAxisd(e * v.norm(), v.normalized())) * m->rotation(f, j);
+        }
+      }
+    }
+    return m;
+  }
+
+ private:
+  double sigma_;
+  std::mt19937 rng_;
+  meo::SplineInfiller spline_;
+};
+
 // No infill: the edited poses at the keyframes and the source everywhere else (a motion that jumps).
 // What the edits alone do to the features, whatever fills the windows.
 class KeyframesOnly : public meo::Infiller {
@@ -221,7 +254,7 @@ void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& r
     meo::Infiller* infiller = nullptr;
     std::vector<meo::Motion> motions;
     std::vector<double> ms;
-    double joint = 0, rotation = 0;
+    double joint = 0, rotation = 0, apart = 0;  // apart: mean joint distance from the spline infill
   };
   std::vector<GapRow> rows = {{"truth (the holdout clips)", nullptr, {}, {}, 0, 0},
                               {"straight interpolation (no keyframe)", nullptr, {}, {}, 0, 0}};
@@ -248,13 +281,16 @@ void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& r
         r.joint += meo::gap_joint_error(c.motion, r.motions.back(), w);
         r.rotation += meo::gap_rotation_error(c.motion, r.motions.back(), w);
       }
+      for (size_t k = 3; k < rows.size(); ++k)
+        rows[k].apart += meo::gap_joint_error(rows[2].motions.back(), rows[k].motions.back(), w);
     }
   }
   std::printf(
       "\nGaps with the truth known: %d gaps of 1.5 s (mask_gap) in the same clips, centred at 1, 1.5 and 2 s, the "
       "real pose keyed in the middle; no edit, so FID_g here measures only the infill.\n\n"
-      "| motions | joint error in the gap (m) | rotation error (rad) | FID_g (of it, means) | FID_k | foot skating | "
-      "infill median ms |\n|---|---|---|---|---|---|---|\n",
+      "| motions | joint error in the gap (m) | rotation error (rad) | from the spline infill (m) | FID_g (of it, "
+      "means) "
+      "| FID_k | foot skating | infill median ms |\n|---|---|---|---|---|---|---|---|\n",
       gaps);
   const double truth_skating = mean_skating(rows[0].motions);
   const auto ref = pointers(reference);
@@ -263,14 +299,15 @@ void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& r
     const auto g = meo::fid_geometric(set, ref), k = meo::fid_kinetic(set, ref);
     const double sk = mean_skating(r.motions);
     if (&r == &rows[0]) {
-      std::printf("| %s | - | - | %.4f (%.4f) | %.1f | %.4f (1.00x) | - |\n", r.name.c_str(), g.ok() ? *g : -1,
+      std::printf("| %s | - | - | - | %.4f (%.4f) | %.1f | %.4f (1.00x) | - |\n", r.name.c_str(), g.ok() ? *g : -1,
                   mean_term(r.motions, reference), k.ok() ? *k : -1, sk);
       continue;
     }
-    char ms[32] = "-";
+    char ms[32] = "-", apart[32] = "-";
     if (!r.ms.empty()) std::snprintf(ms, sizeof ms, "%.1f", median(r.ms));
-    std::printf("| %s | %.4f | %.4f | %.4f (%.4f) | %.1f | %.4f (%.2fx) | %s |\n", r.name.c_str(), r.joint / gaps,
-                r.rotation / gaps, g.ok() ? *g : -1, mean_term(r.motions, reference), k.ok() ? *k : -1, sk,
+    if (&r - rows.data() >= 3) std::snprintf(apart, sizeof apart, "%.4f", r.apart / gaps);
+    std::printf("| %s | %.4f | %.4f | %s | %.4f (%.4f) | %.1f | %.4f (%.2fx) | %s |\n", r.name.c_str(), r.joint / gaps,
+                r.rotation / gaps, apart, g.ok() ? *g : -1, mean_term(r.motions, reference), k.ok() ? *k : -1, sk,
                 sk / std::max(1e-9, truth_skating), ms);
   }
   std::printf("\nThe gap table's FID_g comparisons over %d bootstrap draws:\n\n", draws);
@@ -433,8 +470,12 @@ int main(int argc, char** argv) {
     print_spread(names, sets, reference, 3, 0, draws);
   }
   std::fflush(stdout);
+  RandomOffsets control(0.02, 1);  // about as far from the spline as the diffusion (the table says)
   gap_table(clips, reference,
-            {{"spline only", &spline}, {"diffusion (root + body)", &diffusion}, {"single-stage (body only)", &single}},
+            {{"spline only", &spline},
+             {"diffusion (root + body)", &diffusion},
+             {"single-stage (body only)", &single},
+             {"spline + random offsets (control)", &control}},
             draws);
   std::fflush(stdout);
   if (!sweep) return 0;
