@@ -97,7 +97,8 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* infiller) {
+Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* infiller,
+        double window_seconds = meo::EngineOptions{}.window_seconds) {
   Row row;
   row.name = name;
   std::vector<double> times, infill;
@@ -107,6 +108,7 @@ Row run(const std::string& name, const std::vector<Edit>& edits, meo::Infiller* 
     in.body_height = e.clip->height;
     meo::EngineOptions o;
     o.infiller = infiller;
+    o.window_seconds = window_seconds;
     const auto t0 = Clock::now();
     auto r = meo::run_program(e.program, in, o);
     times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -414,6 +416,9 @@ int main(int argc, char** argv) {
   rows.push_back(run("spline only", edits, &spline));
   KeyframesOnly keyframes;
   rows.push_back(run("keyframes only (no infill)", edits, &keyframes));
+  // How FID_g follows the edits' footprint: the spline with shorter and longer transitions.
+  rows.push_back(run("spline, 0.4 s transitions", edits, &spline, 0.4));
+  rows.push_back(run("spline, 1.2 s transitions", edits, &spline, 1.2));
 
   const auto ref = pointers(reference);
   if (!features_dir.empty()) {
