@@ -132,6 +132,21 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     }
   }
 
+  // Samples in a window whose root the edit moved. Where it did not (an arm edit, say), the spline's
+  // root is the source's own, and the root model only gets to re-invent what was never asked to change.
+  std::vector<char> root_edited(static_cast<size_t>(N), 0);
+  for (const Window& w : c.windows) {
+    bool moved = false;
+    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last) && !moved; ++f) {
+      moved = (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
+              S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;
+    }
+    if (!moved) continue;
+    const double a = sample_of(w.first - 1), b = sample_of(w.last + 1);
+    for (int i = std::max(0, static_cast<int>(std::floor(a))); i < N && i <= b; ++i)
+      root_edited[static_cast<size_t>(i)] = 1;
+  }
+
   // Chunks of L samples over each run of unknown samples with its context, in order; a chunk sees
   // what earlier chunks filled as known.
   const int ctx = static_cast<int>(std::lround(options_.context_seconds * mfps));
@@ -170,7 +185,9 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     // Stage 1: the root trajectory (or the spline's, single-stage); stage 2: the body on that root.
     std::vector<float> with_root = x;
     const int seed = options_.seed + 7919 * chunk_index++;
-    if (options_.two_stage) {
+    bool root_to_fill = false;
+    for (int k = i; k <= end && !root_to_fill; ++k) root_to_fill = root_edited[static_cast<size_t>(k)];
+    if (options_.two_stage && root_to_fill) {
       with_root = model.root->sample(x, mask, &x, options_.steps, options_.guide_weight, seed);
     }
     std::vector<float> body_mask = mask;

@@ -1,6 +1,7 @@
 // The diffusion infill with the shipped model (models/, or $MEO_MODEL_DIR): its error on masked
 // windows of the holdout clips against the spline's; known frames stay exact; sampling is
-// deterministic; bad model folders are clear errors; "auto" falls back.
+// deterministic; the root model runs only where an edit moves the root; bad model folders are clear
+// errors; "auto" falls back.
 #include "meo/diffusion/diffusion_infiller.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
 #include "meo/core/metrics/masked_gap.hpp"
+#include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::diffusion {
@@ -93,6 +95,45 @@ TEST(DiffusionInfiller, KnownFramesExactAndDeterministic) {
     }
   }
   EXPECT_GT(moved, 0.01) << "the diffusion infill changed nothing inside the window";
+}
+
+// An edit that leaves the root alone (a bent elbow) keeps the source's root trajectory: the root
+// model is not asked to re-invent it. One that moves the root (the hips 10 cm lower) gets a root
+// sampled by the root model, which differs from the spline's.
+TEST(DiffusionInfiller, TheRootModelRunsOnlyWhereTheEditMovesTheRoot) {
+  auto model = shipped();
+  ASSERT_TRUE(model);
+  const auto clip = test::kick_clip();
+  const Motion& source = clip.canonical;
+  const int key = 180;
+  ConstraintOptions o;
+  Motion elbow = source, hips = source;
+  elbow.rotation(key, canonical::kRightElbow) =
+      Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX())) * source.rotation(key, canonical::kRightElbow);
+  hips.set_root_translation(key, source.root_translation(key) - Vec3(0, 0.1, 0));
+  DiffusionInfiller diffusion(model);
+  SplineInfiller spline;
+  // The largest root difference over the window: position (m) plus rotation (rad).
+  auto root_gap = [&](const Motion& a, const Motion& b, const Window& w) {
+    double d = 0;
+    for (int f = w.first; f <= w.last; ++f) {
+      d = std::max(d, (a.root_translation(f) - b.root_translation(f)).norm() +
+                          a.rotation(f, 0).angularDistance(b.rotation(f, 0)));
+    }
+    return d;
+  };
+  const ConstraintSet arm = build_constraints(source, elbow, {key}, {}, o);
+  auto a = diffusion.infill(arm);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  EXPECT_LT(root_gap(*a, source, arm.windows[0]), 1e-4);
+  EXPECT_GT(
+      a->rotation(key - 5, canonical::kRightElbow).angularDistance(source.rotation(key - 5, canonical::kRightElbow)),
+      0.1);
+  const ConstraintSet low = build_constraints(source, hips, {key}, {}, o);
+  auto b = diffusion.infill(low);
+  auto s = spline.infill(low);
+  ASSERT_TRUE(b.ok() && s.ok());
+  EXPECT_GT(root_gap(*b, *s, low.windows[0]), 1e-3);
 }
 
 TEST(DiffusionInfiller, BadModelFoldersAreClearErrors) {

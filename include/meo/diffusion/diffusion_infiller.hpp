@@ -1,7 +1,8 @@
 // The diffusion infill (DESIGN.md section 5): the engine's second Infiller. The spline solution is
 // computed first; the edited stretch is resampled to the models' 20 fps and cut into 3 s chunks
-// around each window; in each chunk the root model samples the root trajectory, then the body model
-// samples the body with that root known, both by DDIM guided toward the spline solution, with every
+// around each window; in each chunk the root model samples the root trajectory (only where the edit
+// moved the root: an arm edit keeps the source's root), then the body model samples the body with
+// that root known, both by DDIM guided toward the spline solution, with every
 // known frame (outside the windows, keyframes, preserved frames) imputed. The difference from the
 // spline at 20 fps is then laid back over the spline solution at the clip's frame rate, so known
 // frames stay exact and the seams stay smooth.
