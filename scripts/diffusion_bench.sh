@@ -38,6 +38,9 @@ for role in ("root", "body"):
         cuts[m["loss_change_at_step"]] = "loss: l1 (absolute error in the motion's units)"
     if "root_guess_from_step" in m:
         cuts[m["root_guess_from_step"]] = "a guessed root on unknown frames in 60% of windows"
+    if "limb_share_from_step" in m:
+        cuts[m["limb_share_from_step"]] = (f"limb masks: in {m['limb_share']:.0%} of windows only some limbs "
+                                           "edited, the others known")
     starts = sorted(cuts)
     for i, s in enumerate(starts):
         end = starts[i + 1] if i + 1 < len(starts) else 10**9

@@ -24,11 +24,13 @@ int usage() {
   std::fprintf(stderr,
                "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--role root|body|all] [--holdout HOLDOUT_DIR]\n"
                "                 [--steps N] [--batch B] [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
-               "                 [--threads T] [--dropout P] [--loss l2|l1]\n"
+               "                 [--threads T] [--dropout P] [--loss l2|l1] [--limb-share P]\n"
                "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives ROLE.pt and ROLE.json\n"
                "  (the engine uses root.* then body.*), and training resumes from them when they are there.\n"
                "  The learning rate decays along a cosine to a tenth of LR at step N. --loss l1: absolute error in\n"
-               "  the motion's own units instead of the squared error of normalised channels.\n");
+               "  the motion's own units instead of the squared error of normalised channels. --limb-share P (body\n"
+               "  model): in that share of windows only some limbs are edited, the others known, as the engine\n"
+               "  knows them when an edit leaves them alone; the engine then does the same with this model.\n");
   return 2;
 }
 
@@ -39,12 +41,13 @@ int main(int argc, char** argv) {
   cli::Args args;
   if (!cli::parse_args(argc - 1, argv + 1, {},
                        {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
-                        "threads", "dropout", "loss"},
+                        "threads", "dropout", "loss", "limb-share"},
                        &args)) {
     return 2;
   }
   if (!args.has("data") || !args.has("output")) return usage();
-  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0, dropout = 0;
+  double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0, dropout = 0,
+         limb_share = 0;
   for (auto [name, v] : {std::pair<const char*, double*>{"steps", &steps},
                          {"batch", &batch},
                          {"lr", &lr},
@@ -53,7 +56,8 @@ int main(int argc, char** argv) {
                          {"every", &every},
                          {"seed", &seed},
                          {"threads", &threads},
-                         {"dropout", &dropout}}) {
+                         {"dropout", &dropout},
+                         {"limb-share", &limb_share}}) {
     if (!cli::number_option(args, name, v)) return 2;
   }
   diffusion::Role role = diffusion::Role::kAll;
@@ -146,6 +150,23 @@ int main(int argc, char** argv) {
     meta["loss_change_at_step"] = done;
   }
   meta["loss"] = loss_kind;
+  // Limb masks: a resumed run keeps its share unless told; a change restarts the best so far, since
+  // the holdout loss is then over other masks.
+  t.limb_share = args.has("limb-share") ? limb_share : meta.value("limb_share", 0.0);
+  if (!(t.limb_share >= 0 && t.limb_share <= 1)) {
+    std::fprintf(stderr, "meo: --limb-share must be in [0, 1], not %g\n", t.limb_share);
+    return 2;
+  }
+  if (t.limb_share > 0 && config.role != diffusion::Role::kBody) {
+    std::fprintf(stderr, "meo: --limb-share is for the body model (--role body); this run is --role %s\n",
+                 diffusion::role_name(config.role));
+    return 2;
+  }
+  if (done > 0 && meta.value("limb_share", 0.0) != t.limb_share) {
+    meta.erase("best");
+    meta["limb_share_from_step"] = done;
+  }
+  meta["limb_share"] = t.limb_share;
   std::printf("training: %d windows of %d frames x %d channels, %lld parameters, batch %d, %d steps\n", train->windows,
               train->frames, train->channels, static_cast<long long>(model.parameter_count()), t.batch,
               static_cast<int>(steps));

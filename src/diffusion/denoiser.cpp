@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/dataset.hpp"
 
 namespace meo::diffusion {
@@ -89,6 +90,37 @@ void set_threads(int threads) {
   if (threads > 0) torch::set_num_threads(threads);
 }
 
+int limb_of(int joint) {
+  using namespace canonical;
+  switch (joint) {
+    case kPelvis:
+      return -1;
+    case kSpine1:
+    case kSpine2:
+    case kSpine3:
+    case kNeck:
+    case kHead:
+      return 0;
+    case kLeftCollar:
+    case kLeftShoulder:
+    case kLeftElbow:
+    case kLeftWrist:
+      return 1;
+    case kRightCollar:
+    case kRightShoulder:
+    case kRightElbow:
+    case kRightWrist:
+      return 2;
+    case kLeftHip:
+    case kLeftKnee:
+    case kLeftAnkle:
+    case kLeftFoot:
+      return 3;
+    default:
+      return 4;
+  }
+}
+
 std::vector<int> role_channels(Role role, int channels) {
   std::vector<int> out;
   if (role == Role::kRoot) {
@@ -159,6 +191,29 @@ struct Denoiser::Impl {
       if (config.role == Role::kBody) {
         for (int g = 0; g < f; ++g) {
           for (int ch = 0; ch < kRootChannels; ++ch) m[i][g][ch] = 1.0f;
+        }
+      }
+    }
+    if (config.role == Role::kBody && o.limb_share > 0) {
+      // Each limb edited with probability 0.4 (at least one); the others known on every frame.
+      auto limb_coin = torch::rand({b, 1 + kLimbs});
+      auto lc = limb_coin.accessor<float, 2>();
+      for (int i = 0; i < b; ++i) {
+        if (lc[i][0] >= o.limb_share) continue;
+        bool edited[kLimbs];
+        int least = 0;
+        bool any = false;
+        for (int l = 0; l < kLimbs; ++l) {
+          edited[l] = lc[i][1 + l] < 0.4f;
+          any = any || edited[l];
+          if (lc[i][1 + l] < lc[i][1 + least]) least = l;
+        }
+        if (!any) edited[least] = true;
+        for (int j = 1; j < canonical::kJointCount; ++j) {
+          if (edited[limb_of(j)]) continue;
+          for (int g = 0; g < f; ++g) {
+            for (int ch = 0; ch < 6; ++ch) m[i][g][kRootChannels + 6 * (j - 1) + ch] = 1.0f;
+          }
         }
       }
     }

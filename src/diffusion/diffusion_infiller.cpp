@@ -77,6 +77,7 @@ Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& di
   model->frames = model->body->config().frames;
   model->root_steps = root_meta.value("steps", 0);
   model->body_steps = body_meta.value("steps", 0);
+  model->limb_masks = body_meta.value("limb_share", 0.0) > 0;
   if (model->root->config().frames != model->frames) return InvalidArgument(dir + ": root and body windows differ");
   return std::shared_ptr<const DiffusionModel>(model);
 }
@@ -147,6 +148,16 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
       root_edited[static_cast<size_t>(i)] = 1;
   }
 
+  // Limbs the edit changed in some window; with a model trained for it, the others stay known.
+  std::vector<char> limb_edited(kLimbs, 0);
+  for (const Window& w : c.windows) {
+    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
+      for (int j = 1; j < S.joint_count(); ++j) {
+        if (S.rotation(f, j).angularDistance(c.source->rotation(f, j)) > 1e-6) limb_edited[limb_of(j)] = 1;
+      }
+    }
+  }
+
   // Chunks of L samples over each run of unknown samples with its context, in order; a chunk sees
   // what earlier chunks filled as known.
   const int ctx = static_cast<int>(std::lround(options_.context_seconds * mfps));
@@ -193,6 +204,11 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     std::vector<float> body_mask = mask;
     for (int k = 0; k < L; ++k) {
       for (size_t ch = 0; ch < kRootChannels; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
+      for (int j = 1; j < D.joint_count() && model.limb_masks; ++j) {
+        if (limb_edited[static_cast<size_t>(limb_of(j))]) continue;
+        for (size_t ch = 0; ch < 6; ++ch)
+          body_mask[static_cast<size_t>(k) * C + kRootChannels + 6 * (j - 1) + ch] = 1.0f;
+      }
     }
     std::vector<float> out =
         model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);

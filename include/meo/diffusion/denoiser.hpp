@@ -23,6 +23,11 @@ bool parse_role(const std::string& name, Role* role);
 // The channels a role generates; the root channels are 0..8 and the contacts the last two.
 std::vector<int> role_channels(Role role, int channels);
 
+// The body's five limbs for masks (0 trunk and head, 1 left arm, 2 right arm, 3 left leg, 4 right
+// leg): an edit that leaves a limb alone leaves its joints known. -1 for the pelvis (the root).
+constexpr int kLimbs = 5;
+int limb_of(int joint);
+
 // Threads libtorch may use (0 keeps its default).
 void set_threads(int threads);
 
@@ -47,6 +52,10 @@ struct TrainOptions {
   // share with preserved frames (known single frames inside the unknown span), as the engine makes.
   double interval_share = 0.3;
   double preserved_share = 0.3;
+  // Body model only: the share of masks in which only some limbs are edited and the others' joints
+  // are known on every frame, as the engine knows them when an edit leaves them alone (0: never,
+  // and no random draw for it, so older runs' masks are unchanged).
+  double limb_share = 0.0;
   // The loss on the unknown entries: the mean squared error of the normalised channels (empty
   // weights), or, given one weight per channel, the weighted mean absolute error. With the channels'
   // standard deviations as weights that is the absolute error in the motion's own units (radians of

@@ -24,6 +24,9 @@ struct DiffusionModel {
   int frames = 60;
   std::string dir;
   int root_steps = 0, body_steps = 0;  // training steps, from the sidecars
+  // The body model was trained with limb masks (body.json "limb_share" > 0): the infill then keeps
+  // the limbs an edit leaves alone known. A model trained without them is not given such masks.
+  bool limb_masks = false;
 };
 
 // Loads a model pair, checking each sidecar's format, version, role and layout against the weights.
