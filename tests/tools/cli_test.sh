@@ -82,6 +82,16 @@ if [ -x "$(dirname "$meo")/meo-train" ]; then
   grep -q "step      4/4" "$work/out" || fail "train progress: $(cat "$work/out")"
   "$meo" train --data "$work/ds" -o "$work/model" --steps 6 --every 2 >"$work/out" || fail "meo train resume"
   grep -q "resuming at step 4" "$work/out" || fail "train resume: $(cat "$work/out")"
+  # Limb masks are for the body model only, and a share is a share.
+  if "$meo" train --data "$work/ds" -o "$work/model" --steps 8 --limb-share 0.4 2>"$work/err"; then fail "limb masks on --role all"; fi
+  grep -q "limb-share is for the body model" "$work/err" || fail "limb-share message: $(cat "$work/err")"
+  "$meo" train --data "$work/ds" -o "$work/body" --role body --steps 2 --every 2 --width 32 --layers 1 --batch 4 \
+    --limb-share 0.5 >"$work/out" || fail "meo train --limb-share: $(cat "$work/out")"
+  grep -q '"limb_share": 0.5' "$work/body/body.json" || fail "limb_share not in the sidecar"
+  if "$meo" train --data "$work/ds" -o "$work/body" --role body --steps 4 --limb-share 1.5 2>"$work/err"; then
+    fail "--limb-share 1.5 accepted"
+  fi
+  grep -q "must be in \[0, 1\], not 1.5" "$work/err" || fail "limb-share range message: $(cat "$work/err")"
 fi
 
 # meo query: the frames time functions resolve to.
