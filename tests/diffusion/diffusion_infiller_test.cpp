@@ -1,7 +1,7 @@
 // The diffusion infill with the shipped model (models/, or $MEO_MODEL_DIR): its error on masked
 // windows of the holdout clips against the spline's; known frames stay exact; sampling is
-// deterministic; the root model runs only where an edit moves the root; bad model folders are clear
-// errors; "auto" falls back.
+// deterministic; the root model runs only where an edit moves the root, and the body model only
+// on the limbs an edit moves; bad model folders are clear errors; "auto" falls back.
 #include "meo/diffusion/diffusion_infiller.hpp"
 
 #include <gtest/gtest.h>
@@ -134,6 +134,39 @@ TEST(DiffusionInfiller, TheRootModelRunsOnlyWhereTheEditMovesTheRoot) {
   auto s = spline.infill(low);
   ASSERT_TRUE(b.ok() && s.ok());
   EXPECT_GT(root_gap(*b, *s, low.windows[0]), 1e-3);
+}
+
+// The shipped body model was trained with limb masks, so an edit of one arm leaves the other limbs'
+// joints exactly as they were (not re-invented by the model), while the edited arm is the model's.
+TEST(DiffusionInfiller, AnArmEditLeavesTheOtherLimbsAsTheyWere) {
+  auto model = shipped();
+  ASSERT_TRUE(model);
+  ASSERT_TRUE(model->limb_masks) << "the shipped body model was trained with limb masks (body.json limb_share)";
+  const auto clip = test::kick_clip();
+  const Motion& source = clip.canonical;
+  const int key = 180, elbow = canonical::kRightElbow;
+  Motion keyed = source;
+  keyed.rotation(key, elbow) = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX())) * source.rotation(key, elbow);
+  const ConstraintSet c = build_constraints(source, keyed, {key}, {}, ConstraintOptions{});
+  DiffusionInfiller diffusion(model);
+  SplineInfiller spline;
+  auto d = diffusion.infill(c);
+  auto s = spline.infill(c);
+  ASSERT_TRUE(d.ok() && s.ok());
+  const Window w = c.windows[0];
+  double others = 0, arm = 0;
+  for (int f = w.first; f <= w.last; ++f) {
+    for (int j = 1; j < source.joint_count(); ++j) {
+      const double from_source = d->rotation(f, j).angularDistance(source.rotation(f, j));
+      if (limb_of(j) == limb_of(elbow)) {
+        arm = std::max(arm, d->rotation(f, j).angularDistance(s->rotation(f, j)));
+      } else {
+        others = std::max(others, from_source);
+      }
+    }
+  }
+  EXPECT_LT(others, 1e-4) << "a limb the edit left alone moved";
+  EXPECT_GT(arm, 1e-3) << "the edited arm is the spline's: the body model did nothing";
 }
 
 TEST(DiffusionInfiller, BadModelFoldersAreClearErrors) {
