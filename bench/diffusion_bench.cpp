@@ -222,10 +222,10 @@ Eigen::MatrixXd geometric_matrix(const std::vector<meo::Motion>& set) {
 
 // The bootstrap's spread for each row: its FID_g minus the `base` row's, and its ratio to the
 // `source` row's (the 1.3 the issue asks for).
-void print_spread(const std::vector<std::string>& names, const std::vector<std::vector<meo::Motion>>& sets,
-                  const std::vector<meo::Motion>& reference, size_t base, size_t source, int draws) {
+template <typename Rows>  // a vector of rows with .name and .motions
+void print_spread(const Rows& rows, const std::vector<meo::Motion>& reference, size_t base, size_t source, int draws) {
   std::vector<Eigen::MatrixXd> features;
-  for (const auto& set : sets) features.push_back(geometric_matrix(set));
+  for (const auto& r : rows) features.push_back(geometric_matrix(r.motions));
   const Eigen::MatrixXd ref = geometric_matrix(reference);
   const auto boot = bench::bootstrap_fid(features, ref, draws, 1);
   std::vector<double> point;
@@ -236,13 +236,13 @@ void print_spread(const std::vector<std::string>& names, const std::vector<std::
   std::printf(
       "| FID_g of | minus %s: measured | bootstrap 5%% / median / 95%% | draws below | ratio to %s: measured "
       "| bootstrap 5%% / median / 95%% | draws at most 1.3 |\n|---|---|---|---|---|---|---|\n",
-      names[base].c_str(), names[source].c_str());
-  for (size_t r = 0; r < sets.size(); ++r) {
+      rows[base].name.c_str(), rows[source].name.c_str());
+  for (size_t r = 0; r < rows.size(); ++r) {
     if (r == base || r == source) continue;
     const auto d = bench::interval(bench::differences(boot[r], boot[base]), 0.0);
     const auto q = bench::interval(bench::ratios(boot[r], boot[source]), 1.3 + 1e-12);
     std::printf("| %s | %+.4f | %+.4f / %+.4f / %+.4f | %.0f%% | %.2f | %.2f / %.2f / %.2f | %.0f%% |\n",
-                names[r].c_str(), point[r] - point[base], d.low, d.median, d.high, 100 * d.share_below,
+                rows[r].name.c_str(), point[r] - point[base], d.low, d.median, d.high, 100 * d.share_below,
                 point[r] / std::max(1e-12, point[source]), q.low, q.median, q.high, 100 * q.share_below);
   }
 }
@@ -313,13 +313,7 @@ void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& r
                 sk / std::max(1e-9, truth_skating), ms);
   }
   std::printf("\nThe gap table's FID_g comparisons over %d bootstrap draws:\n\n", draws);
-  std::vector<std::string> names;
-  std::vector<std::vector<meo::Motion>> sets;
-  for (const GapRow& r : rows) {
-    names.push_back(r.name);
-    sets.push_back(r.motions);
-  }
-  print_spread(names, sets, reference, 2, 0, draws);
+  print_spread(rows, reference, 2, 0, draws);
 }
 
 }  // namespace
@@ -465,15 +459,7 @@ int main(int argc, char** argv) {
     if (r.failed_edits) std::printf("\n(%s: %d edits failed and count as unedited)\n", r.name.c_str(), r.failed_edits);
   }
   std::printf("\nThe FID_g comparisons over %d bootstrap draws of the edits and the reference windows:\n\n", draws);
-  {
-    std::vector<std::string> names;
-    std::vector<std::vector<meo::Motion>> sets;
-    for (const Row& r : rows) {
-      names.push_back(r.name);
-      sets.push_back(r.motions);
-    }
-    print_spread(names, sets, reference, 3, 0, draws);
-  }
+  print_spread(rows, reference, 3, 0, draws);
   std::fflush(stdout);
   RandomOffsets control(0.02, 1);  // about as far from the spline as the diffusion (the table says)
   gap_table(clips, reference,
