@@ -32,9 +32,9 @@ void add(const std::vector<float>& y, const std::vector<float>& x, const std::ve
   const int C = kChannels;
   for (int f = a + 1; f < b; ++f) {
     if (f == k) continue;
-    for (int j = 0; j < 21; ++j) {
+    for (int j = 1; j <= 21; ++j) {
       double raw = 0;
-      for (int c = kRootChannels + 6 * j; c < kRootChannels + 6 * j + 6; ++c) {
+      for (int c = joint_channel(j); c < joint_channel(j) + 6; ++c) {
         const size_t i = static_cast<size_t>(f * C + c);
         const double d = y[i] - x[i];
         e->squared += d * d;

@@ -212,7 +212,7 @@ struct Denoiser::Impl {
         for (int j = 1; j < canonical::kJointCount; ++j) {
           if (edited[limb_of(j)]) continue;
           for (int g = 0; g < f; ++g) {
-            for (int ch = 0; ch < 6; ++ch) m[i][g][kRootChannels + 6 * (j - 1) + ch] = 1.0f;
+            for (int ch = 0; ch < 6; ++ch) m[i][g][joint_channel(j) + ch] = 1.0f;
           }
         }
       }

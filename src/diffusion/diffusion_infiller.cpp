@@ -133,29 +133,24 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
     }
   }
 
-  // Samples in a window whose root the edit moved. Where it did not (an arm edit, say), the spline's
-  // root is the source's own, and the root model only gets to re-invent what was never asked to change.
-  std::vector<char> root_edited(static_cast<size_t>(N), 0);
+  // What the edit moved, from the spline solution against the source: per window its root, and
+  // which limbs anywhere. Where a window's root did not move (an arm edit, say), the spline's root is
+  // the source's own, and the root model would only re-invent what was never asked to change; with
+  // a body model trained for it, the limbs no window moved stay known too.
+  std::vector<char> root_edited(static_cast<size_t>(N), 0), limb_edited(kLimbs, 0);
   for (const Window& w : c.windows) {
-    bool moved = false;
-    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last) && !moved; ++f) {
-      moved = (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
-              S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;
-    }
-    if (!moved) continue;
-    const double a = sample_of(w.first - 1), b = sample_of(w.last + 1);
-    for (int i = std::max(0, static_cast<int>(std::floor(a))); i < N && i <= b; ++i)
-      root_edited[static_cast<size_t>(i)] = 1;
-  }
-
-  // Limbs the edit changed in some window; with a model trained for it, the others stay known.
-  std::vector<char> limb_edited(kLimbs, 0);
-  for (const Window& w : c.windows) {
+    bool root_moved = false;
     for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
+      root_moved = root_moved || (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
+                   S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;
       for (int j = 1; j < S.joint_count(); ++j) {
         if (S.rotation(f, j).angularDistance(c.source->rotation(f, j)) > 1e-6) limb_edited[limb_of(j)] = 1;
       }
     }
+    if (!root_moved) continue;
+    const double a = sample_of(w.first - 1), b = sample_of(w.last + 1);
+    for (int i = std::max(0, static_cast<int>(std::floor(a))); i < N && i <= b; ++i)
+      root_edited[static_cast<size_t>(i)] = 1;
   }
 
   // Chunks of L samples over each run of unknown samples with its context, in order; a chunk sees
@@ -206,8 +201,7 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
       for (size_t ch = 0; ch < kRootChannels; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
       for (int j = 1; j < D.joint_count() && model.limb_masks; ++j) {
         if (limb_edited[static_cast<size_t>(limb_of(j))]) continue;
-        for (size_t ch = 0; ch < 6; ++ch)
-          body_mask[static_cast<size_t>(k) * C + kRootChannels + 6 * (j - 1) + ch] = 1.0f;
+        for (size_t ch = 0; ch < 6; ++ch) body_mask[static_cast<size_t>(k) * C + joint_channel(j) + ch] = 1.0f;
       }
     }
     std::vector<float> out =

@@ -21,6 +21,8 @@ namespace meo::diffusion {
 
 constexpr int kRootChannels = 3 + 6;  // root position and rotation, the first channels
 constexpr int kChannels = kRootChannels + 21 * 6 + 2;
+// The first of a joint's 6 rotation channels (joints 1-21; the pelvis's are the root's).
+constexpr int joint_channel(int joint) { return kRootChannels + 6 * (joint - 1); }
 
 struct ManifestEntry {
   std::string path;  // relative to the manifest's folder
