@@ -163,15 +163,17 @@ double mean_skating(const std::vector<meo::Motion>& v) {
   return s / std::max<size_t>(1, v.size());
 }
 
+// Each motion's 32 geometric features, a row each.
+Eigen::MatrixXd geometric_matrix(const std::vector<meo::Motion>& set) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(set.size()), meo::kGeometricFeatures);
+  for (size_t i = 0; i < set.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = meo::geometric_features(set[i]);
+  return m;
+}
+
 // The part of FID_g that the feature means make, |mean_a - mean_b|^2 (the rest is the covariances'):
 // what an edit changes in the body relations it holds, whatever the infill.
 double mean_term(const std::vector<meo::Motion>& a, const std::vector<meo::Motion>& b) {
-  auto mean = [](const std::vector<meo::Motion>& set) {
-    Eigen::VectorXd m = Eigen::VectorXd::Zero(meo::kGeometricFeatures);
-    for (const auto& x : set) m += meo::geometric_features(x);
-    return Eigen::VectorXd(m / static_cast<double>(std::max<size_t>(1, set.size())));
-  };
-  return (mean(a) - mean(b)).squaredNorm();
+  return (geometric_matrix(a).colwise().mean() - geometric_matrix(b).colwise().mean()).squaredNorm();
 }
 
 // A control for the gap table: the spline infill plus a random change of the size the diffusion's
@@ -214,12 +216,6 @@ class KeyframesOnly : public meo::Infiller {
   meo::Expected<meo::Motion> infill(const meo::ConstraintSet& c) override { return *c.keyed; }
 };
 
-Eigen::MatrixXd geometric_matrix(const std::vector<meo::Motion>& set) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(set.size()), meo::kGeometricFeatures);
-  for (size_t i = 0; i < set.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = meo::geometric_features(set[i]);
-  return m;
-}
-
 // The bootstrap's spread for each row: its FID_g minus the `base` row's, and its ratio to the
 // `source` row's (the 1.3 the issue asks for).
 template <typename Rows>  // a vector of rows with .name and .motions
@@ -248,7 +244,9 @@ void print_spread(const Rows& rows, const std::vector<meo::Motion>& reference, s
 }
 
 // Gaps of 1.5 s cut into each clip (mask_gap), centred at 1, 1.5 and 2 s, the real pose keyed in the
-// middle: the infills against the truth they should bring back.
+// middle: the infills against the truth they should bring back. Rows: the truth, the straight
+// interpolation, then `infillers`; the first of those (the spline) is the one the others are
+// compared with.
 void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& reference,
                const std::vector<std::pair<std::string, meo::Infiller*>>& infillers, int draws) {
   struct GapRow {
@@ -290,9 +288,8 @@ void gap_table(const std::vector<Clip>& clips, const std::vector<meo::Motion>& r
   std::printf(
       "\nGaps with the truth known: %d gaps of 1.5 s (mask_gap) in the same clips, centred at 1, 1.5 and 2 s, the "
       "real pose keyed in the middle; no edit, so FID_g here measures only the infill.\n\n"
-      "| motions | joint error in the gap (m) | rotation error (rad) | from the spline infill (m) | FID_g (of it, "
-      "means) "
-      "| FID_k | foot skating | infill median ms |\n|---|---|---|---|---|---|---|---|\n",
+      "| motions | joint error in the gap (m) | rotation error (rad) | from the spline infill (m) "
+      "| FID_g (of it, means) | FID_k | foot skating | infill median ms |\n|---|---|---|---|---|---|---|---|\n",
       gaps);
   const double truth_skating = mean_skating(rows[0].motions);
   const auto ref = pointers(reference);
