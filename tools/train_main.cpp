@@ -144,14 +144,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meo: --loss must be l2 or l1, not \"%s\"\n", loss_kind.c_str());
     return 2;
   }
-  if (done > 0 && meta.value("loss", "l2") != loss_kind) {
-    // Losses of another kind are not comparable: the best so far starts again.
+  // A change of loss or masks makes holdout losses incomparable: the best so far starts again, and
+  // the sidecar records where.
+  auto restart_best = [&](const char* at_step_key) {
     meta.erase("best");
-    meta["loss_change_at_step"] = done;
-  }
+    meta[at_step_key] = done;
+  };
+  if (done > 0 && meta.value("loss", "l2") != loss_kind) restart_best("loss_change_at_step");
   meta["loss"] = loss_kind;
-  // Limb masks: a resumed run keeps its share unless told; a change restarts the best so far, since
-  // the holdout loss is then over other masks.
+  // Limb masks: a resumed run keeps its share unless told.
   t.limb_share = args.has("limb-share") ? limb_share : meta.value("limb_share", 0.0);
   if (!(t.limb_share >= 0 && t.limb_share <= 1)) {
     std::fprintf(stderr, "meo: --limb-share must be in [0, 1], not %g\n", t.limb_share);
@@ -162,10 +163,7 @@ int main(int argc, char** argv) {
                  diffusion::role_name(config.role));
     return 2;
   }
-  if (done > 0 && meta.value("limb_share", 0.0) != t.limb_share) {
-    meta.erase("best");
-    meta["limb_share_from_step"] = done;
-  }
+  if (done > 0 && meta.value("limb_share", 0.0) != t.limb_share) restart_best("limb_share_from_step");
   meta["limb_share"] = t.limb_share;
   std::printf("training: %d windows of %d frames x %d channels, %lld parameters, batch %d, %d steps\n", train->windows,
               train->frames, train->channels, static_cast<long long>(model.parameter_count()), t.batch,
