@@ -97,6 +97,14 @@ TEST(DiffusionInfiller, KnownFramesExactAndDeterministic) {
   EXPECT_GT(moved, 0.01) << "the diffusion infill changed nothing inside the window";
 }
 
+// The source with its right elbow bent 1 rad further at `key`: an edit of one arm, nothing else.
+Motion elbow_bent(const Motion& source, int key) {
+  Motion keyed = source;
+  const int e = canonical::kRightElbow;
+  keyed.rotation(key, e) = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX())) * source.rotation(key, e);
+  return keyed;
+}
+
 // An edit that leaves the root alone (a bent elbow) keeps the source's root trajectory: the root
 // model is not asked to re-invent it. One that moves the root (the hips 10 cm lower) gets a root
 // sampled by the root model, which differs from the spline's.
@@ -107,9 +115,8 @@ TEST(DiffusionInfiller, TheRootModelRunsOnlyWhereTheEditMovesTheRoot) {
   const Motion& source = clip.canonical;
   const int key = 180;
   ConstraintOptions o;
-  Motion elbow = source, hips = source;
-  elbow.rotation(key, canonical::kRightElbow) =
-      Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX())) * source.rotation(key, canonical::kRightElbow);
+  const Motion elbow = elbow_bent(source, key);
+  Motion hips = source;
   hips.set_root_translation(key, source.root_translation(key) - Vec3(0, 0.1, 0));
   DiffusionInfiller diffusion(model);
   SplineInfiller spline;
@@ -145,8 +152,7 @@ TEST(DiffusionInfiller, AnArmEditLeavesTheOtherLimbsAsTheyWere) {
   const auto clip = test::kick_clip();
   const Motion& source = clip.canonical;
   const int key = 180, elbow = canonical::kRightElbow;
-  Motion keyed = source;
-  keyed.rotation(key, elbow) = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX())) * source.rotation(key, elbow);
+  const Motion keyed = elbow_bent(source, key);
   const ConstraintSet c = build_constraints(source, keyed, {key}, {}, ConstraintOptions{});
   DiffusionInfiller diffusion(model);
   SplineInfiller spline;
