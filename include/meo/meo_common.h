@@ -47,6 +47,7 @@ typedef enum meo_status {
   MEO_ERROR_UNSUPPORTED = -4,      /* valid but not supported (e.g. an unknown format version) */
   MEO_ERROR_OUT_OF_RANGE = -5,     /* frame or joint index outside the motion, buffer too small */
   MEO_ERROR_RIG = -6,              /* the skeleton cannot be mapped to the canonical body */
+  MEO_ERROR_CANCELLED = -7,        /* the caller's cancel callback asked to stop */
   MEO_ERROR_INTERNAL = -100        /* a bug in meo; please report it */
 } meo_status;
 
@@ -63,6 +64,9 @@ MEO_API const char* meo_last_error_message(void);
 
 /* Short name of a status code ("MEO_ERROR_PARSE"). Never NULL. */
 MEO_API const char* meo_status_name(meo_status status);
+
+/* Releases a string (or buffer) returned by meo. Accepts NULL. */
+MEO_API void meo_string_free(char* s);
 
 /* Log levels passed to a log callback. */
 #define MEO_LOG_DEBUG 0

@@ -68,6 +68,93 @@ MEO_API int32_t meo_motion_joint_parent(const meo_motion* motion, int32_t index)
 MEO_API meo_status meo_motion_joint_positions(double* out, size_t out_len, const meo_motion* motion,
                                               int32_t first_frame, int32_t frame_count);
 
+/* ---- In-memory motions (no file system) ----------------------------------------------------
+ *
+ * Conventions of the array functions below:
+ *  - Rotations are unit quaternions stored as 4 doubles in the order (x, y, z, w), the order of
+ *    glTF, three.js, Unity and Unreal. A rotation is local: joint j's rotation relative to its
+ *    parent's frame, applied after the joint's rest offset (world = parent_world * T(offset) * R).
+ *  - Arrays are frame-major: rotations[(f * joint_count + j) * 4 + c]; root translations
+ *    [f * 3 + axis]; rest offsets [j * 3 + axis].
+ *  - Lengths given to meo_motion_create are in the skeleton's units (unit_scale metres each);
+ *    lengths read back are always metres (meo_motion_unit_scale gives metres per source unit,
+ *    so a host in centimetres divides by it).
+ *  - Every buffer comes with its length in elements (doubles or int32); a length that does not
+ *    match what the call needs is MEO_ERROR_INVALID_ARGUMENT (create) or MEO_ERROR_OUT_OF_RANGE
+ *    (read back into a buffer too small), naming the argument.
+ *  - Ownership: meo copies every array it is given; the caller keeps and frees its own buffers.
+ *    A new meo_motion belongs to the caller (meo_motion_free). */
+
+#define MEO_SKELETON_DESC_VERSION 1
+
+typedef struct meo_skeleton_desc {
+  unsigned int version; /* MEO_SKELETON_DESC_VERSION */
+  int32_t joint_count;  /* at least 1 */
+  /* joint_count unique, non-empty names (copied). */
+  const char* const* names;
+  /* joint_count parents: parents[0] = -1 (the root), and 0 <= parents[j] < j for j > 0 (a parent
+   * precedes its children: depth-first or breadth-first order both qualify). */
+  const int32_t* parents;
+  /* joint_count * 3 rest offsets from the parent, in units of `unit_scale`. */
+  const double* rest_offsets;
+  /* Optional (NULL: identity): joint_count * 4 rest rotations (x, y, z, w) for rigs whose bind
+   * pose has rotated joints (glTF, FBX). meo composes them into the motion:
+   * meo's local rotation = rest_rotation * the host's local rotation. Read back with
+   * meo_motion_local_rotations passing the same rest rotations to get the host's values again. */
+  const double* rest_rotations;
+  /* Metres per unit of rest_offsets and root translations (0.01 for centimetres); 0 = 1. */
+  double unit_scale;
+} meo_skeleton_desc;
+
+#define MEO_SKELETON_DESC_INIT \
+  { MEO_SKELETON_DESC_VERSION, 0, NULL, NULL, NULL, NULL, 1.0 }
+
+/* Creates a motion from arrays. `local_rotations`: frame_count * joint_count * 4 doubles
+ * (`rotations_len` of them), unit quaternions (x, y, z, w) (normalised when within 1e-3 of unit
+ * length, else rejected). `root_translations`: frame_count * 3 doubles (`translations_len`), the
+ * root's position in the skeleton's units (it replaces the root's rest offset). `fps` in
+ * [1, 10000]. Errors (MEO_ERROR_INVALID_ARGUMENT, naming the argument and, for values, the
+ * frame/joint): NULL arrays, mismatched lengths, NaN/Inf, non-unit quaternions, zero joints,
+ * a parent cycle or forward reference, duplicate or empty names, fps out of range, frame_count
+ * < 1 or past the frame limit. The motion saves as BVH with ZXY rotation channels on every joint
+ * and position channels on the root. */
+MEO_API meo_status meo_motion_create(meo_motion** out, const meo_skeleton_desc* skeleton, double fps,
+                                     int32_t frame_count, const double* local_rotations, size_t rotations_len,
+                                     const double* root_translations, size_t translations_len);
+
+/* Metres per unit of the motion's source (the BVH file's or the meo_skeleton_desc's); 0 for NULL. */
+MEO_API double meo_motion_unit_scale(const meo_motion* motion);
+
+/* Parents of every joint into out[0 .. joint_count) (-1 for the root). `out_len` in int32s. */
+MEO_API meo_status meo_motion_parents(int32_t* out, size_t out_len, const meo_motion* motion);
+
+/* Rest offsets (metres) of every joint: out[j * 3 + axis]. `out_len` in doubles. */
+MEO_API meo_status meo_motion_rest_offsets(double* out, size_t out_len, const meo_motion* motion);
+
+/* Local rotations (x, y, z, w) of frames [first_frame, first_frame + frame_count):
+ * out[((f - first_frame) * joint_count + j) * 4 + c]. `rest_rotations` (may be NULL): the
+ * joint_count * 4 rest rotations given to meo_motion_create; when given, the values returned are
+ * rest_rotation^-1 * meo's local rotation (the host's convention). */
+MEO_API meo_status meo_motion_local_rotations(double* out, size_t out_len, const meo_motion* motion,
+                                              int32_t first_frame, int32_t frame_count,
+                                              const double* rest_rotations);
+
+/* Root translation (metres) of frames [first_frame, first_frame + frame_count): out[f * 3 + axis].
+ * (Joints other than the root that carry BVH position channels keep their translations inside
+ * the motion; they are written back by meo_motion_save/_save_memory.) */
+MEO_API meo_status meo_motion_root_translations(double* out, size_t out_len, const meo_motion* motion,
+                                                int32_t first_frame, int32_t frame_count);
+
+/* Loads a BVH from `size` bytes at `data` (not NUL-terminated; copied). `name` (may be NULL) is
+ * used in error messages in place of a file name. Same options and errors as meo_motion_load; a
+ * truncated buffer is MEO_ERROR_PARSE naming the line. */
+MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, size_t size, const char* name,
+                                          const meo_motion_load_options* opts);
+
+/* Writes `motion` as BVH text into a new buffer: *out (NUL-terminated, free with
+ * meo_string_free) and *out_size (bytes, without the NUL; may be NULL). */
+MEO_API meo_status meo_motion_save_memory(char** out, size_t* out_size, const meo_motion* motion);
+
 #define MEO_RETARGET_OPTIONS_VERSION 1
 
 typedef struct meo_retarget_options {

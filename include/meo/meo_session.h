@@ -14,6 +14,7 @@
 #define MEO_SESSION_H
 
 #include "meo_common.h"
+#include "meo_model.h"
 #include "meo_motion.h"
 
 #ifdef __cplusplus
@@ -22,7 +23,7 @@ extern "C" {
 
 typedef struct meo_session meo_session;
 
-#define MEO_SESSION_OPTIONS_VERSION 2
+#define MEO_SESSION_OPTIONS_VERSION 3
 
 typedef struct meo_session_options {
   unsigned int version; /* MEO_SESSION_OPTIONS_VERSION */
@@ -45,16 +46,23 @@ typedef struct meo_session_options {
   const char* model_dir;
   /* Version 2. DDIM steps per model; 0: the default (10). */
   int diffusion_steps;
+  /* Version 3. A loaded model (meo_model_load) the session uses instead of `model_dir`; the session
+   * keeps its own reference (the caller may free its handle at once). NULL: load from model_dir as
+   * above (once per process and folder). */
+  const meo_model* model;
+  /* Version 3. The session's default translator for meo_session_edit_text (the session keeps a
+   * reference); NULL: the rule translator. */
+  const meo_translator* translator;
 } meo_session_options;
 
 #define MEO_SESSION_OPTIONS_INIT \
-  { MEO_SESSION_OPTIONS_VERSION, NULL, NULL, 0.75, 1, 1, NULL, NULL, 0 }
+  { MEO_SESSION_OPTIONS_VERSION, NULL, NULL, 0.75, 1, 1, NULL, NULL, 0, NULL, NULL }
 
 MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version);
 
 /* Starts a session on `motion`: a motion on the user's own rig (it is retargeted, and results can
  * be read back on that rig) or a canonical motion from meo_motion_retarget. `opts` may be NULL; a
- * version 1 struct is still accepted (the version 2 fields then take their defaults). With
+ * version 1 or 2 struct is still accepted (the later fields then take their defaults). With
  * infiller "diffusion", a missing, truncated or damaged model file is MEO_ERROR_IO, a model of
  * another format version MEO_ERROR_UNSUPPORTED, one of another shape MEO_ERROR_INVALID_ARGUMENT,
  * each naming the file; in a libmeo built without libtorch "diffusion" is MEO_ERROR_UNSUPPORTED. */
@@ -75,10 +83,7 @@ MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame)
 MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
                                    const char* instruction);
 
-#define MEO_EDIT_OPTIONS_VERSION 1
-
-/* Returns non-zero to cancel a running LLM request. */
-typedef int (*meo_cancel_fn)(void* user_data);
+#define MEO_EDIT_OPTIONS_VERSION 2
 
 typedef struct meo_edit_options {
   unsigned int version; /* MEO_EDIT_OPTIONS_VERSION */
@@ -92,12 +97,15 @@ typedef struct meo_edit_options {
   double llm_temperature;      /* default 0.2 */
   double llm_timeout_seconds;  /* per request, default 60 */
   double llm_deadline_seconds; /* all retries of one request, default 180 */
-  meo_cancel_fn cancel;        /* may be NULL */
+  meo_cancel_fn cancel;        /* may be NULL; checked while an LLM request runs */
   void* cancel_user_data;
+  /* Version 2. A translator handle (meo_translator_create); when set it replaces `translator`
+   * and the llm_* fields above. NULL: those fields, or the session's default translator. */
+  const meo_translator* translator_handle;
 } meo_edit_options;
 
 #define MEO_EDIT_OPTIONS_INIT \
-  { MEO_EDIT_OPTIONS_VERSION, "rules", NULL, NULL, NULL, 0.2, 60.0, 180.0, NULL, NULL }
+  { MEO_EDIT_OPTIONS_VERSION, "rules", NULL, NULL, NULL, 0.2, 60.0, 180.0, NULL, NULL, NULL }
 
 MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version);
 
@@ -108,8 +116,10 @@ MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int ve
  * tries in all), and a failed fidelity check once. On success *out_index (may be NULL) receives the
  * new motion; its report's "translation" lists the tries. An instruction that is not understood gives
  * MEO_ERROR_INVALID_ARGUMENT with one sentence naming what was not understood; endpoint failures
- * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without libcurl, or when
- * cancelled. The session is unchanged on any error. */
+ * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without the LLM module;
+ * MEO_ERROR_CANCELLED when the cancel callback asked to stop. The session is unchanged on any
+ * error. The edit report names the infill that ran ("infiller") and, when "auto" fell back to
+ * the spline, why ("infiller_fallback"). */
 MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
                                          const char* context, const meo_edit_options* opts);
 
@@ -140,9 +150,6 @@ MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int
 /* Parses and validates a program without running it; *out receives it as canonical Python
  * (as_json = 0) or JSON (as_json != 0). Free with meo_string_free. */
 MEO_API meo_status meo_program_normalize(char** out, const char* program, int as_json);
-
-/* Releases a string returned by meo. Accepts NULL. */
-MEO_API void meo_string_free(char* s);
 
 #ifdef __cplusplus
 }
