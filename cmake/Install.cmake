@@ -5,7 +5,7 @@ install(TARGETS meo EXPORT meoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_motion.h include/meo/meo_session.h
+install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_motion.h include/meo/meo_session.h include/meo/meo_limits.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meo)
 install(EXPORT meoTargets NAMESPACE meo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
 

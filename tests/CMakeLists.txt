@@ -70,6 +70,11 @@ meo_add_test(program_test LABELS unit SOURCES core/program/program_test.cpp)
 meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guarantees_test.cpp)
 meo_add_test(motion_query_test LABELS data SOURCES core/query/motion_query_test.cpp)
 meo_add_test(session_test LABELS data SOURCES core/session/session_test.cpp)
+meo_add_test(hostile_input_test LABELS data SOURCES core/hostile_input_test.cpp)
+if(TARGET hostile_input_test)
+  add_test(NAME hostile_input_env COMMAND hostile_input_test --gtest_filter=HostileEnv.*)
+  set_tests_properties(hostile_input_env PROPERTIES LABELS "unit" ENVIRONMENT "MEO_LIMITS=frames=1234,bogus=7,joints=x")
+endif()
 meo_add_test(metrics_test LABELS data SOURCES core/metrics/metrics_test.cpp)
 
 # The natural-language layer.

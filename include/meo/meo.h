@@ -8,5 +8,6 @@
 #include "meo_common.h"
 #include "meo_motion.h"
 #include "meo_session.h"
+#include "meo_limits.h"
 
 #endif /* MEO_H */

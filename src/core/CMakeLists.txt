@@ -1,5 +1,6 @@
 add_library(meo_core STATIC
   log.cpp
+  limits.cpp
   math/rotation.cpp
   skeleton.cpp
   motion.cpp

@@ -42,4 +42,13 @@ void Motion::set_translation(int frame, int joint, const Vec3& t) {
                                      static_cast<size_t>(slot)] = t;
 }
 
+size_t Motion::storage_bytes(std::unordered_set<const void*>* seen) const {
+  size_t bytes = 0;
+  for (const auto& b : blocks_) {
+    if (seen && !seen->insert(b.get()).second) continue;
+    bytes += sizeof(Block) + b->rotations.capacity() * sizeof(Quat) + b->translations.capacity() * sizeof(Vec3);
+  }
+  return bytes;
+}
+
 }  // namespace meo

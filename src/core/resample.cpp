@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "meo/core/limits.hpp"
+
 namespace meo {
 namespace {
 
@@ -37,11 +39,16 @@ void sample_at_time(const Motion& motion, double seconds, Motion* dst, int dst_f
 }
 
 Expected<Motion> resample(const Motion& motion, double fps) {
-  if (!std::isfinite(fps) || fps <= 0 || fps > 10000) {
-    return InvalidArgument("resample: frame rate must be in (0, 10000], got " + std::to_string(fps));
+  if (!std::isfinite(fps) || fps <= 0) {
+    return InvalidArgument("resample: frame rate must be a positive number, got " + std::to_string(fps));
   }
+  if (Status s = check_fps(fps, "resample: frame rate"); !s.ok()) return s;
   if (motion.frame_count() == 0) return InvalidArgument("resample: the motion has no frames");
-  const int frames = static_cast<int>(std::floor(motion.duration() * fps + 1e-9)) + 1;
+  const double frames_d = std::floor(motion.duration() * fps + 1e-9) + 1;
+  if (Status s = check_motion_size(frames_d, motion.joint_count(), "resample: the resampled motion"); !s.ok()) {
+    return s;
+  }
+  const int frames = static_cast<int>(frames_d);
   Motion out(motion.skeleton(), fps, frames);
   out.set_source_unit_scale(motion.source_unit_scale());
   out.set_source_name(motion.source_name());
@@ -69,6 +76,8 @@ Expected<Motion> concatenate(const Motion& a, const Motion& b) {
     return InvalidArgument("concatenate: frame rates differ (" + std::to_string(a.fps()) + " vs " +
                            std::to_string(b.fps()) + "); resample one first");
   }
+  const double frames = static_cast<double>(a.frame_count()) + b.frame_count();
+  if (Status s = check_motion_size(frames, a.joint_count(), "concatenate: the joined motion"); !s.ok()) return s;
   Motion out(a.skeleton(), a.fps(), a.frame_count() + b.frame_count());
   out.set_source_unit_scale(a.source_unit_scale());
   for (int f = 0; f < a.frame_count(); ++f) copy_frame(a, f, &out, f);

@@ -18,3 +18,8 @@ set_tests_properties(session_capi_test PROPERTIES LABELS "data")
 if(TARGET meo_diffusion)
   target_compile_definitions(session_capi_test PRIVATE MEO_TEST_HAVE_TORCH=1)
 endif()
+
+add_executable(limits_capi_test limits_capi_test.cpp)
+target_link_libraries(limits_capi_test PRIVATE meo GTest::gtest_main)
+add_test(NAME limits_capi_test COMMAND limits_capi_test)
+set_tests_properties(limits_capi_test PROPERTIES LABELS "unit")

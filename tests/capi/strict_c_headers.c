@@ -3,6 +3,7 @@
 #include "meo/meo.h"
 #include "meo/meo_common.h"
 #include "meo/meo_motion.h"
+#include "meo/meo_limits.h"
 
 int main(void) {
   meo_motion_load_options load = MEO_MOTION_LOAD_OPTIONS_INIT;

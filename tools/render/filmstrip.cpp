@@ -34,8 +34,10 @@ void facing(const Motion& m, int f, Vec3* forward, Vec3* left) {
   Vec3 l = Vec3::Zero();
   const int half = static_cast<int>(0.5 * m.fps());
   const int step = std::max(1, half / 10);
-  for (int k = std::max(0, f - half); k <= std::min(m.frame_count() - 1, f + half); k += step) {
-    compute_world_pose(m, k, &p);
+  // In 64 bits: f +- half and k + step must not overflow int at absurd frame rates (docs/LIMITS.md).
+  for (long long k = std::max<long long>(0, static_cast<long long>(f) - half);
+       k <= std::min<long long>(m.frame_count() - 1, static_cast<long long>(f) + half); k += step) {
+    compute_world_pose(m, static_cast<int>(k), &p);
     l += p.positions[kLeftHip] - p.positions[kRightHip];
   }
   l.y() = 0;

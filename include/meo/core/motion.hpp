@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "meo/core/skeleton.hpp"
@@ -41,6 +42,10 @@ class Motion {
   // same units back. 1 for motions built in code.
   double source_unit_scale() const { return source_unit_scale_; }
   void set_source_unit_scale(double s) { source_unit_scale_ = s; }
+
+  // Bytes of frame storage. With `seen`, blocks already in it are not counted (and the others are added),
+  // so a sum over motions that share storage (copies, untouched stretches of edits) counts each once.
+  size_t storage_bytes(std::unordered_set<const void*>* seen = nullptr) const;
 
   // Where it came from (file path or a description); informative only.
   const std::string& source_name() const { return source_name_; }

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include "meo/core/fk.hpp"
+#include "meo/core/limits.hpp"
 
 namespace meo {
 namespace {
 
-constexpr int kMaxJoints = 10000;
 constexpr double kCmuUnit = 0.056444;
 
 struct Token {
@@ -119,14 +120,14 @@ bool parse_channel(std::string_view s, Channel* out) {
 class Parser {
  public:
   Parser(std::string_view text, const BvhReadOptions& options, std::string name)
-      : lex_(text), options_(options), name_(std::move(name)), text_size_(text.size()) {}
+      : lex_(text), options_(options), name_(std::move(name)), text_size_(text.size()), limits_(limits()) {}
 
   Expected<Motion> run() {
     Token t = lex_.next();
     if (t.text != "HIERARCHY") return error(t.line, "expected HIERARCHY at the start of the file, found " + quote(t));
     t = lex_.next();
     if (t.text != "ROOT") return error(t.line, "expected ROOT, found " + quote(t));
-    if (Status s = parse_joint(-1, t.line); !s.ok()) return s;
+    if (Status s = parse_hierarchy(t.line); !s.ok()) return s;
     t = lex_.next();
     if (t.text.empty()) return error(t.line, "the file ends after the hierarchy: missing MOTION section");
     if (t.text == "ROOT") return error(t.line, "more than one ROOT; only one skeleton per file is supported");
@@ -149,6 +150,18 @@ class Parser {
     return Status::Ok();
   }
 
+  // A limit refusal at a line of the file: kParseError like every other problem of the file's content,
+  // with the limit's name, value and how to raise it (docs/LIMITS.md).
+  Status limit_error(int line, const std::string& limit, const std::string& what, double got) const {
+    return ParseError(name_ + ":" + std::to_string(line) + ": " + limit_exceeded(limit, what, got).message());
+  }
+
+  // Numbers past the bvh_value limit are refused: they are no real pose, and their products overflow.
+  Status check_magnitude(const Token& v, double d, const std::string& what) const {
+    if (std::abs(d) <= limits_.bvh_value) return Status::Ok();
+    return limit_error(v.line, "bvh_value", what + " " + quote(v) + " is absurd", std::abs(d));
+  }
+
   Status parse_offset(Vec3* out) {
     Token t = lex_.next();
     if (t.text != "OFFSET") return error(t.line, "expected OFFSET, found " + quote(t));
@@ -157,20 +170,68 @@ class Parser {
       double d = 0;
       if (!parse_double(v.text, &d)) return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
       if (!std::isfinite(d)) return error(v.line, "OFFSET value " + quote(v) + " is not finite");
+      if (Status s = check_magnitude(v, d, "OFFSET value"); !s.ok()) return s;
       (*out)[k] = d;
     }
     return Status::Ok();
   }
 
-  Status parse_joint(int parent, int line) {
+  Status check_joint_room(int line) const {
+    if (skeleton_.joint_count() < limits_.joints) return Status::Ok();
+    return limit_error(line, "joints", "the hierarchy has too many joints (end sites included)",
+                       static_cast<double>(skeleton_.joint_count()) + 1);
+  }
+
+  // One joint being read: its index, name and how many End Sites it has so far.
+  struct OpenJoint {
+    int index;
+    std::string name;
+    int end_sites;
+  };
+
+  // The hierarchy after ROOT, with an explicit stack of open joints (no recursion: a deep chain
+  // cannot overflow the caller's stack; docs/LIMITS.md).
+  Status parse_hierarchy(int root_line) {
+    std::vector<OpenJoint> open;
+    if (Status s = open_joint(-1, root_line, &open); !s.ok()) return s;
+    while (!open.empty()) {
+      Token t = lex_.next();
+      if (t.text == "}") {
+        open.pop_back();
+      } else if (t.text == "JOINT") {
+        if (Status s = open_joint(open.back().index, t.line, &open); !s.ok()) return s;
+      } else if (t.text == "End") {
+        OpenJoint& top = open.back();
+        if (Status s = expect("Site"); !s.ok()) return s;
+        if (Status s = expect("{"); !s.ok()) return s;
+        Joint e;
+        e.name = top.name + (top.end_sites == 0 ? "_End" : "_End" + std::to_string(top.end_sites + 1));
+        ++top.end_sites;
+        e.parent = top.index;
+        e.end_site = true;
+        if (Status s = parse_offset(&e.offset); !s.ok()) return s;
+        if (Status s = expect("}"); !s.ok()) return s;
+        if (Status s = check_joint_room(t.line); !s.ok()) return s;
+        names_.insert(e.name);
+        skeleton_.add_joint(std::move(e));
+      } else {
+        return error(t.line, "expected JOINT, End Site or '}' inside joint '" + open.back().name + "', found " +
+                                 quote(t));
+      }
+    }
+    return Status::Ok();
+  }
+
+  // Reads a joint up to its channels, adds it and pushes it on `open`.
+  Status open_joint(int parent, int line, std::vector<OpenJoint>* open) {
     Token name = lex_.rest_of_line();
     if (name.text.empty()) return error(line, "joint without a name");
-    if (skeleton_.joint_count() >= kMaxJoints) return error(line, "more than 10000 joints");
+    if (Status s = check_joint_room(line); !s.ok()) return s;
     if (Status s = expect("{"); !s.ok()) return s;
     Joint j;
     j.name = std::string(name.text);
     j.parent = parent;
-    if (skeleton_.find(j.name) >= 0) return error(name.line, "duplicate joint name '" + j.name + "'");
+    if (names_.count(j.name)) return error(name.line, "duplicate joint name '" + j.name + "'");
     if (Status s = parse_offset(&j.offset); !s.ok()) return s;
     Token t = lex_.next();
     if (t.text != "CHANNELS") return error(t.line, "expected CHANNELS for joint '" + j.name + "', found " + quote(t));
@@ -178,6 +239,9 @@ class Parser {
     double n = 0;
     if (!parse_double(count.text, &n) || n != std::floor(n) || n < 0 || n > 6) {
       return error(count.line, "CHANNELS count must be a whole number from 0 to 6, found " + quote(count));
+    }
+    if (channel_total_ + n > static_cast<double>(limits_.channels)) {
+      return limit_error(count.line, "channels", "the hierarchy has too many channels", channel_total_ + n);
     }
     for (int k = 0; k < static_cast<int>(n); ++k) {
       Token c = lex_.next();
@@ -191,31 +255,12 @@ class Parser {
       }
       j.channels.push_back(ch);
     }
-    const std::string joint_name = j.name;
+    names_.insert(j.name);
+    std::string joint_name = j.name;
     const int index = skeleton_.add_joint(std::move(j));
     channel_total_ += static_cast<int>(n);
-    int end_sites = 0;
-    for (;;) {
-      t = lex_.next();
-      if (t.text == "}") return Status::Ok();
-      if (t.text == "JOINT") {
-        if (Status s = parse_joint(index, t.line); !s.ok()) return s;
-      } else if (t.text == "End") {
-        if (Status s = expect("Site"); !s.ok()) return s;
-        if (Status s = expect("{"); !s.ok()) return s;
-        Joint e;
-        e.name = joint_name + (end_sites == 0 ? "_End" : "_End" + std::to_string(end_sites + 1));
-        ++end_sites;
-        e.parent = index;
-        e.end_site = true;
-        if (Status s = parse_offset(&e.offset); !s.ok()) return s;
-        if (Status s = expect("}"); !s.ok()) return s;
-        if (skeleton_.joint_count() >= kMaxJoints) return error(t.line, "more than 10000 joints");
-        skeleton_.add_joint(std::move(e));
-      } else {
-        return error(t.line, "expected JOINT, End Site or '}' inside joint '" + joint_name + "', found " + quote(t));
-      }
-    }
+    open->push_back({index, std::move(joint_name), 0});
+    return Status::Ok();
   }
 
   Expected<Motion> parse_motion() {
@@ -232,14 +277,27 @@ class Parser {
     if (!parse_double(fc.text, &frames_d) || frames_d != std::floor(frames_d) || frames_d < 0) {
       return error(fc.line, "frame count must be a whole number, found " + quote(fc));
     }
-    if (frames_d > options_.max_frames) {
-      return error(fc.line, "frame count " + std::string(fc.text) + " is absurd (limit " +
+    if (options_.max_frames > 0 && frames_d > options_.max_frames) {
+      return error(fc.line, "frame count " + std::string(fc.text) +
+                        " is absurd (past BvhReadOptions::max_frames, " +
                                 std::to_string(options_.max_frames) + ")");
     }
+    // Every bound on the size of the motion is checked before it is allocated (docs/LIMITS.md): its
+    // memory follows frames x joints, whatever the channels.
+    if (options_.max_frames <= 0 && frames_d > static_cast<double>(limits_.frames)) {
+      return limit_error(fc.line, "frames", "frame count " + std::string(fc.text) + " is absurd", frames_d);
+    }
+    if (frames_d * skeleton_.joint_count() > static_cast<double>(limits_.frame_joints)) {
+      return limit_error(fc.line, "frame_joints",
+                         "the motion would have too many frames x joints (" + std::string(fc.text) + " x " +
+                             std::to_string(skeleton_.joint_count()) + ")",
+                         frames_d * skeleton_.joint_count());
+    }
     const int frames = static_cast<int>(frames_d);
-    // Every value takes at least two bytes ("0 "); reject counts the file cannot possibly hold.
+    // Every value takes at least two bytes ("0 ") and every frame line one; reject counts the file
+    // cannot possibly hold.
     const size_t remaining = text_size_ - lex_.position();
-    if (channel_total_ > 0 && static_cast<double>(frames) * channel_total_ * 2 > static_cast<double>(remaining) + 2) {
+    if (static_cast<double>(frames) * std::max(1, channel_total_ * 2) > static_cast<double>(remaining) + 2) {
       return error(fc.line, "the header declares " + std::to_string(frames) +
                                 " frames but the file is too short to hold them (truncated?)");
     }
@@ -249,13 +307,23 @@ class Parser {
     if (t.text != "Time:") return error(t.line, "expected 'Frame Time:', found 'Frame " + std::string(t.text) + "'");
     Token ft = lex_.next();
     double frame_time = 0;
-    if (!parse_double(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0 || frame_time > 60) {
+    if (!parse_double(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0) {
       return error(ft.line, "Frame Time must be a positive number of seconds, found " + quote(ft));
     }
     double fps = 1.0 / frame_time;
     // Headers store Frame Time rounded (0.0083333); snap to the whole rate it stands for.
     if (std::abs(fps - std::round(fps)) < 0.01) fps = std::round(fps);
     if (options_.fps_override > 0) fps = options_.fps_override;
+    if (!(fps >= limits_.min_fps)) {
+      return limit_error(ft.line, "min_fps", "Frame Time " + quote(ft) + " stands for a frame rate too low", fps);
+    }
+    if (!(fps <= limits_.max_fps)) {
+      return limit_error(ft.line, "max_fps",
+                         (options_.fps_override > 0 ? std::string("the frame-rate override")
+                                                    : "Frame Time " + quote(ft) + " stands for a frame rate") +
+                             " too high",
+                         fps);
+    }
 
     double scale = options_.unit_scale;
     if (scale <= 0) scale = detect_unit_scale(skeleton_);
@@ -305,6 +373,12 @@ class Parser {
       if (!std::isfinite(d)) {
         return error(line_no, "frame " + std::to_string(frame) + ", value " + std::to_string(k + 1) + ": '" +
                                   std::string(tok.substr(0, 40)) + "' is not finite");
+      }
+      if (std::abs(d) > limits_.bvh_value) {
+        return limit_error(line_no, "bvh_value",
+                           "frame " + std::to_string(frame) + ", value " + std::to_string(k + 1) + ": '" +
+                               std::string(tok.substr(0, 40)) + "' is absurd",
+                           std::abs(d));
       }
       (*values)[static_cast<size_t>(k++)] = d;
       pos = end;
@@ -356,29 +430,32 @@ class Parser {
   BvhReadOptions options_;
   std::string name_;
   size_t text_size_;
+  Limits limits_;
   Skeleton skeleton_;
+  std::unordered_set<std::string> names_;
   int channel_total_ = 0;
 };
 
 // Longest leaf-to-leaf path through the tree, weighting each bone by its offset length.
 double tree_diameter(const Skeleton& sk) {
   const int n = sk.joint_count();
-  std::vector<double> down(static_cast<size_t>(n), 0.0);  // longest path from joint into its subtree
+  // first/second: the two longest paths from a joint down through different children. Children follow
+  // their parents, so one backward pass finishes every joint before its parent reads it.
+  std::vector<double> first(static_cast<size_t>(n), 0.0), second(static_cast<size_t>(n), 0.0);
   double best = 0;
-  for (int j = n - 1; j >= 0; --j) {
-    double first = 0, second = 0;
-    for (int c = j + 1; c < n; ++c) {
-      if (sk.parent(c) != j) continue;
-      const double len = down[static_cast<size_t>(c)] + sk.joint(c).offset.norm();
-      if (len > first) {
-        second = first;
-        first = len;
-      } else if (len > second) {
-        second = len;
-      }
+  for (int c = n - 1; c >= 0; --c) {
+    const size_t ci = static_cast<size_t>(c);
+    best = std::max(best, first[ci] + second[ci]);
+    const int p = sk.parent(c);
+    if (p < 0) continue;
+    const size_t pi = static_cast<size_t>(p);
+    const double len = first[ci] + sk.joint(c).offset.norm();
+    if (len > first[pi]) {
+      second[pi] = first[pi];
+      first[pi] = len;
+    } else if (len > second[pi]) {
+      second[pi] = len;
     }
-    down[static_cast<size_t>(j)] = first;
-    best = std::max(best, first + second);
   }
   return best;
 }
@@ -418,6 +495,7 @@ Expected<Motion> read_bvh_string(std::string_view text, const BvhReadOptions& op
   if (options.unit_scale < 0 || !std::isfinite(options.unit_scale)) {
     return InvalidArgument(name + ": unit scale must be positive");
   }
+  if (Status s = check_unit_scale(options.unit_scale, name + ": unit scale"); !s.ok()) return s;
   return Parser(text, options, name).run();
 }
 

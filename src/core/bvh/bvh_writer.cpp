@@ -7,6 +7,8 @@
 #include <fstream>
 #include <vector>
 
+#include "meo/core/limits.hpp"
+
 namespace meo {
 namespace {
 
@@ -49,28 +51,67 @@ void append_number(std::string* out, double v) {
   out->append(buf, end);
 }
 
-void write_joint(const Skeleton& sk, int j, double inv_scale, int depth, std::string* out) {
-  const Joint& joint = sk.joint(j);
-  const std::string indent(static_cast<size_t>(depth) * 2, ' ');
-  if (joint.end_site) {
-    *out += indent + "End Site\n" + indent + "{\n" + indent + "  OFFSET ";
-  } else {
-    *out +=
-        indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n" + indent + "{\n" + indent + "  OFFSET ";
+// Children lists, so every walk is linear in the joint count.
+std::vector<std::vector<int>> children_of(const Skeleton& sk) {
+  std::vector<std::vector<int>> children(static_cast<size_t>(sk.joint_count()));
+  for (int c = 1; c < sk.joint_count(); ++c) {
+    const int p = sk.parent(c);
+    if (p >= 0) children[static_cast<size_t>(p)].push_back(c);
   }
-  for (int k = 0; k < 3; ++k) {
-    append_number(out, joint.offset[k] * inv_scale);
-    *out += k < 2 ? " " : "\n";
+  return children;
+}
+
+// Indentation stops growing past this depth, so a deep chain's text grows linearly with its joints,
+// not with their square (docs/LIMITS.md).
+constexpr int kMaxIndentDepth = 32;
+
+// The hierarchy, depth-first from the root with an explicit stack (no recursion, whatever the depth).
+// Errors: an OFFSET that is not finite in the file's unit.
+Status write_hierarchy(const Skeleton& sk, const std::vector<std::vector<int>>& children, double inv_scale,
+                       std::string* out) {
+  struct Open {
+    int joint;
+    size_t next_child;
+  };
+  std::vector<Open> stack;
+  auto indent = [&](size_t depth) { return std::string(std::min<size_t>(depth, kMaxIndentDepth) * 2, ' '); };
+  auto open = [&](int j) -> Status {
+    const Joint& joint = sk.joint(j);
+    const std::string in = indent(stack.size());
+    if (joint.end_site) {
+      *out += in + "End Site\n" + in + "{\n" + in + "  OFFSET ";
+    } else {
+      *out += in + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n" + in + "{\n" + in + "  OFFSET ";
+    }
+    for (int k = 0; k < 3; ++k) {
+      const double v = joint.offset[k] * inv_scale;
+      if (!std::isfinite(v)) {
+        return InvalidArgument("write BVH: joint '" + joint.name + "': its OFFSET is not finite in the chosen unit");
+      }
+      append_number(out, v);
+      *out += k < 2 ? " " : "\n";
+    }
+    if (!joint.end_site) {
+      *out += in + "  CHANNELS " + std::to_string(joint.channels.size());
+      for (Channel c : joint.channels) *out += std::string(" ") + channel_name(c);
+      *out += "\n";
+    }
+    stack.push_back({j, 0});
+    return Status::Ok();
+  };
+  if (Status s = open(0); !s.ok()) return s;
+  while (!stack.empty()) {
+    Open& top = stack.back();
+    const auto& kids = children[static_cast<size_t>(top.joint)];
+    if (top.next_child < kids.size()) {
+      const int c = kids[top.next_child++];
+      if (Status s = open(c); !s.ok()) return s;
+      continue;
+    }
+    stack.pop_back();
+    *out += indent(stack.size()) + "}\n";
   }
-  if (!joint.end_site) {
-    *out += indent + "  CHANNELS " + std::to_string(joint.channels.size());
-    for (Channel c : joint.channels) *out += std::string(" ") + channel_name(c);
-    *out += "\n";
-  }
-  for (int c = j + 1; c < sk.joint_count(); ++c) {
-    if (sk.parent(c) == j) write_joint(sk, c, inv_scale, depth + 1, out);
-  }
-  *out += indent + "}\n";
+  return Status::Ok();
 }
 
 // Euler angles (degrees) for the joint's rotation channels, in their listed order.
@@ -95,29 +136,56 @@ void rotation_values(const Joint& joint, const Quat& q, double out[3], int* coun
 
 // Joints in the order the hierarchy is written (depth-first from the root). A skeleton only
 // promises parents before children, so this can differ from index order (the canonical body
-// uses SMPL order); frame values must follow the written order.
-void depth_first(const Skeleton& sk, int j, std::vector<int>* out) {
-  out->push_back(j);
-  for (int c = j + 1; c < sk.joint_count(); ++c) {
-    if (sk.parent(c) == j) depth_first(sk, c, out);
+// uses SMPL order); frame values must follow the written order. Iterative, like write_hierarchy.
+std::vector<int> depth_first(const std::vector<std::vector<int>>& children) {
+  std::vector<int> out;
+  if (children.empty()) return out;
+  std::vector<int> todo = {0};
+  while (!todo.empty()) {
+    const int j = todo.back();
+    todo.pop_back();
+    out.push_back(j);
+    const auto& kids = children[static_cast<size_t>(j)];
+    for (auto it = kids.rbegin(); it != kids.rend(); ++it) todo.push_back(*it);
   }
+  return out;
 }
 
 }  // namespace
 
-std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& options) {
+Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions& options) {
+  if (!std::isfinite(options.unit_scale) || options.unit_scale < 0) {
+    return InvalidArgument("write BVH: the unit scale must be a positive number of metres per unit");
+  }
+  if (Status s = check_unit_scale(options.unit_scale, "write BVH: unit scale"); !s.ok()) return s;
   const double scale = options.unit_scale > 0 ? options.unit_scale : motion.source_unit_scale();
+  if (!std::isfinite(scale) || scale <= 0) {
+    return InvalidArgument("write BVH: the motion's source unit scale is not a positive number");
+  }
+  if (Status s = check_fps(motion.fps(), "write BVH: the motion's frame rate"); !s.ok()) return s;
   const double inv = 1.0 / scale;
   const Skeleton& sk = motion.skeleton();
+  const int64_t max_bytes = limits().bvh_output_bytes;
+  size_t channels = 0;
+  for (const Joint& j : sk.joints()) channels += j.channels.size();
+  // Every value takes at least two bytes: refuse before writing what cannot fit.
+  const double at_least = static_cast<double>(motion.frame_count()) * std::max<double>(1.0, 2.0 * channels);
+  if (at_least > static_cast<double>(max_bytes)) {
+    return limit_exceeded("bvh_output_bytes", "write BVH: the text would take at least this many bytes", at_least);
+  }
+  const auto children = children_of(sk);
   std::string out = "HIERARCHY\n";
-  if (sk.joint_count() > 0) write_joint(sk, 0, inv, 0, &out);
+  if (sk.joint_count() > 0) {
+    if (Status s = write_hierarchy(sk, children, inv, &out); !s.ok()) return s;
+  }
   out += "MOTION\nFrames: " + std::to_string(motion.frame_count()) + "\nFrame Time: ";
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.9g\n", 1.0 / motion.fps());
   out += buf;
-  out.reserve(out.size() + static_cast<size_t>(motion.frame_count()) * static_cast<size_t>(sk.joint_count()) * 30);
-  std::vector<int> order;
-  if (sk.joint_count() > 0) depth_first(sk, 0, &order);
+  const double estimate = static_cast<double>(out.size()) + static_cast<double>(motion.frame_count()) *
+                                                                 static_cast<double>(sk.joint_count()) * 30;
+  out.reserve(static_cast<size_t>(std::min(estimate, static_cast<double>(max_bytes))));
+  const std::vector<int> order = depth_first(children);
   for (int f = 0; f < motion.frame_count(); ++f) {
     bool first = true;
     for (int j : order) {
@@ -129,22 +197,34 @@ std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& option
       rotation_values(joint, motion.rotation(f, j), rot, &nrot);
       int r = 0;
       for (Channel c : joint.channels) {
+        const double v = c <= Channel::kZpos ? t[static_cast<int>(c)] : rot[r++];
+        if (!std::isfinite(v)) {
+          return InvalidArgument("write BVH: frame " + std::to_string(f) + ", joint '" + joint.name + "', " +
+                                 channel_name(c) + " is not finite; nothing was written");
+        }
         if (!first) out += ' ';
         first = false;
-        if (c <= Channel::kZpos) {
-          append_number(&out, t[static_cast<int>(c)]);
-        } else {
-          append_number(&out, rot[r++]);
-        }
+        append_number(&out, v);
       }
     }
     out += '\n';
+    if (out.size() > static_cast<size_t>(max_bytes)) {
+      return limit_exceeded("bvh_output_bytes", "write BVH: the text (after frame " + std::to_string(f) + ")",
+                            static_cast<double>(out.size()));
+    }
   }
   return out;
 }
 
+std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& options) {
+  auto text = write_bvh_text(motion, options);
+  return text.ok() ? std::move(text).value() : std::string();
+}
+
 Status write_bvh_file(const Motion& motion, const std::string& path, const BvhWriteOptions& options) {
-  const std::string text = write_bvh_string(motion, options);
+  auto checked = write_bvh_text(motion, options);
+  if (!checked.ok()) return Status(checked.status().code(), path + ": " + checked.status().message());
+  const std::string& text = checked.value();
   const std::string tmp = path + ".meo-tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -10,6 +10,7 @@
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/engine/time_warp.hpp"
 #include "meo/core/fk.hpp"
+#include "meo/core/limits.hpp"
 #include "meo/core/metrics/fidelity.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/printer.hpp"
@@ -57,7 +58,35 @@ Status check_input(const program::Program& p, const EditInput& in) {
   }
   if (in.loaded->frame_count() < 2) return InvalidArgument("run_program: the motion needs at least 2 frames");
   if (p.ops.empty()) return InvalidArgument("run_program: the program has no edits");
+  // Frame counts below are products of these with seconds: bounded, they stay far inside int.
+  if (Status s = check_fps(in.loaded->fps(), "run_program: the motion's frame rate"); !s.ok()) return s;
   return Status::Ok();
+}
+
+Status check_options(const EngineOptions& o) {
+  if (!std::isfinite(o.window_seconds) || o.window_seconds < 0 || o.window_seconds > 3600) {
+    return InvalidArgument("run_program: window_seconds must be from 0 to 3600, got " +
+                           std::to_string(o.window_seconds));
+  }
+  return Status::Ok();
+}
+
+// The first non-finite value of `m`, as a message ("" when every value is finite). The engine never
+// returns a motion a writer would refuse or a reader could not read back (docs/LIMITS.md).
+std::string first_non_finite(const Motion& m) {
+  for (int f = 0; f < m.frame_count(); ++f) {
+    for (int j = 0; j < m.joint_count(); ++j) {
+      if (!m.rotation(f, j).coeffs().allFinite()) {
+        return "frame " + std::to_string(f) + ", joint '" + m.skeleton().joint(j).name + "': rotation";
+      }
+    }
+    for (int j : m.skeleton().translating_joints()) {
+      if (!m.translation(f, j).allFinite()) {
+        return "frame " + std::to_string(f) + ", joint '" + m.skeleton().joint(j).name + "': translation";
+      }
+    }
+  }
+  return "";
 }
 
 }  // namespace
@@ -202,7 +231,13 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     change.hold = o.op.speed == "pause" ? (o.last > o.first ? e0 - s0 : pause_seconds(o.op.amount)) : 0.0;
     if (o.op.speed == "pause") change.end = change.start;
     const TimeWarp warp = make_speed_warp(change, edited.duration(), fps);
-    Motion retimed = apply_time_warp(edited, warp);
+    auto warped = apply_time_warp(edited, warp);
+    if (!warped.ok()) {
+      return Status(warped.status().code(),
+                    (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) + "do_change_speed: " +
+                        warped.status().message());
+    }
+    Motion retimed = std::move(warped.value());
     std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
     for (int i = 0; i < retimed.frame_count(); ++i) {
       new_map[static_cast<size_t>(i)] = interpolate_time_map(time_map, warp.source_time(i / fps) * fps);
@@ -288,6 +323,8 @@ void shift_outcome(OpOutcome* o, int by) {
 Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
   Status s = check_input(program, in);
   if (!s.ok()) return s;
+  s = check_options(options);
+  if (!s.ok()) return s;
   const auto t_start = Clock::now();
   const Motion& full = *in.loaded;
   const int n = full.frame_count();
@@ -326,7 +363,9 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
     lo = std::min({lo, r.start, r.end});
     hi = std::max({hi, r.start, r.end});
   }
-  const int margin = static_cast<int>(std::ceil((options.window_seconds + 0.75) * fps));
+  // In double, then clamped: (window + 0.75) * fps must not be converted to int unbounded.
+  const double margin_d = std::ceil((options.window_seconds + 0.75) * fps);
+  const int margin = margin_d < n ? static_cast<int>(margin_d) : n;
   lo = std::max(0, lo - margin);
   hi = std::min(n - 1, hi + margin);
 
@@ -353,7 +392,16 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   if (!r.ok()) return r.status();
   EditResult out;
   EditResult& lr = *r;
+  if (const std::string bad = first_non_finite(lr.motion); !bad.empty()) {
+    return Status(StatusCode::kInternal, "run_program: the edit produced a non-finite value (" + bad +
+                                             "); nothing was changed. Please report this program and motion.");
+  }
   const int local_in = hi - lo + 1, local_out = lr.motion.frame_count();
+  if (Status st = check_motion_size(static_cast<double>(n) - local_in + local_out, full.joint_count(),
+                                    "the edited motion");
+      !st.ok()) {
+    return st;
+  }
   const int total = n - local_in + local_out;
   // Splice: untouched frames are copied as they are. With the length unchanged the result shares
   // the loaded motion's storage, and only the blocks holding changed frames are copied.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meo/core/limits.hpp"
 #include "meo/core/resample.hpp"
 
 namespace meo {
@@ -94,9 +95,11 @@ TimeWarp make_speed_warp(const SpeedChange& c, double duration, double fps) {
   return TimeWarp(std::move(clean));
 }
 
-Motion apply_time_warp(const Motion& motion, const TimeWarp& warp) {
+Expected<Motion> apply_time_warp(const Motion& motion, const TimeWarp& warp) {
   const double fps = motion.fps();
-  const int frames = static_cast<int>(std::lround(warp.output_duration() * fps)) + 1;
+  const double frames_d = std::round(warp.output_duration() * fps) + 1;
+  if (Status s = check_motion_size(frames_d, motion.joint_count(), "the retimed motion"); !s.ok()) return s;
+  const int frames = static_cast<int>(frames_d);
   Motion out(motion.skeleton(), fps, std::max(frames, 1));
   out.set_source_unit_scale(motion.source_unit_scale());
   out.set_source_name(motion.source_name());

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "meo/core/limits.hpp"
 #include "meo/core/program/validator.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "tokenizer.hpp"
@@ -706,9 +707,14 @@ std::string extract_program_text(const std::string& reply) {
 }
 
 Expected<Program> parse_program_syntax(const std::string& text, const ParseLimits& limits) {
-  if (text.size() > limits.max_bytes) {
+  // Checked first, before anything is copied or tokenized (docs/LIMITS.md).
+  if (limits.max_bytes > 0 && text.size() > limits.max_bytes) {
     return ParseError("the program is too long (" + std::to_string(text.size()) + " bytes; the limit is " +
                       std::to_string(limits.max_bytes) + ")");
+  }
+  if (limits.max_bytes == 0 && static_cast<double>(text.size()) > static_cast<double>(meo::limits().program_bytes)) {
+    const Status s = limit_exceeded("program_bytes", "the program is too long: bytes", static_cast<double>(text.size()));
+    return ParseError(s.message());
   }
   if (text.find('\0') != std::string::npos) return ParseError("the program contains a NUL byte");
   int first_line = 1;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "meo/core/limits.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/program/validator.hpp"
 
@@ -193,6 +194,11 @@ Expected<Program> program_from_json_unguarded(const std::string& text) {
 }  // namespace
 
 Expected<Program> program_from_json(const std::string& text) {
+  // The size first, before nlohmann builds a document of it (docs/LIMITS.md).
+  if (static_cast<double>(text.size()) > static_cast<double>(meo::limits().program_bytes)) {
+    return ParseError(
+        limit_exceeded("program_bytes", "program JSON is too long: bytes", static_cast<double>(text.size())).message());
+  }
   // nlohmann reports some bad documents (numbers out of range, ...) by exceptions of other types.
   try {
     return program_from_json_unguarded(text);

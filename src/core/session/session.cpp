@@ -1,8 +1,10 @@
 #include "meo/core/session/session.hpp"
 
 #include <cmath>
+#include <unordered_set>
 
 #include "meo/core/engine/time_warp.hpp"
+#include "meo/core/limits.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/program_json.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -11,6 +13,15 @@
 namespace meo {
 
 namespace {
+
+// The bytes of an entry beyond `seen`'s frame blocks (which it extends).
+int64_t entry_bytes(const SessionEntry& e, std::unordered_set<const void*>* seen) {
+  size_t bytes = sizeof(SessionEntry) + e.motion.storage_bytes(seen) + e.source_times.capacity() * sizeof(double) +
+                 e.edited_frames.capacity() * sizeof(int) + e.instruction.capacity() + e.context.capacity() +
+                 e.program.capacity() + e.reading.capacity();
+  if (e.report) bytes += sizeof(EditReport) + e.report->program.capacity();
+  return static_cast<int64_t>(bytes);
+}
 
 std::vector<double> identity_times(const Motion& m) {
   std::vector<double> t(static_cast<size_t>(m.frame_count()));
@@ -85,6 +96,31 @@ Status Session::check_names(const program::Program& p) const {
   return Status::Ok();
 }
 
+int64_t Session::memory_budget() const { return memory_budget_ >= 0 ? memory_budget_ : limits().session_bytes; }
+
+int64_t Session::kept_bytes() const {
+  std::unordered_set<const void*> seen;
+  int64_t bytes = static_cast<int64_t>(source_.storage_bytes(&seen));
+  for (const SessionEntry& e : entries_) bytes += entry_bytes(e, &seen);
+  return bytes;
+}
+
+Status Session::check_budget(const SessionEntry& e) const {
+  const int64_t budget = memory_budget();
+  if (budget <= 0) return Status::Ok();
+  std::unordered_set<const void*> seen;
+  int64_t bytes = static_cast<int64_t>(source_.storage_bytes(&seen));
+  for (const SessionEntry& k : entries_) bytes += entry_bytes(k, &seen);
+  const int64_t total = bytes + entry_bytes(e, &seen);
+  if (total <= budget) return Status::Ok();
+  return OutOfRange("session: keeping " + next_name() + " would bring the session's motions to " +
+                    std::to_string(total) + " bytes, past its memory budget of " + std::to_string(budget) +
+                    " bytes (it keeps " + std::to_string(bytes) + " bytes in " + std::to_string(motion_count()) +
+                    " motions); the session is unchanged. Raise the budget with Session::set_memory_budget or "
+                    "meo_limit_set(\"session_bytes\", ...), or start a new session from the motion you want to "
+                    "keep (docs/LIMITS.md)");
+}
+
 Expected<EditReport> Session::run(const std::string& text, const std::string& instruction) {
   auto p = program::parse_any(text);
   if (!p.ok()) return p.status();
@@ -123,6 +159,7 @@ Expected<SessionEntry> Session::compute(const program::Program& p, const std::st
 Expected<EditReport> Session::run(const program::Program& p, const std::string& instruction) {
   auto e = compute(p, instruction);
   if (!e.ok()) return e.status();
+  if (Status s = check_budget(*e); !s.ok()) return s;
   EditReport report = *e->report;
   entries_.push_back(std::move(e).value());
   return report;
@@ -151,6 +188,7 @@ Expected<EditReport> Session::restore(int index, const std::string& instruction)
   r.edited_to = r.frames_in - 1;
   e.report = r;
   e.reading = "back to motion_" + std::to_string(index);
+  if (Status s = check_budget(e); !s.ok()) return s;
   entries_.push_back(std::move(e));
   return r;
 }
@@ -201,6 +239,7 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
   e->context = context;
   e->reading = t->message;
   e->report->translation = t->tries;
+  if (Status s = check_budget(*e); !s.ok()) return s;
   EditReport report = *e->report;
   entries_.push_back(std::move(e).value());
   return report;

@@ -12,14 +12,19 @@
 
 namespace meo {
 
+// Every size the file declares is checked against the process-wide limits (meo/core/limits.hpp,
+// docs/LIMITS.md) before anything is allocated: frames, joints, channels, frames x joints; numbers
+// must be finite and within the bvh_value limit, the frame rate within [min_fps, max_fps].
 struct BvhReadOptions {
-  // Metres per file unit. 0 = detect from the skeleton's size (see detect_unit_scale).
+  // Metres per file unit. 0 = detect from the skeleton's size (see detect_unit_scale); otherwise
+  // within [min_unit_scale, max_unit_scale].
   double unit_scale = 0.0;
   // Frame rate to use instead of the header's Frame Time (some files state it wrongly).
   // 0 = use the header.
   double fps_override = 0.0;
   // Files declaring more frames than this are rejected before anything is allocated.
-  int max_frames = 10'000'000;
+  // 0 = the process-wide frames limit (limits().frames).
+  int max_frames = 0;
 };
 
 // Reads a BVH file. Errors name the file and line: kIoError when it cannot be read, kParseError

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meo/core/motion.hpp"
+#include "meo/core/status.hpp"
 
 namespace meo {
 
@@ -33,8 +34,11 @@ struct SpeedChange {
 // to whole frames.
 TimeWarp make_speed_warp(const SpeedChange& change, double duration, double fps);
 
-// Resamples `motion` through the warp: output frame i shows source time warp(i / fps).
-Motion apply_time_warp(const Motion& motion, const TimeWarp& warp);
+// Resamples `motion` through the warp: output frame i shows source time warp(i / fps). The output's
+// size is checked against the frames and frame_joints limits before it is allocated (a program of
+// many slow-downs would otherwise grow the motion geometrically; docs/LIMITS.md). Errors: kOutOfRange
+// naming the limit.
+Expected<Motion> apply_time_warp(const Motion& motion, const TimeWarp& warp);
 
 // A per-frame time map (seconds of another motion, one entry per frame) read at fractional frame
 // `frame`, linearly, clamped to its ends; whole frames are read exactly.

@@ -4,6 +4,7 @@
 // leaves the session exactly as it was. Not thread-safe: use one session from one thread at a time.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +57,16 @@ class Session {
     engine_.infiller = infiller_.get();
   }
 
+  // The memory budget (docs/LIMITS.md): bytes of motion data the session may keep (frame storage shared
+  // between motions counted once, plus each motion's time map and edited frames). An edit, undo or
+  // restore whose result would take the session past it is refused (kOutOfRange naming the budget) and
+  // the session is unchanged; earlier motions are never dropped. 0: no budget; -1 (the default): the
+  // process-wide session_bytes limit at the time of each edit (0 by default, so no budget).
+  void set_memory_budget(int64_t bytes) { memory_budget_ = bytes; }
+  int64_t memory_budget() const;  // the budget in force (-1 resolved)
+  // Bytes the session keeps now, counted as the budget counts them.
+  int64_t kept_bytes() const;
+
   // Runs a program (Python text or JSON). On success the result is the new last motion and its report
   // is returned; on failure nothing changes.
   Expected<EditReport> run(const std::string& program_text, const std::string& instruction = "");
@@ -74,6 +85,8 @@ class Session {
 
  private:
   Session() = default;
+  // The refusal when keeping `e` as well would pass the memory budget (Ok when it fits).
+  Status check_budget(const SessionEntry& e) const;
   // Runs a program against the stack without changing it.
   Expected<SessionEntry> compute(const program::Program& program, const std::string& instruction) const;
 
@@ -85,6 +98,7 @@ class Session {
   int playhead_ = 0;
   EngineOptions engine_;
   std::shared_ptr<Infiller> infiller_;
+  int64_t memory_budget_ = -1;
 };
 
 }  // namespace meo
