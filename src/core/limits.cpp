@@ -35,9 +35,8 @@ Limits from_environment() {
     char* stop = nullptr;
     const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
     const double v = value.empty() ? std::nan("") : std::strtod(value.c_str(), &stop);
-    Status st = eq == std::string::npos || !stop || *stop != '\0'
-                    ? InvalidArgument("expected name=number")
-                    : apply(&l, item.substr(0, eq), v);
+    Status st = eq == std::string::npos || !stop || *stop != '\0' ? InvalidArgument("expected name=number")
+                                                                  : apply(&l, item.substr(0, eq), v);
     if (!st.ok()) log(LogLevel::kWarning, "MEO_LIMITS: '" + item + "' ignored: " + st.message());
   }
   return l;
@@ -189,8 +188,10 @@ Status limit_exceeded(const std::string& name, const std::string& what, double g
 
 Status check_motion_size(double frames, double joints, const std::string& what) {
   const Limits l = limits();
-  if (!(frames <= static_cast<double>(l.frames))) return limit_exceeded("frames", what + " would have too many frames", frames);
-  if (!(joints <= static_cast<double>(l.joints))) return limit_exceeded("joints", what + " would have too many joints", joints);
+  if (!(frames <= static_cast<double>(l.frames)))
+    return limit_exceeded("frames", what + " would have too many frames", frames);
+  if (!(joints <= static_cast<double>(l.joints)))
+    return limit_exceeded("joints", what + " would have too many joints", joints);
   if (!(frames * joints <= static_cast<double>(l.frame_joints))) {
     return limit_exceeded("frame_joints", what + " would have too many frames x joints", frames * joints);
   }

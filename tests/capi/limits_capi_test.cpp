@@ -1,7 +1,5 @@
 // The C ABI of the limits (include/meo/meo_limits.h): get, set, validation, and a set limit that the
 // library then enforces (docs/LIMITS.md).
-#include "meo/meo_limits.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <string>
 
 #include "meo/meo.h"
+#include "meo/meo_limits.h"
 
 namespace {
 
@@ -37,7 +36,8 @@ TEST(LimitsCapi, GetSetAndValidate) {
   const std::string path = ::testing::TempDir() + "/limits_capi.bvh";
   {
     std::ofstream f(path);
-    f << "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n"
+    f << "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\nEnd Site\n{\nOFFSET 0 1 "
+         "0\n}\n}\n"
          "MOTION\nFrames: 5\nFrame Time: 0.1\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n";
   }
   meo_motion* m = nullptr;

@@ -2,6 +2,7 @@
 // tiny inputs that ask for huge allocations, absurd numbers and frame rates, deep skeleton chains, and
 // a session that keeps motions without bound. Each must end in a clear status that names the limit
 // (docs/LIMITS.md), never in an allocation, a crash, a stack overflow or a non-finite output.
+#include <gtest/gtest.h>
 #include <pthread.h>
 #include <sys/resource.h>
 
@@ -10,7 +11,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <gtest/gtest.h>
 #include <string>
 
 #include "clips.hpp"
@@ -56,7 +56,8 @@ double peak_rss_mib() {
 
 // A chain ROOT j0 { JOINT j1 { ... End Site } } of `depth` joints, `channels` per joint (0 or 3
 // rotations, the root 6), with `frames` declared and `frame_lines` lines of zeros written.
-std::string chain_bvh(int depth, int channels, const std::string& frames, int frame_lines, const std::string& frame_time = "0.0333333") {
+std::string chain_bvh(int depth, int channels, const std::string& frames, int frame_lines,
+                      const std::string& frame_time = "0.0333333") {
   std::string s = "HIERARCHY\n";
   int values = 0;
   for (int d = 0; d < depth; ++d) {
@@ -97,13 +98,13 @@ BvhReadOptions metres() {
 // ---- Memory bombs: tiny inputs, huge declared sizes. Refused before allocating. ----
 
 TEST_F(Hostile, ProgramOfSixtyFourSlowDownsIsRefusedBeforeItsMotionIsAllocated) {
-  // 3 KB of Python: each line makes the whole motion 3x longer (3^64 frames in all).
+  // 5 KB of Python: each line makes the whole motion 3x longer (3^64 frames in all).
   std::string text = "def edit():\n    load_motion(\"motion_0\")\n";
   for (int i = 0; i < 64; ++i) {
     text += "    do_change_speed(\"slow\", at_global_moment(\"entire_motion\"), amount=\"a_lot\")\n";
   }
   text += "    save_motion(\"motion_1\")\n";
-  EXPECT_LT(text.size(), 5000u);
+  EXPECT_LT(text.size(), 6000u);
   // A short clip and a frames limit 50x below the default keep the test fast under ASan; the default
   // (1,000,000) is measured through the CLI in docs/LIMITS.md.
   ASSERT_TRUE(set_limit("frames", 20'000).ok());
@@ -346,8 +347,9 @@ TEST_F(Hostile, SessionMemoryBudgetRefusesTheEditThatWouldPassIt) {
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->memory_budget(), 0);  // no budget by default
   auto edit = [](int load, int save, int frame) {
-    return "def edit():\n    load_motion(\"motion_" + std::to_string(load) + "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" +
-           std::to_string(frame) + "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
+    return "def edit():\n    load_motion(\"motion_" + std::to_string(load) +
+           "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" + std::to_string(frame) +
+           "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
   };
   ASSERT_TRUE(s->run(edit(0, 1, 30)).ok());
   const int64_t two = s->kept_bytes();

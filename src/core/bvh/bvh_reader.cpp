@@ -215,8 +215,8 @@ class Parser {
         names_.insert(e.name);
         skeleton_.add_joint(std::move(e));
       } else {
-        return error(t.line, "expected JOINT, End Site or '}' inside joint '" + open.back().name + "', found " +
-                                 quote(t));
+        return error(t.line,
+                     "expected JOINT, End Site or '}' inside joint '" + open.back().name + "', found " + quote(t));
       }
     }
     return Status::Ok();
@@ -278,8 +278,7 @@ class Parser {
       return error(fc.line, "frame count must be a whole number, found " + quote(fc));
     }
     if (options_.max_frames > 0 && frames_d > options_.max_frames) {
-      return error(fc.line, "frame count " + std::string(fc.text) +
-                        " is absurd (past BvhReadOptions::max_frames, " +
+      return error(fc.line, "frame count " + std::string(fc.text) + " is absurd (past BvhReadOptions::max_frames, " +
                                 std::to_string(options_.max_frames) + ")");
     }
     // Every bound on the size of the motion is checked before it is allocated (docs/LIMITS.md): its

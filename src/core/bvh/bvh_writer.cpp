@@ -182,8 +182,8 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.9g\n", 1.0 / motion.fps());
   out += buf;
-  const double estimate = static_cast<double>(out.size()) + static_cast<double>(motion.frame_count()) *
-                                                                 static_cast<double>(sk.joint_count()) * 30;
+  const double estimate = static_cast<double>(out.size()) +
+                          static_cast<double>(motion.frame_count()) * static_cast<double>(sk.joint_count()) * 30;
   out.reserve(static_cast<size_t>(std::min(estimate, static_cast<double>(max_bytes))));
   const std::vector<int> order = depth_first(children);
   for (int f = 0; f < motion.frame_count(); ++f) {

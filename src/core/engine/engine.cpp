@@ -233,9 +233,8 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     const TimeWarp warp = make_speed_warp(change, edited.duration(), fps);
     auto warped = apply_time_warp(edited, warp);
     if (!warped.ok()) {
-      return Status(warped.status().code(),
-                    (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) + "do_change_speed: " +
-                        warped.status().message());
+      return Status(warped.status().code(), (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) +
+                                                "do_change_speed: " + warped.status().message());
     }
     Motion retimed = std::move(warped.value());
     std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
@@ -397,8 +396,8 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
                                              "); nothing was changed. Please report this program and motion.");
   }
   const int local_in = hi - lo + 1, local_out = lr.motion.frame_count();
-  if (Status st = check_motion_size(static_cast<double>(n) - local_in + local_out, full.joint_count(),
-                                    "the edited motion");
+  if (Status st =
+          check_motion_size(static_cast<double>(n) - local_in + local_out, full.joint_count(), "the edited motion");
       !st.ok()) {
     return st;
   }

@@ -713,7 +713,8 @@ Expected<Program> parse_program_syntax(const std::string& text, const ParseLimit
                       std::to_string(limits.max_bytes) + ")");
   }
   if (limits.max_bytes == 0 && static_cast<double>(text.size()) > static_cast<double>(meo::limits().program_bytes)) {
-    const Status s = limit_exceeded("program_bytes", "the program is too long: bytes", static_cast<double>(text.size()));
+    const Status s =
+        limit_exceeded("program_bytes", "the program is too long: bytes", static_cast<double>(text.size()));
     return ParseError(s.message());
   }
   if (text.find('\0') != std::string::npos) return ParseError("the program contains a NUL byte");

@@ -221,6 +221,7 @@ TEST(BvhReader, UnitNames) {
 }  // namespace meo
 
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/limits.hpp"
 
 namespace meo {
 namespace {
@@ -231,9 +232,13 @@ TEST(BvhReader, HugeValuesWriteAndReadBack) {
   text.replace(text.find("OFFSET 0 10 0"), 13, "OFFSET 0 1e300 0");
   BvhReadOptions o;
   o.unit_scale = 1;
+  // Past the bvh_value limit by default (docs/LIMITS.md); raised, the writer's path is exercised.
+  EXPECT_EQ(read_bvh_string(text, o).status().code(), StatusCode::kParseError);
+  ASSERT_TRUE(set_limit("bvh_value", 1e308).ok());
   auto m = read_bvh_string(text, o);
   ASSERT_TRUE(m.ok()) << m.status().message();
   auto back = read_bvh_string(write_bvh_string(*m), o);
+  reset_limits();
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_DOUBLE_EQ(back->skeleton().joint(1).offset.y(), 1e300);
 }
