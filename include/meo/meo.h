@@ -9,5 +9,6 @@
 #include "meo_model.h"
 #include "meo_motion.h"
 #include "meo_session.h"
+#include "meo_limits.h"
 
 #endif /* MEO_H */
