@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
 
 #include "meo/core/engine/edit_report.hpp"
+#include "meo/core/io/file_output.hpp"
 #include "meo/core/resample.hpp"
 
 namespace meo::cli {
+
+namespace {
+// The program text limit, as the parser's (ParseOptions::max_bytes, 1 MiB; docs/LIMITS.md).
+constexpr std::uint64_t kMaxProgramBytes = std::uint64_t{1} << 20;
+}  // namespace
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
   const auto it = options.find(name);
@@ -68,16 +75,58 @@ bool number_option(const Args& args, const std::string& name, double* out) {
   return true;
 }
 
-bool read_options(const Args& args, BvhReadOptions* out) {
-  if (!number_option(args, "input-fps", &out->fps_override)) return false;
-  if (args.has("input-fps") && out->fps_override <= 0) {
-    std::fprintf(stderr, "meo: --input-fps must be positive\n");
+bool number_option(const Args& args, const std::string& name, double lo, double hi, double* out) {
+  double d = *out;
+  if (!number_option(args, name, &d)) return false;
+  if (args.has(name) && (d < lo || d > hi)) {
+    std::fprintf(stderr, "meo: --%s must be between %g and %g, got '%s'\n", name.c_str(), lo, hi,
+                 args.get(name).c_str());
     return false;
   }
+  *out = d;
+  return true;
+}
+
+bool parse_int(const std::string& text, long long lo, long long hi, long long* out) {
+  char* end = nullptr;
+  errno = 0;
+  const double d = std::strtod(text.c_str(), &end);
+  // Compare as doubles before any cast: 1e12 or 2^64 must not wrap into range.
+  if (text.empty() || *end != '\0' || !std::isfinite(d) || d != std::floor(d) || d < static_cast<double>(lo) ||
+      d > static_cast<double>(hi)) {
+    return false;
+  }
+  *out = static_cast<long long>(d);
+  return true;
+}
+
+bool int_option(const Args& args, const std::string& name, long long lo, long long hi, int* out) {
+  if (!args.has(name)) return true;
+  long long v = 0;
+  if (!parse_int(args.get(name), lo, hi, &v)) {
+    std::fprintf(stderr, "meo: --%s must be a whole number from %lld to %lld, got '%s'\n", name.c_str(), lo, hi,
+                 args.get(name).c_str());
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+Expected<std::string> read_program(const std::string& path) {
+  Expected<std::string> text = path == "-" ? read_stream_fd(0, kMaxProgramBytes, "the program on stdin")
+                                           : read_regular_file(path, kMaxProgramBytes, "program");
+  if (!text) return text.status();
+  return text;
+}
+
+bool read_options(const Args& args, BvhReadOptions* out) {
+  // 1 to 10,000 fps, as a BVH's own frame rate (docs/LIMITS.md).
+  if (!number_option(args, "input-fps", 1, 10000, &out->fps_override)) return false;
   if (args.has("units")) {
     out->unit_scale = parse_unit_scale(args.get("units"));
-    if (out->unit_scale <= 0) {
-      std::fprintf(stderr, "meo: --units expects m, cm, mm, inch, cmu or metres per unit, got '%s'\n",
+    // Metres per unit: a scale past these bounds turns offsets into infinities or zeros.
+    if (out->unit_scale <= 0 || out->unit_scale < 1e-6 || out->unit_scale > 1000) {
+      std::fprintf(stderr, "meo: --units expects m, cm, mm, inch, cmu or metres per unit (1e-06 to 1000), got '%s'\n",
                    args.get("units").c_str());
       return false;
     }
@@ -127,12 +176,13 @@ bool trim_option(const Args& args, Motion* m) {
   double start = 0, end = m->duration();
   if (!number_option(args, "start", &start) || !number_option(args, "end", &end)) return false;
   if (!args.has("start") && !args.has("end")) return true;
-  const int a = static_cast<int>(std::lround(start * m->fps()));
-  const int b = static_cast<int>(std::lround(end * m->fps()));
-  if (a < 0 || b >= m->frame_count() || b <= a) {
+  // In seconds first: a huge --end must not wrap to a small frame number.
+  const double fa = std::round(start * m->fps()), fb = std::round(end * m->fps());
+  if (!(fa >= 0) || !(fb < m->frame_count()) || fb <= fa) {
     std::fprintf(stderr, "meo: --start/--end must lie inside the clip (0 to %.2f s) with start < end\n", m->duration());
     return false;
   }
+  const int a = static_cast<int>(fa), b = static_cast<int>(fb);
   auto c = clip(*m, a, b - a + 1);
   if (!c.ok()) {
     std::fprintf(stderr, "meo: %s\n", c.status().message().c_str());

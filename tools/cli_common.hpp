@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/status.hpp"
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/rig/retarget.hpp"
 
@@ -42,6 +43,20 @@ bool retarget(const Motion& source, const Args& args, Retargeted* out);
 
 // Parses a number option; prints an error naming the option on failure.
 bool number_option(const Args& args, const std::string& name, double* out);
+
+// A number option within [lo, hi]; the error says the value as given and the range.
+bool number_option(const Args& args, const std::string& name, double lo, double hi, double* out);
+
+// A whole-number option within [lo, hi] ("1e3" reads as 1000); the error says the value as given
+// and the range (never a wrapped or clamped number).
+bool int_option(const Args& args, const std::string& name, long long lo, long long hi, int* out);
+
+// A whole number from text within [lo, hi] (false when it is not one).
+bool parse_int(const std::string& text, long long lo, long long hi, long long* out);
+
+// An MEO program from a regular file of at most kMaxProgramBytes, or stdin for "-"; the error
+// names the file (a directory, FIFO or device is refused before reading).
+Expected<std::string> read_program(const std::string& path);
 
 // One line per edit and one per MEO with its resolved frames and its Fidelity-Auto check.
 void print_summary(const EditReport& report);

@@ -11,7 +11,6 @@
 //   :run PROGRAM_FILE   run an MEO program from a file
 //   :quit
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -154,13 +153,16 @@ int cmd_chat(int argc, char** argv) {
         const Status st = render::write_session_strip_png(ms, labels, title, 8, 150, path);
         std::printf("%s\n", st.ok() ? ("wrote " + path).c_str() : st.message().c_str());
       } else if (cmd == "playhead") {
-        long f = -1;
-        if (!(in >> f) || f < 0) {
-          std::printf("usage: :playhead FRAME\n");
+        std::string word;
+        long long f = -1;
+        const int last = session->motion(session->motion_count() - 1).frame_count() - 1;
+        if (!(in >> word) || !parse_int(word, 0, last, &f)) {
+          std::printf("usage: :playhead FRAME (a frame from 0 to %d%s)\n", last,
+                      word.empty() ? "" : (", not '" + word + "'").c_str());
           continue;
         }
         session->set_playhead(static_cast<int>(f));
-        std::printf("playhead at frame %ld\n", f);
+        std::printf("playhead at frame %lld\n", f);
       } else if (cmd == "context") {
         std::getline(in, context);
         context = context.substr(context.find_first_not_of(' ') == std::string::npos ? context.size()
@@ -169,14 +171,16 @@ int cmd_chat(int argc, char** argv) {
       } else if (cmd == "run") {
         std::string path;
         in >> path;
-        std::ifstream f(path);
-        if (!f) {
-          std::printf("cannot open '%s'\n", path.c_str());
+        if (path.empty()) {
+          std::printf("usage: :run PROGRAM_FILE\n");
           continue;
         }
-        std::stringstream text;
-        text << f.rdbuf();
-        auto r = session->run(text.str(), ":run " + path);
+        auto text = read_program(path);
+        if (!text) {
+          std::printf("%s\n", text.status().message().c_str());
+          continue;
+        }
+        auto r = session->run(*text, ":run " + path);
         if (r.ok()) {
           print_summary(*r);
         } else {

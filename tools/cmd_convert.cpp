@@ -21,11 +21,7 @@ int cmd_convert(int argc, char** argv) {
   BvhReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   double fps = 0;
-  if (!number_option(args, "fps", &fps)) return 2;
-  if (args.has("fps") && fps <= 0) {
-    std::fprintf(stderr, "meo: --fps must be positive\n");
-    return 2;
-  }
+  if (!number_option(args, "fps", 1, 10000, &fps)) return 2;  // as a BVH's own rate (docs/LIMITS.md)
   Motion m;
   if (!load_motion(args.positional[0], ro, &m)) return 1;
   if (!trim_option(args, &m)) return 2;

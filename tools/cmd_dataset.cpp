@@ -31,15 +31,12 @@ int cmd_dataset(int argc, char** argv) {
   o.manifest = args.get("manifest", "../shared/data/mocap/MANIFEST.tsv");
   o.mirror = !args.has("no-mirror");
   o.normalisation_from = args.get("normalisation-from");
-  double fps = o.fps, window = o.window, stride = o.stride, max_files = 0;
-  if (!number_option(args, "fps", &fps) || !number_option(args, "window", &window) ||
-      !number_option(args, "stride", &stride) || !number_option(args, "max-files", &max_files)) {
+  double fps = o.fps;
+  if (!number_option(args, "fps", 1, 10000, &fps) || !int_option(args, "window", 1, 100000, &o.window) ||
+      !int_option(args, "stride", 1, 100000, &o.stride) || !int_option(args, "max-files", 0, 1000000, &o.max_files)) {
     return 2;
   }
   o.fps = fps;
-  o.window = static_cast<int>(window);
-  o.stride = static_cast<int>(stride);
-  o.max_files = static_cast<int>(max_files);
   if (args.has("speeds")) {
     o.speeds.clear();
     const std::string list = args.get("speeds");
@@ -48,8 +45,8 @@ int cmd_dataset(int argc, char** argv) {
       const std::string item = list.substr(at, comma - at);
       char* end = nullptr;
       const double v = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size()) {
-        std::fprintf(stderr, "meo: --speeds takes numbers separated by commas, not \"%s\"\n", list.c_str());
+      if (item.empty() || end != item.c_str() + item.size() || !(v >= 0.1 && v <= 10)) {
+        std::fprintf(stderr, "meo: --speeds takes numbers from 0.1 to 10 separated by commas, not \"%s\"\n", list.c_str());
         return 2;
       }
       o.speeds.push_back(v);

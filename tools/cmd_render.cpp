@@ -72,28 +72,25 @@ int cmd_render(int argc, char** argv) {
     motions.push_back(std::move(r));
   }
   const Motion& first = motions[0].motion;
-  double count = 8, start = 0, end = first.duration(), size = 220;
-  if (!number_option(args, "frames", &count) || !number_option(args, "start", &start) ||
-      !number_option(args, "end", &end) || !number_option(args, "size", &size)) {
+  int count = 8, size = 220;
+  double start = 0, end = first.duration();
+  if (!int_option(args, "frames", 1, 64, &count) || !number_option(args, "start", &start) ||
+      !number_option(args, "end", &end) || !int_option(args, "size", 80, 600, &size)) {
     return 2;
   }
-  if (count < 1 || count > 64) {
-    std::fprintf(stderr, "meo: --frames must be between 1 and 64\n");
-    return 2;
-  }
-  if (start < 0 || end < start) {
-    std::fprintf(stderr, "meo: need 0 <= --start <= --end (the clip lasts %.2f s)\n", first.duration());
+  if (start < 0 || end < start || end > first.duration() + 1e-9) {
+    std::fprintf(stderr, "meo: need 0 <= --start <= --end <= %.2f s (the clip's length)\n", first.duration());
     return 2;
   }
   render::FilmstripOptions o;
-  o.panel_size = static_cast<int>(std::clamp(size, 80.0, 600.0));
+  o.panel_size = size;
   if (args.has("peaks")) {
     const std::string what = args.get("peaks");
     if (what != "feet" && what != "hands") {
       std::fprintf(stderr, "meo: --peaks expects 'feet' or 'hands', got '%s'\n", what.c_str());
       return 2;
     }
-    o.frames = peak_frames(first, what == "hands", static_cast<int>(count));
+    o.frames = peak_frames(first, what == "hands", count);
   } else if (args.has("at")) {
     std::stringstream ss(args.get("at"));
     std::string item;
@@ -108,7 +105,7 @@ int cmd_render(int argc, char** argv) {
       o.frames.push_back(static_cast<int>(f));
     }
   } else {
-    const int n = static_cast<int>(count);
+    const int n = count;
     for (int i = 0; i < n; ++i) {
       const double t = n == 1 ? start : start + (end - start) * i / (n - 1);
       o.frames.push_back(std::clamp(static_cast<int>(std::lround(t * first.fps())), 0, first.frame_count() - 1));

@@ -1,39 +1,12 @@
 // meo run PROGRAM IN.bvh -o OUT.bvh [--report FILE] [--canonical] [--playhead F] [--start S] [--end S]
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 #include "cli_common.hpp"
-#include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/engine/edit_report.hpp"
-#include "meo/core/resample.hpp"
 #include "meo/core/session/session.hpp"
 #include "session_setup.hpp"
 
 namespace meo::cli {
-
-namespace {
-
-bool read_text(const std::string& path, std::string* out) {
-  if (path == "-") {
-    std::stringstream ss;
-    ss << std::cin.rdbuf();
-    *out = ss.str();
-    return true;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::fprintf(stderr, "meo: cannot open program '%s'\n", path.c_str());
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return true;
-}
-
-}  // namespace
 
 int cmd_run(int argc, char** argv) {
   Args args;
@@ -46,11 +19,14 @@ int cmd_run(int argc, char** argv) {
                  "               [--playhead FRAME] [--start S] [--end S] [--window SECONDS]\n");
     return 2;
   }
-  std::string text;
-  if (!read_text(args.positional[0], &text)) return 1;
+  auto text = read_program(args.positional[0]);
+  if (!text) {
+    std::fprintf(stderr, "meo: %s\n", text.status().message().c_str());
+    return 1;
+  }
   auto session = open_session(args.positional[1], args);
   if (!session) return 1;
-  auto report = session->run(text);
+  auto report = session->run(*text);
   if (!report.ok()) {
     std::fprintf(stderr, "meo: %s\n", report.status().message().c_str());
     return 1;

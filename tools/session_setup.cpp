@@ -1,9 +1,9 @@
 #include "session_setup.hpp"
 
 #include <cstdio>
-#include <fstream>
 
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/io/file_output.hpp"
 #include "meo/core/log.hpp"
 #include "meo/llm/rule_translator.hpp"
 #ifdef MEO_HAVE_LLM
@@ -21,10 +21,10 @@ std::shared_ptr<Infiller> make_infiller(const Args& args) {
   set_log_sink([](LogLevel level, const std::string& m) {
     if (level >= LogLevel::kWarning) std::fprintf(stderr, "meo: warning: %s\n", m.c_str());
   });
-  double steps = 0;
-  if (!number_option(args, "steps", &steps)) return nullptr;
+  int steps = 0;  // 0: the model's own count
+  if (!int_option(args, "steps", 0, 1000, &steps)) return nullptr;
   auto made = diffusion::make_infiller(args.has("infiller") ? args.get("infiller") : "auto", args.get("model-dir"),
-                                       static_cast<int>(steps));
+                                       steps);
   if (!made.ok()) {
     std::fprintf(stderr, "meo: %s\n", made.status().message().c_str());
     return nullptr;
@@ -47,17 +47,16 @@ std::optional<Session> open_session(const std::string& path, const Args& args) {
     std::fprintf(stderr, "meo: %s\n", session.status().message().c_str());
     return std::nullopt;
   }
-  double playhead = 0, window = 0.75;
-  if (!number_option(args, "playhead", &playhead) || !number_option(args, "window", &window)) return std::nullopt;
-  if (playhead < 0) {
-    std::fprintf(stderr, "meo: --playhead must not be negative\n");
-    return std::nullopt;
-  }
+  // The playhead is a frame of the (trimmed) clip: past its end is an error, not a clamp.
+  int playhead = 0;
+  double window = 0.75;
+  if (!int_option(args, "playhead", 0, session->motion(0).frame_count() - 1, &playhead)) return std::nullopt;
+  if (!number_option(args, "window", &window)) return std::nullopt;
   if (window <= 0 || window > 10) {
-    std::fprintf(stderr, "meo: --window must be between 0 and 10 seconds\n");
+    std::fprintf(stderr, "meo: --window must be between 0 and 10 seconds, got '%s'\n", args.get("window").c_str());
     return std::nullopt;
   }
-  session->set_playhead(static_cast<int>(playhead));
+  session->set_playhead(playhead);
   session->engine_options().window_seconds = window;
   auto infiller = make_infiller(args);
   if (!infiller) return std::nullopt;
@@ -65,13 +64,15 @@ std::optional<Session> open_session(const std::string& path, const Args& args) {
   return std::move(session).value();
 }
 
-bool write_motion(const Session& session, int index, const std::string& path, bool canonical) {
+Expected<std::string> motion_text(const Session& session, int index, bool canonical) {
   Expected<Motion> out = canonical ? Expected<Motion>(session.motion(index)) : session.motion_on_source_rig(index);
-  if (!out.ok()) {
-    std::fprintf(stderr, "meo: %s\n", out.status().message().c_str());
-    return false;
-  }
-  const Status s = write_bvh_file(*out, path);
+  if (!out.ok()) return out.status();
+  return write_bvh_string(*out);
+}
+
+bool write_motion(const Session& session, int index, const std::string& path, bool canonical) {
+  auto text = motion_text(session, index, canonical);
+  const Status s = text.ok() ? write_file_atomic(path, *text) : text.status();
   if (!s.ok()) {
     std::fprintf(stderr, "meo: %s\n", s.message().c_str());
     return false;
@@ -105,8 +106,21 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
 
 int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program) {
   const int last = session.motion_count() - 1;
-  if (!write_motion(session, last, args.get("output"), args.has("canonical"))) return 1;
-  if (args.has("report") && !write_report(report, args.get("report"))) return 1;
+  // The motion and the report together or neither (include/meo/core/io/file_output.hpp): both are
+  // written to temporaries first, so a report folder that does not exist leaves OUT.bvh untouched.
+  auto text = motion_text(session, last, args.has("canonical"));
+  if (!text.ok()) {
+    std::fprintf(stderr, "meo: %s\n", text.status().message().c_str());
+    return 1;
+  }
+  OutputBatch batch;
+  Status s = batch.add(args.get("output"), *text);
+  if (s.ok() && args.has("report")) s = batch.add(args.get("report"), report_to_json(report) + "\n");
+  if (s.ok()) s = batch.commit();
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s (nothing was written)\n", s.message().c_str());
+    return 1;
+  }
   if (!args.has("quiet")) {
     const SessionEntry& e = session.entry(last);
     if (show_program && !e.reading.empty()) std::printf("(%s)\n", e.reading.c_str());
@@ -118,10 +132,9 @@ int finish_edit(const Session& session, const EditReport& report, const Args& ar
 }
 
 bool write_report(const EditReport& report, const std::string& path) {
-  std::ofstream out(path);
-  out << report_to_json(report) << "\n";
-  if (!out) {
-    std::fprintf(stderr, "meo: cannot write report '%s'\n", path.c_str());
+  const Status s = write_file_atomic(path, report_to_json(report) + "\n");
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: cannot write report: %s\n", s.message().c_str());
     return false;
   }
   return true;

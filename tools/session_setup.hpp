@@ -20,6 +20,9 @@ std::shared_ptr<Infiller> make_infiller(const Args& args);
 // Prints errors and returns nothing on failure.
 std::optional<Session> open_session(const std::string& path, const Args& args);
 
+// Motion `index` as BVH text, on the source rig or canonical.
+Expected<std::string> motion_text(const Session& session, int index, bool canonical);
+
 // Writes motion `index` on the source rig (or canonical with --canonical); prints errors.
 bool write_motion(const Session& session, int index, const std::string& path, bool canonical);
 

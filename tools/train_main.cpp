@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
@@ -59,6 +60,21 @@ int main(int argc, char** argv) {
                          {"dropout", &dropout},
                          {"limb-share", &limb_share}}) {
     if (!cli::number_option(args, name, v)) return 2;
+  }
+  // Whole numbers in range before any cast to int (a huge --steps must not wrap).
+  for (auto [name, lo, hi] : {std::tuple<const char*, long long, long long>{"steps", 1, 100000000},
+                              {"batch", 1, 65536},
+                              {"width", 8, 65536},
+                              {"layers", 1, 1024},
+                              {"every", 1, 100000000},
+                              {"seed", 0, 2147483647},
+                              {"threads", 0, 4096}}) {
+    long long v = 0;
+    if (args.has(name) && !cli::parse_int(args.get(name), lo, hi, &v)) {
+      std::fprintf(stderr, "meo: --%s must be a whole number from %lld to %lld, got '%s'\n", name, lo, hi,
+                   args.get(name).c_str());
+      return 2;
+    }
   }
   diffusion::Role role = diffusion::Role::kAll;
   if (args.has("role") && !diffusion::parse_role(args.get("role"), &role)) {

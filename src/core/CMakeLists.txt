@@ -5,6 +5,7 @@ add_library(meo_core STATIC
   motion.cpp
   fk.cpp
   resample.cpp
+  io/file_output.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp
   rig/canonical_body.cpp

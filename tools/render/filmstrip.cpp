@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "meo/core/fk.hpp"
+#include "meo/core/io/file_output.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo::render {
@@ -108,14 +109,22 @@ void text(cairo_t* cr, double x, double y, double size, const std::string& s, bo
   cairo_show_text(cr, s.c_str());
 }
 
+cairo_status_t append_png(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// The PNG is encoded in memory, then written like every other output: a mkstemp temporary renamed
+// into place, never over a symlink or a non-regular file (include/meo/core/io/file_output.hpp).
 Status finish_png(cairo_surface_t* surface, cairo_t* cr, const std::string& path) {
   cairo_destroy(cr);
-  const cairo_status_t st = cairo_surface_write_to_png(surface, path.c_str());
+  std::string png;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(surface, append_png, &png);
   cairo_surface_destroy(surface);
   if (st != CAIRO_STATUS_SUCCESS) {
-    return IoError(path + ": cannot write PNG (" + std::string(cairo_status_to_string(st)) + ")");
+    return IoError(path + ": cannot encode PNG (" + std::string(cairo_status_to_string(st)) + ")");
   }
-  return Status::Ok();
+  return write_file_atomic(path, png);
 }
 
 // A panel's background and floor line; returns the floor's y.

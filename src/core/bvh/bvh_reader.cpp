@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "meo/core/fk.hpp"
+#include "meo/core/io/file_output.hpp"
 
 namespace meo {
 namespace {
@@ -422,14 +423,13 @@ Expected<Motion> read_bvh_string(std::string_view text, const BvhReadOptions& op
 }
 
 Expected<Motion> read_bvh_file(const std::string& path, const BvhReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return IoError(path + ": read error");
-  const std::string text = ss.str();
-  if (text.empty()) return ParseError(path + ":1: the file is empty");
-  return read_bvh_string(text, options, path);
+  // A regular file only (a directory, FIFO or device is refused by name), at most 1 GiB
+  // (docs/LIMITS.md, "Files").
+  constexpr std::uint64_t kMaxBvhFileBytes = std::uint64_t{1} << 30;
+  auto text = read_regular_file(path, kMaxBvhFileBytes, "BVH file");
+  if (!text) return text.status();
+  if (text->empty()) return ParseError(path + ":1: the file is empty");
+  return read_bvh_string(*text, options, path);
 }
 
 }  // namespace meo

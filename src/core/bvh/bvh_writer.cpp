@@ -1,4 +1,5 @@
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/io/file_output.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -144,23 +145,9 @@ std::string write_bvh_string(const Motion& motion, const BvhWriteOptions& option
 }
 
 Status write_bvh_file(const Motion& motion, const std::string& path, const BvhWriteOptions& options) {
-  const std::string text = write_bvh_string(motion, options);
-  const std::string tmp = path + ".meo-tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return IoError(path + ": cannot open for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return IoError(path + ": write failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return IoError(path + ": cannot replace the file");
-  }
-  return Status::Ok();
+  // Through a mkstemp temporary beside `path`, renamed into place; never over a non-regular file
+  // (include/meo/core/io/file_output.hpp).
+  return write_file_atomic(path, write_bvh_string(motion, options));
 }
 
 }  // namespace meo

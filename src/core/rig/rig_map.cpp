@@ -1,4 +1,5 @@
 #include "meo/core/rig/rig_map.hpp"
+#include "meo/core/io/file_output.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -242,11 +243,11 @@ Expected<RigMap> parse_rig_map_json(const std::string& text, const std::string& 
 }
 
 Expected<RigMap> read_rig_map_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoError(path + ": cannot open rig map");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_rig_map_json(ss.str(), path);
+  // A regular file of at most 16 MiB (docs/LIMITS.md, "Files").
+  constexpr std::uint64_t kMaxRigMapBytes = std::uint64_t{16} << 20;
+  auto text = read_regular_file(path, kMaxRigMapBytes, "rig map");
+  if (!text) return text.status();
+  return parse_rig_map_json(*text, path);
 }
 
 Expected<ResolvedRigMap> resolve_rig_map(const RigMap& map, const Skeleton& skeleton) {
