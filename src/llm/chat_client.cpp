@@ -4,7 +4,9 @@
 #include <curl/curl.h>
 
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -63,6 +65,20 @@ std::string env(const char* name) {
   return v ? v : "";
 }
 
+// Only http:// and https:// endpoints: curl would otherwise read file://, ftp://, dict://, ...
+bool http_url(const std::string& url) {
+  std::string head = url.substr(0, 8);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return head.rfind("http://", 0) == 0 || head.rfind("https://", 0) == 0;
+}
+
+// The scheme of a URL for a message (never the rest: it may hold a user name or a path).
+std::string scheme_of(const std::string& url) {
+  const size_t colon = url.find("://");
+  if (colon == std::string::npos || colon > 16) return "a URL without a scheme";
+  return "a " + url.substr(0, colon) + ":// URL";
+}
+
 }  // namespace
 
 ChatOptions options_from_environment(ChatOptions o) {
@@ -84,6 +100,10 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
   if (options_.base_url.empty()) {
     return InvalidArgument("LLM: no endpoint: set MEO_LLM_BASE_URL (for example https://api.openai.com/v1)");
   }
+  if (!http_url(options_.base_url)) {
+    return InvalidArgument("LLM: the endpoint must be an http:// or https:// URL, got " +
+                           scheme_of(options_.base_url));
+  }
   if (options_.model.empty()) return InvalidArgument("LLM: no model: set MEO_LLM_MODEL");
   std::string url = options_.base_url;
   while (!url.empty() && url.back() == '/') url.pop_back();
@@ -97,6 +117,8 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
   auto left = [&] { return options_.deadline_seconds - std::chrono::duration<double>(Clock::now() - start).count(); };
   double backoff = options_.initial_backoff_seconds;
   std::string last_error;
+  int unreachable_tries = 0;
+  constexpr double kUnreachableRetrySeconds = 0.2;
   while (attempts_ < options_.max_attempts) {
     if (left() <= 0) break;
     ++attempts_;
@@ -124,6 +146,14 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(std::max(1.0, timeout * 1000)));
     curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(std::max(1.0, std::min(timeout, 10.0) * 1000)));
     curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+    // http and https only, for the request and for any redirect it follows.
+#if LIBCURL_VERSION_NUM >= 0x075500
+    curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+    curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
+#else
+    curl_easy_setopt(curl, CURLOPT_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+    curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+#endif
     if (!env("CURL_CA_BUNDLE").empty()) {
       curl_easy_setopt(curl, CURLOPT_CAINFO, env("CURL_CA_BUNDLE").c_str());
     } else if (!env("SSL_CERT_FILE").empty()) {
@@ -141,9 +171,15 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
                         " bytes");
     }
     bool retry = false;
+    // A refused connection (nothing listens there) or an unknown host is not a busy server: one
+    // quick retry, then give up, instead of the whole backoff ladder.
+    const bool unreachable = rc == CURLE_COULDNT_CONNECT || rc == CURLE_COULDNT_RESOLVE_HOST;
+    if (rc == CURLE_UNSUPPORTED_PROTOCOL) {
+      return InvalidArgument("LLM: " + url + ": only http:// and https:// are allowed");
+    }
     if (rc != CURLE_OK) {
       last_error = std::string(rc == CURLE_OPERATION_TIMEDOUT ? "no reply within the timeout" : curl_easy_strerror(rc));
-      retry = true;
+      retry = !unreachable || ++unreachable_tries < 2;
     } else if (status == 429 || status >= 500) {
       last_error = "HTTP " + std::to_string(status);
       retry = true;
@@ -168,6 +204,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     }
     if (!retry) break;
     double wait = t.retry_after >= 0 ? static_cast<double>(t.retry_after) : backoff;
+    if (unreachable) wait = kUnreachableRetrySeconds;
     backoff *= 2;
     if (wait >= left()) break;
     log(LogLevel::kInfo, "LLM: " + last_error + "; retrying in " + std::to_string(wait).substr(0, 4) + " s");
@@ -178,10 +215,11 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
+  const double took = options_.deadline_seconds - left();
+  char seconds[32];
+  std::snprintf(seconds, sizeof(seconds), took < 10 ? "%.1f" : "%.0f", took);
   return IoError("LLM: " + url + " gave no usable reply after " + std::to_string(attempts_) + " attempt" +
-                 (attempts_ == 1 ? "" : "s") + " in " +
-                 std::to_string(static_cast<int>(std::lround(options_.deadline_seconds - left()))) +
-                 " s (last: " + last_error + ")");
+                 (attempts_ == 1 ? "" : "s") + " in " + seconds + " s (last: " + last_error + ")");
 }
 
 }  // namespace meo::llm

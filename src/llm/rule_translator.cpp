@@ -56,7 +56,16 @@ class Reader {
   explicit Reader(const TranslationRequest& r) : req_(r), s_(*r.session), w_(tokenize(r.instruction)) {}
 
   Expected<Translation> read() {
-    if (w_.empty()) return not_understood("The instruction is empty; say what to change, for example \"kick higher\".");
+    if (w_.empty()) {
+      // Empty only when it is: text in another script (Cyrillic, CJK, ...) or only punctuation has
+      // no word the rule translator knows.
+      if (req_.instruction.find_first_not_of(" \t\r\n") == std::string::npos) {
+        return not_understood("The instruction is empty; say what to change, for example \"kick higher\".");
+      }
+      return not_understood("The instruction \"" + req_.instruction +
+                            "\" has no words the rule translator knows: it reads English (letters a-z), for "
+                            "example \"kick higher\"; for other languages use an LLM translator (--llm).");
+    }
     latest_ = s_.motion_count() - 1;
     if (auto meta = read_meta()) return *meta;
     split_time_clause();

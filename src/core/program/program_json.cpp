@@ -47,6 +47,14 @@ Status str_field(const json& j, const char* key, const std::string& where, std::
   if (!it->is_string()) return InvalidArgument(where + "\"" + key + "\" must be a string");
   *out = it->get<std::string>();
   if (out->size() > 256) return InvalidArgument(where + "\"" + key + "\" is too long");
+  // A control character (\u0000 above all) would cut or garble every later message that names the
+  // string; refuse it here, shown escaped.
+  for (const char c : *out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      return InvalidArgument(where + "\"" + key + "\" contains a control character: " +
+                             json(*out).dump(-1, ' ', false, json::error_handler_t::replace));
+    }
+  }
   return Status::Ok();
 }
 
@@ -70,10 +78,11 @@ Status time_from(const json& j, const std::string& where, TimeExpr* t) {
     auto it = j.find("frame");
     if (it == j.end() || !it->is_number_integer())
       return InvalidArgument(where + "at_frame needs an integer \"frame\"");
-    const auto v = it->get<long long>();
-    if (v < 0 || v > 10000000)
-      return OutOfRange(where + "frame " + std::to_string(v) + " must be between 0 and 10000000");
-    t->frame = v;
+    // The number as given: 2^64-1 is an unsigned integer to nlohmann and would read as -1 signed.
+    const bool in_range = it->is_number_unsigned() ? it->get<unsigned long long>() <= 10000000ULL
+                                                   : it->get<long long>() >= 0 && it->get<long long>() <= 10000000;
+    if (!in_range) return OutOfRange(where + "frame " + it->dump() + " is out of range (0 to 10000000)");
+    t->frame = it->get<long long>();
   }
   if (t->fn == TimeFn::kGlobalMoment || (t->fn >= TimeFn::kWhenJoint && t->fn <= TimeFn::kAfterJoint)) {
     s = str_field(j, "moment", where, &t->moment);
