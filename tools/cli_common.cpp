@@ -102,6 +102,8 @@ bool parse_int(const std::string& text, long long lo, long long hi, long long* o
 
 bool int_option(const Args& args, const std::string& name, long long lo, long long hi, int* out) {
   if (!args.has(name)) return true;
+  double d = 0;
+  if (!number_option(args, name, &d)) return false;  // "expects a number"
   long long v = 0;
   if (!parse_int(args.get(name), lo, hi, &v)) {
     std::fprintf(stderr, "meo: --%s must be a whole number from %lld to %lld, got '%s'\n", name.c_str(), lo, hi,

@@ -115,4 +115,109 @@ grep -q "truncated" "$work/err" || fail "truncated-file message"
 if "$meo" render "$mocap/cmu-daz/standard.bvh" -o "$work/x.png" --frames zero 2>"$work/err"; then fail "bad --frames accepted"; fi
 grep -q -- "--frames expects a number" "$work/err" || fail "bad-number message"
 if "$meo" frobnicate 2>/dev/null; then fail "unknown command accepted"; fi
+
+# Hostile files and flags (issue 17), each case generated here: no large files in git.
+walk="$mocap/cmu-cc/002_01.bvh"
+hs="$work/hostile"
+mkdir -p "$hs"
+cp "$work/kick.py" "$hs/kick.py"
+# A symlink at the old predictable temporary name is not followed; its target stays as it was.
+echo precious >"$hs/victim"
+ln -s "$hs/victim" "$hs/c.bvh.meo-tmp"
+"$meo" convert "$walk" "$hs/c.bvh" >/dev/null || fail "convert beside a symlinked temporary name"
+[ "$(cat "$hs/victim")" = precious ] || fail "the symlink at OUT.meo-tmp was followed"
+"$meo" info "$hs/c.bvh" | grep -q "at 60 fps" || fail "convert output beside a symlinked temporary name"
+[ -z "$(find "$hs" -name '.c.bvh.meo-*')" ] || fail "a temporary was left behind"
+# A symlink or a directory as the output is refused and left alone.
+ln -s "$hs/victim" "$hs/link.bvh"
+if "$meo" convert "$walk" "$hs/link.bvh" 2>"$work/err"; then fail "wrote through a symlink"; fi
+grep -q "link.bvh: is a symbolic link" "$work/err" || fail "symlink output message: $(cat "$work/err")"
+[ "$(cat "$hs/victim")" = precious ] && [ -L "$hs/link.bvh" ] || fail "the symlinked output was changed"
+mkdir "$hs/dir.bvh"
+if "$meo" convert "$walk" "$hs/dir.bvh" 2>"$work/err"; then fail "wrote over a directory"; fi
+grep -q "dir.bvh: is a directory" "$work/err" || fail "directory output message: $(cat "$work/err")"
+# All of a command's outputs or none: a report that cannot be written leaves OUT.bvh unwritten,
+# and an OUT.bvh that was there unchanged.
+if "$meo" run "$hs/kick.py" "$walk" -o "$hs/r.bvh" --report /nonexistent/r.json --infiller spline 2>"$work/err"; then
+  fail "run with an unwritable report succeeded"
+fi
+grep -q "/nonexistent/r.json" "$work/err" || fail "report folder message: $(cat "$work/err")"
+[ ! -e "$hs/r.bvh" ] || fail "OUT.bvh was written although the report failed"
+echo before >"$hs/r.bvh"
+if "$meo" run "$hs/kick.py" "$walk" -o "$hs/r.bvh" --report "$hs/dir.bvh" --infiller spline 2>/dev/null; then
+  fail "a report over a directory succeeded"
+fi
+[ "$(cat "$hs/r.bvh")" = before ] || fail "OUT.bvh was replaced although the report failed"
+if "$meo" run "$hs/kick.py" "$walk" -o "$hs/same" --report "$hs/same" --infiller spline 2>"$work/err"; then
+  fail "one file for the motion and the report"
+fi
+grep -q "named for two outputs" "$work/err" || fail "same-output message: $(cat "$work/err")"
+# Inputs must be regular files: /dev/zero, a FIFO and a directory are refused at once, by name.
+for input in /dev/zero "$hs/fifo" "$hs"; do
+  [ "$input" != "$hs/fifo" ] || mkfifo "$hs/fifo"
+  if timeout 20 "$meo" info "$input" 2>"$work/err"; then fail "info $input accepted"; fi
+  grep -Eq "$input: is (a character device|a FIFO \(named pipe\)), not a regular file|$input: is a directory" \
+    "$work/err" || fail "non-regular input message for $input: $(cat "$work/err")"
+  ! grep -q "empty" "$work/err" || fail "$input reads as empty"
+  if timeout 20 "$meo" run "$input" "$walk" -o "$hs/x.bvh" --infiller spline 2>"$work/err"; then
+    fail "program $input accepted"
+  fi
+  grep -q "$input: is" "$work/err" || fail "non-regular program message for $input: $(cat "$work/err")"
+done
+mkfifo "$hs/fifo.json"
+mkdir "$hs/dir.json"
+for rig in "$hs/fifo.json" "$hs/dir.json"; do
+  if timeout 20 "$meo" convert "$walk" "$hs/x.bvh" --canonical --rig "$rig" 2>"$work/err"; then fail "rig map $rig accepted"; fi
+  grep -q "$rig: is" "$work/err" || fail "non-regular rig map message: $(cat "$work/err")"
+done
+head -c 1100000 /dev/zero | tr '\0' '#' >"$hs/big.py"
+if "$meo" run "$hs/big.py" "$walk" -o "$hs/x.bvh" 2>"$work/err"; then fail "a 1.1 MB program accepted"; fi
+grep -q "over the limit of 1048576 bytes" "$work/err" || fail "program size message: $(cat "$work/err")"
+# Programs: a JSON frame of 2^64-1 is reported as given; a \u0000 in a string is shown escaped.
+printf '{"format":"meo-program","version":1,"load":"motion_0","save":"motion_1","ops":[{"op":"rotate","joint":"head","direction":"flex","time":{"fn":"at_frame","frame":18446744073709551615}}]}' >"$hs/f.json"
+if "$meo" run "$hs/f.json" "$walk" -o "$hs/x.bvh" --infiller spline 2>"$work/err"; then fail "frame 2^64-1 accepted"; fi
+grep -q "frame 18446744073709551615 is out of range" "$work/err" || fail "huge frame message: $(cat "$work/err")"
+printf '{"format":"meo-program","version":1,"load":"motion_0","save":"motion_1","ops":[{"op":"rotate","joint":"he\\u0000ad","direction":"flex","time":{"fn":"at_frame","frame":3}}]}' >"$hs/z.json"
+if "$meo" run "$hs/z.json" "$walk" -o "$hs/x.bvh" --infiller spline 2>"$work/err"; then fail "a NUL in a joint accepted"; fi
+grep -qF '"joint" contains a control character: "he\u0000ad"' "$work/err" || fail "NUL message: $(cat "$work/err")"
+# Instructions in another script are not "empty".
+for words in "подними левую руку" "抬起左手"; do
+  if "$meo" edit "$walk" "$words" -o "$hs/x.bvh" --infiller spline 2>"$work/err"; then fail "'$words' accepted"; fi
+  grep -q "has no words the rule translator knows: it reads English" "$work/err" || fail "script message: $(cat "$work/err")"
+  ! grep -q "empty" "$work/err" || fail "'$words' reads as empty"
+done
+# Whole-number flags: the value as given, never a wrapped or silently clamped one.
+if "$meo" run "$hs/kick.py" "$walk" -o "$hs/x.bvh" --steps 1e12 2>"$work/err"; then fail "--steps 1e12 accepted"; fi
+grep -q -- "--steps must be a whole number from 0 to 1000, got '1e12'" "$work/err" || fail "--steps message: $(cat "$work/err")"
+if "$meo" run "$hs/kick.py" "$walk" -o "$hs/x.bvh" --playhead 1e12 --infiller spline 2>"$work/err"; then
+  fail "--playhead 1e12 accepted"
+fi
+grep -q -- "--playhead must be a whole number from 0 to 340, got '1e12'" "$work/err" || fail "--playhead message: $(cat "$work/err")"
+if "$meo" convert "$walk" "$hs/x.bvh" --end 1e300 2>"$work/err"; then fail "--end 1e300 accepted"; fi
+grep -q -- "--start/--end must lie inside the clip" "$work/err" || fail "--end message: $(cat "$work/err")"
+if "$meo" convert "$walk" "$hs/x.bvh" --fps 1e-300 2>"$work/err"; then fail "--fps 1e-300 accepted"; fi
+grep -q -- "--fps must be between 1 and 10000, got '1e-300'" "$work/err" || fail "--fps message: $(cat "$work/err")"
+if "$meo" render "$walk" -o "$hs/x.png" --size 1e12 2>"$work/err"; then fail "--size 1e12 accepted"; fi
+grep -q -- "--size must be a whole number from 80 to 600, got '1e12'" "$work/err" || fail "--size message: $(cat "$work/err")"
+[ ! -e "$hs/x.bvh" ] && [ ! -e "$hs/x.png" ] || fail "an output was written for a refused command"
+# The LLM endpoint: http and https only (a file:// URL is not read), and a refused connection
+# is given up within 2 s.
+if "$meo" edit "$walk" "look down" --llm --llm-url "file://$hs/victim" --llm-model m -o "$hs/x.bvh" \
+  --infiller spline 2>"$work/err"; then
+  fail "file:// endpoint accepted"
+fi
+grep -Eq "must be an http:// or https:// URL|built without libcurl" "$work/err" || fail "file:// message: $(cat "$work/err")"
+! grep -q precious "$work/err" || fail "the file:// URL was read"
+port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')
+t0=$(date +%s%N)
+if "$meo" edit "$walk" "look down" --llm --llm-url "http://127.0.0.1:$port/v1" --llm-model m -o "$hs/x.bvh" \
+  --infiller spline 2>"$work/err"; then
+  fail "a refused endpoint succeeded"
+fi
+ms=$((($(date +%s%N) - t0) / 1000000))
+if ! grep -q "built without libcurl" "$work/err"; then
+  grep -q "connect" "$work/err" || fail "refused message: $(cat "$work/err")"
+  # The command also loads and retargets the clip; the connection itself must not take seconds.
+  [ "$ms" -lt 4000 ] || fail "a refused connection took $ms ms"
+fi
 echo "cli test: ok"
