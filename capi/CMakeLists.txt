@@ -1,4 +1,4 @@
-add_library(meo SHARED common.cpp motion.cpp session.cpp)
+add_library(meo SHARED common.cpp motion.cpp motion_arrays.cpp session.cpp)
 target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice)
 target_include_directories(meo PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

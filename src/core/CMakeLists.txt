@@ -2,6 +2,7 @@ add_library(meo_core STATIC
   log.cpp
   math/rotation.cpp
   skeleton.cpp
+  motion_build.cpp
   motion.cpp
   fk.cpp
   resample.cpp

@@ -18,3 +18,8 @@ set_tests_properties(session_capi_test PROPERTIES LABELS "data")
 if(TARGET meo_diffusion)
   target_compile_definitions(session_capi_test PRIVATE MEO_TEST_HAVE_TORCH=1)
 endif()
+
+add_executable(motion_arrays_test motion_arrays_test.cpp)
+target_link_libraries(motion_arrays_test PRIVATE meo meo_test_support GTest::gtest_main)
+add_test(NAME motion_arrays_test COMMAND motion_arrays_test)
+set_tests_properties(motion_arrays_test PROPERTIES LABELS "data")
