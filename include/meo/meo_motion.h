@@ -90,10 +90,13 @@ MEO_API meo_status meo_motion_joint_positions(double* out, size_t out_len, const
 typedef struct meo_skeleton_desc {
   unsigned int version; /* MEO_SKELETON_DESC_VERSION */
   int32_t joint_count;  /* at least 1 */
-  /* joint_count unique, non-empty names (copied). */
+  /* joint_count unique, non-empty names (copied); no control characters or braces and no leading
+   * or trailing space, so that they survive a BVH save and load. */
   const char* const* names;
   /* joint_count parents: parents[0] = -1 (the root), and 0 <= parents[j] < j for j > 0 (a parent
-   * precedes its children: depth-first or breadth-first order both qualify). */
+   * precedes its children: depth-first or breadth-first order both qualify; BVH text is always
+   * written depth-first, so only a depth-first order keeps its joint indices through
+   * meo_motion_save_memory -> meo_motion_load_memory). */
   const int32_t* parents;
   /* joint_count * 3 rest offsets from the parent, in units of `unit_scale`. */
   const double* rest_offsets;
@@ -116,8 +119,12 @@ typedef struct meo_skeleton_desc {
  * [1, 10000]. Errors (MEO_ERROR_INVALID_ARGUMENT, naming the argument and, for values, the
  * frame/joint): NULL arrays, mismatched lengths, NaN/Inf, non-unit quaternions, zero joints,
  * a parent cycle or forward reference, duplicate or empty names, fps out of range, frame_count
- * < 1 or past the frame limit. The motion saves as BVH with ZXY rotation channels on every joint
- * and position channels on the root. */
+ * < 1 or past the frame limit (10^7 frames, 5e7 frames x joints). The motion saves as BVH with
+ * position channels on the root and ZXY rotation channels on every joint, except that a leaf
+ * named as meo names a BVH End Site ("<parent>_End", its parent's second "<parent>_End2", ...)
+ * whose rotation is the identity in every frame is written as an End Site; so a motion made from
+ * the arrays of a loaded BVH saves with that file's End Sites, and save -> load gives back the
+ * same names and parents. */
 MEO_API meo_status meo_motion_create(meo_motion** out, const meo_skeleton_desc* skeleton, double fps,
                                      int32_t frame_count, const double* local_rotations, size_t rotations_len,
                                      const double* root_translations, size_t translations_len);
@@ -139,7 +146,8 @@ MEO_API meo_status meo_motion_local_rotations(double* out, size_t out_len, const
                                               int32_t first_frame, int32_t frame_count,
                                               const double* rest_rotations);
 
-/* Root translation (metres) of frames [first_frame, first_frame + frame_count): out[f * 3 + axis].
+/* Root translation (metres) of frames [first_frame, first_frame + frame_count): out[f * 3 + axis]
+ * (a root without position channels gives its rest offset).
  * (Joints other than the root that carry BVH position channels keep their translations inside
  * the motion; they are written back by meo_motion_save/_save_memory.) */
 MEO_API meo_status meo_motion_root_translations(double* out, size_t out_len, const meo_motion* motion,
