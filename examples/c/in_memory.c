@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
   meo_motion* edited_file = NULL;   /* the same edit through the file-based path */
   meo_motion* reloaded = NULL;      /* edited -> BVH text -> motion */
   meo_skeleton_desc desc = MEO_SKELETON_DESC_INIT;
+  meo_motion_load_options load_opts = MEO_MOTION_LOAD_OPTIONS_INIT;
   host_clip source, result, expected, back;
   char* bvh = NULL;
   size_t bvh_size = 0;
@@ -177,7 +178,8 @@ int main(int argc, char** argv) {
 
   /* 5. BVH text out of and back into memory. */
   if (meo_motion_save_memory(&bvh, &bvh_size, edited) != MEO_OK) goto fail;
-  if (meo_motion_load_memory(&reloaded, bvh, bvh_size, "edited clip", NULL) != MEO_OK) goto fail;
+  load_opts.unit_scale = meo_motion_unit_scale(edited); /* BVH text names no unit */
+  if (meo_motion_load_memory(&reloaded, bvh, bvh_size, "edited clip", &load_opts) != MEO_OK) goto fail;
   if (!clip_read(&back, reloaded, meo_motion_unit_scale(reloaded))) goto fail;
   if (!clip_compare(&back, &result, &rot_bvh, &len_bvh)) goto mismatch;
   printf("BVH save_memory -> load_memory (%lu bytes): max |d quaternion| %.3g, max |d length| %.3g m\n",

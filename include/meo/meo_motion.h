@@ -160,7 +160,10 @@ MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, si
                                           const meo_motion_load_options* opts);
 
 /* Writes `motion` as BVH text into a new buffer: *out (NUL-terminated, free with
- * meo_string_free) and *out_size (bytes, without the NUL; may be NULL). */
+ * meo_string_free) and *out_size (bytes, without the NUL; may be NULL). Lengths are in the
+ * motion's source unit; BVH names no unit, so load the text back with options.unit_scale =
+ * meo_motion_unit_scale(motion) to get the same motion (0 detects a unit from the skeleton's
+ * size, which can pick another one for a small or unusual skeleton). */
 MEO_API meo_status meo_motion_save_memory(char** out, size_t* out_size, const meo_motion* motion);
 
 #define MEO_RETARGET_OPTIONS_VERSION 1

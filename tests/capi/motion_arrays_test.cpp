@@ -210,8 +210,16 @@ TEST(MotionArrays, SaveMemoryLoadMemoryRoundTripsExactly) {
   EXPECT_TRUE(mentions(bvh, "JOINT arm")) << bvh;
   EXPECT_FALSE(mentions(bvh, "JOINT head_End")) << bvh;
 
+  // BVH text names no unit: loading it detects one from the skeleton's size, which for this small
+  // rig is not centimetres. The caller passes the unit back to get the same motion.
+  meo_motion* detected_raw = nullptr;
+  ASSERT_EQ(meo_motion_load_memory(&detected_raw, text.get(), size, "round trip", nullptr), MEO_OK) << last_error();
+  MotionPtr detected(detected_raw);
+  EXPECT_NE(meo_motion_unit_scale(detected.get()), 0.01);
+  meo_motion_load_options opts = MEO_MOTION_LOAD_OPTIONS_INIT;
+  opts.unit_scale = meo_motion_unit_scale(m.get());
   meo_motion* back_raw = nullptr;
-  ASSERT_EQ(meo_motion_load_memory(&back_raw, text.get(), size, "round trip", nullptr), MEO_OK) << last_error();
+  ASSERT_EQ(meo_motion_load_memory(&back_raw, text.get(), size, "round trip", &opts), MEO_OK) << last_error();
   MotionPtr back(back_raw);
   const int J = rig.joint_count();
   ASSERT_EQ(meo_motion_joint_count(back.get()), J);
