@@ -3,6 +3,7 @@ add_library(meo_core STATIC
   limits.cpp
   math/rotation.cpp
   skeleton.cpp
+  motion_build.cpp
   motion.cpp
   fk.cpp
   resample.cpp
