@@ -1,5 +1,5 @@
-add_library(meo SHARED common.cpp motion.cpp session.cpp)
-target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice)
+add_library(meo SHARED common.cpp motion.cpp session.cpp self_location.cpp library_location.cpp)
+target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice ${CMAKE_DL_LIBS})
 target_include_directories(meo PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

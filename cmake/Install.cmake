@@ -16,6 +16,20 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/meoConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/meoConfig.cmake ${PROJECT_BINARY_DIR}/meoConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
 
+# meo.pc finds the prefix from its own folder (${pcfiledir}: <prefix>/<libdir>/pkgconfig), so a
+# moved install still works: "../.." for lib, "../../.." for lib/x86_64-linux-gnu. An absolute
+# libdir or includedir is kept as configured (that install cannot move).
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(MEO_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(MEO_PC_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set(MEO_PC_INCLUDEDIR "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+else()
+  file(RELATIVE_PATH MEO_PC_UP "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" MEO_PC_UP "${MEO_PC_UP}")
+  set(MEO_PC_PREFIX "\${pcfiledir}/${MEO_PC_UP}")
+  set(MEO_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  set(MEO_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
 configure_file(cmake/meo.pc.in ${PROJECT_BINARY_DIR}/meo.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/meo.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
@@ -26,3 +40,8 @@ if(TARGET meo_diffusion)
     install(FILES ${MEO_MODEL_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/meo/models)
   endif()
 endif()
+
+# The documentation, laid out as in the repository so README.md's links work:
+# <prefix>/share/doc/meo/README.md and share/doc/meo/docs/ (the pages and their pictures).
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md" PATTERN "*.png")

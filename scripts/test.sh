@@ -11,6 +11,7 @@ scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)")
+tests/install/relocate_test.sh build . ../shared/data/mocap/cmu-cc/007_01.bvh  # a moved install prefix
 
 # Fuzzing needs clang's libFuzzer: a separate build of the core only.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEO_BUILD_FUZZERS=ON -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_TOOLS=OFF \

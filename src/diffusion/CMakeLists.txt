@@ -9,8 +9,12 @@ meo_warnings(meo_diffusion_data)
 if(MEO_WITH_TORCH)
   add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp model_file.cpp)
   target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})
-  # Where a model is found without configuration (default_model_dir): installed, then the source tree.
+  # Where a model is found without configuration (default_model_dir): beside the library
+  # (<libdir>/MEO_LIBDIR_TO_DATADIR/meo/models: "../share" for lib, "../../share" for
+  # lib/x86_64-linux-gnu), the configured prefix, then the source tree.
+  file(RELATIVE_PATH MEO_LIBDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
   target_compile_definitions(meo_diffusion PRIVATE
+    MEO_LIBDIR_TO_DATADIR="${MEO_LIBDIR_TO_DATADIR}"
     MEO_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/meo/models"
     MEO_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
   target_compile_definitions(meo_diffusion PUBLIC MEO_HAVE_TORCH=1)

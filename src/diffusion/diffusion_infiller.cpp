@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "meo/core/engine/spline_infiller.hpp"
@@ -82,22 +83,78 @@ Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& di
   return std::shared_ptr<const DiffusionModel>(model);
 }
 
-std::string default_model_dir() {
-  if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) return env;
+std::vector<std::string> model_dir_candidates(const std::string& library_dir) {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) dirs.emplace_back(env);
+  if (!library_dir.empty()) {
+    dirs.push_back((fs::path(library_dir) / MEO_LIBDIR_TO_DATADIR / "meo" / "models").lexically_normal().string());
+  }
   for (const char* dir : {MEO_INSTALLED_MODEL_DIR, MEO_SOURCE_MODEL_DIR}) {
+    if (std::find(dirs.begin(), dirs.end(), dir) == dirs.end()) dirs.emplace_back(dir);
+  }
+  return dirs;
+}
+
+std::string default_model_dir(const std::string& library_dir) {
+  // A folder named in the environment wins even when it holds no model: its load error names it.
+  if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) return env;
+  for (const std::string& dir : model_dir_candidates(library_dir)) {
     if (fs::exists(fs::path(dir) / "root.json")) return dir;
   }
-  return MEO_SOURCE_MODEL_DIR;
+  return "";
+}
+
+namespace {
+std::mutex& library_dir_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::string& library_dir_value() {
+  static std::string dir;
+  return dir;
+}
+}  // namespace
+
+void set_library_dir(const std::string& dir) {
+  std::lock_guard<std::mutex> lock(library_dir_mutex());
+  library_dir_value() = dir;
+}
+
+std::string library_dir_for_models() {
+  std::lock_guard<std::mutex> lock(library_dir_mutex());
+  return library_dir_value();
 }
 
 Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir_in) {
   static std::mutex mutex;
   static std::map<std::string, Expected<std::shared_ptr<const DiffusionModel>>> loaded;
-  const std::string dir = dir_in.empty() ? default_model_dir() : dir_in;
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = loaded.find(dir);
-  if (it == loaded.end()) it = loaded.emplace(dir, load_model(dir)).first;
-  return it->second;
+  std::string dir = dir_in;
+  if (dir.empty()) {
+    const std::string library_dir = library_dir_for_models();
+    dir = default_model_dir(library_dir);
+    if (dir.empty()) {
+      // Only reached with $MEO_MODEL_DIR unset (a set one wins, found or not).
+      std::string looked = "$MEO_MODEL_DIR (not set)";
+      if (library_dir.empty()) looked += ", beside libmeo (not loaded through libmeo)";
+      for (const std::string& d : model_dir_candidates(library_dir)) looked += ", " + d;
+      return IoError("no diffusion model (root.json, root.pt, body.json, body.pt) found; looked in " + looked +
+                     "; set MEO_MODEL_DIR or pass a model folder");
+    }
+  }
+  bool first = false;
+  std::optional<Expected<std::shared_ptr<const DiffusionModel>>> result;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = loaded.find(dir);
+    if (it == loaded.end()) {
+      it = loaded.emplace(dir, load_model(dir)).first;
+      first = true;
+    }
+    result = it->second;
+  }
+  // Say once which folder the default lookup chose (README.md, "Install").
+  if (first && dir_in.empty() && result->ok()) log(LogLevel::kInfo, "diffusion model: " + dir);
+  return std::move(*result);
 }
 
 DiffusionInfiller::DiffusionInfiller(std::shared_ptr<const DiffusionModel> model, DiffusionOptions options)

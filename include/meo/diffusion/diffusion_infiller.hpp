@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "meo/core/engine/constraints.hpp"
 #include "meo/diffusion/denoiser.hpp"
@@ -34,11 +35,27 @@ struct DiffusionModel {
 // (kUnsupported), another shape or role (kInvalidArgument), an unreadable sidecar (kParseError).
 Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir);
 
-// Where the engine looks for a model without configuration: $MEO_MODEL_DIR, then the installed
-// share/meo/models, then the source tree's models/ (the first that holds root.json).
-std::string default_model_dir();
+// Where the engine looks for a model without configuration, in order (README.md, "Install"):
+// $MEO_MODEL_DIR when set; <library_dir>/../share/meo/models, the model shipped with the
+// installation whose library directory is `library_dir` (the folder of libmeo.so, found by the C
+// ABI from the library's own location, so a moved install still finds it; empty: skipped; the
+// "../share" is the configured relative path from the libdir to the datadir); the configured
+// install prefix's share/meo/models; the source tree's models/.
+std::vector<std::string> model_dir_candidates(const std::string& library_dir);
+
+// $MEO_MODEL_DIR when set (even without a model there: loading it then fails naming it), else the
+// first of model_dir_candidates(library_dir) that holds root.json; empty when none does
+// (shared_model("") then fails naming every place it looked).
+std::string default_model_dir(const std::string& library_dir = "");
+
+// The library directory shared_model("") passes to default_model_dir: set once by the C ABI when
+// libmeo loads (capi/library_location.cpp); empty until then (the CLI, the tests).
+void set_library_dir(const std::string& dir);
+std::string library_dir_for_models();
 
 // load_model, once per directory per process; later calls return the same model or the same error.
+// `dir` empty: default_model_dir(library_dir_for_models()); when no candidate holds a model the
+// kIoError lists every place looked at.
 Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir);
 
 struct DiffusionOptions {
