@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -173,6 +174,38 @@ TEST(DiffusionInfiller, AnArmEditLeavesTheOtherLimbsAsTheyWere) {
   }
   EXPECT_LT(others, 1e-4) << "a limb the edit left alone moved";
   EXPECT_GT(arm, 1e-3) << "the edited arm is the spline's: the body model did nothing";
+}
+
+// The lookup without a folder (README.md, "Install"): beside the library first, the environment
+// over everything, and the candidates listed in order.
+TEST(DiffusionInfiller, DefaultModelDirIsFoundBesideTheLibrary) {
+  const char* saved = std::getenv("MEO_MODEL_DIR");
+  const std::string saved_env = saved ? saved : "";
+  ::unsetenv("MEO_MODEL_DIR");
+  const fs::path prefix = fs::temp_directory_path() / "meo_moved_prefix";
+  fs::remove_all(prefix);
+  fs::create_directories(prefix / "lib");
+  const std::string lib = (prefix / "lib").string(), models = (prefix / "share" / "meo" / "models").string();
+  auto dirs = model_dir_candidates(lib);
+  ASSERT_GE(dirs.size(), 2u);
+  EXPECT_EQ(dirs.front(), models);
+  EXPECT_EQ(dirs.back(), MEO_SOURCE_MODEL_DIR);
+  // No model beside the library yet: a later candidate that holds one (the source tree's here).
+  EXPECT_NE(default_model_dir(lib), models);
+  EXPECT_FALSE(default_model_dir(lib).empty());
+  fs::create_directories(models);
+  std::ofstream(fs::path(models) / "root.json") << "{}";
+  EXPECT_EQ(default_model_dir(lib), models);
+  EXPECT_NE(default_model_dir(""), models);  // not loaded through libmeo: not looked for beside it
+  ::setenv("MEO_MODEL_DIR", "/nonexistent/meo/models", 1);
+  EXPECT_EQ(default_model_dir(lib), "/nonexistent/meo/models");  // the environment wins, found or not
+  EXPECT_EQ(model_dir_candidates(lib).front(), "/nonexistent/meo/models");
+  if (saved) {
+    ::setenv("MEO_MODEL_DIR", saved_env.c_str(), 1);
+  } else {
+    ::unsetenv("MEO_MODEL_DIR");
+  }
+  fs::remove_all(prefix);
 }
 
 TEST(DiffusionInfiller, BadModelFoldersAreClearErrors) {

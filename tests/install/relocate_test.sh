@@ -58,8 +58,9 @@ cmake -S "$source_dir/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX
   fail "find_package(meo) with CMAKE_PREFIX_PATH=$Q failed"
 cmake --build "$work/consumer" >/dev/null || fail "the find_package consumer does not build"
 "$work/consumer/consumer" "$bvh" >/dev/null || fail "the find_package consumer did not run"
-ldd "$work/consumer/edit_consumer" | grep -qF "$libdir/libmeo.so" ||
-  fail "the find_package consumer does not load $libdir/libmeo.so: $(ldd "$work/consumer/edit_consumer" | grep meo)"
+linked=$(ldd "$work/consumer/edit_consumer")
+grep -qF "=> $libdir/libmeo.so" <<<"$linked" ||
+  fail "the find_package consumer does not load $libdir/libmeo.so: $(grep meo <<<"$linked")"
 
 # (c) An edit through the moved library, by both consumers.
 models=$Q/share/meo/models
@@ -85,7 +86,8 @@ check_edit find_package "$work/consumer/edit_consumer"
 # The check can fail: with Q's model moved aside the library must not claim Q's folder, and an
 # explicit MEO_MODEL_DIR without a model is a clear error naming it.
 mv "$models" "$models.aside"
-if "$work/consumer/edit_consumer" "$bvh" 2>&1 >/dev/null | grep -qxF "meo log 1: diffusion model: $models"; then
+"$work/consumer/edit_consumer" "$bvh" >/dev/null 2>"$work/aside.log" || true
+if grep -qxF "meo log 1: diffusion model: $models" "$work/aside.log"; then
   fail "the library claims $models after it was moved aside"
 fi
 mv "$models.aside" "$models"
