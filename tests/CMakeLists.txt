@@ -117,6 +117,7 @@ if(TARGET meo_diffusion)
   meo_add_test(diffusion_infiller_test LABELS data SOURCES diffusion/diffusion_infiller_test.cpp)
   if(TARGET diffusion_infiller_test)
     target_link_libraries(diffusion_infiller_test PRIVATE meo_diffusion meo_infill_choice)
+    target_compile_definitions(diffusion_infiller_test PRIVATE MEO_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
   endif()
 endif()
 
