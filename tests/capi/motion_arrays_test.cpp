@@ -596,8 +596,11 @@ TEST(MotionArraysBadInput, TruncatedBvhBuffers) {
   for (int k = 1; k <= 8; ++k) cuts.push_back(motion_at + (last_line - motion_at) * k / 9);
   for (size_t cut : cuts) {
     SCOPED_TRACE(cut);
+    // A heap block of exactly `cut` bytes, so that a read past the end shows under ASan.
+    std::unique_ptr<char[]> piece(new char[cut]);
+    std::memcpy(piece.get(), text.data(), cut);
     meo_motion* m = reinterpret_cast<meo_motion*>(0x1);
-    const meo_status st = meo_motion_load_memory(&m, text.data(), cut, "clip.bvh", nullptr);
+    const meo_status st = meo_motion_load_memory(&m, piece.get(), cut, "clip.bvh", nullptr);
     EXPECT_EQ(st, MEO_ERROR_PARSE) << last_error();
     EXPECT_EQ(m, nullptr);
     if (st == MEO_OK) meo_motion_free(m);
