@@ -30,8 +30,9 @@ meo_status too_small(const char* function, size_t have, size_t need, const char*
 meo_status check_frames(const char* function, const meo::Motion& m, int32_t first, int32_t count) {
   if (first < 0 || count < 0 || static_cast<int64_t>(first) + count > m.frame_count()) {
     set_error(std::string(function) + ": frames [" + std::to_string(first) + ", " +
-              std::to_string(static_cast<int64_t>(first) + count) + ") (arguments 'first_frame', 'frame_count') are outside the motion's " +
-              std::to_string(m.frame_count()) + " frames");
+              std::to_string(static_cast<int64_t>(first) + count) +
+              ") (arguments 'first_frame', 'frame_count') are outside the motion's " + std::to_string(m.frame_count()) +
+              " frames");
     return MEO_ERROR_OUT_OF_RANGE;
   }
   return MEO_OK;
@@ -112,8 +113,7 @@ MEO_API meo_status meo_motion_rest_offsets(double* out, size_t out_len, const me
 }
 
 MEO_API meo_status meo_motion_local_rotations(double* out, size_t out_len, const meo_motion* motion,
-                                              int32_t first_frame, int32_t frame_count,
-                                              const double* rest_rotations) {
+                                              int32_t first_frame, int32_t frame_count, const double* rest_rotations) {
   static const char* kFn = "meo_motion_local_rotations";
   return guarded(kFn, [&]() -> meo_status {
     if (out == nullptr) return null_argument(kFn, "out");

@@ -123,11 +123,11 @@ done:
 
 int main(int argc, char** argv) {
   const char* instruction = argc > 2 ? argv[2] : "raise your right hand";
-  meo_motion* file_clip = NULL;     /* read from the file: only a source of realistic arrays */
-  meo_motion* host_motion = NULL;   /* made from the host's arrays */
-  meo_motion* edited = NULL;        /* the in-memory edit, on the host's rig */
-  meo_motion* edited_file = NULL;   /* the same edit through the file-based path */
-  meo_motion* reloaded = NULL;      /* edited -> BVH text -> motion */
+  meo_motion* file_clip = NULL;   /* read from the file: only a source of realistic arrays */
+  meo_motion* host_motion = NULL; /* made from the host's arrays */
+  meo_motion* edited = NULL;      /* the in-memory edit, on the host's rig */
+  meo_motion* edited_file = NULL; /* the same edit through the file-based path */
+  meo_motion* reloaded = NULL;    /* edited -> BVH text -> motion */
   meo_skeleton_desc desc = MEO_SKELETON_DESC_INIT;
   meo_motion_load_options load_opts = MEO_MOTION_LOAD_OPTIONS_INIT;
   host_clip source, result, expected, back;
@@ -173,8 +173,7 @@ int main(int argc, char** argv) {
 
   /* The edit did something. */
   if (!clip_compare(&result, &source, &moved, &len_src)) goto mismatch;
-  printf("edit \"%s\": changed the clip by up to %.3g (quaternion component), %.3g m\n", instruction, moved,
-         len_src);
+  printf("edit \"%s\": changed the clip by up to %.3g (quaternion component), %.3g m\n", instruction, moved, len_src);
 
   /* 5. BVH text out of and back into memory. */
   if (meo_motion_save_memory(&bvh, &bvh_size, edited) != MEO_OK) goto fail;

@@ -2,8 +2,8 @@
 // motions" section of include/meo/meo_motion.h and docs/C_API.md.
 #include "meo/core/motion_build.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string_view>
 #include <unordered_set>
@@ -46,7 +46,8 @@ Status check_name(const char* name, int64_t j) {
 Status check_parents(const MotionArrays& a) {
   const int64_t n = a.joint_count;
   if (a.parents[0] != -1) {
-    return InvalidArgument("parents[0] is " + std::to_string(a.parents[0]) + "; joint 0 is the root and its parent must be -1");
+    return InvalidArgument("parents[0] is " + std::to_string(a.parents[0]) +
+                           "; joint 0 is the root and its parent must be -1");
   }
   for (int64_t j = 1; j < n; ++j) {
     const int32_t p = a.parents[j];
@@ -55,10 +56,12 @@ Status check_parents(const MotionArrays& a) {
                              "); only joint 0 may be the root");
     }
     if (p < -1 || p >= n) {
-      return InvalidArgument("parents[" + std::to_string(j) + "] is " + std::to_string(p) + ", not a joint index (0 to " +
-                             std::to_string(n - 1) + ")");
+      return InvalidArgument("parents[" + std::to_string(j) + "] is " + std::to_string(p) +
+                             ", not a joint index (0 to " + std::to_string(n - 1) + ")");
     }
-    if (p == j) return InvalidArgument("parents[" + std::to_string(j) + "] is " + std::to_string(p) + ": a joint cannot be its own parent (a cycle)");
+    if (p == j)
+      return InvalidArgument("parents[" + std::to_string(j) + "] is " + std::to_string(p) +
+                             ": a joint cannot be its own parent (a cycle)");
   }
   // A cycle among later joints reads as a forward reference too; name it as the cycle it is.
   std::vector<uint8_t> state(static_cast<size_t>(n), 0);  // 0 unseen, 1 on the current walk, 2 reaches the root
@@ -150,7 +153,8 @@ Expected<Motion> build_motion(const MotionArrays& a) {
                            std::to_string(a.joint_count) + " is past the limit of 5e7 joint frames");
   }
   if (!std::isfinite(a.unit_scale) || a.unit_scale < 0) {
-    return InvalidArgument("unit_scale is " + num(a.unit_scale) + "; it must be metres per unit (> 0), or 0 for metres");
+    return InvalidArgument("unit_scale is " + num(a.unit_scale) +
+                           "; it must be metres per unit (> 0), or 0 for metres");
   }
   const double scale = a.unit_scale == 0 ? 1.0 : a.unit_scale;
   const size_t joints = static_cast<size_t>(a.joint_count);
@@ -162,8 +166,9 @@ Expected<Motion> build_motion(const MotionArrays& a) {
   if (a.root_translations.data == nullptr) return InvalidArgument("root_translations is NULL");
   if (a.local_rotations.size != frames * joints * 4) {
     return InvalidArgument("local_rotations has " + std::to_string(a.local_rotations.size) +
-                           " doubles (rotations_len); frame_count x joint_count x 4 = " + std::to_string(frames) + " x " +
-                           std::to_string(joints) + " x 4 = " + std::to_string(frames * joints * 4) + " needed");
+                           " doubles (rotations_len); frame_count x joint_count x 4 = " + std::to_string(frames) +
+                           " x " + std::to_string(joints) + " x 4 = " + std::to_string(frames * joints * 4) +
+                           " needed");
   }
   if (a.root_translations.size != frames * 3) {
     return InvalidArgument("root_translations has " + std::to_string(a.root_translations.size) +

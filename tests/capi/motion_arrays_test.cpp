@@ -58,8 +58,8 @@ struct Rig {
         const double a = 0.1 * (f + 1) + 0.2 * j;
         // Slightly off unit length (1 + 2e-4): meo normalises it.
         const double s = 1.0002;
-        rotations.insert(rotations.end(), {s * std::sin(a) * 0.6, s * std::sin(a) * 0.48, s * std::sin(a) * 0.64,
-                                           s * std::cos(a)});
+        rotations.insert(rotations.end(),
+                         {s * std::sin(a) * 0.6, s * std::sin(a) * 0.48, s * std::sin(a) * 0.64, s * std::cos(a)});
       }
       translations.insert(translations.end(), {1.5 * f, 95.0 + f, -3.25 * f});
     }
@@ -255,6 +255,70 @@ TEST(MotionArrays, SaveMemoryLoadMemoryRoundTripsExactly) {
   EXPECT_EQ(bvh, std::string(text2.get()));
 }
 
+// Text of `m` saved to memory, loaded back in its own unit.
+MotionPtr save_and_reload(const meo_motion* m, std::string* text) {
+  char* raw = nullptr;
+  size_t size = 0;
+  if (meo_motion_save_memory(&raw, &size, m) != MEO_OK) return nullptr;
+  StringPtr owned(raw);
+  *text = std::string(raw, size);
+  meo_motion_load_options opts = MEO_MOTION_LOAD_OPTIONS_INIT;
+  opts.unit_scale = meo_motion_unit_scale(m);
+  meo_motion* back = nullptr;
+  if (meo_motion_load_memory(&back, raw, size, "reload", &opts) != MEO_OK) return nullptr;
+  return MotionPtr(back);
+}
+
+TEST(MotionArrays, AnEndSiteNameThatRotatesStaysAJoint) {
+  Rig rig;
+  rig.rotations[(1 * 5 + 3) * 4 + 0] = 0.1;  // head_End turns in frame 1
+  rig.rotations[(1 * 5 + 3) * 4 + 3] = std::sqrt(1 - 0.01);
+  meo_motion* raw = nullptr;
+  ASSERT_EQ(rig.create(&raw), MEO_OK) << last_error();
+  MotionPtr m(raw);
+  std::string text;
+  MotionPtr back = save_and_reload(m.get(), &text);
+  ASSERT_TRUE(back) << last_error();
+  EXPECT_TRUE(mentions(text, "JOINT head_End")) << text;
+  EXPECT_FALSE(mentions(text, "End Site")) << text;
+  for (int j = 0; j < rig.joint_count(); ++j)
+    EXPECT_STREQ(meo_motion_joint_name(back.get(), j), rig.names[static_cast<size_t>(j)]);
+  std::vector<double> q(rig.rotations.size());
+  ASSERT_EQ(meo_motion_local_rotations(q.data(), q.size(), back.get(), 0, rig.frames, nullptr), MEO_OK);
+  EXPECT_NEAR(q[(1 * 5 + 3) * 4 + 0], 0.1, 1e-7);
+}
+
+TEST(MotionArrays, BreadthFirstOrderIsAcceptedAndReloadsDepthFirst) {
+  Rig rig;
+  // hips -> {spine, arm}, spine -> head, arm -> hand: breadth-first indices.
+  rig.name_storage = {"hips", "spine", "arm", "head", "hand"};
+  rig.names.clear();
+  for (const auto& n : rig.name_storage) rig.names.push_back(n.c_str());
+  rig.parents = {-1, 0, 0, 1, 2};
+  rig.sync();
+  meo_motion* raw = nullptr;
+  ASSERT_EQ(rig.create(&raw), MEO_OK) << last_error();
+  MotionPtr m(raw);
+  std::string text;
+  MotionPtr back = save_and_reload(m.get(), &text);
+  ASSERT_TRUE(back) << last_error();
+  const char* depth_first[] = {"hips", "spine", "head", "arm", "hand"};
+  for (int j = 0; j < 5; ++j) EXPECT_STREQ(meo_motion_joint_name(back.get(), j), depth_first[j]);
+  // Same pose: world positions agree joint by joint once the order is mapped.
+  std::vector<double> a(3 * 5 * 3), b(a.size());
+  ASSERT_EQ(meo_motion_joint_positions(a.data(), a.size(), m.get(), 0, 3), MEO_OK);
+  ASSERT_EQ(meo_motion_joint_positions(b.data(), b.size(), back.get(), 0, 3), MEO_OK);
+  const int map[] = {0, 1, 3, 2, 4};  // created index -> reloaded index
+  for (int f = 0; f < 3; ++f) {
+    for (int j = 0; j < 5; ++j) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(a[static_cast<size_t>((f * 5 + j) * 3 + k)], b[static_cast<size_t>((f * 5 + map[j]) * 3 + k)],
+                    1e-8);
+      }
+    }
+  }
+}
+
 TEST(MotionArrays, RealFileThroughMemoryMatchesTheFile) {
   const std::string path = meo::test::mocap_file("cmu-cc/007_01.bvh");
   const std::string text = read_text(path);
@@ -288,8 +352,9 @@ TEST(MotionArrays, RealFileThroughMemoryMatchesTheFile) {
   d.parents = parents.data();
   d.rest_offsets = offsets.data();
   meo_motion* created_raw = nullptr;
-  ASSERT_EQ(meo_motion_create(&created_raw, &d, meo_motion_fps(f.get()), F, a.data(), a.size(), root.data(), root.size()),
-            MEO_OK)
+  ASSERT_EQ(
+      meo_motion_create(&created_raw, &d, meo_motion_fps(f.get()), F, a.data(), a.size(), root.data(), root.size()),
+      MEO_OK)
       << last_error();
   MotionPtr created(created_raw);
   char* out_raw = nullptr;
@@ -591,8 +656,19 @@ TEST(MotionArraysBadInput, TruncatedBvhBuffers) {
   // Cuts in the hierarchy, at the MOTION header, inside it, and through the frame lines (never
   // inside the last line, where a cut number could still parse).
   const size_t last_line = text.rfind('\n', text.size() - 2);
-  std::vector<size_t> cuts = {0, 1, 9, 17, 40, motion_at / 3, motion_at / 2, motion_at - 3, motion_at, motion_at + 6,
-                              motion_at + 12, motion_at + 25, motion_at + 40};
+  std::vector<size_t> cuts = {0,
+                              1,
+                              9,
+                              17,
+                              40,
+                              motion_at / 3,
+                              motion_at / 2,
+                              motion_at - 3,
+                              motion_at,
+                              motion_at + 6,
+                              motion_at + 12,
+                              motion_at + 25,
+                              motion_at + 40};
   for (int k = 1; k <= 8; ++k) cuts.push_back(motion_at + (last_line - motion_at) * k / 9);
   for (size_t cut : cuts) {
     SCOPED_TRACE(cut);
