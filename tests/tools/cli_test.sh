@@ -192,7 +192,7 @@ grep -q -- "--steps must be a whole number from 0 to 1000, got '1e12'" "$work/er
 if "$meo" run "$hs/kick.py" "$walk" -o "$hs/x.bvh" --playhead 1e12 --infiller spline 2>"$work/err"; then
   fail "--playhead 1e12 accepted"
 fi
-grep -q -- "--playhead must be a whole number from 0 to 340, got '1e12'" "$work/err" || fail "--playhead message: $(cat "$work/err")"
+grep -q -- "--playhead must be a whole number from 0 to 170, got '1e12'" "$work/err" || fail "--playhead message: $(cat "$work/err")"
 if "$meo" convert "$walk" "$hs/x.bvh" --end 1e300 2>"$work/err"; then fail "--end 1e300 accepted"; fi
 grep -q -- "--start/--end must lie inside the clip" "$work/err" || fail "--end message: $(cat "$work/err")"
 if "$meo" convert "$walk" "$hs/x.bvh" --fps 1e-300 2>"$work/err"; then fail "--fps 1e-300 accepted"; fi
