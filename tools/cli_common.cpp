@@ -1,9 +1,9 @@
 #include "cli_common.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cerrno>
 #include <cstdlib>
 
 #include "meo/core/engine/edit_report.hpp"

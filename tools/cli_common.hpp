@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_reader.hpp"
-#include "meo/core/status.hpp"
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/rig/retarget.hpp"
+#include "meo/core/status.hpp"
 
 namespace meo::cli {
 

@@ -46,7 +46,8 @@ int cmd_dataset(int argc, char** argv) {
       char* end = nullptr;
       const double v = std::strtod(item.c_str(), &end);
       if (item.empty() || end != item.c_str() + item.size() || !(v >= 0.1 && v <= 10)) {
-        std::fprintf(stderr, "meo: --speeds takes numbers from 0.1 to 10 separated by commas, not \"%s\"\n", list.c_str());
+        std::fprintf(stderr, "meo: --speeds takes numbers from 0.1 to 10 separated by commas, not \"%s\"\n",
+                     list.c_str());
         return 2;
       }
       o.speeds.push_back(v);

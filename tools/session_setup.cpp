@@ -23,8 +23,8 @@ std::shared_ptr<Infiller> make_infiller(const Args& args) {
   });
   int steps = 0;  // 0: the model's own count
   if (!int_option(args, "steps", 0, 1000, &steps)) return nullptr;
-  auto made = diffusion::make_infiller(args.has("infiller") ? args.get("infiller") : "auto", args.get("model-dir"),
-                                       steps);
+  auto made =
+      diffusion::make_infiller(args.has("infiller") ? args.get("infiller") : "auto", args.get("model-dir"), steps);
   if (!made.ok()) {
     std::fprintf(stderr, "meo: %s\n", made.status().message().c_str());
     return nullptr;

@@ -3,8 +3,8 @@
 
 #include <curl/curl.h>
 
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -101,8 +101,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     return InvalidArgument("LLM: no endpoint: set MEO_LLM_BASE_URL (for example https://api.openai.com/v1)");
   }
   if (!http_url(options_.base_url)) {
-    return InvalidArgument("LLM: the endpoint must be an http:// or https:// URL, got " +
-                           scheme_of(options_.base_url));
+    return InvalidArgument("LLM: the endpoint must be an http:// or https:// URL, got " + scheme_of(options_.base_url));
   }
   if (options_.model.empty()) return InvalidArgument("LLM: no model: set MEO_LLM_MODEL");
   std::string url = options_.base_url;

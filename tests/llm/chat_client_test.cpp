@@ -52,9 +52,9 @@ int closed_port() {
 TEST(ChatClient, OnlyHttpAndHttpsEndpoints) {
   const std::string secret_file = "/tmp/meo_chat_client_secret.txt";
   std::ofstream(secret_file) << "TOP-SECRET-LINE\n";
-  for (const std::string& url : {"file://" + secret_file + "#", std::string("file:///etc/passwd"),
-                                std::string("ftp://127.0.0.1/v1"), std::string("gopher://127.0.0.1/"),
-                                std::string("127.0.0.1:8080/v1"), std::string("dict://127.0.0.1:1/")}) {
+  for (const std::string& url :
+       {"file://" + secret_file + "#", std::string("file:///etc/passwd"), std::string("ftp://127.0.0.1/v1"),
+        std::string("gopher://127.0.0.1/"), std::string("127.0.0.1:8080/v1"), std::string("dict://127.0.0.1:1/")}) {
     llm::ChatClient client(options(url));
     const auto start = Clock::now();
     auto r = client.complete(ask());

@@ -209,6 +209,10 @@ std::vector<Row> table() {
       {"spin around", kWalk, "?spin around"},
       {"wave", kWalk, "?how to change the movement"},
       {"", kWalk, "?empty"},
+      // Text in another script is not "empty": the translator says it reads English.
+      {"подними левую руку", kWalk, "?has no words the rule translator knows: it reads English"},
+      {"抬起左手", kWalk, "?has no words the rule translator knows"},
+      {"?!", kWalk, "?has no words the rule translator knows"},
       {"make it more dramatic", kWalk, "?make it more dramatic"},
       {"kick", kRightKick, "?how to change the kick"},
       {"move your head up", kWalk, rot("head", "extend", kEntire)},

@@ -1,5 +1,4 @@
 #include "meo/core/bvh/bvh_writer.hpp"
-#include "meo/core/io/file_output.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 #include <vector>
+
+#include "meo/core/io/file_output.hpp"
 
 namespace meo {
 namespace {

@@ -160,8 +160,8 @@ Status OutputBatch::add(const std::string& path, const std::string& data) {
   if (Status s = check_target(path, &exists, &st); !s.ok()) return s;
   for (const Staged& other : staged_) {
     struct stat ost {};
-    const bool same_file = exists && ::stat(other.target.c_str(), &ost) == 0 && ost.st_dev == st.st_dev &&
-                           ost.st_ino == st.st_ino;
+    const bool same_file =
+        exists && ::stat(other.target.c_str(), &ost) == 0 && ost.st_dev == st.st_dev && ost.st_ino == st.st_ino;
     if (other.target == path || same_file) {
       return InvalidArgument(path + ": named for two outputs of one command");
     }

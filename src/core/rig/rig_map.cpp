@@ -1,11 +1,12 @@
 #include "meo/core/rig/rig_map.hpp"
-#include "meo/core/io/file_output.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "meo/core/io/file_output.hpp"
 
 namespace meo {
 namespace {

@@ -263,5 +263,27 @@ TEST(ProgramJson, RejectsBadDocuments) {
   }
 }
 
+TEST(ProgramJson, MessagesSayWhatWasGiven) {
+  const std::string head =
+      "{\"format\":\"meo-program\",\"version\":1,\"load\":\"motion_0\",\"save\":\"motion_1\",\"ops\":[{\"op\":"
+      "\"rotate\",\"direction\":\"flex\",";
+  // 2^64-1 is an unsigned number to the JSON reader; it once read as "frame -1".
+  auto p =
+      program_from_json(head + "\"joint\":\"head\",\"time\":{\"fn\":\"at_frame\",\"frame\":18446744073709551615}}]}");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.status().code(), StatusCode::kOutOfRange);
+  EXPECT_NE(p.status().message().find("frame 18446744073709551615 is out of range"), std::string::npos)
+      << p.status().message();
+  p = program_from_json(head + "\"joint\":\"head\",\"time\":{\"fn\":\"at_frame\",\"frame\":-5}}]}");
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("frame -5 is out of range"), std::string::npos) << p.status().message();
+  // A \u0000 in a string is refused and shown escaped, so the message is whole.
+  p = program_from_json(head + "\"joint\":\"he\\u0000ad\",\"time\":{\"fn\":\"at_frame\",\"frame\":3}}]}");
+  ASSERT_FALSE(p.ok());
+  const std::string m = p.status().message();
+  EXPECT_EQ(m.find('\0'), std::string::npos);
+  EXPECT_NE(m.find("\"joint\" contains a control character: \"he\\u0000ad\""), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace meo::program

@@ -53,8 +53,8 @@ class OutputBatch {
  private:
   struct Staged {
     std::string target;
-    std::string temp;     // empty once renamed
-    std::string backup;   // a hard link to the target's previous file while committing
+    std::string temp;      // empty once renamed
+    std::string backup;    // a hard link to the target's previous file while committing
     bool existed = false;  // the target existed when committing
     bool renamed = false;
   };
