@@ -1,5 +1,4 @@
 #include "meo/core/bvh/bvh_writer.hpp"
-#include "meo/core/io/file_output.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "meo/core/limits.hpp"
+#include "meo/core/io/file_output.hpp"
 
 namespace meo {
 namespace {
