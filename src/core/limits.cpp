@@ -1,5 +1,6 @@
 #include "meo/core/limits.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,21 +54,22 @@ struct Field {
   bool zero_ok;
   int64_t Limits::*i;
   double Limits::*d;
+  double max;  // frames, joints and channels are counted in int
 };
 
 const Field kFields[] = {
-    {"frames", true, false, &Limits::frames, nullptr},
-    {"joints", true, false, &Limits::joints, nullptr},
-    {"channels", true, false, &Limits::channels, nullptr},
-    {"frame_joints", true, false, &Limits::frame_joints, nullptr},
-    {"program_bytes", true, false, &Limits::program_bytes, nullptr},
-    {"bvh_output_bytes", true, false, &Limits::bvh_output_bytes, nullptr},
-    {"bvh_value", false, false, nullptr, &Limits::bvh_value},
-    {"min_fps", false, false, nullptr, &Limits::min_fps},
-    {"max_fps", false, false, nullptr, &Limits::max_fps},
-    {"min_unit_scale", false, false, nullptr, &Limits::min_unit_scale},
-    {"max_unit_scale", false, false, nullptr, &Limits::max_unit_scale},
-    {"session_bytes", true, true, &Limits::session_bytes, nullptr},
+    {"frames", true, false, &Limits::frames, nullptr, 2147483647.0},
+    {"joints", true, false, &Limits::joints, nullptr, 2147483647.0},
+    {"channels", true, false, &Limits::channels, nullptr, 2147483647.0},
+    {"frame_joints", true, false, &Limits::frame_joints, nullptr, 9e18},
+    {"program_bytes", true, false, &Limits::program_bytes, nullptr, 9e18},
+    {"bvh_output_bytes", true, false, &Limits::bvh_output_bytes, nullptr, 9e18},
+    {"bvh_value", false, false, nullptr, &Limits::bvh_value, DBL_MAX},
+    {"min_fps", false, false, nullptr, &Limits::min_fps, DBL_MAX},
+    {"max_fps", false, false, nullptr, &Limits::max_fps, DBL_MAX},
+    {"min_unit_scale", false, false, nullptr, &Limits::min_unit_scale, DBL_MAX},
+    {"max_unit_scale", false, false, nullptr, &Limits::max_unit_scale, DBL_MAX},
+    {"session_bytes", true, true, &Limits::session_bytes, nullptr, 9e18},
 };
 
 const Field* find_field(const std::string& name) {
@@ -103,9 +105,10 @@ Status check_value(const Field& f, double v) {
     return InvalidArgument(where + ": the value must be " + (f.zero_ok ? "0 or more" : "positive") + ", got " +
                            number(v));
   }
-  if (f.count && (v != std::floor(v) || v > 9e18)) {
-    return InvalidArgument(where + ": the value must be a whole number below 9e18, got " + number(v));
+  if (f.count && v != std::floor(v)) {
+    return InvalidArgument(where + ": the value must be a whole number, got " + number(v));
   }
+  if (v > f.max) return InvalidArgument(where + ": the value must be at most " + number(f.max) + ", got " + number(v));
   return Status::Ok();
 }
 

@@ -384,6 +384,7 @@ TEST_F(Hostile, LimitsAreValidatedAndListed) {
   expect_status(set_limit("frames", -1), StatusCode::kInvalidArgument, {"frames", "positive"});
   expect_status(set_limit("frames", 0), StatusCode::kInvalidArgument, {"positive"});
   expect_status(set_limit("frames", 1.5), StatusCode::kInvalidArgument, {"whole"});
+  expect_status(set_limit("frames", 1e10), StatusCode::kInvalidArgument, {"at most 2147483647"});
   expect_status(set_limit("bvh_value", std::nan("")), StatusCode::kInvalidArgument, {"finite"});
   expect_status(set_limit("min_fps", 20000), StatusCode::kInvalidArgument, {"min_fps", "max_fps"});
   EXPECT_EQ(*get_limit("frames"), 1'000'000);
