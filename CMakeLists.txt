@@ -26,6 +26,20 @@ if(MEO_BUILD_TESTS)
   enable_testing()
 endif()
 
+# libmeo.so and its modules (libmeo_diffusion.so, libmeo_llm.so) in one folder: libmeo loads the
+# modules from its own folder (docs/ARCHITECTURE.md, "Modules").
+set(MEO_LIBRARY_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib)
+# The modules' ABI hash: the compiler and the public C++ headers whose types cross between libmeo
+# and a module; a module from another build is refused (include/meo/core/module_loader.hpp).
+file(GLOB_RECURSE MEO_MODULE_ABI_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/meo/*.hpp)
+list(SORT MEO_MODULE_ABI_HEADERS)
+set(MEO_MODULE_ABI_TEXT "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}")
+foreach(h ${MEO_MODULE_ABI_HEADERS})
+  file(MD5 ${h} MEO_HEADER_MD5)
+  string(APPEND MEO_MODULE_ABI_TEXT ${MEO_HEADER_MD5})
+endforeach()
+string(MD5 MEO_MODULE_ABI_HASH "${MEO_MODULE_ABI_TEXT}")
+
 add_subdirectory(src/core)
 add_subdirectory(src/llm)
 add_subdirectory(src/diffusion)

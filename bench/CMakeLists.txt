@@ -16,3 +16,17 @@ if(TARGET meo_diffusion)
   add_executable(denoiser_probe denoiser_probe.cpp)
   target_link_libraries(denoiser_probe PRIVATE meo_diffusion)
 endif()
+
+# load_bench: ldd count, dlopen + meo_version(), a whole-process spline edit and its RSS, the first
+# learned edit against a bare dlopen of libtorch (issue 16; docs/BENCHMARKS.md). A program, not a ctest.
+if(TARGET meo AND TARGET meo_cli)
+  add_executable(load_bench load_bench.c)
+  target_link_libraries(load_bench PRIVATE ${CMAKE_DL_LIBS})
+  set(MEO_BENCH_TORCH_LIBRARY "${TORCH_LIBRARY}")
+  if(NOT MEO_BENCH_TORCH_LIBRARY)
+    set(MEO_BENCH_TORCH_LIBRARY "libtorch.so")
+  endif()
+  target_compile_definitions(load_bench PRIVATE MEO_BENCH_LIB="$<TARGET_FILE:meo>" MEO_BENCH_CLI="$<TARGET_FILE:meo_cli>"
+                             MEO_BENCH_TORCH="${MEO_BENCH_TORCH_LIBRARY}" MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
+  add_dependencies(load_bench meo meo_cli)
+endif()

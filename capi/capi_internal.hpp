@@ -11,6 +11,9 @@
 #include "meo/core/motion.hpp"
 #include "meo/core/rig/retarget.hpp"
 #include "meo/core/status.hpp"
+#include "meo/diffusion/diffusion_module.hpp"
+#include "meo/llm/chat_client.hpp"
+#include "meo/llm/llm_module.hpp"
 #include "meo/meo.h"
 
 struct meo_motion {
@@ -19,6 +22,37 @@ struct meo_motion {
 };
 
 namespace meo::capi {
+
+// What a meo_translator holds (meo_model.h): immutable once made, shared by sessions.
+struct TranslatorConfig {
+  std::string kind;       // "rules" or "llm"
+  llm::ChatOptions chat;  // "llm": the endpoint, the environment's values already taken
+};
+
+}  // namespace meo::capi
+
+// A loaded model pair; sessions hold their own reference to `model` (meo_model.h).
+struct meo_model {
+  meo::diffusion::ModelPtr model;
+};
+
+struct meo_translator {
+  std::shared_ptr<const meo::capi::TranslatorConfig> config;
+};
+
+namespace meo::capi {
+
+// The model folder used when a caller gives none: $MEO_MODEL_DIR, else the share/meo/models of
+// the installation libmeo.so was loaded from, else "" (the module's default_model_dir()).
+std::string default_model_dir();
+
+// Modules load from the folder libmeo.so was loaded from (capi/model.cpp); once per process.
+void point_modules_at_library();
+
+// The diffusion module, loaded from libmeo's own folder (capi/model.cpp).
+Expected<const diffusion::DiffusionModule*> diffusion_module();
+// The LLM module, likewise.
+Expected<const llm::LlmModule*> llm_module();
 
 void set_error(const std::string& message);
 void clear_error();

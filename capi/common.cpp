@@ -1,3 +1,5 @@
+#include <cstdlib>
+
 #include "capi_internal.hpp"
 #include "meo/core/log.hpp"
 
@@ -28,6 +30,8 @@ meo_status to_c(const Status& s) {
       return MEO_ERROR_OUT_OF_RANGE;
     case StatusCode::kRigError:
       return MEO_ERROR_RIG;
+    case StatusCode::kCancelled:
+      return MEO_ERROR_CANCELLED;
     case StatusCode::kInternal:
       return MEO_ERROR_INTERNAL;
   }
@@ -41,6 +45,8 @@ extern "C" {
 MEO_API const char* meo_version(void) { return MEO_VERSION_STRING; }
 
 MEO_API int meo_version_number(void) { return MEO_VERSION_NUMBER; }
+
+MEO_API void meo_string_free(char* s) { std::free(s); }
 
 MEO_API const char* meo_last_error_message(void) { return meo::capi::last_error(); }
 
@@ -60,6 +66,8 @@ MEO_API const char* meo_status_name(meo_status status) {
       return "MEO_ERROR_OUT_OF_RANGE";
     case MEO_ERROR_RIG:
       return "MEO_ERROR_RIG";
+    case MEO_ERROR_CANCELLED:
+      return "MEO_ERROR_CANCELLED";
     case MEO_ERROR_INTERNAL:
       return "MEO_ERROR_INTERNAL";
   }

@@ -16,12 +16,11 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 #include "meo/llm/rule_translator.hpp"
-#ifdef MEO_HAVE_LLM
-#include "meo/llm/llm_translator.hpp"
-#endif
 
 struct meo_session {
   meo::Session session;
+  // The default translator of meo_session_edit_text (session options version 3); null: rules.
+  std::shared_ptr<const meo::capi::TranslatorConfig> translator;
 };
 
 namespace {
@@ -42,6 +41,32 @@ meo_status copy_string(char** out, const std::string& s) {
   return MEO_OK;
 }
 
+// The size of each version of the option structs (0: not a version this libmeo knows): an older
+// caller's struct ends before the later fields.
+size_t session_options_size(unsigned int version) {
+  switch (version) {
+    case 1:
+      return offsetof(meo_session_options, infiller);
+    case 2:
+      return offsetof(meo_session_options, model);
+    case 3:
+      return sizeof(meo_session_options);
+    default:
+      return 0;
+  }
+}
+
+size_t edit_options_size(unsigned int version) {
+  switch (version) {
+    case 1:
+      return offsetof(meo_edit_options, translator_handle);
+    case 2:
+      return sizeof(meo_edit_options);
+    default:
+      return 0;
+  }
+}
+
 meo_status check_index(const char* fn, const meo_session* s, int32_t index, int32_t first = 0) {
   if (index < first || index >= s->session.motion_count()) {
     set_error(std::string(fn) + ": motion_" + std::to_string(index) + " is not available (the session has motion_" +
@@ -57,13 +82,14 @@ extern "C" {
 
 MEO_API meo_status meo_session_options_init(meo_session_options* opts, unsigned int version) {
   if (opts == nullptr) return null_argument("meo_session_options_init", "opts");
-  if (version != 1 && version != MEO_SESSION_OPTIONS_VERSION) {
+  const size_t size = session_options_size(version);
+  if (size == 0) {
     set_error("meo_session_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
   const meo_session_options defaults = MEO_SESSION_OPTIONS_INIT;
-  // A version 1 caller's struct ends before `infiller`.
-  std::memcpy(opts, &defaults, version == 1 ? offsetof(meo_session_options, infiller) : sizeof defaults);
+  // An older caller's struct ends before the later fields: write only what it allocated.
+  std::memcpy(opts, &defaults, size);
   opts->version = version;
   return MEO_OK;
 }
@@ -75,23 +101,25 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     if (motion == nullptr) return null_argument("meo_session_create", "motion");
     meo_session_options o = MEO_SESSION_OPTIONS_INIT;
     if (opts != nullptr) {
-      if (opts->version == 1) {
-        // Version 1 ends before `infiller`: copy only what such a caller allocated.
-        std::memcpy(&o, opts, offsetof(meo_session_options, infiller));
-        o.version = MEO_SESSION_OPTIONS_VERSION;
-      } else if (opts->version == MEO_SESSION_OPTIONS_VERSION) {
-        o = *opts;
-      } else {
+      const size_t size = session_options_size(opts->version);
+      if (size == 0) {
         set_error("meo_session_create: options version " + std::to_string(opts->version) + " is not supported");
         return MEO_ERROR_UNSUPPORTED;
       }
+      // Copy only the fields of the caller's version; the later ones keep their defaults.
+      std::memcpy(&o, opts, size);
+      o.version = MEO_SESSION_OPTIONS_VERSION;
     }
     if (!(o.window_seconds > 0 && o.window_seconds <= 10)) {
       set_error("meo_session_create: window_seconds must be in (0, 10], got " + std::to_string(o.window_seconds));
       return MEO_ERROR_INVALID_ARGUMENT;
     }
-    auto infiller = meo::diffusion::make_infiller(o.infiller ? o.infiller : "auto", o.model_dir ? o.model_dir : "",
-                                                  o.diffusion_steps);
+    const std::string kind = o.infiller ? o.infiller : "auto";
+    meo::capi::point_modules_at_library();
+    auto infiller = o.model != nullptr
+                        ? meo::diffusion::make_model_infiller(kind, o.model->model, o.diffusion_steps)
+                        : meo::diffusion::make_infiller(kind, o.model_dir ? o.model_dir : meo::capi::default_model_dir(),
+                                                        o.diffusion_steps);
     if (!infiller.ok()) {
       return to_c(meo::Status(infiller.status().code(), "meo_session_create: " + infiller.status().message()));
     }
@@ -122,7 +150,7 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     s->engine_options().foot_cleanup = o.foot_cleanup != 0;
     s->engine_options().preserve_extrema = o.preserve_extrema != 0;
     s->set_infiller(std::move(infiller).value());
-    *out = new meo_session{std::move(*s)};
+    *out = new meo_session{std::move(*s), o.translator ? o.translator->config : nullptr};
     return MEO_OK;
   });
 }
@@ -158,11 +186,14 @@ MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, con
 
 MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version) {
   if (opts == nullptr) return null_argument("meo_edit_options_init", "opts");
-  if (version != MEO_EDIT_OPTIONS_VERSION) {
+  const size_t size = edit_options_size(version);
+  if (size == 0) {
     set_error("meo_edit_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
-  *opts = meo_edit_options MEO_EDIT_OPTIONS_INIT;
+  const meo_edit_options defaults = MEO_EDIT_OPTIONS_INIT;
+  std::memcpy(opts, &defaults, size);
+  opts->version = version;
   return MEO_OK;
 }
 
@@ -173,35 +204,49 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
     if (instruction == nullptr) return null_argument("meo_session_edit_text", "instruction");
     meo_edit_options o = MEO_EDIT_OPTIONS_INIT;
     if (opts != nullptr) {
-      if (opts->version != MEO_EDIT_OPTIONS_VERSION) {
+      const size_t size = edit_options_size(opts->version);
+      if (size == 0) {
         set_error("meo_session_edit_text: options version " + std::to_string(opts->version) + " is not supported");
         return MEO_ERROR_UNSUPPORTED;
       }
-      o = *opts;
+      std::memcpy(&o, opts, size);
+      o.version = MEO_EDIT_OPTIONS_VERSION;
     }
-    const std::string which = o.translator ? o.translator : "rules";
+    // Which translator: the handle; else the named one of `opts`; else the session's default; else
+    // the rule translator.
+    std::shared_ptr<const meo::capi::TranslatorConfig> config;
+    if (o.translator_handle != nullptr) {
+      config = o.translator_handle->config;
+    } else if (opts == nullptr || o.translator == nullptr) {
+      config = session->translator;
+    }
+    std::string which = config ? config->kind : (o.translator ? o.translator : "rules");
     std::unique_ptr<meo::Translator> translator;
     if (which == "rules") {
       translator = std::make_unique<meo::llm::RuleTranslator>();
     } else if (which == "llm") {
-#ifdef MEO_HAVE_LLM
-      meo::llm::ChatOptions c = meo::llm::options_from_environment();
-      if (o.llm_base_url) c.base_url = o.llm_base_url;
-      if (o.llm_model) c.model = o.llm_model;
-      if (o.llm_api_key) c.api_key = o.llm_api_key;
-      if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
-      if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
-      if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+      auto module = meo::capi::llm_module();
+      if (!module.ok()) {
+        return to_c(meo::Status(module.status().code(), "meo_session_edit_text: " + module.status().message()));
+      }
+      meo::llm::ChatOptions c;
+      if (config) {
+        c = config->chat;
+      } else {
+        c = (*module)->options_from_environment({});
+        if (o.llm_base_url) c.base_url = o.llm_base_url;
+        if (o.llm_model) c.model = o.llm_model;
+        if (o.llm_api_key) c.api_key = o.llm_api_key;
+        if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
+        if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
+        if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+      }
       if (o.cancel) {
         const meo_cancel_fn fn = o.cancel;
         void* user = o.cancel_user_data;
         c.cancelled = [fn, user] { return fn(user) != 0; };
       }
-      translator = std::make_unique<meo::llm::LlmTranslator>(c);
-#else
-      set_error("meo_session_edit_text: this libmeo was built without libcurl, so the \"llm\" translator is not available");
-      return MEO_ERROR_UNSUPPORTED;
-#endif
+      translator = (*module)->make_translator(std::move(c));
     } else {
       set_error("meo_session_edit_text: translator \"" + which + "\" is not one of \"rules\" or \"llm\"");
       return MEO_ERROR_INVALID_ARGUMENT;
@@ -316,7 +361,5 @@ MEO_API meo_status meo_program_normalize(char** out, const char* program, int as
     return copy_string(out, as_json ? meo::program::program_to_json(*p) : meo::program::print_program(*p));
   });
 }
-
-MEO_API void meo_string_free(char* s) { std::free(s); }
 
 }  // extern "C"

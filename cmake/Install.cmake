@@ -5,6 +5,12 @@ install(TARGETS meo EXPORT meoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The modules libmeo loads from its own folder (docs/ARCHITECTURE.md, "Modules").
+foreach(m meo_diffusion_module meo_llm_module)
+  if(TARGET ${m})
+    install(TARGETS ${m} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
+endforeach()
 install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_model.h include/meo/meo_motion.h include/meo/meo_session.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meo)
 install(EXPORT meoTargets NAMESPACE meo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)

@@ -3,6 +3,13 @@ set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTOR
 target_include_directories(meo_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meo_cli PRIVATE meo_core meo_llm meo_diffusion_data meo_infill_choice PkgConfig::CAIRO)
 meo_warnings(meo_cli)
+# meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
+# libmeo (../lib from bin/) on first use; building meo builds them.
+foreach(m meo_diffusion_module meo_llm_module)
+  if(TARGET ${m})
+    add_dependencies(meo_cli ${m})
+  endif()
+endforeach()
 install(TARGETS meo_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # meo-train links libtorch, so it is its own program; `meo train` runs it.

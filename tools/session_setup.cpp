@@ -5,10 +5,8 @@
 
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/log.hpp"
+#include "meo/llm/llm_module.hpp"
 #include "meo/llm/rule_translator.hpp"
-#ifdef MEO_HAVE_LLM
-#include "meo/llm/llm_translator.hpp"
-#endif
 #include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::cli {
@@ -83,8 +81,13 @@ const std::vector<std::string> kTranslatorOptions = {"llm-url", "llm-model"};
 
 std::unique_ptr<Translator> make_translator(const Args& args) {
   if (!args.has("llm")) return std::make_unique<llm::RuleTranslator>();
-#ifdef MEO_HAVE_LLM
-  llm::ChatOptions o = llm::options_from_environment();
+  // The LLM client is a module (libmeo_llm.so in ../lib), loaded only for --llm.
+  auto module = llm::llm_module();
+  if (!module.ok()) {
+    std::fprintf(stderr, "meo: --llm: %s\n", module.status().message().c_str());
+    return nullptr;
+  }
+  llm::ChatOptions o = (*module)->options_from_environment({});
   if (args.has("llm-url")) o.base_url = args.get("llm-url");
   if (args.has("llm-model")) o.model = args.get("llm-model");
   if (o.base_url.empty() || o.model.empty()) {
@@ -96,11 +99,7 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
   set_log_sink([](LogLevel level, const std::string& m) {
     if (level >= LogLevel::kInfo) std::fprintf(stderr, "meo: %s\n", m.c_str());
   });
-  return std::make_unique<llm::LlmTranslator>(o);
-#else
-  std::fprintf(stderr, "meo: this meo was built without libcurl, so --llm is not available\n");
-  return nullptr;
-#endif
+  return (*module)->make_translator(o);
 }
 
 int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program) {

@@ -1,5 +1,6 @@
 add_library(meo_core STATIC
   log.cpp
+  module_loader.cpp
   math/rotation.cpp
   skeleton.cpp
   motion.cpp
@@ -36,5 +37,5 @@ add_library(meo_core STATIC
 )
 target_include_directories(meo_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(meo_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(meo_core PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 meo_warnings(meo_core)

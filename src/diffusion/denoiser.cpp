@@ -435,7 +435,9 @@ double Denoiser::evaluate(const std::vector<float>& data, int windows, const Tra
 std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std::vector<float>& known,
                                      const std::vector<float>& mask, int t) const {
   torch::NoGradGuard no_grad;
-  impl_->net->eval();
+  // A loaded model is already in eval mode (load()): sessions sharing it on several threads only
+  // read it (docs/ARCHITECTURE.md, "Handles"); only a model fresh from training is switched here.
+  if (impl_->net->is_training()) impl_->net->eval();
   const int f = impl_->config.frames, c = impl_->config.channels;
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
@@ -452,7 +454,9 @@ std::vector<float> Denoiser::predict(const std::vector<float>& noisy, const std:
 std::vector<float> Denoiser::sample(const std::vector<float>& known, const std::vector<float>& mask,
                                     const std::vector<float>* guide, int steps, double guide_weight, int seed) const {
   torch::NoGradGuard no_grad;
-  impl_->net->eval();
+  // A loaded model is already in eval mode (load()): sessions sharing it on several threads only
+  // read it (docs/ARCHITECTURE.md, "Handles"); only a model fresh from training is switched here.
+  if (impl_->net->is_training()) impl_->net->eval();
   const int f = impl_->config.frames, c = impl_->config.channels, total = impl_->config.diffusion_steps;
   auto as = [&](const std::vector<float>& v) {
     return torch::from_blob(const_cast<float*>(v.data()), {1, f, c}, torch::kFloat32).clone();
@@ -524,6 +528,7 @@ Status Denoiser::load(const std::string& path) {
     }
   }
   impl_->net = fresh;
+  impl_->net->eval();  // for inference; train_step() switches it back
   impl_->optimizer = std::make_unique<torch::optim::Adam>(impl_->net->parameters(), torch::optim::AdamOptions(2e-4));
   try {
     torch::load(*impl_->optimizer, path + ".optimizer");

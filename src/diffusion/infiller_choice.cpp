@@ -4,33 +4,40 @@
 
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
-#ifdef MEO_HAVE_TORCH
-#include "meo/diffusion/diffusion_infiller.hpp"
-#endif
 
 namespace meo::diffusion {
 namespace {
 
-#ifdef MEO_HAVE_TORCH
 // Warn once per process that the spline stands in for a missing model.
 void warn_fallback(const std::string& why) {
   static std::atomic<bool> warned{false};
   if (!warned.exchange(true)) log(LogLevel::kWarning, "diffusion infill unavailable, using the spline infill: " + why);
 }
 
-// "auto": the diffusion model on first use, else the spline.
+// The module and the model in `dir`, then the infill on it.
+Expected<std::shared_ptr<Infiller>> diffusion_infiller(const std::string& dir, int steps) {
+  auto module = diffusion_module();
+  if (!module.ok()) return module.status();
+  auto model = (*module)->shared_model(dir);
+  if (!model.ok()) return model.status();
+  return (*module)->make_infiller(*model, steps);
+}
+
+// "auto": the diffusion model on first use, else the spline, saying why.
 class AutoInfiller : public Infiller {
  public:
-  AutoInfiller(std::string dir, DiffusionOptions o) : dir_(std::move(dir)), options_(o) {}
+  AutoInfiller(std::string dir, int steps) : dir_(std::move(dir)), steps_(steps) {}
   const char* name() const override { return chosen_ ? chosen_->name() : "auto"; }
+  std::string fallback_reason() const override { return fallback_; }
   Expected<Motion> infill(const ConstraintSet& c) override {
     if (!chosen_) {
-      auto m = shared_model(dir_);
-      if (m.ok()) {
-        chosen_ = std::make_unique<DiffusionInfiller>(*m, options_);
+      auto d = diffusion_infiller(dir_, steps_);
+      if (d.ok()) {
+        chosen_ = *d;
       } else {
-        warn_fallback(m.status().message());
-        chosen_ = std::make_unique<SplineInfiller>();
+        fallback_ = d.status().message();
+        warn_fallback(fallback_);
+        chosen_ = std::make_shared<SplineInfiller>();
       }
     }
     return chosen_->infill(c);
@@ -38,33 +45,44 @@ class AutoInfiller : public Infiller {
 
  private:
   std::string dir_;
-  DiffusionOptions options_;
-  std::unique_ptr<Infiller> chosen_;
+  int steps_;
+  std::shared_ptr<Infiller> chosen_;
+  std::string fallback_;
 };
-#endif
+
+Status check_steps(int steps) {
+  if (steps < 0 || steps > 1000) {
+    return InvalidArgument("diffusion steps must be between 0 (the default) and 1000, got " + std::to_string(steps));
+  }
+  return Status::Ok();
+}
+
+Status check_kind(const std::string& kind) {
+  if (kind != "auto" && kind != "diffusion" && kind != "spline") {
+    return InvalidArgument("infiller must be auto, diffusion or spline, not \"" + kind + "\"");
+  }
+  return Status::Ok();
+}
 
 }  // namespace
 
 Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir, int steps) {
-  if (steps < 0 || steps > 1000) {
-    return InvalidArgument("diffusion steps must be between 0 (the default) and 1000, got " + std::to_string(steps));
-  }
+  if (Status s = check_steps(steps); !s.ok()) return s;
+  if (Status s = check_kind(kind); !s.ok()) return s;
   if (kind == "spline") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
-  if (kind != "auto" && kind != "diffusion") {
-    return InvalidArgument("infiller must be auto, diffusion or spline, not \"" + kind + "\"");
-  }
-#ifdef MEO_HAVE_TORCH
-  DiffusionOptions options;
-  if (steps > 0) options.steps = steps;
-  if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<AutoInfiller>(model_dir, options));
-  auto m = shared_model(model_dir);
-  if (!m.ok()) return m.status();
-  return std::shared_ptr<Infiller>(std::make_shared<DiffusionInfiller>(*m, options));
-#else
-  (void)model_dir;
-  if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
-  return Unsupported("infiller \"diffusion\": this meo was built without libtorch (the spline infill only)");
-#endif
+  if (kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<AutoInfiller>(model_dir, steps));
+  auto d = diffusion_infiller(model_dir, steps);
+  if (!d.ok()) return Status(d.status().code(), "infiller \"diffusion\": " + d.status().message());
+  return d;
+}
+
+Expected<std::shared_ptr<Infiller>> make_model_infiller(const std::string& kind, ModelPtr model, int steps) {
+  if (Status s = check_steps(steps); !s.ok()) return s;
+  if (Status s = check_kind(kind); !s.ok()) return s;
+  if (kind == "spline") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
+  auto module = diffusion_module();
+  if (!module.ok()) return module.status();
+  return (*module)->make_infiller(std::move(model), steps);
 }
 
 }  // namespace meo::diffusion

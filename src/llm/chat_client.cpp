@@ -135,7 +135,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     curl_slist_free_all(headers);
     curl_easy_cleanup(curl);
 
-    if (rc == CURLE_ABORTED_BY_CALLBACK) return Unsupported("LLM: cancelled");
+    if (rc == CURLE_ABORTED_BY_CALLBACK) return Cancelled("LLM: cancelled");
     if (t.too_large) {
       return OutOfRange("LLM: the reply from " + url + " is larger than " + std::to_string(options_.max_reply_bytes) +
                         " bytes");
@@ -174,7 +174,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     // Sleep in small steps so cancellation stays responsive.
     const auto until = Clock::now() + std::chrono::duration<double>(wait);
     while (Clock::now() < until) {
-      if (options_.cancelled && options_.cancelled()) return Unsupported("LLM: cancelled");
+      if (options_.cancelled && options_.cancelled()) return Cancelled("LLM: cancelled");
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }

@@ -18,3 +18,23 @@ set_tests_properties(session_capi_test PROPERTIES LABELS "data")
 if(TARGET meo_diffusion)
   target_compile_definitions(session_capi_test PRIVATE MEO_TEST_HAVE_TORCH=1)
 endif()
+
+# Model and translator handles (issue 16): a model shared by sessions on 4 threads, loads from a
+# folder and from memory, translators, option versions; then the same binary with the modules
+# missing, and with a stale module, in their own processes.
+find_package(Threads REQUIRED)
+add_executable(model_capi_test model_capi_test.cpp)
+target_link_libraries(model_capi_test PRIVATE meo meo_test_support GTest::gtest_main Threads::Threads)
+target_compile_definitions(model_capi_test PRIVATE MEO_TEST_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+add_test(NAME model_capi_test COMMAND model_capi_test)
+set_tests_properties(model_capi_test PROPERTIES LABELS "data")
+add_test(NAME model_capi_missing_module COMMAND model_capi_test)
+set_tests_properties(model_capi_missing_module PROPERTIES LABELS "data"
+  ENVIRONMENT "MEO_MODULE_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_modules;MEO_TEST_MISSING_MODULE=not found")
+add_library(meo_stale_module MODULE stale_module.cpp)
+set_target_properties(meo_stale_module PROPERTIES OUTPUT_NAME meo_diffusion PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stale_module)
+add_dependencies(model_capi_test meo_stale_module)
+add_test(NAME model_capi_stale_module COMMAND model_capi_test)
+set_tests_properties(model_capi_stale_module PROPERTIES LABELS "data"
+  ENVIRONMENT "MEO_MODULE_DIR=${CMAKE_CURRENT_BINARY_DIR}/stale_module;MEO_TEST_MISSING_MODULE=stale")

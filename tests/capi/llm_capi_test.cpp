@@ -46,9 +46,9 @@ TEST(LlmCApi, EditThroughAnEndpoint) {
   EXPECT_NE(std::string(report).find("try 1: a valid program"), std::string::npos) << report;
   meo_string_free(report);
 
-  // Cancelled before the first byte: MEO_ERROR_UNSUPPORTED, nothing added.
+  // Cancelled before the first byte: MEO_ERROR_CANCELLED (not UNSUPPORTED), nothing added.
   o.cancel = always_cancel;
-  EXPECT_EQ(meo_session_edit_text(&index, s, "look up", nullptr, &o), MEO_ERROR_UNSUPPORTED);
+  EXPECT_EQ(meo_session_edit_text(&index, s, "look up", nullptr, &o), MEO_ERROR_CANCELLED);
   EXPECT_NE(std::string(meo_last_error_message()).find("cancelled"), std::string::npos) << meo_last_error_message();
   o.translator = "oracle";
   EXPECT_EQ(meo_session_edit_text(&index, s, "look up", nullptr, &o), MEO_ERROR_INVALID_ARGUMENT);

@@ -19,6 +19,7 @@ enum class StatusCode : int {
   kUnsupported = -4,
   kOutOfRange = -5,
   kRigError = -6,
+  kCancelled = -7,  // the caller asked to stop (an LLM request's cancel callback)
   kInternal = -100,
 };
 
@@ -44,6 +45,7 @@ inline Status ParseError(std::string m) { return {StatusCode::kParseError, std::
 inline Status Unsupported(std::string m) { return {StatusCode::kUnsupported, std::move(m)}; }
 inline Status OutOfRange(std::string m) { return {StatusCode::kOutOfRange, std::move(m)}; }
 inline Status RigError(std::string m) { return {StatusCode::kRigError, std::move(m)}; }
+inline Status Cancelled(std::string m) { return {StatusCode::kCancelled, std::move(m)}; }
 
 // Either a value or a non-ok Status. Accessing value() of an error is a programmer error.
 template <typename T>

@@ -1,5 +1,6 @@
-// The infill an engine user asks for, by name; the one place that knows which infills this build
-// has. Built with or without libtorch (the C ABI and the CLI both use it).
+// The infill an engine user asks for, by name; the one place that knows which infills exist. The
+// diffusion infill comes from the module libmeo_diffusion.so, loaded on first use
+// (meo/diffusion/diffusion_module.hpp), so this code, the C ABI and the CLI never link libtorch.
 #pragma once
 
 #include <memory>
@@ -7,14 +8,20 @@
 
 #include "meo/core/engine/constraints.hpp"
 #include "meo/core/status.hpp"
+#include "meo/diffusion/diffusion_module.hpp"
 
 namespace meo::diffusion {
 
-// "auto": the diffusion model when one loads, at the first edit, else the spline with one logged
-// warning per process; "diffusion": the model must load (its error is returned; kUnsupported in a
-// build without libtorch); "spline". `model_dir` empty: default_model_dir(). `steps`: DDIM steps per
-// model, 0 for the default, at most 1000.
+// "auto": the diffusion model when the module and a model load, at the first edit, else the
+// spline with one logged warning per process (the infiller's fallback_reason() says why);
+// "diffusion": the module and the model must load (their error is returned: kUnsupported for a
+// missing module); "spline". `model_dir` empty: the module's default_model_dir(). `steps`: DDIM
+// steps per model, 0 for the default, at most 1000.
 Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const std::string& model_dir = "",
                                                   int steps = 0);
+
+// The same with a model already loaded (a meo_model): "auto" and "diffusion" use it, "spline"
+// ignores it.
+Expected<std::shared_ptr<Infiller>> make_model_infiller(const std::string& kind, ModelPtr model, int steps = 0);
 
 }  // namespace meo::diffusion

@@ -139,6 +139,7 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     Infiller* infiller = options.infiller ? options.infiller : &spline;
     auto filled = infiller->infill(c);
     report.infiller = infiller->name();  // after the infill: an "auto" infiller chooses on first use
+    report.infiller_fallback = infiller->fallback_reason();
     if (!filled.ok()) return filled.status();
     if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
       return Status(StatusCode::kInternal,

@@ -43,6 +43,10 @@ class Infiller {
   virtual const char* name() const = 0;
   // Returns a motion with the source's skeleton, frame rate and frame count.
   virtual Expected<Motion> infill(const ConstraintSet& constraints) = 0;
+  // Why this infiller stands in for the one asked for ("auto" without a diffusion model: the
+  // reason the model did not load); empty when it is the one asked for. The edit report's
+  // "infiller_fallback".
+  virtual std::string fallback_reason() const { return {}; }
 };
 
 }  // namespace meo

@@ -20,6 +20,7 @@ struct EditReport {
   std::string program;      // canonical Python
   std::string load, save;
   std::string infiller;
+  std::string infiller_fallback;  // why `infiller` stood in for the diffusion model ("auto"), else empty
   double fps = 0;
   int frames_in = 0, frames_out = 0;
   int edited_from = 0, edited_to = 0;  // the stretch of the loaded motion the edit worked on

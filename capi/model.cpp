@@ -1,0 +1,204 @@
+// C shims for the model and translator handles (meo_model.h).
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+
+#include "capi_internal.hpp"
+#include "meo/core/module_loader.hpp"
+#include "meo/llm/llm_module.hpp"
+#include "self_location.hpp"
+
+namespace meo::capi {
+
+// Modules are loaded from the folder libmeo.so was loaded from (docs/ARCHITECTURE.md, "Modules").
+void point_modules_at_library() {
+  static std::once_flag once;
+  std::call_once(once, [] { set_module_dir(library_dir()); });
+}
+
+namespace {
+
+meo_status copy_out(char** out, const std::string& s) {
+  char* p = static_cast<char*>(std::malloc(s.size() + 1));
+  if (p == nullptr) {
+    set_error("out of memory");
+    return MEO_ERROR_INTERNAL;
+  }
+  std::memcpy(p, s.c_str(), s.size() + 1);
+  *out = p;
+  return MEO_OK;
+}
+
+}  // namespace
+
+std::string default_model_dir() {
+  if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) return env;
+  const std::string lib = library_dir();
+  if (!lib.empty()) {
+    const std::filesystem::path installed = std::filesystem::path(lib) / MEO_LIB_TO_MODEL_DIR;
+    std::error_code ec;
+    if (std::filesystem::exists(installed / "root.json", ec)) return installed.lexically_normal().string();
+  }
+  return {};
+}
+
+Expected<const diffusion::DiffusionModule*> diffusion_module() {
+  point_modules_at_library();
+  return diffusion::diffusion_module();
+}
+
+Expected<const llm::LlmModule*> llm_module() {
+  point_modules_at_library();
+  return llm::llm_module();
+}
+
+}  // namespace meo::capi
+
+namespace {
+
+using meo::capi::guarded;
+using meo::capi::null_argument;
+using meo::capi::set_error;
+using meo::capi::to_c;
+
+meo_status module_or_error(const char* fn, const meo::diffusion::DiffusionModule** out) {
+  auto m = meo::capi::diffusion_module();
+  if (!m.ok()) return to_c(meo::Status(m.status().code(), std::string(fn) + ": " + m.status().message()));
+  *out = *m;
+  return MEO_OK;
+}
+
+meo_status model_result(const char* fn, meo_model** out, meo::Expected<meo::diffusion::ModelPtr> loaded) {
+  if (!loaded.ok()) return to_c(meo::Status(loaded.status().code(), std::string(fn) + ": " + loaded.status().message()));
+  *out = new meo_model{std::move(loaded).value()};
+  return MEO_OK;
+}
+
+bool bad_number(double v) { return std::isnan(v) || std::isinf(v) || v < 0; }
+
+}  // namespace
+
+extern "C" {
+
+MEO_API meo_status meo_model_load(meo_model** out, const char* dir) {
+  return guarded("meo_model_load", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_model_load", "out");
+    *out = nullptr;
+    const meo::diffusion::DiffusionModule* module = nullptr;
+    if (meo_status st = module_or_error("meo_model_load", &module); st != MEO_OK) return st;
+    std::string folder = dir ? dir : meo::capi::default_model_dir();
+    if (folder.empty()) folder = module->default_model_dir();
+    return model_result("meo_model_load", out, module->load_model(folder));
+  });
+}
+
+MEO_API meo_status meo_model_load_memory(meo_model** out, const void* root_weights, size_t root_size,
+                                         const char* root_json, const void* body_weights, size_t body_size,
+                                         const char* body_json) {
+  return guarded("meo_model_load_memory", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_model_load_memory", "out");
+    *out = nullptr;
+    if (root_weights == nullptr) return null_argument("meo_model_load_memory", "root_weights");
+    if (body_weights == nullptr) return null_argument("meo_model_load_memory", "body_weights");
+    if (root_json == nullptr) return null_argument("meo_model_load_memory", "root_json");
+    if (body_json == nullptr) return null_argument("meo_model_load_memory", "body_json");
+    if (root_size == 0 || body_size == 0) {
+      set_error(std::string("meo_model_load_memory: ") + (root_size == 0 ? "root_size" : "body_size") +
+                " must not be 0");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    const meo::diffusion::DiffusionModule* module = nullptr;
+    if (meo_status st = module_or_error("meo_model_load_memory", &module); st != MEO_OK) return st;
+    meo::diffusion::ModelBuffers b;
+    b.root_weights = root_weights;
+    b.root_size = root_size;
+    b.root_json = root_json;
+    b.body_weights = body_weights;
+    b.body_size = body_size;
+    b.body_json = body_json;
+    return model_result("meo_model_load_memory", out, module->load_model_memory(b));
+  });
+}
+
+MEO_API void meo_model_free(meo_model* model) { delete model; }
+
+MEO_API meo_status meo_model_info_json(char** out, const meo_model* model) {
+  return guarded("meo_model_info_json", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_model_info_json", "out");
+    *out = nullptr;
+    if (model == nullptr) return null_argument("meo_model_info_json", "model");
+    const meo::diffusion::DiffusionModule* module = nullptr;
+    if (meo_status st = module_or_error("meo_model_info_json", &module); st != MEO_OK) return st;
+    return copy_out(out, module->describe(*model->model));
+  });
+}
+
+MEO_API meo_status meo_translator_options_init(meo_translator_options* opts, unsigned int version) {
+  if (opts == nullptr) return null_argument("meo_translator_options_init", "opts");
+  if (version != MEO_TRANSLATOR_OPTIONS_VERSION) {
+    set_error("meo_translator_options_init: options version " + std::to_string(version) + " is not supported");
+    return MEO_ERROR_UNSUPPORTED;
+  }
+  *opts = meo_translator_options MEO_TRANSLATOR_OPTIONS_INIT;
+  return MEO_OK;
+}
+
+MEO_API meo_status meo_translator_create(meo_translator** out, const meo_translator_options* opts) {
+  return guarded("meo_translator_create", [&]() -> meo_status {
+    if (out == nullptr) return null_argument("meo_translator_create", "out");
+    *out = nullptr;
+    meo_translator_options o = MEO_TRANSLATOR_OPTIONS_INIT;
+    if (opts != nullptr) {
+      if (opts->version != MEO_TRANSLATOR_OPTIONS_VERSION) {
+        set_error("meo_translator_create: options version " + std::to_string(opts->version) + " is not supported");
+        return MEO_ERROR_UNSUPPORTED;
+      }
+      o = *opts;
+    }
+    auto config = std::make_shared<meo::capi::TranslatorConfig>();
+    config->kind = o.kind ? o.kind : "rules";
+    if (config->kind == "llm") {
+      auto module = meo::capi::llm_module();
+      if (!module.ok()) {
+        return to_c(meo::Status(module.status().code(), "meo_translator_create: " + module.status().message()));
+      }
+      for (const auto& [name, v] : {std::pair<const char*, double>{"llm_temperature", o.llm_temperature},
+                                    {"llm_timeout_seconds", o.llm_timeout_seconds},
+                                    {"llm_deadline_seconds", o.llm_deadline_seconds}}) {
+        if (bad_number(v)) {
+          set_error(std::string("meo_translator_create: ") + name + " must be a finite number >= 0 (0: the default), got " +
+                    std::to_string(v));
+          return MEO_ERROR_INVALID_ARGUMENT;
+        }
+      }
+      meo::llm::ChatOptions c = (*module)->options_from_environment({});
+      if (o.llm_base_url) c.base_url = o.llm_base_url;
+      if (o.llm_model) c.model = o.llm_model;
+      if (o.llm_api_key) c.api_key = o.llm_api_key;
+      if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
+      if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
+      if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+      if (c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0) {
+        set_error("meo_translator_create: llm_base_url must start with http:// or https://, got \"" + c.base_url +
+                  "\"" + (o.llm_base_url ? "" : " (from MEO_LLM_BASE_URL)"));
+        return MEO_ERROR_INVALID_ARGUMENT;
+      }
+      if (c.model.empty()) {
+        set_error("meo_translator_create: llm_model is not set (nor is MEO_LLM_MODEL)");
+        return MEO_ERROR_INVALID_ARGUMENT;
+      }
+      config->chat = std::move(c);
+    } else if (config->kind != "rules") {
+      set_error("meo_translator_create: kind \"" + config->kind + "\" is not one of \"rules\" or \"llm\"");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
+    *out = new meo_translator{std::move(config)};
+    return MEO_OK;
+  });
+}
+
+MEO_API void meo_translator_free(meo_translator* translator) { delete translator; }
+
+}  // extern "C"

@@ -1,0 +1,31 @@
+// The entry point of libmeo_llm.so (meo/llm/llm_module.hpp): the chat client and the LLM
+// translator behind a table of functions, so that only this module links libcurl.
+#include "meo/llm/llm_module.hpp"
+
+#include "meo/llm/llm_translator.hpp"
+
+namespace meo::llm {
+namespace {
+
+void forward_log(void (*forward)(LogLevel, const std::string&)) {
+  if (forward == nullptr) {
+    set_log_sink({});
+    return;
+  }
+  set_log_sink([forward](LogLevel level, const std::string& m) { forward(level, m); });
+}
+
+ChatOptions module_options_from_environment(ChatOptions defaults) { return options_from_environment(std::move(defaults)); }
+
+std::unique_ptr<Translator> module_make_translator(ChatOptions options) {
+  return std::make_unique<LlmTranslator>(std::move(options));
+}
+
+const LlmModule kModule = {MEO_LLM_MODULE_ABI, forward_log, module_options_from_environment, module_make_translator};
+
+}  // namespace
+}  // namespace meo::llm
+
+extern "C" __attribute__((visibility("default"))) const meo::llm::LlmModule* meo_llm_module_v1(void) {
+  return &meo::llm::kModule;
+}
