@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <utility>
 
 #include "capi_internal.hpp"
 #include "meo/core/module_loader.hpp"
@@ -131,7 +132,7 @@ MEO_API meo_status meo_model_info_json(char** out, const meo_model* model) {
     if (model == nullptr) return null_argument("meo_model_info_json", "model");
     const meo::diffusion::DiffusionModule* module = nullptr;
     if (meo_status st = module_or_error("meo_model_info_json", &module); st != MEO_OK) return st;
-    return copy_out(out, module->describe(*model->model));
+    return meo::capi::copy_out(out, module->describe(*model->model));
   });
 }
 
@@ -164,9 +165,10 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
       if (!module.ok()) {
         return to_c(meo::Status(module.status().code(), "meo_translator_create: " + module.status().message()));
       }
-      for (const auto& [name, v] : {std::pair<const char*, double>{"llm_temperature", o.llm_temperature},
-                                    {"llm_timeout_seconds", o.llm_timeout_seconds},
-                                    {"llm_deadline_seconds", o.llm_deadline_seconds}}) {
+      const std::pair<const char*, double> numbers[] = {{"llm_temperature", o.llm_temperature},
+                                                        {"llm_timeout_seconds", o.llm_timeout_seconds},
+                                                        {"llm_deadline_seconds", o.llm_deadline_seconds}};
+      for (const auto& [name, v] : numbers) {
         if (bad_number(v)) {
           set_error(std::string("meo_translator_create: ") + name + " must be a finite number >= 0 (0: the default), got " +
                     std::to_string(v));

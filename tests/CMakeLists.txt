@@ -110,5 +110,6 @@ if(TARGET meo_diffusion)
   meo_add_test(diffusion_infiller_test LABELS data SOURCES diffusion/diffusion_infiller_test.cpp)
   if(TARGET diffusion_infiller_test)
     target_link_libraries(diffusion_infiller_test PRIVATE meo_diffusion meo_infill_choice)
+    add_dependencies(diffusion_infiller_test meo_diffusion_module)  # make_infiller loads it
   endif()
 endif()

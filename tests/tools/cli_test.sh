@@ -115,4 +115,17 @@ grep -q "truncated" "$work/err" || fail "truncated-file message"
 if "$meo" render "$mocap/cmu-daz/standard.bvh" -o "$work/x.png" --frames zero 2>"$work/err"; then fail "bad --frames accepted"; fi
 grep -q -- "--frames expects a number" "$work/err" || fail "bad-number message"
 if "$meo" frobnicate 2>/dev/null; then fail "unknown command accepted"; fi
+# Without the modules (MEO_MODULE_DIR at an empty folder): a spline edit still works, "auto" falls
+# back and the report says why, and --infiller diffusion / --llm fail naming the missing module.
+mkdir -p "$work/no-modules"
+MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
+  --report "$work/m.json" --quiet 2>"$work/err" || fail "meo edit without the modules: $(cat "$work/err")"
+grep -q '"infiller": "spline"' "$work/m.json" || fail "fallback infiller: $(grep infiller "$work/m.json")"
+grep -q '"infiller_fallback": ".*libmeo_diffusion.so' "$work/m.json" || fail "fallback reason: $(grep infiller "$work/m.json")"
+if MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
+  --infiller diffusion 2>"$work/err"; then fail "--infiller diffusion without the module accepted"; fi
+grep -q "libmeo_diffusion.so: not found" "$work/err" || fail "missing module message: $(cat "$work/err")"
+if MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
+  --llm --llm-url http://127.0.0.1:9/v1 --llm-model m 2>"$work/err"; then fail "--llm without the module accepted"; fi
+grep -q "libmeo_llm.so: not found" "$work/err" || fail "missing LLM module message: $(cat "$work/err")"
 echo "cli test: ok"
