@@ -50,17 +50,20 @@ std::string report_of(meo_session* s, int32_t index) {
   return out;
 }
 
-// World positions of the edited motion (canonical body) after `program`, on a session sharing `model`.
-std::vector<double> edit_with(const meo_motion* clip, const meo_model* model, const char* program, std::string* err) {
+// A session on `clip` with the diffusion infill on `model` (nullptr and *err set on failure).
+meo_session* session_with(const meo_motion* clip, const meo_model* model, std::string* err) {
   meo_session_options o;
   meo_session_options_init(&o, MEO_SESSION_OPTIONS_VERSION);
   o.infiller = "diffusion";
   o.model = model;
   meo_session* s = nullptr;
-  if (meo_session_create(&s, clip, &o) != MEO_OK) {
-    *err = meo_last_error_message();
-    return {};
-  }
+  if (meo_session_create(&s, clip, &o) != MEO_OK) *err = meo_last_error_message();
+  return s;
+}
+
+// World positions of the edited motion (canonical body) after `program` on session `s`, which is freed.
+std::vector<double> edit_on(meo_session* s, const char* program, std::string* err) {
+  if (s == nullptr) return {};
   int32_t index = -1;
   std::vector<double> out;
   if (meo_session_run(&index, s, program, nullptr) != MEO_OK) {
@@ -79,6 +82,10 @@ std::vector<double> edit_with(const meo_motion* clip, const meo_model* model, co
   }
   meo_session_free(s);
   return out;
+}
+
+std::vector<double> edit_with(const meo_motion* clip, const meo_model* model, const char* program, std::string* err) {
+  return edit_on(session_with(clip, model, err), program, err);
 }
 
 bool missing_module_run() { return std::getenv("MEO_TEST_MISSING_MODULE") != nullptr; }
@@ -165,12 +172,14 @@ TEST(ModelCApi, FourThreadsShareOneModelBitIdenticalToSerial) {
   std::vector<std::string> errors(8);
   for (int i = 0; i < 4; ++i) serial[i] = edit_with(clips[i], model, programs[i], &errors[i]);
   {
+    // The sessions first; then the caller's handle may go: each session holds its own reference.
+    meo_session* sessions[4];
+    for (int i = 0; i < 4; ++i) sessions[i] = session_with(clips[i], model, &errors[4 + i]);
+    meo_model_free(model);
     std::vector<std::thread> threads;
     for (int i = 0; i < 4; ++i) {
-      threads.emplace_back([&, i] { threaded[i] = edit_with(clips[i], model, programs[i], &errors[4 + i]); });
+      threads.emplace_back([&, i] { threaded[i] = edit_on(sessions[i], programs[i], &errors[4 + i]); });
     }
-    // The caller's handle may go while sessions run: each session holds its own reference.
-    meo_model_free(model);
     for (auto& t : threads) t.join();
   }
   for (int i = 0; i < 4; ++i) {
