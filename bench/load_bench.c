@@ -100,6 +100,7 @@ fail:
 static const char* self_path;
 
 /* Runs argv, returns the number it printed (or -1); *wall_ms and *rss_kb when not NULL. */
+static double last_cpu_ms; /* user + system time of the last run()'s process */
 static double run(char* const argv[], double* wall_ms, long* rss_kb, int quiet) {
   int fd[2];
   if (pipe(fd) != 0) return -1;
@@ -126,6 +127,7 @@ static double run(char* const argv[], double* wall_ms, long* rss_kb, int quiet) 
   wait4(pid, &status, 0, &ru);
   if (wall_ms) *wall_ms = now_ms() - t0;
   if (rss_kb) *rss_kb = ru.ru_maxrss;
+  last_cpu_ms = (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 + (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
   return atof(buf);
 }
@@ -146,6 +148,11 @@ int main(int argc, char** argv) {
   const char* lib = argc > 1 ? argv[1] : MEO_BENCH_LIB;
   const char* cli = argc > 2 ? argv[2] : MEO_BENCH_CLI;
   const char* clip = argc > 3 ? argv[3] : MEO_MOCAP_DIR "/cmu-cc/007_01.bvh";
+  FILE* load = fopen("/proc/loadavg", "r");
+  char avg[128] = "?";
+  if (load && fgets(avg, sizeof avg, load)) avg[strcspn(avg, "\n")] = 0;
+  if (load) fclose(load);
+  printf("load average at the start: %s (wall times grow with it; CPU times much less)\n", avg);
   const char* torch = argc > 4 ? argv[4] : MEO_BENCH_TORCH;
   int failed = 0;
 
@@ -184,7 +191,7 @@ int main(int argc, char** argv) {
   failed |= dl > 20;
 
   /* meo edit --infiller spline, whole process */
-  double w[10];
+  double w[10], wc[10];
   long rss = 0;
   for (int i = 0; i < 10; ++i) {
     char out[64];
@@ -192,27 +199,33 @@ int main(int argc, char** argv) {
     char* a[] = {(char*)cli, "edit", (char*)clip, "kick higher", "-o", out, "--infiller", "spline", "--quiet", NULL};
     long r = 0;
     if (run(a, &w[i], &r, 0) < 0) failed = 1;
+    wc[i] = last_cpu_ms;
     if (r > rss) rss = r;
     unlink(out);
   }
   const double edit = median(w, 10);
   printf("meo edit --infiller spline (%s): median %.1f ms whole process over 10 (target <= 100 ms)\n", clip, edit);
+  printf("  its CPU time (user + system): median %.1f ms\n", median(wc, 10));
   printf("peak RSS of that spline-only edit: %.1f MB\n", rss / 1024.0);
   failed |= edit > 100;
 
   /* first learned edit vs bare libtorch, interleaved */
-  double le[5], tl[5];
+  double le[5], tl[5], lec[5], tlc[5];
   for (int i = 0; i < 5; ++i) {
     char* a[] = {(char*)self_path, "--learned", (char*)lib, (char*)clip, NULL};
     le[i] = run(a, NULL, NULL, 0);
+    lec[i] = last_cpu_ms;
     char* b[] = {(char*)self_path, "--torch", (char*)torch, NULL};
     tl[i] = run(b, NULL, NULL, 0);
+    tlc[i] = last_cpu_ms;
     if (le[i] < 0 || tl[i] < 0) failed = 1;
   }
   const double learned = median(le, 5), bare = median(tl, 5);
   printf("first learned edit in a process (dlopen libmeo + module + model + edit): median %.1f ms over 5\n", learned);
   printf("bare dlopen(%s): median %.1f ms over 5\n", torch, bare);
   printf("difference: %.1f ms (target <= 150 ms)\n", learned - bare);
+  printf("  CPU time of the whole processes (all threads): learned edit %.1f ms, bare libtorch %.1f ms\n",
+         median(lec, 5), median(tlc, 5));
   failed |= learned - bare > 150;
   printf("load bench: %s\n", failed ? "a target missed or a run failed" : "all targets met");
   return failed;

@@ -167,6 +167,25 @@ PROTOTYPES = {
     ),
     "meo_program_normalize": (ctypes.c_int, [ctypes.POINTER(string_p), ctypes.c_char_p, ctypes.c_int]),
     "meo_string_free": (None, [string_p]),
+    # Model and translator handles (meo_model.h); opaque pointers here.
+    "meo_model_load": (ctypes.c_int, [ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p]),
+    "meo_model_load_memory": (
+        ctypes.c_int,
+        [
+            ctypes.POINTER(ctypes.c_void_p),
+            ctypes.c_void_p,
+            ctypes.c_size_t,
+            ctypes.c_char_p,
+            ctypes.c_void_p,
+            ctypes.c_size_t,
+            ctypes.c_char_p,
+        ],
+    ),
+    "meo_model_free": (None, [ctypes.c_void_p]),
+    "meo_model_info_json": (ctypes.c_int, [ctypes.POINTER(string_p), ctypes.c_void_p]),
+    "meo_translator_options_init": (ctypes.c_int, [ctypes.c_void_p, ctypes.c_uint]),
+    "meo_translator_create": (ctypes.c_int, [ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]),
+    "meo_translator_free": (None, [ctypes.c_void_p]),
 }
 
 for _name, (_res, _args) in PROTOTYPES.items():
