@@ -57,4 +57,47 @@ TEST(LlmCApi, EditThroughAnEndpoint) {
   meo_motion_free(walk);
 }
 
+// A translator handle (meo_translator_create) as the session's default (session options version
+// 3) and through edit options version 2; its cancel is MEO_ERROR_CANCELLED too.
+TEST(LlmCApi, TranslatorHandle) {
+  const std::string reply = meo::test::chat_reply(
+      "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
+      "    save_motion(\"motion_1\")\n");
+  meo::test::ScriptedLlmServer server({{200, reply}, {200, reply}});
+  const std::string url = server.base_url();
+  meo_translator_options to;
+  ASSERT_EQ(meo_translator_options_init(&to, MEO_TRANSLATOR_OPTIONS_VERSION), MEO_OK);
+  to.kind = "llm";
+  to.llm_base_url = url.c_str();
+  to.llm_model = "test-model";
+  meo_translator* t = nullptr;
+  ASSERT_EQ(meo_translator_create(&t, &to), MEO_OK) << meo_last_error_message();
+  meo_motion* walk = nullptr;
+  ASSERT_EQ(meo_motion_load(&walk, meo::test::mocap_file("cmu-cc/002_01.bvh").c_str(), nullptr), MEO_OK);
+  meo_session_options so;
+  ASSERT_EQ(meo_session_options_init(&so, MEO_SESSION_OPTIONS_VERSION), MEO_OK);
+  so.infiller = "spline";
+  so.translator = t;
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, &so), MEO_OK) << meo_last_error_message();
+  int32_t index = -1;
+  // No options: the session's default translator, the LLM (the rules do not know "nod forward").
+  ASSERT_EQ(meo_session_edit_text(&index, s, "nod forward", nullptr, nullptr), MEO_OK) << meo_last_error_message();
+  char* report = nullptr;
+  ASSERT_EQ(meo_session_report_json(&report, s, index), MEO_OK);
+  EXPECT_NE(std::string(report).find("try 1: a valid program"), std::string::npos) << report;
+  meo_string_free(report);
+  // The handle through edit options version 2, with a cancel: MEO_ERROR_CANCELLED, nothing added.
+  meo_edit_options eo;
+  ASSERT_EQ(meo_edit_options_init(&eo, MEO_EDIT_OPTIONS_VERSION), MEO_OK);
+  eo.translator = nullptr;
+  eo.translator_handle = t;
+  eo.cancel = always_cancel;
+  EXPECT_EQ(meo_session_edit_text(&index, s, "nod forward", nullptr, &eo), MEO_ERROR_CANCELLED);
+  EXPECT_EQ(meo_session_motion_count(s), 2);
+  meo_translator_free(t);
+  meo_session_free(s);
+  meo_motion_free(walk);
+}
+
 }  // namespace
