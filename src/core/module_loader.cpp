@@ -54,7 +54,7 @@ std::vector<std::string> module_search_dirs() {
     std::free(real);
     if (executable && !self.empty()) image = self;
     const std::string dir = parent_of(image);
-    dirs.push_back(dir);
+    if (dirs.empty() || dirs.front() != dir) dirs.push_back(dir);
     if (executable) dirs.push_back(dir + "/../lib");
   }
   return dirs;
