@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/dataset.hpp"
@@ -515,8 +516,8 @@ Status Denoiser::load(const std::string& path) {
     const std::string what = e.what();
     return IoError(path + ": not a model file, or a damaged one (" + what.substr(0, what.find('\n')) + ")");
   }
-  Net expected(impl_->config);
-  const auto want = expected->named_parameters();
+  // The current network has this configuration's shapes (built from it, or loaded and checked).
+  const auto want = impl_->net->named_parameters();
   const auto got = fresh->named_parameters();
   if (want.size() != got.size()) return InvalidArgument(path + ": the model has a different structure");
   for (const auto& item : want) {
@@ -531,7 +532,8 @@ Status Denoiser::load(const std::string& path) {
   impl_->net->eval();  // for inference; train_step() switches it back
   impl_->optimizer = std::make_unique<torch::optim::Adam>(impl_->net->parameters(), torch::optim::AdamOptions(2e-4));
   try {
-    torch::load(*impl_->optimizer, path + ".optimizer");
+    // Only a trainer's checkpoint has one; shipped models have weights only.
+    if (std::ifstream(path + ".optimizer").good()) torch::load(*impl_->optimizer, path + ".optimizer");
   } catch (const std::exception&) {
     // Weights alone are enough to predict; training then starts a fresh optimiser.
   }
