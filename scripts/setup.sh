@@ -12,6 +12,7 @@ packages=(
   libcairo2-dev
   libtorch-dev libopenblas0-openmp   # OpenBLAS: Debian's libtorch is ~15x slower on reference BLAS
   python3 python3-numpy python3-pytest
+  python3-venv python3-distributed   # the fresh-venv pip test; meo.batch on a dask LocalCluster
 )
 
 missing=()

@@ -1,65 +1,133 @@
-"""Layer 2: owning handles. A handle frees its C object on close() or when the `with` block ends."""
+"""Layer 2: owning handles. A handle frees its C object on close() or when the `with` block ends.
+
+Array plumbing for meo_motion.h's in-memory functions lives here too: numpy arrays in and out, every
+buffer passed with its length so the library checks it (include/meo/meo_motion.h, "In-memory motions").
+"""
 import ctypes
+import json
+from typing import Any, Callable, Optional, Sequence
+
+import numpy as np
 
 from . import _lib
+from ._errors import MeoError, error_for
+
+__all__ = ["MeoError", "check", "Handle", "MotionHandle", "ModelHandle", "TranslatorHandle"]
+
+_double_p = ctypes.POINTER(ctypes.c_double)
+_int32_p = ctypes.POINTER(ctypes.c_int32)
 
 
-class MeoError(RuntimeError):
-    """A meo call failed; `status` is the meo_status code, the message says what and where."""
-
-    def __init__(self, status, message):
-        super().__init__(message)
-        self.status = status
-
-
-def check(status):
+def check(status: int) -> None:
+    """Raises the MeoError subclass of `status` with the library's message; nothing for MEO_OK."""
     if status != _lib.MEO_OK:
         message = _lib.meo_last_error_message().decode("utf-8", "replace")
         name = _lib.meo_status_name(status).decode()
-        raise MeoError(status, f"{name}: {message}")
+        raise error_for(status, f"{name}: {message}")
 
 
-class MotionHandle:
-    """Owns one meo_motion*."""
+def take_string(ptr: ctypes.c_void_p, size: Optional[int] = None) -> bytes:
+    """Copies a string or buffer meo allocated and releases it with meo_string_free."""
+    try:
+        if not ptr.value:
+            return b""
+        return ctypes.string_at(ptr.value, size) if size is not None else ctypes.string_at(ptr.value)
+    finally:
+        _lib.meo_string_free(ptr)
 
-    def __init__(self, ptr):
-        self._ptr = ptr
+
+class Handle:
+    """Owns one C object released by `free`."""
+
+    _what = "object"
+
+    def __init__(self, ptr: ctypes.c_void_p, free: Callable[[Any], None]) -> None:
+        self._ptr: Optional[ctypes.c_void_p] = ptr
+        self._free = free
 
     @property
-    def ptr(self):
+    def ptr(self) -> ctypes.c_void_p:
         if self._ptr is None:
-            raise ValueError("the motion is closed")
+            raise ValueError(f"the {self._what} is closed")
         return self._ptr
 
-    def close(self):
+    def close(self) -> None:
         if self._ptr is not None:
-            _lib.meo_motion_free(self._ptr)
+            self._free(self._ptr)
             self._ptr = None
 
-    def __enter__(self):
+    def __enter__(self) -> "Handle":
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def __del__(self):
+    def __del__(self) -> None:
         try:
             self.close()
         except Exception:
             pass
 
 
-def load(path, fps_override=0.0, unit_scale=0.0):
+class MotionHandle(Handle):
+    """Owns one meo_motion*."""
+
+    _what = "motion"
+
+    def __init__(self, ptr: ctypes.c_void_p) -> None:
+        super().__init__(ptr, _lib.meo_motion_free)
+
+
+class ModelHandle(Handle):
+    """Owns one reference to a meo_model* (sessions keep their own)."""
+
+    _what = "model"
+
+    def __init__(self, ptr: ctypes.c_void_p) -> None:
+        super().__init__(ptr, _lib.meo_model_free)
+
+
+class TranslatorHandle(Handle):
+    """Owns one reference to a meo_translator* (sessions keep their own)."""
+
+    _what = "translator"
+
+    def __init__(self, ptr: ctypes.c_void_p) -> None:
+        super().__init__(ptr, _lib.meo_translator_free)
+
+
+def _load_options(fps_override: float, unit_scale: float) -> _lib.meo_motion_load_options:
     opts = _lib.meo_motion_load_options()
     check(_lib.meo_motion_load_options_init(ctypes.byref(opts), _lib.MEO_MOTION_LOAD_OPTIONS_VERSION))
     opts.fps_override = fps_override
     opts.unit_scale = unit_scale
+    return opts
+
+
+def load(path: Any, fps_override: float = 0.0, unit_scale: float = 0.0) -> MotionHandle:
+    opts = _load_options(fps_override, unit_scale)
     out = _lib.motion_p()
     check(_lib.meo_motion_load(ctypes.byref(out), str(path).encode(), ctypes.byref(opts)))
     return MotionHandle(out)
 
 
-def retarget(handle, rig=None, rig_map_path=None, ground=True):
+def load_memory(data: bytes, name: Optional[str], fps_override: float = 0.0, unit_scale: float = 0.0) -> MotionHandle:
+    buf = bytes(data)
+    opts = _load_options(fps_override, unit_scale)
+    out = _lib.motion_p()
+    check(_lib.meo_motion_load_memory(ctypes.byref(out), buf, len(buf), name.encode() if name else None,
+                                      ctypes.byref(opts)))
+    return MotionHandle(out)
+
+
+def save_memory(handle: MotionHandle) -> bytes:
+    out = _lib.string_p()
+    size = ctypes.c_size_t(0)
+    check(_lib.meo_motion_save_memory(ctypes.byref(out), ctypes.byref(size), handle.ptr))
+    return take_string(out, size.value)
+
+
+def retarget(handle: MotionHandle, rig: Optional[str] = None, rig_map_path: Any = None, ground: bool = True) -> MotionHandle:
     opts = _lib.meo_retarget_options()
     check(_lib.meo_retarget_options_init(ctypes.byref(opts), _lib.MEO_RETARGET_OPTIONS_VERSION))
     opts.rig = rig.encode() if rig else None
@@ -68,3 +136,132 @@ def retarget(handle, rig=None, rig_map_path=None, ground=True):
     out = _lib.motion_p()
     check(_lib.meo_motion_retarget(ctypes.byref(out), handle.ptr, ctypes.byref(opts)))
     return MotionHandle(out)
+
+
+def _doubles(value: Any, what: str) -> np.ndarray:
+    """A C-contiguous float64 copy-or-view of `value` (the library checks lengths and values)."""
+    try:
+        return np.ascontiguousarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT, f"MEO_ERROR_INVALID_ARGUMENT: {what}: {e}") from None
+
+
+def create(names: Sequence[str], parents: Any, rest_offsets: Any, local_rotations: Any, root_translations: Any,
+           fps: float, unit_scale: float, rest_rotations: Any) -> MotionHandle:
+    """meo_motion_create from array-likes; shapes are checked by the library (lengths in elements)."""
+    encoded = [str(n).encode() for n in names]
+    count = len(encoded)
+    names_c = (ctypes.c_char_p * max(count, 1))(*encoded)
+    try:
+        parents_a = np.ascontiguousarray(parents, dtype=np.int32)
+    except (TypeError, ValueError, OverflowError) as e:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT, f"MEO_ERROR_INVALID_ARGUMENT: parents: {e}") from None
+    offsets = _doubles(rest_offsets, "rest_offsets")
+    rotations = _doubles(local_rotations, "local_rotations")
+    translations = _doubles(root_translations, "root_translations")
+    rest = None if rest_rotations is None else _doubles(rest_rotations, "rest_rotations")
+    if parents_a.size != count:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT,
+                        f"MEO_ERROR_INVALID_ARGUMENT: parents: {parents_a.size} values for {count} names")
+    if offsets.size != 3 * count:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT,
+                        f"MEO_ERROR_INVALID_ARGUMENT: rest_offsets: {offsets.size} values, {count} joints need "
+                        f"{3 * count} (shape ({count}, 3))")
+    if rest is not None and rest.size != 4 * count:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT,
+                        f"MEO_ERROR_INVALID_ARGUMENT: rest_rotations: {rest.size} values, {count} joints need "
+                        f"{4 * count} (shape ({count}, 4), x y z w)")
+    # The frame count comes from the rotations' shape (F, J, 4); a flat array counts whole frames and
+    # the library rejects a length that is not frames * joints * 4.
+    if rotations.ndim == 3:
+        frames = rotations.shape[0]
+    else:
+        frames = rotations.size // (4 * count) if count else 0
+    desc = _lib.meo_skeleton_desc()
+    desc.version = _lib.MEO_SKELETON_DESC_VERSION
+    desc.joint_count = count
+    desc.names = names_c
+    desc.parents = parents_a.ctypes.data_as(_int32_p)
+    desc.rest_offsets = offsets.ctypes.data_as(_double_p)
+    desc.rest_rotations = rest.ctypes.data_as(_double_p) if rest is not None else None
+    desc.unit_scale = float(unit_scale)
+    out = _lib.motion_p()
+    check(_lib.meo_motion_create(ctypes.byref(out), ctypes.byref(desc), float(fps), int(frames),
+                                 rotations.ctypes.data_as(_double_p), rotations.size,
+                                 translations.ctypes.data_as(_double_p), translations.size))
+    return MotionHandle(out)
+
+
+def parents(handle: MotionHandle) -> np.ndarray:
+    joints = _lib.meo_motion_joint_count(handle.ptr)
+    out = np.empty(joints, dtype=np.int32)
+    check(_lib.meo_motion_parents(out.ctypes.data_as(_int32_p), out.size, handle.ptr))
+    return out
+
+
+def rest_offsets(handle: MotionHandle) -> np.ndarray:
+    joints = _lib.meo_motion_joint_count(handle.ptr)
+    out = np.empty((joints, 3), dtype=np.float64)
+    check(_lib.meo_motion_rest_offsets(out.ctypes.data_as(_double_p), out.size, handle.ptr))
+    return out
+
+
+def local_rotations(handle: MotionHandle, first: int, count: int, rest_rotations: Any) -> np.ndarray:
+    joints = _lib.meo_motion_joint_count(handle.ptr)
+    rest = None if rest_rotations is None else _doubles(rest_rotations, "rest_rotations")
+    if rest is not None and rest.size != 4 * joints:
+        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT,
+                        f"MEO_ERROR_INVALID_ARGUMENT: rest_rotations: {rest.size} values, the motion's {joints} "
+                        f"joints need {4 * joints}")
+    out = np.empty((max(count, 0), joints, 4), dtype=np.float64)
+    check(_lib.meo_motion_local_rotations(out.ctypes.data_as(_double_p), out.size, handle.ptr, first, count,
+                                          rest.ctypes.data_as(_double_p) if rest is not None else None))
+    return out
+
+
+def root_translations(handle: MotionHandle, first: int, count: int) -> np.ndarray:
+    out = np.empty((max(count, 0), 3), dtype=np.float64)
+    check(_lib.meo_motion_root_translations(out.ctypes.data_as(_double_p), out.size, handle.ptr, first, count))
+    return out
+
+
+def model_load(directory: Any) -> ModelHandle:
+    out = _lib.model_p()
+    check(_lib.meo_model_load(ctypes.byref(out), str(directory).encode() if directory else None))
+    return ModelHandle(out)
+
+
+def model_load_memory(root_weights: bytes, root_json: str, body_weights: bytes, body_json: str) -> ModelHandle:
+    rw, bw = bytes(root_weights), bytes(body_weights)
+    out = _lib.model_p()
+    check(_lib.meo_model_load_memory(ctypes.byref(out), rw, len(rw), root_json.encode(), bw, len(bw),
+                                     body_json.encode()))
+    return ModelHandle(out)
+
+
+def model_info(handle: ModelHandle) -> Any:
+    out = _lib.string_p()
+    check(_lib.meo_model_info_json(ctypes.byref(out), handle.ptr))
+    return json.loads(take_string(out).decode("utf-8", "replace"))
+
+
+def translator_create(kind: str, base_url: Optional[str] = None, model: Optional[str] = None,
+                      api_key: Optional[str] = None, temperature: Optional[float] = None,
+                      timeout: Optional[float] = None, deadline: Optional[float] = None) -> TranslatorHandle:
+    opts = _lib.meo_translator_options()
+    check(_lib.meo_translator_options_init(ctypes.byref(opts), _lib.MEO_TRANSLATOR_OPTIONS_VERSION))
+    keep = [kind.encode()]  # the encoded strings must outlive the call (meo copies them)
+    opts.kind = keep[0]
+    for value, field in ((base_url, "llm_base_url"), (model, "llm_model"), (api_key, "llm_api_key")):
+        if value:
+            keep.append(str(value).encode())
+            setattr(opts, field, keep[-1])
+    if temperature is not None:
+        opts.llm_temperature = float(temperature)
+    if timeout is not None:
+        opts.llm_timeout_seconds = float(timeout)
+    if deadline is not None:
+        opts.llm_deadline_seconds = float(deadline)
+    out = _lib.translator_p()
+    check(_lib.meo_translator_create(ctypes.byref(out), ctypes.byref(opts)))
+    return TranslatorHandle(out)

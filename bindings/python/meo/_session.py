@@ -1,26 +1,30 @@
 """Layer 2 for sessions: an owning handle and the string/array plumbing of meo_session.h."""
 import ctypes
 import json
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from . import _lib
-from ._handles import MotionHandle, check
+from ._handles import ModelHandle, MotionHandle, TranslatorHandle, check, take_string
+
+# A libmeo older than meo_model.h takes version 2 session options and version 1 edit options (the
+# later fields are appended, so the struct is the same up to them; meo_session.h).
+_SESSION_OPTIONS_VERSION = _lib.MEO_SESSION_OPTIONS_VERSION if _lib.has("meo_model_load") else 2
+_EDIT_OPTIONS_VERSION = _lib.MEO_EDIT_OPTIONS_VERSION if _lib.has("meo_translator_create") else 1
 
 
-def _take_string(ptr):
-    """Copies a string meo allocated and releases it."""
-    try:
-        return ctypes.string_at(ptr.value).decode("utf-8", "replace") if ptr.value else ""
-    finally:
-        _lib.meo_string_free(ptr)
+def _take_string(ptr: ctypes.c_void_p) -> str:
+    return take_string(ptr).decode("utf-8", "replace")
 
 
 class SessionHandle:
     """Owns one meo_session*."""
 
-    def __init__(self, motion_handle, rig=None, rig_map_path=None, window=0.75, foot_cleanup=True,
-                 preserve_extrema=True, infiller=None, model_dir=None, steps=0):
+    def __init__(self, motion_handle: MotionHandle, rig: Optional[str] = None, rig_map_path: Any = None,
+                 window: float = 0.75, foot_cleanup: bool = True, preserve_extrema: bool = True,
+                 infiller: Optional[str] = None, model_dir: Any = None, steps: int = 0,
+                 model: Optional[ModelHandle] = None, translator: Optional[TranslatorHandle] = None) -> None:
         opts = _lib.meo_session_options()
-        check(_lib.meo_session_options_init(ctypes.byref(opts), _lib.MEO_SESSION_OPTIONS_VERSION))
+        check(_lib.meo_session_options_init(ctypes.byref(opts), _SESSION_OPTIONS_VERSION))
         opts.rig = rig.encode() if rig else None
         opts.rig_map_path = str(rig_map_path).encode() if rig_map_path else None
         opts.window_seconds = float(window)
@@ -29,6 +33,10 @@ class SessionHandle:
         opts.infiller = infiller.encode() if infiller else None
         opts.model_dir = str(model_dir).encode() if model_dir else None
         opts.diffusion_steps = int(steps)
+        if model is not None:
+            opts.model = model.ptr
+        if translator is not None:
+            opts.translator = translator.ptr
         out = _lib.session_p()
         check(_lib.meo_session_create(ctypes.byref(out), motion_handle.ptr, ctypes.byref(opts)))
         self._ptr = out
@@ -59,12 +67,17 @@ class SessionHandle:
                                    instruction.encode() if instruction else None))
         return index.value
 
-    def edit(self, instruction, context, llm=None):
-        """`llm`: None for the offline rule translator, or a dict with any of base_url, model, api_key,
-        temperature, timeout, deadline (the rest come from MEO_LLM_* environment variables)."""
+    def edit(self, instruction: str, context: Optional[str], llm: Optional[Dict[str, Any]] = None,
+             translator: Optional[TranslatorHandle] = None,
+             cancel: Optional[Callable[[], Any]] = None) -> int:
+        """`llm`: None for the session's translator (the offline rules unless the session has one), or
+        a dict with any of base_url, model, api_key, temperature, timeout, deadline (the rest come from
+        MEO_LLM_* environment variables). `translator`: a translator handle (replaces `llm`).
+        `cancel`: polled while an LLM request runs; a true result stops it (CancelledError). An
+        exception the callable raises also stops the request and is re-raised here."""
         opts = _lib.meo_edit_options()
-        check(_lib.meo_edit_options_init(ctypes.byref(opts), _lib.MEO_EDIT_OPTIONS_VERSION))
-        keep = []  # the encoded strings must outlive the call
+        check(_lib.meo_edit_options_init(ctypes.byref(opts), _EDIT_OPTIONS_VERSION))
+        keep: List[bytes] = []  # the encoded strings must outlive the call
         if llm is not None:
             opts.translator = b"llm"
             for key, field in (("base_url", "llm_base_url"), ("model", "llm_model"), ("api_key", "llm_api_key")):
@@ -74,9 +87,27 @@ class SessionHandle:
             opts.llm_temperature = float(llm.get("temperature", opts.llm_temperature))
             opts.llm_timeout_seconds = float(llm.get("timeout", opts.llm_timeout_seconds))
             opts.llm_deadline_seconds = float(llm.get("deadline", opts.llm_deadline_seconds))
+        if translator is not None:
+            opts.translator_handle = translator.ptr
+        raised: List[BaseException] = []
+        if cancel is not None:
+            def poll(_user: Any) -> int:
+                if raised:
+                    return 1
+                try:
+                    return 1 if cancel() else 0
+                except BaseException as e:  # cannot cross the C frames: stop, re-raise after the call
+                    raised.append(e)
+                    return 1
+            # The ctypes callback must stay alive during the call: `callback` is a local until return.
+            callback = _lib.cancel_fn(poll)
+            opts.cancel = callback
         index = ctypes.c_int32(-1)
-        check(_lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
-                                         context.encode() if context else None, ctypes.byref(opts)))
+        status = _lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
+                                            context.encode() if context else None, ctypes.byref(opts))
+        if raised:
+            raise raised[0]
+        check(status)
         return index.value
 
     def motion(self, index, on_source_rig):
