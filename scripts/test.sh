@@ -11,6 +11,8 @@ scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)")
+# The Python package in a fresh venv (pip install, import from /, an in-memory edit, its tests).
+bindings/python/tests/pip_install_test.sh build
 
 # Fuzzing needs clang's libFuzzer: a separate build of the core only.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEO_BUILD_FUZZERS=ON -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_TOOLS=OFF \
