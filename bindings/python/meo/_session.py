@@ -6,10 +6,8 @@ from typing import Any, Callable, Dict, List, Optional, Tuple
 from . import _lib
 from ._handles import ModelHandle, MotionHandle, TranslatorHandle, check, take_string
 
-# A libmeo older than meo_model.h takes version 2 session options and version 1 edit options (the
-# later fields are appended, so the struct is the same up to them; meo_session.h).
-_SESSION_OPTIONS_VERSION = _lib.MEO_SESSION_OPTIONS_VERSION if _lib.has("meo_model_load") else 2
-_EDIT_OPTIONS_VERSION = _lib.MEO_EDIT_OPTIONS_VERSION if _lib.has("meo_translator_create") else 1
+_SESSION_OPTIONS_VERSION = _lib.MEO_SESSION_OPTIONS_VERSION
+_EDIT_OPTIONS_VERSION = _lib.MEO_EDIT_OPTIONS_VERSION
 
 
 def _take_string(ptr: ctypes.c_void_p) -> str:
