@@ -7,10 +7,12 @@ PYTHONPATH or MEO_LIBRARY:
 the same layout as an install prefix, so the library finds the model from its own location
 (lib/../share/meo/models). The library is taken from $MEO_BUILD_DIR, else ../../build (the
 repository's build folder), searching lib/ then capi/ in it; the build fails when none is found.
+The bundled copies are stripped of debug info (MEO_STRIP=0 keeps it).
 """
 import os
 import pathlib
 import shutil
+import subprocess
 
 from setuptools import setup
 from setuptools.command.build_py import build_py
@@ -53,9 +55,14 @@ class BuildWithLibrary(build_py):
         libraries = [lib_dir / "libmeo.so"] + sorted(p for p in lib_dir.glob("libmeo_*.so") if p.is_file())
         for path in libraries:
             # The real file (libmeo.so may be a symlink to a versioned name): one plain copy.
-            shutil.copyfile(path.resolve(), dest_lib / path.name)
-            os.chmod(dest_lib / path.name, 0o755)
-            print(f"meo: bundled {path.resolve()} as meo/lib/{path.name}")
+            target = dest_lib / path.name
+            shutil.copyfile(path.resolve(), target)
+            os.chmod(target, 0o755)
+            # Debug info is most of a RelWithDebInfo build (69 of 70 MB); MEO_STRIP=0 keeps it.
+            stripped = os.environ.get("MEO_STRIP", "1") != "0" and shutil.which("strip") is not None
+            if stripped:
+                subprocess.run(["strip", "--strip-debug", str(target)], check=True)
+            print(f"meo: bundled {path.resolve()} as meo/lib/{path.name}{' (debug info stripped)' if stripped else ''}")
         models = REPO / "models"
         dest_models = package / "share" / "meo" / "models"
         dest_models.mkdir(parents=True, exist_ok=True)
