@@ -42,13 +42,14 @@ def test_round_trip_through_arrays_matches_the_file_path():
             assert np.abs(host.positions() - clip.positions()).max() < 1e-6
             assert np.abs(host.rest_offsets - clip.rest_offsets).max() < 1e-9
             assert same_rotations(host.local_rotations(), arrays["local_rotations"]) < 1e-9
-            # The same plain-language edit on both.
-            with meo.Session(clip, infiller="spline") as by_file, meo.Session(host, infiller="spline") as by_memory:
+            # The same plain-language edit on both (the default infill: the diffusion model when it loads).
+            with meo.Session(clip) as by_file, meo.Session(host) as by_memory:
                 a = by_file.edit("kick higher", context=context)
                 b = by_memory.edit("kick higher", context=context)
                 assert a.passed and b.passed
                 assert by_file.program() == by_memory.program()
                 assert a.report["ops"] == b.report["ops"] and a.report["fidelity"] == b.report["fidelity"]
+                assert a.report["infiller"] == b.report["infiller"]
                 with a.motion() as from_file, b.motion() as from_memory:
                     # Out on the host's own skeleton: same joints, parents, rest offsets.
                     assert from_memory.names == arrays["names"]
