@@ -37,29 +37,29 @@ class SessionHandle:
             opts.translator = translator.ptr
         out = _lib.session_p()
         check(_lib.meo_session_create(ctypes.byref(out), motion_handle.ptr, ctypes.byref(opts)))
-        self._ptr = out
+        self._ptr: Optional[ctypes.c_void_p] = out
 
     @property
-    def ptr(self):
+    def ptr(self) -> ctypes.c_void_p:
         if self._ptr is None:
             raise ValueError("the session is closed")
         return self._ptr
 
-    def close(self):
+    def close(self) -> None:
         if self._ptr is not None:
             _lib.meo_session_free(self._ptr)
             self._ptr = None
 
-    def __del__(self):
+    def __del__(self) -> None:
         try:
             self.close()
         except Exception:
             pass
 
-    def count(self):
+    def count(self) -> int:
         return _lib.meo_session_motion_count(self.ptr)
 
-    def run(self, program, instruction=None):
+    def run(self, program: str, instruction: Optional[str] = None) -> int:
         index = ctypes.c_int32(-1)
         check(_lib.meo_session_run(ctypes.byref(index), self.ptr, program.encode(),
                                    instruction.encode() if instruction else None))
@@ -108,31 +108,31 @@ class SessionHandle:
         check(status)
         return index.value
 
-    def motion(self, index, on_source_rig):
+    def motion(self, index: int, on_source_rig: bool) -> MotionHandle:
         out = _lib.motion_p()
         check(_lib.meo_session_motion(ctypes.byref(out), self.ptr, index, 1 if on_source_rig else 0))
         return MotionHandle(out)
 
-    def report(self, index):
+    def report(self, index: int) -> Dict[str, Any]:
         out = _lib.string_p()
         check(_lib.meo_session_report_json(ctypes.byref(out), self.ptr, index))
         return json.loads(_take_string(out))
 
-    def program(self, index):
+    def program(self, index: int) -> str:
         out = _lib.string_p()
         check(_lib.meo_session_program(ctypes.byref(out), self.ptr, index))
         return _take_string(out)
 
-    def set_playhead(self, frame):
+    def set_playhead(self, frame: int) -> None:
         check(_lib.meo_session_set_playhead(self.ptr, int(frame)))
 
-    def query(self, index, joint, moment, is_verb):
+    def query(self, index: int, joint: str, moment: str, is_verb: bool) -> int:
         out = ctypes.c_int32(-1)
         check(_lib.meo_session_query(ctypes.byref(out), self.ptr, index, joint.encode(), moment.encode(),
                                      1 if is_verb else 0))
         return out.value
 
-    def contacts(self, index, foot):
+    def contacts(self, index: int, foot: str) -> List[Tuple[int, int]]:
         count = ctypes.c_int32(0)
         capacity = 256
         while True:
@@ -145,7 +145,7 @@ class SessionHandle:
             return [(buf[2 * i], buf[2 * i + 1]) for i in range(count.value)]
 
 
-def normalize_program(text, as_json):
+def normalize_program(text: str, as_json: bool) -> str:
     out = _lib.string_p()
     check(_lib.meo_program_normalize(ctypes.byref(out), text.encode(), 1 if as_json else 0))
     return _take_string(out)
@@ -154,7 +154,7 @@ def normalize_program(text, as_json):
 _log_callback = None  # the ctypes callback must stay alive while installed
 
 
-def set_log_callback(fn):
+def set_log_callback(fn: Optional[Callable[[int, str], None]]) -> None:
     """fn(level, message) receives meo's progress and warnings; None turns logging off."""
     global _log_callback
     if fn is None:
