@@ -76,6 +76,8 @@ class SessionHandle:
         opts = _lib.meo_edit_options()
         check(_lib.meo_edit_options_init(ctypes.byref(opts), _EDIT_OPTIONS_VERSION))
         keep: List[bytes] = []  # the encoded strings must outlive the call
+        # No named translator: the session's default one (the rules when it has none; meo_session.h).
+        opts.translator = None
         if llm is not None:
             opts.translator = b"llm"
             for key, field in (("base_url", "llm_base_url"), ("model", "llm_model"), ("api_key", "llm_api_key")):
