@@ -205,3 +205,9 @@ def test_translator_handle():
         assert llm.requests == 1
     finally:
         llm.close()
+
+
+def test_a_function_the_library_lacks_raises_unsupported():
+    call = _lib._missing("meo_motion_frobnicate")
+    with pytest.raises(meo.UnsupportedError, match="does not export meo_motion_frobnicate"):
+        call(None)
