@@ -12,6 +12,8 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)")
 tests/install/relocate_test.sh build . ../shared/data/mocap/cmu-cc/007_01.bvh  # a moved install prefix
+# The Python package in a fresh venv (pip install, import from /, an in-memory edit, its tests).
+bindings/python/tests/pip_install_test.sh build
 
 # Fuzzing needs clang's libFuzzer: a separate build of the core only.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEO_BUILD_FUZZERS=ON -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_TOOLS=OFF \

@@ -1,26 +1,28 @@
 """Layer 2 for sessions: an owning handle and the string/array plumbing of meo_session.h."""
 import ctypes
 import json
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from . import _lib
-from ._handles import MotionHandle, check
+from ._handles import ModelHandle, MotionHandle, TranslatorHandle, check, take_string
+
+_SESSION_OPTIONS_VERSION = _lib.MEO_SESSION_OPTIONS_VERSION
+_EDIT_OPTIONS_VERSION = _lib.MEO_EDIT_OPTIONS_VERSION
 
 
-def _take_string(ptr):
-    """Copies a string meo allocated and releases it."""
-    try:
-        return ctypes.string_at(ptr.value).decode("utf-8", "replace") if ptr.value else ""
-    finally:
-        _lib.meo_string_free(ptr)
+def _take_string(ptr: ctypes.c_void_p) -> str:
+    return take_string(ptr).decode("utf-8", "replace")
 
 
 class SessionHandle:
     """Owns one meo_session*."""
 
-    def __init__(self, motion_handle, rig=None, rig_map_path=None, window=0.75, foot_cleanup=True,
-                 preserve_extrema=True, infiller=None, model_dir=None, steps=0):
+    def __init__(self, motion_handle: MotionHandle, rig: Optional[str] = None, rig_map_path: Any = None,
+                 window: float = 0.75, foot_cleanup: bool = True, preserve_extrema: bool = True,
+                 infiller: Optional[str] = None, model_dir: Any = None, steps: int = 0,
+                 model: Optional[ModelHandle] = None, translator: Optional[TranslatorHandle] = None) -> None:
         opts = _lib.meo_session_options()
-        check(_lib.meo_session_options_init(ctypes.byref(opts), _lib.MEO_SESSION_OPTIONS_VERSION))
+        check(_lib.meo_session_options_init(ctypes.byref(opts), _SESSION_OPTIONS_VERSION))
         opts.rig = rig.encode() if rig else None
         opts.rig_map_path = str(rig_map_path).encode() if rig_map_path else None
         opts.window_seconds = float(window)
@@ -29,42 +31,53 @@ class SessionHandle:
         opts.infiller = infiller.encode() if infiller else None
         opts.model_dir = str(model_dir).encode() if model_dir else None
         opts.diffusion_steps = int(steps)
+        if model is not None:
+            opts.model = model.ptr
+        if translator is not None:
+            opts.translator = translator.ptr
         out = _lib.session_p()
         check(_lib.meo_session_create(ctypes.byref(out), motion_handle.ptr, ctypes.byref(opts)))
-        self._ptr = out
+        self._ptr: Optional[ctypes.c_void_p] = out
 
     @property
-    def ptr(self):
+    def ptr(self) -> ctypes.c_void_p:
         if self._ptr is None:
             raise ValueError("the session is closed")
         return self._ptr
 
-    def close(self):
+    def close(self) -> None:
         if self._ptr is not None:
             _lib.meo_session_free(self._ptr)
             self._ptr = None
 
-    def __del__(self):
+    def __del__(self) -> None:
         try:
             self.close()
         except Exception:
             pass
 
-    def count(self):
+    def count(self) -> int:
         return _lib.meo_session_motion_count(self.ptr)
 
-    def run(self, program, instruction=None):
+    def run(self, program: str, instruction: Optional[str] = None) -> int:
         index = ctypes.c_int32(-1)
         check(_lib.meo_session_run(ctypes.byref(index), self.ptr, program.encode(),
                                    instruction.encode() if instruction else None))
         return index.value
 
-    def edit(self, instruction, context, llm=None):
-        """`llm`: None for the offline rule translator, or a dict with any of base_url, model, api_key,
-        temperature, timeout, deadline (the rest come from MEO_LLM_* environment variables)."""
+    def edit(self, instruction: str, context: Optional[str], llm: Optional[Dict[str, Any]] = None,
+             translator: Optional[TranslatorHandle] = None,
+             cancel: Optional[Callable[[], Any]] = None) -> int:
+        """`llm`: None for the session's translator (the offline rules unless the session has one), or
+        a dict with any of base_url, model, api_key, temperature, timeout, deadline (the rest come from
+        MEO_LLM_* environment variables). `translator`: a translator handle (replaces `llm`).
+        `cancel`: polled while an LLM request runs; a true result stops it (CancelledError). An
+        exception the callable raises also stops the request and is re-raised here."""
         opts = _lib.meo_edit_options()
-        check(_lib.meo_edit_options_init(ctypes.byref(opts), _lib.MEO_EDIT_OPTIONS_VERSION))
-        keep = []  # the encoded strings must outlive the call
+        check(_lib.meo_edit_options_init(ctypes.byref(opts), _EDIT_OPTIONS_VERSION))
+        keep: List[bytes] = []  # the encoded strings must outlive the call
+        # No named translator: the session's default one (the rules when it has none; meo_session.h).
+        opts.translator = None
         if llm is not None:
             opts.translator = b"llm"
             for key, field in (("base_url", "llm_base_url"), ("model", "llm_model"), ("api_key", "llm_api_key")):
@@ -74,36 +87,54 @@ class SessionHandle:
             opts.llm_temperature = float(llm.get("temperature", opts.llm_temperature))
             opts.llm_timeout_seconds = float(llm.get("timeout", opts.llm_timeout_seconds))
             opts.llm_deadline_seconds = float(llm.get("deadline", opts.llm_deadline_seconds))
+        if translator is not None:
+            opts.translator_handle = translator.ptr
+        raised: List[BaseException] = []
+        if cancel is not None:
+            def poll(_user: Any) -> int:
+                if raised:
+                    return 1
+                try:
+                    return 1 if cancel() else 0
+                except BaseException as e:  # cannot cross the C frames: stop, re-raise after the call
+                    raised.append(e)
+                    return 1
+            # The ctypes callback must stay alive during the call: `callback` is a local until return.
+            callback = _lib.cancel_fn(poll)
+            opts.cancel = callback
         index = ctypes.c_int32(-1)
-        check(_lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
-                                         context.encode() if context else None, ctypes.byref(opts)))
+        status = _lib.meo_session_edit_text(ctypes.byref(index), self.ptr, instruction.encode(),
+                                            context.encode() if context else None, ctypes.byref(opts))
+        if raised:
+            raise raised[0]
+        check(status)
         return index.value
 
-    def motion(self, index, on_source_rig):
+    def motion(self, index: int, on_source_rig: bool) -> MotionHandle:
         out = _lib.motion_p()
         check(_lib.meo_session_motion(ctypes.byref(out), self.ptr, index, 1 if on_source_rig else 0))
         return MotionHandle(out)
 
-    def report(self, index):
+    def report(self, index: int) -> Dict[str, Any]:
         out = _lib.string_p()
         check(_lib.meo_session_report_json(ctypes.byref(out), self.ptr, index))
         return json.loads(_take_string(out))
 
-    def program(self, index):
+    def program(self, index: int) -> str:
         out = _lib.string_p()
         check(_lib.meo_session_program(ctypes.byref(out), self.ptr, index))
         return _take_string(out)
 
-    def set_playhead(self, frame):
+    def set_playhead(self, frame: int) -> None:
         check(_lib.meo_session_set_playhead(self.ptr, int(frame)))
 
-    def query(self, index, joint, moment, is_verb):
+    def query(self, index: int, joint: str, moment: str, is_verb: bool) -> int:
         out = ctypes.c_int32(-1)
         check(_lib.meo_session_query(ctypes.byref(out), self.ptr, index, joint.encode(), moment.encode(),
                                      1 if is_verb else 0))
         return out.value
 
-    def contacts(self, index, foot):
+    def contacts(self, index: int, foot: str) -> List[Tuple[int, int]]:
         count = ctypes.c_int32(0)
         capacity = 256
         while True:
@@ -116,7 +147,7 @@ class SessionHandle:
             return [(buf[2 * i], buf[2 * i + 1]) for i in range(count.value)]
 
 
-def normalize_program(text, as_json):
+def normalize_program(text: str, as_json: bool) -> str:
     out = _lib.string_p()
     check(_lib.meo_program_normalize(ctypes.byref(out), text.encode(), 1 if as_json else 0))
     return _take_string(out)
@@ -125,7 +156,7 @@ def normalize_program(text, as_json):
 _log_callback = None  # the ctypes callback must stay alive while installed
 
 
-def set_log_callback(fn):
+def set_log_callback(fn: Optional[Callable[[int, str], None]]) -> None:
     """fn(level, message) receives meo's progress and warnings; None turns logging off."""
     global _log_callback
     if fn is None:
