@@ -134,23 +134,30 @@ Expected<Motion> build_motion(const MotionArrays& a) {
   if (a.joint_count < 1) {
     return InvalidArgument("joint_count is " + std::to_string(a.joint_count) + "; a skeleton needs at least 1 joint");
   }
-  if (a.joint_count > kBuildMaxJoints) {
-    return InvalidArgument("joint_count " + std::to_string(a.joint_count) + " is past the limit of " +
-                           std::to_string(kBuildMaxJoints) + " joints");
+  // The process-wide bounds (include/meo/core/limits.hpp, docs/LIMITS.md).
+  const Limits lim = limits();
+  const auto raise = [](const char* name) {
+    return std::string("; raise it with meo_limit_set(\"") + name + "\", ...) (docs/LIMITS.md)";
+  };
+  if (a.joint_count > lim.joints) {
+    return InvalidArgument("joint_count " + std::to_string(a.joint_count) + " is past the joints limit of " +
+                           std::to_string(lim.joints) + raise("joints"));
   }
-  if (!std::isfinite(a.fps) || a.fps < kBuildMinFps || a.fps > kBuildMaxFps) {
-    return InvalidArgument("fps is " + num(a.fps) + "; it must be a number of frames per second from 1 to 10000");
+  if (!std::isfinite(a.fps) || a.fps < lim.min_fps || a.fps > lim.max_fps) {
+    return InvalidArgument("fps is " + num(a.fps) + "; it must be a number of frames per second from " + num(lim.min_fps) +
+                           " to " + num(lim.max_fps));
   }
   if (a.frame_count < 1) {
     return InvalidArgument("frame_count is " + std::to_string(a.frame_count) + "; a motion needs at least 1 frame");
   }
-  if (a.frame_count > kBuildMaxFrames) {
-    return InvalidArgument("frame_count " + std::to_string(a.frame_count) + " is past the limit of " +
-                           std::to_string(kBuildMaxFrames) + " frames");
+  if (a.frame_count > lim.frames) {
+    return InvalidArgument("frame_count " + std::to_string(a.frame_count) + " is past the frames limit of " +
+                           std::to_string(lim.frames) + raise("frames"));
   }
-  if (static_cast<double>(a.frame_count) * static_cast<double>(a.joint_count) > kBuildMaxFrameJoints) {
+  if (static_cast<double>(a.frame_count) * static_cast<double>(a.joint_count) > static_cast<double>(lim.frame_joints)) {
     return InvalidArgument("frame_count x joint_count = " + std::to_string(a.frame_count) + " x " +
-                           std::to_string(a.joint_count) + " is past the limit of 5e7 joint frames");
+                           std::to_string(a.joint_count) + " is past the frame_joints limit of " +
+                           std::to_string(lim.frame_joints) + raise("frame_joints"));
   }
   if (!std::isfinite(a.unit_scale) || a.unit_scale < 0) {
     return InvalidArgument("unit_scale is " + num(a.unit_scale) +

@@ -519,7 +519,7 @@ TEST(MotionArraysBadInput, FrameCounts) {
                               rig.translations.data(), rig.translations.size()),
             MEO_ERROR_INVALID_ARGUMENT);
   EXPECT_TRUE(mentions(last_error(), "frame_count 10000001")) << last_error();
-  EXPECT_TRUE(mentions(last_error(), "10000000")) << last_error();
+  EXPECT_TRUE(mentions(last_error(), "frames limit")) << last_error();
   EXPECT_EQ(meo_motion_create(&m, &rig.desc, 30, INT32_MAX, rig.rotations.data(), rig.rotations.size(),
                               rig.translations.data(), rig.translations.size()),
             MEO_ERROR_INVALID_ARGUMENT);
@@ -532,11 +532,15 @@ TEST(MotionArraysBadInput, FrameCounts) {
   six.parents.push_back(0);
   six.offsets.insert(six.offsets.end(), {1, 2, 3});
   six.sync();
+  double frames_limit = 0;
+  ASSERT_EQ(meo_limit_get(&frames_limit, "frames"), MEO_OK);
+  ASSERT_EQ(meo_limit_set("frames", 1e7), MEO_OK);  // so that the product is what is past its limit
   EXPECT_EQ(meo_motion_create(&m, &six.desc, 30, 9'000'000, six.rotations.data(), six.rotations.size(),
                               six.translations.data(), six.translations.size()),
             MEO_ERROR_INVALID_ARGUMENT);
+  ASSERT_EQ(meo_limit_set("frames", frames_limit), MEO_OK);
   EXPECT_TRUE(mentions(last_error(), "frame_count x joint_count")) << last_error();
-  EXPECT_TRUE(mentions(last_error(), "5e7")) << last_error();
+  EXPECT_TRUE(mentions(last_error(), "frame_joints limit")) << last_error();
   for (int32_t frames : {0, -1}) {
     EXPECT_EQ(meo_motion_create(&m, &rig.desc, 30, frames, rig.rotations.data(), rig.rotations.size(),
                                 rig.translations.data(), rig.translations.size()),

@@ -15,13 +15,8 @@
 
 namespace meo {
 
-// Limits of a built motion. Local constants for now; they match BvhReadOptions::max_frames and the
-// reader's joint limit.
-inline constexpr int kBuildMaxJoints = 10000;
-inline constexpr int64_t kBuildMaxFrames = 10'000'000;
-inline constexpr double kBuildMaxFrameJoints = 5e7;  // frames x joints
-inline constexpr double kBuildMinFps = 1.0;
-inline constexpr double kBuildMaxFps = 10000.0;
+// The sizes of a built motion are bounded by the process-wide limits (include/meo/core/limits.hpp:
+// joints, frames, frame_joints, min_fps/max_fps).
 // A quaternion whose length is within this of 1 is normalised; further away it is rejected.
 inline constexpr double kBuildUnitTolerance = 1e-3;
 
