@@ -186,7 +186,8 @@ Status limit_exceeded(const std::string& name, const std::string& what, double g
   const bool lower = name.rfind("min_", 0) == 0;
   return OutOfRange(what + " (" + number(got) + "): " + (lower ? "below" : "past") + " the " + name + " limit of " +
                     number(value) + "; " + (lower ? "lower" : "raise") + " it with meo::set_limit(\"" + name +
-                    "\", ...) or meo_limit_set(\"" + name + "\", ...) (docs/LIMITS.md)");
+                    "\", ...), meo_limit_set(\"" + name + "\", ...) or the environment variable MEO_LIMITS=\"" + name +
+                    "=...\" (docs/LIMITS.md)");
 }
 
 Status check_motion_size(double frames, double joints, const std::string& what) {

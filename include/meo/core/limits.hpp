@@ -58,8 +58,8 @@ Status set_limit(const std::string& name, double value);
 void reset_limits();
 
 // The refusal for a value past a limit, kOutOfRange: "<what> (<got>): past the <name> limit of <limit>; raise
-// it with meo::set_limit("<name>", ...) or meo_limit_set("<name>", ...) (docs/LIMITS.md)" ("below" and
-// "lower" for the min_ limits).
+// it with meo::set_limit("<name>", ...), meo_limit_set("<name>", ...) or the environment variable
+// MEO_LIMITS="<name>=..." (docs/LIMITS.md)" ("below" and "lower" for the min_ limits).
 Status limit_exceeded(const std::string& name, const std::string& what, double got);
 
 // Checks the size of a motion about to be allocated against frames, joints and frame_joints.
