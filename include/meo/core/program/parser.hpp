@@ -15,7 +15,7 @@ namespace meo::program {
 
 struct ParseLimits {
   size_t max_bytes = 0;  // whole text; 0: the process-wide program_bytes limit (meo/core/limits.hpp)
-  int max_depth = 8;           // nesting of calls and lists
+  int max_depth = 8;     // nesting of calls and lists
   int max_statements = 512;
 };
 
