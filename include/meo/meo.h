@@ -7,8 +7,8 @@
 
 #include "meo_common.h"
 #include "meo_model.h"
+#include "meo_limits.h"
 #include "meo_motion.h"
 #include "meo_session.h"
-#include "meo_limits.h"
 
 #endif /* MEO_H */
