@@ -39,17 +39,25 @@ set_tests_properties(install_consumer PROPERTIES LABELS "install"
 
 # Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
 find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# Libraries preloaded into these uninstrumented Python processes when libmeo is built with
+# sanitizers (scripts/sanitize.sh sets it to libasan and libubsan).
+set(MEO_TEST_PRELOAD "" CACHE STRING "LD_PRELOAD for the tests whose process loads libmeo from outside (sanitizer builds)")
+if(MEO_TEST_PRELOAD)
+  set(meo_preload ";LD_PRELOAD=${MEO_TEST_PRELOAD}")
+else()
+  set(meo_preload "")
+endif()
 if(MEO_SYSTEM_PYTHON)
   add_test(NAME python_binding
            COMMAND ${MEO_SYSTEM_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/bindings/python/tests)
   set_tests_properties(python_binding PROPERTIES LABELS "python"
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
   add_test(NAME example_python_session
            COMMAND ${MEO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/edit_session.py
                    ${MEO_SHARED_DIR}/data/mocap/cmu-cc/002_01.bvh ${PROJECT_BINARY_DIR}/example_python_session)
   set_tests_properties(example_python_session PROPERTIES LABELS "example"
     PASS_REGULAR_EXPRESSION "no, the other hand.*1/1 checks passed"
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
 endif()
 
 # The CLI on real data: info, convert (canonical, resampled), render.

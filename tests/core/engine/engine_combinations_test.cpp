@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "clips.hpp"
@@ -110,13 +111,24 @@ std::vector<std::string> all_calls(int frames) {
   return calls;
 }
 
+// MEO_COMBINATIONS_EVERY=N runs every Nth case only (counted over all clips, so every op kind is
+// still reached): the sanitizer stage (scripts/sanitize.sh) samples the suite this way.
+int case_stride() {
+  const char* every = std::getenv("MEO_COMBINATIONS_EVERY");
+  const int n = every ? std::atoi(every) : 1;
+  return n > 1 ? n : 1;
+}
+
 TEST(EngineCombinations, FidelityAutoOnRealClips) {
+  const int stride = case_stride();
+  int index = 0;
   const std::vector<test::Clip> clips = {test::kick_clip(), test::walk_clip(), test::jump_clip(), test::dance_clip()};
   int total = 0, passed = 0, errors = 0, at_limit = 0;
   std::map<std::string, std::pair<int, int>> by_op;  // op kind -> (passed, total)
   std::vector<std::string> failures;
   for (const auto& clip : clips) {
     for (const auto& call : all_calls(clip.canonical.frame_count())) {
+      if (index++ % stride != 0) continue;
       auto p = program::parse_program(wrap(call));
       ASSERT_TRUE(p.ok()) << call << ": " << p.status().message();
       EditInput in;
