@@ -64,27 +64,7 @@ torch::Tensor alpha_bar(int steps) {
 
 }  // namespace
 
-const char* role_name(Role role) {
-  switch (role) {
-    case Role::kRoot:
-      return "root";
-    case Role::kBody:
-      return "body";
-    case Role::kAll:
-      break;
-  }
-  return "all";
-}
-
-bool parse_role(const std::string& name, Role* role) {
-  for (Role r : {Role::kAll, Role::kRoot, Role::kBody}) {
-    if (name == role_name(r)) {
-      *role = r;
-      return true;
-    }
-  }
-  return false;
-}
+// role_name and parse_role: src/diffusion/sidecar.cpp (torch-free, for the sidecar validator).
 
 void set_threads(int threads) {
   if (threads > 0) torch::set_num_threads(threads);
@@ -522,6 +502,20 @@ Status Denoiser::load(const std::string& path) {
           path + ": parameter " + item.key() + " has another shape than this configuration's (width " +
           std::to_string(impl_->config.width) + ", " + std::to_string(impl_->config.layers) + " layers)");
     }
+    // A file of the right shapes can still hold other types or damaged values (NaN weights would
+    // make every infill NaN).
+    if (g->scalar_type() != torch::kFloat32) {
+      return InvalidArgument(path + ": parameter " + item.key() + " is not float32");
+    }
+    if (!torch::isfinite(*g).all().item<bool>()) {
+      return IoError(path + ": parameter " + item.key() + " holds non-finite values (a damaged model file)");
+    }
+  }
+  // The role's channel list is a buffer: it must be this config's.
+  const torch::Tensor* generated = fresh->named_buffers().find("generated");
+  if (!generated || generated->scalar_type() != torch::kLong || !generated->equal(expected->generated)) {
+    return InvalidArgument(path + ": its channel list is not a " + role_name(impl_->config.role) +
+                           " model's of this configuration");
   }
   impl_->net = fresh;
   impl_->optimizer = std::make_unique<torch::optim::Adam>(impl_->net->parameters(), torch::optim::AdamOptions(2e-4));

@@ -7,49 +7,73 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/diffusion/dataset.hpp"
 #include "meo/diffusion/model_file.hpp"
+#include "meo/diffusion/sidecar.hpp"
 
 namespace meo::diffusion {
 namespace fs = std::filesystem;
 
 namespace {
 
+// The first line of an exception's message (torch's carry a backtrace after it).
+std::string first_line(const std::exception& e) {
+  const std::string what = e.what();
+  return what.substr(0, std::min(what.find('\n'), size_t{300}));
+}
+
+// A sidecar file, read and validated (sidecar.hpp): it must be a regular file of at most
+// kMaxSidecarBytes.
+Expected<Sidecar> read_sidecar_file(const fs::path& path, const std::string& stem) {
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) {
+    return IoError(path.string() + ": no model file here (train one with `meo train --role " + stem + "`)");
+  }
+  if (!fs::is_regular_file(st)) return IoError(path.string() + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  std::string text(kMaxSidecarBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad() || (!in && !in.eof())) return IoError(path.string() + ": cannot be read");
+  text.resize(static_cast<size_t>(in.gcount()));
+  return parse_sidecar(text, path.string());
+}
+
 // One sidecar and its weights, checked against each other and against this build's features.
-Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out, nlohmann::json* meta) {
+// No tensor is built before the whole sidecar has been validated; whatever libtorch throws while
+// building and loading the network comes back as a status naming the file.
+Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out, Sidecar* meta) {
   const std::string stem = role_name(role);
   const fs::path sidecar = dir / (stem + ".json"), weights = dir / (stem + ".pt");
-  std::ifstream in(sidecar);
-  if (!in) return IoError(sidecar.string() + ": no model file here (train one with `meo train --role " + stem + "`)");
-  DenoiserConfig config;
-  try {
-    *meta = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    return ParseError(sidecar.string() + ": " + e.what());
-  }
-  const Status read = config_from_sidecar(*meta, sidecar.string(), &config);
-  if (!read.ok()) return read;
+  auto read = read_sidecar_file(sidecar, stem);
+  if (!read.ok()) return read.status();
+  const DenoiserConfig& config = read->config;
   if (config.role != role) {
     return InvalidArgument(sidecar.string() + ": holds a \"" + role_name(config.role) + "\" model, not \"" + stem +
                            "\"");
   }
-  const auto features = meta->find("features");
-  if (config.channels != kChannels || features == meta->end() || !features->contains("mean") ||
-      !features->contains("std") || features->at("mean").size() != kChannels ||
-      features->at("std").size() != kChannels) {
-    return InvalidArgument(sidecar.string() + ": " + std::to_string(config.channels) +
-                           " channels; this meo's features have " + std::to_string(kChannels));
+  if (config.channels != kChannels) {
+    return InvalidArgument(sidecar.string() + ": config.channels is " + std::to_string(config.channels) +
+                           "; this meo's features have " + std::to_string(kChannels));
   }
-  if (!fs::exists(weights)) return IoError(weights.string() + ": missing (its sidecar is " + sidecar.string() + ")");
-  auto d = std::make_unique<Denoiser>(config);
-  const Status s = d->load(weights.string());
-  if (!s.ok()) return s;
-  *out = std::move(d);
+  std::error_code ec;
+  const auto st = fs::status(weights, ec);
+  if (!fs::exists(st)) return IoError(weights.string() + ": missing (its sidecar is " + sidecar.string() + ")");
+  if (!fs::is_regular_file(st)) return IoError(weights.string() + ": not a regular file");
+  try {
+    auto d = std::make_unique<Denoiser>(config);
+    const Status s = d->load(weights.string());
+    if (!s.ok()) return s;
+    *out = std::move(d);
+  } catch (const std::exception& e) {
+    return InvalidArgument(weights.string() + ": cannot build the network " + sidecar.string() + " describes (" +
+                           first_line(e) + ")");
+  }
+  *meta = std::move(*read);
   return Status::Ok();
 }
 
@@ -63,22 +87,25 @@ double smoothstep(double x) {
 Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir) {
   auto model = std::make_shared<DiffusionModel>();
   model->dir = dir;
-  nlohmann::json root_meta, body_meta;
+  Sidecar root_meta, body_meta;
   Status s = load_role(dir, Role::kRoot, &model->root, &root_meta);
   if (!s.ok()) return s;
   s = load_role(dir, Role::kBody, &model->body, &body_meta);
   if (!s.ok()) return s;
-  const auto& rf = root_meta.at("features");
-  const auto& bf = body_meta.at("features");
-  if (rf != bf) return InvalidArgument(dir + ": root.json and body.json were trained on different features");
-  model->mean = rf.at("mean").get<std::vector<float>>();
-  model->std = rf.at("std").get<std::vector<float>>();
-  model->fps = rf.at("fps").get<double>();
+  if (root_meta.fps != body_meta.fps || root_meta.mean != body_meta.mean || root_meta.std != body_meta.std) {
+    return InvalidArgument(dir + ": root.json and body.json were trained on different features");
+  }
+  model->mean = std::move(root_meta.mean);
+  model->std = std::move(root_meta.std);
+  model->fps = root_meta.fps;
   model->frames = model->body->config().frames;
-  model->root_steps = root_meta.value("steps", 0);
-  model->body_steps = body_meta.value("steps", 0);
-  model->limb_masks = body_meta.value("limb_share", 0.0) > 0;
-  if (model->root->config().frames != model->frames) return InvalidArgument(dir + ": root and body windows differ");
+  model->root_steps = root_meta.steps;
+  model->body_steps = body_meta.steps;
+  model->limb_masks = body_meta.limb_share > 0;
+  if (model->root->config().frames != model->frames) {
+    return InvalidArgument(dir + ": root and body windows differ (config.frames " +
+                           std::to_string(model->root->config().frames) + " and " + std::to_string(model->frames) + ")");
+  }
   return std::shared_ptr<const DiffusionModel>(model);
 }
 
@@ -104,6 +131,15 @@ DiffusionInfiller::DiffusionInfiller(std::shared_ptr<const DiffusionModel> model
     : model_(std::move(model)), options_(options) {}
 
 Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
+  // libtorch reports by exception; none may leave the infill (the CLI and a host would abort).
+  try {
+    return infill_unguarded(c);
+  } catch (const std::exception& e) {
+    return Status(StatusCode::kInternal, std::string("diffusion infill (model ") + model_->dir + "): " + first_line(e));
+  }
+}
+
+Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
   SplineInfiller spline;
   auto filled = spline.infill(c);
   if (!filled.ok() || c.windows.empty()) return filled;

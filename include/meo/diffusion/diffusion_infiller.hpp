@@ -29,7 +29,9 @@ struct DiffusionModel {
   bool limb_masks = false;
 };
 
-// Loads a model pair, checking each sidecar's format, version, role and layout against the weights.
+// Loads a model pair, checking each sidecar's format, version, role and layout against the weights;
+// every sidecar field is validated (meo/diffusion/sidecar.hpp) before a tensor is built, and no
+// exception leaves it.
 // Errors name the file: missing, damaged or truncated (kIoError), another format version
 // (kUnsupported), another shape or role (kInvalidArgument), an unreadable sidecar (kParseError).
 Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir);
@@ -56,6 +58,7 @@ class DiffusionInfiller : public Infiller {
   Expected<Motion> infill(const ConstraintSet& constraints) override;
 
  private:
+  Expected<Motion> infill_unguarded(const ConstraintSet& constraints);
   std::shared_ptr<const DiffusionModel> model_;
   DiffusionOptions options_;
 };

@@ -20,7 +20,7 @@ nlohmann::json new_sidecar();
 nlohmann::json config_to_json(const DenoiserConfig& config);
 
 // Checks a parsed sidecar's format and version and reads its config (`path` names it in errors):
-// kParseError for another format or a missing field, kUnsupported for another version.
+// read_sidecar_config in meo/diffusion/sidecar.hpp (every field against its range).
 Status config_from_sidecar(const nlohmann::json& sidecar, const std::string& path, DenoiserConfig* config);
 
 }  // namespace meo::diffusion
