@@ -488,8 +488,14 @@ Status Denoiser::load(const std::string& path) {
   try {
     torch::load(fresh, path);
   } catch (const std::exception& e) {
-    const std::string what = e.what();
-    return IoError(path + ": not a model file, or a damaged one (" + what.substr(0, what.find('\n')) + ")");
+    const std::string what = e.what(), line = what.substr(0, what.find('\n'));
+    // A whole model file of another network (root.pt where body.pt belongs): another shape.
+    if (line.rfind("No such serialized", 0) == 0) {
+      return InvalidArgument(path + ": holds another network than this configuration's (width " +
+                             std::to_string(impl_->config.width) + ", " + std::to_string(impl_->config.layers) +
+                             " layers): " + line);
+    }
+    return IoError(path + ": not a model file, or a damaged one (" + line + ")");
   }
   Net expected(impl_->config);
   const auto want = expected->named_parameters();

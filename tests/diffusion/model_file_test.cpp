@@ -171,7 +171,7 @@ TEST_F(ModelFile, BadSidecarsAreClearStatuses) {
            const auto end = t.find(',', at);
            write_text(body, t.replace(at, end - at, "1e999"));
          },
-         C::kInvalidArgument, {body, "features.mean[0]"});
+         C::kParseError, {body, "not JSON", "number overflow"});
   expect("fps 0", edit("body.json", [](json& j) { j["features"]["fps"] = 0; }), C::kInvalidArgument,
          {body, "features.fps is 0"});
   expect("limb_share -1", edit("body.json", [](json& j) { j["limb_share"] = -1; }), C::kInvalidArgument,
@@ -223,7 +223,13 @@ TEST_F(ModelFile, BadWeightsAreClearStatuses) {
            fs::remove(pt);
            fs::copy_file(dir_ / "root.pt", pt);
          },
-         C::kIoError, {pt});
+         C::kInvalidArgument, {pt, "another network", "3 layers"});
+  expect("body.pt as root.pt",
+         [&] {
+           fs::remove(dir_ / "root.pt");
+           fs::copy_file(pt, dir_ / "root.pt");
+         },
+         C::kInvalidArgument, {(dir_ / "root.pt").string(), "another shape"});
   expect("body.pt missing", [&] { fs::remove(pt); }, C::kIoError, {pt, "missing"});
   expect("body.pt a folder",
          [&] {
