@@ -29,7 +29,8 @@ export MEO_COMBINATIONS_EVERY=${MEO_ASAN_COMBINATIONS_EVERY:-11}
 #                     (the consumer would need the sanitizer flags too); the plain build runs it.
 excluded='install_consumer'
 # The Python tests (an uninstrumented interpreter loading the instrumented libmeo.so through
-# ctypes) get the runtimes through LD_PRELOAD (MEO_TEST_PRELOAD in tests/CMakeLists.txt).
+# ctypes) get the runtimes through LD_PRELOAD, without leak checking (MEO_TEST_PRELOAD in
+# tests/CMakeLists.txt says why).
 (cd "$build" && ctest --output-on-failure -j"$jobs" -E "^($excluded)\$")
 done_at=$(date +%s)
 echo "sanitizer stage: build $((built - start)) s, tests $((done_at - built)) s"

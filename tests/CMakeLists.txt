@@ -40,10 +40,12 @@ set_tests_properties(install_consumer PROPERTIES LABELS "install"
 # Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
 find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # Libraries preloaded into these uninstrumented Python processes when libmeo is built with
-# sanitizers (scripts/sanitize.sh sets it to libasan and libubsan).
+# sanitizers (scripts/sanitize.sh sets it to libasan and libubsan). The interpreter itself leaks
+# at exit and every stack in it has interpreter frames, so a suppression would hide libmeo's leaks
+# too: leak checking is off here (capi_test and session_capi_test check the same C ABI for leaks).
 set(MEO_TEST_PRELOAD "" CACHE STRING "LD_PRELOAD for the tests whose process loads libmeo from outside (sanitizer builds)")
 if(MEO_TEST_PRELOAD)
-  set(meo_preload ";LD_PRELOAD=${MEO_TEST_PRELOAD}")
+  set(meo_preload ";LD_PRELOAD=${MEO_TEST_PRELOAD};ASAN_OPTIONS=halt_on_error=1:detect_leaks=0")
 else()
   set(meo_preload "")
 endif()
