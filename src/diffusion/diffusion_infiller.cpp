@@ -104,7 +104,8 @@ Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& di
   model->limb_masks = body_meta.limb_share > 0;
   if (model->root->config().frames != model->frames) {
     return InvalidArgument(dir + ": root and body windows differ (config.frames " +
-                           std::to_string(model->root->config().frames) + " and " + std::to_string(model->frames) + ")");
+                           std::to_string(model->root->config().frames) + " and " + std::to_string(model->frames) +
+                           ")");
   }
   return std::shared_ptr<const DiffusionModel>(model);
 }

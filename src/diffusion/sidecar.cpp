@@ -54,7 +54,8 @@ Status read_int(const nlohmann::json& obj, const char* key, const std::string& p
   if (obj.find(key) == obj.end()) return Status::Ok();
   s = in_range(v, lo, hi, path, field);
   if (!s.ok()) return s;
-  if (v != std::floor(v)) return InvalidArgument(path + ": " + field + " must be a whole number, got " + number_text(v));
+  if (v != std::floor(v))
+    return InvalidArgument(path + ": " + field + " must be a whole number, got " + number_text(v));
   *out = static_cast<int>(v);
   return Status::Ok();
 }
@@ -124,8 +125,8 @@ bool parse_role(const std::string& name, Role* role) {
 int64_t estimated_parameters(const DenoiserConfig& c) {
   const int64_t w = c.width, ch = c.channels;
   const int64_t layer = 8 * w * w + 10 * w;  // attention 4w^2 + 4w, feed-forward (2w) 4w^2 + 3w, norms 4w
-  return (ch * w + w) + (2 * ch * w + w) + int64_t{c.diffusion_steps} * w + int64_t{c.layers} * layer +
-         (w * ch + ch) + int64_t{c.frames} * w;
+  return (ch * w + w) + (2 * ch * w + w) + int64_t{c.diffusion_steps} * w + int64_t{c.layers} * layer + (w * ch + ch) +
+         int64_t{c.frames} * w;
 }
 
 Status read_sidecar_config(const nlohmann::json& j, const std::string& path, DenoiserConfig* out) {

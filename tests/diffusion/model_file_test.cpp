@@ -3,6 +3,7 @@
 // the codes), never a crash or an exception; a good folder still loads afterwards. The cases are
 // generated from a copy of the shipped model (models/, or $MEO_MODEL_DIR) in a temporary folder.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -11,7 +12,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <unistd.h>
 
 #include "meo/diffusion/diffusion_infiller.hpp"
 #include "meo/diffusion/sidecar.hpp"
@@ -157,9 +157,10 @@ TEST_F(ModelFile, BadSidecarsAreClearStatuses) {
   expect("not JSON", [&] { write_text(root, read_text(root).substr(0, 500)); }, C::kParseError, {root, "not JSON"});
   expect("a JSON array", [&] { write_text(body, "[1, 2, 3]"); }, C::kParseError, {body, "not a meo model sidecar"});
   // Features: values the infill divides by or multiplies with.
-  expect("std all zero",
-         edit("body.json", [](json& j) { j["features"]["std"] = std::vector<double>(j["features"]["std"].size(), 0.0); }),
-         C::kInvalidArgument, {body, "features.std[0] is 0", "at least 1e-06"});
+  expect(
+      "std all zero",
+      edit("body.json", [](json& j) { j["features"]["std"] = std::vector<double>(j["features"]["std"].size(), 0.0); }),
+      C::kInvalidArgument, {body, "features.std[0] is 0", "at least 1e-06"});
   expect("mean of 136", edit("body.json", [](json& j) { j["features"]["mean"].erase(0); }), C::kInvalidArgument,
          {body, "features.mean has 136 values; config.channels is 137"});
   expect("std[5] 1e39", edit("body.json", [](json& j) { j["features"]["std"][5] = 1e39; }), C::kInvalidArgument,
@@ -190,9 +191,8 @@ TEST_F(ModelFile, BadSidecarsAreClearStatuses) {
            fs::create_directory(root);
          },
          C::kIoError, {root, "not a regular file"});
-  expect("body.json of 17 MB",
-         [&] { write_text(body, read_text(body) + std::string(17u << 20, ' ')); }, C::kInvalidArgument,
-         {body, "bytes; a model sidecar is at most"});
+  expect("body.json of 17 MB", [&] { write_text(body, read_text(body) + std::string(17u << 20, ' ')); },
+         C::kInvalidArgument, {body, "bytes; a model sidecar is at most"});
   expect("no body.json", [&] { fs::remove(body); }, C::kIoError, {body, "no model file here"});
   ASSERT_TRUE(load_model(dir_.string()).ok()) << "the restored folder no longer loads";
 }

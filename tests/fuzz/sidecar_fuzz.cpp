@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!in_bounds) __builtin_trap();
   if (s->mean.size() != static_cast<size_t>(c.channels) || s->std.size() != s->mean.size()) __builtin_trap();
   for (size_t i = 0; i < s->mean.size(); ++i) {
-    if (!std::isfinite(s->mean[i]) || !std::isfinite(s->std[i]) || s->std[i] < static_cast<float>(kMinFeatureStd) * 0.999f)
+    if (!std::isfinite(s->mean[i]) || !std::isfinite(s->std[i]) ||
+        s->std[i] < static_cast<float>(kMinFeatureStd) * 0.999f)
       __builtin_trap();
   }
   // The trainer's writer and this reader agree: the config round-trips.

@@ -24,8 +24,8 @@ constexpr int kMaxModelHeads = 64;
 constexpr int kMaxDiffusionSteps = 100000;
 constexpr int64_t kMaxModelParameters = 64'000'000;  // 256 MB of float weights
 constexpr double kMinModelFps = 1, kMaxModelFps = 1000;
-constexpr double kMinFeatureStd = 1e-6;     // the trainer writes at least 1e-3
-constexpr double kMaxFeatureMagnitude = 1e6;  // |mean| and std (a float holds them exactly enough)
+constexpr double kMinFeatureStd = 1e-6;         // the trainer writes at least 1e-3
+constexpr double kMaxFeatureMagnitude = 1e6;    // |mean| and std (a float holds them exactly enough)
 constexpr size_t kMaxSidecarBytes = 16u << 20;  // the shipped sidecars are 18-30 KB
 
 // A sidecar, validated.
