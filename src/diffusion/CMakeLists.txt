@@ -11,15 +11,23 @@ set(MEO_DIFFUSION_MODULE_ABI "meo-diffusion-module/1 meo-${PROJECT_VERSION} ${ME
 set_source_files_properties(diffusion_module.cpp diffusion_module_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS "MEO_DIFFUSION_MODULE_ABI=\"${MEO_DIFFUSION_MODULE_ABI}\"")
 
+# meo_diffusion_sidecar: the model sidecar (model_file.cpp) and its validation (sidecar.cpp);
+# torch-free, so it is fuzzed (tests/fuzz/sidecar_fuzz.cpp) in a build without libtorch.
+add_library(meo_diffusion_sidecar STATIC sidecar.cpp model_file.cpp)
+target_include_directories(meo_diffusion_sidecar PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(meo_diffusion_sidecar PUBLIC meo_core nlohmann_json::nlohmann_json)
+meo_warnings(meo_diffusion_sidecar)
+
 # meo_diffusion: the models (libtorch). Only these files of the project may include torch; they are
 # linked into the module, the trainer, the benches and the diffusion tests, never into libmeo.
 if(MEO_WITH_TORCH)
-  add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp model_file.cpp)
+  add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp)
   target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})
   # Where a model is found without configuration (default_model_dir): beside the library
   # (<libdir>/MEO_LIBDIR_TO_DATADIR/meo/models: "../share" for lib, "../../share" for
   # lib/x86_64-linux-gnu), the configured prefix, then the source tree.
   file(RELATIVE_PATH MEO_LIBDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
+  target_link_libraries(meo_diffusion PUBLIC meo_diffusion_sidecar)
   target_compile_definitions(meo_diffusion PRIVATE
     MEO_LIBDIR_TO_DATADIR="${MEO_LIBDIR_TO_DATADIR}"
     MEO_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/meo/models"

@@ -65,27 +65,7 @@ torch::Tensor alpha_bar(int steps) {
 
 }  // namespace
 
-const char* role_name(Role role) {
-  switch (role) {
-    case Role::kRoot:
-      return "root";
-    case Role::kBody:
-      return "body";
-    case Role::kAll:
-      break;
-  }
-  return "all";
-}
-
-bool parse_role(const std::string& name, Role* role) {
-  for (Role r : {Role::kAll, Role::kRoot, Role::kBody}) {
-    if (name == role_name(r)) {
-      *role = r;
-      return true;
-    }
-  }
-  return false;
-}
+// role_name and parse_role: src/diffusion/sidecar.cpp (torch-free, for the sidecar validator).
 
 void set_threads(int threads) {
   if (threads > 0) torch::set_num_threads(threads);
@@ -513,8 +493,14 @@ Status Denoiser::load(const std::string& path) {
   try {
     torch::load(fresh, path);
   } catch (const std::exception& e) {
-    const std::string what = e.what();
-    return IoError(path + ": not a model file, or a damaged one (" + what.substr(0, what.find('\n')) + ")");
+    const std::string what = e.what(), line = what.substr(0, what.find('\n'));
+    // A whole model file of another network (root.pt where body.pt belongs): another shape.
+    if (line.rfind("No such serialized", 0) == 0) {
+      return InvalidArgument(path + ": holds another network than this configuration's (width " +
+                             std::to_string(impl_->config.width) + ", " + std::to_string(impl_->config.layers) +
+                             " layers): " + line);
+    }
+    return IoError(path + ": not a model file, or a damaged one (" + line + ")");
   }
   // The current network has this configuration's shapes (built from it, or loaded and checked).
   const auto want = impl_->net->named_parameters();
@@ -527,6 +513,20 @@ Status Denoiser::load(const std::string& path) {
           path + ": parameter " + item.key() + " has another shape than this configuration's (width " +
           std::to_string(impl_->config.width) + ", " + std::to_string(impl_->config.layers) + " layers)");
     }
+    // A file of the right shapes can still hold other types or damaged values (NaN weights would
+    // make every infill NaN).
+    if (g->scalar_type() != torch::kFloat32) {
+      return InvalidArgument(path + ": parameter " + item.key() + " is not float32");
+    }
+    if (!torch::isfinite(*g).all().item<bool>()) {
+      return IoError(path + ": parameter " + item.key() + " holds non-finite values (a damaged model file)");
+    }
+  }
+  // The role's channel list is a buffer: it must be this config's.
+  const torch::Tensor* generated = fresh->named_buffers().find("generated");
+  if (!generated || generated->scalar_type() != torch::kLong || !generated->equal(expected->generated)) {
+    return InvalidArgument(path + ": its channel list is not a " + role_name(impl_->config.role) +
+                           " model's of this configuration");
   }
   impl_->net = fresh;
   impl_->net->eval();  // for inference; train_step() switches it back
