@@ -524,7 +524,7 @@ Status Denoiser::load(const std::string& path) {
   }
   // The role's channel list is a buffer: it must be this config's.
   const torch::Tensor* generated = fresh->named_buffers().find("generated");
-  if (!generated || generated->scalar_type() != torch::kLong || !generated->equal(expected->generated)) {
+  if (!generated || generated->scalar_type() != torch::kLong || !generated->equal(impl_->net->generated)) {
     return InvalidArgument(path + ": its channel list is not a " + role_name(impl_->config.role) +
                            " model's of this configuration");
   }
