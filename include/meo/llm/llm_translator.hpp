@@ -1,4 +1,4 @@
-// LlmTranslator: instructions to programs through an OpenAI-compatible chat model (DESIGN.md
+// LlmTranslator: instructions to programs through an OpenAI-compatible chat model (docs/ARCHITECTURE.md
 // section 6). It sends the prompt of prompt.hpp, extracts the program from the reply (code fences and
 // prose around it are fine), and validates it against the language and the session's stack. On an
 // error the validator's message goes back to the model, at most 3 tries in all; after execution a

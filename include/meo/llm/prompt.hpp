@@ -1,4 +1,4 @@
-// The prompt an LLM translator sends (DESIGN.md section 6, the paper's section 4.2): the MEO API as
+// The prompt an LLM translator sends (docs/ARCHITECTURE.md section 6, the paper's section 4.2): the MEO API as
 // Python stubs with the allowed words, in-context examples written for this project (single edits,
 // refining, correcting by loading an earlier motion, undoing, branching), the session's history
 // (each instruction, its program, which motion it loaded and saved), the context string, and the

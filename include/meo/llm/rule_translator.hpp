@@ -1,4 +1,4 @@
-// RuleTranslator: the offline, deterministic translator (DESIGN.md section 6). A small grammar over
+// RuleTranslator: the offline, deterministic translator (docs/ARCHITECTURE.md section 6). A small grammar over
 // the instruction and the context string for the common cases: body parts and sides ("kick",
 // "punch", "step" name the limb from the context, or from the motion when the context does not say),
 // directions, intensities, timing phrases, speed, undo, again / even higher, and "no, the other

@@ -1,4 +1,4 @@
-// The program language: the parser accepts what DESIGN.md section 3 allows (and what LLMs write
+// The program language: the parser accepts what docs/ARCHITECTURE.md section 3 allows (and what LLMs write
 // around it), rejects everything else with a message naming the line and the problem, and the
 // printer and the JSON form round-trip.
 #include <gtest/gtest.h>

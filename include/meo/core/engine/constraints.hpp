@@ -1,4 +1,4 @@
-// The constraint set an edit becomes (DESIGN.md section 4, step 3) and the Infiller interface that
+// The constraint set an edit becomes (docs/ARCHITECTURE.md section 4, step 3) and the Infiller interface that
 // turns it into the final motion. Frames outside every window are known: the infiller must return
 // them bit-identical to the source. Keyframes carry the edited pose; preserved frames (significant
 // extrema, frames edited earlier in the session) are pinned to the source and cut the windows.

@@ -1,4 +1,4 @@
-// What one edit did (DESIGN.md section 4, step 6): the resolved frames and result of every MEO, the
+// What one edit did (docs/ARCHITECTURE.md section 4, step 6): the resolved frames and result of every MEO, the
 // windows and preserved frames, which fidelity checks passed, the distance to the loaded motion and
 // where the time went. As a struct and as JSON (format "meo-edit-report", version 1).
 #pragma once

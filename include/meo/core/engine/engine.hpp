@@ -1,4 +1,4 @@
-// Runs one MEO program on a canonical motion (DESIGN.md section 4): resolve times, edit keyframes,
+// Runs one MEO program on a canonical motion (docs/ARCHITECTURE.md section 4): resolve times, edit keyframes,
 // build constraints, infill, clean up feet, retime, check fidelity, report. The loaded motion is never
 // modified; the result is a new motion. Times are resolved on the whole clip; the edit itself runs
 // on the stretch it can reach (the resolved frames, +- the window and 0.75 s), so its cost follows

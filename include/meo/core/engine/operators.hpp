@@ -1,5 +1,5 @@
 // The spatial MEOs (rotate, translate, relative translate, fix joint) applied to the keyframes of a
-// working copy of the loaded motion (DESIGN.md section 4, step 2). Each call resolves its times, edits
+// working copy of the loaded motion (docs/ARCHITECTURE.md section 4, step 2). Each call resolves its times, edits
 // the frames it names in place, and records what it did in an OpOutcome for the report and the
 // fidelity checks. Magnitudes scale with the body (MotionAnalysis::body().scale).
 #pragma once

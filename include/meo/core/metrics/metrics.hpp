@@ -1,4 +1,4 @@
-// Distances between motions (DESIGN.md section 7).
+// Distances between motions (docs/ARCHITECTURE.md section 7).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The Translator interface (DESIGN.md section 1): turns an instruction in plain language, with the
+// The Translator interface (docs/ARCHITECTURE.md section 1): turns an instruction in plain language, with the
 // session so far, into a program. RuleTranslator (offline, deterministic) and, later, an LLM
 // translator implement it in src/llm; Session::edit runs what they produce.
 #pragma once
