@@ -2,6 +2,8 @@
 // motions" section of include/meo/meo_motion.h and docs/C_API.md.
 #include "meo/core/motion_build.hpp"
 
+#include "meo/core/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
