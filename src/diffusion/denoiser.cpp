@@ -518,7 +518,8 @@ Status Denoiser::load(const std::string& path) {
     }
   }
   // The role's channel list is a buffer: it must be this config's.
-  const torch::Tensor* generated = fresh->named_buffers().find("generated");
+  const auto buffers = fresh->named_buffers();
+  const torch::Tensor* generated = buffers.find("generated");
   if (!generated || generated->scalar_type() != torch::kLong || !generated->equal(expected->generated)) {
     return InvalidArgument(path + ": its channel list is not a " + role_name(impl_->config.role) +
                            " model's of this configuration");
