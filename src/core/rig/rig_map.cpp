@@ -210,7 +210,7 @@ Expected<RigMap> parse_rig_map_json(const std::string& text, const std::string& 
   nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
   if (doc.is_discarded()) return ParseError(name + ": not valid JSON");
   if (!doc.is_object()) return ParseError(name + ": a rig map must be a JSON object");
-  if (doc.value("format", std::string()) != "meo-rig-map") {
+  if (!doc.contains("format") || !doc["format"].is_string() || doc["format"].get<std::string>() != "meo-rig-map") {
     return ParseError(name + ": field \"format\" must be \"meo-rig-map\"");
   }
   if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1) {
@@ -220,6 +220,9 @@ Expected<RigMap> parse_rig_map_json(const std::string& text, const std::string& 
     return ParseError(name + ": field \"joints\" must be an object of canonical name -> source joint name(s)");
   }
   RigMap map;
+  if (doc.contains("name") && !doc["name"].is_string()) {
+    return ParseError(name + ": field \"name\" must be a string");
+  }
   map.name = doc.value("name", std::string("custom"));
   for (const auto& [key, value] : doc["joints"].items()) {
     const int c = find_joint(key);

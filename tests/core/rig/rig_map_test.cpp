@@ -11,6 +11,13 @@ namespace {
 TEST(RigMap, JsonErrors) {
   EXPECT_EQ(parse_rig_map_json("{", "m.json").status().code(), StatusCode::kParseError);
   EXPECT_EQ(parse_rig_map_json("[]", "m.json").status().code(), StatusCode::kParseError);
+  // Fields of the wrong type are errors, never an escaping JSON exception (found by rig_map_fuzz).
+  auto f = parse_rig_map_json(R"({"format":5})", "m.json");
+  EXPECT_EQ(f.status().code(), StatusCode::kParseError);
+  EXPECT_NE(f.status().message().find("\"format\""), std::string::npos) << f.status().message();
+  auto n = parse_rig_map_json(R"({"format":"meo-rig-map","version":1,"joints":{},"name":5})", "m.json");
+  EXPECT_EQ(n.status().code(), StatusCode::kParseError);
+  EXPECT_NE(n.status().message().find("\"name\" must be a string"), std::string::npos) << n.status().message();
   auto v = parse_rig_map_json(R"({"format":"meo-rig-map","version":7,"joints":{}})", "m.json");
   EXPECT_EQ(v.status().code(), StatusCode::kUnsupported);
   auto bad = parse_rig_map_json(R"({"format":"meo-rig-map","version":1,"joints":{"left_knuckle":"X"}})", "m.json");
