@@ -538,9 +538,9 @@ TEST(MotionArraysBadInput, FrameCounts) {
   EXPECT_EQ(meo_motion_create(&m, &six.desc, 30, 9'000'000, six.rotations.data(), six.rotations.size(),
                               six.translations.data(), six.translations.size()),
             MEO_ERROR_INVALID_ARGUMENT);
-  ASSERT_EQ(meo_limit_set("frames", frames_limit), MEO_OK);
   EXPECT_TRUE(mentions(last_error(), "frame_count x joint_count")) << last_error();
   EXPECT_TRUE(mentions(last_error(), "frame_joints limit")) << last_error();
+  ASSERT_EQ(meo_limit_set("frames", frames_limit), MEO_OK);
   for (int32_t frames : {0, -1}) {
     EXPECT_EQ(meo_motion_create(&m, &rig.desc, 30, frames, rig.rotations.data(), rig.rotations.size(),
                                 rig.translations.data(), rig.translations.size()),
