@@ -58,6 +58,9 @@ void set_error(const std::string& message);
 void clear_error();
 const char* last_error();
 meo_status to_c(const Status& s);  // records the message when not ok
+// A malloc'ed, NUL-terminated copy of `s` into *out (freed by meo_string_free); `function` names the
+// caller in the out-of-memory message.
+meo_status copy_string(char** out, const std::string& s, const char* function = "meo");
 
 // Runs `body` (returning meo_status); turns exceptions into MEO_ERROR_INTERNAL/NO memory.
 template <typename F>

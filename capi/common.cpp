@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <cstring>
 
 #include "capi_internal.hpp"
 #include "meo/core/log.hpp"
@@ -11,6 +12,18 @@ thread_local std::string g_last_error;
 void set_error(const std::string& message) { g_last_error = message; }
 void clear_error() { g_last_error.clear(); }
 const char* last_error() { return g_last_error.c_str(); }
+
+meo_status copy_string(char** out, const std::string& s, const char* function) {
+  char* p = static_cast<char*>(std::malloc(s.size() + 1));
+  if (p == nullptr) {
+    set_error(std::string(function) + ": out of memory (" + std::to_string(s.size() + 1) + " bytes)");
+    return MEO_ERROR_INTERNAL;
+  }
+  std::memcpy(p, s.data(), s.size());
+  p[s.size()] = '\0';
+  *out = p;
+  return MEO_OK;
+}
 
 meo_status to_c(const Status& s) {
   if (s.ok()) return MEO_OK;

@@ -19,21 +19,6 @@ void point_modules_at_library() {
   std::call_once(once, [] { set_module_dir(library_dir()); });
 }
 
-namespace {
-
-meo_status copy_out(char** out, const std::string& s) {
-  char* p = static_cast<char*>(std::malloc(s.size() + 1));
-  if (p == nullptr) {
-    set_error("out of memory");
-    return MEO_ERROR_INTERNAL;
-  }
-  std::memcpy(p, s.c_str(), s.size() + 1);
-  *out = p;
-  return MEO_OK;
-}
-
-}  // namespace
-
 std::string default_model_dir() {
   if (const char* env = std::getenv("MEO_MODEL_DIR"); env && *env) return env;
   const std::string lib = library_dir();
@@ -132,7 +117,7 @@ MEO_API meo_status meo_model_info_json(char** out, const meo_model* model) {
     if (model == nullptr) return null_argument("meo_model_info_json", "model");
     const meo::diffusion::DiffusionModule* module = nullptr;
     if (meo_status st = module_or_error("meo_model_info_json", &module); st != MEO_OK) return st;
-    return meo::capi::copy_out(out, module->describe(*model->model));
+    return meo::capi::copy_string(out, module->describe(*model->model));
   });
 }
 

@@ -193,17 +193,11 @@ MEO_API meo_status meo_motion_save_memory(char** out, size_t* out_size, const me
     *out = nullptr;
     if (out_size != nullptr) *out_size = 0;
     if (motion == nullptr) return null_argument(kFn, "motion");
-    const std::string text = meo::write_bvh_string(motion->motion);
-    // malloc, so that meo_string_free (std::free) releases it.
-    char* buf = static_cast<char*>(std::malloc(text.size() + 1));
-    if (buf == nullptr) {
-      set_error(std::string(kFn) + ": out of memory (" + std::to_string(text.size() + 1) + " bytes)");
-      return MEO_ERROR_INTERNAL;
-    }
-    std::memcpy(buf, text.data(), text.size());
-    buf[text.size()] = '\0';
-    *out = buf;
-    if (out_size != nullptr) *out_size = text.size();
+    // The writer's refusals (a non-finite value, an output past its limit) are errors, never "".
+    auto text = meo::write_bvh_text(motion->motion);
+    if (!text.ok()) return to_c(text.status());
+    if (meo_status st = meo::capi::copy_string(out, text.value(), kFn); st != MEO_OK) return st;
+    if (out_size != nullptr) *out_size = text.value().size();
     return MEO_OK;
   });
 }

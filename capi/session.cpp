@@ -29,17 +29,7 @@ using meo::capi::guarded;
 using meo::capi::null_argument;
 using meo::capi::set_error;
 using meo::capi::to_c;
-
-meo_status copy_string(char** out, const std::string& s) {
-  char* p = static_cast<char*>(std::malloc(s.size() + 1));
-  if (p == nullptr) {
-    set_error("out of memory");
-    return MEO_ERROR_INTERNAL;
-  }
-  std::memcpy(p, s.c_str(), s.size() + 1);
-  *out = p;
-  return MEO_OK;
-}
+using meo::capi::copy_string;
 
 // The size of each version of the option structs (0: not a version this libmeo knows): an older
 // caller's struct ends before the later fields.

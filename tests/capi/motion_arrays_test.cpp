@@ -558,6 +558,26 @@ TEST(MotionArraysBadInput, UnitScale) {
   }
 }
 
+TEST(MotionArraysBadInput, SaveMemoryPastTheOutputLimitIsAnError) {
+  // A writer refusal is a status, never MEO_OK with an empty buffer.
+  Rig rig;
+  meo_motion* raw = nullptr;
+  ASSERT_EQ(rig.create(&raw), MEO_OK) << last_error();
+  MotionPtr m(raw);
+  double limit = 0;
+  ASSERT_EQ(meo_limit_get(&limit, "bvh_output_bytes"), MEO_OK);
+  ASSERT_EQ(meo_limit_set("bvh_output_bytes", 64), MEO_OK);
+  char* text = reinterpret_cast<char*>(1);
+  size_t size = 99;
+  const meo_status st = meo_motion_save_memory(&text, &size, m.get());
+  const std::string message = last_error();
+  ASSERT_EQ(meo_limit_set("bvh_output_bytes", limit), MEO_OK);
+  EXPECT_EQ(st, MEO_ERROR_OUT_OF_RANGE) << message;
+  EXPECT_EQ(text, nullptr);
+  EXPECT_EQ(size, 0u);
+  EXPECT_TRUE(mentions(message, "bvh_output_bytes")) << message;
+}
+
 TEST(MotionArraysBadInput, NullPointersAndVersion) {
   Rig rig;
   meo_motion* m = nullptr;
