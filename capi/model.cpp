@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "capi_internal.hpp"
+#include "meo/core/log.hpp"
 #include "meo/core/module_loader.hpp"
 #include "meo/llm/llm_module.hpp"
 #include "self_location.hpp"
@@ -25,7 +26,13 @@ std::string default_model_dir() {
   if (!lib.empty()) {
     const std::filesystem::path installed = std::filesystem::path(lib) / MEO_LIB_TO_MODEL_DIR;
     std::error_code ec;
-    if (std::filesystem::exists(installed / "root.json", ec)) return installed.lexically_normal().string();
+    if (std::filesystem::exists(installed / "root.json", ec)) {
+      const std::string dir = installed.lexically_normal().string();
+      // Once per process, as the module does for the folders it finds itself: where the model came from.
+      static std::once_flag logged;
+      std::call_once(logged, [&] { log(LogLevel::kInfo, "diffusion model: " + dir); });
+      return dir;
+    }
   }
   return {};
 }
