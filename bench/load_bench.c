@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
   if (argc >= 4 && strcmp(argv[1], "--learned") == 0) return child_learned(argv[2], argv[3]);
   if (argc >= 3 && strcmp(argv[1], "--torch") == 0) {
     const double t0 = now_ms();
-    if (!dlopen(argv[2], RTLD_NOW | RTLD_LOCAL)) {
+    /* The flags libmeo's module loader uses for libmeo_diffusion.so (and so for libtorch under it). */
+    if (!dlopen(argv[2], RTLD_LAZY | RTLD_LOCAL)) {
       fprintf(stderr, "load_bench: %s\n", dlerror());
       return 1;
     }
@@ -222,7 +223,7 @@ int main(int argc, char** argv) {
   }
   const double learned = median(le, 5), bare = median(tl, 5);
   printf("first learned edit in a process (dlopen libmeo + module + model + edit): median %.1f ms over 5\n", learned);
-  printf("bare dlopen(%s): median %.1f ms over 5\n", torch, bare);
+  printf("bare dlopen(%s, RTLD_LAZY as the module loader): median %.1f ms over 5\n", torch, bare);
   printf("difference: %.1f ms (target <= 150 ms)\n", learned - bare);
   printf("  CPU time of the whole processes (all threads): learned edit %.1f ms, bare libtorch %.1f ms\n",
          median(lec, 5), median(tlc, 5));

@@ -72,7 +72,7 @@ Expected<const void*> open_module(const std::string& file, const std::string& en
     searched += (searched.empty() ? "" : ", ") + dir;
     if (!is_file(path)) continue;
     dlerror();
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);  // lazy: libtorch has ~10^5 symbols a host never calls
     if (handle == nullptr) {
       const char* why = dlerror();
       return Unsupported(path + ": cannot be loaded (" + std::string(why ? why : "unknown error") + ")");

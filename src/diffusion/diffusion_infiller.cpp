@@ -38,10 +38,17 @@ Expected<Sidecar> read_sidecar_file(const fs::path& path, const std::string& ste
   }
   if (!fs::is_regular_file(st)) return IoError(path.string() + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
-  std::string text(kMaxSidecarBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad() || (!in && !in.eof())) return IoError(path.string() + ": cannot be read");
-  text.resize(static_cast<size_t>(in.gcount()));
+  if (!in) return IoError(path.string() + ": cannot be read");
+  // In chunks, up to just past the cap (parse_sidecar names the size then): a sidecar is tens of
+  // KB, and a buffer of the cap's size costs 16 MB of zeroed pages per role at every model load.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxSidecarBytes) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (!in) break;
+  }
+  if (in.bad()) return IoError(path.string() + ": cannot be read");
   return parse_sidecar(text, path.string());
 }
 
