@@ -59,10 +59,13 @@ static int child_learned(const char* lib, const char* clip) {
     fprintf(stderr, "load_bench: %s\n", dlerror());
     return 1;
   }
-  int (*motion_load)(void**, const char*, const void*) = (int (*)(void**, const char*, const void*))dlsym(h, "meo_motion_load");
+  int (*motion_load)(void**, const char*, const void*) =
+      (int (*)(void**, const char*, const void*))dlsym(h, "meo_motion_load");
   int (*options_init)(void*, unsigned) = (int (*)(void*, unsigned))dlsym(h, "meo_session_options_init");
-  int (*session_create)(void**, const void*, const void*) = (int (*)(void**, const void*, const void*))dlsym(h, "meo_session_create");
-  int (*session_run)(int*, void*, const char*, const char*) = (int (*)(int*, void*, const char*, const char*))dlsym(h, "meo_session_run");
+  int (*session_create)(void**, const void*, const void*) =
+      (int (*)(void**, const void*, const void*))dlsym(h, "meo_session_create");
+  int (*session_run)(int*, void*, const char*, const char*) =
+      (int (*)(int*, void*, const char*, const char*))dlsym(h, "meo_session_run");
   int (*report_json)(char**, const void*, int) = (int (*)(char**, const void*, int))dlsym(h, "meo_session_report_json");
   const char* (*last_error)(void) = (const char* (*)(void))dlsym(h, "meo_last_error_message");
   /* meo_session_options, version 3 (include/meo/meo_session.h). */

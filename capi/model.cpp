@@ -64,7 +64,8 @@ meo_status module_or_error(const char* fn, const meo::diffusion::DiffusionModule
 }
 
 meo_status model_result(const char* fn, meo_model** out, meo::Expected<meo::diffusion::ModelPtr> loaded) {
-  if (!loaded.ok()) return to_c(meo::Status(loaded.status().code(), std::string(fn) + ": " + loaded.status().message()));
+  if (!loaded.ok())
+    return to_c(meo::Status(loaded.status().code(), std::string(fn) + ": " + loaded.status().message()));
   *out = new meo_model{std::move(loaded).value()};
   return MEO_OK;
 }
@@ -162,8 +163,8 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
                                                         {"llm_deadline_seconds", o.llm_deadline_seconds}};
       for (const auto& [name, v] : numbers) {
         if (bad_number(v)) {
-          set_error(std::string("meo_translator_create: ") + name + " must be a finite number >= 0 (0: the default), got " +
-                    std::to_string(v));
+          set_error(std::string("meo_translator_create: ") + name +
+                    " must be a finite number >= 0 (0: the default), got " + std::to_string(v));
           return MEO_ERROR_INVALID_ARGUMENT;
         }
       }

@@ -25,11 +25,11 @@ struct meo_session {
 
 namespace {
 
+using meo::capi::copy_string;
 using meo::capi::guarded;
 using meo::capi::null_argument;
 using meo::capi::set_error;
 using meo::capi::to_c;
-using meo::capi::copy_string;
 
 // The size of each version of the option structs (0: not a version this libmeo knows): an older
 // caller's struct ends before the later fields.
@@ -108,8 +108,8 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     meo::capi::point_modules_at_library();
     auto infiller = o.model != nullptr
                         ? meo::diffusion::make_model_infiller(kind, o.model->model, o.diffusion_steps)
-                        : meo::diffusion::make_infiller(kind, o.model_dir ? o.model_dir : meo::capi::default_model_dir(),
-                                                        o.diffusion_steps);
+                        : meo::diffusion::make_infiller(
+                              kind, o.model_dir ? o.model_dir : meo::capi::default_model_dir(), o.diffusion_steps);
     if (!infiller.ok()) {
       return to_c(meo::Status(infiller.status().code(), "meo_session_create: " + infiller.status().message()));
     }

@@ -5,9 +5,9 @@
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/log.hpp"
+#include "meo/diffusion/infiller_choice.hpp"
 #include "meo/llm/llm_module.hpp"
 #include "meo/llm/rule_translator.hpp"
-#include "meo/diffusion/infiller_choice.hpp"
 
 namespace meo::cli {
 

@@ -6,8 +6,8 @@
 #define MEO_H
 
 #include "meo_common.h"
-#include "meo_model.h"
 #include "meo_limits.h"
+#include "meo_model.h"
 #include "meo_motion.h"
 #include "meo_session.h"
 

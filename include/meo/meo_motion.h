@@ -143,8 +143,7 @@ MEO_API meo_status meo_motion_rest_offsets(double* out, size_t out_len, const me
  * joint_count * 4 rest rotations given to meo_motion_create; when given, the values returned are
  * rest_rotation^-1 * meo's local rotation (the host's convention). */
 MEO_API meo_status meo_motion_local_rotations(double* out, size_t out_len, const meo_motion* motion,
-                                              int32_t first_frame, int32_t frame_count,
-                                              const double* rest_rotations);
+                                              int32_t first_frame, int32_t frame_count, const double* rest_rotations);
 
 /* Root translation (metres) of frames [first_frame, first_frame + frame_count): out[f * 3 + axis]
  * (a root without position channels gives its rest offset).

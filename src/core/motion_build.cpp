@@ -2,13 +2,13 @@
 // motions" section of include/meo/meo_motion.h and docs/C_API.md.
 #include "meo/core/motion_build.hpp"
 
-#include "meo/core/limits.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
 #include <unordered_set>
+
+#include "meo/core/limits.hpp"
 
 namespace meo {
 namespace {
@@ -146,8 +146,8 @@ Expected<Motion> build_motion(const MotionArrays& a) {
                            std::to_string(lim.joints) + raise("joints"));
   }
   if (!std::isfinite(a.fps) || a.fps < lim.min_fps || a.fps > lim.max_fps) {
-    return InvalidArgument("fps is " + num(a.fps) + "; it must be a number of frames per second from " + num(lim.min_fps) +
-                           " to " + num(lim.max_fps));
+    return InvalidArgument("fps is " + num(a.fps) + "; it must be a number of frames per second from " +
+                           num(lim.min_fps) + " to " + num(lim.max_fps));
   }
   if (a.frame_count < 1) {
     return InvalidArgument("frame_count is " + std::to_string(a.frame_count) + "; a motion needs at least 1 frame");

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"

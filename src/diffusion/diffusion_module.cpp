@@ -1,5 +1,7 @@
 // The entry point of libmeo_diffusion.so (meo/diffusion/diffusion_module.hpp): the diffusion
 // model and infill behind a table of functions, so that only this module links libtorch.
+#include "meo/diffusion/diffusion_module.hpp"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include "meo/diffusion/diffusion_infiller.hpp"
-#include "meo/diffusion/diffusion_module.hpp"
 
 namespace meo::diffusion {
 namespace {
@@ -112,15 +113,13 @@ std::string module_describe(const DiffusionModel& m) {
 
 std::string module_default_model_dir() { return default_model_dir(); }
 
-const DiffusionModule kModule = {MEO_DIFFUSION_MODULE_ABI, forward_log,
-                                 module_load_model,        module_load_model_memory,
-                                 module_shared_model,      module_default_model_dir,
+const DiffusionModule kModule = {MEO_DIFFUSION_MODULE_ABI, forward_log,         module_load_model,
+                                 module_load_model_memory, module_shared_model, module_default_model_dir,
                                  module_make_infiller,     module_describe};
 
 }  // namespace
 }  // namespace meo::diffusion
 
-extern "C" __attribute__((visibility("default"))) const meo::diffusion::DiffusionModule* meo_diffusion_module_v1(
-    void) {
+extern "C" __attribute__((visibility("default"))) const meo::diffusion::DiffusionModule* meo_diffusion_module_v1(void) {
   return &meo::diffusion::kModule;
 }

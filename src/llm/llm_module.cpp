@@ -15,7 +15,9 @@ void forward_log(void (*forward)(LogLevel, const std::string&)) {
   set_log_sink([forward](LogLevel level, const std::string& m) { forward(level, m); });
 }
 
-ChatOptions module_options_from_environment(ChatOptions defaults) { return options_from_environment(std::move(defaults)); }
+ChatOptions module_options_from_environment(ChatOptions defaults) {
+  return options_from_environment(std::move(defaults));
+}
 
 std::unique_ptr<Translator> module_make_translator(ChatOptions options) {
   return std::make_unique<LlmTranslator>(std::move(options));

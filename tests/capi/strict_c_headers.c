@@ -2,8 +2,8 @@
  * plain C. Each header is included on its own first, then the umbrella. */
 #include "meo/meo.h"
 #include "meo/meo_common.h"
-#include "meo/meo_motion.h"
 #include "meo/meo_limits.h"
+#include "meo/meo_motion.h"
 
 int main(void) {
   meo_motion_load_options load = MEO_MOTION_LOAD_OPTIONS_INIT;

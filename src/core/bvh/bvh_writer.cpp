@@ -7,8 +7,8 @@
 #include <fstream>
 #include <vector>
 
-#include "meo/core/limits.hpp"
 #include "meo/core/io/file_output.hpp"
+#include "meo/core/limits.hpp"
 
 namespace meo {
 namespace {
