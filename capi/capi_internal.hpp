@@ -62,6 +62,20 @@ meo_status to_c(const Status& s);  // records the message when not ok
 // caller in the out-of-memory message.
 meo_status copy_string(char** out, const std::string& s, const char* function = "meo");
 
+// The chat options of an options struct with llm_* fields (meo_edit_options, meo_translator_options):
+// the environment's values (MEO_LLM_*), then each field that is set.
+template <typename Options>
+llm::ChatOptions chat_options(const llm::LlmModule& module, const Options& o) {
+  llm::ChatOptions c = module.options_from_environment({});
+  if (o.llm_base_url) c.base_url = o.llm_base_url;
+  if (o.llm_model) c.model = o.llm_model;
+  if (o.llm_api_key) c.api_key = o.llm_api_key;
+  if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
+  if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
+  if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+  return c;
+}
+
 // Runs `body` (returning meo_status); turns exceptions into MEO_ERROR_INTERNAL/NO memory.
 template <typename F>
 meo_status guarded(const char* function, F&& body) noexcept {

@@ -168,13 +168,7 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
           return MEO_ERROR_INVALID_ARGUMENT;
         }
       }
-      meo::llm::ChatOptions c = (*module)->options_from_environment({});
-      if (o.llm_base_url) c.base_url = o.llm_base_url;
-      if (o.llm_model) c.model = o.llm_model;
-      if (o.llm_api_key) c.api_key = o.llm_api_key;
-      if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
-      if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
-      if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+      meo::llm::ChatOptions c = meo::capi::chat_options(**module, o);
       if (c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0) {
         set_error("meo_translator_create: llm_base_url must start with http:// or https://, got \"" + c.base_url +
                   "\"" + (o.llm_base_url ? "" : " (from MEO_LLM_BASE_URL)"));

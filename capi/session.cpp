@@ -219,18 +219,7 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
       if (!module.ok()) {
         return to_c(meo::Status(module.status().code(), "meo_session_edit_text: " + module.status().message()));
       }
-      meo::llm::ChatOptions c;
-      if (config) {
-        c = config->chat;
-      } else {
-        c = (*module)->options_from_environment({});
-        if (o.llm_base_url) c.base_url = o.llm_base_url;
-        if (o.llm_model) c.model = o.llm_model;
-        if (o.llm_api_key) c.api_key = o.llm_api_key;
-        if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
-        if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
-        if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
-      }
+      meo::llm::ChatOptions c = config ? config->chat : meo::capi::chat_options(**module, o);
       if (o.cancel) {
         const meo_cancel_fn fn = o.cancel;
         void* user = o.cancel_user_data;
