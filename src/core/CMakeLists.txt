@@ -9,6 +9,7 @@ add_library(meo_core STATIC
   fk.cpp
   resample.cpp
   io/file_output.cpp
+  io/fbx_reader_missing.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp
   rig/canonical_body.cpp
