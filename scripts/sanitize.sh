@@ -27,10 +27,12 @@ export MEO_COMBINATIONS_EVERY=${MEO_ASAN_COMBINATIONS_EVERY:-11}
 # Not run under the sanitizers (everything else is, new tests included):
 #   install_consumer  installs the build and compiles a consumer against it: packaging, not memory
 #                     (the consumer would need the sanitizer flags too); the plain build runs it.
+#   label "host"      tests that load libmeo into a real host program (Blender, Mono, Chromium through
+#                     the CLI's server): the host is not instrumented; the plain build runs them.
 excluded='install_consumer'
 # The Python tests (an uninstrumented interpreter loading the instrumented libmeo.so through
 # ctypes) get the runtimes through LD_PRELOAD, without leak checking (MEO_TEST_PRELOAD in
 # tests/CMakeLists.txt says why).
-(cd "$build" && ctest --output-on-failure -j"$jobs" -E "^($excluded)\$")
+(cd "$build" && ctest --output-on-failure -j"$jobs" -E "^($excluded)\$" -LE '^host$')
 done_at=$(date +%s)
 echo "sanitizer stage: build $((built - start)) s, tests $((done_at - built)) s"
