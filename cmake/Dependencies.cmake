@@ -3,6 +3,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+# Line editing for meo chat on a terminal (optional: plain line reading without it).
+pkg_check_modules(LIBEDIT IMPORTED_TARGET libedit)
 
 if(MEO_WITH_CURL)
   find_package(CURL)

@@ -1,8 +1,12 @@
-add_executable(meo_cli main.cpp cli_common.cpp cmd_info.cpp cmd_convert.cpp cmd_render.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_chat.cpp cmd_dataset.cpp session_setup.cpp render/filmstrip.cpp)
+add_executable(meo_cli main.cpp cli_common.cpp cmd_info.cpp cmd_convert.cpp cmd_render.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_chat.cpp cmd_dataset.cpp cmd_train.cpp commands.cpp line_reader.cpp session_setup.cpp render/filmstrip.cpp)
 set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(meo_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meo_cli PRIVATE meo_core meo_llm meo_diffusion_data meo_infill_choice PkgConfig::CAIRO)
 meo_warnings(meo_cli)
+if(LIBEDIT_FOUND)
+  target_link_libraries(meo_cli PRIVATE PkgConfig::LIBEDIT)
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_LIBEDIT)
+endif()
 # meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
 # libmeo (../lib from bin/) on first use; building meo builds them.
 foreach(m meo_diffusion_module meo_llm_module)

@@ -15,7 +15,16 @@ namespace meo::cli {
 namespace {
 // The program text limit, as the parser's (ParseOptions::max_bytes, 1 MiB; docs/LIMITS.md).
 constexpr std::uint64_t kMaxProgramBytes = std::uint64_t{1} << 20;
+
+void (*g_option_error_hook)(FILE*) = nullptr;
+
+bool option_error() {
+  if (g_option_error_hook != nullptr) g_option_error_hook(stderr);
+  return false;
+}
 }  // namespace
+
+void set_option_error_hook(void (*hook)(FILE* out)) { g_option_error_hook = hook; }
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
   const auto it = options.find(name);
@@ -40,19 +49,19 @@ bool parse_args(int argc, char** argv, const std::vector<std::string>& flags, co
         if (eq == std::string::npos) {
           if (i + 1 >= argc) {
             std::fprintf(stderr, "meo: option --%s needs a value\n", name.c_str());
-            return false;
+            return option_error();
           }
           value = argv[++i];
         }
         out->options[name] = value;
       } else {
         std::fprintf(stderr, "meo: unknown option %s\n", a.c_str());
-        return false;
+        return option_error();
       }
     } else if (a == "-o") {
       if (i + 1 >= argc) {
         std::fprintf(stderr, "meo: option -o needs a file name\n");
-        return false;
+        return option_error();
       }
       out->options["output"] = argv[++i];
     } else {

@@ -1,6 +1,7 @@
 // Argument handling shared by the meo subcommands.
 #pragma once
 
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,9 +23,14 @@ struct Args {
   std::string get(const std::string& name, const std::string& fallback = "") const;
 };
 
-// `flags` are options that take no value. Returns false (after printing why) on a bad option.
+// `flags` are options that take no value. Returns false (after printing why, then calling the
+// option error hook) on a bad option.
 bool parse_args(int argc, char** argv, const std::vector<std::string>& flags, const std::vector<std::string>& valued,
                 Args* out);
+
+// Called with stderr after parse_args has printed an option error: the command table sets it to
+// print the running command's usage (tools/commands.hpp). nullptr: nothing more.
+void set_option_error_hook(void (*hook)(FILE* out));
 
 // Input options understood by every command: --input-fps N, --units NAME|N.
 bool read_options(const Args& args, BvhReadOptions* out);

@@ -11,10 +11,11 @@
 //   :run PROGRAM_FILE   run an MEO program from a file
 //   :quit
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
+#include "line_reader.hpp"
 #include "render/filmstrip.hpp"
 #include "session_setup.hpp"
 
@@ -82,9 +83,7 @@ int cmd_chat(int argc, char** argv) {
   valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
   if (!parse_args(argc, argv, {"quiet", "llm"}, valued, &args)) return 2;
   if (args.positional.size() != 1) {
-    std::fprintf(stderr,
-                 "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n");
-    return 2;
+    return usage_error("chat");
   }
   auto session = open_session(args.positional[0], args);
   if (!session) return 1;
@@ -95,10 +94,9 @@ int cmd_chat(int argc, char** argv) {
               session->motion(0).frame_count(), session->motion(0).fps(),
               args.has("llm") ? "LLM translator" : "Offline rule translator");
   std::string line;
+  LineReader reader;  // line editing and history on a terminal
   while (true) {
-    std::printf("> ");
-    std::fflush(stdout);
-    if (!std::getline(std::cin, line)) break;
+    if (!reader.read("> ", &line)) break;
     const size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos) continue;
     line = line.substr(first);

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/resample.hpp"
 
@@ -13,10 +14,7 @@ int cmd_convert(int argc, char** argv) {
     return 2;
   if (args.has("output")) args.positional.push_back(args.get("output"));
   if (args.positional.size() != 2) {
-    std::fprintf(stderr,
-                 "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S] [--input-fps N] "
-                 "[--units U]\n");
-    return 2;
+    return usage_error("convert");
   }
   BvhReadOptions ro;
   if (!read_options(args, &ro)) return 2;

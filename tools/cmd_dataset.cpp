@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "meo/diffusion/dataset.hpp"
 
 namespace meo::cli {
@@ -18,12 +19,7 @@ int cmd_dataset(int argc, char** argv) {
     return 2;
   }
   if (!args.has("output") || !args.positional.empty()) {
-    std::fprintf(stderr,
-                 "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
-                 "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
-                 "                   [--no-mirror] [--normalisation-from TRAIN_DIR/dataset.json]\n"
-                 "  --speeds 0.8,1,1.25 also adds each file played 0.8x and 1.25x as fast (train sets)\n");
-    return 2;
+    return usage_error("dataset");
   }
   diffusion::DatasetOptions o;
   o.split = args.get("split", "train");

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "session_setup.hpp"
 
 namespace meo::cli {
@@ -13,11 +14,7 @@ int cmd_edit(int argc, char** argv) {
   valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
   if (!parse_args(argc, argv, {"canonical", "quiet", "llm"}, valued, &args)) return 2;
   if (args.positional.size() != 2 || !args.has("output")) {
-    std::fprintf(stderr,
-                 "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
-                 "                [--report REPORT.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
-                 "                [--llm [--llm-url URL] [--llm-model NAME]]\n");
-    return 2;
+    return usage_error("edit");
   }
   auto session = open_session(args.positional[0], args);
   if (!session) return 1;

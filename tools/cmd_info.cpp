@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 
 namespace meo::cli {
 
@@ -9,8 +10,7 @@ int cmd_info(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {}, {"input-fps", "units", "rig"}, &args)) return 2;
   if (args.positional.size() != 1) {
-    std::fprintf(stderr, "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig R]\n");
-    return 2;
+    return usage_error("info");
   }
   BvhReadOptions ro;
   if (!read_options(args, &ro)) return 2;

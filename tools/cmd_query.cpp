@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
@@ -16,13 +17,7 @@ int cmd_query(int argc, char** argv) {
   }
   const bool moment_query = args.has("joint") || args.has("moment");
   if (args.positional.size() != 1 || (!moment_query && !args.has("contacts") && !args.has("important"))) {
-    std::fprintf(stderr,
-                 "usage: meo query IN.bvh --joint JOINT --moment MOMENT [--verb]\n"
-                 "       meo query IN.bvh --contacts | --important\n"
-                 "joints: %s\nmoments: %s\n",
-                 program::join_words(program::joint_names()).c_str(),
-                 program::join_words(program::joint_moments()).c_str());
-    return 2;
+    return usage_error("query");
   }
   BvhReadOptions ro;
   if (!read_options(args, &ro)) return 2;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "meo/core/fk.hpp"
 #include "render/filmstrip.hpp"
 
@@ -55,11 +56,7 @@ int cmd_render(int argc, char** argv) {
     return 2;
   }
   if (args.positional.empty() || args.positional.size() > 4 || !args.has("output")) {
-    std::fprintf(
-        stderr,
-        "usage: meo render IN.bvh [EDITED.bvh ...] -o OUT.png [--frames N] [--start S] [--end S] [--at F,F,...]\n"
-        "  with two or three edited motions, one block of rows each over IN.bvh, to compare them\n");
-    return 2;
+    return usage_error("render");
   }
   BvhReadOptions ro;
   if (!read_options(args, &ro)) return 2;

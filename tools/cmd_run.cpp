@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/session/session.hpp"
 #include "session_setup.hpp"
@@ -14,10 +15,7 @@ int cmd_run(int argc, char** argv) {
   valued.insert(valued.end(), {"output", "report"});
   if (!parse_args(argc, argv, {"canonical", "quiet"}, valued, &args)) return 2;
   if (args.positional.size() != 2 || !args.has("output")) {
-    std::fprintf(stderr,
-                 "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report REPORT.json] [--canonical]\n"
-                 "               [--playhead FRAME] [--start S] [--end S] [--window SECONDS]\n");
-    return 2;
+    return usage_error("run");
   }
   auto text = read_program(args.positional[0]);
   if (!text) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "meo/diffusion/denoiser.hpp"
 #include "meo/diffusion/model_file.hpp"
 #include "meo/meo_common.h"
+#include "train_usage.hpp"
 
 namespace {
 
@@ -22,16 +24,7 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: meo train --data TRAIN_DIR -o MODEL_DIR [--role root|body|all] [--holdout HOLDOUT_DIR]\n"
-               "                 [--steps N] [--batch B] [--lr LR] [--width D] [--layers L] [--every K] [--seed S]\n"
-               "                 [--threads T] [--dropout P] [--loss l2|l1] [--limb-share P]\n"
-               "  TRAIN_DIR / HOLDOUT_DIR come from `meo dataset`; MODEL_DIR receives ROLE.pt and ROLE.json\n"
-               "  (the engine uses root.* then body.*), and training resumes from them when they are there.\n"
-               "  The learning rate decays along a cosine to a tenth of LR at step N. --loss l1: absolute error in\n"
-               "  the motion's own units instead of the squared error of normalised channels. --limb-share P (body\n"
-               "  model): in that share of windows only some limbs are edited, the others known, as the engine\n"
-               "  knows them when an edit leaves them alone; the engine then does the same with this model.\n");
+  std::fputs(meo::cli::kTrainUsage, stderr);
   return 2;
 }
 
@@ -40,6 +33,13 @@ int usage() {
 int main(int argc, char** argv) {
   using namespace meo;
   cli::Args args;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(cli::kTrainUsage, stdout);
+      return 0;
+    }
+  }
+  cli::set_option_error_hook([](FILE* out) { std::fprintf(out, "\n%s", cli::kTrainUsage); });
   if (!cli::parse_args(argc - 1, argv + 1, {},
                        {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
                         "threads", "dropout", "loss", "limb-share"},

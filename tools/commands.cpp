@@ -1,0 +1,192 @@
+// The meo command table and help (docs/ARCHITECTURE.md, "The command line"). To add a command:
+// declare its function below and add one row to kCommands.
+#include "commands.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "cli_common.hpp"
+#include "meo/core/program/vocabulary.hpp"
+#include "meo/meo_common.h"
+#include "train_usage.hpp"
+
+namespace meo::cli {
+int cmd_info(int argc, char** argv);
+int cmd_convert(int argc, char** argv);
+int cmd_render(int argc, char** argv);
+int cmd_run(int argc, char** argv);
+int cmd_query(int argc, char** argv);
+int cmd_edit(int argc, char** argv);
+int cmd_chat(int argc, char** argv);
+int cmd_dataset(int argc, char** argv);
+int cmd_train(int argc, char** argv);
+
+namespace {
+
+// Option texts several commands share.
+#define MEO_INPUT_OPTIONS                                                                               \
+  "  --input-fps N    use N frames per second instead of the file header's (1 to 10000)\n"            \
+  "  --units U        metres per file unit: m, cm, mm, inch, cmu or a number (detected by default)\n" \
+  "  --rig NAME|MAP.json  a built-in rig map (cc, daz, cmu31, bandai, mixamo, smpl) or a JSON rig map\n"
+
+#define MEO_SESSION_OPTIONS                                                                                 \
+  MEO_INPUT_OPTIONS                                                                                         \
+  "  --start S --end S    edit only this part of the clip (seconds)\n"                                     \
+  "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"              \
+  "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"              \
+  "  --infiller auto|diffusion|spline  auto: the diffusion model in models/ or $MEO_MODEL_DIR when it\n"   \
+  "                   loads, else the spline (with a warning)\n"                                            \
+  "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                         \
+  "  --steps N        DDIM steps per model (0: the model's own count)\n"
+
+#define MEO_TRANSLATOR_OPTIONS                                                                           \
+  "  --llm            translate with an OpenAI-compatible endpoint instead of the offline rules\n"      \
+  "  --llm-url URL --llm-model NAME  the endpoint (else MEO_LLM_BASE_URL, MEO_LLM_MODEL; the key from\n" \
+  "                   MEO_LLM_API_KEY or OPENAI_API_KEY)\n"
+
+#define MEO_OUTPUT_OPTIONS                                                                            \
+  "  -o OUT.bvh       the edited motion, on the clip's own rig\n"                                    \
+  "  --canonical      write it on the canonical 22-joint body instead\n"                              \
+  "  --report R.json  the edit report: resolved frames, fidelity checks, G-MPJPE (meo-edit-report)\n" \
+  "  --quiet          no summary on stdout\n"
+
+void query_lists(FILE* out) {
+  std::fprintf(out, "joints: %s\nmoments: %s\n", program::join_words(program::joint_names()).c_str(),
+               program::join_words(program::joint_moments()).c_str());
+}
+
+const std::vector<Command> kCommands = {
+    {"info", "rig, joints, frame rate, duration, body height and the canonical joints mapped",
+     "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+     "  Describes a clip before editing it: its joints, frames, units, the rig meo recognised and\n"
+     "  which of its joints each canonical joint comes from.\n" MEO_INPUT_OPTIONS,
+     cmd_info},
+    {"convert", "rewrite a BVH, optionally trimmed, resampled or mapped onto the canonical body",
+     "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S]\n"
+     "                   [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+     "  (OUT.bvh may also be given as -o OUT.bvh)\n"
+     "  --fps N          resample to N frames per second\n"
+     "  --canonical      map onto the canonical 22-joint body\n"
+     "  --start S --end S    keep only this part (seconds)\n" MEO_INPUT_OPTIONS,
+     cmd_convert},
+    {"render", "filmstrip picture, side and front views; the source in grey, edits in colour",
+     "usage: meo render IN.bvh [EDITED.bvh ...] -o OUT.png [--frames N] [--start S] [--end S]\n"
+     "                  [--at F,F,...] [--peaks feet|hands] [--size PX] [--title T]\n"
+     "  With one or more edited motions (up to three), one block of rows each over IN.bvh.\n"
+     "  --frames N       how many frames (1 to 64, default 8), spread over --start..--end\n"
+     "  --at F,F,...     exactly these frames\n"
+     "  --peaks feet|hands  the frames where the feet (or hands) are highest\n"
+     "  --size PX        height of one view in pixels (80 to 600, default 220)\n"
+     "  --title T        the picture's title\n" MEO_INPUT_OPTIONS,
+     cmd_render},
+    {"run", "run an MEO program (Python subset or JSON) on a BVH",
+     "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report R.json] [--canonical]\n"
+     "               [--playhead F] [--start S] [--end S] [--window SECONDS] [--quiet]\n"
+     "  Runs a program (docs/MEO_LANGUAGE.md; - reads it from stdin) and writes the edit on the\n"
+     "  file's own rig.\n" MEO_OUTPUT_OPTIONS MEO_SESSION_OPTIONS,
+     cmd_run},
+    {"query", "the frames a program's time functions resolve to; ground contacts; important frames",
+     "usage: meo query IN.bvh --joint JOINT --moment MOMENT [--verb]\n"
+     "       meo query IN.bvh --contacts | --important\n"
+     "  --joint J --moment M  the frame where joint J reaches moment M\n"
+     "  --verb           also the next significant extremum after it (as a verb's time resolves)\n"
+     "  --contacts       when each foot is on the ground\n"
+     "  --important      the extremes of each hand and foot that edits preserve outside their window\n"
+     "  --start S --end S    look only at this part (seconds)\n" MEO_INPUT_OPTIONS,
+     cmd_query, query_lists},
+    {"edit", "edit a BVH from one plain-language instruction (\"kick higher\")",
+     "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
+     "                [--report R.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
+     "                [--llm [--llm-url URL] [--llm-model NAME]]\n"
+     "  Translates the instruction into a program (docs/NATURAL_LANGUAGE.md), prints it and runs it.\n"
+     "  --context TEXT   describes the motion, for the translator\n" MEO_OUTPUT_OPTIONS MEO_TRANSLATOR_OPTIONS
+         MEO_SESSION_OPTIONS,
+     cmd_edit},
+    {"chat", "an interactive editing session: instructions, corrections, undo, :save, :render",
+     "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n"
+     "                [--llm [--llm-url URL] [--llm-model NAME]] [--quiet]\n"
+     "  Each line is an instruction (\"kick higher\", \"no, the other leg\", \"undo\") or a command:\n"
+     "  :history :program [N] :undo :save FILE [N] :render FILE [N] :strip FILE :playhead F\n"
+     "  :context TEXT :run PROGRAM_FILE :help :quit. On a terminal, lines can be edited and earlier\n"
+     "  ones recalled with the arrow keys; the history is kept in $MEO_HISTORY or ~/.meo_history\n"
+     "  (the last 1000 lines; MEO_HISTORY= empty keeps none).\n"
+     "  --context TEXT   describes the motion, for the translator\n"
+     "  --quiet          do not print each edit's program\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
+     cmd_chat},
+    {"dataset", "build diffusion training windows from the mocap manifest",
+     "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
+     "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
+     "                   [--no-mirror] [--normalisation-from TRAIN_DIR/dataset.json] [--quiet]\n"
+     "  --speeds 0.8,1,1.25  also adds each file played 0.8x and 1.25x as fast (train sets)\n"
+     "  --no-mirror      do not add the left-right mirrored copies\n"
+     "  --normalisation-from F  a holdout set uses its train set's normalisation\n"
+     "  --max-files N    stop after N files (0: all)\n",
+     cmd_dataset},
+    {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
+};
+
+const Command* g_active = nullptr;  // the command running, for usage after an option error
+
+void print_active_usage(FILE* out) {
+  if (g_active != nullptr) {
+    std::fprintf(out, "\n");
+    print_command_help(*g_active, out);
+  }
+}
+
+}  // namespace
+
+const std::vector<Command>& commands() { return kCommands; }
+
+const Command* find_command(const std::string& name) {
+  for (const Command& c : kCommands) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
+}
+
+void print_command_list(FILE* out) {
+  std::fprintf(out, "meo %s: iterative motion editing from plain language\n\nusage: meo COMMAND [ARGUMENTS]\n\n",
+               MEO_VERSION_STRING);
+  std::fprintf(out, "commands:\n");
+  size_t width = 7;  // "version"
+  for (const Command& c : kCommands) width = std::max(width, std::strlen(c.name));
+  for (const Command& c : kCommands) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
+  std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), "help", "this list; meo help COMMAND: one command's options");
+  std::fprintf(out, "  %-*s  %s\n\n", static_cast<int>(width), "version", "the version of meo");
+  std::fprintf(out,
+               "meo help COMMAND, meo COMMAND --help or meo COMMAND -h: that command's usage and options.\n"
+               "Lengths are metres and time is seconds; edits are written on the clip's own rig.\n"
+               "Documentation: README.md, docs/MEO_LANGUAGE.md, docs/NATURAL_LANGUAGE.md.\n");
+}
+
+void print_command_help(const Command& command, FILE* out) {
+  std::fprintf(out, "meo %s: %s\n\n%s", command.name, command.summary, command.usage);
+  if (command.more_help != nullptr) command.more_help(out);
+}
+
+bool wants_help(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) return true;
+  }
+  return false;
+}
+
+int usage_error(const char* name) {
+  const Command* c = find_command(name);
+  if (c != nullptr) std::fputs(c->usage, stderr);
+  if (c != nullptr && c->more_help != nullptr) c->more_help(stderr);
+  return 2;
+}
+
+int run_command(const Command& command, int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    print_command_help(command, stdout);
+    return 0;
+  }
+  g_active = &command;
+  set_option_error_hook(print_active_usage);
+  return command.run(argc, argv);
+}
+
+}  // namespace meo::cli
