@@ -72,6 +72,11 @@ if(TARGET meo_cli)
   add_test(NAME cli_smoke
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
+  add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_help_test.sh $<TARGET_FILE:meo_cli>)
+  set_tests_properties(cli_help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli help test: ok")
+  add_test(NAME chat_tty
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/chat_tty_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(chat_tty PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # The MEO engine.
