@@ -143,3 +143,10 @@ endif()
 
 # Safe file input and output (include/meo/core/io/file_output.hpp).
 meo_add_test(file_output_test LABELS unit SOURCES core/io/file_output_test.cpp)
+
+# The C# binding under Mono (bindings/csharp): built with mcs and run against this build's libmeo.
+add_test(NAME csharp_binding
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/csharp/run_csharp_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/csharp $<TARGET_FILE_DIR:meo>)
+set_tests_properties(csharp_binding PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap")
