@@ -24,28 +24,28 @@ int cmd_train(int argc, char** argv);
 namespace {
 
 // Option texts several commands share.
-#define MEO_INPUT_OPTIONS                                                                               \
+#define MEO_INPUT_OPTIONS                                                                             \
   "  --input-fps N    use N frames per second instead of the file header's (1 to 10000)\n"            \
   "  --units U        metres per file unit: m, cm, mm, inch, cmu or a number (detected by default)\n" \
   "  --rig NAME|MAP.json  a built-in rig map (cc, daz, cmu31, bandai, mixamo, smpl) or a JSON rig map\n"
 
-#define MEO_SESSION_OPTIONS                                                                                 \
-  MEO_INPUT_OPTIONS                                                                                         \
-  "  --start S --end S    edit only this part of the clip (seconds)\n"                                     \
-  "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"              \
-  "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"              \
-  "  --infiller auto|diffusion|spline  auto: the diffusion model in models/ or $MEO_MODEL_DIR when it\n"   \
-  "                   loads, else the spline (with a warning)\n"                                            \
-  "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                         \
+#define MEO_SESSION_OPTIONS                                                                              \
+  MEO_INPUT_OPTIONS                                                                                      \
+  "  --start S --end S    load only this part of the clip (seconds); the output is that part\n"          \
+  "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"            \
+  "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"            \
+  "  --infiller auto|diffusion|spline  auto: the diffusion model in models/ or $MEO_MODEL_DIR when it\n" \
+  "                   loads, else the spline (with a warning)\n"                                         \
+  "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                       \
   "  --steps N        DDIM steps per model (0: the model's own count)\n"
 
 #define MEO_TRANSLATOR_OPTIONS                                                                           \
-  "  --llm            translate with an OpenAI-compatible endpoint instead of the offline rules\n"      \
+  "  --llm            translate with an OpenAI-compatible endpoint instead of the offline rules\n"       \
   "  --llm-url URL --llm-model NAME  the endpoint (else MEO_LLM_BASE_URL, MEO_LLM_MODEL; the key from\n" \
   "                   MEO_LLM_API_KEY or OPENAI_API_KEY)\n"
 
 #define MEO_OUTPUT_OPTIONS                                                                            \
-  "  -o OUT.bvh       the edited motion, on the clip's own rig\n"                                    \
+  "  -o OUT.bvh       the edited motion, on the clip's own rig\n"                                     \
   "  --canonical      write it on the canonical 22-joint body instead\n"                              \
   "  --report R.json  the edit report: resolved frames, fidelity checks, G-MPJPE (meo-edit-report)\n" \
   "  --quiet          no summary on stdout\n"
@@ -152,7 +152,8 @@ void print_command_list(FILE* out) {
   size_t width = 7;  // "version"
   for (const Command& c : kCommands) width = std::max(width, std::strlen(c.name));
   for (const Command& c : kCommands) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
-  std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), "help", "this list; meo help COMMAND: one command's options");
+  std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), "help",
+               "this list; meo help COMMAND: one command's options");
   std::fprintf(out, "  %-*s  %s\n\n", static_cast<int>(width), "version", "the version of meo");
   std::fprintf(out,
                "meo help COMMAND, meo COMMAND --help or meo COMMAND -h: that command's usage and options.\n"

@@ -12,8 +12,8 @@ namespace meo::cli {
 
 struct Command {
   const char* name;
-  const char* summary;  // one line, no trailing newline
-  const char* usage;    // "usage: meo NAME ..." and the options, ending in a newline
+  const char* summary;                // one line, no trailing newline
+  const char* usage;                  // "usage: meo NAME ..." and the options, ending in a newline
   int (*run)(int argc, char** argv);  // argv after the command name
   // Optional: more help printed after `usage` (lists computed at run time, e.g. query's joints).
   void (*more_help)(FILE* out) = nullptr;

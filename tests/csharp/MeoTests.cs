@@ -202,6 +202,19 @@ static class MeoTests
             Check(contacts.Length >= 2 && contacts.Length % 2 == 0 && contacts[0] <= contacts[1], "contacts");
         }
 
+        // ---- The log callback: "auto" with a model folder that does not exist falls back to the
+        // spline and says so through it.
+        var logged = new List<string>();
+        Library.SetLogCallback((level, message) => { if (level >= 2) logged.Add(message); });
+        using (var fallback = new Session(clip, new SessionOptions { ModelDir = "/nonexistent/meo-models" }))
+        {
+            fallback.Edit("kick higher");
+            Check(fallback.ReportJson(1).Contains("\"infiller\": \"spline\""), "the fallback ran the spline");
+        }
+        Library.SetLogCallback(null);
+        Check(logged.Exists(m => m.Contains("/nonexistent/meo-models")), "no warning naming the model folder: " +
+                                                                         string.Join(" | ", logged.ToArray()));
+
         // ---- Handles: Dispose frees once, later use is ObjectDisposedException, not a crash.
         rules.Dispose();
         rules.Dispose();

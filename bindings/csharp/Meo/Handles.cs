@@ -62,6 +62,34 @@ namespace Meo
         public static int VersionNumber { get { return Native.meo_version_number(); } }
 
         private static bool checked_;
+        private static Native.LogFn logThunk_;  // kept alive while meo holds it (read by nothing else)
+        private static readonly object logLock_ = new object();
+
+        /// <summary>Receives meo's progress and warnings (level: 0 debug, 1 info, 2 warning, 3
+        /// error), e.g. the spline standing in for a model that did not load; null stops it. Called
+        /// on the thread that called into meo, during that call; keep it short, and do not let it
+        /// throw (an exception is caught and dropped: it cannot cross meo's C frames).</summary>
+        public static void SetLogCallback(Action<int, string> callback)
+        {
+            lock (logLock_)
+            {
+                if (callback == null)
+                {
+                    Native.meo_set_log_callback(null, IntPtr.Zero);
+                    logThunk_ = null;
+                    return;
+                }
+                Native.LogFn thunk = (level, message, user) =>
+                {
+                    try { callback(level, Native.FromUtf8(message)); }
+                    catch (Exception) { }
+                };
+                Native.LogFn previous = logThunk_;
+                logThunk_ = thunk;
+                Native.meo_set_log_callback(thunk, IntPtr.Zero);
+                GC.KeepAlive(previous);  // released only after meo stopped using it
+            }
+        }
 
         /// <summary>Throws when the loaded libmeo is not the version this binding was written for
         /// (DllNotFoundException when there is none; see bindings/csharp/README.md).</summary>

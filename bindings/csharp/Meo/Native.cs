@@ -120,6 +120,11 @@ namespace Meo
         [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)] internal static extern IntPtr meo_status_name(Status status);
         [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)] internal static extern void meo_string_free(IntPtr s);
 
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        internal delegate void LogFn(int level, IntPtr message, IntPtr userData);
+        [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void meo_set_log_callback(LogFn callback, IntPtr userData);
+
         // ---- meo_motion.h
         [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status meo_motion_load_options_init(ref MotionLoadOptions opts, uint version);
