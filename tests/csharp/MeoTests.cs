@@ -39,6 +39,14 @@ static class MeoTests
         return null;
     }
 
+    static void ThrowsDisposed(Action action, string what)
+    {
+        try { action(); }
+        catch (ObjectDisposedException) { return; }
+        catch (Exception e) { Check(false, what + ": threw " + e.GetType().Name + ", not ObjectDisposedException"); return; }
+        Check(false, what + ": no ObjectDisposedException");
+    }
+
     static double MaxDiff(double[] a, double[] b, int from, int to)
     {
         double d = 0;
@@ -219,22 +227,28 @@ static class MeoTests
         rules.Dispose();
         rules.Dispose();
         Check(rules.IsDisposed, "translator disposed");
+        // A session keeps its own reference to its translator: disposing ours leaves it working.
+        Translator own = Translator.Rules();
+        using (var s3 = new Session(clip, new SessionOptions { Infiller = "spline", Translator = own }))
+        {
+            own.Dispose();
+            Check(own.IsDisposed, "own translator disposed");
+            Check(s3.Edit("kick higher") == 1, "the session's translator outlived our handle");
+            ThrowsDisposed(() => s3.Edit("kick higher", null, own), "an edit with a disposed translator");
+        }
         Motion taken;
         Session s2 = new Session(clip, options);
         taken = s2.Motion(0);
         s2.Dispose();
         Check(s2.IsDisposed, "session disposed");
         Check(taken.FrameCount == fc, "a motion taken from a session outlives it");
-        bool threw = false;
-        try { int n = s2.MotionCount; } catch (ObjectDisposedException) { threw = true; }
-        Check(threw, "a disposed session is refused");
+        ThrowsDisposed(() => { int n = s2.MotionCount; }, "a disposed session");
         taken.Dispose();
         clip.Dispose();
         clip.Dispose();
         Check(clip.IsDisposed, "motion disposed");
-        threw = false;
-        try { int n = clip.FrameCount; } catch (ObjectDisposedException) { threw = true; }
-        Check(threw, "a disposed motion is refused");
+        ThrowsDisposed(() => { int n = clip.FrameCount; }, "a disposed motion");
+        ThrowsDisposed(() => new Session(clip), "a session on a disposed motion");
         // Many forgotten handles are released by their finalisers.
         for (int i = 0; i < 200; ++i) Motion.FromBvh(File.ReadAllText(clipPath), "clip");
         GC.Collect();
