@@ -1,0 +1,312 @@
+"""The Blender add-on (bindings/blender/meo_blender) on real clips, inside Blender:
+
+  blender -b --factory-startup --python tests/blender/addon_test.py -- --addons bindings/blender \
+      --clip <mocap>/cmu-cc/007_01.bvh [--clip2 <mocap>/bandai-eval/dataset-1_kick_normal_001.bvh]
+
+(PYTHONPATH names bindings/python, MEO_LIBRARY the library, as ctest's python_binding test sets.)
+Each clip becomes an armature built from meo's arrays with Blender-style bones (+Y along the bone,
+random rolls, some aimed away from their child), armature data in Y-up centimetres under an object
+rotated 90 degrees about X, yawed and scaled by 0.01, and an action keyed through Blender's own
+matrices (not the add-on's formulas). The add-on's operator edits it; Blender's depsgraph-evaluated
+bone heads (and leaf tails) must match meo's positions of the edited motion within 1 mm on every
+frame. Also: bones meo did not change keep their keys bit for bit, a branch from motion_0, a clip
+whose fps differs from the scene's (60 fps keys every 0.3996 frames in a 23.976 fps scene), and an
+instruction that is not understood (the operator reports meo's message, no action is added)."""
+import argparse
+import math
+import sys
+
+import bpy
+import addon_utils
+import numpy as np
+from mathutils import Euler, Matrix, Quaternion, Vector
+
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+ap = argparse.ArgumentParser()
+ap.add_argument("--addons", required=True)
+ap.add_argument("--clip", required=True)
+ap.add_argument("--clip2", default="")
+args = ap.parse_args(argv)
+
+sys.path.insert(0, args.addons)
+mod = addon_utils.enable("meo_blender", default_set=True, handle_error=None)
+assert mod is not None, "the add-on did not enable"
+import meo  # noqa: E402  (PYTHONPATH)
+from meo_blender import sessions  # noqa: E402
+
+TOL = 1e-3  # metres
+failures = []
+results = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def to_meo(v):
+    return np.array([v[0], v[2], -v[1]])
+
+
+def build(clip_path, scene, step, rng, name):
+    """An armature object + action in `scene` from a BVH read by meo; keys every `step` frames."""
+    m = meo.load(clip_path)
+    names, parents = m.joint_names, m.parents
+    children = [[] for _ in names]
+    for j, p in enumerate(parents):
+        if p >= 0:
+            children[p].append(j)
+    pos = m.positions()
+    rest = np.zeros((len(names), 3))
+    offsets = m.rest_offsets
+    for j, p in enumerate(parents):
+        rest[j] = offsets[j] + (rest[p] if p >= 0 else 0)
+    bone_joints = [j for j in range(len(names)) if not (names[j].endswith("_End") and not children[j])]
+    arm = bpy.data.armatures.new(name)
+    obj = bpy.data.objects.new(name, arm)
+    scene.collection.objects.link(obj)
+    # Data in Y-up centimetres; the object turns it Z-up (+90 about X), yaws it and scales to metres.
+    obj.rotation_euler = Euler((math.pi / 2, 0.0, 0.6), "XYZ")
+    obj.scale = (0.01, 0.01, 0.01)
+    obj.location = (1.5, -2.0, 0.25)
+    bpy.context.window_manager  # noqa: B018
+    view_layer = scene.view_layers[0]
+    view_layer.objects.active = obj
+    with bpy.context.temp_override(scene=scene, view_layer=view_layer, active_object=obj, object=obj):
+        bpy.ops.object.mode_set(mode="EDIT")
+        ebs = {}
+        for j in bone_joints:
+            eb = arm.edit_bones.new(names[j])
+            head = Vector(rest[j] / 0.01)
+            kids = [c for c in children[j] if np.linalg.norm(rest[c] - rest[j]) > 1e-4]
+            if kids and rng.random() > 0.3:
+                tail = Vector(rest[kids[0]] / 0.01)
+            else:  # aimed anywhere: a rest orientation meo would never pick
+                d = rng.normal(size=3)
+                tail = head + Vector(d / np.linalg.norm(d) * 5.0)
+            eb.head, eb.tail = head, tail
+            eb.roll = float(rng.uniform(-math.pi, math.pi))
+            if parents[j] >= 0:
+                eb.parent = ebs[names[parents[j]]]
+            ebs[names[j]] = eb
+        bpy.ops.object.mode_set(mode="OBJECT")
+    bpy.context.view_layer.update()
+    M = obj.matrix_world.copy()
+    Minv = M.inverted()
+    Ro = M.to_quaternion()
+    modes = {}
+    for i, j in enumerate(bone_joints):
+        pb = obj.pose.bones[names[j]]
+        pb.rotation_mode = "QUATERNION" if i % 5 else ("YXZ" if i % 10 else "ZXY")
+        modes[names[j]] = pb.rotation_mode
+    # meo world rotations (a BVH rest frame is the world's): product of the local rotations.
+    local = m.local_rotations()
+    F = m.frame_count
+    world = np.zeros_like(local)
+    for j, p in enumerate(parents):
+        if p < 0:
+            world[:, j] = local[:, j]
+        else:
+            a, b = world[:, p], local[:, j]
+            ax, ay, az, aw = a.T
+            bx, by, bz, bw = b.T
+            world[:, j] = np.stack([aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+                                    aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz], 1)
+    action = bpy.data.actions.new(name + "_action")
+    obj.animation_data_create()
+    obj.animation_data.action = action
+    frames = 1.0 + step * np.arange(F)
+    values = {}
+    rest_world = {n: M @ obj.data.bones[n].matrix_local for n in (names[j] for j in bone_joints)}
+    prev_euler = {}
+    for f in range(F):
+        P = {}
+        for j in bone_joints:
+            n = names[j]
+            rs = rest_world[n].to_3x3()
+            # The clip in the armature's data space (Y-up cm), carried into the world by the object.
+            delta = Ro @ Quaternion((world[f, j][3], *world[f, j][:3])) @ Ro.inverted()
+            Mw = Matrix.Translation(M @ Vector(pos[f, j] / 0.01)) @ (delta.to_matrix() @ rs).to_4x4()
+            P[n] = Minv @ Mw
+            b = obj.data.bones[n]
+            if b.parent is None:
+                L = b.matrix_local.inverted() @ P[n]
+            else:
+                L = (P[b.parent.name] @ b.parent.matrix_local.inverted() @ b.matrix_local).inverted() @ P[n]
+            q = L.to_quaternion()
+            vals = values.setdefault(n, {"q": [], "loc": []})
+            if modes[n] == "QUATERNION":
+                if vals["q"] and np.dot(vals["q"][-1], q[:]) < 0:
+                    q = -q
+                vals["q"].append(list(q[:]))
+            else:
+                e = q.to_euler(modes[n], prev_euler[n]) if n in prev_euler else q.to_euler(modes[n])
+                prev_euler[n] = e
+                vals["q"].append(list(e[:]))
+            if b.parent is None:
+                vals["loc"].append(list(L.translation))
+    for n, vals in values.items():
+        prop = "rotation_quaternion" if modes[n] == "QUATERNION" else "rotation_euler"
+        series = [(prop, np.array(vals["q"]))]
+        if vals["loc"]:
+            series.append(("location", np.array(vals["loc"])))
+        for prop, arr in series:
+            for i in range(arr.shape[1]):
+                fc = action.fcurves.new('pose.bones["%s"].%s' % (n, prop), index=i, action_group=n)
+                fc.keyframe_points.add(F)
+                co = np.empty(2 * F)
+                co[0::2], co[1::2] = frames, arr[:, i]
+                fc.keyframe_points.foreach_set("co", co)
+                fc.keyframe_points.foreach_set("interpolation", [1] * F)
+                fc.update()
+    return obj, m
+
+
+def evaluated(obj, scene, frames, joint_names, data_space=False):
+    """Blender's world positions (Y-up metres) of bone heads, and leaf tails for "<bone>_End"
+    (data_space: in the armature's own space, which build() made Y-up centimetres)."""
+    out = np.empty((len(frames), len(joint_names), 3))
+    unit = scene.unit_settings.scale_length
+    for i, f in enumerate(frames):
+        fl = math.floor(f + 1e-6)
+        scene.frame_set(int(fl), subframe=max(0.0, float(f - fl)))
+        dg = bpy.context.evaluated_depsgraph_get()
+        ob = obj.evaluated_get(dg)
+        M = Matrix.Scale(0.01, 4) if data_space else ob.matrix_world
+        for j, n in enumerate(joint_names):
+            if n in ob.pose.bones:
+                v = M @ ob.pose.bones[n].head
+            else:
+                v = M @ ob.pose.bones[n[: -len("_End")]].tail
+            out[i, j] = np.array(v) if data_space else to_meo(v) * unit
+    return out
+
+
+def key_frames(action):
+    fc = action.fcurves[0]
+    co = np.empty(2 * len(fc.keyframe_points))
+    fc.keyframe_points.foreach_get("co", co)
+    return co[0::2]
+
+
+def run_edit(obj, scene, instruction):
+    obj.meo.instruction = instruction
+    view_layer = scene.view_layers[0]
+    with bpy.context.temp_override(scene=scene, view_layer=view_layer, active_object=obj, object=obj):
+        return bpy.ops.meo.edit()
+
+
+def compare(label, obj, scene, index):
+    st = sessions.get(obj.meo.session_id)
+    with st.session.motion(index) as m:
+        want = m.positions()
+        names = m.joint_names
+    action = obj.animation_data.action
+    frames = st.clips[index].frames
+    got = evaluated(obj, scene, frames, names)
+    err = float(np.linalg.norm(got - want, axis=2).max())
+    results.append((label, err, len(frames), len(names)))
+    check(err < TOL, "%s: max |Blender - meo| = %.3g mm over %d frames x %d joints (action %s)"
+          % (label, err * 1000, len(frames), len(names), action.name))
+    return err
+
+
+def curves(action, bone):
+    out = {}
+    for fc in action.fcurves:
+        if fc.data_path.startswith('pose.bones["%s"]' % bone):
+            co = np.empty(2 * len(fc.keyframe_points))
+            fc.keyframe_points.foreach_get("co", co)
+            out[(fc.data_path, fc.array_index)] = co
+    return out
+
+
+def source_check(label, obj, m, scene, step):
+    names = [n for n in m.joint_names if n in obj.pose.bones]
+    idx = [m.joint_names.index(n) for n in names]
+    frames = 1.0 + step * np.arange(m.frame_count)
+    got = evaluated(obj, scene, frames, names, data_space=True)
+    err = float(np.linalg.norm(got - m.positions()[:, idx], axis=2).max())
+    results.append((label + " source (test's own keying)", err, len(frames), len(names)))
+    check(err < TOL, "%s: the built action reproduces the BVH: %.3g mm" % (label, err * 1000))
+
+
+rng = np.random.default_rng(12)
+scene = bpy.context.scene
+scene.render.fps, scene.render.fps_base = 60, 1.0
+
+# --- case 1: 60 fps clip, 60 fps scene, two edits, kept bones, branch, a refused instruction -------
+obj, clip = build(args.clip, scene, 1.0, rng, "cc")
+source = obj.animation_data.action
+source_check("cc 007_01", obj, clip, scene, 1.0)
+check(run_edit(obj, scene, "kick higher") == {"FINISHED"}, "meo.edit 'kick higher' finished")
+st = sessions.get(obj.meo.session_id)
+check(obj.animation_data.action.name == "cc_action_meo_1", "the edit is a new action: " + obj.animation_data.action.name)
+compare("cc 007_01 'kick higher' (motion_1)", obj, scene, 1)
+kick_action = obj.animation_data.action
+check(run_edit(obj, scene, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' finished")
+compare("cc 007_01 'raise your right hand' (motion_2, from motion_1)", obj, scene, 2)
+hand_action = obj.animation_data.action
+kept = [b.name for b in obj.data.bones if curves(hand_action, b.name).keys() == curves(kick_action, b.name).keys()
+        and all(np.array_equal(curves(hand_action, b.name)[k], curves(kick_action, b.name)[k])
+                for k in curves(kick_action, b.name))]
+left_leg = [b.name for b in obj.data.bones if "_L_" in b.name and ("Foot" in b.name or "Toe" in b.name)]
+check(left_leg and all(n in kept for n in left_leg),
+      "%d bones keep their keys bit for bit in motion_2 (left foot and toes among them: %s)" % (len(kept), left_leg[:3]))
+check(len(kept) < len(obj.data.bones), "and some bones were re-keyed (%d of %d)" % (len(obj.data.bones) - len(kept), len(obj.data.bones)))
+# Branch: view motion_0, edit from it.
+obj.meo.active = 0
+check(obj.animation_data.action == source, "selecting motion_0 assigns the source action")
+compare("cc 007_01 motion_0 (the add-on's reading of the source action)", obj, scene, 0)
+check(run_edit(obj, scene, "raise your right hand") == {"FINISHED"}, "meo.edit from motion_0 finished")
+check(st.session.report(3)["load"] == "motion_0", "motion_3 loads motion_0 (a branch): " + st.session.report(3)["load"])
+compare("cc 007_01 'raise your right hand' (motion_3, branch from motion_0)", obj, scene, 3)
+with st.session.motion(0) as m0, meo.Session(m0) as fresh:
+    fresh.edit("raise your right hand")
+    with fresh.motion(1) as a, st.session.motion(3) as b:
+        d = float(np.abs(a.positions() - b.positions()).max())
+check(d < 1e-9, "the branch equals the same edit in a fresh session on motion_0 (%.3g m)" % d)
+n_actions = len(bpy.data.actions)
+try:  # an operator's ERROR report raises RuntimeError when bpy.ops runs it from a script
+    refused = run_edit(obj, scene, "make it purple")
+except RuntimeError as e:
+    refused = str(e)
+check("did not understand" in str(refused) and len(bpy.data.actions) == n_actions and len(st.session) == 4,
+      "an instruction meo does not understand is refused with meo's message; no action added (%s)" % refused)
+
+# --- case 2: the same clip in a 23.976 fps scene (keys every 0.3996 frames) -----------------------
+scene2 = bpy.data.scenes.new("fps")
+scene2.render.fps, scene2.render.fps_base = 24, 1.001
+step = (24 / 1.001) / 60.0
+obj2, clip2 = build(args.clip, scene2, step, rng, "cc24")
+source_check("cc 007_01 at 23.976 fps", obj2, clip2, scene2, step)
+check(run_edit(obj2, scene2, "kick higher") == {"FINISHED"}, "meo.edit 'kick higher' in the 23.976 fps scene finished")
+st2 = sessions.get(obj2.meo.session_id)
+with st2.session.motion(0) as m0:
+    check(m0.fps == 60.0 and m0.frame_count == clip2.frame_count, "the clip reads as %g fps, %d frames" % (m0.fps, m0.frame_count))
+kf = key_frames(obj2.animation_data.action)
+check(abs(kf[1] - kf[0] - step) < 1e-4 and abs(kf[0] - 1.0) < 1e-6, "the edit is keyed on the clip's grid (step %.4f)" % (kf[1] - kf[0]))
+compare("cc 007_01 at 23.976 fps 'kick higher'", obj2, scene2, 1)
+check(run_edit(obj2, scene2, "faster") == {"FINISHED"}, "meo.edit 'faster' in the 23.976 fps scene finished")
+compare("cc 007_01 at 23.976 fps 'faster' (fewer frames)", obj2, scene2, 2)
+
+# --- case 3: a second rig ------------------------------------------------------------------------
+if args.clip2:
+    scene3 = bpy.data.scenes.new("rig2")
+    scene3.render.fps, scene3.render.fps_base = 30, 1.0
+    obj3, clip3 = build(args.clip2, scene3, 1.0, rng, "rig2")
+    source_check("second rig", obj3, clip3, scene3, 1.0)
+    check(run_edit(obj3, scene3, "kick higher") == {"FINISHED"}, "meo.edit 'kick higher' on the second rig finished")
+    compare("second rig 'kick higher'", obj3, scene3, 1)
+    check(run_edit(obj3, scene3, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' on the second rig finished")
+    compare("second rig 'raise your right hand'", obj3, scene3, 2)
+
+print("\nmax position error per case:")
+for label, err, frames, joints in results:
+    print("  %-70s %.4f mm  (%d frames x %d joints)" % (label, err * 1000, frames, joints))
+if failures:
+    print("%d FAILED" % len(failures))
+    sys.exit(1)
+print("all passed")
+sys.exit(0)
