@@ -62,6 +62,12 @@ if(MEO_SYSTEM_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
 endif()
 
+# The Blender add-on (bindings/blender) inside Blender on real clips; skipped (77) without Blender.
+add_test(NAME blender_addon
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
+set_tests_properties(blender_addon PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+
 # The CLI on real data: info, convert (canonical, resampled), render.
 if(TARGET meo_cli)
   # The paper's example programs run through meo run and render (pictures into the build tree).

@@ -1,7 +1,7 @@
 """The Blender add-on (bindings/blender/meo_blender) on real clips, inside Blender:
 
   blender -b --factory-startup --python tests/blender/addon_test.py -- --addons bindings/blender \
-      --clip <mocap>/cmu-cc/007_01.bvh [--clip2 <mocap>/bandai-eval/dataset-1_kick_normal_001.bvh]
+      --clip <mocap>/cmu-cc/007_01.bvh [--clip2 <mocap>/cmu-daz/martial/04.bvh]
 
 (PYTHONPATH names bindings/python, MEO_LIBRARY the library, as ctest's python_binding test sets.)
 Each clip becomes an armature built from meo's arrays with Blender-style bones (+Y along the bone,
@@ -244,6 +244,9 @@ check(run_edit(obj, scene, "kick higher") == {"FINISHED"}, "meo.edit 'kick highe
 st = sessions.get(obj.meo.session_id)
 check(obj.animation_data.action.name == "cc_action_meo_1", "the edit is a new action: " + obj.animation_data.action.name)
 compare("cc 007_01 'kick higher' (motion_1)", obj, scene, 1)
+with st.session.motion(0) as a, st.session.motion(1) as b:
+    moved = float(np.linalg.norm(a.positions() - b.positions(), axis=2).max())
+check(moved > 0.05, "the kick edit moved a joint by %.0f mm (the comparison is not of two copies)" % (moved * 1000))
 kick_action = obj.animation_data.action
 check(run_edit(obj, scene, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' finished")
 compare("cc 007_01 'raise your right hand' (motion_2, from motion_1)", obj, scene, 2)
@@ -291,16 +294,17 @@ compare("cc 007_01 at 23.976 fps 'kick higher'", obj2, scene2, 1)
 check(run_edit(obj2, scene2, "faster") == {"FINISHED"}, "meo.edit 'faster' in the 23.976 fps scene finished")
 compare("cc 007_01 at 23.976 fps 'faster' (fewer frames)", obj2, scene2, 2)
 
-# --- case 3: a second rig ------------------------------------------------------------------------
+# --- case 3: a second rig, its 120 fps clip in a 24 fps scene (keys every 0.2 frames) ------------
 if args.clip2:
     scene3 = bpy.data.scenes.new("rig2")
-    scene3.render.fps, scene3.render.fps_base = 30, 1.0
-    obj3, clip3 = build(args.clip2, scene3, 1.0, rng, "rig2")
-    source_check("second rig", obj3, clip3, scene3, 1.0)
+    scene3.render.fps, scene3.render.fps_base = 24, 1.0
+    step3 = 24.0 / meo.load(args.clip2).fps
+    obj3, clip3 = build(args.clip2, scene3, step3, rng, "rig2")
+    source_check("daz martial/04 (120 fps, 24 fps scene)", obj3, clip3, scene3, step3)
     check(run_edit(obj3, scene3, "kick higher") == {"FINISHED"}, "meo.edit 'kick higher' on the second rig finished")
-    compare("second rig 'kick higher'", obj3, scene3, 1)
+    compare("daz martial/04 (120 fps, 24 fps scene) 'kick higher'", obj3, scene3, 1)
     check(run_edit(obj3, scene3, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' on the second rig finished")
-    compare("second rig 'raise your right hand'", obj3, scene3, 2)
+    compare("daz martial/04 (120 fps, 24 fps scene) 'raise your right hand'", obj3, scene3, 2)
 
 print("\nmax position error per case:")
 for label, err, frames, joints in results:
