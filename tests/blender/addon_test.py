@@ -26,12 +26,13 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--addons", required=True)
 ap.add_argument("--clip", required=True)
 ap.add_argument("--clip2", default="")
+ap.add_argument("--meo-path", default="", help="folder of the meo package, set as the add-on preference "
+                "(run without it on PYTHONPATH to test that the add-on finds it there)")
 args = ap.parse_args(argv)
 
 sys.path.insert(0, args.addons)
 mod = addon_utils.enable("meo_blender", default_set=True, handle_error=None)
 assert mod is not None, "the add-on did not enable"
-import meo  # noqa: E402  (PYTHONPATH)
 from meo_blender import sessions  # noqa: E402
 
 TOL = 1e-3  # metres
@@ -232,8 +233,52 @@ def source_check(label, obj, m, scene, step):
     check(err < TOL, "%s: the built action reproduces the BVH: %.3g mm" % (label, err * 1000))
 
 
+def tiny_armature(scene):
+    """Three bones a, b, c with two keys: no rig meo knows."""
+    arm = bpy.data.armatures.new("tiny")
+    obj = bpy.data.objects.new("tiny", arm)
+    scene.collection.objects.link(obj)
+    scene.view_layers[0].objects.active = obj
+    with bpy.context.temp_override(scene=scene, active_object=obj, object=obj):
+        bpy.ops.object.mode_set(mode="EDIT")
+        prev = None
+        for i, n in enumerate("abc"):
+            eb = arm.edit_bones.new(n)
+            eb.head, eb.tail, eb.parent = (0, 0, i), (0, 0, i + 1), prev
+            prev = eb
+        bpy.ops.object.mode_set(mode="OBJECT")
+    obj.animation_data_create()
+    obj.animation_data.action = bpy.data.actions.new("tiny_action")
+    for n in "abc":
+        obj.pose.bones[n].keyframe_insert("rotation_quaternion", frame=1)
+        obj.pose.bones[n].rotation_quaternion = (0.9, 0.1, 0.2, 0.1)
+        obj.pose.bones[n].keyframe_insert("rotation_quaternion", frame=10)
+    return obj
+
+
+def refusal(obj, scene, instruction):
+    try:  # an operator's ERROR report raises RuntimeError when bpy.ops runs it from a script
+        return str(run_edit(obj, scene, instruction))
+    except RuntimeError as e:
+        return str(e).strip()
+
+
 rng = np.random.default_rng(12)
 scene = bpy.context.scene
+
+# --- finding meo: not importable, then through the add-on preference; a failed edit's message ---
+if args.meo_path:
+    import importlib.util
+    check(importlib.util.find_spec("meo") is None, "meo is not importable as is in this Blender")
+    tiny = tiny_armature(scene)
+    msg = refusal(tiny, scene, "raise your right hand")
+    check("meo Python package not found" in msg, "without the package the operator says so: " + msg[:160])
+    bpy.context.preferences.addons["meo_blender"].preferences.meo_path = args.meo_path
+    msg = refusal(tiny, scene, "raise your right hand")
+    check("MEO_ERROR" in msg and len(tiny.meo.motions) == 0,
+          "with the preference set meo is found; a skeleton it cannot map is refused with meo's message: " + msg[:200])
+    scene.collection.objects.unlink(tiny)
+import meo  # noqa: E402  (PYTHONPATH, or the folder the add-on put on sys.path)
 scene.render.fps, scene.render.fps_base = 60, 1.0
 
 # --- case 1: 60 fps clip, 60 fps scene, two edits, kept bones, branch, a refused instruction -------
@@ -271,10 +316,7 @@ with st.session.motion(0) as m0, meo.Session(m0) as fresh:
         d = float(np.abs(a.positions() - b.positions()).max())
 check(d < 1e-9, "the branch equals the same edit in a fresh session on motion_0 (%.3g m)" % d)
 n_actions = len(bpy.data.actions)
-try:  # an operator's ERROR report raises RuntimeError when bpy.ops runs it from a script
-    refused = run_edit(obj, scene, "make it purple")
-except RuntimeError as e:
-    refused = str(e)
+refused = refusal(obj, scene, "make it purple")
 check("did not understand" in str(refused) and len(bpy.data.actions) == n_actions and len(st.session) == 4,
       "an instruction meo does not understand is refused with meo's message; no action added (%s)" % refused)
 

@@ -9,5 +9,9 @@ if [ -z "$blender" ] || [ ! -x "$blender" ]; then
   echo "blender not found (set MEO_BLENDER or put blender on PATH): skipped"
   exit 77
 fi
-exec "$blender" -b --factory-startup --python-exit-code 1 --python "$repo/tests/blender/addon_test.py" -- \
-  --addons "$repo/bindings/blender" --clip "$mocap/cmu-cc/007_01.bvh" --clip2 "$mocap/cmu-daz/martial/04.bvh"
+# The meo package is not on Blender's path: the test checks the add-on's error, then sets the add-on
+# preference to bindings/python (where PYTHONPATH pointed).
+meo_path=${PYTHONPATH%%:*}
+exec env -u PYTHONPATH "$blender" -b --factory-startup --python-exit-code 1 --python "$repo/tests/blender/addon_test.py" -- \
+  --addons "$repo/bindings/blender" --meo-path "$meo_path" \
+  --clip "$mocap/cmu-cc/007_01.bvh" --clip2 "$mocap/cmu-daz/martial/04.bvh"

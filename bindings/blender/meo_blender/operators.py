@@ -59,7 +59,7 @@ class MEO_OT_edit(bpy.types.Operator):
 
         state = sessions.get(settings.session_id)
         k = _selected(settings, action) if state is not None else -1
-        if state is None or k < 0 or k >= len(state.clips):
+        if state is None or k < 0 or not 0 <= settings.motions[k].index < len(state.clips):
             # A new session on the assigned action (first edit, another action, or a reloaded file).
             sessions.drop(settings.session_id)
             clip = convert.Clip(obj, action, scene)
@@ -80,9 +80,10 @@ class MEO_OT_edit(bpy.types.Operator):
         root_name = settings.motions[0].action.name if settings.motions[0].action else action.name
         name = "%s_meo_%d" % (root_name, edit.index)
         with state.session.motion(edit.index) as m:
-            new_action, changed, clip = convert.write_action(base_item.action, state.clips[k], m, name, scene)
+            new_action, changed, clip = convert.write_action(base_item.action, state.clips[base_item.index], m, name,
+                                                             scene)
         new_action.use_fake_user = True  # kept in the file while another motion is viewed
-        state.clips.append(clip)
+        state.clips.append(clip)  # clips[i] is motion_i's (a Blender undo may drop list items, not motions)
         item = settings.motions.add()
         item.action, item.instruction, item.index, item.base = new_action, instruction, edit.index, base_item.index
         settings.active = len(settings.motions) - 1  # assigns the new action

@@ -14,7 +14,7 @@ class State:
         self.meo = meo
         self.rig = rig
         self.session = session
-        self.clips: List[Optional[convert.Clip]] = [clip]  # the clip each motion's action was read as
+        self.clips: List[convert.Clip] = [clip]  # clips[i]: how motion_i's action was read or written
 
 
 _states: Dict[str, State] = {}
