@@ -64,9 +64,10 @@ class MEO_OT_edit(bpy.types.Operator):
             sessions.drop(settings.session_id)
             clip = convert.Clip(obj, action, scene)
             rig = settings.rig.strip() or None
+            rig_map = bpy.path.abspath(settings.rig_map) if settings.rig_map.strip() else None
             with clip.motion(meo) as motion:
-                session = meo.Session(motion, rig=rig)
-            state = sessions.State(meo, session, clip, rig)
+                session = meo.Session(motion, rig=rig, rig_map=rig_map)
+            state = sessions.State(meo, session, clip, rig, rig_map)
             settings.session_id = sessions.new_id()
             sessions.put(settings.session_id, state)
             settings.motions.clear()

@@ -28,6 +28,8 @@ class MeoObjectSettings(bpy.types.PropertyGroup):
                                       description='What the motion is ("a person kicks with the right leg"); optional')
     rig: bpy.props.StringProperty(name="Rig", default="",
                                   description="meo rig name (cmu, daz, bandai, cc...); empty: detected from bone names")
+    rig_map: bpy.props.StringProperty(name="Rig map", default="", subtype="FILE_PATH",
+                                      description="A JSON rig map for bone names meo does not know (docs/RIGS.md)")
     motions: bpy.props.CollectionProperty(type=MeoMotionItem)
     active: bpy.props.IntProperty(name="Motion", default=0, update=_select_motion)
     session_id: bpy.props.StringProperty(name="Session", default="", options={"HIDDEN"})

@@ -10,9 +10,11 @@ from . import convert
 
 
 class State:
-    def __init__(self, meo, session, clip: "convert.Clip", rig: Optional[str] = None) -> None:
+    def __init__(self, meo, session, clip: "convert.Clip", rig: Optional[str] = None,
+                 rig_map: Optional[str] = None) -> None:
         self.meo = meo
         self.rig = rig
+        self.rig_map = rig_map
         self.session = session
         self.clips: List[convert.Clip] = [clip]  # clips[i]: how motion_i's action was read or written
 
@@ -51,7 +53,7 @@ def edit_from(state: State, index: int, instruction: str, context: Optional[str]
     if index == len(s) - 1:
         return s.edit(instruction, context)
     meo = state.meo
-    with s.motion(index) as m, meo.Session(m, rig=state.rig) as scratch:
+    with s.motion(index) as m, meo.Session(m, rig=state.rig, rig_map=state.rig_map) as scratch:
         scratch.edit(instruction, context)
         program = scratch.program(-1)
     program = re.sub(r'load_motion\("motion_0"\)', 'load_motion("motion_%d")' % index, program)
