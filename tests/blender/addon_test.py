@@ -15,6 +15,7 @@ instruction that is not understood (the operator reports meo's message, no actio
 import argparse
 import math
 import sys
+import time
 
 import bpy
 import addon_utils
@@ -191,11 +192,18 @@ def key_frames(action):
     return co[0::2]
 
 
+timings = []
+
+
 def run_edit(obj, scene, instruction):
     obj.meo.instruction = instruction
     view_layer = scene.view_layers[0]
-    with bpy.context.temp_override(scene=scene, view_layer=view_layer, active_object=obj, object=obj):
-        return bpy.ops.meo.edit()
+    t = time.perf_counter()
+    try:
+        with bpy.context.temp_override(scene=scene, view_layer=view_layer, active_object=obj, object=obj):
+            return bpy.ops.meo.edit()
+    finally:
+        timings.append((obj.name, instruction, time.perf_counter() - t))
 
 
 def compare(label, obj, scene, index):
@@ -293,6 +301,11 @@ with st.session.motion(0) as a, st.session.motion(1) as b:
     moved = float(np.linalg.norm(a.positions() - b.positions(), axis=2).max())
 check(moved > 0.05, "the kick edit moved a joint by %.0f mm (the comparison is not of two copies)" % (moved * 1000))
 kick_action = obj.animation_data.action
+rekeyed = [b.name for b in obj.data.bones if curves(kick_action, b.name).keys() != curves(source, b.name).keys()
+           or any(not np.array_equal(v, curves(source, b.name)[k]) for k, v in curves(kick_action, b.name).items())]
+euler = [n for n in rekeyed if obj.pose.bones[n].rotation_mode != "QUATERNION"]
+check(euler and all(any(k[0].endswith("rotation_euler") for k in curves(kick_action, n)) for n in euler),
+      "re-keyed Euler bones stay Euler (%s)" % euler[:4])
 check(run_edit(obj, scene, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' finished")
 compare("cc 007_01 'raise your right hand' (motion_2, from motion_1)", obj, scene, 2)
 hand_action = obj.animation_data.action
@@ -348,6 +361,11 @@ if args.clip2:
     check(run_edit(obj3, scene3, "raise your right hand") == {"FINISHED"}, "meo.edit 'raise your right hand' on the second rig finished")
     compare("daz martial/04 (120 fps, 24 fps scene) 'raise your right hand'", obj3, scene3, 2)
 
+check(hasattr(bpy.types, "MEO_PT_panel") and hasattr(bpy.types, "MEO_UL_motions")
+      and bpy.types.MEO_PT_panel.bl_category == "meo", "the sidebar panel and the motion list are registered")
+print("\nmeo.edit wall time (conversion, meo, keying):")
+for name, instruction, seconds in timings:
+    print("  %-8s %-24s %.2f s" % (name, instruction, seconds))
 print("\nmax position error per case:")
 for label, err, frames, joints in results:
     print("  %-70s %.4f mm  (%d frames x %d joints)" % (label, err * 1000, frames, joints))

@@ -16,9 +16,9 @@ if "bpy" in locals():  # script reload
     for _m in (convert, finder, sessions, props, operators, ui):  # noqa: F821
         importlib.reload(_m)
 else:
-    from . import convert, finder, sessions, props, operators, ui
+    from . import convert, finder, sessions, props, operators, ui  # noqa: F401
 
-import bpy  # noqa: E402
+import bpy  # noqa: E402,F401  (its presence in locals() marks a reload, above)
 
 
 def register():

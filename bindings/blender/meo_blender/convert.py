@@ -22,10 +22,10 @@ scene frame over the keyed range; the clip's rate is scene fps / d (snapped to a
 within 0.01, as meo's BVH reader does). An edit is written back on the same grid.
 """
 import math
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
-from mathutils import Matrix, Quaternion
+from mathutils import Euler, Quaternion
 
 # Blender Z up, -Y forward -> meo Y up, +Z forward: (x, y, z) -> (x, z, -y), -90 degrees about X.
 Z_UP_TO_Y_UP = Quaternion((1.0, 0.0, 0.0), -math.pi / 2)
@@ -216,7 +216,6 @@ def bone_keys(action, obj, layout: Layout, frames: np.ndarray) -> np.ndarray:
             for f in range(len(frames)):
                 out[f, j] = xyzw(Quaternion(aa[f, 1:], aa[f, 0]).normalized())
         else:
-            from mathutils import Euler
             e = _channel(action, obj, bone, "rotation_euler", 3, frames)
             for f in range(len(frames)):
                 out[f, j] = xyzw(Euler(e[f], mode).to_quaternion())
@@ -291,7 +290,6 @@ def _remove_curves(action, bone: str, props: Sequence[str]) -> None:
 def _host_values(mode: str, q: np.ndarray, first: Optional[np.ndarray]) -> Tuple[str, np.ndarray]:
     """Keys for one bone in its rotation mode from (F, 4) x y z w; quaternions kept on one
     hemisphere, starting on the base key's (`first`, w x y z); Euler angles continuous."""
-    from mathutils import Euler
     if mode == "QUATERNION":
         wxyz = q[:, [3, 0, 1, 2]].copy()
         ref = first if first is not None else wxyz[0]
@@ -344,8 +342,7 @@ def write_action(base_action, base: Clip, motion, name: str, scene):
         first = None
         if mode == "QUATERNION":
             first = base.keys[0, j][[3, 0, 1, 2]]
-        elif mode not in ("AXIS_ANGLE",):
-            from mathutils import Euler
+        elif mode != "AXIS_ANGLE":
             first = np.array(Quaternion(base.keys[0, j][[3, 0, 1, 2]]).to_euler(mode)[:])
         prop, values = _host_values(mode, keys[:, j], first)
         _remove_curves(action, bone, ROTATION_PATHS)
