@@ -66,8 +66,8 @@ class MEO_OT_edit(bpy.types.Operator):
             rig = settings.rig.strip() or None
             rig_map = bpy.path.abspath(settings.rig_map) if settings.rig_map.strip() else None
             with clip.motion(meo) as motion:
-                session = meo.Session(motion, rig=rig, rig_map=rig_map)
-            state = sessions.State(meo, session, clip, rig, rig_map)
+                session = meo.Session(motion, rig=rig, rig_map=rig_map, infiller=settings.infiller)
+            state = sessions.State(meo, session, clip, rig, rig_map, settings.infiller)
             settings.session_id = sessions.new_id()
             sessions.put(settings.session_id, state)
             settings.motions.clear()

@@ -30,6 +30,12 @@ class MeoObjectSettings(bpy.types.PropertyGroup):
                                   description="meo rig name (cmu, daz, bandai, cc...); empty: detected from bone names")
     rig_map: bpy.props.StringProperty(name="Rig map", default="", subtype="FILE_PATH",
                                       description="A JSON rig map for bone names meo does not know (docs/RIGS.md)")
+    infiller: bpy.props.EnumProperty(
+        name="Infill", default="auto",
+        items=[("auto", "Auto", "The diffusion model when it loads, else the spline (the report says which ran)"),
+               ("diffusion", "Diffusion", "The learned infill; an error when the model cannot load"),
+               ("spline", "Spline", "The spline infill (fast, no model)")],
+        description="How meo fills in the frames around an edit (docs/DIFFUSION.md); read when a session starts")
     motions: bpy.props.CollectionProperty(type=MeoMotionItem)
     active: bpy.props.IntProperty(name="Motion", default=0, update=_select_motion)
     session_id: bpy.props.StringProperty(name="Session", default="", options={"HIDDEN"})

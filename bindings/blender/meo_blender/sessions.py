@@ -11,8 +11,9 @@ from . import convert
 
 class State:
     def __init__(self, meo, session, clip: "convert.Clip", rig: Optional[str] = None,
-                 rig_map: Optional[str] = None) -> None:
+                 rig_map: Optional[str] = None, infiller: Optional[str] = None) -> None:
         self.meo = meo
+        self.infiller = infiller
         self.rig = rig
         self.rig_map = rig_map
         self.session = session
@@ -53,7 +54,8 @@ def edit_from(state: State, index: int, instruction: str, context: Optional[str]
     if index == len(s) - 1:
         return s.edit(instruction, context)
     meo = state.meo
-    with s.motion(index) as m, meo.Session(m, rig=state.rig, rig_map=state.rig_map) as scratch:
+    # Only the scratch session's program is used: the spline infill keeps its own edit cheap.
+    with s.motion(index) as m, meo.Session(m, rig=state.rig, rig_map=state.rig_map, infiller="spline") as scratch:
         scratch.edit(instruction, context)
         program = scratch.program(-1)
     program = re.sub(r'load_motion\("motion_0"\)', 'load_motion("motion_%d")' % index, program)

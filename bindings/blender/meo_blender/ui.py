@@ -34,6 +34,7 @@ class MEO_PT_panel(bpy.types.Panel):
         layout.prop(settings, "context")
         layout.prop(settings, "rig")
         layout.prop(settings, "rig_map")
+        layout.prop(settings, "infiller")
         layout.operator("meo.edit", icon="PLAY")
         if len(settings.motions):
             layout.label(text="Motions (select one to view it; an edit starts from the selected one)")
