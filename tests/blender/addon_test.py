@@ -285,6 +285,10 @@ if args.meo_path:
     msg = refusal(tiny, scene, "raise your right hand")
     check("MEO_ERROR" in msg and len(tiny.meo.motions) == 0,
           "with the preference set meo is found; a skeleton it cannot map is refused with meo's message: " + msg[:200])
+    tiny.pose.bones["b"].location = (0.0, 0.3, 0.0)
+    tiny.pose.bones["b"].keyframe_insert("location", frame=5)
+    msg = refusal(tiny, scene, "raise your right hand")
+    check("bone 'b' has a location" in msg, "a moved non-root bone is refused, naming it: " + msg[:120])
     scene.collection.objects.unlink(tiny)
 import meo  # noqa: E402  (PYTHONPATH, or the folder the add-on put on sys.path)
 scene.render.fps, scene.render.fps_base = 60, 1.0
