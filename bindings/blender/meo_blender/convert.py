@@ -63,6 +63,22 @@ def _path(bone: str, prop: str) -> str:
 
 # --- the skeleton ---------------------------------------------------------------------------------
 
+def _depth_first(root) -> List:
+    order: List = []
+    stack = [root]
+    while stack:  # depth first, children in Blender's order
+        b = stack.pop()
+        order.append(b)
+        stack.extend(reversed(b.children))
+    return order
+
+
+def bone_order(obj) -> List[str]:
+    """The bone names in the order Layout gives them (empty when there is not exactly one root)."""
+    roots = [b for b in obj.data.bones if b.parent is None]
+    return [b.name for b in _depth_first(roots[0])] if len(roots) == 1 else []
+
+
 class Layout:
     """The armature's skeleton as meo sees it: joint order (parents first), rest offsets (metres,
     Y up), and per bone the rest orientation G in meo's world."""
@@ -84,12 +100,7 @@ class Layout:
         if len(roots) != 1:
             raise ConvertError("armature '%s' has %d root bones (%s); meo needs one root (parent the others to it)"
                                % (obj.name, len(roots), ", ".join(b.name for b in roots[:6])))
-        order: List = []
-        stack = [roots[0]]
-        while stack:  # depth first, children in Blender's order
-            b = stack.pop()
-            order.append(b)
-            stack.extend(reversed(b.children))
+        order = _depth_first(roots[0])
         for b in order:
             pb = obj.pose.bones[b.name]
             if not b.use_inherit_rotation:

@@ -58,9 +58,12 @@ class MEO_OT_edit(bpy.types.Operator):
         meo = finder.get(prefs.meo_path if prefs else "", prefs.library if prefs else "")
 
         state = sessions.get(settings.session_id)
+        if state is not None and state.clips[0].layout.bones != convert.bone_order(obj):
+            state = None  # the bones changed since the session started: start again on this action
         k = _selected(settings, action) if state is not None else -1
         if state is None or k < 0 or not 0 <= settings.motions[k].index < len(state.clips):
-            # A new session on the assigned action (first edit, another action, or a reloaded file).
+            # A new session on the assigned action (first edit, another action, edited bones, or a
+            # reloaded file); the list then starts again (the earlier actions stay in the file).
             sessions.drop(settings.session_id)
             clip = convert.Clip(obj, action, scene)
             rig = settings.rig.strip() or None
