@@ -1,0 +1,298 @@
+// The paraphrase table (docs/NATURAL_LANGUAGE.md, "The paraphrase table"): instructions written by
+// people who never saw the rule grammar, each translated by the rule translator on its clip (after
+// its history, if any, has been edited in the same session) and compared with the essentials of the
+// expected program. Train and holdout accuracy are printed by category; the test fails when the
+// holdout accuracy is under 90%. Only train failures are printed: the holdout is never tuned on.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "clips.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/session/session.hpp"
+#include "meo/llm/rule_translator.hpp"
+
+namespace meo {
+namespace {
+
+struct Row {
+  std::string id, category, clip, context, history, instruction, expected;
+};
+
+std::vector<std::string> split(const std::string& s, const std::string& sep) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  for (;;) {
+    const size_t b = s.find(sep, a);
+    out.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) return out;
+    a = b + sep.size();
+  }
+}
+
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(' ');
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(' ') - a + 1);
+}
+
+std::vector<Row> read_rows(const std::string& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << "cannot read " << file;
+  std::vector<Row> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const auto f = split(line, "\t");
+    if (f.size() != 7) {
+      ADD_FAILURE() << file << " line " << n << ": " << f.size() << " fields, expected 7";
+      continue;
+    }
+    rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5], f[6]});
+  }
+  return rows;
+}
+
+// ---- the expected essentials --------------------------------------------------------------
+
+bool one_of(const std::string& pattern, const std::string& value) {
+  if (pattern == "*") return true;
+  for (const auto& alt : split(pattern, "|"))
+    if (alt == value) return true;
+  return false;
+}
+
+// Does time expression `t` (a single time) say what `spec` says?
+bool time_is(const std::string& spec, const program::TimeExpr& t) {
+  using program::TimeFn;
+  const auto parts = split(spec, ":");
+  if (spec == "start") return (t.fn == TimeFn::kGlobalMoment && t.moment == "start_of_motion") || (t.fn == TimeFn::kAtFrame && t.frame == 0);
+  if (spec == "middle") return t.fn == TimeFn::kGlobalMoment && t.moment == "middle_of_motion";
+  if (spec == "end") return t.fn == TimeFn::kGlobalMoment && t.moment == "end_of_motion";
+  if (spec == "entire") return t.fn == TimeFn::kGlobalMoment && t.moment == "entire_motion";
+  if (spec == "playhead") return t.fn == TimeFn::kCurrentFrame;
+  if (parts.size() == 2 && parts[0] == "frame") return t.fn == TimeFn::kAtFrame && std::to_string(t.frame) == parts[1];
+  if (parts.size() == 3) {
+    const bool fn = (parts[0] == "when" && (t.fn == TimeFn::kWhenJoint || t.fn == TimeFn::kAsJoint)) ||
+                    (parts[0] == "before" && t.fn == TimeFn::kBeforeJoint) || (parts[0] == "after" && t.fn == TimeFn::kAfterJoint);
+    return fn && t.joint == parts[1] && t.moment == parts[2];
+  }
+  return false;
+}
+
+// An interval op says `spec` when its span is that moment's span: "when X" is X or the 0.4 s
+// around it, "end" the second half or the last frame, "entire" the whole clip.
+bool interval_is(const std::string& spec, const program::Op& op) {
+  const auto& s = op.time;
+  const program::TimeExpr e = op.end ? *op.end : op.time;
+  if (time_is(spec, s)) return true;
+  const auto parts = split(spec, ":");
+  if (spec == "entire") return time_is("start", s) && time_is("end", e);
+  if (spec == "end") return time_is("end", e) && !time_is("start", s);
+  if (spec == "start") return time_is("start", s);
+  if (spec == "middle") return time_is("middle", e);
+  if (parts.size() == 3 && parts[0] == "when") return time_is("before:" + parts[1] + ":" + parts[2], s);
+  return false;
+}
+
+bool op_matches(const std::string& want, const program::Op& op) {
+  std::istringstream in(want);
+  std::vector<std::string> pos;
+  std::map<std::string, std::string> keys;
+  for (std::string w; in >> w;) {
+    const size_t eq = w.find('=');
+    if (eq == std::string::npos)
+      pos.push_back(w);
+    else
+      keys[w.substr(0, eq)] = w.substr(eq + 1);
+  }
+  if (pos.size() < 3) return false;
+  using program::OpKind;
+  const std::string& kind = pos[0];
+  bool ok = false;
+  switch (op.kind) {
+    case OpKind::kRotate: ok = kind == "rotate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction); break;
+    case OpKind::kTranslate: ok = kind == "translate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction); break;
+    case OpKind::kRelativeTranslate:
+      ok = kind == "relative" && pos.size() >= 4 && one_of(pos[1], op.joint) && one_of(pos[2], op.target) && one_of(pos[3], op.direction);
+      break;
+    case OpKind::kFixJoint: ok = kind == "fix" && one_of(pos[1], op.joint) && one_of(pos[2], op.target); break;
+    case OpKind::kChangeSpeed: ok = kind == "speed" && one_of(pos[2], op.speed); break;
+  }
+  if (!ok) return false;
+  if (keys.count("amount") && !one_of(keys["amount"], op.amount)) return false;
+  if (keys.count("time")) {
+    bool any = false;
+    for (const auto& alt : split(keys["time"], "|"))
+      any = any || (program::is_interval_op(op.kind) ? interval_is(alt, op) : time_is(alt, op.time));
+    if (!any) return false;
+  }
+  return true;
+}
+
+// Every expected op matched by a distinct actual op, and no op left over.
+bool ops_match(const std::vector<std::string>& want, const std::vector<program::Op>& got) {
+  if (want.size() != got.size()) return false;
+  std::vector<bool> used(got.size(), false);
+  std::function<bool(size_t)> go = [&](size_t i) {
+    if (i == want.size()) return true;
+    for (size_t j = 0; j < got.size(); ++j) {
+      if (used[j] || !op_matches(want[i], got[j])) continue;
+      used[j] = true;
+      if (go(i + 1)) return true;
+      used[j] = false;
+    }
+    return false;
+  };
+  return go(0);
+}
+
+bool matches(const std::string& expected, const Translation& t) {
+  for (const auto& alt_raw : split(expected, " || ")) {
+    const std::string alt = trim(alt_raw);
+    if (alt == "refuse") {
+      if (t.kind == Translation::Kind::kNotUnderstood) return true;
+      continue;
+    }
+    if (alt == "restore") {
+      if (t.kind == Translation::Kind::kRestore) return true;
+      continue;
+    }
+    if (t.kind != Translation::Kind::kProgram) continue;
+    std::vector<std::string> want;
+    for (const auto& w : split(alt, ";"))
+      if (!trim(w).empty()) want.push_back(trim(w));
+    if (ops_match(want, t.program.ops)) return true;
+  }
+  return false;
+}
+
+// ---- running the rows ---------------------------------------------------------------------
+
+std::string describe(const Translation& t) {
+  if (t.kind == Translation::Kind::kNotUnderstood) return "refused: " + t.message;
+  if (t.kind == Translation::Kind::kRestore) return "restore motion_" + std::to_string(t.restore);
+  std::string out;
+  for (const auto& op : t.program.ops) out += (out.empty() ? "" : "; ") + program::print_op(op);
+  return out;
+}
+
+const test::Clip& clip_for(const std::string& spec) {
+  static std::map<std::string, std::unique_ptr<test::Clip>> cache;
+  auto& slot = cache[spec];
+  if (!slot) {
+    const size_t at = spec.find('@');
+    double a = 0, b = 0;
+    if (at != std::string::npos) {
+      const auto range = split(spec.substr(at + 1), "-");
+      a = std::atof(range[0].c_str());
+      b = std::atof(range[1].c_str());
+    }
+    slot = std::make_unique<test::Clip>(test::load_clip(spec, spec.substr(0, at), a, b));
+  }
+  return *slot;
+}
+
+struct Score {
+  int right = 0, total = 0;
+};
+
+// Translates `r`; returns whether it matched, and in `got` what came out.
+bool run_row(const Row& r, std::string& got) {
+  const test::Clip& c = clip_for(r.clip);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  if (!s.ok()) {
+    got = "session: " + s.status().message();
+    return false;
+  }
+  Session session = std::move(s).value();
+  session.set_playhead(session.motion(0).frame_count() / 3);
+  llm::RuleTranslator rules;
+  if (!r.history.empty()) {
+    for (const auto& h : split(r.history, " | ")) {
+      auto e = session.edit(h, rules, r.context);
+      if (!e.ok()) {
+        got = "history '" + h + "' failed: " + e.status().message();
+        return false;
+      }
+    }
+  }
+  TranslationRequest req{r.instruction, r.context, &session};
+  auto t = rules.translate(req);
+  if (!t.ok()) {
+    got = "error: " + t.status().message();
+    return false;
+  }
+  got = describe(*t);
+  return matches(r.expected, *t);
+}
+
+std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_failures) {
+  std::map<std::string, Score> by;
+  for (const Row& r : rows) {
+    std::string got;
+    const bool ok = run_row(r, got);
+    by[r.category].total++;
+    by["ALL"].total++;
+    if (ok) {
+      by[r.category].right++;
+      by["ALL"].right++;
+    } else if (print_failures) {
+      std::printf("  FAIL %s [%s] ctx='%s' hist='%s' \"%s\"\n       want: %s\n       got:  %s\n", r.id.c_str(), r.clip.c_str(),
+                  r.context.c_str(), r.history.c_str(), r.instruction.c_str(), r.expected.c_str(), got.c_str());
+    }
+  }
+  return by;
+}
+
+double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
+
+TEST(Paraphrases, TrainAndHoldoutAccuracy) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto train = read_rows(dir + "/paraphrases.tsv");
+  const auto hold = read_rows(dir + "/paraphrases_holdout.tsv");
+  ASSERT_GE(train.size() + hold.size(), 300u);
+  const auto tr = score(train, true);
+  const auto ho = score(hold, false);  // holdout failures are not shown: never tune on them
+  std::printf("%-22s %16s %16s\n", "category", "train", "holdout");
+  for (const auto& [cat, s] : tr) {
+    const Score h = ho.count(cat) ? ho.at(cat) : Score{};
+    std::printf("%-22s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s), h.right, h.total, pct(h));
+  }
+  EXPECT_GE(pct(ho.at("ALL")), 90.0) << "holdout accuracy under 90%";
+}
+
+// The matcher itself can fail: a wrong joint, direction, amount, time or op count does not match.
+TEST(Paraphrases, MatcherRejectsWrongPrograms) {
+  Translation t;
+  program::Op op;
+  op.kind = program::OpKind::kTranslate;
+  op.joint = "right_foot";
+  op.direction = "up";
+  op.time.fn = program::TimeFn::kWhenJoint;
+  op.time.joint = "right_foot";
+  op.time.moment = "highest";
+  t.program.ops.push_back(op);
+  EXPECT_TRUE(matches("translate right_foot up time=when:right_foot:highest", t));
+  EXPECT_TRUE(matches("refuse || translate *_foot|right_foot up", t));
+  EXPECT_FALSE(matches("translate left_foot up", t));
+  EXPECT_FALSE(matches("translate right_foot down", t));
+  EXPECT_FALSE(matches("translate right_foot up amount=a_lot", t));
+  EXPECT_FALSE(matches("translate right_foot up time=start", t));
+  EXPECT_FALSE(matches("translate right_foot up; rotate waist flex", t));
+  EXPECT_FALSE(matches("refuse", t));
+  t.kind = Translation::Kind::kNotUnderstood;
+  EXPECT_TRUE(matches("refuse", t));
+}
+
+}  // namespace
+}  // namespace meo
