@@ -8,6 +8,7 @@ set_source_files_properties(llm_module.cpp llm_module_loader.cpp PROPERTIES
 add_library(meo_llm STATIC
   rule_words.cpp
   rule_translator.cpp
+  rule_emit.cpp
   prompt.cpp
   llm_module_loader.cpp
 )

@@ -1,24 +1,23 @@
+// The RuleTranslator (docs/ARCHITECTURE.md section 6): the stages of rule_reader.hpp, the session's
+// history (undo, again, "no, the other hand"), and resolving sides and moments against the context
+// string and the motion. The emitters are in rule_emit.cpp; the vocabulary in rule_words.cpp.
 #include "meo/llm/rule_translator.hpp"
 
 #include <algorithm>
 #include <cstdlib>
 
 #include "meo/core/program/parser.hpp"
-#include "meo/core/program/printer.hpp"
 #include "meo/core/program/validator.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
-#include "meo/core/session/session.hpp"
-#include "rule_words.hpp"
+#include "rule_reader.hpp"
 
 namespace meo::llm {
-using namespace detail;
+namespace detail {
 using program::Op;
 using program::OpKind;
 using program::TimeExpr;
 using program::TimeFn;
-
-namespace {
 
 TimeExpr global_time(const std::string& moment) {
   TimeExpr t;
@@ -35,14 +34,42 @@ TimeExpr joint_time(TimeFn fn, const std::string& joint, const std::string& mome
   return t;
 }
 
-// When the instruction says the edit happens.
-struct When {
-  enum Kind { kNone, kGlobal, kFrame, kCurrent, kAction } kind = kNone;
-  std::string moment;  // kGlobal
-  long long frame = 0;
-  TimeFn fn = TimeFn::kWhenJoint;  // kAction: when / as / before / after
-  Action action = Action::kNone;
-};
+std::string join(const Words& v) {
+  std::string s;
+  for (const auto& x : v) {
+    if (x == ",") continue;
+    s += (s.empty() ? "" : " ") + x;
+  }
+  return s;
+}
+
+bool of_limb(const std::string& joint, const std::string& limb) {
+  if (limb.empty()) return true;
+  const bool leg = joint.find("foot") != std::string::npos || joint.find("knee") != std::string::npos ||
+                   joint.find("hip") != std::string::npos;
+  return limb == "leg" ? leg : !leg;
+}
+
+bool mirror(Op* op, const std::string& limb) {
+  bool changed = false;
+  auto flip = [&](std::string* name) {
+    if (!of_limb(*name, limb)) return;
+    if (name->rfind("left_", 0) == 0) {
+      *name = "right_" + name->substr(5);
+      changed = true;
+    } else if (name->rfind("right_", 0) == 0) {
+      *name = "left_" + name->substr(6);
+      changed = true;
+    }
+  };
+  flip(&op->joint);
+  flip(&op->target);
+  flip(&op->time.joint);
+  if (op->end) flip(&op->end->joint);
+  return changed;
+}
+
+namespace {
 
 Translation not_understood(const std::string& what) {
   Translation t;
@@ -51,754 +78,802 @@ Translation not_understood(const std::string& what) {
   return t;
 }
 
-class Reader {
- public:
-  explicit Reader(const TranslationRequest& r) : req_(r), s_(*r.session), w_(tokenize(r.instruction)) {}
-
-  Expected<Translation> read() {
-    if (w_.empty()) {
-      // Empty only when it is: text in another script (Cyrillic, CJK, ...) or only punctuation has
-      // no word the rule translator knows.
-      if (req_.instruction.find_first_not_of(" \t\r\n") == std::string::npos) {
-        return not_understood("The instruction is empty; say what to change, for example \"kick higher\".");
-      }
-      return not_understood("The instruction \"" + req_.instruction +
-                            "\" has no words the rule translator knows: it reads English (letters a-z), for "
-                            "example \"kick higher\"; for other languages use an LLM translator (--llm).");
-    }
-    latest_ = s_.motion_count() - 1;
-    if (auto meta = read_meta()) return *meta;
-    split_time_clause();
-    when_ = read_when();
-    if (when_.kind == When::kAction && when_.action == Action::kNone) {
-      return not_understood("I did not understand the moment \"" + time_words_ +
-                            "\"; say for example \"after you kick\".");
-    }
-    amount_ = amount_of(w_);
-    std::vector<Op> ops;
-    std::string problem;
-    if (!read_main(&ops, &problem)) {
-      return not_understood(problem.empty()
-                                ? "I did not understand \"" + req_.instruction +
-                                      "\"; name a body part and a change, for example \"raise your left hand\"."
-                                : problem);
-    }
-    return make(ops, latest_, grounded_.empty() ? "" : "the " + action_word_ + " is done with " + grounded_);
+bool is_any(const std::string& x, std::initializer_list<const char*> words) {
+  for (const char* c : words) {
+    if (x == c) return true;
   }
+  return false;
+}
 
- private:
-  // ---- session history ----
+// Words that say what to do (a verb, a direction or a speed); a clause without one is elliptic.
+bool has_predicate(const Words& w) {
+  static const std::initializer_list<const char*> kPredicate = {
+      "higher", "lower", "up", "down", "forward", "forwards", "back", "backward", "backwards", "out", "outward", "in",
+      "inward", "further", "farther", "wider", "sideways", "across", "raise", "lift", "drop", "bend", "straighten",
+      "lean", "look", "put", "keep", "hold", "move", "bring", "push", "pull", "spread", "tuck", "swing", "reach",
+      "extend", "open", "cross", "clap", "catch", "touch", "guard", "cover", "squat", "crouch", "stand", "freeze",
+      "pause", "stop", "slower", "faster", "slow", "fast", "speed", "plant", "high", "low", "nod", "bow", "arch",
+      "straight", "bent", "flex", "rest", "place", "apart", "together", "on", "behind", "above", "below", "under",
+      "away", "towards", "toward", "beside", "over", "against", "onto", "wave", "jump", "hop", "leap", "kick", "punch"};
+  return std::any_of(w.begin(), w.end(), [](const std::string& x) { return is_any(x, kPredicate); });
+}
 
-  // The program that made the current state: follow the latest motion back through undos (copies)
-  // to the edit it shows. With `limb` set, keep going back to one with a left or right joint of it.
-  std::optional<program::Program> last_program(const std::string* limb = nullptr) const {
-    int i = latest_;
-    while (i >= 1) {
-      const SessionEntry& e = s_.entry(i);
-      if (!e.program.empty()) {
-        auto p = program::parse_program(e.program);
-        if (p.ok() && (!limb || has_side(*p, *limb))) return *p;
-      }
-      i = e.loaded_from;
-    }
-    return std::nullopt;
+PartRef part_of_joint(const std::string& joint) {
+  PartRef p;
+  p.side = joint.rfind("left_", 0) == 0 ? Side::kLeft : joint.rfind("right_", 0) == 0 ? Side::kRight : Side::kUnknown;
+  const std::string base = joint.substr(joint.find('_') == std::string::npos ? 0 : joint.find('_') + 1);
+  static const std::pair<const char*, Part> kBase[] = {
+      {"hand", Part::kHand},   {"foot", Part::kFoot},   {"knee", Part::kKnee}, {"elbow", Part::kElbow},
+      {"shoulder", Part::kShoulder}, {"hip", Part::kHip}, {"head", Part::kHead}, {"chest", Part::kChest},
+      {"waist", Part::kWaist}};
+  for (const auto& [name, part] : kBase) {
+    if (base == name) p.part = part;
   }
+  p.word = p.part == Part::kShoulder ? "arm" : p.part == Part::kHip ? "leg" : base;
+  return p;
+}
 
-  static bool has_side(const program::Program& p, const std::string& limb) {
-    for (const Op& op : p.ops) {
-      for (const std::string* j : {&op.joint, &op.target, &op.time.joint}) {
-        if ((j->rfind("left_", 0) == 0 || j->rfind("right_", 0) == 0) && of_limb(*j, limb)) return true;
-      }
+bool leg_part(Part p) { return p == Part::kFoot || p == Part::kKnee || p == Part::kHip; }
+bool arm_part(Part p) { return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder; }
+
+}  // namespace
+
+Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
+  w_ = normalize(raw_);
+}
+
+Translation Reader::make(std::vector<Op> ops, int load, const std::string& reading) const {
+  Translation t;
+  t.program.function_name = "edit";
+  t.program.load = "motion_" + std::to_string(load);
+  t.program.save = s_.next_name();
+  t.program.ops = std::move(ops);
+  t.message = reading;
+  for (const auto& n : notes_) t.message += (t.message.empty() ? "" : "; ") + n;
+  return t;
+}
+
+// The whole reading: meta instructions, then the stages in order.
+Expected<Translation> Reader::read() {
+  if (raw_.empty()) {
+    // Empty only when it is: text in another script (Cyrillic, CJK, ...) or only punctuation has
+    // no word the rule translator knows.
+    if (req_.instruction.find_first_not_of(" \t\r\n") == std::string::npos) {
+      return not_understood("The instruction is empty; say what to change, for example \"kick higher\".");
     }
-    return false;
+    return not_understood("The instruction \"" + req_.instruction +
+                          "\" has no words the rule translator knows: it reads English (letters a-z), for "
+                          "example \"kick higher\"; for other languages use an LLM translator (--llm).");
   }
-
-  Translation make(std::vector<Op> ops, int load, const std::string& reading) const {
-    Translation t;
-    t.program.function_name = "edit";
-    t.program.load = "motion_" + std::to_string(load);
-    t.program.save = s_.next_name();
-    t.program.ops = std::move(ops);
-    t.message = reading;
-    return t;
+  latest_ = s_.motion_count() - 1;
+  if (auto meta = read_meta()) return *meta;
+  Words words = w_;
+  auto shared = take_time_clause(&words);
+  if (!shared.ok()) return not_understood(shared.status().message());
+  auto clauses = split_clauses(words);
+  if (!clauses.ok()) return not_understood(clauses.status().message());
+  std::vector<Frame> frames;
+  for (const Clause& c : *clauses) {
+    auto f = read_frame(c, *shared);
+    if (!f.ok()) return not_understood(f.status().message());
+    frames.push_back(std::move(f).value());
   }
-
-  std::optional<Translation> read_meta() {
-    const std::string all = join(w_);
-    static const char* undo[] = {"undo",   "undo that",   "undo it",        "go back",
-                                 "revert", "revert that", "take that back", "undo the last edit",
-                                 "back",   "never mind",  "nevermind"};
-    for (const char* u : undo) {
-      if (all == u) {
-        if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
-        Translation t;
-        t.kind = Translation::Kind::kRestore;
-        t.restore = std::max(0, s_.entry(latest_).loaded_from);
-        t.message = "undo: back to motion_" + std::to_string(t.restore);
-        return t;
-      }
+  // "look up and lean back at the end": a clause without its own time or action takes the time of
+  // a clause it is joined to with "and".
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (frames[i].own_time || frames[i].action != Action::kNone || frames[i].when.kind != When::kNone) continue;
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const bool joined = k > i ? !frames[k].after_then : !frames[i].after_then;
+      if (k != i && frames[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1) frames[i].when = frames[k].when;
     }
-    auto last = last_program();
-    const bool correction =
-        has_any(w_, {"other", "opposite"}) && (has_any(w_, {"no", "not", "wrong", "instead"}) || w_.size() <= 5);
-    if (correction) {
-      // "the other leg" switches the legs only; "the other side" everything.
-      std::string limb;
-      for (const PartRef& part : find_parts(w_)) {
-        if (part.part == Part::kFoot || part.part == Part::kKnee || part.part == Part::kHip) limb = "leg";
-        if (part.part == Part::kHand || part.part == Part::kElbow || part.part == Part::kShoulder) limb = "arm";
-      }
-      auto sided = last_program(&limb);
-      if (!sided) {
-        return not_understood(last ? "No earlier edit has a left or right " +
-                                         (limb.empty() ? std::string("side") : limb) + " to switch."
-                                   : "There is no earlier edit to switch to the other side.");
-      }
-      program::Program p = *sided;
-      bool changed = false;
-      for (Op& op : p.ops) changed = mirror(&op, limb) || changed;
-      if (!changed) return not_understood("The last edit has no left or right side to switch.");
-      // The correction replaces the last edit: start again from the motion it was applied to.
-      const int load = *program::motion_index(p.load);
-      return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
-    }
-    const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
-                       has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
-    // "higher", "even higher", "a bit more": only comparatives and intensity words.
-    static const char* kComparative[] = {"higher", "lower",    "further", "farther", "more", "wider",
-                                         "even",   "a",        "bit",     "little",  "lot",  "much",
-                                         "way",    "slightly", "still",   "again",   ","};
-    bool comparative_only = !w_.empty() && has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"});
-    for (const auto& x : w_) {
-      bool ok = false;
-      for (const char* c : kComparative) ok = ok || x == c;
-      comparative_only = comparative_only && ok;
-    }
-    if ((again || comparative_only) && !has_any(w_, {"faster", "slower", "quicker"})) {
-      if (!last) return not_understood("There is no earlier edit to repeat.");
-      program::Program p = *last;
-      const std::string amount = amount_of(w_);
-      for (Op& op : p.ops) {
-        if (amount != "normal") op.amount = amount;
-        if (has(w_, "even")) op.amount = "a_lot";
-      }
-      return make(p.ops, latest_, "the last edit again, on motion_" + std::to_string(latest_));
-    }
-    return std::nullopt;
   }
-
-  static bool of_limb(const std::string& joint, const std::string& limb) {
-    if (limb.empty()) return true;
-    const bool leg = joint.find("foot") != std::string::npos || joint.find("knee") != std::string::npos ||
-                     joint.find("hip") != std::string::npos;
-    return limb == "leg" ? leg : !leg;
+  std::vector<Op> ops;
+  for (Frame& f : frames) {
+    auto r = resolve(std::move(f));
+    if (!r.ok()) return not_understood(r.status().message());
+    auto o = emit(*r);
+    if (!o.ok()) return not_understood(o.status().message());
+    ops.insert(ops.end(), o->begin(), o->end());
   }
+  return make(ops, latest_, "");
+}
 
-  static bool mirror(Op* op, const std::string& limb) {
-    bool changed = false;
-    auto flip = [&](std::string* name) {
-      if (!of_limb(*name, limb)) return;
-      if (name->rfind("left_", 0) == 0) {
-        *name = "right_" + name->substr(5);
-        changed = true;
-      } else if (name->rfind("right_", 0) == 0) {
-        *name = "left_" + name->substr(6);
-        changed = true;
-      }
-    };
-    flip(&op->joint);
-    flip(&op->target);
-    flip(&op->time.joint);
-    if (op->end) flip(&op->end->joint);
-    return changed;
-  }
+// ---- stage 1: clauses ------------------------------------------------------------------------
 
-  static std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) {
-      if (x == ",") continue;
-      s += (s.empty() ? "" : " ") + x;
+// "X and Y" / "X, then Y" / "X then Y", where Y starts with a verb of its own.
+Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
+  static const std::initializer_list<const char*> kVerbs = {
+      "raise", "lift", "drop", "lower", "bend", "straighten", "lean", "look", "put", "keep", "hold", "move", "bring",
+      "push", "pull", "spread", "tuck", "swing", "reach", "extend", "open", "cross", "clap", "touch", "guard",
+      "cover", "squat", "crouch", "stand", "freeze", "pause", "stop", "slow", "speed", "walk", "jump", "hop", "leap",
+      "kick", "punch", "finish", "end", "point", "tilt", "nod", "bow", "play", "make", "have", "get"};
+  std::vector<Clause> out(1);
+  for (size_t i = 0; i < w.size(); ++i) {
+    const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
+    const bool joiner = then || w[i] == "and" || w[i] == ",";
+    size_t next = i + 1;
+    if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
+    const Words& left = out.back().words;
+    const bool left_says = has_predicate(left) || first_action(left) != Action::kNone;
+    if (joiner && left_says && next < w.size() && (then || is_any(w[next], kVerbs))) {
+      Clause c;
+      c.after_then = then;
+      out.push_back(c);
+      i = next - 1;
+      continue;
     }
-    return s;
+    out.back().words.push_back(w[i]);
   }
+  out.erase(std::remove_if(out.begin(), out.end(), [](const Clause& c) { return c.words.empty(); }), out.end());
+  if (out.empty()) return InvalidArgument("I did not understand \"" + req_.instruction + "\".");
+  return out;
+}
 
-  // ---- time ----
+// The time clause of the sentence: "when the right foot is highest, ...", "... while you kick",
+// "as soon as you land, ...". Removes it from `w`; kNone when there is none.
+Expected<When> Reader::take_time_clause(Words* w) {
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!is_any(x[i], {"when", "as", "while", "after", "before", "once", "until", "during"})) continue;
+    if (x[i] == "as" && i + 1 < x.size() && is_any(x[i + 1], {"well", "much", "far", "high", "if", "a"})) continue;
+    size_t stop = i + 1;
+    while (stop < x.size() && x[stop] != ",") ++stop;
+    Words clause(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(stop));
+    auto wh = read_clause_time(clause);
+    if (!wh.ok()) return wh;
+    if (wh->kind == When::kNone) continue;
+    if (i == 0 && stop == x.size()) {
+      return InvalidArgument("I did not understand what to do " + join(clause) + "; put a comma after the moment, "
+                             "for example \"when the right foot is highest, raise your left hand\".");
+    }
+    time_words_ = join(clause);
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(std::min(stop + 1, x.size())));
+    if (!x.empty() && x.back() == ",") x.pop_back();
+    return wh;
+  }
+  return When{};
+}
 
-  void split_time_clause() {
-    main_ = w_;
-    for (size_t i = 0; i < w_.size(); ++i) {
-      static const char* conj[] = {"when", "as", "while", "after", "before", "once", "until"};
-      bool is_conj = false;
-      for (const char* c : conj) is_conj = is_conj || w_[i] == c;
-      if (!is_conj) continue;
-      // The clause names an action within the next few words ("after you kick", "before the punch").
-      size_t end = i + 1;
-      while (end < w_.size() && end < i + 5 && w_[end] != ",") ++end;
-      if (first_action(w_, i + 1, end) == Action::kNone && !has_phrase(w_, "as you land")) continue;
-      size_t stop = end;
-      if (i == 0) {
-        // Leading clause: it runs to the comma, or to just after the action word.
-        stop = i + 1;
-        while (stop < w_.size() && w_[stop] != "," && action_of(w_[stop]) == Action::kNone) ++stop;
-        if (stop < w_.size() && w_[stop] != ",") ++stop;
-      }
-      time_clause_.assign(w_.begin() + static_cast<long>(i), w_.begin() + static_cast<long>(stop));
-      main_.assign(w_.begin(), w_.begin() + static_cast<long>(i));
-      main_.insert(main_.end(), w_.begin() + static_cast<long>(stop), w_.end());
-      time_words_ = join(time_clause_);
+// One time clause: "when" + an action ("you kick", "landing"), "in the air", or a part and a moment
+// ("the right foot is highest", "the left hand is furthest out", "the left foot hits the ground").
+Expected<When> Reader::read_clause_time(const Words& c) {
+  When wh;
+  const std::string& k = c[0];
+  wh.fn = k == "after" || k == "once"     ? TimeFn::kAfterJoint
+          : k == "before" || k == "until" ? TimeFn::kBeforeJoint
+          : k == "as" || k == "while"     ? TimeFn::kAsJoint
+                                          : TimeFn::kWhenJoint;
+  std::string moment;
+  for (const auto& x : c) {
+    if (is_any(x, {"highest", "top", "peak"})) moment = "highest";
+    if (is_any(x, {"lowest", "bottom"})) moment = "lowest";
+    if (is_any(x, {"furthest", "farthest"})) moment = "furthest_from_body";
+    if (is_any(x, {"closest", "nearest"})) moment = "closest_to_body";
+    if (is_any(x, {"touches", "hits", "plants", "lands", "touch", "hit"})) moment = "touches_ground";
+    if (is_any(x, {"leaves", "leave"}) || has_phrase(c, "lifts off") || has_phrase(c, "takes off")) moment = "leaves_ground";
+  }
+  const Action a = first_action(c, 1);
+  const auto parts = find_parts(Words(c.begin() + 1, c.end()));
+  const bool in_air = has_phrase(c, "in the air") || has_phrase(c, "airborne");
+  if (in_air && parts.empty()) {
+    wh.kind = When::kJoint;
+    wh.joint = "waist";
+    wh.moment = "highest";
+    wh.fn = TimeFn::kWhenJoint;
+    return wh;
+  }
+  PartRef p;
+  for (const PartRef& q : parts) {
+    if (q.part != Part::kGround) {
+      p = q;
       break;
     }
-    main_.erase(std::remove(main_.begin(), main_.end(), ","), main_.end());
   }
-
-  When read_when() {
-    When wh;
-    if (!time_clause_.empty()) {
-      const std::string& c = time_clause_[0];
-      wh.kind = When::kAction;
-      wh.fn = c == "after" || c == "once"     ? TimeFn::kAfterJoint
-              : c == "before" || c == "until" ? TimeFn::kBeforeJoint
-              : c == "as" || c == "while"     ? TimeFn::kAsJoint
-                                              : TimeFn::kWhenJoint;
-      wh.action = first_action(time_clause_, 1);
-      return wh;
+  if (p.part != Part::kNone && !moment.empty()) {
+    Part part = p.part == Part::kHip && p.plural ? Part::kWaist : p.part;
+    Side s = p.side == Side::kActing ? action_side(leg_part(part) ? Action::kKick : Action::kPunch) : p.side;
+    if (part != Part::kWaist && part != Part::kHead && part != Part::kChest && (s == Side::kUnknown || s == Side::kBoth)) {
+      s = action_side(leg_part(part) ? Action::kKick : Action::kPunch);
     }
-    const auto& m = main_;
-    if (has_phrase(m, "the whole time") || has_phrase(m, "all the time") || has_any(m, {"throughout", "always"}) ||
-        has_phrase(m, "the entire") || has_phrase(m, "all along") || has_phrase(m, "whole motion") ||
-        has_phrase(m, "whole clip")) {
-      wh.kind = When::kGlobal;
-      wh.moment = "entire_motion";
-    } else if (has_phrase(m, "at the start") || has_phrase(m, "at the beginning") || has_phrase(m, "to start") ||
-               has_phrase(m, "at first") || has_phrase(m, "start of") || has_phrase(m, "beginning of")) {
-      wh.kind = When::kGlobal;
-      wh.moment = "start_of_motion";
-    } else if (has_phrase(m, "at the end") || has_phrase(m, "end of") || has_phrase(m, "to finish") ||
-               has_phrase(m, "at the finish") || has_phrase(m, "in the end")) {
-      wh.kind = When::kGlobal;
-      wh.moment = "end_of_motion";
-    } else if (has_phrase(m, "in the middle") || has_any(m, {"halfway", "midway"}) || has_phrase(m, "middle of")) {
-      wh.kind = When::kGlobal;
-      wh.moment = "middle_of_motion";
-    } else if (has_phrase(m, "right here") || has_phrase(m, "right now") || has_phrase(m, "this frame") ||
-               has_phrase(m, "at this point") || has_any(m, {"here", "now"})) {
-      wh.kind = When::kCurrent;
-    } else if (int i = find_any(m, {"frame"});
-               i >= 0 && i + 1 < static_cast<int>(m.size()) && !m[static_cast<size_t>(i + 1)].empty() &&
-               std::all_of(m[static_cast<size_t>(i + 1)].begin(), m[static_cast<size_t>(i + 1)].end(), ::isdigit)) {
-      wh.kind = When::kFrame;
-      wh.frame = std::atoll(m[static_cast<size_t>(i + 1)].c_str());
-    } else if (has_phrase(m, "top of the jump") || has_phrase(m, "top of your jump") ||
-               has_phrase(m, "peak of the jump")) {
-      wh.kind = When::kAction;
-      wh.action = Action::kJump;
-    } else if (has_phrase(m, "top of the kick") || has_phrase(m, "peak of the kick")) {
-      wh.kind = When::kAction;
-      wh.action = Action::kKick;
+    wh.kind = When::kJoint;
+    wh.joint = joint_name(part, s);
+    wh.moment = moment;
+    if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
+    return wh;
+  }
+  if (a != Action::kNone) {
+    wh.kind = When::kAction;
+    wh.action = a;
+    if (!moment.empty() && moment != "touches_ground" && moment != "leaves_ground") {
+      auto am = action_moment(a);
+      if (!am.ok()) return am.status();
+      wh.kind = When::kJoint;
+      wh.joint = am->first;
+      wh.moment = moment;
+      if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
     }
     return wh;
   }
+  return When{};
+}
 
-  // The joint and moment an action happens at.
-  bool action_moment(Action a, std::string* joint, std::string* moment, std::string* problem) {
-    switch (a) {
-      case Action::kJump:
-        *joint = "waist";
-        *moment = "highest";
-        return true;
-      case Action::kSquat:
-        *joint = "waist";
-        *moment = "lowest";
-        return true;
-      case Action::kKick:
-      case Action::kStep:
-      case Action::kLand: {
-        const Side s = action_side(a);
-        *joint = joint_name(Part::kFoot, s);
-        *moment = a == Action::kKick ? "highest" : "touches_ground";
-        return true;
-      }
-      case Action::kPunch:
-      case Action::kWave: {
-        const Side s = action_side(a);
-        *joint = joint_name(Part::kHand, s);
-        *moment = a == Action::kPunch ? "furthest_from_body" : "highest";
-        return true;
-      }
-      case Action::kNone:
-        break;
-    }
-    *problem = "I did not understand which movement the instruction refers to.";
-    return false;
-  }
-
-  // The side an action is done with: the context says, else the limb that does it most in the motion.
-  Side action_side(Action a) {
-    Side s = side_from_context(req_.context, a);
-    if (s != Side::kUnknown) return s;
-    const Motion& m = s_.motion(latest_);
-    const MotionAnalysis an(m, s_.body_height());
-    const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
-    const int l = legs ? canonical::kLeftAnkle : canonical::kLeftWrist;
-    const int r = legs ? canonical::kRightAnkle : canonical::kRightWrist;
-    auto peak = [&](int j) {
-      const int f = *an.moment_frame(j, legs ? "highest" : "furthest_from_body");
-      return legs ? an.height_of(f, j) - an.lowest(j) : an.distance_from_body(f, j);
-    };
-    s = peak(l) > peak(r) ? Side::kLeft : Side::kRight;
-    if (grounded_.empty()) {
-      action_word_ = legs ? (a == Action::kKick ? "kick" : "step") : (a == Action::kPunch ? "punch" : "wave");
-      grounded_ = std::string(s == Side::kLeft ? "the left" : "the right") + (legs ? " leg" : " hand") +
-                  " (it reaches furthest in motion_" + std::to_string(latest_) + "; the context did not say)";
-    }
-    return s;
-  }
-
-  bool single_time(TimeExpr* t, std::string* problem, Action fallback) {
-    When wh = when_;
-    if (wh.kind == When::kNone && fallback != Action::kNone) {
-      wh.kind = When::kAction;
-      wh.action = fallback;
-    }
-    switch (wh.kind) {
-      case When::kNone:
-        *t = global_time("entire_motion");
-        return true;
-      case When::kGlobal:
-        *t = global_time(wh.moment);
-        return true;
-      case When::kFrame:
-        t->fn = TimeFn::kAtFrame;
-        t->frame = wh.frame;
-        return true;
-      case When::kCurrent:
-        t->fn = TimeFn::kCurrentFrame;
-        return true;
-      case When::kAction: {
-        std::string joint, moment;
-        if (!action_moment(wh.action, &joint, &moment, problem)) return false;
-        *t = joint_time(wh.fn, joint, moment);
-        return true;
-      }
+// "at the start", "in the middle", "at frame 30", "right here", "at the top of the jump": read and
+// removed from the clause.
+When Reader::read_global_time(Words* w) const {
+  When wh;
+  auto take = [&](const char* phrase) {
+    const auto p = tokenize(phrase);
+    for (size_t i = 0; i + p.size() <= w->size(); ++i) {
+      if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
+      w->erase(w->begin() + static_cast<long>(i), w->begin() + static_cast<long>(i + p.size()));
+      return true;
     }
     return false;
+  };
+  auto any = [&](std::initializer_list<const char*> phrases) {
+    bool found = false;
+    for (const char* p : phrases) found = take(p) || found;
+    return found;
+  };
+  if (any({"the whole time", "all the time", "throughout", "always", "the entire time", "the entire motion",
+           "all along", "the whole motion", "the whole clip", "the whole thing"})) {
+    wh.kind = When::kGlobal;
+    wh.moment = "entire_motion";
+  } else if (any({"at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
+                  "start of", "beginning of"})) {
+    wh.kind = When::kGlobal;
+    wh.moment = "start_of_motion";
+  } else if (any({"at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
+    wh.kind = When::kGlobal;
+    wh.moment = "end_of_motion";
+  } else if (any({"in the middle", "halfway", "midway", "the middle of", "middle of"})) {
+    wh.kind = When::kGlobal;
+    wh.moment = "middle_of_motion";
+  } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
+    wh.kind = When::kCurrent;
+  } else if (any({"at the top of the jump", "the top of the jump", "top of your jump", "the peak of the jump"})) {
+    wh.kind = When::kAction;
+    wh.action = Action::kJump;
+  } else if (any({"at the top of the kick", "the top of the kick", "the peak of the kick"})) {
+    wh.kind = When::kAction;
+    wh.action = Action::kKick;
+  } else {
+    const int i = find_any(*w, {"frame"});
+    const size_t n = static_cast<size_t>(i + 1);
+    if (i >= 0 && n < w->size() && !(*w)[n].empty() && std::all_of((*w)[n].begin(), (*w)[n].end(), ::isdigit)) {
+      wh.kind = When::kFrame;
+      wh.frame = std::atoll((*w)[n].c_str());
+      const size_t from = i > 0 && is_any((*w)[static_cast<size_t>(i - 1)], {"at", "on", "by"}) ? i - 1 : i;
+      w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(n + 1));
+    }
   }
+  return wh;
+}
 
-  bool interval(TimeExpr* start, std::optional<TimeExpr>* end, std::string* problem, Action fallback) {
-    When wh = when_;
-    if (wh.kind == When::kNone && fallback != Action::kNone) {
-      wh.kind = When::kAction;
-      wh.action = fallback;
-      wh.fn = TimeFn::kAsJoint;
-    }
-    end->reset();
-    switch (wh.kind) {
-      case When::kNone:
-        *start = global_time("entire_motion");
-        return true;
-      case When::kGlobal:
-        if (wh.moment == "start_of_motion") {
-          *start = global_time("start_of_motion");
-          *end = global_time("middle_of_motion");
-        } else if (wh.moment == "end_of_motion") {
-          *start = global_time("middle_of_motion");
-          *end = global_time("end_of_motion");
-        } else {
-          *start = global_time(wh.moment);
-        }
-        return true;
-      case When::kFrame:
-        start->fn = TimeFn::kAtFrame;
-        start->frame = wh.frame;
-        return true;
-      case When::kCurrent:
-        start->fn = TimeFn::kCurrentFrame;
-        return true;
-      case When::kAction: {
-        std::string joint, moment;
-        if (!action_moment(wh.action, &joint, &moment, problem)) return false;
-        if (wh.fn == TimeFn::kAfterJoint) {
-          *start = joint_time(TimeFn::kAfterJoint, joint, moment);
-          *end = global_time("end_of_motion");
-        } else if (wh.fn == TimeFn::kBeforeJoint) {
-          *start = joint_time(TimeFn::kBeforeJoint, joint, moment);
-          *end = joint_time(TimeFn::kWhenJoint, joint, moment);
-        } else {
-          *start = joint_time(TimeFn::kBeforeJoint, joint, moment);
-          *end = joint_time(TimeFn::kAfterJoint, joint, moment);
-        }
-        return true;
-      }
-    }
-    return false;
+// ---- stage 2: frames -------------------------------------------------------------------------
+
+Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
+  Frame f;
+  f.words = c.words;
+  f.after_then = c.after_then;
+  When own = read_global_time(&f.words);
+  f.own_time = own.kind != When::kNone;
+  f.when = f.own_time ? own : shared;
+  f.words.erase(std::remove(f.words.begin(), f.words.end(), ","), f.words.end());
+  f.parts = find_parts(f.words);
+  f.action = first_action(f.words);
+  // "swing your arms" is a movement of the arms, not the strike called a swing.
+  if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
+  f.amount = amount_of(f.words);
+  f.also = has_any(f.words, {"too", "also"}) || (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth &&
+                                                 !has_predicate(f.words) && f.action == Action::kNone);
+  f.pronoun = has_any(f.words, {"it", "one", "them"});
+  return f;
+}
+
+// ---- stage 3: resolution ---------------------------------------------------------------------
+
+Expected<Frame> Reader::resolve(Frame f) {
+  if (Status s = check_scope(f); !s.ok()) return s;
+  if (f.action == Action::kKick && !f.parts.empty() && f.parts[0].side == Side::kBoth && leg_part(f.parts[0].part)) {
+    return InvalidArgument("I cannot kick with both legs at once: a kick edit moves one foot; say which leg.");
   }
-
-  // ---- the edit itself ----
-
-  // The sides a part refers to: explicit, plural, the action's limb, or unknown.
-  bool sides(const PartRef& p, Action action, std::vector<Side>* out, std::string* problem) {
-    out->clear();
-    if (p.side == Side::kBoth) {
-      *out = {Side::kLeft, Side::kRight};
-      return true;
-    }
-    if (p.side != Side::kUnknown) {
-      *out = {p.side};
-      return true;
-    }
-    const bool leg = p.part == Part::kFoot || p.part == Part::kKnee || p.part == Part::kHip;
-    Action a = action;
-    if (a == Action::kNone) a = leg ? Action::kKick : Action::kPunch;
-    const Side ctx = side_from_context(req_.context, a);
-    if (ctx != Side::kUnknown && (action != Action::kNone || !req_.context.empty())) {
-      *out = {ctx};
-      return true;
-    }
-    if (action != Action::kNone) {
-      *out = {action_side(action)};
-      return true;
-    }
-    const char* word = p.part == Part::kHand ? "hand" : leg ? "leg" : p.part == Part::kElbow ? "elbow" : "shoulder";
-    *problem = std::string("I did not understand which ") + word + " you mean; say \"left " + word + "\" or \"right " +
-               word + "\".";
-    return false;
+  if (f.also || (!f.parts.empty() && !has_predicate(f.words) && f.action == Action::kNone && last_program())) {
+    if (Status s = resolve_also(&f); !s.ok()) return s;
   }
-
-  Op op(OpKind kind, const std::string& joint, const std::string& dir) const {
-    Op o;
-    o.kind = kind;
-    o.joint = joint;
-    o.direction = dir;
-    o.amount = amount_;
-    return o;
+  if (f.copied.empty()) {
+    resolve_pronoun(&f);
+    resolve_sides(&f);
   }
+  return f;
+}
 
-  bool read_main(std::vector<Op>* ops, std::string* problem) {
-    const auto& m = main_;
-    const auto parts = find_parts(m);
-    Action action = first_action(m);
-    // "swing your arms" is a movement of the arms, not the strike called a swing.
-    if (action == Action::kPunch && has(m, "swing") && !parts.empty()) action = Action::kNone;
-    reading_ = join(w_);
+// "the second kick", "every punch": a moment that occurs several times resolves to the most extreme
+// occurrence (docs/MEO_LANGUAGE.md section 6); picking one is not expressible yet.
+Status Reader::check_scope(const Frame& f) const {
+  static const std::initializer_list<const char*> kOrdinal = {"first", "second", "third", "fourth", "fifth",
+                                                               "last",  "every",  "each",  "all",    "final"};
+  static const std::initializer_list<const char*> kEvent = {"kick", "kicks", "punch", "punches", "jump", "jumps",
+                                                             "hop", "hops", "step", "steps", "wave", "waves",
+                                                             "the", "strike", "strikes", "jab", "jabs", "time"};
+  const Words& w = f.words;
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    if (!is_any(w[i], kOrdinal)) continue;
+    size_t k = i + 1;
+    if (w[k] == "the" && k + 1 < w.size()) ++k;
+    if (!is_any(w[k], kEvent) || w[k] == "the" || w[k] == "time") continue;
+    return Unsupported("I cannot pick out \"" + w[i] + " " + w[k] +
+                       "\": a moment that happens several times resolves to the most extreme one, so an edit "
+                       "cannot yet choose one occurrence or all of them.");
+  }
+  return Status();
+}
 
-    // Speed.
-    const bool fast =
-        has_any(m, {"faster", "quicker", "quickly", "fast", "hurry", "sped", "rapidly"}) || has_phrase(m, "speed up");
-    const bool slow = has_any(m, {"slower", "slowly", "slow"}) || has_phrase(m, "slow down");
-    const bool pause = has_any(m, {"pause", "freeze", "stop", "halt", "wait"}) || has_phrase(m, "hold still");
-    if ((fast || slow || pause) && (parts.empty() || action != Action::kNone)) {
-      Op o;
-      o.kind = OpKind::kChangeSpeed;
-      o.speed = pause ? "pause" : fast ? "fast" : "slow";
-      o.amount = amount_;
-      if (pause) {
-        if (!single_time(&o.time, problem, action)) return false;
-        if (when_.kind == When::kNone && action == Action::kNone) {
-          o.time = TimeExpr();
-          o.time.fn = TimeFn::kCurrentFrame;
-        }
-      } else if (!interval(&o.time, &o.end, problem, action)) {
-        return false;
-      }
-      ops->push_back(o);
-      return true;
+// The side and part a context string names ("a person lifts the left arm"), if it names one like `like`.
+std::optional<PartRef> Reader::context_part(Part like) const {
+  const auto parts = find_parts(normalize(tokenize(req_.context)));
+  for (const PartRef& p : parts) {
+    if (p.side != Side::kLeft && p.side != Side::kRight) continue;
+    if (like == Part::kNone || (leg_part(like) && leg_part(p.part)) || (arm_part(like) && arm_part(p.part))) return p;
+  }
+  return std::nullopt;
+}
+
+// Pronouns: "lift it more", "and the right one": the joint of the last edit, else the limb the context
+// names, else the action the context names ("make it higher" of a hop).
+void Reader::resolve_pronoun(Frame* f) {
+  const bool named = std::any_of(f->parts.begin(), f->parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
+  if (!f->pronoun || (named && !has(f->words, "one"))) return;
+  Side said = Side::kUnknown;
+  for (size_t i = 0; i + 1 < f->words.size(); ++i) {
+    if (f->words[i + 1] == "one" && is_any(f->words[i], {"left", "right", "other"}))
+      said = f->words[i] == "left" ? Side::kLeft : f->words[i] == "right" ? Side::kRight : Side::kOther;
+  }
+  if (named) return;
+  PartRef p;
+  if (auto last = last_program(); last && !last->ops.empty() && !last->ops[0].joint.empty()) {
+    p = part_of_joint(last->ops[0].joint);
+    if (f->when.kind == When::kNone && f->action == Action::kNone && last->ops[0].time.fn == TimeFn::kWhenJoint) {
+      f->when.kind = When::kJoint;
+      f->when.joint = last->ops[0].time.joint;
+      f->when.moment = last->ops[0].time.moment;
     }
+    notes_.push_back("\"it\" is " + last->ops[0].joint + " (the last edit)");
+  } else if (auto c = context_part(Part::kNone)) {
+    p = *c;
+    notes_.push_back("\"it\" is the " + joint_name(p.part, p.side) + " (the context)");
+  } else if (const Action a = first_action(tokenize(req_.context)); a != Action::kNone && f->action == Action::kNone) {
+    f->action = a;
+    notes_.push_back("\"it\" is the movement the context names");
+    return;
+  } else {
+    return;
+  }
+  if (said == Side::kOther) said = other(p.side);
+  if (said != Side::kUnknown) p.side = said;
+  p.index = -1;
+  f->parts.insert(f->parts.begin(), p);
+}
 
-    // Guard / cover / block the face (with the hands).
-    if (has_any(m, {"guard", "cover", "protect", "block", "shield"}) &&
-        std::any_of(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kHead; })) {
-      std::vector<Side> hands = {Side::kLeft, Side::kRight};
-      for (const PartRef& p : parts) {
-        if (p.part == Part::kHand && !sides(p, Action::kNone, &hands, problem)) return false;
-      }
-      for (Side s : hands) {
-        Op o = op(OpKind::kRelativeTranslate, joint_name(Part::kHand, s), "in_front");
-        o.target = "head";
-        if (!interval(&o.time, &o.end, problem, Action::kNone)) return false;
-        ops->push_back(o);
-      }
-      return true;
+// "too", "also", "as well", "both": an elliptic "the right hand too" repeats the last edit on the
+// named side; one with a verb ("wave with the other hand too") takes the direction the context or
+// the last edit gave the first limb.
+Status Reader::resolve_also(Frame* f) {
+  PartRef named;
+  for (const PartRef& p : f->parts) {
+    if (p.part != Part::kGround) {
+      named = p;
+      break;
     }
-
-    // Hands together / clap.
-    if (has(m, "clap") || (has(m, "together") && !parts.empty() && parts[0].part == Part::kHand)) {
-      Op o = op(OpKind::kRelativeTranslate, "left_hand", "contact");
-      o.target = "right_hand";
-      if (!interval(&o.time, &o.end, problem, Action::kNone)) return false;
-      ops->push_back(o);
-      return true;
+  }
+  if (named.part == Part::kNone && has(f->words, "one")) {
+    if (auto c = context_part(Part::kNone)) named.part = c->part, named.word = c->word;
+    if (auto last = last_program(); last && !last->ops.empty()) {
+      const PartRef lp = part_of_joint(last->ops[0].joint);
+      named.part = lp.part;
+      named.word = lp.word;
     }
-
-    // Keep a foot planted / a part still.
-    if ((has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave"}) || has(m, "planted")) &&
-        (has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed"}) || has(m, "plant"))) {
-      if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
-        Op o = op(OpKind::kFixJoint, "waist", "");
-        o.target = "in_place";
-        if (!interval(&o.time, &o.end, problem, Action::kNone)) return false;
-        ops->push_back(o);
-        return true;
-      }
-      const PartRef& p = parts[0];
-      if (p.part != Part::kHand && p.part != Part::kFoot) {
-        *problem =
-            "I can keep a hand, a foot or the whole body in place, not the " + m[static_cast<size_t>(p.index)] + ".";
-        return false;
-      }
-      std::vector<Side> ss;
-      if (!sides(p, Action::kNone, &ss, problem)) return false;
-      const bool ground = has_any(m, {"planted", "ground", "floor", "down", "plant"}) && p.part == Part::kFoot;
-      for (Side s : ss) {
-        Op o = op(OpKind::kFixJoint, joint_name(p.part, s), "");
-        o.target = ground ? "ground" : "in_place";
-        if (!interval(&o.time, &o.end, problem, Action::kNone)) return false;
-        ops->push_back(o);
-      }
-      return true;
+    for (size_t i = 0; i + 1 < f->words.size(); ++i) {
+      if (f->words[i + 1] == "one" && f->words[i] == "left") named.side = Side::kLeft;
+      if (f->words[i + 1] == "one" && f->words[i] == "right") named.side = Side::kRight;
+      if (f->words[i + 1] == "one" && f->words[i] == "other") named.side = Side::kOther;
     }
-
-    // Rotations by name.
-    auto rotate_parts = [&](Part part, const std::string& dir, Action fallback) -> bool {
-      const bool sided = part != Part::kWaist && part != Part::kHead && part != Part::kChest;
-      std::vector<Side> ss = sided ? std::vector<Side>{Side::kLeft, Side::kRight} : std::vector<Side>{Side::kLeft};
-      for (const PartRef& p : parts) {
-        if (!sided) break;
-        if (p.part == part || (part == Part::kShoulder && p.part == Part::kHand) ||
-            (part == Part::kHip && (p.part == Part::kFoot || p.part == Part::kKnee)) ||
-            (part == Part::kKnee && p.part == Part::kFoot) || (part == Part::kElbow && p.part == Part::kHand)) {
-          if (!sides(p, fallback, &ss, problem)) return false;
-          break;
-        }
-      }
-      for (Side s : ss) {
-        Op o = op(OpKind::kRotate, joint_name(part, s), dir);
-        if (!single_time(&o.time, problem, fallback)) return false;
-        ops->push_back(o);
-      }
-      return true;
-    };
-    auto named = [&](Part q) {
-      return std::any_of(parts.begin(), parts.end(), [q](const PartRef& p) { return p.part == q; });
-    };
-    // A knee up (to the chest) is the hip flexing (and the knee folding).
-    if (named(Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
-      if (!rotate_parts(Part::kHip, "flex", action)) return false;
-      if (has(m, "chest") && !rotate_parts(Part::kKnee, "flex", action)) return false;
-      return true;
+    if (named.part != Part::kNone) f->parts.insert(f->parts.begin(), named);
+  }
+  const std::string limb = leg_part(named.part) ? "leg" : arm_part(named.part) ? "arm" : "";
+  auto last = last_program(limb.empty() ? nullptr : &limb);
+  const bool elliptic = !has_predicate(f->words) && f->action == Action::kNone;
+  if (elliptic && last) {
+    for (Op o : last->ops) {
+      const PartRef was = part_of_joint(o.joint);
+      if (was.side != Side::kLeft && was.side != Side::kRight) continue;
+      if (!limb.empty() && !of_limb(o.joint, limb)) continue;
+      const Side want = named.side == Side::kLeft || named.side == Side::kRight ? named.side : other(was.side);
+      if (want != was.side) mirror(&o, limb);
+      f->copied.push_back(o);
     }
+    if (!f->copied.empty()) {
+      notes_.push_back("the last edit (" + last->load + " -> " + last->save + ") repeated on the " +
+                       (f->copied[0].joint.empty() ? std::string("other side") : f->copied[0].joint));
+      return Status();
+    }
+  }
+  // What the first limb does, from the context: "a person raises the left hand", "waves", "punches".
+  const auto ctx = normalize(tokenize(req_.context));
+  const auto cp = context_part(named.part);
+  if (named.side == Side::kOther || named.side == Side::kUnknown) {
+    if (cp) named.side = other(cp->side);
+  }
+  if (elliptic || (!has_predicate(f->words) && f->action != Action::kNone && f->action != Action::kKick)) {
+    const bool up = has_any(ctx, {"raise", "raises", "raising", "lift", "lifts", "lifting", "wave", "waves", "waving",
+                                  "up", "raised"});
+    const Action ca = first_action(ctx);
+    if (ca == Action::kPunch || f->action == Action::kPunch) f->words.push_back("further");
+    else if (up || f->action == Action::kWave) f->words.push_back("higher");
+    else if (elliptic && f->also)
+      return InvalidArgument("I did not understand what the " + named.word +
+                             " should do too; say for example \"raise the right hand too\".");
+    if (f->action == Action::kWave) f->action = Action::kNone;
+  }
+  if (named.part != Part::kNone && !f->parts.empty()) {
+    f->parts[0].side = named.side == Side::kOther ? Side::kUnknown : named.side;
+    if (f->parts[0].side == Side::kLeft || f->parts[0].side == Side::kRight)
+      notes_.push_back("\"too\": the " + joint_name(f->parts[0].part, f->parts[0].side) + " does what the other one does");
+  }
+  return Status();
+}
 
-    // Relative placement: "<part> above / on / in front of / next to / towards <target>".
-    struct Rel {
-      const char* phrase;
-      const char* direction;
-    };
-    static const Rel rels[] = {{"above", "above"},      {"over", "above"},       {"below", "below"},
-                               {"under", "below"},      {"underneath", "below"}, {"in front of", "in_front"},
-                               {"behind", "behind"},    {"next to", "next_to"},  {"beside", "next_to"},
-                               {"towards", "towards"},  {"toward", "towards"},   {"away from", "away"},
-                               {"on", "contact"},       {"onto", "contact"},     {"touch", "contact"},
-                               {"touching", "contact"}, {"against", "contact"},  {"to", "contact"}};
-    if (parts.size() >= 2) {
-      for (const Rel& r : rels) {
-        if (!has_phrase(m, r.phrase)) continue;
-        // The mover is the first hand/foot/waist named; the target is the part after the phrase.
-        const auto pw = tokenize(r.phrase);
-        int at = -1;
-        for (size_t i = 0; i + pw.size() <= m.size() && at < 0; ++i) {
-          if (std::equal(pw.begin(), pw.end(), m.begin() + static_cast<long>(i))) at = static_cast<int>(i);
-        }
-        const PartRef* mover = nullptr;
-        const PartRef* target = nullptr;
-        for (const PartRef& p : parts) {
-          if (p.index > at && !target) target = &p;
-        }
-        for (const PartRef& p : parts) {
-          if (&p == target) continue;
-          if (!mover &&
-              (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee)) {
-            mover = &p;
+// "the other hand", "the kicking leg", "the raised arm": sides from the context, the last edit or
+// the motion.
+void Reader::resolve_sides(Frame* f) {
+  for (PartRef& p : f->parts) {
+    if (p.side == Side::kActing) {
+      const Action a = f->action != Action::kNone ? f->action : leg_part(p.part) ? Action::kKick : Action::kPunch;
+      p.side = side_from_context(req_.context, a);
+      if (p.side == Side::kUnknown) p.side = motion_side(p.part, "the " + p.word + " that moves most");
+    } else if (p.side == Side::kOther) {
+      Side first = Side::kUnknown;
+      if (auto cp = context_part(p.part)) first = cp->side;
+      const std::string limb = leg_part(p.part) ? "leg" : "arm";
+      if (first == Side::kUnknown) {
+        if (auto last = last_program(&limb)) {
+          for (const Op& o : last->ops) {
+            const PartRef was = part_of_joint(o.joint);
+            if (first == Side::kUnknown && (was.side == Side::kLeft || was.side == Side::kRight) && of_limb(o.joint, limb))
+              first = was.side;
           }
         }
-        // "touch your knee" names only the target: the hand does it.
-        if (!mover || !target) continue;
-        Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part;
-        std::vector<Side> ms;
-        if (mover_part == Part::kWaist) {
-          ms = {Side::kLeft};
-        } else if (!sides(*mover, Action::kNone, &ms, problem)) {
-          return false;
-        }
-        const bool fix = std::string(r.direction) == "contact" &&
-                         (has_any(m, {"keep", "hold", "rest", "leave"}) || when_.moment == "entire_motion");
-        for (Side s : ms) {
-          std::string tj;
-          if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
-              target->part == Part::kGround) {
-            tj = joint_name(target->part, s);
-          } else {
-            // A target on the body: the same side as the mover unless the target names its side.
-            Side ts = target->side == Side::kUnknown || target->side == Side::kBoth ? s : target->side;
-            tj = joint_name(target->part, ts);
-          }
-          const std::string mj = joint_name(mover_part, s);
-          if (tj == mj) continue;
-          Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, r.direction);
-          o.target = tj;
-          if (fix) o.amount = "normal";
-          if (!interval(&o.time, &o.end, problem, Action::kNone)) return false;
-          ops->push_back(o);
-        }
-        if (!ops->empty()) return true;
+      }
+      if (first == Side::kUnknown) first = motion_side(p.part, "the " + p.word + " that moves most");
+      p.side = other(first);
+    }
+  }
+}
+
+// ---- the session's history -------------------------------------------------------------------
+
+std::optional<program::Program> Reader::last_program(const std::string* limb) const {
+  auto has_side = [](const program::Program& p, const std::string& l) {
+    for (const Op& op : p.ops) {
+      for (const std::string* j : {&op.joint, &op.target, &op.time.joint}) {
+        if ((j->rfind("left_", 0) == 0 || j->rfind("right_", 0) == 0) && of_limb(*j, l)) return true;
       }
     }
+    return false;
+  };
+  int i = latest_;
+  while (i >= 1) {
+    const SessionEntry& e = s_.entry(i);
+    if (!e.program.empty()) {
+      auto p = program::parse_program(e.program);
+      if (p.ok() && (!limb || has_side(*p, *limb))) return *p;
+    }
+    i = e.loaded_from;
+  }
+  return std::nullopt;
+}
 
-    if (has_any(m, {"bend", "bent", "flex"}) && named(Part::kKnee)) return rotate_parts(Part::kKnee, "flex", action);
-    if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(Part::kKnee) || named(Part::kFoot))) {
-      return rotate_parts(Part::kKnee, "extend", action);
+// undo, "no, the other hand", again / "and higher".
+std::optional<Translation> Reader::read_meta() {
+  const std::string all = join(w_);
+  static const char* undo[] = {"undo",   "undo that",   "undo it",        "go back",
+                               "revert", "revert that", "take that back", "undo the last edit",
+                               "back",   "never mind",  "nevermind"};
+  for (const char* u : undo) {
+    if (all == u) {
+      if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
+      Translation t;
+      t.kind = Translation::Kind::kRestore;
+      t.restore = std::max(0, s_.entry(latest_).loaded_from);
+      t.message = "undo: back to motion_" + std::to_string(t.restore);
+      return t;
     }
-    if (has_any(m, {"bend", "bent", "flex"}) && (named(Part::kElbow) || named(Part::kHand))) {
-      return rotate_parts(Part::kElbow, "flex", action);
+  }
+  auto last = last_program();
+  const bool also = has_any(w_, {"too", "also", "both"});
+  const bool correction = !also && has_any(w_, {"other", "opposite"}) &&
+                          (has_any(w_, {"no", "not", "wrong", "instead"}) || (w_.size() <= 5 && !has_predicate(w_)));
+  if (correction) {
+    // "the other leg" switches the legs only; "the other side" everything.
+    std::string limb;
+    for (const PartRef& part : find_parts(w_)) {
+      if (leg_part(part.part)) limb = "leg";
+      if (arm_part(part.part)) limb = "arm";
     }
-    if (has_any(m, {"straighten", "straight", "extend"}) && (named(Part::kElbow) || named(Part::kHand))) {
-      return rotate_parts(Part::kElbow, "extend", action);
+    auto sided = last_program(&limb);
+    if (!sided) {
+      return not_understood(last ? "No earlier edit has a left or right " + (limb.empty() ? std::string("side") : limb) +
+                                       " to switch."
+                                 : "There is no earlier edit to switch to the other side.");
     }
-    if (has_phrase(m, "lean forward") || has_phrase(m, "bend forward") || has_phrase(m, "bend over") ||
-        has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in")) {
-      return rotate_parts(Part::kWaist, "flex", action);
-    }
-    if (has_phrase(m, "lean back") || has_any(m, {"arch"}) || has_phrase(m, "bend back")) {
-      return rotate_parts(Part::kWaist, "extend", action);
-    }
-    if (has_phrase(m, "look down") || has_any(m, {"nod"}) || has_phrase(m, "head down") || has_phrase(m, "chin down")) {
-      return rotate_parts(Part::kHead, "flex", action);
-    }
-    if (has_phrase(m, "look up") || has_phrase(m, "head up") || has_phrase(m, "chin up")) {
-      return rotate_parts(Part::kHead, "extend", action);
-    }
-    const bool arms = named(Part::kHand) && std::any_of(parts.begin(), parts.end(), [&](const PartRef& p) {
-                        return p.part == Part::kHand &&
-                               (m[static_cast<size_t>(p.index)] == "arm" || m[static_cast<size_t>(p.index)] == "arms");
-                      });
-    const bool sideways = has_phrase(m, "to the side") || has_phrase(m, "to the sides") ||
-                          has_any(m, {"out", "wide", "wider", "spread", "open", "outward", "sideways"});
-    if (arms && sideways) return rotate_parts(Part::kShoulder, "abduct", action);
-    if (arms && has_any(m, {"in", "down", "lower", "inward", "by", "close"}))
-      return rotate_parts(Part::kShoulder, "adduct", action);
-    if (arms && has_any(m, {"raise", "lift", "up", "higher", "forward"}))
-      return rotate_parts(Part::kShoulder, "flex", action);
-    if (arms && has_any(m, {"back", "backward", "behind"})) return rotate_parts(Part::kShoulder, "extend", action);
-    // The whole body up or down.
-    if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
-        has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") ||
-        has_phrase(m, "stay low") || has_phrase(m, "stay lower") || has_phrase(m, "lower your body") ||
-        has_phrase(m, "lower your hips") || has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
-      Op o = op(OpKind::kTranslate, "waist", "down");
-      if (!single_time(&o.time, problem, Action::kNone)) return false;
-      ops->push_back(o);
-      return true;
-    }
-    if (has_phrase(m, "stand taller") || has_phrase(m, "stand tall") || has_phrase(m, "stand up straight") ||
-        has_phrase(m, "hips up") || has_phrase(m, "rise up")) {
-      Op o = op(OpKind::kTranslate, "waist", "up");
-      if (!single_time(&o.time, problem, Action::kNone)) return false;
-      ops->push_back(o);
-      return true;
-    }
-
-    // Directions for translations.
+    program::Program p = *sided;
+    bool changed = false;
+    for (Op& op : p.ops) changed = mirror(&op, limb) || changed;
+    if (!changed) return not_understood("The last edit has no left or right side to switch.");
+    // The correction replaces the last edit: start again from the motion it was applied to.
+    const int load = *program::motion_index(p.load);
+    return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
+  }
+  const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
+                     has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
+  // "higher", "and higher", "even higher", "higher still", "a bit more": only comparatives and intensity words.
+  static const char* kComparative[] = {"higher", "lower", "further", "farther", "more",     "wider", "even",
+                                       "a",      "bit",   "little",  "lot",     "much",     "way",   "slightly",
+                                       "still",  "again", ",",       "and",     "now",      "yet"};
+  bool comparative_only = !w_.empty() && has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"});
+  for (const auto& x : w_) {
+    bool ok = false;
+    for (const char* c : kComparative) ok = ok || x == c;
+    comparative_only = comparative_only && ok;
+  }
+  if ((again || comparative_only) && !has_any(w_, {"faster", "slower", "quicker"})) {
+    if (!last) return not_understood("There is no earlier edit to repeat.");
+    program::Program p = *last;
+    const std::string amount = amount_of(w_);
+    // "and higher" after "punch further": the same joint and time, the new direction.
+    static const std::pair<const char*, const char*> kDir[] = {
+        {"higher", "up"}, {"lower", "down"}, {"further", "forward"}, {"farther", "forward"}, {"wider", "outward"}};
     std::string dir;
-    if (has_any(m, {"higher", "up", "upward", "upwards", "raise", "lift", "high", "taller"})) dir = "up";
-    if (has_any(m, {"lower", "down", "downward", "downwards", "drop", "low"})) dir = dir.empty() ? "down" : dir;
-    if (has_any(m, {"forward", "forwards", "further", "farther", "longer", "harder", "extend", "reach"}) ||
-        has_phrase(m, "in front")) {
-      dir = dir.empty() ? "forward" : dir;
+    for (const auto& [word, d] : kDir) {
+      if (has(w_, word)) dir = d;
     }
-    if (has_any(m, {"back", "backward", "backwards", "behind"})) dir = dir.empty() ? "backward" : dir;
-    if (sideways || has_any(m, {"outward", "outwards", "apart"})) dir = dir.empty() ? "outward" : dir;
-    if (has_any(m, {"in", "inward", "inwards", "closer", "narrower"})) dir = dir.empty() ? "inward" : dir;
-
-    // Actions: "kick higher", "punch further", "jump higher", "step wider".
-    if (action != Action::kNone && parts.empty()) {
-      if (dir.empty()) {
-        *problem = "I did not understand how to change the " +
-                   std::string(action == Action::kKick    ? "kick"
-                               : action == Action::kPunch ? "punch"
-                               : action == Action::kJump  ? "jump"
-                                                          : "movement") +
-                   "; say for example higher, lower, further or faster.";
-        return false;
+    for (Op& op : p.ops) {
+      if (amount != "normal") op.amount = amount;
+      if (has(w_, "even")) op.amount = "a_lot";
+      if (!dir.empty() && op.kind == OpKind::kTranslate && (op.joint != "waist" || dir == "up" || dir == "down")) {
+        if (op.direction != dir) op.amount = amount;
+        op.direction = dir;
       }
-      std::string joint, moment;
-      if (!action_moment(action, &joint, &moment, problem)) return false;
-      if (action == Action::kJump || action == Action::kSquat) joint = "waist";
-      if (joint == "waist" && (dir == "outward" || dir == "inward")) {
-        *problem = "I did not understand which way to move the body; say higher, lower, forward or back.";
-        return false;
-      }
-      Op o = op(OpKind::kTranslate, joint, dir);
-      if (!single_time(&o.time, problem, action)) return false;
-      ops->push_back(o);
-      return true;
     }
-
-    // "<part> <direction>": raise your left hand, move your feet apart, head forward.
-    if (!parts.empty() && !dir.empty()) {
-      const PartRef& p = parts[0];
-      Part part = p.part;
-      if (part == Part::kHip) part = Part::kWaist;
-      if (part == Part::kHead || part == Part::kChest) {
-        *problem =
-            "I can move hands, feet and the whole body, or bend the head; I did not understand how to move the " +
-            m[static_cast<size_t>(p.index)] + " " + dir + ".";
-        return false;
-      }
-      if (part == Part::kWaist) {
-        if (dir == "outward" || dir == "inward") {
-          *problem = "I did not understand which way to move the body; say higher, lower, forward or back.";
-          return false;
-        }
-        Op o = op(OpKind::kTranslate, "waist", dir);
-        if (!single_time(&o.time, problem, action)) return false;
-        ops->push_back(o);
-        return true;
-      }
-      if (part != Part::kHand && part != Part::kFoot) {
-        *problem =
-            "I did not understand how to move the " + m[static_cast<size_t>(p.index)] + "; name a hand or a foot.";
-        return false;
-      }
-      std::vector<Side> ss;
-      if (!sides(p, action, &ss, problem)) return false;
-      for (Side s : ss) {
-        Op o = op(OpKind::kTranslate, joint_name(part, s), dir);
-        if (!single_time(&o.time, problem, action)) return false;
-        ops->push_back(o);
-      }
-      return true;
-    }
-    if (!parts.empty() && dir.empty()) {
-      *problem = "I did not understand what to do with the " + m[static_cast<size_t>(parts[0].index)] +
-                 "; say for example higher, lower, forward, back, out or in.";
-    }
-    return false;
+    return make(p.ops, latest_, "the last edit again, on motion_" + std::to_string(latest_));
   }
+  return std::nullopt;
+}
 
-  const TranslationRequest& req_;
-  const Session& s_;
-  std::vector<std::string> w_, main_, time_clause_;
-  std::string time_words_;
-  When when_;
-  std::string amount_ = "normal";
-  std::string reading_, grounded_, action_word_;
-  int latest_ = 0;
-};
+// ---- sides and moments -----------------------------------------------------------------------
 
-}  // namespace
+// The joint and moment an action happens at.
+Expected<std::pair<std::string, std::string>> Reader::action_moment(Action a) {
+  switch (a) {
+    case Action::kJump:
+      return std::make_pair(std::string("waist"), std::string("highest"));
+    case Action::kSquat:
+      return std::make_pair(std::string("waist"), std::string("lowest"));
+    case Action::kKick:
+    case Action::kStep:
+    case Action::kLand:
+      return std::make_pair(joint_name(Part::kFoot, action_side(a)),
+                            std::string(a == Action::kKick ? "highest" : "touches_ground"));
+    case Action::kPunch:
+    case Action::kWave:
+      return std::make_pair(joint_name(Part::kHand, action_side(a)),
+                            std::string(a == Action::kPunch ? "furthest_from_body" : "highest"));
+    case Action::kNone:
+      break;
+  }
+  return InvalidArgument("I did not understand which movement the instruction refers to.");
+}
+
+// The side an action is done with: the context says, else the limb that does it most in the motion.
+Side Reader::action_side(Action a) {
+  Side s = side_from_context(req_.context, a);
+  if (s != Side::kUnknown) return s;
+  const Motion& m = s_.motion(latest_);
+  const MotionAnalysis an(m, s_.body_height());
+  const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
+  const int l = legs ? canonical::kLeftAnkle : canonical::kLeftWrist;
+  const int r = legs ? canonical::kRightAnkle : canonical::kRightWrist;
+  auto peak = [&](int j) {
+    const int f = *an.moment_frame(j, legs ? "highest" : "furthest_from_body");
+    return legs ? an.height_of(f, j) - an.lowest(j) : an.distance_from_body(f, j);
+  };
+  s = peak(l) > peak(r) ? Side::kLeft : Side::kRight;
+  const std::string word = legs ? (a == Action::kKick ? "kick" : "step") : (a == Action::kPunch ? "punch" : "wave");
+  const std::string note = "the " + word + " is done with " + std::string(s == Side::kLeft ? "the left" : "the right") +
+                           (legs ? " leg" : " hand") + " (it reaches furthest in motion_" + std::to_string(latest_) +
+                           "; the context did not say)";
+  if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+  return s;
+}
+
+// The hand (or foot) whose height changes most in the motion, for "the arm" when the context names none.
+Side Reader::motion_side(Part part, const std::string& why) {
+  const Motion& m = s_.motion(latest_);
+  const MotionAnalysis an(m, s_.body_height());
+  const bool leg = leg_part(part);
+  const int l = leg ? canonical::kLeftAnkle : canonical::kLeftWrist;
+  const int r = leg ? canonical::kRightAnkle : canonical::kRightWrist;
+  auto range = [&](int j) { return an.height_of(*an.moment_frame(j, "highest"), j) - an.lowest(j); };
+  const Side s = range(l) > range(r) ? Side::kLeft : Side::kRight;
+  notes_.push_back(std::string(s == Side::kLeft ? "the left" : "the right") + (leg ? " leg" : " arm") + " is " + why +
+                   " (it rises most in motion_" + std::to_string(latest_) + "; the context did not say which)");
+  return s;
+}
+
+// The sides a part refers to: explicit, plural, the action's limb, the context's, or the motion's
+// when the context talks about that limb (or is empty) without a side.
+Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
+  out->clear();
+  if (p.side == Side::kBoth) {
+    *out = {Side::kLeft, Side::kRight};
+    return Status();
+  }
+  if (p.side == Side::kLeft || p.side == Side::kRight) {
+    *out = {p.side};
+    return Status();
+  }
+  const bool leg = leg_part(p.part);
+  Action a = action;
+  if (a == Action::kNone) a = leg ? Action::kKick : Action::kPunch;
+  const Side ctx = side_from_context(req_.context, a);
+  if (ctx != Side::kUnknown && (action != Action::kNone || !req_.context.empty())) {
+    *out = {ctx};
+    return Status();
+  }
+  if (action != Action::kNone) {
+    *out = {action_side(action)};
+    return Status();
+  }
+  const auto c = normalize(tokenize(req_.context));
+  const bool talks = req_.context.empty() ||
+                     (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
+                          : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises", "punch",
+                                        "punches", "fist", "elbow"}));
+  if (talks) {
+    *out = {motion_side(p.part, "the one that moves")};
+    return Status();
+  }
+  const char* word = p.part == Part::kHand ? "hand" : leg ? "leg" : p.part == Part::kElbow ? "elbow" : "shoulder";
+  return InvalidArgument(std::string("I did not understand which ") + word + " you mean; say \"left " + word +
+                         "\" or \"right " + word + "\".");
+}
+
+Status Reader::single_time(TimeExpr* t, Action fallback) const {
+  When wh = when_;
+  if (wh.kind == When::kNone && fallback != Action::kNone) {
+    wh.kind = When::kAction;
+    wh.action = fallback;
+  }
+  switch (wh.kind) {
+    case When::kNone:
+      *t = global_time("entire_motion");
+      return Status();
+    case When::kGlobal:
+      *t = global_time(wh.moment);
+      return Status();
+    case When::kFrame:
+      t->fn = TimeFn::kAtFrame;
+      t->frame = wh.frame;
+      return Status();
+    case When::kCurrent:
+      t->fn = TimeFn::kCurrentFrame;
+      return Status();
+    case When::kJoint:
+      *t = joint_time(wh.fn, wh.joint, wh.moment);
+      return Status();
+    case When::kAction: {
+      auto am = const_cast<Reader*>(this)->action_moment(wh.action);
+      if (!am.ok()) return am.status();
+      *t = joint_time(wh.fn, am->first, am->second);
+      return Status();
+    }
+  }
+  return InvalidArgument("no time");
+}
+
+Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fallback) const {
+  When wh = when_;
+  if (wh.kind == When::kNone && fallback != Action::kNone) {
+    wh.kind = When::kAction;
+    wh.action = fallback;
+    wh.fn = TimeFn::kAsJoint;
+  }
+  end->reset();
+  std::string joint, moment;
+  switch (wh.kind) {
+    case When::kNone:
+      *start = global_time("entire_motion");
+      return Status();
+    case When::kGlobal:
+      if (wh.moment == "start_of_motion") {
+        *start = global_time("start_of_motion");
+        *end = global_time("middle_of_motion");
+      } else if (wh.moment == "end_of_motion") {
+        *start = global_time("middle_of_motion");
+        *end = global_time("end_of_motion");
+      } else {
+        *start = global_time(wh.moment);
+      }
+      return Status();
+    case When::kFrame:
+      start->fn = TimeFn::kAtFrame;
+      start->frame = wh.frame;
+      return Status();
+    case When::kCurrent:
+      start->fn = TimeFn::kCurrentFrame;
+      return Status();
+    case When::kJoint:
+      joint = wh.joint;
+      moment = wh.moment;
+      break;
+    case When::kAction: {
+      auto am = const_cast<Reader*>(this)->action_moment(wh.action);
+      if (!am.ok()) return am.status();
+      joint = am->first;
+      moment = am->second;
+      break;
+    }
+  }
+  if (wh.fn == TimeFn::kAfterJoint) {
+    *start = joint_time(TimeFn::kAfterJoint, joint, moment);
+    *end = global_time("end_of_motion");
+  } else if (wh.fn == TimeFn::kBeforeJoint) {
+    *start = joint_time(TimeFn::kBeforeJoint, joint, moment);
+    *end = joint_time(TimeFn::kWhenJoint, joint, moment);
+  } else {
+    *start = joint_time(TimeFn::kBeforeJoint, joint, moment);
+    *end = joint_time(TimeFn::kAfterJoint, joint, moment);
+  }
+  return Status();
+}
+
+// ---- stage 4: the program --------------------------------------------------------------------
+
+Expected<std::vector<Op>> Reader::emit(const Frame& f) {
+  if (!f.copied.empty()) return f.copied;
+  when_ = f.when;
+  amount_ = f.amount;
+  std::vector<Op> ops;
+  // emit_rotation tries emit_relation after the knee ("lift your knee to your chest" is the hip flexing).
+  for (auto stage : {&Reader::emit_speed, &Reader::emit_posture, &Reader::emit_rotation, &Reader::emit_translation}) {
+    auto done = (this->*stage)(f, &ops);
+    if (!done.ok()) return done.status();
+    if (*done) return ops;
+  }
+  const auto named = std::find_if(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
+  if (named != f.parts.end()) {
+    return InvalidArgument("I did not understand what to do with the " + named->word +
+                           "; say for example higher, lower, forward, back, out or in.");
+  }
+  return InvalidArgument("I did not understand \"" + req_.instruction +
+                         "\"; name a body part and a change, for example \"raise your left hand\".");
+}
+
+Op Reader::op(OpKind kind, const std::string& joint, const std::string& dir) const {
+  Op o;
+  o.kind = kind;
+  o.joint = joint;
+  o.direction = dir;
+  o.amount = amount_;
+  return o;
+}
+
+}  // namespace detail
 
 Expected<Translation> RuleTranslator::translate(const TranslationRequest& request) {
   if (request.session == nullptr) return InvalidArgument("RuleTranslator: the request has no session");
   if (request.session->motion_count() == 0) return InvalidArgument("RuleTranslator: the session has no motion");
-  Reader reader(request);
+  detail::Reader reader(request);
   auto t = reader.read();
   if (t.ok() && t->kind == Translation::Kind::kProgram) {
     Status s = program::validate_program(t->program);

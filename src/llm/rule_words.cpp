@@ -81,6 +81,71 @@ const PartWord kPartWords[] = {
     {"chin", Part::kHead, false},         {"chest", Part::kChest, false},       {"torso", Part::kChest, false},
     {"waist", Part::kWaist, false},       {"body", Part::kWaist, false},        {"pelvis", Part::kWaist, false},
     {"butt", Part::kWaist, false},        {"ground", Part::kGround, false},     {"floor", Part::kGround, false},
+    {"heel", Part::kFoot, false},         {"heels", Part::kFoot, true},         {"toe", Part::kFoot, false},
+    {"toes", Part::kFoot, true},
+};
+
+const std::vector<PhraseRewrite> kRewrites = {
+    // Time.
+    {"as soon as", "when", "\"as soon as X\" = when_joint(X)"},
+    {"just before", "before", ""},
+    {"right before", "before", ""},
+    {"just after", "after", ""},
+    {"right after", "after", ""},
+    {"the ending", "the end", ""},
+    // Intensity.
+    {"a touch", "slightly", "\"a touch\", \"a notch\", \"a tad\" = amount=\"slightly\""},
+    {"a notch", "slightly", ""},
+    {"a hair", "slightly", ""},
+    {"a tad", "slightly", ""},
+    {"a tiny bit", "slightly", ""},
+    {"a smidge", "slightly", ""},
+    // Speed.
+    {"snappier", "faster", "\"snappier\", \"quicker\" = do_change_speed(\"fast\", ...)"},
+    {"snappy", "faster", ""},
+    {"quicker", "faster", ""},
+    {"quick", "faster", ""},
+    {"slow motion", "slower", ""},
+    // Directions.
+    {"more height", "higher", "\"more height\", \"more air\" = up"},
+    {"more air", "higher", ""},
+    {"more reach", "further", ""},
+    {"closer to the body", "inward", ""},
+    {"in closer", "inward", ""},
+    {"straight up", "up", ""},
+    {"straight out", "out", ""},
+    {"straight ahead", "forward", ""},
+    {"up in front", "forward", "\"raise your arm forward\" / \"up in front\" = do_rotate(shoulder, \"flex\")"},
+    {"out in front", "forward", ""},
+    {"out to the sides", "sideways", "\"out to the side\" = do_rotate(shoulder or hip, \"abduct\")"},
+    {"out to the side", "sideways", ""},
+    {"to the sides", "sideways", ""},
+    {"to the side", "sideways", ""},
+    {"out sideways", "sideways", ""},
+    {"across the body", "across", "\"across the body\" = \"adduct\"; \"behind you\" = \"extend\""},
+    {"across your body", "across", ""},
+    {"behind you", "back", ""},
+    {"behind the back", "behind the waist", ""},
+    {"behind your back", "behind your waist", ""},
+    {"lock out", "straighten", ""},
+    // Also / too.
+    {"as well", "too", "\"too\", \"as well\", \"also\": the other limb does what the first does"},
+    {"do the same with", "too", ""},
+    {"do the same for", "too", ""},
+    {"same for", "too", ""},
+    {"same with", "too", ""},
+    // Jumps.
+    {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
+};
+
+const std::vector<LimbDirection> kLimbDirections = {
+    {"arm", "sideways", "shoulder", "abduct"}, {"arm", "across", "shoulder", "adduct"},
+    {"arm", "forward", "shoulder", "flex"},    {"arm", "back", "shoulder", "extend"},
+    {"arm", "behind", "shoulder", "extend"},   {"arm", "backward", "shoulder", "extend"},
+    {"leg", "sideways", "hip", "abduct"},      {"leg", "across", "hip", "adduct"},
+    {"leg", "cross", "hip", "adduct"},         {"leg", "over", "hip", "adduct"},
+    {"leg", "forward", "hip", "flex"},         {"leg", "back", "hip", "extend"},
+    {"leg", "behind", "hip", "extend"},        {"leg", "backward", "hip", "extend"},
 };
 
 }  // namespace
@@ -94,12 +159,18 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
       r.part = p.part;
       r.plural = p.plural;
       r.index = static_cast<int>(i);
+      r.word = w[i];
       // A side word just before (skipping "your", "the").
       for (size_t k = i; k > 0 && i - k < 3; --k) {
         const std::string& s = w[k - 1];
         if (s == "left") r.side = Side::kLeft;
         if (s == "right") r.side = Side::kRight;
         if (s == "both") r.side = Side::kBoth;
+        if (s == "other" || s == "opposite") r.side = Side::kOther;
+        if (s == "kicking" || s == "punching" || s == "raised" || s == "waving" || s == "moving" || s == "lifted" ||
+            s == "striking" || s == "working") {
+          r.side = Side::kActing;
+        }
         if (r.side != Side::kUnknown || (s != "your" && s != "the" && s != "his" && s != "her" && s != "their")) break;
       }
       if (r.side == Side::kUnknown && p.plural) r.side = Side::kBoth;
@@ -109,13 +180,50 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
   return out;
 }
 
+const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
+const std::vector<LimbDirection>& limb_directions() { return kLimbDirections; }
+
+std::vector<std::string> normalize(const std::vector<std::string>& w) {
+  std::vector<std::vector<std::string>> phrases;
+  for (const PhraseRewrite& r : kRewrites) phrases.push_back(tokenize(r.phrase));
+  std::vector<std::string> out;
+  for (size_t i = 0; i < w.size();) {
+    size_t best = kRewrites.size(), len = 0;
+    for (size_t k = 0; k < phrases.size(); ++k) {
+      const auto& p = phrases[k];
+      if (p.size() > len && i + p.size() <= w.size() &&
+          std::equal(p.begin(), p.end(), w.begin() + static_cast<long>(i))) {
+        best = k;
+        len = p.size();
+      }
+    }
+    if (best == kRewrites.size()) {
+      // "in front" without "of" is a direction, not the relation "in front of".
+      if (w[i] == "in" && i + 1 < w.size() && w[i + 1] == "front" && (i + 2 >= w.size() || w[i + 2] != "of")) {
+        out.push_back("forward");
+        i += 2;
+        continue;
+      }
+      out.push_back(w[i++]);
+      continue;
+    }
+    for (const auto& x : tokenize(kRewrites[best].canonical)) out.push_back(x);
+    i += len;
+  }
+  while (!out.empty() && (out[0] == "and" || out[0] == "then" || out[0] == "so" || out[0] == "ok" ||
+                          out[0] == "okay" || out[0] == ",")) {
+    out.erase(out.begin());
+  }
+  return out;
+}
+
 std::string amount_of(const std::vector<std::string>& w) {
   if (has_phrase(w, "a bit") || has_phrase(w, "a little") ||
-      has_any(w, {"slightly", "somewhat", "little", "bit", "tad"})) {
+      has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny"})) {
     return "slightly";
   }
   if (has_phrase(w, "a lot") ||
-      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard", "harder", "more"})) {
+      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard", "harder", "more", "big", "huge"})) {
     return "a_lot";
   }
   return "normal";
@@ -127,7 +235,10 @@ Action action_of(const std::string& x) {
       x == "strikes" || x == "jab" || x == "hit" || x == "throw") {
     return Action::kPunch;
   }
-  if (x == "jump" || x == "jumps" || x == "jumping" || x == "hop" || x == "leap") return Action::kJump;
+  if (x == "jump" || x == "jumps" || x == "jumping" || x == "hop" || x == "hops" || x == "hopping" || x == "leap" ||
+      x == "leaps" || x == "jumped" || x == "hopped") {
+    return Action::kJump;
+  }
   if (x == "land" || x == "lands" || x == "landing") return Action::kLand;
   if (x == "step" || x == "steps" || x == "stepping") return Action::kStep;
   if (x == "squat" || x == "squats" || x == "crouch" || x == "duck") return Action::kSquat;

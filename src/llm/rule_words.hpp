@@ -19,13 +19,16 @@ bool has_phrase(const std::vector<std::string>& w, const std::string& phrase);
 int find_any(const std::vector<std::string>& w, std::initializer_list<const char*> words, size_t from = 0);
 
 enum class Part { kNone, kHand, kFoot, kKnee, kElbow, kShoulder, kHip, kHead, kChest, kWaist, kGround };
-enum class Side { kUnknown, kLeft, kRight, kBoth };
+// kOther: "the other hand" (the side not doing it in the context or the last edit); kActing: "the
+// kicking leg", "the raised arm" (the side the context or the motion says does it).
+enum class Side { kUnknown, kLeft, kRight, kBoth, kOther, kActing };
 
 struct PartRef {
   Part part = Part::kNone;
   Side side = Side::kUnknown;
   bool plural = false;
-  int index = -1;  // word index
+  int index = -1;    // word index (-1: resolved from the context or the history, not said)
+  std::string word;  // the word said ("arm", "hand", ...)
 };
 
 // Body parts in order of appearance.
@@ -41,6 +44,25 @@ Action first_action(const std::vector<std::string>& w, size_t from = 0, size_t t
 
 // Which side performs `action` according to the context ("a person kicks with the right leg").
 Side side_from_context(const std::string& context, Action action);
+
+// The shared vocabulary (docs/NATURAL_LANGUAGE.md, "One vocabulary"): phrases people use rewritten to
+// the words the grammar reads, and how a limb word with a direction word maps to an anatomical
+// rotation. The grammar reads these tables and src/llm/prompt.cpp prints them into the LLM prompt.
+struct PhraseRewrite {
+  const char* phrase;     // "as soon as"
+  const char* canonical;  // "when" ("" drops the phrase)
+  const char* note;       // for the prompt: what it means in MEO terms ("" = not shown)
+};
+const std::vector<PhraseRewrite>& phrase_rewrites();
+struct LimbDirection {
+  const char* limb;       // "arm" / "leg" (the word the user said, not hand / foot)
+  const char* word;       // canonical direction word after the rewrites: forward, sideways, ...
+  const char* joint;      // "shoulder" / "hip"
+  const char* direction;  // flex / extend / abduct / adduct
+};
+const std::vector<LimbDirection>& limb_directions();
+// Applies phrase_rewrites() (longest phrase first at each position); drops a leading "and" / "then" / "so".
+std::vector<std::string> normalize(const std::vector<std::string>& w);
 
 // "left_" / "right_" + joint, for a part on one side.
 std::string joint_name(Part part, Side side);

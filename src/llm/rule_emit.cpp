@@ -1,0 +1,320 @@
+// The RuleTranslator's last stage (rule_reader.hpp): a resolved frame to MEO operations, one emitter
+// per kind of edit, tried in order (docs/NATURAL_LANGUAGE.md lists what each understands).
+#include <algorithm>
+
+#include "rule_reader.hpp"
+
+namespace meo::llm::detail {
+using program::Op;
+using program::OpKind;
+using program::TimeExpr;
+using program::TimeFn;
+
+namespace {
+bool named(const Frame& f, Part q) {
+  return std::any_of(f.parts.begin(), f.parts.end(), [q](const PartRef& p) { return p.part == q; });
+}
+}  // namespace
+
+// faster / slower / pause.
+Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const bool fast =
+      has_any(m, {"faster", "quickly", "fast", "hurry", "sped", "rapidly"}) || has_phrase(m, "speed up");
+  const bool slow = has_any(m, {"slower", "slowly", "slow"}) || has_phrase(m, "slow down");
+  const bool hold = has(m, "hold") && (f.parts.empty() || has_phrase(m, "hold the pose")) && !has(m, "it");
+  const bool pause = has_any(m, {"pause", "freeze", "stop", "halt", "wait"}) || has_phrase(m, "hold still") || hold;
+  const bool body_only = std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part == Part::kWaist; });
+  if (!(fast || slow || pause) || !(f.parts.empty() || f.action != Action::kNone || (body_only && !pause))) return false;
+  Op o;
+  o.kind = OpKind::kChangeSpeed;
+  o.speed = pause ? "pause" : fast ? "fast" : "slow";
+  o.amount = amount_;
+  // "walk faster": the walk is the whole clip.
+  const Action a = f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
+  if (pause) {
+    if (Status s = single_time(&o.time, a); !s.ok()) return s;
+    if (when_.kind == When::kNone && a == Action::kNone) {
+      o.time = TimeExpr();
+      o.time.fn = TimeFn::kCurrentFrame;
+    }
+  } else if (Status s = interval(&o.time, &o.end, a); !s.ok()) {
+    return s;
+  }
+  ops->push_back(o);
+  return true;
+}
+
+// Guard the face, clap / catch, keep a part planted or still.
+Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const auto& parts = f.parts;
+  if (has_any(m, {"guard", "cover", "protect", "block", "shield"}) && named(f, Part::kHead)) {
+    std::vector<Side> hands = {Side::kLeft, Side::kRight};
+    for (const PartRef& p : parts) {
+      if (p.part == Part::kHand) {
+        if (Status s = sides(p, Action::kNone, &hands); !s.ok()) return s;
+      }
+    }
+    for (Side s : hands) {
+      Op o = op(OpKind::kRelativeTranslate, joint_name(Part::kHand, s), "in_front");
+      o.target = "head";
+      if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+      ops->push_back(o);
+    }
+    return true;
+  }
+  if (has_any(m, {"clap", "catch"}) || (has(m, "together") && !parts.empty() && parts[0].part == Part::kHand)) {
+    Op o = op(OpKind::kRelativeTranslate, "left_hand", "contact");
+    o.target = "right_hand";
+    if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+    ops->push_back(o);
+    return true;
+  }
+  const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave"}) || has(m, "planted");
+  const bool still = has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) || has(m, "plant");
+  if (!keep || !still) return false;
+  if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
+    Op o = op(OpKind::kFixJoint, "waist", "");
+    o.target = "in_place";
+    if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+    ops->push_back(o);
+    return true;
+  }
+  const PartRef& p = parts[0];
+  if (p.part != Part::kHand && p.part != Part::kFoot) {
+    return InvalidArgument("I can keep a hand, a foot or the whole body in place, not the " + p.word + ".");
+  }
+  std::vector<Side> ss;
+  if (Status s = sides(p, Action::kNone, &ss); !s.ok()) return s;
+  const bool ground = has_any(m, {"planted", "ground", "floor", "down", "plant"}) && p.part == Part::kFoot;
+  for (Side s : ss) {
+    Op o = op(OpKind::kFixJoint, joint_name(p.part, s), "");
+    o.target = ground ? "ground" : "in_place";
+    if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+    ops->push_back(o);
+  }
+  return true;
+}
+
+// "<part> above / on / in front of / next to / towards <target>".
+Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const auto& parts = f.parts;
+  if (parts.size() < 2) return false;
+  static const std::pair<const char*, const char*> rels[] = {
+      {"above", "above"},     {"over", "above"},       {"below", "below"},      {"under", "below"},
+      {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"}, {"next to", "next_to"},
+      {"beside", "next_to"},  {"by", "next_to"},        {"towards", "towards"},  {"toward", "towards"},
+      {"away from", "away"},  {"on", "contact"},        {"onto", "contact"},     {"touch", "contact"},
+      {"touching", "contact"}, {"against", "contact"},  {"to", "contact"}};
+  for (const auto& [phrase, direction] : rels) {
+    if (!has_phrase(m, phrase)) continue;
+    const auto pw = tokenize(phrase);
+    int at = -1;
+    for (size_t i = 0; i + pw.size() <= m.size() && at < 0; ++i) {
+      if (std::equal(pw.begin(), pw.end(), m.begin() + static_cast<long>(i))) at = static_cast<int>(i);
+    }
+    const PartRef* mover = nullptr;
+    const PartRef* target = nullptr;
+    for (const PartRef& p : parts) {
+      if (p.index > at && !target) target = &p;
+    }
+    for (const PartRef& p : parts) {
+      if (&p != target && !mover &&
+          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee)) {
+        mover = &p;
+      }
+    }
+    if (!mover || !target) continue;
+    const Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part;
+    std::vector<Side> ms = {Side::kLeft};
+    if (mover_part != Part::kWaist) {
+      if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
+    }
+    const bool fix = std::string(direction) == "contact" &&
+                     (has_any(m, {"keep", "hold", "rest", "leave"}) || when_.moment == "entire_motion");
+    for (Side s : ms) {
+      std::string tj;
+      if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
+          target->part == Part::kGround) {
+        tj = joint_name(target->part, s);
+      } else {
+        // A target on the body: the same side as the mover unless the target names its side.
+        const Side ts = target->side == Side::kLeft || target->side == Side::kRight ? target->side : s;
+        tj = joint_name(target->part, ts);
+      }
+      const std::string mj = joint_name(mover_part, s);
+      if (tj == mj) continue;
+      Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, direction);
+      o.target = tj;
+      if (fix) o.amount = "normal";
+      if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+      ops->push_back(o);
+    }
+    if (!ops->empty()) return true;
+  }
+  return false;
+}
+
+Expected<bool> Reader::rotate_parts(const Frame& f, Part part, const std::string& dir, std::vector<Op>* ops) {
+  const bool sided = part != Part::kWaist && part != Part::kHead && part != Part::kChest;
+  std::vector<Side> ss = sided ? std::vector<Side>{Side::kLeft, Side::kRight} : std::vector<Side>{Side::kLeft};
+  for (const PartRef& p : f.parts) {
+    if (!sided) break;
+    if (p.part == part || (part == Part::kShoulder && p.part == Part::kHand) ||
+        (part == Part::kHip && (p.part == Part::kFoot || p.part == Part::kKnee)) ||
+        (part == Part::kKnee && p.part == Part::kFoot) || (part == Part::kElbow && p.part == Part::kHand)) {
+      if (Status s = sides(p, f.action, &ss); !s.ok()) return s;
+      break;
+    }
+  }
+  for (Side s : ss) {
+    Op o = op(OpKind::kRotate, joint_name(part, s), dir);
+    if (Status st = single_time(&o.time, f.action); !st.ok()) return st;
+    ops->push_back(o);
+  }
+  return true;
+}
+
+// Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
+Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  // A knee up (to the chest) is the hip flexing (and the knee folding); "tuck the knees" folds them.
+  if (named(f, Part::kKnee) && has(m, "tuck")) return rotate_parts(f, Part::kKnee, "flex", ops);
+  if (named(f, Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
+    auto r = rotate_parts(f, Part::kHip, "flex", ops);
+    if (!r.ok() || !has(m, "chest")) return r;
+    return rotate_parts(f, Part::kKnee, "flex", ops);
+  }
+  auto rel = emit_relation(f, ops);
+  if (!rel.ok() || *rel) return rel;
+  // A limb word ("arm", "leg") with a direction: the shoulder or hip moves anatomically.
+  for (const PartRef& p : f.parts) {
+    const bool arm = p.word == "arm" || p.word == "arms";
+    const bool leg = p.word == "leg" || p.word == "legs";
+    if (!arm && !leg) continue;
+    for (const LimbDirection& d : limb_directions()) {
+      if ((arm ? "arm" : "leg") != std::string(d.limb) || !has(m, d.word)) continue;
+      if (leg && has(m, "kick")) break;
+      return rotate_parts(f, arm ? Part::kShoulder : Part::kHip, d.direction, ops);
+    }
+  }
+  const bool arm_word = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "arm" || p.word == "arms"; });
+  if (has_any(m, {"bend", "bent", "flex"}) && named(f, Part::kKnee)) return rotate_parts(f, Part::kKnee, "flex", ops);
+  if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(f, Part::kKnee) || named(f, Part::kFoot))) {
+    return rotate_parts(f, Part::kKnee, "extend", ops);
+  }
+  if (has_any(m, {"bend", "bent", "flex"}) && (named(f, Part::kElbow) || named(f, Part::kHand))) {
+    return rotate_parts(f, Part::kElbow, "flex", ops);
+  }
+  if (has_any(m, {"straighten", "straight", "extend"}) && (named(f, Part::kElbow) || (named(f, Part::kHand) && (arm_word || !has(m, "extend"))))) {
+    return rotate_parts(f, Part::kElbow, "extend", ops);
+  }
+  if (has_phrase(m, "lean forward") || has_phrase(m, "bend forward") || has_phrase(m, "bend over") ||
+      has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in") || has_phrase(m, "lean into")) {
+    return rotate_parts(f, Part::kWaist, "flex", ops);
+  }
+  if (has_phrase(m, "lean back") || has(m, "arch") || has_phrase(m, "bend back")) {
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  }
+  if (has_phrase(m, "look down") || has(m, "nod") || has_phrase(m, "head down") || has_phrase(m, "chin down") ||
+      ((has_any(m, {"drop", "lower", "tilt"}) && named(f, Part::kHead) && has_any(m, {"drop", "down", "lower"})))) {
+    return rotate_parts(f, Part::kHead, "flex", ops);
+  }
+  if (has_phrase(m, "look up") || has_phrase(m, "head up") || has_phrase(m, "chin up") ||
+      (named(f, Part::kHead) && has(m, "tilt") && has(m, "back"))) {
+    return rotate_parts(f, Part::kHead, "extend", ops);
+  }
+  if (!arm_word) return false;
+  const bool sideways = has_any(m, {"sideways", "out", "wide", "wider", "spread", "open", "outward"});
+  if (sideways) return rotate_parts(f, Part::kShoulder, "abduct", ops);
+  if (has_any(m, {"in", "down", "lower", "inward", "by", "close"})) return rotate_parts(f, Part::kShoulder, "adduct", ops);
+  if (has_any(m, {"raise", "lift", "up", "higher", "forward"})) return rotate_parts(f, Part::kShoulder, "flex", ops);
+  if (has_any(m, {"back", "backward", "behind"})) return rotate_parts(f, Part::kShoulder, "extend", ops);
+  return false;
+}
+
+// The whole body up or down, an action made bigger ("kick higher", "jump" itself), or a hand / foot
+// moved in a direction.
+Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const auto& parts = f.parts;
+  const Action action = f.action;
+  auto waist = [&](const std::string& dir, Action fallback) -> Expected<bool> {
+    Op o = op(OpKind::kTranslate, "waist", dir);
+    if (Status s = single_time(&o.time, fallback); !s.ok()) return s;
+    ops->push_back(o);
+    return true;
+  };
+  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
+      has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") ||
+      has_phrase(m, "stay low") || has_phrase(m, "stay lower") || has_phrase(m, "lower your body") ||
+      has_phrase(m, "lower your hips") || has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
+    return waist("down", Action::kNone);
+  }
+  if (has_phrase(m, "stand taller") || has_phrase(m, "stand tall") || has_phrase(m, "stand up straight") ||
+      has_phrase(m, "hips up") || has_phrase(m, "rise up")) {
+    return waist("up", Action::kNone);
+  }
+  std::string dir;
+  if (has_any(m, {"higher", "up", "upward", "upwards", "raise", "lift", "high", "taller"})) dir = "up";
+  if (has_any(m, {"lower", "down", "downward", "downwards", "drop", "low"})) dir = dir.empty() ? "down" : dir;
+  if (has_any(m, {"forward", "forwards", "further", "farther", "longer", "harder", "extend", "reach", "push"}))
+    dir = dir.empty() ? "forward" : dir;
+  if (has_any(m, {"back", "backward", "backwards", "behind", "pull"})) dir = dir.empty() ? "backward" : dir;
+  if (has_any(m, {"sideways", "outward", "outwards", "apart", "out", "wide", "wider", "spread", "open"}))
+    dir = dir.empty() ? "outward" : dir;
+  if (has_any(m, {"in", "inward", "inwards", "closer", "narrower"})) dir = dir.empty() ? "inward" : dir;
+
+  // Actions: "kick higher", "punch further", "jump higher"; a jump itself ("hop at the start", "now
+  // leap") lifts the body at that time (docs/MEO_LANGUAGE.md: do_translate("waist", "up", ...)).
+  if (action != Action::kNone && parts.empty()) {
+    if (dir.empty() && action == Action::kJump) dir = "up";
+    if (dir.empty()) {
+      const char* what = action == Action::kKick    ? "kick"
+                         : action == Action::kPunch ? "punch"
+                         : action == Action::kJump  ? "jump"
+                                                    : "movement";
+      return InvalidArgument(std::string("I did not understand how to change the ") + what +
+                             "; say for example higher, lower, further or faster.");
+    }
+    auto am = action_moment(action);
+    if (!am.ok()) return am.status();
+    const std::string joint = action == Action::kJump || action == Action::kSquat ? "waist" : am->first;
+    if (joint == "waist" && (dir == "outward" || dir == "inward")) {
+      return InvalidArgument("I did not understand which way to move the body; say higher, lower, forward or back.");
+    }
+    Op o = op(OpKind::kTranslate, joint, dir);
+    if (Status s = single_time(&o.time, action); !s.ok()) return s;
+    ops->push_back(o);
+    return true;
+  }
+  if (parts.empty() || dir.empty()) return false;
+  // "<part> <direction>": raise your left hand, move your feet apart.
+  const PartRef& p = parts[0];
+  Part part = p.part == Part::kHip ? Part::kWaist : p.part;
+  if (part == Part::kHead || part == Part::kChest) {
+    return InvalidArgument("I can move hands, feet and the whole body, or bend the head; I did not understand how to move the " +
+                           p.word + " " + dir + ".");
+  }
+  if (part == Part::kWaist) {
+    if (dir == "outward" || dir == "inward") {
+      return InvalidArgument("I did not understand which way to move the body; say higher, lower, forward or back.");
+    }
+    return waist(dir, action);
+  }
+  if (part != Part::kHand && part != Part::kFoot) {
+    return InvalidArgument("I did not understand how to move the " + p.word + "; name a hand or a foot.");
+  }
+  std::vector<Side> ss;
+  if (Status s = sides(p, action, &ss); !s.ok()) return s;
+  for (Side s : ss) {
+    Op o = op(OpKind::kTranslate, joint_name(part, s), dir);
+    if (Status st = single_time(&o.time, action); !st.ok()) return st;
+    ops->push_back(o);
+  }
+  return true;
+}
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,108 @@
+// The RuleTranslator's reader (docs/ARCHITECTURE.md section 6, docs/NATURAL_LANGUAGE.md "How an
+// instruction is read"): a small semantic parser in named stages, each a function returning Expected:
+//   words   -> clauses  (split_clauses: "X and Y", "X, then Y"; the time clause "when the X is highest")
+//   clauses -> frames   (read_frame: action, body parts, sides, direction words, intensity, timing, scope)
+//   frames  -> resolved (resolve: pronouns and "too" / "the other hand" from the context string and the
+//                        session's history, the side from the motion when the context names none)
+//   resolved -> ops     (emit_*: speed, posture, relation, rotation, translation)
+// An error Status from a stage is "not understood": its message is the one sentence the user sees.
+// Private to src/llm.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meo/core/session/session.hpp"
+#include "meo/core/session/translator.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+
+using Words = std::vector<std::string>;
+
+// When the instruction says an edit happens.
+struct When {
+  enum Kind { kNone, kGlobal, kFrame, kCurrent, kAction, kJoint } kind = kNone;
+  std::string moment;  // kGlobal: start_of_motion ...; kJoint: highest ...
+  long long frame = 0;
+  program::TimeFn fn = program::TimeFn::kWhenJoint;  // kAction / kJoint: when / as / before / after
+  Action action = Action::kNone;                     // kAction
+  std::string joint;                                 // kJoint
+};
+
+struct Clause {
+  Words words;
+  bool after_then = false;  // "..., then Y": Y does not share the time of X
+};
+
+struct Frame {
+  Words words;  // the clause without its time phrase
+  std::vector<PartRef> parts;
+  Action action = Action::kNone;
+  When when;
+  bool own_time = false;  // the clause said its own time
+  std::string amount = "normal";
+  bool also = false;     // too / also / both: the other limb does what the first does
+  bool pronoun = false;  // it / one / them
+  bool after_then = false;
+  std::vector<program::Op> copied;  // an elliptic "the right hand too": the last edit on the named side
+};
+
+class Reader {
+ public:
+  explicit Reader(const TranslationRequest& r);
+  Expected<Translation> read();
+
+ private:
+  // Stages (rule_translator.cpp).
+  Expected<When> take_time_clause(Words* w);
+  Expected<std::vector<Clause>> split_clauses(const Words& w) const;
+  Expected<Frame> read_frame(const Clause& c, const When& shared);
+  Expected<Frame> resolve(Frame f);
+  Expected<std::vector<program::Op>> emit(const Frame& f);
+  // Pieces of the stages.
+  When read_global_time(Words* w) const;
+  Expected<When> read_clause_time(const Words& clause);
+  Status check_scope(const Frame& f) const;
+  Status resolve_also(Frame* f);
+  void resolve_pronoun(Frame* f);
+  void resolve_sides(Frame* f);
+  std::optional<PartRef> context_part(Part like) const;
+  std::optional<Translation> read_meta();
+  std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
+  Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
+  // Side and moment resolution.
+  Expected<std::pair<std::string, std::string>> action_moment(Action a);
+  Side action_side(Action a);
+  Side motion_side(Part part, const std::string& why);
+  Status sides(const PartRef& p, Action action, std::vector<Side>* out);
+  Status single_time(program::TimeExpr* t, Action fallback) const;
+  Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
+  // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.
+  Expected<bool> emit_speed(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_posture(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_relation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_rotation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_translation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> rotate_parts(const Frame& f, Part part, const std::string& dir, std::vector<program::Op>* ops);
+  program::Op op(program::OpKind kind, const std::string& joint, const std::string& dir) const;
+
+  const TranslationRequest& req_;
+  const Session& s_;
+  Words raw_, w_;
+  int latest_ = 0;
+  // The frame being emitted (single_time / interval read its time and amount).
+  When when_;
+  std::string amount_ = "normal";
+  std::vector<std::string> notes_;  // assumptions, for the explanation
+  std::string time_words_;
+};
+
+bool of_limb(const std::string& joint, const std::string& limb);
+bool mirror(program::Op* op, const std::string& limb);
+std::string join(const Words& v);
+program::TimeExpr global_time(const std::string& moment);
+program::TimeExpr joint_time(program::TimeFn fn, const std::string& joint, const std::string& moment);
+
+}  // namespace meo::llm::detail
