@@ -97,6 +97,7 @@ class Reader {
   std::string amount_ = "normal";
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
+  std::optional<PartRef> previous_part_;  // the first part of the previous clause ("... and lower it")
 };
 
 bool of_limb(const std::string& joint, const std::string& limb);

@@ -98,6 +98,12 @@ bool has_predicate(const Words& w) {
   return std::any_of(w.begin(), w.end(), [](const std::string& x) { return is_any(x, kPredicate); });
 }
 
+// Words that say which way; "wave with the other hand too" has none and borrows the first hand's.
+bool has_direction(const Words& w) {
+  return has_any(w, {"higher", "lower", "up", "down", "forward", "forwards", "back", "backward", "out", "outward", "in",
+                     "inward", "further", "farther", "wider", "sideways", "across", "raise", "lift", "drop"});
+}
+
 PartRef part_of_joint(const std::string& joint) {
   PartRef p;
   p.side = joint.rfind("left_", 0) == 0 ? Side::kLeft : joint.rfind("right_", 0) == 0 ? Side::kRight : Side::kUnknown;
@@ -157,6 +163,16 @@ Expected<Translation> Reader::read() {
     auto f = read_frame(c, *shared);
     if (!f.ok()) return not_understood(f.status().message());
     frames.push_back(std::move(f).value());
+  }
+  // "at the top of the jump, raise your hands": a clause that was only a time gives it to the next.
+  for (size_t i = 0; i + 1 < frames.size(); ++i) {
+    if (!frames[i].words.empty() || !frames[i].own_time) continue;
+    if (!frames[i + 1].own_time) {
+      frames[i + 1].when = frames[i].when;
+      frames[i + 1].own_time = true;
+    }
+    frames.erase(frames.begin() + static_cast<long>(i));
+    --i;
   }
   // "look up and lean back at the end": a clause without its own time or action takes the time of
   // a clause it is joined to with "and".
@@ -218,11 +234,27 @@ Expected<When> Reader::take_time_clause(Words* w) {
     if (x[i] == "as" && i + 1 < x.size() && is_any(x[i + 1], {"well", "much", "far", "high", "if", "a"})) continue;
     size_t stop = i + 1;
     while (stop < x.size() && x[stop] != ",") ++stop;
+    if (stop == x.size()) {
+      // No comma: the clause ends after its action or moment word ("before the kick should be slower").
+      size_t end = i + 1;
+      for (size_t k = i + 1; k < x.size(); ++k) {
+        if (action_of(x[k]) != Action::kNone ||
+            is_any(x[k], {"highest", "lowest", "furthest", "farthest", "closest", "nearest", "touches", "hits",
+                          "lands", "leaves", "top", "peak", "bottom", "air", "airborne"})) {
+          end = k + 1;
+          break;
+        }
+      }
+      while (end > i + 1 && end < x.size() &&
+             is_any(x[end], {"the", "ground", "floor", "down", "off", "out", "from", "to", "body", "of", "its", "jump", "kick"}))
+        ++end;
+      if (end > i + 1) stop = end;
+    }
     Words clause(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(stop));
     auto wh = read_clause_time(clause);
     if (!wh.ok()) return wh;
     if (wh->kind == When::kNone) continue;
-    if (i == 0 && stop == x.size()) {
+    if (i == 0 && stop >= x.size()) {
       return InvalidArgument("I did not understand what to do " + join(clause) + "; put a comma after the moment, "
                              "for example \"when the right foot is highest, raise your left hand\".");
     }
@@ -378,12 +410,19 @@ Expected<Frame> Reader::resolve(Frame f) {
   if (f.action == Action::kKick && !f.parts.empty() && f.parts[0].side == Side::kBoth && leg_part(f.parts[0].part)) {
     return InvalidArgument("I cannot kick with both legs at once: a kick edit moves one foot; say which leg.");
   }
-  if (f.also || (!f.parts.empty() && !has_predicate(f.words) && f.action == Action::kNone && last_program())) {
+  const bool part_or_one = !f.parts.empty() || has(f.words, "one");
+  if (f.also || (part_or_one && !has_predicate(f.words) && f.action == Action::kNone && last_program())) {
     if (Status s = resolve_also(&f); !s.ok()) return s;
   }
   if (f.copied.empty()) {
     resolve_pronoun(&f);
     resolve_sides(&f);
+  }
+  for (const PartRef& p : f.parts) {
+    if (p.part != Part::kGround) {
+      previous_part_ = p;
+      break;
+    }
   }
   return f;
 }
@@ -423,15 +462,25 @@ std::optional<PartRef> Reader::context_part(Part like) const {
 // names, else the action the context names ("make it higher" of a hop).
 void Reader::resolve_pronoun(Frame* f) {
   const bool named = std::any_of(f->parts.begin(), f->parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
-  if (!f->pronoun || (named && !has(f->words, "one"))) return;
+  // "lower the left": a side without its noun.
   Side said = Side::kUnknown;
-  for (size_t i = 0; i + 1 < f->words.size(); ++i) {
-    if (f->words[i + 1] == "one" && is_any(f->words[i], {"left", "right", "other"}))
-      said = f->words[i] == "left" ? Side::kLeft : f->words[i] == "right" ? Side::kRight : Side::kOther;
+  for (size_t i = 0; i < f->words.size(); ++i) {
+    const bool noun_follows = i + 1 < f->words.size() && f->words[i + 1] == "one";
+    const bool bare = i + 1 == f->words.size() && !named;
+    if (!noun_follows && !bare) continue;
+    if (f->words[i] == "left") said = Side::kLeft;
+    if (f->words[i] == "right") said = Side::kRight;
+    if (f->words[i] == "other") said = Side::kOther;
   }
-  if (named) return;
+  const bool speed = has_any(f->words, {"faster", "slower", "slow", "fast", "pause", "freeze", "speed"});
+  if (named || speed || (!f->pronoun && said == Side::kUnknown)) return;
   PartRef p;
-  if (auto last = last_program(); last && !last->ops.empty() && !last->ops[0].joint.empty()) {
+  auto last = last_program();
+  if (f->when.kind == When::kJoint && f->when.joint != "waist" && f->when.joint != "head") {
+    p = part_of_joint(f->when.joint);  // "when the right hand is furthest out, push it further"
+  } else if (previous_part_) {
+    p = *previous_part_;  // "raise the left hand at the start and lower it at the end"
+  } else if (last && !last->ops.empty() && !last->ops[0].joint.empty()) {
     p = part_of_joint(last->ops[0].joint);
     if (f->when.kind == When::kNone && f->action == Action::kNone && last->ops[0].time.fn == TimeFn::kWhenJoint) {
       f->when.kind = When::kJoint;
@@ -504,7 +553,7 @@ Status Reader::resolve_also(Frame* f) {
   if (named.side == Side::kOther || named.side == Side::kUnknown) {
     if (cp) named.side = other(cp->side);
   }
-  if (elliptic || (!has_predicate(f->words) && f->action != Action::kNone && f->action != Action::kKick)) {
+  if (elliptic || (!has_direction(f->words) && f->action != Action::kNone && f->action != Action::kKick)) {
     const bool up = has_any(ctx, {"raise", "raises", "raising", "lift", "lifts", "lifting", "wave", "waves", "waving",
                                   "up", "raised"});
     const Action ca = first_action(ctx);
@@ -530,7 +579,8 @@ void Reader::resolve_sides(Frame* f) {
     if (p.side == Side::kActing) {
       const Action a = f->action != Action::kNone ? f->action : leg_part(p.part) ? Action::kKick : Action::kPunch;
       p.side = side_from_context(req_.context, a);
-      if (p.side == Side::kUnknown) p.side = motion_side(p.part, "the " + p.word + " that moves most");
+      if (p.side == Side::kUnknown)
+        p.side = f->action != Action::kNone ? action_side(f->action) : motion_side(p.part, "the " + p.word + " that moves most");
     } else if (p.side == Side::kOther) {
       Side first = Side::kUnknown;
       if (auto cp = context_part(p.part)) first = cp->side;
@@ -619,8 +669,11 @@ std::optional<Translation> Reader::read_meta() {
   // "higher", "and higher", "even higher", "higher still", "a bit more": only comparatives and intensity words.
   static const char* kComparative[] = {"higher", "lower", "further", "farther", "more",     "wider", "even",
                                        "a",      "bit",   "little",  "lot",     "much",     "way",   "slightly",
-                                       "still",  "again", ",",       "and",     "now",      "yet"};
-  bool comparative_only = !w_.empty() && has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"});
+                                       "still",  "again", ",",       "and",     "now",      "yet",
+                                       "up",     "down",  "forward", "out",     "back"};
+  const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
+  bool comparative_only = !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"}) ||
+                                          (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
   for (const auto& x : w_) {
     bool ok = false;
     for (const char* c : kComparative) ok = ok || x == c;
@@ -632,7 +685,8 @@ std::optional<Translation> Reader::read_meta() {
     const std::string amount = amount_of(w_);
     // "and higher" after "punch further": the same joint and time, the new direction.
     static const std::pair<const char*, const char*> kDir[] = {
-        {"higher", "up"}, {"lower", "down"}, {"further", "forward"}, {"farther", "forward"}, {"wider", "outward"}};
+        {"higher", "up"}, {"lower", "down"}, {"further", "forward"}, {"farther", "forward"}, {"wider", "outward"},
+        {"up", "up"},     {"down", "down"},  {"forward", "forward"}, {"out", "outward"},    {"back", "backward"}};
     std::string dir;
     for (const auto& [word, d] : kDir) {
       if (has(w_, word)) dir = d;
