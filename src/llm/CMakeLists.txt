@@ -9,6 +9,7 @@ add_library(meo_llm STATIC
   rule_words.cpp
   rule_translator.cpp
   rule_emit.cpp
+  rule_explain.cpp
   prompt.cpp
   llm_module_loader.cpp
 )

@@ -5,6 +5,7 @@
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "rule_words.hpp"
 
 namespace meo::llm {
 namespace {
@@ -48,6 +49,23 @@ std::string api_stubs() {
   s += "def when_joint(joint, moment, is_verb=False): ...   # also as_joint, before_joint, after_joint\n";
   s += "def get_current_frame(): ...   # the frame the user is looking at\n";
   s += "# is_verb=True: the edit is a movement that starts at that time and ends in a pose.\n";
+  s += phrase_notes();
+  return s;
+}
+
+// The rule grammar's vocabulary (src/llm/rule_words.cpp), so the two translators read people's words
+// the same way.
+std::string phrase_notes() {
+  std::string s = "# How people say it (the same table the offline rule translator reads):\n";
+  for (const auto& r : detail::phrase_rewrites()) {
+    if (*r.note) s += std::string("#   ") + r.note + "\n";
+  }
+  s += "#   a limb word with a direction rotates its root joint:";
+  for (const auto& d : detail::limb_directions()) {
+    s += std::string(" ") + d.limb + " " + d.word + " = " + d.joint + " " + d.direction + ";";
+  }
+  s += "\n#   \"the second kick\", \"every punch\": a repeated moment resolves to its most extreme occurrence; say "
+       "so instead of guessing.\n";
   return s;
 }
 

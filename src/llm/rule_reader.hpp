@@ -100,6 +100,9 @@ class Reader {
   std::optional<PartRef> previous_part_;  // the first part of the previous clause ("... and lower it")
 };
 
+// The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).
+std::string explain(const std::vector<program::Op>& ops);
+
 bool of_limb(const std::string& joint, const std::string& limb);
 bool mirror(program::Op* op, const std::string& limb);
 std::string join(const Words& v);

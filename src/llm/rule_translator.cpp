@@ -136,6 +136,7 @@ Translation Reader::make(std::vector<Op> ops, int load, const std::string& readi
   t.program.ops = std::move(ops);
   t.message = reading;
   for (const auto& n : notes_) t.message += (t.message.empty() ? "" : "; ") + n;
+  t.assumptions = notes_;
   return t;
 }
 
@@ -191,7 +192,7 @@ Expected<Translation> Reader::read() {
     if (!o.ok()) return not_understood(o.status().message());
     ops.insert(ops.end(), o->begin(), o->end());
   }
-  return make(ops, latest_, "");
+  return make(ops, latest_, explain(ops));
 }
 
 // ---- stage 1: clauses ------------------------------------------------------------------------

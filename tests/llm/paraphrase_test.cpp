@@ -296,3 +296,28 @@ TEST(Paraphrases, MatcherRejectsWrongPrograms) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// The translator's reading and assumptions reach the edit report (and through its JSON the C ABI
+// and Python): a side chosen from the motion is said there.
+TEST(Paraphrases, ReportCarriesTheTranslation) {
+  const test::Clip& c = clip_for("bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh");
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  ASSERT_TRUE(s.ok());
+  llm::RuleTranslator rules;
+  auto r = s->edit("raise the arm higher", rules, "a person raises a hand");
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->translation.translator, "rules");
+  EXPECT_NE(r->translation.reading.find("left"), std::string::npos) << r->translation.reading;
+  ASSERT_EQ(r->translation.assumptions.size(), 1u);
+  EXPECT_NE(r->translation.assumptions[0].find("the context did not say"), std::string::npos)
+      << r->translation.assumptions[0];
+  const std::string json = report_to_json(*r);
+  EXPECT_NE(json.find("\"assumptions\""), std::string::npos);
+  EXPECT_NE(json.find("rises most in motion_0"), std::string::npos) << json;
+}
+
+}  // namespace
+}  // namespace meo

@@ -199,7 +199,7 @@ def test_translator_handle():
             with meo.Session(clip, infiller="spline", translator=translator) as s:
                 translator.close()  # the session keeps its own reference
                 edit = s.edit("look down")
-                assert edit.passed and edit.report["translation"] == ["try 1: a valid program"]
+                assert edit.passed and edit.report["translation"]["tries"] == ["try 1: a valid program"]
             with meo.Session(clip, infiller="spline") as s, meo.Translator.rules() as rules:
                 assert s.edit("faster", translator=rules).passed
         assert llm.requests == 1

@@ -127,7 +127,7 @@ def test_edit_through_a_loopback_llm():
         meo.set_log_callback(lambda level, message: lines.append(message))
         with meo.load(MOCAP / "cmu-cc/002_01.bvh") as clip, meo.Session(clip) as s:
             edit = s.edit("look down", llm={"base_url": f"http://127.0.0.1:{server.server_port}/v1", "model": "m"})
-            assert edit.passed and edit.report["translation"] == ["try 1: a valid program"]
+            assert edit.passed and edit.report["translation"]["tries"] == ["try 1: a valid program"]
         assert seen and seen[0]["model"] == "m"
         assert '# Instruction: "look down"' in seen[0]["messages"][-1]["content"]
         assert any("asking m for a program" in l for l in lines)

@@ -21,6 +21,10 @@ struct ChatMessage {
 // The API stubs and the allowed words, generated from the vocabulary the validator checks against.
 std::string api_stubs();
 
+// What people's words mean in MEO terms ("as soon as", "out to the side" = abduct, "hop" = the waist
+// up, ...): printed from the rule translator's vocabulary table, so both translators share it.
+std::string phrase_notes();
+
 // The in-context examples.
 std::string examples();
 

@@ -238,7 +238,7 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
   }
   e->context = context;
   e->reading = t->message;
-  e->report->translation = t->tries;
+  e->report->translation = {translator.name(), t->message, t->assumptions, t->tries};
   if (Status s = check_budget(*e); !s.ok()) return s;
   EditReport report = *e->report;
   entries_.push_back(std::move(e).value());

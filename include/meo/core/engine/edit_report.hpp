@@ -33,7 +33,16 @@ struct EditReport {
   int fidelity_passed = 0, fidelity_total = 0;
   double fidelity_score() const { return fidelity_total ? static_cast<double>(fidelity_passed) / fidelity_total : 0.0; }
   std::vector<std::string> warnings;
-  std::vector<std::string> translation;  // what the translator tried (LLM tries, revisions)
+  // How the instruction was translated (docs/NATURAL_LANGUAGE.md, "The edit report"): which
+  // translator, its reading in one sentence, the assumptions it made (a side chosen from the motion,
+  // what "it" refers to, ...) and what it tried (LLM tries, revisions). Empty for a program run as is.
+  struct Translation {
+    std::string translator;
+    std::string reading;
+    std::vector<std::string> assumptions;
+    std::vector<std::string> tries;
+  };
+  Translation translation;
   StageTimes times;
 };
 

@@ -30,6 +30,7 @@ struct Translation {
   int restore = 0;
   std::string message;             // how the instruction was read, or what was not understood
   std::vector<std::string> tries;  // one line per attempt (LLM translators), for the edit report
+  std::vector<std::string> assumptions;  // what the translator assumed (a side from the motion, what "it" is)
 };
 
 class Translator {
