@@ -92,6 +92,39 @@ ChatOptions options_from_environment(ChatOptions o) {
   return o;
 }
 
+// The options of one POST: its body, the reply callbacks, timeouts, http(s) only, the CA bundle.
+static void set_request(CURL* curl, const std::string& url, curl_slist* headers, const std::string& payload, Transfer* transfer,
+                 double timeout) {
+  Transfer& t = *transfer;
+  curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+  curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
+  curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.c_str());
+  curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
+  curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, on_body);
+  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &t);
+  curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, on_header);
+  curl_easy_setopt(curl, CURLOPT_HEADERDATA, &t);
+  curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, on_progress);
+  curl_easy_setopt(curl, CURLOPT_XFERINFODATA, &t);
+  curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
+  curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(std::max(1.0, timeout * 1000)));
+  curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(std::max(1.0, std::min(timeout, 10.0) * 1000)));
+  curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+  // http and https only, for the request and for any redirect it follows.
+#if LIBCURL_VERSION_NUM >= 0x075500
+  curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+  curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
+#else
+  curl_easy_setopt(curl, CURLOPT_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+  curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+#endif
+  if (!env("CURL_CA_BUNDLE").empty()) {
+    curl_easy_setopt(curl, CURLOPT_CAINFO, env("CURL_CA_BUNDLE").c_str());
+  } else if (!env("SSL_CERT_FILE").empty()) {
+    curl_easy_setopt(curl, CURLOPT_CAINFO, env("SSL_CERT_FILE").c_str());
+  }
+}
+
 ChatClient::ChatClient(ChatOptions options) : options_(std::move(options)) { global_init(); }
 ChatClient::~ChatClient() = default;
 
@@ -131,33 +164,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     const std::string auth = "Authorization: Bearer " + options_.api_key;
     if (!options_.api_key.empty()) headers = curl_slist_append(headers, auth.c_str());
     const double timeout = std::min(options_.request_timeout_seconds, left());
-    curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
-    curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
-    curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.c_str());
-    curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
-    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, on_body);
-    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &t);
-    curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, on_header);
-    curl_easy_setopt(curl, CURLOPT_HEADERDATA, &t);
-    curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, on_progress);
-    curl_easy_setopt(curl, CURLOPT_XFERINFODATA, &t);
-    curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
-    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(std::max(1.0, timeout * 1000)));
-    curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(std::max(1.0, std::min(timeout, 10.0) * 1000)));
-    curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
-    // http and https only, for the request and for any redirect it follows.
-#if LIBCURL_VERSION_NUM >= 0x075500
-    curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
-    curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
-#else
-    curl_easy_setopt(curl, CURLOPT_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
-    curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS, static_cast<long>(CURLPROTO_HTTP | CURLPROTO_HTTPS));
-#endif
-    if (!env("CURL_CA_BUNDLE").empty()) {
-      curl_easy_setopt(curl, CURLOPT_CAINFO, env("CURL_CA_BUNDLE").c_str());
-    } else if (!env("SSL_CERT_FILE").empty()) {
-      curl_easy_setopt(curl, CURLOPT_CAINFO, env("SSL_CERT_FILE").c_str());
-    }
+    set_request(curl, url, headers, payload, &t, timeout);
     const CURLcode rc = curl_easy_perform(curl);
     long status = 0;
     curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);

@@ -83,7 +83,7 @@ TEST(LlmTranslator, AValidProgramAndWhatWasSent) {
   auto r = s.edit("raise your left hand", t, "a person walks forward");
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(s.motion_count(), 2);
-  EXPECT_EQ(r->translation, std::vector<std::string>{"try 1: a valid program"});
+  EXPECT_EQ(r->translation.tries, std::vector<std::string>{"try 1: a valid program"});
   auto r2 = s.edit("now lean forward", t, "a person walks forward");
   ASSERT_TRUE(r2.ok()) << r2.status().message();
   const auto reqs = server.requests();
@@ -121,8 +121,8 @@ TEST(LlmTranslator, AnInvalidProgramIsSentBackWithItsError) {
   EXPECT_NE(fix.find("right_elbow cannot be translated; joints that translate are"), std::string::npos) << fix;
   // The rejected reply is part of the conversation the model sees.
   EXPECT_NE(reqs[1].find("right_elbow"), std::string::npos);
-  ASSERT_EQ(r->translation.size(), 2u);
-  EXPECT_NE(r->translation[0].find("try 1: line 3"), std::string::npos) << r->translation[0];
+  ASSERT_EQ(r->translation.tries.size(), 2u);
+  EXPECT_NE(r->translation.tries[0].find("try 1: line 3"), std::string::npos) << r->translation.tries[0];
 }
 
 TEST(LlmTranslator, ThreeInvalidProgramsFailClearly) {
@@ -242,7 +242,7 @@ TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
   expect_prompt(reqs, "move your right hand away from your head");
   EXPECT_EQ(r->fidelity_passed, r->fidelity_total);
   EXPECT_NE(s.entry(1).program.find("outward"), std::string::npos);
-  EXPECT_EQ(r->translation.size(), 2u);
+  EXPECT_EQ(r->translation.tries.size(), 2u);
   EXPECT_EQ(s.motion_count(), 2);
 }
 
