@@ -75,7 +75,7 @@ class Reader {
   // Side and moment resolution.
   Expected<std::pair<std::string, std::string>> action_moment(Action a);
   Side action_side(Action a);
-  Side motion_side(Part part, const std::string& why);
+  Side motion_side(Part part, const std::string& why, bool clear_only = false);
   Status sides(const PartRef& p, Action action, std::vector<Side>* out);
   Status single_time(program::TimeExpr* t, Action fallback) const;
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;

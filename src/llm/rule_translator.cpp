@@ -752,14 +752,17 @@ Side Reader::action_side(Action a) {
 }
 
 // The hand (or foot) whose height changes most in the motion, for "the arm" when the context names none.
-Side Reader::motion_side(Part part, const std::string& why) {
+Side Reader::motion_side(Part part, const std::string& why, bool clear_only) {
   const Motion& m = s_.motion(latest_);
   const MotionAnalysis an(m, s_.body_height());
   const bool leg = leg_part(part);
   const int l = leg ? canonical::kLeftAnkle : canonical::kLeftWrist;
   const int r = leg ? canonical::kRightAnkle : canonical::kRightWrist;
   auto range = [&](int j) { return an.height_of(*an.moment_frame(j, "highest"), j) - an.lowest(j); };
-  const Side s = range(l) > range(r) ? Side::kLeft : Side::kRight;
+  const double rl = range(l), rr = range(r);
+  // Only a clear difference decides: one limb rising at least 1.5 times as much as the other.
+  if (clear_only && std::max(rl, rr) < 1.5 * std::min(rl, rr)) return Side::kUnknown;
+  const Side s = rl > rr ? Side::kLeft : Side::kRight;
   notes_.push_back(std::string(s == Side::kLeft ? "the left" : "the right") + (leg ? " leg" : " arm") + " is " + why +
                    " (it rises most in motion_" + std::to_string(latest_) + "; the context did not say which)");
   return s;
@@ -795,8 +798,11 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
                           : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises", "punch",
                                         "punches", "fist", "elbow"}));
   if (talks) {
-    *out = {motion_side(p.part, "the one that moves")};
-    return Status();
+    const Side s = motion_side(p.part, "the one that moves", true);
+    if (s != Side::kUnknown) {
+      *out = {s};
+      return Status();
+    }
   }
   const char* word = p.part == Part::kHand ? "hand" : leg ? "leg" : p.part == Part::kElbow ? "elbow" : "shoulder";
   return InvalidArgument(std::string("I did not understand which ") + word + " you mean; say \"left " + word +

@@ -88,6 +88,9 @@ def test_edit_from_plain_language():
         first = s.edit("kick higher", context="a person kicks with the left leg")
         assert first.passed and first.report["instruction"] == "kick higher"
         assert 'do_translate("left_foot", "up"' in s.program()
+        translation = first.report["translation"]
+        assert translation["translator"] == "rules" and "left foot up" in translation["reading"]
+        assert translation["assumptions"] == [] and translation["tries"] == []
         faster = s.edit("faster")
         assert faster.report["load"] == "motion_1" and s.motion(2).frame_count < s.motion(1).frame_count
         undo = s.edit("undo")
