@@ -262,7 +262,10 @@ TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   const auto hold = read_rows(dir + "/paraphrases_holdout.tsv");
   ASSERT_GE(train.size() + hold.size(), 300u);
   const auto tr = score(train, true);
-  const auto ho = score(hold, false);  // holdout failures are not shown: never tune on them
+  // Holdout failures are not shown: never tune on them. MEO_PARAPHRASE_SHOW_HOLDOUT=1 prints them
+  // for docs/NATURAL_LANGUAGE.md ("What still fails"), after the last change to the grammar only.
+  const char* show = std::getenv("MEO_PARAPHRASE_SHOW_HOLDOUT");
+  const auto ho = score(hold, show != nullptr && std::string(show) == "1");
   std::printf("%-22s %16s %16s\n", "category", "train", "holdout");
   for (const auto& [cat, s] : tr) {
     const Score h = ho.count(cat) ? ho.at(cat) : Score{};
