@@ -93,8 +93,8 @@ ChatOptions options_from_environment(ChatOptions o) {
 }
 
 // The options of one POST: its body, the reply callbacks, timeouts, http(s) only, the CA bundle.
-static void set_request(CURL* curl, const std::string& url, curl_slist* headers, const std::string& payload, Transfer* transfer,
-                 double timeout) {
+static void set_request(CURL* curl, const std::string& url, curl_slist* headers, const std::string& payload,
+                        Transfer* transfer, double timeout) {
   Transfer& t = *transfer;
   curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
   curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);

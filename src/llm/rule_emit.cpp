@@ -19,19 +19,21 @@ bool named(const Frame& f, Part q) {
 // faster / slower / pause.
 Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
-  const bool fast =
-      has_any(m, {"faster", "quickly", "fast", "hurry", "sped", "rapidly"}) || has_phrase(m, "speed up");
+  const bool fast = has_any(m, {"faster", "quickly", "fast", "hurry", "sped", "rapidly"}) || has_phrase(m, "speed up");
   const bool slow = has_any(m, {"slower", "slowly", "slow"}) || has_phrase(m, "slow down");
   const bool hold = has(m, "hold") && (f.parts.empty() || has_phrase(m, "hold the pose")) && !has(m, "it");
   const bool pause = has_any(m, {"pause", "freeze", "stop", "halt", "wait"}) || has_phrase(m, "hold still") || hold;
-  const bool body_only = std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part == Part::kWaist; });
-  if (!(fast || slow || pause) || !(f.parts.empty() || f.action != Action::kNone || (body_only && !pause))) return false;
+  const bool body_only =
+      std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part == Part::kWaist; });
+  if (!(fast || slow || pause) || !(f.parts.empty() || f.action != Action::kNone || (body_only && !pause)))
+    return false;
   Op o;
   o.kind = OpKind::kChangeSpeed;
   o.speed = pause ? "pause" : fast ? "fast" : "slow";
   o.amount = amount_;
   // "walk faster": the walk is the whole clip.
-  const Action a = f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
+  const Action a =
+      f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
   if (pause) {
     if (Status s = single_time(&o.time, a); !s.ok()) return s;
     if (when_.kind == When::kNone && a == Action::kNone) {
@@ -72,7 +74,8 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
     return true;
   }
   const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave"}) || has(m, "planted");
-  const bool still = has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) || has(m, "plant");
+  const bool still =
+      has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) || has(m, "plant");
   if (!keep || !still) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
     Op o = op(OpKind::kFixJoint, "waist", "");
@@ -103,11 +106,11 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
   const auto& parts = f.parts;
   if (parts.size() < 2) return false;
   static const std::pair<const char*, const char*> rels[] = {
-      {"above", "above"},     {"over", "above"},       {"below", "below"},      {"under", "below"},
-      {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"}, {"next to", "next_to"},
-      {"beside", "next_to"},  {"by", "next_to"},        {"towards", "towards"},  {"toward", "towards"},
-      {"away from", "away"},  {"on", "contact"},        {"onto", "contact"},     {"touch", "contact"},
-      {"touching", "contact"}, {"against", "contact"},  {"to", "contact"}};
+      {"above", "above"},      {"over", "above"},           {"below", "below"},     {"under", "below"},
+      {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
+      {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
+      {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
+      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"}};
   for (const auto& [phrase, direction] : rels) {
     if (!has_phrase(m, phrase)) continue;
     const auto pw = tokenize(phrase);
@@ -200,7 +203,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
       return rotate_parts(f, arm ? Part::kShoulder : Part::kHip, d.direction, ops);
     }
   }
-  const bool arm_word = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "arm" || p.word == "arms"; });
+  const bool arm_word =
+      std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "arm" || p.word == "arms"; });
   if (has_any(m, {"bend", "bent", "flex"}) && named(f, Part::kKnee)) return rotate_parts(f, Part::kKnee, "flex", ops);
   if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(f, Part::kKnee) || named(f, Part::kFoot))) {
     return rotate_parts(f, Part::kKnee, "extend", ops);
@@ -208,7 +212,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   if (has_any(m, {"bend", "bent", "flex"}) && (named(f, Part::kElbow) || named(f, Part::kHand))) {
     return rotate_parts(f, Part::kElbow, "flex", ops);
   }
-  if (has_any(m, {"straighten", "straight", "extend"}) && (named(f, Part::kElbow) || (named(f, Part::kHand) && (arm_word || !has(m, "extend"))))) {
+  if (has_any(m, {"straighten", "straight", "extend"}) &&
+      (named(f, Part::kElbow) || (named(f, Part::kHand) && (arm_word || !has(m, "extend"))))) {
     return rotate_parts(f, Part::kElbow, "extend", ops);
   }
   if (has_phrase(m, "lean forward") || has_phrase(m, "bend forward") || has_phrase(m, "bend over") ||
@@ -229,7 +234,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   if (!arm_word) return false;
   const bool sideways = has_any(m, {"sideways", "out", "wide", "wider", "spread", "open", "outward"});
   if (sideways) return rotate_parts(f, Part::kShoulder, "abduct", ops);
-  if (has_any(m, {"in", "down", "lower", "inward", "by", "close"})) return rotate_parts(f, Part::kShoulder, "adduct", ops);
+  if (has_any(m, {"in", "down", "lower", "inward", "by", "close"}))
+    return rotate_parts(f, Part::kShoulder, "adduct", ops);
   if (has_any(m, {"raise", "lift", "up", "higher", "forward"})) return rotate_parts(f, Part::kShoulder, "flex", ops);
   if (has_any(m, {"back", "backward", "behind"})) return rotate_parts(f, Part::kShoulder, "extend", ops);
   return false;
@@ -248,9 +254,9 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
     return true;
   };
   if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
-      has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") ||
-      has_phrase(m, "stay low") || has_phrase(m, "stay lower") || has_phrase(m, "lower your body") ||
-      has_phrase(m, "lower your hips") || has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
+      has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") || has_phrase(m, "stay low") ||
+      has_phrase(m, "stay lower") || has_phrase(m, "lower your body") || has_phrase(m, "lower your hips") ||
+      has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
     return waist("down", Action::kNone);
   }
   if (has_phrase(m, "stand taller") || has_phrase(m, "stand tall") || has_phrase(m, "stand up straight") ||
@@ -295,8 +301,9 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   const PartRef& p = parts[0];
   Part part = p.part == Part::kHip ? Part::kWaist : p.part;
   if (part == Part::kHead || part == Part::kChest) {
-    return InvalidArgument("I can move hands, feet and the whole body, or bend the head; I did not understand how to move the " +
-                           p.word + " " + dir + ".");
+    return InvalidArgument(
+        "I can move hands, feet and the whole body, or bend the head; I did not understand how to move the " + p.word +
+        " " + dir + ".");
   }
   if (part == Part::kWaist) {
     if (dir == "outward" || dir == "inward") {

@@ -65,7 +65,10 @@ std::string explain(const std::vector<Op>& ops) {
             span(o);
         break;
       case OpKind::kChangeSpeed:
-        s = (o.speed == "pause" ? std::string("pause") : o.speed == "fast" ? "faster" : "slower") + amount + " " + span(o);
+        s = (o.speed == "pause"  ? std::string("pause")
+             : o.speed == "fast" ? "faster"
+                                 : "slower") +
+            amount + " " + span(o);
         break;
     }
     out += (out.empty() ? "" : "; ") + s;

@@ -88,20 +88,24 @@ bool is_any(const std::string& x, std::initializer_list<const char*> words) {
 // Words that say what to do (a verb, a direction or a speed); a clause without one is elliptic.
 bool has_predicate(const Words& w) {
   static const std::initializer_list<const char*> kPredicate = {
-      "higher", "lower", "up", "down", "forward", "forwards", "back", "backward", "backwards", "out", "outward", "in",
-      "inward", "further", "farther", "wider", "sideways", "across", "raise", "lift", "drop", "bend", "straighten",
-      "lean", "look", "put", "keep", "hold", "move", "bring", "push", "pull", "spread", "tuck", "swing", "reach",
-      "extend", "open", "cross", "clap", "catch", "touch", "guard", "cover", "squat", "crouch", "stand", "freeze",
-      "pause", "stop", "slower", "faster", "slow", "fast", "speed", "plant", "high", "low", "nod", "bow", "arch",
-      "straight", "bent", "flex", "rest", "place", "apart", "together", "on", "behind", "above", "below", "under",
-      "away", "towards", "toward", "beside", "over", "against", "onto", "wave", "jump", "hop", "leap", "kick", "punch"};
+      "higher", "lower",   "up",      "down",   "forward",    "forwards", "back",    "backward", "backwards",
+      "out",    "outward", "in",      "inward", "further",    "farther",  "wider",   "sideways", "across",
+      "raise",  "lift",    "drop",    "bend",   "straighten", "lean",     "look",    "put",      "keep",
+      "hold",   "move",    "bring",   "push",   "pull",       "spread",   "tuck",    "swing",    "reach",
+      "extend", "open",    "cross",   "clap",   "catch",      "touch",    "guard",   "cover",    "squat",
+      "crouch", "stand",   "freeze",  "pause",  "stop",       "slower",   "faster",  "slow",     "fast",
+      "speed",  "plant",   "high",    "low",    "nod",        "bow",      "arch",    "straight", "bent",
+      "flex",   "rest",    "place",   "apart",  "together",   "on",       "behind",  "above",    "below",
+      "under",  "away",    "towards", "toward", "beside",     "over",     "against", "onto",     "wave",
+      "jump",   "hop",     "leap",    "kick",   "punch"};
   return std::any_of(w.begin(), w.end(), [](const std::string& x) { return is_any(x, kPredicate); });
 }
 
 // Words that say which way; "wave with the other hand too" has none and borrows the first hand's.
 bool has_direction(const Words& w) {
-  return has_any(w, {"higher", "lower", "up", "down", "forward", "forwards", "back", "backward", "out", "outward", "in",
-                     "inward", "further", "farther", "wider", "sideways", "across", "raise", "lift", "drop"});
+  return has_any(
+      w, {"higher", "lower",  "up",      "down",    "forward", "forwards", "back",   "backward", "out",  "outward",
+          "in",     "inward", "further", "farther", "wider",   "sideways", "across", "raise",    "lift", "drop"});
 }
 
 PartRef part_of_joint(const std::string& joint) {
@@ -109,9 +113,9 @@ PartRef part_of_joint(const std::string& joint) {
   p.side = joint.rfind("left_", 0) == 0 ? Side::kLeft : joint.rfind("right_", 0) == 0 ? Side::kRight : Side::kUnknown;
   const std::string base = joint.substr(joint.find('_') == std::string::npos ? 0 : joint.find('_') + 1);
   static const std::pair<const char*, Part> kBase[] = {
-      {"hand", Part::kHand},   {"foot", Part::kFoot},   {"knee", Part::kKnee}, {"elbow", Part::kElbow},
-      {"shoulder", Part::kShoulder}, {"hip", Part::kHip}, {"head", Part::kHead}, {"chest", Part::kChest},
-      {"waist", Part::kWaist}};
+      {"hand", Part::kHand},   {"foot", Part::kFoot},         {"knee", Part::kKnee},
+      {"elbow", Part::kElbow}, {"shoulder", Part::kShoulder}, {"hip", Part::kHip},
+      {"head", Part::kHead},   {"chest", Part::kChest},       {"waist", Part::kWaist}};
   for (const auto& [name, part] : kBase) {
     if (base == name) p.part = part;
   }
@@ -181,7 +185,8 @@ Expected<Translation> Reader::read() {
     if (frames[i].own_time || frames[i].action != Action::kNone || frames[i].when.kind != When::kNone) continue;
     for (size_t k = 0; k < frames.size(); ++k) {
       const bool joined = k > i ? !frames[k].after_then : !frames[i].after_then;
-      if (k != i && frames[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1) frames[i].when = frames[k].when;
+      if (k != i && frames[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
+        frames[i].when = frames[k].when;
     }
   }
   std::vector<Op> ops;
@@ -200,10 +205,11 @@ Expected<Translation> Reader::read() {
 // "X and Y" / "X, then Y" / "X then Y", where Y starts with a verb of its own.
 Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
   static const std::initializer_list<const char*> kVerbs = {
-      "raise", "lift", "drop", "lower", "bend", "straighten", "lean", "look", "put", "keep", "hold", "move", "bring",
-      "push", "pull", "spread", "tuck", "swing", "reach", "extend", "open", "cross", "clap", "touch", "guard",
-      "cover", "squat", "crouch", "stand", "freeze", "pause", "stop", "slow", "speed", "walk", "jump", "hop", "leap",
-      "kick", "punch", "finish", "end", "point", "tilt", "nod", "bow", "play", "make", "have", "get"};
+      "raise",  "lift",  "drop",  "lower", "bend",  "straighten", "lean",  "look",   "put",   "keep",
+      "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
+      "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
+      "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
+      "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get"};
   std::vector<Clause> out(1);
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
@@ -240,14 +246,15 @@ Expected<When> Reader::take_time_clause(Words* w) {
       size_t end = i + 1;
       for (size_t k = i + 1; k < x.size(); ++k) {
         if (action_of(x[k]) != Action::kNone ||
-            is_any(x[k], {"highest", "lowest", "furthest", "farthest", "closest", "nearest", "touches", "hits",
-                          "lands", "leaves", "top", "peak", "bottom", "air", "airborne"})) {
+            is_any(x[k], {"highest", "lowest", "furthest", "farthest", "closest", "nearest", "touches", "hits", "lands",
+                          "leaves", "top", "peak", "bottom", "air", "airborne"})) {
           end = k + 1;
           break;
         }
       }
       while (end > i + 1 && end < x.size() &&
-             is_any(x[end], {"the", "ground", "floor", "down", "off", "out", "from", "to", "body", "of", "its", "jump", "kick"}))
+             is_any(x[end], {"the", "ground", "floor", "down", "off", "out", "from", "to", "body", "of", "its", "jump",
+                             "kick"}))
         ++end;
       if (end > i + 1) stop = end;
     }
@@ -256,7 +263,8 @@ Expected<When> Reader::take_time_clause(Words* w) {
     if (!wh.ok()) return wh;
     if (wh->kind == When::kNone) continue;
     if (i == 0 && stop >= x.size()) {
-      return InvalidArgument("I did not understand what to do " + join(clause) + "; put a comma after the moment, "
+      return InvalidArgument("I did not understand what to do " + join(clause) +
+                             "; put a comma after the moment, "
                              "for example \"when the right foot is highest, raise your left hand\".");
     }
     time_words_ = join(clause);
@@ -283,7 +291,8 @@ Expected<When> Reader::read_clause_time(const Words& c) {
     if (is_any(x, {"furthest", "farthest"})) moment = "furthest_from_body";
     if (is_any(x, {"closest", "nearest"})) moment = "closest_to_body";
     if (is_any(x, {"touches", "hits", "plants", "lands", "touch", "hit"})) moment = "touches_ground";
-    if (is_any(x, {"leaves", "leave"}) || has_phrase(c, "lifts off") || has_phrase(c, "takes off")) moment = "leaves_ground";
+    if (is_any(x, {"leaves", "leave"}) || has_phrase(c, "lifts off") || has_phrase(c, "takes off"))
+      moment = "leaves_ground";
   }
   const Action a = first_action(c, 1);
   const auto parts = find_parts(Words(c.begin() + 1, c.end()));
@@ -305,7 +314,8 @@ Expected<When> Reader::read_clause_time(const Words& c) {
   if (p.part != Part::kNone && !moment.empty()) {
     Part part = p.part == Part::kHip && p.plural ? Part::kWaist : p.part;
     Side s = p.side == Side::kActing ? action_side(leg_part(part) ? Action::kKick : Action::kPunch) : p.side;
-    if (part != Part::kWaist && part != Part::kHead && part != Part::kChest && (s == Side::kUnknown || s == Side::kBoth)) {
+    if (part != Part::kWaist && part != Part::kHead && part != Part::kChest &&
+        (s == Side::kUnknown || s == Side::kBoth)) {
       s = action_side(leg_part(part) ? Action::kKick : Action::kPunch);
     }
     wh.kind = When::kJoint;
@@ -398,8 +408,9 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);
-  f.also = has_any(f.words, {"too", "also"}) || (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth &&
-                                                 !has_predicate(f.words) && f.action == Action::kNone);
+  f.also = has_any(f.words, {"too", "also"}) ||
+           (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
+            f.action == Action::kNone);
   f.pronoun = has_any(f.words, {"it", "one", "them"});
   return f;
 }
@@ -432,10 +443,10 @@ Expected<Frame> Reader::resolve(Frame f) {
 // occurrence (docs/MEO_LANGUAGE.md section 6); picking one is not expressible yet.
 Status Reader::check_scope(const Frame& f) const {
   static const std::initializer_list<const char*> kOrdinal = {"first", "second", "third", "fourth", "fifth",
-                                                               "last",  "every",  "each",  "all",    "final"};
-  static const std::initializer_list<const char*> kEvent = {"kick", "kicks", "punch", "punches", "jump", "jumps",
-                                                             "hop", "hops", "step", "steps", "wave", "waves",
-                                                             "the", "strike", "strikes", "jab", "jabs", "time"};
+                                                              "last",  "every",  "each",  "all",    "final"};
+  static const std::initializer_list<const char*> kEvent = {"kick", "kicks",  "punch",   "punches", "jump", "jumps",
+                                                            "hop",  "hops",   "step",    "steps",   "wave", "waves",
+                                                            "the",  "strike", "strikes", "jab",     "jabs", "time"};
   const Words& w = f.words;
   for (size_t i = 0; i + 1 < w.size(); ++i) {
     if (!is_any(w[i], kOrdinal)) continue;
@@ -462,7 +473,8 @@ std::optional<PartRef> Reader::context_part(Part like) const {
 // Pronouns: "lift it more", "and the right one": the joint of the last edit, else the limb the context
 // names, else the action the context names ("make it higher" of a hop).
 void Reader::resolve_pronoun(Frame* f) {
-  const bool named = std::any_of(f->parts.begin(), f->parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
+  const bool named =
+      std::any_of(f->parts.begin(), f->parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
   // "lower the left": a side without its noun.
   Side said = Side::kUnknown;
   for (size_t i = 0; i < f->words.size(); ++i) {
@@ -555,11 +567,13 @@ Status Reader::resolve_also(Frame* f) {
     if (cp) named.side = other(cp->side);
   }
   if (elliptic || (!has_direction(f->words) && f->action != Action::kNone && f->action != Action::kKick)) {
-    const bool up = has_any(ctx, {"raise", "raises", "raising", "lift", "lifts", "lifting", "wave", "waves", "waving",
-                                  "up", "raised"});
+    const bool up = has_any(
+        ctx, {"raise", "raises", "raising", "lift", "lifts", "lifting", "wave", "waves", "waving", "up", "raised"});
     const Action ca = first_action(ctx);
-    if (ca == Action::kPunch || f->action == Action::kPunch) f->words.push_back("further");
-    else if (up || f->action == Action::kWave) f->words.push_back("higher");
+    if (ca == Action::kPunch || f->action == Action::kPunch)
+      f->words.push_back("further");
+    else if (up || f->action == Action::kWave)
+      f->words.push_back("higher");
     else if (elliptic && f->also)
       return InvalidArgument("I did not understand what the " + named.word +
                              " should do too; say for example \"raise the right hand too\".");
@@ -568,7 +582,8 @@ Status Reader::resolve_also(Frame* f) {
   if (named.part != Part::kNone && !f->parts.empty()) {
     f->parts[0].side = named.side == Side::kOther ? Side::kUnknown : named.side;
     if (f->parts[0].side == Side::kLeft || f->parts[0].side == Side::kRight)
-      notes_.push_back("\"too\": the " + joint_name(f->parts[0].part, f->parts[0].side) + " does what the other one does");
+      notes_.push_back("\"too\": the " + joint_name(f->parts[0].part, f->parts[0].side) +
+                       " does what the other one does");
   }
   return Status();
 }
@@ -581,7 +596,8 @@ void Reader::resolve_sides(Frame* f) {
       const Action a = f->action != Action::kNone ? f->action : leg_part(p.part) ? Action::kKick : Action::kPunch;
       p.side = side_from_context(req_.context, a);
       if (p.side == Side::kUnknown)
-        p.side = f->action != Action::kNone ? action_side(f->action) : motion_side(p.part, "the " + p.word + " that moves most");
+        p.side = f->action != Action::kNone ? action_side(f->action)
+                                            : motion_side(p.part, "the " + p.word + " that moves most");
     } else if (p.side == Side::kOther) {
       Side first = Side::kUnknown;
       if (auto cp = context_part(p.part)) first = cp->side;
@@ -590,7 +606,8 @@ void Reader::resolve_sides(Frame* f) {
         if (auto last = last_program(&limb)) {
           for (const Op& o : last->ops) {
             const PartRef was = part_of_joint(o.joint);
-            if (first == Side::kUnknown && (was.side == Side::kLeft || was.side == Side::kRight) && of_limb(o.joint, limb))
+            if (first == Side::kUnknown && (was.side == Side::kLeft || was.side == Side::kRight) &&
+                of_limb(o.joint, limb))
               first = was.side;
           }
         }
@@ -653,8 +670,8 @@ std::optional<Translation> Reader::read_meta() {
     }
     auto sided = last_program(&limb);
     if (!sided) {
-      return not_understood(last ? "No earlier edit has a left or right " + (limb.empty() ? std::string("side") : limb) +
-                                       " to switch."
+      return not_understood(last ? "No earlier edit has a left or right " +
+                                       (limb.empty() ? std::string("side") : limb) + " to switch."
                                  : "There is no earlier edit to switch to the other side.");
     }
     program::Program p = *sided;
@@ -668,10 +685,9 @@ std::optional<Translation> Reader::read_meta() {
   const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
                      has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
   // "higher", "and higher", "even higher", "higher still", "a bit more": only comparatives and intensity words.
-  static const char* kComparative[] = {"higher", "lower", "further", "farther", "more",     "wider", "even",
-                                       "a",      "bit",   "little",  "lot",     "much",     "way",   "slightly",
-                                       "still",  "again", ",",       "and",     "now",      "yet",
-                                       "up",     "down",  "forward", "out",     "back"};
+  static const char* kComparative[] = {
+      "higher",   "lower", "further", "farther", "more", "wider", "even", "a",  "bit",  "little",  "lot", "much", "way",
+      "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
   bool comparative_only = !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"}) ||
                                           (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
@@ -687,7 +703,7 @@ std::optional<Translation> Reader::read_meta() {
     // "and higher" after "punch further": the same joint and time, the new direction.
     static const std::pair<const char*, const char*> kDir[] = {
         {"higher", "up"}, {"lower", "down"}, {"further", "forward"}, {"farther", "forward"}, {"wider", "outward"},
-        {"up", "up"},     {"down", "down"},  {"forward", "forward"}, {"out", "outward"},    {"back", "backward"}};
+        {"up", "up"},     {"down", "down"},  {"forward", "forward"}, {"out", "outward"},     {"back", "backward"}};
     std::string dir;
     for (const auto& [word, d] : kDir) {
       if (has(w_, word)) dir = d;
@@ -793,10 +809,10 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
     return Status();
   }
   const auto c = normalize(tokenize(req_.context));
-  const bool talks = req_.context.empty() ||
-                     (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
-                          : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises", "punch",
-                                        "punches", "fist", "elbow"}));
+  const bool talks =
+      req_.context.empty() || (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
+                                   : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises",
+                                                 "punch", "punches", "fist", "elbow"}));
   if (talks) {
     const Side s = motion_side(p.part, "the one that moves", true);
     if (s != Side::kUnknown) {
@@ -911,7 +927,8 @@ Expected<std::vector<Op>> Reader::emit(const Frame& f) {
     if (!done.ok()) return done.status();
     if (*done) return ops;
   }
-  const auto named = std::find_if(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
+  const auto named =
+      std::find_if(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
   if (named != f.parts.end()) {
     return InvalidArgument("I did not understand what to do with the " + named->word +
                            "; say for example higher, lower, forward, back, out or in.");

@@ -215,8 +215,8 @@ std::vector<std::string> normalize(const std::vector<std::string>& w) {
     for (const auto& x : tokenize(kRewrites[best].canonical)) out.push_back(x);
     i += len;
   }
-  while (!out.empty() && (out[0] == "and" || out[0] == "then" || out[0] == "so" || out[0] == "ok" ||
-                          out[0] == "okay" || out[0] == ",")) {
+  while (!out.empty() && (out[0] == "and" || out[0] == "then" || out[0] == "so" || out[0] == "ok" || out[0] == "okay" ||
+                          out[0] == ",")) {
     out.erase(out.begin());
   }
   return out;
@@ -227,8 +227,8 @@ std::string amount_of(const std::vector<std::string>& w) {
       has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny"})) {
     return "slightly";
   }
-  if (has_phrase(w, "a lot") ||
-      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard", "harder", "more", "big", "huge"})) {
+  if (has_phrase(w, "a lot") || has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard",
+                                            "harder", "more", "big", "huge"})) {
     return "a_lot";
   }
   return "normal";

@@ -75,7 +75,9 @@ bool one_of(const std::string& pattern, const std::string& value) {
 bool time_is(const std::string& spec, const program::TimeExpr& t) {
   using program::TimeFn;
   const auto parts = split(spec, ":");
-  if (spec == "start") return (t.fn == TimeFn::kGlobalMoment && t.moment == "start_of_motion") || (t.fn == TimeFn::kAtFrame && t.frame == 0);
+  if (spec == "start")
+    return (t.fn == TimeFn::kGlobalMoment && t.moment == "start_of_motion") ||
+           (t.fn == TimeFn::kAtFrame && t.frame == 0);
   if (spec == "middle") return t.fn == TimeFn::kGlobalMoment && t.moment == "middle_of_motion";
   if (spec == "end") return t.fn == TimeFn::kGlobalMoment && t.moment == "end_of_motion";
   if (spec == "entire") return t.fn == TimeFn::kGlobalMoment && t.moment == "entire_motion";
@@ -83,7 +85,8 @@ bool time_is(const std::string& spec, const program::TimeExpr& t) {
   if (parts.size() == 2 && parts[0] == "frame") return t.fn == TimeFn::kAtFrame && std::to_string(t.frame) == parts[1];
   if (parts.size() == 3) {
     const bool fn = (parts[0] == "when" && (t.fn == TimeFn::kWhenJoint || t.fn == TimeFn::kAsJoint)) ||
-                    (parts[0] == "before" && t.fn == TimeFn::kBeforeJoint) || (parts[0] == "after" && t.fn == TimeFn::kAfterJoint);
+                    (parts[0] == "before" && t.fn == TimeFn::kBeforeJoint) ||
+                    (parts[0] == "after" && t.fn == TimeFn::kAfterJoint);
     return fn && t.joint == parts[1] && t.moment == parts[2];
   }
   return false;
@@ -120,13 +123,22 @@ bool op_matches(const std::string& want, const program::Op& op) {
   const std::string& kind = pos[0];
   bool ok = false;
   switch (op.kind) {
-    case OpKind::kRotate: ok = kind == "rotate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction); break;
-    case OpKind::kTranslate: ok = kind == "translate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction); break;
-    case OpKind::kRelativeTranslate:
-      ok = kind == "relative" && pos.size() >= 4 && one_of(pos[1], op.joint) && one_of(pos[2], op.target) && one_of(pos[3], op.direction);
+    case OpKind::kRotate:
+      ok = kind == "rotate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction);
       break;
-    case OpKind::kFixJoint: ok = kind == "fix" && one_of(pos[1], op.joint) && one_of(pos[2], op.target); break;
-    case OpKind::kChangeSpeed: ok = kind == "speed" && one_of(pos[2], op.speed); break;
+    case OpKind::kTranslate:
+      ok = kind == "translate" && one_of(pos[1], op.joint) && one_of(pos[2], op.direction);
+      break;
+    case OpKind::kRelativeTranslate:
+      ok = kind == "relative" && pos.size() >= 4 && one_of(pos[1], op.joint) && one_of(pos[2], op.target) &&
+           one_of(pos[3], op.direction);
+      break;
+    case OpKind::kFixJoint:
+      ok = kind == "fix" && one_of(pos[1], op.joint) && one_of(pos[2], op.target);
+      break;
+    case OpKind::kChangeSpeed:
+      ok = kind == "speed" && one_of(pos[2], op.speed);
+      break;
   }
   if (!ok) return false;
   if (keys.count("amount") && !one_of(keys["amount"], op.amount)) return false;
@@ -247,8 +259,9 @@ std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_fail
       by[r.category].right++;
       by["ALL"].right++;
     } else if (print_failures) {
-      std::printf("  FAIL %s [%s] ctx='%s' hist='%s' \"%s\"\n       want: %s\n       got:  %s\n", r.id.c_str(), r.clip.c_str(),
-                  r.context.c_str(), r.history.c_str(), r.instruction.c_str(), r.expected.c_str(), got.c_str());
+      std::printf("  FAIL %s [%s] ctx='%s' hist='%s' \"%s\"\n       want: %s\n       got:  %s\n", r.id.c_str(),
+                  r.clip.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(), r.expected.c_str(),
+                  got.c_str());
     }
   }
   return by;
@@ -269,7 +282,8 @@ TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   std::printf("%-22s %16s %16s\n", "category", "train", "holdout");
   for (const auto& [cat, s] : tr) {
     const Score h = ho.count(cat) ? ho.at(cat) : Score{};
-    std::printf("%-22s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s), h.right, h.total, pct(h));
+    std::printf("%-22s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s), h.right, h.total,
+                pct(h));
   }
   EXPECT_GE(pct(ho.at("ALL")), 90.0) << "holdout accuracy under 90%";
 }
