@@ -30,3 +30,10 @@ if(TARGET meo AND TARGET meo_cli)
                              MEO_BENCH_TORCH="${MEO_BENCH_TORCH_LIBRARY}" MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
   add_dependencies(load_bench meo meo_cli)
 endif()
+
+# In-betweening: gaps of 0.5-3 s with the truth known, every infill and two baselines (issue 15).
+if(TARGET meo_diffusion)
+  add_executable(inbetween_bench inbetween_bench.cpp)
+  target_link_libraries(inbetween_bench PRIVATE meo_core meo_diffusion)
+  target_compile_definitions(inbetween_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
+endif()

@@ -11,7 +11,7 @@ foreach(m meo_diffusion_module meo_llm_module)
     install(TARGETS ${m} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
 endforeach()
-install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_limits.h include/meo/meo_model.h include/meo/meo_motion.h include/meo/meo_session.h
+install(FILES include/meo/meo.h include/meo/meo_common.h include/meo/meo_inbetween.h include/meo/meo_limits.h include/meo/meo_model.h include/meo/meo_motion.h include/meo/meo_session.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meo)
 install(EXPORT meoTargets NAMESPACE meo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meo)
 

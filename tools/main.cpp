@@ -18,6 +18,7 @@ int cmd_query(int argc, char** argv);
 int cmd_edit(int argc, char** argv);
 int cmd_chat(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
+int cmd_inbetween(int argc, char** argv);
 }  // namespace meo::cli
 
 namespace {
@@ -38,7 +39,9 @@ void usage(FILE* out) {
       "                [--playhead F] [--start S] [--end S] [--window SECONDS]\n"
       "      run an MEO program on a BVH; writes the edit on the file's own rig (docs/MEO_LANGUAGE.md)\n"
       "  meo query IN.bvh --joint J --moment M [--verb] | --contacts | --important\n"
-      "      the frames a program's time functions resolve to\n\n"
+      "      the frames a program's time functions resolve to\n"
+      "  meo inbetween IN.bvh --from S --to S [--key S ...] [--infiller auto|diffusion|spline] -o OUT.bvh\n"
+      "      regenerate the frames strictly between two times; frames outside and the keys are kept\n\n"
       "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
       "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
       "bandai, mixamo, smpl) or reads a JSON rig map.\n"
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
   if (cmd == "edit") return meo::cli::cmd_edit(argc - 2, argv + 2);
   if (cmd == "chat") return meo::cli::cmd_chat(argc - 2, argv + 2);
   if (cmd == "dataset") return meo::cli::cmd_dataset(argc - 2, argv + 2);
+  if (cmd == "inbetween") return meo::cli::cmd_inbetween(argc - 2, argv + 2);
   if (cmd == "train") {
     // The trainer links libtorch, so it is a separate program next to this one.
     std::string self = argv[0];

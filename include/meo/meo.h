@@ -6,6 +6,7 @@
 #define MEO_H
 
 #include "meo_common.h"
+#include "meo_inbetween.h"
 #include "meo_limits.h"
 #include "meo_model.h"
 #include "meo_motion.h"

@@ -29,6 +29,7 @@ add_library(meo_core STATIC
   engine/operators.cpp
   engine/constraints.cpp
   engine/spline_infiller.cpp
+  engine/inbetween.cpp
   engine/foot_cleanup.cpp
   engine/time_warp.cpp
   engine/edit_report.cpp

@@ -241,7 +241,8 @@ Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
   // a body model trained for it, the limbs no window moved stay known too.
   std::vector<char> root_edited(static_cast<size_t>(N), 0), limb_edited(kLimbs, 0);
   for (const Window& w : c.windows) {
-    bool root_moved = false;
+    bool root_moved = c.motion_unknown;
+    if (c.motion_unknown) std::fill(limb_edited.begin(), limb_edited.end(), 1);
     for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
       root_moved = root_moved || (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
                    S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;

@@ -169,6 +169,16 @@ class Motion:
         """The motion on the canonical 22-joint body (SMPL topology, T-pose rest)."""
         return Motion(_handles.retarget(self._h, rig=rig, rig_map_path=rig_map, ground=ground))
 
+    def inbetween(self, from_s: float, to_s: float, keys: Sequence[float] = (), infiller: str = "auto",
+                  model: Optional["Model"] = None, model_dir: Optional[PathLike] = None, steps: int = 0,
+                  rig: Optional[str] = None, rig_map: Optional[PathLike] = None) -> "Motion":
+        """A new motion with the frames strictly between `from_s` and `to_s` (seconds) regenerated;
+        frames outside the gap and at each key (seconds, inside the gap) are kept exactly. `infiller`:
+        "auto" (the spline, docs/C_API.md "In-betweening"), "diffusion" or "spline". Raises
+        InvalidArgumentError for from_s >= to_s, a time outside the clip or a key outside the gap."""
+        return Motion(_handles.inbetween(self._h, from_s, to_s, keys, infiller,
+                                         model._h if model is not None else None, model_dir, steps, rig, rig_map))
+
     def save(self, path: PathLike) -> None:
         """Writes BVH (same units and channel layout as read)."""
         _handles.check(_lib.meo_motion_save(self._h.ptr, str(path).encode()))

@@ -138,6 +138,28 @@ def retarget(handle: MotionHandle, rig: Optional[str] = None, rig_map_path: Any 
     return MotionHandle(out)
 
 
+def inbetween(handle: MotionHandle, from_s: float, to_s: float, keys: Any = (), infiller: str = "auto",
+              model: Any = None, model_dir: Any = None, steps: int = 0, rig: Optional[str] = None,
+              rig_map_path: Any = None) -> MotionHandle:
+    opts = _lib.meo_inbetween_options()
+    check(_lib.meo_inbetween_options_init(ctypes.byref(opts), _lib.MEO_INBETWEEN_OPTIONS_VERSION))
+    key_list = [float(k) for k in keys]
+    key_array = (ctypes.c_double * max(1, len(key_list)))(*key_list)
+    opts.from_seconds = float(from_s)
+    opts.to_seconds = float(to_s)
+    opts.keys = ctypes.cast(key_array, ctypes.POINTER(ctypes.c_double)) if key_list else None
+    opts.key_count = len(key_list)
+    opts.infiller = infiller.encode() if infiller else None
+    opts.model = model.ptr if model is not None else None
+    opts.model_dir = str(model_dir).encode() if model_dir else None
+    opts.diffusion_steps = int(steps)
+    opts.rig = rig.encode() if rig else None
+    opts.rig_map_path = str(rig_map_path).encode() if rig_map_path else None
+    out = _lib.motion_p()
+    check(_lib.meo_motion_inbetween(ctypes.byref(out), handle.ptr, ctypes.byref(opts)))
+    return MotionHandle(out)
+
+
 def _doubles(value: Any, what: str) -> np.ndarray:
     """A C-contiguous float64 copy-or-view of `value` (the library checks lengths and values)."""
     try:

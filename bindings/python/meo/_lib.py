@@ -38,6 +38,7 @@ MEO_RETARGET_OPTIONS_VERSION = 1
 MEO_TRANSLATOR_OPTIONS_VERSION = 1
 MEO_SESSION_OPTIONS_VERSION = 3
 MEO_EDIT_OPTIONS_VERSION = 2
+MEO_INBETWEEN_OPTIONS_VERSION = 1
 
 
 class meo_motion_load_options(ctypes.Structure):
@@ -91,6 +92,22 @@ class meo_session_options(ctypes.Structure):
         ("diffusion_steps", ctypes.c_int),
         ("model", ctypes.c_void_p),
         ("translator", ctypes.c_void_p),
+    ]
+
+
+class meo_inbetween_options(ctypes.Structure):
+    _fields_ = [
+        ("version", ctypes.c_uint),
+        ("from_seconds", ctypes.c_double),
+        ("to_seconds", ctypes.c_double),
+        ("keys", ctypes.POINTER(ctypes.c_double)),
+        ("key_count", ctypes.c_size_t),
+        ("infiller", ctypes.c_char_p),
+        ("model", ctypes.c_void_p),
+        ("model_dir", ctypes.c_char_p),
+        ("diffusion_steps", ctypes.c_int32),
+        ("rig", ctypes.c_char_p),
+        ("rig_map_path", ctypes.c_char_p),
     ]
 
 
@@ -224,6 +241,12 @@ PROTOTYPES: Dict[str, Tuple[object, List[object]]] = {
         [ctypes.POINTER(motion_p), motion_p, ctypes.POINTER(meo_retarget_options)],
     ),
     "meo_motion_rig_name": (ctypes.c_char_p, [motion_p]),
+    # meo_inbetween.h
+    "meo_inbetween_options_init": (ctypes.c_int, [ctypes.POINTER(meo_inbetween_options), ctypes.c_uint]),
+    "meo_motion_inbetween": (
+        ctypes.c_int,
+        [ctypes.POINTER(motion_p), motion_p, ctypes.POINTER(meo_inbetween_options)],
+    ),
     # meo_model.h
     "meo_model_load": (ctypes.c_int, [ctypes.POINTER(model_p), ctypes.c_char_p]),
     "meo_model_load_memory": (

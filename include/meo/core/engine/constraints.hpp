@@ -24,6 +24,9 @@ struct ConstraintSet {
   std::vector<int> keyframes;      // sorted, unique
   std::vector<int> preserved;      // sorted, unique, never a keyframe
   std::vector<Window> windows;     // sorted, disjoint, each holding at least one keyframe
+  // The motion under the windows is unknown (in-betweening, masked gaps; meo/core/engine/inbetween.hpp),
+  // not the source of an edit: a learned infill regenerates the root and every limb there.
+  bool motion_unknown = false;
   bool is_keyframe(int f) const;
   bool in_window(int f) const;
 };
