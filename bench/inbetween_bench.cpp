@@ -158,6 +158,7 @@ int main(int argc, char** argv) {
   // [length][key]
   std::vector<std::vector<std::vector<Gap>>> gaps(lengths.size(), std::vector<std::vector<Gap>>(2));
   struct Whole {
+    std::string name;
     meo::Motion source;
     meo::Retargeted canon;
   };
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
     const int lead = canon->binding.lead_in_frames;
     ++files;
     seconds += (m.frame_count() - lead) / fps;
-    if (whole.size() < 4 && m.duration() > 5) whole.push_back({*src, *canon});
+    if (whole.size() < 4 && m.duration() > 5) whole.push_back({e.path, *src, *canon});
     for (size_t li = 0; li < lengths.size(); ++li) {
       const int ctx = static_cast<int>(std::lround(context * fps)), len = static_cast<int>(std::lround(lengths[li] * fps));
       for (int from = lead + ctx; from + len + ctx < m.frame_count(); from += static_cast<int>(std::lround(spacing * fps))) {
@@ -340,7 +341,7 @@ int main(int argc, char** argv) {
     }
     all_s.insert(all_s.end(), ts.begin(), ts.end());
     all_l.insert(all_l.end(), tl.begin(), tl.end());
-    std::printf("| %s | %d | %.1f | %.1f |\n", w.source.source_name().c_str(), w.source.frame_count(), median(ts),
+    std::printf("| %s | %d | %.1f | %.1f |\n", w.name.c_str(), w.source.frame_count(), median(ts),
                 median(tl));
   }
   std::printf("| all | | %.1f | %.1f |\n", median(all_s), median(all_l));

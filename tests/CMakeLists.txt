@@ -135,6 +135,10 @@ if(TARGET meo_diffusion)
     target_compile_definitions(diffusion_infiller_test PRIVATE MEO_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
     add_dependencies(diffusion_infiller_test meo_diffusion_module)  # make_infiller loads it
   endif()
+  meo_add_test(inbetween_learned_test LABELS data SOURCES diffusion/inbetween_learned_test.cpp)
+  if(TARGET inbetween_learned_test)
+    target_link_libraries(inbetween_learned_test PRIVATE meo_diffusion)
+  endif()
 endif()
 
 # Safe file input and output (include/meo/core/io/file_output.hpp).

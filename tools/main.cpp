@@ -45,8 +45,8 @@ void usage(FILE* out) {
       "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
       "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
       "bandai, mixamo, smpl) or reads a JSON rig map.\n"
-      "edit options (run, edit, chat): --infiller auto|diffusion|spline (auto: the diffusion model in\n"
-      "models/ or $MEO_MODEL_DIR when it loads, else the spline), --model-dir DIR, --steps N (DDIM steps).\n",
+      "edit options (run, edit, chat, inbetween): --infiller auto|diffusion|spline (auto: the spline; diffusion:\n"
+      "the model in models/ or $MEO_MODEL_DIR), --model-dir DIR, --steps N (DDIM steps).\n",
       MEO_VERSION_STRING);
 }
 

@@ -13,8 +13,8 @@ namespace meo::cli {
 // The option names the session setup reads (add them to a command's valued options).
 extern const std::vector<std::string> kSessionOptions;
 
-// The infill from --infiller auto|diffusion|spline (default auto: the shipped diffusion model when
-// it loads, else the spline with a warning), --model-dir and --steps. Prints errors; nullptr on one.
+// The infill from --infiller auto|diffusion|spline (default auto: the spline; diffusion loads the
+// shipped model, docs/BENCHMARKS.md "In-betweening"), --model-dir and --steps. Prints errors; nullptr on one.
 std::shared_ptr<Infiller> make_infiller(const Args& args);
 
 // Prints errors and returns nothing on failure.

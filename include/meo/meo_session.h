@@ -36,10 +36,10 @@ typedef struct meo_session_options {
   int foot_cleanup;
   /* Non-zero: keep significant hand and foot extrema outside the edit (default 1). */
   int preserve_extrema;
-  /* Version 2. The infill (docs/DIFFUSION.md): "auto" (NULL, the default: the diffusion model when
-   * one loads, else the spline with a logged warning; the model loads at the first edit, once per
-   * process), "diffusion" (the model must load: meo_session_create fails with its error) or
-   * "spline". */
+  /* Version 2. The infill (docs/DIFFUSION.md): "auto" (NULL, the default: the spline infill, which
+   * the learned infill does not beat on gaps with the truth known, docs/BENCHMARKS.md
+   * "In-betweening"; no model is loaded), "diffusion" (the model must load, once per process:
+   * meo_session_create fails with its error) or "spline". */
   const char* infiller;
   /* Version 2. The model folder (root.pt/.json, body.pt/.json); NULL: $MEO_MODEL_DIR, then the
    * installed share/meo/models, then the source tree's models/. */

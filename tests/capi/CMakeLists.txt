@@ -46,3 +46,9 @@ add_dependencies(model_capi_test meo_stale_module)
 add_test(NAME model_capi_stale_module COMMAND model_capi_test)
 set_tests_properties(model_capi_stale_module PROPERTIES LABELS "data"
   ENVIRONMENT "MEO_MODULE_DIR=${CMAKE_CURRENT_BINARY_DIR}/stale_module;MEO_TEST_MISSING_MODULE=stale")
+
+# meo_motion_inbetween: frames outside the gap and keys exact, errors (include/meo/meo_inbetween.h).
+add_executable(inbetween_capi_test inbetween_capi_test.cpp)
+target_link_libraries(inbetween_capi_test PRIVATE meo meo_test_support GTest::gtest_main)
+add_test(NAME inbetween_capi_test COMMAND inbetween_capi_test)
+set_tests_properties(inbetween_capi_test PROPERTIES LABELS "data")

@@ -282,10 +282,9 @@ TEST(MissingModule, AutoFallsBackAndSaysWhyDiffusionFailsClearly) {
   int32_t index = -1;
   ASSERT_EQ(meo_session_run(&index, s, kKickHigher, nullptr), MEO_OK) << meo_last_error_message();
   const std::string report = report_of(s, index);
+  // "auto" is the spline (docs/BENCHMARKS.md, "In-betweening"): it needs no module and reports no fallback.
   EXPECT_NE(report.find("\"infiller\": \"spline\""), std::string::npos) << report;
-  const auto at = report.find("\"infiller_fallback\": \"");
-  ASSERT_NE(at, std::string::npos) << report;
-  EXPECT_NE(report.find("libmeo_diffusion.so", at), std::string::npos) << report;
+  EXPECT_EQ(report.find("libmeo_diffusion.so"), std::string::npos) << report;
   meo_session_free(s);
   meo_translator_options to;
   meo_translator_options_init(&to, MEO_TRANSLATOR_OPTIONS_VERSION);

@@ -199,8 +199,17 @@ TEST(SessionCApi, InfillerChoiceAndModelErrors) {
   meo_string_free(report);
   meo_session_free(s);
 #ifdef MEO_TEST_HAVE_TORCH
-  // The default finds the shipped model (models/) and uses it.
+  // The default ("auto") is the spline (docs/BENCHMARKS.md, "In-betweening").
   ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_run(&index, s, kKickHigher, nullptr), MEO_OK) << meo_last_error_message();
+  ASSERT_EQ(meo_session_report_json(&report, s, 1), MEO_OK);
+  EXPECT_NE(std::string(report).find("\"infiller\": \"spline\""), std::string::npos) << report;
+  meo_string_free(report);
+  meo_session_free(s);
+  // "diffusion" finds the shipped model (models/) and uses it.
+  o.infiller = "diffusion";
+  o.model_dir = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, &o), MEO_OK) << meo_last_error_message();
   ASSERT_EQ(meo_session_run(&index, s, kKickHigher, nullptr), MEO_OK) << meo_last_error_message();
   ASSERT_EQ(meo_session_report_json(&report, s, 1), MEO_OK);
   EXPECT_NE(std::string(report).find("\"infiller\": \"diffusion\""), std::string::npos) << report;

@@ -247,7 +247,9 @@ TEST(DiffusionInfiller, BadModelFoldersAreClearErrors) {
   fs::remove_all(dir);
 }
 
-TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
+// "auto" is the spline since the in-betweening bench (docs/BENCHMARKS.md, "In-betweening"): it
+// loads no model (a folder that does not exist is never looked at) and warns about nothing.
+TEST(DiffusionInfiller, AutoIsTheSplineAndLoadsNoModel) {
   std::vector<std::string> warnings;
   set_log_sink([&](LogLevel level, const std::string& m) {
     if (level == LogLevel::kWarning) warnings.push_back(m);
@@ -262,8 +264,8 @@ TEST(DiffusionInfiller, AutoFallsBackToTheSplineWithAWarning) {
   set_log_sink({});
   ASSERT_TRUE(out.ok());
   EXPECT_STREQ((*made)->name(), "spline");
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("/nonexistent/meo-models"), std::string::npos) << warnings[0];
+  EXPECT_TRUE((*made)->fallback_reason().empty());
+  EXPECT_TRUE(warnings.empty());
   // The same as the spline infill itself.
   SplineInfiller spline;
   auto s = spline.infill(constraints);

@@ -4,8 +4,9 @@
 #   (a) builds the consumers with pkg-config (PKG_CONFIG_PATH=Q/<libdir>/pkgconfig, no
 #       --define-prefix) and runs them with LD_LIBRARY_PATH;
 #   (b) builds them with find_package(meo) (CMAKE_PREFIX_PATH=Q) and runs them (CMake's rpath);
-#   (c) runs an edit through the installed library with default options and no MEO_MODEL_DIR: its
-#       report must say "infiller": "diffusion", with the model loaded from Q/share/meo/models
+#   (c) runs an edit through the installed library with infiller "diffusion" ("auto", the default,
+#       is the spline) and no MEO_MODEL_DIR: its report must say "infiller": "diffusion", with the
+#       model loaded from Q/share/meo/models
 #       (not from the source tree, which the library also knows) and no spline fallback warning.
 # Also checks that meo.pc and the CMake package name no absolute path of P, the build or the
 # source tree, and that the docs are under Q/share/doc/meo.
@@ -68,7 +69,7 @@ models=$Q/share/meo/models
 check_edit() {  # NAME, then the command
   local name=$1
   shift
-  "$@" "$bvh" >"$work/$name.json" 2>"$work/$name.log" || fail "$name: the edit failed: $(cat "$work/$name.log")"
+  "$@" "$bvh" diffusion >"$work/$name.json" 2>"$work/$name.log" || fail "$name: the edit failed: $(cat "$work/$name.log")"
   if grep -q 'diffusion infill unavailable' "$work/$name.log"; then
     fail "$name: the installed library fell back to the spline: $(grep 'unavailable' "$work/$name.log")"
   fi
@@ -86,7 +87,7 @@ check_edit find_package "$work/consumer/edit_consumer"
 # The check can fail: with Q's model moved aside the library must not claim Q's folder, and an
 # explicit MEO_MODEL_DIR without a model is a clear error naming it.
 mv "$models" "$models.aside"
-"$work/consumer/edit_consumer" "$bvh" >/dev/null 2>"$work/aside.log" || true
+"$work/consumer/edit_consumer" "$bvh" diffusion >/dev/null 2>"$work/aside.log" || true
 if grep -qxF "meo log 1: diffusion model: $models" "$work/aside.log"; then
   fail "the library claims $models after it was moved aside"
 fi

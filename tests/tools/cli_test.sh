@@ -220,17 +220,34 @@ if ! grep -q "built without libcurl" "$work/err"; then
   # The command also loads and retargets the clip; the connection itself must not take seconds.
   [ "$ms" -lt 4000 ] || fail "a refused connection took $ms ms"
 fi
-# Without the modules (MEO_MODULE_DIR at an empty folder): a spline edit still works, "auto" falls
-# back and the report says why, and --infiller diffusion / --llm fail naming the missing module.
+# Without the modules (MEO_MODULE_DIR at an empty folder): an edit with the default ("auto", the
+# spline) works and needs no module, and --infiller diffusion / --llm fail naming the missing module.
 mkdir -p "$work/no-modules"
 MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
   --report "$work/m.json" --quiet 2>"$work/err" || fail "meo edit without the modules: $(cat "$work/err")"
 grep -q '"infiller": "spline"' "$work/m.json" || fail "fallback infiller: $(grep infiller "$work/m.json")"
-grep -q '"infiller_fallback": ".*libmeo_diffusion.so' "$work/m.json" || fail "fallback reason: $(grep infiller "$work/m.json")"
+if grep -q '"infiller_fallback": "[^"]' "$work/m.json"; then fail "auto reported a fallback: $(grep infiller "$work/m.json")"; fi
 if MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
   --infiller diffusion 2>"$work/err"; then fail "--infiller diffusion without the module accepted"; fi
 grep -q "libmeo_diffusion.so: not found" "$work/err" || fail "missing module message: $(cat "$work/err")"
 if MEO_MODULE_DIR="$work/no-modules" "$meo" edit "$mocap/cmu-cc/007_01.bvh" "kick higher" -o "$work/m.bvh" \
   --llm --llm-url http://127.0.0.1:9/v1 --llm-model m 2>"$work/err"; then fail "--llm without the module accepted"; fi
 grep -q "libmeo_llm.so: not found" "$work/err" || fail "missing LLM module message: $(cat "$work/err")"
+# meo inbetween: the frames strictly inside the gap are regenerated, the rest and the key kept (the
+# BVH text of every frame outside the gap and of the key is the source's, written back the same way).
+"$meo" inbetween "$mocap/cmu-daz/martial/03.bvh" --from 14 --to 16 --key 15 -o "$work/ib.bvh" >"$work/out" ||
+  fail "meo inbetween: $(cat "$work/out")"
+grep -q "frames 1681-1919 regenerated (1 keys kept) by the spline infill" "$work/out" || fail "inbetween summary: $(cat "$work/out")"
+"$meo" convert "$mocap/cmu-daz/martial/03.bvh" "$work/src.bvh" >/dev/null
+diff <(sed -n '/^Frame Time/,$p' "$work/src.bvh" | sed -n '2,1682p;1922,$p;1802p') \
+  <(sed -n '/^Frame Time/,$p' "$work/ib.bvh" | sed -n '2,1682p;1922,$p;1802p') >/dev/null ||
+  fail "inbetween changed frames outside the gap or the key"
+cmp -s <(sed -n '/^Frame Time/,$p' "$work/src.bvh" | sed -n '1702p') <(sed -n '/^Frame Time/,$p' "$work/ib.bvh" | sed -n '1702p') &&
+  fail "inbetween left the gap as it was"
+for bad in "--from 16 --to 14:must be before --to" "--from 14 --to 99:past the clip's end" \
+  "--from 14 --to 16 --key 17:--key 17 s is outside the gap" "--from 14 --to 16 --infiller splines:auto, diffusion or spline"; do
+  # shellcheck disable=SC2086
+  if "$meo" inbetween "$mocap/cmu-daz/martial/03.bvh" ${bad%%:*} -o "$work/x.bvh" 2>"$work/err"; then fail "inbetween ${bad%%:*} accepted"; fi
+  grep -qF "${bad#*:}" "$work/err" || fail "inbetween ${bad%%:*}: $(cat "$work/err")"
+done
 echo "cli test: ok"

@@ -286,8 +286,8 @@ class Session:
     save the next one; a failed run raises MeoError and leaves the session unchanged. Not thread-safe
     (different sessions may run on different threads).
 
-    infiller: "auto" (default: the diffusion model when one loads, else the spline; the report's
-    "infiller" and "infiller_fallback" say which ran and why), "diffusion" (raises MeoError when the
+    infiller: "auto" (default: the spline, which the learned infill does not beat on gaps with the
+    truth known, docs/BENCHMARKS.md "In-betweening"; the report's "infiller" says which ran), "diffusion" (raises MeoError when the
     model cannot load) or "spline"; model: a Model shared with other sessions (else model_dir: the
     model folder, default $MEO_MODEL_DIR, then the model shipped with the library); steps: DDIM steps
     (0: the default); translator: the default Translator of edit() (else the offline rules)."""

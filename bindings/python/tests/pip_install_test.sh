@@ -53,7 +53,7 @@ else:
     print("pip test: libmeo has no meo_motion_create/meo_motion_load_memory: the edit reads the file instead")
     how = "from the file"
 t0 = time.perf_counter()
-with clip, meo.Session(clip) as session:
+with clip, meo.Session(clip, infiller="diffusion") as session:
     edit = session.edit("kick higher", context="a person kicks with the left leg")
     ms = (time.perf_counter() - t0) * 1000
     infiller = edit.report.get("infiller")

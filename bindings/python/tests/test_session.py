@@ -43,7 +43,7 @@ def test_run_edit_and_read_back(walk, tmp_path):
 
 def test_undo_by_loading_motion_0_and_speed(walk):
     # The spline infill touches only the edited limb, so the other arm can be compared exactly; the
-    # diffusion infill (the default) re-generates the whole body inside the edit window.
+    # diffusion infill re-generates the whole body inside the edit window.
     with meo.Session(walk, infiller="spline") as s:
         s.run(program(0, 1, 'do_rotate("right_elbow", "flex", at_global_moment("middle_of_motion"))'))
         fixed = s.run(program(0, 2, 'do_rotate("left_elbow", "flex", at_global_moment("middle_of_motion"))'))

@@ -1,7 +1,8 @@
 /* An outside host of an installed (and moved) libmeo: loads a clip, edits it with the default
- * session options (infiller "auto", no model folder, no environment), prints the edit report on
- * stdout and every log message on stderr as "meo log LEVEL: MESSAGE". tests/install/relocate_test.sh
- * checks that the report's infiller is "diffusion" and that the model came from the moved prefix.
+ * session options (no model folder, no environment; the infiller given, else "auto", the spline),
+ * prints the edit report on stdout and every log message on stderr as "meo log LEVEL: MESSAGE".
+ * tests/install/relocate_test.sh runs it with "diffusion" and checks that the report's infiller is
+ * "diffusion" and that the model came from the moved prefix.
  * Usage: edit_consumer IN.bvh [INFILLER] */
 #include <meo/meo.h>
 #include <stdio.h>
