@@ -248,6 +248,6 @@ for bad in "--from 16 --to 14:must be before --to" "--from 14 --to 99:past the c
   "--from 14 --to 16 --key 17:--key 17 s is outside the gap" "--from 14 --to 16 --infiller splines:auto, diffusion or spline"; do
   # shellcheck disable=SC2086
   if "$meo" inbetween "$mocap/cmu-daz/martial/03.bvh" ${bad%%:*} -o "$work/x.bvh" 2>"$work/err"; then fail "inbetween ${bad%%:*} accepted"; fi
-  grep -qF "${bad#*:}" "$work/err" || fail "inbetween ${bad%%:*}: $(cat "$work/err")"
+  grep -qF -e "${bad#*:}" "$work/err" || fail "inbetween ${bad%%:*}: $(cat "$work/err")"
 done
 echo "cli test: ok"
