@@ -181,8 +181,10 @@ int main(int argc, char** argv) {
     seconds += (m.frame_count() - lead) / fps;
     if (whole.size() < 4 && m.duration() > 5) whole.push_back({e.path, *src, *canon});
     for (size_t li = 0; li < lengths.size(); ++li) {
-      const int ctx = static_cast<int>(std::lround(context * fps)), len = static_cast<int>(std::lround(lengths[li] * fps));
-      for (int from = lead + ctx; from + len + ctx < m.frame_count(); from += static_cast<int>(std::lround(spacing * fps))) {
+      const int ctx = static_cast<int>(std::lround(context * fps)),
+                len = static_cast<int>(std::lround(lengths[li] * fps));
+      for (int from = lead + ctx; from + len + ctx < m.frame_count();
+           from += static_cast<int>(std::lround(spacing * fps))) {
         auto ex = meo::clip(m, from - ctx, len + 2 * ctx + 1);
         if (!ex.ok()) continue;
         for (int key = 0; key < 2; ++key) {
@@ -205,11 +207,13 @@ int main(int argc, char** argv) {
   char learned_name[96];
   std::snprintf(learned_name, sizeof learned_name, "learned, %d steps%s", def.steps,
                 def.guide_weight == 1.0 ? "" : (", guide " + std::to_string(def.guide_weight).substr(0, 4)).c_str());
-  std::printf("%s split: %d files, %.0f s of motion (after lead-ins); gaps start every %.0f s with %.0f s of known "
-              "motion on each side; model: %d root + %d body training steps.\n\n",
-              split.c_str(), files, seconds, spacing, context, (*model)->root_steps, (*model)->body_steps);
   std::printf(
-      "| gap | key | method | joint error (m) | rotation error (rad) | velocity error (m/s) | acceleration error (m/s^2) "
+      "%s split: %d files, %.0f s of motion (after lead-ins); gaps start every %.0f s with %.0f s of known "
+      "motion on each side; model: %d root + %d body training steps.\n\n",
+      split.c_str(), files, seconds, spacing, context, (*model)->root_steps, (*model)->body_steps);
+  std::printf(
+      "| gap | key | method | joint error (m) | rotation error (rad) | velocity error (m/s) | acceleration error "
+      "(m/s^2) "
       "| foot skating (truth) | ground penetration (mm) | FID_g | FID_k | infill median ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Summary {
@@ -311,18 +315,22 @@ int main(int argc, char** argv) {
       summary.push_back(s);
     }
   }
-  std::printf("\nLearned / spline mean joint error in the gap, paired bootstrap over the gaps (%d draws), 95%% interval:\n\n"
-              "| gap | key | gaps | %s | 95%% interval | learned, 1 step (guide 0) | 95%% interval |\n|---|---|---|---|---|---|---|\n",
-              draws, learned_name);
+  std::printf(
+      "\nLearned / spline mean joint error in the gap, paired bootstrap over the gaps (%d draws), 95%% interval:\n\n"
+      "| gap | key | gaps | %s | 95%% interval | learned, 1 step (guide 0) | 95%% interval "
+      "|\n|---|---|---|---|---|---|---|\n",
+      draws, learned_name);
   for (const Summary& s : summary) {
-    std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length, s.key ? "middle" : "none",
-                s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1);
+    std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length,
+                s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1);
   }
   // Latency: inbetween_source (infill on the canonical body and back onto the clip's own rig) for
   // a 2 s gap at the middle of whole clips.
-  std::printf("\nLatency of a 2 s gap through inbetween_source on whole clips (the `meo inbetween` path without "
-              "reading and writing files), median of 5 runs per clip:\n\n| clip | frames | spline ms | %s ms |\n|---|---|---|---|\n",
-              learned_name);
+  std::printf(
+      "\nLatency of a 2 s gap through inbetween_source on whole clips (the `meo inbetween` path without "
+      "reading and writing files), median of 5 runs per clip:\n\n| clip | frames | spline ms | %s ms "
+      "|\n|---|---|---|---|\n",
+      learned_name);
   std::vector<double> all_s, all_l;
   for (const Whole& w : whole) {
     const double fps = w.source.fps(), mid = w.source.duration() / 2;
@@ -341,8 +349,7 @@ int main(int argc, char** argv) {
     }
     all_s.insert(all_s.end(), ts.begin(), ts.end());
     all_l.insert(all_l.end(), tl.begin(), tl.end());
-    std::printf("| %s | %d | %.1f | %.1f |\n", w.name.c_str(), w.source.frame_count(), median(ts),
-                median(tl));
+    std::printf("| %s | %d | %.1f | %.1f |\n", w.name.c_str(), w.source.frame_count(), median(ts), median(tl));
   }
   std::printf("| all | | %.1f | %.1f |\n", median(all_s), median(all_l));
   return 0;

@@ -1,9 +1,10 @@
 // meo_motion_inbetween (include/meo/meo_inbetween.h; docs/ARCHITECTURE.md section 12).
+#include "meo/core/engine/inbetween.hpp"
+
 #include <string>
 #include <vector>
 
 #include "capi_internal.hpp"
-#include "meo/core/engine/inbetween.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 
@@ -42,11 +43,11 @@ MEO_API meo_status meo_motion_inbetween(meo_motion** out, const meo_motion* moti
     if (!gap.ok()) return to_c(meo::Status(gap.status().code(), std::string(fn) + ": " + gap.status().message()));
     const std::string kind = opts->infiller ? opts->infiller : "auto";
     meo::capi::point_modules_at_library();
-    auto infiller = opts->model != nullptr
-                        ? meo::diffusion::make_model_infiller(kind, opts->model->model, opts->diffusion_steps)
-                        : meo::diffusion::make_infiller(
-                              kind, opts->model_dir ? opts->model_dir : meo::capi::default_model_dir(),
-                              opts->diffusion_steps);
+    auto infiller =
+        opts->model != nullptr
+            ? meo::diffusion::make_model_infiller(kind, opts->model->model, opts->diffusion_steps)
+            : meo::diffusion::make_infiller(kind, opts->model_dir ? opts->model_dir : meo::capi::default_model_dir(),
+                                            opts->diffusion_steps);
     if (!infiller.ok()) {
       return to_c(meo::Status(infiller.status().code(), std::string(fn) + ": " + infiller.status().message()));
     }

@@ -57,8 +57,8 @@ int cmd_inbetween(int argc, char** argv) {
     }
   }
   Args args;
-  const std::vector<std::string> valued = {"from",  "to",       "output",    "infiller", "model-dir",
-                                           "steps", "input-fps", "units",    "rig"};
+  const std::vector<std::string> valued = {"from",  "to",        "output", "infiller", "model-dir",
+                                           "steps", "input-fps", "units",  "rig"};
   if (!parse_args(static_cast<int>(rest.size()), rest.data(), {"canonical", "quiet"}, valued, &args)) return 2;
   if (args.positional.size() != 1 || !args.has("output") || !args.has("from") || !args.has("to")) {
     usage();
@@ -98,7 +98,8 @@ int cmd_inbetween(int argc, char** argv) {
     std::fprintf(stderr, "meo: %s\n", out.status().message().c_str());
     return 1;
   }
-  const Status s = write_file_atomic(args.get("output"), write_bvh_string(args.has("canonical") ? canonical_out : *out));
+  const Status s =
+      write_file_atomic(args.get("output"), write_bvh_string(args.has("canonical") ? canonical_out : *out));
   if (!s.ok()) {
     std::fprintf(stderr, "meo: %s (nothing was written)\n", s.message().c_str());
     return 1;
@@ -106,7 +107,8 @@ int cmd_inbetween(int argc, char** argv) {
   if (!args.has("quiet")) {
     std::printf("inbetween: frames %d-%d regenerated (%d keys kept) by the %s infill in %.1f ms\n", gap->from + 1,
                 gap->to - 1, static_cast<int>(gap->keys.size()), infiller->name(), ms);
-    if (!infiller->fallback_reason().empty()) std::printf("  (the spline stood in: %s)\n", infiller->fallback_reason().c_str());
+    if (!infiller->fallback_reason().empty())
+      std::printf("  (the spline stood in: %s)\n", infiller->fallback_reason().c_str());
   }
   std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), out->frame_count());
   return 0;

@@ -64,8 +64,7 @@ void restore_known(const Motion& original, const GapFrames& gap, Motion* out) {
 
 }  // namespace
 
-Expected<GapFrames> resolve_gap(double fps, int frames, double from_s, double to_s,
-                                const std::vector<double>& key_s) {
+Expected<GapFrames> resolve_gap(double fps, int frames, double from_s, double to_s, const std::vector<double>& key_s) {
   if (!(fps > 0) || frames < 1) return InvalidArgument("inbetween: the clip has no frames");
   const double end = (frames - 1) / fps;
   const std::string range = "the clip runs from 0 to " + secs(end) + " (" + std::to_string(frames) + " frames at " +
@@ -138,8 +137,8 @@ Expected<Motion> inbetween_canonical(const Motion& motion, const GapFrames& gap,
   auto filled = infiller.infill(g->constraints());
   if (!filled.ok()) return filled.status();
   if (filled->frame_count() != motion.frame_count() || filled->joint_count() != motion.joint_count()) {
-    return Status(StatusCode::kInternal, std::string("inbetween: the ") + infiller.name() +
-                                             " infill returned a motion of another shape");
+    return Status(StatusCode::kInternal,
+                  std::string("inbetween: the ") + infiller.name() + " infill returned a motion of another shape");
   }
   Motion out = std::move(filled).value();
   restore_known(motion, gap, &out);

@@ -37,7 +37,8 @@ TEST(Inbetween, ResolvesSecondsAndRejectsBadGaps) {
   expect_error(resolve_gap(60, 300, 2.0, 1.0, {}), "--from (2 s) must be before --to (1 s)");
   expect_error(resolve_gap(60, 300, 1.0, 1.0, {}), "must be before");
   expect_error(resolve_gap(60, 300, -0.5, 1.0, {}), "--from -0.5 s is outside the clip");
-  expect_error(resolve_gap(60, 300, 1.0, 9.0, {}), "--to 9 s is past the clip's end; the clip runs from 0 to 4.98333 s");
+  expect_error(resolve_gap(60, 300, 1.0, 9.0, {}),
+               "--to 9 s is past the clip's end; the clip runs from 0 to 4.98333 s");
   expect_error(resolve_gap(60, 300, 1.0, 1.02, {}), "no frame lies strictly between");
   expect_error(resolve_gap(60, 300, 1.0, 2.0, {2.0}), "--key 2 s is outside the gap");
   expect_error(resolve_gap(60, 300, 1.0, 2.0, {0.5}), "frames 61 to 119");
