@@ -32,7 +32,7 @@ typedef struct meo_inbetween_options {
   size_t key_count;
   /* "auto" (NULL: the default; the spline, see docs/C_API.md), "diffusion" or "spline". */
   const char* infiller;
-  /* A loaded model for "diffusion" (and "auto"); NULL: model_dir, else the default lookup. */
+  /* A loaded model for "diffusion"; NULL: model_dir, else the default lookup. */
   const meo_model* model;
   const char* model_dir;
   /* DDIM steps per model, 0 for the model's default, at most 1000. */

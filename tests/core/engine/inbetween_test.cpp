@@ -9,6 +9,7 @@
 #include "manifest.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/engine/spline_infiller.hpp"
+#include "meo/core/math/rotation.hpp"
 #include "meo/core/metrics/masked_gap.hpp"
 
 namespace meo {
@@ -75,6 +76,7 @@ TEST(Inbetween, CanonicalKeepsOutsideAndKeysExactly) {
 // key are bit-identical to the file's, and the regenerated frames are the canonical infill's.
 TEST(Inbetween, SourceRigsKeepOutsideAndKeysExactly) {
   SplineInfiller spline;
+  int leaves = 0;
   for (const std::string rel : {"cmu-daz/martial/03.bvh", "cmu-cc/002_01.bvh", "cmu-mb/01_01.bvh",
                                 "bandai-eval/dataset-1_bow_normal_001.bvh"}) {
     SCOPED_TRACE(rel);
@@ -99,11 +101,29 @@ TEST(Inbetween, SourceRigsKeepOutsideAndKeysExactly) {
       }
     }
     EXPECT_GT(changed, (g->to - g->from - 2) / 2);
+    // Joints the rig map leaves out and that drive no mapped joint (fingers, end bones) are slerped
+    // between the gap's end and the key, not left with the old motion.
+    const Skeleton& sk = src->skeleton();
+    std::vector<char> mapped_below(static_cast<size_t>(sk.joint_count()), 0);
+    for (int s : r->binding.map.source_joint)
+      if (s >= 0) mapped_below[static_cast<size_t>(s)] = 1;
+    for (int s = sk.joint_count() - 1; s > 0; --s)
+      if (mapped_below[static_cast<size_t>(s)]) mapped_below[static_cast<size_t>(sk.parent(s))] = 1;
+    const int a = g->from, b = g->keys[0], f = (a + b) / 2;
+    const double t = static_cast<double>(f - a) / (b - a);
+    for (int s = 0; s < sk.joint_count(); ++s) {
+      if (mapped_below[static_cast<size_t>(s)] || sk.joint(s).end_site) continue;
+      ++leaves;
+      EXPECT_LT(out->rotation(f, s).angularDistance(slerp(src->rotation(a, s), src->rotation(b, s), t)), 1e-9)
+          << sk.joint(s).name;
+    }
+
     // The source-rig result retargets back to the canonical infill (within 2 cm per joint).
     auto back = retarget_to_canonical(*out);
     ASSERT_TRUE(back.ok());
     EXPECT_LT(gap_joint_error(canon_out, back->motion, Window{g->from + 1, g->to - 1}), 0.02);
   }
+  EXPECT_GT(leaves, 10);  // the cc rig's fingers, at least
 }
 
 }  // namespace
