@@ -38,6 +38,11 @@ MEO_API meo_status meo_motion_inbetween(meo_motion** out, const meo_motion* moti
     }
     if (opts->key_count > 0 && opts->keys == nullptr) return null_argument(fn, "opts->keys");
     const meo::Motion& m = motion->motion;
+    if (opts->key_count > static_cast<size_t>(m.frame_count())) {
+      set_error(std::string(fn) + ": key_count " + std::to_string(opts->key_count) + " is more than the clip's " +
+                std::to_string(m.frame_count()) + " frames");
+      return MEO_ERROR_INVALID_ARGUMENT;
+    }
     const std::vector<double> keys(opts->keys, opts->keys + (opts->keys ? opts->key_count : 0));
     auto gap = meo::resolve_gap(m.fps(), m.frame_count(), opts->from_seconds, opts->to_seconds, keys);
     if (!gap.ok()) return to_c(meo::Status(gap.status().code(), std::string(fn) + ": " + gap.status().message()));

@@ -105,6 +105,9 @@ TEST(InbetweenCApi, ClearErrors) {
   o.keys = outside;
   o.key_count = 1;
   expect(MEO_ERROR_INVALID_ARGUMENT, "--key 2.5 s is outside the gap");
+  o.key_count = 1000000;
+  expect(MEO_ERROR_INVALID_ARGUMENT, "key_count 1000000 is more than the clip's 171 frames");
+  o.key_count = 1;
   o.keys = nullptr;
   expect(MEO_ERROR_INVALID_ARGUMENT, "opts->keys");
   o.key_count = 0;
