@@ -20,6 +20,7 @@ int cmd_edit(int argc, char** argv);
 int cmd_chat(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
+int cmd_inbetween(int argc, char** argv);
 
 namespace {
 
@@ -34,8 +35,8 @@ namespace {
   "  --start S --end S    load only this part of the clip (seconds); the output is that part\n"          \
   "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"            \
   "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"            \
-  "  --infiller auto|diffusion|spline  auto: the diffusion model in models/ or $MEO_MODEL_DIR when it\n" \
-  "                   loads, else the spline (with a warning)\n"                                         \
+  "  --infiller auto|diffusion|spline  auto (default): the spline, which the learned infill does not\n" \
+  "                   beat (docs/BENCHMARKS.md); diffusion: the model in models/ or $MEO_MODEL_DIR\n"      \
   "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                       \
   "  --steps N        DDIM steps per model (0: the model's own count)\n"
 
@@ -122,6 +123,17 @@ const std::vector<Command> kCommands = {
      "  --normalisation-from F  a holdout set uses its train set's normalisation\n"
      "  --max-files N    stop after N files (0: all)\n",
      cmd_dataset},
+    {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
+     "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
+     "               [--infiller auto|diffusion|spline] [--model-dir DIR] [--steps N] [--canonical]\n"
+     "               [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+     "  Regenerates the frames strictly between --from and --to (seconds); frames outside the gap\n"
+     "  and the frames at each --key (seconds, inside the gap; repeat it or give S,S,...) are kept\n"
+     "  bit-identical.\n"
+     "  --infiller auto|diffusion|spline  auto (default): the spline; diffusion: the learned infill\n"
+     "  --model-dir DIR  the diffusion model folder;  --steps N  DDIM steps (0: the model's own)\n"
+     "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
+     cmd_inbetween},
     {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
 };
 
