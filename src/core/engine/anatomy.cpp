@@ -1,5 +1,6 @@
 #include "meo/core/engine/anatomy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "meo/core/rig/canonical_body.hpp"
@@ -57,6 +58,38 @@ Vec3 limit_direction(int joint, const std::string& dir) {
 Quat body_frame(const PoseEditor& pose, int joint) {
   const bool hip = joint == kLeftHip || joint == kRightHip;
   return pose.world_rotation(hip ? kPelvis : kSpine3);
+}
+
+// Elevation limits of the anatomical planes (degrees; 0 = the bone hangs straight down).
+double plane_limit(int joint, const std::string& dir) {
+  const bool hip = joint == kLeftHip || joint == kRightHip;
+  if (dir == "flex") return hip ? 110 : 170;
+  if (dir == "extend") return hip ? -30 : -50;
+  return hip ? 50 : 170;  // abduct
+}
+
+// Flexion / extension swing a hip or shoulder in the sagittal plane of its body frame (about the
+// frame's left axis), abduction in the frontal plane (about its forward axis), so a hanging arm
+// flexes forward and up, never out through the side as a shortest arc toward the limit direction
+// can (docs/ARCHITECTURE.md, "Anatomical planes"). The bone's elevation in the plane moves
+// `fraction` of the way to the plane's limit. Returns false (nothing done) for adduction, or when
+// the bone lies almost along the plane's normal (its elevation in the plane is undefined).
+bool rotate_in_plane(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+  const bool sagittal = dir == "flex" || dir == "extend";
+  if (!sagittal && dir != "abduct") return false;
+  const Quat frame = body_frame(*pose, joint);
+  const Vec3 local = frame.conjugate() * (pose->position(child_of(joint)) - pose->position(joint)).normalized();
+  const double side = is_left(joint) ? 1.0 : -1.0;
+  const double across = sagittal ? local.z() : side * local.x();  // along the swing direction
+  if (std::hypot(across, local.y()) < 0.3) return false;
+  double elevation = rad_to_deg(std::atan2(across, -local.y()));
+  const double limit = plane_limit(joint, dir);
+  // Raising toward a limit above the head: a bone already past the top (behind / across) comes back to it.
+  if (limit > 90 && elevation < -90) elevation += 360;
+  const double delta = deg_to_rad(fraction * (limit - elevation));
+  const Vec3 axis = sagittal ? Vec3(-Vec3::UnitX()) : Vec3(side * Vec3::UnitZ());
+  pose->rotate_world(joint, Quat(Eigen::AngleAxisd(delta, frame * axis)));
+  return true;
 }
 
 double hinge_limit(int joint, const std::string& dir) {
@@ -149,6 +182,7 @@ RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& d
     case kRightHip:
     case kLeftShoulder:
     case kRightShoulder: {
+      if (rotate_in_plane(pose, joint, dir, fraction)) break;
       const Quat frame = body_frame(*pose, joint);
       const Vec3 bone = (pose->position(child_of(joint)) - pose->position(joint)).normalized();
       const Vec3 goal = frame * limit_direction(joint, dir);
