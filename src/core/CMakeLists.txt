@@ -27,6 +27,7 @@ add_library(meo_core STATIC
   engine/anatomy.cpp
   engine/time_resolver.cpp
   engine/operators.cpp
+  engine/jump.cpp
   engine/constraints.cpp
   engine/spline_infiller.cpp
   engine/foot_cleanup.cpp

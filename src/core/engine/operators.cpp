@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "meo/core/engine/anatomy.hpp"
+#include "meo/core/engine/jump.hpp"
 #include "meo/core/engine/pose_editor.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/program/vocabulary.hpp"
@@ -202,6 +203,54 @@ Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Ve
   return pb + from * 0.08 * a.body().scale;
 }
 
+// "waist up" at one frame (docs/ARCHITECTURE.md, "Jumps from the ground"): the legs straighten as far
+// as the planted feet allow; a lift they cannot reach rises onto the toes when small, else jumps.
+Status lift_waist(const Op& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+  const int frame = out->first;
+  const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
+  out->magnitude = offset.norm();
+  const bool planted = a.in_contact(frame, kLeftAnkle) || a.in_contact(frame, kRightAnkle);
+  std::vector<Quat> rotations(static_cast<size_t>(work->joint_count()));
+  for (int j = 0; j < work->joint_count(); ++j) rotations[static_cast<size_t>(j)] = work->rotation(frame, j);
+  const Vec3 root = work->root_translation(frame);
+  // Feet an earlier MEO lifted off the floor here ("feet up, waist up": a jump) leave the ground.
+  bool feet_lifted = true;
+  {
+    PoseEditor pose(work, frame);
+    for (int ankle : {kLeftAnkle, kRightAnkle}) {
+      feet_lifted = feet_lifted && pose.position(ankle).y() - a.position(frame, ankle).y() >= 0.05 * a.body().scale;
+    }
+    if (!planted) {
+      move_root(&pose, offset, frame, a);
+      return Status::Ok();
+    }
+    if (!feet_lifted && move_root(&pose, offset, frame, a).y() >= 0.9 * offset.y()) return Status::Ok();
+  }
+  for (int j = 0; j < work->joint_count(); ++j) work->rotation(frame, j) = rotations[static_cast<size_t>(j)];
+  work->set_root_translation(frame, root);
+  out->left_leg = out->right_leg = true;  // the feet are placed here, not by the foot clean-up
+  if (!feet_lifted && offset.y() <= kToeRiseLimit * a.body().scale + 1e-9) {
+    PoseEditor pose(work, frame);
+    rise_onto_toes(&pose, a, frame, offset.y());
+    out->on_toes = true;
+    return Status::Ok();
+  }
+  auto plan = plan_jump(a, frame, kJumpHeightFactor * offset.y());
+  if (!plan.ok()) return plan.status();
+  apply_jump(*plan, a, work);
+  // A few untouched frames on each side are keyframes too, so the infill adds no drift at the ends.
+  out->frames.clear();
+  const int pad = 3;
+  for (int f = std::max(0, plan->crouch_start - pad); f <= std::min(a.frame_count() - 1, plan->recover_end + pad); ++f)
+    out->frames.push_back(f);
+  out->first = out->last = plan->apex;
+  out->takeoff = plan->takeoff;
+  out->landing = plan->landing;
+  out->air_seconds = plan->air_seconds;
+  out->magnitude = plan->apex_lift;
+  return Status::Ok();
+}
+
 void mark_legs(int joint, OpOutcome* out) {
   if (joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle) out->left_leg = true;
   if (joint == kRightHip || joint == kRightKnee || joint == kRightAnkle) out->right_leg = true;
@@ -252,6 +301,9 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
     } else {
       out->frames.push_back(*f);
       out->first = out->last = *f;
+    }
+    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == "up" && out->frames.size() == 1) {
+      return lift_waist(op, a, work, out);
     }
     for (int frame : out->frames) {
       PoseEditor pose(work, frame);

@@ -38,7 +38,8 @@ double joint_floor(const MotionAnalysis& a, int joint) {
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
   const double s = before.body().scale;
   const int j = op->joint;
-  const auto frames = sample_frames(*op);
+  // A jump is checked at its apex (docs/ARCHITECTURE.md, "Jumps from the ground").
+  const auto frames = op->takeoff >= 0 ? std::vector<int>{op->first} : sample_frames(*op);
   int good = 0, at_limit = 0;
   const program::Op& p = op->op;
   double worst = 0;
@@ -60,6 +61,12 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
     }
     case OpKind::kTranslate: {
       double along_sum = 0;
+      bool feet_off = true;  // at a jump's apex both feet are off the floor
+      if (op->takeoff >= 0) {
+        for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
+          feet_off = feet_off && after.position(op->first, ankle).y() >= before.lowest(ankle) + 0.05 * s;
+        }
+      }
       for (int f : frames) {
         const Vec3 want = translate_offset(p.joint, p.direction, p.amount, before, f);
         const Vec3 moved = after.position(f, j) - before.position(f, j);
@@ -76,10 +83,17 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
                                j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee, "extend")
                       .distance() < 5.0));
         if (at_floor) ++at_limit;
-        if (along >= 0.5 * want.norm() || at_floor) ++good;
+        if ((along >= 0.5 * want.norm() && feet_off) || at_floor) ++good;
       }
       op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
                   p.direction + " on average";
+      if (op->takeoff >= 0) {
+        op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
+                    fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +
+                    (feet_off ? "both feet off the floor at the apex; " : "a foot stayed on the floor at the apex; ") +
+                    op->check;
+      }
+      if (op->on_toes) op->check = "rose onto the toes; " + op->check;
       break;
     }
     case OpKind::kRelativeTranslate:

@@ -28,6 +28,11 @@ struct OpOutcome {
   bool passed = false;
   bool at_limit = false;  // passed mostly because the joint was already at its limit (floor, joint stop)
   std::string check;      // what was tested, with the measured value
+  // A waist lift the planted legs could not reach (docs/ARCHITECTURE.md, "Jumps from the ground"):
+  // a jump (takeoff >= 0; `first` is the apex) or a rise onto the toes.
+  int takeoff = -1, landing = -1;
+  double air_seconds = 0;
+  bool on_toes = false;
   // Speed ops: the segment in output seconds and its source length.
   double source_seconds = 0, output_seconds = 0, hold_seconds = 0;
 };

@@ -1,0 +1,139 @@
+// Jumps from the ground (docs/ARCHITECTURE.md, "Jumps from the ground"): a waist lift the planted
+// legs cannot reach takes off, flies and lands on the source's foot positions; a small one rises
+// onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "clips.hpp"
+#include "meo/core/engine/engine.hpp"
+#include "meo/core/fk.hpp"
+#include "meo/core/program/parser.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+namespace {
+using namespace canonical;
+
+EditResult run(const test::Clip& clip, const std::string& body) {
+  auto p = program::parse_program("def edit():\n    load_motion(\"motion_0\")\n" + body + "    save_motion(\"motion_1\")\n");
+  EXPECT_TRUE(p.ok()) << p.status().message();
+  EditInput in;
+  in.loaded = &clip.canonical;
+  in.body_height = clip.body_height;
+  auto r = run_program(*p, in);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  return std::move(r).value();
+}
+
+// Longest run of frames in which both feet (ankle and toe) are at least `clear` above their lowest in the source.
+double air_seconds(const MotionAnalysis& src, const MotionAnalysis& out, double clear) {
+  int best = 0, run = 0;
+  for (int f = 0; f < out.frame_count(); ++f) {
+    bool off = true;
+    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) off = off && out.position(f, j).y() >= src.lowest(j) + clear;
+    run = off ? run + 1 : 0;
+    best = std::max(best, run);
+  }
+  return best > 0 ? (best - 1) / out.motion().fps() : 0.0;
+}
+
+// Horizontal travel of the feet while they are in contact (each motion's own contacts), frames [a, b].
+double skating(const MotionAnalysis& m, int a, int b) {
+  double sum = 0;
+  for (int ankle : {kLeftAnkle, kRightAnkle}) {
+    for (int f = a; f < b; ++f) {
+      if (!m.in_contact(f, ankle) || !m.in_contact(f + 1, ankle)) continue;
+      Vec3 d = m.position(f + 1, ankle) - m.position(f, ankle);
+      d.y() = 0;
+      sum += d.norm();
+    }
+  }
+  return sum;
+}
+
+void expect_jump(const test::Clip& clip, const std::string& body, const char* what) {
+  SCOPED_TRACE(std::string(what) + " on " + clip.name);
+  const EditResult r = run(clip, body);
+  const MotionAnalysis src(clip.canonical, clip.body_height);
+  const MotionAnalysis out(r.motion, src.body().height, src.body().floor);
+  const OpOutcome* jump = nullptr;
+  for (const OpOutcome& o : r.report.ops) {
+    if (o.takeoff >= 0) jump = &o;
+  }
+  ASSERT_NE(jump, nullptr) << "no op jumped: " << report_to_json(r.report);
+  const double air = air_seconds(src, out, 0.10 * src.body().scale);
+  const int n = clip.canonical.frame_count();
+  const int b = std::min(n - 1, jump->landing + static_cast<int>(0.5 * clip.canonical.fps()));
+  const double skate_out = skating(out, jump->landing, b), skate_src = skating(src, jump->landing, b);
+  double apex = 0;
+  for (int f = 0; f < n; ++f) apex = std::max(apex, out.position(f, kPelvis).y() - src.position(f, kPelvis).y());
+  std::printf("  %s: take-off %d, apex %d, landing %d; waist +%.3f m; both feet >= 10 cm up for %.3f s; "
+              "skating after landing %.4f m (source %.4f m); fidelity %d/%d\n  %s\n",
+              what, jump->takeoff, jump->first, jump->landing, apex, air, skate_out, skate_src, r.report.fidelity_passed,
+              r.report.fidelity_total, jump->check.c_str());
+  EXPECT_GE(air, 0.2);
+  EXPECT_LE(skate_out, skate_src + 0.01);
+  EXPECT_EQ(r.report.fidelity_passed, r.report.fidelity_total);
+  // Before the crouch and after the recovery the feet are where the source had them.
+  for (int f : {std::max(0, jump->takeoff - 30), b}) {
+    for (int ankle : {kLeftAnkle, kRightAnkle}) {
+      if (src.in_contact(f, ankle)) {
+        EXPECT_LT((out.position(f, ankle) - src.position(f, ankle)).norm(), 0.01) << f;
+      }
+    }
+  }
+}
+
+std::string read_example(const std::string& name) {
+  std::ifstream in(std::string(MEO_SOURCE_DIR) + "/examples/programs/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Jump, WaistUpAtTheStartOfAWalkJumps) {
+  const test::Clip walk = test::load_clip("walk cmu-cc/007_01", "cmu-cc/007_01.bvh", 0, 0);
+  expect_jump(walk, "    do_translate(\"waist\", \"up\", at_global_moment(\"start_of_motion\", is_verb=True))\n",
+              "waist up at the start");
+}
+
+TEST(Jump, WaistUpOnAStandingClipJumps) {
+  const test::Clip stand = test::load_clip("standing cmu-mb/131_01 0-2 s", "cmu-mb/131_01.bvh", 0, 2);
+  expect_jump(stand, "    do_translate(\"waist\", \"up\", at_frame(120))\n", "waist up");
+  expect_jump(stand, "    do_translate(\"waist\", \"up\", at_frame(120), amount=\"a_lot\")\n", "waist up a lot");
+}
+
+TEST(Jump, JumpAtStartProgramPassesOnAWalk) {
+  const test::Clip walk = test::load_clip("walk cmu-cc/007_01", "cmu-cc/007_01.bvh", 0, 0);
+  auto p = program::parse_program(read_example("jump_at_start.py"));
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  std::string body;
+  for (const auto& op : p->ops) body += "    " + program::print_op(op) + "\n";
+  expect_jump(walk, body, "jump_at_start.py");
+}
+
+TEST(Jump, ASmallLiftRisesOntoTheToes) {
+  const test::Clip stand = test::load_clip("standing cmu-mb/131_01 0-2 s", "cmu-mb/131_01.bvh", 0, 2);
+  const EditResult r = run(stand, "    do_translate(\"waist\", \"up\", at_frame(120), amount=\"slightly\")\n");
+  const MotionAnalysis src(stand.canonical, stand.body_height);
+  const MotionAnalysis out(r.motion, src.body().height, src.body().floor);
+  ASSERT_EQ(r.report.ops.size(), 1u);
+  const OpOutcome& o = r.report.ops[0];
+  EXPECT_TRUE(o.on_toes) << o.check;
+  EXPECT_LT(o.takeoff, 0);
+  const double rise = out.position(120, kPelvis).y() - src.position(120, kPelvis).y();
+  double toe_moved = 0;
+  for (int toe : {kLeftFoot, kRightFoot}) toe_moved = std::max(toe_moved, (out.position(120, toe) - src.position(120, toe)).norm());
+  std::printf("  slightly: waist +%.3f m on the toes, toes moved %.4f m; %s\n", rise, toe_moved, o.check.c_str());
+  EXPECT_GE(rise, 0.5 * 0.04 * src.body().scale);
+  EXPECT_LT(toe_moved, 0.02);
+  EXPECT_TRUE(o.passed) << o.check;
+}
+
+}  // namespace
+}  // namespace meo
