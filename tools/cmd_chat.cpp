@@ -2,7 +2,7 @@
 // instruction for the rule translator, or a command:
 //   :history            the motions so far, what made each and what it was loaded from
 //   :program [N]        the program that made motion N (default the latest)
-//   :undo               the next motion is the one before the last edit
+//   :undo               the next motion is the one before the last edit; again: one further back
 //   :save FILE [N]      write motion N (default the latest) on the clip's own rig
 //   :render FILE [N]    filmstrip of motion N over motion_0
 //   :strip FILE         every motion of the session, one row each
@@ -118,8 +118,8 @@ int cmd_chat(int argc, char** argv) {
         if (index > 0 && session->entry(index).program.empty())
           std::printf("a copy of motion_%d\n", session->entry(index).loaded_from);
       } else if (cmd == "undo") {
-        const int from = session->entry(session->motion_count() - 1).loaded_from;
-        auto r = session->restore(std::max(0, from));
+        // Each :undo steps one edit further back (Session::undo_target).
+        auto r = session->undo();
         std::printf("%s\n", r.ok() ? (r->save + " = " + r->load).c_str() : r.status().message().c_str());
       } else if (cmd == "save" || cmd == "render") {
         std::string path;

@@ -447,6 +447,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   out.report = std::move(lr.report);
   EditReport& rep = out.report;
   rep.program = program::print_program(program);
+  rep.warnings.insert(rep.warnings.begin(), program.warnings.begin(), program.warnings.end());
   rep.frames_in = n;
   rep.frames_out = total;
   for (size_t i = 0; i < rep.ops.size(); ++i) {

@@ -69,6 +69,15 @@ std::string keyword_message(const std::string& k) {
   return "'" + k + "' is not allowed in a program";
 }
 
+// "50": digits only (at most 20), the one string form of a frame number accepted.
+bool whole_number_text(const std::string& t) {
+  if (t.empty() || t.size() > 20) return false;
+  for (char c : t) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
 class Parser {
  public:
   Parser(std::vector<Token> tokens, const ParseLimits& limits) : t_(std::move(tokens)), limits_(limits) {}
@@ -459,11 +468,19 @@ class Parser {
     if (fn == "at_frame") {
       Status s = bind(v, {{"frame", "n", "frame_index", "index"}, {"is_verb", "verb"}}, 1, &a);
       if (!s.ok()) return s;
-      if (a[0]->kind != Value::kNumber) {
+      double f = 0;
+      if (a[0]->kind == Value::kString && whole_number_text(a[0]->text)) {
+        // The paper's interpreter reads at_frame("50") as int("50"): accepted, with a warning.
+        f = a[0]->text.size() > 8 ? 1e8 : std::stod(a[0]->text);
+        program_.warnings.push_back(at_line(v.line) + "at_frame(\"" + a[0]->text +
+                                    "\"): the frame was given as a string; read as the number " + a[0]->text);
+      } else if (a[0]->kind != Value::kNumber) {
         return InvalidArgument(at_line(v.line) + "at_frame(): the frame must be a whole number, not " +
-                               kind_name(a[0]->kind));
+                               kind_name(a[0]->kind) +
+                               (a[0]->kind == Value::kString ? " \"" + a[0]->text + "\"" : std::string()));
+      } else {
+        f = a[0]->number;
       }
-      const double f = a[0]->number;
       if (f != std::floor(f))
         return InvalidArgument(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be a whole number");
       if (f < 0 || f > 1e7) {

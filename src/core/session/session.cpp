@@ -156,9 +156,29 @@ Expected<SessionEntry> Session::compute(const program::Program& p, const std::st
   return e;
 }
 
-Expected<EditReport> Session::run(const program::Program& p, const std::string& instruction) {
+namespace {
+
+// A stored program written for an earlier state of the stack (see Session::run): rebased onto the
+// current one. Returns the warning for the report, "" when the program's names were current.
+std::string rebase_stale(program::Program* p, int motion_count) {
+  const auto load = program::motion_index(p->load);
+  const auto save = program::motion_index(p->save);
+  if (!load || !save || *save >= motion_count || *load >= *save) return "";
+  const std::string was = "load_motion(\"" + p->load + "\") ... save_motion(\"" + p->save + "\")";
+  if (*load == *save - 1) p->load = "motion_" + std::to_string(motion_count - 1);
+  p->save = "motion_" + std::to_string(motion_count);
+  return "the program's motion names were stale (" + was + ", but the session is at motion_" +
+         std::to_string(motion_count - 1) + "): it ran on " + p->load + " and was saved as " + p->save;
+}
+
+}  // namespace
+
+Expected<EditReport> Session::run(const program::Program& program, const std::string& instruction) {
+  program::Program p = program;
+  const std::string rebased = rebase_stale(&p, motion_count());
   auto e = compute(p, instruction);
   if (!e.ok()) return e.status();
+  if (!rebased.empty()) e->report->warnings.push_back(rebased);
   if (Status s = check_budget(*e); !s.ok()) return s;
   EditReport report = *e->report;
   entries_.push_back(std::move(e).value());
@@ -190,6 +210,20 @@ Expected<EditReport> Session::restore(int index, const std::string& instruction)
   e.reading = "back to motion_" + std::to_string(index);
   if (Status s = check_budget(e); !s.ok()) return s;
   entries_.push_back(std::move(e));
+  return r;
+}
+
+int Session::undo_target() const {
+  int i = motion_count() - 1;
+  while (i > 0 && entries_[static_cast<size_t>(i)].undo) i = entries_[static_cast<size_t>(i)].loaded_from;
+  return i > 0 ? entries_[static_cast<size_t>(i)].loaded_from : -1;
+}
+
+Expected<EditReport> Session::undo(const std::string& instruction) {
+  const int target = undo_target();
+  if (target < 0) return InvalidArgument("undo: there is nothing left to undo (the session is back at motion_0)");
+  auto r = restore(target, instruction);
+  if (r.ok()) entries_.back().undo = true;
   return r;
 }
 

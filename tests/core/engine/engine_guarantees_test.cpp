@@ -240,5 +240,12 @@ TEST_F(Guarantees, ErrorsNameTheProblem) {
   EXPECT_NE(r.status().message().find("171 frames"), std::string::npos) << r.status().message();
 }
 
+TEST_F(Guarantees, NumericFrameStringRunsWithAWarningInTheReport) {
+  const EditResult r = run(*walk_, "    do_rotate(\"right_knee\", \"flex\", at_frame(\"40\"))\n");
+  EXPECT_EQ(r.report.ops.at(0).first, 40);
+  ASSERT_EQ(r.report.warnings.size(), 1u);
+  EXPECT_NE(r.report.warnings[0].find("read as the number 40"), std::string::npos) << r.report.warnings[0];
+}
+
 }  // namespace
 }  // namespace meo

@@ -124,5 +124,58 @@ TEST(Session, JsonProgramsRunToo) {
   EXPECT_EQ(r->fidelity_passed, 1);
 }
 
+// Undo after undo keeps stepping back through the edits, then says there is nothing left.
+TEST(Session, UndoWalksBackTheStack) {
+  Session s = walk_session();
+  ASSERT_TRUE(s.run(program(0, 1, "    do_translate(\"left_hand\", \"up\", at_frame(80))\n")).ok());
+  ASSERT_TRUE(s.run(program(1, 2, "    do_translate(\"right_hand\", \"up\", at_frame(80))\n")).ok());
+  ASSERT_TRUE(s.run(program(2, 3, "    do_rotate(\"left_knee\", \"flex\", at_frame(40))\n")).ok());
+  EXPECT_EQ(s.undo_target(), 2);
+  for (int expect : {2, 1, 0}) {
+    auto r = s.undo();
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_EQ(r->load, "motion_" + std::to_string(expect));
+    EXPECT_EQ(s.entry(s.motion_count() - 1).loaded_from, expect);
+    EXPECT_TRUE(s.entry(s.motion_count() - 1).undo);
+    EXPECT_NEAR(wrist_height(s.motion(s.motion_count() - 1), 80, kLeftWrist), wrist_height(s.motion(expect), 80, kLeftWrist),
+                1e-12);
+  }
+  EXPECT_EQ(s.motion_count(), 7);
+  auto none = s.undo();
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.status().message().find("nothing left to undo"), std::string::npos) << none.status().message();
+  EXPECT_EQ(s.motion_count(), 7);
+  // An edit after the undos is itself undone back to the motion it loaded.
+  ASSERT_TRUE(s.run(program(6, 7, "    do_translate(\"left_hand\", \"up\", at_frame(30))\n")).ok());
+  EXPECT_EQ(s.undo_target(), 6);
+}
+
+// A stored program written as motion_0 -> motion_1 runs later in the session on the latest motion.
+TEST(Session, StaleProgramIsRebasedOntoTheCurrentMotion) {
+  Session s = walk_session();
+  ASSERT_TRUE(s.run(program(0, 1, "    do_translate(\"left_hand\", \"up\", at_frame(80))\n")).ok());
+  ASSERT_TRUE(s.run(program(1, 2, "    do_rotate(\"left_knee\", \"flex\", at_frame(40))\n")).ok());
+  auto r = s.run(program(0, 1, "    do_translate(\"right_hand\", \"up\", at_frame(80))\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(s.motion_count(), 4);
+  EXPECT_EQ(s.entry(3).loaded_from, 2);
+  EXPECT_EQ(r->load, "motion_2");
+  EXPECT_EQ(r->save, "motion_3");
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("stale"), std::string::npos) << r->warnings[0];
+  // Both edits are there: the left hand of motion_1 and the right hand of this one.
+  EXPECT_GT(wrist_height(s.motion(3), 80, kLeftWrist), wrist_height(s.motion(0), 80, kLeftWrist) + 0.1);
+  EXPECT_GT(wrist_height(s.motion(3), 80, kRightWrist), wrist_height(s.motion(0), 80, kRightWrist) + 0.1);
+  // A program that loaded an earlier motion on purpose keeps it ("no, the other hand" from the source).
+  auto b = s.run(program(0, 2, "    do_translate(\"right_hand\", \"up\", at_frame(80))\n"));
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ(s.entry(4).loaded_from, 0);
+  EXPECT_EQ(b->save, "motion_4");
+  // Names that are current carry no warning.
+  auto c = s.run(program(4, 5, "    do_rotate(\"left_knee\", \"flex\", at_frame(40))\n"));
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_TRUE(c->warnings.empty());
+}
+
 }  // namespace
 }  // namespace meo

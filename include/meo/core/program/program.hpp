@@ -53,6 +53,9 @@ struct Program {
   std::vector<Op> ops;
   int load_line = 0;
   int save_line = 0;
+  // What the parser accepted with a correction (at_frame("50") read as at_frame(50)); the engine
+  // copies them into the edit report's warnings. Not part of the program's identity.
+  std::vector<std::string> warnings;
 
   bool operator==(const Program& o) const { return load == o.load && save == o.save && ops == o.ops; }
 };

@@ -26,6 +26,7 @@ struct SessionEntry {
   std::optional<EditReport> report;
   std::vector<int> edited_frames;    // frames edited in this motion's history (preserved by later edits)
   std::vector<double> source_times;  // per frame, the time in motion_0 it shows (seconds)
+  bool undo = false;                 // made by Session::undo (a copy of the motion before an edit)
 };
 
 class Session {
@@ -68,7 +69,11 @@ class Session {
   int64_t kept_bytes() const;
 
   // Runs a program (Python text or JSON). On success the result is the new last motion and its report
-  // is returned; on failure nothing changes.
+  // is returned; on failure nothing changes. A stored program whose indices are stale (it saves
+  // motion_K with K below the next index, e.g. a program written as motion_0 -> motion_1 run later
+  // in the session) is rebased: one that edited the then-latest motion (load = K - 1) runs on the
+  // current latest motion, one that loaded an earlier motion keeps it; the result is the next motion
+  // and the report's warnings say so. A save index past the next one is still an error.
   Expected<EditReport> run(const std::string& program_text, const std::string& instruction = "");
   Expected<EditReport> run(const program::Program& program, const std::string& instruction = "");
 
@@ -79,6 +84,13 @@ class Session {
 
   // The next motion is a copy of motion `index` (undo, or going back to branch).
   Expected<EditReport> restore(int index, const std::string& instruction = "undo");
+
+  // The motion an undo goes back to: the one the latest edit loaded, walking back through earlier
+  // undos, so undo after undo keeps stepping back (motion_3 -> motion_2 -> motion_1 -> motion_0).
+  // -1 when there is nothing left to undo.
+  int undo_target() const;
+  // Restores undo_target() as the next motion (marked `undo`); an error when there is nothing to undo.
+  Expected<EditReport> undo(const std::string& instruction = "undo");
 
   // Checks the load/save names against the stack.
   Status check_names(const program::Program& program) const;
