@@ -33,6 +33,14 @@ std::string report_to_json(const EditReport& r, int indent) {
     } else {
       j["magnitude"] = o.magnitude;
     }
+    // A waist lift beyond the legs' reach (docs/ARCHITECTURE.md, "Jumps from the ground").
+    if (o.takeoff >= 0) {
+      j["jump"] = {{"takeoff_frame", o.takeoff},
+                   {"apex_frame", o.first},
+                   {"landing_frame", o.landing},
+                   {"air_seconds", o.air_seconds}};
+    }
+    if (o.on_toes) j["on_toes"] = true;
     ops.push_back(j);
   }
   json windows = json::array();

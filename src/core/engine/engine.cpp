@@ -339,10 +339,32 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   tc.playhead = in.playhead;
   tc.motion_name = in.loaded_name;
   TimeResolver resolver(tc);
-  std::vector<Resolved> times(program.ops.size());
-  int lo = n - 1, hi = 0;
+  // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
+  // each reported under the program's call.
+  program::Program expanded = program;
+  std::vector<int> origin;
+  expanded.ops.clear();
   for (size_t i = 0; i < program.ops.size(); ++i) {
     const program::Op& op = program.ops[i];
+    if (op.time.occurrence != "all") {
+      expanded.ops.push_back(op);
+      origin.push_back(static_cast<int>(i));
+      continue;
+    }
+    auto frames = resolver.resolve_all(op.time, moving_joint(op.joint));
+    if (!frames.ok()) return frames.status();
+    for (int f : *frames) {
+      program::Op one = op;
+      one.time = frame_time(f);
+      one.time.line = op.time.line;
+      expanded.ops.push_back(one);
+      origin.push_back(static_cast<int>(i));
+    }
+  }
+  std::vector<Resolved> times(expanded.ops.size());
+  int lo = n - 1, hi = 0;
+  for (size_t i = 0; i < expanded.ops.size(); ++i) {
+    const program::Op& op = expanded.ops[i];
     const bool single = !program::is_interval_op(op.kind);
     auto a = resolver.resolve(op.time, single ? moving_joint(op.joint) : -1);
     if (!a.ok()) return a.status();
@@ -369,7 +391,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   lo = std::max(0, lo - margin);
   hi = std::min(n - 1, hi + margin);
 
-  program::Program local = program;
+  program::Program local = expanded;
   for (size_t i = 0; i < local.ops.size(); ++i) {
     program::Op& op = local.ops[i];
     const Resolved& r = times[i];
@@ -452,6 +474,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   rep.frames_out = total;
   for (size_t i = 0; i < rep.ops.size(); ++i) {
     OpOutcome& o = rep.ops[i];
+    o.index = origin[static_cast<size_t>(o.index)];
     o.op = program.ops[static_cast<size_t>(o.index)];
     o.text = program::print_op(o.op);
     shift_outcome(&o, lo);

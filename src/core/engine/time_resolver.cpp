@@ -23,6 +23,72 @@ int moving_joint(const std::string& j) {
   return kPelvis;
 }
 
+namespace {
+
+// The frames where `joint` reaches `moment` again and again (docs/MEO_LANGUAGE.md, "Repeated
+// moments"), in time order: for heights and distances the peaks of the signal that stand at least
+// 0.12 m x s above the lowest point between them and any higher peak (within 2 s) and are 0.25 s
+// apart (the most extreme frame when none stands out); for foot events every contact start / end
+// inside the clip.
+std::vector<int> moment_occurrences(const MotionAnalysis& a, int joint, const std::string& moment) {
+  const int n = a.frame_count();
+  std::vector<int> out;
+  if (moment == "touches_ground" || moment == "leaves_ground") {
+    for (const ContactRun& r : a.contact_runs(joint)) {
+      if (moment == "touches_ground" && r.first > 0) out.push_back(r.first);
+      if (moment == "leaves_ground" && r.last < n - 1) out.push_back(r.last);
+    }
+    return out;
+  }
+  if (moment == "midrange_height") {
+    auto f = a.moment_frame(joint, moment);
+    if (f.ok()) out.push_back(*f);
+    return out;
+  }
+  std::vector<double> v(static_cast<size_t>(n));
+  for (int f = 0; f < n; ++f) {
+    const Vec3 p = a.position(f, joint);
+    Vec3 d = p - a.position(f, kPelvis);
+    d.y() = 0;
+    double x = p.y();
+    if (moment == "furthest_from_body" || moment == "closest_to_body") x = d.norm();
+    v[static_cast<size_t>(f)] = moment == "lowest" || moment == "closest_to_body" ? -x : x;
+  }
+  const int sep = std::max(1, static_cast<int>(std::lround(0.25 * a.motion().fps())));
+  const int span = static_cast<int>(std::lround(2.0 * a.motion().fps()));
+  const double prominence = 0.12 * a.body().scale;
+  auto at = [&](int f) { return v[static_cast<size_t>(f)]; };
+  for (int f = 0; f < n; ++f) {
+    bool peak = true;
+    for (int g = std::max(0, f - sep); peak && g <= std::min(n - 1, f + sep); ++g) {
+      peak = at(g) < at(f) || (at(g) == at(f) && g >= f);
+    }
+    if (!peak) continue;
+    // The lowest point on each side before the signal climbs above this peak.
+    double left = at(f), right = at(f);
+    bool left_seen = false, right_seen = false;
+    for (int g = f - 1; g >= std::max(0, f - span) && at(g) <= at(f); --g, left_seen = true) left = std::min(left, at(g));
+    for (int g = f + 1; g <= std::min(n - 1, f + span) && at(g) <= at(f); ++g, right_seen = true)
+      right = std::min(right, at(g));
+    const double base = left_seen && right_seen ? std::max(left, right) : (left_seen ? left : right);
+    if (at(f) - base >= prominence) out.push_back(f);
+  }
+  if (out.empty()) {
+    // No peak stands out (a foot that never kicks): the one most extreme frame.
+    auto f = a.moment_frame(joint, moment);
+    if (f.ok()) out.push_back(*f);
+  }
+  return out;
+}
+
+std::string frame_list(const std::vector<int>& frames) {
+  std::string s;
+  for (size_t i = 0; i < frames.size() && i < 12; ++i) s += (i ? ", " : "") + std::to_string(frames[i]);
+  return frames.size() > 12 ? s + ", ..." : s;
+}
+
+}  // namespace
+
 TimeResolver::TimeResolver(TimeContext ctx) : ctx_(std::move(ctx)) {}
 TimeResolver::~TimeResolver() = default;
 
@@ -63,11 +129,22 @@ Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
     default: {
       const int joint = program::canonical_joint(t.joint);
       if (joint < 0) return InvalidArgument(where + "unknown joint \"" + t.joint + "\"");
-      const bool foot_event = t.moment == "touches_ground" || t.moment == "leaves_ground";
-      // Heights and distances stream FK over the clip; foot events need the contacts of an analysis.
-      auto found = ctx_.analysis || foot_event ? full().moment_frame(joint, t.moment) : scan_moment(m, joint, t.moment);
-      if (!found.ok()) return Status(found.status().code(), where + found.status().message());
-      frame = *found;
+      if (!t.occurrence.empty()) {
+        auto occ = occurrence_frames(t, joint, where);
+        if (!occ.ok()) return occ.status();
+        if (occ->size() != 1) {
+          return InvalidArgument(where + "occurrence=\"all\" names " + std::to_string(occ->size()) +
+                                 " frames; it is for the time of do_rotate / do_translate");
+        }
+        frame = occ->front();
+      } else {
+        const bool foot_event = t.moment == "touches_ground" || t.moment == "leaves_ground";
+        // Heights and distances stream FK over the clip; foot events need the contacts of an analysis.
+        auto found =
+            ctx_.analysis || foot_event ? full().moment_frame(joint, t.moment) : scan_moment(m, joint, t.moment);
+        if (!found.ok()) return Status(found.status().code(), where + found.status().message());
+        frame = *found;
+      }
       const int beat = static_cast<int>(std::lround(0.4 * m.fps()));
       if (t.fn == TimeFn::kBeforeJoint) frame = clamp(frame - beat);
       if (t.fn == TimeFn::kAfterJoint) frame = clamp(frame + beat);
@@ -82,6 +159,55 @@ Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
   if (!part.ok()) return part.status();
   const MotionAnalysis local(*part, ctx_.body_height, floor());
   return frame + local.next_significant_extremum(verb_joint, 0);
+}
+
+Expected<std::vector<int>> TimeResolver::occurrence_frames(const TimeExpr& t, int joint, const std::string& where) {
+  const std::vector<int> occ = moment_occurrences(full(), joint, t.moment);
+  const std::string count = t.joint + " reaches \"" + t.moment + "\" " + std::to_string(occ.size()) +
+                            (occ.size() == 1 ? " time" : " times") + " in " + ctx_.motion_name;
+  if (occ.empty()) return OutOfRange(where + "the " + count);
+  if (t.occurrence == "all") return occ;
+  if (t.occurrence == "playhead") {
+    const int p = std::clamp(ctx_.playhead, 0, ctx_.motion->frame_count() - 1);
+    int best = occ.front();
+    for (int f : occ) {
+      if (std::abs(f - p) < std::abs(best - p)) best = f;
+    }
+    return std::vector<int>{best};
+  }
+  const size_t k = static_cast<size_t>(std::stoi(t.occurrence));
+  if (k < 1 || k > occ.size()) return OutOfRange(where + "the " + count + " (frames " + frame_list(occ) + ")");
+  return std::vector<int>{occ[k - 1]};
+}
+
+Expected<std::vector<int>> TimeResolver::resolve_all(const TimeExpr& t, int verb_joint) {
+  if (t.occurrence != "all") {
+    auto f = resolve(t, verb_joint);
+    if (!f.ok()) return f.status();
+    return std::vector<int>{*f};
+  }
+  TimeExpr one = t;
+  one.occurrence.clear();
+  one.fn = TimeFn::kAtFrame;
+  const int joint = program::canonical_joint(t.joint);
+  const std::string where = (t.line > 0 ? "line " + std::to_string(t.line) + ": " : "") + program::print_time(t) + ": ";
+  if (joint < 0) return InvalidArgument(where + "unknown joint \"" + t.joint + "\"");
+  auto occ = occurrence_frames(t, joint, where);
+  if (!occ.ok()) return occ.status();
+  const int n = ctx_.motion->frame_count();
+  const int beat = static_cast<int>(std::lround(0.4 * ctx_.motion->fps()));
+  std::vector<int> out;
+  for (int f : *occ) {
+    if (t.fn == TimeFn::kBeforeJoint) f = std::max(0, f - beat);
+    if (t.fn == TimeFn::kAfterJoint) f = std::min(n - 1, f + beat);
+    one.frame = f;
+    auto r = resolve(one, verb_joint);  // is_verb, as for one occurrence
+    if (!r.ok()) return r.status();
+    out.push_back(*r);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 Status TimeResolver::resolve_interval(const TimeExpr& start, const std::optional<TimeExpr>& end, int* first,

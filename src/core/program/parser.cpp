@@ -445,6 +445,21 @@ class Parser {
                            kind_name(v->kind));
   }
 
+  // occurrence=: "all", "playhead" or a whole number >= 1 (also as digits in a string); checked
+  // further by the validator.
+  Status occurrence_arg(const Value* v, const Value& call, std::string* out) {
+    if (!v) return Status::Ok();
+    if (v->kind == Value::kNumber) {
+      if (v->number != std::floor(v->number) || v->number < 1 || v->number > 1000) {
+        return InvalidArgument(at_line(v->line) + call.text + "(): occurrence=" + v->text +
+                               " must be a whole number from 1 to 1000, \"all\" or \"playhead\"");
+      }
+      *out = std::to_string(static_cast<int>(v->number));
+      return Status::Ok();
+    }
+    return string_arg(v, call, "occurrence", out);
+  }
+
   Status time_expr(const Value& v, TimeExpr* out) {
     out->line = v.line;
     if (v.kind == Value::kString) {
@@ -514,14 +529,21 @@ class Parser {
                              "' is not a time function; use at_frame, at_global_moment, "
                              "when_joint, as_joint, before_joint, after_joint or get_current_frame");
     }
-    Status s = bind(v, {{"joint", "joint_name"}, {"moment", "event", "extremum"}, {"is_verb", "verb"}}, 2, &a);
+    Status s = bind(v,
+                    {{"joint", "joint_name"},
+                     {"moment", "event", "extremum"},
+                     {"is_verb", "verb"},
+                     {"occurrence", "occurrences", "which", "nth"}},
+                    2, &a);
     if (!s.ok()) return s;
     out->fn = it->second;
     s = string_arg(a[0], v, "joint", &out->joint);
     if (!s.ok()) return s;
     s = string_arg(a[1], v, "moment", &out->moment);
     if (!s.ok()) return s;
-    return bool_arg(a[2], v, &out->is_verb);
+    s = bool_arg(a[2], v, &out->is_verb);
+    if (!s.ok()) return s;
+    return occurrence_arg(a[3], v, &out->occurrence);
   }
 
   Status amount_arg(const Value* v, const Value& call, std::string* out) {

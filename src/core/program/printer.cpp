@@ -23,8 +23,14 @@ std::string print_time(const TimeExpr& t) {
       return "at_global_moment(" + q(t.moment) + verb + ")";
     case TimeFn::kCurrentFrame:
       return t.is_verb ? "get_current_frame(is_verb=True)" : "get_current_frame()";
-    default:
-      return std::string(time_fn_name(t.fn)) + "(" + q(t.joint) + ", " + q(t.moment) + verb + ")";
+    default: {
+      std::string occ;
+      if (!t.occurrence.empty()) {
+        const bool number = t.occurrence.find_first_not_of("0123456789") == std::string::npos;
+        occ = ", occurrence=" + (number ? t.occurrence : q(t.occurrence));
+      }
+      return std::string(time_fn_name(t.fn)) + "(" + q(t.joint) + ", " + q(t.moment) + verb + occ + ")";
+    }
   }
 }
 

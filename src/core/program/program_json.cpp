@@ -34,6 +34,7 @@ json time_json(const TimeExpr& t) {
   if (t.fn >= TimeFn::kWhenJoint && t.fn <= TimeFn::kAfterJoint) {
     j["joint"] = t.joint;
     j["moment"] = t.moment;
+    if (!t.occurrence.empty()) j["occurrence"] = t.occurrence;
   }
   j["is_verb"] = t.is_verb;
   return j;
@@ -92,6 +93,15 @@ Status time_from(const json& j, const std::string& where, TimeExpr* t) {
   if (t->fn >= TimeFn::kWhenJoint && t->fn <= TimeFn::kAfterJoint) {
     s = str_field(j, "joint", where, &t->joint);
     if (!s.ok()) return s;
+  }
+  if (auto o = j.find("occurrence"); o != j.end()) {
+    if (o->is_number_integer() && o->get<long long>() >= 1 && o->get<long long>() <= 1000) {
+      t->occurrence = std::to_string(o->get<long long>());
+    } else if (o->is_string()) {
+      t->occurrence = o->get<std::string>();
+    } else {
+      return InvalidArgument(where + "\"occurrence\" must be \"all\", \"playhead\" or a number from 1 to 1000");
+    }
   }
   auto v = j.find("is_verb");
   if (v != j.end()) {

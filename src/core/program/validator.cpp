@@ -48,10 +48,35 @@ void normalize_time(TimeExpr* t) {
       {"entire", "entire_motion"},  {"whole_motion", "entire_motion"}, {"highest_point", "highest"},
       {"lowest_point", "lowest"}};
   normalize_word(moments, &t->moment);
+  static const std::map<std::string, std::string> occurrences = {
+      {"every", "all"}, {"each", "all"}, {"current", "playhead"}, {"first", "1"}, {"second", "2"}, {"third", "3"}};
+  normalize_word(occurrences, &t->occurrence);
+}
+
+// occurrence=: only on joint functions; "all" only for the time of do_rotate / do_translate.
+Status check_occurrence(const TimeExpr& t, const Op& op, const std::string& where) {
+  if (t.occurrence.empty()) return Status::Ok();
+  const bool joint_fn = t.fn >= TimeFn::kWhenJoint && t.fn <= TimeFn::kAfterJoint;
+  if (!joint_fn) {
+    return InvalidArgument(where + "occurrence=\"" + t.occurrence + "\" is only for when_joint, as_joint, " +
+                           "before_joint and after_joint");
+  }
+  if (t.occurrence == "playhead") return Status::Ok();
+  if (t.occurrence == "all") {
+    if (op.kind == OpKind::kRotate || op.kind == OpKind::kTranslate) return Status::Ok();
+    return InvalidArgument(where + "occurrence=\"all\" is for do_rotate and do_translate (an interval needs one " +
+                           "start and one end); use a number or \"playhead\"");
+  }
+  bool digits = t.occurrence.size() <= 4;
+  for (char c : t.occurrence) digits = digits && c >= '0' && c <= '9';
+  if (digits && std::stoi(t.occurrence) >= 1 && std::stoi(t.occurrence) <= 1000) return Status::Ok();
+  return InvalidArgument(where + "occurrence=\"" + t.occurrence +
+                         "\" is not an occurrence; use \"all\", \"playhead\" or a number from 1 to 1000");
 }
 
 Status check_time(const TimeExpr& t, const Op& op, const char* role) {
   const std::string where = at_line(t.line ? t.line : op.line) + op_name(op.kind) + "(): ";
+  if (Status s = check_occurrence(t, op, where); !s.ok()) return s;
   switch (t.fn) {
     case TimeFn::kAtFrame:
     case TimeFn::kCurrentFrame:

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "meo/core/program/program.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -42,6 +43,9 @@ class TimeResolver {
   // A frame, or kEntireMotion. `verb_joint` is the canonical joint whose extremum is_verb looks
   // for (-1: is_verb is ignored).
   Expected<int> resolve(const program::TimeExpr& time, int verb_joint);
+  // Every frame a time names: the occurrences of occurrence="all" (each shifted and is_verb'd as
+  // resolve() does one), else resolve()'s one frame (kEntireMotion for entire_motion).
+  Expected<std::vector<int>> resolve_all(const program::TimeExpr& time, int verb_joint);
   // An interval: entire_motion is the whole clip, a missing end is the start, ends come in order.
   Status resolve_interval(const program::TimeExpr& start, const std::optional<program::TimeExpr>& end, int* first,
                           int* last);
@@ -50,6 +54,8 @@ class TimeResolver {
 
  private:
   const MotionAnalysis& full();
+  // The raw moment frames occurrence= selects (before the before/after shift and is_verb).
+  Expected<std::vector<int>> occurrence_frames(const program::TimeExpr& t, int joint, const std::string& where);
 
   TimeContext ctx_;
   std::unique_ptr<MotionAnalysis> own_;

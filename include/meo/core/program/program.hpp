@@ -20,10 +20,15 @@ struct TimeExpr {
   std::string moment;   // kGlobalMoment: start_of_motion ...; joint functions: highest ...
   std::string joint;    // joint functions: the reference joint
   bool is_verb = false;
+  // Joint functions: which occurrence of a repeated moment (a kick's peak): "" the most extreme in
+  // the clip, "all" every occurrence (do_rotate / do_translate), "playhead" the one nearest the
+  // playhead, or "1", "2", ... the nth in time (docs/MEO_LANGUAGE.md, "Repeated moments").
+  std::string occurrence;
   int line = 0;  // 1-based source line, 0 when unknown (JSON)
 
   bool operator==(const TimeExpr& o) const {
-    return fn == o.fn && frame == o.frame && moment == o.moment && joint == o.joint && is_verb == o.is_verb;
+    return fn == o.fn && frame == o.frame && moment == o.moment && joint == o.joint && is_verb == o.is_verb &&
+           occurrence == o.occurrence;
   }
 };
 
