@@ -89,6 +89,123 @@ std::string first_non_finite(const Motion& m) {
   return "";
 }
 
+struct Edits {
+  std::vector<int> keyframes;
+  bool left_leg = false, right_leg = false;  // legs an op moves on purpose (no foot clean-up)
+};
+
+// Steps 1-2: resolves each op's times and applies the spatial ones to `keyed`; speed ops are only
+// resolved here (retimed in step 5).
+Status edit_keyframes(const program::Program& program, const EditInput& in, const MotionAnalysis& before, Motion* keyed,
+                      Edits* edits, EditReport* report) {
+  Status s;
+  TimeContext tc;
+  tc.motion = &before.motion();
+  tc.analysis = &before;
+  tc.playhead = in.playhead;
+  tc.motion_name = in.loaded_name;
+  TimeResolver times(tc);
+  SpatialContext ctx;
+  ctx.loaded = &before;
+  ctx.times = &times;
+  for (size_t i = 0; i < program.ops.size(); ++i) {
+    const Op& op = program.ops[i];
+    OpOutcome out;
+    out.index = static_cast<int>(i);
+    if (op.kind == OpKind::kChangeSpeed) {
+      out.op = op;
+      out.text = program::print_op(op);
+      s = times.resolve_interval(op.time, op.end, &out.first, &out.last);
+      if (!s.ok()) return s;
+      if (op.speed != "pause" && out.first == out.last) {
+        // A speed change at one moment affects the movement around it: 0.5 s on each side.
+        out.first = before.clamp_frame(out.first - before.seconds_to_frames(0.5));
+        out.last = before.clamp_frame(out.last + before.seconds_to_frames(0.5));
+      }
+      report->ops.push_back(out);
+      continue;
+    }
+    s = apply_spatial_op(op, ctx, keyed, &out);
+    if (!s.ok()) {
+      return Status(s.code(), s.message().rfind("line ", 0) == 0 || op.line == 0
+                                  ? s.message()
+                                  : "line " + std::to_string(op.line) + ": " + s.message());
+    }
+    edits->keyframes.insert(edits->keyframes.end(), out.frames.begin(), out.frames.end());
+    edits->left_leg = edits->left_leg || out.left_leg;
+    edits->right_leg = edits->right_leg || out.right_leg;
+    report->ops.push_back(std::move(out));
+  }
+  return Status::Ok();
+}
+
+// Step 5: the speed ops in program order; each segment is found through the earlier warps.
+// `time_map` (per frame of `edited`, the loaded time it shows) follows the warps.
+Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutcome>* ops, double fps) {
+  for (OpOutcome& o : *ops) {
+    if (o.op.kind != OpKind::kChangeSpeed) continue;
+    const double s0 = o.first / fps, e0 = o.last / fps;
+    SpeedChange change;
+    change.speed = o.op.speed;
+    const int a = output_frame_of(*time_map, s0), b = output_frame_of(*time_map, e0);
+    change.start = a / fps;
+    change.end = b / fps;
+    change.factor = speed_factor(o.op.speed, o.op.amount);
+    change.hold = o.op.speed == "pause" ? (o.last > o.first ? e0 - s0 : pause_seconds(o.op.amount)) : 0.0;
+    if (o.op.speed == "pause") change.end = change.start;
+    const TimeWarp warp = make_speed_warp(change, edited->duration(), fps);
+    auto warped = apply_time_warp(*edited, warp);
+    if (!warped.ok()) {
+      return Status(warped.status().code(), (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) +
+                                                "do_change_speed: " + warped.status().message());
+    }
+    Motion retimed = std::move(warped.value());
+    std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
+    for (int i = 0; i < retimed.frame_count(); ++i) {
+      new_map[static_cast<size_t>(i)] = interpolate_time_map(*time_map, warp.source_time(i / fps) * fps);
+    }
+    o.source_seconds = change.end - change.start;
+    if (o.op.speed == "pause") {
+      o.hold_seconds = change.hold;
+      const int center = static_cast<int>(std::lround((change.start + 0.5 * change.hold) * fps));
+      const double held = (held_frames(retimed, std::min(center, retimed.frame_count() - 1), 0.01) - 1) / fps;
+      o.output_seconds = held;
+      o.passed = held >= 0.8 * change.hold;
+      o.check = "the pose holds for " + std::to_string(held).substr(0, 5) + " s (asked " +
+                std::to_string(change.hold).substr(0, 5) + " s)";
+      o.first = a;
+      o.last = a;
+    } else {
+      o.output_seconds = warp.output_duration() - (edited->duration() - (change.end - change.start));
+      const double ratio = o.source_seconds > 0 ? o.output_seconds / o.source_seconds : 1.0;
+      o.passed = o.op.speed == "fast" ? ratio <= 0.8 : ratio >= 1.25;
+      o.check = "segment lasts " + std::to_string(o.output_seconds).substr(0, 5) + " s instead of " +
+                std::to_string(o.source_seconds).substr(0, 5) + " s";
+    }
+    o.frames = {o.first, o.last};
+    *edited = std::move(retimed);
+    *time_map = std::move(new_map);
+  }
+  return Status::Ok();
+}
+
+// Fidelity of the spatial ops, on the edited motion before retiming. Returns the G-MPJPE to the
+// loaded motion (from the analyses' positions); `retimed`: a speed op follows.
+double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, std::vector<OpOutcome>* ops,
+                         bool* retimed) {
+  const int n = before.frame_count();
+  double error = 0;
+  MotionAnalysis after(edited, before.body().height, before.body().floor);
+  for (OpOutcome& o : *ops) {
+    if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
+    *retimed = *retimed || o.op.kind == OpKind::kChangeSpeed;
+  }
+  for (int f = 0; f < n; ++f) {
+    for (int j = 0; j < canonical::kJointCount; ++j) error += (after.position(f, j) - before.position(f, j)).norm();
+  }
+  return error / (static_cast<double>(n) * canonical::kJointCount);
+}
+
 }  // namespace
 
 // The whole pipeline on a motion whose times are already frames of it (or entire_motion).
@@ -109,47 +226,11 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
   // 1-2. Resolve times and edit keyframes on a working copy.
   auto t = Clock::now();
   MotionAnalysis before(loaded, in.body_height, in.floor);
-  TimeContext tc;
-  tc.motion = &loaded;
-  tc.analysis = &before;
-  tc.playhead = in.playhead;
-  tc.motion_name = in.loaded_name;
-  TimeResolver times(tc);
-  SpatialContext ctx;
-  ctx.loaded = &before;
-  ctx.times = &times;
   Motion keyed = loaded;
-  std::vector<int> keyframes;
-  std::vector<OpOutcome> speed_ops;
-  bool left_leg = false, right_leg = false;
-  for (size_t i = 0; i < program.ops.size(); ++i) {
-    const Op& op = program.ops[i];
-    OpOutcome out;
-    out.index = static_cast<int>(i);
-    if (op.kind == OpKind::kChangeSpeed) {
-      out.op = op;
-      out.text = program::print_op(op);
-      s = times.resolve_interval(op.time, op.end, &out.first, &out.last);
-      if (!s.ok()) return s;
-      if (op.speed != "pause" && out.first == out.last) {
-        // A speed change at one moment affects the movement around it: 0.5 s on each side.
-        out.first = before.clamp_frame(out.first - before.seconds_to_frames(0.5));
-        out.last = before.clamp_frame(out.last + before.seconds_to_frames(0.5));
-      }
-      report.ops.push_back(out);
-      continue;
-    }
-    s = apply_spatial_op(op, ctx, &keyed, &out);
-    if (!s.ok()) {
-      return Status(s.code(), s.message().rfind("line ", 0) == 0 || op.line == 0
-                                  ? s.message()
-                                  : "line " + std::to_string(op.line) + ": " + s.message());
-    }
-    keyframes.insert(keyframes.end(), out.frames.begin(), out.frames.end());
-    left_leg = left_leg || out.left_leg;
-    right_leg = right_leg || out.right_leg;
-    report.ops.push_back(std::move(out));
-  }
+  Edits edits;
+  s = edit_keyframes(program, in, before, &keyed, &edits, &report);
+  if (!s.ok()) return s;
+  const std::vector<int>& keyframes = edits.keyframes;
   report.times.resolve_and_edit = ms_since(t);
 
   // 3-4. Constraints and infill.
@@ -186,8 +267,8 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
     t = Clock::now();
     if (options.foot_cleanup) {
       FootCleanupOptions fo;
-      fo.left = !left_leg;
-      fo.right = !right_leg;
+      fo.left = !edits.left_leg;
+      fo.right = !edits.right_leg;
       report.foot_cleanup_frames = clean_up_feet(c, before, &edited, fo);
     }
     report.times.foot_cleanup = ms_since(t);
@@ -201,69 +282,15 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
   // Fidelity of the spatial ops, on the edited motion before retiming.
   t = Clock::now();
   bool retimed = false;
-  double unretimed_error = 0;  // G-MPJPE before retiming, from the analyses' positions
-  {
-    MotionAnalysis after(edited, before.body().height, before.body().floor);
-    for (OpOutcome& o : report.ops) {
-      if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
-      retimed = retimed || o.op.kind == OpKind::kChangeSpeed;
-    }
-    for (int f = 0; f < n; ++f) {
-      for (int j = 0; j < canonical::kJointCount; ++j)
-        unretimed_error += (after.position(f, j) - before.position(f, j)).norm();
-    }
-    unretimed_error /= static_cast<double>(n) * canonical::kJointCount;
-  }
+  const double unretimed_error = check_spatial_ops(before, edited, &report.ops, &retimed);
   report.times.metrics = ms_since(t);
 
   // 5. Retiming, in program order; each segment is found through the earlier warps.
   t = Clock::now();
   std::vector<double> time_map(static_cast<size_t>(n));
   for (int f = 0; f < n; ++f) time_map[static_cast<size_t>(f)] = f / fps;
-  for (OpOutcome& o : report.ops) {
-    if (o.op.kind != OpKind::kChangeSpeed) continue;
-    const double s0 = o.first / fps, e0 = o.last / fps;
-    SpeedChange change;
-    change.speed = o.op.speed;
-    const int a = output_frame_of(time_map, s0), b = output_frame_of(time_map, e0);
-    change.start = a / fps;
-    change.end = b / fps;
-    change.factor = speed_factor(o.op.speed, o.op.amount);
-    change.hold = o.op.speed == "pause" ? (o.last > o.first ? e0 - s0 : pause_seconds(o.op.amount)) : 0.0;
-    if (o.op.speed == "pause") change.end = change.start;
-    const TimeWarp warp = make_speed_warp(change, edited.duration(), fps);
-    auto warped = apply_time_warp(edited, warp);
-    if (!warped.ok()) {
-      return Status(warped.status().code(), (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) +
-                                                "do_change_speed: " + warped.status().message());
-    }
-    Motion retimed = std::move(warped.value());
-    std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));
-    for (int i = 0; i < retimed.frame_count(); ++i) {
-      new_map[static_cast<size_t>(i)] = interpolate_time_map(time_map, warp.source_time(i / fps) * fps);
-    }
-    o.source_seconds = change.end - change.start;
-    if (o.op.speed == "pause") {
-      o.hold_seconds = change.hold;
-      const int center = static_cast<int>(std::lround((change.start + 0.5 * change.hold) * fps));
-      const double held = (held_frames(retimed, std::min(center, retimed.frame_count() - 1), 0.01) - 1) / fps;
-      o.output_seconds = held;
-      o.passed = held >= 0.8 * change.hold;
-      o.check = "the pose holds for " + std::to_string(held).substr(0, 5) + " s (asked " +
-                std::to_string(change.hold).substr(0, 5) + " s)";
-      o.first = a;
-      o.last = a;
-    } else {
-      o.output_seconds = warp.output_duration() - (edited.duration() - (change.end - change.start));
-      const double ratio = o.source_seconds > 0 ? o.output_seconds / o.source_seconds : 1.0;
-      o.passed = o.op.speed == "fast" ? ratio <= 0.8 : ratio >= 1.25;
-      o.check = "segment lasts " + std::to_string(o.output_seconds).substr(0, 5) + " s instead of " +
-                std::to_string(o.source_seconds).substr(0, 5) + " s";
-    }
-    o.frames = {o.first, o.last};
-    edited = std::move(retimed);
-    time_map = std::move(new_map);
-  }
+  s = retime(&edited, &time_map, &report.ops, fps);
+  if (!s.ok()) return s;
   report.times.retime = ms_since(t);
 
   // Frames to preserve in later edits: earlier edits and this edit's keyframes (run ends for intervals).
@@ -318,6 +345,84 @@ void shift_outcome(OpOutcome* o, int by) {
   for (int& f : o->frames) f += by;
 }
 
+// occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
+// each reported under the program's call (`origin` maps the expanded ops back).
+Expected<program::Program> expand_occurrences(const program::Program& program, TimeResolver* resolver,
+                                              std::vector<int>* origin) {
+  program::Program expanded = program;
+  expanded.ops.clear();
+  for (size_t i = 0; i < program.ops.size(); ++i) {
+    const program::Op& op = program.ops[i];
+    if (op.time.occurrence != "all") {
+      expanded.ops.push_back(op);
+      origin->push_back(static_cast<int>(i));
+      continue;
+    }
+    auto frames = resolver->resolve_all(op.time, moving_joint(op.joint));
+    if (!frames.ok()) return frames.status();
+    for (int f : *frames) {
+      program::Op one = op;
+      one.time = frame_time(f);
+      one.time.line = op.time.line;
+      expanded.ops.push_back(one);
+      origin->push_back(static_cast<int>(i));
+    }
+  }
+  return expanded;
+}
+
+// Splice: the edited stretch [lo, hi] of `full` replaced by `part` (which may differ in length);
+// untouched frames are copied as they are. With the length unchanged the result shares the loaded
+// motion's storage, and only the blocks holding changed frames are copied.
+void splice(const Motion& full, int lo, int hi, Motion* part, Motion* out) {
+  const int n = full.frame_count();
+  const double fps = full.fps();
+  const int local_in = hi - lo + 1, local_out = part->frame_count();
+  const int total = n - local_in + local_out;
+  if (local_in == n) {
+    *out = std::move(*part);
+  } else if (local_out == local_in) {
+    *out = full;
+    for (int f = 0; f < local_out; ++f) {
+      bool same = part->root_translation(f) == full.root_translation(lo + f);
+      for (int j = 0; same && j < full.joint_count(); ++j) {
+        same = part->rotation(f, j).coeffs() == full.rotation(lo + f, j).coeffs();
+      }
+      if (same) continue;
+      for (int j = 0; j < full.joint_count(); ++j) out->rotation(lo + f, j) = part->rotation(f, j);
+      for (int j : full.skeleton().translating_joints())
+        out->set_translation(lo + f, j, part->translation(f, j));
+    }
+  } else {
+    *out = Motion(full.skeleton(), fps, total);
+    out->set_source_unit_scale(full.source_unit_scale());
+    out->set_source_name(full.source_name());
+    auto copy = [&](const Motion& from, int ff, int tf) {
+      for (int j = 0; j < full.joint_count(); ++j) out->rotation(tf, j) = from.rotation(ff, j);
+      for (int j : full.skeleton().translating_joints()) out->set_translation(tf, j, from.translation(ff, j));
+    };
+    for (int f = 0; f < lo; ++f) copy(full, f, f);
+    for (int f = 0; f < local_out; ++f) copy(*part, f, lo + f);
+    for (int f = hi + 1; f < n; ++f) copy(full, f, f - local_in + local_out);
+  }
+}
+
+// The local run's report in frames of the whole clip, its ops under the program's own calls.
+void shift_report(const program::Program& program, const std::vector<int>& origin, int lo, EditReport* rep) {
+  for (OpOutcome& o : rep->ops) {
+    o.index = origin[static_cast<size_t>(o.index)];
+    o.op = program.ops[static_cast<size_t>(o.index)];
+    o.text = program::print_op(o.op);
+    shift_outcome(&o, lo);
+  }
+  for (int& f : rep->keyframes) f += lo;
+  for (int& f : rep->preserved) f += lo;
+  for (Window& w : rep->windows) {
+    w.first += lo;
+    w.last += lo;
+  }
+}
+
 }  // namespace
 
 Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
@@ -339,28 +444,10 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   tc.playhead = in.playhead;
   tc.motion_name = in.loaded_name;
   TimeResolver resolver(tc);
-  // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
-  // each reported under the program's call.
-  program::Program expanded = program;
-  std::vector<int> origin;
-  expanded.ops.clear();
-  for (size_t i = 0; i < program.ops.size(); ++i) {
-    const program::Op& op = program.ops[i];
-    if (op.time.occurrence != "all") {
-      expanded.ops.push_back(op);
-      origin.push_back(static_cast<int>(i));
-      continue;
-    }
-    auto frames = resolver.resolve_all(op.time, moving_joint(op.joint));
-    if (!frames.ok()) return frames.status();
-    for (int f : *frames) {
-      program::Op one = op;
-      one.time = frame_time(f);
-      one.time.line = op.time.line;
-      expanded.ops.push_back(one);
-      origin.push_back(static_cast<int>(i));
-    }
-  }
+  std::vector<int> origin;  // per op of `expanded`, its index in `program`
+  auto expanded_or = expand_occurrences(program, &resolver, &origin);
+  if (!expanded_or.ok()) return expanded_or.status();
+  const program::Program& expanded = *expanded_or;
   std::vector<Resolved> times(expanded.ops.size());
   int lo = n - 1, hi = 0;
   for (size_t i = 0; i < expanded.ops.size(); ++i) {
@@ -425,34 +512,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
     return st;
   }
   const int total = n - local_in + local_out;
-  // Splice: untouched frames are copied as they are. With the length unchanged the result shares
-  // the loaded motion's storage, and only the blocks holding changed frames are copied.
-  if (local_in == n) {
-    out.motion = std::move(lr.motion);
-  } else if (local_out == local_in) {
-    out.motion = full;
-    for (int f = 0; f < local_out; ++f) {
-      bool same = lr.motion.root_translation(f) == full.root_translation(lo + f);
-      for (int j = 0; same && j < full.joint_count(); ++j) {
-        same = lr.motion.rotation(f, j).coeffs() == full.rotation(lo + f, j).coeffs();
-      }
-      if (same) continue;
-      for (int j = 0; j < full.joint_count(); ++j) out.motion.rotation(lo + f, j) = lr.motion.rotation(f, j);
-      for (int j : full.skeleton().translating_joints())
-        out.motion.set_translation(lo + f, j, lr.motion.translation(f, j));
-    }
-  } else {
-    out.motion = Motion(full.skeleton(), fps, total);
-    out.motion.set_source_unit_scale(full.source_unit_scale());
-    out.motion.set_source_name(full.source_name());
-    auto copy = [&](const Motion& from, int ff, int tf) {
-      for (int j = 0; j < full.joint_count(); ++j) out.motion.rotation(tf, j) = from.rotation(ff, j);
-      for (int j : full.skeleton().translating_joints()) out.motion.set_translation(tf, j, from.translation(ff, j));
-    };
-    for (int f = 0; f < lo; ++f) copy(full, f, f);
-    for (int f = 0; f < local_out; ++f) copy(lr.motion, f, lo + f);
-    for (int f = hi + 1; f < n; ++f) copy(full, f, f - local_in + local_out);
-  }
+  splice(full, lo, hi, &lr.motion, &out.motion);
   out.time_map.resize(static_cast<size_t>(total));
   for (int f = 0; f < lo; ++f) out.time_map[static_cast<size_t>(f)] = f / fps;
   for (int f = 0; f < local_out; ++f)
@@ -472,19 +532,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   rep.warnings.insert(rep.warnings.begin(), program.warnings.begin(), program.warnings.end());
   rep.frames_in = n;
   rep.frames_out = total;
-  for (size_t i = 0; i < rep.ops.size(); ++i) {
-    OpOutcome& o = rep.ops[i];
-    o.index = origin[static_cast<size_t>(o.index)];
-    o.op = program.ops[static_cast<size_t>(o.index)];
-    o.text = program::print_op(o.op);
-    shift_outcome(&o, lo);
-  }
-  for (int& f : rep.keyframes) f += lo;
-  for (int& f : rep.preserved) f += lo;
-  for (Window& w : rep.windows) {
-    w.first += lo;
-    w.last += lo;
-  }
+  shift_report(program, origin, lo, &rep);
   // Frames outside the stretch are identical, so they add nothing to the error sum.
   rep.g_mpjpe = lr.report.g_mpjpe * local_out / static_cast<double>(total);
   rep.edited_from = lo;
