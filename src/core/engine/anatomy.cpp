@@ -68,27 +68,36 @@ double plane_limit(int joint, const std::string& dir) {
   return hip ? 50 : 170;  // abduct
 }
 
+// The bone's elevation in the anatomical plane of `dir` (degrees; 0 = hanging straight down, toward
+// the limit positive), in its body frame: the sagittal plane for flex / extend, the frontal plane for
+// abduct (docs/ARCHITECTURE.md, "Anatomical planes"). False for adduction, or when the bone lies
+// almost along the plane's normal (its elevation in the plane is then undefined).
+bool plane_elevation(const PoseEditor& pose, int joint, const std::string& dir, double* elevation) {
+  const bool sagittal = dir == "flex" || dir == "extend";
+  if (!sagittal && dir != "abduct") return false;
+  const Vec3 local =
+      body_frame(pose, joint).conjugate() * (pose.position(child_of(joint)) - pose.position(joint)).normalized();
+  const double across = sagittal ? local.z() : (is_left(joint) ? 1.0 : -1.0) * local.x();  // along the swing
+  if (std::hypot(across, local.y()) < 0.3) return false;
+  *elevation = rad_to_deg(std::atan2(across, -local.y()));
+  // Raising toward a limit above the head: a bone already past the top (behind / across) comes back to it.
+  if (plane_limit(joint, dir) > 90 && *elevation < -90) *elevation += 360;
+  return true;
+}
+
 // Flexion / extension swing a hip or shoulder in the sagittal plane of its body frame (about the
 // frame's left axis), abduction in the frontal plane (about its forward axis), so a hanging arm
 // flexes forward and up, never out through the side as a shortest arc toward the limit direction
-// can (docs/ARCHITECTURE.md, "Anatomical planes"). The bone's elevation in the plane moves
-// `fraction` of the way to the plane's limit. Returns false (nothing done) for adduction, or when
-// the bone lies almost along the plane's normal (its elevation in the plane is undefined).
+// can. The elevation moves `fraction` of the way to the plane's limit. Returns false (nothing done)
+// where plane_elevation is undefined.
 bool rotate_in_plane(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+  double elevation = 0;
+  if (!plane_elevation(*pose, joint, dir, &elevation)) return false;
   const bool sagittal = dir == "flex" || dir == "extend";
-  if (!sagittal && dir != "abduct") return false;
-  const Quat frame = body_frame(*pose, joint);
-  const Vec3 local = frame.conjugate() * (pose->position(child_of(joint)) - pose->position(joint)).normalized();
   const double side = is_left(joint) ? 1.0 : -1.0;
-  const double across = sagittal ? local.z() : side * local.x();  // along the swing direction
-  if (std::hypot(across, local.y()) < 0.3) return false;
-  double elevation = rad_to_deg(std::atan2(across, -local.y()));
-  const double limit = plane_limit(joint, dir);
-  // Raising toward a limit above the head: a bone already past the top (behind / across) comes back to it.
-  if (limit > 90 && elevation < -90) elevation += 360;
-  const double delta = deg_to_rad(fraction * (limit - elevation));
+  const double delta = deg_to_rad(fraction * (plane_limit(joint, dir) - elevation));
   const Vec3 axis = sagittal ? Vec3(-Vec3::UnitX()) : Vec3(side * Vec3::UnitZ());
-  pose->rotate_world(joint, Quat(Eigen::AngleAxisd(delta, frame * axis)));
+  pose->rotate_world(joint, Quat(Eigen::AngleAxisd(delta, body_frame(*pose, joint) * axis)));
   return true;
 }
 
@@ -141,6 +150,12 @@ RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::s
     case kRightHip:
     case kLeftShoulder:
     case kRightShoulder: {
+      // The elevation in the movement's plane where it is defined (the edit moves it), else the
+      // angle between the bone and the limit direction.
+      if (plane_elevation(pose, joint, dir, &m.value)) {
+        m.limit = plane_limit(joint, dir);
+        return m;
+      }
       const Vec3 bone = (pose.position(child_of(joint)) - pose.position(joint)).normalized();
       const Vec3 local = body_frame(pose, joint).conjugate() * bone;
       m.value = rad_to_deg(std::acos(std::clamp(local.dot(limit_direction(joint, dir)), -1.0, 1.0)));

@@ -2,9 +2,11 @@
 // used both to make the edit and to check it (Fidelity-Auto). Every measure is an angle in degrees
 // with an anatomical limit; do_rotate moves the measure a fraction of the way to the limit:
 //   knees, elbows     bend between the two bones; flex limit 150 (knee) / 145 (elbow), extend 0.
-//   hips, shoulders   angle between the bone and a limit direction in the pelvis / chest frame
-//                     (flex: forward-up, extend: backward, abduct: out to the side, adduct: across);
-//                     the limit is 0 (the bone points along the limit direction).
+//   hips, shoulders   flex / extend / abduct: the bone's elevation in the sagittal / frontal plane
+//                     of the pelvis / chest frame (0 = hanging down; flex 170 / 110, extend -50 / -30,
+//                     abduct 170 / 50 for shoulder / hip), moved in that plane (docs/ARCHITECTURE.md,
+//                     "Anatomical planes"). Adduct, and a bone almost along the plane's normal: the
+//                     angle between the bone and a limit direction (limit 0), moved by the shortest arc.
 //   waist             trunk pitch in the pelvis frame, forward positive; flex 90, extend -30. Applied
 //                     to the three spine joints, so the legs do not move.
 //   head              head pitch in the chest frame, chin-down positive; flex 55, extend -50.
