@@ -135,5 +135,20 @@ TEST(Jump, ASmallLiftRisesOntoTheToes) {
   EXPECT_TRUE(o.passed) << o.check;
 }
 
+TEST(Jump, AClipTooShortForTheJumpIsAClearError) {
+  const test::Clip walk = test::load_clip("walk cmu-cc/007_01 0-0.6 s", "cmu-cc/007_01.bvh", 0, 0.6);
+  auto p = program::parse_program(
+      "def edit():\n    load_motion(\"motion_0\")\n    do_translate(\"waist\", \"up\", at_frame(18), "
+      "amount=\"a_lot\")\n    save_motion(\"motion_1\")\n");
+  ASSERT_TRUE(p.ok());
+  EditInput in;
+  in.loaded = &walk.canonical;
+  in.body_height = walk.body_height;
+  auto r = run_program(*p, in);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("the clip lasts 0.6"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("line 3"), std::string::npos) << r.status().message();
+}
+
 }  // namespace
 }  // namespace meo
