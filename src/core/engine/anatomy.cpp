@@ -1,5 +1,6 @@
 #include "meo/core/engine/anatomy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "meo/core/rig/canonical_body.hpp"
@@ -59,6 +60,47 @@ Quat body_frame(const PoseEditor& pose, int joint) {
   return pose.world_rotation(hip ? kPelvis : kSpine3);
 }
 
+// Elevation limits of the anatomical planes (degrees; 0 = the bone hangs straight down).
+double plane_limit(int joint, const std::string& dir) {
+  const bool hip = joint == kLeftHip || joint == kRightHip;
+  if (dir == "flex") return hip ? 110 : 170;
+  if (dir == "extend") return hip ? -30 : -50;
+  return hip ? 50 : 170;  // abduct
+}
+
+// The bone's elevation in the anatomical plane of `dir` (degrees; 0 = hanging straight down, toward
+// the limit positive), in its body frame: the sagittal plane for flex / extend, the frontal plane for
+// abduct (docs/ARCHITECTURE.md, "Anatomical planes"). False for adduction, or when the bone lies
+// almost along the plane's normal (its elevation in the plane is then undefined).
+bool plane_elevation(const PoseEditor& pose, int joint, const std::string& dir, double* elevation) {
+  const bool sagittal = dir == "flex" || dir == "extend";
+  if (!sagittal && dir != "abduct") return false;
+  const Vec3 local =
+      body_frame(pose, joint).conjugate() * (pose.position(child_of(joint)) - pose.position(joint)).normalized();
+  const double across = sagittal ? local.z() : (is_left(joint) ? 1.0 : -1.0) * local.x();  // along the swing
+  if (std::hypot(across, local.y()) < 0.3) return false;
+  *elevation = rad_to_deg(std::atan2(across, -local.y()));
+  // Raising toward a limit above the head: a bone already past the top (behind / across) comes back to it.
+  if (plane_limit(joint, dir) > 90 && *elevation < -90) *elevation += 360;
+  return true;
+}
+
+// Flexion / extension swing a hip or shoulder in the sagittal plane of its body frame (about the
+// frame's left axis), abduction in the frontal plane (about its forward axis), so a hanging arm
+// flexes forward and up, never out through the side as a shortest arc toward the limit direction
+// can. The elevation moves `fraction` of the way to the plane's limit. Returns false (nothing done)
+// where plane_elevation is undefined.
+bool rotate_in_plane(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+  double elevation = 0;
+  if (!plane_elevation(*pose, joint, dir, &elevation)) return false;
+  const bool sagittal = dir == "flex" || dir == "extend";
+  const double side = is_left(joint) ? 1.0 : -1.0;
+  const double delta = deg_to_rad(fraction * (plane_limit(joint, dir) - elevation));
+  const Vec3 axis = sagittal ? Vec3(-Vec3::UnitX()) : Vec3(side * Vec3::UnitZ());
+  pose->rotate_world(joint, Quat(Eigen::AngleAxisd(delta, body_frame(*pose, joint) * axis)));
+  return true;
+}
+
 double hinge_limit(int joint, const std::string& dir) {
   const bool knee = joint == kLeftKnee || joint == kRightKnee;
   if (dir == "flex") return knee ? 150 : 145;
@@ -108,6 +150,12 @@ RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::s
     case kRightHip:
     case kLeftShoulder:
     case kRightShoulder: {
+      // The elevation in the movement's plane where it is defined (the edit moves it), else the
+      // angle between the bone and the limit direction.
+      if (plane_elevation(pose, joint, dir, &m.value)) {
+        m.limit = plane_limit(joint, dir);
+        return m;
+      }
       const Vec3 bone = (pose.position(child_of(joint)) - pose.position(joint)).normalized();
       const Vec3 local = body_frame(pose, joint).conjugate() * bone;
       m.value = rad_to_deg(std::acos(std::clamp(local.dot(limit_direction(joint, dir)), -1.0, 1.0)));
@@ -149,6 +197,7 @@ RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& d
     case kRightHip:
     case kLeftShoulder:
     case kRightShoulder: {
+      if (rotate_in_plane(pose, joint, dir, fraction)) break;
       const Quat frame = body_frame(*pose, joint);
       const Vec3 bone = (pose->position(child_of(joint)) - pose->position(joint)).normalized();
       const Vec3 goal = frame * limit_direction(joint, dir);

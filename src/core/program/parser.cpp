@@ -69,6 +69,15 @@ std::string keyword_message(const std::string& k) {
   return "'" + k + "' is not allowed in a program";
 }
 
+// "50": digits only (at most 20), the one string form of a frame number accepted.
+bool whole_number_text(const std::string& t) {
+  if (t.empty() || t.size() > 20) return false;
+  for (char c : t) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
 class Parser {
  public:
   Parser(std::vector<Token> tokens, const ParseLimits& limits) : t_(std::move(tokens)), limits_(limits) {}
@@ -436,6 +445,21 @@ class Parser {
                            kind_name(v->kind));
   }
 
+  // occurrence=: "all", "playhead" or a whole number >= 1 (also as digits in a string); checked
+  // further by the validator.
+  Status occurrence_arg(const Value* v, const Value& call, std::string* out) {
+    if (!v) return Status::Ok();
+    if (v->kind == Value::kNumber) {
+      if (v->number != std::floor(v->number) || v->number < 1 || v->number > 1000) {
+        return InvalidArgument(at_line(v->line) + call.text + "(): occurrence=" + v->text +
+                               " must be a whole number from 1 to 1000, \"all\" or \"playhead\"");
+      }
+      *out = std::to_string(static_cast<int>(v->number));
+      return Status::Ok();
+    }
+    return string_arg(v, call, "occurrence", out);
+  }
+
   Status time_expr(const Value& v, TimeExpr* out) {
     out->line = v.line;
     if (v.kind == Value::kString) {
@@ -459,11 +483,19 @@ class Parser {
     if (fn == "at_frame") {
       Status s = bind(v, {{"frame", "n", "frame_index", "index"}, {"is_verb", "verb"}}, 1, &a);
       if (!s.ok()) return s;
-      if (a[0]->kind != Value::kNumber) {
+      double f = 0;
+      if (a[0]->kind == Value::kString && whole_number_text(a[0]->text)) {
+        // The paper's interpreter reads at_frame("50") as int("50"): accepted, with a warning.
+        f = a[0]->text.size() > 8 ? 1e8 : std::stod(a[0]->text);
+        program_.warnings.push_back(at_line(v.line) + "at_frame(\"" + a[0]->text +
+                                    "\"): the frame was given as a string; read as the number " + a[0]->text);
+      } else if (a[0]->kind != Value::kNumber) {
         return InvalidArgument(at_line(v.line) + "at_frame(): the frame must be a whole number, not " +
-                               kind_name(a[0]->kind));
+                               kind_name(a[0]->kind) +
+                               (a[0]->kind == Value::kString ? " \"" + a[0]->text + "\"" : std::string()));
+      } else {
+        f = a[0]->number;
       }
-      const double f = a[0]->number;
       if (f != std::floor(f))
         return InvalidArgument(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be a whole number");
       if (f < 0 || f > 1e7) {
@@ -497,14 +529,21 @@ class Parser {
                              "' is not a time function; use at_frame, at_global_moment, "
                              "when_joint, as_joint, before_joint, after_joint or get_current_frame");
     }
-    Status s = bind(v, {{"joint", "joint_name"}, {"moment", "event", "extremum"}, {"is_verb", "verb"}}, 2, &a);
+    Status s = bind(v,
+                    {{"joint", "joint_name"},
+                     {"moment", "event", "extremum"},
+                     {"is_verb", "verb"},
+                     {"occurrence", "occurrences", "which", "nth"}},
+                    2, &a);
     if (!s.ok()) return s;
     out->fn = it->second;
     s = string_arg(a[0], v, "joint", &out->joint);
     if (!s.ok()) return s;
     s = string_arg(a[1], v, "moment", &out->moment);
     if (!s.ok()) return s;
-    return bool_arg(a[2], v, &out->is_verb);
+    s = bool_arg(a[2], v, &out->is_verb);
+    if (!s.ok()) return s;
+    return occurrence_arg(a[3], v, &out->occurrence);
   }
 
   Status amount_arg(const Value* v, const Value& call, std::string* out) {
