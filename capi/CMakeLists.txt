@@ -19,7 +19,7 @@ set_target_properties(meo PROPERTIES
 # Keep the static core's symbols out of the dynamic symbol table.
 target_link_options(meo PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--as-needed")
 # Building libmeo builds the modules it loads, so the three never come from different builds.
-foreach(m meo_diffusion_module meo_llm_module)
+foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})
     add_dependencies(meo ${m})
   endif()

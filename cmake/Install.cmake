@@ -6,7 +6,7 @@ install(TARGETS meo EXPORT meoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The modules libmeo loads from its own folder (docs/ARCHITECTURE.md, "Modules").
-foreach(m meo_diffusion_module meo_llm_module)
+foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})
     install(TARGETS ${m} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()

@@ -138,3 +138,21 @@ endif()
 
 # Safe file input and output (include/meo/core/io/file_output.hpp).
 meo_add_test(file_output_test LABELS unit SOURCES core/io/file_output_test.cpp)
+
+# FBX through the module libmeo_fbx.so (docs/ARCHITECTURE.md, "FBX"): bad input without Blender,
+# and files Blender writes read back within 1 mm (label host: runs blender; skips only without it).
+if(TARGET meo_fbx_module)
+  meo_add_test(fbx_reader_test LABELS unit SOURCES core/io/fbx_reader_test.cpp)
+  if(TARGET fbx_reader_test)
+    add_dependencies(fbx_reader_test meo_fbx_module)
+    set_tests_properties(fbx_reader_test PROPERTIES ENVIRONMENT "MEO_MODULE_DIR=${MEO_LIBRARY_OUTPUT_DIR}")
+  endif()
+  add_executable(fbx_blender_test core/io/fbx_blender_test.cpp)
+  target_link_libraries(fbx_blender_test PRIVATE meo_core meo_test_support nlohmann_json::nlohmann_json)
+  add_dependencies(fbx_blender_test meo_fbx_module)
+  meo_warnings(fbx_blender_test)
+  add_test(NAME fbx_blender_test
+           COMMAND fbx_blender_test ${PROJECT_SOURCE_DIR}/tests/blender/fbx_export.py ${PROJECT_BINARY_DIR}/fbx_blender_test)
+  set_tests_properties(fbx_blender_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 900
+                       ENVIRONMENT "MEO_MODULE_DIR=${MEO_LIBRARY_OUTPUT_DIR}")
+endif()

@@ -5,7 +5,7 @@ target_link_libraries(meo_cli PRIVATE meo_core meo_llm meo_diffusion_data meo_in
 meo_warnings(meo_cli)
 # meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
 # libmeo (../lib from bin/) on first use; building meo builds them.
-foreach(m meo_diffusion_module meo_llm_module)
+foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})
     add_dependencies(meo_cli ${m})
   endif()

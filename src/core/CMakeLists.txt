@@ -9,7 +9,7 @@ add_library(meo_core STATIC
   fk.cpp
   resample.cpp
   io/file_output.cpp
-  io/fbx_reader_missing.cpp
+  io/fbx_reader.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp
   rig/canonical_body.cpp
@@ -43,3 +43,10 @@ target_include_directories(meo_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(meo_core PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 meo_warnings(meo_core)
+# The FBX module's loader (docs/ARCHITECTURE.md, "FBX"): the ABI string it checks, and whether this
+# build makes the module (else its message says Assimp was missing).
+set(meo_fbx_defs "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")
+if(MEO_WITH_ASSIMP)
+  list(APPEND meo_fbx_defs MEO_FBX_MODULE_BUILT=1)
+endif()
+set_source_files_properties(io/fbx_reader.cpp PROPERTIES COMPILE_DEFINITIONS "${meo_fbx_defs}")

@@ -1,0 +1,44 @@
+// read_fbx_file (meo/core/io/fbx_reader.hpp): opens the FBX module libmeo_fbx.so (Assimp) on first
+// use and calls it with this process's limits (docs/ARCHITECTURE.md, "FBX" and "Modules").
+#include "meo/core/io/fbx_reader.hpp"
+
+#include "meo/core/io/fbx_module.hpp"
+#include "meo/core/module_loader.hpp"
+
+namespace meo {
+namespace fbx {
+namespace {
+void host_log(LogLevel level, const std::string& message) { log(level, message); }
+}  // namespace
+
+Expected<const FbxModule*> fbx_module() {
+  auto opened = open_module("libmeo_fbx.so", "meo_fbx_module_v1", MEO_FBX_MODULE_ABI);
+  if (!opened.ok()) {
+#ifndef MEO_FBX_MODULE_BUILT
+    return Unsupported("FBX reading: this meo was built without Assimp (MEO_WITH_ASSIMP; " + opened.status().message() +
+                       ")");
+#else
+    return Unsupported("FBX reading needs the module " + opened.status().message());
+#endif
+  }
+  const auto* module = static_cast<const FbxModule*>(*opened);
+  static const bool forwarded = (module->set_log_forward(host_log), true);
+  (void)forwarded;
+  return module;
+}
+
+}  // namespace fbx
+
+Expected<Motion> read_fbx_file(const std::string& path, const MotionReadOptions& options) {
+  auto module = fbx::fbx_module();
+  if (!module.ok()) return Status(module.status().code(), path + ": " + module.status().message());
+  return (*module)->read(path, options, limits());
+}
+
+Expected<std::vector<std::string>> list_fbx_animations(const std::string& path) {
+  auto module = fbx::fbx_module();
+  if (!module.ok()) return Status(module.status().code(), path + ": " + module.status().message());
+  return (*module)->list_animations(path, limits());
+}
+
+}  // namespace meo

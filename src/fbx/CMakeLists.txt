@@ -1,0 +1,15 @@
+# libmeo_fbx.so: FBX reading through Assimp, the only code that includes Assimp; libmeo and the CLI
+# load it on first use (meo/core/io/fbx_module.hpp, docs/ARCHITECTURE.md, "FBX" and "Modules").
+add_library(meo_fbx_reader STATIC assimp_reader.cpp)
+target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp)
+meo_warnings(meo_fbx_reader)
+
+add_library(meo_fbx_module MODULE fbx_module.cpp)
+target_compile_definitions(meo_fbx_module PRIVATE "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")
+target_link_libraries(meo_fbx_module PRIVATE meo_fbx_reader assimp::assimp)
+set_target_properties(meo_fbx_module PROPERTIES
+  OUTPUT_NAME meo_fbx PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(meo_fbx_module PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:-Bsymbolic")
+meo_warnings(meo_fbx_module)
