@@ -21,6 +21,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <set>
@@ -88,6 +90,19 @@ Expected<Loaded> load(const std::string& path) {
   return l;
 }
 
+// Assimp keeps FBX doubles such as UnitScaleFactor as floats: the shortest decimal that is the same
+// float is the value the file wrote (2.54, not 2.5399999618).
+double shortest_decimal(float f) {
+  if (!std::isfinite(f)) return f;
+  for (int digits = 1; digits <= 9; ++digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(f));
+    const double d = std::strtod(buf, nullptr);
+    if (static_cast<float>(d) == f) return d;
+  }
+  return f;
+}
+
 bool meta_number(const aiScene* scene, const char* key, double* out) {
   const aiMetadata* m = scene->mMetaData;
   if (m == nullptr) return false;
@@ -98,7 +113,7 @@ bool meta_number(const aiScene* scene, const char* key, double* out) {
       case AI_BOOL: *out = *static_cast<const bool*>(e.mData) ? 1 : 0; return true;
       case AI_INT32: *out = *static_cast<const int32_t*>(e.mData); return true;
       case AI_UINT64: *out = static_cast<double>(*static_cast<const uint64_t*>(e.mData)); return true;
-      case AI_FLOAT: *out = *static_cast<const float*>(e.mData); return true;
+      case AI_FLOAT: *out = shortest_decimal(*static_cast<const float*>(e.mData)); return true;
       case AI_DOUBLE: *out = *static_cast<const double*>(e.mData); return true;
       default: return false;
     }

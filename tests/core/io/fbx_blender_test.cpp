@@ -23,6 +23,7 @@
 #include "meo/core/io/fbx_reader.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/core/rig/retarget.hpp"
+#include "meo/core/rig/rig_map.hpp"
 
 using nlohmann::json;
 
@@ -45,6 +46,7 @@ struct Case {
   std::string options;  // fbx_export.py options
   std::string label;
   double factor = 1.0;  // the size the file gives the character, against Blender's scene
+  bool mixamo = false;  // rename the rig's mapped joints to Mixamo's names ("mixamorig:Hips", ...)
 };
 
 int failures = 0;
@@ -84,6 +86,34 @@ double body_height(const meo::Motion& m, std::string* rig) {
   return r->binding.body_height;
 }
 
+// `m` on the skeleton `sk` (same topology and channels), lengths divided by `factor`.
+meo::Motion with_skeleton(const meo::Motion& m, meo::Skeleton sk, double factor) {
+  for (int j = 0; j < sk.joint_count(); ++j) sk.joint(j).offset /= factor;
+  meo::Motion out(sk, m.fps(), m.frame_count());
+  for (int f = 0; f < m.frame_count(); ++f) {
+    for (int j = 0; j < sk.joint_count(); ++j) out.rotation(f, j) = m.rotation(f, j);
+    for (int j : sk.translating_joints()) out.set_translation(f, j, m.translation(f, j) / factor);
+  }
+  out.set_source_name(m.source_name());
+  return out;
+}
+
+// The clip with the joints its rig map resolves renamed to the built-in mixamo map's names.
+meo::Motion mixamo_named(const meo::Motion& m) {
+  auto resolved = meo::detect_rig(m.skeleton());
+  auto mixamo = meo::builtin_rig_map("mixamo");
+  meo::Skeleton sk = m.skeleton();
+  if (!resolved.ok() || !mixamo.ok()) {
+    fail("mixamo renaming: " + (resolved.ok() ? mixamo.status().message() : resolved.status().message()));
+    return m;
+  }
+  for (size_t c = 0; c < resolved->source_joint.size(); ++c) {
+    const int j = resolved->source_joint[c];
+    if (j >= 0 && !mixamo->candidates[c].empty()) sk.joint(j).name = "mixamorig:" + mixamo->candidates[c][0];
+  }
+  return with_skeleton(m, sk, 1.0);
+}
+
 int run(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -115,7 +145,8 @@ int main(int argc, char** argv) {
       {"cc", "--scale-options FBX_SCALE_ALL", "Apply Scalings: All"},
       {"daz", "--scene-unit 0.01 --scale-options FBX_SCALE_UNITS", "centimetre scene, Apply Scalings: FBX Units"},
       {"daz", "--global-scale 0.01", "global scale 0.01 (a character 1/100 the size)", 0.01},
-      {"cmu31", "--up Z --forward Y --leaf-bones --prefix mixamorig:", "Z up, leaf bones, mixamorig: names"},
+      {"cmu31", "--up Z --forward Y --leaf-bones --prefix mixamorig:", "Z up, leaf bones, a mixamorig: prefix"},
+      {"cc", "", "Mixamo's joint names (mixamorig:Hips, ...)", 1.0, true},
   };
   constexpr int kFrames = 40;
   std::string first_fbx;
@@ -135,7 +166,7 @@ int main(int argc, char** argv) {
       fail(clipped.status().message());
       continue;
     }
-    const meo::Motion& src = *clipped;
+    const meo::Motion src = k.mixamo ? mixamo_named(*clipped) : *clipped;
     const std::string stem = work + "/case" + std::to_string(c) + "_" + k.rig;
     {
       std::ofstream out(stem + ".motion.json");
@@ -191,16 +222,7 @@ int main(int argc, char** argv) {
     const double h_bvh = body_height(src, &rig_bvh);
     // The body height adds a constant 0.12 m crown (docs/CONVENTIONS.md), so a scaled character is
     // compared on its skeleton: scale the motion back first.
-    meo::Motion unscaled = m;
-    if (k.factor != 1.0) {
-      meo::Skeleton sk = m.skeleton();
-      for (int j = 0; j < sk.joint_count(); ++j) sk.joint(j).offset /= k.factor;
-      unscaled = meo::Motion(sk, m.fps(), m.frame_count());
-      for (int f = 0; f < m.frame_count(); ++f) {
-        for (int j = 0; j < sk.joint_count(); ++j) unscaled.rotation(f, j) = m.rotation(f, j);
-        for (int j : sk.translating_joints()) unscaled.set_translation(f, j, m.translation(f, j) / k.factor);
-      }
-    }
+    const meo::Motion unscaled = k.factor != 1.0 ? with_skeleton(m, m.skeleton(), k.factor) : m;
     const double h_fbx = body_height(unscaled, &rig_fbx);
     std::printf("%-7s %-46s %2d joints read (%2zu bones), %d frames at %g fps, unit %g m, max error %.4f mm (at Blender's size), "
                 "body height %.4f m (BVH %.4f m, rig %s)\n",
@@ -210,7 +232,8 @@ int main(int argc, char** argv) {
     if (!(std::abs(h_fbx - h_bvh) < 1e-3 && h_fbx > 1.4 && h_fbx < 2.0)) {
       fail(k.rig + " (" + k.label + "): body height " + std::to_string(h_fbx) + " m, the BVH's " + std::to_string(h_bvh));
     }
-    if (rig_fbx != rig_bvh) fail(k.rig + " (" + k.label + "): rig detected as " + rig_fbx + ", the BVH's " + rig_bvh);
+    const std::string want_rig = k.mixamo ? "mixamo" : rig_bvh;
+    if (rig_fbx != want_rig) fail(k.rig + " (" + k.label + "): rig detected as " + rig_fbx + ", not " + want_rig);
   }
 
   // Bad files Blender makes: no animation, and a truncated FBX.
