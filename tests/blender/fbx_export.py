@@ -3,13 +3,15 @@ writes the bone world positions Blender evaluates per frame (docs/ARCHITECTURE.m
 
     blender -b --factory-startup --python tests/blender/fbx_export.py -- \
         MOTION.json OUT.fbx POSITIONS.json [--up Y --forward -Z] [--scale-options FBX_SCALE_NONE]
-        [--global-scale 1] [--scene-unit 1] [--leaf-bones] [--no-animation] [--prefix mixamorig:]
+        [--global-scale 1] [--scene-unit 1] [--leaf-bones] [--no-animation] [--nan-key]
+        [--prefix mixamorig:]
 
 MOTION.json (tests/core/io/fbx_blender_test.cpp writes it): {"fps", "names", "parents",
 "frames": [{"positions": [[x, y, z] per joint], "rotations": [[x, y, z, w] per joint]}]}, world
 positions in metres and world rotations in meo's axes (Y up, +Z the character's facing). The
 armature is built in Blender's axes (Z up, the character facing -Y); --scene-unit sets the scene's
-metres per Blender unit (0.01: a centimetre scene). POSITIONS.json: {"names", "fps", "frames":
+metres per Blender unit (0.01: a centimetre scene); --nan-key
+keys the root's X location as NaN on frame 1 (a bad file for the reader's tests). POSITIONS.json: {"names", "fps", "frames":
 [[[x, y, z] per bone] per frame]} in metres, meo's axes: what a reader of OUT.fbx must find.
 """
 import json
@@ -25,7 +27,7 @@ def parse(argv):
         raise SystemExit("usage: fbx_export.py -- MOTION.json OUT.fbx POSITIONS.json [options]")
     opts = {"motion": argv[0], "fbx": argv[1], "positions": argv[2], "up": "Y", "forward": "-Z",
             "scale_options": "FBX_SCALE_NONE", "global_scale": 1.0, "scene_unit": 1.0,
-            "leaf_bones": False, "animation": True, "prefix": ""}
+            "leaf_bones": False, "animation": True, "prefix": "", "nan_key": False}
     rest = argv[3:]
     i = 0
     while i < len(rest):
@@ -34,6 +36,8 @@ def parse(argv):
             opts["leaf_bones"] = True
         elif a == "--no-animation":
             opts["animation"] = False
+        elif a == "--nan-key":
+            opts["nan_key"] = True
         elif a in ("--up", "--forward", "--scale-options", "--global-scale", "--scene-unit", "--prefix"):
             if i + 1 >= len(rest):
                 raise SystemExit(a + " needs a value")
@@ -139,6 +143,8 @@ def main():
                 if prev[j] is not None and prev[j].dot(rot) < 0:
                     rot.negate()
                 prev[j] = rot
+                if o["nan_key"] and f == 1 and j == 0:
+                    loc.x = float("nan")
                 pbones[j].location = loc
                 pbones[j].rotation_quaternion = rot
                 pbones[j].keyframe_insert("location", frame=f)

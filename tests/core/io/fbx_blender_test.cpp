@@ -254,6 +254,30 @@ int main(int argc, char** argv) {
         std::cout << "no animation: " << r.status().message() << "\n";
       }
     }
+    const std::string nan = work + "/nan";
+    const std::string nan_cmd = "'" + blender + "' -b --factory-startup --python '" + script + "' -- '" + work +
+                                "/case0_bandai.motion.json' '" + nan + ".fbx' '" + nan + ".blender.json' --nan-key > '" +
+                                nan + ".blender.log' 2>&1";
+    if (run(nan_cmd) != 0) {
+      fail("blender failed to write the FBX with a NaN key; see " + nan + ".blender.log");
+    } else {
+      auto r = meo::read_fbx_file(nan + ".fbx");
+      if (r.ok()) {
+        meo::WorldPose pose;
+        bool finite = true;
+        for (int f = 0; f < r->frame_count(); ++f) {
+          meo::compute_world_pose(*r, f, &pose);
+          for (const auto& p : pose.positions) finite = finite && p.allFinite();
+        }
+        if (!finite) fail(nan + ".fbx: a NaN key was read into the motion");
+        else std::cout << "NaN key: Blender did not write it (the motion read is finite)\n";
+      } else if (r.status().message().find(nan + ".fbx") == std::string::npos ||
+                 r.status().message().find("not finite") == std::string::npos) {
+        fail("the NaN-key error does not name the file and the problem: " + r.status().message());
+      } else {
+        std::cout << "NaN key: " << r.status().message() << "\n";
+      }
+    }
     std::ifstream in(first_fbx, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (double part : {0.5, 0.9}) {

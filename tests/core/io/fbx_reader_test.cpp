@@ -221,13 +221,14 @@ TEST(FbxReader, NoAnimation) { expect_error(write("still.fbx", chain_fbx(1, 1, f
 TEST(FbxReader, KeysThatAreNotNumbers) {
   auto r = read_fbx_file(write("nan.fbx", chain_fbx(1, 1, true, "nan")));
   if (r.ok()) {
-    // Assimp's ASCII parser may read "nan" as a number; then it must not come back as NaN.
+    // Assimp 5.2's ASCII parser reads "nan" as 0; whatever it makes of it, no NaN comes back.
     WorldPose p;
     compute_world_pose(*r, r->frame_count() - 1, &p);
     EXPECT_TRUE(p.rotations[0].coeffs().allFinite());
     EXPECT_TRUE(p.positions[1].allFinite());
   } else {
     EXPECT_NE(r.status().message().find("nan.fbx"), std::string::npos) << r.status().message();
+    EXPECT_NE(r.status().message().find("not a finite"), std::string::npos) << r.status().message();
   }
 }
 
