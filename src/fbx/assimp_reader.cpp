@@ -13,13 +13,12 @@
 //     changes get position channels.
 #include "meo/fbx/assimp_reader.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
-#include <assimp/metadata.h>
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,8 +63,9 @@ Expected<Loaded> load(const std::string& path) {
   if (!bytes.ok()) return bytes.status();
   if (bytes->empty()) return ParseError(path + ": not an FBX file (it is empty)");
   if (!looks_like_fbx(*bytes)) {
-    return ParseError(path + ": not an FBX file (neither the binary header \"Kaydara FBX Binary\" nor an ASCII "
-                             "FBXHeaderExtension)");
+    return ParseError(path +
+                      ": not an FBX file (neither the binary header \"Kaydara FBX Binary\" nor an ASCII "
+                      "FBXHeaderExtension)");
   }
   Loaded l;
   l.importer = std::make_unique<Assimp::Importer>();
@@ -85,7 +85,8 @@ Expected<Loaded> load(const std::string& path) {
   }
   if (l.scene == nullptr || l.scene->mRootNode == nullptr) {
     const char* why = imp.GetErrorString();
-    return ParseError(path + ": Assimp cannot read this FBX file (" + std::string(why && *why ? why : "no scene") + ")");
+    return ParseError(path + ": Assimp cannot read this FBX file (" + std::string(why && *why ? why : "no scene") +
+                      ")");
   }
   return l;
 }
@@ -110,12 +111,23 @@ bool meta_number(const aiScene* scene, const char* key, double* out) {
     if (std::strcmp(m->mKeys[i].C_Str(), key) != 0) continue;
     const aiMetadataEntry& e = m->mValues[i];
     switch (e.mType) {
-      case AI_BOOL: *out = *static_cast<const bool*>(e.mData) ? 1 : 0; return true;
-      case AI_INT32: *out = *static_cast<const int32_t*>(e.mData); return true;
-      case AI_UINT64: *out = static_cast<double>(*static_cast<const uint64_t*>(e.mData)); return true;
-      case AI_FLOAT: *out = shortest_decimal(*static_cast<const float*>(e.mData)); return true;
-      case AI_DOUBLE: *out = *static_cast<const double*>(e.mData); return true;
-      default: return false;
+      case AI_BOOL:
+        *out = *static_cast<const bool*>(e.mData) ? 1 : 0;
+        return true;
+      case AI_INT32:
+        *out = *static_cast<const int32_t*>(e.mData);
+        return true;
+      case AI_UINT64:
+        *out = static_cast<double>(*static_cast<const uint64_t*>(e.mData));
+        return true;
+      case AI_FLOAT:
+        *out = shortest_decimal(*static_cast<const float*>(e.mData));
+        return true;
+      case AI_DOUBLE:
+        *out = *static_cast<const double*>(e.mData);
+        return true;
+      default:
+        return false;
     }
   }
   return false;
@@ -256,8 +268,8 @@ Expected<Eigen::Matrix3d> axis_matrix(const std::string& path, const aiScene* s)
   m.row(2) = rz;
   const double det = m.determinant();
   if (std::abs(det) < 0.5) {
-    return ParseError(path + ": the axis settings name one axis twice (UpAxis " + num(up) + ", FrontAxis " + num(front) +
-                      ", CoordAxis " + num(coord) + ")");
+    return ParseError(path + ": the axis settings name one axis twice (UpAxis " + num(up) + ", FrontAxis " +
+                      num(front) + ", CoordAxis " + num(coord) + ")");
   }
   if (det < 0) {
     // A left-handed file: mirror X (its Coord axis is the character's right).
@@ -462,9 +474,11 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
     for (int i = 0; i <= last_needed; ++i) {
       const Node& n = nodes[static_cast<size_t>(i)];
       const Affine local = rest ? to_eigen(n.node->mTransformation) : local_at(n, t);
-      world[static_cast<size_t>(i)] = n.parent < 0 ? Affine(convert * local) : Affine(world[static_cast<size_t>(n.parent)] * local);
+      world[static_cast<size_t>(i)] =
+          n.parent < 0 ? Affine(convert * local) : Affine(world[static_cast<size_t>(n.parent)] * local);
       if (!finite(world[static_cast<size_t>(i)])) {
-        return ParseError(path + ": node \"" + std::string(n.node->mName.C_Str()) + "\" has a transform that is not finite" +
+        return ParseError(path + ": node \"" + std::string(n.node->mName.C_Str()) +
+                          "\" has a transform that is not finite" +
                           (rest ? std::string(" in its rest pose") : " at " + num(t / ticks_per_second) + " s"));
       }
     }
@@ -486,7 +500,8 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
       const Affine& w = world[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])];
       (*pos)[static_cast<size_t>(k)] = w.block<3, 1>(0, 3);
       if (!rotation_of(w.block<3, 3>(0, 0), &(*rot)[static_cast<size_t>(k)])) {
-        return Unsupported(path + ": node \"" + nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].node->mName.C_Str() +
+        return Unsupported(path + ": node \"" +
+                           nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].node->mName.C_Str() +
                            "\" has a zero or mirroring (negative) scale, which meo's skeletons cannot hold");
       }
     }
@@ -517,8 +532,10 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
     if (children != 1) break;
     bool constant = true;
     for (int f = 0; f < frames && constant; ++f) {
-      constant = (pos[static_cast<size_t>(f)][static_cast<size_t>(root)] - pos[0][static_cast<size_t>(root)]).norm() < 1e-9 &&
-                 rot[static_cast<size_t>(f)][static_cast<size_t>(root)].angularDistance(rot[0][static_cast<size_t>(root)]) < 1e-9;
+      constant =
+          (pos[static_cast<size_t>(f)][static_cast<size_t>(root)] - pos[0][static_cast<size_t>(root)]).norm() < 1e-9 &&
+          rot[static_cast<size_t>(f)][static_cast<size_t>(root)].angularDistance(rot[0][static_cast<size_t>(root)]) <
+              1e-9;
     }
     bool mesh_bone = false;
     const std::string rname = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node->mName.C_Str();
@@ -527,7 +544,9 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
         mesh_bone = rname == scene->mMeshes[m]->mBones[b]->mName.C_Str();
       }
     }
-    if (!constant || mesh_bone || !is_null_node(nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node)) break;
+    if (!constant || mesh_bone ||
+        !is_null_node(nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node))
+      break;
     dropped[static_cast<size_t>(root)] = 1;
     root = child;
   }
@@ -579,7 +598,8 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
     Joint j;
     j.name = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].node->mName.C_Str();
     if (j.name.empty()) j.name = "joint" + std::to_string(i);
-    for (int d = 2; names.count(j.name); ++d) j.name += "_" + std::to_string(d);
+    const std::string base = j.name;
+    for (int d = 2; names.count(j.name); ++d) j.name = base + "_" + std::to_string(d);
     names.insert(j.name);
     j.parent = i == 0 ? -1 : index[static_cast<size_t>(joint_parent[static_cast<size_t>(k)])];
     j.offset = i == 0 ? rest_pos[static_cast<size_t>(k)] : local_t(0, k, true);
@@ -602,7 +622,8 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
       }
       motion.rotation(f, i) = local.normalized();
       if (translates[static_cast<size_t>(i)]) {
-        motion.set_translation(f, i, i == 0 ? pos[static_cast<size_t>(f)][static_cast<size_t>(k)] : local_t(f, k, false));
+        motion.set_translation(f, i,
+                               i == 0 ? pos[static_cast<size_t>(f)][static_cast<size_t>(k)] : local_t(f, k, false));
       }
     }
   }

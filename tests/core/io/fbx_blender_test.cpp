@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -182,7 +183,9 @@ int main(int argc, char** argv) {
     if (first_fbx.empty()) first_fbx = stem + ".fbx";
     json ref;
     std::ifstream(stem + ".blender.json") >> ref;
+    const auto t0 = std::chrono::steady_clock::now();
     auto fbx = meo::read_fbx_file(stem + ".fbx");
+    const double read_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!fbx.ok()) {
       fail(k.rig + " (" + k.label + "): " + fbx.status().message());
       continue;
@@ -224,13 +227,17 @@ int main(int argc, char** argv) {
     // compared on its skeleton: scale the motion back first.
     const meo::Motion unscaled = k.factor != 1.0 ? with_skeleton(m, m.skeleton(), k.factor) : m;
     const double h_fbx = body_height(unscaled, &rig_fbx);
-    std::printf("%-7s %-46s %2d joints read (%2zu bones), %d frames at %g fps, unit %g m, max error %.4f mm (at Blender's size), "
-                "body height %.4f m (BVH %.4f m, rig %s)\n",
-                k.rig.c_str(), k.label.c_str(), m.joint_count(), joint_of.size(), m.frame_count(), m.fps(),
-                m.source_unit_scale(), worst * 1000 / k.factor, h_fbx, h_bvh, rig_fbx.c_str());
-    if (!(worst < 1e-3 * k.factor)) fail(k.rig + " (" + k.label + "): max error " + std::to_string(worst * 1000) + " mm");
+    std::printf(
+        "%-7s %-46s %2d joints read (%2zu bones), %d frames at %g fps, unit %g m, max error %.4f mm (at Blender's "
+        "size), "
+        "body height %.4f m (BVH %.4f m, rig %s), read in %.1f ms\n",
+        k.rig.c_str(), k.label.c_str(), m.joint_count(), joint_of.size(), m.frame_count(), m.fps(),
+        m.source_unit_scale(), worst * 1000 / k.factor, h_fbx, h_bvh, rig_fbx.c_str(), read_ms);
+    if (!(worst < 1e-3 * k.factor))
+      fail(k.rig + " (" + k.label + "): max error " + std::to_string(worst * 1000) + " mm");
     if (!(std::abs(h_fbx - h_bvh) < 1e-3 && h_fbx > 1.4 && h_fbx < 2.0)) {
-      fail(k.rig + " (" + k.label + "): body height " + std::to_string(h_fbx) + " m, the BVH's " + std::to_string(h_bvh));
+      fail(k.rig + " (" + k.label + "): body height " + std::to_string(h_fbx) + " m, the BVH's " +
+           std::to_string(h_bvh));
     }
     const std::string want_rig = k.mixamo ? "mixamo" : rig_bvh;
     if (rig_fbx != want_rig) fail(k.rig + " (" + k.label + "): rig detected as " + rig_fbx + ", not " + want_rig);
@@ -240,13 +247,14 @@ int main(int argc, char** argv) {
   if (!first_fbx.empty()) {
     const std::string noanim = work + "/noanim";
     const std::string cmd = "'" + blender + "' -b --factory-startup --python '" + script + "' -- '" + work +
-                            "/case0_bandai.motion.json' '" + noanim + ".fbx' '" + noanim + ".blender.json' --no-animation > '" +
-                            noanim + ".blender.log' 2>&1";
+                            "/case0_bandai.motion.json' '" + noanim + ".fbx' '" + noanim +
+                            ".blender.json' --no-animation > '" + noanim + ".blender.log' 2>&1";
     if (run(cmd) != 0) {
       fail("blender failed to write the FBX without animation; see " + noanim + ".blender.log");
     } else {
       auto r = meo::read_fbx_file(noanim + ".fbx");
-      if (r.ok()) fail(noanim + ".fbx (no animation) was read");
+      if (r.ok())
+        fail(noanim + ".fbx (no animation) was read");
       else if (r.status().message().find(noanim + ".fbx") == std::string::npos ||
                r.status().message().find("no animation") == std::string::npos) {
         fail("the no-animation error does not name the file and the problem: " + r.status().message());
@@ -256,8 +264,8 @@ int main(int argc, char** argv) {
     }
     const std::string nan = work + "/nan";
     const std::string nan_cmd = "'" + blender + "' -b --factory-startup --python '" + script + "' -- '" + work +
-                                "/case0_bandai.motion.json' '" + nan + ".fbx' '" + nan + ".blender.json' --nan-key > '" +
-                                nan + ".blender.log' 2>&1";
+                                "/case0_bandai.motion.json' '" + nan + ".fbx' '" + nan +
+                                ".blender.json' --nan-key > '" + nan + ".blender.log' 2>&1";
     if (run(nan_cmd) != 0) {
       fail("blender failed to write the FBX with a NaN key; see " + nan + ".blender.log");
     } else {
@@ -269,8 +277,10 @@ int main(int argc, char** argv) {
           meo::compute_world_pose(*r, f, &pose);
           for (const auto& p : pose.positions) finite = finite && p.allFinite();
         }
-        if (!finite) fail(nan + ".fbx: a NaN key was read into the motion");
-        else std::cout << "NaN key: Blender did not write it (the motion read is finite)\n";
+        if (!finite)
+          fail(nan + ".fbx: a NaN key was read into the motion");
+        else
+          std::cout << "NaN key: Blender did not write it (the motion read is finite)\n";
       } else if (r.status().message().find(nan + ".fbx") == std::string::npos ||
                  r.status().message().find("not finite") == std::string::npos) {
         fail("the NaN-key error does not name the file and the problem: " + r.status().message());
@@ -284,7 +294,8 @@ int main(int argc, char** argv) {
       const std::string cut = work + "/truncated" + std::to_string(static_cast<int>(part * 100)) + ".fbx";
       std::ofstream(cut, std::ios::binary) << bytes.substr(0, static_cast<size_t>(bytes.size() * part));
       auto r = meo::read_fbx_file(cut);
-      if (r.ok()) fail(cut + " (truncated) was read");
+      if (r.ok())
+        fail(cut + " (truncated) was read");
       else if (r.status().message().find(cut) == std::string::npos) {
         fail("the truncated-file error does not name the file: " + r.status().message());
       } else {

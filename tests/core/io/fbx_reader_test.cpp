@@ -2,6 +2,8 @@
 // files written here: units, axes and resampling of a two-bone chain, and the errors for files that
 // are not FBX, truncated, without animation, with keys that are not numbers, or past the limits.
 // Files Blender writes are tested by fbx_blender_test (label host).
+#include "meo/core/io/fbx_reader.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,7 +13,6 @@
 #include <fstream>
 
 #include "meo/core/fk.hpp"
-#include "meo/core/io/fbx_reader.hpp"
 #include "meo/core/limits.hpp"
 
 namespace meo {
@@ -38,11 +39,13 @@ constexpr long long kSecond = 46186158000LL;  // FBX time units per second
 // one second at 30 fps: Hips turns 90 degrees about the file's up axis and moves 2 m along its
 // front axis. `unit_cm` is UnitScaleFactor; `up` 1 (Y) or 2 (Z, front -Y as 3ds Max writes).
 std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::string& angle_end = "90") {
-  const double m = 100.0 / unit_cm;  // file units per metre
+  const double m = 100.0 / unit_cm;               // file units per metre
   auto vec = [&](double x, double y, double z) {  // a Y-up vector in the file's axes, file units
     std::ostringstream s;
-    if (up == 1) s << x * m << "," << y * m << "," << z * m;
-    else s << x * m << "," << -z * m << "," << y * m;
+    if (up == 1)
+      s << x * m << "," << y * m << "," << z * m;
+    else
+      s << x * m << "," << -z * m << "," << y * m;
     return s.str();
   };
   const char* up_curve = up == 1 ? "d|Y" : "d|Z";
@@ -85,9 +88,9 @@ std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::s
       << "\tAnimationCurveNode: 301, \"AnimCurveNode::T\", \"\" {\n\t\tProperties70:  {\n"
       << "\t\t\tP: \"d|X\", \"Number\", \"\", \"A\",0\n\t\t\tP: \"d|Y\", \"Number\", \"\", \"A\",0\n"
       << "\t\t\tP: \"d|Z\", \"Number\", \"\", \"A\",0\n\t\t}\n\t}\n";
-    curve(400, "0", angle_end);                            // rotation about the up axis, degrees
-    curve(401, "0", front_end);                            // translation along the front axis
-    curve(402, std::to_string(m), std::to_string(m));      // height: 1 m, constant
+    curve(400, "0", angle_end);                        // rotation about the up axis, degrees
+    curve(401, "0", front_end);                        // translation along the front axis
+    curve(402, std::to_string(m), std::to_string(m));  // height: 1 m, constant
   }
   f << "}\nConnections:  {\n\tC: \"OO\",100,0\n\tC: \"OO\",101,100\n";
   if (animated) {
@@ -109,8 +112,10 @@ TEST(FbxReader, AAAWithoutTheModuleIsUnsupportedNamingIt) {
   ::setenv("MEO_MODULE_DIR", (temp_dir() + "/no_modules_here").c_str(), 1);
   const std::string path = write("chain.fbx", chain_fbx(1, 1));
   auto r = read_fbx_file(path);
-  if (saved.empty()) ::unsetenv("MEO_MODULE_DIR");
-  else ::setenv("MEO_MODULE_DIR", saved.c_str(), 1);
+  if (saved.empty())
+    ::unsetenv("MEO_MODULE_DIR");
+  else
+    ::setenv("MEO_MODULE_DIR", saved.c_str(), 1);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kUnsupported);
   EXPECT_NE(r.status().message().find(path), std::string::npos) << r.status().message();
@@ -127,8 +132,9 @@ class FbxChain : public ::testing::TestWithParam<Expect> {};
 
 TEST_P(FbxChain, ReadsMetresYUpResampled) {
   const Expect e = GetParam();
-  const std::string path = write("chain_" + std::to_string(e.up) + "_" + std::to_string(static_cast<int>(e.unit_cm * 100)) + ".fbx",
-                                 chain_fbx(e.unit_cm, e.up));
+  const std::string path =
+      write("chain_" + std::to_string(e.up) + "_" + std::to_string(static_cast<int>(e.unit_cm * 100)) + ".fbx",
+            chain_fbx(e.unit_cm, e.up));
   auto r = read_fbx_file(path);
   ASSERT_TRUE(r.ok()) << r.status().message();
   const Motion& m = *r;
