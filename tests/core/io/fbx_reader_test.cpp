@@ -38,8 +38,12 @@ constexpr long long kSecond = 46186158000LL;  // FBX time units per second
 // An ASCII FBX: Hips (1 m up, in the file's unit) with a child Spine 0.5 m above it, animated over
 // one second at 30 fps: Hips turns 90 degrees about the file's up axis and moves 2 m along its
 // front axis. `unit_cm` is UnitScaleFactor; `up` 1 (Y) or 2 (Z, front -Y as 3ds Max writes).
-std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::string& angle_end = "90") {
-  const double m = 100.0 / unit_cm;               // file units per metre
+// `wrapped`: as Blender writes an armature, the chain sits under a constant Null ("Armature") that
+// scales it by 10, and a Null helper ("Helper", 0.25 m) lies between Hips and Spine, which turns
+// as the hips do (so 180 degrees in all at the end).
+std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::string& angle_end = "90",
+                      bool wrapped = false) {
+  const double m = 100.0 / unit_cm / (wrapped ? 10 : 1);  // file units per metre (under the Null)
   auto vec = [&](double x, double y, double z) {  // a Y-up vector in the file's axes, file units
     std::ostringstream s;
     if (up == 1)
@@ -68,7 +72,14 @@ std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::s
     << "\tModel: 100, \"Model::Hips\", \"LimbNode\" {\n\t\tVersion: 232\n\t\tProperties70:  {\n"
     << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," << vec(0, 1, 0) << "\n\t\t}\n\t}\n"
     << "\tModel: 101, \"Model::Spine\", \"LimbNode\" {\n\t\tVersion: 232\n\t\tProperties70:  {\n"
-    << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," << vec(0, 0.5, 0) << "\n\t\t}\n\t}\n";
+    << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," << vec(0, wrapped ? 0.25 : 0.5, 0)
+    << "\n\t\t}\n\t}\n";
+  if (wrapped) {
+    f << "\tModel: 90, \"Model::Armature\", \"Null\" {\n\t\tVersion: 232\n\t\tProperties70:  {\n"
+      << "\t\t\tP: \"Lcl Scaling\", \"Lcl Scaling\", \"\", \"A\",10,10,10\n\t\t}\n\t}\n"
+      << "\tModel: 95, \"Model::Helper\", \"Null\" {\n\t\tVersion: 232\n\t\tProperties70:  {\n"
+      << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," << vec(0, 0.25, 0) << "\n\t\t}\n\t}\n";
+  }
   if (animated) {
     auto curve = [&](int id, const std::string& a, const std::string& b) {
       f << "\tAnimationCurve: " << id << ", \"AnimCurve::\", \"\" {\n\t\tDefault: 0\n\t\tKeyVer: 4008\n"
@@ -91,14 +102,27 @@ std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::s
     curve(400, "0", angle_end);                        // rotation about the up axis, degrees
     curve(401, "0", front_end);                        // translation along the front axis
     curve(402, std::to_string(m), std::to_string(m));  // height: 1 m, constant
+    if (wrapped) {
+      f << "\tAnimationCurveNode: 302, \"AnimCurveNode::R\", \"\" {\n\t\tProperties70:  {\n"
+        << "\t\t\tP: \"d|X\", \"Number\", \"\", \"A\",0\n\t\t\tP: \"d|Y\", \"Number\", \"\", \"A\",0\n"
+        << "\t\t\tP: \"d|Z\", \"Number\", \"\", \"A\",0\n\t\t}\n\t}\n";
+      curve(403, "0", angle_end);
+    }
   }
-  f << "}\nConnections:  {\n\tC: \"OO\",100,0\n\tC: \"OO\",101,100\n";
+  if (wrapped) {
+    f << "}\nConnections:  {\n\tC: \"OO\",90,0\n\tC: \"OO\",100,90\n\tC: \"OO\",95,100\n\tC: \"OO\",101,95\n";
+  } else {
+    f << "}\nConnections:  {\n\tC: \"OO\",100,0\n\tC: \"OO\",101,100\n";
+  }
   if (animated) {
     f << "\tC: \"OO\",201,200\n\tC: \"OO\",300,201\n\tC: \"OO\",301,201\n"
       << "\tC: \"OP\",300,100, \"Lcl Rotation\"\n\tC: \"OP\",301,100, \"Lcl Translation\"\n"
       << "\tC: \"OP\",400,300, \"" << up_curve << "\"\n"
       << "\tC: \"OP\",401,301, \"" << front_curve << "\"\n"
       << "\tC: \"OP\",402,301, \"" << up_curve << "\"\n";
+    if (wrapped) {
+      f << "\tC: \"OO\",302,201\n\tC: \"OP\",302,101, \"Lcl Rotation\"\n\tC: \"OP\",403,302, \"" << up_curve << "\"\n";
+    }
   }
   f << "}\n";
   return f.str();
@@ -171,6 +195,28 @@ TEST_P(FbxChain, ReadsMetresYUpResampled) {
 
 INSTANTIATE_TEST_SUITE_P(UnitsAndAxes, FbxChain,
                          ::testing::Values(Expect{1, 1}, Expect{100, 1}, Expect{2.54, 2}, Expect{1, 2}));
+
+// Blender's armature Null is folded into the root, the helper Null into Spine; lengths honour the
+// Null's scale.
+TEST(FbxReader, FoldsTheArmatureNullAndHelpers) {
+  for (int up : {1, 2}) {
+    const std::string path = write("wrapped" + std::to_string(up) + ".fbx", chain_fbx(1, up, true, "90", true));
+    auto r = read_fbx_file(path);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    ASSERT_EQ(r->joint_count(), 2);
+    EXPECT_EQ(r->skeleton().joint(0).name, "Hips");
+    EXPECT_EQ(r->skeleton().joint(1).name, "Spine");
+    EXPECT_NEAR((r->skeleton().joint(1).offset - Vec3(0, 0.5, 0)).norm(), 0, 1e-5);
+    WorldPose p;
+    compute_world_pose(*r, 0, &p);
+    EXPECT_NEAR((p.positions[0] - Vec3(0, 1, 0)).norm(), 0, 1e-5) << p.positions[0].transpose();
+    EXPECT_NEAR((p.positions[1] - Vec3(0, 1.5, 0)).norm(), 0, 1e-5) << p.positions[1].transpose();
+    compute_world_pose(*r, 30, &p);
+    EXPECT_NEAR((p.positions[0] - Vec3(0, 1, 2)).norm(), 0, 1e-5) << p.positions[0].transpose();
+    EXPECT_NEAR((p.positions[1] - Vec3(0, 1.5, 2)).norm(), 0, 1e-5) << p.positions[1].transpose();
+    EXPECT_NEAR((p.rotations[1] * Vec3(0, 0, 1) - Vec3(0, 0, -1)).norm(), 0, 1e-5);
+  }
+}
 
 TEST(FbxReader, ListsAndPicksAnimations) {
   const std::string path = write("pick.fbx", chain_fbx(1, 1));
