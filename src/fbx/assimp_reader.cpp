@@ -513,12 +513,40 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
   if (Status st = evaluate(0, true); !st.ok()) return st;
   if (Status st = split(&rest_pos, &rest_rot); !st.ok()) return st;
 
-  std::vector<std::vector<Vec3>> pos(static_cast<size_t>(frames), std::vector<Vec3>(static_cast<size_t>(jn)));
-  std::vector<std::vector<Quat>> rot(static_cast<size_t>(frames), std::vector<Quat>(static_cast<size_t>(jn)));
-  for (int f = 0; f < frames; ++f) {
+  // Two passes over the frames, so nothing but the motion itself is held per frame: the first
+  // finds which joints stay constant and which change their distance from their parent, the
+  // second fills the motion.
+  std::vector<Vec3> pos(static_cast<size_t>(jn)), pos0;
+  std::vector<Quat> rot(static_cast<size_t>(jn)), rot0;
+  auto frame_pose = [&](int f) -> Status {
     const double t = t_first + f / fps * ticks_per_second;
     if (Status st = evaluate(std::min(t, t_last), false); !st.ok()) return st;
-    if (Status st = split(&pos[static_cast<size_t>(f)], &rot[static_cast<size_t>(f)]); !st.ok()) return st;
+    return split(&pos, &rot);
+  };
+  // Joint k's translation from its parent, in the parent's rest-relative world rotation (so it
+  // compares directly with the rest offset).
+  auto local_t = [&](int k) {
+    const size_t p = static_cast<size_t>(joint_parent[static_cast<size_t>(k)]);
+    const Quat qp = rot[p] * rest_rot[p].conjugate();
+    return Vec3(qp.conjugate() * (pos[static_cast<size_t>(k)] - pos[p]));
+  };
+  auto rest_t = [&](int k) {
+    return Vec3(rest_pos[static_cast<size_t>(k)] - rest_pos[static_cast<size_t>(joint_parent[static_cast<size_t>(k)])]);
+  };
+  std::vector<char> constant(static_cast<size_t>(jn), 1), moves(static_cast<size_t>(jn), 0);
+  for (int f = 0; f < frames; ++f) {
+    if (Status st = frame_pose(f); !st.ok()) return st;
+    if (f == 0) pos0 = pos, rot0 = rot;
+    for (int k = 0; k < jn; ++k) {
+      const size_t u = static_cast<size_t>(k);
+      if (constant[u] && ((pos[u] - pos0[u]).norm() >= 1e-9 || rot[u].angularDistance(rot0[u]) >= 1e-9)) {
+        constant[u] = 0;
+      }
+      if (k > 0 && !moves[u]) {
+        const Vec3 rest = rest_t(k);
+        moves[u] = (local_t(k) - rest).norm() > 1e-6 + 1e-6 * rest.norm();
+      }
+    }
   }
 
   // A constant Null root with one child joint (Blender's armature object, a group) is folded in.
@@ -530,23 +558,14 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
       if (joint_parent[static_cast<size_t>(k)] == root && !dropped[static_cast<size_t>(k)]) child = k, ++children;
     }
     if (children != 1) break;
-    bool constant = true;
-    for (int f = 0; f < frames && constant; ++f) {
-      constant =
-          (pos[static_cast<size_t>(f)][static_cast<size_t>(root)] - pos[0][static_cast<size_t>(root)]).norm() < 1e-9 &&
-          rot[static_cast<size_t>(f)][static_cast<size_t>(root)].angularDistance(rot[0][static_cast<size_t>(root)]) <
-              1e-9;
-    }
+    const aiNode* rnode = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node;
     bool mesh_bone = false;
-    const std::string rname = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node->mName.C_Str();
     for (unsigned m = 0; m < scene->mNumMeshes && !mesh_bone; ++m) {
       for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones && !mesh_bone; ++b) {
-        mesh_bone = rname == scene->mMeshes[m]->mBones[b]->mName.C_Str();
+        mesh_bone = rnode->mName == scene->mMeshes[m]->mBones[b]->mName;
       }
     }
-    if (!constant || mesh_bone ||
-        !is_null_node(nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node))
-      break;
+    if (!constant[static_cast<size_t>(root)] || mesh_bone || !is_null_node(rnode)) break;
     dropped[static_cast<size_t>(root)] = 1;
     root = child;
   }
@@ -569,28 +588,6 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
 
   // Joints whose local translation changes get position channels (the root always).
   const int n = static_cast<int>(order.size());
-  std::vector<char> translates(static_cast<size_t>(n), 0);
-  translates[0] = 1;
-  auto local_t = [&](int f, int k, bool rest_frame) {
-    const int p = joint_parent[static_cast<size_t>(k)];
-    const auto& P = rest_frame ? rest_pos : pos[static_cast<size_t>(f)];
-    if (rest_frame) return Vec3(P[static_cast<size_t>(k)] - P[static_cast<size_t>(p)]);
-    // In the parent's rest-relative world rotation, so rest offsets compare directly.
-    const Quat qp = rot[static_cast<size_t>(f)][static_cast<size_t>(p)] * rest_rot[static_cast<size_t>(p)].conjugate();
-    return Vec3(qp.conjugate() * (P[static_cast<size_t>(k)] - P[static_cast<size_t>(p)]));
-  };
-  for (int i = 1; i < n; ++i) {
-    const int k = order[static_cast<size_t>(i)];
-    const Vec3 rest = local_t(0, k, true);
-    const double tol = 1e-6 + 1e-6 * rest.norm();
-    for (int f = 0; f < frames; ++f) {
-      if ((local_t(f, k, false) - rest).norm() > tol) {
-        translates[static_cast<size_t>(i)] = 1;
-        break;
-      }
-    }
-  }
-
   Skeleton sk;
   std::set<std::string> names;
   for (int i = 0; i < n; ++i) {
@@ -602,28 +599,29 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
     for (int d = 2; names.count(j.name); ++d) j.name = base + "_" + std::to_string(d);
     names.insert(j.name);
     j.parent = i == 0 ? -1 : index[static_cast<size_t>(joint_parent[static_cast<size_t>(k)])];
-    j.offset = i == 0 ? rest_pos[static_cast<size_t>(k)] : local_t(0, k, true);
-    if (translates[static_cast<size_t>(i)]) j.channels = {Channel::kXpos, Channel::kYpos, Channel::kZpos};
+    j.offset = i == 0 ? rest_pos[static_cast<size_t>(k)] : rest_t(k);
+    if (i == 0 || moves[static_cast<size_t>(k)]) j.channels = {Channel::kXpos, Channel::kYpos, Channel::kZpos};
     j.channels.insert(j.channels.end(), {Channel::kZrot, Channel::kXrot, Channel::kYrot});
     sk.add_joint(std::move(j));
   }
 
   Motion motion(sk, fps, frames);
   for (int f = 0; f < frames; ++f) {
-    const auto& R = rot[static_cast<size_t>(f)];
+    if (Status st = frame_pose(f); !st.ok()) return st;
     for (int i = 0; i < n; ++i) {
       const int k = order[static_cast<size_t>(i)];
       // World rotation relative to the rest pose; local = parent's inverse times own.
-      const Quat qk = R[static_cast<size_t>(k)] * rest_rot[static_cast<size_t>(k)].conjugate();
+      const Quat qk = rot[static_cast<size_t>(k)] * rest_rot[static_cast<size_t>(k)].conjugate();
       Quat local = qk;
       if (i > 0) {
-        const int p = joint_parent[static_cast<size_t>(k)];
-        local = (R[static_cast<size_t>(p)] * rest_rot[static_cast<size_t>(p)].conjugate()).conjugate() * qk;
+        const size_t p = static_cast<size_t>(joint_parent[static_cast<size_t>(k)]);
+        local = (rot[p] * rest_rot[p].conjugate()).conjugate() * qk;
       }
       motion.rotation(f, i) = local.normalized();
-      if (translates[static_cast<size_t>(i)]) {
-        motion.set_translation(f, i,
-                               i == 0 ? pos[static_cast<size_t>(f)][static_cast<size_t>(k)] : local_t(f, k, false));
+      if (i == 0) {
+        motion.set_translation(f, i, pos[static_cast<size_t>(k)]);
+      } else if (moves[static_cast<size_t>(k)]) {
+        motion.set_translation(f, i, local_t(k));
       }
     }
   }
