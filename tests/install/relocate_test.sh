@@ -27,6 +27,11 @@ Q=$work/Q
 lib=$(find "$Q" -name 'libmeo.so' | head -1)
 [[ -n $lib ]] || fail "no libmeo.so under the installed prefix"
 libdir=$(dirname "$lib")
+# Every module the build made is installed beside libmeo.so, where libmeo looks for it.
+for m in "$build_dir"/lib/libmeo_*.so; do
+  [[ -f $m ]] || continue
+  [[ -f $libdir/$(basename "$m") ]] || fail "the module $(basename "$m") is not installed beside $lib"
+done
 pc=$(find "$Q" -name meo.pc | head -1)
 [[ -n $pc ]] || fail "no meo.pc under the installed prefix"
 config_dir=$(dirname "$(find "$Q" -name meoConfig.cmake | head -1)")
