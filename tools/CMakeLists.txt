@@ -9,7 +9,7 @@ if(LIBEDIT_FOUND)
 endif()
 # meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
 # libmeo (../lib from bin/) on first use; building meo builds them.
-foreach(m meo_diffusion_module meo_llm_module)
+foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})
     add_dependencies(meo_cli ${m})
   endif()
