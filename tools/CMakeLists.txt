@@ -21,3 +21,22 @@ if(TARGET meo_diffusion)
   meo_warnings(meo_train)
   install(TARGETS meo_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# meo view / meo serve (docs/WEB_EDITOR.md): three.js from node_modules/three and the viewer's files in
+# view/ are embedded into a generated source at build time; without three the commands say so.
+set(MEO_THREE_DIR "${PROJECT_SOURCE_DIR}/node_modules/three" CACHE PATH "three.js package bundled into meo view pages")
+if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
+  message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
+endif()
+set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
+add_custom_command(
+  OUTPUT ${meo_view_assets}
+  COMMAND ${CMAKE_COMMAND} -DTHREE_DIR=${MEO_THREE_DIR} -DVIEW_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view
+          -DOUT=${meo_view_assets} -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  DEPENDS view/embed_assets.cmake view/viewer.js view/viewer.css view/page.html
+  COMMENT "Embedding three.js and the viewer into meo")
+target_sources(meo_cli PRIVATE cmd_view.cpp cmd_serve.cpp view/page.cpp ${meo_view_assets})
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(MEO_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(meo_cli PRIVATE nlohmann_json::nlohmann_json PkgConfig::MEO_HTTPLIB Threads::Threads)

@@ -18,6 +18,8 @@ int cmd_query(int argc, char** argv);
 int cmd_edit(int argc, char** argv);
 int cmd_chat(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
+int cmd_view(int argc, char** argv);
+int cmd_serve(int argc, char** argv);
 }  // namespace meo::cli
 
 namespace {
@@ -38,7 +40,11 @@ void usage(FILE* out) {
       "                [--playhead F] [--start S] [--end S] [--window SECONDS]\n"
       "      run an MEO program on a BVH; writes the edit on the file's own rig (docs/MEO_LANGUAGE.md)\n"
       "  meo query IN.bvh --joint J --moment M [--verb] | --contacts | --important\n"
-      "      the frames a program's time functions resolve to\n\n"
+      "      the frames a program's time functions resolve to\n"
+      "  meo view SRC.bvh [EDITED.bvh ... | --report R.json ...] -o VIEW.html\n"
+      "      one offline HTML page playing the source (grey) and each edit (colour) with a timeline\n"
+      "  meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT]\n"
+      "      a local web editor: viewer, instructions, the motion stack, programs, reports (docs/WEB_EDITOR.md)\n\n"
       "common options: --input-fps N overrides a wrong header frame rate; --units m|cm|mm|inch|cmu|N\n"
       "sets metres per file unit (detected by default); --rig picks a built-in rig map (cc, daz, cmu31,\n"
       "bandai, mixamo, smpl) or reads a JSON rig map.\n"
@@ -68,6 +74,8 @@ int main(int argc, char** argv) {
   if (cmd == "edit") return meo::cli::cmd_edit(argc - 2, argv + 2);
   if (cmd == "chat") return meo::cli::cmd_chat(argc - 2, argv + 2);
   if (cmd == "dataset") return meo::cli::cmd_dataset(argc - 2, argv + 2);
+  if (cmd == "view") return meo::cli::cmd_view(argc - 2, argv + 2);
+  if (cmd == "serve") return meo::cli::cmd_serve(argc - 2, argv + 2);
   if (cmd == "train") {
     // The trainer links libtorch, so it is a separate program next to this one.
     std::string self = argv[0];

@@ -1,0 +1,271 @@
+// meo serve CLIP [--port N] [--host ADDR] [--context TEXT]: a local web editor (docs/WEB_EDITOR.md).
+// The viewer page plus the conversation: instructions, the session's motion stack, each edit's program
+// (editable, re-runnable) and report, BVH downloads. One session behind one mutex, so several tabs
+// are safe; motions are addressed by index, never by a path, and downloads are made in memory.
+#include <cstdio>
+#include <mutex>
+#include <regex>
+
+#include "cli_common.hpp"
+#include "meo/core/program/program_json.hpp"
+#include "session_setup.hpp"
+#include "view/assets.hpp"
+#include "view/page.hpp"
+
+// Last: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
+#include <httplib.h>
+
+namespace meo::cli {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr size_t kMaxRequestBytes = (size_t{1} << 20) + (64u << 10);  // a 1 MiB program plus its JSON
+constexpr size_t kMaxInstructionBytes = 4096;
+
+// The translator the command line chose, with the motion an edit applies to: the one selected in the
+// page (Session::edit then saves the result as the next motion, so editing an earlier motion branches).
+class SelectedTranslator : public Translator {
+ public:
+  SelectedTranslator(Translator& inner, int from) : inner_(inner), from_(from) {}
+  const char* name() const override { return inner_.name(); }
+  Expected<Translation> translate(const TranslationRequest& request) override { return pin(inner_.translate(request)); }
+  bool revises() const override { return inner_.revises(); }
+  Expected<Translation> revise(const TranslationRequest& request, const Translation& previous,
+                               const std::string& feedback) override {
+    return pin(inner_.revise(request, previous, feedback));
+  }
+
+ private:
+  Expected<Translation> pin(Expected<Translation> t) const {
+    if (t.ok() && t->kind == Translation::Kind::kProgram && from_ >= 0) {
+      t->program.load = "motion_" + std::to_string(from_);
+    }
+    return t;
+  }
+  Translator& inner_;
+  int from_;
+};
+
+struct Server {
+  std::mutex mutex;  // guards everything below
+  Session session;
+  std::unique_ptr<Translator> translator;
+  std::string clip_name;
+  std::vector<std::string> motion_cache;  // motion_json of each index, made on first request
+
+  json entry_json(int i) const {
+    const SessionEntry& e = session.entry(i);
+    json j = {{"index", i},
+              {"name", "motion_" + std::to_string(i)},
+              {"loaded_from", e.loaded_from},
+              {"instruction", e.instruction},
+              {"context", e.context},
+              {"reading", e.reading},
+              {"program", e.program},
+              {"frames", e.motion.frame_count()},
+              {"fps", e.motion.fps()}};
+    j["report"] = e.report ? json::parse(report_to_json(*e.report, -1)) : json(nullptr);
+    return j;
+  }
+  json session_json() const {
+    json motions = json::array();
+    for (int i = 0; i < session.motion_count(); ++i) motions.push_back(entry_json(i));
+    return {{"clip", clip_name}, {"motions", motions}};
+  }
+};
+
+void send_json(httplib::Response& res, int status, const json& body) {
+  res.status = status;
+  res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+  send_json(res, status, {{"error", message}});
+}
+
+// A motion index from the URL (digits only, matched by the route); -1 when it names no motion.
+int motion_index(const Server& s, const std::string& digits) {
+  long long v = -1;
+  if (!parse_int(digits, 0, s.session.motion_count() - 1, &v)) return -1;
+  return static_cast<int>(v);
+}
+
+// The body as a JSON object; sends 400 and returns false otherwise.
+bool read_body(const httplib::Request& req, httplib::Response& res, json* out) {
+  *out = json::parse(req.body, nullptr, false);
+  if (out->is_discarded() || !out->is_object()) {
+    send_error(res, 400, "the request body must be a JSON object");
+    return false;
+  }
+  return true;
+}
+
+// "from": the motion the edit applies to (absent or null: the translator's choice). Sends 4xx on error.
+bool from_field(const Server& s, const json& body, httplib::Response& res, int* from) {
+  *from = -1;
+  if (!body.contains("from") || body["from"].is_null()) return true;
+  if (!body["from"].is_number_integer() || body["from"].get<long long>() < 0 ||
+      body["from"].get<long long>() >= s.session.motion_count()) {
+    send_error(res, 404,
+               "\"from\" must be a motion index from 0 to " + std::to_string(s.session.motion_count() - 1));
+    return false;
+  }
+  *from = body["from"].get<int>();
+  return true;
+}
+
+bool string_field(const json& body, const std::string& name, size_t max, bool required, httplib::Response& res,
+                  std::string* out) {
+  if (!body.contains(name) || body[name].is_null()) {
+    if (required) send_error(res, 400, "missing \"" + name + "\"");
+    return !required;
+  }
+  if (!body[name].is_string()) {
+    send_error(res, 400, "\"" + name + "\" must be a string");
+    return false;
+  }
+  *out = body[name].get<std::string>();
+  if (out->size() > max) {
+    send_error(res, 413, "\"" + name + "\" is over " + std::to_string(max) + " bytes");
+    return false;
+  }
+  return true;
+}
+
+void routes(httplib::Server& http, Server& s, const std::string& page) {
+  http.Get("/", [&page](const httplib::Request&, httplib::Response& res) {
+    res.set_content(page, "text/html; charset=utf-8");
+  });
+  http.Get("/api/session", [&s](const httplib::Request&, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    send_json(res, 200, s.session_json());
+  });
+  http.Get(R"(/api/motions/(\d{1,9}))", [&s](const httplib::Request& req, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    const int i = motion_index(s, req.matches[1]);
+    if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
+    if (s.motion_cache.size() < static_cast<size_t>(s.session.motion_count())) {
+      s.motion_cache.resize(static_cast<size_t>(s.session.motion_count()));
+    }
+    std::string& cached = s.motion_cache[static_cast<size_t>(i)];
+    if (cached.empty()) {
+      const SessionEntry& e = s.session.entry(i);
+      view::ViewMotion v;
+      v.name = "motion_" + std::to_string(i);
+      v.label = i == 0 ? "the source" : e.instruction;
+      v.motion = &e.motion;
+      v.source_times = e.source_times;
+      v.loaded_from = e.loaded_from;
+      if (e.report) v.report_json = report_to_json(*e.report, -1);
+      cached = view::motion_json(v).dump();
+    }
+    res.set_content(cached, "application/json");
+  });
+  http.Get(R"(/api/motions/(\d{1,9})/bvh)", [&s](const httplib::Request& req, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    const int i = motion_index(s, req.matches[1]);
+    if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
+    auto text = motion_text(s.session, i, false);
+    if (!text.ok()) return send_error(res, 500, text.status().message());
+    res.set_header("Content-Disposition", "attachment; filename=\"motion_" + std::to_string(i) + ".bvh\"");
+    res.set_content(*text, "application/octet-stream");
+  });
+  http.Post("/api/edit", [&s](const httplib::Request& req, httplib::Response& res) {
+    json body;
+    if (!read_body(req, res, &body)) return;
+    std::string instruction, context;
+    if (!string_field(body, "instruction", kMaxInstructionBytes, true, res, &instruction) ||
+        !string_field(body, "context", kMaxInstructionBytes, false, res, &context)) {
+      return;
+    }
+    std::lock_guard<std::mutex> lock(s.mutex);
+    int from = -1;
+    if (!from_field(s, body, res, &from)) return;
+    SelectedTranslator t(*s.translator, from);
+    auto r = s.session.edit(instruction, t, context);
+    if (!r.ok()) return send_error(res, 422, r.status().message());
+    send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+  });
+  http.Post("/api/run", [&s](const httplib::Request& req, httplib::Response& res) {
+    json body;
+    if (!read_body(req, res, &body)) return;
+    std::string text;
+    if (!string_field(body, "program", size_t{1} << 20, true, res, &text)) return;
+    auto program = program::parse_any(text);
+    if (!program.ok()) return send_error(res, 422, program.status().message());
+    std::lock_guard<std::mutex> lock(s.mutex);
+    int from = -1;
+    if (!from_field(s, body, res, &from)) return;
+    if (from >= 0) program->load = "motion_" + std::to_string(from);
+    program->save = s.session.next_name();  // a re-run is always the next motion
+    auto r = s.session.run(*program, "program edited by hand");
+    if (!r.ok()) return send_error(res, 422, r.status().message());
+    send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+  });
+}
+
+}  // namespace
+
+int cmd_serve(int argc, char** argv) {
+  Args args;
+  std::vector<std::string> valued = kSessionOptions;
+  valued.insert(valued.end(), {"port", "host", "context"});
+  valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
+  if (!parse_args(argc, argv, {"llm"}, valued, &args)) return 2;
+  if (args.positional.size() != 1) {
+    std::fprintf(stderr,
+                 "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
+                 "  a local web editor on http://127.0.0.1:N/ (default port 8765; 0 picks a free one)\n");
+    return 2;
+  }
+  if (!view::kHaveThree) {
+    std::fprintf(stderr,
+                 "meo: meo serve needs three.js, which was not bundled: node_modules/three was not found when "
+                 "meo was configured (run `npm ci` in the source tree, then reconfigure and rebuild)\n");
+    return 1;
+  }
+  int port = 8765;
+  if (!int_option(args, "port", 0, 65535, &port)) return 2;
+  const std::string host = args.get("host", "127.0.0.1");
+  auto session = open_session(args.positional[0], args);
+  if (!session) return 1;
+  auto translator = make_translator(args);
+  if (!translator) return 2;
+  Server s{{}, std::move(*session), std::move(translator), {}, {}};
+  const std::string& path = args.positional[0];
+  s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  json data = {{"format", "meo-view"}, {"version", 1}, {"skeleton", view::skeleton_json()},
+               {"title", s.clip_name}, {"motions", json::array()}, {"context", args.get("context")}};
+  auto page = view::make_page(s.clip_name + " - meo serve", "serve", data);
+  if (!page.ok()) {
+    std::fprintf(stderr, "meo: %s\n", page.status().message().c_str());
+    return 1;
+  }
+  httplib::Server http;
+  http.set_payload_max_length(kMaxRequestBytes);
+  http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (res.body.empty()) {
+      res.set_content(json{{"error", "HTTP " + std::to_string(res.status)}}.dump(), "application/json");
+    }
+  });
+  routes(http, s, *page);
+  if (host != "127.0.0.1" && host != "localhost" && host != "::1") {
+    std::fprintf(stderr,
+                 "meo: warning: serving on %s: anyone who can reach this address can edit this session and "
+                 "download its motions; meo serve has no login\n",
+                 host.c_str());
+  }
+  const int bound = port == 0 ? http.bind_to_any_port(host) : (http.bind_to_port(host, port) ? port : -1);
+  if (bound < 0) {
+    std::fprintf(stderr, "meo: cannot listen on %s port %d (in use, or not an address of this host)\n", host.c_str(),
+                 port);
+    return 1;
+  }
+  std::printf("meo serve: %s at http://%s:%d/ (Ctrl-C to stop)\n", s.clip_name.c_str(), host.c_str(), bound);
+  std::fflush(stdout);
+  return http.listen_after_bind() ? 0 : 1;
+}
+
+}  // namespace meo::cli
