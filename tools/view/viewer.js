@@ -160,9 +160,9 @@
     }
     grid.position.y = minY;
     const cx = (minX + maxX) / 2, cz = (minZ + maxZ) / 2;
-    const extent = Math.min(12, Math.max(2.5, maxX - minX, maxZ - minZ));
+    const extent = Math.min(12, Math.max(1.6, maxX - minX, maxZ - minZ));
     controls.target.set(cx, minY + 0.9, cz);
-    camera.position.set(cx + extent * 0.9, minY + 1.6 + extent * 0.25, cz + extent * 1.3);
+    camera.position.set(cx + extent * 0.8, minY + 1.3 + extent * 0.2, cz + extent * 1.2);
     controls.update();
   }
 
@@ -285,7 +285,7 @@
   function drawUi() {
     const L = lead();
     if (!L) return;
-    const F = Math.floor(state.frame);
+    const F = Math.min(L.frames - 1, Math.max(0, Math.floor(state.frame)));
     const text = `${F} / ${L.frames - 1}`;
     if (text !== shownText) {
       shownText = text;
@@ -303,7 +303,8 @@
     const L = lead();
     if (!L) return;
     if (state.playing) {
-      const dt = Math.min(0.25, (now - lastTick) / 1000);
+      // rAF times can precede the performance.now() play() read: never step backwards.
+      const dt = Math.max(0, Math.min(0.25, (now - lastTick) / 1000));
       state.frame += dt * L.fps * state.speed;
       if (state.frame > L.frames - 1) {
         if (state.loop) state.frame = state.frame % L.frames;
