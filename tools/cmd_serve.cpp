@@ -138,6 +138,8 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
   http.Get("/", [&page](const httplib::Request&, httplib::Response& res) {
     res.set_content(page, "text/html; charset=utf-8");
   });
+  // Browsers ask for it; no icon, and no 404 in their console.
+  http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
   http.Get("/api/session", [&s](const httplib::Request&, httplib::Response& res) {
     std::lock_guard<std::mutex> lock(s.mutex);
     send_json(res, 200, s.session_json());
@@ -233,6 +235,13 @@ int cmd_serve(int argc, char** argv) {
   if (!session) return 1;
   auto translator = make_translator(args);
   if (!translator) return 2;
+  // The learned infill loads its model on first use (seconds): load it now, on a copy of the session,
+  // so the first edit from the page is as fast as the others. A failure here changes nothing.
+  {
+    Session warm = *session;
+    std::fprintf(stderr, "meo serve: loading the infill model...\n");
+    (void)warm.edit("kick higher", *translator, "");
+  }
   Server s{{}, std::move(*session), std::move(translator), {}, {}};
   const std::string& path = args.positional[0];
   s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);

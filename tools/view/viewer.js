@@ -578,6 +578,20 @@
     if (e.key === 'Enter' && !e.shiftKey) { e.preventDefault(); send(); }
   });
 
+  // Other tabs edit the same session: pick up their motions.
+  setInterval(async () => {
+    try {
+      const s = await api('GET', '/api/session');
+      if (s.motions.length !== entries.length) {
+        entries.length = 0;
+        for (const e of s.motions) entries.push(e);
+        renderHistory();
+      }
+    } catch (err) {
+      setStatus(`the server does not answer: ${err.message}`, true);
+    }
+  }, 2000);
+
   (async () => {
     try {
       await refresh();
