@@ -138,3 +138,19 @@ endif()
 
 # Safe file input and output (include/meo/core/io/file_output.hpp).
 meo_add_test(file_output_test LABELS unit SOURCES core/io/file_output_test.cpp)
+
+# meo view / meo serve in headless Chromium (tests/view/*.mjs, docs/WEB_EDITOR.md). They skip (77)
+# only when node or Chromium is absent; the pictures they take land in the build folder.
+if(TARGET meo_cli)
+  find_program(MEO_NODE node)
+  foreach(t view_page editor)
+    if(MEO_NODE)
+      add_test(NAME ${t}_browser_test
+               COMMAND ${MEO_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/view/${t}_test.mjs $<TARGET_FILE:meo_cli>
+                       ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh ${CMAKE_CURRENT_BINARY_DIR})
+    else()
+      add_test(NAME ${t}_browser_test COMMAND sh -c "echo 'node not found: skipped'; exit 77")
+    endif()
+    set_tests_properties(${t}_browser_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()

@@ -81,6 +81,10 @@ try {
   check(/pass|FAIL/.test(report) && /windows/.test(report), `its checks are shown: ${report.slice(0, 120)}`, failures);
   const li1 = await page.$eval('#history li[data-index="1"]', (e) => e.textContent);
   check(/kick higher/.test(li1) && /checks/.test(li1), `history line: ${li1}`, failures);
+  // The picture for docs/editor.png: at the edit's keyframe, where the edit and the source differ.
+  const key = JSON.parse((await raw('GET', '/api/session')).text).motions[1].report.keyframes[0];
+  await page.evaluate((f) => window.meo.seek(f), key);
+  await canvasPixels(page);
   await page.screenshot({ path: `${out}/editor.png` });
 
   // 2. Editing motion_1, then motion_0 again: motion_3 branches from motion_0.
