@@ -1,6 +1,8 @@
 #include "view/page.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "meo/core/fk.hpp"
@@ -55,17 +57,24 @@ json motion_json(const ViewMotion& m) {
   const Motion& motion = *m.motion;
   const int frames = motion.frame_count();
   const int joints = canonical::kJointCount;
-  std::vector<float> packed(static_cast<size_t>(frames) * joints * 3);
+  // Compact: the root as Float32 per frame, every joint relative to it as Int16 millimetres
+  // (a body is far smaller than the +-32.7 m this holds; further offsets are clamped).
+  std::vector<float> root(static_cast<size_t>(frames) * 3);
+  std::vector<int16_t> rel(static_cast<size_t>(frames) * joints * 3);
   // FK in blocks keeps the temporary small for long clips.
   const int block = 4096;
   for (int first = 0; first < frames; first += block) {
     const int count = std::min(block, frames - first);
     const std::vector<Vec3> p = compute_world_positions(motion, first, count);
-    for (size_t i = 0; i < p.size(); ++i) {
-      float* out = &packed[(static_cast<size_t>(first) * joints + i) * 3];
-      out[0] = static_cast<float>(p[i].x());
-      out[1] = static_cast<float>(p[i].y());
-      out[2] = static_cast<float>(p[i].z());
+    for (int f = 0; f < count; ++f) {
+      const Vec3& r = p[static_cast<size_t>(f) * joints];
+      float* ro = &root[static_cast<size_t>(first + f) * 3];
+      for (int k = 0; k < 3; ++k) ro[k] = static_cast<float>(r[k]);
+      for (int j = 0; j < joints; ++j) {
+        const Vec3 d = p[static_cast<size_t>(f) * joints + j] - r;
+        int16_t* out = &rel[(static_cast<size_t>(first + f) * joints + j) * 3];
+        for (int k = 0; k < 3; ++k) out[k] = static_cast<int16_t>(std::lround(std::clamp(d[k] * 1000.0, -32767.0, 32767.0)));
+      }
     }
   }
   const MotionAnalysis analysis(motion);
@@ -73,7 +82,8 @@ json motion_json(const ViewMotion& m) {
             {"label", m.label},
             {"fps", motion.fps()},
             {"frames", frames},
-            {"positions", float32_base64(packed)},
+            {"root", float32_base64(root)},
+            {"joints_mm", base64(rel.data(), rel.size() * sizeof(int16_t))},
             {"contacts",
              {{"left", runs_json(analysis.contact_runs(canonical::kLeftAnkle))},
               {"right", runs_json(analysis.contact_runs(canonical::kRightAnkle))}}},

@@ -7,12 +7,14 @@
   'use strict';
   const {
     WebGLRenderer, Scene, PerspectiveCamera, Color, HemisphereLight, DirectionalLight, GridHelper,
-    InstancedMesh, SphereGeometry, CylinderGeometry, MeshStandardMaterial, Matrix4, Vector3, Quaternion,
+    InstancedMesh, SphereGeometry, CylinderGeometry, MeshLambertMaterial, Matrix4, Vector3, Quaternion,
     DynamicDrawUsage, OrbitControls,
   } = THREE;
 
   const $ = (id) => document.getElementById(id);
+  const timings = { script: performance.now() };  // ms after navigation, for bench/view_bench.mjs
   const data = JSON.parse($('meo-data').textContent);
+  timings.parsed = performance.now();
   const serve = document.body.classList.contains('mode-serve');
   const parents = data.skeleton.parents;
   const J = parents.length;
@@ -20,16 +22,32 @@
   const colorOf = (i) => (i === 0 ? COLORS[0] : COLORS[1 + ((i - 1) % (COLORS.length - 1))]);
 
   // ---- motion data -------------------------------------------------------------------------------
-  function decodeFloat32(b64) {
-    let bytes;
-    if (typeof Uint8Array.fromBase64 === 'function') {
-      bytes = Uint8Array.fromBase64(b64);
-    } else {
-      const bin = atob(b64);
-      const n = bin.length;
-      bytes = new Uint8Array(n);
-      for (let i = 0; i < n; i++) bytes[i] = bin.charCodeAt(i);
+  function decodeBytes(b64) {
+    if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(b64);
+    const bin = atob(b64);
+    const n = bin.length;
+    const bytes = new Uint8Array(n);
+    for (let i = 0; i < n; i++) bytes[i] = bin.charCodeAt(i);
+    return bytes;
+  }
+  // World positions (frames x J x 3, metres) from the root (Float32) and the joints (Int16 mm from it).
+  function decodePositions(j) {
+    const root = decodeFloat32(j.root);
+    const b = decodeBytes(j.joints_mm);
+    const rel = new Int16Array(b.buffer, b.byteOffset, b.byteLength >> 1);
+    const out = new Float32Array(rel.length);
+    for (let f = 0, i = 0; f < j.frames; f++) {
+      const x = root[f * 3], y = root[f * 3 + 1], z = root[f * 3 + 2];
+      for (let k = 0; k < J; k++, i += 3) {
+        out[i] = x + rel[i] * 0.001;
+        out[i + 1] = y + rel[i + 1] * 0.001;
+        out[i + 2] = z + rel[i + 2] * 0.001;
+      }
     }
+    return out;
+  }
+  function decodeFloat32(b64) {
+    const bytes = decodeBytes(b64);
     return new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength >> 2);
   }
 
@@ -40,7 +58,7 @@
       label: j.label || '',
       fps: j.fps,
       frames: j.frames,
-      pos: decodeFloat32(j.positions),
+      pos: decodePositions(j),
       times: j.source_times ? decodeFloat32(j.source_times) : null,
       contacts: j.contacts || { left: [], right: [] },
       report: j.report || null,
@@ -92,7 +110,7 @@
 
   function figureFor(m) {
     if (m.figure) return m.figure;
-    const mat = new MeshStandardMaterial({ color: m.color, roughness: 0.6, metalness: 0.05 });
+    const mat = new MeshLambertMaterial({ color: m.color });
     const joints = new InstancedMesh(jointGeo, mat, J);
     const bones = new InstancedMesh(boneGeo, mat, J - 1);
     joints.instanceMatrix.setUsage(DynamicDrawUsage);
@@ -138,6 +156,7 @@
   const state = { lead: -1, frame: 0, playing: false, speed: 1, loop: true, side: false, follow: false, align: true };
   let lastTick = 0, shownFrame = -1, dirty = true, staticTimeline = null, firstFrameAt = 0;
   let onDrawn = [];  // callbacks after the next drawn frame (editor round trip)
+  let draws = 0;  // frames rendered (bench/view_bench.mjs reads the rate while playing)
   const lead = () => motions[state.lead];
   const visibleMotions = () => motions.filter((m) => m && m.visible);
 
@@ -321,8 +340,9 @@
     }
     if (dirty) {
       renderer.render(scene, camera);
+      draws++;
       dirty = false;
-      if (!firstFrameAt) firstFrameAt = performance.now();
+      if (!firstFrameAt) timings.first = firstFrameAt = performance.now();
       if (onDrawn.length) {
         const cbs = onDrawn;
         onDrawn = [];
@@ -419,6 +439,8 @@
     pause,
     motions: () => motions.filter((m) => m).map((m) => m.name),
     firstFrameAt: () => firstFrameAt,
+    draws: () => draws,
+    timings: () => timings,
   };
 
   resize();
@@ -426,6 +448,7 @@
 
   if (!serve) {
     data.motions.forEach((j, i) => { motions[i] = makeMotion(j, i); });
+    timings.decoded = performance.now();
     if (motions.length) {
       state.lead = motions.length - 1;
       frameCamera();
