@@ -39,4 +39,5 @@ target_sources(meo_cli PRIVATE cmd_view.cpp cmd_serve.cpp view/page.cpp ${meo_vi
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(MEO_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(meo_cli PRIVATE nlohmann_json::nlohmann_json PkgConfig::MEO_HTTPLIB Threads::Threads)
+find_package(ZLIB REQUIRED)
+target_link_libraries(meo_cli PRIVATE nlohmann_json::nlohmann_json PkgConfig::MEO_HTTPLIB Threads::Threads ZLIB::ZLIB)

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include <zlib.h>
+
 #include "meo/core/fk.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
@@ -77,13 +79,32 @@ json motion_json(const ViewMotion& m) {
       }
     }
   }
+  // Channel by channel (66 of them), the change from the previous frame (mod 2^16), deflated: smooth
+  // motion makes small numbers, which zlib packs several times smaller than the raw Int16.
+  std::vector<uint16_t> delta(rel.size());
+  const size_t channels = static_cast<size_t>(joints) * 3;
+  for (size_t c = 0; c < channels; ++c) {
+    uint16_t prev = 0;
+    for (size_t f = 0; f < static_cast<size_t>(frames); ++f) {
+      const auto v = static_cast<uint16_t>(rel[f * channels + c]);
+      delta[c * static_cast<size_t>(frames) + f] = static_cast<uint16_t>(v - prev);
+      prev = v;
+    }
+  }
+  std::vector<unsigned char> packed(compressBound(static_cast<uLong>(delta.size() * 2)));
+  uLongf packed_size = static_cast<uLongf>(packed.size());
+  if (compress2(packed.data(), &packed_size, reinterpret_cast<const Bytef*>(delta.data()),
+                static_cast<uLong>(delta.size() * 2), 6) != Z_OK) {
+    packed_size = 0;  // cannot happen with a compressBound buffer; the page then reports bad data
+  }
+  packed.resize(packed_size);
   const MotionAnalysis analysis(motion);
   json j = {{"name", m.name},
             {"label", m.label},
             {"fps", motion.fps()},
             {"frames", frames},
             {"root", float32_base64(root)},
-            {"joints_mm", base64(rel.data(), rel.size() * sizeof(int16_t))},
+            {"joints_mm_deflate", base64(packed.data(), packed.size())},
             {"contacts",
              {{"left", runs_json(analysis.contact_runs(canonical::kLeftAnkle))},
               {"right", runs_json(analysis.contact_runs(canonical::kRightAnkle))}}},

@@ -1,6 +1,6 @@
 // Writing the viewer page and the motion data it draws (docs/WEB_EDITOR.md). Positions come from
 // meo's FK on the canonical body, packed compactly in base64 (the root as Float32, the joints as Int16
-// millimetres from it); the page decodes them once and updates instanced meshes per frame.
+// millimetres from it, delta-coded per channel and deflated); the page decodes them once and updates instanced meshes per frame.
 #pragma once
 
 #include <string>
@@ -24,8 +24,9 @@ struct ViewMotion {
   std::string report_json;  // the edit report (empty: none)
 };
 
-// {"name", "label", "fps", "frames", "root" (base64 Float32, frames x 3, metres), "joints_mm" (base64
-// little-endian Int16, frames x 22 x 3: each joint relative to the root in millimetres), "source_times"
+// {"name", "label", "fps", "frames", "root" (base64 Float32, frames x 3, metres), "joints_mm_deflate"
+// (base64 zlib of little-endian Uint16: for each of the 66 channels (joint x xyz) in turn, per frame
+// the change mod 2^16 of that joint's Int16 millimetres from the root), "source_times"
 // (base64 Float32 or null), "contacts": {"left": [[a,b],...], "right": [...]}, "loaded_from",
 // "report" (object or null)}.
 nlohmann::json motion_json(const ViewMotion& m);

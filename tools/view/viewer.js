@@ -30,18 +30,22 @@
     for (let i = 0; i < n; i++) bytes[i] = bin.charCodeAt(i);
     return bytes;
   }
-  // World positions (frames x J x 3, metres) from the root (Float32) and the joints (Int16 mm from it).
-  function decodePositions(j) {
+  // World positions (frames x J x 3, metres) from the root (Float32) and the joints (Int16 mm from
+  // it, per channel deltas, deflated: docs/WEB_EDITOR.md).
+  async function decodePositions(j) {
     const root = decodeFloat32(j.root);
-    const b = decodeBytes(j.joints_mm);
-    const rel = new Int16Array(b.buffer, b.byteOffset, b.byteLength >> 1);
-    const out = new Float32Array(rel.length);
-    for (let f = 0, i = 0; f < j.frames; f++) {
-      const x = root[f * 3], y = root[f * 3 + 1], z = root[f * 3 + 2];
-      for (let k = 0; k < J; k++, i += 3) {
-        out[i] = x + rel[i] * 0.001;
-        out[i + 1] = y + rel[i + 1] * 0.001;
-        out[i + 2] = z + rel[i + 2] * 0.001;
+    const packed = decodeBytes(j.joints_mm_deflate);
+    const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('deflate'));
+    const delta = new Uint16Array(await new Response(stream).arrayBuffer());
+    const n = j.frames, C = J * 3;
+    if (delta.length !== n * C) throw new Error(`${j.name}: joint data holds ${delta.length} values, not ${n * C}`);
+    const out = new Float32Array(n * C);
+    for (let c = 0; c < C; c++) {
+      const axis = c % 3;
+      let v = 0;
+      for (let f = 0, k = c * n; f < n; f++, k++) {
+        v = (v + delta[k]) & 0xffff;
+        out[f * C + c] = root[f * 3 + axis] + ((v << 16) >> 16) * 0.001;
       }
     }
     return out;
@@ -51,14 +55,15 @@
     return new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength >> 2);
   }
 
-  function makeMotion(j, index) {
+  async function makeMotion(j, index) {
+    const pos = await decodePositions(j);
     return {
       index,
       name: j.name,
       label: j.label || '',
       fps: j.fps,
       frames: j.frames,
-      pos: decodePositions(j),
+      pos,
       times: j.source_times ? decodeFloat32(j.source_times) : null,
       contacts: j.contacts || { left: [], right: [] },
       report: j.report || null,
@@ -447,13 +452,15 @@
   requestAnimationFrame((now) => { lastTick = now; tick(now); });
 
   if (!serve) {
-    data.motions.forEach((j, i) => { motions[i] = makeMotion(j, i); });
-    timings.decoded = performance.now();
-    if (motions.length) {
-      state.lead = motions.length - 1;
-      frameCamera();
-      renderLegend();
-    }
+    Promise.all(data.motions.map((j, i) => makeMotion(j, i))).then((ms) => {
+      ms.forEach((m, i) => { motions[i] = m; });
+      timings.decoded = performance.now();
+      if (motions.length) {
+        state.lead = motions.length - 1;
+        frameCamera();
+        renderLegend();
+      }
+    }, (err) => { console.error(`meo view: ${err.message}`); });
     return;
   }
 
@@ -481,7 +488,8 @@
   async function ensureMotion(i) {
     if (motions[i]) return motions[i];
     const j = await api('GET', `/api/motions/${i}`);
-    if (!motions[i]) motions[i] = makeMotion(j, i);
+    const m = await makeMotion(j, i);
+    if (!motions[i]) motions[i] = m;
     return motions[i];
   }
 
