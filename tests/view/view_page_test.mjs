@@ -13,6 +13,9 @@ const run = (args) => execFileSync(meo, args, { encoding: 'utf8', stdio: ['ignor
 
 run(['edit', clip, 'kick higher', '-o', `${out}/view_edited.bvh`, '--report', `${out}/view_report.json`]);
 run(['view', clip, `${out}/view_edited.bvh`, '--report', `${out}/view_report.json`, '-o', `${out}/view.html`]);
+run(['edit', clip, 'faster', '-o', `${out}/view_faster.bvh`, '--report', `${out}/view_faster.json`]);
+run(['view', clip, `${out}/view_edited.bvh`, `${out}/view_faster.bvh`, '--report', `${out}/view_report.json`,
+     '--report', `${out}/view_faster.json`, '-o', `${out}/view_speed.html`]);
 console.log(`view.html: ${(statSync(`${out}/view.html`).size / 1e6).toFixed(2)} MB`);
 
 // A bad argument is refused with a message naming it.
@@ -59,6 +62,22 @@ try {
   });
   check(timelineLit > 50, `the timeline shows the edit windows and keyframes (${timelineLit} lit pixels)`, failures);
 
+  // The decoded positions are a rigid body: every bone keeps its length (to the 1 mm packing) from
+  // frame 0 to the middle frame, and the pelvis stands at a human height above the lowest joint.
+  const bones = await page.evaluate((mid) => {
+    const parents = JSON.parse(document.getElementById('meo-data').textContent).skeleton.parents;
+    const len = (f, j) => {
+      const a = window.meo.position(0, f, j), b = window.meo.position(0, f, parents[j]);
+      return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    };
+    let worst = 0, lowest = Infinity;
+    for (let j = 1; j < parents.length; j++) worst = Math.max(worst, Math.abs(len(0, j) - len(mid, j)));
+    for (let j = 0; j < parents.length; j++) lowest = Math.min(lowest, window.meo.position(0, 0, j)[1]);
+    return { worst, pelvis: window.meo.position(0, 0, 0)[1] - lowest };
+  }, mid);
+  check(bones.worst < 0.004, `bone lengths agree between frames to ${(bones.worst * 1000).toFixed(1)} mm`, failures);
+  check(bones.pelvis > 0.6 && bones.pelvis < 1.3, `pelvis ${bones.pelvis.toFixed(2)} m above the lowest joint`, failures);
+
   // Keyboard: right arrow steps one frame.
   await page.evaluate(() => window.meo.seek(10));
   await page.keyboard.press('ArrowRight');
@@ -66,6 +85,20 @@ try {
   await page.keyboard.press('Space');
   await new Promise((r) => setTimeout(r, 300));
   check(await page.evaluate(() => window.meo.frame()) > 11, 'space plays', failures);
+
+  // A speed edit is aligned through the time map rebuilt from its report: its last frame shows the
+  // source's last moment (an identity map would show the source half way).
+  const speed = await browser.newPage();
+  const speedErrors = watchErrors(speed, 'speed view');
+  await speed.goto(pathToFileURL(`${out}/view_speed.html`).href, { waitUntil: 'load' });
+  await speed.waitForFunction(() => window.meo && window.meo.frameCount() > 0, { timeout: 15000 });
+  const t = await speed.evaluate(() => {
+    const n = window.meo.frameCount();
+    return { n, last: window.meo.sourceTime(2, n - 1), src: window.meo.sourceTime(0, 156) };
+  });
+  check(t.n < count, `"faster" is shorter (${t.n} of ${count} frames)`, failures);
+  check(Math.abs(t.last - t.src) < 0.03, `its last frame shows source second ${t.last.toFixed(3)} (the source ends at ${t.src.toFixed(3)})`, failures);
+  errors.push(...speedErrors);
 
   check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join('; ') : ''}`, failures);
 } finally {

@@ -446,6 +446,14 @@
     firstFrameAt: () => firstFrameAt,
     draws: () => draws,
     timings: () => timings,
+    // Seconds of the source that frame f of motion i shows (its time map).
+    sourceTime: (i, f) => (motions[i] ? srcTime(motions[i], f) : null),
+    // Metres, as decoded: [x, y, z] of joint j at frame f of the motion with this index.
+    position: (i, f, j) => {
+      const m = motions[i];
+      const o = (f * J + j) * 3;
+      return m ? [m.pos[o], m.pos[o + 1], m.pos[o + 2]] : null;
+    },
   };
 
   resize();
