@@ -108,8 +108,7 @@ bool from_field(const Server& s, const json& body, httplib::Response& res, int* 
   if (!body.contains("from") || body["from"].is_null()) return true;
   if (!body["from"].is_number_integer() || body["from"].get<long long>() < 0 ||
       body["from"].get<long long>() >= s.session.motion_count()) {
-    send_error(res, 404,
-               "\"from\" must be a motion index from 0 to " + std::to_string(s.session.motion_count() - 1));
+    send_error(res, 404, "\"from\" must be a motion index from 0 to " + std::to_string(s.session.motion_count() - 1));
     return false;
   }
   *from = body["from"].get<int>();
@@ -239,14 +238,18 @@ int cmd_serve(int argc, char** argv) {
   // so the first edit from the page is as fast as the others. A failure here changes nothing.
   {
     Session warm = *session;
-    std::fprintf(stderr, "meo serve: loading the infill model...\n");
+    std::fprintf(stderr, "meo serve: preparing the infill (loading its model, if any)...\n");
     (void)warm.edit("kick higher", *translator, "");
   }
   Server s{{}, std::move(*session), std::move(translator), {}, {}};
   const std::string& path = args.positional[0];
   s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-  json data = {{"format", "meo-view"}, {"version", 1}, {"skeleton", view::skeleton_json()},
-               {"title", s.clip_name}, {"motions", json::array()}, {"context", args.get("context")}};
+  json data = {{"format", "meo-view"},
+               {"version", 1},
+               {"skeleton", view::skeleton_json()},
+               {"title", s.clip_name},
+               {"motions", json::array()},
+               {"context", args.get("context")}};
   auto page = view::make_page(s.clip_name + " - meo serve", "serve", data);
   if (!page.ok()) {
     std::fprintf(stderr, "meo: %s\n", page.status().message().c_str());

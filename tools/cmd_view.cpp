@@ -127,8 +127,10 @@ int cmd_view(int argc, char** argv) {
         return 1;
       }
       if (program->load != "motion_0") {
-        std::fprintf(stderr, "meo: %s: its program loads %s; with --report alone each must load motion_0 (give the "
-                     "edited BVH files too)\n", reports[i].c_str(), program->load.c_str());
+        std::fprintf(stderr,
+                     "meo: %s: its program loads %s; with --report alone each must load motion_0 (give the "
+                     "edited BVH files too)\n",
+                     reports[i].c_str(), program->load.c_str());
         return 1;
       }
       program->save = session->next_name();

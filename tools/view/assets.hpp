@@ -4,9 +4,9 @@
 
 namespace meo::cli::view {
 
-extern const bool kHaveThree;           // false: node_modules/three was absent at configure time
-extern const char* const kStyle;        // viewer.css
-extern const char* const kPage;         // page.html with {{TITLE}} {{MODE}} {{STYLE}} {{DATA}} {{SCRIPT}}
+extern const bool kHaveThree;              // false: node_modules/three was absent at configure time
+extern const char* const kStyle;           // viewer.css
+extern const char* const kPage;            // page.html with {{TITLE}} {{MODE}} {{STYLE}} {{DATA}} {{SCRIPT}}
 extern const char* const kScriptChunks[];  // three.js + OrbitControls + viewer.js, nullptr-terminated
 extern const int kScriptChunkCount;
 

@@ -1,11 +1,11 @@
 #include "view/page.hpp"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-
-#include <zlib.h>
 
 #include "meo/core/fk.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -75,7 +75,8 @@ json motion_json(const ViewMotion& m) {
       for (int j = 0; j < joints; ++j) {
         const Vec3 d = p[static_cast<size_t>(f) * joints + j] - r;
         int16_t* out = &rel[(static_cast<size_t>(first + f) * joints + j) * 3];
-        for (int k = 0; k < 3; ++k) out[k] = static_cast<int16_t>(std::lround(std::clamp(d[k] * 1000.0, -32767.0, 32767.0)));
+        for (int k = 0; k < 3; ++k)
+          out[k] = static_cast<int16_t>(std::lround(std::clamp(d[k] * 1000.0, -32767.0, 32767.0)));
       }
     }
   }
@@ -140,11 +141,20 @@ std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

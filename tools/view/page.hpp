@@ -1,12 +1,12 @@
 // Writing the viewer page and the motion data it draws (docs/WEB_EDITOR.md). Positions come from
 // meo's FK on the canonical body, packed compactly in base64 (the root as Float32, the joints as Int16
-// millimetres from it, delta-coded per channel and deflated); the page decodes them once and updates instanced meshes per frame.
+// millimetres from it, delta-coded per channel and deflated); the page decodes them once and updates instanced meshes
+// per frame.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/motion.hpp"
@@ -16,12 +16,12 @@ namespace meo::cli::view {
 
 // One motion as the page draws it.
 struct ViewMotion {
-  std::string name;   // "motion_1", or the file name
-  std::string label;  // what made it ("kick higher"), shown in the legend
-  const Motion* motion = nullptr;  // canonical (22 joints)
+  std::string name;                  // "motion_1", or the file name
+  std::string label;                 // what made it ("kick higher"), shown in the legend
+  const Motion* motion = nullptr;    // canonical (22 joints)
   std::vector<double> source_times;  // per frame, seconds of the source it shows (empty: identity)
-  int loaded_from = -1;  // index into the page's motion list of the motion the edit loaded (-1: none)
-  std::string report_json;  // the edit report (empty: none)
+  int loaded_from = -1;              // index into the page's motion list of the motion the edit loaded (-1: none)
+  std::string report_json;           // the edit report (empty: none)
 };
 
 // {"name", "label", "fps", "frames", "root" (base64 Float32, frames x 3, metres), "joints_mm_deflate"
