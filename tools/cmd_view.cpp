@@ -146,6 +146,7 @@ int cmd_view(int argc, char** argv) {
       view::ViewMotion v;
       v.name = "motion_" + std::to_string(i);
       v.label = e.instruction.empty() ? base_name(reports[static_cast<size_t>(i - 1)]) : e.instruction;
+      v.motion = &e.motion;  // the session is not changed from here on, so the entry stays put
       v.source_times = e.source_times;
       v.loaded_from = 0;
       if (e.report) v.report_json = report_to_json(*e.report, -1);

@@ -2,7 +2,7 @@
 // differs from the middle frame, play() advances frames, the timeline has the edit's windows.
 // node view_page_test.mjs MEO CLIP OUTDIR
 import { execFileSync } from 'node:child_process';
-import { statSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { requireChromium, launch, watchErrors, canvasPixels, foreground, differing, check } from './common.mjs';
 
@@ -17,6 +17,16 @@ run(['edit', clip, 'faster', '-o', `${out}/view_faster.bvh`, '--report', `${out}
 run(['view', clip, `${out}/view_edited.bvh`, `${out}/view_faster.bvh`, '--report', `${out}/view_report.json`,
      '--report', `${out}/view_faster.json`, '-o', `${out}/view_speed.html`]);
 console.log(`view.html: ${(statSync(`${out}/view.html`).size / 1e6).toFixed(2)} MB`);
+
+// --report alone: the report's program runs again on the clip; the page holds the source and the edit.
+run(['view', clip, '--report', `${out}/view_report.json`, '-o', `${out}/view_rerun.html`]);
+{
+  const html = readFileSync(`${out}/view_rerun.html`, 'utf8');
+  const json = html.slice(html.indexOf('<script type="application/json" id="meo-data">') + 46, html.indexOf('</script>', html.indexOf('id="meo-data"')));
+  const d = JSON.parse(json);
+  check(d.motions.length === 2 && d.motions[1].label === 'kick higher' && d.motions[1].report.ops.length === 1,
+        `--report alone re-runs the program (${d.motions.map((m) => m.name).join(', ')})`, failures);
+}
 
 // A bad argument is refused with a message naming it.
 let refused = '';
