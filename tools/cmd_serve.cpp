@@ -263,13 +263,34 @@ int cmd_serve(int argc, char** argv) {
     }
   });
   routes(http, s, *page);
-  if (host != "127.0.0.1" && host != "localhost" && host != "::1") {
+  // Other web sites the user visits can send requests to this port: a POST must be JSON (a
+  // cross-site form cannot send that without a CORS preflight, which is never granted), and on a
+  // loopback address the Host must be that address (no DNS rebinding).
+  const bool loopback = host == "127.0.0.1" || host == "localhost" || host == "::1";
+  int bound_port = 0;
+  http.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
+    if (loopback) {
+      const std::string h = req.get_header_value("Host");
+      const std::string p = ":" + std::to_string(bound_port);
+      if (h != "127.0.0.1" + p && h != "localhost" + p && h != "[::1]" + p) {
+        send_error(res, 403, "this editor answers only requests for 127.0.0.1" + p + " or localhost" + p);
+        return httplib::Server::HandlerResponse::Handled;
+      }
+    }
+    if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+      send_error(res, 415, "POST bodies must be sent as Content-Type: application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  if (!loopback) {
     std::fprintf(stderr,
                  "meo: warning: serving on %s: anyone who can reach this address can edit this session and "
                  "download its motions; meo serve has no login\n",
                  host.c_str());
   }
   const int bound = port == 0 ? http.bind_to_any_port(host) : (http.bind_to_port(host, port) ? port : -1);
+  bound_port = bound;
   if (bound < 0) {
     std::fprintf(stderr, "meo: cannot listen on %s port %d (in use, or not an address of this host)\n", host.c_str(),
                  port);

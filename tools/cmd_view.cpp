@@ -53,9 +53,23 @@ bool read_report(const std::string& path, nlohmann::json* out) {
   return true;
 }
 
+int view_main(int argc, char** argv);
+
 }  // namespace
 
+// A report whose fields have the wrong types makes nlohmann throw: that is a bad input file, said as such.
 int cmd_view(int argc, char** argv) {
+  try {
+    return view_main(argc, argv);
+  } catch (const nlohmann::json::exception& e) {
+    std::fprintf(stderr, "meo: a --report file is not a valid edit report: %s\n", e.what());
+    return 1;
+  }
+}
+
+namespace {
+
+int view_main(int argc, char** argv) {
   Args args;
   std::vector<std::string> valued = kSessionOptions;
   valued.insert(valued.end(), {"output", "report", "title"});
@@ -171,5 +185,7 @@ int cmd_view(int argc, char** argv) {
   std::printf("wrote %s (%zu motions, %.1f MB)\n", args.get("output").c_str(), motions.size(), page->size() / 1e6);
   return 0;
 }
+
+}  // namespace
 
 }  // namespace meo::cli

@@ -27,9 +27,10 @@ const port = await new Promise((resolve, reject) => {
 const base = `http://127.0.0.1:${port}`;
 
 // A raw request: the path goes out exactly as written (no URL normalisation).
-function raw(method, path, body) {
+function raw(method, path, body, headers) {
   return new Promise((resolve, reject) => {
-    const req = http.request({ host: '127.0.0.1', port, method, path, headers: body ? { 'Content-Type': 'application/json' } : {} },
+    const req = http.request({ host: '127.0.0.1', port, method, path,
+                               headers: headers || (body ? { 'Content-Type': 'application/json' } : {}) },
       (res) => {
         let text = '';
         res.on('data', (d) => { text += d; });
@@ -104,8 +105,8 @@ try {
   await page2.goto(base + '/', { waitUntil: 'load' });
   await page2.waitForFunction(() => document.querySelectorAll('#history li').length === 4, { timeout: 15000 });
   const both = await Promise.all([
-    page.evaluate(() => fetch('/api/edit', { method: 'POST', body: JSON.stringify({ instruction: 'kick higher', from: 0 }) }).then((r) => r.json())),
-    page2.evaluate(() => fetch('/api/edit', { method: 'POST', body: JSON.stringify({ instruction: 'slower', from: 0 }) }).then((r) => r.json())),
+    page.evaluate(() => fetch('/api/edit', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ instruction: 'kick higher', from: 0 }) }).then((r) => r.json())),
+    page2.evaluate(() => fetch('/api/edit', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ instruction: 'slower', from: 0 }) }).then((r) => r.json())),
   ]);
   const indices = both.map((e) => e.index).sort();
   check(JSON.stringify(indices) === '[4,5]', `two tabs at once got motions ${indices}`, failures);
@@ -139,6 +140,14 @@ try {
   check(rFrom.status === 404, `"from": 42 -> ${rFrom.status}`, failures);
   const rProg = await raw('POST', '/api/run', JSON.stringify({ program: 'import os' }));
   check(rProg.status === 422, `a bad program -> ${rProg.status}: ${rProg.text.slice(0, 80)}`, failures);
+
+  // Requests other sites could make: a plain-text POST (a cross-site form), a foreign Host (DNS rebinding).
+  const rText = await raw('POST', '/api/edit', JSON.stringify({ instruction: 'kick higher' }), { 'Content-Type': 'text/plain' });
+  check(rText.status === 415, `a text/plain POST -> ${rText.status}`, failures);
+  const rHost = await raw('GET', '/api/session', null, { Host: 'evil.example:80' });
+  check(rHost.status === 403, `a foreign Host header -> ${rHost.status}`, failures);
+  const countNow = JSON.parse((await raw('GET', '/api/session')).text).motions.length;
+  check(countNow === 7, `refused requests changed nothing (${countNow} motions)`, failures);
 
   const all = errors.concat(errors2);
   check(all.length === 0, `no console errors${all.length ? ': ' + all.join('; ') : ''}`, failures);

@@ -265,15 +265,15 @@
       const loaded = motions[m.loadedFrom] || null;
       const y = k * laneH;
       g.fillStyle = m.color + '55';
-      for (const w of m.report.windows || []) {
+      for (const w of Array.isArray(m.report.windows) ? m.report.windows : []) {
         const a = toLead(loaded, w.first), b = toLead(loaded, w.last);
         g.fillRect(x(a), y + 1, Math.max(2, x(b) - x(a)), laneH - 2);
       }
       g.fillStyle = m.color;
       const keys = Array.isArray(m.report.keyframes) ? m.report.keyframes : [];
       for (const f of keys) g.fillRect(x(toLead(loaded, f)) - 1, y + 1, 3, laneH - 2);
-      for (const op of m.report.ops || []) {
-        if (op.op !== 'do_change_speed') continue;
+      for (const op of Array.isArray(m.report.ops) ? m.report.ops : []) {
+        if (!op || op.op !== 'do_change_speed') continue;
         const a = toLead(loaded, op.first_frame), b = toLead(loaded, op.last_frame);
         g.strokeStyle = m.color;
         g.strokeRect(x(a) + 0.5, y + 1.5, Math.max(2, x(b) - x(a)), laneH - 3);
