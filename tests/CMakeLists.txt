@@ -143,7 +143,11 @@ meo_add_test(file_output_test LABELS unit SOURCES core/io/file_output_test.cpp)
 # only when node or Chromium is absent; the pictures they take land in the build folder.
 if(TARGET meo_cli)
   find_program(MEO_NODE node)
-  foreach(t view_page editor)
+  set(meo_browser_tests view_page)
+  if(TARGET PkgConfig::MEO_HTTPLIB)
+    list(APPEND meo_browser_tests editor)  # meo serve needs cpp-httplib
+  endif()
+  foreach(t ${meo_browser_tests})
     if(MEO_NODE)
       add_test(NAME ${t}_browser_test
                COMMAND ${MEO_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/view/${t}_test.mjs $<TARGET_FILE:meo_cli>

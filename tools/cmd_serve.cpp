@@ -3,6 +3,17 @@
 // (editable, re-runnable) and report, BVH downloads. One session behind one mutex, so several tabs
 // are safe; motions are addressed by index, never by a path, and downloads are made in memory.
 #include <cstdio>
+
+#ifdef MEO_NO_HTTPLIB
+namespace meo::cli {
+int cmd_serve(int, char**) {
+  std::fprintf(stderr,
+               "meo: this meo was built without cpp-httplib, so it cannot serve (install libcpp-httplib-dev, then "
+               "reconfigure and rebuild)\n");
+  return 1;
+}
+}  // namespace meo::cli
+#else
 #include <mutex>
 #include <regex>
 
@@ -302,3 +313,4 @@ int cmd_serve(int argc, char** argv) {
 }
 
 }  // namespace meo::cli
+#endif  // MEO_NO_HTTPLIB
