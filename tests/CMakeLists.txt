@@ -188,4 +188,22 @@ if(TARGET meo_fbx_module)
            COMMAND fbx_blender_test ${PROJECT_SOURCE_DIR}/tests/blender/fbx_export.py ${PROJECT_BINARY_DIR}/fbx_blender_test)
   set_tests_properties(fbx_blender_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 900
                        ENVIRONMENT "MEO_MODULE_DIR=${MEO_LIBRARY_OUTPUT_DIR}")
+# meo view / meo serve in headless Chromium (tests/view/*.mjs, docs/WEB_EDITOR.md). They skip (77)
+# only when node or Chromium is absent; the pictures they take land in the build folder.
+if(TARGET meo_cli)
+  find_program(MEO_NODE node)
+  set(meo_browser_tests view_page)
+  if(TARGET PkgConfig::MEO_HTTPLIB)
+    list(APPEND meo_browser_tests editor)  # meo serve needs cpp-httplib
+  endif()
+  foreach(t ${meo_browser_tests})
+    if(MEO_NODE)
+      add_test(NAME ${t}_browser_test
+               COMMAND ${MEO_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/view/${t}_test.mjs $<TARGET_FILE:meo_cli>
+                       ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh ${CMAKE_CURRENT_BINARY_DIR})
+    else()
+      add_test(NAME ${t}_browser_test COMMAND sh -c "echo 'node not found: skipped'; exit 77")
+    endif()
+    set_tests_properties(${t}_browser_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
 endif()

@@ -21,6 +21,8 @@ int cmd_chat(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_inbetween(int argc, char** argv);
+int cmd_view(int argc, char** argv);
+int cmd_serve(int argc, char** argv);
 
 namespace {
 
@@ -123,6 +125,21 @@ const std::vector<Command> kCommands = {
      "  --normalisation-from F  a holdout set uses its train set's normalisation\n"
      "  --max-files N    stop after N files (0: all)\n",
      cmd_dataset},
+    {"view", "one offline HTML page playing the source (grey) and each edit (colour) with a timeline",
+     "usage: meo view SRC.bvh [EDITED.bvh ...] [--report R.json ...] -o VIEW.html [--start S] [--end S]\n"
+     "  One self-contained HTML page (works offline from file://): SRC in grey, each edit in colour.\n"
+     "  With EDITED files, give no --report or one per EDITED file, in the same order; with\n"
+     "  --report alone, each report's program is run again on SRC to make the edit.\n"
+     "  --title T        the page title\n" MEO_SESSION_OPTIONS,
+     cmd_view},
+    {"serve", "a local web editor: viewer, instructions, the motion stack, programs, reports",
+     "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
+     "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md).\n"
+     "  --port N         the port (default 8765; 0 picks a free one)\n"
+     "  --host ADDR      listen on another address than 127.0.0.1 (prints a warning: anyone who can\n"
+     "                   reach it can edit and download)\n"
+     "  --context TEXT   describes the motion, for the translator\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
+     cmd_serve},
     {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
      "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
      "               [--infiller auto|diffusion|spline] [--model-dir DIR] [--steps N] [--canonical]\n"

@@ -1,0 +1,121 @@
+// meo view: the page loads from file:// without console errors, draws a non-blank canvas, frame 0
+// differs from the middle frame, play() advances frames, the timeline has the edit's windows.
+// node view_page_test.mjs MEO CLIP OUTDIR
+import { execFileSync } from 'node:child_process';
+import { readFileSync, statSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
+import { requireChromium, launch, watchErrors, canvasPixels, foreground, differing, check } from './common.mjs';
+
+requireChromium();
+const [meo, clip, out] = process.argv.slice(2);
+const failures = [];
+const run = (args) => execFileSync(meo, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+run(['edit', clip, 'kick higher', '-o', `${out}/view_edited.bvh`, '--report', `${out}/view_report.json`]);
+run(['view', clip, `${out}/view_edited.bvh`, '--report', `${out}/view_report.json`, '-o', `${out}/view.html`]);
+run(['edit', clip, 'faster', '-o', `${out}/view_faster.bvh`, '--report', `${out}/view_faster.json`]);
+run(['view', clip, `${out}/view_edited.bvh`, `${out}/view_faster.bvh`, '--report', `${out}/view_report.json`,
+     '--report', `${out}/view_faster.json`, '-o', `${out}/view_speed.html`]);
+console.log(`view.html: ${(statSync(`${out}/view.html`).size / 1e6).toFixed(2)} MB`);
+
+// --report alone: the report's program runs again on the clip; the page holds the source and the edit.
+run(['view', clip, '--report', `${out}/view_report.json`, '-o', `${out}/view_rerun.html`]);
+{
+  const html = readFileSync(`${out}/view_rerun.html`, 'utf8');
+  const json = html.slice(html.indexOf('<script type="application/json" id="meo-data">') + 46, html.indexOf('</script>', html.indexOf('id="meo-data"')));
+  const d = JSON.parse(json);
+  check(d.motions.length === 2 && d.motions[1].label === 'kick higher' && d.motions[1].report.ops.length === 1,
+        `--report alone re-runs the program (${d.motions.map((m) => m.name).join(', ')})`, failures);
+}
+
+// A bad argument is refused with a message naming it.
+let refused = '';
+try { run(['view', clip, '--report', `${out}/missing.json`, '-o', `${out}/never.html`]); } catch (e) { refused = String(e.stderr); }
+check(/missing\.json/.test(refused), 'a missing report is refused, naming the file', failures);
+
+const browser = await launch();
+try {
+  const page = await browser.newPage();
+  const errors = watchErrors(page, 'view');
+  await page.goto(pathToFileURL(`${out}/view.html`).href, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.meo && window.meo.frameCount() > 0 && window.meo.firstFrameAt() > 0,
+                             { timeout: 15000 });
+  const count = await page.evaluate(() => window.meo.frameCount());
+  check(count > 100, `frameCount() = ${count}`, failures);
+  check(await page.$('#view canvas') !== null, 'a canvas inside #view', failures);
+
+  await page.evaluate(() => window.meo.seek(0));
+  const first = await canvasPixels(page);
+  const fg = foreground(first);
+  check(fg > 500, `frame 0 draws the skeletons (${fg} of ${first.length / 4} pixels not background)`, failures);
+  const mid = Math.floor(count / 2);
+  await page.evaluate((f) => window.meo.seek(f), mid);
+  check(await page.evaluate(() => window.meo.frame()) === mid, `seek(${mid}) shows frame ${mid}`, failures);
+  const middle = await canvasPixels(page);
+  const diff = differing(first, middle);
+  check(diff > 200, `frame 0 and frame ${mid} differ (${diff} pixels)`, failures);
+
+  await page.evaluate(() => { window.meo.seek(0); window.meo.play(); });
+  await new Promise((r) => setTimeout(r, 700));
+  const played = await page.evaluate(() => { const f = window.meo.frame(); window.meo.pause(); return f; });
+  check(played > 5, `play() advanced to frame ${played} in 0.7 s`, failures);
+
+  // Two motions (the source and the edit), and the report's windows drawn on the timeline.
+  const names = await page.evaluate(() => window.meo.motions());
+  check(names.length === 2, `two motions: ${names.join(', ')}`, failures);
+  const timelineLit = await page.evaluate(() => {
+    const c = document.getElementById('timeline');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, Math.floor(c.height * 0.5)).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] > 60 || d[i + 1] > 60 || d[i + 2] > 60) n++;
+    return n;
+  });
+  check(timelineLit > 50, `the timeline shows the edit windows and keyframes (${timelineLit} lit pixels)`, failures);
+
+  // The decoded positions are a rigid body: every bone keeps its length (to the 1 mm packing) from
+  // frame 0 to the middle frame, and the pelvis stands at a human height above the lowest joint.
+  const bones = await page.evaluate((mid) => {
+    const parents = JSON.parse(document.getElementById('meo-data').textContent).skeleton.parents;
+    const len = (f, j) => {
+      const a = window.meo.position(0, f, j), b = window.meo.position(0, f, parents[j]);
+      return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    };
+    let worst = 0, lowest = Infinity;
+    for (let j = 1; j < parents.length; j++) worst = Math.max(worst, Math.abs(len(0, j) - len(mid, j)));
+    for (let j = 0; j < parents.length; j++) lowest = Math.min(lowest, window.meo.position(0, 0, j)[1]);
+    return { worst, pelvis: window.meo.position(0, 0, 0)[1] - lowest };
+  }, mid);
+  check(bones.worst < 0.004, `bone lengths agree between frames to ${(bones.worst * 1000).toFixed(1)} mm`, failures);
+  check(bones.pelvis > 0.6 && bones.pelvis < 1.3, `pelvis ${bones.pelvis.toFixed(2)} m above the lowest joint`, failures);
+
+  // Keyboard: right arrow steps one frame.
+  await page.evaluate(() => window.meo.seek(10));
+  await page.keyboard.press('ArrowRight');
+  check(await page.evaluate(() => window.meo.frame()) === 11, 'ArrowRight steps one frame', failures);
+  await page.keyboard.press('Space');
+  await new Promise((r) => setTimeout(r, 300));
+  check(await page.evaluate(() => window.meo.frame()) > 11, 'space plays', failures);
+
+  // A speed edit is aligned through the time map rebuilt from its report: its last frame shows the
+  // source's last moment (an identity map would show the source half way).
+  const speed = await browser.newPage();
+  const speedErrors = watchErrors(speed, 'speed view');
+  await speed.goto(pathToFileURL(`${out}/view_speed.html`).href, { waitUntil: 'load' });
+  await speed.waitForFunction(() => window.meo && window.meo.frameCount() > 0, { timeout: 15000 });
+  const t = await speed.evaluate(() => {
+    const n = window.meo.frameCount();
+    return { n, last: window.meo.sourceTime(2, n - 1), src: window.meo.sourceTime(0, 156) };
+  });
+  check(t.n < count, `"faster" is shorter (${t.n} of ${count} frames)`, failures);
+  check(Math.abs(t.last - t.src) < 0.03, `its last frame shows source second ${t.last.toFixed(3)} (the source ends at ${t.src.toFixed(3)})`, failures);
+  errors.push(...speedErrors);
+
+  check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join('; ') : ''}`, failures);
+} finally {
+  await browser.close();
+}
+if (failures.length) {
+  console.log(`${failures.length} check(s) failed`);
+  process.exit(1);
+}
+console.log('all checks passed');
