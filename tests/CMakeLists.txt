@@ -188,6 +188,7 @@ if(TARGET meo_fbx_module)
            COMMAND fbx_blender_test ${PROJECT_SOURCE_DIR}/tests/blender/fbx_export.py ${PROJECT_BINARY_DIR}/fbx_blender_test)
   set_tests_properties(fbx_blender_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 900
                        ENVIRONMENT "MEO_MODULE_DIR=${MEO_LIBRARY_OUTPUT_DIR}")
+endif()
 # meo view / meo serve in headless Chromium (tests/view/*.mjs, docs/WEB_EDITOR.md). They skip (77)
 # only when node or Chromium is absent; the pictures they take land in the build folder.
 if(TARGET meo_cli)
