@@ -10,6 +10,13 @@ add_library(meo_core STATIC
   resample.cpp
   io/file_output.cpp
   io/fbx_reader_missing.cpp
+  io/motion_file.cpp
+  gltf/tinygltf_impl.cpp
+  gltf/gltf_load.cpp
+  gltf/gltf_accessor.cpp
+  gltf/gltf_sampling.cpp
+  gltf/gltf_reader.cpp
+  gltf/gltf_writer.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp
   rig/canonical_body.cpp

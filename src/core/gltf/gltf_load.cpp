@@ -1,0 +1,266 @@
+// Parsing a glTF/GLB into a tinygltf::Model and checking every index it holds before any reader
+// follows one (docs/ARCHITECTURE.md, "File formats").
+#include <cmath>
+#include <exception>
+#include <filesystem>
+
+#include "gltf_internal.hpp"
+#include "meo/core/io/file_output.hpp"
+#include "meo/core/limits.hpp"
+
+namespace meo::gltf {
+
+namespace {
+
+struct FsContext {
+  std::string base_dir;
+  std::string error;
+};
+
+bool file_exists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+std::string expand_path(const std::string& path, void*) { return path; }
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto* ctx = static_cast<FsContext*>(user);
+  const std::filesystem::path p(path);
+  for (const auto& part : p) {
+    if (part == "..") {
+      if (err) *err += path + ": a buffer outside the file's folder (\"..\") is not read\n";
+      return false;
+    }
+  }
+  if (ctx->base_dir.empty() || path.compare(0, ctx->base_dir.size(), ctx->base_dir) != 0) {
+    if (err) *err += path + ": a buffer outside the file's folder is not read\n";
+    return false;
+  }
+  auto data = read_regular_file(path, kMaxFileBytes, "glTF buffer");
+  if (!data) {
+    if (err) *err += data.status().message() + "\n";
+    return false;
+  }
+  out->assign(data->begin(), data->end());
+  return true;
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "meo writes glTF through its own atomic file output\n";
+  return false;
+}
+
+// No images are decoded: meo reads skeletons and animation only (textures stay as bytes).
+bool keep_image_bytes(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                      void*) {
+  return true;
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  for (char& c : s)
+    if (c == '\n') c = ';';
+  return s;
+}
+
+bool in_range(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
+
+Status check_indices(const tinygltf::Model& m, const std::string& name) {
+  const auto bad = [&](const std::string& what) { return ParseError(name + ": " + what); };
+  const Limits lim = limits();
+  if (static_cast<std::int64_t>(m.nodes.size()) > lim.joints * 64 + 4096) {
+    return limit_exceeded("joints", name + ": the file's node count", static_cast<double>(m.nodes.size()));
+  }
+  for (size_t i = 0; i < m.bufferViews.size(); ++i) {
+    const auto& v = m.bufferViews[i];
+    const std::string w = "buffer view " + std::to_string(i);
+    if (!in_range(v.buffer, m.buffers.size())) return bad(w + ": buffer " + std::to_string(v.buffer) + " does not exist");
+    const size_t size = m.buffers[static_cast<size_t>(v.buffer)].data.size();
+    if (v.byteOffset > size || v.byteLength > size - v.byteOffset) {
+      return bad(w + ": bytes " + std::to_string(v.byteOffset) + " + " + std::to_string(v.byteLength) +
+                 " lie outside buffer " + std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
+    }
+  }
+  for (size_t i = 0; i < m.accessors.size(); ++i) {
+    const auto& a = m.accessors[i];
+    if (a.bufferView != -1 && !in_range(a.bufferView, m.bufferViews.size())) {
+      return bad("accessor " + std::to_string(i) + ": buffer view " + std::to_string(a.bufferView) + " does not exist");
+    }
+  }
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    const auto& n = m.nodes[i];
+    const std::string w = "node " + std::to_string(i);
+    for (int c : n.children)
+      if (!in_range(c, m.nodes.size())) return bad(w + ": child " + std::to_string(c) + " does not exist");
+    if (n.skin != -1 && !in_range(n.skin, m.skins.size())) return bad(w + ": skin " + std::to_string(n.skin) + " does not exist");
+    if (n.mesh != -1 && !in_range(n.mesh, m.meshes.size())) return bad(w + ": mesh " + std::to_string(n.mesh) + " does not exist");
+    if ((!n.translation.empty() && n.translation.size() != 3) || (!n.rotation.empty() && n.rotation.size() != 4) ||
+        (!n.scale.empty() && n.scale.size() != 3) || (!n.matrix.empty() && n.matrix.size() != 16)) {
+      return bad(w + ": a translation, rotation, scale or matrix of the wrong length");
+    }
+  }
+  for (size_t i = 0; i < m.meshes.size(); ++i) {
+    for (const auto& p : m.meshes[i].primitives) {
+      for (const auto& [attr, acc] : p.attributes)
+        if (!in_range(acc, m.accessors.size()))
+          return bad("mesh " + std::to_string(i) + " attribute " + attr + ": accessor " + std::to_string(acc) + " does not exist");
+      if (p.indices != -1 && !in_range(p.indices, m.accessors.size()))
+        return bad("mesh " + std::to_string(i) + ": index accessor " + std::to_string(p.indices) + " does not exist");
+      if (p.material != -1 && !in_range(p.material, m.materials.size()))
+        return bad("mesh " + std::to_string(i) + ": material " + std::to_string(p.material) + " does not exist");
+    }
+  }
+  for (size_t i = 0; i < m.skins.size(); ++i) {
+    const auto& s = m.skins[i];
+    const std::string w = "skin " + std::to_string(i);
+    if (s.joints.empty()) return bad(w + " has no joints");
+    if (static_cast<std::int64_t>(s.joints.size()) > lim.joints) {
+      return limit_exceeded("joints", name + ": " + w + "'s joint count", static_cast<double>(s.joints.size()));
+    }
+    for (int j : s.joints)
+      if (!in_range(j, m.nodes.size())) return bad(w + ": joint node " + std::to_string(j) + " does not exist");
+    if (s.skeleton != -1 && !in_range(s.skeleton, m.nodes.size()))
+      return bad(w + ": skeleton node " + std::to_string(s.skeleton) + " does not exist");
+    if (s.inverseBindMatrices != -1 && !in_range(s.inverseBindMatrices, m.accessors.size()))
+      return bad(w + ": inverse bind matrix accessor " + std::to_string(s.inverseBindMatrices) + " does not exist");
+  }
+  for (size_t i = 0; i < m.animations.size(); ++i) {
+    const auto& a = m.animations[i];
+    const std::string w = "animation " + std::to_string(i);
+    for (size_t k = 0; k < a.samplers.size(); ++k) {
+      const auto& s = a.samplers[k];
+      if (!in_range(s.input, m.accessors.size()) || !in_range(s.output, m.accessors.size())) {
+        return bad(w + " sampler " + std::to_string(k) + ": accessor " +
+                   std::to_string(in_range(s.input, m.accessors.size()) ? s.output : s.input) + " does not exist");
+      }
+    }
+    for (size_t k = 0; k < a.channels.size(); ++k) {
+      const auto& c = a.channels[k];
+      const std::string wc = w + " channel " + std::to_string(k);
+      if (!in_range(c.sampler, a.samplers.size())) return bad(wc + ": sampler " + std::to_string(c.sampler) + " does not exist");
+      if (c.target_node != -1 && !in_range(c.target_node, m.nodes.size()))
+        return bad(wc + ": target node " + std::to_string(c.target_node) + " does not exist");
+    }
+  }
+  for (size_t i = 0; i < m.scenes.size(); ++i)
+    for (int n : m.scenes[i].nodes)
+      if (!in_range(n, m.nodes.size())) return bad("scene " + std::to_string(i) + ": node " + std::to_string(n) + " does not exist");
+  // One parent per node, and no cycle: a node reached twice from the children lists, or a walk up
+  // longer than the node count.
+  std::vector<int> parent(m.nodes.size(), -1);
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    for (int c : m.nodes[i].children) {
+      if (static_cast<size_t>(c) == i) return bad("node " + std::to_string(i) + " is its own child (a cycle in the node graph)");
+      if (parent[static_cast<size_t>(c)] != -1) {
+        return bad("node " + std::to_string(c) + " has two parents (nodes " + std::to_string(parent[static_cast<size_t>(c)]) +
+                   " and " + std::to_string(i) + "): the node graph must be a tree");
+      }
+      parent[static_cast<size_t>(c)] = static_cast<int>(i);
+    }
+  }
+  std::vector<char> reaches_root(m.nodes.size(), 0);
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    size_t n = i, steps = 0;
+    while (!reaches_root[n] && parent[n] >= 0) {
+      n = static_cast<size_t>(parent[n]);
+      if (++steps > m.nodes.size()) return bad("a cycle in the node graph through node " + std::to_string(i));
+    }
+    for (n = i; !reaches_root[n]; n = static_cast<size_t>(parent[n])) {
+      reaches_root[n] = 1;
+      if (parent[n] < 0) break;
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::vector<int> node_parents(const tinygltf::Model& model) {
+  std::vector<int> parent(model.nodes.size(), -1);
+  for (size_t i = 0; i < model.nodes.size(); ++i)
+    for (int c : model.nodes[i].children) parent[static_cast<size_t>(c)] = static_cast<int>(i);
+  return parent;
+}
+
+Expected<tinygltf::Model> load_model(std::string_view bytes, const std::string& name, const std::string& base_dir) {
+  if (bytes.size() > 0xffffffffu) return OutOfRange(name + ": larger than 4 GiB, past what glTF can hold");
+  tinygltf::TinyGLTF loader;
+  FsContext ctx{base_dir, ""};
+  loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_whole_file, &ctx});
+  loader.SetImageLoader(&keep_image_bytes, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  try {
+    if (binary) {
+      ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                       static_cast<unsigned int>(bytes.size()), base_dir);
+    } else {
+      ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base_dir);
+    }
+  } catch (const std::exception& e) {
+    ok = false;
+    err = e.what();
+  }
+  if (!ok) {
+    if (err.empty()) err = "not a glTF 2.0 file";
+    return ParseError(name + ": " + std::string(binary ? "GLB" : "glTF") + ": " + trim(err));
+  }
+  const Status s = check_indices(model, name);
+  if (!s.ok()) return s;
+  return model;
+}
+
+Expected<tinygltf::Model> load_model_file(const std::string& path) {
+  auto bytes = read_regular_file(path, kMaxFileBytes, "glTF file");
+  if (!bytes) return bytes.status();
+  std::error_code ec;
+  std::filesystem::path dir = std::filesystem::absolute(std::filesystem::path(path), ec).parent_path();
+  return load_model(*bytes, path, dir.string());
+}
+
+Expected<Trs> node_rest(const tinygltf::Model& model, int index, const std::string& name) {
+  const auto& n = model.nodes[static_cast<size_t>(index)];
+  Trs trs;
+  const auto finite = [](const std::vector<double>& v) {
+    for (double d : v)
+      if (!std::isfinite(d)) return false;
+    return true;
+  };
+  if (!finite(n.translation) || !finite(n.rotation) || !finite(n.scale) || !finite(n.matrix)) {
+    return ParseError(name + ": node " + std::to_string(index) + " (" + n.name + ") has a value that is not finite");
+  }
+  if (n.matrix.size() == 16) {
+    Eigen::Matrix4d m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m(r, c) = n.matrix[static_cast<size_t>(c * 4 + r)];
+    trs.t = m.block<3, 1>(0, 3);
+    Mat3 a = m.block<3, 3>(0, 0);
+    for (int c = 0; c < 3; ++c) trs.s[c] = a.col(c).norm();
+    if (a.determinant() <= 0 || trs.s.minCoeff() <= 0) {
+      return Unsupported(name + ": node " + std::to_string(index) + " (" + n.name +
+                         ") has a mirroring or degenerate matrix, which meo's skeletons cannot hold");
+    }
+    Mat3 rot = a;
+    for (int c = 0; c < 3; ++c) rot.col(c) /= trs.s[c];
+    if ((rot.transpose() * rot - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-4) {
+      return Unsupported(name + ": node " + std::to_string(index) + " (" + n.name + ") has a sheared matrix");
+    }
+    trs.r = Quat(rot).normalized();
+    return trs;
+  }
+  if (n.translation.size() == 3) trs.t = Vec3(n.translation[0], n.translation[1], n.translation[2]);
+  if (n.rotation.size() == 4) {
+    trs.r = Quat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
+    if (trs.r.norm() < 1e-6) {
+      return ParseError(name + ": node " + std::to_string(index) + " (" + n.name + ") has a zero rotation quaternion");
+    }
+    trs.r.normalize();
+  }
+  if (n.scale.size() == 3) trs.s = Vec3(n.scale[0], n.scale[1], n.scale[2]);
+  return trs;
+}
+
+}  // namespace meo::gltf

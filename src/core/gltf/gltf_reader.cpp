@@ -1,0 +1,381 @@
+// glTF 2.0 skeleton and animation into a meo Motion (include/meo/core/gltf/gltf_reader.hpp;
+// docs/ARCHITECTURE.md, "File formats").
+#include "meo/core/gltf/gltf_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "gltf_internal.hpp"
+#include "meo/core/limits.hpp"
+
+namespace meo {
+
+namespace {
+
+using gltf::Channel;
+using gltf::Path;
+
+std::string object_name(const std::string& name, const char* kind, size_t i) {
+  return name.empty() ? std::string(kind) + " " + std::to_string(i) : name;
+}
+
+// An animation or skin by name or zero-based index.
+Expected<int> choose(const std::string& sel, const std::vector<std::string>& names, const std::string& kind,
+                     const std::string& file) {
+  if (sel.empty()) return 0;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == sel) return static_cast<int>(i);
+  bool digits = !sel.empty() && sel.size() < 9 && std::all_of(sel.begin(), sel.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (digits) {
+    const int i = std::stoi(sel);
+    if (static_cast<size_t>(i) < names.size()) return i;
+  }
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + std::to_string(i) + " '" + names[i] + "'";
+  return InvalidArgument(file + ": no " + kind + " '" + sel + "'; the file has " +
+                         (names.empty() ? std::string("none") : list));
+}
+
+bool parse_channel(const std::string& word, Channel* unused, meo::Channel* out) {
+  (void)unused;
+  static const std::map<std::string, meo::Channel> kNames = {
+      {"Xposition", meo::Channel::kXpos}, {"Yposition", meo::Channel::kYpos}, {"Zposition", meo::Channel::kZpos},
+      {"Xrotation", meo::Channel::kXrot}, {"Yrotation", meo::Channel::kYrot}, {"Zrotation", meo::Channel::kZrot}};
+  const auto it = kNames.find(word);
+  if (it == kNames.end()) return false;
+  *out = it->second;
+  return true;
+}
+
+// meo's channel layout kept in a node's extras by the writer ({"meo": {"channels": "...",
+// "end_site": true}}); false when absent or malformed.
+bool extras_layout(const tinygltf::Node& n, std::vector<meo::Channel>* channels, bool* end_site) {
+  if (!n.extras.IsObject() || !n.extras.Has("meo")) return false;
+  const tinygltf::Value& e = n.extras.Get("meo");
+  if (!e.IsObject()) return false;
+  *end_site = e.Has("end_site") && e.Get("end_site").IsBool() && e.Get("end_site").Get<bool>();
+  channels->clear();
+  if (!e.Has("channels") || !e.Get("channels").IsString()) return *end_site;
+  const std::string text = e.Get("channels").Get<std::string>();
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find(' ', pos);
+    if (end == std::string::npos) end = text.size();
+    if (end > pos) {
+      meo::Channel c;
+      if (!parse_channel(text.substr(pos, end - pos), nullptr, &c)) return false;
+      channels->push_back(c);
+    }
+    pos = end + 1;
+  }
+  return channels->size() <= 6;
+}
+
+// The deepest node that is `nodes`' common ancestor (or one of them), -1 when they have none.
+int common_ancestor(const std::vector<int>& nodes, const std::vector<int>& parent) {
+  if (nodes.empty()) return -1;
+  std::vector<int> chain;
+  for (int n = nodes[0]; n >= 0; n = parent[static_cast<size_t>(n)]) chain.push_back(n);
+  size_t best = 0;  // index into chain: everything below it is ruled out
+  for (size_t k = 1; k < nodes.size(); ++k) {
+    std::set<int> up;
+    for (int n = nodes[k]; n >= 0; n = parent[static_cast<size_t>(n)]) up.insert(n);
+    while (best < chain.size() && !up.count(chain[best])) ++best;
+    if (best == chain.size()) return -1;
+  }
+  return chain[best];
+}
+
+struct Xform {  // a rigid transform with uniform scale
+  Vec3 pos = Vec3::Zero();
+  Quat rot = Quat::Identity();
+  double scl = 1.0;
+};
+
+Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o, const std::string& file) {
+  const std::vector<int> parent = gltf::node_parents(m);
+  const Limits lim = limits();
+  // Animation and skin.
+  std::vector<std::string> anim_names, skin_names;
+  for (size_t i = 0; i < m.animations.size(); ++i) anim_names.push_back(object_name(m.animations[i].name, "animation", i));
+  for (size_t i = 0; i < m.skins.size(); ++i) skin_names.push_back(object_name(m.skins[i].name, "skin", i));
+  int anim = -1, skin = -1;
+  if (!m.animations.empty() || !o.animation.empty()) {
+    auto a = choose(o.animation, anim_names, "animation", file);
+    if (!a) return a.status();
+    anim = *a;
+  }
+  if (!m.skins.empty() || !o.skin.empty()) {
+    auto s = choose(o.skin, skin_names, "skin", file);
+    if (!s) return s.status();
+    skin = *s;
+  }
+  std::vector<Channel> channels;
+  if (anim >= 0) {
+    auto c = gltf::read_channels(m, anim, file);
+    if (!c) return c.status();
+    channels = std::move(c).value();
+  }
+  if (m.nodes.empty()) return ParseError(file + ": the file has no nodes, so no skeleton");
+
+  // The skeleton's nodes and its root.
+  const size_t N = m.nodes.size();
+  std::vector<char> in(N, 0);
+  int root = -1;
+  if (skin >= 0) {
+    for (int j : m.skins[static_cast<size_t>(skin)].joints) in[static_cast<size_t>(j)] = 1;
+    std::vector<int> tops;
+    for (int j : m.skins[static_cast<size_t>(skin)].joints) {
+      const int p = parent[static_cast<size_t>(j)];
+      if ((p < 0 || !in[static_cast<size_t>(p)]) && std::find(tops.begin(), tops.end(), j) == tops.end()) tops.push_back(j);
+    }
+    root = common_ancestor(tops, parent);
+    if (root < 0) {
+      return Unsupported(file + ": " + skin_names[static_cast<size_t>(skin)] +
+                         "'s joints have no common root node (meo's skeletons have one root)");
+    }
+    for (int t : tops)
+      for (int n = t; n != root; n = parent[static_cast<size_t>(n)]) in[static_cast<size_t>(n)] = 1;
+    in[static_cast<size_t>(root)] = 1;
+  } else {
+    std::vector<int> animated;
+    for (const auto& c : channels)
+      if (std::find(animated.begin(), animated.end(), c.node) == animated.end()) animated.push_back(c.node);
+    if (animated.empty()) {
+      int first = 0;
+      if (!m.scenes.empty()) {
+        const auto& sc = m.scenes[static_cast<size_t>(m.defaultScene >= 0 && static_cast<size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0)];
+        if (!sc.nodes.empty()) first = sc.nodes[0];
+      }
+      animated.push_back(first);
+    }
+    root = common_ancestor(animated, parent);
+    if (root < 0) return Unsupported(file + ": the animated nodes have no common root node (meo's skeletons have one root)");
+    std::vector<int> stack = {root};
+    size_t count = 0;
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      in[static_cast<size_t>(n)] = 1;
+      if (static_cast<std::int64_t>(++count) > lim.joints) {
+        return limit_exceeded("joints", file + ": the skeleton's joint count", static_cast<double>(count));
+      }
+      for (int c : m.nodes[static_cast<size_t>(n)].children) stack.push_back(c);
+    }
+  }
+
+  // Depth-first order, children in file order.
+  std::vector<int> order;
+  {
+    std::vector<int> stack = {root};
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      order.push_back(n);
+      const auto& ch = m.nodes[static_cast<size_t>(n)].children;
+      for (auto it = ch.rbegin(); it != ch.rend(); ++it)
+        if (in[static_cast<size_t>(*it)]) stack.push_back(*it);
+    }
+  }
+  if (static_cast<std::int64_t>(order.size()) > lim.joints) {
+    return limit_exceeded("joints", file + ": the skeleton's joint count", static_cast<double>(order.size()));
+  }
+  std::vector<int> ancestors;  // the root's parent first, up to the scene root
+  for (int n = parent[static_cast<size_t>(root)]; n >= 0; n = parent[static_cast<size_t>(n)]) ancestors.push_back(n);
+
+  // Rest transforms, channels per node, scale checks.
+  std::vector<gltf::Trs> rest(N);
+  std::vector<const Channel*> tchan(N, nullptr), rchan(N, nullptr);
+  std::vector<double> uscale(N, 1.0);
+  std::vector<char> relevant(N, 0);
+  for (int n : order) relevant[static_cast<size_t>(n)] = 1;
+  for (int n : ancestors) relevant[static_cast<size_t>(n)] = 1;
+  for (size_t n = 0; n < N; ++n) {
+    if (!relevant[n]) continue;
+    auto r = gltf::node_rest(m, static_cast<int>(n), file);
+    if (!r) return r.status();
+    rest[n] = *r;
+  }
+  for (const auto& c : channels) {
+    const size_t n = static_cast<size_t>(c.node);
+    if (!relevant[n]) continue;
+    if (c.path == Path::kTranslation) tchan[n] = &c;
+    if (c.path == Path::kRotation) rchan[n] = &c;
+    if (c.path == Path::kScale) {
+      // A constant scale is a rest scale; a changing one cannot be held by a skeleton of offsets.
+      for (size_t i = 0; i < c.values.size(); i += 3) {
+        if (std::abs(c.values[i] - c.values[0]) > 1e-6 * std::abs(c.values[0]) ||
+            std::abs(c.values[i + 1] - c.values[1]) > 1e-6 * std::abs(c.values[1]) ||
+            std::abs(c.values[i + 2] - c.values[2]) > 1e-6 * std::abs(c.values[2])) {
+          return Unsupported(file + ": node " + std::to_string(n) + " (" + m.nodes[n].name +
+                             ") has an animated scale, which meo's skeletons (rigid bones) cannot hold");
+        }
+      }
+      rest[n].s = Vec3(c.values[0], c.values[1], c.values[2]);
+    }
+  }
+  for (size_t n = 0; n < N; ++n) {
+    if (!relevant[n]) continue;
+    const Vec3& s = rest[n].s;
+    if (!(s.minCoeff() > 0) || s.maxCoeff() - s.minCoeff() > 1e-5 * s.maxCoeff()) {
+      return Unsupported(file + ": node " + std::to_string(n) + " (" + m.nodes[n].name + ") has the scale " +
+                         std::to_string(s.x()) + " " + std::to_string(s.y()) + " " + std::to_string(s.z()) +
+                         "; meo reads uniform positive scales only");
+    }
+    uscale[n] = s.x();
+  }
+
+  // Time range and frame rate.
+  double start = 0, end = 0;
+  const Channel* densest = nullptr;
+  bool any = false;
+  for (const auto& c : channels) {
+    if (!relevant[static_cast<size_t>(c.node)] || c.path == Path::kScale) continue;
+    start = any ? std::min(start, c.times.front()) : c.times.front();
+    end = any ? std::max(end, c.times.back()) : c.times.back();
+    any = true;
+    if (!densest || c.times.size() > densest->times.size()) densest = &c;
+  }
+  double fps = o.sample_fps;
+  if (fps > 0) {
+    const Status s = check_fps(fps, file + ": the sample rate");
+    if (!s.ok()) return s;
+  } else {
+    fps = 30.0;
+    if (densest && densest->times.size() >= 2) {
+      std::vector<double> d;
+      for (size_t i = 1; i < densest->times.size(); ++i) d.push_back(densest->times[i] - densest->times[i - 1]);
+      std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+      const double step = d[d.size() / 2];
+      double detected = 1.0 / step;
+      if (std::abs(detected - std::round(detected)) < 0.01) detected = std::round(detected);
+      if (detected >= lim.min_fps && detected <= lim.max_fps) fps = detected;
+    }
+  }
+  const double span = (end - start) * fps;
+  if (!(span < static_cast<double>(lim.frames))) {
+    return limit_exceeded("frames", file + ": the animation (" + std::to_string(end - start) + " s at " +
+                                        std::to_string(fps) + " fps) frame count", span + 1);
+  }
+  const double whole = std::round(span);
+  const int frames = static_cast<int>(std::abs(span - whole) < 1e-3 ? whole : std::ceil(span)) + 1;
+  {
+    const Status s = check_motion_size(frames, static_cast<double>(order.size()), file);
+    if (!s.ok()) return s;
+  }
+
+  // Scene transform above the root at time t (folded into the root).
+  const auto trs_at = [&](size_t n, double t) {
+    gltf::Trs v = rest[n];
+    double buf[4];
+    if (tchan[n]) gltf::sample(*tchan[n], t, buf), v.t = Vec3(buf[0], buf[1], buf[2]);
+    if (rchan[n]) gltf::sample(*rchan[n], t, buf), v.r = Quat(buf[3], buf[0], buf[1], buf[2]);
+    return v;
+  };
+  const auto above = [&](double t) {
+    Xform a;
+    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) {
+      const gltf::Trs v = trs_at(static_cast<size_t>(*it), t);
+      a.pos = a.pos + a.scl * (a.rot * v.t);
+      a.rot = (a.rot * v.r).normalized();
+      a.scl *= uscale[static_cast<size_t>(*it)];
+    }
+    return a;
+  };
+
+  // The skeleton.
+  std::vector<int> meo_index(N, -1);
+  std::vector<double> parent_scale(order.size(), 1.0);  // cumulative scale above each joint
+  const Xform rest_above = above(start);
+  Skeleton sk;
+  std::set<std::string> used;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const size_t n = static_cast<size_t>(order[k]);
+    const tinygltf::Node& node = m.nodes[n];
+    Joint j;
+    j.name = node.name.empty() ? "node_" + std::to_string(n) : node.name;
+    for (int suffix = 2; used.count(j.name); ++suffix) j.name = node.name + "_" + std::to_string(suffix);
+    used.insert(j.name);
+    j.parent = k == 0 ? -1 : meo_index[static_cast<size_t>(parent[n])];
+    parent_scale[k] = k == 0 ? rest_above.scl : parent_scale[static_cast<size_t>(j.parent)] * uscale[static_cast<size_t>(parent[n])];
+    j.offset = k == 0 ? Vec3(rest_above.pos + rest_above.scl * (rest_above.rot * rest[n].t)) : Vec3(parent_scale[k] * rest[n].t);
+    bool end_site = false;
+    std::vector<meo::Channel> layout;
+    const bool has_children = std::any_of(node.children.begin(), node.children.end(), [&](int c) { return in[static_cast<size_t>(c)] != 0; });
+    if (!extras_layout(node, &layout, &end_site)) {
+      end_site = !has_children && !tchan[n] && !rchan[n] && k != 0;
+      layout.clear();
+      if (!end_site) layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+    }
+    if (end_site && (tchan[n] || rchan[n] || has_children)) end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+    j.end_site = end_site;
+    const bool needs_position = k == 0 || tchan[n];
+    const bool has_position = std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c <= meo::Channel::kZpos; });
+    if (needs_position && !has_position) {
+      layout.insert(layout.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
+    }
+    if (!end_site && !std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c >= meo::Channel::kXrot; })) {
+      layout.insert(layout.end(), {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot});
+    }
+    j.channels = layout;
+    meo_index[n] = sk.add_joint(std::move(j));
+  }
+
+  Motion motion(std::move(sk), fps, frames);
+  const Skeleton& s = motion.skeleton();
+  for (int f = 0; f < frames; ++f) {
+    const double t = start + f / fps;
+    const Xform a = above(t);
+    for (size_t k = 0; k < order.size(); ++k) {
+      const size_t n = static_cast<size_t>(order[k]);
+      const int j = static_cast<int>(k);
+      const gltf::Trs v = trs_at(n, t);
+      if (k == 0) {
+        motion.rotation(f, 0) = (a.rot * v.r).normalized();
+        motion.set_root_translation(f, a.pos + a.scl * (a.rot * v.t));
+        continue;
+      }
+      if (!s.joint(j).end_site) motion.rotation(f, j) = v.r;
+      if (s.translation_slot(j) >= 0) motion.set_translation(f, j, parent_scale[k] * v.t);
+    }
+  }
+  double unit = 1.0;
+  if (m.asset.extras.IsObject() && m.asset.extras.Has("meo")) {
+    const tinygltf::Value& e = m.asset.extras.Get("meo");
+    if (e.IsObject() && e.Has("source_unit_scale") && e.Get("source_unit_scale").IsNumber()) {
+      const double u = e.Get("source_unit_scale").GetNumberAsDouble();
+      if (u >= lim.min_unit_scale && u <= lim.max_unit_scale) unit = u;
+    }
+  }
+  motion.set_source_unit_scale(unit);
+  motion.set_source_name(file);
+  return motion;
+}
+
+}  // namespace
+
+Expected<Motion> read_gltf_memory(std::string_view bytes, const GltfReadOptions& options, const std::string& name,
+                                  const std::string& base_dir) {
+  auto model = gltf::load_model(bytes, name, base_dir);
+  if (!model) return model.status();
+  return build_motion(*model, options, name);
+}
+
+Expected<Motion> read_gltf_file(const std::string& path, const GltfReadOptions& options) {
+  auto model = gltf::load_model_file(path);
+  if (!model) return model.status();
+  return build_motion(*model, options, path);
+}
+
+Expected<GltfContents> list_gltf_contents(const std::string& path) {
+  auto model = gltf::load_model_file(path);
+  if (!model) return model.status();
+  GltfContents c;
+  for (size_t i = 0; i < model->animations.size(); ++i) c.animations.push_back(object_name(model->animations[i].name, "animation", i));
+  for (size_t i = 0; i < model->skins.size(); ++i) c.skins.push_back(object_name(model->skins[i].name, "skin", i));
+  return c;
+}
+
+}  // namespace meo

@@ -1,0 +1,117 @@
+// Motions in and out by file extension (include/meo/core/io/motion_file.hpp; docs/ARCHITECTURE.md,
+// "File formats").
+#include "meo/core/io/motion_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/gltf/gltf_reader.hpp"
+#include "meo/core/gltf/gltf_writer.hpp"
+#include "meo/core/io/fbx_reader.hpp"
+
+namespace meo {
+
+namespace {
+
+std::string extension_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+std::string supported_extensions(bool for_writing) { return for_writing ? "bvh, gltf, glb" : "bvh, gltf, glb, fbx"; }
+
+Expected<MotionFormat> motion_format_for_path(const std::string& path, bool for_writing) {
+  const std::string ext = extension_of(path);
+  if (ext == "bvh") return MotionFormat::kBvh;
+  if (ext == "gltf") return MotionFormat::kGltf;
+  if (ext == "glb") return MotionFormat::kGlb;
+  if (ext == "fbx") {
+    if (for_writing) {
+      return InvalidArgument(path + ": meo does not write FBX; write glTF (.glb or .gltf), the interchange format "
+                                    "every DCC tool imports, or BVH");
+    }
+    return MotionFormat::kFbx;
+  }
+  return InvalidArgument(path + ": " + (ext.empty() ? std::string("no file extension") : "unknown extension '." + ext + "'") +
+                         "; " + (for_writing ? "meo writes " : "meo reads ") + supported_extensions(for_writing));
+}
+
+Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptions& options) {
+  auto format = motion_format_for_path(path, false);
+  if (!format) return format.status();
+  switch (*format) {
+    case MotionFormat::kBvh: {
+      BvhReadOptions o;
+      o.unit_scale = options.unit_scale;
+      o.fps_override = options.fps_override;
+      return read_bvh_file(path, o);
+    }
+    case MotionFormat::kGltf:
+    case MotionFormat::kGlb: {
+      if (options.unit_scale != 0 && options.unit_scale != 1) {
+        return InvalidArgument(path + ": glTF lengths are metres by definition; a unit scale applies to BVH and FBX only");
+      }
+      GltfReadOptions o;
+      o.sample_fps = options.sample_fps;
+      o.animation = options.animation;
+      o.skin = options.skin;
+      return read_gltf_file(path, o);
+    }
+    case MotionFormat::kFbx:
+      return read_fbx_file(path, options);
+  }
+  return Status(StatusCode::kInternal, path + ": unhandled format");
+}
+
+Status write_motion_file(const Motion& motion, const std::string& path, const MotionWriteOptions& options) {
+  auto format = motion_format_for_path(path, true);
+  if (!format) return format.status();
+  if (*format == MotionFormat::kBvh) {
+    if (!options.template_path.empty()) {
+      return InvalidArgument(path + ": a template applies to glTF output only");
+    }
+    BvhWriteOptions o;
+    o.unit_scale = options.unit_scale;
+    return write_bvh_file(motion, path, o);
+  }
+  GltfWriteOptions o;
+  o.binary = *format == MotionFormat::kGlb;
+  o.template_path = options.template_path;
+  return write_gltf_file(motion, path, o);
+}
+
+Expected<MotionFileContents> list_motion_file_contents(const std::string& path) {
+  auto format = motion_format_for_path(path, false);
+  if (!format) return format.status();
+  MotionFileContents c;
+  switch (*format) {
+    case MotionFormat::kBvh:
+      c.animations.push_back("");
+      return c;
+    case MotionFormat::kGltf:
+    case MotionFormat::kGlb: {
+      auto g = list_gltf_contents(path);
+      if (!g) return g.status();
+      c.animations = g->animations;
+      c.skins = g->skins;
+      return c;
+    }
+    case MotionFormat::kFbx: {
+      auto a = list_fbx_animations(path);
+      if (!a) return a.status();
+      c.animations = *a;
+      return c;
+    }
+  }
+  return c;
+}
+
+}  // namespace meo
