@@ -138,3 +138,9 @@ endif()
 
 # Safe file input and output (include/meo/core/io/file_output.hpp).
 meo_add_test(file_output_test LABELS unit SOURCES core/io/file_output_test.cpp)
+
+# glTF 2.0 in and out, the format following the extension (docs/ARCHITECTURE.md, "File formats").
+meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_test.cpp)
+if(TARGET gltf_roundtrip_test)
+  target_link_libraries(gltf_roundtrip_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
