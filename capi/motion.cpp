@@ -2,6 +2,7 @@
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/fk.hpp"
+#include "meo/core/io/motion_file.hpp"
 #include "meo/core/rig/rig_map.hpp"
 
 using meo::capi::guarded;
@@ -27,7 +28,8 @@ MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo
     if (out == nullptr) return null_argument("meo_motion_load", "out");
     *out = nullptr;
     if (path == nullptr) return null_argument("meo_motion_load", "path");
-    meo::BvhReadOptions o;
+    // The format follows the extension (include/meo/core/io/motion_file.hpp).
+    meo::MotionReadOptions o;
     if (opts != nullptr) {
       if (opts->version != MEO_MOTION_LOAD_OPTIONS_VERSION) {
         set_error("meo_motion_load: options version " + std::to_string(opts->version) + " is not supported");
@@ -36,7 +38,7 @@ MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo
       o.fps_override = opts->fps_override;
       o.unit_scale = opts->unit_scale;
     }
-    auto m = meo::read_bvh_file(path, o);
+    auto m = meo::read_motion_file(path, o);
     if (!m) return to_c(m.status());
     *out = new meo_motion{std::move(m).value(), std::nullopt};
     return MEO_OK;
@@ -47,7 +49,7 @@ MEO_API meo_status meo_motion_save(const meo_motion* motion, const char* path) {
   return guarded("meo_motion_save", [&]() -> meo_status {
     if (motion == nullptr) return null_argument("meo_motion_save", "motion");
     if (path == nullptr) return null_argument("meo_motion_save", "path");
-    return to_c(meo::write_bvh_file(motion->motion, path));
+    return to_c(meo::write_motion_file(motion->motion, path));
   });
 }
 

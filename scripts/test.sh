@@ -28,6 +28,7 @@ echo "fuzzing the model sidecar validator for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_sidecar_fuzz.sh tests/fuzz/sidecar_fuzz "$PWD/../models" "$fuzz_seconds")
 echo "fuzzing the rig map reader for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_rig_map_fuzz.sh tests/fuzz/rig_map_fuzz "$fuzz_seconds")
+(cmake --build build-fuzz -j"$(nproc)" --target gltf_fuzz && cd build-fuzz && echo "fuzzing the glTF reader for ${fuzz_seconds} s" && ../tests/fuzz/run_gltf_fuzz.sh tests/fuzz/gltf_fuzz "$fuzz_seconds")
 if ls build-fuzz/crash-* >/dev/null 2>&1; then
   echo "fuzzer found a crash: build-fuzz/crash-*" >&2
   exit 1

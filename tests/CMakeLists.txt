@@ -144,3 +144,19 @@ meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_te
 if(TARGET gltf_roundtrip_test)
   target_link_libraries(gltf_roundtrip_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# Host programs on meo's glTF output: the Khronos validator (node) and Blender's importer.
+if(TARGET meo_cli)
+  set(MEO_NODE_MODULES "${PROJECT_SOURCE_DIR}/node_modules" CACHE PATH "node_modules holding gltf-validator")
+  add_test(NAME gltf_validator
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/gltf_validator_test.sh $<TARGET_FILE:meo_cli>
+                   ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
+  set_tests_properties(gltf_validator PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "gltf validator: ok")
+endif()
+add_executable(gltf_fk_dump host/gltf_fk_dump.cpp)
+target_link_libraries(gltf_fk_dump PRIVATE meo_core nlohmann_json::nlohmann_json)
+add_test(NAME blender_gltf_import
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/blender_gltf_test.sh $<TARGET_FILE:gltf_fk_dump>
+                 ${MEO_SHARED_DIR}/data/mocap ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_gltf_import PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "blender gltf import: ok")

@@ -121,7 +121,21 @@ Expected<std::string> read_program(const std::string& path) {
   return text;
 }
 
-bool read_options(const Args& args, BvhReadOptions* out) {
+const std::vector<std::string> kReadOptions = {"input-fps", "units", "animation", "skin", "sample-fps"};
+const char* const kReadUsage =
+    "[--input-fps N] [--units U] [--animation NAME|N] [--skin NAME|N] [--sample-fps N]";
+
+std::vector<std::string> with_read_options(std::vector<std::string> valued) {
+  for (const auto& o : kReadOptions)
+    if (std::find(valued.begin(), valued.end(), o) == valued.end()) valued.push_back(o);
+  return valued;
+}
+
+bool read_options(const Args& args, MotionReadOptions* out) {
+  // glTF/FBX: which animation and skin, and the rate keys are resampled to.
+  out->animation = args.get("animation");
+  out->skin = args.get("skin");
+  if (!number_option(args, "sample-fps", 1, 10000, &out->sample_fps)) return false;
   // 1 to 10,000 fps, as a BVH's own frame rate (docs/LIMITS.md).
   if (!number_option(args, "input-fps", 1, 10000, &out->fps_override)) return false;
   if (args.has("units")) {
@@ -136,13 +150,24 @@ bool read_options(const Args& args, BvhReadOptions* out) {
   return true;
 }
 
-bool load_motion(const std::string& path, const BvhReadOptions& options, Motion* out) {
-  auto m = read_bvh_file(path, options);
+bool load_motion(const std::string& path, const MotionReadOptions& options, Motion* out) {
+  auto m = read_motion_file(path, options);
   if (!m) {
     std::fprintf(stderr, "meo: %s\n", m.status().message().c_str());
     return false;
   }
   *out = std::move(m).value();
+  return true;
+}
+
+bool save_motion(const Motion& motion, const std::string& path, const Args& args) {
+  MotionWriteOptions o;
+  o.template_path = args.get("template");
+  const Status s = write_motion_file(motion, path, o);
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+    return false;
+  }
   return true;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_reader.hpp"
+#include "meo/core/io/motion_file.hpp"
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/rig/retarget.hpp"
 #include "meo/core/status.hpp"
@@ -26,11 +27,22 @@ struct Args {
 bool parse_args(int argc, char** argv, const std::vector<std::string>& flags, const std::vector<std::string>& valued,
                 Args* out);
 
-// Input options understood by every command: --input-fps N, --units NAME|N.
-bool read_options(const Args& args, BvhReadOptions* out);
+// Input options understood by every command that reads a motion: --input-fps N, --units NAME|N
+// (BVH), --animation NAME|N, --skin NAME|N, --sample-fps N (glTF). kReadOptions lists their names
+// (add them to a command's valued options), kReadUsage their usage text.
+extern const std::vector<std::string> kReadOptions;
+extern const char* const kReadUsage;
+// `valued` plus kReadOptions (each once).
+std::vector<std::string> with_read_options(std::vector<std::string> valued);
+bool read_options(const Args& args, MotionReadOptions* out);
 
-// Loads a BVH and prints the error to stderr on failure.
-bool load_motion(const std::string& path, const BvhReadOptions& options, Motion* out);
+// Loads a motion in the format its extension names (BVH, glTF, GLB, FBX;
+// include/meo/core/io/motion_file.hpp) and prints the error to stderr on failure.
+bool load_motion(const std::string& path, const MotionReadOptions& options, Motion* out);
+
+// Writes a motion in the format the path's extension names (--template T.glb for glTF output
+// keeps that file's meshes); prints the error on failure.
+bool save_motion(const Motion& motion, const std::string& path, const Args& args);
 
 // --rig NAME|map.json as a rig map (empty when not given); prints errors.
 bool rig_option(const Args& args, std::optional<RigMap>* out);

@@ -83,7 +83,9 @@ int cmd_chat(int argc, char** argv) {
   if (!parse_args(argc, argv, {"quiet", "llm"}, valued, &args)) return 2;
   if (args.positional.size() != 1) {
     std::fprintf(stderr,
-                 "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n");
+                 "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n"
+                 "                [--animation NAME|N] [--skin NAME|N] [--sample-fps N]\n"
+                 "  IN: .bvh, .gltf, .glb or .fbx; :save FILE writes .bvh, .gltf or .glb by its extension\n");
     return 2;
   }
   auto session = open_session(args.positional[0], args);

@@ -1,24 +1,26 @@
-// meo convert IN OUT [--fps N] [--canonical] [--start S] [--end S]
+// meo convert IN OUT [--fps N] [--canonical] [--start S] [--end S] [--template T.glb]: any format meo
+// reads into any it writes (include/meo/core/io/motion_file.hpp)
 #include <cstdio>
 
 #include "cli_common.hpp"
-#include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/resample.hpp"
 
 namespace meo::cli {
 
 int cmd_convert(int argc, char** argv) {
   Args args;
-  if (!parse_args(argc, argv, {"canonical"}, {"fps", "input-fps", "units", "rig", "output", "start", "end"}, &args))
+  if (!parse_args(argc, argv, {"canonical"}, with_read_options({"fps", "rig", "output", "start", "end", "template"}), &args))
     return 2;
   if (args.has("output")) args.positional.push_back(args.get("output"));
   if (args.positional.size() != 2) {
     std::fprintf(stderr,
-                 "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S] [--input-fps N] "
-                 "[--units U]\n");
+                 "usage: meo convert IN OUT [--fps N] [--canonical] [--start S] [--end S] [--template T.glb] %s\n"
+                 "  IN: .bvh, .gltf, .glb or .fbx; OUT: .bvh, .gltf or .glb (the format follows the extension;\n"
+                 "  --template keeps a glTF's meshes and skin and replaces its animation)\n",
+                 kReadUsage);
     return 2;
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   double fps = 0;
   if (!number_option(args, "fps", 1, 10000, &fps)) return 2;  // as a BVH's own rate (docs/LIMITS.md)
@@ -38,11 +40,7 @@ int cmd_convert(int argc, char** argv) {
     }
     m = std::move(re).value();
   }
-  const Status s = write_bvh_file(m, args.positional[1]);
-  if (!s.ok()) {
-    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
-    return 1;
-  }
+  if (!save_motion(m, args.positional[1], args)) return 1;
   std::printf("wrote %s: %d joints, %d frames at %g fps\n", args.positional[1].c_str(), m.joint_count(),
               m.frame_count(), m.fps());
   return 0;

@@ -16,7 +16,9 @@ int cmd_edit(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
                  "                [--report REPORT.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
-                 "                [--llm [--llm-url URL] [--llm-model NAME]]\n");
+                 "                [--llm [--llm-url URL] [--llm-model NAME]]\n"
+                 "                [--animation NAME|N] [--skin NAME|N] [--sample-fps N] [--template T.glb]\n"
+                 "  IN: .bvh, .gltf, .glb or .fbx; OUT: .bvh, .gltf or .glb (the format follows the extension)\n");
     return 2;
   }
   auto session = open_session(args.positional[0], args);

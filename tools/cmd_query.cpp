@@ -11,7 +11,7 @@ namespace meo::cli {
 int cmd_query(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {"verb", "contacts", "important"},
-                  {"joint", "moment", "start", "end", "input-fps", "units", "rig"}, &args)) {
+                  with_read_options({"joint", "moment", "start", "end", "rig"}), &args)) {
     return 2;
   }
   const bool moment_query = args.has("joint") || args.has("moment");
@@ -24,7 +24,7 @@ int cmd_query(int argc, char** argv) {
                  program::join_words(program::joint_moments()).c_str());
     return 2;
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   Motion source;
   if (!load_motion(args.positional[0], ro, &source)) return 1;

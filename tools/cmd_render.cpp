@@ -50,7 +50,7 @@ std::vector<int> peak_frames(const Motion& m, bool hands, int count) {
 int cmd_render(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {},
-                  {"frames", "start", "end", "at", "input-fps", "units", "rig", "output", "title", "size", "peaks"},
+                  with_read_options({"frames", "start", "end", "at", "rig", "output", "title", "size", "peaks"}),
                   &args)) {
     return 2;
   }
@@ -61,7 +61,7 @@ int cmd_render(int argc, char** argv) {
         "  with two or three edited motions, one block of rows each over IN.bvh, to compare them\n");
     return 2;
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   std::vector<Retargeted> motions;
   for (const std::string& path : args.positional) {

@@ -16,7 +16,9 @@ int cmd_run(int argc, char** argv) {
   if (args.positional.size() != 2 || !args.has("output")) {
     std::fprintf(stderr,
                  "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report REPORT.json] [--canonical]\n"
-                 "               [--playhead FRAME] [--start S] [--end S] [--window SECONDS]\n");
+                 "               [--playhead FRAME] [--start S] [--end S] [--window SECONDS]\n"
+                 "               [--animation NAME|N] [--skin NAME|N] [--sample-fps N] [--template T.glb]\n"
+                 "  IN: .bvh, .gltf, .glb or .fbx; OUT: .bvh, .gltf or .glb (the format follows the extension)\n");
     return 2;
   }
   auto text = read_program(args.positional[0]);

@@ -11,8 +11,9 @@
 
 namespace meo::cli {
 
-const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",      "start",     "end",
-                                                  "playhead",  "window", "infiller", "model-dir", "steps"};
+const std::vector<std::string> kSessionOptions = {"input-fps", "units",     "rig",   "start",    "end",       "playhead",
+                                                  "window",    "infiller",  "model-dir", "steps", "animation", "skin",
+                                                  "sample-fps", "template"};
 
 std::shared_ptr<Infiller> make_infiller(const Args& args) {
   // Warnings (the spline standing in for a model that did not load) reach the user.
@@ -31,7 +32,7 @@ std::shared_ptr<Infiller> make_infiller(const Args& args) {
 }
 
 std::optional<Session> open_session(const std::string& path, const Args& args) {
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return std::nullopt;
   Motion source;
   if (!load_motion(path, ro, &source)) return std::nullopt;
@@ -68,8 +69,17 @@ Expected<std::string> motion_text(const Session& session, int index, bool canoni
   return write_bvh_string(*out);
 }
 
+Expected<std::string> motion_bytes(const Session& session, int index, bool canonical, const std::string& path,
+                                   const std::string& template_path) {
+  Expected<Motion> out = canonical ? Expected<Motion>(session.motion(index)) : session.motion_on_source_rig(index);
+  if (!out.ok()) return out.status();
+  MotionWriteOptions o;
+  o.template_path = template_path;
+  return write_motion_bytes(*out, path, o);
+}
+
 bool write_motion(const Session& session, int index, const std::string& path, bool canonical) {
-  auto text = motion_text(session, index, canonical);
+  auto text = motion_bytes(session, index, canonical, path, "");
   const Status s = text.ok() ? write_file_atomic(path, *text) : text.status();
   if (!s.ok()) {
     std::fprintf(stderr, "meo: %s\n", s.message().c_str());
@@ -107,7 +117,7 @@ int finish_edit(const Session& session, const EditReport& report, const Args& ar
   const int last = session.motion_count() - 1;
   // The motion and the report together or neither (include/meo/core/io/file_output.hpp): both are
   // written to temporaries first, so a report folder that does not exist leaves OUT.bvh untouched.
-  auto text = motion_text(session, last, args.has("canonical"));
+  auto text = motion_bytes(session, last, args.has("canonical"), args.get("output"), args.get("template"));
   if (!text.ok()) {
     std::fprintf(stderr, "meo: %s\n", text.status().message().c_str());
     return 1;

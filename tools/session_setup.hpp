@@ -23,6 +23,10 @@ std::optional<Session> open_session(const std::string& path, const Args& args);
 // Motion `index` as BVH text, on the source rig or canonical.
 Expected<std::string> motion_text(const Session& session, int index, bool canonical);
 
+// Motion `index` in the format `path`'s extension names (BVH, glTF, GLB), with a glTF template.
+Expected<std::string> motion_bytes(const Session& session, int index, bool canonical, const std::string& path,
+                                   const std::string& template_path);
+
 // Writes motion `index` on the source rig (or canonical with --canonical); prints errors.
 bool write_motion(const Session& session, int index, const std::string& path, bool canonical);
 

@@ -35,12 +35,16 @@ typedef struct meo_motion_load_options {
 /* Fills `opts` with defaults. Returns MEO_ERROR_INVALID_ARGUMENT for NULL or an unknown version. */
 MEO_API meo_status meo_motion_load_options_init(meo_motion_load_options* opts, unsigned int version);
 
-/* Loads a BVH file. `opts` may be NULL for defaults. On success *out receives a new motion
+/* Loads a motion in the format the path's extension names: .bvh, .gltf/.glb (glTF 2.0: the first
+ * animation and skin, resampled to the rate its keys imply; fps_override and unit_scale apply to
+ * BVH only and are refused for glTF), .fbx (through the FBX module). `opts` may be NULL for defaults. On success *out receives a new motion
  * (free with meo_motion_free); on failure *out is set to NULL and the last error names the file,
  * the line and the problem. */
 MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo_motion_load_options* opts);
 
-/* Writes `motion` as BVH, in the units and channel layout it was read with. The file is written
+/* Writes `motion` in the format the path's extension names: .bvh (in the units and channel layout
+ * it was read with), .gltf or .glb (glTF 2.0, metres, Y up); another extension is
+ * MEO_ERROR_INVALID_ARGUMENT naming the supported ones (FBX is read only). The file is written
  * to a temporary name and renamed, so an existing file is never left half-written. */
 MEO_API meo_status meo_motion_save(const meo_motion* motion, const char* path);
 

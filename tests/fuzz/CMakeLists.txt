@@ -21,3 +21,8 @@ add_executable(rig_map_fuzz rig_map_fuzz.cpp)
 target_compile_options(rig_map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(rig_map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rig_map_fuzz PRIVATE meo_core nlohmann_json::nlohmann_json)
+# The glTF/GLB reader (docs/ARCHITECTURE.md, "File formats").
+add_executable(gltf_fuzz gltf_fuzz.cpp)
+target_compile_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+target_link_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(gltf_fuzz PRIVATE meo_core)

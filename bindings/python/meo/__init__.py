@@ -170,7 +170,8 @@ class Motion:
         return Motion(_handles.retarget(self._h, rig=rig, rig_map_path=rig_map, ground=ground))
 
     def save(self, path: PathLike) -> None:
-        """Writes BVH (same units and channel layout as read)."""
+        """Writes the format the extension names: .bvh (same units and channel layout as read),
+        .gltf or .glb (glTF 2.0, metres, Y up)."""
         _handles.check(_lib.meo_motion_save(self._h.ptr, str(path).encode()))
 
     def __repr__(self) -> str:
@@ -240,7 +241,8 @@ class Translator:
 
 
 def load(path: PathLike, fps: Optional[float] = None, unit_scale: Optional[float] = None) -> Motion:
-    """Loads a BVH file. `fps` overrides a wrong header frame rate; `unit_scale` is metres per unit."""
+    """Loads a motion file; the format follows the extension (.bvh, .gltf, .glb, .fbx). For BVH, `fps`
+    overrides a wrong header frame rate and `unit_scale` is metres per unit (glTF is metres)."""
     return Motion(_handles.load(path, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0))
 
 

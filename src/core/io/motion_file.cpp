@@ -10,6 +10,7 @@
 #include "meo/core/gltf/gltf_reader.hpp"
 #include "meo/core/gltf/gltf_writer.hpp"
 #include "meo/core/io/fbx_reader.hpp"
+#include "meo/core/io/file_output.hpp"
 
 namespace meo {
 
@@ -59,6 +60,10 @@ Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptio
       if (options.unit_scale != 0 && options.unit_scale != 1) {
         return InvalidArgument(path + ": glTF lengths are metres by definition; a unit scale applies to BVH and FBX only");
       }
+      if (options.fps_override != 0) {
+        return InvalidArgument(path + ": a frame rate override applies to BVH only; glTF keys are resampled to "
+                                      "sample_fps (--sample-fps)");
+      }
       GltfReadOptions o;
       o.sample_fps = options.sample_fps;
       o.animation = options.animation;
@@ -71,21 +76,36 @@ Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptio
   return Status(StatusCode::kInternal, path + ": unhandled format");
 }
 
-Status write_motion_file(const Motion& motion, const std::string& path, const MotionWriteOptions& options) {
+Expected<std::string> write_motion_bytes(const Motion& motion, const std::string& path, const MotionWriteOptions& options) {
   auto format = motion_format_for_path(path, true);
   if (!format) return format.status();
   if (*format == MotionFormat::kBvh) {
-    if (!options.template_path.empty()) {
-      return InvalidArgument(path + ": a template applies to glTF output only");
-    }
+    if (!options.template_path.empty()) return InvalidArgument(path + ": a template applies to glTF output only");
     BvhWriteOptions o;
     o.unit_scale = options.unit_scale;
-    return write_bvh_file(motion, path, o);
+    auto text = write_bvh_text(motion, o);
+    if (!text) return Status(text.status().code(), path + ": " + text.status().message());
+    return text;
   }
   GltfWriteOptions o;
   o.binary = *format == MotionFormat::kGlb;
   o.template_path = options.template_path;
-  return write_gltf_file(motion, path, o);
+  auto bytes = write_gltf_bytes(motion, o);
+  if (!bytes) return Status(bytes.status().code(), path + ": " + bytes.status().message());
+  return bytes;
+}
+
+Status write_motion_file(const Motion& motion, const std::string& path, const MotionWriteOptions& options) {
+  auto format = motion_format_for_path(path, true);
+  if (!format) return format.status();
+  if (*format == MotionFormat::kBvh && options.template_path.empty()) {
+    BvhWriteOptions o;
+    o.unit_scale = options.unit_scale;
+    return write_bvh_file(motion, path, o);  // the BVH path, unchanged
+  }
+  auto bytes = write_motion_bytes(motion, path, options);
+  if (!bytes) return bytes.status();
+  return write_file_atomic(path, *bytes);
 }
 
 Expected<MotionFileContents> list_motion_file_contents(const std::string& path) {

@@ -48,6 +48,11 @@ struct MotionWriteOptions {
   std::string template_path;
 };
 
+// The bytes write_motion_file writes to `path` (the format its extension names), for callers
+// that commit several outputs together (OutputBatch). Errors name `path`.
+Expected<std::string> write_motion_bytes(const Motion& motion, const std::string& path,
+                                         const MotionWriteOptions& options = {});
+
 // Writes atomically (meo/core/io/file_output.hpp): a refusal leaves any existing file untouched.
 Status write_motion_file(const Motion& motion, const std::string& path, const MotionWriteOptions& options = {});
 
