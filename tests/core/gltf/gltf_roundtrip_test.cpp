@@ -133,6 +133,56 @@ TEST(GltfRead, StepAndLinearAndCubicSpline) {
       << cubic.status().message();
 }
 
+std::string base64(const std::string& raw) {
+  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string enc;
+  for (size_t i = 0; i < raw.size(); i += 3) {
+    unsigned v = static_cast<unsigned>(static_cast<unsigned char>(raw[i])) << 16;
+    if (i + 1 < raw.size()) v |= static_cast<unsigned>(static_cast<unsigned char>(raw[i + 1])) << 8;
+    if (i + 2 < raw.size()) v |= static_cast<unsigned char>(raw[i + 2]);
+    enc += b64[(v >> 18) & 63];
+    enc += b64[(v >> 12) & 63];
+    enc += i + 1 < raw.size() ? b64[(v >> 6) & 63] : '=';
+    enc += i + 2 < raw.size() ? b64[v & 63] : '=';
+  }
+  return enc;
+}
+
+TEST(GltfRead, CubicSplineIsHermite) {
+  // One node, two keys at 0 and 1 s: translation x from 0 to 1 with out-tangent 3 at key 0 and
+  // in-tangent 0 at key 1; rotation about Y from 0 to 90 degrees with zero tangents.
+  const float h = std::sqrt(0.5f);
+  const std::vector<float> data = {0, 1,                                          // times
+                                   0, 0, 0, 0, 0, 0, 3, 0, 0,  0, 0, 0, 1, 0, 0, 0, 0, 0,  // translation a v b
+                                   0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,                        // rotation key 0
+                                   0, 0, 0, 0, 0, h, 0, h, 0, 0, 0, 0};                       // rotation key 1
+  const std::string raw(reinterpret_cast<const char*>(data.data()), data.size() * 4);
+  json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"name", "box"}}}},
+            {"buffers", {{{"byteLength", raw.size()}, {"uri", "data:application/octet-stream;base64," + base64(raw)}}}},
+            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 8}},
+                             {{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 72}},
+                             {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 96}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
+                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}}}},
+            {"animations", {{{"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "CUBICSPLINE"}},
+                                           {{"input", 0}, {"output", 2}, {"interpolation", "CUBICSPLINE"}}}},
+                             {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+                                           {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}}}};
+  GltfReadOptions o;
+  o.sample_fps = 4;
+  auto m = read_gltf_memory(j.dump(), o, "cubic.gltf");
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  ASSERT_EQ(m->frame_count(), 5);
+  // u = 0.5: h00 = h01 = 0.5, h10 = 0.125 (times dt 1 and out-tangent 3), h11 = -0.125 (tangent 0).
+  EXPECT_NEAR(m->root_translation(2).x(), 0.5 + 0.125 * 3, 1e-6);
+  // Zero tangents: the normalised mean of the two keys, 45 degrees.
+  EXPECT_NEAR(m->rotation(2, 0).angularDistance(Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitY()))), 0, 1e-6);
+  EXPECT_NEAR(m->root_translation(4).x(), 1.0, 1e-6);
+}
+
 TEST(GltfRead, SceneTransformAboveTheRootIsFoldedIn) {
   const Motion m = load_bvh("cmu-cc/002_01.bvh");
   json j = written_json(m);
@@ -198,17 +248,7 @@ TEST(GltfWrite, TemplateKeepsMeshSkinAndMaterial) {
   // A triangle mesh skinned to the skeleton, with a material, in a second buffer.
   const float tri[9] = {0, 0, 0, 0.1f, 0, 0, 0, 0.1f, 0};
   std::string raw(reinterpret_cast<const char*>(tri), sizeof(tri));
-  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string enc;
-  for (size_t i = 0; i < raw.size(); i += 3) {
-    unsigned v = static_cast<unsigned char>(raw[i]) << 16;
-    if (i + 1 < raw.size()) v |= static_cast<unsigned char>(raw[i + 1]) << 8;
-    if (i + 2 < raw.size()) v |= static_cast<unsigned char>(raw[i + 2]);
-    enc += b64[(v >> 18) & 63];
-    enc += b64[(v >> 12) & 63];
-    enc += i + 1 < raw.size() ? b64[(v >> 6) & 63] : '=';
-    enc += i + 2 < raw.size() ? b64[v & 63] : '=';
-  }
+  const std::string enc = base64(raw);
   j["buffers"].push_back({{"byteLength", raw.size()}, {"uri", "data:application/octet-stream;base64," + enc}});
   j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", raw.size()}});
   j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 3},
