@@ -3,7 +3,7 @@
 // Usage: node gltf_validate.js NODE_MODULES FILE...
 const fs = require('fs');
 const path = require('path');
-const validator = require(path.join(process.argv[2], 'gltf-validator'));
+const validator = require(path.resolve(process.argv[2], 'gltf-validator'));
 
 async function main() {
   let failed = false;
