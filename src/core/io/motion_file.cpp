@@ -31,7 +31,9 @@ std::string supported_extensions(bool for_writing) { return for_writing ? "bvh, 
 
 Expected<MotionFormat> motion_format_for_path(const std::string& path, bool for_writing) {
   const std::string ext = extension_of(path);
-  if (ext == "bvh") return MotionFormat::kBvh;
+  // No extension at all: BVH, as every path was before other formats existed (a FIFO, /dev/stdin
+  // or a temporary name keeps reading and writing as it did).
+  if (ext == "bvh" || ext.empty()) return MotionFormat::kBvh;
   if (ext == "gltf") return MotionFormat::kGltf;
   if (ext == "glb") return MotionFormat::kGlb;
   if (ext == "fbx") {
@@ -41,7 +43,7 @@ Expected<MotionFormat> motion_format_for_path(const std::string& path, bool for_
     }
     return MotionFormat::kFbx;
   }
-  return InvalidArgument(path + ": " + (ext.empty() ? std::string("no file extension") : "unknown extension '." + ext + "'") +
+  return InvalidArgument(path + ": " + "unknown extension '." + ext + "'" +
                          "; " + (for_writing ? "meo writes " : "meo reads ") + supported_extensions(for_writing));
 }
 

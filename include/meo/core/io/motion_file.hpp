@@ -14,8 +14,9 @@ namespace meo {
 
 enum class MotionFormat { kBvh, kGltf, kGlb, kFbx };
 
-// The format a path's extension names (case-insensitive). kInvalidArgument names the extension
-// and the supported ones; `for_writing` refuses formats meo can only read.
+// The format a path's extension names (case-insensitive); a path without an extension is BVH (as
+// every path was before meo read other formats). kInvalidArgument names the extension and the
+// supported ones; `for_writing` refuses formats meo can only read.
 Expected<MotionFormat> motion_format_for_path(const std::string& path, bool for_writing);
 
 // "bvh, gltf, glb, fbx" (reading) or "bvh, gltf, glb" (writing), for messages and help texts.
