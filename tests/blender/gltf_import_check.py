@@ -1,7 +1,9 @@
 # Blender's own glTF importer reading meo's .glb (docs/ARCHITECTURE.md, "File formats"): every
 # bone's head in world space (armature matrix_world @ pose_bone.head), evaluated on the frames
 # meo sampled, against meo's forward-kinematics positions within 1 mm.
-# Usage: blender -b --factory-startup --python gltf_import_check.py -- FILE.glb EXPECTED.json
+# With a third argument, the scene is then exported again by Blender's glTF exporter to that path
+# (for meo to read back: tests/host/blender_gltf_test.sh).
+# Usage: blender -b --factory-startup --python gltf_import_check.py -- FILE.glb EXPECTED.json [OUT.glb]
 # (EXPECTED.json from tests/host/gltf_fk_dump.cpp). Exit 0 within tolerance, 1 otherwise.
 import json
 import sys
@@ -13,7 +15,8 @@ TOLERANCE_M = 1e-3
 
 
 def main():
-    glb, expected_path = sys.argv[sys.argv.index("--") + 1:][:2]
+    args = sys.argv[sys.argv.index("--") + 1:]
+    glb, expected_path = args[:2]
     with open(expected_path) as f:
         expected = json.load(f)
     fps = expected["fps"]
@@ -58,7 +61,11 @@ def main():
                 worst, where = err, "frame %d joint %s" % (f, name)
     print("meo: Blender import of %s: %d joints x %d frames, max head error %.4f mm (%s)"
           % (glb, len(names), len(expected["sampled"]), worst * 1e3, where))
-    return 0 if worst <= TOLERANCE_M else 1
+    if worst > TOLERANCE_M:
+        return 1
+    if len(args) > 2:
+        bpy.ops.export_scene.gltf(filepath=args[2], export_format="GLB", export_animations=True)
+    return 0
 
 
 sys.exit(main())

@@ -2,14 +2,53 @@
 // (any format meo reads), writes it as GLB and writes meo's forward-kinematics joint positions
 // (metres, glTF axes: Y up) for up to 120 evenly spaced frames as JSON.
 // Usage: gltf_fk_dump IN OUT.glb OUT.json
+//        gltf_fk_dump --compare A B: the largest world-position difference of the joints A and B
+//        share by name, over every frame (both read by meo; for a file another program wrote).
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "meo/core/fk.hpp"
 #include "meo/core/io/motion_file.hpp"
 
+namespace {
+
+int compare(const char* a_path, const char* b_path) {
+  auto a = meo::read_motion_file(a_path);
+  auto b = meo::read_motion_file(b_path);
+  if (!a || !b) {
+    std::fprintf(stderr, "%s\n", (!a ? a : b).status().message().c_str());
+    return 1;
+  }
+  if (a->frame_count() != b->frame_count() || a->fps() != b->fps()) {
+    std::fprintf(stderr, "%s: %d frames at %g fps, %s: %d at %g\n", a_path, a->frame_count(), a->fps(), b_path,
+                 b->frame_count(), b->fps());
+    return 1;
+  }
+  double worst = 0;
+  int shared = 0;
+  meo::WorldPose pa, pb;
+  for (int f = 0; f < a->frame_count(); ++f) {
+    meo::compute_world_pose(*a, f, &pa);
+    meo::compute_world_pose(*b, f, &pb);
+    shared = 0;
+    for (int j = 0; j < a->joint_count(); ++j) {
+      const int k = b->skeleton().find(a->skeleton().joint(j).name);
+      if (k < 0) continue;
+      ++shared;
+      worst = std::max(worst, (pa.positions[static_cast<size_t>(j)] - pb.positions[static_cast<size_t>(k)]).norm());
+    }
+  }
+  std::printf("meo: %s read back: %d of %d joints shared, %d frames, max position difference %.4f mm\n", b_path, shared,
+              a->joint_count(), a->frame_count(), worst * 1e3);
+  return shared == a->joint_count() && worst < 1e-3 ? 0 : 1;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--compare") return compare(argv[2], argv[3]);
   if (argc != 4) {
     std::fprintf(stderr, "usage: gltf_fk_dump IN OUT.glb OUT.json\n");
     return 2;
