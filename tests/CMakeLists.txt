@@ -160,3 +160,8 @@ add_test(NAME blender_gltf_import
                  ${MEO_SHARED_DIR}/data/mocap ${PROJECT_SOURCE_DIR})
 set_tests_properties(blender_gltf_import PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
                      PASS_REGULAR_EXPRESSION "blender gltf import: ok")
+if(TARGET meo_cli)
+  add_test(NAME cli_gltf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_gltf_test.sh $<TARGET_FILE:meo_cli>
+                                 ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(cli_gltf PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli gltf test: ok")
+endif()
