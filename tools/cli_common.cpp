@@ -122,8 +122,7 @@ Expected<std::string> read_program(const std::string& path) {
 }
 
 const std::vector<std::string> kReadOptions = {"input-fps", "units", "animation", "skin", "sample-fps"};
-const char* const kReadUsage =
-    "[--input-fps N] [--units U] [--animation NAME|N] [--skin NAME|N] [--sample-fps N]";
+const char* const kReadUsage = "[--input-fps N] [--units U] [--animation NAME|N] [--skin NAME|N] [--sample-fps N]";
 
 std::vector<std::string> with_read_options(std::vector<std::string> valued) {
   for (const auto& o : kReadOptions)

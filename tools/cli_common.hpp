@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_reader.hpp"
-#include "meo/core/io/motion_file.hpp"
 #include "meo/core/engine/edit_report.hpp"
+#include "meo/core/io/motion_file.hpp"
 #include "meo/core/rig/retarget.hpp"
 #include "meo/core/status.hpp"
 

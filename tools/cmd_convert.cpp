@@ -9,7 +9,8 @@ namespace meo::cli {
 
 int cmd_convert(int argc, char** argv) {
   Args args;
-  if (!parse_args(argc, argv, {"canonical"}, with_read_options({"fps", "rig", "output", "start", "end", "template"}), &args))
+  if (!parse_args(argc, argv, {"canonical"}, with_read_options({"fps", "rig", "output", "start", "end", "template"}),
+                  &args))
     return 2;
   if (args.has("output")) args.positional.push_back(args.get("output"));
   if (args.positional.size() != 2) {

@@ -9,7 +9,10 @@ int cmd_info(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {}, with_read_options({"rig"}), &args)) return 2;
   if (args.positional.size() != 1) {
-    std::fprintf(stderr, "usage: meo info FILE [--rig R] %s\n  FILE: .bvh, .gltf, .glb or .fbx; glTF files list their animations and skins\n", kReadUsage);
+    std::fprintf(stderr,
+                 "usage: meo info FILE [--rig R] %s\n  FILE: .bvh, .gltf, .glb or .fbx; glTF files list their "
+                 "animations and skins\n",
+                 kReadUsage);
     return 2;
   }
   MotionReadOptions ro;
@@ -20,13 +23,20 @@ int cmd_info(int argc, char** argv) {
   for (const Joint& j : m.skeleton().joints()) end_sites += j.end_site ? 1 : 0;
   std::printf("file         %s\n", args.positional[0].c_str());
   auto contents = list_motion_file_contents(args.positional[0]);
-  if (contents.ok() && (contents->animations.size() != 1 || !contents->animations[0].empty() || !contents->skins.empty())) {
+  if (contents.ok() &&
+      (contents->animations.size() != 1 || !contents->animations[0].empty() || !contents->skins.empty())) {
     for (size_t i = 0; i < contents->animations.size(); ++i)
-      std::printf("animation    %zu '%s'%s\n", i, contents->animations[i].c_str(),
-                  (ro.animation.empty() ? i == 0 : (ro.animation == contents->animations[i] || ro.animation == std::to_string(i))) ? " (read)" : "");
+      std::printf(
+          "animation    %zu '%s'%s\n", i, contents->animations[i].c_str(),
+          (ro.animation.empty() ? i == 0
+                                : (ro.animation == contents->animations[i] || ro.animation == std::to_string(i)))
+              ? " (read)"
+              : "");
     for (size_t i = 0; i < contents->skins.size(); ++i)
       std::printf("skin         %zu '%s'%s\n", i, contents->skins[i].c_str(),
-                  (ro.skin.empty() ? i == 0 : (ro.skin == contents->skins[i] || ro.skin == std::to_string(i))) ? " (read)" : "");
+                  (ro.skin.empty() ? i == 0 : (ro.skin == contents->skins[i] || ro.skin == std::to_string(i)))
+                      ? " (read)"
+                      : "");
     if (contents->skins.empty()) std::printf("skin         none (the node hierarchy is the skeleton)\n");
   }
   std::printf("joints       %d (%d with channels, %d end sites)\n", m.joint_count(), m.joint_count() - end_sites,

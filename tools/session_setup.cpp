@@ -11,9 +11,9 @@
 
 namespace meo::cli {
 
-const std::vector<std::string> kSessionOptions = {"input-fps", "units",     "rig",   "start",    "end",       "playhead",
-                                                  "window",    "infiller",  "model-dir", "steps", "animation", "skin",
-                                                  "sample-fps", "template"};
+const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",        "start",     "end",
+                                                  "playhead",  "window", "infiller",   "model-dir", "steps",
+                                                  "animation", "skin",   "sample-fps", "template"};
 
 std::shared_ptr<Infiller> make_infiller(const Args& args) {
   // Warnings (the spline standing in for a model that did not load) reach the user.

@@ -23,14 +23,16 @@ meo::Motion seed_motion(int joints, int frames) {
     joint.parent = j - 1;
     joint.offset = meo::Vec3(0, j == 0 ? 1.0 : 0.2, 0.01 * j);
     joint.channels = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
-    if (j == 0) joint.channels.insert(joint.channels.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
+    if (j == 0)
+      joint.channels.insert(joint.channels.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
     if (j == joints - 1) joint.channels.clear(), joint.end_site = true;
     sk.add_joint(joint);
   }
   meo::Motion m(sk, 30, frames);
   for (int f = 0; f < frames; ++f) {
     m.set_root_translation(f, meo::Vec3(0.01 * f, 1, 0));
-    for (int j = 0; j + 1 < joints; ++j) m.rotation(f, j) = meo::Quat(Eigen::AngleAxisd(0.1 * f + j, meo::Vec3::UnitX()));
+    for (int j = 0; j + 1 < joints; ++j)
+      m.rotation(f, j) = meo::Quat(Eigen::AngleAxisd(0.1 * f + j, meo::Vec3::UnitX()));
   }
   return m;
 }
@@ -52,7 +54,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
       meo::GltfWriteOptions o;
       o.binary = binary;
       auto bytes = meo::write_gltf_bytes(seed_motion(joints, frames), o);
-      if (bytes.ok()) std::ofstream(std::string(dir) + "/seed" + std::to_string(n++) + (binary ? ".glb" : ".gltf")) << *bytes;
+      if (bytes.ok())
+        std::ofstream(std::string(dir) + "/seed" + std::to_string(n++) + (binary ? ".glb" : ".gltf")) << *bytes;
     }
   }
   return 0;

@@ -6,8 +6,8 @@
 //        share by name, over every frame (both read by meo; for a file another program wrote).
 #include <cstdio>
 #include <fstream>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "meo/core/fk.hpp"
 #include "meo/core/io/motion_file.hpp"

@@ -80,7 +80,8 @@ Status read_elements(const tinygltf::Model& m, int view, size_t offset, size_t c
                      const std::string& what, F each) {
   const auto& v = m.bufferViews[static_cast<size_t>(view)];
   const size_t stride = v.byteStride != 0 ? v.byteStride : width;
-  if (stride < width) return ParseError(what + ": byte stride " + std::to_string(stride) + " is smaller than an element");
+  if (stride < width)
+    return ParseError(what + ": byte stride " + std::to_string(stride) + " is smaller than an element");
   if (count > 0) {
     // offset + stride * (count - 1) + width <= byteLength, without overflow.
     if (offset > v.byteLength || width > v.byteLength - offset ||
@@ -112,7 +113,8 @@ Expected<std::vector<double>> read_accessor(const tinygltf::Model& m, int index,
   if (cb == 0) return ParseError(what + ": unknown component type " + std::to_string(a.componentType));
   if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
       (!allow_normalized || !a.normalized || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
-    return ParseError(what + ": expected float components" + std::string(allow_normalized ? " (or normalized integers)" : ""));
+    return ParseError(what + ": expected float components" +
+                      std::string(allow_normalized ? " (or normalized integers)" : ""));
   }
   if (a.count > static_cast<size_t>(max_count)) {
     return OutOfRange(what + ": declares " + std::to_string(a.count) + " elements, more than the " +
@@ -121,16 +123,19 @@ Expected<std::vector<double>> read_accessor(const tinygltf::Model& m, int index,
   const size_t n = a.count, k = static_cast<size_t>(components), width = k * static_cast<size_t>(cb);
   std::vector<double> out(n * k, 0.0);
   if (a.bufferView != -1) {
-    const Status s = read_elements(m, a.bufferView, a.byteOffset, n, width, what, [&](size_t i, const unsigned char* p) {
-      for (size_t c = 0; c < k; ++c) out[i * k + c] = component(p + c * static_cast<size_t>(cb), a.componentType);
-    });
+    const Status s =
+        read_elements(m, a.bufferView, a.byteOffset, n, width, what, [&](size_t i, const unsigned char* p) {
+          for (size_t c = 0; c < k; ++c) out[i * k + c] = component(p + c * static_cast<size_t>(cb), a.componentType);
+        });
     if (!s.ok()) return s;
   }
   if (a.sparse.isSparse) {
     const auto& sp = a.sparse;
-    if (sp.count < 0 || static_cast<size_t>(sp.count) > n) return ParseError(what + ": sparse count " + std::to_string(sp.count) + " is out of range");
+    if (sp.count < 0 || static_cast<size_t>(sp.count) > n)
+      return ParseError(what + ": sparse count " + std::to_string(sp.count) + " is out of range");
     const int ib = component_bytes(sp.indices.componentType);
-    if (ib == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+    if (ib == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
         sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
       return ParseError(what + ": sparse indices must be unsigned integers");
     }
@@ -141,17 +146,22 @@ Expected<std::vector<double>> read_accessor(const tinygltf::Model& m, int index,
     std::vector<size_t> idx(static_cast<size_t>(sp.count));
     Status s = read_elements(m, sp.indices.bufferView, static_cast<size_t>(sp.indices.byteOffset), idx.size(),
                              static_cast<size_t>(ib), what + " sparse indices", [&](size_t i, const unsigned char* p) {
-                               idx[i] = static_cast<size_t>(component(p, sp.indices.componentType) *
-                                                            (sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? 255.0
-                                                             : sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0
-                                                                                                                    : 1.0) + 0.5);
+                               idx[i] = static_cast<size_t>(
+                                   component(p, sp.indices.componentType) *
+                                       (sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 255.0
+                                        : sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0
+                                                                                                             : 1.0) +
+                                   0.5);
                              });
     if (!s.ok()) return s;
     for (size_t i : idx)
-      if (i >= n) return ParseError(what + ": sparse index " + std::to_string(i) + " is past the accessor's " + std::to_string(n) + " elements");
+      if (i >= n)
+        return ParseError(what + ": sparse index " + std::to_string(i) + " is past the accessor's " +
+                          std::to_string(n) + " elements");
     s = read_elements(m, sp.values.bufferView, static_cast<size_t>(sp.values.byteOffset), idx.size(), width,
                       what + " sparse values", [&](size_t i, const unsigned char* p) {
-                        for (size_t c = 0; c < k; ++c) out[idx[i] * k + c] = component(p + c * static_cast<size_t>(cb), a.componentType);
+                        for (size_t c = 0; c < k; ++c)
+                          out[idx[i] * k + c] = component(p + c * static_cast<size_t>(cb), a.componentType);
                       });
     if (!s.ok()) return s;
   }

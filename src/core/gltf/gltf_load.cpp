@@ -75,7 +75,8 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.bufferViews.size(); ++i) {
     const auto& v = m.bufferViews[i];
     const std::string w = "buffer view " + std::to_string(i);
-    if (!in_range(v.buffer, m.buffers.size())) return bad(w + ": buffer " + std::to_string(v.buffer) + " does not exist");
+    if (!in_range(v.buffer, m.buffers.size()))
+      return bad(w + ": buffer " + std::to_string(v.buffer) + " does not exist");
     const size_t size = m.buffers[static_cast<size_t>(v.buffer)].data.size();
     if (v.byteOffset > size || v.byteLength > size - v.byteOffset) {
       return bad(w + ": bytes " + std::to_string(v.byteOffset) + " + " + std::to_string(v.byteLength) +
@@ -93,8 +94,10 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
     const std::string w = "node " + std::to_string(i);
     for (int c : n.children)
       if (!in_range(c, m.nodes.size())) return bad(w + ": child " + std::to_string(c) + " does not exist");
-    if (n.skin != -1 && !in_range(n.skin, m.skins.size())) return bad(w + ": skin " + std::to_string(n.skin) + " does not exist");
-    if (n.mesh != -1 && !in_range(n.mesh, m.meshes.size())) return bad(w + ": mesh " + std::to_string(n.mesh) + " does not exist");
+    if (n.skin != -1 && !in_range(n.skin, m.skins.size()))
+      return bad(w + ": skin " + std::to_string(n.skin) + " does not exist");
+    if (n.mesh != -1 && !in_range(n.mesh, m.meshes.size()))
+      return bad(w + ": mesh " + std::to_string(n.mesh) + " does not exist");
     if ((!n.translation.empty() && n.translation.size() != 3) || (!n.rotation.empty() && n.rotation.size() != 4) ||
         (!n.scale.empty() && n.scale.size() != 3) || (!n.matrix.empty() && n.matrix.size() != 16)) {
       return bad(w + ": a translation, rotation, scale or matrix of the wrong length");
@@ -104,7 +107,8 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
     for (const auto& p : m.meshes[i].primitives) {
       for (const auto& [attr, acc] : p.attributes)
         if (!in_range(acc, m.accessors.size()))
-          return bad("mesh " + std::to_string(i) + " attribute " + attr + ": accessor " + std::to_string(acc) + " does not exist");
+          return bad("mesh " + std::to_string(i) + " attribute " + attr + ": accessor " + std::to_string(acc) +
+                     " does not exist");
       if (p.indices != -1 && !in_range(p.indices, m.accessors.size()))
         return bad("mesh " + std::to_string(i) + ": index accessor " + std::to_string(p.indices) + " does not exist");
       if (p.material != -1 && !in_range(p.material, m.materials.size()))
@@ -138,23 +142,27 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
     for (size_t k = 0; k < a.channels.size(); ++k) {
       const auto& c = a.channels[k];
       const std::string wc = w + " channel " + std::to_string(k);
-      if (!in_range(c.sampler, a.samplers.size())) return bad(wc + ": sampler " + std::to_string(c.sampler) + " does not exist");
+      if (!in_range(c.sampler, a.samplers.size()))
+        return bad(wc + ": sampler " + std::to_string(c.sampler) + " does not exist");
       if (c.target_node != -1 && !in_range(c.target_node, m.nodes.size()))
         return bad(wc + ": target node " + std::to_string(c.target_node) + " does not exist");
     }
   }
   for (size_t i = 0; i < m.scenes.size(); ++i)
     for (int n : m.scenes[i].nodes)
-      if (!in_range(n, m.nodes.size())) return bad("scene " + std::to_string(i) + ": node " + std::to_string(n) + " does not exist");
+      if (!in_range(n, m.nodes.size()))
+        return bad("scene " + std::to_string(i) + ": node " + std::to_string(n) + " does not exist");
   // One parent per node, and no cycle: a node reached twice from the children lists, or a walk up
   // longer than the node count.
   std::vector<int> parent(m.nodes.size(), -1);
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     for (int c : m.nodes[i].children) {
-      if (static_cast<size_t>(c) == i) return bad("node " + std::to_string(i) + " is its own child (a cycle in the node graph)");
+      if (static_cast<size_t>(c) == i)
+        return bad("node " + std::to_string(i) + " is its own child (a cycle in the node graph)");
       if (parent[static_cast<size_t>(c)] != -1) {
-        return bad("node " + std::to_string(c) + " has two parents (nodes " + std::to_string(parent[static_cast<size_t>(c)]) +
-                   " and " + std::to_string(i) + "): the node graph must be a tree");
+        return bad("node " + std::to_string(c) + " has two parents (nodes " +
+                   std::to_string(parent[static_cast<size_t>(c)]) + " and " + std::to_string(i) +
+                   "): the node graph must be a tree");
       }
       parent[static_cast<size_t>(c)] = static_cast<int>(i);
     }
@@ -198,7 +206,8 @@ Expected<tinygltf::Model> load_model(std::string_view bytes, const std::string& 
       ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                        static_cast<unsigned int>(bytes.size()), base_dir);
     } else {
-      ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base_dir);
+      ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                      base_dir);
     }
   } catch (const std::exception& e) {
     ok = false;

@@ -27,7 +27,8 @@ Expected<int> choose(const std::string& sel, const std::vector<std::string>& nam
   if (sel.empty()) return 0;
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == sel) return static_cast<int>(i);
-  bool digits = !sel.empty() && sel.size() < 9 && std::all_of(sel.begin(), sel.end(), [](char c) { return c >= '0' && c <= '9'; });
+  bool digits = !sel.empty() && sel.size() < 9 &&
+                std::all_of(sel.begin(), sel.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (digits) {
     const int i = std::stoi(sel);
     if (static_cast<size_t>(i) < names.size()) return i;
@@ -99,7 +100,8 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
   const Limits lim = limits();
   // Animation and skin.
   std::vector<std::string> anim_names, skin_names;
-  for (size_t i = 0; i < m.animations.size(); ++i) anim_names.push_back(object_name(m.animations[i].name, "animation", i));
+  for (size_t i = 0; i < m.animations.size(); ++i)
+    anim_names.push_back(object_name(m.animations[i].name, "animation", i));
   for (size_t i = 0; i < m.skins.size(); ++i) skin_names.push_back(object_name(m.skins[i].name, "skin", i));
   int anim = -1, skin = -1;
   if (!m.animations.empty() || !o.animation.empty()) {
@@ -129,7 +131,8 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     std::vector<int> tops;
     for (int j : m.skins[static_cast<size_t>(skin)].joints) {
       const int p = parent[static_cast<size_t>(j)];
-      if ((p < 0 || !in[static_cast<size_t>(p)]) && std::find(tops.begin(), tops.end(), j) == tops.end()) tops.push_back(j);
+      if ((p < 0 || !in[static_cast<size_t>(p)]) && std::find(tops.begin(), tops.end(), j) == tops.end())
+        tops.push_back(j);
     }
     root = common_ancestor(tops, parent);
     if (root < 0) {
@@ -146,13 +149,15 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     if (animated.empty()) {
       int first = 0;
       if (!m.scenes.empty()) {
-        const auto& sc = m.scenes[static_cast<size_t>(m.defaultScene >= 0 && static_cast<size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0)];
+        const auto& sc = m.scenes[static_cast<size_t>(
+            m.defaultScene >= 0 && static_cast<size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0)];
         if (!sc.nodes.empty()) first = sc.nodes[0];
       }
       animated.push_back(first);
     }
     root = common_ancestor(animated, parent);
-    if (root < 0) return Unsupported(file + ": the animated nodes have no common root node (meo's skeletons have one root)");
+    if (root < 0)
+      return Unsupported(file + ": the animated nodes have no common root node (meo's skeletons have one root)");
     std::vector<int> stack = {root};
     size_t count = 0;
     while (!stack.empty()) {
@@ -256,8 +261,10 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
   }
   const double span = (end - start) * fps;
   if (!(span < static_cast<double>(lim.frames))) {
-    return limit_exceeded("frames", file + ": the animation (" + std::to_string(end - start) + " s at " +
-                                        std::to_string(fps) + " fps) frame count", span + 1);
+    return limit_exceeded(
+        "frames",
+        file + ": the animation (" + std::to_string(end - start) + " s at " + std::to_string(fps) + " fps) frame count",
+        span + 1);
   }
   const double whole = std::round(span);
   const int frames = static_cast<int>(std::abs(span - whole) < 1e-3 ? whole : std::ceil(span)) + 1;
@@ -299,24 +306,30 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     for (int suffix = 2; used.count(j.name); ++suffix) j.name = node.name + "_" + std::to_string(suffix);
     used.insert(j.name);
     j.parent = k == 0 ? -1 : meo_index[static_cast<size_t>(parent[n])];
-    parent_scale[k] = k == 0 ? rest_above.scl : parent_scale[static_cast<size_t>(j.parent)] * uscale[static_cast<size_t>(parent[n])];
-    j.offset = k == 0 ? Vec3(rest_above.pos + rest_above.scl * (rest_above.rot * rest[n].t)) : Vec3(parent_scale[k] * rest[n].t);
+    parent_scale[k] =
+        k == 0 ? rest_above.scl : parent_scale[static_cast<size_t>(j.parent)] * uscale[static_cast<size_t>(parent[n])];
+    j.offset = k == 0 ? Vec3(rest_above.pos + rest_above.scl * (rest_above.rot * rest[n].t))
+                      : Vec3(parent_scale[k] * rest[n].t);
     bool end_site = false;
     std::vector<meo::Channel> layout;
-    const bool has_children = std::any_of(node.children.begin(), node.children.end(), [&](int c) { return in[static_cast<size_t>(c)] != 0; });
+    const bool has_children =
+        std::any_of(node.children.begin(), node.children.end(), [&](int c) { return in[static_cast<size_t>(c)] != 0; });
     if (!extras_layout(node, &layout, &end_site)) {
       end_site = !has_children && !tchan[n] && !rchan[n] && k != 0;
       layout.clear();
       if (!end_site) layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
     }
-    if (end_site && (tchan[n] || rchan[n] || has_children)) end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+    if (end_site && (tchan[n] || rchan[n] || has_children))
+      end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
     j.end_site = end_site;
     const bool needs_position = k == 0 || tchan[n];
-    const bool has_position = std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c <= meo::Channel::kZpos; });
+    const bool has_position =
+        std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c <= meo::Channel::kZpos; });
     if (needs_position && !has_position) {
       layout.insert(layout.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
     }
-    if (!end_site && !std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c >= meo::Channel::kXrot; })) {
+    if (!end_site &&
+        !std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c >= meo::Channel::kXrot; })) {
       layout.insert(layout.end(), {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot});
     }
     j.channels = layout;
@@ -373,7 +386,8 @@ Expected<GltfContents> list_gltf_contents(const std::string& path) {
   auto model = gltf::load_model_file(path);
   if (!model) return model.status();
   GltfContents c;
-  for (size_t i = 0; i < model->animations.size(); ++i) c.animations.push_back(object_name(model->animations[i].name, "animation", i));
+  for (size_t i = 0; i < model->animations.size(); ++i)
+    c.animations.push_back(object_name(model->animations[i].name, "animation", i));
   for (size_t i = 0; i < model->skins.size(); ++i) c.skins.push_back(object_name(model->skins[i].name, "skin", i));
   return c;
 }

@@ -53,8 +53,8 @@ Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index
       }
     }
     const std::int64_t per_key = c.interpolation == Interpolation::kCubicSpline ? 3 : 1;
-    auto values = read_accessor(m, sampler.output, c.width, c.path == Path::kRotation, max_keys * per_key,
-                                what + " values");
+    auto values =
+        read_accessor(m, sampler.output, c.width, c.path == Path::kRotation, max_keys * per_key, what + " values");
     if (!values) return values.status();
     c.values = std::move(values).value();
     const size_t expected = c.times.size() * static_cast<size_t>(per_key) * static_cast<size_t>(c.width);
@@ -69,7 +69,9 @@ Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index
                                    c.values[i + 2] * c.values[i + 2] + c.values[i + 3] * c.values[i + 3]);
         // Tangents may have any length; only the key values themselves must be rotations.
         const bool is_value = per_key == 1 || (i / 4) % 3 == 1;
-        if (is_value && n < 1e-6) return ParseError(what + ": key " + std::to_string(i / 4 / static_cast<size_t>(per_key)) + " is a zero quaternion");
+        if (is_value && n < 1e-6)
+          return ParseError(what + ": key " + std::to_string(i / 4 / static_cast<size_t>(per_key)) +
+                            " is a zero quaternion");
       }
     }
     out.push_back(std::move(c));
@@ -107,9 +109,9 @@ void sample(const Channel& c, double t, double* out) {
     const double u2 = u * u, u3 = u2 * u;
     const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
     const double* v0 = value(i);
-    const double* b0 = v0 + w;                 // out-tangent of key i
+    const double* b0 = v0 + w;  // out-tangent of key i
     const double* v1 = value(i + 1);
-    const double* a1 = v1 - w;                 // in-tangent of key i + 1
+    const double* a1 = v1 - w;  // in-tangent of key i + 1
     for (size_t k = 0; k < w; ++k) out[k] = h00 * v0[k] + h10 * dt * b0[k] + h01 * v1[k] + h11 * dt * a1[k];
   }
   if (c.path == Path::kRotation) {

@@ -88,7 +88,8 @@ Status add_animation(const Motion& motion, const std::vector<int>& node_of, cons
         Vec3 t = motion.translation(f, j);
         t = j == 0 ? Vec3(unrot * (t - above.pos) / above.scl) : Vec3(t / parent_scale[static_cast<size_t>(j)]);
         if (!t.allFinite()) {
-          return InvalidArgument("frame " + std::to_string(f) + ", joint " + joint.name + ": a translation that is not finite");
+          return InvalidArgument("frame " + std::to_string(f) + ", joint " + joint.name +
+                                 ": a translation that is not finite");
         }
         for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(t[c]));
       }
@@ -102,7 +103,8 @@ Status add_animation(const Motion& motion, const std::vector<int>& node_of, cons
       Quat q = motion.rotation(f, j);
       if (j == 0) q = unrot * q;
       if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
-        return InvalidArgument("frame " + std::to_string(f) + ", joint " + joint.name + ": a rotation that is not finite");
+        return InvalidArgument("frame " + std::to_string(f) + ", joint " + joint.name +
+                               ": a rotation that is not finite");
       }
       q.normalize();
       if (f > 0 && q.dot(prev) < 0) q.coeffs() = -q.coeffs();  // the short way between keys
@@ -153,7 +155,8 @@ Expected<tinygltf::Model> fresh_model(const Motion& motion) {
     n.extras = meo_extras(joint);
     m.nodes.push_back(n);
     if (joint.parent >= 0) m.nodes[static_cast<size_t>(joint.parent)].children.push_back(j);
-    world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero());
+    world[static_cast<size_t>(j)] =
+        joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero());
     skin.joints.push_back(j);
   }
   // Inverse bind matrices: the rest pose has identity rotations, so each is a translation.
@@ -182,7 +185,8 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
   if (motion.frame_count() < 1 || motion.joint_count() < 1) {
     return InvalidArgument("a glTF animation needs at least one frame and one joint");
   }
-  if (!(motion.fps() > 0) || !std::isfinite(motion.fps())) return InvalidArgument("the motion's frame rate is not positive");
+  if (!(motion.fps() > 0) || !std::isfinite(motion.fps()))
+    return InvalidArgument("the motion's frame rate is not positive");
   tinygltf::Model m;
   const int joints = motion.joint_count();
   std::vector<int> node_of(static_cast<size_t>(joints));
@@ -219,7 +223,8 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
       uscale[n] = r->s.x();
     }
     std::vector<int> chain;
-    for (int n = parent[static_cast<size_t>(node_of[0])]; n >= 0; n = parent[static_cast<size_t>(n)]) chain.push_back(n);
+    for (int n = parent[static_cast<size_t>(node_of[0])]; n >= 0; n = parent[static_cast<size_t>(n)])
+      chain.push_back(n);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       auto r = gltf::node_rest(m, *it, options.template_path);
       if (!r) return r.status();
@@ -229,7 +234,8 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
     }
     for (int j = 1; j < joints; ++j) {
       double s = above.scl;
-      for (int n = parent[static_cast<size_t>(node_of[static_cast<size_t>(j)])]; n >= 0; n = parent[static_cast<size_t>(n)]) {
+      for (int n = parent[static_cast<size_t>(node_of[static_cast<size_t>(j)])]; n >= 0;
+           n = parent[static_cast<size_t>(n)]) {
         if (n == parent[static_cast<size_t>(node_of[0])]) break;
         s *= uscale[static_cast<size_t>(n)];
       }

@@ -21,7 +21,8 @@ std::string extension_of(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -38,13 +39,14 @@ Expected<MotionFormat> motion_format_for_path(const std::string& path, bool for_
   if (ext == "glb") return MotionFormat::kGlb;
   if (ext == "fbx") {
     if (for_writing) {
-      return InvalidArgument(path + ": meo does not write FBX; write glTF (.glb or .gltf), the interchange format "
-                                    "every DCC tool imports, or BVH");
+      return InvalidArgument(path +
+                             ": meo does not write FBX; write glTF (.glb or .gltf), the interchange format "
+                             "every DCC tool imports, or BVH");
     }
     return MotionFormat::kFbx;
   }
-  return InvalidArgument(path + ": " + "unknown extension '." + ext + "'" +
-                         "; " + (for_writing ? "meo writes " : "meo reads ") + supported_extensions(for_writing));
+  return InvalidArgument(path + ": " + "unknown extension '." + ext + "'" + "; " +
+                         (for_writing ? "meo writes " : "meo reads ") + supported_extensions(for_writing));
 }
 
 Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptions& options) {
@@ -60,11 +62,13 @@ Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptio
     case MotionFormat::kGltf:
     case MotionFormat::kGlb: {
       if (options.unit_scale != 0 && options.unit_scale != 1) {
-        return InvalidArgument(path + ": glTF lengths are metres by definition; a unit scale applies to BVH and FBX only");
+        return InvalidArgument(path +
+                               ": glTF lengths are metres by definition; a unit scale applies to BVH and FBX only");
       }
       if (options.fps_override != 0) {
-        return InvalidArgument(path + ": a frame rate override applies to BVH only; glTF keys are resampled to "
-                                      "sample_fps (--sample-fps)");
+        return InvalidArgument(path +
+                               ": a frame rate override applies to BVH only; glTF keys are resampled to "
+                               "sample_fps (--sample-fps)");
       }
       GltfReadOptions o;
       o.sample_fps = options.sample_fps;
@@ -78,7 +82,8 @@ Expected<Motion> read_motion_file(const std::string& path, const MotionReadOptio
   return Status(StatusCode::kInternal, path + ": unhandled format");
 }
 
-Expected<std::string> write_motion_bytes(const Motion& motion, const std::string& path, const MotionWriteOptions& options) {
+Expected<std::string> write_motion_bytes(const Motion& motion, const std::string& path,
+                                         const MotionWriteOptions& options) {
   auto format = motion_format_for_path(path, true);
   if (!format) return format.status();
   if (*format == MotionFormat::kBvh) {

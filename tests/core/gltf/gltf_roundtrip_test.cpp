@@ -152,25 +152,31 @@ TEST(GltfRead, CubicSplineIsHermite) {
   // One node, two keys at 0 and 1 s: translation x from 0 to 1 with out-tangent 3 at key 0 and
   // in-tangent 0 at key 1; rotation about Y from 0 to 90 degrees with zero tangents.
   const float h = std::sqrt(0.5f);
-  const std::vector<float> data = {0, 1,                                          // times
-                                   0, 0, 0, 0, 0, 0, 3, 0, 0,  0, 0, 0, 1, 0, 0, 0, 0, 0,  // translation a v b
-                                   0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,                        // rotation key 0
-                                   0, 0, 0, 0, 0, h, 0, h, 0, 0, 0, 0};                       // rotation key 1
+  const std::vector<float> data = {0, 1,                                                  // times
+                                   0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0,  // translation a v b
+                                   0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,                    // rotation key 0
+                                   0, 0, 0, 0, 0, h, 0, h, 0, 0, 0, 0};                   // rotation key 1
   const std::string raw(reinterpret_cast<const char*>(data.data()), data.size() * 4);
-  json j = {{"asset", {{"version", "2.0"}}},
-            {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"name", "box"}}}},
-            {"buffers", {{{"byteLength", raw.size()}, {"uri", "data:application/octet-stream;base64," + base64(raw)}}}},
-            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 8}},
-                             {{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 72}},
-                             {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 96}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
-                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
-                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}}}},
-            {"animations", {{{"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "CUBICSPLINE"}},
-                                           {{"input", 0}, {"output", 2}, {"interpolation", "CUBICSPLINE"}}}},
-                             {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
-                                           {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}}}};
+  json j = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"name", "box"}}}},
+      {"buffers", {{{"byteLength", raw.size()}, {"uri", "data:application/octet-stream;base64," + base64(raw)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 8}},
+        {{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 72}},
+        {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 96}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
+        {{"bufferView", 2}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}}}},
+      {"animations",
+       {{{"samplers",
+          {{{"input", 0}, {"output", 1}, {"interpolation", "CUBICSPLINE"}},
+           {{"input", 0}, {"output", 2}, {"interpolation", "CUBICSPLINE"}}}},
+         {"channels",
+          {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+           {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}}}};
   GltfReadOptions o;
   o.sample_fps = 4;
   auto m = read_gltf_memory(j.dump(), o, "cubic.gltf");
@@ -188,7 +194,10 @@ TEST(GltfRead, SceneTransformAboveTheRootIsFoldedIn) {
   json j = written_json(m);
   // An "Armature" node above the root: turned 90 degrees about X, scaled 0.01, moved.
   const double h = std::sqrt(0.5);
-  json arm = {{"name", "Armature"}, {"children", {0}}, {"rotation", {h, 0, 0, h}}, {"scale", {0.01, 0.01, 0.01}},
+  json arm = {{"name", "Armature"},
+              {"children", {0}},
+              {"rotation", {h, 0, 0, h}},
+              {"scale", {0.01, 0.01, 0.01}},
               {"translation", {1, 2, 3}}};
   j["nodes"].push_back(arm);
   j["scenes"][0]["nodes"] = {j["nodes"].size() - 1};
@@ -226,7 +235,8 @@ TEST(GltfRead, AnimationsAndSkinsByNameOrIndex) {
   o.animation = "third";
   auto missing = read_gltf_memory(text, o, "two.gltf");
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.status().message().find("no animation 'third'; the file has 0 'first', 1 'second'"), std::string::npos)
+  EXPECT_NE(missing.status().message().find("no animation 'third'; the file has 0 'first', 1 'second'"),
+            std::string::npos)
       << missing.status().message();
   o = {};
   o.skin = "nope";
@@ -251,10 +261,15 @@ TEST(GltfWrite, TemplateKeepsMeshSkinAndMaterial) {
   const std::string enc = base64(raw);
   j["buffers"].push_back({{"byteLength", raw.size()}, {"uri", "data:application/octet-stream;base64," + enc}});
   j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", raw.size()}});
-  j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 3},
-                            {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {0.1, 0.1, 0}}});
+  j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1},
+                            {"componentType", 5126},
+                            {"count", 3},
+                            {"type", "VEC3"},
+                            {"min", {0, 0, 0}},
+                            {"max", {0.1, 0.1, 0}}});
   j["materials"] = {{{"name", "skin_material"}}};
-  j["meshes"] = {{{"name", "body"}, {"primitives", {{{"attributes", {{"POSITION", j["accessors"].size() - 1}}}, {"material", 0}}}}}};
+  j["meshes"] = {{{"name", "body"},
+                  {"primitives", {{{"attributes", {{"POSITION", j["accessors"].size() - 1}}}, {"material", 0}}}}}};
   j["nodes"].push_back({{"name", "body"}, {"mesh", 0}});
   j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
   const std::string tpl = dir + "/with_mesh.gltf";
