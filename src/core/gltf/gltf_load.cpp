@@ -69,8 +69,11 @@ bool in_range(int index, size_t size) { return index >= 0 && static_cast<size_t>
 Status check_indices(const tinygltf::Model& m, const std::string& name) {
   const auto bad = [&](const std::string& what) { return ParseError(name + ": " + what); };
   const Limits lim = limits();
-  if (static_cast<std::int64_t>(m.nodes.size()) > lim.joints * 64 + 4096) {
-    return limit_exceeded("joints", name + ": the file's node count", static_cast<double>(m.nodes.size()));
+  // Nodes beyond the skeleton (meshes, cameras, helpers) are allowed, within 64 per joint allowed.
+  const std::int64_t max_nodes = lim.joints * 64 + 4096;
+  if (static_cast<std::int64_t>(m.nodes.size()) > max_nodes) {
+    return OutOfRange(name + ": " + std::to_string(m.nodes.size()) + " nodes, more than the " + std::to_string(max_nodes) +
+                      " meo reads (64 per joint of the joints limit, docs/LIMITS.md)");
   }
   for (size_t i = 0; i < m.bufferViews.size(); ++i) {
     const auto& v = m.bufferViews[i];
