@@ -208,3 +208,29 @@ if(TARGET meo_cli)
     set_tests_properties(${t}_browser_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
+# glTF 2.0 in and out, the format following the extension (docs/ARCHITECTURE.md, "File formats").
+meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_test.cpp)
+if(TARGET gltf_roundtrip_test)
+  target_link_libraries(gltf_roundtrip_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+# Host programs on meo's glTF output: the Khronos validator (node) and Blender's importer.
+if(TARGET meo_cli)
+  set(MEO_NODE_MODULES "${PROJECT_SOURCE_DIR}/node_modules" CACHE PATH "node_modules holding gltf-validator")
+  add_test(NAME gltf_validator
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/gltf_validator_test.sh $<TARGET_FILE:meo_cli>
+                   ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
+  set_tests_properties(gltf_validator PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "gltf validator: ok")
+endif()
+add_executable(gltf_fk_dump host/gltf_fk_dump.cpp)
+target_link_libraries(gltf_fk_dump PRIVATE meo_core nlohmann_json::nlohmann_json)
+add_test(NAME blender_gltf_import
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/blender_gltf_test.sh $<TARGET_FILE:gltf_fk_dump>
+                 ${MEO_SHARED_DIR}/data/mocap ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_gltf_import PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "blender gltf import: ok")
+if(TARGET meo_cli)
+  add_test(NAME cli_gltf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_gltf_test.sh $<TARGET_FILE:meo_cli>
+                                 ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(cli_gltf PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli gltf test: ok")
+endif()

@@ -9,9 +9,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/engine/inbetween.hpp"
-#include "meo/core/io/file_output.hpp"
 #include "session_setup.hpp"
 
 namespace meo::cli {
@@ -49,8 +47,8 @@ int cmd_inbetween(int argc, char** argv) {
     }
   }
   Args args;
-  const std::vector<std::string> valued = {"from",  "to",        "output", "infiller", "model-dir",
-                                           "steps", "input-fps", "units",  "rig"};
+  const std::vector<std::string> valued =
+      with_read_options({"from", "to", "output", "infiller", "model-dir", "steps", "rig", "template"});
   if (!parse_args(static_cast<int>(rest.size()), rest.data(), {"canonical", "quiet"}, valued, &args)) return 2;
   if (args.positional.size() != 1 || !args.has("output") || !args.has("from") || !args.has("to")) {
     return usage_error("inbetween");
@@ -68,7 +66,7 @@ int cmd_inbetween(int argc, char** argv) {
       at = comma + 1;
     }
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   Motion source;
   if (!load_motion(args.positional[0], ro, &source)) return 1;
@@ -89,12 +87,7 @@ int cmd_inbetween(int argc, char** argv) {
     std::fprintf(stderr, "meo: %s\n", out.status().message().c_str());
     return 1;
   }
-  const Status s =
-      write_file_atomic(args.get("output"), write_bvh_string(args.has("canonical") ? canonical_out : *out));
-  if (!s.ok()) {
-    std::fprintf(stderr, "meo: %s (nothing was written)\n", s.message().c_str());
-    return 1;
-  }
+  if (!save_motion(args.has("canonical") ? canonical_out : *out, args.get("output"), args)) return 1;
   if (!args.has("quiet")) {
     std::printf("inbetween: frames %d-%d regenerated (%d keys kept) by the %s infill in %.1f ms\n", gap->from + 1,
                 gap->to - 1, static_cast<int>(gap->keys.size()), infiller->name(), ms);

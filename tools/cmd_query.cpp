@@ -12,14 +12,14 @@ namespace meo::cli {
 int cmd_query(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {"verb", "contacts", "important"},
-                  {"joint", "moment", "start", "end", "input-fps", "units", "rig"}, &args)) {
+                  with_read_options({"joint", "moment", "start", "end", "rig"}), &args)) {
     return 2;
   }
   const bool moment_query = args.has("joint") || args.has("moment");
   if (args.positional.size() != 1 || (!moment_query && !args.has("contacts") && !args.has("important"))) {
     return usage_error("query");
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   Motion source;
   if (!load_motion(args.positional[0], ro, &source)) return 1;

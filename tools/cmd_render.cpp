@@ -51,14 +51,14 @@ std::vector<int> peak_frames(const Motion& m, bool hands, int count) {
 int cmd_render(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, {},
-                  {"frames", "start", "end", "at", "input-fps", "units", "rig", "output", "title", "size", "peaks"},
+                  with_read_options({"frames", "start", "end", "at", "rig", "output", "title", "size", "peaks"}),
                   &args)) {
     return 2;
   }
   if (args.positional.empty() || args.positional.size() > 4 || !args.has("output")) {
     return usage_error("render");
   }
-  BvhReadOptions ro;
+  MotionReadOptions ro;
   if (!read_options(args, &ro)) return 2;
   std::vector<Retargeted> motions;
   for (const std::string& path : args.positional) {

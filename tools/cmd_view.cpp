@@ -101,7 +101,7 @@ int view_main(int argc, char** argv) {
   src.label = "the source";
   motions.push_back(src);
   if (args.positional.size() > 1) {
-    BvhReadOptions ro;
+    MotionReadOptions ro;
     if (!read_options(args, &ro)) return 2;
     edited.reserve(args.positional.size() - 1);
     for (size_t i = 1; i < args.positional.size(); ++i) {

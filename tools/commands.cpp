@@ -28,8 +28,14 @@ namespace {
 
 // Option texts several commands share.
 #define MEO_INPUT_OPTIONS                                                                             \
-  "  --input-fps N    use N frames per second instead of the file header's (1 to 10000)\n"            \
-  "  --units U        metres per file unit: m, cm, mm, inch, cmu or a number (detected by default)\n" \
+  "  Motions are read from .bvh, .gltf, .glb and .fbx and written as .bvh, .gltf or .glb (the format\n" \
+  "  follows the extension).\n"                                                                        \
+  "  --input-fps N    BVH: use N frames per second instead of the file header's (1 to 10000)\n"       \
+  "  --units U        BVH: metres per file unit: m, cm, mm, inch, cmu or a number (detected)\n"      \
+  "  --animation NAME|N  glTF/FBX: which animation (default the first)\n"                              \
+  "  --skin NAME|N    glTF: which skin (default the first)\n"                                          \
+  "  --sample-fps N   glTF/FBX: the frame rate keys are resampled to (default: from the key times)\n"  \
+  "  --template T.glb glTF output: keep this file's meshes and skin, replace its animation\n"           \
   "  --rig NAME|MAP.json  a built-in rig map (cc, daz, cmu31, bandai, mixamo, smpl) or a JSON rig map\n"
 
 #define MEO_SESSION_OPTIONS                                                                              \
