@@ -210,18 +210,27 @@ static class MeoTests
             Check(contacts.Length >= 2 && contacts.Length % 2 == 0 && contacts[0] <= contacts[1], "contacts");
         }
 
-        // ---- The log callback: "auto" with a model folder that does not exist falls back to the
-        // spline and says so through it.
-        var logged = new List<string>();
-        Library.SetLogCallback((level, message) => { if (level >= 2) logged.Add(message); });
-        using (var fallback = new Session(clip, new SessionOptions { ModelDir = "/nonexistent/meo-models" }))
+        // ---- The learned infill, asked for by name with a loaded model, runs (with a log callback
+        // installed: it must not disturb the call); asked for with a folder that does not exist, it is
+        // refused naming it ("auto" is the spline, docs/BENCHMARKS.md "In-betweening").
+        Library.SetLogCallback((level, message) => { });
+        using (var model = Model.Load())
+        using (var learned = new Session(clip, new SessionOptions { Infiller = "diffusion", Model = model }))
         {
-            fallback.Edit("kick higher");
-            Check(fallback.ReportJson(1).Contains("\"infiller\": \"spline\""), "the fallback ran the spline");
+            learned.Edit("kick higher");
+            Check(learned.ReportJson(1).Contains("\"infiller\": \"diffusion\""), "the learned infill ran");
         }
         Library.SetLogCallback(null);
-        Check(logged.Exists(m => m.Contains("/nonexistent/meo-models")), "no warning naming the model folder: " +
-                                                                         string.Join(" | ", logged.ToArray()));
+        try
+        {
+            using (var missing = new Session(clip, new SessionOptions { Infiller = "diffusion", ModelDir = "/nonexistent/meo-models" }))
+                missing.Edit("kick higher");
+            Check(false, "a missing model folder was not refused");
+        }
+        catch (MeoException refused)
+        {
+            Check(refused.Message.Contains("/nonexistent/meo-models"), "the refusal names the folder: " + refused.Message);
+        }
 
         // ---- Handles: Dispose frees once, later use is ObjectDisposedException, not a crash.
         rules.Dispose();
