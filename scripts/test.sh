@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Setup, configure, build and run every test: ctest (C++ unit and data tests, the C example, the
 # strict-C header check, the install consumer, the CLI, the Python binding) and a bounded
-# libFuzzer run of the BVH parser, the program parser, the model sidecar validator and the rig map
-# reader, then the suite under ASan and UBSan (scripts/sanitize.sh). Usage: scripts/test.sh [FUZZ_SECONDS]
+# libFuzzer run of the BVH parser, the program parser, the model sidecar validator, the rig map
+# reader and the glTF reader, then the suite under ASan and UBSan (scripts/sanitize.sh). Usage: scripts/test.sh [FUZZ_SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds=${1:-${MEO_FUZZ_SECONDS:-60}}
@@ -19,7 +19,7 @@ bindings/python/tests/pip_install_test.sh build
 # Fuzzing needs clang's libFuzzer: a separate build of the core only.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEO_BUILD_FUZZERS=ON -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_TOOLS=OFF \
   -DMEO_WITH_TORCH=OFF -DMEO_WITH_CURL=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target bvh_fuzz program_fuzz sidecar_fuzz rig_map_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target bvh_fuzz program_fuzz sidecar_fuzz rig_map_fuzz gltf_fuzz
 echo "fuzzing the BVH parser for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_fuzz.sh tests/fuzz/bvh_fuzz "$PWD/../../shared/data/mocap" "$fuzz_seconds")
 echo "fuzzing the program parser for ${fuzz_seconds} s"
@@ -28,7 +28,8 @@ echo "fuzzing the model sidecar validator for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_sidecar_fuzz.sh tests/fuzz/sidecar_fuzz "$PWD/../models" "$fuzz_seconds")
 echo "fuzzing the rig map reader for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_rig_map_fuzz.sh tests/fuzz/rig_map_fuzz "$fuzz_seconds")
-(cmake --build build-fuzz -j"$(nproc)" --target gltf_fuzz && cd build-fuzz && echo "fuzzing the glTF reader for ${fuzz_seconds} s" && ../tests/fuzz/run_gltf_fuzz.sh tests/fuzz/gltf_fuzz "$fuzz_seconds")
+echo "fuzzing the glTF reader for ${fuzz_seconds} s"
+(cd build-fuzz && ../tests/fuzz/run_gltf_fuzz.sh tests/fuzz/gltf_fuzz "$fuzz_seconds")
 if ls build-fuzz/crash-* >/dev/null 2>&1; then
   echo "fuzzer found a crash: build-fuzz/crash-*" >&2
   exit 1
