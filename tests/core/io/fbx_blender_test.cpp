@@ -5,6 +5,9 @@
 // positions must match Blender's within 1 mm, with the body height of the BVH. Variants cover
 // Blender's scale options, a centimetre scene, a Z-up export, leaf bones and Mixamo names. Then
 // bad files: an FBX without animation and a truncated FBX are clear errors naming the file.
+// Then the path from meo's glTF: meo writes the clip as .glb, Blender imports it with its glTF
+// importer and exports FBX (tests/blender/gltf_to_fbx.py, next to SCRIPT), and meo's reading of
+// that FBX must match meo's own FK of the BVH, joint by joint (by name) on every frame, within 1 mm.
 // Usage: fbx_blender_test SCRIPT WORK_DIR. Exit 77 (skip) only when blender is not installed.
 #include <sys/stat.h>
 #include <unistd.h>
@@ -22,6 +25,7 @@
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/io/fbx_reader.hpp"
+#include "meo/core/io/motion_file.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/core/rig/retarget.hpp"
 #include "meo/core/rig/rig_map.hpp"
@@ -241,6 +245,96 @@ int main(int argc, char** argv) {
     }
     const std::string want_rig = k.mixamo ? "mixamo" : rig_bvh;
     if (rig_fbx != want_rig) fail(k.rig + " (" + k.label + "): rig detected as " + rig_fbx + ", not " + want_rig);
+  }
+
+  // meo's glTF -> Blender's glTF importer -> Blender's FBX exporter -> meo (docs/ARCHITECTURE.md,
+  // "FBX"). The first kGltfFrames frames of each rig's first clip, every one compared.
+  constexpr int kGltfFrames = 240;
+  const std::string gltf_script = script.substr(0, script.find_last_of('/') + 1) + "gltf_to_fbx.py";
+  for (const std::string rig : {"bandai", "cc", "cmu31", "daz"}) {
+    if (!clip_of.count(rig)) {
+      fail("no clip of rig " + rig + " in the manifest");
+      continue;
+    }
+    auto bvh = meo::read_bvh_file(clip_of[rig]);
+    if (!bvh.ok()) {
+      fail(bvh.status().message());
+      continue;
+    }
+    auto src = meo::clip(*bvh, 0, std::min(kGltfFrames, bvh->frame_count()));
+    if (!src.ok()) {
+      fail(src.status().message());
+      continue;
+    }
+    const std::string stem = work + "/gltf_" + rig;
+    if (meo::Status st = meo::write_motion_file(*src, stem + ".glb"); !st.ok()) {
+      fail(st.message());
+      continue;
+    }
+    char fps_text[32];
+    std::snprintf(fps_text, sizeof fps_text, "%.9g", src->fps());
+    const std::string cmd = "'" + blender + "' -b --factory-startup --python-exit-code 1 --python '" + gltf_script +
+                            "' -- '" + stem + ".glb' '" + stem + ".fbx' " + fps_text + " > '" + stem +
+                            ".blender.log' 2>&1";
+    if (run(cmd) != 0) {
+      fail(rig + " (meo's glTF): blender failed; see " + stem + ".blender.log");
+      continue;
+    }
+    meo::MotionReadOptions ro;
+    ro.sample_fps = src->fps();  // FBX frame f is the clip's frame f (the scene ran at the clip's rate)
+    auto fbx = meo::read_fbx_file(stem + ".fbx", ro);
+    if (!fbx.ok()) {
+      fail(rig + " (meo's glTF): " + fbx.status().message());
+      continue;
+    }
+    const meo::Motion& m = *fbx;
+    if (m.frame_count() != src->frame_count()) {
+      fail(rig + " (meo's glTF): " + std::to_string(m.frame_count()) + " frames read, the clip has " +
+           std::to_string(src->frame_count()));
+      continue;
+    }
+    const meo::Skeleton& ssk = src->skeleton();
+    std::vector<int> joint_of;
+    std::string unmatched, extra;
+    for (int j = 0; j < ssk.joint_count(); ++j) {
+      joint_of.push_back(m.skeleton().find(ssk.joint(j).name));
+      if (joint_of.back() < 0) unmatched += " " + ssk.joint(j).name;
+    }
+    for (int j = 0; j < m.joint_count(); ++j)
+      if (ssk.find(m.skeleton().joint(j).name) < 0) extra += " " + m.skeleton().joint(j).name;
+    if (!unmatched.empty()) {
+      fail(rig + " (meo's glTF): joints of the BVH missing from the FBX read:" + unmatched);
+      continue;
+    }
+    double worst = 0;
+    int worst_frame = 0, worst_joint = 0;
+    meo::WorldPose want, got;
+    for (int f = 0; f < m.frame_count(); ++f) {
+      meo::compute_world_pose(*src, f, &want);
+      meo::compute_world_pose(m, f, &got);
+      for (int j = 0; j < ssk.joint_count(); ++j) {
+        const double e = (got.positions[static_cast<size_t>(joint_of[static_cast<size_t>(j)])] -
+                          want.positions[static_cast<size_t>(j)])
+                             .norm();
+        if (e > worst) worst = e, worst_frame = f, worst_joint = j;
+      }
+    }
+    std::string rig_bvh, rig_fbx;
+    const double h_bvh = body_height(*src, &rig_bvh);
+    const double h_fbx = body_height(m, &rig_fbx);
+    std::printf(
+        "%-7s meo's glTF -> Blender -> FBX: %3d joints (%d matched by name, extra:%s), %d frames at %g fps, max "
+        "error %.4f mm (%s, frame %d), body height %.4f m (BVH %.4f m), rig %s\n",
+        rig.c_str(), m.joint_count(), ssk.joint_count(), extra.empty() ? " none" : extra.c_str(), m.frame_count(),
+        m.fps(), worst * 1000, ssk.joint(worst_joint).name.c_str(), worst_frame, h_fbx, h_bvh, rig_fbx.c_str());
+    if (std::abs(m.fps() - src->fps()) > 1e-6)
+      fail(rig + " (meo's glTF): fps " + std::to_string(m.fps()) + ", the clip's is " + std::to_string(src->fps()));
+    if (!(worst < 1e-3))
+      fail(rig + " (meo's glTF): max error " + std::to_string(worst * 1000) + " mm at " +
+           ssk.joint(worst_joint).name + ", frame " + std::to_string(worst_frame));
+    if (!(std::abs(h_fbx - h_bvh) < 1e-3 && h_fbx > 1.4 && h_fbx < 2.0))
+      fail(rig + " (meo's glTF): body height " + std::to_string(h_fbx) + " m, the BVH's " + std::to_string(h_bvh));
+    if (rig_fbx != rig_bvh) fail(rig + " (meo's glTF): rig detected as " + rig_fbx + ", not " + rig_bvh);
   }
 
   // Bad files Blender makes: no animation, and a truncated FBX.
