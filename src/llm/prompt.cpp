@@ -46,7 +46,11 @@ std::string api_stubs() {
   s += "def do_change_speed(speed, start_time, end_time=None, amount=\"normal\"): ...\n";
   s += "def at_frame(n, is_verb=False): ...\n";
   s += "def at_global_moment(moment, is_verb=False): ...\n";
-  s += "def when_joint(joint, moment, is_verb=False): ...   # also as_joint, before_joint, after_joint\n";
+  s += "def when_joint(joint, moment, is_verb=False, occurrence=None): ...   # also as_joint, before_joint, "
+       "after_joint\n";
+  s += "# occurrence= picks one of a repeated moment (docs/MEO_LANGUAGE.md, \"Repeated moments\"): absent = the most "
+       "extreme one, \"all\" = every one (do_rotate / do_translate only), 2 = the second in time, \"playhead\" = "
+       "the one nearest get_current_frame().\n";
   s += "def get_current_frame(): ...   # the frame the user is looking at\n";
   s += "# is_verb=True: the edit is a movement that starts at that time and ends in a pose.\n";
   s += phrase_notes();
@@ -64,7 +68,8 @@ std::string phrase_notes() {
   for (const auto& d : detail::limb_directions()) {
     s += std::string(" ") + d.limb + " " + d.word + " = " + d.joint + " " + d.direction + ";";
   }
-  s += "\n#   \"the second kick\", \"every punch\": a repeated moment resolves to its most extreme occurrence; say "
+  s += "\n#   \"the second kick\" = occurrence=2, \"every punch\" = occurrence=\"all\", \"this kick\" / \"the kick "
+       "here\" = occurrence=\"playhead\"; \"the last kick\" has no occurrence (they count from the first): say "
        "so instead of guessing.\n";
   return s;
 }

@@ -18,6 +18,14 @@ std::string words(const std::string& name) {
   return s;
 }
 
+// "every time", "the 2nd time", "the time nearest the playhead" (docs/MEO_LANGUAGE.md, "Repeated moments").
+std::string which(const TimeExpr& t) {
+  if (t.occurrence.empty()) return "";
+  if (t.occurrence == "all") return " (every time)";
+  if (t.occurrence == "playhead") return " (the time nearest the playhead)";
+  return " (time number " + t.occurrence + ")";
+}
+
 std::string when(const TimeExpr& t) {
   switch (t.fn) {
     case TimeFn::kAtFrame:
@@ -28,11 +36,11 @@ std::string when(const TimeExpr& t) {
       return "at the playhead";
     case TimeFn::kWhenJoint:
     case TimeFn::kAsJoint:
-      return "when the " + words(t.joint) + " is " + words(t.moment);
+      return "when the " + words(t.joint) + " is " + words(t.moment) + which(t);
     case TimeFn::kBeforeJoint:
-      return "just before the " + words(t.joint) + " is " + words(t.moment);
+      return "just before the " + words(t.joint) + " is " + words(t.moment) + which(t);
     case TimeFn::kAfterJoint:
-      return "just after the " + words(t.joint) + " is " + words(t.moment);
+      return "just after the " + words(t.joint) + " is " + words(t.moment) + which(t);
   }
   return "";
 }

@@ -29,6 +29,9 @@ struct When {
   program::TimeFn fn = program::TimeFn::kWhenJoint;  // kAction / kJoint: when / as / before / after
   Action action = Action::kNone;                     // kAction
   std::string joint;                                 // kJoint
+  // kAction / kJoint: which occurrence of a repeated moment ("the second kick"): "" the most extreme,
+  // "all", "playhead" or a number (docs/MEO_LANGUAGE.md, "Repeated moments").
+  std::string occurrence;
 };
 
 struct Clause {
@@ -64,7 +67,8 @@ class Reader {
   // Pieces of the stages.
   When read_global_time(Words* w) const;
   Expected<When> read_clause_time(const Words& clause);
-  Status check_scope(const Frame& f) const;
+  Expected<When> read_clause_moment(const Words& clause);
+  Expected<std::string> read_scope(Words* w) const;
   Status resolve_also(Frame* f);
   void resolve_pronoun(Frame* f);
   void resolve_sides(Frame* f);

@@ -193,8 +193,16 @@ Expected<Translation> Reader::read() {
   for (Frame& f : frames) {
     auto r = resolve(std::move(f));
     if (!r.ok()) return not_understood(r.status().message());
+    const std::string occurrence = r->when.occurrence;
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
+    const bool scoped = std::any_of(o->begin(), o->end(), [](const Op& x) {
+      return !x.time.occurrence.empty() || (x.end && !x.end->occurrence.empty());
+    });
+    if (!occurrence.empty() && !scoped && r->copied.empty()) {
+      return not_understood("I did not understand which moment \"" + join(r->words) +
+                            "\" picks out: the edit has no kick, punch, jump or step to count.");
+    }
     ops.insert(ops.end(), o->begin(), o->end());
   }
   return make(ops, latest_, explain(ops));
@@ -277,7 +285,16 @@ Expected<When> Reader::take_time_clause(Words* w) {
 
 // One time clause: "when" + an action ("you kick", "landing"), "in the air", or a part and a moment
 // ("the right foot is highest", "the left hand is furthest out", "the left foot hits the ground").
-Expected<When> Reader::read_clause_time(const Words& c) {
+Expected<When> Reader::read_clause_time(const Words& clause) {
+  Words c = clause;
+  auto scope = read_scope(&c);
+  if (!scope.ok()) return scope.status();
+  auto wh = read_clause_moment(c);
+  if (wh.ok() && wh->kind != When::kNone) wh->occurrence = *scope;
+  return wh;
+}
+
+Expected<When> Reader::read_clause_moment(const Words& c) {
   When wh;
   const std::string& k = c[0];
   wh.fn = k == "after" || k == "once"     ? TimeFn::kAfterJoint
@@ -399,9 +416,19 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   Frame f;
   f.words = c.words;
   f.after_then = c.after_then;
+  auto scope = read_scope(&f.words);
+  if (!scope.ok()) return scope.status();
   When own = read_global_time(&f.words);
   f.own_time = own.kind != When::kNone;
   f.when = f.own_time ? own : shared;
+  if (!scope->empty()) {
+    // "the second kick higher": the action's (or the time clause's) moment, that occurrence.
+    if (f.when.kind != When::kNone && f.when.kind != When::kAction && f.when.kind != When::kJoint) {
+      return InvalidArgument("I did not understand when to edit: the instruction names one kick, punch or jump (" +
+                             *scope + ") and also a time of the clip; say only one of them.");
+    }
+    f.when.occurrence = *scope;
+  }
   f.words.erase(std::remove(f.words.begin(), f.words.end(), ","), f.words.end());
   f.parts = find_parts(f.words);
   f.action = first_action(f.words);
@@ -418,7 +445,6 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
 // ---- stage 3: resolution ---------------------------------------------------------------------
 
 Expected<Frame> Reader::resolve(Frame f) {
-  if (Status s = check_scope(f); !s.ok()) return s;
   if (f.action == Action::kKick && !f.parts.empty() && f.parts[0].side == Side::kBoth && leg_part(f.parts[0].part)) {
     return InvalidArgument("I cannot kick with both legs at once: a kick edit moves one foot; say which leg.");
   }
@@ -439,25 +465,54 @@ Expected<Frame> Reader::resolve(Frame f) {
   return f;
 }
 
-// "the second kick", "every punch": a moment that occurs several times resolves to the most extreme
-// occurrence (docs/MEO_LANGUAGE.md section 6); picking one is not expressible yet.
-Status Reader::check_scope(const Frame& f) const {
-  static const std::initializer_list<const char*> kOrdinal = {"first", "second", "third", "fourth", "fifth",
-                                                              "last",  "every",  "each",  "all",    "final"};
-  static const std::initializer_list<const char*> kEvent = {"kick", "kicks",  "punch",   "punches", "jump", "jumps",
-                                                            "hop",  "hops",   "step",    "steps",   "wave", "waves",
-                                                            "the",  "strike", "strikes", "jab",     "jabs", "time"};
-  const Words& w = f.words;
+// "the second kick", "every punch", "this kick", "the kick here", "the kick at the playhead": which
+// occurrence of a repeated moment the words name (docs/MEO_LANGUAGE.md, "Repeated moments"): "" none,
+// "all", "playhead" or a number. Removes "here" / "at the playhead" when they scope the action, so
+// they are not read as the playhead frame itself. "the last kick" is refused: the engine counts
+// occurrences from the first.
+Expected<std::string> Reader::read_scope(Words* words) const {
+  static const std::pair<const char*, const char*> kOrdinal[] = {
+      {"first", "1"},  {"1st", "1"},   {"second", "2"}, {"2nd", "2"},  {"third", "3"},   {"3rd", "3"},
+      {"fourth", "4"}, {"4th", "4"},   {"fifth", "5"},  {"5th", "5"},  {"every", "all"}, {"each", "all"},
+      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""}};
+  static const std::initializer_list<const char*> kEvent = {"kick",  "kicks",   "punch", "punches", "jump",
+                                                            "jumps", "hop",     "hops",  "step",    "steps",
+                                                            "wave",  "waves",   "strike", "strikes", "jab",
+                                                            "jabs",  "landing", "landings", "leap", "leaps"};
+  Words& w = *words;
   for (size_t i = 0; i + 1 < w.size(); ++i) {
-    if (!is_any(w[i], kOrdinal)) continue;
+    const std::pair<const char*, const char*>* ord = nullptr;
+    for (const auto& o : kOrdinal) {
+      if (w[i] == o.first) ord = &o;
+    }
+    if (!ord) continue;
     size_t k = i + 1;
     if (w[k] == "the" && k + 1 < w.size()) ++k;
-    if (!is_any(w[k], kEvent) || w[k] == "the" || w[k] == "time") continue;
-    return Unsupported("I cannot pick out \"" + w[i] + " " + w[k] +
-                       "\": a moment that happens several times resolves to the most extreme one, so an edit "
-                       "cannot yet choose one occurrence or all of them.");
+    if (!is_any(w[k], kEvent)) continue;
+    if (!*ord->second) {
+      return Unsupported("I cannot pick out \"" + w[i] + " " + w[k] +
+                         "\": occurrences of a repeated moment are counted from the first, so say which one, for "
+                         "example \"the second " + w[k] + "\" or \"every " + w[k] + "\".");
+    }
+    return std::string(ord->second);
   }
-  return Status();
+  // "the kick here", "the punch right here", "the kick at the playhead".
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (!is_any(w[i], kEvent)) continue;
+    size_t k = i + 1;
+    if (k < w.size() && w[k] == "right") ++k;
+    if (k < w.size() && w[k] == "here") {
+      w.erase(w.begin() + static_cast<long>(i + 1), w.begin() + static_cast<long>(k + 1));
+      return std::string("playhead");
+    }
+  }
+  for (size_t i = 0; i + 2 < w.size(); ++i) {
+    if (w[i] == "at" && w[i + 1] == "the" && w[i + 2] == "playhead" && first_action(w) != Action::kNone) {
+      w.erase(w.begin() + static_cast<long>(i), w.begin() + static_cast<long>(i + 3));
+      return std::string("playhead");
+    }
+  }
+  return std::string();
 }
 
 // The side and part a context string names ("a person lifts the left arm"), if it names one like `like`.
@@ -650,9 +705,13 @@ std::optional<Translation> Reader::read_meta() {
   for (const char* u : undo) {
     if (all == u) {
       if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
+      // Undo after undo keeps stepping back, as Session::undo() does (Session::undo_target()).
+      const int target = s_.undo_target();
+      if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
       Translation t;
       t.kind = Translation::Kind::kRestore;
-      t.restore = std::max(0, s_.entry(latest_).loaded_from);
+      t.restore = target;
+      t.undo = true;
       t.message = "undo: back to motion_" + std::to_string(t.restore);
       return t;
     }
@@ -847,11 +906,13 @@ Status Reader::single_time(TimeExpr* t, Action fallback) const {
       return Status();
     case When::kJoint:
       *t = joint_time(wh.fn, wh.joint, wh.moment);
+      t->occurrence = wh.occurrence;
       return Status();
     case When::kAction: {
       auto am = const_cast<Reader*>(this)->action_moment(wh.action);
       if (!am.ok()) return am.status();
       *t = joint_time(wh.fn, am->first, am->second);
+      t->occurrence = wh.occurrence;
       return Status();
     }
   }
@@ -901,6 +962,12 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
       break;
     }
   }
+  if (wh.occurrence == "all") {
+    // An interval has one start and one end (docs/MEO_LANGUAGE.md, "Repeated moments").
+    return InvalidArgument(
+        "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
+        "interval, so say which one, for example \"the second kick\".");
+  }
   if (wh.fn == TimeFn::kAfterJoint) {
     *start = joint_time(TimeFn::kAfterJoint, joint, moment);
     *end = global_time("end_of_motion");
@@ -911,6 +978,8 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
     *start = joint_time(TimeFn::kBeforeJoint, joint, moment);
     *end = joint_time(TimeFn::kAfterJoint, joint, moment);
   }
+  start->occurrence = wh.occurrence;
+  if (*end && (*end)->fn != TimeFn::kGlobalMoment) (*end)->occurrence = wh.occurrence;
   return Status();
 }
 

@@ -141,6 +141,11 @@ bool op_matches(const std::string& want, const program::Op& op) {
       break;
   }
   if (!ok) return false;
+  // occ=: the occurrence of a repeated moment ("the second kick": occ=2, "every kick": occ=all);
+  // without it the op must not pick one (docs/MEO_LANGUAGE.md, "Repeated moments").
+  const std::string occ = keys.count("occ") ? keys["occ"] : "";
+  if (op.time.occurrence != occ || (op.end && op.end->fn != program::TimeFn::kGlobalMoment && op.end->occurrence != occ))
+    return false;
   if (keys.count("amount") && !one_of(keys["amount"], op.amount)) return false;
   if (keys.count("time")) {
     bool any = false;
@@ -288,6 +293,82 @@ TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   EXPECT_GE(pct(ho.at("ALL")), 90.0) << "holdout accuracy under 90%";
 }
 
+// ---- end to end: Fidelity-Auto on the translated edits ------------------------------------
+
+// A row whose expected essentials are an edit (not only "refuse" / "restore").
+bool expects_edit(const Row& r) {
+  for (const auto& alt : split(r.expected, " || ")) {
+    const std::string a = trim(alt);
+    if (a != "refuse" && a != "restore") return true;
+  }
+  return false;
+}
+
+// Runs the row's instruction through the session (after its history) with the rule translator;
+// true when the edit ran and every one of its Fidelity-Auto checks passed. `why` says otherwise.
+bool edit_passes(const Row& r, std::string& why) {
+  const test::Clip& c = clip_for(r.clip);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  if (!s.ok()) {
+    why = "session: " + s.status().message();
+    return false;
+  }
+  Session session = std::move(s).value();
+  session.set_playhead(session.motion(0).frame_count() / 3);
+  llm::RuleTranslator rules;
+  if (!r.history.empty()) {
+    for (const auto& h : split(r.history, " | ")) {
+      auto e = session.edit(h, rules, r.context);
+      if (!e.ok()) {
+        why = "history '" + h + "' failed: " + e.status().message();
+        return false;
+      }
+    }
+  }
+  auto e = session.edit(r.instruction, rules, r.context);
+  if (!e.ok()) {
+    why = "not run: " + e.status().message();
+    return false;
+  }
+  if (e->fidelity_passed == e->fidelity_total) return true;
+  why = session.entry(session.motion_count() - 1).program;
+  for (const auto& o : e->ops) {
+    if (!o.passed) why += "\n       [" + o.text + ": " + o.check + "]";
+  }
+  return false;
+}
+
+Score fidelity(const std::vector<Row>& rows, bool print_failures) {
+  Score sc;
+  for (const Row& r : rows) {
+    if (!expects_edit(r)) continue;
+    std::string why;
+    const bool ok = edit_passes(r, why);
+    sc.total++;
+    sc.right += ok ? 1 : 0;
+    if (!ok && print_failures)
+      std::printf("  NOT PASSED %s [%s] ctx='%s' hist='%s' \"%s\"\n       %s\n", r.id.c_str(), r.clip.c_str(),
+                  r.context.c_str(), r.history.c_str(), r.instruction.c_str(), why.c_str());
+  }
+  return sc;
+}
+
+// Every row that expects an edit, translated and run on its clip: the share whose Fidelity-Auto
+// checks all pass (docs/NATURAL_LANGUAGE.md, "The paraphrase table"). A refused or failed edit
+// counts as not passed. Fails under 90% on the holdout.
+TEST(Paraphrases, TranslatedEditsPassFidelity) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto train = read_rows(dir + "/paraphrases.tsv");
+  const auto hold = read_rows(dir + "/paraphrases_holdout.tsv");
+  const Score tr = fidelity(train, true);
+  const char* show = std::getenv("MEO_PARAPHRASE_SHOW_HOLDOUT");
+  const Score ho = fidelity(hold, show != nullptr && std::string(show) == "1");
+  std::printf("Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", tr.right, tr.total, pct(tr),
+              ho.right, ho.total, pct(ho));
+  ASSERT_GT(ho.total, 100);
+  EXPECT_GE(pct(ho), 90.0) << "holdout Fidelity-Auto pass rate under 90%";
+}
+
 // The matcher itself can fail: a wrong joint, direction, amount, time or op count does not match.
 TEST(Paraphrases, MatcherRejectsWrongPrograms) {
   Translation t;
@@ -307,6 +388,11 @@ TEST(Paraphrases, MatcherRejectsWrongPrograms) {
   EXPECT_FALSE(matches("translate right_foot up time=start", t));
   EXPECT_FALSE(matches("translate right_foot up; rotate waist flex", t));
   EXPECT_FALSE(matches("refuse", t));
+  EXPECT_FALSE(matches("translate right_foot up occ=2", t));
+  t.program.ops[0].time.occurrence = "2";
+  EXPECT_TRUE(matches("translate right_foot up time=when:right_foot:highest occ=2", t));
+  EXPECT_FALSE(matches("translate right_foot up time=when:right_foot:highest", t));
+  EXPECT_FALSE(matches("translate right_foot up occ=all", t));
   t.kind = Translation::Kind::kNotUnderstood;
   EXPECT_TRUE(matches("refuse", t));
 }

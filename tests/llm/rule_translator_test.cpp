@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -13,6 +14,8 @@
 #include "manifest.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/program/printer.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
 #include "meo/core/session/session.hpp"
 
 namespace meo {
@@ -390,6 +393,133 @@ TEST(RuleTranslator, TranslatedEditsPassFidelityOnRealClips) {
   std::printf("RuleTranslator end to end: %d / %d edits pass Fidelity-Auto (%.1f%%)\n", passed, ran,
               100.0 * passed / ran);
   EXPECT_GE(static_cast<double>(passed) / ran, 0.9);
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// "every kick" / "the second kick" / "this kick" (docs/NATURAL_LANGUAGE.md, "Repeated events"):
+// translated to occurrence= and run through the session on real clips with several kicks.
+void check_kicks(const char* path) {
+  SCOPED_TRACE(path);
+  Session base = session_on(path, 0, 0);
+  llm::RuleTranslator rules;
+  const MotionAnalysis src(base.motion(0), base.body_height());
+  const double scale = src.body().scale;
+
+  Session all = base;
+  auto every = all.edit("make every kick higher", rules, "");
+  ASSERT_TRUE(every.ok()) << every.status().message();
+  ASSERT_NE(all.entry(1).program.find("occurrence=\"all\""), std::string::npos) << all.entry(1).program;
+  const int ankle = all.entry(1).program.find("left_foot") != std::string::npos ? canonical::kLeftAnkle
+                                                                                 : canonical::kRightAnkle;
+  ASSERT_GE(every->ops.size(), 2u) << "the clip should hold several kicks";
+  std::vector<int> kicks;
+  const MotionAnalysis out(all.motion(1), src.body().height, src.body().floor);
+  auto raised = [&](const MotionAnalysis& a, int f) { return a.position(f, ankle).y() - src.position(f, ankle).y(); };
+  for (const OpOutcome& o : every->ops) {
+    kicks.push_back(o.first);
+    std::printf("  %s: every kick, kick at frame %d raised %+.3f m\n", path, o.first, raised(out, o.first));
+    EXPECT_GT(raised(out, o.first), 0.1 * scale) << "frame " << o.first;
+  }
+
+  Session second = base;
+  auto two = second.edit("the second kick higher", rules, "");
+  ASSERT_TRUE(two.ok()) << two.status().message();
+  EXPECT_NE(second.entry(1).program.find("occurrence=2"), std::string::npos) << second.entry(1).program;
+  EXPECT_NE(two->translation.reading.find("time number 2"), std::string::npos) << two->translation.reading;
+  ASSERT_EQ(two->ops.size(), 1u);
+  EXPECT_EQ(two->ops[0].first, kicks[1]);
+  const MotionAnalysis out2(second.motion(1), src.body().height, src.body().floor);
+  for (size_t i = 0; i < kicks.size(); ++i) {
+    if (i == 1)
+      EXPECT_GT(raised(out2, kicks[i]), 0.1 * scale);
+    else
+      EXPECT_LT(raised(out2, kicks[i]), 0.05 * scale) << "only the second kick moves; frame " << kicks[i];
+  }
+
+  // "this kick" and "the kick here": the one nearest the playhead.
+  for (const char* text : {"this kick higher", "raise the kick here", "kick higher at the playhead"}) {
+    Session here = base;
+    here.set_playhead(kicks.back() - 3);
+    auto r = here.edit(text, rules, "");
+    ASSERT_TRUE(r.ok()) << text << ": " << r.status().message();
+    EXPECT_NE(here.entry(1).program.find("occurrence=\"playhead\""), std::string::npos) << here.entry(1).program;
+    ASSERT_EQ(r->ops.size(), 1u);
+    EXPECT_EQ(r->ops[0].first, kicks.back()) << text;
+  }
+}
+
+TEST(RuleTranslator, EveryKickAndTheSecondKickOnABandaiKickClip) {
+  check_kicks("bandai-eval/dataset-1_kick_normal_001.bvh");
+}
+
+TEST(RuleTranslator, EveryKickAndTheSecondKickOnAMartialArtsClip) { check_kicks("cmu-daz/martial/04.bvh"); }
+
+TEST(RuleTranslator, OccurrenceWordsAndTheirRefusals) {
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  struct Case {
+    const char* text;
+    const char* expect;  // in the program, or "?" + words of the refusal
+  };
+  const Case cases[] = {
+      {"the 3rd kick higher", "occurrence=3"},
+      {"make each kick a bit lower", "occurrence=\"all\""},
+      {"only the first kick should be higher", "occurrence=1"},
+      {"after the second kick, guard your face", "after_joint(\"right_foot\", \"highest\", occurrence=2)"},
+      {"slow down the second kick", "before_joint(\"right_foot\", \"highest\", occurrence=2)"},
+      {"every punch further", "occurrence=\"all\""},
+      {"the last kick higher", "?\"last kick\""},
+      {"make the final punch go further", "?\"final punch\""},
+      {"every kick slower", "?every occurrence at once"},
+      {"the second kick higher at the start", "?also a time of the clip"},
+  };
+  for (const Case& c : cases) {
+    auto t = rules.translate({c.text, kRightKick, &s});
+    ASSERT_TRUE(t.ok()) << c.text;
+    if (c.expect[0] == '?') {
+      ASSERT_EQ(t->kind, Translation::Kind::kNotUnderstood) << c.text << " was read as " << ops_text(t->program);
+      EXPECT_NE(t->message.find(c.expect + 1), std::string::npos) << c.text << ": " << t->message;
+      EXPECT_EQ(std::count(t->message.begin(), t->message.end(), '.'), 1) << "one sentence: " << t->message;
+    } else {
+      ASSERT_EQ(t->kind, Translation::Kind::kProgram) << c.text << ": " << t->message;
+      EXPECT_NE(ops_text(t->program).find(c.expect), std::string::npos) << c.text << ": " << ops_text(t->program);
+    }
+  }
+}
+
+// Typed "undo" walks back the stack like Session::undo(): three in a row reach motion_0.
+TEST(RuleTranslator, RepeatedUndoWalksBackTheStack) {
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  ASSERT_TRUE(s.edit("kick higher", rules, kRightKick).ok());       // motion_1 from motion_0
+  ASSERT_TRUE(s.edit("faster", rules, kRightKick).ok());            // motion_2 from motion_1
+  ASSERT_TRUE(s.edit("lean forward", rules, kRightKick).ok());      // motion_3 from motion_2
+  const int frames[] = {s.motion(2).frame_count(), s.motion(1).frame_count(), s.motion(0).frame_count()};
+  const char* words[] = {"undo", "go back", "undo"};
+  for (int i = 0; i < 3; ++i) {
+    auto r = s.edit(words[i], rules, kRightKick);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_EQ(r->load, "motion_" + std::to_string(2 - i)) << "undo number " << i + 1;
+    EXPECT_EQ(s.motion(s.motion_count() - 1).frame_count(), frames[i]);
+    EXPECT_TRUE(s.entry(s.motion_count() - 1).undo);
+    EXPECT_EQ(s.undo_target(), i < 2 ? 1 - i : -1);
+  }
+  EXPECT_EQ(s.motion_count(), 7);
+  // Back at motion_0: a fourth undo is refused and the session is unchanged.
+  auto more = s.edit("undo", rules, kRightKick);
+  ASSERT_FALSE(more.ok());
+  EXPECT_NE(more.status().message().find("nothing left to undo"), std::string::npos) << more.status().message();
+  EXPECT_EQ(s.motion_count(), 7);
+  // A new edit after the undos is undone back to the motion it loaded (motion_6, a copy of motion_0).
+  ASSERT_TRUE(s.edit("kick higher", rules, kRightKick).ok());
+  auto again = s.edit("undo", rules, kRightKick);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->load, "motion_6");
 }
 
 }  // namespace

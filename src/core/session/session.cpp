@@ -240,6 +240,7 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
     case Translation::Kind::kRestore: {
       auto r = restore(t->restore, instruction);
       if (r.ok()) {
+        entries_.back().undo = t->undo;
         entries_.back().context = context;
         entries_.back().reading = t->message;
       }

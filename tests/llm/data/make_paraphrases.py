@@ -300,21 +300,24 @@ add("refuse", "BKICK", "a person kicks", "", "kick with the left leg instead", "
 add("refuse", "CWALK", "a person walks forward", "", "walk backwards", "refuse")
 
 # --- repeated-event scope ---------------------------------------------------------------------
-rep = [("DKICK", "a person does two kicks with the right leg", "the second kick higher", "refuse"),
-       ("DKICK", "a person kicks several times with the right leg", "make every kick higher", "refuse || translate right_foot up time=when:right_foot:highest"),
-       ("DKICK", "a person kicks several times with the right leg", "only the first kick should be higher", "refuse"),
+# Relabelled when the engine got occurrence= (docs/MEO_LANGUAGE.md, "Repeated moments"): occ=2 is
+# "the second", occ=all "every"; "the last" stays a refusal (occurrences count from the first).
+FT = "time=when:left_foot:touches_ground|when:right_foot:touches_ground"
+rep = [("DKICK", "a person does two kicks with the right leg", "the second kick higher", "translate right_foot up time=when:right_foot:highest occ=2"),
+       ("DKICK", "a person kicks several times with the right leg", "make every kick higher", "translate right_foot up time=when:right_foot:highest occ=all"),
+       ("DKICK", "a person kicks several times with the right leg", "only the first kick should be higher", "translate right_foot up time=when:right_foot:highest occ=1"),
        ("DKICK", "a person kicks several times with the right leg", "the last kick lower", "refuse"),
-       ("CWALK", "a person walks forward", "every step should be longer", "refuse || translate left_foot forward; translate right_foot forward"),
-       ("CWALK", "a person walks forward", "lift the foot higher on the third step", "refuse"),
-       ("MHOP", "a man hops several times", "make each hop higher", "refuse || translate waist up time=when:waist:highest"),
-       ("MHOP", "a man hops several times", "the first hop higher", "refuse"),
-       ("CPUNCH", "a person punches with the right hand several times", "the second punch further", "refuse"),
-       ("CPUNCH", "a person punches with the right hand several times", "all the punches should go higher", "refuse || translate right_hand up time=when:right_hand:furthest_from_body"),
-       ("BKICK", "a fighter kicks twice with the right leg", "the first kick should be lower", "refuse"),
+       ("CWALK", "a person walks forward", "every step should be longer", "translate left_foot|right_foot forward " + FT + " occ=all || translate left_foot forward occ=all; translate right_foot forward occ=all"),
+       ("CWALK", "a person walks forward", "lift the foot higher on the third step", "translate left_foot|right_foot up " + FT + " occ=3"),
+       ("MHOP", "a man hops several times", "make each hop higher", "translate waist up time=when:waist:highest occ=all"),
+       ("MHOP", "a man hops several times", "the first hop higher", "translate waist up time=when:waist:highest occ=1"),
+       ("CPUNCH", "a person punches with the right hand several times", "the second punch further", "translate right_hand forward time=when:right_hand:furthest_from_body occ=2"),
+       ("CPUNCH", "a person punches with the right hand several times", "all the punches should go higher", "translate right_hand up time=when:right_hand:furthest_from_body occ=all"),
+       ("BKICK", "a fighter kicks twice with the right leg", "the first kick should be lower", "translate right_foot down time=when:right_foot:highest occ=1"),
        ("BPUNCH", "a boxer throws left punches", "make the last punch go further", "refuse"),
-       ("MJUMP", "a kid does several forward jumps", "the second jump higher", "refuse"),
-       ("MJUMP", "a kid does several forward jumps", "every jump higher", "refuse || translate waist up time=when:waist:highest"),
-       ("BWAVER", "a person waves the right hand back and forth", "the second wave higher", "refuse")]
+       ("MJUMP", "a kid does several forward jumps", "the second jump higher", "translate waist up time=when:waist:highest occ=2"),
+       ("MJUMP", "a kid does several forward jumps", "every jump higher", "translate waist up time=when:waist:highest occ=all"),
+       ("BWAVER", "a person waves the right hand back and forth", "the second wave higher", "translate right_hand up time=when:right_hand:highest occ=2")]
 for clip, ctx, instr, exp in rep:
     add("repeated_event", clip, ctx, "", instr, exp)
 
