@@ -68,6 +68,9 @@ void expect_prompt(const std::vector<std::string>& requests, const std::string& 
   for (const auto& r : requests) {
     const std::string u = nlohmann::json::parse(r).at("messages").at(1).at("content").get<std::string>();
     EXPECT_NE(u.find("def do_change_speed(speed, start_time"), std::string::npos);
+    // Repeated moments (docs/MEO_LANGUAGE.md): the stub and the phrase notes name occurrence=.
+    EXPECT_NE(u.find("def when_joint(joint, moment, is_verb=False, occurrence=None)"), std::string::npos);
+    EXPECT_NE(u.find("\"the second kick\" = occurrence=2"), std::string::npos);
     EXPECT_NE(u.find("# Instruction: \"" + instruction + "\""), std::string::npos) << u.substr(u.size() - 300);
     EXPECT_NE(u.find("save the result as \"motion_1\""), std::string::npos);
   }
