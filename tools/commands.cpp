@@ -27,25 +27,25 @@ int cmd_serve(int argc, char** argv);
 namespace {
 
 // Option texts several commands share.
-#define MEO_INPUT_OPTIONS                                                                             \
+#define MEO_INPUT_OPTIONS                                                                               \
   "  Motions are read from .bvh, .gltf, .glb and .fbx and written as .bvh, .gltf or .glb (the format\n" \
-  "  follows the extension).\n"                                                                        \
-  "  --input-fps N    BVH: use N frames per second instead of the file header's (1 to 10000)\n"       \
-  "  --units U        BVH: metres per file unit: m, cm, mm, inch, cmu or a number (detected)\n"      \
-  "  --animation NAME|N  glTF/FBX: which animation (default the first)\n"                              \
-  "  --skin NAME|N    glTF: which skin (default the first)\n"                                          \
-  "  --sample-fps N   glTF/FBX: the frame rate keys are resampled to (default: from the key times)\n"  \
+  "  follows the extension).\n"                                                                         \
+  "  --input-fps N    BVH: use N frames per second instead of the file header's (1 to 10000)\n"         \
+  "  --units U        BVH: metres per file unit: m, cm, mm, inch, cmu or a number (detected)\n"         \
+  "  --animation NAME|N  glTF/FBX: which animation (default the first)\n"                               \
+  "  --skin NAME|N    glTF: which skin (default the first)\n"                                           \
+  "  --sample-fps N   glTF/FBX: the frame rate keys are resampled to (default: from the key times)\n"   \
   "  --template T.glb glTF output: keep this file's meshes and skin, replace its animation\n"           \
   "  --rig NAME|MAP.json  a built-in rig map (cc, daz, cmu31, bandai, mixamo, smpl) or a JSON rig map\n"
 
-#define MEO_SESSION_OPTIONS                                                                              \
-  MEO_INPUT_OPTIONS                                                                                      \
-  "  --start S --end S    load only this part of the clip (seconds); the output is that part\n"          \
-  "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"            \
-  "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"            \
+#define MEO_SESSION_OPTIONS                                                                             \
+  MEO_INPUT_OPTIONS                                                                                     \
+  "  --start S --end S    load only this part of the clip (seconds); the output is that part\n"         \
+  "  --playhead F     the frame \"right here\" / get_current_frame() refers to (default 0)\n"           \
+  "  --window SECONDS transition length on each side of an edit (default 0.75, at most 10)\n"           \
   "  --infiller auto|diffusion|spline  auto (default): the spline, which the learned infill does not\n" \
-  "                   beat (docs/BENCHMARKS.md); diffusion: the model in models/ or $MEO_MODEL_DIR\n"      \
-  "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                       \
+  "                   beat (docs/BENCHMARKS.md); diffusion: the model in models/ or $MEO_MODEL_DIR\n"   \
+  "  --model-dir DIR  the diffusion model folder (root.pt/.json, body.pt/.json)\n"                      \
   "  --steps N        DDIM steps per model (0: the model's own count)\n"
 
 #define MEO_TRANSLATOR_OPTIONS                                                                           \

@@ -37,8 +37,8 @@ MEO_API meo_status meo_motion_load_options_init(meo_motion_load_options* opts, u
 
 /* Loads a motion in the format the path's extension names: .bvh, .gltf/.glb (glTF 2.0: the first
  * animation and skin, resampled to the rate its keys imply; fps_override and unit_scale apply to
- * BVH only and are refused for glTF), .fbx (through the FBX module). `opts` may be NULL for defaults. On success *out receives a new motion
- * (free with meo_motion_free); on failure *out is set to NULL and the last error names the file,
+ * BVH only and are refused for glTF), .fbx (through the FBX module). `opts` may be NULL for defaults. On success *out
+ * receives a new motion (free with meo_motion_free); on failure *out is set to NULL and the last error names the file,
  * the line and the problem. */
 MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo_motion_load_options* opts);
 

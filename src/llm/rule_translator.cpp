@@ -472,13 +472,12 @@ Expected<Frame> Reader::resolve(Frame f) {
 // occurrences from the first.
 Expected<std::string> Reader::read_scope(Words* words) const {
   static const std::pair<const char*, const char*> kOrdinal[] = {
-      {"first", "1"},  {"1st", "1"},   {"second", "2"}, {"2nd", "2"},  {"third", "3"},   {"3rd", "3"},
-      {"fourth", "4"}, {"4th", "4"},   {"fifth", "5"},  {"5th", "5"},  {"every", "all"}, {"each", "all"},
+      {"first", "1"},  {"1st", "1"},         {"second", "2"},         {"2nd", "2"}, {"third", "3"},   {"3rd", "3"},
+      {"fourth", "4"}, {"4th", "4"},         {"fifth", "5"},          {"5th", "5"}, {"every", "all"}, {"each", "all"},
       {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""}};
-  static const std::initializer_list<const char*> kEvent = {"kick",  "kicks",   "punch", "punches", "jump",
-                                                            "jumps", "hop",     "hops",  "step",    "steps",
-                                                            "wave",  "waves",   "strike", "strikes", "jab",
-                                                            "jabs",  "landing", "landings", "leap", "leaps"};
+  static const std::initializer_list<const char*> kEvent = {
+      "kick", "kicks", "punch",  "punches", "jump", "jumps", "hop",     "hops",     "step", "steps",
+      "wave", "waves", "strike", "strikes", "jab",  "jabs",  "landing", "landings", "leap", "leaps"};
   Words& w = *words;
   for (size_t i = 0; i + 1 < w.size(); ++i) {
     const std::pair<const char*, const char*>* ord = nullptr;
@@ -492,7 +491,8 @@ Expected<std::string> Reader::read_scope(Words* words) const {
     if (!*ord->second) {
       return Unsupported("I cannot pick out \"" + w[i] + " " + w[k] +
                          "\": occurrences of a repeated moment are counted from the first, so say which one, for "
-                         "example \"the second " + w[k] + "\" or \"every " + w[k] + "\".");
+                         "example \"the second " +
+                         w[k] + "\" or \"every " + w[k] + "\".");
     }
     return std::string(ord->second);
   }

@@ -144,7 +144,8 @@ bool op_matches(const std::string& want, const program::Op& op) {
   // occ=: the occurrence of a repeated moment ("the second kick": occ=2, "every kick": occ=all);
   // without it the op must not pick one (docs/MEO_LANGUAGE.md, "Repeated moments").
   const std::string occ = keys.count("occ") ? keys["occ"] : "";
-  if (op.time.occurrence != occ || (op.end && op.end->fn != program::TimeFn::kGlobalMoment && op.end->occurrence != occ))
+  if (op.time.occurrence != occ ||
+      (op.end && op.end->fn != program::TimeFn::kGlobalMoment && op.end->occurrence != occ))
     return false;
   if (keys.count("amount") && !one_of(keys["amount"], op.amount)) return false;
   if (keys.count("time")) {

@@ -414,8 +414,8 @@ void check_kicks(const char* path) {
   auto every = all.edit("make every kick higher", rules, "");
   ASSERT_TRUE(every.ok()) << every.status().message();
   ASSERT_NE(all.entry(1).program.find("occurrence=\"all\""), std::string::npos) << all.entry(1).program;
-  const int ankle = all.entry(1).program.find("left_foot") != std::string::npos ? canonical::kLeftAnkle
-                                                                                 : canonical::kRightAnkle;
+  const int ankle =
+      all.entry(1).program.find("left_foot") != std::string::npos ? canonical::kLeftAnkle : canonical::kRightAnkle;
   ASSERT_GE(every->ops.size(), 2u) << "the clip should hold several kicks";
   std::vector<int> kicks;
   const MotionAnalysis out(all.motion(1), src.body().height, src.body().floor);
@@ -496,9 +496,9 @@ TEST(RuleTranslator, OccurrenceWordsAndTheirRefusals) {
 TEST(RuleTranslator, RepeatedUndoWalksBackTheStack) {
   Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
   llm::RuleTranslator rules;
-  ASSERT_TRUE(s.edit("kick higher", rules, kRightKick).ok());       // motion_1 from motion_0
-  ASSERT_TRUE(s.edit("faster", rules, kRightKick).ok());            // motion_2 from motion_1
-  ASSERT_TRUE(s.edit("lean forward", rules, kRightKick).ok());      // motion_3 from motion_2
+  ASSERT_TRUE(s.edit("kick higher", rules, kRightKick).ok());   // motion_1 from motion_0
+  ASSERT_TRUE(s.edit("faster", rules, kRightKick).ok());        // motion_2 from motion_1
+  ASSERT_TRUE(s.edit("lean forward", rules, kRightKick).ok());  // motion_3 from motion_2
   const int frames[] = {s.motion(2).frame_count(), s.motion(1).frame_count(), s.motion(0).frame_count()};
   const char* words[] = {"undo", "go back", "undo"};
   for (int i = 0; i < 3; ++i) {

@@ -390,8 +390,7 @@ void splice(const Motion& full, int lo, int hi, Motion* part, Motion* out) {
       }
       if (same) continue;
       for (int j = 0; j < full.joint_count(); ++j) out->rotation(lo + f, j) = part->rotation(f, j);
-      for (int j : full.skeleton().translating_joints())
-        out->set_translation(lo + f, j, part->translation(f, j));
+      for (int j : full.skeleton().translating_joints()) out->set_translation(lo + f, j, part->translation(f, j));
     }
   } else {
     *out = Motion(full.skeleton(), fps, total);

@@ -20,8 +20,8 @@ constexpr double kTuck = 0.5;            // the feet rise this much more than th
 struct Leg {
   int hip, knee, ankle, toe;
 };
-constexpr std::array<Leg, 2> kLegs = {{{kLeftHip, kLeftKnee, kLeftAnkle, kLeftFoot},
-                                      {kRightHip, kRightKnee, kRightAnkle, kRightFoot}}};
+constexpr std::array<Leg, 2> kLegs = {
+    {{kLeftHip, kLeftKnee, kLeftAnkle, kLeftFoot}, {kRightHip, kRightKnee, kRightAnkle, kRightFoot}}};
 
 // The waist's height over its source path at time t (seconds), and whether the feet are in the air.
 double jump_lift(const JumpPlan& p, double t0, double t1, double apex_t, double t, bool* air) {
@@ -30,7 +30,8 @@ double jump_lift(const JumpPlan& p, double t0, double t1, double apex_t, double 
     *air = true;
     return std::max(0.0, p.apex_lift - 0.5 * kGravity * (t - apex_t) * (t - apex_t));
   }
-  if (t < t0 && t >= t0 - kCrouchSeconds) return -p.crouch * std::sin(kPi * (t - (t0 - kCrouchSeconds)) / kCrouchSeconds);
+  if (t < t0 && t >= t0 - kCrouchSeconds)
+    return -p.crouch * std::sin(kPi * (t - (t0 - kCrouchSeconds)) / kCrouchSeconds);
   if (t > t1 && t <= t1 + kCrouchSeconds) return -p.crouch * std::sin(kPi * (t - t1) / kCrouchSeconds);
   return 0.0;
 }

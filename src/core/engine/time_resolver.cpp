@@ -67,7 +67,8 @@ std::vector<int> moment_occurrences(const MotionAnalysis& a, int joint, const st
     // The lowest point on each side before the signal climbs above this peak.
     double left = at(f), right = at(f);
     bool left_seen = false, right_seen = false;
-    for (int g = f - 1; g >= std::max(0, f - span) && at(g) <= at(f); --g, left_seen = true) left = std::min(left, at(g));
+    for (int g = f - 1; g >= std::max(0, f - span) && at(g) <= at(f); --g, left_seen = true)
+      left = std::min(left, at(g));
     for (int g = f + 1; g <= std::min(n - 1, f + span) && at(g) <= at(f); ++g, right_seen = true)
       right = std::min(right, at(g));
     const double base = left_seen && right_seen ? std::max(left, right) : (left_seen ? left : right);

@@ -72,8 +72,8 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
   // Nodes beyond the skeleton (meshes, cameras, helpers) are allowed, within 64 per joint allowed.
   const std::int64_t max_nodes = lim.joints * 64 + 4096;
   if (static_cast<std::int64_t>(m.nodes.size()) > max_nodes) {
-    return OutOfRange(name + ": " + std::to_string(m.nodes.size()) + " nodes, more than the " + std::to_string(max_nodes) +
-                      " meo reads (64 per joint of the joints limit, docs/LIMITS.md)");
+    return OutOfRange(name + ": " + std::to_string(m.nodes.size()) + " nodes, more than the " +
+                      std::to_string(max_nodes) + " meo reads (64 per joint of the joints limit, docs/LIMITS.md)");
   }
   for (size_t i = 0; i < m.bufferViews.size(); ++i) {
     const auto& v = m.bufferViews[i];

@@ -36,7 +36,8 @@ int hanging_frame(const MotionAnalysis& a, int joint, int mid, int end) {
   int best = n / 2;
   double best_score = -1;
   for (int f = n / 4; f < 3 * n / 4; ++f) {
-    const double len = (a.position(f, mid) - a.position(f, joint)).norm() + (a.position(f, end) - a.position(f, mid)).norm();
+    const double len =
+        (a.position(f, mid) - a.position(f, joint)).norm() + (a.position(f, end) - a.position(f, mid)).norm();
     const double score = (a.position(f, joint).y() - a.position(f, end).y()) / len;
     if (score > best_score) {
       best_score = score;
@@ -77,8 +78,11 @@ Moved rotate(const test::Clip& clip, const MotionAnalysis& a, const std::string&
   m.passed = r->report.fidelity_passed == r->report.fidelity_total;
   const int mid = kParents[static_cast<size_t>(measured)];
   m.mid_forward = (after.positions[static_cast<size_t>(mid)] - a.position(frame, mid)).dot(a.forward(frame));
-  std::printf("  %-6s %-14s %-6s %-8s frame %4d: forward %+.3f  up %+.3f  outward %+.3f m (elbow/knee forward %+.3f)  fidelity %s\n", clip.name.c_str(),
-              joint.c_str(), dir.c_str(), amount.c_str(), frame, m.forward, m.up, m.outward, m.mid_forward, m.passed ? "ok" : "FAILED");
+  std::printf(
+      "  %-6s %-14s %-6s %-8s frame %4d: forward %+.3f  up %+.3f  outward %+.3f m (elbow/knee forward %+.3f)  fidelity "
+      "%s\n",
+      clip.name.c_str(), joint.c_str(), dir.c_str(), amount.c_str(), frame, m.forward, m.up, m.outward, m.mid_forward,
+      m.passed ? "ok" : "FAILED");
   return m;
 }
 

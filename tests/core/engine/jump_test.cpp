@@ -20,7 +20,8 @@ namespace {
 using namespace canonical;
 
 EditResult run(const test::Clip& clip, const std::string& body) {
-  auto p = program::parse_program("def edit():\n    load_motion(\"motion_0\")\n" + body + "    save_motion(\"motion_1\")\n");
+  auto p =
+      program::parse_program("def edit():\n    load_motion(\"motion_0\")\n" + body + "    save_motion(\"motion_1\")\n");
   EXPECT_TRUE(p.ok()) << p.status().message();
   EditInput in;
   in.loaded = &clip.canonical;
@@ -35,7 +36,8 @@ double air_seconds(const MotionAnalysis& src, const MotionAnalysis& out, double 
   int best = 0, run = 0;
   for (int f = 0; f < out.frame_count(); ++f) {
     bool off = true;
-    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) off = off && out.position(f, j).y() >= src.lowest(j) + clear;
+    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot})
+      off = off && out.position(f, j).y() >= src.lowest(j) + clear;
     run = off ? run + 1 : 0;
     best = std::max(best, run);
   }
@@ -72,10 +74,11 @@ void expect_jump(const test::Clip& clip, const std::string& body, const char* wh
   const double skate_out = skating(out, jump->landing, b), skate_src = skating(src, jump->landing, b);
   double apex = 0;
   for (int f = 0; f < n; ++f) apex = std::max(apex, out.position(f, kPelvis).y() - src.position(f, kPelvis).y());
-  std::printf("  %s: take-off %d, apex %d, landing %d; waist +%.3f m; both feet >= 10 cm up for %.3f s; "
-              "skating after landing %.4f m (source %.4f m); fidelity %d/%d\n  %s\n",
-              what, jump->takeoff, jump->first, jump->landing, apex, air, skate_out, skate_src, r.report.fidelity_passed,
-              r.report.fidelity_total, jump->check.c_str());
+  std::printf(
+      "  %s: take-off %d, apex %d, landing %d; waist +%.3f m; both feet >= 10 cm up for %.3f s; "
+      "skating after landing %.4f m (source %.4f m); fidelity %d/%d\n  %s\n",
+      what, jump->takeoff, jump->first, jump->landing, apex, air, skate_out, skate_src, r.report.fidelity_passed,
+      r.report.fidelity_total, jump->check.c_str());
   EXPECT_GE(air, 0.2);
   EXPECT_LE(skate_out, skate_src + 0.01);
   EXPECT_EQ(r.report.fidelity_passed, r.report.fidelity_total);
@@ -128,7 +131,8 @@ TEST(Jump, ASmallLiftRisesOntoTheToes) {
   EXPECT_LT(o.takeoff, 0);
   const double rise = out.position(120, kPelvis).y() - src.position(120, kPelvis).y();
   double toe_moved = 0;
-  for (int toe : {kLeftFoot, kRightFoot}) toe_moved = std::max(toe_moved, (out.position(120, toe) - src.position(120, toe)).norm());
+  for (int toe : {kLeftFoot, kRightFoot})
+    toe_moved = std::max(toe_moved, (out.position(120, toe) - src.position(120, toe)).norm());
   std::printf("  slightly: waist +%.3f m on the toes, toes moved %.4f m; %s\n", rise, toe_moved, o.check.c_str());
   EXPECT_GE(rise, 0.5 * 0.04 * src.body().scale);
   EXPECT_LT(toe_moved, 0.02);

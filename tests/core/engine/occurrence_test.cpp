@@ -34,8 +34,8 @@ Expected<EditResult> run(const test::Clip& clip, const std::string& calls, int p
 
 // The kicking foot's peaks: the foot of the two with more "highest" occurrences.
 std::vector<int> peaks(const test::Clip& clip, const std::string& foot) {
-  auto p = program::parse_program(
-      wrap("    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=\"all\"))\n"));
+  auto p = program::parse_program(wrap("    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot +
+                                       "\", \"highest\", occurrence=\"all\"))\n"));
   EXPECT_TRUE(p.ok()) << p.status().message();
   TimeContext tc;
   tc.motion = &clip.canonical;
@@ -47,10 +47,11 @@ std::vector<int> peaks(const test::Clip& clip, const std::string& foot) {
 }
 
 TEST(Occurrence, ParsesPrintsAndRoundTripsThroughJson) {
-  auto p = program::parse_program(wrap(
-      "    do_translate(\"right_foot\", \"up\", when_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n"
-      "    do_rotate(\"left_knee\", \"flex\", as_joint(\"left_foot\", \"highest\", occurrence=2))\n"
-      "    do_fix_joint(\"left_hand\", \"in_place\", when_joint(\"right_foot\", \"lowest\", occurrence=\"playhead\"))\n"));
+  auto p = program::parse_program(
+      wrap("    do_translate(\"right_foot\", \"up\", when_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n"
+           "    do_rotate(\"left_knee\", \"flex\", as_joint(\"left_foot\", \"highest\", occurrence=2))\n"
+           "    do_fix_joint(\"left_hand\", \"in_place\", when_joint(\"right_foot\", \"lowest\", "
+           "occurrence=\"playhead\"))\n"));
   ASSERT_TRUE(p.ok()) << p.status().message();
   EXPECT_EQ(p->ops[0].time.occurrence, "all");
   EXPECT_EQ(p->ops[1].time.occurrence, "2");
@@ -126,14 +127,18 @@ void check_clip(const test::Clip& clip) {
   EXPECT_EQ(moved, 1);
 
   // The nth, and the one nearest the playhead.
-  auto second = run(clip, "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=2))\n");
+  auto second = run(
+      clip, "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=2))\n");
   ASSERT_TRUE(second.ok()) << second.status().message();
   EXPECT_EQ(second->report.ops[0].first, occ[1]);
-  auto near = run(clip, "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=\"playhead\"))\n",
+  auto near = run(clip,
+                  "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot +
+                      "\", \"highest\", occurrence=\"playhead\"))\n",
                   occ.back() - 3);
   ASSERT_TRUE(near.ok()) << near.status().message();
   EXPECT_EQ(near->report.ops[0].first, occ.back());
-  auto past = run(clip, "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=99))\n");
+  auto past = run(
+      clip, "    do_translate(\"" + foot + "\", \"up\", when_joint(\"" + foot + "\", \"highest\", occurrence=99))\n");
   ASSERT_FALSE(past.ok());
   EXPECT_NE(past.status().message().find(std::to_string(occ.size()) + " times"), std::string::npos)
       << past.status().message();

@@ -330,8 +330,8 @@ int main(int argc, char** argv) {
     if (std::abs(m.fps() - src->fps()) > 1e-6)
       fail(rig + " (meo's glTF): fps " + std::to_string(m.fps()) + ", the clip's is " + std::to_string(src->fps()));
     if (!(worst < 1e-3))
-      fail(rig + " (meo's glTF): max error " + std::to_string(worst * 1000) + " mm at " +
-           ssk.joint(worst_joint).name + ", frame " + std::to_string(worst_frame));
+      fail(rig + " (meo's glTF): max error " + std::to_string(worst * 1000) + " mm at " + ssk.joint(worst_joint).name +
+           ", frame " + std::to_string(worst_frame));
     if (!(std::abs(h_fbx - h_bvh) < 1e-3 && h_fbx > 1.4 && h_fbx < 2.0))
       fail(rig + " (meo's glTF): body height " + std::to_string(h_fbx) + " m, the BVH's " + std::to_string(h_bvh));
     if (rig_fbx != rig_bvh) fail(rig + " (meo's glTF): rig detected as " + rig_fbx + ", not " + rig_bvh);

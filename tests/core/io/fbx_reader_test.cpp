@@ -44,7 +44,7 @@ constexpr long long kSecond = 46186158000LL;  // FBX time units per second
 std::string chain_fbx(double unit_cm, int up, bool animated = true, const std::string& angle_end = "90",
                       bool wrapped = false) {
   const double m = 100.0 / unit_cm / (wrapped ? 10 : 1);  // file units per metre (under the Null)
-  auto vec = [&](double x, double y, double z) {  // a Y-up vector in the file's axes, file units
+  auto vec = [&](double x, double y, double z) {          // a Y-up vector in the file's axes, file units
     std::ostringstream s;
     if (up == 1)
       s << x * m << "," << y * m << "," << z * m;

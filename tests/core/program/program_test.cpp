@@ -294,21 +294,25 @@ namespace {
 // The paper's interpreter reads at_frame("50") as int("50"): a whole number in a string is
 // accepted with a warning; any other string is still refused.
 TEST(Parser, NumericFrameStringIsAcceptedWithAWarning) {
-  auto p = parse_program("def edit():\n    load_motion(\"motion_0\")\n"
-                         "    do_rotate(\"left_knee\", \"flex\", at_frame(\"50\"))\n    save_motion(\"motion_1\")\n");
+  auto p = parse_program(
+      "def edit():\n    load_motion(\"motion_0\")\n"
+      "    do_rotate(\"left_knee\", \"flex\", at_frame(\"50\"))\n    save_motion(\"motion_1\")\n");
   ASSERT_TRUE(p.ok()) << p.status().message();
   EXPECT_EQ(p->ops[0].time.frame, 50);
   ASSERT_EQ(p->warnings.size(), 1u);
   EXPECT_NE(p->warnings[0].find("line 3"), std::string::npos) << p->warnings[0];
   EXPECT_NE(p->warnings[0].find("at_frame(\"50\")"), std::string::npos) << p->warnings[0];
   for (const char* bad : {"5a", "1.5", "-3", "", "fifty"}) {
-    auto q = parse_program(std::string("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_knee\", \"flex\", "
-                                       "at_frame(\"") + bad + "\"))\n    save_motion(\"motion_1\")\n");
+    auto q =
+        parse_program(std::string("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_knee\", \"flex\", "
+                                  "at_frame(\"") +
+                      bad + "\"))\n    save_motion(\"motion_1\")\n");
     ASSERT_FALSE(q.ok()) << bad;
     EXPECT_NE(q.status().message().find("whole number"), std::string::npos) << q.status().message();
   }
-  auto huge = parse_program("def edit():\n    load_motion(\"motion_0\")\n"
-                            "    do_rotate(\"left_knee\", \"flex\", at_frame(\"99999999999\"))\n    save_motion(\"motion_1\")\n");
+  auto huge = parse_program(
+      "def edit():\n    load_motion(\"motion_0\")\n"
+      "    do_rotate(\"left_knee\", \"flex\", at_frame(\"99999999999\"))\n    save_motion(\"motion_1\")\n");
   ASSERT_FALSE(huge.ok());
   EXPECT_NE(huge.status().message().find("between 0 and 10000000"), std::string::npos) << huge.status().message();
 }

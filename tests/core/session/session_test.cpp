@@ -137,8 +137,8 @@ TEST(Session, UndoWalksBackTheStack) {
     EXPECT_EQ(r->load, "motion_" + std::to_string(expect));
     EXPECT_EQ(s.entry(s.motion_count() - 1).loaded_from, expect);
     EXPECT_TRUE(s.entry(s.motion_count() - 1).undo);
-    EXPECT_NEAR(wrist_height(s.motion(s.motion_count() - 1), 80, kLeftWrist), wrist_height(s.motion(expect), 80, kLeftWrist),
-                1e-12);
+    EXPECT_NEAR(wrist_height(s.motion(s.motion_count() - 1), 80, kLeftWrist),
+                wrist_height(s.motion(expect), 80, kLeftWrist), 1e-12);
   }
   EXPECT_EQ(s.motion_count(), 7);
   auto none = s.undo();

@@ -15,9 +15,9 @@ namespace meo {
 
 struct JumpPlan {
   int crouch_start = 0, takeoff = 0, apex = 0, landing = 0, recover_end = 0;  // frames of the loaded motion
-  double apex_lift = 0;    // metres the waist rises above its source path at the apex
-  double air_seconds = 0;  // take-off to landing
-  double crouch = 0;       // metres the waist dips before take-off and after landing
+  double apex_lift = 0;     // metres the waist rises above its source path at the apex
+  double air_seconds = 0;   // take-off to landing
+  double crouch = 0;        // metres the waist dips before take-off and after landing
   bool moved_apex = false;  // the apex was moved off the asked frame to fit the jump into the clip
 };
 

@@ -31,8 +31,8 @@ struct Translation {
   // kRestore: the restore is an undo; Session::edit marks the new motion so, as with Session::undo(),
   // the next undo steps back past it (Session::undo_target()).
   bool undo = false;
-  std::string message;             // how the instruction was read, or what was not understood
-  std::vector<std::string> tries;  // one line per attempt (LLM translators), for the edit report
+  std::string message;                   // how the instruction was read, or what was not understood
+  std::vector<std::string> tries;        // one line per attempt (LLM translators), for the edit report
   std::vector<std::string> assumptions;  // what the translator assumed (a side from the motion, what "it" is)
 };
 
