@@ -65,7 +65,7 @@ for (const r of rows) {
 }
 
 // The editor: Send -> the new motion drawn, five edits from motion_0.
-const server = spawn(meo, ['serve', clip, '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+const server = spawn(meo, ['serve', clip, '--port', '0', '--infiller', 'diffusion'], { stdio: ['ignore', 'pipe', 'inherit'] });
 const port = await new Promise((resolve) => {
   let text = '';
   server.stdout.on('data', (d) => {

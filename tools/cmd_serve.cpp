@@ -20,6 +20,7 @@ int cmd_serve(int, char**) {
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "meo/core/program/program_json.hpp"
+#include "meo/llm/rule_translator.hpp"
 #include "session_setup.hpp"
 #include "view/assets.hpp"
 #include "view/page.hpp"
@@ -243,12 +244,14 @@ int cmd_serve(int argc, char** argv) {
   if (!session) return 1;
   auto translator = make_translator(args);
   if (!translator) return 2;
-  // The learned infill loads its model on first use (seconds): load it now, on a copy of the session,
-  // so the first edit from the page is as fast as the others. A failure here changes nothing.
-  {
+  // The learned infill (--infiller diffusion) loads its model on first use (seconds): load it now, on
+  // a copy of the session and with the offline rules (never the LLM), so the first edit from the page
+  // is as fast as the others. The spline (the default) has nothing to load. A failure changes nothing.
+  if (args.get("infiller") == "diffusion") {
     Session warm = *session;
-    std::fprintf(stderr, "meo serve: preparing the infill (loading its model, if any)...\n");
-    (void)warm.edit("kick higher", *translator, "");
+    std::fprintf(stderr, "meo serve: loading the diffusion model...\n");
+    llm::RuleTranslator rules;
+    (void)warm.edit("kick higher", rules, "");
   }
   Server s{{}, std::move(*session), std::move(translator), {}, {}};
   const std::string& path = args.positional[0];
