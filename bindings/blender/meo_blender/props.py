@@ -32,7 +32,7 @@ class MeoObjectSettings(bpy.types.PropertyGroup):
                                       description="A JSON rig map for bone names meo does not know (docs/RIGS.md)")
     infiller: bpy.props.EnumProperty(
         name="Infill", default="auto",
-        items=[("auto", "Auto", "The diffusion model when it loads, else the spline (the report says which ran)"),
+        items=[("auto", "Auto", "meo's default: the spline, which the learned infill does not beat (docs/BENCHMARKS.md)"),
                ("diffusion", "Diffusion", "The learned infill; an error when the model cannot load"),
                ("spline", "Spline", "The spline infill (fast, no model)")],
         description="How meo fills in the frames around an edit (docs/DIFFUSION.md); read when a session starts")
