@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "clips.hpp"
@@ -224,13 +225,14 @@ struct Score {
   int right = 0, total = 0;
 };
 
-// Translates `r`; returns whether it matched, and in `got` what came out.
-bool run_row(const Row& r, std::string& got) {
+// A session on the row's clip, the playhead a third of the way in, after the row's history was
+// edited with the rule translator; std::nullopt (and `why`) when that fails.
+std::optional<Session> session_after_history(const Row& r, std::string& why) {
   const test::Clip& c = clip_for(r.clip);
   auto s = Session::from_canonical(c.canonical, c.body_height);
   if (!s.ok()) {
-    got = "session: " + s.status().message();
-    return false;
+    why = "session: " + s.status().message();
+    return std::nullopt;
   }
   Session session = std::move(s).value();
   session.set_playhead(session.motion(0).frame_count() / 3);
@@ -239,11 +241,20 @@ bool run_row(const Row& r, std::string& got) {
     for (const auto& h : split(r.history, " | ")) {
       auto e = session.edit(h, rules, r.context);
       if (!e.ok()) {
-        got = "history '" + h + "' failed: " + e.status().message();
-        return false;
+        why = "history '" + h + "' failed: " + e.status().message();
+        return std::nullopt;
       }
     }
   }
+  return session;
+}
+
+// Translates `r`; returns whether it matched, and in `got` what came out.
+bool run_row(const Row& r, std::string& got) {
+  auto made = session_after_history(r, got);
+  if (!made) return false;
+  Session& session = *made;
+  llm::RuleTranslator rules;
   TranslationRequest req{r.instruction, r.context, &session};
   auto t = rules.translate(req);
   if (!t.ok()) {
@@ -308,24 +319,10 @@ bool expects_edit(const Row& r) {
 // Runs the row's instruction through the session (after its history) with the rule translator;
 // true when the edit ran and every one of its Fidelity-Auto checks passed. `why` says otherwise.
 bool edit_passes(const Row& r, std::string& why) {
-  const test::Clip& c = clip_for(r.clip);
-  auto s = Session::from_canonical(c.canonical, c.body_height);
-  if (!s.ok()) {
-    why = "session: " + s.status().message();
-    return false;
-  }
-  Session session = std::move(s).value();
-  session.set_playhead(session.motion(0).frame_count() / 3);
+  auto made = session_after_history(r, why);
+  if (!made) return false;
+  Session& session = *made;
   llm::RuleTranslator rules;
-  if (!r.history.empty()) {
-    for (const auto& h : split(r.history, " | ")) {
-      auto e = session.edit(h, rules, r.context);
-      if (!e.ok()) {
-        why = "history '" + h + "' failed: " + e.status().message();
-        return false;
-      }
-    }
-  }
   auto e = session.edit(r.instruction, rules, r.context);
   if (!e.ok()) {
     why = "not run: " + e.status().message();
