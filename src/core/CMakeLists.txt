@@ -35,6 +35,7 @@ add_library(meo_core STATIC
   engine/time_resolver.cpp
   engine/operators.cpp
   engine/jump.cpp
+  engine/reach.cpp
   engine/constraints.cpp
   engine/spline_infiller.cpp
   engine/inbetween.cpp

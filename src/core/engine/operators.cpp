@@ -7,6 +7,7 @@
 #include "meo/core/engine/anatomy.hpp"
 #include "meo/core/engine/jump.hpp"
 #include "meo/core/engine/pose_editor.hpp"
+#include "meo/core/engine/reach.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/rig/canonical_body.hpp"
@@ -23,124 +24,23 @@ bool is_left_joint(int j) {
          j == kLeftHip || j == kLeftCollar || j == kLeftFoot;
 }
 
-struct Chain {
-  int upper, mid, end;
-};
-
-Chain chain_of(int end) {
-  switch (end) {
-    case kLeftWrist:
-      return {kLeftShoulder, kLeftElbow, kLeftWrist};
-    case kRightWrist:
-      return {kRightShoulder, kRightElbow, kRightWrist};
-    case kLeftAnkle:
-      return {kLeftHip, kLeftKnee, kLeftAnkle};
-    default:
-      return {kRightHip, kRightKnee, kRightAnkle};
-  }
-}
-
 // Height a joint may not go below: its lowest point in the clip for feet, a hand's width above the floor.
 double floor_for(const MotionAnalysis& a, int joint) {
   if (joint == kLeftAnkle || joint == kRightAnkle) return a.lowest(joint);
   return a.body().floor + 0.05 * a.body().scale;
 }
 
-double chain_reach(const PoseEditor& pose, const Chain& c) {
-  return (pose.position(c.mid) - pose.position(c.upper)).norm() + (pose.position(c.end) - pose.position(c.mid)).norm();
-}
-
-// A hand that cannot reach its target bends the trunk toward it (at most 70 degrees at the lower back).
-void reach_with_spine(PoseEditor* pose, const Chain& c, const Vec3& target) {
-  const double reach = 0.98 * chain_reach(*pose, c);
-  const Vec3 pivot = pose->position(kSpine1);
-  const Vec3 u = pose->position(c.upper) - pivot;
-  const Vec3 v = target - pivot;
-  if ((target - pose->position(c.upper)).norm() <= reach) return;
-  Vec3 axis = u.cross(v);
-  if (axis.norm() < 1e-9) return;
-  axis.normalize();
-  const double full = std::min(std::atan2(u.cross(v).norm(), u.dot(v)), deg_to_rad(70.0));
-  auto dist = [&](double th) { return (pivot + Eigen::AngleAxisd(th, axis) * u - target).norm(); };
-  double lo = 0, hi = full;
-  if (dist(hi) > reach) {
-    lo = hi;  // the trunk bends as far as allowed
-  } else {
-    for (int i = 0; i < 30; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (dist(mid) > reach ? lo : hi) = mid;
-    }
-    lo = hi;
-  }
-  pose->rotate_world(kSpine1, Quat(Eigen::AngleAxisd(lo, axis)));
-}
-
-// Moves the root by `delta`, re-solving each planted foot back onto its pre-move position. With
-// `shorten`, the move is cut so that planted legs still reach; otherwise a planted foot that cannot
-// reach comes along with the body.
-Vec3 move_root(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a, bool shorten = true, int skip = -1) {
-  std::array<int, 2> ankles = {kLeftAnkle, kRightAnkle};
-  std::array<bool, 2> planted = {a.in_contact(frame, kLeftAnkle) && skip != kLeftAnkle,
-                                 a.in_contact(frame, kRightAnkle) && skip != kRightAnkle};
-  std::array<Vec3, 2> keep = {pose->position(kLeftAnkle), pose->position(kRightAnkle)};
-  auto reaches = [&](int side, const Vec3& d) {
-    const Chain c = chain_of(ankles[static_cast<size_t>(side)]);
-    return (keep[static_cast<size_t>(side)] - (pose->position(c.upper) + d)).norm() <= 0.995 * chain_reach(*pose, c);
-  };
-  auto reachable = [&](const Vec3& d) {
-    for (int s = 0; s < 2; ++s) {
-      if (planted[static_cast<size_t>(s)] && !reaches(s, d)) return false;
-    }
-    return true;
-  };
-  if (shorten && !reachable(delta) && Vec3(delta.x(), 0, delta.z()).norm() > 0.01) {
-    // A weight shift bends the knees: lower the hips (up to 15 cm) until the planted feet reach.
-    const double scale = a.body().scale;
-    for (double drop = 0.01 * scale; drop <= 0.15 * scale + 1e-9; drop += 0.01 * scale) {
-      const Vec3 lowered = delta - Vec3(0, drop, 0);
-      if (reachable(lowered)) {
-        delta = lowered;
-        break;
-      }
-    }
-  }
-  if (shorten && !reachable(delta)) {
-    double lo = 0, hi = 1;
-    for (int i = 0; i < 30; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (reachable(mid * delta) ? lo : hi) = mid;
-    }
-    delta *= lo;
-  }
-  // Planted feet stay where they are; a foot in the air also keeps its place when it can (a squat
-  // lowers the body, not the swinging foot through the floor).
-  std::array<bool, 2> resolve = planted;
-  for (int s = 0; s < 2; ++s) {
-    const bool own = ankles[static_cast<size_t>(s)] == skip;
-    resolve[static_cast<size_t>(s)] =
-        !own && (planted[static_cast<size_t>(s)] ? (shorten || reaches(s, delta)) : reaches(s, delta));
-  }
-  pose->translate_root(delta);
-  for (int s = 0; s < 2; ++s) {
-    if (!resolve[static_cast<size_t>(s)]) continue;
-    const Chain c = chain_of(ankles[static_cast<size_t>(s)]);
-    const Quat foot = pose->world_rotation(c.end);
-    pose->solve_two_bone(c.upper, c.mid, c.end, keep[static_cast<size_t>(s)], default_hinge_axis(*pose, c.mid));
-    pose->set_world_rotation(c.end, foot);
-  }
-  return delta;
-}
-
-// Moves a hand or foot to `target` with two-bone IK. Hands bend the trunk when out of reach. With
-// `drag`, a target still out of reach pulls the whole body toward it (a pinned limb holds the body).
+// Moves a hand or foot to `target` with two-bone IK; a target out of reach brings the body along
+// as far as it goes (docs/ARCHITECTURE.md, "Reaching past the limb"). With `drag`, a target still
+// out of reach pulls the whole body toward it (a pinned limb holds the body).
 double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag) {
   target.y() = std::max(target.y(), floor_for(a, end));
-  const Chain c = chain_of(end);
-  if (end == kLeftWrist || end == kRightWrist) reach_with_spine(pose, c, target);
+  const LimbChain c = limb_chain(end);
+  reach_toward(pose, c, target, a, frame, !drag);
   if (drag) {
     const Vec3 to = target - pose->position(c.upper);
-    const double reach = 0.97 * chain_reach(*pose, c);
-    if (to.norm() > reach) move_root(pose, to * (1.0 - reach / to.norm()), frame, a, false, end);
+    const double reach = 0.97 * limb_length(*pose, c);
+    if (to.norm() > reach) move_body(pose, to * (1.0 - reach / to.norm()), frame, a, false, end);
   }
   return pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
 }
@@ -148,7 +48,7 @@ double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a
 void move_joint_to(PoseEditor* pose, int joint, const Vec3& target, int frame, const MotionAnalysis& a, bool drag) {
   if (joint == kPelvis) {
     // A pinned waist carries the feet along when they cannot stay; a relative move keeps them planted.
-    move_root(pose, target - pose->position(kPelvis), frame, a, !drag);
+    move_body(pose, target - pose->position(kPelvis), frame, a, !drag);
   } else {
     move_limb(pose, joint, target, a, frame, drag);
   }
@@ -221,10 +121,10 @@ Status lift_waist(const Op& op, const MotionAnalysis& a, Motion* work, OpOutcome
       feet_lifted = feet_lifted && pose.position(ankle).y() - a.position(frame, ankle).y() >= 0.05 * a.body().scale;
     }
     if (!planted) {
-      move_root(&pose, offset, frame, a);
+      move_body(&pose, offset, frame, a);
       return Status::Ok();
     }
-    if (!feet_lifted && move_root(&pose, offset, frame, a).y() >= 0.9 * offset.y()) return Status::Ok();
+    if (!feet_lifted && move_body(&pose, offset, frame, a).y() >= 0.9 * offset.y()) return Status::Ok();
   }
   for (int j = 0; j < work->joint_count(); ++j) work->rotation(frame, j) = rotations[static_cast<size_t>(j)];
   work->set_root_translation(frame, root);
@@ -316,7 +216,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
           const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
           const double below = floor_for(a, ankle) - pose.position(ankle).y();
           if (below > 0) {
-            move_root(&pose, Vec3(0, below, 0), frame, a, false, ankle);
+            move_body(&pose, Vec3(0, below, 0), frame, a, false, ankle);
             out->moves_root = true;
           }
         }
@@ -324,7 +224,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
         const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
         out->magnitude = offset.norm();
         if (joint == kPelvis) {
-          move_root(&pose, offset, frame, a);
+          move_body(&pose, offset, frame, a);
         } else {
           move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false);
         }

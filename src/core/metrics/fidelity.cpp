@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "meo/core/engine/anatomy.hpp"
+#include "meo/core/engine/reach.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
@@ -82,8 +83,12 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
               measure_rotation(PoseEditor(after.motion(), f),
                                j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee, "extend")
                       .distance() < 5.0));
-        if (at_floor) ++at_limit;
-        if ((along >= 0.5 * want.norm() && feet_off) || at_floor) ++good;
+        // A hand or foot at the end of its straight limb, pointing the asked way, cannot go further
+        // without moving the shoulder or hip (docs/ARCHITECTURE.md, "Reaching past the limb").
+        const bool full_reach = (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
+                                at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
+        if (at_floor || full_reach) ++at_limit;
+        if ((along >= 0.5 * want.norm() && feet_off) || at_floor || full_reach) ++good;
       }
       op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
                   p.direction + " on average";
