@@ -286,6 +286,11 @@ std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_fail
 
 double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 
+// Paraphrases.FreshTable floors: 10 points under the holdout rates measured when the fresh table was
+// added, rounded down.
+constexpr double kFreshHoldoutAccuracyFloor = 50;  // measured 79/130 = 60.8%
+constexpr double kFreshHoldoutFidelityFloor = 61;  // measured 81/114 = 71.1%
+
 TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   const std::string dir = MEO_PARAPHRASE_DIR;
   const auto train = read_rows(dir + "/paraphrases.tsv");
@@ -365,6 +370,141 @@ TEST(Paraphrases, TranslatedEditsPassFidelity) {
               ho.right, ho.total, pct(ho));
   ASSERT_GT(ho.total, 100);
   EXPECT_GE(pct(ho), 90.0) << "holdout Fidelity-Auto pass rate under 90%";
+}
+
+// ---- the fresh table ------------------------------------------------------------------------
+
+// Is `expected` written in the matcher's syntax? Every alternative is `refuse`, `restore` or ops
+// separated by ';', each `KIND JOINT... [occ=|amount=|time=]` with known names; `why` says what is
+// wrong. A misspelt name would otherwise just never match.
+bool well_formed(const std::string& expected, std::string& why) {
+  const auto in = [](const std::string& pattern, std::initializer_list<const char*> names) {
+    if (pattern == "*") return true;
+    for (const auto& alt : split(pattern, "|")) {
+      bool found = false;
+      for (const char* n : names) found = found || alt == n;
+      if (!found) return false;
+    }
+    return true;
+  };
+#define MEO_JOINTS                                                                                                     \
+  "waist", "head", "chest", "left_shoulder", "right_shoulder", "left_elbow", "right_elbow", "left_hand", "right_hand", \
+      "left_hip", "right_hip", "left_knee", "right_knee", "left_foot", "right_foot"
+  const auto time_ok = [&](const std::string& t) {
+    if (t == "start" || t == "middle" || t == "end" || t == "entire" || t == "playhead") return true;
+    const auto p = split(t, ":");
+    if (p.size() == 2)
+      return p[0] == "frame" && !p[1].empty() && p[1].find_first_not_of("0123456789") == std::string::npos;
+    return p.size() == 3 && in(p[0], {"when", "before", "after"}) && in(p[1], {MEO_JOINTS}) &&
+           in(p[2], {"highest", "lowest", "midrange_height", "furthest_from_body", "closest_to_body", "touches_ground",
+                     "leaves_ground"});
+  };
+  for (const auto& alt_raw : split(expected, " || ")) {
+    const std::string alt = trim(alt_raw);
+    if (alt == "refuse" || alt == "restore") continue;
+    for (const auto& op_raw : split(alt, ";")) {
+      std::istringstream words(op_raw);
+      std::vector<std::string> pos;
+      bool ok = true;
+      for (std::string w; words >> w;) {
+        const size_t eq = w.find('=');
+        if (eq == std::string::npos) {
+          pos.push_back(w);
+          continue;
+        }
+        const std::string k = w.substr(0, eq), v = w.substr(eq + 1);
+        if (k == "amount")
+          ok = ok && in(v, {"slightly", "normal", "a_lot"});
+        else if (k == "occ")
+          ok = ok && (v == "all" || (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos));
+        else if (k == "time")
+          for (const auto& t : split(v, "|")) ok = ok && time_ok(t);
+        else
+          ok = false;
+      }
+      const std::string kind = pos.empty() ? "" : pos[0];
+      if (kind == "rotate")
+        ok = ok && pos.size() == 3 && in(pos[1], {MEO_JOINTS}) && in(pos[2], {"flex", "extend", "abduct", "adduct"});
+      else if (kind == "translate")
+        ok = ok && pos.size() == 3 && in(pos[1], {MEO_JOINTS}) &&
+             in(pos[2], {"up", "down", "forward", "backward", "outward", "inward"});
+      else if (kind == "relative")
+        ok = ok && pos.size() == 4 && in(pos[1], {MEO_JOINTS}) && in(pos[2], {MEO_JOINTS, "ground"}) &&
+             in(pos[3], {"towards", "away", "above", "below", "in_front", "behind", "contact", "next_to"});
+      else if (kind == "fix")
+        ok = ok && pos.size() == 3 && in(pos[1], {MEO_JOINTS}) && in(pos[2], {MEO_JOINTS, "ground", "in_place"});
+      else if (kind == "speed")
+        ok = ok && pos.size() == 3 && in(pos[2], {"fast", "slow", "pause"});
+      else
+        ok = false;
+      if (!ok) {
+        why = "malformed op '" + trim(op_raw) + "'";
+        return false;
+      }
+    }
+  }
+#undef MEO_JOINTS
+  return true;
+}
+
+TEST(Paraphrases, WellFormedCatchesMalformedExpectations) {
+  std::string why;
+  EXPECT_TRUE(well_formed("translate right_foot up time=when:right_foot:highest occ=2 || refuse", why)) << why;
+  EXPECT_TRUE(well_formed("relative left_hand head contact; speed * pause time=end || restore", why)) << why;
+  EXPECT_FALSE(well_formed("translate right_foot upward", why));
+  EXPECT_FALSE(well_formed("rotate left_knee flex time=when:left_knee:top", why));
+  EXPECT_FALSE(well_formed("relative left_hand contact", why));
+  EXPECT_FALSE(well_formed("rotate left_knee flex amount=lots", why));
+  EXPECT_FALSE(well_formed("rotate left_knee flex ocurrence=2", why));
+  EXPECT_NE(why.find("ocurrence"), std::string::npos) << why;
+}
+
+// A second table, written later by someone who had seen docs/MEO_LANGUAGE.md and this matcher but
+// never the rule grammar nor the rows above (tests/llm/data/paraphrases_fresh_*.tsv): an honest
+// measure of how the rules generalize. Prints accuracy by category and the Fidelity-Auto rate for
+// the fresh train and holdout files; failures only for train. Asserts the files parse, every
+// expected string is well formed, every clip loads, and a holdout floor 10 points under the
+// measured rates (docs/NATURAL_LANGUAGE.md, "The paraphrase table").
+TEST(Paraphrases, FreshTable) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto train = read_rows(dir + "/paraphrases_fresh_train.tsv");
+  const auto hold = read_rows(dir + "/paraphrases_fresh_holdout.tsv");
+  ASSERT_GE(train.size(), 80u);
+  ASSERT_GE(hold.size(), 80u);
+  bool clips_ok = true;
+  for (const auto* rows : {&train, &hold}) {
+    for (const Row& r : *rows) {
+      std::string why;
+      EXPECT_TRUE(well_formed(r.expected, why)) << r.id << ": " << why << " in '" << r.expected << "'";
+      try {
+        clip_for(r.clip);
+      } catch (const std::exception& e) {
+        clips_ok = false;
+        ADD_FAILURE() << r.id << ": clip " << r.clip << " does not load: " << e.what();
+      }
+    }
+  }
+  ASSERT_TRUE(clips_ok);
+  std::printf("fresh train failures:\n");
+  const auto tr = score(train, true);
+  const auto ho = score(hold, false);  // never print the holdout's failures
+  std::printf("fresh table %-18s %16s %16s\n", "category", "train", "holdout");
+  std::map<std::string, bool> cats;
+  for (const auto& [cat, s] : tr) cats[cat] = true;
+  for (const auto& [cat, s] : ho) cats[cat] = true;
+  for (const auto& [cat, unused] : cats) {
+    const Score t = tr.count(cat) ? tr.at(cat) : Score{};
+    const Score h = ho.count(cat) ? ho.at(cat) : Score{};
+    std::printf("%-30s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), t.right, t.total, pct(t), h.right, h.total,
+                pct(h));
+  }
+  const Score ftr = fidelity(train, true);
+  const Score fho = fidelity(hold, false);
+  std::printf("fresh Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", ftr.right, ftr.total,
+              pct(ftr), fho.right, fho.total, pct(fho));
+  // Floors: 10 points under what the holdout measured when the table was added (rounded down).
+  EXPECT_GE(pct(ho.at("ALL")), kFreshHoldoutAccuracyFloor) << "fresh holdout accuracy fell";
+  EXPECT_GE(pct(fho), kFreshHoldoutFidelityFloor) << "fresh holdout Fidelity-Auto rate fell";
 }
 
 // The matcher itself can fail: a wrong joint, direction, amount, time or op count does not match.
