@@ -92,6 +92,7 @@ meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guara
 meo_add_test(inbetween_test LABELS data SOURCES core/engine/inbetween_test.cpp)
 meo_add_test(anatomy_planes_test LABELS data SOURCES core/engine/anatomy_planes_test.cpp)
 meo_add_test(jump_test LABELS data SOURCES core/engine/jump_test.cpp)
+meo_add_test(reach_test LABELS data SOURCES core/engine/reach_test.cpp)
 meo_add_test(occurrence_test LABELS data SOURCES core/engine/occurrence_test.cpp)
 if(TARGET jump_test)
   target_compile_definitions(jump_test PRIVATE MEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
