@@ -1,7 +1,7 @@
 # libmeo.so: the C ABI. It links neither libtorch nor libcurl: the diffusion infill and the LLM
 # client are modules (libmeo_diffusion.so, libmeo_llm.so) it loads on first use from its own
 # folder (docs/ARCHITECTURE.md, "Modules"); all three are built into ${MEO_LIBRARY_OUTPUT_DIR}.
-add_library(meo SHARED common.cpp motion.cpp inbetween.cpp motion_arrays.cpp session.cpp model.cpp limits.cpp self_location.cpp)
+add_library(meo SHARED common.cpp motion.cpp load_options.cpp inbetween.cpp motion_arrays.cpp session.cpp model.cpp limits.cpp self_location.cpp)
 target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice ${CMAKE_DL_LIBS})
 target_include_directories(meo PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,4 +1,5 @@
 #include "capi_internal.hpp"
+#include "load_options.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/fk.hpp"
@@ -14,30 +15,35 @@ extern "C" {
 
 MEO_API meo_status meo_motion_load_options_init(meo_motion_load_options* opts, unsigned int version) {
   if (opts == nullptr) return null_argument("meo_motion_load_options_init", "opts");
-  if (version != MEO_MOTION_LOAD_OPTIONS_VERSION) {
+  if (version != 1 && version != 2) {
     set_error("meo_motion_load_options_init: unknown options version " + std::to_string(version) +
-              " (this library knows version " + std::to_string(MEO_MOTION_LOAD_OPTIONS_VERSION) + ")");
+              " (this library knows versions 1 and 2)");
     return MEO_ERROR_UNSUPPORTED;
   }
-  *opts = meo_motion_load_options MEO_MOTION_LOAD_OPTIONS_INIT;
+  // Only the fields `version` has: a version 1 caller's struct ends after unit_scale.
+  opts->version = version;
+  opts->fps_override = 0.0;
+  opts->unit_scale = 0.0;
+  if (version >= 2) {
+    opts->animation = nullptr;
+    opts->skin = nullptr;
+    opts->sample_fps = 0.0;
+  }
   return MEO_OK;
 }
 
 MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo_motion_load_options* opts) {
-  return guarded("meo_motion_load", [&]() -> meo_status {
-    if (out == nullptr) return null_argument("meo_motion_load", "out");
+  static const char* kFn = "meo_motion_load";
+  return guarded(kFn, [&]() -> meo_status {
+    if (out == nullptr) return null_argument(kFn, "out");
     *out = nullptr;
-    if (path == nullptr) return null_argument("meo_motion_load", "path");
-    // The format follows the extension (include/meo/core/io/motion_file.hpp).
+    if (path == nullptr) return null_argument(kFn, "path");
     meo::MotionReadOptions o;
-    if (opts != nullptr) {
-      if (opts->version != MEO_MOTION_LOAD_OPTIONS_VERSION) {
-        set_error("meo_motion_load: options version " + std::to_string(opts->version) + " is not supported");
-        return MEO_ERROR_UNSUPPORTED;
-      }
-      o.fps_override = opts->fps_override;
-      o.unit_scale = opts->unit_scale;
-    }
+    if (meo_status st = meo::capi::read_load_options(kFn, opts, &o); st != MEO_OK) return st;
+    // The format follows the extension (include/meo/core/io/motion_file.hpp).
+    auto format = meo::motion_format_for_path(path, false);
+    if (!format) return to_c(format.status());
+    if (meo_status st = meo::capi::check_load_options(kFn, *format, o, path); st != MEO_OK) return st;
     auto m = meo::read_motion_file(path, o);
     if (!m) return to_c(m.status());
     *out = new meo_motion{std::move(m).value(), std::nullopt};

@@ -1,11 +1,14 @@
 // The in-memory motions of include/meo/meo_motion.h: motions from arrays, arrays back from any
 // motion, BVH from and to memory buffers. Validation lives in src/core/motion_build.cpp.
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 
 #include "capi_internal.hpp"
+#include "load_options.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/bvh/bvh_writer.hpp"
+#include "meo/core/gltf/gltf_reader.hpp"
 #include "meo/core/motion_build.hpp"
 
 using meo::capi::guarded;
@@ -36,6 +39,21 @@ meo_status check_frames(const char* function, const meo::Motion& m, int32_t firs
     return MEO_ERROR_OUT_OF_RANGE;
   }
   return MEO_OK;
+}
+
+// What meo_motion_load_memory reads: GLB by its magic, glTF JSON by a name ending in ".gltf",
+// else BVH (include/meo/meo_motion.h).
+meo::MotionFormat memory_format(std::string_view bytes, const char* name) {
+  if (bytes.size() >= 4 && bytes.substr(0, 4) == "glTF") return meo::MotionFormat::kGlb;
+  if (name != nullptr) {
+    std::string n(name);
+    if (n.size() >= 5) {
+      std::string ext = n.substr(n.size() - 5);
+      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (ext == ".gltf") return meo::MotionFormat::kGltf;
+    }
+  }
+  return meo::MotionFormat::kBvh;
 }
 
 }  // namespace
@@ -169,17 +187,27 @@ MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, si
     if (out == nullptr) return null_argument(kFn, "out");
     *out = nullptr;
     if (data == nullptr) return null_argument(kFn, "data");
-    meo::BvhReadOptions o;
-    if (opts != nullptr) {
-      if (opts->version != MEO_MOTION_LOAD_OPTIONS_VERSION) {
-        set_error(std::string(kFn) + ": options version " + std::to_string(opts->version) + " is not supported");
-        return MEO_ERROR_UNSUPPORTED;
+    meo::MotionReadOptions o;
+    if (meo_status st = meo::capi::read_load_options(kFn, opts, &o); st != MEO_OK) return st;
+    const std::string label = name != nullptr ? std::string(name) : std::string("<memory>");
+    const std::string_view bytes(static_cast<const char*>(data), size);
+    const meo::MotionFormat format = memory_format(bytes, name);
+    if (meo_status st = meo::capi::check_load_options(kFn, format, o, label); st != MEO_OK) return st;
+    auto read = [&]() -> meo::Expected<meo::Motion> {
+      if (format == meo::MotionFormat::kBvh) {
+        meo::BvhReadOptions b;
+        b.fps_override = o.fps_override;
+        b.unit_scale = o.unit_scale;
+        return meo::read_bvh_string(bytes, b, label);
       }
-      o.fps_override = opts->fps_override;
-      o.unit_scale = opts->unit_scale;
-    }
-    auto m = meo::read_bvh_string(std::string_view(static_cast<const char*>(data), size), o,
-                                  name != nullptr ? std::string(name) : std::string("<memory>"));
+      meo::GltfReadOptions g;
+      g.sample_fps = o.sample_fps;
+      g.animation = o.animation;
+      g.skin = o.skin;
+      // No base folder: only embedded buffers are read; an external URI is an error naming it.
+      return meo::read_gltf_memory(bytes, g, label, "");
+    };
+    auto m = read();
     if (!m) return to_c(m.status());
     *out = new meo_motion{std::move(m).value(), std::nullopt};
     return MEO_OK;

@@ -19,27 +19,59 @@ extern "C" {
 
 typedef struct meo_motion meo_motion;
 
-#define MEO_MOTION_LOAD_OPTIONS_VERSION 1
+/* Version 2 appended animation, skin and sample_fps; a caller built against version 1 passes the
+ * smaller version 1 struct, which keeps working (meo reads only the fields its version has). */
+#define MEO_MOTION_LOAD_OPTIONS_VERSION 2
 
+/* Which fields apply to which format (docs/C_API.md, "Load options"); a field set for a format it
+ * does not apply to is refused (MEO_ERROR_INVALID_ARGUMENT naming the field), never ignored:
+ *
+ *   field          BVH                         glTF / GLB                     FBX
+ *   fps_override   yes                         refused                        refused
+ *   unit_scale     yes                         0 or 1 only (glTF is metres)   yes (overrides the file's unit)
+ *   animation      refused (one per file)      yes                            yes
+ *   skin           refused                     yes                            refused
+ *   sample_fps     refused (use fps_override)  yes                            yes
+ */
 typedef struct meo_motion_load_options {
-  unsigned int version; /* MEO_MOTION_LOAD_OPTIONS_VERSION */
-  /* Frame rate to use instead of the file header's (some files state it wrongly). 0 = header. */
+  unsigned int version; /* MEO_MOTION_LOAD_OPTIONS_VERSION (1 or 2) */
+  /* ---- version 1 ---- */
+  /* BVH: frame rate to use instead of the file header's (some files state it wrongly). 0 = header. */
   double fps_override;
-  /* Metres per file unit (0.01 for centimetres). 0 = detect from the skeleton's size. */
+  /* Metres per file unit (0.01 for centimetres). 0 = BVH: detect from the skeleton's size; FBX: the
+   * file's own unit setting; glTF: metres. */
   double unit_scale;
+  /* ---- version 2 ---- */
+  /* glTF/FBX: the animation to read, by name or zero-based index as text ("1"). glTF matches a
+   * name first (an animation named "1" wins over index 1), FBX an index first, and FBX also
+   * matches the part after the last '|' of Blender's "Armature|Action". NULL or "" = the first.
+   * A name or index the file lacks is MEO_ERROR_INVALID_ARGUMENT, the message listing the file's
+   * animations ("0 'walk', 1 'run'"). */
+  const char* animation;
+  /* glTF: the skin whose joints form the skeleton, by name or zero-based index as text, matched
+   * like `animation`. NULL or "" = the first skin (the animated node hierarchy when the file has
+   * none). A skin the file lacks is MEO_ERROR_INVALID_ARGUMENT listing the file's skins. */
+  const char* skin;
+  /* glTF/FBX: frames per second the keys are resampled to (within the frame rate limits of
+   * docs/LIMITS.md). 0 = detected: glTF from the key times (the median key interval, snapped to a
+   * whole rate), FBX from the file's frame rate, 30 when they do not tell. */
+  double sample_fps;
 } meo_motion_load_options;
 
 #define MEO_MOTION_LOAD_OPTIONS_INIT \
-  { MEO_MOTION_LOAD_OPTIONS_VERSION, 0.0, 0.0 }
+  { MEO_MOTION_LOAD_OPTIONS_VERSION, 0.0, 0.0, NULL, NULL, 0.0 }
 
-/* Fills `opts` with defaults. Returns MEO_ERROR_INVALID_ARGUMENT for NULL or an unknown version. */
+/* Fills `opts` with the defaults of `version` (1 or 2), writing only the fields that version has
+ * (a version 1 struct is smaller). MEO_ERROR_INVALID_ARGUMENT for NULL; MEO_ERROR_UNSUPPORTED for
+ * another version, the message naming the versions this library knows. */
 MEO_API meo_status meo_motion_load_options_init(meo_motion_load_options* opts, unsigned int version);
 
-/* Loads a motion in the format the path's extension names: .bvh, .gltf/.glb (glTF 2.0: the first
- * animation and skin, resampled to the rate its keys imply; fps_override and unit_scale apply to
- * BVH only and are refused for glTF), .fbx (through the FBX module). `opts` may be NULL for defaults. On success *out
- * receives a new motion (free with meo_motion_free); on failure *out is set to NULL and the last error names the file,
- * the line and the problem. */
+/* Loads a motion in the format the path's extension names: .bvh, .gltf/.glb (glTF 2.0: the
+ * chosen animation and skin, resampled to sample_fps), .fbx (through the FBX module). `opts` may
+ * be NULL for defaults; its version (1 or 2) is checked before any other field is read, another
+ * version is MEO_ERROR_UNSUPPORTED. Which options apply to which format: the table above. On
+ * success *out receives a new motion (free with meo_motion_free); on failure *out is set to NULL
+ * and the last error names the file, the line and the problem. */
 MEO_API meo_status meo_motion_load(meo_motion** out, const char* path, const meo_motion_load_options* opts);
 
 /* Writes `motion` in the format the path's extension names: .bvh (in the units and channel layout
@@ -156,9 +188,14 @@ MEO_API meo_status meo_motion_local_rotations(double* out, size_t out_len, const
 MEO_API meo_status meo_motion_root_translations(double* out, size_t out_len, const meo_motion* motion,
                                                 int32_t first_frame, int32_t frame_count);
 
-/* Loads a BVH from `size` bytes at `data` (not NUL-terminated; copied). `name` (may be NULL) is
- * used in error messages in place of a file name. Same options and errors as meo_motion_load; a
- * truncated buffer is MEO_ERROR_PARSE naming the line. */
+/* Loads a motion from `size` bytes at `data` (copied; need not be NUL-terminated):
+ *  - GLB (binary glTF) when the bytes start with the magic "glTF";
+ *  - glTF JSON when `name` ends in ".gltf" (case-insensitive); its buffers must be embedded as
+ *    data: URIs: an external buffer URI is MEO_ERROR_PARSE naming it (no file is read);
+ *  - otherwise BVH text.
+ * `name` (may be NULL) is used in error messages in place of a file name. Same options (and the
+ * same refusals by format) and errors as meo_motion_load; a truncated BVH is MEO_ERROR_PARSE
+ * naming the line, a truncated or corrupt GLB is MEO_ERROR_PARSE naming the problem. */
 MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, size_t size, const char* name,
                                           const meo_motion_load_options* opts);
 

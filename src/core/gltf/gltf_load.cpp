@@ -17,7 +17,10 @@ struct FsContext {
   std::string error;
 };
 
-bool file_exists(const std::string& path, void*) {
+bool file_exists(const std::string& path, void* user) {
+  // Bytes from memory (no base folder): say yes, so that read_whole_file names the external
+  // buffer instead of tinygltf's "File not found".
+  if (static_cast<FsContext*>(user)->base_dir.empty()) return true;
   std::error_code ec;
   return std::filesystem::is_regular_file(path, ec);
 }
@@ -26,6 +29,14 @@ std::string expand_path(const std::string& path, void*) { return path; }
 
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* ctx = static_cast<FsContext*>(user);
+  if (ctx->base_dir.empty()) {
+    if (err) {
+      *err += "buffer URI '" + path +
+              "' names an external file, which is not read for a glTF given in memory; embed the buffers as "
+              "data: URIs or pass a GLB\n";
+    }
+    return false;
+  }
   const std::filesystem::path p(path);
   for (const auto& part : p) {
     if (part == "..") {
