@@ -47,8 +47,9 @@ meo_status check_load_options(const char* function, MotionFormat format, const M
   switch (format) {
     case MotionFormat::kBvh:
       if (!o.animation.empty()) {
-        return refuse(function, name,
-                      "options.animation ('" + o.animation + "') applies to glTF and FBX only; a BVH holds one animation");
+        return refuse(
+            function, name,
+            "options.animation ('" + o.animation + "') applies to glTF and FBX only; a BVH holds one animation");
       }
       if (!o.skin.empty()) return refuse(function, name, "options.skin ('" + o.skin + "') applies to glTF only");
       if (o.sample_fps != 0) {
@@ -76,9 +77,9 @@ meo_status check_load_options(const char* function, MotionFormat format, const M
                       "options.fps_override applies to BVH only; FBX keys are resampled to options.sample_fps");
       }
       if (!o.skin.empty()) {
-        return refuse(function, name,
-                      "options.skin ('" + o.skin +
-                          "') applies to glTF only; an FBX reads the chosen animation's armature");
+        return refuse(
+            function, name,
+            "options.skin ('" + o.skin + "') applies to glTF only; an FBX reads the chosen animation's armature");
       }
       return MEO_OK;
   }

@@ -52,3 +52,10 @@ add_executable(inbetween_capi_test inbetween_capi_test.cpp)
 target_link_libraries(inbetween_capi_test PRIVATE meo meo_test_support GTest::gtest_main)
 add_test(NAME inbetween_capi_test COMMAND inbetween_capi_test)
 set_tests_properties(inbetween_capi_test PROPERTIES LABELS "data")
+
+# Load options version 2 (animation, skin, sample_fps; version 1 structs) and glTF/GLB from memory
+# (include/meo/meo_motion.h); the two-animation GLB is made with tinygltf from two real clips.
+add_executable(load_options_test load_options_test.cpp)
+target_link_libraries(load_options_test PRIVATE meo meo_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+add_test(NAME load_options_test COMMAND load_options_test)
+set_tests_properties(load_options_test PROPERTIES LABELS "data")
