@@ -68,13 +68,15 @@ meo_status check_load_options(const char* function, MotionFormat format, const M
       }
       if (o.fps_override != 0) {
         return refuse(function, name,
-                      "options.fps_override applies to BVH only; glTF keys are resampled to options.sample_fps");
+                      "options.fps_override: a frame rate override applies to BVH only; glTF keys are resampled to "
+                      "options.sample_fps");
       }
       return MEO_OK;
     case MotionFormat::kFbx:
       if (o.fps_override != 0) {
         return refuse(function, name,
-                      "options.fps_override applies to BVH only; FBX keys are resampled to options.sample_fps");
+                      "options.fps_override: a frame rate override applies to BVH only; FBX keys are resampled to "
+                      "options.sample_fps");
       }
       if (!o.skin.empty()) {
         return refuse(

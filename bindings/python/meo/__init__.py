@@ -79,8 +79,21 @@ class Motion:
     @classmethod
     def from_bvh_bytes(cls, data: bytes, name: Optional[str] = None, fps: Optional[float] = None,
                        unit_scale: Optional[float] = None) -> "Motion":
-        """Parses BVH text from memory; `name` stands for the file name in error messages."""
+        """Parses BVH text from memory; `name` stands for the file name in error messages. (Bytes
+        that start with the GLB magic "glTF" read as GLB, as in from_bytes.)"""
         return cls(_handles.load_memory(data, name, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0))
+
+    @classmethod
+    def from_bytes(cls, data: bytes, name: Optional[str] = None, fps: Optional[float] = None,
+                   unit_scale: Optional[float] = None, animation: Union[None, int, str] = None,
+                   skin: Union[None, int, str] = None, sample_fps: Optional[float] = None) -> "Motion":
+        """A motion from a file's bytes in memory (an engine's asset buffer): GLB when they start
+        with the magic "glTF", glTF JSON when `name` ends in ".gltf" (buffers embedded as data:
+        URIs; an external buffer raises ParseError naming it), otherwise BVH text. `name` stands for
+        the file name in error messages. The options are those of meo.load() (which apply to which
+        format is listed there)."""
+        return cls(_handles.load_memory(data, name, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0,
+                                        animation=animation, skin=skin, sample_fps=sample_fps or 0.0))
 
     def to_bvh_bytes(self) -> bytes:
         """The motion as BVH text (what save() would write)."""
@@ -250,10 +263,23 @@ class Translator:
         self.close()
 
 
-def load(path: PathLike, fps: Optional[float] = None, unit_scale: Optional[float] = None) -> Motion:
-    """Loads a motion file; the format follows the extension (.bvh, .gltf, .glb, .fbx). For BVH, `fps`
-    overrides a wrong header frame rate and `unit_scale` is metres per unit (glTF is metres)."""
-    return Motion(_handles.load(path, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0))
+def load(path: PathLike, fps: Optional[float] = None, unit_scale: Optional[float] = None,
+         animation: Union[None, int, str] = None, skin: Union[None, int, str] = None,
+         sample_fps: Optional[float] = None) -> Motion:
+    """Loads a motion file; the format follows the extension (.bvh, .gltf, .glb, .fbx).
+
+    fps: BVH only: overrides a wrong header frame rate.
+    unit_scale: metres per file unit; BVH (None detects it) and FBX (None: the file's unit); glTF is
+        metres (only None or 1 are accepted).
+    animation: glTF/FBX: which animation, by name or zero-based index (None: the first). A name or
+        index the file lacks raises InvalidArgumentError listing the file's animations.
+    skin: glTF only: which skin's joints form the skeleton, by name or index (None: the first).
+    sample_fps: glTF/FBX: the frame rate keys are resampled to (None: detected from the file).
+
+    An option given for a format it does not apply to (animation for a BVH, fps for a glTF) raises
+    InvalidArgumentError rather than being ignored (include/meo/meo_motion.h)."""
+    return Motion(_handles.load(path, fps_override=fps or 0.0, unit_scale=unit_scale or 0.0, animation=animation,
+                                skin=skin, sample_fps=sample_fps or 0.0))
 
 
 class Edit:

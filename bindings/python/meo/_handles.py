@@ -5,7 +5,7 @@ buffer passed with its length so the library checks it (include/meo/meo_motion.h
 """
 import ctypes
 import json
-from typing import Any, Callable, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
@@ -96,24 +96,45 @@ class TranslatorHandle(Handle):
         super().__init__(ptr, _lib.meo_translator_free)
 
 
-def _load_options(fps_override: float, unit_scale: float) -> _lib.meo_motion_load_options:
+def _selector(value: Union[None, int, str], what: str) -> Optional[bytes]:
+    """An animation or skin by name or zero-based index, as the C ABI takes it (text)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, str)):
+        raise TypeError(f"{what} must be a name (str) or a zero-based index (int), not {type(value).__name__}")
+    if isinstance(value, int):
+        if value < 0:
+            raise ValueError(f"{what} index must be zero or more, not {value}")
+        value = str(value)
+    return value.encode()
+
+
+def _load_options(fps_override: float, unit_scale: float, animation: Union[None, int, str] = None,
+                  skin: Union[None, int, str] = None, sample_fps: float = 0.0) -> _lib.meo_motion_load_options:
     opts = _lib.meo_motion_load_options()
     check(_lib.meo_motion_load_options_init(ctypes.byref(opts), _lib.MEO_MOTION_LOAD_OPTIONS_VERSION))
     opts.fps_override = fps_override
     opts.unit_scale = unit_scale
+    # ctypes keeps the bytes objects alive as long as the struct.
+    opts.animation = _selector(animation, "animation")
+    opts.skin = _selector(skin, "skin")
+    opts.sample_fps = sample_fps
     return opts
 
 
-def load(path: Any, fps_override: float = 0.0, unit_scale: float = 0.0) -> MotionHandle:
-    opts = _load_options(fps_override, unit_scale)
+def load(path: Any, fps_override: float = 0.0, unit_scale: float = 0.0, animation: Union[None, int, str] = None,
+         skin: Union[None, int, str] = None, sample_fps: float = 0.0) -> MotionHandle:
+    opts = _load_options(fps_override, unit_scale, animation, skin, sample_fps)
     out = _lib.motion_p()
     check(_lib.meo_motion_load(ctypes.byref(out), str(path).encode(), ctypes.byref(opts)))
     return MotionHandle(out)
 
 
-def load_memory(data: bytes, name: Optional[str], fps_override: float = 0.0, unit_scale: float = 0.0) -> MotionHandle:
+def load_memory(data: bytes, name: Optional[str], fps_override: float = 0.0, unit_scale: float = 0.0,
+                animation: Union[None, int, str] = None, skin: Union[None, int, str] = None,
+                sample_fps: float = 0.0) -> MotionHandle:
     buf = bytes(data)
-    opts = _load_options(fps_override, unit_scale)
+    opts = _load_options(fps_override, unit_scale, animation, skin, sample_fps)
     out = _lib.motion_p()
     check(_lib.meo_motion_load_memory(ctypes.byref(out), buf, len(buf), name.encode() if name else None,
                                       ctypes.byref(opts)))

@@ -32,7 +32,7 @@ MEO_LOG_INFO = 1
 MEO_LOG_WARNING = 2
 MEO_LOG_ERROR = 3
 
-MEO_MOTION_LOAD_OPTIONS_VERSION = 1
+MEO_MOTION_LOAD_OPTIONS_VERSION = 2
 MEO_SKELETON_DESC_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
 MEO_TRANSLATOR_OPTIONS_VERSION = 1
@@ -42,7 +42,15 @@ MEO_INBETWEEN_OPTIONS_VERSION = 1
 
 
 class meo_motion_load_options(ctypes.Structure):
-    _fields_ = [("version", ctypes.c_uint), ("fps_override", ctypes.c_double), ("unit_scale", ctypes.c_double)]
+    # Version 2 of include/meo/meo_motion.h (version 1 ended after unit_scale).
+    _fields_ = [
+        ("version", ctypes.c_uint),
+        ("fps_override", ctypes.c_double),
+        ("unit_scale", ctypes.c_double),
+        ("animation", ctypes.c_char_p),
+        ("skin", ctypes.c_char_p),
+        ("sample_fps", ctypes.c_double),
+    ]
 
 
 class meo_skeleton_desc(ctypes.Structure):
