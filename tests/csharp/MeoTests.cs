@@ -127,6 +127,32 @@ static class MeoTests
         e = Throws(() => Motion.Load(Path.Combine(mocap, "no-such-file.bvh")), "missing file");
         if (e != null) Check(e.Status == Status.Io && e.Message.Contains("no-such-file.bvh"), "missing file: " + e.Status + " " + e.Message);
 
+        // ---- Load options version 2: the animation and rate of a glTF, GLB bytes from memory.
+        string glbDir = Path.Combine(Path.GetTempPath(), "meo_csharp_glb_" + System.Diagnostics.Process.GetCurrentProcess().Id);
+        Directory.CreateDirectory(glbDir);
+        string glbPath = Path.Combine(glbDir, "clip.glb");
+        clip.Save(glbPath);
+        using (Motion first = Motion.Load(glbPath, animation: "0"))
+        using (Motion fast = Motion.Load(glbPath, sampleFps: 2 * clip.Fps))
+        using (Motion fromBytes = Motion.FromBytes(File.ReadAllBytes(glbPath), "clip.glb", animation: "0"))
+        {
+            Check(first.FrameCount == clip.FrameCount, "glb animation 0 frames " + first.FrameCount);
+            Check(fast.FrameCount == 2 * clip.FrameCount - 1 && fast.Fps == 2 * clip.Fps,
+                  "glb sampleFps frames " + fast.FrameCount + " at " + fast.Fps);
+            double[] a = first.JointPositions(), b = fromBytes.JointPositions();
+            Check(a.Length == b.Length && MaxDiff(a, b, 0, a.Length) < 1e-9, "GLB bytes load as the file does");
+        }
+        e = Throws(() => Motion.Load(glbPath, animation: "walk"), "missing animation");
+        if (e != null)
+            Check(e.Status == Status.InvalidArgument && e.Message.Contains("no animation 'walk'") && e.Message.Contains("0 '"),
+                  "missing animation: " + e.Message);
+        e = Throws(() => Motion.Load(clipPath, animation: "1"), "animation for a BVH");
+        if (e != null)
+            Check(e.Status == Status.InvalidArgument && e.Message.Contains("options.animation"), "animation for a BVH: " + e.Message);
+        e = Throws(() => Motion.FromBytes(new byte[] { (byte)'g', (byte)'l', (byte)'T', (byte)'F', 2, 0 }, "cut.glb"), "truncated GLB");
+        if (e != null) Check(e.Message.Contains("cut.glb"), "truncated GLB: " + e.Message);
+        Directory.Delete(glbDir, true);
+
         // ---- A session: a plain-language edit with the rule translator, then a program.
         Translator rules = Translator.Rules();
         var options = new SessionOptions { Infiller = "spline" };

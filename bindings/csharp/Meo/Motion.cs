@@ -26,37 +26,64 @@ namespace Meo
 
         public bool IsDisposed { get { return handle_.IsClosed; } }
 
-        private static Native.MotionLoadOptions LoadOptions(double fpsOverride, double unitScale)
+        private static Native.MotionLoadOptions LoadOptions(NativeScope scope, double fpsOverride, double unitScale,
+                                                            string animation, string skin, double sampleFps)
         {
             var o = new Native.MotionLoadOptions();
             Native.Check(Native.meo_motion_load_options_init(ref o, Native.MotionLoadOptionsVersion));
             o.fps_override = fpsOverride;
             o.unit_scale = unitScale;
+            o.animation = scope.String(animation);
+            o.skin = scope.String(skin);
+            o.sample_fps = sampleFps;
             return o;
         }
 
-        /// <summary>Loads a BVH file. fpsOverride: the frame rate to use instead of the header's (0:
-        /// the header's); unitScale: metres per file unit (0: detected).</summary>
-        public static Motion Load(string path, double fpsOverride = 0, double unitScale = 0)
+        /// <summary>Loads a motion file; the format follows the extension (.bvh, .gltf, .glb, .fbx).
+        /// fpsOverride: BVH: the frame rate to use instead of the header's (0: the header's);
+        /// unitScale: metres per file unit (0: BVH detected, FBX the file's; glTF is metres);
+        /// animation: glTF/FBX: which animation, by name or zero-based index ("1"; null: the first);
+        /// skin: glTF: which skin, likewise; sampleFps: glTF/FBX: the rate keys are resampled to (0:
+        /// detected). An option given for a format it does not apply to (an animation for a BVH) is
+        /// a MeoException (InvalidArgument), as is an animation or skin the file lacks (the message
+        /// lists the file's).</summary>
+        public static Motion Load(string path, double fpsOverride = 0, double unitScale = 0, string animation = null,
+                                  string skin = null, double sampleFps = 0)
         {
             if (path == null) throw new ArgumentNullException("path");
             Library.EnsureCompatible();
-            var o = LoadOptions(fpsOverride, unitScale);
-            MotionHandle h;
-            Native.Check(Native.meo_motion_load(out h, Native.Utf8(path), ref o));
-            return new Motion(h);
+            using (var scope = new NativeScope())
+            {
+                var o = LoadOptions(scope, fpsOverride, unitScale, animation, skin, sampleFps);
+                MotionHandle h;
+                Native.Check(Native.meo_motion_load(out h, Native.Utf8(path), ref o));
+                return new Motion(h);
+            }
         }
 
         /// <summary>Loads BVH text; `name` stands for the file name in error messages.</summary>
         public static Motion FromBvh(string bvhText, string name = null, double fpsOverride = 0, double unitScale = 0)
         {
             if (bvhText == null) throw new ArgumentNullException("bvhText");
+            return FromBytes(Encoding.UTF8.GetBytes(bvhText), name, fpsOverride, unitScale);
+        }
+
+        /// <summary>A motion from a file's bytes in memory (an engine's asset buffer): GLB when they
+        /// start with the magic "glTF", glTF JSON when `name` ends in ".gltf" (buffers embedded as
+        /// data: URIs), otherwise BVH text. `name` stands for the file name in error messages; the
+        /// options are Load's.</summary>
+        public static Motion FromBytes(byte[] data, string name = null, double fpsOverride = 0, double unitScale = 0,
+                                       string animation = null, string skin = null, double sampleFps = 0)
+        {
+            if (data == null) throw new ArgumentNullException("data");
             Library.EnsureCompatible();
-            byte[] data = Encoding.UTF8.GetBytes(bvhText);
-            var o = LoadOptions(fpsOverride, unitScale);
-            MotionHandle h;
-            Native.Check(Native.meo_motion_load_memory(out h, data, Native.Len(data), Native.Utf8(name), ref o));
-            return new Motion(h);
+            using (var scope = new NativeScope())
+            {
+                var o = LoadOptions(scope, fpsOverride, unitScale, animation, skin, sampleFps);
+                MotionHandle h;
+                Native.Check(Native.meo_motion_load_memory(out h, data, Native.Len(data), Native.Utf8(name), ref o));
+                return new Motion(h);
+            }
         }
 
         /// <summary>Creates a motion from arrays (meo copies them).

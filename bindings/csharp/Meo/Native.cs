@@ -29,7 +29,7 @@ namespace Meo
     {
         internal const string Lib = "meo";
 
-        internal const uint MotionLoadOptionsVersion = 1;
+        internal const uint MotionLoadOptionsVersion = 2;
         internal const uint SkeletonDescVersion = 1;
         internal const uint RetargetOptionsVersion = 1;
         internal const uint TranslatorOptionsVersion = 1;
@@ -42,6 +42,10 @@ namespace Meo
             public uint version;
             public double fps_override;
             public double unit_scale;
+            // Version 2 (include/meo/meo_motion.h): UTF-8 strings owned by a NativeScope, or NULL.
+            public IntPtr animation;
+            public IntPtr skin;
+            public double sample_fps;
         }
 
         [StructLayout(LayoutKind.Sequential)]
