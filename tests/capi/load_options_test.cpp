@@ -388,6 +388,15 @@ TEST(LoadOptions, OptionsThatDoNotApplyAreRefused) {
   EXPECT_EQ(meo_motion_load_memory(&m, files().glb.data(), files().glb.size(), "a.glb", &o),
             MEO_ERROR_INVALID_ARGUMENT);
   EXPECT_TRUE(mentions(last_error(), "unit_scale")) << last_error();
+  // FBX: fps_override and skin are refused before the file is opened (the reader would not use them).
+  o = options(nullptr, "body");
+  EXPECT_EQ(meo_motion_load(&m, "/nonexistent/character.fbx", &o), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_TRUE(mentions(last_error(), "character.fbx") && mentions(last_error(), "options.skin")) << last_error();
+  o = options("Take 001");
+  o.fps_override = 30;
+  EXPECT_EQ(meo_motion_load(&m, "/nonexistent/character.fbx", &o), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_TRUE(mentions(last_error(), "fps_override")) << last_error();
+  o = options(nullptr);
   o.unit_scale = 1;  // metres: glTF's own unit, accepted
   MotionPtr ok = load_memory(files().glb, "a.glb", &o);
   EXPECT_TRUE(ok);
