@@ -27,6 +27,7 @@ add_library(meo_core STATIC
   program/tokenizer.cpp
   program/parser.cpp
   program/validator.cpp
+  program/typed_program.cpp
   program/printer.cpp
   program/program_json.cpp
   query/motion_query.cpp

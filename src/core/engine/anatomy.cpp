@@ -7,6 +7,8 @@
 
 namespace meo {
 using namespace canonical;
+using program::Amount;
+using program::Direction;
 
 namespace {
 
@@ -44,12 +46,12 @@ Vec3 polar(double elevation_deg, bool sagittal, bool left) {
 }
 
 // Limit direction of a ball joint in its body frame (pelvis for hips, chest for shoulders).
-Vec3 limit_direction(int joint, const std::string& dir) {
+Vec3 limit_direction(int joint, Direction dir) {
   const bool left = is_left(joint);
   const bool hip = joint == kLeftHip || joint == kRightHip;
-  if (dir == "flex") return polar(hip ? 110 : 170, true, left);
-  if (dir == "extend") return polar(hip ? -30 : -50, true, left);
-  if (dir == "abduct") return polar(hip ? 50 : 170, false, left);
+  if (dir == Direction::kFlex) return polar(hip ? 110 : 170, true, left);
+  if (dir == Direction::kExtend) return polar(hip ? -30 : -50, true, left);
+  if (dir == Direction::kAbduct) return polar(hip ? 50 : 170, false, left);
   // adduct: the thigh crosses the other leg; the arm comes down across the front of the body.
   if (hip) return polar(-20, false, left);
   return Vec3((left ? -1 : 1) * 0.2, -0.9, 0.4).normalized();
@@ -61,10 +63,10 @@ Quat body_frame(const PoseEditor& pose, int joint) {
 }
 
 // Elevation limits of the anatomical planes (degrees; 0 = the bone hangs straight down).
-double plane_limit(int joint, const std::string& dir) {
+double plane_limit(int joint, Direction dir) {
   const bool hip = joint == kLeftHip || joint == kRightHip;
-  if (dir == "flex") return hip ? 110 : 170;
-  if (dir == "extend") return hip ? -30 : -50;
+  if (dir == Direction::kFlex) return hip ? 110 : 170;
+  if (dir == Direction::kExtend) return hip ? -30 : -50;
   return hip ? 50 : 170;  // abduct
 }
 
@@ -72,9 +74,9 @@ double plane_limit(int joint, const std::string& dir) {
 // the limit positive), in its body frame: the sagittal plane for flex / extend, the frontal plane for
 // abduct (docs/ARCHITECTURE.md, "Anatomical planes"). False for adduction, or when the bone lies
 // almost along the plane's normal (its elevation in the plane is then undefined).
-bool plane_elevation(const PoseEditor& pose, int joint, const std::string& dir, double* elevation) {
-  const bool sagittal = dir == "flex" || dir == "extend";
-  if (!sagittal && dir != "abduct") return false;
+bool plane_elevation(const PoseEditor& pose, int joint, Direction dir, double* elevation) {
+  const bool sagittal = dir == Direction::kFlex || dir == Direction::kExtend;
+  if (!sagittal && dir != Direction::kAbduct) return false;
   const Vec3 local =
       body_frame(pose, joint).conjugate() * (pose.position(child_of(joint)) - pose.position(joint)).normalized();
   const double across = sagittal ? local.z() : (is_left(joint) ? 1.0 : -1.0) * local.x();  // along the swing
@@ -90,10 +92,10 @@ bool plane_elevation(const PoseEditor& pose, int joint, const std::string& dir, 
 // flexes forward and up, never out through the side as a shortest arc toward the limit direction
 // can. The elevation moves `fraction` of the way to the plane's limit. Returns false (nothing done)
 // where plane_elevation is undefined.
-bool rotate_in_plane(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+bool rotate_in_plane(PoseEditor* pose, int joint, Direction dir, double fraction) {
   double elevation = 0;
   if (!plane_elevation(*pose, joint, dir, &elevation)) return false;
-  const bool sagittal = dir == "flex" || dir == "extend";
+  const bool sagittal = dir == Direction::kFlex || dir == Direction::kExtend;
   const double side = is_left(joint) ? 1.0 : -1.0;
   const double delta = deg_to_rad(fraction * (plane_limit(joint, dir) - elevation));
   const Vec3 axis = sagittal ? Vec3(-Vec3::UnitX()) : Vec3(side * Vec3::UnitZ());
@@ -101,9 +103,9 @@ bool rotate_in_plane(PoseEditor* pose, int joint, const std::string& dir, double
   return true;
 }
 
-double hinge_limit(int joint, const std::string& dir) {
+double hinge_limit(int joint, Direction dir) {
   const bool knee = joint == kLeftKnee || joint == kRightKnee;
-  if (dir == "flex") return knee ? 150 : 145;
+  if (dir == Direction::kFlex) return knee ? 150 : 145;
   return 0;
 }
 
@@ -130,13 +132,13 @@ double head_pitch(const PoseEditor& pose) {
 
 }  // namespace
 
-double rotation_fraction(const std::string& amount) {
-  if (amount == "slightly") return 0.25;
-  if (amount == "a_lot") return 0.85;
+double rotation_fraction(Amount amount) {
+  if (amount == Amount::kSlightly) return 0.25;
+  if (amount == Amount::kALot) return 0.85;
   return 0.5;
 }
 
-RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::string& dir) {
+RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction dir) {
   RotationMeasure m;
   switch (joint) {
     case kLeftKnee:
@@ -164,18 +166,18 @@ RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::s
     }
     case kPelvis:
       m.value = trunk_pitch(pose);
-      m.limit = dir == "flex" ? 90 : -30;
+      m.limit = dir == Direction::kFlex ? 90 : -30;
       return m;
     case kHead:
       m.value = head_pitch(pose);
-      m.limit = dir == "flex" ? 55 : -50;
+      m.limit = dir == Direction::kFlex ? 55 : -50;
       return m;
     default:
       return m;
   }
 }
 
-RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& dir, double fraction) {
+RotationMeasure apply_rotation(PoseEditor* pose, int joint, Direction dir, double fraction) {
   const RotationMeasure before = measure_rotation(*pose, joint, dir);
   switch (joint) {
     case kLeftKnee:

@@ -29,7 +29,7 @@ std::string report_to_json(const EditReport& r, int indent) {
     if (o.op.kind == program::OpKind::kChangeSpeed) {
       j["source_seconds"] = o.source_seconds;
       j["output_seconds"] = o.output_seconds;
-      if (o.op.speed == "pause") j["hold_seconds"] = o.hold_seconds;
+      if (o.typed.speed == program::Speed::kPause) j["hold_seconds"] = o.hold_seconds;
     } else {
       j["magnitude"] = o.magnitude;
     }

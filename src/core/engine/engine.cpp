@@ -14,13 +14,15 @@
 #include "meo/core/metrics/fidelity.hpp"
 #include "meo/core/metrics/metrics.hpp"
 #include "meo/core/program/printer.hpp"
-#include "meo/core/program/vocabulary.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
-using program::Op;
 using program::OpKind;
+using program::Speed;
+using program::TypedOp;
+using program::TypedProgram;
 
 namespace {
 
@@ -96,7 +98,7 @@ struct Edits {
 
 // Steps 1-2: resolves each op's times and applies the spatial ones to `keyed`; speed ops are only
 // resolved here (retimed in step 5).
-Status edit_keyframes(const program::Program& program, const EditInput& in, const MotionAnalysis& before, Motion* keyed,
+Status edit_keyframes(const TypedProgram& program, const EditInput& in, const MotionAnalysis& before, Motion* keyed,
                       Edits* edits, EditReport* report) {
   Status s;
   TimeContext tc;
@@ -109,15 +111,16 @@ Status edit_keyframes(const program::Program& program, const EditInput& in, cons
   ctx.loaded = &before;
   ctx.times = &times;
   for (size_t i = 0; i < program.ops.size(); ++i) {
-    const Op& op = program.ops[i];
+    const TypedOp& op = program.ops[i];
     OpOutcome out;
     out.index = static_cast<int>(i);
     if (op.kind == OpKind::kChangeSpeed) {
-      out.op = op;
-      out.text = program::print_op(op);
+      out.op = op.source;
+      out.typed = op;
+      out.text = program::print_op(op.source);
       s = times.resolve_interval(op.time, op.end, &out.first, &out.last);
       if (!s.ok()) return s;
-      if (op.speed != "pause" && out.first == out.last) {
+      if (op.speed != Speed::kPause && out.first == out.last) {
         // A speed change at one moment affects the movement around it: 0.5 s on each side.
         out.first = before.clamp_frame(out.first - before.seconds_to_frames(0.5));
         out.last = before.clamp_frame(out.last + before.seconds_to_frames(0.5));
@@ -143,20 +146,20 @@ Status edit_keyframes(const program::Program& program, const EditInput& in, cons
 // `time_map` (per frame of `edited`, the loaded time it shows) follows the warps.
 Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutcome>* ops, double fps) {
   for (OpOutcome& o : *ops) {
-    if (o.op.kind != OpKind::kChangeSpeed) continue;
+    if (o.typed.kind != OpKind::kChangeSpeed) continue;
     const double s0 = o.first / fps, e0 = o.last / fps;
     SpeedChange change;
-    change.speed = o.op.speed;
+    change.speed = o.typed.speed;
     const int a = output_frame_of(*time_map, s0), b = output_frame_of(*time_map, e0);
     change.start = a / fps;
     change.end = b / fps;
-    change.factor = speed_factor(o.op.speed, o.op.amount);
-    change.hold = o.op.speed == "pause" ? (o.last > o.first ? e0 - s0 : pause_seconds(o.op.amount)) : 0.0;
-    if (o.op.speed == "pause") change.end = change.start;
+    change.factor = speed_factor(o.typed.speed, o.typed.amount);
+    change.hold = o.typed.speed == Speed::kPause ? (o.last > o.first ? e0 - s0 : pause_seconds(o.typed.amount)) : 0.0;
+    if (o.typed.speed == Speed::kPause) change.end = change.start;
     const TimeWarp warp = make_speed_warp(change, edited->duration(), fps);
     auto warped = apply_time_warp(*edited, warp);
     if (!warped.ok()) {
-      return Status(warped.status().code(), (o.op.line ? "line " + std::to_string(o.op.line) + ": " : std::string()) +
+      return Status(warped.status().code(), (o.typed.line ? "line " + std::to_string(o.typed.line) + ": " : std::string()) +
                                                 "do_change_speed: " + warped.status().message());
     }
     Motion retimed = std::move(warped.value());
@@ -165,7 +168,7 @@ Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutco
       new_map[static_cast<size_t>(i)] = interpolate_time_map(*time_map, warp.source_time(i / fps) * fps);
     }
     o.source_seconds = change.end - change.start;
-    if (o.op.speed == "pause") {
+    if (o.typed.speed == Speed::kPause) {
       o.hold_seconds = change.hold;
       const int center = static_cast<int>(std::lround((change.start + 0.5 * change.hold) * fps));
       const double held = (held_frames(retimed, std::min(center, retimed.frame_count() - 1), 0.01) - 1) / fps;
@@ -178,7 +181,7 @@ Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutco
     } else {
       o.output_seconds = warp.output_duration() - (edited->duration() - (change.end - change.start));
       const double ratio = o.source_seconds > 0 ? o.output_seconds / o.source_seconds : 1.0;
-      o.passed = o.op.speed == "fast" ? ratio <= 0.8 : ratio >= 1.25;
+      o.passed = o.typed.speed == Speed::kFast ? ratio <= 0.8 : ratio >= 1.25;
       o.check = "segment lasts " + std::to_string(o.output_seconds).substr(0, 5) + " s instead of " +
                 std::to_string(o.source_seconds).substr(0, 5) + " s";
     }
@@ -197,8 +200,8 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, std
   double error = 0;
   MotionAnalysis after(edited, before.body().height, before.body().floor);
   for (OpOutcome& o : *ops) {
-    if (o.op.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
-    *retimed = *retimed || o.op.kind == OpKind::kChangeSpeed;
+    if (o.typed.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
+    *retimed = *retimed || o.typed.kind == OpKind::kChangeSpeed;
   }
   for (int f = 0; f < n; ++f) {
     for (int j = 0; j < canonical::kJointCount; ++j) error += (after.position(f, j) - before.position(f, j)).norm();
@@ -209,7 +212,9 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, std
 }  // namespace
 
 // The whole pipeline on a motion whose times are already frames of it (or entire_motion).
-Expected<EditResult> run_local(const program::Program& program, const EditInput& in, const EngineOptions& options) {
+// `program.source` is the program as written: its times are not the local ones (the report's
+// program text is set by run_program).
+Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in, const EngineOptions& options) {
   Status s;
   const auto t_start = Clock::now();
   const Motion& loaded = *in.loaded;
@@ -217,9 +222,9 @@ Expected<EditResult> run_local(const program::Program& program, const EditInput&
   const double fps = loaded.fps();
   EditResult result;
   EditReport& report = result.report;
-  report.program = program::print_program(program);
-  report.load = program.load;
-  report.save = program.save;
+  report.program = program::print_program(program.source);
+  report.load = program.source.load;
+  report.save = program.source.save;
   report.fps = fps;
   report.frames_in = n;
 
@@ -332,11 +337,23 @@ struct Resolved {
   bool has_end = false;
 };
 
-program::TimeExpr frame_time(int frame) {
-  program::TimeExpr t;
-  t.fn = program::TimeFn::kAtFrame;
-  t.frame = frame;
+// at_frame(frame), typed and as written.
+program::TypedTime frame_time(int frame, int line) {
+  program::TypedTime t;
+  t.fn = t.source.fn = program::TimeFn::kAtFrame;
+  t.frame = t.source.frame = frame;
+  t.line = t.source.line = line;
   return t;
+}
+
+// Replaces an op's times (typed and as written) by frames.
+void set_times(TypedOp* op, const program::TypedTime& start, const std::optional<program::TypedTime>& end) {
+  op->time = start;
+  op->source.time = start.source;
+  if (end) {
+    op->end = end;
+    op->source.end = end->source;
+  }
 }
 
 void shift_outcome(OpOutcome* o, int by) {
@@ -347,13 +364,13 @@ void shift_outcome(OpOutcome* o, int by) {
 
 // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
 // each reported under the program's call (`origin` maps the expanded ops back).
-Expected<program::Program> expand_occurrences(const program::Program& program, TimeResolver* resolver,
-                                              std::vector<int>* origin) {
-  program::Program expanded = program;
-  expanded.ops.clear();
+Expected<TypedProgram> expand_occurrences(const TypedProgram& program, TimeResolver* resolver,
+                                          std::vector<int>* origin) {
+  TypedProgram expanded;
+  expanded.source = program.source;
   for (size_t i = 0; i < program.ops.size(); ++i) {
-    const program::Op& op = program.ops[i];
-    if (op.time.occurrence != "all") {
+    const TypedOp& op = program.ops[i];
+    if (op.time.occurrence.kind != program::OccurrenceKind::kAll) {
       expanded.ops.push_back(op);
       origin->push_back(static_cast<int>(i));
       continue;
@@ -361,9 +378,8 @@ Expected<program::Program> expand_occurrences(const program::Program& program, T
     auto frames = resolver->resolve_all(op.time, moving_joint(op.joint));
     if (!frames.ok()) return frames.status();
     for (int f : *frames) {
-      program::Op one = op;
-      one.time = frame_time(f);
-      one.time.line = op.time.line;
+      TypedOp one = op;
+      set_times(&one, frame_time(f, op.time.line), std::nullopt);
       expanded.ops.push_back(one);
       origin->push_back(static_cast<int>(i));
     }
@@ -407,10 +423,11 @@ void splice(const Motion& full, int lo, int hi, Motion* part, Motion* out) {
 }
 
 // The local run's report in frames of the whole clip, its ops under the program's own calls.
-void shift_report(const program::Program& program, const std::vector<int>& origin, int lo, EditReport* rep) {
+void shift_report(const TypedProgram& program, const std::vector<int>& origin, int lo, EditReport* rep) {
   for (OpOutcome& o : rep->ops) {
     o.index = origin[static_cast<size_t>(o.index)];
-    o.op = program.ops[static_cast<size_t>(o.index)];
+    o.typed = program.ops[static_cast<size_t>(o.index)];
+    o.op = o.typed.source;
     o.text = program::print_op(o.op);
     shift_outcome(&o, lo);
   }
@@ -429,6 +446,9 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   if (!s.ok()) return s;
   s = check_options(options);
   if (!s.ok()) return s;
+  // The engine reads the typed form (docs/ARCHITECTURE.md, "Typed programs"), compiled once here.
+  auto typed = program::compile_program(program);
+  if (!typed.ok()) return typed.status();
   const auto t_start = Clock::now();
   const Motion& full = *in.loaded;
   const int n = full.frame_count();
@@ -444,13 +464,13 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   tc.motion_name = in.loaded_name;
   TimeResolver resolver(tc);
   std::vector<int> origin;  // per op of `expanded`, its index in `program`
-  auto expanded_or = expand_occurrences(program, &resolver, &origin);
+  auto expanded_or = expand_occurrences(*typed, &resolver, &origin);
   if (!expanded_or.ok()) return expanded_or.status();
-  const program::Program& expanded = *expanded_or;
+  const TypedProgram& expanded = *expanded_or;
   std::vector<Resolved> times(expanded.ops.size());
   int lo = n - 1, hi = 0;
   for (size_t i = 0; i < expanded.ops.size(); ++i) {
-    const program::Op& op = expanded.ops[i];
+    const TypedOp& op = expanded.ops[i];
     const bool single = !program::is_interval_op(op.kind);
     auto a = resolver.resolve(op.time, single ? moving_joint(op.joint) : -1);
     if (!a.ok()) return a.status();
@@ -477,15 +497,13 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   lo = std::max(0, lo - margin);
   hi = std::min(n - 1, hi + margin);
 
-  program::Program local = expanded;
+  TypedProgram local = expanded;
   for (size_t i = 0; i < local.ops.size(); ++i) {
-    program::Op& op = local.ops[i];
+    TypedOp& op = local.ops[i];
     const Resolved& r = times[i];
     if (r.entire) continue;  // kept as entire_motion: the stretch is then the whole clip
-    const int line = op.time.line;
-    op.time = frame_time(r.start - lo);
-    op.time.line = line;
-    if (r.has_end) op.end = frame_time(r.end - lo);
+    set_times(&op, frame_time(r.start - lo, op.time.line),
+              r.has_end ? std::optional<program::TypedTime>(frame_time(r.end - lo, 0)) : std::nullopt);
   }
   auto part = lo == 0 && hi == n - 1 ? Expected<Motion>(full) : clip(full, lo, hi - lo + 1);
   if (!part.ok()) return part.status();
@@ -531,7 +549,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   rep.warnings.insert(rep.warnings.begin(), program.warnings.begin(), program.warnings.end());
   rep.frames_in = n;
   rep.frames_out = total;
-  shift_report(program, origin, lo, &rep);
+  shift_report(*typed, origin, lo, &rep);
   // Frames outside the stretch are identical, so they add nothing to the error sum.
   rep.g_mpjpe = lr.report.g_mpjpe * local_out / static_cast<double>(total);
   rep.edited_from = lo;

@@ -13,8 +13,11 @@
 
 namespace meo {
 using namespace canonical;
-using program::Op;
+using program::Amount;
+using program::Direction;
 using program::OpKind;
+using program::TargetKind;
+using program::TypedOp;
 
 namespace {
 
@@ -154,50 +157,50 @@ void move_joint_to(PoseEditor* pose, int joint, const Vec3& target, int frame, c
   }
 }
 
-double amount_factor_relative(const std::string& amount) {
-  if (amount == "slightly") return 0.5;
-  if (amount == "a_lot") return 1.5;
+double amount_factor_relative(Amount amount) {
+  if (amount == Amount::kSlightly) return 0.5;
+  if (amount == Amount::kALot) return 1.5;
   return 1.0;
 }
 
 // Where `joint` (at pa) should go for "direction" relative to a point pb (or the ground).
-Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Vec3& pb, bool ground, int frame,
-                     const std::string& amount, const MotionAnalysis& a) {
+Vec3 relative_target(Direction dir, int joint, const Vec3& pa, const Vec3& pb, bool ground, int frame, Amount amount,
+                     const MotionAnalysis& a) {
   const double s = a.body().scale * amount_factor_relative(amount);
   const Vec3 fwd = a.forward(frame);
   const Vec3 side = is_left_joint(joint) ? a.left(frame) : Vec3(-a.left(frame));
   if (ground) {
     const double floor = floor_for(a, joint);
-    if (dir == "above") return Vec3(pa.x(), std::max(pa.y(), floor + 0.3 * s), pa.z());
-    if (dir == "contact") return Vec3(pa.x(), floor, pa.z());
-    if (dir == "towards") return Vec3(pa.x(), pa.y() - 0.5 * (pa.y() - floor), pa.z());
+    if (dir == Direction::kAbove) return Vec3(pa.x(), std::max(pa.y(), floor + 0.3 * s), pa.z());
+    if (dir == Direction::kContact) return Vec3(pa.x(), floor, pa.z());
+    if (dir == Direction::kTowards) return Vec3(pa.x(), pa.y() - 0.5 * (pa.y() - floor), pa.z());
     return Vec3(pa.x(), pa.y() + 0.2 * s, pa.z());  // away
   }
   // Above / below: over (under) the other joint, at least 0.2 m higher (lower) than it.
-  if (dir == "above") return Vec3(pb.x(), std::max(pa.y(), pb.y() + 0.2 * s), pb.z());
-  if (dir == "below") return Vec3(pb.x(), std::min(pa.y(), pb.y() - 0.2 * s), pb.z());
+  if (dir == Direction::kAbove) return Vec3(pb.x(), std::max(pa.y(), pb.y() + 0.2 * s), pb.z());
+  if (dir == Direction::kBelow) return Vec3(pb.x(), std::min(pa.y(), pb.y() - 0.2 * s), pb.z());
   if (joint == kPelvis) {
     // The body shifts its weight: the waist's relations to other joints are horizontal.
     Vec3 ab = pb - pa;
     ab.y() = 0;
     const double d = ab.norm();
     const Vec3 dirn = d > 1e-6 ? Vec3(ab / d) : fwd;
-    if (dir == "in_front") return Vec3(pb.x(), pa.y(), pb.z()) + 0.15 * s * fwd;
-    if (dir == "behind") return Vec3(pb.x(), pa.y(), pb.z()) - 0.15 * s * fwd;
-    if (dir == "towards") return pa + dirn * std::min(0.15 * s, 0.8 * d);
+    if (dir == Direction::kInFront) return Vec3(pb.x(), pa.y(), pb.z()) + 0.15 * s * fwd;
+    if (dir == Direction::kBehind) return Vec3(pb.x(), pa.y(), pb.z()) - 0.15 * s * fwd;
+    if (dir == Direction::kTowards) return pa + dirn * std::min(0.15 * s, 0.8 * d);
     return pa - dirn * 0.15 * s;  // away
   }
-  if (dir == "in_front") return pb + 0.25 * s * fwd;
-  if (dir == "behind") return pb - 0.25 * s * fwd;
-  if (dir == "next_to") return pb + 0.2 * s * side;
+  if (dir == Direction::kInFront) return pb + 0.25 * s * fwd;
+  if (dir == Direction::kBehind) return pb - 0.25 * s * fwd;
+  if (dir == Direction::kNextTo) return pb + 0.2 * s * side;
   const Vec3 ab = pb - pa;
   const double d = ab.norm();
-  if (dir == "towards") {
+  if (dir == Direction::kTowards) {
     const double keep = 0.08 * a.body().scale;
     const double step = std::min(0.5 * amount_factor_relative(amount), 0.9) * d;
     return d > keep ? Vec3(pa + ab.normalized() * std::min(step, d - keep)) : pa;
   }
-  if (dir == "away") return d > 1e-6 ? Vec3(pa - ab.normalized() * 0.2 * s) : Vec3(pa - 0.2 * s * fwd);
+  if (dir == Direction::kAway) return d > 1e-6 ? Vec3(pa - ab.normalized() * 0.2 * s) : Vec3(pa - 0.2 * s * fwd);
   // contact: touch the surface of the other body part, on the side A comes from.
   const Vec3 from = d > 1e-6 ? Vec3(-ab.normalized()) : Vec3(fwd);
   return pb + from * 0.08 * a.body().scale;
@@ -205,7 +208,7 @@ Vec3 relative_target(const std::string& dir, int joint, const Vec3& pa, const Ve
 
 // "waist up" at one frame (docs/ARCHITECTURE.md, "Jumps from the ground"): the legs straighten as far
 // as the planted feet allow; a lift they cannot reach rises onto the toes when small, else jumps.
-Status lift_waist(const Op& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   const int frame = out->first;
   const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
   out->magnitude = offset.norm();
@@ -258,36 +261,36 @@ void mark_legs(int joint, OpOutcome* out) {
 
 }  // namespace
 
-double translate_factor(const std::string& amount) {
-  if (amount == "slightly") return 0.5;
-  if (amount == "a_lot") return 1.8;
+double translate_factor(Amount amount) {
+  if (amount == Amount::kSlightly) return 0.5;
+  if (amount == Amount::kALot) return 1.8;
   return 1.0;
 }
 
-Vec3 translate_offset(const std::string& joint, const std::string& dir, const std::string& amount,
-                      const MotionAnalysis& a, int frame) {
-  const bool waist = joint == "waist";
+Vec3 translate_offset(int joint, Direction dir, Amount amount, const MotionAnalysis& a, int frame) {
+  const bool waist = joint == kPelvis;
   const double k = translate_factor(amount) * a.body().scale;
   const Vec3 fwd = a.forward(frame);
-  const Vec3 side = joint.rfind("left_", 0) == 0 ? a.left(frame) : Vec3(-a.left(frame));
-  if (dir == "up") return Vec3(0, (waist ? 0.08 : 0.25) * k, 0);
-  if (dir == "down") return Vec3(0, -0.25 * k, 0);
-  if (dir == "forward") return (waist ? 0.15 : 0.25) * k * fwd;
-  if (dir == "backward") return -(waist ? 0.15 : 0.25) * k * fwd;
-  if (dir == "outward") return 0.20 * k * side;
-  if (dir == "inward") return -0.15 * k * side;
+  const Vec3 side = is_left_joint(joint) ? a.left(frame) : Vec3(-a.left(frame));
+  if (dir == Direction::kUp) return Vec3(0, (waist ? 0.08 : 0.25) * k, 0);
+  if (dir == Direction::kDown) return Vec3(0, -0.25 * k, 0);
+  if (dir == Direction::kForward) return (waist ? 0.15 : 0.25) * k * fwd;
+  if (dir == Direction::kBackward) return -(waist ? 0.15 : 0.25) * k * fwd;
+  if (dir == Direction::kOutward) return 0.20 * k * side;
+  if (dir == Direction::kInward) return -0.15 * k * side;
   return Vec3::Zero();
 }
 
-Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
+Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
   const MotionAnalysis& a = *ctx.loaded;
   const int n = a.frame_count();
-  const int joint = program::canonical_joint(op.joint);
+  const int joint = op.joint;
   if (joint < 0)
-    return InvalidArgument(std::string(program::op_name(op.kind)) + ": unknown joint \"" + op.joint + "\"");
-  out->op = op;
+    return InvalidArgument(std::string(program::op_name(op.kind)) + ": unknown joint \"" + op.source.joint + "\"");
+  out->op = op.source;
+  out->typed = op;
   out->joint = joint;
-  out->text = program::print_op(op);
+  out->text = program::print_op(op.source);
   out->moves_root = joint == kPelvis && op.kind != OpKind::kRotate;
   mark_legs(joint, out);
 
@@ -302,7 +305,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
       out->frames.push_back(*f);
       out->first = out->last = *f;
     }
-    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == "up" && out->frames.size() == 1) {
+    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == Direction::kUp && out->frames.size() == 1) {
       return lift_waist(op, a, work, out);
     }
     for (int frame : out->frames) {
@@ -336,9 +339,9 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
   Status s = ctx.times->resolve_interval(op.time, op.end, &out->first, &out->last);
   if (!s.ok()) return s;
   for (int i = out->first; i <= out->last; ++i) out->frames.push_back(i);
-  const bool ground = op.target == "ground";
-  const bool in_place = op.target == "in_place";
-  const int other = (ground || in_place) ? -1 : program::canonical_joint(op.target);
+  const bool ground = op.target_kind == TargetKind::kGround;
+  const bool in_place = op.target_kind == TargetKind::kInPlace;
+  const int other = (ground || in_place) ? -1 : op.target;
   Vec3 pin = Vec3::Zero();
   {
     PoseEditor first(work, out->first);
@@ -353,7 +356,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
       if (ground || in_place) {
         target = pin;
       } else {
-        target = relative_target("contact", joint, pa, pose.position(other), false, frame, "normal", a);
+        target = relative_target(Direction::kContact, joint, pa, pose.position(other), false, frame, Amount::kNormal, a);
       }
       out->magnitude = 0;
     } else {
@@ -363,7 +366,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
     }
     const bool hands_meet = (joint == kLeftWrist || joint == kRightWrist) &&
                             (other == kLeftWrist || other == kRightWrist) &&
-                            (op.kind == OpKind::kFixJoint || op.direction == "contact");
+                            (op.kind == OpKind::kFixJoint || op.direction == Direction::kContact);
     if (hands_meet) {
       // Two hands meet halfway: both move, each stopping a few centimetres short of the middle.
       const Vec3 pb = pose.position(other);
@@ -373,7 +376,7 @@ Status apply_spatial_op(const Op& op, const SpatialContext& ctx, Motion* work, O
       target = mid + gap;
     }
     // Pins and contacts hold the body when out of reach; other relations only move the limb.
-    const bool drag = op.kind == OpKind::kFixJoint || op.direction == "contact";
+    const bool drag = op.kind == OpKind::kFixJoint || op.direction == Direction::kContact;
     move_joint_to(&pose, joint, target, frame, a, drag);
   }
   return Status::Ok();

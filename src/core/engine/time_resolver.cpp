@@ -4,23 +4,41 @@
 #include <cmath>
 
 #include "meo/core/program/printer.hpp"
-#include "meo/core/program/vocabulary.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
 using namespace canonical;
-using program::TimeExpr;
+using program::Moment;
+using program::OccurrenceKind;
 using program::TimeFn;
+using program::TypedTime;
 
-int moving_joint(const std::string& j) {
-  if (j == "left_shoulder" || j == "left_elbow" || j == "left_hand") return kLeftWrist;
-  if (j == "right_shoulder" || j == "right_elbow" || j == "right_hand") return kRightWrist;
-  if (j == "left_hip" || j == "left_knee" || j == "left_foot") return kLeftAnkle;
-  if (j == "right_hip" || j == "right_knee" || j == "right_foot") return kRightAnkle;
-  if (j == "head") return kHead;
-  if (j == "chest") return kNeck;
-  return kPelvis;
+int moving_joint(int j) {
+  switch (j) {
+    case kLeftShoulder:
+    case kLeftElbow:
+    case kLeftWrist:
+      return kLeftWrist;
+    case kRightShoulder:
+    case kRightElbow:
+    case kRightWrist:
+      return kRightWrist;
+    case kLeftHip:
+    case kLeftKnee:
+    case kLeftAnkle:
+      return kLeftAnkle;
+    case kRightHip:
+    case kRightKnee:
+    case kRightAnkle:
+      return kRightAnkle;
+    case kHead:
+      return kHead;
+    case kSpine3:  // chest
+      return kNeck;
+    default:
+      return kPelvis;
+  }
 }
 
 namespace {
@@ -30,17 +48,17 @@ namespace {
 // 0.12 m x s above the lowest point between them and any higher peak (within 2 s) and are 0.25 s
 // apart (the most extreme frame when none stands out); for foot events every contact start / end
 // inside the clip.
-std::vector<int> moment_occurrences(const MotionAnalysis& a, int joint, const std::string& moment) {
+std::vector<int> moment_occurrences(const MotionAnalysis& a, int joint, Moment moment) {
   const int n = a.frame_count();
   std::vector<int> out;
-  if (moment == "touches_ground" || moment == "leaves_ground") {
+  if (moment == Moment::kTouchesGround || moment == Moment::kLeavesGround) {
     for (const ContactRun& r : a.contact_runs(joint)) {
-      if (moment == "touches_ground" && r.first > 0) out.push_back(r.first);
-      if (moment == "leaves_ground" && r.last < n - 1) out.push_back(r.last);
+      if (moment == Moment::kTouchesGround && r.first > 0) out.push_back(r.first);
+      if (moment == Moment::kLeavesGround && r.last < n - 1) out.push_back(r.last);
     }
     return out;
   }
-  if (moment == "midrange_height") {
+  if (moment == Moment::kMidrangeHeight) {
     auto f = a.moment_frame(joint, moment);
     if (f.ok()) out.push_back(*f);
     return out;
@@ -51,8 +69,8 @@ std::vector<int> moment_occurrences(const MotionAnalysis& a, int joint, const st
     Vec3 d = p - a.position(f, kPelvis);
     d.y() = 0;
     double x = p.y();
-    if (moment == "furthest_from_body" || moment == "closest_to_body") x = d.norm();
-    v[static_cast<size_t>(f)] = moment == "lowest" || moment == "closest_to_body" ? -x : x;
+    if (moment == Moment::kFurthestFromBody || moment == Moment::kClosestToBody) x = d.norm();
+    v[static_cast<size_t>(f)] = moment == Moment::kLowest || moment == Moment::kClosestToBody ? -x : x;
   }
   const int sep = std::max(1, static_cast<int>(std::lround(0.25 * a.motion().fps())));
   const int span = static_cast<int>(std::lround(2.0 * a.motion().fps()));
@@ -104,11 +122,12 @@ double TimeResolver::floor() {
   return full().body().floor;
 }
 
-Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
+Expected<int> TimeResolver::resolve(const TypedTime& t, int verb_joint) {
   const Motion& m = *ctx_.motion;
   const int n = m.frame_count();
   auto clamp = [n](long long f) { return static_cast<int>(std::clamp<long long>(f, 0, n - 1)); };
-  const std::string where = (t.line > 0 ? "line " + std::to_string(t.line) + ": " : "") + program::print_time(t) + ": ";
+  const std::string where =
+      (t.line > 0 ? "line " + std::to_string(t.line) + ": " : "") + program::print_time(t.source) + ": ";
   int frame = 0;
   switch (t.fn) {
     case TimeFn::kAtFrame:
@@ -119,19 +138,19 @@ Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
       frame = static_cast<int>(t.frame);
       break;
     case TimeFn::kGlobalMoment:
-      if (t.moment == "entire_motion") return kEntireMotion;
-      if (t.moment == "start_of_motion") frame = 0;
-      if (t.moment == "middle_of_motion") frame = (n - 1) / 2;
-      if (t.moment == "end_of_motion") frame = n - 1;
+      if (t.moment == Moment::kEntireMotion) return kEntireMotion;
+      if (t.moment == Moment::kStartOfMotion) frame = 0;
+      if (t.moment == Moment::kMiddleOfMotion) frame = (n - 1) / 2;
+      if (t.moment == Moment::kEndOfMotion) frame = n - 1;
       break;
     case TimeFn::kCurrentFrame:
       frame = clamp(ctx_.playhead);
       break;
     default: {
-      const int joint = program::canonical_joint(t.joint);
-      if (joint < 0) return InvalidArgument(where + "unknown joint \"" + t.joint + "\"");
-      if (!t.occurrence.empty()) {
-        auto occ = occurrence_frames(t, joint, where);
+      const int joint = t.joint;
+      if (joint < 0) return InvalidArgument(where + "unknown joint \"" + t.source.joint + "\"");
+      if (t.occurrence.kind != OccurrenceKind::kMostExtreme) {
+        auto occ = occurrence_frames(t, where);
         if (!occ.ok()) return occ.status();
         if (occ->size() != 1) {
           return InvalidArgument(where + "occurrence=\"all\" names " + std::to_string(occ->size()) +
@@ -139,7 +158,7 @@ Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
         }
         frame = occ->front();
       } else {
-        const bool foot_event = t.moment == "touches_ground" || t.moment == "leaves_ground";
+        const bool foot_event = t.moment == Moment::kTouchesGround || t.moment == Moment::kLeavesGround;
         // Heights and distances stream FK over the clip; foot events need the contacts of an analysis.
         auto found =
             ctx_.analysis || foot_event ? full().moment_frame(joint, t.moment) : scan_moment(m, joint, t.moment);
@@ -162,13 +181,14 @@ Expected<int> TimeResolver::resolve(const TimeExpr& t, int verb_joint) {
   return frame + local.next_significant_extremum(verb_joint, 0);
 }
 
-Expected<std::vector<int>> TimeResolver::occurrence_frames(const TimeExpr& t, int joint, const std::string& where) {
-  const std::vector<int> occ = moment_occurrences(full(), joint, t.moment);
-  const std::string count = t.joint + " reaches \"" + t.moment + "\" " + std::to_string(occ.size()) +
+Expected<std::vector<int>> TimeResolver::occurrence_frames(const TypedTime& t, const std::string& where) {
+  const std::vector<int> occ = moment_occurrences(full(), t.joint, t.moment);
+  const std::string count = std::string(program::joint_word(t.joint)) + " reaches \"" + program::word(t.moment) +
+                            "\" " + std::to_string(occ.size()) +
                             (occ.size() == 1 ? " time" : " times") + " in " + ctx_.motion_name;
   if (occ.empty()) return OutOfRange(where + "the " + count);
-  if (t.occurrence == "all") return occ;
-  if (t.occurrence == "playhead") {
+  if (t.occurrence.kind == OccurrenceKind::kAll) return occ;
+  if (t.occurrence.kind == OccurrenceKind::kPlayhead) {
     const int p = std::clamp(ctx_.playhead, 0, ctx_.motion->frame_count() - 1);
     int best = occ.front();
     for (int f : occ) {
@@ -176,24 +196,26 @@ Expected<std::vector<int>> TimeResolver::occurrence_frames(const TimeExpr& t, in
     }
     return std::vector<int>{best};
   }
-  const size_t k = static_cast<size_t>(std::stoi(t.occurrence));
+  const size_t k = static_cast<size_t>(t.occurrence.nth);
   if (k < 1 || k > occ.size()) return OutOfRange(where + "the " + count + " (frames " + frame_list(occ) + ")");
   return std::vector<int>{occ[k - 1]};
 }
 
-Expected<std::vector<int>> TimeResolver::resolve_all(const TimeExpr& t, int verb_joint) {
-  if (t.occurrence != "all") {
+Expected<std::vector<int>> TimeResolver::resolve_all(const TypedTime& t, int verb_joint) {
+  if (t.occurrence.kind != OccurrenceKind::kAll) {
     auto f = resolve(t, verb_joint);
     if (!f.ok()) return f.status();
     return std::vector<int>{*f};
   }
-  TimeExpr one = t;
-  one.occurrence.clear();
+  TypedTime one = t;
+  one.occurrence = program::Occurrence();
   one.fn = TimeFn::kAtFrame;
-  const int joint = program::canonical_joint(t.joint);
-  const std::string where = (t.line > 0 ? "line " + std::to_string(t.line) + ": " : "") + program::print_time(t) + ": ";
-  if (joint < 0) return InvalidArgument(where + "unknown joint \"" + t.joint + "\"");
-  auto occ = occurrence_frames(t, joint, where);
+  one.source.occurrence.clear();
+  one.source.fn = TimeFn::kAtFrame;
+  const std::string where =
+      (t.line > 0 ? "line " + std::to_string(t.line) + ": " : "") + program::print_time(t.source) + ": ";
+  if (t.joint < 0) return InvalidArgument(where + "unknown joint \"" + t.source.joint + "\"");
+  auto occ = occurrence_frames(t, where);
   if (!occ.ok()) return occ.status();
   const int n = ctx_.motion->frame_count();
   const int beat = static_cast<int>(std::lround(0.4 * ctx_.motion->fps()));
@@ -201,7 +223,7 @@ Expected<std::vector<int>> TimeResolver::resolve_all(const TimeExpr& t, int verb
   for (int f : *occ) {
     if (t.fn == TimeFn::kBeforeJoint) f = std::max(0, f - beat);
     if (t.fn == TimeFn::kAfterJoint) f = std::min(n - 1, f + beat);
-    one.frame = f;
+    one.frame = one.source.frame = f;
     auto r = resolve(one, verb_joint);  // is_verb, as for one occurrence
     if (!r.ok()) return r.status();
     out.push_back(*r);
@@ -211,7 +233,7 @@ Expected<std::vector<int>> TimeResolver::resolve_all(const TimeExpr& t, int verb
   return out;
 }
 
-Status TimeResolver::resolve_interval(const TimeExpr& start, const std::optional<TimeExpr>& end, int* first,
+Status TimeResolver::resolve_interval(const TypedTime& start, const std::optional<TypedTime>& end, int* first,
                                       int* last) {
   const int n = ctx_.motion->frame_count();
   auto s = resolve(start, -1);

@@ -7,6 +7,8 @@
 #include "meo/core/resample.hpp"
 
 namespace meo {
+using program::Amount;
+using program::Speed;
 
 TimeWarp::TimeWarp(std::vector<std::pair<double, double>> knots) : knots_(std::move(knots)) {
   const size_t n = knots_.size();
@@ -52,13 +54,13 @@ double interpolate_time_map(const std::vector<double>& table, double x) {
   return table[i] + t * (table[i + 1] - table[i]);
 }
 
-double speed_factor(const std::string& speed, const std::string& amount) {
-  if (speed == "fast") return amount == "slightly" ? 0.75 : amount == "a_lot" ? 0.35 : 0.5;
-  if (speed == "slow") return amount == "slightly" ? 1.35 : amount == "a_lot" ? 3.0 : 2.0;
+double speed_factor(Speed speed, Amount amount) {
+  if (speed == Speed::kFast) return amount == Amount::kSlightly ? 0.75 : amount == Amount::kALot ? 0.35 : 0.5;
+  if (speed == Speed::kSlow) return amount == Amount::kSlightly ? 1.35 : amount == Amount::kALot ? 3.0 : 2.0;
   return 1.0;
 }
 
-double pause_seconds(const std::string& amount) { return amount == "slightly" ? 0.5 : amount == "a_lot" ? 2.0 : 1.0; }
+double pause_seconds(Amount amount) { return amount == Amount::kSlightly ? 0.5 : amount == Amount::kALot ? 2.0 : 1.0; }
 
 TimeWarp make_speed_warp(const SpeedChange& c, double duration, double fps) {
   auto whole = [fps](double s) { return std::round(s * fps) / fps; };
@@ -70,7 +72,7 @@ TimeWarp make_speed_warp(const SpeedChange& c, double duration, double fps) {
   k.emplace_back(0.0, 0.0);
   if (s - before > 0) k.emplace_back(s - before, s - before);
   double out_end = 0;
-  if (c.speed == "pause") {
+  if (c.speed == Speed::kPause) {
     const double hold = std::max(whole(c.hold), 1.0 / fps);
     if (s > 0 || s - before > 0) k.emplace_back(s, s);
     k.emplace_back(s + hold, s);

@@ -9,7 +9,9 @@
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
+using program::Direction;
 using program::OpKind;
+using program::TargetKind;
 
 namespace {
 
@@ -41,7 +43,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
   // A jump is checked at its apex (docs/ARCHITECTURE.md, "Jumps from the ground").
   const auto frames = op->takeoff >= 0 ? std::vector<int>{op->first} : sample_frames(*op);
   int good = 0, at_limit = 0;
-  const program::Op& p = op->op;
+  const program::TypedOp& p = op->typed;
   double worst = 0;
   switch (p.kind) {
     case OpKind::kRotate: {
@@ -56,7 +58,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
       }
       op->check =
           fmt("moved %.1f deg toward the ", moved_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
-          p.direction + " limit on average";
+          program::word(p.direction) + " limit on average";
       break;
     }
     case OpKind::kTranslate: {
@@ -76,17 +78,18 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         // A leg already straight cannot push the foot further away either.
         const bool foot = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
         const bool at_floor =
-            p.direction == "down" && j != canonical::kPelvis &&
+            p.direction == Direction::kDown && j != canonical::kPelvis &&
             (after.position(f, j).y() <= joint_floor(before, j) + 0.02 * s ||
              (foot &&
               measure_rotation(PoseEditor(after.motion(), f),
-                               j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee, "extend")
+                               j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee,
+                               Direction::kExtend)
                       .distance() < 5.0));
         if (at_floor) ++at_limit;
         if ((along >= 0.5 * want.norm() && feet_off) || at_floor) ++good;
       }
       op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
-                  p.direction + " on average";
+                  program::word(p.direction) + " on average";
       if (op->takeoff >= 0) {
         op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
                     fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +
@@ -98,9 +101,9 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
     }
     case OpKind::kRelativeTranslate:
     case OpKind::kFixJoint: {
-      const bool ground = p.target == "ground";
-      const bool in_place = p.target == "in_place";
-      const int other = ground || in_place ? -1 : program::canonical_joint(p.target);
+      const bool ground = p.target_kind == TargetKind::kGround;
+      const bool in_place = p.target_kind == TargetKind::kInPlace;
+      const int other = ground || in_place ? -1 : p.target;
       const double floor = joint_floor(before, j);
       const Vec3 pin = after.position(op->first, j);
       for (int f : frames) {
@@ -118,28 +121,28 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
           }
         } else if (ground) {
           const double h = a.y() - floor, h0 = a0.y() - floor;
-          if (p.direction == "above") ok = h >= 0.15 * s || h - h0 >= 0.1 * s;
-          if (p.direction == "contact") ok = h <= 0.05 * s;
-          if (p.direction == "towards") ok = h <= h0 - 0.05 * s || h <= 0.05 * s;
-          if (p.direction == "away") ok = h >= h0 + 0.05 * s;
+          if (p.direction == Direction::kAbove) ok = h >= 0.15 * s || h - h0 >= 0.1 * s;
+          if (p.direction == Direction::kContact) ok = h <= 0.05 * s;
+          if (p.direction == Direction::kTowards) ok = h <= h0 - 0.05 * s || h <= 0.05 * s;
+          if (p.direction == Direction::kAway) ok = h >= h0 + 0.05 * s;
           measure = h;
         } else {
           const Vec3 b = after.position(f, other);
           const Vec3 b0 = before.position(f, other);
           const Vec3 fwd = after.forward(f);
-          const Vec3 side = p.joint.rfind("left_", 0) == 0 ? after.left(f) : Vec3(-after.left(f));
+          const Vec3 side = p.side == program::Side::kLeft ? after.left(f) : Vec3(-after.left(f));
           // The waist's relations are horizontal (a weight shift), like the operator's.
           const Vec3 flat(1, j == canonical::kPelvis ? 0 : 1, 1);
           const double dist = (a - b).cwiseProduct(flat).norm(), dist0 = (a0 - b0).cwiseProduct(flat).norm();
           measure = dist;
-          if (p.direction == "above") ok = a.y() >= b.y() + 0.05 * s;
-          if (p.direction == "below") ok = a.y() <= b.y() - 0.05 * s;
-          if (p.direction == "in_front") ok = (a - b).dot(fwd) >= 0.05 * s;
-          if (p.direction == "behind") ok = (a - b).dot(fwd) <= -0.05 * s;
-          if (p.direction == "contact") ok = dist <= 0.15 * s;
-          if (p.direction == "next_to") ok = dist <= 0.35 * s && (a - b).dot(side) >= 0;
-          if (p.direction == "towards") ok = dist <= dist0 - 0.05 * s || dist <= 0.15 * s;
-          if (p.direction == "away") ok = dist >= dist0 + 0.05 * s;
+          if (p.direction == Direction::kAbove) ok = a.y() >= b.y() + 0.05 * s;
+          if (p.direction == Direction::kBelow) ok = a.y() <= b.y() - 0.05 * s;
+          if (p.direction == Direction::kInFront) ok = (a - b).dot(fwd) >= 0.05 * s;
+          if (p.direction == Direction::kBehind) ok = (a - b).dot(fwd) <= -0.05 * s;
+          if (p.direction == Direction::kContact) ok = dist <= 0.15 * s;
+          if (p.direction == Direction::kNextTo) ok = dist <= 0.35 * s && (a - b).dot(side) >= 0;
+          if (p.direction == Direction::kTowards) ok = dist <= dist0 - 0.05 * s || dist <= 0.15 * s;
+          if (p.direction == Direction::kAway) ok = dist >= dist0 + 0.05 * s;
         }
         worst = std::max(worst, measure);
         if (ok) ++good;

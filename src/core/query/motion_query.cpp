@@ -8,6 +8,7 @@
 
 namespace meo {
 using namespace canonical;
+using program::Moment;
 
 namespace {
 
@@ -24,7 +25,7 @@ double estimate_body_height(const Skeleton& sk) {
   return h > 0.5 ? h : 1.75;
 }
 
-Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment) {
+Expected<int> scan_moment(const Motion& m, int joint, Moment moment) {
   const int n = m.frame_count();
   if (n <= 0) return InvalidArgument("the motion has no frames");
   WorldPose pose;
@@ -48,11 +49,11 @@ Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment)
     }
     return best;
   };
-  if (moment == "highest") return arg_best(height);
-  if (moment == "lowest") return arg_best([&](int f) { return -height(f); });
-  if (moment == "furthest_from_body") return arg_best(distance);
-  if (moment == "closest_to_body") return arg_best([&](int f) { return -distance(f); });
-  if (moment == "midrange_height") {
+  if (moment == Moment::kHighest) return arg_best(height);
+  if (moment == Moment::kLowest) return arg_best([&](int f) { return -height(f); });
+  if (moment == Moment::kFurthestFromBody) return arg_best(distance);
+  if (moment == Moment::kClosestToBody) return arg_best([&](int f) { return -distance(f); });
+  if (moment == Moment::kMidrangeHeight) {
     const int lo = arg_best([&](int f) { return -height(f); });
     const int hi = arg_best(height);
     const double mid = 0.5 * (height(lo) + height(hi));
@@ -68,7 +69,14 @@ Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment)
     }
     return best;
   }
-  return InvalidArgument("scan_moment: \"" + moment + "\" needs MotionAnalysis (foot contacts)");
+  return InvalidArgument(std::string("scan_moment: \"") + program::word(moment) + "\" needs MotionAnalysis (foot contacts)");
+}
+
+Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment) {
+  if (m.frame_count() <= 0) return InvalidArgument("the motion has no frames");
+  const auto typed = program::moment_of(moment);
+  if (!typed) return InvalidArgument("scan_moment: \"" + moment + "\" needs MotionAnalysis (foot contacts)");
+  return scan_moment(m, joint, *typed);
 }
 
 MotionAnalysis::MotionAnalysis(const Motion& motion, double height, double floor)
@@ -177,6 +185,13 @@ std::vector<ContactRun> MotionAnalysis::contact_runs(int ankle) const {
 
 Expected<int> MotionAnalysis::moment_frame(int joint, const std::string& moment) const {
   if (frames_ <= 0) return InvalidArgument("the motion has no frames");
+  const auto typed = program::moment_of(moment);
+  if (!typed) return InvalidArgument("unknown moment \"" + moment + "\"");
+  return moment_frame(joint, *typed);
+}
+
+Expected<int> MotionAnalysis::moment_frame(int joint, Moment moment) const {
+  if (frames_ <= 0) return InvalidArgument("the motion has no frames");
   auto arg_best = [&](auto score) {
     int best = 0;
     double best_v = score(0);
@@ -189,11 +204,11 @@ Expected<int> MotionAnalysis::moment_frame(int joint, const std::string& moment)
     }
     return best;
   };
-  if (moment == "highest") return arg_best([&](int f) { return height_of(f, joint); });
-  if (moment == "lowest") return arg_best([&](int f) { return -height_of(f, joint); });
-  if (moment == "furthest_from_body") return arg_best([&](int f) { return distance_from_body(f, joint); });
-  if (moment == "closest_to_body") return arg_best([&](int f) { return -distance_from_body(f, joint); });
-  if (moment == "midrange_height") {
+  if (moment == Moment::kHighest) return arg_best([&](int f) { return height_of(f, joint); });
+  if (moment == Moment::kLowest) return arg_best([&](int f) { return -height_of(f, joint); });
+  if (moment == Moment::kFurthestFromBody) return arg_best([&](int f) { return distance_from_body(f, joint); });
+  if (moment == Moment::kClosestToBody) return arg_best([&](int f) { return -distance_from_body(f, joint); });
+  if (moment == Moment::kMidrangeHeight) {
     // The first frame, on the way from the lowest to the highest point, at mid height.
     const int lo = arg_best([&](int f) { return -height_of(f, joint); });
     const int hi = arg_best([&](int f) { return height_of(f, joint); });
@@ -205,20 +220,21 @@ Expected<int> MotionAnalysis::moment_frame(int joint, const std::string& moment)
     }
     return best;
   }
-  if (moment == "touches_ground" || moment == "leaves_ground") {
-    if (joint != kLeftAnkle && joint != kRightAnkle) return InvalidArgument(moment + " is defined for the feet only");
+  if (moment == Moment::kTouchesGround || moment == Moment::kLeavesGround) {
+    if (joint != kLeftAnkle && joint != kRightAnkle)
+      return InvalidArgument(std::string(program::word(moment)) + " is defined for the feet only");
     const auto runs = contact_runs(joint);
     const std::string foot = joint == kLeftAnkle ? "left_foot" : "right_foot";
     for (const auto& r : runs) {
-      if (moment == "touches_ground" && r.first > 0) return r.first;
-      if (moment == "leaves_ground" && r.last < frames_ - 1) return r.last;
+      if (moment == Moment::kTouchesGround && r.first > 0) return r.first;
+      if (moment == Moment::kLeavesGround && r.last < frames_ - 1) return r.last;
     }
     return OutOfRange(
         foot +
-        (moment == "touches_ground" ? " never touches the ground after the first frame" : " never leaves the ground") +
+        (moment == Moment::kTouchesGround ? " never touches the ground after the first frame" : " never leaves the ground") +
         " in this motion");
   }
-  return InvalidArgument("unknown moment \"" + moment + "\"");
+  return InvalidArgument(std::string("unknown moment \"") + program::word(moment) + "\"");
 }
 
 int MotionAnalysis::next_significant_extremum(int joint, int frame) const {

@@ -41,7 +41,10 @@ std::vector<int> peaks(const test::Clip& clip, const std::string& foot) {
   tc.motion = &clip.canonical;
   tc.body_height = clip.body_height;
   TimeResolver r(tc);
-  auto f = r.resolve_all(p->ops[0].time, -1);
+  auto t = program::compile_time(p->ops[0].time);
+  EXPECT_TRUE(t.ok()) << t.status().message();
+  if (!t.ok()) return {};
+  auto f = r.resolve_all(*t, -1);
   EXPECT_TRUE(f.ok()) << f.status().message();
   return f.ok() ? *f : std::vector<int>{};
 }

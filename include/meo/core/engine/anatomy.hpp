@@ -16,6 +16,7 @@
 #include <string>
 
 #include "meo/core/engine/pose_editor.hpp"
+#include "meo/core/program/typed_program.hpp"
 
 namespace meo {
 
@@ -25,13 +26,13 @@ struct RotationMeasure {
   double distance() const { return value > limit ? value - limit : limit - value; }
 };
 
-// `joint` is a canonical id (kLeftKnee, ...); `direction` flex/extend/abduct/adduct.
-RotationMeasure measure_rotation(const PoseEditor& pose, int joint, const std::string& direction);
+// `joint` is a canonical id (kLeftKnee, ...); `direction` kFlex / kExtend / kAbduct / kAdduct.
+RotationMeasure measure_rotation(const PoseEditor& pose, int joint, program::Direction direction);
 
 // Moves the measure `fraction` of the way to the limit. Returns the measure after the edit.
-RotationMeasure apply_rotation(PoseEditor* pose, int joint, const std::string& direction, double fraction);
+RotationMeasure apply_rotation(PoseEditor* pose, int joint, program::Direction direction, double fraction);
 
 // slightly 0.25, normal 0.5, a_lot 0.85.
-double rotation_fraction(const std::string& amount);
+double rotation_fraction(program::Amount amount);
 
 }  // namespace meo

@@ -10,13 +10,15 @@
 #include "meo/core/engine/time_resolver.hpp"
 #include "meo/core/motion.hpp"
 #include "meo/core/program/program.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/query/motion_query.hpp"
 
 namespace meo {
 
 struct OpOutcome {
   int index = 0;  // position in the program
-  program::Op op;
+  program::Op op;          // the call as written (after normalize_program)
+  program::TypedOp typed;  // the same call compiled (typed_program.hpp); the engine reads this one
   std::string text;           // the call as canonical Python
   std::vector<int> frames;    // keyframes this op edited (frames of the loaded motion)
   int first = -1, last = -1;  // the resolved time or interval
@@ -43,13 +45,14 @@ struct SpatialContext {
 };
 
 // Rotate, translate, relative translate, fix joint. `work` has the loaded motion's frame count.
-Status apply_spatial_op(const program::Op& op, const SpatialContext& ctx, Motion* work, OpOutcome* out);
+Status apply_spatial_op(const program::TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out);
 
 // Offset a translate MEO asks for at a frame (facing frame, scaled to the body).
-Vec3 translate_offset(const std::string& joint, const std::string& direction, const std::string& amount,
+// `joint` is a canonical id (kLeftWrist, kPelvis, ...).
+Vec3 translate_offset(int joint, program::Direction direction, program::Amount amount,
                       const MotionAnalysis& analysis, int frame);
 
 // slightly 0.5, normal 1, a_lot 1.8.
-double translate_factor(const std::string& amount);
+double translate_factor(program::Amount amount);
 
 }  // namespace meo

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "meo/core/program/program.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/status.hpp"
 
@@ -42,12 +43,12 @@ class TimeResolver {
 
   // A frame, or kEntireMotion. `verb_joint` is the canonical joint whose extremum is_verb looks
   // for (-1: is_verb is ignored).
-  Expected<int> resolve(const program::TimeExpr& time, int verb_joint);
+  Expected<int> resolve(const program::TypedTime& time, int verb_joint);
   // Every frame a time names: the occurrences of occurrence="all" (each shifted and is_verb'd as
   // resolve() does one), else resolve()'s one frame (kEntireMotion for entire_motion).
-  Expected<std::vector<int>> resolve_all(const program::TimeExpr& time, int verb_joint);
+  Expected<std::vector<int>> resolve_all(const program::TypedTime& time, int verb_joint);
   // An interval: entire_motion is the whole clip, a missing end is the start, ends come in order.
-  Status resolve_interval(const program::TimeExpr& start, const std::optional<program::TimeExpr>& end, int* first,
+  Status resolve_interval(const program::TypedTime& start, const std::optional<program::TypedTime>& end, int* first,
                           int* last);
   // The floor height: the context's, else the motion's lowest ankle or toe.
   double floor();
@@ -55,13 +56,14 @@ class TimeResolver {
  private:
   const MotionAnalysis& full();
   // The raw moment frames occurrence= selects (before the before/after shift and is_verb).
-  Expected<std::vector<int>> occurrence_frames(const program::TimeExpr& t, int joint, const std::string& where);
+  Expected<std::vector<int>> occurrence_frames(const program::TypedTime& t, const std::string& where);
 
   TimeContext ctx_;
   std::unique_ptr<MotionAnalysis> own_;
 };
 
-// The limb end that moves when `meo_joint` is edited (wrist for shoulder/elbow, ankle for hip/knee, ...).
-int moving_joint(const std::string& meo_joint);
+// The limb end that moves when canonical joint `joint` is edited (wrist for shoulder/elbow, ankle
+// for hip/knee, ...; the pelvis for -1, a speed change).
+int moving_joint(int joint);
 
 }  // namespace meo

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meo/core/motion.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/status.hpp"
 
 namespace meo {
@@ -24,7 +25,7 @@ class TimeWarp {
 };
 
 struct SpeedChange {
-  std::string speed;          // fast, slow, pause
+  program::Speed speed = program::Speed::kFast;
   double start = 0, end = 0;  // source seconds
   double factor = 1;          // segment duration multiplier (fast/slow)
   double hold = 0;            // seconds held (pause)
@@ -45,7 +46,7 @@ Expected<Motion> apply_time_warp(const Motion& motion, const TimeWarp& warp);
 double interpolate_time_map(const std::vector<double>& table, double frame);
 
 // Duration multiplier or hold length of a speed for an amount.
-double speed_factor(const std::string& speed, const std::string& amount);
-double pause_seconds(const std::string& amount);
+double speed_factor(program::Speed speed, program::Amount amount);
+double pause_seconds(program::Amount amount);
 
 }  // namespace meo

@@ -11,6 +11,7 @@
 
 #include "meo/core/math/rotation.hpp"
 #include "meo/core/motion.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/status.hpp"
 
 namespace meo {
@@ -49,7 +50,9 @@ class MotionAnalysis {
   double lowest(int joint) const { return lowest_[static_cast<size_t>(joint)]; }
   double distance_from_body(int frame, int joint) const;  // horizontal distance to the pelvis
 
-  // Moments (vocabulary.hpp joint_moments()). Errors when a foot event never happens.
+  // Moments (vocabulary.hpp joint_moments()). Errors when a foot event never happens. The word form
+  // reads the word through the vocabulary's table (typed_program.hpp).
+  Expected<int> moment_frame(int joint, program::Moment moment) const;
   Expected<int> moment_frame(int joint, const std::string& moment) const;
 
   // Foot contacts (canonical ankle id; the toe below it counts too).
@@ -85,6 +88,7 @@ class MotionAnalysis {
 // The frame of a height or distance moment (highest, lowest, midrange_height, furthest_from_body,
 // closest_to_body) found by streaming FK over the clip, without storing positions: the same answer as
 // MotionAnalysis::moment_frame, for long clips.
+Expected<int> scan_moment(const Motion& canonical_motion, int joint, program::Moment moment);
 Expected<int> scan_moment(const Motion& canonical_motion, int joint, const std::string& moment);
 
 // Height estimate of a canonical skeleton in its rest pose: head height over the lowest foot + 0.12 m.
