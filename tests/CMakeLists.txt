@@ -88,6 +88,7 @@ endif()
 # The MEO engine.
 meo_add_test(engine_combinations_test LABELS data SOURCES core/engine/engine_combinations_test.cpp)
 meo_add_test(program_test LABELS unit SOURCES core/program/program_test.cpp)
+meo_add_test(typed_program_test LABELS unit SOURCES core/program/typed_program_test.cpp)
 meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guarantees_test.cpp)
 meo_add_test(inbetween_test LABELS data SOURCES core/engine/inbetween_test.cpp)
 meo_add_test(anatomy_planes_test LABELS data SOURCES core/engine/anatomy_planes_test.cpp)
