@@ -159,8 +159,9 @@ Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutco
     const TimeWarp warp = make_speed_warp(change, edited->duration(), fps);
     auto warped = apply_time_warp(*edited, warp);
     if (!warped.ok()) {
-      return Status(warped.status().code(), (o.typed.line ? "line " + std::to_string(o.typed.line) + ": " : std::string()) +
-                                                "do_change_speed: " + warped.status().message());
+      return Status(warped.status().code(),
+                    (o.typed.line ? "line " + std::to_string(o.typed.line) + ": " : std::string()) +
+                        "do_change_speed: " + warped.status().message());
     }
     Motion retimed = std::move(warped.value());
     std::vector<double> new_map(static_cast<size_t>(retimed.frame_count()));

@@ -305,7 +305,8 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
       out->frames.push_back(*f);
       out->first = out->last = *f;
     }
-    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == Direction::kUp && out->frames.size() == 1) {
+    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == Direction::kUp &&
+        out->frames.size() == 1) {
       return lift_waist(op, a, work, out);
     }
     for (int frame : out->frames) {
@@ -356,7 +357,8 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
       if (ground || in_place) {
         target = pin;
       } else {
-        target = relative_target(Direction::kContact, joint, pa, pose.position(other), false, frame, Amount::kNormal, a);
+        target =
+            relative_target(Direction::kContact, joint, pa, pose.position(other), false, frame, Amount::kNormal, a);
       }
       out->magnitude = 0;
     } else {

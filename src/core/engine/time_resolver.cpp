@@ -184,8 +184,8 @@ Expected<int> TimeResolver::resolve(const TypedTime& t, int verb_joint) {
 Expected<std::vector<int>> TimeResolver::occurrence_frames(const TypedTime& t, const std::string& where) {
   const std::vector<int> occ = moment_occurrences(full(), t.joint, t.moment);
   const std::string count = std::string(program::joint_word(t.joint)) + " reaches \"" + program::word(t.moment) +
-                            "\" " + std::to_string(occ.size()) +
-                            (occ.size() == 1 ? " time" : " times") + " in " + ctx_.motion_name;
+                            "\" " + std::to_string(occ.size()) + (occ.size() == 1 ? " time" : " times") + " in " +
+                            ctx_.motion_name;
   if (occ.empty()) return OutOfRange(where + "the " + count);
   if (t.occurrence.kind == OccurrenceKind::kAll) return occ;
   if (t.occurrence.kind == OccurrenceKind::kPlayhead) {

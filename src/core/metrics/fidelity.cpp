@@ -80,11 +80,10 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         const bool at_floor =
             p.direction == Direction::kDown && j != canonical::kPelvis &&
             (after.position(f, j).y() <= joint_floor(before, j) + 0.02 * s ||
-             (foot &&
-              measure_rotation(PoseEditor(after.motion(), f),
-                               j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee,
-                               Direction::kExtend)
-                      .distance() < 5.0));
+             (foot && measure_rotation(PoseEditor(after.motion(), f),
+                                       j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee,
+                                       Direction::kExtend)
+                              .distance() < 5.0));
         if (at_floor) ++at_limit;
         if ((along >= 0.5 * want.norm() && feet_off) || at_floor) ++good;
       }

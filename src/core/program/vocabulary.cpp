@@ -19,13 +19,24 @@ struct Entry {
 };
 
 const std::vector<Entry<Direction>>& direction_table() {
-  static const std::vector<Entry<Direction>> t = {
-      {"flex", Direction::kFlex},         {"extend", Direction::kExtend},     {"abduct", Direction::kAbduct},
-      {"adduct", Direction::kAdduct},     {"up", Direction::kUp},             {"down", Direction::kDown},
-      {"forward", Direction::kForward},   {"backward", Direction::kBackward}, {"outward", Direction::kOutward},
-      {"inward", Direction::kInward},     {"towards", Direction::kTowards},   {"away", Direction::kAway},
-      {"above", Direction::kAbove},       {"below", Direction::kBelow},       {"in_front", Direction::kInFront},
-      {"behind", Direction::kBehind},     {"contact", Direction::kContact},   {"next_to", Direction::kNextTo}};
+  static const std::vector<Entry<Direction>> t = {{"flex", Direction::kFlex},
+                                                  {"extend", Direction::kExtend},
+                                                  {"abduct", Direction::kAbduct},
+                                                  {"adduct", Direction::kAdduct},
+                                                  {"up", Direction::kUp},
+                                                  {"down", Direction::kDown},
+                                                  {"forward", Direction::kForward},
+                                                  {"backward", Direction::kBackward},
+                                                  {"outward", Direction::kOutward},
+                                                  {"inward", Direction::kInward},
+                                                  {"towards", Direction::kTowards},
+                                                  {"away", Direction::kAway},
+                                                  {"above", Direction::kAbove},
+                                                  {"below", Direction::kBelow},
+                                                  {"in_front", Direction::kInFront},
+                                                  {"behind", Direction::kBehind},
+                                                  {"contact", Direction::kContact},
+                                                  {"next_to", Direction::kNextTo}};
   return t;
 }
 
@@ -64,11 +75,21 @@ const std::vector<Entry<TargetKind>>& target_table() {
 // MEO joint names and the canonical joints they stand for, in the order joint_names() lists them.
 const std::vector<Entry<int>>& joint_table() {
   using namespace canonical;
-  static const std::vector<Entry<int>> t = {
-      {"waist", kPelvis},           {"head", kHead},          {"chest", kSpine3},          {"left_shoulder", kLeftShoulder},
-      {"right_shoulder", kRightShoulder}, {"left_elbow", kLeftElbow}, {"right_elbow", kRightElbow},
-      {"left_hand", kLeftWrist},    {"right_hand", kRightWrist}, {"left_hip", kLeftHip},  {"right_hip", kRightHip},
-      {"left_knee", kLeftKnee},     {"right_knee", kRightKnee}, {"left_foot", kLeftAnkle}, {"right_foot", kRightAnkle}};
+  static const std::vector<Entry<int>> t = {{"waist", kPelvis},
+                                            {"head", kHead},
+                                            {"chest", kSpine3},
+                                            {"left_shoulder", kLeftShoulder},
+                                            {"right_shoulder", kRightShoulder},
+                                            {"left_elbow", kLeftElbow},
+                                            {"right_elbow", kRightElbow},
+                                            {"left_hand", kLeftWrist},
+                                            {"right_hand", kRightWrist},
+                                            {"left_hip", kLeftHip},
+                                            {"right_hip", kRightHip},
+                                            {"left_knee", kLeftKnee},
+                                            {"right_knee", kRightKnee},
+                                            {"left_foot", kLeftAnkle},
+                                            {"right_foot", kRightAnkle}};
   return t;
 }
 
@@ -108,7 +129,9 @@ const char* word(Amount a) { return word_in(amount_table(), a); }
 const char* word(Speed s) { return word_in(speed_table(), s); }
 const char* word(Moment m) { return word_in(moment_table(), m); }
 const char* word(TargetKind t) { return word_in(target_table(), t); }
-const char* joint_word(int canonical_joint) { return canonical_joint < 0 ? "" : word_in(joint_table(), canonical_joint); }
+const char* joint_word(int canonical_joint) {
+  return canonical_joint < 0 ? "" : word_in(joint_table(), canonical_joint);
+}
 std::optional<Direction> direction_of(const std::string& w) { return value_in(direction_table(), w); }
 std::optional<Amount> amount_of(const std::string& w) { return value_in(amount_table(), w); }
 std::optional<Speed> speed_of(const std::string& w) { return value_in(speed_table(), w); }
@@ -148,10 +171,14 @@ std::vector<std::string> directions_for(OpKind kind, const std::string& joint) {
       return words({Direction::kFlex, Direction::kExtend});
     case OpKind::kTranslate:
       if (joint == "waist") return words({Direction::kUp, Direction::kDown, Direction::kForward, Direction::kBackward});
-      return words({Direction::kUp, Direction::kDown, Direction::kForward, Direction::kBackward, Direction::kOutward, Direction::kInward});
+      return words({Direction::kUp, Direction::kDown, Direction::kForward, Direction::kBackward, Direction::kOutward,
+                    Direction::kInward});
     case OpKind::kRelativeTranslate:
-      if (joint == "waist") return words({Direction::kTowards, Direction::kAway, Direction::kAbove, Direction::kBelow, Direction::kInFront, Direction::kBehind});
-      return words({Direction::kTowards, Direction::kAway, Direction::kAbove, Direction::kBelow, Direction::kInFront, Direction::kBehind, Direction::kContact, Direction::kNextTo});
+      if (joint == "waist")
+        return words({Direction::kTowards, Direction::kAway, Direction::kAbove, Direction::kBelow, Direction::kInFront,
+                      Direction::kBehind});
+      return words({Direction::kTowards, Direction::kAway, Direction::kAbove, Direction::kBelow, Direction::kInFront,
+                    Direction::kBehind, Direction::kContact, Direction::kNextTo});
     case OpKind::kFixJoint:
     case OpKind::kChangeSpeed:
       return {};

@@ -69,7 +69,8 @@ Expected<int> scan_moment(const Motion& m, int joint, Moment moment) {
     }
     return best;
   }
-  return InvalidArgument(std::string("scan_moment: \"") + program::word(moment) + "\" needs MotionAnalysis (foot contacts)");
+  return InvalidArgument(std::string("scan_moment: \"") + program::word(moment) +
+                         "\" needs MotionAnalysis (foot contacts)");
 }
 
 Expected<int> scan_moment(const Motion& m, int joint, const std::string& moment) {
@@ -229,10 +230,10 @@ Expected<int> MotionAnalysis::moment_frame(int joint, Moment moment) const {
       if (moment == Moment::kTouchesGround && r.first > 0) return r.first;
       if (moment == Moment::kLeavesGround && r.last < frames_ - 1) return r.last;
     }
-    return OutOfRange(
-        foot +
-        (moment == Moment::kTouchesGround ? " never touches the ground after the first frame" : " never leaves the ground") +
-        " in this motion");
+    return OutOfRange(foot +
+                      (moment == Moment::kTouchesGround ? " never touches the ground after the first frame"
+                                                        : " never leaves the ground") +
+                      " in this motion");
   }
   return InvalidArgument(std::string("unknown moment \"") + program::word(moment) + "\"");
 }

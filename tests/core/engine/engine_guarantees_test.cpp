@@ -89,8 +89,8 @@ TEST_F(Guarantees, EditedJointsReachTheirTargets) {
   const int f = c.canonical.frame_count() / 2;
   const EditResult r = run(c, "    do_translate(\"left_hand\", \"forward\", at_frame(" + std::to_string(f) + "))\n");
   const MotionAnalysis after(r.motion, c.body_height);
-  const Vec3 target = before.position(f, kLeftWrist) + translate_offset(kLeftWrist, program::Direction::kForward,
-                                                                         program::Amount::kNormal, before, f);
+  const Vec3 target = before.position(f, kLeftWrist) +
+                      translate_offset(kLeftWrist, program::Direction::kForward, program::Amount::kNormal, before, f);
   EXPECT_LT((after.position(f, kLeftWrist) - target).norm(), 0.01);
 
   // A foot fixed in place over a contact run stays on its pin at every frame of it.

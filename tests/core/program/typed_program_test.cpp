@@ -2,12 +2,13 @@
 // an enum and back to the same word (one table), joints become the right canonical indices,
 // occurrences parse, every program the validator accepts compiles, and a program that skipped the
 // validator fails with a message naming the line and the word.
+#include "meo/core/program/typed_program.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "meo/core/program/parser.hpp"
-#include "meo/core/program/typed_program.hpp"
 #include "meo/core/program/validator.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/rig/canonical_body.hpp"
@@ -152,10 +153,11 @@ TEST(TypedProgram, ParsesOccurrences) {
     EXPECT_FALSE(parse_occurrence(bad).has_value()) << bad;
   }
   // The validator's aliases ("every", "second") become the words above before compiling.
-  auto p = parse_program(body("    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\", "
-                              "occurrence=\"second\"))\n"
-                              "    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"lowest\", "
-                              "occurrence=\"every\"))\n"));
+  auto p =
+      parse_program(body("    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\", "
+                         "occurrence=\"second\"))\n"
+                         "    do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"lowest\", "
+                         "occurrence=\"every\"))\n"));
   ASSERT_TRUE(p.ok()) << p.status().message();
   auto t = compile_program(*p);
   ASSERT_TRUE(t.ok()) << t.status().message();
@@ -197,8 +199,9 @@ TEST(TypedProgram, EverythingTheValidatorAcceptsCompiles) {
 }
 
 TEST(TypedProgram, AnUnvalidatedProgramNamesTheLineAndTheWord) {
-  auto p = parse_program(body("    do_rotate(\"left_knee\", \"flex\", at_frame(3))\n"
-                              "    do_translate(\"left_hand\", \"up\", at_frame(4))\n"));
+  auto p =
+      parse_program(body("    do_rotate(\"left_knee\", \"flex\", at_frame(3))\n"
+                         "    do_translate(\"left_hand\", \"up\", at_frame(4))\n"));
   ASSERT_TRUE(p.ok()) << p.status().message();
   auto expect_error = [](Program q, const std::string& line, const std::string& w) {
     auto t = compile_program(q);

@@ -16,9 +16,9 @@
 namespace meo {
 
 struct OpOutcome {
-  int index = 0;  // position in the program
-  program::Op op;          // the call as written (after normalize_program)
-  program::TypedOp typed;  // the same call compiled (typed_program.hpp); the engine reads this one
+  int index = 0;              // position in the program
+  program::Op op;             // the call as written (after normalize_program)
+  program::TypedOp typed;     // the same call compiled (typed_program.hpp); the engine reads this one
   std::string text;           // the call as canonical Python
   std::vector<int> frames;    // keyframes this op edited (frames of the loaded motion)
   int first = -1, last = -1;  // the resolved time or interval
@@ -49,8 +49,8 @@ Status apply_spatial_op(const program::TypedOp& op, const SpatialContext& ctx, M
 
 // Offset a translate MEO asks for at a frame (facing frame, scaled to the body).
 // `joint` is a canonical id (kLeftWrist, kPelvis, ...).
-Vec3 translate_offset(int joint, program::Direction direction, program::Amount amount,
-                      const MotionAnalysis& analysis, int frame);
+Vec3 translate_offset(int joint, program::Direction direction, program::Amount amount, const MotionAnalysis& analysis,
+                      int frame);
 
 // slightly 0.5, normal 1, a_lot 1.8.
 double translate_factor(program::Amount amount);
