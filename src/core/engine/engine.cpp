@@ -447,8 +447,7 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   if (!s.ok()) return s;
   s = check_options(options);
   if (!s.ok()) return s;
-  // The engine reads the typed form (docs/ARCHITECTURE.md, "Typed programs"), compiled once here.
-  auto typed = program::compile_program(program);
+  auto typed = program::compile_program(program);  // docs/ARCHITECTURE.md, "Typed programs"
   if (!typed.ok()) return typed.status();
   const auto t_start = Clock::now();
   const Motion& full = *in.loaded;

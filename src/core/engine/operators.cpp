@@ -8,7 +8,6 @@
 #include "meo/core/engine/jump.hpp"
 #include "meo/core/engine/pose_editor.hpp"
 #include "meo/core/program/printer.hpp"
-#include "meo/core/program/vocabulary.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {

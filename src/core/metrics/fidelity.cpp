@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "meo/core/engine/anatomy.hpp"
-#include "meo/core/program/vocabulary.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
