@@ -36,6 +36,56 @@ double joint_floor(const MotionAnalysis& a, int joint) {
   return a.body().floor;
 }
 
+// One frame of a relative_translate or fix_joint: whether the relation holds, and the distance or
+// height it was judged on. `pin` is where a fix_joint to the ground or in place holds the joint.
+bool relation_holds(const program::TypedOp& p, const MotionAnalysis& before, const MotionAnalysis& after, int f,
+                    const Vec3& pin, double* measure_out) {
+  const double s = before.body().scale;
+  const int j = p.joint;
+  const bool ground = p.target_kind == TargetKind::kGround;
+  const bool in_place = p.target_kind == TargetKind::kInPlace;
+  const int other = ground || in_place ? -1 : p.target;
+  const double floor = joint_floor(before, j);
+  const Vec3 a = after.position(f, j);
+  const Vec3 a0 = before.position(f, j);
+  bool ok = false;
+  double& measure = *measure_out;
+  if (p.kind == OpKind::kFixJoint) {
+    if (ground || in_place) {
+      measure = (a - pin).norm();
+      ok = measure <= 0.03 * s && (!ground || a.y() - floor <= 0.08 * s);
+    } else {
+      measure = (a - after.position(f, other)).norm();
+      ok = measure <= 0.15 * s;
+    }
+  } else if (ground) {
+    const double h = a.y() - floor, h0 = a0.y() - floor;
+    if (p.direction == Direction::kAbove) ok = h >= 0.15 * s || h - h0 >= 0.1 * s;
+    if (p.direction == Direction::kContact) ok = h <= 0.05 * s;
+    if (p.direction == Direction::kTowards) ok = h <= h0 - 0.05 * s || h <= 0.05 * s;
+    if (p.direction == Direction::kAway) ok = h >= h0 + 0.05 * s;
+    measure = h;
+  } else {
+    const Vec3 b = after.position(f, other);
+    const Vec3 b0 = before.position(f, other);
+    const Vec3 fwd = after.forward(f);
+    const Vec3 side = p.side == program::Side::kLeft ? after.left(f) : Vec3(-after.left(f));
+    // The waist's relations are horizontal (a weight shift), like the operator's.
+    const Vec3 flat(1, j == canonical::kPelvis ? 0 : 1, 1);
+    const double dist = (a - b).cwiseProduct(flat).norm(), dist0 = (a0 - b0).cwiseProduct(flat).norm();
+    measure = dist;
+    if (p.direction == Direction::kAbove) ok = a.y() >= b.y() + 0.05 * s;
+    if (p.direction == Direction::kBelow) ok = a.y() <= b.y() - 0.05 * s;
+    if (p.direction == Direction::kInFront) ok = (a - b).dot(fwd) >= 0.05 * s;
+    if (p.direction == Direction::kBehind) ok = (a - b).dot(fwd) <= -0.05 * s;
+    if (p.direction == Direction::kContact) ok = dist <= 0.15 * s;
+    if (p.direction == Direction::kNextTo) ok = dist <= 0.35 * s && (a - b).dot(side) >= 0;
+    if (p.direction == Direction::kTowards) ok = dist <= dist0 - 0.05 * s || dist <= 0.15 * s;
+    if (p.direction == Direction::kAway) ok = dist >= dist0 + 0.05 * s;
+  }
+  return ok;
+}
+
 }  // namespace
 
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
@@ -105,51 +155,11 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
     }
     case OpKind::kRelativeTranslate:
     case OpKind::kFixJoint: {
-      const bool ground = p.target_kind == TargetKind::kGround;
-      const bool in_place = p.target_kind == TargetKind::kInPlace;
-      const int other = ground || in_place ? -1 : p.target;
-      const double floor = joint_floor(before, j);
       const Vec3 pin = after.position(op->first, j);
       for (int f : frames) {
-        const Vec3 a = after.position(f, j);
-        const Vec3 a0 = before.position(f, j);
-        bool ok = false;
         double measure = 0;
-        if (p.kind == OpKind::kFixJoint) {
-          if (ground || in_place) {
-            measure = (a - pin).norm();
-            ok = measure <= 0.03 * s && (!ground || a.y() - floor <= 0.08 * s);
-          } else {
-            measure = (a - after.position(f, other)).norm();
-            ok = measure <= 0.15 * s;
-          }
-        } else if (ground) {
-          const double h = a.y() - floor, h0 = a0.y() - floor;
-          if (p.direction == Direction::kAbove) ok = h >= 0.15 * s || h - h0 >= 0.1 * s;
-          if (p.direction == Direction::kContact) ok = h <= 0.05 * s;
-          if (p.direction == Direction::kTowards) ok = h <= h0 - 0.05 * s || h <= 0.05 * s;
-          if (p.direction == Direction::kAway) ok = h >= h0 + 0.05 * s;
-          measure = h;
-        } else {
-          const Vec3 b = after.position(f, other);
-          const Vec3 b0 = before.position(f, other);
-          const Vec3 fwd = after.forward(f);
-          const Vec3 side = p.side == program::Side::kLeft ? after.left(f) : Vec3(-after.left(f));
-          // The waist's relations are horizontal (a weight shift), like the operator's.
-          const Vec3 flat(1, j == canonical::kPelvis ? 0 : 1, 1);
-          const double dist = (a - b).cwiseProduct(flat).norm(), dist0 = (a0 - b0).cwiseProduct(flat).norm();
-          measure = dist;
-          if (p.direction == Direction::kAbove) ok = a.y() >= b.y() + 0.05 * s;
-          if (p.direction == Direction::kBelow) ok = a.y() <= b.y() - 0.05 * s;
-          if (p.direction == Direction::kInFront) ok = (a - b).dot(fwd) >= 0.05 * s;
-          if (p.direction == Direction::kBehind) ok = (a - b).dot(fwd) <= -0.05 * s;
-          if (p.direction == Direction::kContact) ok = dist <= 0.15 * s;
-          if (p.direction == Direction::kNextTo) ok = dist <= 0.35 * s && (a - b).dot(side) >= 0;
-          if (p.direction == Direction::kTowards) ok = dist <= dist0 - 0.05 * s || dist <= 0.15 * s;
-          if (p.direction == Direction::kAway) ok = dist >= dist0 + 0.05 * s;
-        }
+        if (relation_holds(p, before, after, f, pin, &measure)) ++good;
         worst = std::max(worst, measure);
-        if (ok) ++good;
       }
       if (p.kind == OpKind::kFixJoint) op->check = fmt("largest distance from the target %.3f m", worst);
       break;
