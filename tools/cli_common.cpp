@@ -158,7 +158,26 @@ bool read_options(const Args& args, MotionReadOptions* out) {
   return true;
 }
 
+// Options the input's format has no use for are refused, not ignored (the C ABI does the same:
+// docs/C_API.md, "Load options").
+bool options_fit_format(const std::string& path, const MotionReadOptions& o) {
+  auto format = motion_format_for_path(path, false);
+  if (!format) return true;  // read_motion_file names the extension problem
+  const char* unused = nullptr;
+  if (*format == MotionFormat::kBvh) {
+    if (!o.animation.empty()) unused = "--animation applies to glTF and FBX input; a BVH holds one animation";
+    if (!o.skin.empty()) unused = "--skin applies to glTF input";
+    if (o.sample_fps != 0) unused = "--sample-fps applies to glTF and FBX input (--input-fps sets a BVH's frame rate)";
+  } else if (*format == MotionFormat::kFbx && !o.skin.empty()) {
+    unused = "--skin applies to glTF input";
+  }
+  if (unused == nullptr) return true;
+  std::fprintf(stderr, "meo: %s: %s\n", path.c_str(), unused);
+  return false;
+}
+
 bool load_motion(const std::string& path, const MotionReadOptions& options, Motion* out) {
+  if (!options_fit_format(path, options)) return false;
   auto m = read_motion_file(path, options);
   if (!m) {
     std::fprintf(stderr, "meo: %s\n", m.status().message().c_str());

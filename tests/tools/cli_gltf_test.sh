@@ -24,6 +24,12 @@ grep -q "does not write FBX" "$work/err" || fail "fbx message: $(cat "$work/err"
 if "$meo" convert "$clip" "$work/x.obj" 2>"$work/err"; then fail "wrote obj"; fi
 grep -q "meo writes bvh, gltf, glb" "$work/err" || fail "extension message: $(cat "$work/err")"
 [ ! -e "$work/x.obj" ] || fail "a refused output exists"
+# glTF-only options on a BVH input are refused, not ignored.
+if "$meo" convert "$work/b.bvh" "$work/c.bvh" --animation 1 2>"$work/err"; then fail "--animation on a BVH was ignored"; fi
+grep -q "\-\-animation applies to glTF and FBX input" "$work/err" || fail "--animation on bvh: $(cat "$work/err")"
+if "$meo" info "$work/b.bvh" --sample-fps 30 2>"$work/err"; then fail "--sample-fps on a BVH was ignored"; fi
+grep -q "\-\-sample-fps applies to glTF and FBX input" "$work/err" || fail "--sample-fps on bvh: $(cat "$work/err")"
+[ ! -e "$work/c.bvh" ] || fail "a refused conversion wrote its output"
 cat >"$work/kick.py" <<'P'
 def edit():
     load_motion("motion_0")
