@@ -1,6 +1,7 @@
 // C shims over meo::Session, the program parser and the motion queries.
 #include "meo/core/session/session.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -326,6 +327,27 @@ MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int
                 std::to_string(2 * runs.size()) + " values; capacity is " + std::to_string(capacity));
       return MEO_ERROR_OUT_OF_RANGE;
     }
+    return MEO_OK;
+  });
+}
+
+MEO_API meo_status meo_session_source_times(double* out_times, size_t capacity, int32_t* out_count,
+                                            const meo_session* session, int32_t index) {
+  static const char* kFn = "meo_session_source_times";
+  return guarded(kFn, [&]() -> meo_status {
+    if (out_count == nullptr) return null_argument(kFn, "out_count");
+    *out_count = 0;
+    if (session == nullptr) return null_argument(kFn, "session");
+    if (capacity > 0 && out_times == nullptr) return null_argument(kFn, "out_times");
+    if (meo_status st = check_index(kFn, session, index); st != MEO_OK) return st;
+    const std::vector<double>& times = session->session.entry(index).source_times;
+    *out_count = static_cast<int32_t>(times.size());
+    if (times.size() > capacity) {
+      set_error(std::string(kFn) + ": motion_" + std::to_string(index) + " has " + std::to_string(times.size()) +
+                " frames; capacity is " + std::to_string(capacity));
+      return MEO_ERROR_OUT_OF_RANGE;
+    }
+    std::copy(times.begin(), times.end(), out_times);
     return MEO_OK;
   });
 }

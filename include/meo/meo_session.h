@@ -147,6 +147,15 @@ MEO_API meo_status meo_session_query(int32_t* out_frame, const meo_session* sess
 MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int32_t* out_count,
                                         const meo_session* session, int32_t index, const char* foot);
 
+/* The time in motion 0 (seconds) that each frame of motion `index` shows: a retimed edit ("faster",
+ * a pause) maps its frames back to the source's clock, through every edit it was made from (an
+ * edit without retiming keeps the source's times; motion 0 gives frame / fps). Use it to keep
+ * sound, events or a second character in step with an edit. `capacity` is the number of doubles
+ * `out_times` holds; *out_count receives the motion's frame count (even when it does not fit: then
+ * MEO_ERROR_OUT_OF_RANGE and nothing is written). */
+MEO_API meo_status meo_session_source_times(double* out_times, size_t capacity, int32_t* out_count,
+                                            const meo_session* session, int32_t index);
+
 /* Parses and validates a program without running it; *out receives it as canonical Python
  * (as_json = 0) or JSON (as_json != 0). Free with meo_string_free. */
 MEO_API meo_status meo_program_normalize(char** out, const char* program, int as_json);

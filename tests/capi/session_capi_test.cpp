@@ -230,3 +230,62 @@ TEST(SessionCApi, InfillerChoiceAndModelErrors) {
 }
 
 }  // namespace
+
+// A retimed edit's frames map back to motion 0's clock, through every edit they were made from.
+TEST(SessionCApi, SourceTimesFollowRetimingThroughTheChain) {
+  meo_motion* walk = load_walk();
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK);
+  const double fps = meo_motion_fps(walk);
+  const int32_t n = meo_motion_frame_count(walk);
+  auto times = [&](int32_t index) {
+    int32_t count = -1;
+    EXPECT_EQ(meo_session_source_times(nullptr, 0, &count, s, index), MEO_ERROR_OUT_OF_RANGE);
+    std::vector<double> t(static_cast<size_t>(count));
+    EXPECT_EQ(meo_session_source_times(t.data(), t.size(), &count, s, index), MEO_OK) << meo_last_error_message();
+    EXPECT_EQ(count, static_cast<int32_t>(t.size()));
+    return t;
+  };
+  const auto t0 = times(0);
+  ASSERT_EQ(static_cast<int32_t>(t0.size()), n);
+  for (int32_t f = 0; f < n; ++f) EXPECT_DOUBLE_EQ(t0[static_cast<size_t>(f)], f / fps);
+
+  int32_t i1 = -1, i2 = -1;
+  ASSERT_EQ(meo_session_run(&i1, s,
+                            "def edit():\n    load_motion(\"motion_0\")\n    do_change_speed(\"fast\", "
+                            "at_global_moment(\"start_of_motion\"), at_global_moment(\"middle_of_motion\"))\n"
+                            "    save_motion(\"motion_1\")\n",
+                            nullptr),
+            MEO_OK)
+      << meo_last_error_message();
+  ASSERT_EQ(meo_session_run(&i2, s,
+                            "def edit():\n    load_motion(\"motion_1\")\n    do_translate(\"right_hand\", \"up\", "
+                            "at_frame(10))\n    save_motion(\"motion_2\")\n",
+                            nullptr),
+            MEO_OK)
+      << meo_last_error_message();
+  for (int32_t index : {i1, i2}) {
+    meo_motion* m = nullptr;
+    ASSERT_EQ(meo_session_motion(&m, s, index, 0), MEO_OK);
+    const auto t = times(index);
+    ASSERT_EQ(static_cast<int32_t>(t.size()), meo_motion_frame_count(m));
+    EXPECT_LT(t.size(), t0.size());  // "fast" shortened the first half
+    EXPECT_DOUBLE_EQ(t.front(), 0.0);
+    EXPECT_NEAR(t.back(), t0.back(), 1e-6);  // it still ends on the source's last frame
+    for (size_t f = 1; f < t.size(); ++f) EXPECT_GT(t[f], t[f - 1]) << f;
+    // The first half plays faster than the source's clock: more source time per output frame.
+    EXPECT_GT(t[t.size() / 4] - t[0], (t.size() / 4) / fps * 1.2);
+    meo_motion_free(m);
+  }
+  // motion_2 is not retimed itself: it shows the same source times as motion_1.
+  EXPECT_EQ(times(i1), times(i2));
+  int32_t count = 0;
+  double one = 0;
+  EXPECT_EQ(meo_session_source_times(&one, 1, &count, s, i1), MEO_ERROR_OUT_OF_RANGE);
+  EXPECT_NE(std::string(meo_last_error_message()).find("capacity is 1"), std::string::npos);
+  EXPECT_EQ(meo_session_source_times(&one, 1, &count, s, 99), MEO_ERROR_OUT_OF_RANGE);
+  EXPECT_EQ(meo_session_source_times(&one, 1, nullptr, s, 0), MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(meo_session_source_times(nullptr, 5, &count, s, 0), MEO_ERROR_INVALID_ARGUMENT);
+  meo_session_free(s);
+  meo_motion_free(walk);
+}

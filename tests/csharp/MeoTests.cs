@@ -234,6 +234,9 @@ static class MeoTests
             Check(Session.NormalizeProgram(raise, true).Contains("\"meo-program\""), "program as JSON");
             int[] contacts = session.Contacts(0, "right_foot");
             Check(contacts.Length >= 2 && contacts.Length % 2 == 0 && contacts[0] <= contacts[1], "contacts");
+            double[] times = session.SourceTimes(0);
+            Check(times.Length == clip.FrameCount && times[0] == 0 && Math.Abs(times[1] - 1.0 / clip.Fps) < 1e-12,
+                  "source times of motion 0");
         }
 
         // ---- The learned infill, asked for by name with a loaded model, runs (with a log callback

@@ -211,6 +211,9 @@ namespace Meo
         internal static extern Status meo_session_contacts(int[] pairs, UIntPtr capacity, out int count, SessionHandle session, int index,
                                                            byte[] foot);
         [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status meo_session_source_times(double[] times, UIntPtr capacity, out int count,
+                                                               SessionHandle session, int index);
+        [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status meo_program_normalize(out IntPtr text, byte[] program, int asJson);
 
         // ---- UTF-8 plumbing (portable: no LPUTF8Str, which older Mono runtimes lack)

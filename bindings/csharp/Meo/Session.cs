@@ -174,6 +174,18 @@ namespace Meo
             return pairs;
         }
 
+        /// <summary>Per frame of motion `index`, the time in motion 0 (seconds) it shows: a retimed
+        /// edit maps its frames back to the source's clock, through every edit it was made from.</summary>
+        public double[] SourceTimes(int index)
+        {
+            int count;
+            Status s = Native.meo_session_source_times(null, UIntPtr.Zero, out count, Live(), index);
+            if (s != Status.OutOfRange) Native.Check(s);
+            var times = new double[count];
+            Native.Check(Native.meo_session_source_times(times, Native.Len(times), out count, Live(), index));
+            return times;
+        }
+
         /// <summary>Parses and validates a program without running it: canonical Python or JSON.</summary>
         public static string NormalizeProgram(string program, bool asJson = false)
         {

@@ -391,6 +391,11 @@ class Session:
         """Ground-contact runs of "left_foot" or "right_foot" as (first, last) frame pairs."""
         return self._h.contacts(self._index(index), foot)
 
+    def source_times(self, index: int = -1) -> np.ndarray:
+        """Per frame of motion `index`, the time in motion 0 (seconds) it shows: a retimed edit maps
+        its frames back to the source's clock, through every edit it was made from."""
+        return np.asarray(self._h.source_times(self._index(index)), dtype=np.float64)
+
 
 def set_log_callback(fn: Optional[Callable[[int, str], None]]) -> None:
     """fn(level, message) receives progress (LLM tries, retries) and warnings; None turns it off."""

@@ -303,6 +303,10 @@ PROTOTYPES: Dict[str, Tuple[object, List[object]]] = {
             ctypes.c_char_p,
         ],
     ),
+    "meo_session_source_times": (
+        ctypes.c_int,
+        [ctypes.POINTER(ctypes.c_double), ctypes.c_size_t, ctypes.POINTER(ctypes.c_int32), session_p, ctypes.c_int32],
+    ),
     "meo_program_normalize": (ctypes.c_int, [ctypes.POINTER(string_p), ctypes.c_char_p, ctypes.c_int]),
     # Limits (meo_limits.h).
     "meo_limit_get": (ctypes.c_int, [ctypes.POINTER(ctypes.c_double), ctypes.c_char_p]),

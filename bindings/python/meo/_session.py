@@ -146,6 +146,15 @@ class SessionHandle:
             check(status)
             return [(buf[2 * i], buf[2 * i + 1]) for i in range(count.value)]
 
+    def source_times(self, index: int) -> List[float]:
+        count = ctypes.c_int32(0)
+        status = _lib.meo_session_source_times(None, 0, ctypes.byref(count), self.ptr, index)
+        if status != _lib.MEO_ERROR_OUT_OF_RANGE:
+            check(status)
+        buf = (ctypes.c_double * max(1, count.value))()
+        check(_lib.meo_session_source_times(buf, count.value, ctypes.byref(count), self.ptr, index))
+        return list(buf[: count.value])
+
 
 def normalize_program(text: str, as_json: bool) -> str:
     out = _lib.string_p()

@@ -54,6 +54,14 @@ def test_undo_by_loading_motion_0_and_speed(walk):
         fast = s.run(program(2, 3, 'do_change_speed("fast", at_global_moment("entire_motion"))'))
         assert fast.passed
         assert s.motion(3).frame_count < s.motion(2).frame_count
+        # Source times: motion 0 is its own clock; the faster motion_3 covers the same source time
+        # in fewer frames, so each of its frames advances the source clock by more than 1 / fps.
+        fps = walk.fps
+        assert np.allclose(s.source_times(0), np.arange(walk.frame_count) / fps)
+        t3 = s.source_times(3)
+        assert len(t3) == s.motion(3).frame_count
+        assert t3[0] == 0 and abs(t3[-1] - (walk.frame_count - 1) / fps) < 1e-6
+        assert np.all(np.diff(t3) > 1.2 / fps)
 
 
 def test_errors_leave_the_session_unchanged(walk):
