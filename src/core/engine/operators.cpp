@@ -32,13 +32,15 @@ double floor_for(const MotionAnalysis& a, int joint) {
   return a.body().floor + 0.05 * a.body().scale;
 }
 
-// Moves a hand or foot to `target` with two-bone IK; a target out of reach brings the body along
-// as far as it goes (docs/ARCHITECTURE.md, "Reaching past the limb"). With `drag`, a target still
-// out of reach pulls the whole body toward it (a pinned limb holds the body).
-double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag) {
+// Moves a hand or foot to `target` with two-bone IK; a target out of reach brings the collar and
+// trunk along, and with `body_follows` the toes or hips too (docs/ARCHITECTURE.md, "Reaching past
+// the limb"). With `drag`, a target still out of reach pulls the whole body toward it (a pinned
+// limb holds the body).
+double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag,
+                 bool body_follows = false) {
   target.y() = std::max(target.y(), floor_for(a, end));
   const LimbChain c = limb_chain(end);
-  reach_toward(pose, c, target, a, frame, !drag);
+  reach_toward(pose, c, target, a, frame, body_follows && !drag);
   if (drag) {
     const Vec3 to = target - pose->position(c.upper);
     const double reach = 0.97 * limb_length(*pose, c);
@@ -229,7 +231,9 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
         if (joint == kPelvis) {
           move_body(&pose, offset, frame, a);
         } else {
-          move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false);
+          // The toes and hips follow a limb edited at one moment; over a stretch of frames they would
+          // switch on and off with the reach and the foot contacts, frame by frame.
+          move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false, out->frames.size() == 1);
         }
       }
     }

@@ -128,10 +128,18 @@ double reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, co
     const bool above = target.y() > pose->position(c.upper).y();
     swing_toward(pose, collar, c.upper, c, target, deg_to_rad(above ? kCollarLimitDeg : kCollarOtherDeg));
     swing_toward(pose, kSpine1, c.upper, c, target, deg_to_rad(70.0));
-    // Still short of a target above: rise onto the toes of the planted feet.
+    // Still short of a target above: rise onto the toes of the planted feet. With no foot on the
+    // floor (a run's flight) the body rises as much, so an edit over many frames does not drop
+    // 5 cm where the contacts end.
     const bool planted = a.in_contact(frame, kLeftAnkle) || a.in_contact(frame, kRightAnkle);
     const double need = std::min(shortfall(*pose, c, target), kToeRiseLimit * a.body().scale);
-    if (body_follows && planted && ask.y() >= 0.7 * ask_norm && need > 0) rise_onto_toes(pose, a, frame, need);
+    if (body_follows && ask.y() >= 0.7 * ask_norm && need > 0) {
+      if (planted) {
+        rise_onto_toes(pose, a, frame, need);
+      } else {
+        pose->translate_root(Vec3(0, need, 0));
+      }
+    }
   } else if (body_follows && flat.norm() >= 0.7 * ask_norm) {
     // A foot reaching out carries the hips after it; the other foot, when planted, keeps its place.
     const double need = std::min(shortfall(*pose, c, target), kHipFollow * a.body().scale);
