@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "clips.hpp"
@@ -97,6 +98,30 @@ TEST(Reach, RaisingAnArmThatIsOverheadMovesTheHandAndChecksAtItsLimit) {
   EXPECT_TRUE(o.at_limit) << o.check;
   EXPECT_NE(o.check.find("at its limit"), std::string::npos) << o.check;
   EXPECT_TRUE(at_full_reach(PoseEditor(r.motion, f), limb_chain(kRightWrist), Vec3::UnitY(), kFullReachDeg));
+}
+
+// Largest change of a joint's per-frame velocity (metres per frame per frame): a pop shows here.
+double largest_velocity_step(const MotionAnalysis& m, int joint) {
+  double worst = 0;
+  for (int f = 1; f + 1 < m.frame_count(); ++f) {
+    const Vec3 step = m.position(f + 1, joint) - 2 * m.position(f, joint) + m.position(f - 1, joint);
+    worst = std::max(worst, step.norm());
+  }
+  return worst;
+}
+
+TEST(Reach, AnEditOverTheWholeMotionDoesNotPopTheBody) {
+  const test::Clip clip = wave();
+  const MotionAnalysis a(clip.canonical, clip.body_height);
+  const EditResult r =
+      run(clip, "do_translate(\"right_hand\", \"up\", at_global_moment(\"entire_motion\"), amount=\"a_lot\")");
+  const MotionAnalysis out(r.motion, a.body().height, a.body().floor);
+  for (int j : {kPelvis, kLeftAnkle, kRightAnkle}) {
+    const double src = largest_velocity_step(a, j), edit = largest_velocity_step(out, j);
+    std::printf("  %s: largest velocity step %.4f m (source %.4f m)\n", kNames[static_cast<size_t>(j)], edit, src);
+    EXPECT_LT(edit, src + 0.005) << kNames[static_cast<size_t>(j)];
+  }
+  EXPECT_TRUE(r.report.ops[0].passed) << r.report.ops[0].check;
 }
 
 TEST(Reach, AHangingArmMustReallyRise) {
