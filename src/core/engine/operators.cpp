@@ -36,17 +36,18 @@ double floor_for(const MotionAnalysis& a, int joint) {
 // trunk along, and with `body_follows` the toes or hips too (docs/ARCHITECTURE.md, "Reaching past
 // the limb"). With `drag`, a target still out of reach pulls the whole body toward it (a pinned
 // limb holds the body).
-double move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag,
-                 bool body_follows = false) {
+ReachOutcome move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag,
+                       bool body_follows = false) {
   target.y() = std::max(target.y(), floor_for(a, end));
   const LimbChain c = limb_chain(end);
-  reach_toward(pose, c, target, a, frame, body_follows && !drag);
+  const ReachOutcome reach = reach_toward(pose, c, target, a, frame, body_follows && !drag);
   if (drag) {
     const Vec3 to = target - pose->position(c.upper);
     const double reach = 0.97 * limb_length(*pose, c);
     if (to.norm() > reach) move_body(pose, to * (1.0 - reach / to.norm()), frame, a, false, end);
   }
-  return pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
+  pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
+  return reach;
 }
 
 void move_joint_to(PoseEditor* pose, int joint, const Vec3& target, int frame, const MotionAnalysis& a, bool drag) {
@@ -233,7 +234,13 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
         } else {
           // The toes and hips follow a limb edited at one moment; over a stretch of frames they would
           // switch on and off with the reach and the foot contacts, frame by frame.
-          move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false, out->frames.size() == 1);
+          const ReachOutcome r =
+              move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false, out->frames.size() == 1);
+          if (r.toes || r.hips) {
+            // The feet were placed with the body here; the foot clean-up would pull them back flat.
+            out->left_leg = out->right_leg = out->moves_root = true;
+            out->on_toes = out->on_toes || r.toes;
+          }
         }
       }
     }

@@ -21,8 +21,9 @@ double shortfall(const PoseEditor& pose, const LimbChain& c, const Vec3& target)
 
 // Rotates `pivot` (and everything below it) toward the target about the axis that swings `lever`
 // (a joint below the pivot) toward it, by the smallest angle that brings the target within reach,
-// at most `max_rad`.
-void swing_toward(PoseEditor* pose, int pivot, int lever, const LimbChain& c, const Vec3& target, double max_rad) {
+// at most cap(axis) radians.
+template <typename Cap>
+void swing_toward(PoseEditor* pose, int pivot, int lever, const LimbChain& c, const Vec3& target, Cap cap) {
   if (shortfall(*pose, c, target) <= 0) return;
   const Vec3 p = pose->position(pivot);
   const Vec3 u = pose->position(lever) - p;
@@ -31,7 +32,7 @@ void swing_toward(PoseEditor* pose, int pivot, int lever, const LimbChain& c, co
   if (axis.norm() < 1e-9) return;
   axis.normalize();
   const double reach = 0.98 * limb_length(*pose, c);
-  const double full = std::min(std::atan2(u.cross(v).norm(), u.dot(v)), max_rad);
+  const double full = std::min(std::atan2(u.cross(v).norm(), u.dot(v)), cap(axis));
   auto dist = [&](double th) { return (p + Eigen::AngleAxisd(th, axis) * u - target).norm(); };
   double lo = 0, hi = full;
   if (dist(hi) <= reach) {
@@ -115,9 +116,10 @@ Vec3 move_body(PoseEditor* pose, Vec3 delta, int frame, const MotionAnalysis& a,
   return delta;
 }
 
-double reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, const MotionAnalysis& a, int frame,
-                    bool body_follows) {
-  if (shortfall(*pose, c, target) <= 0) return 0;
+ReachOutcome reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, const MotionAnalysis& a, int frame,
+                          bool body_follows) {
+  ReachOutcome done;
+  if (shortfall(*pose, c, target) <= 0) return done;
   // The way the end is asked to go: mostly up, mostly horizontal, or neither.
   const Vec3 ask = target - pose->position(c.end);
   const Vec3 flat(ask.x(), 0, ask.z());
@@ -126,8 +128,10 @@ double reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, co
     const int collar = kParents[static_cast<size_t>(c.upper)];
     // The collar bone elevates further than it depresses or protracts.
     const bool above = target.y() > pose->position(c.upper).y();
-    swing_toward(pose, collar, c.upper, c, target, deg_to_rad(above ? kCollarLimitDeg : kCollarOtherDeg));
-    swing_toward(pose, kSpine1, c.upper, c, target, deg_to_rad(70.0));
+    const double collar_cap = deg_to_rad(above ? kCollarLimitDeg : kCollarOtherDeg);
+    swing_toward(pose, collar, c.upper, c, target, [&](const Vec3&) { return collar_cap; });
+    swing_toward(pose, kSpine1, c.upper, c, target,
+                 [&](const Vec3& axis) { return deg_to_rad(trunk_limit_deg(axis, a, frame)); });
     // Still short of a target above: rise onto the toes of the planted feet. With no foot on the
     // floor (a run's flight) the body rises as much, so an edit over many frames does not drop
     // 5 cm where the contacts end.
@@ -139,13 +143,28 @@ double reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, co
       } else {
         pose->translate_root(Vec3(0, need, 0));
       }
+      done.toes = true;
     }
   } else if (body_follows && flat.norm() >= 0.7 * ask_norm) {
     // A foot reaching out carries the hips after it; the other foot, when planted, keeps its place.
     const double need = std::min(shortfall(*pose, c, target), kHipFollow * a.body().scale);
-    if (need > 0) move_body(pose, flat.normalized() * need, frame, a, true, c.end);
+    if (need > 0) {
+      move_body(pose, flat.normalized() * need, frame, a, true, c.end);
+      done.hips = true;
+    }
   }
-  return shortfall(*pose, c, target);
+  done.shortfall = shortfall(*pose, c, target);
+  return done;
+}
+
+double trunk_limit_deg(const Vec3& axis, const MotionAnalysis& a, int frame) {
+  // A positive turn about the character's left axis tips the chest forward (+Y toward the facing).
+  const Vec3 n = axis.normalized();
+  const double pitch = n.dot(a.left(frame)), roll = n.dot(a.forward(frame)), yaw = n.y();
+  const double pitch_cap = pitch >= 0 ? 70.0 : 25.0;
+  const double inv =
+      std::sqrt(pitch * pitch / (pitch_cap * pitch_cap) + roll * roll / (35.0 * 35.0) + yaw * yaw / (35.0 * 35.0));
+  return inv > 1e-12 ? 1.0 / inv : 70.0;
 }
 
 bool at_full_reach(const PoseEditor& pose, const LimbChain& c, const Vec3& dir, double max_deg) {

@@ -113,7 +113,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
       break;
     }
     case OpKind::kTranslate: {
-      double along_sum = 0;
+      double along_sum = 0, asked_sum = 0;
       bool feet_off = true;  // at a jump's apex both feet are off the floor
       if (op->takeoff >= 0) {
         for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
@@ -125,6 +125,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         const Vec3 moved = after.position(f, j) - before.position(f, j);
         const double along = want.norm() > 0 ? moved.dot(want.normalized()) : 0;
         along_sum += along;
+        asked_sum += want.norm();
         // A foot already on the floor cannot go lower: it is at its limit, like a joint at its stop.
         // A leg already straight cannot push the foot further away either.
         const bool foot = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
@@ -137,13 +138,14 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
                               .distance() < 5.0));
         // A hand or foot at the end of its straight limb, pointing the asked way, cannot go further
         // without moving the shoulder or hip (docs/ARCHITECTURE.md, "Reaching past the limb").
-        const bool full_reach = (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
+        const bool full_reach = along >= 0 && (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
                                 at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
         if (at_floor || full_reach) ++at_limit;
         if ((along >= 0.5 * want.norm() && feet_off) || at_floor || full_reach) ++good;
       }
-      op->check = fmt("moved %.3f m ", along_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
-                  program::word(p.direction) + " on average";
+      const double count = static_cast<double>(std::max<size_t>(1, frames.size()));
+      op->check = fmt("moved %.3f m ", along_sum / count) + program::word(p.direction) +
+                  fmt(" on average (%.3f m asked)", asked_sum / count);
       if (op->takeoff >= 0) {
         op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
                     fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +

@@ -51,7 +51,9 @@ TEST(Reach, ATargetWithinReachLeavesThePoseAsItWas) {
   const LimbChain arm = limb_chain(kRightWrist);
   // Five centimetres up brings the hand closer to the shoulder: within comfortable reach (98% of the arm).
   const Vec3 target = pose.position(kRightWrist) + Vec3(0, 0.05, 0);
-  EXPECT_EQ(reach_toward(&pose, arm, target, a, 80, true), 0.0);
+  const ReachOutcome none = reach_toward(&pose, arm, target, a, 80, true);
+  EXPECT_EQ(none.shortfall, 0.0);
+  EXPECT_FALSE(none.toes || none.hips);
   for (int j = 0; j < kJointCount; ++j) {
     EXPECT_EQ(work.rotation(80, j).coeffs(), walk.canonical.rotation(80, j).coeffs()) << kNames[static_cast<size_t>(j)];
   }
@@ -69,7 +71,9 @@ TEST(Reach, AHandOverheadLiftsTheShoulderAndRisesOntoTheToes) {
   const Vec3 target = pose.position(kRightWrist) + Vec3(0, 0.25 * a.body().scale, 0);
   const double before = (target - pose.position(kRightShoulder)).norm() - 0.98 * limb_length(pose, arm);
   ASSERT_GT(before, 0.05) << "the arm overhead should be short of a hand raised 25 cm";
-  const double left = reach_toward(&pose, arm, target, a, f, true);
+  const ReachOutcome reached = reach_toward(&pose, arm, target, a, f, true);
+  const double left = reached.shortfall;
+  EXPECT_TRUE(reached.toes);
   const double shoulder_up = pose.position(kRightShoulder).y() - a.position(f, kRightShoulder).y();
   const double heels_up = std::min(pose.position(kLeftAnkle).y() - a.position(f, kLeftAnkle).y(),
                                    pose.position(kRightAnkle).y() - a.position(f, kRightAnkle).y());
@@ -98,6 +102,16 @@ TEST(Reach, RaisingAnArmThatIsOverheadMovesTheHandAndChecksAtItsLimit) {
   EXPECT_TRUE(o.at_limit) << o.check;
   EXPECT_NE(o.check.find("at its limit"), std::string::npos) << o.check;
   EXPECT_TRUE(at_full_reach(PoseEditor(r.motion, f), limb_chain(kRightWrist), Vec3::UnitY(), kFullReachDeg));
+  // Through the whole engine (foot clean-up, infill) the heels rise and the toes stay on the floor.
+  EXPECT_TRUE(o.on_toes) << o.check;
+  for (int side = 0; side < 2; ++side) {
+    const int ankle = side ? kRightAnkle : kLeftAnkle, toe = side ? kRightFoot : kLeftFoot;
+    const double heel_up = out.position(f, ankle).y() - a.position(f, ankle).y();
+    const double toe_moved = (out.position(f, toe) - a.position(f, toe)).norm();
+    std::printf("  %s: heel +%.3f m, toe moved %.4f m\n", kNames[static_cast<size_t>(ankle)], heel_up, toe_moved);
+    EXPECT_GT(heel_up, 0.01);
+    EXPECT_LT(toe_moved, 0.01);
+  }
 }
 
 // Largest change of a joint's per-frame velocity (metres per frame per frame): a pop shows here.
@@ -122,6 +136,23 @@ TEST(Reach, AnEditOverTheWholeMotionDoesNotPopTheBody) {
     EXPECT_LT(edit, src + 0.005) << kNames[static_cast<size_t>(j)];
   }
   EXPECT_TRUE(r.report.ops[0].passed) << r.report.ops[0].check;
+}
+
+// The trunk bends within what a spine does: a hanging hand pushed down or out leans the trunk at
+// most 35 degrees sideways, not the 70 a forward bend may take.
+TEST(Reach, TheTrunkBendsNoFurtherThanASpineDoes) {
+  const test::Clip clip = wave();
+  const MotionAnalysis a(clip.canonical, clip.body_height);
+  for (const char* dir : {"down", "outward"}) {
+    const EditResult r =
+        run(clip, std::string("do_translate(\"right_hand\", \"") + dir + "\", at_frame(0), amount=\"a_lot\")");
+    const MotionAnalysis out(r.motion, a.body().height, a.body().floor);
+    const Vec3 t0 = a.position(0, kNeck) - a.position(0, kSpine1);
+    const Vec3 t1 = out.position(0, kNeck) - out.position(0, kSpine1);
+    const double bend = rad_to_deg(std::atan2(t0.cross(t1).norm(), t0.dot(t1)));
+    std::printf("  hand %s a_lot at frame 0: trunk bent %.1f deg; %s\n", dir, bend, r.report.ops[0].check.c_str());
+    EXPECT_LE(bend, 35.5) << dir;
+  }
 }
 
 TEST(Reach, AHangingArmMustReallyRise) {

@@ -22,13 +22,25 @@ LimbChain limb_chain(int end);
 double limb_length(const PoseEditor& pose, const LimbChain& c);
 
 // Moves the body so `target` comes within reach of the chain's end, as far as the caps allow:
-// collar elevation (hands, at most kCollarLimitDeg up, kCollarOtherDeg otherwise), trunk bend (hands, at most 70
-// degrees at the lower back), rising onto the toes (a hand reaching up with a planted foot, at most kToeRiseLimit x
-// scale), the hips following a foot asked to go mostly horizontally (at most kHipFollow x scale, with the planted foot
-// kept in place). The last two only with `body_follows` (a pin or contact that drags the body moves it itself). Returns
-// how far the target is still beyond the reach (metres, 0 when it can be reached).
-double reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, const MotionAnalysis& a, int frame,
-                    bool body_follows);
+// - hands: collar elevation (at most kCollarLimitDeg toward a target above the shoulder,
+//   kCollarOtherDeg otherwise), then the trunk bends at the lower back (at most 70 degrees forward,
+//   25 backward, 35 sideways, 35 twisting; trunk_limit_deg), then, with `body_follows`, a hand
+//   reaching up rises onto the toes of the planted feet (at most kToeRiseLimit x scale);
+// - feet, with `body_follows`: the hips follow a foot asked to go mostly horizontally (at most
+//   kHipFollow x scale, with the other, planted foot kept in place).
+// A pin or contact that drags the body passes body_follows = false (it moves the body itself).
+struct ReachOutcome {
+  double shortfall = 0;  // how far the target is still beyond the reach (metres, 0 when reachable)
+  bool toes = false;     // the body rose (onto the toes of the planted feet): the feet are placed here
+  bool hips = false;     // the hips followed a foot: the other foot is placed here
+};
+ReachOutcome reach_toward(PoseEditor* pose, const LimbChain& c, const Vec3& target, const MotionAnalysis& a, int frame,
+                          bool body_follows);
+
+// The trunk's bend limit (degrees) for a positive rotation about `axis` (world) at `frame`, in the
+// character's facing frame: 70 forward, 25 backward, 35 sideways, 35 twisting, blended
+// elliptically for axes in between.
+double trunk_limit_deg(const Vec3& axis, const MotionAnalysis& a, int frame);
 
 constexpr double kCollarLimitDeg = 25.0;  // toward a target above the shoulder
 constexpr double kCollarOtherDeg = 10.0;  // toward any other target
