@@ -41,18 +41,22 @@ meo_status check_frames(const char* function, const meo::Motion& m, int32_t firs
   return MEO_OK;
 }
 
+// The name's extension in lower case ("" when there is none).
+std::string ext_lower(const char* name) {
+  if (name == nullptr) return "";
+  std::string n(name);
+  const size_t dot = n.find_last_of('.');
+  if (dot == std::string::npos || n.find_first_of("/\\", dot) != std::string::npos) return "";
+  std::string ext = n.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
 // What meo_motion_load_memory reads: GLB by its magic, glTF JSON by a name ending in ".gltf",
 // else BVH (include/meo/meo_motion.h).
 meo::MotionFormat memory_format(std::string_view bytes, const char* name) {
   if (bytes.size() >= 4 && bytes.substr(0, 4) == "glTF") return meo::MotionFormat::kGlb;
-  if (name != nullptr) {
-    std::string n(name);
-    if (n.size() >= 5) {
-      std::string ext = n.substr(n.size() - 5);
-      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext == ".gltf") return meo::MotionFormat::kGltf;
-    }
-  }
+  if (ext_lower(name) == ".gltf") return meo::MotionFormat::kGltf;
   return meo::MotionFormat::kBvh;
 }
 
@@ -192,6 +196,21 @@ MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, si
     const std::string label = name != nullptr ? std::string(name) : std::string("<memory>");
     const std::string_view bytes(static_cast<const char*>(data), size);
     const meo::MotionFormat format = memory_format(bytes, name);
+    // What the name or the bytes say that the reader would only misreport as a bad BVH.
+    const std::string lower = ext_lower(name);
+    const bool fbx_bytes =
+        bytes.substr(0, 18) == "Kaydara FBX Binary" || bytes.substr(0, 20).find("FBXHeader") != std::string_view::npos;
+    if (format == meo::MotionFormat::kBvh && (lower == ".fbx" || fbx_bytes)) {
+      set_error(std::string(kFn) + ": " + label +
+                ": FBX is read from files only (through the FBX module); save the bytes to a .fbx file and use "
+                "meo_motion_load");
+      return MEO_ERROR_UNSUPPORTED;
+    }
+    if (format == meo::MotionFormat::kBvh && lower == ".glb") {
+      set_error(std::string(kFn) + ": " + label + ": not a GLB: a GLB starts with the 4 bytes 'glTF'" +
+                (bytes.size() < 4 ? " and this buffer has only " + std::to_string(bytes.size()) : std::string()));
+      return MEO_ERROR_PARSE;
+    }
     if (meo_status st = meo::capi::check_load_options(kFn, format, o, label); st != MEO_OK) return st;
     auto read = [&]() -> meo::Expected<meo::Motion> {
       if (format == meo::MotionFormat::kBvh) {

@@ -168,8 +168,11 @@ bool options_fit_format(const std::string& path, const MotionReadOptions& o) {
     if (!o.animation.empty()) unused = "--animation applies to glTF and FBX input; a BVH holds one animation";
     if (!o.skin.empty()) unused = "--skin applies to glTF input";
     if (o.sample_fps != 0) unused = "--sample-fps applies to glTF and FBX input (--input-fps sets a BVH's frame rate)";
-  } else if (*format == MotionFormat::kFbx && !o.skin.empty()) {
-    unused = "--skin applies to glTF input";
+  } else if (*format == MotionFormat::kFbx) {
+    if (!o.skin.empty()) unused = "--skin applies to glTF input";
+    if (o.fps_override != 0) unused = "--input-fps applies to BVH input; an FBX's keys are resampled to --sample-fps";
+  } else if (o.fps_override != 0) {
+    unused = "--input-fps applies to BVH input; glTF keys are resampled to --sample-fps";
   }
   if (unused == nullptr) return true;
   std::fprintf(stderr, "meo: %s: %s\n", path.c_str(), unused);

@@ -21,6 +21,9 @@ typedef struct meo_motion meo_motion;
 
 /* Version 2 appended animation, skin and sample_fps; a caller built against version 1 passes the
  * smaller version 1 struct, which keeps working (meo reads only the fields its version has). */
+/* Start from MEO_MOTION_LOAD_OPTIONS_INIT or meo_motion_load_options_init(): a struct whose
+ * version is set by hand and whose newer fields are left uninitialised is read with garbage
+ * pointers in animation / skin. */
 #define MEO_MOTION_LOAD_OPTIONS_VERSION 2
 
 /* Which fields apply to which format (docs/C_API.md, "Load options"); a field set for a format it

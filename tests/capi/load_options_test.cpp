@@ -479,6 +479,21 @@ TEST(LoadOptions, TruncatedGlbIsAnErrorNotACrash) {
   EXPECT_EQ(m, nullptr);
 }
 
+// Bytes the name calls FBX or GLB but that are not GLB get a message that says so, not a BVH
+// parse error about their first line.
+TEST(LoadOptions, FbxOrFakeGlbFromMemoryIsNamedForWhatItIs) {
+  const std::string fbx = std::string("Kaydara FBX Binary  ") + std::string(40, '\0');
+  meo_motion* m = nullptr;
+  EXPECT_EQ(meo_motion_load_memory(&m, fbx.data(), fbx.size(), "rig.fbx", nullptr), MEO_ERROR_UNSUPPORTED);
+  EXPECT_TRUE(mentions(last_error(), "FBX is read from files only")) << last_error();
+  EXPECT_EQ(meo_motion_load_memory(&m, fbx.data(), fbx.size(), nullptr, nullptr), MEO_ERROR_UNSUPPORTED);
+  EXPECT_EQ(m, nullptr);
+  const std::string text = "HIERARCHY\nROOT Hips\n";
+  EXPECT_EQ(meo_motion_load_memory(&m, text.data(), text.size(), "Asset.GLB", nullptr), MEO_ERROR_PARSE);
+  EXPECT_TRUE(mentions(last_error(), "not a GLB")) << last_error();
+  EXPECT_EQ(m, nullptr);
+}
+
 // The temporary files go when the tests end.
 class RemoveTempDir : public ::testing::Environment {
  public:

@@ -30,6 +30,8 @@ grep -q "\-\-animation applies to glTF and FBX input" "$work/err" || fail "--ani
 if "$meo" info "$work/b.bvh" --sample-fps 30 2>"$work/err"; then fail "--sample-fps on a BVH was ignored"; fi
 grep -q "\-\-sample-fps applies to glTF and FBX input" "$work/err" || fail "--sample-fps on bvh: $(cat "$work/err")"
 [ ! -e "$work/c.bvh" ] || fail "a refused conversion wrote its output"
+if "$meo" info "$work/a.glb" --input-fps 30 2>"$work/err"; then fail "--input-fps on a glTF was ignored"; fi
+grep -q "\-\-input-fps applies to BVH input" "$work/err" || fail "--input-fps on glb: $(cat "$work/err")"
 cat >"$work/kick.py" <<'P'
 def edit():
     load_motion("motion_0")

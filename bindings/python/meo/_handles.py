@@ -106,6 +106,8 @@ def _selector(value: Union[None, int, str], what: str) -> Optional[bytes]:
         if value < 0:
             raise ValueError(f"{what} index must be zero or more, not {value}")
         value = str(value)
+    if "\0" in value:
+        raise ValueError(f"{what} must not contain a NUL character")
     return value.encode()
 
 

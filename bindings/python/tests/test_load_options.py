@@ -101,6 +101,8 @@ def test_errors_name_the_file_and_its_animations(two_clips, tmp_path):
         meo.load(path, animation=-1)
     with pytest.raises(TypeError, match="animation must be a name"):
         meo.load(path, animation=1.5)
+    with pytest.raises(ValueError, match="must not contain a NUL"):
+        meo.load(path, animation="bow\0run")
 
 
 def test_from_bytes_reads_glb_gltf_and_bvh(two_clips):
