@@ -126,10 +126,40 @@ PartRef part_of_joint(const std::string& joint) {
 bool leg_part(Part p) { return p == Part::kFoot || p == Part::kKnee || p == Part::kHip; }
 bool arm_part(Part p) { return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder; }
 
+// Descriptive notes (note_rewrites()): "his knees look too stiff" -> "his knees look bend". A sentence
+// that also says what to do ("too high, bring it down") keeps its own words and drops the note.
+Words apply_notes(const Words& raw) {
+  const auto& notes = note_rewrites();
+  for (size_t i = 0; i < raw.size(); ++i) {
+    size_t best = notes.size(), len = 0;
+    for (size_t k = 0; k < notes.size(); ++k) {
+      const auto p = tokenize(notes[k].phrase);
+      if (p.size() > len && i + p.size() <= raw.size() &&
+          std::equal(p.begin(), p.end(), raw.begin() + static_cast<long>(i))) {
+        best = k;
+        len = p.size();
+      }
+    }
+    if (best == notes.size()) continue;
+    Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
+    rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+    Words says = normalize(rest);
+    says.erase(std::remove_if(says.begin(), says.end(), [](const std::string& x) { return is_any(x, {"look"}); }),
+               says.end());
+    Words out(raw.begin(), raw.begin() + static_cast<long>(i));
+    if (!has_predicate(says)) {
+      for (const auto& x : tokenize(notes[best].canonical)) out.push_back(x);
+    }
+    out.insert(out.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+    return apply_notes(out);
+  }
+  return raw;
+}
+
 }  // namespace
 
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
-  w_ = normalize(raw_);
+  w_ = normalize(apply_notes(raw_));
 }
 
 Translation Reader::make(std::vector<Op> ops, int load, const std::string& reading) const {
@@ -871,7 +901,7 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
   const bool talks =
       req_.context.empty() || (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
                                    : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises",
-                                                 "punch", "punches", "fist", "elbow"}));
+                                                 "raise", "punch", "punches", "fist", "elbow"}));
   if (talks) {
     const Side s = motion_side(p.part, "the one that moves", true);
     if (s != Side::kUnknown) {

@@ -83,6 +83,10 @@ const PartWord kPartWords[] = {
     {"butt", Part::kWaist, false},        {"ground", Part::kGround, false},     {"floor", Part::kGround, false},
     {"heel", Part::kFoot, false},         {"heels", Part::kFoot, true},         {"toe", Part::kFoot, false},
     {"toes", Part::kFoot, true},
+    // Informal and descriptive body words (docs/NATURAL_LANGUAGE.md, "The fresh table").
+    {"noggin", Part::kHead, false},       {"skull", Part::kHead, false},        {"neck", Part::kHead, false},
+    {"mouth", Part::kHead, false},        {"jaw", Part::kHead, false},          {"trunk", Part::kChest, false},
+    {"stance", Part::kWaist, false},      {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
 };
 
 const std::vector<PhraseRewrite> kRewrites = {
@@ -93,6 +97,14 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"just after", "after", ""},
     {"right after", "after", ""},
     {"the ending", "the end", ""},
+    {"pushes off", "leaves", "\"pushes off\", \"takes off\" = the foot leaves the ground (\"leaves_ground\")"},
+    {"push off", "leave", ""},
+    {"pushing off", "leaves", ""},
+    {"takes off", "leaves", ""},
+    {"take off", "leave", ""},
+    {"taking off", "leaves", ""},
+    {"lifts off", "leaves", ""},
+    {"toes off", "leaves", ""},
     // Intensity.
     {"a touch", "slightly", "\"a touch\", \"a notch\", \"a tad\" = amount=\"slightly\""},
     {"a notch", "slightly", ""},
@@ -106,6 +118,48 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"quicker", "faster", ""},
     {"quick", "faster", ""},
     {"slow motion", "slower", ""},
+    {"quicken", "faster", ""},
+    {"quicken up", "faster", ""},
+    {"accelerate", "faster", ""},
+    {"hasten", "faster", ""},
+    {"decelerate", "slower", ""},
+    // Looking: "glances down", "eyes up" = look down / up.
+    {"glance", "look", "\"glance\", \"gaze\", \"peer\", \"eyes\" down / up = do_rotate(\"head\", \"flex\" / \"extend\")"},
+    {"glances", "look", ""},
+    {"glancing", "look", ""},
+    {"gaze", "look", ""},
+    {"gazes", "look", ""},
+    {"peer", "look", ""},
+    {"peers", "look", ""},
+    {"stare", "look", ""},
+    {"stares", "look", ""},
+    {"eyes", "look", ""},
+    {"looking", "look", ""},
+    // -ing forms read as the verb ("try leaning back" = lean back); "he leans" describes, it is not read.
+    {"leaning", "lean", ""},
+    {"bending", "bend", ""},
+    {"lifting", "lift", ""},
+    {"lowering", "lower", ""},
+    {"dropping", "drop", ""},
+    {"straightening", "straighten", ""},
+    {"tilting", "tilt", ""},
+    {"tucking", "tuck", ""},
+    {"pulling", "pull", ""},
+    {"pushing", "push", ""},
+    {"nodding", "nod", ""},
+    {"arching", "arch", ""},
+    {"crouching", "crouch", ""},
+    {"squatting", "squat", ""},
+    {"sinking", "sink", ""},
+    {"upper body", "torso", ""},
+    {"more oomph", "bigger", "\"bigger\", \"more oomph\" on an action = higher (kick, jump) or further (punch)"},
+    {"more power", "bigger", ""},
+    {"more energy", "bigger", ""},
+    {"more force", "bigger", ""},
+    {"more punch", "bigger", ""},
+    {"more pop", "bigger", ""},
+    {"more snap", "bigger", ""},
+    {"larger", "bigger", ""},
     // Directions.
     {"more height", "higher", "\"more height\", \"more air\" = up"},
     {"more air", "higher", ""},
@@ -113,9 +167,6 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"closer to the body", "inward", ""},
     {"in closer", "inward", ""},
     {"in closer to the body", "inward", ""},
-    {"too high", "", ""},
-    {"too low", "", ""},
-    {"too far", "", ""},
     {"too much", "", ""},
     {"straight up", "up", ""},
     {"straight out", "out", ""},
@@ -141,6 +192,38 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"same with", "too", ""},
     // Jumps.
     {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
+};
+
+// Descriptive notes ("his knees look too stiff", "the hips sit too low"): what is wrong, rewritten to
+// the change that fixes it. Applied only when the sentence says no change of its own ("too high,
+// bring it down" keeps "bring it down"), where the note is dropped.
+const std::vector<PhraseRewrite> kNotes = {
+    {"too stiff", "bend", "\"too stiff\" / \"too straight\" (a knee, an elbow) = bend it (\"flex\")"},
+    {"too rigid", "bend", ""},
+    {"too straight", "bend", ""},
+    {"too locked", "bend", ""},
+    {"too bent", "straighten", "\"too bent\" = straighten (\"extend\")"},
+    {"too upright", "lean forward", "\"too upright\" = lean forward; \"too hunched\" = lean back"},
+    {"too erect", "lean forward", ""},
+    {"too hunched", "lean back", ""},
+    {"too hunched over", "lean back", ""},
+    {"too bent over", "lean back", ""},
+    {"too stooped", "lean back", ""},
+    {"too slouched", "lean back", ""},
+    {"too slumped", "lean back", ""},
+    {"too low", "higher", "\"too low\" = higher, \"too high\" = lower"},
+    {"too high", "lower", ""},
+    {"too far", "closer", ""},
+    {"too wide", "narrower", ""},
+    {"too narrow", "wider", ""},
+    {"too fast", "slower", ""},
+    {"too quick", "slower", ""},
+    {"too quickly", "slower", ""},
+    {"too rushed", "slower", ""},
+    {"too slow", "faster", ""},
+    {"too slowly", "faster", ""},
+    {"too small", "bigger", ""},
+    {"too big", "smaller", ""},
 };
 
 const std::vector<LimbDirection> kLimbDirections = {
@@ -172,8 +255,14 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
         if (s == "right") r.side = Side::kRight;
         if (s == "both") r.side = Side::kBoth;
         if (s == "other" || s == "opposite") r.side = Side::kOther;
+        // "the standing leg", "the support foot": the one not doing it.
+        if (s == "standing" || s == "supporting" || s == "support" || s == "planted" || s == "grounded" ||
+            s == "base" || s == "idle" || s == "free") {
+          r.side = Side::kOther;
+        }
         if (s == "kicking" || s == "punching" || s == "raised" || s == "waving" || s == "moving" || s == "lifted" ||
-            s == "striking" || s == "working") {
+            s == "striking" || s == "working" || s == "ball" || s == "throwing" || s == "swinging" || s == "leading" ||
+            s == "lead" || s == "active" || s == "dribbling") {
           r.side = Side::kActing;
         }
         if (r.side != Side::kUnknown || (s != "your" && s != "the" && s != "his" && s != "her" && s != "their")) break;
@@ -186,6 +275,7 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
 }
 
 const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
+const std::vector<PhraseRewrite>& note_rewrites() { return kNotes; }
 const std::vector<LimbDirection>& limb_directions() { return kLimbDirections; }
 
 std::vector<std::string> normalize(const std::vector<std::string>& w) {
@@ -224,11 +314,12 @@ std::vector<std::string> normalize(const std::vector<std::string>& w) {
 
 std::string amount_of(const std::vector<std::string>& w) {
   if (has_phrase(w, "a bit") || has_phrase(w, "a little") ||
-      has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny"})) {
+      has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny", "subtly", "gently", "lightly"})) {
     return "slightly";
   }
   if (has_phrase(w, "a lot") || has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard",
-                                            "harder", "more", "big", "huge"})) {
+                                            "harder", "more", "big", "huge", "fully", "completely"}) ||
+      has_phrase(w, "all the way")) {
     return "a_lot";
   }
   return "normal";

@@ -54,6 +54,9 @@ struct PhraseRewrite {
   const char* note;       // for the prompt: what it means in MEO terms ("" = not shown)
 };
 const std::vector<PhraseRewrite>& phrase_rewrites();
+// Descriptive notes ("too stiff" -> "bend"): the fix for what the sentence says is wrong. The reader
+// applies them only to a sentence that asks for no change of its own.
+const std::vector<PhraseRewrite>& note_rewrites();
 struct LimbDirection {
   const char* limb;       // "arm" / "leg" (the word the user said, not hand / foot)
   const char* word;       // canonical direction word after the rewrites: forward, sideways, ...
