@@ -66,6 +66,7 @@ class Reader {
   Expected<std::vector<program::Op>> emit(const Frame& f);
   // Pieces of the stages.
   When read_global_time(Words* w) const;
+  bool read_extreme_time(Words* w, When* wh) const;
   Expected<When> read_clause_time(const Words& clause);
   Expected<When> read_clause_moment(const Words& clause);
   Expected<std::string> read_scope(Words* w) const;

@@ -101,6 +101,15 @@ bool has_predicate(const Words& w) {
   return std::any_of(w.begin(), w.end(), [](const std::string& x) { return is_any(x, kPredicate); });
 }
 
+// Verbs that start a clause of their own ("raise the hand and bend the knee").
+bool is_verb(const std::string& x) {
+  return is_any(x, {"raise",  "lift",  "drop",  "lower", "bend",  "straighten", "lean",  "look",   "put",   "keep",
+                    "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
+                    "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
+                    "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
+                    "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get"});
+}
+
 // Words that say which way; "wave with the other hand too" has none and borrows the first hand's.
 bool has_direction(const Words& w) {
   return has_any(
@@ -143,11 +152,12 @@ Words apply_notes(const Words& raw) {
     if (best == notes.size()) continue;
     Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
     rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
-    Words says = normalize(rest);
-    says.erase(std::remove_if(says.begin(), says.end(), [](const std::string& x) { return is_any(x, {"look"}); }),
-               says.end());
+    const Words says = normalize(rest);
+    const bool asks = std::any_of(says.begin(), says.end(), [](const std::string& x) {
+      return (is_verb(x) && x != "look") || is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
+    });
     Words out(raw.begin(), raw.begin() + static_cast<long>(i));
-    if (!has_predicate(says)) {
+    if (!asks) {
       for (const auto& x : tokenize(notes[best].canonical)) out.push_back(x);
     }
     out.insert(out.end(), raw.begin() + static_cast<long>(i + len), raw.end());
@@ -242,12 +252,6 @@ Expected<Translation> Reader::read() {
 
 // "X and Y" / "X, then Y" / "X then Y", where Y starts with a verb of its own.
 Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
-  static const std::initializer_list<const char*> kVerbs = {
-      "raise",  "lift",  "drop",  "lower", "bend",  "straighten", "lean",  "look",   "put",   "keep",
-      "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
-      "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
-      "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
-      "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get"};
   std::vector<Clause> out(1);
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
@@ -256,7 +260,7 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
     const bool left_says = has_predicate(left) || first_action(left) != Action::kNone;
-    if (joiner && left_says && next < w.size() && (then || is_any(w[next], kVerbs))) {
+    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]))) {
       Clause c;
       c.after_then = then;
       out.push_back(c);
@@ -405,28 +409,29 @@ When Reader::read_global_time(Words* w) const {
     for (const char* p : phrases) found = take(p) || found;
     return found;
   };
+  if (read_extreme_time(w, &wh)) return wh;
   if (any({"the whole time", "all the time", "throughout", "always", "the entire time", "the entire motion",
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
     wh.kind = When::kGlobal;
     wh.moment = "entire_motion";
-  } else if (any({"at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
+  } else if (any({"for the first half", "the first half", "first half", "the first part", "the opening", "early on",
+                  "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
                   "start of", "beginning of"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
-  } else if (any({"at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
+  } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
+                  "at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
-  } else if (any({"in the middle", "halfway", "midway", "the middle of", "middle of"})) {
+  } else if (any({"in the middle", "at the middle", "the middle part", "the midpoint", "halfway through", "halfway",
+                  "midway", "the middle of", "middle of"})) {
     wh.kind = When::kGlobal;
     wh.moment = "middle_of_motion";
   } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
     wh.kind = When::kCurrent;
-  } else if (any({"at the top of the jump", "the top of the jump", "top of your jump", "the peak of the jump"})) {
+  } else if (any({"top of your jump"})) {
     wh.kind = When::kAction;
     wh.action = Action::kJump;
-  } else if (any({"at the top of the kick", "the top of the kick", "the peak of the kick"})) {
-    wh.kind = When::kAction;
-    wh.action = Action::kKick;
   } else {
     const int i = find_any(*w, {"frame"});
     const size_t n = static_cast<size_t>(i + 1);
@@ -437,7 +442,53 @@ When Reader::read_global_time(Words* w) const {
       w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(n + 1));
     }
   }
+  // "in the middle of the clip": the clip itself is no part of the edit.
+  if (wh.kind == When::kGlobal) {
+    any({"of the clip", "of the motion", "of the animation", "of the take", "of the shot", "of the sequence",
+         "of the video", "of the move", "of the routine", "of the clip", "of it"});
+  }
   return wh;
+}
+
+// "at the lowest point", "at the bottom of the bow", "at the top of the hop", "at its peak": the
+// extreme of the whole body (a dip is the waist at its lowest), or of the action named after "of".
+// Read and removed from the clause.
+bool Reader::read_extreme_time(Words* w, When* wh) const {
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const bool top = is_any(x[i], {"top", "peak", "highest", "height", "apex"});
+    const bool bottom = is_any(x[i], {"bottom", "lowest", "low", "deepest"});
+    if (!top && !bottom) continue;
+    if (i == 0 || !is_any(x[i - 1], {"the", "its", "his", "her", "their"})) continue;
+    if (x[i] == "low" && (i + 1 >= x.size() || x[i + 1] != "point")) continue;
+    size_t from = i - 1, to = i + 1;
+    if (from > 0 && is_any(x[from - 1], {"at", "in", "on", "near", "around", "by"})) --from;
+    if (to < x.size() && x[to] == "point") ++to;
+    Action a = Action::kNone;
+    if (to + 1 < x.size() && x[to] == "of") {
+      size_t k = to + 1;
+      if (k < x.size() && is_any(x[k], {"the", "his", "her", "your", "their", "each", "a"})) ++k;
+      if (k >= x.size()) continue;
+      a = action_of(x[k]);
+      const bool dip = is_any(x[k], {"bow", "dip", "bend", "squat", "crouch", "lunge", "plie", "duck", "scoop"});
+      if (a == Action::kNone && !dip) continue;
+      to = k + 1;
+    } else if (x[i] == "height" || x[i] == "apex") {
+      continue;
+    }
+    if (a != Action::kNone && a != Action::kSquat && top) {
+      wh->kind = When::kAction;
+      wh->action = a;
+    } else {
+      wh->kind = When::kJoint;
+      wh->joint = "waist";
+      wh->moment = top ? "highest" : "lowest";
+    }
+    wh->fn = TimeFn::kWhenJoint;
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    return true;
+  }
+  return false;
 }
 
 // ---- stage 2: frames -------------------------------------------------------------------------
