@@ -14,6 +14,9 @@ namespace {
 bool named(const Frame& f, Part q) {
   return std::any_of(f.parts.begin(), f.parts.end(), [q](const PartRef& p) { return p.part == q; });
 }
+bool is_torso_word(const std::string& w) {
+  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body";
+}
 }  // namespace
 
 // faster / slower / pause.
@@ -66,16 +69,22 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
     }
     return true;
   }
-  if (has_any(m, {"clap", "catch"}) || (has(m, "together") && !parts.empty() && parts[0].part == Part::kHand)) {
+  if (has_any(m, {"clap", "catch"}) ||
+      (has_any(m, {"together", "meet", "join"}) && !parts.empty() && parts[0].part == Part::kHand)) {
     Op o = op(OpKind::kRelativeTranslate, "left_hand", "contact");
     o.target = "right_hand";
     if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
     ops->push_back(o);
     return true;
   }
-  const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave"}) || has(m, "planted");
+  // "nail it to the floor", "lock the hand in place", "glue the feet down".
+  const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave", "nail", "glue", "lock", "anchor",
+                                "stick", "fix", "fasten"}) ||
+                    has(m, "planted");
+  // "keep the foot off the ground" is a relation (emit_relation), not a pin.
   const bool still =
-      has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) || has(m, "plant");
+      !has(m, "off") && (has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) ||
+                         has(m, "plant"));
   if (!keep || !still) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
     Op o = op(OpKind::kFixJoint, "waist", "");
@@ -110,7 +119,7 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
       {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
       {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
-      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"}};
+      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"}};
   for (const auto& [phrase, direction] : rels) {
     if (!has_phrase(m, phrase)) continue;
     const auto pw = tokenize(phrase);
@@ -125,12 +134,18 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
     }
     for (const PartRef& p : parts) {
       if (&p != target && !mover &&
-          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee)) {
+          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee ||
+           (p.part == Part::kHip && p.plural))) {
         mover = &p;
       }
     }
     if (!mover || !target) continue;
-    const Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part;
+    // "keep the foot off the ground": above the ground; off anything else is not a place.
+    // "lift the foot higher off the ground" is a direction; only a kept state is the relation.
+    if (std::string(phrase) == "off" &&
+        (target->part != Part::kGround || !has_any(m, {"keep", "stay", "hold", "remain", "stays"})))
+      continue;
+    const Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part == Part::kHip ? Part::kWaist : mover->part;
     std::vector<Side> ms = {Side::kLeft};
     if (mover_part != Part::kWaist) {
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
@@ -149,7 +164,9 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       }
       const std::string mj = joint_name(mover_part, s);
       if (tj == mj) continue;
-      Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, direction);
+      // "cup the hand by the mouth": a cupped hand is at the mouth.
+      const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact" : direction;
+      Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, d);
       o.target = tj;
       if (fix) o.amount = "normal";
       if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
@@ -192,6 +209,16 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   }
   auto rel = emit_relation(f, ops);
   if (!rel.ok() || *rel) return rel;
+  // "straighten up the torso", "keep the torso upright": the spine extends.
+  const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+                       return is_torso_word(p.word);
+                     });
+  if (torso && has_any(m, {"straighten", "upright", "straight", "erect", "tall", "taller"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  // "tuck the chin", "lift the chin": the head bends forward or back.
+  if (named(f, Part::kHead) && has_any(m, {"tuck", "tucked"})) return rotate_parts(f, Part::kHead, "flex", ops);
+  if (named(f, Part::kHead) && has_any(m, {"raise", "lift"}) && !has(m, "down"))
+    return rotate_parts(f, Part::kHead, "extend", ops);
   // A limb word ("arm", "leg") with a direction: the shoulder or hip moves anatomically.
   for (const PartRef& p : f.parts) {
     const bool arm = p.word == "arm" || p.word == "arms";
@@ -253,7 +280,7 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
     ops->push_back(o);
     return true;
   };
-  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
+  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit", "sink", "settle"}) || has_phrase(m, "get low") ||
       has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") || has_phrase(m, "stay low") ||
       has_phrase(m, "stay lower") || has_phrase(m, "lower your body") || has_phrase(m, "lower your hips") ||
       has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
@@ -276,6 +303,12 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   // Actions: "kick higher", "punch further", "jump higher"; a jump itself ("hop at the start", "now
   // leap") lifts the body at that time (docs/MEO_LANGUAGE.md: do_translate("waist", "up", ...)).
   if (action != Action::kNone && parts.empty()) {
+    // "make the hop smaller", "more oomph on the kick": the action's own direction, less or more of it.
+    const bool smaller = has_any(m, {"smaller", "less", "weaker", "softer", "gentler", "lighter", "shorter"});
+    if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer"}))) {
+      const bool up = action == Action::kJump || action == Action::kKick || action == Action::kWave;
+      dir = up ? (smaller ? "down" : "up") : smaller ? "backward" : "forward";
+    }
     if (dir.empty() && action == Action::kJump) dir = "up";
     if (dir.empty()) {
       const char* what = action == Action::kKick    ? "kick"

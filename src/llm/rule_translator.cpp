@@ -475,6 +475,8 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
       to = k + 1;
     } else if (x[i] == "height" || x[i] == "apex") {
       continue;
+    } else {
+      a = first_action(x);  // "snap the kicking leg straight at the top": the kick's top
     }
     if (a != Action::kNone && a != Action::kSquat && top) {
       wh->kind = When::kAction;
