@@ -75,6 +75,7 @@ class Reader {
   void resolve_sides(Frame* f);
   std::optional<PartRef> context_part(Part like) const;
   std::optional<Translation> read_meta();
+  std::optional<Translation> read_undo();
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
   // Side and moment resolution.

@@ -779,26 +779,54 @@ std::optional<program::Program> Reader::last_program(const std::string* limb) co
   return std::nullopt;
 }
 
+// "undo", "undo the last two changes", "scrap that", "go back to the original", "start over": a
+// sentence made only of undo words. Undo after undo keeps stepping back, as Session::undo() does
+// (Session::undo_target()); "two" / "twice" steps back that many edits, "the original" to motion_0.
+std::optional<Translation> Reader::read_undo() {
+  static const std::initializer_list<const char*> kVerb = {
+      "undo",   "revert", "scrap", "cancel", "discard", "forget", "scratch", "rollback", "reset", "restart",
+      "remove", "delete", "erase", "reverse", "nevermind"};
+  static const std::initializer_list<const char*> kFiller = {
+      "that",   "it",    "this",     "the",      "last",    "latest", "previous", "change", "changes", "edit",
+      "edits",  "step",  "steps",    "one",      "ones",    "my",     "those",    "them",   "these",   "please",
+      "just",   "actually", "oops",  "no",       "wait",    "hmm",    "ugh",      "sorry",  "go",      "back",
+      "to",     "how",   "was",      "before",   "all",     "everything", "original", "version", "two", "three",
+      "twice",  "thrice", "2",       "3",        "again",   "mind",   "never",    "out",    "take",    "put",
+      "start",  "over",  "roll",     "beginning", "scratch", "from",  "of",       "way",    "what",    "i",
+      "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s"};
+  const bool said = has_any(w_, kVerb) || has_phrase(w_, "go back") || has_phrase(w_, "take that back") ||
+                    has_phrase(w_, "take it back") || has_phrase(w_, "start over") || has_phrase(w_, "roll back") ||
+                    has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || join(w_) == "back";
+  if (!said) return std::nullopt;
+  for (const auto& x : w_) {
+    if (x != "," && !is_any(x, kVerb) && !is_any(x, kFiller)) return std::nullopt;
+  }
+  if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
+  const bool original = has_any(w_, {"original", "everything", "beginning", "reset", "restart"}) ||
+                        has_phrase(w_, "start over") || has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
+  const int steps = original                                    ? 1 << 20
+                    : has_any(w_, {"three", "thrice", "3"})      ? 3
+                    : has_any(w_, {"two", "twice", "2", "both"}) ? 2
+                                                                 : 1;
+  int target = s_.undo_target();
+  if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
+  for (int k = 1; k < steps && target > 0; ++k) {
+    int i = target;
+    while (i > 0 && s_.entry(i).undo) i = s_.entry(i).loaded_from;
+    target = i > 0 ? std::max(0, s_.entry(i).loaded_from) : 0;
+  }
+  Translation t;
+  t.kind = Translation::Kind::kRestore;
+  t.restore = target;
+  t.undo = true;
+  t.message = "undo: back to motion_" + std::to_string(t.restore);
+  return t;
+}
+
 // undo, "no, the other hand", again / "and higher".
 std::optional<Translation> Reader::read_meta() {
   const std::string all = join(w_);
-  static const char* undo[] = {"undo",   "undo that",   "undo it",        "go back",
-                               "revert", "revert that", "take that back", "undo the last edit",
-                               "back",   "never mind",  "nevermind"};
-  for (const char* u : undo) {
-    if (all == u) {
-      if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
-      // Undo after undo keeps stepping back, as Session::undo() does (Session::undo_target()).
-      const int target = s_.undo_target();
-      if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
-      Translation t;
-      t.kind = Translation::Kind::kRestore;
-      t.restore = target;
-      t.undo = true;
-      t.message = "undo: back to motion_" + std::to_string(t.restore);
-      return t;
-    }
-  }
+  if (auto u = read_undo()) return u;
   auto last = last_program();
   const bool also = has_any(w_, {"too", "also", "both"});
   const bool correction = !also && has_any(w_, {"other", "opposite"}) &&
