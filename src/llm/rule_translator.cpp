@@ -823,14 +823,41 @@ std::optional<Translation> Reader::read_undo() {
   return t;
 }
 
+// "less", "tone it down", "not so much", "make it smaller": the last edit again, from the motion it was
+// applied to, one amount smaller (a_lot -> normal -> slightly).
+std::optional<Translation> Reader::read_less(const std::optional<program::Program>& last) {
+  static const std::initializer_list<const char*> kWords = {
+      "less", "smaller", "a", "bit", "little", "slightly", "it", "that", "thats", "please", "now", "just", "much",
+      "so", "not", "make", "way", "lot", "tad", "the", "edit", "change", "bit", "do", "a", "and", ","};
+  if (!has_any(w_, {"less", "smaller"})) return std::nullopt;
+  for (const auto& x : w_) {
+    if (!is_any(x, kWords)) return std::nullopt;
+  }
+  if (!last) return std::nullopt;
+  program::Program p = *last;
+  for (Op& op : p.ops) {
+    if (op.kind == OpKind::kFixJoint) continue;
+    op.amount = op.amount == "a_lot" ? "normal" : "slightly";
+  }
+  const auto load = program::motion_index(p.load);
+  if (!load) return std::nullopt;
+  return make(p.ops, *load, "the last edit, smaller, applied to " + p.load);
+}
+
 // undo, "no, the other hand", again / "and higher".
 std::optional<Translation> Reader::read_meta() {
   const std::string all = join(w_);
   if (auto u = read_undo()) return u;
   auto last = last_program();
   const bool also = has_any(w_, {"too", "also", "both"});
-  const bool correction = !also && has_any(w_, {"other", "opposite"}) &&
-                          (has_any(w_, {"no", "not", "wrong", "instead"}) || (w_.size() <= 5 && !has_predicate(w_)));
+  // "no, the other hand", "wrong side", "swap sides", "mirror it": the last edit on the other side.
+  const bool swap = has_any(w_, {"swap", "switch", "flip", "mirror", "mirrored"}) && !has_direction(w_) &&
+                    (w_.size() <= 5 || has_any(w_, {"side", "sides", "hands", "legs", "arms", "feet"}));
+  const bool wrong = has(w_, "wrong") && !has_predicate(w_) &&
+                     has_any(w_, {"side", "hand", "arm", "leg", "foot", "one", "knee", "elbow"});
+  const bool correction = !also && (swap || wrong ||
+                                    (has_any(w_, {"other", "opposite"}) && (has_any(w_, {"no", "not", "wrong", "instead"}) ||
+                                                                            (w_.size() <= 5 && !has_predicate(w_)))));
   if (correction) {
     // "the other leg" switches the legs only; "the other side" everything.
     std::string limb;
@@ -852,20 +879,30 @@ std::optional<Translation> Reader::read_meta() {
     const int load = *program::motion_index(p.load);
     return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
   }
+  if (auto l = read_less(last)) return l;
   const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
-                     has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
+                     has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more" ||
+                     has_phrase(w_, "one more time") || has_phrase(w_, "same again") || all == "repeat that" ||
+                     all == "again please";
   // "higher", "and higher", "even higher", "higher still", "a bit more": only comparatives and intensity words.
   static const char* kComparative[] = {
       "higher",   "lower", "further", "farther", "more", "wider", "even", "a",  "bit",  "little",  "lot", "much", "way",
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
+  // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
+  static const char* kFollowUp[] = {"make", "it", "that", "please", "just", "bigger", "stronger", "do", "go", "push"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
-  bool comparative_only = !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"}) ||
-                                          (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
+  bool comparative_only =
+      !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||
+                      (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
+  bool follow_up = false;
   for (const auto& x : w_) {
-    bool ok = false;
+    bool ok = false, extra = false;
     for (const char* c : kComparative) ok = ok || x == c;
-    comparative_only = comparative_only && ok;
+    for (const char* c : kFollowUp) extra = extra || x == c;
+    follow_up = follow_up || (!ok && extra);
+    comparative_only = comparative_only && (ok || extra);
   }
+  if (follow_up && !last) comparative_only = false;
   if ((again || comparative_only) && !has_any(w_, {"faster", "slower", "quicker"})) {
     if (!last) return not_understood("There is no earlier edit to repeat.");
     program::Program p = *last;

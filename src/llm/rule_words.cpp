@@ -160,6 +160,21 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"more pop", "bigger", ""},
     {"more snap", "bigger", ""},
     {"larger", "bigger", ""},
+    {"crank up", "bigger", ""},
+    {"amp up", "bigger", ""},
+    {"beef up", "bigger", ""},
+    {"pump up", "bigger", ""},
+    {"tone down", "smaller", "\"tone it down\", \"dial it back\", \"not so much\" = the last edit, a smaller amount"},
+    {"tone it down", "smaller", ""},
+    {"tone that down", "smaller", ""},
+    {"dial it back", "smaller", ""},
+    {"dial that back", "smaller", ""},
+    {"dial back", "smaller", ""},
+    {"dial it down", "smaller", ""},
+    {"ease off", "smaller", ""},
+    {"ease up", "smaller", ""},
+    {"not so much", "less", ""},
+    {"not as much", "less", ""},
     // Directions.
     {"more height", "higher", "\"more height\", \"more air\" = up"},
     {"more air", "higher", ""},
@@ -167,7 +182,6 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"closer to the body", "inward", ""},
     {"in closer", "inward", ""},
     {"in closer to the body", "inward", ""},
-    {"too much", "", ""},
     {"straight up", "up", ""},
     {"straight out", "out", ""},
     {"straight ahead", "forward", ""},
@@ -224,6 +238,7 @@ const std::vector<PhraseRewrite> kNotes = {
     {"too slowly", "faster", ""},
     {"too small", "bigger", ""},
     {"too big", "smaller", ""},
+    {"too much", "less", ""},
 };
 
 const std::vector<LimbDirection> kLimbDirections = {
