@@ -68,6 +68,7 @@ class Reader {
   When read_global_time(Words* w) const;
   bool read_extreme_time(Words* w, When* wh) const;
   Expected<When> read_clause_time(const Words& clause);
+  std::string read_time_count(Words* w) const;
   Expected<When> read_clause_moment(const Words& clause);
   Expected<std::string> read_scope(Words* w) const;
   Status resolve_also(Frame* f);
@@ -104,7 +105,8 @@ class Reader {
   std::string amount_ = "normal";
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
-  std::optional<PartRef> previous_part_;  // the first part of the previous clause ("... and lower it")
+  std::optional<PartRef> previous_part_;
+  Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first part of the previous clause ("... and lower it")
 };
 
 // The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).

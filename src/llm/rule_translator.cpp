@@ -199,6 +199,14 @@ Expected<Translation> Reader::read() {
   latest_ = s_.motion_count() - 1;
   if (auto meta = read_meta()) return *meta;
   Words words = w_;
+  // "lower the foot so it is flat on the ground": the purpose says why, the clause before it what.
+  for (size_t i = 1; i + 1 < words.size(); ++i) {
+    if (words[i] != "so" || !is_any(words[i + 1], {"it", "that", "he", "she", "they", "its", "the", "his", "her"}))
+      continue;
+    const Words before(words.begin(), words.begin() + static_cast<long>(i));
+    if (has_predicate(before)) words.resize(i);
+  }
+  while (!words.empty() && words.back() == ",") words.pop_back();
   auto shared = take_time_clause(&words);
   if (!shared.ok()) return not_understood(shared.status().message());
   auto clauses = split_clauses(words);
@@ -278,6 +286,7 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
 // "as soon as you land, ...". Removes it from `w`; kNone when there is none.
 Expected<When> Reader::take_time_clause(Words* w) {
   Words& x = *w;
+  const std::string occurrence = read_time_count(&x);
   for (size_t i = 0; i < x.size(); ++i) {
     if (!is_any(x[i], {"when", "as", "while", "after", "before", "once", "until", "during"})) continue;
     if (x[i] == "as" && i + 1 < x.size() && is_any(x[i + 1], {"well", "much", "far", "high", "if", "a"})) continue;
@@ -309,12 +318,39 @@ Expected<When> Reader::take_time_clause(Words* w) {
                              "; put a comma after the moment, "
                              "for example \"when the right foot is highest, raise your left hand\".");
     }
+    if (wh->occurrence.empty()) wh->occurrence = occurrence;
     time_words_ = join(clause);
     x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(std::min(stop + 1, x.size())));
     if (!x.empty() && x.back() == ",") x.pop_back();
     return wh;
   }
   return When{};
+}
+
+// "every time the foot lands", "the second time he kicks", "whenever": the time clause's "when" and
+// which occurrence it counts ("all" or a number; "" for none). Rewrites the words to "when".
+std::string Reader::read_time_count(Words* w) const {
+  static const std::pair<const char*, const char*> kCount[] = {
+      {"first", "1"}, {"second", "2"}, {"third", "3"}, {"fourth", "4"}, {"fifth", "5"}, {"every", "all"},
+      {"each", "all"}, {"any", "all"}};
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (x[i] == "whenever") {
+      x[i] = "when";
+      return "all";
+    }
+    if (x[i] != "time" || i == 0 || i + 1 >= x.size()) continue;
+    for (const auto& [word, n] : kCount) {
+      if (x[i - 1] != word) continue;
+      size_t from = i - 1;
+      if (from > 0 && x[from - 1] == "the") --from;
+      if (from > 0 && is_any(x[from - 1], {"on", "at", "by"})) --from;
+      x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i));
+      x[from] = "when";
+      return n;
+    }
+  }
+  return "";
 }
 
 // One time clause: "when" + an action ("you kick", "landing"), "in the air", or a part and a moment
@@ -347,6 +383,17 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
   }
   const Action a = first_action(c, 1);
   const auto parts = find_parts(Words(c.begin() + 1, c.end()));
+  // "while the leg is up", "when the arm is raised": the part at its highest.
+  if (moment.empty() && !parts.empty() && has_any(c, {"up", "raised", "lifted", "aloft", "high"})) moment = "highest";
+  const bool body = std::none_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part != Part::kGround; });
+  if (body && a == Action::kNone && (moment == "leaves_ground" || moment == "touches_ground")) {
+    // "right before he takes off", "as soon as he touches down": the foot that leaves the ground most.
+    wh.kind = When::kJoint;
+    wh.joint = joint_name(Part::kFoot, motion_side(Part::kFoot, "the foot that leaves the ground"));
+    wh.moment = moment;
+    if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
+    return wh;
+  }
   const bool in_air = has_phrase(c, "in the air") || has_phrase(c, "airborne");
   if (in_air && parts.empty()) {
     wh.kind = When::kJoint;
@@ -956,6 +1003,9 @@ Expected<std::pair<std::string, std::string>> Reader::action_moment(Action a) {
 Side Reader::action_side(Action a) {
   Side s = side_from_context(req_.context, a);
   if (s != Side::kUnknown) return s;
+  const bool leg_action = a == Action::kKick || a == Action::kStep || a == Action::kLand;
+  // "straighten the right arm when punching": the clause's own limb is the one that punches.
+  if (Side said = leg_action ? said_leg_ : said_arm_; said != Side::kUnknown) return said;
   const Motion& m = s_.motion(latest_);
   const MotionAnalysis an(m, s_.body_height());
   const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
@@ -1135,6 +1185,12 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
 
 Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   if (!f.copied.empty()) return f.copied;
+  said_arm_ = said_leg_ = Side::kUnknown;
+  for (const PartRef& p : f.parts) {
+    if (p.index < 0 || (p.side != Side::kLeft && p.side != Side::kRight)) continue;
+    if (arm_part(p.part) && said_arm_ == Side::kUnknown) said_arm_ = p.side;
+    if (leg_part(p.part) && said_leg_ == Side::kUnknown) said_leg_ = p.side;
+  }
   when_ = f.when;
   amount_ = f.amount;
   std::vector<Op> ops;
