@@ -38,6 +38,11 @@ Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
   const Action a =
       f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
   if (pause) {
+    if (when_.occurrence == "all") {
+      return InvalidArgument(
+          "I cannot pause at every occurrence at once: a pause is at one moment, so say which one, for example "
+          "\"the second time\".");
+    }
     if (Status s = single_time(&o.time, a); !s.ok()) return s;
     if (when_.kind == When::kNone && a == Action::kNone) {
       o.time = TimeExpr();
@@ -78,12 +83,17 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
     return true;
   }
   // "nail it to the floor", "lock the hand in place", "glue the feet down".
-  const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave", "nail", "glue", "lock", "anchor",
-                                "stick", "fix", "fasten"}) ||
+  // A pinning verb says both ("anchor the left heel", "freeze the hand where it is").
+  const bool pin_verb = has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) &&
+                        (parts.empty() || parts[0].part == Part::kHand || parts[0].part == Part::kFoot);
+  const bool keep = pin_verb ||
+                    has_any(m, {"keep", "plant", "pin", "hold", "stay", "stays", "leave", "nail", "glue", "lock",
+                                "anchor", "stick", "fix", "fasten", "stop", "prevent"}) ||
                     has(m, "planted");
   // "keep the foot off the ground" is a relation (emit_relation), not a pin.
   const bool still =
-      !has(m, "off") && (has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) ||
+      !has(m, "off") && (pin_verb || has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed",
+                                                 "there", "stationary", "steady"}) ||
                          has(m, "plant"));
   if (!keep || !still) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
@@ -99,7 +109,9 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
   }
   std::vector<Side> ss;
   if (Status s = sides(p, Action::kNone, &ss); !s.ok()) return s;
-  const bool ground = has_any(m, {"planted", "ground", "floor", "down", "plant"}) && p.part == Part::kFoot;
+  const bool ground =
+      (has_any(m, {"planted", "ground", "floor", "down", "plant"}) || (pin_verb && !has_any(m, {"freeze", "place"}))) &&
+      p.part == Part::kFoot;
   for (Side s : ss) {
     Op o = op(OpKind::kFixJoint, joint_name(p.part, s), "");
     o.target = ground ? "ground" : "in_place";
@@ -217,8 +229,18 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     return rotate_parts(f, Part::kWaist, "extend", ops);
   // "tuck the chin", "lift the chin": the head bends forward or back.
   if (named(f, Part::kHead) && has_any(m, {"tuck", "tucked"})) return rotate_parts(f, Part::kHead, "flex", ops);
-  if (named(f, Part::kHead) && has_any(m, {"raise", "lift"}) && !has(m, "down"))
+  if (named(f, Part::kHead) && has_any(m, {"raise", "lift", "higher", "up"}) && !has(m, "down"))
     return rotate_parts(f, Part::kHead, "extend", ops);
+  // "lean the upper body forward", "tilt the torso back", "chest up": the spine bends.
+  const bool only_torso = !f.parts.empty() && std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+    return p.part == Part::kChest || is_torso_word(p.word);
+  });
+  if (only_torso && has_any(m, {"lean", "tilt", "bend", "tip", "pitch"}) && has_any(m, {"forward", "forwards"}))
+    return rotate_parts(f, Part::kWaist, "flex", ops);
+  if (only_torso && (has_any(m, {"lean", "tilt", "bend", "tip", "arch"}) && has_any(m, {"back", "backward", "backwards"})))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  if (only_torso && named(f, Part::kChest) && has_any(m, {"up", "out", "lift", "raise", "open", "puff", "proud"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
   // A limb word ("arm", "leg") with a direction: the shoulder or hip moves anatomically.
   for (const PartRef& p : f.parts) {
     const bool arm = p.word == "arm" || p.word == "arms";

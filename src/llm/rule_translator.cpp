@@ -149,7 +149,8 @@ Words apply_notes(const Words& raw) {
         len = p.size();
       }
     }
-    if (best == notes.size()) continue;
+    // "stop the foot from sliding" is no note: normalize() reads "from sliding" as "still".
+    if (best == notes.size() || (i > 0 && raw[i - 1] == "from")) continue;
     Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
     rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
     const Words says = normalize(rest);
@@ -263,7 +264,8 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
   std::vector<Clause> out(1);
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
-    const bool joiner = then || w[i] == "and" || w[i] == ",";
+    // "lean forward while bending the knees": two edits at once.
+    const bool joiner = then || w[i] == "and" || w[i] == "," || (w[i] == "while" && i + 1 < w.size() && is_verb(w[i + 1]));
     size_t next = i + 1;
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
@@ -604,7 +606,8 @@ Expected<std::string> Reader::read_scope(Words* words) const {
   static const std::pair<const char*, const char*> kOrdinal[] = {
       {"first", "1"},  {"1st", "1"},         {"second", "2"},         {"2nd", "2"}, {"third", "3"},   {"3rd", "3"},
       {"fourth", "4"}, {"4th", "4"},         {"fifth", "5"},          {"5th", "5"}, {"every", "all"}, {"each", "all"},
-      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""}};
+      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""},
+      {"both", "all"}};
   static const std::initializer_list<const char*> kEvent = {
       "kick", "kicks", "punch",  "punches", "jump", "jumps", "hop",     "hops",     "step", "steps",
       "wave", "waves", "strike", "strikes", "jab",  "jabs",  "landing", "landings", "leap", "leaps"};

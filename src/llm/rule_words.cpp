@@ -119,6 +119,19 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"quick", "faster", ""},
     {"slow motion", "slower", ""},
     {"quicken", "faster", ""},
+    {"half speed", "slower", "\"half speed\", \"drag out\", \"more leisurely\" = slower; \"double speed\" = faster"},
+    {"double speed", "faster", ""},
+    {"twice as fast", "much faster", ""},
+    {"drag out", "slower", ""},
+    {"draw out", "slower", ""},
+    {"more leisurely", "slower", ""},
+    {"leisurely", "slower", ""},
+    {"linger", "pause", "\"linger\", \"dwell\", \"hold for a beat\" = do_change_speed(\"pause\", ...)"},
+    {"lingers", "pause", ""},
+    {"dwell", "pause", ""},
+    {"for a beat", "", ""},
+    {"for a moment", "", ""},
+    {"for a second", "", ""},
     {"quicken up", "faster", ""},
     {"accelerate", "faster", ""},
     {"hasten", "faster", ""},
@@ -198,12 +211,43 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"behind the back", "behind the waist", ""},
     {"behind your back", "behind your waist", ""},
     {"lock out", "straighten", ""},
+    {"unbend", "straighten", ""},
+    {"straighter", "straight", ""},
+    {"soften", "bend", "\"soften the knees\", \"fold the arm\" = bend (\"flex\")"},
+    {"fold", "bend", ""},
+    {"the very", "the", ""},
+    {"dont slouch", "lean back", "\"don't slouch\" = lean back"},
+    {"dont hunch", "lean back", ""},
+    {"stop slouching", "lean back", ""},
+    {"no slouching", "lean back", ""},
+    {"stop hunching", "lean back", ""},
+    // Keeping a part from moving: "stop the foot from sliding", "the foot should not move".
+    {"from sliding", "still", "\"from sliding\", \"should not move\" = keep it in place (do_fix_joint)"},
+    {"from slipping", "still", ""},
+    {"from skating", "still", ""},
+    {"from moving", "still", ""},
+    {"from drifting", "still", ""},
+    {"should not move", "stay still", ""},
+    {"shouldnt move", "stay still", ""},
+    {"must not move", "stay still", ""},
+    {"doesnt move", "stays still", ""},
+    {"dont move", "keep still", ""},
+    {"stays put", "stays still", ""},
+    {"stay put", "stay still", ""},
+    {"get rid of", "undo", ""},
+    {"keep going", "more", ""},
+    {"not that much", "less", ""},
     // Also / too.
     {"as well", "too", "\"too\", \"as well\", \"also\": the other limb does what the first does"},
     {"do the same with", "too", ""},
     {"do the same for", "too", ""},
     {"same for", "too", ""},
     {"same with", "too", ""},
+    {"same on", "too", ""},
+    {"same thing on", "too", ""},
+    {"same thing with", "too", ""},
+    {"same thing for", "too", ""},
+    {"the same on", "too", ""},
     // Jumps.
     {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
 };
@@ -238,6 +282,32 @@ const std::vector<PhraseRewrite> kNotes = {
     {"too slowly", "faster", ""},
     {"too small", "bigger", ""},
     {"too big", "smaller", ""},
+    {"stiff", "bend", ""},
+    {"rigid", "bend", ""},
+    {"hunched", "lean back", ""},
+    {"hunched over", "lean back", ""},
+    {"hunching", "lean back", ""},
+    {"slouching", "lean back", ""},
+    {"slouched", "lean back", ""},
+    {"stooped", "lean back", ""},
+    {"stooping", "lean back", ""},
+    {"slumped", "lean back", ""},
+    {"slumping", "lean back", ""},
+    {"weak", "bigger", ""},
+    {"feeble", "bigger", ""},
+    {"timid", "bigger", ""},
+    {"rushed", "slower", ""},
+    {"hurried", "slower", ""},
+    {"sluggish", "faster", ""},
+    {"sliding", "keep planted", "\"the foot is sliding\" = keep it planted"},
+    {"sliding around", "keep planted", ""},
+    {"slides", "keep planted", ""},
+    {"skating", "keep planted", ""},
+    {"skates", "keep planted", ""},
+    {"slipping", "keep planted", ""},
+    {"slips", "keep planted", ""},
+    {"drifting", "keep planted", ""},
+    {"drifts", "keep planted", ""},
     {"too much", "less", ""},
 };
 
@@ -281,6 +351,16 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
           r.side = Side::kActing;
         }
         if (r.side != Side::kUnknown || (s != "your" && s != "the" && s != "his" && s != "her" && s != "their")) break;
+      }
+      // "the foot on the left", "no foot sliding on the right".
+      for (size_t k = i + 1; r.side == Side::kUnknown && k + 1 < w.size() && k < i + 4; ++k) {
+        if (w[k] != "on") continue;
+        size_t n = k + 1;
+        if (n < w.size() && (w[n] == "the" || w[n] == "his" || w[n] == "her" || w[n] == "your")) ++n;
+        if (n < w.size() && (w[n] == "left" || w[n] == "right") && (n + 1 >= w.size() || w[n + 1] == "side" ||
+                                                                  find_parts({w[n + 1]}).empty())) {
+          r.side = w[n] == "left" ? Side::kLeft : Side::kRight;
+        }
       }
       if (r.side == Side::kUnknown && p.plural) r.side = Side::kBoth;
       out.push_back(r);
