@@ -155,7 +155,9 @@ Words apply_notes(const Words& raw) {
     rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
     const Words says = normalize(rest);
     const bool asks = std::any_of(says.begin(), says.end(), [](const std::string& x) {
-      return (is_verb(x) && x != "look") || is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
+      // "the kick looks weak", "the walk feels rushed": an action named as a noun asks nothing.
+      const bool noun = is_any(x, {"look", "walk"}) || action_of(x) != Action::kNone;
+      return (is_verb(x) && !noun) || is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
     });
     Words out(raw.begin(), raw.begin() + static_cast<long>(i));
     if (!asks) {
@@ -465,10 +467,13 @@ When Reader::read_global_time(Words* w) const {
     wh.moment = "entire_motion";
   } else if (any({"for the first half", "the first half", "first half", "the first part", "the opening", "early on",
                   "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
-                  "start of", "beginning of"})) {
+                  "start of", "beginning of", "the first frame", "the first second", "the first moment",
+                  "the first pose", "the opening pose", "the first few frames", "the start", "the beginning"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
   } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
+                  "the last frame", "the final frame", "the last second", "the final second", "the last moment",
+                  "the final moment", "the last pose", "the final pose", "the last few frames", "the final moments",
                   "at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
@@ -843,10 +848,12 @@ std::optional<Translation> Reader::read_undo() {
       "to",     "how",   "was",      "before",   "all",     "everything", "original", "version", "two", "three",
       "twice",  "thrice", "2",       "3",        "again",   "mind",   "never",    "out",    "take",    "put",
       "start",  "over",  "roll",     "beginning", "scratch", "from",  "of",       "way",    "what",    "i",
-      "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s"};
+      "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s",
+      "nope",   "worse", "better",   "liked",    "prefer",  "preferred", "was",   "is",     "looked",  "thats"};
   const bool said = has_any(w_, kVerb) || has_phrase(w_, "go back") || has_phrase(w_, "take that back") ||
                     has_phrase(w_, "take it back") || has_phrase(w_, "start over") || has_phrase(w_, "roll back") ||
-                    has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || join(w_) == "back";
+                    has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || has(w_, "back") ||
+                    (has(w_, "before") && has_any(w_, {"better", "liked", "prefer", "preferred"}));
   if (!said) return std::nullopt;
   for (const auto& x : w_) {
     if (x != "," && !is_any(x, kVerb) && !is_any(x, kFiller)) return std::nullopt;
