@@ -15,7 +15,7 @@ bool named(const Frame& f, Part q) {
   return std::any_of(f.parts.begin(), f.parts.end(), [q](const PartRef& p) { return p.part == q; });
 }
 bool is_torso_word(const std::string& w) {
-  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body";
+  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" || w == "stomach";
 }
 }  // namespace
 
@@ -132,6 +132,30 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
       {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
       {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"}};
+  // "scratch the head with the right hand", "touch the knee with the left hand": the part after "with" moves.
+  const int with = find_any(m, {"with"});
+  if (with > 0 && has_any(m, {"touch", "tap", "scratch", "pat", "rub", "grab", "hold", "cup", "slap", "cover"})) {
+    const PartRef* target = nullptr;
+    const PartRef* mover = nullptr;
+    for (const PartRef& p : parts) {
+      if (p.index < with && !target) target = &p;
+      if (p.index > with && !mover && (p.part == Part::kHand || p.part == Part::kFoot)) mover = &p;
+    }
+    if (target && mover && !(target->part == Part::kHead && has(m, "cover"))) {
+      std::vector<Side> ms;
+      if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
+      for (Side s : ms) {
+        const bool central = target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist;
+        const Side ts = target->side == Side::kLeft || target->side == Side::kRight ? target->side : s;
+        Op o = op(OpKind::kRelativeTranslate, joint_name(mover->part, s), "contact");
+        o.target = joint_name(target->part, central ? s : ts);
+        if (o.target == o.joint) continue;
+        if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+        ops->push_back(o);
+      }
+      if (!ops->empty()) return true;
+    }
+  }
   for (const auto& [phrase, direction] : rels) {
     if (!has_phrase(m, phrase)) continue;
     const auto pw = tokenize(phrase);
@@ -227,6 +251,14 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
                      });
   if (torso && has_any(m, {"straighten", "upright", "straight", "erect", "tall", "taller"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
+  // "stand more upright", "sit up straight", "straighten up": no part, the spine.
+  if (f.parts.empty() && (has_any(m, {"upright", "erect"}) || has_phrase(m, "straighten up") ||
+                          has_phrase(m, "sit up straight") || has_phrase(m, "sit up")))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  if (torso && has_any(m, {"round", "curl", "hunch"})) return rotate_parts(f, Part::kWaist, "flex", ops);
+  // "make the bow shallower": less bend.
+  if (has(m, "bow") && has_any(m, {"shallower", "smaller", "less", "shallow"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
   // "tuck the chin", "lift the chin": the head bends forward or back.
   if (named(f, Part::kHead) && has_any(m, {"tuck", "tucked"})) return rotate_parts(f, Part::kHead, "flex", ops);
   if (named(f, Part::kHead) && has_any(m, {"raise", "lift", "higher", "up"}) && !has(m, "down"))
@@ -266,7 +298,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     return rotate_parts(f, Part::kElbow, "extend", ops);
   }
   if (has_phrase(m, "lean forward") || has_phrase(m, "bend forward") || has_phrase(m, "bend over") ||
-      has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in") || has_phrase(m, "lean into")) {
+      has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in") || has_phrase(m, "lean into") ||
+      has_phrase(m, "lean forward")) {
     return rotate_parts(f, Part::kWaist, "flex", ops);
   }
   if (has_phrase(m, "lean back") || has(m, "arch") || has_phrase(m, "bend back")) {
@@ -302,7 +335,7 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
     ops->push_back(o);
     return true;
   };
-  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit", "sink", "settle"}) || has_phrase(m, "get low") ||
+  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit", "sink", "settle", "dip"}) || has_phrase(m, "get low") ||
       has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") || has_phrase(m, "stay low") ||
       has_phrase(m, "stay lower") || has_phrase(m, "lower your body") || has_phrase(m, "lower your hips") ||
       has_phrase(m, "hips down") || has_phrase(m, "bend down")) {

@@ -241,9 +241,14 @@ Expected<Translation> Reader::read() {
     }
   }
   std::vector<Op> ops;
-  for (Frame& f : frames) {
-    auto r = resolve(std::move(f));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    // "the raised arm is bent, straighten it": the first clause says what "it" is, the second what to do.
+    const bool says_what = !frames[i].words.empty() && !is_verb(frames[i].words[0]) &&
+                           has_any(frames[i].words, {"is", "are", "looks", "seems", "feels", "was"}) &&
+                           i + 1 < frames.size() && frames[i + 1].pronoun && !frames[i].parts.empty();
+    auto r = resolve(std::move(frames[i]));
     if (!r.ok()) return not_understood(r.status().message());
+    if (says_what) continue;
     const std::string occurrence = r->when.occurrence;
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
@@ -324,7 +329,9 @@ Expected<When> Reader::take_time_clause(Words* w) {
     }
     if (wh->occurrence.empty()) wh->occurrence = occurrence;
     time_words_ = join(clause);
-    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(std::min(stop + 1, x.size())));
+    // The comma that ended the clause goes with it; a clause that ended without one keeps the next word.
+    const size_t cut = stop < x.size() && x[stop] == "," ? stop + 1 : stop;
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(cut));
     if (!x.empty() && x.back() == ",") x.pop_back();
     return wh;
   }
@@ -388,7 +395,11 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
   const Action a = first_action(c, 1);
   const auto parts = find_parts(Words(c.begin() + 1, c.end()));
   // "while the leg is up", "when the arm is raised": the part at its highest.
-  if (moment.empty() && !parts.empty() && has_any(c, {"up", "raised", "lifted", "aloft", "high"})) moment = "highest";
+  if (moment.empty() && !parts.empty() && has_any(c, {"up", "raised", "lifted", "aloft", "high", "air", "airborne"}))
+    moment = "highest";
+  // "as the left heel strikes": a foot striking is the foot touching the ground, not a punch.
+  const bool foot = std::any_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part == Part::kFoot; });
+  if (foot && has_any(c, {"strikes", "strike", "contacts", "meets", "down"})) moment = "touches_ground";
   const bool body = std::none_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part != Part::kGround; });
   if (body && a == Action::kNone && (moment == "leaves_ground" || moment == "touches_ground")) {
     // "right before he takes off", "as soon as he touches down": the foot that leaves the ground most.
@@ -483,6 +494,10 @@ When Reader::read_global_time(Words* w) const {
     wh.moment = "middle_of_motion";
   } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
     wh.kind = When::kCurrent;
+  } else if (any({"in the air", "while airborne"})) {
+    wh.kind = When::kJoint;  // "tuck the knees in the air": the body at its highest
+    wh.joint = "waist";
+    wh.moment = "highest";
   } else if (any({"top of your jump"})) {
     wh.kind = When::kAction;
     wh.action = Action::kJump;
@@ -569,6 +584,16 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   f.words.erase(std::remove(f.words.begin(), f.words.end(), ","), f.words.end());
   f.parts = find_parts(f.words);
   f.action = first_action(f.words);
+  // "punch lower, into the belly", "kick at the head": the part a strike aims at is no part that moves.
+  if (f.action == Action::kPunch || f.action == Action::kKick) {
+    f.parts.erase(std::remove_if(f.parts.begin(), f.parts.end(),
+                                 [&](const PartRef& p) {
+                                   size_t k = static_cast<size_t>(p.index);
+                                   while (k > 0 && is_any(f.words[k - 1], {"the", "his", "her", "their", "your"})) --k;
+                                   return k > 0 && is_any(f.words[k - 1], {"into", "at", "towards", "toward"});
+                                 }),
+                  f.parts.end());
+  }
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);
@@ -633,6 +658,14 @@ Expected<std::string> Reader::read_scope(Words* words) const {
                          w[k] + "\" or \"every " + w[k] + "\".");
     }
     return std::string(ord->second);
+  }
+  // "kick higher every time": every occurrence of the clause's action.
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    if (is_any(w[i], {"every", "each"}) && w[i + 1] == "time" && (i + 2 == w.size() || w[i + 2] == ",") &&
+        first_action(w) != Action::kNone) {
+      w.erase(w.begin() + static_cast<long>(i), w.begin() + static_cast<long>(i + 2));
+      return std::string("all");
+    }
   }
   // "the kick here", "the punch right here", "the kick at the playhead".
   for (size_t i = 0; i < w.size(); ++i) {
@@ -937,6 +970,12 @@ std::optional<Translation> Reader::read_meta() {
     return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
   }
   if (auto l = read_less(last)) return l;
+  // "do it again but with the other hand": the last edit once more, mirrored, on top of it.
+  if (has(w_, "again") && has_any(w_, {"other", "opposite"}) && !has_direction(w_) && last) {
+    program::Program p = *last;
+    for (Op& op : p.ops) mirror(&op, "");
+    return make(p.ops, latest_, "the last edit again on the other side, on motion_" + std::to_string(latest_));
+  }
   const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
                      has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more" ||
                      has_phrase(w_, "one more time") || has_phrase(w_, "same again") || all == "repeat that" ||
@@ -946,7 +985,8 @@ std::optional<Translation> Reader::read_meta() {
       "higher",   "lower", "further", "farther", "more", "wider", "even", "a",  "bit",  "little",  "lot", "much", "way",
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
   // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
-  static const char* kFollowUp[] = {"make", "it", "that", "please", "just", "bigger", "stronger", "do", "go", "push"};
+  static const char* kFollowUp[] = {"make", "it",    "that", "please", "just", "bigger",
+                                    "stronger", "do", "go", "push", "of", "good"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
   bool comparative_only =
       !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||

@@ -86,7 +86,9 @@ const PartWord kPartWords[] = {
     // Informal and descriptive body words (docs/NATURAL_LANGUAGE.md, "The fresh table").
     {"noggin", Part::kHead, false},       {"skull", Part::kHead, false},        {"neck", Part::kHead, false},
     {"mouth", Part::kHead, false},        {"jaw", Part::kHead, false},          {"trunk", Part::kChest, false},
-    {"stance", Part::kWaist, false},      {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
+    {"palm", Part::kHand, false},         {"palms", Part::kHand, true},         {"heart", Part::kChest, false},
+    {"forehead", Part::kHead, false},     {"ear", Part::kHead, false},          {"cheek", Part::kHead, false},
+    {"belly", Part::kWaist, false},       {"stomach", Part::kWaist, false},     {"stance", Part::kWaist, false},      {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
 };
 
 const std::vector<PhraseRewrite> kRewrites = {
@@ -216,6 +218,27 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"soften", "bend", "\"soften the knees\", \"fold the arm\" = bend (\"flex\")"},
     {"fold", "bend", ""},
     {"the very", "the", ""},
+    // "straighten the back": the back as a body part is the spine ("the back of the head" is not).
+    {"the back", "the spine", ""},
+    {"his back", "his spine", ""},
+    {"her back", "her spine", ""},
+    {"your back", "your spine", ""},
+    {"their back", "their spine", ""},
+    {"the back of", "the back of", ""},
+    {"tip forward", "lean forward", ""},
+    {"pitch forward", "lean forward", ""},
+    {"tip back", "lean back", ""},
+    {"fwd", "forward", ""},
+    {"stand up tall", "stand tall", ""},
+    {"clear the ground", "higher", ""},
+    {"clear the floor", "higher", ""},
+    {"full extension", "the peak", ""},
+    {"the full extension", "the peak", ""},
+    {"maximum extension", "the peak", ""},
+    {"full reach", "the peak", ""},
+    {"mid air", "in the air", ""},
+    {"midair", "in the air", ""},
+    {"in midair", "in the air", ""},
     {"dont slouch", "lean back", "\"don't slouch\" = lean back"},
     {"dont hunch", "lean back", ""},
     {"stop slouching", "lean back", ""},
@@ -294,6 +317,13 @@ const std::vector<PhraseRewrite> kNotes = {
     {"slumped", "lean back", ""},
     {"slumping", "lean back", ""},
     {"weak", "bigger", ""},
+    {"drooping", "higher", "\"drooping\", \"sagging\" = higher"},
+    {"droops", "higher", ""},
+    {"sagging", "higher", ""},
+    {"sags", "higher", ""},
+    {"too close together", "wider apart", ""},
+    {"too close", "wider", ""},
+    {"too far apart", "closer together", ""},
     {"feeble", "bigger", ""},
     {"timid", "bigger", ""},
     {"rushed", "slower", ""},
@@ -423,7 +453,8 @@ std::string amount_of(const std::vector<std::string>& w) {
 Action action_of(const std::string& x) {
   if (x == "kick" || x == "kicks" || x == "kicking" || x == "kicked") return Action::kKick;
   if (x == "punch" || x == "punches" || x == "punching" || x == "swing" || x == "swings" || x == "strike" ||
-      x == "strikes" || x == "jab" || x == "hit" || x == "throw") {
+      x == "strikes" || x == "jab" || x == "hit" || x == "throw" || x == "slash" || x == "slashes" || x == "slashing" ||
+      x == "shot" || x == "shoot" || x == "shoots" || x == "shooting" || x == "throws" || x == "jabs") {
     return Action::kPunch;
   }
   if (x == "jump" || x == "jumps" || x == "jumping" || x == "hop" || x == "hops" || x == "hopping" || x == "leap" ||
