@@ -522,5 +522,122 @@ TEST(RuleTranslator, RepeatedUndoWalksBackTheStack) {
   EXPECT_EQ(again->load, "motion_6");
 }
 
+// Families of phrasing from the fresh paraphrase table (docs/NATURAL_LANGUAGE.md, "The fresh table"):
+// descriptive notes, informal body words, clip parts and extreme moments as times, take-off and
+// push-off, counted time clauses, a smaller hop, the standing leg, pins, relations and purpose
+// clauses. Each row was misread or refused before these families were added.
+TEST(RuleTranslator, FreshPhrasingFamilies) {
+  struct Case {
+    const char* text;
+    const char* context;
+    std::string expect;
+  };
+  const std::string kRightFootTop = at("right_foot", "highest");
+  const std::vector<Case> cases = {
+      // Descriptive notes: what is wrong, read as the fix.
+      {"he looks too stiff in the knees", "a man walks",
+       rot("left_knee", "flex", kEntire) + "; " + rot("right_knee", "flex", kEntire)},
+      {"his left elbow looks too bent", "", rot("left_elbow", "extend", kEntire)},
+      {"her posture is too upright", "", rot("waist", "flex", kEntire)},
+      {"his hips are sitting too low", "", tr("waist", "up", kEntire)},
+      {"the arms look stiff", "", rot("left_elbow", "flex", kEntire) + "; " + rot("right_elbow", "flex", kEntire)},
+      {"he is slouching", "", rot("waist", "extend", kEntire)},
+      {"the kick looks weak", kRightKick, tr("right_foot", "up", kRightFootTop)},
+      {"the walk feels rushed", "", speed("slow", kEntire)},
+      {"the raised arm is bent, straighten it", "a person raises the right arm", rot("right_elbow", "extend", kEntire)},
+      // Body words.
+      {"tilt the noggin down", "", rot("head", "flex", kEntire)},
+      {"tuck the chin more", "", rot("head", "flex", kEntire, "a_lot")},
+      {"straighten up the torso", "", rot("waist", "extend", kEntire)},
+      {"keep the torso upright during the kick", kRightKick, rot("waist", "extend", kRightFootTop)},
+      {"stand more upright", "", rot("waist", "extend", kEntire, "a_lot")},
+      // Clip parts and extreme moments.
+      {"halfway through, he glances down", "", rot("head", "flex", kMiddle)},
+      {"in the middle of the clip, lower the hips more", "", tr("waist", "down", kMiddle, "a_lot")},
+      {"slow the middle part down", "", speed("slow", kMiddle)},
+      {"on the last frame, raise both hands", "", tr("left_hand", "up", kEnd) + "; " + tr("right_hand", "up", kEnd)},
+      {"at the bottom of the bow, drop the head further", "a bow", rot("head", "flex", at("waist", "lowest"))},
+      {"bend over further at the lowest point", "", rot("waist", "flex", at("waist", "lowest"))},
+      {"tuck the knees in the air", "",
+       rot("left_knee", "flex", at("waist", "highest")) + "; " + rot("right_knee", "flex", at("waist", "highest"))},
+      // Take-off, push-off, a raised leg, counted time clauses.
+      {"right before he takes off, crouch lower", "a man hops",
+       tr("waist", "down", at("left_foot", "leaves_ground", "before_joint"))},
+      {"as the left foot pushes off, swing the right arm forward more", "",
+       rot("right_shoulder", "flex", at("left_foot", "leaves_ground"), "a_lot")},
+      {"while the leg is up, pull the arms in", kRightKick,
+       rot("left_shoulder", "adduct", kRightFootTop) + "; " + rot("right_shoulder", "adduct", kRightFootTop)},
+      {"the second time the left foot hits the floor, pause", "",
+       "do_change_speed(\"pause\", when_joint(\"left_foot\", \"touches_ground\", occurrence=2))"},
+      {"every time the right foot lands, raise the left hand", "",
+       "do_translate(\"left_hand\", \"up\", when_joint(\"right_foot\", \"touches_ground\", occurrence=\"all\"))"},
+      {"straighten the right arm fully when punching", "a boxer throws punches",
+       rot("right_elbow", "extend", at("right_hand", "furthest_from_body"), "a_lot")},
+      // Actions made smaller or bigger; the standing leg; -ing verbs; tempo words.
+      {"make the hop a bit smaller", "hopping", tr("waist", "down", at("waist", "highest"), "slightly")},
+      {"more oomph on the kick", kRightKick, tr("right_foot", "up", kRightFootTop)},
+      {"sort of bend the standing knee a little", kRightKick, rot("left_knee", "flex", kEntire, "slightly")},
+      {"try leaning back slightly at the start", "", rot("waist", "extend", kStart, "slightly")},
+      {"quicken it slightly", "", speed("fast", kEntire, "slightly")},
+      // Pins, relations, two edits at once, a purpose clause.
+      {"the left foot is sliding around, nail it to the floor", "", fix("left_foot", "ground", kEntire)},
+      {"stop the right foot from sliding", "", fix("right_foot", "in_place", kEntire)},
+      {"lock the right hand in place for the first half", "", fix("right_hand", "in_place", kStart + ", " + kMiddle)},
+      {"keep the left foot well off the ground", "", rel("left_foot", "ground", "above", kEntire)},
+      {"keep the hips above the knees", "", rel("waist", "left_knee", "above", kEntire)},
+      {"make the hands meet over the head", "", rel("left_hand", "right_hand", "contact", kEntire)},
+      {"scratch the head with the right hand", "", rel("right_hand", "head", "contact", kEntire)},
+      {"lean forward while bending the knees", "",
+       rot("waist", "flex", kEntire) + "; " + rot("left_knee", "flex", kEntire) + "; " +
+           rot("right_knee", "flex", kEntire)},
+      {"lower the left foot at the start so it is flat on the ground", "", tr("left_foot", "down", kStart)},
+  };
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  for (const Case& c : cases) {
+    auto t = rules.translate({c.text, c.context, &s});
+    ASSERT_TRUE(t.ok()) << c.text << ": " << t.status().message();
+    if (t->kind != Translation::Kind::kProgram) {
+      ADD_FAILURE() << c.text << ": not understood: " << t->message;
+      continue;
+    }
+    EXPECT_EQ(ops_text(t->program), c.expect) << c.text << " (" << c.context << ")";
+  }
+}
+
+// "undo the last two changes", "scrap that", "go back to the original": undo read from its words,
+// stepping back that many edits; "tone it down" is the last edit again, one amount smaller, on the
+// motion it was applied to.
+TEST(RuleTranslator, UndoStepsAndToningDownFromTheirWords) {
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  ASSERT_TRUE(s.edit("kick higher", rules, kRightKick).ok());   // motion_1 from motion_0
+  ASSERT_TRUE(s.edit("faster", rules, kRightKick).ok());        // motion_2 from motion_1
+  ASSERT_TRUE(s.edit("lean forward", rules, kRightKick).ok());  // motion_3 from motion_2
+  auto two = rules.translate({"undo the last two changes", kRightKick, &s});
+  ASSERT_TRUE(two.ok());
+  ASSERT_EQ(two->kind, Translation::Kind::kRestore) << two->message;
+  EXPECT_EQ(two->restore, 1);
+  auto one = rules.translate({"actually, scrap that", kRightKick, &s});
+  ASSERT_TRUE(one.ok());
+  ASSERT_EQ(one->kind, Translation::Kind::kRestore) << one->message;
+  EXPECT_EQ(one->restore, 2);
+  auto all = rules.translate({"go back to the original", kRightKick, &s});
+  ASSERT_TRUE(all.ok());
+  ASSERT_EQ(all->kind, Translation::Kind::kRestore) << all->message;
+  EXPECT_EQ(all->restore, 0);
+  // "lean back" is an edit, not an undo.
+  auto lean = rules.translate({"lean back", kRightKick, &s});
+  ASSERT_TRUE(lean.ok());
+  EXPECT_EQ(lean->kind, Translation::Kind::kProgram);
+  // Toning down: a lot -> normal, from the motion the last edit loaded.
+  ASSERT_TRUE(s.edit("raise the left hand a lot", rules, kRightKick).ok());  // motion_4 from motion_3
+  auto less = rules.translate({"tone it down", kRightKick, &s});
+  ASSERT_TRUE(less.ok());
+  ASSERT_EQ(less->kind, Translation::Kind::kProgram) << less->message;
+  EXPECT_EQ(less->program.load, "motion_3");
+  EXPECT_EQ(ops_text(less->program), tr("left_hand", "up", kEntire));
+}
+
 }  // namespace
 }  // namespace meo
