@@ -461,8 +461,9 @@ When Reader::read_global_time(Words* w) const {
     const auto p = tokenize(phrase);
     for (size_t i = 0; i + p.size() <= w->size(); ++i) {
       if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
-      // "on the last frame", "in the final second": the preposition goes with the time.
-      const bool prep = i > 0 && is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards",
+      // "on the last frame", "in the final second": the preposition goes with the time ("move the hand in
+      // at the start" keeps its direction).
+      const bool prep = i > 0 && p[0] == "the" && is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards",
                                                       "toward", "around", "until", "till"});
       w->erase(w->begin() + static_cast<long>(prep ? i - 1 : i), w->begin() + static_cast<long>(i + p.size()));
       return true;
