@@ -131,7 +131,8 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
       {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
       {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
-      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"}};
+      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"},
+      {"near", "next_to"},     {"close to", "next_to"}};
   // "scratch the head with the right hand", "touch the knee with the left hand": the part after "with" moves.
   const int with = find_any(m, {"with"});
   if (with > 0 && has_any(m, {"touch", "tap", "scratch", "pat", "rub", "grab", "hold", "cup", "slap", "cover"})) {

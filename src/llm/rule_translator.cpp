@@ -230,6 +230,27 @@ Expected<Translation> Reader::read() {
     frames.erase(frames.begin() + static_cast<long>(i));
     --i;
   }
+  // "on the third kick, lean back", "during the jump, raise the arms": a clause that only names an
+  // action gives its moment (and which occurrence) to the next.
+  for (size_t i = 0; i + 1 < frames.size(); ++i) {
+    const Words& x = frames[i].words;
+    const bool only_action = !x.empty() && is_any(x[0], {"on", "at", "during", "in", "for", "with", "by"}) &&
+                             frames[i].action != Action::kNone && frames[i].parts.empty() && !has_direction(x) &&
+                             std::none_of(x.begin(), x.end(), [](const std::string& y) {
+                               return is_verb(y) && action_of(y) == Action::kNone;
+                             });
+    if (!only_action || frames[i + 1].own_time) continue;
+    When wh = frames[i].when;
+    if (wh.kind == When::kNone) {
+      wh.kind = When::kAction;
+      wh.action = frames[i].action;
+      wh.fn = x[0] == "during" ? TimeFn::kAsJoint : TimeFn::kWhenJoint;
+    }
+    frames[i + 1].when = wh;
+    frames[i + 1].own_time = true;
+    frames.erase(frames.begin() + static_cast<long>(i));
+    --i;
+  }
   // "look up and lean back at the end": a clause without its own time or action takes the time of
   // a clause it is joined to with "and".
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -990,7 +1011,7 @@ std::optional<Translation> Reader::read_meta() {
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
   // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
   static const char* kFollowUp[] = {"make", "it",    "that", "please", "just", "bigger",
-                                    "stronger", "do", "go", "push", "of", "good"};
+                                    "stronger", "do", "go", "push", "of", "good", "is", "its", "thats", "now"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
   bool comparative_only =
       !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||
