@@ -14,6 +14,12 @@ namespace {
 bool named(const Frame& f, Part q) {
   return std::any_of(f.parts.begin(), f.parts.end(), [q](const PartRef& p) { return p.part == q; });
 }
+bool is_any_of(const std::string& x, std::initializer_list<const char*> words) {
+  for (const char* c : words) {
+    if (x == c) return true;
+  }
+  return false;
+}
 bool is_torso_word(const std::string& w) {
   return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" || w == "stomach";
 }
@@ -84,7 +90,10 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
   }
   // "nail it to the floor", "lock the hand in place", "glue the feet down".
   // A pinning verb says both ("anchor the left heel", "freeze the hand where it is").
-  const bool pin_verb = has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) &&
+  // "lock the feet" pins them; "lock the legs" straightens them (emit_rotation).
+  const bool limb_word = !parts.empty() && is_any_of(parts[0].word, {"leg", "legs", "arm", "arms"});
+  const bool pin_verb = (has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) ||
+                         (has(m, "lock") && !limb_word)) &&
                         (parts.empty() || parts[0].part == Part::kHand || parts[0].part == Part::kFoot);
   const bool keep = pin_verb ||
                     has_any(m, {"keep", "plant", "pin", "hold", "stay", "stays", "leave", "nail", "glue", "lock",
@@ -188,7 +197,9 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
     }
     const bool fix = std::string(direction) == "contact" &&
-                     (has_any(m, {"keep", "hold", "rest", "leave"}) || when_.moment == "entire_motion");
+                     (has_any(m, {"keep", "hold", "rest", "leave", "fix", "pin", "glue", "lock", "stick", "nail",
+                                  "attach"}) ||
+                      when_.moment == "entire_motion");
     for (Side s : ms) {
       std::string tj;
       if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
@@ -256,7 +267,12 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   if (f.parts.empty() && (has_any(m, {"upright", "erect"}) || has_phrase(m, "straighten up") ||
                           has_phrase(m, "sit up straight") || has_phrase(m, "sit up")))
     return rotate_parts(f, Part::kWaist, "extend", ops);
-  if (torso && has_any(m, {"round", "curl", "hunch"})) return rotate_parts(f, Part::kWaist, "flex", ops);
+  if (torso && has_any(m, {"round", "curl", "hunch", "bend", "flex"}) && !has_any(m, {"back", "backward"}))
+    return rotate_parts(f, Part::kWaist, "flex", ops);
+  // "the landing is too stiff" (-> bend), "land softer": the knees bend at the landing.
+  if (f.parts.empty() && (f.action == Action::kLand || f.action == Action::kJump) &&
+      (has_any(m, {"bend", "flex"}) || (f.action == Action::kLand && has_any(m, {"softer", "soft", "softly"}))))
+    return rotate_parts(f, Part::kKnee, "flex", ops);
   // "make the bow shallower": less bend.
   if (has(m, "bow") && has_any(m, {"shallower", "smaller", "less", "shallow"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
@@ -361,7 +377,7 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   if (action != Action::kNone && parts.empty()) {
     // "make the hop smaller", "more oomph on the kick": the action's own direction, less or more of it.
     const bool smaller = has_any(m, {"smaller", "less", "weaker", "softer", "gentler", "lighter", "shorter"});
-    if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer"}))) {
+    if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer", "big"}))) {
       const bool up = action == Action::kJump || action == Action::kKick || action == Action::kWave;
       dir = up ? (smaller ? "down" : "up") : smaller ? "backward" : "forward";
     }

@@ -135,6 +135,54 @@ PartRef part_of_joint(const std::string& joint) {
 bool leg_part(Part p) { return p == Part::kFoot || p == Part::kKnee || p == Part::kHip; }
 bool arm_part(Part p) { return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder; }
 
+// Whether the words from `from` on say a change ("..., straighten it out").
+bool says_after(const Words& raw, size_t from) {
+  for (size_t i = from; i < raw.size(); ++i) {
+    if (is_verb(raw[i]) || is_any(raw[i], {"higher", "lower", "further", "faster", "slower"})) return true;
+  }
+  return false;
+}
+
+// The opposite change: "leans forward" -> "lean back", "bends the knees" -> "straighten the knees".
+Words invert(const Words& w) {
+  static const std::pair<const char*, const char*> kOpposite[] = {
+      {"forward", "back"},   {"forwards", "back"},       {"back", "forward"},    {"backward", "forward"},
+      {"backwards", "forward"}, {"up", "down"},          {"down", "up"},         {"higher", "lower"},
+      {"lower", "higher"},   {"in", "out"},              {"out", "in"},          {"bend", "straighten"},
+      {"bends", "straighten"}, {"bending", "straighten"}, {"straighten", "bend"}, {"straightens", "bend"},
+      {"raise", "lower"},    {"raises", "lower"},        {"lift", "lower"},      {"lifts", "lower"},
+      {"leans", "lean"},     {"leaning", "lean"},        {"wide", "narrower"},   {"apart", "closer"},
+      {"spreads", "closer"}, {"high", "lower"},          {"low", "higher"}};
+  Words out;
+  for (const auto& x : w) {
+    std::string y = x;
+    for (const auto& [from, to] : kOpposite) {
+      if (x == from) y = to;
+    }
+    out.push_back(y);
+  }
+  return out;
+}
+
+// States (state_rewrites()): "the kick is a little low" -> "the kick is a little higher", when the
+// sentence is a description (it does not start with a verb) and asks nothing after it.
+Words apply_states(const Words& raw) {
+  if (raw.empty() || is_verb(normalize(raw)[0])) return raw;
+  Words out = raw;
+  for (size_t i = 1; i < out.size(); ++i) {
+    bool copula = false;
+    for (size_t k = i >= 4 ? i - 4 : 0; k < i; ++k) {
+      copula = copula || is_any(out[k], {"is", "are", "looks", "look", "seems", "seem", "feels", "sits", "sit",
+                                         "hangs", "hang", "stays", "isnt", "arent", "was", "were"});
+    }
+    if (!copula || (i + 1 < out.size() && out[i + 1] == "enough") || says_after(raw, i + 1)) continue;
+    for (const PhraseRewrite& st : state_rewrites()) {
+      if (out[i] == st.phrase) out[i] = st.canonical;
+    }
+  }
+  return out;
+}
+
 // Descriptive notes (note_rewrites()): "his knees look too stiff" -> "his knees look bend". A sentence
 // that also says what to do ("too high, bring it down") keeps its own words and drops the note.
 Words apply_notes(const Words& raw) {
@@ -149,24 +197,40 @@ Words apply_notes(const Words& raw) {
         len = p.size();
       }
     }
-    // "stop the foot from sliding" is no note: normalize() reads "from sliding" as "still".
-    if (best == notes.size() || (i > 0 && raw[i - 1] == "from")) continue;
+    // "stop the foot from sliding" is no note: normalize() reads "from sliding" as "still"; nor is
+    // "make him more hunched" (normalize(): "hunch more").
+    if (best == notes.size() || (i > 0 && is_any(raw[i - 1], {"from", "more", "less"}))) continue;
     Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
     rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
     const Words says = normalize(rest);
-    const bool asks = std::any_of(says.begin(), says.end(), [](const std::string& x) {
-      // "the kick looks weak", "the walk feels rushed": an action named as a noun asks nothing.
+    // A change is asked by a verb that starts a clause ("too high, bring it down"), not by one inside
+    // a description ("the kick looks weak", "the hands aren't high enough at the end").
+    bool asks = false;
+    for (size_t j = 0; j < says.size(); ++j) {
+      const std::string& x = says[j];
+      const bool starts = j == 0 || is_any(says[j - 1], {",", "and", "then", "please", "just", "maybe", "you", "to",
+                                                        "try", "now", "so", "perhaps", "pls"});
       const bool noun = is_any(x, {"look", "walk"}) || action_of(x) != Action::kNone;
-      return (is_verb(x) && !noun) || is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
-    });
+      asks = asks || (is_verb(x) && !noun && starts) ||
+             is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
+    }
     Words out(raw.begin(), raw.begin() + static_cast<long>(i));
+    // "she leans forward too much": what she does, overdone; the fix is the opposite ("raise the arm,
+    // but not too much" starts with its verb: no description).
+    const bool overdone = is_any(notes[best].canonical, {"less", "closer"}) && i > 0 && !is_verb(normalize(raw)[0]) &&
+                          !says_after(raw, i + len) && invert(out) != out;
+    if (overdone) {
+      Words fixed = invert(out);
+      fixed.insert(fixed.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+      return apply_notes(fixed);
+    }
     if (!asks) {
       for (const auto& x : tokenize(notes[best].canonical)) out.push_back(x);
     }
     out.insert(out.end(), raw.begin() + static_cast<long>(i + len), raw.end());
     return apply_notes(out);
   }
-  return raw;
+  return apply_states(raw);
 }
 
 }  // namespace
@@ -298,7 +362,16 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
     const bool left_says = has_predicate(left) || first_action(left) != Action::kNone;
-    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]))) {
+    // "head up, chest out": a comma, then a body part with its own direction.
+    bool part_clause = false;
+    if (w[i] == "," && next < w.size()) {
+      size_t k = next;
+      if (is_any(w[k], {"the", "his", "her", "your", "their"}) && k + 1 < w.size()) ++k;
+      Words rest;
+      for (size_t j = k; j < w.size() && w[j] != ","; ++j) rest.push_back(w[j]);
+      part_clause = !find_parts({w[k]}).empty() && has_predicate(rest);
+    }
+    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]) || part_clause)) {
       Clause c;
       c.after_then = then;
       out.push_back(c);
@@ -501,20 +574,23 @@ When Reader::read_global_time(Words* w) const {
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
     wh.kind = When::kGlobal;
     wh.moment = "entire_motion";
-  } else if (any({"for the first half", "the first half", "first half", "the first part", "the opening", "early on",
+  } else if (any({"the opening seconds", "the opening frames", "for the first half", "the first half", "first half",
+                  "the first part", "the opening", "early on",
                   "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
                   "start of", "beginning of", "the first frame", "the first second", "the first moment",
-                  "the first pose", "the opening pose", "the first few frames", "the start", "the beginning"})) {
+                  "the first pose", "the opening pose", "the first few frames", "the first few seconds", "the first seconds", "early in the clip", "the start", "the beginning"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
   } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
                   "the last frame", "the final frame", "the last second", "the final second", "the last moment",
                   "the final moment", "the last pose", "the final pose", "the last few frames", "the final moments",
+                  "the last few seconds", "the final seconds", "the closing seconds", "late in the clip", "later on",
+                  "from the middle on", "from the middle onwards", "from halfway on",
                   "at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
   } else if (any({"in the middle", "at the middle", "the middle part", "the midpoint", "halfway through", "halfway",
-                  "midway", "the middle of", "middle of"})) {
+                  "midway", "the middle of", "middle of", "the middle"})) {
     wh.kind = When::kGlobal;
     wh.moment = "middle_of_motion";
   } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
@@ -907,10 +983,12 @@ std::optional<Translation> Reader::read_undo() {
       "twice",  "thrice", "2",       "3",        "again",   "mind",   "never",    "out",    "take",    "put",
       "start",  "over",  "roll",     "beginning", "scratch", "from",  "of",       "way",    "what",    "i",
       "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s",
-      "nope",   "worse", "better",   "liked",    "prefer",  "preferred", "was",   "is",     "looked",  "thats"};
+      "nope",   "worse", "better",   "liked",    "prefer",  "preferred", "was",   "is",     "looked",  "thats",
+      "changed", "mind", "looks",    "wrong",    "bad",     "both",   "ctrl",     "z",      "cmd"};
   const bool said = has_any(w_, kVerb) || has_phrase(w_, "go back") || has_phrase(w_, "take that back") ||
                     has_phrase(w_, "take it back") || has_phrase(w_, "start over") || has_phrase(w_, "roll back") ||
                     has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || has(w_, "back") ||
+                    has_phrase(w_, "ctrl z") || has_phrase(w_, "take that out") || has_phrase(w_, "take it out") ||
                     (has(w_, "before") && has_any(w_, {"better", "liked", "prefer", "preferred"}));
   if (!said) return std::nullopt;
   for (const auto& x : w_) {

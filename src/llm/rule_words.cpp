@@ -120,6 +120,21 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"quicker", "faster", ""},
     {"quick", "faster", ""},
     {"slow motion", "slower", ""},
+    {"slo mo", "slower", ""},
+    {"slow mo", "slower", ""},
+    {"slomo", "slower", ""},
+    {"speed it up", "faster", "\"speed it up\", \"slow it down\" = the whole clip faster / slower"},
+    {"speed that up", "faster", ""},
+    {"speed things up", "faster", ""},
+    {"speed everything up", "faster", ""},
+    {"slow it down", "slower", ""},
+    {"slow things down", "slower", ""},
+    {"slow everything down", "slower", ""},
+    {"not enough", "more", ""},
+    {"more hunched", "hunch more", ""},
+    {"more slouched", "slouch more", ""},
+    {"more stooped", "hunch more", ""},
+    {"root", "pin", ""},
     {"quicken", "faster", ""},
     {"half speed", "slower", "\"half speed\", \"drag out\", \"more leisurely\" = slower; \"double speed\" = faster"},
     {"double speed", "faster", ""},
@@ -344,6 +359,20 @@ const std::vector<PhraseRewrite> kNotes = {
     {"sagging", "higher", ""},
     {"sags", "higher", ""},
     {"too close together", "wider apart", ""},
+    {"too close to", "away from", ""},
+    {"too far from", "towards", ""},
+    {"high enough", "higher", "\"not high enough\" = higher; \"not bent enough\" = bend"},
+    {"low enough", "lower", ""},
+    {"far enough", "further", ""},
+    {"wide enough", "wider", ""},
+    {"bent enough", "bend", ""},
+    {"straight enough", "straighten", ""},
+    {"fast enough", "faster", ""},
+    {"big enough", "bigger", ""},
+    {"drags", "higher", "\"the foot drags\" = lift it higher"},
+    {"dragging", "higher", ""},
+    {"scuffs", "higher", ""},
+    {"scuffing", "higher", ""},
     {"too close", "wider", ""},
     {"too far apart", "closer together", ""},
     {"feeble", "bigger", ""},
@@ -365,6 +394,20 @@ const std::vector<PhraseRewrite> kNotes = {
     {"drifting", "keep planted", ""},
     {"drifts", "keep planted", ""},
     {"too much", "less", ""},
+};
+
+// States said of a part after a copula ("the kick is a little low", "his arms are straight"): the
+// fix, as for kNotes.
+const std::vector<PhraseRewrite> kStates = {
+    {"low", "higher", "\"the kick is low\" = higher; \"his arms are straight\" = bend them"},
+    {"high", "lower", ""},
+    {"bent", "straighten", ""},
+    {"straight", "bend", ""},
+    {"slow", "faster", ""},
+    {"fast", "slower", ""},
+    {"narrow", "wider", ""},
+    {"wide", "narrower", ""},
+    {"small", "bigger", ""},
 };
 
 const std::vector<LimbDirection> kLimbDirections = {
@@ -427,6 +470,7 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
 
 const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
 const std::vector<PhraseRewrite>& note_rewrites() { return kNotes; }
+const std::vector<PhraseRewrite>& state_rewrites() { return kStates; }
 const std::vector<LimbDirection>& limb_directions() { return kLimbDirections; }
 
 std::vector<std::string> normalize(const std::vector<std::string>& w) {

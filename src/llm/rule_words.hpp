@@ -57,6 +57,8 @@ const std::vector<PhraseRewrite>& phrase_rewrites();
 // Descriptive notes ("too stiff" -> "bend"): the fix for what the sentence says is wrong. The reader
 // applies them only to a sentence that asks for no change of its own.
 const std::vector<PhraseRewrite>& note_rewrites();
+// States said after a copula ("the kick is low" -> "higher"), applied like the notes.
+const std::vector<PhraseRewrite>& state_rewrites();
 struct LimbDirection {
   const char* limb;       // "arm" / "leg" (the word the user said, not hand / foot)
   const char* word;       // canonical direction word after the rewrites: forward, sideways, ...
