@@ -524,8 +524,8 @@ TEST(RuleTranslator, RepeatedUndoWalksBackTheStack) {
 
 // Families of phrasing from the fresh paraphrase table (docs/NATURAL_LANGUAGE.md, "The fresh table"):
 // descriptive notes, informal body words, clip parts and extreme moments as times, take-off and
-// push-off, counted time clauses, a smaller hop, the standing leg, pins, relations and purpose
-// clauses. Each row was misread or refused before these families were added.
+// push-off, counted time clauses, a smaller hop, the standing leg, pins, relations, purpose clauses,
+// overdone descriptions and states. Each row was misread or refused before these families were added.
 TEST(RuleTranslator, FreshPhrasingFamilies) {
   struct Case {
     const char* text;
@@ -591,6 +591,21 @@ TEST(RuleTranslator, FreshPhrasingFamilies) {
        rot("waist", "flex", kEntire) + "; " + rot("left_knee", "flex", kEntire) + "; " +
            rot("right_knee", "flex", kEntire)},
       {"lower the left foot at the start so it is flat on the ground", "", tr("left_foot", "down", kStart)},
+      // Overdone descriptions, states after a copula, terse lists, action-only time clauses.
+      {"she leans forward too much", "", rot("waist", "extend", kEntire)},
+      {"the kick is a little low", kRightKick, tr("right_foot", "up", kRightFootTop, "slightly")},
+      {"the left foot drags", "", tr("left_foot", "up", kEntire)},
+      {"less bend in the knees", "", rot("left_knee", "extend", kEntire) + "; " + rot("right_knee", "extend", kEntire)},
+      {"make him more hunched", "", rot("waist", "flex", kEntire, "a_lot")},
+      {"the landing is too stiff", "",
+       rot("left_knee", "flex", at("left_foot", "touches_ground")) + "; " +
+           rot("right_knee", "flex", at("left_foot", "touches_ground"))},
+      {"speed it up", "", speed("fast", kEntire)},
+      {"head up, chest out", "", rot("head", "extend", kEntire) + "; " + rot("waist", "extend", kEntire)},
+      {"on the second kick, lean back", kRightKick,
+       "do_rotate(\"waist\", \"extend\", when_joint(\"right_foot\", \"highest\", occurrence=2))"},
+      {"lock the feet", "", fix("left_foot", "ground", kEntire) + "; " + fix("right_foot", "ground", kEntire)},
+      {"in the opening seconds, raise the left hand", "", tr("left_hand", "up", kStart)},
   };
   Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
   llm::RuleTranslator rules;
