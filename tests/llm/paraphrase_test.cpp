@@ -286,10 +286,10 @@ std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_fail
 
 double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 
-// Paraphrases.FreshTable floors: 10 points under the holdout rates measured when the fresh table was
-// added, rounded down.
-constexpr double kFreshHoldoutAccuracyFloor = 50;  // measured 79/130 = 60.8%
-constexpr double kFreshHoldoutFidelityFloor = 61;  // measured 81/114 = 71.1%
+// Paraphrases.FreshTable floors: 10 points under the holdout rates measured after the fresh-table
+// families were added (docs/NATURAL_LANGUAGE.md, "The fresh table"), rounded down.
+constexpr double kFreshHoldoutAccuracyFloor = 68;  // measured 102/130 = 78.5% (60.8% before the families)
+constexpr double kFreshHoldoutFidelityFloor = 77;  // measured 100/114 = 87.7% (71.9% before the families)
 
 TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   const std::string dir = MEO_PARAPHRASE_DIR;
@@ -464,7 +464,7 @@ TEST(Paraphrases, WellFormedCatchesMalformedExpectations) {
 // measure of how the rules generalize. Prints accuracy by category and the Fidelity-Auto rate for
 // the fresh train and holdout files; failures only for train. Asserts the files parse, every
 // expected string is well formed, every clip loads, and a holdout floor 10 points under the
-// measured rates (docs/NATURAL_LANGUAGE.md, "The paraphrase table").
+// measured rates (docs/NATURAL_LANGUAGE.md, "The fresh table").
 TEST(Paraphrases, FreshTable) {
   const std::string dir = MEO_PARAPHRASE_DIR;
   const auto train = read_rows(dir + "/paraphrases_fresh_train.tsv");
@@ -502,7 +502,7 @@ TEST(Paraphrases, FreshTable) {
   const Score fho = fidelity(hold, false);
   std::printf("fresh Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", ftr.right, ftr.total,
               pct(ftr), fho.right, fho.total, pct(fho));
-  // Floors: 10 points under what the holdout measured when the table was added (rounded down).
+  // Floors: 10 points under what the holdout measured (rounded down; see the constants above).
   EXPECT_GE(pct(ho.at("ALL")), kFreshHoldoutAccuracyFloor) << "fresh holdout accuracy fell";
   EXPECT_GE(pct(fho), kFreshHoldoutFidelityFloor) << "fresh holdout Fidelity-Auto rate fell";
 }
