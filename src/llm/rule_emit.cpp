@@ -277,7 +277,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   if (has(m, "bow") && has_any(m, {"shallower", "smaller", "less", "shallow"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
   // "tuck the chin", "lift the chin": the head bends forward or back.
-  if (named(f, Part::kHead) && has_any(m, {"tuck", "tucked"})) return rotate_parts(f, Part::kHead, "flex", ops);
+  if (named(f, Part::kHead) && (has_any(m, {"tuck", "tucked", "duck", "inward"}) || (has(m, "in") && !has(m, "out"))))
+    return rotate_parts(f, Part::kHead, "flex", ops);
   if (named(f, Part::kHead) && has_any(m, {"raise", "lift", "higher", "up"}) && !has(m, "down"))
     return rotate_parts(f, Part::kHead, "extend", ops);
   // "lean the upper body forward", "tilt the torso back", "chest up": the spine bends.
@@ -303,14 +304,20 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   }
   const bool arm_word =
       std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "arm" || p.word == "arms"; });
-  if (has_any(m, {"bend", "bent", "flex"}) && named(f, Part::kKnee)) return rotate_parts(f, Part::kKnee, "flex", ops);
-  if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(f, Part::kKnee) || named(f, Part::kFoot))) {
+  const bool leg_word =
+      std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "leg" || p.word == "legs"; });
+  // "keep the knees soft", "bend the right leg": the knee bends; "lock the elbows", "fully extended": straightens.
+  const bool bend = has_any(m, {"bend", "bent", "flex"}) ||
+                    (has_any(m, {"soft", "softer", "relaxed"}) && (named(f, Part::kKnee) || named(f, Part::kElbow)));
+  if (bend && (named(f, Part::kKnee) || leg_word)) return rotate_parts(f, Part::kKnee, "flex", ops);
+  if (has_any(m, {"straighten", "straight", "lock", "extend", "extended"}) &&
+      (named(f, Part::kKnee) || named(f, Part::kFoot))) {
     return rotate_parts(f, Part::kKnee, "extend", ops);
   }
-  if (has_any(m, {"bend", "bent", "flex"}) && (named(f, Part::kElbow) || named(f, Part::kHand))) {
+  if (bend && (named(f, Part::kElbow) || named(f, Part::kHand))) {
     return rotate_parts(f, Part::kElbow, "flex", ops);
   }
-  if (has_any(m, {"straighten", "straight", "extend"}) &&
+  if ((has_any(m, {"straighten", "straight", "extend", "extended"}) || (has(m, "lock") && named(f, Part::kElbow))) &&
       (named(f, Part::kElbow) || (named(f, Part::kHand) && (arm_word || !has(m, "extend"))))) {
     return rotate_parts(f, Part::kElbow, "extend", ops);
   }

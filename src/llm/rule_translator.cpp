@@ -107,7 +107,18 @@ bool is_verb(const std::string& x) {
                     "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
                     "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
                     "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
-                    "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get"});
+                    "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get",
+                    "duck",   "sink",  "dip",   "curl",  "tip",   "plant",      "pin"});
+}
+
+// The verb of an -ing form ("raising" -> "raise", "dropping" -> "drop"), "" when it is none.
+std::string ing_stem(const std::string& x) {
+  if (x.size() < 5 || x.compare(x.size() - 3, 3, "ing") != 0) return "";
+  const std::string base = x.substr(0, x.size() - 3);
+  for (const std::string& v : {base, base + "e", base.substr(0, base.size() - 1)}) {
+    if (is_verb(v)) return v;
+  }
+  return "";
 }
 
 // Words that say which way; "wave with the other hand too" has none and borrows the first hand's.
@@ -199,7 +210,7 @@ Words apply_notes(const Words& raw) {
     }
     // "stop the foot from sliding" is no note: normalize() reads "from sliding" as "still"; nor is
     // "make him more hunched" (normalize(): "hunch more").
-    if (best == notes.size() || (i > 0 && is_any(raw[i - 1], {"from", "more", "less"}))) continue;
+    if (best == notes.size() || (i > 0 && is_any(raw[i - 1], {"from", "more", "less", "stop", "dont", "no"}))) continue;
     Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
     rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
     const Words says = normalize(rest);
@@ -357,7 +368,7 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
     // "lean forward while bending the knees": two edits at once.
-    const bool joiner = then || w[i] == "and" || w[i] == "," || (w[i] == "while" && i + 1 < w.size() && is_verb(w[i + 1]));
+    const bool joiner = then || w[i] == "and" || w[i] == "," || (w[i] == "while" && i + 1 < w.size() && (is_verb(w[i + 1]) || !ing_stem(w[i + 1]).empty()));
     size_t next = i + 1;
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
@@ -371,9 +382,15 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
       for (size_t j = k; j < w.size() && w[j] != ","; ++j) rest.push_back(w[j]);
       part_clause = !find_parts({w[k]}).empty() && has_predicate(rest);
     }
-    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]) || part_clause)) {
+    // "look up while raising the hands": the -ing form starts the second clause, read as the verb.
+    const std::string stem = w[i] == "while" && next < w.size() ? ing_stem(w[next]) : "";
+    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]) || part_clause || !stem.empty())) {
       Clause c;
       c.after_then = then;
+      if (!stem.empty()) {
+        c.words.push_back(stem);
+        ++next;
+      }
       out.push_back(c);
       i = next - 1;
       continue;
