@@ -245,18 +245,10 @@ Expected<bool> Reader::rotate_parts(const Frame& f, Part part, const std::string
   return true;
 }
 
-// Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
-Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
+// The spine and the head by their own words: "straighten up the torso", "stand more upright", "chest
+// up", "tuck the chin", "the landing is too stiff" (the knees at the landing).
+Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
-  // A knee up (to the chest) is the hip flexing (and the knee folding); "tuck the knees" folds them.
-  if (named(f, Part::kKnee) && has(m, "tuck")) return rotate_parts(f, Part::kKnee, "flex", ops);
-  if (named(f, Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
-    auto r = rotate_parts(f, Part::kHip, "flex", ops);
-    if (!r.ok() || !has(m, "chest")) return r;
-    return rotate_parts(f, Part::kKnee, "flex", ops);
-  }
-  auto rel = emit_relation(f, ops);
-  if (!rel.ok() || *rel) return rel;
   // "straighten up the torso", "keep the torso upright": the spine extends.
   const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
                        return is_torso_word(p.word);
@@ -291,6 +283,23 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     return rotate_parts(f, Part::kWaist, "extend", ops);
   if (only_torso && named(f, Part::kChest) && has_any(m, {"up", "out", "lift", "raise", "open", "puff", "proud"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
+  return false;
+}
+
+// Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
+Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  // A knee up (to the chest) is the hip flexing (and the knee folding); "tuck the knees" folds them.
+  if (named(f, Part::kKnee) && has(m, "tuck")) return rotate_parts(f, Part::kKnee, "flex", ops);
+  if (named(f, Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
+    auto r = rotate_parts(f, Part::kHip, "flex", ops);
+    if (!r.ok() || !has(m, "chest")) return r;
+    return rotate_parts(f, Part::kKnee, "flex", ops);
+  }
+  auto rel = emit_relation(f, ops);
+  if (!rel.ok() || *rel) return rel;
+  auto torso = emit_torso_head(f, ops);
+  if (!torso.ok() || *torso) return torso;
   // A limb word ("arm", "leg") with a direction: the shoulder or hip moves anatomically.
   for (const PartRef& p : f.parts) {
     const bool arm = p.word == "arm" || p.word == "arms";

@@ -63,6 +63,7 @@ class Reader {
   Expected<std::vector<Clause>> split_clauses(const Words& w) const;
   Expected<Frame> read_frame(const Clause& c, const When& shared);
   Expected<Frame> resolve(Frame f);
+  void share_times(std::vector<Frame>* frames) const;
   Expected<std::vector<program::Op>> emit(const Frame& f);
   // Pieces of the stages.
   When read_global_time(Words* w) const;
@@ -92,6 +93,7 @@ class Reader {
   Expected<bool> emit_posture(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_relation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_rotation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_torso_head(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_translation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> rotate_parts(const Frame& f, Part part, const std::string& dir, std::vector<program::Op>* ops);
   program::Op op(program::OpKind kind, const std::string& joint, const std::string& dir) const;

@@ -262,6 +262,53 @@ Translation Reader::make(std::vector<Op> ops, int load, const std::string& readi
   return t;
 }
 
+// Times shared between clauses: a clause that is only a time, or only names an action, gives it to the
+// next; a clause without its own time takes the time of a clause it is joined to with "and".
+void Reader::share_times(std::vector<Frame>* frames) const {
+  std::vector<Frame>& fr = *frames;
+  // "at the top of the jump, raise your hands": a clause that was only a time gives it to the next.
+  for (size_t i = 0; i + 1 < fr.size(); ++i) {
+    if (!fr[i].words.empty() || !fr[i].own_time) continue;
+    if (!fr[i + 1].own_time) {
+      fr[i + 1].when = fr[i].when;
+      fr[i + 1].own_time = true;
+    }
+    fr.erase(fr.begin() + static_cast<long>(i));
+    --i;
+  }
+  // "on the third kick, lean back", "during the jump, raise the arms": a clause that only names an
+  // action gives its moment (and which occurrence) to the next.
+  for (size_t i = 0; i + 1 < fr.size(); ++i) {
+    const Words& x = fr[i].words;
+    const bool only_action = !x.empty() && is_any(x[0], {"on", "at", "during", "in", "for", "with", "by"}) &&
+                             fr[i].action != Action::kNone && fr[i].parts.empty() && !has_direction(x) &&
+                             std::none_of(x.begin(), x.end(), [](const std::string& y) {
+                               return is_verb(y) && action_of(y) == Action::kNone;
+                             });
+    if (!only_action || fr[i + 1].own_time) continue;
+    When wh = fr[i].when;
+    if (wh.kind == When::kNone) {
+      wh.kind = When::kAction;
+      wh.action = fr[i].action;
+      wh.fn = x[0] == "during" ? TimeFn::kAsJoint : TimeFn::kWhenJoint;
+    }
+    fr[i + 1].when = wh;
+    fr[i + 1].own_time = true;
+    fr.erase(fr.begin() + static_cast<long>(i));
+    --i;
+  }
+  // "look up and lean back at the end": a clause without its own time or action takes the time of
+  // a clause it is joined to with "and".
+  for (size_t i = 0; i < fr.size(); ++i) {
+    if (fr[i].own_time || fr[i].action != Action::kNone || fr[i].when.kind != When::kNone) continue;
+    for (size_t k = 0; k < fr.size(); ++k) {
+      const bool joined = k > i ? !fr[k].after_then : !fr[i].after_then;
+      if (k != i && fr[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
+        fr[i].when = fr[k].when;
+    }
+  }
+}
+
 // The whole reading: meta instructions, then the stages in order.
 Expected<Translation> Reader::read() {
   if (raw_.empty()) {
@@ -295,47 +342,7 @@ Expected<Translation> Reader::read() {
     if (!f.ok()) return not_understood(f.status().message());
     frames.push_back(std::move(f).value());
   }
-  // "at the top of the jump, raise your hands": a clause that was only a time gives it to the next.
-  for (size_t i = 0; i + 1 < frames.size(); ++i) {
-    if (!frames[i].words.empty() || !frames[i].own_time) continue;
-    if (!frames[i + 1].own_time) {
-      frames[i + 1].when = frames[i].when;
-      frames[i + 1].own_time = true;
-    }
-    frames.erase(frames.begin() + static_cast<long>(i));
-    --i;
-  }
-  // "on the third kick, lean back", "during the jump, raise the arms": a clause that only names an
-  // action gives its moment (and which occurrence) to the next.
-  for (size_t i = 0; i + 1 < frames.size(); ++i) {
-    const Words& x = frames[i].words;
-    const bool only_action = !x.empty() && is_any(x[0], {"on", "at", "during", "in", "for", "with", "by"}) &&
-                             frames[i].action != Action::kNone && frames[i].parts.empty() && !has_direction(x) &&
-                             std::none_of(x.begin(), x.end(), [](const std::string& y) {
-                               return is_verb(y) && action_of(y) == Action::kNone;
-                             });
-    if (!only_action || frames[i + 1].own_time) continue;
-    When wh = frames[i].when;
-    if (wh.kind == When::kNone) {
-      wh.kind = When::kAction;
-      wh.action = frames[i].action;
-      wh.fn = x[0] == "during" ? TimeFn::kAsJoint : TimeFn::kWhenJoint;
-    }
-    frames[i + 1].when = wh;
-    frames[i + 1].own_time = true;
-    frames.erase(frames.begin() + static_cast<long>(i));
-    --i;
-  }
-  // "look up and lean back at the end": a clause without its own time or action takes the time of
-  // a clause it is joined to with "and".
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (frames[i].own_time || frames[i].action != Action::kNone || frames[i].when.kind != When::kNone) continue;
-    for (size_t k = 0; k < frames.size(); ++k) {
-      const bool joined = k > i ? !frames[k].after_then : !frames[i].after_then;
-      if (k != i && frames[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
-        frames[i].when = frames[k].when;
-    }
-  }
+  share_times(&frames);
   std::vector<Op> ops;
   for (size_t i = 0; i < frames.size(); ++i) {
     // "the raised arm is bent, straighten it": the first clause says what "it" is, the second what to do.
