@@ -81,7 +81,8 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
     return true;
   }
   if (has_any(m, {"clap", "catch"}) ||
-      (has_any(m, {"together", "meet", "join"}) && !parts.empty() && parts[0].part == Part::kHand)) {
+      (has_any(m, {"together", "meet", "join"}) && !parts.empty() && parts[0].part == Part::kHand) ||
+      (has_any(m, {"touch", "meet"}) && parts.size() == 1 && parts[0].part == Part::kHand && parts[0].plural)) {
     Op o = op(OpKind::kRelativeTranslate, "left_hand", "contact");
     o.target = "right_hand";
     if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
@@ -144,7 +145,8 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       {"near", "next_to"},     {"close to", "next_to"}};
   // "scratch the head with the right hand", "touch the knee with the left hand": the part after "with" moves.
   const int with = find_any(m, {"with"});
-  if (with > 0 && has_any(m, {"touch", "tap", "scratch", "pat", "rub", "grab", "hold", "cup", "slap", "cover"})) {
+  if (with > 0 &&
+      has_any(m, {"touch", "tap", "scratch", "pat", "rub", "grab", "hold", "cup", "slap", "cover", "wipe", "brush"})) {
     const PartRef* target = nullptr;
     const PartRef* mover = nullptr;
     for (const PartRef& p : parts) {

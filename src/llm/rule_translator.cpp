@@ -248,6 +248,14 @@ Words apply_notes(const Words& raw) {
 
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
   w_ = normalize(apply_notes(raw_));
+  // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
+  for (size_t i = 1; i < w_.size(); ++i) {
+    const std::string stem = ing_stem(w_[i]);
+    if (!stem.empty() && is_any(w_[i - 1], {"mind", "try", "keep", "start", "begin", "consider"})) {
+      w_[i] = stem;
+      if (w_[i - 1] != "keep") w_.erase(w_.begin() + static_cast<long>(i - 1));
+    }
+  }
 }
 
 Translation Reader::make(std::vector<Op> ops, int load, const std::string& reading) const {
@@ -517,7 +525,9 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
     moment = "highest";
   // "as the left heel strikes": a foot striking is the foot touching the ground, not a punch.
   const bool foot = std::any_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part == Part::kFoot; });
-  if (foot && has_any(c, {"strikes", "strike", "contacts", "meets", "down"})) moment = "touches_ground";
+  if (foot && (has_any(c, {"strikes", "strike", "contacts", "meets", "down", "planted"}) ||
+               has_phrase(c, "on the ground") || has_phrase(c, "on the floor")))
+    moment = "touches_ground";
   const bool body = std::none_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part != Part::kGround; });
   if (body && a == Action::kNone && (moment == "leaves_ground" || moment == "touches_ground")) {
     // "right before he takes off", "as soon as he touches down": the foot that leaves the ground most.
@@ -1232,6 +1242,10 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
   }
   const bool leg = leg_part(p.part);
   Action a = action;
+  // "just after the punch lands, pull the hand back": the limb of the time's action.
+  const bool time_limb = when_.kind == When::kAction && (leg ? when_.action == Action::kKick
+                                                             : when_.action == Action::kPunch || when_.action == Action::kWave);
+  if (a == Action::kNone && time_limb) action = a = when_.action;
   if (a == Action::kNone) a = leg ? Action::kKick : Action::kPunch;
   const Side ctx = side_from_context(req_.context, a);
   if (ctx != Side::kUnknown && (action != Action::kNone || !req_.context.empty())) {

@@ -152,6 +152,8 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"quicken up", "faster", ""},
     {"accelerate", "faster", ""},
     {"hasten", "faster", ""},
+    {"rush through", "faster", ""},
+    {"rush", "faster", ""},
     {"decelerate", "slower", ""},
     // Looking: "glances down", "eyes up" = look down / up.
     {"glance", "look", "\"glance\", \"gaze\", \"peer\", \"eyes\" down / up = do_rotate(\"head\", \"flex\" / \"extend\")"},
