@@ -437,12 +437,24 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   if (part != Part::kHand && part != Part::kFoot) {
     return InvalidArgument("I did not understand how to move the " + p.word + "; name a hand or a foot.");
   }
-  std::vector<Side> ss;
-  if (Status s = sides(p, action, &ss); !s.ok()) return s;
-  for (Side s : ss) {
-    Op o = op(OpKind::kTranslate, joint_name(part, s), dir);
-    if (Status st = single_time(&o.time, action); !st.ok()) return st;
-    ops->push_back(o);
+  // "raise the left hand and the right foot": each hand or foot joined by "and" moves the same way.
+  std::vector<const PartRef*> movers = {&p};
+  for (size_t k = 1; k < parts.size(); ++k) {
+    const PartRef& q = parts[k];
+    const auto from = m.begin() + movers.back()->index, to = m.begin() + q.index;
+    if (q.index < 0 || movers.back()->index < 0 || std::find(from, to, "and") == to) break;
+    if (q.part != Part::kHand && q.part != Part::kFoot) break;
+    movers.push_back(&q);
+  }
+  for (const PartRef* mp : movers) {
+    std::vector<Side> ss;
+    if (Status s = sides(*mp, action, &ss); !s.ok()) return s;
+    const Part mpart = mp == &p ? part : mp->part;
+    for (Side s : ss) {
+      Op o = op(OpKind::kTranslate, joint_name(mpart, s), dir);
+      if (Status st = single_time(&o.time, action); !st.ok()) return st;
+      ops->push_back(o);
+    }
   }
   return true;
 }

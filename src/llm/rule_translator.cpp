@@ -1008,7 +1008,7 @@ std::optional<program::Program> Reader::last_program(const std::string* limb) co
 std::optional<Translation> Reader::read_undo() {
   static const std::initializer_list<const char*> kVerb = {
       "undo",   "revert", "scrap", "cancel", "discard", "forget", "scratch", "rollback", "reset", "restart",
-      "remove", "delete", "erase", "reverse", "nevermind"};
+      "remove", "delete", "erase", "reverse", "nevermind", "restore", "rewind", "ignore"};
   static const std::initializer_list<const char*> kFiller = {
       "that",   "it",    "this",     "the",      "last",    "latest", "previous", "change", "changes", "edit",
       "edits",  "step",  "steps",    "one",      "ones",    "my",     "those",    "them",   "these",   "please",
@@ -1025,10 +1025,28 @@ std::optional<Translation> Reader::read_undo() {
                     has_phrase(w_, "ctrl z") || has_phrase(w_, "take that out") || has_phrase(w_, "take it out") ||
                     (has(w_, "before") && has_any(w_, {"better", "liked", "prefer", "preferred"}));
   if (!said) return std::nullopt;
+  // "undo the kick change", "revert the arm": a sentence that starts with undo is one, whatever it names.
+  const bool leads = is_any(w_[0], {"undo", "revert"});
   for (const auto& x : w_) {
-    if (x != "," && !is_any(x, kVerb) && !is_any(x, kFiller)) return std::nullopt;
+    if (!leads && x != "," && !is_any(x, kVerb) && !is_any(x, kFiller) && x.rfind("motion_", 0) != 0)
+      return std::nullopt;
   }
   if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
+  // "go back to motion_1": that motion.
+  for (const auto& x : w_) {
+    const auto n = x.rfind("motion_", 0) == 0 ? program::motion_index(x) : std::nullopt;
+    if (!n) continue;
+    if (*n < 0 || *n > latest_) {
+      return not_understood("There is no " + x + " to go back to: the session has motion_0 to motion_" +
+                            std::to_string(latest_) + ".");
+    }
+    Translation t;
+    t.kind = Translation::Kind::kRestore;
+    t.restore = *n;
+    t.undo = true;
+    t.message = "undo: back to " + x;
+    return t;
+  }
   const bool original = has_any(w_, {"original", "everything", "beginning", "reset", "restart"}) ||
                         has_phrase(w_, "start over") || has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
   const int steps = original                                    ? 1 << 20
@@ -1123,7 +1141,7 @@ std::optional<Translation> Reader::read_meta() {
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
   // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
   static const char* kFollowUp[] = {"make", "it",    "that", "please", "just", "bigger",
-                                    "stronger", "do", "go", "push", "of", "good", "is", "its", "thats", "now"};
+                                    "stronger", "do", "go", "push", "of", "good", "is", "its", "thats", "now", "but"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
   bool comparative_only =
       !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||
