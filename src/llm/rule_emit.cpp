@@ -21,7 +21,8 @@ bool is_any_of(const std::string& x, std::initializer_list<const char*> words) {
   return false;
 }
 bool is_torso_word(const std::string& w) {
-  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" || w == "stomach";
+  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" ||
+         w == "stomach";
 }
 }  // namespace
 
@@ -157,7 +158,8 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       std::vector<Side> ms;
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
       for (Side s : ms) {
-        const bool central = target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist;
+        const bool central =
+            target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist;
         const Side ts = target->side == Side::kLeft || target->side == Side::kRight ? target->side : s;
         Op o = op(OpKind::kRelativeTranslate, joint_name(mover->part, s), "contact");
         o.target = joint_name(target->part, central ? s : ts);
@@ -193,7 +195,9 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
     if (std::string(phrase) == "off" &&
         (target->part != Part::kGround || !has_any(m, {"keep", "stay", "hold", "remain", "stays"})))
       continue;
-    const Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part == Part::kHip ? Part::kWaist : mover->part;
+    const Part mover_part = mover->part == Part::kKnee  ? Part::kFoot
+                            : mover->part == Part::kHip ? Part::kWaist
+                                                        : mover->part;
     std::vector<Side> ms = {Side::kLeft};
     if (mover_part != Part::kWaist) {
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
@@ -281,7 +285,8 @@ Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
   });
   if (only_torso && has_any(m, {"lean", "tilt", "bend", "tip", "pitch"}) && has_any(m, {"forward", "forwards"}))
     return rotate_parts(f, Part::kWaist, "flex", ops);
-  if (only_torso && (has_any(m, {"lean", "tilt", "bend", "tip", "arch"}) && has_any(m, {"back", "backward", "backwards"})))
+  if (only_torso &&
+      (has_any(m, {"lean", "tilt", "bend", "tip", "arch"}) && has_any(m, {"back", "backward", "backwards"})))
     return rotate_parts(f, Part::kWaist, "extend", ops);
   if (only_torso && named(f, Part::kChest) && has_any(m, {"up", "out", "lift", "raise", "open", "puff", "proud"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);

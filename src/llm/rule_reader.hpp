@@ -108,7 +108,8 @@ class Reader {
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
   std::optional<PartRef> previous_part_;
-  Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first part of the previous clause ("... and lower it")
+  Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
+                                                                // part of the previous clause ("... and lower it")
 };
 
 // The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).

@@ -383,7 +383,8 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
     // "lean forward while bending the knees": two edits at once.
-    const bool joiner = then || w[i] == "and" || w[i] == "," || (w[i] == "while" && i + 1 < w.size() && (is_verb(w[i + 1]) || !ing_stem(w[i + 1]).empty()));
+    const bool while_verb = w[i] == "while" && i + 1 < w.size() && (is_verb(w[i + 1]) || !ing_stem(w[i + 1]).empty());
+    const bool joiner = then || w[i] == "and" || w[i] == "," || while_verb;
     size_t next = i + 1;
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
@@ -591,8 +592,9 @@ When Reader::read_global_time(Words* w) const {
       if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
       // "on the last frame", "in the final second": the preposition goes with the time ("move the hand in
       // at the start" keeps its direction).
-      const bool prep = i > 0 && p[0] == "the" && is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards",
-                                                      "toward", "around", "until", "till"});
+      const bool prep = i > 0 && p[0] == "the" &&
+                        is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards", "toward",
+                                             "around", "until", "till"});
       w->erase(w->begin() + static_cast<long>(prep ? i - 1 : i), w->begin() + static_cast<long>(i + p.size()));
       return true;
     }
@@ -612,7 +614,8 @@ When Reader::read_global_time(Words* w) const {
                   "the first part", "the opening", "early on",
                   "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
                   "start of", "beginning of", "the first frame", "the first second", "the first moment",
-                  "the first pose", "the opening pose", "the first few frames", "the first few seconds", "the first seconds", "early in the clip", "the start", "the beginning"})) {
+                  "the first pose", "the opening pose", "the first few frames", "the first few seconds",
+                  "the first seconds", "early in the clip", "the start", "the beginning"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
   } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
@@ -1101,8 +1104,9 @@ std::optional<Translation> Reader::read_meta() {
   const bool wrong = has(w_, "wrong") && !has_predicate(w_) &&
                      has_any(w_, {"side", "hand", "arm", "leg", "foot", "one", "knee", "elbow"});
   const bool correction = !also && (swap || wrong ||
-                                    (has_any(w_, {"other", "opposite"}) && (has_any(w_, {"no", "not", "wrong", "instead"}) ||
-                                                                            (w_.size() <= 5 && !has_predicate(w_)))));
+                                    (has_any(w_, {"other", "opposite"}) &&
+                                     (has_any(w_, {"no", "not", "wrong", "instead"}) ||
+                                      (w_.size() <= 5 && !has_predicate(w_)))));
   if (correction) {
     // "the other leg" switches the legs only; "the other side" everything.
     std::string limb;
@@ -1261,8 +1265,9 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
   const bool leg = leg_part(p.part);
   Action a = action;
   // "just after the punch lands, pull the hand back": the limb of the time's action.
-  const bool time_limb = when_.kind == When::kAction && (leg ? when_.action == Action::kKick
-                                                             : when_.action == Action::kPunch || when_.action == Action::kWave);
+  const bool time_limb =
+      when_.kind == When::kAction &&
+      (leg ? when_.action == Action::kKick : when_.action == Action::kPunch || when_.action == Action::kWave);
   if (a == Action::kNone && time_limb) action = a = when_.action;
   if (a == Action::kNone) a = leg ? Action::kKick : Action::kPunch;
   const Side ctx = side_from_context(req_.context, a);

@@ -88,7 +88,8 @@ const PartWord kPartWords[] = {
     {"mouth", Part::kHead, false},        {"jaw", Part::kHead, false},          {"trunk", Part::kChest, false},
     {"palm", Part::kHand, false},         {"palms", Part::kHand, true},         {"heart", Part::kChest, false},
     {"forehead", Part::kHead, false},     {"ear", Part::kHead, false},          {"cheek", Part::kHead, false},
-    {"belly", Part::kWaist, false},       {"stomach", Part::kWaist, false},     {"stance", Part::kWaist, false},      {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
+    {"belly", Part::kWaist, false},       {"stomach", Part::kWaist, false},     {"stance", Part::kWaist, false},
+    {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
 };
 
 const std::vector<PhraseRewrite> kRewrites = {
@@ -156,7 +157,8 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"rush", "faster", ""},
     {"decelerate", "slower", ""},
     // Looking: "glances down", "eyes up" = look down / up.
-    {"glance", "look", "\"glance\", \"gaze\", \"peer\", \"eyes\" down / up = do_rotate(\"head\", \"flex\" / \"extend\")"},
+    {"glance", "look",
+     "\"glance\", \"gaze\", \"peer\", \"eyes\" down / up = do_rotate(\"head\", \"flex\" / \"extend\")"},
     {"glances", "look", ""},
     {"glancing", "look", ""},
     {"gaze", "look", ""},

@@ -606,6 +606,11 @@ TEST(RuleTranslator, FreshPhrasingFamilies) {
        "do_rotate(\"waist\", \"extend\", when_joint(\"right_foot\", \"highest\", occurrence=2))"},
       {"lock the feet", "", fix("left_foot", "ground", kEntire) + "; " + fix("right_foot", "ground", kEntire)},
       {"in the opening seconds, raise the left hand", "", tr("left_hand", "up", kStart)},
+      {"raise the left hand and the right foot", "",
+       tr("left_hand", "up", kEntire) + "; " + tr("right_foot", "up", kEntire)},
+      {"would you mind raising the right hand", "", tr("right_hand", "up", kEntire)},
+      {"lock the elbows", "", rot("left_elbow", "extend", kEntire) + "; " + rot("right_elbow", "extend", kEntire)},
+      {"the hands should touch", "", rel("left_hand", "right_hand", "contact", kEntire)},
   };
   Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
   llm::RuleTranslator rules;
@@ -641,6 +646,14 @@ TEST(RuleTranslator, UndoStepsAndToningDownFromTheirWords) {
   ASSERT_TRUE(all.ok());
   ASSERT_EQ(all->kind, Translation::Kind::kRestore) << all->message;
   EXPECT_EQ(all->restore, 0);
+  auto named = rules.translate({"go back to motion_1", kRightKick, &s});
+  ASSERT_TRUE(named.ok());
+  ASSERT_EQ(named->kind, Translation::Kind::kRestore) << named->message;
+  EXPECT_EQ(named->restore, 1);
+  auto led = rules.translate({"undo the lean", kRightKick, &s});
+  ASSERT_TRUE(led.ok());
+  ASSERT_EQ(led->kind, Translation::Kind::kRestore) << led->message;
+  EXPECT_EQ(led->restore, 2);
   // "lean back" is an edit, not an undo.
   auto lean = rules.translate({"lean back", kRightKick, &s});
   ASSERT_TRUE(lean.ok());
