@@ -288,7 +288,7 @@ double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 
 // Paraphrases.FreshTable floors: 10 points under the holdout rates measured after the fresh-table
 // families were added (docs/NATURAL_LANGUAGE.md, "The fresh table"), rounded down.
-constexpr double kFreshHoldoutAccuracyFloor = 68;  // measured 102/130 = 78.5% (60.8% before the families)
+constexpr double kFreshHoldoutAccuracyFloor = 69;  // measured 103/130 = 79.2% (60.8% before the families)
 constexpr double kFreshHoldoutFidelityFloor = 77;  // measured 100/114 = 87.7% (71.9% before the families)
 
 TEST(Paraphrases, TrainAndHoldoutAccuracy) {
