@@ -276,6 +276,8 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"your back", "your spine", ""},
     {"their back", "their spine", ""},
     {"the back of", "the back of", ""},
+    {"back straight", "spine straight", ""},
+    {"straight back", "straight spine", ""},
     {"the back leg", "the back leg", ""},
     {"the back foot", "the back foot", ""},
     {"the back knee", "the back knee", ""},
@@ -449,6 +451,8 @@ const std::vector<LimbDirection> kLimbDirections = {
 
 }  // namespace
 
+void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>& w);
+
 std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
   std::vector<PartRef> out;
   for (size_t i = 0; i < w.size(); ++i) {
@@ -492,7 +496,21 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
       out.push_back(r);
     }
   }
+  side_from_limb(&out, w);
   return out;
+}
+
+// "the knee of the standing leg", "the elbow of the left arm": the part takes the limb's side, and the
+// limb is no part of its own.
+void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>& w) {
+  for (size_t k = 0; k + 1 < parts->size(); ++k) {
+    PartRef& a = (*parts)[k];
+    const PartRef& b = (*parts)[k + 1];
+    if (a.side != Side::kUnknown || b.side == Side::kUnknown || a.index < 0 || b.index - a.index > 5) continue;
+    if (static_cast<size_t>(a.index) + 1 >= w.size() || w[static_cast<size_t>(a.index) + 1] != "of") continue;
+    a.side = b.side;
+    parts->erase(parts->begin() + static_cast<long>(k + 1));
+  }
 }
 
 const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
