@@ -14,6 +14,16 @@ namespace {
 bool named(const Frame& f, Part q) {
   return std::any_of(f.parts.begin(), f.parts.end(), [q](const PartRef& p) { return p.part == q; });
 }
+bool is_any_of(const std::string& x, std::initializer_list<const char*> words) {
+  for (const char* c : words) {
+    if (x == c) return true;
+  }
+  return false;
+}
+bool is_torso_word(const std::string& w) {
+  return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" ||
+         w == "stomach";
+}
 }  // namespace
 
 // faster / slower / pause.
@@ -35,6 +45,11 @@ Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
   const Action a =
       f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
   if (pause) {
+    if (when_.occurrence == "all") {
+      return InvalidArgument(
+          "I cannot pause at every occurrence at once: a pause is at one moment, so say which one, for example "
+          "\"the second time\".");
+    }
     if (Status s = single_time(&o.time, a); !s.ok()) return s;
     if (when_.kind == When::kNone && a == Action::kNone) {
       o.time = TimeExpr();
@@ -66,16 +81,31 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
     }
     return true;
   }
-  if (has_any(m, {"clap", "catch"}) || (has(m, "together") && !parts.empty() && parts[0].part == Part::kHand)) {
+  if (has_any(m, {"clap", "catch"}) ||
+      (has_any(m, {"together", "meet", "join"}) && !parts.empty() && parts[0].part == Part::kHand) ||
+      (has_any(m, {"touch", "meet"}) && parts.size() == 1 && parts[0].part == Part::kHand && parts[0].plural)) {
     Op o = op(OpKind::kRelativeTranslate, "left_hand", "contact");
     o.target = "right_hand";
     if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
     ops->push_back(o);
     return true;
   }
-  const bool keep = has_any(m, {"keep", "plant", "pin", "hold", "stay", "leave"}) || has(m, "planted");
+  // "nail it to the floor", "lock the hand in place", "glue the feet down".
+  // A pinning verb says both ("anchor the left heel", "freeze the hand where it is").
+  // "lock the feet" pins them; "lock the legs" straightens them (emit_rotation).
+  const bool limb_word = !parts.empty() && is_any_of(parts[0].word, {"leg", "legs", "arm", "arms"});
+  const bool pin_verb = (has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) ||
+                         (has(m, "lock") && !limb_word)) &&
+                        (parts.empty() || parts[0].part == Part::kHand || parts[0].part == Part::kFoot);
+  const bool keep = pin_verb ||
+                    has_any(m, {"keep", "plant", "pin", "hold", "stay", "stays", "leave", "nail", "glue", "lock",
+                                "anchor", "stick", "fix", "fasten", "stop", "prevent"}) ||
+                    has(m, "planted");
+  // "keep the foot off the ground" is a relation (emit_relation), not a pin.
   const bool still =
-      has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there"}) || has(m, "plant");
+      !has(m, "off") && (pin_verb || has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed",
+                                                 "there", "stationary", "steady"}) ||
+                         has(m, "plant"));
   if (!keep || !still) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
     Op o = op(OpKind::kFixJoint, "waist", "");
@@ -90,7 +120,9 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
   }
   std::vector<Side> ss;
   if (Status s = sides(p, Action::kNone, &ss); !s.ok()) return s;
-  const bool ground = has_any(m, {"planted", "ground", "floor", "down", "plant"}) && p.part == Part::kFoot;
+  const bool ground =
+      (has_any(m, {"planted", "ground", "floor", "down", "plant"}) || (pin_verb && !has_any(m, {"freeze", "place"}))) &&
+      p.part == Part::kFoot;
   for (Side s : ss) {
     Op o = op(OpKind::kFixJoint, joint_name(p.part, s), "");
     o.target = ground ? "ground" : "in_place";
@@ -110,7 +142,34 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
       {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
       {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
-      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"}};
+      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"},
+      {"near", "next_to"},     {"close to", "next_to"}};
+  // "scratch the head with the right hand", "touch the knee with the left hand": the part after "with" moves.
+  const int with = find_any(m, {"with"});
+  if (with > 0 &&
+      has_any(m, {"touch", "tap", "scratch", "pat", "rub", "grab", "hold", "cup", "slap", "cover", "wipe", "brush"})) {
+    const PartRef* target = nullptr;
+    const PartRef* mover = nullptr;
+    for (const PartRef& p : parts) {
+      if (p.index < with && !target) target = &p;
+      if (p.index > with && !mover && (p.part == Part::kHand || p.part == Part::kFoot)) mover = &p;
+    }
+    if (target && mover && !(target->part == Part::kHead && has(m, "cover"))) {
+      std::vector<Side> ms;
+      if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
+      for (Side s : ms) {
+        const bool central =
+            target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist;
+        const Side ts = target->side == Side::kLeft || target->side == Side::kRight ? target->side : s;
+        Op o = op(OpKind::kRelativeTranslate, joint_name(mover->part, s), "contact");
+        o.target = joint_name(target->part, central ? s : ts);
+        if (o.target == o.joint) continue;
+        if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
+        ops->push_back(o);
+      }
+      if (!ops->empty()) return true;
+    }
+  }
   for (const auto& [phrase, direction] : rels) {
     if (!has_phrase(m, phrase)) continue;
     const auto pw = tokenize(phrase);
@@ -125,18 +184,28 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
     }
     for (const PartRef& p : parts) {
       if (&p != target && !mover &&
-          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee)) {
+          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee ||
+           (p.part == Part::kHip && p.plural))) {
         mover = &p;
       }
     }
     if (!mover || !target) continue;
-    const Part mover_part = mover->part == Part::kKnee ? Part::kFoot : mover->part;
+    // "keep the foot off the ground": above the ground; off anything else is not a place.
+    // "lift the foot higher off the ground" is a direction; only a kept state is the relation.
+    if (std::string(phrase) == "off" &&
+        (target->part != Part::kGround || !has_any(m, {"keep", "stay", "hold", "remain", "stays"})))
+      continue;
+    const Part mover_part = mover->part == Part::kKnee  ? Part::kFoot
+                            : mover->part == Part::kHip ? Part::kWaist
+                                                        : mover->part;
     std::vector<Side> ms = {Side::kLeft};
     if (mover_part != Part::kWaist) {
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
     }
     const bool fix = std::string(direction) == "contact" &&
-                     (has_any(m, {"keep", "hold", "rest", "leave"}) || when_.moment == "entire_motion");
+                     (has_any(m, {"keep", "hold", "rest", "leave", "fix", "pin", "glue", "lock", "stick", "nail",
+                                  "attach"}) ||
+                      when_.moment == "entire_motion");
     for (Side s : ms) {
       std::string tj;
       if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
@@ -149,7 +218,9 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       }
       const std::string mj = joint_name(mover_part, s);
       if (tj == mj) continue;
-      Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, direction);
+      // "cup the hand by the mouth": a cupped hand is at the mouth.
+      const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact" : direction;
+      Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, d);
       o.target = tj;
       if (fix) o.amount = "normal";
       if (Status st = interval(&o.time, &o.end, Action::kNone); !st.ok()) return st;
@@ -180,6 +251,48 @@ Expected<bool> Reader::rotate_parts(const Frame& f, Part part, const std::string
   return true;
 }
 
+// The spine and the head by their own words: "straighten up the torso", "stand more upright", "chest
+// up", "tuck the chin", "the landing is too stiff" (the knees at the landing).
+Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  // "straighten up the torso", "keep the torso upright": the spine extends.
+  const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+                       return is_torso_word(p.word);
+                     });
+  if (torso && has_any(m, {"straighten", "upright", "straight", "erect", "tall", "taller"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  // "stand more upright", "sit up straight", "straighten up": no part, the spine.
+  if (f.parts.empty() && (has_any(m, {"upright", "erect"}) || has_phrase(m, "straighten up") ||
+                          has_phrase(m, "sit up straight") || has_phrase(m, "sit up")))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  if (torso && has_any(m, {"round", "curl", "hunch", "bend", "flex"}) && !has_any(m, {"back", "backward"}))
+    return rotate_parts(f, Part::kWaist, "flex", ops);
+  // "the landing is too stiff" (-> bend), "land softer": the knees bend at the landing.
+  if (f.parts.empty() && (f.action == Action::kLand || f.action == Action::kJump) &&
+      (has_any(m, {"bend", "flex"}) || (f.action == Action::kLand && has_any(m, {"softer", "soft", "softly"}))))
+    return rotate_parts(f, Part::kKnee, "flex", ops);
+  // "make the bow shallower": less bend.
+  if (has(m, "bow") && has_any(m, {"shallower", "smaller", "less", "shallow"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  // "tuck the chin", "lift the chin": the head bends forward or back.
+  if (named(f, Part::kHead) && (has_any(m, {"tuck", "tucked", "duck", "inward"}) || (has(m, "in") && !has(m, "out"))))
+    return rotate_parts(f, Part::kHead, "flex", ops);
+  if (named(f, Part::kHead) && has_any(m, {"raise", "lift", "higher", "up"}) && !has(m, "down"))
+    return rotate_parts(f, Part::kHead, "extend", ops);
+  // "lean the upper body forward", "tilt the torso back", "chest up": the spine bends.
+  const bool only_torso = !f.parts.empty() && std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+    return p.part == Part::kChest || is_torso_word(p.word);
+  });
+  if (only_torso && has_any(m, {"lean", "tilt", "bend", "tip", "pitch"}) && has_any(m, {"forward", "forwards"}))
+    return rotate_parts(f, Part::kWaist, "flex", ops);
+  if (only_torso &&
+      (has_any(m, {"lean", "tilt", "bend", "tip", "arch"}) && has_any(m, {"back", "backward", "backwards"})))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  if (only_torso && named(f, Part::kChest) && has_any(m, {"up", "out", "lift", "raise", "open", "puff", "proud"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  return false;
+}
+
 // Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
 Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
@@ -192,6 +305,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   }
   auto rel = emit_relation(f, ops);
   if (!rel.ok() || *rel) return rel;
+  auto torso = emit_torso_head(f, ops);
+  if (!torso.ok() || *torso) return torso;
   // A limb word ("arm", "leg") with a direction: the shoulder or hip moves anatomically.
   for (const PartRef& p : f.parts) {
     const bool arm = p.word == "arm" || p.word == "arms";
@@ -205,19 +320,26 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   }
   const bool arm_word =
       std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "arm" || p.word == "arms"; });
-  if (has_any(m, {"bend", "bent", "flex"}) && named(f, Part::kKnee)) return rotate_parts(f, Part::kKnee, "flex", ops);
-  if (has_any(m, {"straighten", "straight", "lock", "extend"}) && (named(f, Part::kKnee) || named(f, Part::kFoot))) {
+  const bool leg_word =
+      std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "leg" || p.word == "legs"; });
+  // "keep the knees soft", "bend the right leg": the knee bends; "lock the elbows", "fully extended": straightens.
+  const bool bend = has_any(m, {"bend", "bent", "flex"}) ||
+                    (has_any(m, {"soft", "softer", "relaxed"}) && (named(f, Part::kKnee) || named(f, Part::kElbow)));
+  if (bend && (named(f, Part::kKnee) || leg_word)) return rotate_parts(f, Part::kKnee, "flex", ops);
+  if (has_any(m, {"straighten", "straight", "lock", "extend", "extended"}) &&
+      (named(f, Part::kKnee) || named(f, Part::kFoot))) {
     return rotate_parts(f, Part::kKnee, "extend", ops);
   }
-  if (has_any(m, {"bend", "bent", "flex"}) && (named(f, Part::kElbow) || named(f, Part::kHand))) {
+  if (bend && (named(f, Part::kElbow) || named(f, Part::kHand))) {
     return rotate_parts(f, Part::kElbow, "flex", ops);
   }
-  if (has_any(m, {"straighten", "straight", "extend"}) &&
+  if ((has_any(m, {"straighten", "straight", "extend", "extended"}) || (has(m, "lock") && named(f, Part::kElbow))) &&
       (named(f, Part::kElbow) || (named(f, Part::kHand) && (arm_word || !has(m, "extend"))))) {
     return rotate_parts(f, Part::kElbow, "extend", ops);
   }
   if (has_phrase(m, "lean forward") || has_phrase(m, "bend forward") || has_phrase(m, "bend over") ||
-      has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in") || has_phrase(m, "lean into")) {
+      has_any(m, {"bow", "hunch", "slouch"}) || has_phrase(m, "lean in") || has_phrase(m, "lean into") ||
+      has_phrase(m, "lean forward")) {
     return rotate_parts(f, Part::kWaist, "flex", ops);
   }
   if (has_phrase(m, "lean back") || has(m, "arch") || has_phrase(m, "bend back")) {
@@ -253,7 +375,7 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
     ops->push_back(o);
     return true;
   };
-  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit"}) || has_phrase(m, "get low") ||
+  if (has_any(m, {"squat", "crouch", "crouched", "duck", "sit", "sink", "settle", "dip"}) || has_phrase(m, "get low") ||
       has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") || has_phrase(m, "stay low") ||
       has_phrase(m, "stay lower") || has_phrase(m, "lower your body") || has_phrase(m, "lower your hips") ||
       has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
@@ -276,6 +398,12 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   // Actions: "kick higher", "punch further", "jump higher"; a jump itself ("hop at the start", "now
   // leap") lifts the body at that time (docs/MEO_LANGUAGE.md: do_translate("waist", "up", ...)).
   if (action != Action::kNone && parts.empty()) {
+    // "make the hop smaller", "more oomph on the kick": the action's own direction, less or more of it.
+    const bool smaller = has_any(m, {"smaller", "less", "weaker", "softer", "gentler", "lighter", "shorter"});
+    if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer", "big"}))) {
+      const bool up = action == Action::kJump || action == Action::kKick || action == Action::kWave;
+      dir = up ? (smaller ? "down" : "up") : smaller ? "backward" : "forward";
+    }
     if (dir.empty() && action == Action::kJump) dir = "up";
     if (dir.empty()) {
       const char* what = action == Action::kKick    ? "kick"
@@ -314,12 +442,24 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   if (part != Part::kHand && part != Part::kFoot) {
     return InvalidArgument("I did not understand how to move the " + p.word + "; name a hand or a foot.");
   }
-  std::vector<Side> ss;
-  if (Status s = sides(p, action, &ss); !s.ok()) return s;
-  for (Side s : ss) {
-    Op o = op(OpKind::kTranslate, joint_name(part, s), dir);
-    if (Status st = single_time(&o.time, action); !st.ok()) return st;
-    ops->push_back(o);
+  // "raise the left hand and the right foot": each hand or foot joined by "and" moves the same way.
+  std::vector<const PartRef*> movers = {&p};
+  for (size_t k = 1; k < parts.size(); ++k) {
+    const PartRef& q = parts[k];
+    const auto from = m.begin() + movers.back()->index, to = m.begin() + q.index;
+    if (q.index < 0 || movers.back()->index < 0 || std::find(from, to, "and") == to) break;
+    if (q.part != Part::kHand && q.part != Part::kFoot) break;
+    movers.push_back(&q);
+  }
+  for (const PartRef* mp : movers) {
+    std::vector<Side> ss;
+    if (Status s = sides(*mp, action, &ss); !s.ok()) return s;
+    const Part mpart = mp == &p ? part : mp->part;
+    for (Side s : ss) {
+      Op o = op(OpKind::kTranslate, joint_name(mpart, s), dir);
+      if (Status st = single_time(&o.time, action); !st.ok()) return st;
+      ops->push_back(o);
+    }
   }
   return true;
 }

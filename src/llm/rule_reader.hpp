@@ -63,10 +63,13 @@ class Reader {
   Expected<std::vector<Clause>> split_clauses(const Words& w) const;
   Expected<Frame> read_frame(const Clause& c, const When& shared);
   Expected<Frame> resolve(Frame f);
+  void share_times(std::vector<Frame>* frames) const;
   Expected<std::vector<program::Op>> emit(const Frame& f);
   // Pieces of the stages.
   When read_global_time(Words* w) const;
+  bool read_extreme_time(Words* w, When* wh) const;
   Expected<When> read_clause_time(const Words& clause);
+  std::string read_time_count(Words* w) const;
   Expected<When> read_clause_moment(const Words& clause);
   Expected<std::string> read_scope(Words* w) const;
   Status resolve_also(Frame* f);
@@ -74,6 +77,8 @@ class Reader {
   void resolve_sides(Frame* f);
   std::optional<PartRef> context_part(Part like) const;
   std::optional<Translation> read_meta();
+  std::optional<Translation> read_undo();
+  std::optional<Translation> read_less(const std::optional<program::Program>& last);
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
   // Side and moment resolution.
@@ -88,6 +93,7 @@ class Reader {
   Expected<bool> emit_posture(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_relation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_rotation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_torso_head(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_translation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> rotate_parts(const Frame& f, Part part, const std::string& dir, std::vector<program::Op>* ops);
   program::Op op(program::OpKind kind, const std::string& joint, const std::string& dir) const;
@@ -101,7 +107,9 @@ class Reader {
   std::string amount_ = "normal";
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
-  std::optional<PartRef> previous_part_;  // the first part of the previous clause ("... and lower it")
+  std::optional<PartRef> previous_part_;
+  Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
+                                                                // part of the previous clause ("... and lower it")
 };
 
 // The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).

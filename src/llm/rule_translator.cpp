@@ -101,6 +101,26 @@ bool has_predicate(const Words& w) {
   return std::any_of(w.begin(), w.end(), [](const std::string& x) { return is_any(x, kPredicate); });
 }
 
+// Verbs that start a clause of their own ("raise the hand and bend the knee").
+bool is_verb(const std::string& x) {
+  return is_any(x, {"raise",  "lift",  "drop",  "lower", "bend",  "straighten", "lean",  "look",   "put",   "keep",
+                    "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
+                    "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
+                    "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
+                    "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get",
+                    "duck",   "sink",  "dip",   "curl",  "tip",   "plant",      "pin"});
+}
+
+// The verb of an -ing form ("raising" -> "raise", "dropping" -> "drop"), "" when it is none.
+std::string ing_stem(const std::string& x) {
+  if (x.size() < 5 || x.compare(x.size() - 3, 3, "ing") != 0) return "";
+  const std::string base = x.substr(0, x.size() - 3);
+  for (const std::string& v : {base, base + "e", base.substr(0, base.size() - 1)}) {
+    if (is_verb(v)) return v;
+  }
+  return "";
+}
+
 // Words that say which way; "wave with the other hand too" has none and borrows the first hand's.
 bool has_direction(const Words& w) {
   return has_any(
@@ -126,10 +146,116 @@ PartRef part_of_joint(const std::string& joint) {
 bool leg_part(Part p) { return p == Part::kFoot || p == Part::kKnee || p == Part::kHip; }
 bool arm_part(Part p) { return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder; }
 
+// Whether the words from `from` on say a change ("..., straighten it out").
+bool says_after(const Words& raw, size_t from) {
+  for (size_t i = from; i < raw.size(); ++i) {
+    if (is_verb(raw[i]) || is_any(raw[i], {"higher", "lower", "further", "faster", "slower"})) return true;
+  }
+  return false;
+}
+
+// The opposite change: "leans forward" -> "lean back", "bends the knees" -> "straighten the knees".
+Words invert(const Words& w) {
+  static const std::pair<const char*, const char*> kOpposite[] = {
+      {"forward", "back"},   {"forwards", "back"},       {"back", "forward"},    {"backward", "forward"},
+      {"backwards", "forward"}, {"up", "down"},          {"down", "up"},         {"higher", "lower"},
+      {"lower", "higher"},   {"in", "out"},              {"out", "in"},          {"bend", "straighten"},
+      {"bends", "straighten"}, {"bending", "straighten"}, {"straighten", "bend"}, {"straightens", "bend"},
+      {"raise", "lower"},    {"raises", "lower"},        {"lift", "lower"},      {"lifts", "lower"},
+      {"leans", "lean"},     {"leaning", "lean"},        {"wide", "narrower"},   {"apart", "closer"},
+      {"spreads", "closer"}, {"high", "lower"},          {"low", "higher"}};
+  Words out;
+  for (const auto& x : w) {
+    std::string y = x;
+    for (const auto& [from, to] : kOpposite) {
+      if (x == from) y = to;
+    }
+    out.push_back(y);
+  }
+  return out;
+}
+
+// States (state_rewrites()): "the kick is a little low" -> "the kick is a little higher", when the
+// sentence is a description (it does not start with a verb) and asks nothing after it.
+Words apply_states(const Words& raw) {
+  if (raw.empty() || is_verb(normalize(raw)[0])) return raw;
+  Words out = raw;
+  for (size_t i = 1; i < out.size(); ++i) {
+    bool copula = false;
+    for (size_t k = i >= 4 ? i - 4 : 0; k < i; ++k) {
+      copula = copula || is_any(out[k], {"is", "are", "looks", "look", "seems", "seem", "feels", "sits", "sit",
+                                         "hangs", "hang", "stays", "isnt", "arent", "was", "were"});
+    }
+    if (!copula || (i + 1 < out.size() && out[i + 1] == "enough") || says_after(raw, i + 1)) continue;
+    for (const PhraseRewrite& st : state_rewrites()) {
+      if (out[i] == st.phrase) out[i] = st.canonical;
+    }
+  }
+  return out;
+}
+
+// Descriptive notes (note_rewrites()): "his knees look too stiff" -> "his knees look bend". A sentence
+// that also says what to do ("too high, bring it down") keeps its own words and drops the note.
+Words apply_notes(const Words& raw) {
+  const auto& notes = note_rewrites();
+  for (size_t i = 0; i < raw.size(); ++i) {
+    size_t best = notes.size(), len = 0;
+    for (size_t k = 0; k < notes.size(); ++k) {
+      const auto p = tokenize(notes[k].phrase);
+      if (p.size() > len && i + p.size() <= raw.size() &&
+          std::equal(p.begin(), p.end(), raw.begin() + static_cast<long>(i))) {
+        best = k;
+        len = p.size();
+      }
+    }
+    // "stop the foot from sliding" is no note: normalize() reads "from sliding" as "still"; nor is
+    // "make him more hunched" (normalize(): "hunch more").
+    if (best == notes.size() || (i > 0 && is_any(raw[i - 1], {"from", "more", "less", "stop", "dont", "no"}))) continue;
+    Words rest(raw.begin(), raw.begin() + static_cast<long>(i));
+    rest.insert(rest.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+    const Words says = normalize(rest);
+    // A change is asked by a verb that starts a clause ("too high, bring it down"), not by one inside
+    // a description ("the kick looks weak", "the hands aren't high enough at the end").
+    bool asks = false;
+    for (size_t j = 0; j < says.size(); ++j) {
+      const std::string& x = says[j];
+      const bool starts = j == 0 || is_any(says[j - 1], {",", "and", "then", "please", "just", "maybe", "you", "to",
+                                                        "try", "now", "so", "perhaps", "pls"});
+      const bool noun = is_any(x, {"look", "walk"}) || action_of(x) != Action::kNone;
+      asks = asks || (is_verb(x) && !noun && starts) ||
+             is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
+    }
+    Words out(raw.begin(), raw.begin() + static_cast<long>(i));
+    // "she leans forward too much": what she does, overdone; the fix is the opposite ("raise the arm,
+    // but not too much" starts with its verb: no description).
+    const bool overdone = is_any(notes[best].canonical, {"less", "closer"}) && i > 0 && !is_verb(normalize(raw)[0]) &&
+                          !says_after(raw, i + len) && invert(out) != out;
+    if (overdone) {
+      Words fixed = invert(out);
+      fixed.insert(fixed.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+      return apply_notes(fixed);
+    }
+    if (!asks) {
+      for (const auto& x : tokenize(notes[best].canonical)) out.push_back(x);
+    }
+    out.insert(out.end(), raw.begin() + static_cast<long>(i + len), raw.end());
+    return apply_notes(out);
+  }
+  return apply_states(raw);
+}
+
 }  // namespace
 
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
-  w_ = normalize(raw_);
+  w_ = normalize(apply_notes(raw_));
+  // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
+  for (size_t i = 1; i < w_.size(); ++i) {
+    const std::string stem = ing_stem(w_[i]);
+    if (!stem.empty() && is_any(w_[i - 1], {"mind", "try", "keep", "start", "begin", "consider"})) {
+      w_[i] = stem;
+      if (w_[i - 1] != "keep") w_.erase(w_.begin() + static_cast<long>(i - 1));
+    }
+  }
 }
 
 Translation Reader::make(std::vector<Op> ops, int load, const std::string& reading) const {
@@ -142,6 +268,53 @@ Translation Reader::make(std::vector<Op> ops, int load, const std::string& readi
   for (const auto& n : notes_) t.message += (t.message.empty() ? "" : "; ") + n;
   t.assumptions = notes_;
   return t;
+}
+
+// Times shared between clauses: a clause that is only a time, or only names an action, gives it to the
+// next; a clause without its own time takes the time of a clause it is joined to with "and".
+void Reader::share_times(std::vector<Frame>* frames) const {
+  std::vector<Frame>& fr = *frames;
+  // "at the top of the jump, raise your hands": a clause that was only a time gives it to the next.
+  for (size_t i = 0; i + 1 < fr.size(); ++i) {
+    if (!fr[i].words.empty() || !fr[i].own_time) continue;
+    if (!fr[i + 1].own_time) {
+      fr[i + 1].when = fr[i].when;
+      fr[i + 1].own_time = true;
+    }
+    fr.erase(fr.begin() + static_cast<long>(i));
+    --i;
+  }
+  // "on the third kick, lean back", "during the jump, raise the arms": a clause that only names an
+  // action gives its moment (and which occurrence) to the next.
+  for (size_t i = 0; i + 1 < fr.size(); ++i) {
+    const Words& x = fr[i].words;
+    const bool only_action = !x.empty() && is_any(x[0], {"on", "at", "during", "in", "for", "with", "by"}) &&
+                             fr[i].action != Action::kNone && fr[i].parts.empty() && !has_direction(x) &&
+                             std::none_of(x.begin(), x.end(), [](const std::string& y) {
+                               return is_verb(y) && action_of(y) == Action::kNone;
+                             });
+    if (!only_action || fr[i + 1].own_time) continue;
+    When wh = fr[i].when;
+    if (wh.kind == When::kNone) {
+      wh.kind = When::kAction;
+      wh.action = fr[i].action;
+      wh.fn = x[0] == "during" ? TimeFn::kAsJoint : TimeFn::kWhenJoint;
+    }
+    fr[i + 1].when = wh;
+    fr[i + 1].own_time = true;
+    fr.erase(fr.begin() + static_cast<long>(i));
+    --i;
+  }
+  // "look up and lean back at the end": a clause without its own time or action takes the time of
+  // a clause it is joined to with "and".
+  for (size_t i = 0; i < fr.size(); ++i) {
+    if (fr[i].own_time || fr[i].action != Action::kNone || fr[i].when.kind != When::kNone) continue;
+    for (size_t k = 0; k < fr.size(); ++k) {
+      const bool joined = k > i ? !fr[k].after_then : !fr[i].after_then;
+      if (k != i && fr[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
+        fr[i].when = fr[k].when;
+    }
+  }
 }
 
 // The whole reading: meta instructions, then the stages in order.
@@ -159,6 +332,14 @@ Expected<Translation> Reader::read() {
   latest_ = s_.motion_count() - 1;
   if (auto meta = read_meta()) return *meta;
   Words words = w_;
+  // "lower the foot so it is flat on the ground": the purpose says why, the clause before it what.
+  for (size_t i = 1; i + 1 < words.size(); ++i) {
+    if (words[i] != "so" || !is_any(words[i + 1], {"it", "that", "he", "she", "they", "its", "the", "his", "her"}))
+      continue;
+    const Words before(words.begin(), words.begin() + static_cast<long>(i));
+    if (has_predicate(before)) words.resize(i);
+  }
+  while (!words.empty() && words.back() == ",") words.pop_back();
   auto shared = take_time_clause(&words);
   if (!shared.ok()) return not_understood(shared.status().message());
   auto clauses = split_clauses(words);
@@ -169,30 +350,16 @@ Expected<Translation> Reader::read() {
     if (!f.ok()) return not_understood(f.status().message());
     frames.push_back(std::move(f).value());
   }
-  // "at the top of the jump, raise your hands": a clause that was only a time gives it to the next.
-  for (size_t i = 0; i + 1 < frames.size(); ++i) {
-    if (!frames[i].words.empty() || !frames[i].own_time) continue;
-    if (!frames[i + 1].own_time) {
-      frames[i + 1].when = frames[i].when;
-      frames[i + 1].own_time = true;
-    }
-    frames.erase(frames.begin() + static_cast<long>(i));
-    --i;
-  }
-  // "look up and lean back at the end": a clause without its own time or action takes the time of
-  // a clause it is joined to with "and".
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (frames[i].own_time || frames[i].action != Action::kNone || frames[i].when.kind != When::kNone) continue;
-    for (size_t k = 0; k < frames.size(); ++k) {
-      const bool joined = k > i ? !frames[k].after_then : !frames[i].after_then;
-      if (k != i && frames[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
-        frames[i].when = frames[k].when;
-    }
-  }
+  share_times(&frames);
   std::vector<Op> ops;
-  for (Frame& f : frames) {
-    auto r = resolve(std::move(f));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    // "the raised arm is bent, straighten it": the first clause says what "it" is, the second what to do.
+    const bool says_what = !frames[i].words.empty() && !is_verb(frames[i].words[0]) &&
+                           has_any(frames[i].words, {"is", "are", "looks", "seems", "feels", "was"}) &&
+                           i + 1 < frames.size() && frames[i + 1].pronoun && !frames[i].parts.empty();
+    auto r = resolve(std::move(frames[i]));
     if (!r.ok()) return not_understood(r.status().message());
+    if (says_what) continue;
     const std::string occurrence = r->when.occurrence;
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
@@ -212,23 +379,34 @@ Expected<Translation> Reader::read() {
 
 // "X and Y" / "X, then Y" / "X then Y", where Y starts with a verb of its own.
 Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
-  static const std::initializer_list<const char*> kVerbs = {
-      "raise",  "lift",  "drop",  "lower", "bend",  "straighten", "lean",  "look",   "put",   "keep",
-      "hold",   "move",  "bring", "push",  "pull",  "spread",     "tuck",  "swing",  "reach", "extend",
-      "open",   "cross", "clap",  "touch", "guard", "cover",      "squat", "crouch", "stand", "freeze",
-      "pause",  "stop",  "slow",  "speed", "walk",  "jump",       "hop",   "leap",   "kick",  "punch",
-      "finish", "end",   "point", "tilt",  "nod",   "bow",        "play",  "make",   "have",  "get"};
   std::vector<Clause> out(1);
   for (size_t i = 0; i < w.size(); ++i) {
     const bool then = w[i] == "then" || (w[i] == "," && i + 1 < w.size() && w[i + 1] == "then");
-    const bool joiner = then || w[i] == "and" || w[i] == ",";
+    // "lean forward while bending the knees": two edits at once.
+    const bool while_verb = w[i] == "while" && i + 1 < w.size() && (is_verb(w[i + 1]) || !ing_stem(w[i + 1]).empty());
+    const bool joiner = then || w[i] == "and" || w[i] == "," || while_verb;
     size_t next = i + 1;
     if (w[i] == "," && next < w.size() && (w[next] == "then" || w[next] == "and")) ++next;
     const Words& left = out.back().words;
     const bool left_says = has_predicate(left) || first_action(left) != Action::kNone;
-    if (joiner && left_says && next < w.size() && (then || is_any(w[next], kVerbs))) {
+    // "head up, chest out": a comma, then a body part with its own direction.
+    bool part_clause = false;
+    if (w[i] == "," && next < w.size()) {
+      size_t k = next;
+      if (is_any(w[k], {"the", "his", "her", "your", "their"}) && k + 1 < w.size()) ++k;
+      Words rest;
+      for (size_t j = k; j < w.size() && w[j] != ","; ++j) rest.push_back(w[j]);
+      part_clause = !find_parts({w[k]}).empty() && has_predicate(rest);
+    }
+    // "look up while raising the hands": the -ing form starts the second clause, read as the verb.
+    const std::string stem = w[i] == "while" && next < w.size() ? ing_stem(w[next]) : "";
+    if (joiner && left_says && next < w.size() && (then || is_verb(w[next]) || part_clause || !stem.empty())) {
       Clause c;
       c.after_then = then;
+      if (!stem.empty()) {
+        c.words.push_back(stem);
+        ++next;
+      }
       out.push_back(c);
       i = next - 1;
       continue;
@@ -244,6 +422,7 @@ Expected<std::vector<Clause>> Reader::split_clauses(const Words& w) const {
 // "as soon as you land, ...". Removes it from `w`; kNone when there is none.
 Expected<When> Reader::take_time_clause(Words* w) {
   Words& x = *w;
+  const std::string occurrence = read_time_count(&x);
   for (size_t i = 0; i < x.size(); ++i) {
     if (!is_any(x[i], {"when", "as", "while", "after", "before", "once", "until", "during"})) continue;
     if (x[i] == "as" && i + 1 < x.size() && is_any(x[i + 1], {"well", "much", "far", "high", "if", "a"})) continue;
@@ -275,12 +454,41 @@ Expected<When> Reader::take_time_clause(Words* w) {
                              "; put a comma after the moment, "
                              "for example \"when the right foot is highest, raise your left hand\".");
     }
+    if (wh->occurrence.empty()) wh->occurrence = occurrence;
     time_words_ = join(clause);
-    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(std::min(stop + 1, x.size())));
+    // The comma that ended the clause goes with it; a clause that ended without one keeps the next word.
+    const size_t cut = stop < x.size() && x[stop] == "," ? stop + 1 : stop;
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(cut));
     if (!x.empty() && x.back() == ",") x.pop_back();
     return wh;
   }
   return When{};
+}
+
+// "every time the foot lands", "the second time he kicks", "whenever": the time clause's "when" and
+// which occurrence it counts ("all" or a number; "" for none). Rewrites the words to "when".
+std::string Reader::read_time_count(Words* w) const {
+  static const std::pair<const char*, const char*> kCount[] = {
+      {"first", "1"}, {"second", "2"}, {"third", "3"}, {"fourth", "4"}, {"fifth", "5"}, {"every", "all"},
+      {"each", "all"}, {"any", "all"}};
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (x[i] == "whenever") {
+      x[i] = "when";
+      return "all";
+    }
+    if (x[i] != "time" || i == 0 || i + 1 >= x.size()) continue;
+    for (const auto& [word, n] : kCount) {
+      if (x[i - 1] != word) continue;
+      size_t from = i - 1;
+      if (from > 0 && x[from - 1] == "the") --from;
+      if (from > 0 && is_any(x[from - 1], {"on", "at", "by"})) --from;
+      x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i));
+      x[from] = "when";
+      return n;
+    }
+  }
+  return "";
 }
 
 // One time clause: "when" + an action ("you kick", "landing"), "in the air", or a part and a moment
@@ -313,6 +521,23 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
   }
   const Action a = first_action(c, 1);
   const auto parts = find_parts(Words(c.begin() + 1, c.end()));
+  // "while the leg is up", "when the arm is raised": the part at its highest.
+  if (moment.empty() && !parts.empty() && has_any(c, {"up", "raised", "lifted", "aloft", "high", "air", "airborne"}))
+    moment = "highest";
+  // "as the left heel strikes": a foot striking is the foot touching the ground, not a punch.
+  const bool foot = std::any_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part == Part::kFoot; });
+  if (foot && (has_any(c, {"strikes", "strike", "contacts", "meets", "down", "planted"}) ||
+               has_phrase(c, "on the ground") || has_phrase(c, "on the floor")))
+    moment = "touches_ground";
+  const bool body = std::none_of(parts.begin(), parts.end(), [](const PartRef& q) { return q.part != Part::kGround; });
+  if (body && a == Action::kNone && (moment == "leaves_ground" || moment == "touches_ground")) {
+    // "right before he takes off", "as soon as he touches down": the foot that leaves the ground most.
+    wh.kind = When::kJoint;
+    wh.joint = joint_name(Part::kFoot, motion_side(Part::kFoot, "the foot that leaves the ground"));
+    wh.moment = moment;
+    if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
+    return wh;
+  }
   const bool in_air = has_phrase(c, "in the air") || has_phrase(c, "airborne");
   if (in_air && parts.empty()) {
     wh.kind = When::kJoint;
@@ -365,7 +590,12 @@ When Reader::read_global_time(Words* w) const {
     const auto p = tokenize(phrase);
     for (size_t i = 0; i + p.size() <= w->size(); ++i) {
       if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
-      w->erase(w->begin() + static_cast<long>(i), w->begin() + static_cast<long>(i + p.size()));
+      // "on the last frame", "in the final second": the preposition goes with the time ("move the hand in
+      // at the start" keeps its direction).
+      const bool prep = i > 0 && p[0] == "the" &&
+                        is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards", "toward",
+                                             "around", "until", "till"});
+      w->erase(w->begin() + static_cast<long>(prep ? i - 1 : i), w->begin() + static_cast<long>(i + p.size()));
       return true;
     }
     return false;
@@ -375,28 +605,40 @@ When Reader::read_global_time(Words* w) const {
     for (const char* p : phrases) found = take(p) || found;
     return found;
   };
+  if (read_extreme_time(w, &wh)) return wh;
   if (any({"the whole time", "all the time", "throughout", "always", "the entire time", "the entire motion",
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
     wh.kind = When::kGlobal;
     wh.moment = "entire_motion";
-  } else if (any({"at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
-                  "start of", "beginning of"})) {
+  } else if (any({"the opening seconds", "the opening frames", "for the first half", "the first half", "first half",
+                  "the first part", "the opening", "early on",
+                  "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
+                  "start of", "beginning of", "the first frame", "the first second", "the first moment",
+                  "the first pose", "the opening pose", "the first few frames", "the first few seconds",
+                  "the first seconds", "early in the clip", "the start", "the beginning"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
-  } else if (any({"at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
+  } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
+                  "the last frame", "the final frame", "the last second", "the final second", "the last moment",
+                  "the final moment", "the last pose", "the final pose", "the last few frames", "the final moments",
+                  "the last few seconds", "the final seconds", "the closing seconds", "late in the clip", "later on",
+                  "from the middle on", "from the middle onwards", "from halfway on",
+                  "at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
-  } else if (any({"in the middle", "halfway", "midway", "the middle of", "middle of"})) {
+  } else if (any({"in the middle", "at the middle", "the middle part", "the midpoint", "halfway through", "halfway",
+                  "midway", "the middle of", "middle of", "the middle"})) {
     wh.kind = When::kGlobal;
     wh.moment = "middle_of_motion";
   } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
     wh.kind = When::kCurrent;
-  } else if (any({"at the top of the jump", "the top of the jump", "top of your jump", "the peak of the jump"})) {
+  } else if (any({"in the air", "while airborne"})) {
+    wh.kind = When::kJoint;  // "tuck the knees in the air": the body at its highest
+    wh.joint = "waist";
+    wh.moment = "highest";
+  } else if (any({"top of your jump"})) {
     wh.kind = When::kAction;
     wh.action = Action::kJump;
-  } else if (any({"at the top of the kick", "the top of the kick", "the peak of the kick"})) {
-    wh.kind = When::kAction;
-    wh.action = Action::kKick;
   } else {
     const int i = find_any(*w, {"frame"});
     const size_t n = static_cast<size_t>(i + 1);
@@ -407,7 +649,55 @@ When Reader::read_global_time(Words* w) const {
       w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(n + 1));
     }
   }
+  // "in the middle of the clip": the clip itself is no part of the edit.
+  if (wh.kind == When::kGlobal) {
+    any({"of the clip", "of the motion", "of the animation", "of the take", "of the shot", "of the sequence",
+         "of the video", "of the move", "of the routine", "of the clip", "of it"});
+  }
   return wh;
+}
+
+// "at the lowest point", "at the bottom of the bow", "at the top of the hop", "at its peak": the
+// extreme of the whole body (a dip is the waist at its lowest), or of the action named after "of".
+// Read and removed from the clause.
+bool Reader::read_extreme_time(Words* w, When* wh) const {
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const bool top = is_any(x[i], {"top", "peak", "highest", "height", "apex"});
+    const bool bottom = is_any(x[i], {"bottom", "lowest", "low", "deepest"});
+    if (!top && !bottom) continue;
+    if (i == 0 || !is_any(x[i - 1], {"the", "its", "his", "her", "their"})) continue;
+    if (x[i] == "low" && (i + 1 >= x.size() || x[i + 1] != "point")) continue;
+    size_t from = i - 1, to = i + 1;
+    if (from > 0 && is_any(x[from - 1], {"at", "in", "on", "near", "around", "by"})) --from;
+    if (to < x.size() && x[to] == "point") ++to;
+    Action a = Action::kNone;
+    if (to + 1 < x.size() && x[to] == "of") {
+      size_t k = to + 1;
+      if (k < x.size() && is_any(x[k], {"the", "his", "her", "your", "their", "each", "a"})) ++k;
+      if (k >= x.size()) continue;
+      a = action_of(x[k]);
+      const bool dip = is_any(x[k], {"bow", "dip", "bend", "squat", "crouch", "lunge", "plie", "duck", "scoop"});
+      if (a == Action::kNone && !dip) continue;
+      to = k + 1;
+    } else if (x[i] == "height" || x[i] == "apex") {
+      continue;
+    } else {
+      a = first_action(x);  // "snap the kicking leg straight at the top": the kick's top
+    }
+    if (a != Action::kNone && a != Action::kSquat && top) {
+      wh->kind = When::kAction;
+      wh->action = a;
+    } else {
+      wh->kind = When::kJoint;
+      wh->joint = "waist";
+      wh->moment = top ? "highest" : "lowest";
+    }
+    wh->fn = TimeFn::kWhenJoint;
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    return true;
+  }
+  return false;
 }
 
 // ---- stage 2: frames -------------------------------------------------------------------------
@@ -432,6 +722,16 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   f.words.erase(std::remove(f.words.begin(), f.words.end(), ","), f.words.end());
   f.parts = find_parts(f.words);
   f.action = first_action(f.words);
+  // "punch lower, into the belly", "kick at the head": the part a strike aims at is no part that moves.
+  if (f.action == Action::kPunch || f.action == Action::kKick) {
+    f.parts.erase(std::remove_if(f.parts.begin(), f.parts.end(),
+                                 [&](const PartRef& p) {
+                                   size_t k = static_cast<size_t>(p.index);
+                                   while (k > 0 && is_any(f.words[k - 1], {"the", "his", "her", "their", "your"})) --k;
+                                   return k > 0 && is_any(f.words[k - 1], {"into", "at", "towards", "toward"});
+                                 }),
+                  f.parts.end());
+  }
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);
@@ -474,7 +774,8 @@ Expected<std::string> Reader::read_scope(Words* words) const {
   static const std::pair<const char*, const char*> kOrdinal[] = {
       {"first", "1"},  {"1st", "1"},         {"second", "2"},         {"2nd", "2"}, {"third", "3"},   {"3rd", "3"},
       {"fourth", "4"}, {"4th", "4"},         {"fifth", "5"},          {"5th", "5"}, {"every", "all"}, {"each", "all"},
-      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""}};
+      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""},
+      {"both", "all"}};
   static const std::initializer_list<const char*> kEvent = {
       "kick", "kicks", "punch",  "punches", "jump", "jumps", "hop",     "hops",     "step", "steps",
       "wave", "waves", "strike", "strikes", "jab",  "jabs",  "landing", "landings", "leap", "leaps"};
@@ -495,6 +796,14 @@ Expected<std::string> Reader::read_scope(Words* words) const {
                          w[k] + "\" or \"every " + w[k] + "\".");
     }
     return std::string(ord->second);
+  }
+  // "kick higher every time": every occurrence of the clause's action.
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    if (is_any(w[i], {"every", "each"}) && w[i + 1] == "time" && (i + 2 == w.size() || w[i + 2] == ",") &&
+        first_action(w) != Action::kNone) {
+      w.erase(w.begin() + static_cast<long>(i), w.begin() + static_cast<long>(i + 2));
+      return std::string("all");
+    }
   }
   // "the kick here", "the punch right here", "the kick at the playhead".
   for (size_t i = 0; i < w.size(); ++i) {
@@ -696,30 +1005,108 @@ std::optional<program::Program> Reader::last_program(const std::string* limb) co
   return std::nullopt;
 }
 
+// "undo", "undo the last two changes", "scrap that", "go back to the original", "start over": a
+// sentence made only of undo words. Undo after undo keeps stepping back, as Session::undo() does
+// (Session::undo_target()); "two" / "twice" steps back that many edits, "the original" to motion_0.
+std::optional<Translation> Reader::read_undo() {
+  static const std::initializer_list<const char*> kVerb = {
+      "undo",   "revert", "scrap", "cancel", "discard", "forget", "scratch", "rollback", "reset", "restart",
+      "remove", "delete", "erase", "reverse", "nevermind", "restore", "rewind", "ignore"};
+  static const std::initializer_list<const char*> kFiller = {
+      "that",   "it",    "this",     "the",      "last",    "latest", "previous", "change", "changes", "edit",
+      "edits",  "step",  "steps",    "one",      "ones",    "my",     "those",    "them",   "these",   "please",
+      "just",   "actually", "oops",  "no",       "wait",    "hmm",    "ugh",      "sorry",  "go",      "back",
+      "to",     "how",   "was",      "before",   "all",     "everything", "original", "version", "two", "three",
+      "twice",  "thrice", "2",       "3",        "again",   "mind",   "never",    "out",    "take",    "put",
+      "start",  "over",  "roll",     "beginning", "scratch", "from",  "of",       "way",    "what",    "i",
+      "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s",
+      "nope",   "worse", "better",   "liked",    "prefer",  "preferred", "was",   "is",     "looked",  "thats",
+      "changed", "mind", "looks",    "wrong",    "bad",     "both",   "ctrl",     "z",      "cmd"};
+  const bool said = has_any(w_, kVerb) || has_phrase(w_, "go back") || has_phrase(w_, "take that back") ||
+                    has_phrase(w_, "take it back") || has_phrase(w_, "start over") || has_phrase(w_, "roll back") ||
+                    has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || has(w_, "back") ||
+                    has_phrase(w_, "ctrl z") || has_phrase(w_, "take that out") || has_phrase(w_, "take it out") ||
+                    (has(w_, "before") && has_any(w_, {"better", "liked", "prefer", "preferred"}));
+  if (!said) return std::nullopt;
+  // "undo the kick change", "revert the arm": a sentence that starts with undo is one, whatever it names.
+  const bool leads = is_any(w_[0], {"undo", "revert"});
+  for (const auto& x : w_) {
+    if (!leads && x != "," && !is_any(x, kVerb) && !is_any(x, kFiller) && x.rfind("motion_", 0) != 0)
+      return std::nullopt;
+  }
+  if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
+  // "go back to motion_1": that motion.
+  for (const auto& x : w_) {
+    const auto n = x.rfind("motion_", 0) == 0 ? program::motion_index(x) : std::nullopt;
+    if (!n) continue;
+    if (*n < 0 || *n > latest_) {
+      return not_understood("There is no " + x + " to go back to: the session has motion_0 to motion_" +
+                            std::to_string(latest_) + ".");
+    }
+    Translation t;
+    t.kind = Translation::Kind::kRestore;
+    t.restore = *n;
+    t.undo = true;
+    t.message = "undo: back to " + x;
+    return t;
+  }
+  const bool original = has_any(w_, {"original", "everything", "beginning", "reset", "restart"}) ||
+                        has_phrase(w_, "start over") || has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
+  const int steps = original                                    ? 1 << 20
+                    : has_any(w_, {"three", "thrice", "3"})      ? 3
+                    : has_any(w_, {"two", "twice", "2", "both"}) ? 2
+                                                                 : 1;
+  int target = s_.undo_target();
+  if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
+  for (int k = 1; k < steps && target > 0; ++k) {
+    int i = target;
+    while (i > 0 && s_.entry(i).undo) i = s_.entry(i).loaded_from;
+    target = i > 0 ? std::max(0, s_.entry(i).loaded_from) : 0;
+  }
+  Translation t;
+  t.kind = Translation::Kind::kRestore;
+  t.restore = target;
+  t.undo = true;
+  t.message = "undo: back to motion_" + std::to_string(t.restore);
+  return t;
+}
+
+// "less", "tone it down", "not so much", "make it smaller": the last edit again, from the motion it was
+// applied to, one amount smaller (a_lot -> normal -> slightly).
+std::optional<Translation> Reader::read_less(const std::optional<program::Program>& last) {
+  static const std::initializer_list<const char*> kWords = {
+      "less", "smaller", "a", "bit", "little", "slightly", "it", "that", "thats", "please", "now", "just", "much",
+      "so", "not", "make", "way", "lot", "tad", "the", "edit", "change", "bit", "do", "a", "and", ","};
+  if (!has_any(w_, {"less", "smaller"})) return std::nullopt;
+  for (const auto& x : w_) {
+    if (!is_any(x, kWords)) return std::nullopt;
+  }
+  if (!last) return std::nullopt;
+  program::Program p = *last;
+  for (Op& op : p.ops) {
+    if (op.kind == OpKind::kFixJoint) continue;
+    op.amount = op.amount == "a_lot" ? "normal" : "slightly";
+  }
+  const auto load = program::motion_index(p.load);
+  if (!load) return std::nullopt;
+  return make(p.ops, *load, "the last edit, smaller, applied to " + p.load);
+}
+
 // undo, "no, the other hand", again / "and higher".
 std::optional<Translation> Reader::read_meta() {
   const std::string all = join(w_);
-  static const char* undo[] = {"undo",   "undo that",   "undo it",        "go back",
-                               "revert", "revert that", "take that back", "undo the last edit",
-                               "back",   "never mind",  "nevermind"};
-  for (const char* u : undo) {
-    if (all == u) {
-      if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
-      // Undo after undo keeps stepping back, as Session::undo() does (Session::undo_target()).
-      const int target = s_.undo_target();
-      if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
-      Translation t;
-      t.kind = Translation::Kind::kRestore;
-      t.restore = target;
-      t.undo = true;
-      t.message = "undo: back to motion_" + std::to_string(t.restore);
-      return t;
-    }
-  }
+  if (auto u = read_undo()) return u;
   auto last = last_program();
   const bool also = has_any(w_, {"too", "also", "both"});
-  const bool correction = !also && has_any(w_, {"other", "opposite"}) &&
-                          (has_any(w_, {"no", "not", "wrong", "instead"}) || (w_.size() <= 5 && !has_predicate(w_)));
+  // "no, the other hand", "wrong side", "swap sides", "mirror it": the last edit on the other side.
+  const bool swap = has_any(w_, {"swap", "switch", "flip", "mirror", "mirrored"}) && !has_direction(w_) &&
+                    (w_.size() <= 5 || has_any(w_, {"side", "sides", "hands", "legs", "arms", "feet"}));
+  const bool wrong = has(w_, "wrong") && !has_predicate(w_) &&
+                     has_any(w_, {"side", "hand", "arm", "leg", "foot", "one", "knee", "elbow"});
+  const bool correction = !also && (swap || wrong ||
+                                    (has_any(w_, {"other", "opposite"}) &&
+                                     (has_any(w_, {"no", "not", "wrong", "instead"}) ||
+                                      (w_.size() <= 5 && !has_predicate(w_)))));
   if (correction) {
     // "the other leg" switches the legs only; "the other side" everything.
     std::string limb;
@@ -741,20 +1128,37 @@ std::optional<Translation> Reader::read_meta() {
     const int load = *program::motion_index(p.load);
     return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
   }
+  if (auto l = read_less(last)) return l;
+  // "do it again but with the other hand": the last edit once more, mirrored, on top of it.
+  if (has(w_, "again") && has_any(w_, {"other", "opposite"}) && !has_direction(w_) && last) {
+    program::Program p = *last;
+    for (Op& op : p.ops) mirror(&op, "");
+    return make(p.ops, latest_, "the last edit again on the other side, on motion_" + std::to_string(latest_));
+  }
   const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
-                     has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more";
+                     has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more" ||
+                     has_phrase(w_, "one more time") || has_phrase(w_, "same again") || all == "repeat that" ||
+                     all == "again please";
   // "higher", "and higher", "even higher", "higher still", "a bit more": only comparatives and intensity words.
   static const char* kComparative[] = {
       "higher",   "lower", "further", "farther", "more", "wider", "even", "a",  "bit",  "little",  "lot", "much", "way",
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
+  // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
+  static const char* kFollowUp[] = {"make", "it",    "that", "please", "just", "bigger",
+                                    "stronger", "do", "go", "push", "of", "good", "is", "its", "thats", "now", "but"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
-  bool comparative_only = !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider"}) ||
-                                          (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
+  bool comparative_only =
+      !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||
+                      (and_then && has_any(w_, {"up", "down", "forward", "out", "back"})));
+  bool follow_up = false;
   for (const auto& x : w_) {
-    bool ok = false;
+    bool ok = false, extra = false;
     for (const char* c : kComparative) ok = ok || x == c;
-    comparative_only = comparative_only && ok;
+    for (const char* c : kFollowUp) extra = extra || x == c;
+    follow_up = follow_up || (!ok && extra);
+    comparative_only = comparative_only && (ok || extra);
   }
+  if (follow_up && !last) comparative_only = false;
   if ((again || comparative_only) && !has_any(w_, {"faster", "slower", "quicker"})) {
     if (!last) return not_understood("There is no earlier edit to repeat.");
     program::Program p = *last;
@@ -808,6 +1212,9 @@ Expected<std::pair<std::string, std::string>> Reader::action_moment(Action a) {
 Side Reader::action_side(Action a) {
   Side s = side_from_context(req_.context, a);
   if (s != Side::kUnknown) return s;
+  const bool leg_action = a == Action::kKick || a == Action::kStep || a == Action::kLand;
+  // "straighten the right arm when punching": the clause's own limb is the one that punches.
+  if (Side said = leg_action ? said_leg_ : said_arm_; said != Side::kUnknown) return said;
   const Motion& m = s_.motion(latest_);
   const MotionAnalysis an(m, s_.body_height());
   const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
@@ -857,6 +1264,11 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
   }
   const bool leg = leg_part(p.part);
   Action a = action;
+  // "just after the punch lands, pull the hand back": the limb of the time's action.
+  const bool time_limb =
+      when_.kind == When::kAction &&
+      (leg ? when_.action == Action::kKick : when_.action == Action::kPunch || when_.action == Action::kWave);
+  if (a == Action::kNone && time_limb) action = a = when_.action;
   if (a == Action::kNone) a = leg ? Action::kKick : Action::kPunch;
   const Side ctx = side_from_context(req_.context, a);
   if (ctx != Side::kUnknown && (action != Action::kNone || !req_.context.empty())) {
@@ -871,7 +1283,7 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
   const bool talks =
       req_.context.empty() || (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
                                    : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises",
-                                                 "punch", "punches", "fist", "elbow"}));
+                                                 "raise", "punch", "punches", "fist", "elbow"}));
   if (talks) {
     const Side s = motion_side(p.part, "the one that moves", true);
     if (s != Side::kUnknown) {
@@ -987,6 +1399,12 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
 
 Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   if (!f.copied.empty()) return f.copied;
+  said_arm_ = said_leg_ = Side::kUnknown;
+  for (const PartRef& p : f.parts) {
+    if (p.index < 0 || (p.side != Side::kLeft && p.side != Side::kRight)) continue;
+    if (arm_part(p.part) && said_arm_ == Side::kUnknown) said_arm_ = p.side;
+    if (leg_part(p.part) && said_leg_ == Side::kUnknown) said_leg_ = p.side;
+  }
   when_ = f.when;
   amount_ = f.amount;
   std::vector<Op> ops;

@@ -83,6 +83,13 @@ const PartWord kPartWords[] = {
     {"butt", Part::kWaist, false},        {"ground", Part::kGround, false},     {"floor", Part::kGround, false},
     {"heel", Part::kFoot, false},         {"heels", Part::kFoot, true},         {"toe", Part::kFoot, false},
     {"toes", Part::kFoot, true},
+    // Informal and descriptive body words (docs/NATURAL_LANGUAGE.md, "The fresh table").
+    {"noggin", Part::kHead, false},       {"skull", Part::kHead, false},        {"neck", Part::kHead, false},
+    {"mouth", Part::kHead, false},        {"jaw", Part::kHead, false},          {"trunk", Part::kChest, false},
+    {"palm", Part::kHand, false},         {"palms", Part::kHand, true},         {"heart", Part::kChest, false},
+    {"forehead", Part::kHead, false},     {"ear", Part::kHead, false},          {"cheek", Part::kHead, false},
+    {"belly", Part::kWaist, false},       {"stomach", Part::kWaist, false},     {"stance", Part::kWaist, false},
+    {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
 };
 
 const std::vector<PhraseRewrite> kRewrites = {
@@ -93,6 +100,14 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"just after", "after", ""},
     {"right after", "after", ""},
     {"the ending", "the end", ""},
+    {"pushes off", "leaves", "\"pushes off\", \"takes off\" = the foot leaves the ground (\"leaves_ground\")"},
+    {"push off", "leave", ""},
+    {"pushing off", "leaves", ""},
+    {"takes off", "leaves", ""},
+    {"take off", "leave", ""},
+    {"taking off", "leaves", ""},
+    {"lifts off", "leaves", ""},
+    {"toes off", "leaves", ""},
     // Intensity.
     {"a touch", "slightly", "\"a touch\", \"a notch\", \"a tad\" = amount=\"slightly\""},
     {"a notch", "slightly", ""},
@@ -106,6 +121,94 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"quicker", "faster", ""},
     {"quick", "faster", ""},
     {"slow motion", "slower", ""},
+    {"slo mo", "slower", ""},
+    {"slow mo", "slower", ""},
+    {"slomo", "slower", ""},
+    {"speed it up", "faster", "\"speed it up\", \"slow it down\" = the whole clip faster / slower"},
+    {"speed that up", "faster", ""},
+    {"speed things up", "faster", ""},
+    {"speed everything up", "faster", ""},
+    {"slow it down", "slower", ""},
+    {"slow things down", "slower", ""},
+    {"slow everything down", "slower", ""},
+    {"not enough", "more", ""},
+    {"more hunched", "hunch more", ""},
+    {"more slouched", "slouch more", ""},
+    {"more stooped", "hunch more", ""},
+    {"root", "pin", ""},
+    {"quicken", "faster", ""},
+    {"half speed", "slower", "\"half speed\", \"drag out\", \"more leisurely\" = slower; \"double speed\" = faster"},
+    {"double speed", "faster", ""},
+    {"twice as fast", "much faster", ""},
+    {"drag out", "slower", ""},
+    {"draw out", "slower", ""},
+    {"more leisurely", "slower", ""},
+    {"leisurely", "slower", ""},
+    {"linger", "pause", "\"linger\", \"dwell\", \"hold for a beat\" = do_change_speed(\"pause\", ...)"},
+    {"lingers", "pause", ""},
+    {"dwell", "pause", ""},
+    {"for a beat", "", ""},
+    {"for a moment", "", ""},
+    {"for a second", "", ""},
+    {"quicken up", "faster", ""},
+    {"accelerate", "faster", ""},
+    {"hasten", "faster", ""},
+    {"rush through", "faster", ""},
+    {"rush", "faster", ""},
+    {"decelerate", "slower", ""},
+    // Looking: "glances down", "eyes up" = look down / up.
+    {"glance", "look",
+     "\"glance\", \"gaze\", \"peer\", \"eyes\" down / up = do_rotate(\"head\", \"flex\" / \"extend\")"},
+    {"glances", "look", ""},
+    {"glancing", "look", ""},
+    {"gaze", "look", ""},
+    {"gazes", "look", ""},
+    {"peer", "look", ""},
+    {"peers", "look", ""},
+    {"stare", "look", ""},
+    {"stares", "look", ""},
+    {"eyes", "look", ""},
+    {"looking", "look", ""},
+    // -ing forms read as the verb ("try leaning back" = lean back); "he leans" describes, it is not read.
+    {"leaning", "lean", ""},
+    {"bending", "bend", ""},
+    {"lifting", "lift", ""},
+    {"lowering", "lower", ""},
+    {"dropping", "drop", ""},
+    {"straightening", "straighten", ""},
+    {"tilting", "tilt", ""},
+    {"tucking", "tuck", ""},
+    {"pulling", "pull", ""},
+    {"pushing", "push", ""},
+    {"nodding", "nod", ""},
+    {"arching", "arch", ""},
+    {"crouching", "crouch", ""},
+    {"squatting", "squat", ""},
+    {"sinking", "sink", ""},
+    {"upper body", "torso", ""},
+    {"more oomph", "bigger", "\"bigger\", \"more oomph\" on an action = higher (kick, jump) or further (punch)"},
+    {"more power", "bigger", ""},
+    {"more energy", "bigger", ""},
+    {"more force", "bigger", ""},
+    {"more punch", "bigger", ""},
+    {"more pop", "bigger", ""},
+    {"more snap", "bigger", ""},
+    {"larger", "bigger", ""},
+    {"crank up", "bigger", ""},
+    {"amp up", "bigger", ""},
+    {"beef up", "bigger", ""},
+    {"pump up", "bigger", ""},
+    {"tone down", "smaller", "\"tone it down\", \"dial it back\", \"not so much\" = the last edit, a smaller amount"},
+    {"tone it down", "smaller", ""},
+    {"tone that down", "smaller", ""},
+    {"dial it back", "smaller", ""},
+    {"dial that back", "smaller", ""},
+    {"dial back", "smaller", ""},
+    {"dial it down", "smaller", ""},
+    {"ease off", "smaller", ""},
+    {"ease up", "smaller", ""},
+    {"not so much", "less", ""},
+    {"not as much", "less", ""},
     // Directions.
     {"more height", "higher", "\"more height\", \"more air\" = up"},
     {"more air", "higher", ""},
@@ -113,10 +216,6 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"closer to the body", "inward", ""},
     {"in closer", "inward", ""},
     {"in closer to the body", "inward", ""},
-    {"too high", "", ""},
-    {"too low", "", ""},
-    {"too far", "", ""},
-    {"too much", "", ""},
     {"straight up", "up", ""},
     {"straight out", "out", ""},
     {"straight ahead", "forward", ""},
@@ -133,14 +232,211 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"behind the back", "behind the waist", ""},
     {"behind your back", "behind your waist", ""},
     {"lock out", "straighten", ""},
+    {"unbend", "straighten", ""},
+    {"unfold", "straighten", ""},
+    {"crook", "bend", ""},
+    {"not so straight", "bend", ""},
+    {"less straight", "bend", ""},
+    {"not be so straight", "bend", ""},
+    {"not be as straight", "bend", ""},
+    {"not as straight", "bend", ""},
+    {"not be so bent", "straighter", ""},
+    {"not be as bent", "straighter", ""},
+    {"not as bent", "straighter", ""},
+    {"less bend", "straighten", "\"less bend in the knees\" = straighten them"},
+    {"less of a bend", "straighten", ""},
+    {"less bent", "straighter", ""},
+    {"not so bent", "straighter", ""},
+    {"bend at the hips", "bend forward", ""},
+    {"bend at the waist", "bend forward", ""},
+    {"hinge at the hips", "bend forward", ""},
+    {"hinge forward", "bend forward", ""},
+    {"where it is", "still", ""},
+    {"where they are", "still", ""},
+    {"in position", "in place", ""},
+    {"twice as slow", "much slower", ""},
+    {"half as fast", "much slower", ""},
+    // A height named as a level is the direction only ("lift the arm up to shoulder height").
+    {"to shoulder height", "", ""},
+    {"to shoulder level", "", ""},
+    {"at shoulder height", "", ""},
+    {"to head height", "", ""},
+    {"to chest height", "", ""},
+    {"to waist height", "", ""},
+    {"to hip height", "", ""},
+    {"to eye level", "", ""},
+    {"straighter", "straight", ""},
+    {"soften", "bend", "\"soften the knees\", \"fold the arm\" = bend (\"flex\")"},
+    {"fold", "bend", ""},
+    {"the very", "the", ""},
+    // "straighten the back": the back as a body part is the spine ("the back of the head" is not).
+    {"the back", "the spine", ""},
+    {"his back", "his spine", ""},
+    {"her back", "her spine", ""},
+    {"your back", "your spine", ""},
+    {"their back", "their spine", ""},
+    {"the back of", "the back of", ""},
+    {"back straight", "spine straight", ""},
+    {"straight back", "straight spine", ""},
+    {"the back leg", "the back leg", ""},
+    {"the back foot", "the back foot", ""},
+    {"the back knee", "the back knee", ""},
+    {"the back arm", "the back arm", ""},
+    {"the back hand", "the back hand", ""},
+    {"unlock", "bend", ""},
+    {"less hunch", "lean back", ""},
+    {"less hunched", "lean back", ""},
+    {"less slouch", "lean back", ""},
+    {"less slouched", "lean back", ""},
+    {"less slouching", "lean back", ""},
+    {"tip forward", "lean forward", ""},
+    {"pitch forward", "lean forward", ""},
+    {"tip back", "lean back", ""},
+    {"fwd", "forward", ""},
+    {"stand up tall", "stand tall", ""},
+    {"clear the ground", "higher", ""},
+    {"clear the floor", "higher", ""},
+    {"full extension", "the peak", ""},
+    {"the full extension", "the peak", ""},
+    {"maximum extension", "the peak", ""},
+    {"full reach", "the peak", ""},
+    {"mid air", "in the air", ""},
+    {"midair", "in the air", ""},
+    {"in midair", "in the air", ""},
+    {"dont slouch", "lean back", "\"don't slouch\" = lean back"},
+    {"dont hunch", "lean back", ""},
+    {"stop slouching", "lean back", ""},
+    {"no slouching", "lean back", ""},
+    {"stop hunching", "lean back", ""},
+    // Keeping a part from moving: "stop the foot from sliding", "the foot should not move".
+    {"from sliding", "still", "\"from sliding\", \"should not move\" = keep it in place (do_fix_joint)"},
+    {"from slipping", "still", ""},
+    {"from skating", "still", ""},
+    {"from moving", "still", ""},
+    {"from drifting", "still", ""},
+    {"should not move", "stay still", ""},
+    {"shouldnt move", "stay still", ""},
+    {"must not move", "stay still", ""},
+    {"doesnt move", "stays still", ""},
+    {"dont move", "keep still", ""},
+    {"stays put", "stays still", ""},
+    {"stay put", "stay still", ""},
+    {"get rid of", "undo", ""},
+    {"keep going", "more", ""},
+    {"not that much", "less", ""},
     // Also / too.
     {"as well", "too", "\"too\", \"as well\", \"also\": the other limb does what the first does"},
+    {"as well as", "and", ""},
+    {"plus", "and", ""},
     {"do the same with", "too", ""},
     {"do the same for", "too", ""},
     {"same for", "too", ""},
     {"same with", "too", ""},
+    {"same on", "too", ""},
+    {"same thing on", "too", ""},
+    {"same thing with", "too", ""},
+    {"same thing for", "too", ""},
+    {"the same on", "too", ""},
     // Jumps.
     {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
+};
+
+// Descriptive notes ("his knees look too stiff", "the hips sit too low"): what is wrong, rewritten to
+// the change that fixes it. Applied only when the sentence says no change of its own ("too high,
+// bring it down" keeps "bring it down"), where the note is dropped.
+const std::vector<PhraseRewrite> kNotes = {
+    {"too stiff", "bend", "\"too stiff\" / \"too straight\" (a knee, an elbow) = bend it (\"flex\")"},
+    {"too rigid", "bend", ""},
+    {"too straight", "bend", ""},
+    {"too locked", "bend", ""},
+    {"too bent", "straighten", "\"too bent\" = straighten (\"extend\")"},
+    {"too upright", "lean forward", "\"too upright\" = lean forward; \"too hunched\" = lean back"},
+    {"too erect", "lean forward", ""},
+    {"too hunched", "lean back", ""},
+    {"too hunched over", "lean back", ""},
+    {"too bent over", "lean back", ""},
+    {"too stooped", "lean back", ""},
+    {"too slouched", "lean back", ""},
+    {"too slumped", "lean back", ""},
+    {"too low", "higher", "\"too low\" = higher, \"too high\" = lower"},
+    {"too high", "lower", ""},
+    {"too far", "closer", ""},
+    {"too wide", "narrower", ""},
+    {"too narrow", "wider", ""},
+    {"too fast", "slower", ""},
+    {"too quick", "slower", ""},
+    {"too quickly", "slower", ""},
+    {"too rushed", "slower", ""},
+    {"too slow", "faster", ""},
+    {"too slowly", "faster", ""},
+    {"too small", "bigger", ""},
+    {"too big", "smaller", ""},
+    {"stiff", "bend", ""},
+    {"rigid", "bend", ""},
+    {"hunched", "lean back", ""},
+    {"hunched over", "lean back", ""},
+    {"hunching", "lean back", ""},
+    {"slouching", "lean back", ""},
+    {"slouched", "lean back", ""},
+    {"stooped", "lean back", ""},
+    {"stooping", "lean back", ""},
+    {"slumped", "lean back", ""},
+    {"slumping", "lean back", ""},
+    {"weak", "bigger", ""},
+    {"drooping", "higher", "\"drooping\", \"sagging\" = higher"},
+    {"droops", "higher", ""},
+    {"sagging", "higher", ""},
+    {"sags", "higher", ""},
+    {"too close together", "wider apart", ""},
+    {"too close to", "away from", ""},
+    {"too far from", "towards", ""},
+    {"high enough", "higher", "\"not high enough\" = higher; \"not bent enough\" = bend"},
+    {"low enough", "lower", ""},
+    {"far enough", "further", ""},
+    {"wide enough", "wider", ""},
+    {"bent enough", "bend", ""},
+    {"straight enough", "straighten", ""},
+    {"fast enough", "faster", ""},
+    {"big enough", "bigger", ""},
+    {"drags", "higher", "\"the foot drags\" = lift it higher"},
+    {"dragging", "higher", ""},
+    {"scuffs", "higher", ""},
+    {"scuffing", "higher", ""},
+    {"too close", "wider", ""},
+    {"too far apart", "closer together", ""},
+    {"feeble", "bigger", ""},
+    {"timid", "bigger", ""},
+    {"rushed", "slower", ""},
+    {"hurried", "slower", ""},
+    {"sluggish", "faster", ""},
+    {"sliding", "keep planted", "\"the foot is sliding\" = keep it planted"},
+    {"no sliding", "keep the feet planted", ""},
+    {"no foot sliding", "keep the foot planted", ""},
+    {"no skating", "keep the feet planted", ""},
+    {"no foot skating", "keep the foot planted", ""},
+    {"sliding around", "keep planted", ""},
+    {"slides", "keep planted", ""},
+    {"skating", "keep planted", ""},
+    {"skates", "keep planted", ""},
+    {"slipping", "keep planted", ""},
+    {"slips", "keep planted", ""},
+    {"drifting", "keep planted", ""},
+    {"drifts", "keep planted", ""},
+    {"too much", "less", ""},
+};
+
+// States said of a part after a copula ("the kick is a little low", "his arms are straight"): the
+// fix, as for kNotes.
+const std::vector<PhraseRewrite> kStates = {
+    {"low", "higher", "\"the kick is low\" = higher; \"his arms are straight\" = bend them"},
+    {"high", "lower", ""},
+    {"bent", "straighten", ""},
+    {"straight", "bend", ""},
+    {"slow", "faster", ""},
+    {"fast", "slower", ""},
+    {"narrow", "wider", ""},
+    {"wide", "narrower", ""},
+    {"small", "bigger", ""},
 };
 
 const std::vector<LimbDirection> kLimbDirections = {
@@ -154,6 +450,8 @@ const std::vector<LimbDirection> kLimbDirections = {
 };
 
 }  // namespace
+
+void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>& w);
 
 std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
   std::vector<PartRef> out;
@@ -172,20 +470,52 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
         if (s == "right") r.side = Side::kRight;
         if (s == "both") r.side = Side::kBoth;
         if (s == "other" || s == "opposite") r.side = Side::kOther;
+        // "the standing leg", "the support foot": the one not doing it.
+        if (s == "standing" || s == "supporting" || s == "support" || s == "planted" || s == "grounded" ||
+            s == "base" || s == "idle" || s == "free") {
+          r.side = Side::kOther;
+        }
         if (s == "kicking" || s == "punching" || s == "raised" || s == "waving" || s == "moving" || s == "lifted" ||
-            s == "striking" || s == "working") {
+            s == "striking" || s == "working" || s == "ball" || s == "throwing" || s == "swinging" || s == "leading" ||
+            s == "lead" || s == "active" || s == "dribbling") {
           r.side = Side::kActing;
         }
         if (r.side != Side::kUnknown || (s != "your" && s != "the" && s != "his" && s != "her" && s != "their")) break;
+      }
+      // "the foot on the left", "no foot sliding on the right".
+      for (size_t k = i + 1; r.side == Side::kUnknown && k + 1 < w.size() && k < i + 4; ++k) {
+        if (w[k] != "on") continue;
+        size_t n = k + 1;
+        if (n < w.size() && (w[n] == "the" || w[n] == "his" || w[n] == "her" || w[n] == "your")) ++n;
+        if (n < w.size() && (w[n] == "left" || w[n] == "right") && (n + 1 >= w.size() || w[n + 1] == "side" ||
+                                                                  find_parts({w[n + 1]}).empty())) {
+          r.side = w[n] == "left" ? Side::kLeft : Side::kRight;
+        }
       }
       if (r.side == Side::kUnknown && p.plural) r.side = Side::kBoth;
       out.push_back(r);
     }
   }
+  side_from_limb(&out, w);
   return out;
 }
 
+// "the knee of the standing leg", "the elbow of the left arm": the part takes the limb's side, and the
+// limb is no part of its own.
+void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>& w) {
+  for (size_t k = 0; k + 1 < parts->size(); ++k) {
+    PartRef& a = (*parts)[k];
+    const PartRef& b = (*parts)[k + 1];
+    if (a.side != Side::kUnknown || b.side == Side::kUnknown || a.index < 0 || b.index - a.index > 5) continue;
+    if (static_cast<size_t>(a.index) + 1 >= w.size() || w[static_cast<size_t>(a.index) + 1] != "of") continue;
+    a.side = b.side;
+    parts->erase(parts->begin() + static_cast<long>(k + 1));
+  }
+}
+
 const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
+const std::vector<PhraseRewrite>& note_rewrites() { return kNotes; }
+const std::vector<PhraseRewrite>& state_rewrites() { return kStates; }
 const std::vector<LimbDirection>& limb_directions() { return kLimbDirections; }
 
 std::vector<std::string> normalize(const std::vector<std::string>& w) {
@@ -224,11 +554,12 @@ std::vector<std::string> normalize(const std::vector<std::string>& w) {
 
 std::string amount_of(const std::vector<std::string>& w) {
   if (has_phrase(w, "a bit") || has_phrase(w, "a little") ||
-      has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny"})) {
+      has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny", "subtly", "gently", "lightly"})) {
     return "slightly";
   }
   if (has_phrase(w, "a lot") || has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard",
-                                            "harder", "more", "big", "huge"})) {
+                                            "harder", "more", "big", "huge", "fully", "completely"}) ||
+      has_phrase(w, "all the way")) {
     return "a_lot";
   }
   return "normal";
@@ -237,7 +568,8 @@ std::string amount_of(const std::vector<std::string>& w) {
 Action action_of(const std::string& x) {
   if (x == "kick" || x == "kicks" || x == "kicking" || x == "kicked") return Action::kKick;
   if (x == "punch" || x == "punches" || x == "punching" || x == "swing" || x == "swings" || x == "strike" ||
-      x == "strikes" || x == "jab" || x == "hit" || x == "throw") {
+      x == "strikes" || x == "jab" || x == "hit" || x == "throw" || x == "slash" || x == "slashes" || x == "slashing" ||
+      x == "shot" || x == "shoot" || x == "shoots" || x == "shooting" || x == "throws" || x == "jabs") {
     return Action::kPunch;
   }
   if (x == "jump" || x == "jumps" || x == "jumping" || x == "hop" || x == "hops" || x == "hopping" || x == "leap" ||
