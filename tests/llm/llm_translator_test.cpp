@@ -227,12 +227,10 @@ TEST(LlmTranslator, BrokenAndHugeBodies) {
 }
 
 TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
-  // The first program moves a hanging hand "away" from the head, which a walk cannot do; the model
-  // then corrects it.
+  // The first program lifts the waist of a walk over the whole motion, which its planted, almost
+  // straight legs cannot do (docs/NATURAL_LANGUAGE.md, "stand taller"); the model then corrects it.
   ScriptedLlmServer server(
-      {{200, chat_reply(fenced(program(0, 1,
-                                       "do_relative_translate(\"right_hand\", \"head\", \"away\", "
-                                       "at_global_moment(\"entire_motion\"))")))},
+      {{200, chat_reply(fenced(program(0, 1, "do_translate(\"waist\", \"up\", at_global_moment(\"entire_motion\"))")))},
        {200, chat_reply(fenced(program(0, 1, "do_translate(\"right_hand\", \"outward\", at_frame(80))")))}});
   Session s = walk();
   llm::LlmTranslator t(options(server));
@@ -241,7 +239,7 @@ TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
   const auto reqs = server.requests();
   ASSERT_EQ(reqs.size(), 2u);
   EXPECT_NE(last_user(reqs[1]).find("These checks of the intended change failed"), std::string::npos);
-  EXPECT_NE(last_user(reqs[1]).find("do_relative_translate(\"right_hand\", \"head\", \"away\""), std::string::npos);
+  EXPECT_NE(last_user(reqs[1]).find("do_translate(\"waist\", \"up\""), std::string::npos);
   expect_prompt(reqs, "move your right hand away from your head");
   EXPECT_EQ(r->fidelity_passed, r->fidelity_total);
   EXPECT_NE(s.entry(1).program.find("outward"), std::string::npos);
