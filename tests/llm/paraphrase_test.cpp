@@ -223,6 +223,7 @@ const test::Clip& clip_for(const std::string& spec) {
 
 struct Score {
   int right = 0, total = 0;
+  int at_limit = 0;  // Fidelity-Auto: passed edits with an op that passed mostly at a limit
 };
 
 // A session on the row's clip, the playhead a third of the way in, after the row's history was
@@ -289,7 +290,7 @@ double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 // Paraphrases.FreshTable floors: 10 points under the holdout rates measured after the fresh-table
 // families were added (docs/NATURAL_LANGUAGE.md, "The fresh table"), rounded down.
 constexpr double kFreshHoldoutAccuracyFloor = 69;  // measured 103/130 = 79.2% (60.8% before the families)
-constexpr double kFreshHoldoutFidelityFloor = 77;  // measured 100/114 = 87.7% (71.9% before the families)
+constexpr double kFreshHoldoutFidelityFloor = 77;  // measured 101/114 = 88.6% (71.9% before the families)
 
 TEST(Paraphrases, TrainAndHoldoutAccuracy) {
   const std::string dir = MEO_PARAPHRASE_DIR;
@@ -323,7 +324,7 @@ bool expects_edit(const Row& r) {
 
 // Runs the row's instruction through the session (after its history) with the rule translator;
 // true when the edit ran and every one of its Fidelity-Auto checks passed. `why` says otherwise.
-bool edit_passes(const Row& r, std::string& why) {
+bool edit_passes(const Row& r, std::string& why, bool* at_limit = nullptr) {
   auto made = session_after_history(r, why);
   if (!made) return false;
   Session& session = *made;
@@ -333,7 +334,12 @@ bool edit_passes(const Row& r, std::string& why) {
     why = "not run: " + e.status().message();
     return false;
   }
-  if (e->fidelity_passed == e->fidelity_total) return true;
+  if (e->fidelity_passed == e->fidelity_total) {
+    if (at_limit != nullptr) {
+      for (const auto& o : e->ops) *at_limit = *at_limit || o.at_limit;
+    }
+    return true;
+  }
   why = session.entry(session.motion_count() - 1).program;
   for (const auto& o : e->ops) {
     if (!o.passed) why += "\n       [" + o.text + ": " + o.check + "]";
@@ -346,9 +352,11 @@ Score fidelity(const std::vector<Row>& rows, bool print_failures) {
   for (const Row& r : rows) {
     if (!expects_edit(r)) continue;
     std::string why;
-    const bool ok = edit_passes(r, why);
+    bool limited = false;
+    const bool ok = edit_passes(r, why, &limited);
     sc.total++;
     sc.right += ok ? 1 : 0;
+    sc.at_limit += ok && limited ? 1 : 0;
     if (!ok && print_failures)
       std::printf("  NOT PASSED %s [%s] ctx='%s' hist='%s' \"%s\"\n       %s\n", r.id.c_str(), r.clip.c_str(),
                   r.context.c_str(), r.history.c_str(), r.instruction.c_str(), why.c_str());
@@ -368,6 +376,7 @@ TEST(Paraphrases, TranslatedEditsPassFidelity) {
   const Score ho = fidelity(hold, show != nullptr && std::string(show) == "1");
   std::printf("Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", tr.right, tr.total, pct(tr),
               ho.right, ho.total, pct(ho));
+  std::printf("  passes resting on an op at its limit: train %d, holdout %d\n", tr.at_limit, ho.at_limit);
   ASSERT_GT(ho.total, 100);
   EXPECT_GE(pct(ho), 90.0) << "holdout Fidelity-Auto pass rate under 90%";
 }
@@ -502,6 +511,7 @@ TEST(Paraphrases, FreshTable) {
   const Score fho = fidelity(hold, false);
   std::printf("fresh Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", ftr.right, ftr.total,
               pct(ftr), fho.right, fho.total, pct(fho));
+  std::printf("  passes resting on an op at its limit: train %d, holdout %d\n", ftr.at_limit, fho.at_limit);
   // Floors: 10 points under what the holdout measured (rounded down; see the constants above).
   EXPECT_GE(pct(ho.at("ALL")), kFreshHoldoutAccuracyFloor) << "fresh holdout accuracy fell";
   EXPECT_GE(pct(fho), kFreshHoldoutFidelityFloor) << "fresh holdout Fidelity-Auto rate fell";

@@ -36,6 +36,20 @@ double joint_floor(const MotionAnalysis& a, int joint) {
   return a.body().floor;
 }
 
+// Every foot in contact at `f` (in the source) has its leg at 99% of its length or more after the
+// edit, and at least one is: the waist cannot go higher with the feet where they are.
+bool planted_legs_straight(const MotionAnalysis& before, const MotionAnalysis& after, int f) {
+  const PoseEditor pose(after.motion(), f);
+  bool any = false;
+  for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
+    if (!before.in_contact(f, ankle)) continue;
+    const LimbChain leg = limb_chain(ankle);
+    if ((pose.position(leg.end) - pose.position(leg.upper)).norm() < 0.99 * limb_length(pose, leg)) return false;
+    any = true;
+  }
+  return any;
+}
+
 // One frame of a relative_translate or fix_joint: whether the relation holds, and the distance or
 // height it was judged on. `pin` is where a fix_joint to the ground or in place holds the joint.
 bool relation_holds(const program::TypedOp& p, const MotionAnalysis& before, const MotionAnalysis& after, int f,
@@ -140,8 +154,12 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
         // without moving the shoulder or hip (docs/ARCHITECTURE.md, "Reaching past the limb").
         const bool full_reach = along >= 0 && (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
                                 at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
-        if (at_floor || full_reach) ++at_limit;
-        if ((along >= 0.5 * want.norm() && feet_off) || at_floor || full_reach) ++good;
+        // A waist asked up while every planted leg is already straight cannot rise without leaving
+        // the floor (over a stretch of frames the engine does not jump or rise onto the toes).
+        const bool legs_straight = j == canonical::kPelvis && p.direction == Direction::kUp && op->takeoff < 0 &&
+                                   along >= 0 && planted_legs_straight(before, after, f);
+        if (at_floor || full_reach || legs_straight) ++at_limit;
+        if ((along >= 0.5 * want.norm() && feet_off) || at_floor || full_reach || legs_straight) ++good;
       }
       const double count = static_cast<double>(std::max<size_t>(1, frames.size()));
       op->check = fmt("moved %.3f m ", along_sum / count) + program::word(p.direction) +
