@@ -154,5 +154,27 @@ TEST(Jump, AClipTooShortForTheJumpIsAClearError) {
   EXPECT_NE(r.status().message().find("line 3"), std::string::npos) << r.status().message();
 }
 
+// Over the whole walk the waist rises only as far as the planted legs reach: no jump, no toe rise,
+// the feet stay planted, and the check says the legs were at their limit (docs/ARCHITECTURE.md,
+// "Jumps from the ground").
+TEST(Jump, WaistUpOverAWholeWalkStopsAtStraightLegs) {
+  const test::Clip walk = test::load_clip("walk cmu-cc/007_01", "cmu-cc/007_01.bvh", 0, 0);
+  const EditResult r = run(walk, "    do_translate(\"waist\", \"up\", at_global_moment(\"entire_motion\"))\n");
+  const MotionAnalysis src(walk.canonical, walk.body_height);
+  const MotionAnalysis out(r.motion, src.body().height, src.body().floor);
+  ASSERT_EQ(r.report.ops.size(), 1u);
+  const OpOutcome& o = r.report.ops[0];
+  std::printf("  %s\n", o.check.c_str());
+  EXPECT_LT(o.takeoff, 0);
+  EXPECT_FALSE(o.on_toes);
+  EXPECT_TRUE(o.passed) << o.check;
+  EXPECT_TRUE(o.at_limit) << o.check;
+  EXPECT_NE(o.check.find("at its limit"), std::string::npos);
+  double rise = 0;
+  for (int f = 0; f < out.frame_count(); ++f) rise += out.position(f, kPelvis).y() - src.position(f, kPelvis).y();
+  EXPECT_GT(rise / out.frame_count(), 0.005);  // it did rise where the legs were bent
+  EXPECT_LE(skating(out, 0, out.frame_count() - 1), skating(src, 0, src.frame_count() - 1) + 0.01);
+}
+
 }  // namespace
 }  // namespace meo
