@@ -507,6 +507,44 @@ TEST(Paraphrases, FreshTable) {
   EXPECT_GE(pct(fho), kFreshHoldoutFidelityFloor) << "fresh holdout Fidelity-Auto rate fell";
 }
 
+// Paraphrases.BlindTable floors: 10 points under the rates measured the first (and only) time the
+// blind table was run, rounded down.
+constexpr double kBlindAccuracyFloor = 55;  // measured 94/143 = 65.7%
+constexpr double kBlindFidelityFloor = 66;  // measured 94/123 = 76.4%
+
+// A third table (tests/llm/data/paraphrases_blind.tsv), written blind: by someone who had read only
+// docs/MEO_LANGUAGE.md and this matcher, never the rule grammar, its docs or any earlier table's rows.
+// It is a measurement, never a tuning set: this test prints only accuracy by category and the
+// Fidelity-Auto end-to-end rate, and deliberately no per-row failure (nor is there a switch to show
+// them), so that no grammar change can be fitted to its rows. Asserts the file parses, has at least
+// 100 rows, every expected string is well formed and every clip loads, and floors 10 points under
+// the measured rates.
+TEST(Paraphrases, BlindTable) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto rows = read_rows(dir + "/paraphrases_blind.tsv");
+  ASSERT_GE(rows.size(), 100u);
+  bool clips_ok = true;
+  for (const Row& r : rows) {
+    std::string why;
+    EXPECT_TRUE(well_formed(r.expected, why)) << r.id << ": " << why << " in '" << r.expected << "'";
+    try {
+      clip_for(r.clip);
+    } catch (const std::exception& e) {
+      clips_ok = false;
+      ADD_FAILURE() << r.id << ": clip " << r.clip << " does not load: " << e.what();
+    }
+  }
+  ASSERT_TRUE(clips_ok);
+  const auto by = score(rows, false);  // never print the blind table's failures
+  std::printf("blind table %-18s %16s\n", "category", "accuracy");
+  for (const auto& [cat, s] : by)
+    std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
+  const Score fid = fidelity(rows, false);
+  std::printf("blind Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
+  EXPECT_GE(pct(by.at("ALL")), kBlindAccuracyFloor) << "blind table accuracy fell";
+  EXPECT_GE(pct(fid), kBlindFidelityFloor) << "blind table Fidelity-Auto rate fell";
+}
+
 // The matcher itself can fail: a wrong joint, direction, amount, time or op count does not match.
 TEST(Paraphrases, MatcherRejectsWrongPrograms) {
   Translation t;
