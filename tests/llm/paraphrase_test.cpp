@@ -520,7 +520,7 @@ TEST(Paraphrases, FreshTable) {
 // Paraphrases.BlindTable floors: 10 points under the rates measured the first (and only) time the
 // blind table was run, rounded down.
 constexpr double kBlindAccuracyFloor = 55;  // measured 94/143 = 65.7%
-constexpr double kBlindFidelityFloor = 66;  // measured 94/123 = 76.4%
+constexpr double kBlindFidelityFloor = 66;  // measured 94/123 = 76.4% (95/123 = 77.2% on the merged tree)
 
 // A third table (tests/llm/data/paraphrases_blind.tsv), written blind: by someone who had read only
 // docs/MEO_LANGUAGE.md and this matcher, never the rule grammar, its docs or any earlier table's rows.
@@ -547,10 +547,10 @@ TEST(Paraphrases, BlindTable) {
   ASSERT_TRUE(clips_ok);
   const auto by = score(rows, false);  // never print the blind table's failures
   std::printf("blind table %-18s %16s\n", "category", "accuracy");
-  for (const auto& [cat, s] : by)
-    std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
+  for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
   const Score fid = fidelity(rows, false);
-  std::printf("blind Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
+  std::printf("blind Fidelity-Auto end to end: %d/%d = %.1f%%; %d of the passes rest on an op at its limit\n",
+              fid.right, fid.total, pct(fid), fid.at_limit);
   EXPECT_GE(pct(by.at("ALL")), kBlindAccuracyFloor) << "blind table accuracy fell";
   EXPECT_GE(pct(fid), kBlindFidelityFloor) << "blind table Fidelity-Auto rate fell";
 }
