@@ -227,22 +227,25 @@ TEST(LlmTranslator, BrokenAndHugeBodies) {
 }
 
 TEST(LlmTranslator, FailedChecksAreToldToTheModelOnce) {
-  // The first program lifts the waist of a walk over the whole motion, which its planted, almost
-  // straight legs cannot do (docs/NATURAL_LANGUAGE.md, "stand taller"); the model then corrects it.
+  // The first program puts a walking character's hand on the ground for the second half, which the
+  // upright walk cannot reach (docs/NATURAL_LANGUAGE.md, "Measured"); the model then corrects it.
   ScriptedLlmServer server(
-      {{200, chat_reply(fenced(program(0, 1, "do_translate(\"waist\", \"up\", at_global_moment(\"entire_motion\"))")))},
-       {200, chat_reply(fenced(program(0, 1, "do_translate(\"right_hand\", \"outward\", at_frame(80))")))}});
+      {{200,
+        chat_reply(fenced(program(0, 1,
+                                  "do_relative_translate(\"left_hand\", \"ground\", \"contact\", "
+                                  "at_global_moment(\"middle_of_motion\"), at_global_moment(\"end_of_motion\"))")))},
+       {200, chat_reply(fenced(program(0, 1, "do_translate(\"left_hand\", \"down\", at_frame(80))")))}});
   Session s = walk();
   llm::LlmTranslator t(options(server));
-  auto r = s.edit("move your right hand away from your head", t);
+  auto r = s.edit("reach down to the floor with your left hand", t);
   ASSERT_TRUE(r.ok()) << r.status().message();
   const auto reqs = server.requests();
   ASSERT_EQ(reqs.size(), 2u);
   EXPECT_NE(last_user(reqs[1]).find("These checks of the intended change failed"), std::string::npos);
-  EXPECT_NE(last_user(reqs[1]).find("do_translate(\"waist\", \"up\""), std::string::npos);
-  expect_prompt(reqs, "move your right hand away from your head");
+  EXPECT_NE(last_user(reqs[1]).find("do_relative_translate(\"left_hand\", \"ground\", \"contact\""), std::string::npos);
+  expect_prompt(reqs, "reach down to the floor with your left hand");
   EXPECT_EQ(r->fidelity_passed, r->fidelity_total);
-  EXPECT_NE(s.entry(1).program.find("outward"), std::string::npos);
+  EXPECT_NE(s.entry(1).program.find("do_translate(\"left_hand\", \"down\""), std::string::npos);
   EXPECT_EQ(r->translation.tries.size(), 2u);
   EXPECT_EQ(s.motion_count(), 2);
 }
