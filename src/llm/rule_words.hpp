@@ -69,6 +69,18 @@ const std::vector<LimbDirection>& limb_directions();
 // Applies phrase_rewrites() (longest phrase first at each position); drops a leading "and" / "then" / "so".
 std::vector<std::string> normalize(const std::vector<std::string>& w);
 
+// Spelling tolerance (docs/ARCHITECTURE.md section 19, "Misspellings"): every word the translator
+// reads, from the tables above and the grammar's own word lists, plus common English words.
+bool known_word(const std::string& word);
+struct SpellingFix {
+  std::string said;  // "sholder"
+  std::string read;  // "shoulder"
+};
+// Replaces each unknown all-letter token of 4+ letters by the one known word of 4+ letters within
+// Damerau-Levenshtein distance 1; none or several: the token stays. Known words, numbers and names
+// ("motion_1") never change. Each replacement is appended to `fixes`.
+std::vector<std::string> correct_spelling(const std::vector<std::string>& w, std::vector<SpellingFix>* fixes);
+
 // "left_" / "right_" + joint, for a part on one side.
 std::string joint_name(Part part, Side side);
 Side other(Side s);
