@@ -667,5 +667,63 @@ TEST(RuleTranslator, UndoStepsAndToningDownFromTheirWords) {
   EXPECT_EQ(ops_text(less->program), tr("left_hand", "up", kEntire));
 }
 
+// Misspellings (docs/ARCHITECTURE.md section 19, "Misspellings"): an unknown word of 4+ letters one
+// edit away from exactly one vocabulary word is read as that word, and the reading says so.
+TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
+  struct Case {
+    const char* typo;
+    const char* correct;
+    const char* context;
+    const char* note;  // the assumption the reading reports
+  };
+  const std::vector<Case> cases = {
+      {"kcik higher", "kick higher", kRightKick, "read \"kcik\" as \"kick\""},  // swapped letters
+      {"raise the rigth arm", "raise the right arm", "", "read \"rigth\" as \"right\""},
+      {"bend the left elbwo", "bend the left elbow", "", "read \"elbwo\" as \"elbow\""},
+      {"straighten the rihgt knee", "straighten the right knee", "", "read \"rihgt\" as \"right\""},
+      {"move the left arm to the rihgt sholder", "move the left arm to the right shoulder", "", "read \"sholder\" as \"shoulder\""},  // missing
+      {"kick hgher", "kick higher", kLeftKick, "read \"hgher\" as \"higher\""},
+      {"move the left leg forwrd", "move the left leg forward", "", "read \"forwrd\" as \"forward\""},
+      {"make it slowwer", "make it slower", "", "read \"slowwer\" as \"slower\""},  // doubled letter
+      {"kick fasster", "kick faster", kRightKick, "read \"fasster\" as \"faster\""},
+      {"raise the lefft hand", "raise the left hand", "", "read \"lefft\" as \"left\""},
+      {"lower the rught foot", "lower the right foot", "", "read \"rught\" as \"right\""},  // wrong letter
+      {"bend the knres", "bend the knees", "", "read \"knres\" as \"knees\""},
+      {"raise both arns", "raise both arms", "", "read \"arns\" as \"arms\""},
+      {"make the jump slowet", "make the jump slower", "a person jumps", "read \"slowet\" as \"slower\""},
+  };
+  Session s = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  llm::RuleTranslator rules;
+  for (const Case& c : cases) {
+    auto typo = rules.translate(TranslationRequest{c.typo, c.context, &s});
+    auto good = rules.translate(TranslationRequest{c.correct, c.context, &s});
+    ASSERT_TRUE(typo.ok() && good.ok()) << c.typo;
+    ASSERT_EQ(good->kind, Translation::Kind::kProgram) << c.correct << ": " << good->message;
+    ASSERT_EQ(typo->kind, Translation::Kind::kProgram) << c.typo << ": " << typo->message;
+    EXPECT_EQ(ops_text(typo->program), ops_text(good->program)) << c.typo;
+    EXPECT_NE(std::find(typo->assumptions.begin(), typo->assumptions.end(), c.note), typo->assumptions.end())
+        << c.typo << ": " << typo->message;
+    EXPECT_NE(typo->message.find(c.note), std::string::npos) << typo->message;
+  }
+  // Never corrected: a known word ("lift" is not "left"), an ambiguous word ("hnad": hand or head;
+  // "slowr": slow or slower), words under 4 letters ("lef", "kik", "arn").
+  const char* kept[][2] = {{"lift the left arm", ""},
+                           {"raise the left hnad", ""},
+                           {"make the kick slowr", kRightKick},
+                           {"raise the lef arm", ""},
+                           {"kik higher", kRightKick},
+                           {"raise the left arn", ""}};
+  for (const auto& k : kept) {
+    auto t = rules.translate(TranslationRequest{k[0], k[1], &s});
+    ASSERT_TRUE(t.ok()) << k[0];
+    EXPECT_EQ(t->message.find("read \""), std::string::npos) << k[0] << ": " << t->message;
+    for (const auto& a : t->assumptions) EXPECT_EQ(a.find("read \""), std::string::npos) << k[0] << ": " << a;
+  }
+  auto lift = rules.translate(TranslationRequest{"lift the left arm", "", &s});
+  auto raise = rules.translate(TranslationRequest{"raise the left arm", "", &s});
+  ASSERT_TRUE(lift.ok() && raise.ok());
+  EXPECT_EQ(ops_text(lift->program), ops_text(raise->program));
+}
+
 }  // namespace
 }  // namespace meo
