@@ -681,7 +681,8 @@ TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
       {"raise the rigth arm", "raise the right arm", "", "read \"rigth\" as \"right\""},
       {"bend the left elbwo", "bend the left elbow", "", "read \"elbwo\" as \"elbow\""},
       {"straighten the rihgt knee", "straighten the right knee", "", "read \"rihgt\" as \"right\""},
-      {"move the left arm to the rihgt sholder", "move the left arm to the right shoulder", "", "read \"sholder\" as \"shoulder\""},  // missing
+      {"move the left arm to the rihgt sholder", "move the left arm to the right shoulder", "",
+       "read \"sholder\" as \"shoulder\""},  // missing
       {"kick hgher", "kick higher", kLeftKick, "read \"hgher\" as \"higher\""},
       {"move the left leg forwrd", "move the left leg forward", "", "read \"forwrd\" as \"forward\""},
       {"make it slowwer", "make it slower", "", "read \"slowwer\" as \"slower\""},  // doubled letter
@@ -707,12 +708,8 @@ TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
   }
   // Never corrected: a known word ("lift" is not "left"), an ambiguous word ("hnad": hand or head;
   // "slowr": slow or slower), words under 4 letters ("lef", "kik", "arn").
-  const char* kept[][2] = {{"lift the left arm", ""},
-                           {"raise the left hnad", ""},
-                           {"make the kick slowr", kRightKick},
-                           {"raise the lef arm", ""},
-                           {"kik higher", kRightKick},
-                           {"raise the left arn", ""}};
+  const char* kept[][2] = {{"lift the left arm", ""}, {"raise the left hnad", ""}, {"make the kick slowr", kRightKick},
+                           {"raise the lef arm", ""}, {"kik higher", kRightKick},  {"raise the left arn", ""}};
   for (const auto& k : kept) {
     auto t = rules.translate(TranslationRequest{k[0], k[1], &s});
     ASSERT_TRUE(t.ok()) << k[0];
