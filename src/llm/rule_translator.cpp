@@ -247,6 +247,10 @@ Words apply_notes(const Words& raw) {
 }  // namespace
 
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
+  // Misspellings first ("sholder" -> "shoulder"; docs/ARCHITECTURE.md section 19, "Misspellings").
+  std::vector<SpellingFix> fixes;
+  raw_ = correct_spelling(raw_, &fixes);
+  for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
