@@ -29,10 +29,15 @@ endif()
 # meo view / meo serve (docs/WEB_EDITOR.md): three.js from node_modules/three and the viewer's files in
 # view/ are embedded into a generated source at build time; without three the commands say so.
 set(MEO_THREE_DIR "${PROJECT_SOURCE_DIR}/node_modules/three" CACHE PATH "three.js package bundled into meo view pages")
+# The generated file's name says whether three.js was there, so that configuring again after
+# `npm ci` makes a new one (npm gives the package's files old times, so a dependency on them would
+# not).
 if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
   message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
+  set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_without_three.cpp")
+else()
+  set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
 endif()
-set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
 add_custom_command(
   OUTPUT ${meo_view_assets}
   COMMAND ${CMAKE_COMMAND} -DTHREE_DIR=${MEO_THREE_DIR} -DVIEW_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view
