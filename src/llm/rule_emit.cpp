@@ -94,18 +94,19 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
   // A pinning verb says both ("anchor the left heel", "freeze the hand where it is").
   // "lock the feet" pins them; "lock the legs" straightens them (emit_rotation).
   const bool limb_word = !parts.empty() && is_any_of(parts[0].word, {"leg", "legs", "arm", "arms"});
-  const bool pin_verb = (has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) ||
-                         (has(m, "lock") && !limb_word)) &&
-                        (parts.empty() || parts[0].part == Part::kHand || parts[0].part == Part::kFoot);
+  const bool pin_verb =
+      (has_any(m, {"pin", "nail", "glue", "anchor", "freeze", "fasten"}) || (has(m, "lock") && !limb_word)) &&
+      (parts.empty() || parts[0].part == Part::kHand || parts[0].part == Part::kFoot);
   const bool keep = pin_verb ||
                     has_any(m, {"keep", "plant", "pin", "hold", "stay", "stays", "leave", "nail", "glue", "lock",
                                 "anchor", "stick", "fix", "fasten", "stop", "prevent"}) ||
                     has(m, "planted");
   // "keep the foot off the ground" is a relation (emit_relation), not a pin.
   const bool still =
-      !has(m, "off") && (pin_verb || has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed",
-                                                 "there", "stationary", "steady"}) ||
-                         has(m, "plant"));
+      !has(m, "off") &&
+      (pin_verb ||
+       has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there", "stationary", "steady"}) ||
+       has(m, "plant"));
   if (!keep || !still) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
     Op o = op(OpKind::kFixJoint, "waist", "");
@@ -202,10 +203,10 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
     if (mover_part != Part::kWaist) {
       if (Status s = sides(*mover, Action::kNone, &ms); !s.ok()) return s;
     }
-    const bool fix = std::string(direction) == "contact" &&
-                     (has_any(m, {"keep", "hold", "rest", "leave", "fix", "pin", "glue", "lock", "stick", "nail",
-                                  "attach"}) ||
-                      when_.moment == "entire_motion");
+    const bool fix =
+        std::string(direction) == "contact" &&
+        (has_any(m, {"keep", "hold", "rest", "leave", "fix", "pin", "glue", "lock", "stick", "nail", "attach"}) ||
+         when_.moment == "entire_motion");
     for (Side s : ms) {
       std::string tj;
       if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
@@ -256,9 +257,8 @@ Expected<bool> Reader::rotate_parts(const Frame& f, Part part, const std::string
 Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   // "straighten up the torso", "keep the torso upright": the spine extends.
-  const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
-                       return is_torso_word(p.word);
-                     });
+  const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(),
+                                                           [](const PartRef& p) { return is_torso_word(p.word); });
   if (torso && has_any(m, {"straighten", "upright", "straight", "erect", "tall", "taller"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
   // "stand more upright", "sit up straight", "straighten up": no part, the spine.

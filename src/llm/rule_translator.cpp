@@ -156,14 +156,33 @@ bool says_after(const Words& raw, size_t from) {
 
 // The opposite change: "leans forward" -> "lean back", "bends the knees" -> "straighten the knees".
 Words invert(const Words& w) {
-  static const std::pair<const char*, const char*> kOpposite[] = {
-      {"forward", "back"},   {"forwards", "back"},       {"back", "forward"},    {"backward", "forward"},
-      {"backwards", "forward"}, {"up", "down"},          {"down", "up"},         {"higher", "lower"},
-      {"lower", "higher"},   {"in", "out"},              {"out", "in"},          {"bend", "straighten"},
-      {"bends", "straighten"}, {"bending", "straighten"}, {"straighten", "bend"}, {"straightens", "bend"},
-      {"raise", "lower"},    {"raises", "lower"},        {"lift", "lower"},      {"lifts", "lower"},
-      {"leans", "lean"},     {"leaning", "lean"},        {"wide", "narrower"},   {"apart", "closer"},
-      {"spreads", "closer"}, {"high", "lower"},          {"low", "higher"}};
+  static const std::pair<const char*, const char*> kOpposite[] = {{"forward", "back"},
+                                                                  {"forwards", "back"},
+                                                                  {"back", "forward"},
+                                                                  {"backward", "forward"},
+                                                                  {"backwards", "forward"},
+                                                                  {"up", "down"},
+                                                                  {"down", "up"},
+                                                                  {"higher", "lower"},
+                                                                  {"lower", "higher"},
+                                                                  {"in", "out"},
+                                                                  {"out", "in"},
+                                                                  {"bend", "straighten"},
+                                                                  {"bends", "straighten"},
+                                                                  {"bending", "straighten"},
+                                                                  {"straighten", "bend"},
+                                                                  {"straightens", "bend"},
+                                                                  {"raise", "lower"},
+                                                                  {"raises", "lower"},
+                                                                  {"lift", "lower"},
+                                                                  {"lifts", "lower"},
+                                                                  {"leans", "lean"},
+                                                                  {"leaning", "lean"},
+                                                                  {"wide", "narrower"},
+                                                                  {"apart", "closer"},
+                                                                  {"spreads", "closer"},
+                                                                  {"high", "lower"},
+                                                                  {"low", "higher"}};
   Words out;
   for (const auto& x : w) {
     std::string y = x;
@@ -183,8 +202,8 @@ Words apply_states(const Words& raw) {
   for (size_t i = 1; i < out.size(); ++i) {
     bool copula = false;
     for (size_t k = i >= 4 ? i - 4 : 0; k < i; ++k) {
-      copula = copula || is_any(out[k], {"is", "are", "looks", "look", "seems", "seem", "feels", "sits", "sit",
-                                         "hangs", "hang", "stays", "isnt", "arent", "was", "were"});
+      copula = copula || is_any(out[k], {"is", "are", "looks", "look", "seems", "seem", "feels", "sits", "sit", "hangs",
+                                         "hang", "stays", "isnt", "arent", "was", "were"});
     }
     if (!copula || (i + 1 < out.size() && out[i + 1] == "enough") || says_after(raw, i + 1)) continue;
     for (const PhraseRewrite& st : state_rewrites()) {
@@ -220,7 +239,7 @@ Words apply_notes(const Words& raw) {
     for (size_t j = 0; j < says.size(); ++j) {
       const std::string& x = says[j];
       const bool starts = j == 0 || is_any(says[j - 1], {",", "and", "then", "please", "just", "maybe", "you", "to",
-                                                        "try", "now", "so", "perhaps", "pls"});
+                                                         "try", "now", "so", "perhaps", "pls"});
       const bool noun = is_any(x, {"look", "walk"}) || action_of(x) != Action::kNone;
       asks = asks || (is_verb(x) && !noun && starts) ||
              is_any(x, {"higher", "lower", "further", "faster", "slower", "wider"});
@@ -315,8 +334,7 @@ void Reader::share_times(std::vector<Frame>* frames) const {
     if (fr[i].own_time || fr[i].action != Action::kNone || fr[i].when.kind != When::kNone) continue;
     for (size_t k = 0; k < fr.size(); ++k) {
       const bool joined = k > i ? !fr[k].after_then : !fr[i].after_then;
-      if (k != i && fr[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1)
-        fr[i].when = fr[k].when;
+      if (k != i && fr[k].own_time && joined && std::max(i, k) - std::min(i, k) == 1) fr[i].when = fr[k].when;
     }
   }
 }
@@ -472,9 +490,9 @@ Expected<When> Reader::take_time_clause(Words* w) {
 // "every time the foot lands", "the second time he kicks", "whenever": the time clause's "when" and
 // which occurrence it counts ("all" or a number; "" for none). Rewrites the words to "when".
 std::string Reader::read_time_count(Words* w) const {
-  static const std::pair<const char*, const char*> kCount[] = {
-      {"first", "1"}, {"second", "2"}, {"third", "3"}, {"fourth", "4"}, {"fifth", "5"}, {"every", "all"},
-      {"each", "all"}, {"any", "all"}};
+  static const std::pair<const char*, const char*> kCount[] = {{"first", "1"},  {"second", "2"}, {"third", "3"},
+                                                               {"fourth", "4"}, {"fifth", "5"},  {"every", "all"},
+                                                               {"each", "all"}, {"any", "all"}};
   Words& x = *w;
   for (size_t i = 0; i < x.size(); ++i) {
     if (x[i] == "whenever") {
@@ -614,20 +632,50 @@ When Reader::read_global_time(Words* w) const {
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
     wh.kind = When::kGlobal;
     wh.moment = "entire_motion";
-  } else if (any({"the opening seconds", "the opening frames", "for the first half", "the first half", "first half",
-                  "the first part", "the opening", "early on",
-                  "at the start", "at the beginning", "to start", "at first", "the start of", "the beginning of",
-                  "start of", "beginning of", "the first frame", "the first second", "the first moment",
-                  "the first pose", "the opening pose", "the first few frames", "the first few seconds",
-                  "the first seconds", "early in the clip", "the start", "the beginning"})) {
+  } else if (any({"the opening seconds",
+                  "the opening frames",
+                  "for the first half",
+                  "the first half",
+                  "first half",
+                  "the first part",
+                  "the opening",
+                  "early on",
+                  "at the start",
+                  "at the beginning",
+                  "to start",
+                  "at first",
+                  "the start of",
+                  "the beginning of",
+                  "start of",
+                  "beginning of",
+                  "the first frame",
+                  "the first second",
+                  "the first moment",
+                  "the first pose",
+                  "the opening pose",
+                  "the first few frames",
+                  "the first few seconds",
+                  "the first seconds",
+                  "early in the clip",
+                  "the start",
+                  "the beginning"})) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
-  } else if (any({"for the second half", "the second half", "second half", "the last part", "the final part",
-                  "the last frame", "the final frame", "the last second", "the final second", "the last moment",
-                  "the final moment", "the last pose", "the final pose", "the last few frames", "the final moments",
-                  "the last few seconds", "the final seconds", "the closing seconds", "late in the clip", "later on",
-                  "from the middle on", "from the middle onwards", "from halfway on",
-                  "at the end", "the end of", "end of", "to finish", "at the finish", "in the end", "the end"})) {
+  } else if (any({"for the second half", "the second half",
+                  "second half",         "the last part",
+                  "the final part",      "the last frame",
+                  "the final frame",     "the last second",
+                  "the final second",    "the last moment",
+                  "the final moment",    "the last pose",
+                  "the final pose",      "the last few frames",
+                  "the final moments",   "the last few seconds",
+                  "the final seconds",   "the closing seconds",
+                  "late in the clip",    "later on",
+                  "from the middle on",  "from the middle onwards",
+                  "from halfway on",     "at the end",
+                  "the end of",          "end of",
+                  "to finish",           "at the finish",
+                  "in the end",          "the end"})) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
   } else if (any({"in the middle", "at the middle", "the middle part", "the midpoint", "halfway through", "halfway",
@@ -778,8 +826,7 @@ Expected<std::string> Reader::read_scope(Words* words) const {
   static const std::pair<const char*, const char*> kOrdinal[] = {
       {"first", "1"},  {"1st", "1"},         {"second", "2"},         {"2nd", "2"}, {"third", "3"},   {"3rd", "3"},
       {"fourth", "4"}, {"4th", "4"},         {"fifth", "5"},          {"5th", "5"}, {"every", "all"}, {"each", "all"},
-      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""},
-      {"both", "all"}};
+      {"all", "all"},  {"this", "playhead"}, {"current", "playhead"}, {"last", ""}, {"final", ""},    {"both", "all"}};
   static const std::initializer_list<const char*> kEvent = {
       "kick", "kicks", "punch",  "punches", "jump", "jumps", "hop",     "hops",     "step", "steps",
       "wave", "waves", "strike", "strikes", "jab",  "jabs",  "landing", "landings", "leap", "leaps"};
@@ -1014,18 +1061,18 @@ std::optional<program::Program> Reader::last_program(const std::string* limb) co
 // (Session::undo_target()); "two" / "twice" steps back that many edits, "the original" to motion_0.
 std::optional<Translation> Reader::read_undo() {
   static const std::initializer_list<const char*> kVerb = {
-      "undo",   "revert", "scrap", "cancel", "discard", "forget", "scratch", "rollback", "reset", "restart",
-      "remove", "delete", "erase", "reverse", "nevermind", "restore", "rewind", "ignore"};
+      "undo",    "revert", "scrap",  "cancel", "discard", "forget",    "scratch", "rollback", "reset",
+      "restart", "remove", "delete", "erase",  "reverse", "nevermind", "restore", "rewind",   "ignore"};
   static const std::initializer_list<const char*> kFiller = {
-      "that",   "it",    "this",     "the",      "last",    "latest", "previous", "change", "changes", "edit",
-      "edits",  "step",  "steps",    "one",      "ones",    "my",     "those",    "them",   "these",   "please",
-      "just",   "actually", "oops",  "no",       "wait",    "hmm",    "ugh",      "sorry",  "go",      "back",
-      "to",     "how",   "was",      "before",   "all",     "everything", "original", "version", "two", "three",
-      "twice",  "thrice", "2",       "3",        "again",   "mind",   "never",    "out",    "take",    "put",
-      "start",  "over",  "roll",     "beginning", "scratch", "from",  "of",       "way",    "what",    "i",
-      "did",    "had",   "made",     "first",    "motion",  "clip",   "and",      "let",    "lets",    "s",
-      "nope",   "worse", "better",   "liked",    "prefer",  "preferred", "was",   "is",     "looked",  "thats",
-      "changed", "mind", "looks",    "wrong",    "bad",     "both",   "ctrl",     "z",      "cmd"};
+      "that",    "it",       "this",   "the",       "last",    "latest",     "previous", "change",  "changes", "edit",
+      "edits",   "step",     "steps",  "one",       "ones",    "my",         "those",    "them",    "these",   "please",
+      "just",    "actually", "oops",   "no",        "wait",    "hmm",        "ugh",      "sorry",   "go",      "back",
+      "to",      "how",      "was",    "before",    "all",     "everything", "original", "version", "two",     "three",
+      "twice",   "thrice",   "2",      "3",         "again",   "mind",       "never",    "out",     "take",    "put",
+      "start",   "over",     "roll",   "beginning", "scratch", "from",       "of",       "way",     "what",    "i",
+      "did",     "had",      "made",   "first",     "motion",  "clip",       "and",      "let",     "lets",    "s",
+      "nope",    "worse",    "better", "liked",     "prefer",  "preferred",  "was",      "is",      "looked",  "thats",
+      "changed", "mind",     "looks",  "wrong",     "bad",     "both",       "ctrl",     "z",       "cmd"};
   const bool said = has_any(w_, kVerb) || has_phrase(w_, "go back") || has_phrase(w_, "take that back") ||
                     has_phrase(w_, "take it back") || has_phrase(w_, "start over") || has_phrase(w_, "roll back") ||
                     has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || has(w_, "back") ||
@@ -1056,7 +1103,7 @@ std::optional<Translation> Reader::read_undo() {
   }
   const bool original = has_any(w_, {"original", "everything", "beginning", "reset", "restart"}) ||
                         has_phrase(w_, "start over") || has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
-  const int steps = original                                    ? 1 << 20
+  const int steps = original                                     ? 1 << 20
                     : has_any(w_, {"three", "thrice", "3"})      ? 3
                     : has_any(w_, {"two", "twice", "2", "both"}) ? 2
                                                                  : 1;
@@ -1079,8 +1126,9 @@ std::optional<Translation> Reader::read_undo() {
 // applied to, one amount smaller (a_lot -> normal -> slightly).
 std::optional<Translation> Reader::read_less(const std::optional<program::Program>& last) {
   static const std::initializer_list<const char*> kWords = {
-      "less", "smaller", "a", "bit", "little", "slightly", "it", "that", "thats", "please", "now", "just", "much",
-      "so", "not", "make", "way", "lot", "tad", "the", "edit", "change", "bit", "do", "a", "and", ","};
+      "less",   "smaller", "a",    "bit",    "little", "slightly", "it",   "that", "thats",
+      "please", "now",     "just", "much",   "so",     "not",      "make", "way",  "lot",
+      "tad",    "the",     "edit", "change", "bit",    "do",       "a",    "and",  ","};
   if (!has_any(w_, {"less", "smaller"})) return std::nullopt;
   for (const auto& x : w_) {
     if (!is_any(x, kWords)) return std::nullopt;
@@ -1107,10 +1155,10 @@ std::optional<Translation> Reader::read_meta() {
                     (w_.size() <= 5 || has_any(w_, {"side", "sides", "hands", "legs", "arms", "feet"}));
   const bool wrong = has(w_, "wrong") && !has_predicate(w_) &&
                      has_any(w_, {"side", "hand", "arm", "leg", "foot", "one", "knee", "elbow"});
-  const bool correction = !also && (swap || wrong ||
-                                    (has_any(w_, {"other", "opposite"}) &&
-                                     (has_any(w_, {"no", "not", "wrong", "instead"}) ||
-                                      (w_.size() <= 5 && !has_predicate(w_)))));
+  const bool correction =
+      !also && (swap || wrong ||
+                (has_any(w_, {"other", "opposite"}) &&
+                 (has_any(w_, {"no", "not", "wrong", "instead"}) || (w_.size() <= 5 && !has_predicate(w_)))));
   if (correction) {
     // "the other leg" switches the legs only; "the other side" everything.
     std::string limb;
@@ -1148,8 +1196,8 @@ std::optional<Translation> Reader::read_meta() {
       "higher",   "lower", "further", "farther", "more", "wider", "even", "a",  "bit",  "little",  "lot", "much", "way",
       "slightly", "still", "again",   ",",       "and",  "now",   "yet",  "up", "down", "forward", "out", "back"};
   // Words that make a follow-up only when there is an edit to follow: "make it bigger", "push it further please".
-  static const char* kFollowUp[] = {"make", "it",    "that", "please", "just", "bigger",
-                                    "stronger", "do", "go", "push", "of", "good", "is", "its", "thats", "now", "but"};
+  static const char* kFollowUp[] = {"make", "it", "that", "please", "just", "bigger", "stronger", "do", "go",
+                                    "push", "of", "good", "is",     "its",  "thats",  "now",      "but"};
   const bool and_then = !raw_.empty() && raw_[0] == "and";  // "and up": the same part, a new direction
   bool comparative_only =
       !w_.empty() && (has_any(w_, {"higher", "lower", "further", "farther", "more", "wider", "bigger", "stronger"}) ||

@@ -70,26 +70,61 @@ struct PartWord {
 };
 
 const PartWord kPartWords[] = {
-    {"hand", Part::kHand, false},         {"hands", Part::kHand, true},         {"arm", Part::kHand, false},
-    {"arms", Part::kHand, true},          {"fist", Part::kHand, false},         {"fists", Part::kHand, true},
-    {"wrist", Part::kHand, false},        {"wrists", Part::kHand, true},        {"foot", Part::kFoot, false},
-    {"feet", Part::kFoot, true},          {"leg", Part::kFoot, false},          {"legs", Part::kFoot, true},
-    {"ankle", Part::kFoot, false},        {"ankles", Part::kFoot, true},        {"knee", Part::kKnee, false},
-    {"knees", Part::kKnee, true},         {"elbow", Part::kElbow, false},       {"elbows", Part::kElbow, true},
-    {"shoulder", Part::kShoulder, false}, {"shoulders", Part::kShoulder, true}, {"hip", Part::kHip, false},
-    {"hips", Part::kHip, true},           {"head", Part::kHead, false},         {"face", Part::kHead, false},
-    {"chin", Part::kHead, false},         {"chest", Part::kChest, false},       {"torso", Part::kChest, false},
-    {"waist", Part::kWaist, false},       {"body", Part::kWaist, false},        {"pelvis", Part::kWaist, false},
-    {"butt", Part::kWaist, false},        {"ground", Part::kGround, false},     {"floor", Part::kGround, false},
-    {"heel", Part::kFoot, false},         {"heels", Part::kFoot, true},         {"toe", Part::kFoot, false},
+    {"hand", Part::kHand, false},
+    {"hands", Part::kHand, true},
+    {"arm", Part::kHand, false},
+    {"arms", Part::kHand, true},
+    {"fist", Part::kHand, false},
+    {"fists", Part::kHand, true},
+    {"wrist", Part::kHand, false},
+    {"wrists", Part::kHand, true},
+    {"foot", Part::kFoot, false},
+    {"feet", Part::kFoot, true},
+    {"leg", Part::kFoot, false},
+    {"legs", Part::kFoot, true},
+    {"ankle", Part::kFoot, false},
+    {"ankles", Part::kFoot, true},
+    {"knee", Part::kKnee, false},
+    {"knees", Part::kKnee, true},
+    {"elbow", Part::kElbow, false},
+    {"elbows", Part::kElbow, true},
+    {"shoulder", Part::kShoulder, false},
+    {"shoulders", Part::kShoulder, true},
+    {"hip", Part::kHip, false},
+    {"hips", Part::kHip, true},
+    {"head", Part::kHead, false},
+    {"face", Part::kHead, false},
+    {"chin", Part::kHead, false},
+    {"chest", Part::kChest, false},
+    {"torso", Part::kChest, false},
+    {"waist", Part::kWaist, false},
+    {"body", Part::kWaist, false},
+    {"pelvis", Part::kWaist, false},
+    {"butt", Part::kWaist, false},
+    {"ground", Part::kGround, false},
+    {"floor", Part::kGround, false},
+    {"heel", Part::kFoot, false},
+    {"heels", Part::kFoot, true},
+    {"toe", Part::kFoot, false},
     {"toes", Part::kFoot, true},
     // Informal and descriptive body words (docs/NATURAL_LANGUAGE.md, "The fresh table").
-    {"noggin", Part::kHead, false},       {"skull", Part::kHead, false},        {"neck", Part::kHead, false},
-    {"mouth", Part::kHead, false},        {"jaw", Part::kHead, false},          {"trunk", Part::kChest, false},
-    {"palm", Part::kHand, false},         {"palms", Part::kHand, true},         {"heart", Part::kChest, false},
-    {"forehead", Part::kHead, false},     {"ear", Part::kHead, false},          {"cheek", Part::kHead, false},
-    {"belly", Part::kWaist, false},       {"stomach", Part::kWaist, false},     {"stance", Part::kWaist, false},
-    {"posture", Part::kWaist, false},     {"spine", Part::kWaist, false},
+    {"noggin", Part::kHead, false},
+    {"skull", Part::kHead, false},
+    {"neck", Part::kHead, false},
+    {"mouth", Part::kHead, false},
+    {"jaw", Part::kHead, false},
+    {"trunk", Part::kChest, false},
+    {"palm", Part::kHand, false},
+    {"palms", Part::kHand, true},
+    {"heart", Part::kChest, false},
+    {"forehead", Part::kHead, false},
+    {"ear", Part::kHead, false},
+    {"cheek", Part::kHead, false},
+    {"belly", Part::kWaist, false},
+    {"stomach", Part::kWaist, false},
+    {"stance", Part::kWaist, false},
+    {"posture", Part::kWaist, false},
+    {"spine", Part::kWaist, false},
 };
 
 const std::vector<PhraseRewrite> kRewrites = {
@@ -487,8 +522,8 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
         if (w[k] != "on") continue;
         size_t n = k + 1;
         if (n < w.size() && (w[n] == "the" || w[n] == "his" || w[n] == "her" || w[n] == "your")) ++n;
-        if (n < w.size() && (w[n] == "left" || w[n] == "right") && (n + 1 >= w.size() || w[n + 1] == "side" ||
-                                                                  find_parts({w[n + 1]}).empty())) {
+        if (n < w.size() && (w[n] == "left" || w[n] == "right") &&
+            (n + 1 >= w.size() || w[n + 1] == "side" || find_parts({w[n + 1]}).empty())) {
           r.side = w[n] == "left" ? Side::kLeft : Side::kRight;
         }
       }
@@ -557,8 +592,9 @@ std::string amount_of(const std::vector<std::string>& w) {
       has_any(w, {"slightly", "somewhat", "little", "bit", "tad", "small", "tiny", "subtly", "gently", "lightly"})) {
     return "slightly";
   }
-  if (has_phrase(w, "a lot") || has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard",
-                                            "harder", "more", "big", "huge", "fully", "completely"}) ||
+  if (has_phrase(w, "a lot") ||
+      has_any(w, {"much", "way", "really", "very", "lots", "even", "far", "extremely", "hard", "harder", "more", "big",
+                  "huge", "fully", "completely"}) ||
       has_phrase(w, "all the way")) {
     return "a_lot";
   }

@@ -159,9 +159,8 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
   }
   for (const auto& f : failures) std::printf("  not passed: %s\n", f.c_str());
   for (const auto& [kind, pt] : by_op) std::printf("%-24s %4d / %4d\n", kind.c_str(), pt.first, pt.second);
-  std::printf(
-      "Fidelity-Auto: %d / %d passed (%.1f%%), %d errors; %d of the passes were joints at their limit\n",
-      passed, total, 100.0 * passed / total, errors, at_limit);
+  std::printf("Fidelity-Auto: %d / %d passed (%.1f%%), %d errors; %d of the passes were joints at their limit\n",
+              passed, total, 100.0 * passed / total, errors, at_limit);
   EXPECT_GE(static_cast<double>(passed) / total, 0.95);
 }
 

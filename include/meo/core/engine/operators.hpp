@@ -28,8 +28,9 @@ struct OpOutcome {
   double magnitude = 0;                      // metres (translations) or degrees (rotations) intended
   // Fidelity-Auto (filled by check_fidelity / the speed stage).
   bool passed = false;
-  bool at_limit = false;  // passed mostly on frames at a limit: a joint stop, the floor, a straight limb pointing the asked way
-  std::string check;      // what was tested, with the measured value
+  bool at_limit =
+      false;  // passed mostly on frames at a limit: a joint stop, the floor, a straight limb pointing the asked way
+  std::string check;  // what was tested, with the measured value
   // A waist lift the planted legs could not reach (docs/ARCHITECTURE.md, "Jumps from the ground"):
   // a jump (takeoff >= 0; `first` is the apex) or a rise onto the toes.
   int takeoff = -1, landing = -1;
