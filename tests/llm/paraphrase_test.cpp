@@ -468,6 +468,23 @@ TEST(Paraphrases, WellFormedCatchesMalformedExpectations) {
   EXPECT_NE(why.find("ocurrence"), std::string::npos) << why;
 }
 
+// Every row's expected string is well formed and its clip loads (each problem is a failure that
+// names the row); false when a clip does not load, so the caller stops before scoring.
+bool rows_are_usable(const std::vector<Row>& rows) {
+  bool clips_ok = true;
+  for (const Row& r : rows) {
+    std::string why;
+    EXPECT_TRUE(well_formed(r.expected, why)) << r.id << ": " << why << " in '" << r.expected << "'";
+    try {
+      clip_for(r.clip);
+    } catch (const std::exception& e) {
+      clips_ok = false;
+      ADD_FAILURE() << r.id << ": clip " << r.clip << " does not load: " << e.what();
+    }
+  }
+  return clips_ok;
+}
+
 // A second table, written later by someone who had seen docs/MEO_LANGUAGE.md and this matcher but
 // never the rule grammar nor the rows above (tests/llm/data/paraphrases_fresh_*.tsv): an honest
 // measure of how the rules generalize. Prints accuracy by category and the Fidelity-Auto rate for
@@ -480,20 +497,8 @@ TEST(Paraphrases, FreshTable) {
   const auto hold = read_rows(dir + "/paraphrases_fresh_holdout.tsv");
   ASSERT_GE(train.size(), 80u);
   ASSERT_GE(hold.size(), 80u);
-  bool clips_ok = true;
-  for (const auto* rows : {&train, &hold}) {
-    for (const Row& r : *rows) {
-      std::string why;
-      EXPECT_TRUE(well_formed(r.expected, why)) << r.id << ": " << why << " in '" << r.expected << "'";
-      try {
-        clip_for(r.clip);
-      } catch (const std::exception& e) {
-        clips_ok = false;
-        ADD_FAILURE() << r.id << ": clip " << r.clip << " does not load: " << e.what();
-      }
-    }
-  }
-  ASSERT_TRUE(clips_ok);
+  ASSERT_TRUE(rows_are_usable(train));
+  ASSERT_TRUE(rows_are_usable(hold));
   std::printf("fresh train failures:\n");
   const auto tr = score(train, true);
   const auto ho = score(hold, false);  // never print the holdout's failures
@@ -533,18 +538,7 @@ TEST(Paraphrases, BlindTable) {
   const std::string dir = MEO_PARAPHRASE_DIR;
   const auto rows = read_rows(dir + "/paraphrases_blind.tsv");
   ASSERT_GE(rows.size(), 100u);
-  bool clips_ok = true;
-  for (const Row& r : rows) {
-    std::string why;
-    EXPECT_TRUE(well_formed(r.expected, why)) << r.id << ": " << why << " in '" << r.expected << "'";
-    try {
-      clip_for(r.clip);
-    } catch (const std::exception& e) {
-      clips_ok = false;
-      ADD_FAILURE() << r.id << ": clip " << r.clip << " does not load: " << e.what();
-    }
-  }
-  ASSERT_TRUE(clips_ok);
+  ASSERT_TRUE(rows_are_usable(rows));
   const auto by = score(rows, false);  // never print the blind table's failures
   std::printf("blind table %-18s %16s\n", "category", "accuracy");
   for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
