@@ -9,6 +9,7 @@
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/gltf/gltf_reader.hpp"
+#include "meo/core/io/motion_file.hpp"
 #include "meo/core/motion_build.hpp"
 
 using meo::capi::guarded;
@@ -41,23 +42,12 @@ meo_status check_frames(const char* function, const meo::Motion& m, int32_t firs
   return MEO_OK;
 }
 
-// The name's extension in lower case ("" when there is none).
-std::string ext_lower(const char* name) {
-  if (name == nullptr) return "";
-  std::string n(name);
-  const size_t dot = n.find_last_of('.');
-  if (dot == std::string::npos || n.find_first_of("/\\", dot) != std::string::npos) return "";
-  std::string ext = n.substr(dot);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-// What meo_motion_load_memory reads: GLB by its magic, glTF JSON by a name ending in ".gltf",
-// else BVH (include/meo/meo_motion.h).
-meo::MotionFormat memory_format(std::string_view bytes, const char* name) {
-  if (bytes.size() >= 4 && bytes.substr(0, 4) == "glTF") return meo::MotionFormat::kGlb;
-  if (ext_lower(name) == ".gltf") return meo::MotionFormat::kGltf;
-  return meo::MotionFormat::kBvh;
+// The format the name's extension names (motion_format_for_path; no name, no extension or an
+// unknown one: BVH, as meo_motion_load_memory always read).
+meo::MotionFormat format_by_name(const char* name) {
+  if (name == nullptr) return meo::MotionFormat::kBvh;
+  auto f = meo::motion_format_for_path(name, false);
+  return f ? *f : meo::MotionFormat::kBvh;
 }
 
 }  // namespace
@@ -195,22 +185,26 @@ MEO_API meo_status meo_motion_load_memory(meo_motion** out, const void* data, si
     if (meo_status st = meo::capi::read_load_options(kFn, opts, &o); st != MEO_OK) return st;
     const std::string label = name != nullptr ? std::string(name) : std::string("<memory>");
     const std::string_view bytes(static_cast<const char*>(data), size);
-    const meo::MotionFormat format = memory_format(bytes, name);
-    // What the name or the bytes say that the reader would only misreport as a bad BVH.
-    const std::string lower = ext_lower(name);
+    // GLB by its magic, glTF JSON by its name, else BVH (include/meo/meo_motion.h); what the name or
+    // the bytes say that the BVH reader would only misreport as a bad first line is refused here.
+    const meo::MotionFormat named = format_by_name(name);
+    const bool glb_bytes = bytes.substr(0, 4) == "glTF";
     const bool fbx_bytes =
         bytes.substr(0, 18) == "Kaydara FBX Binary" || bytes.substr(0, 20).find("FBXHeader") != std::string_view::npos;
-    if (format == meo::MotionFormat::kBvh && (lower == ".fbx" || fbx_bytes)) {
+    if (!glb_bytes && (named == meo::MotionFormat::kFbx || fbx_bytes)) {
       set_error(std::string(kFn) + ": " + label +
                 ": FBX is read from files only (through the FBX module); save the bytes to a .fbx file and use "
                 "meo_motion_load");
       return MEO_ERROR_UNSUPPORTED;
     }
-    if (format == meo::MotionFormat::kBvh && lower == ".glb") {
+    if (!glb_bytes && named == meo::MotionFormat::kGlb) {
       set_error(std::string(kFn) + ": " + label + ": not a GLB: a GLB starts with the 4 bytes 'glTF'" +
                 (bytes.size() < 4 ? " and this buffer has only " + std::to_string(bytes.size()) : std::string()));
       return MEO_ERROR_PARSE;
     }
+    const meo::MotionFormat format = glb_bytes                           ? meo::MotionFormat::kGlb
+                                     : named == meo::MotionFormat::kGltf ? named
+                                                                         : meo::MotionFormat::kBvh;
     if (meo_status st = meo::capi::check_load_options(kFn, format, o, label); st != MEO_OK) return st;
     auto read = [&]() -> meo::Expected<meo::Motion> {
       if (format == meo::MotionFormat::kBvh) {
