@@ -195,7 +195,8 @@ MEO_API meo_status meo_motion_root_translations(double* out, size_t out_len, con
  *  - GLB (binary glTF) when the bytes start with the magic "glTF";
  *  - glTF JSON when `name` ends in ".gltf" (case-insensitive); its buffers must be embedded as
  *    data: URIs: an external buffer URI is MEO_ERROR_PARSE naming it (no file is read);
- *  - otherwise BVH text.
+ *  - otherwise BVH text. FBX is read from files only: FBX bytes, or a name ending in ".fbx", are
+ *    MEO_ERROR_UNSUPPORTED; a name ending in ".glb" on bytes without the magic is MEO_ERROR_PARSE.
  * `name` (may be NULL) is used in error messages in place of a file name. Same options (and the
  * same refusals by format) and errors as meo_motion_load; a truncated BVH is MEO_ERROR_PARSE
  * naming the line, a truncated or corrupt GLB is MEO_ERROR_PARSE naming the problem. */
