@@ -156,9 +156,10 @@ typedef struct meo_skeleton_desc {
  * length, else rejected). `root_translations`: frame_count * 3 doubles (`translations_len`), the
  * root's position in the skeleton's units (it replaces the root's rest offset). `fps` in
  * [1, 10000]. Errors (MEO_ERROR_INVALID_ARGUMENT, naming the argument and, for values, the
- * frame/joint): NULL arrays, mismatched lengths, NaN/Inf, non-unit quaternions, zero joints,
- * a parent cycle or forward reference, duplicate or empty names, fps out of range, frame_count
- * < 1 or past the frame limit (10^7 frames, 5e7 frames x joints). The motion saves as BVH with
+ * frame/joint): NULL arrays, mismatched lengths, NaN/Inf, non-unit quaternions, zero joints or
+ * more than the `joints` limit, a parent cycle or forward reference, duplicate or empty names, fps
+ * out of range, frame_count < 1 or past the `frames` or `frame_joints` limit (by default 10^6
+ * frames and 5e7 frames x joints; meo_limit_set, docs/LIMITS.md). The motion saves as BVH with
  * position channels on the root and ZXY rotation channels on every joint, except that a leaf
  * named as meo names a BVH End Site ("<parent>_End", its parent's second "<parent>_End2", ...)
  * whose rotation is the identity in every frame is written as an End Site; so a motion made from
