@@ -79,7 +79,46 @@ std::string scheme_of(const std::string& url) {
   return "a " + url.substr(0, colon) + ":// URL";
 }
 
+// "carriage return (0x0d)" for a byte that may not appear in a URL.
+std::string byte_name(unsigned char c) {
+  char hex[8];
+  std::snprintf(hex, sizeof(hex), "0x%02x", c);
+  const char* name = c == '\r'   ? "carriage return"
+                     : c == '\n' ? "line feed"
+                     : c == '\t' ? "tab"
+                     : c == ' '  ? "space"
+                                 : "control character";
+  return std::string(name) + " (" + hex + ")";
+}
+
 }  // namespace
+
+Status check_endpoint(const ChatOptions& options) {
+  const std::string& url = options.base_url;
+  if (url.empty())
+    return InvalidArgument("LLM: no endpoint: set MEO_LLM_BASE_URL (for example https://api.openai.com/v1)");
+  if (!http_url(url)) {
+    return InvalidArgument("LLM: the endpoint must be an http:// or https:// URL, got " + scheme_of(url));
+  }
+  // A URL never holds a space or a control character (RFC 3986); one pasted with its line end
+  // ("...\r\n" from a file written on Windows) would otherwise fail every retry for the whole
+  // backoff ladder. The message gives the position, never the URL (it may hold a user name).
+  for (size_t i = 0; i < url.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(url[i]);
+    if (c <= 0x20 || c == 0x7f) {
+      return InvalidArgument("LLM: the endpoint URL (" + scheme_of(url) + ", " + std::to_string(url.size()) +
+                             " characters) has a " + byte_name(c) + " at position " + std::to_string(i) +
+                             "; a URL may not contain spaces or control characters (check MEO_LLM_BASE_URL or the "
+                             "llm_base_url option for a trailing line end)");
+    }
+  }
+  const size_t host = url.find("://") + 3;
+  if (host >= url.size() || url[host] == '/' || url[host] == '?' || url[host] == '#') {
+    return InvalidArgument("LLM: the endpoint URL (" + scheme_of(url) + ") has no host");
+  }
+  if (options.model.empty()) return InvalidArgument("LLM: no model: set MEO_LLM_MODEL");
+  return Status::Ok();
+}
 
 ChatOptions options_from_environment(ChatOptions o) {
   if (!env("MEO_LLM_BASE_URL").empty()) o.base_url = env("MEO_LLM_BASE_URL");
@@ -130,13 +169,7 @@ ChatClient::~ChatClient() = default;
 
 Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messages) {
   attempts_ = 0;
-  if (options_.base_url.empty()) {
-    return InvalidArgument("LLM: no endpoint: set MEO_LLM_BASE_URL (for example https://api.openai.com/v1)");
-  }
-  if (!http_url(options_.base_url)) {
-    return InvalidArgument("LLM: the endpoint must be an http:// or https:// URL, got " + scheme_of(options_.base_url));
-  }
-  if (options_.model.empty()) return InvalidArgument("LLM: no model: set MEO_LLM_MODEL");
+  if (Status s = check_endpoint(options_); !s.ok()) return s;
   std::string url = options_.base_url;
   while (!url.empty() && url.back() == '/') url.pop_back();
   url += "/chat/completions";
@@ -182,6 +215,10 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     const bool unreachable = rc == CURLE_COULDNT_CONNECT || rc == CURLE_COULDNT_RESOLVE_HOST;
     if (rc == CURLE_UNSUPPORTED_PROTOCOL) {
       return InvalidArgument("LLM: " + url + ": only http:// and https:// are allowed");
+    }
+    // A URL curl cannot parse stays unparsable: no retry (the message names the scheme only).
+    if (rc == CURLE_URL_MALFORMAT) {
+      return InvalidArgument("LLM: the endpoint URL (" + scheme_of(url) + ") is malformed: " + curl_easy_strerror(rc));
     }
     if (rc != CURLE_OK) {
       last_error = std::string(rc == CURLE_OPERATION_TIMEDOUT ? "no reply within the timeout" : curl_easy_strerror(rc));

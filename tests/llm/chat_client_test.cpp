@@ -1,6 +1,6 @@
 // The chat client's transport rules: only http:// and https:// endpoints (curl would read a local
-// file:// and the error would echo it), a refused connection given up quickly, and 5xx replies
-// still retried with backoff.
+// file:// and the error would echo it), no control character or space in the URL (refused before
+// any request), a refused connection given up quickly, and 5xx replies still retried with backoff.
 #include "meo/llm/chat_client.hpp"
 
 #include <arpa/inet.h>
@@ -73,6 +73,40 @@ TEST(ChatClient, OnlyHttpAndHttpsEndpoints) {
   auto r = upper.complete(ask());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kIoError) << r.status().message();
+}
+
+// A base URL with a line end pasted into it (or any control character or space) used to be sent to
+// curl, which failed it as malformed on every try of the backoff ladder (15.6 s).
+TEST(ChatClient, ControlCharactersInTheUrlAreRefusedAtOnce) {
+  const int port = closed_port();
+  const std::string good = "http://user:TOP-SECRET@127.0.0.1:" + std::to_string(port) + "/v1";
+  struct Case {
+    std::string url;
+    std::string named;
+  };
+  for (const Case& c : {Case{good + "\r\n", "carriage return (0x0d) at position " + std::to_string(good.size())},
+                        Case{good + "\n", "line feed (0x0a)"}, Case{"http://127.0.0.1:1/v1 x", "space (0x20)"},
+                        Case{"http://127.0.0.1\t:1/v1", "tab (0x09)"}, Case{"http://127.0.0.1:1/v\x01", "(0x01)"},
+                        Case{"https://127.0.0.1:1/\x7f", "(0x7f)"}, Case{std::string("http://a\0b", 10), "(0x00)"},
+                        Case{"https://", "has no host"}, Case{"http:///v1", "has no host"}}) {
+    EXPECT_FALSE(llm::check_endpoint(options(c.url)).ok()) << c.named;
+    llm::ChatClient client(options(c.url));
+    const auto start = Clock::now();
+    auto r = client.complete(ask());
+    const double took = std::chrono::duration<double>(Clock::now() - start).count();
+    ASSERT_FALSE(r.ok()) << c.named;
+    EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument) << r.status().message();
+    EXPECT_NE(r.status().message().find(c.named), std::string::npos) << r.status().message();
+    EXPECT_EQ(r.status().message().find("TOP-SECRET"), std::string::npos) << "the URL's password leaked";
+    EXPECT_EQ(client.attempts_made(), 0) << c.named << ": a request was made";
+    EXPECT_LT(took, 0.1) << c.named;
+    if (c.url == good + "\r\n") std::printf("CRLF base URL refused in %.3f ms\n", took * 1000);
+  }
+  EXPECT_TRUE(llm::check_endpoint(options(good)).ok());
+  EXPECT_TRUE(llm::check_endpoint(options("HTTPS://api.example.com/v1/")).ok());
+  auto no_model = options(good);
+  no_model.model.clear();
+  EXPECT_NE(llm::check_endpoint(no_model).message().find("no model"), std::string::npos);
 }
 
 TEST(ChatClient, ARefusedConnectionFailsQuickly) {

@@ -29,6 +29,13 @@ struct ChatOptions {
   std::function<bool()> cancelled;  // polled during transfers; true stops the call
 };
 
+// Checks the endpoint before any request (complete() calls it first; a host may call it when it is
+// configured, so a bad URL is refused at once). Errors, all kInvalidArgument naming the problem
+// (never the URL itself, which may hold a user name): no base_url, a scheme other than http(s), a
+// space or control character in it (a pasted "\r\n" included; the byte and its position are
+// named), no host, no model.
+Status check_endpoint(const ChatOptions& options);
+
 // MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (else OPENAI_API_KEY), over `defaults`.
 ChatOptions options_from_environment(ChatOptions defaults = {});
 
