@@ -5,10 +5,13 @@
 #include <string>
 
 #include "commands.hpp"
+#include "meo/core/io/file_output.hpp"
 #include "meo/meo_common.h"
 
 int main(int argc, char** argv) {
   using namespace meo::cli;
+  // Ctrl-C or a kill during a write leaves no hidden temporary beside the target (docs/LIMITS.md).
+  meo::install_temp_cleanup_on_signals();
   if (argc < 2) {
     print_command_list(stderr);
     return 2;

@@ -2,16 +2,95 @@
 #include "meo/core/io/file_output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
 namespace meo {
 namespace {
+
+// The temporaries that exist now, for remove_live_temporaries(), which a signal handler calls: a
+// fixed table of path buffers (no heap, no lock), each slot free, being filled, live or being
+// removed. A path that does not fit, or a full table, is simply not listed (the temporary is still
+// removed on every failure, only not by a signal). A removed slot is freed by its writer.
+enum TempState : int { kFree, kFilling, kLive, kRemoving, kRemoved };
+constexpr int kTempSlots = 32;
+constexpr size_t kTempPathBytes = 4096;
+struct TempSlot {
+  std::atomic<int> state{kFree};
+  char path[kTempPathBytes];
+};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+TempSlot g_temps[kTempSlots];
+
+int list_temp(const std::string& path) {
+  if (path.size() >= kTempPathBytes) return -1;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int free = kFree;
+    if (!g_temps[i].state.compare_exchange_strong(free, kFilling)) continue;
+    std::memcpy(g_temps[i].path, path.c_str(), path.size() + 1);
+    g_temps[i].state.store(kLive, std::memory_order_release);
+    return i;
+  }
+  return -1;
+}
+
+// After the temporary was renamed or removed. A slot a handler is removing now stays taken (the
+// process is about to end).
+void unlist_temp(int* slot) {
+  if (*slot < 0) return;
+  int state = kLive;
+  if (!g_temps[*slot].state.compare_exchange_strong(state, kFree) && state == kRemoved) {
+    g_temps[*slot].state.compare_exchange_strong(state, kFree);
+  }
+  *slot = -1;
+}
+
+// SIGINT and SIGTERM are held while a temporary is created and listed, so that no signal lands
+// between the two.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t both;
+    sigemptyset(&both);
+    sigaddset(&both, SIGINT);
+    sigaddset(&both, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &both, &old_);
+  }
+  ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+void remove_temporaries_and_reraise(int sig) {
+  remove_live_temporaries();
+  // SA_RESETHAND restored the default action; the signal is blocked until this handler returns,
+  // then it ends the process as it would have without meo.
+  ::raise(sig);
+}
+
+// Test only (tests/tools/signal_cleanup_test.sh, docs/LIMITS.md "Files"): MEO_TEST_WRITE_PAUSE_MS
+// holds each written temporary open that long before it is closed and renamed, so that a signal
+// can be sent while the write is under way.
+void pause_for_tests() {
+  const char* ms = std::getenv("MEO_TEST_WRITE_PAUSE_MS");
+  if (ms == nullptr) return;
+  const long n = std::strtol(ms, nullptr, 10);
+  if (n <= 0 || n > 600000) return;
+  timespec t{n / 1000, (n % 1000) * 1000000L};
+  ::nanosleep(&t, nullptr);
+}
 
 std::string why() { return std::strerror(errno); }
 
@@ -80,12 +159,15 @@ mode_t current_umask() {
 // A unique name beside `path` that does not exist now (for a hard-link backup). mkstemp makes it
 // with O_EXCL; it is removed again so that link() can take the name (link never follows a symlink
 // and fails if the name was taken meanwhile).
-bool fresh_name(const std::string& path, const char* tag, std::string* out) {
+// The name is listed for remove_live_temporaries() (*slot) before link() can create it.
+bool fresh_name(const std::string& path, const char* tag, std::string* out, int* slot) {
   std::string tmpl = folder_of(path) + "/." + base_of(path) + tag + "XXXXXX";
+  SignalsHeld held;
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return false;
   ::close(fd);
   ::unlink(tmpl.c_str());
+  *slot = list_temp(tmpl);
   *out = tmpl;
   return true;
 }
@@ -109,6 +191,31 @@ Status check_target(const std::string& path, bool* exists, struct stat* st) {
 }
 
 }  // namespace
+
+void remove_live_temporaries() {
+  for (TempSlot& slot : g_temps) {
+    int live = kLive;
+    if (!slot.state.compare_exchange_strong(live, kRemoving, std::memory_order_acquire)) continue;
+    ::unlink(slot.path);
+    slot.state.store(kRemoved, std::memory_order_release);
+  }
+}
+
+void install_temp_cleanup_on_signals() {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0) continue;
+    const bool has_handler = (old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL;
+    if (has_handler) continue;  // ignored (nohup, a background job) or the host's own: left alone
+    struct sigaction act {};
+    act.sa_handler = remove_temporaries_and_reraise;
+    sigemptyset(&act.sa_mask);
+    sigaddset(&act.sa_mask, SIGINT);
+    sigaddset(&act.sa_mask, SIGTERM);
+    act.sa_flags = SA_RESETHAND;
+    ::sigaction(sig, &act, nullptr);
+  }
+}
 
 Expected<std::string> read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat on the same descriptor then
@@ -148,6 +255,7 @@ OutputBatch::~OutputBatch() {
 void OutputBatch::discard() {
   for (Staged& s : staged_) {
     if (!s.temp.empty()) ::unlink(s.temp.c_str());
+    unlist_temp(&s.temp_slot);
     s.temp.clear();
   }
   staged_.clear();
@@ -167,7 +275,13 @@ Status OutputBatch::add(const std::string& path, const std::string& data) {
     }
   }
   std::string temp = folder_of(path) + "/." + base_of(path) + ".meo-XXXXXX";
-  const int fd = ::mkstemp(temp.data());  // O_CREAT|O_EXCL, mode 0600
+  int fd = -1;
+  int slot = -1;
+  {
+    SignalsHeld held;
+    fd = ::mkstemp(temp.data());  // O_CREAT|O_EXCL, mode 0600
+    if (fd >= 0) slot = list_temp(temp);
+  }
   if (fd < 0) {
     return IoError(path + ": cannot create a file in folder '" + folder_of(path) + "' (" + why() + ")");
   }
@@ -185,15 +299,18 @@ Status OutputBatch::add(const std::string& path, const std::string& data) {
     }
     at += static_cast<size_t>(n);
   }
+  if (failed.ok()) pause_for_tests();
   if (failed.ok() && options_.fsync && ::fsync(fd) != 0) failed = IoError(path + ": fsync failed (" + why() + ")");
   if (::close(fd) != 0 && failed.ok()) failed = IoError(path + ": write failed (" + why() + ")");
   if (!failed.ok()) {
     ::unlink(temp.c_str());
+    unlist_temp(&slot);
     return failed;
   }
   Staged s;
   s.target = path;
   s.temp = std::move(temp);
+  s.temp_slot = slot;
   staged_.push_back(std::move(s));
   return Status::Ok();
 }
@@ -210,8 +327,10 @@ Status OutputBatch::commit() {
     if (!failed.ok()) break;
     if (s.existed && staged_.size() > 1) {
       // Keep the previous file under a second name so a later failure can put it back.
-      if (!fresh_name(s.target, ".meo-old-", &s.backup) || ::link(s.target.c_str(), s.backup.c_str()) != 0) {
+      if (!fresh_name(s.target, ".meo-old-", &s.backup, &s.backup_slot) ||
+          ::link(s.target.c_str(), s.backup.c_str()) != 0) {
         failed = IoError(s.target + ": cannot keep the previous file while replacing it (" + why() + ")");
+        unlist_temp(&s.backup_slot);
         s.backup.clear();
         break;
       }
@@ -219,9 +338,11 @@ Status OutputBatch::commit() {
     if (::rename(s.temp.c_str(), s.target.c_str()) != 0) {
       failed = IoError(s.target + ": cannot replace the file (" + why() + ")");
       if (!s.backup.empty()) ::unlink(s.backup.c_str());
+      unlist_temp(&s.backup_slot);
       s.backup.clear();
       break;
     }
+    unlist_temp(&s.temp_slot);
     s.temp.clear();
     s.renamed = true;
   }
@@ -235,6 +356,7 @@ Status OutputBatch::commit() {
       } else if (!s.existed) {
         ::unlink(s.target.c_str());
       }
+      unlist_temp(&s.backup_slot);
       s.backup.clear();
     }
     discard();
@@ -243,6 +365,7 @@ Status OutputBatch::commit() {
   }
   for (Staged& s : staged_) {
     if (!s.backup.empty()) ::unlink(s.backup.c_str());
+    unlist_temp(&s.backup_slot);
   }
   if (options_.fsync) {
     for (const Staged& s : staged_) {

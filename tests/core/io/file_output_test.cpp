@@ -1,11 +1,13 @@
 // Safe inputs and outputs (include/meo/core/io/file_output.hpp): symlinks at the old predictable
 // temporary name and at the target, a directory target, FIFO, /dev/zero and directory inputs, a
-// read-only folder, and the all-or-nothing commit of several outputs with its rollback.
+// read-only folder, the all-or-nothing commit of several outputs with its rollback, and the
+// temporaries SIGINT/SIGTERM remove once install_temp_cleanup_on_signals() ran.
 #include "meo/core/io/file_output.hpp"
 
 #include <dirent.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -244,6 +246,81 @@ TEST_F(FileOutput, OneTargetTwiceIsRefused) {
   const Status s = batch.add(path("a.bvh"), "b");
   ASSERT_FALSE(s.ok());
   EXPECT_TRUE(contains(s, "named for two outputs")) << s.message();
+}
+
+bool has_temporary(const std::vector<std::string>& names) {
+  return std::any_of(names.begin(), names.end(),
+                     [](const std::string& n) { return n.find(".meo-") != std::string::npos; });
+}
+
+// A child process with two outputs staged (their temporaries exist) is sent SIGTERM or SIGINT: it
+// dies of that signal, as without meo, and leaves no temporary. 40 finished writes before it show
+// that the fixed table's slots are given back.
+TEST_F(FileOutput, ASignalRemovesTheTemporariesOfAWriteUnderWay) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      install_temp_cleanup_on_signals();
+      for (int i = 0; i < 40; ++i) {
+        if (!write_file_atomic(path("done.bvh"), "frame " + std::to_string(i)).ok()) ::_exit(2);
+      }
+      OutputBatch batch;
+      if (!batch.add(path("a.bvh"), std::string(1 << 20, 'a')).ok() || !batch.add(path("b.json"), "{}").ok()) {
+        ::_exit(3);
+      }
+      if (!has_temporary(entries())) ::_exit(4);  // the test would prove nothing
+      ::kill(::getpid(), sig);
+      ::_exit(5);  // not reached: the signal ends the process
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "signal " << sig << ": exit " << WEXITSTATUS(status);
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_EQ(entries(), std::vector<std::string>{"done.bvh"}) << "signal " << sig;
+    EXPECT_EQ(slurp(path("done.bvh")), "frame 39");
+  }
+}
+
+// The library never installs a handler: only install_temp_cleanup_on_signals() does, and it keeps
+// an ignored signal ignored and a host's own handler.
+TEST_F(FileOutput, OnlyTheInstallCallSetsHandlersAndItKeepsTheHostsOwn) {
+  ASSERT_TRUE(write_file_atomic(path("x.bvh"), "x").ok());
+  struct sigaction now {};
+  ASSERT_EQ(::sigaction(SIGTERM, nullptr, &now), 0);
+  EXPECT_EQ(now.sa_handler, SIG_DFL) << "writing a file installed a SIGTERM handler";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::signal(SIGINT, SIG_IGN);
+    install_temp_cleanup_on_signals();
+    struct sigaction i {
+    }, t{};
+    ::sigaction(SIGINT, nullptr, &i);
+    ::sigaction(SIGTERM, nullptr, &t);
+    if (i.sa_handler != SIG_IGN) ::_exit(2);
+    if (t.sa_handler == SIG_DFL || t.sa_handler == SIG_IGN) ::_exit(3);
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: an ignored SIGINT was taken over; 3: no SIGTERM handler";
+}
+
+// What a host's own handler calls: the temporaries go, the write under way then fails cleanly.
+TEST_F(FileOutput, RemoveLiveTemporariesForAHostsHandler) {
+  OutputBatch batch;
+  ASSERT_TRUE(batch.add(path("a.bvh"), "a").ok());
+  ASSERT_TRUE(has_temporary(entries()));
+  remove_live_temporaries();
+  EXPECT_TRUE(entries().empty());
+  const Status s = batch.commit();
+  EXPECT_EQ(s.code(), StatusCode::kIoError) << s.message();
+  EXPECT_TRUE(entries().empty());
+  // The slots were given back: later writes are listed and finish as usual.
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(write_file_atomic(path("b.bvh"), "b").ok());
+  EXPECT_EQ(entries(), std::vector<std::string>{"b.bvh"});
 }
 
 }  // namespace

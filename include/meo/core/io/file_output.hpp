@@ -4,7 +4,8 @@
 // with mkstemp in the target's own folder (O_CREAT|O_EXCL: an existing name, a symlink included,
 // is never followed) and renamed into place; the target must be a regular file or absent (a
 // symlink, a directory or a device there is refused), and the temporary is removed on every
-// failure. OutputBatch commits several outputs of one command all or nothing.
+// failure (and on SIGINT/SIGTERM once install_temp_cleanup_on_signals() ran). OutputBatch commits
+// several outputs of one command all or nothing.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +58,8 @@ class OutputBatch {
     std::string backup;    // a hard link to the target's previous file while committing
     bool existed = false;  // the target existed when committing
     bool renamed = false;
+    int temp_slot = -1;  // where temp and backup are listed for remove_live_temporaries()
+    int backup_slot = -1;
   };
   void discard();
   FileWriteOptions options_;
@@ -66,5 +69,19 @@ class OutputBatch {
 
 // One output: OutputBatch with a single file.
 Status write_file_atomic(const std::string& path, const std::string& data, const FileWriteOptions& options = {});
+
+// Temporaries and signals (docs/LIMITS.md, "Files"). The library lists every temporary and backup
+// name it creates beside a target while it exists (a fixed table; it installs no handler itself).
+//
+// Makes SIGINT and SIGTERM remove the listed temporaries, then end the process as the signal's
+// default action would (the same exit status). Only where the disposition is the default: an
+// ignored signal (nohup, a background job) stays ignored and a handler already installed is kept.
+// The CLI calls it first thing; a host program may call it too (once, before its threads start).
+void install_temp_cleanup_on_signals();
+
+// Removes the temporaries that exist now (async-signal-safe: unlink() only, no allocation, no
+// lock), for a host's own SIGINT/SIGTERM handler. A write under way then fails instead of
+// renaming into place.
+void remove_live_temporaries();
 
 }  // namespace meo
