@@ -1,7 +1,11 @@
 # libmeo_fbx.so: FBX reading through Assimp, the only code that includes Assimp; libmeo and the CLI
 # load it on first use (meo/core/io/fbx_module.hpp, docs/ARCHITECTURE.md, "FBX" and "Modules").
-add_library(meo_fbx_reader STATIC assimp_reader.cpp)
-target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp)
+# The pre-scan (fbx_prescan.cpp and the two walkers) and the big-stack thread guard Assimp
+# (docs/LIMITS.md, "FBX").
+find_package(Threads REQUIRED)
+add_library(meo_fbx_reader STATIC assimp_reader.cpp big_stack.cpp fbx_prescan.cpp fbx_binary_walk.cpp
+                                  fbx_ascii_walk.cpp)
+target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp Threads::Threads)
 meo_warnings(meo_fbx_reader)
 
 add_library(meo_fbx_module MODULE fbx_module.cpp)

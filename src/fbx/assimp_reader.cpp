@@ -24,11 +24,15 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/limits.hpp"
+#include "meo/fbx/big_stack.hpp"
+#include "meo/fbx/fbx_prescan.hpp"
 
 namespace meo::fbx {
 namespace {
@@ -58,15 +62,8 @@ struct Loaded {
   const aiScene* scene = nullptr;
 };
 
-Expected<Loaded> load(const std::string& path) {
-  auto bytes = read_regular_file(path, kMaxFbxFileBytes, "FBX file");
-  if (!bytes.ok()) return bytes.status();
-  if (bytes->empty()) return ParseError(path + ": not an FBX file (it is empty)");
-  if (!looks_like_fbx(*bytes)) {
-    return ParseError(path +
-                      ": not an FBX file (neither the binary header \"Kaydara FBX Binary\" nor an ASCII "
-                      "FBXHeaderExtension)");
-  }
+// Assimp's scene of `bytes`; call it on the big stack (run_with_assimp), where it is also freed.
+Expected<Loaded> load(const std::string& bytes, const std::string& path) {
   Loaded l;
   l.importer = std::make_unique<Assimp::Importer>();
   auto& imp = *l.importer;
@@ -77,7 +74,7 @@ Expected<Loaded> load(const std::string& path) {
   imp.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_LIGHTS, false);
   imp.SetPropertyBool(AI_CONFIG_IMPORT_FBX_OPTIMIZE_EMPTY_ANIMATION_CURVES, false);
   try {
-    l.scene = imp.ReadFileFromMemory(bytes->data(), bytes->size(), 0, "fbx");
+    l.scene = imp.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "fbx");
   } catch (const std::exception& e) {
     return ParseError(path + ": Assimp cannot read this FBX file (" + e.what() + ")");
   } catch (...) {
@@ -89,6 +86,29 @@ Expected<Loaded> load(const std::string& path) {
                       ")");
   }
   return l;
+}
+
+// Runs `read` (which loads the scene and uses it) on a thread whose stack fits what the pre-scan
+// found, after refusing what is not FBX or is past the limits (docs/LIMITS.md, "FBX").
+template <class T, class Read>
+Expected<T> run_with_assimp(const std::string& bytes, const std::string& path, Read read) {
+  if (bytes.empty()) return ParseError(path + ": not an FBX file (it is empty)");
+  if (!looks_like_fbx(bytes)) {
+    return ParseError(path +
+                      ": not an FBX file (neither the binary header \"Kaydara FBX Binary\" nor an ASCII "
+                      "FBXHeaderExtension)");
+  }
+  FbxCensus census;
+  if (Status st = prescan_fbx(bytes, path, limits(), &census); !st.ok()) return st;
+  std::optional<Expected<T>> out;
+  Status st =
+      run_on_big_stack(assimp_stack_bytes(census.record_depth, census.model_depth), [&] { out.emplace(read()); });
+  if (!st.ok()) return Status(st.code(), path + ": " + st.message());
+  return std::move(*out);
+}
+
+Expected<std::string> file_bytes(const std::string& path) {
+  return read_regular_file(path, kMaxFbxFileBytes, "FBX file");
 }
 
 // Assimp keeps FBX doubles such as UnitScaleFactor as floats: the shortest decimal that is the same
@@ -278,14 +298,37 @@ Expected<Eigen::Matrix3d> axis_matrix(const std::string& path, const aiScene* s)
   return m;
 }
 
+Expected<std::vector<std::string>> animation_names(const aiScene* scene) {
+  std::vector<std::string> names;
+  for (unsigned i = 0; i < scene->mNumAnimations; ++i) names.push_back(anim_name(scene->mAnimations[i], i));
+  return names;
+}
+
+Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path, const MotionReadOptions& options);
+
 }  // namespace
 
 Expected<std::vector<std::string>> list_fbx_animations_with_assimp(const std::string& path) {
-  auto l = load(path);
-  if (!l.ok()) return l.status();
-  std::vector<std::string> names;
-  for (unsigned i = 0; i < l->scene->mNumAnimations; ++i) names.push_back(anim_name(l->scene->mAnimations[i], i));
-  return names;
+  auto bytes = file_bytes(path);
+  if (!bytes.ok()) return bytes.status();
+  return run_with_assimp<std::vector<std::string>>(*bytes, path, [&]() -> Expected<std::vector<std::string>> {
+    auto l = load(*bytes, path);
+    if (!l.ok()) return l.status();
+    return animation_names(l->scene);
+  });
+}
+
+Expected<Motion> read_fbx_memory_with_assimp(const std::string& bytes, const std::string& name,
+                                             const MotionReadOptions& options) {
+  if (Status st = check_unit_scale(options.unit_scale, name + ": unit_scale"); !st.ok()) return st;
+  if (options.sample_fps != 0) {
+    if (Status st = check_fps(options.sample_fps, name + ": sample_fps"); !st.ok()) return st;
+  }
+  return run_with_assimp<Motion>(bytes, name, [&]() -> Expected<Motion> {
+    auto l = load(bytes, name);
+    if (!l.ok()) return l.status();
+    return motion_from_scene(l->scene, name, options);
+  });
 }
 
 Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadOptions& options) {
@@ -293,9 +336,14 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
   if (options.sample_fps != 0) {
     if (Status st = check_fps(options.sample_fps, path + ": sample_fps"); !st.ok()) return st;
   }
-  auto loaded = load(path);
-  if (!loaded.ok()) return loaded.status();
-  const aiScene* scene = loaded->scene;
+  auto bytes = file_bytes(path);
+  if (!bytes.ok()) return bytes.status();
+  return read_fbx_memory_with_assimp(*bytes, path, options);
+}
+
+namespace {
+
+Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path, const MotionReadOptions& options) {
   const Limits lim = limits();
 
   // Units and axes.
@@ -315,16 +363,28 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
   if (!picked.ok()) return picked.status();
   const aiAnimation* anim = scene->mAnimations[*picked];
   const std::string anim_label = "animation \"" + anim_name(anim, *picked) + "\"";
+  // The animation's keys, before they are read (the pre-scan bounded the file's curve keys).
+  double keys = 0;
+  for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+    const aiNodeAnim* ch = anim->mChannels[c];
+    keys += static_cast<double>(ch->mNumPositionKeys) + ch->mNumRotationKeys + ch->mNumScalingKeys;
+  }
+  if (keys > static_cast<double>(lim.animation_keys)) {
+    return limit_exceeded("animation_keys", path + ": " + anim_label + " has too many keys", keys);
+  }
 
   // All nodes, depth first (parents first), iteratively.
   std::vector<Node> nodes;
   {
-    std::vector<std::pair<const aiNode*, int>> stack{{scene->mRootNode, -1}};
+    std::vector<std::tuple<const aiNode*, int, int64_t>> stack{{scene->mRootNode, -1, 0}};
     while (!stack.empty()) {
-      auto [n, parent] = stack.back();
+      auto [n, parent, depth] = stack.back();
       stack.pop_back();
-      if (static_cast<int64_t>(nodes.size()) >= 16 * lim.joints + 1024) {
+      if (static_cast<int64_t>(nodes.size()) >= max_fbx_nodes(lim)) {
         return limit_exceeded("joints", path + ": the scene's nodes", static_cast<double>(nodes.size()));
+      }
+      if (depth > lim.node_depth) {
+        return limit_exceeded("node_depth", path + ": the scene's node chain is too deep", static_cast<double>(depth));
       }
       Node rec;
       rec.node = n;
@@ -337,7 +397,7 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
       rec.static_s = Vec3(s.x, s.y, s.z);
       const int self = static_cast<int>(nodes.size());
       nodes.push_back(rec);
-      for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], self});
+      for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], self, depth + 1});
     }
   }
   const int node_count = static_cast<int>(nodes.size());
@@ -630,4 +690,5 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
   return motion;
 }
 
+}  // namespace
 }  // namespace meo::fbx

@@ -26,3 +26,13 @@ add_executable(gltf_fuzz gltf_fuzz.cpp)
 target_compile_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(gltf_fuzz PRIVATE meo_core)
+# The FBX reader of libmeo_fbx.so, linked directly (docs/LIMITS.md, "FBX"); Assimp itself is the
+# system's, not instrumented, so coverage counts meo's pre-scan and scene reading.
+if(TARGET meo_fbx_reader)
+  add_executable(fbx_fuzz fbx_fuzz.cpp)
+  target_compile_options(fbx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(fbx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_include_directories(fbx_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/io)
+  target_link_libraries(fbx_fuzz PRIVATE meo_fbx_reader)
+  target_compile_options(meo_fbx_reader PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endif()

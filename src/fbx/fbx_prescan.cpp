@@ -1,0 +1,104 @@
+// The FBX pre-scan (meo/fbx/fbx_prescan.hpp; docs/LIMITS.md, "FBX"): the walkers feed an FbxGraph,
+// which then walks the Model tree the way Assimp's converter will, iteratively and within budget.
+#include "meo/fbx/fbx_prescan.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <utility>
+
+#include "fbx_records.hpp"
+
+namespace meo::fbx {
+
+int64_t max_fbx_nodes(const Limits& lim) { return 16 * lim.joints + 1024; }
+
+std::string fbx_id_text(std::string_view token) {
+  if (token.size() >= 2 && token.front() == '"' && token.back() == '"') token = token.substr(1, token.size() - 2);
+  const bool digits = !token.empty() && token.size() < 20 &&
+                      std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) return std::string(token);
+  return std::to_string(std::strtoull(std::string(token).c_str(), nullptr, 10));
+}
+
+void FbxGraph::add(const FbxRecord& r) {
+  if (r.depth == 2 && r.parent == "Objects" && !r.values.empty()) {
+    char k = 0;
+    if (r.key == "Model") k = 'M';
+    if (r.key == "AnimationCurve") k = 'C', last_curve_ = r.values[0];
+    if (r.key == "AnimationCurveNode") k = 'N';
+    if (r.key == "AnimationLayer") k = 'L';
+    if (r.key == "AnimationStack") k = 'S';
+    if (k != 0) kind_[r.values[0]] = k;
+  } else if (r.depth == 3 && r.parent == "AnimationCurve" && r.key == "KeyTime" && r.first_array > 0) {
+    curve_keys_[last_curve_] += static_cast<double>(r.first_array);
+  } else if (r.depth == 2 && r.parent == "Connections" && r.key == "C" && r.values.size() >= 3 && r.values[0] != "PP") {
+    // Assimp: "PP" is ignored, "OP" carries a property, any other type links two objects.
+    links_.push_back({r.values[1], r.values[2], r.values[0] != "OP"});
+  }
+}
+
+Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* census) const {
+  auto kind = [&](const std::string& id) {
+    auto it = kind_.find(id);
+    return it == kind_.end() ? char{0} : it->second;
+  };
+  // The Model tree: Assimp's ConvertNodes visits a Model once per object link to a visited parent,
+  // so a Model linked twice is made twice, and a cycle forever; this walk stops at the bounds.
+  std::unordered_map<std::string, std::vector<const std::string*>> children;
+  for (const Link& l : links_) {
+    if (l.object_link && kind(l.child) == 'M') children[l.parent].push_back(&l.child);
+  }
+  const int64_t max_nodes = max_fbx_nodes(lim);
+  std::vector<std::pair<const std::string*, int64_t>> stack;
+  const std::string root = "0";
+  stack.push_back({&root, 0});
+  while (!stack.empty()) {
+    auto [id, depth] = stack.back();
+    stack.pop_back();
+    census->model_depth = std::max(census->model_depth, depth);
+    if (depth > lim.node_depth) {
+      return limit_exceeded("node_depth",
+                            path + ": the FBX node chain (Model objects linked under the scene's root) is too deep",
+                            static_cast<double>(depth));
+    }
+    if (depth > 0 && ++census->nodes > max_nodes) {
+      return limit_exceeded("joints",
+                            path + ": the scene's nodes (FBX Model objects, once per link from the root) are too many",
+                            static_cast<double>(census->nodes));
+    }
+    auto it = children.find(*id);
+    if (it == children.end()) continue;
+    for (const std::string* c : it->second) stack.push_back({c, depth + 1});
+  }
+  // Keys: each curve's keys once per stack that reaches it (curve -> curve node -> layer -> stack).
+  std::unordered_map<std::string, double> stacks_of_layer, uses_of_node, uses_of_curve;
+  for (const Link& l : links_) {
+    if (kind(l.child) == 'L' && kind(l.parent) == 'S') stacks_of_layer[l.child] += 1;
+  }
+  for (const Link& l : links_) {
+    if (kind(l.child) == 'N' && kind(l.parent) == 'L') uses_of_node[l.child] += stacks_of_layer[l.parent];
+  }
+  for (const Link& l : links_) {
+    if (kind(l.child) == 'C' && kind(l.parent) == 'N') uses_of_curve[l.child] += uses_of_node[l.parent];
+  }
+  for (const auto& [curve, keys] : curve_keys_) {
+    census->keys += keys * std::max(1.0, uses_of_curve[curve]);
+  }
+  if (census->keys > static_cast<double>(lim.animation_keys)) {
+    return limit_exceeded("animation_keys", path + ": the FBX animation curves hold too many keys", census->keys);
+  }
+  return Status::Ok();
+}
+
+Status prescan_fbx(std::string_view bytes, const std::string& path, const Limits& lim, FbxCensus* census) {
+  *census = {};
+  FbxGraph graph;
+  static constexpr std::string_view kBinary = "Kaydara FBX Binary";
+  const bool binary = bytes.substr(0, kBinary.size()) == kBinary;
+  Status st =
+      binary ? walk_binary_fbx(bytes, path, lim, &graph, census) : walk_ascii_fbx(bytes, path, lim, &graph, census);
+  if (!st.ok()) return st;
+  return graph.finish(path, lim, census);
+}
+
+}  // namespace meo::fbx

@@ -1,0 +1,153 @@
+// Hostile FBX files through the module libmeo_fbx.so (docs/LIMITS.md, "FBX"), written here
+// (tests/core/io/fbx_test_files.hpp) as ASCII and as binary FBX: Model chains 1,500 and 10,000 deep
+// and records nested 100,000 deep are refused by the pre-scan naming node_depth, read on a thread
+// with a 1 MiB stack (Assimp recursed per level and crashed there); a chain within raised limits
+// reads on that stack because Assimp runs on its own; a Model linked twice per level, too many
+// keys and arrays longer than their data are refused before Assimp allocates them.
+#include <gtest/gtest.h>
+#include <pthread.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+
+#include "fbx_test_files.hpp"
+#include "meo/core/io/fbx_reader.hpp"
+#include "meo/core/limits.hpp"
+
+namespace meo {
+namespace {
+
+using fbx_test::ascii_chain;
+using fbx_test::binary_chain;
+
+// Files go to a fresh folder, or to $MEO_FBX_HOSTILE_DIR when set (kept there, for the CLI).
+std::string write(const std::string& name, const std::string& bytes) {
+  static const std::string dir = [] {
+    const char* keep = std::getenv("MEO_FBX_HOSTILE_DIR");
+    if (keep != nullptr && *keep) return std::string(keep);
+    char tmpl[] = "/tmp/meo_fbx_hostile_test_XXXXXX";
+    const char* d = ::mkdtemp(tmpl);
+    return std::string(d ? d : "/tmp");
+  }();
+  const std::string path = dir + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+void on_small_stack(const std::function<void()>& body) {
+  pthread_attr_t attr;
+  ASSERT_EQ(pthread_attr_init(&attr), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attr, 1 << 20), 0);
+  pthread_t thread;
+  auto run = [](void* arg) -> void* {
+    (*static_cast<const std::function<void()>*>(arg))();
+    return nullptr;
+  };
+  ASSERT_EQ(pthread_create(&thread, &attr, run, const_cast<std::function<void()>*>(&body)), 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+}
+
+class FbxHostile : public ::testing::Test {
+ protected:
+  void TearDown() override { reset_limits(); }
+};
+
+// Read on a 1 MiB stack: refused with `code`, naming the file and `words`, within 5 s.
+void expect_refused(const std::string& path, StatusCode code, const std::string& words) {
+  on_small_stack([&] {
+    const auto start = std::chrono::steady_clock::now();
+    auto r = read_fbx_file(path);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_FALSE(r.ok()) << path << " was read";
+    EXPECT_EQ(r.status().code(), code) << r.status().message();
+    EXPECT_NE(r.status().message().find(path), std::string::npos) << r.status().message();
+    EXPECT_NE(r.status().message().find(words), std::string::npos) << r.status().message();
+    EXPECT_LT(seconds, 5.0) << path;
+  });
+}
+
+TEST_F(FbxHostile, SmallChainsReadInBothEncodings) {
+  for (bool binary : {false, true}) {
+    const std::string path = write(binary ? "small.bin.fbx" : "small.fbx", binary ? binary_chain(3) : ascii_chain(3));
+    on_small_stack([&] {
+      auto r = read_fbx_file(path);
+      ASSERT_TRUE(r.ok()) << r.status().message();
+      EXPECT_EQ(r->joint_count(), 3);
+      EXPECT_EQ(r->frame_count(), 31);
+      EXPECT_EQ(r->skeleton().joint(2).name, "J2");
+    });
+  }
+}
+
+TEST_F(FbxHostile, DeepChainsAreRefusedNamingNodeDepth) {
+  for (int depth : {1500, 10'000}) {
+    expect_refused(write("chain" + std::to_string(depth) + ".fbx", ascii_chain(depth)), StatusCode::kOutOfRange,
+                   "past the node_depth limit of 1000");
+    expect_refused(write("chain" + std::to_string(depth) + ".bin.fbx", binary_chain(depth)), StatusCode::kOutOfRange,
+                   "past the node_depth limit of 1000");
+  }
+}
+
+TEST_F(FbxHostile, DeepRecordNestingIsRefusedNamingNodeDepth) {
+  expect_refused(write("nest.bin.fbx", fbx_test::binary_nesting(100'000)), StatusCode::kOutOfRange,
+                 "FBX records nest too deeply");
+  expect_refused(write("nest.fbx", fbx_test::ascii_nesting(100'000)), StatusCode::kOutOfRange,
+                 "FBX scopes nest too deeply");
+}
+
+// Within raised limits a 1,500-deep chain reads although the caller's stack is 1 MiB: Assimp runs
+// on a thread with a stack sized from the pre-scan.
+TEST_F(FbxHostile, DeepChainReadsOnASmallStackWhenTheLimitsAreRaised) {
+  ASSERT_TRUE(set_limit("node_depth", 2000).ok());
+  ASSERT_TRUE(set_limit("joints", 2000).ok());
+  for (bool binary : {false, true}) {
+    const std::string path =
+        write(binary ? "raised.bin.fbx" : "raised.fbx", binary ? binary_chain(1500) : ascii_chain(1500));
+    on_small_stack([&] {
+      auto r = read_fbx_file(path);
+      ASSERT_TRUE(r.ok()) << r.status().message();
+      EXPECT_EQ(r->joint_count(), 1500);
+    });
+  }
+}
+
+// Each Model linked twice to its parent: Assimp would make 2^40 nodes.
+TEST_F(FbxHostile, ModelsLinkedTwicePerLevelAreRefusedNamingJoints) {
+  expect_refused(write("twice.fbx", ascii_chain(40, 1, 2, 2)), StatusCode::kOutOfRange, "past the joints limit");
+  expect_refused(write("twice.bin.fbx", binary_chain(40, 1, 2, 2)), StatusCode::kOutOfRange, "past the joints limit");
+}
+
+TEST_F(FbxHostile, TooManyKeysAreRefusedNamingAnimationKeys) {
+  ASSERT_TRUE(set_limit("animation_keys", 100).ok());
+  expect_refused(write("keys.fbx", ascii_chain(4, 4, 50)), StatusCode::kOutOfRange,
+                 "past the animation_keys limit of 100");
+  expect_refused(write("keys.bin.fbx", binary_chain(4, 4, 50)), StatusCode::kOutOfRange,
+                 "past the animation_keys limit of 100");
+  reset_limits();
+  EXPECT_TRUE(read_fbx_file(write("keys_ok.fbx", ascii_chain(4, 4, 50))).ok());
+}
+
+TEST_F(FbxHostile, ArraysLongerThanTheirDataAreRefused) {
+  std::string text = ascii_chain(3);
+  const std::string from = "KeyTime: *2 {";
+  text.replace(text.find(from), from.size(), "KeyTime: *2000000000 {");
+  expect_refused(write("long_array.fbx", text), StatusCode::kParseError, "declares 2000000000 values but holds 2");
+  // Binary: 2^30 + 1 floats whose 32-bit byte count wraps to the 4 bytes stored.
+  using namespace fbx_test;
+  BinaryWriter w;
+  header(w);
+  std::string wrapped("f", 1);
+  for (uint32_t v : {(1u << 30) + 1, 0u, 4u}) wrapped.append(reinterpret_cast<const char*>(&v), 4);
+  wrapped.append(4, '\0');
+  w.open("Objects", {});
+  w.leaf("Geometry", {Raw(wrapped)});
+  w.close();
+  expect_refused(write("wrapped_array.bin.fbx", w.finish()), StatusCode::kParseError, "but stores 4 bytes");
+}
+
+}  // namespace
+}  // namespace meo
