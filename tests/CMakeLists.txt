@@ -83,6 +83,10 @@ if(TARGET meo_cli)
   add_test(NAME chat_tty
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/chat_tty_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(chat_tty PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME cli_signal_cleanup
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/signal_cleanup_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(cli_signal_cleanup PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "signal cleanup test: ok"
+                       TIMEOUT 300)
 endif()
 
 # The MEO engine.
