@@ -9,7 +9,7 @@ from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _lib
+from . import _arrays, _lib
 from ._errors import MeoError, error_for
 
 __all__ = ["MeoError", "check", "Handle", "MotionHandle", "ModelHandle", "TranslatorHandle"]
@@ -194,13 +194,10 @@ def _doubles(value: Any, what: str) -> np.ndarray:
 def create(names: Sequence[str], parents: Any, rest_offsets: Any, local_rotations: Any, root_translations: Any,
            fps: float, unit_scale: float, rest_rotations: Any) -> MotionHandle:
     """meo_motion_create from array-likes; shapes are checked by the library (lengths in elements)."""
-    encoded = [str(n).encode() for n in names]
+    encoded = _arrays.joint_names(names)
     count = len(encoded)
     names_c = (ctypes.c_char_p * max(count, 1))(*encoded)
-    try:
-        parents_a = np.ascontiguousarray(parents, dtype=np.int32)
-    except (TypeError, ValueError, OverflowError) as e:
-        raise error_for(_lib.MEO_ERROR_INVALID_ARGUMENT, f"MEO_ERROR_INVALID_ARGUMENT: parents: {e}") from None
+    parents_a = _arrays.joint_parents(parents)
     offsets = _doubles(rest_offsets, "rest_offsets")
     rotations = _doubles(local_rotations, "local_rotations")
     translations = _doubles(root_translations, "root_translations")

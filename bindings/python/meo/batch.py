@@ -14,11 +14,14 @@ clip runs in its own Session on the worker (the worker must be able to `import m
 package there, or pass PYTHONPATH/MEO_LIBRARY in its environment). Clips are paths (which the
 workers must see) or BVH bytes (sent with the task, no shared file system needed). Results come
 back in input order as ClipResult: the edited clip as BVH bytes on its own skeleton, the reports and
-programs of every step; all picklable.
+programs of every step; all picklable. A clip that takes its worker process down fails alone (see
+apply()); the others keep their results.
 """
 import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+
+from . import _workers
 
 __all__ = ["ClipResult", "apply", "clip_from_path"]
 
@@ -129,7 +132,11 @@ def apply(clips: Iterable[Clip], instruction: Union[str, Sequence[str], None] = 
     "faster"]) or `program` (MEO program text; a list: in turn) to every clip and returns their
     ClipResults in input order. `context` / `llm`: as Session.edit; `fps` / `unit_scale`: as
     meo.load; other keywords go to meo.Session (infiller, window, rig, ...). on_error="raise" (the
-    default) re-raises the first failing clip's MeoError; "return" records it in that ClipResult."""
+    default) raises the first failing clip's MeoError once every clip is done, with `.results`
+    (every clip's ClipResult); "return" records it in that ClipResult. A clip whose worker process
+    dies (a crash, a signal) fails alone with MEO_ERROR_INTERNAL (InternalError) saying so: on a
+    concurrent.futures.ProcessPoolExecutor, the clips lost with the broken pool run again one at a
+    time on a fresh one-process pool (the pool given stays broken), so the others keep their results."""
     if (instruction is None) == (program is None):
         raise TypeError("meo.batch.apply: give exactly one of instruction= or program=")
     unknown = set(session) - _SESSION_KEYS
@@ -150,4 +157,57 @@ def apply(clips: Iterable[Clip], instruction: Union[str, Sequence[str], None] = 
     tasks = [dict(common, **_task(c)) for c in clips]
     runner = client if client is not None else _Serial()
     futures = [runner.submit(edit_clip, t) for t in tasks]
-    return [f.result() for f in futures]
+    return _gather(futures, tasks, client, on_error)
+
+
+def _outcome(future: Any) -> Any:
+    try:
+        return future.result()
+    except Exception as e:  # kept with the clip; what is raised is decided once all are in
+        return e
+
+
+def _lost_message(error: BaseException, name: str, rerun: bool) -> str:
+    if isinstance(error, _workers.WorkerDied):
+        return str(error)
+    return (f"{name}: the worker process running this clip died ({type(error).__name__}: {error}); it was not run "
+            "again" + ("" if rerun else " (meo.batch reruns clips on a concurrent.futures.ProcessPoolExecutor only)"))
+
+
+def _as_result(outcome: Any, name: str, rerun: bool) -> ClipResult:
+    """A failed clip's ClipResult: its MeoError, or MEO_ERROR_INTERNAL for a dead worker or a bug."""
+    from . import _lib
+    from ._errors import MeoError
+    if isinstance(outcome, ClipResult):
+        return outcome
+    if isinstance(outcome, MeoError):
+        return ClipResult(clip=name, error=str(outcome), status=outcome.status)
+    if _workers.is_lost_worker(outcome):
+        return ClipResult(clip=name, error=_lost_message(outcome, name, rerun), status=_lib.MEO_ERROR_INTERNAL)
+    return ClipResult(clip=name, error=f"{type(outcome).__name__}: {outcome}", status=_lib.MEO_ERROR_INTERNAL)
+
+
+def _gather(futures: List[Any], tasks: List[Dict[str, Any]], client: Any, on_error: str) -> List[ClipResult]:
+    """Every clip's outcome, even when workers died: the clips of a broken process pool run again
+    one at a time on a fresh one (the clip that kills its worker fails alone). on_error="raise"
+    raises the first failing clip's error in input order, with `.results` holding every clip's
+    ClipResult; "return" records meo's errors and dead workers, and raises only other exceptions."""
+    from ._errors import InternalError, MeoError
+    outcomes = [_outcome(f) for f in futures]
+    lost = [i for i, o in enumerate(outcomes) if isinstance(o, BaseException) and _workers.is_lost_worker(o)]
+    rerun = bool(lost) and _workers.can_rerun(client)
+    if rerun:
+        for i, again in zip(lost, _workers.rerun_alone(client, edit_clip, [tasks[i] for i in lost])):
+            outcomes[i] = again
+    results = [_as_result(o, t["name"], rerun) for o, t in zip(outcomes, tasks)]
+    for outcome, result in zip(outcomes, results):
+        if not isinstance(outcome, BaseException):
+            continue
+        meo_error = isinstance(outcome, MeoError)
+        lost_worker = _workers.is_lost_worker(outcome)
+        if on_error == "return" and (meo_error or lost_worker):
+            continue
+        error = InternalError(result.status, result.error or "") if lost_worker else outcome
+        error.results = results  # type: ignore[attr-defined]
+        raise error
+    return results

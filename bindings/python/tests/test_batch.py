@@ -1,7 +1,10 @@
 """meo.batch: one instruction or program on many clips, serially, on a thread pool, and on a dask
-LocalCluster of 2 worker processes (identical results)."""
+LocalCluster of 2 worker processes (identical results); a clip that kills its worker process on a
+process pool fails alone."""
 import concurrent.futures
+import os
 import pickle
+import signal
 
 import pytest
 
@@ -83,3 +86,39 @@ def test_dask_local_cluster_matches_serial(serial):
         with pytest.raises(meo.ParseError):
             meo.batch.apply([("broken.bvh", b"HIERARCHY\n")], instruction="faster", client=client)
     assert comparable(on_dask) == comparable(serial)
+
+
+_EDIT_CLIP = meo.batch.edit_clip
+
+
+def edit_or_die(task):
+    """meo.batch.edit_clip, except that a clip named die-exit.bvh or die-kill.bvh ends its worker
+    process (os._exit(3), SIGKILL) as a crash in libmeo would. Module-level, so that the pool's
+    workers find it by name."""
+    if task["name"] == "die-exit.bvh":
+        os._exit(3)
+    if task["name"] == "die-kill.bvh":
+        os.kill(os.getpid(), signal.SIGKILL)
+    return _EDIT_CLIP(task)
+
+
+@pytest.mark.parametrize("name, how", [("die-exit.bvh", "exit code 3"), ("die-kill.bvh", "killed by SIGKILL")])
+def test_a_clip_that_kills_its_worker_fails_alone(monkeypatch, serial, name, how):
+    """A process pool whose worker dies fails every clip in flight or queued (BrokenProcessPool);
+    apply() used to lose all results. The clips run again one at a time on a fresh pool: the one that
+    kills its worker is named, the others get the results a serial run gives."""
+    monkeypatch.setattr(meo.batch, "edit_clip", edit_or_die)
+    good = paths()[:3]
+    clips = good[:1] + [(name, (MOCAP / CLIPS[0]).read_bytes())] + good[1:]
+    with concurrent.futures.ProcessPoolExecutor(2) as pool:
+        out = meo.batch.apply(clips, instruction="faster", infiller="spline", client=pool, on_error="return")
+    assert [r.clip for r in out] == [good[0], name] + good[1:]
+    died = out[1]
+    assert not died.ok and died.status == meo._lib.MEO_ERROR_INTERNAL and died.bvh == b""
+    assert died.error.startswith(f"{name}: the worker process running this clip died, {how}"), died.error
+    assert comparable(out[:1] + out[2:]) == comparable(serial[:3])
+    # on_error="raise": the dead worker is an InternalError naming the clip, and every clip's
+    # result travels with it.
+    with concurrent.futures.ProcessPoolExecutor(2) as pool, pytest.raises(meo.InternalError, match=name) as raised:
+        meo.batch.apply(clips, instruction="faster", infiller="spline", client=pool)
+    assert comparable(raised.value.results) == comparable(out)

@@ -1,6 +1,9 @@
 """In-memory motions with numpy: a host's skeleton and clip in as arrays, a plain-language edit, the
 edited clip out on the same skeleton, checked against the file-based path (include/meo/meo_motion.h,
 "In-memory motions")."""
+import ctypes
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -114,6 +117,63 @@ def test_bad_arrays_raise_invalid_argument_naming_the_argument():
     bad("joint", names=[], parents=[], rest_offsets=np.zeros((0, 3)), local_rotations=np.zeros((4, 0, 4)))
     bad("name", names=["root", "root"])
     bad("parents", parents=["x", "y"])
+
+
+@pytest.mark.needs(*ARRAYS)
+def test_arrays_the_c_abi_cannot_hold_are_refused_not_changed(monkeypatch):
+    """Parents are int32 and names NUL-terminated in the C ABI: a parent of 2**40 used to wrap to 0,
+    a name was cut at its NUL and an int became a name. Each is refused naming the argument and the
+    index, before meo_motion_create is called."""
+    calls = []
+    create = meo._lib.meo_motion_create
+    monkeypatch.setattr(meo._lib, "meo_motion_create", lambda *a: calls.append(a) or create(*a))
+    arrays = dict(names=["root", "a"], parents=[-1, 0], rest_offsets=np.zeros((2, 3)),
+                  local_rotations=np.tile([0.0, 0.0, 0.0, 1.0], (4, 2, 1)), root_translations=np.zeros((4, 3)),
+                  fps=30.0)
+
+    def refused(error, match, **change):
+        with pytest.raises(error, match=match):
+            meo.Motion.from_arrays(**dict(arrays, **change))
+
+    past = r"is not a joint index \(past the 32-bit range\)"
+    refused(meo.InvalidArgumentError, r"parents\[1\] = 1099511627776 " + past, parents=[-1, 2**40])
+    refused(meo.InvalidArgumentError, r"parents\[1\] = 4294967296 " + past,
+            parents=np.array([-1, 2**32], dtype=np.int64))
+    refused(meo.InvalidArgumentError, r"parents\[0\] = -2147483649 " + past, parents=[-2**31 - 1, 0])
+    refused(meo.InvalidArgumentError, r"parents\[1\] = 1180591620717411303424 " + past, parents=[-1, 2**70])
+    refused(meo.InvalidArgumentError, r"parents\[1\] = 0.5 is not a whole number", parents=[-1, 0.5])
+    refused(meo.InvalidArgumentError, r"parents\[1\] = nan is not a whole number", parents=[-1, float("nan")])
+    refused(meo.InvalidArgumentError, r"parents\[0\] is bool True", parents=[True, False])
+    refused(meo.InvalidArgumentError, r"parents\[1\] is str '0'", parents=[-1, "0"])
+    refused(meo.InvalidArgumentError, r"parents has shape \(2, 1\)", parents=[[-1], [0]])
+    refused(meo.InvalidArgumentError, r"names\[1\] \('a\\x00b'\) contains a NUL character at position 1",
+            names=["root", "a\0b"])
+    refused(meo.InvalidArgumentError, r"names\[1\] .* is not valid text", names=["root", "\ud800"])
+    refused(TypeError, r"names\[1\] is int 7, not a str", names=["root", 7])
+    refused(TypeError, r"names\[0\] is bytes b'root', not a str", names=[b"root", "a"])
+    refused(TypeError, r"names is one str", names="ra")
+    assert calls == [], "a refused input reached meo_motion_create"
+    # What converts without change still works: whole floats, int64, numpy strings.
+    for parents in (np.array([-1.0, 0.0]), np.array([-1, 0], dtype=np.int64), (-1, 0)):
+        with meo.Motion.from_arrays(**dict(arrays, parents=parents, names=np.array(["root", "a"]))) as m:
+            assert m.parents == [-1, 0] and m.names == ["root", "a"]
+    assert len(calls) == 3
+
+
+@pytest.mark.needs(*ARRAYS, "meo_limit_get")
+def test_the_frame_bound_meo_motion_h_states_is_the_frames_limit():
+    """include/meo/meo_motion.h said meo_motion_create refuses past 10^7 frames; the bound is the
+    `frames` limit, 10^6 by default. The header now says so, and create refuses one frame past it."""
+    header = (pathlib.Path(__file__).resolve().parents[3] / "include/meo/meo_motion.h").read_text()
+    comment = header[header.index("/* Creates a motion from arrays."):header.index("MEO_API meo_status meo_motion_create")]
+    assert "10^7" not in comment and "by default 10^6" in comment
+    limit = ctypes.c_double()
+    assert meo._lib.meo_limit_get(ctypes.byref(limit), b"frames") == 0
+    frames = int(limit.value)
+    assert frames == 10**6, "MEO_LIMITS changed the frames limit; the default is what the header states"
+    with pytest.raises(meo.InvalidArgumentError, match=f"frame_count {frames + 1} is past the frames limit of {frames}"):
+        meo.Motion.from_arrays(["root"], [-1], np.zeros((1, 3)), np.zeros((frames + 1, 1, 4)),
+                               np.zeros((frames + 1, 3)), fps=30.0)
 
 
 @pytest.mark.needs(*BUFFERS)
