@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 
-add_library(meo_test_support STATIC support/manifest.cpp support/clips.cpp)
-target_link_libraries(meo_test_support PUBLIC meo_core)
+add_library(meo_test_support STATIC support/manifest.cpp support/clips.cpp support/gltf_forge.cpp)
+target_link_libraries(meo_test_support PUBLIC meo_core nlohmann_json::nlohmann_json)
 target_include_directories(meo_test_support PUBLIC support)
 target_compile_definitions(meo_test_support PUBLIC MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 
@@ -221,6 +221,11 @@ if(TARGET meo_cli)
 endif()
 # glTF 2.0 in and out, the format following the extension (docs/ARCHITECTURE.md, "File formats").
 meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_test.cpp)
+meo_add_test(gltf_hostile_test LABELS unit SOURCES core/gltf/gltf_hostile_test.cpp)
+meo_add_test(limits_env_test LABELS unit SOURCES core/limits_env_test.cpp)
+if(TARGET limits_env_test)
+  set_tests_properties(limits_env_test PROPERTIES ENVIRONMENT "MEO_LIMITS=frames=abc,joints=5000" TIMEOUT 60)
+endif()
 if(TARGET gltf_roundtrip_test)
   target_link_libraries(gltf_roundtrip_test PRIVATE nlohmann_json::nlohmann_json)
 endif()

@@ -3,9 +3,11 @@
 #include "commands.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "cli_common.hpp"
+#include "meo/core/log.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/meo_common.h"
 #include "train_usage.hpp"
@@ -222,6 +224,11 @@ int run_command(const Command& command, int argc, char** argv) {
   }
   g_active = &command;
   set_option_error_hook(print_active_usage);
+  // Warnings reach the user from the start (a bad MEO_LIMITS entry is logged when the limits are first
+  // read); commands that show more (the LLM's progress) install their own sink.
+  set_log_sink([](LogLevel level, const std::string& m) {
+    if (level >= LogLevel::kWarning) std::fprintf(stderr, "meo: warning: %s\n", m.c_str());
+  });
   return command.run(argc, argv);
 }
 

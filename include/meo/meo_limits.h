@@ -7,7 +7,8 @@
  * otherwise) whose message names the limit, its value and how to raise it.
  *
  * Names: "frames", "joints", "channels", "frame_joints", "program_bytes", "bvh_output_bytes",
- * "bvh_value", "min_fps", "max_fps", "min_unit_scale", "max_unit_scale", "session_bytes".
+ * "bvh_value", "min_fps", "max_fps", "min_unit_scale", "max_unit_scale", "session_bytes", "json_depth",
+ * "animation_keys", "node_depth".
  *
  * Thread safety: both functions may be called from any thread at any time; a change applies to calls
  * started after it.
@@ -25,7 +26,8 @@ extern "C" {
  * unknown name (the message lists the names). */
 MEO_API meo_status meo_limit_get(double* out, const char* name);
 
-/* Sets limit `name`. Counts must be whole positive numbers ("session_bytes" may be 0: no budget);
+/* Sets limit `name`. Counts must be whole positive numbers ("session_bytes" may be 0: no budget, only
+ * when asked for; its default is 256 MiB);
  * min_ limits must not pass their max_. Errors: MEO_ERROR_INVALID_ARGUMENT (nothing changes). */
 MEO_API meo_status meo_limit_set(const char* name, double value);
 

@@ -1,5 +1,6 @@
 #include "meo/core/limits.hpp"
 
+#include <atomic>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -19,8 +20,9 @@ std::mutex& limits_mutex() {
 Status apply(Limits* l, const std::string& name, double value);
 
 // The defaults, then MEO_LIMITS ("frames=2000000,joints=5000") for hosts that cannot call set_limit
-// (the CLI, scripts). A bad entry is skipped with a logged warning naming it.
-Limits from_environment() {
+// (the CLI, scripts). A bad entry is skipped with a warning naming it, collected in `warnings` and
+// logged by the caller once limits_mutex is released (a log sink may call get_limit).
+Limits from_environment(std::vector<std::string>* warnings) {
   Limits l;
   const char* env = std::getenv("MEO_LIMITS");
   if (!env) return l;
@@ -38,15 +40,35 @@ Limits from_environment() {
     const double v = value.empty() ? std::nan("") : std::strtod(value.c_str(), &stop);
     Status st = eq == std::string::npos || !stop || *stop != '\0' ? InvalidArgument("expected name=number")
                                                                   : apply(&l, item.substr(0, eq), v);
-    if (!st.ok()) log(LogLevel::kWarning, "MEO_LIMITS: '" + item + "' ignored: " + st.message());
+    if (!st.ok()) warnings->push_back("MEO_LIMITS: '" + item + "' ignored: " + st.message());
   }
   return l;
 }
 
-Limits& current() {
-  static Limits l = from_environment();
+// The environment is read once, outside limits_mutex, and its warnings logged with no lock held.
+struct Loaded {
+  Limits limits;
+  std::vector<std::string> warnings;
+};
+Loaded& loaded() {
+  static Loaded l = [] {
+    Loaded out;
+    out.limits = from_environment(&out.warnings);
+    return out;
+  }();
   return l;
 }
+
+// Call before taking limits_mutex: makes sure the environment has been read and warned about. The
+// flag is set before logging, so a sink that reads a limit does not log (or wait) again.
+void ensure_loaded() {
+  static std::atomic<bool> warned{false};
+  Loaded& l = loaded();
+  if (l.warnings.empty() || warned.exchange(true)) return;
+  for (const std::string& w : l.warnings) log(LogLevel::kWarning, w);
+}
+
+Limits& current() { return loaded().limits; }
 
 struct Field {
   const char* name;
@@ -70,6 +92,9 @@ const Field kFields[] = {
     {"min_unit_scale", false, false, nullptr, &Limits::min_unit_scale, DBL_MAX},
     {"max_unit_scale", false, false, nullptr, &Limits::max_unit_scale, DBL_MAX},
     {"session_bytes", true, true, &Limits::session_bytes, nullptr, 9e18},
+    {"json_depth", true, false, &Limits::json_depth, nullptr, 100000.0},
+    {"animation_keys", true, false, &Limits::animation_keys, nullptr, 9e18},
+    {"node_depth", true, false, &Limits::node_depth, nullptr, 2147483647.0},
 };
 
 const Field* find_field(const std::string& name) {
@@ -142,11 +167,13 @@ Status apply(Limits* l, const std::string& name, double value) {
 }  // namespace
 
 Limits limits() {
+  ensure_loaded();
   std::lock_guard<std::mutex> lock(limits_mutex());
   return current();
 }
 
 Status set_limits(const Limits& l) {
+  ensure_loaded();
   if (Status s = check_all(l); !s.ok()) return s;
   std::lock_guard<std::mutex> lock(limits_mutex());
   current() = l;
@@ -154,6 +181,7 @@ Status set_limits(const Limits& l) {
 }
 
 void reset_limits() {
+  ensure_loaded();
   std::lock_guard<std::mutex> lock(limits_mutex());
   current() = Limits();
 }
@@ -167,11 +195,13 @@ std::vector<std::string> limit_names() {
 Expected<double> get_limit(const std::string& name) {
   const Field* f = find_field(name);
   if (!f) return InvalidArgument("unknown limit '" + name + "' (the limits are: " + names_list() + ")");
+  ensure_loaded();
   std::lock_guard<std::mutex> lock(limits_mutex());
   return read(current(), *f);
 }
 
 Status set_limit(const std::string& name, double value) {
+  ensure_loaded();
   std::lock_guard<std::mutex> lock(limits_mutex());
   return apply(&current(), name, value);
 }
@@ -180,6 +210,7 @@ Status limit_exceeded(const std::string& name, const std::string& what, double g
   const Field* f = find_field(name);
   double value = 0;
   if (f) {
+    ensure_loaded();
     std::lock_guard<std::mutex> lock(limits_mutex());
     value = read(current(), *f);
   }

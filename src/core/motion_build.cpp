@@ -8,6 +8,7 @@
 #include <string_view>
 #include <unordered_set>
 
+#include "meo/core/bvh/bvh_layout.hpp"
 #include "meo/core/limits.hpp"
 
 namespace meo {
@@ -25,22 +26,13 @@ std::string joint_label(const MotionArrays& a, int64_t j) {
   return s;
 }
 
-// A name the BVH writer and reader carry unchanged: non-empty, no line breaks, braces or other
-// control characters, no leading or trailing blanks (the reader trims them).
+// A name the BVH writer and reader carry unchanged (include/meo/core/bvh/bvh_layout.hpp).
 Status check_name(const char* name, int64_t j) {
   const std::string where = "names[" + std::to_string(j) + "]";
   if (name == nullptr) return InvalidArgument(where + " is NULL");
   const std::string_view s(name);
-  if (s.empty()) return InvalidArgument(where + " is empty; every joint needs a name");
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f || c == '{' || c == '}') {
-      return InvalidArgument(where + " ('" + std::string(s.substr(0, 60)) +
-                             "') contains a control character or a brace, which BVH cannot hold");
-    }
-  }
-  if (s.front() == ' ' || s.back() == ' ') {
-    return InvalidArgument(where + " ('" + std::string(s.substr(0, 60)) + "') starts or ends with a space");
+  if (const char* problem = bvh_name_problem(s)) {
+    return InvalidArgument(where + (s.empty() ? "" : " ('" + std::string(s.substr(0, 60)) + "')") + " " + problem);
   }
   return Status::Ok();
 }
@@ -165,6 +157,7 @@ Expected<Motion> build_motion(const MotionArrays& a) {
     return InvalidArgument("unit_scale is " + num(a.unit_scale) +
                            "; it must be metres per unit (> 0), or 0 for metres");
   }
+  if (Status s = check_unit_scale(a.unit_scale, "unit_scale"); !s.ok()) return s;
   const double scale = a.unit_scale == 0 ? 1.0 : a.unit_scale;
   const size_t joints = static_cast<size_t>(a.joint_count);
   const size_t frames = static_cast<size_t>(a.frame_count);
@@ -200,6 +193,12 @@ Expected<Motion> build_motion(const MotionArrays& a) {
       if (!std::isfinite(v)) {
         return InvalidArgument("rest_offsets: " + joint_label(a, static_cast<int64_t>(j)) + ", axis " +
                                std::to_string(k) + " is " + num(v) + ", not finite");
+      }
+      if (std::abs(v) > lim.bvh_value) {  // what the BVH writer and reader hold (docs/LIMITS.md)
+        return limit_exceeded("bvh_value",
+                              "rest_offsets: " + joint_label(a, static_cast<int64_t>(j)) + ", axis " +
+                                  std::to_string(k),
+                              std::abs(v));
       }
     }
   }
@@ -244,6 +243,11 @@ Expected<Motion> build_motion(const MotionArrays& a) {
       if (!std::isfinite(v)) {
         return InvalidArgument("root_translations: frame " + std::to_string(f) + ", axis " + std::to_string(k) +
                                " is " + num(v) + ", not finite");
+      }
+      if (std::abs(v) > lim.bvh_value) {
+        return limit_exceeded("bvh_value", "root_translations: frame " + std::to_string(f) + ", axis " +
+                                               std::to_string(k),
+                              std::abs(v));
       }
     }
   }

@@ -390,7 +390,7 @@ TEST_F(Hostile, LimitsAreValidatedAndListed) {
   EXPECT_EQ(*get_limit("frames"), 1'000'000);
   EXPECT_EQ(*get_limit("min_fps"), 1.0);
   EXPECT_FALSE(get_limit("nope").ok());
-  EXPECT_EQ(limit_names().size(), 12u);
+  EXPECT_EQ(limit_names().size(), 15u);
   for (const std::string& n : limit_names()) EXPECT_TRUE(get_limit(n).ok()) << n;
   ASSERT_TRUE(set_limit("frames", 5).ok());
   EXPECT_EQ(limits().frames, 5);

@@ -34,8 +34,15 @@ struct Limits {
   // Unit scales (metres per file unit) for reading and writing.
   double min_unit_scale = 1e-6;
   double max_unit_scale = 1e6;
-  // Bytes of motion data a session keeps (0: no bound). See Session::set_memory_budget.
-  int64_t session_bytes = 0;
+  // Bytes of motion data a session keeps (0: no bound, only when asked for). See Session::set_memory_budget.
+  int64_t session_bytes = int64_t{256} << 20;
+  // Nesting of arrays and objects in a glTF's JSON, checked on the bytes before it is parsed.
+  int64_t json_depth = 128;
+  // Keyframes of one glTF/FBX animation read: the sum over its channels of each sampler's key count
+  // (a channel costs its keys even when it shares a sampler; about 40 bytes a key).
+  int64_t animation_keys = 8'000'000;
+  // Nodes between a skeleton's root and the file's top (glTF ancestors, FBX node depth).
+  int64_t node_depth = 1'000;
 };
 
 // A copy of the current bounds. They start as the defaults above, changed by the environment variable
@@ -47,7 +54,7 @@ Status set_limits(const Limits& l);
 
 // The bounds by name, for the C ABI and tools: "frames", "joints", "channels", "frame_joints",
 // "program_bytes", "bvh_output_bytes", "bvh_value", "min_fps", "max_fps", "min_unit_scale",
-// "max_unit_scale", "session_bytes".
+// "max_unit_scale", "session_bytes", "json_depth", "animation_keys", "node_depth".
 std::vector<std::string> limit_names();
 Expected<double> get_limit(const std::string& name);
 // Errors: an unknown name (kInvalidArgument listing the names), a value that is not finite, not

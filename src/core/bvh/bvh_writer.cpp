@@ -7,6 +7,7 @@
 #include <fstream>
 #include <vector>
 
+#include "meo/core/bvh/bvh_layout.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/limits.hpp"
 
@@ -67,9 +68,9 @@ std::vector<std::vector<int>> children_of(const Skeleton& sk) {
 constexpr int kMaxIndentDepth = 32;
 
 // The hierarchy, depth-first from the root with an explicit stack (no recursion, whatever the depth).
-// Errors: an OFFSET that is not finite in the file's unit.
+// Errors: an OFFSET that is not finite, or past the bvh_value limit, in the file's unit.
 Status write_hierarchy(const Skeleton& sk, const std::vector<std::vector<int>>& children, double inv_scale,
-                       std::string* out) {
+                       double max_value, std::string* out) {
   struct Open {
     int joint;
     size_t next_child;
@@ -88,6 +89,10 @@ Status write_hierarchy(const Skeleton& sk, const std::vector<std::vector<int>>& 
       const double v = joint.offset[k] * inv_scale;
       if (!std::isfinite(v)) {
         return InvalidArgument("write BVH: joint '" + joint.name + "': its OFFSET is not finite in the chosen unit");
+      }
+      if (std::abs(v) > max_value) {
+        return limit_exceeded("bvh_value", "write BVH: joint '" + joint.name + "': its OFFSET in the chosen unit",
+                              std::abs(v));
       }
       append_number(out, v);
       *out += k < 2 ? " " : "\n";
@@ -119,8 +124,8 @@ Status write_hierarchy(const Skeleton& sk, const std::vector<std::vector<int>>& 
 void rotation_values(const Joint& joint, const Quat& q, double out[3], int* count) {
   int axes[3];
   int n = 0;
-  for (Channel c : joint.channels) {
-    if (c >= Channel::kXrot) axes[n++] = static_cast<int>(c) - static_cast<int>(Channel::kXrot);
+  for (Channel c : joint.channels) {  // at most one of each axis (check_bvh_layout)
+    if (c >= Channel::kXrot && n < 3) axes[n++] = static_cast<int>(c) - static_cast<int>(Channel::kXrot);
   }
   *count = n;
   if (n == 0) return;
@@ -166,7 +171,10 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
   if (Status s = check_fps(motion.fps(), "write BVH: the motion's frame rate"); !s.ok()) return s;
   const double inv = 1.0 / scale;
   const Skeleton& sk = motion.skeleton();
-  const int64_t max_bytes = limits().bvh_output_bytes;
+  // Whatever reader or host made the motion, write only what the BVH reader reads back.
+  if (Status s = check_bvh_layout(sk, "write BVH"); !s.ok()) return s;
+  const Limits lim = limits();
+  const int64_t max_bytes = lim.bvh_output_bytes;
   size_t channels = 0;
   for (const Joint& j : sk.joints()) channels += j.channels.size();
   // Every value takes at least two bytes: refuse before writing what cannot fit.
@@ -176,9 +184,7 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
   }
   const auto children = children_of(sk);
   std::string out = "HIERARCHY\n";
-  if (sk.joint_count() > 0) {
-    if (Status s = write_hierarchy(sk, children, inv, &out); !s.ok()) return s;
-  }
+  if (Status s = write_hierarchy(sk, children, inv, lim.bvh_value, &out); !s.ok()) return s;
   out += "MOTION\nFrames: " + std::to_string(motion.frame_count()) + "\nFrame Time: ";
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.9g\n", 1.0 / motion.fps());
@@ -202,6 +208,12 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
         if (!std::isfinite(v)) {
           return InvalidArgument("write BVH: frame " + std::to_string(f) + ", joint '" + joint.name + "', " +
                                  channel_name(c) + " is not finite; nothing was written");
+        }
+        if (std::abs(v) > lim.bvh_value) {
+          return limit_exceeded("bvh_value",
+                                "write BVH: frame " + std::to_string(f) + ", joint '" + joint.name + "', " +
+                                    channel_name(c) + " in the chosen unit",
+                                std::abs(v));
         }
         if (!first) out += ' ';
         first = false;

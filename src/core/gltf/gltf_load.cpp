@@ -1,6 +1,8 @@
 // Parsing a glTF/GLB into a tinygltf::Model and checking every index it holds before any reader
 // follows one (docs/ARCHITECTURE.md, "File formats").
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 
@@ -48,7 +50,23 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     if (err) *err += path + ": a buffer outside the file's folder is not read\n";
     return false;
   }
-  auto data = read_regular_file(path, kMaxFileBytes, "glTF buffer");
+  // Symlinks resolved: the file itself must lie inside the glTF's own (resolved) folder, so a link
+  // planted there never reads a file elsewhere. The message says no more than that.
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::canonical(p, ec);
+  const std::filesystem::path folder = std::filesystem::canonical(ctx->base_dir, ec);
+  const auto inside = [&] {
+    if (real.empty() || folder.empty()) return false;
+    auto r = real.begin();
+    for (auto f = folder.begin(); f != folder.end(); ++f, ++r)
+      if (r == real.end() || *r != *f) return false;
+    return r != real.end();
+  };
+  if (!inside()) {
+    if (err) *err += p.filename().string() + ": an external buffer must be a file inside the glTF's folder; it is not read\n";
+    return false;
+  }
+  auto data = read_regular_file(real.string(), kMaxFileBytes, "glTF buffer");
   if (!data) {
     if (err) *err += data.status().message() + "\n";
     return false;
@@ -205,8 +223,47 @@ std::vector<int> node_parents(const tinygltf::Model& model) {
   return parent;
 }
 
+namespace {
+
+// The deepest nesting of arrays and objects in JSON text (strings skipped), counted without parsing,
+// so that tinygltf's recursive parser is never handed more than json_depth levels.
+std::int64_t json_nesting(std::string_view text) {
+  std::int64_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// The JSON of a glTF or of a GLB's first chunk (the bytes as they are when the header is short).
+std::string_view json_text(std::string_view bytes, bool binary) {
+  if (!binary || bytes.size() < 20) return bytes;
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return bytes.substr(20, std::min<size_t>(length, bytes.size() - 20));
+}
+
+}  // namespace
+
 Expected<tinygltf::Model> load_model(std::string_view bytes, const std::string& name, const std::string& base_dir) {
   if (bytes.size() > 0xffffffffu) return OutOfRange(name + ": larger than 4 GiB, past what glTF can hold");
+  {
+    const std::int64_t depth = json_nesting(json_text(bytes, bytes.size() >= 4 && bytes.substr(0, 4) == "glTF"));
+    if (depth > limits().json_depth) {
+      return limit_exceeded("json_depth", name + ": the JSON nests arrays and objects too deeply", static_cast<double>(depth));
+    }
+  }
   tinygltf::TinyGLTF loader;
   FsContext ctx{base_dir, ""};
   loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_whole_file, &ctx});

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "gltf_internal.hpp"
+#include "meo/core/bvh/bvh_layout.hpp"
 #include "meo/core/limits.hpp"
 
 namespace meo {
@@ -67,26 +68,66 @@ bool extras_layout(const tinygltf::Node& n, std::vector<meo::Channel>* channels,
     if (end > pos) {
       meo::Channel c;
       if (!parse_channel(text.substr(pos, end - pos), nullptr, &c)) return false;
+      // A channel listed twice is no layout BVH can hold (include/meo/core/bvh/bvh_layout.hpp).
+      if (std::find(channels->begin(), channels->end(), c) != channels->end()) return false;
       channels->push_back(c);
     }
     pos = end + 1;
   }
-  return channels->size() <= 6;
+  return channels->size() <= 6 && !(*end_site && !channels->empty());
 }
 
-// The deepest node that is `nodes`' common ancestor (or one of them), -1 when they have none.
+// The deepest node that is `nodes`' common ancestor (or one of them), -1 when they have none. Linear in
+// the nodes walked: each node is climbed through once, remembering where its climb met the first
+// node's chain of ancestors (a tall chain of nodes above many animated ones is no quadratic walk).
 int common_ancestor(const std::vector<int>& nodes, const std::vector<int>& parent) {
   if (nodes.empty()) return -1;
+  std::vector<int> join(parent.size(), -1);  // for a node climbed through: its chain position
   std::vector<int> chain;
-  for (int n = nodes[0]; n >= 0; n = parent[static_cast<size_t>(n)]) chain.push_back(n);
-  size_t best = 0;  // index into chain: everything below it is ruled out
-  for (size_t k = 1; k < nodes.size(); ++k) {
-    std::set<int> up;
-    for (int n = nodes[k]; n >= 0; n = parent[static_cast<size_t>(n)]) up.insert(n);
-    while (best < chain.size() && !up.count(chain[best])) ++best;
-    if (best == chain.size()) return -1;
+  for (int n = nodes[0]; n >= 0; n = parent[static_cast<size_t>(n)]) {
+    join[static_cast<size_t>(n)] = static_cast<int>(chain.size());
+    chain.push_back(n);
   }
-  return chain[best];
+  int best = 0;  // index into chain: everything below it is ruled out
+  std::vector<int> path;
+  for (size_t k = 1; k < nodes.size(); ++k) {
+    path.clear();
+    int n = nodes[k];
+    while (n >= 0 && join[static_cast<size_t>(n)] < 0) {
+      path.push_back(n);
+      n = parent[static_cast<size_t>(n)];
+    }
+    if (n < 0) return -1;  // reached a scene root off the chain
+    const int at = join[static_cast<size_t>(n)];
+    for (int p : path) join[static_cast<size_t>(p)] = at;
+    best = std::max(best, at);
+  }
+  return chain[static_cast<size_t>(best)];
+}
+
+// Every rest offset and translation finite and within bvh_value metres (docs/LIMITS.md).
+Status check_lengths(const Motion& motion, const std::string& file) {
+  const double max = limits().bvh_value;
+  const Skeleton& sk = motion.skeleton();
+  const auto check = [&](const Vec3& v, int j, const std::string& what) {
+    const double m = v.cwiseAbs().maxCoeff();
+    if (std::isfinite(m) && m <= max) return Status::Ok();
+    if (!std::isfinite(m)) {
+      return ParseError(file + ": joint '" + sk.joint(j).name + "': " + what + " is not finite (a scale or " +
+                        "translation too large to compute with)");
+    }
+    return limit_exceeded("bvh_value", file + ": joint '" + sk.joint(j).name + "': " + what + " in metres", m);
+  };
+  for (int j = 0; j < sk.joint_count(); ++j) {
+    if (Status s = check(sk.joint(j).offset, j, "the rest offset"); !s.ok()) return s;
+  }
+  for (int j : sk.translating_joints()) {
+    for (int f = 0; f < motion.frame_count(); ++f) {
+      if (Status s = check(motion.translation(f, j), j, "the translation at frame " + std::to_string(f)); !s.ok())
+        return s;
+    }
+  }
+  return Status::Ok();
 }
 
 struct Xform {  // a rigid transform with uniform scale
@@ -144,8 +185,9 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     in[static_cast<size_t>(root)] = 1;
   } else {
     std::vector<int> animated;
+    std::vector<char> seen(N, 0);
     for (const auto& c : channels)
-      if (std::find(animated.begin(), animated.end(), c.node) == animated.end()) animated.push_back(c.node);
+      if (!seen[static_cast<size_t>(c.node)]) seen[static_cast<size_t>(c.node)] = 1, animated.push_back(c.node);
     if (animated.empty()) {
       int first = 0;
       if (!m.scenes.empty()) {
@@ -281,13 +323,47 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     if (rchan[n]) gltf::sample(*rchan[n], t, buf), v.r = Quat(buf[3], buf[0], buf[1], buf[2]);
     return v;
   };
+  // The nodes above the root, top first, with each run of unanimated ones folded into one constant
+  // transform, so that a deep still hierarchy costs nothing per frame; the animated ones left are
+  // bounded with the frames (frame_joints, docs/LIMITS.md).
+  struct Above {
+    int node;  // -1: the constant `fixed`
+    Xform fixed;
+  };
+  const auto compose = [&](Xform a, const gltf::Trs& v, double scl) {
+    a.pos = a.pos + a.scl * (a.rot * v.t);
+    a.rot = (a.rot * v.r).normalized();
+    a.scl *= scl;
+    return a;
+  };
+  std::vector<Above> above_steps;
+  for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) {
+    const size_t n = static_cast<size_t>(*it);
+    if (tchan[n] || rchan[n]) {
+      above_steps.push_back({*it, Xform()});
+      continue;
+    }
+    if (above_steps.empty() || above_steps.back().node >= 0) above_steps.push_back({-1, Xform()});
+    above_steps.back().fixed = compose(above_steps.back().fixed, rest[n], uscale[n]);
+  }
+  {
+    const double per_frame = static_cast<double>(above_steps.size() + order.size());
+    if (per_frame * frames > static_cast<double>(lim.frame_joints)) {
+      return limit_exceeded("frame_joints",
+                            file + ": the animated nodes above the skeleton and its joints, times its frames",
+                            per_frame * frames);
+    }
+  }
   const auto above = [&](double t) {
     Xform a;
-    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) {
-      const gltf::Trs v = trs_at(static_cast<size_t>(*it), t);
-      a.pos = a.pos + a.scl * (a.rot * v.t);
-      a.rot = (a.rot * v.r).normalized();
-      a.scl *= uscale[static_cast<size_t>(*it)];
+    for (const Above& step : above_steps) {
+      if (step.node < 0) {
+        const gltf::Trs v{step.fixed.pos, step.fixed.rot, Vec3::Constant(step.fixed.scl)};
+        a = compose(a, v, step.fixed.scl);
+      } else {
+        const size_t n = static_cast<size_t>(step.node);
+        a = compose(a, trs_at(n, t), uscale[n]);
+      }
     }
     return a;
   };
@@ -302,8 +378,10 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     const size_t n = static_cast<size_t>(order[k]);
     const tinygltf::Node& node = m.nodes[n];
     Joint j;
-    j.name = node.name.empty() ? "node_" + std::to_string(n) : node.name;
-    for (int suffix = 2; used.count(j.name); ++suffix) j.name = node.name + "_" + std::to_string(suffix);
+    // glTF names are free text; a BVH name holds no line break, brace or control character.
+    const std::string base = node.name.empty() ? "node_" + std::to_string(n) : bvh_safe_name(node.name);
+    j.name = base;
+    for (int suffix = 2; used.count(j.name); ++suffix) j.name = base + "_" + std::to_string(suffix);
     used.insert(j.name);
     j.parent = k == 0 ? -1 : meo_index[static_cast<size_t>(parent[n])];
     parent_scale[k] =
@@ -319,7 +397,7 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
       layout.clear();
       if (!end_site) layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
     }
-    if (end_site && (tchan[n] || rchan[n] || has_children))
+    if (end_site && (tchan[n] || rchan[n] || has_children || k == 0))
       end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
     j.end_site = end_site;
     const bool needs_position = k == 0 || tchan[n];
@@ -354,6 +432,9 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
       if (s.translation_slot(j) >= 0) motion.set_translation(f, j, parent_scale[k] * v.t);
     }
   }
+  // Lengths no pose has (1e308, or a scale of 1e300 above the root) are refused here, as the BVH
+  // reader refuses them, instead of reaching an edit, a report or a written file.
+  if (Status st = check_lengths(motion, file); !st.ok()) return st;
   double unit = 1.0;
   if (m.asset.extras.IsObject() && m.asset.extras.Has("meo")) {
     const tinygltf::Value& e = m.asset.extras.Get("meo");

@@ -10,7 +10,21 @@ namespace meo::gltf {
 
 Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index, const std::string& name) {
   const auto& anim = m.animations[static_cast<size_t>(index)];
-  const std::int64_t max_keys = limits().frames;
+  const Limits lim = limits();
+  const std::int64_t max_keys = lim.frames;
+  // Channels x keys before anything is copied: channels may share one sampler, and each copies its keys.
+  double total_keys = 0;
+  for (const auto& ch : anim.channels) {
+    if (ch.target_node < 0 || ch.target_path == "weights") continue;
+    const auto& sampler = anim.samplers[static_cast<size_t>(ch.sampler)];
+    total_keys += static_cast<double>(m.accessors[static_cast<size_t>(sampler.input)].count);
+  }
+  if (total_keys > static_cast<double>(lim.animation_keys)) {
+    return limit_exceeded("animation_keys",
+                          name + ": animation " + std::to_string(index) + " (" + std::to_string(anim.channels.size()) +
+                              " channels) has too many keys in all",
+                          total_keys);
+  }
   std::vector<Channel> out;
   for (size_t k = 0; k < anim.channels.size(); ++k) {
     const auto& ch = anim.channels[k];

@@ -285,6 +285,10 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
   // The head joint sits at the base of the skull in these rigs; add 0.12 m for the crown.
   b.body_height = rest.positions[kHead].y() - low + 0.12;
   b.leg_length = canon.joint(kLeftKnee).offset.norm() + canon.joint(kLeftAnkle).offset.norm();
+  if (!std::isfinite(b.body_height) || !std::isfinite(b.leg_length) || !std::isfinite(b.floor_height)) {
+    return InvalidArgument("retarget: the body's measures are not finite numbers (a rest offset or translation too "
+                           "large to compute with); no body can be measured from this skeleton");
+  }
   return Retargeted{std::move(out), std::move(b)};
 }
 

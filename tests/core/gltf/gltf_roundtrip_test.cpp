@@ -15,6 +15,7 @@
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/gltf/gltf_reader.hpp"
+#include "meo/core/limits.hpp"
 #include "meo/core/gltf/gltf_writer.hpp"
 #include "meo/core/io/motion_file.hpp"
 
@@ -438,7 +439,10 @@ TEST_F(GltfHostile, HugeDeclaredCounts) {
   json j = j_;
   const int input = j["animations"][0]["samplers"][0]["input"];
   j["accessors"][input]["count"] = 100000000;
-  expect_error(j.dump(), "declares 100000000 elements");
+  expect_error(j.dump(), "past the animation_keys limit");  // counted over the channels before any copy
+  ASSERT_TRUE(set_limit("animation_keys", 1e12).ok());
+  expect_error(j.dump(), "declares 100000000 elements");  // and each accessor against the frames
+  reset_limits();
   // Key times spanning years: the frame count is refused before allocating.
   j = j_;
   j["accessors"][input]["max"] = {1e9};
