@@ -56,9 +56,10 @@ def rerun_alone(like: Any, fn: Callable[[Dict[str, Any]], Any], tasks: List[Dict
             try:
                 out.append(future.result())
             except concurrent.futures.BrokenExecutor as e:
-                out.append(WorkerDied(f"{task['name']}: the worker process running this clip died{_how_it_ended(processes)}"
-                                      f" ({type(e).__name__}), also when it ran alone on a fresh worker: a crash in "
-                                      "libmeo (please report it with the clip) or the out-of-memory killer"))
+                how = _how_it_ended(processes)
+                out.append(WorkerDied(f"{task['name']}: the worker process running this clip died{how} "
+                                      f"({type(e).__name__}), also when it ran alone on a fresh worker: a crash "
+                                      "in libmeo (please report it with the clip) or the out-of-memory killer"))
                 pool.shutdown(wait=True)
                 pool = _fresh_pool(like)
             except Exception as e:  # the clip's own error (a MeoError), returned as the pool would

@@ -165,13 +165,15 @@ def test_the_frame_bound_meo_motion_h_states_is_the_frames_limit():
     """include/meo/meo_motion.h said meo_motion_create refuses past 10^7 frames; the bound is the
     `frames` limit, 10^6 by default. The header now says so, and create refuses one frame past it."""
     header = (pathlib.Path(__file__).resolve().parents[3] / "include/meo/meo_motion.h").read_text()
-    comment = header[header.index("/* Creates a motion from arrays."):header.index("MEO_API meo_status meo_motion_create")]
+    start = header.index("/* Creates a motion from arrays.")
+    comment = header[start:header.index("MEO_API meo_status meo_motion_create", start)]
     assert "10^7" not in comment and "by default 10^6" in comment
     limit = ctypes.c_double()
     assert meo._lib.meo_limit_get(ctypes.byref(limit), b"frames") == 0
     frames = int(limit.value)
     assert frames == 10**6, "MEO_LIMITS changed the frames limit; the default is what the header states"
-    with pytest.raises(meo.InvalidArgumentError, match=f"frame_count {frames + 1} is past the frames limit of {frames}"):
+    past = f"frame_count {frames + 1} is past the frames limit of {frames}"
+    with pytest.raises(meo.InvalidArgumentError, match=past):
         meo.Motion.from_arrays(["root"], [-1], np.zeros((1, 3)), np.zeros((frames + 1, 1, 4)),
                                np.zeros((frames + 1, 3)), fps=30.0)
 
