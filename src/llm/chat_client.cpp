@@ -106,10 +106,11 @@ Status check_endpoint(const ChatOptions& options) {
   for (size_t i = 0; i < url.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(url[i]);
     if (c <= 0x20 || c == 0x7f) {
-      return InvalidArgument("LLM: the endpoint URL (" + scheme_of(url) + ", " + std::to_string(url.size()) +
-                             " characters) has a " + byte_name(c) + " at position " + std::to_string(i) +
-                             "; a URL may not contain spaces or control characters (check MEO_LLM_BASE_URL or the "
-                             "llm_base_url option for a trailing line end)");
+      return InvalidArgument(
+          "LLM: the endpoint URL (" + scheme_of(url) + ", " + std::to_string(url.size()) + " characters) has a " +
+          byte_name(c) + " at position " + std::to_string(i) +
+          "; a URL may not contain spaces or control characters (check MEO_LLM_BASE_URL, --llm-url or "
+          "llm_base_url for a trailing line end)");
     }
   }
   const size_t host = url.find("://") + 3;
