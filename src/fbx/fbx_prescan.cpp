@@ -69,6 +69,12 @@ Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* c
     auto it = children.find(*id);
     if (it == children.end()) continue;
     for (const std::string* c : it->second) stack.push_back({c, depth + 1});
+    // Every entry waiting will be made too: refuse before a wide fan-out fills memory.
+    if (census->nodes + static_cast<int64_t>(stack.size()) > max_nodes) {
+      return limit_exceeded("joints",
+                            path + ": the scene's nodes (FBX Model objects, once per link from the root) are too many",
+                            static_cast<double>(census->nodes + static_cast<int64_t>(stack.size())));
+    }
   }
   // Keys: each curve's keys once per stack that reaches it (curve -> curve node -> layer -> stack).
   std::unordered_map<std::string, double> stacks_of_layer, uses_of_node, uses_of_curve;
