@@ -67,6 +67,14 @@ meo_status check_index(const char* fn, const meo_session* s, int32_t index, int3
   return MEO_OK;
 }
 
+// The frames of motion `index` are kept (not dropped for the session's memory budget, docs/LIMITS.md).
+meo_status check_kept(const char* fn, const meo_session* s, int32_t index) {
+  const meo::Status st = s->session.check_kept(index, fn);
+  if (st.ok()) return MEO_OK;
+  set_error(st.message());
+  return MEO_ERROR_OUT_OF_RANGE;
+}
+
 }  // namespace
 
 extern "C" {
@@ -244,6 +252,7 @@ MEO_API meo_status meo_session_motion(meo_motion** out, const meo_session* sessi
     *out = nullptr;
     if (session == nullptr) return null_argument("meo_session_motion", "session");
     if (meo_status st = check_index("meo_session_motion", session, index); st != MEO_OK) return st;
+    if (meo_status st = check_kept("meo_session_motion", session, index); st != MEO_OK) return st;
     if (on_source_rig && session->session.has_source_rig()) {
       auto m = session->session.motion_on_source_rig(index);
       if (!m) return to_c(m.status());
@@ -283,6 +292,7 @@ MEO_API meo_status meo_session_query(int32_t* out_frame, const meo_session* sess
     if (joint == nullptr) return null_argument("meo_session_query", "joint");
     if (moment == nullptr) return null_argument("meo_session_query", "moment");
     if (meo_status st = check_index("meo_session_query", session, index); st != MEO_OK) return st;
+    if (meo_status st = check_kept("meo_session_query", session, index); st != MEO_OK) return st;
     const int j = meo::program::canonical_joint(joint);
     if (j < 0) {
       set_error(std::string("meo_session_query: \"") + joint + "\" is not a joint; joints are " +
@@ -310,6 +320,7 @@ MEO_API meo_status meo_session_contacts(int32_t* out_pairs, size_t capacity, int
     if (foot == nullptr) return null_argument("meo_session_contacts", "foot");
     if (capacity > 0 && out_pairs == nullptr) return null_argument("meo_session_contacts", "out_pairs");
     if (meo_status st = check_index("meo_session_contacts", session, index); st != MEO_OK) return st;
+    if (meo_status st = check_kept("meo_session_contacts", session, index); st != MEO_OK) return st;
     const std::string f = foot;
     if (f != "left_foot" && f != "right_foot") {
       set_error("meo_session_contacts: foot must be \"left_foot\" or \"right_foot\", got \"" + f + "\"");
@@ -340,6 +351,7 @@ MEO_API meo_status meo_session_source_times(double* out_times, size_t capacity, 
     if (session == nullptr) return null_argument(kFn, "session");
     if (capacity > 0 && out_times == nullptr) return null_argument(kFn, "out_times");
     if (meo_status st = check_index(kFn, session, index); st != MEO_OK) return st;
+    if (meo_status st = check_kept(kFn, session, index); st != MEO_OK) return st;
     const std::vector<double>& times = session->session.entry(index).source_times;
     *out_count = static_cast<int32_t>(times.size());
     if (times.size() > capacity) {

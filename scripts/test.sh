@@ -19,7 +19,7 @@ bindings/python/tests/pip_install_test.sh build
 # Fuzzing needs clang's libFuzzer: a separate build of the core only.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEO_BUILD_FUZZERS=ON -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_TOOLS=OFF \
   -DMEO_WITH_TORCH=OFF -DMEO_WITH_CURL=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target bvh_fuzz program_fuzz sidecar_fuzz rig_map_fuzz gltf_fuzz fbx_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target bvh_fuzz program_fuzz sidecar_fuzz rig_map_fuzz gltf_fuzz gltf_struct_fuzz fbx_fuzz
 echo "fuzzing the BVH parser for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_fuzz.sh tests/fuzz/bvh_fuzz "$PWD/../../shared/data/mocap" "$fuzz_seconds")
 echo "fuzzing the program parser for ${fuzz_seconds} s"
@@ -30,6 +30,8 @@ echo "fuzzing the rig map reader for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_rig_map_fuzz.sh tests/fuzz/rig_map_fuzz "$fuzz_seconds")
 echo "fuzzing the glTF reader for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_gltf_fuzz.sh tests/fuzz/gltf_fuzz "$fuzz_seconds")
+echo "fuzzing the glTF reader, structure-aware, for ${fuzz_seconds} s"
+(cd build-fuzz && ../tests/fuzz/run_gltf_struct_fuzz.sh tests/fuzz/gltf_struct_fuzz "$fuzz_seconds")
 echo "fuzzing the FBX reader for ${fuzz_seconds} s"
 (cd build-fuzz && ../tests/fuzz/run_fbx_fuzz.sh tests/fuzz/fbx_fuzz "$fuzz_seconds")
 if ls build-fuzz/crash-* >/dev/null 2>&1; then

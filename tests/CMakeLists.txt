@@ -87,6 +87,14 @@ if(TARGET meo_cli)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/signal_cleanup_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(cli_signal_cleanup PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "signal cleanup test: ok"
                        TIMEOUT 300)
+  # The second hardening round's glTF and FBX files through the CLI: exit, message, RSS, time, no output.
+  add_executable(hostile_files tools/hostile_files.cpp)
+  target_link_libraries(hostile_files PRIVATE meo_test_support)
+  add_test(NAME cli_hostile_files
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/hostile_cli_test.py $<TARGET_FILE:meo_cli>
+                   $<TARGET_FILE:hostile_files> ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh)
+  set_tests_properties(cli_hostile_files PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "hostile cli test: ok"
+                       TIMEOUT 300)
 endif()
 
 # The MEO engine.
@@ -207,6 +215,13 @@ if(TARGET meo_cli)
   set(meo_browser_tests view_page)
   if(TARGET PkgConfig::MEO_HTTPLIB)
     list(APPEND meo_browser_tests editor)  # meo serve needs cpp-httplib
+    # meo serve under 16 slow and 16 idle clients, the per-address cap, and 60 edits within a 48 MiB
+    # session budget (docs/LIMITS.md, "meo serve").
+    add_test(NAME serve_guard_test
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/serve_test.py $<TARGET_FILE:meo_cli>
+                     ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh --edits 60 --budget 50331648)
+    set_tests_properties(serve_guard_test PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "serve test: ok"
+                         TIMEOUT 300)
   endif()
   foreach(t ${meo_browser_tests})
     if(MEO_NODE)

@@ -59,6 +59,10 @@ void history(const Session& s) {
 }
 
 void render(const Session& s, const std::string& path, int index) {
+  if (Status kept = s.check_kept(index, "show"); !kept.ok()) {
+    std::printf("%s\n", kept.message().c_str());
+    return;
+  }
   render::FilmstripOptions o;
   const Motion& ref = s.motion(0);
   const Motion& m = s.motion(index);

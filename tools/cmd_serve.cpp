@@ -2,6 +2,8 @@
 // The viewer page plus the conversation: instructions, the session's motion stack, each edit's program
 // (editable, re-runnable) and report, BVH downloads. One session behind one mutex, so several tabs
 // are safe; motions are addressed by index, never by a path, and downloads are made in memory.
+// Connections are guarded against slow and idle clients (serve_connections.hpp), and the session keeps
+// to its memory budget, dropping the oldest motions' frames (docs/LIMITS.md, "meo serve").
 #include <cstdio>
 
 #ifdef MEO_NO_HTTPLIB
@@ -14,8 +16,13 @@ int cmd_serve(int, char**) {
 }
 }  // namespace meo::cli
 #else
-#include <mutex>
+#include <algorithm>
 #include <regex>
+#include <utility>
+#include <vector>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -28,6 +35,9 @@ int cmd_serve(int, char**) {
 // Last: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
 #include <httplib.h>
 
+#include "serve_connections.hpp"
+#include "serve_session_thread.hpp"
+
 namespace meo::cli {
 
 namespace {
@@ -36,6 +46,10 @@ using nlohmann::json;
 
 constexpr size_t kMaxRequestBytes = (size_t{1} << 20) + (64u << 10);  // a 1 MiB program plus its JSON
 constexpr size_t kMaxInstructionBytes = 4096;
+// The motions' JSON sent to the page, cached for the most recently shown ones only: outside the
+// session's budget, so bounded on its own (docs/LIMITS.md, "meo serve").
+constexpr size_t kCachedMotions = 4;
+constexpr size_t kCacheBytes = size_t{64} << 20;
 
 // The translator the command line chose, with the motion an edit applies to: the one selected in the
 // page (Session::edit then saves the result as the next motion, so editing an earlier motion branches).
@@ -62,11 +76,53 @@ class SelectedTranslator : public Translator {
 };
 
 struct Server {
-  std::mutex mutex;  // guards everything below
+  SessionThread thread;  // runs every request that reads or edits what follows, one at a time
   Session session;
   std::unique_ptr<Translator> translator;
   std::string clip_name;
-  std::vector<std::string> motion_cache;  // motion_json of each index, made on first request
+  // motion_json of recently shown motions, most recent first (kCachedMotions, kCacheBytes).
+  std::vector<std::pair<int, std::string> > motion_cache;
+
+  // The JSON of motion `i`, from the cache or made and cached.
+  std::string motion_json(int i) {
+    for (size_t k = 0; k < motion_cache.size(); ++k) {
+      if (motion_cache[k].first == i) {
+        std::rotate(motion_cache.begin(), motion_cache.begin() + static_cast<std::ptrdiff_t>(k),
+                    motion_cache.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+        return motion_cache.front().second;
+      }
+    }
+    const SessionEntry& e = session.entry(i);
+    view::ViewMotion v;
+    v.name = "motion_" + std::to_string(i);
+    v.label = i == 0 ? "the source" : e.instruction;
+    v.motion = &e.motion;
+    v.source_times = e.source_times;
+    v.loaded_from = e.loaded_from;
+    if (e.report) v.report_json = report_to_json(*e.report, -1);
+    std::string text = view::motion_json(v).dump();
+    if (text.size() > kCacheBytes) return text;
+    motion_cache.insert(motion_cache.begin(), {i, text});
+    size_t bytes = 0, keep = 0;
+    while (keep < motion_cache.size() && keep < kCachedMotions &&
+           bytes + motion_cache[keep].second.size() <= kCacheBytes) {
+      bytes += motion_cache[keep++].second.size();
+    }
+    motion_cache.resize(keep);
+    return text;
+  }
+
+  // After an edit: forgets the JSON of motions the budget dropped and gives the memory freed by them
+  // and by the edit's scratch back to the system, so the process's size follows what the session
+  // keeps (glibc holds on to freed memory otherwise).
+  void after_edit() {
+    motion_cache.erase(std::remove_if(motion_cache.begin(), motion_cache.end(),
+                                      [this](const auto& c) { return session.dropped(c.first); }),
+                       motion_cache.end());
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+  }
 
   json entry_json(int i) const {
     const SessionEntry& e = session.entry(i);
@@ -78,14 +134,19 @@ struct Server {
               {"reading", e.reading},
               {"program", e.program},
               {"frames", e.motion.frame_count()},
-              {"fps", e.motion.fps()}};
+              {"fps", e.motion.fps()},
+              {"dropped", e.dropped}};
     j["report"] = e.report ? json::parse(report_to_json(*e.report, -1)) : json(nullptr);
     return j;
   }
   json session_json() const {
     json motions = json::array();
     for (int i = 0; i < session.motion_count(); ++i) motions.push_back(entry_json(i));
-    return {{"clip", clip_name}, {"motions", motions}};
+    // The budget, and how many motions' frames it dropped (docs/LIMITS.md, "Session memory budget").
+    json memory = {{"budget_bytes", session.memory_budget()},
+                   {"kept_bytes", session.kept_bytes()},
+                   {"dropped", session.dropped_count()}};
+    return {{"clip", clip_name}, {"motions", motions}, {"memory", memory}};
   }
 };
 
@@ -103,6 +164,16 @@ int motion_index(const Server& s, const std::string& digits) {
   long long v = -1;
   if (!parse_int(digits, 0, s.session.motion_count() - 1, &v)) return -1;
   return static_cast<int>(v);
+}
+
+// A motion whose frames the budget dropped: sends 410 naming it and returns true.
+bool send_if_dropped(const Server& s, int i, httplib::Response& res) {
+  if (!s.session.dropped(i)) return false;
+  send_error(res, 410,
+             "motion_" + std::to_string(i) + "'s frames were dropped to keep the session within its memory budget of " +
+                 std::to_string(s.session.memory_budget()) +
+                 " bytes (its instruction, program and report are kept; docs/LIMITS.md)");
+  return true;
 }
 
 // The body as a JSON object; sends 400 and returns false otherwise.
@@ -125,7 +196,7 @@ bool from_field(const Server& s, const json& body, httplib::Response& res, int* 
     return false;
   }
   *from = body["from"].get<int>();
-  return true;
+  return !send_if_dropped(s, *from, res);
 }
 
 bool string_field(const json& body, const std::string& name, size_t max, bool required, httplib::Response& res,
@@ -153,38 +224,26 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
   // Browsers ask for it; no icon, and no 404 in their console.
   http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
   http.Get("/api/session", [&s](const httplib::Request&, httplib::Response& res) {
-    std::lock_guard<std::mutex> lock(s.mutex);
-    send_json(res, 200, s.session_json());
+    s.thread.run([&] { send_json(res, 200, s.session_json()); });
   });
   http.Get(R"(/api/motions/(\d{1,9}))", [&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard<std::mutex> lock(s.mutex);
-    const int i = motion_index(s, req.matches[1]);
-    if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
-    if (s.motion_cache.size() < static_cast<size_t>(s.session.motion_count())) {
-      s.motion_cache.resize(static_cast<size_t>(s.session.motion_count()));
-    }
-    std::string& cached = s.motion_cache[static_cast<size_t>(i)];
-    if (cached.empty()) {
-      const SessionEntry& e = s.session.entry(i);
-      view::ViewMotion v;
-      v.name = "motion_" + std::to_string(i);
-      v.label = i == 0 ? "the source" : e.instruction;
-      v.motion = &e.motion;
-      v.source_times = e.source_times;
-      v.loaded_from = e.loaded_from;
-      if (e.report) v.report_json = report_to_json(*e.report, -1);
-      cached = view::motion_json(v).dump();
-    }
-    res.set_content(cached, "application/json");
+    s.thread.run([&] {
+      const int i = motion_index(s, req.matches[1]);
+      if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
+      if (send_if_dropped(s, i, res)) return;
+      res.set_content(s.motion_json(i), "application/json");
+    });
   });
   http.Get(R"(/api/motions/(\d{1,9})/bvh)", [&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard<std::mutex> lock(s.mutex);
-    const int i = motion_index(s, req.matches[1]);
-    if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
-    auto text = motion_text(s.session, i, false);
-    if (!text.ok()) return send_error(res, 500, text.status().message());
-    res.set_header("Content-Disposition", "attachment; filename=\"motion_" + std::to_string(i) + ".bvh\"");
-    res.set_content(*text, "application/octet-stream");
+    s.thread.run([&] {
+      const int i = motion_index(s, req.matches[1]);
+      if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
+      if (send_if_dropped(s, i, res)) return;
+      auto text = motion_text(s.session, i, false);
+      if (!text.ok()) return send_error(res, 500, text.status().message());
+      res.set_header("Content-Disposition", "attachment; filename=\"motion_" + std::to_string(i) + ".bvh\"");
+      res.set_content(*text, "application/octet-stream");
+    });
   });
   http.Post("/api/edit", [&s](const httplib::Request& req, httplib::Response& res) {
     json body;
@@ -194,13 +253,15 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
         !string_field(body, "context", kMaxInstructionBytes, false, res, &context)) {
       return;
     }
-    std::lock_guard<std::mutex> lock(s.mutex);
-    int from = -1;
-    if (!from_field(s, body, res, &from)) return;
-    SelectedTranslator t(*s.translator, from);
-    auto r = s.session.edit(instruction, t, context);
-    if (!r.ok()) return send_error(res, 422, r.status().message());
-    send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+    s.thread.run([&] {
+      int from = -1;
+      if (!from_field(s, body, res, &from)) return;
+      SelectedTranslator t(*s.translator, from);
+      auto r = s.session.edit(instruction, t, context);
+      s.after_edit();
+      if (!r.ok()) return send_error(res, 422, r.status().message());
+      send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+    });
   });
   http.Post("/api/run", [&s](const httplib::Request& req, httplib::Response& res) {
     json body;
@@ -209,14 +270,16 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
     if (!string_field(body, "program", size_t{1} << 20, true, res, &text)) return;
     auto program = program::parse_any(text);
     if (!program.ok()) return send_error(res, 422, program.status().message());
-    std::lock_guard<std::mutex> lock(s.mutex);
-    int from = -1;
-    if (!from_field(s, body, res, &from)) return;
-    if (from >= 0) program->load = "motion_" + std::to_string(from);
-    program->save = s.session.next_name();  // a re-run is always the next motion
-    auto r = s.session.run(*program, "program edited by hand");
-    if (!r.ok()) return send_error(res, 422, r.status().message());
-    send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+    s.thread.run([&] {
+      int from = -1;
+      if (!from_field(s, body, res, &from)) return;
+      if (from >= 0) program->load = "motion_" + std::to_string(from);
+      program->save = s.session.next_name();  // a re-run is always the next motion
+      auto r = s.session.run(*program, "program edited by hand");
+      s.after_edit();
+      if (!r.ok()) return send_error(res, 422, r.status().message());
+      send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
+    });
   });
 }
 
@@ -267,7 +330,7 @@ int cmd_serve(int argc, char** argv) {
     std::fprintf(stderr, "meo: %s\n", page.status().message().c_str());
     return 1;
   }
-  httplib::Server http;
+  GuardedServer http{ConnectionLimits{}};
   http.set_payload_max_length(kMaxRequestBytes);
   http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
     if (res.body.empty()) {

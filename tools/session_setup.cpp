@@ -64,6 +64,7 @@ std::optional<Session> open_session(const std::string& path, const Args& args) {
 }
 
 Expected<std::string> motion_text(const Session& session, int index, bool canonical) {
+  if (Status kept = session.check_kept(index, "write"); !kept.ok()) return kept;
   Expected<Motion> out = canonical ? Expected<Motion>(session.motion(index)) : session.motion_on_source_rig(index);
   if (!out.ok()) return out.status();
   return write_bvh_string(*out);
@@ -71,6 +72,7 @@ Expected<std::string> motion_text(const Session& session, int index, bool canoni
 
 Expected<std::string> motion_bytes(const Session& session, int index, bool canonical, const std::string& path,
                                    const std::string& template_path) {
+  if (Status kept = session.check_kept(index, "write"); !kept.ok()) return kept;
   Expected<Motion> out = canonical ? Expected<Motion>(session.motion(index)) : session.motion_on_source_rig(index);
   if (!out.ok()) return out.status();
   MotionWriteOptions o;

@@ -4,6 +4,15 @@
  * A session starts from one motion (motion_0) and keeps every result: a program loads any earlier
  * motion ("motion_N") and its result is always saved as the next index, so undo, corrections and
  * branches are programs that load an earlier motion. A failed run leaves the session unchanged.
+ *
+ * Memory budget (docs/LIMITS.md, "Session memory budget"): a session keeps at most the process-wide
+ * "session_bytes" limit (256 MiB by default; meo_limit_set("session_bytes", ...) or
+ * MEO_LIMITS=session_bytes=... changes it, 0 removes it). An edit that would pass it drops the frames
+ * of the oldest motions first (never motion_0, the motion the edit loaded, or the result; the
+ * result's report lists them in "warnings"); indices never change, and a dropped motion's report and
+ * program stay readable, while meo_session_motion, _query, _contacts, _source_times, a program that
+ * loads it and an undo to it fail with MEO_ERROR_OUT_OF_RANGE saying it was dropped for the budget.
+ * An edit that cannot fit even then is refused (MEO_ERROR_OUT_OF_RANGE) and changes nothing.
  * Programs are the Python subset of docs/MEO_LANGUAGE.md or its JSON form; they are data, never
  * executed.
  *

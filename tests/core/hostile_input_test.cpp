@@ -27,6 +27,12 @@
 namespace meo {
 namespace {
 
+// A program that flexes the right knee of motion_LOAD at FRAME and saves motion_SAVE.
+std::string knee_edit(int load, int save, int frame) {
+  return "def edit():\n    load_motion(\"motion_" + std::to_string(load) + "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" +
+         std::to_string(frame) + "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
+}
+
 // Every test starts and ends with the default limits.
 class Hostile : public ::testing::Test {
  protected:
@@ -341,40 +347,80 @@ TEST_F(Hostile, HundredThousandDeepChainParsesWritesAndRunsFkOnAOneMebibyteStack
 
 // ---- A session that keeps motions without bound. ----
 
-TEST_F(Hostile, SessionMemoryBudgetRefusesTheEditThatWouldPassIt) {
+TEST_F(Hostile, SessionMemoryBudgetRefusesTheEditThatCannotFit) {
   test::Clip c = test::load_clip("walk 2 s", "cmu-cc/002_01.bvh", 0.0, 2.0);
   auto s = Session::from_canonical(c.canonical, c.body_height);
   ASSERT_TRUE(s.ok());
-  EXPECT_EQ(s->memory_budget(), 0);  // no budget by default
-  auto edit = [](int load, int save, int frame) {
-    return "def edit():\n    load_motion(\"motion_" + std::to_string(load) +
-           "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" + std::to_string(frame) +
-           "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
-  };
-  ASSERT_TRUE(s->run(edit(0, 1, 30)).ok());
+  EXPECT_EQ(s->memory_budget(), int64_t{256} << 20);  // the session_bytes default
+  ASSERT_TRUE(s->run(knee_edit(0, 1, 30)).ok());
   const int64_t two = s->kept_bytes();
   EXPECT_GT(two, static_cast<int64_t>(c.canonical.frame_count()) * 8);  // at least the time map
-  // A budget just above what it keeps: the next edit does not fit.
+  // A budget just above what it keeps: an edit of motion_1 cannot fit, since motion_0, motion_1 (what it
+  // loads) and the result are never dropped.
   s->set_memory_budget(two + 100);
-  auto r = s->run(edit(1, 2, 60));
+  auto r = s->run(knee_edit(1, 2, 60));
   expect_status(r.status(), StatusCode::kOutOfRange,
-                {"session: keeping motion_2", "memory budget of", "set_memory_budget", "session_bytes", "unchanged"});
+                {"session: keeping motion_2", "every other motion dropped", "memory budget of", "set_memory_budget",
+                 "session_bytes", "unchanged"});
   EXPECT_EQ(s->motion_count(), 2);
   EXPECT_EQ(s->kept_bytes(), two);
-  expect_status(s->restore(0).status(), StatusCode::kOutOfRange, {"memory budget"});
-  EXPECT_EQ(s->motion_count(), 2);
-  // Through the process-wide limit (the C ABI's meo_limit_set("session_bytes", ...)).
+  EXPECT_EQ(s->dropped_count(), 0);
+  // Through the process-wide limit (the C ABI's meo_limit_set("session_bytes", ...)); 0 removes it.
   s->set_memory_budget(-1);
   ASSERT_TRUE(set_limit("session_bytes", static_cast<double>(two + 100)).ok());
-  EXPECT_FALSE(s->run(edit(1, 2, 60)).ok());
+  EXPECT_FALSE(s->run(knee_edit(1, 2, 60)).ok());
   ASSERT_TRUE(set_limit("session_bytes", 0).ok());
-  ASSERT_TRUE(s->run(edit(1, 2, 60)).ok());
+  ASSERT_TRUE(s->run(knee_edit(1, 2, 60)).ok());
   EXPECT_EQ(s->motion_count(), 3);
   EXPECT_GT(s->kept_bytes(), two);
   // A restored copy shares its frames: it costs its time map, not another motion.
   const int64_t before = s->kept_bytes();
   ASSERT_TRUE(s->restore(0).ok());
   EXPECT_LT(s->kept_bytes() - before, static_cast<int64_t>(c.canonical.storage_bytes()) / 2);
+}
+
+TEST_F(Hostile, SessionMemoryBudgetDropsTheOldestMotionsFirst) {
+  test::Clip c = test::load_clip("walk 2 s", "cmu-cc/002_01.bvh", 0.0, 2.0);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(s->run(knee_edit(0, 1, 30)).ok());
+  const int64_t two = s->kept_bytes();
+  ASSERT_TRUE(s->run(knee_edit(0, 2, 60)).ok());
+  const int64_t three = s->kept_bytes();
+  const int64_t one_edit = three - two;
+  // Room for motion_0 and about two edits: each further edit of motion_0 drops the oldest edit.
+  s->set_memory_budget(three + one_edit / 2);
+  for (int i = 3; i <= 6; ++i) {
+    auto r = s->run(knee_edit(0, i, 10 + 10 * i));
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_LE(s->kept_bytes(), s->memory_budget());
+    const std::string dropped = "motion_" + std::to_string(i - 2);
+    ASSERT_FALSE(r->warnings.empty());
+    EXPECT_NE(r->warnings.back().find("the frames of " + dropped + " were dropped"), std::string::npos)
+        << r->warnings.back();
+    EXPECT_TRUE(s->dropped(i - 2));
+    EXPECT_FALSE(s->dropped(i - 1));
+    EXPECT_FALSE(s->dropped(i));
+  }
+  EXPECT_EQ(s->motion_count(), 7);
+  EXPECT_EQ(s->dropped_count(), 4);
+  EXPECT_FALSE(s->dropped(0));
+  // A dropped motion keeps its record but cannot be loaded, shown, restored or undone to.
+  EXPECT_EQ(s->motion(1).frame_count(), 0);
+  EXPECT_FALSE(s->entry(1).program.empty());
+  ASSERT_TRUE(s->entry(1).report.has_value());
+  expect_status(s->run(knee_edit(1, 7, 30)).status(), StatusCode::kOutOfRange,
+                {"load_motion(\"motion_1\")", "dropped", "memory budget", "session_bytes"});
+  expect_status(s->motion_on_source_rig(2).status(), StatusCode::kOutOfRange, {"motion_2", "dropped"});
+  expect_status(s->restore(3).status(), StatusCode::kOutOfRange, {"motion_3", "dropped"});
+  expect_status(s->check_kept(4, "write"), StatusCode::kOutOfRange, {"write: motion_4", "dropped"});
+  EXPECT_TRUE(s->check_kept(5, "write").ok());
+  EXPECT_EQ(s->motion_count(), 7);  // the refusals changed nothing
+  // Undo from motion_6 goes back to motion_0, which is never dropped.
+  auto u = s->undo();
+  ASSERT_TRUE(u.ok()) << u.status().message();
+  EXPECT_EQ(u->load, "motion_0");
+  EXPECT_LE(s->kept_bytes(), s->memory_budget());
 }
 
 // ---- The limits themselves. ----

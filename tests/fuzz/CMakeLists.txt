@@ -26,6 +26,12 @@ add_executable(gltf_fuzz gltf_fuzz.cpp)
 target_compile_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(gltf_fuzz PRIVATE meo_core)
+# The glTF reader, structure-aware: the input chooses a file that tests/support/gltf_forge.cpp builds.
+add_executable(gltf_struct_fuzz gltf_struct_fuzz.cpp ../support/gltf_forge.cpp)
+target_include_directories(gltf_struct_fuzz PRIVATE ../support)
+target_compile_options(gltf_struct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+target_link_options(gltf_struct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(gltf_struct_fuzz PRIVATE meo_core nlohmann_json::nlohmann_json)
 # The FBX reader of libmeo_fbx.so, linked directly (docs/LIMITS.md, "FBX"); Assimp itself is the
 # system's, not instrumented, so coverage counts meo's pre-scan and scene reading.
 if(TARGET meo_fbx_reader)

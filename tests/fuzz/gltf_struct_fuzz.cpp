@@ -7,6 +7,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -89,8 +90,8 @@ std::string forge(FuzzedDataProvider& in) {
       scalars.push_back(g.alias_accessor(scalars.back(), in.ConsumeIntegralInRange<int64_t>(0, 1 << 20)));
     }
     if (in.ConsumeProbability<float>() < 0.1f) {  // a sparse override of the last VEC3 accessor
+      const int idx = g.add_accessor({0.0f}, "SCALAR");  // before taking a reference into the array
       nlohmann::json& acc = g.json()["accessors"][static_cast<size_t>(vec3s.back())];
-      const int idx = g.add_accessor({0.0f}, "SCALAR");
       acc["sparse"] = {
           {"count", 1},
           {"indices",
@@ -129,15 +130,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = forge(in);
   auto m = meo::read_gltf_memory(text, {}, "forged.gltf");
   if (!m.ok()) return 0;
-  // What meo reads, meo writes and reads back: as BVH...
+  // What meo reads, meo writes and reads back: as BVH, and as glTF.
+  const auto fail = [&](const char* step, const meo::Status& st) {
+    std::fprintf(stderr, "gltf_struct_fuzz: %s failed: %s\n--- the forged file ---\n%s\n", step,
+                 st.message().c_str(), text.substr(0, 4000).c_str());
+    __builtin_trap();
+  };
   auto bvh = meo::write_bvh_text(*m);
-  if (!bvh.ok()) __builtin_trap();
+  if (!bvh.ok()) fail("writing BVH", bvh.status());
   auto from_bvh = meo::read_bvh_string(*bvh, {}, "rewritten.bvh");
-  if (!from_bvh.ok() || from_bvh->joint_count() != m->joint_count()) __builtin_trap();
-  // ...and as glTF.
+  if (!from_bvh.ok()) fail("reading the BVH back", from_bvh.status());
+  if (from_bvh->joint_count() != m->joint_count()) fail("the BVH's joint count", meo::InvalidArgument("differs"));
   auto gltf = meo::write_gltf_bytes(*m, {});
-  if (!gltf.ok()) __builtin_trap();
+  if (!gltf.ok()) fail("writing glTF", gltf.status());
   auto from_gltf = meo::read_gltf_memory(*gltf, {}, "rewritten.gltf");
-  if (!from_gltf.ok() || from_gltf->joint_count() != m->joint_count()) __builtin_trap();
+  if (!from_gltf.ok()) fail("reading the glTF back", from_gltf.status());
+  if (from_gltf->joint_count() != m->joint_count()) fail("the glTF's joint count", meo::InvalidArgument("differs"));
   return 0;
 }

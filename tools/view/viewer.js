@@ -524,6 +524,13 @@
         s.textContent = ` · ${checks}`;
         li.append(s);
       }
+      if (e.dropped) {
+        // The session's memory budget dropped its frames (docs/LIMITS.md, "Session memory budget").
+        const s = document.createElement('span');
+        s.className = 'checks fail';
+        s.textContent = ' · frames dropped (memory budget)';
+        li.append(s);
+      }
       li.onclick = () => select(e.index);
       ul.append(li);
     }
@@ -560,6 +567,11 @@
     selected = i;
     renderHistory();
     renderReport(entries[i]);
+    if (entries[i].dropped) {
+      setStatus(`motion_${i}'s frames were dropped to keep the session within its memory budget; ` +
+                'its program and report are kept (re-run the program to make it again)', true);
+      return;
+    }
     await Promise.all([ensureMotion(0), ensureMotion(i)]);
     for (const m of motions) if (m) m.visible = m.index === 0 || m.index === i;
     setLead(i);
@@ -621,7 +633,8 @@
   setInterval(async () => {
     try {
       const s = await api('GET', '/api/session');
-      if (s.motions.length !== entries.length) {
+      if (s.motions.length !== entries.length ||
+          s.motions.some((e, i) => entries[i] && e.dropped !== entries[i].dropped)) {
         entries.length = 0;
         for (const e of s.motions) entries.push(e);
         renderHistory();

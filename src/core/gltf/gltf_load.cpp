@@ -301,6 +301,17 @@ Expected<tinygltf::Model> load_model_file(const std::string& path) {
   return load_model(*bytes, path, dir.string());
 }
 
+namespace {
+
+// A decomposed transform whose numbers overflowed (a matrix of 1e308s) is refused, not used.
+Expected<Trs> finite_trs(const Trs& trs, const tinygltf::Model& model, int index, const std::string& name) {
+  if (trs.t.allFinite() && trs.r.coeffs().allFinite() && trs.s.allFinite()) return trs;
+  return ParseError(name + ": node " + std::to_string(index) + " (" + model.nodes[static_cast<size_t>(index)].name +
+                    ") has a transform too large to compute with");
+}
+
+}  // namespace
+
 Expected<Trs> node_rest(const tinygltf::Model& model, int index, const std::string& name) {
   const auto& n = model.nodes[static_cast<size_t>(index)];
   Trs trs;
@@ -329,18 +340,21 @@ Expected<Trs> node_rest(const tinygltf::Model& model, int index, const std::stri
       return Unsupported(name + ": node " + std::to_string(index) + " (" + n.name + ") has a sheared matrix");
     }
     trs.r = Quat(rot).normalized();
-    return trs;
+    return finite_trs(trs, model, index, name);
   }
   if (n.translation.size() == 3) trs.t = Vec3(n.translation[0], n.translation[1], n.translation[2]);
   if (n.rotation.size() == 4) {
     trs.r = Quat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
-    if (trs.r.norm() < 1e-6) {
+    // Scaled by its largest component first, so that components near 1e308 do not overflow the norm.
+    const double big = trs.r.coeffs().cwiseAbs().maxCoeff();
+    if (big > 0) trs.r.coeffs() /= big;
+    if (big * trs.r.norm() < 1e-6) {
       return ParseError(name + ": node " + std::to_string(index) + " (" + n.name + ") has a zero rotation quaternion");
     }
     trs.r.normalize();
   }
   if (n.scale.size() == 3) trs.s = Vec3(n.scale[0], n.scale[1], n.scale[2]);
-  return trs;
+  return finite_trs(trs, model, index, name);
 }
 
 }  // namespace meo::gltf

@@ -1,5 +1,6 @@
 #include "meo/core/session/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -9,18 +10,23 @@
 #include "meo/core/program/program_json.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "session_memory.hpp"
 
 namespace meo {
 
 namespace {
 
-// The bytes of an entry beyond `seen`'s frame blocks (which it extends).
-int64_t entry_bytes(const SessionEntry& e, std::unordered_set<const void*>* seen) {
-  size_t bytes = sizeof(SessionEntry) + e.motion.storage_bytes(seen) + e.source_times.capacity() * sizeof(double) +
-                 e.edited_frames.capacity() * sizeof(int) + e.instruction.capacity() + e.context.capacity() +
-                 e.program.capacity() + e.reading.capacity();
-  if (e.report) bytes += sizeof(EditReport) + e.report->program.capacity();
-  return static_cast<int64_t>(bytes);
+// "motion_1 to motion_4, motion_7": the indices (ascending) as names, runs joined.
+std::string names(const std::vector<int>& indices) {
+  std::string out;
+  for (size_t i = 0; i < indices.size();) {
+    size_t j = i;
+    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+    out += (out.empty() ? "" : ", ") + std::string("motion_") + std::to_string(indices[i]);
+    if (j > i) out += (j == i + 1 ? ", motion_" : " to motion_") + std::to_string(indices[j]);
+    i = j + 1;
+  }
+  return out;
 }
 
 std::vector<double> identity_times(const Motion& m) {
@@ -67,6 +73,7 @@ Expected<Motion> Session::motion_on_source_rig(int index) const {
                       " does not exist (the session has motion_0 to motion_" + std::to_string(motion_count() - 1) +
                       ")");
   }
+  if (const std::string why = dropped_reason(index, "session"); !why.empty()) return OutOfRange(why);
   const SessionEntry& e = entry(index);
   if (!binding_) return e.motion;
   const Motion& canon0 = entries_.front().motion;
@@ -88,6 +95,9 @@ Status Session::check_names(const program::Program& p) const {
     return OutOfRange((p.load_line ? "line " + std::to_string(p.load_line) + ": " : std::string()) + "load_motion(\"" +
                       p.load + "\"): " + have);
   }
+  if (const std::string why = dropped_reason(*load, "load_motion(\"" + p.load + "\")"); !why.empty()) {
+    return OutOfRange((p.load_line ? "line " + std::to_string(p.load_line) + ": " : std::string()) + why);
+  }
   if (p.save != next_name()) {
     return InvalidArgument((p.save_line ? "line " + std::to_string(p.save_line) + ": " : std::string()) +
                            "save_motion(\"" + p.save + "\"): the result is always saved as the next motion, \"" +
@@ -98,27 +108,106 @@ Status Session::check_names(const program::Program& p) const {
 
 int64_t Session::memory_budget() const { return memory_budget_ >= 0 ? memory_budget_ : limits().session_bytes; }
 
-int64_t Session::kept_bytes() const {
-  std::unordered_set<const void*> seen;
-  int64_t bytes = static_cast<int64_t>(source_.storage_bytes(&seen));
-  for (const SessionEntry& e : entries_) bytes += entry_bytes(e, &seen);
+int Session::dropped_count() const {
+  return static_cast<int>(
+      std::count_if(entries_.begin(), entries_.end(), [](const SessionEntry& e) { return e.dropped; }));
+}
+
+std::string Session::dropped_reason(int index, const std::string& what) const {
+  if (!entry(index).dropped) return "";
+  return what + ": motion_" + std::to_string(index) +
+         "'s frames were dropped to keep the session within its memory budget of " + std::to_string(memory_budget()) +
+         " bytes (its instruction, program and report are kept; docs/LIMITS.md, \"Session memory budget\"). "
+         "Use a later motion, or raise the budget with Session::set_memory_budget or "
+         "meo_limit_set(\"session_bytes\", ...) before the edits you want to keep";
+}
+
+Status Session::check_kept(int index, const std::string& what) const {
+  if (index < 0 || index >= motion_count()) {
+    return OutOfRange(what + ": motion_" + std::to_string(index) +
+                      " does not exist (the session has motion_0 to motion_" + std::to_string(motion_count() - 1) +
+                      ")");
+  }
+  const std::string why = dropped_reason(index, what);
+  return why.empty() ? Status::Ok() : OutOfRange(why);
+}
+
+namespace {
+
+// What the session holds besides its entries: the user's rig motion (its blocks go into `seen`) and
+// the binding.
+int64_t fixed_bytes(const Motion& source, const std::optional<RigBinding>& binding,
+                    std::unordered_set<const void*>* seen) {
+  int64_t bytes = session_memory::motion_bytes(source, seen);
+  if (binding) {
+    bytes += static_cast<int64_t>(sizeof(RigBinding)) + session_memory::skeleton_bytes(binding->canonical_skeleton) +
+             session_memory::string_bytes(binding->map.name);
+  }
   return bytes;
 }
 
-Status Session::check_budget(const SessionEntry& e) const {
-  const int64_t budget = memory_budget();
-  if (budget <= 0) return Status::Ok();
+}  // namespace
+
+int64_t Session::kept_bytes() const {
   std::unordered_set<const void*> seen;
-  int64_t bytes = static_cast<int64_t>(source_.storage_bytes(&seen));
-  for (const SessionEntry& k : entries_) bytes += entry_bytes(k, &seen);
-  const int64_t total = bytes + entry_bytes(e, &seen);
-  if (total <= budget) return Status::Ok();
-  return OutOfRange("session: keeping " + next_name() + " would bring the session's motions to " +
-                    std::to_string(total) + " bytes, past its memory budget of " + std::to_string(budget) +
-                    " bytes (it keeps " + std::to_string(bytes) + " bytes in " + std::to_string(motion_count()) +
-                    " motions); the session is unchanged. Raise the budget with Session::set_memory_budget or "
-                    "meo_limit_set(\"session_bytes\", ...), or start a new session from the motion you want to "
-                    "keep (docs/LIMITS.md)");
+  int64_t bytes = fixed_bytes(source_, binding_, &seen);
+  for (const SessionEntry& e : entries_) {
+    bytes += session_memory::record_bytes(e) + session_memory::frames_bytes(e, &seen);
+  }
+  return bytes;
+}
+
+Expected<std::vector<int>> Session::plan_budget(const SessionEntry& e) const {
+  const int64_t budget = memory_budget();
+  if (budget <= 0) return std::vector<int>();
+  // Records stay whatever is dropped; motion_0, the motion `e` was made from and `e` itself are kept.
+  std::unordered_set<const void*> seen;
+  int64_t fixed = fixed_bytes(source_, binding_, &seen) + session_memory::record_bytes(e);
+  for (const SessionEntry& k : entries_) fixed += session_memory::record_bytes(k);
+  const int from = e.loaded_from;
+  fixed += session_memory::frames_bytes(entries_.front(), &seen) + session_memory::frames_bytes(e, &seen);
+  if (from > 0) fixed += session_memory::frames_bytes(entries_[static_cast<size_t>(from)], &seen);
+  // The others, oldest first: newer[i] is what keeping candidates i.. adds (counted newest first, so a
+  // block shared with a newer motion is charged to the newer one and stays when the older is dropped).
+  std::vector<int> candidates;
+  for (int i = 1; i < motion_count(); ++i) {
+    if (i != from && !entries_[static_cast<size_t>(i)].dropped) candidates.push_back(i);
+  }
+  std::vector<int64_t> newer(candidates.size() + 1, 0);
+  for (size_t i = candidates.size(); i-- > 0;) {
+    newer[i] = newer[i + 1] + session_memory::frames_bytes(entries_[static_cast<size_t>(candidates[i])], &seen);
+  }
+  for (size_t n = 0; n <= candidates.size(); ++n) {
+    if (fixed + newer[n] <= budget)
+      return std::vector<int>(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  return OutOfRange("session: keeping " + next_name() + " needs " + std::to_string(fixed) +
+                    " bytes even with the frames of every other motion dropped (motion_0" +
+                    (from > 0 ? ", motion_" + std::to_string(from) + " that it was made from" : std::string()) +
+                    " and the result stay), past the session's memory budget of " + std::to_string(budget) +
+                    " bytes (it keeps " + std::to_string(kept_bytes()) + " bytes in " + std::to_string(motion_count()) +
+                    " motions); the session is unchanged. Raise the budget with "
+                    "Session::set_memory_budget or meo_limit_set(\"session_bytes\", ...), or start a new session "
+                    "from the motion you want to keep (docs/LIMITS.md)");
+}
+
+EditReport Session::keep(SessionEntry e, const std::vector<int>& drop) {
+  for (int i : drop) {
+    SessionEntry& d = entries_[static_cast<size_t>(i)];
+    d.motion = Motion();
+    std::vector<double>().swap(d.source_times);
+    std::vector<int>().swap(d.edited_frames);
+    d.dropped = true;
+  }
+  if (!drop.empty() && e.report) {
+    e.report->warnings.push_back("to keep the session within its memory budget of " + std::to_string(memory_budget()) +
+                                 " bytes, the frames of " + names(drop) +
+                                 " were dropped (oldest first; their instructions, programs and reports are kept, "
+                                 "but they can no longer be loaded or undone to; docs/LIMITS.md)");
+  }
+  EditReport report = *e.report;
+  entries_.push_back(std::move(e));
+  return report;
 }
 
 Expected<EditReport> Session::run(const std::string& text, const std::string& instruction) {
@@ -179,10 +268,9 @@ Expected<EditReport> Session::run(const program::Program& program, const std::st
   auto e = compute(p, instruction);
   if (!e.ok()) return e.status();
   if (!rebased.empty()) e->report->warnings.push_back(rebased);
-  if (Status s = check_budget(*e); !s.ok()) return s;
-  EditReport report = *e->report;
-  entries_.push_back(std::move(e).value());
-  return report;
+  auto drop = plan_budget(*e);
+  if (!drop.ok()) return drop.status();
+  return keep(std::move(e).value(), *drop);
 }
 
 Expected<EditReport> Session::restore(int index, const std::string& instruction) {
@@ -190,6 +278,9 @@ Expected<EditReport> Session::restore(int index, const std::string& instruction)
     return OutOfRange("restore: motion_" + std::to_string(index) +
                       " does not exist (the session has motion_0 to motion_" + std::to_string(motion_count() - 1) +
                       ")");
+  }
+  if (const std::string why = dropped_reason(index, instruction.empty() ? "restore" : instruction); !why.empty()) {
+    return OutOfRange(why);
   }
   const SessionEntry& from = entries_[static_cast<size_t>(index)];
   SessionEntry e;
@@ -208,9 +299,9 @@ Expected<EditReport> Session::restore(int index, const std::string& instruction)
   r.edited_to = r.frames_in - 1;
   e.report = r;
   e.reading = "back to motion_" + std::to_string(index);
-  if (Status s = check_budget(e); !s.ok()) return s;
-  entries_.push_back(std::move(e));
-  return r;
+  auto drop = plan_budget(e);
+  if (!drop.ok()) return drop.status();
+  return keep(std::move(e), *drop);
 }
 
 int Session::undo_target() const {
@@ -274,10 +365,9 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
   e->context = context;
   e->reading = t->message;
   e->report->translation = {translator.name(), t->message, t->assumptions, t->tries};
-  if (Status s = check_budget(*e); !s.ok()) return s;
-  EditReport report = *e->report;
-  entries_.push_back(std::move(e).value());
-  return report;
+  auto drop = plan_budget(*e);
+  if (!drop.ok()) return drop.status();
+  return keep(std::move(e).value(), *drop);
 }
 
 }  // namespace meo

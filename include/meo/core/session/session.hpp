@@ -1,7 +1,9 @@
 // An editing session: the motion stack, the history, the playhead. motion_0 is the source; every
 // edit loads any earlier motion and saves the result as the next index, so "no, the other hand" is a
-// program that loads motion_0 again. Nothing on the stack is ever modified or removed: a failed edit
-// leaves the session exactly as it was. Not thread-safe: use one session from one thread at a time.
+// program that loads motion_0 again. A failed edit leaves the session exactly as it was. Indices never
+// change and a kept motion is never modified; the only change to an earlier entry is the memory
+// budget dropping the frames of the oldest motions (see set_memory_budget, docs/LIMITS.md "Session
+// memory budget"). Not thread-safe: use one session from one thread at a time.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +29,10 @@ struct SessionEntry {
   std::vector<int> edited_frames;    // frames edited in this motion's history (preserved by later edits)
   std::vector<double> source_times;  // per frame, the time in motion_0 it shows (seconds)
   bool undo = false;                 // made by Session::undo (a copy of the motion before an edit)
+  // The motion's frames were dropped to keep the session within its memory budget: `motion` is empty,
+  // `source_times` and `edited_frames` are cleared; the instruction, program and report stay. It can
+  // no longer be loaded, restored, shown or written (those calls say so).
+  bool dropped = false;
 };
 
 class Session {
@@ -39,13 +45,20 @@ class Session {
 
   int motion_count() const { return static_cast<int>(entries_.size()); }
   const SessionEntry& entry(int index) const { return entries_[static_cast<size_t>(index)]; }
+  // Empty (0 frames) for a dropped motion: check dropped(index) or use motion_on_source_rig.
   const Motion& motion(int index) const { return entry(index).motion; }
+  bool dropped(int index) const { return entry(index).dropped; }
+  int dropped_count() const;
+  // Ok when motion `index` exists and has its frames; else kOutOfRange saying why, led by `what`
+  // (out of range, or dropped for the memory budget).
+  Status check_kept(int index, const std::string& what) const;
   std::string next_name() const { return "motion_" + std::to_string(motion_count()); }
   double body_height() const { return body_height_; }
   bool has_source_rig() const { return binding_.has_value(); }
   const std::optional<RigBinding>& binding() const { return binding_; }
 
-  // Motion `index` on the user's rig (or canonical when the session has no source rig).
+  // Motion `index` on the user's rig (or canonical when the session has no source rig). An error for an
+  // index out of range or a dropped motion.
   Expected<Motion> motion_on_source_rig(int index) const;
 
   void set_playhead(int frame) { playhead_ = frame; }
@@ -58,14 +71,20 @@ class Session {
     engine_.infiller = infiller_.get();
   }
 
-  // The memory budget (docs/LIMITS.md): bytes of motion data the session may keep (frame storage shared
-  // between motions counted once, plus each motion's time map and edited frames). An edit, undo or
-  // restore whose result would take the session past it is refused (kOutOfRange naming the budget) and
-  // the session is unchanged; earlier motions are never dropped. 0: no budget; -1 (the default): the
-  // process-wide session_bytes limit at the time of each edit (0 by default, so no budget).
+  // The memory budget (docs/LIMITS.md, "Session memory budget"): bytes the session may keep, counted
+  // by kept_bytes(). When keeping the result of an edit, undo or restore would pass it, the frames of
+  // the oldest motions are dropped (SessionEntry::dropped, oldest first) until it fits; motion_0, the
+  // motion the edit loaded and the new motion are never dropped, and the result's report lists what
+  // was dropped in its warnings. When even dropping every other motion is not enough, the edit is
+  // refused (kOutOfRange naming the budget) and the session is unchanged. 0: no budget; -1 (the
+  // default): the process-wide session_bytes limit at the time of each edit (256 MiB by default;
+  // MEO_LIMITS=session_bytes=0 or meo_limit_set("session_bytes", 0) removes it).
   void set_memory_budget(int64_t bytes) { memory_budget_ = bytes; }
   int64_t memory_budget() const;  // the budget in force (-1 resolved)
-  // Bytes the session keeps now, counted as the budget counts them.
+  // Bytes the session keeps now, counted as the budget counts them: every frame block once (blocks
+  // shared between motions, or with the user's rig motion, count once), each kept motion's skeleton,
+  // time map and edited frames, and every entry's strings and report (dropped ones included), with a
+  // per-allocation overhead, so it follows the heap the session really holds.
   int64_t kept_bytes() const;
 
   // Runs a program (Python text or JSON). On success the result is the new last motion and its report
@@ -82,14 +101,16 @@ class Session {
   // message says what it did not understand; the session is then unchanged.
   Expected<EditReport> edit(const std::string& instruction, Translator& translator, const std::string& context = "");
 
-  // The next motion is a copy of motion `index` (undo, or going back to branch).
+  // The next motion is a copy of motion `index` (undo, or going back to branch). An error naming the
+  // budget when motion `index` was dropped.
   Expected<EditReport> restore(int index, const std::string& instruction = "undo");
 
   // The motion an undo goes back to: the one the latest edit loaded, walking back through earlier
   // undos, so undo after undo keeps stepping back (motion_3 -> motion_2 -> motion_1 -> motion_0).
   // -1 when there is nothing left to undo.
   int undo_target() const;
-  // Restores undo_target() as the next motion (marked `undo`); an error when there is nothing to undo.
+  // Restores undo_target() as the next motion (marked `undo`); an error when there is nothing to undo,
+  // or when that motion was dropped for the memory budget (the message says so).
   Expected<EditReport> undo(const std::string& instruction = "undo");
 
   // Checks the load/save names against the stack.
@@ -97,8 +118,13 @@ class Session {
 
  private:
   Session() = default;
-  // The refusal when keeping `e` as well would pass the memory budget (Ok when it fits).
-  Status check_budget(const SessionEntry& e) const;
+  // Makes room for `e` under the memory budget: the indices of the motions to drop (oldest first) so
+  // that keeping `e` fits, or the refusal when it cannot fit. Changes nothing.
+  Expected<std::vector<int>> plan_budget(const SessionEntry& e) const;
+  // Drops the planned motions, notes them in e's report and appends e. Returns e's report.
+  EditReport keep(SessionEntry e, const std::vector<int>& drop);
+  // Why motion `index` cannot be used by `what` ("" when it can).
+  std::string dropped_reason(int index, const std::string& what) const;
   // Runs a program against the stack without changing it.
   Expected<SessionEntry> compute(const program::Program& program, const std::string& instruction) const;
 
