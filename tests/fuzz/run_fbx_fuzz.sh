@@ -9,6 +9,8 @@ fuzzer=$1 seconds=${2:-30}
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
 echo "leak:libassimp.so" >"$corpus.lsan"
-trap 'rm -rf "$corpus" "$corpus.lsan"' EXIT
+trap 'rm -rf "$corpus" "$corpus.lsan" "$corpus.log"' EXIT
 LSAN_OPTIONS="suppressions=$corpus.lsan:print_suppressions=0" MEO_FUZZ_SEED_DIR="$corpus" "$fuzzer" "$corpus" \
-  -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 2>&1 | tail -n 15
+  -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 2>&1 | tee "$corpus.log" | tail -n 15
+# The coverage reached (edges and features), for docs/BENCHMARKS.md.
+grep -E "#[0-9]+[[:space:]]+DONE" "$corpus.log" || true

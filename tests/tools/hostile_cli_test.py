@@ -20,6 +20,9 @@ import threading
 import time
 
 MAX_RSS_MB, MAX_SECONDS = 500, 5.0
+# Under the sanitizer stage (scripts/sanitize.sh sets ASAN_OPTIONS) ASan's shadow memory and quarantine
+# change RSS and time: they are printed, not checked.
+SANITIZED = "ASAN_OPTIONS" in os.environ
 
 
 def run(cmd, env=None, stack_kb=None, limit=60.0):
@@ -68,9 +71,9 @@ def main():
         problems = []
         if code != expect:
             problems.append(f"exit {code}, expected {expect}")
-        if seconds > MAX_SECONDS:
+        if seconds > MAX_SECONDS and not SANITIZED:
             problems.append(f"{seconds:.1f} s, more than {MAX_SECONDS} s")
-        if rss > MAX_RSS_MB:
+        if rss > MAX_RSS_MB and not SANITIZED:
             problems.append(f"peak RSS {rss:.0f} MB, more than {MAX_RSS_MB} MB")
         for w in words:
             if w not in err:
