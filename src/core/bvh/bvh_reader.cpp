@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "meo/core/bvh/bvh_layout.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/limits.hpp"
@@ -227,6 +228,11 @@ class Parser {
   Status open_joint(int parent, int line, std::vector<OpenJoint>* open) {
     Token name = lex_.rest_of_line();
     if (name.text.empty()) return error(line, "joint without a name");
+    // What meo reads, meo writes (docs/LIMITS.md, "What meo writes, meo reads"): a name the writer
+    // could not hold is refused here too.
+    if (const char* problem = bvh_name_problem(name.text)) {
+      return error(name.line, "joint name '" + bvh_safe_name(name.text.substr(0, 60)) + "' " + problem);
+    }
     if (Status s = check_joint_room(line); !s.ok()) return s;
     if (Status s = expect("{"); !s.ok()) return s;
     Joint j;

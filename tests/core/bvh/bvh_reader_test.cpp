@@ -133,6 +133,19 @@ TEST(BvhReader, DuplicateChannel) {
   expect_error(text, {"test.bvh:9", "twice"});
 }
 
+// A name the BVH writer could not hold (found by bvh_fuzz: DC1 bytes in a name read, then refused
+// by the writer) is refused on reading, naming the line. (A brace ends a name at the lexer already.)
+TEST(BvhReader, ControlCharactersAndBracesInNames) {
+  for (const std::string bad : {std::string("Spine\x11\x11"), std::string("Sp\x7fine")}) {
+    std::string text = with_motion(kGoodMotion);
+    text.replace(text.find("JOINT Spine"), 11, "JOINT " + bad);
+    expect_error(text, {"test.bvh:", "control character or a brace"});
+  }
+  std::string text = with_motion(kGoodMotion);
+  text.replace(text.find("JOINT Spine"), 11, "JOINT Spine \xc3\xa9");  // UTF-8 is fine
+  EXPECT_TRUE(read_bvh_string(text, {}, "test.bvh").ok());
+}
+
 TEST(BvhReader, DuplicateJointName) {
   std::string text = with_motion(kGoodMotion);
   text.replace(text.find("JOINT Spine"), 11, "JOINT Hips");
