@@ -53,7 +53,10 @@ namespace {
 #define MEO_TRANSLATOR_OPTIONS                                                                           \
   "  --llm            translate with an OpenAI-compatible endpoint instead of the offline rules\n"       \
   "  --llm-url URL --llm-model NAME  the endpoint (else MEO_LLM_BASE_URL, MEO_LLM_MODEL; the key from\n" \
-  "                   MEO_LLM_API_KEY or OPENAI_API_KEY)\n"
+  "                   MEO_LLM_API_KEY; OPENAI_API_KEY for api.openai.com only)\n"                        \
+  "  --llm-temperature T --llm-timeout S --llm-tries N --llm-max-tokens N --llm-seed N  the request's\n" \
+  "                   settings (else MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...; see\n"       \
+  "                   docs/NATURAL_LANGUAGE.md)\n"
 
 #define MEO_OUTPUT_OPTIONS                                                                            \
   "  -o OUT.bvh       the edited motion, on the clip's own rig\n"                                     \

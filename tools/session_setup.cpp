@@ -1,6 +1,8 @@
 #include "session_setup.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "meo/core/bvh/bvh_writer.hpp"
 #include "meo/core/io/file_output.hpp"
@@ -88,7 +90,27 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
   return true;
 }
 
-const std::vector<std::string> kTranslatorOptions = {"llm-url", "llm-model"};
+const std::vector<std::string> kTranslatorOptions = {"llm-url",         "llm-model", "llm-temperature",
+                                                     "llm-timeout",     "llm-tries", "llm-max-tokens",
+                                                     "llm-seed"};
+
+namespace {
+
+// A number option of --llm (docs/NATURAL_LANGUAGE.md, "The LLM path"); false after printing why.
+bool number_option(const Args& args, const char* name, double min, double* out) {
+  if (!args.has(name)) return true;
+  const std::string v = args.get(name);
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d) || d < min) {
+    std::fprintf(stderr, "meo: --%s needs a number of at least %g, got \"%s\"\n", name, min, v.c_str());
+    return false;
+  }
+  *out = d;
+  return true;
+}
+
+}  // namespace
 
 std::unique_ptr<Translator> make_translator(const Args& args) {
   if (!args.has("llm")) return std::make_unique<llm::RuleTranslator>();
@@ -101,6 +123,18 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
   llm::ChatOptions o = (*module)->options_from_environment({});
   if (args.has("llm-url")) o.base_url = args.get("llm-url");
   if (args.has("llm-model")) o.model = args.get("llm-model");
+  // Over the environment (MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...): 0 is a temperature.
+  double temperature = -1, timeout = -1, tries = -1, max_tokens = -1, seed = -1;
+  if (!number_option(args, "llm-temperature", 0, &temperature) || !number_option(args, "llm-timeout", 0.001, &timeout) ||
+      !number_option(args, "llm-tries", 1, &tries) || !number_option(args, "llm-max-tokens", 1, &max_tokens) ||
+      !number_option(args, "llm-seed", 0, &seed)) {
+    return nullptr;
+  }
+  if (temperature >= 0) o.temperature = temperature;
+  if (timeout > 0) o.request_timeout_seconds = timeout;
+  if (tries >= 1) o.max_tries = static_cast<int>(tries);
+  if (max_tokens >= 1) o.max_tokens = static_cast<int>(max_tokens);
+  if (seed >= 0) o.seed = static_cast<long long>(seed);
   if (o.base_url.empty() || o.model.empty()) {
     std::fprintf(stderr,
                  "meo: --llm needs an endpoint and a model: --llm-url URL --llm-model NAME, or MEO_LLM_BASE_URL "

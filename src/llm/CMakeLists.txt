@@ -11,6 +11,8 @@ add_library(meo_llm STATIC
   rule_emit.cpp
   rule_explain.cpp
   prompt.cpp
+  program_schema.cpp
+  reply_reader.cpp
   llm_module_loader.cpp
 )
 target_include_directories(meo_llm PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

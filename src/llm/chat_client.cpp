@@ -121,15 +121,84 @@ Status check_endpoint(const ChatOptions& options) {
   return Status::Ok();
 }
 
+namespace {
+
+bool env_number(const char* name, double* out) {
+  const std::string v = env(name);
+  if (v.empty()) return false;
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0' || !std::isfinite(d) || d < 0) {
+    log(LogLevel::kWarning, std::string("LLM: ") + name + " is not a non-negative number; ignored");
+    return false;
+  }
+  *out = d;
+  return true;
+}
+
+}  // namespace
+
 ChatOptions options_from_environment(ChatOptions o) {
   if (!env("MEO_LLM_BASE_URL").empty()) o.base_url = env("MEO_LLM_BASE_URL");
   if (!env("MEO_LLM_MODEL").empty()) o.model = env("MEO_LLM_MODEL");
-  if (!env("MEO_LLM_API_KEY").empty()) {
-    o.api_key = env("MEO_LLM_API_KEY");
-  } else if (o.api_key.empty() && !env("OPENAI_API_KEY").empty()) {
-    o.api_key = env("OPENAI_API_KEY");
+  if (!env("MEO_LLM_API_KEY").empty()) o.api_key = env("MEO_LLM_API_KEY");
+  // OPENAI_API_KEY is kept apart: auth_header_line() sends it to api.openai.com only.
+  if (!env("OPENAI_API_KEY").empty()) o.openai_api_key = env("OPENAI_API_KEY");
+  if (!env("MEO_LLM_API_KEY_HEADER").empty()) o.api_key_header = env("MEO_LLM_API_KEY_HEADER");
+  double d = 0;
+  if (env("MEO_LLM_TEMPERATURE") == "default") {
+    o.temperature.reset();
+  } else if (env_number("MEO_LLM_TEMPERATURE", &d)) {
+    o.temperature = d;
   }
+  if (env_number("MEO_LLM_MAX_TOKENS", &d)) o.max_tokens = static_cast<int>(d);
+  if (env_number("MEO_LLM_SEED", &d)) o.seed = static_cast<long long>(d);
+  if (env_number("MEO_LLM_TIMEOUT", &d) && d > 0) o.request_timeout_seconds = d;
+  if (env_number("MEO_LLM_DEADLINE", &d) && d > 0) o.deadline_seconds = d;
+  if (env_number("MEO_LLM_TRIES", &d) && d >= 1) o.max_tries = static_cast<int>(d);
+  if (!env("MEO_LLM_EXTRA").empty()) o.extra_fields_json = env("MEO_LLM_EXTRA");
+  if (env("MEO_LLM_STRUCTURED") == "0") o.structured_output = false;
   return o;
+}
+
+std::string url_host(const std::string& url) {
+  const size_t scheme = url.find("://");
+  if (scheme == std::string::npos) return "";
+  const size_t start = scheme + 3;
+  size_t end = url.find_first_of("/?#", start);
+  std::string authority = url.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  const size_t at = authority.rfind('@');
+  if (at != std::string::npos) authority = authority.substr(at + 1);
+  std::string host;
+  if (!authority.empty() && authority[0] == '[') {
+    host = authority.substr(0, authority.find(']') + 1);
+  } else {
+    host = authority.substr(0, authority.find(':'));
+  }
+  while (!host.empty() && host.back() == '.') host.pop_back();  // "api.openai.com." is the same host
+  for (char& c : host) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return host;
+}
+
+std::string completions_url(const std::string& base_url) {
+  const size_t q = base_url.find('?');
+  std::string path = base_url.substr(0, q);
+  const std::string query = q == std::string::npos ? "" : base_url.substr(q);
+  while (!path.empty() && path.back() == '/') path.pop_back();
+  return path + "/chat/completions" + query;
+}
+
+std::string auth_header_line(const ChatOptions& o) {
+  const std::string host = url_host(o.base_url);
+  std::string key = o.api_key;
+  if (key.empty() && host == "api.openai.com") key = o.openai_api_key;
+  if (key.empty()) return "";
+  std::string header = o.api_key_header;
+  const std::string azure = ".openai.azure.com";
+  if (header.empty() && host.size() > azure.size() && host.compare(host.size() - azure.size(), azure.size(), azure) == 0)
+    header = "api-key";
+  if (header.empty() || header == "Authorization" || header == "authorization") return "Authorization: Bearer " + key;
+  return header + ": " + key;
 }
 
 // The options of one POST: its body, the reply callbacks, timeouts, http(s) only, the CA bundle.
@@ -169,15 +238,48 @@ ChatClient::ChatClient(ChatOptions options) : options_(std::move(options)) { glo
 ChatClient::~ChatClient() = default;
 
 Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messages) {
+  auto r = complete_reply(messages);
+  if (!r.ok()) return r.status();
+  if (!r->has_content) return ParseError("LLM: the reply's message has no text content");
+  return r->content;
+}
+
+Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& messages,
+                                               const std::string& response_format_json) {
   attempts_ = 0;
+  failure_ = {};
   if (Status s = check_endpoint(options_); !s.ok()) return s;
-  std::string url = options_.base_url;
-  while (!url.empty() && url.back() == '/') url.pop_back();
-  url += "/chat/completions";
-  nlohmann::json req = {
-      {"model", options_.model}, {"temperature", options_.temperature}, {"messages", nlohmann::json::array()}};
+  const std::string url = completions_url(options_.base_url);
+  // Error messages name the URL without its query (Azure's may hold more than the version).
+  const std::string shown = url.substr(0, url.find('?'));
+  nlohmann::json req = {{"model", options_.model}, {"messages", nlohmann::json::array()}};
+  if (options_.temperature) req["temperature"] = *options_.temperature;
+  if (options_.max_tokens > 0) req["max_tokens"] = options_.max_tokens;
+  if (options_.seed) req["seed"] = *options_.seed;
   for (const ChatMessage& m : messages) req["messages"].push_back({{"role", m.role}, {"content", m.content}});
+  if (!response_format_json.empty()) {
+    try {
+      req["response_format"] = nlohmann::json::parse(response_format_json);
+    } catch (const nlohmann::json::exception& e) {
+      return InvalidArgument(std::string("LLM: the response format is not JSON (") + e.what() + ")");
+    }
+  }
+  if (!options_.extra_fields_json.empty()) {
+    nlohmann::json extra;
+    try {
+      extra = nlohmann::json::parse(options_.extra_fields_json);
+    } catch (const nlohmann::json::exception& e) {
+      return InvalidArgument(std::string("LLM: the extra request fields (MEO_LLM_EXTRA) are not JSON (") + e.what() +
+                             ")");
+    }
+    if (!extra.is_object()) return InvalidArgument("LLM: the extra request fields (MEO_LLM_EXTRA) must be a JSON object");
+    for (auto it = extra.begin(); it != extra.end(); ++it) {
+      if (it.key() == "messages") return InvalidArgument("LLM: the extra request fields may not replace \"messages\"");
+      req[it.key()] = it.value();
+    }
+  }
   const std::string payload = req.dump();
+  const std::string auth = auth_header_line(options_);
 
   const auto start = Clock::now();
   auto left = [&] { return options_.deadline_seconds - std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -195,8 +297,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     t.cancelled = &options_.cancelled;
     curl_slist* headers = nullptr;
     headers = curl_slist_append(headers, "Content-Type: application/json");
-    const std::string auth = "Authorization: Bearer " + options_.api_key;
-    if (!options_.api_key.empty()) headers = curl_slist_append(headers, auth.c_str());
+    if (!auth.empty()) headers = curl_slist_append(headers, auth.c_str());
     const double timeout = std::min(options_.request_timeout_seconds, left());
     set_request(curl, url, headers, payload, &t, timeout);
     const CURLcode rc = curl_easy_perform(curl);
@@ -207,7 +308,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
 
     if (rc == CURLE_ABORTED_BY_CALLBACK) return Cancelled("LLM: cancelled");
     if (t.too_large) {
-      return OutOfRange("LLM: the reply from " + url + " is larger than " + std::to_string(options_.max_reply_bytes) +
+      return OutOfRange("LLM: the reply from " + shown + " is larger than " + std::to_string(options_.max_reply_bytes) +
                         " bytes");
     }
     bool retry = false;
@@ -215,7 +316,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
     // quick retry, then give up, instead of the whole backoff ladder.
     const bool unreachable = rc == CURLE_COULDNT_CONNECT || rc == CURLE_COULDNT_RESOLVE_HOST;
     if (rc == CURLE_UNSUPPORTED_PROTOCOL) {
-      return InvalidArgument("LLM: " + url + ": only http:// and https:// are allowed");
+      return InvalidArgument("LLM: " + shown + ": only http:// and https:// are allowed");
     }
     // A URL curl cannot parse stays unparsable: no retry (the message names the scheme only).
     if (rc == CURLE_URL_MALFORMAT) {
@@ -226,6 +327,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
       retry = !unreachable || ++unreachable_tries < 2;
     } else if (status == 429 || status >= 500) {
       last_error = "HTTP " + std::to_string(status);
+      failure_.http_status = status;
       retry = true;
     } else if (status != 200) {
       std::string detail;
@@ -234,16 +336,32 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
       } catch (const std::exception&) {
         detail = t.body.substr(0, 200);
       }
-      return IoError("LLM: " + url + " answered HTTP " + std::to_string(status) +
+      failure_ = {status, detail};
+      return IoError("LLM: " + shown + " answered HTTP " + std::to_string(status) +
                      (detail.empty() ? "" : ": " + detail));
     } else {
       try {
         const auto j = nlohmann::json::parse(t.body);
-        const auto& content = j.at("choices").at(0).at("message").at("content");
-        if (!content.is_string()) return ParseError("LLM: the reply's message has no text content");
-        return content.get<std::string>();
+        const auto& choice = j.at("choices").at(0);
+        const auto& message = choice.at("message");
+        ChatReply out;
+        if (auto c = message.find("content"); c != message.end() && c->is_string()) {
+          out.has_content = true;
+          out.content = c->get<std::string>();
+        }
+        if (auto f = choice.find("finish_reason"); f != choice.end() && f->is_string()) out.finish_reason = *f;
+        if (auto tc = message.find("tool_calls"); tc != message.end() && tc->is_array() && !tc->empty()) {
+          out.tool_calls = static_cast<int>(tc->size());
+          const auto& fn = (*tc)[0].value("function", nlohmann::json::object());
+          out.tool_call_text = fn.value("name", std::string("?")) + "(" +
+                               (fn.contains("arguments") && fn["arguments"].is_string()
+                                    ? fn["arguments"].get<std::string>().substr(0, 200)
+                                    : std::string()) +
+                               ")";
+        }
+        return out;
       } catch (const nlohmann::json::exception& e) {
-        return ParseError("LLM: the reply from " + url + " is not a chat completion (" + std::string(e.what()) + ")");
+        return ParseError("LLM: the reply from " + shown + " is not a chat completion (" + std::string(e.what()) + ")");
       }
     }
     if (!retry) break;
@@ -262,7 +380,8 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
   const double took = options_.deadline_seconds - left();
   char seconds[32];
   std::snprintf(seconds, sizeof(seconds), took < 10 ? "%.1f" : "%.0f", took);
-  return IoError("LLM: " + url + " gave no usable reply after " + std::to_string(attempts_) + " attempt" +
+  failure_.detail = last_error;
+  return IoError("LLM: " + shown + " gave no usable reply after " + std::to_string(attempts_) + " attempt" +
                  (attempts_ == 1 ? "" : "s") + " in " + seconds + " s (last: " + last_error + ")");
 }
 

@@ -1,62 +1,163 @@
 #include "meo/llm/llm_translator.hpp"
 
 #include "meo/core/log.hpp"
-#include "meo/core/program/parser.hpp"
+#include "meo/core/program/printer.hpp"
 #include "meo/core/session/session.hpp"
+#include "meo/llm/program_schema.hpp"
 #include "meo/llm/prompt.hpp"
+#include "meo/llm/reply_reader.hpp"
 
 namespace meo::llm {
+namespace {
 
-LlmTranslator::LlmTranslator(ChatOptions options, int max_tries) : client_(std::move(options)), max_tries_(max_tries) {}
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// An HTTP 400 that refuses the structured-output field (OpenAI-compatible servers word it
+// differently: "response_format", "json_schema", "Unsupported parameter", "grammar").
+bool refuses_schema(const ChatFailure& f) {
+  if (f.http_status != 400) return false;
+  const std::string d = lower(f.detail);
+  return d.find("response_format") != std::string::npos || d.find("json_schema") != std::string::npos ||
+         d.find("response format") != std::string::npos || d.find("schema") != std::string::npos;
+}
+
+std::string tries_text(int n) { return std::to_string(n) + (n == 1 ? " try" : " tries"); }
+
+// Runs the program on a copy of the session (the stack shares its frames, so the copy is cheap): the
+// errors found only while the edit runs (a frame past the clip, an occurrence the clip lacks) then
+// go back to the model like validation errors. Session::edit runs the accepted program again.
+Status dry_run(const Session& session, const program::Program& p, const std::string& instruction) {
+  Session copy = session;
+  copy.set_memory_budget(0);  // the budget is not the model's to fix: Session::edit checks it
+  auto r = copy.run(p, instruction);
+  return r.ok() ? Status::Ok() : r.status();
+}
+
+}  // namespace
+
+LlmTranslator::LlmTranslator(ChatOptions options, int max_tries)
+    : client_(std::move(options)),
+      max_tries_(std::max(1, max_tries > 0 ? max_tries : client_.options().max_tries)),
+      structured_(client_.options().structured_output) {}
 LlmTranslator::~LlmTranslator() = default;
 
-Expected<Translation> LlmTranslator::converse(const TranslationRequest& req) {
+void LlmTranslator::set_system_note() {
+  if (conversation_.empty() || conversation_[0].role != "system") return;
+  conversation_[0].content = system_base_ + (structured_ ? "\n" + program_schema_notes() : "");
+}
+
+Expected<ChatReply> LlmTranslator::ask() {
+  auto reply = client_.complete_reply(conversation_, structured_ ? program_response_format_json() : "");
+  if (!reply.ok() && structured_ && refuses_schema(client_.last_failure())) {
+    // Remembered for this translator's lifetime: every later request is plain fenced Python.
+    log(LogLevel::kWarning, "LLM: the server refused response_format (" + client_.last_failure().detail.substr(0, 160) +
+                                "); asking for fenced Python from now on");
+    structured_ = false;
+    set_system_note();
+    reply = client_.complete_reply(conversation_);
+  }
+  return reply;
+}
+
+Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int tries) {
   Translation t;
   std::string last_error;
-  for (int attempt = 1; attempt <= max_tries_; ++attempt) {
-    log(LogLevel::kInfo, "asking " + client_.options().model + " for a program (try " + std::to_string(attempt) +
-                             " of " + std::to_string(max_tries_) + ")");
-    auto reply = client_.complete(conversation_);
-    if (!reply.ok()) {
-      return Status(reply.status().code(), reply.status().message() + " (try " + std::to_string(attempt) + " of " +
-                                               std::to_string(max_tries_) + ")");
-    }
-    conversation_.push_back({"assistant", *reply});
-    auto p = program::parse_program(*reply);
-    Status s = p.ok() ? req.session->check_names(*p) : p.status();
-    if (s.ok()) {
-      t.program = *p;
-      t.tries.push_back("try " + std::to_string(attempt) + ": a valid program");
-      t.message = "written by the model in " + std::to_string(attempt) + (attempt == 1 ? " try" : " tries");
-      return t;
+  bool truncated = false;
+  const Session& session = *req.session;
+  for (int attempt = 1; attempt <= tries; ++attempt) {
+    const std::string of = " (try " + std::to_string(attempt) + " of " + std::to_string(tries) + ")";
+    log(LogLevel::kInfo, "asking " + client_.options().model + " for a program" + of);
+    auto reply = ask();
+    if (!reply.ok()) return Status(reply.status().code(), reply.status().message() + of);
+    conversation_.push_back({"assistant", reply->has_content ? reply->content : reply->tool_call_text});
+    const ReplyReading r = read_reply(*reply);
+    const std::string line = "try " + std::to_string(attempt) + ": ";
+    Status s = Status::Ok();
+    truncated = r.truncated;
+    switch (r.kind) {
+      case ReplyReading::Kind::kNotUnderstood:
+        t.kind = Translation::Kind::kNotUnderstood;
+        t.message = "the model did not understand \"" + req.instruction + "\"" +
+                    (r.message.empty() ? std::string(" (it gave no reason)") : ": " + r.message);
+        t.tries.push_back(line + "not understood");
+        return t;
+      case ReplyReading::Kind::kQuestion:
+        // Translation has no question kind: a refusal that shows the question leaves the session as it was.
+        t.kind = Translation::Kind::kNotUnderstood;
+        t.message = "the model asks: " + r.message + " (nothing was changed; answer with a clearer instruction)";
+        t.tries.push_back(line + "a question");
+        return t;
+      case ReplyReading::Kind::kRestore:
+        if (r.restore >= session.motion_count()) {
+          s = OutOfRange("load_motion(\"motion_" + std::to_string(r.restore) + "\"): the session has motion_0 to motion_" +
+                         std::to_string(session.motion_count() - 1));
+        } else if (!r.restore_save.empty() && r.restore_save != session.next_name()) {
+          s = InvalidArgument("save_motion(\"" + r.restore_save + "\"): the result is always saved as the next motion, \"" +
+                              session.next_name() + "\"");
+        } else {
+          t.kind = Translation::Kind::kRestore;
+          t.restore = r.restore;
+          t.undo = r.restore == session.undo_target();
+          t.message = "back to motion_" + std::to_string(r.restore) + (r.reasoning.empty() ? "" : ": " + r.reasoning) +
+                      " (the model, in " + tries_text(attempt) + ")";
+          t.tries.push_back(line + "a restore of motion_" + std::to_string(r.restore));
+          return t;
+        }
+        break;
+      case ReplyReading::Kind::kProgram:
+        s = session.check_names(r.program);
+        if (s.ok()) s = dry_run(session, r.program, req.instruction);
+        if (s.ok()) {
+          t.kind = Translation::Kind::kProgram;
+          t.program = r.program;
+          t.tries.push_back(line + "a valid program");
+          t.message = (r.reasoning.empty() ? std::string() : r.reasoning + " ") + "(written by the model in " +
+                      tries_text(attempt) + ")";
+          return t;
+        }
+        break;
+      case ReplyReading::Kind::kInvalid:
+        s = InvalidArgument(r.message);
+        break;
     }
     last_error = s.message();
-    log(LogLevel::kWarning, "the model's program is not valid: " + last_error);
-    t.tries.push_back("try " + std::to_string(attempt) + ": " + last_error);
-    conversation_.push_back(
-        {"user", "That program is not valid: " + last_error + "\nWrite the corrected function, in a ```python block."});
+    log(LogLevel::kWarning, "the model's reply is not usable: " + last_error);
+    t.tries.push_back(line + last_error);
+    const std::string how = structured_ ? "Reply with the corrected JSON object of the schema."
+                                        : "Write the corrected function, in a ```python block.";
+    conversation_.push_back({"user", (r.kind == ReplyReading::Kind::kProgram ? "That program is not valid: "
+                                                                             : "That reply is not usable: ") +
+                                         last_error + "\n" + how});
   }
-  return InvalidArgument("the model gave no valid program in " + std::to_string(max_tries_) +
-                         " tries; the last problem: " + last_error);
+  if (truncated) {
+    return OutOfRange("the model's reply was truncated at its token limit (finish_reason \"length\") in each of " +
+                      tries_text(tries) + "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
+                      "that answers more briefly");
+  }
+  return InvalidArgument("the model gave no valid program in " + tries_text(tries) + "; the last problem: " + last_error);
 }
 
 Expected<Translation> LlmTranslator::translate(const TranslationRequest& req) {
   if (!req.session) return InvalidArgument("LlmTranslator: the request has no session");
   conversation_ = build_prompt(*req.session, req.instruction, req.context);
-  return converse(req);
+  system_base_ = conversation_.empty() ? "" : conversation_[0].content;
+  set_system_note();
+  return converse(req, max_tries_);
 }
 
 Expected<Translation> LlmTranslator::revise(const TranslationRequest& req, const Translation& previous,
                                             const std::string& feedback) {
   (void)previous;
   if (conversation_.empty()) return InvalidArgument("LlmTranslator: revise() before translate()");
-  conversation_.push_back({"user", "The program ran, but " + feedback +
-                                       ".\nWrite a corrected function that makes the intended change, in a ```python "
-                                       "block."});
-  const int saved = max_tries_;
-  max_tries_ = 1;  // one corrected attempt
-  auto t = converse(req);
-  max_tries_ = saved;
+  if (!req.session) return InvalidArgument("LlmTranslator: the request has no session");
+  conversation_.push_back({"user", "The program ran, but " + feedback + ".\nWrite a corrected program that makes the "
+                                       "intended change" + (structured_ ? " (the JSON object of the schema)."
+                                                                        : ", in a ```python block.")});
+  // A revision gets its own tries: an invalid revision goes back to the model like a first answer.
+  auto t = converse(req, max_tries_);
   if (t.ok()) {
     for (auto& line : t->tries) line = "revision " + line;
   }

@@ -166,7 +166,10 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
   out.push_back({"system",
                  "You edit character animation by writing short programs in a motion editing API. Complete the "
                  "code: reply with one Python function in a ```python block, with short comments explaining your "
-                 "choice of joints, directions and times. Use only the functions and words listed."});
+                 "choice of joints, directions and times. Use only the functions and words listed. To undo, or go back "
+                 "to an earlier motion, load it and save it with no do_ calls. If the instruction cannot be written "
+                 "with these functions, reply NOT_UNDERSTOOD: and the reason, instead of guessing; to ask the user "
+                 "something first, reply QUESTION: and the question."});
   std::string u = api_stubs() + "\n" + examples() + "\n";
   u += "# The session so far. motion_0 is the source motion (" + std::to_string(s.motion(0).frame_count()) +
        " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps).\n";

@@ -1,5 +1,6 @@
 // A loopback OpenAI-compatible chat server for tests (cpp-httplib, 127.0.0.1, a free port): it
-// answers POST /v1/chat/completions with scripted replies in order and records every request.
+// answers POST .../chat/completions (any path before it: /v1/..., Azure's /openai/deployments/NAME/...)
+// with scripted replies in order and records every request: body, headers, path and query.
 #pragma once
 
 #include <map>
@@ -27,6 +28,10 @@ struct ScriptedReply {
 
 // A chat completion whose message content is `content`.
 std::string chat_reply(const std::string& content);
+// A chat completion with a finish_reason ("stop", "length", ...).
+std::string chat_reply(const std::string& content, const std::string& finish_reason);
+// A completion whose content is null and whose message calls a tool.
+std::string tool_call_reply(const std::string& name, const std::string& arguments);
 
 class ScriptedLlmServer {
  public:
@@ -36,6 +41,9 @@ class ScriptedLlmServer {
   std::string base_url() const;                            // http://127.0.0.1:PORT/v1
   std::vector<std::string> requests() const;               // bodies, in order
   std::vector<std::string> authorization_headers() const;  // one per request
+  // The value of header `name` in each request ("" when absent).
+  std::vector<std::string> header_values(const std::string& name) const;
+  std::vector<std::string> targets() const;  // "path?query" of each request
 
  private:
   std::unique_ptr<httplib::Server> server_;
@@ -44,7 +52,8 @@ class ScriptedLlmServer {
   mutable std::mutex mutex_;
   std::vector<ScriptedReply> replies_;
   size_t next_ = 0;
-  std::vector<std::string> requests_, auth_;
+  std::vector<std::string> requests_, auth_, targets_;
+  std::vector<std::multimap<std::string, std::string>> headers_;
 };
 
 }  // namespace meo::test

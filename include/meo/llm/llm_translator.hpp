@@ -1,9 +1,16 @@
 // LlmTranslator: instructions to programs through an OpenAI-compatible chat model (docs/ARCHITECTURE.md
-// section 6). It sends the prompt of prompt.hpp, extracts the program from the reply (code fences and
-// prose around it are fine), and validates it against the language and the session's stack. On an
-// error the validator's message goes back to the model, at most 3 tries in all; after execution a
-// failed Fidelity-Auto check is told to the model once (Session::edit). Every try is recorded for
-// the edit report. Available when meo is built with libcurl (MEO_HAVE_LLM).
+// section 6; docs/NATURAL_LANGUAGE.md, "The LLM path"). It sends the prompt of prompt.hpp, by default
+// with the JSON schema of program_schema.hpp as response_format (a server that answers HTTP 400
+// naming response_format gets plain fenced Python from then on, for this translator's lifetime),
+// and reads the reply with reply_reader.hpp. The loop is closed: a reply that is not usable, a
+// program that does not validate, names a motion the stack lacks, or fails when run on a copy of
+// the session (at_frame(5000) on a 157-frame clip, occurrence=7 of a moment seen twice) goes back to
+// the model with its error, at most `max_tries` requests in all; a revision after failed
+// Fidelity-Auto checks (Session::edit) gets its own tries. A load and save with no ops is a restore
+// (an undo when it goes back to Session::undo_target()). "not_understood" is a refusal quoting the
+// model's reason; a question is returned as a refusal that shows it ("the model asks: ..."), and the
+// session is unchanged. Every try is recorded for the edit report. Available when meo is built with
+// libcurl (MEO_HAVE_LLM).
 #pragma once
 
 #include <memory>
@@ -16,7 +23,8 @@ namespace meo::llm {
 
 class LlmTranslator : public Translator {
  public:
-  explicit LlmTranslator(ChatOptions options, int max_tries = 3);
+  // max_tries 0: options.max_tries (3 unless set).
+  explicit LlmTranslator(ChatOptions options, int max_tries = 0);
   ~LlmTranslator() override;
 
   const char* name() const override { return "llm"; }
@@ -27,12 +35,19 @@ class LlmTranslator : public Translator {
 
   // The conversation of the last translate/revise call, requests and replies (for tests and logs).
   const std::vector<ChatMessage>& conversation() const { return conversation_; }
+  // Whether requests carry the JSON schema (false once a server refused it).
+  bool structured() const { return structured_; }
+  int max_tries() const { return max_tries_; }
 
  private:
-  Expected<Translation> converse(const TranslationRequest& request);
+  Expected<Translation> converse(const TranslationRequest& request, int tries);
+  Expected<ChatReply> ask();
+  void set_system_note();
 
   ChatClient client_;
   int max_tries_;
+  bool structured_;
+  std::string system_base_;
   std::vector<ChatMessage> conversation_;
 };
 
