@@ -163,8 +163,12 @@ TEST(LlmReplay, ReplyShapes) {
       EXPECT_EQ(s.motion_count(), 1) << "the session changed";
       const std::string& m = r.status().message();
       EXPECT_NE(m.find(shape.says), std::string::npos) << m;
-      if (shape.outcome == Outcome::kNotUnderstood) EXPECT_NE(m.find("did not understand"), std::string::npos) << m;
-      if (shape.outcome == Outcome::kQuestion) EXPECT_NE(m.find("the model asks: "), std::string::npos) << m;
+      if (shape.outcome == Outcome::kNotUnderstood) {
+        EXPECT_NE(m.find("did not understand"), std::string::npos) << m;
+      }
+      if (shape.outcome == Outcome::kQuestion) {
+        EXPECT_NE(m.find("the model asks: "), std::string::npos) << m;
+      }
     }
     if (!shape.sent_back.empty()) {
       ASSERT_GE(server.requests().size(), 2u);

@@ -228,5 +228,38 @@ TEST(LlmRequest, TemperatureZeroAndTheOtherSettingsReachTheServer) {
   EXPECT_EQ(server.requests().size(), 3u);
 }
 
+// docs/NATURAL_LANGUAGE.md, "Servers": the llama.cpp, vLLM and Ollama lines, with the fake's port in
+// place of theirs. Each edits, sends the schema and the documented model, and no key (an
+// OPENAI_API_KEY in the environment stays home).
+TEST(LlmRequest, TheDocumentedServerLines) {
+  struct Line {
+    const char* server;
+    const char* model;
+    const char* temperature;  // MEO_LLM_TEMPERATURE, or nullptr
+  };
+  for (const Line& line : {Line{"llama.cpp", "local", nullptr}, Line{"vLLM", "Qwen/Qwen2.5-7B-Instruct", nullptr},
+                           Line{"Ollama", "qwen2.5:7b", "0"}}) {
+    SCOPED_TRACE(line.server);
+    Env env;
+    clear_llm_env(&env);
+    ScriptedLlmServer server({{200, chat_reply(kProgram)}});
+    env.set("OPENAI_API_KEY", "sk-openai-secret");
+    env.set("MEO_LLM_BASE_URL", server.base_url().c_str());
+    env.set("MEO_LLM_MODEL", line.model);
+    if (line.temperature) env.set("MEO_LLM_TEMPERATURE", line.temperature);
+    llm::LlmTranslator t(llm::options_from_environment());
+    Session s = walk();
+    auto r = s.edit("raise your left hand", t);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    ASSERT_EQ(server.requests().size(), 1u);
+    const auto b = body(server);
+    EXPECT_EQ(b["model"], line.model);
+    EXPECT_TRUE(b.contains("response_format"));
+    EXPECT_EQ(b["temperature"].get<double>(), line.temperature ? 0.0 : 0.2);
+    EXPECT_EQ(server.authorization_headers().at(0), "");
+    EXPECT_EQ(server.targets().at(0), "/v1/chat/completions");
+  }
+}
+
 }  // namespace
 }  // namespace meo
