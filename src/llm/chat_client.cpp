@@ -252,22 +252,23 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
   const std::string url = completions_url(options_.base_url);
   // Error messages name the URL without its query (Azure's may hold more than the version).
   const std::string shown = url.substr(0, url.find('?'));
-  nlohmann::json req = {{"model", options_.model}, {"messages", nlohmann::json::array()}};
+  // Ordered: the schema's property order ("reasoning" first) is the order a constrained model writes in.
+  nlohmann::ordered_json req = {{"model", options_.model}, {"messages", nlohmann::ordered_json::array()}};
   if (options_.temperature) req["temperature"] = *options_.temperature;
   if (options_.max_tokens > 0) req["max_tokens"] = options_.max_tokens;
   if (options_.seed) req["seed"] = *options_.seed;
   for (const ChatMessage& m : messages) req["messages"].push_back({{"role", m.role}, {"content", m.content}});
   if (!response_format_json.empty()) {
     try {
-      req["response_format"] = nlohmann::json::parse(response_format_json);
+      req["response_format"] = nlohmann::ordered_json::parse(response_format_json);
     } catch (const nlohmann::json::exception& e) {
       return InvalidArgument(std::string("LLM: the response format is not JSON (") + e.what() + ")");
     }
   }
   if (!options_.extra_fields_json.empty()) {
-    nlohmann::json extra;
+    nlohmann::ordered_json extra;
     try {
-      extra = nlohmann::json::parse(options_.extra_fields_json);
+      extra = nlohmann::ordered_json::parse(options_.extra_fields_json);
     } catch (const nlohmann::json::exception& e) {
       return InvalidArgument(std::string("LLM: the extra request fields (MEO_LLM_EXTRA) are not JSON (") + e.what() +
                              ")");

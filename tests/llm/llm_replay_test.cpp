@@ -57,7 +57,8 @@ llm::ChatOptions options(const ScriptedLlmServer& server) {
 
 std::string last_user(const std::string& request) {
   std::string out;
-  for (const auto& m : nlohmann::json::parse(request).at("messages")) {
+  const auto j = nlohmann::json::parse(request);  // kept: a range-for over parse(...).at() would dangle
+  for (const auto& m : j.at("messages")) {
     if (m.at("role") == "user") out = m.at("content").get<std::string>();
   }
   return out;
@@ -117,9 +118,9 @@ std::vector<Shape> shapes() {
        Outcome::kError, 3, "truncated at its token limit", "cut off at the token limit"},
       {"wrong motion name", {ok(fenced(program(5, 1, kLeftUp))), ok(fenced(left_program()))}, Outcome::kEdited, 2, left,
        "the session has motion_0 to motion_0"},
-      {"wrong joint name", {ok(fenced(program(0, 1, "do_translate(\"left_wrist\", \"up\", at_frame(10))"))),
+      {"wrong joint name", {ok(fenced(program(0, 1, "do_translate(\"left_elbow\", \"up\", at_frame(10))"))),
                             ok(fenced(left_program()))},
-       Outcome::kEdited, 2, left, "left_wrist"},
+       Outcome::kEdited, 2, left, "left_elbow cannot be translated"},
       {"a frame past the clip (found while running)",
        {ok(fenced(program(0, 1, "do_translate(\"left_hand\", \"up\", at_frame(5000))"))), ok(fenced(left_program()))},
        Outcome::kEdited, 2, left, "5000"},

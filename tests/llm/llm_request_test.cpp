@@ -85,6 +85,9 @@ TEST(LlmRequest, TheSchemaIsSentByDefault) {
   EXPECT_EQ(b["response_format"]["json_schema"]["strict"], true);
   const auto& props = b["response_format"]["json_schema"]["schema"]["properties"];
   EXPECT_TRUE(props.contains("reasoning"));
+  // As sent, "reasoning" is the schema's first property: a constrained model writes it first.
+  const auto ordered = nlohmann::ordered_json::parse(server.requests().at(0));
+  EXPECT_EQ(ordered["response_format"]["json_schema"]["schema"]["properties"].begin().key(), "reasoning");
   EXPECT_TRUE(props.contains("kind"));
   EXPECT_NE(b["response_format"].dump().find("\"left_hand\""), std::string::npos);
   // The system message describes the JSON form.
