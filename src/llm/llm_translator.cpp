@@ -90,23 +90,29 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
         t.message = "the model asks: " + r.message + " (nothing was changed; answer with a clearer instruction)";
         t.tries.push_back(line + "a question");
         return t;
-      case ReplyReading::Kind::kRestore:
-        if (r.restore >= session.motion_count()) {
-          s = OutOfRange("load_motion(\"motion_" + std::to_string(r.restore) + "\"): the session has motion_0 to motion_" +
+      case ReplyReading::Kind::kRestore: {
+        const int target = r.undo_target ? session.undo_target() : r.restore;
+        if (target < 0) {
+          // Not the model's to fix: the stack has nothing to undo.
+          return InvalidArgument("undo: there is nothing left to undo (the session is back at motion_0)");
+        }
+        if (target >= session.motion_count()) {
+          s = OutOfRange("load_motion(\"motion_" + std::to_string(target) + "\"): the session has motion_0 to motion_" +
                          std::to_string(session.motion_count() - 1));
         } else if (!r.restore_save.empty() && r.restore_save != session.next_name()) {
           s = InvalidArgument("save_motion(\"" + r.restore_save + "\"): the result is always saved as the next motion, \"" +
                               session.next_name() + "\"");
         } else {
           t.kind = Translation::Kind::kRestore;
-          t.restore = r.restore;
-          t.undo = r.restore == session.undo_target();
-          t.message = "back to motion_" + std::to_string(r.restore) + (r.reasoning.empty() ? "" : ": " + r.reasoning) +
+          t.restore = target;
+          t.undo = target == session.undo_target();
+          t.message = "back to motion_" + std::to_string(target) + (r.reasoning.empty() ? "" : ": " + r.reasoning) +
                       " (the model, in " + tries_text(attempt) + ")";
-          t.tries.push_back(line + "a restore of motion_" + std::to_string(r.restore));
+          t.tries.push_back(line + "a restore of motion_" + std::to_string(target));
           return t;
         }
         break;
+      }
       case ReplyReading::Kind::kProgram:
         s = session.check_names(r.program);
         if (s.ok()) s = dry_run(session, r.program, req.instruction);

@@ -190,6 +190,13 @@ ReplyReading read_json(const std::string& text) {
                    "\"");
   }
   const json ops = j.value("ops", json::array());
+  if (kind == "undo" && string_field(j, "load").empty()) {
+    // "undo" without a motion: the translator takes Session::undo_target().
+    r.kind = Kind::kRestore;
+    r.undo_target = true;
+    r.restore_save = string_field(j, "save");
+    return r;
+  }
   if (kind == "undo" || kind == "restore" || (ops.is_array() && ops.empty() && j.contains("load"))) {
     return restore_of(string_field(j, "load"), string_field(j, "save"), reasoning);
   }
@@ -239,8 +246,27 @@ bool starts_with_word(const std::string& text, const std::string& word) {
   return l.rfind(word, 0) == 0;
 }
 
+// The words of a reply with no program: fence lines dropped and "# " taken off comment lines, so a
+// refusal written as a comment in a ```python block reads like one in prose.
+std::string prose_of(const std::string& text) {
+  std::string out;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = trim(text.substr(pos, end - pos));
+    pos = end + 1;
+    if (line.rfind("```", 0) == 0) continue;
+    while (!line.empty() && line[0] == '#') line = trim(line.substr(1));
+    if (!line.empty()) out += (out.empty() ? "" : "\n") + line;
+  }
+  return out;
+}
+
 // Prose with no program: a refusal, a question, or neither.
-ReplyReading read_prose(const std::string& text) {
+ReplyReading read_prose(const std::string& reply) {
+  const std::string text = prose_of(reply);
+  if (text.empty()) return invalid("the reply holds no program; reply with one program");
   const std::string l = lower(text);
   ReplyReading r;
   // "NOT_UNDERSTOOD: reason" and "QUESTION: ..." (the prompt's words for them).

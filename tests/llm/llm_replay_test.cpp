@@ -205,6 +205,26 @@ TEST(LlmReplay, UndoAndRestoreAreMovesOnTheStack) {
   EXPECT_EQ(server.requests().size(), 3u);
 }
 
+// A JSON "undo" that names no motion goes back to Session::undo_target(); with nothing to undo it is
+// an error at once (the model cannot fix the stack), and the session is unchanged.
+TEST(LlmReplay, UndoWithoutAMotion) {
+  const std::string undo = R"({"reasoning":"undo","kind":"undo","message":null,"load":null,"save":null,"ops":[]})";
+  ScriptedLlmServer server({ok(undo), ok(fenced(left_program())), ok(undo)});
+  Session s = walk();
+  llm::LlmTranslator t(options(server));
+  auto none = s.edit("undo", t);
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.status().message().find("nothing left to undo"), std::string::npos) << none.status().message();
+  EXPECT_EQ(s.motion_count(), 1);
+  ASSERT_TRUE(s.edit("raise your left hand", t).ok());
+  auto r = s.edit("undo", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(s.motion_count(), 3);
+  EXPECT_EQ(s.entry(2).loaded_from, 0);
+  EXPECT_TRUE(s.entry(2).undo);
+  EXPECT_EQ(server.requests().size(), 3u);
+}
+
 // A server that refuses response_format (HTTP 400) gets plain fenced Python from then on.
 TEST(LlmReplay, ResponseFormatRefusedFallsBackForTheTranslatorsLifetime) {
   ScriptedLlmServer server(

@@ -105,6 +105,10 @@ TEST(ReplyReader, RefusalsAndQuestions) {
   r = llm::read_reply_text("QUESTION: which hand?");
   EXPECT_EQ(r.kind, Kind::kQuestion);
   EXPECT_EQ(r.message, "which hand?");
+  // A refusal written as a comment in a fence, with no def.
+  r = llm::read_reply_text("```python\n# NOT_UNDERSTOOD: no function turns the head into a hat\n```");
+  EXPECT_EQ(r.kind, Kind::kNotUnderstood);
+  EXPECT_EQ(r.message, "no function turns the head into a hat");
   // Prose that is neither goes back to the model.
   r = llm::read_reply_text("Raising the hand now.");
   EXPECT_EQ(r.kind, Kind::kInvalid);
@@ -120,7 +124,12 @@ TEST(ReplyReader, RestoresAreNotEmptyEdits) {
   r = llm::read_reply_text(R"({"reasoning":"undo","kind":"undo","message":null,"load":"motion_0","save":"motion_2","ops":[]})");
   ASSERT_EQ(r.kind, Kind::kRestore) << r.message;
   EXPECT_EQ(r.restore, 0);
+  // "undo" naming no motion: the translator asks the session what an undo goes back to.
   r = llm::read_reply_text(R"({"reasoning":"undo","kind":"undo","message":null,"load":null,"save":null,"ops":[]})");
+  ASSERT_EQ(r.kind, Kind::kRestore) << r.message;
+  EXPECT_TRUE(r.undo_target);
+  // A restore must name its motion.
+  r = llm::read_reply_text(R"({"reasoning":"back","kind":"restore","message":null,"load":null,"save":null,"ops":[]})");
   EXPECT_EQ(r.kind, Kind::kInvalid);
 }
 

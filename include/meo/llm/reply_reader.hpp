@@ -27,6 +27,7 @@ struct ReplyReading {
   program::Program program;  // kProgram
   int restore = -1;          // kRestore: the motion to go back to
   std::string restore_save;  // kRestore: the name the reply saves as ("" when not given)
+  bool undo_target = false;  // kRestore: a JSON "undo" naming no motion; Session::undo_target() decides
   std::string reasoning;     // the model's comments or "reasoning", one line
   // kNotUnderstood: the model's reason; kQuestion: its question; kInvalid: what is wrong, for the model.
   std::string message;
