@@ -32,6 +32,7 @@ std::string tries_text(int n) { return std::to_string(n) + (n == 1 ? " try" : " 
 Status dry_run(const Session& session, const program::Program& p, const std::string& instruction) {
   Session copy = session;
   copy.set_memory_budget(0);  // the budget is not the model's to fix: Session::edit checks it
+  copy.set_infiller(nullptr);  // the spline: the errors sought come from resolving times, not the infill
   auto r = copy.run(p, instruction);
   return r.ok() ? Status::Ok() : r.status();
 }

@@ -36,7 +36,9 @@ std::vector<std::string> all_directions(OpKind kind) {
 
 json time_schema() {
   json branches = json::array();
-  branches.push_back(object({{"fn", words({"at_frame"})}, {"frame", {{"type", "integer"}, {"minimum", 0}}}}));
+  // No "minimum" or "pattern" anywhere: OpenAI's strict mode refused them until 2025 and some
+  // grammar back ends still do; the validator checks the values instead.
+  branches.push_back(object({{"fn", words({"at_frame"})}, {"frame", {{"type", "integer"}}}}));
   branches.push_back(object({{"fn", words({"at_global_moment"})}, {"moment", words(program::global_moments())}}));
   branches.push_back(object({{"fn", words({"when_joint", "as_joint", "before_joint", "after_joint"})},
                              {"joint", words(program::joint_names())},
@@ -44,7 +46,7 @@ json time_schema() {
                              {"is_verb", nullable({{"type", "boolean"}})},
                              // "all", "playhead" or the nth occurrence, 1-based.
                              {"occurrence", {{"anyOf", json::array({words({"all", "playhead"}),
-                                                                    {{"type", "integer"}, {"minimum", 1}},
+                                                                    {{"type", "integer"}},
                                                                     {{"type", "null"}}})}}}}));
   branches.push_back(object({{"fn", words({"get_current_frame"})}}));
   return {{"anyOf", branches}};
@@ -85,7 +87,7 @@ json op_schema() {
 }  // namespace
 
 std::string program_schema_json() {
-  const json motion = nullable({{"type", "string"}, {"pattern", "^motion_[0-9]+$"}});
+  const json motion = nullable({{"type", "string"}});  // "motion_N"
   // "reasoning" first: a model writing in schema order thinks before it commits to a program.
   json schema = object({{"reasoning", {{"type", "string"}}},
                         {"kind", words({"program", "undo", "restore", "not_understood", "question"})},

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "meo/core/program/printer.hpp"
@@ -168,6 +169,21 @@ TEST(ProgramSchema, GeneratedFromTheVocabulary) {
     EXPECT_NE(text.find(word), std::string::npos) << word;
   }
   EXPECT_EQ(schema.at("properties").at("ops").at("items").at("anyOf").size(), 5u) << "one branch per operator";
+  // Strict mode (OpenAI): every object lists all its properties as required and allows no others.
+  std::function<void(const nlohmann::ordered_json&)> strict = [&](const nlohmann::ordered_json& j) {
+    if (j.is_object()) {
+      if (j.contains("properties")) {
+        EXPECT_EQ(j.at("additionalProperties"), false);
+        EXPECT_EQ(j.at("required").size(), j.at("properties").size());
+      }
+      EXPECT_FALSE(j.contains("pattern"));
+      EXPECT_FALSE(j.contains("minimum"));
+      for (const auto& item : j.items()) strict(item.value());
+    } else if (j.is_array()) {
+      for (const auto& v : j) strict(v);
+    }
+  };
+  strict(schema);
 }
 
 }  // namespace
