@@ -161,6 +161,17 @@ std::string motion_summary(const Motion& m, double body_height) {
   return out;
 }
 
+namespace {
+
+// `text` on one line, at most 300 characters (a reading in the history).
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c == '\n' || c == '\r') ? ' ' : c;
+  return out.size() > 300 ? out.substr(0, 300) + "..." : out;
+}
+
+}  // namespace
+
 std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context) {
   std::vector<ChatMessage> out;
   out.push_back({"system",
@@ -177,6 +188,9 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
     const SessionEntry& e = s.entry(i);
     u += "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
          e.instruction + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
+    // How the instruction was read (the model's own comments or reasoning, for LLM edits), so the
+    // next request sees why each program was written, not only what it does.
+    if (!e.reading.empty()) u += "#   read as: " + one_line(e.reading) + "\n";
     if (!e.program.empty()) u += e.program;
   }
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";

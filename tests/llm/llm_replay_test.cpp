@@ -203,6 +203,9 @@ TEST(LlmReplay, UndoAndRestoreAreMovesOnTheStack) {
   EXPECT_FALSE(s.entry(3).undo);
   EXPECT_NE(s.entry(3).reading.find("back to the raised hand"), std::string::npos) << s.entry(3).reading;
   EXPECT_EQ(server.requests().size(), 3u);
+  // The model's comments are its reading, and later requests carry them in the history.
+  EXPECT_NE(s.entry(1).reading.find("reasoning in a comment"), std::string::npos) << s.entry(1).reading;
+  EXPECT_NE(last_user(server.requests()[2]).find("#   read as: reasoning in a comment"), std::string::npos);
 }
 
 // A JSON "undo" that names no motion goes back to Session::undo_target(); with nothing to undo it is
