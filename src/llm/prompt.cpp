@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "meo/core/engine/time_resolver.hpp"
+#include "meo/core/program/typed_program.hpp"
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
@@ -14,6 +16,26 @@ std::string list(const std::vector<std::string>& words) {
   std::string out = "[";
   for (size_t i = 0; i < words.size(); ++i) out += (i ? ", \"" : "\"") + words[i] + "\"";
   return out + "]";
+}
+
+// Every frame of a joint moment, in time (occurrence="all" as the time resolver reads it), so the
+// model can write occurrence=N for "the second kick" (docs/MEO_LANGUAGE.md, "Repeated moments").
+std::vector<int> occurrence_frames(const Motion& m, const MotionAnalysis& a, double body_height,
+                                   const std::string& joint, const std::string& moment) {
+  program::TimeExpr e;
+  e.fn = program::TimeFn::kWhenJoint;
+  e.joint = joint;
+  e.moment = moment;
+  e.occurrence = "all";
+  auto typed = program::compile_time(e);
+  if (!typed.ok()) return {};
+  TimeContext ctx;
+  ctx.motion = &m;
+  ctx.analysis = &a;
+  ctx.body_height = body_height;
+  TimeResolver resolver(ctx);
+  auto frames = resolver.resolve_all(*typed, -1);
+  return frames.ok() ? *frames : std::vector<int>{};
 }
 
 }  // namespace
@@ -147,6 +169,18 @@ std::string motion_summary(const Motion& m, double body_height) {
     std::snprintf(buf, sizeof buf, "#   %s: highest %.2f m at frame %d (%.2f s), lowest %.2f m at frame %d (%.2f s)\n",
                   l.name, a.height_of(hi, l.joint), hi, hi / fps, a.height_of(lo, l.joint), lo, lo / fps);
     out += buf;
+    const bool hand = l.joint == canonical::kLeftWrist || l.joint == canonical::kRightWrist;
+    std::vector<std::string> moments = {"highest", "lowest"};
+    if (hand) moments.insert(moments.end(), {"furthest_from_body", "closest_to_body"});
+    for (const std::string& moment : moments) {
+      const std::vector<int> frames = occurrence_frames(m, a, body_height, l.name, moment);
+      // One line per moment seen more than once, and the hands' distance moments always.
+      if (frames.size() < 2 && !(hand && frames.size() == 1 && moment.find("_body") != std::string::npos)) continue;
+      out += std::string("#   ") + l.name + " " + moment + " " + std::to_string(frames.size()) +
+             (frames.size() == 1 ? " time (frame" : " times (frames");
+      for (size_t i = 0; i < frames.size(); ++i) out += (i ? ", " : " ") + std::to_string(frames[i]);
+      out += ")\n";
+    }
   }
   for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
     out += std::string("#   ") + (ankle == canonical::kLeftAnkle ? "left_foot" : "right_foot") + " on the ground:";
@@ -182,8 +216,10 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
                  "with these functions, reply NOT_UNDERSTOOD: and the reason, instead of guessing; to ask the user "
                  "something first, reply QUESTION: and the question."});
   std::string u = api_stubs() + "\n" + examples() + "\n";
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.2f", s.motion(0).frame_count() / s.motion(0).fps());
   u += "# The session so far. motion_0 is the source motion (" + std::to_string(s.motion(0).frame_count()) +
-       " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps).\n";
+       " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps, " + seconds + " s).\n";
   for (int i = 1; i < s.motion_count(); ++i) {
     const SessionEntry& e = s.entry(i);
     u += "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
@@ -197,6 +233,8 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
   const int latest = s.motion_count() - 1;
   u += "# What motion_" + std::to_string(latest) + " does (" + std::to_string(s.motion(latest).frame_count()) +
        " frames; heights in metres above the floor):\n" + motion_summary(s.motion(latest), s.body_height());
+  u += "# The playhead (get_current_frame(), \"here\", \"this kick\" = occurrence=\"playhead\") is at frame " +
+       std::to_string(s.playhead()) + ".\n";
   u += "# Instruction: \"" + instruction + "\"\n";
   u += "# Load any of motion_0 to motion_" + std::to_string(s.motion_count() - 1) + " and save the result as \"" +
        s.next_name() + "\".\n";

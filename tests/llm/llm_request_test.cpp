@@ -231,6 +231,28 @@ TEST(LlmRequest, TemperatureZeroAndTheOtherSettingsReachTheServer) {
   EXPECT_EQ(server.requests().size(), 3u);
 }
 
+// The prompt grounds the clip: every occurrence of a repeated moment (the walk's two left-foot peaks,
+// the error message's "2 times (frames 49, 115)"), the hands' furthest and closest frames, the
+// duration in seconds and the playhead.
+TEST(LlmRequest, ThePromptListsEveryOccurrenceAndThePlayhead) {
+  ScriptedLlmServer server({{200, chat_reply(kProgram)}});
+  llm::ChatOptions o;
+  o.base_url = server.base_url();
+  o.model = "m";
+  llm::LlmTranslator t(o);
+  Session s = walk();
+  s.set_playhead(42);
+  ASSERT_TRUE(s.edit("raise your left hand", t).ok());
+  const std::string u = body(server)["messages"][1]["content"].get<std::string>();
+  const size_t from = u.find("# What motion_0 does");
+  ASSERT_NE(from, std::string::npos);
+  EXPECT_NE(u.find("#   left_foot highest 2 times (frames 49, 115)"), std::string::npos);
+  EXPECT_NE(u.find("#   left_hand furthest_from_body 1 time (frame "), std::string::npos);
+  EXPECT_NE(u.find("#   right_hand closest_to_body"), std::string::npos);
+  EXPECT_NE(u.find("(171 frames at 60 fps, 2.85 s)"), std::string::npos);
+  EXPECT_NE(u.find("is at frame 42."), std::string::npos);
+}
+
 // docs/NATURAL_LANGUAGE.md, "Servers": the llama.cpp, vLLM and Ollama lines, with the fake's port in
 // place of theirs. Each edits, sends the schema and the documented model, and no key (an
 // OPENAI_API_KEY in the environment stays home).
