@@ -66,7 +66,7 @@ Expected<ChatReply> LlmTranslator::ask() {
 Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int tries) {
   Translation t;
   std::string last_error;
-  bool truncated = false;
+  int truncated = 0;  // replies cut off at the token limit
   const Session& session = *req.session;
   for (int attempt = 1; attempt <= tries; ++attempt) {
     const std::string of = " (try " + std::to_string(attempt) + " of " + std::to_string(tries) + ")";
@@ -77,7 +77,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
     const ReplyReading r = read_reply(*reply);
     const std::string line = "try " + std::to_string(attempt) + ": ";
     Status s = Status::Ok();
-    truncated = r.truncated;
+    truncated += r.truncated ? 1 : 0;
     switch (r.kind) {
       case ReplyReading::Kind::kNotUnderstood:
         t.kind = Translation::Kind::kNotUnderstood;
@@ -139,7 +139,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
                                                                              : "That reply is not usable: ") +
                                          last_error + "\n" + how});
   }
-  if (truncated) {
+  if (truncated == tries) {
     return OutOfRange("the model's reply was truncated at its token limit (finish_reason \"length\") in each of " +
                       tries_text(tries) + "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
                       "that answers more briefly");
