@@ -107,6 +107,7 @@ meo_add_test(anatomy_planes_test LABELS data SOURCES core/engine/anatomy_planes_
 meo_add_test(jump_test LABELS data SOURCES core/engine/jump_test.cpp)
 meo_add_test(reach_test LABELS data SOURCES core/engine/reach_test.cpp)
 meo_add_test(occurrence_test LABELS data SOURCES core/engine/occurrence_test.cpp)
+meo_add_test(stance_test LABELS data SOURCES core/engine/stance_test.cpp)
 if(TARGET jump_test)
   target_compile_definitions(jump_test PRIVATE MEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -42,12 +42,14 @@ add_library(meo_core STATIC
   engine/spline_infiller.cpp
   engine/inbetween.cpp
   engine/foot_cleanup.cpp
+  engine/stance.cpp
   engine/time_warp.cpp
   engine/edit_report.cpp
   engine/engine.cpp
   session/session.cpp
   metrics/metrics.cpp
   metrics/fidelity.cpp
+  metrics/plausibility.cpp
   metrics/motion_features.cpp
   metrics/masked_gap.cpp
 )

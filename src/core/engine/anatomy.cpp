@@ -138,6 +138,12 @@ double rotation_fraction(Amount amount) {
   return 0.5;
 }
 
+double stretch_rotation_fraction(Amount amount, double distance) {
+  const double cap = amount == Amount::kSlightly ? 15.0 : (amount == Amount::kALot ? 45.0 : 30.0);
+  const double fraction = rotation_fraction(amount);
+  return distance > 1e-9 ? std::min(fraction, cap / distance) : fraction;
+}
+
 RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction dir) {
   RotationMeasure m;
   switch (joint) {

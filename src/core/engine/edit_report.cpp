@@ -6,6 +6,28 @@
 
 namespace meo {
 
+namespace {
+
+nlohmann::json plausibility_json(const Plausibility& p) {
+  return {{"plausible", p.plausible()},
+          {"problem", p.problem},
+          {"planted_frames", p.planted_frames},
+          {"planted_kept", p.planted_frames - p.planted_lost},
+          {"planted_lost", p.planted_lost},
+          {"worst_rise_m", p.worst_rise},
+          {"worst_penetration_m", p.worst_penetration},
+          {"skating_m_per_s", p.skating},
+          {"skating_source_m_per_s", p.skating_source},
+          {"max_angular_velocity_deg_per_s", p.max_angular_velocity},
+          {"max_angular_velocity_source_deg_per_s", p.max_angular_velocity_source},
+          {"max_angular_acceleration_deg_per_s2", p.max_angular_acceleration},
+          {"max_angular_acceleration_source_deg_per_s2", p.max_angular_acceleration_source},
+          {"edge_jerk_m_per_s3", p.edge_jerk},
+          {"edge_jerk_source_m_per_s3", p.edge_jerk_source}};
+}
+
+}  // namespace
+
 std::string report_to_json(const EditReport& r, int indent) {
   using nlohmann::json;
   const double fps = r.fps > 0 ? r.fps : 1.0;
@@ -32,6 +54,10 @@ std::string report_to_json(const EditReport& r, int indent) {
       if (o.typed.speed == program::Speed::kPause) j["hold_seconds"] = o.hold_seconds;
     } else {
       j["magnitude"] = o.magnitude;
+    }
+    // A rotation on a planted leg that moved the body instead (stance.hpp).
+    if (o.stance_frames > 0) {
+      j["stance"] = {{"frames", o.stance_frames}, {"limited", o.stance_limited}, {"pelvis_drop_m", o.stance_drop}};
     }
     // A waist lift beyond the legs' reach (docs/ARCHITECTURE.md, "Jumps from the ground").
     if (o.takeoff >= 0) {
@@ -66,6 +92,7 @@ std::string report_to_json(const EditReport& r, int indent) {
             {"preserved_frames", r.preserved},
             {"windows", windows},
             {"foot_cleanup_frames", r.foot_cleanup_frames},
+            {"plausibility", plausibility_json(r.plausibility)},
             {"g_mpjpe", r.g_mpjpe},
             {"fidelity", {{"passed", r.fidelity_passed}, {"total", r.fidelity_total}, {"score", r.fidelity_score()}}},
             {"warnings", r.warnings},

@@ -93,7 +93,8 @@ std::string first_non_finite(const Motion& m) {
 
 struct Edits {
   std::vector<int> keyframes;
-  bool left_leg = false, right_leg = false;  // legs an op moves on purpose (no foot clean-up)
+  std::vector<int> left_moved, right_moved;  // the frames it moves them (foot_cleanup.hpp)
+  std::vector<int> left_placed, right_placed;  // of those, the ones where an op placed the foot itself
 };
 
 // Steps 1-2: resolves each op's times and applies the spatial ones to `keyed`; speed ops are only
@@ -135,8 +136,14 @@ Status edit_keyframes(const TypedProgram& program, const EditInput& in, const Mo
                                   : "line " + std::to_string(op.line) + ": " + s.message());
     }
     edits->keyframes.insert(edits->keyframes.end(), out.frames.begin(), out.frames.end());
-    edits->left_leg = edits->left_leg || out.left_leg;
-    edits->right_leg = edits->right_leg || out.right_leg;
+    if (out.left_leg) edits->left_moved.insert(edits->left_moved.end(), out.frames.begin(), out.frames.end());
+    if (out.right_leg) edits->right_moved.insert(edits->right_moved.end(), out.frames.begin(), out.frames.end());
+    // Ops that place a foot themselves (a foot moved or pinned, a jump, toes): the floor clamp keeps
+    // their ankle and leaves the toe as they set it. A hip or knee rotation does not place the foot.
+    if (op.kind != OpKind::kRotate) {
+      if (out.left_leg) edits->left_placed.insert(edits->left_placed.end(), out.frames.begin(), out.frames.end());
+      if (out.right_leg) edits->right_placed.insert(edits->right_placed.end(), out.frames.begin(), out.frames.end());
+    }
     report->ops.push_back(std::move(out));
   }
   return Status::Ok();
@@ -195,13 +202,40 @@ Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutco
 
 // Fidelity of the spatial ops, on the edited motion before retiming. Returns the G-MPJPE to the
 // loaded motion (from the analyses' positions); `retimed`: a speed op follows.
-double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, std::vector<OpOutcome>* ops,
+// The plausibility rule (docs/ARCHITECTURE.md, "Plausibility"), when on: a planted foot that left its
+// place, or a foot through the floor, fails every spatial op's check, unless an op asked that foot to
+// move. Off, the report's plausibility says the same without changing the checks.
+double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, const Edits& edits,
+                         const std::vector<Window>& windows, bool plausibility_rule, EditReport* report,
                          bool* retimed) {
+  std::vector<OpOutcome>* ops = &report->ops;
   const int n = before.frame_count();
   double error = 0;
   MotionAnalysis after(edited, before.body().height, before.body().floor);
+  Plausibility& p = report->plausibility;
+  const int blend = std::max(1, static_cast<int>(std::lround(0.1 * before.fps())));  // as the foot clean-up's
+  p = measure_plausibility(before, after, moved_on_purpose(n, edits.left_moved, windows, blend),
+                           moved_on_purpose(n, edits.right_moved, windows, blend), windows);
+  const double s = before.body().scale;
+  std::string broke;
+  if (p.planted_lost > 0) {
+    broke = "a planted foot left its place on " + std::to_string(p.planted_lost) + " of " +
+            std::to_string(p.planted_frames) + " frames (rising up to " + std::to_string(p.worst_rise).substr(0, 5) +
+            " m)";
+  }
+  if (p.worst_penetration > kPenetrationTolerance * s) {
+    broke += (broke.empty() ? "" : "; ") + std::string("a foot went ") + std::to_string(p.worst_penetration).substr(0, 5) +
+             " m through the floor";
+  }
+  p.problem = broke;
   for (OpOutcome& o : *ops) {
-    if (o.typed.kind != OpKind::kChangeSpeed) check_fidelity(before, after, &o);
+    if (o.typed.kind != OpKind::kChangeSpeed) {
+      check_fidelity(before, after, &o);
+      if (plausibility_rule && !broke.empty() && o.passed) {
+        o.passed = false;
+        o.check += "; but " + broke;
+      }
+    }
     *retimed = *retimed || o.typed.kind == OpKind::kChangeSpeed;
   }
   for (int f = 0; f < n; ++f) {
@@ -273,8 +307,10 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
     t = Clock::now();
     if (options.foot_cleanup) {
       FootCleanupOptions fo;
-      fo.left = !edits.left_leg;
-      fo.right = !edits.right_leg;
+      fo.left_moved = edits.left_moved;
+      fo.right_moved = edits.right_moved;
+      fo.left_placed = edits.left_placed;
+      fo.right_placed = edits.right_placed;
       report.foot_cleanup_frames = clean_up_feet(c, before, &edited, fo);
     }
     report.times.foot_cleanup = ms_since(t);
@@ -288,7 +324,16 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   // Fidelity of the spatial ops, on the edited motion before retiming.
   t = Clock::now();
   bool retimed = false;
-  const double unretimed_error = check_spatial_ops(before, edited, &report.ops, &retimed);
+  const double unretimed_error = check_spatial_ops(before, edited, edits, report.windows, options.plausibility_rule, &report, &retimed);
+  for (const OpOutcome& o : report.ops) {
+    if (o.stance_limited > 0) {
+      report.warnings.push_back("line " + std::to_string(o.typed.line) + ": with the " +
+                                std::string(o.stance_limited == 1 ? "foot" : "feet") +
+                                " kept on the ground, the legs reach the asked angle on only " +
+                                std::to_string(o.stance_frames - o.stance_limited) + " of " +
+                                std::to_string(o.stance_frames) + " planted frames (the nearest pose is used)");
+    }
+  }
   report.times.metrics = ms_since(t);
 
   // 5. Retiming, in program order; each segment is found through the earlier warps.

@@ -19,18 +19,24 @@ bool frame_equal(const Motion& a, const Motion& b, int f) {
   return a.root_translation(f) == b.root_translation(f);
 }
 
-// No foot goes below the lowest point it reaches in the source: IK lifts it back onto that floor.
-void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle, Motion* out, int* touched) {
-  const double floor = src.lowest(ankle);
+// No foot goes below the lowest point it reaches in the source, ankle or toe: IK lifts the ankle back
+// until both are on that floor.
+// Frames in `toe_exempt` (a foot moved on purpose there) clamp the ankle only, as placed by its op.
+void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle, const std::vector<bool>& toe_exempt,
+                    Motion* out, int* touched) {
+  const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
+  const double floor = src.lowest(ankle), toe_floor = src.lowest(toe);
   const int knee = ankle == kLeftAnkle ? kLeftKnee : kRightKnee;
   const int hip = ankle == kLeftAnkle ? kLeftHip : kRightHip;
   for (const Window& w : c.windows) {
     for (int f = w.first; f <= w.last; ++f) {
       PoseEditor pose(out, f);
       const Vec3 p = pose.position(ankle);
-      if (p.y() >= floor - 1e-3) continue;
+      const bool toe_too = f >= static_cast<int>(toe_exempt.size()) || !toe_exempt[static_cast<size_t>(f)];
+      const double below = std::max(floor - p.y(), toe_too ? toe_floor - pose.position(toe).y() : 0.0);
+      if (below <= 1e-3) continue;
       const Quat foot = pose.world_rotation(ankle);
-      pose.solve_two_bone(hip, knee, ankle, Vec3(p.x(), floor, p.z()), default_hinge_axis(pose, knee));
+      pose.solve_two_bone(hip, knee, ankle, p + Vec3(0, below, 0), default_hinge_axis(pose, knee));
       pose.set_world_rotation(ankle, foot);
       ++*touched;
     }
@@ -39,13 +45,32 @@ void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle
 
 }  // namespace
 
+std::vector<bool> moved_on_purpose(int n, const std::vector<int>& moved, const std::vector<Window>& windows, int blend) {
+  std::vector<bool> exempt(static_cast<size_t>(std::max(0, n)), false);
+  for (int m : moved) {
+    if (m < 0 || m >= n || exempt[static_cast<size_t>(m)]) continue;
+    bool in_window = false;
+    for (const Window& w : windows) {
+      if (m < w.first || m > w.last) continue;
+      in_window = true;
+      for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) exempt[static_cast<size_t>(f)] = true;
+    }
+    if (!in_window) {
+      for (int f = std::max(0, m - blend); f <= std::min(n - 1, m + blend); ++f) exempt[static_cast<size_t>(f)] = true;
+    }
+  }
+  return exempt;
+}
+
 int clean_up_feet(const ConstraintSet& c, const MotionAnalysis& src, Motion* out, const FootCleanupOptions& o) {
   const int n = src.frame_count();
   const int blend = std::max(1, static_cast<int>(std::lround(o.blend_seconds * src.fps())));
   int touched = 0;
   WorldPose source_pose;
   for (int side = 0; side < 2; ++side) {
-    clamp_to_floor(c, src, side == 0 ? kLeftAnkle : kRightAnkle, out, &touched);
+    clamp_to_floor(c, src, side == 0 ? kLeftAnkle : kRightAnkle,
+                   moved_on_purpose(n, side == 0 ? o.left_placed : o.right_placed, c.windows, blend), out, &touched);
+    const std::vector<bool> exempt = moved_on_purpose(n, side == 0 ? o.left_moved : o.right_moved, c.windows, blend);
     if ((side == 0 && !o.left) || (side == 1 && !o.right)) continue;
     const int hip = side == 0 ? kLeftHip : kRightHip;
     const int knee = side == 0 ? kLeftKnee : kRightKnee;
@@ -64,7 +89,7 @@ int clean_up_feet(const ConstraintSet& c, const MotionAnalysis& src, Motion* out
     for (const Window& w : c.windows) {
       for (int f = w.first; f <= w.last; ++f) {
         const int d = dist[static_cast<size_t>(f)];
-        if (d >= blend) continue;
+        if (d >= blend || exempt[static_cast<size_t>(f)]) continue;
         if (frame_equal(*out, *c.source, f)) continue;
         const double weight = 1.0 - static_cast<double>(d) / blend;
         compute_world_pose(*c.source, f, &source_pose);

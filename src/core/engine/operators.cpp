@@ -8,6 +8,7 @@
 #include "meo/core/engine/jump.hpp"
 #include "meo/core/engine/pose_editor.hpp"
 #include "meo/core/engine/reach.hpp"
+#include "meo/core/engine/stance.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/rig/canonical_body.hpp"
 
@@ -211,18 +212,52 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
         out->frames.size() == 1) {
       return lift_waist(op, a, work, out);
     }
-    for (int frame : out->frames) {
+    const bool leg = op.kind == OpKind::kRotate &&
+                     (joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee);
+    const bool stretch = out->frames.size() > 1;
+    // Per frame: the pins of the planted feet and the pelvis drop a kept stance made (stance.hpp).
+    std::vector<std::array<FootPin, 2>> pins;
+    std::vector<double> drops;
+    if (leg) {
+      pins.reserve(out->frames.size());
+      drops.assign(out->frames.size(), std::nan(""));
+    }
+    for (size_t k = 0; k < out->frames.size(); ++k) {
+      const int frame = out->frames[k];
+      if (leg) pins.push_back(pin_feet(*work, frame, a));
       PoseEditor pose(work, frame);
       if (op.kind == OpKind::kRotate) {
         const RotationMeasure before = measure_rotation(pose, joint, op.direction);
-        const RotationMeasure after = apply_rotation(&pose, joint, op.direction, rotation_fraction(op.amount));
+        double fraction = rotation_fraction(op.amount);
+        if (stretch) {
+          // A posture: the source's measure plus a capped change, counting what earlier ops (the other
+          // knee's stance) already did, so "both knees bent" is not bent twice.
+          const RotationMeasure source = measure_rotation(PoseEditor(a.motion(), frame), joint, op.direction);
+          const double goal =
+              source.value + stretch_rotation_fraction(op.amount, source.distance()) * (source.limit - source.value);
+          const double left = before.limit - before.value;
+          fraction = std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
+        }
+        const RotationMeasure after = apply_rotation(&pose, joint, op.direction, fraction);
         out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
-        // A leg that straightens against the floor lifts the body instead of pushing the foot into it.
-        if (joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee) {
+        if (leg) {
+          // A planted foot stays: the pelvis moves until the legs give the asked measure.
+          const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a);
+          if (st.kept) {
+            drops[k] = st.drop;
+            ++out->stance_frames;
+            out->stance_drop = std::max(out->stance_drop, st.drop);
+            out->moves_root = true;
+            if (st.limited) ++out->stance_limited;
+            continue;
+          }
+          // A leg in the air that straightens against the floor lifts the body instead of pushing
+          // the foot into it.
+          PoseEditor moved(work, frame);
           const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
-          const double below = floor_for(a, ankle) - pose.position(ankle).y();
+          const double below = floor_for(a, ankle) - moved.position(ankle).y();
           if (below > 0) {
-            move_body(&pose, Vec3(0, below, 0), frame, a, false, ankle);
+            move_body(&moved, Vec3(0, below, 0), frame, a, false, ankle);
             out->moves_root = true;
           }
         }
@@ -242,6 +277,21 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
             out->on_toes = out->on_toes || r.toes;
           }
         }
+      }
+    }
+    if (leg) {
+      // The leg is moved on purpose (no foot clean-up) only where its foot was never planted.
+      const bool left = joint == kLeftHip || joint == kLeftKnee;
+      (left ? out->left_leg : out->right_leg) = out->stance_frames == 0;
+      if (stretch && out->stance_frames > 0) {
+        // Whole-clip postures: the pelvis heights found frame by frame, made continuous.
+        std::vector<double> all(static_cast<size_t>(work->frame_count()), std::nan(""));
+        std::vector<std::array<FootPin, 2>> all_pins(static_cast<size_t>(work->frame_count()));
+        for (size_t k = 0; k < out->frames.size(); ++k) {
+          all[static_cast<size_t>(out->frames[k])] = drops[k];
+          all_pins[static_cast<size_t>(out->frames[k])] = pins[k];
+        }
+        smooth_stance(work, all, all_pins, a);
       }
     }
     return Status::Ok();

@@ -112,11 +112,12 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
   double worst = 0;
   switch (p.kind) {
     case OpKind::kRotate: {
-      const double fraction = rotation_fraction(p.amount);
+      const bool stretch = op->last > op->first;  // a posture over the clip: a capped change (anatomy.hpp)
       double moved_sum = 0;
       for (int f : frames) {
         const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction).distance();
         const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction).distance();
+        const double fraction = stretch ? stretch_rotation_fraction(p.amount, d0) : rotation_fraction(p.amount);
         moved_sum += d0 - d1;
         if (d0 < 4.0) ++at_limit;
         if (d0 < 4.0 || d0 - d1 >= std::max(2.0, 0.5 * fraction * d0)) ++good;

@@ -9,6 +9,7 @@
 
 #include "clips.hpp"
 #include "meo/core/engine/engine.hpp"
+#include "meo/core/metrics/plausibility.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/program/vocabulary.hpp"
 
@@ -124,6 +125,8 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
   int index = 0;
   const std::vector<test::Clip> clips = {test::kick_clip(), test::walk_clip(), test::jump_clip(), test::dance_clip()};
   int total = 0, passed = 0, errors = 0, at_limit = 0;
+  // The plausibility report (docs/ARCHITECTURE.md, "Plausibility"), summed over the table.
+  int planted = 0, lost = 0, plausible_passes = 0, penetrating = 0;
   std::map<std::string, std::pair<int, int>> by_op;  // op kind -> (passed, total)
   std::vector<std::string> failures;
   for (const auto& clip : clips) {
@@ -145,6 +148,11 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
         continue;
       }
       const auto& o = r->report.ops.front();
+      const Plausibility& pl = r->report.plausibility;
+      planted += pl.planted_frames;
+      lost += pl.planted_lost;
+      if (pl.worst_penetration > kPenetrationTolerance) ++penetrating;
+      if (o.passed && pl.plausible()) ++plausible_passes;
       if (o.passed) {
         ++passed;
         if (o.at_limit) ++at_limit;
@@ -161,6 +169,10 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
   for (const auto& [kind, pt] : by_op) std::printf("%-24s %4d / %4d\n", kind.c_str(), pt.first, pt.second);
   std::printf("Fidelity-Auto: %d / %d passed (%.1f%%), %d errors; %d of the passes were joints at their limit\n",
               passed, total, 100.0 * passed / total, errors, at_limit);
+  std::printf("plausibility: planted feet kept on %d of %d frames (%.2f%% lost); %d edits put a foot more than 2 cm "
+              "through the floor; Fidelity-Auto with the plausibility rule: %d / %d (%.1f%%)\n",
+              planted - lost, planted, 100.0 * lost / std::max(1, planted), penetrating, plausible_passes, total,
+              100.0 * plausible_passes / total);
   EXPECT_GE(static_cast<double>(passed) / total, 0.95);
 }
 

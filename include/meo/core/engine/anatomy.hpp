@@ -35,4 +35,10 @@ RotationMeasure apply_rotation(PoseEditor* pose, int joint, program::Direction d
 // slightly 0.25, normal 0.5, a_lot 0.85.
 double rotation_fraction(program::Amount amount);
 
+// The fraction for a rotation over a stretch of frames (a posture: "walk with the knees bent"): the
+// measure moves at most 15 / 30 / 45 degrees (slightly / normal / a lot) toward the limit, or
+// rotation_fraction's share of `distance` (degrees left to the limit) when that is less
+// (docs/MEO_LANGUAGE.md, "Amounts").
+double stretch_rotation_fraction(program::Amount amount, double distance);
+
 }  // namespace meo

@@ -8,6 +8,7 @@
 
 #include "meo/core/engine/constraints.hpp"
 #include "meo/core/engine/operators.hpp"
+#include "meo/core/metrics/plausibility.hpp"
 
 namespace meo {
 
@@ -29,6 +30,7 @@ struct EditReport {
   std::vector<int> preserved;
   std::vector<Window> windows;
   int foot_cleanup_frames = 0;
+  Plausibility plausibility;  // feet, penetration, skating, angular speed, jerk (metrics/plausibility.hpp)
   double g_mpjpe = 0;  // metres, to the loaded motion (time-corresponded after retiming)
   int fidelity_passed = 0, fidelity_total = 0;
   double fidelity_score() const { return fidelity_total ? static_cast<double>(fidelity_passed) / fidelity_total : 0.0; }

@@ -20,6 +20,10 @@ struct EngineOptions {
   double window_seconds = 0.75;
   bool foot_cleanup = true;
   bool preserve_extrema = true;  // pin significant hand/foot extrema outside the edit
+  // Fold the plausibility report into Fidelity-Auto: a lost planted foot or a foot through the floor
+  // fails the ops' checks (docs/ARCHITECTURE.md, "Plausibility"). Off by default for now: the report
+  // always carries `plausibility`, and the tables print both rates.
+  bool plausibility_rule = false;
   Infiller* infiller = nullptr;  // nullptr: SplineInfiller
 };
 

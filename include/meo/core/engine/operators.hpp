@@ -36,6 +36,10 @@ struct OpOutcome {
   int takeoff = -1, landing = -1;
   double air_seconds = 0;
   bool on_toes = false;
+  // A hip or knee rotation on a planted leg (stance.hpp): frames where the body moved instead of the
+  // foot, those where no pelvis height reached the asked measure, and the largest pelvis drop (m).
+  int stance_frames = 0, stance_limited = 0;
+  double stance_drop = 0;
   // Speed ops: the segment in output seconds and its source length.
   double source_seconds = 0, output_seconds = 0, hold_seconds = 0;
 };

@@ -1,0 +1,52 @@
+// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): a knee rotation asked on a
+// leg whose foot is planted at that frame moves the body, not the foot. (A hip rotation moves its leg:
+// "raise your knee" lifts the foot.) The pelvis is
+// lowered (or raised) until the two-bone IK that puts every planted foot back on its place gives the
+// joint the measure the rotation asked for; the other planted foot keeps its place too. Where no
+// pelvis height gets there with the feet in reach, the nearest one is used and the outcome says so.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "meo/core/motion.hpp"
+#include "meo/core/program/program.hpp"
+#include "meo/core/query/motion_query.hpp"
+
+namespace meo {
+
+// Where a planted foot stays: the ankle's world position and orientation before the rotation.
+struct FootPin {
+  bool planted = false;
+  Vec3 position = Vec3::Zero();
+  Quat rotation = Quat::Identity();
+};
+
+// The two feet of `frame` of `work`: planted where the source (`a`) is in contact there, or the ankle
+// is within 3 cm of its lowest point.
+std::array<FootPin, 2> pin_feet(const Motion& work, int frame, const MotionAnalysis& a);
+
+struct StanceOutcome {
+  bool kept = false;     // the leg was planted: the body moved instead of the foot
+  bool limited = false;  // no pelvis height reached the asked measure with the feet planted
+  double drop = 0;       // metres the pelvis went down (negative: up)
+  double reached = 0;    // the joint's measure after (degrees)
+};
+
+// After a rotation of `joint` (a knee; a hip changes nothing) at `frame` of `work` made its measure `wanted`
+// (measure_rotation with `direction`), puts the planted `pins` back and moves the pelvis vertically
+// so the joint's measure is as close to `wanted` as the legs allow. Nothing changes (kept false)
+// when the joint's own foot is not planted.
+// A foot in the air that the lowered pelvis would put through the floor (below its lowest point in
+// `a`) is lifted onto it.
+StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
+                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a);
+
+// For an op over many frames: the pelvis heights found frame by frame are made continuous (frames
+// with no planted foot take the drop of their neighbours, then a 0.15 s moving average), and the
+// planted feet are put back on `pins` after. `drops` holds, per frame of `work`, the drop made (NaN
+// where the op did not keep a stance).
+void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
+                   const MotionAnalysis& a);
+
+}  // namespace meo

@@ -1,0 +1,192 @@
+#include "meo/core/engine/stance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "meo/core/engine/anatomy.hpp"
+#include "meo/core/engine/pose_editor.hpp"
+#include "meo/core/engine/reach.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+
+namespace meo {
+using namespace canonical;
+
+namespace {
+
+constexpr std::array<int, 2> kAnkles = {kLeftAnkle, kRightAnkle};
+
+int ankle_of(int joint) {
+  if (joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle) return kLeftAnkle;
+  if (joint == kRightHip || joint == kRightKnee || joint == kRightAnkle) return kRightAnkle;
+  return -1;
+}
+
+// One frame's joint rotations and root, to try pelvis heights from the same start.
+struct FrameState {
+  std::vector<Quat> rotations;
+  Vec3 root = Vec3::Zero();
+  void save(const Motion& m, int f) {
+    rotations.resize(static_cast<size_t>(m.joint_count()));
+    for (int j = 0; j < m.joint_count(); ++j) rotations[static_cast<size_t>(j)] = m.rotation(f, j);
+    root = m.root_translation(f);
+  }
+  void restore(Motion* m, int f) const {
+    for (int j = 0; j < m->joint_count(); ++j) m->rotation(f, j) = rotations[static_cast<size_t>(j)];
+    m->set_root_translation(f, root);
+  }
+};
+
+// The pelvis moved down by `drop` and every planted foot solved back onto its pin; a foot in the air
+// that would go below its lowest point in `a` (ankle or toe) is lifted onto it. Returns the largest
+// distance left between a planted ankle and its pin.
+double place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+  if (drop != 0) pose->translate_root(Vec3(0, -drop, 0));
+  double miss = 0;
+  for (size_t s = 0; s < 2; ++s) {
+    const LimbChain c = limb_chain(kAnkles[s]);
+    if (!pins[s].planted) {
+      const int toe = s == 0 ? kLeftFoot : kRightFoot;
+      const double below = std::max(a.lowest(c.end) - pose->position(c.end).y(), a.lowest(toe) - pose->position(toe).y());
+      if (below > 0) {
+        const Quat foot = pose->world_rotation(c.end);
+        pose->solve_two_bone(c.upper, c.mid, c.end, pose->position(c.end) + Vec3(0, below, 0),
+                             default_hinge_axis(*pose, c.mid));
+        pose->set_world_rotation(c.end, foot);
+      }
+      continue;
+    }
+    miss = std::max(miss, pose->solve_two_bone(c.upper, c.mid, c.end, pins[s].position, default_hinge_axis(*pose, c.mid)));
+    pose->set_world_rotation(c.end, pins[s].rotation);
+  }
+  return miss;
+}
+
+}  // namespace
+
+std::array<FootPin, 2> pin_feet(const Motion& work, int frame, const MotionAnalysis& a) {
+  std::array<FootPin, 2> pins;
+  const PoseEditor pose(work, frame);
+  for (size_t s = 0; s < 2; ++s) {
+    // In contact, or within 3 cm of the floor (a contact's first or last frame by another measure).
+    pins[s].planted = a.in_contact(frame, kAnkles[s]) ||
+                      pose.position(kAnkles[s]).y() - a.lowest(kAnkles[s]) <= 0.03 * a.body().scale;
+    pins[s].position = pose.position(kAnkles[s]);
+    pins[s].rotation = pose.world_rotation(kAnkles[s]);
+  }
+  return pins;
+}
+
+StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
+                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+  const double scale = a.body().scale;
+  StanceOutcome out;
+  const int ankle = ankle_of(joint);
+  if (ankle < 0 || !pins[ankle == kLeftAnkle ? 0 : 1].planted) return out;
+  // A hip moves its leg ("lift your knee", "raise your leg"): only knees keep the foot down.
+  if (joint == kLeftHip || joint == kRightHip) return out;
+  out.kept = true;
+  FrameState start;
+  start.save(*work, frame);
+  const double reach_tol = 0.002 * scale;
+  // measure(drop), or NaN when a planted foot cannot reach its pin from there.
+  auto measure = [&](double drop) {
+    start.restore(work, frame);
+    PoseEditor pose(work, frame);
+    if (place(&pose, drop, pins, a) > reach_tol) return std::numeric_limits<double>::quiet_NaN();
+    return measure_rotation(pose, joint, direction).value;
+  };
+  // A coarse scan from 30 cm up to 60 cm down (scaled to the body), then bisection in the bracket.
+  const double step = 0.04 * scale;
+  double best_drop = 0, best_gap = std::numeric_limits<double>::infinity();
+  double prev_drop = 0, prev_gap = std::numeric_limits<double>::quiet_NaN();
+  bool bracketed = false;
+  double lo = 0, hi = 0;
+  for (double d = -0.3 * scale; d <= 0.6 * scale + 1e-9; d += step) {
+    const double m = measure(d);
+    if (std::isnan(m)) {
+      prev_gap = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    const double gap = m - wanted;
+    if (std::fabs(gap) < best_gap) {
+      best_gap = std::fabs(gap);
+      best_drop = d;
+    }
+    if (!std::isnan(prev_gap) && (prev_gap <= 0) != (gap <= 0) && !bracketed) {
+      bracketed = true;
+      lo = prev_drop;
+      hi = d;
+    }
+    prev_drop = d;
+    prev_gap = gap;
+  }
+  if (bracketed) {
+    const double sign_lo = measure(lo) - wanted;
+    for (int i = 0; i < 14; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const double g = measure(mid) - wanted;
+      if (std::isnan(g)) break;
+      if ((g <= 0) == (sign_lo <= 0)) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    best_drop = 0.5 * (lo + hi);
+  }
+  if (!std::isfinite(best_gap)) {
+    // No height keeps the feet planted (they were out of reach before): the rotation stays as asked.
+    start.restore(work, frame);
+    out.kept = false;
+    out.limited = true;
+    return out;
+  }
+  out.reached = measure(best_drop);
+  if (std::isnan(out.reached)) {  // the bisection's end fell just outside reach: the scan's best
+    best_drop = 0;
+    for (double d = -0.3 * scale; d <= 0.6 * scale + 1e-9; d += step) {
+      const double m = measure(d);
+      if (!std::isnan(m) && std::fabs(m - wanted) <= best_gap + 1e-9) {
+        best_drop = d;
+        break;
+      }
+    }
+    out.reached = measure(best_drop);
+  }
+  out.drop = best_drop;
+  out.limited = std::fabs(out.reached - wanted) > 2.0;
+  return out;
+}
+
+void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
+                   const MotionAnalysis& a) {
+  const double fps = a.fps();
+  const int n = static_cast<int>(drops.size());
+  std::vector<double> filled(drops);
+  // Frames with no kept stance take the drop of their kept neighbours (linearly between two).
+  int prev = -1;
+  for (int f = 0; f <= n; ++f) {
+    if (f < n && std::isnan(filled[static_cast<size_t>(f)])) continue;
+    const double a = prev >= 0 ? filled[static_cast<size_t>(prev)] : (f < n ? filled[static_cast<size_t>(f)] : 0.0);
+    const double b = f < n ? filled[static_cast<size_t>(f)] : a;
+    for (int g = prev + 1; g < f; ++g) {
+      const double t = (g - prev) / static_cast<double>(f - prev);
+      filled[static_cast<size_t>(g)] = prev >= 0 && f < n ? a + t * (b - a) : (prev >= 0 ? a : b);
+    }
+    prev = f;
+  }
+  if (prev < 0) return;  // no frame kept a stance
+  const int half = std::max(1, static_cast<int>(std::lround(0.075 * fps)));
+  for (int f = 0; f < n; ++f) {
+    double sum = 0;
+    int count = 0;
+    for (int g = std::max(0, f - half); g <= std::min(n - 1, f + half); ++g, ++count) sum += filled[static_cast<size_t>(g)];
+    const double smooth = sum / count;
+    const double made = std::isnan(drops[static_cast<size_t>(f)]) ? 0.0 : drops[static_cast<size_t>(f)];
+    PoseEditor pose(work, f);
+    place(&pose, smooth - made, pins[static_cast<size_t>(f)], a);
+  }
+}
+
+}  // namespace meo

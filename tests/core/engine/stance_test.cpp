@@ -1,0 +1,156 @@
+// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): knee flex and extend at
+// every time function on walks, a jump and a dance of three rigs keep the source-planted feet within
+// 2 cm on at least 99% of their frames, and the pelvis moves instead. The three notes the issue
+// started from ("walk with the knees bent, like sneaking", "land with your knees bent more", "bend
+// your knees more at the start") keep every planted frame. A held-out rig (bandai, eval-only) is
+// measured and printed apart.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "clips.hpp"
+#include "meo/core/engine/engine.hpp"
+#include "meo/core/program/parser.hpp"
+
+namespace meo {
+namespace {
+
+std::string program_of(const std::vector<std::string>& calls) {
+  std::string p = "def edit():\n    load_motion(\"motion_0\")\n";
+  for (const auto& c : calls) p += "    " + c + "\n";
+  return p + "    save_motion(\"motion_1\")\n";
+}
+
+Expected<EditResult> run(const test::Clip& clip, const std::vector<std::string>& calls) {
+  auto p = program::parse_program(program_of(calls));
+  if (!p.ok()) return p.status();
+  EditInput in;
+  in.loaded = &clip.canonical;
+  in.body_height = clip.body_height;
+  in.playhead = clip.canonical.frame_count() / 2;
+  return run_program(*p, in);
+}
+
+std::vector<std::string> times(int frames) {
+  return {"at_frame(" + std::to_string(frames / 3) + ")",
+          "at_global_moment(\"start_of_motion\")",
+          "at_global_moment(\"middle_of_motion\")",
+          "at_global_moment(\"end_of_motion\")",
+          "at_global_moment(\"entire_motion\")",
+          "when_joint(\"waist\", \"lowest\")",
+          "when_joint(\"left_foot\", \"touches_ground\")",
+          "after_joint(\"right_foot\", \"leaves_ground\")",
+          "get_current_frame()",
+          "at_frame(" + std::to_string(frames / 4) + ", is_verb=True)"};
+}
+
+struct Tally {
+  int planted = 0, lost = 0, edits = 0, lowered = 0;
+  double worst_penetration = 0;
+};
+
+Tally knees_on(const test::Clip& clip) {
+  Tally t;
+  for (const std::string knee : {"left_knee", "right_knee"}) {
+    for (const std::string dir : {"flex", "extend"}) {
+      for (const auto& time : times(clip.canonical.frame_count())) {
+        const std::string call = "do_rotate(\"" + knee + "\", \"" + dir + "\", " + time + ")";
+        auto r = run(clip, {call});
+        EXPECT_TRUE(r.ok()) << clip.name << ": " << call << ": " << r.status().message();
+        if (!r.ok()) continue;
+        const Plausibility& p = r->report.plausibility;
+        t.planted += p.planted_frames;
+        t.lost += p.planted_lost;
+        t.worst_penetration = std::max(t.worst_penetration, p.worst_penetration);
+        ++t.edits;
+        if (r->report.ops.front().stance_frames > 0 && r->report.ops.front().stance_drop > 0.005) ++t.lowered;
+        if (!p.plausible()) std::printf("  %s: %s: %s\n", clip.name.c_str(), call.c_str(), p.problem.c_str());
+      }
+    }
+  }
+  std::printf("%-44s %3d edits: planted feet kept on %d of %d frames (%.2f%% lost), worst penetration %.3f m, "
+              "pelvis lowered in %d\n",
+              clip.name.c_str(), t.edits, t.planted - t.lost, t.planted, 100.0 * t.lost / std::max(1, t.planted),
+              t.worst_penetration, t.lowered);
+  return t;
+}
+
+TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
+  const std::vector<test::Clip> clips = {
+      test::walk_clip(), test::jump_clip(), test::dance_clip(), test::kick_clip(),
+      test::load_clip("walk (cmu-mb/131_01, cmu31, 1-5 s)", "cmu-mb/131_01.bvh", 1.0, 5.0),
+      test::load_clip("walk (cmu-cc/007_04, slow walk)", "cmu-cc/007_04.bvh", 0, 0)};
+  Tally all;
+  for (const auto& clip : clips) {
+    const Tally t = knees_on(clip);
+    all.planted += t.planted;
+    all.lost += t.lost;
+    all.edits += t.edits;
+    all.lowered += t.lowered;
+    EXPECT_LE(t.lost, 0.01 * t.planted) << clip.name;
+    EXPECT_LE(t.worst_penetration, 0.02) << clip.name;
+  }
+  std::printf("all: %d edits, planted feet kept on %d of %d frames (%.2f%% lost), pelvis lowered in %d\n", all.edits,
+              all.planted - all.lost, all.planted, 100.0 * all.lost / std::max(1, all.planted), all.lowered);
+  EXPECT_GT(all.lowered, all.edits / 4);  // the body moved instead of the feet
+  // Held out (bandai, eval-only: never tuned on): printed apart.
+  const test::Clip held = test::load_clip("held out: walk (bandai, eval-only)", "bandai-eval/dataset-1_walk_normal_001.bvh", 0, 0);
+  const Tally h = knees_on(held);
+  EXPECT_LE(h.lost, 0.01 * h.planted);
+}
+
+// The three notes: every planted frame kept, no foot through the floor, the pelvis lower.
+TEST(Stance, TheThreeNotes) {
+  const test::Clip walk = test::walk_clip();
+  const test::Clip jump = test::jump_clip();
+  struct Note {
+    const char* text;
+    const test::Clip* clip;
+    std::vector<std::string> calls;
+  };
+  const std::vector<Note> notes = {
+      {"walk with the knees bent, like sneaking", &walk,
+       {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",
+        "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"))"}},
+      {"land with your knees bent more", &jump,
+       {"do_rotate(\"left_knee\", \"flex\", when_joint(\"left_foot\", \"touches_ground\"))",
+        "do_rotate(\"right_knee\", \"flex\", when_joint(\"right_foot\", \"touches_ground\"))"}},
+      {"bend your knees more at the start", &walk,
+       {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"start_of_motion\"))",
+        "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"start_of_motion\"))"}},
+  };
+  for (const Note& n : notes) {
+    auto r = run(*n.clip, n.calls);
+    ASSERT_TRUE(r.ok()) << n.text << ": " << r.status().message();
+    const Plausibility& p = r->report.plausibility;
+    double drop = 0;
+    for (const auto& o : r->report.ops) {
+      drop = std::max(drop, o.stance_drop);
+      EXPECT_TRUE(o.passed) << n.text << ": " << o.check;
+    }
+    std::printf("\"%s\": planted %d, lost %d, worst rise %.3f m, penetration %.3f m, pelvis down %.3f m\n", n.text,
+                p.planted_frames, p.planted_lost, p.worst_rise, p.worst_penetration, drop);
+    EXPECT_EQ(p.planted_lost, 0) << n.text << ": " << p.problem;
+    EXPECT_LE(p.worst_penetration, 0.02) << n.text;
+    EXPECT_GT(drop, 0.02) << n.text;
+  }
+}
+
+// Over a walk, "knees bent" is a crouch-walk: about 30 degrees more than the source, not most of the
+// way to the limit (docs/MEO_LANGUAGE.md, "Amounts").
+TEST(Stance, KneesBentOverAWalkIsACrouchWalk) {
+  const test::Clip walk = test::walk_clip();
+  auto r = run(walk, {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",
+                      "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"))"});
+  ASSERT_TRUE(r.ok());
+  for (const auto& o : r->report.ops) {
+    const double moved = std::stod(o.check.substr(o.check.find("moved ") + 6));
+    EXPECT_GE(moved, 20.0) << o.check;
+    EXPECT_LE(moved, 40.0) << o.check;
+  }
+}
+
+}  // namespace
+}  // namespace meo
