@@ -2,6 +2,8 @@ add_executable(import_bench import_bench.cpp)
 target_link_libraries(import_bench PRIVATE meo_core)
 target_compile_definitions(import_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 
+add_executable(plausibility_bench plausibility_bench.cpp)
+target_link_libraries(plausibility_bench PRIVATE meo_core)
 add_executable(edit_bench edit_bench.cpp)
 target_link_libraries(edit_bench PRIVATE meo_core)
 target_compile_definitions(edit_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")

@@ -256,7 +256,19 @@ void print_summary(const EditReport& r) {
   for (const auto& o : r.ops) {
     std::printf("  %s %s\n    frames %d-%d (%.2f-%.2f s): %s\n", o.passed ? "ok  " : "FAIL", o.text.c_str(), o.first,
                 o.last, o.first / r.fps, o.last / r.fps, o.check.c_str());
+    if (o.stance_frames > 0) {
+      std::printf("    planted foot kept on %d frames: the pelvis moved instead (up to %.3f m down)\n", o.stance_frames,
+                  o.stance_drop);
+    }
   }
+  // docs/MEO_LANGUAGE.md, "Plausibility".
+  const Plausibility& p = r.plausibility;
+  if (p.planted_frames > 0 || !p.plausible()) {
+    std::printf("  feet: planted on %d of %d source-planted frames, worst rise %.3f m, through the floor %.3f m%s%s\n",
+                p.planted_frames - p.planted_lost, p.planted_frames, p.worst_rise, std::max(0.0, p.worst_penetration),
+                p.plausible() ? "" : ": ", p.problem.c_str());
+  }
+  for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 
 }  // namespace meo::cli

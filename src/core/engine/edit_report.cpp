@@ -107,6 +107,7 @@ std::string report_to_json(const EditReport& r, int indent) {
               {"foot_cleanup", r.times.foot_cleanup},
               {"retime", r.times.retime},
               {"metrics", r.times.metrics},
+              {"plausibility", r.times.plausibility},
               {"total", r.times.total}}}};
   return j.dump(indent);
 }

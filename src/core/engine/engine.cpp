@@ -213,9 +213,11 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, con
   double error = 0;
   MotionAnalysis after(edited, before.body().height, before.body().floor);
   Plausibility& p = report->plausibility;
+  const auto t_plausibility = Clock::now();
   const int blend = std::max(1, static_cast<int>(std::lround(0.1 * before.fps())));  // as the foot clean-up's
   p = measure_plausibility(before, after, moved_on_purpose(n, edits.left_moved, windows, blend),
                            moved_on_purpose(n, edits.right_moved, windows, blend), windows);
+  report->times.plausibility = ms_since(t_plausibility);
   const double s = before.body().scale;
   std::string broke;
   if (p.planted_lost > 0) {

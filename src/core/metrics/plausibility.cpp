@@ -13,13 +13,14 @@ namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-// The angular velocity of `joint` between frames f and f + 1 (rad per frame, as a rotation vector).
+// The rotation step of `joint` from frame f to f + 1 as a rotation vector (radians; the
+// small-angle form 2 sin(a/2) axis, exact to 0.1% below 9 degrees a frame, and cheap).
 Vec3 angular_step(const Motion& m, int f, int joint) {
   const Quat d = m.rotation(f + 1, joint) * m.rotation(f, joint).conjugate();
-  const Eigen::AngleAxisd aa(d.w() < 0 ? Quat(-d.w(), -d.x(), -d.y(), -d.z()) : d);
-  return aa.axis() * aa.angle();
+  return (d.w() < 0 ? -2.0 : 2.0) * d.vec();
 }
 
+// Largest angular velocity and acceleration of any joint over frames [from, to] (steps inside it).
 void angular(const Motion& m, int from, int to, double* velocity, double* acceleration) {
   const double fps = m.fps();
   for (int j = 0; j < m.joint_count(); ++j) {
@@ -58,8 +59,10 @@ Plausibility measure_plausibility(const MotionAnalysis& before, const MotionAnal
     const int toe = side == 0 ? kLeftFoot : kRightFoot;
     for (int joint : {ankle, toe}) {
       const double floor = before.lowest(joint);
-      for (int f = 0; f < n; ++f) {
-        p.worst_penetration = std::max(p.worst_penetration, floor - after.position(f, joint).y());
+      for (const Window& w : windows) {  // outside the windows the motion is the source's
+        for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
+          p.worst_penetration = std::max(p.worst_penetration, floor - after.position(f, joint).y());
+        }
       }
     }
     const std::vector<bool>& moved = side == 0 ? left_moved : right_moved;
@@ -81,8 +84,12 @@ Plausibility measure_plausibility(const MotionAnalysis& before, const MotionAnal
     p.skating /= skate_frames;
     p.skating_source /= skate_frames;
   }
-  angular(after.motion(), 0, n - 1, &p.max_angular_velocity, &p.max_angular_acceleration);
-  angular(before.motion(), 0, n - 1, &p.max_angular_velocity_source, &p.max_angular_acceleration_source);
+  // Inside the windows (and 2 frames around them), where the edit differs from the source.
+  for (const Window& w : windows) {
+    const int from = std::max(0, w.first - 2), to = std::min(n - 1, w.last + 2);
+    angular(after.motion(), from, to, &p.max_angular_velocity, &p.max_angular_acceleration);
+    angular(before.motion(), from, to, &p.max_angular_velocity_source, &p.max_angular_acceleration_source);
+  }
   for (const Window& w : windows) {
     for (int edge : {w.first, w.last}) {
       for (int f = std::max(1, edge - 2); f <= std::min(n - 3, edge + 2); ++f) {

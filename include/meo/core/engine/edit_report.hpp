@@ -14,6 +14,7 @@ namespace meo {
 
 struct StageTimes {  // milliseconds
   double resolve_and_edit = 0, infill = 0, foot_cleanup = 0, retime = 0, metrics = 0, total = 0;
+  double plausibility = 0;  // part of `metrics`: the plausibility report
 };
 
 struct EditReport {

@@ -20,10 +20,12 @@ struct Plausibility {
   int planted_frames = 0;
   int planted_lost = 0;
   double worst_rise = 0;         // m: the highest a planted ankle rose above its source place
-  double worst_penetration = 0;  // m: the deepest an ankle or toe went below its lowest point in the source
+  double worst_penetration = 0;  // m: the deepest an ankle or toe went below its lowest point in the source (in the windows)
   double skating = 0, skating_source = 0;  // m/s: mean horizontal speed of the planted feet
-  double max_angular_velocity = 0, max_angular_velocity_source = 0;          // deg/s, any joint
-  double max_angular_acceleration = 0, max_angular_acceleration_source = 0;  // deg/s^2
+  // deg/s and deg/s^2, any joint, inside the edit windows (and 2 frames around them), where the edit
+  // differs from the source
+  double max_angular_velocity = 0, max_angular_velocity_source = 0;
+  double max_angular_acceleration = 0, max_angular_acceleration_source = 0;
   double edge_jerk = 0, edge_jerk_source = 0;  // m/s^3: the largest joint jerk within 2 frames of a window edge
   std::string problem;  // what breaks plausibility, in words ("" when nothing: no lost contact, no penetration)
   bool plausible() const { return problem.empty(); }
