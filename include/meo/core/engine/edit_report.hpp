@@ -8,11 +8,13 @@
 
 #include "meo/core/engine/constraints.hpp"
 #include "meo/core/engine/operators.hpp"
+#include "meo/core/metrics/plausibility.hpp"
 
 namespace meo {
 
 struct StageTimes {  // milliseconds
   double resolve_and_edit = 0, infill = 0, foot_cleanup = 0, retime = 0, metrics = 0, total = 0;
+  double plausibility = 0;  // part of `metrics`: the plausibility report
 };
 
 struct EditReport {
@@ -29,6 +31,7 @@ struct EditReport {
   std::vector<int> preserved;
   std::vector<Window> windows;
   int foot_cleanup_frames = 0;
+  Plausibility plausibility;  // feet, penetration, skating, angular speed, jerk (metrics/plausibility.hpp)
   double g_mpjpe = 0;  // metres, to the loaded motion (time-corresponded after retiming)
   int fidelity_passed = 0, fidelity_total = 0;
   double fidelity_score() const { return fidelity_total ? static_cast<double>(fidelity_passed) / fidelity_total : 0.0; }
