@@ -67,6 +67,12 @@ add_test(NAME blender_addon
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
 set_tests_properties(blender_addon PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+# Write-back of only what an edit changed, on clips Blender's BVH importer reads (sparse Bezier, dense).
+add_test(NAME blender_writeback
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_writeback_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
+set_tests_properties(blender_writeback PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "writeback: all passed"
+  ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
 
 # The CLI on real data: info, convert (canonical, resampled), render.
 if(TARGET meo_cli)

@@ -22,7 +22,7 @@ scene frame over the keyed range; the clip's rate is scene fps / d (snapped to a
 within 0.01, as meo's BVH reader does). An edit is written back on the same grid.
 """
 import math
-from typing import List, Optional, Sequence, Tuple
+from typing import List, Optional, Tuple
 
 import numpy as np
 from mathutils import Euler, Quaternion
@@ -31,7 +31,6 @@ from mathutils import Euler, Quaternion
 Z_UP_TO_Y_UP = Quaternion((1.0, 0.0, 0.0), -math.pi / 2)
 
 ROTATION_PATHS = ("rotation_quaternion", "rotation_euler", "rotation_axis_angle")
-LINEAR = 1  # Keyframe.interpolation enum value of 'LINEAR' (CONSTANT 0, LINEAR 1, BEZIER 2)
 
 
 class ConvertError(ValueError):
@@ -262,7 +261,7 @@ class Clip:
     @classmethod
     def written(cls, layout: Layout, frames: np.ndarray, fps: float, keys: np.ndarray, location: np.ndarray,
                 root: np.ndarray) -> "Clip":
-        """The clip of an action write_action made (no need to read its F-curves back)."""
+        """The clip of an action writeback.write_action made (no need to read its F-curves back)."""
         self = cls.__new__(cls)
         self.layout, self.frames, self.fps, self.keys, self.location, self.root = layout, frames, fps, keys, location, root
         self.rotations = layout.meo_from_keys(keys)
@@ -271,99 +270,3 @@ class Clip:
     def motion(self, meo):
         return meo.Motion.from_arrays(self.layout.names, self.layout.parents, self.layout.offsets, self.rotations,
                                       self.root, self.fps)
-
-
-# --- writing an action ----------------------------------------------------------------------------
-
-def _same_rotations(a: np.ndarray, b: np.ndarray, tol: float = 1e-12) -> bool:
-    return a.shape == b.shape and bool((1.0 - np.abs((a * b).sum(axis=-1)) <= tol).all())
-
-
-def _write_curves(action, bone: str, prop: str, frames: np.ndarray, values: np.ndarray) -> None:
-    path = _path(bone, prop)
-    for i in range(values.shape[1]):
-        fc = action.fcurves.new(path, index=i, action_group=bone)
-        fc.keyframe_points.add(len(frames))
-        co = np.empty(2 * len(frames))
-        co[0::2] = frames
-        co[1::2] = values[:, i]
-        fc.keyframe_points.foreach_set("co", co)
-        fc.keyframe_points.foreach_set("interpolation", [LINEAR] * len(frames))
-        fc.update()
-
-
-def _remove_curves(action, bone: str, props: Sequence[str]) -> None:
-    paths = {_path(bone, p) for p in props}
-    for fc in [fc for fc in action.fcurves if fc.data_path in paths]:
-        action.fcurves.remove(fc)
-
-
-def _host_values(mode: str, q: np.ndarray, first: Optional[np.ndarray]) -> Tuple[str, np.ndarray]:
-    """Keys for one bone in its rotation mode from (F, 4) x y z w; quaternions kept on one
-    hemisphere, starting on the base key's (`first`, w x y z); Euler angles continuous."""
-    if mode == "QUATERNION":
-        wxyz = q[:, [3, 0, 1, 2]].copy()
-        ref = first if first is not None else wxyz[0]
-        for f in range(len(wxyz)):
-            if np.dot(wxyz[f], ref) < 0:
-                wxyz[f] = -wxyz[f]
-            ref = wxyz[f]
-        return "rotation_quaternion", wxyz
-    if mode == "AXIS_ANGLE":
-        out = np.empty((len(q), 4))
-        for f in range(len(q)):
-            axis, angle = Quaternion((q[f, 3], q[f, 0], q[f, 1], q[f, 2])).to_axis_angle()
-            out[f] = [angle, axis.x, axis.y, axis.z]
-        return "rotation_axis_angle", out
-    out = np.empty((len(q), 3))
-    prev = Euler(first, mode) if first is not None else None
-    for f in range(len(q)):
-        quat = Quaternion((q[f, 3], q[f, 0], q[f, 1], q[f, 2]))
-        e = quat.to_euler(mode, prev) if prev is not None else quat.to_euler(mode)
-        out[f] = e[:]
-        prev = e
-    return "rotation_euler", out
-
-
-def write_action(base_action, base: Clip, motion, name: str, scene):
-    """A new action `name`: a copy of `base_action` in which the bones meo changed (and the root's
-    location when it moved) are re-keyed from `motion`, on the base's grid (first key, step scene
-    fps / motion fps). Bones meo did not change keep their F-curves exactly. Returns (action,
-    changed bone names, the new action's Clip)."""
-    layout = base.layout
-    rotations = motion.local_rotations()
-    root = motion.root_translations()
-    if motion.joint_names != layout.names:
-        raise ConvertError("meo returned a motion on another skeleton (%d joints for the armature's %d)"
-                           % (len(motion.joint_names), len(layout.names)))
-    keys = layout.keys_from_meo(rotations)
-    frames = base.frames[0] + (scene_fps(scene) / motion.fps) * np.arange(motion.frame_count)
-    same_timing = motion.frame_count == len(base.frames) and abs(motion.fps - base.fps) < 1e-9
-    if same_timing:
-        frames = base.frames
-    action = base_action.copy()
-    action.name = name
-    changed: List[str] = []
-    for j, bone in enumerate(layout.bones):
-        if same_timing and _same_rotations(keys[:, j], base.keys[:, j]):
-            keys[:, j] = base.keys[:, j]  # kept: the base's F-curves stay
-            continue
-        changed.append(bone)
-        mode = layout.modes[bone]
-        first = None
-        if mode == "QUATERNION":
-            first = base.keys[0, j][[3, 0, 1, 2]]
-        elif mode != "AXIS_ANGLE":
-            first = np.array(Quaternion(base.keys[0, j][[3, 0, 1, 2]]).to_euler(mode)[:])
-        prop, values = _host_values(mode, keys[:, j], first)
-        _remove_curves(action, bone, ROTATION_PATHS)
-        _write_curves(action, bone, prop, frames, values)
-    location = layout.location_from_root(root)
-    if same_timing and np.abs(root - base.root).max() <= 1e-9:
-        location, root = base.location, base.root
-    else:
-        _remove_curves(action, layout.bones[0], ("location",))
-        _write_curves(action, layout.bones[0], "location", frames, location)
-        if layout.bones[0] not in changed:
-            changed.append(layout.bones[0])
-    return action, changed, Clip.written(layout, frames, motion.fps, keys, location, root)

@@ -1,7 +1,7 @@
 """Operators meo.edit and meo.reset (docs/ARCHITECTURE.md, "Blender add-on")."""
 import bpy
 
-from . import convert, finder, sessions
+from . import convert, finder, sessions, writeback
 
 
 def _selected(settings, action) -> int:
@@ -84,7 +84,7 @@ class MEO_OT_edit(bpy.types.Operator):
         root_name = settings.motions[0].action.name if settings.motions[0].action else action.name
         name = "%s_meo_%d" % (root_name, edit.index)
         with state.session.motion(edit.index) as m:
-            new_action, changed, clip = convert.write_action(base_item.action, state.clips[base_item.index], m, name,
+            new_action, changed, clip = writeback.write_action(base_item.action, state.clips[base_item.index], m, name,
                                                              scene)
         new_action.use_fake_user = True  # kept in the file while another motion is viewed
         state.clips.append(clip)  # clips[i] is motion_i's (a Blender undo may drop list items, not motions)
