@@ -17,6 +17,7 @@ add_library(meo_core STATIC
   gltf/gltf_sampling.cpp
   gltf/gltf_reader.cpp
   gltf/gltf_writer.cpp
+  gltf/gltf_template.cpp
   bvh/bvh_layout.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp

@@ -51,6 +51,18 @@ for cmd in "${listed[@]}"; do
   checked=$((checked + 1))
 done
 
+# meo edit without -o: one line naming the fix, exit 2, nothing run (the clip need not exist).
+"$meo" edit clip.bvh "raise your right arm" out.glb >"$work/out" 2>"$work/err"
+rc=$?
+[ "$rc" = 2 ] || fail "meo edit with a positional output exited $rc"
+[ "$(wc -l <"$work/err")" = 1 ] && grep -q 'needs -o: meo edit clip.bvh "raise your right arm" -o out.glb' "$work/err" \
+  || fail "meo edit with a positional output: $(cat "$work/err")"
+"$meo" edit clip.bvh "raise your right arm" >"$work/out" 2>"$work/err"
+[ $? = 2 ] && [ "$(wc -l <"$work/err")" = 1 ] && grep -q "no output file: add -o" "$work/err" \
+  || fail "meo edit without an output: $(cat "$work/err")"
+"$meo" edit clip.bvh raise your arm >"$work/out" 2>"$work/err"
+[ $? = 2 ] && grep -q "quote it" "$work/err" || fail "meo edit with an unquoted instruction: $(cat "$work/err")"
+
 # Help for a command that does not exist: an error and the list, exit 2.
 "$meo" help no-such-command >"$work/out" 2>"$work/err"
 rc=$?

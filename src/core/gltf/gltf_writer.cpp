@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "gltf_internal.hpp"
+#include "gltf_template.hpp"
 #include "meo/core/io/file_output.hpp"
 
 namespace meo {
@@ -54,14 +55,15 @@ struct Unfold {  // the template's scene transform above the skeleton root (inve
   double scl = 1.0;
 };
 
-// The animation of `motion` on nodes `node_of[j]`, replacing the model's animations. Local values
-// are unfolded with `above` for the root and divided by `parent_scale[j]` for translations.
+// The animation of `motion` on nodes `node_of[j]`, replacing the model's animations, key f at
+// `start` + f / fps. Local values are unfolded with `above` for the root and divided by
+// `parent_scale[j]` for translations.
 Status add_animation(const Motion& motion, const std::vector<int>& node_of, const Unfold& above,
-                     const std::vector<double>& parent_scale, tinygltf::Model* m) {
+                     const std::vector<double>& parent_scale, double start, tinygltf::Model* m) {
   const Skeleton& sk = motion.skeleton();
   const int frames = motion.frame_count(), joints = motion.joint_count();
   std::vector<float> times(static_cast<size_t>(frames));
-  for (int f = 0; f < frames; ++f) times[static_cast<size_t>(f)] = static_cast<float>(f / motion.fps());
+  for (int f = 0; f < frames; ++f) times[static_cast<size_t>(f)] = static_cast<float>(start + f / motion.fps());
   m->animations.clear();
   tinygltf::Animation anim;
   anim.name = motion.source_name().empty() ? "meo" : "meo motion";
@@ -192,6 +194,7 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
   std::vector<int> node_of(static_cast<size_t>(joints));
   std::vector<double> parent_scale(static_cast<size_t>(joints), 1.0);
   Unfold above;
+  double start = 0;
   if (options.template_path.empty()) {
     auto fresh = fresh_model(motion);
     if (!fresh) return fresh.status();
@@ -201,6 +204,12 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
     auto loaded = gltf::load_model_file(options.template_path);
     if (!loaded) return loaded.status();
     m = std::move(loaded).value();
+    // The template's time base is kept and its old animation removed with all it alone used
+    // (gltf_template.hpp).
+    auto first = gltf::first_key_time(m, options.template_path);
+    if (!first) return first.status();
+    start = *first;
+    gltf::drop_animations(&m);
     const std::vector<int> parent = gltf::node_parents(m);
     const Skeleton& sk = motion.skeleton();
     // Node by name: the template's skin joints first, then any node.
@@ -244,7 +253,7 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
     if (m.buffers.empty()) m.buffers.emplace_back();
     for (auto& b : m.buffers) b.uri.clear();  // buffer 0 in the GLB chunk, the others embedded
   }
-  const Status s = add_animation(motion, node_of, above, parent_scale, &m);
+  const Status s = add_animation(motion, node_of, above, parent_scale, start, &m);
   if (!s.ok()) return s;
   std::ostringstream out;
   tinygltf::TinyGLTF writer;

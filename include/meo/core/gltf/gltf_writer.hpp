@@ -17,7 +17,10 @@ struct GltfWriteOptions {
   bool binary = false;  // GLB instead of glTF JSON (buffers embedded as a data URI)
   // A .gltf/.glb whose meshes, skins, materials and nodes are kept, only its animations replaced
   // by the motion's (joints matched by node name; every motion joint must name a node). The
-  // template's scene transforms above the skeleton root are unfolded again. "" = none.
+  // template's scene transforms above the skeleton root are unfolded again; its time base is kept
+  // (key f at the template's first key time + f / fps, as its reading put that time at frame 0);
+  // the accessors, buffer views and buffer bytes only its old animations used are dropped.
+  // "" = none.
   std::string template_path;
 };
 
