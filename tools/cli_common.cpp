@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "meo/core/engine/edit_report.hpp"
 #include "meo/core/io/file_output.hpp"
@@ -179,6 +180,30 @@ bool options_fit_format(const std::string& path, const MotionReadOptions& o) {
   return false;
 }
 
+// A body under 0.5 m or over 2.5 m at rest (the largest extent of its rest pose: the height, or
+// the arm span of a T-pose) was most likely read in the wrong unit: a warning names --units
+// (docs/ARCHITECTURE.md, "The command line").
+namespace {
+void warn_implausible_size(const std::string& path, const Motion& m) {
+  const Skeleton& sk = m.skeleton();
+  std::vector<Vec3> world(static_cast<size_t>(sk.joint_count()));
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int j = 0; j < sk.joint_count(); ++j) {
+    const Joint& joint = sk.joint(j);
+    world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero());
+    lo = lo.cwiseMin(world[static_cast<size_t>(j)]);
+    hi = hi.cwiseMax(world[static_cast<size_t>(j)]);
+  }
+  if (sk.joint_count() < 2) return;
+  const double size = (hi - lo).maxCoeff();
+  if (!(size < 0.5 || size > 2.5)) return;
+  std::fprintf(stderr,
+               "meo: warning: %s: the body is %.2f m tall (or wide) at rest, read as %g metres per file unit; "
+               "if that unit is wrong, give the file's with --units (m, cm, mm, inch, cmu)\n",
+               path.c_str(), size, m.source_unit_scale());
+}
+}  // namespace
+
 bool load_motion(const std::string& path, const MotionReadOptions& options, Motion* out) {
   if (!options_fit_format(path, options)) return false;
   auto m = read_motion_file(path, options);
@@ -186,6 +211,7 @@ bool load_motion(const std::string& path, const MotionReadOptions& options, Moti
     std::fprintf(stderr, "meo: %s\n", m.status().message().c_str());
     return false;
   }
+  warn_implausible_size(path, *m);
   *out = std::move(m).value();
   return true;
 }

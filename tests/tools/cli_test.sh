@@ -13,6 +13,12 @@ grep -q "left_wrist      lHand" <<<"$info" || fail "info mapping table"
 
 "$meo" info "$mocap/cmu-daz/salsa/01.bvh" --input-fps 60 | grep -q "at 60 fps (--input-fps)" || fail "--input-fps"
 
+# A body of implausible size (under 0.5 m or over 2.5 m) warns, naming --units; a plausible one does not.
+"$meo" info "$mocap/bandai-eval/dataset-1_walk_normal_001.bvh" --units m >/dev/null 2>"$work/err"
+grep -q "warning: .*the body is 1[0-9][0-9]\.[0-9][0-9] m tall.*--units" "$work/err" || fail "no size warning for --units m: $(cat "$work/err")"
+"$meo" info "$mocap/bandai-eval/dataset-1_walk_normal_001.bvh" >/dev/null 2>"$work/err"
+[ ! -s "$work/err" ] || fail "a warning for a plausible body: $(cat "$work/err")"
+
 "$meo" convert "$mocap/cmu-mb/01_01.bvh" "$work/c.bvh" --canonical --fps 20 >/dev/null
 "$meo" info "$work/c.bvh" | grep -q "rig          smpl" || fail "canonical BVH is not recognised as the canonical body"
 "$meo" info "$work/c.bvh" | grep -q "at 20 fps" || fail "converted frame rate"
