@@ -12,5 +12,5 @@ if [ -z "$blender" ] || [ ! -x "$blender" ]; then
 fi
 exec env -u PYTHONPATH "$blender" -b --factory-startup --python-exit-code 1 --python "$repo/tests/blender/writeback_test.py" -- \
   --addons "$addons" --meo-path "$repo/bindings/python" \
-  --sparse "$mocap/bandai-eval/dataset-1_walk_normal_001.bvh" --sparse "$mocap/cmu-daz/martial/04.bvh" \
-  --dense "$mocap/cmu-mb/131_01.bvh"
+  --sparse "$mocap/cmu-daz/martial/04.bvh" --sparse "$mocap/cmu-mb/131_02.bvh" \
+  --dense "$mocap/cmu-mb/131_02.bvh" --dense "$mocap/cmu-daz/salsa/10.bvh"

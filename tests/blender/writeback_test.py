@@ -111,8 +111,11 @@ def rotations(obj, action, frames):
 
 
 def angle(a, b):
-    d = np.abs((a * b).sum(axis=-1)).clip(0.0, 1.0)
-    return 2.0 * np.arccos(d)
+    """Radians between unit quaternions (x y z w): 0 for equal ones, accurate near 0."""
+    aw, bw = a[..., 3:], b[..., 3:]
+    v = aw * b[..., :3] - bw * a[..., :3] - np.cross(a[..., :3], b[..., :3])
+    w = (a * b).sum(axis=-1)
+    return 2.0 * np.arctan2(np.linalg.norm(v, axis=-1), np.abs(w))
 
 
 def location(action, bone, frames):
@@ -122,15 +125,17 @@ def location(action, bone, frames):
 
 
 def sparsify(action, every):
-    """Keeps keys on frames 1, 1+every, ... (and the last), Bezier with auto-clamped handles."""
+    """Keeps keys on frames 1, 1+every, ..., Bezier with auto-clamped handles."""
+    curves = []
     for fc in action.fcurves:
         co = np.empty(2 * len(fc.keyframe_points))
         fc.keyframe_points.foreach_get("co", co)
+        curves.append((fc.data_path, fc.array_index, fc.group.name if fc.group else "", co))
+    for fc in list(action.fcurves):
+        action.fcurves.remove(fc)
+    for path, index, group, co in curves:
         t, v = co[0::2], co[1::2]
         keep = (np.round(t - t[0]) % every == 0)
-        keep[-1] = True
-        path, index, group = fc.data_path, fc.array_index, fc.group.name if fc.group else ""
-        action.fcurves.remove(fc)
         new = action.fcurves.new(path, index=index, action_group=group)
         new.keyframe_points.add(int(keep.sum()))
         c = np.empty(2 * int(keep.sum()))
@@ -153,6 +158,14 @@ def evaluated(obj, scene, frames, names):
             v = M @ (ob.pose.bones[n].head if n in ob.pose.bones else ob.pose.bones[n[:-len("_End")]].tail)
             out[i, j] = (v[0], v[2], -v[1])
     return out * scene.unit_settings.scale_length
+
+
+def _bvh_importer_on_python_311():
+    """Blender 3.4's BVH importer opens files with mode 'rU', which Python 3.11 (Debian's Blender)
+    refuses: its module's open() is given the mode without the 'U'."""
+    import builtins
+    from io_anim_bvh import import_bvh
+    import_bvh.open = lambda file, mode="r", *a, **k: builtins.open(file, mode.replace("U", ""), *a, **k)
 
 
 def run_case(label, path, every):
@@ -185,7 +198,8 @@ def run_case(label, path, every):
     root_moved = float(np.abs(location(source, root, frames) - location(edited, root, frames)).max()) * 0.01
     no_change = [b for b in rewritten if moved[b] <= ROT_TOL and not (b == root and root_moved > LOC_TOL)]
     summary.append((label, len(rewritten), len(obj.pose.bones), len(no_change)))
-    print("%s: %d of %d bones rewritten: %s" % (label, len(rewritten), len(obj.pose.bones), ", ".join(rewritten)))
+    print("%s: %d of %d bones rewritten: %s" % (label, len(rewritten), len(obj.pose.bones),
+                                                ", ".join("%s (%.2g rad)" % (b, moved[b]) for b in rewritten)))
     print("%s: how: %s" % (label, dict(edited.get("meo_rewrite", {}))))
     check(not no_change, "%s: no bone rewritten without a real change (%s)"
           % (label, ", ".join("%s %.2g rad" % (b, moved[b]) for b in no_change) or "none"))
@@ -212,6 +226,7 @@ def run_case(label, path, every):
           % (label, err * 1000, len(clip_frames)))
 
 
+_bvh_importer_on_python_311()
 for p in args.sparse:
     run_case("sparse " + p.split("/")[-1], p, 5)
 for p in args.dense:
