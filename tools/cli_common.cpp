@@ -180,8 +180,8 @@ bool options_fit_format(const std::string& path, const MotionReadOptions& o) {
   return false;
 }
 
-// A body under 0.5 m or over 2.5 m at rest (the largest extent of its rest pose: the height, or
-// the arm span of a T-pose) was most likely read in the wrong unit: a warning names --units
+// A body under 0.5 m or over 2.5 m at rest (the largest extent of its rest pose below the root
+// joint: the height, or the arm span of a T-pose) was most likely read in the wrong unit: a warning names --units
 // (docs/ARCHITECTURE.md, "The command line").
 namespace {
 void warn_implausible_size(const std::string& path, const Motion& m) {
@@ -191,10 +191,11 @@ void warn_implausible_size(const std::string& path, const Motion& m) {
   for (int j = 0; j < sk.joint_count(); ++j) {
     const Joint& joint = sk.joint(j);
     world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero());
+    if (j == 0) continue;  // the root may sit far from the body (Bandai's joint_Root above Hips)
     lo = lo.cwiseMin(world[static_cast<size_t>(j)]);
     hi = hi.cwiseMax(world[static_cast<size_t>(j)]);
   }
-  if (sk.joint_count() < 2) return;
+  if (sk.joint_count() < 3) return;
   const double size = (hi - lo).maxCoeff();
   if (!(size < 0.5 || size > 2.5)) return;
   std::fprintf(stderr,
