@@ -13,6 +13,11 @@ grep -q "left_wrist      lHand" <<<"$info" || fail "info mapping table"
 
 "$meo" info "$mocap/cmu-daz/salsa/01.bvh" --input-fps 60 | grep -q "at 60 fps (--input-fps)" || fail "--input-fps"
 
+# docs/RIGS.md's example rig map works on the file it names (a map replaces detection).
+sed -n '/^## A JSON rig map/,$p' "$(dirname "$0")/../../docs/RIGS.md" | sed -n '/^```json/,/^```$/p' | sed '1d;$d' >"$work/map.json"
+"$meo" info "$mocap/bandai-eval/dataset-1_walk_normal_001.bvh" --rig "$work/map.json" 2>"$work/err" \
+  | grep -q "rig          bandai_by_hand (21 of 22" || fail "docs/RIGS.md's rig map: $(cat "$work/err")"
+
 # A body of implausible size (under 0.5 m or over 2.5 m) warns, naming --units; a plausible one does not.
 "$meo" info "$mocap/bandai-eval/dataset-1_walk_normal_001.bvh" --units m >/dev/null 2>"$work/err"
 grep -q "warning: .*the body is 1[0-9][0-9]\.[0-9][0-9] m tall.*--units" "$work/err" || fail "no size warning for --units m: $(cat "$work/err")"
