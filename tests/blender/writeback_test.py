@@ -35,7 +35,7 @@ args = ap.parse_args(argv)
 sys.path.insert(0, args.addons)
 assert addon_utils.enable("meo_blender", default_set=True, handle_error=None) is not None, "the add-on did not enable"
 bpy.context.preferences.addons["meo_blender"].preferences.meo_path = args.meo_path
-from meo_blender import sessions  # noqa: E402
+from meo_blender import finder, sessions  # noqa: E402
 
 ROT_TOL, LOC_TOL, POS_TOL = 1e-5, 1e-6, 1e-3
 # Where the limbs start, across the rigs' naming (bandai, CMU MotionBuilder, CMU Daz).
@@ -171,7 +171,10 @@ def _bvh_importer_on_python_311():
 def run_case(label, path, every):
     scene = bpy.data.scenes.new(label)
     bpy.context.window.scene = scene
-    bpy.ops.import_anim.bvh(filepath=path, global_scale=0.01, frame_start=1, use_fps_scale=False,
+    # At the file's own unit (meo's detection: CMU MotionBuilder clips are not centimetres), so
+    # the armature is a body of human size in metres.
+    meo = finder.get(args.meo_path)
+    bpy.ops.import_anim.bvh(filepath=path, global_scale=meo.load(path).unit_scale, frame_start=1, use_fps_scale=False,
                             update_scene_fps=True, update_scene_duration=True)
     obj = bpy.context.active_object
     source = obj.animation_data.action
@@ -195,7 +198,7 @@ def run_case(label, path, every):
     r0, r1 = rotations(obj, source, frames), rotations(obj, edited, frames)
     moved = {b: float(angle(r0[b], r1[b]).max()) for b in r0}
     root = obj.data.bones[0].name if obj.data.bones[0].parent is None else [b for b in obj.data.bones if b.parent is None][0].name
-    root_moved = float(np.abs(location(source, root, frames) - location(edited, root, frames)).max()) * 0.01
+    root_moved = float(np.abs(location(source, root, frames) - location(edited, root, frames)).max())  # metres
     no_change = [b for b in rewritten if moved[b] <= ROT_TOL and not (b == root and root_moved > LOC_TOL)]
     summary.append((label, len(rewritten), len(obj.pose.bones), len(no_change)))
     print("%s: %d of %d bones rewritten: %s" % (label, len(rewritten), len(obj.pose.bones),
