@@ -262,6 +262,11 @@ if(TARGET meo_cli)
                    ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
   set_tests_properties(gltf_validator PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
                        PASS_REGULAR_EXPRESSION "gltf validator: ok")
+  add_test(NAME gltf_template_host
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/gltf_template_test.sh $<TARGET_FILE:meo_cli>
+                   ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
+  set_tests_properties(gltf_template_host PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "gltf template test: ok")
 endif()
 add_executable(gltf_fk_dump host/gltf_fk_dump.cpp)
 target_link_libraries(gltf_fk_dump PRIVATE meo_core nlohmann_json::nlohmann_json)
