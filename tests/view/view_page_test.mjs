@@ -1,9 +1,13 @@
 // meo view: the page loads from file:// without console errors, draws a non-blank canvas, frame 0
-// differs from the middle frame, play() advances frames, the timeline has the edit's windows.
+// differs from the middle frame, play() advances frames, the timeline has the edit's windows; the
+// floor is at the motions' ground and the camera sees every joint of every shown motion over the
+// clip (side by side too, and on a clip whose root starts 3 m from the origin). Writes
+// OUTDIR/view_floor.png, view_side.png and view_far.png (docs/view_*.png).
 // node view_page_test.mjs MEO CLIP OUTDIR
 import { execFileSync } from 'node:child_process';
 import { readFileSync, statSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
+import { dirname } from 'node:path';
 import { requireChromium, launch, watchErrors, canvasPixels, foreground, differing, check } from './common.mjs';
 
 requireChromium();
@@ -17,6 +21,9 @@ run(['edit', clip, 'faster', '-o', `${out}/view_faster.bvh`, '--report', `${out}
 run(['view', clip, `${out}/view_edited.bvh`, `${out}/view_faster.bvh`, '--report', `${out}/view_report.json`,
      '--report', `${out}/view_faster.json`, '-o', `${out}/view_speed.html`]);
 console.log(`view.html: ${(statSync(`${out}/view.html`).size / 1e6).toFixed(2)} MB`);
+// A clip whose root starts 2.96 m from the origin (the farthest in the data).
+const far = `${dirname(dirname(clip))}/cmu-daz/indian/15.bvh`;
+run(['view', far, '-o', `${out}/view_far.html`]);
 
 // --report alone: the report's program runs again on the clip; the page holds the source and the edit.
 run(['view', clip, '--report', `${out}/view_report.json`, '-o', `${out}/view_rerun.html`]);
@@ -88,6 +95,21 @@ try {
   check(bones.worst < 0.004, `bone lengths agree between frames to ${(bones.worst * 1000).toFixed(1)} mm`, failures);
   check(bones.pelvis > 0.6 && bones.pelvis < 1.3, `pelvis ${bones.pelvis.toFixed(2)} m above the lowest joint`, failures);
 
+  // Framing: the floor at the lowest joint of the shown motions, every joint in view over the clip;
+  // side by side, the motions' bounds apart and still all in view.
+  const framed = async (p, label) => {
+    const fr = await p.evaluate(() => window.meo.framing());
+    check(Math.abs(fr.floor - fr.bounds[1]) < 1e-6, `${label}: the floor at the motions' ground (y = ${fr.floor.toFixed(3)} m)`, failures);
+    check(fr.inView >= 0.999, `${label}: ${(fr.inView * 100).toFixed(1)}% of the joints over the clip in view`, failures);
+  };
+  await page.evaluate(() => window.meo.seek(60));
+  await framed(page, 'cmu-cc 007_01');
+  await page.screenshot({ path: `${out}/view_floor.png` });
+  await page.evaluate(() => window.meo.setSide(true));
+  await framed(page, 'side by side');
+  await page.screenshot({ path: `${out}/view_side.png` });
+  await page.evaluate(() => window.meo.setSide(false));
+
   // Keyboard: right arrow steps one frame.
   await page.evaluate(() => window.meo.seek(10));
   await page.keyboard.press('ArrowRight');
@@ -109,6 +131,15 @@ try {
   check(t.n < count, `"faster" is shorter (${t.n} of ${count} frames)`, failures);
   check(Math.abs(t.last - t.src) < 0.03, `its last frame shows source second ${t.last.toFixed(3)} (the source ends at ${t.src.toFixed(3)})`, failures);
   errors.push(...speedErrors);
+
+  const farPage = await browser.newPage();
+  const farErrors = watchErrors(farPage, 'far view');
+  await farPage.goto(pathToFileURL(`${out}/view_far.html`).href, { waitUntil: 'load' });
+  await farPage.waitForFunction(() => window.meo && window.meo.frameCount() > 0 && window.meo.firstFrameAt() > 0,
+                                { timeout: 15000 });
+  await framed(farPage, 'daz indian/15 (root 3 m from the origin)');
+  await farPage.screenshot({ path: `${out}/view_far.png` });
+  errors.push(...farErrors);
 
   check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join('; ') : ''}`, failures);
 } finally {

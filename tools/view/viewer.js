@@ -170,24 +170,100 @@
     return out.set(m.pos[o], m.pos[o + 1], m.pos[o + 2]);
   }
 
-  function frameCamera() {
-    const m = lead() || motions.find((x) => x);
-    if (!m) return;
-    // Look at the whole root path from the side, 3/4 in front.
-    let minX = Infinity, maxX = -Infinity, minZ = Infinity, maxZ = -Infinity, minY = Infinity;
+  // Bounds of m over its clip, every joint, frames sampled (and the last):
+  // [minX, minY, minZ, maxX, maxY, maxZ], metres. Cached: a motion's positions never change.
+  function boundsOf(m) {
+    if (m.bounds) return m.bounds;
+    const b = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
     const step = Math.max(1, Math.floor(m.frames / 400));
-    for (let f = 0; f < m.frames; f += step) {
-      const o = f * J * 3;
-      minX = Math.min(minX, m.pos[o]); maxX = Math.max(maxX, m.pos[o]);
-      minZ = Math.min(minZ, m.pos[o + 2]); maxZ = Math.max(maxZ, m.pos[o + 2]);
-      for (let j = 0; j < J; j++) minY = Math.min(minY, m.pos[o + j * 3 + 1]);
+    const add = (f) => {
+      for (let j = 0; j < J; j++) {
+        const o = (f * J + j) * 3;
+        for (let c = 0; c < 3; c++) {
+          const v = m.pos[o + c];
+          if (v < b[c]) b[c] = v;
+          if (v > b[c + 3]) b[c + 3] = v;
+        }
+      }
+    };
+    for (let f = 0; f < m.frames; f += step) add(f);
+    add(m.frames - 1);
+    m.bounds = b;
+    return b;
+  }
+
+  const SIDE_GAP = 0.4;  // metres between the bounds of motions shown side by side
+  // Each shown motion's shift along x (m.dx): 0, or side by side each one's bounds after the
+  // previous one's. No allocation (called every drawn frame).
+  function placeMotions() {
+    let cursor = null;
+    for (const m of motions) {
+      if (!m || !m.visible) continue;
+      m.dx = 0;
+      if (!state.side) continue;
+      const b = boundsOf(m);
+      if (cursor === null) {
+        cursor = b[3] + SIDE_GAP;
+      } else {
+        m.dx = cursor - b[0];
+        cursor += b[3] - b[0] + SIDE_GAP;
+      }
     }
-    grid.position.y = minY;
-    const cx = (minX + maxX) / 2, cz = (minZ + maxZ) / 2;
-    const extent = Math.min(12, Math.max(1.6, maxX - minX, maxZ - minZ));
-    controls.target.set(cx, minY + 0.9, cz);
-    camera.position.set(cx + extent * 0.8, minY + 1.3 + extent * 0.2, cz + extent * 1.2);
+  }
+
+  // The union of the shown motions' bounds over the clip (placed as drawn), or null.
+  function shownBounds() {
+    placeMotions();
+    let u = null;
+    for (const m of motions) {
+      if (!m || !m.visible) continue;
+      const b = boundsOf(m);
+      const s = [b[0] + m.dx, b[1], b[2], b[3] + m.dx, b[4], b[5]];
+      u = u ? [0, 1, 2].map((c) => Math.min(u[c], s[c])).concat([3, 4, 5].map((c) => Math.max(u[c], s[c]))) : s;
+    }
+    return u;
+  }
+
+  // The floor at the shown motions' ground (their lowest joint), and the camera fitted to all of
+  // them over the whole clip, 3/4 in front from the side; the Fit view button calls it again.
+  function frameCamera() {
+    const u = shownBounds();
+    if (!u) return;
+    grid.position.y = u[1];
+    const c = new Vector3((u[0] + u[3]) / 2, (u[1] + u[4]) / 2, (u[2] + u[5]) / 2);
+    const r = Math.max(0.5, 0.5 * Math.hypot(u[3] - u[0], u[4] - u[1], u[5] - u[2]));
+    const vfov = (camera.fov * Math.PI) / 180;
+    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * camera.aspect);
+    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.05;
+    const dir = new Vector3(0.55, 0.3, 1.0).normalize();
+    controls.target.copy(c);
+    camera.position.copy(c).addScaledVector(dir, dist);
+    camera.near = Math.max(0.01, dist / 500);
+    camera.far = Math.max(500, dist * 10);
+    camera.updateProjectionMatrix();
     controls.update();
+    dirty = true;
+  }
+
+  // Share of the shown motions' joints (every sampled frame) that the camera sees, for tests.
+  function framedShare() {
+    placeMotions();
+    camera.updateMatrixWorld();
+    let inside = 0, all = 0;
+    const v = new Vector3();
+    for (const m of motions) {
+      if (!m || !m.visible) continue;
+      const step = Math.max(1, Math.floor(m.frames / 100));
+      for (let f = 0; f < m.frames; f += step) {
+        for (let j = 0; j < J; j++) {
+          const o = (f * J + j) * 3;
+          v.set(m.pos[o] + m.dx, m.pos[o + 1], m.pos[o + 2]).project(camera);
+          all++;
+          if (Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1 && v.z < 1) inside++;
+        }
+      }
+    }
+    return all ? inside / all : 0;
   }
 
   function resize() {
@@ -212,7 +288,7 @@
     if (!L) return;
     const F = Math.min(L.frames - 1, Math.max(0, Math.floor(state.frame)));
     const t = srcTime(L, F);
-    let slot = 0;
+    placeMotions();
     for (const m of motions) {
       if (!m) continue;
       if (!m.visible) {
@@ -220,8 +296,7 @@
         continue;
       }
       const f = m === L ? F : state.align ? frameAt(m, t) : Math.min(m.frames - 1, F);
-      pose(m, f, state.side ? slot * 1.2 : 0);
-      slot++;
+      pose(m, f, m.dx);
     }
     if (state.follow) {
       rootOf(L, F, followNow);
@@ -379,7 +454,8 @@
   $('scrub').oninput = (e) => seek(e.target.value);
   $('speed').onchange = (e) => { state.speed = Number(e.target.value); };
   $('loop').onchange = (e) => { state.loop = e.target.checked; };
-  $('side').onchange = (e) => { state.side = e.target.checked; dirty = true; };
+  $('side').onchange = (e) => { state.side = e.target.checked; frameCamera(); };
+  $('reframe').onclick = () => frameCamera();
   $('follow').onchange = (e) => { state.follow = e.target.checked; dirty = true; };
   $('align').onchange = (e) => { state.align = e.target.checked; staticTimeline = null; dirty = true; };
   const tl = $('timeline');
@@ -444,6 +520,10 @@
     pause,
     motions: () => motions.filter((m) => m).map((m) => m.name),
     firstFrameAt: () => firstFrameAt,
+    // The floor's height (metres), the shown motions' bounds, the share of their joints in view.
+    framing: () => ({ floor: grid.position.y, bounds: shownBounds(), inView: framedShare() }),
+    reframe: frameCamera,
+    setSide: (on) => { state.side = !!on; $('side').checked = state.side; frameCamera(); },
     draws: () => draws,
     timings: () => timings,
     // Seconds of the source that frame f of motion i shows (its time map).
