@@ -234,13 +234,32 @@
     const r = Math.max(0.5, 0.5 * Math.hypot(u[3] - u[0], u[4] - u[1], u[5] - u[2]));
     const vfov = (camera.fov * Math.PI) / 180;
     const hfov = 2 * Math.atan(Math.tan(vfov / 2) * camera.aspect);
-    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.05;
+    const sphere = r / Math.sin(Math.min(vfov, hfov) / 2);  // the bounding sphere always fits
     const dir = new Vector3(0.55, 0.3, 1.0).normalize();
+    const corners = [];
+    for (let k = 0; k < 8; k++) corners.push(new Vector3(u[k & 1 ? 3 : 0], u[k & 2 ? 4 : 1], u[k & 4 ? 5 : 2]));
+    const v = new Vector3();
+    const place = (d) => {
+      camera.position.copy(c).addScaledVector(dir, d);
+      camera.lookAt(c);
+      camera.near = Math.max(0.01, d / 500);
+      camera.far = Math.max(500, d * 10);
+      camera.updateProjectionMatrix();
+      camera.updateMatrixWorld();
+    };
+    // The nearest distance at which the box's corners stay inside 92% of the view (bisection).
+    let lo = sphere * 0.2, hi = sphere;
+    for (let i = 0; i < 24; i++) {
+      const d = (lo + hi) / 2;
+      place(d);
+      const fits = corners.every((p) => {
+        v.copy(p).project(camera);
+        return Math.abs(v.x) <= 0.92 && Math.abs(v.y) <= 0.92 && v.z < 1 && v.z > -1;
+      });
+      if (fits) hi = d; else lo = d;
+    }
+    place(hi);
     controls.target.copy(c);
-    camera.position.copy(c).addScaledVector(dir, dist);
-    camera.near = Math.max(0.01, dist / 500);
-    camera.far = Math.max(500, dist * 10);
-    camera.updateProjectionMatrix();
     controls.update();
     dirty = true;
   }
