@@ -67,6 +67,12 @@ add_test(NAME blender_addon
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
 set_tests_properties(blender_addon PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+# The add-on finds meo in a venv beside it, with no preference and no environment variable.
+add_test(NAME blender_finder_venv
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_finder_venv_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_finder_venv PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "finder venv test: ok"
+  ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
 # Write-back of only what an edit changed, on clips Blender's BVH importer reads (sparse Bezier, dense).
 add_test(NAME blender_writeback
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_writeback_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)

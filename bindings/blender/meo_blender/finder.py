@@ -1,9 +1,22 @@
-"""Finding the meo Python package (docs/ARCHITECTURE.md, "Blender add-on"): importable as is, else
-from the add-on preference's folder, else from $MEO_PYTHONPATH (folders separated by os.pathsep)."""
+"""Finding the meo Python package (docs/ARCHITECTURE.md, "Blender add-on"): importable as is (e.g.
+installed into Blender's own site-packages), else from the add-on preference's folder, else from
+$MEO_PYTHONPATH (folders separated by os.pathsep), else from a venv beside the add-on (`venv/` or
+`.venv/` in the add-on's folder or the folder holding it: their lib/python3.*/site-packages)."""
+import glob
 import importlib
 import os
 import sys
 from typing import List, Optional
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def _venvs_beside() -> List[str]:
+    out = []
+    for base in (_HERE, os.path.dirname(_HERE)):
+        for name in ("venv", ".venv"):
+            out += sorted(glob.glob(os.path.join(base, name, "lib", "python3*", "site-packages")))
+    return out
 
 _meo = None
 
@@ -17,7 +30,7 @@ def _candidates(pref_path: str) -> List[str]:
     if pref_path:
         out.append(os.path.abspath(os.path.expanduser(pref_path)))
     out += [p for p in os.environ.get("MEO_PYTHONPATH", "").split(os.pathsep) if p]
-    return out
+    return out + _venvs_beside()
 
 
 def get(pref_path: str = "", pref_library: str = ""):
@@ -45,7 +58,8 @@ def get(pref_path: str = "", pref_library: str = ""):
         except OSError as e:  # the package is there but libmeo.so did not load
             problems.append("%s: %s" % (folder or "import meo", e))
     raise MeoNotFound("meo Python package not found: pip install it, or set the add-on preference 'meo package "
-                      "folder' (the folder holding meo/, e.g. <meo>/bindings/python) or $MEO_PYTHONPATH; "
+                      "folder' (the folder holding meo/, e.g. <meo>/bindings/python or a venv's site-packages) or "
+                      "$MEO_PYTHONPATH, or make a venv named venv beside the add-on; "
                       "$MEO_LIBRARY or the preference 'libmeo.so' names the library"
                       + (" (" + "; ".join(problems) + ")" if problems else ""))
 
