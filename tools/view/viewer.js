@@ -380,10 +380,27 @@
       g.fillStyle = col + '99';
       for (const [a, b] of L.contacts[side] || []) g.fillRect(x(a), y, Math.max(1, x(b) - x(a)), ch);
     }
-    g.fillStyle = '#888';
-    g.font = `${Math.round(ch * 0.9)}px sans-serif`;
-    g.fillText('L', 2, cy + ch * 0.85);
-    g.fillText('R', 2, cy + ch * 1.85);
+    // Lane labels at the left edge, outlined in the background colour so that they read over the
+    // bars without hiding them.
+    const dpr = window.devicePixelRatio || 1;
+    const label = (text, y, h, col) => {
+      const size = Math.round(Math.max(10 * dpr, Math.min(h * 0.85, 12 * dpr)));
+      g.font = `${size}px sans-serif`;
+      g.lineJoin = 'round';
+      g.lineWidth = 3 * dpr;
+      g.strokeStyle = '#15171a';
+      const ty = y + h / 2 + size * 0.35;
+      g.strokeText(text, 4 * dpr, ty);
+      g.fillStyle = col;
+      g.fillText(text, 4 * dpr, ty);
+    };
+    edits.forEach((m, k) => {
+      const retimed = (Array.isArray(m.report.ops) ? m.report.ops : []).some((op) => op && op.op === 'do_change_speed');
+      label(`${m.label || m.name}: edit windows (shaded), keys (bars)${retimed ? ', retime (outlined)' : ''}`,
+            k * laneH, laneH, m.color);
+    });
+    label('left foot contacts', cy, ch, '#7fb3ff');
+    label('right foot contacts', cy + ch + 1, ch, '#ffb37f');
     return c;
   }
 
