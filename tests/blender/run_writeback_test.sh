@@ -13,4 +13,5 @@ fi
 exec env -u PYTHONPATH "$blender" -b --factory-startup --python-exit-code 1 --python "$repo/tests/blender/writeback_test.py" -- \
   --addons "$addons" --meo-path "$repo/bindings/python" \
   --sparse "$mocap/cmu-daz/martial/04.bvh" --sparse "$mocap/cmu-mb/131_02.bvh" \
+  --irregular "$mocap/cmu-daz/salsa/10.bvh" \
   --dense "$mocap/cmu-mb/131_02.bvh" --dense "$mocap/cmu-daz/salsa/10.bvh"

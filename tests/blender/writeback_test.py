@@ -6,7 +6,8 @@ docs/ARCHITECTURE.md, "Blender add-on"), inside Blender:
 
 Each clip is imported with Blender's own BVH importer (its bones, its Euler modes). The sparse case
 keeps a key every 5 frames, Bezier with auto-clamped handles, as a hand-keyed action; the dense case
-keeps the importer's key on every frame. "raise your right arm" is then run through the add-on's
+keeps the importer's key on every frame; the irregular case keys off one grid (the add-on then
+samples every frame, and a changed bone may be re-keyed on them). "raise your right arm" is then run through the add-on's
 operator. Checks: every bone whose F-curves changed in any way (keys, handles, interpolation) really
 rotated by more than 1e-5 rad on some scene frame (or the root moved by more than 1e-6 m); the
 bones of the left arm, both legs and the head keep their F-curves bit for bit; the right arm did
@@ -29,6 +30,7 @@ ap.add_argument("--addons", required=True)
 ap.add_argument("--meo-path", required=True)
 ap.add_argument("--sparse", action="append", default=[])
 ap.add_argument("--dense", action="append", default=[])
+ap.add_argument("--irregular", action="append", default=[], help="sparse keys off one grid (per-frame samples)")
 ap.add_argument("--instruction", default="raise your right arm")
 args = ap.parse_args(argv)
 
@@ -124,8 +126,9 @@ def location(action, bone, frames):
     return np.array([[fc.evaluate(f) if fc else 0.0 for fc in fcs] for f in frames])
 
 
-def sparsify(action, every):
-    """Keeps keys on frames 1, 1+every, ..., Bezier with auto-clamped handles."""
+def sparsify(action, every, irregular=False):
+    """Keeps keys on frames 1, 1+every, ... (irregular: also those 3 past a multiple of 7, so the
+    keys lie off one grid), Bezier with auto-clamped handles."""
     curves = []
     for fc in action.fcurves:
         co = np.empty(2 * len(fc.keyframe_points))
@@ -135,7 +138,8 @@ def sparsify(action, every):
         action.fcurves.remove(fc)
     for path, index, group, co in curves:
         t, v = co[0::2], co[1::2]
-        keep = (np.round(t - t[0]) % every == 0)
+        k = np.round(t - t[0])
+        keep = (k % every == 0) | ((k % 7 == 3) if irregular else False)
         new = action.fcurves.new(path, index=index, action_group=group)
         new.keyframe_points.add(int(keep.sum()))
         c = np.empty(2 * int(keep.sum()))
@@ -168,7 +172,7 @@ def _bvh_importer_on_python_311():
     import_bvh.open = lambda file, mode="r", *a, **k: builtins.open(file, mode.replace("U", ""), *a, **k)
 
 
-def run_case(label, path, every):
+def run_case(label, path, every, irregular=False):
     scene = bpy.data.scenes.new(label)
     bpy.context.window.scene = scene
     # At the file's own unit (meo's detection: CMU MotionBuilder clips are not centimetres), so
@@ -179,7 +183,7 @@ def run_case(label, path, every):
     obj = bpy.context.active_object
     source = obj.animation_data.action
     if every > 1:
-        sparsify(source, every)
+        sparsify(source, every, irregular)
     before = snapshot(source)
     obj.meo.instruction = args.instruction
     try:
@@ -215,7 +219,7 @@ def run_case(label, path, every):
         check(bones is not None and not touched and max(moved[b] for b in bones) == 0.0,
               "%s: the %s (%d bones) keeps its F-curves bit for bit%s" % (label, limb, len(bones or []),
                                                                           (": " + ", ".join(touched)) if touched else ""))
-    if every > 1:
+    if every > 1 and not irregular:
         kept = all(np.array_equal(after[k][0][0][0::2], before[k][0][0][0::2]) and
                    all(kind[0] == "BEZIER" for kind in after[k][1])
                    for k in after if bone_of(k[0]) in rewritten and k in before)
@@ -232,6 +236,8 @@ def run_case(label, path, every):
 _bvh_importer_on_python_311()
 for p in args.sparse:
     run_case("sparse " + p.split("/")[-1], p, 5)
+for p in args.irregular:
+    run_case("irregular " + p.split("/")[-1], p, 5, irregular=True)
 for p in args.dense:
     run_case("dense " + p.split("/")[-1], p, 1)
 print("\nbones rewritten per case (rewritten / bones, of them without a real change):")
