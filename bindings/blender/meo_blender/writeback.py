@@ -1,5 +1,5 @@
 """An edited meo motion written back into a copy of the source action (docs/ARCHITECTURE.md,
-"Blender add-on"; bindings/blender/README.md, "What an edit writes").
+"Blender add-on"; bindings/blender/README.md, "What is kept, what is assumed").
 
 Only what the edit changed is rewritten:
 
