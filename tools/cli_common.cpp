@@ -190,7 +190,8 @@ void warn_implausible_size(const std::string& path, const Motion& m) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (int j = 0; j < sk.joint_count(); ++j) {
     const Joint& joint = sk.joint(j);
-    world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero());
+    const Vec3 above = joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Vec3::Zero();
+    world[static_cast<size_t>(j)] = joint.offset + above;
     if (j == 0) continue;  // the root may sit far from the body (Bandai's joint_Root above Hips)
     lo = lo.cwiseMin(world[static_cast<size_t>(j)]);
     hi = hi.cwiseMax(world[static_cast<size_t>(j)]);

@@ -64,7 +64,9 @@ void erase_dropped(std::vector<T>* v, const std::vector<char>& keep) {
   *v = std::move(out);
 }
 
-int remap(int i, const std::vector<int>& to) { return i >= 0 && static_cast<size_t>(i) < to.size() ? to[static_cast<size_t>(i)] : i; }
+int remap(int i, const std::vector<int>& to) {
+  return i >= 0 && static_cast<size_t>(i) < to.size() ? to[static_cast<size_t>(i)] : i;
+}
 
 // Compacts each buffer to the byte ranges the kept views cover; shifts the views.
 void compact_buffers(tinygltf::Model* m) {
@@ -90,7 +92,8 @@ void compact_buffers(tinygltf::Model* m) {
       while (out.size() % 4 != 0) out.push_back(0);
       moved[r.first] = {r.second, out.size()};
       const size_t end = std::min(r.second, data.size());
-      if (end > r.first) out.insert(out.end(), data.begin() + static_cast<long>(r.first), data.begin() + static_cast<long>(end));
+      if (end > r.first)
+        out.insert(out.end(), data.begin() + static_cast<long>(r.first), data.begin() + static_cast<long>(end));
     }
     for (auto& v : m->bufferViews) {
       if (v.buffer != static_cast<int>(b)) continue;
@@ -145,7 +148,8 @@ void drop_animations(tinygltf::Model* m) {
   std::vector<char> dropped_names(m->bufferViews.size(), 0);
   for (size_t a = 0; a < m->accessors.size(); ++a) {
     const int v = m->accessors[a].bufferView;
-    if (!keep_acc[a] && v >= 0 && static_cast<size_t>(v) < dropped_names.size()) dropped_names[static_cast<size_t>(v)] = 1;
+    if (!keep_acc[a] && v >= 0 && static_cast<size_t>(v) < dropped_names.size())
+      dropped_names[static_cast<size_t>(v)] = 1;
   }
   for (size_t v = 0; v < m->bufferViews.size(); ++v)
     if (!dropped_names[v] || !m->bufferViews[v].extensions.empty()) keep_v(static_cast<int>(v));

@@ -128,8 +128,12 @@ TEST(GltfTemplate, KeepsTheTimeBaseAndDropsTheOldAnimation) {
   const std::string mesh_raw(reinterpret_cast<const char*>(tri), sizeof(tri));
   j["buffers"].push_back({{"byteLength", mesh_raw.size()}, {"uri", kUriPrefix + b64_encode(mesh_raw)}});
   j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", mesh_raw.size()}});
-  j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 3},
-                            {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {0.1, 0.1, 0}}});
+  j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1},
+                            {"componentType", 5126},
+                            {"count", 3},
+                            {"type", "VEC3"},
+                            {"min", {0, 0, 0}},
+                            {"max", {0.1, 0.1, 0}}});
   j["meshes"] = {{{"name", "body"}, {"primitives", {{{"attributes", {{"POSITION", j["accessors"].size() - 1}}}}}}}};
   j["nodes"].push_back({{"name", "body"}, {"mesh", 0}, {"skin", 0}});
   j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
