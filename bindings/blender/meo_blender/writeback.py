@@ -24,6 +24,7 @@ LOCATION_TOL = 1e-6   # metres: smaller root moves are not a change
 CHANNEL_TOL = 1e-6    # a channel whose new key values are this close to the old ones keeps its keys
 CURVE_TOL = 1e-4      # channel units: how closely kept-time curves must give the edit back
 LINEAR = 1            # Keyframe.interpolation enum value of 'LINEAR'
+PROPS = {"QUATERNION": "rotation_quaternion", "AXIS_ANGLE": "rotation_axis_angle"}  # else rotation_euler
 
 
 def rotation_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -169,7 +170,7 @@ def write_action(base_action, base: Clip, motion, name: str, scene):
         mode = layout.modes[bone]
         if same_timing:
             count = 3 if len(mode) == 3 else 4
-            prop = {"QUATERNION": "rotation_quaternion", "AXIS_ANGLE": "rotation_axis_angle"}.get(mode, "rotation_euler")
+            prop = PROPS.get(mode, "rotation_euler")
             src = _source_channels(action, _rest_default(mode), bone, prop, count, frames)
             prop, values = _values_near(mode, keys[:, j], src)
         else:
@@ -191,7 +192,9 @@ def write_action(base_action, base: Clip, motion, name: str, scene):
 
 def _rest_default(mode: str) -> List[float]:
     """An unkeyed channel's value at rest (the pose's own value is read by convert on reading)."""
-    return [1.0, 0.0, 0.0, 0.0] if mode == "QUATERNION" else ([0.0, 0.0, 1.0, 0.0] if mode == "AXIS_ANGLE" else [0.0] * 3)
+    if mode == "QUATERNION":
+        return [1.0, 0.0, 0.0, 0.0]
+    return [0.0, 0.0, 1.0, 0.0] if mode == "AXIS_ANGLE" else [0.0, 0.0, 0.0]
 
 
 def _first_near(mode: str, q: np.ndarray, first_xyzw: np.ndarray) -> Tuple[str, np.ndarray]:
