@@ -146,10 +146,17 @@ void drop_animations(tinygltf::Model* m) {
   // A view no dropped accessor named (unreferenced in the template already), or one with its own
   // extensions (EXT_meshopt_compression points at other buffers): left as the template had it.
   std::vector<char> dropped_names(m->bufferViews.size(), 0);
+  const auto dropped_view = [&](int v) {
+    if (v >= 0 && static_cast<size_t>(v) < dropped_names.size()) dropped_names[static_cast<size_t>(v)] = 1;
+  };
   for (size_t a = 0; a < m->accessors.size(); ++a) {
-    const int v = m->accessors[a].bufferView;
-    if (!keep_acc[a] && v >= 0 && static_cast<size_t>(v) < dropped_names.size())
-      dropped_names[static_cast<size_t>(v)] = 1;
+    if (keep_acc[a]) continue;
+    const auto& acc = m->accessors[a];
+    dropped_view(acc.bufferView);
+    if (acc.sparse.isSparse) {
+      dropped_view(acc.sparse.indices.bufferView);
+      dropped_view(acc.sparse.values.bufferView);
+    }
   }
   for (size_t v = 0; v < m->bufferViews.size(); ++v)
     if (!dropped_names[v] || !m->bufferViews[v].extensions.empty()) keep_v(static_cast<int>(v));
