@@ -14,4 +14,5 @@ exec env -u PYTHONPATH "$blender" -b --factory-startup --python-exit-code 1 --py
   --addons "$addons" --meo-path "$repo/bindings/python" \
   --sparse "$mocap/cmu-daz/martial/04.bvh" --sparse "$mocap/cmu-mb/131_02.bvh" \
   --irregular "$mocap/cmu-daz/salsa/10.bvh" \
-  --dense "$mocap/cmu-mb/131_02.bvh" --dense "$mocap/cmu-daz/salsa/10.bvh"
+  --dense "$mocap/cmu-mb/131_02.bvh" --dense "$mocap/cmu-daz/salsa/10.bvh" \
+  --built "$mocap/cmu-cc/002_01.bvh"

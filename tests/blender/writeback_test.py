@@ -16,6 +16,7 @@ evaluated joints match meo's edited motion within 1 mm on the clip's frames. Pri
 bones rewritten per case (run it with --addons pointing at an older add-on to compare)."""
 import argparse
 import math
+import os
 import re
 import sys
 
@@ -31,6 +32,9 @@ ap.add_argument("--meo-path", required=True)
 ap.add_argument("--sparse", action="append", default=[])
 ap.add_argument("--dense", action="append", default=[])
 ap.add_argument("--irregular", action="append", default=[], help="sparse keys off one grid (per-frame samples)")
+ap.add_argument("--built", action="append", default=[],
+                help="a clip as tests/blender/clip_armature.py builds it (odd rolls, Y-up cm data, rotated "
+                     "object), sparse and dense")
 ap.add_argument("--instruction", default="raise your right arm")
 args = ap.parse_args(argv)
 
@@ -39,13 +43,16 @@ assert addon_utils.enable("meo_blender", default_set=True, handle_error=None) is
 bpy.context.preferences.addons["meo_blender"].preferences.meo_path = args.meo_path
 from meo_blender import finder, sessions  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import clip_armature  # noqa: E402
+
 ROT_TOL, LOC_TOL, POS_TOL = 1e-5, 1e-6, 1e-3
-# Where the limbs start, across the rigs' naming (bandai, CMU MotionBuilder, CMU Daz).
-LIMBS = {"right arm": r"^(Shoulder_R|RightShoulder|rCollar)$",
-         "left arm": r"^(Shoulder_L|LeftShoulder|lCollar)$",
-         "right leg": r"^(UpperLeg_R|RHipJoint|rButtock)$",
-         "left leg": r"^(UpperLeg_L|LHipJoint|lButtock)$",
-         "head": r"^(Head|head)$"}
+# Where the limbs start, across the rigs' naming (bandai, CMU MotionBuilder, CMU Daz, CC).
+LIMBS = {"right arm": r"^(Shoulder_R|RightShoulder|rCollar|CC_Base_R_Clavicle)$",
+         "left arm": r"^(Shoulder_L|LeftShoulder|lCollar|CC_Base_L_Clavicle)$",
+         "right leg": r"^(UpperLeg_R|RHipJoint|rButtock|CC_Base_R_Thigh)$",
+         "left leg": r"^(UpperLeg_L|LHipJoint|lButtock|CC_Base_L_Thigh)$",
+         "head": r"^(Head|head|CC_Base_Head)$"}
 failures = []
 summary = []
 
@@ -172,15 +179,19 @@ def _bvh_importer_on_python_311():
     import_bvh.open = lambda file, mode="r", *a, **k: builtins.open(file, mode.replace("U", ""), *a, **k)
 
 
-def run_case(label, path, every, irregular=False):
+def run_case(label, path, every, irregular=False, built=False):
     scene = bpy.data.scenes.new(label)
     bpy.context.window.scene = scene
-    # At the file's own unit (meo's detection: CMU MotionBuilder clips are not centimetres), so
-    # the armature is a body of human size in metres.
     meo = finder.get(args.meo_path)
-    bpy.ops.import_anim.bvh(filepath=path, global_scale=meo.load(path).unit_scale, frame_start=1, use_fps_scale=False,
-                            update_scene_fps=True, update_scene_duration=True)
-    obj = bpy.context.active_object
+    if built:
+        scene.render.fps, scene.render.fps_base = round(meo.load(path).fps), 1.0
+        obj, _ = clip_armature.build(meo, path, scene, 1.0, np.random.default_rng(25), label.replace(" ", "_"))
+    else:
+        # At the file's own unit (meo's detection: CMU MotionBuilder clips are not centimetres), so
+        # the armature is a body of human size in metres.
+        bpy.ops.import_anim.bvh(filepath=path, global_scale=meo.load(path).unit_scale, frame_start=1,
+                                use_fps_scale=False, update_scene_fps=True, update_scene_duration=True)
+        obj = bpy.context.active_object
     source = obj.animation_data.action
     if every > 1:
         sparsify(source, every, irregular)
@@ -202,7 +213,8 @@ def run_case(label, path, every, irregular=False):
     r0, r1 = rotations(obj, source, frames), rotations(obj, edited, frames)
     moved = {b: float(angle(r0[b], r1[b]).max()) for b in r0}
     root = obj.data.bones[0].name if obj.data.bones[0].parent is None else [b for b in obj.data.bones if b.parent is None][0].name
-    root_moved = float(np.abs(location(source, root, frames) - location(edited, root, frames)).max())  # metres
+    root_moved = float(np.abs(location(source, root, frames) - location(edited, root, frames)).max()
+                       * obj.matrix_world.to_scale()[0])  # metres
     no_change = [b for b in rewritten if moved[b] <= ROT_TOL and not (b == root and root_moved > LOC_TOL)]
     summary.append((label, len(rewritten), len(obj.pose.bones), len(no_change)))
     print("%s: %d of %d bones rewritten: %s" % (label, len(rewritten), len(obj.pose.bones),
@@ -240,6 +252,9 @@ for p in args.irregular:
     run_case("irregular " + p.split("/")[-1], p, 5, irregular=True)
 for p in args.dense:
     run_case("dense " + p.split("/")[-1], p, 1)
+for p in args.built:
+    run_case("built sparse " + p.split("/")[-1], p, 5, built=True)
+    run_case("built dense " + p.split("/")[-1], p, 1, built=True)
 print("\nbones rewritten per case (rewritten / bones, of them without a real change):")
 for label, n, total, bad in summary:
     print("  %-50s %3d / %3d  %d" % (label, n, total, bad))
