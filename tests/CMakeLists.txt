@@ -73,6 +73,12 @@ add_test(NAME blender_finder_venv
 set_tests_properties(blender_finder_venv PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 120
   PASS_REGULAR_EXPRESSION "finder venv test: ok"
   ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+# The add-on zip (cmake --build build --target blender_addon_zip) installed by Blender runs an edit.
+add_test(NAME blender_addon_zip
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_zip_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:meo> ${MEO_SHARED_DIR}/data/mocap)
+set_tests_properties(blender_addon_zip PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "addon zip test: ok" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # Write-back of only what an edit changed, on clips Blender's BVH importer reads (sparse Bezier, dense).
 add_test(NAME blender_writeback
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_writeback_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)

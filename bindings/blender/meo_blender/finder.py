@@ -1,6 +1,7 @@
 """Finding the meo Python package (docs/ARCHITECTURE.md, "Blender add-on"): importable as is (e.g.
 installed into Blender's own site-packages), else from the add-on preference's folder, else from
-$MEO_PYTHONPATH (folders separated by os.pathsep), else from a venv beside the add-on (`venv/` or
+$MEO_PYTHONPATH (folders separated by os.pathsep), else the copy inside the add-on
+(site-packages/, as the add-on zip has it), else from a venv beside the add-on (`venv/` or
 `.venv/` in the add-on's folder or the folder holding it: their lib/python3.*/site-packages)."""
 import glob
 import importlib
@@ -30,6 +31,7 @@ def _candidates(pref_path: str) -> List[str]:
     if pref_path:
         out.append(os.path.abspath(os.path.expanduser(pref_path)))
     out += [p for p in os.environ.get("MEO_PYTHONPATH", "").split(os.pathsep) if p]
+    out.append(os.path.join(_HERE, "site-packages"))  # the add-on zip's own copy (make_addon_zip.py)
     return out + _venvs_beside()
 
 
