@@ -67,6 +67,24 @@ add_test(NAME blender_addon
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
 set_tests_properties(blender_addon PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+# The add-on finds meo in a venv beside it, with no preference and no environment variable.
+add_test(NAME blender_finder_venv
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_finder_venv_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_finder_venv PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "finder venv test: ok"
+  ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
+# The add-on zip (cmake --build build --target blender_addon_zip) installed by Blender runs an edit.
+add_test(NAME blender_addon_zip
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_addon_zip_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:meo> ${MEO_SHARED_DIR}/data/mocap)
+set_tests_properties(blender_addon_zip PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "addon zip test: ok" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# Write-back of only what an edit changed, on clips Blender's BVH importer reads (sparse Bezier, dense).
+add_test(NAME blender_writeback
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_writeback_test.sh ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap)
+set_tests_properties(blender_writeback PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "writeback: all passed"
+  ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
 
 # The CLI on real data: info, convert (canonical, resampled), render.
 if(TARGET meo_cli)
@@ -247,12 +265,16 @@ endif()
 # glTF 2.0 in and out, the format following the extension (docs/ARCHITECTURE.md, "File formats").
 meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_test.cpp)
 meo_add_test(gltf_hostile_test LABELS unit SOURCES core/gltf/gltf_hostile_test.cpp)
+meo_add_test(gltf_template_test LABELS data SOURCES core/gltf/gltf_template_test.cpp)
 meo_add_test(limits_env_test LABELS unit SOURCES core/limits_env_test.cpp)
 if(TARGET limits_env_test)
   set_tests_properties(limits_env_test PROPERTIES ENVIRONMENT "MEO_LIMITS=frames=abc,joints=5000" TIMEOUT 60)
 endif()
 if(TARGET gltf_roundtrip_test)
   target_link_libraries(gltf_roundtrip_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+if(TARGET gltf_template_test)
+  target_link_libraries(gltf_template_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # Host programs on meo's glTF output: the Khronos validator (node) and Blender's importer.
 if(TARGET meo_cli)
@@ -262,6 +284,11 @@ if(TARGET meo_cli)
                    ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
   set_tests_properties(gltf_validator PROPERTIES LABELS "host" SKIP_RETURN_CODE 77
                        PASS_REGULAR_EXPRESSION "gltf validator: ok")
+  add_test(NAME gltf_template_host
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/gltf_template_test.sh $<TARGET_FILE:meo_cli>
+                   ${MEO_SHARED_DIR}/data/mocap ${MEO_NODE_MODULES})
+  set_tests_properties(gltf_template_host PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "gltf template test: ok")
 endif()
 add_executable(gltf_fk_dump host/gltf_fk_dump.cpp)
 target_link_libraries(gltf_fk_dump PRIVATE meo_core nlohmann_json::nlohmann_json)
