@@ -676,6 +676,13 @@
     add(`infill: ${r.infiller}${r.infiller_fallback ? ' (' + r.infiller_fallback + ')' : ''}; ` +
         `g-MPJPE ${(r.g_mpjpe * 100).toFixed(1)} cm; ${r.frames_in} -> ${r.frames_out} frames; ` +
         `${r.milliseconds ? r.milliseconds.total.toFixed(0) : '?'} ms`);
+    const p = r.plausibility;  // docs/MEO_LANGUAGE.md, "Plausibility"
+    if (p && (p.planted_frames > 0 || !p.plausible)) {
+      add(`feet: planted on ${p.planted_kept} of ${p.planted_frames} source-planted frames, ` +
+          `worst rise ${(p.worst_rise_m * 100).toFixed(1)} cm, through the floor ` +
+          `${(Math.max(0, p.worst_penetration_m) * 100).toFixed(1)} cm${p.plausible ? '' : ': ' + p.problem}`,
+          p.plausible ? 'pass' : 'fail');
+    }
     for (const warn of r.warnings || []) add(`warning: ${warn}`, 'fail');
   }
 
