@@ -94,6 +94,13 @@ class MEO_OT_edit(bpy.types.Operator):
         f = edit.report.get("fidelity", {})
         self.report({"INFO"}, "meo: %s from motion_%d -> action '%s' (%d bones re-keyed; %s/%s checks passed)"
                     % (edit.name, base_item.index, new_action.name, len(changed), f.get("passed"), f.get("total")))
+        # The feet (docs/MEO_LANGUAGE.md, "Plausibility"): a lost planted foot or one through the floor warns.
+        p = edit.report.get("plausibility") or {}
+        if p and not p.get("plausible", True):
+            self.report({"WARNING"}, "meo: %s" % p.get("problem"))
+        elif p.get("planted_frames"):
+            self.report({"INFO"}, "meo: planted feet kept on %d of %d frames" % (p.get("planted_kept", 0),
+                                                                                p.get("planted_frames", 0)))
         return {"FINISHED"}
 
 
