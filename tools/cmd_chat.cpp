@@ -53,6 +53,11 @@ void history(const Session& s) {
       std::printf("motion_0  the source (%d frames)\n", e.motion.frame_count());
       continue;
     }
+    if (e.dropped) {  // docs/LIMITS.md, "Session memory budget"
+      std::printf("motion_%d  \"%s\" on motion_%d (frames dropped for the memory budget)\n", i, e.instruction.c_str(),
+                  e.loaded_from);
+      continue;
+    }
     std::printf("motion_%d  \"%s\" on motion_%d (%d frames)%s\n", i, e.instruction.c_str(), e.loaded_from,
                 e.motion.frame_count(), e.program.empty() ? ", a copy" : "");
   }
@@ -144,6 +149,7 @@ int cmd_chat(int argc, char** argv) {
         std::vector<const Motion*> ms;
         std::vector<std::string> labels;
         for (int i = 0; i < session->motion_count(); ++i) {
+          if (session->dropped(i)) continue;  // no frames left to draw (the memory budget)
           ms.push_back(&session->motion(i));
           labels.push_back("motion_" + std::to_string(i) + ": " +
                            (i == 0 ? std::string("the source") : "\"" + session->entry(i).instruction + "\""));

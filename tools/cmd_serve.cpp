@@ -171,7 +171,7 @@ bool send_if_dropped(const Server& s, int i, httplib::Response& res) {
   if (!s.session.dropped(i)) return false;
   send_error(res, 410,
              "motion_" + std::to_string(i) + "'s frames were dropped to keep the session within its memory budget of " +
-                 std::to_string(s.session.memory_budget()) +
+                 std::to_string(s.session.entry(i).dropped_budget) +
                  " bytes (its instruction, program and report are kept; docs/LIMITS.md)");
   return true;
 }
@@ -354,6 +354,13 @@ int cmd_serve(int argc, char** argv) {
     }
     if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
       send_error(res, 415, "POST bodies must be sent as Content-Type: application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // A compressed body would be inflated past the size limit (docs/LIMITS.md, "meo serve"); a chunked
+    // one is bounded by the connection's request_bytes (serve_connections.hpp).
+    const std::string encoding = req.get_header_value("Content-Encoding");
+    if (!encoding.empty() && encoding != "identity") {
+      send_error(res, 415, "request bodies must not be compressed (Content-Encoding: " + encoding.substr(0, 40) + ")");
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;

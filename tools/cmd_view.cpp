@@ -94,6 +94,8 @@ int view_main(int argc, char** argv) {
   }
   auto session = open_session(args.positional[0], args);
   if (!session) return 1;
+  // Every report's result is shown, so none may be dropped for the memory budget (docs/LIMITS.md).
+  session->set_memory_budget(0);
   std::vector<Motion> edited;  // canonical motions of the EDITED files
   std::vector<view::ViewMotion> motions;
   view::ViewMotion src;

@@ -4,8 +4,9 @@
 // replaces its connection loop: many workers, a cap on open connections per remote address and in
 // all (past it the connection gets a 503 at once and is closed), and deadlines on every wait: a
 // request (line, headers and body) must arrive within request_seconds of its first byte with no pause
-// over stall_seconds, a response must not stall over stall_seconds, and an idle connection is closed
-// after keep_alive_seconds. The handlers themselves have no deadline (an LLM edit may take a minute).
+// over stall_seconds and in at most request_bytes, a response must not stall over stall_seconds nor be
+// read slower than reply_bytes_per_second once it has taken request_seconds, and an idle connection is
+// closed after keep_alive_seconds. The handlers themselves have no deadline (an LLM edit may take a minute).
 // Included by cmd_serve.cpp only, after <httplib.h>.
 #pragma once
 
@@ -33,6 +34,13 @@ struct ConnectionLimits {
   double stall_seconds = 5;     // the longest pause while reading a request or writing a response
   double keep_alive_seconds = 5;
   int keep_alive_requests = 100;
+  // Bytes of one request (line, headers and body as sent): past it the connection is closed. Above
+  // the body bound (httplib answers 413 there, chunked bodies included), it bounds what anything else,
+  // a request line without an end, can make the server read.
+  size_t request_bytes = size_t{4} << 20;
+  // A reply must be read at this rate or better once it has taken `request_seconds` (a client reading
+  // a byte now and then would otherwise hold its connection for hours).
+  double reply_bytes_per_second = 16 * 1024;
 };
 
 namespace serve_detail {
@@ -85,6 +93,9 @@ class DeadlineStream : public httplib::Stream {
   bool next_request() {
     if (begin_ == end_ && !wait_for(sock_, POLLIN, after(limits_.keep_alive_seconds))) return false;
     deadline_ = after(limits_.request_seconds);
+    read_bytes_ = end_ - begin_;
+    written_ = 0;
+    reply_started_ = false;
     return true;
   }
 
@@ -104,6 +115,8 @@ class DeadlineStream : public httplib::Stream {
       if (n <= 0) return n;
       begin_ = 0;
       end_ = static_cast<size_t>(n);
+      read_bytes_ += end_;
+      if (read_bytes_ > limits_.request_bytes) return -1;  // too large a request: the connection closes
     }
     const size_t n = std::min(size, end_ - begin_);
     std::memcpy(ptr, buffer_ + begin_, n);
@@ -112,11 +125,18 @@ class DeadlineStream : public httplib::Stream {
   }
 
   ssize_t write(const char* ptr, size_t size) override {
+    if (!reply_started_) {
+      reply_started_ = true;
+      reply_start_ = Clock::now();
+    }
+    const double took = std::chrono::duration<double>(Clock::now() - reply_start_).count();
+    if (took > limits_.request_seconds && written_ < limits_.reply_bytes_per_second * took) return -1;  // too slow a reader
     if (!is_writable()) return -1;
     ssize_t n;
     do {
       n = send(sock_, ptr, size, MSG_NOSIGNAL);
     } while (n < 0 && errno == EINTR);
+    if (n > 0) written_ += static_cast<size_t>(n);
     return n;
   }
 
@@ -130,6 +150,10 @@ class DeadlineStream : public httplib::Stream {
   Clock::time_point deadline_ = Clock::now();
   char buffer_[4096];
   size_t begin_ = 0, end_ = 0;
+  size_t read_bytes_ = 0;  // of the current request
+  size_t written_ = 0;     // of the current reply
+  bool reply_started_ = false;
+  Clock::time_point reply_start_ = Clock::now();
 };
 
 }  // namespace serve_detail
@@ -139,6 +163,9 @@ class GuardedServer : public httplib::Server {
   explicit GuardedServer(const ConnectionLimits& limits) : limits_(limits) {
     const size_t threads = limits_.threads;
     new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+    // The Keep-Alive header httplib writes says what this loop does.
+    set_keep_alive_max_count(static_cast<size_t>(limits_.keep_alive_requests));
+    set_keep_alive_timeout(static_cast<time_t>(limits_.keep_alive_seconds));
   }
   const ConnectionLimits& connection_limits() const { return limits_; }
 
@@ -191,6 +218,13 @@ class GuardedServer : public httplib::Server {
         "Content-Type: application/json\r\nContent-Length: " +
         std::to_string(body.size()) + "\r\n\r\n" + body;
     (void)send(sock, text.data(), text.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    // Closing with the client's request unread would reset the connection and could lose the 503:
+    // end our side, then read what the client sent for up to 100 ms.
+    shutdown(sock, SHUT_WR);
+    char sink[4096];
+    const auto until = serve_detail::after(0.1);
+    while (serve_detail::wait_for(sock, POLLIN, until) && recv(sock, sink, sizeof(sink), MSG_DONTWAIT) > 0) {
+    }
   }
 
   ConnectionLimits limits_;

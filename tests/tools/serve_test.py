@@ -9,7 +9,8 @@ Starts `meo serve CLIP --port 0` on 127.0.0.1 itself, then:
    127.0.0.3) are opened; a 17th client (127.0.0.1) must still be answered (printed: the time; the
    check is only "within 5 s").
 2. Connections past the per-address cap get a 503 at once.
-3. The slow and idle connections are closed by the server (request and keep-alive deadlines).
+3. The slow and idle connections are closed by the server (request and keep-alive deadlines); a
+   compressed body is refused (415), a 3 MiB chunked body is refused and a 5 MiB header line cut off.
 4. With --edits N (and MEO_LIMITS=session_bytes=BUDGET set here, unless --budget default), N edits are posted to one session:
    every one must succeed, the session must stay within its budget (old motions dropped, the
    session JSON says how many), and the server's RSS growth is printed against the budget.
@@ -143,9 +144,52 @@ def connections(port):
     stop.set()
     for s in slow + idle + greedy:
         s.close()
+    bodies(port)
     status, _ = request(port, "GET", "/api/session")
     if status != 200:
         fail(f"after the slow clients, HTTP {status}")
+
+
+def raw(port, data, wait=5.0):
+    """What the server answers to `data` sent as is on a new connection (b"" when it just closes)."""
+    s = connect(port, "127.0.0.5")
+    s.settimeout(wait)
+    try:
+        s.sendall(data)
+        out = b""
+        while True:
+            chunk = s.recv(65536)
+            if not chunk:
+                return out
+            out += chunk
+            if b"\r\n\r\n" in out:
+                return out
+    except OSError:
+        return b""
+    finally:
+        s.close()
+
+
+def bodies(port):
+    """Bodies that would pass the size limit by other means: compressed, chunked, or endless headers."""
+    head = f"POST /api/run HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
+    gz = raw(port, (head + "Content-Encoding: gzip\r\nContent-Length: 4\r\n\r\nabcd").encode())
+    if not gz.startswith(b"HTTP/1.1 415"):
+        fail(f"a gzip body was not refused with 415: {gz[:200]!r}")
+    # A chunked body past the body bound: refused (413) or cut off, never held whole.
+    t0 = time.monotonic()
+    big = "".join("10000\r\n" + "a" * 0x10000 + "\r\n" for _ in range(48))  # 3 MiB in 64 KiB chunks
+    chunked = raw(port, (head + "Transfer-Encoding: chunked\r\n\r\n" + big + "0\r\n\r\n").encode())
+    if chunked.startswith(b"HTTP/1.1 200") or time.monotonic() - t0 > 5:
+        fail(f"a 3 MiB chunked body was not cut off: {chunked[:200]!r}")
+    t0 = time.monotonic()
+    endless = raw(port, (f"GET /api/session HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nX-Long: " + "a" * (5 << 20)).encode())
+    took = time.monotonic() - t0
+    if endless.startswith(b"HTTP/1.1 200") or took > 5:
+        fail(f"a 5 MiB header was not cut off: {endless[:100]!r} after {took:.1f} s")
+    first = chunked.split(b"\r\n")[0] or b"closed"
+    print(f"gzip body: 415; a 3 MiB chunked body: {first!r}; "
+          f"a 5 MiB header line: connection closed after {took:.2f} s")
 
 
 # Each edit slows the source down a lot (about 15 times as many frames, every block new), so a few

@@ -4,6 +4,7 @@ worker down is named and every other clip still gets its result (bindings/python
 "Batches")."""
 import concurrent.futures
 import signal
+import time
 from typing import Any, Callable, Dict, List, Optional
 
 
@@ -24,6 +25,13 @@ def _how_it_ended(processes: List[Any]) -> str:
         try:
             p.join(timeout=5)
             code = p.exitcode
+            # The pool's own manager thread may be reaping the same child: until it records the
+            # status, exitcode reads None (waitpid gives ECHILD here). It is set a moment later.
+            for _ in range(40):
+                if code is not None:
+                    break
+                time.sleep(0.025)
+                code = p.exitcode
         except Exception:  # a process object of another multiprocessing flavour
             continue
         if code is None or code == 0:

@@ -116,7 +116,8 @@ int Session::dropped_count() const {
 std::string Session::dropped_reason(int index, const std::string& what) const {
   if (!entry(index).dropped) return "";
   return what + ": motion_" + std::to_string(index) +
-         "'s frames were dropped to keep the session within its memory budget of " + std::to_string(memory_budget()) +
+         "'s frames were dropped to keep the session within its memory budget of " +
+         std::to_string(entry(index).dropped_budget) +
          " bytes (its instruction, program and report are kept; docs/LIMITS.md, \"Session memory budget\"). "
          "Use a later motion, or raise the budget with Session::set_memory_budget or "
          "meo_limit_set(\"session_bytes\", ...) before the edits you want to keep";
@@ -198,6 +199,7 @@ EditReport Session::keep(SessionEntry e, const std::vector<int>& drop) {
     std::vector<double>().swap(d.source_times);
     std::vector<int>().swap(d.edited_frames);
     d.dropped = true;
+    d.dropped_budget = memory_budget();
   }
   if (!drop.empty() && e.report) {
     e.report->warnings.push_back("to keep the session within its memory budget of " + std::to_string(memory_budget()) +

@@ -33,6 +33,7 @@ struct SessionEntry {
   // `source_times` and `edited_frames` are cleared; the instruction, program and report stay. It can
   // no longer be loaded, restored, shown or written (those calls say so).
   bool dropped = false;
+  int64_t dropped_budget = 0;  // the budget in force when they were dropped (bytes)
 };
 
 class Session {
