@@ -121,6 +121,18 @@ TEST_F(FbxHostile, ModelsLinkedTwicePerLevelAreRefusedNamingJoints) {
   expect_refused(write("twice.bin.fbx", binary_chain(40, 1, 2, 2)), StatusCode::kOutOfRange, "past the joints limit");
 }
 
+// Found by fbx_fuzz (6.4 GB and 23 s in Assimp for 4.7 KB): the chain linked twice per level, with
+// its link to the scene's root damaged so that the pre-scan's walk from the root saw no Model while
+// Assimp's tokenizer still read the link. Paths above every Model are counted, root link or not.
+TEST_F(FbxHostile, ModelsLinkedTwicePerLevelWithADamagedRootLinkAreRefused) {
+  std::string text = ascii_chain(40, 1, 2, 2);
+  const std::string link = "C: \"OO\", 1000, 0\n";
+  const size_t at = text.find(link);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, link.size(), "C: \"OO\", 1000, 0C \n\t\":OO\", 1000, 0\n");
+  expect_refused(write("twice_damaged.fbx", text), StatusCode::kOutOfRange, "past the joints limit");
+}
+
 TEST_F(FbxHostile, TooManyKeysAreRefusedNamingAnimationKeys) {
   ASSERT_TRUE(set_limit("animation_keys", 100).ok());
   expect_refused(write("keys.fbx", ascii_chain(4, 4, 50)), StatusCode::kOutOfRange,
