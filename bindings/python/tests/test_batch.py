@@ -102,6 +102,11 @@ def edit_or_die(task):
     return _EDIT_CLIP(task)
 
 
+# Under the sanitizer stage (scripts/sanitize.sh preloads libasan into the interpreter) a process pool
+# forks a process whose threads hold ASan's locks, and the forked worker can hang on them for good
+# (seen: a worker stuck on a futex for 8 minutes). The plain build runs this test.
+@pytest.mark.skipif("libasan" in os.environ.get("LD_PRELOAD", ""),
+                    reason="fork() from a process running ASan's preloaded runtime can deadlock the worker")
 @pytest.mark.parametrize("name, how", [("die-exit.bvh", "exit code 3"), ("die-kill.bvh", "killed by SIGKILL")])
 def test_a_clip_that_kills_its_worker_fails_alone(monkeypatch, serial, name, how):
     """A process pool whose worker dies fails every clip in flight or queued (BrokenProcessPool);
