@@ -23,13 +23,14 @@ int cmd_edit(int argc, char** argv) {
       return last.size() > e.size() && last.compare(last.size() - e.size(), e.size(), e) == 0;
     };
     if (args.positional.size() == 3 && (ends(".bvh") || ends(".glb") || ends(".gltf"))) {
-      std::fprintf(stderr, "meo edit: the output file needs -o: meo edit %s \"%s\" -o %s\n",
-                   args.positional[0].c_str(), args.positional[1].c_str(), last.c_str());
+      std::fprintf(stderr, "meo edit: the output file needs -o: meo edit %s \"%s\" -o %s\n", args.positional[0].c_str(),
+                   args.positional[1].c_str(), last.c_str());
     } else if (args.positional.size() == 2) {
       std::fprintf(stderr, "meo edit: no output file: add -o OUT.bvh (or OUT.glb, OUT.gltf)\n");
     } else {
-      std::fprintf(stderr, "meo edit: the instruction is one argument: quote it (\"raise your right arm\") "
-                           "and name the output with -o OUT.bvh\n");
+      std::fprintf(stderr,
+                   "meo edit: the instruction is one argument: quote it (\"raise your right arm\") "
+                   "and name the output with -o OUT.bvh\n");
     }
     return 2;
   }

@@ -55,7 +55,7 @@ namespace {
   "  --llm-url URL --llm-model NAME  the endpoint (else MEO_LLM_BASE_URL, MEO_LLM_MODEL; the key from\n" \
   "                   MEO_LLM_API_KEY; OPENAI_API_KEY for api.openai.com only)\n"                        \
   "  --llm-temperature T --llm-timeout S --llm-tries N --llm-max-tokens N --llm-seed N  the request's\n" \
-  "                   settings (else MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...; see\n"       \
+  "                   settings (else MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...; see\n"    \
   "                   docs/NATURAL_LANGUAGE.md)\n"
 
 #define MEO_OUTPUT_OPTIONS                                                                            \

@@ -130,7 +130,8 @@ class DeadlineStream : public httplib::Stream {
       reply_start_ = Clock::now();
     }
     const double took = std::chrono::duration<double>(Clock::now() - reply_start_).count();
-    if (took > limits_.request_seconds && written_ < limits_.reply_bytes_per_second * took) return -1;  // too slow a reader
+    if (took > limits_.request_seconds && written_ < limits_.reply_bytes_per_second * took)
+      return -1;  // too slow a reader
     if (!is_writable()) return -1;
     ssize_t n;
     do {

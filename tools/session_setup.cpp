@@ -92,9 +92,8 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
   return true;
 }
 
-const std::vector<std::string> kTranslatorOptions = {"llm-url",         "llm-model", "llm-temperature",
-                                                     "llm-timeout",     "llm-tries", "llm-max-tokens",
-                                                     "llm-seed"};
+const std::vector<std::string> kTranslatorOptions = {"llm-url",   "llm-model",      "llm-temperature", "llm-timeout",
+                                                     "llm-tries", "llm-max-tokens", "llm-seed"};
 
 namespace {
 
@@ -127,9 +126,9 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
   if (args.has("llm-model")) o.model = args.get("llm-model");
   // Over the environment (MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...): 0 is a temperature.
   double temperature = -1, timeout = -1, tries = -1, max_tokens = -1, seed = -1;
-  if (!number_option(args, "llm-temperature", 0, &temperature) || !number_option(args, "llm-timeout", 0.001, &timeout) ||
-      !number_option(args, "llm-tries", 1, &tries) || !number_option(args, "llm-max-tokens", 1, &max_tokens) ||
-      !number_option(args, "llm-seed", 0, &seed)) {
+  if (!number_option(args, "llm-temperature", 0, &temperature) ||
+      !number_option(args, "llm-timeout", 0.001, &timeout) || !number_option(args, "llm-tries", 1, &tries) ||
+      !number_option(args, "llm-max-tokens", 1, &max_tokens) || !number_option(args, "llm-seed", 0, &seed)) {
     return nullptr;
   }
   if (temperature >= 0) o.temperature = temperature;

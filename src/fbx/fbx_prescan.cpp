@@ -60,7 +60,7 @@ Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* c
       if (l.object_link && kind(l.child) == 'M' && kind(l.parent) == 'M') parents[l.child].push_back(&l.parent);
     }
     std::unordered_map<std::string, double> paths;  // finished Models
-    std::unordered_map<std::string, bool> open;      // Models on the walk's stack
+    std::unordered_map<std::string, bool> open;     // Models on the walk's stack
     double total = 0;
     for (const auto& [id, k] : kind_) {
       if (k != 'M' || paths.count(id)) continue;
@@ -92,8 +92,9 @@ Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* c
         walk.pop_back();
         if (total > static_cast<double>(max_nodes)) {
           return limit_exceeded("joints",
-                                path + ": the scene's nodes (FBX Model objects, once per path of links above them) "
-                                       "are too many",
+                                path +
+                                    ": the scene's nodes (FBX Model objects, once per path of links above them) "
+                                    "are too many",
                                 total);
         }
       }

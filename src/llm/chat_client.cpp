@@ -195,7 +195,8 @@ std::string auth_header_line(const ChatOptions& o) {
   if (key.empty()) return "";
   std::string header = o.api_key_header;
   const std::string azure = ".openai.azure.com";
-  if (header.empty() && host.size() > azure.size() && host.compare(host.size() - azure.size(), azure.size(), azure) == 0)
+  if (header.empty() && host.size() > azure.size() &&
+      host.compare(host.size() - azure.size(), azure.size(), azure) == 0)
     header = "api-key";
   if (header.empty() || header == "Authorization" || header == "authorization") return "Authorization: Bearer " + key;
   return header + ": " + key;
@@ -273,7 +274,8 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
       return InvalidArgument(std::string("LLM: the extra request fields (MEO_LLM_EXTRA) are not JSON (") + e.what() +
                              ")");
     }
-    if (!extra.is_object()) return InvalidArgument("LLM: the extra request fields (MEO_LLM_EXTRA) must be a JSON object");
+    if (!extra.is_object())
+      return InvalidArgument("LLM: the extra request fields (MEO_LLM_EXTRA) must be a JSON object");
     for (auto it = extra.begin(); it != extra.end(); ++it) {
       if (it.key() == "messages") return InvalidArgument("LLM: the extra request fields may not replace \"messages\"");
       req[it.key()] = it.value();

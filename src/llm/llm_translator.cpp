@@ -31,7 +31,7 @@ std::string tries_text(int n) { return std::to_string(n) + (n == 1 ? " try" : " 
 // go back to the model like validation errors. Session::edit runs the accepted program again.
 Status dry_run(const Session& session, const program::Program& p, const std::string& instruction) {
   Session copy = session;
-  copy.set_memory_budget(0);  // the budget is not the model's to fix: Session::edit checks it
+  copy.set_memory_budget(0);   // the budget is not the model's to fix: Session::edit checks it
   copy.set_infiller(nullptr);  // the spline: the errors sought come from resolving times, not the infill
   auto r = copy.run(p, instruction);
   return r.ok() ? Status::Ok() : r.status();
@@ -101,8 +101,8 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
           s = OutOfRange("load_motion(\"motion_" + std::to_string(target) + "\"): the session has motion_0 to motion_" +
                          std::to_string(session.motion_count() - 1));
         } else if (!r.restore_save.empty() && r.restore_save != session.next_name()) {
-          s = InvalidArgument("save_motion(\"" + r.restore_save + "\"): the result is always saved as the next motion, \"" +
-                              session.next_name() + "\"");
+          s = InvalidArgument("save_motion(\"" + r.restore_save +
+                              "\"): the result is always saved as the next motion, \"" + session.next_name() + "\"");
         } else {
           t.kind = Translation::Kind::kRestore;
           t.restore = target;
@@ -141,10 +141,12 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
   }
   if (truncated == tries) {
     return OutOfRange("the model's reply was truncated at its token limit (finish_reason \"length\") in each of " +
-                      tries_text(tries) + "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
+                      tries_text(tries) +
+                      "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
                       "that answers more briefly");
   }
-  return InvalidArgument("the model gave no valid program in " + tries_text(tries) + "; the last problem: " + last_error);
+  return InvalidArgument("the model gave no valid program in " + tries_text(tries) +
+                         "; the last problem: " + last_error);
 }
 
 Expected<Translation> LlmTranslator::translate(const TranslationRequest& req) {
@@ -160,9 +162,11 @@ Expected<Translation> LlmTranslator::revise(const TranslationRequest& req, const
   (void)previous;
   if (conversation_.empty()) return InvalidArgument("LlmTranslator: revise() before translate()");
   if (!req.session) return InvalidArgument("LlmTranslator: the request has no session");
-  conversation_.push_back({"user", "The program ran, but " + feedback + ".\nWrite a corrected program that makes the "
-                                       "intended change" + (structured_ ? " (the JSON object of the schema)."
-                                                                        : ", in a ```python block.")});
+  conversation_.push_back(
+      {"user", "The program ran, but " + feedback +
+                   ".\nWrite a corrected program that makes the "
+                   "intended change" +
+                   (structured_ ? " (the JSON object of the schema)." : ", in a ```python block.")});
   // A revision gets its own tries: an invalid revision goes back to the model like a first answer.
   auto t = converse(req, max_tries_);
   if (t.ok()) {

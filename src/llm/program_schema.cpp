@@ -40,14 +40,14 @@ json time_schema() {
   // grammar back ends still do; the validator checks the values instead.
   branches.push_back(object({{"fn", words({"at_frame"})}, {"frame", {{"type", "integer"}}}}));
   branches.push_back(object({{"fn", words({"at_global_moment"})}, {"moment", words(program::global_moments())}}));
-  branches.push_back(object({{"fn", words({"when_joint", "as_joint", "before_joint", "after_joint"})},
-                             {"joint", words(program::joint_names())},
-                             {"moment", words(program::joint_moments())},
-                             {"is_verb", nullable({{"type", "boolean"}})},
-                             // "all", "playhead" or the nth occurrence, 1-based.
-                             {"occurrence", {{"anyOf", json::array({words({"all", "playhead"}),
-                                                                    {{"type", "integer"}},
-                                                                    {{"type", "null"}}})}}}}));
+  branches.push_back(
+      object({{"fn", words({"when_joint", "as_joint", "before_joint", "after_joint"})},
+              {"joint", words(program::joint_names())},
+              {"moment", words(program::joint_moments())},
+              {"is_verb", nullable({{"type", "boolean"}})},
+              // "all", "playhead" or the nth occurrence, 1-based.
+              {"occurrence",
+               {{"anyOf", json::array({words({"all", "playhead"}), {{"type", "integer"}}, {{"type", "null"}}})}}}}));
   branches.push_back(object({{"fn", words({"get_current_frame"})}}));
   return {{"anyOf", branches}};
 }

@@ -202,8 +202,11 @@ ReplyReading read_json(const std::string& text) {
   }
   json p = without_nulls(j);
   if (!p.contains("format")) {
-    p = {{"format", "meo-program"}, {"version", 1}, {"load", p.value("load", json())},
-         {"save", p.value("save", json())}, {"ops", p.value("ops", json())}};
+    p = {{"format", "meo-program"},
+         {"version", 1},
+         {"load", p.value("load", json())},
+         {"save", p.value("save", json())},
+         {"ops", p.value("ops", json())}};
     p = without_nulls(p);
   }
   auto program = program::program_from_json(p.dump());
@@ -278,11 +281,11 @@ ReplyReading read_prose(const std::string& reply) {
     r.message = quote(rest.empty() ? text : rest);
     return r;
   }
-  static const char* const kRefusals[] = {"sorry", "i can\u2019t", "i can't",        "i cannot",      "i can not",
-                                          "i'm unable",   "i am unable",    "unable to",     "not possible",
-                                          "isn't possible", "is not possible", "don't understand", "do not understand",
-                                          "not sure what", "no way to",      "can't be",      "cannot be",
-                                          "not supported", "doesn't support", "does not support"};
+  static const char* const kRefusals[] = {
+      "sorry",           "i can\u2019t",     "i can't",           "i cannot",        "i can not",
+      "i'm unable",      "i am unable",      "unable to",         "not possible",    "isn't possible",
+      "is not possible", "don't understand", "do not understand", "not sure what",   "no way to",
+      "can't be",        "cannot be",        "not supported",     "doesn't support", "does not support"};
   for (const char* k : kRefusals) {
     if (l.find(k) != std::string::npos) {
       r.kind = Kind::kNotUnderstood;

@@ -29,8 +29,9 @@ namespace {
 
 // A program that flexes the right knee of motion_LOAD at FRAME and saves motion_SAVE.
 std::string knee_edit(int load, int save, int frame) {
-  return "def edit():\n    load_motion(\"motion_" + std::to_string(load) + "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" +
-         std::to_string(frame) + "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
+  return "def edit():\n    load_motion(\"motion_" + std::to_string(load) +
+         "\")\n    do_rotate(\"right_knee\", \"flex\", at_frame(" + std::to_string(frame) +
+         "))\n    save_motion(\"motion_" + std::to_string(save) + "\")\n";
 }
 
 // Every test starts and ends with the default limits.

@@ -89,7 +89,7 @@ std::string forge(FuzzedDataProvider& in) {
     if (in.ConsumeProbability<float>() < 0.1f) {  // an accessor claiming more elements than its view holds
       scalars.push_back(g.alias_accessor(scalars.back(), in.ConsumeIntegralInRange<int64_t>(0, 1 << 20)));
     }
-    if (in.ConsumeProbability<float>() < 0.1f) {  // a sparse override of the last VEC3 accessor
+    if (in.ConsumeProbability<float>() < 0.1f) {         // a sparse override of the last VEC3 accessor
       const int idx = g.add_accessor({0.0f}, "SCALAR");  // before taking a reference into the array
       nlohmann::json& acc = g.json()["accessors"][static_cast<size_t>(vec3s.back())];
       acc["sparse"] = {
@@ -132,8 +132,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!m.ok()) return 0;
   // What meo reads, meo writes and reads back: as BVH, and as glTF.
   const auto fail = [&](const char* step, const meo::Status& st) {
-    std::fprintf(stderr, "gltf_struct_fuzz: %s failed: %s\n--- the forged file ---\n%s\n", step,
-                 st.message().c_str(), text.substr(0, 4000).c_str());
+    std::fprintf(stderr, "gltf_struct_fuzz: %s failed: %s\n--- the forged file ---\n%s\n", step, st.message().c_str(),
+                 text.substr(0, 4000).c_str());
     __builtin_trap();
   };
   auto bvh = meo::write_bvh_text(*m);

@@ -22,7 +22,8 @@ using test::ScriptedLlmServer;
 
 const std::string kProgram =
     "```python\ndef edit():\n    load_motion(\"motion_0\")\n"
-    "    do_translate(\"left_hand\", \"up\", at_global_moment(\"middle_of_motion\"))\n    save_motion(\"motion_1\")\n```";
+    "    do_translate(\"left_hand\", \"up\", at_global_moment(\"middle_of_motion\"))\n    "
+    "save_motion(\"motion_1\")\n```";
 
 Session walk() {
   auto m = read_bvh_file(test::mocap_file("cmu-cc/002_01.bvh"));
@@ -128,7 +129,8 @@ TEST(LlmRequest, KeysGoOnlyWhereTheyBelong) {
   // The OpenAI key goes to api.openai.com itself, and to no look-alike.
   llm::ChatOptions o;
   o.openai_api_key = "sk-openai-secret";
-  for (const char* url : {"https://api.openai.com/v1", "https://API.OpenAI.com:443/v1/", "https://api.openai.com./v1"}) {
+  for (const char* url :
+       {"https://api.openai.com/v1", "https://API.OpenAI.com:443/v1/", "https://api.openai.com./v1"}) {
     o.base_url = url;
     EXPECT_EQ(llm::auth_header_line(o), "Authorization: Bearer sk-openai-secret") << url;
   }

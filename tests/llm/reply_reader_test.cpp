@@ -97,8 +97,9 @@ TEST(ReplyReader, RefusalsAndQuestions) {
                            R"("load":null,"save":null,"ops":[]})");
   EXPECT_EQ(r.kind, Kind::kNotUnderstood);
   EXPECT_EQ(r.message, "meo cannot smile");
-  r = llm::read_reply_text(R"({"reasoning":"two kicks","kind":"question","message":"Which kick, the first or the second?",)"
-                           R"("load":null,"save":null,"ops":[]})");
+  r = llm::read_reply_text(
+      R"({"reasoning":"two kicks","kind":"question","message":"Which kick, the first or the second?",)"
+      R"("load":null,"save":null,"ops":[]})");
   EXPECT_EQ(r.kind, Kind::kQuestion);
   EXPECT_EQ(r.message, "Which kick, the first or the second?");
   r = llm::read_reply_text("Do you mean the left hand or the right hand?");
@@ -122,7 +123,8 @@ TEST(ReplyReader, RestoresAreNotEmptyEdits) {
   ASSERT_EQ(r.kind, Kind::kRestore) << r.message;
   EXPECT_EQ(r.restore, 1);
   EXPECT_EQ(r.restore_save, "motion_3");
-  r = llm::read_reply_text(R"({"reasoning":"undo","kind":"undo","message":null,"load":"motion_0","save":"motion_2","ops":[]})");
+  r = llm::read_reply_text(
+      R"({"reasoning":"undo","kind":"undo","message":null,"load":"motion_0","save":"motion_2","ops":[]})");
   ASSERT_EQ(r.kind, Kind::kRestore) << r.message;
   EXPECT_EQ(r.restore, 0);
   // "undo" naming no motion: the translator asks the session what an undo goes back to.

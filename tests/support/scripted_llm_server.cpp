@@ -23,7 +23,8 @@ std::string chat_reply(const std::string& content, const std::string& finish_rea
 }
 
 std::string tool_call_reply(const std::string& name, const std::string& arguments) {
-  nlohmann::json call = {{"id", "call_1"}, {"type", "function"}, {"function", {{"name", name}, {"arguments", arguments}}}};
+  nlohmann::json call = {
+      {"id", "call_1"}, {"type", "function"}, {"function", {{"name", name}, {"arguments", arguments}}}};
   nlohmann::json message = {{"role", "assistant"}, {"content", nullptr}, {"tool_calls", {call}}};
   nlohmann::json j = {{"id", "test"},
                       {"object", "chat.completion"},

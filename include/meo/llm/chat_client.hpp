@@ -68,9 +68,9 @@ std::string auth_header_line(const ChatOptions& options);
 struct ChatReply {
   bool has_content = false;  // false: "content" was null or missing
   std::string content;
-  std::string finish_reason;  // "stop", "length", "tool_calls", ... ("" when absent)
-  int tool_calls = 0;         // entries of message.tool_calls
-  std::string tool_call_text; // the first tool call's name and arguments, for messages
+  std::string finish_reason;   // "stop", "length", "tool_calls", ... ("" when absent)
+  int tool_calls = 0;          // entries of message.tool_calls
+  std::string tool_call_text;  // the first tool call's name and arguments, for messages
 };
 
 // How a failed complete_reply() ended, for callers that react to an HTTP error (the translator's

@@ -93,7 +93,7 @@ std::string first_non_finite(const Motion& m) {
 
 struct Edits {
   std::vector<int> keyframes;
-  std::vector<int> left_moved, right_moved;  // the frames it moves them (foot_cleanup.hpp)
+  std::vector<int> left_moved, right_moved;    // the frames it moves them (foot_cleanup.hpp)
   std::vector<int> left_placed, right_placed;  // of those, the ones where an op placed the foot itself
 };
 
@@ -226,8 +226,8 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, con
             " m)";
   }
   if (p.worst_penetration > kPenetrationTolerance * s) {
-    broke += (broke.empty() ? "" : "; ") + std::string("a foot went ") + std::to_string(p.worst_penetration).substr(0, 5) +
-             " m through the floor";
+    broke += (broke.empty() ? "" : "; ") + std::string("a foot went ") +
+             std::to_string(p.worst_penetration).substr(0, 5) + " m through the floor";
   }
   p.problem = broke;
   for (OpOutcome& o : *ops) {
@@ -326,7 +326,8 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   // Fidelity of the spatial ops, on the edited motion before retiming.
   t = Clock::now();
   bool retimed = false;
-  const double unretimed_error = check_spatial_ops(before, edited, edits, report.windows, options.plausibility_rule, &report, &retimed);
+  const double unretimed_error =
+      check_spatial_ops(before, edited, edits, report.windows, options.plausibility_rule, &report, &retimed);
   for (const OpOutcome& o : report.ops) {
     if (o.stance_limited > 0) {
       report.warnings.push_back("line " + std::to_string(o.typed.line) + ": with the " +

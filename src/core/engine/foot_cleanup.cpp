@@ -45,7 +45,8 @@ void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle
 
 }  // namespace
 
-std::vector<bool> moved_on_purpose(int n, const std::vector<int>& moved, const std::vector<Window>& windows, int blend) {
+std::vector<bool> moved_on_purpose(int n, const std::vector<int>& moved, const std::vector<Window>& windows,
+                                   int blend) {
   std::vector<bool> exempt(static_cast<size_t>(std::max(0, n)), false);
   for (int m : moved) {
     if (m < 0 || m >= n || exempt[static_cast<size_t>(m)]) continue;

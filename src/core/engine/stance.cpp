@@ -47,7 +47,8 @@ double place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, 
     const LimbChain c = limb_chain(kAnkles[s]);
     if (!pins[s].planted) {
       const int toe = s == 0 ? kLeftFoot : kRightFoot;
-      const double below = std::max(a.lowest(c.end) - pose->position(c.end).y(), a.lowest(toe) - pose->position(toe).y());
+      const double below =
+          std::max(a.lowest(c.end) - pose->position(c.end).y(), a.lowest(toe) - pose->position(toe).y());
       if (below > 0) {
         const Quat foot = pose->world_rotation(c.end);
         pose->solve_two_bone(c.upper, c.mid, c.end, pose->position(c.end) + Vec3(0, below, 0),
@@ -56,7 +57,8 @@ double place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, 
       }
       continue;
     }
-    miss = std::max(miss, pose->solve_two_bone(c.upper, c.mid, c.end, pins[s].position, default_hinge_axis(*pose, c.mid)));
+    miss =
+        std::max(miss, pose->solve_two_bone(c.upper, c.mid, c.end, pins[s].position, default_hinge_axis(*pose, c.mid)));
     pose->set_world_rotation(c.end, pins[s].rotation);
   }
   return miss;
@@ -77,6 +79,47 @@ std::array<FootPin, 2> pin_feet(const Motion& work, int frame, const MotionAnaly
   return pins;
 }
 
+namespace {
+
+// The pelvis drop in [from, to] whose measure(drop) is closest to `wanted`: a coarse scan by `step`,
+// then bisection in the first bracket that crosses `wanted`. NaN measures (a foot out of reach) are
+// skipped. False when no drop in the range has a measure.
+template <typename Measure>
+bool find_drop(const Measure& measure, double wanted, double from, double to, double step, double* drop) {
+  double best_gap = std::numeric_limits<double>::infinity();
+  double prev_drop = 0, prev_gap = std::numeric_limits<double>::quiet_NaN();
+  double lo = 0, hi = 0;
+  bool bracketed = false;
+  for (double d = from; d <= to + 1e-9; d += step) {
+    const double gap = measure(d) - wanted;
+    if (!std::isnan(gap) && std::fabs(gap) < best_gap) {
+      best_gap = std::fabs(gap);
+      *drop = d;
+    }
+    if (!bracketed && !std::isnan(gap) && !std::isnan(prev_gap) && (prev_gap <= 0) != (gap <= 0)) {
+      bracketed = true;
+      lo = prev_drop;
+      hi = d;
+    }
+    prev_drop = d;
+    prev_gap = gap;
+  }
+  if (!std::isfinite(best_gap)) return false;
+  if (!bracketed) return true;
+  const bool lo_below = measure(lo) - wanted <= 0;
+  for (int i = 0; i < 14; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double g = measure(mid) - wanted;
+    if (std::isnan(g)) break;
+    ((g <= 0) == lo_below ? lo : hi) = mid;
+  }
+  // The bracket's middle, unless it fell just outside reach: then the scan's best stays.
+  if (!std::isnan(measure(0.5 * (lo + hi)))) *drop = 0.5 * (lo + hi);
+  return true;
+}
+
+}  // namespace
+
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
                           const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
   const double scale = a.body().scale;
@@ -85,7 +128,6 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   if (ankle < 0 || !pins[ankle == kLeftAnkle ? 0 : 1].planted) return out;
   // A hip moves its leg ("lift your knee", "raise your leg"): only knees keep the foot down.
   if (joint == kLeftHip || joint == kRightHip) return out;
-  out.kept = true;
   FrameState start;
   start.save(*work, frame);
   const double reach_tol = 0.002 * scale;
@@ -96,65 +138,17 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
     if (place(&pose, drop, pins, a) > reach_tol) return std::numeric_limits<double>::quiet_NaN();
     return measure_rotation(pose, joint, direction).value;
   };
-  // A coarse scan from 30 cm up to 60 cm down (scaled to the body), then bisection in the bracket.
-  const double step = 0.04 * scale;
-  double best_drop = 0, best_gap = std::numeric_limits<double>::infinity();
-  double prev_drop = 0, prev_gap = std::numeric_limits<double>::quiet_NaN();
-  bool bracketed = false;
-  double lo = 0, hi = 0;
-  for (double d = -0.3 * scale; d <= 0.6 * scale + 1e-9; d += step) {
-    const double m = measure(d);
-    if (std::isnan(m)) {
-      prev_gap = std::numeric_limits<double>::quiet_NaN();
-      continue;
-    }
-    const double gap = m - wanted;
-    if (std::fabs(gap) < best_gap) {
-      best_gap = std::fabs(gap);
-      best_drop = d;
-    }
-    if (!std::isnan(prev_gap) && (prev_gap <= 0) != (gap <= 0) && !bracketed) {
-      bracketed = true;
-      lo = prev_drop;
-      hi = d;
-    }
-    prev_drop = d;
-    prev_gap = gap;
-  }
-  if (bracketed) {
-    const double sign_lo = measure(lo) - wanted;
-    for (int i = 0; i < 14; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      const double g = measure(mid) - wanted;
-      if (std::isnan(g)) break;
-      if ((g <= 0) == (sign_lo <= 0)) {
-        lo = mid;
-      } else {
-        hi = mid;
-      }
-    }
-    best_drop = 0.5 * (lo + hi);
-  }
-  if (!std::isfinite(best_gap)) {
+  // From 30 cm up to 60 cm down, scaled to the body.
+  double drop = 0;
+  if (!find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop)) {
     // No height keeps the feet planted (they were out of reach before): the rotation stays as asked.
     start.restore(work, frame);
-    out.kept = false;
     out.limited = true;
     return out;
   }
-  out.reached = measure(best_drop);
-  if (std::isnan(out.reached)) {  // the bisection's end fell just outside reach: the scan's best
-    best_drop = 0;
-    for (double d = -0.3 * scale; d <= 0.6 * scale + 1e-9; d += step) {
-      const double m = measure(d);
-      if (!std::isnan(m) && std::fabs(m - wanted) <= best_gap + 1e-9) {
-        best_drop = d;
-        break;
-      }
-    }
-    out.reached = measure(best_drop);
-  }
-  out.drop = best_drop;
+  out.kept = true;
+  out.reached = measure(drop);
+  out.drop = drop;
   out.limited = std::fabs(out.reached - wanted) > 2.0;
   return out;
 }
@@ -181,7 +175,8 @@ void smooth_stance(Motion* work, const std::vector<double>& drops, const std::ve
   for (int f = 0; f < n; ++f) {
     double sum = 0;
     int count = 0;
-    for (int g = std::max(0, f - half); g <= std::min(n - 1, f + half); ++g, ++count) sum += filled[static_cast<size_t>(g)];
+    for (int g = std::max(0, f - half); g <= std::min(n - 1, f + half); ++g, ++count)
+      sum += filled[static_cast<size_t>(g)];
     const double smooth = sum / count;
     const double made = std::isnan(drops[static_cast<size_t>(f)]) ? 0.0 : drops[static_cast<size_t>(f)];
     PoseEditor pose(work, f);

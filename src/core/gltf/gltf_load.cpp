@@ -63,7 +63,8 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     return r != real.end();
   };
   if (!inside()) {
-    if (err) *err += p.filename().string() + ": an external buffer must be a file inside the glTF's folder; it is not read\n";
+    if (err)
+      *err += p.filename().string() + ": an external buffer must be a file inside the glTF's folder; it is not read\n";
     return false;
   }
   auto data = read_regular_file(real.string(), kMaxFileBytes, "glTF buffer");
@@ -233,8 +234,10 @@ std::int64_t json_nesting(std::string_view text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -261,7 +264,8 @@ Expected<tinygltf::Model> load_model(std::string_view bytes, const std::string& 
   {
     const std::int64_t depth = json_nesting(json_text(bytes, bytes.size() >= 4 && bytes.substr(0, 4) == "glTF"));
     if (depth > limits().json_depth) {
-      return limit_exceeded("json_depth", name + ": the JSON nests arrays and objects too deeply", static_cast<double>(depth));
+      return limit_exceeded("json_depth", name + ": the JSON nests arrays and objects too deeply",
+                            static_cast<double>(depth));
     }
   }
   tinygltf::TinyGLTF loader;

@@ -67,7 +67,8 @@ Plausibility measure_plausibility(const MotionAnalysis& before, const MotionAnal
     }
     const std::vector<bool>& moved = side == 0 ? left_moved : right_moved;
     for (int f = 0; f < n; ++f) {
-      if (!before.in_contact(f, ankle) || (f < static_cast<int>(moved.size()) && moved[static_cast<size_t>(f)])) continue;
+      if (!before.in_contact(f, ankle) || (f < static_cast<int>(moved.size()) && moved[static_cast<size_t>(f)]))
+        continue;
       ++p.planted_frames;
       const Vec3 d = after.position(f, ankle) - before.position(f, ankle);
       p.worst_rise = std::max(p.worst_rise, d.y());

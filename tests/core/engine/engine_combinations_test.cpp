@@ -169,10 +169,11 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
   for (const auto& [kind, pt] : by_op) std::printf("%-24s %4d / %4d\n", kind.c_str(), pt.first, pt.second);
   std::printf("Fidelity-Auto: %d / %d passed (%.1f%%), %d errors; %d of the passes were joints at their limit\n",
               passed, total, 100.0 * passed / total, errors, at_limit);
-  std::printf("plausibility: planted feet kept on %d of %d frames (%.2f%% lost); %d edits put a foot more than 2 cm "
-              "through the floor; Fidelity-Auto with the plausibility rule: %d / %d (%.1f%%)\n",
-              planted - lost, planted, 100.0 * lost / std::max(1, planted), penetrating, plausible_passes, total,
-              100.0 * plausible_passes / total);
+  std::printf(
+      "plausibility: planted feet kept on %d of %d frames (%.2f%% lost); %d edits put a foot more than 2 cm "
+      "through the floor; Fidelity-Auto with the plausibility rule: %d / %d (%.1f%%)\n",
+      planted - lost, planted, 100.0 * lost / std::max(1, planted), penetrating, plausible_passes, total,
+      100.0 * plausible_passes / total);
   EXPECT_GE(static_cast<double>(passed) / total, 0.95);
 }
 

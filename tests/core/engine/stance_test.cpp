@@ -70,16 +70,20 @@ Tally knees_on(const test::Clip& clip) {
       }
     }
   }
-  std::printf("%-44s %3d edits: planted feet kept on %d of %d frames (%.2f%% lost), worst penetration %.3f m, "
-              "pelvis lowered in %d\n",
-              clip.name.c_str(), t.edits, t.planted - t.lost, t.planted, 100.0 * t.lost / std::max(1, t.planted),
-              t.worst_penetration, t.lowered);
+  std::printf(
+      "%-44s %3d edits: planted feet kept on %d of %d frames (%.2f%% lost), worst penetration %.3f m, "
+      "pelvis lowered in %d\n",
+      clip.name.c_str(), t.edits, t.planted - t.lost, t.planted, 100.0 * t.lost / std::max(1, t.planted),
+      t.worst_penetration, t.lowered);
   return t;
 }
 
 TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
   const std::vector<test::Clip> clips = {
-      test::walk_clip(), test::jump_clip(), test::dance_clip(), test::kick_clip(),
+      test::walk_clip(),
+      test::jump_clip(),
+      test::dance_clip(),
+      test::kick_clip(),
       test::load_clip("walk (cmu-mb/131_01, cmu31, 1-5 s)", "cmu-mb/131_01.bvh", 1.0, 5.0),
       test::load_clip("walk (cmu-cc/007_04, slow walk)", "cmu-cc/007_04.bvh", 0, 0)};
   Tally all;
@@ -96,7 +100,8 @@ TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
               all.planted - all.lost, all.planted, 100.0 * all.lost / std::max(1, all.planted), all.lowered);
   EXPECT_GT(all.lowered, all.edits / 4);  // the body moved instead of the feet
   // Held out (bandai, eval-only: never tuned on): printed apart.
-  const test::Clip held = test::load_clip("held out: walk (bandai, eval-only)", "bandai-eval/dataset-1_walk_normal_001.bvh", 0, 0);
+  const test::Clip held =
+      test::load_clip("held out: walk (bandai, eval-only)", "bandai-eval/dataset-1_walk_normal_001.bvh", 0, 0);
   const Tally h = knees_on(held);
   EXPECT_LE(h.lost, 0.01 * h.planted);
 }
@@ -111,13 +116,16 @@ TEST(Stance, TheThreeNotes) {
     std::vector<std::string> calls;
   };
   const std::vector<Note> notes = {
-      {"walk with the knees bent, like sneaking", &walk,
+      {"walk with the knees bent, like sneaking",
+       &walk,
        {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",
         "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"))"}},
-      {"land with your knees bent more", &jump,
+      {"land with your knees bent more",
+       &jump,
        {"do_rotate(\"left_knee\", \"flex\", when_joint(\"left_foot\", \"touches_ground\"))",
         "do_rotate(\"right_knee\", \"flex\", when_joint(\"right_foot\", \"touches_ground\"))"}},
-      {"bend your knees more at the start", &walk,
+      {"bend your knees more at the start",
+       &walk,
        {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"start_of_motion\"))",
         "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"start_of_motion\"))"}},
   };

@@ -32,7 +32,7 @@ struct EditReport {
   std::vector<Window> windows;
   int foot_cleanup_frames = 0;
   Plausibility plausibility;  // feet, penetration, skating, angular speed, jerk (metrics/plausibility.hpp)
-  double g_mpjpe = 0;  // metres, to the loaded motion (time-corresponded after retiming)
+  double g_mpjpe = 0;         // metres, to the loaded motion (time-corresponded after retiming)
   int fidelity_passed = 0, fidelity_total = 0;
   double fidelity_score() const { return fidelity_total ? static_cast<double>(fidelity_passed) / fidelity_total : 0.0; }
   std::vector<std::string> warnings;

@@ -19,8 +19,9 @@ struct Plausibility {
   // that foot on purpose (a kick, a step, a jump: foot_cleanup.hpp) are left out of both counts.
   int planted_frames = 0;
   int planted_lost = 0;
-  double worst_rise = 0;         // m: the highest a planted ankle rose above its source place
-  double worst_penetration = 0;  // m: the deepest an ankle or toe went below its lowest point in the source (in the windows)
+  double worst_rise = 0;  // m: the highest a planted ankle rose above its source place
+  double worst_penetration =
+      0;  // m: the deepest an ankle or toe went below its lowest point in the source (in the windows)
   double skating = 0, skating_source = 0;  // m/s: mean horizontal speed of the planted feet
   // deg/s and deg/s^2, any joint, inside the edit windows (and 2 frames around them), where the edit
   // differs from the source
@@ -32,7 +33,7 @@ struct Plausibility {
   double lost_fraction() const { return planted_frames ? static_cast<double>(planted_lost) / planted_frames : 0.0; }
 };
 
-constexpr double kPlantedTolerance = 0.02;    // m: a planted foot within 2 cm of its place is kept
+constexpr double kPlantedTolerance = 0.02;      // m: a planted foot within 2 cm of its place is kept
 constexpr double kPenetrationTolerance = 0.02;  // m
 
 // `before` analyses the loaded motion, `after` the edited one (same frame count). `left_moved` /
