@@ -157,6 +157,96 @@ Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOu
   return Status::Ok();
 }
 
+// The fraction of the way to the limit a rotation takes at `frame`: the amount's, or for a posture
+// over the whole clip the source's measure plus a capped change, counting what earlier ops (the other
+// knee's stance) already did, so "both knees bent" is not bent twice (anatomy.hpp).
+double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const RotationMeasure& before, bool stretch) {
+  if (!stretch) return rotation_fraction(op.amount);
+  const RotationMeasure source = measure_rotation(PoseEditor(a.motion(), frame), op.joint, op.direction);
+  const double goal =
+      source.value + stretch_rotation_fraction(op.amount, source.distance()) * (source.limit - source.value);
+  const double left = before.limit - before.value;
+  return std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
+}
+
+// A hip or knee whose foot is in the air: a leg that straightens against the floor lifts the body
+// instead of pushing the foot into it.
+void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+  PoseEditor moved(work, frame);
+  const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
+  const double below = floor_for(a, ankle) - moved.position(ankle).y();
+  if (below > 0) {
+    move_body(&moved, Vec3(0, below, 0), frame, a, false, ankle);
+    out->moves_root = true;
+  }
+}
+
+// do_rotate on out->frames. A knee whose foot is planted keeps it: the pelvis moves until the legs
+// give the asked measure (stance.hpp); over the whole clip those heights are made continuous.
+void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+  const int joint = op.joint;
+  const bool leg = joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee;
+  const bool stretch = out->frames.size() > 1;
+  std::vector<std::array<FootPin, 2>> pins;  // per frame: the planted feet's places
+  std::vector<double> drops;                 // per frame: the pelvis drop a kept stance made (NaN: none)
+  if (leg) drops.assign(out->frames.size(), std::nan(""));
+  for (size_t k = 0; k < out->frames.size(); ++k) {
+    const int frame = out->frames[k];
+    if (leg) pins.push_back(pin_feet(*work, frame, a));
+    PoseEditor pose(work, frame);
+    const RotationMeasure before = measure_rotation(pose, joint, op.direction);
+    const RotationMeasure after =
+        apply_rotation(&pose, joint, op.direction, fraction_at(op, a, frame, before, stretch));
+    out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
+    if (!leg) continue;
+    const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a);
+    if (!st.kept) {
+      lift_off_floor(joint, frame, a, work, out);
+      continue;
+    }
+    drops[k] = st.drop;
+    ++out->stance_frames;
+    out->stance_drop = std::max(out->stance_drop, st.drop);
+    out->moves_root = true;
+    if (st.limited) ++out->stance_limited;
+  }
+  if (!leg) return;
+  // The leg is moved on purpose (no foot clean-up) only where its foot was never planted.
+  const bool left = joint == kLeftHip || joint == kLeftKnee;
+  (left ? out->left_leg : out->right_leg) = out->stance_frames == 0;
+  if (!stretch || out->stance_frames == 0) return;
+  std::vector<double> all(static_cast<size_t>(work->frame_count()), std::nan(""));
+  std::vector<std::array<FootPin, 2>> all_pins(static_cast<size_t>(work->frame_count()));
+  for (size_t k = 0; k < out->frames.size(); ++k) {
+    all[static_cast<size_t>(out->frames[k])] = drops[k];
+    all_pins[static_cast<size_t>(out->frames[k])] = pins[k];
+  }
+  smooth_stance(work, all, all_pins, a);
+}
+
+// do_translate on out->frames (the waist moves the body; a limb reaches, helped by toes and hips at
+// one moment).
+void translate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+  for (const int frame : out->frames) {
+    PoseEditor pose(work, frame);
+    const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
+    out->magnitude = offset.norm();
+    if (op.joint == kPelvis) {
+      move_body(&pose, offset, frame, a);
+      continue;
+    }
+    // The toes and hips follow a limb edited at one moment; over a stretch of frames they would
+    // switch on and off with the reach and the foot contacts, frame by frame.
+    const ReachOutcome r =
+        move_limb(&pose, op.joint, pose.position(op.joint) + offset, a, frame, false, out->frames.size() == 1);
+    if (r.toes || r.hips) {
+      // The feet were placed with the body here; the foot clean-up would pull them back flat.
+      out->left_leg = out->right_leg = out->moves_root = true;
+      out->on_toes = out->on_toes || r.toes;
+    }
+  }
+}
+
 void mark_legs(int joint, OpOutcome* out) {
   if (joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle) out->left_leg = true;
   if (joint == kRightHip || joint == kRightKnee || joint == kRightAnkle) out->right_leg = true;
@@ -212,87 +302,10 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
         out->frames.size() == 1) {
       return lift_waist(op, a, work, out);
     }
-    const bool leg = op.kind == OpKind::kRotate &&
-                     (joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee);
-    const bool stretch = out->frames.size() > 1;
-    // Per frame: the pins of the planted feet and the pelvis drop a kept stance made (stance.hpp).
-    std::vector<std::array<FootPin, 2>> pins;
-    std::vector<double> drops;
-    if (leg) {
-      pins.reserve(out->frames.size());
-      drops.assign(out->frames.size(), std::nan(""));
-    }
-    for (size_t k = 0; k < out->frames.size(); ++k) {
-      const int frame = out->frames[k];
-      if (leg) pins.push_back(pin_feet(*work, frame, a));
-      PoseEditor pose(work, frame);
-      if (op.kind == OpKind::kRotate) {
-        const RotationMeasure before = measure_rotation(pose, joint, op.direction);
-        double fraction = rotation_fraction(op.amount);
-        if (stretch) {
-          // A posture: the source's measure plus a capped change, counting what earlier ops (the other
-          // knee's stance) already did, so "both knees bent" is not bent twice.
-          const RotationMeasure source = measure_rotation(PoseEditor(a.motion(), frame), joint, op.direction);
-          const double goal =
-              source.value + stretch_rotation_fraction(op.amount, source.distance()) * (source.limit - source.value);
-          const double left = before.limit - before.value;
-          fraction = std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
-        }
-        const RotationMeasure after = apply_rotation(&pose, joint, op.direction, fraction);
-        out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
-        if (leg) {
-          // A planted foot stays: the pelvis moves until the legs give the asked measure.
-          const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a);
-          if (st.kept) {
-            drops[k] = st.drop;
-            ++out->stance_frames;
-            out->stance_drop = std::max(out->stance_drop, st.drop);
-            out->moves_root = true;
-            if (st.limited) ++out->stance_limited;
-            continue;
-          }
-          // A leg in the air that straightens against the floor lifts the body instead of pushing
-          // the foot into it.
-          PoseEditor moved(work, frame);
-          const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
-          const double below = floor_for(a, ankle) - moved.position(ankle).y();
-          if (below > 0) {
-            move_body(&moved, Vec3(0, below, 0), frame, a, false, ankle);
-            out->moves_root = true;
-          }
-        }
-      } else {
-        const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
-        out->magnitude = offset.norm();
-        if (joint == kPelvis) {
-          move_body(&pose, offset, frame, a);
-        } else {
-          // The toes and hips follow a limb edited at one moment; over a stretch of frames they would
-          // switch on and off with the reach and the foot contacts, frame by frame.
-          const ReachOutcome r =
-              move_limb(&pose, joint, pose.position(joint) + offset, a, frame, false, out->frames.size() == 1);
-          if (r.toes || r.hips) {
-            // The feet were placed with the body here; the foot clean-up would pull them back flat.
-            out->left_leg = out->right_leg = out->moves_root = true;
-            out->on_toes = out->on_toes || r.toes;
-          }
-        }
-      }
-    }
-    if (leg) {
-      // The leg is moved on purpose (no foot clean-up) only where its foot was never planted.
-      const bool left = joint == kLeftHip || joint == kLeftKnee;
-      (left ? out->left_leg : out->right_leg) = out->stance_frames == 0;
-      if (stretch && out->stance_frames > 0) {
-        // Whole-clip postures: the pelvis heights found frame by frame, made continuous.
-        std::vector<double> all(static_cast<size_t>(work->frame_count()), std::nan(""));
-        std::vector<std::array<FootPin, 2>> all_pins(static_cast<size_t>(work->frame_count()));
-        for (size_t k = 0; k < out->frames.size(); ++k) {
-          all[static_cast<size_t>(out->frames[k])] = drops[k];
-          all_pins[static_cast<size_t>(out->frames[k])] = pins[k];
-        }
-        smooth_stance(work, all, all_pins, a);
-      }
+    if (op.kind == OpKind::kRotate) {
+      rotate_frames(op, a, work, out);
+    } else {
+      translate_frames(op, a, work, out);
     }
     return Status::Ok();
   }
