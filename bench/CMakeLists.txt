@@ -22,7 +22,7 @@ endif()
 # load_bench: ldd count, dlopen + meo_version(), a whole-process spline edit and its RSS, the first
 # learned edit against a bare dlopen of libtorch (issue 16; docs/BENCHMARKS.md). A program, not a ctest.
 if(TARGET meo AND TARGET meo_cli)
-  add_executable(load_bench load_bench.c)
+  add_executable(load_bench load_bench.c proc_timing.c)
   target_link_libraries(load_bench PRIVATE ${CMAKE_DL_LIBS})
   set(MEO_BENCH_TORCH_LIBRARY "${TORCH_LIBRARY}")
   if(NOT MEO_BENCH_TORCH_LIBRARY)
@@ -31,6 +31,19 @@ if(TARGET meo AND TARGET meo_cli)
   target_compile_definitions(load_bench PRIVATE MEO_BENCH_LIB="$<TARGET_FILE:meo>" MEO_BENCH_CLI="$<TARGET_FILE:meo_cli>"
                              MEO_BENCH_TORCH="${MEO_BENCH_TORCH_LIBRARY}" MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
   add_dependencies(load_bench meo meo_cli)
+endif()
+
+# startup_bench: whole commands (meo --version, info, convert, edit; Python; the C ABI) as ratios to an
+# empty C program started in the same run (docs/BENCHMARKS.md, "Start-up and whole commands").
+if(TARGET meo AND TARGET meo_cli)
+  add_executable(startup_empty empty_program.c)
+  add_executable(startup_bench startup_bench.c proc_timing.c)
+  target_link_libraries(startup_bench PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(startup_bench PRIVATE MEO_BENCH_LIB="$<TARGET_FILE:meo>" MEO_BENCH_CLI="$<TARGET_FILE:meo_cli>"
+                             MEO_BENCH_EMPTY="$<TARGET_FILE:startup_empty>"
+                             MEO_BENCH_PYTHONPATH="${PROJECT_SOURCE_DIR}/bindings/python"
+                             MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
+  add_dependencies(startup_bench meo meo_cli startup_empty)
 endif()
 
 # In-betweening: gaps of 0.5-3 s with the truth known, every infill and two baselines (issue 15).

@@ -20,26 +20,12 @@
 #include <time.h>
 #include <unistd.h>
 
-static double now_ms(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-static int cmp_double(const void* a, const void* b) {
-  const double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
-static double median(double* v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+#include "proc_timing.h"
 
 /* ---- child modes: print one number (ms) on stdout ---- */
 
 static int child_dlopen(const char* lib) {
-  const double t0 = now_ms();
+  const double t0 = proc_now_ms();
   void* h = dlopen(lib, RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     fprintf(stderr, "load_bench: %s\n", dlerror());
@@ -47,13 +33,13 @@ static int child_dlopen(const char* lib) {
   }
   const char* (*version)(void) = (const char* (*)(void))dlsym(h, "meo_version");
   if (!version || !version()[0]) return 1;
-  printf("%.3f\n", now_ms() - t0);
+  printf("%.3f\n", proc_now_ms() - t0);
   return 0;
 }
 
 typedef int (*status_fn)();
 static int child_learned(const char* lib, const char* clip) {
-  const double t0 = now_ms();
+  const double t0 = proc_now_ms();
   void* h = dlopen(lib, RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     fprintf(stderr, "load_bench: %s\n", dlerror());
@@ -91,7 +77,7 @@ static int child_learned(const char* lib, const char* clip) {
                   NULL) != 0)
     goto fail;
   if (report_json(&report, session, index) != 0 || !strstr(report, "\"infiller\": \"diffusion\"")) goto fail;
-  printf("%.3f\n", now_ms() - t0);
+  printf("%.3f\n", proc_now_ms() - t0);
   return 0;
 fail:
   fprintf(stderr, "load_bench: learned edit failed: %s\n", last_error());
@@ -101,62 +87,26 @@ fail:
 /* ---- parent ---- */
 
 static const char* self_path;
-
-/* Runs argv, returns the number it printed (or -1); *wall_ms and *rss_kb when not NULL. */
 static double last_cpu_ms; /* user + system time of the last run()'s process */
-static double run(char* const argv[], double* wall_ms, long* rss_kb, int quiet) {
-  int fd[2];
-  if (pipe(fd) != 0) return -1;
-  const double t0 = now_ms();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(fd[1], 1);
-    if (quiet) {
-      FILE* null = freopen("/dev/null", "w", stderr);
-      (void)null;
-    }
-    close(fd[0]);
-    execv(argv[0], argv);
-    _exit(127);
-  }
-  close(fd[1]);
-  char buf[256] = {0};
-  size_t got = 0;
-  ssize_t n;
-  while ((n = read(fd[0], buf + got, sizeof buf - 1 - got)) > 0) got += (size_t)n;
-  close(fd[0]);
-  int status = 0;
-  struct rusage ru;
-  wait4(pid, &status, 0, &ru);
-  if (wall_ms) *wall_ms = now_ms() - t0;
-  if (rss_kb) *rss_kb = ru.ru_maxrss;
-  last_cpu_ms = (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 + (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
-  return atof(buf);
-}
 
 int main(int argc, char** argv) {
   self_path = argv[0];
   if (argc >= 3 && strcmp(argv[1], "--dlopen") == 0) return child_dlopen(argv[2]);
   if (argc >= 4 && strcmp(argv[1], "--learned") == 0) return child_learned(argv[2], argv[3]);
   if (argc >= 3 && strcmp(argv[1], "--torch") == 0) {
-    const double t0 = now_ms();
+    const double t0 = proc_now_ms();
     /* The flags libmeo's module loader uses for libmeo_diffusion.so (and so for libtorch under it). */
     if (!dlopen(argv[2], RTLD_LAZY | RTLD_LOCAL)) {
       fprintf(stderr, "load_bench: %s\n", dlerror());
       return 1;
     }
-    printf("%.3f\n", now_ms() - t0);
+    printf("%.3f\n", proc_now_ms() - t0);
     return 0;
   }
   const char* lib = argc > 1 ? argv[1] : MEO_BENCH_LIB;
   const char* cli = argc > 2 ? argv[2] : MEO_BENCH_CLI;
   const char* clip = argc > 3 ? argv[3] : MEO_MOCAP_DIR "/cmu-cc/007_01.bvh";
-  FILE* load = fopen("/proc/loadavg", "r");
-  char avg[128] = "?";
-  if (load && fgets(avg, sizeof avg, load)) avg[strcspn(avg, "\n")] = 0;
-  if (load) fclose(load);
-  printf("load average at the start: %s (wall times grow with it; CPU times much less)\n", avg);
+  proc_print_load();
   const char* torch = argc > 4 ? argv[4] : MEO_BENCH_TORCH;
   int failed = 0;
 
@@ -186,10 +136,10 @@ int main(int argc, char** argv) {
   double v[25];
   for (int i = 0; i < 25; ++i) {
     char* a[] = {(char*)self_path, "--dlopen", (char*)lib, NULL};
-    v[i] = run(a, NULL, NULL, 0);
+    v[i] = proc_run(a, NULL, NULL, &last_cpu_ms, 0);
     if (v[i] < 0) failed = 1;
   }
-  const double dl = median(v, 25);
+  const double dl = proc_median(v, 25);
   printf("dlopen + meo_version(): median %.2f ms over 25 processes (min %.2f, max %.2f; target <= 20 ms)\n", dl, v[0],
          v[24]);
   failed |= dl > 20;
@@ -202,14 +152,14 @@ int main(int argc, char** argv) {
     snprintf(out, sizeof out, "/tmp/load_bench_%d.bvh", (int)getpid());
     char* a[] = {(char*)cli, "edit", (char*)clip, "kick higher", "-o", out, "--infiller", "spline", "--quiet", NULL};
     long r = 0;
-    if (run(a, &w[i], &r, 0) < 0) failed = 1;
+    if (proc_run(a, &w[i], &r, &last_cpu_ms, 0) < 0) failed = 1;
     wc[i] = last_cpu_ms;
     if (r > rss) rss = r;
     unlink(out);
   }
-  const double edit = median(w, 10);
+  const double edit = proc_median(w, 10);
   printf("meo edit --infiller spline (%s): median %.1f ms whole process over 10 (target <= 100 ms)\n", clip, edit);
-  printf("  its CPU time (user + system): median %.1f ms\n", median(wc, 10));
+  printf("  its CPU time (user + system): median %.1f ms\n", proc_median(wc, 10));
   printf("peak RSS of that spline-only edit: %.1f MB\n", rss / 1024.0);
   failed |= edit > 100;
 
@@ -217,19 +167,19 @@ int main(int argc, char** argv) {
   double le[5], tl[5], lec[5], tlc[5];
   for (int i = 0; i < 5; ++i) {
     char* a[] = {(char*)self_path, "--learned", (char*)lib, (char*)clip, NULL};
-    le[i] = run(a, NULL, NULL, 0);
+    le[i] = proc_run(a, NULL, NULL, &last_cpu_ms, 0);
     lec[i] = last_cpu_ms;
     char* b[] = {(char*)self_path, "--torch", (char*)torch, NULL};
-    tl[i] = run(b, NULL, NULL, 0);
+    tl[i] = proc_run(b, NULL, NULL, &last_cpu_ms, 0);
     tlc[i] = last_cpu_ms;
     if (le[i] < 0 || tl[i] < 0) failed = 1;
   }
-  const double learned = median(le, 5), bare = median(tl, 5);
+  const double learned = proc_median(le, 5), bare = proc_median(tl, 5);
   printf("first learned edit in a process (dlopen libmeo + module + model + edit): median %.1f ms over 5\n", learned);
   printf("bare dlopen(%s, RTLD_LAZY as the module loader): median %.1f ms over 5\n", torch, bare);
   printf("difference: %.1f ms (target <= 150 ms)\n", learned - bare);
   printf("  CPU time of the whole processes (all threads): learned edit %.1f ms, bare libtorch %.1f ms\n",
-         median(lec, 5), median(tlc, 5));
+         proc_median(lec, 5), proc_median(tlc, 5));
   failed |= learned - bare > 150;
   printf("load bench: %s\n", failed ? "a target missed or a run failed" : "all targets met");
   return failed;
