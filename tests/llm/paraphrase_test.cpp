@@ -5,6 +5,7 @@
 // holdout accuracy is under 90%. Only train failures are printed: the holdout is never tuned on.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -600,6 +601,93 @@ TEST(Paraphrases, ReportCarriesTheTranslation) {
   const std::string json = report_to_json(*r);
   EXPECT_NE(json.find("\"assumptions\""), std::string::npos);
   EXPECT_NE(json.find("rises most in motion_0"), std::string::npos) << json;
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// ---- the notes table ------------------------------------------------------------------------
+
+// FNV-1a, 32 bits, of a row id: the notes table's split (docs/NATURAL_LANGUAGE.md, "The notes
+// table"). An even hash puts the row in the train half, an odd one in the held-out half.
+uint32_t fnv1a32(const std::string& s) {
+  uint32_t h = 2166136261u;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 16777619u;
+  }
+  return h;
+}
+
+bool is_notes_train(const Row& r) { return fnv1a32(r.id) % 2 == 0; }
+
+// The held-out half's usability, counted and never shown: a malformed expectation or a clip that
+// does not load is one more problem, with no row named.
+int unusable_rows(const std::vector<Row>& rows) {
+  int bad = 0;
+  for (const Row& r : rows) {
+    std::string why;
+    if (!well_formed(r.expected, why)) ++bad;
+    try {
+      clip_for(r.clip);
+    } catch (const std::exception&) {
+      ++bad;
+    }
+  }
+  return bad;
+}
+
+// Paraphrases.NotesTable floors, a little under the baseline measured on main's translator before
+// any change for the notes table (docs/NATURAL_LANGUAGE.md, "The notes table").
+// Baseline (main's translator, 25bb9bb): train 74/166 = 44.6%, held-out 71/174 = 40.8%;
+// Fidelity-Auto end to end train 119/159 = 74.8%, held-out 113/163 = 69.3%.
+constexpr double kNotesHeldOutAccuracyFloor = 38;
+constexpr double kNotesHeldOutFidelityFloor = 66;
+
+// The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
+// notes written blind, split 50/50 by the FNV-1a hash of the row id. Only the train half may be
+// read: its failures are printed (MEO_NOTES_SHOW_TRAIN=1 prints every train row). The held-out half
+// is printed only as counts, by category and overall, never a row, an instruction or an id.
+TEST(Paraphrases, NotesTable) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto rows = read_rows(dir + "/paraphrases_notes.tsv");
+  ASSERT_GE(rows.size(), 250u);
+  std::vector<Row> train, held;
+  for (const Row& r : rows) (is_notes_train(r) ? train : held).push_back(r);
+  ASSERT_TRUE(rows_are_usable(train));
+  const int bad = unusable_rows(held);
+  EXPECT_EQ(bad, 0) << bad << " held-out rows are malformed or have a clip that does not load";
+  const char* show = std::getenv("MEO_NOTES_SHOW_TRAIN");
+  if (show != nullptr && std::string(show) == "1") {
+    for (const Row& r : train)
+      std::printf("  ROW %s [%s] %s ctx='%s' hist='%s' \"%s\"\n       want: %s\n", r.id.c_str(), r.clip.c_str(),
+                  r.category.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(),
+                  r.expected.c_str());
+  }
+  std::printf("notes train failures:\n");
+  const auto tr = score(train, true);
+  const auto ho = score(held, false);  // never print a held-out row
+  std::printf("notes table %-18s %16s %16s\n", "category", "train", "held-out");
+  std::map<std::string, bool> cats;
+  for (const auto& [cat, s] : tr) cats[cat] = true;
+  for (const auto& [cat, s] : ho) cats[cat] = true;
+  for (const auto& [cat, unused] : cats) {
+    const Score t = tr.count(cat) ? tr.at(cat) : Score{};
+    const Score h = ho.count(cat) ? ho.at(cat) : Score{};
+    std::printf("%-30s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), t.right, t.total, pct(t), h.right, h.total,
+                pct(h));
+  }
+  const Score ftr = fidelity(train, true);
+  const Score fho = fidelity(held, false);
+  std::printf("notes Fidelity-Auto end to end: train %d/%d = %.1f%%, held-out %d/%d = %.1f%%\n", ftr.right, ftr.total,
+              pct(ftr), fho.right, fho.total, pct(fho));
+  std::printf("  passes resting on an op at its limit: train %d, held-out %d\n", ftr.at_limit, fho.at_limit);
+  ASSERT_TRUE(ho.count("ALL"));
+  EXPECT_GE(pct(ho.at("ALL")), kNotesHeldOutAccuracyFloor) << "notes held-out accuracy fell";
+  EXPECT_GE(pct(fho), kNotesHeldOutFidelityFloor) << "notes held-out Fidelity-Auto rate fell";
 }
 
 }  // namespace
