@@ -52,3 +52,11 @@ if(TARGET meo_diffusion)
   target_link_libraries(inbetween_bench PRIVATE meo_core meo_diffusion)
   target_compile_definitions(inbetween_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
 endif()
+
+# The notes reader's translation time per note (docs/BENCHMARKS.md, "Notes reader").
+add_executable(notes_bench notes_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/clips.cpp
+                           ${PROJECT_SOURCE_DIR}/tests/support/manifest.cpp)
+target_include_directories(notes_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(notes_bench PRIVATE meo_llm nlohmann_json::nlohmann_json)
+target_compile_definitions(notes_bench PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap"
+                                               MEO_PARAPHRASE_DIR="${PROJECT_SOURCE_DIR}/tests/llm/data")

@@ -19,6 +19,9 @@ packages=(
   mono-mcs mono-runtime              # the C# binding, built and run in ctest
   chromium nodejs                    # the viewer and web editor tests (puppeteer-core drives it)
 )
+# The notes reader's language libraries, opened at run time with dlopen (docs/NATURAL_LANGUAGE.md,
+# "The language libraries"); without them the rule translator reads notes as before.
+packages+=(libhunspell-dev hunspell-en-us wordnet-base libstemmer-dev liblink-grammar-dev link-grammar-dictionaries-en)
 # npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

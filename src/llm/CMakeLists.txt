@@ -10,6 +10,14 @@ add_library(meo_llm STATIC
   rule_translator.cpp
   rule_emit.cpp
   rule_explain.cpp
+  notes_tokens.cpp
+  notes_negation.cpp
+  nlp/dl.cpp
+  nlp/hunspell_lib.cpp
+  nlp/stemmer_lib.cpp
+  nlp/wordnet.cpp
+  nlp/concepts.cpp
+  nlp/lexicon.cpp
   prompt.cpp
   program_schema.cpp
   reply_reader.cpp

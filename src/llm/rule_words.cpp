@@ -822,6 +822,20 @@ bool known_form(const std::string& x) {
 
 }  // namespace
 
+const std::vector<std::string>& grammar_words() { return known_list(); }
+
+bool grammar_form(const std::string& x) {
+  const auto& v = known_list();
+  if (std::binary_search(v.begin(), v.end(), x)) return true;
+  for (const char* end : {"s", "es", "ed", "d", "ing", "ly"}) {
+    const std::string e = end;
+    if (x.size() > e.size() + 2 && x.compare(x.size() - e.size(), e.size(), e) == 0 &&
+        std::binary_search(v.begin(), v.end(), x.substr(0, x.size() - e.size())))
+      return true;
+  }
+  return false;
+}
+
 bool known_word(const std::string& word) {
   const auto& v = known_list();
   const auto& e = english_list();

@@ -72,6 +72,10 @@ std::vector<std::string> normalize(const std::vector<std::string>& w);
 // Spelling tolerance (docs/ARCHITECTURE.md section 19, "Misspellings"): every word the translator
 // reads, from the tables above and the grammar's own word lists, plus common English words.
 bool known_word(const std::string& word);
+// The grammar's own vocabulary (not the common English words), sorted; and whether a word is one of
+// them or one of them with an ending ("lifts", "raised").
+const std::vector<std::string>& grammar_words();
+bool grammar_form(const std::string& word);
 struct SpellingFix {
   std::string said;  // "sholder"
   std::string read;  // "shoulder"

@@ -692,3 +692,21 @@ TEST(Paraphrases, NotesTable) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// MEO_PARAPHRASE_PROBE=FILE: prints what the rule translator makes of each row of FILE (the table
+// format), for trying phrasings by hand; skipped otherwise.
+TEST(Paraphrases, Probe) {
+  const char* file = std::getenv("MEO_PARAPHRASE_PROBE");
+  if (file == nullptr) GTEST_SKIP() << "MEO_PARAPHRASE_PROBE is not set";
+  for (const Row& r : read_rows(file)) {
+    std::string got;
+    const bool ok = run_row(r, got);
+    std::printf("%s \"%s\"\n    %s\n", ok ? "OK  " : "MISS", r.instruction.c_str(), got.c_str());
+  }
+}
+
+}  // namespace
+}  // namespace meo

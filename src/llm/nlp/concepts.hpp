@@ -1,0 +1,28 @@
+// The MEO concepts table (docs/NATURAL_LANGUAGE.md, "The language libraries"). Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nlp.hpp"
+
+namespace meo::llm::nlp {
+
+struct Concept {
+  const char* reads;     // what the grammar reads: "bend", "higher", "hand"
+  const char* seeds;     // WordNet lemmas of the concept, space-separated
+  const char* opposite;  // what an antonym of a seed reads as ("" none)
+  Pos pos;               // the part of speech of the seeds
+};
+const std::vector<Concept>& concepts();
+
+// What WordNet says an unseen word means here: the concept's reading (or its opposite for an
+// antonym) and why ("fold: a sense of bend"); empty when nothing in the table is reached.
+struct Meaning {
+  std::string reads;
+  std::string why;
+};
+// `nouns_only`: only the body-part and prop concepts (for common words the grammar skips).
+Meaning meaning_of(const std::string& word, bool nouns_only = false);
+
+}  // namespace meo::llm::nlp

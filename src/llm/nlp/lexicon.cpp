@@ -1,0 +1,115 @@
+// WordNet's road from an unseen word to a MEO concept (docs/NATURAL_LANGUAGE.md, "The language
+// libraries"): the word's base forms (morphy), its most frequent senses, then their synonyms,
+// similar adjectives, derivations, pertainyms, verb groups, hypernyms and holonyms (the chin is part
+// of the face, a sword is a weapon), breadth first and at most two steps away. A seed reached
+// through an antonym reads as the concept's opposite. Deterministic: senses in WordNet's order,
+// the nearest concept wins, ties go to the earlier row of the table.
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "concepts.hpp"
+
+namespace meo::llm::nlp {
+namespace {
+
+using SeedIndex = std::map<std::pair<std::string, Pos>, size_t>;
+
+const SeedIndex& seed_index() {
+  static const SeedIndex idx = [] {
+    SeedIndex out;
+    const auto& c = concepts();
+    for (size_t i = 0; i < c.size(); ++i) {
+      std::istringstream s(c[i].seeds);
+      for (std::string w; s >> w;) out.emplace(std::make_pair(w, c[i].pos), i);
+    }
+    return out;
+  }();
+  return idx;
+}
+
+struct Hit {
+  size_t concept = SIZE_MAX;
+  bool opposite = false;
+  std::string via;
+};
+
+// The first seed among the synset's lemmas.
+Hit seed_in(const Synset& s, bool antonym) {
+  const SeedIndex& idx = seed_index();
+  for (const std::string& w : s.words) {
+    const auto it = idx.find({w, s.pos});
+    if (it != idx.end()) return {it->second, antonym, w};
+  }
+  return {};
+}
+
+bool follows(const std::string& symbol, int depth) {
+  if (depth == 0) return symbol == "&" || symbol == "+" || symbol == "\\" || symbol == "$" || symbol == "^" ||
+                         symbol == "@" || symbol == "#p" || symbol == "%p";
+  return symbol == "@" || symbol == "#p" || symbol == "&";
+}
+
+// Breadth first from `start` (a word's senses), two steps at most, 256 synsets at most.
+Hit search(const std::vector<Synset>& start) {
+  std::vector<Synset> level = start;
+  std::set<std::pair<int, long>> seen;
+  for (const Synset& s : start) seen.insert({static_cast<int>(s.pos), s.offset});
+  for (int depth = 0; depth <= 2 && !level.empty(); ++depth) {
+    for (const Synset& s : level) {
+      if (Hit h = seed_in(s, false); h.concept != SIZE_MAX) return h;
+    }
+    for (const Synset& s : level) {
+      for (const auto& p : s.pointers) {
+        if (p.symbol != "!") continue;
+        if (Hit h = seed_in(synset_at(p.pos, p.offset), true); h.concept != SIZE_MAX) return h;
+      }
+    }
+    if (depth == 2) break;
+    std::vector<Synset> next;
+    for (const Synset& s : level) {
+      for (const auto& p : s.pointers) {
+        if (!follows(p.symbol, depth) || !seen.insert({static_cast<int>(p.pos), p.offset}).second) continue;
+        if (seen.size() > 256) break;
+        next.push_back(synset_at(p.pos, p.offset));
+      }
+    }
+    level = std::move(next);
+  }
+  return {};
+}
+
+}  // namespace
+
+Meaning meaning_of(const std::string& word, bool nouns_only) {
+  static std::mutex mu;
+  static std::map<std::string, Meaning> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find((nouns_only ? "n:" : "") + word);
+    if (it != cache.end()) return it->second;
+  }
+  Meaning out;
+  if (wordnet_ready() && word.size() >= 3 && word.size() <= 24) {
+    for (Pos pos : {Pos::kVerb, Pos::kAdj, Pos::kNoun, Pos::kAdv}) {
+      if (nouns_only && pos != Pos::kNoun) continue;
+      for (const std::string& base : base_forms(word, pos)) {
+        // The most frequent senses only: two for verbs and adjectives, three for nouns.
+        const Hit h = search(synsets(base, pos, pos == Pos::kNoun ? 3 : 2));
+        if (h.concept == SIZE_MAX) continue;
+        const Concept& c = concepts()[h.concept];
+        out.reads = h.opposite ? c.opposite : c.reads;
+        if (out.reads.empty()) continue;
+        out.why = h.opposite ? "WordNet: the opposite of \"" + h.via + "\"" : "WordNet: a sense of \"" + h.via + "\"";
+        break;
+      }
+      if (!out.reads.empty()) break;
+    }
+  }
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[(nouns_only ? "n:" : "") + word] = out;
+  return out;
+}
+
+}  // namespace meo::llm::nlp

@@ -1,0 +1,57 @@
+// The notes reader's language libraries (docs/NATURAL_LANGUAGE.md, "The language libraries"):
+// hunspell for misspellings, Snowball for inflections, WordNet 3.0 for words outside the grammar's
+// lists. Each is opened on first use with dlopen (or, for WordNet, by reading its database files),
+// once per process, never at start-up and never as a link-time dependency of libmeo.so or the CLI.
+// A missing library or data file leaves that piece out: its function returns "nothing found" and
+// the log says so once. Every function is thread-safe and deterministic. Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::nlp {
+
+// ---- hunspell (hunspell_lib.cpp) ----
+// True when hunspell and the en_US dictionary loaded (meo's vocabulary is added as its own
+// dictionary on first use: every word of `extra`, given by the first caller).
+bool speller_ready(const std::vector<std::string>& extra);
+// Whether hunspell knows `word` (false when it is not loaded).
+bool spelled_right(const std::string& word);
+// hunspell's suggestions for `word`, best first, at most `max` (none when it is not loaded).
+std::vector<std::string> suggestions(const std::string& word, size_t max = 8);
+
+// ---- Snowball (stemmer_lib.cpp) ----
+// The English (Porter 2) stem of a lower-case word; the word itself when Snowball is missing.
+std::string stem(const std::string& word);
+bool stemmer_ready();
+
+// ---- WordNet 3.0 (wordnet.cpp) ----
+enum class Pos { kNoun, kVerb, kAdj, kAdv };
+struct Synset {
+  Pos pos = Pos::kNoun;
+  long offset = -1;
+  std::vector<std::string> words;  // lemmas, lower case, '_' between words of a collocation
+  // Pointers: '@' hypernym, '!' antonym (of a lemma), '&' similar to, '+' derivation, '^' also see,
+  // '\\' pertainym / derived from; each with its target synset.
+  struct Pointer {
+    std::string symbol;
+    Pos pos = Pos::kNoun;
+    long offset = -1;
+  };
+  std::vector<Pointer> pointers;
+  std::string gloss;
+};
+bool wordnet_ready();
+// The base forms of `word` as `pos` (WordNet's morphy: the exception lists, then the detachment
+// rules), each one WordNet has; the word itself first when it is a lemma.
+std::vector<std::string> base_forms(const std::string& word, Pos pos);
+// The synsets of lemma `lemma` as `pos`, most frequent sense first, at most `max`.
+std::vector<Synset> synsets(const std::string& lemma, Pos pos, size_t max = 6);
+// The synset at `offset` of `pos`' data file (an empty one when it cannot be read).
+Synset synset_at(Pos pos, long offset);
+
+// What the libraries here loaded: "hunspell 1.7 (en_US + meo), Snowball english, WordNet 3.0" or
+// which are missing.
+std::string libraries_summary();
+
+}  // namespace meo::llm::nlp

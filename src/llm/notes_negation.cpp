@@ -1,0 +1,135 @@
+// Negation and softening (docs/NATURAL_LANGUAGE.md, "How a note is read"): the scope of "don't",
+// "not" and "less" is its clause; the degree word ("so", "too", "as much") marks an ask for less of
+// what the motion does, which is the opposite change.
+#include "notes_negation.hpp"
+
+#include <algorithm>
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+bool is(const std::string& x, std::initializer_list<const char*> ws) {
+  for (const char* w : ws)
+    if (x == w) return true;
+  return false;
+}
+
+// Two-word changes and their opposites, tried before single words.
+const std::pair<const char*, const char*> kPhrases[] = {
+    {"bend over", "straighten up"}, {"fold over", "straighten up"},  {"hunch over", "straighten up"},
+    {"bend forward", "lean back"},  {"lean forward", "lean back"},   {"forward lean", "lean back"},
+    {"lean back", "lean forward"},  {"back lean", "lean forward"},   {"lean in", "lean back"},
+    {"knee bend", "straighten the knees"}, {"bend in", "straighten"},
+};
+
+const std::pair<const char*, const char*> kWords[] = {
+    {"high", "lower"},       {"higher", "lower"},   {"low", "higher"},      {"lower", "higher"},
+    {"deep", "shallower"},   {"deeper", "shallower"},  {"far", "closer"},      {"further", "closer"},
+    {"fast", "slower"},      {"quick", "slower"},   {"quickly", "slower"},  {"faster", "slower"},
+    {"slow", "faster"},      {"slowly", "faster"},  {"slower", "faster"},   {"wide", "narrower"},
+    {"big", "smaller"},      {"bent", "straight"},  {"bend", "straighten"}, {"bending", "straighten"},
+    {"straight", "bent"},    {"stiff", "bent"},     {"lift", "lower"},      {"raise", "lower"},
+    {"forward", "back"},     {"back", "forward"},   {"up", "down"},         {"down", "up"},
+    {"hunched", "straight"}, {"hunch", "straighten"},
+};
+
+bool ends_clause(const std::string& x) { return is(x, {",", "and", "but", "then"}); }
+
+bool negator(const Words& w, size_t i) {
+  if (is(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
+  if (w[i] == "not") return true;
+  return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
+}
+
+// The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
+bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
+  const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
+                    w.begin() + static_cast<long>(b);
+  bool degree = less;
+  for (size_t i = a; i < b; ++i) degree = degree || is(w[i], {"so", "too", "as", "that", "much", "such"});
+  if (!degree) return false;
+  Words kept;
+  for (size_t i = a; i < b; ++i) {
+    if (is(w[i], {"dont", "never", "not", "less", "so", "too", "as", "that", "much", "such", "doesnt", "shouldnt",
+                  "isnt", "let"}) ||
+        (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
+      continue;
+    kept.push_back(w[i]);
+  }
+  bool changed = false;
+  Words res;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    bool done = false;
+    for (const auto& [from, to] : kPhrases) {
+      const std::string f = from;
+      const size_t sp = f.find(' ');
+      if (i + 1 < kept.size() && kept[i] == f.substr(0, sp) && kept[i + 1] == f.substr(sp + 1)) {
+        std::string t = to;
+        for (size_t p = 0; p != std::string::npos;) {
+          const size_t q = t.find(' ', p);
+          res.push_back(t.substr(p, q == std::string::npos ? q : q - p));
+          p = q == std::string::npos ? q : q + 1;
+        }
+        ++i;
+        done = changed = true;
+        break;
+      }
+    }
+    if (done) continue;
+    std::string y = kept[i];
+    for (const auto& [from, to] : kWords) {
+      if (kept[i] == from) {
+        y = to;
+        changed = true;
+        break;
+      }
+    }
+    res.push_back(y);
+  }
+  if (!changed) return false;
+  *out = res;
+  return true;
+}
+
+}  // namespace
+
+Words read_negation(const Words& w, std::vector<std::string>* said) {
+  Words out;
+  size_t a = 0;
+  while (a < w.size()) {
+    size_t b = a;
+    while (b < w.size() && !ends_clause(w[b])) ++b;
+    bool neg = false;
+    for (size_t i = a; i < b; ++i) neg = neg || negator(w, i);
+    Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+    Words inverted;
+    if (neg && invert_clause(w, a, b, &inverted)) {
+      // "hop lower, not so high": the clause before already asks for it.
+      const bool repeats = !out.empty() && inverted.size() <= 2 &&
+                           std::all_of(inverted.begin(), inverted.end(), [&](const std::string& x) {
+                             return std::find(out.begin(), out.end(), x) != out.end();
+                           });
+      if (said) {
+        std::string from, to;
+        for (const auto& x : clause) from += (from.empty() ? "" : " ") + x;
+        for (const auto& x : inverted) to += (to.empty() ? "" : " ") + x;
+        said->push_back("read \"" + from + "\" as \"" + (repeats ? std::string("(already said)") : to) + "\"");
+      }
+      if (repeats) {
+        while (!out.empty() && ends_clause(out.back())) out.pop_back();
+      } else {
+        clause = inverted;
+      }
+      if (repeats) clause.clear();
+    }
+    out.insert(out.end(), clause.begin(), clause.end());
+    if (b < w.size() && !clause.empty()) out.push_back(w[b]);
+    a = b + 1;
+  }
+  while (!out.empty() && ends_clause(out.back())) out.pop_back();
+  return out;
+}
+
+}  // namespace meo::llm::detail

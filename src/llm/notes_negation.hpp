@@ -1,0 +1,19 @@
+// The negation stage of the notes reader (docs/NATURAL_LANGUAGE.md, "How a note is read"). Private
+// to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// Negated and softened asks as the opposite change, clause by clause (a clause ends at a comma,
+// "and", "but" or "then"): "don't lift it so high" -> "lift it lower", "not so fast" -> "slower",
+// "dont bow so deep" -> "bow higher", "don't bend forward so much" -> "lean back", "less lean back"
+// -> "lean forward", "not so much bend in the knees" -> "straighten in the knees". A negated clause
+// that only repeats what the clause before it asks ("hop lower, not so high") is dropped. A clause
+// without a degree word ("so", "too", "as", "that", "much", "less") keeps its words. `said` gets
+// one line per clause read this way.
+std::vector<std::string> read_negation(const std::vector<std::string>& words, std::vector<std::string>* said);
+
+}  // namespace meo::llm::detail

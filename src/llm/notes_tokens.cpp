@@ -1,0 +1,186 @@
+// The tokens stage of the notes reader (docs/NATURAL_LANGUAGE.md, "How a note is read"): Snowball
+// stems, hunspell corrections and WordNet concepts, in that order, for the words the grammar does
+// not read.
+#include "notes_tokens.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "nlp/concepts.hpp"
+#include "nlp/nlp.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+// Function words and fillers that no library should turn into something else.
+bool keep_as_is(const std::string& x) {
+  static const char* const kKeep[] = {
+      "the", "a",   "an",   "and", "or",    "but",  "not", "no",   "dont",  "doesnt", "isnt", "its",  "it",
+      "he",  "she", "they", "his", "her",   "their", "him", "them", "you",  "your",   "we",   "our",  "this",
+      "that", "these", "those", "is", "are", "was", "were", "be", "been", "being", "to", "of", "for", "with",
+      "on", "at", "in", "by", "from", "so", "too", "very", "just", "please", "can", "could", "should", "would",
+      "will", "must", "make", "get", "let", "do", "does", "did", "have", "has", "had", "some", "any", "all",
+      "more", "less", "much", "many", "like", "as", "than", "then", "when", "while", "if", "there", "here",
+      "what", "which", "who", "how", "why", "where", "way", "bit", "lot", "thing", "guy", "person", "character",
+      "one", "ok", "okay", "yeah", "hmm", "um", "uh", "now", "again", "also", "well", "really", "still", "need",
+      "needs", "want", "wants", "try", "think", "looks", "look", "feel", "feels", "seems", "little", "kind", "sort",
+      "top", "bottom", "end", "start", "middle", "side", "sides", "front", "peak", "beginning", "moment", "time",
+      "frame", "motion", "animation", "clip", "shot", "take", "pose", "part", "whole", "give", "gives", "go", "goes",
+      "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows", "seem", "find", "work", "works"};
+  for (const char* k : kKeep)
+    if (x == k) return true;
+  return false;
+}
+
+// The grammar's words under four letters (its vocabulary list keeps longer words only).
+bool short_grammar_word(const std::string& x) {
+  static const char* const kShort[] = {"arm", "leg", "hip", "bow", "low", "hop", "jab", "top", "end", "out", "up",
+                                       "run", "toe", "fix", "nod", "dip", "hit", "set", "lay", "sit", "far", "off"};
+  for (const char* k : kShort)
+    if (x == k) return true;
+  return keep_as_is(x);
+}
+
+bool letters_only(const std::string& x);
+
+// A word the grammar reads as it is: one of its words, or one with an ending that hunspell (when
+// loaded) knows as a word ("lifts", not "lesss").
+bool reads_as_is(const std::string& x) {
+  const auto& g = grammar_words();
+  if (std::binary_search(g.begin(), g.end(), x) || short_grammar_word(x)) return true;
+  static const bool speller = nlp::speller_ready(grammar_words());
+  return grammar_form(x) && (!speller || nlp::spelled_right(x));
+}
+
+bool letters_only(const std::string& x) {
+  return !x.empty() &&
+         std::all_of(x.begin(), x.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)) != 0; });
+}
+
+// Snowball stem -> the shortest grammar word with that stem.
+const std::map<std::string, std::string>& stems_of_grammar() {
+  static const std::map<std::string, std::string> m = [] {
+    std::map<std::string, std::string> out;
+    for (const std::string& g : grammar_words()) {
+      if (!letters_only(g)) continue;
+      const std::string s = nlp::stem(g);
+      auto it = out.find(s);
+      if (it == out.end() || g.size() < it->second.size()) out[s] = g;
+    }
+    return out;
+  }();
+  return m;
+}
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+// Is `x` what `s` is with letters left out ("fastr" in "faster", "hed" in "head")?
+bool dropped_letters(const std::string& x, const std::string& s) {
+  size_t i = 0;
+  for (char c : s)
+    if (i < x.size() && x[i] == c) ++i;
+  return i == x.size() && s.size() > x.size();
+}
+
+// How well a hunspell suggestion fits: 0 not at all; else 2 when the grammar reads every word of it
+// (1 when they are only common English or WordNet lemmas), plus 2 when the note only left letters
+// out ("fastr" for "faster", "hed" for "head"); the first of equals wins.
+int fit(const std::string& x, const std::string& low) {
+  bool grammar = true, known = true;
+  for (const std::string& p : split_words(low)) {
+    const bool g = grammar_form(p) || short_grammar_word(p);
+    grammar = grammar && g;
+    known = known && (g || known_word(p) || !nlp::base_forms(p, nlp::Pos::kAdj).empty() ||
+                      !nlp::base_forms(p, nlp::Pos::kVerb).empty() || !nlp::base_forms(p, nlp::Pos::kNoun).empty());
+  }
+  if (!known) return 0;
+  const bool dropped = dropped_letters(x, low) && (grammar || x.size() >= 4);  // not "teh" -> "teth"
+  return (dropped ? 2 : 0) + (grammar ? 2 : 1);
+}
+
+// hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else
+// the best fitting of its first ten suggestions (a word, or words: "alittle" -> "a little"); ""
+// when hunspell knows the word or has nothing that fits.
+std::string corrected(const std::string& x) {
+  if (nlp::spelled_right(x) || known_word(x)) return "";
+  if (x.size() > 3 && x[x.size() - 1] == x[x.size() - 2]) {
+    const std::string y = x.substr(0, x.size() - 1);
+    if (grammar_form(y) || short_grammar_word(y)) return y;
+  }
+  std::string best;
+  int best_fit = 0;
+  for (const std::string& s : nlp::suggestions(x, 10)) {
+    std::string low;
+    bool ok = true;
+    for (char c : s) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      ok = ok && (std::isalpha(u) || c == ' ');
+      low += static_cast<char>(std::tolower(u));
+    }
+    if (!ok || low.empty()) continue;
+    const int f = fit(x, low);
+    if (f > best_fit) {
+      best = low;
+      best_fit = f;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes) {
+  nlp::speller_ready(grammar_words());  // meo's vocabulary is hunspell's second dictionary
+  std::vector<std::string> out;
+  int looked_up = 0;
+  for (const std::string& x0 : words) {
+    std::string x = x0;
+    if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
+      out.push_back(x);
+      continue;
+    }
+    // Words of three letters ("arm", "low", "hip") are only spell-checked: "teh", "kik", "hed".
+    const auto st = x.size() < 4 || known_word(x) ? stems_of_grammar().end() : stems_of_grammar().find(nlp::stem(x));
+    if (st != stems_of_grammar().end()) {
+      out.push_back(st->second);
+      continue;
+    }
+    const std::string fix = corrected(x);
+    if (!fix.empty()) {
+      if (notes) notes->push_back("read \"" + x + "\" as \"" + fix + "\"");
+      for (const std::string& f : split_words(fix)) out.push_back(f);
+      continue;
+    }
+    if (x.size() < 4) {
+      out.push_back(x);
+      continue;
+    }
+    // A common English word the grammar skips on purpose keeps its meaning unless it names a prop
+    // or a body part ("sword", "chin").
+    const nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+    if (m.reads.empty()) {
+      out.push_back(x);
+      continue;
+    }
+    if (notes) notes->push_back("read \"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
+    for (const std::string& r : split_words(m.reads)) out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,17 @@
+// The notes reader's first stage (docs/NATURAL_LANGUAGE.md, "How a note is read"): the words of a
+// note as the grammar reads them. Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// Each word the grammar does not read, in order: a Snowball inflection of a grammar word
+// ("hunching" -> "hunch"), hunspell's correction of a misspelling to a grammar word ("sholdr" ->
+// "shoulder"), or WordNet's concept for an unseen word ("fold" -> "bend", "sword" -> "hand"). Every
+// replacement other than an inflection is appended to `notes` as an assumption ("read "fold" as
+// "bend" (WordNet: a sense of "bend")"). At most 64 words are looked up; the others stay.
+std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes);
+
+}  // namespace meo::llm::detail
