@@ -10,6 +10,7 @@ add_library(meo_llm STATIC
   rule_translator.cpp
   rule_emit.cpp
   rule_explain.cpp
+  rule_phases.cpp
   notes_tokens.cpp
   notes_negation.cpp
   nlp/dl.cpp

@@ -97,6 +97,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
   Words out;
+  bool any = false;
   size_t a = 0;
   while (a < w.size()) {
     size_t b = a;
@@ -106,6 +107,7 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
     Words inverted;
     if (neg && invert_clause(w, a, b, &inverted)) {
+      any = true;
       // "hop lower, not so high": the clause before already asks for it.
       const bool repeats = !out.empty() && inverted.size() <= 2 &&
                            std::all_of(inverted.begin(), inverted.end(), [&](const std::string& x) {
@@ -128,6 +130,7 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     if (b < w.size() && !clause.empty()) out.push_back(w[b]);
     a = b + 1;
   }
+  if (!any) return w;  // nothing negated: the words as they were
   while (!out.empty() && ends_clause(out.back())) out.pop_back();
   return out;
 }

@@ -28,7 +28,11 @@ bool keep_as_is(const std::string& x) {
       "needs", "want", "wants", "try", "think", "looks", "look", "feel", "feels", "seems", "little", "kind", "sort",
       "top", "bottom", "end", "start", "middle", "side", "sides", "front", "peak", "beginning", "moment", "time",
       "frame", "motion", "animation", "clip", "shot", "take", "pose", "part", "whole", "give", "gives", "go", "goes",
-      "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows", "seem", "find", "work", "works"};
+      "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows", "seem", "find", "work", "works",
+      // Movements the MEOs cannot express stay as said, so that the grammar refuses them by name
+      // (docs/NATURAL_LANGUAGE.md, "Not understood, by design").
+      "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink",
+      "wink", "smile", "frown", "breathe", "stretch", "stretches"};
   for (const char* k : kKeep)
     if (x == k) return true;
   return false;
@@ -44,6 +48,12 @@ bool short_grammar_word(const std::string& x) {
 }
 
 bool letters_only(const std::string& x);
+
+bool is_limb_word(const std::string& x) {
+  for (const char* k : {"hand", "hands", "arm", "arms", "fist", "fists", "wrist", "wrists"})
+    if (x == k) return true;
+  return false;
+}
 
 // A word the grammar reads as it is: one of its words, or one with an ending that hunspell (when
 // loaded) knows as a word ("lifts", not "lesss").
@@ -148,8 +158,8 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words, std:
   nlp::speller_ready(grammar_words());  // meo's vocabulary is hunspell's second dictionary
   std::vector<std::string> out;
   int looked_up = 0;
-  for (const std::string& x0 : words) {
-    std::string x = x0;
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::string x = words[i];
     if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
       out.push_back(x);
       continue;
@@ -177,6 +187,8 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words, std:
       out.push_back(x);
       continue;
     }
+    // "the sword arm", "the ball hand": the prop only says which limb; the limb word is said.
+    if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) continue;
     if (notes) notes->push_back("read \"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
     for (const std::string& r : split_words(m.reads)) out.push_back(r);
   }

@@ -87,6 +87,11 @@ class Reader {
   Side motion_side(Part part, const std::string& why, bool clear_only = false);
   Status sides(const PartRef& p, Action action, std::vector<Side>* out);
   Status single_time(program::TimeExpr* t, Action fallback) const;
+  // The motion's phases (rule_phases.cpp).
+  std::optional<When> motion_phase(bool top);
+  bool read_phase_time(Words* w, When* wh);
+  void place_at_phase(const Frame& f, std::vector<program::Op>* ops);
+  Side raise_side();
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
   // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.
   Expected<bool> emit_speed(const Frame& f, std::vector<program::Op>* ops);

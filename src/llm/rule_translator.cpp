@@ -389,6 +389,7 @@ Expected<Translation> Reader::read() {
     const std::string occurrence = r->when.occurrence;
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
+    if (r->copied.empty()) place_at_phase(*r, &*o);
     const bool scoped = std::any_of(o->begin(), o->end(), [](const Op& x) {
       return !x.time.occurrence.empty() || (x.end && !x.end->occurrence.empty());
     });
@@ -631,6 +632,7 @@ When Reader::read_global_time(Words* w) const {
     for (const char* p : phrases) found = take(p) || found;
     return found;
   };
+  if (const_cast<Reader*>(this)->read_phase_time(w, &wh)) return wh;
   if (read_extreme_time(w, &wh)) return wh;
   if (any({"the whole time", "all the time", "throughout", "always", "the entire time", "the entire motion",
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
@@ -744,6 +746,8 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
     if (a != Action::kNone && a != Action::kSquat && top) {
       wh->kind = When::kAction;
       wh->action = a;
+    } else if (auto p = a == Action::kNone ? const_cast<Reader*>(this)->motion_phase(top) : std::nullopt) {
+      *wh = *p;  // "at the top" of what the motion does (rule_phases.cpp)
     } else {
       wh->kind = When::kJoint;
       wh->joint = "waist";

@@ -595,9 +595,13 @@ TEST(Paraphrases, ReportCarriesTheTranslation) {
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->translation.translator, "rules");
   EXPECT_NE(r->translation.reading.find("left"), std::string::npos) << r->translation.reading;
-  ASSERT_EQ(r->translation.assumptions.size(), 1u);
+  // Two assumptions: the side (from the motion) and the moment (the top of the raise, where the
+  // motion already goes furthest: docs/NATURAL_LANGUAGE.md, "Phases of the motion").
+  ASSERT_EQ(r->translation.assumptions.size(), 2u);
   EXPECT_NE(r->translation.assumptions[0].find("the context did not say"), std::string::npos)
       << r->translation.assumptions[0];
+  EXPECT_NE(r->translation.assumptions[1].find("top of the raise"), std::string::npos)
+      << r->translation.assumptions[1];
   const std::string json = report_to_json(*r);
   EXPECT_NE(json.find("\"assumptions\""), std::string::npos);
   EXPECT_NE(json.find("rises most in motion_0"), std::string::npos) << json;

@@ -10,7 +10,7 @@ const std::vector<Concept>& concepts() {
   static const std::vector<Concept> kConcepts = {
       // rotations
       {"bend", "bend flex fold crouch hunch curl tuck crook stoop double_over contract", "straighten", Pos::kVerb},
-      {"straighten", "straighten extend stretch unbend stiffen unfold open_up lock", "bend", Pos::kVerb},
+      {"straighten", "straighten extend unbend stiffen unfold open_up", "bend", Pos::kVerb},
       {"bent", "bent flexed crooked hunched curled folded stooped bowed", "straight", Pos::kAdj},
       {"straight", "straight stiff rigid erect upright extended unbent", "bent", Pos::kAdj},
       {"lean", "lean tilt tip incline slant list", "", Pos::kVerb},
@@ -29,7 +29,7 @@ const std::vector<Concept>& concepts() {
       {"speed up", "accelerate hasten hurry rush quicken", "slow down", Pos::kVerb},
       {"slow down", "decelerate slow_down delay linger dawdle drag prolong protract extend_out", "speed up",
        Pos::kVerb},
-      {"pause", "pause halt freeze stop hold hover hang", "", Pos::kVerb},
+      {"pause", "pause halt freeze", "", Pos::kVerb},
       // body words and props
       {"hand", "hand fist wrist finger palm thumb knuckle", "", Pos::kNoun},
       {"hand", "weapon sword bat racket club stick ball cup glass bottle tool implement container", "", Pos::kNoun},

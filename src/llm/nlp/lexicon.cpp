@@ -1,6 +1,6 @@
 // WordNet's road from an unseen word to a MEO concept (docs/NATURAL_LANGUAGE.md, "The language
 // libraries"): the word's base forms (morphy), its most frequent senses, then their synonyms,
-// similar adjectives, derivations, pertainyms, verb groups, hypernyms and holonyms (the chin is part
+// similar adjectives, pertainyms, verb groups, hypernyms and holonyms (the chin is part
 // of the face, a sword is a weapon), breadth first and at most two steps away. A seed reached
 // through an antonym reads as the concept's opposite. Deterministic: senses in WordNet's order,
 // the nearest concept wins, ties go to the earlier row of the table.
@@ -45,10 +45,13 @@ Hit seed_in(const Synset& s, bool antonym) {
   return {};
 }
 
+// The pointers followed one step out: similar adjectives, pertainyms (an adverb's adjective), verb
+// groups, also-see, hypernyms and part holonyms; the second step only hypernyms and holonyms.
+// Derivations are not followed: they cross into senses too far from the word.
 bool follows(const std::string& symbol, int depth) {
-  if (depth == 0) return symbol == "&" || symbol == "+" || symbol == "\\" || symbol == "$" || symbol == "^" ||
-                         symbol == "@" || symbol == "#p" || symbol == "%p";
-  return symbol == "@" || symbol == "#p" || symbol == "&";
+  if (depth == 0)
+    return symbol == "&" || symbol == "\\" || symbol == "$" || symbol == "^" || symbol == "@" || symbol == "#p";
+  return symbol == "@" || symbol == "#p";
 }
 
 // Breadth first from `start` (a word's senses), two steps at most, 256 synsets at most.

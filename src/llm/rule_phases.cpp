@@ -1,0 +1,190 @@
+// The motion's phases for the reader (docs/NATURAL_LANGUAGE.md, "Phases of the motion"): the apex or
+// the lowest point of what the motion already does (from the context's verb: a raise peaks at the
+// hand's highest, a bow bottoms out at the head's lowest), the take-off and the way up or down, and
+// intensity edits ("bow deeper", "arm higher") placed at that moment instead of the whole clip.
+#include <algorithm>
+
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+#include "rule_reader.hpp"
+
+namespace meo::llm::detail {
+
+using program::Op;
+using program::OpKind;
+using program::TimeFn;
+
+namespace {
+
+bool any_of_words(const Words& w, std::initializer_list<const char*> xs) { return has_any(w, xs); }
+
+bool is_any(const std::string& x, std::initializer_list<const char*> xs) {
+  for (const char* y : xs)
+    if (x == y) return true;
+  return false;
+}
+
+// What the context says the motion does, as the kind of its main movement.
+enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat };
+
+Move main_move(const std::string& context) {
+  const Words c = tokenize(context);
+  if (any_of_words(c, {"bows", "bow", "bowing", "scoops", "scoop", "picks", "bends", "stoops"})) return Move::kBow;
+  if (any_of_words(c, {"kicks", "kick", "kicking"})) return Move::kKick;
+  if (any_of_words(c, {"raises", "raise", "raising", "lifts", "lift", "reaches", "waves", "wave", "waving"}) &&
+      any_of_words(c, {"hand", "hands", "arm", "arms"}))
+    return Move::kRaise;
+  if (any_of_words(c, {"punches", "punch", "strikes", "jabs", "throws"})) return Move::kPunch;
+  if (any_of_words(c, {"jumps", "jump", "hops", "leaps", "jumping"}) &&
+      !any_of_words(c, {"walks", "runs", "dances", "dribbles", "starts"}))
+    return Move::kJump;
+  if (any_of_words(c, {"squats", "squat", "crouches", "sits"})) return Move::kSquat;
+  return Move::kNone;
+}
+
+bool arm_joint(const std::string& j) {
+  return j.find("hand") != std::string::npos || j.find("elbow") != std::string::npos ||
+         j.find("shoulder") != std::string::npos;
+}
+
+}  // namespace
+
+// The side of the hand a raise or wave is done with: the context's side word, else the side an
+// earlier assumption already chose, else the motion's (the hand that rises most).
+Side Reader::raise_side() {
+  const Words c = tokenize(req_.context);
+  const bool left = has(c, "left"), right = has(c, "right");
+  if (left != right) return left ? Side::kLeft : Side::kRight;
+  for (const std::string& n : notes_) {
+    if (n.rfind("the left arm is", 0) == 0) return Side::kLeft;
+    if (n.rfind("the right arm is", 0) == 0) return Side::kRight;
+  }
+  return motion_side(Part::kHand, "the one that rises");
+}
+
+std::optional<When> Reader::motion_phase(bool top) {
+  When wh;
+  wh.kind = When::kJoint;
+  wh.fn = TimeFn::kWhenJoint;
+  switch (main_move(req_.context)) {
+    case Move::kRaise:
+      if (!top) return std::nullopt;
+      wh.joint = joint_name(Part::kHand, raise_side());
+      wh.moment = "highest";
+      return wh;
+    case Move::kBow:
+      if (top) return std::nullopt;
+      wh.joint = "head";
+      wh.moment = "lowest";
+      return wh;
+    case Move::kKick:
+    case Move::kPunch: {
+      const Action a = main_move(req_.context) == Move::kKick ? Action::kKick : Action::kPunch;
+      if (!top) return std::nullopt;
+      wh.kind = When::kAction;
+      wh.action = a;
+      return wh;
+    }
+    case Move::kJump:
+      wh.joint = "waist";
+      wh.moment = top ? "highest" : "lowest";
+      return wh;
+    case Move::kSquat:
+      wh.joint = "waist";
+      wh.moment = top ? "highest" : "lowest";
+      return wh;
+    case Move::kNone:
+      break;
+  }
+  return std::nullopt;
+}
+
+// "the take off", "on the way up", "on the way down", "hang time", "the release": times from the
+// motion's phases; the words are taken out of `w`.
+bool Reader::read_phase_time(Words* w, When* wh) {
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    size_t from = i, to = i + 1;
+    auto prep = [&] {
+      if (from > 0 && x[from - 1] == "the") --from;
+      if (from > 0 && is_any(x[from - 1], {"on", "at", "during", "in", "for", "before", "after"})) --from;
+    };
+    // "the take off" (normalize() reads "take off" as "leave"): the last foot to leave the ground.
+    const bool take_off = x[i] == "leave" && i > 0 && is_any(x[i - 1], {"the", "before", "on", "at", "faster", "slower"}) &&
+                          (i + 1 >= x.size() || !is_any(x[i + 1], {"the", "it", "him", "her", "ground", "floor"}));
+    const bool hang = x[i] == "hang" && i + 1 < x.size() && x[i + 1] == "time";
+    const bool way = x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
+    const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
+    if (!take_off && !hang && !way && !release) continue;
+    prep();
+    const bool before = from < i && x[from] == "before";
+    if (take_off) {
+      const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+      const auto l = an.moment_frame(canonical::kLeftAnkle, "leaves_ground");
+      const auto r = an.moment_frame(canonical::kRightAnkle, "leaves_ground");
+      if (!l.ok() && !r.ok()) continue;
+      const bool left = l.ok() && (!r.ok() || *l >= *r);
+      *wh = When{};
+      wh->kind = When::kJoint;
+      wh->joint = left ? "left_foot" : "right_foot";
+      wh->moment = "leaves_ground";
+      wh->fn = before ? TimeFn::kBeforeJoint : TimeFn::kWhenJoint;
+    } else if (hang) {
+      ++to;
+      *wh = When{};
+      wh->kind = When::kJoint;
+      wh->joint = "waist";
+      wh->moment = "highest";
+    } else {
+      if (way) ++to;
+      if (way && to < x.size() && x[to] == "from") {
+        to += (to + 2 < x.size() && x[to + 1] == "the") ? 3 : 2;  // "from the kick"
+        to = std::min(to, x.size());
+      }
+      const auto p = motion_phase(true);
+      if (!p) continue;
+      *wh = *p;
+      if (way) wh->fn = x[i + 1] == "up" ? TimeFn::kBeforeJoint : TimeFn::kAfterJoint;
+    }
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    return true;
+  }
+  return false;
+}
+
+// "bow deeper", "arm higher", "don't lift it so high": a change of how far the motion goes, said
+// with no time, happens at the motion's apex (or lowest point) on the limb that makes it, with the
+// usual blend around it; the report names the moment.
+void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+  if (f.when.kind != When::kNone || f.own_time) return;
+  const Words& m = f.words;
+  const bool degree = has_any(m, {"higher", "lower", "deeper", "further", "more", "straighter", "shallower", "bigger",
+                                  "harder", "taller", "farther", "wider"}) ||
+                      f.amount != "normal";
+  if (!degree || has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
+  const Move move = main_move(req_.context);
+  if (move != Move::kRaise && move != Move::kBow) return;
+  if (ops->empty()) return;
+  for (const Op& o : *ops) {
+    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
+    if (move == Move::kRaise && !arm_joint(o.joint)) return;
+  }
+  std::optional<When> p;
+  const std::string& j = ops->front().joint;
+  if (move == Move::kRaise && (j.rfind("left_", 0) == 0 || j.rfind("right_", 0) == 0)) {
+    p = When{};
+    p->kind = When::kJoint;
+    p->joint = j.substr(0, j.find('_')) + "_hand";  // the raised hand of the edited arm
+    p->moment = "highest";
+  } else {
+    p = motion_phase(move == Move::kRaise);
+  }
+  if (!p || p->kind != When::kJoint || ops->empty()) return;
+  for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
+  const std::string note = "the change is at the " + std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") +
+                           " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
+  if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+}
+
+}  // namespace meo::llm::detail
