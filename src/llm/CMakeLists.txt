@@ -12,6 +12,7 @@ add_library(meo_llm STATIC
   rule_explain.cpp
   rule_phases.cpp
   notes_tokens.cpp
+  notes_clauses.cpp
   notes_negation.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp

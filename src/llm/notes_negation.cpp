@@ -79,8 +79,10 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     }
     if (done) continue;
     std::string y = kept[i];
+    // "the back", "his back": the body part, not the direction.
+    const bool body_back = kept[i] == "back" && i > 0 && is(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
     for (const auto& [from, to] : kWords) {
-      if (kept[i] == from) {
+      if (kept[i] == from && !body_back) {
         y = to;
         changed = true;
         break;

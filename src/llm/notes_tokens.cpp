@@ -152,10 +152,37 @@ std::string corrected(const std::string& x) {
   return best;
 }
 
+// Verbs that name a posture of the whole body with a particle, which the grammar reads only with a
+// body part: kept by hand because WordNet has no sense for the particle ("curl forward" is the
+// spine, "tuck up" the knees).
+std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
+  static const std::pair<const char*, const char*> kPhrases[] = {
+      {"curl forward", "hunch"}, {"curl over", "hunch"}, {"round forward", "hunch"}, {"tuck up", "tuck the knees"},
+      {"tuck in", "tuck the knees"}};
+  std::vector<std::string> out;
+  for (size_t i = 0; i < w.size(); ++i) {
+    bool done = false;
+    for (const auto& [from, to] : kPhrases) {
+      const auto f = split_words(from);
+      if (i + 1 < w.size() && w[i] == f[0] && w[i + 1] == f[1] &&
+          (i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || keep_as_is(w[i + 2]) || grammar_form(w[i + 2])) ||
+           w[i + 2] == "a" || w[i + 2] == "in" || w[i + 2] == "more")) {
+        for (const auto& t : split_words(to)) out.push_back(t);
+        ++i;
+        done = true;
+        break;
+      }
+    }
+    if (!done) out.push_back(w[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes) {
+std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
   nlp::speller_ready(grammar_words());  // meo's vocabulary is hunspell's second dictionary
+  const std::vector<std::string> words = body_phrases(words_in);
   std::vector<std::string> out;
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
@@ -165,7 +192,11 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words, std:
       continue;
     }
     // Words of three letters ("arm", "low", "hip") are only spell-checked: "teh", "kik", "hed".
-    const auto st = x.size() < 4 || known_word(x) ? stems_of_grammar().end() : stems_of_grammar().find(nlp::stem(x));
+    // Snowball is for inflections of the grammar's words ("hunching"); a word that is itself a base
+    // form in WordNet ("droop", "slump") goes to WordNet instead.
+    const bool base = !nlp::base_forms(x, nlp::Pos::kVerb).empty() && nlp::base_forms(x, nlp::Pos::kVerb)[0] == x;
+    const auto st = x.size() < 4 || known_word(x) || base ? stems_of_grammar().end()
+                                                          : stems_of_grammar().find(nlp::stem(x));
     if (st != stems_of_grammar().end()) {
       out.push_back(st->second);
       continue;

@@ -158,10 +158,23 @@ bool Reader::read_phase_time(Words* w, When* wh) {
 void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   if (f.when.kind != When::kNone || f.own_time) return;
   const Words& m = f.words;
-  const bool degree = has_any(m, {"higher", "lower", "deeper", "further", "more", "straighter", "shallower", "bigger",
-                                  "harder", "taller", "farther", "wider"}) ||
-                      f.amount != "normal";
-  if (!degree || has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
+  const auto degree_in = [](const Words& w) {
+    return has_any(w, {"higher", "lower", "deeper", "further", "more", "straighter", "shallower", "bigger", "harder",
+                       "taller", "farther", "wider", "shallow", "deep"});
+  };
+  // The frame's own words, or the note's as said ("straighter" reads as "straighten").
+  const bool degree = degree_in(m) || (degree_in(raw_) && f.parts.size() <= 2) || f.amount != "normal";
+  if (has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
+  if (!degree) {
+    // "deeper bow, head down too": a change joined to one placed at a phase happens there too.
+    if (!placed_) return;
+    for (const Op& o : *ops)
+      if ((o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) || o.time.fn != TimeFn::kGlobalMoment ||
+          o.time.moment != "entire_motion")
+        return;
+    for (Op& o : *ops) o.time = *placed_;
+    return;
+  }
   const Move move = main_move(req_.context);
   if (move != Move::kRaise && move != Move::kBow) return;
   if (ops->empty()) return;
@@ -182,6 +195,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   }
   if (!p || p->kind != When::kJoint || ops->empty()) return;
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
+  placed_ = ops->front().time;
   const std::string note = "the change is at the " + std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") +
                            " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);

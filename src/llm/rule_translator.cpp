@@ -10,6 +10,7 @@
 #include "meo/core/program/validator.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "notes_clauses.hpp"
 #include "notes_negation.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
@@ -1500,6 +1501,10 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
   if (request.session->motion_count() == 0) return InvalidArgument("RuleTranslator: the session has no motion");
   detail::Reader reader(request);
   auto t = reader.read();
+  // Two changes in one note: read clause by clause when that says more (notes_clauses.hpp).
+  if (t.ok()) {
+    if (auto by = detail::read_by_clauses(request, *t)) t = std::move(*by);
+  }
   if (t.ok() && t->kind == Translation::Kind::kProgram) {
     Status s = program::validate_program(t->program);
     if (!s.ok()) return Status(StatusCode::kInternal, "RuleTranslator produced an invalid program: " + s.message());

@@ -13,6 +13,8 @@ const std::vector<Concept>& concepts() {
       {"straighten", "straighten extend unbend stiffen unfold open_up", "bend", Pos::kVerb},
       {"bent", "bent flexed crooked hunched curled folded stooped bowed", "straight", Pos::kAdj},
       {"straight", "straight stiff rigid erect upright extended unbent", "bent", Pos::kAdj},
+      {"hunch", "slump slouch hunch", "", Pos::kVerb},
+      {"drop", "droop sag", "raise", Pos::kVerb},
       {"lean", "lean tilt tip incline slant list", "", Pos::kVerb},
       {"arch", "arch", "", Pos::kVerb},
       // translations

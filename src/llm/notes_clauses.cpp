@@ -1,0 +1,113 @@
+// Clause by clause reading of a note (docs/NATURAL_LANGUAGE.md, "How a note is read").
+#include "notes_clauses.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "meo/llm/rule_translator.hpp"
+#include "rule_reader.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+// The clauses of a note, split at , ; : . and the words "and", "also", "plus"; each without its
+// leading joiner and a trailing "too" / "as well" (which here only says "and this as well").
+std::vector<std::string> clauses_of(const std::string& note) {
+  const Words w = tokenize(note);
+  std::vector<Words> parts(1);
+  for (size_t i = 0; i < w.size(); ++i) {
+    const std::string& x = w[i];
+    if (x == "," || x == "and" || x == "also" || x == "plus") {
+      if (!parts.back().empty()) parts.emplace_back();
+      continue;
+    }
+    parts.back().push_back(x);
+  }
+  std::vector<std::string> out;
+  for (Words& p : parts) {
+    if (!p.empty() && p.back() == "too") p.pop_back();
+    if (p.size() >= 2 && p[p.size() - 2] == "as" && p.back() == "well") p.resize(p.size() - 2);
+    if (!p.empty() && (p.front() == "then" || p.front() == "but")) p.erase(p.begin());
+    if (p.empty()) continue;
+    out.push_back(join(p));
+  }
+  return out;
+}
+
+bool refers_back(const std::string& clause) {
+  return has_any(tokenize(clause), {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"});
+}
+
+// A clause that states a problem instead of an order ("the dancer's too upright", "the guard is
+// sloppy"): it starts with a determiner or a name, not a verb.
+bool describes(const std::string& clause) {
+  const Words w = tokenize(clause);
+  return !w.empty() && has_any({w[0]}, {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}) &&
+         has_any(w, {"is", "are", "was", "were", "looks", "look", "seems", "feels", "too", "dancers", "hes", "shes",
+                     "its", "isnt", "arent"});
+}
+
+bool speed_only(const Translation& t) {
+  for (const auto& op : t.program.ops)
+    if (op.kind != program::OpKind::kChangeSpeed) return false;
+  return !t.program.ops.empty();
+}
+
+// What a program changes: each op's kind and joint.
+std::set<std::string> changes(const Translation& t) {
+  std::set<std::string> out;
+  if (t.kind != Translation::Kind::kProgram) return out;
+  for (const auto& op : t.program.ops) out.insert(std::to_string(static_cast<int>(op.kind)) + op.joint);
+  return out;
+}
+
+}  // namespace
+
+std::optional<Translation> read_by_clauses(const TranslationRequest& req, const Translation& whole) {
+  if (whole.kind == Translation::Kind::kRestore || req.instruction.size() > 400) return std::nullopt;
+  const auto clauses = clauses_of(req.instruction);
+  if (clauses.size() < 2 || clauses.size() > 6) return std::nullopt;
+  Translation out;
+  std::vector<std::string> left_out;
+  // A description beside an order says why, the order says what (as in a whole sentence: rule_translator.cpp,
+  // apply_notes()).
+  const bool orders = std::any_of(clauses.begin(), clauses.end(), [](const std::string& c) { return !describes(c); });
+  for (const std::string& c : clauses) {
+    if (orders && describes(c)) {
+      left_out.push_back(c);
+      continue;
+    }
+    TranslationRequest r = req;
+    r.instruction = c;
+    Reader reader(r);
+    auto t = reader.read();
+    if (!t.ok() || t->kind == Translation::Kind::kRestore) return std::nullopt;
+    if (t->kind == Translation::Kind::kNotUnderstood) {
+      if (!find_parts(tokenize(c)).empty()) return std::nullopt;  // it names the body: not nothing
+      left_out.push_back(c);
+      continue;
+    }
+    if (refers_back(c) && !speed_only(*t)) return std::nullopt;
+    if (out.program.ops.empty()) out.program = t->program;
+    else out.program.ops.insert(out.program.ops.end(), t->program.ops.begin(), t->program.ops.end());
+    out.message += (out.message.empty() ? "" : "; ") + t->message;
+    for (const auto& a : t->assumptions) out.assumptions.push_back(a);
+  }
+  if (out.program.ops.empty()) return std::nullopt;
+  const auto said = changes(out), read_whole = changes(whole);
+  const bool more = whole.kind == Translation::Kind::kNotUnderstood ||
+                    (said.size() > read_whole.size() &&
+                     std::includes(said.begin(), said.end(), read_whole.begin(), read_whole.end()));
+  if (!more) return std::nullopt;
+  for (const std::string& c : left_out) {
+    out.assumptions.push_back("left out \"" + c + "\": nothing in it maps to a body part, a change or a time");
+    out.message += "; left out \"" + c + "\"";
+  }
+  out.kind = Translation::Kind::kProgram;
+  return out;
+}
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,19 @@
+// Two changes in one note (docs/NATURAL_LANGUAGE.md, "How a note is read"). Private to src/llm.
+#pragma once
+
+#include <optional>
+
+#include "meo/core/session/translator.hpp"
+
+namespace meo::llm::detail {
+
+// The note read clause by clause, when it joins changes with commas, semicolons, colons, "and",
+// "also", "plus" or a full stop ("hands lower, knees bent", "head up and faster"): each clause is read
+// on its own against the same motion, and the edits are put together. Returned only when this says
+// more than `whole` (the note read at once) does: when `whole` was refused, or its edits miss a body
+// part or a kind of change that a clause asks for. A clause in which nothing maps is left out and
+// named in the assumptions; a clause that refers back ("it", "them") keeps the note whole, unless it
+// only changes the speed.
+std::optional<Translation> read_by_clauses(const TranslationRequest& req, const Translation& whole);
+
+}  // namespace meo::llm::detail
