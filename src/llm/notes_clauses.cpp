@@ -86,7 +86,8 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     auto t = reader.read();
     if (!t.ok() || t->kind == Translation::Kind::kRestore) return std::nullopt;
     if (t->kind == Translation::Kind::kNotUnderstood) {
-      if (!find_parts(tokenize(c)).empty()) return std::nullopt;  // it names the body: not nothing
+      // A clause that names the body is left out only when the note as a whole was not understood.
+      if (!find_parts(tokenize(c)).empty() && whole.kind != Translation::Kind::kNotUnderstood) return std::nullopt;
       left_out.push_back(c);
       continue;
     }

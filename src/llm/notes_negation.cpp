@@ -108,6 +108,14 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     for (size_t i = a; i < b; ++i) neg = neg || negator(w, i);
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
     Words inverted;
+    // "not the right arm, the left one ...": a correction; the clause after it is the ask.
+    if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
+        is(clause[1], {"the", "that", "this", "his", "her", "your"})) {
+      any = true;
+      if (said) said->push_back("read \"" + clause[0] + " " + clause[1] + " ...\" as a correction: the rest is the ask");
+      a = b + 1;
+      continue;
+    }
     if (neg && invert_clause(w, a, b, &inverted)) {
       any = true;
       // "hop lower, not so high": the clause before already asks for it.

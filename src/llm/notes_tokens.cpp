@@ -157,13 +157,23 @@ std::string corrected(const std::string& x) {
 // spine, "tuck up" the knees).
 std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
   static const std::pair<const char*, const char*> kPhrases[] = {
-      {"curl forward", "hunch"}, {"curl over", "hunch"}, {"round forward", "hunch"}, {"tuck up", "tuck the knees"},
-      {"tuck in", "tuck the knees"}};
+      {"curl forward", "hunch"},   {"curl over", "hunch"},          {"round forward", "hunch"},
+      {"tuck up", "tuck the knees"}, {"tuck in", "tuck the knees"},   {"legs tucked", "knees tucked"},
+      {"tuck legs", "tuck knees"}, {"last longer", "slower"},       {"take longer", "slower"},
+      {"more time", "slower"},     {"draw out", "slower"},          {"drawn out", "slower"},
+      {"too long", "faster"},      {"tighten up", "faster"},        {"less time", "faster"},
+      {"nah", "no"},               {"nope", "no"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const auto f = split_words(from);
+      if (f.size() == 1) {
+        if (w[i] != f[0]) continue;
+        out.push_back(to);
+        done = true;
+        break;
+      }
       if (i + 1 < w.size() && w[i] == f[0] && w[i + 1] == f[1] &&
           (i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || keep_as_is(w[i + 2]) || grammar_form(w[i + 2])) ||
            w[i + 2] == "a" || w[i + 2] == "in" || w[i + 2] == "more")) {

@@ -156,6 +156,15 @@ bool Reader::read_phase_time(Words* w, When* wh) {
 // with no time, happens at the motion's apex (or lowest point) on the limb that makes it, with the
 // usual blend around it; the report names the moment.
 void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+  // "lift the foot higher on each step": a foot raised higher at every step is raised at each step's top.
+  for (Op& o : *ops) {
+    if (o.kind == OpKind::kTranslate && o.direction == "up" && o.joint.find("foot") != std::string::npos &&
+        o.time.moment == "touches_ground" && o.time.fn == TimeFn::kWhenJoint && o.time.occurrence == "all" &&
+        has(raw_, "higher")) {
+      o.time.joint = o.joint;
+      o.time.moment = "highest";
+    }
+  }
   if (f.when.kind != When::kNone || f.own_time) return;
   const Words& m = f.words;
   const auto degree_in = [](const Words& w) {
@@ -199,6 +208,56 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   const std::string note = "the change is at the " + std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") +
                            " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+}
+
+// Changes that name a phase of the motion instead of a body part: "more bounce" (the body higher at
+// every peak of its bounce), "not so bouncy" (lower there); and, where the grammar's emitters read
+// nothing, "hold it there", "hold it at the bottom" (a pause at the phase, at the last edit's
+// moment, or at the top of what the motion does).
+Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const bool said_part = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.index >= 0; });
+  if (has_any(m, {"bounce", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) &&
+      (!said_part || has_any(m, {"step", "steps", "walk", "stride"}))) {
+    const bool less = has_any(raw_, {"too", "less", "not", "dont", "no", "flatter", "calmer", "smaller"});
+    Op o = op(OpKind::kTranslate, "waist", less ? "down" : "up");
+    o.time = joint_time(TimeFn::kWhenJoint, "waist", "highest");
+    o.time.occurrence = "all";
+    ops->push_back(o);
+    notes_.push_back("the bounce is the body's rise at every step (waist highest, every time)");
+    return true;
+  }
+  return false;
+}
+
+Expected<bool> Reader::emit_hold(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  const bool said_part = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.index >= 0; });
+  const bool hold = has_any(m, {"hold", "linger", "pause", "freeze"}) &&
+                    (has_any(raw_, {"it", "there", "that"}) || f.when.kind != When::kNone) && !said_part;
+  if (!hold) return false;
+  Op o;
+  o.kind = OpKind::kChangeSpeed;
+  o.speed = "pause";
+  o.amount = amount_;
+  if (f.when.kind != When::kNone) {
+    if (Status st = single_time(&o.time, Action::kNone); !st.ok()) return st;
+  } else if (auto last = last_program(); last && !last->ops.empty() && last->ops[0].time.fn != TimeFn::kGlobalMoment &&
+                                         !last->ops[0].end) {
+    o.time = last->ops[0].time;  // "there": where the last edit was
+    notes_.push_back("\"there\" is the moment of the last edit");
+  } else if (auto p = motion_phase(true)) {
+    When keep = when_;
+    when_ = *p;
+    Status st = single_time(&o.time, Action::kNone);
+    when_ = keep;
+    if (!st.ok()) return st;
+    notes_.push_back("the pause is at the top of the motion");
+  } else {
+    o.time.fn = TimeFn::kCurrentFrame;
+  }
+  ops->push_back(o);
+  return true;
 }
 
 }  // namespace meo::llm::detail

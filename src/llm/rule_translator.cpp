@@ -1470,11 +1470,22 @@ Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   amount_ = f.amount;
   std::vector<Op> ops;
   // emit_rotation tries emit_relation after the knee ("lift your knee to your chest" is the hip flexing).
-  for (auto stage : {&Reader::emit_speed, &Reader::emit_posture, &Reader::emit_rotation, &Reader::emit_translation}) {
+  Status failed;
+  for (auto stage : {&Reader::emit_bounce, &Reader::emit_speed, &Reader::emit_posture, &Reader::emit_rotation,
+                     &Reader::emit_translation}) {
     auto done = (this->*stage)(f, &ops);
-    if (!done.ok()) return done.status();
+    if (!done.ok()) {
+      failed = done.status();
+      break;
+    }
     if (*done) return ops;
   }
+  // What the grammar's emitters do not read: changes named by a phase of the motion (rule_phases.cpp).
+  ops.clear();
+  auto phase = emit_hold(f, &ops);
+  if (!phase.ok()) return phase.status();
+  if (*phase) return ops;
+  if (!failed.ok()) return failed;
   const auto named =
       std::find_if(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part != Part::kGround; });
   if (named != f.parts.end()) {

@@ -9,11 +9,11 @@ namespace meo::llm::nlp {
 const std::vector<Concept>& concepts() {
   static const std::vector<Concept> kConcepts = {
       // rotations
-      {"bend", "bend flex fold crouch hunch curl tuck crook stoop double_over contract", "straighten", Pos::kVerb},
+      {"bend", "bend flex fold crouch curl tuck crook contract", "straighten", Pos::kVerb},
       {"straighten", "straighten extend unbend stiffen unfold open_up", "bend", Pos::kVerb},
       {"bent", "bent flexed crooked hunched curled folded stooped bowed", "straight", Pos::kAdj},
       {"straight", "straight stiff rigid erect upright extended unbent", "bent", Pos::kAdj},
-      {"hunch", "slump slouch hunch", "", Pos::kVerb},
+      {"hunch", "slump slouch hunch stoop double_over", "", Pos::kVerb},
       {"drop", "droop sag", "raise", Pos::kVerb},
       {"lean", "lean tilt tip incline slant list", "", Pos::kVerb},
       {"arch", "arch", "", Pos::kVerb},
