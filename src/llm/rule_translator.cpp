@@ -1352,6 +1352,13 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
       return Status();
     }
   }
+  // Sides from the motion, not a refusal (docs/NATURAL_LANGUAGE.md, "Sides from the motion"): with a
+  // context that says what the motion is, the limb that moves most, named in the assumptions. With
+  // no context and no clear difference, the side is asked for.
+  if (!req_.context.empty()) {
+    *out = {motion_side(p.part, "the one that moves most, so the one meant")};
+    return Status();
+  }
   const char* word = p.part == Part::kHand ? "hand" : leg ? "leg" : p.part == Part::kElbow ? "elbow" : "shoulder";
   return InvalidArgument(std::string("I did not understand which ") + word + " you mean; say \"left " + word +
                          "\" or \"right " + word + "\".");
