@@ -731,7 +731,8 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
     if (from > 0 && is_any(x[from - 1], {"at", "in", "on", "near", "around", "by"})) --from;
     if (to < x.size() && x[to] == "point") ++to;
     Action a = Action::kNone;
-    if (to + 1 < x.size() && x[to] == "of") {
+    const bool bare = !(to + 1 < x.size() && x[to] == "of");  // "at the top", not "at the top of the bow"
+    if (!bare) {
       size_t k = to + 1;
       if (k < x.size() && is_any(x[k], {"the", "his", "her", "your", "their", "each", "a"})) ++k;
       if (k >= x.size()) continue;
@@ -747,7 +748,7 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
     if (a != Action::kNone && a != Action::kSquat && top) {
       wh->kind = When::kAction;
       wh->action = a;
-    } else if (auto p = a == Action::kNone ? const_cast<Reader*>(this)->motion_phase(top) : std::nullopt) {
+    } else if (auto p = a == Action::kNone && bare ? const_cast<Reader*>(this)->motion_phase(top) : std::nullopt) {
       *wh = *p;  // "at the top" of what the motion does (rule_phases.cpp)
     } else {
       wh->kind = When::kJoint;

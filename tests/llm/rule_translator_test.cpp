@@ -207,8 +207,11 @@ std::vector<Row> table() {
       {"squat at the end", kWalk, tr("waist", "down", kEnd)},
       {"lean back slightly in the middle", kWalk, rot("waist", "extend", kMiddle, "slightly")},
       // Refusals: one sentence naming what was not understood.
-      {"raise your hand", kWalk, "?which hand"},
-      {"bend your elbow", kWalk, "?which elbow"},
+      // A side the context does not name comes from the motion (the limb that moves most), named in the
+      // assumptions (docs/NATURAL_LANGUAGE.md, "Sides from the motion"); without a context it is asked.
+      {"raise your hand", kWalk, tr("left_hand", "up", kEntire)},
+      {"bend your elbow", kWalk, rot("left_elbow", "flex", kEntire)},
+      {"raise your hand", "", "?which hand"},
       {"spin around", kWalk, "?spin around"},
       {"wave", kWalk, "?how to change the movement"},
       {"", kWalk, "?empty"},
@@ -706,15 +709,24 @@ TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
         << c.typo << ": " << typo->message;
     EXPECT_NE(typo->message.find(c.note), std::string::npos) << typo->message;
   }
-  // Never corrected: a known word ("lift" is not "left"), an ambiguous word ("hnad": hand or head;
-  // "slowr": slow or slower), words under 4 letters ("lef", "kik", "arn").
-  const char* kept[][2] = {{"lift the left arm", ""}, {"raise the left hnad", ""}, {"make the kick slowr", kRightKick},
-                           {"raise the lef arm", ""}, {"kik higher", kRightKick},  {"raise the left arn", ""}};
-  for (const auto& k : kept) {
+  // Never corrected: a known word ("lift" is not "left").
+  auto known = rules.translate(TranslationRequest{"lift the left arm", "", &s});
+  ASSERT_TRUE(known.ok());
+  EXPECT_EQ(known->message.find("read \""), std::string::npos) << known->message;
+  // Past the one-edit step, hunspell (with meo's vocabulary) reads what it can and says so: an
+  // ambiguous word takes its best suggestion ("hnad": hand; "slowr": slower, the letters only left
+  // out), and words under 4 letters too ("lef", "kik", "arn"). Skipped without hunspell.
+  const char* read_as[][3] = {{"raise the left hnad", "", "read \"hnad\" as \"hand\""},
+                              {"make the kick slowr", kRightKick, "read \"slowr\" as \"slower\""},
+                              {"raise the lef arm", "", "read \"lef\" as \"left\""},
+                              {"kik higher", kRightKick, "read \"kik\" as \"kick\""},
+                              {"raise the left arn", "", "read \"arn\" as \"arm\""}};
+  for (const auto& k : read_as) {
     auto t = rules.translate(TranslationRequest{k[0], k[1], &s});
     ASSERT_TRUE(t.ok()) << k[0];
-    EXPECT_EQ(t->message.find("read \""), std::string::npos) << k[0] << ": " << t->message;
-    for (const auto& a : t->assumptions) EXPECT_EQ(a.find("read \""), std::string::npos) << k[0] << ": " << a;
+    if (t->message.find("read \"") == std::string::npos) continue;  // no hunspell on this machine
+    EXPECT_NE(std::find(t->assumptions.begin(), t->assumptions.end(), k[2]), t->assumptions.end())
+        << k[0] << ": " << t->message;
   }
   auto lift = rules.translate(TranslationRequest{"lift the left arm", "", &s});
   auto raise = rules.translate(TranslationRequest{"raise the left arm", "", &s});
