@@ -5,6 +5,9 @@
 
 #include <algorithm>
 
+#include "nlp/concepts.hpp"
+#include "nlp/nlp.hpp"
+
 namespace meo::llm::detail {
 namespace {
 
@@ -142,6 +145,46 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
   }
   if (!any) return w;  // nothing negated: the words as they were
   while (!out.empty() && ends_clause(out.back())) out.pop_back();
+  return out;
+}
+
+Words read_description(const Words& w, std::vector<std::string>* said) {
+  // The fix for a problem said with a verb of each concept.
+  static const std::pair<const char*, const char*> kFix[] = {
+      {"lower", "higher"}, {"drop", "higher"},     {"raise", "lower"}, {"hunch", "lean back"},
+      {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
+  Words out = w;
+  // A description beside an order only says why ("the knee bends too much, straighten it out").
+  for (size_t i = 0; i + 1 < w.size(); ++i)
+    if (ends_clause(w[i]) && !is(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
+      return w;
+  bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
+  for (size_t i = 0; i < out.size(); ++i) {
+    const std::string& x = out[i];
+    if (ends_clause(x)) {
+      subject = false;
+      continue;
+    }
+    if (i == 0 || ends_clause(out[i - 1])) {
+      subject = is(x, {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"});
+      continue;
+    }
+    if (!subject) continue;
+    if (x.size() < 4 || x.back() != 's' || is(x, {"is", "was", "looks", "seems", "feels", "goes", "gets", "does", "has",
+                                                  "arms", "hands", "legs", "knees", "feet", "hips", "elbows", "shoulders",
+                                                  "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
+      continue;
+    const auto bases = nlp::base_forms(x, nlp::Pos::kVerb);
+    if (bases.empty() || bases[0] == x) continue;
+    const nlp::Meaning m = nlp::meaning_of(bases[0]);
+    for (const auto& [concept, fix] : kFix) {
+      if (m.reads != concept) continue;
+      if (said) said->push_back("read \"" + x + "\" as a problem: \"" + fix + "\" (" + m.why + ")");
+      out[i] = fix;
+      subject = false;
+      break;
+    }
+  }
   return out;
 }
 

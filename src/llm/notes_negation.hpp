@@ -16,4 +16,11 @@ namespace meo::llm::detail {
 // one line per clause read this way.
 std::vector<std::string> read_negation(const std::vector<std::string>& words, std::vector<std::string>* said);
 
+// Descriptive notes that state a problem with a verb ("his guard drops between techniques", "the
+// arm sinks at the end", "the head pops up"): in a clause that starts with its subject (the, his,
+// her, ...), a present-tense verb whose WordNet concept is a direction reads as the fix, the
+// opposite direction ("drops" -> "higher", "rises" -> "lower", "hunches" -> "lean back"). `said` gets
+// one line per verb read this way.
+std::vector<std::string> read_description(const std::vector<std::string>& words, std::vector<std::string>* said);
+
 }  // namespace meo::llm::detail

@@ -197,6 +197,12 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
     std::string x = words[i];
+    // "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
+    if (x == "guard" && i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") {
+      if (notes) notes->push_back("read \"guard\" as the hands");
+      out.push_back("hands");
+      continue;
+    }
     if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
       out.push_back(x);
       continue;

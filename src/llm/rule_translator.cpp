@@ -274,7 +274,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   raw_ = correct_spelling(raw_, &fixes);
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "How a note is read").
-  raw_ = read_negation(read_tokens(raw_, &notes_), &notes_);
+  raw_ = read_negation(read_description(read_tokens(raw_, &notes_), &notes_), &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
