@@ -13,6 +13,7 @@ add_library(meo_llm STATIC
   rule_phases.cpp
   notes_tokens.cpp
   notes_clauses.cpp
+  notes_refusal.cpp
   notes_negation.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp

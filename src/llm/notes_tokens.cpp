@@ -162,7 +162,9 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
       {"tuck legs", "tuck knees"}, {"last longer", "slower"},       {"take longer", "slower"},
       {"more time", "slower"},     {"draw out", "slower"},          {"drawn out", "slower"},
       {"too long", "faster"},      {"tighten up", "faster"},        {"less time", "faster"},
-      {"nah", "no"},               {"nope", "no"}};
+      {"nah", "no"},               {"nope", "no"},                  {"hang in", "pause in"},
+      {"hang at", "pause at"},     {"hang there", "pause there"},   {"linger", "pause"},
+      {"lingers", "pause"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;

@@ -12,6 +12,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "notes_clauses.hpp"
 #include "notes_negation.hpp"
+#include "notes_refusal.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 
@@ -1518,11 +1519,16 @@ Op Reader::op(OpKind kind, const std::string& joint, const std::string& dir) con
 Expected<Translation> RuleTranslator::translate(const TranslationRequest& request) {
   if (request.session == nullptr) return InvalidArgument("RuleTranslator: the request has no session");
   if (request.session->motion_count() == 0) return InvalidArgument("RuleTranslator: the session has no motion");
+  if (auto bad = detail::bad_note(request.instruction)) return *bad;
   detail::Reader reader(request);
   auto t = reader.read();
   // Two changes in one note: read clause by clause when that says more (notes_clauses.hpp).
   if (t.ok()) {
     if (auto by = detail::read_by_clauses(request, *t)) t = std::move(*by);
+    if (t.ok() && t->kind == Translation::Kind::kNotUnderstood) {
+      if (auto foreign = detail::foreign_note(request.instruction)) return *foreign;
+      detail::suggest_phrasing(request.instruction, &*t);
+    }
   }
   if (t.ok() && t->kind == Translation::Kind::kProgram) {
     Status s = program::validate_program(t->program);

@@ -42,7 +42,8 @@ TEST(NotesReader, WordNetMapsUnseenWordsOntoConcepts) {
   EXPECT_EQ(meaning_of("sword").reads, "hand");
   EXPECT_EQ(meaning_of("swifter").reads, "faster");
   EXPECT_EQ(meaning_of("deeper").reads, "lower");
-  EXPECT_EQ(meaning_of("chin").reads, "head");
+  EXPECT_EQ(meaning_of("jaw").reads, "head");
+  EXPECT_EQ(meaning_of("thigh").reads, "leg");
   EXPECT_EQ(meaning_of("hoist").reads, "raise");
   // Words with no road to a concept stay unmapped.
   EXPECT_EQ(meaning_of("spaghetti").reads, "");
@@ -75,21 +76,25 @@ TEST(NotesReader, BadInputGetsASentenceAndLeavesTheSession) {
   llm::RuleTranslator rules;
   std::string long_note;
   while (long_note.size() < 10240) long_note += "the arm goes somewhere around over there and ";
-  const std::string notes[] = {long_note,
-                               "\xd0\xbf\xd0\xbe\xd0\xb4\xd0\xbd\xd0\xb8\xd0\xbc\xd0\xb8 \xd1\x80\xd1\x83\xd0\xba\xd1\x83",
-                               "\xf0\x9f\x98\x80\xf0\x9f\x94\xa5\xf0\x9f\x92\xaf",
-                               std::string("\x01\x02\x07\x1b[31m\x7f", 9),
-                               "?!?! ... ;;; --- !!!",
-                               "haz la patada m\xc3\xa1s alta por favor"};
-  for (const std::string& n : notes) {
+  // Each bad note and a word its sentence must hold.
+  const std::pair<std::string, const char*> notes[] = {
+      {long_note, "characters long"},
+      {"\xd0\xbf\xd0\xbe\xd0\xb4\xd0\xbd\xd0\xb8\xd0\xbc\xd0\xb8 \xd1\x80\xd1\x83\xd0\xba\xd1\x83", "English"},
+      {"\xf0\x9f\x98\x80\xf0\x9f\x94\xa5\xf0\x9f\x92\xaf", "English"},
+      {std::string("\x01\x02\x07\x1b[31m\x7f", 9), "control characters"},
+      {"?!?! ... ;;; --- !!!", "English"},
+      {"haz la patada m\xc3\xa1s alta por favor", llm::nlp::speller_ready(llm::detail::grammar_words()) ? "English" : ""}};
+  for (const auto& [n, word] : notes) {
     const int before = s->motion_count();
     TranslationRequest req{n, "a person kicks", &*s};
     auto t = rules.translate(req);
     ASSERT_TRUE(t.ok()) << t.status().message();
     EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << n.substr(0, 40);
+    EXPECT_EQ(t->message.find('\x1b'), std::string::npos);  // nothing of the note's control bytes echoed
     EXPECT_FALSE(t->message.empty());
     EXPECT_LT(t->message.size(), 600u) << t->message.substr(0, 80);
     EXPECT_NE(t->message.find('.'), std::string::npos) << t->message;
+    EXPECT_NE(t->message.find(word), std::string::npos) << t->message;
     auto e = s->edit(n, rules, "a person kicks");
     EXPECT_FALSE(e.ok());
     EXPECT_EQ(s->motion_count(), before);

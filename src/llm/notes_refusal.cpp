@@ -1,0 +1,97 @@
+// Bad input and refusals with a suggested phrasing (docs/NATURAL_LANGUAGE.md, "Bad input").
+#include "notes_refusal.hpp"
+
+#include <cctype>
+
+#include "nlp/concepts.hpp"
+#include "nlp/nlp.hpp"
+#include "rule_reader.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+constexpr size_t kMaxNote = 2000;
+
+Translation refuse(const std::string& why) {
+  Translation t;
+  t.kind = Translation::Kind::kNotUnderstood;
+  t.message = why;
+  return t;
+}
+
+// The change a word asks for, as the grammar says it ("higher", "bend", ...), or "".
+std::string change_word(const std::string& x) {
+  static const char* const kChanges[] = {"higher", "lower", "faster", "slower", "further", "forward", "back",
+                                         "wider",  "closer", "straighter", "up",     "down",    "out",    "in"};
+  for (const char* c : kChanges)
+    if (x == c) return x;
+  const nlp::Meaning m = nlp::meaning_of(x);
+  if (m.reads == "higher" || m.reads == "lower" || m.reads == "faster" || m.reads == "slower" || m.reads == "wider")
+    return m.reads;
+  if (m.reads == "raise") return "higher";
+  if (m.reads == "bend" || m.reads == "straighten") return m.reads;
+  return "";
+}
+
+}  // namespace
+
+std::optional<Translation> bad_note(const std::string& note) {
+  if (note.size() > kMaxNote) {
+    return refuse("The note is " + std::to_string(note.size()) +
+                  " characters long; the rule translator reads notes of up to 2000 characters: say the change in "
+                  "a sentence or two, for example \"kick higher\".");
+  }
+  for (char c0 : note) {
+    const unsigned char c = static_cast<unsigned char>(c0);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+      return refuse("The note holds control characters; write it as plain text, for example \"kick higher\".");
+  }
+  return std::nullopt;
+}
+
+std::optional<Translation> foreign_note(const std::string& note) {
+  if (!nlp::speller_ready(grammar_words())) return std::nullopt;
+  int words = 0, english = 0;
+  for (const std::string& w : tokenize(note)) {
+    if (w.size() < 2 || !std::isalpha(static_cast<unsigned char>(w[0]))) continue;
+    ++words;
+    english += nlp::spelled_right(w) || known_word(w) ? 1 : 0;
+  }
+  // Letters outside a-z ("más", "öfter") with few English words, or very few English words at all.
+  bool accented = false;
+  for (char c : note) accented = accented || static_cast<unsigned char>(c) >= 0x80;
+  if (words >= 3 && (3 * english < words || (accented && 2 * english < words))) {
+    return refuse("The note does not look like English (hunspell knows " + std::to_string(english) + " of its " +
+                  std::to_string(words) +
+                  " words); the rule translator reads English, for example \"kick higher\"; for other languages use "
+                  "an LLM translator (--llm).");
+  }
+  return std::nullopt;
+}
+
+void suggest_phrasing(const std::string& note, Translation* refusal) {
+  const std::string generic = "; name a body part and a change, for example \"raise your left hand\".";
+  const size_t at = refusal->message.find(generic);
+  if (at == std::string::npos || note.size() > kMaxNote) return;
+  const Words w = tokenize(note);
+  const auto parts = find_parts(w);
+  std::string change;
+  for (const std::string& x : w) {
+    if (change.empty() && x.size() >= 2) change = change_word(x);
+  }
+  std::string part = parts.empty() ? "" : parts.front().word;
+  const Action a = first_action(w);
+  std::string example;
+  if (!part.empty() && !change.empty())
+    example = (change == "bend" || change == "straighten" ? change + " the " + part : "move the " + part + " " + change);
+  else if (!part.empty())
+    example = "raise the " + part + " higher";
+  else if (!change.empty())
+    example = (a != Action::kNone ? "make the movement " : "move the arms ") + change;
+  if (example.empty()) return;
+  refusal->message = refusal->message.substr(0, at) + "; name a body part and a change, for example \"" + example +
+                     "\" or \"raise your left hand\".";
+}
+
+}  // namespace meo::llm::detail

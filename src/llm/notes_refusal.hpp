@@ -1,0 +1,27 @@
+// Bad input and refusals of the notes reader (docs/NATURAL_LANGUAGE.md, "Bad input" and "When nothing
+// maps"). Private to src/llm.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "meo/core/session/translator.hpp"
+
+namespace meo::llm::detail {
+
+// A note the reader does not try to read, with the sentence that says why: longer than 2,000
+// characters, or holding control characters. std::nullopt for a note to read.
+std::optional<Translation> bad_note(const std::string& note);
+
+// For a note that was not understood: the refusal that says it is in another language, when
+// hunspell is loaded and fewer than a third of its words of two letters or more are English (fewer
+// than half with letters outside a-z). Typos in an English note are read first, so this only
+// names the language of a note nothing could be made of.
+std::optional<Translation> foreign_note(const std::string& note);
+
+// A refusal's sentence with a phrasing built from the note's own words: its body part and its
+// change ("say for example "raise the sword hand higher""), or the reader's own example when the
+// note has neither. Other refusals keep their sentence.
+void suggest_phrasing(const std::string& note, Translation* refusal);
+
+}  // namespace meo::llm::detail
