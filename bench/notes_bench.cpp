@@ -104,17 +104,28 @@ int main() {
     std::fprintf(stderr, "no notes read from %s\n", dir.c_str());
     return 1;
   }
-  const double first = time_note(notes[0]);
+  // The first translation opens the libraries: a note that needs all three (a misspelling for
+  // hunspell, an inflection for Snowball, an unseen verb for WordNet).
+  Note warm = notes[0];
+  warm.instruction = "stiffen the sholder while hunching";
+  const double first = time_note(warm);
   std::vector<double> ms;
-  for (size_t i = 1; i < notes.size(); ++i) {
+  double slowest = 0;
+  std::string slowest_note;
+  for (size_t i = 0; i < notes.size(); ++i) {
     const double t = time_note(notes[i]);
     if (t >= 0) ms.push_back(t);
+    if (t > slowest) {
+      slowest = t;
+      slowest_note = notes[i].instruction;
+    }
   }
   std::sort(ms.begin(), ms.end());
   const auto q = [&](double p) { return ms[std::min(ms.size() - 1, static_cast<size_t>(p * (ms.size() - 1) + 0.5))]; };
   std::printf("notes reader: %zu notes translated (older train tables + the notes table's train half)\n",
-              ms.size() + 1);
+              ms.size());
   std::printf("first translation in the process (opens hunspell, Snowball, WordNet): %.1f ms\n", first);
-  std::printf("per note after that: median %.2f ms, p95 %.2f ms, max %.2f ms\n", q(0.5), q(0.95), ms.back());
+  std::printf("per note after that: median %.2f ms, p95 %.2f ms, max %.2f ms (\"%s\")\n", q(0.5), q(0.95), ms.back(),
+              slowest_note.c_str());
   return 0;
 }
