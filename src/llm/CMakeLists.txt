@@ -11,6 +11,7 @@ add_library(meo_llm STATIC
   rule_emit.cpp
   rule_explain.cpp
   rule_phases.cpp
+  rule_followups.cpp
   notes_tokens.cpp
   notes_clauses.cpp
   notes_refusal.cpp

@@ -1160,6 +1160,7 @@ std::optional<Translation> Reader::read_meta() {
   const std::string all = join(w_);
   if (auto u = read_undo()) return u;
   auto last = last_program();
+  if (auto f = read_followup(last)) return f;
   const bool also = has_any(w_, {"too", "also", "both"});
   // "no, the other hand", "wrong side", "swap sides", "mirror it": the last edit on the other side.
   const bool swap = has_any(w_, {"swap", "switch", "flip", "mirror", "mirrored"}) && !has_direction(w_) &&

@@ -1,0 +1,101 @@
+// Follow-ups that change one thing of the last edit (docs/NATURAL_LANGUAGE.md, "The conversation"):
+// "the second one only", "just the first kick", "every time" pick its occurrence; "no, forward",
+// "back instead" its direction. The history is read as typed programs; the follow-up replaces the
+// last edit, starting again from the motion it was applied to.
+#include <algorithm>
+
+#include "meo/core/program/parser.hpp"
+#include "rule_reader.hpp"
+
+namespace meo::llm::detail {
+
+using program::Op;
+using program::OpKind;
+
+namespace {
+
+bool is_one(const std::string& x, std::initializer_list<const char*> xs) {
+  for (const char* y : xs)
+    if (x == y) return true;
+  return false;
+}
+
+// "first" .. "fifth", "1st" .. "5th": the number; "every" / "each" / "all": "all"; else "".
+std::string occurrence_word(const Words& w) {
+  static const char* const kOrdinals[][2] = {{"first", "1"},  {"1st", "1"},   {"second", "2"}, {"2nd", "2"},
+                                             {"third", "3"},  {"3rd", "3"},   {"fourth", "4"}, {"4th", "4"},
+                                             {"fifth", "5"},  {"5th", "5"}};
+  for (const auto& x : w) {
+    for (const auto& o : kOrdinals)
+      if (x == o[0]) return o[1];
+    if (is_one(x, {"every", "each", "all"})) return "all";
+  }
+  return "";
+}
+
+// The rotation direction a direction word gives a joint of the last edit ("" when none fits).
+std::string rotation_for(const std::string& joint, const std::string& word) {
+  const bool spine = joint == "waist" || joint == "head";
+  if (spine && is_one(word, {"forward", "forwards", "down"})) return "flex";
+  if (spine && is_one(word, {"back", "backward", "backwards", "up"})) return "extend";
+  return "";
+}
+
+std::string translation_for(const std::string& word) {
+  static const char* const kDirs[][2] = {{"up", "up"},           {"higher", "up"},      {"down", "down"},
+                                         {"lower", "down"},      {"forward", "forward"}, {"forwards", "forward"},
+                                         {"back", "backward"},   {"backward", "backward"}, {"out", "outward"},
+                                         {"in", "inward"}};
+  for (const auto& d : kDirs)
+    if (word == d[0]) return d[1];
+  return "";
+}
+
+}  // namespace
+
+std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
+  if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
+  const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
+    return is_one(x, {"the", "one", "only", "just", "time", "times", "no", ",", "instead", "please", "do", "it", "on",
+                      "at", "for", "kick", "punch", "jump", "step", "hop", "of", "them", "then", "rather", "ones"}) ||
+           !occurrence_word({x}).empty() || !translation_for(x).empty() || x == "backwards" || x == "forwards";
+  });
+  if (!only_words) return std::nullopt;
+  program::Program p = *last;
+  const std::string occ = occurrence_word(w_);
+  const int load = *program::motion_index(p.load);
+  if (!occ.empty() && has_any(w_, {"one", "only", "just", "time", "ones", "kick", "punch", "jump", "step", "hop"})) {
+    bool changed = false;
+    for (Op& op : p.ops) {
+      if (op.time.fn != program::TimeFn::kWhenJoint && op.time.fn != program::TimeFn::kAsJoint &&
+          op.time.fn != program::TimeFn::kBeforeJoint && op.time.fn != program::TimeFn::kAfterJoint)
+        continue;
+      if (occ == "all" && program::is_interval_op(op.kind)) continue;
+      op.time.occurrence = occ;
+      changed = true;
+    }
+    if (!changed) return std::nullopt;
+    return make(p.ops, load, "the last edit at " + (occ == "all" ? std::string("every time") : "time number " + occ) +
+                                 " only, applied to " + p.load);
+  }
+  if (!has_any(w_, {"no", "instead", "rather"})) return std::nullopt;
+  std::string word;
+  for (const auto& x : w_)
+    if (!translation_for(x).empty() || x == "backwards" || x == "forwards") word = x;
+  if (word.empty()) return std::nullopt;
+  bool changed = false;
+  for (Op& op : p.ops) {
+    if (op.kind == OpKind::kRotate && !rotation_for(op.joint, word).empty()) {
+      op.direction = rotation_for(op.joint, word);
+      changed = true;
+    } else if (op.kind == OpKind::kTranslate && !translation_for(word).empty()) {
+      op.direction = translation_for(word);
+      changed = true;
+    }
+  }
+  if (!changed) return std::nullopt;
+  notes_.push_back("\"" + word + "\" replaces the direction of the last edit");
+  return make(p.ops, load, "the last edit with the direction " + word + ", applied to " + p.load);
+}
+
+}  // namespace meo::llm::detail
