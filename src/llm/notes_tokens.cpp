@@ -32,7 +32,9 @@ bool keep_as_is(const std::string& x) {
       // Movements the MEOs cannot express stay as said, so that the grammar refuses them by name
       // (docs/NATURAL_LANGUAGE.md, "Not understood, by design").
       "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink",
-      "wink", "smile", "frown", "breathe", "stretch", "stretches"};
+      "wink", "smile", "frown", "breathe", "stretch", "stretches",
+      // Read by the bounce emitter (rule_phases.cpp).
+      "bounce", "bouncy", "bouncier", "bouncing", "springy", "springier"};
   for (const char* k : kKeep)
     if (x == k) return true;
   return false;
@@ -238,8 +240,14 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     }
     // "the sword arm", "the ball hand": the prop only says which limb; the limb word is said.
     if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) continue;
-    if (notes) notes->push_back("read \"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
-    for (const std::string& r : split_words(m.reads)) out.push_back(r);
+    std::string reads = m.reads;
+    // "the thrusts" -> "the punches": an action noun keeps its plural.
+    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick";
+    if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
+        nlp::base_forms(x, nlp::Pos::kNoun)[0] != x)
+      reads += reads.back() == 'h' ? "es" : "s";
+    if (notes) notes->push_back("read \"" + x + "\" as \"" + reads + "\" (" + m.why + ")");
+    for (const std::string& r : split_words(reads)) out.push_back(r);
   }
   return out;
 }

@@ -34,6 +34,7 @@ Move main_move(const std::string& context) {
   if (any_of_words(c, {"raises", "raise", "raising", "lifts", "lift", "reaches", "waves", "wave", "waving"}) &&
       any_of_words(c, {"hand", "hands", "arm", "arms"}))
     return Move::kRaise;
+  if (any_of_words(c, {"shoots", "shoot", "shooting"})) return Move::kRaise;  // a shot peaks with the hands up
   if (any_of_words(c, {"punches", "punch", "strikes", "jabs", "throws"})) return Move::kPunch;
   if (any_of_words(c, {"jumps", "jump", "hops", "leaps", "jumping"}) &&
       !any_of_words(c, {"walks", "runs", "dances", "dribbles", "starts"}))

@@ -32,6 +32,11 @@ const std::vector<Concept>& concepts() {
       {"slow down", "decelerate slow_down delay linger dawdle drag prolong protract", "speed up",
        Pos::kVerb},
       {"pause", "pause halt freeze", "", Pos::kVerb},
+      // actions (what a time phrase or an edit refers to: "on the thrusts", "when he scoops")
+      {"punch", "thrust stab jab lunge poke", "", Pos::kNoun},
+      {"punch", "thrust stab jab lunge poke", "", Pos::kVerb},
+      {"squat", "scoop", "", Pos::kVerb},
+      {"jump", "leap vault", "", Pos::kVerb},
       // body words and props
       {"hand", "hand fist wrist finger palm thumb knuckle", "", Pos::kNoun},
       {"hand", "weapon sword bat racket club stick ball cup glass bottle tool implement container", "", Pos::kNoun},
