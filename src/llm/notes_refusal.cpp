@@ -94,4 +94,22 @@ void suggest_phrasing(const std::string& note, Translation* refusal) {
                      "\" or \"raise your left hand\".";
 }
 
+std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) {
+  const std::string limb = main_limb(req.context);
+  const Words w = tokenize(req.instruction);
+  if (limb.empty() || !find_parts(w).empty() || req.instruction.size() > 200) return std::nullopt;
+  bool change = false;
+  for (const std::string& x : w) change = change || !change_word(x).empty();
+  if (!change) return std::nullopt;
+  TranslationRequest r = req;
+  r.instruction += " with the " + limb;
+  Reader reader(r);
+  auto t = reader.read();
+  if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
+  const std::string note = "the note names no body part: the " + limb + " of what the motion does (\"" + req.context + "\")";
+  t->assumptions.push_back(note);
+  t->message += "; " + note;
+  return *t;
+}
+
 }  // namespace meo::llm::detail

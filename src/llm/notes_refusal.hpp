@@ -24,4 +24,9 @@ std::optional<Translation> foreign_note(const std::string& note);
 // note has neither. Other refusals keep their sentence.
 void suggest_phrasing(const std::string& note, Translation* refusal);
 
+// A note that asks for a change but names no body part ("reach higher at the top", "make it go more
+// up"), read with the limb of what the context says the motion does, which the assumptions name;
+// std::nullopt when the context names no such movement or the note still reads as nothing.
+std::optional<Translation> read_with_motion_limb(const TranslationRequest& req);
+
 }  // namespace meo::llm::detail

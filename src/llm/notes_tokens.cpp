@@ -178,9 +178,11 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
         done = true;
         break;
       }
+      // "curl forward", "round forward": only with no body part after them ("curl forward the back").
+      const bool spine = std::string(to) == "hunch";
       if (i + 1 < w.size() && w[i] == f[0] && w[i + 1] == f[1] &&
-          (i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || keep_as_is(w[i + 2]) || grammar_form(w[i + 2])) ||
-           w[i + 2] == "a" || w[i + 2] == "in" || w[i + 2] == "more")) {
+          (!spine || i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || grammar_form(w[i + 2])) ||
+           keep_as_is(w[i + 2]))) {
         for (const auto& t : split_words(to)) out.push_back(t);
         ++i;
         done = true;

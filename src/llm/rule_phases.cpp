@@ -43,6 +43,27 @@ Move main_move(const std::string& context) {
   return Move::kNone;
 }
 
+}  // namespace
+
+std::string main_limb(const std::string& context) {
+  switch (main_move(context)) {
+    case Move::kRaise:
+    case Move::kPunch:
+      return "hand";
+    case Move::kKick:
+      return "foot";
+    case Move::kJump:
+    case Move::kSquat:
+      return "hips";
+    case Move::kBow:
+    case Move::kNone:
+      break;
+  }
+  return "";
+}
+
+namespace {
+
 bool arm_joint(const std::string& j) {
   return j.find("hand") != std::string::npos || j.find("elbow") != std::string::npos ||
          j.find("shoulder") != std::string::npos;

@@ -121,6 +121,10 @@ class Reader {
                                                                 // part of the previous clause ("... and lower it")
 };
 
+// The limb of what the context says the motion does ("a person raises the right hand": "hand"; a
+// kick: "foot"; a jump or squat: "hips"), or "" (rule_phases.cpp).
+std::string main_limb(const std::string& context);
+
 // The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).
 std::string explain(const std::vector<program::Op>& ops);
 

@@ -1528,6 +1528,7 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
     if (auto by = detail::read_by_clauses(request, *t)) t = std::move(*by);
     if (t.ok() && t->kind == Translation::Kind::kNotUnderstood) {
       if (auto foreign = detail::foreign_note(request.instruction)) return *foreign;
+      if (auto limb = detail::read_with_motion_limb(request)) return *limb;
       detail::suggest_phrasing(request.instruction, &*t);
     }
   }
