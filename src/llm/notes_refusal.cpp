@@ -23,7 +23,8 @@ Translation refuse(const std::string& why) {
 // The change a word asks for, as the grammar says it ("higher", "bend", ...), or "".
 std::string change_word(const std::string& x) {
   static const char* const kChanges[] = {"higher", "lower", "faster", "slower", "further", "forward", "back",
-                                         "wider",  "closer", "straighter", "up",     "down",    "out",    "in"};
+                                         "wider",  "closer", "straighter", "up",   "down",    "out",    "in",
+                                         "high",   "low",    "far",        "deep", "deeper"};
   for (const char* c : kChanges)
     if (x == c) return x;
   const nlp::Meaning m = nlp::meaning_of(x);

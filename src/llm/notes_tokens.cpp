@@ -166,7 +166,8 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
       {"too long", "faster"},      {"tighten up", "faster"},        {"less time", "faster"},
       {"nah", "no"},               {"nope", "no"},                  {"hang in", "pause in"},
       {"hang at", "pause at"},     {"hang there", "pause there"},   {"linger", "pause"},
-      {"lingers", "pause"}};
+      {"lingers", "pause"},        {"elbows tucked", "arms in"},    {"elbows in", "arms in"},
+      {"elbow tucked", "arm in"},  {"elbow in", "arm in"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;
