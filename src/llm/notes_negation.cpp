@@ -159,6 +159,18 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
     if (ends_clause(w[i]) && !is(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
       return w;
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
+  // "the bow is too shallow": the depth words the grammar's own states do not hold.
+  static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
+  for (size_t i = 0; i + 1 < out.size(); ++i) {
+    for (const auto& [adj, fix] : kTooFix) {
+      if (is(out[i], {"too", "so"}) && out[i + 1] == adj) {
+        if (said) said->push_back("read \"too " + out[i + 1] + "\" as \"" + fix + "\"");
+        out.erase(out.begin() + static_cast<long>(i));
+        out[i] = fix;
+        break;
+      }
+    }
+  }
   for (size_t i = 0; i < out.size(); ++i) {
     const std::string& x = out[i];
     if (ends_clause(x)) {

@@ -167,15 +167,18 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
       {"nah", "no"},               {"nope", "no"},                  {"hang in", "pause in"},
       {"hang at", "pause at"},     {"hang there", "pause there"},   {"linger", "pause"},
       {"lingers", "pause"},        {"elbows tucked", "arms in"},    {"elbows in", "arms in"},
-      {"elbow tucked", "arm in"},  {"elbow in", "arm in"}};
+      {"elbow tucked", "arm in"},  {"elbow in", "arm in"},          {"draw it out", "slower"},
+      {"stretch it out", "slower"}, {"drag it out", "slower"},      {"take your time", "slower"},
+      {"take its time", "slower"}, {"hurry it up", "faster"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const auto f = split_words(from);
-      if (f.size() == 1) {
-        if (w[i] != f[0]) continue;
-        out.push_back(to);
+      if (f.size() == 1 || f.size() == 3) {
+        if (i + f.size() > w.size() || !std::equal(f.begin(), f.end(), w.begin() + static_cast<long>(i))) continue;
+        for (const auto& t : split_words(to)) out.push_back(t);
+        i += f.size() - 1;
         done = true;
         break;
       }
