@@ -208,7 +208,10 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   for (size_t i = 0; i < words.size(); ++i) {
     std::string x = words[i];
     // "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
-    if (x == "guard" && i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") {
+    const bool guard_noun = (i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") ||
+                            (i + 1 < words.size() && (words[i + 1] == "up" || words[i + 1] == "higher" ||
+                                                      words[i + 1] == "down" || words[i + 1] == "lower"));
+    if (x == "guard" && guard_noun) {
       if (notes) notes->push_back("read \"guard\" as the hands");
       out.push_back("hands");
       continue;
@@ -234,7 +237,17 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
       continue;
     }
     if (x.size() < 4) {
-      out.push_back(x);
+      // Three-letter props after a determiner ("the bat", "his cup", not "cup the hand") are held in a
+      // hand; other short words stay.
+      const nlp::Meaning prop = nlp::meaning_of(x, true);
+      const bool noun = i > 0 && (words[i - 1] == "the" || words[i - 1] == "a" || words[i - 1] == "his" ||
+                                  words[i - 1] == "her" || words[i - 1] == "your" || words[i - 1] == "their");
+      if (prop.reads == "hand" && noun && !(i + 1 < words.size() && is_limb_word(words[i + 1]))) {
+        if (notes) notes->push_back("read \"" + x + "\" as \"hand\" (" + prop.why + ")");
+        out.push_back("hand");
+      } else {
+        out.push_back(x);
+      }
       continue;
     }
     // A common English word the grammar skips on purpose keeps its meaning unless it names a prop
