@@ -118,9 +118,12 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   }
   if (out.program.ops.empty()) return std::nullopt;
   const auto said = changes(out), read_whole = changes(whole);
+  // More: the whole note was refused; or the clauses say all the whole reading says and more; or,
+  // every clause read and none left out, they name more changes than the whole reading does.
   const bool more = whole.kind == Translation::Kind::kNotUnderstood ||
                     (said.size() > read_whole.size() &&
-                     std::includes(said.begin(), said.end(), read_whole.begin(), read_whole.end()));
+                     (std::includes(said.begin(), said.end(), read_whole.begin(), read_whole.end()) ||
+                      left_out.empty()));
   if (!more) return std::nullopt;
   for (const std::string& c : left_out) {
     out.assumptions.push_back("left out \"" + c + "\": nothing in it maps to a body part, a change or a time");

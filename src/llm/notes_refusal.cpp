@@ -88,6 +88,8 @@ void suggest_phrasing(const std::string& note, Translation* refusal) {
     example = (change == "bend" || change == "straighten" ? change + " the " + part : "move the " + part + " " + change);
   else if (!part.empty())
     example = "raise the " + part + " higher";
+  else if (change == "bend" || change == "straighten")
+    example = change + " the knees";
   else if (!change.empty())
     example = (a != Action::kNone ? "make the movement " : "move the arms ") + change;
   if (example.empty()) return;

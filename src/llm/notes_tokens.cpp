@@ -160,7 +160,7 @@ std::string corrected(const std::string& x) {
 std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
   static const std::pair<const char*, const char*> kPhrases[] = {
       {"curl forward", "hunch"},   {"curl over", "hunch"},          {"round forward", "hunch"},
-      {"tuck up", "tuck the knees"}, {"tuck in", "tuck the knees"},   {"legs tucked", "knees tucked"},
+      {"tuck up", "tuck the knees"}, {"tuck in", "tuck the knees"},   {"legs tucked", "tuck the knees"},
       {"tuck legs", "tuck knees"}, {"last longer", "slower"},       {"take longer", "slower"},
       {"more time", "slower"},     {"draw out", "slower"},          {"drawn out", "slower"},
       {"too long", "faster"},      {"tighten up", "faster"},        {"less time", "faster"},
@@ -169,7 +169,8 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
       {"lingers", "pause"},        {"elbows tucked", "arms in"},    {"elbows in", "arms in"},
       {"elbow tucked", "arm in"},  {"elbow in", "arm in"},          {"draw it out", "slower"},
       {"stretch it out", "slower"}, {"drag it out", "slower"},      {"take your time", "slower"},
-      {"take its time", "slower"}, {"hurry it up", "faster"}};
+      {"take its time", "slower"}, {"hurry it up", "faster"},       {"knees tucked", "tuck the knees"},
+      {"stoop", "hunch"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;

@@ -135,6 +135,17 @@ bool Reader::read_phase_time(Words* w, When* wh) {
     const bool take_off = x[i] == "leave" && i > 0 && is_any(x[i - 1], {"the", "before", "on", "at", "faster", "slower"}) &&
                           (i + 1 >= x.size() || !is_any(x[i + 1], {"the", "it", "him", "her", "ground", "floor"}));
     const bool hang = x[i] == "hang" && i + 1 < x.size() && x[i + 1] == "time";
+    // "before the jump", "before jumping": the crouch before the take-off, not 0.4 s before the top.
+    if (x[i] == "before" && i + 1 < x.size()) {
+      size_t k = i + 1;
+      if (k < x.size() && is_any(x[k], {"the", "his", "her", "he", "she"})) ++k;
+      if (k < x.size() && is_any(x[k], {"jump", "jumps", "jumping", "leap", "hop"})) {
+        x[i + 1] = "leave";  // read below as the take-off
+        x.erase(x.begin() + static_cast<long>(i + 2), x.begin() + static_cast<long>(k + 1));
+        --i;
+        continue;
+      }
+    }
     const bool way = x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
     if (!take_off && !hang && !way && !release) continue;
