@@ -34,7 +34,9 @@ bool keep_as_is(const std::string& x) {
       "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink",
       "wink", "smile", "frown", "breathe", "stretch", "stretches",
       // Read by the bounce emitter (rule_phases.cpp).
-      "bounce", "bouncy", "bouncier", "bouncing", "springy", "springier"};
+      "bounce", "bouncy", "bouncier", "bouncing", "springy", "springier",
+      // Read by the grammar's own rules for knees and elbows ("relaxed" = bent).
+      "relax", "relaxes"};
   for (const char* k : kKeep)
     if (x == k) return true;
   return false;
@@ -170,7 +172,8 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
       {"elbow tucked", "arm in"},  {"elbow in", "arm in"},          {"draw it out", "slower"},
       {"stretch it out", "slower"}, {"drag it out", "slower"},      {"take your time", "slower"},
       {"take its time", "slower"}, {"hurry it up", "faster"},       {"knees tucked", "tuck the knees"},
-      {"stoop", "hunch"}};
+      {"stoop", "hunch"},          {"widen the stance", "feet wider"}, {"wider stance", "feet wider"},{"bow the head", "drop the head"},
+      {"bow his head", "drop the head"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;

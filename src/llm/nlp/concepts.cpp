@@ -10,12 +10,13 @@ const std::vector<Concept>& concepts() {
   static const std::vector<Concept> kConcepts = {
       // rotations
       {"bend", "bend flex fold crouch curl tuck crook contract", "straighten", Pos::kVerb},
-      {"straighten", "straighten extend unbend stiffen unfold open_up", "bend", Pos::kVerb},
+      {"straighten", "straighten extend stiffen unfold open_up", "bend", Pos::kVerb},
       {"bent", "bent crooked hunched curled stooped bowed", "straight", Pos::kAdj},
       {"straight", "straight stiff rigid erect upright extended unbent", "bent", Pos::kAdj},
       {"hunch", "slump slouch hunch stoop double_over", "", Pos::kVerb},
       {"drop", "droop sag", "raise", Pos::kVerb},
       {"lean", "lean tilt tip incline slant list", "", Pos::kVerb},
+      {"spread", "spread splay widen broaden", "", Pos::kVerb},
       {"arch", "arch", "", Pos::kVerb},
       // translations
       {"raise", "raise lift hoist elevate heighten boost hike heave uplift", "lower", Pos::kVerb},
