@@ -53,8 +53,30 @@ std::string translation_for(const std::string& word) {
 
 }  // namespace
 
+// "way too high now", "a bit lower" after a rotation of a shoulder or hip: the rotation back, on top
+// of the last edit (the comparative follow-up of read_meta() changes only translations).
+std::optional<Translation> Reader::read_rotation_back(const std::optional<program::Program>& last) {
+  const bool words_ok = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
+    return is_one(x, {"too", "way", "a", "bit", "little", "now", "lower", "higher", "much", "slightly", "even", "just",
+                      "ok", "okay", "hmm", ",", "still", "then"});
+  });
+  const bool lower = has(w_, "lower"), higher = has(w_, "higher");
+  if (!words_ok || lower == higher) return std::nullopt;
+  program::Program p = *last;
+  for (Op& op : p.ops) {
+    const bool limb = op.joint.find("shoulder") != std::string::npos || op.joint.find("hip") != std::string::npos;
+    if (op.kind != OpKind::kRotate || !limb) return std::nullopt;
+    const bool up = op.direction == "flex" || op.direction == "abduct";
+    if (up != lower) return std::nullopt;  // the same way: read_meta() repeats it
+    op.direction = op.direction == "flex" ? "extend" : op.direction == "abduct" ? "adduct" : op.direction == "extend" ? "flex" : "abduct";
+    op.amount = amount_of(w_);
+  }
+  return make(p.ops, latest_, "the last edit back the other way, on motion_" + std::to_string(latest_));
+}
+
 std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
+  if (auto back = read_rotation_back(last)) return back;
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
     return is_one(x, {"the", "one", "only", "just", "time", "times", "no", ",", "instead", "please", "do", "it", "on",
                       "at", "for", "kick", "punch", "jump", "step", "hop", "of", "them", "then", "rather", "ones"}) ||
@@ -64,7 +86,8 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   program::Program p = *last;
   const std::string occ = occurrence_word(w_);
   const int load = *program::motion_index(p.load);
-  if (!occ.empty() && has_any(w_, {"one", "only", "just", "time", "ones", "kick", "punch", "jump", "step", "hop"})) {
+  if (!occ.empty() &&
+      has_any(w_, {"one", "only", "just", "time", "ones", "them", "kick", "punch", "jump", "step", "hop"})) {
     bool changed = false;
     for (Op& op : p.ops) {
       if (op.time.fn != program::TimeFn::kWhenJoint && op.time.fn != program::TimeFn::kAsJoint &&

@@ -79,6 +79,7 @@ class Reader {
   std::optional<Translation> read_meta();
   std::optional<Translation> read_undo();
   std::optional<Translation> read_followup(const std::optional<program::Program>& last);  // rule_followups.cpp
+  std::optional<Translation> read_rotation_back(const std::optional<program::Program>& last);
   std::optional<Translation> read_less(const std::optional<program::Program>& last);
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
