@@ -122,8 +122,7 @@ int main() {
   }
   std::sort(ms.begin(), ms.end());
   const auto q = [&](double p) { return ms[std::min(ms.size() - 1, static_cast<size_t>(p * (ms.size() - 1) + 0.5))]; };
-  std::printf("notes reader: %zu notes translated (older train tables + the notes table's train half)\n",
-              ms.size());
+  std::printf("notes reader: %zu notes translated (older train tables + the notes table's train half)\n", ms.size());
   std::printf("first translation in the process (opens hunspell, Snowball, WordNet): %.1f ms\n", first);
   std::printf("per note after that: median %.2f ms, p95 %.2f ms, max %.2f ms (\"%s\")\n", q(0.5), q(0.95), ms.back(),
               slowest_note.c_str());

@@ -21,7 +21,7 @@ packages=(
 )
 # The notes reader's language libraries, opened at run time with dlopen (docs/NATURAL_LANGUAGE.md,
 # "The language libraries"); without them the rule translator reads notes as before.
-packages+=(libhunspell-dev hunspell-en-us wordnet-base libstemmer-dev liblink-grammar-dev link-grammar-dictionaries-en)
+packages+=(libhunspell-dev hunspell-en-us wordnet-base libstemmer-dev)
 # npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

@@ -27,7 +27,7 @@ std::vector<std::string> clauses_of(const std::string& note) {
   // A run-on note ("raise the arms lower the head"): an order verb after a clause that already has
   // its own verb and body part starts the next clause.
   static const char* const kOrders[] = {"raise", "lower", "lift", "bend", "straighten", "lean", "keep", "move",
-                                        "bring", "drop", "tuck", "push", "pull", "put", "hold", "make"};
+                                        "bring", "drop",  "tuck", "push", "pull",       "put",  "hold", "make"};
   const auto order = [](const std::string& x) {
     for (const char* o : kOrders)
       if (x == o) return true;
@@ -36,8 +36,8 @@ std::vector<std::string> clauses_of(const std::string& note) {
   for (size_t i = 0; i < w.size(); ++i) {
     const std::string& x = w[i];
     const Words& cur = parts.back();
-    const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() &&
-                        i > 0 && !is_any_of(w[i - 1], {"to", "and", "then", "not", "dont"});
+    const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
+                        !is_any_of(w[i - 1], {"to", "and", "then", "not", "dont"});
     if (run_on) parts.emplace_back();
     if (x == "," || x == "and" || x == "also" || x == "plus") {
       if (!parts.back().empty()) parts.emplace_back();
@@ -111,8 +111,10 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
       continue;
     }
     if (refers_back(c) && !speed_only(*t)) return std::nullopt;
-    if (out.program.ops.empty()) out.program = t->program;
-    else out.program.ops.insert(out.program.ops.end(), t->program.ops.begin(), t->program.ops.end());
+    if (out.program.ops.empty())
+      out.program = t->program;
+    else
+      out.program.ops.insert(out.program.ops.end(), t->program.ops.begin(), t->program.ops.end());
     out.message += (out.message.empty() ? "" : "; ") + t->message;
     for (const auto& a : t->assumptions) out.assumptions.push_back(a);
   }
@@ -120,10 +122,10 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   const auto said = changes(out), read_whole = changes(whole);
   // More: the whole note was refused; or the clauses say all the whole reading says and more; or,
   // every clause read and none left out, they name more changes than the whole reading does.
-  const bool more = whole.kind == Translation::Kind::kNotUnderstood ||
-                    (said.size() > read_whole.size() &&
-                     (std::includes(said.begin(), said.end(), read_whole.begin(), read_whole.end()) ||
-                      left_out.empty()));
+  const bool more =
+      whole.kind == Translation::Kind::kNotUnderstood ||
+      (said.size() > read_whole.size() &&
+       (std::includes(said.begin(), said.end(), read_whole.begin(), read_whole.end()) || left_out.empty()));
   if (!more) return std::nullopt;
   for (const std::string& c : left_out) {
     out.assumptions.push_back("left out \"" + c + "\": nothing in it maps to a body part, a change or a time");

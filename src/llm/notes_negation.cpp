@@ -21,20 +21,20 @@ bool is(const std::string& x, std::initializer_list<const char*> ws) {
 
 // Two-word changes and their opposites, tried before single words.
 const std::pair<const char*, const char*> kPhrases[] = {
-    {"bend over", "straighten up"}, {"fold over", "straighten up"},  {"hunch over", "straighten up"},
-    {"bend forward", "lean back"},  {"lean forward", "lean back"},   {"forward lean", "lean back"},
-    {"lean back", "lean forward"},  {"back lean", "lean forward"},   {"lean in", "lean back"},
+    {"bend over", "straighten up"},        {"fold over", "straighten up"}, {"hunch over", "straighten up"},
+    {"bend forward", "lean back"},         {"lean forward", "lean back"},  {"forward lean", "lean back"},
+    {"lean back", "lean forward"},         {"back lean", "lean forward"},  {"lean in", "lean back"},
     {"knee bend", "straighten the knees"}, {"bend in", "straighten"},
 };
 
 const std::pair<const char*, const char*> kWords[] = {
-    {"high", "lower"},       {"higher", "lower"},   {"low", "higher"},      {"lower", "higher"},
-    {"deep", "shallower"},   {"deeper", "shallower"},  {"far", "closer"},      {"further", "closer"},
-    {"fast", "slower"},      {"quick", "slower"},   {"quickly", "slower"},  {"faster", "slower"},
-    {"slow", "faster"},      {"slowly", "faster"},  {"slower", "faster"},   {"wide", "narrower"},
-    {"big", "smaller"},      {"bent", "straight"},  {"bend", "straighten"}, {"bending", "straighten"},
-    {"straight", "bent"},    {"stiff", "bent"},     {"lift", "lower"},      {"raise", "lower"},
-    {"forward", "back"},     {"back", "forward"},   {"up", "down"},         {"down", "up"},
+    {"high", "lower"},       {"higher", "lower"},     {"low", "higher"},      {"lower", "higher"},
+    {"deep", "shallower"},   {"deeper", "shallower"}, {"far", "closer"},      {"further", "closer"},
+    {"fast", "slower"},      {"quick", "slower"},     {"quickly", "slower"},  {"faster", "slower"},
+    {"slow", "faster"},      {"slowly", "faster"},    {"slower", "faster"},   {"wide", "narrower"},
+    {"big", "smaller"},      {"bent", "straight"},    {"bend", "straighten"}, {"bending", "straighten"},
+    {"straight", "bent"},    {"stiff", "bent"},       {"lift", "lower"},      {"raise", "lower"},
+    {"forward", "back"},     {"back", "forward"},     {"up", "down"},         {"down", "up"},
     {"hunched", "straight"}, {"hunch", "straighten"},
 };
 
@@ -83,7 +83,8 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     if (done) continue;
     std::string y = kept[i];
     // "the back", "his back": the body part, not the direction.
-    const bool body_back = kept[i] == "back" && i > 0 && is(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
+    const bool body_back =
+        kept[i] == "back" && i > 0 && is(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
     for (const auto& [from, to] : kWords) {
       if (kept[i] == from && !body_back) {
         y = to;
@@ -115,7 +116,8 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
         is(clause[1], {"the", "that", "this", "his", "her", "your"})) {
       any = true;
-      if (said) said->push_back("read \"" + clause[0] + " " + clause[1] + " ...\" as a correction: the rest is the ask");
+      if (said)
+        said->push_back("read \"" + clause[0] + " " + clause[1] + " ...\" as a correction: the rest is the ask");
       a = b + 1;
       continue;
     }
@@ -151,7 +153,7 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
 Words read_description(const Words& w, std::vector<std::string>* said) {
   // The fix for a problem said with a verb of each concept.
   static const std::pair<const char*, const char*> kFix[] = {
-      {"lower", "higher"}, {"drop", "higher"},     {"raise", "lower"}, {"hunch", "lean back"},
+      {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
       {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
   Words out = w;
   // A description beside an order only says why ("the knee bends too much, straighten it out").
@@ -182,9 +184,10 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       continue;
     }
     if (!subject) continue;
-    if (x.size() < 4 || x.back() != 's' || is(x, {"is", "was", "looks", "seems", "feels", "goes", "gets", "does", "has",
-                                                  "arms", "hands", "legs", "knees", "feet", "hips", "elbows", "shoulders",
-                                                  "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
+    if (x.size() < 4 || x.back() != 's' ||
+        is(x, {"is",        "was",   "looks",  "seems", "feels", "goes",    "gets",  "does",
+               "has",       "arms",  "hands",  "legs",  "knees", "feet",    "hips",  "elbows",
+               "shoulders", "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
       continue;
     const auto bases = nlp::base_forms(x, nlp::Pos::kVerb);
     if (bases.empty() || bases[0] == x) continue;

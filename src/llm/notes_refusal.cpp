@@ -22,9 +22,9 @@ Translation refuse(const std::string& why) {
 
 // The change a word asks for, as the grammar says it ("higher", "bend", ...), or "".
 std::string change_word(const std::string& x) {
-  static const char* const kChanges[] = {"higher", "lower", "faster", "slower", "further", "forward", "back",
-                                         "wider",  "closer", "straighter", "up",   "down",    "out",    "in",
-                                         "high",   "low",    "far",        "deep", "deeper"};
+  static const char* const kChanges[] = {"higher", "lower",  "faster",     "slower", "further", "forward", "back",
+                                         "wider",  "closer", "straighter", "up",     "down",    "out",     "in",
+                                         "high",   "low",    "far",        "deep",   "deeper"};
   for (const char* c : kChanges)
     if (x == c) return x;
   const nlp::Meaning m = nlp::meaning_of(x);
@@ -85,7 +85,8 @@ void suggest_phrasing(const std::string& note, Translation* refusal) {
   const Action a = first_action(w);
   std::string example;
   if (!part.empty() && !change.empty())
-    example = (change == "bend" || change == "straighten" ? change + " the " + part : "move the " + part + " " + change);
+    example =
+        (change == "bend" || change == "straighten" ? change + " the " + part : "move the " + part + " " + change);
   else if (!part.empty())
     example = "raise the " + part + " higher";
   else if (change == "bend" || change == "straighten")
@@ -109,7 +110,8 @@ std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) 
   Reader reader(r);
   auto t = reader.read();
   if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
-  const std::string note = "the note names no body part: the " + limb + " of what the motion does (\"" + req.context + "\")";
+  const std::string note =
+      "the note names no body part: the " + limb + " of what the motion does (\"" + req.context + "\")";
   t->assumptions.push_back(note);
   t->message += "; " + note;
   return *t;

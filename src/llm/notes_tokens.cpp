@@ -17,22 +17,22 @@ namespace {
 // Function words and fillers that no library should turn into something else.
 bool keep_as_is(const std::string& x) {
   static const char* const kKeep[] = {
-      "the", "a",   "an",   "and", "or",    "but",  "not", "no",   "dont",  "doesnt", "isnt", "its",  "it",
-      "he",  "she", "they", "his", "her",   "their", "him", "them", "you",  "your",   "we",   "our",  "this",
-      "that", "these", "those", "is", "are", "was", "were", "be", "been", "being", "to", "of", "for", "with",
-      "on", "at", "in", "by", "from", "so", "too", "very", "just", "please", "can", "could", "should", "would",
-      "will", "must", "make", "get", "let", "do", "does", "did", "have", "has", "had", "some", "any", "all",
-      "more", "less", "much", "many", "like", "as", "than", "then", "when", "while", "if", "there", "here",
-      "what", "which", "who", "how", "why", "where", "way", "bit", "lot", "thing", "guy", "person", "character",
-      "one", "ok", "okay", "yeah", "hmm", "um", "uh", "now", "again", "also", "well", "really", "still", "need",
-      "needs", "want", "wants", "try", "think", "looks", "look", "feel", "feels", "seems", "little", "kind", "sort",
-      "top", "bottom", "end", "start", "middle", "side", "sides", "front", "peak", "beginning", "moment", "time",
-      "frame", "motion", "animation", "clip", "shot", "take", "pose", "part", "whole", "give", "gives", "go", "goes",
-      "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows", "seem", "find", "work", "works",
+      "the", "a", "an", "and", "or", "but", "not", "no", "dont", "doesnt", "isnt", "its", "it", "he", "she", "they",
+      "his", "her", "their", "him", "them", "you", "your", "we", "our", "this", "that", "these", "those", "is", "are",
+      "was", "were", "be", "been", "being", "to", "of", "for", "with", "on", "at", "in", "by", "from", "so", "too",
+      "very", "just", "please", "can", "could", "should", "would", "will", "must", "make", "get", "let", "do", "does",
+      "did", "have", "has", "had", "some", "any", "all", "more", "less", "much", "many", "like", "as", "than", "then",
+      "when", "while", "if", "there", "here", "what", "which", "who", "how", "why", "where", "way", "bit", "lot",
+      "thing", "guy", "person", "character", "one", "ok", "okay", "yeah", "hmm", "um", "uh", "now", "again", "also",
+      "well", "really", "still", "need", "needs", "want", "wants", "try", "think", "looks", "look", "feel", "feels",
+      "seems", "little", "kind", "sort", "top", "bottom", "end", "start", "middle", "side", "sides", "front", "peak",
+      "beginning", "moment", "time", "frame", "motion", "animation", "clip", "shot", "take", "pose", "part", "whole",
+      "give", "gives", "go", "goes", "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows",
+      "seem", "find", "work", "works",
       // Movements the MEOs cannot express stay as said, so that the grammar refuses them by name
       // (docs/NATURAL_LANGUAGE.md, "Not understood, by design").
-      "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink",
-      "wink", "smile", "frown", "breathe", "stretch", "stretches",
+      "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink", "wink",
+      "smile", "frown", "breathe", "stretch", "stretches",
       // Read by the bounce emitter (rule_phases.cpp).
       "bounce", "bouncy", "bouncier", "bouncing", "springy", "springier",
       // Read by the grammar's own rules for knees and elbows ("relaxed" = bent).
@@ -160,20 +160,44 @@ std::string corrected(const std::string& x) {
 // body part: kept by hand because WordNet has no sense for the particle ("curl forward" is the
 // spine, "tuck up" the knees).
 std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
-  static const std::pair<const char*, const char*> kPhrases[] = {
-      {"curl forward", "hunch"},   {"curl over", "hunch"},          {"round forward", "hunch"},
-      {"tuck up", "tuck the knees"}, {"tuck in", "tuck the knees"},   {"legs tucked", "tuck the knees"},
-      {"tuck legs", "tuck knees"}, {"last longer", "slower"},       {"take longer", "slower"},
-      {"more time", "slower"},     {"draw out", "slower"},          {"drawn out", "slower"},
-      {"too long", "faster"},      {"tighten up", "faster"},        {"less time", "faster"},
-      {"nah", "no"},               {"nope", "no"},                  {"hang in", "pause in"},
-      {"hang at", "pause at"},     {"hang there", "pause there"},   {"linger", "pause"},
-      {"lingers", "pause"},        {"elbows tucked", "arms in"},    {"elbows in", "arms in"},
-      {"elbow tucked", "arm in"},  {"elbow in", "arm in"},          {"draw it out", "slower"},
-      {"stretch it out", "slower"}, {"drag it out", "slower"},      {"take your time", "slower"},
-      {"take its time", "slower"}, {"hurry it up", "faster"},       {"knees tucked", "tuck the knees"},
-      {"stoop", "hunch"},          {"widen the stance", "feet wider"}, {"wider stance", "feet wider"},{"bow the head", "drop the head"},
-      {"bow his head", "drop the head"}};
+  static const std::pair<const char*, const char*> kPhrases[] = {{"curl forward", "hunch"},
+                                                                 {"curl over", "hunch"},
+                                                                 {"round forward", "hunch"},
+                                                                 {"tuck up", "tuck the knees"},
+                                                                 {"tuck in", "tuck the knees"},
+                                                                 {"legs tucked", "tuck the knees"},
+                                                                 {"tuck legs", "tuck knees"},
+                                                                 {"last longer", "slower"},
+                                                                 {"take longer", "slower"},
+                                                                 {"more time", "slower"},
+                                                                 {"draw out", "slower"},
+                                                                 {"drawn out", "slower"},
+                                                                 {"too long", "faster"},
+                                                                 {"tighten up", "faster"},
+                                                                 {"less time", "faster"},
+                                                                 {"nah", "no"},
+                                                                 {"nope", "no"},
+                                                                 {"hang in", "pause in"},
+                                                                 {"hang at", "pause at"},
+                                                                 {"hang there", "pause there"},
+                                                                 {"linger", "pause"},
+                                                                 {"lingers", "pause"},
+                                                                 {"elbows tucked", "arms in"},
+                                                                 {"elbows in", "arms in"},
+                                                                 {"elbow tucked", "arm in"},
+                                                                 {"elbow in", "arm in"},
+                                                                 {"draw it out", "slower"},
+                                                                 {"stretch it out", "slower"},
+                                                                 {"drag it out", "slower"},
+                                                                 {"take your time", "slower"},
+                                                                 {"take its time", "slower"},
+                                                                 {"hurry it up", "faster"},
+                                                                 {"knees tucked", "tuck the knees"},
+                                                                 {"stoop", "hunch"},
+                                                                 {"widen the stance", "feet wider"},
+                                                                 {"wider stance", "feet wider"},
+                                                                 {"bow the head", "drop the head"},
+                                                                 {"bow his head", "drop the head"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
     bool done = false;
@@ -228,8 +252,8 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     // Snowball is for inflections of the grammar's words ("hunching"); a word that is itself a base
     // form in WordNet ("droop", "slump") goes to WordNet instead.
     const bool base = !nlp::base_forms(x, nlp::Pos::kVerb).empty() && nlp::base_forms(x, nlp::Pos::kVerb)[0] == x;
-    const auto st = x.size() < 4 || known_word(x) || base ? stems_of_grammar().end()
-                                                          : stems_of_grammar().find(nlp::stem(x));
+    const auto st =
+        x.size() < 4 || known_word(x) || base ? stems_of_grammar().end() : stems_of_grammar().find(nlp::stem(x));
     if (st != stems_of_grammar().end()) {
       out.push_back(st->second);
       continue;

@@ -22,9 +22,9 @@ bool is_one(const std::string& x, std::initializer_list<const char*> xs) {
 
 // "first" .. "fifth", "1st" .. "5th": the number; "every" / "each" / "all": "all"; else "".
 std::string occurrence_word(const Words& w) {
-  static const char* const kOrdinals[][2] = {{"first", "1"},  {"1st", "1"},   {"second", "2"}, {"2nd", "2"},
-                                             {"third", "3"},  {"3rd", "3"},   {"fourth", "4"}, {"4th", "4"},
-                                             {"fifth", "5"},  {"5th", "5"}};
+  static const char* const kOrdinals[][2] = {{"first", "1"}, {"1st", "1"}, {"second", "2"}, {"2nd", "2"},
+                                             {"third", "3"}, {"3rd", "3"}, {"fourth", "4"}, {"4th", "4"},
+                                             {"fifth", "5"}, {"5th", "5"}};
   for (const auto& x : w) {
     for (const auto& o : kOrdinals)
       if (x == o[0]) return o[1];
@@ -42,9 +42,9 @@ std::string rotation_for(const std::string& joint, const std::string& word) {
 }
 
 std::string translation_for(const std::string& word) {
-  static const char* const kDirs[][2] = {{"up", "up"},           {"higher", "up"},      {"down", "down"},
-                                         {"lower", "down"},      {"forward", "forward"}, {"forwards", "forward"},
-                                         {"back", "backward"},   {"backward", "backward"}, {"out", "outward"},
+  static const char* const kDirs[][2] = {{"up", "up"},         {"higher", "up"},         {"down", "down"},
+                                         {"lower", "down"},    {"forward", "forward"},   {"forwards", "forward"},
+                                         {"back", "backward"}, {"backward", "backward"}, {"out", "outward"},
                                          {"in", "inward"}};
   for (const auto& d : kDirs)
     if (word == d[0]) return d[1];
@@ -68,7 +68,10 @@ std::optional<Translation> Reader::read_rotation_back(const std::optional<progra
     if (op.kind != OpKind::kRotate || !limb) return std::nullopt;
     const bool up = op.direction == "flex" || op.direction == "abduct";
     if (up != lower) return std::nullopt;  // the same way: read_meta() repeats it
-    op.direction = op.direction == "flex" ? "extend" : op.direction == "abduct" ? "adduct" : op.direction == "extend" ? "flex" : "abduct";
+    op.direction = op.direction == "flex"     ? "extend"
+                   : op.direction == "abduct" ? "adduct"
+                   : op.direction == "extend" ? "flex"
+                                              : "abduct";
     op.amount = amount_of(w_);
   }
   return make(p.ops, latest_, "the last edit back the other way, on motion_" + std::to_string(latest_));
@@ -78,8 +81,9 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
   if (auto back = read_rotation_back(last)) return back;
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
-    return is_one(x, {"the", "one", "only", "just", "time", "times", "no", ",", "instead", "please", "do", "it", "on",
-                      "at", "for", "kick", "punch", "jump", "step", "hop", "of", "them", "then", "rather", "ones"}) ||
+    return is_one(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
+                      "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",
+                      "step",   "hop", "of",   "them", "then", "rather", "ones"}) ||
            !occurrence_word({x}).empty() || !translation_for(x).empty() || x == "backwards" || x == "forwards";
   });
   if (!only_words) return std::nullopt;
@@ -98,8 +102,9 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
       changed = true;
     }
     if (!changed) return std::nullopt;
-    return make(p.ops, load, "the last edit at " + (occ == "all" ? std::string("every time") : "time number " + occ) +
-                                 " only, applied to " + p.load);
+    return make(p.ops, load,
+                "the last edit at " + (occ == "all" ? std::string("every time") : "time number " + occ) +
+                    " only, applied to " + p.load);
   }
   if (!has_any(w_, {"no", "instead", "rather"})) return std::nullopt;
   std::string word;

@@ -132,7 +132,8 @@ bool Reader::read_phase_time(Words* w, When* wh) {
       if (from > 0 && is_any(x[from - 1], {"on", "at", "during", "in", "for", "before", "after"})) --from;
     };
     // "the take off" (normalize() reads "take off" as "leave"): the last foot to leave the ground.
-    const bool take_off = x[i] == "leave" && i > 0 && is_any(x[i - 1], {"the", "before", "on", "at", "faster", "slower"}) &&
+    const bool take_off = x[i] == "leave" && i > 0 &&
+                          is_any(x[i - 1], {"the", "before", "on", "at", "faster", "slower"}) &&
                           (i + 1 >= x.size() || !is_any(x[i + 1], {"the", "it", "him", "her", "ground", "floor"}));
     const bool hang = x[i] == "hang" && i + 1 < x.size() && x[i + 1] == "time";
     // "before the jump", "before jumping": the crouch before the take-off, not 0.4 s before the top.
@@ -146,7 +147,8 @@ bool Reader::read_phase_time(Words* w, When* wh) {
         continue;
       }
     }
-    const bool way = x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
+    const bool way =
+        x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
     if (!take_off && !hang && !way && !release) continue;
     prep();
@@ -238,8 +240,9 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   if (!p || p->kind != When::kJoint || ops->empty()) return;
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
   placed_ = ops->front().time;
-  const std::string note = "the change is at the " + std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") +
-                           " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
+  const std::string note = "the change is at the " +
+                           std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") + " (" +
+                           p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
 }
 
@@ -251,7 +254,8 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   const bool said_part = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.index >= 0; });
   // "bounce the ball" is a dribble, not the body's bounce.
-  const bool ball = has_any(raw_, {"ball", "basketball"}) || has_phrase(raw_, "bounce the") || has_phrase(raw_, "bounce it");
+  const bool ball =
+      has_any(raw_, {"ball", "basketball"}) || has_phrase(raw_, "bounce the") || has_phrase(raw_, "bounce it");
   if (has_any(m, {"bounce", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) && !ball &&
       (!said_part || has_any(m, {"step", "steps", "walk", "stride"}))) {
     const bool less = has_any(raw_, {"too", "less", "not", "dont", "no", "flatter", "calmer", "smaller"});
@@ -277,8 +281,8 @@ Expected<bool> Reader::emit_hold(const Frame& f, std::vector<Op>* ops) {
   o.amount = amount_;
   if (f.when.kind != When::kNone) {
     if (Status st = single_time(&o.time, Action::kNone); !st.ok()) return st;
-  } else if (auto last = last_program(); last && !last->ops.empty() && last->ops[0].time.fn != TimeFn::kGlobalMoment &&
-                                         !last->ops[0].end) {
+  } else if (auto last = last_program();
+             last && !last->ops.empty() && last->ops[0].time.fn != TimeFn::kGlobalMoment && !last->ops[0].end) {
     o.time = last->ops[0].time;  // "there": where the last edit was
     notes_.push_back("\"there\" is the moment of the last edit");
   } else if (auto p = motion_phase(true)) {

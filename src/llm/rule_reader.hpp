@@ -117,7 +117,7 @@ class Reader {
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
   std::optional<PartRef> previous_part_;
-  std::optional<program::TimeExpr> placed_;  // the phase an earlier clause's change was placed at
+  std::optional<program::TimeExpr> placed_;                     // the phase an earlier clause's change was placed at
   Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
                                                                 // part of the previous clause ("... and lower it")
 };

@@ -83,7 +83,8 @@ TEST(NotesReader, BadInputGetsASentenceAndLeavesTheSession) {
       {"\xf0\x9f\x98\x80\xf0\x9f\x94\xa5\xf0\x9f\x92\xaf", "English"},
       {std::string("\x01\x02\x07\x1b[31m\x7f", 9), "control characters"},
       {"?!?! ... ;;; --- !!!", "English"},
-      {"haz la patada m\xc3\xa1s alta por favor", llm::nlp::speller_ready(llm::detail::grammar_words()) ? "English" : ""}};
+      {"haz la patada m\xc3\xa1s alta por favor",
+       llm::nlp::speller_ready(llm::detail::grammar_words()) ? "English" : ""}};
   for (const auto& [n, word] : notes) {
     const int before = s->motion_count();
     TranslationRequest req{n, "a person kicks", &*s};

@@ -600,8 +600,7 @@ TEST(Paraphrases, ReportCarriesTheTranslation) {
   ASSERT_EQ(r->translation.assumptions.size(), 2u);
   EXPECT_NE(r->translation.assumptions[0].find("the context did not say"), std::string::npos)
       << r->translation.assumptions[0];
-  EXPECT_NE(r->translation.assumptions[1].find("top of the raise"), std::string::npos)
-      << r->translation.assumptions[1];
+  EXPECT_NE(r->translation.assumptions[1].find("top of the raise"), std::string::npos) << r->translation.assumptions[1];
   const std::string json = report_to_json(*r);
   EXPECT_NE(json.find("\"assumptions\""), std::string::npos);
   EXPECT_NE(json.find("rises most in motion_0"), std::string::npos) << json;
@@ -668,8 +667,7 @@ TEST(Paraphrases, NotesTable) {
   if (show != nullptr && std::string(show) == "1") {
     for (const Row& r : train)
       std::printf("  ROW %s [%s] %s ctx='%s' hist='%s' \"%s\"\n       want: %s\n", r.id.c_str(), r.clip.c_str(),
-                  r.category.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(),
-                  r.expected.c_str());
+                  r.category.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(), r.expected.c_str());
   }
   std::printf("notes train failures:\n");
   const auto tr = score(train, true);

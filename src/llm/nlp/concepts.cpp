@@ -30,8 +30,7 @@ const std::vector<Concept>& concepts() {
       {"faster", "fast quick rapid swift speedy brisk snappy hasty", "slower", Pos::kAdj},
       {"slower", "slow sluggish leisurely unhurried gradual languid", "faster", Pos::kAdj},
       {"speed up", "accelerate hasten hurry rush quicken", "slow down", Pos::kVerb},
-      {"slow down", "decelerate slow_down delay linger dawdle drag prolong protract", "speed up",
-       Pos::kVerb},
+      {"slow down", "decelerate slow_down delay linger dawdle drag prolong protract", "speed up", Pos::kVerb},
       {"pause", "pause halt freeze", "", Pos::kVerb},
       // actions (what a time phrase or an edit refers to: "on the thrusts", "when he scoops")
       {"punch", "thrust stab jab lunge poke", "", Pos::kNoun},

@@ -28,8 +28,8 @@ void say_missing(const std::string& what, const std::string& why) {
   static std::set<std::string> said;
   std::lock_guard<std::mutex> lock(mu);
   if (!said.insert(what).second) return;
-  log(LogLevel::kWarning, "notes reader: " + what + " is not available (" + why +
-                              "); the rule translator reads notes without it");
+  log(LogLevel::kWarning,
+      "notes reader: " + what + " is not available (" + why + "); the rule translator reads notes without it");
 }
 
 }  // namespace meo::llm::nlp

@@ -180,8 +180,9 @@ std::vector<std::string> base_forms(const std::string& word, Pos pos) {
   if (ex != f.exceptions.end())
     for (const auto& b : ex->second) add(b);
   // morphy's detachment rules (WordNet's morphy(7WN)).
-  static const std::vector<std::pair<std::string, std::string>> kNoun = {
-      {"s", ""}, {"ses", "s"}, {"xes", "x"}, {"zes", "z"}, {"ches", "ch"}, {"shes", "sh"}, {"men", "man"}, {"ies", "y"}};
+  static const std::vector<std::pair<std::string, std::string>> kNoun = {{"s", ""},      {"ses", "s"},   {"xes", "x"},
+                                                                         {"zes", "z"},   {"ches", "ch"}, {"shes", "sh"},
+                                                                         {"men", "man"}, {"ies", "y"}};
   static const std::vector<std::pair<std::string, std::string>> kVerb = {
       {"s", ""}, {"ies", "y"}, {"es", "e"}, {"es", ""}, {"ed", "e"}, {"ed", ""}, {"ing", "e"}, {"ing", ""}};
   static const std::vector<std::pair<std::string, std::string>> kAdj = {
