@@ -7,6 +7,7 @@
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "rule_reader.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm {
@@ -230,6 +231,7 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
     if (!e.program.empty()) u += e.program;
   }
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
+  u += detail::phase_notes(context);  // the motion's phases, as the rule translator reads them
   const int latest = s.motion_count() - 1;
   u += "# What motion_" + std::to_string(latest) + " does (" + std::to_string(s.motion(latest).frame_count()) +
        " frames; heights in metres above the floor):\n" + motion_summary(s.motion(latest), s.body_height());

@@ -62,6 +62,33 @@ std::string main_limb(const std::string& context) {
   return "";
 }
 
+std::string phase_notes(const std::string& context) {
+  const char* top = nullptr;
+  switch (main_move(context)) {
+    case Move::kRaise:
+      top = "the top of the raise: when_joint(the raised hand, \"highest\")";
+      break;
+    case Move::kBow:
+      top = "the bottom of the bow: when_joint(\"head\", \"lowest\")";
+      break;
+    case Move::kJump:
+      top = "the top of the jump: when_joint(\"waist\", \"highest\"); the take-off: leaves_ground of the last foot";
+      break;
+    case Move::kSquat:
+      top = "the bottom of the squat: when_joint(\"waist\", \"lowest\")";
+      break;
+    case Move::kKick:
+    case Move::kPunch:
+    case Move::kNone:
+      break;
+  }
+  std::string out;
+  if (top)
+    out = std::string("# The motion's phase the offline reader uses for \"at the top\" / \"at the bottom\" and ") +
+          "for \"deeper\" / \"higher\" with no time: " + top + ".\n";
+  return out;
+}
+
 namespace {
 
 bool arm_joint(const std::string& j) {

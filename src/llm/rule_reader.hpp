@@ -125,6 +125,8 @@ class Reader {
 // The limb of what the context says the motion does ("a person raises the right hand": "hand"; a
 // kick: "foot"; a jump or squat: "hips"), or "" (rule_phases.cpp).
 std::string main_limb(const std::string& context);
+// The same phases as lines for the LLM prompt (prompt.cpp), or "" when the context names none.
+std::string phase_notes(const std::string& context);
 
 // The operations in words: "move the right foot up when the right foot is highest" (rule_explain.cpp).
 std::string explain(const std::vector<program::Op>& ops);

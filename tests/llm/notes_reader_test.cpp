@@ -8,6 +8,7 @@
 
 #include "clips.hpp"
 #include "meo/core/session/session.hpp"
+#include "meo/llm/prompt.hpp"
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
@@ -100,6 +101,17 @@ TEST(NotesReader, BadInputGetsASentenceAndLeavesTheSession) {
     EXPECT_FALSE(e.ok());
     EXPECT_EQ(s->motion_count(), before);
   }
+}
+
+// The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
+TEST(NotesReader, PromptNamesTheMotionsPhases) {
+  const test::Clip& c = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  ASSERT_TRUE(s.ok());
+  const auto bow = llm::build_prompt(*s, "bow deeper", "a man bows");
+  EXPECT_NE(bow.back().content.find("the bottom of the bow: when_joint(\"head\", \"lowest\")"), std::string::npos);
+  const auto walk = llm::build_prompt(*s, "faster", "a person walks");
+  EXPECT_EQ(walk.back().content.find("offline reader uses"), std::string::npos);
 }
 
 }  // namespace
