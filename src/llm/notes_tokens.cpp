@@ -197,9 +197,25 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
                                                                  {"widen the stance", "feet wider"},
                                                                  {"wider stance", "feet wider"},
                                                                  {"bow the head", "drop the head"},
-                                                                 {"bow his head", "drop the head"}};
+                                                                 {"bow his head", "drop the head"},
+                                                                 {"impact", "landing"},
+                                                                 {"touchdown", "landing"},
+                                                                 {"takeoff", "take off"},
+                                                                 {"apex", "top"},
+                                                                 {"stay in the air", "pause in the air"},
+                                                                 {"heel strike", "landing"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
+    // "at the end of each punch": the punch's own moment ("at each punch").
+    if (w[i] == "end" && i + 2 < w.size() && w[i + 1] == "of" && i > 0 && w[i - 1] == "the") {
+      size_t k = i + 2;
+      if (k < w.size() && (w[k] == "the" || w[k] == "each" || w[k] == "every" || w[k] == "his")) ++k;
+      if (k < w.size() && action_of(w[k]) != Action::kNone) {
+        out.pop_back();  // "the"
+        i = i + 1;       // the words after "of" follow
+        continue;
+      }
+    }
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const auto f = split_words(from);
