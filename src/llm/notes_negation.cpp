@@ -21,43 +21,70 @@ bool is(const std::string& x, std::initializer_list<const char*> ws) {
 
 // Two-word changes and their opposites, tried before single words.
 const std::pair<const char*, const char*> kPhrases[] = {
-    {"bend over", "straighten up"},        {"fold over", "straighten up"}, {"hunch over", "straighten up"},
-    {"bend forward", "lean back"},         {"lean forward", "lean back"},  {"forward lean", "lean back"},
-    {"lean back", "lean forward"},         {"back lean", "lean forward"},  {"lean in", "lean back"},
-    {"knee bend", "straighten the knees"}, {"bend in", "straighten"},
+    {"crouch low", "stand taller"},
+    {"squat low", "stand taller"},
+    {"hunch over", "straighten up"},
+    {"go higher", "higher"},
+    {"go lower", "lower"},
+    {"go high", "lower"},
+    {"go low", "higher"},
+    {"go far", "closer"},
+    {"go fast", "slower"},
+    {"be fast", "slower"},
+    {"be high", "lower"},
+    {"be faster", "slower"},
+    {"be slower", "faster"},
+    {"bend over", "straighten up"},
+    {"fold over", "straighten up"},
+    {"hunch over", "straighten up"},
+    {"bend forward", "lean back"},
+    {"lean forward", "lean back"},
+    {"forward lean", "lean back"},
+    {"lean back", "lean forward"},
+    {"back lean", "lean forward"},
+    {"lean in", "lean back"},
+    {"knee bend", "straighten the knees"},
+    {"bend in", "straighten"},
 };
 
 const std::pair<const char*, const char*> kWords[] = {
-    {"high", "lower"},       {"higher", "lower"},     {"low", "higher"},      {"lower", "higher"},
-    {"deep", "shallower"},   {"deeper", "shallower"}, {"far", "closer"},      {"further", "closer"},
-    {"fast", "slower"},      {"quick", "slower"},     {"quickly", "slower"},  {"faster", "slower"},
-    {"slow", "faster"},      {"slowly", "faster"},    {"slower", "faster"},   {"wide", "narrower"},
-    {"big", "smaller"},      {"bent", "straight"},    {"bend", "straighten"}, {"bending", "straighten"},
-    {"straight", "bent"},    {"stiff", "bent"},       {"lift", "lower"},      {"raise", "lower"},
-    {"forward", "back"},     {"back", "forward"},     {"up", "down"},         {"down", "up"},
-    {"hunched", "straight"}, {"hunch", "straighten"},
+    {"high", "lower"},       {"higher", "lower"},        {"low", "higher"},      {"lower", "higher"},
+    {"deep", "shallower"},   {"deeper", "shallower"},    {"far", "closer"},      {"further", "closer"},
+    {"fast", "slower"},      {"quick", "slower"},        {"quickly", "slower"},  {"faster", "slower"},
+    {"slow", "faster"},      {"slowly", "faster"},       {"slower", "faster"},   {"wide", "narrower"},
+    {"big", "smaller"},      {"bent", "straight"},       {"bend", "straighten"}, {"bending", "straighten"},
+    {"straight", "bent"},    {"stiff", "bent"},          {"lift", "lower"},      {"raise", "lower"},
+    {"forward", "back"},     {"back", "forward"},        {"up", "down"},         {"down", "up"},
+    {"hunched", "straight"}, {"hunch", "straighten up"},
 };
 
 bool ends_clause(const std::string& x) { return is(x, {",", "and", "but", "then"}); }
 
 bool negator(const Words& w, size_t i) {
   if (is(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
+  if (w[i] == "no" && i + 1 < w.size() && w[i + 1] == "need") return true;  // "no need to bend so much"
+  if (w[i] == "stop" && i + 1 < w.size() && w[i + 1].size() > 4 && w[i + 1].compare(w[i + 1].size() - 3, 3, "ing") == 0)
+    return true;  // "stop leaning forward"
   if (w[i] == "not") return true;
   return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
 }
 
 // The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
+// A clause that starts with its negation ("don't lean forward", "stop leaning forward") needs no
+// degree word.
 bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
                     w.begin() + static_cast<long>(b);
-  bool degree = less;
+  const bool leading = is(w[a], {"dont", "never"}) || (w[a] == "stop" && a + 1 < b && w[a + 1].size() > 4 &&
+                                                       w[a + 1].compare(w[a + 1].size() - 3, 3, "ing") == 0);
+  bool degree = less || leading;
   for (size_t i = a; i < b; ++i) degree = degree || is(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;
   Words kept;
   for (size_t i = a; i < b; ++i) {
-    if (is(w[i], {"dont", "never", "not", "less", "so", "too", "as", "that", "much", "such", "doesnt", "shouldnt",
-                  "isnt", "let"}) ||
-        (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
+    if (is(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
+                  "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
+        (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
       continue;
     kept.push_back(w[i]);
   }
@@ -82,6 +109,11 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     }
     if (done) continue;
     std::string y = kept[i];
+    if (i == 0 && y.size() > 5 && y.compare(y.size() - 3, 3, "ing") == 0) {  // "leaning" -> "lean"
+      y = y.substr(0, y.size() - 3);
+      if (y.size() > 3 && y[y.size() - 1] == y[y.size() - 2]) y.pop_back();  // "swinging" keeps, "dipping" -> "dip"
+      kept[i] = y;
+    }
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
         kept[i] == "back" && i > 0 && is(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
@@ -92,7 +124,11 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
         break;
       }
     }
-    res.push_back(y);
+    for (size_t p = 0; p != std::string::npos;) {  // "straighten up": two words
+      const size_t q = y.find(' ', p);
+      res.push_back(y.substr(p, q == std::string::npos ? q : q - p));
+      p = q == std::string::npos ? q : q + 1;
+    }
   }
   if (!changed) return false;
   *out = res;

@@ -36,7 +36,12 @@ bool keep_as_is(const std::string& x) {
       // Read by the bounce emitter (rule_phases.cpp).
       "bounce", "bouncy", "bouncier", "bouncing", "springy", "springier",
       // Read by the grammar's own rules for knees and elbows ("relaxed" = bent).
-      "relax", "relaxes"};
+      "relax", "relaxes",
+      // Depth words, which the negation stage turns round ("not so deep" -> shallower).
+      "deep", "deeper", "shallow", "shallower",
+      // Negations as the tokenizer writes them (no apostrophe), not misspellings.
+      "shouldnt", "wouldnt", "couldnt", "didnt", "wasnt", "werent", "arent", "cant", "wont", "aint", "doesnt", "isnt",
+      "dont"};
   for (const char* k : kKeep)
     if (x == k) return true;
   return false;

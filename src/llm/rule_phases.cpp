@@ -56,6 +56,7 @@ std::string main_limb(const std::string& context) {
     case Move::kSquat:
       return "hips";
     case Move::kBow:
+      return "bow";  // "deeper with the bow", "shallower with the bow"
     case Move::kNone:
       break;
   }
@@ -294,6 +295,27 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
     return true;
   }
   return false;
+}
+
+// "less arm swing", "don't swing the arms so much", "more arm swing" in a walk or run: each hand
+// back (or forward) where it swings furthest, every time.
+Expected<bool> Reader::emit_arm_swing(const Frame& f, std::vector<Op>* ops) {
+  const Words c = tokenize(req_.context);
+  const bool gait = has_any(c, {"walks", "walk", "walking", "runs", "run", "running", "jogs", "jogging", "strides"});
+  const bool arms = has_any(raw_, {"arm", "arms"});
+  if (!gait || !arms || !has_any(raw_, {"swing", "swings", "swinging"}) || main_move(req_.context) != Move::kNone)
+    return false;
+  const bool less = has_any(raw_, {"less", "not", "dont", "smaller", "too", "never", "shouldnt", "stop", "no"});
+  const bool more = has_any(raw_, {"more", "bigger", "bolder", "further", "wider"});
+  if (less == more) return false;
+  for (const char* side : {"left", "right"}) {
+    Op o = op(OpKind::kTranslate, std::string(side) + "_hand", less ? "backward" : "forward");
+    o.time = joint_time(TimeFn::kWhenJoint, std::string(side) + "_hand", "furthest_from_body");
+    o.time.occurrence = "all";
+    ops->push_back(o);
+  }
+  notes_.push_back("the arm swing is each hand's furthest reach, every time");
+  return true;
 }
 
 Expected<bool> Reader::emit_hold(const Frame& f, std::vector<Op>* ops) {

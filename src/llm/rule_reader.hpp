@@ -95,6 +95,7 @@ class Reader {
   void place_at_phase(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_arm_swing(const Frame& f, std::vector<program::Op>* ops);
   Side raise_side();
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
   // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.

@@ -10,6 +10,7 @@
 #include "meo/core/program/validator.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
 #include "notes_negation.hpp"
 #include "notes_refusal.hpp"
@@ -272,7 +273,18 @@ Words apply_notes(const Words& raw) {
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
   // Misspellings first ("sholder" -> "shoulder"; docs/ARCHITECTURE.md section 19, "Misspellings").
   std::vector<SpellingFix> fixes;
+  Words said = raw_;
   raw_ = correct_spelling(raw_, &fixes);
+  // A word hunspell knows is no misspelling ("deep" is not "keep"; docs/NATURAL_LANGUAGE.md, "The
+  // language libraries").
+  if (nlp::speller_ready(grammar_words())) {
+    for (size_t i = 0; i < raw_.size() && i < said.size(); ++i) {
+      if (raw_[i] == said[i] || !nlp::spelled_right(said[i])) continue;
+      fixes.erase(std::remove_if(fixes.begin(), fixes.end(), [&](const SpellingFix& f) { return f.said == said[i]; }),
+                  fixes.end());
+      raw_[i] = said[i];
+    }
+  }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "How a note is read").
   raw_ = read_negation(read_description(read_tokens(raw_, &notes_), &notes_), &notes_);
@@ -1481,8 +1493,8 @@ Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   std::vector<Op> ops;
   // emit_rotation tries emit_relation after the knee ("lift your knee to your chest" is the hip flexing).
   Status failed;
-  for (auto stage : {&Reader::emit_bounce, &Reader::emit_speed, &Reader::emit_posture, &Reader::emit_rotation,
-                     &Reader::emit_translation}) {
+  for (auto stage : {&Reader::emit_bounce, &Reader::emit_arm_swing, &Reader::emit_speed, &Reader::emit_posture,
+                     &Reader::emit_rotation, &Reader::emit_translation}) {
     auto done = (this->*stage)(f, &ops);
     if (!done.ok()) {
       failed = done.status();
