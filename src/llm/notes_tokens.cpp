@@ -224,7 +224,7 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const auto f = split_words(from);
-      if (f.size() == 1 || f.size() == 3) {
+      if (f.size() != 2) {
         if (i + f.size() > w.size() || !std::equal(f.begin(), f.end(), w.begin() + static_cast<long>(i))) continue;
         for (const auto& t : split_words(to)) out.push_back(t);
         i += f.size() - 1;
