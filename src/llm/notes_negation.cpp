@@ -220,13 +220,37 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       continue;
     }
     if (!subject) continue;
-    if (x.size() < 4 || x.back() != 's' ||
+    const bool after_plural =
+        i > 0 && is(out[i - 1], {"hands", "arms", "feet", "knees", "legs", "elbows", "fists", "shoulders", "hips"});
+    // "the feet slide": the grammar's note for a sliding foot ("sliding").
+    if (after_plural && is(x, {"slide", "skate", "slip", "drift"})) {
+      out[i] = (x.back() == 'e' ? x.substr(0, x.size() - 1) : x + std::string(1, x.back())) +
+               "ing";  // "sliding", "slipping"
+      subject = false;
+      continue;
+    }
+    // "the punches are short", "his head is down": a state after a copula, and its fix.
+    static const std::pair<const char*, const char*> kStates[] = {{"short", "further"}, {"down", "up"}};
+    if (i > 1 && is(out[i - 1], {"is", "are", "stays", "stay", "looks", "look"})) {
+      bool fixed = false;
+      for (const auto& [state, fix] : kStates) {
+        if (x != state) continue;
+        if (said) said->push_back("read \"" + out[i - 1] + " " + x + "\" as a problem: \"" + fix + "\"");
+        out[i] = fix;
+        fixed = true;
+      }
+      if (fixed) {
+        subject = false;
+        continue;
+      }
+    }
+    if (x.size() < 4 || (x.back() != 's' && !after_plural) ||
         is(x, {"is",        "was",   "looks",  "seems", "feels", "goes",    "gets",  "does",
                "has",       "arms",  "hands",  "legs",  "knees", "feet",    "hips",  "elbows",
                "shoulders", "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
       continue;
     const auto bases = nlp::base_forms(x, nlp::Pos::kVerb);
-    if (bases.empty() || bases[0] == x) continue;
+    if (bases.empty() || (bases[0] == x && !after_plural)) continue;
     const nlp::Meaning m = nlp::meaning_of(bases[0]);
     for (const auto& [concept, fix] : kFix) {
       if (m.reads != concept) continue;

@@ -38,7 +38,7 @@ bool keep_as_is(const std::string& x) {
       // Read by the grammar's own rules for knees and elbows ("relaxed" = bent).
       "relax", "relaxes",
       // Depth words, which the negation stage turns round ("not so deep" -> shallower).
-      "deep", "deeper", "shallow", "shallower",
+      "deep", "deeper", "shallow", "shallower", "short", "shorter",
       // Negations as the tokenizer writes them (no apostrophe), not misspellings.
       "shouldnt", "wouldnt", "couldnt", "didnt", "wasnt", "werent", "arent", "cant", "wont", "aint", "doesnt", "isnt",
       "dont"};
