@@ -248,6 +248,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
     return;
   }
   const Move move = main_move(req_.context);
+  if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
   if (move != Move::kRaise && move != Move::kBow) return;
   if (ops->empty()) return;
   for (const Op& o : *ops) {
@@ -272,6 +273,29 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
                            std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") + " (" +
                            p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+}
+
+// "the leg higher" in a kick, "the arm further" in a punch: a change on the limb that kicks or
+// punches happens at the kick's top or the punch's furthest reach.
+void Reader::place_at_action(int move, std::vector<Op>* ops) {
+  const Action a = move == static_cast<int>(Move::kKick) ? Action::kKick : Action::kPunch;
+  const Side side = action_side(a);
+  const std::string s = side == Side::kLeft ? "left_" : "right_";
+  for (const Op& o : *ops) {
+    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
+    const bool limb = a == Action::kKick
+                          ? (o.joint == s + "foot" || o.joint == s + "hip" || o.joint == s + "knee")
+                          : (o.joint == s + "hand" || o.joint == s + "elbow" || o.joint == s + "shoulder");
+    if (!limb) return;
+  }
+  auto am = action_moment(a);
+  if (!am.ok()) return;
+  for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, am->first, am->second);
+  placed_ = ops->front().time;
+  notes_.push_back(std::string("the change is at the ") +
+                   (a == Action::kKick ? "top of the kick" : "punch's furthest reach") + " (" + am->first + " " +
+                   am->second + ")");
 }
 
 // Changes that name a phase of the motion instead of a body part: "more bounce" (the body higher at
@@ -308,7 +332,9 @@ Expected<bool> Reader::emit_arm_swing(const Frame& f, std::vector<Op>* ops) {
   const bool less = has_any(raw_, {"less", "not", "dont", "smaller", "too", "never", "shouldnt", "stop", "no"});
   const bool more = has_any(raw_, {"more", "bigger", "bolder", "further", "wider"});
   if (less == more) return false;
+  const bool left = has(raw_, "left"), right = has(raw_, "right");
   for (const char* side : {"left", "right"}) {
+    if (left != right && (std::string(side) == "left") != left) continue;  // "the right arm swings too much"
     Op o = op(OpKind::kTranslate, std::string(side) + "_hand", less ? "backward" : "forward");
     o.time = joint_time(TimeFn::kWhenJoint, std::string(side) + "_hand", "furthest_from_body");
     o.time.occurrence = "all";
