@@ -249,12 +249,13 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   }
   const Move move = main_move(req_.context);
   if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
-  if (move != Move::kRaise && move != Move::kBow) return;
+  if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat) return;
   if (ops->empty()) return;
   for (const Op& o : *ops) {
     if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
     if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
     if (move == Move::kRaise && !arm_joint(o.joint)) return;
+    if (move == Move::kSquat && o.joint != "waist" && o.joint.find("knee") == std::string::npos) return;
   }
   std::optional<When> p;
   const std::string& j = ops->front().joint;
@@ -270,8 +271,10 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
   placed_ = ops->front().time;
   const std::string note = "the change is at the " +
-                           std::string(move == Move::kRaise ? "top of the raise" : "bottom of the bow") + " (" +
-                           p->joint + " " + p->moment + "), where the motion already goes furthest";
+                           std::string(move == Move::kRaise ? "top of the raise"
+                                       : move == Move::kBow ? "bottom of the bow"
+                                                            : "bottom of the squat") +
+                           " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
 }
 
