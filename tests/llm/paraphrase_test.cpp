@@ -643,12 +643,14 @@ int unusable_rows(const std::vector<Row>& rows) {
   return bad;
 }
 
-// Paraphrases.NotesTable floors, a little under the baseline measured on main's translator before
-// any change for the notes table (docs/NATURAL_LANGUAGE.md, "The notes table").
+// Paraphrases.NotesTable floors (docs/NATURAL_LANGUAGE.md, "The notes table"), a little under the
+// final held-out measurement of the notes reader, rounded down.
 // Baseline (main's translator, 25bb9bb): train 74/166 = 44.6%, held-out 71/174 = 40.8%;
 // Fidelity-Auto end to end train 119/159 = 74.8%, held-out 113/163 = 69.3%.
-constexpr double kNotesHeldOutAccuracyFloor = 38;
-constexpr double kNotesHeldOutFidelityFloor = 66;
+// Notes reader: train 144/166 = 86.7%, held-out 112/174 = 64.4%; Fidelity-Auto train 149/159 =
+// 93.7%, held-out 141/163 = 86.5%.
+constexpr double kNotesHeldOutAccuracyFloor = 61;
+constexpr double kNotesHeldOutFidelityFloor = 83;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
 // notes written blind, split 50/50 by the FNV-1a hash of the row id. Only the train half may be
