@@ -96,6 +96,10 @@ if(TARGET meo_cli)
   add_test(NAME cli_smoke
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
+  # meo links only the C++ runtime; render, view/serve and chat bring their libraries in CLI modules.
+  add_test(NAME cli_link
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_link_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(cli_link PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli link test: ok")
   add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_help_test.sh $<TARGET_FILE:meo_cli>)
   set_tests_properties(cli_help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli help test: ok")
   add_test(NAME chat_tty

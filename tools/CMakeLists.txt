@@ -1,12 +1,68 @@
-add_executable(meo_cli main.cpp cli_common.cpp cmd_info.cpp cmd_convert.cpp cmd_render.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_chat.cpp cmd_dataset.cpp cmd_inbetween.cpp cmd_train.cpp commands.cpp line_reader.cpp session_setup.cpp render/filmstrip.cpp)
-set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_include_directories(meo_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meo_cli PRIVATE meo_core meo_llm meo_diffusion_data meo_infill_choice PkgConfig::CAIRO)
+# The meo command line (docs/ARCHITECTURE.md, "The command line"). The program itself links only the
+# core, the rule translator and the C++ runtime: the commands that need more live in CLI modules beside
+# libmeo (../lib from bin/) and are loaded when they run: libmeo_cli_render.so (render: cairo),
+# libmeo_cli_web.so (view, serve: the embedded viewer, zlib, cpp-httplib and OpenSSL) and
+# libmeo_cli_chat.so (chat: libedit, and cairo for :render). A CLI module holds only its commands:
+# the program links the whole core (every object of the archives below) and exports its symbols
+# (ENABLE_EXPORTS), and the module binds to them when it is opened, so one core runs in the process.
+add_library(meo_cli_common STATIC cli_common.cpp session_setup.cpp)
+target_include_directories(meo_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meo_cli_common PUBLIC meo_core meo_llm meo_infill_choice)
+meo_warnings(meo_cli_common)
+
+# The CLI modules' ABI: they bind to the program's symbols, so the tools' headers count as well.
+file(GLOB_RECURSE meo_cli_abi_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+list(SORT meo_cli_abi_headers)
+set(meo_cli_abi_text "${MEO_MODULE_ABI_HASH}")
+foreach(h ${meo_cli_abi_headers})
+  file(MD5 ${h} meo_cli_header_md5)
+  string(APPEND meo_cli_abi_text ${meo_cli_header_md5})
+endforeach()
+string(MD5 meo_cli_abi_hash "${meo_cli_abi_text}")
+set(MEO_CLI_MODULE_ABI "meo-cli-module/1 meo-${PROJECT_VERSION} ${meo_cli_abi_hash}")
+
+add_executable(meo_cli main.cpp cmd_info.cpp cmd_convert.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_dataset.cpp
+                       cmd_inbetween.cpp cmd_train.cpp commands.cpp cli_modules.cpp)
+set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+                                         ENABLE_EXPORTS ON)
+target_compile_definitions(meo_cli PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"")
+target_link_libraries(meo_cli PRIVATE meo_cli_common meo_diffusion_data)
+set(meo_cli_whole meo_cli_common meo_llm meo_infill_choice meo_core)
+set(meo_cli_whole_files)
+foreach(lib ${meo_cli_whole})
+  list(APPEND meo_cli_whole_files $<TARGET_FILE:${lib}>)
+endforeach()
+target_link_options(meo_cli PRIVATE "LINKER:--whole-archive" ${meo_cli_whole_files} "LINKER:--no-whole-archive")
 meo_warnings(meo_cli)
+
+# One CLI module: its sources, what it links, and the commands its entry point runs.
+function(meo_cli_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;LIBS;DEFINES" ${ARGN})
+  add_library(meo_cli_${name} MODULE cli_module_entry.cpp ${M_SOURCES})
+  target_compile_definitions(meo_cli_${name} PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"" ${M_DEFINES})
+  # The core's headers, not its code: the module binds to the program's core (above).
+  foreach(lib ${meo_cli_whole})
+    target_include_directories(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+    target_compile_definitions(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_COMPILE_DEFINITIONS>)
+  endforeach()
+  target_link_libraries(meo_cli_${name} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json ${M_LIBS})
+  set_target_properties(meo_cli_${name} PROPERTIES OUTPUT_NAME meo_cli_${name} PREFIX lib
+                                                   LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR})
+  meo_warnings(meo_cli_${name})
+  add_dependencies(meo_cli meo_cli_${name})
+  install(TARGETS meo_cli_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+meo_cli_module(render SOURCES cmd_render.cpp render/filmstrip.cpp LIBS PkgConfig::CAIRO DEFINES MEO_CLI_RENDER)
+set(meo_chat_libs PkgConfig::CAIRO)
+set(meo_chat_defines MEO_CLI_CHAT)
 if(LIBEDIT_FOUND)
-  target_link_libraries(meo_cli PRIVATE PkgConfig::LIBEDIT)
-  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_LIBEDIT)
+  list(APPEND meo_chat_libs PkgConfig::LIBEDIT)
+  list(APPEND meo_chat_defines MEO_HAVE_LIBEDIT)
 endif()
+meo_cli_module(chat SOURCES cmd_chat.cpp line_reader.cpp render/filmstrip.cpp LIBS ${meo_chat_libs}
+               DEFINES ${meo_chat_defines})
+
 # meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
 # libmeo (../lib from bin/) on first use; building meo builds them.
 foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
@@ -44,15 +100,17 @@ add_custom_command(
           -DOUT=${meo_view_assets} -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
   DEPENDS view/embed_assets.cmake view/viewer.js view/viewer.css view/page.html
   COMMENT "Embedding three.js and the viewer into meo")
-target_sources(meo_cli PRIVATE cmd_view.cpp cmd_serve.cpp view/page.cpp ${meo_view_assets})
-find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(meo_cli PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
+set(meo_web_libs nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
+set(meo_web_defines MEO_CLI_WEB)
 pkg_check_modules(MEO_HTTPLIB IMPORTED_TARGET GLOBAL cpp-httplib)
 if(MEO_HTTPLIB_FOUND)
-  target_link_libraries(meo_cli PRIVATE PkgConfig::MEO_HTTPLIB)
+  list(APPEND meo_web_libs PkgConfig::MEO_HTTPLIB)
 else()
   message(WARNING "cpp-httplib not found (Debian: libcpp-httplib-dev): meo serve will refuse to run")
-  target_compile_definitions(meo_cli PRIVATE MEO_NO_HTTPLIB)
+  list(APPEND meo_web_defines MEO_NO_HTTPLIB)
 endif()
+meo_cli_module(web SOURCES cmd_view.cpp cmd_serve.cpp view/page.cpp ${meo_view_assets} LIBS ${meo_web_libs}
+               DEFINES ${meo_web_defines})
+target_link_libraries(meo_cli PRIVATE nlohmann_json::nlohmann_json)

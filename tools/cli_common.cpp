@@ -131,11 +131,14 @@ Expected<std::string> read_program(const std::string& path) {
   return text;
 }
 
-const std::vector<std::string> kReadOptions = {"input-fps", "units", "animation", "skin", "sample-fps"};
+const std::vector<std::string>& read_option_names() {
+  static const std::vector<std::string> names = {"input-fps", "units", "animation", "skin", "sample-fps"};
+  return names;
+}
 const char* const kReadUsage = "[--input-fps N] [--units U] [--animation NAME|N] [--skin NAME|N] [--sample-fps N]";
 
 std::vector<std::string> with_read_options(std::vector<std::string> valued) {
-  for (const auto& o : kReadOptions)
+  for (const auto& o : read_option_names())
     if (std::find(valued.begin(), valued.end(), o) == valued.end()) valued.push_back(o);
   return valued;
 }

@@ -34,11 +34,11 @@ bool parse_args(int argc, char** argv, const std::vector<std::string>& flags, co
 void set_option_error_hook(void (*hook)(FILE* out));
 
 // Input options understood by every command that reads a motion: --input-fps N, --units NAME|N
-// (BVH), --animation NAME|N, --skin NAME|N, --sample-fps N (glTF). kReadOptions lists their names
+// (BVH), --animation NAME|N, --skin NAME|N, --sample-fps N (glTF). read_option_names() lists them
 // (add them to a command's valued options), kReadUsage their usage text.
-extern const std::vector<std::string> kReadOptions;
+const std::vector<std::string>& read_option_names();
 extern const char* const kReadUsage;
-// `valued` plus kReadOptions (each once).
+// `valued` plus read_option_names() (each once).
 std::vector<std::string> with_read_options(std::vector<std::string> valued);
 bool read_options(const Args& args, MotionReadOptions* out);
 

@@ -87,9 +87,9 @@ void render(const Session& s, const std::string& path, int index) {
 
 int cmd_chat(int argc, char** argv) {
   Args args;
-  std::vector<std::string> valued = kSessionOptions;
+  std::vector<std::string> valued = session_options();
   valued.push_back("context");
-  valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
+  valued.insert(valued.end(), translator_options().begin(), translator_options().end());
   if (!parse_args(argc, argv, {"quiet", "llm"}, valued, &args)) return 2;
   if (args.positional.size() != 1) {
     return usage_error("chat");

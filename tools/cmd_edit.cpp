@@ -10,9 +10,9 @@ namespace meo::cli {
 
 int cmd_edit(int argc, char** argv) {
   Args args;
-  std::vector<std::string> valued = kSessionOptions;
+  std::vector<std::string> valued = session_options();
   valued.insert(valued.end(), {"output", "report", "context"});
-  valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
+  valued.insert(valued.end(), translator_options().begin(), translator_options().end());
   if (!parse_args(argc, argv, {"canonical", "quiet", "llm"}, valued, &args)) return 2;
   if (!args.has("output") && args.positional.size() >= 2) {
     // One line naming the fix (docs/ARCHITECTURE.md, "The command line"): a positional output

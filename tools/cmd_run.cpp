@@ -11,7 +11,7 @@ namespace meo::cli {
 
 int cmd_run(int argc, char** argv) {
   Args args;
-  std::vector<std::string> valued = kSessionOptions;
+  std::vector<std::string> valued = session_options();
   valued.insert(valued.end(), {"output", "report"});
   if (!parse_args(argc, argv, {"canonical", "quiet"}, valued, &args)) return 2;
   if (args.positional.size() != 2 || !args.has("output")) {

@@ -287,9 +287,9 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
 
 int cmd_serve(int argc, char** argv) {
   Args args;
-  std::vector<std::string> valued = kSessionOptions;
+  std::vector<std::string> valued = session_options();
   valued.insert(valued.end(), {"port", "host", "context"});
-  valued.insert(valued.end(), kTranslatorOptions.begin(), kTranslatorOptions.end());
+  valued.insert(valued.end(), translator_options().begin(), translator_options().end());
   if (!parse_args(argc, argv, {"llm"}, valued, &args)) return 2;
   if (args.positional.size() != 1) {
     return usage_error("serve");

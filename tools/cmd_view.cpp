@@ -72,7 +72,7 @@ namespace {
 
 int view_main(int argc, char** argv) {
   Args args;
-  std::vector<std::string> valued = kSessionOptions;
+  std::vector<std::string> valued = session_options();
   valued.insert(valued.end(), {"output", "report", "title"});
   if (!parse_args(argc, argv, {}, valued, &args)) return 2;
   const std::vector<std::string> reports = report_paths(argc, argv);

@@ -1,5 +1,5 @@
 // The meo command table and help (docs/ARCHITECTURE.md, "The command line"). To add a command:
-// declare its function below and add one row to kCommands.
+// declare its function below and add one row to command_table().
 #include "commands.hpp"
 
 #include <algorithm>
@@ -15,16 +15,16 @@
 namespace meo::cli {
 int cmd_info(int argc, char** argv);
 int cmd_convert(int argc, char** argv);
-int cmd_render(int argc, char** argv);
+int cmd_render_module(int argc, char** argv);  // cli_modules.cpp
 int cmd_run(int argc, char** argv);
 int cmd_query(int argc, char** argv);
 int cmd_edit(int argc, char** argv);
-int cmd_chat(int argc, char** argv);
+int cmd_chat_module(int argc, char** argv);  // cli_modules.cpp
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_inbetween(int argc, char** argv);
-int cmd_view(int argc, char** argv);
-int cmd_serve(int argc, char** argv);
+int cmd_view_module(int argc, char** argv);  // cli_modules.cpp
+int cmd_serve_module(int argc, char** argv);  // cli_modules.cpp
 
 namespace {
 
@@ -69,7 +69,9 @@ void query_lists(FILE* out) {
                program::join_words(program::joint_moments()).c_str());
 }
 
-const std::vector<Command> kCommands = {
+// Built on first use, not at start-up (docs/ARCHITECTURE.md, "The command line").
+const std::vector<Command>& command_table() {
+  static const std::vector<Command> table = {
     {"info", "rig, joints, frame rate, duration, body height and the canonical joints mapped",
      "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
      "  Describes a clip before editing it: its joints, frames, units, the rig meo recognised and\n"
@@ -92,7 +94,7 @@ const std::vector<Command> kCommands = {
      "  --peaks feet|hands  the frames where the feet (or hands) are highest\n"
      "  --size PX        height of one view in pixels (80 to 600, default 220)\n"
      "  --title T        the picture's title\n" MEO_INPUT_OPTIONS,
-     cmd_render},
+     cmd_render_module},
     {"run", "run an MEO program (Python subset or JSON) on a BVH",
      "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report R.json] [--canonical]\n"
      "               [--playhead F] [--start S] [--end S] [--window SECONDS] [--quiet]\n"
@@ -126,7 +128,7 @@ const std::vector<Command> kCommands = {
      "  (the last 1000 lines; MEO_HISTORY= empty keeps none).\n"
      "  --context TEXT   describes the motion, for the translator\n"
      "  --quiet          do not print each edit's program\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
-     cmd_chat},
+     cmd_chat_module},
     {"dataset", "build diffusion training windows from the mocap manifest",
      "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
      "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
@@ -142,7 +144,7 @@ const std::vector<Command> kCommands = {
      "  With EDITED files, give no --report or one per EDITED file, in the same order; with\n"
      "  --report alone, each report's program is run again on SRC to make the edit.\n"
      "  --title T        the page title\n" MEO_SESSION_OPTIONS,
-     cmd_view},
+     cmd_view_module},
     {"serve", "a local web editor: viewer, instructions, the motion stack, programs, reports",
      "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
      "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md).\n"
@@ -150,7 +152,7 @@ const std::vector<Command> kCommands = {
      "  --host ADDR      listen on another address than 127.0.0.1 (prints a warning: anyone who can\n"
      "                   reach it can edit and download)\n"
      "  --context TEXT   describes the motion, for the translator\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
-     cmd_serve},
+     cmd_serve_module},
     {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
      "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
      "               [--infiller auto|diffusion|spline] [--model-dir DIR] [--steps N] [--canonical]\n"
@@ -163,7 +165,9 @@ const std::vector<Command> kCommands = {
      "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
      cmd_inbetween},
     {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
-};
+  };
+  return table;
+}
 
 const Command* g_active = nullptr;  // the command running, for usage after an option error
 
@@ -176,10 +180,10 @@ void print_active_usage(FILE* out) {
 
 }  // namespace
 
-const std::vector<Command>& commands() { return kCommands; }
+const std::vector<Command>& commands() { return command_table(); }
 
 const Command* find_command(const std::string& name) {
-  for (const Command& c : kCommands) {
+  for (const Command& c : command_table()) {
     if (name == c.name) return &c;
   }
   return nullptr;
@@ -190,8 +194,8 @@ void print_command_list(FILE* out) {
                MEO_VERSION_STRING);
   std::fprintf(out, "commands:\n");
   size_t width = 7;  // "version"
-  for (const Command& c : kCommands) width = std::max(width, std::strlen(c.name));
-  for (const Command& c : kCommands) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
+  for (const Command& c : command_table()) width = std::max(width, std::strlen(c.name));
+  for (const Command& c : command_table()) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
   std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), "help",
                "this list; meo help COMMAND: one command's options");
   std::fprintf(out, "  %-*s  %s\n\n", static_cast<int>(width), "version", "the version of meo");

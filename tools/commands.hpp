@@ -1,6 +1,6 @@
 // The meo command table: one entry per subcommand (its name, a one-line summary for `meo help`,
 // its usage and options for `meo help NAME` / `meo NAME --help`, and the function that runs it).
-// Adding a command is one row in kCommands (tools/commands.cpp); main.cpp dispatches through the
+// Adding a command is one row in command_table() (tools/commands.cpp); main.cpp dispatches through the
 // table (docs/ARCHITECTURE.md, "The command line").
 #pragma once
 

@@ -13,9 +13,12 @@
 
 namespace meo::cli {
 
-const std::vector<std::string> kSessionOptions = {"input-fps", "units",  "rig",        "start",     "end",
-                                                  "playhead",  "window", "infiller",   "model-dir", "steps",
-                                                  "animation", "skin",   "sample-fps", "template"};
+const std::vector<std::string>& session_options() {
+  static const std::vector<std::string> names = {"input-fps", "units",     "rig",  "start",      "end",
+                                                 "playhead",  "window",    "infiller", "model-dir", "steps",
+                                                 "animation", "skin",      "sample-fps", "template"};
+  return names;
+}
 
 std::shared_ptr<Infiller> make_infiller(const Args& args) {
   // Warnings (the spline standing in for a model that did not load) reach the user.
@@ -92,8 +95,11 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
   return true;
 }
 
-const std::vector<std::string> kTranslatorOptions = {"llm-url",   "llm-model",      "llm-temperature", "llm-timeout",
-                                                     "llm-tries", "llm-max-tokens", "llm-seed"};
+const std::vector<std::string>& translator_options() {
+  static const std::vector<std::string> names = {"llm-url",   "llm-model",      "llm-temperature", "llm-timeout",
+                                                 "llm-tries", "llm-max-tokens", "llm-seed"};
+  return names;
+}
 
 namespace {
 

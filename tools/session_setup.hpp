@@ -11,7 +11,7 @@
 namespace meo::cli {
 
 // The option names the session setup reads (add them to a command's valued options).
-extern const std::vector<std::string> kSessionOptions;
+const std::vector<std::string>& session_options();
 
 // The infill from --infiller auto|diffusion|spline (default auto: the spline; diffusion loads the
 // shipped model, docs/BENCHMARKS.md "In-betweening"), --model-dir and --steps. Prints errors; nullptr on one.
@@ -32,7 +32,7 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
 
 // The translator a command uses: the offline rule translator, or with --llm an OpenAI-compatible
 // endpoint (--llm-url, --llm-model; MEO_LLM_* environment variables otherwise). Prints errors.
-extern const std::vector<std::string> kTranslatorOptions;  // valued options it reads
+const std::vector<std::string>& translator_options();  // valued options it reads
 std::unique_ptr<Translator> make_translator(const Args& args);
 
 // After an edit: writes the latest motion to --output (canonical with --canonical), the report to

@@ -52,7 +52,9 @@ class BuildWithLibrary(build_py):
         dest_lib.mkdir(parents=True, exist_ok=True)
         for stale in dest_lib.glob("libmeo*.so"):  # from an earlier build with other modules
             stale.unlink()
-        libraries = [lib_dir / "libmeo.so"] + sorted(p for p in lib_dir.glob("libmeo_*.so") if p.is_file())
+        # The CLI modules (libmeo_cli_*.so) belong to the meo program, which the package does not ship.
+        libraries = [lib_dir / "libmeo.so"] + sorted(
+            p for p in lib_dir.glob("libmeo_*.so") if p.is_file() and not p.name.startswith("libmeo_cli_"))
         for path in libraries:
             # The real file (libmeo.so may be a symlink to a versioned name): one plain copy.
             target = dest_lib / path.name

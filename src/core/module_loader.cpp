@@ -60,7 +60,8 @@ std::vector<std::string> module_search_dirs() {
   return dirs;
 }
 
-Expected<const void*> open_module(const std::string& file, const std::string& entry, const std::string& abi) {
+Expected<const void*> open_module(const std::string& file, const std::string& entry, const std::string& abi,
+                                  bool bind_now) {
   static std::mutex open_mutex;
   static std::map<std::string, const void*> opened;
   std::lock_guard<std::mutex> lock(open_mutex);
@@ -72,7 +73,8 @@ Expected<const void*> open_module(const std::string& file, const std::string& en
     searched += (searched.empty() ? "" : ", ") + dir;
     if (!is_file(path)) continue;
     dlerror();
-    void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);  // lazy: libtorch has ~10^5 symbols a host never calls
+    // Lazy by default: libtorch has ~10^5 symbols a host never calls.
+    void* handle = dlopen(path.c_str(), (bind_now ? RTLD_NOW : RTLD_LAZY) | RTLD_LOCAL);
     if (handle == nullptr) {
       const char* why = dlerror();
       return Unsupported(path + ": cannot be loaded (" + std::string(why ? why : "unknown error") + ")");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 
 namespace meo {
 
@@ -40,6 +41,19 @@ void Motion::set_translation(int frame, int joint, const Vec3& t) {
   assert(slot >= 0);
   mutable_block(frame)->translations[static_cast<size_t>(frame % kBlockFrames) * skeleton_.translating_joints().size() +
                                      static_cast<size_t>(slot)] = t;
+}
+
+bool Motion::same_frame(int frame, const Motion& other) const {
+  if (frame < 0 || frame >= frames_ || frame >= other.frames_ || joint_count() != other.joint_count() ||
+      skeleton_.translating_joints().size() != other.skeleton_.translating_joints().size())
+    return false;
+  const Block& a = *blocks_[static_cast<size_t>(frame / kBlockFrames)];
+  const Block& b = *other.blocks_[static_cast<size_t>(frame / kBlockFrames)];
+  if (&a == &b) return true;
+  const size_t j = static_cast<size_t>(joint_count()), t = skeleton_.translating_joints().size();
+  const size_t r0 = static_cast<size_t>(frame % kBlockFrames) * j, t0 = static_cast<size_t>(frame % kBlockFrames) * t;
+  return std::memcmp(&a.rotations[r0], &b.rotations[r0], j * sizeof(Quat)) == 0 &&
+         (t == 0 || std::memcmp(&a.translations[t0], &b.translations[t0], t * sizeof(Vec3)) == 0);
 }
 
 size_t Motion::storage_bytes(std::unordered_set<const void*>* seen) const {

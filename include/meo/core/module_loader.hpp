@@ -24,7 +24,11 @@ std::vector<std::string> module_search_dirs();
 // Opens `file` (e.g. "libmeo_diffusion.so") from the first search folder holding it, resolves the
 // C function `entry` (no arguments, returns the table) and checks the table's ABI string against
 // `abi`. Loaded modules stay loaded; a failure is not cached (a later call tries again).
-// kUnsupported names the folders searched, the file, or the two ABI strings.
-Expected<const void*> open_module(const std::string& file, const std::string& entry, const std::string& abi);
+// kUnsupported names the folders searched, the file, or the two ABI strings. `bind_now` resolves
+// every symbol at open (RTLD_NOW), so that a module missing one is refused here, not killed later:
+// the CLI modules use it, whose symbols come from the program (docs/ARCHITECTURE.md, "The command
+// line").
+Expected<const void*> open_module(const std::string& file, const std::string& entry, const std::string& abi,
+                                  bool bind_now = false);
 
 }  // namespace meo

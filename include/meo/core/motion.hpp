@@ -38,6 +38,11 @@ class Motion {
   Vec3 root_translation(int frame) const { return translation(frame, 0); }
   void set_root_translation(int frame, const Vec3& t) { set_translation(frame, 0, t); }
 
+  // True when `other` has as many joints and translating joints and `frame` (of both) holds the very
+  // same values, bit for bit: at once when the two share the frame's storage block (an untouched
+  // stretch of an edit), else by comparing the frame's values.
+  bool same_frame(int frame, const Motion& other) const;
+
   // The unit scale the source file used (metres per file unit), kept so a writer can write the
   // same units back. 1 for motions built in code.
   double source_unit_scale() const { return source_unit_scale_; }

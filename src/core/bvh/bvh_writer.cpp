@@ -32,6 +32,32 @@ const char* channel_name(Channel c) {
   return "?";
 }
 
+// Appends |r| as "I.FFFFFF" with the zeros at the end of the fraction trimmed (r: v * 10^6, rounded).
+void append_micro(std::string* out, long long r) {
+  char buf[32];
+  char* end = buf + sizeof buf;
+  char* p = end;
+  const bool negative = r < 0;
+  unsigned long long u = negative ? 0ULL - static_cast<unsigned long long>(r) : static_cast<unsigned long long>(r);
+  int frac = static_cast<int>(u % 1000000);
+  u /= 1000000;
+  if (frac != 0) {
+    int digits = 6;
+    while (frac % 10 == 0) {
+      frac /= 10;
+      --digits;
+    }
+    for (int i = 0; i < digits; ++i, frac /= 10) *--p = static_cast<char>('0' + frac % 10);
+    *--p = '.';
+  }
+  do {
+    *--p = static_cast<char>('0' + u % 10);
+    u /= 10;
+  } while (u != 0);
+  if (negative) *--p = '-';
+  out->append(p, end);
+}
+
 void append_number(std::string* out, double v) {
   char buf[64];
   if (std::abs(v) < 5e-7) v = 0.0;  // avoid "-0.000000"
@@ -40,6 +66,16 @@ void append_number(std::string* out, double v) {
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
     out->append(buf, ec == std::errc() ? ptr : buf);
     return;
+  }
+  // The fast path: below 10^6, v * 10^6 is within 10^-4 of the exact product, so unless that lies
+  // near a half it rounds as to_chars's fixed 6 digits would; the text is the same either way.
+  if (std::abs(v) < 1e6) {
+    const double r = v * 1e6;
+    const double half = std::abs(r - std::trunc(r)) - 0.5;
+    if (std::abs(half) > 1e-3 && std::llround(r) != 0) {
+      append_micro(out, std::llround(r));
+      return;
+    }
   }
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, 6);
   if (ec != std::errc()) ptr = buf;

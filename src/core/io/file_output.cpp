@@ -24,10 +24,12 @@ namespace {
 enum TempState : int { kFree, kFilling, kLive, kRemoving, kRemoved };
 constexpr int kTempSlots = 32;
 constexpr size_t kTempPathBytes = 4096;
+// No initialiser: static storage starts zeroed, kFree is 0, so the table costs nothing at start-up.
 struct TempSlot {
-  std::atomic<int> state{kFree};
+  std::atomic<int> state;
   char path[kTempPathBytes];
 };
+static_assert(kFree == 0, "a zeroed slot is free");
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
 TempSlot g_temps[kTempSlots];
 

@@ -82,20 +82,52 @@ bool looks_like_tpose(const std::array<Vec3, kJointCount>& t) {
 }
 
 // Mean distance between two targets over (a sample of) the clip.
-double mean_distance(const Motion& source, const RigBinding& b, int a, int c) {
+// The canonical targets of at most 200 frames spread over the clip: one FK pass over those frames,
+// shared by every bone's mean length (docs/ARCHITECTURE.md, "Forward kinematics").
+std::vector<std::array<Vec3, kJointCount>> sampled_targets(const Motion& source, const RigBinding& b) {
   const int step = std::max(1, source.frame_count() / 200);
-  double sum = 0;
-  int n = 0;
+  std::vector<std::array<Vec3, kJointCount>> out;
+  out.reserve(static_cast<size_t>(source.frame_count() / step + 1));
   WorldPose pose;
-  std::array<Vec3, kJointCount> t;
   std::array<bool, kJointCount> has;
   for (int f = 0; f < source.frame_count(); f += step) {
     compute_world_pose(source, f, &pose);
-    compute_targets(b, pose.positions, &t, &has);
-    sum += (t[static_cast<size_t>(c)] - t[static_cast<size_t>(a)]).norm();
-    ++n;
+    out.emplace_back();
+    compute_targets(b, pose.positions, &out.back(), &has);
   }
-  return sum / n;
+  return out;
+}
+
+double mean_distance(const std::vector<std::array<Vec3, kJointCount>>& targets, int a, int c) {
+  double sum = 0;
+  for (const auto& t : targets) sum += (t[static_cast<size_t>(c)] - t[static_cast<size_t>(a)]).norm();
+  return sum / static_cast<double>(targets.size());
+}
+
+// The joints from the root down to `joint`, parents first.
+std::vector<int> chain_to(const Skeleton& sk, int joint) {
+  std::vector<int> chain;
+  for (int j = joint; j >= 0; j = sk.parent(j)) chain.insert(chain.begin(), j);
+  return chain;
+}
+
+// The world position of the chain's last joint at `frame`: compute_world_pose's arithmetic along
+// that one chain, so the value is the same to the bit without a pass over every joint.
+Vec3 chain_position(const Motion& motion, int frame, const std::vector<int>& chain) {
+  Quat rotation = Quat::Identity();
+  Vec3 position = Vec3::Zero();
+  for (int j : chain) {
+    const Quat& local = motion.rotation(frame, j);
+    const Vec3 t = motion.translation(frame, j);
+    if (motion.skeleton().parent(j) < 0) {
+      rotation = local;
+      position = t;
+    } else {
+      position = position + rotation * t;
+      rotation = rotation * local;
+    }
+  }
+  return position;
 }
 
 }  // namespace
@@ -224,9 +256,10 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
   // Bone lengths: the mean over the clip, so chains with unmapped joints in between (a two-joint
   // neck) spread their length changes evenly instead of being right only on the reference pose.
   {
+    const auto targets = sampled_targets(source, b);
     for (int c = 1; c < kJointCount; ++c) {
       if (!has0[static_cast<size_t>(c)] || canon.joint(c).offset.norm() < 1e-6) continue;
-      const double len = mean_distance(source, b, kParents[static_cast<size_t>(c)], c);
+      const double len = mean_distance(targets, kParents[static_cast<size_t>(c)], c);
       canon.joint(c).offset *= len / canon.joint(c).offset.norm();
     }
   }
@@ -311,10 +344,14 @@ Expected<Motion> transfer_to_source(const Motion& source, const RigBinding& bind
     if (s >= 0 && !sk.joint(s).end_site) canon_of[static_cast<size_t>(s)] = j;
   }
   const int pelvis_src = binding.map.source_joint[kPelvis];
+  const std::vector<int> pelvis_chain = chain_to(sk, pelvis_src);
   Motion out = source;
   WorldPose src_pose, orig_pose, edit_pose;
   std::vector<Quat> new_world(static_cast<size_t>(n));
   for (int f = 0; f < source.frame_count(); ++f) {
+    // A frame the edit left as it was is the source's frame, bit for bit, and its storage stays
+    // shared with the source (docs/ARCHITECTURE.md, "Forward kinematics").
+    if (edited.same_frame(f, original)) continue;
     compute_world_pose(source, f, &src_pose);
     compute_world_pose(original, f, &orig_pose);
     compute_world_pose(edited, f, &edit_pose);
@@ -334,11 +371,9 @@ Expected<Motion> transfer_to_source(const Motion& source, const RigBinding& bind
                 : (new_world[static_cast<size_t>(p)].conjugate() * new_world[static_cast<size_t>(s)]).normalized();
     }
     // Move the root so the pelvis follows the edited pelvis.
-    WorldPose now;
-    compute_world_pose(out, f, &now);
     const Vec3 want = src_pose.positions[static_cast<size_t>(pelvis_src)] +
                       (edit_pose.positions[kPelvis] - orig_pose.positions[kPelvis]);
-    const Vec3 shift = want - now.positions[static_cast<size_t>(pelvis_src)];
+    const Vec3 shift = want - chain_position(out, f, pelvis_chain);
     if (sk.joint(0).has_translation()) out.set_root_translation(f, out.root_translation(f) + shift);
   }
   return out;
