@@ -11,7 +11,10 @@ out=${1:-out}
 mocap=../shared/data/mocap
 clip=$mocap/cmu-daz/martial/03.bvh
 
-scripts/setup.sh >/dev/null
+# The build profile only: compilers and the libraries meo links or loads; no test hosts
+# (docs/BENCHMARKS.md, "Installing the packages").
+echo "demo: apt packages (scripts/setup.sh build): $(scripts/setup.sh build --print)"
+scripts/setup.sh build >/dev/null
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$(nproc)" --target meo_cli >/dev/null
 mkdir -p "$out"

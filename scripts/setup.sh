@@ -1,26 +1,58 @@
 #!/usr/bin/env bash
-# Installs every Debian package meo needs to build, test and run. Idempotent: packages that are
-# already installed are skipped, so a second run costs a few seconds.
+# Installs the Debian packages meo needs. Usage: scripts/setup.sh [build|test] [--print]
+#   build (the default; scripts/demo.sh and a plain build): what building and running meo needs:
+#         the compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo) and the
+#         Python the binding runs on.
+#   test  (scripts/test.sh, and so CI): build, plus the hosts the tests run meo in: Blender,
+#         Chromium, mono, clang's libFuzzer, pytest, dask, and the pinned npm tools (three.js,
+#         puppeteer-core, gltf-validator).
+#   --print  lists the profile's packages, one line, and installs nothing.
+# Idempotent: packages already installed are skipped, so a second run costs a second or two.
+# Measured times per profile: docs/BENCHMARKS.md, "Installing the packages".
 set -euo pipefail
+profile=build
+print=0
+for a in "$@"; do
+  case "$a" in
+    build | test) profile=$a ;;
+    --print) print=1 ;;
+    *)
+      echo "usage: scripts/setup.sh [build|test] [--print]" >&2
+      exit 2
+      ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config git
-  clang                      # libFuzzer targets (-fsanitize=fuzzer)
-  libeigen3-dev nlohmann-json3-dev libspdlog-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libcurl4-openssl-dev libcpp-httplib-dev
-  libcairo2-dev
-  libtorch-dev libopenblas0-openmp   # OpenBLAS: Debian's libtorch is ~15x slower on reference BLAS
-  python3 python3-numpy python3-pytest
-  python3-venv python3-distributed   # the fresh-venv pip test; meo.batch on a dask LocalCluster
-  libtinygltf-dev libassimp-dev      # glTF 2.0 in and out; FBX in
+  libeigen3-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev          # `cmake -S . -B build` configures the tests too
+  libcurl4-openssl-dev libcpp-httplib-dev   # the LLM client module; meo serve
+  libcairo2-dev                      # meo render's filmstrips
+  libtorch-dev libopenblas0-openmp   # the diffusion module; OpenBLAS: reference BLAS is ~15x slower
+  libtinygltf-dev libassimp-dev      # glTF 2.0 in and out; FBX in (a module)
   libedit-dev                        # line editing and history in `meo chat`
-  blender                            # the Blender add-on test and Blender reading meo's glTF
-  mono-mcs mono-runtime              # the C# binding, built and run in ctest
-  chromium nodejs                    # the viewer and web editor tests (puppeteer-core drives it)
+  python3 python3-numpy              # the Python binding
 )
-# npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
-command -v npm >/dev/null 2>&1 || packages+=(npm)
+if [ "$profile" = test ]; then
+  packages+=(
+    clang                            # libFuzzer targets (-fsanitize=fuzzer)
+    libspdlog-dev libbenchmark-dev
+    python3-pytest
+    python3-venv python3-distributed # the fresh-venv pip test; meo.batch on a dask LocalCluster
+    blender                          # the Blender add-on test and Blender reading meo's glTF
+    mono-mcs mono-runtime            # the C# binding, built and run in ctest
+    chromium nodejs                  # the viewer and web editor tests (puppeteer-core drives it)
+  )
+  # npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+fi
+
+if [ "$print" -eq 1 ]; then
+  echo "${packages[*]}"
+  exit 0
+fi
+echo "setup ($profile): ${packages[*]}"
 
 missing=()
 for p in "${packages[@]}"; do
@@ -30,9 +62,9 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages already installed"
+  echo "setup ($profile): all ${#packages[@]} packages already installed"
 else
-  echo "setup: installing ${missing[*]}"
+  echo "setup ($profile): installing ${missing[*]}"
   SUDO=""
   if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
   export DEBIAN_FRONTEND=noninteractive
@@ -42,7 +74,9 @@ fi
 
 # Node tools pinned in package.json / package-lock.json: three.js (bundled into `meo view` pages),
 # puppeteer-core (drives the system Chromium; it must never download a browser), gltf-validator.
-# Skipped when node_modules already matches the lock file.
+# Skipped when node_modules already matches the lock file. Without three.js, meo view and meo serve
+# build but refuse to run, saying so (`meo doctor` lists it).
+[ "$profile" = test ] || exit 0
 cd "$(dirname "$0")/.."
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
   echo "setup: npm ci (three, puppeteer-core, gltf-validator)"

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds=${1:-${MEO_FUZZ_SECONDS:-60}}
 
-scripts/setup.sh
+scripts/setup.sh test  # the build packages and every host the tests run meo in
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"

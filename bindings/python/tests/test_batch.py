@@ -73,7 +73,7 @@ def test_thread_pool_matches_serial(serial):
 
 
 def test_dask_local_cluster_matches_serial(serial):
-    distributed = pytest.importorskip("distributed", reason="needs python3-distributed (scripts/setup.sh)")
+    distributed = pytest.importorskip("distributed", reason="needs python3-distributed (scripts/setup.sh test)")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   silence_logs=40) as cluster, distributed.Client(cluster) as client:
         on_dask = meo.batch.apply(paths(), instruction="faster", infiller="spline", client=client)
