@@ -4,7 +4,7 @@
 # Each instruction is read by the offline rule translator, becomes an MEO program and an edit of
 # the previous motion. Every motion is written as a BVH of the clip's own rig (the Daz skeleton,
 # fingers included) and the whole session as one picture, one row per motion.
-# Outputs go to out/ (or the folder given as the first argument).
+# Outputs go to out/ (or the folder given as the first argument). Usage: scripts/demo.sh [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out}
@@ -15,10 +15,13 @@ clip=$mocap/cmu-daz/martial/03.bvh
 # (docs/BENCHMARKS.md, "Installing the packages").
 echo "demo: apt packages (scripts/setup.sh build): $(scripts/setup.sh build --print)"
 scripts/setup.sh build >/dev/null
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j"$(nproc)" --target meo_cli >/dev/null
+# MEO_BUILD_DIR: an existing build folder to use (the README test passes its own); configured
+# here only when it has not been.
+build=${MEO_BUILD_DIR:-build}
+[ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" -j"$(nproc)" --target meo_cli >/dev/null
 mkdir -p "$out"
-meo=build/bin/meo
+meo=$build/bin/meo
 
 "$meo" info "$clip" | head -8
 echo

@@ -1,4 +1,4 @@
-add_executable(meo_cli main.cpp cli_common.cpp cmd_info.cpp cmd_convert.cpp cmd_render.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_chat.cpp cmd_dataset.cpp cmd_inbetween.cpp cmd_train.cpp commands.cpp line_reader.cpp session_setup.cpp render/filmstrip.cpp)
+add_executable(meo_cli main.cpp cli_common.cpp cmd_info.cpp cmd_convert.cpp cmd_render.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_chat.cpp cmd_dataset.cpp cmd_inbetween.cpp cmd_train.cpp cmd_doctor.cpp commands.cpp line_reader.cpp session_setup.cpp render/filmstrip.cpp)
 set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(meo_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meo_cli PRIVATE meo_core meo_llm meo_diffusion_data meo_infill_choice PkgConfig::CAIRO)

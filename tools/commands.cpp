@@ -25,6 +25,7 @@ int cmd_train(int argc, char** argv);
 int cmd_inbetween(int argc, char** argv);
 int cmd_view(int argc, char** argv);
 int cmd_serve(int argc, char** argv);
+int cmd_doctor(int argc, char** argv);
 
 namespace {
 
@@ -163,6 +164,12 @@ const std::vector<Command> kCommands = {
      "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
      cmd_inbetween},
     {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
+    {"doctor", "what this meo found (library, modules, model, rig maps, LLM settings, Blender, Chromium), and fixes",
+     "usage: meo doctor [--rig MAP.json]\n"
+     "  One line per part: found, missing (with what it is needed for and the fix) or broken (there but\n"
+     "  refused). Exit status 1 when a part is broken.\n"
+     "  --rig MAP.json   also check that this JSON rig map names every required joint\n",
+     cmd_doctor},
 };
 
 const Command* g_active = nullptr;  // the command running, for usage after an option error

@@ -188,7 +188,7 @@ Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& 
     }
     result = it->second;
   }
-  // Say once which folder the default lookup chose (README.md, "Install").
+  // Say once which folder the default lookup chose (docs/INSTALL.md, "Installing the build").
   if (first && dir_in.empty() && result->ok()) log(LogLevel::kInfo, "diffusion model: " + dir);
   return std::move(*result);
 }

@@ -176,7 +176,7 @@ TEST(DiffusionInfiller, AnArmEditLeavesTheOtherLimbsAsTheyWere) {
   EXPECT_GT(arm, 1e-3) << "the edited arm is the spline's: the body model did nothing";
 }
 
-// The lookup without a folder (README.md, "Install"): beside the library first, the environment
+// The lookup without a folder (docs/INSTALL.md, "Installing the build"): beside the library first, the environment
 // over everything, and the candidates listed in order.
 TEST(DiffusionInfiller, DefaultModelDirIsFoundBesideTheLibrary) {
   const char* saved = std::getenv("MEO_MODEL_DIR");

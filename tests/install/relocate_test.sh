@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The moved-prefix test (issue 16, item 4; README.md, "Install"): installs the build tree into a
+# The moved-prefix test (docs/INSTALL.md, "Installing the build"): installs the build tree into a
 # prefix P, moves P to Q, then as a host would, with nothing pointing at Q but the build tools:
 #   (a) builds the consumers with pkg-config (PKG_CONFIG_PATH=Q/<libdir>/pkgconfig, no
 #       --define-prefix) and runs them with LD_LIBRARY_PATH;

@@ -37,7 +37,7 @@ struct DiffusionModel {
 // (kUnsupported), another shape or role (kInvalidArgument), an unreadable sidecar (kParseError).
 Expected<std::shared_ptr<const DiffusionModel>> load_model(const std::string& dir);
 
-// Where the engine looks for a model without configuration, in order (README.md, "Install"):
+// Where the engine looks for a model without configuration, in order (docs/INSTALL.md, "Installing the build"):
 // $MEO_MODEL_DIR when set; <library_dir>/../share/meo/models, the model shipped with the
 // installation whose library directory is `library_dir` (the folder of libmeo.so, found by the C
 // ABI from the library's own location, so a moved install still finds it; empty: skipped; the
