@@ -98,6 +98,15 @@ if(TARGET meo_cli)
   set_tests_properties(cli_smoke PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli test: ok")
   add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_help_test.sh $<TARGET_FILE:meo_cli>)
   set_tests_properties(cli_help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli help test: ok")
+  # meo doctor: what it finds here, and what it says when a part is missing or broken (docs/INSTALL.md).
+  add_test(NAME cli_doctor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/doctor_test.sh $<TARGET_FILE:meo_cli>)
+  set_tests_properties(cli_doctor PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "doctor test: ok" TIMEOUT 120)
+  # Every shell and Python block of README.md, run on the shared data (tests/docs/readme_commands_test.py).
+  add_test(NAME readme_commands
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands_test.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(readme_commands PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "readme commands: ok"
+    TIMEOUT 900 ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
   add_test(NAME chat_tty
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/chat_tty_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(chat_tty PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77 TIMEOUT 300)

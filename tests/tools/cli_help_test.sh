@@ -13,7 +13,7 @@ fail() { echo "cli help test: FAILED: $*"; exit 1; }
 # The commands, as `meo help` lists them (the indented lines under "commands:").
 mapfile -t listed < <(sed -n '/^commands:/,/^$/p' "$work/list" | sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p')
 [ "${#listed[@]}" -ge 9 ] || fail "meo help lists ${#listed[@]} commands: $(cat "$work/list")"
-for want in info convert render run query edit chat dataset train help version; do
+for want in info convert render run query edit chat dataset train doctor help version; do
   printf '%s\n' "${listed[@]}" | grep -qx "$want" || fail "meo help does not list '$want'"
 done
 # A bare `meo` is a usage error with the same list.
