@@ -29,7 +29,9 @@ export MEO_COMBINATIONS_EVERY=${MEO_ASAN_COMBINATIONS_EVERY:-11}
 #                     (the consumer would need the sanitizer flags too); the plain build runs it.
 #   label "host"      tests that load libmeo into a real host program (Blender, Mono, Chromium through
 #                     the CLI's server): the host is not instrumented; the plain build runs them.
-excluded='install_consumer'
+#   readme_commands   the README's commands as a user types them (the demo, a server, Python, the
+#                     add-on zip): documentation, each command's memory covered by the tests above.
+excluded='install_consumer|readme_commands'
 # The Python tests (an uninstrumented interpreter loading the instrumented libmeo.so through
 # ctypes) get the runtimes through LD_PRELOAD, without leak checking (MEO_TEST_PRELOAD in
 # tests/CMakeLists.txt says why).

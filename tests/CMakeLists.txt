@@ -106,7 +106,7 @@ if(TARGET meo_cli)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands_test.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(readme_commands PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "readme commands: ok"
-    TIMEOUT 900 ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
+    TIMEOUT 900 ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME chat_tty
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/chat_tty_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(chat_tty PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77 TIMEOUT 300)
