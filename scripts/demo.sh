@@ -11,10 +11,10 @@ out=${1:-out}
 mocap=../shared/data/mocap
 clip=$mocap/cmu-daz/martial/03.bvh
 
-# The build profile only: compilers and the libraries meo links or loads; no test hosts
-# (docs/BENCHMARKS.md, "Installing the packages").
-echo "demo: apt packages (scripts/setup.sh build): $(scripts/setup.sh build --print)"
-scripts/setup.sh build >/dev/null
+# The demo profile: the compilers and the libraries the demo builds and runs; no libtorch (the demo
+# uses the spline infill) and no test hosts (docs/BENCHMARKS.md, "Installing the packages").
+echo "demo: apt packages (scripts/setup.sh demo): $(scripts/setup.sh demo --print)"
+scripts/setup.sh demo >/dev/null
 # MEO_BUILD_DIR: an existing build folder to use (the README test passes its own); configured
 # here only when it has not been.
 build=${MEO_BUILD_DIR:-build}

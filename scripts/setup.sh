@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages meo needs. Usage: scripts/setup.sh [build|test] [--print]
-#   build (the default; scripts/demo.sh and a plain build): what building and running meo needs:
-#         the compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo) and the
+# Installs the Debian packages meo needs. Usage: scripts/setup.sh [demo|build|test] [--print]
+#   demo  (scripts/demo.sh): build without libtorch: what the demo builds and runs (the offline
+#         rules and the spline infill). The build leaves the learned infill out, with a warning.
+#   build (the default; a plain build): what building and running every part of meo needs: the
+#         compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo) and the
 #         Python the binding runs on.
 #   test  (scripts/test.sh, and so CI): build, plus the hosts the tests run meo in: Blender,
 #         Chromium, mono, clang's libFuzzer, pytest, dask, and the pinned npm tools (three.js,
@@ -14,10 +16,10 @@ profile=build
 print=0
 for a in "$@"; do
   case "$a" in
-    build | test) profile=$a ;;
+    demo | build | test) profile=$a ;;
     --print) print=1 ;;
     *)
-      echo "usage: scripts/setup.sh [build|test] [--print]" >&2
+      echo "usage: scripts/setup.sh [demo|build|test] [--print]" >&2
       exit 2
       ;;
   esac
@@ -29,11 +31,15 @@ packages=(
   libgtest-dev libgmock-dev          # `cmake -S . -B build` configures the tests too
   libcurl4-openssl-dev libcpp-httplib-dev   # the LLM client module; meo serve
   libcairo2-dev                      # meo render's filmstrips
-  libtorch-dev libopenblas0-openmp   # the diffusion module; OpenBLAS: reference BLAS is ~15x slower
   libtinygltf-dev libassimp-dev      # glTF 2.0 in and out; FBX in (a module)
   libedit-dev                        # line editing and history in `meo chat`
   python3 python3-numpy              # the Python binding
 )
+if [ "$profile" != demo ]; then
+  # The learned infill's module and meo train: 244 MB of the build profile's 364 MB on a fresh
+  # Debian 12 (docs/BENCHMARKS.md, "Installing the packages").
+  packages+=(libtorch-dev libopenblas0-openmp)  # OpenBLAS: Debian's libtorch is ~15x slower on reference BLAS
+fi
 if [ "$profile" = test ]; then
   packages+=(
     clang                            # libFuzzer targets (-fsanitize=fuzzer)
