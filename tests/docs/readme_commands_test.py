@@ -92,12 +92,12 @@ def shell_line(command, directives, counts):
     text = command.strip()
     if not text or text.startswith("#"):
         return ""
+    code = text.split(" #")[0].rstrip()  # the command without its trailing comment
     for kind, prefix, reason in directives:
-        if text.startswith(prefix):
+        if code.startswith(prefix):
             counts[kind] += 1
-            return f"readme_{kind} {quote(text)} {quote(reason)}\n" if kind == "skip" else f"readme_server {quote(text)}\n"
+            return f"readme_skip {quote(code)} {quote(reason)}\n" if kind == "skip" else f"readme_server {quote(code)}\n"
     counts["run"] += 1
-    code = text.split(" #")[0].rstrip() if " #" in text else text
     out = f"echo {quote('+ ' + code)}\n{code}\n"
     for target in re.findall(r"(?:^|\s)-o\s+(\S+)", code):
         out += f"readme_output {quote(target)} {quote(code)}\n"
