@@ -23,7 +23,9 @@ has() { grep -Eq "$1" "$work/out" || fail "$2: no line matching '$1' in: $(cat "
 # No Blender, no Chromium: PATH holds neither; each says so and what it is needed for.
 doctor PATH=/nonexistent
 [ "$rc" = 0 ] || fail "plain doctor exited $rc: $(cat "$work/out")"
-has '^meo doctor: meo [0-9]' "the header"
+version=$("$meo" --version) || fail "meo --version exited $?"
+[[ $version =~ ^meo\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "meo --version printed '$version'"
+has "^meo doctor: $version at " "the header, with the version meo --version prints"
 has '^missing  Blender +not on PATH and MEO_BLENDER not set; needed for the Blender add-on' "no Blender"
 has 'fix: apt-get install blender \(scripts/setup.sh test\), or set MEO_BLENDER' "Blender's fix"
 has '^missing  Chromium +not on PATH and MEO_CHROMIUM not set; needed for the browser tests' "no Chromium"
