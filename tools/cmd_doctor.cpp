@@ -139,8 +139,9 @@ void check_module(Report* r, const ModuleProbe& m) {
 // The diffusion model (--infiller diffusion), read through the module; "auto" needs none.
 void check_model(Report* r) {
   auto module = diffusion::diffusion_module();
-  const char* fix = "set MEO_MODEL_DIR to a folder holding root.pt, root.json, body.pt and body.json (the source "
-                    "tree's models/, or share/meo/models of an install)";
+  const char* fix =
+      "set MEO_MODEL_DIR to a folder holding root.pt, root.json, body.pt and body.json (the source "
+      "tree's models/, or share/meo/models of an install)";
   if (!module.ok()) {
     missing(r, "diffusion model", "not looked for: the diffusion module is missing (above)", fix);
     return;
@@ -164,7 +165,8 @@ void check_rig_maps(Report* r, const std::string& map_path) {
   for (const RigMap& m : builtin_rig_maps()) names += (names.empty() ? "" : ", ") + m.name;
   found("rig maps", "built in: " + names + " (detected from joint names; docs/RIGS.md)");
   std::string required;
-  for (int c : required_canonical_joints()) required += (required.empty() ? "" : ", ") + std::string(canonical::kNames[c]);
+  for (int c : required_canonical_joints())
+    required += (required.empty() ? "" : ", ") + std::string(canonical::kNames[c]);
   std::printf("         %-17s a JSON rig map (--rig MAP.json) must name every one of: %s\n", "", required.c_str());
   if (map_path.empty()) return;
   auto map = read_rig_map_json(map_path);
@@ -174,7 +176,8 @@ void check_rig_maps(Report* r, const std::string& map_path) {
   }
   std::string lacking;
   for (int c : required_canonical_joints()) {
-    if (map->candidates[static_cast<size_t>(c)].empty()) lacking += (lacking.empty() ? "" : ", ") + std::string(canonical::kNames[c]);
+    if (map->candidates[static_cast<size_t>(c)].empty())
+      lacking += (lacking.empty() ? "" : ", ") + std::string(canonical::kNames[c]);
   }
   if (!lacking.empty()) {
     broken(r, "rig map", map_path + " names no joint for " + lacking,
@@ -199,7 +202,7 @@ std::string url_host_only(const std::string& url) {
 void check_llm_settings(Report* r) {
   const std::string url = env("MEO_LLM_BASE_URL");
   const std::string model = env("MEO_LLM_MODEL");
-  const char* key = !env("MEO_LLM_API_KEY").empty() ? "MEO_LLM_API_KEY set"
+  const char* key = !env("MEO_LLM_API_KEY").empty()  ? "MEO_LLM_API_KEY set"
                     : !env("OPENAI_API_KEY").empty() ? "OPENAI_API_KEY set (sent to api.openai.com only)"
                                                      : "no API key set (fine for a local server)";
   if (url.empty() || model.empty()) {
@@ -266,9 +269,10 @@ int cmd_doctor(int argc, char** argv) {
   check_rig_maps(&r, args.get("rig"));
   check_llm_settings(&r);
   check_optional(&r);
-  std::printf("\n%d missing, %d broken. meo info, edit, chat and render on BVH and glTF need none of the parts\n"
-              "above but the rig maps; each missing part says what it is needed for.\n",
-              r.missing, r.broken);
+  std::printf(
+      "\n%d missing, %d broken. meo info, edit, chat and render on BVH and glTF need none of the parts\n"
+      "above but the rig maps; each missing part says what it is needed for.\n",
+      r.missing, r.broken);
   return r.broken > 0 ? 1 : 0;
 }
 
