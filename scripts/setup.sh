@@ -45,7 +45,8 @@ if [ "$profile" = test ]; then
     clang                            # libFuzzer targets (-fsanitize=fuzzer)
     libspdlog-dev libbenchmark-dev
     python3-pytest
-    python3-venv python3-distributed # the fresh-venv pip test; meo.batch on a dask LocalCluster
+    python3-venv python3-wheel       # the fresh-venv pip test (without python3-wheel: "invalid command 'bdist_wheel'")
+    python3-distributed              # meo.batch on a dask LocalCluster
     blender                          # the Blender add-on test and Blender reading meo's glTF
     mono-mcs mono-runtime            # the C# binding, built and run in ctest
     chromium nodejs                  # the viewer and web editor tests (puppeteer-core drives it)
