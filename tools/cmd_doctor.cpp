@@ -67,7 +67,12 @@ std::string on_path(const std::string& name) {
 // The first module search folder holding `file` (meo/core/module_loader.hpp), or "".
 std::string module_path(const std::string& file) {
   for (const std::string& dir : module_search_dirs()) {
-    if (::access((dir + "/" + file).c_str(), R_OK) == 0) return dir + "/" + file;
+    const std::string path = dir + "/" + file;
+    if (::access(path.c_str(), R_OK) != 0) continue;
+    char* real = ::realpath(dir.c_str(), nullptr);  // the folder without "bin/..", the file by its own name
+    const std::string shown = real != nullptr ? std::string(real) + "/" + file : path;
+    std::free(real);
+    return shown;
   }
   return "";
 }
@@ -116,7 +121,7 @@ Status load_diffusion() { return diffusion::diffusion_module().status(); }
 
 const ModuleProbe kModules[] = {
     {"FBX module", "libmeo_fbx.so", "reading .fbx files", "libassimp-dev", load_fbx},
-    {"LLM module", "libmeo_llm.so", "--llm (an OpenAI-compatible endpoint)", "libcurl4-openssl-dev", load_llm},
+    {"LLM module", "libmeo_llm.so", "--llm, an OpenAI-compatible endpoint", "libcurl4-openssl-dev", load_llm},
     {"diffusion module", "libmeo_diffusion.so", "--infiller diffusion and meo train", "libtorch-dev", load_diffusion},
 };
 
@@ -133,7 +138,7 @@ void check_module(Report* r, const ModuleProbe& m) {
     broken(r, m.part, s.message(), std::string("use the module of the same build; ") + kRebuild);
     return;
   }
-  found(m.part, path + " (" + m.needed_for + ")");
+  found(m.part, path + ": for " + m.needed_for);
 }
 
 // The diffusion model (--infiller diffusion), read through the module; "auto" needs none.
@@ -234,7 +239,7 @@ void check_host(Report* r, const char* part, const char* variable, const std::ve
     missing(r, part, where + "; needed for " + needed_for, fix);
     return;
   }
-  found(part, path + " (" + needed_for + ")");
+  found(part, path + ": for " + needed_for);
 }
 
 // The optional parts: meo view's bundled three.js and the host programs the add-on and tests use.

@@ -6,7 +6,7 @@
 # Usage: doctor_test.sh MEO
 set -uo pipefail
 meo=$1
-lib=$(cd "$(dirname "$meo")/../lib" && pwd)
+lib=$(cd "$(dirname "$meo")/../lib" && pwd -P)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "doctor test: FAILED: $*"; exit 1; }
@@ -36,7 +36,7 @@ has 'must name every one of: pelvis, left_hip, right_hip, .*head' "the required 
 has "^found    libmeo.so +$lib/libmeo.so \(meo [0-9]" "the library"
 for m in fbx:FBX llm:LLM diffusion:diffusion; do
   if [ -f "$lib/libmeo_${m%%:*}.so" ]; then
-    has "^found    ${m#*:} module +$lib/libmeo_${m%%:*}.so" "the ${m#*:} module"
+    has "^found    ${m#*:} module +$lib/libmeo_${m%%:*}.so: for " "the ${m#*:} module"
   else
     has "^missing  ${m#*:} module" "the ${m#*:} module this build did not make"
   fi
@@ -48,10 +48,10 @@ mkdir "$work/bin"
 printf '#!/bin/sh\nexit 0\n' >"$work/bin/blender" && cp "$work/bin/blender" "$work/bin/chromium"
 chmod +x "$work/bin/blender" "$work/bin/chromium"
 doctor PATH="$work/bin"
-has "^found    Blender +$work/bin/blender \(the Blender add-on" "Blender on PATH"
-has "^found    Chromium +$work/bin/chromium " "Chromium on PATH"
+has "^found    Blender +$work/bin/blender: for the Blender add-on" "Blender on PATH"
+has "^found    Chromium +$work/bin/chromium: for the browser tests" "Chromium on PATH"
 doctor PATH=/nonexistent MEO_BLENDER="$work/bin/blender"
-has "^found    Blender +$work/bin/blender " "MEO_BLENDER"
+has "^found    Blender +$work/bin/blender: for " "MEO_BLENDER"
 doctor PATH="$work/bin" MEO_BLENDER=/no/such/blender
 has '^missing  Blender +MEO_BLENDER=/no/such/blender is not a program; needed for' "a bad MEO_BLENDER"
 
