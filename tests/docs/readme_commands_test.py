@@ -134,7 +134,9 @@ def main():
         elif language == "python":
             python_blocks.append((line, "\n".join(lines)))
         else:
-            print(f"NOT RUN: the {language or 'plain'} block at README.md line {line} (not a shell or Python block)")
+            why = "a fragment of examples/c/, which ctest builds and runs as example_c_*" if language == "c" else \
+                "not a shell or Python block"
+            print(f"NOT RUN: the {language or 'plain'} block at README.md line {line} ({why})")
     try:
         env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
         shell = subprocess.run(["bash", "-c", script], cwd=work, env=env)
