@@ -8,14 +8,16 @@ The commands run in a scratch copy of the checkout's layout: REPO's entries link
 BUILD, `../shared` to the shared folder holding MOCAP, and `my.bvh` a copy of a real clip
 (cmu-daz/martial/04.bvh, a take with kicks). Each ```sh / ```bash block runs, in README order, in one
 bash process (`set -eo pipefail`, so `export PATH=...` in one block holds for the next); each
-```python block runs with /usr/bin/python3. A command writing `-o FILE` must leave FILE non-empty.
+```python block runs with /usr/bin/python3, and each ```c block is compiled inside main() against this
+build's libmeo and run (`kick.bvh` a copy of my.bvh). A command writing `-o FILE` must leave FILE
+non-empty.
 
 An HTML comment right before a block, invisible on the rendered page, changes how a command
 starting with PREFIX is run:
   <!-- readme-test: skip PREFIX: REASON -->    not run; listed as SKIPPED with REASON
   <!-- readme-test: server PREFIX: REASON -->  a server: started with --port 0 added (a free port,
       never one in use), its page fetched once the URL is printed, then stopped
-Other fenced blocks (C fragments, text) are listed as not run, with their language.
+Other fenced blocks are listed as not run, with their language.
 """
 import os
 import re
@@ -119,6 +121,29 @@ def scratch_checkout(repo, build, mocap):
     return root, work
 
 
+def run_c(repo, work, code):
+    """Compiles a README C fragment inside main() against this build's libmeo and runs it in `work`."""
+    lib = os.path.dirname(os.path.realpath(os.environ["MEO_LIBRARY"]))
+    source, program = os.path.join(work, "readme_block.c"), os.path.join(work, "readme_block")
+    with open(source, "w", encoding="utf-8") as f:
+        f.write("#include <stdio.h>\n#include <meo/meo.h>\nint main(void) {\n" + code + "\nreturn 0;\n}\n")
+    shutil.copyfile(os.path.join(work, "my.bvh"), os.path.join(work, "kick.bvh"))
+    built = subprocess.run(["cc", "-std=c99", "-Wall", "-Werror", "-I", os.path.join(repo, "include"), source,
+                            "-o", program, "-L", lib, "-lmeo", "-Wl,-rpath," + lib])
+    if built.returncode != 0:
+        return built.returncode
+    out = os.path.join(work, "kick_higher.bvh")
+    if os.path.exists(out):
+        os.remove(out)  # the Python block writes it too
+    ran = subprocess.run([program], cwd=work)
+    if ran.returncode != 0:
+        return ran.returncode
+    if not os.path.exists(out) or os.path.getsize(out) == 0:
+        print("the C block wrote no kick_higher.bvh")
+        return 1
+    return 0
+
+
 def main():
     repo, build, mocap = (os.path.realpath(a) for a in sys.argv[1:4])
     with open(os.path.join(repo, "README.md"), encoding="utf-8") as f:
@@ -126,17 +151,17 @@ def main():
     root, work = scratch_checkout(repo, build, mocap)
     print(f"readme commands: in {work}; my.bvh is a copy of {CLIP}")
     counts = {"run": 0, "skip": 0, "server": 0}
-    script, python_blocks = "set -eo pipefail\n" + PRELUDE, []
+    script, python_blocks, c_blocks = "set -eo pipefail\n" + PRELUDE, [], []
     for language, line, lines, directives in found:
         if language in SHELL:
             script += f"echo '=== README.md line {line} ({language})'\n"
             script += "".join(shell_line(c, directives, counts) for c in commands(lines))
         elif language == "python":
             python_blocks.append((line, "\n".join(lines)))
+        elif language == "c":
+            c_blocks.append((line, "\n".join(lines)))
         else:
-            why = "a fragment of examples/c/, which ctest builds and runs as example_c_*" if language == "c" else \
-                "not a shell or Python block"
-            print(f"NOT RUN: the {language or 'plain'} block at README.md line {line} ({why})")
+            print(f"NOT RUN: the {language or 'plain'} block at README.md line {line} (not shell, Python or C)")
     try:
         env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
         shell = subprocess.run(["bash", "-c", script], cwd=work, env=env)
@@ -150,13 +175,18 @@ def main():
             if py.returncode != 0:
                 print(f"readme commands: FAILED (the Python block at line {line} exited {py.returncode})")
                 return 1
+        for line, code in c_blocks:
+            print(f"=== README.md line {line} (c, inside main(), kick.bvh a copy of my.bvh)")
+            if run_c(repo, work, code) != 0:
+                print(f"readme commands: FAILED (the C block at line {line})")
+                return 1
     finally:
         shutil.rmtree(root, ignore_errors=True)
     if counts["run"] < 8:
         print(f"readme commands: FAILED: only {counts['run']} commands found to run")
         return 1
     print(f"readme commands: {counts['run']} run, {counts['server']} servers started and stopped, "
-          f"{len(python_blocks)} Python blocks run, {counts['skip']} skipped (listed above)")
+          f"{len(python_blocks)} Python and {len(c_blocks)} C blocks run, {counts['skip']} skipped (listed above)")
     print("readme commands: ok")
     return 0
 
