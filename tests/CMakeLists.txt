@@ -37,6 +37,10 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES LABELS "install"
                      PASS_REGULAR_EXPRESSION "both ran")
 
+# scripts/setup.sh's profiles: the demo installs no test host, the test profile every one (docs/INSTALL.md).
+add_test(NAME setup_profiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_profiles_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(setup_profiles PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "setup profiles test: ok")
+
 # Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
 find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # Libraries preloaded into these uninstrumented Python processes when libmeo is built with
