@@ -164,7 +164,7 @@ const std::vector<Command> kCommands = {
      "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
      cmd_inbetween},
     {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
-    {"doctor", "what this meo found (library, modules, model, rig maps, LLM settings, Blender, Chromium), and fixes",
+    {"doctor", "what was found and what is missing (modules, model, LLM settings, Blender), with fixes",
      "usage: meo doctor [--rig MAP.json]\n"
      "  One line per part: found, missing (with what it is needed for and the fix) or broken (there but\n"
      "  refused). Exit status 1 when a part is broken.\n"
