@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages meo needs. Usage: scripts/setup.sh [demo|build|test] [--print]
-#   demo  (scripts/demo.sh): build without libtorch: what the demo builds and runs (the offline
-#         rules and the spline infill). The build leaves the learned infill out, with a warning.
+#   demo  (scripts/demo.sh): build without libtorch and node: what the demo builds and runs (the
+#         offline rules and the spline infill). The build leaves the learned infill out, and meo view
+#         and meo serve refuse to run (no three.js), each saying so.
 #   build (the default; a plain build): what building and running every part of meo needs: the
-#         compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo) and the
-#         Python the binding runs on.
+#         compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo), the Python
+#         the binding runs on, and node with the pinned npm tools (three.js for meo view).
 #   test  (scripts/test.sh, and so CI): build, plus the hosts the tests run meo in: Blender,
-#         Chromium, mono, clang's libFuzzer, pytest, dask, and the pinned npm tools (three.js,
-#         puppeteer-core, gltf-validator).
+#         Chromium, mono, clang's libFuzzer, pytest, venv and wheel, dask.
 #   --print  lists the profile's packages, one line, and installs nothing.
 # Idempotent: packages already installed are skipped, so a second run costs a second or two.
 # Measured times per profile: docs/BENCHMARKS.md, "Installing the packages".
@@ -36,9 +36,12 @@ packages=(
   python3 python3-numpy              # the Python binding
 )
 if [ "$profile" != demo ]; then
-  # The learned infill's module and meo train: 244 MB of the build profile's 364 MB on a fresh
+  # The learned infill's module and meo train: 244 MB of the build profile's download on a fresh
   # Debian 12 (docs/BENCHMARKS.md, "Installing the packages").
   packages+=(libtorch-dev libopenblas0-openmp)  # OpenBLAS: Debian's libtorch is ~15x slower on reference BLAS
+  packages+=(nodejs)                            # npm ci: three.js, bundled into meo view and meo serve
+  # npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 if [ "$profile" = test ]; then
   packages+=(
@@ -49,10 +52,8 @@ if [ "$profile" = test ]; then
     python3-distributed              # meo.batch on a dask LocalCluster
     blender                          # the Blender add-on test and Blender reading meo's glTF
     mono-mcs mono-runtime            # the C# binding, built and run in ctest
-    chromium nodejs                  # the viewer and web editor tests (puppeteer-core drives it)
+    chromium                         # the viewer and web editor tests (puppeteer-core drives it)
   )
-  # npm comes with some nodejs builds (NodeSource's) and is its own Debian package otherwise.
-  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 if [ "$print" -eq 1 ]; then
@@ -81,9 +82,9 @@ fi
 
 # Node tools pinned in package.json / package-lock.json: three.js (bundled into `meo view` pages),
 # puppeteer-core (drives the system Chromium; it must never download a browser), gltf-validator.
-# Skipped when node_modules already matches the lock file. Without three.js, meo view and meo serve
-# build but refuse to run, saying so (`meo doctor` lists it).
-[ "$profile" = test ] || exit 0
+# Skipped when node_modules already matches the lock file. Without three.js (the demo profile),
+# meo view and meo serve build but refuse to run, saying so (`meo doctor` lists it).
+[ "$profile" != demo ] || exit 0
 cd "$(dirname "$0")/.."
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
   echo "setup: npm ci (three, puppeteer-core, gltf-validator)"

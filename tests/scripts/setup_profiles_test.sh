@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # scripts/setup.sh's profiles (docs/INSTALL.md, "The packages"): demo (what scripts/demo.sh uses)
-# lists no test host and no libtorch; build adds libtorch; test adds every host the tests run meo in.
+# lists no test host, no libtorch and no node; build adds libtorch and node (three.js for meo view);
+# test adds every host the tests run meo in.
 # Also that demo.sh and test.sh ask for the profile they need. Usage: setup_profiles_test.sh REPO
 set -uo pipefail
 repo=$1
@@ -10,10 +11,10 @@ demo=" $(list demo) " build=" $(list build) " test=" $(list test) "
 for p in blender chromium mono-mcs mono-runtime nodejs npm clang libtorch-dev python3-pytest; do
   [[ $demo != *" $p "* ]] || fail "the demo profile installs $p"
 done
-for p in blender chromium mono-mcs mono-runtime nodejs clang python3-pytest; do
+for p in blender chromium mono-mcs mono-runtime clang python3-pytest; do
   [[ $build != *" $p "* ]] || fail "the build profile installs the test host $p"
 done
-for p in libtorch-dev libopenblas0-openmp; do
+for p in libtorch-dev libopenblas0-openmp nodejs; do
   [[ $build == *" $p "* ]] || fail "the build profile lacks $p"
 done
 # Every package of build is in test, and test has the hosts the host-labelled tests need.
