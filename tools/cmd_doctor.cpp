@@ -248,7 +248,8 @@ void check_optional(Report* r) {
     found("three.js", "bundled into meo view and meo serve");
   } else {
     missing(r, "three.js", "not bundled: meo view and meo serve refuse to run",
-            "npm ci (scripts/setup.sh test installs node and runs it), then configure again and build");
+            "scripts/setup.sh (node and npm ci), then configure again and build (cmake -S . -B build && cmake --build "
+            "build)");
   }
   check_host(r, "Blender", "MEO_BLENDER", {"blender"},
              "the Blender add-on (bindings/blender) and the tests that open meo's glTF and FBX in Blender",
