@@ -37,6 +37,10 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES LABELS "install"
                      PASS_REGULAR_EXPRESSION "both ran")
 
+# scripts/setup.sh's profiles: the demo installs no test host, the test profile every one (docs/INSTALL.md).
+add_test(NAME setup_profiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_profiles_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(setup_profiles PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "setup profiles test: ok")
+
 # Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
 find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # Libraries preloaded into these uninstrumented Python processes when libmeo is built with
@@ -102,6 +106,15 @@ if(TARGET meo_cli)
   set_tests_properties(cli_link PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli link test: ok")
   add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_help_test.sh $<TARGET_FILE:meo_cli>)
   set_tests_properties(cli_help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "cli help test: ok")
+  # meo doctor: what it finds here, and what it says when a part is missing or broken (docs/INSTALL.md).
+  add_test(NAME cli_doctor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/doctor_test.sh $<TARGET_FILE:meo_cli>)
+  set_tests_properties(cli_doctor PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "doctor test: ok" TIMEOUT 120)
+  # Every shell and Python block of README.md, run on the shared data (tests/docs/readme_commands_test.py).
+  add_test(NAME readme_commands
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands_test.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${MEO_SHARED_DIR}/data/mocap)
+  set_tests_properties(readme_commands PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "readme commands: ok"
+    TIMEOUT 900 ENVIRONMENT "MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME chat_tty
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/chat_tty_test.sh $<TARGET_FILE:meo_cli> ${MEO_SHARED_DIR}/data/mocap)
   set_tests_properties(chat_tty PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -22,7 +22,7 @@ string(MD5 meo_cli_abi_hash "${meo_cli_abi_text}")
 set(MEO_CLI_MODULE_ABI "meo-cli-module/1 meo-${PROJECT_VERSION} ${meo_cli_abi_hash}")
 
 add_executable(meo_cli main.cpp cmd_info.cpp cmd_convert.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_dataset.cpp
-                       cmd_inbetween.cpp cmd_train.cpp commands.cpp cli_modules.cpp)
+                       cmd_inbetween.cpp cmd_train.cpp cmd_doctor.cpp commands.cpp cli_modules.cpp)
 set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
                                          ENABLE_EXPORTS ON)
 target_compile_definitions(meo_cli PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"")
@@ -91,8 +91,10 @@ set(MEO_THREE_DIR "${PROJECT_SOURCE_DIR}/node_modules/three" CACHE PATH "three.j
 if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
   message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_without_three.cpp")
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=0)
 else()
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1)
 endif()
 add_custom_command(
   OUTPUT ${meo_view_assets}

@@ -3,6 +3,8 @@
 // (docs/ARCHITECTURE.md, "The command line"). The program opens it when one of its commands runs.
 #pragma once
 
+#include "meo/core/status.hpp"
+
 namespace meo::cli {
 
 // The table a CLI module's entry point, meo_cli_module_v1(), returns. `abi` comes first, as in
@@ -13,5 +15,8 @@ struct CliModule {
   // module does not have.
   int (*run)(const char* command, int argc, char** argv);
 };
+
+// Opens a CLI module ("libmeo_cli_render.so") as its commands do: for `meo doctor`.
+Status open_cli_module(const char* file);
 
 }  // namespace meo::cli

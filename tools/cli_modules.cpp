@@ -10,7 +10,7 @@ namespace meo::cli {
 namespace {
 
 int run_in_module(const char* file, const char* command, int argc, char** argv) {
-  auto table = open_module(file, "meo_cli_module_v1", MEO_CLI_MODULE_ABI, /*bind_now=*/true);
+  auto table = open_module(file, "meo_cli_module_v1", MEO_CLI_MODULE_ABI, /*bind_now=*/true);  // as open_cli_module
   if (!table.ok()) {
     std::fprintf(stderr, "meo %s: this command's module is missing or broken: %s\n", command,
                  table.status().message().c_str());
@@ -20,6 +20,10 @@ int run_in_module(const char* file, const char* command, int argc, char** argv) 
 }
 
 }  // namespace
+
+Status open_cli_module(const char* file) {
+  return open_module(file, "meo_cli_module_v1", MEO_CLI_MODULE_ABI, /*bind_now=*/true).status();
+}
 
 int cmd_render_module(int argc, char** argv) { return run_in_module("libmeo_cli_render.so", "render", argc, argv); }
 int cmd_view_module(int argc, char** argv) { return run_in_module("libmeo_cli_web.so", "view", argc, argv); }
