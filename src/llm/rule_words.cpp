@@ -127,7 +127,8 @@ const PartWord kPartWords[] = {
     {"spine", Part::kWaist, false},
 };
 
-const std::vector<PhraseRewrite> kRewrites = {
+const std::vector<PhraseRewrite>& rewrite_table() {
+  static const std::vector<PhraseRewrite> table = {
     // Time.
     {"as soon as", "when", "\"as soon as X\" = when_joint(X)"},
     {"just before", "before", ""},
@@ -374,12 +375,15 @@ const std::vector<PhraseRewrite> kRewrites = {
     {"the same on", "too", ""},
     // Jumps.
     {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
-};
+  };
+  return table;
+}
 
 // Descriptive notes ("his knees look too stiff", "the hips sit too low"): what is wrong, rewritten to
 // the change that fixes it. Applied only when the sentence says no change of its own ("too high,
 // bring it down" keeps "bring it down"), where the note is dropped.
-const std::vector<PhraseRewrite> kNotes = {
+const std::vector<PhraseRewrite>& note_table() {
+  static const std::vector<PhraseRewrite> table = {
     {"too stiff", "bend", "\"too stiff\" / \"too straight\" (a knee, an elbow) = bend it (\"flex\")"},
     {"too rigid", "bend", ""},
     {"too straight", "bend", ""},
@@ -458,11 +462,14 @@ const std::vector<PhraseRewrite> kNotes = {
     {"drifting", "keep planted", ""},
     {"drifts", "keep planted", ""},
     {"too much", "less", ""},
-};
+  };
+  return table;
+}
 
 // States said of a part after a copula ("the kick is a little low", "his arms are straight"): the
-// fix, as for kNotes.
-const std::vector<PhraseRewrite> kStates = {
+// fix, as for note_rewrites().
+const std::vector<PhraseRewrite>& state_table() {
+  static const std::vector<PhraseRewrite> table = {
     {"low", "higher", "\"the kick is low\" = higher; \"his arms are straight\" = bend them"},
     {"high", "lower", ""},
     {"bent", "straighten", ""},
@@ -472,9 +479,12 @@ const std::vector<PhraseRewrite> kStates = {
     {"narrow", "wider", ""},
     {"wide", "narrower", ""},
     {"small", "bigger", ""},
-};
+  };
+  return table;
+}
 
-const std::vector<LimbDirection> kLimbDirections = {
+const std::vector<LimbDirection>& limb_direction_table() {
+  static const std::vector<LimbDirection> table = {
     {"arm", "sideways", "shoulder", "abduct"}, {"arm", "across", "shoulder", "adduct"},
     {"arm", "forward", "shoulder", "flex"},    {"arm", "back", "shoulder", "extend"},
     {"arm", "behind", "shoulder", "extend"},   {"arm", "backward", "shoulder", "extend"},
@@ -482,7 +492,9 @@ const std::vector<LimbDirection> kLimbDirections = {
     {"leg", "cross", "hip", "adduct"},         {"leg", "over", "hip", "adduct"},
     {"leg", "forward", "hip", "flex"},         {"leg", "back", "hip", "extend"},
     {"leg", "behind", "hip", "extend"},        {"leg", "backward", "hip", "extend"},
-};
+  };
+  return table;
+}
 
 }  // namespace
 
@@ -548,17 +560,17 @@ void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>&
   }
 }
 
-const std::vector<PhraseRewrite>& phrase_rewrites() { return kRewrites; }
-const std::vector<PhraseRewrite>& note_rewrites() { return kNotes; }
-const std::vector<PhraseRewrite>& state_rewrites() { return kStates; }
-const std::vector<LimbDirection>& limb_directions() { return kLimbDirections; }
+const std::vector<PhraseRewrite>& phrase_rewrites() { return rewrite_table(); }
+const std::vector<PhraseRewrite>& note_rewrites() { return note_table(); }
+const std::vector<PhraseRewrite>& state_rewrites() { return state_table(); }
+const std::vector<LimbDirection>& limb_directions() { return limb_direction_table(); }
 
 std::vector<std::string> normalize(const std::vector<std::string>& w) {
   std::vector<std::vector<std::string>> phrases;
-  for (const PhraseRewrite& r : kRewrites) phrases.push_back(tokenize(r.phrase));
+  for (const PhraseRewrite& r : phrase_rewrites()) phrases.push_back(tokenize(r.phrase));
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size();) {
-    size_t best = kRewrites.size(), len = 0;
+    size_t best = phrase_rewrites().size(), len = 0;
     for (size_t k = 0; k < phrases.size(); ++k) {
       const auto& p = phrases[k];
       if (p.size() > len && i + p.size() <= w.size() &&
@@ -567,7 +579,7 @@ std::vector<std::string> normalize(const std::vector<std::string>& w) {
         len = p.size();
       }
     }
-    if (best == kRewrites.size()) {
+    if (best == phrase_rewrites().size()) {
       // "in front" without "of" is a direction, not the relation "in front of".
       if (w[i] == "in" && i + 1 < w.size() && w[i + 1] == "front" && (i + 2 >= w.size() || w[i + 2] != "of")) {
         out.push_back("forward");
@@ -577,7 +589,7 @@ std::vector<std::string> normalize(const std::vector<std::string>& w) {
       out.push_back(w[i++]);
       continue;
     }
-    for (const auto& x : tokenize(kRewrites[best].canonical)) out.push_back(x);
+    for (const auto& x : tokenize(phrase_rewrites()[best].canonical)) out.push_back(x);
     i += len;
   }
   while (!out.empty() && (out[0] == "and" || out[0] == "then" || out[0] == "so" || out[0] == "ok" || out[0] == "okay" ||
@@ -757,14 +769,14 @@ const std::vector<std::string>& known_list() {
   static const std::vector<std::string> words = [] {
     std::vector<std::string> v;
     for (const PartWord& p : kPartWords) add_words(&v, p.word);
-    for (const auto* table : {&kRewrites, &kNotes, &kStates}) {
+    for (const auto* table : {&phrase_rewrites(), &note_rewrites(), &state_rewrites()}) {
       for (const PhraseRewrite& r : *table) {
         add_words(&v, r.phrase);
         add_words(&v, r.canonical);
         add_words(&v, r.note);
       }
     }
-    for (const LimbDirection& d : kLimbDirections) {
+    for (const LimbDirection& d : limb_directions()) {
       add_words(&v, d.limb);
       add_words(&v, d.word);
       add_words(&v, d.joint);
