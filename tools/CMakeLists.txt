@@ -18,10 +18,11 @@ install(TARGETS meo_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # meo-train links libtorch, so it is its own program; `meo train` runs it.
 if(TARGET meo_diffusion)
-  add_executable(meo_train train_main.cpp cli_common.cpp)
+  add_executable(meo_train train_main.cpp train_inbetween.cpp cli_common.cpp)
   set_target_properties(meo_train PROPERTIES OUTPUT_NAME meo-train RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_include_directories(meo_train PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(meo_train PRIVATE meo_core meo_diffusion nlohmann_json::nlohmann_json)
+  target_compile_definitions(meo_train PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
   meo_warnings(meo_train)
   install(TARGETS meo_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -16,6 +16,7 @@
 #include "meo/diffusion/denoiser.hpp"
 #include "meo/diffusion/model_file.hpp"
 #include "meo/meo_common.h"
+#include "train_inbetween.hpp"
 #include "train_usage.hpp"
 
 namespace {
@@ -42,11 +43,14 @@ int main(int argc, char** argv) {
   cli::set_option_error_hook([](FILE* out) { std::fprintf(out, "\n%s", cli::kTrainUsage); });
   if (!cli::parse_args(argc - 1, argv + 1, {},
                        {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
-                        "threads", "dropout", "loss", "limb-share"},
+                        "threads", "dropout", "loss", "limb-share", "kernel", "data-fraction", "position-weight",
+                        "velocity-weight", "skeleton", "mocap"},
                        &args)) {
     return 2;
   }
   if (!args.has("data") || !args.has("output")) return usage();
+  // The residual in-betweener has its own trainer (tools/train_inbetween.cpp).
+  if (args.get("role") == "inbetween") return cli::train_inbetween(args);
   double steps = 2000, batch = 64, lr = 2e-4, width = 256, layers = 4, every = 100, seed = 1, threads = 0, dropout = 0,
          limb_share = 0;
   for (auto [name, v] : {std::pair<const char*, double*>{"steps", &steps},
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
   }
   diffusion::Role role = diffusion::Role::kAll;
   if (args.has("role") && !diffusion::parse_role(args.get("role"), &role)) {
-    std::fprintf(stderr, "meo: --role must be root, body or all, not \"%s\"\n", args.get("role").c_str());
+    std::fprintf(stderr, "meo: --role must be root, body, all or inbetween, not \"%s\"\n", args.get("role").c_str());
     return 2;
   }
   if (threads > 0) diffusion::set_threads(static_cast<int>(threads));

@@ -1,6 +1,6 @@
 # The diffusion infill (issue 4), as a module loaded on first use (issue 16, docs/ARCHITECTURE.md).
 # meo_diffusion_data: the dataset builder; needs only the core (the CLI links it without libtorch).
-add_library(meo_diffusion_data STATIC dataset.cpp)
+add_library(meo_diffusion_data STATIC dataset.cpp gap_sample.cpp overlay.cpp)
 target_include_directories(meo_diffusion_data PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(meo_diffusion_data PUBLIC meo_core PRIVATE nlohmann_json::nlohmann_json)
 meo_warnings(meo_diffusion_data)
@@ -21,7 +21,7 @@ meo_warnings(meo_diffusion_sidecar)
 # meo_diffusion: the models (libtorch). Only these files of the project may include torch; they are
 # linked into the module, the trainer, the benches and the diffusion tests, never into libmeo.
 if(MEO_WITH_TORCH)
-  add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp)
+  add_library(meo_diffusion STATIC denoiser.cpp diffusion_infiller.cpp residual_inbetweener.cpp residual_infiller.cpp)
   target_link_libraries(meo_diffusion PUBLIC meo_diffusion_data nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})
   # Where a model is found without configuration (default_model_dir): beside the library
   # (<libdir>/MEO_LIBDIR_TO_DATADIR/meo/models: "../share" for lib, "../../share" for

@@ -15,6 +15,7 @@
 #include "meo/core/resample.hpp"
 #include "meo/diffusion/dataset.hpp"
 #include "meo/diffusion/model_file.hpp"
+#include "meo/diffusion/overlay.hpp"
 #include "meo/diffusion/sidecar.hpp"
 
 namespace meo::diffusion {
@@ -84,11 +85,6 @@ Status load_role(const fs::path& dir, Role role, std::unique_ptr<Denoiser>* out,
   }
   *meta = std::move(*read);
   return Status::Ok();
-}
-
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
 }
 
 }  // namespace
@@ -219,21 +215,8 @@ Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
   Motion D = *s20;
 
   // Known 20 fps samples: outside the windows, and the two around every keyframe and preserved frame.
-  std::vector<char> known(static_cast<size_t>(N), 1);
   auto sample_of = [&](int frame) { return frame / fps * mfps; };
-  for (const Window& w : c.windows) {
-    const double a = w.open_start ? -1.0 : sample_of(w.first - 1), b = w.open_end ? N + 1.0 : sample_of(w.last + 1);
-    for (int i = std::max(0, static_cast<int>(std::floor(a)) + 1); i < N && i < b; ++i)
-      known[static_cast<size_t>(i)] = 0;
-  }
-  for (const auto* frames : {&c.keyframes, &c.preserved}) {
-    for (int f : *frames) {
-      const double u = sample_of(f);
-      for (int i : {static_cast<int>(std::floor(u)), static_cast<int>(std::ceil(u))}) {
-        if (i >= 0 && i < N) known[static_cast<size_t>(i)] = 1;
-      }
-    }
-  }
+  std::vector<char> known = known_samples(c, fps, mfps, N);
 
   // What the edit moved, from the spline solution against the source: per window its root, and
   // which limbs anywhere. Where a window's root did not move (an arm edit, say), the spline's root is
@@ -324,38 +307,7 @@ Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
 
   // Lay the 20 fps difference from the spline over the spline at the clip's rate, faded in over
   // 0.1 s from every known frame so seams, keyframes and preserved frames stay exact and smooth.
-  Motion result = S;
-  const int joints = S.joint_count();
-  const double ramp = std::max(1.0, 0.1 * fps);
-  for (const Window& w : c.windows) {
-    std::vector<int> anchors;
-    if (!w.open_start) anchors.push_back(w.first - 1);
-    if (!w.open_end) anchors.push_back(w.last + 1);
-    for (const auto* frames : {&c.keyframes, &c.preserved}) {
-      for (int f : *frames) {
-        if (f >= w.first && f <= w.last) anchors.push_back(f);
-      }
-    }
-    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
-      double dist = 1e9;
-      for (int a : anchors) dist = std::min(dist, std::abs(static_cast<double>(f - a)));
-      const double weight = smoothstep(dist / ramp);
-      if (weight <= 0) continue;
-      const double u = std::clamp(sample_of(f), 0.0, N - 1.0);
-      const int i0 = static_cast<int>(std::floor(u)), i1 = std::min(N - 1, i0 + 1);
-      const double a = u - i0;
-      for (int j = 0; j < joints; ++j) {
-        const Quat r0 = s20->rotation(i0, j).conjugate() * D.rotation(i0, j);
-        const Quat r1 = s20->rotation(i1, j).conjugate() * D.rotation(i1, j);
-        const Quat r = slerp(Quat::Identity(), slerp(r0, r1, a), weight);
-        result.rotation(f, j) = (S.rotation(f, j) * r).normalized();
-      }
-      const Vec3 d0 = D.root_translation(i0) - s20->root_translation(i0);
-      const Vec3 d1 = D.root_translation(i1) - s20->root_translation(i1);
-      result.set_root_translation(f, S.root_translation(f) + weight * ((1 - a) * d0 + a * d1));
-    }
-  }
-  return result;
+  return lay_difference(c, S, *s20, D, mfps);
 }
 
 }  // namespace meo::diffusion
