@@ -8,13 +8,18 @@
 // truth, foot skating and ground penetration, FID_g / FID_k of the gap excerpts against the truth's;
 // a paired bootstrap over the gaps gives the 95% interval of the learned/spline joint-error ratio.
 // Then the latency of inbetween_source on whole clips (the `meo inbetween` path without file I/O).
+// The residual in-betweener (docs/DIFFUSION.md, "Residual in-betweener") is a row too, with its own
+// ratio and interval, when its model (inbetween.json) is found; and the mean horizontal speed of the
+// feet on the ground (m/s, the truth's beside it) for every row.
 // Usage: inbetween_bench [--split holdout|train] [--every N] (every Nth file of the split)
 //                        [--model-dir DIR] [--steps N] [--guide W] [--draws N] [--mocap DIR]
+//                        [--residual-dir DIR]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,17 +31,44 @@
 #include "meo/core/metrics/masked_gap.hpp"
 #include "meo/core/metrics/motion_features.hpp"
 #include "meo/core/resample.hpp"
+#include "meo/core/rig/canonical_body.hpp"
 #include "meo/core/rig/retarget.hpp"
 #include "meo/diffusion/dataset.hpp"
 #include "meo/diffusion/diffusion_infiller.hpp"
+#include "meo/diffusion/residual_infiller.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 struct Metrics {
-  double joint = 0, rotation = 0, velocity = 0, acceleration = 0, skating = 0, penetration = 0;
+  double joint = 0, rotation = 0, velocity = 0, acceleration = 0, skating = 0, penetration = 0, foot_speed = 0;
 };
+
+// Mean horizontal speed (m/s) of the lower of ankle and toe on the frames a foot is on the ground
+// (within 5 cm of the excerpt's lowest foot point), as foot_skating counts contacts.
+double ground_foot_speed(const meo::Motion& m) {
+  using namespace meo::canonical;
+  const int n = m.frame_count();
+  const auto pos = meo::compute_world_positions(m, 0, n);
+  auto at = [&](int f, int j) { return pos[static_cast<size_t>(f) * kJointCount + static_cast<size_t>(j)]; };
+  double floor = 1e9, sum = 0;
+  int contacts = 0;
+  for (int f = 0; f < n; ++f) {
+    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) floor = std::min(floor, at(f, j).y());
+  }
+  for (int f = 1; f < n; ++f) {
+    for (auto [ankle, toe] : {std::pair<int, int>{kLeftAnkle, kLeftFoot}, {kRightAnkle, kRightFoot}}) {
+      const int low = at(f, toe).y() < at(f, ankle).y() ? toe : ankle;
+      if (at(f, low).y() - floor > 0.05) continue;
+      meo::Vec3 d = at(f, low) - at(f - 1, low);
+      d.y() = 0;
+      sum += d.norm() * m.fps();
+      ++contacts;
+    }
+  }
+  return contacts ? sum / contacts : 0.0;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -93,6 +125,7 @@ Metrics measure(const meo::Motion& truth, const meo::Motion& m, const meo::GapFr
   r.penetration = pen / (g.to - g.from - 1);
   auto excerpt = meo::clip(m, g.from, g.to - g.from + 1);
   r.skating = excerpt.ok() ? meo::foot_skating(*excerpt) : 0;
+  r.foot_speed = excerpt.ok() ? ground_foot_speed(*excerpt) : 0;
   return r;
 }
 
@@ -113,13 +146,15 @@ struct Gap {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mocap = MEO_MOCAP_DIR, model_dir, split = "holdout";
+  std::string mocap = MEO_MOCAP_DIR, model_dir, split = "holdout", residual_dir;
   int steps = 0, draws = 1000, every = 1;
   double guide = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--model-dir" && i + 1 < argc) {
       model_dir = argv[++i];
+    } else if (a == "--residual-dir" && i + 1 < argc) {
+      residual_dir = argv[++i];
     } else if (a == "--mocap" && i + 1 < argc) {
       mocap = argv[++i];
     } else if (a == "--split" && i + 1 < argc) {
@@ -135,7 +170,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: inbetween_bench [--split holdout|train] [--every N] [--model-dir DIR] [--steps N] "
-                   "[--guide W] [--draws N] [--mocap DIR]\n");
+                   "[--guide W] [--draws N] [--mocap DIR] [--residual-dir DIR]\n");
       return 2;
     }
   }
@@ -204,6 +239,10 @@ int main(int argc, char** argv) {
   one.steps = 1;
   one.guide_weight = 0;  // with the full guide weight a single step returns the guide (the spline) itself
   meo::diffusion::DiffusionInfiller learned(*model, def), learned1(*model, one);
+  auto residual_model = meo::diffusion::shared_residual_model(residual_dir);
+  if (!residual_model.ok()) std::printf("(no residual in-betweener: %s)\n\n", residual_model.status().message().c_str());
+  std::unique_ptr<meo::diffusion::ResidualInfiller> residual;
+  if (residual_model.ok()) residual = std::make_unique<meo::diffusion::ResidualInfiller>(*residual_model);
   char learned_name[96];
   std::snprintf(learned_name, sizeof learned_name, "learned, %d steps%s", def.steps,
                 def.guide_weight == 1.0 ? "" : (", guide " + std::to_string(def.guide_weight).substr(0, 4)).c_str());
@@ -214,13 +253,14 @@ int main(int argc, char** argv) {
   std::printf(
       "| gap | key | method | joint error (m) | rotation error (rad) | velocity error (m/s) | acceleration error "
       "(m/s^2) "
-      "| foot skating (truth) | ground penetration (mm) | FID_g | FID_k | infill median ms |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "| foot skating (truth) | foot speed on the ground, m/s (truth) | ground penetration (mm) | FID_g | FID_k "
+      "| infill median ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Summary {
     double length;
     int key;
     size_t n;
-    double ratio, low, high, ratio1, low1, high1;
+    double ratio, low, high, ratio1, low1, high1, ratio_r = -1, low_r = -1, high_r = -1;
   };
   std::vector<Summary> summary;
   for (size_t li = 0; li < lengths.size(); ++li) {
@@ -231,6 +271,7 @@ int main(int argc, char** argv) {
                                      {"spline", &spline, 0},
                                      {learned_name, &learned, 0},
                                      {"learned, 1 step (guide 0)", &learned1, 0}};
+      if (residual) methods.push_back({"residual in-betweener", residual.get(), 0});
       std::vector<meo::Motion> truth_excerpts;
       Metrics truth_metrics;
       for (const Gap& g : set) {
@@ -238,6 +279,7 @@ int main(int argc, char** argv) {
         const Metrics t = measure(g.truth, g.truth, g.frames);
         truth_metrics.skating += t.skating / static_cast<double>(set.size());
         truth_metrics.penetration += t.penetration / static_cast<double>(set.size());
+        truth_metrics.foot_speed += t.foot_speed / static_cast<double>(set.size());
         for (Method& mth : methods) {
           meo::Motion out;
           if (mth.infiller) {
@@ -271,15 +313,19 @@ int main(int argc, char** argv) {
           mean.acceleration += w * x.acceleration;
           mean.skating += w * x.skating;
           mean.penetration += w * x.penetration;
+          mean.foot_speed += w * x.foot_speed;
         }
         std::vector<const meo::Motion*> set_ptr;
         for (const auto& m : mth.excerpts) set_ptr.push_back(&m);
         const auto fg = meo::fid_geometric(set_ptr, ref), fk = meo::fid_kinetic(set_ptr, ref);
         char ms[32] = "-";
         if (!mth.ms.empty()) std::snprintf(ms, sizeof ms, "%.1f", median(mth.ms));
-        std::printf("| %s | %s | %s | %.4f | %.4f | %.3f | %.2f | %.3f (%.3f) | %.1f (%.1f) | %.3f | %.1f | %s |\n",
-                    gap_name, key ? "middle" : "none", mth.name.c_str(), mean.joint, mean.rotation, mean.velocity,
-                    mean.acceleration, mean.skating, truth_metrics.skating, 1000 * mean.penetration,
+        std::printf(
+            "| %s | %s | %s | %.4f | %.4f | %.3f | %.2f | %.3f (%.3f) | %.3f (%.3f) | %.1f (%.1f) | %.3f | %.1f | %s "
+            "|\n",
+            gap_name, key ? "middle" : "none", mth.name.c_str(), mean.joint, mean.rotation, mean.velocity,
+            mean.acceleration, mean.skating, truth_metrics.skating, mean.foot_speed, truth_metrics.foot_speed,
+            1000 * mean.penetration,
                     1000 * truth_metrics.penetration, fg.ok() ? *fg : -1, fk.ok() ? *fk : -1, ms);
       }
       // Paired bootstrap over the gaps: mean learned joint error / mean spline joint error.
@@ -311,6 +357,7 @@ int main(int argc, char** argv) {
       if (!set.empty()) {
         boot(methods[3], methods[2], &s.ratio, &s.low, &s.high);
         boot(methods[4], methods[2], &s.ratio1, &s.low1, &s.high1);
+        if (residual) boot(methods[5], methods[2], &s.ratio_r, &s.low_r, &s.high_r);
       }
       summary.push_back(s);
     }
@@ -318,39 +365,44 @@ int main(int argc, char** argv) {
   std::printf(
       "\nLearned / spline mean joint error in the gap, paired bootstrap over the gaps (%d draws), 95%% interval:\n\n"
       "| gap | key | gaps | %s | 95%% interval | learned, 1 step (guide 0) | 95%% interval "
-      "|\n|---|---|---|---|---|---|---|\n",
+      "| residual in-betweener | 95%% interval |\n|---|---|---|---|---|---|---|---|---|\n",
       draws, learned_name);
   for (const Summary& s : summary) {
-    std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length,
-                s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1);
+    std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length,
+                s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1, s.ratio_r,
+                s.low_r, s.high_r);
   }
   // Latency: inbetween_source (infill on the canonical body and back onto the clip's own rig) for
   // a 2 s gap at the middle of whole clips.
   std::printf(
       "\nLatency of a 2 s gap through inbetween_source on whole clips (the `meo inbetween` path without "
       "reading and writing files), median of 5 runs per clip:\n\n| clip | frames | spline ms | %s ms "
-      "|\n|---|---|---|---|\n",
+      "| residual ms |\n|---|---|---|---|---|\n",
       learned_name);
-  std::vector<double> all_s, all_l;
+  std::vector<double> all_s, all_l, all_r;
   for (const Whole& w : whole) {
     const double fps = w.source.fps(), mid = w.source.duration() / 2;
     auto g = meo::resolve_gap(fps, w.source.frame_count(), mid - 1, mid + 1, {});
     if (!g.ok()) continue;
-    std::vector<double> ts, tl;
+    std::vector<double> ts, tl, tr;
     for (int rep = 0; rep < 5; ++rep) {
-      for (int which = 0; which < 2; ++which) {
-        meo::Infiller& inf = which ? static_cast<meo::Infiller&>(learned) : spline;
+      for (int which = 0; which < (residual ? 3 : 2); ++which) {
+        meo::Infiller& inf = which == 2   ? static_cast<meo::Infiller&>(*residual)
+                             : which == 1 ? static_cast<meo::Infiller&>(learned)
+                                          : spline;
         const auto t0 = Clock::now();
         auto r = meo::inbetween_source(w.source, w.canon.motion, w.canon.binding, *g, inf);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         if (!r.ok()) return 1;
-        (which ? tl : ts).push_back(ms);
+        (which == 2 ? tr : which == 1 ? tl : ts).push_back(ms);
       }
     }
     all_s.insert(all_s.end(), ts.begin(), ts.end());
     all_l.insert(all_l.end(), tl.begin(), tl.end());
-    std::printf("| %s | %d | %.1f | %.1f |\n", w.name.c_str(), w.source.frame_count(), median(ts), median(tl));
+    all_r.insert(all_r.end(), tr.begin(), tr.end());
+    std::printf("| %s | %d | %.1f | %.1f | %.1f |\n", w.name.c_str(), w.source.frame_count(), median(ts), median(tl),
+                median(tr));
   }
-  std::printf("| all | | %.1f | %.1f |\n", median(all_s), median(all_l));
+  std::printf("| all | | %.1f | %.1f | %.1f |\n", median(all_s), median(all_l), median(all_r));
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "meo/diffusion/diffusion_infiller.hpp"
+#include "meo/diffusion/residual_infiller.hpp"
 
 namespace meo::diffusion {
 namespace {
@@ -113,9 +114,20 @@ std::string module_describe(const DiffusionModel& m) {
 
 std::string module_default_model_dir() { return default_model_dir(); }
 
+Expected<std::shared_ptr<Infiller>> module_make_residual_infiller(const std::string& dir) {
+  try {
+    std::lock_guard<std::mutex> lock(load_mutex());
+    auto model = shared_residual_model(dir);
+    if (!model.ok()) return model.status();
+    return std::shared_ptr<Infiller>(std::make_shared<ResidualInfiller>(*model));
+  } catch (const std::exception& e) {
+    return Status(StatusCode::kInternal, "residual in-betweener: " + std::string(e.what()).substr(0, 300));
+  }
+}
+
 const DiffusionModule kModule = {MEO_DIFFUSION_MODULE_ABI, forward_log,         module_load_model,
                                  module_load_model_memory, module_shared_model, module_default_model_dir,
-                                 module_make_infiller,     module_describe};
+                                 module_make_infiller,     module_describe,     module_make_residual_infiller};
 
 }  // namespace
 }  // namespace meo::diffusion

@@ -14,6 +14,15 @@ Expected<std::shared_ptr<Infiller>> diffusion_infiller(const std::string& dir, i
   return (*module)->make_infiller(*model, steps);
 }
 
+// The residual in-betweener (docs/DIFFUSION.md, "Residual in-betweener") from the module.
+Expected<std::shared_ptr<Infiller>> residual_infiller(const std::string& dir) {
+  auto module = diffusion_module();
+  if (!module.ok()) return Status(module.status().code(), "infiller \"residual\": " + module.status().message());
+  auto r = (*module)->make_residual_infiller(dir);
+  if (!r.ok()) return Status(r.status().code(), "infiller \"residual\": " + r.status().message());
+  return r;
+}
+
 Status check_steps(int steps) {
   if (steps < 0 || steps > 1000) {
     return InvalidArgument("diffusion steps must be between 0 (the default) and 1000, got " + std::to_string(steps));
@@ -22,8 +31,9 @@ Status check_steps(int steps) {
 }
 
 Status check_kind(const std::string& kind) {
-  if (kind != "auto" && kind != "diffusion" && kind != "spline") {
-    return InvalidArgument("infiller must be auto, diffusion or spline, not \"" + kind + "\"");
+  if (kind != "auto" && kind != "diffusion" && kind != "spline" && kind != "residual") {
+    return InvalidArgument("infiller must be auto, diffusion or spline, or residual (the in-betweener), not \"" +
+                           kind + "\"");
   }
   return Status::Ok();
 }
@@ -36,6 +46,7 @@ Expected<std::shared_ptr<Infiller>> make_infiller(const std::string& kind, const
   // "auto" is the spline: on gaps with the truth known the learned infill is level with it, not
   // ahead (docs/BENCHMARKS.md, "In-betweening"), so meo does not load libtorch unasked.
   if (kind == "spline" || kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
+  if (kind == "residual") return residual_infiller(model_dir);
   auto d = diffusion_infiller(model_dir, steps);
   if (!d.ok()) return Status(d.status().code(), "infiller \"diffusion\": " + d.status().message());
   return d;
@@ -45,6 +56,7 @@ Expected<std::shared_ptr<Infiller>> make_model_infiller(const std::string& kind,
   if (Status s = check_steps(steps); !s.ok()) return s;
   if (Status s = check_kind(kind); !s.ok()) return s;
   if (kind == "spline" || kind == "auto") return std::shared_ptr<Infiller>(std::make_shared<SplineInfiller>());
+  if (kind == "residual") return residual_infiller("");
   auto module = diffusion_module();
   if (!module.ok()) return module.status();
   return (*module)->make_infiller(std::move(model), steps);

@@ -43,6 +43,9 @@ struct DiffusionModule {
   Expected<std::shared_ptr<Infiller>> (*make_infiller)(ModelPtr model, int steps);
   // JSON: folder, fps, frames, training steps, feature width.
   std::string (*describe)(const DiffusionModel& model);
+  // The residual in-betweener (meo/diffusion/residual_infiller.hpp) on the model in `dir` (empty:
+  // the first model folder holding inbetween.json), loaded once per folder per process.
+  Expected<std::shared_ptr<Infiller>> (*make_residual_infiller)(const std::string& dir);
 };
 
 // The ABI string this build expects (MEO_DIFFUSION_MODULE_ABI from CMake).
