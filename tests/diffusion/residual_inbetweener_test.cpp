@@ -137,5 +137,60 @@ TEST(ResidualInbetweener, MissingOrDamagedModelIsAClearError) {
   fs::remove_all(dir);
 }
 
+// A fixed set of holdout gaps (1 s and 2 s, every 4 s of every holdout clip, with the real pose keyed
+// at the middle and without a key), filled by the shipped model and by the spline.
+TEST(ResidualInbetweener, ShippedModelOnHoldoutGaps) {
+  auto model = shared_residual_model("");
+  ASSERT_TRUE(model.ok()) << model.status().message();
+  ResidualInfiller residual(*model);
+  SplineInfiller spline;
+  double sum_residual = 0, sum_spline = 0;
+  int gaps = 0;
+  for (const auto& row : test::read_manifest()) {
+    if (row.split != "holdout") continue;
+    BvhReadOptions ro;
+    ro.fps_override = row.true_fps;
+    auto src = read_bvh_file(row.path, ro);
+    ASSERT_TRUE(src.ok()) << src.status().message();
+    auto canon = retarget_to_canonical(*src);
+    ASSERT_TRUE(canon.ok()) << canon.status().message();
+    const Motion& m = canon->motion;
+    const int ctx = static_cast<int>(std::lround(m.fps()));
+    for (double seconds : {1.0, 2.0}) {
+      const int len = static_cast<int>(std::lround(seconds * m.fps()));
+      for (int from = canon->binding.lead_in_frames + ctx; from + len + ctx < m.frame_count();
+           from += static_cast<int>(std::lround(4 * m.fps()))) {
+        auto ex = clip(m, from - ctx, len + 2 * ctx + 1);
+        ASSERT_TRUE(ex.ok());
+        for (bool key : {false, true}) {
+          GapFrames g{ctx, ctx + len, {}};
+          if (key) g.keys = {ctx + len / 2};
+          // The infill itself (before inbetween_canonical restores anything) keeps every frame
+          // outside the gap, and the ends, bit for bit.
+          auto gap = make_inbetween_gap(*ex, g);
+          ASSERT_TRUE(gap.ok());
+          auto raw = residual.infill(gap->constraints());
+          ASSERT_TRUE(raw.ok()) << raw.status().message();
+          for (int f = 0; f < ex->frame_count(); ++f) {
+            if (f <= g.from || f >= g.to) ASSERT_TRUE(same_frame(*raw, *ex, f)) << row.path << " frame " << f;
+          }
+          auto a = inbetween_canonical(*ex, g, residual), b = inbetween_canonical(*ex, g, spline);
+          ASSERT_TRUE(a.ok() && b.ok());
+          for (int k : g.keys) EXPECT_TRUE(same_frame(*a, *ex, k));
+          const Window inside{g.from + 1, g.to - 1};
+          sum_residual += gap_joint_error(*ex, *a, inside);
+          sum_spline += gap_joint_error(*ex, *b, inside);
+          ++gaps;
+        }
+      }
+    }
+  }
+  ASSERT_GT(gaps, 40);
+  const double ratio = sum_residual / sum_spline;
+  std::printf("residual/spline mean joint error on %d holdout gaps: %.4f (%.4f m against %.4f m)\n", gaps, ratio,
+              sum_residual / gaps, sum_spline / gaps);
+  EXPECT_LT(ratio, 1.0) << "the shipped in-betweener no longer beats the spline on these gaps";
+}
+
 }  // namespace
 }  // namespace meo::diffusion
