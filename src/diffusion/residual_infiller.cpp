@@ -139,7 +139,36 @@ Expected<Motion> ResidualInfiller::infill_gaps(const ConstraintSet& c) {
   SplineInfiller spline;
   auto filled = spline.infill(c);
   if (!filled.ok() || c.windows.empty() || !c.motion_unknown) return filled;
-  const Motion& S = *filled;
+  // Only the stretch around the windows (1.5 s beyond them, more than a chunk's context) is
+  // resampled and infilled: the cost follows the gap, not the clip's length.
+  Motion& S = *filled;
+  const double fps = S.fps();
+  const int pad = static_cast<int>(std::ceil(1.5 * fps));
+  const int first = std::max(0, c.windows.front().first - pad);
+  const int last = std::min(S.frame_count() - 1, c.windows.back().last + pad);
+  ConstraintSet local = c;
+  for (Window& w : local.windows) w = {w.first - first, w.last - first, w.open_start, w.open_end};
+  for (auto* frames : {&local.keyframes, &local.preserved}) {
+    std::vector<int> kept;
+    for (int f : *frames) {
+      if (f >= first && f <= last) kept.push_back(f - first);
+    }
+    *frames = kept;
+  }
+  auto stretch = clip(S, first, last - first + 1);
+  if (!stretch.ok()) return stretch.status();
+  auto done = infill_stretch(local, *stretch);
+  if (!done.ok()) return done.status();
+  for (const Window& w : local.windows) {
+    for (int f = std::max(0, w.first); f <= std::min(done->frame_count() - 1, w.last); ++f) {
+      for (int j = 0; j < S.joint_count(); ++j) S.rotation(f + first, j) = done->rotation(f, j);
+      S.set_root_translation(f + first, done->root_translation(f));
+    }
+  }
+  return filled;
+}
+
+Expected<Motion> ResidualInfiller::infill_stretch(const ConstraintSet& c, const Motion& S) {
   const ResidualModel& model = *model_;
   const double fps = S.fps(), mfps = model.fps;
   auto s20 = resample(S, mfps);

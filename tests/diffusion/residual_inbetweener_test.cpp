@@ -172,7 +172,9 @@ TEST(ResidualInbetweener, ShippedModelOnHoldoutGaps) {
           auto raw = residual.infill(gap->constraints());
           ASSERT_TRUE(raw.ok()) << raw.status().message();
           for (int f = 0; f < ex->frame_count(); ++f) {
-            if (f <= g.from || f >= g.to) ASSERT_TRUE(same_frame(*raw, *ex, f)) << row.path << " frame " << f;
+            if (f <= g.from || f >= g.to) {
+              ASSERT_TRUE(same_frame(*raw, *ex, f)) << row.path << " frame " << f;
+            }
           }
           auto a = inbetween_canonical(*ex, g, residual), b = inbetween_canonical(*ex, g, spline);
           ASSERT_TRUE(a.ok() && b.ok());

@@ -1,5 +1,5 @@
 // The residual in-betweener as an Infiller (docs/DIFFUSION.md, "Residual in-betweener";
-// docs/ARCHITECTURE.md section 12). For a gap (a constraint set whose motion is unknown, as
+// docs/ARCHITECTURE.md section 14). For a gap (a constraint set whose motion is unknown, as
 // `meo inbetween` builds it) the spline solution is computed, resampled to the model's 20 fps, and
 // each window's gap gets one chunk with up to 1 s of known motion on each side, canonicalised and
 // normalised like the training windows; the network adds its residual on the unknown samples, and
@@ -42,6 +42,8 @@ class ResidualInfiller : public Infiller {
 
  private:
   Expected<Motion> infill_gaps(const ConstraintSet& constraints);
+  // The network on `stretch`, the spline solution around the windows, with `constraints` on it.
+  Expected<Motion> infill_stretch(const ConstraintSet& constraints, const Motion& stretch);
   std::shared_ptr<const ResidualModel> model_;
 };
 
