@@ -153,13 +153,14 @@ const std::vector<Command> kCommands = {
      cmd_serve},
     {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
      "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
-     "               [--infiller auto|diffusion|spline] [--model-dir DIR] [--steps N] [--canonical]\n"
+     "               [--infiller auto|diffusion|spline|residual] [--model-dir DIR] [--steps N] [--canonical]\n"
      "               [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
      "  Regenerates the frames strictly between --from and --to (seconds); frames outside the gap\n"
      "  and the frames at each --key (seconds, inside the gap; repeat it or give S,S,...) are kept\n"
      "  bit-identical.\n"
-     "  --infiller auto|diffusion|spline  auto (default): the spline; diffusion: the learned infill\n"
-     "  --model-dir DIR  the diffusion model folder;  --steps N  DDIM steps (0: the model's own)\n"
+     "  --infiller auto|diffusion|spline|residual  auto (default): the spline; diffusion: the learned\n"
+     "                   infill; residual: the residual in-betweener (models/inbetween.pt/.json)\n"
+     "  --model-dir DIR  the model folder;  --steps N  DDIM steps (0: the model's own)\n"
      "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
      cmd_inbetween},
     {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
