@@ -143,6 +143,33 @@ struct Gap {
   meo::GapFrames frames;
 };
 
+// Paired bootstrap over gaps of sum(a) / sum(b): the point and the 95% interval.
+void ratio_interval(const std::vector<double>& a, const std::vector<double>& b, int draws, double* point, double* lo,
+                    double* hi) {
+  const size_t n = a.size();
+  double sa = 0, sb = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sa += a[i];
+    sb += b[i];
+  }
+  *point = sa / std::max(1e-12, sb);
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<size_t> pick(0, n - 1);
+  std::vector<double> r;
+  for (int d = 0; d < draws; ++d) {
+    double x = 0, y = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const size_t k = pick(rng);
+      x += a[k];
+      y += b[k];
+    }
+    r.push_back(x / std::max(1e-12, y));
+  }
+  std::sort(r.begin(), r.end());
+  *lo = r[static_cast<size_t>(0.025 * (r.size() - 1))];
+  *hi = r[static_cast<size_t>(0.975 * (r.size() - 1))];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,6 +290,8 @@ int main(int argc, char** argv) {
     double ratio, low, high, ratio1, low1, high1, ratio_r = -1, low_r = -1, high_r = -1;
   };
   std::vector<Summary> summary;
+  // Per gap length, both key settings pooled: the residual's and the spline's joint errors.
+  std::vector<std::vector<double>> pooled_residual(lengths.size()), pooled_spline(lengths.size());
   for (size_t li = 0; li < lengths.size(); ++li) {
     for (int key = 0; key < 2; ++key) {
       const auto& set = gaps[li][static_cast<size_t>(key)];
@@ -358,6 +387,10 @@ int main(int argc, char** argv) {
         boot(methods[3], methods[2], &s.ratio, &s.low, &s.high);
         boot(methods[4], methods[2], &s.ratio1, &s.low1, &s.high1);
         if (residual) boot(methods[5], methods[2], &s.ratio_r, &s.low_r, &s.high_r);
+        for (size_t i = 0; residual && i < set.size(); ++i) {
+          pooled_residual[li].push_back(methods[5].per_gap[i].joint);
+          pooled_spline[li].push_back(methods[2].per_gap[i].joint);
+        }
       }
       summary.push_back(s);
     }
@@ -371,6 +404,16 @@ int main(int argc, char** argv) {
     std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length,
                 s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1, s.ratio_r,
                 s.low_r, s.high_r);
+  }
+  if (residual) {
+    std::printf("\nResidual in-betweener / spline per gap length, with and without the key pooled (%d draws):\n\n"
+                "| gap | gaps | ratio | 95%% interval |\n|---|---|---|---|\n",
+                draws);
+    for (size_t li = 0; li < lengths.size(); ++li) {
+      double p = 0, lo = 0, hi = 0;
+      if (!pooled_spline[li].empty()) ratio_interval(pooled_residual[li], pooled_spline[li], draws, &p, &lo, &hi);
+      std::printf("| %.1f s | %zu | %.3f | [%.3f, %.3f] |\n", lengths[li], pooled_spline[li].size(), p, lo, hi);
+    }
   }
   // Latency: inbetween_source (infill on the canonical body and back onto the clip's own rig) for
   // a 2 s gap at the middle of whole clips.

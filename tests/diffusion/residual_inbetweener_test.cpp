@@ -1,7 +1,7 @@
 // The residual in-betweener (docs/DIFFUSION.md, "Residual in-betweener"): gap samples give the
 // network the engine's own spline fill; an untrained network returns the spline; the shipped model
-// keeps every frame outside the gap and the keys bit for bit, loads and runs on holdout gaps; a
-// missing or damaged model is a clear error.
+// keeps every frame outside the gap and the keys bit for bit and, on a fixed set of holdout gaps,
+// has at most 0.90 times the spline's mean joint error; a missing or damaged model is a clear error.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -191,7 +191,9 @@ TEST(ResidualInbetweener, ShippedModelOnHoldoutGaps) {
   const double ratio = sum_residual / sum_spline;
   std::printf("residual/spline mean joint error on %d holdout gaps: %.4f (%.4f m against %.4f m)\n", gaps, ratio,
               sum_residual / gaps, sum_spline / gaps);
-  EXPECT_LT(ratio, 1.0) << "the shipped in-betweener no longer beats the spline on these gaps";
+  // Issue 26: the test fails when the shipped model's ratio exceeds 0.90 (docs/BENCHMARKS.md,
+  // "Residual in-betweener", has the bench's 402 gaps).
+  EXPECT_LE(ratio, 0.90) << "the shipped in-betweener is not 10% better than the spline on these gaps";
 }
 
 }  // namespace
