@@ -36,11 +36,12 @@ std::vector<char> known_samples(const ConstraintSet& c, double fps, double mfps,
   return known;
 }
 
-Motion lay_difference(const ConstraintSet& c, const Motion& S, const Motion& s20, const Motion& D, double mfps) {
+Motion lay_difference(const ConstraintSet& c, const Motion& S, const Motion& s20, const Motion& D, double mfps,
+                      double ramp_seconds) {
   Motion result = S;
   const int joints = S.joint_count(), n = S.frame_count(), N = s20.frame_count();
   const double fps = S.fps();
-  const double ramp = std::max(1.0, 0.1 * fps);
+  const double ramp = std::max(1.0, ramp_seconds * fps);
   for (const Window& w : c.windows) {
     std::vector<int> anchors;
     if (!w.open_start) anchors.push_back(w.first - 1);

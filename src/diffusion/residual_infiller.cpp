@@ -197,7 +197,11 @@ Expected<Motion> ResidualInfiller::infill_stretch(const ConstraintSet& c, const 
       D.set_root_translation(s, decoded.root_translation(s - start));
     }
   }
-  return lay_difference(c, S, *s20, D, mfps);
+  // No fade beyond the known frames themselves: the net was trained to meet them (its loss counts
+  // the velocity into and out of every known frame). On the train split's validation gaps
+  // (docs/BENCHMARKS.md, "Residual in-betweener") this was a little better in joint, velocity and
+  // acceleration error on every row than the diffusion infill's 0.1 s fade.
+  return lay_difference(c, S, *s20, D, mfps, 0.0);
 }
 
 }  // namespace meo::diffusion

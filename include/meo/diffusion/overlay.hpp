@@ -17,8 +17,10 @@ namespace meo::diffusion {
 std::vector<char> known_samples(const ConstraintSet& c, double fps, double model_fps, int samples);
 
 // `spline` at the clip's rate, `spline_resampled` its resampling to `model_fps`, `filled` that
-// with the model's samples: the spline with the difference laid over it inside the windows.
+// with the model's samples: the spline with the difference laid over it inside the windows, faded
+// in over `ramp_seconds` from every known frame (at least one frame: the known frames themselves
+// are never changed).
 Motion lay_difference(const ConstraintSet& c, const Motion& spline, const Motion& spline_resampled,
-                      const Motion& filled, double model_fps);
+                      const Motion& filled, double model_fps, double ramp_seconds = 0.1);
 
 }  // namespace meo::diffusion
