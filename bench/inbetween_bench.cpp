@@ -267,7 +267,8 @@ int main(int argc, char** argv) {
   one.guide_weight = 0;  // with the full guide weight a single step returns the guide (the spline) itself
   meo::diffusion::DiffusionInfiller learned(*model, def), learned1(*model, one);
   auto residual_model = meo::diffusion::shared_residual_model(residual_dir);
-  if (!residual_model.ok()) std::printf("(no residual in-betweener: %s)\n\n", residual_model.status().message().c_str());
+  if (!residual_model.ok())
+    std::printf("(no residual in-betweener: %s)\n\n", residual_model.status().message().c_str());
   std::unique_ptr<meo::diffusion::ResidualInfiller> residual;
   if (residual_model.ok()) residual = std::make_unique<meo::diffusion::ResidualInfiller>(*residual_model);
   char learned_name[96];
@@ -354,8 +355,7 @@ int main(int argc, char** argv) {
             "|\n",
             gap_name, key ? "middle" : "none", mth.name.c_str(), mean.joint, mean.rotation, mean.velocity,
             mean.acceleration, mean.skating, truth_metrics.skating, mean.foot_speed, truth_metrics.foot_speed,
-            1000 * mean.penetration,
-                    1000 * truth_metrics.penetration, fg.ok() ? *fg : -1, fk.ok() ? *fk : -1, ms);
+            1000 * mean.penetration, 1000 * truth_metrics.penetration, fg.ok() ? *fg : -1, fk.ok() ? *fk : -1, ms);
       }
       // Paired bootstrap over the gaps: mean learned joint error / mean spline joint error.
       auto boot = [&](const Method& a, const Method& b, double* point, double* lo, double* hi) {
@@ -402,13 +402,14 @@ int main(int argc, char** argv) {
       draws, learned_name);
   for (const Summary& s : summary) {
     std::printf("| %.1f s | %s | %zu | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] | %.3f | [%.3f, %.3f] |\n", s.length,
-                s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1, s.ratio_r,
-                s.low_r, s.high_r);
+                s.key ? "middle" : "none", s.n, s.ratio, s.low, s.high, s.ratio1, s.low1, s.high1, s.ratio_r, s.low_r,
+                s.high_r);
   }
   if (residual) {
-    std::printf("\nResidual in-betweener / spline per gap length, with and without the key pooled (%d draws):\n\n"
-                "| gap | gaps | ratio | 95%% interval |\n|---|---|---|---|\n",
-                draws);
+    std::printf(
+        "\nResidual in-betweener / spline per gap length, with and without the key pooled (%d draws):\n\n"
+        "| gap | gaps | ratio | 95%% interval |\n|---|---|---|---|\n",
+        draws);
     for (size_t li = 0; li < lengths.size(); ++li) {
       double p = 0, lo = 0, hi = 0;
       if (!pooled_spline[li].empty()) ratio_interval(pooled_residual[li], pooled_spline[li], draws, &p, &lo, &hi);

@@ -27,8 +27,8 @@ using Clock = std::chrono::steady_clock;
 using diffusion::GapBatch;
 
 struct Settings {
-  double steps = 6000, batch = 32, lr = 1e-3, width = 128, layers = 8, kernel = 5, every = 250, seed = 1,
-         threads = 1, fraction = 1, position_weight = 1, velocity_weight = 0.1;
+  double steps = 6000, batch = 32, lr = 1e-3, width = 128, layers = 8, kernel = 5, every = 250, seed = 1, threads = 1,
+         fraction = 1, position_weight = 1, velocity_weight = 0.1;
 };
 
 bool read_settings(const Args& args, Settings* s) {
@@ -107,7 +107,8 @@ diffusion::InbetweenerReport mean_report(const diffusion::ResidualInbetweener& m
     sum.velocity += w * r.velocity;
     n += w;
   }
-  for (double* v : {&sum.loss, &sum.feature, &sum.position, &sum.spline_position, &sum.velocity}) *v /= std::max(1.0, n);
+  for (double* v : {&sum.loss, &sum.feature, &sum.position, &sum.spline_position, &sum.velocity})
+    *v /= std::max(1.0, n);
   return sum;
 }
 
@@ -162,8 +163,8 @@ bool prepare(const Args& args, Run* run) {
     std::fprintf(stderr, "meo: --skeleton: %s\n", offsets.status().message().c_str());
     return false;
   }
-  run->loss = {run->train.mean, run->train.std, *offsets, run->train.fps, run->s.position_weight,
-               run->s.velocity_weight};
+  run->loss = {run->train.mean, run->train.std,         *offsets,
+               run->train.fps,  run->s.position_weight, run->s.velocity_weight};
   run->holdout = fixed_batches(*holdout, run->skeleton, 512, 1234);
   run->windows = chosen_windows(run->train.windows, run->s.fraction);
   run->out = args.get("output");
@@ -193,7 +194,8 @@ bool save(const Run& run, diffusion::ResidualInbetweener& model, nlohmann::json 
   const fs::path weights = run.out / "inbetween.pt";
   Status s = model.save(weights.string());
   const auto& last = meta["history"].back();
-  const bool best = !meta.contains("best") || last["holdout_loss"].get<double>() < meta["best"]["holdout_loss"].get<double>();
+  const bool best =
+      !meta.contains("best") || last["holdout_loss"].get<double>() < meta["best"]["holdout_loss"].get<double>();
   if (s.ok() && best) {
     std::error_code ec;
     fs::copy_file(weights, run.out / "inbetween.best.pt", fs::copy_options::overwrite_existing, ec);
@@ -210,8 +212,8 @@ bool save(const Run& run, diffusion::ResidualInbetweener& model, nlohmann::json 
                     {"blocks", static_cast<int>(run.s.layers)},
                     {"kernel", static_cast<int>(run.s.kernel)},
                     {"seed", static_cast<int>(run.s.seed)}};
-  meta["features"] = {{"fps", run.train.fps}, {"frames", run.train.frames}, {"mean", run.train.mean},
-                      {"std", run.train.std}};
+  meta["features"] = {
+      {"fps", run.train.fps}, {"frames", run.train.frames}, {"mean", run.train.mean}, {"std", run.train.std}};
   meta["loss"] = {{"position_weight", run.s.position_weight}, {"velocity_weight", run.s.velocity_weight}};
   meta["data"] = {{"fraction", run.s.fraction},
                   {"windows", run.windows.size()},
@@ -266,11 +268,11 @@ int train_inbetween(const Args& args) {
     const auto h = mean_report(model, run.holdout, run.loss);
     const double seconds = run.seconds_before + std::chrono::duration<double>(Clock::now() - start).count();
     const double per_step = std::chrono::duration<double>(Clock::now() - start).count() / (step - run.done);
-    std::printf("step %6d/%d  loss %.4f (pos %.4f / spline %.4f)  holdout %.4f (pos %.4f / spline %.4f = %.3f)  "
-                "%.2f s/step  ETA %.0f min\n",
-                step, steps, recent.loss, recent.position, recent.spline_position, h.loss, h.position,
-                h.spline_position, h.position / std::max(1e-12, h.spline_position), per_step,
-                per_step * (steps - step) / 60);
+    std::printf(
+        "step %6d/%d  loss %.4f (pos %.4f / spline %.4f)  holdout %.4f (pos %.4f / spline %.4f = %.3f)  "
+        "%.2f s/step  ETA %.0f min\n",
+        step, steps, recent.loss, recent.position, recent.spline_position, h.loss, h.position, h.spline_position,
+        h.position / std::max(1e-12, h.spline_position), per_step, per_step * (steps - step) / 60);
     std::fflush(stdout);
     run.meta["history"].push_back(report_json(step, recent, h));
     if (!save(run, model, run.meta, seconds, &run.meta)) return 1;

@@ -42,9 +42,27 @@ int main(int argc, char** argv) {
   }
   cli::set_option_error_hook([](FILE* out) { std::fprintf(out, "\n%s", cli::kTrainUsage); });
   if (!cli::parse_args(argc - 1, argv + 1, {},
-                       {"data", "holdout", "output", "role", "steps", "batch", "lr", "width", "layers", "every", "seed",
-                        "threads", "dropout", "loss", "limb-share", "kernel", "data-fraction", "position-weight",
-                        "velocity-weight", "skeleton", "mocap"},
+                       {"data",
+                        "holdout",
+                        "output",
+                        "role",
+                        "steps",
+                        "batch",
+                        "lr",
+                        "width",
+                        "layers",
+                        "every",
+                        "seed",
+                        "threads",
+                        "dropout",
+                        "loss",
+                        "limb-share",
+                        "kernel",
+                        "data-fraction",
+                        "position-weight",
+                        "velocity-weight",
+                        "skeleton",
+                        "mocap"},
                        &args)) {
     return 2;
   }

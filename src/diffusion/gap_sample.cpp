@@ -53,7 +53,8 @@ std::vector<float> spline_fill(const std::vector<float>& window, int frames, con
     if (inside) continue;
     const size_t at = static_cast<size_t>(f) * kChannels;
     std::copy(window.begin() + static_cast<std::ptrdiff_t>(at),
-              window.begin() + static_cast<std::ptrdiff_t>(at + kChannels), out.begin() + static_cast<std::ptrdiff_t>(at));
+              window.begin() + static_cast<std::ptrdiff_t>(at + kChannels),
+              out.begin() + static_cast<std::ptrdiff_t>(at));
   }
   return out;
 }

@@ -32,8 +32,8 @@ Status check_steps(int steps) {
 
 Status check_kind(const std::string& kind) {
   if (kind != "auto" && kind != "diffusion" && kind != "spline" && kind != "residual") {
-    return InvalidArgument("infiller must be auto, diffusion or spline, or residual (the in-betweener), not \"" +
-                           kind + "\"");
+    return InvalidArgument("infiller must be auto, diffusion or spline, or residual (the in-betweener), not \"" + kind +
+                           "\"");
   }
   return Status::Ok();
 }

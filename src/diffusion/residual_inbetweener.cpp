@@ -100,7 +100,8 @@ struct ResidualInbetweener::Impl {
     const auto position = (err * unknown).sum() / count;
     // Velocity: each step into or out of an unknown frame.
     const auto moving = torch::max(unknown.narrow(1, 1, F - 1), unknown.narrow(1, 0, F - 1));
-    const auto dv = (po.narrow(1, 1, F - 1) - po.narrow(1, 0, F - 1)) - (pt.narrow(1, 1, F - 1) - pt.narrow(1, 0, F - 1));
+    const auto dv =
+        (po.narrow(1, 1, F - 1) - po.narrow(1, 0, F - 1)) - (pt.narrow(1, 1, F - 1) - pt.narrow(1, 0, F - 1));
     const auto verr = ((dv.pow(2).sum(-1) + 1e-9).sqrt().mean(-1, true)) * l.fps;
     const auto velocity = (verr * moving).sum() / moving.sum().clamp_min(1);
     *total = feature + l.position_weight * position + l.velocity_weight * velocity;
@@ -197,7 +198,8 @@ Status ResidualInbetweener::load(const std::string& path) {
   for (const auto& item : want) {
     const torch::Tensor* g = got.find(item.key());
     if (!g || g->sizes() != item.value().sizes() || g->scalar_type() != torch::kFloat32) {
-      return InvalidArgument(path + ": parameter " + item.key() + " has another shape or type than the sidecar's config");
+      return InvalidArgument(path + ": parameter " + item.key() +
+                             " has another shape or type than the sidecar's config");
     }
     if (!torch::isfinite(*g).all().item<bool>()) return IoError(path + ": parameter " + item.key() + " is not finite");
   }

@@ -130,8 +130,8 @@ Expected<Motion> ResidualInfiller::infill(const ConstraintSet& c) {
     return infill_gaps(c);
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    return Status(StatusCode::kInternal, "residual in-betweener (model " + model_->dir + "): " +
-                                             what.substr(0, std::min(what.find('\n'), size_t{300})));
+    return Status(StatusCode::kInternal, "residual in-betweener (model " + model_->dir +
+                                             "): " + what.substr(0, std::min(what.find('\n'), size_t{300})));
   }
 }
 
@@ -188,7 +188,8 @@ Expected<Motion> ResidualInfiller::infill_stretch(const ConstraintSet& c, const 
     for (int k : g.keys) local.keys.push_back(k - start);
     gap_channels(local, L, mfps, &extra, &mask);
     std::vector<float> out = model.net->infill(x, extra, L);
-    for (size_t at = 0; at < out.size(); ++at) out[at] = out[at] * model.std[at % kChannels] + model.mean[at % kChannels];
+    for (size_t at = 0; at < out.size(); ++at)
+      out[at] = out[at] * model.std[at % kChannels] + model.mean[at % kChannels];
     Motion decoded = motion_from_features(out, L, D.skeleton(), mfps);
     place_in_world(where, &decoded);
     for (int s = g.from + 1; s < g.to; ++s) {

@@ -36,8 +36,7 @@ struct GapBatch {
 GapFrames random_gap(int frames, const GapSampleOptions& options, std::mt19937* rng);
 
 // The extra channels and the known mask of one gap over `frames` samples (appended).
-void gap_channels(const GapFrames& gap, int frames, double fps, std::vector<float>* extra,
-                  std::vector<float>* known);
+void gap_channels(const GapFrames& gap, int frames, double fps, std::vector<float>* extra, std::vector<float>* known);
 
 // The spline fill of `gap` in one normalised window (frames x kChannels), normalised again: decoded
 // on `skeleton`, in-betweened by the spline infill at `fps`, re-encoded by window_features.

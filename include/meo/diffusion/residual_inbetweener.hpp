@@ -17,10 +17,10 @@
 namespace meo::diffusion {
 
 struct InbetweenerConfig {
-  int width = 128;   // channels of every hidden layer
-  int blocks = 8;    // residual blocks, dilations 1, 2, 4, 8 repeated
-  int kernel = 5;    // temporal kernel of each block's dilated convolution
-  int seed = 1;      // initialisation
+  int width = 128;  // channels of every hidden layer
+  int blocks = 8;   // residual blocks, dilations 1, 2, 4, 8 repeated
+  int kernel = 5;   // temporal kernel of each block's dilated convolution
+  int seed = 1;     // initialisation
 };
 
 // What the loss needs beside a batch: the features' normalisation, the rest offsets of the

@@ -21,8 +21,8 @@ struct ResidualModel {
   std::unique_ptr<ResidualInbetweener> net;
   std::vector<float> mean, std;  // the training set's feature normalisation
   double fps = 20;
-  int frames = 80;     // the training windows' length; a chunk is at most this long
-  int steps = 0;       // training steps of these weights
+  int frames = 80;  // the training windows' length; a chunk is at most this long
+  int steps = 0;    // training steps of these weights
   std::string dir;
 };
 
