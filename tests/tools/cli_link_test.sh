@@ -15,7 +15,8 @@ clip=$mocap/cmu-cc/007_01.bvh
 ldd "$meo" >"$work/ldd" || fail "ldd $meo failed"
 heavy='cairo|pixman|fontconfig|freetype|png|libX|xcb|ssl|crypto|httplib|brotli|libedit|tinfo|libbsd|libz\.'
 if grep -Eq "$heavy" "$work/ldd"; then fail "meo links $(grep -E "$heavy" "$work/ldd" | awk '{print $1}' | tr '\n' ' ')"; fi
-count=$(grep -c '=>' "$work/ldd")
+# The sanitizer stage's runtimes (libasan, libubsan) are the build's, not meo's: not counted.
+count=$(grep '=>' "$work/ldd" | grep -Evc 'lib(a|ub|t|l)san\.')
 [ "$count" -le 5 ] || fail "meo links $count libraries: $(awk '{print $1}' "$work/ldd" | tr '\n' ' ')"
 
 # Each module carries what its commands need.
