@@ -250,7 +250,7 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
-  nlp::speller_ready(grammar_words());  // meo's vocabulary is hunspell's second dictionary
+  nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
   const std::vector<std::string> words = body_phrases(words_in);
   std::vector<std::string> out;
   int looked_up = 0;

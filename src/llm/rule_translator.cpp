@@ -277,7 +277,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   raw_ = correct_spelling(raw_, &fixes);
   // A word hunspell knows is no misspelling ("deep" is not "keep"; docs/NATURAL_LANGUAGE.md, "The
   // language libraries").
-  if (nlp::speller_ready(grammar_words())) {
+  if (raw_ != said && nlp::speller_ready(grammar_words())) {  // only when a word was changed
     for (size_t i = 0; i < raw_.size() && i < said.size(); ++i) {
       if (raw_[i] == said[i] || !nlp::spelled_right(said[i])) continue;
       fixes.erase(std::remove_if(fixes.begin(), fixes.end(), [&](const SpellingFix& f) { return f.said == said[i]; }),

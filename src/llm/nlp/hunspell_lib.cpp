@@ -1,5 +1,6 @@
 // hunspell through its C API, opened with dlopen on first use (docs/NATURAL_LANGUAGE.md, "The
 // language libraries"): the en_US dictionary plus meo's own vocabulary, added word by word.
+#include <atomic>
 #include <mutex>
 
 #include "dl.hpp"
@@ -52,17 +53,32 @@ Speller* open_speller(const std::vector<std::string>& extra) {
   return s;
 }
 
-Speller* speller(const std::vector<std::string>* extra) {
-  static Speller* s = extra ? open_speller(*extra) : nullptr;
+// meo's vocabulary, given before the first check; the dictionary itself is opened by the first call
+// that needs hunspell's answer (a few tens of ms: a note of the grammar's own words never pays it).
+std::atomic<const std::vector<std::string>*> g_vocabulary{nullptr};
+
+Speller* speller() {
+  static Speller* s = [] {
+    const std::vector<std::string>* extra = g_vocabulary.load();
+    return open_speller(extra != nullptr ? *extra : std::vector<std::string>{});
+  }();
   return s;
 }
 
 }  // namespace
 
-bool speller_ready(const std::vector<std::string>& extra) { return speller(&extra) != nullptr; }
+void set_speller_vocabulary(const std::vector<std::string>& extra) {
+  const std::vector<std::string>* none = nullptr;
+  g_vocabulary.compare_exchange_strong(none, &extra);
+}
+
+bool speller_ready(const std::vector<std::string>& extra) {
+  set_speller_vocabulary(extra);
+  return speller() != nullptr;
+}
 
 bool spelled_right(const std::string& word) {
-  Speller* s = speller(nullptr);
+  Speller* s = speller();
   if (s == nullptr || word.empty() || word.size() > 64) return false;
   std::lock_guard<std::mutex> lock(s->mu);
   return s->spell(s->h, word.c_str()) != 0;
@@ -70,7 +86,7 @@ bool spelled_right(const std::string& word) {
 
 std::vector<std::string> suggestions(const std::string& word, size_t max) {
   std::vector<std::string> out;
-  Speller* s = speller(nullptr);
+  Speller* s = speller();
   if (s == nullptr || word.empty() || word.size() > 32) return out;
   std::lock_guard<std::mutex> lock(s->mu);
   char** list = nullptr;

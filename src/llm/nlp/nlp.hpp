@@ -15,6 +15,9 @@ namespace meo::llm::nlp {
 // True when hunspell and the en_US dictionary loaded (meo's vocabulary is added as its own
 // dictionary on first use: every word of `extra`, given by the first caller).
 bool speller_ready(const std::vector<std::string>& extra);
+// Gives meo's vocabulary (the first call wins) without opening hunspell: the first spelled_right()
+// or suggestions() opens it then, with these words added.
+void set_speller_vocabulary(const std::vector<std::string>& extra);
 // Whether hunspell knows `word` (false when it is not loaded).
 bool spelled_right(const std::string& word);
 // hunspell's suggestions for `word`, best first, at most `max` (none when it is not loaded).
