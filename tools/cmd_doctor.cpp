@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "cli_module.hpp"
 #include "commands.hpp"
 #include "meo/core/io/fbx_module.hpp"
 #include "meo/core/module_loader.hpp"
@@ -21,7 +22,6 @@
 #include "meo/diffusion/diffusion_module.hpp"
 #include "meo/llm/llm_module.hpp"
 #include "meo/meo_common.h"
-#include "cli_module.hpp"
 
 namespace meo::cli {
 namespace {

@@ -23,7 +23,7 @@ int cmd_chat_module(int argc, char** argv);  // cli_modules.cpp
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_inbetween(int argc, char** argv);
-int cmd_view_module(int argc, char** argv);  // cli_modules.cpp
+int cmd_view_module(int argc, char** argv);   // cli_modules.cpp
 int cmd_serve_module(int argc, char** argv);  // cli_modules.cpp
 int cmd_doctor(int argc, char** argv);
 
@@ -73,106 +73,106 @@ void query_lists(FILE* out) {
 // Built on first use, not at start-up (docs/ARCHITECTURE.md, "The command line").
 const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
-    {"info", "rig, joints, frame rate, duration, body height and the canonical joints mapped",
-     "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
-     "  Describes a clip before editing it: its joints, frames, units, the rig meo recognised and\n"
-     "  which of its joints each canonical joint comes from.\n" MEO_INPUT_OPTIONS,
-     cmd_info},
-    {"convert", "rewrite a BVH, optionally trimmed, resampled or mapped onto the canonical body",
-     "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S]\n"
-     "                   [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
-     "  (OUT.bvh may also be given as -o OUT.bvh)\n"
-     "  --fps N          resample to N frames per second\n"
-     "  --canonical      map onto the canonical 22-joint body\n"
-     "  --start S --end S    keep only this part (seconds)\n" MEO_INPUT_OPTIONS,
-     cmd_convert},
-    {"render", "filmstrip picture, side and front views; the source in grey, edits in colour",
-     "usage: meo render IN.bvh [EDITED.bvh ...] -o OUT.png [--frames N] [--start S] [--end S]\n"
-     "                  [--at F,F,...] [--peaks feet|hands] [--size PX] [--title T]\n"
-     "  With one or more edited motions (up to three), one block of rows each over IN.bvh.\n"
-     "  --frames N       how many frames (1 to 64, default 8), spread over --start..--end\n"
-     "  --at F,F,...     exactly these frames\n"
-     "  --peaks feet|hands  the frames where the feet (or hands) are highest\n"
-     "  --size PX        height of one view in pixels (80 to 600, default 220)\n"
-     "  --title T        the picture's title\n" MEO_INPUT_OPTIONS,
-     cmd_render_module},
-    {"run", "run an MEO program (Python subset or JSON) on a BVH",
-     "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report R.json] [--canonical]\n"
-     "               [--playhead F] [--start S] [--end S] [--window SECONDS] [--quiet]\n"
-     "  Runs a program (docs/MEO_LANGUAGE.md; - reads it from stdin) and writes the edit on the\n"
-     "  file's own rig.\n" MEO_OUTPUT_OPTIONS MEO_SESSION_OPTIONS,
-     cmd_run},
-    {"query", "the frames a program's time functions resolve to; ground contacts; important frames",
-     "usage: meo query IN.bvh --joint JOINT --moment MOMENT [--verb]\n"
-     "       meo query IN.bvh --contacts | --important\n"
-     "  --joint J --moment M  the frame where joint J reaches moment M\n"
-     "  --verb           also the next significant extremum after it (as a verb's time resolves)\n"
-     "  --contacts       when each foot is on the ground\n"
-     "  --important      the extremes of each hand and foot that edits preserve outside their window\n"
-     "  --start S --end S    look only at this part (seconds)\n" MEO_INPUT_OPTIONS,
-     cmd_query, query_lists},
-    {"edit", "edit a BVH from one plain-language instruction (\"kick higher\")",
-     "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
-     "                [--report R.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
-     "                [--llm [--llm-url URL] [--llm-model NAME]]\n"
-     "  Translates the instruction into a program (docs/NATURAL_LANGUAGE.md), prints it and runs it.\n"
-     "  --context TEXT   describes the motion, for the translator\n" MEO_OUTPUT_OPTIONS MEO_TRANSLATOR_OPTIONS
-         MEO_SESSION_OPTIONS,
-     cmd_edit},
-    {"chat", "an interactive editing session: instructions, corrections, undo, :save, :render",
-     "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n"
-     "                [--llm [--llm-url URL] [--llm-model NAME]] [--quiet]\n"
-     "  Each line is an instruction (\"kick higher\", \"no, the other leg\", \"undo\") or a command:\n"
-     "  :history :program [N] :undo :save FILE [N] :render FILE [N] :strip FILE :playhead F\n"
-     "  :context TEXT :run PROGRAM_FILE :help :quit. On a terminal, lines can be edited and earlier\n"
-     "  ones recalled with the arrow keys; the history is kept in $MEO_HISTORY or ~/.meo_history\n"
-     "  (the last 1000 lines; MEO_HISTORY= empty keeps none).\n"
-     "  --context TEXT   describes the motion, for the translator\n"
-     "  --quiet          do not print each edit's program\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
-     cmd_chat_module},
-    {"dataset", "build diffusion training windows from the mocap manifest",
-     "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
-     "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
-     "                   [--no-mirror] [--normalisation-from TRAIN_DIR/dataset.json] [--quiet]\n"
-     "  --speeds 0.8,1,1.25  also adds each file played 0.8x and 1.25x as fast (train sets)\n"
-     "  --no-mirror      do not add the left-right mirrored copies\n"
-     "  --normalisation-from F  a holdout set uses its train set's normalisation\n"
-     "  --max-files N    stop after N files (0: all)\n",
-     cmd_dataset},
-    {"view", "one offline HTML page playing the source (grey) and each edit (colour) with a timeline",
-     "usage: meo view SRC.bvh [EDITED.bvh ...] [--report R.json ...] -o VIEW.html [--start S] [--end S]\n"
-     "  One self-contained HTML page (works offline from file://): SRC in grey, each edit in colour.\n"
-     "  With EDITED files, give no --report or one per EDITED file, in the same order; with\n"
-     "  --report alone, each report's program is run again on SRC to make the edit.\n"
-     "  --title T        the page title\n" MEO_SESSION_OPTIONS,
-     cmd_view_module},
-    {"serve", "a local web editor: viewer, instructions, the motion stack, programs, reports",
-     "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
-     "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md).\n"
-     "  --port N         the port (default 8765; 0 picks a free one)\n"
-     "  --host ADDR      listen on another address than 127.0.0.1 (prints a warning: anyone who can\n"
-     "                   reach it can edit and download)\n"
-     "  --context TEXT   describes the motion, for the translator\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
-     cmd_serve_module},
-    {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
-     "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
-     "               [--infiller auto|diffusion|spline|residual] [--model-dir DIR] [--steps N] [--canonical]\n"
-     "               [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
-     "  Regenerates the frames strictly between --from and --to (seconds); frames outside the gap\n"
-     "  and the frames at each --key (seconds, inside the gap; repeat it or give S,S,...) are kept\n"
-     "  bit-identical.\n"
-     "  --infiller auto|diffusion|spline|residual  auto (default): the spline; diffusion: the learned\n"
-     "                   infill; residual: the residual in-betweener (models/inbetween.pt/.json)\n"
-     "  --model-dir DIR  the model folder;  --steps N  DDIM steps (0: the model's own)\n"
-     "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
-     cmd_inbetween},
-    {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
-    {"doctor", "what was found and what is missing (modules, model, LLM settings, Blender), with fixes",
-     "usage: meo doctor [--rig MAP.json]\n"
-     "  One line per part: found, missing (with what it is needed for and the fix) or broken (there but\n"
-     "  refused). Exit status 1 when a part is broken.\n"
-     "  --rig MAP.json   also check that this JSON rig map names every required joint\n",
-     cmd_doctor},
+      {"info", "rig, joints, frame rate, duration, body height and the canonical joints mapped",
+       "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+       "  Describes a clip before editing it: its joints, frames, units, the rig meo recognised and\n"
+       "  which of its joints each canonical joint comes from.\n" MEO_INPUT_OPTIONS,
+       cmd_info},
+      {"convert", "rewrite a BVH, optionally trimmed, resampled or mapped onto the canonical body",
+       "usage: meo convert IN.bvh OUT.bvh [--fps N] [--canonical] [--start S] [--end S]\n"
+       "                   [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+       "  (OUT.bvh may also be given as -o OUT.bvh)\n"
+       "  --fps N          resample to N frames per second\n"
+       "  --canonical      map onto the canonical 22-joint body\n"
+       "  --start S --end S    keep only this part (seconds)\n" MEO_INPUT_OPTIONS,
+       cmd_convert},
+      {"render", "filmstrip picture, side and front views; the source in grey, edits in colour",
+       "usage: meo render IN.bvh [EDITED.bvh ...] -o OUT.png [--frames N] [--start S] [--end S]\n"
+       "                  [--at F,F,...] [--peaks feet|hands] [--size PX] [--title T]\n"
+       "  With one or more edited motions (up to three), one block of rows each over IN.bvh.\n"
+       "  --frames N       how many frames (1 to 64, default 8), spread over --start..--end\n"
+       "  --at F,F,...     exactly these frames\n"
+       "  --peaks feet|hands  the frames where the feet (or hands) are highest\n"
+       "  --size PX        height of one view in pixels (80 to 600, default 220)\n"
+       "  --title T        the picture's title\n" MEO_INPUT_OPTIONS,
+       cmd_render_module},
+      {"run", "run an MEO program (Python subset or JSON) on a BVH",
+       "usage: meo run PROGRAM.py|PROGRAM.json|- IN.bvh -o OUT.bvh [--report R.json] [--canonical]\n"
+       "               [--playhead F] [--start S] [--end S] [--window SECONDS] [--quiet]\n"
+       "  Runs a program (docs/MEO_LANGUAGE.md; - reads it from stdin) and writes the edit on the\n"
+       "  file's own rig.\n" MEO_OUTPUT_OPTIONS MEO_SESSION_OPTIONS,
+       cmd_run},
+      {"query", "the frames a program's time functions resolve to; ground contacts; important frames",
+       "usage: meo query IN.bvh --joint JOINT --moment MOMENT [--verb]\n"
+       "       meo query IN.bvh --contacts | --important\n"
+       "  --joint J --moment M  the frame where joint J reaches moment M\n"
+       "  --verb           also the next significant extremum after it (as a verb's time resolves)\n"
+       "  --contacts       when each foot is on the ground\n"
+       "  --important      the extremes of each hand and foot that edits preserve outside their window\n"
+       "  --start S --end S    look only at this part (seconds)\n" MEO_INPUT_OPTIONS,
+       cmd_query, query_lists},
+      {"edit", "edit a BVH from one plain-language instruction (\"kick higher\")",
+       "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
+       "                [--report R.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
+       "                [--llm [--llm-url URL] [--llm-model NAME]]\n"
+       "  Translates the instruction into a program (docs/NATURAL_LANGUAGE.md), prints it and runs it.\n"
+       "  --context TEXT   describes the motion, for the translator\n" MEO_OUTPUT_OPTIONS MEO_TRANSLATOR_OPTIONS
+           MEO_SESSION_OPTIONS,
+       cmd_edit},
+      {"chat", "an interactive editing session: instructions, corrections, undo, :save, :render",
+       "usage: meo chat IN.bvh [--context \"a person kicks with the right leg\"] [--start S] [--end S]\n"
+       "                [--llm [--llm-url URL] [--llm-model NAME]] [--quiet]\n"
+       "  Each line is an instruction (\"kick higher\", \"no, the other leg\", \"undo\") or a command:\n"
+       "  :history :program [N] :undo :save FILE [N] :render FILE [N] :strip FILE :playhead F\n"
+       "  :context TEXT :run PROGRAM_FILE :help :quit. On a terminal, lines can be edited and earlier\n"
+       "  ones recalled with the arrow keys; the history is kept in $MEO_HISTORY or ~/.meo_history\n"
+       "  (the last 1000 lines; MEO_HISTORY= empty keeps none).\n"
+       "  --context TEXT   describes the motion, for the translator\n"
+       "  --quiet          do not print each edit's program\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
+       cmd_chat_module},
+      {"dataset", "build diffusion training windows from the mocap manifest",
+       "usage: meo dataset --split train|holdout -o DIR [--manifest ../shared/data/mocap/MANIFEST.tsv]\n"
+       "                   [--fps 20] [--window 60] [--stride 20] [--speeds 1] [--max-files N]\n"
+       "                   [--no-mirror] [--normalisation-from TRAIN_DIR/dataset.json] [--quiet]\n"
+       "  --speeds 0.8,1,1.25  also adds each file played 0.8x and 1.25x as fast (train sets)\n"
+       "  --no-mirror      do not add the left-right mirrored copies\n"
+       "  --normalisation-from F  a holdout set uses its train set's normalisation\n"
+       "  --max-files N    stop after N files (0: all)\n",
+       cmd_dataset},
+      {"view", "one offline HTML page playing the source (grey) and each edit (colour) with a timeline",
+       "usage: meo view SRC.bvh [EDITED.bvh ...] [--report R.json ...] -o VIEW.html [--start S] [--end S]\n"
+       "  One self-contained HTML page (works offline from file://): SRC in grey, each edit in colour.\n"
+       "  With EDITED files, give no --report or one per EDITED file, in the same order; with\n"
+       "  --report alone, each report's program is run again on SRC to make the edit.\n"
+       "  --title T        the page title\n" MEO_SESSION_OPTIONS,
+       cmd_view_module},
+      {"serve", "a local web editor: viewer, instructions, the motion stack, programs, reports",
+       "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
+       "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md).\n"
+       "  --port N         the port (default 8765; 0 picks a free one)\n"
+       "  --host ADDR      listen on another address than 127.0.0.1 (prints a warning: anyone who can\n"
+       "                   reach it can edit and download)\n"
+       "  --context TEXT   describes the motion, for the translator\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
+       cmd_serve_module},
+      {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
+       "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
+       "               [--infiller auto|diffusion|spline|residual] [--model-dir DIR] [--steps N] [--canonical]\n"
+       "               [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
+       "  Regenerates the frames strictly between --from and --to (seconds); frames outside the gap\n"
+       "  and the frames at each --key (seconds, inside the gap; repeat it or give S,S,...) are kept\n"
+       "  bit-identical.\n"
+       "  --infiller auto|diffusion|spline|residual  auto (default): the spline; diffusion: the learned\n"
+       "                   infill; residual: the residual in-betweener (models/inbetween.pt/.json)\n"
+       "  --model-dir DIR  the model folder;  --steps N  DDIM steps (0: the model's own)\n"
+       "  --canonical      write the canonical 22-joint body instead of the clip's own rig\n" MEO_INPUT_OPTIONS,
+       cmd_inbetween},
+      {"train", "train the diffusion infill model on a dataset (resumable; needs libtorch)", kTrainUsage, cmd_train},
+      {"doctor", "what was found and what is missing (modules, model, LLM settings, Blender), with fixes",
+       "usage: meo doctor [--rig MAP.json]\n"
+       "  One line per part: found, missing (with what it is needed for and the fix) or broken (there but\n"
+       "  refused). Exit status 1 when a part is broken.\n"
+       "  --rig MAP.json   also check that this JSON rig map names every required joint\n",
+       cmd_doctor},
   };
   return table;
 }
@@ -203,7 +203,8 @@ void print_command_list(FILE* out) {
   std::fprintf(out, "commands:\n");
   size_t width = 7;  // "version"
   for (const Command& c : command_table()) width = std::max(width, std::strlen(c.name));
-  for (const Command& c : command_table()) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
+  for (const Command& c : command_table())
+    std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), c.name, c.summary);
   std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), "help",
                "this list; meo help COMMAND: one command's options");
   std::fprintf(out, "  %-*s  %s\n\n", static_cast<int>(width), "version", "the version of meo");

@@ -14,9 +14,9 @@
 namespace meo::cli {
 
 const std::vector<std::string>& session_options() {
-  static const std::vector<std::string> names = {"input-fps", "units",     "rig",  "start",      "end",
-                                                 "playhead",  "window",    "infiller", "model-dir", "steps",
-                                                 "animation", "skin",      "sample-fps", "template"};
+  static const std::vector<std::string> names = {"input-fps", "units",  "rig",        "start",     "end",
+                                                 "playhead",  "window", "infiller",   "model-dir", "steps",
+                                                 "animation", "skin",   "sample-fps", "template"};
   return names;
 }
 

@@ -130,46 +130,10 @@ Vec3 chain_position(const Motion& motion, int frame, const std::vector<int>& cha
   return position;
 }
 
-}  // namespace
-
-int count_lead_in_frames(const Motion& source) {
-  if (source.frame_count() < 3) return 0;
-  auto fastest_joint_speed = [&](int f) {
-    WorldPose a, b;
-    compute_world_pose(source, f, &a);
-    compute_world_pose(source, f + 1, &b);
-    double d = 0;
-    for (size_t j = 0; j < a.positions.size(); ++j) d = std::max(d, (b.positions[j] - a.positions[j]).norm());
-    return d * source.fps();
-  };
-  // A lead-in starts with a jump no performer makes (over 20 m/s between frames 0 and 1) and
-  // lasts while some joint still moves faster than 8 m/s, at most 0.25 s.
-  if (fastest_joint_speed(0) < 20.0) return 0;
-  const int limit = std::min(source.frame_count() - 1, static_cast<int>(0.25 * source.fps()) + 1);
-  int f = 1;
-  while (f < limit && fastest_joint_speed(f) > 8.0) ++f;
-  return f;
-}
-
-Vec3 source_position_in_canonical_world(const RigBinding& binding, const Vec3& source_world) {
-  return source_world - Vec3(0, binding.floor_height, 0);
-}
-
-Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetOptions& options) {
-  if (source.frame_count() == 0) return InvalidArgument("retarget: the motion has no frames");
-  const Skeleton& src = source.skeleton();
-  RigBinding b;
-  if (options.rig_map != nullptr) {
-    auto r = resolve_rig_map(*options.rig_map, src);
-    if (!r) return r.status();
-    b.map = *r;
-  } else {
-    auto r = detect_rig(src);
-    if (!r) return r.status();
-    b.map = *r;
-  }
-
-  // Drivers and interpolation of unmapped joints.
+// Drivers of the canonical joints, and the interpolation of unmapped ones between mapped
+// neighbours (docs/ARCHITECTURE.md, "Retargeting").
+void bind_drivers(RigBinding* binding) {
+  RigBinding& b = *binding;
   for (int j = 0; j < kJointCount; ++j) {
     const int s = b.map.source_joint[static_cast<size_t>(j)];
     b.driver[static_cast<size_t>(j)] = s >= 0 ? s : b.driver[static_cast<size_t>(kParents[static_cast<size_t>(j)])];
@@ -193,7 +157,13 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
     b.interp_b[static_cast<size_t>(j)] = b.map.source_joint[static_cast<size_t>(d)];
     b.interp_t[static_cast<size_t>(j)] = static_cast<double>(up_steps) / (up_steps + down_steps);
   }
+}
 
+// The canonical skeleton fitted to the reference pose, its bone lengths the mean over the clip;
+// sets the binding's corrections and whether the reference is the rest pose.
+Skeleton fit_canonical_skeleton(const Motion& source, RigBinding* binding) {
+  RigBinding& b = *binding;
+  const Skeleton& src = source.skeleton();
   // Reference pose: the rest pose when it is a T-pose, else the first frame.
   std::array<Vec3, kJointCount> t0;
   std::array<bool, kJointCount> has0;
@@ -263,9 +233,11 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
       canon.joint(c).offset *= len / canon.joint(c).offset.norm();
     }
   }
-  b.canonical_skeleton = canon;
+  return canon;
+}
 
-  // Every frame.
+// Every frame of the source on the canonical skeleton `canon`.
+Motion retarget_frames(const Motion& source, const RigBinding& b, const Skeleton& canon) {
   Motion out(canon, source.fps(), source.frame_count());
   out.set_source_unit_scale(source.source_unit_scale());
   out.set_source_name(source.source_name());
@@ -292,24 +264,74 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
     }
     out.set_root_translation(f, pos[0]);
   }
+  return out;
+}
+
+// The lowest point a foot joint reaches, the lead-in excluded; the root is lowered by it.
+void put_on_floor(Motion* motion, RigBinding* b) {
+  Motion& out = *motion;
+  WorldPose pose;
+  double floor = 1e300;
+  for (int f = std::min(b->lead_in_frames, out.frame_count() - 1); f < out.frame_count(); ++f) {
+    compute_world_pose(out, f, &pose);
+    for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot})
+      floor = std::min(floor, pose.positions[static_cast<size_t>(j)].y());
+  }
+  b->floor_height = floor;
+  for (int f = 0; f < out.frame_count(); ++f) {
+    out.set_root_translation(f, out.root_translation(f) - Vec3(0, b->floor_height, 0));
+  }
+}
+
+}  // namespace
+
+int count_lead_in_frames(const Motion& source) {
+  if (source.frame_count() < 3) return 0;
+  auto fastest_joint_speed = [&](int f) {
+    WorldPose a, b;
+    compute_world_pose(source, f, &a);
+    compute_world_pose(source, f + 1, &b);
+    double d = 0;
+    for (size_t j = 0; j < a.positions.size(); ++j) d = std::max(d, (b.positions[j] - a.positions[j]).norm());
+    return d * source.fps();
+  };
+  // A lead-in starts with a jump no performer makes (over 20 m/s between frames 0 and 1) and
+  // lasts while some joint still moves faster than 8 m/s, at most 0.25 s.
+  if (fastest_joint_speed(0) < 20.0) return 0;
+  const int limit = std::min(source.frame_count() - 1, static_cast<int>(0.25 * source.fps()) + 1);
+  int f = 1;
+  while (f < limit && fastest_joint_speed(f) > 8.0) ++f;
+  return f;
+}
+
+Vec3 source_position_in_canonical_world(const RigBinding& binding, const Vec3& source_world) {
+  return source_world - Vec3(0, binding.floor_height, 0);
+}
+
+Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetOptions& options) {
+  if (source.frame_count() == 0) return InvalidArgument("retarget: the motion has no frames");
+  const Skeleton& src = source.skeleton();
+  RigBinding b;
+  if (options.rig_map != nullptr) {
+    auto r = resolve_rig_map(*options.rig_map, src);
+    if (!r) return r.status();
+    b.map = *r;
+  } else {
+    auto r = detect_rig(src);
+    if (!r) return r.status();
+    b.map = *r;
+  }
+
+  bind_drivers(&b);
+  const Skeleton canon = fit_canonical_skeleton(source, &b);
+  b.canonical_skeleton = canon;
+  Motion out = retarget_frames(source, b, canon);
 
   // Lead-in: converters (cgspeed) start some clips with the rest T-pose and blend into the
   // capture over a few frames; those frames are not part of the performance.
   b.lead_in_frames = count_lead_in_frames(source);
 
-  // Floor: the lowest point a foot joint reaches, the lead-in excluded.
-  if (options.ground) {
-    double floor = 1e300;
-    for (int f = std::min(b.lead_in_frames, out.frame_count() - 1); f < out.frame_count(); ++f) {
-      compute_world_pose(out, f, &pose);
-      for (int j : {kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot})
-        floor = std::min(floor, pose.positions[static_cast<size_t>(j)].y());
-    }
-    b.floor_height = floor;
-    for (int f = 0; f < out.frame_count(); ++f) {
-      out.set_root_translation(f, out.root_translation(f) - Vec3(0, b.floor_height, 0));
-    }
-  }
+  if (options.ground) put_on_floor(&out, &b);
 
   // Body measures on the canonical T-pose rest.
   const WorldPose rest = rest_pose(canon);
@@ -319,8 +341,9 @@ Expected<Retargeted> retarget_to_canonical(const Motion& source, const RetargetO
   b.body_height = rest.positions[kHead].y() - low + 0.12;
   b.leg_length = canon.joint(kLeftKnee).offset.norm() + canon.joint(kLeftAnkle).offset.norm();
   if (!std::isfinite(b.body_height) || !std::isfinite(b.leg_length) || !std::isfinite(b.floor_height)) {
-    return InvalidArgument("retarget: the body's measures are not finite numbers (a rest offset or translation too "
-                           "large to compute with); no body can be measured from this skeleton");
+    return InvalidArgument(
+        "retarget: the body's measures are not finite numbers (a rest offset or translation too "
+        "large to compute with); no body can be measured from this skeleton");
   }
   return Retargeted{std::move(out), std::move(b)};
 }
