@@ -70,9 +70,9 @@ void query_lists(FILE* out) {
                program::join_words(program::joint_moments()).c_str());
 }
 
-// Built on first use, not at start-up (docs/ARCHITECTURE.md, "The command line").
-const std::vector<Command>& command_table() {
-  static const std::vector<Command> table = {
+// Describing, converting, drawing and querying a clip, and running programs on it.
+std::vector<Command> clip_commands() {
+  return {
       {"info", "rig, joints, frame rate, duration, body height and the canonical joints mapped",
        "usage: meo info FILE.bvh [--input-fps N] [--units U] [--rig NAME|MAP.json]\n"
        "  Describes a clip before editing it: its joints, frames, units, the rig meo recognised and\n"
@@ -111,6 +111,12 @@ const std::vector<Command>& command_table() {
        "  --important      the extremes of each hand and foot that edits preserve outside their window\n"
        "  --start S --end S    look only at this part (seconds)\n" MEO_INPUT_OPTIONS,
        cmd_query, query_lists},
+  };
+}
+
+// Editing from plain language, datasets, and the viewer and web editor.
+std::vector<Command> edit_commands() {
+  return {
       {"edit", "edit a BVH from one plain-language instruction (\"kick higher\")",
        "usage: meo edit IN.bvh \"INSTRUCTION\" -o OUT.bvh [--context \"a person kicks with the right leg\"]\n"
        "                [--report R.json] [--canonical] [--playhead F] [--start S] [--end S]\n"
@@ -154,6 +160,12 @@ const std::vector<Command>& command_table() {
        "                   reach it can edit and download)\n"
        "  --context TEXT   describes the motion, for the translator\n" MEO_TRANSLATOR_OPTIONS MEO_SESSION_OPTIONS,
        cmd_serve_module},
+  };
+}
+
+// In-betweening, training and the check of what was found.
+std::vector<Command> more_commands() {
+  return {
       {"inbetween", "regenerate the frames strictly between two times; frames outside and the keys are kept",
        "usage: meo inbetween IN.bvh --from S --to S [--key S ...] -o OUT.bvh\n"
        "               [--infiller auto|diffusion|spline|residual] [--model-dir DIR] [--steps N] [--canonical]\n"
@@ -174,6 +186,16 @@ const std::vector<Command>& command_table() {
        "  --rig MAP.json   also check that this JSON rig map names every required joint\n",
        cmd_doctor},
   };
+}
+
+// Built on first use, not at start-up (docs/ARCHITECTURE.md, "The command line"), in the order
+// `meo help` lists the commands.
+const std::vector<Command>& command_table() {
+  static const std::vector<Command> table = [] {
+    std::vector<Command> all = clip_commands();
+    for (auto part : {edit_commands(), more_commands()}) all.insert(all.end(), part.begin(), part.end());
+    return all;
+  }();
   return table;
 }
 
