@@ -33,14 +33,20 @@ endif()
 set(MEO_LIBRARY_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib)
 # The modules' ABI hash: the compiler and the public C++ headers whose types cross between libmeo
 # and a module; a module from another build is refused (include/meo/core/module_loader.hpp).
-file(GLOB_RECURSE MEO_MODULE_ABI_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/meo/*.hpp)
-list(SORT MEO_MODULE_ABI_HEADERS)
-set(MEO_MODULE_ABI_TEXT "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}")
-foreach(h ${MEO_MODULE_ABI_HEADERS})
-  file(MD5 ${h} MEO_HEADER_MD5)
-  string(APPEND MEO_MODULE_ABI_TEXT ${MEO_HEADER_MD5})
-endforeach()
-string(MD5 MEO_MODULE_ABI_HASH "${MEO_MODULE_ABI_TEXT}")
+# meo_headers_hash(OUT SEED GLOB): the MD5 of SEED and of every header GLOB matches, in sorted order.
+function(meo_headers_hash out seed glob)
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${glob})
+  list(SORT headers)
+  set(text "${seed}")
+  foreach(h ${headers})
+    file(MD5 ${h} md5)
+    string(APPEND text ${md5})
+  endforeach()
+  string(MD5 hash "${text}")
+  set(${out} ${hash} PARENT_SCOPE)
+endfunction()
+meo_headers_hash(MEO_MODULE_ABI_HASH "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}"
+                 ${PROJECT_SOURCE_DIR}/include/meo/*.hpp)
 # The FBX module (src/fbx) and its loader in the core (src/core/io/fbx_reader.cpp) share this string.
 set(MEO_FBX_MODULE_ABI "meo-fbx-module/1 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
 

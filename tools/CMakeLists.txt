@@ -11,14 +11,7 @@ target_link_libraries(meo_cli_common PUBLIC meo_core meo_llm meo_infill_choice)
 meo_warnings(meo_cli_common)
 
 # The CLI modules' ABI: they bind to the program's symbols, so the tools' headers count as well.
-file(GLOB_RECURSE meo_cli_abi_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-list(SORT meo_cli_abi_headers)
-set(meo_cli_abi_text "${MEO_MODULE_ABI_HASH}")
-foreach(h ${meo_cli_abi_headers})
-  file(MD5 ${h} meo_cli_header_md5)
-  string(APPEND meo_cli_abi_text ${meo_cli_header_md5})
-endforeach()
-string(MD5 meo_cli_abi_hash "${meo_cli_abi_text}")
+meo_headers_hash(meo_cli_abi_hash "${MEO_MODULE_ABI_HASH}" ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 set(MEO_CLI_MODULE_ABI "meo-cli-module/1 meo-${PROJECT_VERSION} ${meo_cli_abi_hash}")
 
 add_executable(meo_cli main.cpp cmd_info.cpp cmd_convert.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_dataset.cpp
