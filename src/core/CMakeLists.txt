@@ -19,6 +19,7 @@ add_library(meo_core STATIC
   gltf/gltf_writer.cpp
   gltf/gltf_template.cpp
   bvh/bvh_layout.cpp
+  bvh/bvh_numbers.cpp
   bvh/bvh_reader.cpp
   bvh/bvh_writer.cpp
   rig/canonical_body.cpp

@@ -28,6 +28,12 @@ Motion::Block* Motion::mutable_block(int frame) {
   return b.get();
 }
 
+const Vec3* Motion::frame_translations(int frame) const {
+  const size_t moving = skeleton_.translating_joints().size();
+  if (moving == 0) return nullptr;
+  return &blocks_[static_cast<size_t>(frame / kBlockFrames)]->translations[static_cast<size_t>(frame % kBlockFrames) * moving];
+}
+
 Vec3 Motion::translation(int frame, int joint) const {
   const int slot = skeleton_.translation_slot(joint);
   if (slot < 0) return skeleton_.joint(joint).offset;

@@ -16,6 +16,11 @@ struct WorldPose {
 // World pose of `frame` (one forward loop over the depth-first joints).
 void compute_world_pose(const Motion& motion, int frame, WorldPose* out);
 
+// Brings `pose` (the world pose of `frame`, up to date but for `joint`) up to date after a change
+// to `joint`'s local rotation or translation: `joint` and the joints below it are computed again,
+// with the same arithmetic as compute_world_pose, and every other joint is left as it was.
+void update_world_pose_below(const Motion& motion, int frame, int joint, WorldPose* pose);
+
 // World positions for frames [first, first + count), frame-major: out[(f - first) * J + j].
 std::vector<Vec3> compute_world_positions(const Motion& motion, int first, int count);
 

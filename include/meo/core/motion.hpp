@@ -32,6 +32,15 @@ class Motion {
     return blocks_[static_cast<size_t>(frame / kBlockFrames)]->rotations[offset(frame, joint)];
   }
 
+  // The frame's rotations, joint_count() of them in joint order, read-only: for loops over every
+  // joint of a frame (forward kinematics, writers) without a block lookup per joint.
+  const Quat* frame_rotations(int frame) const {
+    return &blocks_[static_cast<size_t>(frame / kBlockFrames)]->rotations[offset(frame, 0)];
+  }
+  // The frame's translations, one per skeleton().translating_joints() entry (slot order); nullptr
+  // when the skeleton has no translating joint.
+  const Vec3* frame_translations(int frame) const;
+
   Vec3 translation(int frame, int joint) const;
   void set_translation(int frame, int joint, const Vec3& t);
 

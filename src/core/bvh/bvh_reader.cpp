@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "meo/core/bvh/bvh_layout.hpp"
+#include "meo/core/bvh/bvh_numbers.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/limits.hpp"
@@ -96,12 +97,6 @@ class Lexer {
   int line_ = 1;
 };
 
-bool parse_double(std::string_view s, double* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, *out);
-  return ec == std::errc() && ptr == end;
-}
 
 bool parse_channel(std::string_view s, Channel* out) {
   static const struct {
@@ -170,7 +165,7 @@ class Parser {
     for (int k = 0; k < 3; ++k) {
       Token v = lex_.next();
       double d = 0;
-      if (!parse_double(v.text, &d)) return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
+      if (!parse_bvh_number(v.text, &d)) return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
       if (!std::isfinite(d)) return error(v.line, "OFFSET value " + quote(v) + " is not finite");
       if (Status s = check_magnitude(v, d, "OFFSET value"); !s.ok()) return s;
       (*out)[k] = d;
@@ -244,7 +239,7 @@ class Parser {
     if (t.text != "CHANNELS") return error(t.line, "expected CHANNELS for joint '" + j.name + "', found " + quote(t));
     Token count = lex_.next();
     double n = 0;
-    if (!parse_double(count.text, &n) || n != std::floor(n) || n < 0 || n > 6) {
+    if (!parse_bvh_number(count.text, &n) || n != std::floor(n) || n < 0 || n > 6) {
       return error(count.line, "CHANNELS count must be a whole number from 0 to 6, found " + quote(count));
     }
     if (channel_total_ + n > static_cast<double>(limits_.channels)) {
@@ -281,7 +276,7 @@ class Parser {
     }
     Token fc = lex_.next();
     double frames_d = 0;
-    if (!parse_double(fc.text, &frames_d) || frames_d != std::floor(frames_d) || frames_d < 0) {
+    if (!parse_bvh_number(fc.text, &frames_d) || frames_d != std::floor(frames_d) || frames_d < 0) {
       return error(fc.line, "frame count must be a whole number, found " + quote(fc));
     }
     if (options_.max_frames > 0 && frames_d > options_.max_frames) {
@@ -313,7 +308,7 @@ class Parser {
     if (t.text != "Time:") return error(t.line, "expected 'Frame Time:', found 'Frame " + std::string(t.text) + "'");
     Token ft = lex_.next();
     double frame_time = 0;
-    if (!parse_double(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0) {
+    if (!parse_bvh_number(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0) {
       return error(ft.line, "Frame Time must be a positive number of seconds, found " + quote(ft));
     }
     double fps = 1.0 / frame_time;
@@ -372,7 +367,7 @@ class Parser {
                                   std::to_string(channel_total_) + " values the hierarchy's channels need");
       }
       double d = 0;
-      if (!parse_double(tok, &d)) {
+      if (!parse_bvh_number(tok, &d)) {
         return error(line_no, "frame " + std::to_string(frame) + ", value " + std::to_string(k + 1) + ": '" +
                                   std::string(tok.substr(0, 40)) + "' is not a number");
       }
@@ -490,7 +485,7 @@ double parse_unit_scale(const std::string& text) {
   if (text == "inch" || text == "in") return 0.0254;
   if (text == "cmu") return kCmuUnit;
   double v = 0;
-  if (parse_double(text, &v) && std::isfinite(v) && v > 0) return v;
+  if (parse_bvh_number(text, &v) && std::isfinite(v) && v > 0) return v;
   return 0.0;
 }
 

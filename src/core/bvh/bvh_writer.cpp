@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "meo/core/bvh/bvh_layout.hpp"
+#include "meo/core/bvh/bvh_numbers.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/core/limits.hpp"
 
@@ -32,61 +33,9 @@ const char* channel_name(Channel c) {
   return "?";
 }
 
-// Appends |r| as "I.FFFFFF" with the zeros at the end of the fraction trimmed (r: v * 10^6, rounded).
-void append_micro(std::string* out, long long r) {
-  char buf[32];
-  char* end = buf + sizeof buf;
-  char* p = end;
-  const bool negative = r < 0;
-  unsigned long long u = negative ? 0ULL - static_cast<unsigned long long>(r) : static_cast<unsigned long long>(r);
-  int frac = static_cast<int>(u % 1000000);
-  u /= 1000000;
-  if (frac != 0) {
-    int digits = 6;
-    while (frac % 10 == 0) {
-      frac /= 10;
-      --digits;
-    }
-    for (int i = 0; i < digits; ++i, frac /= 10) *--p = static_cast<char>('0' + frac % 10);
-    *--p = '.';
-  }
-  do {
-    *--p = static_cast<char>('0' + u % 10);
-    u /= 10;
-  } while (u != 0);
-  if (negative) *--p = '-';
-  out->append(p, end);
-}
-
 void append_number(std::string* out, double v) {
-  char buf[64];
-  if (std::abs(v) < 5e-7) v = 0.0;  // avoid "-0.000000"
-  if (std::abs(v) >= 1e15) {
-    // Fixed notation would need hundreds of digits; exponent form reads back exactly.
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
-    out->append(buf, ec == std::errc() ? ptr : buf);
-    return;
-  }
-  // The fast path: below 10^6, v * 10^6 is within 10^-4 of the exact product, so unless that lies
-  // near a half it rounds as to_chars's fixed 6 digits would; the text is the same either way.
-  if (std::abs(v) < 1e6) {
-    const double r = v * 1e6;
-    const double half = std::abs(r - std::trunc(r)) - 0.5;
-    if (std::abs(half) > 1e-3 && std::llround(r) != 0) {
-      append_micro(out, std::llround(r));
-      return;
-    }
-  }
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, 6);
-  if (ec != std::errc()) ptr = buf;
-  // Trim trailing zeros to keep files small ("12.500000" -> "12.5").
-  char* end = ptr;
-  char* dot = std::find(buf, end, '.');
-  if (dot != end) {
-    while (end > dot + 1 && end[-1] == '0') --end;
-    if (end == dot + 1) end = dot;
-  }
-  out->append(buf, end);
+  char buf[kBvhNumberBytes];
+  out->append(buf, static_cast<size_t>(put_bvh_number(buf, v) - buf));
 }
 
 // Children lists, so every walk is linear in the joint count.
@@ -229,8 +178,10 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
                           static_cast<double>(motion.frame_count()) * static_cast<double>(sk.joint_count()) * 30;
   out.reserve(static_cast<size_t>(std::min(estimate, static_cast<double>(max_bytes))));
   const std::vector<int> order = depth_first(children);
+  // Each frame's line is put together in `line` and appended once.
+  std::vector<char> line(channels * (kBvhNumberBytes + 1) + 1);
   for (int f = 0; f < motion.frame_count(); ++f) {
-    bool first = true;
+    char* at = line.data();
     for (int j : order) {
       const Joint& joint = sk.joint(j);
       if (joint.channels.empty()) continue;
@@ -251,12 +202,13 @@ Expected<std::string> write_bvh_text(const Motion& motion, const BvhWriteOptions
                                     channel_name(c) + " in the chosen unit",
                                 std::abs(v));
         }
-        if (!first) out += ' ';
-        first = false;
-        append_number(&out, v);
+        at = put_bvh_number(at, v);
+        *at++ = ' ';
       }
     }
-    out += '\n';
+    if (at != line.data()) --at;  // the last number's space
+    *at++ = '\n';
+    out.append(line.data(), static_cast<size_t>(at - line.data()));
     if (out.size() > static_cast<size_t>(max_bytes)) {
       return limit_exceeded("bvh_output_bytes", "write BVH: the text (after frame " + std::to_string(f) + ")",
                             static_cast<double>(out.size()));

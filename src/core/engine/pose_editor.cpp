@@ -29,12 +29,12 @@ void PoseEditor::rotate_world(int joint, const Quat& world_delta) {
   const Quat parent = parent_rotation(joint);
   Quat& local = mutable_motion()->rotation(frame_, joint);
   local = (parent.conjugate() * world_delta * parent * local).normalized();
-  refresh();
+  refresh_below(joint);
 }
 
 void PoseEditor::set_world_rotation(int joint, const Quat& world) {
   mutable_motion()->rotation(frame_, joint) = (parent_rotation(joint).conjugate() * world).normalized();
-  refresh();
+  refresh_below(joint);
 }
 
 void PoseEditor::translate_root(const Vec3& delta) {

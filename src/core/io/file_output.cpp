@@ -7,6 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -114,22 +115,33 @@ std::string not_regular(const std::string& path, mode_t mode) {
 
 Expected<std::string> read_all(int fd, std::uint64_t max_bytes, const std::string& name, const std::string& what,
                                size_t expected = 0) {
+  // Straight into the string: room for the expected size plus one byte, so that a file of the
+  // size stat gave reaches end of file without growing; a stream (or a file that grew) grows it.
   std::string out;
-  out.reserve(expected);
-  char buf[1 << 16];
+  size_t used = 0;
+  out.resize(std::max<size_t>(static_cast<size_t>(std::min<std::uint64_t>(expected, max_bytes)) + 1, 1 << 16));
   while (true) {
-    const ssize_t n = ::read(fd, buf, sizeof(buf));
+    if (used == out.size()) {
+      const std::uint64_t cap = max_bytes < UINT64_MAX ? max_bytes + 1 : max_bytes;  // one past the limit is enough
+      out.resize(static_cast<size_t>(std::min<std::uint64_t>(static_cast<std::uint64_t>(out.size()) * 2, cap)));
+      if (used == out.size()) {
+        return OutOfRange(name + ": the " + what + " is larger than the limit of " + std::to_string(max_bytes) +
+                          " bytes");
+      }
+    }
+    const ssize_t n = ::read(fd, &out[used], out.size() - used);
     if (n < 0) {
       if (errno == EINTR) continue;
       return IoError(name + ": read error (" + why() + ")");
     }
     if (n == 0) break;
-    if (out.size() + static_cast<std::uint64_t>(n) > max_bytes) {
+    used += static_cast<size_t>(n);
+    if (used > max_bytes) {
       return OutOfRange(name + ": the " + what + " is larger than the limit of " + std::to_string(max_bytes) +
                         " bytes");
     }
-    out.append(buf, static_cast<size_t>(n));
   }
+  out.resize(used);
   return out;
 }
 

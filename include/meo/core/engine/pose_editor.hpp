@@ -30,6 +30,8 @@ class PoseEditor {
 
  private:
   void refresh() { compute_world_pose(*motion_, frame_, &pose_); }
+  // After a change to `joint` alone: only its subtree's world pose is computed again.
+  void refresh_below(int joint) { update_world_pose_below(*motion_, frame_, joint, &pose_); }
 
   Motion* mutable_motion();
 
