@@ -62,19 +62,30 @@ meo_status to_c(const Status& s);  // records the message when not ok
 // caller in the out-of-memory message.
 meo_status copy_string(char** out, const std::string& s, const char* function = "meo");
 
-// The chat options of an options struct with llm_* fields (meo_edit_options, meo_translator_options):
-// the environment's values (MEO_LLM_*), then each field that is set.
+// The chat options of an options struct with llm_* fields (meo_edit_options, meo_translator_options),
+// the later versions' fields already at their defaults: the environment's values (MEO_LLM_*), then
+// each field that is set. `zero_is_a_temperature`: the struct's version sends 0 as 0 (older ones
+// took 0 for "the default").
 template <typename Options>
-llm::ChatOptions chat_options(const llm::LlmModule& module, const Options& o) {
+llm::ChatOptions chat_options(const llm::LlmModule& module, const Options& o, bool zero_is_a_temperature) {
   llm::ChatOptions c = module.options_from_environment({});
   if (o.llm_base_url) c.base_url = o.llm_base_url;
   if (o.llm_model) c.model = o.llm_model;
   if (o.llm_api_key) c.api_key = o.llm_api_key;
-  if (o.llm_temperature > 0) c.temperature = o.llm_temperature;
+  if (zero_is_a_temperature ? o.llm_temperature >= 0 : o.llm_temperature > 0) c.temperature = o.llm_temperature;
   if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
   if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
+  if (o.llm_max_tries > 0) c.max_tries = o.llm_max_tries;
+  if (o.llm_max_tokens > 0) c.max_tokens = o.llm_max_tokens;
+  if (o.llm_seed >= 0) c.seed = static_cast<long long>(o.llm_seed);
+  if (o.llm_structured) c.structured = o.llm_structured;
   return c;
 }
+
+// The llm_* numbers and words of an options struct are in range; else MEO_ERROR_INVALID_ARGUMENT
+// naming the field (`function`: the caller, for the message).
+meo_status check_llm_fields(const char* function, double temperature, double timeout, double deadline, int max_tries,
+                            int max_tokens, const char* structured);
 
 // Runs `body` (returning meo_status); turns exceptions into MEO_ERROR_INTERNAL/NO memory.
 template <typename F>

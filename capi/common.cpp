@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -45,6 +46,8 @@ meo_status to_c(const Status& s) {
       return MEO_ERROR_RIG;
     case StatusCode::kCancelled:
       return MEO_ERROR_CANCELLED;
+    case StatusCode::kQuestion:
+      return MEO_QUESTION;
     case StatusCode::kInternal:
       return MEO_ERROR_INTERNAL;
   }
@@ -81,6 +84,8 @@ MEO_API const char* meo_status_name(meo_status status) {
       return "MEO_ERROR_RIG";
     case MEO_ERROR_CANCELLED:
       return "MEO_ERROR_CANCELLED";
+    case MEO_QUESTION:
+      return "MEO_QUESTION";
     case MEO_ERROR_INTERNAL:
       return "MEO_ERROR_INTERNAL";
   }
@@ -97,6 +102,27 @@ meo_status rig_map_option(const char* rig, const char* rig_map_path, std::option
   if (!m) return to_c(m.status());
   *out = std::move(m).value();
   return MEO_OK;
+}
+
+meo_status check_llm_fields(const char* function, double temperature, double timeout, double deadline, int max_tries,
+                            int max_tokens, const char* structured) {
+  const std::pair<const char*, double> numbers[] = {
+      {"llm_timeout_seconds", timeout}, {"llm_deadline_seconds", deadline}, {"llm_max_tries", max_tries},
+      {"llm_max_tokens", max_tokens}};
+  std::string problem;
+  if (!std::isfinite(temperature)) problem = "llm_temperature must be a finite number (negative: the default)";
+  for (const auto& [name, v] : numbers) {
+    if (problem.empty() && !(std::isfinite(v) && v >= 0)) {
+      problem = std::string(name) + " must be a finite number >= 0 (0: the default), got " + std::to_string(v);
+    }
+  }
+  if (problem.empty() && structured != nullptr && std::strcmp(structured, "schema") != 0 &&
+      std::strcmp(structured, "grammar") != 0 && std::strcmp(structured, "none") != 0) {
+    problem = std::string("llm_structured must be \"schema\", \"grammar\" or \"none\", got \"") + structured + "\"";
+  }
+  if (problem.empty()) return MEO_OK;
+  set_error(std::string(function) + ": " + problem);
+  return MEO_ERROR_INVALID_ARGUMENT;
 }
 
 }  // namespace meo::capi

@@ -1,5 +1,6 @@
 // C shims for the model and translator handles (meo_model.h).
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -70,7 +71,17 @@ meo_status model_result(const char* fn, meo_model** out, meo::Expected<meo::diff
   return MEO_OK;
 }
 
-bool bad_number(double v) { return std::isnan(v) || std::isinf(v) || v < 0; }
+// The size of each version of meo_translator_options (0: not a version this libmeo knows).
+size_t translator_options_size(unsigned int version) {
+  switch (version) {
+    case 1:
+      return offsetof(meo_translator_options, llm_max_tries);
+    case 2:
+      return sizeof(meo_translator_options);
+    default:
+      return 0;
+  }
+}
 
 }  // namespace
 
@@ -131,11 +142,15 @@ MEO_API meo_status meo_model_info_json(char** out, const meo_model* model) {
 
 MEO_API meo_status meo_translator_options_init(meo_translator_options* opts, unsigned int version) {
   if (opts == nullptr) return null_argument("meo_translator_options_init", "opts");
-  if (version != MEO_TRANSLATOR_OPTIONS_VERSION) {
+  const size_t size = translator_options_size(version);
+  if (size == 0) {
     set_error("meo_translator_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
-  *opts = meo_translator_options MEO_TRANSLATOR_OPTIONS_INIT;
+  const meo_translator_options defaults = MEO_TRANSLATOR_OPTIONS_INIT;
+  // An older caller's struct ends before the later fields: write only what it allocated.
+  std::memcpy(opts, &defaults, size);
+  opts->version = version;
   return MEO_OK;
 }
 
@@ -145,11 +160,12 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
     *out = nullptr;
     meo_translator_options o = MEO_TRANSLATOR_OPTIONS_INIT;
     if (opts != nullptr) {
-      if (opts->version != MEO_TRANSLATOR_OPTIONS_VERSION) {
+      const size_t size = translator_options_size(opts->version);
+      if (size == 0) {
         set_error("meo_translator_create: options version " + std::to_string(opts->version) + " is not supported");
         return MEO_ERROR_UNSUPPORTED;
       }
-      o = *opts;
+      std::memcpy(&o, opts, size);  // the later versions' fields keep their defaults
     }
     auto config = std::make_shared<meo::capi::TranslatorConfig>();
     config->kind = o.kind ? o.kind : "rules";
@@ -158,17 +174,13 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
       if (!module.ok()) {
         return to_c(meo::Status(module.status().code(), "meo_translator_create: " + module.status().message()));
       }
-      const std::pair<const char*, double> numbers[] = {{"llm_temperature", o.llm_temperature},
-                                                        {"llm_timeout_seconds", o.llm_timeout_seconds},
-                                                        {"llm_deadline_seconds", o.llm_deadline_seconds}};
-      for (const auto& [name, v] : numbers) {
-        if (bad_number(v)) {
-          set_error(std::string("meo_translator_create: ") + name +
-                    " must be a finite number >= 0 (0: the default), got " + std::to_string(v));
-          return MEO_ERROR_INVALID_ARGUMENT;
-        }
+      if (meo_status st = meo::capi::check_llm_fields("meo_translator_create", o.llm_temperature, o.llm_timeout_seconds,
+                                                      o.llm_deadline_seconds, o.llm_max_tries, o.llm_max_tokens,
+                                                      o.llm_structured);
+          st != MEO_OK) {
+        return st;
       }
-      meo::llm::ChatOptions c = meo::capi::chat_options(**module, o);
+      meo::llm::ChatOptions c = meo::capi::chat_options(**module, o, o.version >= 2);
       if (c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0) {
         set_error("meo_translator_create: llm_base_url must start with http:// or https://, got \"" + c.base_url +
                   "\"" + (o.llm_base_url ? "" : " (from MEO_LLM_BASE_URL)"));

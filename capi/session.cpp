@@ -52,6 +52,8 @@ size_t edit_options_size(unsigned int version) {
     case 1:
       return offsetof(meo_edit_options, translator_handle);
     case 2:
+      return offsetof(meo_edit_options, llm_max_tries);
+    case 3:
       return sizeof(meo_edit_options);
     default:
       return 0;
@@ -208,16 +210,15 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
         set_error("meo_session_edit_text: options version " + std::to_string(opts->version) + " is not supported");
         return MEO_ERROR_UNSUPPORTED;
       }
-      std::memcpy(&o, opts, size);
-      o.version = MEO_EDIT_OPTIONS_VERSION;
+      std::memcpy(&o, opts, size);  // the later versions' fields keep their defaults
     }
     // Which translator: the handle; else the named one of `opts`; else the session's default; else
     // the rule translator.
     std::shared_ptr<const meo::capi::TranslatorConfig> config;
     if (o.translator_handle != nullptr) {
       config = o.translator_handle->config;
-    } else if (opts == nullptr || o.translator == nullptr) {
-      config = session->translator;
+    } else if (o.translator == nullptr) {
+      config = session->translator;  // NULL (the INIT value): the session's default
     }
     std::string which = config ? config->kind : (o.translator ? o.translator : "rules");
     std::unique_ptr<meo::Translator> translator;
@@ -228,7 +229,15 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
       if (!module.ok()) {
         return to_c(meo::Status(module.status().code(), "meo_session_edit_text: " + module.status().message()));
       }
-      meo::llm::ChatOptions c = config ? config->chat : meo::capi::chat_options(**module, o);
+      if (!config) {
+        if (meo_status st = meo::capi::check_llm_fields("meo_session_edit_text", o.llm_temperature,
+                                                        o.llm_timeout_seconds, o.llm_deadline_seconds, o.llm_max_tries,
+                                                        o.llm_max_tokens, o.llm_structured);
+            st != MEO_OK) {
+          return st;
+        }
+      }
+      meo::llm::ChatOptions c = config ? config->chat : meo::capi::chat_options(**module, o, o.version >= 3);
       if (o.cancel) {
         const meo_cancel_fn fn = o.cancel;
         void* user = o.cancel_user_data;

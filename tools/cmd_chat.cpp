@@ -202,7 +202,7 @@ int cmd_chat(int argc, char** argv) {
     }
     auto r = session->edit(line, *translator, context);
     if (!r.ok()) {
-      std::printf("%s\n", r.status().message().c_str());
+      std::printf("%s\n", edit_failure_text(r.status()).c_str());
       continue;
     }
     const SessionEntry& e = session->entry(session->motion_count() - 1);

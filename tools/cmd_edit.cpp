@@ -43,7 +43,12 @@ int cmd_edit(int argc, char** argv) {
   if (!translator) return 2;
   auto report = session->edit(args.positional[1], *translator, args.get("context"));
   if (!report.ok()) {
-    std::fprintf(stderr, "meo: %s\n", report.status().message().c_str());
+    // A question is for the user (stdout), an error for stderr; neither writes anything.
+    if (report.status().code() == StatusCode::kQuestion) {
+      std::printf("%s\n", edit_failure_text(report.status()).c_str());
+    } else {
+      std::fprintf(stderr, "meo: %s\n", report.status().message().c_str());
+    }
     return 1;
   }
   return finish_edit(*session, *report, args, true);

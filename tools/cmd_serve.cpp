@@ -259,6 +259,9 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
       SelectedTranslator t(*s.translator, from);
       auto r = s.session.edit(instruction, t, context);
       s.after_edit();
+      if (!r.ok() && r.status().code() == StatusCode::kQuestion) {
+        return send_json(res, 422, {{"error", edit_failure_text(r.status())}, {"question", r.status().message()}});
+      }
       if (!r.ok()) return send_error(res, 422, r.status().message());
       send_json(res, 200, s.entry_json(s.session.motion_count() - 1));
     });

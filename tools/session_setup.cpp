@@ -97,7 +97,7 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
 
 const std::vector<std::string>& translator_options() {
   static const std::vector<std::string> names = {"llm-url",   "llm-model",      "llm-temperature", "llm-timeout",
-                                                 "llm-tries", "llm-max-tokens", "llm-seed"};
+                                                 "llm-tries", "llm-max-tokens", "llm-seed",    "llm-structured"};
   return names;
 }
 
@@ -142,6 +142,14 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
   if (tries >= 1) o.max_tries = static_cast<int>(tries);
   if (max_tokens >= 1) o.max_tokens = static_cast<int>(max_tokens);
   if (seed >= 0) o.seed = static_cast<long long>(seed);
+  if (args.has("llm-structured")) {
+    const std::string v = args.get("llm-structured");
+    if (v != "schema" && v != "grammar" && v != "none") {
+      std::fprintf(stderr, "meo: --llm-structured must be schema, grammar or none, got \"%s\"\n", v.c_str());
+      return nullptr;
+    }
+    o.structured = v;
+  }
   if (o.base_url.empty() || o.model.empty()) {
     std::fprintf(stderr,
                  "meo: --llm needs an endpoint and a model: --llm-url URL --llm-model NAME, or MEO_LLM_BASE_URL "
@@ -152,6 +160,11 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
     if (level >= LogLevel::kInfo) std::fprintf(stderr, "meo: %s\n", m.c_str());
   });
   return (*module)->make_translator(o);
+}
+
+std::string edit_failure_text(const Status& status) {
+  if (status.code() != StatusCode::kQuestion) return status.message();
+  return "the model asks: " + status.message() + "\n(nothing was changed; answer with a clearer instruction)";
 }
 
 int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program) {

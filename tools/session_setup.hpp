@@ -40,6 +40,10 @@ std::unique_ptr<Translator> make_translator(const Args& args);
 // `show_program`). Returns the exit code.
 int finish_edit(const Session& session, const EditReport& report, const Args& args, bool show_program);
 
+// A failed edit's message as the user reads it: a question from the model (StatusCode::kQuestion) as
+// "the model asks: ... (nothing was changed; ...)", anything else as it is.
+std::string edit_failure_text(const Status& status);
+
 // Writes an edit report as JSON; prints errors.
 bool write_report(const EditReport& report, const std::string& path);
 

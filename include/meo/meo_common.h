@@ -48,6 +48,7 @@ typedef enum meo_status {
   MEO_ERROR_OUT_OF_RANGE = -5,     /* frame or joint index outside the motion, buffer too small */
   MEO_ERROR_RIG = -6,              /* the skeleton cannot be mapped to the canonical body */
   MEO_ERROR_CANCELLED = -7,        /* the caller's cancel callback asked to stop */
+  MEO_QUESTION = -8,               /* the translator asks the user a question (the message); nothing changed */
   MEO_ERROR_INTERNAL = -100        /* a bug in meo; please report it */
 } meo_status;
 

@@ -53,7 +53,7 @@ typedef struct meo_translator meo_translator;
 /* Returns non-zero to cancel a running LLM request (the call then returns MEO_ERROR_CANCELLED). */
 typedef int (*meo_cancel_fn)(void* user_data);
 
-#define MEO_TRANSLATOR_OPTIONS_VERSION 1
+#define MEO_TRANSLATOR_OPTIONS_VERSION 2
 
 typedef struct meo_translator_options {
   unsigned int version; /* MEO_TRANSLATOR_OPTIONS_VERSION */
@@ -65,13 +65,24 @@ typedef struct meo_translator_options {
   const char* llm_base_url;
   const char* llm_model;
   const char* llm_api_key;
-  double llm_temperature;      /* default 0.2 */
-  double llm_timeout_seconds;  /* per request, default 60 */
-  double llm_deadline_seconds; /* all retries of one request, default 180 */
+  /* Sampling temperature. Version 2: sent as given, 0 included; negative (the INIT value):
+   * MEO_LLM_TEMPERATURE, else 0.2. A version 1 struct takes 0 (or less) as that default. */
+  double llm_temperature;
+  double llm_timeout_seconds;  /* per request; 0: MEO_LLM_TIMEOUT, else 60 */
+  double llm_deadline_seconds; /* all retries of one request; 0: MEO_LLM_DEADLINE, else 180 */
+  /* Version 2. Model replies per instruction (the closed loop); 0: MEO_LLM_TRIES, else 3. */
+  int llm_max_tries;
+  /* Version 2. max_tokens of each request; 0: MEO_LLM_MAX_TOKENS, else not sent. */
+  int llm_max_tokens;
+  /* Version 2. The request's seed (>= 0); negative: MEO_LLM_SEED, else not sent. */
+  int64_t llm_seed;
+  /* Version 2. Structured output: "schema" (response_format json_schema), "grammar" (a GBNF
+   * `grammar` field, as llama.cpp's server takes) or "none"; NULL: MEO_LLM_STRUCTURED, else "schema". */
+  const char* llm_structured;
 } meo_translator_options;
 
 #define MEO_TRANSLATOR_OPTIONS_INIT \
-  { MEO_TRANSLATOR_OPTIONS_VERSION, "rules", NULL, NULL, NULL, 0.2, 60.0, 180.0 }
+  { MEO_TRANSLATOR_OPTIONS_VERSION, "rules", NULL, NULL, NULL, -1.0, 0.0, 0.0, 0, 0, -1, NULL }
 
 MEO_API meo_status meo_translator_options_init(meo_translator_options* opts, unsigned int version);
 

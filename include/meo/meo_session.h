@@ -92,29 +92,42 @@ MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame)
 MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
                                    const char* instruction);
 
-#define MEO_EDIT_OPTIONS_VERSION 2
+#define MEO_EDIT_OPTIONS_VERSION 3
 
 typedef struct meo_edit_options {
   unsigned int version; /* MEO_EDIT_OPTIONS_VERSION */
-  /* "rules" (the offline rule translator, the default) or "llm" (an OpenAI-compatible endpoint). */
+  /* "rules" (the offline rule translator) or "llm" (an OpenAI-compatible endpoint); NULL (the INIT
+   * value since version 3): the session's default translator (meo_session_options.translator),
+   * else the rules. */
   const char* translator;
-  /* LLM settings; NULL / 0 take MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (or
-   * OPENAI_API_KEY) from the environment, and the defaults below. The key is never logged. */
+  /* LLM settings, as in meo_translator_options: NULL / 0 take MEO_LLM_BASE_URL, MEO_LLM_MODEL,
+   * MEO_LLM_API_KEY (or OPENAI_API_KEY) from the environment, and the defaults below. The key is
+   * never logged. */
   const char* llm_base_url;
   const char* llm_model;
   const char* llm_api_key;
-  double llm_temperature;      /* default 0.2 */
-  double llm_timeout_seconds;  /* per request, default 60 */
-  double llm_deadline_seconds; /* all retries of one request, default 180 */
+  /* Version 3: sent as given, 0 included; negative (the INIT value): MEO_LLM_TEMPERATURE, else 0.2.
+   * A version 1 or 2 struct takes 0 (or less) as that default. */
+  double llm_temperature;
+  double llm_timeout_seconds;  /* per request; 0: MEO_LLM_TIMEOUT, else 60 */
+  double llm_deadline_seconds; /* all retries of one request; 0: MEO_LLM_DEADLINE, else 180 */
   meo_cancel_fn cancel;        /* may be NULL; checked while an LLM request runs */
   void* cancel_user_data;
   /* Version 2. A translator handle (meo_translator_create); when set it replaces `translator`
    * and the llm_* fields above. NULL: those fields, or the session's default translator. */
   const meo_translator* translator_handle;
+  /* Version 3, as in meo_translator_options version 2: replies per instruction (0: MEO_LLM_TRIES,
+   * else 3), max_tokens (0: MEO_LLM_MAX_TOKENS, else not sent), seed (negative: MEO_LLM_SEED, else
+   * not sent), structured output ("schema", "grammar", "none"; NULL: MEO_LLM_STRUCTURED, else
+   * "schema"). */
+  int llm_max_tries;
+  int llm_max_tokens;
+  int64_t llm_seed;
+  const char* llm_structured;
 } meo_edit_options;
 
 #define MEO_EDIT_OPTIONS_INIT \
-  { MEO_EDIT_OPTIONS_VERSION, "rules", NULL, NULL, NULL, 0.2, 60.0, 180.0, NULL, NULL, NULL }
+  { MEO_EDIT_OPTIONS_VERSION, NULL, NULL, NULL, NULL, -1.0, 0.0, 0.0, NULL, NULL, NULL, 0, 0, -1, NULL }
 
 MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version);
 
@@ -124,7 +137,8 @@ MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int ve
  * With the LLM translator a program that does not validate goes back to the model with the error (3
  * tries in all), and a failed fidelity check once. On success *out_index (may be NULL) receives the
  * new motion; its report's "translation" lists the tries. An instruction that is not understood gives
- * MEO_ERROR_INVALID_ARGUMENT with one sentence naming what was not understood; endpoint failures
+ * MEO_ERROR_INVALID_ARGUMENT with one sentence naming what was not understood; a question from the
+ * model back to the user MEO_QUESTION, meo_last_error_message() holding the question; endpoint failures
  * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without the LLM module;
  * MEO_ERROR_CANCELLED when the cancel callback asked to stop. The session is unchanged on any
  * error. The edit report names the infill that ran ("infiller") and, when the spline stood in for

@@ -24,6 +24,7 @@ add_library(meo_llm STATIC
   nlp/lexicon.cpp
   prompt.cpp
   program_schema.cpp
+  program_grammar.cpp
   reply_reader.cpp
   llm_module_loader.cpp
 )

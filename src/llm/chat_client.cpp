@@ -157,7 +157,15 @@ ChatOptions options_from_environment(ChatOptions o) {
   if (env_number("MEO_LLM_DEADLINE", &d) && d > 0) o.deadline_seconds = d;
   if (env_number("MEO_LLM_TRIES", &d) && d >= 1) o.max_tries = static_cast<int>(d);
   if (!env("MEO_LLM_EXTRA").empty()) o.extra_fields_json = env("MEO_LLM_EXTRA");
-  if (env("MEO_LLM_STRUCTURED") == "0") o.structured_output = false;
+  const std::string structured = env("MEO_LLM_STRUCTURED");
+  if (structured == "0" || structured == "none") {
+    o.structured = "none";
+  } else if (structured == "1" || structured == "schema" || structured == "grammar") {
+    o.structured = structured == "grammar" ? "grammar" : "schema";
+  } else if (!structured.empty()) {
+    log(LogLevel::kWarning, "MEO_LLM_STRUCTURED=\"" + structured.substr(0, 40) +
+                                "\" is not schema, grammar or none; it is ignored");
+  }
   return o;
 }
 
@@ -246,7 +254,8 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
 }
 
 Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& messages,
-                                               const std::string& response_format_json) {
+                                               const std::string& response_format_json,
+                                               const std::string& grammar) {
   attempts_ = 0;
   failure_ = {};
   if (Status s = check_endpoint(options_); !s.ok()) return s;
@@ -266,6 +275,7 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
       return InvalidArgument(std::string("LLM: the response format is not JSON (") + e.what() + ")");
     }
   }
+  if (!grammar.empty()) req["grammar"] = grammar;
   if (!options_.extra_fields_json.empty()) {
     nlohmann::ordered_json extra;
     try {

@@ -3,6 +3,7 @@
 #include "meo/core/log.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/session/session.hpp"
+#include "meo/llm/program_grammar.hpp"
 #include "meo/llm/program_schema.hpp"
 #include "meo/llm/prompt.hpp"
 #include "meo/llm/reply_reader.hpp"
@@ -21,7 +22,8 @@ bool refuses_schema(const ChatFailure& f) {
   if (f.http_status != 400) return false;
   const std::string d = lower(f.detail);
   return d.find("response_format") != std::string::npos || d.find("json_schema") != std::string::npos ||
-         d.find("response format") != std::string::npos || d.find("schema") != std::string::npos;
+         d.find("response format") != std::string::npos || d.find("schema") != std::string::npos ||
+         d.find("grammar") != std::string::npos;
 }
 
 std::string tries_text(int n) { return std::to_string(n) + (n == 1 ? " try" : " tries"); }
@@ -42,7 +44,8 @@ Status dry_run(const Session& session, const program::Program& p, const std::str
 LlmTranslator::LlmTranslator(ChatOptions options, int max_tries)
     : client_(std::move(options)),
       max_tries_(std::max(1, max_tries > 0 ? max_tries : client_.options().max_tries)),
-      structured_(client_.options().structured_output) {}
+      structured_(client_.options().structured != "none"),
+      grammar_(client_.options().structured == "grammar") {}
 LlmTranslator::~LlmTranslator() = default;
 
 void LlmTranslator::set_system_note() {
@@ -51,10 +54,13 @@ void LlmTranslator::set_system_note() {
 }
 
 Expected<ChatReply> LlmTranslator::ask() {
-  auto reply = client_.complete_reply(conversation_, structured_ ? program_response_format_json() : "");
+  auto reply = !structured_ ? client_.complete_reply(conversation_)
+               : grammar_   ? client_.complete_reply(conversation_, "", program_grammar_gbnf())
+                            : client_.complete_reply(conversation_, program_response_format_json());
   if (!reply.ok() && structured_ && refuses_schema(client_.last_failure())) {
     // Remembered for this translator's lifetime: every later request is plain fenced Python.
-    log(LogLevel::kWarning, "LLM: the server refused response_format (" + client_.last_failure().detail.substr(0, 160) +
+    log(LogLevel::kWarning, std::string("LLM: the server refused ") + (grammar_ ? "the grammar" : "response_format") +
+                                " (" + client_.last_failure().detail.substr(0, 160) +
                                 "); asking for fenced Python from now on");
     structured_ = false;
     set_system_note();
@@ -86,9 +92,9 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
         t.tries.push_back(line + "not understood");
         return t;
       case ReplyReading::Kind::kQuestion:
-        // Translation has no question kind: a refusal that shows the question leaves the session as it was.
-        t.kind = Translation::Kind::kNotUnderstood;
-        t.message = "the model asks: " + r.message + " (nothing was changed; answer with a clearer instruction)";
+        // Session::edit hands the question to the user (StatusCode::kQuestion); nothing is run.
+        t.kind = Translation::Kind::kQuestion;
+        t.message = r.message;
         t.tries.push_back(line + "a question");
         return t;
       case ReplyReading::Kind::kRestore: {

@@ -233,10 +233,13 @@ TEST(LlmReplay, ReplyShapes) {
       const std::string& m = r.status().message();
       EXPECT_NE(m.find(shape.says), std::string::npos) << m;
       if (shape.outcome == Outcome::kNotUnderstood) {
+        EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument) << m;
         EXPECT_NE(m.find("did not understand"), std::string::npos) << m;
       }
       if (shape.outcome == Outcome::kQuestion) {
-        EXPECT_NE(m.find("the model asks: "), std::string::npos) << m;
+        // A question of its own kind, the question itself as the message (for the user to answer).
+        EXPECT_EQ(r.status().code(), StatusCode::kQuestion) << m;
+        EXPECT_EQ(m.find("did not understand"), std::string::npos) << m;
       }
     }
     if (!shape.sent_back.empty()) {

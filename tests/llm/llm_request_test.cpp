@@ -96,11 +96,47 @@ TEST(LlmRequest, TheSchemaIsSentByDefault) {
   // Turned off: no response_format, fenced Python asked for.
   ScriptedLlmServer plain({{200, chat_reply(kProgram)}});
   o.base_url = plain.base_url();
-  o.structured_output = false;
+  o.structured = "none";
   llm::LlmTranslator t2(o);
   Session s2 = walk();
   ASSERT_TRUE(s2.edit("raise your left hand", t2).ok());
   EXPECT_FALSE(body(plain).contains("response_format"));
+  EXPECT_FALSE(body(plain).contains("grammar"));
+}
+
+// "grammar" (llama.cpp's server): the GBNF grammar of the same form as the request's "grammar", no
+// response_format; the reply is the JSON object. A server that refuses it with a 400 gets fenced
+// Python from then on, like a refused schema.
+TEST(LlmRequest, TheGrammarIsSentWhenAskedFor) {
+  const std::string json_reply =
+      R"({"reasoning":"raise the left hand at mid-walk","kind":"program","message":null,"load":"motion_0",)"
+      R"("save":"motion_1","ops":[{"op":"translate","joint":"left_hand","direction":"up","amount":null,)"
+      R"("time":{"fn":"at_global_moment","moment":"middle_of_motion"}}]})";
+  ScriptedLlmServer server({{200, chat_reply(json_reply)}});
+  Session s = walk();
+  llm::ChatOptions o;
+  o.base_url = server.base_url();
+  o.model = "m";
+  o.structured = "grammar";
+  llm::LlmTranslator t(o);
+  auto r = s.edit("raise your left hand", t);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto b = body(server);
+  EXPECT_FALSE(b.contains("response_format"));
+  ASSERT_TRUE(b.contains("grammar"));
+  const std::string g = b["grammar"].get<std::string>();
+  EXPECT_EQ(g.rfind("root ::= ", 0), 0u) << g.substr(0, 200);
+  EXPECT_NE(g.find("\"\\\"left_hand\\\"\""), std::string::npos);
+  EXPECT_NE(b["messages"][0]["content"].get<std::string>().find("\"not_understood\""), std::string::npos);
+
+  ScriptedLlmServer refusing({{400, R"({"error":{"message":"grammar is not supported"}})"}, {200, chat_reply(kProgram)}});
+  o.base_url = refusing.base_url();
+  llm::LlmTranslator t2(o);
+  Session s2 = walk();
+  ASSERT_TRUE(s2.edit("raise your left hand", t2).ok());
+  ASSERT_EQ(refusing.requests().size(), 2u);
+  EXPECT_FALSE(body(refusing, 1).contains("grammar"));
+  EXPECT_FALSE(t2.structured());
 }
 
 TEST(LlmRequest, KeysGoOnlyWhereTheyBelong) {
@@ -215,7 +251,7 @@ TEST(LlmRequest, TemperatureZeroAndTheOtherSettingsReachTheServer) {
   const llm::ChatOptions e = llm::options_from_environment();
   EXPECT_EQ(e.temperature, std::optional<double>(0.0));
   EXPECT_EQ(e.request_timeout_seconds, 12);
-  EXPECT_FALSE(e.structured_output);
+  EXPECT_EQ(e.structured, "none");
   {
     llm::ChatClient c(e);
     ASSERT_TRUE(c.complete({{"user", "x"}}).ok());

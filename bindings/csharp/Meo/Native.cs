@@ -22,6 +22,7 @@ namespace Meo
         OutOfRange = -5,
         Rig = -6,
         Cancelled = -7,
+        Question = -8,  // the model asks the user a question (the exception's message); nothing changed
         Internal = -100,
     }
 

@@ -31,14 +31,14 @@ import numpy as np
 
 from . import _lib
 from ._errors import (CancelledError, InternalError, InvalidArgumentError, IoError, MeoError, OutOfRangeError,
-                      ParseError, RigError, UnsupportedError)
+                      ParseError, QuestionError, RigError, UnsupportedError)
 from ._handles import MotionHandle
 from ._version import __version__
 from . import _handles
 from . import _session
 
 __all__ = ["CancelledError", "Edit", "InternalError", "InvalidArgumentError", "IoError", "MeoError", "Model",
-           "Motion", "OutOfRangeError", "ParseError", "RigError", "Session", "Translator", "UnsupportedError",
+           "Motion", "OutOfRangeError", "ParseError", "QuestionError", "RigError", "Session", "Translator", "UnsupportedError",
            "batch", "load", "normalize_program", "set_log_callback", "version"]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -248,10 +248,15 @@ class Translator:
     @classmethod
     def llm(cls, base_url: Optional[str] = None, model: Optional[str] = None, api_key: Optional[str] = None,
             temperature: Optional[float] = None, timeout: Optional[float] = None,
-            deadline: Optional[float] = None) -> "Translator":
+            deadline: Optional[float] = None, tries: Optional[int] = None, max_tokens: Optional[int] = None,
+            seed: Optional[int] = None, structured: Optional[str] = None) -> "Translator":
         """Unset values come from MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (or OPENAI_API_KEY)
-        now, and the defaults (0.2, 60 s per request, 180 s in all)."""
-        return cls(_handles.translator_create("llm", base_url, model, api_key, temperature, timeout, deadline))
+        and the other MEO_LLM_* variables now, else the defaults (temperature 0.2, 60 s per request,
+        180 s in all, 3 tries, no max_tokens or seed sent, structured "schema"). temperature=0 is sent
+        as 0; structured is "schema" (response_format), "grammar" (a GBNF grammar, llama.cpp's
+        server) or "none"."""
+        return cls(_handles.translator_create("llm", base_url, model, api_key, temperature, timeout, deadline,
+                                              tries, max_tokens, seed, structured))
 
     def close(self) -> None:
         self._h.close()
@@ -361,8 +366,9 @@ class Session:
         `llm={"base_url": ..., "model": ..., "api_key": ...}` use an OpenAI-compatible endpoint
         (missing keys come from MEO_LLM_* variables). `cancel`: a callable polled while an LLM request
         runs (e.g. threading.Event().is_set); when it returns true the request stops and
-        CancelledError is raised. Raises a MeoError subclass, with one sentence naming what was not
-        understood, and leaves the session unchanged."""
+        CancelledError is raised. A question from the model back to the user raises QuestionError
+        (its `question`); anything else that fails raises a MeoError subclass, with one sentence
+        naming what was not understood. Either way the session is unchanged."""
         return Edit(self, self._h.edit(instruction, context, llm,
                                        translator=translator._h if translator is not None else None,
                                        cancel=cancel))

@@ -44,6 +44,16 @@ class CancelledError(MeoError):
     """MEO_ERROR_CANCELLED: the `cancel` callable asked to stop."""
 
 
+class QuestionError(MeoError):
+    """MEO_QUESTION: the translator asks the user a question (`question`); nothing was changed.
+
+    Answer it with a clearer instruction (``session.edit("the left hand", ...)``)."""
+
+    @property
+    def question(self) -> str:
+        return str(self)
+
+
 class InternalError(MeoError):
     """MEO_ERROR_INTERNAL: a bug in meo; please report it."""
 
@@ -57,6 +67,7 @@ BY_STATUS: Dict[int, Type[MeoError]] = {
     -5: OutOfRangeError,
     -6: RigError,
     -7: CancelledError,
+    -8: QuestionError,
     -100: InternalError,
 }
 

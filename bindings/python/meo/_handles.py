@@ -287,23 +287,39 @@ def model_info(handle: ModelHandle) -> Any:
     return json.loads(take_string(out).decode("utf-8", "replace"))
 
 
-def translator_create(kind: str, base_url: Optional[str] = None, model: Optional[str] = None,
-                      api_key: Optional[str] = None, temperature: Optional[float] = None,
-                      timeout: Optional[float] = None, deadline: Optional[float] = None) -> TranslatorHandle:
-    opts = _lib.meo_translator_options()
-    check(_lib.meo_translator_options_init(ctypes.byref(opts), _lib.MEO_TRANSLATOR_OPTIONS_VERSION))
-    keep = [kind.encode()]  # the encoded strings must outlive the call (meo copies them)
-    opts.kind = keep[0]
-    for value, field in ((base_url, "llm_base_url"), (model, "llm_model"), (api_key, "llm_api_key")):
-        if value:
-            keep.append(str(value).encode())
-            setattr(opts, field, keep[-1])
+def set_llm_numbers(opts: Any, temperature: Optional[float], timeout: Optional[float], deadline: Optional[float],
+                    tries: Optional[int], max_tokens: Optional[int], seed: Optional[int]) -> None:
+    """The llm_* numbers of a meo_translator_options (version 2) or meo_edit_options (version 3) that
+    are given; None keeps the field's default (the environment's MEO_LLM_* value, else meo's)."""
     if temperature is not None:
-        opts.llm_temperature = float(temperature)
+        opts.llm_temperature = float(temperature)  # 0 is sent as 0
     if timeout is not None:
         opts.llm_timeout_seconds = float(timeout)
     if deadline is not None:
         opts.llm_deadline_seconds = float(deadline)
+    if tries is not None:
+        opts.llm_max_tries = int(tries)
+    if max_tokens is not None:
+        opts.llm_max_tokens = int(max_tokens)
+    if seed is not None:
+        opts.llm_seed = int(seed)
+
+
+def translator_create(kind: str, base_url: Optional[str] = None, model: Optional[str] = None,
+                      api_key: Optional[str] = None, temperature: Optional[float] = None,
+                      timeout: Optional[float] = None, deadline: Optional[float] = None,
+                      tries: Optional[int] = None, max_tokens: Optional[int] = None, seed: Optional[int] = None,
+                      structured: Optional[str] = None) -> TranslatorHandle:
+    opts = _lib.meo_translator_options()
+    check(_lib.meo_translator_options_init(ctypes.byref(opts), _lib.MEO_TRANSLATOR_OPTIONS_VERSION))
+    keep = [kind.encode()]  # the encoded strings must outlive the call (meo copies them)
+    opts.kind = keep[0]
+    for value, field in ((base_url, "llm_base_url"), (model, "llm_model"), (api_key, "llm_api_key"),
+                         (structured, "llm_structured")):
+        if value:
+            keep.append(str(value).encode())
+            setattr(opts, field, keep[-1])
+    set_llm_numbers(opts, temperature, timeout, deadline, tries, max_tokens, seed)
     out = _lib.translator_p()
     check(_lib.meo_translator_create(ctypes.byref(out), ctypes.byref(opts)))
     return TranslatorHandle(out)

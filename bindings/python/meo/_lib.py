@@ -25,6 +25,7 @@ MEO_ERROR_UNSUPPORTED = -4
 MEO_ERROR_OUT_OF_RANGE = -5
 MEO_ERROR_RIG = -6
 MEO_ERROR_CANCELLED = -7
+MEO_QUESTION = -8
 MEO_ERROR_INTERNAL = -100
 
 MEO_LOG_DEBUG = 0
@@ -35,9 +36,9 @@ MEO_LOG_ERROR = 3
 MEO_MOTION_LOAD_OPTIONS_VERSION = 2
 MEO_SKELETON_DESC_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
-MEO_TRANSLATOR_OPTIONS_VERSION = 1
+MEO_TRANSLATOR_OPTIONS_VERSION = 2
 MEO_SESSION_OPTIONS_VERSION = 3
-MEO_EDIT_OPTIONS_VERSION = 2
+MEO_EDIT_OPTIONS_VERSION = 3
 MEO_INBETWEEN_OPTIONS_VERSION = 1
 
 
@@ -84,6 +85,11 @@ class meo_translator_options(ctypes.Structure):
         ("llm_temperature", ctypes.c_double),
         ("llm_timeout_seconds", ctypes.c_double),
         ("llm_deadline_seconds", ctypes.c_double),
+        # Version 2.
+        ("llm_max_tries", ctypes.c_int),
+        ("llm_max_tokens", ctypes.c_int),
+        ("llm_seed", ctypes.c_int64),
+        ("llm_structured", ctypes.c_char_p),
     ]
 
 
@@ -136,6 +142,11 @@ class meo_edit_options(ctypes.Structure):
         ("cancel", cancel_fn),
         ("cancel_user_data", ctypes.c_void_p),
         ("translator_handle", ctypes.c_void_p),
+        # Version 3.
+        ("llm_max_tries", ctypes.c_int),
+        ("llm_max_tokens", ctypes.c_int),
+        ("llm_seed", ctypes.c_int64),
+        ("llm_structured", ctypes.c_char_p),
     ]
 
 

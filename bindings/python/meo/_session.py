@@ -4,10 +4,14 @@ import json
 from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from . import _lib
-from ._handles import ModelHandle, MotionHandle, TranslatorHandle, check, take_string
+from ._errors import InvalidArgumentError
+from ._handles import ModelHandle, MotionHandle, TranslatorHandle, check, set_llm_numbers, take_string
 
 _SESSION_OPTIONS_VERSION = _lib.MEO_SESSION_OPTIONS_VERSION
 _EDIT_OPTIONS_VERSION = _lib.MEO_EDIT_OPTIONS_VERSION
+# The keys of Session.edit's `llm` dict.
+_LLM_KEYS = {"base_url", "model", "api_key", "temperature", "timeout", "deadline", "tries", "max_tokens", "seed",
+             "structured"}
 
 
 def _take_string(ptr: ctypes.c_void_p) -> str:
@@ -69,8 +73,9 @@ class SessionHandle:
              translator: Optional[TranslatorHandle] = None,
              cancel: Optional[Callable[[], Any]] = None) -> int:
         """`llm`: None for the session's translator (the offline rules unless the session has one), or
-        a dict with any of base_url, model, api_key, temperature, timeout, deadline (the rest come from
-        MEO_LLM_* environment variables). `translator`: a translator handle (replaces `llm`).
+        a dict with any of base_url, model, api_key, temperature (0 is sent as 0), timeout, deadline,
+        tries, max_tokens, seed, structured ("schema", "grammar", "none"); the rest come from MEO_LLM_*
+        environment variables, then the defaults. `translator`: a translator handle (replaces `llm`).
         `cancel`: polled while an LLM request runs; a true result stops it (CancelledError). An
         exception the callable raises also stops the request and is re-raised here."""
         opts = _lib.meo_edit_options()
@@ -84,9 +89,16 @@ class SessionHandle:
                 if llm.get(key):
                     keep.append(str(llm[key]).encode())
                     setattr(opts, field, keep[-1])
-            opts.llm_temperature = float(llm.get("temperature", opts.llm_temperature))
-            opts.llm_timeout_seconds = float(llm.get("timeout", opts.llm_timeout_seconds))
-            opts.llm_deadline_seconds = float(llm.get("deadline", opts.llm_deadline_seconds))
+            unknown = set(llm) - _LLM_KEYS
+            if unknown:
+                raise InvalidArgumentError(_lib.MEO_ERROR_INVALID_ARGUMENT,
+                                           "llm: unknown setting(s) " + ", ".join(sorted(unknown)) +
+                                           "; the settings are " + ", ".join(sorted(_LLM_KEYS)))
+            set_llm_numbers(opts, llm.get("temperature"), llm.get("timeout"), llm.get("deadline"),
+                            llm.get("tries"), llm.get("max_tokens"), llm.get("seed"))
+            if llm.get("structured") is not None:
+                keep.append(str(llm["structured"]).encode())
+                opts.llm_structured = keep[-1]
         if translator is not None:
             opts.translator_handle = translator.ptr
         raised: List[BaseException] = []

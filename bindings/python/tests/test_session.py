@@ -157,3 +157,89 @@ def test_infiller_choice(walk, tmp_path):
     with pytest.raises(meo.MeoError) as e:
         meo.Session(walk, infiller="splines")
     assert "auto, diffusion or spline" in str(e.value)
+
+
+class ScriptedLlm:
+    """A loopback chat-completions server answering with `replies` in order; `bodies` records each request."""
+
+    def __init__(self, replies):
+        import http.server
+        import json
+        import threading
+
+        self.bodies = []
+        outer = self
+
+        class Handler(http.server.BaseHTTPRequestHandler):
+            def do_POST(self):
+                outer.bodies.append(json.loads(self.rfile.read(int(self.headers["Content-Length"]))))
+                content = replies[min(len(outer.bodies), len(replies)) - 1]
+                body = json.dumps({"choices": [{"message": {"role": "assistant", "content": content}}]}).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(body)))
+                self.end_headers()
+                self.wfile.write(body)
+
+            def log_message(self, *args):
+                pass
+
+        self.server = http.server.HTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.server.server_port}/v1"
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+
+    def close(self):
+        self.server.shutdown()
+
+
+LOOK_DOWN = ('```python\ndef edit():\n    load_motion("motion_0")\n'
+             '    do_rotate("head", "flex", at_frame(10))\n    save_motion("motion_1")\n```')
+
+
+def test_llm_settings_reach_the_server():
+    llm = ScriptedLlm([LOOK_DOWN])
+    try:
+        with meo.load(MOCAP / "cmu-cc/002_01.bvh") as clip, meo.Session(clip, infiller="spline") as s:
+            # Through Session.edit's dict: temperature 0 is sent as 0, not taken for "the default".
+            s.edit("look down", llm={"base_url": llm.url, "model": "m", "temperature": 0, "max_tokens": 300,
+                                     "seed": 3, "structured": "grammar"})
+            first = llm.bodies[-1]
+            assert first["temperature"] == 0 and first["max_tokens"] == 300 and first["seed"] == 3
+            assert first["grammar"].startswith("root ::= ") and "response_format" not in first
+            # Through a Translator: seed 0 is a seed; "none" sends neither schema nor grammar.
+            with meo.Translator.llm(base_url=llm.url, model="m", temperature=0.0, seed=0, structured="none") as t:
+                s.edit("look down", translator=t)
+            second = llm.bodies[-1]
+            assert second["temperature"] == 0 and second["seed"] == 0
+            assert "grammar" not in second and "response_format" not in second
+            # Unset: the defaults (0.2, the JSON schema, no seed).
+            s.edit("look down", llm={"base_url": llm.url, "model": "m"})
+            third = llm.bodies[-1]
+            assert third["temperature"] == 0.2 and "seed" not in third and "max_tokens" not in third
+            assert third["response_format"]["type"] == "json_schema"
+            with pytest.raises(meo.InvalidArgumentError, match="temprature"):
+                s.edit("look down", llm={"base_url": llm.url, "model": "m", "temprature": 0})
+            with pytest.raises(meo.InvalidArgumentError, match="llm_structured"):
+                s.edit("look down", llm={"base_url": llm.url, "model": "m", "structured": "xml"})
+            assert len(llm.bodies) == 3 and len(s) == 4
+    finally:
+        llm.close()
+
+
+def test_llm_tries_and_a_question():
+    invalid = ('```python\ndef edit():\n    load_motion("motion_0")\n'
+               '    do_rotate("left_wing", "flex", at_frame(10))\n    save_motion("motion_1")\n```')
+    llm = ScriptedLlm([invalid, "Which hand, the left or the right one?"])
+    try:
+        with meo.load(MOCAP / "cmu-cc/002_01.bvh") as clip, meo.Session(clip, infiller="spline") as s:
+            # One try: the invalid reply is not sent back for another.
+            with pytest.raises(meo.MeoError, match="1 try"):
+                s.edit("raise a hand", llm={"base_url": llm.url, "model": "m", "tries": 1})
+            assert len(llm.bodies) == 1
+            # A question is its own outcome: QuestionError holding the question, nothing changed.
+            with pytest.raises(meo.QuestionError) as asked:
+                s.edit("raise a hand", llm={"base_url": llm.url, "model": "m"})
+            assert "Which hand, the left or the right one?" in asked.value.question
+            assert asked.value.status == -8 and len(s) == 1 and len(llm.bodies) == 2
+    finally:
+        llm.close()

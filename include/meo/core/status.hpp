@@ -20,6 +20,7 @@ enum class StatusCode : int {
   kOutOfRange = -5,
   kRigError = -6,
   kCancelled = -7,  // the caller asked to stop (an LLM request's cancel callback)
+  kQuestion = -8,   // the translator asks the user a question (the message); nothing was changed
   kInternal = -100,
 };
 
@@ -46,6 +47,7 @@ inline Status Unsupported(std::string m) { return {StatusCode::kUnsupported, std
 inline Status OutOfRange(std::string m) { return {StatusCode::kOutOfRange, std::move(m)}; }
 inline Status RigError(std::string m) { return {StatusCode::kRigError, std::move(m)}; }
 inline Status Cancelled(std::string m) { return {StatusCode::kCancelled, std::move(m)}; }
+inline Status Question(std::string m) { return {StatusCode::kQuestion, std::move(m)}; }
 
 // Either a value or a non-ok Status. Accessing value() of an error is a programmer error.
 template <typename T>

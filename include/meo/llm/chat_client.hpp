@@ -33,7 +33,10 @@ struct ChatOptions {
   int max_tokens = 0;                       // 0: not sent
   std::optional<long long> seed;            // not sent when unset
   std::string extra_fields_json;            // a JSON object merged into every request body ("" none)
-  bool structured_output = true;            // send response_format json_schema (LlmTranslator)
+  // LlmTranslator's structured output (docs/NATURAL_LANGUAGE.md): "schema" (response_format
+  // json_schema, the default), "grammar" (a GBNF `grammar` field, as llama.cpp's server takes) or
+  // "none" (MEO_LLM_STRUCTURED, --llm-structured).
+  std::string structured = "schema";
   int max_tries = 3;                        // LlmTranslator: model replies per instruction (MEO_LLM_TRIES)
   double request_timeout_seconds = 60;
   double deadline_seconds = 180;  // all tries of one completion together
@@ -53,8 +56,8 @@ Status check_endpoint(const ChatOptions& options);
 // Over `defaults`: MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (api_key), OPENAI_API_KEY
 // (openai_api_key, used for api.openai.com only), MEO_LLM_API_KEY_HEADER, MEO_LLM_TEMPERATURE (a
 // number, or "default" for none sent), MEO_LLM_MAX_TOKENS, MEO_LLM_SEED, MEO_LLM_TIMEOUT (seconds per
-// request), MEO_LLM_DEADLINE, MEO_LLM_EXTRA (a JSON object), MEO_LLM_STRUCTURED (0 turns the JSON
-// schema off). A value that does not parse is ignored with a warning in the log.
+// request), MEO_LLM_DEADLINE, MEO_LLM_EXTRA (a JSON object), MEO_LLM_STRUCTURED ("schema", "grammar",
+// "none"; 0 is "none"). A value that does not parse is ignored with a warning in the log.
 ChatOptions options_from_environment(ChatOptions defaults = {});
 
 // The lower-case host of a URL ("api.openai.com"), without user name or port; "" when none.
@@ -91,9 +94,10 @@ class ChatClient {
   // transport failures, timeouts, exhausted retries and HTTP errors, kParseError for bodies that are
   // not a chat completion, kOutOfRange for replies over max_reply_bytes, kUnsupported when cancelled.
   Expected<std::string> complete(const std::vector<ChatMessage>& messages);
-  // The whole first choice. `response_format_json`, when not empty, is sent as "response_format".
+  // The whole first choice. `response_format_json`, when not empty, is sent as "response_format";
+  // `grammar`, when not empty, as "grammar" (a GBNF grammar, llama.cpp's server).
   Expected<ChatReply> complete_reply(const std::vector<ChatMessage>& messages,
-                                     const std::string& response_format_json = "");
+                                     const std::string& response_format_json = "", const std::string& grammar = "");
   const ChatFailure& last_failure() const { return failure_; }
 
   const ChatOptions& options() const { return options_; }

@@ -35,8 +35,10 @@ class LlmTranslator : public Translator {
 
   // The conversation of the last translate/revise call, requests and replies (for tests and logs).
   const std::vector<ChatMessage>& conversation() const { return conversation_; }
-  // Whether requests carry the JSON schema (false once a server refused it).
+  // Whether requests carry the JSON schema or the grammar (false once a server refused it).
   bool structured() const { return structured_; }
+  // Whether that is the GBNF grammar (ChatOptions::structured "grammar") rather than the schema.
+  bool grammar() const { return grammar_; }
   int max_tries() const { return max_tries_; }
 
  private:
@@ -47,6 +49,7 @@ class LlmTranslator : public Translator {
   ChatClient client_;
   int max_tries_;
   bool structured_;
+  bool grammar_;
   std::string system_base_;
   std::vector<ChatMessage> conversation_;
 };

@@ -330,6 +330,8 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
   switch (t->kind) {
     case Translation::Kind::kNotUnderstood:
       return InvalidArgument(t->message);
+    case Translation::Kind::kQuestion:
+      return Question(t->message);  // for the user to answer; the session is unchanged
     case Translation::Kind::kRestore: {
       auto r = restore(t->restore, instruction);
       if (r.ok()) {

@@ -99,7 +99,8 @@ class Session {
 
   // Translates an instruction and runs the result: a program, or for "undo" a copy of an earlier
   // motion as the next one. An instruction the translator does not understand is an error whose
-  // message says what it did not understand; the session is then unchanged.
+  // message says what it did not understand; a question from the translator (Translation::kQuestion)
+  // is StatusCode::kQuestion with the question as its message. The session is then unchanged.
   Expected<EditReport> edit(const std::string& instruction, Translator& translator, const std::string& context = "");
 
   // The next motion is a copy of motion `index` (undo, or going back to branch). An error naming the

@@ -24,6 +24,7 @@ struct Translation {
     kProgram,        // run `program`
     kRestore,        // undo: the next motion is a copy of motion `restore`
     kNotUnderstood,  // `message` says, in one sentence, what was not understood
+    kQuestion,       // `message` is a question to the user; nothing is run (Session::edit: kQuestion)
   };
   Kind kind = Kind::kProgram;
   program::Program program;
@@ -31,7 +32,7 @@ struct Translation {
   // kRestore: the restore is an undo; Session::edit marks the new motion so, as with Session::undo(),
   // the next undo steps back past it (Session::undo_target()).
   bool undo = false;
-  std::string message;                   // how the instruction was read, or what was not understood
+  std::string message;                   // how the instruction was read, what was not understood, or the question
   std::vector<std::string> tries;        // one line per attempt (LLM translators), for the edit report
   std::vector<std::string> assumptions;  // what the translator assumed (a side from the motion, what "it" is)
 };
