@@ -1,5 +1,6 @@
 #include "meo/llm/prompt.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "meo/core/engine/time_resolver.hpp"
@@ -97,18 +98,24 @@ std::string phrase_notes() {
   return s;
 }
 
+// Each example's comments follow one template (the paper's reasoning, docs/NATURAL_LANGUAGE.md):
+// restate the motion and the edit, list the joints, note the timing, say whether it is a verb.
+// Together they use every operator and time function.
 std::string examples() {
-  return R"(# Example 1. Context: a person steps forward and waves with the left hand.
-# Instruction: "wave higher"
+  return R"(# Example 1. Context: a person steps forward and waves with the left hand. Instruction: "wave higher"
 def edit():
-    # the wave is the left hand at its highest point; move it up there
+    # motion and edit: a step and a left-hand wave; the wave reaches higher
+    # joints: left_hand (the wave is that hand at its highest)
+    # timing: the top of the wave; verb: no, a pose at that moment
     load_motion("motion_0")
     do_translate("left_hand", "up", when_joint("left_hand", "highest"))
     save_motion("motion_1")
 
 # Example 2 (refining the previous edit). Instruction: "even higher, and do it faster"
 def edit():
-    # build on motion_1: the same hand a lot higher, then speed up the wave around its peak
+    # motion and edit: motion_1's higher wave; a lot higher again, and the wave sped up
+    # joints: left_hand; the whole body's timing for the speed
+    # timing: the peak, and from just before it to just after; verb: no
     load_motion("motion_1")
     do_translate("left_hand", "up", when_joint("left_hand", "highest"), amount="a_lot")
     do_change_speed("fast", before_joint("left_hand", "highest"), after_joint("left_hand", "highest"))
@@ -117,35 +124,77 @@ def edit():
 # Example 3 (correcting a misunderstanding). History: motion_1 raised the left hand.
 # Instruction: "no, I meant the right hand"
 def edit():
-    # the left-hand edit was wrong: start again from motion_0, which did not have it
+    # motion and edit: the left-hand edit was wrong; raise the right hand instead, from motion_0
+    # joints: right_hand; timing: its highest point; verb: no
     load_motion("motion_0")
     do_translate("right_hand", "up", when_joint("right_hand", "highest"))
     save_motion("motion_2")
 
 # Example 4 (undo). History: motion_2 was made from motion_1. Instruction: "undo that, and lean back instead"
 def edit():
-    # undo = load the motion before the last edit (motion_1) and apply the new edit to it
+    # motion and edit: undo = motion_1, the motion before the last edit; then lean the trunk back
+    # joints: waist (extend bends the trunk backward); timing: the entire motion; verb: no
     load_motion("motion_1")
     do_rotate("waist", "extend", at_global_moment("entire_motion"))
     save_motion("motion_3")
 
-# Example 5 (branching and timing). Context: a person jumps. Instruction:
-# "from the original: after you land, keep your feet planted and put your hands on your hips"
+# Example 5 (branching). Context: a person jumps. Instruction:
+# "from the original: after you land, keep your feet planted and put your left hand on your hip"
 def edit():
-    # the original is motion_0; landing is when a foot touches the ground
+    # motion and edit: a jump, from motion_0; after landing the feet stay down, the left hand on the hip
+    # joints: left_foot, right_foot (fixed to the ground), left_hand (fixed to left_hip)
+    # timing: landing (a foot touches the ground) to the end; verb: no, held poses
     load_motion("motion_0")
     do_fix_joint("left_foot", "ground", after_joint("left_foot", "touches_ground"), at_global_moment("end_of_motion"))
     do_fix_joint("right_foot", "ground", after_joint("right_foot", "touches_ground"), at_global_moment("end_of_motion"))
     do_fix_joint("left_hand", "left_hip", after_joint("left_foot", "touches_ground"), at_global_moment("end_of_motion"))
-    do_fix_joint("right_hand", "right_hip", after_joint("right_foot", "touches_ground"), at_global_moment("end_of_motion"))
     save_motion("motion_1")
 
 # Example 6. Context: a person kicks with the right leg. Instruction: "bring your knee to your chest as you kick"
 def edit():
-    # the knee goes up by flexing the hip; folding the knee brings the shin under it
+    # motion and edit: a right-leg kick; the knee comes up to the chest
+    # joints: right_hip (flex lifts the knee), right_knee (flex folds the shin under it)
+    # timing: as the kicking foot is highest; verb: no
     load_motion("motion_0")
     do_rotate("right_hip", "flex", as_joint("right_foot", "highest"), amount="a_lot")
     do_rotate("right_knee", "flex", as_joint("right_foot", "highest"))
+    save_motion("motion_1")
+
+# Example 7. Context: a person stands. Instruction: "start by raising your arms out to the side"
+def edit():
+    # motion and edit: standing; the arms rise sideways at the start
+    # joints: left_shoulder, right_shoulder (abduct lifts an arm out to the side)
+    # timing: frame 0; verb: yes, a movement that begins there and ends in the raised pose
+    load_motion("motion_0")
+    do_rotate("left_shoulder", "abduct", at_frame(0, is_verb=True))
+    do_rotate("right_shoulder", "abduct", at_frame(0, is_verb=True))
+    save_motion("motion_1")
+
+# Example 8. Context: a person kicks twice with the right leg. Instruction:
+# "in the second kick keep your right hand above your head, and slow down from here"
+def edit():
+    # motion and edit: two right kicks; the hand held over the head in the second, then slower
+    # joints: right_hand (relative to head); the whole body's timing
+    # timing: the second kick, occurrence=2, its start to its end; the playhead, get_current_frame(); verb: no
+    load_motion("motion_0")
+    do_relative_translate("right_hand", "head", "above", before_joint("right_foot", "highest", occurrence=2), after_joint("right_foot", "highest", occurrence=2))
+    do_change_speed("slow", get_current_frame())
+    save_motion("motion_1")
+
+# Example 9. Context: a person punches several times. Instruction: "every punch further"
+def edit():
+    # motion and edit: repeated right-hand punches; each one reaches further
+    # joints: right_hand; timing: each punch's furthest point, occurrence="all"; verb: no
+    load_motion("motion_0")
+    do_translate("right_hand", "forward", when_joint("right_hand", "furthest_from_body", occurrence="all"))
+    save_motion("motion_1")
+
+# Example 10. Context: a person kicks three times. Instruction: "make this kick higher"
+def edit():
+    # motion and edit: three right kicks; the one the user is looking at goes higher
+    # joints: right_foot; timing: the kick nearest the playhead, occurrence="playhead"; verb: no
+    load_motion("motion_0")
+    do_translate("right_foot", "up", when_joint("right_foot", "highest", occurrence="playhead"))
     save_motion("motion_1")
 )";
 }
@@ -205,14 +254,45 @@ std::string one_line(const std::string& text) {
   return out.size() > 300 ? out.substr(0, 300) + "..." : out;
 }
 
+// "motion_N was made from motion_M by "...":" and its reading, one entry of the history.
+std::string history_line(const Session& s, int i) {
+  const SessionEntry& e = s.entry(i);
+  std::string u = "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
+                  one_line(e.instruction) + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
+  // How the instruction was read (the model's own comments or reasoning, for LLM edits), so the
+  // next request sees why each program was written, not only what it does.
+  if (!e.reading.empty()) u += "#   read as: " + one_line(e.reading) + "\n";
+  return u;
+}
+
 }  // namespace
+
+std::string session_history(const Session& s, const HistoryLimits& limits) {
+  const int last = s.motion_count() - 1;
+  const int full_from = std::max(1, last - limits.full_programs + 1);  // these keep their programs
+  const int lines_from = std::max(1, full_from - limits.summary_lines);
+  std::string u;
+  if (lines_from > 1) {
+    // The oldest edits in one line: their instructions, each cut short, within a fixed length.
+    std::string said;
+    for (int i = 1; i < lines_from; ++i) said += (said.empty() ? "\"" : ", \"") + one_line(s.entry(i).instruction) + "\"";
+    if (said.size() > 400) said = said.substr(0, 400) + "...";
+    u += "# motion_1 to motion_" + std::to_string(lines_from - 1) + ": " + std::to_string(lines_from - 1) +
+         " earlier edits, summarised (" + said + ")\n";
+  }
+  for (int i = lines_from; i <= last; ++i) {
+    u += history_line(s, i);
+    if (i >= full_from && !s.entry(i).program.empty()) u += s.entry(i).program;
+  }
+  return u;
+}
 
 std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context) {
   std::vector<ChatMessage> out;
   out.push_back({"system",
                  "You edit character animation by writing short programs in a motion editing API. Complete the "
-                 "code: reply with one Python function in a ```python block, with short comments explaining your "
-                 "choice of joints, directions and times. Use only the functions and words listed. To undo, or go back "
+                 "code: reply with one Python function in a ```python block, its comments reasoning as the "
+                 "examples do (the motion and the edit, the joints, the timing, whether it is a verb). Use only the functions and words listed. To undo, or go back "
                  "to an earlier motion, load it and save it with no do_ calls. If the instruction cannot be written "
                  "with these functions, reply NOT_UNDERSTOOD: and the reason, instead of guessing; to ask the user "
                  "something first, reply QUESTION: and the question."});
@@ -221,15 +301,7 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
   std::snprintf(seconds, sizeof seconds, "%.2f", s.motion(0).frame_count() / s.motion(0).fps());
   u += "# The session so far. motion_0 is the source motion (" + std::to_string(s.motion(0).frame_count()) +
        " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps, " + seconds + " s).\n";
-  for (int i = 1; i < s.motion_count(); ++i) {
-    const SessionEntry& e = s.entry(i);
-    u += "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
-         e.instruction + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
-    // How the instruction was read (the model's own comments or reasoning, for LLM edits), so the
-    // next request sees why each program was written, not only what it does.
-    if (!e.reading.empty()) u += "#   read as: " + one_line(e.reading) + "\n";
-    if (!e.program.empty()) u += e.program;
-  }
+  u += session_history(s);
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
   u += detail::phase_notes(context);  // the motion's phases, as the rule translator reads them
   const int latest = s.motion_count() - 1;

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "manifest.hpp"
@@ -258,19 +261,89 @@ TEST(LlmTranslator, MissingConfigurationIsAClearError) {
   EXPECT_NE(r.status().message().find("MEO_LLM_BASE_URL"), std::string::npos);
 }
 
+// The examples are valid programs, each reasoned in the same template (the motion and the edit,
+// the joints, the timing, whether it is a verb), and together they use every operator, every time
+// function, is_verb and each kind of occurrence (docs/NATURAL_LANGUAGE.md, "The prompt").
 TEST(LlmPrompt, TheExamplesAreValidPrograms) {
   const std::string ex = llm::examples();
   size_t pos = 0;
   int count = 0;
+  std::set<program::OpKind> ops;
+  std::set<program::TimeFn> fns;
+  std::set<std::string> occurrences;
+  bool verb = false;
+  const auto note_time = [&](const program::TimeExpr& t) {
+    fns.insert(t.fn);
+    verb = verb || t.is_verb;
+    if (!t.occurrence.empty()) occurrences.insert(t.occurrence == "all" || t.occurrence == "playhead" ? t.occurrence : "N");
+  };
   while ((pos = ex.find("def edit():", pos)) != std::string::npos) {
     size_t end = ex.find("\n\n", pos);
     const std::string block = ex.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     auto p = program::parse_program(block);
     EXPECT_TRUE(p.ok()) << block << "\n" << p.status().message();
+    for (const char* part : {"# motion and edit: ", "joints: ", "timing: ", "verb: "}) {
+      EXPECT_NE(block.find(part), std::string::npos) << part << " is missing from\n" << block;
+    }
+    if (p.ok()) {
+      for (const program::Op& op : p->ops) {
+        ops.insert(op.kind);
+        note_time(op.time);
+        if (op.end) note_time(*op.end);
+      }
+    }
     ++count;
     pos += 10;
   }
-  EXPECT_GE(count, 5);
+  EXPECT_GE(count, 10);
+  EXPECT_EQ(ops.size(), 5u) << "an operator has no example";
+  EXPECT_EQ(fns.size(), 7u) << "a time function has no example";
+  EXPECT_TRUE(verb) << "no example with is_verb=True";
+  EXPECT_EQ(occurrences, (std::set<std::string>{"N", "all", "playhead"}));
+}
+
+// A long session is summarised, not carried whole: the latest edits keep their programs, older ones
+// a line each, the oldest one line in all, so the prompt stops growing with the session.
+TEST(LlmPrompt, LongHistoriesAreSummarised) {
+  Session s = walk();
+  const std::string first =
+      "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
+      "    save_motion(\"motion_1\")\n";
+  ASSERT_TRUE(s.run(first, "look down at frame 10").ok());
+  for (int i = 0; i < 30; ++i) ASSERT_TRUE(s.restore(i % 2, "step " + std::to_string(i)).ok());
+  const std::string last =
+      "def edit():\n    load_motion(\"motion_0\")\n    do_translate(\"right_hand\", \"up\", "
+      "at_global_moment(\"middle_of_motion\"))\n    save_motion(\"motion_32\")\n";
+  ASSERT_TRUE(s.run(last, "raise the right hand").ok());
+  const std::string h1 = llm::session_history(s);
+  EXPECT_NE(h1.find(s.entry(32).program), std::string::npos) << h1;  // the latest, in full
+  EXPECT_EQ(h1.find("do_rotate(\"head\""), std::string::npos) << h1;  // motion_1's program is summarised
+  EXPECT_NE(h1.find("# motion_1 to motion_"), std::string::npos) << h1;
+  EXPECT_NE(h1.find("\"look down at frame 10\""), std::string::npos) << h1;  // its instruction stays
+  EXPECT_NE(h1.find("# motion_31 was made from motion_1 by \"step 29\""), std::string::npos) << h1;
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(s.restore(0, "again " + std::to_string(i)).ok());
+  const std::string h2 = llm::session_history(s);
+  // 40 more edits add at most the summary line's cap (and a few digits), not 40 entries.
+  EXPECT_LE(h2.size(), h1.size() + 450) << h1.size() << " -> " << h2.size();
+  const auto messages = llm::build_prompt(s, "raise your left hand", "");
+  EXPECT_NE(messages.back().content.find(h2), std::string::npos);
+  // A short session is carried whole.
+  Session fresh = walk();
+  ASSERT_TRUE(fresh.run(first, "look down at frame 10").ok());
+  EXPECT_NE(llm::session_history(fresh).find(fresh.entry(1).program), std::string::npos);
+  EXPECT_EQ(llm::session_history(fresh).find("summarised"), std::string::npos);
+}
+
+// The whole prompt for an instruction on a real clip stays a reasonable size (characters / 4 is
+// about the tokens of English and code); printed so docs/NATURAL_LANGUAGE.md can quote it.
+TEST(LlmPrompt, ThePromptStaysSmall) {
+  Session s = walk();
+  const auto messages = llm::build_prompt(s, "raise your left hand", "a person walks forward");
+  size_t chars = 0;
+  for (const auto& m : messages) chars += m.content.size();
+  std::printf("prompt: %zu characters (~%zu tokens), of which examples %zu\n", chars, chars / 4,
+              llm::examples().size());
+  EXPECT_LT(chars, 40000u);
 }
 
 }  // namespace
