@@ -40,8 +40,11 @@ class GbnfWriter {
   std::string write() {
     const std::string top = rule_for(root_, "root");
     if (top != "root") add("root", top);
-    std::string out;
-    for (const auto& [name, body] : rules_) out += name + " ::= " + body + "\n";
+    // "root" first (the start rule, as llama.cpp's own grammars are written), then the rest in the
+    // order they were made.
+    std::string out, rest;
+    for (const auto& [name, body] : rules_) (name == "root" ? out : rest) += name + " ::= " + body + "\n";
+    out += rest;
     out += "ws ::= [ \\t\\n]*\n";
     out += "string ::= \"\\\"\" ( [^\"\\\\\\x7F\\x00-\\x1F] | \"\\\\\" ( [\"\\\\/bfnrt] | \"u\" [0-9a-fA-F] "
            "[0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] ) )* \"\\\"\"\n";

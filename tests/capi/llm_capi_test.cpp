@@ -102,9 +102,12 @@ TEST(LlmCApi, TranslatorHandle) {
   meo_motion_free(walk);
 }
 
-const char* kLookDown =
-    "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
-    "    save_motion(\"motion_1\")\n";
+// A valid reply that saves motion_`save`.
+std::string look_down(int save = 1) {
+  return meo::test::chat_reply("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
+                               "    save_motion(\"motion_" +
+                               std::to_string(save) + "\")\n");
+}
 
 nlohmann::json body(const meo::test::ScriptedLlmServer& server, size_t i) {
   return nlohmann::json::parse(server.requests().at(i));
@@ -145,10 +148,9 @@ struct Clip {
 // Translator options version 2: temperature 0 reaches the server as 0, with max_tokens, the seed,
 // the grammar and the number of tries; a version 1 struct is still accepted, 0 then meaning 0.2.
 TEST(LlmCApi, TranslatorSettingsReachTheServer) {
-  const std::string ok = meo::test::chat_reply(kLookDown);
   const std::string bad = meo::test::chat_reply("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_wing\", "
                                                 "\"flex\", at_frame(10))\n    save_motion(\"motion_1\")\n");
-  meo::test::ScriptedLlmServer server({{200, ok}, {200, bad}, {200, ok}});
+  meo::test::ScriptedLlmServer server({{200, look_down(1)}, {200, bad}, {200, look_down(2)}});
   const std::string url = server.base_url();
   Clip c;
   meo_translator_options to = MEO_TRANSLATOR_OPTIONS_INIT;
@@ -205,8 +207,7 @@ TEST(LlmCApi, TranslatorSettingsReachTheServer) {
 
 // Edit options version 3 send temperature 0 as 0 and the seed; version 2 structs are still read.
 TEST(LlmCApi, EditSettingsReachTheServer) {
-  const std::string ok = meo::test::chat_reply(kLookDown);
-  meo::test::ScriptedLlmServer server({{200, ok}, {200, ok}});
+  meo::test::ScriptedLlmServer server({{200, look_down(1)}, {200, look_down(2)}});
   const std::string url = server.base_url();
   Clip c;
   meo_edit_options eo;
@@ -236,7 +237,7 @@ int never_cancel(void*) { return 0; }
 // Options set up only to add a cancel callback keep the session's default translator: the INIT
 // value of `translator` is NULL, not "rules".
 TEST(LlmCApi, CancelOnlyOptionsKeepTheSessionsTranslator) {
-  meo::test::ScriptedLlmServer server({{200, meo::test::chat_reply(kLookDown)}});
+  meo::test::ScriptedLlmServer server({{200, look_down(1)}});
   const std::string url = server.base_url();
   meo_translator_options to = MEO_TRANSLATOR_OPTIONS_INIT;
   to.kind = "llm";

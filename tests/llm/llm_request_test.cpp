@@ -252,6 +252,11 @@ TEST(LlmRequest, TemperatureZeroAndTheOtherSettingsReachTheServer) {
   EXPECT_EQ(e.temperature, std::optional<double>(0.0));
   EXPECT_EQ(e.request_timeout_seconds, 12);
   EXPECT_EQ(e.structured, "none");
+  env.set("MEO_LLM_STRUCTURED", "grammar");
+  EXPECT_EQ(llm::options_from_environment().structured, "grammar");
+  env.set("MEO_LLM_STRUCTURED", "xml");  // not a mode: ignored with a warning, the default kept
+  EXPECT_EQ(llm::options_from_environment().structured, "schema");
+  env.set("MEO_LLM_STRUCTURED", "0");
   {
     llm::ChatClient c(e);
     ASSERT_TRUE(c.complete({{"user", "x"}}).ok());

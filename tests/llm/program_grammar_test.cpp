@@ -214,7 +214,7 @@ std::vector<json> samples() {
              {"time", {{"fn", "at_global_moment"}, {"moment", program::global_moments()[0]}}}}}),
       edit({{{"op", "rotate"}, {"joint", "head"}, {"direction", program::directions_for(OpKind::kRotate, "head")[0]},
              {"amount", program::amounts()[0]},
-             {"time", when("when_joint", "right_foot", "highest", true, "playhead")}},
+             {"time", when("when_joint", "right_foot", "highest", true, "all")}},
             {{"op", "change_speed"}, {"speed", program::speeds()[0]}, {"amount", nullptr},
              {"start", {{"fn", "get_current_frame"}}}, {"end", {{"fn", "at_frame"}, {"frame", 40}}}}},
            "a \"quoted\" word\nand a new line"),
@@ -222,8 +222,8 @@ std::vector<json> samples() {
              {"direction", program::directions_for(OpKind::kRelativeTranslate, rt)[0]}, {"amount", nullptr},
              {"start", when("after_joint", "left_foot", "touches_ground", false, 2)}, {"end", nullptr}},
             {{"op", "fix_joint"}, {"joint", fix}, {"location", program::targets_for(OpKind::kFixJoint)[0]},
-             {"start", when("before_joint", "left_hand", "lowest", nullptr, nullptr)},
-             {"end", when("as_joint", "left_hand", "highest", nullptr, "all")}}}),
+             {"start", when("before_joint", "left_hand", "lowest", nullptr, "playhead")},
+             {"end", when("as_joint", "left_hand", "highest", nullptr, nullptr)}}}),
   };
 }
 
@@ -262,7 +262,8 @@ TEST(ProgramGrammar, ValidProgramsMatchAndOthersDoNot) {
       const std::string text = j.dump(indent);
       EXPECT_TRUE(matches(g, text)) << text;
       // The same object is a program to the reply reader.
-      EXPECT_EQ(llm::read_reply_text(text).kind, llm::ReplyReading::Kind::kProgram) << text;
+      const llm::ReplyReading r = llm::read_reply_text(text);
+      EXPECT_EQ(r.kind, llm::ReplyReading::Kind::kProgram) << r.message << "\n" << text;
     }
   }
   const json undo = {{"reasoning", "undo"}, {"kind", "undo"}, {"message", nullptr},

@@ -24,6 +24,7 @@ STATUSES = {
     _lib.MEO_ERROR_OUT_OF_RANGE: meo.OutOfRangeError,
     _lib.MEO_ERROR_RIG: meo.RigError,
     _lib.MEO_ERROR_CANCELLED: meo.CancelledError,
+    _lib.MEO_QUESTION: meo.QuestionError,
     _lib.MEO_ERROR_INTERNAL: meo.InternalError,
 }
 
@@ -31,7 +32,7 @@ STATUSES = {
 def test_one_exception_class_per_status():
     from meo._errors import error_for
 
-    assert len(set(STATUSES.values())) == 8
+    assert len(set(STATUSES.values())) == 9
     for status, cls in STATUSES.items():
         assert issubclass(cls, meo.MeoError)
         e = error_for(status, f"status {status}")

@@ -192,12 +192,13 @@ class ScriptedLlm:
         self.server.shutdown()
 
 
-LOOK_DOWN = ('```python\ndef edit():\n    load_motion("motion_0")\n'
-             '    do_rotate("head", "flex", at_frame(10))\n    save_motion("motion_1")\n```')
+def look_down(save):
+    return ('```python\ndef edit():\n    load_motion("motion_0")\n'
+            f'    do_rotate("head", "flex", at_frame(10))\n    save_motion("motion_{save}")\n```')
 
 
 def test_llm_settings_reach_the_server():
-    llm = ScriptedLlm([LOOK_DOWN])
+    llm = ScriptedLlm([look_down(1), look_down(2), look_down(3)])
     try:
         with meo.load(MOCAP / "cmu-cc/002_01.bvh") as clip, meo.Session(clip, infiller="spline") as s:
             # Through Session.edit's dict: temperature 0 is sent as 0, not taken for "the default".
