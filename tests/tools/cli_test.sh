@@ -231,6 +231,40 @@ if ! grep -q "built without libcurl" "$work/err"; then
   # The command also loads and retargets the clip; the connection itself must not take seconds.
   [ "$ms" -lt 4000 ] || fail "a refused connection took $ms ms"
 fi
+# A question from the model is printed for the user (stdout), nothing is written, the exit is 1;
+# --llm-structured grammar sends the GBNF grammar. The server: Python's, on a free loopback port.
+if ! grep -q "built without libcurl" "$work/err"; then
+  cat >"$work/ask.py" <<'PY'
+import http.server, json, sys
+class H(http.server.BaseHTTPRequestHandler):
+    def do_POST(self):
+        open(sys.argv[1], "wb").write(self.rfile.read(int(self.headers["Content-Length"])))
+        content = json.dumps({"reasoning": "two hands", "kind": "question", "message": "Which hand, left or right?",
+                              "load": None, "save": None, "ops": []})
+        body = json.dumps({"choices": [{"message": {"role": "assistant", "content": content}}]}).encode()
+        self.send_response(200); self.send_header("Content-Length", str(len(body))); self.end_headers()
+        self.wfile.write(body)
+    def log_message(self, *a): pass
+s = http.server.HTTPServer(("127.0.0.1", 0), H)
+print(s.server_port, flush=True)
+s.handle_request()
+PY
+  /usr/bin/python3 "$work/ask.py" "$work/asked.json" >"$work/port" &
+  asker=$!
+  for _ in $(seq 50); do [ -s "$work/port" ] && break; sleep 0.1; done
+  if "$meo" edit "$walk" "raise a hand" --llm --llm-url "http://127.0.0.1:$(cat "$work/port")/v1" --llm-model m \
+    --llm-structured grammar -o "$hs/asked.bvh" --infiller spline >"$work/out" 2>"$work/err"; then
+    fail "a question was taken for an edit"
+  fi
+  wait "$asker" || true
+  grep -q "the model asks: Which hand, left or right?" "$work/out" || fail "question: $(cat "$work/out" "$work/err")"
+  grep -q "nothing was changed" "$work/out" || fail "question note: $(cat "$work/out")"
+  [ ! -e "$hs/asked.bvh" ] || fail "a question wrote an output"
+  grep -q '"grammar":"root ::= ' "$work/asked.json" || fail "no grammar sent: $(head -c 300 "$work/asked.json")"
+  if "$meo" edit "$walk" "look down" --llm --llm-url http://127.0.0.1:9/v1 --llm-model m --llm-structured xml \
+    -o "$hs/x.bvh" 2>"$work/err"; then fail "--llm-structured xml accepted"; fi
+  grep -q "llm-structured must be schema, grammar or none" "$work/err" || fail "structured message: $(cat "$work/err")"
+fi
 # Without the modules (MEO_MODULE_DIR at an empty folder): an edit with the default ("auto", the
 # spline) works and needs no module, and --infiller diffusion / --llm fail naming the missing module.
 mkdir -p "$work/no-modules"
