@@ -107,11 +107,10 @@ meo_status rig_map_option(const char* rig, const char* rig_map_path, std::option
 
 meo_status check_llm_fields(const char* function, double temperature, double timeout, double deadline, int max_tries,
                             int max_tokens, const char* structured) {
-  const std::pair<const char*, double> numbers[] = {
-      {"llm_timeout_seconds", timeout},
-      {"llm_deadline_seconds", deadline},
-      {"llm_max_tries", static_cast<double>(max_tries)},
-      {"llm_max_tokens", static_cast<double>(max_tokens)}};
+  const std::pair<const char*, double> numbers[] = {{"llm_timeout_seconds", timeout},
+                                                    {"llm_deadline_seconds", deadline},
+                                                    {"llm_max_tries", static_cast<double>(max_tries)},
+                                                    {"llm_max_tokens", static_cast<double>(max_tokens)}};
   std::string problem;
   if (!std::isfinite(temperature)) problem = "llm_temperature must be a finite number (negative: the default)";
   for (const auto& [name, v] : numbers) {

@@ -174,9 +174,9 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
       if (!module.ok()) {
         return to_c(meo::Status(module.status().code(), "meo_translator_create: " + module.status().message()));
       }
-      if (meo_status st = meo::capi::check_llm_fields("meo_translator_create", o.llm_temperature, o.llm_timeout_seconds,
-                                                      o.llm_deadline_seconds, o.llm_max_tries, o.llm_max_tokens,
-                                                      o.llm_structured);
+      if (meo_status st =
+              meo::capi::check_llm_fields("meo_translator_create", o.llm_temperature, o.llm_timeout_seconds,
+                                          o.llm_deadline_seconds, o.llm_max_tries, o.llm_max_tokens, o.llm_structured);
           st != MEO_OK) {
         return st;
       }

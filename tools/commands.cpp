@@ -57,8 +57,8 @@ namespace {
   "                   MEO_LLM_API_KEY; OPENAI_API_KEY for api.openai.com only)\n"                        \
   "  --llm-temperature T --llm-timeout S --llm-tries N --llm-max-tokens N --llm-seed N  the request's\n" \
   "                   settings (else MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...; see\n"    \
-  "                   docs/NATURAL_LANGUAGE.md)\n"                                                      \
-  "  --llm-structured schema|grammar|none  the JSON schema (default), a GBNF grammar (llama.cpp's\n"    \
+  "                   docs/NATURAL_LANGUAGE.md)\n"                                                       \
+  "  --llm-structured schema|grammar|none  the JSON schema (default), a GBNF grammar (llama.cpp's\n"     \
   "                   server) or neither (else MEO_LLM_STRUCTURED)\n"
 
 #define MEO_OUTPUT_OPTIONS                                                                            \

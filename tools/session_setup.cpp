@@ -97,7 +97,7 @@ bool write_motion(const Session& session, int index, const std::string& path, bo
 
 const std::vector<std::string>& translator_options() {
   static const std::vector<std::string> names = {"llm-url",   "llm-model",      "llm-temperature", "llm-timeout",
-                                                 "llm-tries", "llm-max-tokens", "llm-seed",    "llm-structured"};
+                                                 "llm-tries", "llm-max-tokens", "llm-seed",        "llm-structured"};
   return names;
 }
 

@@ -163,8 +163,8 @@ ChatOptions options_from_environment(ChatOptions o) {
   } else if (structured == "1" || structured == "schema" || structured == "grammar") {
     o.structured = structured == "grammar" ? "grammar" : "schema";
   } else if (!structured.empty()) {
-    log(LogLevel::kWarning, "MEO_LLM_STRUCTURED=\"" + structured.substr(0, 40) +
-                                "\" is not schema, grammar or none; it is ignored");
+    log(LogLevel::kWarning,
+        "MEO_LLM_STRUCTURED=\"" + structured.substr(0, 40) + "\" is not schema, grammar or none; it is ignored");
   }
   return o;
 }
@@ -254,8 +254,7 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
 }
 
 Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& messages,
-                                               const std::string& response_format_json,
-                                               const std::string& grammar) {
+                                               const std::string& response_format_json, const std::string& grammar) {
   attempts_ = 0;
   failure_ = {};
   if (Status s = check_endpoint(options_); !s.ok()) return s;

@@ -46,8 +46,9 @@ class GbnfWriter {
     for (const auto& [name, body] : rules_) (name == "root" ? out : rest) += name + " ::= " + body + "\n";
     out += rest;
     out += "ws ::= [ \\t\\n]*\n";
-    out += "string ::= \"\\\"\" ( [^\"\\\\\\x7F\\x00-\\x1F] | \"\\\\\" ( [\"\\\\/bfnrt] | \"u\" [0-9a-fA-F] "
-           "[0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] ) )* \"\\\"\"\n";
+    out +=
+        "string ::= \"\\\"\" ( [^\"\\\\\\x7F\\x00-\\x1F] | \"\\\\\" ( [\"\\\\/bfnrt] | \"u\" [0-9a-fA-F] "
+        "[0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] ) )* \"\\\"\"\n";
     out += "integer ::= \"-\"? [0-9]+\n";
     out += "boolean ::= \"true\" | \"false\"\n";
     out += "null ::= \"null\"\n";
@@ -101,7 +102,8 @@ class GbnfWriter {
 
   std::string ref(const std::string& path) {
     const std::string prefix = "#/$defs/";
-    if (path.rfind(prefix, 0) != 0) throw std::invalid_argument("schema_to_gbnf: $ref \"" + path + "\" is not in $defs");
+    if (path.rfind(prefix, 0) != 0)
+      throw std::invalid_argument("schema_to_gbnf: $ref \"" + path + "\" is not in $defs");
     const std::string key = path.substr(prefix.size());
     auto it = refs_.find(key);
     if (it != refs_.end()) return it->second;

@@ -257,8 +257,8 @@ std::string one_line(const std::string& text) {
 // "motion_N was made from motion_M by "...":" and its reading, one entry of the history.
 std::string history_line(const Session& s, int i) {
   const SessionEntry& e = s.entry(i);
-  std::string u = "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) + " by \"" +
-                  one_line(e.instruction) + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
+  std::string u = "# motion_" + std::to_string(i) + " was made from motion_" + std::to_string(e.loaded_from) +
+                  " by \"" + one_line(e.instruction) + "\"" + (e.program.empty() ? " (a copy: undo)" : "") + ":\n";
   // How the instruction was read (the model's own comments or reasoning, for LLM edits), so the
   // next request sees why each program was written, not only what it does.
   if (!e.reading.empty()) u += "#   read as: " + one_line(e.reading) + "\n";
@@ -275,7 +275,8 @@ std::string session_history(const Session& s, const HistoryLimits& limits) {
   if (lines_from > 1) {
     // The oldest edits in one line: their instructions, each cut short, within a fixed length.
     std::string said;
-    for (int i = 1; i < lines_from; ++i) said += (said.empty() ? "\"" : ", \"") + one_line(s.entry(i).instruction) + "\"";
+    for (int i = 1; i < lines_from; ++i)
+      said += (said.empty() ? "\"" : ", \"") + one_line(s.entry(i).instruction) + "\"";
     if (said.size() > 400) said = said.substr(0, 400) + "...";
     u += "# motion_1 to motion_" + std::to_string(lines_from - 1) + ": " + std::to_string(lines_from - 1) +
          " earlier edits, summarised (" + said + ")\n";
@@ -292,7 +293,8 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
   out.push_back({"system",
                  "You edit character animation by writing short programs in a motion editing API. Complete the "
                  "code: reply with one Python function in a ```python block, its comments reasoning as the "
-                 "examples do (the motion and the edit, the joints, the timing, whether it is a verb). Use only the functions and words listed. To undo, or go back "
+                 "examples do (the motion and the edit, the joints, the timing, whether it is a verb). Use only the "
+                 "functions and words listed. To undo, or go back "
                  "to an earlier motion, load it and save it with no do_ calls. If the instruction cannot be written "
                  "with these functions, reply NOT_UNDERSTOOD: and the reason, instead of guessing; to ask the user "
                  "something first, reply QUESTION: and the question."});

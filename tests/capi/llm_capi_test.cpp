@@ -2,10 +2,9 @@
 // cancellation, and an unknown translator name.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "manifest.hpp"
 #include "meo/meo.h"
@@ -104,9 +103,10 @@ TEST(LlmCApi, TranslatorHandle) {
 
 // A valid reply that saves motion_`save`.
 std::string look_down(int save = 1) {
-  return meo::test::chat_reply("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
-                               "    save_motion(\"motion_" +
-                               std::to_string(save) + "\")\n");
+  return meo::test::chat_reply(
+      "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"head\", \"flex\", at_frame(10))\n"
+      "    save_motion(\"motion_" +
+      std::to_string(save) + "\")\n");
 }
 
 nlohmann::json body(const meo::test::ScriptedLlmServer& server, size_t i) {
@@ -148,8 +148,9 @@ struct Clip {
 // Translator options version 2: temperature 0 reaches the server as 0, with max_tokens, the seed,
 // the grammar and the number of tries; a version 1 struct is still accepted, 0 then meaning 0.2.
 TEST(LlmCApi, TranslatorSettingsReachTheServer) {
-  const std::string bad = meo::test::chat_reply("def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_wing\", "
-                                                "\"flex\", at_frame(10))\n    save_motion(\"motion_1\")\n");
+  const std::string bad = meo::test::chat_reply(
+      "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"left_wing\", "
+      "\"flex\", at_frame(10))\n    save_motion(\"motion_1\")\n");
   meo::test::ScriptedLlmServer server({{200, look_down(1)}, {200, bad}, {200, look_down(2)}});
   const std::string url = server.base_url();
   Clip c;

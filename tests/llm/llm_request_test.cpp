@@ -129,7 +129,8 @@ TEST(LlmRequest, TheGrammarIsSentWhenAskedFor) {
   EXPECT_NE(g.find("\"\\\"left_hand\\\"\""), std::string::npos);
   EXPECT_NE(b["messages"][0]["content"].get<std::string>().find("\"not_understood\""), std::string::npos);
 
-  ScriptedLlmServer refusing({{400, R"({"error":{"message":"grammar is not supported"}})"}, {200, chat_reply(kProgram)}});
+  ScriptedLlmServer refusing(
+      {{400, R"({"error":{"message":"grammar is not supported"}})"}, {200, chat_reply(kProgram)}});
   o.base_url = refusing.base_url();
   llm::LlmTranslator t2(o);
   Session s2 = walk();

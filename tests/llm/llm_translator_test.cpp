@@ -7,9 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "manifest.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
@@ -275,7 +274,8 @@ TEST(LlmPrompt, TheExamplesAreValidPrograms) {
   const auto note_time = [&](const program::TimeExpr& t) {
     fns.insert(t.fn);
     verb = verb || t.is_verb;
-    if (!t.occurrence.empty()) occurrences.insert(t.occurrence == "all" || t.occurrence == "playhead" ? t.occurrence : "N");
+    if (!t.occurrence.empty())
+      occurrences.insert(t.occurrence == "all" || t.occurrence == "playhead" ? t.occurrence : "N");
   };
   while ((pos = ex.find("def edit():", pos)) != std::string::npos) {
     size_t end = ex.find("\n\n", pos);
@@ -316,7 +316,7 @@ TEST(LlmPrompt, LongHistoriesAreSummarised) {
       "at_global_moment(\"middle_of_motion\"))\n    save_motion(\"motion_32\")\n";
   ASSERT_TRUE(s.run(last, "raise the right hand").ok());
   const std::string h1 = llm::session_history(s);
-  EXPECT_NE(h1.find(s.entry(32).program), std::string::npos) << h1;  // the latest, in full
+  EXPECT_NE(h1.find(s.entry(32).program), std::string::npos) << h1;   // the latest, in full
   EXPECT_EQ(h1.find("do_rotate(\"head\""), std::string::npos) << h1;  // motion_1's program is summarised
   EXPECT_NE(h1.find("# motion_1 to motion_"), std::string::npos) << h1;
   EXPECT_NE(h1.find("\"look down at frame 10\""), std::string::npos) << h1;  // its instruction stays

@@ -22,11 +22,11 @@ using program::OpKind;
 // One item of a rule body: a literal, a character class, a rule name or a group, with a repeat.
 struct Item {
   enum Type { kLiteral, kClass, kRef, kGroup } type = kLiteral;
-  std::string text;                           // literal text or rule name
-  bool negated = false;                       // kClass
-  std::vector<std::pair<char, char>> ranges;  // kClass
+  std::string text;                             // literal text or rule name
+  bool negated = false;                         // kClass
+  std::vector<std::pair<char, char>> ranges;    // kClass
   std::vector<std::vector<Item>> alternatives;  // kGroup
-  char repeat = 0;                            // 0, '*', '+', '?'
+  char repeat = 0;                              // 0, '*', '+', '?'
 };
 using Alternatives = std::vector<std::vector<Item>>;
 
@@ -95,7 +95,8 @@ class GbnfParser {
         ++i_;
       } else {
         it.type = Item::kRef;
-        while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-')) it.text += s_[i_++];
+        while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-'))
+          it.text += s_[i_++];
         if (it.text.empty()) throw std::runtime_error("unexpected '" + s_.substr(i_, 10) + "'");
         refs.insert(it.text);
       }
@@ -201,8 +202,8 @@ json when(const std::string& fn, const std::string& joint, const std::string& mo
 }
 
 json edit(json ops, const std::string& reasoning = "restate, joints, timing, verb") {
-  return {{"reasoning", reasoning}, {"kind", "program"}, {"message", nullptr}, {"load", "motion_0"},
-          {"save", "motion_1"},     {"ops", std::move(ops)}};
+  return {{"reasoning", reasoning}, {"kind", "program"},  {"message", nullptr},
+          {"load", "motion_0"},     {"save", "motion_1"}, {"ops", std::move(ops)}};
 }
 
 // Valid programs over every operator and time function, their words taken from the vocabulary.
@@ -210,18 +211,32 @@ std::vector<json> samples() {
   const std::string rt = program::editable_joints(OpKind::kRelativeTranslate)[0];
   const std::string fix = program::editable_joints(OpKind::kFixJoint)[0];
   return {
-      edit({{{"op", "translate"}, {"joint", "left_hand"}, {"direction", "up"}, {"amount", nullptr},
+      edit({{{"op", "translate"},
+             {"joint", "left_hand"},
+             {"direction", "up"},
+             {"amount", nullptr},
              {"time", {{"fn", "at_global_moment"}, {"moment", program::global_moments()[0]}}}}}),
-      edit({{{"op", "rotate"}, {"joint", "head"}, {"direction", program::directions_for(OpKind::kRotate, "head")[0]},
+      edit({{{"op", "rotate"},
+             {"joint", "head"},
+             {"direction", program::directions_for(OpKind::kRotate, "head")[0]},
              {"amount", program::amounts()[0]},
              {"time", when("when_joint", "right_foot", "highest", true, "all")}},
-            {{"op", "change_speed"}, {"speed", program::speeds()[0]}, {"amount", nullptr},
-             {"start", {{"fn", "get_current_frame"}}}, {"end", {{"fn", "at_frame"}, {"frame", 40}}}}},
+            {{"op", "change_speed"},
+             {"speed", program::speeds()[0]},
+             {"amount", nullptr},
+             {"start", {{"fn", "get_current_frame"}}},
+             {"end", {{"fn", "at_frame"}, {"frame", 40}}}}},
            "a \"quoted\" word\nand a new line"),
-      edit({{{"op", "relative_translate"}, {"joint", rt}, {"target", program::targets_for(OpKind::kRelativeTranslate)[0]},
-             {"direction", program::directions_for(OpKind::kRelativeTranslate, rt)[0]}, {"amount", nullptr},
-             {"start", when("after_joint", "left_foot", "touches_ground", false, 2)}, {"end", nullptr}},
-            {{"op", "fix_joint"}, {"joint", fix}, {"location", program::targets_for(OpKind::kFixJoint)[0]},
+      edit({{{"op", "relative_translate"},
+             {"joint", rt},
+             {"target", program::targets_for(OpKind::kRelativeTranslate)[0]},
+             {"direction", program::directions_for(OpKind::kRelativeTranslate, rt)[0]},
+             {"amount", nullptr},
+             {"start", when("after_joint", "left_foot", "touches_ground", false, 2)},
+             {"end", nullptr}},
+            {{"op", "fix_joint"},
+             {"joint", fix},
+             {"location", program::targets_for(OpKind::kFixJoint)[0]},
              {"start", when("before_joint", "left_hand", "lowest", nullptr, "playhead")},
              {"end", when("as_joint", "left_hand", "highest", nullptr, nullptr)}}}),
   };
@@ -240,8 +255,8 @@ TEST(ProgramGrammar, RulesAreWellFormed) {
 TEST(ProgramGrammar, EveryVocabularyWordIsALiteral) {
   const std::string& text = llm::program_grammar_gbnf();
   std::vector<std::string> all = program::joint_names();
-  for (const auto* list : {&program::speeds(), &program::amounts(), &program::global_moments(),
-                           &program::joint_moments()}) {
+  for (const auto* list :
+       {&program::speeds(), &program::amounts(), &program::global_moments(), &program::joint_moments()}) {
     all.insert(all.end(), list->begin(), list->end());
   }
   for (OpKind k : {OpKind::kRotate, OpKind::kTranslate, OpKind::kRelativeTranslate, OpKind::kFixJoint}) {
@@ -266,7 +281,7 @@ TEST(ProgramGrammar, ValidProgramsMatchAndOthersDoNot) {
       EXPECT_EQ(r.kind, llm::ReplyReading::Kind::kProgram) << r.message << "\n" << text;
     }
   }
-  const json undo = {{"reasoning", "undo"}, {"kind", "undo"}, {"message", nullptr},
+  const json undo = {{"reasoning", "undo"}, {"kind", "undo"},     {"message", nullptr},
                      {"load", "motion_0"},  {"save", "motion_2"}, {"ops", json::array()}};
   EXPECT_TRUE(matches(g, undo.dump()));
   json bad_joint = samples()[0];
@@ -275,7 +290,7 @@ TEST(ProgramGrammar, ValidProgramsMatchAndOthersDoNot) {
   json missing = samples()[0];
   missing.erase("message");
   EXPECT_FALSE(matches(g, missing.dump()));
-  json reordered = {{"kind", "program"}, {"reasoning", "r"}, {"message", nullptr},
+  json reordered = {{"kind", "program"},  {"reasoning", "r"},   {"message", nullptr},
                     {"load", "motion_0"}, {"save", "motion_1"}, {"ops", json::array()}};
   EXPECT_FALSE(matches(g, reordered.dump()));
   EXPECT_FALSE(matches(g, samples()[0].dump() + "x"));

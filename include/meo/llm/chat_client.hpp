@@ -37,7 +37,7 @@ struct ChatOptions {
   // json_schema, the default), "grammar" (a GBNF `grammar` field, as llama.cpp's server takes) or
   // "none" (MEO_LLM_STRUCTURED, --llm-structured).
   std::string structured = "schema";
-  int max_tries = 3;                        // LlmTranslator: model replies per instruction (MEO_LLM_TRIES)
+  int max_tries = 3;  // LlmTranslator: model replies per instruction (MEO_LLM_TRIES)
   double request_timeout_seconds = 60;
   double deadline_seconds = 180;  // all tries of one completion together
   int max_attempts = 5;           // HTTP attempts per completion (429 / 5xx / connection errors)
