@@ -8,8 +8,8 @@
 // the model with its error, at most `max_tries` requests in all; a revision after failed
 // Fidelity-Auto checks (Session::edit) gets its own tries. A load and save with no ops is a restore
 // (an undo when it goes back to Session::undo_target()). "not_understood" is a refusal quoting the
-// model's reason; a question is returned as a refusal that shows it ("the model asks: ..."), and the
-// session is unchanged. Every try is recorded for the edit report. Available when meo is built with
+// model's reason; a question is Translation::Kind::kQuestion holding it (Session::edit returns it as
+// StatusCode::kQuestion for the user to answer), and the session is unchanged. Every try is recorded for the edit report. Available when meo is built with
 // libcurl (MEO_HAVE_LLM).
 #pragma once
 
@@ -35,8 +35,10 @@ class LlmTranslator : public Translator {
 
   // The conversation of the last translate/revise call, requests and replies (for tests and logs).
   const std::vector<ChatMessage>& conversation() const { return conversation_; }
-  // Whether requests carry the JSON schema (false once a server refused it).
+  // Whether requests carry the JSON schema or the grammar (false once a server refused it).
   bool structured() const { return structured_; }
+  // Whether that is the GBNF grammar (ChatOptions::structured "grammar") rather than the schema.
+  bool grammar() const { return grammar_; }
   int max_tries() const { return max_tries_; }
 
  private:
@@ -47,6 +49,7 @@ class LlmTranslator : public Translator {
   ChatClient client_;
   int max_tries_;
   bool structured_;
+  bool grammar_;
   std::string system_base_;
   std::vector<ChatMessage> conversation_;
 };
