@@ -19,9 +19,29 @@ bool frame_equal(const Motion& a, const Motion& b, int f) {
   return a.root_translation(f) == b.root_translation(f);
 }
 
+// Pitches the foot up about its ankle, in the vertical plane of the foot, until the toe is at or
+// above `toe_floor` (a foot placed on the floor flattens onto it instead of pointing into it). The
+// ankle stays where its op put it. Returns true when it turned the foot.
+bool pitch_toe_up(PoseEditor* pose, int ankle, int toe, double toe_floor, const Vec3& forward) {
+  const Vec3 a = pose->position(ankle);
+  const Vec3 v = pose->position(toe) - a;
+  const double length = v.norm();
+  if (length < 1e-6 || a.y() + v.y() >= toe_floor - 1e-4) return false;
+  Vec3 flat(v.x(), 0, v.z());
+  if (flat.norm() < 1e-6) flat = Vec3(forward.x(), 0, forward.z());
+  if (flat.norm() < 1e-6) return false;
+  flat.normalize();
+  const double rise = std::clamp((toe_floor - a.y()) / length, -1.0, 1.0);
+  const Vec3 goal = std::sqrt(1.0 - rise * rise) * flat + rise * Vec3::UnitY();
+  const Quat turn = Quat::FromTwoVectors(v / length, goal);
+  pose->set_world_rotation(ankle, turn * pose->world_rotation(ankle));
+  return true;
+}
+
 // No foot goes below the lowest point it reaches in the source, ankle or toe: IK lifts the ankle back
 // until both are on that floor.
-// Frames in `toe_exempt` (a foot moved on purpose there) clamp the ankle only, as placed by its op.
+// Frames in `toe_exempt` (a foot moved on purpose there) clamp the ankle only, as placed by its op,
+// and a toe below the floor there pitches the foot up about the ankle (pitch_toe_up).
 void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle, const std::vector<bool>& toe_exempt,
                     Motion* out, int* touched) {
   const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
@@ -34,11 +54,13 @@ void clamp_to_floor(const ConstraintSet& c, const MotionAnalysis& src, int ankle
       const Vec3 p = pose.position(ankle);
       const bool toe_too = f >= static_cast<int>(toe_exempt.size()) || !toe_exempt[static_cast<size_t>(f)];
       const double below = std::max(floor - p.y(), toe_too ? toe_floor - pose.position(toe).y() : 0.0);
-      if (below <= 1e-3) continue;
-      const Quat foot = pose.world_rotation(ankle);
-      pose.solve_two_bone(hip, knee, ankle, p + Vec3(0, below, 0), default_hinge_axis(pose, knee));
-      pose.set_world_rotation(ankle, foot);
-      ++*touched;
+      if (below > 1e-3) {
+        const Quat foot = pose.world_rotation(ankle);
+        pose.solve_two_bone(hip, knee, ankle, p + Vec3(0, below, 0), default_hinge_axis(pose, knee));
+        pose.set_world_rotation(ankle, foot);
+        ++*touched;
+      }
+      if (!toe_too && pitch_toe_up(&pose, ankle, toe, toe_floor, src.forward(f))) ++*touched;
     }
   }
 }

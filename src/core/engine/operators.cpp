@@ -27,6 +27,9 @@ bool is_left_joint(int j) {
          j == kLeftHip || j == kLeftCollar || j == kLeftFoot;
 }
 
+// The lowest a pinned limb drags the waist: this many metres (x scale) above the floor.
+constexpr double kDeepSquatPelvis = 0.1;
+
 // Height a joint may not go below: its lowest point in the clip for feet, a hand's width above the floor.
 double floor_for(const MotionAnalysis& a, int joint) {
   if (joint == kLeftAnkle || joint == kRightAnkle) return a.lowest(joint);
@@ -45,7 +48,13 @@ ReachOutcome move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnaly
   if (drag) {
     const Vec3 to = target - pose->position(c.upper);
     const double reach = 0.97 * limb_length(*pose, c);
-    if (to.norm() > reach) move_body(pose, to * (1.0 - reach / to.norm()), frame, a, false, end);
+    if (to.norm() > reach) {
+      Vec3 pull = to * (1.0 - reach / to.norm());
+      // Never lower than a deep squat: below it the legs cannot keep the feet above the floor.
+      const double lowest = a.body().floor + kDeepSquatPelvis * a.body().scale;
+      pull.y() = std::max(pull.y(), std::min(0.0, lowest - pose->position(kPelvis).y()));
+      move_body(pose, pull, frame, a, false, end);
+    }
   }
   pose->solve_two_bone(c.upper, c.mid, c.end, target, default_hinge_axis(*pose, c.mid));
   return reach;
@@ -181,11 +190,12 @@ void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work,
   }
 }
 
-// do_rotate on out->frames. A knee whose foot is planted keeps it: the pelvis moves until the legs
-// give the asked measure (stance.hpp); over the whole clip those heights are made continuous.
+// do_rotate on out->frames. A knee or ankle whose foot is planted keeps it: the pelvis moves until the
+// legs give the asked measure (stance.hpp); over the whole clip those heights are made continuous.
 void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   const int joint = op.joint;
-  const bool leg = joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee;
+  const bool ankle = joint == kLeftAnkle || joint == kRightAnkle;
+  const bool leg = ankle || joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee;
   const bool stretch = out->frames.size() > 1;
   std::vector<std::array<FootPin, 2>> pins;  // per frame: the planted feet's places
   std::vector<double> drops;                 // per frame: the pelvis drop a kept stance made (NaN: none)
@@ -201,7 +211,8 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
     if (!leg) continue;
     const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a);
     if (!st.kept) {
-      lift_off_floor(joint, frame, a, work, out);
+      // A foot in the air turns freely; a toe it points into the floor is lifted by the foot clean-up.
+      if (!ankle) lift_off_floor(joint, frame, a, work, out);
       continue;
     }
     drops[k] = st.drop;
@@ -212,7 +223,7 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
   }
   if (!leg) return;
   // The leg is moved on purpose (no foot clean-up) only where its foot was never planted.
-  const bool left = joint == kLeftHip || joint == kLeftKnee;
+  const bool left = joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle;
   (left ? out->left_leg : out->right_leg) = out->stance_frames == 0;
   if (!stretch || out->stance_frames == 0) return;
   std::vector<double> all(static_cast<size_t>(work->frame_count()), std::nan(""));

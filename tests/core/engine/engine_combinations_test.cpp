@@ -151,7 +151,10 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
       const Plausibility& pl = r->report.plausibility;
       planted += pl.planted_frames;
       lost += pl.planted_lost;
-      if (pl.worst_penetration > kPenetrationTolerance) ++penetrating;
+      if (pl.worst_penetration > kPenetrationTolerance) {
+        ++penetrating;
+        std::printf("  through the floor: %s: %s: %.3f m\n", clip.name.c_str(), call.c_str(), pl.worst_penetration);
+      }
       if (o.passed && pl.plausible()) ++plausible_passes;
       if (o.passed) {
         ++passed;
@@ -175,6 +178,9 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
       planted - lost, planted, 100.0 * lost / std::max(1, planted), penetrating, plausible_passes, total,
       100.0 * plausible_passes / total);
   EXPECT_GE(static_cast<double>(passed) / total, 0.95);
+  // Plausible edits: planted feet kept on 99% of their frames, no foot more than 2 cm through the floor.
+  EXPECT_LT(static_cast<double>(lost) / std::max(1, planted), 0.01);
+  EXPECT_EQ(penetrating, 0);
 }
 
 }  // namespace
