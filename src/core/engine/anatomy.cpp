@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "meo/core/rig/canonical_body.hpp"
 
@@ -120,6 +121,22 @@ double bend_of(const PoseEditor& pose, int mid) {
   return u.cross(l).dot(axis) < -1e-9 && angle > 1.0 ? -angle : angle;
 }
 
+int toe_of(int ankle) { return ankle == kLeftAnkle ? kLeftFoot : kRightFoot; }
+
+// The angle between the shin (ankle to knee) and the foot (ankle to toe joint), degrees.
+double shin_foot_angle(const Vec3& knee, const Vec3& ankle, const Vec3& toe) {
+  const Vec3 shin = knee - ankle, foot = toe - ankle;
+  return rad_to_deg(std::atan2(shin.cross(foot).norm(), shin.dot(foot)));
+}
+
+// The ankle's flexion: the clip's standing shin-to-foot angle less the pose's (toes toward the
+// shin, dorsiflexion, positive).
+double ankle_flexion(const PoseEditor& pose, int ankle, const MeasureReference& ref) {
+  const int knee = kParents[static_cast<size_t>(ankle)];
+  return ref.ankle_standing[ankle == kLeftAnkle ? 0 : 1] -
+         shin_foot_angle(pose.position(knee), pose.position(ankle), pose.position(toe_of(ankle)));
+}
+
 double trunk_pitch(const PoseEditor& pose) {
   const Vec3 t = pose.world_rotation(kPelvis).conjugate() * (pose.position(kNeck) - pose.position(kSpine1));
   return rad_to_deg(std::atan2(t.z(), t.y()));
@@ -144,7 +161,24 @@ double stretch_rotation_fraction(Amount amount, double distance) {
   return distance > 1e-9 ? std::min(fraction, cap / distance) : fraction;
 }
 
-RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction dir) {
+MeasureReference measure_reference(const MotionAnalysis& loaded) {
+  MeasureReference ref;
+  for (int ankle : {kLeftAnkle, kRightAnkle}) {
+    const int knee = kParents[static_cast<size_t>(ankle)];
+    std::vector<double> angles;
+    for (int f = 0; f < loaded.frame_count(); ++f) {
+      if (!loaded.in_contact(f, ankle)) continue;
+      angles.push_back(
+          shin_foot_angle(loaded.position(f, knee), loaded.position(f, ankle), loaded.position(f, toe_of(ankle))));
+    }
+    if (angles.empty()) continue;
+    std::nth_element(angles.begin(), angles.begin() + static_cast<long>(angles.size() / 2), angles.end());
+    ref.ankle_standing[ankle == kLeftAnkle ? 0 : 1] = angles[angles.size() / 2];
+  }
+  return ref;
+}
+
+RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction dir, const MeasureReference& ref) {
   RotationMeasure m;
   switch (joint) {
     case kLeftKnee:
@@ -170,6 +204,11 @@ RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction di
       m.limit = 0;
       return m;
     }
+    case kLeftAnkle:
+    case kRightAnkle:
+      m.value = ankle_flexion(pose, joint, ref);
+      m.limit = dir == Direction::kFlex ? 20 : -50;
+      return m;
     case kPelvis:
       m.value = trunk_pitch(pose);
       m.limit = dir == Direction::kFlex ? 90 : -30;
@@ -183,8 +222,9 @@ RotationMeasure measure_rotation(const PoseEditor& pose, int joint, Direction di
   }
 }
 
-RotationMeasure apply_rotation(PoseEditor* pose, int joint, Direction dir, double fraction) {
-  const RotationMeasure before = measure_rotation(*pose, joint, dir);
+RotationMeasure apply_rotation(PoseEditor* pose, int joint, Direction dir, double fraction,
+                               const MeasureReference& ref) {
+  const RotationMeasure before = measure_rotation(*pose, joint, dir, ref);
   switch (joint) {
     case kLeftKnee:
     case kRightKnee:
@@ -218,6 +258,17 @@ RotationMeasure apply_rotation(PoseEditor* pose, int joint, Direction dir, doubl
       pose->rotate_world(joint, Quat(Eigen::AngleAxisd(fraction * angle, axis.normalized())));
       break;
     }
+    case kLeftAnkle:
+    case kRightAnkle: {
+      // In the plane of shin and foot: turning the foot toward the shin flexes it.
+      const Vec3 shin = pose->position(kParents[static_cast<size_t>(joint)]) - pose->position(joint);
+      const Vec3 foot = pose->position(toe_of(joint)) - pose->position(joint);
+      Vec3 axis = foot.cross(shin);
+      if (axis.norm() < 1e-9) axis = -(pose->parent_rotation(joint) * Vec3::UnitX());
+      const double delta = deg_to_rad(fraction * (before.limit - before.value));
+      pose->rotate_world(joint, Quat(Eigen::AngleAxisd(delta, axis.normalized())));
+      break;
+    }
     case kPelvis: {
       const double delta = deg_to_rad(fraction * (before.limit - before.value));
       const Vec3 axis = pose->world_rotation(kPelvis) * Vec3::UnitX();
@@ -240,7 +291,7 @@ RotationMeasure apply_rotation(PoseEditor* pose, int joint, Direction dir, doubl
     default:
       break;
   }
-  return measure_rotation(*pose, joint, dir);
+  return measure_rotation(*pose, joint, dir, ref);
 }
 
 }  // namespace meo

@@ -169,9 +169,10 @@ Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOu
 // The fraction of the way to the limit a rotation takes at `frame`: the amount's, or for a posture
 // over the whole clip the source's measure plus a capped change, counting what earlier ops (the other
 // knee's stance) already did, so "both knees bent" is not bent twice (anatomy.hpp).
-double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const RotationMeasure& before, bool stretch) {
+double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const RotationMeasure& before, bool stretch,
+                   const MeasureReference& ref) {
   if (!stretch) return rotation_fraction(op.amount);
-  const RotationMeasure source = measure_rotation(PoseEditor(a.motion(), frame), op.joint, op.direction);
+  const RotationMeasure source = measure_rotation(PoseEditor(a.motion(), frame), op.joint, op.direction, ref);
   const double goal =
       source.value + stretch_rotation_fraction(op.amount, source.distance()) * (source.limit - source.value);
   const double left = before.limit - before.value;
@@ -179,13 +180,14 @@ double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const 
 }
 
 // A hip or knee whose foot is in the air: a leg that straightens against the floor lifts the body
-// instead of pushing the foot into it.
+// instead of pushing the foot into it, as far as the other planted foot still reaches its place
+// (what is left the foot clean-up takes up by bending the knee).
 void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   PoseEditor moved(work, frame);
   const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
   const double below = floor_for(a, ankle) - moved.position(ankle).y();
   if (below > 0) {
-    move_body(&moved, Vec3(0, below, 0), frame, a, false, ankle);
+    move_body(&moved, Vec3(0, below, 0), frame, a, true, ankle);
     out->moves_root = true;
   }
 }
@@ -200,16 +202,29 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
   std::vector<std::array<FootPin, 2>> pins;  // per frame: the planted feet's places
   std::vector<double> drops;                 // per frame: the pelvis drop a kept stance made (NaN: none)
   if (leg) drops.assign(out->frames.size(), std::nan(""));
+  const MeasureReference ref = ankle ? measure_reference(a) : MeasureReference{};
   for (size_t k = 0; k < out->frames.size(); ++k) {
     const int frame = out->frames[k];
     if (leg) pins.push_back(pin_feet(*work, frame, a));
     PoseEditor pose(work, frame);
-    const RotationMeasure before = measure_rotation(pose, joint, op.direction);
-    const RotationMeasure after =
-        apply_rotation(&pose, joint, op.direction, fraction_at(op, a, frame, before, stretch));
+    const RotationMeasure before = measure_rotation(pose, joint, op.direction, ref);
+    const double fraction = fraction_at(op, a, frame, before, stretch, ref);
+    if (ankle && op.direction == Direction::kExtend && pins.back()[joint == kLeftAnkle ? 0 : 1].planted) {
+      // A planted foot pointed rises onto its toe (stance.hpp): that foot moves on purpose. The knee
+      // bending under the raised ankle takes some of the turn back: a few more turns make it up.
+      const double wanted = before.value - fraction * before.distance();
+      for (int i = 0; i < 4; ++i) {
+        const double left = measure_rotation(pose, joint, op.direction, ref).value - wanted;
+        if (left < 0.5) break;
+        raise_heel(&pose, joint, left);
+      }
+      out->magnitude = std::max(out->magnitude, before.distance() - measure_rotation(pose, joint, op.direction, ref).distance());
+      continue;
+    }
+    const RotationMeasure after = apply_rotation(&pose, joint, op.direction, fraction, ref);
     out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
     if (!leg) continue;
-    const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a);
+    const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a, ref);
     if (!st.kept) {
       // A foot in the air turns freely; a toe it points into the floor is lifted by the foot clean-up.
       if (!ankle) lift_off_floor(joint, frame, a, work, out);

@@ -121,7 +121,7 @@ bool find_drop(const Measure& measure, double wanted, double from, double to, do
 }  // namespace
 
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
-                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a, const MeasureReference& ref) {
   const double scale = a.body().scale;
   StanceOutcome out;
   const int ankle = ankle_of(joint);
@@ -136,7 +136,7 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
     start.restore(work, frame);
     PoseEditor pose(work, frame);
     if (place(&pose, drop, pins, a) > reach_tol) return std::numeric_limits<double>::quiet_NaN();
-    return measure_rotation(pose, joint, direction).value;
+    return measure_rotation(pose, joint, direction, ref).value;
   };
   // From 30 cm up to 60 cm down, scaled to the body.
   double drop = 0;
@@ -151,6 +151,22 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   out.drop = drop;
   out.limited = std::fabs(out.reached - wanted) > 2.0;
   return out;
+}
+
+void raise_heel(PoseEditor* pose, int ankle, double degrees) {
+  const LimbChain c = limb_chain(ankle);
+  const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
+  const Vec3 t = pose->position(toe), heel = pose->position(ankle) - t;
+  Vec3 across = Vec3(-heel.x(), 0, -heel.z()).cross(Vec3::UnitY());
+  if (across.norm() < 1e-6) return;
+  across.normalize();
+  // The sign that lifts the ankle about the toe.
+  const auto turned = [&](double angle) { return Quat(Eigen::AngleAxisd(angle, across)); };
+  const double sign = (turned(0.1) * heel).y() > (turned(-0.1) * heel).y() ? 1.0 : -1.0;
+  const Quat turn = turned(sign * deg_to_rad(degrees));
+  const Quat foot = turn * pose->world_rotation(ankle);
+  pose->solve_two_bone(c.upper, c.mid, c.end, t + turn * heel, default_hinge_axis(*pose, c.mid));
+  pose->set_world_rotation(ankle, foot);
 }
 
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,

@@ -114,9 +114,11 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
     case OpKind::kRotate: {
       const bool stretch = op->last > op->first;  // a posture over the clip: a capped change (anatomy.hpp)
       double moved_sum = 0;
+      const bool ankle = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
+      const MeasureReference ref = ankle ? measure_reference(before) : MeasureReference{};  // the loaded clip's
       for (int f : frames) {
-        const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction).distance();
-        const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction).distance();
+        const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction, ref).distance();
+        const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction, ref).distance();
         const double fraction = stretch ? stretch_rotation_fraction(p.amount, d0) : rotation_fraction(p.amount);
         moved_sum += d0 - d1;
         if (d0 < 4.0) ++at_limit;

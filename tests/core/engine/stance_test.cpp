@@ -1,5 +1,6 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): knee flex and extend at
-// every time function on walks, a jump and a dance of three rigs keep the source-planted feet within
+// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): knee flex and extend (and
+// hip and ankle, in a test of their own) at every time function on walks, jumps and a dance of three
+// rigs keep the source-planted feet within
 // 2 cm on at least 99% of their frames, and the pelvis moves instead. The three notes the issue
 // started from ("walk with the knees bent, like sneaking", "land with your knees bent more", "bend
 // your knees more at the start") keep every planted frame. A held-out rig (bandai, eval-only) is
@@ -51,14 +52,23 @@ struct Tally {
   double worst_penetration = 0;
 };
 
-Tally knees_on(const test::Clip& clip) {
+// Flex and extend of `joints` (each on both sides: "knee" is left_knee and right_knee) at every time.
+Tally sweep(const test::Clip& clip, const std::vector<std::string>& joints) {
   Tally t;
-  for (const std::string knee : {"left_knee", "right_knee"}) {
+  std::vector<std::string> sided;
+  for (const auto& j : joints) {
+    sided.push_back("left_" + j);
+    sided.push_back("right_" + j);
+  }
+  for (const std::string& joint : sided) {
     for (const std::string dir : {"flex", "extend"}) {
       for (const auto& time : times(clip.canonical.frame_count())) {
-        const std::string call = "do_rotate(\"" + knee + "\", \"" + dir + "\", " + time + ")";
+        const std::string call = "do_rotate(\"" + joint + "\", \"" + dir + "\", " + time + ")";
         auto r = run(clip, {call});
-        EXPECT_TRUE(r.ok()) << clip.name << ": " << call << ": " << r.status().message();
+        // A time the clip does not have (a foot that never leaves the ground in a pick-up) is an
+        // error naming it; the sweep goes on without that edit.
+        const bool no_such_time = !r.ok() && r.status().message().find(" never ") != std::string::npos;
+        EXPECT_TRUE(r.ok() || no_such_time) << clip.name << ": " << call << ": " << r.status().message();
         if (!r.ok()) continue;
         const Plausibility& p = r->report.plausibility;
         t.planted += p.planted_frames;
@@ -88,7 +98,7 @@ TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
       test::load_clip("walk (cmu-cc/007_04, slow walk)", "cmu-cc/007_04.bvh", 0, 0)};
   Tally all;
   for (const auto& clip : clips) {
-    const Tally t = knees_on(clip);
+    const Tally t = sweep(clip, {"knee"});
     all.planted += t.planted;
     all.lost += t.lost;
     all.edits += t.edits;
@@ -102,8 +112,46 @@ TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
   // Held out (bandai, eval-only: never tuned on): printed apart.
   const test::Clip held =
       test::load_clip("held out: walk (bandai, eval-only)", "bandai-eval/dataset-1_walk_normal_001.bvh", 0, 0);
-  const Tally h = knees_on(held);
+  const Tally h = sweep(held, {"knee"});
   EXPECT_LE(h.lost, 0.01 * h.planted);
+}
+
+// Hips and ankles too (ankles on a planted foot flex by the shin moving over the foot; a hip moves its
+// leg, whose foot is then left out of the count), on walks, a squat-like pick-up and jumps of the four
+// rigs (cc, cmu31, daz; bandai held out, eval-only).
+TEST(Stance, HipsKneesAnklesOnWalksSquatsJumps) {
+  const std::vector<test::Clip> clips = {
+      test::walk_clip(),
+      test::jump_clip(),
+      test::load_clip("squat-like pick-up (cmu-cc/002_06, 1-5 s)", "cmu-cc/002_06.bvh", 1.0, 5.0),
+      test::load_clip("walk (cmu-mb/131_01, cmu31, 1-5 s)", "cmu-mb/131_01.bvh", 1.0, 5.0),
+      test::load_clip("jumps (cmu-mb/01_01, cmu31, 2-6 s)", "cmu-mb/01_01.bvh", 2.0, 6.0),
+      test::kick_clip(),
+      test::load_clip("held out: walk (bandai, eval-only)", "bandai-eval/dataset-1_walk_normal_001.bvh", 0, 0)};
+  Tally all;
+  for (const auto& clip : clips) {
+    const Tally t = sweep(clip, {"hip", "ankle"});
+    all.planted += t.planted;
+    all.lost += t.lost;
+    all.edits += t.edits;
+    EXPECT_LE(t.lost, 0.01 * t.planted) << clip.name;
+    EXPECT_LE(t.worst_penetration, 0.02) << clip.name;
+  }
+  std::printf("hips and ankles, all: %d edits, planted feet kept on %d of %d frames (%.2f%% lost)\n", all.edits,
+              all.planted - all.lost, all.planted, 100.0 * all.lost / std::max(1, all.planted));
+}
+
+// A planted ankle flexed: the foot stays flat on its place, the shin moves over it and the measure
+// moves toward the limit.
+TEST(Stance, AnkleFlexOnAPlantedFootTiltsTheShin) {
+  const test::Clip walk = test::walk_clip();
+  auto r = run(walk, {"do_rotate(\"left_foot\", \"flex\", when_joint(\"left_foot\", \"touches_ground\"))"});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto& o = r->report.ops.front();
+  EXPECT_TRUE(o.passed) << o.check;
+  EXPECT_GT(o.stance_frames, 0);
+  EXPECT_EQ(r->report.plausibility.planted_lost, 0) << r->report.plausibility.problem;
+  std::printf("ankle flex on a planted foot: %s; pelvis down %.3f m\n", o.check.c_str(), o.stance_drop);
 }
 
 // The three notes: every planted frame kept, no foot through the floor, the pelvis lower.

@@ -1,5 +1,6 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): a knee rotation asked on a
-// leg whose foot is planted at that frame moves the body, not the foot. (A hip rotation moves its leg:
+// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): a knee or ankle rotation
+// asked on a leg whose foot is planted at that frame moves the body, not the foot (a planted ankle
+// flexes by the shin tilting over the foot as the pelvis lowers). (A hip rotation moves its leg:
 // "raise your knee" lifts the foot.) The pelvis is
 // lowered (or raised) until the two-bone IK that puts every planted foot back on its place gives the
 // joint the measure the rotation asked for; the other planted foot keeps its place too. Where no
@@ -9,6 +10,8 @@
 #include <array>
 #include <vector>
 
+#include "meo/core/engine/anatomy.hpp"
+#include "meo/core/engine/pose_editor.hpp"
 #include "meo/core/motion.hpp"
 #include "meo/core/program/program.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -33,14 +36,20 @@ struct StanceOutcome {
   double reached = 0;    // the joint's measure after (degrees)
 };
 
-// After a rotation of `joint` (a knee; a hip changes nothing) at `frame` of `work` made its measure `wanted`
-// (measure_rotation with `direction`), puts the planted `pins` back and moves the pelvis vertically
+// After a rotation of `joint` (a knee or ankle; a hip changes nothing) at `frame` of `work` made its
+// measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and moves the pelvis vertically
 // so the joint's measure is as close to `wanted` as the legs allow. Nothing changes (kept false)
 // when the joint's own foot is not planted.
 // A foot in the air that the lowered pelvis would put through the floor (below its lowest point in
 // `a`) is lifted onto it.
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
-                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a);
+                          const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
+                          const MeasureReference& ref = {});
+
+// An ankle extended (pointed) on a planted foot: the foot pivots about its toe joint by `degrees`,
+// lifting the heel, and the leg is re-solved to the raised ankle (the hips stay). The toe keeps its
+// place on the floor; the ankle leaves its place on purpose (a heel raise).
+void raise_heel(PoseEditor* pose, int ankle, double degrees);
 
 // For an op over many frames: the pelvis heights found frame by frame are made continuous (frames
 // with no planted foot take the drop of their neighbours, then a 0.15 s moving average), and the
