@@ -64,14 +64,34 @@ Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lif
   return p;
 }
 
+namespace {
+
+// The loaded root's height at time t (seconds), linear between frames.
+double root_height_at(const Motion& m, double t) {
+  const double x = std::clamp(t * m.fps(), 0.0, static_cast<double>(m.frame_count() - 1));
+  const int f = std::min(static_cast<int>(x), m.frame_count() - 1), g = std::min(f + 1, m.frame_count() - 1);
+  return m.root_translation(f).y() + (x - f) * (m.root_translation(g).y() - m.root_translation(f).y());
+}
+
+}  // namespace
+
 void apply_jump(const JumpPlan& p, const MotionAnalysis& a, Motion* work) {
   const Motion& loaded = a.motion();
   const double fps = loaded.fps();
   const double apex_t = p.apex / fps;
   const double t0 = apex_t - 0.5 * p.air_seconds, t1 = apex_t + 0.5 * p.air_seconds;
+  // In the air the root is ballistic: a parabola under gravity alone from its take-off height to its
+  // landing height, t1 - t0 = air_seconds apart (so it peaks g T^2 / 8 = apex_lift above their chord),
+  // whatever the source's own root did in between (a walk's bob).
+  const double y0 = root_height_at(loaded, t0), y1 = root_height_at(loaded, t1);
   for (int f = p.crouch_start; f <= p.recover_end; ++f) {
     bool air = false;
-    const double lift = jump_lift(p, t0, t1, apex_t, f / fps, &air);
+    double lift = jump_lift(p, t0, t1, apex_t, f / fps, &air);
+    if (air) {
+      const double t = f / fps;
+      lift = y0 + (y1 - y0) * (t - t0) / p.air_seconds + 0.5 * kGravity * (t - t0) * (t1 - t) -
+             loaded.root_translation(f).y();
+    }
     // The jump places the legs and the waist itself: earlier edits of them here (the foot lifts
     // that asked for the jump) give way to it.
     work->set_root_translation(f, loaded.root_translation(f));

@@ -3,6 +3,8 @@
 // onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -81,6 +83,26 @@ void expect_jump(const test::Clip& clip, const std::string& body, const char* wh
       r.report.fidelity_total, jump->check.c_str());
   EXPECT_GE(air, 0.2);
   EXPECT_LE(skate_out, skate_src + 0.01);
+  // The flight is ballistic: the pelvis falls with g between take-off and landing (a constant second
+  // difference of -g / fps^2), and peaks g T^2 / 8 above the chord from take-off to landing.
+  const double fps = clip.canonical.fps(), g = 9.81;
+  double worst = 0, peak = 0;
+  for (int f = jump->takeoff + 2; f <= jump->landing - 2; ++f) {
+    const double d2 = out.position(f + 1, kPelvis).y() - 2 * out.position(f, kPelvis).y() +
+                      out.position(f - 1, kPelvis).y();
+    worst = std::max(worst, std::fabs(d2 + g / (fps * fps)));
+  }
+  const double ya = out.position(jump->takeoff, kPelvis).y(), yb = out.position(jump->landing, kPelvis).y();
+  for (int f = jump->takeoff; f <= jump->landing; ++f) {
+    const double chord = ya + (yb - ya) * (f - jump->takeoff) / std::max(1, jump->landing - jump->takeoff);
+    peak = std::max(peak, out.position(f, kPelvis).y() - chord);
+  }
+  const double flight = (jump->landing - jump->takeoff) / fps;
+  std::printf("  ballistic: second difference off g/fps^2 by at most %.2e m; peak %.3f m over the chord, "
+              "g T^2 / 8 = %.3f m for the %.3f s between the take-off and landing frames\n",
+              worst, peak, g * flight * flight / 8, flight);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_NEAR(peak, g * flight * flight / 8, 0.15 * g * flight * flight / 8 + 0.005);
   EXPECT_EQ(r.report.fidelity_passed, r.report.fidelity_total);
   // Before the crouch and after the recovery the feet are where the source had them.
   for (int f : {std::max(0, jump->takeoff - 30), b}) {
