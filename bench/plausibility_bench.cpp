@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
       "do_rotate(\"left_knee\", \"flex\", when_joint(\"left_foot\", \"touches_ground\"))",
       "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"))",
       "do_rotate(\"left_hip\", \"flex\", at_global_moment(\"middle_of_motion\"))",
+      "do_rotate(\"left_foot\", \"flex\", when_joint(\"left_foot\", \"touches_ground\"))",
+      "do_rotate(\"right_foot\", \"extend\", at_global_moment(\"entire_motion\"))",
       "do_translate(\"right_hand\", \"up\", at_global_moment(\"middle_of_motion\"))",
       "do_translate(\"waist\", \"down\", at_global_moment(\"entire_motion\"))",
   };

@@ -5,6 +5,7 @@
 // holdout accuracy is under 90%. Only train failures are printed: the holdout is never tuned on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <sstream>
 
 #include "clips.hpp"
+#include "meo/core/metrics/plausibility.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/session/session.hpp"
 #include "meo/llm/rule_translator.hpp"
@@ -225,6 +227,10 @@ const test::Clip& clip_for(const std::string& spec) {
 struct Score {
   int right = 0, total = 0;
   int at_limit = 0;  // Fidelity-Auto: passed edits with an op that passed mostly at a limit
+  // The plausibility report (docs/ARCHITECTURE.md, "Plausibility") over the edits that ran: planted
+  // foot-frames (those an instruction moves on purpose left out) and those lost, edits with a foot
+  // more than 2 cm through the floor, and passes that are also plausible (the plausibility rule).
+  int planted = 0, lost = 0, penetrating = 0, plausible_right = 0;
 };
 
 // A session on the row's clip, the playhead a third of the way in, after the row's history was
@@ -288,6 +294,17 @@ std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_fail
 
 double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 
+// Prints a table's plausibility beside its Fidelity-Auto rate, and fails when its planted feet are
+// lost on 1% of their frames or more.
+void check_plausibility(const char* table, const Score& s) {
+  std::printf(
+      "  %s plausibility: planted feet kept on %d of %d frames (%.2f%% lost), %d edits with a foot more than 2 cm "
+      "through the floor; Fidelity-Auto with the plausibility rule %d/%d = %.1f%%\n",
+      table, s.planted - s.lost, s.planted, 100.0 * s.lost / std::max(1, s.planted), s.penetrating, s.plausible_right,
+      s.total, s.total ? 100.0 * s.plausible_right / s.total : 0.0);
+  EXPECT_LT(s.lost, 0.01 * std::max(1, s.planted)) << table << ": planted feet lost on 1% of their frames or more";
+}
+
 // Paraphrases.FreshTable floors: 10 points under the holdout rates measured after the fresh-table
 // families were added (docs/NATURAL_LANGUAGE.md, "The fresh table"), rounded down.
 constexpr double kFreshHoldoutAccuracyFloor = 69;  // measured 103/130 = 79.2% (60.8% before the families)
@@ -325,7 +342,7 @@ bool expects_edit(const Row& r) {
 
 // Runs the row's instruction through the session (after its history) with the rule translator;
 // true when the edit ran and every one of its Fidelity-Auto checks passed. `why` says otherwise.
-bool edit_passes(const Row& r, std::string& why, bool* at_limit = nullptr) {
+bool edit_passes(const Row& r, std::string& why, bool* at_limit = nullptr, Plausibility* plausibility = nullptr) {
   auto made = session_after_history(r, why);
   if (!made) return false;
   Session& session = *made;
@@ -335,6 +352,7 @@ bool edit_passes(const Row& r, std::string& why, bool* at_limit = nullptr) {
     why = "not run: " + e.status().message();
     return false;
   }
+  if (plausibility != nullptr) *plausibility = e->plausibility;
   if (e->fidelity_passed == e->fidelity_total) {
     if (at_limit != nullptr) {
       for (const auto& o : e->ops) *at_limit = *at_limit || o.at_limit;
@@ -354,10 +372,15 @@ Score fidelity(const std::vector<Row>& rows, bool print_failures) {
     if (!expects_edit(r)) continue;
     std::string why;
     bool limited = false;
-    const bool ok = edit_passes(r, why, &limited);
+    Plausibility p;
+    const bool ok = edit_passes(r, why, &limited, &p);
     sc.total++;
     sc.right += ok ? 1 : 0;
     sc.at_limit += ok && limited ? 1 : 0;
+    sc.planted += p.planted_frames;
+    sc.lost += p.planted_lost;
+    sc.penetrating += p.worst_penetration > kPenetrationTolerance ? 1 : 0;
+    sc.plausible_right += ok && p.plausible() ? 1 : 0;
     if (!ok && print_failures)
       std::printf("  NOT PASSED %s [%s] ctx='%s' hist='%s' \"%s\"\n       %s\n", r.id.c_str(), r.clip.c_str(),
                   r.context.c_str(), r.history.c_str(), r.instruction.c_str(), why.c_str());
@@ -378,6 +401,8 @@ TEST(Paraphrases, TranslatedEditsPassFidelity) {
   std::printf("Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", tr.right, tr.total, pct(tr),
               ho.right, ho.total, pct(ho));
   std::printf("  passes resting on an op at its limit: train %d, holdout %d\n", tr.at_limit, ho.at_limit);
+  check_plausibility("train", tr);
+  check_plausibility("holdout", ho);
   ASSERT_GT(ho.total, 100);
   EXPECT_GE(pct(ho), 90.0) << "holdout Fidelity-Auto pass rate under 90%";
 }
@@ -518,6 +543,8 @@ TEST(Paraphrases, FreshTable) {
   std::printf("fresh Fidelity-Auto end to end: train %d/%d = %.1f%%, holdout %d/%d = %.1f%%\n", ftr.right, ftr.total,
               pct(ftr), fho.right, fho.total, pct(fho));
   std::printf("  passes resting on an op at its limit: train %d, holdout %d\n", ftr.at_limit, fho.at_limit);
+  check_plausibility("fresh train", ftr);
+  check_plausibility("fresh holdout", fho);
   // Floors: 10 points under what the holdout measured (rounded down; see the constants above).
   EXPECT_GE(pct(ho.at("ALL")), kFreshHoldoutAccuracyFloor) << "fresh holdout accuracy fell";
   EXPECT_GE(pct(fho), kFreshHoldoutFidelityFloor) << "fresh holdout Fidelity-Auto rate fell";
@@ -546,6 +573,7 @@ TEST(Paraphrases, BlindTable) {
   const Score fid = fidelity(rows, false);
   std::printf("blind Fidelity-Auto end to end: %d/%d = %.1f%%; %d of the passes rest on an op at its limit\n",
               fid.right, fid.total, pct(fid), fid.at_limit);
+  check_plausibility("blind", fid);
   EXPECT_GE(pct(by.at("ALL")), kBlindAccuracyFloor) << "blind table accuracy fell";
   EXPECT_GE(pct(fid), kBlindFidelityFloor) << "blind table Fidelity-Auto rate fell";
 }
@@ -689,6 +717,8 @@ TEST(Paraphrases, NotesTable) {
   std::printf("notes Fidelity-Auto end to end: train %d/%d = %.1f%%, held-out %d/%d = %.1f%%\n", ftr.right, ftr.total,
               pct(ftr), fho.right, fho.total, pct(fho));
   std::printf("  passes resting on an op at its limit: train %d, held-out %d\n", ftr.at_limit, fho.at_limit);
+  check_plausibility("notes train", ftr);
+  check_plausibility("notes held-out", fho);
   ASSERT_TRUE(ho.count("ALL"));
   EXPECT_GE(pct(ho.at("ALL")), kNotesHeldOutAccuracyFloor) << "notes held-out accuracy fell";
   EXPECT_GE(pct(fho), kNotesHeldOutFidelityFloor) << "notes held-out Fidelity-Auto rate fell";
