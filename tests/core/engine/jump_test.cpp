@@ -12,6 +12,7 @@
 #include "clips.hpp"
 #include "meo/core/engine/engine.hpp"
 #include "meo/core/fk.hpp"
+#include "meo/core/metrics/plausibility.hpp"
 #include "meo/core/program/parser.hpp"
 #include "meo/core/program/printer.hpp"
 #include "meo/core/query/motion_query.hpp"
@@ -102,6 +103,14 @@ void expect_jump(const test::Clip& clip, const std::string& body, const char* wh
               "g T^2 / 8 = %.3f m for the %.3f s between the take-off and landing frames\n",
               worst, peak, g * flight * flight / 8, flight);
   EXPECT_LT(worst, 1e-6);
+  // The same plausibility report as every edit: no foot through the floor, and (the feet being the
+  // jump's own in its windows) no planted foot lost outside them.
+  const Plausibility& pl = r.report.plausibility;
+  std::printf("  plausibility: %s; worst penetration %.3f m; planted %d, lost %d\n",
+              pl.plausible() ? "plausible" : pl.problem.c_str(), pl.worst_penetration, pl.planted_frames,
+              pl.planted_lost);
+  EXPECT_LE(pl.worst_penetration, kPenetrationTolerance);
+  EXPECT_EQ(pl.planted_lost, 0) << pl.problem;
   EXPECT_NEAR(peak, g * flight * flight / 8, 0.15 * g * flight * flight / 8 + 0.005);
   EXPECT_EQ(r.report.fidelity_passed, r.report.fidelity_total);
   // Before the crouch and after the recovery the feet are where the source had them.
