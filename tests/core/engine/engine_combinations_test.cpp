@@ -155,7 +155,16 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
         ++penetrating;
         std::printf("  through the floor: %s: %s: %.3f m\n", clip.name.c_str(), call.c_str(), pl.worst_penetration);
       }
-      if (o.passed && pl.plausible()) ++plausible_passes;
+      // With the plausibility rule on (EngineOptions::plausibility_rule) the checks change only for
+      // an implausible edit: that one is run again with the rule.
+      bool rule_pass = o.passed;
+      if (!pl.plausible()) {
+        EngineOptions with_rule;
+        with_rule.plausibility_rule = true;
+        auto again = run_program(*p, in, with_rule);
+        rule_pass = again.ok() && again->report.ops.front().passed;
+      }
+      if (rule_pass) ++plausible_passes;
       if (o.passed) {
         ++passed;
         if (o.at_limit) ++at_limit;
