@@ -218,7 +218,8 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
         if (left < 0.5) break;
         raise_heel(&pose, joint, left);
       }
-      out->magnitude = std::max(out->magnitude, before.distance() - measure_rotation(pose, joint, op.direction, ref).distance());
+      out->magnitude =
+          std::max(out->magnitude, before.distance() - measure_rotation(pose, joint, op.direction, ref).distance());
       continue;
     }
     const RotationMeasure after = apply_rotation(&pose, joint, op.direction, fraction, ref);

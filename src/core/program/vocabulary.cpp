@@ -146,7 +146,7 @@ const std::vector<std::string>& joint_names() {
 const std::vector<std::string>& editable_joints(OpKind kind) {
   static const std::vector<std::string> rotating = {"waist",      "head",        "left_shoulder", "right_shoulder",
                                                     "left_elbow", "right_elbow", "left_hip",      "right_hip",
-                                                    "left_knee",  "right_knee",    "left_foot",     "right_foot"};
+                                                    "left_knee",  "right_knee",  "left_foot",     "right_foot"};
   static const std::vector<std::string> moving = {"left_hand", "right_hand", "left_foot", "right_foot", "waist"};
   static const std::vector<std::string> none;
   switch (kind) {

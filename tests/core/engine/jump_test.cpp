@@ -89,8 +89,8 @@ void expect_jump(const test::Clip& clip, const std::string& body, const char* wh
   const double fps = clip.canonical.fps(), g = 9.81;
   double worst = 0, peak = 0;
   for (int f = jump->takeoff + 2; f <= jump->landing - 2; ++f) {
-    const double d2 = out.position(f + 1, kPelvis).y() - 2 * out.position(f, kPelvis).y() +
-                      out.position(f - 1, kPelvis).y();
+    const double d2 =
+        out.position(f + 1, kPelvis).y() - 2 * out.position(f, kPelvis).y() + out.position(f - 1, kPelvis).y();
     worst = std::max(worst, std::fabs(d2 + g / (fps * fps)));
   }
   const double ya = out.position(jump->takeoff, kPelvis).y(), yb = out.position(jump->landing, kPelvis).y();
@@ -99,9 +99,10 @@ void expect_jump(const test::Clip& clip, const std::string& body, const char* wh
     peak = std::max(peak, out.position(f, kPelvis).y() - chord);
   }
   const double flight = (jump->landing - jump->takeoff) / fps;
-  std::printf("  ballistic: second difference off g/fps^2 by at most %.2e m; peak %.3f m over the chord, "
-              "g T^2 / 8 = %.3f m for the %.3f s between the take-off and landing frames\n",
-              worst, peak, g * flight * flight / 8, flight);
+  std::printf(
+      "  ballistic: second difference off g/fps^2 by at most %.2e m; peak %.3f m over the chord, "
+      "g T^2 / 8 = %.3f m for the %.3f s between the take-off and landing frames\n",
+      worst, peak, g * flight * flight / 8, flight);
   EXPECT_LT(worst, 1e-6);
   // The same plausibility report as every edit: no foot through the floor, and (the feet being the
   // jump's own in its windows) no planted foot lost outside them.

@@ -9,9 +9,9 @@
 //                     angle between the bone and a limit direction (limit 0), moved by the shortest arc.
 //   ankles            flex (dorsiflexion, toes toward the shin) / extend (plantarflexion, toes
 //                     pointed): the angle between shin and foot (ankle to toe joint) the clip's own
-//                     planted foot has (MeasureReference), less the pose's, so 0 = standing as
-//                     in the clip whatever the rig puts its toe joint; flex limit 20, extend -50. On a planted foot the foot stays and the shin moves
-//                     over it (stance.hpp).
+//                     planted foot has (MeasureReference), less the pose's, so 0 = standing as in
+//                     the clip wherever the rig puts its toe joint; flex limit 20, extend -50. On a
+//                     planted foot the foot stays and the shin moves over it (stance.hpp).
 //   waist             trunk pitch in the pelvis frame, forward positive; flex 90, extend -30. Applied
 //                     to the three spine joints, so the legs do not move.
 //   head              head pitch in the chest frame, chin-down positive; flex 55, extend -50.

@@ -37,11 +37,10 @@ struct StanceOutcome {
 };
 
 // After a rotation of `joint` (a knee or ankle; a hip changes nothing) at `frame` of `work` made its
-// measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and moves the pelvis vertically
-// so the joint's measure is as close to `wanted` as the legs allow. Nothing changes (kept false)
-// when the joint's own foot is not planted.
-// A foot in the air that the lowered pelvis would put through the floor (below its lowest point in
-// `a`) is lifted onto it.
+// measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and
+// moves the pelvis vertically so the joint's measure is as close to `wanted` as the legs allow.
+// Nothing changes (kept false) when the joint's own foot is not planted. A foot in the air that the
+// lowered pelvis would put through the floor (below its lowest point in `a`) is lifted onto it.
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
                           const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
                           const MeasureReference& ref = {});
