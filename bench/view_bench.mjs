@@ -1,16 +1,23 @@
-// meo view / meo serve numbers for docs/BENCHMARKS.md: page size and time to first frame for a 3 s
-// and a 10-minute clip at 120 fps (made by looping a real clip back and forth), the playback rate
-// of the 10-minute page, and the editor's round trip from Send to the new motion drawn.
-// node bench/view_bench.mjs [MEO] [CLIP]     (defaults: build/bin/meo, cmu-cc/007_01.bvh)
+// meo view / meo serve numbers for docs/BENCHMARKS.md: page size and time to first frame for a 3 s,
+// a 10 s and a 10-minute clip at 120 fps (made by looping a real clip back and forth), the playback
+// rate, and the editor's round trip from Send to the new motion drawn. With --before OLD_MEO the
+// pages of another meo (an older build) are measured in the same run, in turn with this one's.
+// node bench/view_bench.mjs [MEO] [CLIP] [--before OLD_MEO] [--no-editor]
+//   (defaults: build/bin/meo, cmu-cc/007_01.bvh)
 import { execFileSync, spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import { launch } from '../tests/view/common.mjs';
 
-const meo = process.argv[2] || 'build/bin/meo';
+const argv = process.argv.slice(2);
+const flag = (name) => { const i = argv.indexOf(name); return i < 0 ? null : argv.splice(i, name === '--before' ? 2 : 1).slice(-1)[0]; };
+const before = flag('--before');
+const noEditor = flag('--no-editor') !== null;
+const meo = argv[0] || 'build/bin/meo';
 const mocap = process.env.MEO_MOCAP_DIR || new URL('../../shared/data/mocap', import.meta.url).pathname;
-const clip = process.argv[3] || `${mocap}/cmu-cc/007_01.bvh`;
+const clip = argv[1] || `${mocap}/cmu-cc/007_01.bvh`;
+const builds = before ? [['before', before], ['after', meo]] : [['this', meo]];
 const dir = mkdtempSync(`${tmpdir()}/meo-view-bench-`);
 
 // A BVH of `seconds` at 120 fps: the clip's frames forwards then backwards, over and over.
@@ -27,23 +34,28 @@ function loopedClip(seconds, path) {
 
 const browser = await launch();
 const rows = [];
-for (const [name, seconds] of [['3 s', 3], ['10 min', 600]]) {
+for (const [name, seconds] of [['3 s', 3], ['10 s', 10], ['10 min', 600]]) {
   const bvh = `${dir}/clip_${seconds}.bvh`;
   loopedClip(seconds, bvh);
-  const t0 = Date.now();
-  execFileSync(meo, ['view', bvh, '-o', `${dir}/view_${seconds}.html`, '--input-fps', '120']);
-  const writeMs = Date.now() - t0;
-  const size = statSync(`${dir}/view_${seconds}.html`).size;
-  const firsts = [];
-  let fps = 0;
-  for (let run = 0; run < 3; run++) {
+  for (const [build, bin] of builds) {
+    const html = `${dir}/view_${build}_${seconds}.html`;
+    const t0 = Date.now();
+    execFileSync(bin, ['view', bvh, '-o', html, '--input-fps', '120']);
+    const writeMs = Date.now() - t0;
+    const size = statSync(html).size;
+    rows.push({ name, build, html, frames: Math.round(seconds * 120), mb: size / 1e6, writeMs, firsts: [], fps: null });
+  }
+}
+// Five loads of each page, the builds' pages in turn, so that load on the machine falls on both alike.
+for (let run = 0; run < 5; run++) {
+  for (const r of rows) {
     const page = await browser.newPage();
-    await page.goto(pathToFileURL(`${dir}/view_${seconds}.html`).href, { waitUntil: 'load', timeout: 60000 });
+    await page.goto(pathToFileURL(r.html).href, { waitUntil: 'load', timeout: 60000 });
     await page.waitForFunction(() => window.meo && window.meo.firstFrameAt() > 0, { timeout: 60000 });
-    firsts.push(await page.evaluate(() => window.meo.timings()));
+    r.firsts.push(await page.evaluate(() => window.meo.timings()));
     if (run === 0) {
       // Playback: frames drawn per second, and frames of the clip advanced per second, over 1.5 s.
-      const r = await page.evaluate(async () => {
+      r.fps = await page.evaluate(async () => {
         window.meo.seek(0);
         window.meo.play();
         const d0 = window.meo.draws(), f0 = window.meo.frame(), t0 = performance.now();
@@ -51,17 +63,27 @@ for (const [name, seconds] of [['3 s', 3], ['10 min', 600]]) {
         const dt = (performance.now() - t0) / 1000;
         return { drawn: (window.meo.draws() - d0) / dt, advanced: (window.meo.frame() - f0) / dt };
       });
-      fps = r;
     }
     await page.close();
   }
-  firsts.sort((a, b) => a.first - b.first);
-  rows.push({ name, frames: Math.round(seconds * 120), mb: size / 1e6, writeMs, firstMs: firsts[1], fps });
 }
 for (const r of rows) {
-  console.log(`view ${r.name} (${r.frames} frames at 120 fps): page ${r.mb.toFixed(1)} MB, meo view ${r.writeMs} ms, ` +
-              `first frame ${r.firstMs.first.toFixed(0)} ms after navigation (median of 3; HTML parsed at ${r.firstMs.script.toFixed(0)}, motions decoded at ${r.firstMs.decoded.toFixed(0)}), playing: ${r.fps.drawn.toFixed(0)} ` +
-              `draws/s, ${r.fps.advanced.toFixed(0)} clip frames/s`);
+  r.firsts.sort((a, b) => a.first - b.first);
+  const m = r.firsts[2];
+  console.log(`view ${r.name} (${r.frames} frames at 120 fps), ${r.build}: page ${r.mb.toFixed(2)} MB, meo view ${r.writeMs} ms, ` +
+              `first frame ${m.first.toFixed(0)} ms after navigation (median of 5, min ${r.firsts[0].first.toFixed(0)}, ` +
+              `max ${r.firsts[4].first.toFixed(0)}; script started at ${m.script.toFixed(0)}, motions decoded at ` +
+              `${m.decoded.toFixed(0)}), playing: ${r.fps.drawn.toFixed(0)} draws/s, ${r.fps.advanced.toFixed(0)} clip frames/s`);
+}
+if (before) {
+  for (const name of ['3 s', '10 s', '10 min']) {
+    const [b, a] = ['before', 'after'].map((k) => rows.find((r) => r.name === name && r.build === k));
+    console.log(`view ${name}: page ${(b.mb / a.mb).toFixed(2)}x smaller, first frame ${(b.firsts[2].first / a.firsts[2].first).toFixed(2)}x sooner`);
+  }
+}
+if (noEditor) {
+  await browser.close();
+  process.exit(0);
 }
 
 // The editor: Send -> the new motion drawn, five edits from motion_0.

@@ -269,7 +269,7 @@ if(TARGET meo_cli)
   find_program(MEO_NODE node)
   set(meo_browser_tests view_page)
   if(TARGET PkgConfig::MEO_HTTPLIB)
-    list(APPEND meo_browser_tests editor)  # meo serve needs cpp-httplib
+    list(APPEND meo_browser_tests editor serve_glb serve_seek)  # meo serve needs cpp-httplib
     # meo serve under 16 slow and 16 idle clients, the per-address cap, and 60 edits within a 48 MiB
     # session budget (docs/LIMITS.md, "meo serve").
     add_test(NAME serve_guard_test

@@ -76,25 +76,46 @@ if(TARGET meo_diffusion)
   install(TARGETS meo_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# meo view / meo serve (docs/WEB_EDITOR.md): three.js from node_modules/three and the viewer's files in
-# view/ are embedded into a generated source at build time; without three the commands say so.
+# meo view / meo serve (docs/WEB_EDITOR.md, "How the page is built"): three.js from node_modules/three
+# and the viewer's files in view/ are embedded into a generated source at build time; without three
+# the commands say so. esbuild (pinned in package.json) bundles the parts of three the viewer uses,
+# minified and tree-shaken; without it the page carries three.js whole (about 2.2 MB, not 0.6 MB).
 set(MEO_THREE_DIR "${PROJECT_SOURCE_DIR}/node_modules/three" CACHE PATH "three.js package bundled into meo view pages")
-# The generated file's name says whether three.js was there, so that configuring again after
-# `npm ci` makes a new one (npm gives the package's files old times, so a dependency on them would
-# not).
+set(MEO_ESBUILD "${PROJECT_SOURCE_DIR}/node_modules/.bin/esbuild" CACHE FILEPATH "esbuild, which bundles three.js into meo view pages")
+# The generated file's name says whether three.js and esbuild were there, so that configuring again
+# after `npm ci` makes a new one (npm gives the package's files old times, so a dependency on them
+# would not).
+set(meo_view_args -DTHREE_DIR=${MEO_THREE_DIR} -DVIEW_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view)
+set(meo_view_depends view/embed_assets.cmake view/viewer.js view/viewer.css view/page.html)
 if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
   message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_without_three.cpp")
   target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=0)
+elseif(NOT EXISTS "${MEO_ESBUILD}")
+  message(WARNING "esbuild not found at ${MEO_ESBUILD} (npm ci): meo view pages carry three.js whole, unminified "
+                  "(about 2.2 MB a page instead of 0.6 MB)")
+  set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_unminified.cpp")
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1)
 else()
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
   target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1)
+  set(three_min ${CMAKE_CURRENT_BINARY_DIR}/view_three.min.js)
+  set(viewer_min ${CMAKE_CURRENT_BINARY_DIR}/view_viewer.min.js)
+  add_custom_command(
+    OUTPUT ${three_min} ${viewer_min}
+    COMMAND ${MEO_ESBUILD} ${CMAKE_CURRENT_SOURCE_DIR}/view/three_entry.js --bundle --minify --format=iife
+            --global-name=THREE --alias:three=${MEO_THREE_DIR} --log-level=warning --outfile=${three_min}
+    COMMAND ${MEO_ESBUILD} ${CMAKE_CURRENT_SOURCE_DIR}/view/viewer.js --minify --log-level=warning
+            --outfile=${viewer_min}
+    DEPENDS view/three_entry.js view/viewer.js ${MEO_THREE_DIR}/package.json
+    COMMENT "Bundling three.js and the viewer with esbuild")
+  list(APPEND meo_view_args -DTHREE_BUNDLE=${three_min} -DVIEWER_JS=${viewer_min})
+  list(APPEND meo_view_depends ${three_min} ${viewer_min})
 endif()
 add_custom_command(
   OUTPUT ${meo_view_assets}
-  COMMAND ${CMAKE_COMMAND} -DTHREE_DIR=${MEO_THREE_DIR} -DVIEW_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view
-          -DOUT=${meo_view_assets} -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
-  DEPENDS view/embed_assets.cmake view/viewer.js view/viewer.css view/page.html
+  COMMAND ${CMAKE_COMMAND} ${meo_view_args} -DOUT=${meo_view_assets} -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  DEPENDS ${meo_view_depends}
   COMMENT "Embedding three.js and the viewer into meo")
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)

@@ -1,6 +1,6 @@
 // meo serve CLIP [--port N] [--host ADDR] [--context TEXT]: a local web editor (docs/WEB_EDITOR.md).
 // The viewer page plus the conversation: instructions, the session's motion stack, each edit's program
-// (editable, re-runnable) and report, BVH downloads. One session behind one mutex, so several tabs
+// (editable, re-runnable) and report, BVH and GLB downloads. One session behind one mutex, so several tabs
 // are safe; motions are addressed by index, never by a path, and downloads are made in memory.
 // Connections are guarded against slow and idle clients (serve_connections.hpp), and the session keeps
 // to its memory budget, dropping the oldest motions' frames (docs/LIMITS.md, "meo serve").
@@ -17,6 +17,7 @@ int cmd_serve(int, char**) {
 }  // namespace meo::cli
 #else
 #include <algorithm>
+#include <cctype>
 #include <regex>
 #include <utility>
 #include <vector>
@@ -80,6 +81,9 @@ struct Server {
   Session session;
   std::unique_ptr<Translator> translator;
   std::string clip_name;
+  // GLB downloads keep this glTF's meshes and skin (--template, or the clip when it is a glTF/GLB,
+  // as `meo edit --template` does); "" writes meo's own nodes, skin and animation.
+  std::string glb_template;
   // motion_json of recently shown motions, most recent first (kCachedMotions, kCacheBytes).
   std::vector<std::pair<int, std::string> > motion_cache;
 
@@ -159,6 +163,13 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
   send_json(res, status, {{"error", message}});
 }
 
+// A .gltf or .glb path (any case): the clip's own file is then the GLB downloads' template.
+bool is_gltf_path(const std::string& path) {
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
 // A motion index from the URL (digits only, matched by the route); -1 when it names no motion.
 int motion_index(const Server& s, const std::string& digits) {
   long long v = -1;
@@ -217,7 +228,27 @@ bool string_field(const json& body, const std::string& name, size_t max, bool re
   return true;
 }
 
-void routes(httplib::Server& http, Server& s, const std::string& page) {
+// Motion `req.matches[1]`, or the 404 (no such motion) or 410 (dropped) it gets: -1 then.
+int requested_motion(const Server& s, const httplib::Request& req, httplib::Response& res) {
+  const int i = motion_index(s, req.matches[1]);
+  if (i < 0) {
+    send_error(res, 404, "no motion " + std::string(req.matches[1]) + ": this session has motions 0 to " +
+                             std::to_string(s.session.motion_count() - 1));
+    return -1;
+  }
+  return send_if_dropped(s, i, res) ? -1 : i;
+}
+
+// Motion i as a download named motion_i.EXT, made in memory.
+void send_download(httplib::Response& res, int i, const std::string& ext, const Expected<std::string>& bytes,
+                   const char* type) {
+  if (!bytes.ok()) return send_error(res, 500, bytes.status().message());
+  res.set_header("Content-Disposition", "attachment; filename=\"motion_" + std::to_string(i) + "." + ext + "\"");
+  res.set_content(*bytes, type);
+}
+
+// The page and what it reads: the session, each motion's JSON, its BVH and GLB downloads.
+void read_routes(httplib::Server& http, Server& s, const std::string& page) {
   http.Get("/", [&page](const httplib::Request&, httplib::Response& res) {
     res.set_content(page, "text/html; charset=utf-8");
   });
@@ -228,23 +259,28 @@ void routes(httplib::Server& http, Server& s, const std::string& page) {
   });
   http.Get(R"(/api/motions/(\d{1,9}))", [&s](const httplib::Request& req, httplib::Response& res) {
     s.thread.run([&] {
-      const int i = motion_index(s, req.matches[1]);
-      if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
-      if (send_if_dropped(s, i, res)) return;
-      res.set_content(s.motion_json(i), "application/json");
+      const int i = requested_motion(s, req, res);
+      if (i >= 0) res.set_content(s.motion_json(i), "application/json");
     });
   });
   http.Get(R"(/api/motions/(\d{1,9})/bvh)", [&s](const httplib::Request& req, httplib::Response& res) {
     s.thread.run([&] {
-      const int i = motion_index(s, req.matches[1]);
-      if (i < 0) return send_error(res, 404, "no motion " + std::string(req.matches[1]));
-      if (send_if_dropped(s, i, res)) return;
-      auto text = motion_text(s.session, i, false);
-      if (!text.ok()) return send_error(res, 500, text.status().message());
-      res.set_header("Content-Disposition", "attachment; filename=\"motion_" + std::to_string(i) + ".bvh\"");
-      res.set_content(*text, "application/octet-stream");
+      const int i = requested_motion(s, req, res);
+      if (i >= 0) send_download(res, i, "bvh", motion_text(s.session, i, false), "application/octet-stream");
     });
   });
+  http.Get(R"(/api/motions/(\d{1,9})/glb)", [&s](const httplib::Request& req, httplib::Response& res) {
+    s.thread.run([&] {
+      const int i = requested_motion(s, req, res);
+      if (i < 0) return;
+      const std::string name = "motion_" + std::to_string(i) + ".glb";
+      send_download(res, i, "glb", motion_bytes(s.session, i, false, name, s.glb_template), "model/gltf-binary");
+    });
+  });
+}
+
+// The requests that edit the session.
+void edit_routes(httplib::Server& http, Server& s) {
   http.Post("/api/edit", [&s](const httplib::Request& req, httplib::Response& res) {
     json body;
     if (!read_body(req, res, &body)) return;
@@ -316,9 +352,10 @@ int cmd_serve(int argc, char** argv) {
     llm::RuleTranslator rules;
     (void)warm.edit("kick higher", rules, "");
   }
-  Server s{{}, std::move(*session), std::move(translator), {}, {}};
+  Server s{{}, std::move(*session), std::move(translator), {}, {}, {}};
   const std::string& path = args.positional[0];
   s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  s.glb_template = args.has("template") ? args.get("template") : is_gltf_path(path) ? path : "";
   json data = {{"format", "meo-view"},
                {"version", 1},
                {"skeleton", view::skeleton_json()},
@@ -337,7 +374,8 @@ int cmd_serve(int argc, char** argv) {
       res.set_content(json{{"error", "HTTP " + std::to_string(res.status)}}.dump(), "application/json");
     }
   });
-  routes(http, s, *page);
+  read_routes(http, s, *page);
+  edit_routes(http, s);
   // Other web sites the user visits can send requests to this port: a POST must be JSON (a
   // cross-site form cannot send that without a CORS preflight, which is never granted), and on a
   // loopback address the Host must be that address (no DNS rebinding).

@@ -77,3 +77,22 @@ export function check(cond, message, failures) {
   if (cond) console.log(`ok: ${message}`);
   else { console.log(`FAIL: ${message}`); failures.push(message); }
 }
+
+// Starts `meo serve ARGS --port 0` and resolves to { server, port, base } once it listens.
+export async function startServe(meo, args) {
+  const { spawn } = await import('node:child_process');
+  const server = spawn(meo, ['serve', ...args, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let err = '';
+  server.stderr.on('data', (d) => { err += d; });
+  const port = await new Promise((resolve, reject) => {
+    let text = '';
+    const timer = setTimeout(() => reject(new Error(`meo serve did not start: ${text} ${err}`)), 60000);
+    server.stdout.on('data', (d) => {
+      text += d;
+      const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(text);
+      if (m) { clearTimeout(timer); resolve(Number(m[1])); }
+    });
+    server.on('exit', (code) => { clearTimeout(timer); reject(new Error(`meo serve exited with ${code}: ${err}`)); });
+  });
+  return { server, port, base: `http://127.0.0.1:${port}` };
+}

@@ -1,7 +1,8 @@
 // meo view: the page loads from file:// without console errors, draws a non-blank canvas, frame 0
 // differs from the middle frame, play() advances frames, the timeline has the edit's windows; the
 // floor is at the motions' ground and the camera sees every joint of every shown motion over the
-// clip (side by side too, and on a clip whose root starts 3 m from the origin). Writes
+// clip (side by side too, and on a clip whose root starts 3 m from the origin); the page of one
+// short clip is at most 1 MB. Writes
 // OUTDIR/view_floor.png, view_side.png and view_far.png (docs/view_*.png).
 // node view_page_test.mjs MEO CLIP OUTDIR
 import { execFileSync } from 'node:child_process';
@@ -21,6 +22,14 @@ run(['edit', clip, 'faster', '-o', `${out}/view_faster.bvh`, '--report', `${out}
 run(['view', clip, `${out}/view_edited.bvh`, `${out}/view_faster.bvh`, '--report', `${out}/view_report.json`,
      '--report', `${out}/view_faster.json`, '-o', `${out}/view_speed.html`]);
 console.log(`view.html: ${(statSync(`${out}/view.html`).size / 1e6).toFixed(2)} MB`);
+// The page of one short clip: three.js bundled minified and tree-shaken (docs/WEB_EDITOR.md).
+run(['view', clip, '-o', `${out}/view_one.html`]);
+{
+  const size = statSync(`${out}/view_one.html`).size;
+  const esbuilt = readFileSync(`${out}/view_one.html`, 'utf8').includes('bundled by meo with esbuild');
+  check(size <= 1e6, `the page of ${clip.split('/').pop()} alone is ${(size / 1e6).toFixed(2)} MB (at most 1 MB)` +
+        (esbuilt ? '' : ': this meo was built without esbuild (npm ci, then reconfigure)'), failures);
+}
 // A clip whose root starts 2.96 m from the origin (the farthest in the data).
 const far = `${dirname(dirname(clip))}/cmu-daz/indian/15.bvh`;
 run(['view', far, '-o', `${out}/view_far.html`]);

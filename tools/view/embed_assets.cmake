@@ -1,12 +1,16 @@
-# Build step of `meo view` / `meo serve` (docs/WEB_EDITOR.md): turns three.js (node_modules/three,
-# ES modules) plus the viewer's own JS and CSS into one classic-scope script and writes it into a
-# generated C++ source as raw string chunks, so the CLI can write a self-contained HTML page.
+# Build step of `meo view` / `meo serve` (docs/WEB_EDITOR.md, "How the page is built"): puts three.js
+# and the viewer's own JS and CSS into one script and writes it into a generated C++ source as raw
+# string chunks, so the CLI can write a self-contained HTML page.
 #
-# three.core.js and three.module.js are wrapped in functions whose `export { ... }` lists become
-# returned objects and whose `import { ... } from './three.core.js'` becomes a destructuring of the
-# object built so far; OrbitControls is wrapped the same way. No bundler, no network.
+# With THREE_BUNDLE (and VIEWER_JS): the three.js parts the viewer uses, bundled minified and
+# tree-shaken by esbuild from view/three_entry.js (one `var THREE = ...` statement), and the
+# minified viewer. Without them (no esbuild in node_modules), the fallback: three.core.js and
+# three.module.js whole, wrapped in functions whose `export { ... }` lists become returned objects and
+# whose `import { ... } from './three.core.js'` becomes a destructuring of the object built so far;
+# OrbitControls is wrapped the same way. No network either way.
 #
-# cmake -DTHREE_DIR=... -DVIEW_DIR=... -DOUT=file.cpp -P embed_assets.cmake
+# cmake -DTHREE_DIR=... -DVIEW_DIR=... -DOUT=file.cpp [-DTHREE_BUNDLE=three.min.js -DVIEWER_JS=viewer.min.js]
+#       -P embed_assets.cmake
 cmake_minimum_required(VERSION 3.16)
 
 function(strip_exports text out_body out_list)
@@ -25,7 +29,14 @@ function(strip_exports text out_body out_list)
 endfunction()
 
 set(chunks "")
-if(EXISTS "${THREE_DIR}/build/three.core.js" AND EXISTS "${THREE_DIR}/build/three.module.js" AND
+if(THREE_BUNDLE)
+  set(have_three 1)
+  file(READ "${THREE_BUNDLE}" bundle)
+  file(READ "${THREE_DIR}/package.json" pkg)
+  string(REGEX MATCH "\"version\": *\"[^\"]+\"" three_version "${pkg}")
+  set(script "// three.js ${three_version} (MIT, Copyright 2010-2026 Three.js Authors), bundled by meo with esbuild\n")
+  string(APPEND script "${bundle}\n")
+elseif(EXISTS "${THREE_DIR}/build/three.core.js" AND EXISTS "${THREE_DIR}/build/three.module.js" AND
    EXISTS "${THREE_DIR}/examples/jsm/controls/OrbitControls.js")
   set(have_three 1)
   file(READ "${THREE_DIR}/build/three.core.js" core)
@@ -60,7 +71,10 @@ else()
   set(have_three 0)
   set(script "")
 endif()
-file(READ "${VIEW_DIR}/viewer.js" viewer)
+if(NOT VIEWER_JS)
+  set(VIEWER_JS "${VIEW_DIR}/viewer.js")
+endif()
+file(READ "${VIEWER_JS}" viewer)
 file(READ "${VIEW_DIR}/viewer.css" style)
 file(READ "${VIEW_DIR}/page.html" page)
 string(APPEND script "${viewer}")

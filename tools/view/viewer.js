@@ -3,6 +3,8 @@
 // and, for `meo view`, every motion; `meo serve` pages fetch motions from the JSON API instead.
 // Contract for automation: a canvas inside #view; window.meo = { frame(), frameCount(), seek(f),
 // play(), pause() }; editor elements #instruction, #context, #send, #history (one li per motion).
+// A seek while the page is switching to another motion (an edit or a selection in flight, or before
+// the first motion is shown) is also applied to the motion it switches to.
 (() => {
   'use strict';
   const {
@@ -162,6 +164,8 @@
   let lastTick = 0, shownFrame = -1, dirty = true, staticTimeline = null, firstFrameAt = 0;
   let onDrawn = [];  // callbacks after the next drawn frame (editor round trip)
   let draws = 0;  // frames rendered (bench/view_bench.mjs reads the rate while playing)
+  let switching = 0;  // edits and selections in flight, each ending on another lead motion
+  let pendingSeek = null;  // a seek asked for meanwhile: setLead applies it to the new lead motion
   const lead = () => motions[state.lead];
   const visibleMotions = () => motions.filter((m) => m && m.visible);
 
@@ -469,11 +473,22 @@
   controls.addEventListener('change', () => { dirty = true; });
 
   // ---- controls ----------------------------------------------------------------------------------
+  const clampFrame = (L, f) => Math.min(L.frames - 1, Math.max(0, Math.floor(Number(f) || 0)));
   function seek(f) {
     const L = lead();
+    if (switching > 0 || !L) pendingSeek = f;
     if (!L) return;
-    state.frame = Math.min(L.frames - 1, Math.max(0, Math.floor(Number(f) || 0)));
+    state.frame = clampFrame(L, f);
     dirty = true;
+  }
+  // Runs `work` (async) as a switch to another motion: seeks meanwhile wait for its setLead.
+  async function switchingTo(work) {
+    switching++;
+    try {
+      return await work();
+    } finally {
+      if (--switching === 0) pendingSeek = null;
+    }
   }
   function play() {
     const L = lead();
@@ -542,6 +557,7 @@
     state.lead = i;
     const L = lead();
     state.frame = old && state.align ? frameAt(L, t) : Math.min(L.frames - 1, Math.floor(state.frame));
+    if (pendingSeek !== null) state.frame = clampFrame(L, pendingSeek);
     staticTimeline = null;
     shownText = '';
     dirty = true;
@@ -581,6 +597,8 @@
       timings.decoded = performance.now();
       if (motions.length) {
         state.lead = motions.length - 1;
+        if (pendingSeek !== null) seek(pendingSeek);
+        pendingSeek = null;
         frameCamera();
         renderLegend();
       }
@@ -659,6 +677,8 @@
     $('program').value = e.program || '';
     $('download').href = `/api/motions/${e.index}/bvh`;
     $('download').setAttribute('download', `motion_${e.index}.bvh`);
+    $('download-glb').href = `/api/motions/${e.index}/glb`;
+    $('download-glb').setAttribute('download', `motion_${e.index}.glb`);
     const r = e.report;
     if (!r) return;
     const add = (text, cls) => {
@@ -686,7 +706,8 @@
     for (const warn of r.warnings || []) add(`warning: ${warn}`, 'fail');
   }
 
-  async function select(i) {
+  const select = (i) => switchingTo(() => showEntry(i));
+  async function showEntry(i) {
     selected = i;
     renderHistory();
     renderReport(entries[i]);
@@ -723,8 +744,10 @@
     $('send').disabled = true;
     setStatus(`editing motion_${selected}...`);
     try {
-      const e = await api('POST', '/api/edit', { instruction, context: $('context').value, from: selected });
-      await afterEdit(e, started);
+      await switchingTo(async () => {
+        const e = await api('POST', '/api/edit', { instruction, context: $('context').value, from: selected });
+        await afterEdit(e, started);
+      });
     } catch (err) {
       setStatus(err.message, true);
     } finally {
@@ -737,8 +760,10 @@
     $('rerun').disabled = true;
     setStatus('running the program...');
     try {
-      const e = await api('POST', '/api/run', { program: $('program').value });
-      await afterEdit(e, started);
+      await switchingTo(async () => {
+        const e = await api('POST', '/api/run', { program: $('program').value });
+        await afterEdit(e, started);
+      });
     } catch (err) {
       setStatus(err.message, true);
     } finally {
