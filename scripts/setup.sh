@@ -84,13 +84,13 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# Node tools pinned in package.json / package-lock.json: three.js (bundled into `meo view` pages),
+# Node tools pinned in package.json / package-lock.json: three.js (bundled into `meo view` pages by esbuild),
 # puppeteer-core (drives the system Chromium; it must never download a browser), gltf-validator.
 # Skipped when node_modules already matches the lock file. Without three.js (the demo profile),
 # meo view and meo serve build but refuse to run, saying so (`meo doctor` lists it).
 [ "$profile" != demo ] || exit 0
 cd "$(dirname "$0")/.."
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
-  echo "setup: npm ci (three, puppeteer-core, gltf-validator)"
+  echo "setup: npm ci (three, esbuild, puppeteer-core, gltf-validator)"
   PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error
 fi

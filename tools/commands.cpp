@@ -154,7 +154,8 @@ std::vector<Command> edit_commands() {
        cmd_view_module},
       {"serve", "a local web editor: viewer, instructions, the motion stack, programs, reports",
        "usage: meo serve CLIP.bvh [--port N] [--host ADDR] [--start S] [--end S] [--context TEXT] [--llm]\n"
-       "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md).\n"
+       "  A local web editor on http://127.0.0.1:N/ (docs/WEB_EDITOR.md), with BVH and GLB downloads of\n"
+       "  every motion; a .glb or .gltf CLIP is the GLB downloads' template (--template T.glb: another).\n"
        "  --port N         the port (default 8765; 0 picks a free one)\n"
        "  --host ADDR      listen on another address than 127.0.0.1 (prints a warning: anyone who can\n"
        "                   reach it can edit and download)\n"
