@@ -90,15 +90,15 @@ set(meo_view_depends view/embed_assets.cmake view/viewer.js view/viewer.css view
 if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
   message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_without_three.cpp")
-  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=0)
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=0 MEO_THREE_MINIFIED=0)
 elseif(NOT EXISTS "${MEO_ESBUILD}")
   message(WARNING "esbuild not found at ${MEO_ESBUILD} (npm ci): meo view pages carry three.js whole, unminified "
                   "(about 2.2 MB a page instead of 0.6 MB)")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_unminified.cpp")
-  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1)
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1 MEO_THREE_MINIFIED=0)
 else()
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp")
-  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1)
+  target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1 MEO_THREE_MINIFIED=1)
   set(three_min ${CMAKE_CURRENT_BINARY_DIR}/view_three.min.js)
   set(viewer_min ${CMAKE_CURRENT_BINARY_DIR}/view_viewer.min.js)
   add_custom_command(

@@ -251,7 +251,9 @@ void check_host(Report* r, const char* part, const char* variable, const std::ve
 // The optional parts: meo view's bundled three.js and the host programs the add-on and tests use.
 void check_optional(Report* r) {
   if (MEO_HAVE_THREE) {  // the build's answer (tools/CMakeLists.txt); the assets are in libmeo_cli_web.so
-    found("three.js", "bundled into meo view and meo serve");
+    found("three.js", MEO_THREE_MINIFIED ? "bundled into meo view and meo serve, minified by esbuild"
+                                         : "bundled into meo view and meo serve whole (esbuild was not found when meo "
+                                           "was configured: pages of 2.2 MB, not 0.6; npm ci, then configure again)");
   } else {
     missing(r, "three.js", "not bundled: meo view and meo serve refuse to run",
             "scripts/setup.sh (node and npm ci), then configure again and build (cmake -S . -B build && cmake --build "
