@@ -166,7 +166,8 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
 // A .gltf or .glb path (any case): the clip's own file is then the GLB downloads' template.
 bool is_gltf_path(const std::string& path) {
   std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -232,8 +233,9 @@ bool string_field(const json& body, const std::string& name, size_t max, bool re
 int requested_motion(const Server& s, const httplib::Request& req, httplib::Response& res) {
   const int i = motion_index(s, req.matches[1]);
   if (i < 0) {
-    send_error(res, 404, "no motion " + std::string(req.matches[1]) + ": this session has motions 0 to " +
-                             std::to_string(s.session.motion_count() - 1));
+    send_error(res, 404,
+               "no motion " + std::string(req.matches[1]) + ": this session has motions 0 to " +
+                   std::to_string(s.session.motion_count() - 1));
     return -1;
   }
   return send_if_dropped(s, i, res) ? -1 : i;

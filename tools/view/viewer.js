@@ -92,6 +92,9 @@
     return t - a[lo] <= a[hi] - t ? lo : hi;
   }
 
+  // meo view: the page's motions start decoding now, while the scene is set up.
+  const decoding = serve ? null : Promise.all(data.motions.map((j, i) => makeMotion(j, i)));
+
   // ---- scene ---------------------------------------------------------------------------------------
   const view = $('view');
   const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -592,7 +595,7 @@
   requestAnimationFrame((now) => { lastTick = now; tick(now); });
 
   if (!serve) {
-    Promise.all(data.motions.map((j, i) => makeMotion(j, i))).then((ms) => {
+    decoding.then((ms) => {
       ms.forEach((m, i) => { motions[i] = m; });
       timings.decoded = performance.now();
       if (motions.length) {
