@@ -73,9 +73,13 @@ try {
       glbs[`${label}_${i}`] = r.body;
       writeFileSync(`${out}/serve_${label}_motion_${i}.glb`, r.body);
     }
-    const names = readGlb(glbs[`${label}_1`]).json.nodes.map((n) => n.name);
-    if (label === 'glb') check(names.includes('template_marker'), 'the .glb clip is the template: its extra node is kept', failures);
-    else check(!names.includes('template_marker'), 'the BVH clip gets meo\'s own glTF', failures);
+    const made = readGlb(glbs[`${label}_1`]).json;
+    if (label === 'glb') {
+      check(made.nodes.some((n) => n.name === 'template_marker'), 'the .glb clip is the template: its extra node is kept', failures);
+    } else {
+      check(made.skins.length === 1 && made.animations.length === 1 && made.nodes.length > 20,
+            `the BVH clip gets meo's own glTF (${made.nodes.length} nodes, one skin, one animation)`, failures);
+    }
     glbs[`${label}_windows`] = edit.report.windows;
     glbs[`${label}_key`] = edit.report.keyframes[0];
     glbs[`${label}_fps`] = edit.fps;
@@ -104,6 +108,10 @@ window.THREE = THREE;
 window.GLTFLoader = GLTFLoader;
 window.ready = true;
 </script>`);
+  }
+  if (url.pathname === '/favicon.ico') {
+    res.statusCode = 204;
+    return res.end();
   }
   if (url.pathname.startsWith('/glb/') && glbs[url.pathname.slice(5)]) {
     res.setHeader('Content-Type', 'model/gltf-binary');
@@ -141,7 +149,7 @@ try {
     const at = times.map((t) => {
       mixer.setTime(t);
       gltf.scene.updateMatrixWorld(true);
-      return bones.map((b) => b.getWorldPosition(v).toArray());
+      return bones.map((b) => b.getWorldPosition(v).toArray().concat(b.quaternion.toArray()));
     });
     return { animations: gltf.animations.length, duration: clip ? clip.duration : 0, tracks: clip ? clip.tracks.length : 0,
              bones: bones.map((b) => b.name), at };
@@ -152,13 +160,22 @@ try {
     const w = glbs[`${label}_windows`][0];
     // Outside the edit: the frame half way between the clip's start and the first window.
     const calm = Math.floor(w.first / 2);
-    const times = [0.5, 1.5, key / fps, calm / fps];
+    const times = [0.5, 1.0, key / fps, calm / fps];
     const a = await play(`${label}_0`, times), b = await play(`${label}_1`, times);
     check(a.animations === 1 && a.tracks > 10 && a.bones.length > 10,
           `${label}: GLTFLoader reads motion_0 (${a.bones.length} bones, ${a.tracks} tracks, ${a.duration.toFixed(2)} s)`, failures);
     let moved = 0, movedBone = '';
     a.at[0].forEach((p, j) => { const d = dist(p, a.at[1][j]); if (d > moved) { moved = d; movedBone = a.bones[j]; } });
-    check(moved > 0.05, `${label}: bones move from 0.5 s to 1.5 s (${movedBone} by ${(moved * 100).toFixed(1)} cm)`, failures);
+    check(moved > 0.05, `${label}: bones move from 0.5 s to 1.0 s (${movedBone} by ${(moved * 100).toFixed(1)} cm)`, failures);
+    // Their own rotations too (local quaternions), not only the root carrying them.
+    let turned = 0, turnedBone = '';
+    a.at[0].forEach((p, j) => {
+      const q = a.at[1][j];
+      const dot = Math.min(1, Math.abs(p[3] * q[3] + p[4] * q[4] + p[5] * q[5] + p[6] * q[6]));
+      const deg = (2 * Math.acos(dot) * 180) / Math.PI;
+      if (j > 0 && deg > turned) { turned = deg; turnedBone = a.bones[j]; }
+    });
+    check(turned > 10, `${label}: and turn (${turnedBone} by ${turned.toFixed(0)} degrees)`, failures);
     const most = (x, y) => Math.max(...x.map((p, j) => dist(p, y[j])));
     const atKey = most(a.at[2], b.at[2]), atCalm = most(a.at[3], b.at[3]);
     check(atKey > 0.05, `${label}: the edit's GLB differs from the source's at its keyframe ${key} (up to ${(atKey * 100).toFixed(1)} cm)`, failures);
