@@ -358,6 +358,14 @@ int cmd_serve(int argc, char** argv) {
   const std::string& path = args.positional[0];
   s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   s.glb_template = args.has("template") ? args.get("template") : is_gltf_path(path) ? path : "";
+  // A --template that does not fit the clip is refused now, not at the first GLB download.
+  if (args.has("template")) {
+    auto probe = motion_bytes(s.session, 0, false, "motion_0.glb", s.glb_template);
+    if (!probe.ok()) {
+      std::fprintf(stderr, "meo: --template: %s\n", probe.status().message().c_str());
+      return 2;
+    }
+  }
   json data = {{"format", "meo-view"},
                {"version", 1},
                {"skeleton", view::skeleton_json()},

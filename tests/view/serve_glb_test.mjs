@@ -2,12 +2,14 @@
 // gets its motions back in that file as the template (an extra node the test put in it is kept); a
 // BVH clip gets meo's own glTF. Each GLB is played by three.js's GLTFLoader and AnimationMixer in
 // headless Chromium: its bones move between two times; the edit's GLB matches the source's outside
-// the edit's windows and differs at its keyframe. A motion that does not exist gets a 404 naming it.
+// the edit's windows and differs at its keyframe. A motion that does not exist gets a 404 naming it;
+// a --template that is missing or of another rig is refused at start.
 // node serve_glb_test.mjs MEO CLIP OUTDIR
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import http from 'node:http';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { dirname } from 'node:path';
 import { requireChromium, launch, watchErrors, startServe, check } from './common.mjs';
 
 requireChromium();
@@ -53,6 +55,13 @@ const src = readGlb(readFileSync(`${out}/serve_src_plain.glb`));
 src.json.nodes.push({ name: 'template_marker', translation: [0, 0, 0] });
 src.json.scenes[src.json.scene || 0].nodes.push(src.json.nodes.length - 1);
 writeFileSync(`${out}/serve_src.glb`, writeGlb(src));
+
+// A --template that is not there, or does not fit the clip, is refused at start, naming it.
+for (const [what, template] of [['missing', `${out}/no_such_template.glb`], ['other rig', `${out}/serve_other_rig.glb`]]) {
+  if (what !== 'missing') execFileSync(meo, ['convert', `${dirname(dirname(clip))}/cmu-mb/131_02.bvh`, template]);
+  const r = spawnSync(meo, ['serve', clip, '--template', template, '--port', '0'], { encoding: 'utf8', timeout: 30000 });
+  check(r.status === 2 && r.stderr.includes(template), `${what} --template is refused: ${r.stderr.trim()}`, failures);
+}
 
 const glbs = {};  // name -> bytes, served to the page
 const sessions = [];
