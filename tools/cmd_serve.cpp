@@ -321,6 +321,44 @@ void edit_routes(httplib::Server& http, Server& s) {
   });
 }
 
+// Other web sites the user visits can send requests to this port: a POST must be JSON (a
+// cross-site form cannot send that without a CORS preflight, which is never granted), and on a
+// loopback address the Host must be that address (no DNS rebinding). `bound_port` is read per request.
+void refuse_foreign_requests(httplib::Server& http, bool loopback, const int& bound_port) {
+  http.set_pre_routing_handler([loopback, &bound_port](const httplib::Request& req, httplib::Response& res) {
+    if (loopback) {
+      const std::string h = req.get_header_value("Host");
+      const std::string p = ":" + std::to_string(bound_port);
+      if (h != "127.0.0.1" + p && h != "localhost" + p && h != "[::1]" + p) {
+        send_error(res, 403, "this editor answers only requests for 127.0.0.1" + p + " or localhost" + p);
+        return httplib::Server::HandlerResponse::Handled;
+      }
+    }
+    if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+      send_error(res, 415, "POST bodies must be sent as Content-Type: application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // A compressed body would be inflated past the size limit (docs/LIMITS.md, "meo serve"); a chunked
+    // one is bounded by the connection's request_bytes (serve_connections.hpp).
+    const std::string encoding = req.get_header_value("Content-Encoding");
+    if (!encoding.empty() && encoding != "identity") {
+      send_error(res, 415, "request bodies must not be compressed (Content-Encoding: " + encoding.substr(0, 40) + ")");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+}
+
+// The GLB downloads' template (Server::glb_template): --template, checked against the clip now rather
+// than at the first download, or the clip itself when it is a glTF. False after printing why.
+bool glb_template_option(const Args& args, const std::string& clip, const Session& session, std::string* out) {
+  *out = args.has("template") ? args.get("template") : is_gltf_path(clip) ? clip : "";
+  if (!args.has("template")) return true;
+  auto probe = motion_bytes(session, 0, false, "motion_0.glb", *out);
+  if (!probe.ok()) std::fprintf(stderr, "meo: --template: %s\n", probe.status().message().c_str());
+  return probe.ok();
+}
+
 }  // namespace
 
 int cmd_serve(int argc, char** argv) {
@@ -357,15 +395,7 @@ int cmd_serve(int argc, char** argv) {
   Server s{{}, std::move(*session), std::move(translator), {}, {}, {}};
   const std::string& path = args.positional[0];
   s.clip_name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-  s.glb_template = args.has("template") ? args.get("template") : is_gltf_path(path) ? path : "";
-  // A --template that does not fit the clip is refused now, not at the first GLB download.
-  if (args.has("template")) {
-    auto probe = motion_bytes(s.session, 0, false, "motion_0.glb", s.glb_template);
-    if (!probe.ok()) {
-      std::fprintf(stderr, "meo: --template: %s\n", probe.status().message().c_str());
-      return 2;
-    }
-  }
+  if (!glb_template_option(args, path, s.session, &s.glb_template)) return 2;
   json data = {{"format", "meo-view"},
                {"version", 1},
                {"skeleton", view::skeleton_json()},
@@ -386,33 +416,9 @@ int cmd_serve(int argc, char** argv) {
   });
   read_routes(http, s, *page);
   edit_routes(http, s);
-  // Other web sites the user visits can send requests to this port: a POST must be JSON (a
-  // cross-site form cannot send that without a CORS preflight, which is never granted), and on a
-  // loopback address the Host must be that address (no DNS rebinding).
   const bool loopback = host == "127.0.0.1" || host == "localhost" || host == "::1";
   int bound_port = 0;
-  http.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
-    if (loopback) {
-      const std::string h = req.get_header_value("Host");
-      const std::string p = ":" + std::to_string(bound_port);
-      if (h != "127.0.0.1" + p && h != "localhost" + p && h != "[::1]" + p) {
-        send_error(res, 403, "this editor answers only requests for 127.0.0.1" + p + " or localhost" + p);
-        return httplib::Server::HandlerResponse::Handled;
-      }
-    }
-    if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
-      send_error(res, 415, "POST bodies must be sent as Content-Type: application/json");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    // A compressed body would be inflated past the size limit (docs/LIMITS.md, "meo serve"); a chunked
-    // one is bounded by the connection's request_bytes (serve_connections.hpp).
-    const std::string encoding = req.get_header_value("Content-Encoding");
-    if (!encoding.empty() && encoding != "identity") {
-      send_error(res, 415, "request bodies must not be compressed (Content-Encoding: " + encoding.substr(0, 40) + ")");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
-  });
+  refuse_foreign_requests(http, loopback, bound_port);
   if (!loopback) {
     std::fprintf(stderr,
                  "meo: warning: serving on %s: anyone who can reach this address can edit this session and "
