@@ -132,6 +132,11 @@ if(TARGET meo_cli)
                        TIMEOUT 300)
 endif()
 
+# Every (docs/X.md, "Section") citation in the tree names a heading of that page (tests/docs/doc_refs_test.py).
+add_test(NAME doc_refs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_refs_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_refs PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "doc refs: ok"
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # The MEO engine.
 meo_add_test(engine_combinations_test LABELS data SOURCES core/engine/engine_combinations_test.cpp)
 meo_add_test(program_test LABELS unit SOURCES core/program/program_test.cpp)
@@ -241,7 +246,7 @@ add_test(NAME csharp_binding
                  ${CMAKE_CURRENT_BINARY_DIR}/csharp $<TARGET_FILE_DIR:meo>)
 set_tests_properties(csharp_binding PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "MEO_MOCAP_DIR=${MEO_SHARED_DIR}/data/mocap")
-# FBX through the module libmeo_fbx.so (docs/ARCHITECTURE.md, "FBX"): bad input without Blender,
+# FBX through the module libmeo_fbx.so (docs/FORMATS.md, "FBX"): bad input without Blender,
 # and files Blender writes read back within 1 mm (label host: runs blender; skips only without it).
 if(TARGET meo_fbx_module)
   meo_add_test(fbx_reader_test LABELS unit SOURCES core/io/fbx_reader_test.cpp)
@@ -289,7 +294,7 @@ if(TARGET meo_cli)
     set_tests_properties(${t}_browser_test PROPERTIES LABELS "host" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
-# glTF 2.0 in and out, the format following the extension (docs/ARCHITECTURE.md, "File formats").
+# glTF 2.0 in and out, the format following the extension (docs/FORMATS.md, "By extension").
 meo_add_test(gltf_roundtrip_test LABELS data SOURCES core/gltf/gltf_roundtrip_test.cpp)
 meo_add_test(gltf_hostile_test LABELS unit SOURCES core/gltf/gltf_hostile_test.cpp)
 meo_add_test(gltf_template_test LABELS data SOURCES core/gltf/gltf_template_test.cpp)
