@@ -1,4 +1,4 @@
-// The plausibility report's cost (docs/ARCHITECTURE.md, "Plausibility"): knee, hip, hand and waist
+// The plausibility report's cost (docs/ENGINE.md, "Plausibility"): knee, hip, hand and waist
 // edits at a moment and over the whole clip, on a walk and a jump; per edit the median time of the
 // report and of the whole edit, and their ratio measured in this run. Usage: plausibility_bench [MOCAP_DIR]
 #include <algorithm>

@@ -1,4 +1,4 @@
-// meo_motion_inbetween (include/meo/meo_inbetween.h; docs/ARCHITECTURE.md section 12).
+// meo_motion_inbetween (include/meo/meo_inbetween.h; docs/ENGINE.md, "In-betweening").
 #include "meo/core/engine/inbetween.hpp"
 
 #include <string>

@@ -1,6 +1,6 @@
 // Where libmeo.so itself was loaded from, so that what ships beside it (the model under
 // <prefix>/share/meo/models, modules beside the library) is found from a moved or relocated
-// install without configuration (docs/ARCHITECTURE.md; docs/INSTALL.md, "Installing the build").
+// install without configuration (docs/ARCHITECTURE.md, "Modules"; docs/INSTALL.md, "Installing the build").
 #pragma once
 
 #include <string>

@@ -209,7 +209,7 @@ std::string url_host_only(const std::string& url) {
   return url.substr(0, scheme) + "://" + rest;
 }
 
-// The LLM settings --llm reads from the environment (docs/NATURAL_LANGUAGE.md, "The LLM path").
+// The LLM settings --llm reads from the environment (docs/NATURAL_LANGUAGE.md, "The LLM translator").
 void check_llm_settings(Report* r) {
   const std::string url = env("MEO_LLM_BASE_URL");
   const std::string model = env("MEO_LLM_MODEL");

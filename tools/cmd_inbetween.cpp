@@ -1,6 +1,6 @@
 // meo inbetween CLIP --from S --to S [--key S ...] [--infiller auto|diffusion|spline|residual] -o OUT
 // Regenerates the frames strictly inside (from, to); frames outside and the keys are kept bit for
-// bit (docs/ARCHITECTURE.md section 12).
+// bit (docs/ENGINE.md, "In-betweening").
 #include <chrono>
 #include <cstdio>
 #include <cstring>

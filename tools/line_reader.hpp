@@ -1,6 +1,5 @@
 // Reading meo chat's input lines: with line editing and a history file (libedit) when stdin is a
-// terminal, plain line reading otherwise (pipes, files, tests). docs/ARCHITECTURE.md, "The command
-// line".
+// terminal, plain line reading otherwise (pipes, files, tests). docs/CLI.md, "Inside `meo chat` and `meo doctor`".
 #pragma once
 
 #include <string>

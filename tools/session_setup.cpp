@@ -103,7 +103,7 @@ const std::vector<std::string>& translator_options() {
 
 namespace {
 
-// A number option of --llm (docs/NATURAL_LANGUAGE.md, "The LLM path"); false after printing why.
+// A number option of --llm (docs/NATURAL_LANGUAGE.md, "The LLM translator"); false after printing why.
 bool number_option(const Args& args, const char* name, double min, double* out) {
   if (!args.has(name)) return true;
   const std::string v = args.get(name);

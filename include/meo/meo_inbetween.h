@@ -2,7 +2,7 @@
  * meo: in-betweening. Regenerates the frames strictly inside a gap (from, to) of a clip; the
  * frames outside the gap and the frames at the keys are kept bit for bit. The gap is infilled on
  * the canonical body and written back onto the clip's own skeleton the way edits are (docs/C_API.md,
- * "In-betweening"; docs/ARCHITECTURE.md section 12).
+ * "In-betweening"; docs/ENGINE.md, "In-betweening").
  *
  * Thread safety: meo_motion_inbetween only reads its inputs; calls on any threads may run at once
  * (the diffusion model, when used, is loaded once per process and shared).

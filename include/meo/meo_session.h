@@ -127,8 +127,8 @@ MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int ve
  * MEO_ERROR_INVALID_ARGUMENT with one sentence naming what was not understood; endpoint failures
  * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without the LLM module;
  * MEO_ERROR_CANCELLED when the cancel callback asked to stop. The session is unchanged on any
- * error. The edit report names the infill that ran ("infiller") and, when the spline stood in for
- * a learned infill, why ("infiller_fallback"). */
+ * error. The edit report names the infill that ran ("infiller"; "auto" is the spline). Its
+ * "infiller_fallback" is always empty: no infiller stands in for another. */
 MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
                                          const char* context, const meo_edit_options* opts);
 

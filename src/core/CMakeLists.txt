@@ -58,7 +58,7 @@ target_include_directories(meo_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(meo_core PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 meo_warnings(meo_core)
-# The FBX module's loader (docs/ARCHITECTURE.md, "FBX"): the ABI string it checks, and whether this
+# The FBX module's loader (docs/FORMATS.md, "FBX"): the ABI string it checks, and whether this
 # build makes the module (else its message says Assimp was missing).
 set(meo_fbx_defs "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")
 if(MEO_WITH_ASSIMP)

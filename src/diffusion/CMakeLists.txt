@@ -1,4 +1,4 @@
-# The diffusion infill (issue 4), as a module loaded on first use (issue 16, docs/ARCHITECTURE.md).
+# The diffusion infill (issue 4), as a module loaded on first use (issue 16, docs/ARCHITECTURE.md, "Modules").
 # meo_diffusion_data: the dataset builder; needs only the core (the CLI links it without libtorch).
 add_library(meo_diffusion_data STATIC dataset.cpp gap_sample.cpp overlay.cpp)
 target_include_directories(meo_diffusion_data PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -1,4 +1,4 @@
-// One of the few files that include libtorch (docs/ARCHITECTURE.md section 1).
+// One of the few files that include libtorch (docs/ARCHITECTURE.md, "Layers and where they live").
 #include "meo/diffusion/denoiser.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>

@@ -1,7 +1,8 @@
 # libmeo_fbx.so: FBX reading through Assimp, the only code that includes Assimp; libmeo and the CLI
-# load it on first use (meo/core/io/fbx_module.hpp, docs/ARCHITECTURE.md, "FBX" and "Modules").
+# load it on first use (meo/core/io/fbx_module.hpp; docs/FORMATS.md, "FBX";
+# docs/ARCHITECTURE.md, "Modules").
 # The pre-scan (fbx_prescan.cpp and the two walkers) and the big-stack thread guard Assimp
-# (docs/LIMITS.md, "FBX").
+# (docs/LIMITS.md, "FBX files").
 find_package(Threads REQUIRED)
 add_library(meo_fbx_reader STATIC assimp_reader.cpp big_stack.cpp fbx_prescan.cpp fbx_binary_walk.cpp
                                   fbx_ascii_walk.cpp)

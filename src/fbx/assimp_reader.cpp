@@ -1,4 +1,4 @@
-// FBX through Assimp (meo/fbx/assimp_reader.hpp; docs/ARCHITECTURE.md, "FBX"). The file is parsed
+// FBX through Assimp (meo/fbx/assimp_reader.hpp; docs/FORMATS.md, "FBX"). The file is parsed
 // by Assimp without post-processing and with FBX pivots collapsed; meo then
 //  1. picks the skeleton: nodes that are animated or are mesh bones, under their topmost such node
 //     (or the lowest common ancestor of several), plus leaf nodes below them (end bones); nodes
@@ -89,7 +89,7 @@ Expected<Loaded> load(const std::string& bytes, const std::string& path) {
 }
 
 // Runs `read` (which loads the scene and uses it) on a thread whose stack fits what the pre-scan
-// found, after refusing what is not FBX or is past the limits (docs/LIMITS.md, "FBX").
+// found, after refusing what is not FBX or is past the limits (docs/LIMITS.md, "FBX files").
 template <class T, class Read>
 Expected<T> run_with_assimp(const std::string& bytes, const std::string& path, Read read) {
   if (bytes.empty()) return ParseError(path + ": not an FBX file (it is empty)");

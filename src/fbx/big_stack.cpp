@@ -1,4 +1,4 @@
-// A thread with a stack large enough for Assimp (meo/fbx/big_stack.hpp; docs/LIMITS.md, "FBX").
+// A thread with a stack large enough for Assimp (meo/fbx/big_stack.hpp; docs/LIMITS.md, "FBX files").
 #include "meo/fbx/big_stack.hpp"
 
 #include <pthread.h>

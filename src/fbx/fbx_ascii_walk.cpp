@@ -1,5 +1,5 @@
 // The ASCII FBX element tree, walked in one pass with an explicit stack of scopes (meo/fbx/fbx_prescan.hpp;
-// docs/LIMITS.md, "FBX"). Tokens are split as Assimp's ASCII tokenizer splits them (';' comments to
+// docs/LIMITS.md, "FBX files"). Tokens are split as Assimp's ASCII tokenizer splits them (';' comments to
 // the line's end, double-quoted strings, '{' '}' ',' alone, a word before ':' a key), and elements
 // are a key, its values and an optional '{...}' scope, as Assimp's parser groups them. Assimp
 // reserves an array by its "*N" before reading its "a:" values, so N may not exceed those values.

@@ -1,5 +1,5 @@
 // The binary FBX node record tree, walked with an explicit stack (meo/fbx/fbx_prescan.hpp;
-// docs/LIMITS.md, "FBX"). Layout: a 27-byte header whose last word is the version; then records of
+// docs/LIMITS.md, "FBX files"). Layout: a 27-byte header whose last word is the version; then records of
 // end offset, property count, property bytes (32-bit words before version 7500, 64-bit from it), a
 // one-byte name length, the name, the properties, and nested records closed by a zero sentinel.
 // The walk follows the same offsets and the same structural checks as Assimp's binary tokenizer, so

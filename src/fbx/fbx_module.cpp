@@ -1,5 +1,5 @@
 // The entry point of libmeo_fbx.so (meo/core/io/fbx_module.hpp): the Assimp FBX reader behind a
-// table of functions, so that only this module links Assimp (docs/ARCHITECTURE.md, "FBX").
+// table of functions, so that only this module links Assimp (docs/FORMATS.md, "FBX").
 #include "meo/core/io/fbx_module.hpp"
 
 #include "meo/fbx/assimp_reader.hpp"

@@ -1,4 +1,4 @@
-// The FBX pre-scan (meo/fbx/fbx_prescan.hpp; docs/LIMITS.md, "FBX"): the walkers feed an FbxGraph,
+// The FBX pre-scan (meo/fbx/fbx_prescan.hpp; docs/LIMITS.md, "FBX files"): the walkers feed an FbxGraph,
 // which then walks the Model tree the way Assimp's converter will, iteratively and within budget.
 #include "meo/fbx/fbx_prescan.hpp"
 

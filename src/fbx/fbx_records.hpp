@@ -1,5 +1,5 @@
 // The records of an FBX file as the pre-scan sees them (meo/fbx/fbx_prescan.hpp, docs/LIMITS.md,
-// "FBX"): the binary and the ASCII walkers report each record to an FbxGraph, which keeps what
+// "FBX files"): the binary and the ASCII walkers report each record to an FbxGraph, which keeps what
 // Assimp will build from: Model objects, animation objects, their connections and curve keys.
 #pragma once
 

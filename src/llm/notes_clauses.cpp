@@ -1,4 +1,4 @@
-// Clause by clause reading of a note (docs/NATURAL_LANGUAGE.md, "How a note is read").
+// Clause by clause reading of a note (docs/NATURAL_LANGUAGE.md, "The notes reader").
 #include "notes_clauses.hpp"
 
 #include <algorithm>

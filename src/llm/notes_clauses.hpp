@@ -1,4 +1,4 @@
-// Two changes in one note (docs/NATURAL_LANGUAGE.md, "How a note is read"). Private to src/llm.
+// Two changes in one note (docs/NATURAL_LANGUAGE.md, "The notes reader"). Private to src/llm.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Negation and softening (docs/NATURAL_LANGUAGE.md, "How a note is read"): the scope of "don't",
+// Negation and softening (docs/NATURAL_LANGUAGE.md, "The notes reader"): the scope of "don't",
 // "not" and "less" is its clause; the degree word ("so", "too", "as much") marks an ask for less of
 // what the motion does, which is the opposite change.
 #include "notes_negation.hpp"

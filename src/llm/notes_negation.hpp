@@ -1,4 +1,4 @@
-// The negation stage of the notes reader (docs/NATURAL_LANGUAGE.md, "How a note is read"). Private
+// The negation stage of the notes reader (docs/NATURAL_LANGUAGE.md, "The notes reader"). Private
 // to src/llm.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Bad input and refusals with a suggested phrasing (docs/NATURAL_LANGUAGE.md, "Bad input").
+// Bad input and refusals with a suggested phrasing (docs/NATURAL_LANGUAGE.md, "Bad input and refusals").
 #include "notes_refusal.hpp"
 
 #include <cctype>

@@ -1,5 +1,5 @@
-// Bad input and refusals of the notes reader (docs/NATURAL_LANGUAGE.md, "Bad input" and "When nothing
-// maps"). Private to src/llm.
+// Bad input and refusals of the notes reader (docs/NATURAL_LANGUAGE.md, "Bad input and refusals"). Private to
+// src/llm.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// The tokens stage of the notes reader (docs/NATURAL_LANGUAGE.md, "How a note is read"): Snowball
+// The tokens stage of the notes reader (docs/NATURAL_LANGUAGE.md, "The notes reader"): Snowball
 // stems, hunspell corrections and WordNet concepts, in that order, for the words the grammar does
 // not read.
 #include "notes_tokens.hpp"
@@ -30,7 +30,7 @@ bool keep_as_is(const std::string& x) {
       "give", "gives", "go", "goes", "put", "got", "see", "say", "tell", "use", "come", "comes", "show", "shows",
       "seem", "find", "work", "works",
       // Movements the MEOs cannot express stay as said, so that the grammar refuses them by name
-      // (docs/NATURAL_LANGUAGE.md, "Not understood, by design").
+      // (docs/NATURAL_LANGUAGE.md, "What the rule translator understands").
       "twist", "twists", "turn", "turns", "spin", "spins", "rotate", "roll", "rolls", "wind", "flip", "blink", "wink",
       "smile", "frown", "breathe", "stretch", "stretches",
       // Read by the bounce emitter (rule_phases.cpp).

@@ -1,4 +1,4 @@
-// The notes reader's first stage (docs/NATURAL_LANGUAGE.md, "How a note is read"): the words of a
+// The notes reader's first stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): the words of a
 // note as the grammar reads them. Private to src/llm.
 #pragma once
 

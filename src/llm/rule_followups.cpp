@@ -1,5 +1,5 @@
-// Follow-ups that change one thing of the last edit (docs/NATURAL_LANGUAGE.md, "The conversation"):
-// "the second one only", "just the first kick", "every time" pick its occurrence; "no, forward",
+// Follow-ups that change one thing of the last edit (docs/NATURAL_LANGUAGE.md, "Two changes, negation, descriptions,
+// follow-ups"): "the second one only", "just the first kick", "every time" pick its occurrence; "no, forward",
 // "back instead" its direction. The history is read as typed programs; the follow-up replaces the
 // last edit, starting again from the motion it was applied to.
 #include <algorithm>

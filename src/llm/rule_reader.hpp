@@ -1,4 +1,4 @@
-// The RuleTranslator's reader (docs/ARCHITECTURE.md section 6, docs/NATURAL_LANGUAGE.md "How an
+// The RuleTranslator's reader (docs/NATURAL_LANGUAGE.md, "How an
 // instruction is read"): a small semantic parser in named stages, each a function returning Expected:
 //   words   -> clauses  (split_clauses: "X and Y", "X, then Y"; the time clause "when the X is highest")
 //   clauses -> frames   (read_frame: action, body parts, sides, direction words, intensity, timing, scope)

@@ -1,5 +1,5 @@
-// The RuleTranslator (docs/ARCHITECTURE.md section 6): the stages of rule_reader.hpp, the session's
-// history (undo, again, "no, the other hand"), and resolving sides and moments against the context
+// The RuleTranslator (docs/NATURAL_LANGUAGE.md, "How an instruction is read"): the stages of rule_reader.hpp, the
+// session's history (undo, again, "no, the other hand"), and resolving sides and moments against the context
 // string and the motion. The emitters are in rule_emit.cpp; the vocabulary in rule_words.cpp.
 #include "meo/llm/rule_translator.hpp"
 
@@ -271,7 +271,7 @@ Words apply_notes(const Words& raw) {
 }  // namespace
 
 Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(tokenize(r.instruction)) {
-  // Misspellings first ("sholder" -> "shoulder"; docs/ARCHITECTURE.md section 19, "Misspellings").
+  // Misspellings first ("sholder" -> "shoulder"; docs/NATURAL_LANGUAGE.md, "Misspellings").
   std::vector<SpellingFix> fixes;
   Words said = raw_;
   raw_ = correct_spelling(raw_, &fixes);
@@ -286,7 +286,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
     }
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
-  // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "How a note is read").
+  // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   raw_ = read_negation(read_description(read_tokens(raw_, &notes_), &notes_), &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.

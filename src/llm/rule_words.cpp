@@ -657,7 +657,7 @@ namespace {
 
 // The words the grammar compares tokens with in its own code (rule_translator.cpp, rule_emit.cpp,
 // rule_explain.cpp and the functions below), 4+ letters: with the tables they are the vocabulary the
-// spelling step reads against (docs/ARCHITECTURE.md section 19, "Misspellings").
+// spelling step reads against (docs/NATURAL_LANGUAGE.md, "Misspellings").
 const char* const kGrammarWords[] = {
     "above",       "active",         "actually",   "again",       "against",   "airborne",   "aloft",       "along",
     "always",      "anchor",         "animation",  "apex",        "applied",   "arent",      "attach",      "backwards",

@@ -45,7 +45,7 @@ Action first_action(const std::vector<std::string>& w, size_t from = 0, size_t t
 // Which side performs `action` according to the context ("a person kicks with the right leg").
 Side side_from_context(const std::string& context, Action action);
 
-// The shared vocabulary (docs/NATURAL_LANGUAGE.md, "One vocabulary"): phrases people use rewritten to
+// The shared vocabulary (docs/NATURAL_LANGUAGE.md, "How an instruction is read"): phrases people use rewritten to
 // the words the grammar reads, and how a limb word with a direction word maps to an anatomical
 // rotation. The grammar reads these tables and src/llm/prompt.cpp prints them into the LLM prompt.
 struct PhraseRewrite {
@@ -69,7 +69,7 @@ const std::vector<LimbDirection>& limb_directions();
 // Applies phrase_rewrites() (longest phrase first at each position); drops a leading "and" / "then" / "so".
 std::vector<std::string> normalize(const std::vector<std::string>& w);
 
-// Spelling tolerance (docs/ARCHITECTURE.md section 19, "Misspellings"): every word the translator
+// Spelling tolerance (docs/NATURAL_LANGUAGE.md, "Misspellings"): every word the translator
 // reads, from the tables above and the grammar's own word lists, plus common English words.
 bool known_word(const std::string& word);
 // The grammar's own vocabulary (not the common English words), sorted; and whether a word is one of

@@ -1,5 +1,5 @@
 """Builds an armature and its action in Blender from a motion meo wrote, exports it as FBX and
-writes the bone world positions Blender evaluates per frame (docs/ARCHITECTURE.md, "FBX").
+writes the bone world positions Blender evaluates per frame (docs/FORMATS.md, "FBX").
 
     blender -b --factory-startup --python tests/blender/fbx_export.py -- \
         MOTION.json OUT.fbx POSITIONS.json [--up Y --forward -Z] [--scale-options FBX_SCALE_NONE]

@@ -1,4 +1,4 @@
-# Blender's own glTF importer reading meo's .glb (docs/ARCHITECTURE.md, "File formats"): every
+# Blender's own glTF importer reading meo's .glb (docs/FORMATS.md, "glTF 2.0"): every
 # bone's head in world space (armature matrix_world @ pose_bone.head), evaluated on the frames
 # meo sampled, against meo's forward-kinematics positions within 1 mm.
 # With a third argument, the scene is then exported again by Blender's glTF exporter to that path

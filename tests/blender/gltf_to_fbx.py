@@ -1,5 +1,5 @@
 """Blender's glTF importer reading a .glb meo wrote, then Blender's FBX exporter writing the scene
-(docs/ARCHITECTURE.md, "FBX"): the path a user takes from meo's glTF to an FBX.
+(docs/FORMATS.md, "FBX"): the path a user takes from meo's glTF to an FBX.
 
     blender -b --factory-startup --python-exit-code 1 --python tests/blender/gltf_to_fbx.py -- \
         IN.glb OUT.fbx FPS

@@ -1,5 +1,5 @@
 #!/bin/sh
-# ctest blender_addon: runs tests/blender/addon_test.py inside Blender (docs/ARCHITECTURE.md,
+# ctest blender_addon: runs tests/blender/addon_test.py inside Blender (docs/HOSTS.md,
 # "Blender add-on"). Exit 77 (skipped) only when there is no Blender; any failure inside is 1.
 # Usage: run_addon_test.sh <repo> <mocap dir>   (PYTHONPATH and MEO_LIBRARY come from ctest)
 repo=$1

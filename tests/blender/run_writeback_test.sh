@@ -1,5 +1,5 @@
 #!/bin/sh
-# ctest blender_writeback: tests/blender/writeback_test.py inside Blender (docs/ARCHITECTURE.md,
+# ctest blender_writeback: tests/blender/writeback_test.py inside Blender (docs/HOSTS.md,
 # "Blender add-on"). Exit 77 (skipped) only when there is no Blender; any failure inside is 1.
 # Usage: run_writeback_test.sh <repo> <mocap dir> [<add-on folder>]  (MEO_LIBRARY comes from ctest)
 repo=$1

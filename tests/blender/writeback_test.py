@@ -1,5 +1,5 @@
 """The add-on writes back only what an edit changed (bindings/blender/meo_blender/writeback.py;
-docs/ARCHITECTURE.md, "Blender add-on"), inside Blender:
+docs/HOSTS.md, "Blender add-on"), inside Blender:
 
   blender -b --factory-startup --python tests/blender/writeback_test.py -- --addons bindings/blender \
       --meo-path bindings/python --sparse <mocap>/bandai-eval/...walk....bvh --dense <mocap>/cmu-mb/131_01.bvh

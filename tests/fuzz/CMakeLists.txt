@@ -21,7 +21,7 @@ add_executable(rig_map_fuzz rig_map_fuzz.cpp)
 target_compile_options(rig_map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(rig_map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rig_map_fuzz PRIVATE meo_core nlohmann_json::nlohmann_json)
-# The glTF/GLB reader (docs/ARCHITECTURE.md, "File formats").
+# The glTF/GLB reader (docs/FORMATS.md, "By extension").
 add_executable(gltf_fuzz gltf_fuzz.cpp)
 target_compile_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(gltf_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -32,7 +32,7 @@ target_include_directories(gltf_struct_fuzz PRIVATE ../support)
 target_compile_options(gltf_struct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
 target_link_options(gltf_struct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(gltf_struct_fuzz PRIVATE meo_core nlohmann_json::nlohmann_json)
-# The FBX reader of libmeo_fbx.so, linked directly (docs/LIMITS.md, "FBX"); Assimp itself is the
+# The FBX reader of libmeo_fbx.so, linked directly (docs/LIMITS.md, "FBX files"); Assimp itself is the
 # system's, not instrumented, so coverage counts meo's pre-scan and scene reading.
 if(TARGET meo_fbx_reader)
   add_executable(fbx_fuzz fbx_fuzz.cpp)

@@ -1,6 +1,6 @@
 // libFuzzer target for the FBX reader inside libmeo_fbx.so (meo/fbx/assimp_reader.hpp, linked here
 // directly): the pre-scan of the records and then Assimp on its big-stack thread (docs/LIMITS.md,
-// "FBX"). Any input must give a motion or an error, never a crash, a hang or an unbounded
+// "FBX files"). Any input must give a motion or an error, never a crash, a hang or an unbounded
 // allocation. With MEO_FUZZ_SEED_DIR set, LLVMFuzzerInitialize writes seeds made by the test
 // generator (tests/core/io/fbx_test_files.hpp) into that folder: small chains in ASCII and binary
 // FBX, chains past the fuzzer's node_depth, deep record nesting, many curves and keys.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Khronos glTF validator on meo's glTF output (docs/ARCHITECTURE.md, "File formats"): one clip
+# The Khronos glTF validator on meo's glTF output (docs/FORMATS.md, "glTF 2.0"): one clip
 # of each of the four rigs written as .gltf and .glb by `meo convert`, each validated; any error
 # fails, warnings are reported. Skips (77) only when node or the validator package is absent.
 # Usage: gltf_validator_test.sh MEO_CLI MOCAP_DIR NODE_MODULES

@@ -404,7 +404,7 @@ TEST(RuleTranslator, TranslatedEditsPassFidelityOnRealClips) {
 namespace meo {
 namespace {
 
-// "every kick" / "the second kick" / "this kick" (docs/NATURAL_LANGUAGE.md, "Repeated events"):
+// "every kick" / "the second kick" / "this kick" (docs/NATURAL_LANGUAGE.md, "How an instruction is read"):
 // translated to occurrence= and run through the session on real clips with several kicks.
 void check_kicks(const char* path) {
   SCOPED_TRACE(path);
@@ -670,7 +670,7 @@ TEST(RuleTranslator, UndoStepsAndToningDownFromTheirWords) {
   EXPECT_EQ(ops_text(less->program), tr("left_hand", "up", kEntire));
 }
 
-// Misspellings (docs/ARCHITECTURE.md section 19, "Misspellings"): an unknown word of 4+ letters one
+// Misspellings (docs/NATURAL_LANGUAGE.md, "Misspellings"): an unknown word of 4+ letters one
 // edit away from exactly one vocabulary word is read as that word, and the reading says so.
 TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
   struct Case {

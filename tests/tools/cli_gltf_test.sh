@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The CLI with glTF (docs/ARCHITECTURE.md, "File formats"): convert both ways, info lists a glTF's
+# The CLI with glTF (docs/FORMATS.md, "glTF 2.0"): convert both ways, info lists a glTF's
 # animations and skins, --animation/--sample-fps, an edit from and to .glb (with --template),
 # refusals naming the supported extensions. Usage: cli_gltf_test.sh MEO_CLI MOCAP_DIR
 set -euo pipefail

@@ -1,5 +1,5 @@
 """meo for Blender: edit an armature's action from plain language ("kick higher") with the meo
-library (docs/ARCHITECTURE.md, "Blender add-on"; bindings/blender/README.md)."""
+library (docs/HOSTS.md, "Blender add-on"; bindings/blender/README.md)."""
 
 bl_info = {
     "name": "meo: motion editing from plain language",

@@ -1,4 +1,4 @@
-"""Blender armature + action <-> meo arrays (docs/ARCHITECTURE.md, "Blender add-on").
+"""Blender armature + action <-> meo arrays (docs/HOSTS.md, "Blender add-on").
 
 meo's skeleton is Y up, metres, each joint's rest frame aligned with the world (BVH style: offsets
 are world vectors at rest, a local rotation turns the joint from its rest orientation;

@@ -1,4 +1,4 @@
-"""Finding the meo Python package (docs/ARCHITECTURE.md, "Blender add-on"): importable as is (e.g.
+"""Finding the meo Python package (docs/HOSTS.md, "Blender add-on"): importable as is (e.g.
 installed into Blender's own site-packages), else from the add-on preference's folder, else from
 $MEO_PYTHONPATH (folders separated by os.pathsep), else the copy inside the add-on
 (site-packages/, as the add-on zip has it), else from a venv beside the add-on (`venv/` or

@@ -1,4 +1,4 @@
-"""Operators meo.edit and meo.reset (docs/ARCHITECTURE.md, "Blender add-on")."""
+"""Operators meo.edit and meo.reset (docs/HOSTS.md, "Blender add-on")."""
 import bpy
 
 from . import convert, finder, sessions, writeback

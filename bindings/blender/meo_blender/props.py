@@ -1,5 +1,5 @@
 """Properties: the motion list on the armature object, the panel's text fields and the add-on
-preferences (docs/ARCHITECTURE.md, "Blender add-on")."""
+preferences (docs/HOSTS.md, "Blender add-on")."""
 import bpy
 
 

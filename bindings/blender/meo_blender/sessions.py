@@ -1,5 +1,5 @@
 """The add-on's meo sessions, one per armature object, kept in memory while Blender runs
-(docs/ARCHITECTURE.md, "Blender add-on"). The motion list shown in the panel lives on the object
+(docs/HOSTS.md, "Blender add-on"). The motion list shown in the panel lives on the object
 (props.MeoMotionItem); a session is matched to it by an id, so after a file reload (sessions gone)
 the next edit starts a new session on the action then assigned."""
 import re

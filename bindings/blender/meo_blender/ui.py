@@ -1,4 +1,4 @@
-"""The sidebar panel, View3D > Sidebar > meo (docs/ARCHITECTURE.md, "Blender add-on")."""
+"""The sidebar panel, View3D > Sidebar > meo (docs/HOSTS.md, "Blender add-on")."""
 import bpy
 
 

@@ -1,4 +1,4 @@
-"""An edited meo motion written back into a copy of the source action (docs/ARCHITECTURE.md,
+"""An edited meo motion written back into a copy of the source action (docs/HOSTS.md,
 "Blender add-on"; bindings/blender/README.md, "What is kept, what is assumed").
 
 Only what the edit changed is rewritten:

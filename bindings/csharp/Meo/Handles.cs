@@ -1,4 +1,4 @@
-// Owning handles on meo objects (docs/C_API.md, "Handles"): each SafeHandle frees its object with
+// Owning handles on meo objects (docs/ARCHITECTURE.md, "Handles"): each SafeHandle frees its object with
 // that type's _free function exactly once, on Dispose or, when forgotten, on finalisation.
 using System;
 using System.Runtime.InteropServices;

@@ -1,6 +1,6 @@
 // Layer 1 of the C# binding: a 1:1 P/Invoke mirror of include/meo/meo*.h (docs/C_API.md), and the
 // UTF-8 string plumbing. No behaviour beyond the calls; Motion, Session, Translator and Model are
-// the layer applications use (docs/ARCHITECTURE.md, "The C# binding").
+// the layer applications use (docs/HOSTS.md, "The C# binding").
 //
 // The library is found by the name "meo": libmeo.so on Linux (LD_LIBRARY_PATH, a <dllmap> in
 // Meo.dll.config, or the engine's plugin folder), meo.dll on Windows, libmeo.dylib on macOS.

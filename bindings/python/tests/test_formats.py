@@ -1,5 +1,5 @@
 """The file format follows the extension through meo.load / Motion.save (meo_motion_load/save):
-BVH, glTF and GLB (docs/ARCHITECTURE.md, "File formats")."""
+BVH, glTF and GLB (docs/FORMATS.md, "By extension")."""
 import os
 import pathlib
 

@@ -1,4 +1,4 @@
-// The training data for the diffusion infill (docs/ARCHITECTURE.md section 5, issue 4): clips of a split of
+// The training data for the diffusion infill (docs/DIFFUSION.md, "The training data"): clips of a split of
 // ../shared/data/mocap/MANIFEST.tsv, imported and retargeted to the canonical body, resampled to
 // 20 fps, cut into overlapping 60-frame windows, each also mirrored left/right, canonicalised (root
 // at the origin and facing +Z at the window's first frame) and normalised per channel.

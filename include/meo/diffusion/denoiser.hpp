@@ -1,4 +1,4 @@
-// The denoiser of the diffusion infill (docs/ARCHITECTURE.md section 5): a transformer over a window of frames
+// The denoiser of the diffusion infill (docs/DIFFUSION.md, "The models"): a transformer over a window of frames
 // with an input branch (the noisy motion with the known entries imputed) and a conditioning branch
 // (the masked known motion and the mask), predicting the clean motion (x0), as in the paper.
 // libtorch stays behind this pimpl: only src/diffusion/*.cpp include it.
@@ -12,7 +12,7 @@
 
 namespace meo::diffusion {
 
-// Which part of the motion a model generates (docs/ARCHITECTURE.md section 5: root model first, then body).
+// Which part of the motion a model generates (docs/DIFFUSION.md, "The models": root model first, then body).
 //  kRoot: the root trajectory (root position, root rotation, foot contacts), conditioned on all the
 //         known channels;
 //  kBody: every channel, with the root known on every frame (it comes from the root model);

@@ -1,5 +1,5 @@
-// The diffusion infill (docs/ARCHITECTURE.md section 5): the engine's second Infiller. The spline solution is
-// computed first; the edited stretch is resampled to the models' 20 fps and cut into 3 s chunks
+// The diffusion infill (docs/DIFFUSION.md, "How an edit is infilled"): the engine's second Infiller. The spline
+// solution is computed first; the edited stretch is resampled to the models' 20 fps and cut into 3 s chunks
 // around each window; in each chunk the root model samples the root trajectory (only where the edit
 // moved the root: an arm edit keeps the source's root), then the body model samples the body with
 // that root known, both by DDIM guided toward the spline solution, with every

@@ -1,5 +1,5 @@
-// The residual in-betweener (docs/DIFFUSION.md, "Residual in-betweener"; docs/ARCHITECTURE.md
-// section 14): a deterministic 1-D convolutional network over a window of canonical features at
+// The residual in-betweener (docs/DIFFUSION.md, "Residual in-betweener"; docs/ENGINE.md,
+// "In-betweening"): a deterministic 1-D convolutional network over a window of canonical features at
 // 20 fps. Its input is the spline fill of a gap (the known frames exact, the spline inside), the
 // known mask, the phase inside the gap and the gap's length; its output is a residual added to the
 // spline on the unknown frames only, so an untrained network (the output layer starts at zero)

@@ -1,5 +1,5 @@
 // The residual in-betweener as an Infiller (docs/DIFFUSION.md, "Residual in-betweener";
-// docs/ARCHITECTURE.md section 14). For a gap (a constraint set whose motion is unknown, as
+// docs/ENGINE.md, "In-betweening"). For a gap (a constraint set whose motion is unknown, as
 // `meo inbetween` builds it) the spline solution is computed, resampled to the model's 20 fps, and
 // each window's gap gets one chunk with up to 1 s of known motion on each side, canonicalised and
 // normalised like the training windows; the network adds its residual on the unknown samples, and

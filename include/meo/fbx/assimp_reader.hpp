@@ -1,4 +1,4 @@
-// FBX through Assimp (docs/ARCHITECTURE.md, "FBX"): the code inside libmeo_fbx.so. Hosts call
+// FBX through Assimp (docs/FORMATS.md, "FBX"): the code inside libmeo_fbx.so. Hosts call
 // meo::read_fbx_file (meo/core/io/fbx_reader.hpp), which loads the module; only src/fbx includes
 // Assimp.
 #pragma once
@@ -15,7 +15,7 @@ namespace meo::fbx {
 // The skeleton and the chosen animation of an FBX file, as read_fbx_file documents, under the
 // process's limits (include/meo/core/limits.hpp). Assimp runs on a thread of its own with a large
 // stack, after a pre-scan of the records (meo/fbx/fbx_prescan.hpp) bounded the file's depth, nodes,
-// keys and arrays (docs/LIMITS.md, "FBX").
+// keys and arrays (docs/LIMITS.md, "FBX files").
 Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadOptions& options);
 
 // The same from the bytes of an FBX file; `name` stands for the file in messages (the fuzzer).

@@ -1,5 +1,5 @@
 // Assimp's FBX importer recurses per record nesting level and per node level, and frees its scene
-// recursively (docs/LIMITS.md, "FBX"); the FBX reader therefore runs it on a thread of its own whose
+// recursively (docs/LIMITS.md, "FBX files"); the FBX reader therefore runs it on a thread of its own whose
 // stack is sized from the pre-scan, so the caller's stack (a 1 MiB worker thread) never matters.
 #pragma once
 

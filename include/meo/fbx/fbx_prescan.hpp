@@ -1,4 +1,4 @@
-// A pass over an FBX file's records before Assimp reads it (docs/LIMITS.md, "FBX"). Assimp's FBX
+// A pass over an FBX file's records before Assimp reads it (docs/LIMITS.md, "FBX files"). Assimp's FBX
 // importer recurses once per record nesting level and once per Model level of the Connections
 // graph, reserves arrays by their declared length, and expands every path through the graph, so a
 // hostile file crashes it or exhausts memory before meo sees a scene. This pass walks the records
@@ -24,7 +24,7 @@ struct FbxCensus {
   double array_bytes = 0;    // bytes of every array once decoded
 };
 
-// Fixed bound on the decoded arrays of one file (docs/LIMITS.md, "FBX"): the 1 GiB file cap times
+// Fixed bound on the decoded arrays of one file (docs/LIMITS.md, "FBX files"): the 1 GiB file cap times
 // two, so an uncompressed file always passes and a zlib bomb does not.
 constexpr double kMaxFbxArrayBytes = 2.0 * (std::uint64_t{1} << 30);
 

@@ -3,7 +3,7 @@
 // 429 and 5xx (honouring Retry-After), a timeout per request and a total deadline, cancellation
 // through a callback. The API key is sent as a bearer token (or an `api-key` header, Azure) and never
 // appears in an error message. A base URL may carry a query (Azure's ?api-version=...): the path
-// /chat/completions goes before it. docs/NATURAL_LANGUAGE.md, "The LLM path", lists the settings.
+// /chat/completions goes before it. docs/NATURAL_LANGUAGE.md, "The LLM translator", lists the settings.
 // Proxies come from the usual curl environment (http_proxy, https_proxy, no_proxy); a CA bundle
 // from CURL_CA_BUNDLE or SSL_CERT_FILE.
 #pragma once

@@ -1,5 +1,5 @@
-// LlmTranslator: instructions to programs through an OpenAI-compatible chat model (docs/ARCHITECTURE.md
-// section 6; docs/NATURAL_LANGUAGE.md, "The LLM path"). It sends the prompt of prompt.hpp, by default
+// LlmTranslator: instructions to programs through an OpenAI-compatible chat model (docs/NATURAL_LANGUAGE.md,
+// "The LLM translator"). It sends the prompt of prompt.hpp, by default
 // with the JSON schema of program_schema.hpp as response_format (a server that answers HTTP 400
 // naming response_format gets plain fenced Python from then on, for this translator's lifetime),
 // and reads the reply with reply_reader.hpp. The loop is closed: a reply that is not usable, a

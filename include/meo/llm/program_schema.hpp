@@ -1,5 +1,5 @@
-// The JSON form an LLM answers in when the server supports structured output (issue 30; docs/
-// NATURAL_LANGUAGE.md, "The LLM path"): a JSON Schema generated from the vocabulary the validator
+// The JSON form an LLM answers in when the server supports structured output (issue 30;
+// docs/NATURAL_LANGUAGE.md, "The LLM translator"): a JSON Schema generated from the vocabulary the validator
 // checks against (meo/core/program/vocabulary.hpp), so the words a model may use and the words the
 // validator accepts cannot disagree. One object:
 //   {"reasoning": "...", "kind": "program" | "undo" | "restore" | "not_understood" | "question",

@@ -1,5 +1,5 @@
-// The prompt an LLM translator sends (docs/ARCHITECTURE.md section 6, the paper's section 4.2): the MEO API as
-// Python stubs with the allowed words, in-context examples written for this project (single edits,
+// The prompt an LLM translator sends (docs/NATURAL_LANGUAGE.md, "The LLM translator"; the paper's section 4.2): the MEO
+// API as Python stubs with the allowed words, in-context examples written for this project (single edits,
 // refining, correcting by loading an earlier motion, undoing, branching), the session's history
 // (each instruction, its program, which motion it loaded and saved), the context string, and the
 // new instruction as a comment to complete with short reasoning comments. A summary of the latest

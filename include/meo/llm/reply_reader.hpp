@@ -1,4 +1,4 @@
-// The one reader of an LLM's reply (issue 30; docs/NATURAL_LANGUAGE.md, "The LLM path"): it takes
+// The one reader of an LLM's reply (issue 30; docs/NATURAL_LANGUAGE.md, "The LLM translator"): it takes
 // the first choice of a chat completion and says what the model answered. In order:
 //   - finish_reason "length": a truncated reply (the token limit cut it off);
 //   - no text but tool_calls: the model called a tool instead of answering;

@@ -72,7 +72,7 @@ double plane_limit(int joint, Direction dir) {
 
 // The bone's elevation in the anatomical plane of `dir` (degrees; 0 = hanging straight down, toward
 // the limit positive), in its body frame: the sagittal plane for flex / extend, the frontal plane for
-// abduct (docs/ARCHITECTURE.md, "Anatomical planes"). False for adduction, or when the bone lies
+// abduct (docs/ENGINE.md, "Anatomical planes"). False for adduction, or when the bone lies
 // almost along the plane's normal (its elevation in the plane is then undefined).
 bool plane_elevation(const PoseEditor& pose, int joint, Direction dir, double* elevation) {
   const bool sagittal = dir == Direction::kFlex || dir == Direction::kExtend;

@@ -59,7 +59,7 @@ std::string report_to_json(const EditReport& r, int indent) {
     if (o.stance_frames > 0) {
       j["stance"] = {{"frames", o.stance_frames}, {"limited", o.stance_limited}, {"pelvis_drop_m", o.stance_drop}};
     }
-    // A waist lift beyond the legs' reach (docs/ARCHITECTURE.md, "Jumps from the ground").
+    // A waist lift beyond the legs' reach (docs/ENGINE.md, "Jumps from the ground").
     if (o.takeoff >= 0) {
       j["jump"] = {{"takeoff_frame", o.takeoff},
                    {"apex_frame", o.first},

@@ -202,7 +202,7 @@ Status retime(Motion* edited, std::vector<double>* time_map, std::vector<OpOutco
 
 // Fidelity of the spatial ops, on the edited motion before retiming. Returns the G-MPJPE to the
 // loaded motion (from the analyses' positions); `retimed`: a speed op follows.
-// The plausibility rule (docs/ARCHITECTURE.md, "Plausibility"), when on: a planted foot that left its
+// The plausibility rule (docs/ENGINE.md, "Plausibility"), when on: a planted foot that left its
 // place, or a foot through the floor, fails every spatial op's check, unless an op asked that foot to
 // move. Off, the report's plausibility says the same without changing the checks.
 double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, const Edits& edits,

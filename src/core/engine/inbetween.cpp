@@ -1,4 +1,4 @@
-// In-betweening (docs/ARCHITECTURE.md section 12).
+// In-betweening (docs/ENGINE.md, "In-betweening").
 #include "meo/core/engine/inbetween.hpp"
 
 #include <algorithm>

@@ -34,7 +34,7 @@ double floor_for(const MotionAnalysis& a, int joint) {
 }
 
 // Moves a hand or foot to `target` with two-bone IK; a target out of reach brings the collar and
-// trunk along, and with `body_follows` the toes or hips too (docs/ARCHITECTURE.md, "Reaching past
+// trunk along, and with `body_follows` the toes or hips too (docs/ENGINE.md, "Reaching past
 // the limb"). With `drag`, a target still out of reach pulls the whole body toward it (a pinned
 // limb holds the body).
 ReachOutcome move_limb(PoseEditor* pose, int end, Vec3 target, const MotionAnalysis& a, int frame, bool drag,
@@ -109,7 +109,7 @@ Vec3 relative_target(Direction dir, int joint, const Vec3& pa, const Vec3& pb, b
   return pb + from * 0.08 * a.body().scale;
 }
 
-// "waist up" at one frame (docs/ARCHITECTURE.md, "Jumps from the ground"): the legs straighten as far
+// "waist up" at one frame (docs/ENGINE.md, "Jumps from the ground"): the legs straighten as far
 // as the planted feet allow; a lift they cannot reach rises onto the toes when small, else jumps.
 Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   const int frame = out->first;

@@ -1,5 +1,5 @@
-// Reading a glTF accessor as doubles, every byte it touches checked first (docs/ARCHITECTURE.md,
-// "File formats").
+// Reading a glTF accessor as doubles, every byte it touches checked first (docs/FORMATS.md,
+// "glTF 2.0").
 #include <cmath>
 #include <cstring>
 

@@ -1,4 +1,4 @@
-// Internal to src/core/gltf (docs/ARCHITECTURE.md, "File formats"): tinygltf configured for meo
+// Internal to src/core/gltf (docs/FORMATS.md, "glTF 2.0"): tinygltf configured for meo
 // (no image decoding or encoding, nlohmann json from the system), the checked model loader and
 // the checked accessor reader the glTF reader and writer share.
 #pragma once

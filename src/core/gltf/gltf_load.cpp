@@ -1,5 +1,5 @@
 // Parsing a glTF/GLB into a tinygltf::Model and checking every index it holds before any reader
-// follows one (docs/ARCHITECTURE.md, "File formats").
+// follows one (docs/FORMATS.md, "glTF 2.0").
 #include <algorithm>
 #include <cmath>
 #include <cstring>

@@ -1,5 +1,5 @@
 // glTF 2.0 skeleton and animation into a meo Motion (include/meo/core/gltf/gltf_reader.hpp;
-// docs/ARCHITECTURE.md, "File formats").
+// docs/FORMATS.md, "glTF 2.0").
 #include "meo/core/gltf/gltf_reader.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // glTF animation channels: reading and checking them, and sampling them at any time with the
-// file's interpolation (docs/ARCHITECTURE.md, "File formats").
+// file's interpolation (docs/FORMATS.md, "glTF 2.0").
 #include <algorithm>
 #include <cmath>
 

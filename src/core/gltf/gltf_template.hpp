@@ -1,4 +1,4 @@
-// Internal to src/core/gltf (docs/ARCHITECTURE.md, "File formats"): a template model made ready
+// Internal to src/core/gltf (docs/FORMATS.md, "glTF 2.0"): a template model made ready
 // for the writer's new animation.
 #pragma once
 

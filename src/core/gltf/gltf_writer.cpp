@@ -1,5 +1,5 @@
-// A meo Motion as glTF 2.0 (include/meo/core/gltf/gltf_writer.hpp; docs/ARCHITECTURE.md,
-// "File formats").
+// A meo Motion as glTF 2.0 (include/meo/core/gltf/gltf_writer.hpp; docs/FORMATS.md,
+// "glTF 2.0").
 #include "meo/core/gltf/gltf_writer.hpp"
 
 #include <cmath>

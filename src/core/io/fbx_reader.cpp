@@ -1,5 +1,5 @@
 // read_fbx_file (meo/core/io/fbx_reader.hpp): opens the FBX module libmeo_fbx.so (Assimp) on first
-// use and calls it with this process's limits (docs/ARCHITECTURE.md, "FBX" and "Modules").
+// use and calls it with this process's limits (docs/FORMATS.md, "FBX"; docs/ARCHITECTURE.md, "Modules").
 #include "meo/core/io/fbx_reader.hpp"
 
 #include "meo/core/io/fbx_module.hpp"

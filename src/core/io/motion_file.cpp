@@ -1,5 +1,5 @@
-// Motions in and out by file extension (include/meo/core/io/motion_file.hpp; docs/ARCHITECTURE.md,
-// "File formats").
+// Motions in and out by file extension (include/meo/core/io/motion_file.hpp; docs/FORMATS.md,
+// "By extension").
 #include "meo/core/io/motion_file.hpp"
 
 #include <algorithm>

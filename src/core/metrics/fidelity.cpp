@@ -105,7 +105,7 @@ bool relation_holds(const program::TypedOp& p, const MotionAnalysis& before, con
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
   const double s = before.body().scale;
   const int j = op->joint;
-  // A jump is checked at its apex (docs/ARCHITECTURE.md, "Jumps from the ground").
+  // A jump is checked at its apex (docs/ENGINE.md, "Jumps from the ground").
   const auto frames = op->takeoff >= 0 ? std::vector<int>{op->first} : sample_frames(*op);
   int good = 0, at_limit = 0;
   const program::TypedOp& p = op->typed;
@@ -152,7 +152,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
                                        Direction::kExtend)
                               .distance() < 5.0));
         // A hand or foot at the end of its straight limb, pointing the asked way, cannot go further
-        // without moving the shoulder or hip (docs/ARCHITECTURE.md, "Reaching past the limb").
+        // without moving the shoulder or hip (docs/ENGINE.md, "Reaching past the limb").
         const bool full_reach = along >= 0 && (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
                                 at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
         // A waist asked up while every planted leg is already straight cannot rise without leaving

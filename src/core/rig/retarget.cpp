@@ -83,7 +83,7 @@ bool looks_like_tpose(const std::array<Vec3, kJointCount>& t) {
 
 // Mean distance between two targets over (a sample of) the clip.
 // The canonical targets of at most 200 frames spread over the clip: one FK pass over those frames,
-// shared by every bone's mean length (docs/ARCHITECTURE.md, "Forward kinematics").
+// shared by every bone's mean length (docs/ARCHITECTURE.md, "Forward kinematics, once per stage").
 std::vector<std::array<Vec3, kJointCount>> sampled_targets(const Motion& source, const RigBinding& b) {
   const int step = std::max(1, source.frame_count() / 200);
   std::vector<std::array<Vec3, kJointCount>> out;
@@ -373,7 +373,7 @@ Expected<Motion> transfer_to_source(const Motion& source, const RigBinding& bind
   std::vector<Quat> new_world(static_cast<size_t>(n));
   for (int f = 0; f < source.frame_count(); ++f) {
     // A frame the edit left as it was is the source's frame, bit for bit, and its storage stays
-    // shared with the source (docs/ARCHITECTURE.md, "Forward kinematics").
+    // shared with the source (docs/ARCHITECTURE.md, "Forward kinematics, once per stage").
     if (edited.same_frame(f, original)) continue;
     compute_world_pose(source, f, &src_pose);
     compute_world_pose(original, f, &orig_pose);

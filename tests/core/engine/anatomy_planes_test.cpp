@@ -1,4 +1,4 @@
-// Shoulder and hip rotations follow the anatomical planes on every rig (docs/ARCHITECTURE.md,
+// Shoulder and hip rotations follow the anatomical planes on every rig (docs/ENGINE.md,
 // "Anatomical planes"): flexion moves the hand / knee forward and up, extension backward, abduction
 // out to the side. Measured on real clips of the four rigs, in the character's facing frame
 // (MotionAnalysis::forward / left at the edited frame).

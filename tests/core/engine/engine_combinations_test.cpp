@@ -125,7 +125,7 @@ TEST(EngineCombinations, FidelityAutoOnRealClips) {
   int index = 0;
   const std::vector<test::Clip> clips = {test::kick_clip(), test::walk_clip(), test::jump_clip(), test::dance_clip()};
   int total = 0, passed = 0, errors = 0, at_limit = 0;
-  // The plausibility report (docs/ARCHITECTURE.md, "Plausibility"), summed over the table.
+  // The plausibility report (docs/ENGINE.md, "Plausibility"), summed over the table.
   int planted = 0, lost = 0, plausible_passes = 0, penetrating = 0;
   std::map<std::string, std::pair<int, int>> by_op;  // op kind -> (passed, total)
   std::vector<std::string> failures;

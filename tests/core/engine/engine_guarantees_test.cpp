@@ -1,4 +1,4 @@
-// The guarantees of docs/ARCHITECTURE.md section 4 on real clips, each tested directly: frames outside every
+// The guarantees of (docs/ENGINE.md, "The pipeline") on real clips, each tested directly: frames outside every
 // window are bit-identical, edited joints reach their targets within 1 cm, no velocity jump at the
 // window seams, planted feet stay planted; retiming changes exactly the segment asked for.
 #include <gtest/gtest.h>

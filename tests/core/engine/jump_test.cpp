@@ -1,4 +1,4 @@
-// Jumps from the ground (docs/ARCHITECTURE.md, "Jumps from the ground"): a waist lift the planted
+// Jumps from the ground (docs/ENGINE.md, "Jumps from the ground"): a waist lift the planted
 // legs cannot reach takes off, flies and lands on the source's foot positions; a small one rises
 // onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01).
 #include <gtest/gtest.h>
@@ -155,7 +155,7 @@ TEST(Jump, AClipTooShortForTheJumpIsAClearError) {
 }
 
 // Over the whole walk the waist rises only as far as the planted legs reach: no jump, no toe rise,
-// the feet stay planted, and the check says the legs were at their limit (docs/ARCHITECTURE.md,
+// the feet stay planted, and the check says the legs were at their limit (docs/ENGINE.md,
 // "Jumps from the ground").
 TEST(Jump, WaistUpOverAWholeWalkStopsAtStraightLegs) {
   const test::Clip walk = test::load_clip("walk cmu-cc/007_01", "cmu-cc/007_01.bvh", 0, 0);

@@ -1,4 +1,4 @@
-// Reaching past the limb (docs/ARCHITECTURE.md, "Reaching past the limb"): a hand or foot asked to go
+// Reaching past the limb (docs/ENGINE.md, "Reaching past the limb"): a hand or foot asked to go
 // beyond its straight limb brings the collar, the trunk, the toes or the hips along; a target within
 // reach leaves the pose alone. On real clips: the bandai wave (the arm overhead) and the bandai kick.
 #include "meo/core/engine/reach.hpp"

@@ -1,4 +1,4 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): knee flex and extend at
+// Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): knee flex and extend at
 // every time function on walks, a jump and a dance of three rigs keep the source-planted feet within
 // 2 cm on at least 99% of their frames, and the pelvis moves instead. The three notes the issue
 // started from ("walk with the knees bent, like sneaking", "land with your knees bent more", "bend
@@ -147,7 +147,7 @@ TEST(Stance, TheThreeNotes) {
 }
 
 // Over a walk, "knees bent" is a crouch-walk: about 30 degrees more than the source, not most of the
-// way to the limit (docs/MEO_LANGUAGE.md, "Amounts").
+// way to the limit (docs/MEO_LANGUAGE.md, "The operators").
 TEST(Stance, KneesBentOverAWalkIsACrouchWalk) {
   const test::Clip walk = test::walk_clip();
   auto r = run(walk, {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",

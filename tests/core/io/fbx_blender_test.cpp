@@ -1,4 +1,4 @@
-// FBX files written by Blender, read back by meo (docs/ARCHITECTURE.md, "FBX"). For the first clip
+// FBX files written by Blender, read back by meo (docs/FORMATS.md, "FBX"). For the first clip
 // of every rig in the mocap manifest: meo reads the BVH and writes its skeleton and world poses as
 // JSON; Blender (tests/blender/fbx_export.py) builds an armature and action from them, exports an
 // FBX and writes the bone world positions it evaluates per frame; meo reads the FBX and its joint
@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
     if (rig_fbx != want_rig) fail(k.rig + " (" + k.label + "): rig detected as " + rig_fbx + ", not " + want_rig);
   }
 
-  // meo's glTF -> Blender's glTF importer -> Blender's FBX exporter -> meo (docs/ARCHITECTURE.md,
+  // meo's glTF -> Blender's glTF importer -> Blender's FBX exporter -> meo (docs/FORMATS.md,
   // "FBX"). The first kGltfFrames frames of each rig's first clip, every one compared.
   constexpr int kGltfFrames = 240;
   const std::string gltf_script = script.substr(0, script.find_last_of('/') + 1) + "gltf_to_fbx.py";

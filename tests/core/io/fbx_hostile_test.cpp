@@ -1,4 +1,4 @@
-// Hostile FBX files through the module libmeo_fbx.so (docs/LIMITS.md, "FBX"), written here
+// Hostile FBX files through the module libmeo_fbx.so (docs/LIMITS.md, "FBX files"), written here
 // (tests/core/io/fbx_test_files.hpp) as ASCII and as binary FBX: Model chains 1,500 and 10,000 deep
 // and records nested 100,000 deep are refused by the pre-scan naming node_depth, read on a thread
 // with a 1 MiB stack (Assimp recursed per level and crashed there); a chain within raised limits

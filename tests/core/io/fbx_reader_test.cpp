@@ -1,4 +1,4 @@
-// read_fbx_file through the module libmeo_fbx.so (docs/ARCHITECTURE.md, "FBX"), on small ASCII FBX
+// read_fbx_file through the module libmeo_fbx.so (docs/FORMATS.md, "FBX"), on small ASCII FBX
 // files written here: units, axes and resampling of a two-bone chain, and the errors for files that
 // are not FBX, truncated, without animation, with keys that are not numbers, or past the limits.
 // Files Blender writes are tested by fbx_blender_test (label host).

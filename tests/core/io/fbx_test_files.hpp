@@ -1,4 +1,4 @@
-// FBX files written in code for the FBX tests and the FBX fuzzer's seeds (docs/LIMITS.md, "FBX"):
+// FBX files written in code for the FBX tests and the FBX fuzzer's seeds (docs/LIMITS.md, "FBX files"):
 // one scene (a chain of LimbNode Models under the root, some of them turned by one curve each)
 // written as ASCII FBX 7.4 or as binary FBX 7.4 (the node record format: 32-bit end offset,
 // property count and property bytes, a name, typed properties, nested records closed by 13 zero

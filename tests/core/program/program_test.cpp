@@ -1,5 +1,5 @@
-// The program language: the parser accepts what docs/ARCHITECTURE.md section 3 allows (and what LLMs write
-// around it), rejects everything else with a message naming the line and the problem, and the
+// The program language: the parser accepts what (docs/MEO_LANGUAGE.md, "What a program may contain") allows (and what
+// LLMs write around it), rejects everything else with a message naming the line and the problem, and the
 // printer and the JSON form round-trip.
 #include <gtest/gtest.h>
 

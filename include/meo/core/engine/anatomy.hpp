@@ -4,7 +4,7 @@
 //   knees, elbows     bend between the two bones; flex limit 150 (knee) / 145 (elbow), extend 0.
 //   hips, shoulders   flex / extend / abduct: the bone's elevation in the sagittal / frontal plane
 //                     of the pelvis / chest frame (0 = hanging down; flex 170 / 110, extend -50 / -30,
-//                     abduct 170 / 50 for shoulder / hip), moved in that plane (docs/ARCHITECTURE.md,
+//                     abduct 170 / 50 for shoulder / hip), moved in that plane (docs/ENGINE.md,
 //                     "Anatomical planes"). Adduct, and a bone almost along the plane's normal: the
 //                     angle between the bone and a limit direction (limit 0), moved by the shortest arc.
 //   waist             trunk pitch in the pelvis frame, forward positive; flex 90, extend -30. Applied
@@ -38,7 +38,7 @@ double rotation_fraction(program::Amount amount);
 // The fraction for a rotation over a stretch of frames (a posture: "walk with the knees bent"): the
 // measure moves at most 15 / 30 / 45 degrees (slightly / normal / a lot) toward the limit, or
 // rotation_fraction's share of `distance` (degrees left to the limit) when that is less
-// (docs/MEO_LANGUAGE.md, "Amounts").
+// (docs/MEO_LANGUAGE.md, "The operators").
 double stretch_rotation_fraction(program::Amount amount, double distance);
 
 }  // namespace meo

@@ -1,4 +1,4 @@
-// The constraint set an edit becomes (docs/ARCHITECTURE.md section 4, step 3) and the Infiller interface that
+// The constraint set an edit becomes (docs/ENGINE.md, "The pipeline", step 3) and the Infiller interface that
 // turns it into the final motion. Frames outside every window are known: the infiller must return
 // them bit-identical to the source. Keyframes carry the edited pose; preserved frames (significant
 // extrema, frames edited earlier in the session) are pinned to the source and cut the windows.
@@ -46,9 +46,9 @@ class Infiller {
   virtual const char* name() const = 0;
   // Returns a motion with the source's skeleton, frame rate and frame count.
   virtual Expected<Motion> infill(const ConstraintSet& constraints) = 0;
-  // Why this infiller stands in for the one asked for ("auto" without a diffusion model: the
-  // reason the model did not load); empty when it is the one asked for. The edit report's
-  // "infiller_fallback".
+  // Why this infiller stands in for the one asked for: the edit report's "infiller_fallback". No
+  // infiller overrides it ("auto" is the spline and never tries the model), so it is always empty
+  // (docs/ENGINE.md, "The pipeline", step 7).
   virtual std::string fallback_reason() const { return {}; }
 };
 

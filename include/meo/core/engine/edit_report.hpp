@@ -1,4 +1,4 @@
-// What one edit did (docs/ARCHITECTURE.md section 4, step 6): the resolved frames and result of every MEO, the
+// What one edit did (docs/ENGINE.md, "The pipeline", step 7): the resolved frames and result of every MEO, the
 // windows and preserved frames, which fidelity checks passed, the distance to the loaded motion and
 // where the time went. As a struct and as JSON (format "meo-edit-report", version 1).
 #pragma once
@@ -22,7 +22,7 @@ struct EditReport {
   std::string program;      // canonical Python
   std::string load, save;
   std::string infiller;
-  std::string infiller_fallback;  // why `infiller` stood in for the diffusion model ("auto"), else empty
+  std::string infiller_fallback;  // Infiller::fallback_reason(); always empty, as no infiller stands in
   double fps = 0;
   int frames_in = 0, frames_out = 0;
   int edited_from = 0, edited_to = 0;  // the stretch of the loaded motion the edit worked on

@@ -1,4 +1,4 @@
-// Runs one MEO program on a canonical motion (docs/ARCHITECTURE.md section 4): resolve times, edit keyframes,
+// Runs one MEO program on a canonical motion (docs/ENGINE.md, "The pipeline"): resolve times, edit keyframes,
 // build constraints, infill, clean up feet, retime, check fidelity, report. The loaded motion is never
 // modified; the result is a new motion. Times are resolved on the whole clip; the edit itself runs
 // on the stretch it can reach (the resolved frames, +- the window and 0.75 s), so its cost follows
@@ -21,7 +21,7 @@ struct EngineOptions {
   bool foot_cleanup = true;
   bool preserve_extrema = true;  // pin significant hand/foot extrema outside the edit
   // Fold the plausibility report into Fidelity-Auto: a lost planted foot or a foot through the floor
-  // fails the ops' checks (docs/ARCHITECTURE.md, "Plausibility"). Off by default for now: the report
+  // fails the ops' checks (docs/ENGINE.md, "Plausibility"). Off by default for now: the report
   // always carries `plausibility`, and the tables print both rates.
   bool plausibility_rule = false;
   Infiller* infiller = nullptr;  // nullptr: SplineInfiller

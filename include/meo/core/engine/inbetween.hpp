@@ -1,4 +1,4 @@
-// In-betweening (docs/ARCHITECTURE.md section 12): regenerate the frames strictly inside a gap
+// In-betweening (docs/ENGINE.md, "In-betweening"): regenerate the frames strictly inside a gap
 // (from, to) of a clip, the frames outside it and the user's keyed frames inside it kept exactly.
 // The gap is infilled on the canonical body with any Infiller (spline or diffusion): the motion
 // under the gap is unknown, so the infill starts from the straight line between the gap's two ends

@@ -1,4 +1,4 @@
-// Lifts of the waist the planted legs cannot reach (docs/ARCHITECTURE.md, "Jumps from the ground"):
+// Lifts of the waist the planted legs cannot reach (docs/ENGINE.md, "Jumps from the ground"):
 // a small lift rises onto the toes; a larger one releases the foot contacts for a ballistic jump:
 // a crouch, take-off, a parabolic flight (apex height h, air time 2 sqrt(2h/g)) with the knees
 // tucked, landing on the source's own foot positions and a crouch to absorb it. Every frame of the

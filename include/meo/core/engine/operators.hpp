@@ -1,5 +1,5 @@
 // The spatial MEOs (rotate, translate, relative translate, fix joint) applied to the keyframes of a
-// working copy of the loaded motion (docs/ARCHITECTURE.md section 4, step 2). Each call resolves its times, edits
+// working copy of the loaded motion (docs/ENGINE.md, "The pipeline", step 2). Each call resolves its times, edits
 // the frames it names in place, and records what it did in an OpOutcome for the report and the
 // fidelity checks. Magnitudes scale with the body (MotionAnalysis::body().scale).
 #pragma once
@@ -31,7 +31,7 @@ struct OpOutcome {
   bool at_limit =
       false;  // passed mostly on frames at a limit: a joint stop, the floor, a straight limb pointing the asked way
   std::string check;  // what was tested, with the measured value
-  // A waist lift the planted legs could not reach (docs/ARCHITECTURE.md, "Jumps from the ground"):
+  // A waist lift the planted legs could not reach (docs/ENGINE.md, "Jumps from the ground"):
   // a jump (takeoff >= 0; `first` is the apex) or a rise onto the toes.
   int takeoff = -1, landing = -1;
   double air_seconds = 0;

@@ -1,5 +1,5 @@
 // What the body does when a hand or foot is asked to go further than the limb reaches
-// (docs/ARCHITECTURE.md, "Reaching past the limb"): the collar bone lifts the shoulder toward the
+// (docs/ENGINE.md, "Reaching past the limb"): the collar bone lifts the shoulder toward the
 // target, the trunk bends toward it, a hand reaching up rises onto the toes, a foot reaching out
 // carries the hips after it. Each helper moves the pose only while the target is still out of reach,
 // and each has a fixed anatomical cap, so a target within reach leaves the pose exactly as it was.

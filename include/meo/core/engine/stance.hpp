@@ -1,4 +1,4 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): a knee rotation asked on a
+// Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): a knee rotation asked on a
 // leg whose foot is planted at that frame moves the body, not the foot. (A hip rotation moves its leg:
 // "raise your knee" lifts the foot.) The pelvis is
 // lowered (or raised) until the two-bone IK that puts every planted foot back on its place gives the

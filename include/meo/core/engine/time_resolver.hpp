@@ -1,4 +1,4 @@
-// Turns the time expressions of a program into frames of the loaded motion (docs/ARCHITECTURE.md section 4,
+// Turns the time expressions of a program into frames of the loaded motion (docs/ENGINE.md, "The pipeline",
 // step 1; docs/MEO_LANGUAGE.md section 2 lists the rules):
 //   at_frame(n)                 frame n (an error past the last frame)
 //   at_global_moment(...)       start 0, middle (N-1)/2, end N-1, entire_motion = every frame

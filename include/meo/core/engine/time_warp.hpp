@@ -1,4 +1,4 @@
-// Retiming for do_change_speed (docs/ARCHITECTURE.md section 4, step 5): a monotone cubic (Fritsch-Carlson) map
+// Retiming for do_change_speed (docs/ENGINE.md, "The pipeline", step 6): a monotone cubic (Fritsch-Carlson) map
 // from output time to source time, then slerp resampling. Outside the changed segment and its short
 // ramps the map is the identity shifted by whole frames, so those frames are copied unchanged.
 #pragma once

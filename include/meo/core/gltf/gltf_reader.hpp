@@ -1,4 +1,4 @@
-// glTF 2.0 reader (.gltf and .glb; docs/ARCHITECTURE.md, "File formats"). The skeleton is the
+// glTF 2.0 reader (.gltf and .glb; docs/FORMATS.md, "glTF 2.0"). The skeleton is the
 // chosen skin's joints (joined up to their common ancestor node), or without a skin the subtree
 // under the animated nodes' common ancestor; non-joint ancestors of the skeleton root (scene
 // transforms, an armature's 0.01 scale) are folded into the root and the offsets, so world

@@ -1,4 +1,4 @@
-// glTF 2.0 writer (docs/ARCHITECTURE.md, "File formats"): one node per joint (rest translation =
+// glTF 2.0 writer (docs/FORMATS.md, "glTF 2.0"): one node per joint (rest translation =
 // the joint's offset, rest rotation identity), a skin over them with inverse bind matrices, and
 // one animation with LINEAR rotation channels for every joint with rotation and translation
 // channels for every translating joint, key times f / fps. Metres, Y up. meo's channel layout and

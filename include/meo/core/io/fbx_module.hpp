@@ -1,4 +1,4 @@
-// The FBX reader as a module (docs/ARCHITECTURE.md, "FBX"): libmeo_fbx.so (src/fbx) links Assimp
+// The FBX reader as a module (docs/FORMATS.md, "FBX"): libmeo_fbx.so (src/fbx) links Assimp
 // and exports meo_fbx_module_v1(), the table below; read_fbx_file() (meo/core/io/fbx_reader.hpp)
 // loads it on first use (meo/core/module_loader.hpp), so libmeo.so and the CLI never link Assimp.
 // The table passes C++ types between two builds of the same sources; its ABI string must match

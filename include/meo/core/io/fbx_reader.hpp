@@ -1,4 +1,4 @@
-// FBX reading (docs/ARCHITECTURE.md, "File formats"). Assimp lives in the FBX module
+// FBX reading (docs/FORMATS.md, "FBX"). Assimp lives in the FBX module
 // (libmeo_fbx.so, src/fbx), loaded on first use like the diffusion and LLM modules, so libmeo.so
 // does not link it. Without the module, reading an .fbx is kUnsupported naming what is missing.
 #pragma once

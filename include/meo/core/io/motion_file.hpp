@@ -1,4 +1,4 @@
-// Reading and writing motions by file extension (docs/ARCHITECTURE.md, "File formats"): .bvh,
+// Reading and writing motions by file extension (docs/FORMATS.md, "By extension"): .bvh,
 // .gltf and .glb (glTF 2.0, read and write), .fbx (read only, through the FBX module). Every entry
 // point that takes a path (CLI, C ABI, Python) goes through these two functions, so the format
 // follows the extension everywhere; an unknown extension is an error naming the supported ones.

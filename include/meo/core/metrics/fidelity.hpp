@@ -1,4 +1,4 @@
-// Fidelity-Auto (docs/ARCHITECTURE.md section 7): one binary test per MEO, on joint positions, that the change
+// Fidelity-Auto (docs/MEO_LANGUAGE.md, "Fidelity-Auto"): one binary test per MEO, on joint positions, that the change
 // it asks for happened. The tests, with margins scaled to the body (s = height / 1.75 m):
 //   rotate        at >= 80% of its frames the joint moved toward its limit by at least half the
 //                 intended amount and 2 degrees (a joint already within 4 degrees of it passes)

@@ -1,4 +1,4 @@
-// Distances between motions (docs/ARCHITECTURE.md section 7).
+// Distances between motions (docs/ENGINE.md, "Metrics").
 #pragma once
 
 #include <vector>

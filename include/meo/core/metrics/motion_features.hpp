@@ -1,4 +1,4 @@
-// Motion-set metrics for the diffusion infill (docs/ARCHITECTURE.md section 7): FID_g over geometric
+// Motion-set metrics for the diffusion infill (docs/DIFFUSION.md, "Metrics"): FID_g over geometric
 // (Mueller et al. 2005 style) boolean body-relation features, FID_k over kinetic features, and foot
 // skating. All work on canonical motions (22 joints) at any frame rate.
 #pragma once

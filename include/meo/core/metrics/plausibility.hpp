@@ -1,4 +1,4 @@
-// Is the edit physically plausible? (docs/ARCHITECTURE.md, "Plausibility"). Measured on the edited
+// Is the edit physically plausible? (docs/ENGINE.md, "Plausibility"). Measured on the edited
 // stretch against the loaded motion, frame for frame (before any retiming): planted feet kept or
 // lost, the worst rise of a planted foot and the worst ground penetration, foot skating, joint
 // angular velocity and acceleration, and the jerk at the edges of each edit window. The source's own

@@ -1,5 +1,5 @@
-// The strict Python-subset parser (docs/ARCHITECTURE.md section 3). Accepts exactly: a `def` whose body holds
-// calls of the MEO functions, string/number/bool/list literals, keyword arguments, assignments to plain
+// The strict Python-subset parser (docs/MEO_LANGUAGE.md, "What a program may contain"). Accepts exactly: a `def` whose
+// body holds calls of the MEO functions, string/number/bool/list literals, keyword arguments, assignments to plain
 // names (whose value may be used later as an argument), `pass`, docstrings and comments. Code fences and
 // prose around the `def` are skipped. Everything else (imports, attribute access, loops, operators,
 // unknown functions) is rejected with "line N: ..." naming what was found and what was expected.

@@ -9,7 +9,7 @@
 
 namespace meo::program {
 
-// Joint names programs may use (docs/ARCHITECTURE.md section 2), without "ground".
+// Joint names programs may use (docs/ARCHITECTURE.md, "Data model"), without "ground".
 const std::vector<std::string>& joint_names();
 // Joints each operator may edit, and the directions it accepts for a given joint.
 const std::vector<std::string>& editable_joints(OpKind kind);

@@ -1,5 +1,5 @@
-// The Translator interface (docs/ARCHITECTURE.md section 1): turns an instruction in plain language, with the
-// session so far, into a program. RuleTranslator (offline, deterministic) and, later, an LLM
+// The Translator interface (docs/ARCHITECTURE.md, "Layers and where they live"): turns an instruction in plain
+// language, with the session so far, into a program. RuleTranslator (offline, deterministic) and, later, an LLM
 // translator implement it in src/llm; Session::edit runs what they produce.
 #pragma once
 
