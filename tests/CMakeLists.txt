@@ -132,7 +132,7 @@ if(TARGET meo_cli)
                        TIMEOUT 300)
 endif()
 
-# Every (docs/X.md, "Section") citation in the tree names a heading of that page (tests/docs/doc_refs_test.py).
+# Every docs section the tree cites by name is a heading of that page (tests/docs/doc_refs_test.py).
 add_test(NAME doc_refs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_refs_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(doc_refs PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "doc refs: ok"
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
