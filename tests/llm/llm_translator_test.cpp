@@ -262,7 +262,7 @@ TEST(LlmTranslator, MissingConfigurationIsAClearError) {
 
 // The examples are valid programs, each reasoned in the same template (the motion and the edit,
 // the joints, the timing, whether it is a verb), and together they use every operator, every time
-// function, is_verb and each kind of occurrence (docs/NATURAL_LANGUAGE.md, "The prompt").
+// function, is_verb and each kind of occurrence (docs/NATURAL_LANGUAGE.md, "The LLM translator").
 TEST(LlmPrompt, TheExamplesAreValidPrograms) {
   const std::string ex = llm::examples();
   size_t pos = 0;

@@ -227,7 +227,7 @@ const test::Clip& clip_for(const std::string& spec) {
 struct Score {
   int right = 0, total = 0;
   int at_limit = 0;  // Fidelity-Auto: passed edits with an op that passed mostly at a limit
-  // The plausibility report (docs/ARCHITECTURE.md, "Plausibility") over the edits that ran: planted
+  // The plausibility report (docs/ENGINE.md, "Plausibility") over the edits that ran: planted
   // foot-frames (those an instruction moves on purpose left out) and those lost, edits with a foot
   // more than 2 cm through the floor, and passes that are also plausible (the plausibility rule).
   int planted = 0, lost = 0, penetrating = 0, plausible_right = 0;

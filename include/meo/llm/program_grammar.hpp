@@ -1,4 +1,4 @@
-// The GBNF grammar of the program form (docs/NATURAL_LANGUAGE.md, "The LLM path"), for servers that
+// The GBNF grammar of the program form (docs/NATURAL_LANGUAGE.md, "The LLM translator"), for servers that
 // constrain output with a grammar rather than a JSON schema (llama.cpp's server takes it as the
 // request's "grammar"). It is generated from the JSON schema of meo/llm/program_schema.hpp, itself
 // generated from the vocabulary, so the three cannot disagree: the same object, its properties in

@@ -1,4 +1,4 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): knee flex and extend (and
+// Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): knee flex and extend (and
 // hip and ankle, in a test of their own) at every time function on walks, jumps and a dance of three
 // rigs keep the source-planted feet within
 // 2 cm on at least 99% of their frames, and the pelvis moves instead. The three notes the issue
@@ -195,7 +195,7 @@ TEST(Stance, TheThreeNotes) {
 }
 
 // Over a walk, "knees bent" is a crouch-walk: about 30 degrees more than the source, not most of the
-// way to the limit (docs/MEO_LANGUAGE.md, "Amounts").
+// way to the limit (docs/MEO_LANGUAGE.md, "The operators").
 TEST(Stance, KneesBentOverAWalkIsACrouchWalk) {
   const test::Clip walk = test::walk_clip();
   auto r = run(walk, {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",

@@ -1,5 +1,5 @@
-// The numbers of BVH text: reading one value and writing one (docs/ARCHITECTURE.md, "Numbers in
-// BVH text"). Both are exact: a value reads as std::from_chars reads it, bit for bit, and is written
+// The numbers of BVH text: reading one value and writing one (docs/FORMATS.md, "Numbers in BVH
+// text"). Both are exact: a value reads as std::from_chars reads it, bit for bit, and is written
 // as std::to_chars writes it with 6 decimals, with the zeros at the end of the fraction trimmed.
 #pragma once
 

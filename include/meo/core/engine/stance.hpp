@@ -1,4 +1,4 @@
-// Planted legs keep their contacts (docs/ARCHITECTURE.md, "Planted legs"): a knee or ankle rotation
+// Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): a knee or ankle rotation
 // asked on a leg whose foot is planted at that frame moves the body, not the foot (a planted ankle
 // flexes by the shin tilting over the foot as the pelvis lowers). (A hip rotation moves its leg:
 // "raise your knee" lifts the foot.) The pelvis is
