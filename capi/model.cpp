@@ -147,7 +147,13 @@ MEO_API meo_status meo_translator_options_init(meo_translator_options* opts, uns
     set_error("meo_translator_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
-  const meo_translator_options defaults = MEO_TRANSLATOR_OPTIONS_INIT;
+  meo_translator_options defaults = MEO_TRANSLATOR_OPTIONS_INIT;
+  if (version < 2) {
+    // Version 1's own defaults (docs/C_API.md, "LLM settings").
+    defaults.llm_temperature = 0.2;
+    defaults.llm_timeout_seconds = 60.0;
+    defaults.llm_deadline_seconds = 180.0;
+  }
   // An older caller's struct ends before the later fields: write only what it allocated.
   std::memcpy(opts, &defaults, size);
   opts->version = version;

@@ -192,7 +192,15 @@ MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int ve
     set_error("meo_edit_options_init: options version " + std::to_string(version) + " is not supported");
     return MEO_ERROR_UNSUPPORTED;
   }
-  const meo_edit_options defaults = MEO_EDIT_OPTIONS_INIT;
+  meo_edit_options defaults = MEO_EDIT_OPTIONS_INIT;
+  if (version < 3) {
+    // An older caller gets the defaults of its own version: the rule translator, 0.2, 60 s, 180 s
+    // (docs/C_API.md, "LLM settings").
+    defaults.translator = "rules";
+    defaults.llm_temperature = 0.2;
+    defaults.llm_timeout_seconds = 60.0;
+    defaults.llm_deadline_seconds = 180.0;
+  }
   std::memcpy(opts, &defaults, size);
   opts->version = version;
   return MEO_OK;
@@ -249,6 +257,11 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
       return MEO_ERROR_INVALID_ARGUMENT;
     }
     auto r = session->session.edit(instruction, *translator, context ? context : "");
+    if (!r && r.status().code() == meo::StatusCode::kQuestion && opts != nullptr && opts->version < 3) {
+      // Callers of the older versions never knew MEO_QUESTION: they get the invalid-argument status
+      // they had, with the question in the message.
+      return to_c(meo::InvalidArgument(r.status().message()));
+    }
     if (!r) return to_c(r.status());
     if (out_index) *out_index = session->session.motion_count() - 1;
     return MEO_OK;

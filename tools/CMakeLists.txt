@@ -87,12 +87,21 @@ set(MEO_ESBUILD "${PROJECT_SOURCE_DIR}/node_modules/.bin/esbuild" CACHE FILEPATH
 # would not).
 set(meo_view_args -DTHREE_DIR=${MEO_THREE_DIR} -DVIEW_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view)
 set(meo_view_depends view/embed_assets.cmake view/viewer.js view/viewer.css view/page.html)
+# esbuild's launcher can exist without the platform binary it runs (an `npm ci --omit=optional`, a
+# node_modules from another system): it must run, not only exist.
+set(meo_esbuild_runs FALSE)
+if(EXISTS "${MEO_ESBUILD}")
+  execute_process(COMMAND "${MEO_ESBUILD}" --version RESULT_VARIABLE meo_esbuild_rc OUTPUT_QUIET ERROR_QUIET)
+  if(meo_esbuild_rc EQUAL 0)
+    set(meo_esbuild_runs TRUE)
+  endif()
+endif()
 if(NOT EXISTS "${MEO_THREE_DIR}/build/three.core.js")
   message(WARNING "three.js not found at ${MEO_THREE_DIR} (npm ci): meo view and meo serve will refuse to run")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_without_three.cpp")
   target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=0 MEO_THREE_MINIFIED=0)
-elseif(NOT EXISTS "${MEO_ESBUILD}")
-  message(WARNING "esbuild not found at ${MEO_ESBUILD} (npm ci): meo view pages carry three.js whole, unminified "
+elseif(NOT meo_esbuild_runs)
+  message(WARNING "esbuild not found, or it does not run, at ${MEO_ESBUILD} (npm ci): meo view pages carry three.js whole, unminified "
                   "(about 2.2 MB a page instead of 0.6 MB)")
   set(meo_view_assets "${CMAKE_CURRENT_BINARY_DIR}/view_assets_unminified.cpp")
   target_compile_definitions(meo_cli PRIVATE MEO_HAVE_THREE=1 MEO_THREE_MINIFIED=0)

@@ -290,7 +290,8 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
       req[it.key()] = it.value();
     }
   }
-  const std::string payload = req.dump();
+  // Invalid UTF-8 anywhere in the request (a note, a reading) is replaced, not thrown.
+  const std::string payload = req.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   const std::string auth = auth_header_line(options_);
 
   const auto start = Clock::now();

@@ -45,7 +45,12 @@ class GbnfWriter {
     std::string out, rest;
     for (const auto& [name, body] : rules_) (name == "root" ? out : rest) += name + " ::= " + body + "\n";
     out += rest;
-    out += "ws ::= [ \\t\\n]*\n";
+    // Bounded whitespace, as llama.cpp's own json.gbnf has it: a model held to the grammar cannot
+    // fill its reply with blanks (a space, or a line break and at most 20 blanks of indent).
+    out += "ws ::= ( \" \" | \"\\n\" indent )?\n";
+    out += "indent ::=";
+    for (int i = 0; i < 20; ++i) out += " [ \\t]?";
+    out += "\n";
     out +=
         "string ::= \"\\\"\" ( [^\"\\\\\\x7F\\x00-\\x1F] | \"\\\\\" ( [\"\\\\/bfnrt] | \"u\" [0-9a-fA-F] "
         "[0-9a-fA-F] [0-9a-fA-F] [0-9a-fA-F] ) )* \"\\\"\"\n";
@@ -109,7 +114,9 @@ class GbnfWriter {
     if (it != refs_.end()) return it->second;
     const std::string name = "def-" + rule_name(key);
     refs_[key] = name;  // before the body, so a recursive definition refers to itself
-    rule_for(root_.at("$defs").at(key), name);
+    // A definition that is a primitive or another $ref gives another rule's name: alias it.
+    const std::string made = rule_for(root_.at("$defs").at(key), name);
+    if (made != name) add(name, made);
     return name;
   }
 

@@ -247,11 +247,20 @@ std::string motion_summary(const Motion& m, double body_height) {
 
 namespace {
 
-// `text` on one line, at most 300 characters (a reading in the history).
+// The first `bytes` bytes of `text`, or fewer, never ending inside a UTF-8 character (the request
+// is JSON, which must stay valid UTF-8).
+std::string utf8_prefix(const std::string& text, size_t bytes) {
+  if (text.size() <= bytes) return text;
+  size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
+// `text` on one line, at most 300 bytes (a reading in the history).
 std::string one_line(const std::string& text) {
   std::string out;
   for (char c : text) out += (c == '\n' || c == '\r') ? ' ' : c;
-  return out.size() > 300 ? out.substr(0, 300) + "..." : out;
+  return out.size() > 300 ? utf8_prefix(out, 300) + "..." : out;
 }
 
 // "motion_N was made from motion_M by "...":" and its reading, one entry of the history.
@@ -277,7 +286,7 @@ std::string session_history(const Session& s, const HistoryLimits& limits) {
     std::string said;
     for (int i = 1; i < lines_from; ++i)
       said += (said.empty() ? "\"" : ", \"") + one_line(s.entry(i).instruction) + "\"";
-    if (said.size() > 400) said = said.substr(0, 400) + "...";
+    if (said.size() > 400) said = utf8_prefix(said, 400) + "...";
     u += "# motion_1 to motion_" + std::to_string(lines_from - 1) + ": " + std::to_string(lines_from - 1) +
          " earlier edits, summarised (" + said + ")\n";
   }

@@ -2,6 +2,8 @@
 // cancellation, and an unknown translator name.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -288,6 +290,38 @@ TEST(LlmCApi, AQuestionIsItsOwnStatus) {
   EXPECT_EQ(index, -1);
   EXPECT_EQ(meo_session_motion_count(c.s), 1);
   EXPECT_EQ(server.requests().size(), 1u);
+}
+
+// Callers of the older versions get what those versions gave: their own init defaults, and a
+// question as the invalid-argument status they knew, the question in the message.
+TEST(LlmCApi, OlderVersionsKeepTheirDefaultsAndStatuses) {
+  EditOptionsV2 v2;
+  std::memset(&v2, 0x5a, sizeof v2);
+  ASSERT_EQ(meo_edit_options_init(reinterpret_cast<meo_edit_options*>(&v2), 2), MEO_OK);
+  EXPECT_EQ(v2.version, 2u);
+  ASSERT_NE(v2.translator, nullptr);
+  EXPECT_STREQ(v2.translator, "rules");
+  EXPECT_EQ(v2.llm_temperature, 0.2);
+  EXPECT_EQ(v2.llm_timeout_seconds, 60.0);
+  EXPECT_EQ(v2.llm_deadline_seconds, 180.0);
+  meo_translator_options to;
+  ASSERT_EQ(meo_translator_options_init(&to, 1), MEO_OK);
+  EXPECT_EQ(to.llm_temperature, 0.2);
+  EXPECT_EQ(to.llm_timeout_seconds, 60.0);
+
+  meo::test::ScriptedLlmServer server(
+      {{200, meo::test::chat_reply(R"({"reasoning":"two hands","kind":"question","message":"Which hand, left or )"
+                                   R"(right?","load":null,"save":null,"ops":[]})")}});
+  const std::string url = server.base_url();
+  Clip c;
+  v2.translator = "llm";
+  v2.llm_base_url = url.c_str();
+  v2.llm_model = "m";
+  int32_t index = -1;
+  EXPECT_EQ(meo_session_edit_text(&index, c.s, "raise a hand", nullptr, reinterpret_cast<const meo_edit_options*>(&v2)),
+            MEO_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(std::string(meo_last_error_message()), "Which hand, left or right?");
+  EXPECT_EQ(meo_session_motion_count(c.s), 1);
 }
 
 }  // namespace

@@ -334,6 +334,33 @@ TEST(LlmPrompt, LongHistoriesAreSummarised) {
   EXPECT_EQ(llm::session_history(fresh).find("summarised"), std::string::npos);
 }
 
+// True when `s` is valid UTF-8 (every lead byte followed by its continuation bytes).
+bool valid_utf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+    }
+    i += n;
+  }
+  return true;
+}
+
+// Instructions in a script of 3-byte characters, long and many: the history's cuts (300 bytes per
+// instruction, 400 for the summary line) never split a character, so the request stays valid JSON.
+TEST(LlmPrompt, CutsInTheHistoryKeepUtf8Whole) {
+  Session s = walk();
+  std::string long_note;
+  for (int i = 0; i < 130; ++i) long_note += "\xe8\x85\xb3";  // U+8173, three bytes each: 390 bytes
+  for (int i = 0; i < 30; ++i) ASSERT_TRUE(s.restore(0, long_note.substr(0, 3 * (1 + i % 130)) + "x" + long_note).ok());
+  const std::string h = llm::session_history(s);
+  EXPECT_NE(h.find("summarised"), std::string::npos) << h;
+  EXPECT_TRUE(valid_utf8(h)) << h;
+  for (const auto& m : llm::build_prompt(s, long_note, long_note)) EXPECT_TRUE(valid_utf8(m.content));
+}
+
 // The whole prompt for an instruction on a real clip stays a reasonable size (characters / 4 is
 // about the tokens of English and code); printed so docs/NATURAL_LANGUAGE.md can quote it.
 TEST(LlmPrompt, ThePromptStaysSmall) {

@@ -560,7 +560,7 @@
     state.lead = i;
     const L = lead();
     state.frame = old && state.align ? frameAt(L, t) : Math.min(L.frames - 1, Math.floor(state.frame));
-    if (pendingSeek !== null) state.frame = clampFrame(L, pendingSeek);
+    if (pendingSeek !== null && switching > 0) state.frame = clampFrame(L, pendingSeek);  // only while switching
     staticTimeline = null;
     shownText = '';
     dirty = true;

@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional, Sequence, Union
 import numpy as np
 
 from . import _arrays, _lib
-from ._errors import MeoError, error_for
+from ._errors import InvalidArgumentError, MeoError, error_for
 
 __all__ = ["MeoError", "check", "Handle", "MotionHandle", "ModelHandle", "TranslatorHandle"]
 
@@ -302,7 +302,10 @@ def set_llm_numbers(opts: Any, temperature: Optional[float], timeout: Optional[f
     if max_tokens is not None:
         opts.llm_max_tokens = int(max_tokens)
     if seed is not None:
-        opts.llm_seed = int(seed)
+        seed = int(seed)
+        if not 0 <= seed < 2**63:
+            raise InvalidArgumentError(f"llm seed must be between 0 and 2**63 - 1, got {seed}")
+        opts.llm_seed = seed
 
 
 def translator_create(kind: str, base_url: Optional[str] = None, model: Optional[str] = None,
