@@ -15,7 +15,7 @@ meo_headers_hash(meo_cli_abi_hash "${MEO_MODULE_ABI_HASH}" ${CMAKE_CURRENT_SOURC
 set(MEO_CLI_MODULE_ABI "meo-cli-module/1 meo-${PROJECT_VERSION} ${meo_cli_abi_hash}")
 
 add_executable(meo_cli main.cpp cmd_info.cpp cmd_convert.cpp cmd_run.cpp cmd_query.cpp cmd_edit.cpp cmd_dataset.cpp
-                       cmd_inbetween.cpp cmd_train.cpp cmd_doctor.cpp commands.cpp cli_modules.cpp)
+                       cmd_inbetween.cpp cmd_train.cpp cmd_doctor.cpp commands.cpp cli_modules.cpp heap_pages.cpp)
 set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
                                          ENABLE_EXPORTS ON)
 target_compile_definitions(meo_cli PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"")

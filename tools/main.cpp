@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "heap_pages.hpp"
 #include "meo/core/io/file_output.hpp"
 #include "meo/meo_common.h"
 
@@ -35,7 +36,10 @@ int main(int argc, char** argv) {
     std::printf("meo %s\n", MEO_VERSION_STRING);
     return 0;
   }
-  if (const Command* c = find_command(cmd)) return run_command(*c, argc - 2, argv + 2);
+  if (const Command* c = find_command(cmd)) {
+    keep_heap_on_huge_pages();
+    return run_command(*c, argc - 2, argv + 2);
+  }
   std::fprintf(stderr, "meo: unknown command '%s'\n\n", cmd.c_str());
   print_command_list(stderr);
   return 2;
