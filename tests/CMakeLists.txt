@@ -20,6 +20,80 @@ function(meo_add_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
+# Which tests cover each source file of src/ and capi/ without a test of its own name (<stem>_test.*):
+# one line per file, "# covers PATH: TEST...", each TEST a ctest name registered in tests/ (checked by
+# tests/docs/test_map_test.py, ctest test_map).
+# covers capi/common.cpp: capi_test
+# covers capi/limits.cpp: limits_capi_test
+# covers capi/model.cpp: model_capi_test llm_capi_test
+# covers capi/self_location.cpp: model_capi_test
+# covers src/core/bvh/bvh_layout.cpp: gltf_hostile_test bvh_roundtrip_test
+# covers src/core/bvh/bvh_writer.cpp: bvh_roundtrip_test bvh_reader_test
+# covers src/core/engine/anatomy.cpp: anatomy_planes_test
+# covers src/core/engine/constraints.cpp: engine_guarantees_test diffusion_infiller_test
+# covers src/core/engine/edit_report.cpp: paraphrase_test session_capi_test
+# covers src/core/engine/engine.cpp: engine_guarantees_test engine_combinations_test
+# covers src/core/engine/foot_cleanup.cpp: engine_guarantees_test
+# covers src/core/engine/operators.cpp: engine_guarantees_test reach_test
+# covers src/core/engine/pose_editor.cpp: reach_test
+# covers src/core/engine/spline_infiller.cpp: inbetween_test
+# covers src/core/engine/time_resolver.cpp: occurrence_test
+# covers src/core/engine/time_warp.cpp: engine_guarantees_test
+# covers src/core/gltf/gltf_accessor.cpp: gltf_roundtrip_test gltf_hostile_test
+# covers src/core/gltf/gltf_load.cpp: gltf_roundtrip_test gltf_hostile_test
+# covers src/core/gltf/gltf_reader.cpp: gltf_roundtrip_test gltf_hostile_test
+# covers src/core/gltf/gltf_sampling.cpp: gltf_roundtrip_test gltf_hostile_test
+# covers src/core/gltf/gltf_writer.cpp: gltf_roundtrip_test gltf_template_test
+# covers src/core/gltf/tinygltf_impl.cpp: gltf_roundtrip_test
+# covers src/core/io/motion_file.cpp: gltf_roundtrip_test load_options_test
+# covers src/core/limits.cpp: limits_env_test hostile_input_test
+# covers src/core/log.cpp: limits_env_test
+# covers src/core/metrics/fidelity.cpp: jump_test session_test engine_guarantees_test
+# covers src/core/metrics/plausibility.cpp: engine_combinations_test
+# covers src/core/module_loader.cpp: model_capi_missing_module model_capi_stale_module fbx_reader_test
+# covers src/core/motion_build.cpp: motion_arrays_test
+# covers src/core/program/parser.cpp: program_test typed_program_test
+# covers src/core/program/printer.cpp: program_test
+# covers src/core/program/program_json.cpp: program_test
+# covers src/core/program/tokenizer.cpp: program_test
+# covers src/core/program/validator.cpp: typed_program_test
+# covers src/core/program/vocabulary.cpp: typed_program_test program_grammar_test
+# covers src/core/resample.cpp: motion_test
+# covers src/core/rig/canonical_body.cpp: retarget_test rig_map_test dataset_test
+# covers src/core/skeleton.cpp: motion_test bvh_reader_test
+# covers src/diffusion/diffusion_module.cpp: diffusion_infiller_test model_capi_test
+# covers src/diffusion/diffusion_module_loader.cpp: diffusion_infiller_test model_capi_missing_module model_capi_stale_module
+# covers src/diffusion/gap_sample.cpp: residual_inbetweener_test
+# covers src/diffusion/infiller_choice.cpp: diffusion_infiller_test
+# covers src/diffusion/overlay.cpp: diffusion_infiller_test residual_inbetweener_test
+# covers src/diffusion/residual_infiller.cpp: residual_inbetweener_test
+# covers src/diffusion/sidecar.cpp: model_file_test
+# covers src/fbx/assimp_reader.cpp: fbx_reader_test fbx_hostile_test
+# covers src/fbx/big_stack.cpp: fbx_hostile_test
+# covers src/fbx/fbx_ascii_walk.cpp: fbx_hostile_test
+# covers src/fbx/fbx_binary_walk.cpp: fbx_hostile_test
+# covers src/fbx/fbx_module.cpp: fbx_reader_test fbx_hostile_test
+# covers src/fbx/fbx_prescan.cpp: fbx_hostile_test fbx_reader_test
+# covers src/llm/llm_module.cpp: llm_capi_test model_capi_test
+# covers src/llm/llm_module_loader.cpp: model_capi_test model_capi_missing_module llm_capi_test
+# covers src/llm/nlp/concepts.cpp: notes_reader_test
+# covers src/llm/nlp/dl.cpp: notes_reader_test
+# covers src/llm/nlp/hunspell_lib.cpp: notes_reader_test rule_translator_test
+# covers src/llm/nlp/lexicon.cpp: notes_reader_test
+# covers src/llm/nlp/stemmer_lib.cpp: notes_reader_test
+# covers src/llm/nlp/wordnet.cpp: notes_reader_test
+# covers src/llm/notes_clauses.cpp: paraphrase_test
+# covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
+# covers src/llm/notes_refusal.cpp: notes_reader_test
+# covers src/llm/notes_tokens.cpp: notes_reader_test
+# covers src/llm/program_schema.cpp: reply_reader_test
+# covers src/llm/prompt.cpp: notes_reader_test llm_translator_test
+# covers src/llm/rule_emit.cpp: rule_translator_test
+# covers src/llm/rule_explain.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_followups.cpp: paraphrase_test rule_translator_test
+# covers src/llm/rule_phases.cpp: rule_translator_test notes_reader_test
+# covers src/llm/rule_words.cpp: notes_reader_test rule_translator_test
+
 meo_add_test(rotation_test LABELS unit SOURCES core/math/rotation_test.cpp)
 meo_add_test(motion_test LABELS unit SOURCES core/motion_test.cpp)
 meo_add_test(bvh_reader_test LABELS unit SOURCES core/bvh/bvh_reader_test.cpp)
@@ -139,6 +213,11 @@ endif()
 # Every docs section the tree cites by name is a heading of that page (tests/docs/doc_refs_test.py).
 add_test(NAME doc_refs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_refs_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(doc_refs PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "doc refs: ok"
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# Every source file of src/ and capi/ has a test of its name or a "# covers" line above naming
+# registered tests (tests/docs/test_map_test.py).
+add_test(NAME test_map COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_map_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_map PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "test map: ok"
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # The MEO engine.
