@@ -21,6 +21,7 @@
 #include "meo/core/rig/rig_map.hpp"
 #include "meo/diffusion/diffusion_module.hpp"
 #include "meo/llm/llm_module.hpp"
+#include "meo/llm/rule_translator.hpp"
 #include "meo/meo_common.h"
 
 namespace meo::cli {
@@ -228,6 +229,24 @@ void check_llm_settings(Report* r) {
 }
 
 // A program named by `variable` when set, else the first of `names` on $PATH; "" when none.
+// The notes reader's language libraries, opened as the first note would open them.
+void check_language_libraries(Report* r) {
+  const llm::LanguageLibraries l = llm::probe_language_libraries();
+  const std::string off = env("MEO_NLP") == "off" ? " (MEO_NLP=off turns them off)" : "";
+  const char* needed = "reading notes: misspellings, inflections and words outside meo's lists";
+  const auto check = [&](const char* part, bool ok, const std::string& what, const char* package) {
+    if (ok) {
+      found(part, what + ": for " + needed);
+    } else {
+      missing(r, part, what + " not loaded" + off + "; needed for " + needed + " (without it that piece is left out)",
+              std::string("apt-get install ") + package + " (scripts/setup.sh)");
+    }
+  };
+  check("hunspell", l.hunspell, "libhunspell-1.7.so.0 with the en_US dictionary", "libhunspell-1.7-0 hunspell-en-us");
+  check("Snowball", l.snowball, "libstemmer.so.0d (English)", "libstemmer0d");
+  check("WordNet", l.wordnet, "WordNet 3.0 in /usr/share/wordnet", "wordnet-base");
+}
+
 std::string find_program(const char* variable, const std::vector<std::string>& names) {
   if (!env(variable).empty()) return executable(env(variable)) ? env(variable) : "";
   for (const std::string& n : names) {
@@ -282,6 +301,7 @@ int cmd_doctor(int argc, char** argv) {
   check_model(&r);
   check_rig_maps(&r, args.get("rig"));
   check_llm_settings(&r);
+  check_language_libraries(&r);
   check_optional(&r);
   std::printf(
       "\n%d missing, %d broken. meo info, convert, edit, run and query on BVH and glTF need none of the\n"

@@ -1551,4 +1551,12 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
   return t;
 }
 
+LanguageLibraries probe_language_libraries() {
+  LanguageLibraries l;
+  l.hunspell = nlp::speller_ready(detail::grammar_words());
+  l.snowball = nlp::stemmer_ready();
+  l.wordnet = nlp::wordnet_ready();
+  return l;
+}
+
 }  // namespace meo::llm

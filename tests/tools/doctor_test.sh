@@ -43,6 +43,21 @@ for m in fbx:FBX llm:LLM diffusion:diffusion; do
 done
 if [ -f "$lib/libmeo_diffusion.so" ]; then has '^found    diffusion model ' "the source tree's model"; fi
 
+# The notes reader's language libraries: found where their packages are (scripts/setup.sh installs
+# them), and each missing, with its package, under MEO_NLP=off.
+if [ -f /usr/share/wordnet/data.noun ]; then
+  has '^found    WordNet +WordNet 3.0 in /usr/share/wordnet: for reading notes' "WordNet"
+fi
+if [ -f /usr/share/hunspell/en_US.dic ] && ls /usr/lib/*/libhunspell-1.7.so.0 >/dev/null 2>&1; then
+  has '^found    hunspell +libhunspell-1.7.so.0 with the en_US dictionary: for reading notes' "hunspell"
+fi
+doctor PATH=/nonexistent MEO_NLP=off
+[ "$rc" = 0 ] || fail "doctor with MEO_NLP=off exited $rc"
+has '^missing  hunspell +.* not loaded \(MEO_NLP=off turns them off\); needed for reading notes' "hunspell off"
+has 'fix: apt-get install libhunspell-1.7-0 hunspell-en-us \(scripts/setup.sh\)' "hunspell's fix"
+has '^missing  Snowball +libstemmer.so.0d \(English\) not loaded' "Snowball off"
+has 'fix: apt-get install wordnet-base \(scripts/setup.sh\)' "WordNet's fix"
+
 # Blender and Chromium found: on PATH, or named by MEO_BLENDER; a MEO_BLENDER that is no program.
 mkdir "$work/bin"
 printf '#!/bin/sh\nexit 0\n' >"$work/bin/blender" && cp "$work/bin/blender" "$work/bin/chromium"

@@ -16,4 +16,14 @@ class RuleTranslator : public Translator {
   Expected<Translation> translate(const TranslationRequest& request) override;
 };
 
+// Which of the notes reader's language libraries load in this process (docs/NATURAL_LANGUAGE.md,
+// "The language libraries"): each is opened as a note would open it. Without one, the reader
+// still works but leaves that piece out (misspellings, inflections, words outside its lists).
+struct LanguageLibraries {
+  bool hunspell = false;  // libhunspell-1.7.so.0 and the en_US dictionary
+  bool snowball = false;  // libstemmer.so.0d
+  bool wordnet = false;   // WordNet 3.0's database files in /usr/share/wordnet
+};
+LanguageLibraries probe_language_libraries();
+
 }  // namespace meo::llm
