@@ -12,6 +12,7 @@ add_library(meo_llm STATIC
   rule_explain.cpp
   rule_phases.cpp
   rule_followups.cpp
+  rule_motion_times.cpp
   notes_tokens.cpp
   notes_clauses.cpp
   notes_refusal.cpp

@@ -24,8 +24,7 @@ bool is_any(const std::string& x, std::initializer_list<const char*> xs) {
   return false;
 }
 
-// What the context says the motion does, as the kind of its main movement.
-enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat };
+}  // namespace
 
 Move main_move(const std::string& context) {
   const Words c = tokenize(context);
@@ -42,8 +41,6 @@ Move main_move(const std::string& context) {
   if (any_of_words(c, {"squats", "squat", "crouches", "sits"})) return Move::kSquat;
   return Move::kNone;
 }
-
-}  // namespace
 
 std::string main_limb(const std::string& context) {
   switch (main_move(context)) {
@@ -182,16 +179,9 @@ bool Reader::read_phase_time(Words* w, When* wh) {
     prep();
     const bool before = from < i && x[from] == "before";
     if (take_off) {
-      const MotionAnalysis an(s_.motion(latest_), s_.body_height());
-      const auto l = an.moment_frame(canonical::kLeftAnkle, "leaves_ground");
-      const auto r = an.moment_frame(canonical::kRightAnkle, "leaves_ground");
-      if (!l.ok() && !r.ok()) continue;
-      const bool left = l.ok() && (!r.ok() || *l >= *r);
-      *wh = When{};
-      wh->kind = When::kJoint;
-      wh->joint = left ? "left_foot" : "right_foot";
-      wh->moment = "leaves_ground";
-      wh->fn = before ? TimeFn::kBeforeJoint : TimeFn::kWhenJoint;
+      const auto t = take_off_time(before);
+      if (!t) continue;
+      *wh = *t;
     } else if (hang) {
       ++to;
       *wh = When{};
@@ -228,6 +218,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
       o.time.moment = "highest";
     }
   }
+  if (place_in_gait(f, ops)) return;
   if (f.when.kind != When::kNone || f.own_time) return;
   const Words& m = f.words;
   const auto degree_in = [](const Words& w) {
@@ -329,11 +320,20 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
 Expected<bool> Reader::emit_arm_swing(const Frame& f, std::vector<Op>* ops) {
   const Words c = tokenize(req_.context);
   const bool gait = has_any(c, {"walks", "walk", "walking", "runs", "run", "running", "jogs", "jogging", "strides"});
+  // The note as said: the negation stage has already turned "don't swing so far" into its opposite.
+  const Words said = tokenize(req_.instruction);
   const bool arms = has_any(raw_, {"arm", "arms"});
-  if (!gait || !arms || !has_any(raw_, {"swing", "swings", "swinging"}) || main_move(req_.context) != Move::kNone)
+  // "less arm", "more arms": in a gait the arms' part is their swing.
+  const bool bare = has_any(said, {"less", "more"}) && std::all_of(said.begin(), said.end(), [](const std::string& x) {
+                      return is_any(x, {"less", "more", "arm", "arms", "the", "his", "her", "a", "bit", "little",
+                                        "lot", "much", "please", "movement", "motion", "action", "way", ","});
+                    });
+  if (!gait || !arms || (!has_any(raw_, {"swing", "swings", "swinging"}) && !bare) ||
+      main_move(req_.context) != Move::kNone)
     return false;
-  const bool less = has_any(raw_, {"less", "not", "dont", "smaller", "too", "never", "shouldnt", "stop", "no"});
-  const bool more = has_any(raw_, {"more", "bigger", "bolder", "further", "wider"});
+  const bool less = has_any(said, {"less", "not", "dont", "smaller", "too", "never", "shouldnt", "stop", "no"}) ||
+                    has_phrase(said, "do not");
+  const bool more = has_any(said, {"more", "bigger", "bolder", "further", "wider"});
   if (less == more) return false;
   const bool left = has(raw_, "left"), right = has(raw_, "right");
   for (const char* side : {"left", "right"}) {

@@ -98,6 +98,10 @@ class Reader {
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_arm_swing(const Frame& f, std::vector<program::Op>* ops);
   Side raise_side();
+  // Times named by what the motion does (rule_motion_times.cpp).
+  std::optional<When> motion_clause_time(const Words& clause, program::TimeFn fn);
+  std::optional<When> take_off_time(bool before);
+  bool place_in_gait(const Frame& f, std::vector<program::Op>* ops);
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
   // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.
   Expected<bool> emit_speed(const Frame& f, std::vector<program::Op>* ops);
@@ -119,10 +123,17 @@ class Reader {
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
   std::optional<PartRef> previous_part_;
+  bool through_motion_ = false;  // "as he runs": the time clause is the whole motion, every cycle
   std::optional<program::TimeExpr> placed_;                     // the phase an earlier clause's change was placed at
   Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
                                                                 // part of the previous clause ("... and lower it")
 };
+
+// What the context says the motion does, as the kind of its main movement (rule_phases.cpp); a
+// walk, run or jog is a gait (rule_motion_times.cpp).
+enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat };
+Move main_move(const std::string& context);
+bool gait_context(const std::string& context);
 
 // The limb of what the context says the motion does ("a person raises the right hand": "hand"; a
 // kick: "foot"; a jump or squat: "hips"), or "" (rule_phases.cpp).

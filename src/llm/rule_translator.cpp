@@ -620,6 +620,7 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
     }
     return wh;
   }
+  if (auto t = motion_clause_time(c, wh.fn)) return *t;  // "when he scoops" (rule_motion_times.cpp)
   return When{};
 }
 
