@@ -17,6 +17,7 @@ add_library(meo_llm STATIC
   notes_clauses.cpp
   notes_refusal.cpp
   notes_negation.cpp
+  notes_props.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp
   nlp/stemmer_lib.cpp

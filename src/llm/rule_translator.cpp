@@ -13,6 +13,7 @@
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
 #include "notes_negation.hpp"
+#include "notes_props.hpp"
 #include "notes_refusal.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
@@ -287,7 +288,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  raw_ = read_negation(read_description(read_tokens(raw_, &notes_), &notes_), &notes_);
+  raw_ = read_negation(read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_), &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
@@ -811,7 +812,15 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);
-  f.also = has_any(f.words, {"too", "also"}) ||
+  // "the right hand too" is also; "too bouncy", "too high" is a degree.
+  bool too = false;
+  for (size_t i = 0; i < f.words.size(); ++i)
+    too = too || (f.words[i] == "too" &&
+                  (i + 1 == f.words.size() ||
+                   !is_any(f.words[i + 1], {"bouncy", "springy", "much", "high", "low", "far", "stiff", "rigid", "big",
+                                            "small", "wide", "narrow", "deep", "shallow", "bent", "straight", "jerky",
+                                            "floaty", "cartoony", "hunched", "upright", "loose", "tight", "heavy"})));
+  f.also = too || has(f.words, "also") ||
            (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
             f.action == Action::kNone);
   f.pronoun = has_any(f.words, {"it", "one", "them"});

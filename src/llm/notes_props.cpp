@@ -1,0 +1,101 @@
+// Props and body words (docs/NATURAL_LANGUAGE.md, "The notes reader"): a held thing is the hand that
+// holds it, a distance to the ground beside a body part is a height, a lean said without a direction
+// leans forward, and a movement a note says is missing is asked for.
+#include "notes_props.hpp"
+
+#include <algorithm>
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+bool is(const std::string& x, std::initializer_list<const char*> ws) {
+  for (const char* w : ws)
+    if (x == w) return true;
+  return false;
+}
+
+bool limb_word(const std::string& x) {
+  return is(x, {"hand", "hands", "arm", "arms", "fist", "fists", "wrist", "wrists", "elbow", "elbows", "side"});
+}
+
+bool determiner(const std::string& x) { return is(x, {"the", "a", "his", "her", "their", "your", "that"}); }
+
+// "the ball", "the basketball" (not "the ball hand"): the hand that holds it. The grammar's own
+// reading of the ball ("bounce the ball", "the ball hand") keeps the word before it.
+void ball_as_hand(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  // "bounce the ball", "the ball bounces": the grammar reads the ball's own bounce.
+  if (std::any_of(x.begin(), x.end(), [](const std::string& y) { return y.rfind("bounc", 0) == 0; })) return;
+  // "the ball in the left hand": the note names the hand itself.
+  if (std::any_of(x.begin(), x.end(), [](const std::string& y) { return limb_word(y); })) return;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (!is(x[i], {"ball", "basketball", "football", "soccerball"}) || !determiner(x[i - 1])) continue;
+    if (i + 1 < x.size() && limb_word(x[i + 1])) continue;
+    if (said) said->push_back("read \"" + x[i - 1] + " " + x[i] + "\" as the hand that holds it");
+    x[i] = "hand";
+  }
+}
+
+// "closer to the ground", "nearer the floor": lower, when the note names what goes lower.
+void ground_distance(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  const bool part = std::any_of(x.begin(), x.end(), [](const std::string& y) {
+    return limb_word(y) || is(y, {"foot", "feet", "knee", "knees", "hips", "head", "body", "leg", "legs"});
+  });
+  if (!part) return;
+  for (size_t i = 0; i + 2 < x.size(); ++i) {
+    if (!is(x[i], {"closer", "nearer"})) continue;
+    size_t k = i + 1;
+    if (x[k] == "to") ++k;
+    if (k < x.size() && x[k] == "the") ++k;
+    if (k >= x.size() || !is(x[k], {"ground", "floor"})) continue;
+    if (said) said->push_back("read \"" + x[i] + " to the " + x[k] + "\" as \"lower\"");
+    x[i] = "lower";
+    x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(k + 1));
+  }
+}
+
+// "the dash has no lean", "his walk has no bounce", "there is no lean": the missing movement, asked
+// for ("lean more"); the subject was the motion, which the edit is on anyway.
+void missing_movement(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 1; i + 1 < x.size(); ++i) {
+    if (x[i] != "no" || !is(x[i - 1], {"has", "have", "had", "with", "theres", "is", "shows"})) continue;
+    if (!is(x[i + 1], {"lean", "bounce", "arch", "spring", "swing"})) continue;
+    size_t from = i - 1;
+    while (from > 0 && !is(x[from - 1], {",", "and", "but"})) --from;
+    const std::string y = x[i + 1];
+    if (said) said->push_back("read \"no " + y + "\" as \"" + y + " more\"");
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i + 2));
+    x.insert(x.begin() + static_cast<long>(from), {y, "more"});
+  }
+}
+
+// "lean more", "more lean": with no direction in the note, a lean goes forward.
+void lean_forward(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  static const std::initializer_list<const char*> kWhere = {
+      "forward", "forwards", "back", "backward", "backwards", "left", "right", "in",       "into",  "over",
+      "away",    "out",      "to",   "towards",  "toward",    "side", "sideways", "against", "on", "onto"};
+  const auto lean = std::find(x.begin(), x.end(), "lean");
+  if (lean == x.end()) return;
+  for (const std::string& y : x)
+    if (is(y, kWhere)) return;
+  if (said) said->push_back("read \"lean\" as \"lean forward\" (no direction said)");
+  x.insert(lean + 1, "forward");
+}
+
+}  // namespace
+
+Words read_props(const Words& words, std::vector<std::string>* said) {
+  Words out = words;
+  ball_as_hand(&out, said);
+  ground_distance(&out, said);
+  missing_movement(&out, said);
+  lean_forward(&out, said);
+  return out;
+}
+
+}  // namespace meo::llm::detail
