@@ -414,6 +414,15 @@ Expected<Translation> Reader::read() {
     }
     ops.insert(ops.end(), o->begin(), o->end());
   }
+  // "pause after each punch": every occurrence is for rotations and translations only
+  // (docs/MEO_LANGUAGE.md, "Repeated moments"); say so instead of writing a program that fails.
+  for (const Op& o : ops) {
+    const bool every = o.time.occurrence == "all" || (o.end && o.end->occurrence == "all");
+    if (every && o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate)
+      return not_understood(
+          "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
+          "interval, so say which one, for example \"the second kick\".");
+  }
   return make(ops, latest_, explain(ops));
 }
 
@@ -1060,6 +1069,10 @@ void Reader::resolve_sides(Frame* f) {
           }
         }
       }
+      // "the standing knee" in a kick: the leg that does not kick, the same kick the times use.
+      const Move move = main_move(req_.context);
+      if (first == Side::kUnknown && move == Move::kKick && leg_part(p.part)) first = action_side(Action::kKick);
+      if (first == Side::kUnknown && move == Move::kPunch && arm_part(p.part)) first = action_side(Action::kPunch);
       if (first == Side::kUnknown) first = motion_side(p.part, "the " + p.word + " that moves most");
       p.side = other(first);
     }

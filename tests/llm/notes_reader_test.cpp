@@ -12,6 +12,7 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_props.hpp"
 #include "notes_tokens.hpp"
 #include "rule_words.hpp"
 
@@ -101,6 +102,62 @@ TEST(NotesReader, BadInputGetsASentenceAndLeavesTheSession) {
     EXPECT_FALSE(e.ok());
     EXPECT_EQ(s->motion_count(), before);
   }
+}
+
+// The props stage: a held ball is the hand, "closer to the ground" beside a part is lower, a lean
+// with no direction goes forward, a missing movement is asked for; the grammar's own words stay.
+TEST(NotesReader, PropsStageReadsHeldThingsAndMissingMovements) {
+  using llm::detail::read_props;
+  using llm::detail::tokenize;
+  std::vector<std::string> said;
+  EXPECT_EQ(read_props(tokenize("dribble the ball lower"), &said), tokenize("dribble the hand lower"));
+  EXPECT_EQ(said.size(), 1u);
+  EXPECT_EQ(read_props(tokenize("the ball hand lower"), nullptr), tokenize("the ball hand lower"));
+  EXPECT_EQ(read_props(tokenize("bounce the ball higher"), nullptr), tokenize("bounce the ball higher"));
+  EXPECT_EQ(read_props(tokenize("the hand closer to the ground"), nullptr), tokenize("the hand lower"));
+  EXPECT_EQ(read_props(tokenize("pin it to the ground"), nullptr), tokenize("pin it to the ground"));
+  EXPECT_EQ(read_props(tokenize("more lean"), nullptr), tokenize("more lean forward"));
+  EXPECT_EQ(read_props(tokenize("lean back more"), nullptr), tokenize("lean back more"));
+  EXPECT_EQ(read_props(tokenize("the dash has no lean"), nullptr), tokenize("lean forward more"));
+}
+
+// Times and sides from the motion: a time clause naming the context's own movement is its phase; in a
+// gait a leg goes higher at its own top every step; "pause after each punch" is refused with a
+// sentence, not an invalid program.
+TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
+  llm::RuleTranslator rules;
+  const auto program_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
+    auto s = Session::from_canonical(c.canonical, c.body_height);
+    EXPECT_TRUE(s.ok());
+    TranslationRequest req{note, ctx, &*s};
+    auto t = rules.translate(req);
+    EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.status().message());
+    return t.ok() ? *t : Translation{};
+  };
+  const test::Clip& scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 0);
+  const auto s = program_of(scoop, "don't fold over so much when he scoops",
+                            "a person bends over, scoops something up, rises and lifts an arm");
+  ASSERT_EQ(s.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(s.program.ops.size(), 1u);
+  EXPECT_EQ(s.program.ops[0].direction, "extend");
+  EXPECT_EQ(s.program.ops[0].time.moment, "lowest");
+  const test::Clip& jog = test::load_clip("jog", "cmu-cc/002_03.bvh", 0, 0);
+  const auto j = program_of(jog, "lift the knees higher as he runs", "a person jogs");
+  ASSERT_EQ(j.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(j.program.ops.size(), 2u);
+  for (const auto& o : j.program.ops) {
+    EXPECT_EQ(o.time.occurrence, "all");
+    EXPECT_EQ(o.time.moment, "highest");
+    EXPECT_EQ(o.time.joint.substr(0, 4), o.joint.substr(0, 4));  // each leg at its own top
+  }
+  const test::Clip& walk = test::load_clip("walk", "cmu-cc/007_07.bvh", 0, 0);
+  const auto w = program_of(walk, "on each step lift the foot higher", "a person walks");
+  ASSERT_EQ(w.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(w.program.ops.size(), 2u);
+  const test::Clip& punch = test::load_clip("punches", "cmu-cc/002_05.bvh", 0, 0);
+  const auto p = program_of(punch, "pause after each punch", "a person punches and strikes");
+  EXPECT_EQ(p.kind, Translation::Kind::kNotUnderstood);
+  EXPECT_NE(p.message.find("every occurrence"), std::string::npos) << p.message;
 }
 
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
