@@ -108,6 +108,12 @@ Expected<bool> Reader::emit_posture(const Frame& f, std::vector<Op>* ops) {
        has_any(m, {"planted", "still", "place", "ground", "floor", "down", "fixed", "there", "stationary", "steady"}) ||
        has(m, "plant"));
   if (!keep || !still) return false;
+  // "keep the right hand steady in front of his chest": the place is the relation; steady says how.
+  const bool placed = parts.size() >= 2 && parts[1].part != Part::kGround && !pin_verb &&
+                      has_any(m, {"steady", "still", "stable"}) &&
+                      (has_phrase(m, "in front of") || has_any(m, {"above", "below", "behind", "beside", "by"}) ||
+                       has_phrase(m, "next to"));
+  if (placed) return false;
   if (parts.empty() || parts[0].part == Part::kWaist || has_phrase(m, "stay in place")) {
     Op o = op(OpKind::kFixJoint, "waist", "");
     o.target = "in_place";
