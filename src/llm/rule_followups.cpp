@@ -126,4 +126,18 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   return make(p.ops, load, "the last edit with the direction " + word + ", applied to " + p.load);
 }
 
+// "kick higher", "now faster", "a bit lower": a change of direction follows the last edit that moved a
+// part, not a speed change made after it.
+std::optional<program::Program> Reader::last_moving_program() const {
+  for (int i = latest_; i >= 1; i = s_.entry(i).loaded_from) {
+    const SessionEntry& e = s_.entry(i);
+    if (e.program.empty()) continue;
+    auto p = program::parse_program(e.program);
+    if (!p.ok()) continue;
+    for (const Op& o : p->ops)
+      if (o.kind == OpKind::kTranslate || o.kind == OpKind::kRotate) return *p;
+  }
+  return std::nullopt;
+}
+
 }  // namespace meo::llm::detail
