@@ -135,4 +135,21 @@ bool Reader::place_in_gait(const Frame& f, std::vector<Op>* ops) {
   return true;
 }
 
+// "knees higher", "arms up more" on a jump, said with no time: at the top of the jump, where the
+// body is in the air (waist highest); a part lowered or a crouch keeps the grammar's reading.
+bool Reader::place_in_jump(const Frame& f, std::vector<Op>* ops) {
+  if (main_move(req_.context) != Move::kJump || ops->empty() || f.when.kind != When::kNone || f.own_time) return false;
+  if (!has_any(raw_, {"higher", "high", "more", "further", "up", "tighter"})) return false;
+  for (const Op& o : *ops) {
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return false;
+    const bool arm = o.kind == OpKind::kTranslate && o.direction == "up" && o.joint.find("hand") != std::string::npos;
+    const bool shoulder = o.kind == OpKind::kRotate && o.direction == "flex" && o.joint.find("shoulder") != std::string::npos;
+    if (!raises_leg(o) && !arm && !shoulder) return false;
+  }
+  for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, "waist", "highest");
+  placed_ = ops->front().time;
+  notes_.push_back("the change is at the top of the jump (waist highest), where the body is in the air");
+  return true;
+}
+
 }  // namespace meo::llm::detail

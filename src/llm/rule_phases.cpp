@@ -218,7 +218,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
       o.time.moment = "highest";
     }
   }
-  if (place_in_gait(f, ops)) return;
+  if (place_in_gait(f, ops) || place_in_jump(f, ops)) return;
   if (f.when.kind != When::kNone || f.own_time) return;
   const Words& m = f.words;
   const auto degree_in = [](const Words& w) {

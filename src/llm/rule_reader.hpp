@@ -103,6 +103,7 @@ class Reader {
   std::optional<When> motion_clause_time(const Words& clause, program::TimeFn fn);
   std::optional<When> take_off_time(bool before);
   bool place_in_gait(const Frame& f, std::vector<program::Op>* ops);
+  bool place_in_jump(const Frame& f, std::vector<program::Op>* ops);
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
   // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.
   Expected<bool> emit_speed(const Frame& f, std::vector<program::Op>* ops);
