@@ -77,8 +77,8 @@ void missing_movement(Words* w, std::vector<std::string>* said) {
 void lean_forward(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   static const std::initializer_list<const char*> kWhere = {
-      "forward", "forwards", "back", "backward", "backwards", "left", "right", "in",       "into",  "over",
-      "away",    "out",      "to",   "towards",  "toward",    "side", "sideways", "against", "on", "onto"};
+      "forward", "forwards", "back", "backward", "backwards", "left", "right",    "in",      "into", "over",
+      "away",    "out",      "to",   "towards",  "toward",    "side", "sideways", "against", "on",   "onto"};
   const auto lean = std::find(x.begin(), x.end(), "lean");
   if (lean == x.end()) return;
   for (const std::string& y : x)

@@ -22,7 +22,7 @@ bool is_any(const std::string& x, std::initializer_list<const char*> xs) {
   return false;
 }
 
-const std::initializer_list<const char*> kGait = {"walks", "walk", "walking", "runs",    "run",    "running", "jogs",
+const std::initializer_list<const char*> kGait = {"walks", "walk",    "walking", "runs",   "run",     "running", "jogs",
                                                   "jog",   "jogging", "strides", "stride", "marches", "march"};
 
 // The joint whose top is a leg joint's top in a gait: the knee for the hip and knee, the foot for the foot.
@@ -36,8 +36,8 @@ bool raises_leg(const Op& o) {
   const bool sided = o.joint.rfind("left_", 0) == 0 || o.joint.rfind("right_", 0) == 0;
   if (!sided) return false;
   if (o.kind == OpKind::kRotate)
-    return o.direction == "flex" && (o.joint.find("hip") != std::string::npos ||
-                                     o.joint.find("knee") != std::string::npos);
+    return o.direction == "flex" &&
+           (o.joint.find("hip") != std::string::npos || o.joint.find("knee") != std::string::npos);
   return o.kind == OpKind::kTranslate && o.direction == "up" &&
          (o.joint.find("foot") != std::string::npos || o.joint.find("knee") != std::string::npos);
 }
@@ -143,7 +143,8 @@ bool Reader::place_in_jump(const Frame& f, std::vector<Op>* ops) {
   for (const Op& o : *ops) {
     if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return false;
     const bool arm = o.kind == OpKind::kTranslate && o.direction == "up" && o.joint.find("hand") != std::string::npos;
-    const bool shoulder = o.kind == OpKind::kRotate && o.direction == "flex" && o.joint.find("shoulder") != std::string::npos;
+    const bool shoulder =
+        o.kind == OpKind::kRotate && o.direction == "flex" && o.joint.find("shoulder") != std::string::npos;
     if (!raises_leg(o) && !arm && !shoulder) return false;
   }
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, "waist", "highest");
