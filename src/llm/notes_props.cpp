@@ -87,10 +87,34 @@ void lean_forward(Words* w, std::vector<std::string>* said) {
   x.insert(lean + 1, "forward");
 }
 
+// "the sword never gets above his head", "the hand doesn't reach the head": at its highest the part
+// stays short of the target, so it goes higher there ("the hand higher when the hand is highest").
+void short_reach(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 1; i + 2 < x.size(); ++i) {
+    if (!is(x[i], {"never", "doesnt", "dont", "cant", "not", "wont"})) continue;
+    if (!is(x[i + 1], {"gets", "get", "goes", "go", "reaches", "reach", "comes", "come", "rises", "rise"})) continue;
+    const bool past = is(x[i + 2], {"above", "over", "past"}) || (x[i + 1].rfind("reach", 0) == 0);
+    if (!past) continue;
+    Words subject(x.begin(), x.begin() + static_cast<long>(i));
+    if (subject.empty() || !determiner(subject[0])) return;
+    Words out = subject;
+    out.push_back("higher");
+    out.push_back("when");
+    out.insert(out.end(), subject.begin(), subject.end());
+    out.push_back("is");
+    out.push_back("highest");
+    if (said) said->push_back("read \"" + x[i] + " " + x[i + 1] + " " + x[i + 2] + "\" as higher at its highest");
+    x = out;
+    return;
+  }
+}
+
 }  // namespace
 
 Words read_props(const Words& words, std::vector<std::string>* said) {
   Words out = words;
+  short_reach(&out, said);
   ball_as_hand(&out, said);
   ground_distance(&out, said);
   missing_movement(&out, said);

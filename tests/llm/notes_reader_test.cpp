@@ -119,6 +119,10 @@ TEST(NotesReader, PropsStageReadsHeldThingsAndMissingMovements) {
   EXPECT_EQ(read_props(tokenize("more lean"), nullptr), tokenize("more lean forward"));
   EXPECT_EQ(read_props(tokenize("lean back more"), nullptr), tokenize("lean back more"));
   EXPECT_EQ(read_props(tokenize("the dash has no lean"), nullptr), tokenize("lean forward more"));
+  EXPECT_EQ(read_props(tokenize("the hand never gets above his head"), nullptr),
+            tokenize("the hand higher when the hand is highest"));
+  EXPECT_EQ(read_props(tokenize("never lift the hand above the head"), nullptr),
+            tokenize("never lift the hand above the head"));
 }
 
 // Times and sides from the motion: a time clause naming the context's own movement is its phase; in a
