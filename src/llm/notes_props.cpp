@@ -110,11 +110,37 @@ void short_reach(Words* w, std::vector<std::string>* said) {
   }
 }
 
+// "stretch the legs", "stretch up": the stretch of a joint is its straightening, of the body
+// standing taller; "stretch the arms out" keeps its direction, "stretch it out" is a duration.
+void stretch(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if (!is(x[i], {"stretch", "stretches"})) continue;
+    if (x[i + 1] == "up" || (x[i + 1] == "tall" || x[i + 1] == "taller")) {
+      if (said) said->push_back("read \"stretch " + x[i + 1] + "\" as \"stand taller\"");
+      x[i] = "stand";
+      x[i + 1] = "taller";
+      if (i + 2 < x.size() && is(x[i + 2], {"tall", "taller"})) x.erase(x.begin() + static_cast<long>(i + 2));
+      continue;
+    }
+    size_t k = i + 1;
+    if (determiner(x[k]) && k + 1 < x.size()) ++k;
+    const bool joint = is(x[k], {"leg", "legs", "knee", "knees", "elbow", "elbows", "arm", "arms", "back", "spine"});
+    const bool direction = std::any_of(x.begin() + static_cast<long>(k), x.end(), [](const std::string& y) {
+      return is(y, {"out", "up", "down", "forward", "back", "outward", "apart", "wide", "wider", "over", "above"});
+    });
+    if (!joint || (direction && x[k] != "back")) continue;
+    if (said) said->push_back("read \"" + x[i] + "\" as \"straighten\"");
+    x[i] = "straighten";
+  }
+}
+
 }  // namespace
 
 Words read_props(const Words& words, std::vector<std::string>* said) {
   Words out = words;
   short_reach(&out, said);
+  stretch(&out, said);
   ball_as_hand(&out, said);
   ground_distance(&out, said);
   missing_movement(&out, said);

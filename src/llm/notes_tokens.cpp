@@ -167,6 +167,9 @@ std::string corrected(const std::string& x) {
 std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
   static const std::pair<const char*, const char*> kPhrases[] = {{"curl forward", "hunch"},
                                                                  {"curl over", "hunch"},
+                                                                 {"curl up", "hunch"},
+                                                                 {"tuck the elbows", "arms in"},
+                                                                 {"tuck his elbows", "arms in"},
                                                                  {"round forward", "hunch"},
                                                                  {"tuck up", "tuck the knees"},
                                                                  {"tuck in", "tuck the knees"},

@@ -121,6 +121,9 @@ TEST(NotesReader, PropsStageReadsHeldThingsAndMissingMovements) {
   EXPECT_EQ(read_props(tokenize("the dash has no lean"), nullptr), tokenize("lean forward more"));
   EXPECT_EQ(read_props(tokenize("the hand never gets above his head"), nullptr),
             tokenize("the hand higher when the hand is highest"));
+  EXPECT_EQ(read_props(tokenize("stretch the legs"), nullptr), tokenize("straighten the legs"));
+  EXPECT_EQ(read_props(tokenize("stretch up tall"), nullptr), tokenize("stand taller"));
+  EXPECT_EQ(read_props(tokenize("stretch the arms out"), nullptr), tokenize("stretch the arms out"));
   EXPECT_EQ(read_props(tokenize("never lift the hand above the head"), nullptr),
             tokenize("never lift the hand above the head"));
 }
