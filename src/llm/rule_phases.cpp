@@ -194,10 +194,13 @@ bool Reader::read_phase_time(Words* w, When* wh) {
         to += (to + 2 < x.size() && x[to + 1] == "the") ? 3 : 2;  // "from the kick"
         to = std::min(to, x.size());
       }
-      const auto p = motion_phase(true);
+      // A bow or squat has a bottom, not a top: its way down is before the bottom, its way up after.
+      const auto top = motion_phase(true);
+      const auto p = top || !way ? top : motion_phase(false);
       if (!p) continue;
       *wh = *p;
-      if (way) wh->fn = x[i + 1] == "up" ? TimeFn::kBeforeJoint : TimeFn::kAfterJoint;
+      const bool up = way && x[i + 1] == "up";
+      if (way) wh->fn = (up == static_cast<bool>(top)) ? TimeFn::kBeforeJoint : TimeFn::kAfterJoint;
     }
     x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return true;

@@ -677,9 +677,9 @@ int unusable_rows(const std::vector<Row>& rows) {
 // Fidelity-Auto end to end train 119/159 = 74.8%, held-out 113/163 = 69.3%.
 // Notes reader: train 144/166 = 86.7%, held-out 112/174 = 64.4%; Fidelity-Auto train 149/159 =
 // 93.7%, held-out 141/163 = 86.5%.
-// With the props stage and the motion's own times: train 154/166 = 92.8%, held-out 118/174 = 67.8%;
+// With the props stage and the motion's own times: train 154/166 = 92.8%, held-out 119/174 = 68.4%;
 // Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
-constexpr double kNotesHeldOutAccuracyFloor = 67;
+constexpr double kNotesHeldOutAccuracyFloor = 68;
 constexpr double kNotesHeldOutFidelityFloor = 89;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
