@@ -328,8 +328,8 @@ Expected<bool> Reader::emit_arm_swing(const Frame& f, std::vector<Op>* ops) {
   const bool arms = has_any(raw_, {"arm", "arms"});
   // "less arm", "more arms": in a gait the arms' part is their swing.
   const bool bare = has_any(said, {"less", "more"}) && std::all_of(said.begin(), said.end(), [](const std::string& x) {
-                      return is_any(x, {"less", "more", "arm", "arms", "the", "his", "her", "a", "bit", "little",
-                                        "lot", "much", "please", "movement", "motion", "action", "way", ","});
+                      return is_any(x, {"less", "more", "arm", "arms", "the", "his", "her", "a", "bit", "little", "lot",
+                                        "much", "please", "movement", "motion", "action", "way", ","});
                     });
   if (!gait || !arms || (!has_any(raw_, {"swing", "swings", "swinging"}) && !bare) ||
       main_move(req_.context) != Move::kNone)

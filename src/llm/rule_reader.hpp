@@ -125,8 +125,8 @@ class Reader {
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
   std::optional<PartRef> previous_part_;
-  bool through_motion_ = false;  // "as he runs": the time clause is the whole motion, every cycle
-  std::optional<program::TimeExpr> placed_;                     // the phase an earlier clause's change was placed at
+  bool through_motion_ = false;              // "as he runs": the time clause is the whole motion, every cycle
+  std::optional<program::TimeExpr> placed_;  // the phase an earlier clause's change was placed at
   Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
                                                                 // part of the previous clause ("... and lower it")
 };
