@@ -127,17 +127,20 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
 }
 
 // "kick higher", "now faster", "a bit lower": a change of direction follows the last edit that moved a
-// part, not a speed change made after it.
-std::optional<program::Program> Reader::last_moving_program() const {
+// part (`last` when it did), not a speed change made after it.
+program::Program Reader::last_moving_program(const program::Program& last) const {
+  const auto moves = [](const program::Program& p) {
+    return std::any_of(p.ops.begin(), p.ops.end(),
+                       [](const Op& o) { return o.kind == OpKind::kTranslate || o.kind == OpKind::kRotate; });
+  };
+  if (moves(last)) return last;
   for (int i = latest_; i >= 1; i = s_.entry(i).loaded_from) {
     const SessionEntry& e = s_.entry(i);
     if (e.program.empty()) continue;
     auto p = program::parse_program(e.program);
-    if (!p.ok()) continue;
-    for (const Op& o : p->ops)
-      if (o.kind == OpKind::kTranslate || o.kind == OpKind::kRotate) return *p;
+    if (p.ok() && moves(*p)) return *p;
   }
-  return std::nullopt;
+  return last;
 }
 
 }  // namespace meo::llm::detail

@@ -82,7 +82,7 @@ class Reader {
   std::optional<Translation> read_rotation_back(const std::optional<program::Program>& last);
   std::optional<Translation> read_less(const std::optional<program::Program>& last);
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
-  std::optional<program::Program> last_moving_program() const;  // rule_followups.cpp
+  program::Program last_moving_program(const program::Program& last) const;  // rule_followups.cpp
   Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
   // Side and moment resolution.
   Expected<std::pair<std::string, std::string>> action_moment(Action a);

@@ -1271,12 +1271,7 @@ std::optional<Translation> Reader::read_meta() {
     for (const auto& [word, d] : kDir) {
       if (has(w_, word)) dir = d;
     }
-    const bool moves = std::any_of(p.ops.begin(), p.ops.end(), [](const Op& o) {
-      return o.kind == OpKind::kTranslate || o.kind == OpKind::kRotate;
-    });
-    if (!dir.empty() && !moves) {
-      if (auto m = last_moving_program()) p = *m;
-    }
+    if (!dir.empty()) p = last_moving_program(p);
     for (Op& op : p.ops) {
       if (amount != "normal") op.amount = amount;
       if (has(w_, "even")) op.amount = "a_lot";
