@@ -12,10 +12,12 @@ add_library(meo_llm STATIC
   rule_explain.cpp
   rule_phases.cpp
   rule_followups.cpp
+  rule_motion_times.cpp
   notes_tokens.cpp
   notes_clauses.cpp
   notes_refusal.cpp
   notes_negation.cpp
+  notes_props.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp
   nlp/stemmer_lib.cpp

@@ -126,4 +126,21 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   return make(p.ops, load, "the last edit with the direction " + word + ", applied to " + p.load);
 }
 
+// "kick higher", "now faster", "a bit lower": a change of direction follows the last edit that moved a
+// part (`last` when it did), not a speed change made after it.
+program::Program Reader::last_moving_program(const program::Program& last) const {
+  const auto moves = [](const program::Program& p) {
+    return std::any_of(p.ops.begin(), p.ops.end(),
+                       [](const Op& o) { return o.kind == OpKind::kTranslate || o.kind == OpKind::kRotate; });
+  };
+  if (moves(last)) return last;
+  for (int i = latest_; i >= 1; i = s_.entry(i).loaded_from) {
+    const SessionEntry& e = s_.entry(i);
+    if (e.program.empty()) continue;
+    auto p = program::parse_program(e.program);
+    if (p.ok() && moves(*p)) return *p;
+  }
+  return last;
+}
+
 }  // namespace meo::llm::detail

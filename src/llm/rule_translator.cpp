@@ -13,6 +13,7 @@
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
 #include "notes_negation.hpp"
+#include "notes_props.hpp"
 #include "notes_refusal.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
@@ -287,7 +288,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  raw_ = read_negation(read_description(read_tokens(raw_, &notes_), &notes_), &notes_);
+  raw_ = read_negation(read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_), &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
@@ -412,6 +413,15 @@ Expected<Translation> Reader::read() {
                             "\" picks out: the edit has no kick, punch, jump or step to count.");
     }
     ops.insert(ops.end(), o->begin(), o->end());
+  }
+  // "pause after each punch": every occurrence is for rotations and translations only
+  // (docs/MEO_LANGUAGE.md, "Repeated moments"); say so instead of writing a program that fails.
+  for (const Op& o : ops) {
+    const bool every = o.time.occurrence == "all" || (o.end && o.end->occurrence == "all");
+    if (every && o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate)
+      return not_understood(
+          "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
+          "interval, so say which one, for example \"the second kick\".");
   }
   return make(ops, latest_, explain(ops));
 }
@@ -620,6 +630,7 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
     }
     return wh;
   }
+  if (auto t = motion_clause_time(c, wh.fn)) return *t;  // "when he scoops" (rule_motion_times.cpp)
   return When{};
 }
 
@@ -810,7 +821,16 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);
-  f.also = has_any(f.words, {"too", "also"}) ||
+  // "the right hand too" is also; "too bouncy", "too high" is a degree.
+  bool too = false;
+  for (size_t i = 0; i < f.words.size(); ++i)
+    too = too || (f.words[i] == "too" &&
+                  (i + 1 == f.words.size() ||
+                   !is_any(f.words[i + 1],
+                           {"bouncy", "springy", "much",     "high",    "low",     "far",     "stiff", "rigid",
+                            "big",    "small",   "wide",     "narrow",  "deep",    "shallow", "bent",  "straight",
+                            "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"})));
+  f.also = too || has(f.words, "also") ||
            (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
             f.action == Action::kNone);
   f.pronoun = has_any(f.words, {"it", "one", "them"});
@@ -1050,6 +1070,10 @@ void Reader::resolve_sides(Frame* f) {
           }
         }
       }
+      // "the standing knee" in a kick: the leg that does not kick, the same kick the times use.
+      const Move move = main_move(req_.context);
+      if (first == Side::kUnknown && move == Move::kKick && leg_part(p.part)) first = action_side(Action::kKick);
+      if (first == Side::kUnknown && move == Move::kPunch && arm_part(p.part)) first = action_side(Action::kPunch);
       if (first == Side::kUnknown) first = motion_side(p.part, "the " + p.word + " that moves most");
       p.side = other(first);
     }
@@ -1247,6 +1271,7 @@ std::optional<Translation> Reader::read_meta() {
     for (const auto& [word, d] : kDir) {
       if (has(w_, word)) dir = d;
     }
+    if (!dir.empty()) p = last_moving_program(p);
     for (Op& op : p.ops) {
       if (amount != "normal") op.amount = amount;
       if (has(w_, "even")) op.amount = "a_lot";
