@@ -84,6 +84,7 @@ endfunction()
 # covers src/llm/nlp/wordnet.cpp: notes_reader_test
 # covers src/llm/notes_clauses.cpp: paraphrase_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
+# covers src/llm/notes_props.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test
 # covers src/llm/notes_tokens.cpp: notes_reader_test
 # covers src/llm/program_schema.cpp: reply_reader_test
@@ -91,6 +92,7 @@ endfunction()
 # covers src/llm/rule_emit.cpp: rule_translator_test
 # covers src/llm/rule_explain.cpp: rule_translator_test paraphrase_test
 # covers src/llm/rule_followups.cpp: paraphrase_test rule_translator_test
+# covers src/llm/rule_motion_times.cpp: notes_reader_test paraphrase_test
 # covers src/llm/rule_phases.cpp: rule_translator_test notes_reader_test
 # covers src/llm/rule_words.cpp: notes_reader_test rule_translator_test
 
