@@ -19,6 +19,13 @@ bool frame_equal(const Motion& a, const Motion& b, int f) {
   return a.root_translation(f) == b.root_translation(f);
 }
 
+// True when `ankle` is where the source pose has it and turned as it is there (1 um, 1e-6 rad).
+bool already_there(const PoseEditor& pose, int ankle, const WorldPose& source) {
+  const size_t a = static_cast<size_t>(ankle);
+  return (pose.position(ankle) - source.positions[a]).norm() < 1e-6 &&
+         pose.world_rotation(ankle).angularDistance(source.rotations[a]) < 1e-6;
+}
+
 // Pitches the foot up about its ankle, in the vertical plane of the foot, until the toe is at or
 // above `toe_floor` (a foot placed on the floor flattens onto it instead of pointing into it). The
 // ankle stays where its op put it. Returns true when it turned the foot.
@@ -117,6 +124,9 @@ int clean_up_feet(const ConstraintSet& c, const MotionAnalysis& src, Motion* out
         const double weight = 1.0 - static_cast<double>(d) / blend;
         compute_world_pose(*c.source, f, &source_pose);
         PoseEditor pose(out, f);
+        // A foot the edit left where the source had it (an arm raised over a planted leg) is not
+        // solved again: the solve would re-bend a straight leg by its reach margin.
+        if (already_there(pose, ankle, source_pose)) continue;
         const Vec3 target =
             pose.position(ankle) + weight * (source_pose.positions[static_cast<size_t>(ankle)] - pose.position(ankle));
         const Quat foot = pose.world_rotation(ankle).slerp(weight, source_pose.rotations[static_cast<size_t>(ankle)]);

@@ -165,6 +165,31 @@ TEST_F(Guarantees, PlantedFeetStayPlanted) {
   }
 }
 
+// An arm raised over the whole clip leaves both legs as they were (within 1e-9 rad: the infill's
+// renormalising may move a last bit): the foot clean-up does not solve a planted leg again when its
+// foot is where the source had it (a solve would bend a straight leg by its reach margin, up to
+// 1.7 deg on cmu-mb 131_01; hosts that write back only changed bones rely on this).
+TEST_F(Guarantees, AnArmEditLeavesTheLegsAlone) {
+  const test::Clip standing = test::load_clip("standing", "cmu-mb/131_01.bvh", 0, 0);
+  const test::Clip walking = test::load_clip("walking", "cmu-cc/007_01.bvh", 0, 0);
+  const std::vector<const test::Clip*> clips = {&standing, &walking, walk_, kick_};
+  for (const test::Clip* c : clips) {
+    for (const char* calls : {"    do_rotate(\"right_shoulder\", \"flex\", at_global_moment(\"entire_motion\"))\n",
+                              "    do_translate(\"right_hand\", \"up\", at_global_moment(\"start_of_motion\"))\n"}) {
+      const EditResult r = run(*c, calls);
+      int changed_arm = 0;
+      for (int f = 0; f < c->canonical.frame_count(); ++f) {
+        for (int j : {kLeftHip, kRightHip, kLeftKnee, kRightKnee, kLeftAnkle, kRightAnkle, kLeftFoot, kRightFoot}) {
+          ASSERT_LT(r.motion.rotation(f, j).angularDistance(c->canonical.rotation(f, j)), 1e-9)
+              << c->name << ": " << calls << "joint " << j << " frame " << f;
+        }
+        changed_arm += r.motion.rotation(f, kRightShoulder).angularDistance(c->canonical.rotation(f, kRightShoulder)) > 1e-3;
+      }
+      EXPECT_GT(changed_arm, 0) << c->name << ": " << calls << "the edit changed nothing";
+    }
+  }
+}
+
 TEST_F(Guarantees, SpeedChangesTouchOnlyTheirSegment) {
   const test::Clip& c = *walk_;
   const Motion& src = c.canonical;
