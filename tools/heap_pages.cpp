@@ -38,7 +38,15 @@ void keep_heap_on_huge_pages() {
   const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const std::uintptr_t start = (before + kHuge - 1) & ~(kHuge - 1), end = after & ~(kHuge - 1);
   if (grow != nullptr && end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
+  // The freed block goes back to the heap's top, and the next blocks would be carved from where it
+  // began, below `start`, on small pages. A block that fills the gap up to `start` is kept (never
+  // touched past its header: address space, not memory), so that they begin on the huge pages.
+  const auto at = reinterpret_cast<std::uintptr_t>(grow);
   std::free(grow);
+  if (grow != nullptr && start > at + 64 && start - at < kHuge) {
+    [[maybe_unused]] static void* volatile gap = nullptr;
+    gap = std::malloc(static_cast<std::size_t>(start - at - 32));
+  }
 #endif
 }
 
