@@ -60,12 +60,18 @@ try {
   check(count > 100, `frameCount() = ${count}`, failures);
   check(await page.$('#view canvas') !== null, 'a canvas inside #view', failures);
 
-  await page.evaluate(() => window.meo.seek(0));
+  // Each picture is read after the page has drawn again since the seek (on a loaded machine the
+  // first frame can be an empty scene drawn before the motions were decoded).
+  const drawnAfter = async (f) => {
+    const before = await page.evaluate((g) => { const d = window.meo.draws(); window.meo.seek(g); return d; }, f);
+    await page.waitForFunction((d) => window.meo.draws() > d, { timeout: 15000 }, before);
+  };
+  await drawnAfter(0);
   const first = await canvasPixels(page);
   const fg = foreground(first);
   check(fg > 500, `frame 0 draws the skeletons (${fg} of ${first.length / 4} pixels not background)`, failures);
   const mid = Math.floor(count / 2);
-  await page.evaluate((f) => window.meo.seek(f), mid);
+  await drawnAfter(mid);
   check(await page.evaluate(() => window.meo.frame()) === mid, `seek(${mid}) shows frame ${mid}`, failures);
   const middle = await canvasPixels(page);
   const diff = differing(first, middle);

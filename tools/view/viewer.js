@@ -92,9 +92,6 @@
     return t - a[lo] <= a[hi] - t ? lo : hi;
   }
 
-  // meo view: the page's motions start decoding now, while the scene is set up.
-  const decoding = serve ? null : Promise.all(data.motions.map((j, i) => makeMotion(j, i)));
-
   // ---- scene ---------------------------------------------------------------------------------------
   const view = $('view');
   const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -595,7 +592,7 @@
   requestAnimationFrame((now) => { lastTick = now; tick(now); });
 
   if (!serve) {
-    decoding.then((ms) => {
+    Promise.all(data.motions.map((j, i) => makeMotion(j, i))).then((ms) => {
       ms.forEach((m, i) => { motions[i] = m; });
       timings.decoded = performance.now();
       if (motions.length) {
