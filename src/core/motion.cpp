@@ -31,7 +31,8 @@ Motion::Block* Motion::mutable_block(int frame) {
 const Vec3* Motion::frame_translations(int frame) const {
   const size_t moving = skeleton_.translating_joints().size();
   if (moving == 0) return nullptr;
-  return &blocks_[static_cast<size_t>(frame / kBlockFrames)]->translations[static_cast<size_t>(frame % kBlockFrames) * moving];
+  return &blocks_[static_cast<size_t>(frame / kBlockFrames)]
+              ->translations[static_cast<size_t>(frame % kBlockFrames) * moving];
 }
 
 Vec3 Motion::translation(int frame, int joint) const {

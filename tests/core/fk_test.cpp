@@ -31,7 +31,8 @@ void check_updates(Motion motion) {
     compute_world_pose(motion, f, &pose);
     for (int change = 0; change < 6; ++change) {
       const int j = joint(g);
-      motion.rotation(f, j) = (motion.rotation(f, j) * Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()))).normalized();
+      motion.rotation(f, j) =
+          (motion.rotation(f, j) * Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()))).normalized();
       if (j == 0) motion.set_root_translation(f, motion.root_translation(f) + Vec3(0.01, 0, 0.02));
       update_world_pose_below(motion, f, j, &pose);
       WorldPose full;
@@ -55,11 +56,13 @@ TEST(Fk, WorldPositionsAreTheFramesPoses) {
   ASSERT_EQ(all.size(), static_cast<size_t>(5 * m.joint_count()));
   WorldPose pose;
   compute_world_pose(m, 6, &pose);
-  for (int j = 0; j < m.joint_count(); ++j) EXPECT_EQ(all[static_cast<size_t>(3 * m.joint_count() + j)], pose.positions[j]);
+  for (int j = 0; j < m.joint_count(); ++j)
+    EXPECT_EQ(all[static_cast<size_t>(3 * m.joint_count() + j)], pose.positions[j]);
   // The root is placed at its translation, and a child at its parent plus the rotated offset.
   EXPECT_EQ(pose.positions[0], m.root_translation(6));
   const int child = 1, parent = m.skeleton().parent(child);
-  EXPECT_TRUE(pose.positions[child].isApprox(pose.positions[parent] + pose.rotations[parent] * m.translation(6, child)));
+  EXPECT_TRUE(
+      pose.positions[child].isApprox(pose.positions[parent] + pose.rotations[parent] * m.translation(6, child)));
 }
 
 }  // namespace

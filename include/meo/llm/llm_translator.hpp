@@ -9,8 +9,8 @@
 // Fidelity-Auto checks (Session::edit) gets its own tries. A load and save with no ops is a restore
 // (an undo when it goes back to Session::undo_target()). "not_understood" is a refusal quoting the
 // model's reason; a question is Translation::Kind::kQuestion holding it (Session::edit returns it as
-// StatusCode::kQuestion for the user to answer), and the session is unchanged. Every try is recorded for the edit report. Available when meo is built with
-// libcurl (MEO_HAVE_LLM).
+// StatusCode::kQuestion for the user to answer), and the session is unchanged. Every try is recorded for the edit
+// report. Available when meo is built with libcurl (MEO_HAVE_LLM).
 #pragma once
 
 #include <memory>

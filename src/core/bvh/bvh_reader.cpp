@@ -97,7 +97,6 @@ class Lexer {
   int line_ = 1;
 };
 
-
 bool parse_channel(std::string_view s, Channel* out) {
   static const struct {
     const char* name;
@@ -165,7 +164,8 @@ class Parser {
     for (int k = 0; k < 3; ++k) {
       Token v = lex_.next();
       double d = 0;
-      if (!parse_bvh_number(v.text, &d)) return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
+      if (!parse_bvh_number(v.text, &d))
+        return error(v.line, "OFFSET needs 3 numbers; " + quote(v) + " is not a number");
       if (!std::isfinite(d)) return error(v.line, "OFFSET value " + quote(v) + " is not finite");
       if (Status s = check_magnitude(v, d, "OFFSET value"); !s.ok()) return s;
       (*out)[k] = d;

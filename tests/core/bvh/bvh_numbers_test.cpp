@@ -51,14 +51,16 @@ std::string random_decimal(std::mt19937_64& g) {
       std::snprintf(buf, sizeof buf, "%.6f", (static_cast<double>(g() % 2000000000) - 1e9) / 1e6 * (g() % 2 ? 1 : 997));
       break;
     case 1: {
-      const double v = (static_cast<double>(static_cast<int64_t>(g() % (1ULL << 50))) - static_cast<double>(1ULL << 49)) /
-                       static_cast<double>(1ULL << (g() % 40));
+      const double v =
+          (static_cast<double>(static_cast<int64_t>(g() % (1ULL << 50))) - static_cast<double>(1ULL << 49)) /
+          static_cast<double>(1ULL << (g() % 40));
       std::snprintf(buf, sizeof buf, "%.*f", static_cast<int>(g() % 16), v);
       break;
     }
     default: {
       std::string t = g() % 2 ? "-" : "";
-      const int digits = 1 + static_cast<int>(g() % 15), fraction = static_cast<int>(g() % static_cast<unsigned>(digits));
+      const int digits = 1 + static_cast<int>(g() % 15),
+                fraction = static_cast<int>(g() % static_cast<unsigned>(digits));
       for (int i = 0; i < digits; ++i) {
         if (fraction > 0 && i == digits - fraction) t += '.';
         t += static_cast<char>('0' + g() % 10);

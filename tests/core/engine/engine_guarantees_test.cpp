@@ -183,7 +183,8 @@ TEST_F(Guarantees, AnArmEditLeavesTheLegsAlone) {
           ASSERT_LT(r.motion.rotation(f, j).angularDistance(c->canonical.rotation(f, j)), 1e-9)
               << c->name << ": " << calls << "joint " << j << " frame " << f;
         }
-        changed_arm += r.motion.rotation(f, kRightShoulder).angularDistance(c->canonical.rotation(f, kRightShoulder)) > 1e-3;
+        changed_arm +=
+            r.motion.rotation(f, kRightShoulder).angularDistance(c->canonical.rotation(f, kRightShoulder)) > 1e-3;
       }
       EXPECT_GT(changed_arm, 0) << c->name << ": " << calls << "the edit changed nothing";
     }
