@@ -39,6 +39,32 @@ Status dry_run(const Session& session, const program::Program& p, const std::str
   return r.ok() ? Status::Ok() : r.status();
 }
 
+// The restore a reply asks for, checked against the session's stack (a target below motion_0 is
+// handled by the caller): a problem found here goes back to the model.
+Status check_restore(const Session& session, const ReplyReading& r, int target) {
+  if (target >= session.motion_count()) {
+    return OutOfRange("load_motion(\"motion_" + std::to_string(target) + "\"): the session has motion_0 to motion_" +
+                      std::to_string(session.motion_count() - 1));
+  }
+  if (!r.restore_save.empty() && r.restore_save != session.next_name()) {
+    return InvalidArgument("save_motion(\"" + r.restore_save +
+                           "\"): the result is always saved as the next motion, \"" + session.next_name() + "\"");
+  }
+  return Status::Ok();
+}
+
+// The error when every try failed: truncation in each try gets its own advice.
+Status no_program_error(int truncated, int tries, const std::string& last_error) {
+  if (truncated == tries) {
+    return OutOfRange("the model's reply was truncated at its token limit (finish_reason \"length\") in each of " +
+                      tries_text(tries) +
+                      "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
+                      "that answers more briefly");
+  }
+  return InvalidArgument("the model gave no valid program in " + tries_text(tries) +
+                         "; the last problem: " + last_error);
+}
+
 }  // namespace
 
 LlmTranslator::LlmTranslator(ChatOptions options, int max_tries)
@@ -103,13 +129,8 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
           // Not the model's to fix: the stack has nothing to undo.
           return InvalidArgument("undo: there is nothing left to undo (the session is back at motion_0)");
         }
-        if (target >= session.motion_count()) {
-          s = OutOfRange("load_motion(\"motion_" + std::to_string(target) + "\"): the session has motion_0 to motion_" +
-                         std::to_string(session.motion_count() - 1));
-        } else if (!r.restore_save.empty() && r.restore_save != session.next_name()) {
-          s = InvalidArgument("save_motion(\"" + r.restore_save +
-                              "\"): the result is always saved as the next motion, \"" + session.next_name() + "\"");
-        } else {
+        s = check_restore(session, r, target);
+        if (s.ok()) {
           t.kind = Translation::Kind::kRestore;
           t.restore = target;
           t.undo = target == session.undo_target();
@@ -145,14 +166,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
                                                                              : "That reply is not usable: ") +
                                          last_error + "\n" + how});
   }
-  if (truncated == tries) {
-    return OutOfRange("the model's reply was truncated at its token limit (finish_reason \"length\") in each of " +
-                      tries_text(tries) +
-                      "; raise max_tokens (--llm-max-tokens, MEO_LLM_MAX_TOKENS) or use a model "
-                      "that answers more briefly");
-  }
-  return InvalidArgument("the model gave no valid program in " + tries_text(tries) +
-                         "; the last problem: " + last_error);
+  return no_program_error(truncated, tries, last_error);
 }
 
 Expected<Translation> LlmTranslator::translate(const TranslationRequest& req) {
