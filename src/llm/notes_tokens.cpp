@@ -163,89 +163,97 @@ std::string corrected(const std::string& x) {
 
 // Verbs that name a posture of the whole body with a particle, which the grammar reads only with a
 // body part: kept by hand because WordNet has no sense for the particle ("curl forward" is the
-// spine, "tuck up" the knees).
+// spine, "tuck up" the knees). The first phrase that matches wins.
+const std::pair<const char*, const char*> kBodyPhrases[] = {{"curl forward", "hunch"},
+                                                            {"curl over", "hunch"},
+                                                            {"curl up", "hunch"},
+                                                            {"tuck the elbows", "arms in"},
+                                                            {"tuck his elbows", "arms in"},
+                                                            {"round forward", "hunch"},
+                                                            {"tuck up", "tuck the knees"},
+                                                            {"tuck in", "tuck the knees"},
+                                                            {"legs tucked", "tuck the knees"},
+                                                            {"tuck legs", "tuck knees"},
+                                                            {"last longer", "slower"},
+                                                            {"take longer", "slower"},
+                                                            {"more time", "slower"},
+                                                            {"draw out", "slower"},
+                                                            {"drawn out", "slower"},
+                                                            {"too long", "faster"},
+                                                            {"tighten up", "faster"},
+                                                            {"less time", "faster"},
+                                                            {"nah", "no"},
+                                                            {"nope", "no"},
+                                                            {"hang in", "pause in"},
+                                                            {"hang at", "pause at"},
+                                                            {"hang there", "pause there"},
+                                                            {"linger", "pause"},
+                                                            {"lingers", "pause"},
+                                                            {"elbows tucked", "arms in"},
+                                                            {"elbows in", "arms in"},
+                                                            {"elbow tucked", "arm in"},
+                                                            {"elbow in", "arm in"},
+                                                            {"draw it out", "slower"},
+                                                            {"stretch it out", "slower"},
+                                                            {"drag it out", "slower"},
+                                                            {"take your time", "slower"},
+                                                            {"take its time", "slower"},
+                                                            {"hurry it up", "faster"},
+                                                            {"knees tucked", "tuck the knees"},
+                                                            {"stoop", "hunch"},
+                                                            {"widen the stance", "feet wider"},
+                                                            {"wider stance", "feet wider"},
+                                                            {"bow the head", "drop the head"},
+                                                            {"bow his head", "drop the head"},
+                                                            {"impact", "landing"},
+                                                            {"touchdown", "landing"},
+                                                            {"takeoff", "take off"},
+                                                            {"apex", "top"},
+                                                            {"stay in the air", "pause in the air"},
+                                                            {"heel strike", "landing"}};
+
+// "at the end of each punch": the punch's own moment ("at each punch"). True when w[i] is the "end"
+// of such a phrase.
+bool end_of_action(const std::vector<std::string>& w, size_t i) {
+  if (!(w[i] == "end" && i + 2 < w.size() && w[i + 1] == "of" && i > 0 && w[i - 1] == "the")) return false;
+  size_t k = i + 2;
+  if (k < w.size() && (w[k] == "the" || w[k] == "each" || w[k] == "every" || w[k] == "his")) ++k;
+  return k < w.size() && action_of(w[k]) != Action::kNone;
+}
+
+// The first phrase of kBodyPhrases that starts at w[i]: its replacement goes to out and i moves to
+// the phrase's last word. False (nothing changed) when none starts there.
+bool replace_body_phrase(const std::vector<std::string>& w, size_t& i, std::vector<std::string>& out) {
+  for (const auto& [from, to] : kBodyPhrases) {
+    const auto f = split_words(from);
+    if (f.size() != 2) {
+      if (i + f.size() > w.size() || !std::equal(f.begin(), f.end(), w.begin() + static_cast<long>(i))) continue;
+      for (const auto& t : split_words(to)) out.push_back(t);
+      i += f.size() - 1;
+      return true;
+    }
+    // "curl forward", "round forward": only with no body part after them ("curl forward the back").
+    const bool spine = std::string(to) == "hunch";
+    if (i + 1 < w.size() && w[i] == f[0] && w[i + 1] == f[1] &&
+        (!spine || i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || grammar_form(w[i + 2])) || keep_as_is(w[i + 2]))) {
+      for (const auto& t : split_words(to)) out.push_back(t);
+      ++i;
+      return true;
+    }
+  }
+  return false;
+}
+
+// The words with the phrases of kBodyPhrases replaced and "the end of" an action dropped.
 std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
-  static const std::pair<const char*, const char*> kPhrases[] = {{"curl forward", "hunch"},
-                                                                 {"curl over", "hunch"},
-                                                                 {"curl up", "hunch"},
-                                                                 {"tuck the elbows", "arms in"},
-                                                                 {"tuck his elbows", "arms in"},
-                                                                 {"round forward", "hunch"},
-                                                                 {"tuck up", "tuck the knees"},
-                                                                 {"tuck in", "tuck the knees"},
-                                                                 {"legs tucked", "tuck the knees"},
-                                                                 {"tuck legs", "tuck knees"},
-                                                                 {"last longer", "slower"},
-                                                                 {"take longer", "slower"},
-                                                                 {"more time", "slower"},
-                                                                 {"draw out", "slower"},
-                                                                 {"drawn out", "slower"},
-                                                                 {"too long", "faster"},
-                                                                 {"tighten up", "faster"},
-                                                                 {"less time", "faster"},
-                                                                 {"nah", "no"},
-                                                                 {"nope", "no"},
-                                                                 {"hang in", "pause in"},
-                                                                 {"hang at", "pause at"},
-                                                                 {"hang there", "pause there"},
-                                                                 {"linger", "pause"},
-                                                                 {"lingers", "pause"},
-                                                                 {"elbows tucked", "arms in"},
-                                                                 {"elbows in", "arms in"},
-                                                                 {"elbow tucked", "arm in"},
-                                                                 {"elbow in", "arm in"},
-                                                                 {"draw it out", "slower"},
-                                                                 {"stretch it out", "slower"},
-                                                                 {"drag it out", "slower"},
-                                                                 {"take your time", "slower"},
-                                                                 {"take its time", "slower"},
-                                                                 {"hurry it up", "faster"},
-                                                                 {"knees tucked", "tuck the knees"},
-                                                                 {"stoop", "hunch"},
-                                                                 {"widen the stance", "feet wider"},
-                                                                 {"wider stance", "feet wider"},
-                                                                 {"bow the head", "drop the head"},
-                                                                 {"bow his head", "drop the head"},
-                                                                 {"impact", "landing"},
-                                                                 {"touchdown", "landing"},
-                                                                 {"takeoff", "take off"},
-                                                                 {"apex", "top"},
-                                                                 {"stay in the air", "pause in the air"},
-                                                                 {"heel strike", "landing"}};
   std::vector<std::string> out;
   for (size_t i = 0; i < w.size(); ++i) {
-    // "at the end of each punch": the punch's own moment ("at each punch").
-    if (w[i] == "end" && i + 2 < w.size() && w[i + 1] == "of" && i > 0 && w[i - 1] == "the") {
-      size_t k = i + 2;
-      if (k < w.size() && (w[k] == "the" || w[k] == "each" || w[k] == "every" || w[k] == "his")) ++k;
-      if (k < w.size() && action_of(w[k]) != Action::kNone) {
-        out.pop_back();  // "the"
-        i = i + 1;       // the words after "of" follow
-        continue;
-      }
+    if (end_of_action(w, i)) {
+      out.pop_back();  // "the"
+      i = i + 1;       // the words after "of" follow
+      continue;
     }
-    bool done = false;
-    for (const auto& [from, to] : kPhrases) {
-      const auto f = split_words(from);
-      if (f.size() != 2) {
-        if (i + f.size() > w.size() || !std::equal(f.begin(), f.end(), w.begin() + static_cast<long>(i))) continue;
-        for (const auto& t : split_words(to)) out.push_back(t);
-        i += f.size() - 1;
-        done = true;
-        break;
-      }
-      // "curl forward", "round forward": only with no body part after them ("curl forward the back").
-      const bool spine = std::string(to) == "hunch";
-      if (i + 1 < w.size() && w[i] == f[0] && w[i + 1] == f[1] &&
-          (!spine || i + 2 >= w.size() || !(is_limb_word(w[i + 2]) || grammar_form(w[i + 2])) ||
-           keep_as_is(w[i + 2]))) {
-        for (const auto& t : split_words(to)) out.push_back(t);
-        ++i;
-        done = true;
-        break;
-      }
-    }
-    if (!done) out.push_back(w[i]);
+    if (!replace_body_phrase(w, i, out)) out.push_back(w[i]);
   }
   return out;
 }
