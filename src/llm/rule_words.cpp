@@ -381,9 +381,10 @@ const std::vector<PhraseRewrite>& rewrite_table() {
 
 // Descriptive notes ("his knees look too stiff", "the hips sit too low"): what is wrong, rewritten to
 // the change that fixes it. Applied only when the sentence says no change of its own ("too high,
-// bring it down" keeps "bring it down"), where the note is dropped.
-const std::vector<PhraseRewrite>& note_table() {
-  static const std::vector<PhraseRewrite> table = {
+// bring it down" keeps "bring it down"), where the note is dropped. These are the notes of the pose,
+// the size or the timing of a move ("too stiff", "not high enough", "sluggish", "too much").
+std::vector<PhraseRewrite> pose_notes() {
+  return {
       {"too stiff", "bend", "\"too stiff\" / \"too straight\" (a knee, an elbow) = bend it (\"flex\")"},
       {"too rigid", "bend", ""},
       {"too straight", "bend", ""},
@@ -448,6 +449,13 @@ const std::vector<PhraseRewrite>& note_table() {
       {"rushed", "slower", ""},
       {"hurried", "slower", ""},
       {"sluggish", "faster", ""},
+      {"too much", "less", ""},
+  };
+}
+
+// Notes of feet that slide on the ground ("the foot is sliding", "no skating"): keep them planted.
+std::vector<PhraseRewrite> sliding_notes() {
+  return {
       {"sliding", "keep planted", "\"the foot is sliding\" = keep it planted"},
       {"no sliding", "keep the feet planted", ""},
       {"no foot sliding", "keep the foot planted", ""},
@@ -461,8 +469,18 @@ const std::vector<PhraseRewrite>& note_table() {
       {"slips", "keep planted", ""},
       {"drifting", "keep planted", ""},
       {"drifts", "keep planted", ""},
-      {"too much", "less", ""},
   };
+}
+
+// All the descriptive notes: the pose's, then the sliding feet's (apply_notes() takes the longest
+// phrase that matches, so the order of the two does not matter).
+const std::vector<PhraseRewrite>& note_table() {
+  static const std::vector<PhraseRewrite> table = [] {
+    std::vector<PhraseRewrite> v = pose_notes();
+    const std::vector<PhraseRewrite> sliding = sliding_notes();
+    v.insert(v.end(), sliding.begin(), sliding.end());
+    return v;
+  }();
   return table;
 }
 
