@@ -24,6 +24,58 @@ bool is_torso_word(const std::string& w) {
   return w == "torso" || w == "spine" || w == "posture" || w == "trunk" || w == "body" || w == "belly" ||
          w == "stomach";
 }
+
+// The relation words of emit_relation, each with its direction, tried in this order.
+const std::pair<const char*, const char*> kRelations[] = {
+    {"above", "above"},      {"over", "above"},           {"below", "below"},     {"under", "below"},
+    {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
+    {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
+    {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
+    {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"},
+    {"near", "next_to"},     {"close to", "next_to"}};
+
+// The index of the first place the phrase's words pw appear in m; -1 when they do not.
+int phrase_at(const Words& m, const Words& pw) {
+  int at = -1;
+  for (size_t i = 0; i + pw.size() <= m.size() && at < 0; ++i) {
+    if (std::equal(pw.begin(), pw.end(), m.begin() + static_cast<long>(i))) at = static_cast<int>(i);
+  }
+  return at;
+}
+
+// The first part said after word index at (a relation's target); nullptr when none is.
+const PartRef* part_after(const std::vector<PartRef>& parts, int at) {
+  const PartRef* target = nullptr;
+  for (const PartRef& p : parts) {
+    if (p.index > at && !target) target = &p;
+  }
+  return target;
+}
+
+// The first part other than the target that can move to a place: a hand, a foot, the waist, a knee
+// or the hips; nullptr when none is.
+const PartRef* relation_mover(const std::vector<PartRef>& parts, const PartRef* target) {
+  const PartRef* mover = nullptr;
+  for (const PartRef& p : parts) {
+    if (&p != target && !mover &&
+        (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee ||
+         (p.part == Part::kHip && p.plural))) {
+      mover = &p;
+    }
+  }
+  return mover;
+}
+
+// The joint a relation's target names for a mover on side s.
+std::string relation_target_joint(const PartRef& target, Side s) {
+  if (target.part == Part::kHead || target.part == Part::kChest || target.part == Part::kWaist ||
+      target.part == Part::kGround) {
+    return joint_name(target.part, s);
+  }
+  // A target on the body: the same side as the mover unless the target names its side.
+  const Side ts = target.side == Side::kLeft || target.side == Side::kRight ? target.side : s;
+  return joint_name(target.part, ts);
+}
 }  // namespace
 
 // faster / slower / pause.
@@ -144,13 +196,6 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   const auto& parts = f.parts;
   if (parts.size() < 2) return false;
-  static const std::pair<const char*, const char*> rels[] = {
-      {"above", "above"},      {"over", "above"},           {"below", "below"},     {"under", "below"},
-      {"underneath", "below"}, {"in front of", "in_front"}, {"behind", "behind"},   {"next to", "next_to"},
-      {"beside", "next_to"},   {"by", "next_to"},           {"towards", "towards"}, {"toward", "towards"},
-      {"away from", "away"},   {"on", "contact"},           {"onto", "contact"},    {"touch", "contact"},
-      {"touching", "contact"}, {"against", "contact"},      {"to", "contact"},      {"off", "above"},
-      {"near", "next_to"},     {"close to", "next_to"}};
   // "scratch the head with the right hand", "touch the knee with the left hand": the part after "with" moves.
   const int with = find_any(m, {"with"});
   if (with > 0 &&
@@ -177,25 +222,11 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       if (!ops->empty()) return true;
     }
   }
-  for (const auto& [phrase, direction] : rels) {
+  for (const auto& [phrase, direction] : kRelations) {
     if (!has_phrase(m, phrase)) continue;
-    const auto pw = tokenize(phrase);
-    int at = -1;
-    for (size_t i = 0; i + pw.size() <= m.size() && at < 0; ++i) {
-      if (std::equal(pw.begin(), pw.end(), m.begin() + static_cast<long>(i))) at = static_cast<int>(i);
-    }
-    const PartRef* mover = nullptr;
-    const PartRef* target = nullptr;
-    for (const PartRef& p : parts) {
-      if (p.index > at && !target) target = &p;
-    }
-    for (const PartRef& p : parts) {
-      if (&p != target && !mover &&
-          (p.part == Part::kHand || p.part == Part::kFoot || p.part == Part::kWaist || p.part == Part::kKnee ||
-           (p.part == Part::kHip && p.plural))) {
-        mover = &p;
-      }
-    }
+    const int at = phrase_at(m, tokenize(phrase));
+    const PartRef* target = part_after(parts, at);
+    const PartRef* mover = relation_mover(parts, target);
     if (!mover || !target) continue;
     // "keep the foot off the ground": above the ground; off anything else is not a place.
     // "lift the foot higher off the ground" is a direction; only a kept state is the relation.
@@ -214,15 +245,7 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
         (has_any(m, {"keep", "hold", "rest", "leave", "fix", "pin", "glue", "lock", "stick", "nail", "attach"}) ||
          when_.moment == "entire_motion");
     for (Side s : ms) {
-      std::string tj;
-      if (target->part == Part::kHead || target->part == Part::kChest || target->part == Part::kWaist ||
-          target->part == Part::kGround) {
-        tj = joint_name(target->part, s);
-      } else {
-        // A target on the body: the same side as the mover unless the target names its side.
-        const Side ts = target->side == Side::kLeft || target->side == Side::kRight ? target->side : s;
-        tj = joint_name(target->part, ts);
-      }
+      const std::string tj = relation_target_joint(*target, s);
       const std::string mj = joint_name(mover_part, s);
       if (tj == mj) continue;
       // "cup the hand by the mouth": a cupped hand is at the mouth.
