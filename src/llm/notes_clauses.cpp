@@ -13,12 +13,6 @@
 namespace meo::llm::detail {
 namespace {
 
-bool is_any_of(const std::string& x, std::initializer_list<const char*> xs) {
-  for (const char* y : xs)
-    if (x == y) return true;
-  return false;
-}
-
 // The clauses of a note, split at , ; : . and the words "and", "also", "plus"; each without its
 // leading joiner and a trailing "too" / "as well" (which here only says "and this as well").
 std::vector<std::string> clauses_of(const std::string& note) {
@@ -37,7 +31,7 @@ std::vector<std::string> clauses_of(const std::string& note) {
     const std::string& x = w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
-                        !is_any_of(w[i - 1], {"to", "and", "then", "not", "dont"});
+                        !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
     if (run_on) parts.emplace_back();
     if (x == "," || x == "and" || x == "also" || x == "plus") {
       if (!parts.back().empty()) parts.emplace_back();

@@ -7,17 +7,12 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "rule_words.hpp"
 
 namespace meo::llm::detail {
 namespace {
 
 using Words = std::vector<std::string>;
-
-bool is(const std::string& x, std::initializer_list<const char*> ws) {
-  for (const char* w : ws)
-    if (x == w) return true;
-  return false;
-}
 
 // Two-word changes and their opposites, tried before single words.
 const std::pair<const char*, const char*> kPhrases[] = {
@@ -58,10 +53,10 @@ const std::pair<const char*, const char*> kWords[] = {
     {"hunched", "straight"}, {"hunch", "straighten up"},
 };
 
-bool ends_clause(const std::string& x) { return is(x, {",", "and", "but", "then"}); }
+bool ends_clause(const std::string& x) { return is_one_of(x, {",", "and", "but", "then"}); }
 
 bool negator(const Words& w, size_t i) {
-  if (is(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
+  if (is_one_of(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
   if (w[i] == "no" && i + 1 < w.size() && w[i + 1] == "need") return true;  // "no need to bend so much"
   if (w[i] == "stop" && i + 1 < w.size() && w[i + 1].size() > 4 && w[i + 1].compare(w[i + 1].size() - 3, 3, "ing") == 0)
     return true;  // "stop leaning forward"
@@ -75,15 +70,15 @@ bool negator(const Words& w, size_t i) {
 bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
                     w.begin() + static_cast<long>(b);
-  const bool leading = is(w[a], {"dont", "never"}) || (w[a] == "stop" && a + 1 < b && w[a + 1].size() > 4 &&
-                                                       w[a + 1].compare(w[a + 1].size() - 3, 3, "ing") == 0);
+  const bool leading = is_one_of(w[a], {"dont", "never"}) || (w[a] == "stop" && a + 1 < b && w[a + 1].size() > 4 &&
+                                                              w[a + 1].compare(w[a + 1].size() - 3, 3, "ing") == 0);
   bool degree = less || leading;
-  for (size_t i = a; i < b; ++i) degree = degree || is(w[i], {"so", "too", "as", "that", "much", "such"});
+  for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;
   Words kept;
   for (size_t i = a; i < b; ++i) {
-    if (is(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
-                  "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
+    if (is_one_of(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
+                         "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
         (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
       continue;
     kept.push_back(w[i]);
@@ -116,7 +111,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     }
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
-        kept[i] == "back" && i > 0 && is(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
+        kept[i] == "back" && i > 0 && is_one_of(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
     for (const auto& [from, to] : kWords) {
       if (kept[i] == from && !body_back) {
         y = to;
@@ -150,7 +145,7 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     Words inverted;
     // "not the right arm, the left one ...": a correction; the clause after it is the ask.
     if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
-        is(clause[1], {"the", "that", "this", "his", "her", "your"})) {
+        is_one_of(clause[1], {"the", "that", "this", "his", "her", "your"})) {
       any = true;
       if (said)
         said->push_back("read \"" + clause[0] + " " + clause[1] + " ...\" as a correction: the rest is the ask");
@@ -194,14 +189,15 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
   Words out = w;
   // A description beside an order only says why ("the knee bends too much, straighten it out").
   for (size_t i = 0; i + 1 < w.size(); ++i)
-    if (ends_clause(w[i]) && !is(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
+    if (ends_clause(w[i]) &&
+        !is_one_of(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
       return w;
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
   for (size_t i = 0; i + 1 < out.size(); ++i) {
     for (const auto& [adj, fix] : kTooFix) {
-      if (is(out[i], {"too", "so"}) && out[i + 1] == adj) {
+      if (is_one_of(out[i], {"too", "so"}) && out[i + 1] == adj) {
         if (said) said->push_back("read \"too " + out[i + 1] + "\" as \"" + fix + "\"");
         out.erase(out.begin() + static_cast<long>(i));
         out[i] = fix;
@@ -216,14 +212,14 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       continue;
     }
     if (i == 0 || ends_clause(out[i - 1])) {
-      subject = is(x, {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"});
+      subject = is_one_of(x, {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"});
       continue;
     }
     if (!subject) continue;
-    const bool after_plural =
-        i > 0 && is(out[i - 1], {"hands", "arms", "feet", "knees", "legs", "elbows", "fists", "shoulders", "hips"});
+    const bool after_plural = i > 0 && is_one_of(out[i - 1], {"hands", "arms", "feet", "knees", "legs", "elbows",
+                                                              "fists", "shoulders", "hips"});
     // "the feet slide": the grammar's note for a sliding foot ("sliding").
-    if (after_plural && is(x, {"slide", "skate", "slip", "drift"})) {
+    if (after_plural && is_one_of(x, {"slide", "skate", "slip", "drift"})) {
       out[i] = (x.back() == 'e' ? x.substr(0, x.size() - 1) : x + std::string(1, x.back())) +
                "ing";  // "sliding", "slipping"
       subject = false;
@@ -231,7 +227,7 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
     }
     // "the punches are short", "his head is down": a state after a copula, and its fix.
     static const std::pair<const char*, const char*> kStates[] = {{"short", "further"}, {"down", "up"}};
-    if (i > 1 && is(out[i - 1], {"is", "are", "stays", "stay", "looks", "look"})) {
+    if (i > 1 && is_one_of(out[i - 1], {"is", "are", "stays", "stay", "looks", "look"})) {
       bool fixed = false;
       for (const auto& [state, fix] : kStates) {
         if (x != state) continue;
@@ -245,9 +241,9 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       }
     }
     if (x.size() < 4 || (x.back() != 's' && !after_plural) ||
-        is(x, {"is",        "was",   "looks",  "seems", "feels", "goes",    "gets",  "does",
-               "has",       "arms",  "hands",  "legs",  "knees", "feet",    "hips",  "elbows",
-               "shoulders", "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
+        is_one_of(x, {"is",        "was",   "looks",  "seems", "feels", "goes",    "gets",  "does",
+                      "has",       "arms",  "hands",  "legs",  "knees", "feet",    "hips",  "elbows",
+                      "shoulders", "fists", "wrists", "steps", "kicks", "punches", "jumps", "this"}))
       continue;
     const auto bases = nlp::base_forms(x, nlp::Pos::kVerb);
     if (bases.empty() || (bases[0] == x && !after_plural)) continue;

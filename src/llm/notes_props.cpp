@@ -5,22 +5,18 @@
 
 #include <algorithm>
 
+#include "rule_words.hpp"
+
 namespace meo::llm::detail {
 namespace {
 
 using Words = std::vector<std::string>;
 
-bool is(const std::string& x, std::initializer_list<const char*> ws) {
-  for (const char* w : ws)
-    if (x == w) return true;
-  return false;
-}
-
 bool limb_word(const std::string& x) {
-  return is(x, {"hand", "hands", "arm", "arms", "fist", "fists", "wrist", "wrists", "elbow", "elbows", "side"});
+  return is_one_of(x, {"hand", "hands", "arm", "arms", "fist", "fists", "wrist", "wrists", "elbow", "elbows", "side"});
 }
 
-bool determiner(const std::string& x) { return is(x, {"the", "a", "his", "her", "their", "your", "that"}); }
+bool determiner(const std::string& x) { return is_one_of(x, {"the", "a", "his", "her", "their", "your", "that"}); }
 
 // "the ball", "the basketball" (not "the ball hand"): the hand that holds it. The grammar's own
 // reading of the ball ("bounce the ball", "the ball hand") keeps the word before it.
@@ -31,7 +27,7 @@ void ball_as_hand(Words* w, std::vector<std::string>* said) {
   // "the ball in the left hand": the note names the hand itself.
   if (std::any_of(x.begin(), x.end(), [](const std::string& y) { return limb_word(y); })) return;
   for (size_t i = 1; i < x.size(); ++i) {
-    if (!is(x[i], {"ball", "basketball", "football", "soccerball"}) || !determiner(x[i - 1])) continue;
+    if (!is_one_of(x[i], {"ball", "basketball", "football", "soccerball"}) || !determiner(x[i - 1])) continue;
     if (i + 1 < x.size() && limb_word(x[i + 1])) continue;
     if (said) said->push_back("read \"" + x[i - 1] + " " + x[i] + "\" as the hand that holds it");
     x[i] = "hand";
@@ -42,15 +38,15 @@ void ball_as_hand(Words* w, std::vector<std::string>* said) {
 void ground_distance(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   const bool part = std::any_of(x.begin(), x.end(), [](const std::string& y) {
-    return limb_word(y) || is(y, {"foot", "feet", "knee", "knees", "hips", "head", "body", "leg", "legs"});
+    return limb_word(y) || is_one_of(y, {"foot", "feet", "knee", "knees", "hips", "head", "body", "leg", "legs"});
   });
   if (!part) return;
   for (size_t i = 0; i + 2 < x.size(); ++i) {
-    if (!is(x[i], {"closer", "nearer"})) continue;
+    if (!is_one_of(x[i], {"closer", "nearer"})) continue;
     size_t k = i + 1;
     if (x[k] == "to") ++k;
     if (k < x.size() && x[k] == "the") ++k;
-    if (k >= x.size() || !is(x[k], {"ground", "floor"})) continue;
+    if (k >= x.size() || !is_one_of(x[k], {"ground", "floor"})) continue;
     if (said) said->push_back("read \"" + x[i] + " to the " + x[k] + "\" as \"lower\"");
     x[i] = "lower";
     x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(k + 1));
@@ -62,10 +58,10 @@ void ground_distance(Words* w, std::vector<std::string>* said) {
 void missing_movement(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 1; i + 1 < x.size(); ++i) {
-    if (x[i] != "no" || !is(x[i - 1], {"has", "have", "had", "with", "theres", "is", "shows"})) continue;
-    if (!is(x[i + 1], {"lean", "bounce", "arch", "spring", "swing"})) continue;
+    if (x[i] != "no" || !is_one_of(x[i - 1], {"has", "have", "had", "with", "theres", "is", "shows"})) continue;
+    if (!is_one_of(x[i + 1], {"lean", "bounce", "arch", "spring", "swing"})) continue;
     size_t from = i - 1;
-    while (from > 0 && !is(x[from - 1], {",", "and", "but"})) --from;
+    while (from > 0 && !is_one_of(x[from - 1], {",", "and", "but"})) --from;
     const std::string y = x[i + 1];
     if (said) said->push_back("read \"no " + y + "\" as \"" + y + " more\"");
     x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i + 2));
@@ -82,7 +78,7 @@ void lean_forward(Words* w, std::vector<std::string>* said) {
   const auto lean = std::find(x.begin(), x.end(), "lean");
   if (lean == x.end()) return;
   for (const std::string& y : x)
-    if (is(y, kWhere)) return;
+    if (is_one_of(y, kWhere)) return;
   if (said) said->push_back("read \"lean\" as \"lean forward\" (no direction said)");
   x.insert(lean + 1, "forward");
 }
@@ -92,9 +88,10 @@ void lean_forward(Words* w, std::vector<std::string>* said) {
 void short_reach(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 1; i + 2 < x.size(); ++i) {
-    if (!is(x[i], {"never", "doesnt", "dont", "cant", "not", "wont"})) continue;
-    if (!is(x[i + 1], {"gets", "get", "goes", "go", "reaches", "reach", "comes", "come", "rises", "rise"})) continue;
-    const bool past = is(x[i + 2], {"above", "over", "past"}) || (x[i + 1].rfind("reach", 0) == 0);
+    if (!is_one_of(x[i], {"never", "doesnt", "dont", "cant", "not", "wont"})) continue;
+    if (!is_one_of(x[i + 1], {"gets", "get", "goes", "go", "reaches", "reach", "comes", "come", "rises", "rise"}))
+      continue;
+    const bool past = is_one_of(x[i + 2], {"above", "over", "past"}) || (x[i + 1].rfind("reach", 0) == 0);
     if (!past) continue;
     Words subject(x.begin(), x.begin() + static_cast<long>(i));
     if (subject.empty() || !determiner(subject[0])) return;
@@ -115,19 +112,21 @@ void short_reach(Words* w, std::vector<std::string>* said) {
 void stretch(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 0; i + 1 < x.size(); ++i) {
-    if (!is(x[i], {"stretch", "stretches"})) continue;
+    if (!is_one_of(x[i], {"stretch", "stretches"})) continue;
     if (x[i + 1] == "up" || (x[i + 1] == "tall" || x[i + 1] == "taller")) {
       if (said) said->push_back("read \"stretch " + x[i + 1] + "\" as \"stand taller\"");
       x[i] = "stand";
       x[i + 1] = "taller";
-      if (i + 2 < x.size() && is(x[i + 2], {"tall", "taller"})) x.erase(x.begin() + static_cast<long>(i + 2));
+      if (i + 2 < x.size() && is_one_of(x[i + 2], {"tall", "taller"})) x.erase(x.begin() + static_cast<long>(i + 2));
       continue;
     }
     size_t k = i + 1;
     if (determiner(x[k]) && k + 1 < x.size()) ++k;
-    const bool joint = is(x[k], {"leg", "legs", "knee", "knees", "elbow", "elbows", "arm", "arms", "back", "spine"});
+    const bool joint =
+        is_one_of(x[k], {"leg", "legs", "knee", "knees", "elbow", "elbows", "arm", "arms", "back", "spine"});
     const bool direction = std::any_of(x.begin() + static_cast<long>(k), x.end(), [](const std::string& y) {
-      return is(y, {"out", "up", "down", "forward", "back", "outward", "apart", "wide", "wider", "over", "above"});
+      return is_one_of(y,
+                       {"out", "up", "down", "forward", "back", "outward", "apart", "wide", "wider", "over", "above"});
     });
     if (!joint || (direction && x[k] != "back")) continue;
     if (said) said->push_back("read \"" + x[i] + "\" as \"straighten\"");

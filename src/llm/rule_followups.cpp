@@ -14,12 +14,6 @@ using program::OpKind;
 
 namespace {
 
-bool is_one(const std::string& x, std::initializer_list<const char*> xs) {
-  for (const char* y : xs)
-    if (x == y) return true;
-  return false;
-}
-
 // "first" .. "fifth", "1st" .. "5th": the number; "every" / "each" / "all": "all"; else "".
 std::string occurrence_word(const Words& w) {
   static const char* const kOrdinals[][2] = {{"first", "1"}, {"1st", "1"}, {"second", "2"}, {"2nd", "2"},
@@ -28,7 +22,7 @@ std::string occurrence_word(const Words& w) {
   for (const auto& x : w) {
     for (const auto& o : kOrdinals)
       if (x == o[0]) return o[1];
-    if (is_one(x, {"every", "each", "all"})) return "all";
+    if (is_one_of(x, {"every", "each", "all"})) return "all";
   }
   return "";
 }
@@ -36,8 +30,8 @@ std::string occurrence_word(const Words& w) {
 // The rotation direction a direction word gives a joint of the last edit ("" when none fits).
 std::string rotation_for(const std::string& joint, const std::string& word) {
   const bool spine = joint == "waist" || joint == "head";
-  if (spine && is_one(word, {"forward", "forwards", "down"})) return "flex";
-  if (spine && is_one(word, {"back", "backward", "backwards", "up"})) return "extend";
+  if (spine && is_one_of(word, {"forward", "forwards", "down"})) return "flex";
+  if (spine && is_one_of(word, {"back", "backward", "backwards", "up"})) return "extend";
   return "";
 }
 
@@ -57,8 +51,8 @@ std::string translation_for(const std::string& word) {
 // of the last edit (the comparative follow-up of read_meta() changes only translations).
 std::optional<Translation> Reader::read_rotation_back(const std::optional<program::Program>& last) {
   const bool words_ok = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
-    return is_one(x, {"too", "way", "a", "bit", "little", "now", "lower", "higher", "much", "slightly", "even", "just",
-                      "ok", "okay", "hmm", ",", "still", "then"});
+    return is_one_of(x, {"too", "way", "a", "bit", "little", "now", "lower", "higher", "much", "slightly", "even",
+                         "just", "ok", "okay", "hmm", ",", "still", "then"});
   });
   const bool lower = has(w_, "lower"), higher = has(w_, "higher");
   if (!words_ok || lower == higher) return std::nullopt;
@@ -81,9 +75,9 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
   if (auto back = read_rotation_back(last)) return back;
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
-    return is_one(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
-                      "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",
-                      "step",   "hop", "of",   "them", "then", "rather", "ones"}) ||
+    return is_one_of(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
+                         "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",
+                         "step",   "hop", "of",   "them", "then", "rather", "ones"}) ||
            !occurrence_word({x}).empty() || !translation_for(x).empty() || x == "backwards" || x == "forwards";
   });
   if (!only_words) return std::nullopt;

@@ -16,12 +16,6 @@ using program::TimeFn;
 
 namespace {
 
-bool is_any(const std::string& x, std::initializer_list<const char*> xs) {
-  for (const char* y : xs)
-    if (x == y) return true;
-  return false;
-}
-
 const std::initializer_list<const char*> kGait = {"walks", "walk",    "walking", "runs",   "run",     "running", "jogs",
                                                   "jog",   "jogging", "strides", "stride", "marches", "march"};
 
@@ -68,13 +62,13 @@ std::optional<When> Reader::take_off_time(bool before) {
 // jump, the whole motion, every cycle, for a gait).
 std::optional<When> Reader::motion_clause_time(const Words& c, TimeFn fn) {
   size_t k = 1;
-  while (k < c.size() && is_any(c[k], {"he", "she", "they", "you", "the", "his", "her", "their", "its", "it", "is",
-                                       "does", "a", "each", "every"}))
+  while (k < c.size() && is_one_of(c[k], {"he", "she", "they", "you", "the", "his", "her", "their", "its", "it", "is",
+                                          "does", "a", "each", "every"}))
     ++k;
   if (k >= c.size() || k + 3 < c.size()) return std::nullopt;  // the verb and at most a few words after it
   const std::string& verb = c[k];
   const Move move = main_move(req_.context);
-  if (gait_context(req_.context) && is_any(verb, kGait) && fn != TimeFn::kBeforeJoint && fn != TimeFn::kAfterJoint) {
+  if (gait_context(req_.context) && is_one_of(verb, kGait) && fn != TimeFn::kBeforeJoint && fn != TimeFn::kAfterJoint) {
     through_motion_ = true;
     When wh;
     wh.kind = When::kGlobal;

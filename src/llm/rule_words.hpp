@@ -2,6 +2,7 @@
 // context string says about which limb performs an action. Private to src/llm.
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,12 @@ namespace meo::llm::detail {
 // Lower-case words; commas kept as "," tokens; other punctuation dropped; "don't" -> "dont".
 std::vector<std::string> tokenize(const std::string& text);
 
+// Whether the word x is one of `words`.
+inline bool is_one_of(const std::string& x, std::initializer_list<const char*> words) {
+  for (const char* w : words)
+    if (x == w) return true;
+  return false;
+}
 bool has(const std::vector<std::string>& w, const std::string& word);
 bool has_any(const std::vector<std::string>& w, std::initializer_list<const char*> words);
 // A run of consecutive words ("to the side").

@@ -265,7 +265,8 @@ class Parser {
     return Status::Ok();
   }
 
-  Expected<Motion> parse_motion() {
+  // "Frames: N": a whole number within the limits, which the rest of the file can hold.
+  Status parse_frame_count(int* frames) {
     Token t = lex_.next();
     if (t.text != "Frames:") {
       if (t.text == "Frames") {
@@ -294,15 +295,20 @@ class Parser {
                              std::to_string(skeleton_.joint_count()) + ")",
                          frames_d * skeleton_.joint_count());
     }
-    const int frames = static_cast<int>(frames_d);
+    *frames = static_cast<int>(frames_d);
     // Every value takes at least two bytes ("0 ") and every frame line one; reject counts the file
     // cannot possibly hold.
     const size_t remaining = text_size_ - lex_.position();
-    if (static_cast<double>(frames) * std::max(1, channel_total_ * 2) > static_cast<double>(remaining) + 2) {
-      return error(fc.line, "the header declares " + std::to_string(frames) +
+    if (static_cast<double>(*frames) * std::max(1, channel_total_ * 2) > static_cast<double>(remaining) + 2) {
+      return error(fc.line, "the header declares " + std::to_string(*frames) +
                                 " frames but the file is too short to hold them (truncated?)");
     }
-    t = lex_.next();
+    return Status::Ok();
+  }
+
+  // "Frame Time: T": the frame rate it stands for (snapped to a whole rate), within the limits.
+  Status parse_frame_time(double* out) {
+    Token t = lex_.next();
     if (t.text != "Frame") return error(t.line, "expected 'Frame Time:', found " + quote(t));
     t = lex_.next();
     if (t.text != "Time:") return error(t.line, "expected 'Frame Time:', found 'Frame " + std::string(t.text) + "'");
@@ -311,7 +317,8 @@ class Parser {
     if (!parse_bvh_number(ft.text, &frame_time) || !std::isfinite(frame_time) || frame_time <= 0) {
       return error(ft.line, "Frame Time must be a positive number of seconds, found " + quote(ft));
     }
-    double fps = 1.0 / frame_time;
+    double& fps = *out;
+    fps = 1.0 / frame_time;
     // Headers store Frame Time rounded (0.0083333); snap to the whole rate it stands for.
     if (std::abs(fps - std::round(fps)) < 0.01) fps = std::round(fps);
     if (options_.fps_override > 0) fps = options_.fps_override;
@@ -325,7 +332,14 @@ class Parser {
                              " too high",
                          fps);
     }
+    return Status::Ok();
+  }
 
+  Expected<Motion> parse_motion() {
+    int frames = 0;
+    if (Status s = parse_frame_count(&frames); !s.ok()) return s;
+    double fps = 0;
+    if (Status s = parse_frame_time(&fps); !s.ok()) return s;
     double scale = options_.unit_scale;
     if (scale <= 0) scale = detect_unit_scale(skeleton_);
     Skeleton sk = skeleton_;

@@ -26,49 +26,53 @@ nlohmann::json plausibility_json(const Plausibility& p) {
           {"edge_jerk_source_m_per_s3", p.edge_jerk_source}};
 }
 
+// One op of the report: what it asked, where it acted, how Fidelity-Auto judged it.
+nlohmann::json op_json(const OpOutcome& o, double fps) {
+  using nlohmann::json;
+  json frames = json::array();
+  // Long intervals are summarised by their ends.
+  if (o.frames.size() <= 16) {
+    for (int f : o.frames) frames.push_back(f);
+  }
+  json j = {{"index", o.index},
+            {"call", o.text},
+            {"op", program::op_name(o.op.kind)},
+            {"first_frame", o.first},
+            {"last_frame", o.last},
+            {"first_seconds", o.first / fps},
+            {"last_seconds", o.last / fps},
+            {"frame_count", o.frames.size()},
+            {"frames", frames},
+            {"fidelity", {{"passed", o.passed}, {"check", o.check}}}};
+  if (o.op.kind == program::OpKind::kChangeSpeed) {
+    j["source_seconds"] = o.source_seconds;
+    j["output_seconds"] = o.output_seconds;
+    if (o.typed.speed == program::Speed::kPause) j["hold_seconds"] = o.hold_seconds;
+  } else {
+    j["magnitude"] = o.magnitude;
+  }
+  // A rotation on a planted leg that moved the body instead (stance.hpp).
+  if (o.stance_frames > 0) {
+    j["stance"] = {{"frames", o.stance_frames}, {"limited", o.stance_limited}, {"pelvis_drop_m", o.stance_drop}};
+  }
+  // A waist lift beyond the legs' reach (docs/ENGINE.md, "Jumps from the ground").
+  if (o.takeoff >= 0) {
+    j["jump"] = {{"takeoff_frame", o.takeoff},
+                 {"apex_frame", o.first},
+                 {"landing_frame", o.landing},
+                 {"air_seconds", o.air_seconds}};
+  }
+  if (o.on_toes) j["on_toes"] = true;
+  return j;
+}
+
 }  // namespace
 
 std::string report_to_json(const EditReport& r, int indent) {
   using nlohmann::json;
   const double fps = r.fps > 0 ? r.fps : 1.0;
   json ops = json::array();
-  for (const OpOutcome& o : r.ops) {
-    json frames = json::array();
-    // Long intervals are summarised by their ends.
-    if (o.frames.size() <= 16) {
-      for (int f : o.frames) frames.push_back(f);
-    }
-    json j = {{"index", o.index},
-              {"call", o.text},
-              {"op", program::op_name(o.op.kind)},
-              {"first_frame", o.first},
-              {"last_frame", o.last},
-              {"first_seconds", o.first / fps},
-              {"last_seconds", o.last / fps},
-              {"frame_count", o.frames.size()},
-              {"frames", frames},
-              {"fidelity", {{"passed", o.passed}, {"check", o.check}}}};
-    if (o.op.kind == program::OpKind::kChangeSpeed) {
-      j["source_seconds"] = o.source_seconds;
-      j["output_seconds"] = o.output_seconds;
-      if (o.typed.speed == program::Speed::kPause) j["hold_seconds"] = o.hold_seconds;
-    } else {
-      j["magnitude"] = o.magnitude;
-    }
-    // A rotation on a planted leg that moved the body instead (stance.hpp).
-    if (o.stance_frames > 0) {
-      j["stance"] = {{"frames", o.stance_frames}, {"limited", o.stance_limited}, {"pelvis_drop_m", o.stance_drop}};
-    }
-    // A waist lift beyond the legs' reach (docs/ENGINE.md, "Jumps from the ground").
-    if (o.takeoff >= 0) {
-      j["jump"] = {{"takeoff_frame", o.takeoff},
-                   {"apex_frame", o.first},
-                   {"landing_frame", o.landing},
-                   {"air_seconds", o.air_seconds}};
-    }
-    if (o.on_toes) j["on_toes"] = true;
-    ops.push_back(j);
-  }
+  for (const OpOutcome& o : r.ops) ops.push_back(op_json(o, fps));
   json windows = json::array();
   for (const Window& w : r.windows) {
     windows.push_back({{"first", w.first}, {"last", w.last}, {"open_start", w.open_start}, {"open_end", w.open_end}});

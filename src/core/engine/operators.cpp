@@ -301,42 +301,12 @@ Vec3 translate_offset(int joint, Direction dir, Amount amount, const MotionAnaly
   return Vec3::Zero();
 }
 
-Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
+namespace {
+
+// A pin or a relation to another joint or the ground, over its interval of frames.
+Status apply_relation_op(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
   const MotionAnalysis& a = *ctx.loaded;
-  const int n = a.frame_count();
   const int joint = op.joint;
-  if (joint < 0)
-    return InvalidArgument(std::string(program::op_name(op.kind)) + ": unknown joint \"" + op.source.joint + "\"");
-  out->op = op.source;
-  out->typed = op;
-  out->joint = joint;
-  out->text = program::print_op(op.source);
-  out->moves_root = joint == kPelvis && op.kind != OpKind::kRotate;
-  mark_legs(joint, out);
-
-  if (op.kind == OpKind::kRotate || op.kind == OpKind::kTranslate) {
-    auto f = ctx.times->resolve(op.time, moving_joint(op.joint));
-    if (!f.ok()) return f.status();
-    if (*f == kEntireMotion) {
-      for (int i = 0; i < n; ++i) out->frames.push_back(i);
-      out->first = 0;
-      out->last = n - 1;
-    } else {
-      out->frames.push_back(*f);
-      out->first = out->last = *f;
-    }
-    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == Direction::kUp &&
-        out->frames.size() == 1) {
-      return lift_waist(op, a, work, out);
-    }
-    if (op.kind == OpKind::kRotate) {
-      rotate_frames(op, a, work, out);
-    } else {
-      translate_frames(op, a, work, out);
-    }
-    return Status::Ok();
-  }
-
   Status s = ctx.times->resolve_interval(op.time, op.end, &out->first, &out->last);
   if (!s.ok()) return s;
   for (int i = out->first; i <= out->last; ++i) out->frames.push_back(i);
@@ -382,6 +352,47 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
     move_joint_to(&pose, joint, target, frame, a, drag);
   }
   return Status::Ok();
+}
+
+}  // namespace
+
+Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
+  const MotionAnalysis& a = *ctx.loaded;
+  const int n = a.frame_count();
+  const int joint = op.joint;
+  if (joint < 0)
+    return InvalidArgument(std::string(program::op_name(op.kind)) + ": unknown joint \"" + op.source.joint + "\"");
+  out->op = op.source;
+  out->typed = op;
+  out->joint = joint;
+  out->text = program::print_op(op.source);
+  out->moves_root = joint == kPelvis && op.kind != OpKind::kRotate;
+  mark_legs(joint, out);
+
+  if (op.kind == OpKind::kRotate || op.kind == OpKind::kTranslate) {
+    auto f = ctx.times->resolve(op.time, moving_joint(op.joint));
+    if (!f.ok()) return f.status();
+    if (*f == kEntireMotion) {
+      for (int i = 0; i < n; ++i) out->frames.push_back(i);
+      out->first = 0;
+      out->last = n - 1;
+    } else {
+      out->frames.push_back(*f);
+      out->first = out->last = *f;
+    }
+    if (op.kind == OpKind::kTranslate && joint == kPelvis && op.direction == Direction::kUp &&
+        out->frames.size() == 1) {
+      return lift_waist(op, a, work, out);
+    }
+    if (op.kind == OpKind::kRotate) {
+      rotate_frames(op, a, work, out);
+    } else {
+      translate_frames(op, a, work, out);
+    }
+    return Status::Ok();
+  }
+
+  return apply_relation_op(op, ctx, work, out);
 }
 
 }  // namespace meo

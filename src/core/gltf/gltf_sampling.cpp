@@ -7,18 +7,40 @@
 #include "meo/core/limits.hpp"
 
 namespace meo::gltf {
+namespace {
 
-Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index, const std::string& name) {
-  const auto& anim = m.animations[static_cast<size_t>(index)];
-  const Limits lim = limits();
-  const std::int64_t max_keys = lim.frames;
-  // Channels x keys before anything is copied: channels may share one sampler, and each copies its keys.
+// Channels x keys before anything is copied: channels may share one sampler, and each copies its keys.
+double key_count(const tinygltf::Model& m, const tinygltf::Animation& anim) {
   double total_keys = 0;
   for (const auto& ch : anim.channels) {
     if (ch.target_node < 0 || ch.target_path == "weights") continue;
     const auto& sampler = anim.samplers[static_cast<size_t>(ch.sampler)];
     total_keys += static_cast<double>(m.accessors[static_cast<size_t>(sampler.input)].count);
   }
+  return total_keys;
+}
+
+// Every key value of a rotation channel is a rotation (not a zero quaternion); tangents may have any
+// length.
+Status check_rotation_keys(const Channel& c, std::int64_t per_key, const std::string& what) {
+  for (size_t i = 0; i < c.values.size(); i += 4) {
+    const double n = std::sqrt(c.values[i] * c.values[i] + c.values[i + 1] * c.values[i + 1] +
+                               c.values[i + 2] * c.values[i + 2] + c.values[i + 3] * c.values[i + 3]);
+    const bool is_value = per_key == 1 || (i / 4) % 3 == 1;
+    if (is_value && n < 1e-6)
+      return ParseError(what + ": key " + std::to_string(i / 4 / static_cast<size_t>(per_key)) +
+                        " is a zero quaternion");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index, const std::string& name) {
+  const auto& anim = m.animations[static_cast<size_t>(index)];
+  const Limits lim = limits();
+  const std::int64_t max_keys = lim.frames;
+  const double total_keys = key_count(m, anim);
   if (total_keys > static_cast<double>(lim.animation_keys)) {
     return limit_exceeded("animation_keys",
                           name + ": animation " + std::to_string(index) + " (" + std::to_string(anim.channels.size()) +
@@ -78,15 +100,7 @@ Expected<std::vector<Channel>> read_channels(const tinygltf::Model& m, int index
                         (per_key == 3 ? " (CUBICSPLINE needs three per key)" : ""));
     }
     if (c.path == Path::kRotation) {
-      for (size_t i = 0; i < c.values.size(); i += 4) {
-        const double n = std::sqrt(c.values[i] * c.values[i] + c.values[i + 1] * c.values[i + 1] +
-                                   c.values[i + 2] * c.values[i + 2] + c.values[i + 3] * c.values[i + 3]);
-        // Tangents may have any length; only the key values themselves must be rotations.
-        const bool is_value = per_key == 1 || (i / 4) % 3 == 1;
-        if (is_value && n < 1e-6)
-          return ParseError(what + ": key " + std::to_string(i / 4 / static_cast<size_t>(per_key)) +
-                            " is a zero quaternion");
-      }
+      if (Status s = check_rotation_keys(c, per_key, what); !s.ok()) return s;
     }
     out.push_back(std::move(c));
   }

@@ -181,6 +181,23 @@ Expected<tinygltf::Model> fresh_model(const Motion& motion) {
   return m;
 }
 
+// The template's node of each joint, by name.
+Status template_nodes(const tinygltf::Model& m, const Skeleton& sk, const std::string& path,
+                      std::vector<int>* node_of) {
+  for (int j = 0; j < sk.joint_count(); ++j) {
+    const std::string& name = sk.joint(j).name;
+    int found = -1;
+    for (size_t n = 0; n < m.nodes.size() && found < 0; ++n)
+      if (m.nodes[n].name == name) found = static_cast<int>(n);
+    if (found < 0) {
+      return InvalidArgument(path + ": the template has no node named '" + name + "' (the motion's joint " +
+                             std::to_string(j) + ")");
+    }
+    (*node_of)[static_cast<size_t>(j)] = found;
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOptions& options) {
@@ -211,19 +228,7 @@ Expected<std::string> write_gltf_bytes(const Motion& motion, const GltfWriteOpti
     start = *first;
     gltf::drop_animations(&m);
     const std::vector<int> parent = gltf::node_parents(m);
-    const Skeleton& sk = motion.skeleton();
-    // Node by name: the template's skin joints first, then any node.
-    for (int j = 0; j < joints; ++j) {
-      const std::string& name = sk.joint(j).name;
-      int found = -1;
-      for (size_t n = 0; n < m.nodes.size() && found < 0; ++n)
-        if (m.nodes[n].name == name) found = static_cast<int>(n);
-      if (found < 0) {
-        return InvalidArgument(options.template_path + ": the template has no node named '" + name +
-                               "' (the motion's joint " + std::to_string(j) + ")");
-      }
-      node_of[static_cast<size_t>(j)] = found;
-    }
+    if (Status s = template_nodes(m, motion.skeleton(), options.template_path, &node_of); !s.ok()) return s;
     // Scales and the scene transform above the root, as the reader folded them in.
     std::vector<double> uscale(m.nodes.size(), 1.0);
     for (size_t n = 0; n < m.nodes.size(); ++n) {
