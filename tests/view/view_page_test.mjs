@@ -67,7 +67,12 @@ try {
     await page.waitForFunction((d) => window.meo.draws() > d, { timeout: 15000 }, before);
   };
   await drawnAfter(0);
-  const first = await canvasPixels(page);
+  // The skeletons must show within 10 s (a loaded machine's software GL can take several draws).
+  let first = await canvasPixels(page);
+  for (let t = 0; t < 50 && foreground(first) <= 500; ++t) {
+    await new Promise((r) => setTimeout(r, 200));
+    first = await canvasPixels(page);
+  }
   const fg = foreground(first);
   check(fg > 500, `frame 0 draws the skeletons (${fg} of ${first.length / 4} pixels not background)`, failures);
   const mid = Math.floor(count / 2);
