@@ -362,7 +362,7 @@ endif()
 # only when node or Chromium is absent; the pictures they take land in the build folder.
 if(TARGET meo_cli)
   find_program(MEO_NODE node)
-  set(meo_browser_tests view_page)
+  set(meo_browser_tests view_page gpu_restart)
   if(TARGET PkgConfig::MEO_HTTPLIB)
     list(APPEND meo_browser_tests editor serve_glb serve_seek)  # meo serve needs cpp-httplib
     # meo serve under 16 slow and 16 idle clients, the per-address cap, and 60 edits within a 48 MiB

@@ -33,19 +33,47 @@ export function watchErrors(page, label) {
   return errors;
 }
 
-// The viewer canvas as RGBA bytes after two animation frames (the frame just drawn).
+// The viewer canvas as RGBA bytes after two animation frames (the frame just drawn; a lost context is
+// waited for), 320 pixels
+// wide, top row first. It reads the WebGL drawing buffer itself (the viewer keeps it): a copy drawn
+// onto a 2D canvas reads back blank after Chromium's GPU process has restarted.
 export async function canvasPixels(page) {
   return page.evaluate(async () => {
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const c = document.querySelector('#view canvas');
-    const w = 320, h = Math.round((320 * c.height) / c.width);
-    const o = document.createElement('canvas');
-    o.width = w;
-    o.height = h;
-    const g = o.getContext('2d');
-    g.drawImage(c, 0, 0, w, h);
-    return Array.from(g.getImageData(0, 0, w, h).data);
+    const gl = c.getContext('webgl2');
+    const frame = () => new Promise((r) => requestAnimationFrame(r));
+    for (let t = performance.now(); gl.isContextLost() && performance.now() - t < 10000;) await frame();
+    await frame();
+    await frame();
+    if (gl.isContextLost()) throw new Error('the WebGL context stayed lost for 10 s');
+    const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
+    const all = new Uint8Array(W * H * 4);
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, all);
+    const w = 320, h = Math.round((320 * H) / W);
+    const px = new Array(w * h * 4);
+    for (let y = 0; y < h; y++) {
+      const sy = H - 1 - Math.floor(((y + 0.5) * H) / h);
+      for (let x = 0; x < w; x++) {
+        const s = (sy * W + Math.floor(((x + 0.5) * W) / w)) * 4, d = (y * w + x) * 4;
+        px[d] = all[s]; px[d + 1] = all[s + 1]; px[d + 2] = all[s + 2]; px[d + 3] = all[s + 3];
+      }
+    }
+    return px;
   });
+}
+
+// Console errors a restart of Chromium's GPU process causes (seen on a loaded CI machine, and made
+// by killing that process): three.js reports each program whose link the dead process answered,
+// with an empty program log. They are dropped only when the page saw its WebGL context lost
+// (window.meo.contextLosses()); the checks after still need the restored page to draw.
+export async function withoutGpuRestartErrors(page, errors) {
+  const losses = await page.evaluate(() => (window.meo && window.meo.contextLosses ? window.meo.contextLosses() : 0));
+  if (!losses) return errors;
+  const restart = /THREE\.WebGLProgram: Shader Error \d+ - VALIDATE_STATUS false\s+Material Name: [^\n]*\nMaterial Type: \w+\s+Program Info Log:\s*$/;
+  const kept = errors.filter((e) => !restart.test(e.replace(/^[^:]*: console error: /, '')));
+  console.log(`note: the WebGL context was lost ${losses} time(s) (Chromium's GPU process restarted); ` +
+              `${errors.length - kept.length} shader error(s) from the dead process are not counted`);
+  return kept;
 }
 
 // Pixels that differ from the most common colour (the background), and between two pictures.

@@ -5,7 +5,7 @@
 // node editor_test.mjs MEO CLIP OUTDIR
 import { spawn } from 'node:child_process';
 import http from 'node:http';
-import { requireChromium, launch, watchErrors, canvasPixels, foreground, check } from './common.mjs';
+import { requireChromium, launch, watchErrors, withoutGpuRestartErrors, canvasPixels, foreground, check } from './common.mjs';
 
 requireChromium();
 const [meo, clip, out] = process.argv.slice(2);
@@ -149,7 +149,7 @@ try {
   const countNow = JSON.parse((await raw('GET', '/api/session')).text).motions.length;
   check(countNow === 7, `refused requests changed nothing (${countNow} motions)`, failures);
 
-  const all = errors.concat(errors2);
+  const all = (await withoutGpuRestartErrors(page, errors)).concat(await withoutGpuRestartErrors(page2, errors2));
   check(all.length === 0, `no console errors${all.length ? ': ' + all.join('; ') : ''}`, failures);
 } finally {
   await browser.close();

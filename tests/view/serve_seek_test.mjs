@@ -3,7 +3,7 @@
 // in #history. "faster" retimes the clip, so the page's alignment by source time alone would show
 // another frame. Checks window.meo.frame(), the frame counter and the timeline's motion.
 // node serve_seek_test.mjs MEO CLIP OUTDIR
-import { requireChromium, launch, watchErrors, startServe, check } from './common.mjs';
+import { requireChromium, launch, watchErrors, withoutGpuRestartErrors, startServe, check } from './common.mjs';
 
 requireChromium();
 const [meo, clip] = process.argv.slice(2);
@@ -58,7 +58,8 @@ try {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   now = await shown();
   check(now.frame === 7 && now.counter.startsWith('7 /'), `a later seek(7): frame ${now.frame}`, failures);
-  check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join('; ') : ''}`, failures);
+  const kept = await withoutGpuRestartErrors(page, errors);
+  check(kept.length === 0, `no console errors${kept.length ? ': ' + kept.join('; ') : ''}`, failures);
 } finally {
   await browser.close();
   server.kill('SIGTERM');

@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, statSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { dirname } from 'node:path';
-import { requireChromium, launch, watchErrors, canvasPixels, foreground, differing, check } from './common.mjs';
+import { requireChromium, launch, watchErrors, withoutGpuRestartErrors, canvasPixels, foreground, differing, check } from './common.mjs';
 
 requireChromium();
 const [meo, clip, out] = process.argv.slice(2);
@@ -150,7 +150,7 @@ try {
   });
   check(t.n < count, `"faster" is shorter (${t.n} of ${count} frames)`, failures);
   check(Math.abs(t.last - t.src) < 0.03, `its last frame shows source second ${t.last.toFixed(3)} (the source ends at ${t.src.toFixed(3)})`, failures);
-  errors.push(...speedErrors);
+  const speedKept = await withoutGpuRestartErrors(speed, speedErrors);
 
   const farPage = await browser.newPage();
   const farErrors = watchErrors(farPage, 'far view');
@@ -159,9 +159,10 @@ try {
                                 { timeout: 15000 });
   await framed(farPage, 'daz indian/15 (root 3 m from the origin)');
   await farPage.screenshot({ path: `${out}/view_far.png` });
-  errors.push(...farErrors);
+  const farKept = await withoutGpuRestartErrors(farPage, farErrors);
 
-  check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join('; ') : ''}`, failures);
+  const kept = (await withoutGpuRestartErrors(page, errors)).concat(speedKept, farKept);
+  check(kept.length === 0, `no console errors${kept.length ? ': ' + kept.join('; ') : ''}`, failures);
 } finally {
   await browser.close();
 }

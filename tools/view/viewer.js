@@ -471,6 +471,13 @@
     }
   }
   controls.addEventListener('change', () => { dirty = true; });
+  // A lost WebGL context (the GPU process restarted, a driver reset) comes back empty: draw again
+  // as soon as it is restored instead of waiting for the next seek or play.
+  let contextLosses = 0;
+  renderer.domElement.addEventListener('webglcontextlost', () => { contextLosses++; });
+  renderer.domElement.addEventListener('webglcontextrestored', () => { dirty = true; });
+  // The timeline's 2D canvas (and its cached picture) can be lost with the GPU process too.
+  $('timeline').addEventListener('contextrestored', () => { staticTimeline = null; dirty = true; });
 
   // ---- controls ----------------------------------------------------------------------------------
   const clampFrame = (L, f) => Math.min(L.frames - 1, Math.max(0, Math.floor(Number(f) || 0)));
@@ -577,6 +584,7 @@
     reframe: frameCamera,
     setSide: (on) => { state.side = !!on; $('side').checked = state.side; frameCamera(); },
     draws: () => draws,
+    contextLosses: () => contextLosses,
     timings: () => timings,
     // Seconds of the source that frame f of motion i shows (its time map).
     sourceTime: (i, f) => (motions[i] ? srcTime(motions[i], f) : null),
