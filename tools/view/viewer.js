@@ -474,8 +474,8 @@
   // A lost WebGL context (the GPU process restarted, a driver reset) comes back empty: draw again
   // as soon as it is restored instead of waiting for the next seek or play.
   let contextLosses = 0;
-  renderer.domElement.addEventListener('webglcontextlost', () => { contextLosses++; });
-  renderer.domElement.addEventListener('webglcontextrestored', () => { dirty = true; });
+  renderer.domElement.addEventListener('webglcontextlost', () => { contextLosses++; $('gpu-lost').hidden = false; });
+  renderer.domElement.addEventListener('webglcontextrestored', () => { dirty = true; $('gpu-lost').hidden = true; });
   // The timeline's 2D canvas (and its cached picture) can be lost with the GPU process too.
   $('timeline').addEventListener('contextrestored', () => { staticTimeline = null; dirty = true; });
 
