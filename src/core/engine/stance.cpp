@@ -37,31 +37,44 @@ struct FrameState {
   }
 };
 
-// The pelvis moved down by `drop` and every planted foot solved back onto its pin; a foot in the air
-// that would go below its lowest point in `a` (ankle or toe) is lifted onto it. Returns the largest
-// distance left between a planted ankle and its pin.
-double place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
-  if (drop != 0) pose->translate_root(Vec3(0, -drop, 0));
+// What a pelvis height leaves undone: the largest distance between a planted ankle and its pin, and
+// the deepest a foot in the air stays below its lowest point in the source (ankle or toe) after its
+// leg has been bent to lift it.
+struct Placed {
   double miss = 0;
+  double below = 0;
+};
+
+// How far the ankle or toe of `ankle`'s foot is below its lowest point in `a` (<= 0: on or above).
+double below_floor(const PoseEditor& pose, int ankle, const MotionAnalysis& a) {
+  const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
+  return std::max(a.lowest(ankle) - pose.position(ankle).y(), a.lowest(toe) - pose.position(toe).y());
+}
+
+// The pelvis moved down by `drop` and every planted foot solved back onto its pin; a foot in the air
+// that would go below its lowest point in `a` (ankle or toe) is lifted onto it, as far as its leg can
+// fold (a pelvis sunk almost to the floor leaves it no room).
+Placed place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+  if (drop != 0) pose->translate_root(Vec3(0, -drop, 0));
+  Placed out;
   for (size_t s = 0; s < 2; ++s) {
     const LimbChain c = limb_chain(kAnkles[s]);
     if (!pins[s].planted) {
-      const int toe = s == 0 ? kLeftFoot : kRightFoot;
-      const double below =
-          std::max(a.lowest(c.end) - pose->position(c.end).y(), a.lowest(toe) - pose->position(toe).y());
+      const double below = below_floor(*pose, c.end, a);
       if (below > 0) {
         const Quat foot = pose->world_rotation(c.end);
         pose->solve_two_bone(c.upper, c.mid, c.end, pose->position(c.end) + Vec3(0, below, 0),
                              default_hinge_axis(*pose, c.mid));
         pose->set_world_rotation(c.end, foot);
+        out.below = std::max(out.below, below_floor(*pose, c.end, a));
       }
       continue;
     }
-    miss =
-        std::max(miss, pose->solve_two_bone(c.upper, c.mid, c.end, pins[s].position, default_hinge_axis(*pose, c.mid)));
+    out.miss = std::max(
+        out.miss, pose->solve_two_bone(c.upper, c.mid, c.end, pins[s].position, default_hinge_axis(*pose, c.mid)));
     pose->set_world_rotation(c.end, pins[s].rotation);
   }
-  return miss;
+  return out;
 }
 
 }  // namespace
@@ -131,16 +144,34 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   FrameState start;
   start.save(*work, frame);
   const double reach_tol = 0.002 * scale;
-  // measure(drop), or NaN when a planted foot cannot reach its pin from there.
+  // measure(drop), or NaN when a planted foot cannot reach its pin from there, or (`clear`) a foot in
+  // the air cannot be kept above the floor (the pelvis sunk below what the swinging leg can fold to).
+  // A foot in the air already below the floor at the frame's own height (an earlier op sank the
+  // body) may stay as deep, no deeper.
+  double allowed_below = reach_tol;
+  {
+    PoseEditor pose(work, frame);
+    allowed_below = std::max(reach_tol, place(&pose, 0, pins, a).below + reach_tol);
+    start.restore(work, frame);
+  }
+  bool clear = true;
   auto measure = [&](double drop) {
     start.restore(work, frame);
     PoseEditor pose(work, frame);
-    if (place(&pose, drop, pins, a) > reach_tol) return std::numeric_limits<double>::quiet_NaN();
+    const Placed placed = place(&pose, drop, pins, a);
+    if (placed.miss > reach_tol || (clear && placed.below > allowed_below))
+      return std::numeric_limits<double>::quiet_NaN();
     return measure_rotation(pose, joint, direction, ref).value;
   };
-  // From 30 cm up to 60 cm down, scaled to the body.
+  // From 30 cm up to 60 cm down, scaled to the body. Where no height keeps the feet in the air that
+  // clear of the floor, the planted feet alone decide.
   double drop = 0;
-  if (!find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop)) {
+  bool found = find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop);
+  if (!found) {
+    clear = false;
+    found = find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop);
+  }
+  if (!found) {
     // No height keeps the feet planted (they were out of reach before): the rotation stays as asked.
     start.restore(work, frame);
     out.limited = true;
@@ -169,6 +200,37 @@ void raise_heel(PoseEditor* pose, int ankle, double degrees) {
   pose->set_world_rotation(ankle, foot);
 }
 
+namespace {
+
+// place() with the pelvis moved `delta` further down from the frame's own solution, but no lower
+// than keeps every foot in the air above the floor: where the smoothed height would sink the pelvis
+// past what the swinging leg can fold to, the pelvis stays as low as it may (bisected between
+// `delta` and the frame's own height). A foot already below at the frame's own height goes no deeper.
+void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+  FrameState start;
+  start.save(*work, f);
+  const double tol = 0.002 * a.body().scale;
+  const auto below_at = [&](double d) {
+    start.restore(work, f);
+    PoseEditor pose(work, f);
+    return place(&pose, d, pins, a).below;
+  };
+  if (delta <= 0) {  // a higher pelvis only lifts the feet in the air
+    below_at(delta);
+    return;
+  }
+  const double allowed = std::max(tol, below_at(0) + tol);  // no deeper than the frame's own height
+  if (below_at(delta) <= allowed) return;
+  double lo = 0, hi = delta;  // allowed at lo, too deep at hi
+  for (int i = 0; i < 12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (below_at(mid) <= allowed ? lo : hi) = mid;
+  }
+  below_at(lo);
+}
+
+}  // namespace
+
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
                    const MotionAnalysis& a) {
   const double fps = a.fps();
@@ -195,8 +257,7 @@ void smooth_stance(Motion* work, const std::vector<double>& drops, const std::ve
       sum += filled[static_cast<size_t>(g)];
     const double smooth = sum / count;
     const double made = std::isnan(drops[static_cast<size_t>(f)]) ? 0.0 : drops[static_cast<size_t>(f)];
-    PoseEditor pose(work, f);
-    place(&pose, smooth - made, pins[static_cast<size_t>(f)], a);
+    place_clear(work, f, smooth - made, pins[static_cast<size_t>(f)], a);
   }
 }
 

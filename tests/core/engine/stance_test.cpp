@@ -208,5 +208,24 @@ TEST(Stance, KneesBentOverAWalkIsACrouchWalk) {
   }
 }
 
+// Both knees bent a lot over a dance that crouches on one leg with the other foot lifted: the pelvis
+// goes down only as far as the lifted leg can fold to keep its foot above the floor (a lower pelvis
+// would leave it no room, and the foot went 4 cm through the floor).
+TEST(Stance, ALoweredPelvisLeavesTheLiftedFootAboveTheFloor) {
+  const test::Clip dance = test::load_clip("dance (cmu-daz/indian/07, 0-5 s)", "cmu-daz/indian/07.bvh", 0.0, 5.0);
+  auto r = run(dance, {"do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"), amount=\"a_lot\")",
+                       "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"), amount=\"a_lot\")"});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const Plausibility& p = r->report.plausibility;
+  double drop = 0;
+  for (const auto& o : r->report.ops) drop = std::max(drop, o.stance_drop);
+  std::printf(
+      "both knees bent a lot over a crouching dance: penetration %.3f m, planted lost %d of %d, pelvis down %.3f m\n",
+      p.worst_penetration, p.planted_lost, p.planted_frames, drop);
+  EXPECT_LE(p.worst_penetration, 0.02) << p.problem;
+  EXPECT_EQ(p.planted_lost, 0) << p.problem;
+  EXPECT_GT(drop, 0.05);  // the body still goes down
+}
+
 }  // namespace
 }  // namespace meo
