@@ -229,8 +229,10 @@ struct Score {
   int at_limit = 0;  // Fidelity-Auto: passed edits with an op that passed mostly at a limit
   // The plausibility report (docs/ENGINE.md, "Plausibility") over the edits that ran: planted
   // foot-frames (those an instruction moves on purpose left out) and those lost, edits with a foot
-  // more than 2 cm through the floor, and passes that are also plausible (the plausibility rule).
+  // more than 2 cm through the floor (and the deepest), and passes that are also plausible (the
+  // plausibility rule).
   int planted = 0, lost = 0, penetrating = 0, plausible_right = 0;
+  double worst_penetration = 0;  // m
 };
 
 // A session on the row's clip, the playhead a third of the way in, after the row's history was
@@ -295,14 +297,15 @@ std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_fail
 double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
 
 // Prints a table's plausibility beside its Fidelity-Auto rate, and fails when its planted feet are
-// lost on 1% of their frames or more.
+// lost on 1% of their frames or more, or an edit puts a foot more than 2 cm through the floor.
 void check_plausibility(const char* table, const Score& s) {
   std::printf(
       "  %s plausibility: planted feet kept on %d of %d frames (%.2f%% lost), %d edits with a foot more than 2 cm "
-      "through the floor; Fidelity-Auto with the plausibility rule %d/%d = %.1f%%\n",
-      table, s.planted - s.lost, s.planted, 100.0 * s.lost / std::max(1, s.planted), s.penetrating, s.plausible_right,
-      s.total, s.total ? 100.0 * s.plausible_right / s.total : 0.0);
+      "through the floor (deepest %.3f m); Fidelity-Auto with the plausibility rule %d/%d = %.1f%%\n",
+      table, s.planted - s.lost, s.planted, 100.0 * s.lost / std::max(1, s.planted), s.penetrating, s.worst_penetration,
+      s.plausible_right, s.total, s.total ? 100.0 * s.plausible_right / s.total : 0.0);
   EXPECT_LT(s.lost, 0.01 * std::max(1, s.planted)) << table << ": planted feet lost on 1% of their frames or more";
+  EXPECT_EQ(s.penetrating, 0) << table << ": " << s.penetrating << " edits put a foot more than 2 cm through the floor";
 }
 
 // Paraphrases.FreshTable floors: 10 points under the holdout rates measured after the fresh-table
@@ -380,6 +383,7 @@ Score fidelity(const std::vector<Row>& rows, bool print_failures) {
     sc.planted += p.planted_frames;
     sc.lost += p.planted_lost;
     sc.penetrating += p.worst_penetration > kPenetrationTolerance ? 1 : 0;
+    sc.worst_penetration = std::max(sc.worst_penetration, p.worst_penetration);
     sc.plausible_right += ok && p.plausible() ? 1 : 0;
     if (!ok && print_failures)
       std::printf("  NOT PASSED %s [%s] ctx='%s' hist='%s' \"%s\"\n       %s\n", r.id.c_str(), r.clip.c_str(),
