@@ -40,7 +40,8 @@ struct StanceOutcome {
 // measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and
 // moves the pelvis vertically so the joint's measure is as close to `wanted` as the legs allow.
 // Nothing changes (kept false) when the joint's own foot is not planted. A foot in the air that the
-// lowered pelvis would put through the floor (below its lowest point in `a`) is lifted onto it.
+// lowered pelvis would put through the floor (below its lowest point in `a`) is lifted onto it; a
+// height from which its leg cannot fold enough to lift it is out of reach, unless no height is.
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
                           const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
                           const MeasureReference& ref = {});
@@ -51,8 +52,9 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
 void raise_heel(PoseEditor* pose, int ankle, double degrees);
 
 // For an op over many frames: the pelvis heights found frame by frame are made continuous (frames
-// with no planted foot take the drop of their neighbours, then a 0.15 s moving average), and the
-// planted feet are put back on `pins` after. `drops` holds, per frame of `work`, the drop made (NaN
+// with no planted foot take the drop of their neighbours, then a 0.15 s moving average, no lower on
+// a frame than keeps its feet in the air above the floor), and the planted feet are put back on
+// `pins` after. `drops` holds, per frame of `work`, the drop made (NaN
 // where the op did not keep a stance).
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
                    const MotionAnalysis& a);
