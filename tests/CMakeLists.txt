@@ -36,7 +36,6 @@ endfunction()
 # covers src/core/engine/foot_cleanup.cpp: engine_guarantees_test
 # covers src/core/engine/operators.cpp: engine_guarantees_test reach_test
 # covers src/core/engine/pose_editor.cpp: reach_test
-# covers src/core/engine/spline_infiller.cpp: inbetween_test
 # covers src/core/engine/time_resolver.cpp: occurrence_test
 # covers src/core/engine/time_warp.cpp: engine_guarantees_test
 # covers src/core/gltf/gltf_accessor.cpp: gltf_roundtrip_test gltf_hostile_test
@@ -228,6 +227,7 @@ meo_add_test(program_test LABELS unit SOURCES core/program/program_test.cpp)
 meo_add_test(typed_program_test LABELS unit SOURCES core/program/typed_program_test.cpp)
 meo_add_test(engine_guarantees_test LABELS data SOURCES core/engine/engine_guarantees_test.cpp)
 meo_add_test(inbetween_test LABELS data SOURCES core/engine/inbetween_test.cpp)
+meo_add_test(spline_infiller_test LABELS data SOURCES core/engine/spline_infiller_test.cpp)
 meo_add_test(anatomy_planes_test LABELS data SOURCES core/engine/anatomy_planes_test.cpp)
 meo_add_test(jump_test LABELS data SOURCES core/engine/jump_test.cpp)
 meo_add_test(reach_test LABELS data SOURCES core/engine/reach_test.cpp)

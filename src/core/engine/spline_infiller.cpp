@@ -37,6 +37,24 @@ struct ControlPoint {
   Offsets slope;  // per frame
 };
 
+// Limits `slope`, the tangent at one end of the segment p..q, to what keeps the cubic on that
+// segment between its end values (Fritsch and Carlson's monotone condition, per component): zero
+// where the slope points away from the other end, at most three times the secant otherwise. Two
+// keyframes of different ops one frame apart can differ by much more than a frame's motion; their
+// difference taken as a slope over a 30-frame blend put the pelvis a metre through the floor.
+void limit_slope(Offsets& slope, const ControlPoint& p, const ControlPoint& q) {
+  const double len = q.frame - p.frame;
+  if (len <= 1) return;
+  for (size_t k = 0; k < slope.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      const double secant = (q.value[k][a] - p.value[k][a]) / len;
+      double& m = slope[k][a];
+      if (m * secant <= 0.0) m = 0.0;
+      else if (std::abs(m) > 3.0 * std::abs(secant)) m = 3.0 * secant;
+    }
+  }
+}
+
 }  // namespace
 
 Expected<Motion> SplineInfiller::infill(const ConstraintSet& c) {
@@ -73,7 +91,8 @@ Expected<Motion> SplineInfiller::infill(const ConstraintSet& c) {
     }
     std::sort(cps.begin(), cps.end(), [](const ControlPoint& x, const ControlPoint& y) { return x.frame < y.frame; });
     // Slopes: finite differences between neighbouring keyframes one frame apart (dense runs keep their
-    // own motion); zero at anchors and isolated keyframes, which keeps every seam C1.
+    // own motion), limited at a run's end so the longer segment it starts does not overshoot; zero at
+    // anchors and isolated keyframes, which keeps every seam C1.
     for (size_t i = 0; i < cps.size(); ++i) {
       const bool key = c.is_keyframe(cps[i].frame);
       if (!key) continue;
@@ -85,6 +104,9 @@ Expected<Motion> SplineInfiller::infill(const ConstraintSet& c) {
       const ControlPoint& q = next_dense ? cps[i + 1] : cps[i];
       const double span = q.frame - p.frame;
       for (size_t k = 0; k < width; ++k) cps[i].slope[k] = (q.value[k] - p.value[k]) / span;
+      // The end of a dense run starts a longer segment: its slope may not overshoot that segment.
+      if (!prev_dense && i > 0) limit_slope(cps[i].slope, cps[i - 1], cps[i]);
+      if (!next_dense && i + 1 < cps.size()) limit_slope(cps[i].slope, cps[i], cps[i + 1]);
     }
     for (size_t i = 0; i + 1 < cps.size(); ++i) {
       const ControlPoint& p = cps[i];
