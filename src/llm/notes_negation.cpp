@@ -130,6 +130,24 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   return true;
 }
 
+// The fix for "too <word>" where the grammar does not read the degree itself ("too extended" ->
+// "bent", "too raised" -> "lower", "too hurried" -> "slower"): the opposite of the word's WordNet
+// concept; "" when it has none, or when the grammar reads "too <word>" on its own.
+std::string fix_for_excess(const std::string& x) {
+  if (is_one_of(x, {"much",  "far",   "bouncy", "springy", "jerky", "floaty", "cartoony", "loose",   "tight",
+                    "heavy", "big",   "small",  "stiff",   "rigid", "straight", "bent",   "high",    "low",
+                    "wide",  "narrow", "hunched", "upright", "deep",  "shallow", "fast",   "slow",    "quick",
+                    "quickly", "slowly", "short", "long"}))
+    return "";
+  if (!degree_after_too(x) && !is_one_of(x, {"higher", "lower", "faster", "slower", "wider", "further", "closer"}))
+    return "";
+  const nlp::Meaning m = nlp::meaning_of(x);
+  if (m.reads.empty()) return "";
+  for (const nlp::Concept& c : nlp::concepts())
+    if (c.reads == m.reads && *c.opposite != '\0' && c.pos != nlp::Pos::kNoun) return c.opposite;
+  return "";
+}
+
 }  // namespace
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
@@ -195,6 +213,17 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
+  const bool negated = std::any_of(w.begin(), w.end(), [&](const std::string& x) {
+    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
+  });
+  for (size_t i = 0; i + 1 < out.size() && !negated; ++i) {
+    if (!is_one_of(out[i], {"too", "so"})) continue;
+    const std::string fix = fix_for_excess(out[i + 1]);
+    if (fix.empty()) continue;
+    if (said) said->push_back("read \"" + out[i] + " " + out[i + 1] + "\" as \"" + fix + "\"");
+    out.erase(out.begin() + static_cast<long>(i));
+    out[i] = fix;
+  }
   for (size_t i = 0; i + 1 < out.size(); ++i) {
     for (const auto& [adj, fix] : kTooFix) {
       if (is_one_of(out[i], {"too", "so"}) && out[i + 1] == adj) {
@@ -257,6 +286,14 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
     }
   }
   return out;
+}
+
+bool degree_after_too(const std::string& next) {
+  if (next.size() < 3 || is_one_of(next, {"then", "now", "here", "there", "please", "again", "once"})) return false;
+  if (!nlp::meaning_of(next, true).reads.empty()) return false;  // "too" before a body word or a prop
+  if (!nlp::base_forms(next, nlp::Pos::kAdj).empty()) return true;
+  return next.size() > 4 && next.compare(next.size() - 2, 2, "ly") == 0 &&
+         !nlp::base_forms(next, nlp::Pos::kAdv).empty();
 }
 
 }  // namespace meo::llm::detail

@@ -23,4 +23,8 @@ std::vector<std::string> read_negation(const std::vector<std::string>& words, st
 // one line per verb read this way.
 std::vector<std::string> read_description(const std::vector<std::string>& words, std::vector<std::string>* said);
 
+// Whether "too" before `next` is a degree ("too floppy", "too tense", "too loosely") rather than
+// "also": `next` is an adjective in WordNet, or an adverb made from one ("-ly"), and not a body word.
+bool degree_after_too(const std::string& next);
+
 }  // namespace meo::llm::detail
