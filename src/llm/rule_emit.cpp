@@ -382,6 +382,14 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
       (named(f, Part::kHead) && has(m, "tilt") && has(m, "back"))) {
     return rotate_parts(f, Part::kHead, "extend", ops);
   }
+  // "shoulders back", "pull the shoulders back": the chest opens; "shoulders forward": it closes. Both
+  // shoulders move with the spine (one shoulder said alone is its arm).
+  const bool shoulders = std::any_of(f.parts.begin(), f.parts.end(),
+                                     [](const PartRef& p) { return p.word == "shoulders" && p.plural; });
+  if (shoulders && !arm_word && has_any(m, {"back", "backward", "open"}) && !has_any(m, {"down", "up"}))
+    return rotate_parts(f, Part::kWaist, "extend", ops);
+  if (shoulders && !arm_word && has_any(m, {"forward", "rounded", "round"}) && !has_any(m, {"down", "up"}))
+    return rotate_parts(f, Part::kWaist, "flex", ops);
   if (!arm_word) return false;
   const bool sideways = has_any(m, {"sideways", "out", "wide", "wider", "spread", "open", "outward"});
   if (sideways) return rotate_parts(f, Part::kShoulder, "abduct", ops);
