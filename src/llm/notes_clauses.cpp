@@ -7,11 +7,44 @@
 #include <vector>
 
 #include "meo/llm/rule_translator.hpp"
+#include "nlp/nlp.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
 namespace {
+
+// A comparative ("higher", "quicker"): a word in -er that WordNet's morphy also reads as another
+// adjective ("high"). Empty when the word is none.
+std::string comparative(const std::string& x) {
+  if (x.size() < 5 || x.compare(x.size() - 2, 2, "er") != 0) return "";
+  const auto bases = nlp::base_forms(x, nlp::Pos::kAdj);
+  return std::any_of(bases.begin(), bases.end(), [&](const std::string& b) { return b != x; }) ? x : "";
+}
+
+// An elliptic clause that is only a comparative ("make the kick faster and higher", "hands lower,
+// and a bit wider") repeats the clause before it with its comparative replaced: "make the kick
+// higher". A clause before it without a comparative leaves it as it is.
+void fill_ellipsis(std::vector<Words>* parts) {
+  for (size_t k = 1; k < parts->size(); ++k) {
+    const Words& cur = (*parts)[k];
+    std::string said;
+    bool only = !cur.empty() && cur.size() <= 4;
+    for (const std::string& x : cur) {
+      const std::string c = comparative(x);
+      if (!c.empty()) said = c;
+      only = only && (!c.empty() || is_one_of(x, {"a", "bit", "little", "lot", "much", "even", "way", "slightly"}));
+    }
+    if (!only || said.empty()) continue;
+    Words prev = (*parts)[k - 1];
+    for (size_t i = prev.size(); i-- > 0;) {
+      if (comparative(prev[i]).empty()) continue;
+      prev[i] = said;
+      (*parts)[k] = prev;
+      break;
+    }
+  }
+}
 
 // The clauses of a note, split at , ; : . and the words "and", "also", "plus"; each without its
 // leading joiner and a trailing "too" / "as well" (which here only says "and this as well").
@@ -39,6 +72,7 @@ std::vector<std::string> clauses_of(const std::string& note) {
     }
     parts.back().push_back(x);
   }
+  fill_ellipsis(&parts);
   std::vector<std::string> out;
   for (Words& p : parts) {
     if (!p.empty() && p.back() == "too") p.pop_back();
