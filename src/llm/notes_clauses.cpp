@@ -8,6 +8,7 @@
 
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -27,16 +28,17 @@ std::string comparative(const std::string& x) {
 // higher". A clause before it without a comparative leaves it as it is.
 void fill_ellipsis(std::vector<Words>* parts) {
   for (size_t k = 1; k < parts->size(); ++k) {
-    const Words& cur = (*parts)[k];
+    if ((*parts)[k].empty() || (*parts)[k].size() > 4) continue;
+    const Words cur = read_tokens((*parts)[k], nullptr);  // "highr" -> "higher"
     std::string said;
-    bool only = !cur.empty() && cur.size() <= 4;
+    bool only = !cur.empty();
     for (const std::string& x : cur) {
       const std::string c = comparative(x);
       if (!c.empty()) said = c;
       only = only && (!c.empty() || is_one_of(x, {"a", "bit", "little", "lot", "much", "even", "way", "slightly"}));
     }
     if (!only || said.empty()) continue;
-    Words prev = (*parts)[k - 1];
+    Words prev = read_tokens((*parts)[k - 1], nullptr);
     for (size_t i = prev.size(); i-- > 0;) {
       if (comparative(prev[i]).empty()) continue;
       prev[i] = said;
