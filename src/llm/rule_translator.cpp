@@ -1511,6 +1511,11 @@ Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   said_arm_ = said_leg_ = Side::kUnknown;
   for (const PartRef& p : f.parts) {
     if (p.index < 0 || (p.side != Side::kLeft && p.side != Side::kRight)) continue;
+    // "the standing knee": the limb that does not do the action; the action's own times keep its side.
+    const size_t at = static_cast<size_t>(p.index);
+    if (at > 0 && at <= f.words.size() &&
+        is_any(f.words[at - 1], {"standing", "supporting", "support", "planted", "grounded", "base", "idle"}))
+      continue;
     if (arm_part(p.part) && said_arm_ == Side::kUnknown) said_arm_ = p.side;
     if (leg_part(p.part) && said_leg_ == Side::kUnknown) said_leg_ = p.side;
   }
