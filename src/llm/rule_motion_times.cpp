@@ -79,8 +79,10 @@ std::optional<When> Reader::motion_clause_time(const Words& c, TimeFn fn) {
   // "as he raises the arm", "while he bows": the movement as it goes, not its top; left to the grammar.
   if (fn == TimeFn::kAsJoint || move == Move::kNone || main_move(verb + " hand") != move) return std::nullopt;
   // A time for how far the motion goes ("bend the knees more when he scoops", "don't fold so much
-  // when he scoops"); other changes keep the grammar's reading of the clause.
-  if (!has_any(tokenize(req_.instruction), {"more", "less", "further", "farther", "deeper", "lower", "higher", "much",
+  // when he scoops"); other changes keep the grammar's reading of the clause. "Before" and "after"
+  // the movement are times for any change ("slower after the bow": after its bottom).
+  const bool around = fn == TimeFn::kBeforeJoint || fn == TimeFn::kAfterJoint;
+  if (!around && !has_any(tokenize(req_.instruction), {"more", "less", "further", "farther", "deeper", "lower", "higher", "much",
                                             "so", "too", "shallower", "enough"}))
     return std::nullopt;
   auto p = motion_phase(move == Move::kRaise || move == Move::kJump || move == Move::kKick || move == Move::kPunch);
