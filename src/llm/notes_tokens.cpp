@@ -321,7 +321,7 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) continue;
     std::string reads = m.reads;
     // "the thrusts" -> "the punches": an action noun keeps its plural.
-    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick";
+    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick" || reads == "step";
     if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
         nlp::base_forms(x, nlp::Pos::kNoun)[0] != x)
       reads += reads.back() == 'h' ? "es" : "s";

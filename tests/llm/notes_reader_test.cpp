@@ -167,6 +167,47 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
   EXPECT_NE(p.message.find("every occurrence"), std::string::npos) << p.message;
 }
 
+// Families of notes read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The
+// notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
+// both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
+// a standing limb that leaves the action's times on the acting limb.
+TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
+  llm::RuleTranslator rules;
+  const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
+    auto s = Session::from_canonical(c.canonical, c.body_height);
+    EXPECT_TRUE(s.ok());
+    TranslationRequest req{note, ctx, &*s};
+    auto t = rules.translate(req);
+    EXPECT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram) << note;
+    return t.ok() ? t->program.ops : std::vector<program::Op>{};
+  };
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
+  const auto both = ops_of(kick, "make the kick fastr and highr", "a martial artist kicks");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].kind, program::OpKind::kChangeSpeed);
+  EXPECT_EQ(both[1].kind, program::OpKind::kTranslate);
+  EXPECT_EQ(both[1].direction, "up");
+  const auto standing = ops_of(kick, "bend the standing knee a bit more at the top", "a martial artist kicks");
+  ASSERT_EQ(standing.size(), 1u);
+  EXPECT_NE(standing[0].joint.substr(0, 4), standing[0].time.joint.substr(0, 4));  // the kicking foot's top
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  const auto raised = ops_of(walk, "the hands are too raised", "a person walks");
+  ASSERT_EQ(raised.size(), 2u);
+  EXPECT_EQ(raised[0].direction, "down");
+  const auto shoulders = ops_of(walk, "head up, shoulders back", "a person walks");
+  ASSERT_EQ(shoulders.size(), 2u);
+  EXPECT_EQ(shoulders[1].joint, "waist");
+  EXPECT_EQ(shoulders[1].direction, "extend");
+  const auto strides = ops_of(walk, "longer strides", "a person walks");
+  ASSERT_EQ(strides.size(), 1u);
+  EXPECT_EQ(strides[0].direction, "forward");
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  const auto after = ops_of(bow, "slower after the bow", "a man bows");
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_EQ(after[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_EQ(after[0].time.moment, "lowest");
+}
+
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
 TEST(NotesReader, PromptNamesTheMotionsPhases) {
   const test::Clip& c = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);

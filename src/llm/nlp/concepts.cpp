@@ -37,6 +37,7 @@ const std::vector<Concept>& concepts() {
       {"punch", "thrust stab jab lunge poke", "", Pos::kVerb},
       {"squat", "scoop", "", Pos::kVerb},
       {"jump", "leap vault", "", Pos::kVerb},
+      {"step", "step stride footstep", "", Pos::kNoun},
       // body words and props
       {"hand", "hand fist wrist finger palm thumb knuckle", "", Pos::kNoun},
       {"hand", "weapon sword bat racket club stick ball cup glass bottle tool implement container", "", Pos::kNoun},
