@@ -71,9 +71,45 @@ std::optional<Translation> Reader::read_rotation_back(const std::optional<progra
   return make(p.ops, latest_, "the last edit back the other way, on motion_" + std::to_string(latest_));
 }
 
+// "use the knees instead", "with the hips instead": the last edit on another part, the same change at
+// the same time, applied to the motion the last edit was applied to.
+std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
+  if (!has_any(w_, {"instead", "rather"})) return std::nullopt;
+  const auto parts = find_parts(w_);
+  if (parts.size() != 1) return std::nullopt;
+  const PartRef& q = parts[0];
+  for (const auto& x : w_) {
+    if (x != q.word && !is_one_of(x, {"use", "the", "his", "her", "their", "with", "do", "it", "instead", "rather",
+                                      "no", ",", "try", "left", "right", "both", "bend", "from", "of", "that"}))
+      return std::nullopt;
+  }
+  const bool paired = q.part != Part::kHead && q.part != Part::kChest && q.part != Part::kWaist;
+  const bool mover = q.part == Part::kHand || q.part == Part::kFoot;
+  std::vector<Side> sides = {Side::kLeft, Side::kRight};
+  if (q.side == Side::kLeft || q.side == Side::kRight) sides = {q.side};
+  if (!paired) sides = {Side::kLeft};
+  std::vector<Op> out;
+  for (const Op& op : last->ops) {
+    if ((op.kind == OpKind::kTranslate) != mover || (op.kind != OpKind::kTranslate && op.kind != OpKind::kRotate))
+      return std::nullopt;
+    const bool hinge = q.part == Part::kKnee || q.part == Part::kElbow;
+    if (op.kind == OpKind::kRotate && hinge && op.direction != "flex" && op.direction != "extend") return std::nullopt;
+    for (Side s : sides) {
+      Op o = op;
+      o.joint = joint_name(q.part, s);
+      if (std::none_of(out.begin(), out.end(), [&](const Op& x) { return x.joint == o.joint; })) out.push_back(o);
+    }
+  }
+  const auto load = program::motion_index(last->load);
+  if (out.empty() || !load) return std::nullopt;
+  notes_.push_back("\"" + q.word + "\" takes the place of the part the last edit changed");
+  return make(out, *load, "the last edit on the " + q.word + " instead, applied to " + last->load);
+}
+
 std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
   if (auto back = read_rotation_back(last)) return back;
+  if (auto part = read_part_instead(last)) return part;
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
     return is_one_of(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
                          "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",

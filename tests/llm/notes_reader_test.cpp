@@ -170,7 +170,7 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // Families of notes read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The
 // notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
-// a standing limb that leaves the action's times on the acting limb.
+// a standing limb that leaves the action's times on the acting limb, and a part said "instead".
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -206,6 +206,17 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   ASSERT_EQ(after.size(), 1u);
   EXPECT_EQ(after[0].time.fn, program::TimeFn::kAfterJoint);
   EXPECT_EQ(after[0].time.moment, "lowest");
+  // "with the elbows instead" after "bend the knees": the same change on the part it names.
+  auto s = Session::from_canonical(walk.canonical, walk.body_height);
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(s->edit("bend the knees", rules, "a person walks").ok());
+  TranslationRequest req{"with the elbows instead", "a person walks", &*s};
+  auto t = rules.translate(req);
+  ASSERT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram);
+  ASSERT_EQ(t->program.ops.size(), 2u);
+  EXPECT_EQ(t->program.ops[0].joint, "left_elbow");
+  EXPECT_EQ(t->program.ops[0].direction, "flex");
+  EXPECT_EQ(t->program.load, "motion_0");  // in place of the last edit, not on top of it
 }
 
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
