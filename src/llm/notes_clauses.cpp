@@ -165,4 +165,26 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   return out;
 }
 
+bool hold_at_last_moment(const std::vector<std::string>& words, const std::vector<program::Op>& before,
+                         std::vector<program::Op>* ops) {
+  if (!has_any(words, {"hold", "freeze", "pause"})) return false;
+  for (const std::string& x : words) {
+    if (!is_one_of(x, {"hold", "freeze", "pause", "it", "there", "that", "this", "the", "pose", "position", "then",
+                       "for", "a", "moment", "beat", "bit", "second", "and", "just", "briefly"}))
+      return false;
+  }
+  for (auto op = before.rbegin(); op != before.rend(); ++op) {
+    if (op->time.fn != program::TimeFn::kWhenJoint || op->kind == program::OpKind::kChangeSpeed ||
+        op->time.occurrence == "all")
+      continue;
+    program::Op pause;
+    pause.kind = program::OpKind::kChangeSpeed;
+    pause.speed = "pause";
+    pause.time = op->time;
+    *ops = {pause};
+    return true;
+  }
+  return false;
+}
+
 }  // namespace meo::llm::detail

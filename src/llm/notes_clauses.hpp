@@ -2,6 +2,8 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "meo/core/session/translator.hpp"
 
@@ -15,5 +17,12 @@ namespace meo::llm::detail {
 // named in the assumptions; a clause that refers back ("it", "them") keeps the note whole, unless it
 // only changes the speed.
 std::optional<Translation> read_by_clauses(const TranslationRequest& req, const Translation& whole);
+
+// "kick higher and hold it there", "bow deeper, then hold": a clause that only holds (`words` with no
+// time of its own) pauses at the moment of the change before it, the last op in `before` timed at a
+// joint's moment. `ops` (what the clause read as) becomes that pause; false, and `ops` as it was,
+// when the clause is no bare hold or nothing before it has a moment.
+bool hold_at_last_moment(const std::vector<std::string>& words, const std::vector<program::Op>& before,
+                         std::vector<program::Op>* ops);
 
 }  // namespace meo::llm::detail

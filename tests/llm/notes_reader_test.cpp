@@ -170,7 +170,8 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // Families of notes read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The
 // notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
-// a standing limb that leaves the action's times on the acting limb, and a part said "instead".
+// a standing limb that leaves the action's times on the acting limb, a part said "instead", and a
+// hold at the moment of the change before it.
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -206,6 +207,10 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   ASSERT_EQ(after.size(), 1u);
   EXPECT_EQ(after[0].time.fn, program::TimeFn::kAfterJoint);
   EXPECT_EQ(after[0].time.moment, "lowest");
+  const auto hold = ops_of(bow, "bow deeper and hold it", "a man bows");
+  ASSERT_EQ(hold.size(), 2u);
+  EXPECT_EQ(hold[1].speed, "pause");
+  EXPECT_EQ(hold[1].time, hold[0].time);  // at the bottom the first change deepens
   // "with the elbows instead" after "bend the knees": the same change on the part it names.
   auto s = Session::from_canonical(walk.canonical, walk.body_height);
   ASSERT_TRUE(s.ok());
