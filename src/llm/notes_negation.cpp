@@ -53,6 +53,16 @@ const std::pair<const char*, const char*> kWords[] = {
     {"hunched", "straight"}, {"hunch", "straighten up"},
 };
 
+std::string join_words(const Words& w) {
+  std::string out;
+  for (const auto& x : w) out += (out.empty() ? "" : " ") + x;
+  return out;
+}
+
+bool has_any_word(const Words& w, std::initializer_list<const char*> words) {
+  return std::any_of(w.begin(), w.end(), [&](const std::string& x) { return is_one_of(x, words); });
+}
+
 bool ends_clause(const std::string& x) { return is_one_of(x, {",", "and", "but", "then"}); }
 
 bool negator(const Words& w, size_t i) {
@@ -148,6 +158,32 @@ std::string fix_for_excess(const std::string& x) {
   return "";
 }
 
+// "the knee doesn't bend enough", "the arms barely swing": too little of a change asks for more of
+// it, not for its opposite. The clause without its negation and "enough", with "more"; false when the
+// clause says neither.
+bool not_enough(const Words& clause, Words* out) {
+  const bool scant = std::any_of(clause.begin(), clause.end(),
+                                 [](const std::string& x) { return is_one_of(x, {"barely", "hardly", "scarcely"}); });
+  const bool enough = std::find(clause.begin(), clause.end(), "enough") != clause.end() &&
+                      std::any_of(clause.begin(), clause.end(), [](const std::string& x) {
+                        return is_one_of(x, {"dont", "doesnt", "didnt", "not", "isnt", "arent", "never"});
+                      });
+  if (!scant && !enough) return false;
+  out->clear();
+  for (size_t i = 0; i < clause.size(); ++i) {
+    const std::string& x = clause[i];
+    if (is_one_of(x, {"dont", "doesnt", "didnt", "not", "isnt", "arent", "never", "do", "does", "enough", "barely",
+                      "hardly", "scarcely"}))
+      continue;
+    // "barely bends": the verb's base form, as an order ("bend ... more").
+    const bool after_scant = i > 0 && is_one_of(clause[i - 1], {"barely", "hardly", "scarcely"});
+    const auto bases = after_scant ? nlp::base_forms(x, nlp::Pos::kVerb) : std::vector<std::string>{};
+    out->push_back(bases.empty() ? x : bases[0]);
+  }
+  if (std::find(out->begin(), out->end(), "more") == out->end()) out->push_back("more");
+  return true;
+}
+
 }  // namespace
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
@@ -161,6 +197,14 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     for (size_t i = a; i < b; ++i) neg = neg || negator(w, i);
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
     Words inverted;
+    if (Words more; not_enough(clause, &more)) {
+      any = true;
+      if (said) said->push_back("read \"" + join_words(clause) + "\" as \"" + join_words(more) + "\"");
+      out.insert(out.end(), more.begin(), more.end());
+      if (b < w.size()) out.push_back(w[b]);
+      a = b + 1;
+      continue;
+    }
     // "not the right arm, the left one ...": a correction; the clause after it is the ask.
     if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
         is_one_of(clause[1], {"the", "that", "this", "his", "her", "your"})) {
@@ -210,6 +254,8 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
     if (ends_clause(w[i]) &&
         !is_one_of(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
       return w;
+  // "the knee barely bends": too little, read by read_negation() as more of it.
+  if (has_any_word(w, {"barely", "hardly", "scarcely", "enough"})) return w;
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};

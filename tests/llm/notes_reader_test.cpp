@@ -170,8 +170,8 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // Families of notes read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The
 // notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
-// a standing limb that leaves the action's times on the acting limb, a part said "instead", and a
-// hold at the moment of the change before it.
+// a standing limb that leaves the action's times on the acting limb, a part said "instead", a hold at
+// the moment of the change before it, and too little of a change ("barely", "not enough") as more of it.
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -188,6 +188,9 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   EXPECT_EQ(both[0].kind, program::OpKind::kChangeSpeed);
   EXPECT_EQ(both[1].kind, program::OpKind::kTranslate);
   EXPECT_EQ(both[1].direction, "up");
+  const auto scant = ops_of(kick, "the knee barely bends", "a martial artist kicks");  // too little: more of it
+  ASSERT_EQ(scant.size(), 1u);
+  EXPECT_EQ(scant[0].direction, "flex");
   const auto standing = ops_of(kick, "bend the standing knee a bit more at the top", "a martial artist kicks");
   ASSERT_EQ(standing.size(), 1u);
   EXPECT_NE(standing[0].joint.substr(0, 4), standing[0].time.joint.substr(0, 4));  // the kicking foot's top
