@@ -85,7 +85,8 @@ std::optional<When> Reader::motion_clause_time(const Words& c, TimeFn fn) {
   if (!around && !has_any(tokenize(req_.instruction), {"more", "less", "further", "farther", "deeper", "lower", "higher", "much",
                                             "so", "too", "shallower", "enough"}))
     return std::nullopt;
-  auto p = motion_phase(move == Move::kRaise || move == Move::kJump || move == Move::kKick || move == Move::kPunch);
+  auto p = motion_phase(move == Move::kRaise || move == Move::kJump || move == Move::kKick || move == Move::kPunch ||
+                        move == Move::kReach);
   if (!p) return std::nullopt;
   if (p->kind == When::kJoint) {
     p->fn = fn;

@@ -39,6 +39,10 @@ Move main_move(const std::string& context) {
       !any_of_words(c, {"walks", "runs", "dances", "dribbles", "starts"}))
     return Move::kJump;
   if (any_of_words(c, {"squats", "squat", "crouches", "sits"})) return Move::kSquat;
+  // An arm held out to show, point or offer: its extreme is the hand furthest from the body.
+  if (any_of_words(c, {"gestures", "gesture", "gesturing", "points", "pointing", "presents", "offers", "beckons",
+                       "directs", "guides"}))
+    return Move::kReach;
   return Move::kNone;
 }
 
@@ -46,6 +50,7 @@ std::string main_limb(const std::string& context) {
   switch (main_move(context)) {
     case Move::kRaise:
     case Move::kPunch:
+    case Move::kReach:
       return "hand";
     case Move::kKick:
       return "foot";
@@ -74,6 +79,9 @@ std::string phase_notes(const std::string& context) {
       break;
     case Move::kSquat:
       top = "the bottom of the squat: when_joint(\"waist\", \"lowest\")";
+      break;
+    case Move::kReach:
+      top = "the furthest reach of the gesture: when_joint(the gesturing hand, \"furthest_from_body\")";
       break;
     case Move::kKick:
     case Move::kPunch:
@@ -139,6 +147,11 @@ std::optional<When> Reader::motion_phase(bool top) {
     case Move::kSquat:
       wh.joint = "waist";
       wh.moment = top ? "highest" : "lowest";
+      return wh;
+    case Move::kReach:
+      if (!top) return std::nullopt;
+      wh.joint = joint_name(Part::kHand, motion_side(Part::kHand, "the hand that gestures"));
+      wh.moment = "furthest_from_body";
       return wh;
     case Move::kNone:
       break;
@@ -243,31 +256,33 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   }
   const Move move = main_move(req_.context);
   if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
-  if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat) return;
+  if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat && move != Move::kReach) return;
   if (ops->empty()) return;
+  const bool arm_move = move == Move::kRaise || move == Move::kReach;
   for (const Op& o : *ops) {
     if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
     if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
-    if (move == Move::kRaise && !arm_joint(o.joint)) return;
+    if (arm_move && !arm_joint(o.joint)) return;
     if (move == Move::kSquat && o.joint != "waist" && o.joint.find("knee") == std::string::npos) return;
   }
   std::optional<When> p;
   const std::string& j = ops->front().joint;
-  if (move == Move::kRaise && (j.rfind("left_", 0) == 0 || j.rfind("right_", 0) == 0)) {
+  if (arm_move && (j.rfind("left_", 0) == 0 || j.rfind("right_", 0) == 0)) {
     p = When{};
     p->kind = When::kJoint;
-    p->joint = j.substr(0, j.find('_')) + "_hand";  // the raised hand of the edited arm
-    p->moment = "highest";
+    p->joint = j.substr(0, j.find('_')) + "_hand";  // the raised (or reaching) hand of the edited arm
+    p->moment = move == Move::kRaise ? "highest" : "furthest_from_body";
   } else {
-    p = motion_phase(move == Move::kRaise);
+    p = motion_phase(arm_move);
   }
   if (!p || p->kind != When::kJoint || ops->empty()) return;
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
   placed_ = ops->front().time;
   const std::string note = "the change is at the " +
-                           std::string(move == Move::kRaise ? "top of the raise"
-                                       : move == Move::kBow ? "bottom of the bow"
-                                                            : "bottom of the squat") +
+                           std::string(move == Move::kRaise   ? "top of the raise"
+                                       : move == Move::kReach ? "furthest reach of the gesture"
+                                       : move == Move::kBow   ? "bottom of the bow"
+                                                              : "bottom of the squat") +
                            " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
 }

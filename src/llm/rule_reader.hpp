@@ -134,7 +134,7 @@ class Reader {
 
 // What the context says the motion does, as the kind of its main movement (rule_phases.cpp); a
 // walk, run or jog is a gait (rule_motion_times.cpp).
-enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat };
+enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat, kReach };
 Move main_move(const std::string& context);
 bool gait_context(const std::string& context);
 

@@ -171,7 +171,8 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
 // a standing limb that leaves the action's times on the acting limb, a part said "instead", a hold at
-// the moment of the change before it, and too little of a change ("barely", "not enough") as more of it.
+// the moment of the change before it, too little of a change ("barely", "not enough") as more of it,
+// and a gesture's furthest reach as its phase.
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -214,6 +215,11 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   ASSERT_EQ(hold.size(), 2u);
   EXPECT_EQ(hold[1].speed, "pause");
   EXPECT_EQ(hold[1].time, hold[0].time);  // at the bottom the first change deepens
+  // A gesture's extreme is the hand furthest from the body: "arm out further" is placed there.
+  const test::Clip guide = test::load_clip("guide", "bandai-eval/dataset-1_guide_normal_001.bvh", 0, 0);
+  const auto further = ops_of(guide, "arm out further", "a person gestures with an arm to show the way");
+  ASSERT_EQ(further.size(), 1u);
+  EXPECT_EQ(further[0].time.moment, "furthest_from_body");
   // "with the elbows instead" after "bend the knees": the same change on the part it names.
   auto s = Session::from_canonical(walk.canonical, walk.body_height);
   ASSERT_TRUE(s.ok());
