@@ -169,8 +169,8 @@ bool hold_at_last_moment(const std::vector<std::string>& words, const std::vecto
                          std::vector<program::Op>* ops) {
   if (!has_any(words, {"hold", "freeze", "pause"})) return false;
   for (const std::string& x : words) {
-    if (!is_one_of(x, {"hold", "freeze", "pause", "it", "there", "that", "this", "the", "pose", "position", "then",
-                       "for", "a", "moment", "beat", "bit", "second", "and", "just", "briefly"}))
+    if (!is_one_of(x, {"hold", "freeze", "pause", "it",     "there", "that", "this",   "the", "pose", "position",
+                       "then", "for",    "a",     "moment", "beat",  "bit",  "second", "and", "just", "briefly"}))
       return false;
   }
   for (auto op = before.rbegin(); op != before.rend(); ++op) {

@@ -144,10 +144,10 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
 // "bent", "too raised" -> "lower", "too hurried" -> "slower"): the opposite of the word's WordNet
 // concept; "" when it has none, or when the grammar reads "too <word>" on its own.
 std::string fix_for_excess(const std::string& x) {
-  if (is_one_of(x, {"much",  "far",   "bouncy", "springy", "jerky", "floaty", "cartoony", "loose",   "tight",
-                    "heavy", "big",   "small",  "stiff",   "rigid", "straight", "bent",   "high",    "low",
-                    "wide",  "narrow", "hunched", "upright", "deep",  "shallow", "fast",   "slow",    "quick",
-                    "quickly", "slowly", "short", "long"}))
+  if (is_one_of(x, {"much",  "far",   "bouncy", "springy", "jerky",   "floaty",  "cartoony", "loose",
+                    "tight", "heavy", "big",    "small",   "stiff",   "rigid",   "straight", "bent",
+                    "high",  "low",   "wide",   "narrow",  "hunched", "upright", "deep",     "shallow",
+                    "fast",  "slow",  "quick",  "quickly", "slowly",  "short",   "long"}))
     return "";
   if (!degree_after_too(x) && !is_one_of(x, {"higher", "lower", "faster", "slower", "wider", "further", "closer"}))
     return "";
@@ -162,8 +162,9 @@ std::string fix_for_excess(const std::string& x) {
 // it, not for its opposite. The clause without its negation and "enough", with "more"; false when the
 // clause says neither.
 bool not_enough(const Words& clause, Words* out) {
-  const bool scant = std::any_of(clause.begin(), clause.end(),
-                                 [](const std::string& x) { return is_one_of(x, {"barely", "hardly", "scarcely"}); });
+  const bool scant = std::any_of(clause.begin(), clause.end(), [](const std::string& x) {
+    return is_one_of(x, {"barely", "hardly", "scarcely"});
+  });
   const bool enough = std::find(clause.begin(), clause.end(), "enough") != clause.end() &&
                       std::any_of(clause.begin(), clause.end(), [](const std::string& x) {
                         return is_one_of(x, {"dont", "doesnt", "didnt", "not", "isnt", "arent", "never"});
@@ -262,6 +263,9 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
   const bool negated = std::any_of(w.begin(), w.end(), [&](const std::string& x) {
     return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
   });
+  for (size_t i = 0; i + 2 < out.size(); ++i)  // "too much slow": "too slow"
+    if (out[i] == "too" && out[i + 1] == "much" && degree_after_too(out[i + 2]) && out[i + 2] != "more")
+      out.erase(out.begin() + static_cast<long>(i + 1));
   for (size_t i = 0; i + 1 < out.size() && !negated; ++i) {
     if (!is_one_of(out[i], {"too", "so"})) continue;
     const std::string fix = fix_for_excess(out[i + 1]);

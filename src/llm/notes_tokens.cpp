@@ -258,6 +258,23 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
   return out;
 }
 
+// "more high" -> "higher", "more far" -> "further" (a non-native comparative): the comparative
+// the grammar reads, when WordNet's morphy takes it back to the word said; "" otherwise.
+std::string comparative_of(const std::string& y) {
+  if (y.size() < 3 || y.size() > 12 || !letters_only(y)) return "";
+  std::string c = y == "far"        ? "further"
+                  : y.back() == 'e' ? y + "r"
+                  : y.back() == 'y' ? y.substr(0, y.size() - 1) + "ier"
+                                    : y + "er";
+  const size_t n = y.size();
+  const auto vowel = [](char v) { return v == 'a' || v == 'e' || v == 'i' || v == 'o' || v == 'u'; };
+  if (y != "far" && n == 3 && !vowel(y[2]) && vowel(y[1]) && !vowel(y[0]) && y[2] != 'w') c = y + y.back() + "er";
+  if (!grammar_form(c)) return "";
+  const auto bases = nlp::base_forms(c, nlp::Pos::kAdj);
+  if (y == "far") return c;
+  return std::find(bases.begin(), bases.end(), y) != bases.end() ? c : "";
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
@@ -267,6 +284,14 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
     std::string x = words[i];
+    if (x == "more" && i + 1 < words.size()) {
+      if (const std::string c = comparative_of(words[i + 1]); !c.empty()) {
+        if (notes) notes->push_back("read \"more " + words[i + 1] + "\" as \"" + c + "\"");
+        out.push_back(c);
+        ++i;
+        continue;
+      }
+    }
     // "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
     const bool guard_noun = (i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") ||
                             (i + 1 < words.size() && (words[i + 1] == "up" || words[i + 1] == "higher" ||

@@ -384,8 +384,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   }
   // "shoulders back", "pull the shoulders back": the chest opens; "shoulders forward": it closes. Both
   // shoulders move with the spine (one shoulder said alone is its arm).
-  const bool shoulders = std::any_of(f.parts.begin(), f.parts.end(),
-                                     [](const PartRef& p) { return p.word == "shoulders" && p.plural; });
+  const bool shoulders =
+      std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.word == "shoulders" && p.plural; });
   if (shoulders && !arm_word && has_any(m, {"back", "backward", "open"}) && !has_any(m, {"down", "up"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
   if (shoulders && !arm_word && has_any(m, {"forward", "rounded", "round"}) && !has_any(m, {"down", "up"}))

@@ -79,8 +79,8 @@ std::optional<Translation> Reader::read_part_instead(const std::optional<program
   if (parts.size() != 1) return std::nullopt;
   const PartRef& q = parts[0];
   for (const auto& x : w_) {
-    if (x != q.word && !is_one_of(x, {"use", "the", "his", "her", "their", "with", "do", "it", "instead", "rather",
-                                      "no", ",", "try", "left", "right", "both", "bend", "from", "of", "that"}))
+    if (x != q.word && !is_one_of(x, {"use", "the", "his", "her",  "their", "with", "do",   "it",   "instead", "rather",
+                                      "no",  ",",   "try", "left", "right", "both", "bend", "from", "of",      "that"}))
       return std::nullopt;
   }
   const bool paired = q.part != Part::kHead && q.part != Part::kChest && q.part != Part::kWaist;

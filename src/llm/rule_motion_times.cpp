@@ -82,8 +82,8 @@ std::optional<When> Reader::motion_clause_time(const Words& c, TimeFn fn) {
   // when he scoops"); other changes keep the grammar's reading of the clause. "Before" and "after"
   // the movement are times for any change ("slower after the bow": after its bottom).
   const bool around = fn == TimeFn::kBeforeJoint || fn == TimeFn::kAfterJoint;
-  if (!around && !has_any(tokenize(req_.instruction), {"more", "less", "further", "farther", "deeper", "lower", "higher", "much",
-                                            "so", "too", "shallower", "enough"}))
+  if (!around && !has_any(tokenize(req_.instruction), {"more", "less", "further", "farther", "deeper", "lower",
+                                                       "higher", "much", "so", "too", "shallower", "enough"}))
     return std::nullopt;
   auto p = motion_phase(move == Move::kRaise || move == Move::kJump || move == Move::kKick || move == Move::kPunch ||
                         move == Move::kReach);

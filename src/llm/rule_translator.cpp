@@ -831,7 +831,7 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
                            {"bouncy", "springy", "much",     "high",    "low",     "far",     "stiff", "rigid",
                             "big",    "small",   "wide",     "narrow",  "deep",    "shallow", "bent",  "straight",
                             "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"}) &&
-                   !degree_after_too(f.words[i + 1])));
+                       !degree_after_too(f.words[i + 1])));
   f.also = too || has(f.words, "also") ||
            (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
             f.action == Action::kNone);
