@@ -1387,6 +1387,12 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
       req_.context.empty() || (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
                                    : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises",
                                                  "raise", "punch", "punches", "fist", "elbow"}));
+  // "the hand" in a punch, "the foot" in a kick: the limb that punches or kicks, as the times use it.
+  const Move move = main_move(req_.context);
+  if ((move == Move::kPunch && !leg) || (move == Move::kKick && leg)) {
+    *out = {action_side(move == Move::kPunch ? Action::kPunch : Action::kKick)};
+    return Status();
+  }
   if (talks) {
     const Side s = motion_side(p.part, "the one that moves", true);
     if (s != Side::kUnknown) {

@@ -172,7 +172,7 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
 // a standing limb that leaves the action's times on the acting limb, a part said "instead", a hold at
 // the moment of the change before it, too little of a change ("barely", "not enough") as more of it,
-// and a gesture's furthest reach as its phase.
+// a gesture's furthest reach as its phase, and the unsided hand of a punch as the punching hand.
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -220,6 +220,12 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   const auto further = ops_of(guide, "arm out further", "a person gestures with an arm to show the way");
   ASSERT_EQ(further.size(), 1u);
   EXPECT_EQ(further[0].time.moment, "furthest_from_body");
+  // "the hand" in a punch is the punching hand, the one whose reach the times use.
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto hand = ops_of(punch, "move the hand further forward", "a person punches");
+  ASSERT_EQ(hand.size(), 1u);
+  EXPECT_EQ(hand[0].joint.substr(0, 4), hand[0].time.joint.substr(0, 4));
+  EXPECT_EQ(hand[0].time.moment, "furthest_from_body");
   // "with the elbows instead" after "bend the knees": the same change on the part it names.
   auto s = Session::from_canonical(walk.canonical, walk.body_height);
   ASSERT_TRUE(s.ok());
