@@ -18,6 +18,7 @@ add_library(meo_llm STATIC
   notes_refusal.cpp
   notes_negation.cpp
   notes_props.cpp
+  notes_duration.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp
   nlp/stemmer_lib.cpp

@@ -12,6 +12,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
+#include "notes_duration.hpp"
 #include "notes_negation.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
@@ -289,6 +290,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   raw_ = read_negation(read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_), &notes_);
+  raw_ = read_stay_longer(raw_, &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {

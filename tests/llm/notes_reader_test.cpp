@@ -172,7 +172,8 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
 // both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
 // a standing limb that leaves the action's times on the acting limb, a part said "instead", a hold at
 // the moment of the change before it, too little of a change ("barely", "not enough") as more of it,
-// a gesture's furthest reach as its phase, and the unsided hand of a punch as the punching hand.
+// a gesture's furthest reach as its phase, the unsided hand of a punch as the punching hand, and a
+// state held longer as a pause.
 TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   llm::RuleTranslator rules;
   const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
@@ -226,6 +227,11 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   ASSERT_EQ(hand.size(), 1u);
   EXPECT_EQ(hand[0].joint.substr(0, 4), hand[0].time.joint.substr(0, 4));
   EXPECT_EQ(hand[0].time.moment, "furthest_from_body");
+  // A state held longer is a pause where the motion is in it: "remain down a bit longer" in a bow.
+  const auto stay = ops_of(bow, "remain down a bit longer", "a man bows");
+  ASSERT_EQ(stay.size(), 1u);
+  EXPECT_EQ(stay[0].speed, "pause");
+  EXPECT_EQ(stay[0].time.moment, "lowest");
   // "with the elbows instead" after "bend the knees": the same change on the part it names.
   auto s = Session::from_canonical(walk.canonical, walk.body_height);
   ASSERT_TRUE(s.ok());

@@ -1,0 +1,16 @@
+// Durations of a state (docs/NATURAL_LANGUAGE.md, "The notes reader"). Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// "stay in the air longer", "remain down a bit longer", "keep the leg up longer", "hold the bow at the
+// bottom longer": a state held longer is a pause where the motion is in that state, read as
+// "linger in the air", "linger at the bottom", "linger at the top". A note that also asks for a
+// direction or a speed ("keep the leg higher for longer"), or has no verb of staying, keeps its
+// words. `said` gets one line when the note is read this way.
+std::vector<std::string> read_stay_longer(const std::vector<std::string>& words, std::vector<std::string>* said);
+
+}  // namespace meo::llm::detail
