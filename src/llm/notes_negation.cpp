@@ -185,6 +185,34 @@ bool not_enough(const Words& clause, Words* out) {
   return true;
 }
 
+// "he leans too far forward", "the body tilts back too much": a lean that goes too far in a direction
+// asks for a lean the other way. False when `w` has no such lean.
+bool lean_too_far(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x.empty() || !is_one_of(x[0], {"he", "she", "they", "the", "his", "her", "its"})) return false;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (!is_one_of(x[i], {"leans", "tilts", "tips", "leaning", "tilting"})) continue;
+    size_t dir = x.size(), degree = x.size();
+    for (size_t k = i + 1; k < x.size() && k <= i + 4; ++k) {
+      if (is_one_of(x[k], {"forward", "forwards", "back", "backward", "backwards"})) dir = k;
+      if (is_one_of(x[k], {"too", "so"}) && k + 1 < x.size() && is_one_of(x[k + 1], {"much", "far"})) degree = k;
+    }
+    if (dir == x.size() || degree == x.size()) return false;
+    const bool forward = x[dir].rfind("forward", 0) == 0;
+    if (said)
+      said->push_back("read \"" + x[i] + " too far " + x[dir] + "\" as \"lean " + (forward ? "back" : "forward") +
+                      "\"");
+    Words out(x.begin(), x.begin() + static_cast<long>(i));
+    out.push_back("lean");
+    out.push_back(forward ? "back" : "forward");
+    for (size_t k = i + 1; k < x.size(); ++k)
+      if (k != dir && k != degree && k != degree + 1) out.push_back(x[k]);
+    x = out;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
@@ -257,6 +285,7 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       return w;
   // "the knee barely bends": too little, read by read_negation() as more of it.
   if (has_any_word(w, {"barely", "hardly", "scarcely", "enough"})) return w;
+  if (Words lean = w; lean_too_far(&lean, said)) return lean;
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
@@ -331,6 +360,10 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       if (m.reads != concept) continue;
       if (said) said->push_back("read \"" + x + "\" as a problem: \"" + fix + "\" (" + m.why + ")");
       out[i] = fix;
+      // "the head drops too much": the degree says how much of the problem there is, and the fix
+      // already answers it.
+      if (i + 2 < out.size() && is_one_of(out[i + 1], {"too", "so"}) && is_one_of(out[i + 2], {"much", "far", "often"}))
+        out.erase(out.begin() + static_cast<long>(i + 1), out.begin() + static_cast<long>(i + 3));
       subject = false;
       break;
     }

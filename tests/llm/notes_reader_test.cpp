@@ -167,23 +167,23 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
   EXPECT_NE(p.message.find("every occurrence"), std::string::npos) << p.message;
 }
 
-// Families of notes read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The
-// notes reader"): an elliptic comparative after the spelling step, "too" before a WordNet adjective,
-// both shoulders as the spine, a WordNet noun for a step, a time around the context's movement, and
-// a standing limb that leaves the action's times on the acting limb, a part said "instead", a hold at
-// the moment of the change before it, too little of a change ("barely", "not enough") as more of it,
-// a gesture's furthest reach as its phase, the unsided hand of a punch as the punching hand, and a
-// state held longer as a pause.
-TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
+// The ops the rule translator makes of `note` on a fresh session of `c`; none (and a failure) when
+// it makes no program.
+std::vector<program::Op> ops_of(const test::Clip& c, const std::string& note, const std::string& ctx) {
   llm::RuleTranslator rules;
-  const auto ops_of = [&](const test::Clip& c, const std::string& note, const std::string& ctx) {
-    auto s = Session::from_canonical(c.canonical, c.body_height);
-    EXPECT_TRUE(s.ok());
-    TranslationRequest req{note, ctx, &*s};
-    auto t = rules.translate(req);
-    EXPECT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram) << note;
-    return t.ok() ? t->program.ops : std::vector<program::Op>{};
-  };
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  TranslationRequest req{note, ctx, &*s};
+  auto t = rules.translate(req);
+  EXPECT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram) << note;
+  return t.ok() ? t->program.ops : std::vector<program::Op>{};
+}
+
+// Wordings read by general means, not by their phrasing (docs/NATURAL_LANGUAGE.md, "The notes
+// reader"): an elliptic comparative after the spelling step, too little of a change ("barely", "not
+// enough") as more of it, "too" before a WordNet adjective, a problem said with its degree, a lean
+// too far, both shoulders as the spine, and a WordNet noun for a step.
+TEST(NotesReader, WordingsReadByGeneralMeans) {
   const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
   const auto both = ops_of(kick, "make the kick fastr and highr", "a martial artist kicks");
   ASSERT_EQ(both.size(), 2u);
@@ -193,13 +193,18 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   const auto scant = ops_of(kick, "the knee barely bends", "a martial artist kicks");  // too little: more of it
   ASSERT_EQ(scant.size(), 1u);
   EXPECT_EQ(scant[0].direction, "flex");
-  const auto standing = ops_of(kick, "bend the standing knee a bit more at the top", "a martial artist kicks");
-  ASSERT_EQ(standing.size(), 1u);
-  EXPECT_NE(standing[0].joint.substr(0, 4), standing[0].time.joint.substr(0, 4));  // the kicking foot's top
   const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
   const auto raised = ops_of(walk, "the hands are too raised", "a person walks");
   ASSERT_EQ(raised.size(), 2u);
   EXPECT_EQ(raised[0].direction, "down");
+  // A problem said with its degree: the fix answers the degree once ("drops too much" -> up).
+  const auto drops = ops_of(bow, "the head drops too much", "a man bows");
+  ASSERT_EQ(drops.size(), 1u);
+  EXPECT_EQ(drops[0].direction, "extend");
+  const auto lean = ops_of(walk, "he leans too far forward", "a person walks");
+  ASSERT_EQ(lean.size(), 1u);
+  EXPECT_EQ(lean[0].direction, "extend");
   const auto shoulders = ops_of(walk, "head up, shoulders back", "a person walks");
   ASSERT_EQ(shoulders.size(), 2u);
   EXPECT_EQ(shoulders[1].joint, "waist");
@@ -207,6 +212,18 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   const auto strides = ops_of(walk, "longer strides", "a person walks");
   ASSERT_EQ(strides.size(), 1u);
   EXPECT_EQ(strides[0].direction, "forward");
+}
+
+// Times and sides from the motion and the history (docs/NATURAL_LANGUAGE.md, "Phases of the
+// motion"): a standing limb leaves the action's times on the acting limb, a time around the context's
+// movement, a hold at the moment of the change before it, a gesture's furthest reach as its phase,
+// the unsided hand of a punch as the punching hand, a state held longer as a pause, and a part said
+// "instead".
+TEST(NotesReader, TimesAndSidesFromTheMotion) {
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
+  const auto standing = ops_of(kick, "bend the standing knee a bit more at the top", "a martial artist kicks");
+  ASSERT_EQ(standing.size(), 1u);
+  EXPECT_NE(standing[0].joint.substr(0, 4), standing[0].time.joint.substr(0, 4));  // the kicking foot's top
   const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
   const auto after = ops_of(bow, "slower after the bow", "a man bows");
   ASSERT_EQ(after.size(), 1u);
@@ -215,24 +232,23 @@ TEST(NotesReader, FamiliesOfNotesReadByGeneralMeans) {
   const auto hold = ops_of(bow, "bow deeper and hold it", "a man bows");
   ASSERT_EQ(hold.size(), 2u);
   EXPECT_EQ(hold[1].speed, "pause");
-  EXPECT_EQ(hold[1].time, hold[0].time);  // at the bottom the first change deepens
-  // A gesture's extreme is the hand furthest from the body: "arm out further" is placed there.
+  EXPECT_EQ(hold[1].time, hold[0].time);                                    // at the bottom the first change deepens
+  const auto stay = ops_of(bow, "remain down a bit longer", "a man bows");  // a pause where it is down
+  ASSERT_EQ(stay.size(), 1u);
+  EXPECT_EQ(stay[0].speed, "pause");
+  EXPECT_EQ(stay[0].time.moment, "lowest");
   const test::Clip guide = test::load_clip("guide", "bandai-eval/dataset-1_guide_normal_001.bvh", 0, 0);
   const auto further = ops_of(guide, "arm out further", "a person gestures with an arm to show the way");
   ASSERT_EQ(further.size(), 1u);
   EXPECT_EQ(further[0].time.moment, "furthest_from_body");
-  // "the hand" in a punch is the punching hand, the one whose reach the times use.
   const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
   const auto hand = ops_of(punch, "move the hand further forward", "a person punches");
   ASSERT_EQ(hand.size(), 1u);
   EXPECT_EQ(hand[0].joint.substr(0, 4), hand[0].time.joint.substr(0, 4));
   EXPECT_EQ(hand[0].time.moment, "furthest_from_body");
-  // A state held longer is a pause where the motion is in it: "remain down a bit longer" in a bow.
-  const auto stay = ops_of(bow, "remain down a bit longer", "a man bows");
-  ASSERT_EQ(stay.size(), 1u);
-  EXPECT_EQ(stay[0].speed, "pause");
-  EXPECT_EQ(stay[0].time.moment, "lowest");
   // "with the elbows instead" after "bend the knees": the same change on the part it names.
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  llm::RuleTranslator rules;
   auto s = Session::from_canonical(walk.canonical, walk.body_height);
   ASSERT_TRUE(s.ok());
   ASSERT_TRUE(s->edit("bend the knees", rules, "a person walks").ok());
