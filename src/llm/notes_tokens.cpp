@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <mutex>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
@@ -135,7 +136,7 @@ int fit(const std::string& x, const std::string& low) {
 // hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else
 // the best fitting of its first ten suggestions (a word, or words: "alittle" -> "a little"); ""
 // when hunspell knows the word or has nothing that fits.
-std::string corrected(const std::string& x) {
+std::string corrected_uncached(const std::string& x) {
   if (nlp::spelled_right(x) || known_word(x)) return "";
   if (x.size() > 3 && x[x.size() - 1] == x[x.size() - 2]) {
     const std::string y = x.substr(0, x.size() - 1);
@@ -159,6 +160,22 @@ std::string corrected(const std::string& x) {
     }
   }
   return best;
+}
+
+// corrected(), remembered per process: hunspell's suggestion search is the slowest step of a note,
+// and a note read whole and then clause by clause asks for the same words again.
+std::string corrected(const std::string& x) {
+  static std::mutex mu;
+  static std::map<std::string, std::string> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find(x);
+    if (it != cache.end()) return it->second;
+  }
+  std::string fix = corrected_uncached(x);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[x] = fix;
+  return fix;
 }
 
 // Verbs that name a posture of the whole body with a particle, which the grammar reads only with a
