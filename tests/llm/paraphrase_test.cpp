@@ -679,7 +679,9 @@ int unusable_rows(const std::vector<Row>& rows) {
 // 93.7%, held-out 141/163 = 86.5%.
 // With the props stage and the motion's own times: train 154/166 = 92.8%, held-out 119/174 = 68.4%;
 // Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
-constexpr double kNotesHeldOutAccuracyFloor = 68;
+// With the second round of families (docs/NATURAL_LANGUAGE.md, "The notes table"): train 158/166 =
+// 95.2%, held-out 121/174 = 69.5%; Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
+constexpr double kNotesHeldOutAccuracyFloor = 69;
 constexpr double kNotesHeldOutFidelityFloor = 89;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
