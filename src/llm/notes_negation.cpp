@@ -4,6 +4,7 @@
 #include "notes_negation.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
@@ -213,6 +214,42 @@ bool lean_too_far(Words* w, std::vector<std::string>* said) {
   return false;
 }
 
+// "too much slow" -> "too slow"; then "too <word>" as the opposite of the word's concept where the
+// grammar has no reading of its own (fix_for_excess), unless the note is negated.
+void read_excess(Words* words, std::vector<std::string>* said) {
+  Words& out = *words;
+  const bool negated = std::any_of(out.begin(), out.end(), [&](const std::string& x) {
+    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
+  });
+  for (size_t i = 0; i + 2 < out.size(); ++i)
+    if (out[i] == "too" && out[i + 1] == "much" && degree_after_too(out[i + 2]) && out[i + 2] != "more")
+      out.erase(out.begin() + static_cast<long>(i + 1));
+  for (size_t i = 0; i + 1 < out.size() && !negated; ++i) {
+    if (!is_one_of(out[i], {"too", "so"})) continue;
+    const std::string fix = fix_for_excess(out[i + 1]);
+    if (fix.empty()) continue;
+    if (said) said->push_back("read \"" + out[i] + " " + out[i + 1] + "\" as \"" + fix + "\"");
+    out.erase(out.begin() + static_cast<long>(i));
+    out[i] = fix;
+  }
+}
+
+// Notes the description stage leaves to others or reads on its own: too little ("the knee barely
+// bends", read by read_negation() as more of it) as said, and a lean too far (lean_too_far).
+std::optional<Words> read_early(const Words& w, std::vector<std::string>* said) {
+  if (has_any_word(w, {"barely", "hardly", "scarcely", "enough"})) return w;
+  if (Words lean = w; lean_too_far(&lean, said)) return lean;
+  return std::nullopt;
+}
+
+// "the head drops too much": the degree after a problem's verb at `i` says how much of the problem
+// there is, and the fix put there already answers it.
+void drop_degree(Words* out, size_t i) {
+  if (i + 2 < out->size() && is_one_of((*out)[i + 1], {"too", "so"}) &&
+      is_one_of((*out)[i + 2], {"much", "far", "often"}))
+    out->erase(out->begin() + static_cast<long>(i + 1), out->begin() + static_cast<long>(i + 3));
+}
+
 }  // namespace
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
@@ -283,26 +320,11 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
     if (ends_clause(w[i]) &&
         !is_one_of(w[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that"}))
       return w;
-  // "the knee barely bends": too little, read by read_negation() as more of it.
-  if (has_any_word(w, {"barely", "hardly", "scarcely", "enough"})) return w;
-  if (Words lean = w; lean_too_far(&lean, said)) return lean;
+  if (auto early = read_early(w, said)) return *early;
   bool subject = false;  // the clause so far is a subject: "his guard", "the left arm"
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
-  const bool negated = std::any_of(w.begin(), w.end(), [&](const std::string& x) {
-    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
-  });
-  for (size_t i = 0; i + 2 < out.size(); ++i)  // "too much slow": "too slow"
-    if (out[i] == "too" && out[i + 1] == "much" && degree_after_too(out[i + 2]) && out[i + 2] != "more")
-      out.erase(out.begin() + static_cast<long>(i + 1));
-  for (size_t i = 0; i + 1 < out.size() && !negated; ++i) {
-    if (!is_one_of(out[i], {"too", "so"})) continue;
-    const std::string fix = fix_for_excess(out[i + 1]);
-    if (fix.empty()) continue;
-    if (said) said->push_back("read \"" + out[i] + " " + out[i + 1] + "\" as \"" + fix + "\"");
-    out.erase(out.begin() + static_cast<long>(i));
-    out[i] = fix;
-  }
+  read_excess(&out, said);
   for (size_t i = 0; i + 1 < out.size(); ++i) {
     for (const auto& [adj, fix] : kTooFix) {
       if (is_one_of(out[i], {"too", "so"}) && out[i + 1] == adj) {
@@ -360,10 +382,7 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
       if (m.reads != concept) continue;
       if (said) said->push_back("read \"" + x + "\" as a problem: \"" + fix + "\" (" + m.why + ")");
       out[i] = fix;
-      // "the head drops too much": the degree says how much of the problem there is, and the fix
-      // already answers it.
-      if (i + 2 < out.size() && is_one_of(out[i + 1], {"too", "so"}) && is_one_of(out[i + 2], {"much", "far", "often"}))
-        out.erase(out.begin() + static_cast<long>(i + 1), out.begin() + static_cast<long>(i + 3));
+      drop_degree(&out, i);
       subject = false;
       break;
     }
