@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <mutex>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
@@ -135,7 +136,7 @@ int fit(const std::string& x, const std::string& low) {
 // hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else
 // the best fitting of its first ten suggestions (a word, or words: "alittle" -> "a little"); ""
 // when hunspell knows the word or has nothing that fits.
-std::string corrected(const std::string& x) {
+std::string corrected_uncached(const std::string& x) {
   if (nlp::spelled_right(x) || known_word(x)) return "";
   if (x.size() > 3 && x[x.size() - 1] == x[x.size() - 2]) {
     const std::string y = x.substr(0, x.size() - 1);
@@ -159,6 +160,22 @@ std::string corrected(const std::string& x) {
     }
   }
   return best;
+}
+
+// corrected(), remembered per process: hunspell's suggestion search is the slowest step of a note,
+// and a note read whole and then clause by clause asks for the same words again.
+std::string corrected(const std::string& x) {
+  static std::mutex mu;
+  static std::map<std::string, std::string> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find(x);
+    if (it != cache.end()) return it->second;
+  }
+  std::string fix = corrected_uncached(x);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[x] = fix;
+  return fix;
 }
 
 // Verbs that name a posture of the whole body with a particle, which the grammar reads only with a
@@ -258,6 +275,23 @@ std::vector<std::string> body_phrases(const std::vector<std::string>& w) {
   return out;
 }
 
+// "more high" -> "higher", "more far" -> "further" (a non-native comparative): the comparative
+// the grammar reads, when WordNet's morphy takes it back to the word said; "" otherwise.
+std::string comparative_of(const std::string& y) {
+  if (y.size() < 3 || y.size() > 12 || !letters_only(y)) return "";
+  std::string c = y == "far"        ? "further"
+                  : y.back() == 'e' ? y + "r"
+                  : y.back() == 'y' ? y.substr(0, y.size() - 1) + "ier"
+                                    : y + "er";
+  const size_t n = y.size();
+  const auto vowel = [](char v) { return v == 'a' || v == 'e' || v == 'i' || v == 'o' || v == 'u'; };
+  if (y != "far" && n == 3 && !vowel(y[2]) && vowel(y[1]) && !vowel(y[0]) && y[2] != 'w') c = y + y.back() + "er";
+  if (!grammar_form(c)) return "";
+  const auto bases = nlp::base_forms(c, nlp::Pos::kAdj);
+  if (y == "far") return c;
+  return std::find(bases.begin(), bases.end(), y) != bases.end() ? c : "";
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
@@ -267,6 +301,14 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
     std::string x = words[i];
+    if (x == "more" && i + 1 < words.size()) {
+      if (const std::string c = comparative_of(words[i + 1]); !c.empty()) {
+        if (notes) notes->push_back("read \"more " + words[i + 1] + "\" as \"" + c + "\"");
+        out.push_back(c);
+        ++i;
+        continue;
+      }
+    }
     // "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
     const bool guard_noun = (i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") ||
                             (i + 1 < words.size() && (words[i + 1] == "up" || words[i + 1] == "higher" ||
@@ -321,7 +363,7 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) continue;
     std::string reads = m.reads;
     // "the thrusts" -> "the punches": an action noun keeps its plural.
-    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick";
+    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick" || reads == "step";
     if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
         nlp::base_forms(x, nlp::Pos::kNoun)[0] != x)
       reads += reads.back() == 'h' ? "es" : "s";

@@ -80,6 +80,7 @@ class Reader {
   std::optional<Translation> read_undo();
   std::optional<Translation> read_followup(const std::optional<program::Program>& last);  // rule_followups.cpp
   std::optional<Translation> read_rotation_back(const std::optional<program::Program>& last);
+  std::optional<Translation> read_part_instead(const std::optional<program::Program>& last);
   std::optional<Translation> read_less(const std::optional<program::Program>& last);
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   program::Program last_moving_program(const program::Program& last) const;  // rule_followups.cpp
@@ -133,7 +134,7 @@ class Reader {
 
 // What the context says the motion does, as the kind of its main movement (rule_phases.cpp); a
 // walk, run or jog is a gait (rule_motion_times.cpp).
-enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat };
+enum class Move { kNone, kRaise, kBow, kKick, kPunch, kJump, kSquat, kReach };
 Move main_move(const std::string& context);
 bool gait_context(const std::string& context);
 

@@ -12,6 +12,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
+#include "notes_duration.hpp"
 #include "notes_negation.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
@@ -289,6 +290,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   raw_ = read_negation(read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_), &notes_);
+  raw_ = read_stay_longer(raw_, &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
@@ -405,6 +407,7 @@ Expected<Translation> Reader::read() {
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
     if (r->copied.empty()) place_at_phase(*r, &*o);
+    if (!r->own_time && r->copied.empty()) hold_at_last_moment(r->words, ops, &*o);  // "... and hold it there"
     const bool scoped = std::any_of(o->begin(), o->end(), [](const Op& x) {
       return !x.time.occurrence.empty() || (x.end && !x.end->occurrence.empty());
     });
@@ -829,7 +832,8 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
                    !is_any(f.words[i + 1],
                            {"bouncy", "springy", "much",     "high",    "low",     "far",     "stiff", "rigid",
                             "big",    "small",   "wide",     "narrow",  "deep",    "shallow", "bent",  "straight",
-                            "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"})));
+                            "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"}) &&
+                       !degree_after_too(f.words[i + 1])));
   f.also = too || has(f.words, "also") ||
            (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
             f.action == Action::kNone);
@@ -1385,6 +1389,12 @@ Status Reader::sides(const PartRef& p, Action action, std::vector<Side>* out) {
       req_.context.empty() || (leg ? has_any(c, {"leg", "legs", "foot", "feet", "knee", "kick", "kicks", "kicking"})
                                    : has_any(c, {"hand", "hands", "arm", "arms", "wave", "waves", "waving", "raises",
                                                  "raise", "punch", "punches", "fist", "elbow"}));
+  // "the hand" in a punch, "the foot" in a kick: the limb that punches or kicks, as the times use it.
+  const Move move = main_move(req_.context);
+  if ((move == Move::kPunch && !leg) || (move == Move::kKick && leg)) {
+    *out = {action_side(move == Move::kPunch ? Action::kPunch : Action::kKick)};
+    return Status();
+  }
   if (talks) {
     const Side s = motion_side(p.part, "the one that moves", true);
     if (s != Side::kUnknown) {
@@ -1510,6 +1520,11 @@ Expected<std::vector<Op>> Reader::emit(const Frame& f) {
   said_arm_ = said_leg_ = Side::kUnknown;
   for (const PartRef& p : f.parts) {
     if (p.index < 0 || (p.side != Side::kLeft && p.side != Side::kRight)) continue;
+    // "the standing knee": the limb that does not do the action; the action's own times keep its side.
+    const size_t at = static_cast<size_t>(p.index);
+    if (at > 0 && at <= f.words.size() &&
+        is_any(f.words[at - 1], {"standing", "supporting", "support", "planted", "grounded", "base", "idle"}))
+      continue;
     if (arm_part(p.part) && said_arm_ == Side::kUnknown) said_arm_ = p.side;
     if (leg_part(p.part) && said_leg_ == Side::kUnknown) said_leg_ = p.side;
   }
