@@ -1,4 +1,4 @@
-// The spline infill (docs/ENGINE.md, "Infill"): two keyframes of different ops one frame apart are
+// The spline infill (docs/ENGINE.md, "The pipeline"): two keyframes of different ops one frame apart are
 // not a frame's motion. "Move the waist down a lot" and both knees bent a lot at one moment key the
 // pelvis on adjacent frames at heights far apart; their difference, taken as the slope of the
 // 30-frame blend back to the source, sank the pelvis up to a metre below both keys and put the feet
