@@ -49,8 +49,10 @@ void limit_slope(Offsets& slope, const ControlPoint& p, const ControlPoint& q) {
     for (int a = 0; a < 3; ++a) {
       const double secant = (q.value[k][a] - p.value[k][a]) / len;
       double& m = slope[k][a];
-      if (m * secant <= 0.0) m = 0.0;
-      else if (std::abs(m) > 3.0 * std::abs(secant)) m = 3.0 * secant;
+      if (m * secant <= 0.0)
+        m = 0.0;
+      else if (std::abs(m) > 3.0 * std::abs(secant))
+        m = 3.0 * secant;
     }
   }
 }
