@@ -23,26 +23,36 @@ std::string comparative(const std::string& x) {
   return std::any_of(bases.begin(), bases.end(), [&](const std::string& b) { return b != x; }) ? x : "";
 }
 
-// An elliptic clause that is only a comparative ("make the kick faster and higher", "hands lower,
-// and a bit wider") repeats the clause before it with its comparative replaced: "make the kick
-// higher". A clause before it without a comparative leaves it as it is.
+bool degree_word(const std::string& x) {
+  return is_one_of(x, {"a", "bit", "little", "lot", "much", "even", "way", "slightly"});
+}
+
+// An elliptic clause that is only a comparative and its degree ("make the kick faster and higher",
+// "hands lower, and a bit wider") repeats the clause before it with that clause's comparative
+// replaced by it, and its degree too when it says one: "make the kick higher", "hands a bit wider".
+// A clause before it without a comparative leaves it as it is.
 void fill_ellipsis(std::vector<Words>* parts) {
   for (size_t k = 1; k < parts->size(); ++k) {
     if ((*parts)[k].empty() || (*parts)[k].size() > 4) continue;
     const Words cur = read_tokens((*parts)[k], nullptr);  // "highr" -> "higher"
-    std::string said;
+    bool said = false;
     bool only = !cur.empty();
     for (const std::string& x : cur) {
-      const std::string c = comparative(x);
-      if (!c.empty()) said = c;
-      only = only && (!c.empty() || is_one_of(x, {"a", "bit", "little", "lot", "much", "even", "way", "slightly"}));
+      const bool c = !comparative(x).empty();
+      said = said || c;
+      only = only && (c || degree_word(x));
     }
-    if (!only || said.empty()) continue;
+    if (!only || !said) continue;
     Words prev = read_tokens((*parts)[k - 1], nullptr);
     for (size_t i = prev.size(); i-- > 0;) {
       if (comparative(prev[i]).empty()) continue;
-      prev[i] = said;
-      (*parts)[k] = prev;
+      size_t from = i;  // "a bit faster and much higher": its own degree; "a bit faster and higher": the same
+      const bool own_degree = std::any_of(cur.begin(), cur.end(), degree_word);
+      while (own_degree && from > 0 && degree_word(prev[from - 1])) --from;
+      Words filled(prev.begin(), prev.begin() + static_cast<long>(from));
+      filled.insert(filled.end(), cur.begin(), cur.end());
+      filled.insert(filled.end(), prev.begin() + static_cast<long>(i + 1), prev.end());
+      (*parts)[k] = filled;
       break;
     }
   }

@@ -154,8 +154,14 @@ std::string fix_for_excess(const std::string& x) {
     return "";
   const nlp::Meaning m = nlp::meaning_of(x);
   if (m.reads.empty()) return "";
-  for (const nlp::Concept& c : nlp::concepts())
-    if (c.reads == m.reads && *c.opposite != '\0' && c.pos != nlp::Pos::kNoun) return c.opposite;
+  // One word the grammar reads: a verb concept's opposite ("slow down") as its comparative.
+  for (const nlp::Concept& c : nlp::concepts()) {
+    if (c.reads != m.reads || *c.opposite == '\0' || c.pos == nlp::Pos::kNoun) continue;
+    const std::string opposite = c.opposite;
+    if (opposite == "slow down") return "slower";
+    if (opposite == "speed up") return "faster";
+    if (opposite.find(' ') == std::string::npos) return opposite;
+  }
   return "";
 }
 
@@ -163,9 +169,19 @@ std::string fix_for_excess(const std::string& x) {
 // it, not for its opposite. The clause without its negation and "enough", with "more"; false when the
 // clause says neither.
 bool not_enough(const Words& clause, Words* out) {
-  const bool scant = std::any_of(clause.begin(), clause.end(), [](const std::string& x) {
-    return is_one_of(x, {"barely", "hardly", "scarcely"});
-  });
+  // "barely" describes what the motion does ("the knee barely bends", "the arms barely swing"): a
+  // subject before it, or a verb after it that is not its base form; "barely bend the knee" is an
+  // order for a small bend, not a complaint.
+  bool scant = false;
+  for (size_t i = 0; i < clause.size() && !scant; ++i) {
+    if (!is_one_of(clause[i], {"barely", "hardly", "scarcely"})) continue;
+    const bool subject = std::any_of(clause.begin(), clause.begin() + static_cast<long>(i), [](const std::string& x) {
+      return is_one_of(x, {"the", "he", "she", "they", "it", "his", "her", "its", "their", "my", "your"});
+    });
+    const auto bases =
+        i + 1 < clause.size() ? nlp::base_forms(clause[i + 1], nlp::Pos::kVerb) : std::vector<std::string>{};
+    scant = subject || (!bases.empty() && bases[0] != clause[i + 1]);
+  }
   const bool enough = std::find(clause.begin(), clause.end(), "enough") != clause.end() &&
                       std::any_of(clause.begin(), clause.end(), [](const std::string& x) {
                         return is_one_of(x, {"dont", "doesnt", "didnt", "not", "isnt", "arent", "never"});

@@ -214,6 +214,36 @@ TEST(NotesReader, WordingsReadByGeneralMeans) {
   EXPECT_EQ(strides[0].direction, "forward");
 }
 
+// What a review found read backwards, each fixed by a general rule: a verb concept's opposite is
+// the grammar's comparative ("too hurried" is slower), a negated state held longer is no pause, an
+// elliptic comparative keeps its own degree, and "barely" in an order is no complaint.
+TEST(NotesReader, ReviewedReadings) {
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  const auto hurried = ops_of(bow, "the bow is too hurried", "a man bows");
+  ASSERT_EQ(hurried.size(), 1u);
+  EXPECT_EQ(hurried[0].kind, program::OpKind::kChangeSpeed);
+  EXPECT_EQ(hurried[0].speed, "slow");
+  {
+    llm::RuleTranslator rules;  // "don't stay down longer": whatever it reads, no pause
+    auto s = Session::from_canonical(bow.canonical, bow.body_height);
+    ASSERT_TRUE(s.ok());
+    auto t = rules.translate(TranslationRequest{"don't stay down longer", "a man bows", &*s});
+    ASSERT_TRUE(t.ok());
+    if (t->kind == Translation::Kind::kProgram)
+      for (const auto& op : t->program.ops) EXPECT_NE(op.speed, "pause") << "don't stay down longer";
+  }
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
+  const auto alone = ops_of(kick, "make the kick much higher", "a martial artist kicks");
+  const auto both = ops_of(kick, "make the kick faster and much higher", "a martial artist kicks");
+  ASSERT_EQ(alone.size(), 1u);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1].amount, alone[0].amount);
+  EXPECT_NE(both[1].amount, "normal");
+  const auto barely = ops_of(kick, "barely bend the knee", "a martial artist kicks");
+  ASSERT_EQ(barely.size(), 1u);
+  EXPECT_NE(barely[0].amount, "a_lot");
+}
+
 // Times and sides from the motion and the history (docs/NATURAL_LANGUAGE.md, "Phases of the
 // motion"): a standing limb leaves the action's times on the acting limb, a time around the context's
 // movement, a hold at the moment of the change before it, a gesture's furthest reach as its phase,
@@ -223,7 +253,11 @@ TEST(NotesReader, TimesAndSidesFromTheMotion) {
   const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
   const auto standing = ops_of(kick, "bend the standing knee a bit more at the top", "a martial artist kicks");
   ASSERT_EQ(standing.size(), 1u);
-  EXPECT_NE(standing[0].joint.substr(0, 4), standing[0].time.joint.substr(0, 4));  // the kicking foot's top
+  // The kicking foot's top: a foot on the other side from the standing knee, at its highest.
+  const std::string& foot = standing[0].time.joint;
+  EXPECT_TRUE(foot == "left_foot" || foot == "right_foot") << foot;
+  EXPECT_NE(standing[0].joint.substr(0, 4), foot.substr(0, 4));
+  EXPECT_EQ(standing[0].time.moment, "highest");
   const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
   const auto after = ops_of(bow, "slower after the bow", "a man bows");
   ASSERT_EQ(after.size(), 1u);

@@ -32,7 +32,12 @@ function killGpuProcess(browserPid) {
 
 // Exit 77 (ctest skip) when this Chromium cannot show what the test is about: no GPU process of
 // its own to kill, or no context restored after that process died.
+// A check that already failed is not hidden by the skip.
 function skip(why) {
+  if (failures.length) {
+    console.log(`${failures.length} check(s) failed before: ${why}`);
+    process.exit(1);
+  }
   console.log(`SKIP: ${why}`);
   process.exit(77);
 }
