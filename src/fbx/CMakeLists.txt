@@ -4,9 +4,10 @@
 # The pre-scan (fbx_prescan.cpp and the two walkers) and the big-stack thread guard Assimp
 # (docs/LIMITS.md, "FBX files").
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # the pre-scan inflates animation curves' values
 add_library(meo_fbx_reader STATIC assimp_reader.cpp big_stack.cpp fbx_prescan.cpp fbx_binary_walk.cpp
                                   fbx_ascii_walk.cpp)
-target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp Threads::Threads)
+target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp Threads::Threads ZLIB::ZLIB)
 meo_warnings(meo_fbx_reader)
 
 add_library(meo_fbx_module MODULE fbx_module.cpp)

@@ -4,7 +4,12 @@
 // one-byte name length, the name, the properties, and nested records closed by a zero sentinel.
 // The walk follows the same offsets and the same structural checks as Assimp's binary tokenizer, so
 // where it stops, Assimp stops too (with its own error).
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "fbx_records.hpp"
 
@@ -13,7 +18,8 @@ namespace {
 
 constexpr size_t kHeaderBytes = 27;
 constexpr size_t kVersionAt = 23;
-constexpr double kZlibMaxRatio = 1032;  // deflate cannot expand a byte into more than 1032
+constexpr double kZlibMaxRatio = 1032;                   // deflate cannot expand a byte into more than 1032
+constexpr uint64_t kMaxCurveValues = uint64_t{1} << 23;  // the values of one curve the pre-scan reads
 
 class Cursor {
  public:
@@ -40,6 +46,27 @@ class Cursor {
   std::string_view b_;
   size_t pos_;
 };
+
+// The keys Assimp adds between the values of a curve (`raw`: `count` little-endian floats or doubles,
+// as `type` says): one per further 180 of each step; false for a value that is not finite.
+bool curve_value_steps(std::string_view raw, char type, uint64_t count, double* steps) {
+  const size_t stride = type == 'd' ? 8 : 4;
+  double last = 0;
+  for (uint64_t i = 0; i < count; ++i) {
+    double v = 0;
+    if (type == 'd') {
+      std::memcpy(&v, raw.data() + i * stride, 8);
+    } else {
+      float f = 0;
+      std::memcpy(&f, raw.data() + i * stride, 4);
+      v = f;
+    }
+    if (!std::isfinite(v)) return false;
+    if (i > 0) *steps += std::max(0.0, std::ceil(std::abs(v - last) / 180.0) - 1.0);
+    last = v;
+  }
+  return true;
+}
 
 // One property at the cursor, below `end`: its value as text (the first three only, for ids and
 // connection types), and an array's lengths checked. Returns false where Assimp's tokenizer fails.
@@ -115,7 +142,38 @@ struct PropertyReader {
       return refuse("and brings the file's decoded arrays past the fixed bound of 2 GiB (docs/LIMITS.md)");
     }
     if (first) rec->first_array = static_cast<int64_t>(count);
-    return c.skip(stored, end);
+    const size_t data = c.pos();
+    if (!c.skip(stored, end)) return false;
+    if (first && (type == 'f' || type == 'd') && rec->parent == "AnimationCurve" &&
+        (rec->key == "KeyValueFloat" || rec->key == "KeyValueDouble")) {
+      return curve_values(c.text(data, static_cast<size_t>(stored)), type, count, encoding, rec, refuse);
+    }
+    return true;
+  }
+
+  // A curve's values, inflated when stored with zlib: their steps, or a refusal for one that is not
+  // finite (Assimp's converter would add keys without end).
+  template <typename Refuse>
+  bool curve_values(std::string_view raw, char type, uint64_t count, uint64_t encoding, FbxRecord* rec,
+                    Refuse& refuse) {
+    const uint64_t bytes = count * (type == 'd' ? 8 : 4);
+    std::vector<unsigned char> inflated;
+    if (count > kMaxCurveValues) return true;  // KeyTime's count refuses such a curve (animation_keys)
+    if (encoding == 1) {
+      inflated.resize(static_cast<size_t>(bytes));
+      uLongf got = static_cast<uLongf>(bytes);
+      if (uncompress(inflated.data(), &got, reinterpret_cast<const Bytef*>(raw.data()),
+                     static_cast<uLong>(raw.size())) != Z_OK ||
+          got != bytes)
+        return true;  // Assimp fails on it too, with its own error
+      raw = std::string_view(reinterpret_cast<const char*>(inflated.data()), inflated.size());
+    } else if (encoding != 0 || raw.size() < bytes) {
+      return true;
+    }
+    if (!curve_value_steps(raw, type, count, &rec->value_steps)) {
+      return refuse("for an animation curve, and one of them is not a finite number");
+    }
+    return true;
   }
 };
 

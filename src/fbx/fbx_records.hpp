@@ -22,6 +22,9 @@ struct FbxRecord {
   int64_t depth = 0;
   std::vector<std::string> values;
   int64_t first_array = -1;
+  // An AnimationCurve's KeyValueFloat / KeyValueDouble: the keys Assimp's converter adds between
+  // neighbouring values more than 180 apart (one per further 180 degrees of the step).
+  double value_steps = 0;
 };
 
 class FbxGraph {

@@ -9,7 +9,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 
@@ -159,6 +161,26 @@ TEST_F(FbxHostile, ArraysLongerThanTheirDataAreRefused) {
   w.leaf("Geometry", {Raw(wrapped)});
   w.close();
   expect_refused(write("wrapped_array.bin.fbx", w.finish()), StatusCode::kParseError, "but stores 4 bytes");
+}
+
+// A binary chain whose last curve holds `v` at key 7: a value of -2.8e19 degrees (found by the FBX
+// fuzzer: Assimp's converter adds a key per 180 degrees of a step, allocated 2 GiB and ran out of
+// memory after minutes) and a NaN are refused before Assimp reads the file.
+std::string with_curve_value(float v) {
+  std::string bytes = binary_chain(6, 6, 400);
+  const size_t at = bytes.rfind("KeyValueFloat");
+  EXPECT_NE(at, std::string::npos);
+  const size_t data = at + std::string("KeyValueFloat").size() + 1 + 12;  // type, count, encoding, length
+  std::memcpy(&bytes[data + 7 * sizeof(float)], &v, sizeof(float));
+  return bytes;
+}
+
+TEST_F(FbxHostile, CurveValuesAssimpWouldSubdivideWithoutEndAreRefused) {
+  EXPECT_TRUE(read_fbx_file(write("curve_ok.bin.fbx", with_curve_value(45.0F))).ok());
+  expect_refused(write("curve_huge.bin.fbx", with_curve_value(-2.8e19F)), StatusCode::kOutOfRange,
+                 "the FBX animation curves hold too many keys");
+  expect_refused(write("curve_nan.bin.fbx", with_curve_value(std::nanf(""))), StatusCode::kParseError,
+                 "not a finite number");
 }
 
 }  // namespace
