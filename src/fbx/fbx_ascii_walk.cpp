@@ -3,7 +3,11 @@
 // the line's end, double-quoted strings, '{' '}' ',' alone, a word before ':' a key), and elements
 // are a key, its values and an optional '{...}' scope, as Assimp's parser groups them. Assimp
 // reserves an array by its "*N" before reading its "a:" values, so N may not exceed those values.
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "fbx_records.hpp"
 
@@ -22,12 +26,13 @@ class AsciiWalk {
     switch (t) {
       case Token::kKey:
         if (!finish()) return false;
-        element_ = Element{true, std::string(text), {}, 0, -1};
+        element_ = Element{true, std::string(text), {}, 0, -1, 0, 0};
         return true;
       case Token::kData:
         if (!element_.active) return false;  // Assimp: "expected TOK_KEY"
         if (++element_.tokens == 1 && !text.empty() && text[0] == '*') element_.declared = dimension(text);
         if (element_.values.size() < 3) element_.values.push_back(fbx_id_text(text));
+        if (in_curve_values() && !curve_value(text, line)) return false;
         return true;
       case Token::kComma:
         return true;
@@ -68,7 +73,29 @@ class AsciiWalk {
     std::vector<std::string> values;
     int64_t tokens = 0;
     int64_t declared = -1;
+    double steps = 0, last = 0;  // an AnimationCurve's values: the keys Assimp adds (fbx_records.hpp)
   };
+
+  // The "a:" of an AnimationCurve's KeyValueFloat / KeyValueDouble.
+  bool in_curve_values() const {
+    const size_t n = scopes_.size();
+    return element_.key == "a" && n >= 2 && scopes_[n - 2].key == "AnimationCurve" &&
+           (scopes_[n - 1].key == "KeyValueFloat" || scopes_[n - 1].key == "KeyValueDouble");
+  }
+
+  // One of those values: one key per further 180 of its step from the one before; a value that is
+  // not a finite number is refused (Assimp's converter would add keys without end).
+  bool curve_value(std::string_view text, size_t line) {
+    const double v = std::strtod(std::string(text).c_str(), nullptr);
+    if (!std::isfinite(v)) {
+      status_ = ParseError(path_ + ":" + std::to_string(line) +
+                           ": an FBX animation curve holds a value that is not a finite number");
+      return false;
+    }
+    if (element_.tokens > 1) element_.steps += std::max(0.0, std::ceil(std::abs(v - element_.last) / 180.0) - 1.0);
+    element_.last = v;
+    return true;
+  }
   struct Scope {
     std::string key;
     int64_t declared;  // the "*N" of the element that opened it, else -1
@@ -92,6 +119,7 @@ class AsciiWalk {
     r.depth = static_cast<int64_t>(scopes_.size()) + 1;
     r.values = element_.values;
     r.first_array = element_.declared;
+    r.value_steps = element_.steps;
     graph_->add(r);
   }
 

@@ -32,7 +32,7 @@ void FbxGraph::add(const FbxRecord& r) {
     if (k != 0) kind_[r.values[0]] = k;
   } else if (r.depth == 3 && r.parent == "AnimationCurve" && r.key == "KeyTime" && r.first_array > 0) {
     curve_keys_[last_curve_] += static_cast<double>(r.first_array);
-  } else if (r.depth == 3 && r.parent == "AnimationCurve" && r.value_steps > 0) {
+  } else if (r.value_steps > 0) {  // a curve's KeyValueFloat (binary) or its "a:" (ASCII)
     curve_keys_[last_curve_] += r.value_steps;
   } else if (r.depth == 2 && r.parent == "Connections" && r.key == "C" && r.values.size() >= 3 && r.values[0] != "PP") {
     // Assimp: "PP" is ignored, "OP" carries a property, any other type links two objects.

@@ -175,7 +175,22 @@ std::string with_curve_value(float v) {
   return bytes;
 }
 
+// The same in ASCII: the first value of the last curve's "a:" replaced by `v`.
+std::string ascii_with_curve_value(const std::string& v) {
+  std::string text = ascii_chain(6, 6, 400);
+  const size_t a = text.find("a:", text.rfind("KeyValueFloat"));
+  EXPECT_NE(a, std::string::npos);
+  size_t from = a + 2;
+  while (text[from] == ' ') ++from;
+  text.replace(from, text.find(',', from) - from, v);
+  return text;
+}
+
 TEST_F(FbxHostile, CurveValuesAssimpWouldSubdivideWithoutEndAreRefused) {
+  EXPECT_TRUE(read_fbx_file(write("curve_ok.fbx", ascii_with_curve_value("45"))).ok());
+  expect_refused(write("curve_huge.fbx", ascii_with_curve_value("-2.8e19")), StatusCode::kOutOfRange,
+                 "the FBX animation curves hold too many keys");
+  expect_refused(write("curve_nan.fbx", ascii_with_curve_value("nan")), StatusCode::kParseError, "not a finite number");
   EXPECT_TRUE(read_fbx_file(write("curve_ok.bin.fbx", with_curve_value(45.0F))).ok());
   expect_refused(write("curve_huge.bin.fbx", with_curve_value(-2.8e19F)), StatusCode::kOutOfRange,
                  "the FBX animation curves hold too many keys");
