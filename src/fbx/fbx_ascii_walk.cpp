@@ -88,8 +88,8 @@ class AsciiWalk {
   bool curve_value(std::string_view text, size_t line) {
     const double v = std::strtod(std::string(text).c_str(), nullptr);
     if (!std::isfinite(v)) {
-      status_ = ParseError(path_ + ":" + std::to_string(line) +
-                           ": an FBX animation curve holds a value that is not a finite number");
+      status_ =
+          ParseError(path_ + ":" + std::to_string(line) + ": an FBX animation curve holds a value that is not finite");
       return false;
     }
     if (element_.tokens > 1) element_.steps += std::max(0.0, std::ceil(std::abs(v - element_.last) / 180.0) - 1.0);

@@ -171,7 +171,7 @@ struct PropertyReader {
       return true;
     }
     if (!curve_value_steps(raw, type, count, &rec->value_steps)) {
-      return refuse("for an animation curve, and one of them is not a finite number");
+      return refuse("for an animation curve, and one of them is not finite");
     }
     return true;
   }

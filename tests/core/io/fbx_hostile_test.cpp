@@ -190,12 +190,11 @@ TEST_F(FbxHostile, CurveValuesAssimpWouldSubdivideWithoutEndAreRefused) {
   EXPECT_TRUE(read_fbx_file(write("curve_ok.fbx", ascii_with_curve_value("45"))).ok());
   expect_refused(write("curve_huge.fbx", ascii_with_curve_value("-2.8e19")), StatusCode::kOutOfRange,
                  "the FBX animation curves hold too many keys");
-  expect_refused(write("curve_nan.fbx", ascii_with_curve_value("nan")), StatusCode::kParseError, "not a finite number");
+  expect_refused(write("curve_nan.fbx", ascii_with_curve_value("nan")), StatusCode::kParseError, "not finite");
   EXPECT_TRUE(read_fbx_file(write("curve_ok.bin.fbx", with_curve_value(45.0F))).ok());
   expect_refused(write("curve_huge.bin.fbx", with_curve_value(-2.8e19F)), StatusCode::kOutOfRange,
                  "the FBX animation curves hold too many keys");
-  expect_refused(write("curve_nan.bin.fbx", with_curve_value(std::nanf(""))), StatusCode::kParseError,
-                 "not a finite number");
+  expect_refused(write("curve_nan.bin.fbx", with_curve_value(std::nanf(""))), StatusCode::kParseError, "not finite");
 }
 
 }  // namespace

@@ -280,7 +280,7 @@ TEST(FbxReader, KeysThatAreNotNumbers) {
     EXPECT_TRUE(p.positions[1].allFinite());
   } else {
     EXPECT_NE(r.status().message().find("nan.fbx"), std::string::npos) << r.status().message();
-    EXPECT_NE(r.status().message().find("not a finite"), std::string::npos) << r.status().message();
+    EXPECT_NE(r.status().message().find("not finite"), std::string::npos) << r.status().message();
   }
 }
 
