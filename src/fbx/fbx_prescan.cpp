@@ -40,68 +40,72 @@ void FbxGraph::add(const FbxRecord& r) {
   }
 }
 
-Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* census) const {
-  auto kind = [&](const std::string& id) {
-    auto it = kind_.find(id);
-    return it == kind_.end() ? char{0} : it->second;
-  };
-  // The Model tree: Assimp's ConvertNodes visits a Model once per object link to a visited parent,
-  // so a Model linked twice is made twice, and a cycle forever; this walk stops at the bounds.
+char FbxGraph::kind(const std::string& id) const {
+  auto it = kind_.find(id);
+  return it == kind_.end() ? char{0} : it->second;
+}
+
+// However the links to the scene's root read (a damaged one may read differently to Assimp's
+// tokenizer), a Model is made once per path of object links above it: count those paths for every
+// Model, taking a Model with no Model above it as under the root, so a chain linked twice per level
+// (2^depth copies) is refused before Assimp makes them. A cycle would never end.
+Status FbxGraph::count_model_paths(const std::string& path, const Limits& lim) const {
+  const int64_t max_nodes = max_fbx_nodes(lim);
+  std::unordered_map<std::string, std::vector<const std::string*>> parents;
+  for (const Link& l : links_) {
+    if (l.object_link && kind(l.child) == 'M' && kind(l.parent) == 'M') parents[l.child].push_back(&l.parent);
+  }
+  std::unordered_map<std::string, double> paths;  // finished Models
+  std::unordered_map<std::string, bool> open;     // Models on the walk's stack
+  double total = 0;
+  for (const auto& [id, k] : kind_) {
+    if (k != 'M' || paths.count(id)) continue;
+    std::vector<std::pair<const std::string*, size_t>> walk{{&id, 0}};
+    open[id] = true;
+    while (!walk.empty()) {
+      auto& [node, next] = walk.back();
+      auto it = parents.find(*node);
+      if (it != parents.end() && next < it->second.size()) {
+        const std::string* p = it->second[next++];
+        if (open[*p]) {
+          return limit_exceeded("node_depth", path + ": the FBX Model links form a cycle (through Model " + *p + ")",
+                                static_cast<double>(lim.node_depth) + 1);
+        }
+        if (!paths.count(*p)) {
+          open[*p] = true;
+          walk.push_back({p, 0});
+        }
+        continue;
+      }
+      double n = 0;  // a Model with no Model above it is taken as under the root: one path
+      if (it != parents.end()) {
+        for (const std::string* p : it->second) n += paths[*p];
+      }
+      if (n == 0) n = 1;
+      paths[*node] = std::min(n, 1e18);
+      open[*node] = false;
+      total += paths[*node];
+      walk.pop_back();
+      if (total > static_cast<double>(max_nodes)) {
+        return limit_exceeded("joints",
+                              path +
+                                  ": the scene's nodes (FBX Model objects, once per path of links above them) "
+                                  "are too many",
+                              total);
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+// The Model tree: Assimp's ConvertNodes visits a Model once per object link to a visited parent,
+// so a Model linked twice is made twice, and a cycle forever; this walk stops at the bounds.
+Status FbxGraph::walk_model_tree(const std::string& path, const Limits& lim, FbxCensus* census) const {
   std::unordered_map<std::string, std::vector<const std::string*>> children;
   for (const Link& l : links_) {
     if (l.object_link && kind(l.child) == 'M') children[l.parent].push_back(&l.child);
   }
   const int64_t max_nodes = max_fbx_nodes(lim);
-  // However the links to the scene's root read (a damaged one may read differently to Assimp's
-  // tokenizer), a Model is made once per path of object links above it: count those paths for every
-  // Model, taking a Model with no Model above it as under the root, so a chain linked twice per level
-  // (2^depth copies) is refused before Assimp makes them. A cycle would never end.
-  {
-    std::unordered_map<std::string, std::vector<const std::string*>> parents;
-    for (const Link& l : links_) {
-      if (l.object_link && kind(l.child) == 'M' && kind(l.parent) == 'M') parents[l.child].push_back(&l.parent);
-    }
-    std::unordered_map<std::string, double> paths;  // finished Models
-    std::unordered_map<std::string, bool> open;     // Models on the walk's stack
-    double total = 0;
-    for (const auto& [id, k] : kind_) {
-      if (k != 'M' || paths.count(id)) continue;
-      std::vector<std::pair<const std::string*, size_t>> walk{{&id, 0}};
-      open[id] = true;
-      while (!walk.empty()) {
-        auto& [node, next] = walk.back();
-        auto it = parents.find(*node);
-        if (it != parents.end() && next < it->second.size()) {
-          const std::string* p = it->second[next++];
-          if (open[*p]) {
-            return limit_exceeded("node_depth", path + ": the FBX Model links form a cycle (through Model " + *p + ")",
-                                  static_cast<double>(lim.node_depth) + 1);
-          }
-          if (!paths.count(*p)) {
-            open[*p] = true;
-            walk.push_back({p, 0});
-          }
-          continue;
-        }
-        double n = 0;  // a Model with no Model above it is taken as under the root: one path
-        if (it != parents.end()) {
-          for (const std::string* p : it->second) n += paths[*p];
-        }
-        if (n == 0) n = 1;
-        paths[*node] = std::min(n, 1e18);
-        open[*node] = false;
-        total += paths[*node];
-        walk.pop_back();
-        if (total > static_cast<double>(max_nodes)) {
-          return limit_exceeded("joints",
-                                path +
-                                    ": the scene's nodes (FBX Model objects, once per path of links above them) "
-                                    "are too many",
-                                total);
-        }
-      }
-    }
-  }
   std::vector<std::pair<const std::string*, int64_t>> stack;
   const std::string root = "0";
   stack.push_back({&root, 0});
@@ -129,6 +133,10 @@ Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* c
                             static_cast<double>(census->nodes + static_cast<int64_t>(stack.size())));
     }
   }
+  return Status::Ok();
+}
+
+Status FbxGraph::count_curve_keys(const std::string& path, const Limits& lim, FbxCensus* census) const {
   // Keys: each curve's keys once per stack that reaches it (curve -> curve node -> layer -> stack).
   std::unordered_map<std::string, double> stacks_of_layer, uses_of_node, uses_of_curve;
   for (const Link& l : links_) {
@@ -147,6 +155,13 @@ Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* c
     return limit_exceeded("animation_keys", path + ": the FBX animation curves hold too many keys", census->keys);
   }
   return Status::Ok();
+}
+
+Status FbxGraph::finish(const std::string& path, const Limits& lim, FbxCensus* census) const {
+  Status st = count_model_paths(path, lim);
+  if (st.ok()) st = walk_model_tree(path, lim, census);
+  if (st.ok()) st = count_curve_keys(path, lim, census);
+  return st;
 }
 
 Status prescan_fbx(std::string_view bytes, const std::string& path, const Limits& lim, FbxCensus* census) {

@@ -43,6 +43,13 @@ class FbxGraph {
   std::unordered_map<std::string, double> curve_keys_;
   std::vector<Link> links_;
   std::string last_curve_;
+
+  char kind(const std::string& id) const;  // 0 for an id that is no object of these kinds
+  // finish()'s three checks: paths of Model links (copies, cycles), the tree walk (depth, nodes),
+  // and the curve keys per use.
+  Status count_model_paths(const std::string& path, const Limits& lim) const;
+  Status walk_model_tree(const std::string& path, const Limits& lim, FbxCensus* census) const;
+  Status count_curve_keys(const std::string& path, const Limits& lim, FbxCensus* census) const;
 };
 
 // An id as Assimp parses it: a decimal number normalised ("007" is "7"), else the text unquoted.
