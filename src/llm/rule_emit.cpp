@@ -76,6 +76,22 @@ std::string relation_target_joint(const PartRef& target, Side s) {
   const Side ts = target.side == Side::kLeft || target.side == Side::kRight ? target.side : s;
   return joint_name(target.part, ts);
 }
+
+// The direction a translation note says, the first of up, down, forward, backward, outward, inward
+// it has a word for; "" when none.
+std::string translation_direction(const Words& m) {
+  std::string dir;
+  if (has_any(m, {"higher", "up", "upward", "upwards", "raise", "lift", "high", "taller"})) dir = "up";
+  if (has_any(m, {"lower", "down", "downward", "downwards", "drop", "low"})) dir = dir.empty() ? "down" : dir;
+  if (has_any(m, {"forward", "forwards", "further", "farther", "longer", "harder", "extend", "reach", "push"}))
+    dir = dir.empty() ? "forward" : dir;
+  if (has_any(m, {"back", "backward", "backwards", "behind", "pull"})) dir = dir.empty() ? "backward" : dir;
+  if (has_any(m, {"sideways", "outward", "outwards", "apart", "out", "wide", "wider", "spread", "open"}))
+    dir = dir.empty() ? "outward" : dir;
+  if (has_any(m, {"in", "inward", "inwards", "closer", "narrower"})) dir = dir.empty() ? "inward" : dir;
+  return dir;
+}
+
 }  // namespace
 
 // faster / slower / pause.
@@ -402,6 +418,36 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
 
 // The whole body up or down, an action made bigger ("kick higher", "jump" itself), or a hand / foot
 // moved in a direction.
+// "kick higher", "make the hop smaller", "now leap": the action's own joint (the body for a jump or a
+// squat) moved at the action's moment, in `dir` or in the action's own direction.
+Expected<bool> Reader::emit_action_translation(const Words& m, Action action, std::string dir, std::vector<Op>* ops) {
+  // "make the hop smaller", "more oomph on the kick": the action's own direction, less or more of it.
+  const bool smaller = has_any(m, {"smaller", "less", "weaker", "softer", "gentler", "lighter", "shorter"});
+  if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer", "big"}))) {
+    const bool up = action == Action::kJump || action == Action::kKick || action == Action::kWave;
+    dir = up ? (smaller ? "down" : "up") : smaller ? "backward" : "forward";
+  }
+  if (dir.empty() && action == Action::kJump) dir = "up";
+  if (dir.empty()) {
+    const char* what = action == Action::kKick    ? "kick"
+                       : action == Action::kPunch ? "punch"
+                       : action == Action::kJump  ? "jump"
+                                                  : "movement";
+    return InvalidArgument(std::string("I did not understand how to change the ") + what +
+                           "; say for example higher, lower, further or faster.");
+  }
+  auto am = action_moment(action);
+  if (!am.ok()) return am.status();
+  const std::string joint = action == Action::kJump || action == Action::kSquat ? "waist" : am->first;
+  if (joint == "waist" && (dir == "outward" || dir == "inward")) {
+    return InvalidArgument("I did not understand which way to move the body; say higher, lower, forward or back.");
+  }
+  Op o = op(OpKind::kTranslate, joint, dir);
+  if (Status s = single_time(&o.time, action); !s.ok()) return s;
+  ops->push_back(o);
+  return true;
+}
+
 Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   const auto& parts = f.parts;
@@ -422,45 +468,11 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
       has_phrase(m, "hips up") || has_phrase(m, "rise up")) {
     return waist("up", Action::kNone);
   }
-  std::string dir;
-  if (has_any(m, {"higher", "up", "upward", "upwards", "raise", "lift", "high", "taller"})) dir = "up";
-  if (has_any(m, {"lower", "down", "downward", "downwards", "drop", "low"})) dir = dir.empty() ? "down" : dir;
-  if (has_any(m, {"forward", "forwards", "further", "farther", "longer", "harder", "extend", "reach", "push"}))
-    dir = dir.empty() ? "forward" : dir;
-  if (has_any(m, {"back", "backward", "backwards", "behind", "pull"})) dir = dir.empty() ? "backward" : dir;
-  if (has_any(m, {"sideways", "outward", "outwards", "apart", "out", "wide", "wider", "spread", "open"}))
-    dir = dir.empty() ? "outward" : dir;
-  if (has_any(m, {"in", "inward", "inwards", "closer", "narrower"})) dir = dir.empty() ? "inward" : dir;
+  std::string dir = translation_direction(m);
 
   // Actions: "kick higher", "punch further", "jump higher"; a jump itself ("hop at the start", "now
   // leap") lifts the body at that time (docs/MEO_LANGUAGE.md: do_translate("waist", "up", ...)).
-  if (action != Action::kNone && parts.empty()) {
-    // "make the hop smaller", "more oomph on the kick": the action's own direction, less or more of it.
-    const bool smaller = has_any(m, {"smaller", "less", "weaker", "softer", "gentler", "lighter", "shorter"});
-    if ((dir.empty() || smaller) && (smaller || has_any(m, {"bigger", "stronger", "longer", "big"}))) {
-      const bool up = action == Action::kJump || action == Action::kKick || action == Action::kWave;
-      dir = up ? (smaller ? "down" : "up") : smaller ? "backward" : "forward";
-    }
-    if (dir.empty() && action == Action::kJump) dir = "up";
-    if (dir.empty()) {
-      const char* what = action == Action::kKick    ? "kick"
-                         : action == Action::kPunch ? "punch"
-                         : action == Action::kJump  ? "jump"
-                                                    : "movement";
-      return InvalidArgument(std::string("I did not understand how to change the ") + what +
-                             "; say for example higher, lower, further or faster.");
-    }
-    auto am = action_moment(action);
-    if (!am.ok()) return am.status();
-    const std::string joint = action == Action::kJump || action == Action::kSquat ? "waist" : am->first;
-    if (joint == "waist" && (dir == "outward" || dir == "inward")) {
-      return InvalidArgument("I did not understand which way to move the body; say higher, lower, forward or back.");
-    }
-    Op o = op(OpKind::kTranslate, joint, dir);
-    if (Status s = single_time(&o.time, action); !s.ok()) return s;
-    ops->push_back(o);
-    return true;
-  }
+  if (action != Action::kNone && parts.empty()) return emit_action_translation(m, action, dir, ops);
   if (parts.empty() || dir.empty()) return false;
   // "<part> <direction>": raise your left hand, move your feet apart.
   const PartRef& p = parts[0];

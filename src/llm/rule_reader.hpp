@@ -113,6 +113,7 @@ class Reader {
   Expected<bool> emit_rotation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_torso_head(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_translation(const Frame& f, std::vector<program::Op>* ops);
+  Expected<bool> emit_action_translation(const Words& m, Action action, std::string dir, std::vector<program::Op>* ops);
   Expected<bool> rotate_parts(const Frame& f, Part part, const std::string& dir, std::vector<program::Op>* ops);
   program::Op op(program::OpKind kind, const std::string& joint, const std::string& dir) const;
 
