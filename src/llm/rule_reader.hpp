@@ -77,6 +77,8 @@ class Reader {
   void resolve_sides(Frame* f);
   std::optional<PartRef> context_part(Part like) const;
   std::optional<Translation> read_meta();
+  std::optional<Translation> read_side_swap(const std::optional<program::Program>& last);
+  std::optional<Translation> read_repeat(const std::optional<program::Program>& last, const std::string& all);
   std::optional<Translation> read_undo();
   std::optional<Translation> read_followup(const std::optional<program::Program>& last);  // rule_followups.cpp
   std::optional<Translation> read_rotation_back(const std::optional<program::Program>& last);

@@ -644,77 +644,107 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
 
 // "at the start", "in the middle", "at frame 30", "right here", "at the top of the jump": read and
 // removed from the clause.
+namespace {
+
+// Takes the first occurrence of `phrase` out of `w` (with a preposition before its "the": "on the last
+// frame", "in the final second" go with the time, while "move the hand in at the start" keeps its
+// direction); false when `w` does not hold it.
+bool take_time_phrase(Words* w, const char* phrase) {
+  const auto p = tokenize(phrase);
+  for (size_t i = 0; i + p.size() <= w->size(); ++i) {
+    if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
+    const bool prep = i > 0 && p[0] == "the" &&
+                      is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards", "toward",
+                                           "around", "until", "till"});
+    w->erase(w->begin() + static_cast<long>(prep ? i - 1 : i), w->begin() + static_cast<long>(i + p.size()));
+    return true;
+  }
+  return false;
+}
+
+// Takes every phrase of `phrases` that `w` holds; true when one was.
+template <typename Phrases>
+bool take_time_phrases(Words* w, const Phrases& phrases) {
+  bool found = false;
+  for (const char* p : phrases) found = take_time_phrase(w, p) || found;
+  return found;
+}
+bool take_time_phrases(Words* w, std::initializer_list<const char*> phrases) {
+  return take_time_phrases<std::initializer_list<const char*>>(w, phrases);
+}
+
+// The start and the end of the clip, as notes say them.
+const char* const kStartPhrases[] = {"the opening seconds",
+                                     "the opening frames",
+                                     "for the first half",
+                                     "the first half",
+                                     "first half",
+                                     "the first part",
+                                     "the opening",
+                                     "early on",
+                                     "at the start",
+                                     "at the beginning",
+                                     "to start",
+                                     "at first",
+                                     "the start of",
+                                     "the beginning of",
+                                     "start of",
+                                     "beginning of",
+                                     "the first frame",
+                                     "the first second",
+                                     "the first moment",
+                                     "the first pose",
+                                     "the opening pose",
+                                     "the first few frames",
+                                     "the first few seconds",
+                                     "the first seconds",
+                                     "early in the clip",
+                                     "the start",
+                                     "the beginning"};
+const char* const kEndPhrases[] = {"for the second half", "the second half",
+                                   "second half",         "the last part",
+                                   "the final part",      "the last frame",
+                                   "the final frame",     "the last second",
+                                   "the final second",    "the last moment",
+                                   "the final moment",    "the last pose",
+                                   "the final pose",      "the last few frames",
+                                   "the final moments",   "the last few seconds",
+                                   "the final seconds",   "the closing seconds",
+                                   "late in the clip",    "later on",
+                                   "from the middle on",  "from the middle onwards",
+                                   "from halfway on",     "at the end",
+                                   "the end of",          "end of",
+                                   "to finish",           "at the finish",
+                                   "in the end",          "the end"};
+
+// "at frame 40", "frame 40": the frame number, taken out of `w`; false when `w` names none.
+bool take_frame_number(Words* w, When* wh) {
+  const int i = find_any(*w, {"frame"});
+  const size_t n = static_cast<size_t>(i + 1);
+  if (i < 0 || n >= w->size() || (*w)[n].empty() || !std::all_of((*w)[n].begin(), (*w)[n].end(), ::isdigit))
+    return false;
+  wh->kind = When::kFrame;
+  wh->frame = std::atoll((*w)[n].c_str());
+  const size_t from = i > 0 && is_any((*w)[static_cast<size_t>(i - 1)], {"at", "on", "by"}) ? i - 1 : i;
+  w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(n + 1));
+  return true;
+}
+
+}  // namespace
+
 When Reader::read_global_time(Words* w) const {
   When wh;
-  auto take = [&](const char* phrase) {
-    const auto p = tokenize(phrase);
-    for (size_t i = 0; i + p.size() <= w->size(); ++i) {
-      if (!std::equal(p.begin(), p.end(), w->begin() + static_cast<long>(i))) continue;
-      // "on the last frame", "in the final second": the preposition goes with the time ("move the hand in
-      // at the start" keeps its direction).
-      const bool prep = i > 0 && p[0] == "the" &&
-                        is_any((*w)[i - 1], {"on", "in", "at", "for", "during", "by", "near", "towards", "toward",
-                                             "around", "until", "till"});
-      w->erase(w->begin() + static_cast<long>(prep ? i - 1 : i), w->begin() + static_cast<long>(i + p.size()));
-      return true;
-    }
-    return false;
-  };
-  auto any = [&](std::initializer_list<const char*> phrases) {
-    bool found = false;
-    for (const char* p : phrases) found = take(p) || found;
-    return found;
-  };
+  auto any = [&](std::initializer_list<const char*> phrases) { return take_time_phrases(w, phrases); };
   if (const_cast<Reader*>(this)->read_phase_time(w, &wh)) return wh;
   if (read_extreme_time(w, &wh)) return wh;
   if (any({"the whole time", "all the time", "throughout", "always", "the entire time", "the entire motion",
            "all along", "the whole motion", "the whole clip", "the whole thing"})) {
     wh.kind = When::kGlobal;
     wh.moment = "entire_motion";
-  } else if (any({"the opening seconds",
-                  "the opening frames",
-                  "for the first half",
-                  "the first half",
-                  "first half",
-                  "the first part",
-                  "the opening",
-                  "early on",
-                  "at the start",
-                  "at the beginning",
-                  "to start",
-                  "at first",
-                  "the start of",
-                  "the beginning of",
-                  "start of",
-                  "beginning of",
-                  "the first frame",
-                  "the first second",
-                  "the first moment",
-                  "the first pose",
-                  "the opening pose",
-                  "the first few frames",
-                  "the first few seconds",
-                  "the first seconds",
-                  "early in the clip",
-                  "the start",
-                  "the beginning"})) {
+  } else if (take_time_phrases(w, kStartPhrases)) {
     wh.kind = When::kGlobal;
     wh.moment = "start_of_motion";
-  } else if (any({"for the second half", "the second half",
-                  "second half",         "the last part",
-                  "the final part",      "the last frame",
-                  "the final frame",     "the last second",
-                  "the final second",    "the last moment",
-                  "the final moment",    "the last pose",
-                  "the final pose",      "the last few frames",
-                  "the final moments",   "the last few seconds",
-                  "the final seconds",   "the closing seconds",
-                  "late in the clip",    "later on",
-                  "from the middle on",  "from the middle onwards",
-                  "from halfway on",     "at the end",
-                  "the end of",          "end of",
-                  "to finish",           "at the finish",
-                  "in the end",          "the end"})) {
+  } else if (take_time_phrases(w, kEndPhrases)) {
     wh.kind = When::kGlobal;
     wh.moment = "end_of_motion";
   } else if (any({"in the middle", "at the middle", "the middle part", "the midpoint", "halfway through", "halfway",
@@ -731,14 +761,7 @@ When Reader::read_global_time(Words* w) const {
     wh.kind = When::kAction;
     wh.action = Action::kJump;
   } else {
-    const int i = find_any(*w, {"frame"});
-    const size_t n = static_cast<size_t>(i + 1);
-    if (i >= 0 && n < w->size() && !(*w)[n].empty() && std::all_of((*w)[n].begin(), (*w)[n].end(), ::isdigit)) {
-      wh.kind = When::kFrame;
-      wh.frame = std::atoll((*w)[n].c_str());
-      const size_t from = i > 0 && is_any((*w)[static_cast<size_t>(i - 1)], {"at", "on", "by"}) ? i - 1 : i;
-      w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(n + 1));
-    }
+    take_frame_number(w, &wh);
   }
   // "in the middle of the clip": the clip itself is no part of the edit.
   if (wh.kind == When::kGlobal) {
@@ -1206,8 +1229,21 @@ std::optional<Translation> Reader::read_meta() {
   if (auto u = read_undo()) return u;
   auto last = last_program();
   if (auto f = read_followup(last)) return f;
+  if (auto c = read_side_swap(last)) return c;
+  if (auto l = read_less(last)) return l;
+  // "do it again but with the other hand": the last edit once more, mirrored, on top of it.
+  if (has(w_, "again") && has_any(w_, {"other", "opposite"}) && !has_direction(w_) && last) {
+    program::Program p = *last;
+    for (Op& op : p.ops) mirror(&op, "");
+    return make(p.ops, latest_, "the last edit again on the other side, on motion_" + std::to_string(latest_));
+  }
+  return read_repeat(last, all);
+}
+
+// "no, the other hand", "wrong side", "swap sides", "mirror it": the last edit on the other side, in
+// place of it.
+std::optional<Translation> Reader::read_side_swap(const std::optional<program::Program>& last) {
   const bool also = has_any(w_, {"too", "also", "both"});
-  // "no, the other hand", "wrong side", "swap sides", "mirror it": the last edit on the other side.
   const bool swap = has_any(w_, {"swap", "switch", "flip", "mirror", "mirrored"}) && !has_direction(w_) &&
                     (w_.size() <= 5 || has_any(w_, {"side", "sides", "hands", "legs", "arms", "feet"}));
   const bool wrong = has(w_, "wrong") && !has_predicate(w_) &&
@@ -1237,13 +1273,12 @@ std::optional<Translation> Reader::read_meta() {
     const int load = *program::motion_index(p.load);
     return make(p.ops, load, "the other side of the last edit, applied to " + p.load);
   }
-  if (auto l = read_less(last)) return l;
-  // "do it again but with the other hand": the last edit once more, mirrored, on top of it.
-  if (has(w_, "again") && has_any(w_, {"other", "opposite"}) && !has_direction(w_) && last) {
-    program::Program p = *last;
-    for (Op& op : p.ops) mirror(&op, "");
-    return make(p.ops, latest_, "the last edit again on the other side, on motion_" + std::to_string(latest_));
-  }
+  return std::nullopt;
+}
+
+// "again", "higher", "even higher", "a bit more": the last edit once more on the latest motion, with
+// the new amount or direction. `all` is the note's words joined.
+std::optional<Translation> Reader::read_repeat(const std::optional<program::Program>& last, const std::string& all) {
   const bool again = all == "again" || has_phrase(w_, "do it again") || has_phrase(w_, "do that again") ||
                      has_phrase(w_, "once more") || all == "repeat" || all == "more" || all == "even more" ||
                      has_phrase(w_, "one more time") || has_phrase(w_, "same again") || all == "repeat that" ||
