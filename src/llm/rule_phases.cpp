@@ -335,7 +335,7 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
 
 // "less arm swing", "don't swing the arms so much", "more arm swing" in a walk or run: each hand
 // back (or forward) where it swings furthest, every time.
-Expected<bool> Reader::emit_arm_swing(const Frame& f, std::vector<Op>* ops) {
+Expected<bool> Reader::emit_arm_swing(const Frame& /*f*/, std::vector<Op>* ops) {
   const Words c = tokenize(req_.context);
   const bool gait = has_any(c, {"walks", "walk", "walking", "runs", "run", "running", "jogs", "jogging", "strides"});
   // The note as said: the negation stage has already turned "don't swing so far" into its opposite.

@@ -857,11 +857,11 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
   for (size_t i = 0; i < f.words.size(); ++i)
     too = too || (f.words[i] == "too" &&
                   (i + 1 == f.words.size() ||
-                   !is_any(f.words[i + 1],
-                           {"bouncy", "springy", "much",     "high",    "low",     "far",     "stiff", "rigid",
-                            "big",    "small",   "wide",     "narrow",  "deep",    "shallow", "bent",  "straight",
-                            "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"}) &&
-                       !degree_after_too(f.words[i + 1])));
+                   (!is_any(f.words[i + 1],
+                            {"bouncy", "springy", "much",     "high",    "low",     "far",     "stiff", "rigid",
+                             "big",    "small",   "wide",     "narrow",  "deep",    "shallow", "bent",  "straight",
+                             "jerky",  "floaty",  "cartoony", "hunched", "upright", "loose",   "tight", "heavy"}) &&
+                    !degree_after_too(f.words[i + 1]))));
   f.also = too || has(f.words, "also") ||
            (has(f.words, "both") && !f.parts.empty() && f.parts[0].side == Side::kBoth && !has_predicate(f.words) &&
             f.action == Action::kNone);

@@ -127,8 +127,9 @@ const PartWord kPartWords[] = {
     {"spine", Part::kWaist, false},
 };
 
-const std::vector<PhraseRewrite>& rewrite_table() {
-  static const std::vector<PhraseRewrite> table = {
+// Time and intensity.
+std::vector<PhraseRewrite> time_rewrites() {
+  return {
       // Time.
       {"as soon as", "when", "\"as soon as X\" = when_joint(X)"},
       {"just before", "before", ""},
@@ -151,6 +152,12 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       {"a tad", "slightly", ""},
       {"a tiny bit", "slightly", ""},
       {"a smidge", "slightly", ""},
+  };
+}
+
+// Speed and looking.
+std::vector<PhraseRewrite> speed_rewrites() {
+  return {
       // Speed.
       {"snappier", "faster", "\"snappier\", \"quicker\" = do_change_speed(\"fast\", ...)"},
       {"snappy", "faster", ""},
@@ -205,6 +212,12 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       {"stares", "look", ""},
       {"eyes", "look", ""},
       {"looking", "look", ""},
+  };
+}
+
+// -ing forms read as the verb.
+std::vector<PhraseRewrite> ing_rewrites() {
+  return {
       // -ing forms read as the verb ("try leaning back" = lean back); "he leans" describes, it is not read.
       {"leaning", "lean", ""},
       {"bending", "bend", ""},
@@ -245,6 +258,12 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       {"ease up", "smaller", ""},
       {"not so much", "less", ""},
       {"not as much", "less", ""},
+  };
+}
+
+// Directions and heights.
+std::vector<PhraseRewrite> direction_rewrites() {
+  return {
       // Directions.
       {"more height", "higher", "\"more height\", \"more air\" = up"},
       {"more air", "higher", ""},
@@ -305,6 +324,12 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       {"soften", "bend", "\"soften the knees\", \"fold the arm\" = bend (\"flex\")"},
       {"fold", "bend", ""},
       {"the very", "the", ""},
+  };
+}
+
+// Body parts named otherwise, and keeping a part from moving.
+std::vector<PhraseRewrite> part_rewrites() {
+  return {
       // "straighten the back": the back as a body part is the spine ("the back of the head" is not).
       {"the back", "the spine", ""},
       {"his back", "his spine", ""},
@@ -360,6 +385,12 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       {"get rid of", "undo", ""},
       {"keep going", "more", ""},
       {"not that much", "less", ""},
+  };
+}
+
+// Also / too, and jumps.
+std::vector<PhraseRewrite> also_rewrites() {
+  return {
       // Also / too.
       {"as well", "too", "\"too\", \"as well\", \"also\": the other limb does what the first does"},
       {"as well as", "and", ""},
@@ -376,6 +407,18 @@ const std::vector<PhraseRewrite>& rewrite_table() {
       // Jumps.
       {"spring up", "jump", "\"hop\", \"leap\", \"jump\" as the action = do_translate(\"waist\", \"up\", time)"},
   };
+}
+
+// Every rewrite, in the order they are tried.
+const std::vector<PhraseRewrite>& rewrite_table() {
+  static const std::vector<PhraseRewrite> table = [] {
+    std::vector<PhraseRewrite> t;
+    for (auto part : {time_rewrites, speed_rewrites, ing_rewrites, direction_rewrites, part_rewrites, also_rewrites}) {
+      std::vector<PhraseRewrite> p = part();
+      t.insert(t.end(), p.begin(), p.end());
+    }
+    return t;
+  }();
   return table;
 }
 
