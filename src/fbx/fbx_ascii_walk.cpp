@@ -92,7 +92,7 @@ class AsciiWalk {
           ParseError(path_ + ":" + std::to_string(line) + ": an FBX animation curve holds a value that is not finite");
       return false;
     }
-    if (element_.tokens > 1) element_.steps += std::max(0.0, std::ceil(std::abs(v - element_.last) / 180.0) - 1.0);
+    if (element_.tokens > 1) element_.steps += assimp_added_keys(element_.last, v);
     element_.last = v;
     return true;
   }

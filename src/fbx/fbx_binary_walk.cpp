@@ -62,7 +62,7 @@ bool curve_value_steps(std::string_view raw, char type, uint64_t count, double* 
       v = f;
     }
     if (!std::isfinite(v)) return false;
-    if (i > 0) *steps += std::max(0.0, std::ceil(std::abs(v - last) / 180.0) - 1.0);
+    if (i > 0) *steps += assimp_added_keys(last, v);
     last = v;
   }
   return true;

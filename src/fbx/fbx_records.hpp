@@ -3,6 +3,8 @@
 // Assimp will build from: Model objects, animation objects, their connections and curve keys.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -51,6 +53,12 @@ class FbxGraph {
   Status walk_model_tree(const std::string& path, const Limits& lim, FbxCensus* census) const;
   Status count_curve_keys(const std::string& path, const Limits& lim, FbxCensus* census) const;
 };
+
+// The keys Assimp's converter adds between two neighbouring curve values `from` and `to`: one per
+// further 180 of their step (FbxRecord::value_steps).
+inline double assimp_added_keys(double from, double to) {
+  return std::max(0.0, std::ceil(std::abs(to - from) / 180.0) - 1.0);
+}
 
 // An id as Assimp parses it: a decimal number normalised ("007" is "7"), else the text unquoted.
 std::string fbx_id_text(std::string_view token);

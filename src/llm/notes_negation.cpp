@@ -234,9 +234,7 @@ bool lean_too_far(Words* w, std::vector<std::string>* said) {
 // grammar has no reading of its own (fix_for_excess), unless the note is negated.
 void read_excess(Words* words, std::vector<std::string>* said) {
   Words& out = *words;
-  const bool negated = std::any_of(out.begin(), out.end(), [&](const std::string& x) {
-    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
-  });
+  const bool negated = says_no(out);
   for (size_t i = 0; i + 2 < out.size(); ++i)
     if (out[i] == "too" && out[i + 1] == "much" && degree_after_too(out[i + 2]) && out[i + 2] != "more")
       out.erase(out.begin() + static_cast<long>(i + 1));
@@ -267,6 +265,12 @@ void drop_degree(Words* out, size_t i) {
 }
 
 }  // namespace
+
+bool says_no(const Words& w) {
+  return std::any_of(w.begin(), w.end(), [](const std::string& x) {
+    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
+  });
+}
 
 Words read_negation(const Words& w, std::vector<std::string>* said) {
   Words out;

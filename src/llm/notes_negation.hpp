@@ -27,4 +27,8 @@ std::vector<std::string> read_description(const std::vector<std::string>& words,
 // "also": `next` is an adjective in WordNet, or an adverb made from one ("-ly"), and not a body word.
 bool degree_after_too(const std::string& next);
 
+// The note holds a word that negates or softens it ("don't", "never", "less", "no"): read_negation()
+// turns such a note, and the stages after it leave it alone.
+bool says_no(const std::vector<std::string>& words);
+
 }  // namespace meo::llm::detail

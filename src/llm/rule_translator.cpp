@@ -292,10 +292,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   const Words described = read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_);
   raw_ = read_negation(described, &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").
-  const bool negated = std::any_of(described.begin(), described.end(), [](const std::string& x) {
-    return is_one_of(x, {"dont", "never", "not", "less", "doesnt", "shouldnt", "isnt", "no"});
-  });
-  if (!negated) raw_ = read_stay_longer(raw_, &notes_);
+  if (!says_no(described)) raw_ = read_stay_longer(raw_, &notes_);
   w_ = normalize(apply_notes(raw_));
   // "would you mind raising the hand", "keep lifting it": the -ing form after such a verb is the verb.
   for (size_t i = 1; i < w_.size(); ++i) {
