@@ -8,6 +8,14 @@ option(MEO_BUILD_TESTS "Build the tests" ON)
 option(MEO_BUILD_TOOLS "Build the meo command-line tool" ON)
 option(MEO_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(MEO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+# The core inside libmeo.so, shared by its modules and the CLI (cmake/Core.cmake); a fuzzing build
+# links it statically.
+if(MEO_BUILD_FUZZERS)
+  set(meo_core_shared_default OFF)
+else()
+  set(meo_core_shared_default ON)
+endif()
+option(MEO_CORE_SHARED "Build the core into libmeo.so, shared by its modules and the CLI" ${meo_core_shared_default})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +39,11 @@ endif()
 # libmeo.so and its modules (libmeo_diffusion.so, libmeo_llm.so) in one folder: libmeo loads the
 # modules from its own folder (docs/ARCHITECTURE.md, "Modules").
 set(MEO_LIBRARY_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib)
+# meo_beside_core(TARGET): a library in that folder finds libmeo.so beside itself, in the build
+# tree and in a moved install (its RUNPATH is $ORIGIN).
+function(meo_beside_core target)
+  set_target_properties(${target} PROPERTIES BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+endfunction()
 # The modules' ABI hash: the compiler and the public C++ headers whose types cross between libmeo
 # and a module; a module from another build is refused (include/meo/core/module_loader.hpp).
 # meo_headers_hash(OUT SEED GLOB): the MD5 of SEED and of every header GLOB matches, in sorted order.
@@ -48,7 +61,7 @@ endfunction()
 meo_headers_hash(MEO_MODULE_ABI_HASH "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}"
                  ${PROJECT_SOURCE_DIR}/include/meo/*.hpp)
 # The FBX module (src/fbx) and its loader in the core (src/core/io/fbx_reader.cpp) share this string.
-set(MEO_FBX_MODULE_ABI "meo-fbx-module/1 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+set(MEO_FBX_MODULE_ABI "meo-fbx-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
 
 add_subdirectory(src/core)
 if(MEO_WITH_ASSIMP)
@@ -56,6 +69,7 @@ if(MEO_WITH_ASSIMP)
 endif()
 add_subdirectory(src/llm)
 add_subdirectory(src/diffusion)
+include(cmake/Core.cmake)
 add_subdirectory(capi)
 add_subdirectory(bindings/blender)
 if(MEO_BUILD_TOOLS)

@@ -1,8 +1,22 @@
-# libmeo.so: the C ABI. It links neither libtorch nor libcurl: the diffusion infill and the LLM
-# client are modules (libmeo_diffusion.so, libmeo_llm.so) it loads on first use from its own
-# folder (docs/ARCHITECTURE.md, "Modules"); all three are built into ${MEO_LIBRARY_OUTPUT_DIR}.
-add_library(meo SHARED common.cpp motion.cpp load_options.cpp inbetween.cpp motion_arrays.cpp session.cpp model.cpp limits.cpp self_location.cpp)
-target_link_libraries(meo PRIVATE meo_core meo_llm meo_infill_choice ${CMAKE_DL_LIBS})
+# libmeo.so: the C ABI and the core (cmake/Core.cmake). It exports the C functions (meo_*), the
+# public ABI, and the core's C++ symbols (namespace meo) for meo's own modules and programs, which
+# link it (docs/ARCHITECTURE.md, "Modules"). It links neither libtorch nor libcurl: the diffusion
+# infill, the LLM client and the FBX reader are modules (libmeo_diffusion.so, libmeo_llm.so,
+# libmeo_fbx.so) it loads on first use from its own folder; all are built into ${MEO_LIBRARY_OUTPUT_DIR}.
+set(meo_capi_sources common.cpp motion.cpp load_options.cpp inbetween.cpp motion_arrays.cpp session.cpp model.cpp
+                     limits.cpp self_location.cpp)
+if(MEO_CORE_SHARED)
+  add_library(meo SHARED ${meo_capi_sources} ${MEO_CORE_OBJECTS})
+  target_link_libraries(meo PRIVATE meo_core_headers nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  # What it exports (capi/exports.map), and calls inside it bind inside it, as when the core was
+  # linked statically.
+  target_link_options(meo PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map"
+                                  "LINKER:-Bsymbolic-functions")
+  set_target_properties(meo PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+else()
+  add_library(meo SHARED ${meo_capi_sources})
+  target_link_libraries(meo PRIVATE meo_core ${CMAKE_DL_LIBS})
+endif()
 target_include_directories(meo PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -16,12 +30,15 @@ set_target_properties(meo PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}
   LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR})
-# Keep the static core's symbols out of the dynamic symbol table.
+meo_beside_core(meo)
 target_link_options(meo PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--as-needed")
-# Building libmeo builds the modules it loads, so the three never come from different builds.
+# meo_modules: libmeo.so and the modules it loads, built together so they never come from different
+# builds (the modules link libmeo.so, so libmeo cannot depend on them itself).
+add_custom_target(meo_modules)
+add_dependencies(meo_modules meo)
 foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})
-    add_dependencies(meo ${m})
+    add_dependencies(meo_modules ${m})
   endif()
 endforeach()
 meo_warnings(meo)

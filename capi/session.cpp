@@ -54,6 +54,8 @@ size_t edit_options_size(unsigned int version) {
     case 2:
       return offsetof(meo_edit_options, llm_max_tries);
     case 3:
+      return offsetof(meo_edit_options, from);
+    case 4:
       return sizeof(meo_edit_options);
     default:
       return 0;
@@ -256,7 +258,10 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
       set_error("meo_session_edit_text: translator \"" + which + "\" is not one of \"rules\" or \"llm\"");
       return MEO_ERROR_INVALID_ARGUMENT;
     }
-    auto r = session->session.edit(instruction, *translator, context ? context : "");
+    if (o.from != -1) {
+      if (meo_status st = check_kept("meo_session_edit_text", session, o.from); st != MEO_OK) return st;
+    }
+    auto r = session->session.edit(instruction, *translator, context ? context : "", o.from);
     if (!r && r.status().code() == meo::StatusCode::kQuestion && opts != nullptr && opts->version < 3) {
       // Callers of the older versions never knew MEO_QUESTION: they get the invalid-argument status
       // they had, with the question in the message.

@@ -5,6 +5,10 @@ install(TARGETS meo EXPORT meoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# A fuzzing build's static core, which libmeo links (cmake/Core.cmake).
+if(NOT MEO_CORE_SHARED)
+  install(TARGETS meo_core EXPORT meoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 # The modules libmeo loads from its own folder (docs/ARCHITECTURE.md, "Modules").
 foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
   if(TARGET ${m})

@@ -373,6 +373,15 @@ if(TARGET meo_cli)
                      ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh --edits 60 --budget 50331648)
     set_tests_properties(serve_guard_test PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "serve test: ok"
                          TIMEOUT 300)
+    # An edit from motion_0 after two edits: the same bytes through the Python package and meo serve,
+    # and no front end rewrites program text to branch (docs/HOSTS.md, "Branching").
+    if(MEO_SYSTEM_PYTHON)
+      add_test(NAME branch_bytes_test
+               COMMAND ${MEO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/branch_bytes_test.py $<TARGET_FILE:meo_cli>
+                       ${PROJECT_SOURCE_DIR} ${MEO_SHARED_DIR}/data/mocap/cmu-cc/007_01.bvh)
+      set_tests_properties(branch_bytes_test PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "branch bytes test: ok"
+        ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;MEO_LIBRARY=$<TARGET_FILE:meo>;PYTHONDONTWRITEBYTECODE=1${meo_preload}")
+    endif()
   endif()
   foreach(t ${meo_browser_tests})
     if(MEO_NODE)

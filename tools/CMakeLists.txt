@@ -1,10 +1,10 @@
-# The meo command line (docs/ARCHITECTURE.md, "The command line"). The program itself links only the
-# core, the rule translator and the C++ runtime: the commands that need more live in CLI modules beside
-# libmeo (../lib from bin/) and are loaded when they run: libmeo_cli_render.so (render: cairo),
-# libmeo_cli_web.so (view, serve: the embedded viewer, zlib, cpp-httplib and OpenSSL) and
-# libmeo_cli_chat.so (chat: libedit, and cairo for :render). A CLI module holds only its commands:
-# the program links the whole core (every object of the archives below) and exports its symbols
-# (ENABLE_EXPORTS), and the module binds to them when it is opened, so one core runs in the process.
+# The meo command line (docs/ARCHITECTURE.md, "The command line"). The program links libmeo.so (the
+# core, which holds the rule translator) and the C++ runtime: the commands that need more live in CLI
+# modules beside libmeo (../lib from bin/) and are loaded when they run:
+# libmeo_cli_render.so (render: cairo), libmeo_cli_web.so (view, serve: the embedded viewer, zlib,
+# cpp-httplib and OpenSSL) and libmeo_cli_chat.so (chat: libedit, and cairo for :render). A CLI
+# module links the same libmeo.so and binds to the program's own code (meo_cli_common, whose
+# objects the program links whole and exports), so one core runs in the process.
 add_library(meo_cli_common STATIC cli_common.cpp session_setup.cpp)
 target_include_directories(meo_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meo_cli_common PUBLIC meo_core meo_llm meo_infill_choice)
@@ -20,12 +20,10 @@ set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTOR
                                          ENABLE_EXPORTS ON)
 target_compile_definitions(meo_cli PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"")
 target_link_libraries(meo_cli PRIVATE meo_cli_common meo_diffusion_data)
-set(meo_cli_whole meo_cli_common meo_llm meo_infill_choice meo_core)
-set(meo_cli_whole_files)
-foreach(lib ${meo_cli_whole})
-  list(APPEND meo_cli_whole_files $<TARGET_FILE:${lib}>)
-endforeach()
-target_link_options(meo_cli PRIVATE "LINKER:--whole-archive" ${meo_cli_whole_files} "LINKER:--no-whole-archive")
+target_link_options(meo_cli PRIVATE "LINKER:--whole-archive" $<TARGET_FILE:meo_cli_common> "LINKER:--no-whole-archive")
+# bin/meo finds libmeo.so in ../lib (the build tree) or the install's libdir, also once moved.
+file(RELATIVE_PATH meo_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(meo_cli PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/${meo_bin_to_lib}")
 meo_warnings(meo_cli)
 
 # One CLI module: its sources, what it links, and the commands its entry point runs.
@@ -33,12 +31,11 @@ function(meo_cli_module name)
   cmake_parse_arguments(M "" "" "SOURCES;LIBS;DEFINES" ${ARGN})
   add_library(meo_cli_${name} MODULE cli_module_entry.cpp ${M_SOURCES})
   target_compile_definitions(meo_cli_${name} PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"" ${M_DEFINES})
-  # The core's headers, not its code: the module binds to the program's core (above).
-  foreach(lib ${meo_cli_whole})
-    target_include_directories(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
-    target_compile_definitions(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_COMPILE_DEFINITIONS>)
-  endforeach()
-  target_link_libraries(meo_cli_${name} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json ${M_LIBS})
+  # The core itself, and meo_cli_common's headers, not its code: that binds to the program's copy.
+  target_link_libraries(meo_cli_${name} PRIVATE meo_core nlohmann_json::nlohmann_json ${M_LIBS})
+  target_include_directories(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:meo_cli_common,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(meo_cli_${name} PRIVATE $<TARGET_PROPERTY:meo_cli_common,INTERFACE_COMPILE_DEFINITIONS>)
+  meo_beside_core(meo_cli_${name})
   set_target_properties(meo_cli_${name} PROPERTIES OUTPUT_NAME meo_cli_${name} PREFIX lib
                                                    LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR})
   meo_warnings(meo_cli_${name})
@@ -73,6 +70,7 @@ if(TARGET meo_diffusion)
   target_link_libraries(meo_train PRIVATE meo_core meo_diffusion nlohmann_json::nlohmann_json)
   target_compile_definitions(meo_train PRIVATE MEO_MOCAP_DIR="${MEO_SHARED_DIR}/data/mocap")
   meo_warnings(meo_train)
+  set_target_properties(meo_train PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/${meo_bin_to_lib}")
   install(TARGETS meo_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -52,30 +52,6 @@ constexpr size_t kMaxInstructionBytes = 4096;
 constexpr size_t kCachedMotions = 4;
 constexpr size_t kCacheBytes = size_t{64} << 20;
 
-// The translator the command line chose, with the motion an edit applies to: the one selected in the
-// page (Session::edit then saves the result as the next motion, so editing an earlier motion branches).
-class SelectedTranslator : public Translator {
- public:
-  SelectedTranslator(Translator& inner, int from) : inner_(inner), from_(from) {}
-  const char* name() const override { return inner_.name(); }
-  Expected<Translation> translate(const TranslationRequest& request) override { return pin(inner_.translate(request)); }
-  bool revises() const override { return inner_.revises(); }
-  Expected<Translation> revise(const TranslationRequest& request, const Translation& previous,
-                               const std::string& feedback) override {
-    return pin(inner_.revise(request, previous, feedback));
-  }
-
- private:
-  Expected<Translation> pin(Expected<Translation> t) const {
-    if (t.ok() && t->kind == Translation::Kind::kProgram && from_ >= 0) {
-      t->program.load = "motion_" + std::to_string(from_);
-    }
-    return t;
-  }
-  Translator& inner_;
-  int from_;
-};
-
 struct Server {
   SessionThread thread;  // runs every request that reads or edits what follows, one at a time
   Session session;
@@ -294,8 +270,9 @@ void edit_routes(httplib::Server& http, Server& s) {
     s.thread.run([&] {
       int from = -1;
       if (!from_field(s, body, res, &from)) return;
-      SelectedTranslator t(*s.translator, from);
-      auto r = s.session.edit(instruction, t, context);
+      // The motion selected in the page, by index: editing an earlier one branches (the result is
+      // still the next motion), with no program text rewritten.
+      auto r = s.session.edit(instruction, *s.translator, context, from);
       s.after_edit();
       if (!r.ok() && r.status().code() == StatusCode::kQuestion) {
         return send_json(res, 422, {{"error", edit_failure_text(r.status())}, {"question", r.status().message()}});

@@ -38,7 +38,7 @@ def find_library_dir() -> pathlib.Path:
     origin = "$MEO_BUILD_DIR" if env else "the default ../../build (set MEO_BUILD_DIR to another build folder)"
     raise SystemExit(
         "meo: no built libmeo.so to bundle; looked for " + ", ".join(tried) + f" (from {origin}). "
-        "Build it first: cmake -S . -B build && cmake --build build --target meo")
+        "Build it first: cmake -S . -B build && cmake --build build --target meo_modules")
 
 
 class BuildWithLibrary(build_py):

@@ -92,7 +92,7 @@ MEO_API meo_status meo_session_set_playhead(meo_session* session, int32_t frame)
 MEO_API meo_status meo_session_run(int32_t* out_index, meo_session* session, const char* program,
                                    const char* instruction);
 
-#define MEO_EDIT_OPTIONS_VERSION 3
+#define MEO_EDIT_OPTIONS_VERSION 4
 
 typedef struct meo_edit_options {
   unsigned int version; /* MEO_EDIT_OPTIONS_VERSION */
@@ -124,10 +124,15 @@ typedef struct meo_edit_options {
   int llm_max_tokens;
   int64_t llm_seed;
   const char* llm_structured;
+  /* Version 4. The motion the edit starts from, by index; -1 (the INIT value): the latest. An earlier
+   * motion branches: the translator reads that motion and its history, the result is the next
+   * motion, and the motions after it are kept. MEO_ERROR_OUT_OF_RANGE for a motion that does not
+   * exist or was dropped for the memory budget. */
+  int32_t from;
 } meo_edit_options;
 
 #define MEO_EDIT_OPTIONS_INIT \
-  { MEO_EDIT_OPTIONS_VERSION, NULL, NULL, NULL, NULL, -1.0, 0.0, 0.0, NULL, NULL, NULL, 0, 0, -1, NULL }
+  { MEO_EDIT_OPTIONS_VERSION, NULL, NULL, NULL, NULL, -1.0, 0.0, 0.0, NULL, NULL, NULL, 0, 0, -1, NULL, -1 }
 
 MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int version);
 

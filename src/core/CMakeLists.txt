@@ -1,4 +1,11 @@
-add_library(meo_core STATIC
+# The core's objects. They are linked into libmeo.so (cmake/Core.cmake), which the modules, the CLI
+# and its modules link, so one copy of the core runs in a process (docs/ARCHITECTURE.md, "Modules").
+# meo_core_headers: what compiling against the core needs.
+add_library(meo_core_headers INTERFACE)
+target_include_directories(meo_core_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(meo_core_headers INTERFACE Eigen3::Eigen)
+
+add_library(meo_core_objects OBJECT
   log.cpp
   limits.cpp
   module_loader.cpp
@@ -55,10 +62,9 @@ add_library(meo_core STATIC
   metrics/motion_features.cpp
   metrics/masked_gap.cpp
 )
-target_include_directories(meo_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(meo_core PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS} PRIVATE nlohmann_json::nlohmann_json)
-meo_warnings(meo_core)
+target_link_libraries(meo_core_objects PUBLIC meo_core_headers PRIVATE nlohmann_json::nlohmann_json)
+meo_warnings(meo_core_objects)
+
 # The FBX module's loader (docs/FORMATS.md, "FBX"): the ABI string it checks, and whether this
 # build makes the module (else its message says Assimp was missing).
 set(meo_fbx_defs "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")

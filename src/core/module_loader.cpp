@@ -60,6 +60,16 @@ std::vector<std::string> module_search_dirs() {
   return dirs;
 }
 
+std::string core_library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&core_library_dir), &info) == 0 || info.dli_fname == nullptr) return "";
+  char* real = ::realpath(info.dli_fname, nullptr);
+  if (real == nullptr) return "";
+  const std::string dir = parent_of(real);
+  std::free(real);
+  return dir;
+}
+
 Expected<const void*> open_module(const std::string& file, const std::string& entry, const std::string& abi,
                                   bool bind_now) {
   static std::mutex open_mutex;

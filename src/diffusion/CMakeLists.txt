@@ -7,7 +7,7 @@ meo_warnings(meo_diffusion_data)
 
 # The module's ABI string (MEO_MODULE_ABI_HASH: the top-level CMakeLists.txt). Only the two files
 # that use it see the definition.
-set(MEO_DIFFUSION_MODULE_ABI "meo-diffusion-module/1 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+set(MEO_DIFFUSION_MODULE_ABI "meo-diffusion-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
 set_source_files_properties(diffusion_module.cpp diffusion_module_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS "MEO_DIFFUSION_MODULE_ABI=\"${MEO_DIFFUSION_MODULE_ABI}\"")
 
@@ -42,16 +42,19 @@ if(MEO_WITH_TORCH)
     OUTPUT_NAME meo_diffusion PREFIX lib
     LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  # Its own copy of the core stays private to it.
+  # It links the one core, libmeo.so; only its own static parts stay private to it.
   target_link_options(meo_diffusion_module PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:-Bsymbolic")
-  meo_warnings(meo_diffusion_module)
+  meo_beside_core(meo_diffusion_module)
+meo_warnings(meo_diffusion_module)
 endif()
 
 # meo_infill_choice: the infill by name ("auto", "diffusion", "spline"); loads the module, links no torch.
-add_library(meo_infill_choice STATIC infiller_choice.cpp diffusion_module_loader.cpp)
-target_include_directories(meo_infill_choice PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(meo_infill_choice PUBLIC meo_core)
+# Its objects are part of the core (cmake/Core.cmake); meo_infill_choice names it.
+add_library(meo_infill_choice_objects OBJECT infiller_choice.cpp diffusion_module_loader.cpp)
+target_link_libraries(meo_infill_choice_objects PUBLIC meo_core_headers)
 if(MEO_WITH_TORCH)
-  target_compile_definitions(meo_infill_choice PRIVATE MEO_DIFFUSION_MODULE_BUILT=1)
+  target_compile_definitions(meo_infill_choice_objects PRIVATE MEO_DIFFUSION_MODULE_BUILT=1)
 endif()
-meo_warnings(meo_infill_choice)
+meo_warnings(meo_infill_choice_objects)
+add_library(meo_infill_choice INTERFACE)
+target_link_libraries(meo_infill_choice INTERFACE meo_core)

@@ -12,6 +12,7 @@
 
 #include "meo/core/engine/spline_infiller.hpp"
 #include "meo/core/log.hpp"
+#include "meo/core/module_loader.hpp"
 #include "meo/core/resample.hpp"
 #include "meo/diffusion/dataset.hpp"
 #include "meo/diffusion/model_file.hpp"
@@ -153,8 +154,11 @@ void set_library_dir(const std::string& dir) {
 }
 
 std::string library_dir_for_models() {
-  std::lock_guard<std::mutex> lock(library_dir_mutex());
-  return library_dir_value();
+  {
+    std::lock_guard<std::mutex> lock(library_dir_mutex());
+    if (!library_dir_value().empty()) return library_dir_value();
+  }
+  return core_library_dir();
 }
 
 Expected<std::shared_ptr<const DiffusionModel>> shared_model(const std::string& dir_in) {

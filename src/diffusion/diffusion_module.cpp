@@ -35,14 +35,6 @@ Expected<ModelPtr> guarded_load(const std::string& what, F&& f) {
   }
 }
 
-void forward_log(void (*forward)(LogLevel, const std::string&)) {
-  if (forward == nullptr) {
-    set_log_sink({});
-    return;
-  }
-  set_log_sink([forward](LogLevel level, const std::string& m) { forward(level, m); });
-}
-
 Expected<ModelPtr> module_load_model(const std::string& dir) {
   return guarded_load(dir, [&] { return load_model(dir); });
 }
@@ -82,7 +74,7 @@ Expected<ModelPtr> module_load_model_memory(const ModelBuffers& b) {
 Expected<ModelPtr> module_shared_model(const std::string& dir_in) {
   static std::mutex mutex;
   static std::map<std::string, ModelPtr> loaded;
-  const std::string dir = dir_in.empty() ? default_model_dir() : dir_in;
+  const std::string dir = dir_in.empty() ? default_model_dir(library_dir_for_models()) : dir_in;
   {
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = loaded.find(dir); it != loaded.end()) return it->second;
@@ -90,7 +82,11 @@ Expected<ModelPtr> module_shared_model(const std::string& dir_in) {
   auto m = module_load_model(dir);
   if (!m.ok()) return m;
   std::lock_guard<std::mutex> lock(mutex);
-  return loaded.emplace(dir, *m).first->second;  // a racing load of the same folder keeps the first
+  const auto [it, first] = loaded.emplace(dir, *m);  // a racing load of the same folder keeps the first
+  // Say once which folder the default lookup chose (docs/INSTALL.md, "Installing the build"); the
+  // module shares the host's core, so this reaches the host's log sink.
+  if (first && dir_in.empty()) log(LogLevel::kInfo, "diffusion model: " + dir);
+  return it->second;
 }
 
 Expected<std::shared_ptr<Infiller>> module_make_infiller(ModelPtr model, int steps) {
@@ -112,7 +108,7 @@ std::string module_describe(const DiffusionModel& m) {
       .dump(2);
 }
 
-std::string module_default_model_dir() { return default_model_dir(); }
+std::string module_default_model_dir() { return default_model_dir(library_dir_for_models()); }
 
 Expected<std::shared_ptr<Infiller>> module_make_residual_infiller(const std::string& dir) {
   try {
@@ -125,9 +121,9 @@ Expected<std::shared_ptr<Infiller>> module_make_residual_infiller(const std::str
   }
 }
 
-const DiffusionModule kModule = {MEO_DIFFUSION_MODULE_ABI, forward_log,         module_load_model,
-                                 module_load_model_memory, module_shared_model, module_default_model_dir,
-                                 module_make_infiller,     module_describe,     module_make_residual_infiller};
+const DiffusionModule kModule = {
+    MEO_DIFFUSION_MODULE_ABI, module_load_model,    module_load_model_memory, module_shared_model,
+    module_default_model_dir, module_make_infiller, module_describe,          module_make_residual_infiller};
 
 }  // namespace
 }  // namespace meo::diffusion

@@ -4,10 +4,6 @@
 #include "meo/diffusion/diffusion_module.hpp"
 
 namespace meo::diffusion {
-namespace {
-void host_log(LogLevel level, const std::string& message) { log(level, message); }
-}  // namespace
-
 const char* diffusion_module_abi() { return MEO_DIFFUSION_MODULE_ABI; }
 
 Expected<const DiffusionModule*> diffusion_module() {
@@ -20,8 +16,6 @@ Expected<const DiffusionModule*> diffusion_module() {
 #endif
   }
   const auto* module = static_cast<const DiffusionModule*>(*opened);
-  static const bool forwarded = (module->set_log_forward(host_log), true);
-  (void)forwarded;
   return module;
 }
 

@@ -18,4 +18,5 @@ set_target_properties(meo_fbx_module PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_options(meo_fbx_module PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:-Bsymbolic")
+meo_beside_core(meo_fbx_module)
 meo_warnings(meo_fbx_module)

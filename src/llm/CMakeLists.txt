@@ -1,11 +1,12 @@
 # meo_llm: the natural-language front end. RuleTranslator needs nothing beyond the core; the chat
 # client (libcurl) is the only part of the project that may include curl, and it lives in the
 # module libmeo_llm.so, loaded on first use (issue 16, docs/ARCHITECTURE.md, "Modules").
-set(MEO_LLM_MODULE_ABI "meo-llm-module/1 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+set(MEO_LLM_MODULE_ABI "meo-llm-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
 set_source_files_properties(llm_module.cpp llm_module_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS "MEO_LLM_MODULE_ABI=\"${MEO_LLM_MODULE_ABI}\"")
 
-add_library(meo_llm STATIC
+# The rule translator's objects are part of the core (cmake/Core.cmake); meo_llm names it.
+add_library(meo_llm_objects OBJECT
   rule_words.cpp
   rule_translator.cpp
   rule_emit.cpp
@@ -31,9 +32,10 @@ add_library(meo_llm STATIC
   reply_reader.cpp
   llm_module_loader.cpp
 )
-target_include_directories(meo_llm PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(meo_llm PUBLIC meo_core PRIVATE nlohmann_json::nlohmann_json)
-meo_warnings(meo_llm)
+target_link_libraries(meo_llm_objects PUBLIC meo_core_headers PRIVATE nlohmann_json::nlohmann_json)
+meo_warnings(meo_llm_objects)
+add_library(meo_llm INTERFACE)
+target_link_libraries(meo_llm INTERFACE meo_core)
 
 if(MEO_WITH_CURL)
   # meo_llm_client: the chat client and the LLM translator (libcurl), for the module and the tests.
@@ -41,7 +43,7 @@ if(MEO_WITH_CURL)
   target_link_libraries(meo_llm_client PUBLIC meo_llm PRIVATE nlohmann_json::nlohmann_json CURL::libcurl)
   target_compile_definitions(meo_llm_client PUBLIC MEO_HAVE_LLM=1)
   meo_warnings(meo_llm_client)
-  target_compile_definitions(meo_llm PRIVATE MEO_LLM_MODULE_BUILT=1)
+  target_compile_definitions(meo_llm_objects PRIVATE MEO_LLM_MODULE_BUILT=1)
 
   # libmeo_llm.so: the module libmeo and the CLI load (llm_module.hpp).
   add_library(meo_llm_module MODULE llm_module.cpp)
@@ -51,5 +53,6 @@ if(MEO_WITH_CURL)
     LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_link_options(meo_llm_module PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:-Bsymbolic")
-  meo_warnings(meo_llm_module)
+  meo_beside_core(meo_llm_module)
+meo_warnings(meo_llm_module)
 endif()

@@ -7,14 +7,6 @@
 namespace meo::llm {
 namespace {
 
-void forward_log(void (*forward)(LogLevel, const std::string&)) {
-  if (forward == nullptr) {
-    set_log_sink({});
-    return;
-  }
-  set_log_sink([forward](LogLevel level, const std::string& m) { forward(level, m); });
-}
-
 ChatOptions module_options_from_environment(ChatOptions defaults) {
   return options_from_environment(std::move(defaults));
 }
@@ -23,7 +15,7 @@ std::unique_ptr<Translator> module_make_translator(ChatOptions options) {
   return std::make_unique<LlmTranslator>(std::move(options));
 }
 
-const LlmModule kModule = {MEO_LLM_MODULE_ABI, forward_log, module_options_from_environment, module_make_translator};
+const LlmModule kModule = {MEO_LLM_MODULE_ABI, module_options_from_environment, module_make_translator};
 
 }  // namespace
 }  // namespace meo::llm

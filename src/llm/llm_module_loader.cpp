@@ -3,10 +3,6 @@
 #include "meo/llm/llm_module.hpp"
 
 namespace meo::llm {
-namespace {
-void host_log(LogLevel level, const std::string& message) { log(level, message); }
-}  // namespace
-
 Expected<const LlmModule*> llm_module() {
   auto opened = open_module("libmeo_llm.so", "meo_llm_module_v1", MEO_LLM_MODULE_ABI);
   if (!opened.ok()) {
@@ -17,8 +13,6 @@ Expected<const LlmModule*> llm_module() {
 #endif
   }
   const auto* module = static_cast<const LlmModule*>(*opened);
-  static const bool forwarded = (module->set_log_forward(host_log), true);
-  (void)forwarded;
   return module;
 }
 

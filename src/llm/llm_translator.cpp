@@ -143,6 +143,11 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
       }
       case ReplyReading::Kind::kProgram:
         s = session.check_names(r.program);
+        if (s.ok() && req.from >= 0 &&
+            !session.made_from(req.from, program::motion_index(r.program.load).value_or(-1))) {
+          s = InvalidArgument("load_motion(\"" + r.program.load + "\"): this edit starts from motion_" +
+                              std::to_string(req.from) + "; load it");
+        }
         if (s.ok()) s = dry_run(session, r.program, req.instruction);
         if (s.ok()) {
           t.kind = Translation::Kind::kProgram;
@@ -171,7 +176,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
 
 Expected<Translation> LlmTranslator::translate(const TranslationRequest& req) {
   if (!req.session) return InvalidArgument("LlmTranslator: the request has no session");
-  conversation_ = build_prompt(*req.session, req.instruction, req.context);
+  conversation_ = build_prompt(*req.session, req.instruction, req.context, req.from);
   system_base_ = conversation_.empty() ? "" : conversation_[0].content;
   set_system_note();
   return converse(req, max_tries_);

@@ -297,7 +297,8 @@ std::string session_history(const Session& s, const HistoryLimits& limits) {
   return u;
 }
 
-std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context) {
+std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instruction, const std::string& context,
+                                      int from) {
   std::vector<ChatMessage> out;
   out.push_back({"system",
                  "You edit character animation by writing short programs in a motion editing API. Complete the "
@@ -315,14 +316,18 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
   u += session_history(s);
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
   u += detail::phase_notes(context);  // the motion's phases, as the rule translator reads them
-  const int latest = s.motion_count() - 1;
+  const int latest = from >= 0 ? from : s.motion_count() - 1;
   u += "# What motion_" + std::to_string(latest) + " does (" + std::to_string(s.motion(latest).frame_count()) +
        " frames; heights in metres above the floor):\n" + motion_summary(s.motion(latest), s.body_height());
   u += "# The playhead (get_current_frame(), \"here\", \"this kick\" = occurrence=\"playhead\") is at frame " +
        std::to_string(s.playhead()) + ".\n";
   u += "# Instruction: \"" + instruction + "\"\n";
-  u += "# Load any of motion_0 to motion_" + std::to_string(s.motion_count() - 1) + " and save the result as \"" +
-       s.next_name() + "\".\n";
+  if (from >= 0) {
+    u += "# Edit motion_" + std::to_string(from) + ": load it and save the result as \"" + s.next_name() + "\".\n";
+  } else {
+    u += "# Load any of motion_0 to motion_" + std::to_string(s.motion_count() - 1) + " and save the result as \"" +
+         s.next_name() + "\".\n";
+  }
   u += "def edit():\n";
   out.push_back({"user", u});
   return out;

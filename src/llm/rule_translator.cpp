@@ -374,7 +374,7 @@ Expected<Translation> Reader::read() {
                           "\" has no words the rule translator knows: it reads English (letters a-z), for "
                           "example \"kick higher\"; for other languages use an LLM translator (--llm).");
   }
-  latest_ = s_.motion_count() - 1;
+  latest_ = req_.from >= 0 ? req_.from : s_.motion_count() - 1;
   if (auto meta = read_meta()) return *meta;
   Words words = w_;
   // "lower the foot so it is flat on the ground": the purpose says why, the clause before it what.

@@ -55,7 +55,17 @@ set_tests_properties(inbetween_capi_test PROPERTIES LABELS "data")
 
 # Load options version 2 (animation, skin, sample_fps; version 1 structs) and glTF/GLB from memory
 # (include/meo/meo_motion.h); the two-animation GLB is made with tinygltf from two real clips.
-add_executable(load_options_test load_options_test.cpp)
+# It writes GLBs with tinygltf, whose code libmeo.so keeps to itself: its own copy of the implementation.
+add_executable(load_options_test load_options_test.cpp ${PROJECT_SOURCE_DIR}/src/core/gltf/tinygltf_impl.cpp)
 target_link_libraries(load_options_test PRIVATE meo meo_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 add_test(NAME load_options_test COMMAND load_options_test)
 set_tests_properties(load_options_test PROPERTIES LABELS "data")
+
+# The learned-infill module's log lines reach a C host's log callback (one core, one log sink).
+if(TARGET meo_diffusion_module)
+  add_executable(module_log_capi_test module_log_capi_test.c)
+  target_link_libraries(module_log_capi_test PRIVATE meo)
+  set_target_properties(module_log_capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+  add_test(NAME module_log_capi_test COMMAND module_log_capi_test ${MEO_SHARED_DIR}/data/mocap/cmu-cc/002_01.bvh)
+  set_tests_properties(module_log_capi_test PROPERTIES LABELS "data" SKIP_RETURN_CODE 77)
+endif()

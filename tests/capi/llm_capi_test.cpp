@@ -324,3 +324,41 @@ TEST(LlmCApi, OlderVersionsKeepTheirDefaultsAndStatuses) {
 }
 
 }  // namespace
+
+// One core in the process: a limit set through libmeo applies inside the LLM module's program
+// parser, which reads the model's reply (docs/ARCHITECTURE.md, "Modules"). With a private copy of the
+// core the module kept the default (1 MiB) and ran a 120-byte program past a 100-byte limit.
+TEST(LlmCApi, ALimitSetThroughTheLibraryAppliesInTheModulesParser) {
+  const std::string reply = look_down(1);
+  meo::test::ScriptedLlmServer server({{200, reply}, {200, reply}, {200, reply}});
+  const std::string url = server.base_url();
+  meo_motion* walk = nullptr;
+  ASSERT_EQ(meo_motion_load(&walk, meo::test::mocap_file("cmu-cc/002_01.bvh").c_str(), nullptr), MEO_OK);
+  meo_session* s = nullptr;
+  ASSERT_EQ(meo_session_create(&s, walk, nullptr), MEO_OK);
+  double before = 0;
+  ASSERT_EQ(meo_limit_get(&before, "program_bytes"), MEO_OK);
+  ASSERT_EQ(meo_limit_set("program_bytes", 100), MEO_OK);
+  meo_edit_options o;
+  ASSERT_EQ(meo_edit_options_init(&o, MEO_EDIT_OPTIONS_VERSION), MEO_OK);
+  o.translator = "llm";
+  o.llm_base_url = url.c_str();
+  o.llm_model = "test-model";
+  int32_t index = -1;
+  const meo_status st = meo_session_edit_text(&index, s, "look down", nullptr, &o);
+  const std::string message = meo_last_error_message();
+  ASSERT_EQ(meo_limit_set("program_bytes", before), MEO_OK);
+  EXPECT_NE(st, MEO_OK);
+  EXPECT_NE(message.find("program_bytes"), std::string::npos) << message;
+  EXPECT_EQ(meo_session_motion_count(s), 1);
+  // The module's parser refused the first reply and sent its words back with the second request.
+  ASSERT_GE(server.requests().size(), 2u);
+  EXPECT_NE(server.requests()[1].find("program_bytes"), std::string::npos) << server.requests()[1];
+  // The same reply with the limit back: the module runs it.
+  meo::test::ScriptedLlmServer again({{200, reply}});
+  const std::string url2 = again.base_url();
+  o.llm_base_url = url2.c_str();
+  ASSERT_EQ(meo_session_edit_text(&index, s, "look down", nullptr, &o), MEO_OK) << meo_last_error_message();
+  meo_session_free(s);
+  meo_motion_free(walk);
+}

@@ -246,8 +246,8 @@ TEST(ModelCApi, TranslatorsAndOptionVersions) {
   meo_edit_options eo;
   EXPECT_EQ(meo_edit_options_init(&eo, 1), MEO_OK);
   EXPECT_EQ(eo.version, 1u);
-  EXPECT_EQ(meo_edit_options_init(&eo, 4), MEO_ERROR_UNSUPPORTED);
-  eo.version = 4;
+  EXPECT_EQ(meo_edit_options_init(&eo, 5), MEO_ERROR_UNSUPPORTED);
+  eo.version = 5;
   EXPECT_EQ(meo_session_edit_text(&index, s, "kick higher", nullptr, &eo), MEO_ERROR_UNSUPPORTED);
   meo_session_free(s);
   so.version = 4;

@@ -101,4 +101,19 @@ if MEO_MODEL_DIR="$work/none" "$work/consumer/edit_consumer" "$bvh" diffusion >/
   fail "MEO_MODEL_DIR=$work/none (no model) did not fail with infiller diffusion"
 fi
 grep -qF "$work/none" "$work/none.log" || fail "the error does not name MEO_MODEL_DIR's folder: $(cat "$work/none.log")"
+# (d) The installed meo program runs on the moved libmeo.so (which holds the core its modules link),
+# finding its modules beside it and the model in Q/share/meo/models.
+if [[ -x $Q/bin/meo ]]; then
+  linked=$(ldd "$Q/bin/meo")
+  grep -qF "libmeo.so.0 => $libdir/libmeo.so" <<<"$linked" ||
+    fail "the moved meo does not load $libdir/libmeo.so: $(grep meo <<<"$linked" || echo 'no libmeo')"
+  "$Q/bin/meo" doctor >"$work/doctor.txt" 2>&1 || true
+  for want in "$libdir/libmeo_diffusion.so" "diffusion model   $models "; do
+    grep -qF "$want" "$work/doctor.txt" || fail "meo doctor from the moved prefix does not report $want: $(cat "$work/doctor.txt")"
+  done
+  "$Q/bin/meo" edit "$bvh" "raise your arms" --infiller diffusion -o "$work/cli.bvh" --report "$work/cli.json" \
+    >"$work/cli.log" 2>&1 || fail "the moved meo edit failed: $(cat "$work/cli.log")"
+  grep -q '"infiller": "diffusion"' "$work/cli.json" || fail "the moved meo edit did not use the diffusion infill"
+  echo "relocate test: the moved meo loads $libdir/libmeo.so, its modules and $models"
+fi
 echo "relocate test: a moved prefix builds with pkg-config and find_package and edits with its own model"

@@ -2,7 +2,6 @@
 (docs/HOSTS.md, "Blender add-on"). The motion list shown in the panel lives on the object
 (props.MeoMotionItem); a session is matched to it by an id, so after a file reload (sessions gone)
 the next edit starts a new session on the action then assigned."""
-import re
 import uuid
 from typing import Dict, List, Optional
 
@@ -47,17 +46,7 @@ def clear() -> None:
 
 
 def edit_from(state: State, index: int, instruction: str, context: Optional[str]):
-    """Edits motion `index`. The latest motion: Session.edit. An earlier one (undo / branch): the
-    instruction is translated on that motion (a scratch session on it) and the program runs on
-    the main session loading motion_<index>, so the stack keeps every motion as meo's Session does."""
-    s = state.session
-    if index == len(s) - 1:
-        return s.edit(instruction, context)
-    meo = state.meo
-    # Only the scratch session's program is used: the spline infill keeps its own edit cheap.
-    with s.motion(index) as m, meo.Session(m, rig=state.rig, rig_map=state.rig_map, infiller="spline") as scratch:
-        scratch.edit(instruction, context)
-        program = scratch.program(-1)
-    program = re.sub(r'load_motion\("motion_0"\)', 'load_motion("motion_%d")' % index, program)
-    program = re.sub(r'save_motion\("motion_1"\)', 'save_motion("%s")' % s.next_name, program)
-    return s.run(program, instruction)
+    """Edits motion `index`: the latest continues the conversation; an earlier one (undo / branch)
+    starts the edit from it (meo's Session.edit(start=index): the instruction is read on that motion
+    and its history, the result is the next motion, and the stack keeps every motion)."""
+    return state.session.edit(instruction, context, start=index)

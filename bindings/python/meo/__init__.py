@@ -359,7 +359,8 @@ class Session:
         return Edit(self, self._h.run(program, instruction))
 
     def edit(self, instruction: str, context: Optional[str] = None, llm: Optional[Dict[str, Any]] = None,
-             translator: Optional[Translator] = None, cancel: Optional[Callable[[], Any]] = None) -> Edit:
+             translator: Optional[Translator] = None, cancel: Optional[Callable[[], Any]] = None,
+             start: Optional[int] = None) -> Edit:
         """Edits from plain language: "kick higher", "faster", "no, the other leg", "undo".
         `context` describes the motion ("a person kicks with the right leg"). Offline by default (the
         rule translator, or the session's translator); `translator` (a Translator) or
@@ -368,10 +369,13 @@ class Session:
         runs (e.g. threading.Event().is_set); when it returns true the request stops and
         CancelledError is raised. A question from the model back to the user raises QuestionError
         (its `question`); anything else that fails raises a MeoError subclass, with one sentence
-        naming what was not understood. Either way the session is unchanged."""
+        naming what was not understood. Either way the session is unchanged. `start`: the motion
+        the edit starts from (default the latest; negative counts from the end). An earlier motion
+        branches: the instruction is read on that motion and its history, the result is the next
+        motion, and every motion after it is kept."""
         return Edit(self, self._h.edit(instruction, context, llm,
                                        translator=translator._h if translator is not None else None,
-                                       cancel=cancel))
+                                       cancel=cancel, start=-1 if start is None else self._index(start)))
 
     def motion(self, index: int = -1, on_source_rig: bool = True) -> Motion:
         """Motion `index` (default the latest), on the source's own rig unless on_source_rig=False."""

@@ -38,7 +38,7 @@ MEO_SKELETON_DESC_VERSION = 1
 MEO_RETARGET_OPTIONS_VERSION = 1
 MEO_TRANSLATOR_OPTIONS_VERSION = 2
 MEO_SESSION_OPTIONS_VERSION = 3
-MEO_EDIT_OPTIONS_VERSION = 3
+MEO_EDIT_OPTIONS_VERSION = 4
 MEO_INBETWEEN_OPTIONS_VERSION = 1
 
 
@@ -147,6 +147,8 @@ class meo_edit_options(ctypes.Structure):
         ("llm_max_tokens", ctypes.c_int),
         ("llm_seed", ctypes.c_int64),
         ("llm_structured", ctypes.c_char_p),
+        # Version 4.
+        ("from_", ctypes.c_int32),
     ]
 
 

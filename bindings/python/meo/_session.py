@@ -71,15 +71,17 @@ class SessionHandle:
 
     def edit(self, instruction: str, context: Optional[str], llm: Optional[Dict[str, Any]] = None,
              translator: Optional[TranslatorHandle] = None,
-             cancel: Optional[Callable[[], Any]] = None) -> int:
+             cancel: Optional[Callable[[], Any]] = None, start: int = -1) -> int:
         """`llm`: None for the session's translator (the offline rules unless the session has one), or
         a dict with any of base_url, model, api_key, temperature (0 is sent as 0), timeout, deadline,
         tries, max_tokens, seed, structured ("schema", "grammar", "none"); the rest come from MEO_LLM_*
         environment variables, then the defaults. `translator`: a translator handle (replaces `llm`).
         `cancel`: polled while an LLM request runs; a true result stops it (CancelledError). An
-        exception the callable raises also stops the request and is re-raised here."""
+        exception the callable raises also stops the request and is re-raised here. `start`: the
+        motion the edit starts from, by index (-1: the latest; an earlier one branches)."""
         opts = _lib.meo_edit_options()
         check(_lib.meo_edit_options_init(ctypes.byref(opts), _EDIT_OPTIONS_VERSION))
+        opts.from_ = start
         keep: List[bytes] = []  # the encoded strings must outlive the call
         # No named translator: the session's default one (the rules when it has none; meo_session.h).
         opts.translator = None

@@ -21,6 +21,11 @@ void set_module_dir(const std::string& dir);
 // ../lib.
 std::vector<std::string> module_search_dirs();
 
+// The folder of the binary holding the core (libmeo.so, beside the modules; the
+// program itself where the core is linked statically), resolved through symbolic links; "" when the
+// system cannot say. Installed data is found relative to it, so a moved prefix still works.
+std::string core_library_dir();
+
 // Opens `file` (e.g. "libmeo_diffusion.so") from the first search folder holding it, resolves the
 // C function `entry` (no arguments, returns the table) and checks the table's ABI string against
 // `abi`. Loaded modules stay loaded; a failure is not cached (a later call tries again).

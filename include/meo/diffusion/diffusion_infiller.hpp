@@ -50,8 +50,9 @@ std::vector<std::string> model_dir_candidates(const std::string& library_dir);
 // (shared_model("") then fails naming every place it looked).
 std::string default_model_dir(const std::string& library_dir = "");
 
-// The library directory shared_model("") passes to default_model_dir: set once by the C ABI when
-// libmeo loads (capi/library_location.cpp); empty until then (the CLI, the tests).
+// The library directory shared_model("") passes to default_model_dir: set_library_dir's, else the
+// folder of libmeo.so, which holds the core (meo/core/module_loader.hpp) and which the modules and the CLI
+// share, so an install found from a moved prefix finds its own share/meo/models.
 void set_library_dir(const std::string& dir);
 std::string library_dir_for_models();
 

@@ -30,8 +30,6 @@ struct ModelBuffers {
 
 struct DiffusionModule {
   const char* abi;  // first member: open_module() checks it
-  // Sends the module's log lines to the host's sink (the module has its own copy of the core).
-  void (*set_log_forward)(void (*forward)(LogLevel level, const std::string& message));
   // A fresh load each call; errors as load_model() in diffusion_infiller.hpp. Loads are serialised.
   Expected<ModelPtr> (*load_model)(const std::string& dir);
   Expected<ModelPtr> (*load_model_memory)(const ModelBuffers& buffers);

@@ -16,7 +16,6 @@ namespace meo::llm {
 
 struct LlmModule {
   const char* abi;  // first member: open_module() checks it
-  void (*set_log_forward)(void (*forward)(LogLevel level, const std::string& message));
   // MEO_LLM_BASE_URL, MEO_LLM_MODEL, MEO_LLM_API_KEY (else OPENAI_API_KEY), over `defaults`.
   ChatOptions (*options_from_environment)(ChatOptions defaults);
   // An LlmTranslator (meo/llm/llm_translator.hpp) on `options`.

@@ -45,8 +45,8 @@ struct HistoryLimits {
 // The session's history as prompt comment lines, within `limits`.
 std::string session_history(const Session& session, const HistoryLimits& limits = {});
 
-// The full conversation for one instruction.
+// The full conversation for one instruction, editing motion `from` (-1: the latest).
 std::vector<ChatMessage> build_prompt(const Session& session, const std::string& instruction,
-                                      const std::string& context);
+                                      const std::string& context, int from = -1);
 
 }  // namespace meo::llm

@@ -7,10 +7,6 @@
 
 namespace meo {
 namespace fbx {
-namespace {
-void host_log(LogLevel level, const std::string& message) { log(level, message); }
-}  // namespace
-
 Expected<const FbxModule*> fbx_module() {
   auto opened = open_module("libmeo_fbx.so", "meo_fbx_module_v1", MEO_FBX_MODULE_ABI);
   if (!opened.ok()) {
@@ -22,8 +18,6 @@ Expected<const FbxModule*> fbx_module() {
 #endif
   }
   const auto* module = static_cast<const FbxModule*>(*opened);
-  static const bool forwarded = (module->set_log_forward(host_log), true);
-  (void)forwarded;
   return module;
 }
 
@@ -32,13 +26,13 @@ Expected<const FbxModule*> fbx_module() {
 Expected<Motion> read_fbx_file(const std::string& path, const MotionReadOptions& options) {
   auto module = fbx::fbx_module();
   if (!module.ok()) return Status(module.status().code(), path + ": " + module.status().message());
-  return (*module)->read(path, options, limits());
+  return (*module)->read(path, options);
 }
 
 Expected<std::vector<std::string>> list_fbx_animations(const std::string& path) {
   auto module = fbx::fbx_module();
   if (!module.ok()) return Status(module.status().code(), path + ": " + module.status().message());
-  return (*module)->list_animations(path, limits());
+  return (*module)->list_animations(path);
 }
 
 }  // namespace meo

@@ -320,13 +320,34 @@ Expected<EditReport> Session::undo(const std::string& instruction) {
   return r;
 }
 
-Expected<EditReport> Session::edit(const std::string& instruction, Translator& translator, const std::string& context) {
+bool Session::made_from(int from, int index) const {
+  for (int i = from; i >= 0 && i < motion_count(); i = entry(i).loaded_from) {
+    if (i == index) return true;
+  }
+  return false;
+}
+
+Status Session::check_loads_from(const Translation& t, int from) const {
+  if (from == -1 || t.kind != Translation::Kind::kProgram) return Status::Ok();
+  const auto load = program::motion_index(t.program.load);
+  if (load && made_from(from, *load)) return Status::Ok();
+  return InvalidArgument("the translator's program loads " + t.program.load + ", which motion_" + std::to_string(from) +
+                         ", the motion this edit starts from, was not made from");
+}
+
+Expected<EditReport> Session::edit(const std::string& instruction, Translator& translator, const std::string& context,
+                                   int from) {
+  if (from != -1) {
+    if (Status st = check_kept(from, "the motion to edit from"); !st.ok()) return st;
+  }
   TranslationRequest req;
   req.instruction = instruction;
   req.context = context;
   req.session = this;
+  req.from = from;
   auto t = translator.translate(req);
   if (!t.ok()) return t.status();
+  if (Status st = check_loads_from(*t, from); !st.ok()) return st;
   switch (t->kind) {
     case Translation::Kind::kNotUnderstood:
       return InvalidArgument(t->message);
@@ -353,7 +374,7 @@ Expected<EditReport> Session::edit(const std::string& instruction, Translator& t
       if (!o.passed) feedback += (feedback.empty() ? "" : "; ") + o.text + ": " + o.check;
     }
     auto revised = translator.revise(req, *t, "These checks of the intended change failed: " + feedback);
-    if (revised.ok() && revised->kind == Translation::Kind::kProgram) {
+    if (revised.ok() && revised->kind == Translation::Kind::kProgram && check_loads_from(*revised, from).ok()) {
       auto second = compute(revised->program, instruction);
       if (second.ok() && second->report->fidelity_passed > e->report->fidelity_passed) {
         t->tries.insert(t->tries.end(), revised->tries.begin(), revised->tries.end());

@@ -18,10 +18,10 @@ namespace meo::fbx {
 
 struct FbxModule {
   const char* abi;  // first member: open_module() checks it
-  void (*set_log_forward)(void (*forward)(LogLevel level, const std::string& message));
-  // read_fbx_file and list_fbx_animations (meo/core/io/fbx_reader.hpp) under the host's limits.
-  Expected<Motion> (*read)(const std::string& path, const MotionReadOptions& options, const Limits& limits);
-  Expected<std::vector<std::string>> (*list_animations)(const std::string& path, const Limits& limits);
+  // read_fbx_file and list_fbx_animations (meo/core/io/fbx_reader.hpp); the module links the host's
+  // core, so the host's limits and log sink apply.
+  Expected<Motion> (*read)(const std::string& path, const MotionReadOptions& options);
+  Expected<std::vector<std::string>> (*list_animations)(const std::string& path);
 };
 
 // Loads libmeo_fbx.so on first use (thread-safe); kUnsupported names what is missing.

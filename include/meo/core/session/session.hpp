@@ -98,10 +98,14 @@ class Session {
   Expected<EditReport> run(const program::Program& program, const std::string& instruction = "");
 
   // Translates an instruction and runs the result: a program, or for "undo" a copy of an earlier
-  // motion as the next one. An instruction the translator does not understand is an error whose
-  // message says what it did not understand; a question from the translator (Translation::kQuestion)
-  // is StatusCode::kQuestion with the question as its message. The session is then unchanged.
-  Expected<EditReport> edit(const std::string& instruction, Translator& translator, const std::string& context = "");
+  // motion as the next one. `from` is the motion the edit starts from, by index (-1: the latest); an
+  // earlier one branches: the translator reads that motion and its history, the result is still the
+  // next motion, and no program text is rewritten. A program that loads a motion outside `from`'s
+  // history (made_from) is refused (a translator's error). An instruction the translator does not understand is an
+  // error whose message says what it did not understand; a question from the translator (Translation::kQuestion) is
+  // StatusCode::kQuestion with the question as its message. The session is then unchanged.
+  Expected<EditReport> edit(const std::string& instruction, Translator& translator, const std::string& context = "",
+                            int from = -1);
 
   // The next motion is a copy of motion `index` (undo, or going back to branch). An error naming the
   // budget when motion `index` was dropped.
@@ -115,6 +119,11 @@ class Session {
   // or when that motion was dropped for the memory budget (the message says so).
   Expected<EditReport> undo(const std::string& instruction = "undo");
 
+  // Whether motion `index` is motion `from` or one it was made from (the chain of loaded_from): the
+  // motions an edit from `from` may load ("no, the other hand" loads the motion the last edit was
+  // applied to).
+  bool made_from(int from, int index) const;
+
   // Checks the load/save names against the stack.
   Status check_names(const program::Program& program) const;
 
@@ -127,6 +136,8 @@ class Session {
   EditReport keep(SessionEntry e, const std::vector<int>& drop);
   // Why motion `index` cannot be used by `what` ("" when it can).
   std::string dropped_reason(int index, const std::string& what) const;
+  // Ok unless `t` is a program that loads a motion `from` was not made from (-1: any).
+  Status check_loads_from(const Translation& t, int from) const;
   // Runs a program against the stack without changing it.
   Expected<SessionEntry> compute(const program::Program& program, const std::string& instruction) const;
 

@@ -17,6 +17,9 @@ struct TranslationRequest {
   std::string instruction;  // "kick higher"
   std::string context;      // "a person kicks with the right leg" (may be empty)
   const Session* session = nullptr;
+  // The motion the edit starts from (Session::edit's `from`): the translator reads the clip, its
+  // phases and the history from it, and its program loads it. -1: the latest motion.
+  int from = -1;
 };
 
 struct Translation {
