@@ -120,6 +120,10 @@ set_tests_properties(install_consumer PROPERTIES LABELS "install"
 # scripts/setup.sh's profiles: the demo installs no test host, the test profile every one (docs/INSTALL.md).
 add_test(NAME setup_profiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_profiles_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(setup_profiles PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "setup profiles test: ok")
+# No function over 80 lines in src/, capi/ and tools/ but the listed data tables (docs/ARCHITECTURE.md;
+# Universal Ctags counts them; skipped without it).
+add_test(NAME function_length COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/function_length_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(function_length PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
 
 # Python binding tests (Debian's interpreter sees python3-numpy and python3-pytest).
 find_program(MEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
