@@ -343,10 +343,8 @@ Expected<Motion> read_fbx_with_assimp(const std::string& path, const MotionReadO
 
 namespace {
 
-Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path, const MotionReadOptions& options) {
-  const Limits lim = limits();
-
-  // Units and axes.
+// The file's metres per unit: options.unit_scale, else its UnitScaleFactor (centimetres per unit).
+Expected<double> scene_unit_scale(const aiScene* scene, const std::string& path, const MotionReadOptions& options) {
   double unit_cm = 1.0;  // FBX: UnitScaleFactor is centimetres per file unit (default 1, cm)
   meta_number(scene, "UnitScaleFactor", &unit_cm);
   if (!(std::isfinite(unit_cm) && unit_cm > 0)) {
@@ -356,14 +354,12 @@ Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path
   if (Status st = check_unit_scale(scale, path + ": the unit (UnitScaleFactor " + num(unit_cm) + " cm)"); !st.ok()) {
     return st;
   }
-  auto axes = axis_matrix(path, scene);
-  if (!axes.ok()) return axes.status();
+  return scale;
+}
 
-  auto picked = pick_animation(path, scene, options.animation);
-  if (!picked.ok()) return picked.status();
-  const aiAnimation* anim = scene->mAnimations[*picked];
-  const std::string anim_label = "animation \"" + anim_name(anim, *picked) + "\"";
-  // The animation's keys, before they are read (the pre-scan bounded the file's curve keys).
+// The animation's keys, before they are read (the pre-scan bounded the file's curve keys).
+Status check_key_count(const aiAnimation* anim, const std::string& path, const std::string& anim_label,
+                       const Limits& lim) {
   double keys = 0;
   for (unsigned c = 0; c < anim->mNumChannels; ++c) {
     const aiNodeAnim* ch = anim->mChannels[c];
@@ -372,97 +368,128 @@ Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path
   if (keys > static_cast<double>(lim.animation_keys)) {
     return limit_exceeded("animation_keys", path + ": " + anim_label + " has too many keys", keys);
   }
+  return Status::Ok();
+}
 
-  // All nodes, depth first (parents first), iteratively.
+// All nodes of the scene with their static transforms, depth first (parents first), iteratively.
+Expected<std::vector<Node>> scene_nodes(const aiScene* scene, const std::string& path, const Limits& lim) {
   std::vector<Node> nodes;
-  {
-    std::vector<std::tuple<const aiNode*, int, int64_t>> stack{{scene->mRootNode, -1, 0}};
-    while (!stack.empty()) {
-      auto [n, parent, depth] = stack.back();
-      stack.pop_back();
-      if (static_cast<int64_t>(nodes.size()) >= max_fbx_nodes(lim)) {
-        return limit_exceeded("joints", path + ": the scene's nodes", static_cast<double>(nodes.size()));
-      }
-      if (depth > lim.node_depth) {
-        return limit_exceeded("node_depth", path + ": the scene's node chain is too deep", static_cast<double>(depth));
-      }
-      Node rec;
-      rec.node = n;
-      rec.parent = parent;
-      aiVector3D s, t;
-      aiQuaternion r;
-      n->mTransformation.Decompose(s, r, t);
-      rec.static_t = Vec3(t.x, t.y, t.z);
-      rec.static_r = Quat(r.w, r.x, r.y, r.z).normalized();
-      rec.static_s = Vec3(s.x, s.y, s.z);
-      const int self = static_cast<int>(nodes.size());
-      nodes.push_back(rec);
-      for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], self, depth + 1});
+  std::vector<std::tuple<const aiNode*, int, int64_t>> stack{{scene->mRootNode, -1, 0}};
+  while (!stack.empty()) {
+    auto [n, parent, depth] = stack.back();
+    stack.pop_back();
+    if (static_cast<int64_t>(nodes.size()) >= max_fbx_nodes(lim)) {
+      return limit_exceeded("joints", path + ": the scene's nodes", static_cast<double>(nodes.size()));
+    }
+    if (depth > lim.node_depth) {
+      return limit_exceeded("node_depth", path + ": the scene's node chain is too deep", static_cast<double>(depth));
+    }
+    Node rec;
+    rec.node = n;
+    rec.parent = parent;
+    aiVector3D s, t;
+    aiQuaternion r;
+    n->mTransformation.Decompose(s, r, t);
+    rec.static_t = Vec3(t.x, t.y, t.z);
+    rec.static_r = Quat(r.w, r.x, r.y, r.z).normalized();
+    rec.static_s = Vec3(s.x, s.y, s.z);
+    const int self = static_cast<int>(nodes.size());
+    nodes.push_back(rec);
+    for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], self, depth + 1});
+  }
+  return nodes;
+}
+
+// Assimp's "$AssimpFbx$" pivot helpers are never bones.
+bool is_helper(const Node& n) { return std::string(n.node->mName.C_Str()).find("$AssimpFbx$") != std::string::npos; }
+
+// Every key of a channel is finite, and every rotation key a rotation.
+Status check_channel_keys(const aiNodeAnim* ch, const std::string& path, const std::string& anim_label) {
+  for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
+    const auto& key = ch->mPositionKeys[k];
+    if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
+        !std::isfinite(key.mValue.z)) {
+      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": translation key " +
+                        std::to_string(k) + " is not finite");
     }
   }
-  const int node_count = static_cast<int>(nodes.size());
-  std::map<std::string, int> by_name;
-  for (int i = 0; i < node_count; ++i) by_name.emplace(nodes[static_cast<size_t>(i)].node->mName.C_Str(), i);
+  for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
+    const auto& key = ch->mRotationKeys[k];
+    const auto& q = key.mValue;
+    if (!std::isfinite(key.mTime) || !std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+        !std::isfinite(q.z) || !(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z > 1e-12)) {
+      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": rotation key " +
+                        std::to_string(k) + " is not a finite rotation");
+    }
+  }
+  for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
+    const auto& key = ch->mScalingKeys[k];
+    if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
+        !std::isfinite(key.mValue.z)) {
+      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": scaling key " +
+                        std::to_string(k) + " is not finite");
+    }
+  }
+  return Status::Ok();
+}
 
-  // Bones: animated nodes and mesh bones; "$AssimpFbx$" pivot helpers never.
-  auto helper = [&](int i) {
-    return std::string(nodes[static_cast<size_t>(i)].node->mName.C_Str()).find("$AssimpFbx$") != std::string::npos;
-  };
-  std::vector<char> bone(static_cast<size_t>(node_count), 0);
-  double t_first = 0, t_last = 0;
-  bool any_key = false;
+// The first and last key time (ticks) over the animation's channels.
+struct KeySpan {
+  double first = 0, last = 0;
+  bool any = false;
+  void add(double a, double b) {
+    if (!any) first = a, last = b;
+    first = std::min(first, a);
+    last = std::max(last, b);
+    any = true;
+  }
+};
+
+// Bones: animated nodes and mesh bones; "$AssimpFbx$" pivot helpers never. Each animated node gets
+// its channel (the first naming it) and `span` the key times.
+Status mark_bones(const aiScene* scene, const aiAnimation* anim, const std::string& path, const std::string& anim_label,
+                  std::vector<Node>* nodes, std::vector<char>* bone, KeySpan* span) {
+  const int node_count = static_cast<int>(nodes->size());
+  std::map<std::string, int> by_name;
+  for (int i = 0; i < node_count; ++i) by_name.emplace((*nodes)[static_cast<size_t>(i)].node->mName.C_Str(), i);
+  bone->assign(static_cast<size_t>(node_count), 0);
   for (unsigned c = 0; c < anim->mNumChannels; ++c) {
     const aiNodeAnim* ch = anim->mChannels[c];
     auto it = by_name.find(ch->mNodeName.C_Str());
     if (it == by_name.end()) continue;
-    Node& n = nodes[static_cast<size_t>(it->second)];
+    Node& n = (*nodes)[static_cast<size_t>(it->second)];
     if (n.channel == nullptr) n.channel = ch;
-    if (!helper(it->second)) bone[static_cast<size_t>(it->second)] = 1;
-    auto span = [&](double a, double b) {
-      if (!any_key) t_first = a, t_last = b;
-      t_first = std::min(t_first, a);
-      t_last = std::max(t_last, b);
-      any_key = true;
-    };
-    for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
-      const auto& key = ch->mPositionKeys[k];
-      if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
-          !std::isfinite(key.mValue.z)) {
-        return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": translation key " +
-                          std::to_string(k) + " is not finite");
-      }
-    }
-    for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
-      const auto& key = ch->mRotationKeys[k];
-      const auto& q = key.mValue;
-      if (!std::isfinite(key.mTime) || !std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
-          !std::isfinite(q.z) || !(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z > 1e-12)) {
-        return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": rotation key " +
-                          std::to_string(k) + " is not a finite rotation");
-      }
-    }
-    for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
-      const auto& key = ch->mScalingKeys[k];
-      if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
-          !std::isfinite(key.mValue.z)) {
-        return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": scaling key " +
-                          std::to_string(k) + " is not finite");
-      }
-    }
-    if (ch->mNumPositionKeys) span(ch->mPositionKeys[0].mTime, ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime);
-    if (ch->mNumRotationKeys) span(ch->mRotationKeys[0].mTime, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime);
-    if (ch->mNumScalingKeys) span(ch->mScalingKeys[0].mTime, ch->mScalingKeys[ch->mNumScalingKeys - 1].mTime);
+    if (!is_helper(n)) (*bone)[static_cast<size_t>(it->second)] = 1;
+    if (Status st = check_channel_keys(ch, path, anim_label); !st.ok()) return st;
+    if (ch->mNumPositionKeys) span->add(ch->mPositionKeys[0].mTime, ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime);
+    if (ch->mNumRotationKeys) span->add(ch->mRotationKeys[0].mTime, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime);
+    if (ch->mNumScalingKeys) span->add(ch->mScalingKeys[0].mTime, ch->mScalingKeys[ch->mNumScalingKeys - 1].mTime);
   }
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     for (unsigned b = 0; b < mesh->mNumBones; ++b) {
       auto it = by_name.find(mesh->mBones[b]->mName.C_Str());
-      if (it != by_name.end() && !helper(it->second)) bone[static_cast<size_t>(it->second)] = 1;
+      if (it != by_name.end() && !is_helper((*nodes)[static_cast<size_t>(it->second)])) {
+        (*bone)[static_cast<size_t>(it->second)] = 1;
+      }
     }
   }
-  if (!any_key) return InvalidArgument(path + ": " + anim_label + " has no keys on any node of the scene");
+  if (!span->any) return InvalidArgument(path + ": " + anim_label + " has no keys on any node of the scene");
+  return Status::Ok();
+}
 
-  // The skeleton's top: the one topmost bone, or the lowest common ancestor of several.
+// Node i and its ancestors, the scene root first.
+std::vector<int> ancestors(const std::vector<Node>& nodes, int i) {
+  std::vector<int> a;
+  for (; i >= 0; i = nodes[static_cast<size_t>(i)].parent) a.push_back(i);
+  std::reverse(a.begin(), a.end());
+  return a;
+}
+
+// The skeleton's top: the one topmost bone, or the lowest common ancestor of several.
+Expected<int> skeleton_top(const std::vector<Node>& nodes, const std::vector<char>& bone, const std::string& path,
+                           const std::string& anim_label) {
+  const int node_count = static_cast<int>(nodes.size());
   std::vector<char> under_bone(static_cast<size_t>(node_count), 0);  // a strict ancestor is a bone
   std::vector<int> tops;
   for (int i = 0; i < node_count; ++i) {
@@ -471,26 +498,24 @@ Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path
     if (bone[static_cast<size_t>(i)] && !under_bone[static_cast<size_t>(i)]) tops.push_back(i);
   }
   if (tops.empty()) return InvalidArgument(path + ": no skeleton (no node is animated by " + anim_label + ")");
-  auto ancestors = [&](int i) {
-    std::vector<int> a;
-    for (; i >= 0; i = nodes[static_cast<size_t>(i)].parent) a.push_back(i);
-    std::reverse(a.begin(), a.end());
-    return a;
-  };
   int top = tops[0];
   if (tops.size() > 1) {
-    std::vector<int> common = ancestors(tops[0]);
+    std::vector<int> common = ancestors(nodes, tops[0]);
     for (size_t k = 1; k < tops.size(); ++k) {
-      const auto a = ancestors(tops[k]);
+      const auto a = ancestors(nodes, tops[k]);
       size_t n = 0;
       while (n < common.size() && n < a.size() && common[n] == a[n]) ++n;
       common.resize(n);
     }
     top = common.back();  // the scene root at worst
   }
+  return top;
+}
 
-  // Below the top: a bone is a joint; so is a node with no bone below it that holds no mesh (an end
-  // bone). Other nodes (helpers between bones) are folded into the joints below them.
+// Below the top: a bone is a joint; so is a node with no bone below it that holds no mesh (an end
+// bone). Other nodes (helpers between bones) are folded into the joints below them.
+std::vector<int> joint_nodes_below(const std::vector<Node>& nodes, const std::vector<char>& bone, int top) {
+  const int node_count = static_cast<int>(nodes.size());
   std::vector<char> in_top(static_cast<size_t>(node_count), 0), has_bone_below(static_cast<size_t>(node_count), 0);
   for (int i = 0; i < node_count; ++i) {
     const int p = nodes[static_cast<size_t>(i)].parent;
@@ -506,147 +531,226 @@ Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path
   for (int i = 0; i < node_count; ++i) {
     if (!in_top[static_cast<size_t>(i)]) continue;
     const aiNode* n = nodes[static_cast<size_t>(i)].node;
-    const bool end_bone = !has_bone_below[static_cast<size_t>(i)] && n->mNumMeshes == 0 && !helper(i);
+    const bool end_bone =
+        !has_bone_below[static_cast<size_t>(i)] && n->mNumMeshes == 0 && !is_helper(nodes[static_cast<size_t>(i)]);
     if (i == top || bone[static_cast<size_t>(i)] || end_bone) joint_nodes.push_back(i);
   }
+  return joint_nodes;
+}
 
-  // Output frames.
+// The output frames: their rate (options.sample_fps, else the file's, else 30) and count.
+struct Timing {
+  double ticks_per_second = 30;
+  double fps = 30;
+  int frames = 0;
+};
+
+Expected<Timing> output_timing(const aiAnimation* anim, const KeySpan& span, size_t joints,
+                               const MotionReadOptions& options, const Limits& lim, const std::string& path,
+                               const std::string& anim_label) {
   const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 0.0;
   double file_fps = 0;
   if (tps >= lim.min_fps && tps <= lim.max_fps && tps != 1.0) file_fps = tps;  // FBX: ticks are frames
-  const double ticks_per_second = tps > 0 ? tps : 30.0;
-  const double fps = options.sample_fps > 0 ? options.sample_fps : (file_fps > 0 ? file_fps : 30.0);
-  if (Status st = check_fps(fps, path + ": the frame rate"); !st.ok()) return st;
-  const double seconds = (t_last - t_first) / ticks_per_second;
-  const double frames_d = std::floor(seconds * fps + 1e-6) + 1;
-  if (Status st = check_motion_size(frames_d, static_cast<double>(joint_nodes.size()), path + ": " + anim_label);
-      !st.ok()) {
+  Timing t;
+  t.ticks_per_second = tps > 0 ? tps : 30.0;
+  t.fps = options.sample_fps > 0 ? options.sample_fps : (file_fps > 0 ? file_fps : 30.0);
+  if (Status st = check_fps(t.fps, path + ": the frame rate"); !st.ok()) return st;
+  const double seconds = (span.last - span.first) / t.ticks_per_second;
+  const double frames_d = std::floor(seconds * t.fps + 1e-6) + 1;
+  if (Status st = check_motion_size(frames_d, static_cast<double>(joints), path + ": " + anim_label); !st.ok()) {
     return st;
   }
-  const int frames = static_cast<int>(frames_d);
+  t.frames = static_cast<int>(frames_d);
+  return t;
+}
 
-  // World transforms in metres and meo's axes, per frame, of every node up to the joints.
-  Affine convert = Affine::Identity();
-  convert.block<3, 3>(0, 0) = *axes * scale;
-  const int last_needed = *std::max_element(joint_nodes.begin(), joint_nodes.end());
-  std::vector<Affine> world(static_cast<size_t>(last_needed + 1));
-  auto evaluate = [&](double t, bool rest) -> Status {
-    for (int i = 0; i <= last_needed; ++i) {
-      const Node& n = nodes[static_cast<size_t>(i)];
+// Each joint's parent joint: the joint of its nearest ancestor node that is one (-1 for the first).
+std::vector<int> joint_parents(const std::vector<Node>& nodes, const std::vector<int>& joint_nodes) {
+  const int jn = static_cast<int>(joint_nodes.size());
+  std::vector<int> joint_parent(static_cast<size_t>(jn), -1);
+  std::map<int, int> joint_of;
+  for (int k = 0; k < jn; ++k) joint_of[joint_nodes[static_cast<size_t>(k)]] = k;
+  for (int k = 1; k < jn; ++k) {
+    int p = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].parent;
+    while (joint_of.find(p) == joint_of.end()) p = nodes[static_cast<size_t>(p)].parent;
+    joint_parent[static_cast<size_t>(k)] = joint_of[p];
+  }
+  return joint_parent;
+}
+
+// The joints' world positions and rotations in metres and meo's axes, in the rest pose and at each
+// output frame, from the world transforms of every node up to the last joint.
+class PoseSampler {
+ public:
+  PoseSampler(const std::vector<Node>& nodes, const std::vector<int>& joint_nodes, const std::vector<int>& joint_parent,
+              const Eigen::Matrix3d& axes, double scale, const KeySpan& span, const Timing& timing,
+              const std::string& path)
+      : nodes_(nodes),
+        joint_nodes_(joint_nodes),
+        joint_parent_(joint_parent),
+        span_(span),
+        timing_(timing),
+        path_(path) {
+    convert_.block<3, 3>(0, 0) = axes * scale;
+    last_needed_ = *std::max_element(joint_nodes.begin(), joint_nodes.end());
+    world_.resize(static_cast<size_t>(last_needed_ + 1));
+    const size_t jn = joint_nodes.size();
+    pos.resize(jn);
+    rot.resize(jn);
+    rest_pos.resize(jn);
+    rest_rot.resize(jn);
+  }
+
+  // The rest pose: the nodes' own (static) transforms.
+  Status rest() {
+    if (Status st = evaluate(0, true); !st.ok()) return st;
+    return split(&rest_pos, &rest_rot);
+  }
+
+  // Output frame f into pos and rot.
+  Status frame(int f) {
+    const double t = span_.first + f / timing_.fps * timing_.ticks_per_second;
+    if (Status st = evaluate(std::min(t, span_.last), false); !st.ok()) return st;
+    return split(&pos, &rot);
+  }
+
+  // Joint k's translation from its parent, in the parent's rest-relative world rotation (so it
+  // compares directly with the rest offset).
+  Vec3 local_t(int k) const {
+    const size_t p = static_cast<size_t>(joint_parent_[static_cast<size_t>(k)]);
+    const Quat qp = rot[p] * rest_rot[p].conjugate();
+    return Vec3(qp.conjugate() * (pos[static_cast<size_t>(k)] - pos[p]));
+  }
+  Vec3 rest_t(int k) const {
+    return Vec3(rest_pos[static_cast<size_t>(k)] -
+                rest_pos[static_cast<size_t>(joint_parent_[static_cast<size_t>(k)])]);
+  }
+
+  std::vector<Vec3> pos, rest_pos;  // per joint, the last frame() and the rest pose
+  std::vector<Quat> rot, rest_rot;
+
+ private:
+  Status evaluate(double t, bool rest) {
+    for (int i = 0; i <= last_needed_; ++i) {
+      const Node& n = nodes_[static_cast<size_t>(i)];
       const Affine local = rest ? to_eigen(n.node->mTransformation) : local_at(n, t);
-      world[static_cast<size_t>(i)] =
-          n.parent < 0 ? Affine(convert * local) : Affine(world[static_cast<size_t>(n.parent)] * local);
-      if (!finite(world[static_cast<size_t>(i)])) {
-        return ParseError(path + ": node \"" + std::string(n.node->mName.C_Str()) +
-                          "\" has a transform that is not finite" +
-                          (rest ? std::string(" in its rest pose") : " at " + num(t / ticks_per_second) + " s"));
+      world_[static_cast<size_t>(i)] =
+          n.parent < 0 ? Affine(convert_ * local) : Affine(world_[static_cast<size_t>(n.parent)] * local);
+      if (!finite(world_[static_cast<size_t>(i)])) {
+        return ParseError(
+            path_ + ": node \"" + std::string(n.node->mName.C_Str()) + "\" has a transform that is not finite" +
+            (rest ? std::string(" in its rest pose") : " at " + num(t / timing_.ticks_per_second) + " s"));
       }
     }
     return Status::Ok();
-  };
-  const int jn = static_cast<int>(joint_nodes.size());
-  std::vector<int> joint_parent(static_cast<size_t>(jn), -1);
-  {
-    std::map<int, int> joint_of;
-    for (int k = 0; k < jn; ++k) joint_of[joint_nodes[static_cast<size_t>(k)]] = k;
-    for (int k = 1; k < jn; ++k) {
-      int p = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].parent;
-      while (joint_of.find(p) == joint_of.end()) p = nodes[static_cast<size_t>(p)].parent;
-      joint_parent[static_cast<size_t>(k)] = joint_of[p];
-    }
   }
-  auto split = [&](std::vector<Vec3>* pos, std::vector<Quat>* rot) -> Status {
+
+  Status split(std::vector<Vec3>* p, std::vector<Quat>* r) const {
+    const int jn = static_cast<int>(joint_nodes_.size());
     for (int k = 0; k < jn; ++k) {
-      const Affine& w = world[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])];
-      (*pos)[static_cast<size_t>(k)] = w.block<3, 1>(0, 3);
-      if (!rotation_of(w.block<3, 3>(0, 0), &(*rot)[static_cast<size_t>(k)])) {
-        return Unsupported(path + ": node \"" +
-                           nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(k)])].node->mName.C_Str() +
+      const Affine& w = world_[static_cast<size_t>(joint_nodes_[static_cast<size_t>(k)])];
+      (*p)[static_cast<size_t>(k)] = w.block<3, 1>(0, 3);
+      if (!rotation_of(w.block<3, 3>(0, 0), &(*r)[static_cast<size_t>(k)])) {
+        return Unsupported(path_ + ": node \"" +
+                           nodes_[static_cast<size_t>(joint_nodes_[static_cast<size_t>(k)])].node->mName.C_Str() +
                            "\" has a zero or mirroring (negative) scale, which meo's skeletons cannot hold");
       }
     }
     return Status::Ok();
-  };
+  }
 
-  std::vector<Vec3> rest_pos(static_cast<size_t>(jn));
-  std::vector<Quat> rest_rot(static_cast<size_t>(jn));
-  if (Status st = evaluate(0, true); !st.ok()) return st;
-  if (Status st = split(&rest_pos, &rest_rot); !st.ok()) return st;
+  const std::vector<Node>& nodes_;
+  const std::vector<int>& joint_nodes_;
+  const std::vector<int>& joint_parent_;
+  const KeySpan span_;
+  const Timing timing_;
+  const std::string& path_;
+  Affine convert_ = Affine::Identity();
+  int last_needed_ = 0;
+  std::vector<Affine> world_;
+};
 
-  // Two passes over the frames, so nothing but the motion itself is held per frame: the first
-  // finds which joints stay constant and which change their distance from their parent, the
-  // second fills the motion.
-  std::vector<Vec3> pos(static_cast<size_t>(jn)), pos0;
-  std::vector<Quat> rot(static_cast<size_t>(jn)), rot0;
-  auto frame_pose = [&](int f) -> Status {
-    const double t = t_first + f / fps * ticks_per_second;
-    if (Status st = evaluate(std::min(t, t_last), false); !st.ok()) return st;
-    return split(&pos, &rot);
-  };
-  // Joint k's translation from its parent, in the parent's rest-relative world rotation (so it
-  // compares directly with the rest offset).
-  auto local_t = [&](int k) {
-    const size_t p = static_cast<size_t>(joint_parent[static_cast<size_t>(k)]);
-    const Quat qp = rot[p] * rest_rot[p].conjugate();
-    return Vec3(qp.conjugate() * (pos[static_cast<size_t>(k)] - pos[p]));
-  };
-  auto rest_t = [&](int k) {
-    return Vec3(rest_pos[static_cast<size_t>(k)] - rest_pos[static_cast<size_t>(joint_parent[static_cast<size_t>(k)])]);
-  };
-  std::vector<char> constant(static_cast<size_t>(jn), 1), moves(static_cast<size_t>(jn), 0);
+// The first of two passes over the frames, so nothing but the motion itself is held per frame: which
+// joints stay constant and which change their distance from their parent.
+Status scan_frames(PoseSampler& s, int frames, std::vector<char>* constant, std::vector<char>* moves) {
+  const int jn = static_cast<int>(s.pos.size());
+  constant->assign(static_cast<size_t>(jn), 1);
+  moves->assign(static_cast<size_t>(jn), 0);
+  std::vector<Vec3> pos0;
+  std::vector<Quat> rot0;
   for (int f = 0; f < frames; ++f) {
-    if (Status st = frame_pose(f); !st.ok()) return st;
-    if (f == 0) pos0 = pos, rot0 = rot;
+    if (Status st = s.frame(f); !st.ok()) return st;
+    if (f == 0) pos0 = s.pos, rot0 = s.rot;
     for (int k = 0; k < jn; ++k) {
       const size_t u = static_cast<size_t>(k);
-      if (constant[u] && ((pos[u] - pos0[u]).norm() >= 1e-9 || rot[u].angularDistance(rot0[u]) >= 1e-9)) {
-        constant[u] = 0;
+      if ((*constant)[u] && ((s.pos[u] - pos0[u]).norm() >= 1e-9 || s.rot[u].angularDistance(rot0[u]) >= 1e-9)) {
+        (*constant)[u] = 0;
       }
-      if (k > 0 && !moves[u]) {
-        const Vec3 rest = rest_t(k);
-        moves[u] = (local_t(k) - rest).norm() > 1e-6 + 1e-6 * rest.norm();
+      if (k > 0 && !(*moves)[u]) {
+        const Vec3 rest = s.rest_t(k);
+        (*moves)[u] = (s.local_t(k) - rest).norm() > 1e-6 + 1e-6 * rest.norm();
       }
     }
   }
+  return Status::Ok();
+}
 
-  // A constant Null root with one child joint (Blender's armature object, a group) is folded in.
-  std::vector<char> dropped(static_cast<size_t>(jn), 0);
+bool is_mesh_bone(const aiScene* scene, const aiNode* node) {
+  bool mesh_bone = false;
+  for (unsigned m = 0; m < scene->mNumMeshes && !mesh_bone; ++m) {
+    for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones && !mesh_bone; ++b) {
+      mesh_bone = node->mName == scene->mMeshes[m]->mBones[b]->mName;
+    }
+  }
+  return mesh_bone;
+}
+
+// A constant Null root with one child joint (Blender's armature object, a group) is folded in:
+// marks the folded joints in `dropped` and returns the joint that becomes the root.
+int fold_null_roots(const aiScene* scene, const std::vector<Node>& nodes, const std::vector<int>& joint_nodes,
+                    const std::vector<int>& joint_parent, const std::vector<char>& constant,
+                    std::vector<char>* dropped) {
+  const int jn = static_cast<int>(joint_nodes.size());
+  dropped->assign(static_cast<size_t>(jn), 0);
   int root = 0;
   for (;;) {
     int child = -1, children = 0;
     for (int k = 0; k < jn; ++k) {
-      if (joint_parent[static_cast<size_t>(k)] == root && !dropped[static_cast<size_t>(k)]) child = k, ++children;
+      if (joint_parent[static_cast<size_t>(k)] == root && !(*dropped)[static_cast<size_t>(k)]) child = k, ++children;
     }
     if (children != 1) break;
     const aiNode* rnode = nodes[static_cast<size_t>(joint_nodes[static_cast<size_t>(root)])].node;
-    bool mesh_bone = false;
-    for (unsigned m = 0; m < scene->mNumMeshes && !mesh_bone; ++m) {
-      for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones && !mesh_bone; ++b) {
-        mesh_bone = rnode->mName == scene->mMeshes[m]->mBones[b]->mName;
-      }
-    }
-    if (!constant[static_cast<size_t>(root)] || mesh_bone || !is_null_node(rnode)) break;
-    dropped[static_cast<size_t>(root)] = 1;
+    if (!constant[static_cast<size_t>(root)] || is_mesh_bone(scene, rnode) || !is_null_node(rnode)) break;
+    (*dropped)[static_cast<size_t>(root)] = 1;
     root = child;
   }
+  return root;
+}
 
-  // The skeleton, depth first from the root (joint_nodes is depth first already).
-  std::vector<int> index(static_cast<size_t>(jn), -1);
+// The skeleton's joints, depth first from the root (joint_nodes is depth first already); index[k]
+// is joint k's place in it, -1 for a joint left out.
+std::vector<int> kept_joints(const std::vector<int>& joint_parent, const std::vector<char>& dropped, int root,
+                             std::vector<int>* index) {
+  const int jn = static_cast<int>(joint_parent.size());
+  index->assign(static_cast<size_t>(jn), -1);
   std::vector<int> order;
   for (int k = 0; k < jn; ++k) {
     if (dropped[static_cast<size_t>(k)]) continue;
     if (k != root) {
       int p = joint_parent[static_cast<size_t>(k)];
-      if (p < 0 || index[static_cast<size_t>(p)] < 0) continue;  // not under the kept root
+      if (p < 0 || (*index)[static_cast<size_t>(p)] < 0) continue;  // not under the kept root
     }
-    index[static_cast<size_t>(k)] = static_cast<int>(order.size());
+    (*index)[static_cast<size_t>(k)] = static_cast<int>(order.size());
     order.push_back(k);
   }
-  if (static_cast<int64_t>(order.size()) > lim.joints) {
-    return limit_exceeded("joints", path + ": the skeleton's joints", static_cast<double>(order.size()));
-  }
+  return order;
+}
 
-  // Joints whose local translation changes get position channels (the root always).
+// The skeleton: unique names, rest offsets, and position channels on the joints whose local
+// translation changes (the root always).
+Skeleton make_skeleton(const std::vector<Node>& nodes, const std::vector<int>& joint_nodes,
+                       const std::vector<int>& joint_parent, const std::vector<int>& order,
+                       const std::vector<int>& index, const std::vector<char>& moves, const PoseSampler& s) {
   const int n = static_cast<int>(order.size());
   Skeleton sk;
   std::set<std::string> names;
@@ -659,33 +763,81 @@ Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path
     for (int d = 2; names.count(j.name); ++d) j.name = base + "_" + std::to_string(d);
     names.insert(j.name);
     j.parent = i == 0 ? -1 : index[static_cast<size_t>(joint_parent[static_cast<size_t>(k)])];
-    j.offset = i == 0 ? rest_pos[static_cast<size_t>(k)] : rest_t(k);
+    j.offset = i == 0 ? s.rest_pos[static_cast<size_t>(k)] : s.rest_t(k);
     if (i == 0 || moves[static_cast<size_t>(k)]) j.channels = {Channel::kXpos, Channel::kYpos, Channel::kZpos};
     j.channels.insert(j.channels.end(), {Channel::kZrot, Channel::kXrot, Channel::kYrot});
     sk.add_joint(std::move(j));
   }
+  return sk;
+}
 
-  Motion motion(sk, fps, frames);
-  for (int f = 0; f < frames; ++f) {
-    if (Status st = frame_pose(f); !st.ok()) return st;
+// The second pass: each frame's local rotations and the translations of the joints that have them.
+Status fill_motion(PoseSampler& s, const std::vector<int>& order, const std::vector<int>& joint_parent,
+                   const std::vector<char>& moves, Motion* motion) {
+  const int n = static_cast<int>(order.size());
+  for (int f = 0; f < motion->frame_count(); ++f) {
+    if (Status st = s.frame(f); !st.ok()) return st;
     for (int i = 0; i < n; ++i) {
       const int k = order[static_cast<size_t>(i)];
       // World rotation relative to the rest pose; local = parent's inverse times own.
-      const Quat qk = rot[static_cast<size_t>(k)] * rest_rot[static_cast<size_t>(k)].conjugate();
+      const Quat qk = s.rot[static_cast<size_t>(k)] * s.rest_rot[static_cast<size_t>(k)].conjugate();
       Quat local = qk;
       if (i > 0) {
         const size_t p = static_cast<size_t>(joint_parent[static_cast<size_t>(k)]);
-        local = (rot[p] * rest_rot[p].conjugate()).conjugate() * qk;
+        local = (s.rot[p] * s.rest_rot[p].conjugate()).conjugate() * qk;
       }
-      motion.rotation(f, i) = local.normalized();
+      motion->rotation(f, i) = local.normalized();
       if (i == 0) {
-        motion.set_translation(f, i, pos[static_cast<size_t>(k)]);
+        motion->set_translation(f, i, s.pos[static_cast<size_t>(k)]);
       } else if (moves[static_cast<size_t>(k)]) {
-        motion.set_translation(f, i, local_t(k));
+        motion->set_translation(f, i, s.local_t(k));
       }
     }
   }
-  motion.set_source_unit_scale(scale);
+  return Status::Ok();
+}
+
+Expected<Motion> motion_from_scene(const aiScene* scene, const std::string& path, const MotionReadOptions& options) {
+  const Limits lim = limits();
+  auto scale = scene_unit_scale(scene, path, options);
+  if (!scale.ok()) return scale.status();
+  auto axes = axis_matrix(path, scene);
+  if (!axes.ok()) return axes.status();
+
+  auto picked = pick_animation(path, scene, options.animation);
+  if (!picked.ok()) return picked.status();
+  const aiAnimation* anim = scene->mAnimations[*picked];
+  const std::string anim_label = "animation \"" + anim_name(anim, *picked) + "\"";
+  if (Status st = check_key_count(anim, path, anim_label, lim); !st.ok()) return st;
+
+  auto nodes = scene_nodes(scene, path, lim);
+  if (!nodes.ok()) return nodes.status();
+  std::vector<char> bone;
+  KeySpan span;
+  if (Status st = mark_bones(scene, anim, path, anim_label, &*nodes, &bone, &span); !st.ok()) return st;
+  auto top = skeleton_top(*nodes, bone, path, anim_label);
+  if (!top.ok()) return top.status();
+  const std::vector<int> joint_nodes = joint_nodes_below(*nodes, bone, *top);
+  auto timing = output_timing(anim, span, joint_nodes.size(), options, lim, path, anim_label);
+  if (!timing.ok()) return timing.status();
+
+  const std::vector<int> joint_parent = joint_parents(*nodes, joint_nodes);
+  PoseSampler sampler(*nodes, joint_nodes, joint_parent, *axes, *scale, span, *timing, path);
+  if (Status st = sampler.rest(); !st.ok()) return st;
+  std::vector<char> constant, moves;
+  if (Status st = scan_frames(sampler, timing->frames, &constant, &moves); !st.ok()) return st;
+
+  std::vector<char> dropped;
+  const int root = fold_null_roots(scene, *nodes, joint_nodes, joint_parent, constant, &dropped);
+  std::vector<int> index;
+  const std::vector<int> order = kept_joints(joint_parent, dropped, root, &index);
+  if (static_cast<int64_t>(order.size()) > lim.joints) {
+    return limit_exceeded("joints", path + ": the skeleton's joints", static_cast<double>(order.size()));
+  }
+  Motion motion(make_skeleton(*nodes, joint_nodes, joint_parent, order, index, moves, sampler), timing->fps,
+                timing->frames);
+  if (Status st = fill_motion(sampler, order, joint_parent, moves, &motion); !st.ok()) return st;
+  motion.set_source_unit_scale(*scale);
   motion.set_source_name(path);
   return motion;
 }
