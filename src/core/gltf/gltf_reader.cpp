@@ -136,150 +136,202 @@ struct Xform {  // a rigid transform with uniform scale
   double scl = 1.0;
 };
 
-Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o, const std::string& file) {
-  const std::vector<int> parent = gltf::node_parents(m);
-  const Limits lim = limits();
-  // Animation and skin.
-  std::vector<std::string> anim_names, skin_names;
+// The animation and the skin read (-1: none), with the names of the file's skins for messages.
+struct Chosen {
+  int anim = -1, skin = -1;
+  std::vector<std::string> skin_names;
+};
+
+Expected<Chosen> choose_animation_and_skin(const tinygltf::Model& m, const GltfReadOptions& o,
+                                           const std::string& file) {
+  std::vector<std::string> anim_names;
+  Chosen c;
   for (size_t i = 0; i < m.animations.size(); ++i)
     anim_names.push_back(object_name(m.animations[i].name, "animation", i));
-  for (size_t i = 0; i < m.skins.size(); ++i) skin_names.push_back(object_name(m.skins[i].name, "skin", i));
-  int anim = -1, skin = -1;
+  for (size_t i = 0; i < m.skins.size(); ++i) c.skin_names.push_back(object_name(m.skins[i].name, "skin", i));
   if (!m.animations.empty() || !o.animation.empty()) {
     auto a = choose(o.animation, anim_names, "animation", file);
     if (!a) return a.status();
-    anim = *a;
+    c.anim = *a;
   }
   if (!m.skins.empty() || !o.skin.empty()) {
-    auto s = choose(o.skin, skin_names, "skin", file);
+    auto s = choose(o.skin, c.skin_names, "skin", file);
     if (!s) return s.status();
-    skin = *s;
+    c.skin = *s;
   }
-  std::vector<Channel> channels;
-  if (anim >= 0) {
-    auto c = gltf::read_channels(m, anim, file);
-    if (!c) return c.status();
-    channels = std::move(c).value();
-  }
-  if (m.nodes.empty()) return ParseError(file + ": the file has no nodes, so no skeleton");
+  return c;
+}
 
-  // The skeleton's nodes and its root.
-  const size_t N = m.nodes.size();
-  std::vector<char> in(N, 0);
-  int root = -1;
-  if (skin >= 0) {
-    for (int j : m.skins[static_cast<size_t>(skin)].joints) in[static_cast<size_t>(j)] = 1;
-    std::vector<int> tops;
-    for (int j : m.skins[static_cast<size_t>(skin)].joints) {
-      const int p = parent[static_cast<size_t>(j)];
-      if ((p < 0 || !in[static_cast<size_t>(p)]) && std::find(tops.begin(), tops.end(), j) == tops.end())
-        tops.push_back(j);
-    }
-    root = common_ancestor(tops, parent);
-    if (root < 0) {
-      return Unsupported(file + ": " + skin_names[static_cast<size_t>(skin)] +
-                         "'s joints have no common root node (meo's skeletons have one root)");
-    }
-    for (int t : tops)
-      for (int n = t; n != root; n = parent[static_cast<size_t>(n)]) in[static_cast<size_t>(n)] = 1;
-    in[static_cast<size_t>(root)] = 1;
-  } else {
-    std::vector<int> animated;
-    std::vector<char> seen(N, 0);
-    for (const auto& c : channels)
-      if (!seen[static_cast<size_t>(c.node)]) seen[static_cast<size_t>(c.node)] = 1, animated.push_back(c.node);
-    if (animated.empty()) {
-      int first = 0;
-      if (!m.scenes.empty()) {
-        const auto& sc = m.scenes[static_cast<size_t>(
-            m.defaultScene >= 0 && static_cast<size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0)];
-        if (!sc.nodes.empty()) first = sc.nodes[0];
-      }
-      animated.push_back(first);
-    }
-    root = common_ancestor(animated, parent);
-    if (root < 0)
-      return Unsupported(file + ": the animated nodes have no common root node (meo's skeletons have one root)");
-    std::vector<int> stack = {root};
-    size_t count = 0;
-    while (!stack.empty()) {
-      const int n = stack.back();
-      stack.pop_back();
-      in[static_cast<size_t>(n)] = 1;
-      if (static_cast<std::int64_t>(++count) > lim.joints) {
-        return limit_exceeded("joints", file + ": the skeleton's joint count", static_cast<double>(count));
-      }
-      for (int c : m.nodes[static_cast<size_t>(n)].children) stack.push_back(c);
-    }
+// A skin's skeleton: its joints, under the common root of its topmost joints, and the nodes between
+// them. Marks them in `in`; returns the root.
+Expected<int> skin_skeleton(const tinygltf::Model& m, const std::vector<int>& parent, const Chosen& chosen,
+                            const std::string& file, std::vector<char>* in) {
+  const auto& joints = m.skins[static_cast<size_t>(chosen.skin)].joints;
+  for (int j : joints) (*in)[static_cast<size_t>(j)] = 1;
+  std::vector<int> tops;
+  for (int j : joints) {
+    const int p = parent[static_cast<size_t>(j)];
+    if ((p < 0 || !(*in)[static_cast<size_t>(p)]) && std::find(tops.begin(), tops.end(), j) == tops.end())
+      tops.push_back(j);
   }
+  const int root = common_ancestor(tops, parent);
+  if (root < 0) {
+    return Unsupported(file + ": " + chosen.skin_names[static_cast<size_t>(chosen.skin)] +
+                       "'s joints have no common root node (meo's skeletons have one root)");
+  }
+  for (int t : tops)
+    for (int n = t; n != root; n = parent[static_cast<size_t>(n)]) (*in)[static_cast<size_t>(n)] = 1;
+  (*in)[static_cast<size_t>(root)] = 1;
+  return root;
+}
 
-  // Depth-first order, children in file order.
+// Without a skin: the common root of the animated nodes (else the first scene node) and every node
+// below it. Marks them in `in`; returns the root.
+Expected<int> animated_skeleton(const tinygltf::Model& m, const std::vector<int>& parent,
+                                const std::vector<Channel>& channels, const Limits& lim, const std::string& file,
+                                std::vector<char>* in) {
+  std::vector<int> animated;
+  std::vector<char> seen(m.nodes.size(), 0);
+  for (const auto& c : channels)
+    if (!seen[static_cast<size_t>(c.node)]) seen[static_cast<size_t>(c.node)] = 1, animated.push_back(c.node);
+  if (animated.empty()) {
+    int first = 0;
+    if (!m.scenes.empty()) {
+      const auto& sc = m.scenes[static_cast<size_t>(
+          m.defaultScene >= 0 && static_cast<size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0)];
+      if (!sc.nodes.empty()) first = sc.nodes[0];
+    }
+    animated.push_back(first);
+  }
+  const int root = common_ancestor(animated, parent);
+  if (root < 0)
+    return Unsupported(file + ": the animated nodes have no common root node (meo's skeletons have one root)");
+  std::vector<int> stack = {root};
+  size_t count = 0;
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    (*in)[static_cast<size_t>(n)] = 1;
+    if (static_cast<std::int64_t>(++count) > lim.joints) {
+      return limit_exceeded("joints", file + ": the skeleton's joint count", static_cast<double>(count));
+    }
+    for (int c : m.nodes[static_cast<size_t>(n)].children) stack.push_back(c);
+  }
+  return root;
+}
+
+// The skeleton's nodes in depth-first order from the root, children in file order.
+Expected<std::vector<int>> depth_first(const tinygltf::Model& m, int root, const std::vector<char>& in,
+                                       const Limits& lim, const std::string& file) {
   std::vector<int> order;
-  {
-    std::vector<int> stack = {root};
-    while (!stack.empty()) {
-      const int n = stack.back();
-      stack.pop_back();
-      order.push_back(n);
-      const auto& ch = m.nodes[static_cast<size_t>(n)].children;
-      for (auto it = ch.rbegin(); it != ch.rend(); ++it)
-        if (in[static_cast<size_t>(*it)]) stack.push_back(*it);
-    }
+  std::vector<int> stack = {root};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    order.push_back(n);
+    const auto& ch = m.nodes[static_cast<size_t>(n)].children;
+    for (auto it = ch.rbegin(); it != ch.rend(); ++it)
+      if (in[static_cast<size_t>(*it)]) stack.push_back(*it);
   }
   if (static_cast<std::int64_t>(order.size()) > lim.joints) {
     return limit_exceeded("joints", file + ": the skeleton's joint count", static_cast<double>(order.size()));
   }
-  std::vector<int> ancestors;  // the root's parent first, up to the scene root
-  for (int n = parent[static_cast<size_t>(root)]; n >= 0; n = parent[static_cast<size_t>(n)]) ancestors.push_back(n);
+  return order;
+}
 
-  // Rest transforms, channels per node, scale checks.
-  std::vector<gltf::Trs> rest(N);
-  std::vector<const Channel*> tchan(N, nullptr), rchan(N, nullptr);
-  std::vector<double> uscale(N, 1.0);
-  std::vector<char> relevant(N, 0);
-  for (int n : order) relevant[static_cast<size_t>(n)] = 1;
-  for (int n : ancestors) relevant[static_cast<size_t>(n)] = 1;
+// Per node (read for the skeleton's nodes and those above its root): the rest transform, the
+// translation and rotation channels, and the uniform scale.
+struct NodeData {
+  std::vector<gltf::Trs> rest;
+  std::vector<const Channel*> tchan, rchan;
+  std::vector<double> uscale;
+  std::vector<char> relevant;
+};
+
+// A constant scale is a rest scale; a changing one cannot be held by a skeleton of offsets.
+Status check_constant_scale(const tinygltf::Model& m, const Channel& c, size_t n, const std::string& file) {
+  for (size_t i = 0; i < c.values.size(); i += 3) {
+    if (std::abs(c.values[i] - c.values[0]) > 1e-6 * std::abs(c.values[0]) ||
+        std::abs(c.values[i + 1] - c.values[1]) > 1e-6 * std::abs(c.values[1]) ||
+        std::abs(c.values[i + 2] - c.values[2]) > 1e-6 * std::abs(c.values[2])) {
+      return Unsupported(file + ": node " + std::to_string(n) + " (" + m.nodes[n].name +
+                         ") has an animated scale, which meo's skeletons (rigid bones) cannot hold");
+    }
+  }
+  return Status::Ok();
+}
+
+// Rest transforms, channels per node, scale checks.
+Expected<NodeData> node_data(const tinygltf::Model& m, const std::vector<Channel>& channels,
+                             const std::vector<int>& order, const std::vector<int>& ancestors,
+                             const std::string& file) {
+  const size_t N = m.nodes.size();
+  NodeData d;
+  d.rest.resize(N);
+  d.tchan.assign(N, nullptr);
+  d.rchan.assign(N, nullptr);
+  d.uscale.assign(N, 1.0);
+  d.relevant.assign(N, 0);
+  for (int n : order) d.relevant[static_cast<size_t>(n)] = 1;
+  for (int n : ancestors) d.relevant[static_cast<size_t>(n)] = 1;
   for (size_t n = 0; n < N; ++n) {
-    if (!relevant[n]) continue;
+    if (!d.relevant[n]) continue;
     auto r = gltf::node_rest(m, static_cast<int>(n), file);
     if (!r) return r.status();
-    rest[n] = *r;
+    d.rest[n] = *r;
   }
   for (const auto& c : channels) {
     const size_t n = static_cast<size_t>(c.node);
-    if (!relevant[n]) continue;
-    if (c.path == Path::kTranslation) tchan[n] = &c;
-    if (c.path == Path::kRotation) rchan[n] = &c;
+    if (!d.relevant[n]) continue;
+    if (c.path == Path::kTranslation) d.tchan[n] = &c;
+    if (c.path == Path::kRotation) d.rchan[n] = &c;
     if (c.path == Path::kScale) {
-      // A constant scale is a rest scale; a changing one cannot be held by a skeleton of offsets.
-      for (size_t i = 0; i < c.values.size(); i += 3) {
-        if (std::abs(c.values[i] - c.values[0]) > 1e-6 * std::abs(c.values[0]) ||
-            std::abs(c.values[i + 1] - c.values[1]) > 1e-6 * std::abs(c.values[1]) ||
-            std::abs(c.values[i + 2] - c.values[2]) > 1e-6 * std::abs(c.values[2])) {
-          return Unsupported(file + ": node " + std::to_string(n) + " (" + m.nodes[n].name +
-                             ") has an animated scale, which meo's skeletons (rigid bones) cannot hold");
-        }
-      }
-      rest[n].s = Vec3(c.values[0], c.values[1], c.values[2]);
+      if (Status st = check_constant_scale(m, c, n, file); !st.ok()) return st;
+      d.rest[n].s = Vec3(c.values[0], c.values[1], c.values[2]);
     }
   }
   for (size_t n = 0; n < N; ++n) {
-    if (!relevant[n]) continue;
-    const Vec3& s = rest[n].s;
+    if (!d.relevant[n]) continue;
+    const Vec3& s = d.rest[n].s;
     if (!(s.minCoeff() > 0) || s.maxCoeff() - s.minCoeff() > 1e-5 * s.maxCoeff()) {
       return Unsupported(file + ": node " + std::to_string(n) + " (" + m.nodes[n].name + ") has the scale " +
                          std::to_string(s.x()) + " " + std::to_string(s.y()) + " " + std::to_string(s.z()) +
                          "; meo reads uniform positive scales only");
     }
-    uscale[n] = s.x();
+    d.uscale[n] = s.x();
   }
+  return d;
+}
 
-  // Time range and frame rate.
+// The frame rate of the densest channel's keys (their median step), 30 when it has none in range.
+double detected_fps(const Channel* densest, const Limits& lim) {
+  double fps = 30.0;
+  if (densest && densest->times.size() >= 2) {
+    std::vector<double> d;
+    for (size_t i = 1; i < densest->times.size(); ++i) d.push_back(densest->times[i] - densest->times[i - 1]);
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    const double step = d[d.size() / 2];
+    double detected = 1.0 / step;
+    if (std::abs(detected - std::round(detected)) < 0.01) detected = std::round(detected);
+    if (detected >= lim.min_fps && detected <= lim.max_fps) fps = detected;
+  }
+  return fps;
+}
+
+// The time range of the skeleton's keys, the frame rate (options.sample_fps, else detected) and the
+// frame count.
+struct Timing {
+  double start = 0, fps = 30;
+  int frames = 0;
+};
+
+Expected<Timing> timing_of(const std::vector<Channel>& channels, const NodeData& d, const GltfReadOptions& o,
+                           size_t joints, const Limits& lim, const std::string& file) {
   double start = 0, end = 0;
   const Channel* densest = nullptr;
   bool any = false;
   for (const auto& c : channels) {
-    if (!relevant[static_cast<size_t>(c.node)] || c.path == Path::kScale) continue;
+    if (!d.relevant[static_cast<size_t>(c.node)] || c.path == Path::kScale) continue;
     start = any ? std::min(start, c.times.front()) : c.times.front();
     end = any ? std::max(end, c.times.back()) : c.times.back();
     any = true;
@@ -290,16 +342,7 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     const Status s = check_fps(fps, file + ": the sample rate");
     if (!s.ok()) return s;
   } else {
-    fps = 30.0;
-    if (densest && densest->times.size() >= 2) {
-      std::vector<double> d;
-      for (size_t i = 1; i < densest->times.size(); ++i) d.push_back(densest->times[i] - densest->times[i - 1]);
-      std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-      const double step = d[d.size() / 2];
-      double detected = 1.0 / step;
-      if (std::abs(detected - std::round(detected)) < 0.01) detected = std::round(detected);
-      if (detected >= lim.min_fps && detected <= lim.max_fps) fps = detected;
-    }
+    fps = detected_fps(densest, lim);
   }
   const double span = (end - start) * fps;
   if (!(span < static_cast<double>(lim.frames))) {
@@ -311,67 +354,107 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
   const double whole = std::round(span);
   const int frames = static_cast<int>(std::abs(span - whole) < 1e-3 ? whole : std::ceil(span)) + 1;
   {
-    const Status s = check_motion_size(frames, static_cast<double>(order.size()), file);
+    const Status s = check_motion_size(frames, static_cast<double>(joints), file);
     if (!s.ok()) return s;
   }
+  Timing t;
+  t.start = start;
+  t.fps = fps;
+  t.frames = frames;
+  return t;
+}
 
-  // Scene transform above the root at time t (folded into the root).
-  const auto trs_at = [&](size_t n, double t) {
-    gltf::Trs v = rest[n];
-    double buf[4];
-    if (tchan[n]) gltf::sample(*tchan[n], t, buf), v.t = Vec3(buf[0], buf[1], buf[2]);
-    if (rchan[n]) gltf::sample(*rchan[n], t, buf), v.r = Quat(buf[3], buf[0], buf[1], buf[2]);
-    return v;
-  };
-  // The nodes above the root, top first, with each run of unanimated ones folded into one constant
-  // transform, so that a deep still hierarchy costs nothing per frame; the animated ones left are
-  // bounded with the frames (frame_joints, docs/LIMITS.md).
-  struct Above {
-    int node;  // -1: the constant `fixed`
-    Xform fixed;
-  };
-  const auto compose = [&](Xform a, const gltf::Trs& v, double scl) {
-    a.pos = a.pos + a.scl * (a.rot * v.t);
-    a.rot = (a.rot * v.r).normalized();
-    a.scl *= scl;
-    return a;
-  };
-  std::vector<Above> above_steps;
-  for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) {
-    const size_t n = static_cast<size_t>(*it);
-    if (tchan[n] || rchan[n]) {
-      above_steps.push_back({*it, Xform()});
-      continue;
-    }
-    if (above_steps.empty() || above_steps.back().node >= 0) above_steps.push_back({-1, Xform()});
-    above_steps.back().fixed = compose(above_steps.back().fixed, rest[n], uscale[n]);
-  }
-  {
-    const double per_frame = static_cast<double>(above_steps.size() + order.size());
-    if (per_frame * frames > static_cast<double>(lim.frame_joints)) {
-      return limit_exceeded("frame_joints",
-                            file + ": the animated nodes above the skeleton and its joints, times its frames",
-                            per_frame * frames);
+// Node n's transform at time t: its channels' samples over its rest transform.
+gltf::Trs trs_at(const NodeData& d, size_t n, double t) {
+  gltf::Trs v = d.rest[n];
+  double buf[4];
+  if (d.tchan[n]) gltf::sample(*d.tchan[n], t, buf), v.t = Vec3(buf[0], buf[1], buf[2]);
+  if (d.rchan[n]) gltf::sample(*d.rchan[n], t, buf), v.r = Quat(buf[3], buf[0], buf[1], buf[2]);
+  return v;
+}
+
+Xform compose(Xform a, const gltf::Trs& v, double scl) {
+  a.pos = a.pos + a.scl * (a.rot * v.t);
+  a.rot = (a.rot * v.r).normalized();
+  a.scl *= scl;
+  return a;
+}
+
+// The scene transform above the root at time t (folded into the root). The nodes above the root,
+// top first, with each run of unanimated ones folded into one constant transform, so that a deep
+// still hierarchy costs nothing per frame; the animated ones left are bounded with the frames
+// (frame_joints, docs/LIMITS.md).
+class AboveRoot {
+ public:
+  AboveRoot(const std::vector<int>& ancestors, const NodeData& d) : d_(d) {
+    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) {
+      const size_t n = static_cast<size_t>(*it);
+      if (d.tchan[n] || d.rchan[n]) {
+        steps_.push_back({*it, Xform()});
+        continue;
+      }
+      if (steps_.empty() || steps_.back().node >= 0) steps_.push_back({-1, Xform()});
+      steps_.back().fixed = compose(steps_.back().fixed, d.rest[n], d.uscale[n]);
     }
   }
-  const auto above = [&](double t) {
+  size_t steps() const { return steps_.size(); }
+  Xform at(double t) const {
     Xform a;
-    for (const Above& step : above_steps) {
+    for (const Step& step : steps_) {
       if (step.node < 0) {
         const gltf::Trs v{step.fixed.pos, step.fixed.rot, Vec3::Constant(step.fixed.scl)};
         a = compose(a, v, step.fixed.scl);
       } else {
         const size_t n = static_cast<size_t>(step.node);
-        a = compose(a, trs_at(n, t), uscale[n]);
+        a = compose(a, trs_at(d_, n, t), d_.uscale[n]);
       }
     }
     return a;
-  };
+  }
 
-  // The skeleton.
-  std::vector<int> meo_index(N, -1);
-  std::vector<double> parent_scale(order.size(), 1.0);  // cumulative scale above each joint
-  const Xform rest_above = above(start);
+ private:
+  struct Step {
+    int node;  // -1: the constant `fixed`
+    Xform fixed;
+  };
+  const NodeData& d_;
+  std::vector<Step> steps_;
+};
+
+// A joint's channel layout: the writer's (node extras) when there, else rotations (none on an end
+// site); position channels where the joint translates, rotations where it is no end site.
+std::vector<meo::Channel> joint_layout(const tinygltf::Node& node, bool is_root, bool has_children, bool translated,
+                                       bool rotated, bool* end_site_out) {
+  bool end_site = false;
+  std::vector<meo::Channel> layout;
+  if (!extras_layout(node, &layout, &end_site)) {
+    end_site = !has_children && !translated && !rotated && !is_root;
+    layout.clear();
+    if (!end_site) layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+  }
+  if (end_site && (translated || rotated || has_children || is_root))
+    end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+  const bool needs_position = is_root || translated;
+  const bool has_position =
+      std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c <= meo::Channel::kZpos; });
+  if (needs_position && !has_position) {
+    layout.insert(layout.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
+  }
+  if (!end_site &&
+      !std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c >= meo::Channel::kXrot; })) {
+    layout.insert(layout.end(), {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot});
+  }
+  *end_site_out = end_site;
+  return layout;
+}
+
+// The skeleton: BVH-safe unique names, offsets in metres with the scales above each joint
+// (parent_scale, the cumulative scale above each joint, is kept for the frames), layouts.
+Skeleton make_skeleton(const tinygltf::Model& m, const std::vector<int>& order, const std::vector<int>& parent,
+                       const std::vector<char>& in, const NodeData& d, const Xform& rest_above,
+                       std::vector<double>* parent_scale) {
+  std::vector<int> meo_index(m.nodes.size(), -1);
+  parent_scale->assign(order.size(), 1.0);
   Skeleton sk;
   std::set<std::string> used;
   for (size_t k = 0; k < order.size(); ++k) {
@@ -384,57 +467,46 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
     for (int suffix = 2; used.count(j.name); ++suffix) j.name = base + "_" + std::to_string(suffix);
     used.insert(j.name);
     j.parent = k == 0 ? -1 : meo_index[static_cast<size_t>(parent[n])];
-    parent_scale[k] =
-        k == 0 ? rest_above.scl : parent_scale[static_cast<size_t>(j.parent)] * uscale[static_cast<size_t>(parent[n])];
-    j.offset = k == 0 ? Vec3(rest_above.pos + rest_above.scl * (rest_above.rot * rest[n].t))
-                      : Vec3(parent_scale[k] * rest[n].t);
-    bool end_site = false;
-    std::vector<meo::Channel> layout;
+    (*parent_scale)[k] =
+        k == 0 ? rest_above.scl
+               : (*parent_scale)[static_cast<size_t>(j.parent)] * d.uscale[static_cast<size_t>(parent[n])];
+    j.offset = k == 0 ? Vec3(rest_above.pos + rest_above.scl * (rest_above.rot * d.rest[n].t))
+                      : Vec3((*parent_scale)[k] * d.rest[n].t);
     const bool has_children =
         std::any_of(node.children.begin(), node.children.end(), [&](int c) { return in[static_cast<size_t>(c)] != 0; });
-    if (!extras_layout(node, &layout, &end_site)) {
-      end_site = !has_children && !tchan[n] && !rchan[n] && k != 0;
-      layout.clear();
-      if (!end_site) layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
-    }
-    if (end_site && (tchan[n] || rchan[n] || has_children || k == 0))
-      end_site = false, layout = {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot};
+    bool end_site = false;
+    j.channels = joint_layout(node, k == 0, has_children, d.tchan[n] != nullptr, d.rchan[n] != nullptr, &end_site);
     j.end_site = end_site;
-    const bool needs_position = k == 0 || tchan[n];
-    const bool has_position =
-        std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c <= meo::Channel::kZpos; });
-    if (needs_position && !has_position) {
-      layout.insert(layout.begin(), {meo::Channel::kXpos, meo::Channel::kYpos, meo::Channel::kZpos});
-    }
-    if (!end_site &&
-        !std::any_of(layout.begin(), layout.end(), [](meo::Channel c) { return c >= meo::Channel::kXrot; })) {
-      layout.insert(layout.end(), {meo::Channel::kZrot, meo::Channel::kXrot, meo::Channel::kYrot});
-    }
-    j.channels = layout;
     meo_index[n] = sk.add_joint(std::move(j));
   }
+  return sk;
+}
 
-  Motion motion(std::move(sk), fps, frames);
-  const Skeleton& s = motion.skeleton();
-  for (int f = 0; f < frames; ++f) {
-    const double t = start + f / fps;
-    const Xform a = above(t);
+// Every frame's pose: the root with the transform above it, the other joints' rotations and the
+// translations of those that have position channels.
+void fill_frames(const std::vector<int>& order, const NodeData& d, const AboveRoot& above,
+                 const std::vector<double>& parent_scale, const Timing& timing, Motion* motion) {
+  const Skeleton& s = motion->skeleton();
+  for (int f = 0; f < timing.frames; ++f) {
+    const double t = timing.start + f / timing.fps;
+    const Xform a = above.at(t);
     for (size_t k = 0; k < order.size(); ++k) {
       const size_t n = static_cast<size_t>(order[k]);
       const int j = static_cast<int>(k);
-      const gltf::Trs v = trs_at(n, t);
+      const gltf::Trs v = trs_at(d, n, t);
       if (k == 0) {
-        motion.rotation(f, 0) = (a.rot * v.r).normalized();
-        motion.set_root_translation(f, a.pos + a.scl * (a.rot * v.t));
+        motion->rotation(f, 0) = (a.rot * v.r).normalized();
+        motion->set_root_translation(f, a.pos + a.scl * (a.rot * v.t));
         continue;
       }
-      if (!s.joint(j).end_site) motion.rotation(f, j) = v.r;
-      if (s.translation_slot(j) >= 0) motion.set_translation(f, j, parent_scale[k] * v.t);
+      if (!s.joint(j).end_site) motion->rotation(f, j) = v.r;
+      if (s.translation_slot(j) >= 0) motion->set_translation(f, j, parent_scale[k] * v.t);
     }
   }
-  // Lengths no pose has (1e308, or a scale of 1e300 above the root) are refused here, as the BVH
-  // reader refuses them, instead of reaching an edit, a report or a written file.
-  if (Status st = check_lengths(motion, file); !st.ok()) return st;
+}
+
+// The source's metres per unit that meo's writer kept in the asset extras, else 1.
+double source_unit_scale(const tinygltf::Model& m, const Limits& lim) {
   double unit = 1.0;
   if (m.asset.extras.IsObject() && m.asset.extras.Has("meo")) {
     const tinygltf::Value& e = m.asset.extras.Get("meo");
@@ -443,7 +515,51 @@ Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o
       if (u >= lim.min_unit_scale && u <= lim.max_unit_scale) unit = u;
     }
   }
-  motion.set_source_unit_scale(unit);
+  return unit;
+}
+
+Expected<Motion> build_motion(const tinygltf::Model& m, const GltfReadOptions& o, const std::string& file) {
+  const std::vector<int> parent = gltf::node_parents(m);
+  const Limits lim = limits();
+  auto chosen = choose_animation_and_skin(m, o, file);
+  if (!chosen) return chosen.status();
+  std::vector<Channel> channels;
+  if (chosen->anim >= 0) {
+    auto c = gltf::read_channels(m, chosen->anim, file);
+    if (!c) return c.status();
+    channels = std::move(c).value();
+  }
+  if (m.nodes.empty()) return ParseError(file + ": the file has no nodes, so no skeleton");
+
+  // The skeleton's nodes and its root.
+  std::vector<char> in(m.nodes.size(), 0);
+  auto root = chosen->skin >= 0 ? skin_skeleton(m, parent, *chosen, file, &in)
+                                : animated_skeleton(m, parent, channels, lim, file, &in);
+  if (!root) return root.status();
+  auto order = depth_first(m, *root, in, lim, file);
+  if (!order) return order.status();
+  std::vector<int> ancestors;  // the root's parent first, up to the scene root
+  for (int n = parent[static_cast<size_t>(*root)]; n >= 0; n = parent[static_cast<size_t>(n)]) ancestors.push_back(n);
+  auto d = node_data(m, channels, *order, ancestors, file);
+  if (!d) return d.status();
+  auto timing = timing_of(channels, *d, o, order->size(), lim, file);
+  if (!timing) return timing.status();
+
+  const AboveRoot above(ancestors, *d);
+  const double per_frame = static_cast<double>(above.steps() + order->size());
+  if (per_frame * timing->frames > static_cast<double>(lim.frame_joints)) {
+    return limit_exceeded("frame_joints",
+                          file + ": the animated nodes above the skeleton and its joints, times its frames",
+                          per_frame * timing->frames);
+  }
+  std::vector<double> parent_scale;
+  Motion motion(make_skeleton(m, *order, parent, in, *d, above.at(timing->start), &parent_scale), timing->fps,
+                timing->frames);
+  fill_frames(*order, *d, above, parent_scale, *timing, &motion);
+  // Lengths no pose has (1e308, or a scale of 1e300 above the root) are refused here, as the BVH
+  // reader refuses them, instead of reaching an edit, a report or a written file.
+  if (Status st = check_lengths(motion, file); !st.ok()) return st;
+  motion.set_source_unit_scale(source_unit_scale(m, lim));
   motion.set_source_name(file);
   return motion;
 }
