@@ -246,6 +246,99 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, con
   return error / (static_cast<double>(n) * canonical::kJointCount);
 }
 
+// The report's header: the program as written, its motions, the input's rate and length.
+void start_report(const TypedProgram& program, const Motion& loaded, EditReport* report) {
+  report->program = program::print_program(program.source);
+  report->load = program.source.load;
+  report->save = program.source.save;
+  report->fps = loaded.fps();
+  report->frames_in = loaded.frame_count();
+}
+
+// Known frames are enforced exactly, whatever the infiller did: keyframes from `keyed`, frames
+// outside every window from `loaded`.
+void enforce_known_frames(const ConstraintSet& c, const Motion& loaded, const Motion& keyed, Motion* edited) {
+  for (int f = 0; f < loaded.frame_count(); ++f) {
+    const Motion& from = c.is_keyframe(f) ? keyed : (c.in_window(f) ? *edited : loaded);
+    if (&from == edited) continue;
+    for (int j = 0; j < loaded.joint_count(); ++j) edited->rotation(f, j) = from.rotation(f, j);
+    edited->set_root_translation(f, from.root_translation(f));
+  }
+}
+
+// 3-4. Constraints and infill: the edited keyframes, the frames to preserve and the windows
+// between, infilled by options.infiller (the spline when none), then the feet cleaned up.
+Status infill_edit(const Motion& loaded, const Motion& keyed, const Edits& edits, const MotionAnalysis& before,
+                   const EditInput& in, const EngineOptions& options, Motion* edited, EditReport* report) {
+  const int n = loaded.frame_count();
+  auto t = Clock::now();
+  std::vector<int> candidates = in.earlier_edits;
+  if (options.preserve_extrema) {
+    const auto extrema = before.important_frames();
+    candidates.insert(candidates.end(), extrema.begin(), extrema.end());
+  }
+  ConstraintOptions co;
+  co.window_seconds = options.window_seconds;
+  const ConstraintSet c = build_constraints(loaded, keyed, edits.keyframes, candidates, co);
+  SplineInfiller spline;
+  Infiller* infiller = options.infiller ? options.infiller : &spline;
+  auto filled = infiller->infill(c);
+  report->infiller = infiller->name();  // after the infill: an "auto" infiller chooses on first use
+  report->infiller_fallback = infiller->fallback_reason();
+  if (!filled.ok()) return filled.status();
+  if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
+    return Status(StatusCode::kInternal,
+                  std::string("infiller '") + infiller->name() + "' returned a motion of the wrong shape");
+  }
+  *edited = std::move(filled.value());
+  enforce_known_frames(c, loaded, keyed, edited);
+  report->times.infill = ms_since(t);
+  t = Clock::now();
+  if (options.foot_cleanup) {
+    FootCleanupOptions fo;
+    fo.left_moved = edits.left_moved;
+    fo.right_moved = edits.right_moved;
+    fo.left_placed = edits.left_placed;
+    fo.right_placed = edits.right_placed;
+    report->foot_cleanup_frames = clean_up_feet(c, before, edited, fo);
+  }
+  report->times.foot_cleanup = ms_since(t);
+  report->keyframes = c.keyframes;
+  report->preserved = c.preserved;
+  report->windows = c.windows;
+  return Status::Ok();
+}
+
+// A warning for each op whose legs reached the asked angle on only some planted frames.
+void warn_stance_limits(EditReport* report) {
+  for (const OpOutcome& o : report->ops) {
+    if (o.stance_limited > 0) {
+      report->warnings.push_back("line " + std::to_string(o.typed.line) + ": with the " +
+                                 std::string(o.stance_limited == 1 ? "foot" : "feet") +
+                                 " kept on the ground, the legs reach the asked angle on only " +
+                                 std::to_string(o.stance_frames - o.stance_limited) + " of " +
+                                 std::to_string(o.stance_frames) + " planted frames (the nearest pose is used)");
+    }
+  }
+}
+
+// Frames to preserve in later edits, in output frames: earlier edits and this edit's keyframes
+// (run ends for intervals), sorted, each once.
+std::vector<int> edited_output_frames(const std::vector<int>& earlier_edits, const std::vector<int>& keyframes,
+                                      const std::vector<double>& time_map, double fps) {
+  std::vector<int> marks = earlier_edits;
+  for (size_t i = 0; i < keyframes.size(); ++i) {
+    const bool run_start = i == 0 || keyframes[i - 1] != keyframes[i] - 1;
+    const bool run_end = i + 1 == keyframes.size() || keyframes[i + 1] != keyframes[i] + 1;
+    if (run_start || run_end) marks.push_back(keyframes[i]);
+  }
+  std::vector<int> out;
+  for (int f : marks) out.push_back(output_frame_of(time_map, f / fps));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace
 
 // The whole pipeline on a motion whose times are already frames of it (or entire_motion).
@@ -259,11 +352,7 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   const double fps = loaded.fps();
   EditResult result;
   EditReport& report = result.report;
-  report.program = program::print_program(program.source);
-  report.load = program.source.load;
-  report.save = program.source.save;
-  report.fps = fps;
-  report.frames_in = n;
+  start_report(program, loaded, &report);
 
   // 1-2. Resolve times and edit keyframes on a working copy.
   auto t = Clock::now();
@@ -278,47 +367,8 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   // 3-4. Constraints and infill.
   Motion edited = loaded;
   if (!keyframes.empty()) {
-    t = Clock::now();
-    std::vector<int> candidates = in.earlier_edits;
-    if (options.preserve_extrema) {
-      const auto extrema = before.important_frames();
-      candidates.insert(candidates.end(), extrema.begin(), extrema.end());
-    }
-    ConstraintOptions co;
-    co.window_seconds = options.window_seconds;
-    const ConstraintSet c = build_constraints(loaded, keyed, keyframes, candidates, co);
-    SplineInfiller spline;
-    Infiller* infiller = options.infiller ? options.infiller : &spline;
-    auto filled = infiller->infill(c);
-    report.infiller = infiller->name();  // after the infill: an "auto" infiller chooses on first use
-    report.infiller_fallback = infiller->fallback_reason();
-    if (!filled.ok()) return filled.status();
-    if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
-      return Status(StatusCode::kInternal,
-                    std::string("infiller '") + infiller->name() + "' returned a motion of the wrong shape");
-    }
-    edited = std::move(filled.value());
-    // Known frames are enforced exactly, whatever the infiller did.
-    for (int f = 0; f < n; ++f) {
-      const Motion& from = c.is_keyframe(f) ? keyed : (c.in_window(f) ? edited : loaded);
-      if (&from == &edited) continue;
-      for (int j = 0; j < loaded.joint_count(); ++j) edited.rotation(f, j) = from.rotation(f, j);
-      edited.set_root_translation(f, from.root_translation(f));
-    }
-    report.times.infill = ms_since(t);
-    t = Clock::now();
-    if (options.foot_cleanup) {
-      FootCleanupOptions fo;
-      fo.left_moved = edits.left_moved;
-      fo.right_moved = edits.right_moved;
-      fo.left_placed = edits.left_placed;
-      fo.right_placed = edits.right_placed;
-      report.foot_cleanup_frames = clean_up_feet(c, before, &edited, fo);
-    }
-    report.times.foot_cleanup = ms_since(t);
-    report.keyframes = c.keyframes;
-    report.preserved = c.preserved;
-    report.windows = c.windows;
+    s = infill_edit(loaded, keyed, edits, before, in, options, &edited, &report);
+    if (!s.ok()) return s;
   } else {
     report.infiller = "none";
   }
@@ -328,15 +378,7 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   bool retimed = false;
   const double unretimed_error =
       check_spatial_ops(before, edited, edits, report.windows, options.plausibility_rule, &report, &retimed);
-  for (const OpOutcome& o : report.ops) {
-    if (o.stance_limited > 0) {
-      report.warnings.push_back("line " + std::to_string(o.typed.line) + ": with the " +
-                                std::string(o.stance_limited == 1 ? "foot" : "feet") +
-                                " kept on the ground, the legs reach the asked angle on only " +
-                                std::to_string(o.stance_frames - o.stance_limited) + " of " +
-                                std::to_string(o.stance_frames) + " planted frames (the nearest pose is used)");
-    }
-  }
+  warn_stance_limits(&report);
   report.times.metrics = ms_since(t);
 
   // 5. Retiming, in program order; each segment is found through the earlier warps.
@@ -346,18 +388,7 @@ Expected<EditResult> run_local(const TypedProgram& program, const EditInput& in,
   s = retime(&edited, &time_map, &report.ops, fps);
   if (!s.ok()) return s;
   report.times.retime = ms_since(t);
-
-  // Frames to preserve in later edits: earlier edits and this edit's keyframes (run ends for intervals).
-  std::vector<int> marks = in.earlier_edits;
-  for (size_t i = 0; i < keyframes.size(); ++i) {
-    const bool run_start = i == 0 || keyframes[i - 1] != keyframes[i] - 1;
-    const bool run_end = i + 1 == keyframes.size() || keyframes[i + 1] != keyframes[i] + 1;
-    if (run_start || run_end) marks.push_back(keyframes[i]);
-  }
-  for (int f : marks) result.edited_frames.push_back(output_frame_of(time_map, f / fps));
-  std::sort(result.edited_frames.begin(), result.edited_frames.end());
-  result.edited_frames.erase(std::unique(result.edited_frames.begin(), result.edited_frames.end()),
-                             result.edited_frames.end());
+  result.edited_frames = edited_output_frames(in.earlier_edits, keyframes, time_map, fps);
 
   t = Clock::now();
   if (retimed) {
@@ -488,6 +519,79 @@ void shift_report(const TypedProgram& program, const std::vector<int>& origin, i
   }
 }
 
+// Every op's times resolved on the whole clip, and the span [lo, hi] of the frames they name (the
+// whole clip when one is entire_motion).
+Status resolve_times(const TypedProgram& expanded, TimeResolver* resolver, int n, std::vector<Resolved>* times, int* lo,
+                     int* hi) {
+  times->assign(expanded.ops.size(), Resolved());
+  *lo = n - 1;
+  *hi = 0;
+  for (size_t i = 0; i < expanded.ops.size(); ++i) {
+    const TypedOp& op = expanded.ops[i];
+    const bool single = !program::is_interval_op(op.kind);
+    auto a = resolver->resolve(op.time, single ? moving_joint(op.joint) : -1);
+    if (!a.ok()) return a.status();
+    Resolved& r = (*times)[i];
+    if (*a == kEntireMotion) {
+      r.entire = true;
+      *lo = 0;
+      *hi = n - 1;
+      continue;
+    }
+    r.start = r.end = *a;
+    if (op.end) {
+      auto b = resolver->resolve(*op.end, -1);
+      if (!b.ok()) return b.status();
+      r.end = *b == kEntireMotion ? n - 1 : *b;
+      r.has_end = true;
+    }
+    *lo = std::min({*lo, r.start, r.end});
+    *hi = std::max({*hi, r.start, r.end});
+  }
+  return Status::Ok();
+}
+
+// The program on the stretch starting at frame lo: each resolved time as a frame of the stretch.
+TypedProgram local_program(const TypedProgram& expanded, const std::vector<Resolved>& times, int lo) {
+  TypedProgram local = expanded;
+  for (size_t i = 0; i < local.ops.size(); ++i) {
+    TypedOp& op = local.ops[i];
+    const Resolved& r = times[i];
+    if (r.entire) continue;  // kept as entire_motion: the stretch is then the whole clip
+    set_times(&op, frame_time(r.start - lo, op.time.line),
+              r.has_end ? std::optional<program::TypedTime>(frame_time(r.end - lo, 0)) : std::nullopt);
+  }
+  return local;
+}
+
+// The whole clip's time map: frames outside the stretch keep their times, the stretch's follow
+// the local run's map from lo's time.
+std::vector<double> spliced_time_map(int n, int lo, int hi, int local_out, double fps,
+                                     const std::vector<double>& local_map) {
+  const int local_in = hi - lo + 1;
+  std::vector<double> map(static_cast<size_t>(n - local_in + local_out));
+  for (int f = 0; f < lo; ++f) map[static_cast<size_t>(f)] = f / fps;
+  for (int f = 0; f < local_out; ++f) map[static_cast<size_t>(lo + f)] = lo / fps + local_map[static_cast<size_t>(f)];
+  for (int f = hi + 1; f < n; ++f) map[static_cast<size_t>(f - local_in + local_out)] = f / fps;
+  return map;
+}
+
+// Earlier edits outside the stretch and the local run's edited frames, in frames of the result,
+// sorted, each once.
+std::vector<int> spliced_edited_frames(const std::vector<int>& earlier_edits, const std::vector<int>& local_edited,
+                                       int lo, int hi, int local_out) {
+  const int local_in = hi - lo + 1;
+  std::vector<int> out;
+  for (int f : earlier_edits) {
+    if (f < lo) out.push_back(f);
+    if (f > hi) out.push_back(f - local_in + local_out);
+  }
+  for (int f : local_edited) out.push_back(f + lo);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace
 
 Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
@@ -514,45 +618,17 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   std::vector<int> origin;  // per op of `expanded`, its index in `program`
   auto expanded_or = expand_occurrences(*typed, &resolver, &origin);
   if (!expanded_or.ok()) return expanded_or.status();
-  const TypedProgram& expanded = *expanded_or;
-  std::vector<Resolved> times(expanded.ops.size());
-  int lo = n - 1, hi = 0;
-  for (size_t i = 0; i < expanded.ops.size(); ++i) {
-    const TypedOp& op = expanded.ops[i];
-    const bool single = !program::is_interval_op(op.kind);
-    auto a = resolver.resolve(op.time, single ? moving_joint(op.joint) : -1);
-    if (!a.ok()) return a.status();
-    Resolved& r = times[i];
-    if (*a == kEntireMotion) {
-      r.entire = true;
-      lo = 0;
-      hi = n - 1;
-      continue;
-    }
-    r.start = r.end = *a;
-    if (op.end) {
-      auto b = resolver.resolve(*op.end, -1);
-      if (!b.ok()) return b.status();
-      r.end = *b == kEntireMotion ? n - 1 : *b;
-      r.has_end = true;
-    }
-    lo = std::min({lo, r.start, r.end});
-    hi = std::max({hi, r.start, r.end});
-  }
+  std::vector<Resolved> times;
+  int lo = 0, hi = 0;
+  s = resolve_times(*expanded_or, &resolver, n, &times, &lo, &hi);
+  if (!s.ok()) return s;
   // In double, then clamped: (window + 0.75) * fps must not be converted to int unbounded.
   const double margin_d = std::ceil((options.window_seconds + 0.75) * fps);
   const int margin = margin_d < n ? static_cast<int>(margin_d) : n;
   lo = std::max(0, lo - margin);
   hi = std::min(n - 1, hi + margin);
 
-  TypedProgram local = expanded;
-  for (size_t i = 0; i < local.ops.size(); ++i) {
-    TypedOp& op = local.ops[i];
-    const Resolved& r = times[i];
-    if (r.entire) continue;  // kept as entire_motion: the stretch is then the whole clip
-    set_times(&op, frame_time(r.start - lo, op.time.line),
-              r.has_end ? std::optional<program::TypedTime>(frame_time(r.end - lo, 0)) : std::nullopt);
-  }
+  const TypedProgram local = local_program(*expanded_or, times, lo);
   auto part = lo == 0 && hi == n - 1 ? Expected<Motion>(full) : clip(full, lo, hi - lo + 1);
   if (!part.ok()) return part.status();
   EditInput li = in;
@@ -578,18 +654,8 @@ Expected<EditResult> run_program(const program::Program& program, const EditInpu
   }
   const int total = n - local_in + local_out;
   splice(full, lo, hi, &lr.motion, &out.motion);
-  out.time_map.resize(static_cast<size_t>(total));
-  for (int f = 0; f < lo; ++f) out.time_map[static_cast<size_t>(f)] = f / fps;
-  for (int f = 0; f < local_out; ++f)
-    out.time_map[static_cast<size_t>(lo + f)] = lo / fps + lr.time_map[static_cast<size_t>(f)];
-  for (int f = hi + 1; f < n; ++f) out.time_map[static_cast<size_t>(f - local_in + local_out)] = f / fps;
-  for (int f : in.earlier_edits) {
-    if (f < lo) out.edited_frames.push_back(f);
-    if (f > hi) out.edited_frames.push_back(f - local_in + local_out);
-  }
-  for (int f : lr.edited_frames) out.edited_frames.push_back(f + lo);
-  std::sort(out.edited_frames.begin(), out.edited_frames.end());
-  out.edited_frames.erase(std::unique(out.edited_frames.begin(), out.edited_frames.end()), out.edited_frames.end());
+  out.time_map = spliced_time_map(n, lo, hi, local_out, fps, lr.time_map);
+  out.edited_frames = spliced_edited_frames(in.earlier_edits, lr.edited_frames, lo, hi, local_out);
 
   out.report = std::move(lr.report);
   EditReport& rep = out.report;
