@@ -123,19 +123,21 @@ std::string end_site_name(const std::string& parent_name, int k) {
   return parent_name + (k <= 1 ? "_End" : "_End" + std::to_string(k));
 }
 
-Expected<Motion> build_motion(const MotionArrays& a) {
-  // Sizes first, before anything is allocated.
+namespace {
+
+std::string raise_hint(const char* name) {
+  return std::string("; raise it with meo_limit_set(\"") + name + "\", ...) (docs/LIMITS.md)";
+}
+
+// Sizes first, before anything is allocated: the counts, the frame rate and the unit within the
+// process-wide bounds (include/meo/core/limits.hpp, docs/LIMITS.md).
+Status check_counts(const MotionArrays& a, const Limits& lim) {
   if (a.joint_count < 1) {
     return InvalidArgument("joint_count is " + std::to_string(a.joint_count) + "; a skeleton needs at least 1 joint");
   }
-  // The process-wide bounds (include/meo/core/limits.hpp, docs/LIMITS.md).
-  const Limits lim = limits();
-  const auto raise = [](const char* name) {
-    return std::string("; raise it with meo_limit_set(\"") + name + "\", ...) (docs/LIMITS.md)";
-  };
   if (a.joint_count > lim.joints) {
     return InvalidArgument("joint_count " + std::to_string(a.joint_count) + " is past the joints limit of " +
-                           std::to_string(lim.joints) + raise("joints"));
+                           std::to_string(lim.joints) + raise_hint("joints"));
   }
   if (!std::isfinite(a.fps) || a.fps < lim.min_fps || a.fps > lim.max_fps) {
     return InvalidArgument("fps is " + num(a.fps) + "; it must be a number of frames per second from " +
@@ -146,19 +148,22 @@ Expected<Motion> build_motion(const MotionArrays& a) {
   }
   if (a.frame_count > lim.frames) {
     return InvalidArgument("frame_count " + std::to_string(a.frame_count) + " is past the frames limit of " +
-                           std::to_string(lim.frames) + raise("frames"));
+                           std::to_string(lim.frames) + raise_hint("frames"));
   }
   if (static_cast<double>(a.frame_count) * static_cast<double>(a.joint_count) > static_cast<double>(lim.frame_joints)) {
     return InvalidArgument("frame_count x joint_count = " + std::to_string(a.frame_count) + " x " +
                            std::to_string(a.joint_count) + " is past the frame_joints limit of " +
-                           std::to_string(lim.frame_joints) + raise("frame_joints"));
+                           std::to_string(lim.frame_joints) + raise_hint("frame_joints"));
   }
   if (!std::isfinite(a.unit_scale) || a.unit_scale < 0) {
     return InvalidArgument("unit_scale is " + num(a.unit_scale) +
                            "; it must be metres per unit (> 0), or 0 for metres");
   }
-  if (Status s = check_unit_scale(a.unit_scale, "unit_scale"); !s.ok()) return s;
-  const double scale = a.unit_scale == 0 ? 1.0 : a.unit_scale;
+  return check_unit_scale(a.unit_scale, "unit_scale");
+}
+
+// Every array given, the frame arrays of the length the counts ask.
+Status check_arrays(const MotionArrays& a) {
   const size_t joints = static_cast<size_t>(a.joint_count);
   const size_t frames = static_cast<size_t>(a.frame_count);
   if (a.names == nullptr) return InvalidArgument("names is NULL");
@@ -176,8 +181,13 @@ Expected<Motion> build_motion(const MotionArrays& a) {
     return InvalidArgument("root_translations has " + std::to_string(a.root_translations.size) +
                            " doubles (translations_len); frame_count x 3 = " + std::to_string(frames * 3) + " needed");
   }
+  return Status::Ok();
+}
 
-  // Skeleton description.
+// The skeleton description: unique valid names, parents before their children, finite offsets
+// the BVH writer and reader hold.
+Status check_skeleton_arrays(const MotionArrays& a, const Limits& lim) {
+  const size_t joints = static_cast<size_t>(a.joint_count);
   std::unordered_set<std::string_view> seen;
   for (size_t j = 0; j < joints; ++j) {
     if (Status s = check_name(a.names[j], static_cast<int64_t>(j)); !s.ok()) return s;
@@ -195,19 +205,21 @@ Expected<Motion> build_motion(const MotionArrays& a) {
                                std::to_string(k) + " is " + num(v) + ", not finite");
       }
       if (std::abs(v) > lim.bvh_value) {  // what the BVH writer and reader hold (docs/LIMITS.md)
-        return limit_exceeded("bvh_value",
-                              "rest_offsets: " + joint_label(a, static_cast<int64_t>(j)) + ", axis " +
-                                  std::to_string(k),
-                              std::abs(v));
+        return limit_exceeded(
+            "bvh_value", "rest_offsets: " + joint_label(a, static_cast<int64_t>(j)) + ", axis " + std::to_string(k),
+            std::abs(v));
       }
     }
   }
-  auto rest = rest_rotations_from(a.rest_rotations, static_cast<int>(joints));
-  if (!rest) return rest.status();
+  return Status::Ok();
+}
 
-  // End Sites: a leaf whose name is what the BVH reader would call it and whose rotation is the
-  // identity in every frame saves as an End Site; any other joint keeps its rotation channels.
-  // Either way save -> load gives back the same names, parents and values (docs/C_API.md).
+// End Sites: a leaf whose name is what the BVH reader would call it and whose rotation is the
+// identity in every frame saves as an End Site; any other joint keeps its rotation channels.
+// Either way save -> load gives back the same names, parents and values (docs/C_API.md). These are
+// the leaves named so; their rotations are checked later.
+std::vector<char> end_site_candidates(const MotionArrays& a) {
+  const size_t joints = static_cast<size_t>(a.joint_count);
   std::vector<int> children(joints, 0);
   for (size_t j = 1; j < joints; ++j) ++children[static_cast<size_t>(a.parents[j])];
   std::vector<int> end_sites(joints, 0);
@@ -219,24 +231,34 @@ Expected<Motion> build_motion(const MotionArrays& a) {
       ++end_sites[p];
     }
   }
+  return candidate;
+}
 
-  // Pass 1 over the frames: every value checked, End Site candidates that rotate dropped (and
-  // the numbering of their later siblings with them). Nothing is stored yet, so a large clip is
-  // not held twice.
-  const auto rotation_at = [&](size_t f, size_t j, Quat* q, std::string* problem) {
-    if (!unit_quaternion(a.local_rotations.data + (f * joints + j) * 4, q, problem)) return false;
-    if (a.rest_rotations != nullptr) *q = ((*rest)[j] * *q).normalized();
-    return true;
-  };
+// Joint j's rotation at frame f, after its rest rotation when there are rest rotations.
+bool rotation_at(const MotionArrays& a, const std::vector<Quat>& rest, size_t f, size_t j, Quat* q,
+                 std::string* problem) {
+  const size_t joints = static_cast<size_t>(a.joint_count);
+  if (!unit_quaternion(a.local_rotations.data + (f * joints + j) * 4, q, problem)) return false;
+  if (a.rest_rotations != nullptr) *q = (rest[j] * *q).normalized();
+  return true;
+}
+
+// Pass 1 over the frames: every value checked, End Site candidates that rotate dropped (and
+// the numbering of their later siblings with them). Nothing is stored yet, so a large clip is
+// not held twice.
+Status check_frames(const MotionArrays& a, const std::vector<Quat>& rest, const Limits& lim,
+                    std::vector<char>* candidate) {
+  const size_t joints = static_cast<size_t>(a.joint_count);
+  const size_t frames = static_cast<size_t>(a.frame_count);
   std::string problem;
   for (size_t f = 0; f < frames; ++f) {
     for (size_t j = 0; j < joints; ++j) {
       Quat q;
-      if (!rotation_at(f, j, &q, &problem)) {
+      if (!rotation_at(a, rest, f, j, &q, &problem)) {
         return InvalidArgument("local_rotations: frame " + std::to_string(f) + ", " +
                                joint_label(a, static_cast<int64_t>(j)) + ": " + problem);
       }
-      if (candidate[j] && !is_identity(q)) candidate[j] = 0;
+      if ((*candidate)[j] && !is_identity(q)) (*candidate)[j] = 0;
     }
     for (int k = 0; k < 3; ++k) {
       const double v = a.root_translations.data[f * 3 + static_cast<size_t>(k)];
@@ -245,14 +267,19 @@ Expected<Motion> build_motion(const MotionArrays& a) {
                                " is " + num(v) + ", not finite");
       }
       if (std::abs(v) > lim.bvh_value) {
-        return limit_exceeded("bvh_value", "root_translations: frame " + std::to_string(f) + ", axis " +
-                                               std::to_string(k),
-                              std::abs(v));
+        return limit_exceeded(
+            "bvh_value", "root_translations: frame " + std::to_string(f) + ", axis " + std::to_string(k), std::abs(v));
       }
     }
   }
-  // Renumber: a dropped candidate is a plain joint, so a later sibling's expected name shifts.
-  std::fill(end_sites.begin(), end_sites.end(), 0);
+  return Status::Ok();
+}
+
+// The skeleton, offsets in metres. Renumbered: a dropped candidate is a plain joint, so a later
+// sibling's expected name shifts.
+Skeleton make_skeleton(const MotionArrays& a, const std::vector<char>& candidate, double scale) {
+  const size_t joints = static_cast<size_t>(a.joint_count);
+  std::vector<int> end_sites(joints, 0);
   Skeleton sk;
   for (size_t j = 0; j < joints; ++j) {
     Joint joint;
@@ -268,16 +295,34 @@ Expected<Motion> build_motion(const MotionArrays& a) {
     if (!joint.end_site) joint.channels.insert(joint.channels.end(), {Channel::kZrot, Channel::kXrot, Channel::kYrot});
     sk.add_joint(std::move(joint));
   }
+  return sk;
+}
 
-  Motion m(std::move(sk), a.fps, static_cast<int>(frames));
+}  // namespace
+
+Expected<Motion> build_motion(const MotionArrays& a) {
+  const Limits lim = limits();
+  if (Status s = check_counts(a, lim); !s.ok()) return s;
+  const double scale = a.unit_scale == 0 ? 1.0 : a.unit_scale;
+  const size_t joints = static_cast<size_t>(a.joint_count);
+  const size_t frames = static_cast<size_t>(a.frame_count);
+  if (Status s = check_arrays(a); !s.ok()) return s;
+  if (Status s = check_skeleton_arrays(a, lim); !s.ok()) return s;
+  auto rest = rest_rotations_from(a.rest_rotations, static_cast<int>(joints));
+  if (!rest) return rest.status();
+  std::vector<char> candidate = end_site_candidates(a);
+  if (Status s = check_frames(a, *rest, lim, &candidate); !s.ok()) return s;
+
+  Motion m(make_skeleton(a, candidate, scale), a.fps, static_cast<int>(frames));
   m.set_source_unit_scale(scale);
   m.set_source_name("<arrays>");
+  std::string problem;
   for (size_t f = 0; f < frames; ++f) {
     const int fi = static_cast<int>(f);
     for (size_t j = 0; j < joints; ++j) {
       if (m.skeleton().joint(static_cast<int>(j)).end_site) continue;  // identity already
       Quat q;
-      rotation_at(f, j, &q, &problem);  // checked in pass 1
+      rotation_at(a, *rest, f, j, &q, &problem);  // checked in pass 1
       m.rotation(fi, static_cast<int>(j)) = q;
     }
     const double* t = a.root_translations.data + f * 3;
