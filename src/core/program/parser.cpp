@@ -227,121 +227,145 @@ class Parser {
     }
     const Token& t = peek();
     out->line = t.line;
-    if (t.kind == Tok::kString) {
-      out->kind = Value::kString;
-      out->text = next().text;
-      if (out->text.size() > 256) return ParseError(at_line(t.line) + "string is too long (more than 256 characters)");
-      return after_atom();
-    }
+    if (t.kind == Tok::kString) return string_value(out);
     if (t.kind == Tok::kNumber || (t.kind == Tok::kPunct && t.text == "-" && peek(1).kind == Tok::kNumber)) {
-      std::string spelling;
-      if (t.kind == Tok::kPunct) {
-        next();
-        spelling = "-";
-      }
-      spelling += next().text;
-      Status s = number(spelling, t.line, out);
-      if (!s.ok()) return s;
-      return after_atom();
+      return number_value(out);
     }
-    if (t.kind == Tok::kPunct && t.text == "[") {
-      next();
-      out->kind = Value::kList;
-      while (!is_punct("]")) {
-        Value item;
-        Status s = expression(depth + 1, &item);
-        if (!s.ok()) return s;
-        out->items.push_back(std::move(item));
-        if (is_punct(",")) {
-          next();
-        } else if (!is_punct("]")) {
-          return ParseError(at_line(peek().line) + "expected ',' or ']' in a list but found " + describe(peek()));
-        }
-      }
-      next();
-      return after_atom();
-    }
-    if (t.kind == Tok::kName) {
-      const std::string name = next().text;
-      if (name == "True" || name == "False") {
-        out->kind = Value::kBool;
-        out->boolean = name == "True";
-        return after_atom();
-      }
-      if (name == "None") {
-        out->kind = Value::kNone;
-        return after_atom();
-      }
-      if (is_forbidden_keyword(name)) return ParseError(at_line(t.line) + keyword_message(name));
-      if (is_punct("(")) {
-        next();
-        out->kind = Value::kCall;
-        out->text = name;
-        bool seen_keyword = false;
-        while (!is_punct(")")) {
-          if (peek().kind == Tok::kEnd || peek().kind == Tok::kNewline) {
-            return ParseError(at_line(t.line) + "unclosed '(' in the call of " + name + "()");
-          }
-          if (peek().kind == Tok::kName && peek(1).kind == Tok::kPunct && peek(1).text == "=") {
-            const std::string key = next().text;
-            next();
-            Value v;
-            Status s = expression(depth + 1, &v);
-            if (!s.ok()) return s;
-            for (const auto& kw : out->kwargs) {
-              if (kw.first == key)
-                return ParseError(at_line(t.line) + "argument '" + key + "' is given twice in " + name + "()");
-            }
-            out->kwargs.emplace_back(key, std::move(v));
-            seen_keyword = true;
-          } else {
-            if (seen_keyword) {
-              return ParseError(at_line(peek().line) + "a positional argument follows a keyword argument in " + name +
-                                "()");
-            }
-            Value v;
-            Status s = expression(depth + 1, &v);
-            if (!s.ok()) return s;
-            out->items.push_back(std::move(v));
-          }
-          if (is_punct(",")) {
-            next();
-          } else if (!is_punct(")")) {
-            if (peek().kind == Tok::kEnd) {
-              return ParseError(at_line(t.line) + "unclosed '(' in the call of " + name + "()");
-            }
-            if (peek().kind == Tok::kPunct && peek().text == ".") {
-              return ParseError(at_line(peek().line) + "attribute access ('.') is not allowed");
-            }
-            if (peek().kind == Tok::kPunct && peek().text != "(") {
-              return ParseError(at_line(peek().line) + "operators such as '" + peek().text +
-                                "' are not allowed; write each value as a literal");
-            }
-            return ParseError(at_line(peek().line) + "expected ',' or ')' in " + name + "() but found " +
-                              describe(peek()));
-          }
-        }
-        next();
-        return after_atom();
-      }
-      if (is_punct(".")) {
-        return ParseError(at_line(t.line) + "attribute access ('" + name +
-                          ".') is not allowed; call the MEO functions directly");
-      }
-      if (is_punct("[")) return ParseError(at_line(t.line) + "indexing ('" + name + "[...]') is not allowed");
-      auto it = bindings_.find(name);
-      if (it == bindings_.end()) {
-        return ParseError(at_line(t.line) + "name '" + name + "' is not defined; use a string such as \"" + name +
-                          "\"");
-      }
-      *out = it->second;
-      out->line = t.line;
-      return after_atom();
-    }
+    if (t.kind == Tok::kPunct && t.text == "[") return list_value(depth, out);
+    if (t.kind == Tok::kName) return name_value(depth, out);
     if (t.kind == Tok::kPunct && t.text == "{") return ParseError(at_line(t.line) + "dictionaries are not allowed");
     if (t.kind == Tok::kPunct && t.text == "(")
       return ParseError(at_line(t.line) + "parenthesised expressions and tuples are not allowed");
     return ParseError(at_line(t.line) + "expected a value but found " + describe(t));
+  }
+
+  // A string literal (at most 256 characters).
+  Status string_value(Value* out) {
+    const Token& t = peek();
+    out->kind = Value::kString;
+    out->text = next().text;
+    if (out->text.size() > 256) return ParseError(at_line(t.line) + "string is too long (more than 256 characters)");
+    return after_atom();
+  }
+
+  // A number literal, with its minus sign.
+  Status number_value(Value* out) {
+    const Token& t = peek();
+    std::string spelling;
+    if (t.kind == Tok::kPunct) {
+      next();
+      spelling = "-";
+    }
+    spelling += next().text;
+    Status s = number(spelling, t.line, out);
+    if (!s.ok()) return s;
+    return after_atom();
+  }
+
+  // [value, ...]
+  Status list_value(int depth, Value* out) {
+    next();
+    out->kind = Value::kList;
+    while (!is_punct("]")) {
+      Value item;
+      Status s = expression(depth + 1, &item);
+      if (!s.ok()) return s;
+      out->items.push_back(std::move(item));
+      if (is_punct(",")) {
+        next();
+      } else if (!is_punct("]")) {
+        return ParseError(at_line(peek().line) + "expected ',' or ']' in a list but found " + describe(peek()));
+      }
+    }
+    next();
+    return after_atom();
+  }
+
+  // True, False, None, a call, or a name bound by an earlier `name = value`.
+  Status name_value(int depth, Value* out) {
+    const Token& t = peek();
+    const std::string name = next().text;
+    if (name == "True" || name == "False") {
+      out->kind = Value::kBool;
+      out->boolean = name == "True";
+      return after_atom();
+    }
+    if (name == "None") {
+      out->kind = Value::kNone;
+      return after_atom();
+    }
+    if (is_forbidden_keyword(name)) return ParseError(at_line(t.line) + keyword_message(name));
+    if (is_punct("(")) return call_value(depth, name, t.line, out);
+    if (is_punct(".")) {
+      return ParseError(at_line(t.line) + "attribute access ('" + name +
+                        ".') is not allowed; call the MEO functions directly");
+    }
+    if (is_punct("[")) return ParseError(at_line(t.line) + "indexing ('" + name + "[...]') is not allowed");
+    auto it = bindings_.find(name);
+    if (it == bindings_.end()) {
+      return ParseError(at_line(t.line) + "name '" + name + "' is not defined; use a string such as \"" + name + "\"");
+    }
+    *out = it->second;
+    out->line = t.line;
+    return after_atom();
+  }
+
+  // name(positional, ..., keyword=value, ...), from its '('.
+  Status call_value(int depth, const std::string& name, int line, Value* out) {
+    next();
+    out->kind = Value::kCall;
+    out->text = name;
+    bool seen_keyword = false;
+    while (!is_punct(")")) {
+      if (peek().kind == Tok::kEnd || peek().kind == Tok::kNewline) {
+        return ParseError(at_line(line) + "unclosed '(' in the call of " + name + "()");
+      }
+      Status s = argument(depth, name, line, &seen_keyword, out);
+      if (!s.ok()) return s;
+      if (is_punct(",")) {
+        next();
+      } else if (!is_punct(")")) {
+        if (peek().kind == Tok::kEnd) {
+          return ParseError(at_line(line) + "unclosed '(' in the call of " + name + "()");
+        }
+        if (peek().kind == Tok::kPunct && peek().text == ".") {
+          return ParseError(at_line(peek().line) + "attribute access ('.') is not allowed");
+        }
+        if (peek().kind == Tok::kPunct && peek().text != "(") {
+          return ParseError(at_line(peek().line) + "operators such as '" + peek().text +
+                            "' are not allowed; write each value as a literal");
+        }
+        return ParseError(at_line(peek().line) + "expected ',' or ')' in " + name + "() but found " + describe(peek()));
+      }
+    }
+    next();
+    return after_atom();
+  }
+
+  // One argument of a call: `key=value` (each key once), or a value before any keyword.
+  Status argument(int depth, const std::string& name, int line, bool* seen_keyword, Value* call) {
+    if (peek().kind == Tok::kName && peek(1).kind == Tok::kPunct && peek(1).text == "=") {
+      const std::string key = next().text;
+      next();
+      Value v;
+      Status s = expression(depth + 1, &v);
+      if (!s.ok()) return s;
+      for (const auto& kw : call->kwargs) {
+        if (kw.first == key)
+          return ParseError(at_line(line) + "argument '" + key + "' is given twice in " + name + "()");
+      }
+      call->kwargs.emplace_back(key, std::move(v));
+      *seen_keyword = true;
+      return Status::Ok();
+    }
+    if (*seen_keyword) {
+      return ParseError(at_line(peek().line) + "a positional argument follows a keyword argument in " + name + "()");
+    }
+    Value v;
+    Status s = expression(depth + 1, &v);
+    if (!s.ok()) return s;
+    call->items.push_back(std::move(v));
+    return Status::Ok();
   }
 
   // After a complete value, only separators may follow.
@@ -480,31 +504,7 @@ class Parser {
     }
     std::vector<const Value*> a;
     const std::string& fn = v.text;
-    if (fn == "at_frame") {
-      Status s = bind(v, {{"frame", "n", "frame_index", "index"}, {"is_verb", "verb"}}, 1, &a);
-      if (!s.ok()) return s;
-      double f = 0;
-      if (a[0]->kind == Value::kString && whole_number_text(a[0]->text)) {
-        // The paper's interpreter reads at_frame("50") as int("50"): accepted, with a warning.
-        f = a[0]->text.size() > 8 ? 1e8 : std::stod(a[0]->text);
-        program_.warnings.push_back(at_line(v.line) + "at_frame(\"" + a[0]->text +
-                                    "\"): the frame was given as a string; read as the number " + a[0]->text);
-      } else if (a[0]->kind != Value::kNumber) {
-        return InvalidArgument(at_line(v.line) + "at_frame(): the frame must be a whole number, not " +
-                               kind_name(a[0]->kind) +
-                               (a[0]->kind == Value::kString ? " \"" + a[0]->text + "\"" : std::string()));
-      } else {
-        f = a[0]->number;
-      }
-      if (f != std::floor(f))
-        return InvalidArgument(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be a whole number");
-      if (f < 0 || f > 1e7) {
-        return OutOfRange(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be between 0 and 10000000");
-      }
-      out->fn = TimeFn::kAtFrame;
-      out->frame = static_cast<long long>(f);
-      return bool_arg(a[1], v, &out->is_verb);
-    }
+    if (fn == "at_frame") return at_frame_time(v, out);
     if (fn == "at_global_moment") {
       Status s = bind(v, {{"moment", "event", "time"}, {"is_verb", "verb"}}, 1, &a);
       if (!s.ok()) return s;
@@ -519,16 +519,52 @@ class Parser {
       out->fn = TimeFn::kCurrentFrame;
       return bool_arg(a[0], v, &out->is_verb);
     }
+    return joint_time(v, out);
+  }
+
+  // at_frame(frame, is_verb=...): a whole frame number from 0 to 10000000 (digits in a string are
+  // read as the number, with a warning).
+  Status at_frame_time(const Value& v, TimeExpr* out) {
+    std::vector<const Value*> a;
+    Status s = bind(v, {{"frame", "n", "frame_index", "index"}, {"is_verb", "verb"}}, 1, &a);
+    if (!s.ok()) return s;
+    double f = 0;
+    if (a[0]->kind == Value::kString && whole_number_text(a[0]->text)) {
+      // The paper's interpreter reads at_frame("50") as int("50"): accepted, with a warning.
+      f = a[0]->text.size() > 8 ? 1e8 : std::stod(a[0]->text);
+      program_.warnings.push_back(at_line(v.line) + "at_frame(\"" + a[0]->text +
+                                  "\"): the frame was given as a string; read as the number " + a[0]->text);
+    } else if (a[0]->kind != Value::kNumber) {
+      return InvalidArgument(at_line(v.line) + "at_frame(): the frame must be a whole number, not " +
+                             kind_name(a[0]->kind) +
+                             (a[0]->kind == Value::kString ? " \"" + a[0]->text + "\"" : std::string()));
+    } else {
+      f = a[0]->number;
+    }
+    if (f != std::floor(f))
+      return InvalidArgument(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be a whole number");
+    if (f < 0 || f > 1e7) {
+      return OutOfRange(at_line(v.line) + "at_frame(" + a[0]->text + "): the frame must be between 0 and 10000000");
+    }
+    out->fn = TimeFn::kAtFrame;
+    out->frame = static_cast<long long>(f);
+    return bool_arg(a[1], v, &out->is_verb);
+  }
+
+  // when_joint, as_joint, before_joint, after_joint (joint, moment, is_verb=..., occurrence=...).
+  Status joint_time(const Value& v, TimeExpr* out) {
     static const std::map<std::string, TimeFn> joint_fns = {{"when_joint", TimeFn::kWhenJoint},
                                                             {"as_joint", TimeFn::kAsJoint},
                                                             {"before_joint", TimeFn::kBeforeJoint},
                                                             {"after_joint", TimeFn::kAfterJoint}};
+    const std::string& fn = v.text;
     auto it = joint_fns.find(fn);
     if (it == joint_fns.end()) {
       return InvalidArgument(at_line(v.line) + "'" + fn +
                              "' is not a time function; use at_frame, at_global_moment, "
                              "when_joint, as_joint, before_joint, after_joint or get_current_frame");
     }
+    std::vector<const Value*> a;
     Status s = bind(v,
                     {{"joint", "joint_name"},
                      {"moment", "event", "extremum"},
@@ -553,30 +589,7 @@ class Parser {
 
   Status call_statement(const Value& call) {
     const std::string& fn = call.text;
-    std::vector<const Value*> a;
-    if (fn == "load_motion" || fn == "save_motion") {
-      Status s = bind(call, {{"name", "motion", "motion_name"}}, 1, &a);
-      if (!s.ok()) return s;
-      std::string name;
-      s = string_arg(a[0], call, "name", &name);
-      if (!s.ok()) return s;
-      if (!motion_index(name)) {
-        return InvalidArgument(at_line(call.line) + fn + "(\"" + name +
-                               "\"): motion names are \"motion_N\", N a number");
-      }
-      std::string& slot = fn == "load_motion" ? program_.load : program_.save;
-      if (!slot.empty()) return InvalidArgument(at_line(call.line) + fn + "() may appear only once");
-      if (fn == "load_motion" && !program_.ops.empty()) {
-        return InvalidArgument(at_line(call.line) + "load_motion() must come before the first edit");
-      }
-      if (fn == "load_motion") {
-        program_.load_line = call.line;
-      } else {
-        program_.save_line = call.line;
-      }
-      slot = name;
-      return Status::Ok();
-    }
+    if (fn == "load_motion" || fn == "save_motion") return motion_statement(call);
     if (fn.rfind("do_", 0) == 0 && !program_.save.empty()) {
       return InvalidArgument(at_line(call.line) + fn + "() comes after save_motion(); save the motion last");
     }
@@ -585,58 +598,107 @@ class Parser {
     }
     Op op;
     op.line = call.line;
-    Status s;
-    if (fn == "do_rotate" || fn == "do_translate") {
-      op.kind = fn == "do_rotate" ? OpKind::kRotate : OpKind::kTranslate;
-      s = bind(call, {{"joint"}, {"direction"}, {"time", "frame", "at", "when"}, {"amount", "magnitude"}}, 3, &a);
-      if (!s.ok()) return s;
-      if (!(s = string_arg(a[0], call, "joint", &op.joint)).ok()) return s;
-      if (!(s = string_arg(a[1], call, "direction", &op.direction)).ok()) return s;
-      if (!(s = time_expr(*a[2], &op.time)).ok()) return s;
-      if (!(s = amount_arg(a[3], call, &op.amount)).ok()) return s;
-      swap_if_reversed(&op);
-    } else if (fn == "do_relative_translate") {
-      op.kind = OpKind::kRelativeTranslate;
-      s = bind(call,
-               {{"joint", "joint1", "joint_a"},
-                {"target", "joint2", "joint_b", "other_joint", "target_joint", "reference"},
-                {"direction", "relation"},
-                {"start_time", "start", "time", "frame"},
-                {"end_time", "end"},
-                {"amount", "magnitude"}},
-               4, &a);
-      if (!s.ok()) return s;
-      if (!(s = string_arg(a[0], call, "joint", &op.joint)).ok()) return s;
-      if (!(s = string_arg(a[1], call, "target", &op.target)).ok()) return s;
-      if (!(s = string_arg(a[2], call, "direction", &op.direction)).ok()) return s;
-      if (!(s = interval(a[3], a[4], &op)).ok()) return s;
-      if (!(s = amount_arg(a[5], call, &op.amount)).ok()) return s;
-    } else if (fn == "do_fix_joint") {
-      op.kind = OpKind::kFixJoint;
-      s = bind(call, {{"joint"}, {"location", "target", "to"}, {"start_time", "start", "time"}, {"end_time", "end"}}, 3,
-               &a);
-      if (!s.ok()) return s;
-      if (!(s = string_arg(a[0], call, "joint", &op.joint)).ok()) return s;
-      if (!(s = string_arg(a[1], call, "location", &op.target)).ok()) return s;
-      if (!(s = interval(a[2], a[3], &op)).ok()) return s;
-    } else if (fn == "do_change_speed") {
-      op.kind = OpKind::kChangeSpeed;
-      s = bind(call, {{"speed"}, {"start_time", "start", "time"}, {"end_time", "end"}, {"amount", "magnitude"}}, 2, &a);
-      if (!s.ok()) return s;
-      if (!(s = string_arg(a[0], call, "speed", &op.speed)).ok()) return s;
-      if (!(s = interval(a[1], a[2], &op)).ok()) return s;
-      if (!(s = amount_arg(a[3], call, &op.amount)).ok()) return s;
-    } else if (fn == "at_frame" || fn == "at_global_moment" || fn == "when_joint" || fn == "as_joint" ||
-               fn == "before_joint" || fn == "after_joint" || fn == "get_current_frame") {
-      return InvalidArgument(at_line(call.line) + fn + "() on its own does nothing; pass it as the time of an MEO");
-    } else {
-      return InvalidArgument(at_line(call.line) + "'" + fn +
-                             "' is not an MEO function; the functions are load_motion, "
-                             "save_motion, do_rotate, do_translate, do_relative_translate, "
-                             "do_fix_joint and do_change_speed");
-    }
+    Status s = op_statement(call, &op);
+    if (!s.ok()) return s;
     program_.ops.push_back(std::move(op));
     return Status::Ok();
+  }
+
+  // load_motion("motion_N") first, save_motion("motion_N") last, each once.
+  Status motion_statement(const Value& call) {
+    const std::string& fn = call.text;
+    std::vector<const Value*> a;
+    Status s = bind(call, {{"name", "motion", "motion_name"}}, 1, &a);
+    if (!s.ok()) return s;
+    std::string name;
+    s = string_arg(a[0], call, "name", &name);
+    if (!s.ok()) return s;
+    if (!motion_index(name)) {
+      return InvalidArgument(at_line(call.line) + fn + "(\"" + name + "\"): motion names are \"motion_N\", N a number");
+    }
+    std::string& slot = fn == "load_motion" ? program_.load : program_.save;
+    if (!slot.empty()) return InvalidArgument(at_line(call.line) + fn + "() may appear only once");
+    if (fn == "load_motion" && !program_.ops.empty()) {
+      return InvalidArgument(at_line(call.line) + "load_motion() must come before the first edit");
+    }
+    if (fn == "load_motion") {
+      program_.load_line = call.line;
+    } else {
+      program_.save_line = call.line;
+    }
+    slot = name;
+    return Status::Ok();
+  }
+
+  // An MEO call's arguments into `op`; any other call is refused, naming the MEO functions.
+  Status op_statement(const Value& call, Op* op) {
+    const std::string& fn = call.text;
+    if (fn == "do_rotate" || fn == "do_translate") return rotate_or_translate(call, op);
+    if (fn == "do_relative_translate") return relative_translate(call, op);
+    if (fn == "do_fix_joint") return fix_joint(call, op);
+    if (fn == "do_change_speed") return change_speed(call, op);
+    if (fn == "at_frame" || fn == "at_global_moment" || fn == "when_joint" || fn == "as_joint" ||
+        fn == "before_joint" || fn == "after_joint" || fn == "get_current_frame") {
+      return InvalidArgument(at_line(call.line) + fn + "() on its own does nothing; pass it as the time of an MEO");
+    }
+    return InvalidArgument(at_line(call.line) + "'" + fn +
+                           "' is not an MEO function; the functions are load_motion, "
+                           "save_motion, do_rotate, do_translate, do_relative_translate, "
+                           "do_fix_joint and do_change_speed");
+  }
+
+  Status rotate_or_translate(const Value& call, Op* op) {
+    std::vector<const Value*> a;
+    op->kind = call.text == "do_rotate" ? OpKind::kRotate : OpKind::kTranslate;
+    Status s = bind(call, {{"joint"}, {"direction"}, {"time", "frame", "at", "when"}, {"amount", "magnitude"}}, 3, &a);
+    if (!s.ok()) return s;
+    if (!(s = string_arg(a[0], call, "joint", &op->joint)).ok()) return s;
+    if (!(s = string_arg(a[1], call, "direction", &op->direction)).ok()) return s;
+    if (!(s = time_expr(*a[2], &op->time)).ok()) return s;
+    if (!(s = amount_arg(a[3], call, &op->amount)).ok()) return s;
+    swap_if_reversed(op);
+    return Status::Ok();
+  }
+
+  Status relative_translate(const Value& call, Op* op) {
+    std::vector<const Value*> a;
+    op->kind = OpKind::kRelativeTranslate;
+    Status s = bind(call,
+                    {{"joint", "joint1", "joint_a"},
+                     {"target", "joint2", "joint_b", "other_joint", "target_joint", "reference"},
+                     {"direction", "relation"},
+                     {"start_time", "start", "time", "frame"},
+                     {"end_time", "end"},
+                     {"amount", "magnitude"}},
+                    4, &a);
+    if (!s.ok()) return s;
+    if (!(s = string_arg(a[0], call, "joint", &op->joint)).ok()) return s;
+    if (!(s = string_arg(a[1], call, "target", &op->target)).ok()) return s;
+    if (!(s = string_arg(a[2], call, "direction", &op->direction)).ok()) return s;
+    if (!(s = interval(a[3], a[4], op)).ok()) return s;
+    return amount_arg(a[5], call, &op->amount);
+  }
+
+  Status fix_joint(const Value& call, Op* op) {
+    std::vector<const Value*> a;
+    op->kind = OpKind::kFixJoint;
+    Status s = bind(
+        call, {{"joint"}, {"location", "target", "to"}, {"start_time", "start", "time"}, {"end_time", "end"}}, 3, &a);
+    if (!s.ok()) return s;
+    if (!(s = string_arg(a[0], call, "joint", &op->joint)).ok()) return s;
+    if (!(s = string_arg(a[1], call, "location", &op->target)).ok()) return s;
+    return interval(a[2], a[3], op);
+  }
+
+  Status change_speed(const Value& call, Op* op) {
+    std::vector<const Value*> a;
+    op->kind = OpKind::kChangeSpeed;
+    Status s =
+        bind(call, {{"speed"}, {"start_time", "start", "time"}, {"end_time", "end"}, {"amount", "magnitude"}}, 2, &a);
+    if (!s.ok()) return s;
+    if (!(s = string_arg(a[0], call, "speed", &op->speed)).ok()) return s;
+    if (!(s = interval(a[1], a[2], op)).ok()) return s;
+    return amount_arg(a[3], call, &op->amount);
   }
 
   Status interval(const Value* start, const Value* end, Op* op) {

@@ -110,6 +110,90 @@ Status check_time(const TimeExpr& t, const Op& op, const char* role) {
   }
 }
 
+// The joint an op edits: one it can edit, named with the ones it can.
+Status check_joint(const Op& op, const std::string& where) {
+  const auto& editable = editable_joints(op.kind);
+  if (contains(editable, op.joint)) return Status::Ok();
+  const bool known = contains(joint_names(), op.joint);
+  std::string what = known ? op.joint + " cannot be " +
+                                 (op.kind == OpKind::kRotate     ? std::string("rotated")
+                                  : op.kind == OpKind::kFixJoint ? std::string("fixed")
+                                                                 : std::string("translated"))
+                           : quoted(op.joint) + " is not a joint";
+  return InvalidArgument(where + what + "; joints that " +
+                         (op.kind == OpKind::kRotate     ? "rotate"
+                          : op.kind == OpKind::kFixJoint ? "can be fixed"
+                                                         : "translate") +
+                         " are: " + join_words(editable));
+}
+
+// The target of relative_translate or the location of fix_joint, with the joint and direction.
+Status check_target(const Op& op, const std::string& where) {
+  const auto targets = targets_for(op.kind);
+  if (!contains(targets, op.target)) {
+    return InvalidArgument(where + quoted(op.target) + " is not a " +
+                           (op.kind == OpKind::kFixJoint ? "location" : "target") + "; use " + join_words(targets));
+  }
+  if (op.target == op.joint) {
+    return InvalidArgument(
+        where + op.joint + " cannot be placed relative to itself" +
+        (op.kind == OpKind::kFixJoint ? std::string("; to pin it where it is, use \"in_place\"") : ""));
+  }
+  if (op.target == "ground" && op.kind == OpKind::kRelativeTranslate &&
+      !(op.direction == "above" || op.direction == "contact" || op.direction == "towards" || op.direction == "away")) {
+    return InvalidArgument(where + "\"" + op.direction +
+                           "\" the ground is not defined; with \"ground\" use above, contact, towards or away");
+  }
+  if (op.target == "ground" && op.joint == "waist") {
+    return InvalidArgument(where + "the waist cannot be " +
+                           (op.kind == OpKind::kFixJoint ? "fixed to" : "moved relative to") +
+                           " the ground; translate it down, or fix it in_place");
+  }
+  if (op.joint == "waist" && op.kind == OpKind::kFixJoint && op.target != "in_place") {
+    return InvalidArgument(where + "the waist can only be fixed \"in_place\"");
+  }
+  return Status::Ok();
+}
+
+// An op's words: its amount, then its speed, or its joint, direction and target.
+Status check_words(const Op& op, const std::string& where) {
+  if (!contains(amounts(), op.amount)) {
+    return InvalidArgument(where + "amount " + quoted(op.amount) + " is not one of " + join_words(amounts()));
+  }
+  if (op.kind == OpKind::kChangeSpeed) {
+    if (!contains(speeds(), op.speed)) {
+      return InvalidArgument(where + quoted(op.speed) + " is not a speed; use " + join_words(speeds()));
+    }
+    return Status::Ok();
+  }
+  if (Status s = check_joint(op, where); !s.ok()) return s;
+  if (op.kind != OpKind::kFixJoint) {
+    const auto dirs = directions_for(op.kind, op.joint);
+    if (!contains(dirs, op.direction)) {
+      return InvalidArgument(where + quoted(op.direction) + " is not a direction for " + op.joint + " in " +
+                             op_name(op.kind) + "; use " + join_words(dirs));
+    }
+  }
+  if (op.kind == OpKind::kRelativeTranslate || op.kind == OpKind::kFixJoint) return check_target(op, where);
+  return Status::Ok();
+}
+
+// An op's start (or only) time and its end time.
+Status check_times(const Op& op, const std::string& where) {
+  const char* start_role = is_interval_op(op.kind) ? "start" : "time";
+  Status s = check_time(op.time, op, start_role);
+  if (!s.ok()) return s;
+  if (op.end) {
+    s = check_time(*op.end, op, "end");
+    if (!s.ok()) return s;
+    if (op.time.fn == TimeFn::kGlobalMoment && op.time.moment == "entire_motion") {
+      return InvalidArgument(where + "an end time is given but the start is \"entire_motion\"; drop the end time");
+    }
+  }
+  if (!is_interval_op(op.kind) && op.end) return InvalidArgument(where + "takes one time, not a start and an end");
+  return Status::Ok();
+}
+
 }  // namespace
 
 void normalize_program(Program* p) {
@@ -142,74 +226,8 @@ Status validate_program(const Program& p) {
     return InvalidArgument("the program has " + std::to_string(p.ops.size()) + " edits; the limit is 64");
   for (const Op& op : p.ops) {
     const std::string where = at_line(op.line) + op_name(op.kind) + "(): ";
-    if (!contains(amounts(), op.amount)) {
-      return InvalidArgument(where + "amount " + quoted(op.amount) + " is not one of " + join_words(amounts()));
-    }
-    if (op.kind == OpKind::kChangeSpeed) {
-      if (!contains(speeds(), op.speed)) {
-        return InvalidArgument(where + quoted(op.speed) + " is not a speed; use " + join_words(speeds()));
-      }
-    } else {
-      const auto& editable = editable_joints(op.kind);
-      if (!contains(editable, op.joint)) {
-        const bool known = contains(joint_names(), op.joint);
-        std::string what = known ? op.joint + " cannot be " +
-                                       (op.kind == OpKind::kRotate     ? std::string("rotated")
-                                        : op.kind == OpKind::kFixJoint ? std::string("fixed")
-                                                                       : std::string("translated"))
-                                 : quoted(op.joint) + " is not a joint";
-        return InvalidArgument(where + what + "; joints that " +
-                               (op.kind == OpKind::kRotate     ? "rotate"
-                                : op.kind == OpKind::kFixJoint ? "can be fixed"
-                                                               : "translate") +
-                               " are: " + join_words(editable));
-      }
-      if (op.kind != OpKind::kFixJoint) {
-        const auto dirs = directions_for(op.kind, op.joint);
-        if (!contains(dirs, op.direction)) {
-          return InvalidArgument(where + quoted(op.direction) + " is not a direction for " + op.joint + " in " +
-                                 op_name(op.kind) + "; use " + join_words(dirs));
-        }
-      }
-      if (op.kind == OpKind::kRelativeTranslate || op.kind == OpKind::kFixJoint) {
-        const auto targets = targets_for(op.kind);
-        if (!contains(targets, op.target)) {
-          return InvalidArgument(where + quoted(op.target) + " is not a " +
-                                 (op.kind == OpKind::kFixJoint ? "location" : "target") + "; use " +
-                                 join_words(targets));
-        }
-        if (op.target == op.joint) {
-          return InvalidArgument(
-              where + op.joint + " cannot be placed relative to itself" +
-              (op.kind == OpKind::kFixJoint ? std::string("; to pin it where it is, use \"in_place\"") : ""));
-        }
-        if (op.target == "ground" && op.kind == OpKind::kRelativeTranslate &&
-            !(op.direction == "above" || op.direction == "contact" || op.direction == "towards" ||
-              op.direction == "away")) {
-          return InvalidArgument(where + "\"" + op.direction +
-                                 "\" the ground is not defined; with \"ground\" use above, contact, towards or away");
-        }
-        if (op.target == "ground" && op.joint == "waist") {
-          return InvalidArgument(where + "the waist cannot be " +
-                                 (op.kind == OpKind::kFixJoint ? "fixed to" : "moved relative to") +
-                                 " the ground; translate it down, or fix it in_place");
-        }
-        if (op.joint == "waist" && op.kind == OpKind::kFixJoint && op.target != "in_place") {
-          return InvalidArgument(where + "the waist can only be fixed \"in_place\"");
-        }
-      }
-    }
-    const char* start_role = is_interval_op(op.kind) ? "start" : "time";
-    Status s = check_time(op.time, op, start_role);
-    if (!s.ok()) return s;
-    if (op.end) {
-      s = check_time(*op.end, op, "end");
-      if (!s.ok()) return s;
-      if (op.time.fn == TimeFn::kGlobalMoment && op.time.moment == "entire_motion") {
-        return InvalidArgument(where + "an end time is given but the start is \"entire_motion\"; drop the end time");
-      }
-    }
-    if (!is_interval_op(op.kind) && op.end) return InvalidArgument(where + "takes one time, not a start and an end");
+    if (Status s = check_words(op, where); !s.ok()) return s;
+    if (Status s = check_times(op, where); !s.ok()) return s;
   }
   return Status::Ok();
 }
