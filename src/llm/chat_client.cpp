@@ -253,19 +253,33 @@ Expected<std::string> ChatClient::complete(const std::vector<ChatMessage>& messa
   return r->content;
 }
 
-Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& messages,
-                                               const std::string& response_format_json, const std::string& grammar) {
-  attempts_ = 0;
-  failure_ = {};
-  if (Status s = check_endpoint(options_); !s.ok()) return s;
-  const std::string url = completions_url(options_.base_url);
-  // Error messages name the URL without its query (Azure's may hold more than the version).
-  const std::string shown = url.substr(0, url.find('?'));
+namespace {
+
+// MEO_LLM_EXTRA's fields over the request's (never its messages).
+Status add_extra_fields(const std::string& extra_fields_json, nlohmann::ordered_json* req) {
+  nlohmann::ordered_json extra;
+  try {
+    extra = nlohmann::ordered_json::parse(extra_fields_json);
+  } catch (const nlohmann::json::exception& e) {
+    return InvalidArgument(std::string("LLM: the extra request fields (MEO_LLM_EXTRA) are not JSON (") + e.what() +
+                           ")");
+  }
+  if (!extra.is_object()) return InvalidArgument("LLM: the extra request fields (MEO_LLM_EXTRA) must be a JSON object");
+  for (auto it = extra.begin(); it != extra.end(); ++it) {
+    if (it.key() == "messages") return InvalidArgument("LLM: the extra request fields may not replace \"messages\"");
+    (*req)[it.key()] = it.value();
+  }
+  return Status::Ok();
+}
+
+// The request body: model, messages, the sampling options set, the response format or grammar.
+Expected<std::string> request_payload(const ChatOptions& options, const std::vector<ChatMessage>& messages,
+                                      const std::string& response_format_json, const std::string& grammar) {
   // Ordered: the schema's property order ("reasoning" first) is the order a constrained model writes in.
-  nlohmann::ordered_json req = {{"model", options_.model}, {"messages", nlohmann::ordered_json::array()}};
-  if (options_.temperature) req["temperature"] = *options_.temperature;
-  if (options_.max_tokens > 0) req["max_tokens"] = options_.max_tokens;
-  if (options_.seed) req["seed"] = *options_.seed;
+  nlohmann::ordered_json req = {{"model", options.model}, {"messages", nlohmann::ordered_json::array()}};
+  if (options.temperature) req["temperature"] = *options.temperature;
+  if (options.max_tokens > 0) req["max_tokens"] = options.max_tokens;
+  if (options.seed) req["seed"] = *options.seed;
   for (const ChatMessage& m : messages) req["messages"].push_back({{"role", m.role}, {"content", m.content}});
   if (!response_format_json.empty()) {
     try {
@@ -275,23 +289,90 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
     }
   }
   if (!grammar.empty()) req["grammar"] = grammar;
-  if (!options_.extra_fields_json.empty()) {
-    nlohmann::ordered_json extra;
-    try {
-      extra = nlohmann::ordered_json::parse(options_.extra_fields_json);
-    } catch (const nlohmann::json::exception& e) {
-      return InvalidArgument(std::string("LLM: the extra request fields (MEO_LLM_EXTRA) are not JSON (") + e.what() +
-                             ")");
-    }
-    if (!extra.is_object())
-      return InvalidArgument("LLM: the extra request fields (MEO_LLM_EXTRA) must be a JSON object");
-    for (auto it = extra.begin(); it != extra.end(); ++it) {
-      if (it.key() == "messages") return InvalidArgument("LLM: the extra request fields may not replace \"messages\"");
-      req[it.key()] = it.value();
-    }
+  if (!options.extra_fields_json.empty()) {
+    if (Status s = add_extra_fields(options.extra_fields_json, &req); !s.ok()) return s;
   }
   // Invalid UTF-8 anywhere in the request (a note, a reading) is replaced, not thrown.
-  const std::string payload = req.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return req.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// One POST of the payload: the reply's body in `t`, curl's result and the HTTP status.
+Status post(const std::string& url, const std::string& auth, const std::string& payload, double timeout, Transfer* t,
+            CURLcode* rc, long* status) {
+  CURL* curl = curl_easy_init();
+  if (!curl) return IoError("LLM: cannot start a curl session");
+  curl_slist* headers = nullptr;
+  headers = curl_slist_append(headers, "Content-Type: application/json");
+  if (!auth.empty()) headers = curl_slist_append(headers, auth.c_str());
+  set_request(curl, url, headers, payload, t, timeout);
+  *rc = curl_easy_perform(curl);
+  *status = 0;
+  curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, status);
+  curl_slist_free_all(headers);
+  curl_easy_cleanup(curl);
+  return Status::Ok();
+}
+
+// An HTTP 200 reply: its first choice's text, finish reason and tool calls.
+Expected<ChatReply> read_completion(const std::string& body, const std::string& shown) {
+  try {
+    const auto j = nlohmann::json::parse(body);
+    const auto& choice = j.at("choices").at(0);
+    const auto& message = choice.at("message");
+    ChatReply out;
+    if (auto c = message.find("content"); c != message.end() && c->is_string()) {
+      out.has_content = true;
+      out.content = c->get<std::string>();
+    }
+    if (auto f = choice.find("finish_reason"); f != choice.end() && f->is_string()) out.finish_reason = *f;
+    if (auto tc = message.find("tool_calls"); tc != message.end() && tc->is_array() && !tc->empty()) {
+      out.tool_calls = static_cast<int>(tc->size());
+      const auto& fn = (*tc)[0].value("function", nlohmann::json::object());
+      out.tool_call_text =
+          fn.value("name", std::string("?")) + "(" +
+          (fn.contains("arguments") && fn["arguments"].is_string() ? fn["arguments"].get<std::string>().substr(0, 200)
+                                                                   : std::string()) +
+          ")";
+    }
+    return out;
+  } catch (const nlohmann::json::exception& e) {
+    return ParseError("LLM: the reply from " + shown + " is not a chat completion (" + std::string(e.what()) + ")");
+  }
+}
+
+// The error message of a refusing reply (OpenAI's error.message), else the body's start.
+std::string error_detail(const std::string& body) {
+  std::string detail;
+  try {
+    detail = nlohmann::json::parse(body).at("error").at("message").get<std::string>();
+  } catch (const std::exception&) {
+    detail = body.substr(0, 200);
+  }
+  return detail;
+}
+
+// Sleeps `wait` seconds in small steps, so cancellation stays responsive.
+Status sleep_unless_cancelled(double wait, const std::function<bool()>& cancelled) {
+  const auto until = Clock::now() + std::chrono::duration<double>(wait);
+  while (Clock::now() < until) {
+    if (cancelled && cancelled()) return Cancelled("LLM: cancelled");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& messages,
+                                               const std::string& response_format_json, const std::string& grammar) {
+  attempts_ = 0;
+  failure_ = {};
+  if (Status s = check_endpoint(options_); !s.ok()) return s;
+  const std::string url = completions_url(options_.base_url);
+  // Error messages name the URL without its query (Azure's may hold more than the version).
+  const std::string shown = url.substr(0, url.find('?'));
+  auto payload = request_payload(options_, messages, response_format_json, grammar);
+  if (!payload.ok()) return payload.status();
   const std::string auth = auth_header_line(options_);
 
   const auto start = Clock::now();
@@ -303,21 +384,15 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
   while (attempts_ < options_.max_attempts) {
     if (left() <= 0) break;
     ++attempts_;
-    CURL* curl = curl_easy_init();
-    if (!curl) return IoError("LLM: cannot start a curl session");
     Transfer t;
     t.limit = options_.max_reply_bytes;
     t.cancelled = &options_.cancelled;
-    curl_slist* headers = nullptr;
-    headers = curl_slist_append(headers, "Content-Type: application/json");
-    if (!auth.empty()) headers = curl_slist_append(headers, auth.c_str());
-    const double timeout = std::min(options_.request_timeout_seconds, left());
-    set_request(curl, url, headers, payload, &t, timeout);
-    const CURLcode rc = curl_easy_perform(curl);
+    CURLcode rc = CURLE_OK;
     long status = 0;
-    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
-    curl_slist_free_all(headers);
-    curl_easy_cleanup(curl);
+    if (Status s = post(url, auth, *payload, std::min(options_.request_timeout_seconds, left()), &t, &rc, &status);
+        !s.ok()) {
+      return s;
+    }
 
     if (rc == CURLE_ABORTED_BY_CALLBACK) return Cancelled("LLM: cancelled");
     if (t.too_large) {
@@ -343,39 +418,12 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
       failure_.http_status = status;
       retry = true;
     } else if (status != 200) {
-      std::string detail;
-      try {
-        detail = nlohmann::json::parse(t.body).at("error").at("message").get<std::string>();
-      } catch (const std::exception&) {
-        detail = t.body.substr(0, 200);
-      }
+      const std::string detail = error_detail(t.body);
       failure_ = {status, detail};
       return IoError("LLM: " + shown + " answered HTTP " + std::to_string(status) +
                      (detail.empty() ? "" : ": " + detail));
     } else {
-      try {
-        const auto j = nlohmann::json::parse(t.body);
-        const auto& choice = j.at("choices").at(0);
-        const auto& message = choice.at("message");
-        ChatReply out;
-        if (auto c = message.find("content"); c != message.end() && c->is_string()) {
-          out.has_content = true;
-          out.content = c->get<std::string>();
-        }
-        if (auto f = choice.find("finish_reason"); f != choice.end() && f->is_string()) out.finish_reason = *f;
-        if (auto tc = message.find("tool_calls"); tc != message.end() && tc->is_array() && !tc->empty()) {
-          out.tool_calls = static_cast<int>(tc->size());
-          const auto& fn = (*tc)[0].value("function", nlohmann::json::object());
-          out.tool_call_text = fn.value("name", std::string("?")) + "(" +
-                               (fn.contains("arguments") && fn["arguments"].is_string()
-                                    ? fn["arguments"].get<std::string>().substr(0, 200)
-                                    : std::string()) +
-                               ")";
-        }
-        return out;
-      } catch (const nlohmann::json::exception& e) {
-        return ParseError("LLM: the reply from " + shown + " is not a chat completion (" + std::string(e.what()) + ")");
-      }
+      return read_completion(t.body, shown);
     }
     if (!retry) break;
     double wait = t.retry_after >= 0 ? static_cast<double>(t.retry_after) : backoff;
@@ -383,12 +431,7 @@ Expected<ChatReply> ChatClient::complete_reply(const std::vector<ChatMessage>& m
     backoff *= 2;
     if (wait >= left()) break;
     log(LogLevel::kInfo, "LLM: " + last_error + "; retrying in " + std::to_string(wait).substr(0, 4) + " s");
-    // Sleep in small steps so cancellation stays responsive.
-    const auto until = Clock::now() + std::chrono::duration<double>(wait);
-    while (Clock::now() < until) {
-      if (options_.cancelled && options_.cancelled()) return Cancelled("LLM: cancelled");
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
+    if (Status s = sleep_unless_cancelled(wait, options_.cancelled); !s.ok()) return s;
   }
   const double took = options_.deadline_seconds - left();
   char seconds[32];
