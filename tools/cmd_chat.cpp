@@ -83,6 +83,147 @@ void render(const Session& s, const std::string& path, int index) {
   }
 }
 
+// :program [N]: the program that made motion N (default the latest).
+void show_program(std::istringstream& in, const Session& s) {
+  int index = 0;
+  if (!index_arg(in, s, &index)) return;
+  std::printf("%s", index == 0 ? "motion_0 is the source\n" : s.entry(index).program.c_str());
+  if (index > 0 && s.entry(index).program.empty()) std::printf("a copy of motion_%d\n", s.entry(index).loaded_from);
+}
+
+// :save FILE [N] and :render FILE [N].
+void save_or_render(const std::string& cmd, std::istringstream& in, Session& s) {
+  std::string path;
+  if (!(in >> path)) {
+    std::printf("usage: :%s FILE [N]\n", cmd.c_str());
+    return;
+  }
+  int index = 0;
+  if (!index_arg(in, s, &index)) return;
+  if (cmd == "render") {
+    render(s, path, index);
+  } else if (write_motion(s, index, path, false)) {
+    std::printf("wrote %s (motion_%d)\n", path.c_str(), index);
+  }
+}
+
+// :strip FILE: every motion of the session that still has its frames, one row each.
+void strip(std::istringstream& in, const Session& s, const std::string& in_path) {
+  std::string path;
+  if (!(in >> path)) {
+    std::printf("usage: :strip FILE\n");
+    return;
+  }
+  std::vector<const Motion*> ms;
+  std::vector<std::string> labels;
+  for (int i = 0; i < s.motion_count(); ++i) {
+    if (s.dropped(i)) continue;  // no frames left to draw (the memory budget)
+    ms.push_back(&s.motion(i));
+    labels.push_back("motion_" + std::to_string(i) + ": " +
+                     (i == 0 ? std::string("the source") : "\"" + s.entry(i).instruction + "\""));
+  }
+  const std::string title =
+      in_path.substr(in_path.find_last_of('/') == std::string::npos ? 0 : in_path.find_last_of('/') + 1) +
+      ": the session, one row per motion (grey: motion_0)";
+  const Status st = render::write_session_strip_png(ms, labels, title, 8, 150, path);
+  std::printf("%s\n", st.ok() ? ("wrote " + path).c_str() : st.message().c_str());
+}
+
+// :playhead F: a frame of the latest motion.
+void set_playhead(std::istringstream& in, Session& s) {
+  std::string word;
+  long long f = -1;
+  const int last = s.motion(s.motion_count() - 1).frame_count() - 1;
+  if (!(in >> word) || !parse_int(word, 0, last, &f)) {
+    std::printf("usage: :playhead FRAME (a frame from 0 to %d%s)\n", last,
+                word.empty() ? "" : (", not '" + word + "'").c_str());
+    return;
+  }
+  s.set_playhead(static_cast<int>(f));
+  std::printf("playhead at frame %lld\n", f);
+}
+
+// :context TEXT (the rest of the line, leading spaces dropped).
+void set_context(std::istringstream& in, std::string* context) {
+  std::getline(in, *context);
+  *context = context->substr(context->find_first_not_of(' ') == std::string::npos ? context->size()
+                                                                                  : context->find_first_not_of(' '));
+  std::printf("context: %s\n", context->empty() ? "(none)" : context->c_str());
+}
+
+// :run PROGRAM_FILE
+void run_file(std::istringstream& in, Session& s) {
+  std::string path;
+  in >> path;
+  if (path.empty()) {
+    std::printf("usage: :run PROGRAM_FILE\n");
+    return;
+  }
+  auto text = read_program(path);
+  if (!text) {
+    std::printf("%s\n", text.status().message().c_str());
+    return;
+  }
+  auto r = s.run(*text, ":run " + path);
+  if (r.ok()) {
+    print_summary(*r);
+  } else {
+    std::printf("%s\n", r.status().message().c_str());
+  }
+}
+
+// One ':' command line (without its ':'); false for :quit.
+bool command(const std::string& text, Session& s, const std::string& in_path, std::string* context) {
+  std::istringstream in(text);
+  std::string cmd;
+  in >> cmd;
+  if (cmd == "quit" || cmd == "q" || cmd == "exit") return false;
+  if (cmd == "help") {
+    help();
+  } else if (cmd == "history") {
+    history(s);
+  } else if (cmd == "program") {
+    show_program(in, s);
+  } else if (cmd == "undo") {
+    // Each :undo steps one edit further back (Session::undo_target).
+    auto r = s.undo();
+    std::printf("%s\n", r.ok() ? (r->save + " = " + r->load).c_str() : r.status().message().c_str());
+  } else if (cmd == "save" || cmd == "render") {
+    save_or_render(cmd, in, s);
+  } else if (cmd == "strip") {
+    strip(in, s, in_path);
+  } else if (cmd == "playhead") {
+    set_playhead(in, s);
+  } else if (cmd == "context") {
+    set_context(in, context);
+  } else if (cmd == "run") {
+    run_file(in, s);
+  } else {
+    std::printf("unknown command ':%s'\n", cmd.c_str());
+    help();
+  }
+  return true;
+}
+
+// An instruction: translated and run, its program (unless quiet) and summary printed.
+void instruction(const std::string& line, Session& s, Translator& translator, const std::string& context, bool quiet) {
+  auto r = s.edit(line, translator, context);
+  if (!r.ok()) {
+    std::printf("%s\n", edit_failure_text(r.status()).c_str());
+    return;
+  }
+  const SessionEntry& e = s.entry(s.motion_count() - 1);
+  if (e.program.empty()) {
+    std::printf("%s: %s\n", r->save.c_str(), e.reading.c_str());
+    return;
+  }
+  if (!quiet) {
+    if (!e.reading.empty()) std::printf("(%s)\n", e.reading.c_str());
+    std::printf("%s", e.program.c_str());
+  }
+  print_summary(*r);
+}
+
 }  // namespace
 
 int cmd_chat(int argc, char** argv) {
@@ -110,111 +251,10 @@ int cmd_chat(int argc, char** argv) {
     if (first == std::string::npos) continue;
     line = line.substr(first);
     if (line[0] == ':') {
-      std::istringstream in(line.substr(1));
-      std::string cmd;
-      in >> cmd;
-      int index = 0;
-      if (cmd == "quit" || cmd == "q" || cmd == "exit") break;
-      if (cmd == "help") {
-        help();
-      } else if (cmd == "history") {
-        history(*session);
-      } else if (cmd == "program") {
-        if (!index_arg(in, *session, &index)) continue;
-        std::printf("%s", index == 0 ? "motion_0 is the source\n" : session->entry(index).program.c_str());
-        if (index > 0 && session->entry(index).program.empty())
-          std::printf("a copy of motion_%d\n", session->entry(index).loaded_from);
-      } else if (cmd == "undo") {
-        // Each :undo steps one edit further back (Session::undo_target).
-        auto r = session->undo();
-        std::printf("%s\n", r.ok() ? (r->save + " = " + r->load).c_str() : r.status().message().c_str());
-      } else if (cmd == "save" || cmd == "render") {
-        std::string path;
-        if (!(in >> path)) {
-          std::printf("usage: :%s FILE [N]\n", cmd.c_str());
-          continue;
-        }
-        if (!index_arg(in, *session, &index)) continue;
-        if (cmd == "render") {
-          render(*session, path, index);
-        } else if (write_motion(*session, index, path, false)) {
-          std::printf("wrote %s (motion_%d)\n", path.c_str(), index);
-        }
-      } else if (cmd == "strip") {
-        std::string path;
-        if (!(in >> path)) {
-          std::printf("usage: :strip FILE\n");
-          continue;
-        }
-        std::vector<const Motion*> ms;
-        std::vector<std::string> labels;
-        for (int i = 0; i < session->motion_count(); ++i) {
-          if (session->dropped(i)) continue;  // no frames left to draw (the memory budget)
-          ms.push_back(&session->motion(i));
-          labels.push_back("motion_" + std::to_string(i) + ": " +
-                           (i == 0 ? std::string("the source") : "\"" + session->entry(i).instruction + "\""));
-        }
-        const std::string& in_path = args.positional[0];
-        const std::string title =
-            in_path.substr(in_path.find_last_of('/') == std::string::npos ? 0 : in_path.find_last_of('/') + 1) +
-            ": the session, one row per motion (grey: motion_0)";
-        const Status st = render::write_session_strip_png(ms, labels, title, 8, 150, path);
-        std::printf("%s\n", st.ok() ? ("wrote " + path).c_str() : st.message().c_str());
-      } else if (cmd == "playhead") {
-        std::string word;
-        long long f = -1;
-        const int last = session->motion(session->motion_count() - 1).frame_count() - 1;
-        if (!(in >> word) || !parse_int(word, 0, last, &f)) {
-          std::printf("usage: :playhead FRAME (a frame from 0 to %d%s)\n", last,
-                      word.empty() ? "" : (", not '" + word + "'").c_str());
-          continue;
-        }
-        session->set_playhead(static_cast<int>(f));
-        std::printf("playhead at frame %lld\n", f);
-      } else if (cmd == "context") {
-        std::getline(in, context);
-        context = context.substr(context.find_first_not_of(' ') == std::string::npos ? context.size()
-                                                                                     : context.find_first_not_of(' '));
-        std::printf("context: %s\n", context.empty() ? "(none)" : context.c_str());
-      } else if (cmd == "run") {
-        std::string path;
-        in >> path;
-        if (path.empty()) {
-          std::printf("usage: :run PROGRAM_FILE\n");
-          continue;
-        }
-        auto text = read_program(path);
-        if (!text) {
-          std::printf("%s\n", text.status().message().c_str());
-          continue;
-        }
-        auto r = session->run(*text, ":run " + path);
-        if (r.ok()) {
-          print_summary(*r);
-        } else {
-          std::printf("%s\n", r.status().message().c_str());
-        }
-      } else {
-        std::printf("unknown command ':%s'\n", cmd.c_str());
-        help();
-      }
+      if (!command(line.substr(1), *session, args.positional[0], &context)) break;
       continue;
     }
-    auto r = session->edit(line, *translator, context);
-    if (!r.ok()) {
-      std::printf("%s\n", edit_failure_text(r.status()).c_str());
-      continue;
-    }
-    const SessionEntry& e = session->entry(session->motion_count() - 1);
-    if (e.program.empty()) {
-      std::printf("%s: %s\n", r->save.c_str(), e.reading.c_str());
-      continue;
-    }
-    if (!args.has("quiet")) {
-      if (!e.reading.empty()) std::printf("(%s)\n", e.reading.c_str());
-      std::printf("%s", e.program.c_str());
-    }
-    print_summary(*r);
+    instruction(line, *session, *translator, context, args.has("quiet"));
   }
   std::printf("\n");
   return 0;

@@ -70,6 +70,100 @@ int cmd_view(int argc, char** argv) {
 
 namespace {
 
+// The EDITED files, read and retargeted into `edited` (which the views point into), one view each
+// labelled from its report when there are reports. 0, or the exit code.
+int add_edited_files(const Args& args, const std::vector<std::string>& reports,
+                     const std::vector<nlohmann::json>& report_json, std::vector<Motion>* edited,
+                     std::vector<view::ViewMotion>* motions) {
+  MotionReadOptions ro;
+  if (!read_options(args, &ro)) return 2;
+  edited->reserve(args.positional.size() - 1);
+  for (size_t i = 1; i < args.positional.size(); ++i) {
+    Motion m;
+    if (!load_motion(args.positional[i], ro, &m)) return 1;
+    if (!trim_option(args, &m)) return 1;
+    Retargeted r;
+    if (!retarget(m, args, &r)) return 1;
+    edited->push_back(std::move(r.motion));
+  }
+  for (size_t i = 0; i < edited->size(); ++i) {
+    view::ViewMotion v;
+    v.name = base_name(args.positional[i + 1]);
+    v.motion = &(*edited)[i];
+    v.loaded_from = 0;
+    if (!report_json.empty()) {
+      const nlohmann::json& r = report_json[i];
+      v.label = r.value("instruction", "");
+      if (v.label.empty()) v.label = base_name(reports[i]);
+      v.report_json = r.dump();
+      v.source_times = view::time_map_from_report(r, (*edited)[i].frame_count(), (*edited)[i].fps());
+    } else {
+      v.label = "edit " + std::to_string(i + 1);
+    }
+    motions->push_back(std::move(v));
+  }
+  return 0;
+}
+
+// --report alone: each report's program run again on SRC (its load must be motion_0), one view per
+// resulting motion of the session. 0, or the exit code.
+int add_rerun_reports(const std::vector<std::string>& reports, const std::vector<nlohmann::json>& report_json,
+                      Session* session, std::vector<view::ViewMotion>* motions) {
+  for (size_t i = 0; i < report_json.size(); ++i) {
+    auto program = program::parse_any(report_json[i].value("program", ""));
+    if (!program.ok()) {
+      std::fprintf(stderr, "meo: %s: its program: %s\n", reports[i].c_str(), program.status().message().c_str());
+      return 1;
+    }
+    if (program->load != "motion_0") {
+      std::fprintf(stderr,
+                   "meo: %s: its program loads %s; with --report alone each must load motion_0 (give the "
+                   "edited BVH files too)\n",
+                   reports[i].c_str(), program->load.c_str());
+      return 1;
+    }
+    program->save = session->next_name();
+    const std::string instruction = report_json[i].value("instruction", "");
+    auto r = session->run(*program, instruction);
+    if (!r.ok()) {
+      std::fprintf(stderr, "meo: %s: %s\n", reports[i].c_str(), r.status().message().c_str());
+      return 1;
+    }
+  }
+  for (int i = 1; i < session->motion_count(); ++i) {
+    const SessionEntry& e = session->entry(i);
+    view::ViewMotion v;
+    v.name = "motion_" + std::to_string(i);
+    v.label = e.instruction.empty() ? base_name(reports[static_cast<size_t>(i - 1)]) : e.instruction;
+    v.motion = &e.motion;  // the session is not changed from here on, so the entry stays put
+    v.source_times = e.source_times;
+    v.loaded_from = 0;
+    if (e.report) v.report_json = report_to_json(*e.report, -1);
+    motions->push_back(std::move(v));
+  }
+  return 0;
+}
+
+// The page of the motions, written to --output.
+int write_page(const Args& args, const std::vector<view::ViewMotion>& motions) {
+  nlohmann::json data = {{"format", "meo-view"}, {"version", 1}, {"skeleton", view::skeleton_json()}};
+  data["title"] = args.get("title", base_name(args.positional[0]));
+  data["motions"] = nlohmann::json::array();
+  for (const view::ViewMotion& m : motions) data["motions"].push_back(view::motion_json(m));
+  auto page = view::make_page(data["title"].get<std::string>() + " - meo view", "view", data);
+  if (!page.ok()) {
+    std::fprintf(stderr, "meo: %s\n", page.status().message().c_str());
+    return 1;
+  }
+  const Status s = write_file_atomic(args.get("output"), *page);
+  if (!s.ok()) {
+    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
+    return 1;
+  }
+  std::printf("wrote %s (%zu motions, %.1f MB)\n", args.get("output").c_str(), motions.size(), page->size() / 1e6);
+  return 0;
+}
+
 int view_main(int argc, char** argv) {
   Args args;
   std::vector<std::string> valued = session_options();
@@ -102,86 +196,11 @@ int view_main(int argc, char** argv) {
   src.name = base_name(args.positional[0]);
   src.label = "the source";
   motions.push_back(src);
-  if (args.positional.size() > 1) {
-    MotionReadOptions ro;
-    if (!read_options(args, &ro)) return 2;
-    edited.reserve(args.positional.size() - 1);
-    for (size_t i = 1; i < args.positional.size(); ++i) {
-      Motion m;
-      if (!load_motion(args.positional[i], ro, &m)) return 1;
-      if (!trim_option(args, &m)) return 1;
-      Retargeted r;
-      if (!retarget(m, args, &r)) return 1;
-      edited.push_back(std::move(r.motion));
-    }
-    for (size_t i = 0; i < edited.size(); ++i) {
-      view::ViewMotion v;
-      v.name = base_name(args.positional[i + 1]);
-      v.motion = &edited[i];
-      v.loaded_from = 0;
-      if (!report_json.empty()) {
-        const nlohmann::json& r = report_json[i];
-        v.label = r.value("instruction", "");
-        if (v.label.empty()) v.label = base_name(reports[i]);
-        v.report_json = r.dump();
-        v.source_times = view::time_map_from_report(r, edited[i].frame_count(), edited[i].fps());
-      } else {
-        v.label = "edit " + std::to_string(i + 1);
-      }
-      motions.push_back(std::move(v));
-    }
-  } else {
-    // --report alone: run each report's program again on SRC (its load must be motion_0).
-    for (size_t i = 0; i < report_json.size(); ++i) {
-      auto program = program::parse_any(report_json[i].value("program", ""));
-      if (!program.ok()) {
-        std::fprintf(stderr, "meo: %s: its program: %s\n", reports[i].c_str(), program.status().message().c_str());
-        return 1;
-      }
-      if (program->load != "motion_0") {
-        std::fprintf(stderr,
-                     "meo: %s: its program loads %s; with --report alone each must load motion_0 (give the "
-                     "edited BVH files too)\n",
-                     reports[i].c_str(), program->load.c_str());
-        return 1;
-      }
-      program->save = session->next_name();
-      const std::string instruction = report_json[i].value("instruction", "");
-      auto r = session->run(*program, instruction);
-      if (!r.ok()) {
-        std::fprintf(stderr, "meo: %s: %s\n", reports[i].c_str(), r.status().message().c_str());
-        return 1;
-      }
-    }
-    for (int i = 1; i < session->motion_count(); ++i) {
-      const SessionEntry& e = session->entry(i);
-      view::ViewMotion v;
-      v.name = "motion_" + std::to_string(i);
-      v.label = e.instruction.empty() ? base_name(reports[static_cast<size_t>(i - 1)]) : e.instruction;
-      v.motion = &e.motion;  // the session is not changed from here on, so the entry stays put
-      v.source_times = e.source_times;
-      v.loaded_from = 0;
-      if (e.report) v.report_json = report_to_json(*e.report, -1);
-      motions.push_back(std::move(v));
-    }
-  }
+  const int rc = args.positional.size() > 1 ? add_edited_files(args, reports, report_json, &edited, &motions)
+                                            : add_rerun_reports(reports, report_json, &*session, &motions);
+  if (rc != 0) return rc;
   motions[0].motion = &session->motion(0);
-  nlohmann::json data = {{"format", "meo-view"}, {"version", 1}, {"skeleton", view::skeleton_json()}};
-  data["title"] = args.get("title", base_name(args.positional[0]));
-  data["motions"] = nlohmann::json::array();
-  for (const view::ViewMotion& m : motions) data["motions"].push_back(view::motion_json(m));
-  auto page = view::make_page(data["title"].get<std::string>() + " - meo view", "view", data);
-  if (!page.ok()) {
-    std::fprintf(stderr, "meo: %s\n", page.status().message().c_str());
-    return 1;
-  }
-  const Status s = write_file_atomic(args.get("output"), *page);
-  if (!s.ok()) {
-    std::fprintf(stderr, "meo: %s\n", s.message().c_str());
-    return 1;
-  }
-  std::printf("wrote %s (%zu motions, %.1f MB)\n", args.get("output").c_str(), motions.size(), page->size() / 1e6);
-  return 0;
+  return write_page(args, motions);
 }
 
 }  // namespace
