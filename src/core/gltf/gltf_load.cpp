@@ -96,106 +96,135 @@ std::string trim(std::string s) {
 
 bool in_range(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
 
-Status check_indices(const tinygltf::Model& m, const std::string& name) {
-  const auto bad = [&](const std::string& what) { return ParseError(name + ": " + what); };
-  const Limits lim = limits();
-  // Nodes beyond the skeleton (meshes, cameras, helpers) are allowed, within 64 per joint allowed.
-  const std::int64_t max_nodes = lim.joints * 64 + 4096;
-  if (static_cast<std::int64_t>(m.nodes.size()) > max_nodes) {
-    return OutOfRange(name + ": " + std::to_string(m.nodes.size()) + " nodes, more than the " +
-                      std::to_string(max_nodes) + " meo reads (64 per joint of the joints limit, docs/LIMITS.md)");
-  }
+// A file whose indices do not hold: its name, then what is wrong.
+Status bad(const std::string& name, const std::string& what) { return ParseError(name + ": " + what); }
+
+// Buffer views inside their buffers; accessors on buffer views that exist.
+Status check_buffer_views(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.bufferViews.size(); ++i) {
     const auto& v = m.bufferViews[i];
     const std::string w = "buffer view " + std::to_string(i);
     if (!in_range(v.buffer, m.buffers.size()))
-      return bad(w + ": buffer " + std::to_string(v.buffer) + " does not exist");
+      return bad(name, w + ": buffer " + std::to_string(v.buffer) + " does not exist");
     const size_t size = m.buffers[static_cast<size_t>(v.buffer)].data.size();
     if (v.byteOffset > size || v.byteLength > size - v.byteOffset) {
-      return bad(w + ": bytes " + std::to_string(v.byteOffset) + " + " + std::to_string(v.byteLength) +
-                 " lie outside buffer " + std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
+      return bad(name, w + ": bytes " + std::to_string(v.byteOffset) + " + " + std::to_string(v.byteLength) +
+                           " lie outside buffer " + std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
     }
   }
   for (size_t i = 0; i < m.accessors.size(); ++i) {
     const auto& a = m.accessors[i];
     if (a.bufferView != -1 && !in_range(a.bufferView, m.bufferViews.size())) {
-      return bad("accessor " + std::to_string(i) + ": buffer view " + std::to_string(a.bufferView) + " does not exist");
+      return bad(name,
+                 "accessor " + std::to_string(i) + ": buffer view " + std::to_string(a.bufferView) + " does not exist");
     }
   }
+  return Status::Ok();
+}
+
+// Node children, skins and meshes that exist; transforms of the right lengths.
+Status check_nodes(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     const auto& n = m.nodes[i];
     const std::string w = "node " + std::to_string(i);
     for (int c : n.children)
-      if (!in_range(c, m.nodes.size())) return bad(w + ": child " + std::to_string(c) + " does not exist");
+      if (!in_range(c, m.nodes.size())) return bad(name, w + ": child " + std::to_string(c) + " does not exist");
     if (n.skin != -1 && !in_range(n.skin, m.skins.size()))
-      return bad(w + ": skin " + std::to_string(n.skin) + " does not exist");
+      return bad(name, w + ": skin " + std::to_string(n.skin) + " does not exist");
     if (n.mesh != -1 && !in_range(n.mesh, m.meshes.size()))
-      return bad(w + ": mesh " + std::to_string(n.mesh) + " does not exist");
+      return bad(name, w + ": mesh " + std::to_string(n.mesh) + " does not exist");
     if ((!n.translation.empty() && n.translation.size() != 3) || (!n.rotation.empty() && n.rotation.size() != 4) ||
         (!n.scale.empty() && n.scale.size() != 3) || (!n.matrix.empty() && n.matrix.size() != 16)) {
-      return bad(w + ": a translation, rotation, scale or matrix of the wrong length");
+      return bad(name, w + ": a translation, rotation, scale or matrix of the wrong length");
     }
   }
+  return Status::Ok();
+}
+
+// Mesh attributes, indices and materials that exist.
+Status check_meshes(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.meshes.size(); ++i) {
     for (const auto& p : m.meshes[i].primitives) {
       for (const auto& [attr, acc] : p.attributes)
         if (!in_range(acc, m.accessors.size()))
-          return bad("mesh " + std::to_string(i) + " attribute " + attr + ": accessor " + std::to_string(acc) +
-                     " does not exist");
+          return bad(name, "mesh " + std::to_string(i) + " attribute " + attr + ": accessor " + std::to_string(acc) +
+                               " does not exist");
       if (p.indices != -1 && !in_range(p.indices, m.accessors.size()))
-        return bad("mesh " + std::to_string(i) + ": index accessor " + std::to_string(p.indices) + " does not exist");
+        return bad(name,
+                   "mesh " + std::to_string(i) + ": index accessor " + std::to_string(p.indices) + " does not exist");
       if (p.material != -1 && !in_range(p.material, m.materials.size()))
-        return bad("mesh " + std::to_string(i) + ": material " + std::to_string(p.material) + " does not exist");
+        return bad(name, "mesh " + std::to_string(i) + ": material " + std::to_string(p.material) + " does not exist");
     }
   }
+  return Status::Ok();
+}
+
+// Skins with joints (within the joints limit), skeleton nodes and bind matrices that exist.
+Status check_skins(const tinygltf::Model& m, const std::string& name, const Limits& lim) {
   for (size_t i = 0; i < m.skins.size(); ++i) {
     const auto& s = m.skins[i];
     const std::string w = "skin " + std::to_string(i);
-    if (s.joints.empty()) return bad(w + " has no joints");
+    if (s.joints.empty()) return bad(name, w + " has no joints");
     if (static_cast<std::int64_t>(s.joints.size()) > lim.joints) {
       return limit_exceeded("joints", name + ": " + w + "'s joint count", static_cast<double>(s.joints.size()));
     }
     for (int j : s.joints)
-      if (!in_range(j, m.nodes.size())) return bad(w + ": joint node " + std::to_string(j) + " does not exist");
+      if (!in_range(j, m.nodes.size())) return bad(name, w + ": joint node " + std::to_string(j) + " does not exist");
     if (s.skeleton != -1 && !in_range(s.skeleton, m.nodes.size()))
-      return bad(w + ": skeleton node " + std::to_string(s.skeleton) + " does not exist");
+      return bad(name, w + ": skeleton node " + std::to_string(s.skeleton) + " does not exist");
     if (s.inverseBindMatrices != -1 && !in_range(s.inverseBindMatrices, m.accessors.size()))
-      return bad(w + ": inverse bind matrix accessor " + std::to_string(s.inverseBindMatrices) + " does not exist");
+      return bad(name,
+                 w + ": inverse bind matrix accessor " + std::to_string(s.inverseBindMatrices) + " does not exist");
   }
+  return Status::Ok();
+}
+
+// Animation samplers on accessors that exist, channels on samplers and nodes that exist.
+Status check_animations(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.animations.size(); ++i) {
     const auto& a = m.animations[i];
     const std::string w = "animation " + std::to_string(i);
     for (size_t k = 0; k < a.samplers.size(); ++k) {
       const auto& s = a.samplers[k];
       if (!in_range(s.input, m.accessors.size()) || !in_range(s.output, m.accessors.size())) {
-        return bad(w + " sampler " + std::to_string(k) + ": accessor " +
-                   std::to_string(in_range(s.input, m.accessors.size()) ? s.output : s.input) + " does not exist");
+        return bad(name, w + " sampler " + std::to_string(k) + ": accessor " +
+                             std::to_string(in_range(s.input, m.accessors.size()) ? s.output : s.input) +
+                             " does not exist");
       }
     }
     for (size_t k = 0; k < a.channels.size(); ++k) {
       const auto& c = a.channels[k];
       const std::string wc = w + " channel " + std::to_string(k);
       if (!in_range(c.sampler, a.samplers.size()))
-        return bad(wc + ": sampler " + std::to_string(c.sampler) + " does not exist");
+        return bad(name, wc + ": sampler " + std::to_string(c.sampler) + " does not exist");
       if (c.target_node != -1 && !in_range(c.target_node, m.nodes.size()))
-        return bad(wc + ": target node " + std::to_string(c.target_node) + " does not exist");
+        return bad(name, wc + ": target node " + std::to_string(c.target_node) + " does not exist");
     }
   }
+  return Status::Ok();
+}
+
+// Scene nodes that exist.
+Status check_scenes(const tinygltf::Model& m, const std::string& name) {
   for (size_t i = 0; i < m.scenes.size(); ++i)
     for (int n : m.scenes[i].nodes)
       if (!in_range(n, m.nodes.size()))
-        return bad("scene " + std::to_string(i) + ": node " + std::to_string(n) + " does not exist");
+        return bad(name, "scene " + std::to_string(i) + ": node " + std::to_string(n) + " does not exist");
+  return Status::Ok();
+}
+
+Status check_tree(const tinygltf::Model& m, const std::string& name) {
   // One parent per node, and no cycle: a node reached twice from the children lists, or a walk up
   // longer than the node count.
   std::vector<int> parent(m.nodes.size(), -1);
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     for (int c : m.nodes[i].children) {
       if (static_cast<size_t>(c) == i)
-        return bad("node " + std::to_string(i) + " is its own child (a cycle in the node graph)");
+        return bad(name, "node " + std::to_string(i) + " is its own child (a cycle in the node graph)");
       if (parent[static_cast<size_t>(c)] != -1) {
-        return bad("node " + std::to_string(c) + " has two parents (nodes " +
-                   std::to_string(parent[static_cast<size_t>(c)]) + " and " + std::to_string(i) +
-                   "): the node graph must be a tree");
+        return bad(name, "node " + std::to_string(c) + " has two parents (nodes " +
+                             std::to_string(parent[static_cast<size_t>(c)]) + " and " + std::to_string(i) +
+                             "): the node graph must be a tree");
       }
       parent[static_cast<size_t>(c)] = static_cast<int>(i);
     }
@@ -205,7 +234,7 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
     size_t n = i, steps = 0;
     while (!reaches_root[n] && parent[n] >= 0) {
       n = static_cast<size_t>(parent[n]);
-      if (++steps > m.nodes.size()) return bad("a cycle in the node graph through node " + std::to_string(i));
+      if (++steps > m.nodes.size()) return bad(name, "a cycle in the node graph through node " + std::to_string(i));
     }
     for (n = i; !reaches_root[n]; n = static_cast<size_t>(parent[n])) {
       reaches_root[n] = 1;
@@ -213,6 +242,23 @@ Status check_indices(const tinygltf::Model& m, const std::string& name) {
     }
   }
   return Status::Ok();
+}
+
+Status check_indices(const tinygltf::Model& m, const std::string& name) {
+  const Limits lim = limits();
+  // Nodes beyond the skeleton (meshes, cameras, helpers) are allowed, within 64 per joint allowed.
+  const std::int64_t max_nodes = lim.joints * 64 + 4096;
+  if (static_cast<std::int64_t>(m.nodes.size()) > max_nodes) {
+    return OutOfRange(name + ": " + std::to_string(m.nodes.size()) + " nodes, more than the " +
+                      std::to_string(max_nodes) + " meo reads (64 per joint of the joints limit, docs/LIMITS.md)");
+  }
+  if (Status s = check_buffer_views(m, name); !s.ok()) return s;
+  if (Status s = check_nodes(m, name); !s.ok()) return s;
+  if (Status s = check_meshes(m, name); !s.ok()) return s;
+  if (Status s = check_skins(m, name, lim); !s.ok()) return s;
+  if (Status s = check_animations(m, name); !s.ok()) return s;
+  if (Status s = check_scenes(m, name); !s.ok()) return s;
+  return check_tree(m, name);
 }
 
 }  // namespace

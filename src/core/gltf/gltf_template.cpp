@@ -104,20 +104,18 @@ void compact_buffers(tinygltf::Model* m) {
   }
 }
 
-}  // namespace
-
-void drop_animations(tinygltf::Model* m) {
-  std::vector<char> animated(m->accessors.size(), 0), keep_acc(m->accessors.size(), 0);
-  for (const auto& anim : m->animations) {
+// The accessors to keep once the animations are gone: those no animation sampler named, and any
+// that something else names too (it was not the animation's alone).
+std::vector<char> accessors_kept(const tinygltf::Model& m) {
+  std::vector<char> animated(m.accessors.size(), 0), keep_acc(m.accessors.size(), 0);
+  for (const auto& anim : m.animations) {
     for (const auto& s : anim.samplers) {
       keep_accessor(s.input, &animated);
       keep_accessor(s.output, &animated);
     }
   }
-  m->animations.clear();
   for (size_t a = 0; a < keep_acc.size(); ++a) keep_acc[a] = animated[a] ? 0 : 1;
-  // Anything else that names an accessor keeps it (it was not the animation's alone).
-  for (const auto& mesh : m->meshes) {
+  for (const auto& mesh : m.meshes) {
     for (const auto& p : mesh.primitives) {
       for (const auto& kv : p.attributes) keep_accessor(kv.second, &keep_acc);
       keep_accessor(p.indices, &keep_acc);
@@ -125,45 +123,50 @@ void drop_animations(tinygltf::Model* m) {
         for (const auto& kv : target) keep_accessor(kv.second, &keep_acc);
     }
   }
-  for (const auto& skin : m->skins) keep_accessor(skin.inverseBindMatrices, &keep_acc);
+  for (const auto& skin : m.skins) keep_accessor(skin.inverseBindMatrices, &keep_acc);
+  return keep_acc;
+}
 
-  std::vector<char> keep_view(m->bufferViews.size(), 0);
+// The buffer views to keep: those of kept accessors, images and Draco primitives; also a view no
+// dropped accessor named (unreferenced in the template already), or one with its own extensions
+// (EXT_meshopt_compression points at other buffers): left as the template had it.
+std::vector<char> views_kept(const tinygltf::Model& m, const std::vector<char>& keep_acc) {
+  std::vector<char> keep_view(m.bufferViews.size(), 0);
   const auto keep_v = [&](int v) {
     if (v >= 0 && static_cast<size_t>(v) < keep_view.size()) keep_view[static_cast<size_t>(v)] = 1;
   };
-  for (size_t a = 0; a < m->accessors.size(); ++a) {
+  for (size_t a = 0; a < m.accessors.size(); ++a) {
     if (!keep_acc[a]) continue;
-    const auto& acc = m->accessors[a];
+    const auto& acc = m.accessors[a];
     keep_v(acc.bufferView);
     if (acc.sparse.isSparse) {
       keep_v(acc.sparse.indices.bufferView);
       keep_v(acc.sparse.values.bufferView);
     }
   }
-  for (const auto& img : m->images) keep_v(img.bufferView);
-  for (const auto& mesh : m->meshes)
+  for (const auto& img : m.images) keep_v(img.bufferView);
+  for (const auto& mesh : m.meshes)
     for (const auto& p : mesh.primitives) keep_v(draco_view(p));
-  // A view no dropped accessor named (unreferenced in the template already), or one with its own
-  // extensions (EXT_meshopt_compression points at other buffers): left as the template had it.
-  std::vector<char> dropped_names(m->bufferViews.size(), 0);
+  std::vector<char> dropped_names(m.bufferViews.size(), 0);
   const auto dropped_view = [&](int v) {
     if (v >= 0 && static_cast<size_t>(v) < dropped_names.size()) dropped_names[static_cast<size_t>(v)] = 1;
   };
-  for (size_t a = 0; a < m->accessors.size(); ++a) {
+  for (size_t a = 0; a < m.accessors.size(); ++a) {
     if (keep_acc[a]) continue;
-    const auto& acc = m->accessors[a];
+    const auto& acc = m.accessors[a];
     dropped_view(acc.bufferView);
     if (acc.sparse.isSparse) {
       dropped_view(acc.sparse.indices.bufferView);
       dropped_view(acc.sparse.values.bufferView);
     }
   }
-  for (size_t v = 0; v < m->bufferViews.size(); ++v)
-    if (!dropped_names[v] || !m->bufferViews[v].extensions.empty()) keep_v(static_cast<int>(v));
+  for (size_t v = 0; v < m.bufferViews.size(); ++v)
+    if (!dropped_names[v] || !m.bufferViews[v].extensions.empty()) keep_v(static_cast<int>(v));
+  return keep_view;
+}
 
-  const std::vector<int> acc_to = renumber(keep_acc), view_to = renumber(keep_view);
-  erase_dropped(&m->accessors, keep_acc);
-  erase_dropped(&m->bufferViews, keep_view);
+// Every accessor and buffer view index of the model in the renumbered lists.
+void renumber_references(const std::vector<int>& acc_to, const std::vector<int>& view_to, tinygltf::Model* m) {
   for (auto& acc : m->accessors) {
     acc.bufferView = remap(acc.bufferView, view_to);
     if (acc.sparse.isSparse) {
@@ -183,9 +186,10 @@ void drop_animations(tinygltf::Model* m) {
     }
   }
   for (auto& skin : m->skins) skin.inverseBindMatrices = remap(skin.inverseBindMatrices, acc_to);
+}
 
-  compact_buffers(m);
-  // Buffers left empty (a glTF buffer needs at least one byte), except buffer 0.
+// Buffers left empty (a glTF buffer needs at least one byte), except buffer 0.
+void drop_empty_buffers(tinygltf::Model* m) {
   std::vector<char> keep_buf(m->buffers.size(), 0);
   if (!keep_buf.empty()) keep_buf[0] = 1;
   for (const auto& v : m->bufferViews)
@@ -193,6 +197,20 @@ void drop_animations(tinygltf::Model* m) {
   const std::vector<int> buf_to = renumber(keep_buf);
   erase_dropped(&m->buffers, keep_buf);
   for (auto& v : m->bufferViews) v.buffer = remap(v.buffer, buf_to);
+}
+
+}  // namespace
+
+void drop_animations(tinygltf::Model* m) {
+  const std::vector<char> keep_acc = accessors_kept(*m);
+  m->animations.clear();
+  const std::vector<char> keep_view = views_kept(*m, keep_acc);
+  const std::vector<int> acc_to = renumber(keep_acc), view_to = renumber(keep_view);
+  erase_dropped(&m->accessors, keep_acc);
+  erase_dropped(&m->bufferViews, keep_view);
+  renumber_references(acc_to, view_to, m);
+  compact_buffers(m);
+  drop_empty_buffers(m);
 }
 
 }  // namespace meo::gltf

@@ -100,93 +100,126 @@ bool relation_holds(const program::TypedOp& p, const MotionAnalysis& before, con
   return ok;
 }
 
+// A rotation: on each frame, the joint moved toward the direction's limit by its share (or the
+// joint was already within 4 degrees of it: at its limit).
+void check_rotate(const MotionAnalysis& before, const MotionAnalysis& after, const std::vector<int>& frames,
+                  OpOutcome* op, int* good, int* at_limit) {
+  const int j = op->joint;
+  const program::TypedOp& p = op->typed;
+  const bool stretch = op->last > op->first;  // a posture over the clip: a capped change (anatomy.hpp)
+  double moved_sum = 0;
+  const bool ankle = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
+  const MeasureReference ref = ankle ? measure_reference(before) : MeasureReference{};  // the loaded clip's
+  for (int f : frames) {
+    const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction, ref).distance();
+    const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction, ref).distance();
+    const double fraction = stretch ? stretch_rotation_fraction(p.amount, d0) : rotation_fraction(p.amount);
+    moved_sum += d0 - d1;
+    if (d0 < 4.0) ++*at_limit;
+    if (d0 < 4.0 || d0 - d1 >= std::max(2.0, 0.5 * fraction * d0)) ++*good;
+  }
+  op->check = fmt("moved %.1f deg toward the ", moved_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
+              program::word(p.direction) + " limit on average";
+}
+
+// A translation that cannot go further on frame f: a joint at the floor (or a leg already
+// straight) asked down, a hand or foot at full reach, or a waist asked up with the planted legs
+// straight.
+bool translate_at_limit(const MotionAnalysis& before, const MotionAnalysis& after, const OpOutcome& op, int f,
+                        const Vec3& want, double along) {
+  const int j = op.joint;
+  const program::TypedOp& p = op.typed;
+  const double s = before.body().scale;
+  // A foot already on the floor cannot go lower: it is at its limit, like a joint at its stop.
+  // A leg already straight cannot push the foot further away either.
+  const bool foot = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
+  const bool at_floor =
+      p.direction == Direction::kDown && j != canonical::kPelvis &&
+      (after.position(f, j).y() <= joint_floor(before, j) + 0.02 * s ||
+       (foot &&
+        measure_rotation(PoseEditor(after.motion(), f),
+                         j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee, Direction::kExtend)
+                .distance() < 5.0));
+  // A hand or foot at the end of its straight limb, pointing the asked way, cannot go further
+  // without moving the shoulder or hip (docs/ENGINE.md, "Reaching past the limb").
+  const bool full_reach = along >= 0 && (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
+                          at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
+  // A waist asked up while every planted leg is already straight cannot rise without leaving
+  // the floor (over a stretch of frames the engine does not jump or rise onto the toes).
+  const bool legs_straight = j == canonical::kPelvis && p.direction == Direction::kUp && op.takeoff < 0 && along >= 0 &&
+                             planted_legs_straight(before, after, f);
+  return at_floor || full_reach || legs_straight;
+}
+
+// A translation: on each frame, the joint moved at least half the asked offset the asked way (at a
+// jump's apex with both feet off the floor), or it is at its limit.
+void check_translate(const MotionAnalysis& before, const MotionAnalysis& after, const std::vector<int>& frames,
+                     OpOutcome* op, int* good, int* at_limit) {
+  const double s = before.body().scale;
+  const int j = op->joint;
+  const program::TypedOp& p = op->typed;
+  double along_sum = 0, asked_sum = 0;
+  bool feet_off = true;  // at a jump's apex both feet are off the floor
+  if (op->takeoff >= 0) {
+    for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
+      feet_off = feet_off && after.position(op->first, ankle).y() >= before.lowest(ankle) + 0.05 * s;
+    }
+  }
+  for (int f : frames) {
+    const Vec3 want = translate_offset(p.joint, p.direction, p.amount, before, f);
+    const Vec3 moved = after.position(f, j) - before.position(f, j);
+    const double along = want.norm() > 0 ? moved.dot(want.normalized()) : 0;
+    along_sum += along;
+    asked_sum += want.norm();
+    const bool limit = translate_at_limit(before, after, *op, f, want, along);
+    if (limit) ++*at_limit;
+    if ((along >= 0.5 * want.norm() && feet_off) || limit) ++*good;
+  }
+  const double count = static_cast<double>(std::max<size_t>(1, frames.size()));
+  op->check = fmt("moved %.3f m ", along_sum / count) + program::word(p.direction) +
+              fmt(" on average (%.3f m asked)", asked_sum / count);
+  if (op->takeoff >= 0) {
+    op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
+                fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +
+                (feet_off ? "both feet off the floor at the apex; " : "a foot stayed on the floor at the apex; ") +
+                op->check;
+  }
+  if (op->on_toes) op->check = "rose onto the toes; " + op->check;
+}
+
+// relative_translate and fix_joint: the relation holds on each frame (fix_joint: to the position
+// of its first frame).
+void check_relation(const MotionAnalysis& before, const MotionAnalysis& after, const std::vector<int>& frames,
+                    OpOutcome* op, int* good) {
+  const program::TypedOp& p = op->typed;
+  double worst = 0;
+  const Vec3 pin = after.position(op->first, op->joint);
+  for (int f : frames) {
+    double measure = 0;
+    if (relation_holds(p, before, after, f, pin, &measure)) ++*good;
+    worst = std::max(worst, measure);
+  }
+  if (p.kind == OpKind::kFixJoint) op->check = fmt("largest distance from the target %.3f m", worst);
+}
+
 }  // namespace
 
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
-  const double s = before.body().scale;
-  const int j = op->joint;
   // A jump is checked at its apex (docs/ENGINE.md, "Jumps from the ground").
   const auto frames = op->takeoff >= 0 ? std::vector<int>{op->first} : sample_frames(*op);
   int good = 0, at_limit = 0;
   const program::TypedOp& p = op->typed;
-  double worst = 0;
   switch (p.kind) {
-    case OpKind::kRotate: {
-      const bool stretch = op->last > op->first;  // a posture over the clip: a capped change (anatomy.hpp)
-      double moved_sum = 0;
-      const bool ankle = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
-      const MeasureReference ref = ankle ? measure_reference(before) : MeasureReference{};  // the loaded clip's
-      for (int f : frames) {
-        const double d0 = measure_rotation(PoseEditor(before.motion(), f), j, p.direction, ref).distance();
-        const double d1 = measure_rotation(PoseEditor(after.motion(), f), j, p.direction, ref).distance();
-        const double fraction = stretch ? stretch_rotation_fraction(p.amount, d0) : rotation_fraction(p.amount);
-        moved_sum += d0 - d1;
-        if (d0 < 4.0) ++at_limit;
-        if (d0 < 4.0 || d0 - d1 >= std::max(2.0, 0.5 * fraction * d0)) ++good;
-      }
-      op->check =
-          fmt("moved %.1f deg toward the ", moved_sum / static_cast<double>(std::max<size_t>(1, frames.size()))) +
-          program::word(p.direction) + " limit on average";
+    case OpKind::kRotate:
+      check_rotate(before, after, frames, op, &good, &at_limit);
       break;
-    }
-    case OpKind::kTranslate: {
-      double along_sum = 0, asked_sum = 0;
-      bool feet_off = true;  // at a jump's apex both feet are off the floor
-      if (op->takeoff >= 0) {
-        for (int ankle : {canonical::kLeftAnkle, canonical::kRightAnkle}) {
-          feet_off = feet_off && after.position(op->first, ankle).y() >= before.lowest(ankle) + 0.05 * s;
-        }
-      }
-      for (int f : frames) {
-        const Vec3 want = translate_offset(p.joint, p.direction, p.amount, before, f);
-        const Vec3 moved = after.position(f, j) - before.position(f, j);
-        const double along = want.norm() > 0 ? moved.dot(want.normalized()) : 0;
-        along_sum += along;
-        asked_sum += want.norm();
-        // A foot already on the floor cannot go lower: it is at its limit, like a joint at its stop.
-        // A leg already straight cannot push the foot further away either.
-        const bool foot = j == canonical::kLeftAnkle || j == canonical::kRightAnkle;
-        const bool at_floor =
-            p.direction == Direction::kDown && j != canonical::kPelvis &&
-            (after.position(f, j).y() <= joint_floor(before, j) + 0.02 * s ||
-             (foot && measure_rotation(PoseEditor(after.motion(), f),
-                                       j == canonical::kLeftAnkle ? canonical::kLeftKnee : canonical::kRightKnee,
-                                       Direction::kExtend)
-                              .distance() < 5.0));
-        // A hand or foot at the end of its straight limb, pointing the asked way, cannot go further
-        // without moving the shoulder or hip (docs/ENGINE.md, "Reaching past the limb").
-        const bool full_reach = along >= 0 && (j == canonical::kLeftWrist || j == canonical::kRightWrist || foot) &&
-                                at_full_reach(PoseEditor(after.motion(), f), limb_chain(j), want, kFullReachDeg);
-        // A waist asked up while every planted leg is already straight cannot rise without leaving
-        // the floor (over a stretch of frames the engine does not jump or rise onto the toes).
-        const bool legs_straight = j == canonical::kPelvis && p.direction == Direction::kUp && op->takeoff < 0 &&
-                                   along >= 0 && planted_legs_straight(before, after, f);
-        if (at_floor || full_reach || legs_straight) ++at_limit;
-        if ((along >= 0.5 * want.norm() && feet_off) || at_floor || full_reach || legs_straight) ++good;
-      }
-      const double count = static_cast<double>(std::max<size_t>(1, frames.size()));
-      op->check = fmt("moved %.3f m ", along_sum / count) + program::word(p.direction) +
-                  fmt(" on average (%.3f m asked)", asked_sum / count);
-      if (op->takeoff >= 0) {
-        op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
-                    fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +
-                    (feet_off ? "both feet off the floor at the apex; " : "a foot stayed on the floor at the apex; ") +
-                    op->check;
-      }
-      if (op->on_toes) op->check = "rose onto the toes; " + op->check;
+    case OpKind::kTranslate:
+      check_translate(before, after, frames, op, &good, &at_limit);
       break;
-    }
     case OpKind::kRelativeTranslate:
-    case OpKind::kFixJoint: {
-      const Vec3 pin = after.position(op->first, j);
-      for (int f : frames) {
-        double measure = 0;
-        if (relation_holds(p, before, after, f, pin, &measure)) ++good;
-        worst = std::max(worst, measure);
-      }
-      if (p.kind == OpKind::kFixJoint) op->check = fmt("largest distance from the target %.3f m", worst);
+    case OpKind::kFixJoint:
+      check_relation(before, after, frames, op, &good);
       break;
-    }
     case OpKind::kChangeSpeed:
       return;  // checked by the engine on the retimed motion
   }
