@@ -152,7 +152,9 @@ Motion motion_from_features(const std::vector<float>& x, int frames, const Skele
   return m;
 }
 
-Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
+namespace {
+
+Status check_dataset_options(const DatasetOptions& o) {
   if (o.split == "eval-only") return InvalidArgument("dataset: the eval-only split is never used for training data");
   if (o.window < 2 || o.stride < 1 || !(o.fps > 0))
     return InvalidArgument("dataset: window, stride and fps must be positive");
@@ -164,106 +166,112 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
       return InvalidArgument(text);
     }
   }
-  auto manifest = read_manifest(o.manifest);
-  if (!manifest.ok()) return manifest.status();
-  const fs::path root = fs::path(o.manifest).parent_path();
-  DatasetSummary summary;
-  std::vector<float> all;
-  std::vector<std::string> used;
-  for (const ManifestEntry& e : *manifest) {
-    if (e.split != o.split) continue;
-    if (o.max_files > 0 && summary.files >= o.max_files) break;
-    BvhReadOptions ro;
-    ro.fps_override = e.true_fps;
-    auto src = read_bvh_file((root / e.path).string(), ro);
-    if (!src.ok()) {
-      summary.skipped.push_back(e.path + ": " + src.status().message());
-      continue;
-    }
-    auto canon = retarget_to_canonical(*src);
-    if (!canon.ok()) {
-      summary.skipped.push_back(e.path + ": " + canon.status().message());
-      continue;
-    }
-    const int lead = canon->binding.lead_in_frames;
-    auto body = clip(canon->motion, lead, canon->motion.frame_count() - lead);
-    if (!body.ok()) {
-      summary.skipped.push_back(e.path + ": " + body.status().message());
-      continue;
-    }
-    int windows = 0;
-    double seconds = 0;
-    for (double speed : o.speeds) {
-      auto m = resample(*body, o.fps / speed);
-      if (!m.ok() || m->frame_count() < o.window) continue;
-      m->set_fps(o.fps);
-      const MotionAnalysis a(*m, canon->binding.body_height);
-      for (int first = 0; first + o.window <= m->frame_count(); first += o.stride) {
-        for (int mirrored = 0; mirrored < (o.mirror ? 2 : 1); ++mirrored) {
-          const auto w = features(*m, a.contacts(kLeftAnkle), a.contacts(kRightAnkle), first, o.window, mirrored == 1);
-          all.insert(all.end(), w.begin(), w.end());
-          ++windows;
-        }
-      }
-      seconds += m->duration();
-    }
-    if (windows == 0) {
-      summary.skipped.push_back(e.path + ": shorter than one window");
-      continue;
-    }
-    ++summary.files;
-    summary.windows += windows;
-    summary.seconds_of_motion += seconds;
-    used.push_back(e.path);
-    if (o.progress) {
-      o.progress(e.path + ": " + std::to_string(std::lround(seconds)) + " s, " + std::to_string(windows) + " windows");
-    }
-  }
-  if (summary.windows == 0)
-    return InvalidArgument("dataset: no windows: the split \"" + o.split + "\" has no usable file");
+  return Status::Ok();
+}
 
-  // Per-channel normalisation: this set's, or another dataset's (a holdout set uses the train set's).
-  std::vector<float> mean(kChannels, 0.0f), sd(kChannels, 1.0f);
-  if (!o.normalisation_from.empty()) {
-    std::ifstream in(o.normalisation_from);
-    if (!in) return IoError(o.normalisation_from + ": cannot open");
-    try {
-      const auto j = nlohmann::json::parse(in);
-      mean = j.at("mean").get<std::vector<float>>();
-      sd = j.at("std").get<std::vector<float>>();
-    } catch (const std::exception& ex) {
-      return ParseError(o.normalisation_from + ": " + ex.what());
-    }
-    if (mean.size() != kChannels || sd.size() != kChannels)
-      return ParseError(o.normalisation_from + ": wrong channel count");
-  } else {
-    const size_t rows = all.size() / kChannels;
-    std::vector<double> s(kChannels, 0.0), s2(kChannels, 0.0);
-    for (size_t r = 0; r < rows; ++r) {
-      for (size_t c = 0; c < kChannels; ++c) {
-        const double v = all[r * kChannels + c];
-        s[c] += v;
-        s2[c] += v * v;
+// The windows of one canonical clip at each playback speed (and mirrored), appended to `all`;
+// returns their count and adds the seconds played to `seconds`.
+int clip_windows(const Motion& body, double body_height, const DatasetOptions& o, std::vector<float>* all,
+                 double* seconds) {
+  int windows = 0;
+  for (double speed : o.speeds) {
+    auto m = resample(body, o.fps / speed);
+    if (!m.ok() || m->frame_count() < o.window) continue;
+    m->set_fps(o.fps);
+    const MotionAnalysis a(*m, body_height);
+    for (int first = 0; first + o.window <= m->frame_count(); first += o.stride) {
+      for (int mirrored = 0; mirrored < (o.mirror ? 2 : 1); ++mirrored) {
+        const auto w = features(*m, a.contacts(kLeftAnkle), a.contacts(kRightAnkle), first, o.window, mirrored == 1);
+        all->insert(all->end(), w.begin(), w.end());
+        ++windows;
       }
     }
+    *seconds += m->duration();
+  }
+  return windows;
+}
+
+// One manifest file read, retargeted and cut into windows; a file that cannot be is listed as
+// skipped, with the reason.
+void add_file(const ManifestEntry& e, const fs::path& root, const DatasetOptions& o, DatasetSummary* summary,
+              std::vector<float>* all, std::vector<std::string>* used) {
+  BvhReadOptions ro;
+  ro.fps_override = e.true_fps;
+  auto src = read_bvh_file((root / e.path).string(), ro);
+  if (!src.ok()) {
+    summary->skipped.push_back(e.path + ": " + src.status().message());
+    return;
+  }
+  auto canon = retarget_to_canonical(*src);
+  if (!canon.ok()) {
+    summary->skipped.push_back(e.path + ": " + canon.status().message());
+    return;
+  }
+  const int lead = canon->binding.lead_in_frames;
+  auto body = clip(canon->motion, lead, canon->motion.frame_count() - lead);
+  if (!body.ok()) {
+    summary->skipped.push_back(e.path + ": " + body.status().message());
+    return;
+  }
+  double seconds = 0;
+  const int windows = clip_windows(*body, canon->binding.body_height, o, all, &seconds);
+  if (windows == 0) {
+    summary->skipped.push_back(e.path + ": shorter than one window");
+    return;
+  }
+  ++summary->files;
+  summary->windows += windows;
+  summary->seconds_of_motion += seconds;
+  used->push_back(e.path);
+  if (o.progress) {
+    o.progress(e.path + ": " + std::to_string(std::lround(seconds)) + " s, " + std::to_string(windows) + " windows");
+  }
+}
+
+// Another dataset's per-channel normalisation (a holdout set uses the train set's).
+Status read_normalisation(const std::string& path, std::vector<float>* mean, std::vector<float>* sd) {
+  std::ifstream in(path);
+  if (!in) return IoError(path + ": cannot open");
+  try {
+    const auto j = nlohmann::json::parse(in);
+    *mean = j.at("mean").get<std::vector<float>>();
+    *sd = j.at("std").get<std::vector<float>>();
+  } catch (const std::exception& ex) {
+    return ParseError(path + ": " + ex.what());
+  }
+  if (mean->size() != kChannels || sd->size() != kChannels) return ParseError(path + ": wrong channel count");
+  return Status::Ok();
+}
+
+// This set's per-channel mean and standard deviation (at least 1e-3).
+void compute_normalisation(const std::vector<float>& all, std::vector<float>* mean, std::vector<float>* sd) {
+  const size_t rows = all.size() / kChannels;
+  std::vector<double> s(kChannels, 0.0), s2(kChannels, 0.0);
+  for (size_t r = 0; r < rows; ++r) {
     for (size_t c = 0; c < kChannels; ++c) {
-      const double mu = s[c] / static_cast<double>(rows);
-      const double var = std::max(0.0, s2[c] / static_cast<double>(rows) - mu * mu);
-      mean[c] = static_cast<float>(mu);
-      sd[c] = static_cast<float>(std::max(std::sqrt(var), 1e-3));
+      const double v = all[r * kChannels + c];
+      s[c] += v;
+      s2[c] += v * v;
     }
   }
-  for (size_t i = 0; i < all.size(); ++i) all[i] = (all[i] - mean[i % kChannels]) / sd[i % kChannels];
+  for (size_t c = 0; c < kChannels; ++c) {
+    const double mu = s[c] / static_cast<double>(rows);
+    const double var = std::max(0.0, s2[c] / static_cast<double>(rows) - mu * mu);
+    (*mean)[c] = static_cast<float>(mu);
+    (*sd)[c] = static_cast<float>(std::max(std::sqrt(var), 1e-3));
+  }
+}
 
+// The windows in shards of o.windows_per_shard, each written whole (through a temporary file);
+// returns the shard list of the header.
+Expected<nlohmann::json> write_shards(const DatasetOptions& o, const std::vector<float>& all, DatasetSummary* summary) {
   std::error_code ec;
-  fs::create_directories(o.output_dir, ec);
-  if (ec) return IoError(o.output_dir + ": cannot create (" + ec.message() + ")");
   const size_t per_window = static_cast<size_t>(o.window) * kChannels;
   nlohmann::json shards = nlohmann::json::array();
-  for (int w0 = 0; w0 < summary.windows; w0 += o.windows_per_shard) {
-    const int count = std::min(o.windows_per_shard, summary.windows - w0);
+  for (int w0 = 0; w0 < summary->windows; w0 += o.windows_per_shard) {
+    const int count = std::min(o.windows_per_shard, summary->windows - w0);
     char name[32];
-    std::snprintf(name, sizeof name, "shard_%04d.f32", summary.shards);
+    std::snprintf(name, sizeof name, "shard_%04d.f32", summary->shards);
     const fs::path file = fs::path(o.output_dir) / name;
     const fs::path tmp = file.string() + ".tmp";
     {
@@ -275,8 +283,14 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
     fs::rename(tmp, file, ec);
     if (ec) return IoError(file.string() + ": cannot write (" + ec.message() + ")");
     shards.push_back({{"file", name}, {"windows", count}});
-    ++summary.shards;
+    ++summary->shards;
   }
+  return shards;
+}
+
+// dataset.json: how the set was made, its normalisation, files and shards.
+Status write_header(const DatasetOptions& o, const DatasetSummary& summary, const std::vector<std::string>& used,
+                    const std::vector<float>& mean, const std::vector<float>& sd, const nlohmann::json& shards) {
   nlohmann::json header = {{"format", "meo-dataset"},
                            {"version", 1},
                            {"split", o.split},
@@ -299,6 +313,42 @@ Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
   std::ofstream out(fs::path(o.output_dir) / "dataset.json");
   out << header.dump(2) << "\n";
   if (!out) return IoError(o.output_dir + "/dataset.json: cannot write");
+  return Status::Ok();
+}
+
+}  // namespace
+
+Expected<DatasetSummary> build_dataset(const DatasetOptions& o) {
+  if (Status s = check_dataset_options(o); !s.ok()) return s;
+  auto manifest = read_manifest(o.manifest);
+  if (!manifest.ok()) return manifest.status();
+  const fs::path root = fs::path(o.manifest).parent_path();
+  DatasetSummary summary;
+  std::vector<float> all;
+  std::vector<std::string> used;
+  for (const ManifestEntry& e : *manifest) {
+    if (e.split != o.split) continue;
+    if (o.max_files > 0 && summary.files >= o.max_files) break;
+    add_file(e, root, o, &summary, &all, &used);
+  }
+  if (summary.windows == 0)
+    return InvalidArgument("dataset: no windows: the split \"" + o.split + "\" has no usable file");
+
+  // Per-channel normalisation: this set's, or another dataset's (a holdout set uses the train set's).
+  std::vector<float> mean(kChannels, 0.0f), sd(kChannels, 1.0f);
+  if (!o.normalisation_from.empty()) {
+    if (Status s = read_normalisation(o.normalisation_from, &mean, &sd); !s.ok()) return s;
+  } else {
+    compute_normalisation(all, &mean, &sd);
+  }
+  for (size_t i = 0; i < all.size(); ++i) all[i] = (all[i] - mean[i % kChannels]) / sd[i % kChannels];
+
+  std::error_code ec;
+  fs::create_directories(o.output_dir, ec);
+  if (ec) return IoError(o.output_dir + ": cannot create (" + ec.message() + ")");
+  auto shards = write_shards(o, all, &summary);
+  if (!shards.ok()) return shards.status();
+  if (Status s = write_header(o, summary, used, mean, sd, *shards); !s.ok()) return s;
   return summary;
 }
 

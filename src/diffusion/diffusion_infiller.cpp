@@ -201,6 +201,88 @@ Expected<Motion> DiffusionInfiller::infill(const ConstraintSet& c) {
   }
 }
 
+namespace {
+
+// What the edit moved, from the spline solution S against the source: per window its root (as
+// 20 fps samples in root_edited), and which limbs anywhere. Where a window's root did not move (an
+// arm edit, say), the spline's root is the source's own, and the root model would only re-invent
+// what was never asked to change; with a body model trained for it, the limbs no window moved stay
+// known too.
+void edited_parts(const ConstraintSet& c, const Motion& S, double fps, double mfps, int N,
+                  std::vector<char>* root_edited, std::vector<char>* limb_edited) {
+  const int n = S.frame_count();
+  auto sample_of = [&](int frame) { return frame / fps * mfps; };
+  root_edited->assign(static_cast<size_t>(N), 0);
+  limb_edited->assign(kLimbs, 0);
+  for (const Window& w : c.windows) {
+    bool root_moved = c.motion_unknown;
+    if (c.motion_unknown) std::fill(limb_edited->begin(), limb_edited->end(), 1);
+    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
+      root_moved = root_moved || (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
+                   S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;
+      for (int j = 1; j < S.joint_count(); ++j) {
+        if (S.rotation(f, j).angularDistance(c.source->rotation(f, j)) > 1e-6) (*limb_edited)[limb_of(j)] = 1;
+      }
+    }
+    if (!root_moved) continue;
+    const double a = sample_of(w.first - 1), b = sample_of(w.last + 1);
+    for (int i = std::max(0, static_cast<int>(std::floor(a))); i < N && i <= b; ++i)
+      (*root_edited)[static_cast<size_t>(i)] = 1;
+  }
+}
+
+// The first sample of the chunk of L samples over the unknown run [i, end]: centred on it with its
+// context when it fits, else starting ctx samples before it.
+int chunk_start(int i, int end, int ctx, int L, int N) {
+  if (end - i + 1 + 2 * ctx <= L) return std::clamp((i + end + 1) / 2 - L / 2, 0, std::max(0, N - L));
+  return std::max(0, i - ctx);
+}
+
+// The chunk of L samples of D from `start` (padded with its last sample, known, when the clip is
+// shorter than L), denoised: stage 1 the root trajectory (or the spline's, single-stage, or when
+// no root is to fill), stage 2 the body on that root. Returned in the chunk's place in the world.
+Motion sample_chunk(const DiffusionModel& model, const DiffusionOptions& options, const Motion& D, int start,
+                    const std::vector<char>& known, bool root_to_fill, const std::vector<char>& limb_edited, int seed) {
+  const double mfps = model.fps;
+  const int L = model.frames, N = D.frame_count();
+  const size_t C = kChannels;
+  Motion chunk(D.skeleton(), mfps, L);
+  for (int k = 0; k < L; ++k) {
+    const int from = std::min(start + k, N - 1);
+    for (int j = 0; j < D.joint_count(); ++j) chunk.rotation(k, j) = D.rotation(from, j);
+    chunk.set_root_translation(k, D.root_translation(from));
+  }
+  const WindowFrame where = window_frame(chunk, 0);
+  std::vector<float> x = window_features(chunk, 0, L, false), mask(x.size(), 1.0f);
+  for (int k = 0; k < L; ++k) {
+    const bool is_known = start + k >= N || known[static_cast<size_t>(start + k)];
+    for (size_t ch = 0; ch < C; ++ch) {
+      const size_t at = static_cast<size_t>(k) * C + ch;
+      x[at] = (x[at] - model.mean[ch]) / model.std[ch];
+      if (!is_known) mask[at] = 0.0f;
+    }
+  }
+  std::vector<float> with_root = x;
+  if (options.two_stage && root_to_fill) {
+    with_root = model.root->sample(x, mask, &x, options.steps, options.guide_weight, seed);
+  }
+  std::vector<float> body_mask = mask;
+  for (int k = 0; k < L; ++k) {
+    for (size_t ch = 0; ch < kRootChannels; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
+    for (int j = 1; j < D.joint_count() && model.limb_masks; ++j) {
+      if (limb_edited[static_cast<size_t>(limb_of(j))]) continue;
+      for (size_t ch = 0; ch < 6; ++ch) body_mask[static_cast<size_t>(k) * C + joint_channel(j) + ch] = 1.0f;
+    }
+  }
+  std::vector<float> out = model.body->sample(with_root, body_mask, &x, options.steps, options.guide_weight, seed + 1);
+  for (size_t at = 0; at < out.size(); ++at) out[at] = out[at] * model.std[at % C] + model.mean[at % C];
+  Motion decoded = motion_from_features(out, L, D.skeleton(), mfps);
+  place_in_world(where, &decoded);
+  return decoded;
+}
+
+}  // namespace
+
 Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
   SplineInfiller spline;
   auto filled = spline.infill(c);
@@ -208,41 +290,20 @@ Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
   const Motion& S = *filled;
   const DiffusionModel& model = *model_;
   const double fps = S.fps(), mfps = model.fps;
-  const int L = model.frames, n = S.frame_count();
+  const int L = model.frames;
   auto s20 = resample(S, mfps);
   if (!s20.ok()) return s20.status();
   const int N = s20->frame_count();
   Motion D = *s20;
 
   // Known 20 fps samples: outside the windows, and the two around every keyframe and preserved frame.
-  auto sample_of = [&](int frame) { return frame / fps * mfps; };
   std::vector<char> known = known_samples(c, fps, mfps, N);
-
-  // What the edit moved, from the spline solution against the source: per window its root, and
-  // which limbs anywhere. Where a window's root did not move (an arm edit, say), the spline's root is
-  // the source's own, and the root model would only re-invent what was never asked to change; with
-  // a body model trained for it, the limbs no window moved stay known too.
-  std::vector<char> root_edited(static_cast<size_t>(N), 0), limb_edited(kLimbs, 0);
-  for (const Window& w : c.windows) {
-    bool root_moved = c.motion_unknown;
-    if (c.motion_unknown) std::fill(limb_edited.begin(), limb_edited.end(), 1);
-    for (int f = std::max(0, w.first); f <= std::min(n - 1, w.last); ++f) {
-      root_moved = root_moved || (S.root_translation(f) - c.source->root_translation(f)).norm() > 1e-6 ||
-                   S.rotation(f, 0).angularDistance(c.source->rotation(f, 0)) > 1e-6;
-      for (int j = 1; j < S.joint_count(); ++j) {
-        if (S.rotation(f, j).angularDistance(c.source->rotation(f, j)) > 1e-6) limb_edited[limb_of(j)] = 1;
-      }
-    }
-    if (!root_moved) continue;
-    const double a = sample_of(w.first - 1), b = sample_of(w.last + 1);
-    for (int i = std::max(0, static_cast<int>(std::floor(a))); i < N && i <= b; ++i)
-      root_edited[static_cast<size_t>(i)] = 1;
-  }
+  std::vector<char> root_edited, limb_edited;
+  edited_parts(c, S, fps, mfps, N, &root_edited, &limb_edited);
 
   // Chunks of L samples over each run of unknown samples with its context, in order; a chunk sees
   // what earlier chunks filled as known.
   const int ctx = static_cast<int>(std::lround(options_.context_seconds * mfps));
-  const size_t C = kChannels;
   int chunk_index = 0;
   for (int i = 0; i < N;) {
     if (known[static_cast<size_t>(i)]) {
@@ -251,50 +312,11 @@ Expected<Motion> DiffusionInfiller::infill_unguarded(const ConstraintSet& c) {
     }
     int end = i;
     while (end + 1 < N && !known[static_cast<size_t>(end + 1)]) ++end;
-    int start = i;
-    if (end - i + 1 + 2 * ctx <= L) {
-      start = std::clamp((i + end + 1) / 2 - L / 2, 0, std::max(0, N - L));
-    } else {
-      start = std::max(0, i - ctx);
-    }
-    // The chunk (padded with its last sample, known, when the clip is shorter than L).
-    Motion chunk(D.skeleton(), mfps, L);
-    for (int k = 0; k < L; ++k) {
-      const int from = std::min(start + k, N - 1);
-      for (int j = 0; j < D.joint_count(); ++j) chunk.rotation(k, j) = D.rotation(from, j);
-      chunk.set_root_translation(k, D.root_translation(from));
-    }
-    const WindowFrame where = window_frame(chunk, 0);
-    std::vector<float> x = window_features(chunk, 0, L, false), mask(x.size(), 1.0f);
-    for (int k = 0; k < L; ++k) {
-      const bool is_known = start + k >= N || known[static_cast<size_t>(start + k)];
-      for (size_t ch = 0; ch < C; ++ch) {
-        const size_t at = static_cast<size_t>(k) * C + ch;
-        x[at] = (x[at] - model.mean[ch]) / model.std[ch];
-        if (!is_known) mask[at] = 0.0f;
-      }
-    }
-    // Stage 1: the root trajectory (or the spline's, single-stage); stage 2: the body on that root.
-    std::vector<float> with_root = x;
+    const int start = chunk_start(i, end, ctx, L, N);
     const int seed = options_.seed + 7919 * chunk_index++;
     bool root_to_fill = false;
     for (int k = i; k <= end && !root_to_fill; ++k) root_to_fill = root_edited[static_cast<size_t>(k)];
-    if (options_.two_stage && root_to_fill) {
-      with_root = model.root->sample(x, mask, &x, options_.steps, options_.guide_weight, seed);
-    }
-    std::vector<float> body_mask = mask;
-    for (int k = 0; k < L; ++k) {
-      for (size_t ch = 0; ch < kRootChannels; ++ch) body_mask[static_cast<size_t>(k) * C + ch] = 1.0f;
-      for (int j = 1; j < D.joint_count() && model.limb_masks; ++j) {
-        if (limb_edited[static_cast<size_t>(limb_of(j))]) continue;
-        for (size_t ch = 0; ch < 6; ++ch) body_mask[static_cast<size_t>(k) * C + joint_channel(j) + ch] = 1.0f;
-      }
-    }
-    std::vector<float> out =
-        model.body->sample(with_root, body_mask, &x, options_.steps, options_.guide_weight, seed + 1);
-    for (size_t at = 0; at < out.size(); ++at) out[at] = out[at] * model.std[at % C] + model.mean[at % C];
-    Motion decoded = motion_from_features(out, L, D.skeleton(), mfps);
-    place_in_world(where, &decoded);
+    const Motion decoded = sample_chunk(model, options_, D, start, known, root_to_fill, limb_edited, seed);
     const int last = std::min(N - 1, start + L - 1);
     for (int s = start; s <= last; ++s) {
       if (known[static_cast<size_t>(s)]) continue;
