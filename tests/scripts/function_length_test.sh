@@ -48,5 +48,5 @@ while IFS= read -r entry; do
     errors=$((errors + 1))
   fi
 done <<<"$allowed"
-[ "$errors" -eq 0 ] || fail "$errors function(s) above"
+[ "$errors" -eq 0 ] || fail "$errors problem(s) above"
 echo "function length test: ok ($(grep -c . <<<"$long") listed data tables over $limit lines, none else)"
