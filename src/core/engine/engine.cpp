@@ -95,6 +95,10 @@ struct Edits {
   std::vector<int> keyframes;
   std::vector<int> left_moved, right_moved;    // the frames it moves them (foot_cleanup.hpp)
   std::vector<int> left_placed, right_placed;  // of those, the ones where an op placed the foot itself
+  // What the plausibility report leaves out: the frames ops move a leg on purpose, except that a
+  // jump, which keeps the feet on their places until take-off and from landing on, adds only its
+  // flight (`flight`, both feet).
+  std::vector<int> left_judged, right_judged, flight;
 };
 
 // Steps 1-2: resolves each op's times and applies the spatial ones to `keyed`; speed ops are only
@@ -138,6 +142,12 @@ Status edit_keyframes(const TypedProgram& program, const EditInput& in, const Mo
     edits->keyframes.insert(edits->keyframes.end(), out.frames.begin(), out.frames.end());
     if (out.left_leg) edits->left_moved.insert(edits->left_moved.end(), out.frames.begin(), out.frames.end());
     if (out.right_leg) edits->right_moved.insert(edits->right_moved.end(), out.frames.begin(), out.frames.end());
+    if (out.takeoff >= 0) {
+      for (int f = out.takeoff; f <= out.landing; ++f) edits->flight.push_back(f);
+    } else {
+      if (out.left_leg) edits->left_judged.insert(edits->left_judged.end(), out.frames.begin(), out.frames.end());
+      if (out.right_leg) edits->right_judged.insert(edits->right_judged.end(), out.frames.begin(), out.frames.end());
+    }
     // Ops that place a foot themselves (a foot moved or pinned, a jump, toes): the floor clamp keeps
     // their ankle and leaves the toe as they set it. A hip or knee rotation does not place the foot.
     if (op.kind != OpKind::kRotate) {
@@ -215,8 +225,12 @@ double check_spatial_ops(const MotionAnalysis& before, const Motion& edited, con
   Plausibility& p = report->plausibility;
   const auto t_plausibility = Clock::now();
   const int blend = std::max(1, static_cast<int>(std::lround(0.1 * before.fps())));  // as the foot clean-up's
-  p = measure_plausibility(before, after, moved_on_purpose(n, edits.left_moved, windows, blend),
-                           moved_on_purpose(n, edits.right_moved, windows, blend), windows);
+  const auto exempt = [&](const std::vector<int>& judged) {
+    std::vector<bool> e = moved_on_purpose(n, judged, windows, blend);
+    for (int f : edits.flight) e[static_cast<size_t>(std::clamp(f, 0, n - 1))] = true;
+    return e;
+  };
+  p = measure_plausibility(before, after, exempt(edits.left_judged), exempt(edits.right_judged), windows);
   report->times.plausibility = ms_since(t_plausibility);
   const double s = before.body().scale;
   std::string broke;

@@ -23,49 +23,6 @@ struct Leg {
 constexpr std::array<Leg, 2> kLegs = {
     {{kLeftHip, kLeftKnee, kLeftAnkle, kLeftFoot}, {kRightHip, kRightKnee, kRightAnkle, kRightFoot}}};
 
-// The waist's height over its source path at time t (seconds), and whether the feet are in the air.
-double jump_lift(const JumpPlan& p, double t0, double t1, double apex_t, double t, bool* air) {
-  *air = false;
-  if (t >= t0 && t <= t1) {
-    *air = true;
-    return std::max(0.0, p.apex_lift - 0.5 * kGravity * (t - apex_t) * (t - apex_t));
-  }
-  if (t < t0 && t >= t0 - kCrouchSeconds)
-    return -p.crouch * std::sin(kPi * (t - (t0 - kCrouchSeconds)) / kCrouchSeconds);
-  if (t > t1 && t <= t1 + kCrouchSeconds) return -p.crouch * std::sin(kPi * (t - t1) / kCrouchSeconds);
-  return 0.0;
-}
-
-}  // namespace
-
-Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lift) {
-  JumpPlan p;
-  const double fps = a.motion().fps();
-  const int n = a.frame_count();
-  p.apex_lift = apex_lift;
-  p.air_seconds = 2.0 * std::sqrt(2.0 * apex_lift / kGravity);
-  p.crouch = kCrouchDepth * a.body().scale;
-  const double half = 0.5 * p.air_seconds + kCrouchSeconds;  // apex to the end of the crouch
-  const double length = (n - 1) / fps;
-  if (length < 2 * half) {
-    return InvalidArgument("do_translate(\"waist\", \"up\"): a jump " + std::to_string(apex_lift).substr(0, 4) +
-                           " m high needs " + std::to_string(2 * half).substr(0, 4) + " s of motion; the clip lasts " +
-                           std::to_string(length).substr(0, 4) + " s");
-  }
-  double apex_t = std::clamp(frame / fps, half, length - half);
-  p.moved_apex = std::fabs(apex_t - frame / fps) > 0.5 / fps;
-  p.apex = std::clamp(static_cast<int>(std::lround(apex_t * fps)), 0, n - 1);
-  apex_t = p.apex / fps;
-  auto at = [&](double t) { return std::clamp(static_cast<int>(std::lround(t * fps)), 0, n - 1); };
-  p.takeoff = at(apex_t - 0.5 * p.air_seconds);
-  p.landing = at(apex_t + 0.5 * p.air_seconds);
-  p.crouch_start = std::max(0, static_cast<int>(std::floor((apex_t - half) * fps)));
-  p.recover_end = std::min(n - 1, static_cast<int>(std::ceil((apex_t + half) * fps)));
-  return p;
-}
-
-namespace {
-
 // The loaded root's height at time t (seconds), linear between frames.
 double root_height_at(const Motion& m, double t) {
   const double x = std::clamp(t * m.fps(), 0.0, static_cast<double>(m.frame_count() - 1));
@@ -73,25 +30,134 @@ double root_height_at(const Motion& m, double t) {
   return m.root_translation(f).y() + (x - f) * (m.root_translation(g).y() - m.root_translation(f).y());
 }
 
+// The ballistic root at time t of a flight from (t0, y0) to (t1, y1): the chord plus g/2 (t-t0)(t1-t).
+double ballistic(double t0, double y0, double t1, double y1, double t) {
+  return y0 + (y1 - y0) * (t - t0) / (t1 - t0) + 0.5 * kGravity * (t - t0) * (t1 - t);
+}
+
+// The highest point of that flight, T = t1 - t0 seconds long.
+double ballistic_peak(double y0, double y1, double T) {
+  const double u = std::clamp((y1 - y0) / (kGravity * T) + 0.5 * T, 0.0, T);
+  return ballistic(0, y0, T, y1, u);
+}
+
+// The waist's crouch below its source path at time t (seconds) outside the flight [t0, t1]: a sine
+// dip of kCrouchSeconds before take-off and after landing.
+double crouch_at(const JumpPlan& p, double t0, double t1, double t) {
+  if (t < t0 && t >= t0 - kCrouchSeconds)
+    return -p.crouch * std::sin(kPi * (t - (t0 - kCrouchSeconds)) / kCrouchSeconds);
+  if (t > t1 && t <= t1 + kCrouchSeconds) return -p.crouch * std::sin(kPi * (t - t1) / kCrouchSeconds);
+  return 0.0;
+}
+
+// The source's own flight near `frame`: the run of frames with neither foot in contact, 0.15 to 1 s
+// long (longer runs are a contact measure that lost the feet, not a jump), holding `frame` or ending
+// within 0.5 s of it. Its first and last airborne frames, or false.
+bool find_source_flight(const MotionAnalysis& a, int frame, int* first, int* last) {
+  const double fps = a.fps();
+  const int n = a.frame_count(), reach = static_cast<int>(std::lround(0.5 * fps));
+  int best_gap = reach + 1;
+  for (int f = 0, run = 0; f <= n; ++f) {
+    if (f < n && !a.in_contact(f, kLeftAnkle) && !a.in_contact(f, kRightAnkle)) {
+      ++run;
+      continue;
+    }
+    const int s0 = f - run, s1 = f - 1;
+    // A run touching the clip's ends is cut off: its take-off or landing is not in the clip.
+    if (run >= 0.15 * fps && run <= fps && s0 > 0 && f < n) {
+      const int gap = frame < s0 ? s0 - frame : (frame > s1 ? frame - s1 : 0);
+      if (gap < best_gap) {
+        best_gap = gap;
+        *first = s0;
+        *last = s1;
+      }
+    }
+    run = 0;
+  }
+  return best_gap <= reach;
+}
+
+// The flight time whose ballistic root, centred on `mid` (seconds) from the source root's height at
+// take-off to its height at landing, peaks at `peak`: bisection (the peak grows with the time).
+double solve_air_seconds(const Motion& m, double mid, double peak) {
+  const auto peak_for = [&](double T) {
+    return ballistic_peak(root_height_at(m, mid - 0.5 * T), root_height_at(m, mid + 0.5 * T), T);
+  };
+  double lo = 0.05, hi = 3.0;
+  if (peak_for(lo) >= peak) return lo;
+  for (int i = 0; i < 40; ++i) {
+    const double T = 0.5 * (lo + hi);
+    (peak_for(T) < peak ? lo : hi) = T;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::string metres(double v) { return std::to_string(v).substr(0, 4); }
+
 }  // namespace
+
+Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lift) {
+  JumpPlan p;
+  const Motion& m = a.motion();
+  const double fps = m.fps();
+  const int n = a.frame_count();
+  const double length = (n - 1) / fps;
+  p.apex_lift = apex_lift;
+  p.crouch = kCrouchDepth * a.body().scale;
+  // Centred on the source's own flight (its take-off and landing frames, one either side of the
+  // airborne run) with the apex over its highest root, or at the asked frame.
+  int s0 = 0, s1 = 0;
+  p.source_flight = find_source_flight(a, frame, &s0, &s1);
+  double mid = frame / fps, source_apex = m.root_translation(frame).y();
+  if (p.source_flight) {
+    mid = 0.5 * ((s0 - 1) + (s1 + 1)) / fps;
+    source_apex = -1e9;
+    for (int f = s0; f <= s1; ++f) source_apex = std::max(source_apex, m.root_translation(f).y());
+  }
+  p.peak = source_apex + apex_lift;
+  p.air_seconds = solve_air_seconds(m, mid, p.peak);
+  double half = 0.5 * p.air_seconds + kCrouchSeconds;  // the flight's middle to the end of the crouch
+  if (length < 2 * half) {
+    return InvalidArgument("do_translate(\"waist\", \"up\"): a jump " + metres(apex_lift) + " m high needs " +
+                           metres(2 * half) + " s of motion; the clip lasts " + metres(length) + " s");
+  }
+  const double fitted = std::clamp(mid, half, length - half);
+  if (std::fabs(fitted - mid) > 0.5 / fps) {
+    // Moved to fit the clip: off the source's flight, over the source's path at the new middle.
+    p.moved_apex = true;
+    p.source_flight = false;
+    mid = fitted;
+    p.peak = root_height_at(m, mid) + apex_lift;
+    p.air_seconds = solve_air_seconds(m, mid, p.peak);
+    half = 0.5 * p.air_seconds + kCrouchSeconds;
+    mid = std::clamp(mid, half, length - half);
+  }
+  p.takeoff_s = mid - 0.5 * p.air_seconds;
+  p.landing_s = mid + 0.5 * p.air_seconds;
+  auto at = [&](double t) { return std::clamp(static_cast<int>(std::lround(t * fps)), 0, n - 1); };
+  const double y0 = root_height_at(m, p.takeoff_s), y1 = root_height_at(m, p.landing_s);
+  const double apex_t = p.takeoff_s + std::clamp((y1 - y0) / (kGravity * p.air_seconds) + 0.5 * p.air_seconds, 0.0,
+                                                 p.air_seconds);
+  p.apex = at(apex_t);
+  p.takeoff = at(p.takeoff_s);
+  p.landing = at(p.landing_s);
+  p.crouch_start = std::max(0, static_cast<int>(std::floor((p.takeoff_s - kCrouchSeconds) * fps)));
+  p.recover_end = std::min(n - 1, static_cast<int>(std::ceil((p.landing_s + kCrouchSeconds) * fps)));
+  return p;
+}
 
 void apply_jump(const JumpPlan& p, const MotionAnalysis& a, Motion* work) {
   const Motion& loaded = a.motion();
   const double fps = loaded.fps();
-  const double apex_t = p.apex / fps;
-  const double t0 = apex_t - 0.5 * p.air_seconds, t1 = apex_t + 0.5 * p.air_seconds;
+  const double t0 = p.takeoff_s, t1 = p.landing_s;
   // In the air the root is ballistic: a parabola under gravity alone from its take-off height to its
-  // landing height, t1 - t0 = air_seconds apart (so it peaks g T^2 / 8 = apex_lift above their chord),
-  // whatever the source's own root did in between (a walk's bob).
+  // landing height (the source root's there), whatever the source's own root did in between (a
+  // walk's bob, or its own lower jump).
   const double y0 = root_height_at(loaded, t0), y1 = root_height_at(loaded, t1);
   for (int f = p.crouch_start; f <= p.recover_end; ++f) {
-    bool air = false;
-    double lift = jump_lift(p, t0, t1, apex_t, f / fps, &air);
-    if (air) {
-      const double t = f / fps;
-      lift = y0 + (y1 - y0) * (t - t0) / p.air_seconds + 0.5 * kGravity * (t - t0) * (t1 - t) -
-             loaded.root_translation(f).y();
-    }
+    const double t = f / fps;
+    const bool air = t >= t0 && t <= t1;
+    const double lift = air ? ballistic(t0, y0, t1, y1, t) - loaded.root_translation(f).y() : crouch_at(p, t0, t1, t);
     // The jump places the legs and the waist itself: earlier edits of them here (the foot lifts
     // that asked for the jump) give way to it.
     work->set_root_translation(f, loaded.root_translation(f));
@@ -102,8 +168,9 @@ void apply_jump(const JumpPlan& p, const MotionAnalysis& a, Motion* work) {
     PoseEditor pose(work, f);
     std::array<Vec3, 2> feet;
     for (size_t s = 0; s < 2; ++s) {
-      // In the air both feet rise with the body and tuck; on the ground they keep their place.
-      feet[s] = pose.position(kLegs[s].ankle) + Vec3(0, air ? (1.0 + kTuck) * lift : 0.0, 0);
+      // In the air both feet rise with the body and tuck (never below their source places); on the
+      // ground they keep their place.
+      feet[s] = pose.position(kLegs[s].ankle) + Vec3(0, air ? (1.0 + kTuck) * std::max(0.0, lift) : 0.0, 0);
     }
     pose.translate_root(Vec3(0, lift, 0));
     for (size_t s = 0; s < 2; ++s) {
