@@ -423,6 +423,10 @@ void shift_outcome(OpOutcome* o, int by) {
   o->first += by;
   o->last += by;
   for (int& f : o->frames) f += by;
+  if (o->takeoff >= 0) {
+    o->takeoff += by;
+    o->landing += by;
+  }
 }
 
 // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,

@@ -96,6 +96,11 @@ std::string metres(double v) { return std::to_string(v).substr(0, 4); }
 
 }  // namespace
 
+bool in_source_flight(const MotionAnalysis& a, int frame) {
+  int s0 = 0, s1 = 0;
+  return find_source_flight(a, frame, &s0, &s1) && frame >= s0 && frame <= s1;
+}
+
 Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lift) {
   JumpPlan p;
   const Motion& m = a.motion();
@@ -139,8 +144,9 @@ Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lif
   const double apex_t = p.takeoff_s + std::clamp((y1 - y0) / (kGravity * p.air_seconds) + 0.5 * p.air_seconds, 0.0,
                                                  p.air_seconds);
   p.apex = at(apex_t);
-  p.takeoff = at(p.takeoff_s);
-  p.landing = at(p.landing_s);
+  // The last frame on the ground before the flight and the first one after it.
+  p.takeoff = at(std::floor(p.takeoff_s * fps + 1e-9) / fps);
+  p.landing = at(std::ceil(p.landing_s * fps - 1e-9) / fps);
   p.crouch_start = std::max(0, static_cast<int>(std::floor((p.takeoff_s - kCrouchSeconds) * fps)));
   p.recover_end = std::min(n - 1, static_cast<int>(std::ceil((p.landing_s + kCrouchSeconds) * fps)));
   return p;

@@ -119,7 +119,8 @@ Vec3 relative_target(Direction dir, int joint, const Vec3& pa, const Vec3& pb, b
 }
 
 // "waist up" at one frame (docs/ENGINE.md, "Jumps from the ground"): the legs straighten as far
-// as the planted feet allow; a lift they cannot reach rises onto the toes when small, else jumps.
+// as the planted feet allow; a lift they cannot reach rises onto the toes when small, else jumps;
+// in the source's own flight it is a higher jump.
 Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   const int frame = out->first;
   const Vec3 offset = translate_offset(op.joint, op.direction, op.amount, a, frame);
@@ -135,16 +136,17 @@ Status lift_waist(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOu
     for (int ankle : {kLeftAnkle, kRightAnkle}) {
       feet_lifted = feet_lifted && pose.position(ankle).y() - a.position(frame, ankle).y() >= 0.05 * a.body().scale;
     }
-    if (!planted) {
+    // In the air: a lift of that frame, unless the source jumps there (a higher jump).
+    if (!planted && !in_source_flight(a, frame)) {
       move_body(&pose, offset, frame, a);
       return Status::Ok();
     }
-    if (!feet_lifted && move_body(&pose, offset, frame, a).y() >= 0.9 * offset.y()) return Status::Ok();
+    if (planted && !feet_lifted && move_body(&pose, offset, frame, a).y() >= 0.9 * offset.y()) return Status::Ok();
   }
   for (int j = 0; j < work->joint_count(); ++j) work->rotation(frame, j) = rotations[static_cast<size_t>(j)];
   work->set_root_translation(frame, root);
   out->left_leg = out->right_leg = true;  // the feet are placed here, not by the foot clean-up
-  if (!feet_lifted && offset.y() <= kToeRiseLimit * a.body().scale + 1e-9) {
+  if (planted && !feet_lifted && offset.y() <= kToeRiseLimit * a.body().scale + 1e-9) {
     PoseEditor pose(work, frame);
     rise_onto_toes(&pose, a, frame, offset.y());
     out->on_toes = true;

@@ -1,6 +1,7 @@
 // Jumps from the ground (docs/ENGINE.md, "Jumps from the ground"): a waist lift the planted
 // legs cannot reach takes off, flies and lands on the source's foot positions; a small one rises
-// onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01).
+// onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01); a
+// higher jump over the source's own jumps on two rigs (cc, cmu31).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,9 +9,14 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "clips.hpp"
 #include "meo/core/engine/engine.hpp"
+#include "meo/core/engine/jump.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/metrics/plausibility.hpp"
 #include "meo/core/program/parser.hpp"
@@ -150,6 +156,112 @@ TEST(Jump, JumpAtStartProgramPassesOnAWalk) {
   std::string body;
   for (const auto& op : p->ops) body += "    " + program::print_op(op) + "\n";
   expect_jump(walk, body, "jump_at_start.py");
+}
+
+// The source's own flights: runs of 0.15-1 s with neither foot in contact, inside the clip.
+std::vector<std::pair<int, int>> source_flights(const MotionAnalysis& src) {
+  std::vector<std::pair<int, int>> out;
+  const double fps = src.motion().fps();
+  for (int f = 0, run = 0; f <= src.frame_count(); ++f) {
+    if (f < src.frame_count() && !src.in_contact(f, kLeftAnkle) && !src.in_contact(f, kRightAnkle)) {
+      ++run;
+      continue;
+    }
+    if (run >= 0.15 * fps && run <= fps && f - run > 0 && f < src.frame_count()) out.emplace_back(f - run, f - 1);
+    run = 0;
+  }
+  return out;
+}
+
+// Least-squares parabola through (t, y): the largest residual, and the fitted t^2 coefficient.
+void fit_parabola(const std::vector<double>& t, const std::vector<double>& y, double* worst, double* curvature) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(t.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
+  for (size_t i = 0; i < t.size(); ++i) {
+    A.row(static_cast<Eigen::Index>(i)) << t[i] * t[i], t[i], 1.0;
+    b(static_cast<Eigen::Index>(i)) = y[i];
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+  *worst = (A * c - b).cwiseAbs().maxCoeff();
+  *curvature = c(0);
+}
+
+// "Jump higher" on the source's own jumps: the flight is fitted around the source's, the apex rises
+// the asked lift (2.5 x the waist's 8 cm x s) over the source's apex within 5 mm, the pelvis in the
+// air fits a parabola with curvature -g/2 (largest residual under 1 mm), and the feet stay on the
+// source's footfalls (within 2 cm) from the crouch to take-off and from landing to the recovery:
+// the plausibility report, which leaves out only the flight, loses no planted frame.
+TEST(Jump, HigherOverTheSourcesOwnJumpsOnTwoRigs) {
+  const std::vector<test::Clip> clips = {
+      test::jump_clip(),
+      test::load_clip("jumps (cmu-cc/001_01, 9.5-14.5 s)", "cmu-cc/001_01.bvh", 9.5, 14.5),
+      test::load_clip("jumps (cmu-mb/01_01, cmu31, 2-6 s)", "cmu-mb/01_01.bvh", 2.0, 6.0)};
+  int jumps = 0;
+  for (const test::Clip& clip : clips) {
+    const MotionAnalysis src(clip.canonical, clip.body_height);
+    const double fps = clip.canonical.fps(), g = 9.81;
+    for (const auto& [s0, s1] : source_flights(src)) {
+      SCOPED_TRACE(clip.name + ", source flight frames " + std::to_string(s0) + "-" + std::to_string(s1));
+      int top = s0;
+      for (int f = s0; f <= s1; ++f)
+        if (src.position(f, kPelvis).y() > src.position(top, kPelvis).y()) top = f;
+      const EditResult r = run(clip, "    do_translate(\"waist\", \"up\", at_frame(" + std::to_string(top) + "))\n");
+      ASSERT_EQ(r.report.ops.size(), 1u);
+      const OpOutcome& o = r.report.ops[0];
+      ASSERT_GE(o.takeoff, 0) << o.check;
+      ++jumps;
+      const MotionAnalysis out(r.motion, src.body().height, src.body().floor);
+      // Take-off no later, landing no earlier than the source's (one frame either side of its flight):
+      // o.takeoff and o.landing are the last and first frames on the ground.
+      EXPECT_LE(o.takeoff, s0 - 1);
+      EXPECT_GE(o.landing, s1 + 1);
+      const double asked = kJumpHeightFactor * 0.08 * src.body().scale;
+      double apex = -1e9;
+      std::vector<double> t, y;
+      for (int f = o.takeoff + 1; f < o.landing; ++f) {
+        apex = std::max(apex, out.position(f, kPelvis).y());
+        t.push_back(f / fps);
+        y.push_back(out.position(f, kPelvis).y());
+      }
+      const double lift = apex - src.position(top, kPelvis).y();
+      double worst = 0, curvature = 0;
+      fit_parabola(t, y, &worst, &curvature);
+      int footfalls = 0;
+      double off = 0;
+      for (int f = std::max(0, o.takeoff - static_cast<int>(0.25 * fps)); f <= o.takeoff; ++f) {
+        for (int ankle : {kLeftAnkle, kRightAnkle}) {
+          if (!src.in_contact(f, ankle)) continue;
+          ++footfalls;
+          off = std::max(off, (out.position(f, ankle) - src.position(f, ankle)).norm());
+        }
+      }
+      const int after = std::min(out.frame_count() - 1, o.landing + static_cast<int>(0.25 * fps));
+      for (int f = o.landing; f <= after; ++f) {
+        for (int ankle : {kLeftAnkle, kRightAnkle}) {
+          if (!src.in_contact(f, ankle)) continue;
+          ++footfalls;
+          off = std::max(off, (out.position(f, ankle) - src.position(f, ankle)).norm());
+        }
+      }
+      const Plausibility& pl = r.report.plausibility;
+      std::printf(
+          "  %s: source flight %d-%d, jump %d-%d (%.3f s, source %.3f s); apex +%.3f m over the source's (asked "
+          "%.3f m); parabola residual %.2e m, curvature %.3f (-g/2 = %.3f); feet on %d source footfall frames, "
+          "at most %.4f m off; plausibility planted %d, lost %d\n",
+          clip.name.c_str(), s0, s1, o.takeoff, o.landing, o.air_seconds, (s1 - s0 + 2) / fps, lift, asked, worst,
+          curvature, -0.5 * g, footfalls, off, pl.planted_frames, pl.planted_lost);
+      EXPECT_NEAR(lift, asked, 0.005);
+      EXPECT_LT(worst, 1e-3);
+      EXPECT_NEAR(curvature, -0.5 * g, 0.01 * 0.5 * g);
+      EXPECT_GT(footfalls, 0);
+      EXPECT_LT(off, 0.02);
+      EXPECT_GT(pl.planted_frames, 0);
+      EXPECT_EQ(pl.planted_lost, 0) << pl.problem;
+      EXPECT_LE(pl.worst_penetration, kPenetrationTolerance);
+      EXPECT_TRUE(o.passed) << o.check;
+    }
+  }
+  EXPECT_GE(jumps, 4);  // two on each rig
 }
 
 TEST(Jump, ASmallLiftRisesOntoTheToes) {

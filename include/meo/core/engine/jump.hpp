@@ -38,6 +38,10 @@ constexpr double kJumpHeightFactor = 2.5;
 // An error names the clip length when the clip is too short for it.
 Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lift);
 
+// Whether `frame` lies in the source's own flight (the run plan_jump centres on): a waist lift there
+// is a higher jump, not a lift of one airborne frame.
+bool in_source_flight(const MotionAnalysis& a, int frame);
+
 // Writes the jump into frames plan.crouch_start..plan.recover_end of `work` (a copy of the loaded
 // motion, possibly edited by earlier MEOs): the root follows the jump's height profile on top of
 // its own path, the legs are re-solved so the feet stay where they are on the ground and rise with
