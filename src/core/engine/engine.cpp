@@ -115,6 +115,7 @@ Status edit_keyframes(const TypedProgram& program, const EditInput& in, const Mo
   SpatialContext ctx;
   ctx.loaded = &before;
   ctx.times = &times;
+  ctx.ops = &program.ops;
   for (size_t i = 0; i < program.ops.size(); ++i) {
     const TypedOp& op = program.ops[i];
     OpOutcome out;

@@ -194,24 +194,58 @@ void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work,
   }
 }
 
-// do_rotate on out->frames. A knee or ankle whose foot is planted keeps it: the pelvis moves until the
-// legs give the asked measure (stance.hpp); over the whole clip those heights are made continuous.
-void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+// Per frame of out->frames: whether another op of the program makes a hip rotation part of a bow, a
+// squat or a crouch there (stance.hpp, hip_keeps_foot): the other hip or the waist turned the same
+// way, or a knee flexed under a hip flex, at a time within 0.25 s (or over the whole clip).
+std::vector<bool> hip_partners(const TypedOp& op, const SpatialContext& ctx, const OpOutcome& out) {
+  std::vector<bool> partner(out.frames.size(), false);
+  if (!ctx.ops) return partner;
+  const int other = op.joint == kLeftHip ? kRightHip : kLeftHip;
+  const int near = static_cast<int>(std::lround(0.25 * ctx.loaded->fps()));
+  for (const TypedOp& p : *ctx.ops) {
+    if (&p == &op || p.kind != OpKind::kRotate) continue;
+    const bool knee = (p.joint == kLeftKnee || p.joint == kRightKnee) && p.direction == Direction::kFlex &&
+                      op.direction == Direction::kFlex;
+    const bool same_way = (p.joint == other || p.joint == kPelvis) && p.direction == op.direction;
+    if (!knee && !same_way) continue;
+    auto f = ctx.times->resolve(p.time, moving_joint(p.joint));
+    if (!f.ok()) continue;  // its own error is reported when it runs
+    for (size_t k = 0; k < out.frames.size(); ++k)
+      partner[k] = partner[k] || *f == kEntireMotion || std::abs(*f - out.frames[k]) <= near;
+  }
+  return partner;
+}
+
+// do_rotate on out->frames. A knee or ankle whose foot is planted keeps it, and a hip where the hip
+// rule says so: the pelvis moves until the legs give the asked measure (stance.hpp); over the whole
+// clip those heights are made continuous. Where no pelvis height keeps the planted feet in reach the
+// frame counts as limited (the report warns) and the plausibility report shows the foot it lost.
+void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
+  const MotionAnalysis& a = *ctx.loaded;
   const int joint = op.joint;
   const bool ankle = joint == kLeftAnkle || joint == kRightAnkle;
-  const bool leg = ankle || joint == kLeftHip || joint == kLeftKnee || joint == kRightHip || joint == kRightKnee;
+  const bool hip = joint == kLeftHip || joint == kRightHip;
+  const bool leg = ankle || hip || joint == kLeftKnee || joint == kRightKnee;
   const bool stretch = out->frames.size() > 1;
   std::vector<std::array<FootPin, 2>> pins;  // per frame: the planted feet's places
   std::vector<double> drops;                 // per frame: the pelvis drop a kept stance made (NaN: none)
-  if (leg) drops.assign(out->frames.size(), std::nan(""));
+  if (leg) {
+    drops.assign(out->frames.size(), std::nan(""));
+    for (const int frame : out->frames) pins.push_back(pin_feet(*work, frame, a));
+  }
+  std::vector<bool> hip_keeps;  // per frame, for a hip: whether its planted foot stays
+  // Abduct and adduct still move the leg: a pelvis moved up, down or forward cannot give them.
+  const bool hip_rule = hip && (op.direction == Direction::kFlex || op.direction == Direction::kExtend);
+  if (hip) hip_keeps.assign(out->frames.size(), false);
+  if (hip_rule) hip_keeps = hip_keeps_foot(joint == kLeftHip ? 0 : 1, pins, hip_partners(op, ctx, *out), stretch);
+  bool lifted = false;  // a hip lifted its planted foot on purpose
   const MeasureReference ref = ankle ? measure_reference(a) : MeasureReference{};
   for (size_t k = 0; k < out->frames.size(); ++k) {
     const int frame = out->frames[k];
-    if (leg) pins.push_back(pin_feet(*work, frame, a));
     PoseEditor pose(work, frame);
     const RotationMeasure before = measure_rotation(pose, joint, op.direction, ref);
     const double fraction = fraction_at(op, a, frame, before, stretch, ref);
-    if (ankle && op.direction == Direction::kExtend && pins.back()[joint == kLeftAnkle ? 0 : 1].planted) {
+    if (ankle && op.direction == Direction::kExtend && pins[k][joint == kLeftAnkle ? 0 : 1].planted) {
       // A planted foot pointed rises onto its toe (stance.hpp): that foot moves on purpose. The knee
       // bending under the raised ankle takes some of the turn back: a few more turns make it up.
       const double wanted = before.value - fraction * before.distance();
@@ -227,7 +261,19 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
     const RotationMeasure after = apply_rotation(&pose, joint, op.direction, fraction, ref);
     out->magnitude = std::max(out->magnitude, before.distance() - after.distance());
     if (!leg) continue;
-    const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins.back(), a, ref);
+    if (hip && !hip_keeps[k]) {
+      // The leg lifts (the hip rule): a foot pushed into the floor lifts the body instead.
+      lifted = lifted || pins[k][joint == kLeftHip ? 0 : 1].planted;
+      lift_off_floor(joint, frame, a, work, out);
+      continue;
+    }
+    const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins[k], a, ref);
+    if (!st.kept && st.limited) {
+      // No pelvis height reaches: the rotation stays as asked, and the report says so.
+      ++out->stance_frames;
+      ++out->stance_limited;
+      continue;
+    }
     if (!st.kept) {
       // A foot in the air turns freely; a toe it points into the floor is lifted by the foot clean-up.
       if (!ankle) lift_off_floor(joint, frame, a, work, out);
@@ -235,14 +281,15 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
     }
     drops[k] = st.drop;
     ++out->stance_frames;
-    out->stance_drop = std::max(out->stance_drop, st.drop);
+    out->stance_drop = std::max(out->stance_drop, st.vertical);
     out->moves_root = true;
     if (st.limited) ++out->stance_limited;
   }
   if (!leg) return;
-  // The leg is moved on purpose (no foot clean-up) only where its foot was never planted.
+  // The leg is moved on purpose (no foot clean-up) only where its foot was never planted, or a hip
+  // lifted it.
   const bool left = joint == kLeftHip || joint == kLeftKnee || joint == kLeftAnkle;
-  (left ? out->left_leg : out->right_leg) = out->stance_frames == 0;
+  (left ? out->left_leg : out->right_leg) = out->stance_frames == 0 || lifted;
   if (!stretch || out->stance_frames == 0) return;
   std::vector<double> all(static_cast<size_t>(work->frame_count()), std::nan(""));
   std::vector<std::array<FootPin, 2>> all_pins(static_cast<size_t>(work->frame_count()));
@@ -250,7 +297,7 @@ void rotate_frames(const TypedOp& op, const MotionAnalysis& a, Motion* work, OpO
     all[static_cast<size_t>(out->frames[k])] = drops[k];
     all_pins[static_cast<size_t>(out->frames[k])] = pins[k];
   }
-  smooth_stance(work, all, all_pins, a);
+  smooth_stance(work, all, all_pins, a, joint, op.direction);
 }
 
 // do_translate on out->frames (the waist moves the body; a limb reaches, helped by toes and hips at
@@ -387,7 +434,7 @@ Status apply_spatial_op(const TypedOp& op, const SpatialContext& ctx, Motion* wo
       return lift_waist(op, a, work, out);
     }
     if (op.kind == OpKind::kRotate) {
-      rotate_frames(op, a, work, out);
+      rotate_frames(op, ctx, work, out);
     } else {
       translate_frames(op, a, work, out);
     }

@@ -51,11 +51,19 @@ double below_floor(const PoseEditor& pose, int ankle, const MotionAnalysis& a) {
   return std::max(a.lowest(ankle) - pose.position(ankle).y(), a.lowest(toe) - pose.position(toe).y());
 }
 
-// The pelvis moved down by `drop` and every planted foot solved back onto its pin; a foot in the air
+// The body moved by `drop` as `mv` says (the pelvis down by it, or tilted back about a hip by it) and
+// every planted foot solved back onto its pin; a foot in the air
 // that would go below its lowest point in `a` (ankle or toe) is lifted onto it, as far as its leg can
 // fold (a pelvis sunk almost to the floor leaves it no room).
-Placed place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
-  if (drop != 0) pose->translate_root(Vec3(0, -drop, 0));
+Placed place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
+             const StanceMove& mv) {
+  if (drop != 0 && mv.tilt) {
+    const Vec3 pivot = pose->position(mv.hip);
+    pose->rotate_world(kPelvis, Quat(Eigen::AngleAxisd(drop, pose->world_rotation(kPelvis) * Vec3::UnitX())));
+    pose->translate_root(pivot - pose->position(mv.hip));
+  } else if (drop != 0) {
+    pose->translate_root(Vec3(0, -drop, 0));
+  }
   Placed out;
   for (size_t s = 0; s < 2; ++s) {
     const LimbChain c = limb_chain(kAnkles[s]);
@@ -133,14 +141,35 @@ bool find_drop(const Measure& measure, double wanted, double from, double to, do
 
 }  // namespace
 
+StanceMove stance_move(int joint, program::Direction direction) {
+  StanceMove mv;
+  if (joint == kLeftHip || joint == kRightHip) {
+    mv.tilt = true;
+    mv.hip = joint;
+  }
+  return mv;
+}
+
+std::vector<bool> hip_keeps_foot(int side, const std::vector<std::array<FootPin, 2>>& pins,
+                                 const std::vector<bool>& partner, bool stretch) {
+  const size_t own = static_cast<size_t>(side), other = 1 - own;
+  bool turns = false;  // over a stretch: the other foot is up on one of this foot's planted frames
+  for (const auto& p : pins) turns = turns || (p[own].planted && !p[other].planted);
+  std::vector<bool> keeps(pins.size(), false);
+  for (size_t k = 0; k < pins.size(); ++k) {
+    const bool carries = stretch ? turns : !pins[k][other].planted;
+    keeps[k] = pins[k][own].planted && (carries || (k < partner.size() && partner[k]));
+  }
+  return keeps;
+}
+
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
                           const std::array<FootPin, 2>& pins, const MotionAnalysis& a, const MeasureReference& ref) {
   const double scale = a.body().scale;
   StanceOutcome out;
   const int ankle = ankle_of(joint);
   if (ankle < 0 || !pins[ankle == kLeftAnkle ? 0 : 1].planted) return out;
-  // A hip moves its leg ("lift your knee", "raise your leg"): only knees keep the foot down.
-  if (joint == kLeftHip || joint == kRightHip) return out;
+  const StanceMove mv = stance_move(joint, direction);
   FrameState start;
   start.save(*work, frame);
   const double reach_tol = 0.002 * scale;
@@ -151,25 +180,28 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   double allowed_below = reach_tol;
   {
     PoseEditor pose(work, frame);
-    allowed_below = std::max(reach_tol, place(&pose, 0, pins, a).below + reach_tol);
+    allowed_below = std::max(reach_tol, place(&pose, 0, pins, a, mv).below + reach_tol);
     start.restore(work, frame);
   }
   bool clear = true;
   auto measure = [&](double drop) {
     start.restore(work, frame);
     PoseEditor pose(work, frame);
-    const Placed placed = place(&pose, drop, pins, a);
+    const Placed placed = place(&pose, drop, pins, a, mv);
     if (placed.miss > reach_tol || (clear && placed.below > allowed_below))
       return std::numeric_limits<double>::quiet_NaN();
     return measure_rotation(pose, joint, direction, ref).value;
   };
   // From 30 cm up to 60 cm down, scaled to the body. Where no height keeps the feet in the air that
   // clear of the floor, the planted feet alone decide.
+  // Tilted (a hip extended): 40 degrees either way, by 3 degrees, then bisected.
+  const double from = mv.tilt ? -0.7 : -0.3 * scale, to = mv.tilt ? 0.7 : 0.6 * scale;
+  const double step = mv.tilt ? 0.05 : 0.04 * scale;
   double drop = 0;
-  bool found = find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop);
+  bool found = find_drop(measure, wanted, from, to, step, &drop);
   if (!found) {
     clear = false;
-    found = find_drop(measure, wanted, -0.3 * scale, 0.6 * scale, 0.04 * scale, &drop);
+    found = find_drop(measure, wanted, from, to, step, &drop);
   }
   if (!found) {
     // No height keeps the feet planted (they were out of reach before): the rotation stays as asked.
@@ -180,6 +212,7 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   out.kept = true;
   out.reached = measure(drop);
   out.drop = drop;
+  out.vertical = mv.tilt ? 0.0 : drop;
   out.limited = std::fabs(out.reached - wanted) > 2.0;
   return out;
 }
@@ -202,20 +235,21 @@ void raise_heel(PoseEditor* pose, int ankle, double degrees) {
 
 namespace {
 
-// place() with the pelvis moved `delta` further down from the frame's own solution, but no lower
+// place() with the pelvis moved `delta` further (along `along`) from the frame's own solution, but no lower
 // than keeps every foot in the air above the floor: where the smoothed height would sink the pelvis
 // past what the swinging leg can fold to, the pelvis stays as low as it may (bisected between
 // `delta` and the frame's own height). A foot already below at the frame's own height goes no deeper.
-void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>& pins, const MotionAnalysis& a) {
+void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
+                 const StanceMove& mv) {
   FrameState start;
   start.save(*work, f);
   const double tol = 0.002 * a.body().scale;
   const auto below_at = [&](double d) {
     start.restore(work, f);
     PoseEditor pose(work, f);
-    return place(&pose, d, pins, a).below;
+    return place(&pose, d, pins, a, mv).below;
   };
-  if (delta <= 0) {  // a higher pelvis only lifts the feet in the air
+  if (delta <= 0 && !mv.tilt) {  // a higher pelvis only lifts the feet in the air
     below_at(delta);
     return;
   }
@@ -232,7 +266,7 @@ void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>
 }  // namespace
 
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
-                   const MotionAnalysis& a) {
+                   const MotionAnalysis& a, int joint, program::Direction direction) {
   const double fps = a.fps();
   const int n = static_cast<int>(drops.size());
   std::vector<double> filled(drops);
@@ -257,7 +291,7 @@ void smooth_stance(Motion* work, const std::vector<double>& drops, const std::ve
       sum += filled[static_cast<size_t>(g)];
     const double smooth = sum / count;
     const double made = std::isnan(drops[static_cast<size_t>(f)]) ? 0.0 : drops[static_cast<size_t>(f)];
-    place_clear(work, f, smooth - made, pins[static_cast<size_t>(f)], a);
+    place_clear(work, f, smooth - made, pins[static_cast<size_t>(f)], a, stance_move(joint, direction));
   }
 }
 

@@ -47,6 +47,9 @@ struct OpOutcome {
 struct SpatialContext {
   const MotionAnalysis* loaded = nullptr;  // analysis of the loaded (unedited) motion
   TimeResolver* times = nullptr;           // resolves the op's times on that motion
+  // The whole program's ops, when known: a hip rotation looks for the ops it is part of (a bow, a
+  // squat: stance.hpp, hip_keeps_foot).
+  const std::vector<program::TypedOp>* ops = nullptr;
 };
 
 // Rotate, translate, relative translate, fix joint. `work` has the loaded motion's frame count.

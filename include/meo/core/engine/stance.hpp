@@ -1,7 +1,8 @@
 // Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): a knee or ankle rotation
 // asked on a leg whose foot is planted at that frame moves the body, not the foot (a planted ankle
-// flexes by the shin tilting over the foot as the pelvis lowers). (A hip rotation moves its leg:
-// "raise your knee" lifts the foot.) The pelvis is
+// flexes by the shin tilting over the foot as the pelvis lowers). A hip rotation keeps its planted
+// foot where that leg carries the body (hip_keeps_foot); elsewhere it moves its leg ("raise your
+// knee" lifts the foot). The pelvis is
 // lowered (or raised) until the two-bone IK that puts every planted foot back on its place gives the
 // joint the measure the rotation asked for; the other planted foot keeps its place too. Where no
 // pelvis height gets there with the feet in reach, the nearest one is used and the outcome says so.
@@ -32,14 +33,36 @@ std::array<FootPin, 2> pin_feet(const Motion& work, int frame, const MotionAnaly
 struct StanceOutcome {
   bool kept = false;     // the leg was planted: the body moved instead of the foot
   bool limited = false;  // no pelvis height reached the asked measure with the feet planted
-  double drop = 0;       // metres the pelvis went down (negative: up)
+  double drop = 0;       // metres the pelvis went down (negative: up), or radians tilted (stance_move)
+  double vertical = 0;   // metres the pelvis went down (0 for a tilt)
   double reached = 0;    // the joint's measure after (degrees)
 };
 
-// After a rotation of `joint` (a knee or ankle; a hip changes nothing) at `frame` of `work` made its
+// The hip rule (docs/MEO_LANGUAGE.md, "Planted legs"), per frame of a hip op on `side` (0 left, 1
+// right) with `pins` per frame: whether its foot stays (the body moves) rather than the leg lifting.
+// It stays where `partner` (per frame: the same program flexes or extends the other hip the same
+// way, the waist the same way, or a knee when the hip flexes, within 0.25 s: a bow, a squat, a
+// crouch, both legs carrying the body) says so, or where the other foot is not planted to stand on:
+// at a moment, at that frame; over a stretch (`stretch`, a posture), on every planted frame when the
+// other foot is up on any of them (the feet take turns, as in a walk). With both feet planted and no
+// partner the leg lifts: a knee raised, a kick, a leg swing.
+std::vector<bool> hip_keeps_foot(int side, const std::vector<std::array<FootPin, 2>>& pins,
+                                 const std::vector<bool>& partner, bool stretch);
+
+// How the body moves to give a planted leg's joint its measure: the pelvis down (a knee, an ankle, a
+// hip flexed: a squat), or for a hip extended the pelvis and trunk tilted back about that hip (the
+// thigh over the planted foot keeps its place, the pelvis turns on it: leaning back).
+struct StanceMove {
+  bool tilt = false;  // tilt about `hip` by the amount (radians) instead of lowering by it (metres)
+  int hip = -1;
+};
+StanceMove stance_move(int joint, program::Direction direction);
+
+// After a rotation of `joint` (a knee, ankle or hip) at `frame` of `work` made its
 // measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and
-// moves the pelvis vertically so the joint's measure is as close to `wanted` as the legs allow.
-// Nothing changes (kept false) when the joint's own foot is not planted. A foot in the air that the
+// moves the body (stance_move) so the joint's measure is as close to `wanted` as the legs allow.
+// Nothing changes (kept false) when the joint's own foot is not planted; when no height keeps the
+// planted feet in reach, nothing changes either and `limited` says so (the report warns). A foot in the air that the
 // lowered pelvis would put through the floor (below its lowest point in `a`) is lifted onto it; a
 // height from which its leg cannot fold enough to lift it is out of reach, unless no height is.
 StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction direction, double wanted,
@@ -57,6 +80,6 @@ void raise_heel(PoseEditor* pose, int ankle, double degrees);
 // `pins` after. `drops` holds, per frame of `work`, the drop made (NaN
 // where the op did not keep a stance).
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
-                   const MotionAnalysis& a);
+                   const MotionAnalysis& a, int joint, program::Direction direction);
 
 }  // namespace meo
