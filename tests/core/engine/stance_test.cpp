@@ -1,6 +1,7 @@
 // Planted legs keep their contacts (docs/ENGINE.md, "Planted legs"): knee flex and extend (and
-// hip and ankle, in a test of their own) at every time function on walks, jumps and a dance of three
-// rigs keep the source-planted feet within
+// hip and ankle, in a test of their own, with the hip rule: when a hip keeps its foot, and when it
+// lifts the leg) at every time function on walks, jumps and a dance of three rigs keep the
+// source-planted feet within
 // 2 cm on at least 99% of their frames, and the pelvis moves instead. The three notes the issue
 // started from ("walk with the knees bent, like sneaking", "land with your knees bent more", "bend
 // your knees more at the start") keep every planted frame. A held-out rig (bandai, eval-only) is
@@ -14,6 +15,8 @@
 #include "clips.hpp"
 #include "meo/core/engine/engine.hpp"
 #include "meo/core/program/parser.hpp"
+#include "meo/core/query/motion_query.hpp"
+#include "meo/core/rig/canonical_body.hpp"
 
 namespace meo {
 namespace {
@@ -116,9 +119,10 @@ TEST(Stance, KneesOnPlantedLegsKeepTheFeetOnTheGround) {
   EXPECT_LE(h.lost, 0.01 * h.planted);
 }
 
-// Hips and ankles too (ankles on a planted foot flex by the shin moving over the foot; a hip moves its
-// leg, whose foot is then left out of the count), on walks, a squat-like pick-up and jumps of the four
-// rigs (cc, cmu31, daz; bandai held out, eval-only).
+// Hips and ankles too (ankles on a planted foot flex by the shin moving over the foot; a hip keeps
+// its planted foot where the hip rule says so, its own foot then counted, and lifts the leg elsewhere,
+// that foot then left out), on walks, a squat-like pick-up and jumps of the four rigs (cc, cmu31, daz;
+// bandai held out, eval-only).
 TEST(Stance, HipsKneesAnklesOnWalksSquatsJumps) {
   const std::vector<test::Clip> clips = {
       test::walk_clip(),
@@ -225,6 +229,96 @@ TEST(Stance, ALoweredPelvisLeavesTheLiftedFootAboveTheFloor) {
   EXPECT_LE(p.worst_penetration, 0.02) << p.problem;
   EXPECT_EQ(p.planted_lost, 0) << p.problem;
   EXPECT_GT(drop, 0.05);  // the body still goes down
+}
+
+// Source-planted foot-frames of `ankle` in the clip.
+int contact_frames(const MotionAnalysis& a, int ankle) {
+  int n = 0;
+  for (int f = 0; f < a.frame_count(); ++f) n += a.in_contact(f, ankle) ? 1 : 0;
+  return n;
+}
+
+// The hip rule (docs/MEO_LANGUAGE.md, "Planted legs"), over a walk: a hip flexed or extended over the
+// whole walk keeps its foot on every frame the source plants it (the feet take turns, so that leg
+// carries the body) and the plausibility report counts that foot; the pelvis and trunk tilt about the
+// hip instead, the head moving forward for a flex and back for an extend.
+TEST(Stance, HipOverAWalkKeepsItsFootAndTiltsTheBody) {
+  using namespace canonical;
+  const test::Clip walk = test::walk_clip();
+  const MotionAnalysis src(walk.canonical, walk.body_height);
+  for (const std::string dir : {"flex", "extend"}) {
+    auto r = run(walk, {"do_rotate(\"left_hip\", \"" + dir + "\", at_global_moment(\"entire_motion\"))"});
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    const auto& o = r->report.ops.front();
+    const Plausibility& p = r->report.plausibility;
+    const MotionAnalysis out(r->motion, src.body().height, src.body().floor);
+    double head = 0;  // the head's mean shift along the facing, metres
+    for (int f = 0; f < src.frame_count(); ++f)
+      head += (out.position(f, kHead) - src.position(f, kHead)).dot(src.forward(f)) / src.frame_count();
+    std::printf("left hip %s over a walk: %s; stance frames %d (limited %d); planted %d (both feet: %d), lost %d; "
+                "head %+.3f m forward\n",
+                dir.c_str(), o.check.c_str(), o.stance_frames, o.stance_limited, p.planted_frames,
+                contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle), p.planted_lost, head);
+    EXPECT_TRUE(o.passed) << o.check;
+    EXPECT_GT(o.stance_frames, 0);
+    EXPECT_FALSE(o.left_leg);  // not moved on purpose: its foot is judged
+    EXPECT_EQ(p.planted_frames, contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle));
+    EXPECT_EQ(p.planted_lost, 0) << p.problem;
+    EXPECT_LE(p.worst_penetration, 0.02);
+    if (dir == "flex") EXPECT_GT(head, 0.03);
+    if (dir == "extend") EXPECT_LT(head, -0.03);
+  }
+}
+
+// Standing (both feet planted): one hip flexed at a moment raises that knee (the foot lifts, left out
+// of the count, the other foot kept); both hips flexed at the same moment (a bow) keep both feet and
+// tilt the body forward over them.
+TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
+  using namespace canonical;
+  const test::Clip stand = test::load_clip("standing cmu-mb/131_01 0-2 s", "cmu-mb/131_01.bvh", 0, 2);
+  const MotionAnalysis src(stand.canonical, stand.body_height);
+  // The middle of the longest stretch with both feet planted.
+  int f = -1;
+  for (int g = 0, run = 0, best = 0; g < src.frame_count(); ++g) {
+    run = src.in_contact(g, kLeftAnkle) && src.in_contact(g, kRightAnkle) ? run + 1 : 0;
+    if (run > best) {
+      best = run;
+      f = g - run / 2;
+    }
+  }
+  ASSERT_GE(f, 0);
+  const std::string at = "at_frame(" + std::to_string(f) + ")";
+  {
+    auto r = run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")"});
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    const MotionAnalysis out(r->motion, src.body().height, src.body().floor);
+    const double rise = out.position(f, kLeftAnkle).y() - src.position(f, kLeftAnkle).y();
+    const Plausibility& p = r->report.plausibility;
+    std::printf("one hip flexed standing (frame %d): %s; left foot up %.3f m; planted %d, lost %d\n", f,
+                r->report.ops[0].check.c_str(), rise, p.planted_frames, p.planted_lost);
+    EXPECT_TRUE(r->report.ops[0].passed);
+    EXPECT_TRUE(r->report.ops[0].left_leg);
+    EXPECT_GT(rise, 0.05);
+    EXPECT_GT(p.planted_frames, 0);  // the right foot
+    EXPECT_EQ(p.planted_lost, 0) << p.problem;
+  }
+  {
+    auto r = run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")", "do_rotate(\"right_hip\", \"flex\", " + at + ")"});
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    const MotionAnalysis out(r->motion, src.body().height, src.body().floor);
+    const Plausibility& p = r->report.plausibility;
+    const double head = (out.position(f, kHead) - src.position(f, kHead)).dot(src.forward(f));
+    std::printf("both hips flexed standing (a bow): %s / %s; planted %d, lost %d; head %+.3f m forward\n",
+                r->report.ops[0].check.c_str(), r->report.ops[1].check.c_str(), p.planted_frames, p.planted_lost,
+                head);
+    for (const auto& o : r->report.ops) {
+      EXPECT_TRUE(o.passed) << o.check;
+      EXPECT_GT(o.stance_frames, 0);
+    }
+    EXPECT_EQ(p.planted_frames, contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle));
+    EXPECT_EQ(p.planted_lost, 0) << p.problem;
+    EXPECT_GT(head, 0.05);
+  }
 }
 
 }  // namespace
