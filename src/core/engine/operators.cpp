@@ -181,13 +181,17 @@ double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const 
   return std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
 }
 
-// A hip or knee whose foot is in the air: a leg that straightens against the floor lifts the body
-// instead of pushing the foot into it, as far as the other planted foot still reaches its place
-// (what is left the foot clean-up takes up by bending the knee).
+// A hip or knee whose foot is in the air: a leg that straightens against the floor, or a knee that
+// swings its toe into it under a lowered pelvis, lifts the body instead of pushing the foot into the
+// floor, as far as the other planted foot still reaches its place (what is left the foot clean-up
+// takes up by bending the knee).
 void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   PoseEditor moved(work, frame);
   const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
-  const double below = floor_for(a, ankle) - moved.position(ankle).y();
+  const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
+  const bool knee = joint == kLeftKnee || joint == kRightKnee;
+  const double below = std::max(floor_for(a, ankle) - moved.position(ankle).y(),
+                                knee ? a.lowest(toe) - moved.position(toe).y() : 0.0);
   if (below > 0) {
     move_body(&moved, Vec3(0, below, 0), frame, a, true, ankle);
     out->moves_root = true;

@@ -321,5 +321,25 @@ TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
   }
 }
 
+// The waist moved down a lot and both knees bent over the whole of a dance that hops (both feet in
+// the air under a pelvis 40 cm lower): a knee flexed on a leg in the air swung its toe 3.2 cm through
+// the floor, the folded leg leaving the foot clean-up no room; the body rises instead.
+TEST(Stance, WaistDownThenKneesKeepTheToesAboveTheFloor) {
+  const test::Clip dance = test::load_clip("dance (cmu-daz/indian/07)", "cmu-daz/indian/07.bvh", 0.0, 0.0);
+  auto r = run(dance, {"do_translate(\"waist\", \"down\", at_global_moment(\"entire_motion\"), amount=\"a_lot\")",
+                       "do_rotate(\"left_knee\", \"flex\", at_global_moment(\"entire_motion\"))",
+                       "do_rotate(\"right_knee\", \"flex\", at_global_moment(\"entire_motion\"))"});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const Plausibility& p = r->report.plausibility;
+  std::printf("waist down a lot, both knees bent, over cmu-daz/indian/07: penetration %.3f m, planted lost %d of %d\n",
+              p.worst_penetration, p.planted_lost, p.planted_frames);
+  for (const auto& o : r->report.ops) {
+    std::printf("  %s: %s\n", o.text.c_str(), o.check.c_str());
+    EXPECT_TRUE(o.passed) << o.text << ": " << o.check;
+  }
+  EXPECT_LE(p.worst_penetration, 0.02) << p.problem;
+  EXPECT_EQ(p.planted_lost, 0) << p.problem;
+}
+
 }  // namespace
 }  // namespace meo
