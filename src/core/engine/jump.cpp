@@ -141,8 +141,8 @@ Expected<JumpPlan> plan_jump(const MotionAnalysis& a, int frame, double apex_lif
   p.landing_s = mid + 0.5 * p.air_seconds;
   auto at = [&](double t) { return std::clamp(static_cast<int>(std::lround(t * fps)), 0, n - 1); };
   const double y0 = root_height_at(m, p.takeoff_s), y1 = root_height_at(m, p.landing_s);
-  const double apex_t = p.takeoff_s + std::clamp((y1 - y0) / (kGravity * p.air_seconds) + 0.5 * p.air_seconds, 0.0,
-                                                 p.air_seconds);
+  const double apex_t =
+      p.takeoff_s + std::clamp((y1 - y0) / (kGravity * p.air_seconds) + 0.5 * p.air_seconds, 0.0, p.air_seconds);
   p.apex = at(apex_t);
   // The last frame on the ground before the flight and the first one after it.
   p.takeoff = at(std::floor(p.takeoff_s * fps + 1e-9) / fps);

@@ -190,8 +190,8 @@ void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work,
   const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
   const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
   const bool knee = joint == kLeftKnee || joint == kRightKnee;
-  const double below = std::max(floor_for(a, ankle) - moved.position(ankle).y(),
-                                knee ? a.lowest(toe) - moved.position(toe).y() : 0.0);
+  const double below =
+      std::max(floor_for(a, ankle) - moved.position(ankle).y(), knee ? a.lowest(toe) - moved.position(toe).y() : 0.0);
   if (below > 0) {
     move_body(&moved, Vec3(0, below, 0), frame, a, true, ankle);
     out->moves_root = true;

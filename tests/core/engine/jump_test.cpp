@@ -2,8 +2,11 @@
 // legs cannot reach takes off, flies and lands on the source's foot positions; a small one rises
 // onto the toes. On a walk (cmu-cc/007_01) and a standing clip (the start of cmu-mb/131_01); a
 // higher jump over the source's own jumps on two rigs (cc, cmu31).
+#include "meo/core/engine/jump.hpp"
+
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,11 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "clips.hpp"
 #include "meo/core/engine/engine.hpp"
-#include "meo/core/engine/jump.hpp"
 #include "meo/core/fk.hpp"
 #include "meo/core/metrics/plausibility.hpp"
 #include "meo/core/program/parser.hpp"
@@ -193,8 +193,7 @@ void fit_parabola(const std::vector<double>& t, const std::vector<double>& y, do
 // the plausibility report, which leaves out only the flight, loses no planted frame.
 TEST(Jump, HigherOverTheSourcesOwnJumpsOnTwoRigs) {
   const std::vector<test::Clip> clips = {
-      test::jump_clip(),
-      test::load_clip("jumps (cmu-cc/001_01, 9.5-14.5 s)", "cmu-cc/001_01.bvh", 9.5, 14.5),
+      test::jump_clip(), test::load_clip("jumps (cmu-cc/001_01, 9.5-14.5 s)", "cmu-cc/001_01.bvh", 9.5, 14.5),
       test::load_clip("jumps (cmu-mb/01_01, cmu31, 2-6 s)", "cmu-mb/01_01.bvh", 2.0, 6.0)};
   int jumps = 0;
   for (const test::Clip& clip : clips) {

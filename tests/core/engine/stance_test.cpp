@@ -255,10 +255,11 @@ TEST(Stance, HipOverAWalkKeepsItsFootAndTiltsTheBody) {
     double head = 0;  // the head's mean shift along the facing, metres
     for (int f = 0; f < src.frame_count(); ++f)
       head += (out.position(f, kHead) - src.position(f, kHead)).dot(src.forward(f)) / src.frame_count();
-    std::printf("left hip %s over a walk: %s; stance frames %d (limited %d); planted %d (both feet: %d), lost %d; "
-                "head %+.3f m forward\n",
-                dir.c_str(), o.check.c_str(), o.stance_frames, o.stance_limited, p.planted_frames,
-                contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle), p.planted_lost, head);
+    std::printf(
+        "left hip %s over a walk: %s; stance frames %d (limited %d); planted %d (both feet: %d), lost %d; "
+        "head %+.3f m forward\n",
+        dir.c_str(), o.check.c_str(), o.stance_frames, o.stance_limited, p.planted_frames,
+        contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle), p.planted_lost, head);
     EXPECT_TRUE(o.passed) << o.check;
     EXPECT_GT(o.stance_frames, 0);
     EXPECT_FALSE(o.left_leg);  // not moved on purpose: its foot is judged
@@ -303,14 +304,14 @@ TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
     EXPECT_EQ(p.planted_lost, 0) << p.problem;
   }
   {
-    auto r = run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")", "do_rotate(\"right_hip\", \"flex\", " + at + ")"});
+    auto r =
+        run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")", "do_rotate(\"right_hip\", \"flex\", " + at + ")"});
     ASSERT_TRUE(r.ok()) << r.status().message();
     const MotionAnalysis out(r->motion, src.body().height, src.body().floor);
     const Plausibility& p = r->report.plausibility;
     const double head = (out.position(f, kHead) - src.position(f, kHead)).dot(src.forward(f));
     std::printf("both hips flexed standing (a bow): %s / %s; planted %d, lost %d; head %+.3f m forward\n",
-                r->report.ops[0].check.c_str(), r->report.ops[1].check.c_str(), p.planted_frames, p.planted_lost,
-                head);
+                r->report.ops[0].check.c_str(), r->report.ops[1].check.c_str(), p.planted_frames, p.planted_lost, head);
     for (const auto& o : r->report.ops) {
       EXPECT_TRUE(o.passed) << o.check;
       EXPECT_GT(o.stance_frames, 0);

@@ -17,13 +17,13 @@ namespace meo {
 
 struct JumpPlan {
   int crouch_start = 0, takeoff = 0, apex = 0, landing = 0, recover_end = 0;  // frames of the loaded motion
-  double apex_lift = 0;     // metres the waist's apex rises above the source's (its path, or its own jump's apex)
-  double air_seconds = 0;   // take-off to landing
+  double apex_lift = 0;    // metres the waist's apex rises above the source's (its path, or its own jump's apex)
+  double air_seconds = 0;  // take-off to landing
   double takeoff_s = 0, landing_s = 0;  // the flight's ends in seconds (between frames)
   double peak = 0;                      // the waist's height at the apex (m): the source's plus apex_lift
   bool source_flight = false;           // fitted around the source's own flight (both feet off the ground)
-  double crouch = 0;        // metres the waist dips before take-off and after landing
-  bool moved_apex = false;  // the apex was moved off the asked frame to fit the jump into the clip
+  double crouch = 0;                    // metres the waist dips before take-off and after landing
+  bool moved_apex = false;              // the apex was moved off the asked frame to fit the jump into the clip
 };
 
 // Lifts up to this (x body scale) rise onto the toes; larger ones jump.
