@@ -181,17 +181,16 @@ double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const 
   return std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
 }
 
-// A hip or knee whose foot is in the air: a leg that straightens against the floor, or a knee that
-// swings its toe into it under a lowered pelvis, lifts the body instead of pushing the foot into the
-// floor, as far as the other planted foot still reaches its place (what is left the foot clean-up
-// takes up by bending the knee).
-void lift_off_floor(int joint, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
+// A hip or knee whose foot is in the air: a leg that straightens against the floor, or (`toe_too`) a knee
+// bent that swings its toe into it under a lowered pelvis, lifts the body instead of pushing the
+// foot into the floor, as far as the other planted foot still reaches its place (what is left the
+// foot clean-up takes up by bending the knee).
+void lift_off_floor(int joint, bool toe_too, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   PoseEditor moved(work, frame);
   const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
   const int toe = ankle == kLeftAnkle ? kLeftFoot : kRightFoot;
-  const bool knee = joint == kLeftKnee || joint == kRightKnee;
-  const double below =
-      std::max(floor_for(a, ankle) - moved.position(ankle).y(), knee ? a.lowest(toe) - moved.position(toe).y() : 0.0);
+  const double below = std::max(floor_for(a, ankle) - moved.position(ankle).y(),
+                                toe_too ? a.lowest(toe) - moved.position(toe).y() : 0.0);
   if (below > 0) {
     move_body(&moved, Vec3(0, below, 0), frame, a, true, ankle);
     out->moves_root = true;
@@ -268,7 +267,7 @@ void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, O
     if (hip && !hip_keeps[k]) {
       // The leg lifts (the hip rule): a foot pushed into the floor lifts the body instead.
       lifted = lifted || pins[k][joint == kLeftHip ? 0 : 1].planted;
-      lift_off_floor(joint, frame, a, work, out);
+      lift_off_floor(joint, false, frame, a, work, out);
       continue;
     }
     const StanceOutcome st = keep_stance(work, frame, joint, op.direction, after.value, pins[k], a, ref);
@@ -280,7 +279,7 @@ void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, O
     }
     if (!st.kept) {
       // A foot in the air turns freely; a toe it points into the floor is lifted by the foot clean-up.
-      if (!ankle) lift_off_floor(joint, frame, a, work, out);
+      if (!ankle) lift_off_floor(joint, !hip && op.direction == Direction::kFlex, frame, a, work, out);
       continue;
     }
     drops[k] = st.drop;
