@@ -181,10 +181,10 @@ double fraction_at(const TypedOp& op, const MotionAnalysis& a, int frame, const 
   return std::fabs(left) > 1e-9 ? std::clamp((goal - before.value) / left, 0.0, 1.0) : 0.0;
 }
 
-// A hip or knee whose foot is in the air: a leg that straightens against the floor, or (`toe_too`) a knee
-// bent that swings its toe into it under a lowered pelvis, lifts the body instead of pushing the
-// foot into the floor, as far as the other planted foot still reaches its place (what is left the
-// foot clean-up takes up by bending the knee).
+// A hip or knee whose foot is in the air: a leg that straightens against the floor, or (`toe_too`)
+// a knee bent that swings its toe into it under a lowered pelvis, lifts the body instead of pushing
+// the foot into the floor, as far as the other planted foot still reaches its place (what is left
+// the foot clean-up takes up by bending the knee).
 void lift_off_floor(int joint, bool toe_too, int frame, const MotionAnalysis& a, Motion* work, OpOutcome* out) {
   PoseEditor moved(work, frame);
   const int ankle = (joint == kLeftHip || joint == kLeftKnee) ? kLeftAnkle : kRightAnkle;
@@ -220,9 +220,10 @@ std::vector<bool> hip_partners(const TypedOp& op, const SpatialContext& ctx, con
 }
 
 // do_rotate on out->frames. A knee or ankle whose foot is planted keeps it, and a hip where the hip
-// rule says so: the pelvis moves until the legs give the asked measure (stance.hpp); over the whole
-// clip those heights are made continuous. Where no pelvis height keeps the planted feet in reach the
-// frame counts as limited (the report warns) and the plausibility report shows the foot it lost.
+// rule says so: the pelvis moves (down, or for a hip tilts) until the legs give the asked measure
+// (stance.hpp); over the whole clip those moves are made continuous. Where no pelvis move keeps the
+// planted feet in reach the frame counts as limited (the report warns) and the plausibility report
+// shows the foot it lost.
 void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, OpOutcome* out) {
   const MotionAnalysis& a = *ctx.loaded;
   const int joint = op.joint;
@@ -237,7 +238,7 @@ void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, O
     for (const int frame : out->frames) pins.push_back(pin_feet(*work, frame, a));
   }
   std::vector<bool> hip_keeps;  // per frame, for a hip: whether its planted foot stays
-  // Abduct and adduct still move the leg: a pelvis moved up, down or forward cannot give them.
+  // Abduct and adduct still move the leg: a tilt about the pelvis's left-right axis cannot give them.
   const bool hip_rule = hip && (op.direction == Direction::kFlex || op.direction == Direction::kExtend);
   if (hip) hip_keeps.assign(out->frames.size(), false);
   if (hip_rule) hip_keeps = hip_keeps_foot(joint == kLeftHip ? 0 : 1, pins, hip_partners(op, ctx, *out), stretch);
@@ -300,7 +301,7 @@ void rotate_frames(const TypedOp& op, const SpatialContext& ctx, Motion* work, O
     all[static_cast<size_t>(out->frames[k])] = drops[k];
     all_pins[static_cast<size_t>(out->frames[k])] = pins[k];
   }
-  smooth_stance(work, all, all_pins, a, joint, op.direction);
+  smooth_stance(work, all, all_pins, a, joint);
 }
 
 // do_translate on out->frames (the waist moves the body; a limb reaches, helped by toes and hips at

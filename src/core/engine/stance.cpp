@@ -51,10 +51,10 @@ double below_floor(const PoseEditor& pose, int ankle, const MotionAnalysis& a) {
   return std::max(a.lowest(ankle) - pose.position(ankle).y(), a.lowest(toe) - pose.position(toe).y());
 }
 
-// The body moved by `drop` as `mv` says (the pelvis down by it, or tilted back about a hip by it) and
-// every planted foot solved back onto its pin; a foot in the air
-// that would go below its lowest point in `a` (ankle or toe) is lifted onto it, as far as its leg can
-// fold (a pelvis sunk almost to the floor leaves it no room).
+// The body moved by `drop` as `mv` says (the pelvis down by it, or tilted about a hip by it) and every
+// planted foot solved back onto its pin; a foot in the air that would go below its lowest point in
+// `a` (ankle or toe) is lifted onto it, as far as its leg can fold (a pelvis sunk almost to the floor
+// leaves it no room).
 Placed place(PoseEditor* pose, double drop, const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
              const StanceMove& mv) {
   if (drop != 0 && mv.tilt) {
@@ -141,7 +141,7 @@ bool find_drop(const Measure& measure, double wanted, double from, double to, do
 
 }  // namespace
 
-StanceMove stance_move(int joint, program::Direction direction) {
+StanceMove stance_move(int joint) {
   StanceMove mv;
   if (joint == kLeftHip || joint == kRightHip) {
     mv.tilt = true;
@@ -169,7 +169,7 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
   StanceOutcome out;
   const int ankle = ankle_of(joint);
   if (ankle < 0 || !pins[ankle == kLeftAnkle ? 0 : 1].planted) return out;
-  const StanceMove mv = stance_move(joint, direction);
+  const StanceMove mv = stance_move(joint);
   FrameState start;
   start.save(*work, frame);
   const double reach_tol = 0.002 * scale;
@@ -192,9 +192,8 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
       return std::numeric_limits<double>::quiet_NaN();
     return measure_rotation(pose, joint, direction, ref).value;
   };
-  // From 30 cm up to 60 cm down, scaled to the body. Where no height keeps the feet in the air that
-  // clear of the floor, the planted feet alone decide.
-  // Tilted (a hip extended): 40 degrees either way, by 3 degrees, then bisected.
+  // From 30 cm up to 60 cm down, scaled to the body; tilted (a hip), 40 degrees either way by 3. Where
+  // no move keeps the feet in the air that clear of the floor, the planted feet alone decide.
   const double from = mv.tilt ? -0.7 : -0.3 * scale, to = mv.tilt ? 0.7 : 0.6 * scale;
   const double step = mv.tilt ? 0.05 : 0.04 * scale;
   double drop = 0;
@@ -235,8 +234,8 @@ void raise_heel(PoseEditor* pose, int ankle, double degrees) {
 
 namespace {
 
-// place() with the pelvis moved `delta` further (along `along`) from the frame's own solution, but no lower
-// than keeps every foot in the air above the floor: where the smoothed height would sink the pelvis
+// place() with the body moved `delta` further (as `mv` moves it) than the frame's own solution, but
+// no lower than keeps every foot in the air above the floor: where the smoothed height would sink the pelvis
 // past what the swinging leg can fold to, the pelvis stays as low as it may (bisected between
 // `delta` and the frame's own height). A foot already below at the frame's own height goes no deeper.
 void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>& pins, const MotionAnalysis& a,
@@ -266,7 +265,7 @@ void place_clear(Motion* work, int f, double delta, const std::array<FootPin, 2>
 }  // namespace
 
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
-                   const MotionAnalysis& a, int joint, program::Direction direction) {
+                   const MotionAnalysis& a, int joint) {
   const double fps = a.fps();
   const int n = static_cast<int>(drops.size());
   std::vector<double> filled(drops);
@@ -291,7 +290,7 @@ void smooth_stance(Motion* work, const std::vector<double>& drops, const std::ve
       sum += filled[static_cast<size_t>(g)];
     const double smooth = sum / count;
     const double made = std::isnan(drops[static_cast<size_t>(f)]) ? 0.0 : drops[static_cast<size_t>(f)];
-    place_clear(work, f, smooth - made, pins[static_cast<size_t>(f)], a, stance_move(joint, direction));
+    place_clear(work, f, smooth - made, pins[static_cast<size_t>(f)], a, stance_move(joint));
   }
 }
 

@@ -49,14 +49,15 @@ struct StanceOutcome {
 std::vector<bool> hip_keeps_foot(int side, const std::vector<std::array<FootPin, 2>>& pins,
                                  const std::vector<bool>& partner, bool stretch);
 
-// How the body moves to give a planted leg's joint its measure: the pelvis down (a knee, an ankle, a
-// hip flexed: a squat), or for a hip extended the pelvis and trunk tilted back about that hip (the
-// thigh over the planted foot keeps its place, the pelvis turns on it: leaning back).
+// How the body moves to give a planted leg's joint its measure: the pelvis down (a knee, an ankle), or
+// for a hip the pelvis and trunk tilted about that hip, forward for a flex (a bow, the hips going
+// back) and back for an extend (the thigh over the planted foot keeps its place, the pelvis turns
+// on it).
 struct StanceMove {
   bool tilt = false;  // tilt about `hip` by the amount (radians) instead of lowering by it (metres)
   int hip = -1;
 };
-StanceMove stance_move(int joint, program::Direction direction);
+StanceMove stance_move(int joint);
 
 // After a rotation of `joint` (a knee, ankle or hip) at `frame` of `work` made its
 // measure `wanted` (measure_rotation with `direction` and `ref`), puts the planted `pins` back and
@@ -74,12 +75,12 @@ StanceOutcome keep_stance(Motion* work, int frame, int joint, program::Direction
 // place on the floor; the ankle leaves its place on purpose (a heel raise).
 void raise_heel(PoseEditor* pose, int ankle, double degrees);
 
-// For an op over many frames: the pelvis heights found frame by frame are made continuous (frames
-// with no planted foot take the drop of their neighbours, then a 0.15 s moving average, no lower on
-// a frame than keeps its feet in the air above the floor), and the planted feet are put back on
-// `pins` after. `drops` holds, per frame of `work`, the drop made (NaN
-// where the op did not keep a stance).
+// For an op of `joint` over many frames: the pelvis heights (or a hip's tilts, stance_move) found
+// frame by frame are made continuous (frames with no planted foot take the drop of their
+// neighbours, then a 0.15 s moving average, no lower on a frame than keeps its feet in the air above
+// the floor), and the planted feet are put back on `pins` after. `drops` holds, per frame of `work`,
+// the drop made (NaN where the op did not keep a stance).
 void smooth_stance(Motion* work, const std::vector<double>& drops, const std::vector<std::array<FootPin, 2>>& pins,
-                   const MotionAnalysis& a, int joint, program::Direction direction);
+                   const MotionAnalysis& a, int joint);
 
 }  // namespace meo
