@@ -266,8 +266,11 @@ TEST(Stance, HipOverAWalkKeepsItsFootAndTiltsTheBody) {
     EXPECT_EQ(p.planted_frames, contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle));
     EXPECT_EQ(p.planted_lost, 0) << p.problem;
     EXPECT_LE(p.worst_penetration, 0.02);
-    if (dir == "flex") EXPECT_GT(head, 0.03);
-    if (dir == "extend") EXPECT_LT(head, -0.03);
+    if (dir == "flex") {
+      EXPECT_GT(head, 0.03);
+    } else {
+      EXPECT_LT(head, -0.03);
+    }
   }
 }
 
