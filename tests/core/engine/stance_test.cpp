@@ -276,7 +276,7 @@ TEST(Stance, HipOverAWalkKeepsItsFootAndTiltsTheBody) {
 
 // Standing (both feet planted): one hip flexed at a moment raises that knee (the foot lifts, left out
 // of the count, the other foot kept); both hips flexed at the same moment (a bow) keep both feet and
-// tilt the body forward over them.
+// tilt the body forward over them, and so does a hip flexed with the waist or its knee.
 TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
   using namespace canonical;
   const test::Clip stand = test::load_clip("standing cmu-mb/131_01 0-2 s", "cmu-mb/131_01.bvh", 0, 2);
@@ -322,6 +322,20 @@ TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
     EXPECT_EQ(p.planted_frames, contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle));
     EXPECT_EQ(p.planted_lost, 0) << p.problem;
     EXPECT_GT(head, 0.05);
+  }
+  // The hip with the waist flexed (a bow from the waist) or with its knee flexed (a squat): the foot
+  // stays there too.
+  for (const std::string partner :
+       {"do_rotate(\"waist\", \"flex\", " + at + ")", "do_rotate(\"left_knee\", \"flex\", " + at + ")"}) {
+    auto r = run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")", partner});
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    const Plausibility& p = r->report.plausibility;
+    std::printf("left hip flexed with %s: %s; stance frames %d; planted %d, lost %d\n", partner.c_str(),
+                r->report.ops[0].check.c_str(), r->report.ops[0].stance_frames, p.planted_frames, p.planted_lost);
+    EXPECT_TRUE(r->report.ops[0].passed) << r->report.ops[0].check;
+    EXPECT_GT(r->report.ops[0].stance_frames, 0);
+    EXPECT_EQ(p.planted_frames, contact_frames(src, kLeftAnkle) + contact_frames(src, kRightAnkle));
+    EXPECT_EQ(p.planted_lost, 0) << p.problem;
   }
 }
 
