@@ -325,7 +325,7 @@ TEST(Stance, HipAtAMomentLiftsTheLegUnlessBothHipsBow) {
   }
   // The hip with the waist flexed (a bow from the waist) or with its knee flexed (a squat): the foot
   // stays there too.
-  for (const std::string partner :
+  for (const std::string& partner :
        {"do_rotate(\"waist\", \"flex\", " + at + ")", "do_rotate(\"left_knee\", \"flex\", " + at + ")"}) {
     auto r = run(stand, {"do_rotate(\"left_hip\", \"flex\", " + at + ")", partner});
     ASSERT_TRUE(r.ok()) << r.status().message();
