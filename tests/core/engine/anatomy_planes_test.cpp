@@ -1,7 +1,7 @@
 // Shoulder and hip rotations follow the anatomical planes on every rig (docs/ENGINE.md,
 // "Anatomical planes"): flexion moves the hand / knee forward and up, extension backward, abduction
 // out to the side. Measured on real clips of the four rigs, in the character's facing frame
-// (MotionAnalysis::forward / left at the edited frame).
+// (MotionAnalysis::forward / left at the edited frame); a hip's knee relative to the pelvis.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -53,7 +53,8 @@ struct Moved {
   bool passed = false;
 };
 
-// Displacement of `measured` at `frame` after rotating `joint`, in the facing frame of the source.
+// Displacement of `measured` at `frame` after rotating `joint`, in the facing frame of the source (for
+// a hip, relative to the pelvis).
 Moved rotate(const test::Clip& clip, const MotionAnalysis& a, const std::string& joint, const std::string& dir,
              const std::string& amount, int frame, int measured) {
   const std::string src = "def edit():\n    load_motion(\"motion_0\")\n    do_rotate(\"" + joint + "\", \"" + dir +
@@ -67,9 +68,19 @@ Moved rotate(const test::Clip& clip, const MotionAnalysis& a, const std::string&
   auto r = run_program(*p, in);
   EXPECT_TRUE(r.ok()) << r.status().message();
   if (!r.ok()) return {};
-  WorldPose after;
+  WorldPose after, before;
   compute_world_pose(r->motion, frame, &after);
-  const Vec3 d = after.positions[static_cast<size_t>(measured)] - a.position(frame, measured);
+  compute_world_pose(clip.canonical, frame, &before);
+  const size_t k = static_cast<size_t>(measured);
+  Vec3 d = after.positions[k] - a.position(frame, measured);
+  if (joint.find("_hip") != std::string::npos) {
+    // Against the pelvis: a hip on the leg that carries the body keeps its foot and tilts the pelvis
+    // about it instead (docs/ENGINE.md, "Planted legs"), so the knee is measured from the hip, the
+    // pelvis's own turn taken back out.
+    const size_t hip = static_cast<size_t>(kParents[k]), pelvis = static_cast<size_t>(kPelvis);
+    const Quat undo = before.rotations[pelvis] * after.rotations[pelvis].conjugate();
+    d = undo * (after.positions[k] - after.positions[hip]) - (before.positions[k] - before.positions[hip]);
+  }
   const bool left = joint.rfind("left_", 0) == 0;
   Moved m;
   m.forward = d.dot(a.forward(frame));
