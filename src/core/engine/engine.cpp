@@ -421,12 +421,15 @@ void set_times(TypedOp* op, const program::TypedTime& start, const std::optional
 }
 
 void shift_outcome(OpOutcome* o, int by) {
+  const std::string jump_frames = o->takeoff >= 0 ? jump_frames_text(*o) : std::string();
   o->first += by;
   o->last += by;
   for (int& f : o->frames) f += by;
   if (o->takeoff >= 0) {
     o->takeoff += by;
     o->landing += by;
+    // The check text names the jump's frames too.
+    if (o->check.rfind(jump_frames, 0) == 0) o->check = jump_frames_text(*o) + o->check.substr(jump_frames.size());
   }
 }
 

@@ -102,6 +102,10 @@ bool relation_holds(const program::TypedOp& p, const MotionAnalysis& before, con
 
 }  // namespace
 
+std::string jump_frames_text(const OpOutcome& op) {
+  return fmt("jump: take-off frame %.0f, apex frame %.0f, landing frame %.0f, ", op.takeoff, op.first, op.landing);
+}
+
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op) {
   const double s = before.body().scale;
   const int j = op->joint;
@@ -168,8 +172,7 @@ void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, O
       op->check = fmt("moved %.3f m ", along_sum / count) + program::word(p.direction) +
                   fmt(" on average (%.3f m asked)", asked_sum / count);
       if (op->takeoff >= 0) {
-        op->check = fmt("jump: take-off frame %.0f, apex frame %.0f, ", op->takeoff, op->first) +
-                    fmt("landing frame %.0f, %.2f s in the air, ", op->landing, op->air_seconds) +
+        op->check = jump_frames_text(*op) + fmt("%.2f s in the air, ", op->air_seconds) +
                     (feet_off ? "both feet off the floor at the apex; " : "a foot stayed on the floor at the apex; ") +
                     op->check;
       }

@@ -209,6 +209,12 @@ TEST(Jump, HigherOverTheSourcesOwnJumpsOnTwoRigs) {
       const OpOutcome& o = r.report.ops[0];
       ASSERT_GE(o.takeoff, 0) << o.check;
       ++jumps;
+      // The check text names the frames of the whole clip (the engine edits only the stretch around).
+      EXPECT_EQ(o.check.rfind("jump: take-off frame " + std::to_string(o.takeoff) + ", apex frame " +
+                                  std::to_string(o.first) + ", landing frame " + std::to_string(o.landing) + ",",
+                              0),
+                0u)
+          << o.check;
       const MotionAnalysis out(r.motion, src.body().height, src.body().floor);
       // Take-off no later, landing no earlier than the source's (one frame either side of its flight):
       // o.takeoff and o.landing are the last and first frames on the ground.

@@ -12,6 +12,8 @@
 //                 pause: the pose holds (every joint within 1 cm) for >= 80% of the pause
 #pragma once
 
+#include <string>
+
 #include "meo/core/engine/operators.hpp"
 #include "meo/core/query/motion_query.hpp"
 
@@ -19,5 +21,9 @@ namespace meo {
 
 // `before` analyses the loaded motion, `after` the edited one (same frames, before any retiming).
 void check_fidelity(const MotionAnalysis& before, const MotionAnalysis& after, OpOutcome* op);
+
+// The frames a jump's check text starts with ("jump: take-off frame T, apex frame A, landing frame
+// L, "), so the text can follow the frames when the report moves to the whole clip's numbering.
+std::string jump_frames_text(const OpOutcome& op);
 
 }  // namespace meo
