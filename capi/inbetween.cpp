@@ -57,13 +57,7 @@ MEO_API meo_status meo_motion_inbetween(meo_motion** out, const meo_motion* moti
       return to_c(meo::Status(infiller.status().code(), std::string(fn) + ": " + infiller.status().message()));
     }
     // Canonical: made by meo_motion_retarget, or a saved canonical body (all 22 names in order).
-    bool canonical = motion->binding.has_value();
-    if (!canonical && m.joint_count() == meo::canonical::kJointCount) {
-      canonical = true;
-      for (int j = 0; j < meo::canonical::kJointCount; ++j) {
-        canonical = canonical && m.skeleton().joint(j).name == meo::canonical::kNames[static_cast<size_t>(j)];
-      }
-    }
+    const bool canonical = motion->binding.has_value() || meo::canonical::is_canonical_skeleton(m.skeleton());
     if (canonical) {
       auto r = meo::inbetween_canonical(m, *gap, **infiller);
       if (!r.ok()) return to_c(meo::Status(r.status().code(), std::string(fn) + ": " + r.status().message()));

@@ -128,14 +128,8 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
     }
     std::optional<meo::Session> s;
     // Canonical: made by meo_motion_retarget, or a saved canonical body (all 22 names in order).
-    bool canonical = motion->binding.has_value();
-    if (!canonical && motion->motion.joint_count() == meo::canonical::kJointCount) {
-      canonical = true;
-      for (int j = 0; j < meo::canonical::kJointCount; ++j) {
-        canonical =
-            canonical && motion->motion.skeleton().joint(j).name == meo::canonical::kNames[static_cast<size_t>(j)];
-      }
-    }
+    const bool canonical =
+        motion->binding.has_value() || meo::canonical::is_canonical_skeleton(motion->motion.skeleton());
     if (canonical) {
       auto c = meo::Session::from_canonical(motion->motion, motion->binding ? motion->binding->body_height : 0.0);
       if (!c) return to_c(c.status());

@@ -124,7 +124,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
         t.tries.push_back(line + "a question");
         return t;
       case ReplyReading::Kind::kRestore: {
-        const int target = r.undo_target ? session.undo_target() : r.restore;
+        const int target = r.undo_target ? session.undo_target(req.from) : r.restore;
         if (target < 0) {
           // Not the model's to fix: the stack has nothing to undo.
           return InvalidArgument("undo: there is nothing left to undo (the session is back at motion_0)");
@@ -133,7 +133,7 @@ Expected<Translation> LlmTranslator::converse(const TranslationRequest& req, int
         if (s.ok()) {
           t.kind = Translation::Kind::kRestore;
           t.restore = target;
-          t.undo = target == session.undo_target();
+          t.undo = target == session.undo_target(req.from);
           t.message = "back to motion_" + std::to_string(target) + (r.reasoning.empty() ? "" : ": " + r.reasoning) +
                       " (the model, in " + tries_text(attempt) + ")";
           t.tries.push_back(line + "a restore of motion_" + std::to_string(target));

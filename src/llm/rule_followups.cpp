@@ -166,9 +166,7 @@ program::Program Reader::last_moving_program(const program::Program& last) const
   if (moves(last)) return last;
   for (int i = latest_; i >= 1; i = s_.entry(i).loaded_from) {
     const SessionEntry& e = s_.entry(i);
-    if (e.program.empty()) continue;
-    auto p = program::parse_program(e.program);
-    if (p.ok() && moves(*p)) return *p;
+    if (e.ir && moves(*e.ir)) return *e.ir;
   }
   return last;
 }

@@ -1123,10 +1123,7 @@ std::optional<program::Program> Reader::last_program(const std::string* limb) co
   int i = latest_;
   while (i >= 1) {
     const SessionEntry& e = s_.entry(i);
-    if (!e.program.empty()) {
-      auto p = program::parse_program(e.program);
-      if (p.ok() && (!limb || has_side(*p, *limb))) return *p;
-    }
+    if (e.ir && (!limb || has_side(*e.ir, *limb))) return *e.ir;  // the typed history, not its text
     i = e.loaded_from;
   }
   return std::nullopt;
@@ -1183,7 +1180,7 @@ std::optional<Translation> Reader::read_undo() {
                     : has_any(w_, {"three", "thrice", "3"})      ? 3
                     : has_any(w_, {"two", "twice", "2", "both"}) ? 2
                                                                  : 1;
-  int target = s_.undo_target();
+  int target = s_.undo_target(latest_);
   if (target < 0) return not_understood("There is nothing left to undo: the session is back at motion_0.");
   for (int k = 1; k < steps && target > 0; ++k) {
     int i = target;

@@ -51,6 +51,14 @@ int find_joint(const std::string& name) {
   return -1;
 }
 
+bool is_canonical_skeleton(const Skeleton& skeleton) {
+  if (skeleton.joint_count() != kJointCount) return false;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (skeleton.joint(j).name != kNames[static_cast<size_t>(j)]) return false;
+  }
+  return true;
+}
+
 int mirror(int joint) {
   const std::string n = kNames[static_cast<size_t>(joint)];
   if (n.rfind("left_", 0) == 0) return find_joint("right_" + n.substr(5));

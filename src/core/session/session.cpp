@@ -236,6 +236,7 @@ Expected<SessionEntry> Session::compute(const program::Program& p, const std::st
   e.loaded_from = from;
   e.instruction = instruction;
   e.program = r->report.program;
+  e.ir = p;
   r->report.instruction = instruction;
   e.report = r->report;
   e.edited_frames = r->edited_frames;
@@ -306,8 +307,8 @@ Expected<EditReport> Session::restore(int index, const std::string& instruction)
   return keep(std::move(e), *drop);
 }
 
-int Session::undo_target() const {
-  int i = motion_count() - 1;
+int Session::undo_target(int from) const {
+  int i = from >= 0 && from < motion_count() ? from : motion_count() - 1;
   while (i > 0 && entries_[static_cast<size_t>(i)].undo) i = entries_[static_cast<size_t>(i)].loaded_from;
   return i > 0 ? entries_[static_cast<size_t>(i)].loaded_from : -1;
 }

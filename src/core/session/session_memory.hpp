@@ -70,9 +70,18 @@ inline int64_t motion_bytes(const Motion& m, std::unordered_set<const void*>* se
 }
 
 // What an entry keeps even when its motion was dropped for the budget: its record.
+// The typed history's program beyond its struct (SessionEntry::ir).
+inline int64_t program_bytes(const program::Program& p) {
+  int64_t bytes = string_bytes(p.function_name) + string_bytes(p.load) + string_bytes(p.save) + vector_bytes(p.ops) +
+                  strings_bytes(p.warnings);
+  for (const program::Op& op : p.ops) bytes += op_bytes(op);
+  return bytes;
+}
+
 inline int64_t record_bytes(const SessionEntry& e) {
   return static_cast<int64_t>(sizeof(SessionEntry)) + string_bytes(e.instruction) + string_bytes(e.context) +
-         string_bytes(e.program) + string_bytes(e.reading) + (e.report ? report_bytes(*e.report) : 0);
+         string_bytes(e.program) + string_bytes(e.reading) + (e.report ? report_bytes(*e.report) : 0) +
+         (e.ir ? program_bytes(*e.ir) : 0);
 }
 
 // What dropping the entry's motion would free, beyond the blocks in `seen` (which it extends).

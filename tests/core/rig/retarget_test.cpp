@@ -205,3 +205,28 @@ TEST(Retarget, CanonicalBodyWritesAndReadsBack) {
 
 }  // namespace
 }  // namespace meo
+
+// A canonical motion is recognised by its skeleton alone (a retargeted clip saved as BVH and read
+// back), and a source rig, or the canonical names in another order, is not.
+TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
+  for (const char* file : {"cmu-cc/002_01.bvh", "cmu-daz/martial/03.bvh"}) {
+    SCOPED_TRACE(file);
+    auto src = read_bvh_file(test::mocap_file(file));
+    ASSERT_TRUE(src.ok());
+    EXPECT_FALSE(is_canonical_skeleton(src->skeleton()));
+    auto r = retarget_to_canonical(*src);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(is_canonical_skeleton(r->motion.skeleton()));
+    auto back = read_bvh_string(write_bvh_string(r->motion));
+    ASSERT_TRUE(back.ok()) << back.status().message();
+    EXPECT_TRUE(is_canonical_skeleton(back->skeleton()));
+    std::string text = write_bvh_string(r->motion);
+    // Rename one joint: no longer the canonical body.
+    const auto at = text.find("left_wrist");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 10, "left_wristX");
+    auto renamed = read_bvh_string(text);
+    ASSERT_TRUE(renamed.ok()) << renamed.status().message();
+    EXPECT_FALSE(is_canonical_skeleton(renamed->skeleton()));
+  }
+}

@@ -7,7 +7,9 @@
 #include "manifest.hpp"
 #include "meo/core/bvh/bvh_reader.hpp"
 #include "meo/core/fk.hpp"
+#include "meo/core/program/parser.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "meo/llm/rule_translator.hpp"
 
 namespace meo {
 namespace {
@@ -175,6 +177,55 @@ TEST(Session, StaleProgramIsRebasedOntoTheCurrentMotion) {
   auto c = s.run(program(4, 5, "    do_rotate(\"left_knee\", \"flex\", at_frame(40))\n"));
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_TRUE(c->warnings.empty());
+}
+
+// A translator that always writes the same program, to check what Session::edit accepts.
+class FixedTranslator : public Translator {
+ public:
+  explicit FixedTranslator(std::string text) : text_(std::move(text)) {}
+  const char* name() const override { return "fixed"; }
+  Expected<Translation> translate(const TranslationRequest& request) override {
+    last_from = request.from;
+    auto p = program::parse_program(text_);
+    if (!p.ok()) return p.status();
+    Translation t;
+    t.program = *p;
+    return t;
+  }
+  int last_from = -2;
+
+ private:
+  std::string text_;
+};
+
+// Edit from motion k by index (a branch): the translator is told k, the result is the next motion,
+// a program outside k's history is refused with the session unchanged, and the rule translator reads
+// "no, the other hand" and "undo" against the edit that made motion k, not the latest.
+TEST(Session, EditFromAnEarlierMotionReadsThatMotionsHistory) {
+  Session s = walk_session();
+  llm::RuleTranslator rules;
+  ASSERT_TRUE(s.edit("raise your right hand", rules).ok());  // motion_1
+  ASSERT_TRUE(s.edit("faster", rules).ok());                 // motion_2, from motion_1
+  FixedTranslator other(program(2, 3, "    do_translate(\"left_hand\", \"up\", at_frame(80))\n"));
+  auto refused = s.edit("raise your left hand", other, "", 1);
+  EXPECT_EQ(other.last_from, 1);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("motion_2"), std::string::npos) << refused.status().message();
+  EXPECT_EQ(s.motion_count(), 3);
+  EXPECT_FALSE(s.edit("faster", rules, "", 3).ok());  // no motion_3
+  EXPECT_EQ(s.motion_count(), 3);
+
+  // "No, the other hand" from motion_1: motion_1's own edit mirrored, from motion_0 (which made it).
+  auto swapped = s.edit("no, the other hand", rules, "", 1);
+  ASSERT_TRUE(swapped.ok()) << swapped.status().message();
+  EXPECT_EQ(s.entry(3).loaded_from, 0);
+  ASSERT_TRUE(s.entry(3).ir.has_value());
+  ASSERT_FALSE(s.entry(3).ir->ops.empty());
+  EXPECT_EQ(s.entry(3).ir->ops[0].joint, "left_hand");
+  // The latest motion (motion_3) would undo to motion_0; from motion_2 undo goes to motion_1.
+  auto undone = s.edit("undo", rules, "", 2);
+  ASSERT_TRUE(undone.ok()) << undone.status().message();
+  EXPECT_EQ(s.entry(4).loaded_from, 1);
 }
 
 }  // namespace

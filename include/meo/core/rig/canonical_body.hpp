@@ -6,6 +6,7 @@
 #include <string>
 
 #include "meo/core/math/rotation.hpp"
+#include "meo/core/skeleton.hpp"
 
 namespace meo::canonical {
 
@@ -47,6 +48,10 @@ Vec3 template_direction(int joint);
 
 // Index of a canonical joint name, or -1.
 int find_joint(const std::string& name);
+
+// Whether `skeleton` is the canonical body's: its 22 joints, named and ordered as kNames (a motion
+// meo retargeted and saved, read back). Hosts open a session on such a motion as canonical.
+bool is_canonical_skeleton(const Skeleton& skeleton);
 
 // The joint on the other side (left <-> right); the joint itself for the spine and head.
 int mirror(int joint);

@@ -23,7 +23,10 @@ struct SessionEntry {
   int loaded_from = -1;  // -1 for motion_0
   std::string instruction;
   std::string context;  // the context string the instruction came with
-  std::string program;  // canonical Python ("" for a restored copy)
+  std::string program;  // canonical Python ("" for a restored copy), for display and the LLM prompt
+  // The program the edit ran, as the engine read it (names rebased, validated): what the history is
+  // read from ("again", "no, the other hand"), never parsed back from `program`. Empty for a copy.
+  std::optional<program::Program> ir;
   std::string reading;  // how the translator read the instruction
   std::optional<EditReport> report;
   std::vector<int> edited_frames;    // frames edited in this motion's history (preserved by later edits)
@@ -113,8 +116,9 @@ class Session {
 
   // The motion an undo goes back to: the one the latest edit loaded, walking back through earlier
   // undos, so undo after undo keeps stepping back (motion_3 -> motion_2 -> motion_1 -> motion_0).
-  // -1 when there is nothing left to undo.
-  int undo_target() const;
+  // -1 when there is nothing left to undo. `from`: the same, walking back from motion `from` (an edit
+  // from it, Session::edit's `from`) instead of the latest.
+  int undo_target(int from = -1) const;
   // Restores undo_target() as the next motion (marked `undo`); an error when there is nothing to undo,
   // or when that motion was dropped for the memory budget (the message says so).
   Expected<EditReport> undo(const std::string& instruction = "undo");
