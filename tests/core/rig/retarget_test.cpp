@@ -203,9 +203,6 @@ TEST(Retarget, CanonicalBodyWritesAndReadsBack) {
   EXPECT_LT(err, 1e-4);
 }
 
-}  // namespace
-}  // namespace meo
-
 // A canonical motion is recognised by its skeleton alone (a retargeted clip saved as BVH and read
 // back), and a source rig, or the canonical names in another order, is not.
 TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
@@ -213,13 +210,13 @@ TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
     SCOPED_TRACE(file);
     auto src = read_bvh_file(test::mocap_file(file));
     ASSERT_TRUE(src.ok());
-    EXPECT_FALSE(is_canonical_skeleton(src->skeleton()));
+    EXPECT_FALSE(canonical::is_canonical_skeleton(src->skeleton()));
     auto r = retarget_to_canonical(*src);
     ASSERT_TRUE(r.ok());
-    EXPECT_TRUE(is_canonical_skeleton(r->motion.skeleton()));
+    EXPECT_TRUE(canonical::is_canonical_skeleton(r->motion.skeleton()));
     auto back = read_bvh_string(write_bvh_string(r->motion));
     ASSERT_TRUE(back.ok()) << back.status().message();
-    EXPECT_TRUE(is_canonical_skeleton(back->skeleton()));
+    EXPECT_TRUE(canonical::is_canonical_skeleton(back->skeleton()));
     std::string text = write_bvh_string(r->motion);
     // Rename one joint: no longer the canonical body.
     const auto at = text.find("left_wrist");
@@ -227,6 +224,9 @@ TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
     text.replace(at, 10, "left_wristX");
     auto renamed = read_bvh_string(text);
     ASSERT_TRUE(renamed.ok()) << renamed.status().message();
-    EXPECT_FALSE(is_canonical_skeleton(renamed->skeleton()));
+    EXPECT_FALSE(canonical::is_canonical_skeleton(renamed->skeleton()));
   }
 }
+
+}  // namespace
+}  // namespace meo
