@@ -113,9 +113,8 @@ MEO_API meo_status meo_session_create(meo_session** out, const meo_motion* motio
       std::memcpy(&o, opts, size);
       o.version = MEO_SESSION_OPTIONS_VERSION;
     }
-    if (!(o.window_seconds > 0 && o.window_seconds <= 10)) {
-      set_error("meo_session_create: window_seconds must be in (0, 10], got " + std::to_string(o.window_seconds));
-      return MEO_ERROR_INVALID_ARGUMENT;
+    if (meo::Status w = meo::check_window_seconds(o.window_seconds); !w.ok()) {
+      return to_c(meo::Status(w.code(), "meo_session_create: " + w.message()));
     }
     const std::string kind = o.infiller ? o.infiller : "auto";
     meo::capi::point_modules_at_library();

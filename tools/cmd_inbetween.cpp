@@ -91,8 +91,6 @@ int cmd_inbetween(int argc, char** argv) {
   if (!args.has("quiet")) {
     std::printf("inbetween: frames %d-%d regenerated (%d keys kept) by the %s infill in %.1f ms\n", gap->from + 1,
                 gap->to - 1, static_cast<int>(gap->keys.size()), infiller->name(), ms);
-    if (!infiller->fallback_reason().empty())
-      std::printf("  (the spline stood in: %s)\n", infiller->fallback_reason().c_str());
   }
   std::printf("wrote %s (%d frames)\n", args.get("output").c_str(), out->frame_count());
   return 0;

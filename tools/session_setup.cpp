@@ -56,7 +56,7 @@ std::optional<Session> open_session(const std::string& path, const Args& args) {
   double window = 0.75;
   if (!int_option(args, "playhead", 0, session->motion(0).frame_count() - 1, &playhead)) return std::nullopt;
   if (!number_option(args, "window", &window)) return std::nullopt;
-  if (window <= 0 || window > 10) {
+  if (!check_window_seconds(window).ok()) {
     std::fprintf(stderr, "meo: --window must be between 0 and 10 seconds, got '%s'\n", args.get("window").c_str());
     return std::nullopt;
   }

@@ -146,8 +146,8 @@ MEO_API meo_status meo_edit_options_init(meo_edit_options* opts, unsigned int ve
  * model back to the user MEO_QUESTION, meo_last_error_message() holding the question; endpoint failures
  * MEO_ERROR_IO; MEO_ERROR_UNSUPPORTED for "llm" in a libmeo built without the LLM module;
  * MEO_ERROR_CANCELLED when the cancel callback asked to stop. The session is unchanged on any
- * error. The edit report names the infill that ran ("infiller"; "auto" is the spline). Its
- * "infiller_fallback" is always empty: no infiller stands in for another. */
+ * error. The edit report names the infill that ran ("infiller"; "auto" is the spline); no infill
+ * stands in for another: one that cannot run is an error. */
 MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* session, const char* instruction,
                                          const char* context, const meo_edit_options* opts);
 

@@ -242,7 +242,8 @@ TEST(ModelCApi, TranslatorsAndOptionVersions) {
   EXPECT_EQ(index, 2);
   const std::string report = report_of(s, 2);
   EXPECT_NE(report.find("\"infiller\": \"spline\""), std::string::npos) << report;
-  EXPECT_NE(report.find("\"infiller_fallback\": \"\""), std::string::npos) << report;
+  // The infill that ran is the one asked for: nothing stands in silently, so there is no fallback field.
+  EXPECT_EQ(report.find("infiller_fallback"), std::string::npos) << report;
   meo_edit_options eo;
   EXPECT_EQ(meo_edit_options_init(&eo, 1), MEO_OK);
   EXPECT_EQ(eo.version, 1u);

@@ -284,6 +284,13 @@ TEST_F(Hostile, EngineRefusesAbsurdRatesAndWindowsInsteadOfOverflowingInt) {
   expect_status(run_program(*p, in, o).status(), StatusCode::kInvalidArgument, {"window_seconds"});
   o.window_seconds = std::nan("");
   expect_status(run_program(*p, in, o).status(), StatusCode::kInvalidArgument, {"window_seconds"});
+  // One rule for the engine, the C ABI and the CLI: (0, kMaxWindowSeconds] (engine.hpp).
+  for (double w : {0.0, -0.5, kMaxWindowSeconds + 0.5}) {
+    o.window_seconds = w;
+    expect_status(run_program(*p, in, o).status(), StatusCode::kInvalidArgument, {"window_seconds", "(0, 10]"});
+  }
+  o.window_seconds = kMaxWindowSeconds;
+  EXPECT_TRUE(run_program(*p, in, o).ok());
   // The same edit at sane values runs, and its output is finite.
   auto r = run_program(*p, in);
   ASSERT_TRUE(r.ok()) << r.status().message();

@@ -264,7 +264,6 @@ TEST(DiffusionInfiller, AutoIsTheSplineAndLoadsNoModel) {
   set_log_sink({});
   ASSERT_TRUE(out.ok());
   EXPECT_STREQ((*made)->name(), "spline");
-  EXPECT_TRUE((*made)->fallback_reason().empty());
   EXPECT_TRUE(warnings.empty());
   // The same as the spline infill itself.
   SplineInfiller spline;

@@ -701,7 +701,7 @@
     }
     const w = (r.windows || []).map((x) => `${x.first}-${x.last}`).join(', ');
     add(`windows (frames of ${r.load}): ${w || 'none'}; keyframes: ${Array.isArray(r.keyframes) ? r.keyframes.length : r.keyframes}`);
-    add(`infill: ${r.infiller}${r.infiller_fallback ? ' (' + r.infiller_fallback + ')' : ''}; ` +
+    add(`infill: ${r.infiller}; ` +
         `g-MPJPE ${(r.g_mpjpe * 100).toFixed(1)} cm; ${r.frames_in} -> ${r.frames_out} frames; ` +
         `${r.milliseconds ? r.milliseconds.total.toFixed(0) : '?'} ms`);
     const p = r.plausibility;  // docs/MEO_LANGUAGE.md, "Plausibility"

@@ -84,7 +84,6 @@ std::string report_to_json(const EditReport& r, int indent) {
             {"load", r.load},
             {"save", r.save},
             {"infiller", r.infiller},
-            {"infiller_fallback", r.infiller_fallback},
             {"fps", r.fps},
             {"frames_in", r.frames_in},
             {"frames_out", r.frames_out},

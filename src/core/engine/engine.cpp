@@ -66,10 +66,7 @@ Status check_input(const program::Program& p, const EditInput& in) {
 }
 
 Status check_options(const EngineOptions& o) {
-  if (!std::isfinite(o.window_seconds) || o.window_seconds < 0 || o.window_seconds > 3600) {
-    return InvalidArgument("run_program: window_seconds must be from 0 to 3600, got " +
-                           std::to_string(o.window_seconds));
-  }
+  if (Status s = check_window_seconds(o.window_seconds); !s.ok()) return InvalidArgument("run_program: " + s.message());
   return Status::Ok();
 }
 
@@ -299,7 +296,6 @@ Status infill_edit(const Motion& loaded, const Motion& keyed, const Edits& edits
   Infiller* infiller = options.infiller ? options.infiller : &spline;
   auto filled = infiller->infill(c);
   report->infiller = infiller->name();  // after the infill: an "auto" infiller chooses on first use
-  report->infiller_fallback = infiller->fallback_reason();
   if (!filled.ok()) return filled.status();
   if (filled->frame_count() != n || filled->joint_count() != loaded.joint_count()) {
     return Status(StatusCode::kInternal,
@@ -615,6 +611,12 @@ std::vector<int> spliced_edited_frames(const std::vector<int>& earlier_edits, co
 }
 
 }  // namespace
+
+Status check_window_seconds(double seconds) {
+  if (std::isfinite(seconds) && seconds > 0 && seconds <= kMaxWindowSeconds) return Status::Ok();
+  return InvalidArgument("window_seconds must be in (0, " + std::to_string(static_cast<int>(kMaxWindowSeconds)) +
+                         "] seconds, got " + std::to_string(seconds));
+}
 
 Expected<EditResult> run_program(const program::Program& program, const EditInput& in, const EngineOptions& options) {
   Status s = check_input(program, in);

@@ -43,10 +43,10 @@ inline int64_t op_bytes(const program::Op& op) {
 inline int64_t report_bytes(const EditReport& r) {
   int64_t bytes = static_cast<int64_t>(sizeof(EditReport)) + kAllocationBytes + string_bytes(r.instruction) +
                   string_bytes(r.program) + string_bytes(r.load) + string_bytes(r.save) + string_bytes(r.infiller) +
-                  string_bytes(r.infiller_fallback) + vector_bytes(r.ops) + vector_bytes(r.keyframes) +
-                  vector_bytes(r.preserved) + vector_bytes(r.windows) + strings_bytes(r.warnings) +
-                  string_bytes(r.translation.translator) + string_bytes(r.translation.reading) +
-                  strings_bytes(r.translation.assumptions) + strings_bytes(r.translation.tries);
+                  vector_bytes(r.ops) + vector_bytes(r.keyframes) + vector_bytes(r.preserved) +
+                  vector_bytes(r.windows) + strings_bytes(r.warnings) + string_bytes(r.translation.translator) +
+                  string_bytes(r.translation.reading) + strings_bytes(r.translation.assumptions) +
+                  strings_bytes(r.translation.tries);
   for (const OpOutcome& o : r.ops) {
     bytes += string_bytes(o.text) + string_bytes(o.check) + vector_bytes(o.frames) + op_bytes(o.op);
   }

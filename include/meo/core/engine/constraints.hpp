@@ -46,10 +46,6 @@ class Infiller {
   virtual const char* name() const = 0;
   // Returns a motion with the source's skeleton, frame rate and frame count.
   virtual Expected<Motion> infill(const ConstraintSet& constraints) = 0;
-  // Why this infiller stands in for the one asked for: the edit report's "infiller_fallback". No
-  // infiller overrides it ("auto" is the spline and never tries the model), so it is always empty
-  // (docs/ENGINE.md, "The pipeline", step 7).
-  virtual std::string fallback_reason() const { return {}; }
 };
 
 }  // namespace meo

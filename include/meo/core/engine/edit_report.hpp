@@ -22,7 +22,6 @@ struct EditReport {
   std::string program;      // canonical Python
   std::string load, save;
   std::string infiller;
-  std::string infiller_fallback;  // Infiller::fallback_reason(); always empty, as no infiller stands in
   double fps = 0;
   int frames_in = 0, frames_out = 0;
   int edited_from = 0, edited_to = 0;  // the stretch of the loaded motion the edit worked on

@@ -16,8 +16,14 @@
 
 namespace meo {
 
+// The transition window on each side of an edit is in (0, kMaxWindowSeconds] seconds: one rule for
+// the engine, the C ABI (meo_session_options.window_seconds) and the CLI (--window).
+constexpr double kMaxWindowSeconds = 10;
+// Ok for a window in that range; else kInvalidArgument saying the range and the value.
+Status check_window_seconds(double seconds);
+
 struct EngineOptions {
-  double window_seconds = 0.75;
+  double window_seconds = 0.75;  // check_window_seconds
   bool foot_cleanup = true;
   bool preserve_extrema = true;  // pin significant hand/foot extrema outside the edit
   // Fold the plausibility report into Fidelity-Auto: a lost planted foot or a foot through the floor
