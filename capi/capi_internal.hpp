@@ -2,6 +2,7 @@
 // guard that keeps C++ exceptions from crossing the C boundary.
 #pragma once
 
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <new>
@@ -14,6 +15,7 @@
 #include "meo/diffusion/diffusion_module.hpp"
 #include "meo/llm/chat_client.hpp"
 #include "meo/llm/llm_module.hpp"
+#include "meo/llm/llm_settings.hpp"
 #include "meo/meo.h"
 
 struct meo_motion {
@@ -51,8 +53,6 @@ void point_modules_at_library();
 
 // The diffusion module, loaded from libmeo's own folder (capi/model.cpp).
 Expected<const diffusion::DiffusionModule*> diffusion_module();
-// The LLM module, likewise.
-Expected<const llm::LlmModule*> llm_module();
 
 void set_error(const std::string& message);
 void clear_error();
@@ -62,30 +62,28 @@ meo_status to_c(const Status& s);  // records the message when not ok
 // caller in the out-of-memory message.
 meo_status copy_string(char** out, const std::string& s, const char* function = "meo");
 
-// The chat options of an options struct with llm_* fields (meo_edit_options, meo_translator_options),
-// the later versions' fields already at their defaults: the environment's values (MEO_LLM_*), then
-// each field that is set. `zero_is_a_temperature`: the struct's version sends 0 as 0 (older ones
-// took 0 for "the default").
+// The LLM settings of an options struct with llm_* fields (meo_edit_options, meo_translator_options),
+// the later versions' fields already at their defaults, for llm::llm_chat_options, which reads the
+// environment and checks them (meo/llm/llm_settings.hpp). A field at its "default" value (NULL, 0, a
+// negative temperature or seed) is left unset; a negative count or time, or a temperature that is not
+// finite, is passed on, to be refused naming the field. `zero_is_a_temperature`: the struct's version
+// sends 0 as 0 (older ones took 0 for "the default").
 template <typename Options>
-llm::ChatOptions chat_options(const llm::LlmModule& module, const Options& o, bool zero_is_a_temperature) {
-  llm::ChatOptions c = module.options_from_environment({});
-  if (o.llm_base_url) c.base_url = o.llm_base_url;
-  if (o.llm_model) c.model = o.llm_model;
-  if (o.llm_api_key) c.api_key = o.llm_api_key;
-  if (zero_is_a_temperature ? o.llm_temperature >= 0 : o.llm_temperature > 0) c.temperature = o.llm_temperature;
-  if (o.llm_timeout_seconds > 0) c.request_timeout_seconds = o.llm_timeout_seconds;
-  if (o.llm_deadline_seconds > 0) c.deadline_seconds = o.llm_deadline_seconds;
-  if (o.llm_max_tries > 0) c.max_tries = o.llm_max_tries;
-  if (o.llm_max_tokens > 0) c.max_tokens = o.llm_max_tokens;
-  if (o.llm_seed >= 0) c.seed = static_cast<long long>(o.llm_seed);
-  if (o.llm_structured) c.structured = o.llm_structured;
-  return c;
+llm::LlmSettings llm_settings(const Options& o, bool zero_is_a_temperature) {
+  llm::LlmSettings s;
+  if (o.llm_base_url) s.base_url = o.llm_base_url;
+  if (o.llm_model) s.model = o.llm_model;
+  if (o.llm_api_key) s.api_key = o.llm_api_key;
+  const double t = o.llm_temperature;
+  if (!std::isfinite(t) || (zero_is_a_temperature ? t >= 0 : t > 0)) s.temperature = t;
+  if (o.llm_timeout_seconds != 0) s.timeout_seconds = o.llm_timeout_seconds;
+  if (o.llm_deadline_seconds != 0) s.deadline_seconds = o.llm_deadline_seconds;
+  if (o.llm_max_tries != 0) s.max_tries = o.llm_max_tries;
+  if (o.llm_max_tokens != 0) s.max_tokens = o.llm_max_tokens;
+  if (o.llm_seed >= 0) s.seed = static_cast<long long>(o.llm_seed);
+  if (o.llm_structured) s.structured = std::string(o.llm_structured);
+  return s;
 }
-
-// The llm_* numbers and words of an options struct are in range; else MEO_ERROR_INVALID_ARGUMENT
-// naming the field (`function`: the caller, for the message).
-meo_status check_llm_fields(const char* function, double temperature, double timeout, double deadline, int max_tries,
-                            int max_tokens, const char* structured);
 
 // Runs `body` (returning meo_status); turns exceptions into MEO_ERROR_INTERNAL/NO memory.
 template <typename F>

@@ -105,28 +105,6 @@ meo_status rig_map_option(const char* rig, const char* rig_map_path, std::option
   return MEO_OK;
 }
 
-meo_status check_llm_fields(const char* function, double temperature, double timeout, double deadline, int max_tries,
-                            int max_tokens, const char* structured) {
-  const std::pair<const char*, double> numbers[] = {{"llm_timeout_seconds", timeout},
-                                                    {"llm_deadline_seconds", deadline},
-                                                    {"llm_max_tries", static_cast<double>(max_tries)},
-                                                    {"llm_max_tokens", static_cast<double>(max_tokens)}};
-  std::string problem;
-  if (!std::isfinite(temperature)) problem = "llm_temperature must be a finite number (negative: the default)";
-  for (const auto& [name, v] : numbers) {
-    if (problem.empty() && !(std::isfinite(v) && v >= 0)) {
-      problem = std::string(name) + " must be a finite number >= 0 (0: the default), got " + std::to_string(v);
-    }
-  }
-  if (problem.empty() && structured != nullptr && std::strcmp(structured, "schema") != 0 &&
-      std::strcmp(structured, "grammar") != 0 && std::strcmp(structured, "none") != 0) {
-    problem = std::string("llm_structured must be \"schema\", \"grammar\" or \"none\", got \"") + structured + "\"";
-  }
-  if (problem.empty()) return MEO_OK;
-  set_error(std::string(function) + ": " + problem);
-  return MEO_ERROR_INVALID_ARGUMENT;
-}
-
 }  // namespace meo::capi
 
 extern "C" MEO_API void meo_set_log_callback(meo_log_fn callback, void* user_data) {

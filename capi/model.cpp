@@ -43,11 +43,6 @@ Expected<const diffusion::DiffusionModule*> diffusion_module() {
   return diffusion::diffusion_module();
 }
 
-Expected<const llm::LlmModule*> llm_module() {
-  point_modules_at_library();
-  return llm::llm_module();
-}
-
 }  // namespace meo::capi
 
 namespace {
@@ -176,27 +171,10 @@ MEO_API meo_status meo_translator_create(meo_translator** out, const meo_transla
     auto config = std::make_shared<meo::capi::TranslatorConfig>();
     config->kind = o.kind ? o.kind : "rules";
     if (config->kind == "llm") {
-      auto module = meo::capi::llm_module();
-      if (!module.ok()) {
-        return to_c(meo::Status(module.status().code(), "meo_translator_create: " + module.status().message()));
-      }
-      if (meo_status st =
-              meo::capi::check_llm_fields("meo_translator_create", o.llm_temperature, o.llm_timeout_seconds,
-                                          o.llm_deadline_seconds, o.llm_max_tries, o.llm_max_tokens, o.llm_structured);
-          st != MEO_OK) {
-        return st;
-      }
-      meo::llm::ChatOptions c = meo::capi::chat_options(**module, o, o.version >= 2);
-      if (c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0) {
-        set_error("meo_translator_create: llm_base_url must start with http:// or https://, got \"" + c.base_url +
-                  "\"" + (o.llm_base_url ? "" : " (from MEO_LLM_BASE_URL)"));
-        return MEO_ERROR_INVALID_ARGUMENT;
-      }
-      if (c.model.empty()) {
-        set_error("meo_translator_create: llm_model is not set (nor is MEO_LLM_MODEL)");
-        return MEO_ERROR_INVALID_ARGUMENT;
-      }
-      config->chat = std::move(c);
+      meo::capi::point_modules_at_library();
+      auto c = meo::llm::llm_chat_options(meo::capi::llm_settings(o, o.version >= 2));
+      if (!c.ok()) return to_c(meo::Status(c.status().code(), "meo_translator_create: " + c.status().message()));
+      config->chat = std::move(c).value();
     } else if (config->kind != "rules") {
       set_error("meo_translator_create: kind \"" + config->kind + "\" is not one of \"rules\" or \"llm\"");
       return MEO_ERROR_INVALID_ARGUMENT;

@@ -228,25 +228,19 @@ MEO_API meo_status meo_session_edit_text(int32_t* out_index, meo_session* sessio
     if (which == "rules") {
       translator = std::make_unique<meo::llm::RuleTranslator>();
     } else if (which == "llm") {
-      auto module = meo::capi::llm_module();
-      if (!module.ok()) {
-        return to_c(meo::Status(module.status().code(), "meo_session_edit_text: " + module.status().message()));
-      }
-      if (!config) {
-        if (meo_status st = meo::capi::check_llm_fields("meo_session_edit_text", o.llm_temperature,
-                                                        o.llm_timeout_seconds, o.llm_deadline_seconds, o.llm_max_tries,
-                                                        o.llm_max_tokens, o.llm_structured);
-            st != MEO_OK) {
-          return st;
-        }
-      }
-      meo::llm::ChatOptions c = config ? config->chat : meo::capi::chat_options(**module, o, o.version >= 3);
+      meo::capi::point_modules_at_library();
+      auto c = config ? meo::Expected<meo::llm::ChatOptions>(config->chat)
+                      : meo::llm::llm_chat_options(meo::capi::llm_settings(o, o.version >= 3));
+      if (!c.ok()) return to_c(meo::Status(c.status().code(), "meo_session_edit_text: " + c.status().message()));
       if (o.cancel) {
         const meo_cancel_fn fn = o.cancel;
         void* user = o.cancel_user_data;
-        c.cancelled = [fn, user] { return fn(user) != 0; };
+        c->cancelled = [fn, user] { return fn(user) != 0; };
       }
-      translator = (*module)->make_translator(std::move(c));
+      auto made = meo::llm::make_llm_translator(std::move(c).value());
+      if (!made.ok())
+        return to_c(meo::Status(made.status().code(), "meo_session_edit_text: " + made.status().message()));
+      translator = std::move(made).value();
     } else {
       set_error("meo_session_edit_text: translator \"" + which + "\" is not one of \"rules\" or \"llm\"");
       return MEO_ERROR_INVALID_ARGUMENT;

@@ -269,6 +269,11 @@ if(TARGET notes_reader_test)
   target_link_libraries(notes_reader_test PRIVATE meo_llm)
   target_include_directories(notes_reader_test PRIVATE ${PROJECT_SOURCE_DIR}/src/llm)
 endif()
+# The LLM settings of the C ABI and the CLI, read and checked in one place (its module part skips
+# when the build has no libcurl).
+meo_add_test(llm_settings_test LABELS unit SOURCES llm/llm_settings_test.cpp)
+target_link_libraries(llm_settings_test PRIVATE meo_llm)
+set_tests_properties(llm_settings_test PROPERTIES ENVIRONMENT "MEO_LLM_BASE_URL=;MEO_LLM_MODEL=;MEO_LLM_TEMPERATURE=")
 meo_add_test(paraphrase_test LABELS data SOURCES llm/paraphrase_test.cpp)
 if(TARGET paraphrase_test)
   target_link_libraries(paraphrase_test PRIVATE meo_llm)

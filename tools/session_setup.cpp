@@ -9,6 +9,7 @@
 #include "meo/core/log.hpp"
 #include "meo/diffusion/infiller_choice.hpp"
 #include "meo/llm/llm_module.hpp"
+#include "meo/llm/llm_settings.hpp"
 #include "meo/llm/rule_translator.hpp"
 
 namespace meo::cli {
@@ -121,15 +122,6 @@ bool number_option(const Args& args, const char* name, double min, double* out) 
 
 std::unique_ptr<Translator> make_translator(const Args& args) {
   if (!args.has("llm")) return std::make_unique<llm::RuleTranslator>();
-  // The LLM client is a module (libmeo_llm.so in ../lib), loaded only for --llm.
-  auto module = llm::llm_module();
-  if (!module.ok()) {
-    std::fprintf(stderr, "meo: --llm: %s\n", module.status().message().c_str());
-    return nullptr;
-  }
-  llm::ChatOptions o = (*module)->options_from_environment({});
-  if (args.has("llm-url")) o.base_url = args.get("llm-url");
-  if (args.has("llm-model")) o.model = args.get("llm-model");
   // Over the environment (MEO_LLM_TEMPERATURE, MEO_LLM_TIMEOUT, MEO_LLM_TRIES, ...): 0 is a temperature.
   double temperature = -1, timeout = -1, tries = -1, max_tokens = -1, seed = -1;
   if (!number_option(args, "llm-temperature", 0, &temperature) ||
@@ -137,29 +129,38 @@ std::unique_ptr<Translator> make_translator(const Args& args) {
       !number_option(args, "llm-max-tokens", 1, &max_tokens) || !number_option(args, "llm-seed", 0, &seed)) {
     return nullptr;
   }
-  if (temperature >= 0) o.temperature = temperature;
-  if (timeout > 0) o.request_timeout_seconds = timeout;
-  if (tries >= 1) o.max_tries = static_cast<int>(tries);
-  if (max_tokens >= 1) o.max_tokens = static_cast<int>(max_tokens);
-  if (seed >= 0) o.seed = static_cast<long long>(seed);
-  if (args.has("llm-structured")) {
-    const std::string v = args.get("llm-structured");
-    if (v != "schema" && v != "grammar" && v != "none") {
-      std::fprintf(stderr, "meo: --llm-structured must be schema, grammar or none, got \"%s\"\n", v.c_str());
-      return nullptr;
-    }
-    o.structured = v;
-  }
-  if (o.base_url.empty() || o.model.empty()) {
-    std::fprintf(stderr,
-                 "meo: --llm needs an endpoint and a model: --llm-url URL --llm-model NAME, or MEO_LLM_BASE_URL "
-                 "and MEO_LLM_MODEL (the key comes from MEO_LLM_API_KEY or OPENAI_API_KEY)\n");
+  llm::LlmSettings s;
+  if (args.has("llm-url")) s.base_url = args.get("llm-url");
+  if (args.has("llm-model")) s.model = args.get("llm-model");
+  if (temperature >= 0) s.temperature = temperature;
+  if (timeout > 0) s.timeout_seconds = timeout;
+  if (tries >= 1) s.max_tries = static_cast<int>(tries);
+  if (max_tokens >= 1) s.max_tokens = static_cast<int>(max_tokens);
+  if (seed >= 0) s.seed = static_cast<long long>(seed);
+  if (args.has("llm-structured")) s.structured = args.get("llm-structured");
+  // The same reading and checks as the C ABI's (meo/llm/llm_settings.hpp), in the options' names.
+  llm::LlmSettingNames names;
+  names.base_url = "--llm-url";
+  names.model = "--llm-model";
+  names.temperature = "--llm-temperature";
+  names.timeout = "--llm-timeout";
+  names.deadline = "MEO_LLM_DEADLINE";
+  names.tries = "--llm-tries";
+  names.max_tokens = "--llm-max-tokens";
+  names.seed = "--llm-seed";
+  names.structured = "--llm-structured";
+  // The LLM client is a module (libmeo_llm.so in ../lib), loaded only for --llm.
+  auto o = llm::llm_chat_options(s, names);
+  Expected<std::unique_ptr<Translator>> made = o.status();
+  if (o.ok()) made = llm::make_llm_translator(std::move(o).value());
+  if (!made.ok()) {
+    std::fprintf(stderr, "meo: --llm: %s\n", made.status().message().c_str());
     return nullptr;
   }
   set_log_sink([](LogLevel level, const std::string& m) {
     if (level >= LogLevel::kInfo) std::fprintf(stderr, "meo: %s\n", m.c_str());
   });
-  return (*module)->make_translator(o);
+  return std::move(made).value();
 }
 
 std::string edit_failure_text(const Status& status) {

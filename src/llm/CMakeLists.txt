@@ -14,6 +14,7 @@ add_library(meo_llm_objects OBJECT
   rule_phases.cpp
   rule_followups.cpp
   rule_motion_times.cpp
+  llm_settings.cpp
   notes_tokens.cpp
   notes_clauses.cpp
   notes_refusal.cpp
