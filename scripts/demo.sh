@@ -18,7 +18,12 @@ scripts/setup.sh demo >/dev/null
 # MEO_BUILD_DIR: an existing build folder to use (the README test passes its own); configured
 # here only when it has not been.
 build=${MEO_BUILD_DIR:-build}
-[ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# The demo's own configuration compiles only what it runs, for compile time (-O1, no debug info),
+# without the tests and benchmarks; the optional modules are left out because their packages are
+# (each with a warning, and found once installed: docs/INSTALL.md, "The packages").
+[ -f "$build/CMakeCache.txt" ] ||
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+    -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_BENCH=OFF >/dev/null 2>&1
 cmake --build "$build" -j"$(nproc)" --target meo_cli >/dev/null
 mkdir -p "$out"
 meo=$build/bin/meo

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages meo needs. Usage: scripts/setup.sh [demo|build|test] [--print]
-#   demo  (scripts/demo.sh): build without libtorch and node: what the demo builds and runs (the
-#         offline rules and the spline infill). The build leaves the learned infill out, and meo view
-#         and meo serve refuse to run (no three.js), each saying so.
+#   demo  (scripts/demo.sh): only what the demo builds and runs: the compilers, cmake, the core's
+#         header libraries, cairo and the notes reader's language libraries (the offline rules and
+#         the spline infill). No libtorch, libcurl, Assimp, GoogleTest, Python or node: the demo's
+#         build leaves the tests and those modules out, and meo view and meo serve refuse to run (no
+#         three.js), each saying so.
 #   build (the default; a plain build): what building and running every part of meo needs: the
 #         compilers, the libraries it links or loads (libtorch, libcurl, Assimp, cairo), the Python
 #         the binding runs on, and node with the pinned npm tools (three.js for meo view).
@@ -25,16 +27,24 @@ for a in "$@"; do
   esac
 done
 
+# What the demo builds and runs: the core, the CLI and its chat module (the session's picture is
+# drawn with cairo), configured by scripts/demo.sh without the tests and the optional modules.
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev          # `cmake -S . -B build` configures the tests too
-  libcurl4-openssl-dev libcpp-httplib-dev   # the LLM client module; meo serve
-  libcairo2-dev                      # meo render's filmstrips
-  libtinygltf-dev libassimp-dev      # glTF 2.0 in and out; FBX in (a module)
-  libedit-dev                        # line editing and history in `meo chat`
-  python3 python3-numpy              # the Python binding
+  libtinygltf-dev                    # glTF 2.0 in and out
+  libcairo2-dev                      # meo render's filmstrips, and :strip in meo chat
 )
+if [ "$profile" != demo ]; then
+  packages+=(
+    git
+    libgtest-dev libgmock-dev        # `cmake -S . -B build` configures the tests too
+    libcurl4-openssl-dev libcpp-httplib-dev   # the LLM client module; meo serve
+    libassimp-dev                    # FBX in (a module)
+    libedit-dev                      # line editing and history in `meo chat`
+    python3 python3-numpy            # the Python binding
+  )
+fi
 # The notes reader's language libraries, opened at run time with dlopen (docs/NATURAL_LANGUAGE.md,
 # "The language libraries"); without them the rule translator reads notes as before. Every profile:
 # the demo's edits read notes too.

@@ -9,7 +9,9 @@ fuzz_seconds=${1:-${MEO_FUZZ_SECONDS:-60}}
 
 scripts/setup.sh test  # the build packages and every host the tests run meo in
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# Everything, also over a build folder scripts/demo.sh configured with less.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMEO_BUILD_TESTS=ON -DMEO_BUILD_BENCH=ON \
+  -DMEO_WITH_TORCH=ON -DMEO_WITH_CURL=ON -DMEO_WITH_ASSIMP=ON
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)")
 tests/install/relocate_test.sh build . ../shared/data/mocap/cmu-cc/007_01.bvh  # a moved install prefix

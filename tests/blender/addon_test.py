@@ -226,6 +226,16 @@ with st.session.motion(0) as m0, meo.Session(m0) as fresh:
     with fresh.motion(1) as a, st.session.motion(3) as b:
         d = float(np.abs(a.positions() - b.positions()).max())
 check(d < 1e-9, "the branch equals the same edit in a fresh session on motion_0 (%.3g m)" % d)
+# The add-on branches as the package does (Session.edit(start=k), no program text rewritten): the
+# same three notes in a package session on the add-on's motion_0 give motion_3 byte for byte.
+with st.session.motion(0) as m0, meo.Session(m0, rig=st.rig, rig_map=st.rig_map, infiller=st.infiller) as same:
+    same.edit("kick higher")
+    same.edit("raise your right hand")
+    same.edit("raise your right hand", start=0)
+    with same.motion(3) as a, st.session.motion(3) as b:
+        ours, theirs = a.to_bvh_bytes(), b.to_bvh_bytes()
+check(ours == theirs, "the add-on's branch is the package's Session.edit(start=0), byte for byte (%d bytes; %d)"
+      % (len(theirs), len(ours)))
 n_actions = len(bpy.data.actions)
 refused = refusal(obj, scene, "make it purple")
 check("did not understand" in str(refused) and len(bpy.data.actions) == n_actions and len(st.session) == 4,

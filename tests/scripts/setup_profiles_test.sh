@@ -8,8 +8,15 @@ repo=$1
 fail() { echo "setup profiles test: FAILED: $*"; exit 1; }
 list() { "$repo/scripts/setup.sh" "$1" --print || fail "setup.sh $1 --print exited $?"; }
 demo=" $(list demo) " build=" $(list build) " test=" $(list test) "
-for p in blender chromium mono-mcs mono-runtime nodejs npm clang libtorch-dev python3-pytest; do
+# The demo builds without the tests and the optional modules (scripts/demo.sh): none of their packages.
+for p in blender chromium mono-mcs mono-runtime nodejs npm clang libtorch-dev python3-pytest libgtest-dev \
+  libcurl4-openssl-dev libassimp-dev libcpp-httplib-dev python3 git; do
   [[ $demo != *" $p "* ]] || fail "the demo profile installs $p"
+done
+grep -q -- '-DMEO_BUILD_TESTS=OFF' "$repo/scripts/demo.sh" || fail "demo.sh configures the tests, which need GoogleTest"
+grep -q -- '-DMEO_BUILD_TESTS=ON' "$repo/scripts/test.sh" || fail "test.sh does not turn the tests on over a demo build"
+for p in libgtest-dev libcurl4-openssl-dev libassimp-dev python3-numpy; do
+  [[ $build == *" $p "* ]] || fail "the build profile lacks $p"
 done
 for p in blender chromium mono-mcs mono-runtime clang python3-pytest; do
   [[ $build != *" $p "* ]] || fail "the build profile installs the test host $p"
