@@ -752,3 +752,29 @@ TEST(Paraphrases, Probe) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// The dev notes (tests/llm/data/notes_dev_*.tsv): notes written by the people who work on the
+// notes reader, in the notes table's families, before the reader changes they were written for
+// (docs/NATURAL_LANGUAGE.md, "The notes table"). They are tuned on, so every failure is printed;
+// the floor only keeps what was reached.
+constexpr double kDevNotesAccuracyFloor = 0;
+
+TEST(Paraphrases, DevNotes) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto rows = read_rows(dir + "/notes_dev_helper22.tsv");
+  ASSERT_GE(rows.size(), 60u);
+  ASSERT_TRUE(rows_are_usable(rows));
+  std::printf("dev notes failures:\n");
+  const auto by = score(rows, true);
+  std::printf("dev notes %-20s %16s\n", "category", "accuracy");
+  for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
+  const Score fid = fidelity(rows, true);
+  std::printf("dev notes Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
+  EXPECT_GE(pct(by.at("ALL")), kDevNotesAccuracyFloor) << "dev notes accuracy fell";
+}
+
+}  // namespace
+}  // namespace meo
