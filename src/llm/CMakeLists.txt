@@ -19,9 +19,11 @@ add_library(meo_llm STATIC
   notes_negation.cpp
   notes_props.cpp
   notes_duration.cpp
+  notes_parse.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp
   nlp/stemmer_lib.cpp
+  nlp/link_grammar_lib.cpp
   nlp/wordnet.cpp
   nlp/concepts.cpp
   nlp/lexicon.cpp

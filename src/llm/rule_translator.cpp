@@ -14,6 +14,7 @@
 #include "notes_clauses.hpp"
 #include "notes_duration.hpp"
 #include "notes_negation.hpp"
+#include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
 #include "notes_tokens.hpp"
@@ -289,7 +290,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  const Words described = read_description(read_props(read_tokens(raw_, &notes_), &notes_), &notes_);
+  const Words described = read_description(read_props(read_tokens(read_parse(raw_, &notes_), &notes_), &notes_), &notes_);
   raw_ = read_negation(described, &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").
   if (!says_no(described)) raw_ = read_stay_longer(raw_, &notes_);

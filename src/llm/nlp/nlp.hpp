@@ -6,6 +6,7 @@
 // the log says so once. Every function is thread-safe and deterministic. Private to src/llm.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,28 @@ std::vector<std::string> base_forms(const std::string& word, Pos pos);
 std::vector<Synset> synsets(const std::string& lemma, Pos pos, size_t max = 6);
 // The synset at `offset` of `pos`' data file (an empty one when it cannot be read).
 Synset synset_at(Pos pos, long offset);
+
+// ---- link-grammar (link_grammar_lib.cpp) ----
+// One parsed word: its text without link-grammar's subscript ("looks.v" -> "looks") and the
+// subscript's first letter ('v' verb, 'n' noun, 'a' adjective, 'e' adverb, 'g' gerund, 0 none, '?'
+// a word the parse left out). Index 0 is LEFT-WALL, the last may be RIGHT-WALL.
+struct ParsedWord {
+  std::string word;
+  char tag = 0;
+};
+struct ParsedLink {
+  std::string label;  // "Ss", "Pa", "I*d", "MVa", ...
+  int left = 0, right = 0;
+};
+struct Parse {
+  std::vector<ParsedWord> words;
+  std::vector<ParsedLink> links;
+};
+// True when link-grammar and its English dictionary loaded.
+bool parser_ready();
+// The first linkage of `sentence` (words separated by single spaces), or nothing: over
+// `max_words` words, no parse with at most `max_null` words left out, or the parser missing.
+std::optional<Parse> parse_sentence(const std::string& sentence, size_t max_words = 12, int max_null = 1);
 
 // What the libraries here loaded: "hunspell 1.7 (en_US + meo), Snowball english, WordNet 3.0" or
 // which are missing.

@@ -1,0 +1,143 @@
+// The parse stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): link-grammar's linkage of each
+// clause, mapped back onto the reader's tokens.
+#include "notes_parse.hpp"
+
+#include <optional>
+
+#include "nlp/nlp.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+// The reader's tokens lose apostrophes ("dont", "hes"); the parser reads the contraction.
+std::string for_parser(const std::string& x) {
+  static const std::pair<const char*, const char*> kContractions[] = {
+      {"dont", "don't"},   {"doesnt", "doesn't"}, {"didnt", "didn't"},     {"isnt", "isn't"},
+      {"arent", "aren't"}, {"wont", "won't"},     {"cant", "can't"},       {"shouldnt", "shouldn't"},
+      {"hes", "he's"},     {"shes", "she's"},     {"theyre", "they're"},   {"thats", "that's"},
+      {"wasnt", "wasn't"}, {"werent", "weren't"}, {"couldnt", "couldn't"}, {"its", "it's"},
+  };
+  for (const auto& [from, to] : kContractions)
+    if (x == from) return to;
+  return x;
+}
+
+// A clause's parse with, for each parsed word, the token it came from (-1 for the walls).
+struct ClauseParse {
+  nlp::Parse parse;
+  std::vector<int> token;
+};
+
+// Parses tokens [a, b) and maps each parsed word back onto its token ("he's" is "he" + "'s");
+// nothing when the parser is missing, the clause is long or the words do not line up.
+std::optional<ClauseParse> parse_clause(const Words& w, size_t a, size_t b) {
+  std::string text;
+  for (size_t i = a; i < b; ++i) text += (text.empty() ? "" : " ") + for_parser(w[i]);
+  auto p = nlp::parse_sentence(text);
+  if (!p) return std::nullopt;
+  ClauseParse cp{*p, {}};
+  size_t t = a;
+  std::string got;
+  for (const nlp::ParsedWord& pw : p->words) {
+    if (pw.word == "LEFT-WALL" || pw.word == "RIGHT-WALL") {
+      cp.token.push_back(-1);
+      continue;
+    }
+    if (t >= b) return std::nullopt;
+    cp.token.push_back(static_cast<int>(t));
+    got += pw.word;
+    const std::string want = for_parser(w[t]);
+    if (got == want) {
+      ++t;
+      got.clear();
+    } else if (want.compare(0, got.size(), got) != 0) {
+      return std::nullopt;
+    }
+  }
+  if (t != b) return std::nullopt;
+  return cp;
+}
+
+bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+bool linking_verb(const std::string& v) {
+  return is_one_of(v, {"is", "are", "'s", "'re", "was", "were", "looks", "look", "seems", "seem", "feels", "feel",
+                       "appears", "appear"});
+}
+
+// The subject and linking verb (their tokens) of a clause whose verb the parse links to a
+// predicate; a pronoun subject and its verb are left out, a noun subject's verb reads as "are".
+struct Predicate {
+  int subject = -1, verb = -1;
+  bool pronoun = false;
+};
+
+std::optional<Predicate> find_predicate(const ClauseParse& cp) {
+  const auto& L = cp.parse.links;
+  for (const nlp::ParsedLink& s : L) {
+    if (!starts_with(s.label, "S") || s.label == "SI") continue;
+    const int v = s.right;
+    if (!linking_verb(cp.parse.words[static_cast<size_t>(v)].word)) continue;
+    bool pred = false;
+    for (const nlp::ParsedLink& p : L)
+      pred = pred || (p.left == v && p.right > v && (starts_with(p.label, "Pa") || starts_with(p.label, "Pv") ||
+                                                     starts_with(p.label, "Pg")));
+    if (!pred) continue;
+    Predicate out;
+    out.subject = cp.token[static_cast<size_t>(s.left)];
+    out.verb = cp.token[static_cast<size_t>(v)];
+    if (out.subject < 0 || out.verb < 0) continue;
+    out.pronoun = is_one_of(cp.parse.words[static_cast<size_t>(s.left)].word,
+                            {"he", "she", "it", "they", "this", "that", "everything", "everyone", "someone"});
+    return out;
+  }
+  return std::nullopt;
+}
+
+std::string join_range(const Words& w, size_t a, size_t b) {
+  std::string out;
+  for (size_t i = a; i < b; ++i) out += (out.empty() ? "" : " ") + w[i];
+  return out;
+}
+
+// One clause [a, b) read through its parse, appended to `out`.
+void read_clause(const Words& w, size_t a, size_t b, Words* out, std::vector<std::string>* said) {
+  const auto cp = b - a >= 2 ? parse_clause(w, a, b) : std::nullopt;
+  const auto pred = cp ? find_predicate(*cp) : std::nullopt;
+  if (!pred || static_cast<size_t>(pred->verb) + 1 >= b) {
+    out->insert(out->end(), w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+    return;
+  }
+  const size_t s = static_cast<size_t>(pred->subject), v = static_cast<size_t>(pred->verb);
+  Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(s));
+  if (!pred->pronoun) {
+    for (size_t i = s; i < v; ++i) clause.push_back(w[i]);
+    clause.push_back(w[v] == "is" || w[v] == "are" ? w[v] : "are");
+  }
+  for (size_t i = v + 1; i < b; ++i) clause.push_back(w[i]);
+  if (pred->pronoun || w[v] != clause[v - a]) {
+    said->push_back("read \"" + join_range(w, a, b) + "\" as \"" + join_range(clause, 0, clause.size()) +
+                    "\" (link-grammar: \"" + w[v] + "\" links the subject to what it says)");
+  }
+  out->insert(out->end(), clause.begin(), clause.end());
+}
+
+}  // namespace
+
+Words read_parse(const Words& words, std::vector<std::string>* said) {
+  if (words.size() > 64) return words;
+  Words out;
+  size_t a = 0;
+  for (size_t i = 0; i <= words.size(); ++i) {
+    if (i < words.size() && !is_one_of(words[i], {",", "and", "but", "then"})) continue;
+    read_clause(words, a, i, &out, said);
+    if (i < words.size()) out.push_back(words[i]);
+    a = i + 1;
+  }
+  return out;
+}
+
+}  // namespace meo::llm::detail
