@@ -32,6 +32,9 @@ std::string change_word(const std::string& x) {
     return m.reads;
   if (m.reads == "raise") return "higher";
   if (m.reads == "bend" || m.reads == "straighten") return m.reads;
+  // A description the reader rewrites into a bend ("stiff", "rigid" -> bend).
+  for (const PhraseRewrite& r : note_rewrites())
+    if (x == r.phrase && (r.canonical == std::string("bend") || r.canonical == std::string("straighten"))) return r.canonical;
   return "";
 }
 
@@ -99,12 +102,18 @@ void suggest_phrasing(const std::string& note, Translation* refusal) {
 }
 
 std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) {
-  const std::string limb = main_limb(req.context);
+  std::string limb = main_limb(req.context);
   const Words w = tokenize(req.instruction);
-  if (limb.empty() || !find_parts(w).empty() || req.instruction.size() > 200) return std::nullopt;
-  bool change = false;
-  for (const std::string& x : w) change = change || !change_word(x).empty();
-  if (!change) return std::nullopt;
+  if (!find_parts(w).empty() || req.instruction.size() > 200) return std::nullopt;
+  bool change = false, joint_change = false;
+  for (const std::string& x : w) {
+    const std::string c = change_word(x);
+    change = change || !c.empty();
+    joint_change = joint_change || c == "bend" || c == "straighten";
+  }
+  // A gait is carried by the legs: "too stiff", "bend more" with no part there are the knees.
+  if (limb.empty() && joint_change && gait_context(req.context)) limb = "knees";
+  if (limb.empty() || !change) return std::nullopt;
   TranslationRequest r = req;
   r.instruction += " with the " + limb;
   Reader reader(r);
