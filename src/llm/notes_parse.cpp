@@ -69,10 +69,11 @@ bool linking_verb(const std::string& v) {
 }
 
 // The subject and linking verb (their tokens) of a clause whose verb the parse links to a
-// predicate; a pronoun subject and its verb are left out, a noun subject's verb reads as "are".
+// predicate; a pronoun subject's verb is left out, a noun subject's verb reads as "are".
 struct Predicate {
   int subject = -1, verb = -1;
   bool pronoun = false;
+  bool progressive = false;  // "is leaning": a Pg link, what the body does
 };
 
 std::optional<Predicate> find_predicate(const ClauseParse& cp) {
@@ -81,12 +82,15 @@ std::optional<Predicate> find_predicate(const ClauseParse& cp) {
     if (!starts_with(s.label, "S") || s.label == "SI") continue;
     const int v = s.right;
     if (!linking_verb(cp.parse.words[static_cast<size_t>(v)].word)) continue;
-    bool pred = false;
-    for (const nlp::ParsedLink& p : L)
-      pred = pred || (p.left == v && p.right > v && (starts_with(p.label, "Pa") || starts_with(p.label, "Pv") ||
-                                                     starts_with(p.label, "Pg")));
+    bool pred = false, progressive = false;
+    for (const nlp::ParsedLink& p : L) {
+      if (p.left != v || p.right <= v) continue;
+      pred = pred || starts_with(p.label, "Pa") || starts_with(p.label, "Pv") || starts_with(p.label, "Pg");
+      progressive = progressive || starts_with(p.label, "Pg");
+    }
     if (!pred) continue;
     Predicate out;
+    out.progressive = progressive;
     out.subject = cp.token[static_cast<size_t>(s.left)];
     out.verb = cp.token[static_cast<size_t>(v)];
     if (out.subject < 0 || out.verb < 0) continue;
@@ -113,12 +117,15 @@ void read_clause(const Words& w, size_t a, size_t b, Words* out, std::vector<std
   }
   const size_t s = static_cast<size_t>(pred->subject), v = static_cast<size_t>(pred->verb);
   Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(s));
-  if (!pred->pronoun) {
+  // A state ("too stiff", "hunched over") stands alone; before what the body does ("leaning back
+  // too far") the subject stays, the mark of a description. "hes" is the pronoun and its verb.
+  if (!pred->pronoun || pred->progressive) {
     for (size_t i = s; i < v; ++i) clause.push_back(w[i]);
-    clause.push_back(w[v] == "is" || w[v] == "are" ? w[v] : "are");
+    if (s == v) clause.push_back(w[s].substr(0, w[s].size() - 1));
   }
+  if (!pred->pronoun) clause.push_back(w[v] == "is" || w[v] == "are" ? w[v] : "are");
   for (size_t i = v + 1; i < b; ++i) clause.push_back(w[i]);
-  if (pred->pronoun || w[v] != clause[v - a]) {
+  if (clause.size() != b - a || w[v] != clause[v - a]) {
     said->push_back("read \"" + join_range(w, a, b) + "\" as \"" + join_range(clause, 0, clause.size()) +
                     "\" (link-grammar: \"" + w[v] + "\" links the subject to what it says)");
   }
