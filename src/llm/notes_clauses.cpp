@@ -30,7 +30,8 @@ bool degree_word(const std::string& x) {
 // An elliptic clause that is only a comparative and its degree ("make the kick faster and higher",
 // "hands lower, and a bit wider") repeats the clause before it with that clause's comparative
 // replaced by it, and its degree too when it says one: "make the kick higher", "hands a bit wider".
-// A clause before it without a comparative leaves it as it is.
+// A clause before it without a comparative leaves it as it is, and so does a speed comparative after
+// one of place ("arm higher and slower": slower is the motion's speed).
 void fill_ellipsis(std::vector<Words>* parts) {
   for (size_t k = 1; k < parts->size(); ++k) {
     if ((*parts)[k].empty() || (*parts)[k].size() > 4) continue;
@@ -44,8 +45,12 @@ void fill_ellipsis(std::vector<Words>* parts) {
     }
     if (!only || !said) continue;
     Words prev = read_tokens((*parts)[k - 1], nullptr);
+    // "arm higher and slower": a speed after a change of place is the motion's speed, no ellipsis.
+    const auto speed = [](const std::string& x) { return is_one_of(x, {"faster", "slower", "quicker"}); };
+    const bool cur_speed = std::any_of(cur.begin(), cur.end(), speed);
     for (size_t i = prev.size(); i-- > 0;) {
       if (comparative(prev[i]).empty()) continue;
+      if (cur_speed && !speed(prev[i])) break;
       size_t from = i;  // "a bit faster and much higher": its own degree; "a bit faster and higher": the same
       const bool own_degree = std::any_of(cur.begin(), cur.end(), degree_word);
       while (own_degree && from > 0 && degree_word(prev[from - 1])) --from;

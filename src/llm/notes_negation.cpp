@@ -94,9 +94,11 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
       continue;
     kept.push_back(w[i]);
   }
-  bool changed = false;
+  bool changed = false, verb_turned = false;
   Words res;
   for (size_t i = 0; i < kept.size(); ++i) {
+    // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
+    if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const std::string f = from;
@@ -109,7 +111,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
           p = q == std::string::npos ? q : q + 1;
         }
         ++i;
-        done = changed = true;
+        done = changed = verb_turned = true;
         break;
       }
     }
@@ -127,6 +129,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
       if (kept[i] == from && !body_back) {
         y = to;
         changed = true;
+        verb_turned = verb_turned || is_one_of(from, {"bend", "bending", "lift", "raise", "hunch"});
         break;
       }
     }

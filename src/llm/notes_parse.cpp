@@ -132,6 +132,15 @@ void read_clause(const Words& w, size_t a, size_t b, Words* out, std::vector<std
   out->insert(out->end(), clause.begin(), clause.end());
 }
 
+// "arm higher, also slower": "also" that starts a clause of its own change (no body part or side
+// right after it) joins the clauses, as "and" does; "also the left hand" repeats the change.
+bool joining_also(const Words& w, size_t a, size_t b) {
+  if (b - a < 2 || !is_one_of(w[a], {"also", "plus"}) || a == 0) return false;
+  const std::string& next = w[a + 1];
+  return !is_one_of(next, {"left", "right", "other", "both", "the", "his", "her", "your", "do", "same"}) &&
+         find_parts({next}).empty();
+}
+
 }  // namespace
 
 Words read_parse(const Words& words, std::vector<std::string>* said) {
@@ -140,6 +149,7 @@ Words read_parse(const Words& words, std::vector<std::string>* said) {
   size_t a = 0;
   for (size_t i = 0; i <= words.size(); ++i) {
     if (i < words.size() && !is_one_of(words[i], {",", "and", "but", "then"})) continue;
+    if (joining_also(words, a, i)) ++a;
     read_clause(words, a, i, &out, said);
     if (i < words.size()) out.push_back(words[i]);
     a = i + 1;

@@ -113,9 +113,11 @@ std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) 
   }
   // A gait is carried by the legs: "too stiff", "bend more" with no part there are the knees.
   if (limb.empty() && joint_change && gait_context(req.context)) limb = "knees";
+  // A bow bends at the back: "don't bend so far" there straightens the back, not the bow.
+  if (limb == "bow" && joint_change) limb = "back";
   if (limb.empty() || !change) return std::nullopt;
   TranslationRequest r = req;
-  r.instruction += " with the " + limb;
+  r.instruction += limb == "back" ? std::string(" the back") : " with the " + limb;
   Reader reader(r);
   auto t = reader.read();
   if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;

@@ -747,6 +747,13 @@ TEST(Paraphrases, Probe) {
     std::string got;
     const bool ok = run_row(r, got);
     std::printf("%s \"%s\"\n    %s\n", ok ? "OK  " : "MISS", r.instruction.c_str(), got.c_str());
+    // The reading and its assumptions, to see which stage read what.
+    std::string why;
+    if (auto s = session_after_history(r, why)) {
+      llm::RuleTranslator rules;
+      auto t = rules.translate(TranslationRequest{r.instruction, r.context, &*s});
+      if (t.ok()) std::printf("    reading: %s\n", t->message.c_str());
+    }
   }
 }
 
