@@ -125,7 +125,7 @@ void read_clause(const Words& w, size_t a, size_t b, Words* out, std::vector<std
   }
   if (!pred->pronoun) clause.push_back(w[v] == "is" || w[v] == "are" ? w[v] : "are");
   for (size_t i = v + 1; i < b; ++i) clause.push_back(w[i]);
-  if (clause.size() != b - a || w[v] != clause[v - a]) {
+  if (said != nullptr && (clause.size() != b - a || w[v] != clause[v - a])) {
     said->push_back("read \"" + join_range(w, a, b) + "\" as \"" + join_range(clause, 0, clause.size()) +
                     "\" (link-grammar: \"" + w[v] + "\" links the subject to what it says)");
   }

@@ -119,7 +119,8 @@ bool dropped_letters(const std::string& x, const std::string& s) {
 
 // How well a hunspell suggestion fits: 0 not at all; else 2 when the grammar reads every word of it
 // (1 when they are only common English or WordNet lemmas), plus 2 when the note only left letters
-// out ("fastr" for "faster", "hed" for "head"); the first of equals wins.
+// out ("fastr" for "faster", "hed" for "head"), plus 1 when it only ran words together ("alot");
+// the first of equals wins.
 int fit(const std::string& x, const std::string& low) {
   bool grammar = true, known = true;
   for (const std::string& p : split_words(low)) {
@@ -130,7 +131,11 @@ int fit(const std::string& x, const std::string& low) {
   }
   if (!known) return 0;
   const bool dropped = dropped_letters(x, low) && (grammar || x.size() >= 4);  // not "teh" -> "teth"
-  return (dropped ? 2 : 0) + (grammar ? 2 : 1);
+  // Words run together ("alot" -> "a lot", not "allot"): the suggestion is the note's own letters.
+  std::string letters = low;
+  letters.erase(std::remove(letters.begin(), letters.end(), ' '), letters.end());
+  const bool joined = letters == x && low.find(' ') != std::string::npos;
+  return (dropped ? 2 : 0) + (grammar ? 2 : 1) + (joined ? 1 : 0);
 }
 
 // hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else

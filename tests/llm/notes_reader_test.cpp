@@ -12,6 +12,7 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_tokens.hpp"
 #include "rule_words.hpp"
@@ -183,6 +184,43 @@ std::vector<program::Op> ops_of(const test::Clip& c, const std::string& note, co
 // reader"): an elliptic comparative after the spelling step, too little of a change ("barely", "not
 // enough") as more of it, "too" before a WordNet adjective, a problem said with its degree, a lean
 // too far, both shoulders as the spine, and a WordNet noun for a step.
+// The parse stage (docs/NATURAL_LANGUAGE.md, "The language libraries", link-grammar): a linking
+// verb the parse links to a predicate leaves the description; a verb with no predicate keeps it.
+TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
+  if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar (liblink-grammar5, link-grammar-dictionaries-en) missing";
+  using llm::detail::read_parse;
+  using llm::detail::tokenize;
+  std::vector<std::string> said;
+  EXPECT_EQ(read_parse(tokenize("he looks too stiff"), &said), tokenize("too stiff"));
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("link-grammar"), std::string::npos) << said[0];
+  EXPECT_EQ(read_parse(tokenize("he's hunched over too much"), nullptr), tokenize("hunched over too much"));
+  // A progressive keeps its subject, the mark of a description.
+  EXPECT_EQ(read_parse(tokenize("he is leaning back too far"), nullptr), tokenize("he leaning back too far"));
+  // "looks down": no predicate, the head's verb stays.
+  said.clear();
+  EXPECT_EQ(read_parse(tokenize("he looks down too much"), &said), tokenize("he looks down too much"));
+  EXPECT_TRUE(said.empty());
+  // An order has no subject; it comes back as it was, clause by clause.
+  EXPECT_EQ(read_parse(tokenize("kick higher, and keep the hands up"), nullptr),
+            tokenize("kick higher, and keep the hands up"));
+  // "also" starting a change of its own joins clauses; before a part it stays.
+  EXPECT_EQ(read_parse(tokenize("arm higher, also slower"), nullptr), tokenize("arm higher, slower"));
+  EXPECT_EQ(read_parse(tokenize("raise it, also the left hand"), nullptr), tokenize("raise it, also the left hand"));
+  // Long notes are not parsed.
+  std::string long_note;
+  for (int i = 0; i < 70; ++i) long_note += "very ";
+  const auto many = tokenize(long_note + "he looks too stiff");
+  EXPECT_EQ(read_parse(many, nullptr), many);
+}
+
+// A parse is bounded: a clause over 12 words is not parsed at all.
+TEST(NotesReader, ParserTakesShortSentencesOnly) {
+  if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar missing";
+  EXPECT_TRUE(llm::nlp::parse_sentence("he looks too stiff").has_value());
+  EXPECT_FALSE(llm::nlp::parse_sentence("one two three four five six seven eight nine ten eleven twelve thirteen"));
+}
+
 TEST(NotesReader, WordingsReadByGeneralMeans) {
   const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
   const auto both = ops_of(kick, "make the kick fastr and highr", "a martial artist kicks");
