@@ -771,16 +771,19 @@ constexpr double kDevNotesAccuracyFloor = 0;
 
 TEST(Paraphrases, DevNotes) {
   const std::string dir = MEO_PARAPHRASE_DIR;
-  const auto rows = read_rows(dir + "/notes_dev_helper22.tsv");
-  ASSERT_GE(rows.size(), 60u);
-  ASSERT_TRUE(rows_are_usable(rows));
-  std::printf("dev notes failures:\n");
-  const auto by = score(rows, true);
-  std::printf("dev notes %-20s %16s\n", "category", "accuracy");
-  for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
-  const Score fid = fidelity(rows, true);
-  std::printf("dev notes Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
-  EXPECT_GE(pct(by.at("ALL")), kDevNotesAccuracyFloor) << "dev notes accuracy fell";
+  // The first batch, then a second one written after the first changes, before the next.
+  for (const char* file : {"notes_dev_helper22.tsv", "notes_dev_helper22b.tsv"}) {
+    const auto rows = read_rows(dir + "/" + file);
+    ASSERT_GE(rows.size(), 40u) << file;
+    ASSERT_TRUE(rows_are_usable(rows));
+    std::printf("dev notes %s failures:\n", file);
+    const auto by = score(rows, true);
+    std::printf("dev notes %s %-20s %16s\n", file, "category", "accuracy");
+    for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
+    const Score fid = fidelity(rows, true);
+    std::printf("dev notes %s Fidelity-Auto end to end: %d/%d = %.1f%%\n", file, fid.right, fid.total, pct(fid));
+    EXPECT_GE(pct(by.at("ALL")), kDevNotesAccuracyFloor) << file << ": dev notes accuracy fell";
+  }
 }
 
 }  // namespace
