@@ -71,45 +71,80 @@ std::optional<Translation> Reader::read_rotation_back(const std::optional<progra
   return make(p.ops, latest_, "the last edit back the other way, on motion_" + std::to_string(latest_));
 }
 
-// "use the knees instead", "with the hips instead": the last edit on another part, the same change at
-// the same time, applied to the motion the last edit was applied to.
-std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
-  if (!has_any(w_, {"instead", "rather"})) return std::nullopt;
-  const auto parts = find_parts(w_);
-  if (parts.size() != 1) return std::nullopt;
-  const PartRef& q = parts[0];
-  for (const auto& x : w_) {
-    if (x != q.word && !is_one_of(x, {"use", "the", "his", "her",  "their", "with", "do",   "it",   "instead", "rather",
-                                      "no",  ",",   "try", "left", "right", "both", "bend", "from", "of",      "that"}))
-      return std::nullopt;
-  }
+namespace {
+
+// The last edit's ops moved onto part `q` (both sides of a paired part unless `q` has one), the same
+// change at the same time; empty when the change does not fit the part (a translation needs a hand
+// or foot, a knee or elbow only bends or straightens).
+std::vector<Op> ops_on_part(const program::Program& last, const PartRef& q) {
   const bool paired = q.part != Part::kHead && q.part != Part::kChest && q.part != Part::kWaist;
   const bool mover = q.part == Part::kHand || q.part == Part::kFoot;
   std::vector<Side> sides = {Side::kLeft, Side::kRight};
   if (q.side == Side::kLeft || q.side == Side::kRight) sides = {q.side};
   if (!paired) sides = {Side::kLeft};
   std::vector<Op> out;
-  for (const Op& op : last->ops) {
+  for (const Op& op : last.ops) {
     if ((op.kind == OpKind::kTranslate) != mover || (op.kind != OpKind::kTranslate && op.kind != OpKind::kRotate))
-      return std::nullopt;
+      return {};
     const bool hinge = q.part == Part::kKnee || q.part == Part::kElbow;
-    if (op.kind == OpKind::kRotate && hinge && op.direction != "flex" && op.direction != "extend") return std::nullopt;
+    if (op.kind == OpKind::kRotate && hinge && op.direction != "flex" && op.direction != "extend") return {};
     for (Side s : sides) {
       Op o = op;
       o.joint = joint_name(q.part, s);
       if (std::none_of(out.begin(), out.end(), [&](const Op& x) { return x.joint == o.joint; })) out.push_back(o);
     }
   }
+  return out;
+}
+
+// The one part a follow-up names, when every other word is one of `allowed` (or a side).
+std::optional<PartRef> only_part(const Words& w, std::initializer_list<const char*> allowed) {
+  const auto parts = find_parts(w);
+  if (parts.size() != 1) return std::nullopt;
+  for (const auto& x : w)
+    if (x != parts[0].word && !is_one_of(x, allowed) && !is_one_of(x, {"the", "his", "her", "their", "left", "right", "both"}))
+      return std::nullopt;
+  return parts[0];
+}
+
+}  // namespace
+
+// "use the knees instead", "with the hips instead": the last edit on another part, the same change at
+// the same time, applied to the motion the last edit was applied to.
+std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
+  if (!has_any(w_, {"instead", "rather"})) return std::nullopt;
+  const auto q = only_part(w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of",
+                                "that"});
+  if (!q) return std::nullopt;
+  const std::vector<Op> out = ops_on_part(*last, *q);
   const auto load = program::motion_index(last->load);
   if (out.empty() || !load) return std::nullopt;
-  notes_.push_back("\"" + q.word + "\" takes the place of the part the last edit changed");
-  return make(out, *load, "the last edit on the " + q.word + " instead, applied to " + last->load);
+  notes_.push_back("\"" + q->word + "\" takes the place of the part the last edit changed");
+  return make(out, *load, "the last edit on the " + q->word + " instead, applied to " + last->load);
+}
+
+// "now the elbows too", "and the shoulders as well": the last edit on another kind of part as well,
+// on the latest motion. A part of the kind the last edit changed ("the right hand too") is the
+// other side, read by resolve_also().
+std::optional<Translation> Reader::read_part_too(const std::optional<program::Program>& last) {
+  if (!has_any(w_, {"too", "also", "well"}) && (w_.empty() || w_[0] != "and")) return std::nullopt;
+  const auto q = only_part(w_, {"too", "also", "as", "well", "and", "now", "do", "same", "the", "with", "for", ","});
+  if (!q) return std::nullopt;
+  for (const Op& op : last->ops)
+    if (op.joint == joint_name(q->part, Side::kLeft) || op.joint == joint_name(q->part, Side::kRight))
+      return std::nullopt;
+  const std::vector<Op> out = ops_on_part(*last, *q);
+  if (out.empty()) return std::nullopt;
+  notes_.push_back("\"" + q->word + " too\": the change of the last edit (" + last->load + " -> " + last->save +
+                   ") on the " + q->word + " as well");
+  return make(out, latest_, "the last edit on the " + q->word + " too, on motion_" + std::to_string(latest_));
 }
 
 std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
   if (auto back = read_rotation_back(last)) return back;
   if (auto part = read_part_instead(last)) return part;
+  if (auto part = read_part_too(last)) return part;
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
     return is_one_of(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
                          "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",
