@@ -1,10 +1,12 @@
 // Bad input and refusals with a suggested phrasing (docs/NATURAL_LANGUAGE.md, "Bad input and refusals").
 #include "notes_refusal.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -125,6 +127,37 @@ std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) 
       "the note names no body part: the " + limb + " of what the motion does (\"" + req.context + "\")";
   t->assumptions.push_back(note);
   t->message += "; " + note;
+  return *t;
+}
+
+std::optional<Translation> read_with_concepts(const TranslationRequest& req) {
+  Words w = tokenize(req.instruction);
+  if (find_parts(w).empty() || w.size() > 24) return std::nullopt;
+  std::vector<std::string> said;
+  for (std::string& x : w) {
+    // The grammar's general verbs ("move", "fix") have their own readings; they are not changes.
+    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) ||
+        is_one_of(x, {"move", "fix", "bring", "place", "keep", "hold", "push", "pull"}))
+      continue;
+    // Nor are the descriptions the reader reads on its own ("sliding": keep the foot planted).
+    const auto described = [&](const std::vector<PhraseRewrite>& table) {
+      return std::any_of(table.begin(), table.end(), [&](const PhraseRewrite& p) { return x == p.phrase; });
+    };
+    if (described(note_rewrites()) || described(state_rewrites())) continue;
+    const nlp::Meaning m = nlp::meaning_of(x);
+    if (m.reads == x || !is_one_of(m.reads, {"bend", "straighten", "raise", "lower", "higher", "hunch"})) continue;
+    said.push_back("read \"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
+    x = m.reads;
+  }
+  if (said.empty()) return std::nullopt;
+  TranslationRequest r = req;
+  r.instruction.clear();
+  for (const std::string& x : w) r.instruction += (r.instruction.empty() ? "" : " ") + x;
+  Reader reader(r);
+  auto t = reader.read();
+  if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
+  t->assumptions.insert(t->assumptions.begin(), said.begin(), said.end());
+  for (const std::string& n : said) t->message += "; " + n;
   return *t;
 }
 

@@ -19,6 +19,12 @@ std::optional<Translation> bad_note(const std::string& note);
 // names the language of a note nothing could be made of.
 std::optional<Translation> foreign_note(const std::string& note);
 
+// For a note that names a body part but no change the grammar reads ("fold at the waist", "tuck
+// the legs in the air"): the note again with each word WordNet maps onto a change (bend,
+// straighten, raise, lower, higher, hunch) read as that change, each named in the assumptions;
+// std::nullopt when no word maps or the note still reads as nothing.
+std::optional<Translation> read_with_concepts(const TranslationRequest& req);
+
 // A refusal's sentence with a phrasing built from the note's own words: its body part and its
 // change ("say for example "raise the sword hand higher""), or the reader's own example when the
 // note has neither. Other refusals keep their sentence.

@@ -378,4 +378,6 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   return out;
 }
 
+bool keeps_its_word(const std::string& x) { return keep_as_is(x); }
+
 }  // namespace meo::llm::detail

@@ -14,4 +14,8 @@ namespace meo::llm::detail {
 // "bend" (WordNet: a sense of "bend")"). At most 64 words are looked up; the others stay.
 std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes);
 
+// Whether `x` is a function word, filler or a movement the MEOs cannot express ("twist", "spin"):
+// words no library turns into something else.
+bool keeps_its_word(const std::string& x);
+
 }  // namespace meo::llm::detail

@@ -1619,6 +1619,7 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
     if (t.ok() && t->kind == Translation::Kind::kNotUnderstood) {
       if (auto foreign = detail::foreign_note(request.instruction)) return *foreign;
       if (auto limb = detail::read_with_motion_limb(request)) return *limb;
+      if (auto concept_read = detail::read_with_concepts(request)) return *concept_read;
       detail::suggest_phrasing(request.instruction, &*t);
     }
   }
