@@ -136,7 +136,7 @@ std::optional<Translation> read_with_concepts(const TranslationRequest& req) {
   std::vector<std::string> said;
   for (std::string& x : w) {
     // The grammar's general verbs ("move", "fix") have their own readings; they are not changes.
-    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) ||
+    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) || action_of(x) != Action::kNone ||
         is_one_of(x, {"move", "fix", "bring", "place", "keep", "hold", "push", "pull"}))
       continue;
     // Nor are the descriptions the reader reads on its own ("sliding": keep the foot planted).
