@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "nlp/concepts.hpp"
+#include "nlp/nlp.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -51,6 +53,57 @@ Words read_stay_longer(const Words& w, std::vector<std::string>* said) {
     for (const auto& x : w) from += (from.empty() ? "" : " ") + x;
     said->push_back("read \"" + from + "\" as a pause: \"" + out[0] + " " + out[1] + " " + out[2] + " " + out[3] +
                     "\"");
+  }
+  return out;
+}
+
+namespace {
+
+// +1 for a word that asks for more of a quantity, -1 for less, 0 for neither.
+int more_or_less(const std::string& x) {
+  if (is_one_of(x, {"more", "increase", "higher", "up", "greater"})) return 1;
+  if (is_one_of(x, {"less", "reduce", "decrease", "lower", "cut", "drop", "down", "lessen"})) return -1;
+  if (x.size() < 4) return 0;
+  const std::string c = nlp::meaning_of(x).reads;
+  if (c == "raise" || c == "higher") return 1;
+  if (c == "lower" || c == "drop") return -1;
+  return 0;
+}
+
+}  // namespace
+
+Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
+  Words out;
+  size_t a = 0;
+  for (size_t b = 0; b <= w.size(); ++b) {
+    if (b < w.size() && !is_one_of(w[b], {",", "and", "but", "then"})) continue;
+    Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+    const bool noun = has_word(clause, {"speed", "pace", "tempo"});
+    int dir = 0;
+    size_t at = clause.size();
+    for (size_t i = 0; i < clause.size() && dir == 0; ++i) {
+      dir = more_or_less(clause[i]);
+      at = i;
+    }
+    if (noun && dir != 0 && find_parts(clause).empty()) {
+      // The comparative takes the place of the change word and the noun; the rest ("at the end") stays.
+      Words read = {dir > 0 ? "faster" : "slower"};
+      for (size_t i = 0; i < clause.size(); ++i) {
+        const bool det = i + 1 < clause.size() && is_one_of(clause[i], {"the", "his", "her", "its", "their"}) &&
+                         is_one_of(clause[i + 1], {"speed", "pace", "tempo"});
+        if (i != at && !det && !is_one_of(clause[i], {"speed", "pace", "tempo"})) read.push_back(clause[i]);
+      }
+      if (said) {
+        std::string from, to;
+        for (const auto& x : clause) from += (from.empty() ? "" : " ") + x;
+        for (const auto& x : read) to += (to.empty() ? "" : " ") + x;
+        said->push_back("read \"" + from + "\" as \"" + to + "\"");
+      }
+      clause = read;
+    }
+    out.insert(out.end(), clause.begin(), clause.end());
+    if (b < w.size()) out.push_back(w[b]);
+    a = b + 1;
   }
   return out;
 }

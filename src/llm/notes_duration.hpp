@@ -13,4 +13,10 @@ namespace meo::llm::detail {
 // words. `said` gets one line when the note is read this way.
 std::vector<std::string> read_stay_longer(const std::vector<std::string>& words, std::vector<std::string>* said);
 
+// "less speed overall", "reduce the pace", "more tempo": a clause about the speed as a noun, with a
+// word that says more or less of it (a comparative, or a verb whose WordNet concept is raise /
+// higher or lower / drop), and no body part, is read as "faster" or "slower" in place of those
+// words. `said` gets one line per clause read this way.
+std::vector<std::string> read_speed_nouns(const std::vector<std::string>& words, std::vector<std::string>* said);
+
 }  // namespace meo::llm::detail

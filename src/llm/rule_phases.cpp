@@ -185,6 +185,9 @@ bool Reader::read_phase_time(Words* w, When* wh) {
         continue;
       }
     }
+    // "on the way back up": the way up.
+    if (x[i] == "way" && i + 2 < x.size() && x[i + 1] == "back" && is_any(x[i + 2], {"up", "down"}))
+      x.erase(x.begin() + static_cast<long>(i + 1));
     const bool way =
         x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
