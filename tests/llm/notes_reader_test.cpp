@@ -252,6 +252,51 @@ TEST(NotesReader, WordingsReadByGeneralMeans) {
   EXPECT_EQ(strides[0].direction, "forward");
 }
 
+// The parse stage's neighbours, each a general reading: WordNet's change concept for a verb the
+// grammar does not read with a part, the speed as a noun, a part "too" after an edit, a bend with
+// no part in a gait, and "also" starting a change of its own.
+TEST(NotesReader, LexiconReadingsOfTheNotesReader) {
+  const test::Clip jump = test::load_clip("jump", "cmu-cc/001_01.bvh", 2.4, 5.0);
+  const auto tuck = ops_of(jump, "tuck the legs in the air", "a person does a forward jump");
+  ASSERT_EQ(tuck.size(), 2u);
+  EXPECT_EQ(tuck[0].joint, "left_knee");
+  EXPECT_EQ(tuck[0].direction, "flex");
+  EXPECT_EQ(tuck[0].time.moment, "highest");
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  const auto speed = ops_of(walk, "less speed at the end", "a person walks");
+  ASSERT_EQ(speed.size(), 1u);
+  EXPECT_EQ(speed[0].speed, "slow");
+  EXPECT_EQ(speed[0].time.moment, "middle_of_motion");  // "at the end": the second half
+  const auto stiff = ops_of(walk, "he looks too stiff", "a person walks");
+  ASSERT_EQ(stiff.size(), 2u);
+  EXPECT_EQ(stiff[0].joint, "left_knee");
+  EXPECT_EQ(stiff[0].direction, "flex");
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  const auto two = ops_of(raise, "arm higher, also slower", "a person raises the right hand");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NE(two[0].joint.find("right"), std::string::npos) << two[0].joint;  // "also" is no other side
+  EXPECT_EQ(two[1].kind, program::OpKind::kChangeSpeed);
+  {
+    llm::RuleTranslator rules;
+    auto s = Session::from_canonical(walk.canonical, walk.body_height);
+    ASSERT_TRUE(s.ok());
+    ASSERT_TRUE(s->edit("bend the knees", rules, "a person walks").ok());
+    auto t = rules.translate(TranslationRequest{"now the elbows too", "a person walks", &*s});
+    ASSERT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram) << (t.ok() ? t->message : t.status().message());
+    ASSERT_EQ(t->program.ops.size(), 2u);
+    EXPECT_EQ(t->program.ops[0].joint, "left_elbow");
+    EXPECT_EQ(t->program.ops[0].direction, "flex");
+    EXPECT_EQ(t->program.load, "motion_1");  // on top of the knees, not in their place
+  }
+  // A movement the MEOs cannot express is still refused by name, not read through WordNet.
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(walk.canonical, walk.body_height);
+  ASSERT_TRUE(s.ok());
+  auto twist = rules.translate(TranslationRequest{"twist the torso to the left", "", &*s});
+  ASSERT_TRUE(twist.ok());
+  EXPECT_EQ(twist->kind, Translation::Kind::kNotUnderstood);
+}
+
 // What a review found read backwards, each fixed by a general rule: a verb concept's opposite is
 // the grammar's comparative ("too hurried" is slower), a negated state held longer is no pause, an
 // elliptic comparative keeps its own degree, and "barely" in an order is no complaint.
