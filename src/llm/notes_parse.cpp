@@ -107,9 +107,16 @@ std::string join_range(const Words& w, size_t a, size_t b) {
   return out;
 }
 
+// Whether clause [a, b) holds a word that can be a linking verb: only such a clause is parsed.
+bool may_link(const Words& w, size_t a, size_t b) {
+  for (size_t i = a; i < b; ++i)
+    if (linking_verb(w[i]) || is_one_of(w[i], {"hes", "shes", "its", "thats", "theyre"})) return true;
+  return false;
+}
+
 // One clause [a, b) read through its parse, appended to `out`.
 void read_clause(const Words& w, size_t a, size_t b, Words* out, std::vector<std::string>* said) {
-  const auto cp = b - a >= 2 ? parse_clause(w, a, b) : std::nullopt;
+  const auto cp = b - a >= 2 && may_link(w, a, b) ? parse_clause(w, a, b) : std::nullopt;
   const auto pred = cp ? find_predicate(*cp) : std::nullopt;
   if (!pred || static_cast<size_t>(pred->verb) + 1 >= b) {
     out->insert(out->end(), w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
