@@ -4,6 +4,7 @@
 // notes that are too long, in another language, emoji, control characters or only punctuation.
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <string>
 
 #include "clips.hpp"
@@ -187,6 +188,7 @@ std::vector<program::Op> ops_of(const test::Clip& c, const std::string& note, co
 // The parse stage (docs/NATURAL_LANGUAGE.md, "The language libraries", link-grammar): a linking
 // verb the parse links to a predicate leaves the description; a verb with no predicate keeps it.
 TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
+  const std::string host_locale = std::setlocale(LC_ALL, nullptr);
   if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar (liblink-grammar5, link-grammar-dictionaries-en) missing";
   using llm::detail::read_parse;
   using llm::detail::tokenize;
@@ -212,12 +214,15 @@ TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
   for (int i = 0; i < 70; ++i) long_note += "very ";
   const auto many = tokenize(long_note + "he looks too stiff");
   EXPECT_EQ(read_parse(many, nullptr), many);
+  EXPECT_EQ(std::setlocale(LC_ALL, nullptr), host_locale) << "opening link-grammar changed the process's locale";
 }
 
-// A parse is bounded: a clause over 12 words is not parsed at all.
+// A parse is bounded: a clause over 12 words is not parsed at all; the host's locale is kept.
 TEST(NotesReader, ParserTakesShortSentencesOnly) {
   if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar missing";
+  const std::string locale = std::setlocale(LC_ALL, nullptr);
   EXPECT_TRUE(llm::nlp::parse_sentence("he looks too stiff").has_value());
+  EXPECT_EQ(std::setlocale(LC_ALL, nullptr), locale) << "the parser changed the process's locale";
   EXPECT_FALSE(llm::nlp::parse_sentence("one two three four five six seven eight nine ten eleven twelve thirteen"));
 }
 

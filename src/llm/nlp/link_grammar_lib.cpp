@@ -1,7 +1,9 @@
 // link-grammar's English parser through its C API, opened with dlopen on first use
 // (docs/NATURAL_LANGUAGE.md, "The language libraries"). Short sentences only, a bounded parse time,
 // and at most a few words left unlinked; one parse at a time (a mutex), deterministic.
+#include <clocale>
 #include <mutex>
+#include <string>
 
 #include "dl.hpp"
 #include "nlp.hpp"
@@ -44,6 +46,18 @@ struct Parser {
   std::mutex mu;  // one parse at a time
 };
 
+// Puts the process's locale back as it was when it goes out of scope.
+struct LocaleGuard {
+  std::string saved;
+  LocaleGuard() {
+    const char* l = std::setlocale(LC_ALL, nullptr);
+    saved = l ? l : "C";
+  }
+  ~LocaleGuard() { std::setlocale(LC_ALL, saved.c_str()); }
+  LocaleGuard(const LocaleGuard&) = delete;
+  LocaleGuard& operator=(const LocaleGuard&) = delete;
+};
+
 // link-grammar reports dictionary and locale notes through this handler; the reader says nothing.
 void quiet(void*, void*) {}
 
@@ -82,6 +96,9 @@ Parser* open_parser() {
     return nullptr;
   }
   p->api.error_handler(quiet, nullptr);
+  // link-grammar sets the process's LC_CTYPE to C.UTF-8 when it opens a dictionary; the host's
+  // locale (Python, Blender) is put back.
+  const LocaleGuard keep;
   p->dict = p->api.dict_create("en");
   if (p->dict == nullptr) {
     say_missing("link-grammar", "its English dictionary (link-grammar-dictionaries-en) did not load");
@@ -140,6 +157,7 @@ std::optional<Parse> parse_sentence(const std::string& sentence, size_t max_word
   for (char c : sentence) words += c == ' ' ? 1 : 0;
   if (words > max_words) return std::nullopt;
   std::lock_guard<std::mutex> lock(p->mu);
+  const LocaleGuard keep;
   Sent s = p->api.sent_create(sentence.c_str(), p->dict);
   if (s == nullptr) return std::nullopt;
   std::optional<Parse> out;
