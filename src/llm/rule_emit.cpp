@@ -264,8 +264,13 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       const std::string tj = relation_target_joint(*target, s);
       const std::string mj = joint_name(mover_part, s);
       if (tj == mj) continue;
-      // "cup the hand by the mouth": a cupped hand is at the mouth.
-      const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact" : direction;
+      // "cup the hand by the mouth": a cupped hand is at the mouth. "Fists by the chin", "hands near
+      // the chest": near the middle of the body is closer to it, not beside its own side.
+      const bool near_word = is_one_of(phrase, {"by", "near", "close to"});
+      const bool middle = target->part == Part::kHead || target->part == Part::kChest;
+      const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact"
+                      : near_word && middle                                  ? "towards"
+                                                                             : direction;
       Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, d);
       o.target = tj;
       if (fix) o.amount = "normal";
