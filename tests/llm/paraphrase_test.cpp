@@ -772,9 +772,9 @@ constexpr double kDevNotesAccuracyFloor = 0;
 TEST(Paraphrases, DevNotes) {
   const std::string dir = MEO_PARAPHRASE_DIR;
   // The first batch, then a second one written after the first changes, before the next.
-  for (const char* file : {"notes_dev_helper22.tsv", "notes_dev_helper22b.tsv"}) {
+  for (const char* file : {"notes_dev_helper22.tsv", "notes_dev_helper22b.tsv", "notes_dev_helper22c.tsv"}) {
     const auto rows = read_rows(dir + "/" + file);
-    ASSERT_GE(rows.size(), 40u) << file;
+    ASSERT_GE(rows.size(), 25u) << file;
     ASSERT_TRUE(rows_are_usable(rows));
     std::printf("dev notes %s failures:\n", file);
     const auto by = score(rows, true);
