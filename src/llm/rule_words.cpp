@@ -212,6 +212,13 @@ std::vector<PhraseRewrite> speed_rewrites() {
       {"stares", "look", ""},
       {"eyes", "look", ""},
       {"looking", "look", ""},
+      // Looking at a place below or above: the head down or up.
+      {"look at the floor", "look down", "\"look at the floor\" / \"the ground\" / \"his feet\" = look down"},
+      {"look at the ground", "look down", ""},
+      {"look at his feet", "look down", ""},
+      {"look at her feet", "look down", ""},
+      {"look at the sky", "look up", ""},
+      {"look at the ceiling", "look up", ""},
   };
 }
 
