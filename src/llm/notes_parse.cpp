@@ -2,6 +2,7 @@
 // clause, mapped back onto the reader's tokens.
 #include "notes_parse.hpp"
 
+#include <algorithm>
 #include <optional>
 
 #include "nlp/nlp.hpp"
@@ -148,6 +149,17 @@ bool joining_also(const Words& w, size_t a, size_t b) {
          find_parts({next}).empty();
 }
 
+// "crouch lower on the kick", "squat deeper on the landing": after a posture verb, "on" / "at" the
+// moment of another action is the time of the posture, read as "during" it.
+void posture_time(Words* clause) {
+  Words& c = *clause;
+  if (c.empty() || action_of(c[0]) != Action::kSquat) return;
+  for (size_t i = 1; i + 2 < c.size(); ++i) {
+    const Action a = action_of(c[i + 2]);
+    if (is_one_of(c[i], {"on", "at"}) && c[i + 1] == "the" && a != Action::kNone && a != Action::kSquat) c[i] = "during";
+  }
+}
+
 }  // namespace
 
 Words read_parse(const Words& words, std::vector<std::string>* said) {
@@ -157,7 +169,11 @@ Words read_parse(const Words& words, std::vector<std::string>* said) {
   for (size_t i = 0; i <= words.size(); ++i) {
     if (i < words.size() && !is_one_of(words[i], {",", "and", "but", "then"})) continue;
     if (joining_also(words, a, i)) ++a;
+    const size_t from = out.size();
     read_clause(words, a, i, &out, said);
+    Words clause(out.begin() + static_cast<long>(from), out.end());
+    posture_time(&clause);
+    std::copy(clause.begin(), clause.end(), out.begin() + static_cast<long>(from));
     if (i < words.size()) out.push_back(words[i]);
     a = i + 1;
   }
