@@ -156,7 +156,8 @@ void posture_time(Words* clause) {
   if (c.empty() || action_of(c[0]) != Action::kSquat) return;
   for (size_t i = 1; i + 2 < c.size(); ++i) {
     const Action a = action_of(c[i + 2]);
-    if (is_one_of(c[i], {"on", "at"}) && c[i + 1] == "the" && a != Action::kNone && a != Action::kSquat) c[i] = "during";
+    if (is_one_of(c[i], {"on", "at"}) && c[i + 1] == "the" && a != Action::kNone && a != Action::kSquat)
+      c[i] = "during";
   }
 }
 

@@ -36,7 +36,8 @@ std::string change_word(const std::string& x) {
   if (m.reads == "bend" || m.reads == "straighten") return m.reads;
   // A description the reader rewrites into a bend ("stiff", "rigid" -> bend).
   for (const PhraseRewrite& r : note_rewrites())
-    if (x == r.phrase && (r.canonical == std::string("bend") || r.canonical == std::string("straighten"))) return r.canonical;
+    if (x == r.phrase && (r.canonical == std::string("bend") || r.canonical == std::string("straighten")))
+      return r.canonical;
   return "";
 }
 

@@ -269,8 +269,8 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       const bool near_word = is_one_of(phrase, {"by", "near", "close to"});
       const bool middle = target->part == Part::kHead || target->part == Part::kChest;
       const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact"
-                      : near_word && middle                                  ? "towards"
-                                                                             : direction;
+                      : near_word && middle                                ? "towards"
+                                                                           : direction;
       Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, d);
       o.target = tj;
       if (fix) o.amount = "normal";

@@ -102,7 +102,8 @@ std::optional<PartRef> only_part(const Words& w, std::initializer_list<const cha
   const auto parts = find_parts(w);
   if (parts.size() != 1) return std::nullopt;
   for (const auto& x : w)
-    if (x != parts[0].word && !is_one_of(x, allowed) && !is_one_of(x, {"the", "his", "her", "their", "left", "right", "both"}))
+    if (x != parts[0].word && !is_one_of(x, allowed) &&
+        !is_one_of(x, {"the", "his", "her", "their", "left", "right", "both"}))
       return std::nullopt;
   return parts[0];
 }
@@ -113,8 +114,8 @@ std::optional<PartRef> only_part(const Words& w, std::initializer_list<const cha
 // the same time, applied to the motion the last edit was applied to.
 std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
   if (!has_any(w_, {"instead", "rather"})) return std::nullopt;
-  const auto q = only_part(w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of",
-                                "that"});
+  const auto q =
+      only_part(w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of", "that"});
   if (!q) return std::nullopt;
   const std::vector<Op> out = ops_on_part(*last, *q);
   const auto load = program::motion_index(last->load);

@@ -249,8 +249,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   // "don't bend so far", "bend less": a negated degree asks for less of how far the motion goes.
   const Words said = tokenize(req_.instruction);
   const bool less_of = says_no(said) && has_any(said, {"far", "much", "less", "deep", "high", "low"});
-  const bool degree =
-      degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal";
+  const bool degree = degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal";
   if (has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
   if (!degree) {
     // "deeper bow, head down too": a change joined to one placed at a phase happens there too.

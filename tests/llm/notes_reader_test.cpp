@@ -189,7 +189,8 @@ std::vector<program::Op> ops_of(const test::Clip& c, const std::string& note, co
 // verb the parse links to a predicate leaves the description; a verb with no predicate keeps it.
 TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
   const std::string host_locale = std::setlocale(LC_ALL, nullptr);
-  if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar (liblink-grammar5, link-grammar-dictionaries-en) missing";
+  if (!llm::nlp::parser_ready())
+    GTEST_SKIP() << "link-grammar (liblink-grammar5, link-grammar-dictionaries-en) missing";
   using llm::detail::read_parse;
   using llm::detail::tokenize;
   std::vector<std::string> said;
