@@ -38,7 +38,7 @@ packages=(
 # The notes reader's language libraries, opened at run time with dlopen (docs/NATURAL_LANGUAGE.md,
 # "The language libraries"); without them the rule translator reads notes as before. Every profile:
 # the demo's edits read notes too.
-packages+=(libhunspell-dev hunspell-en-us wordnet-base libstemmer-dev)
+packages+=(libhunspell-dev hunspell-en-us wordnet-base libstemmer-dev liblink-grammar5 link-grammar-dictionaries-en)
 if [ "$profile" != demo ]; then
   # The learned infill's module and meo train: 244 MB of the build profile's download on a fresh
   # Debian 12 (docs/BENCHMARKS.md, "Installing the packages").
