@@ -685,8 +685,10 @@ int unusable_rows(const std::vector<Row>& rows) {
 // Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
 // With the second round of families (docs/NATURAL_LANGUAGE.md, "The notes table"): train 158/166 =
 // 95.2%, held-out 121/174 = 69.5%; Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
-constexpr double kNotesHeldOutAccuracyFloor = 69;
-constexpr double kNotesHeldOutFidelityFloor = 89;
+// With the parse stage and the lexicon readings: train 159/166 = 95.8%, held-out 123/174 = 70.7%;
+// Fidelity-Auto train 151/159 = 95.0%, held-out 148/163 = 90.8%.
+constexpr double kNotesHeldOutAccuracyFloor = 70;
+constexpr double kNotesHeldOutFidelityFloor = 90;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
 // notes written blind, split 50/50 by the FNV-1a hash of the row id. Only the train half may be
@@ -764,25 +766,33 @@ namespace meo {
 namespace {
 
 // The dev notes (tests/llm/data/notes_dev_*.tsv): notes written by the people who work on the
-// notes reader, in the notes table's families, before the reader changes they were written for
-// (docs/NATURAL_LANGUAGE.md, "The notes table"). They are tuned on, so every failure is printed;
-// the floor only keeps what was reached.
-constexpr double kDevNotesAccuracyFloor = 0;
+// notes reader, in the notes table's families, each batch before the reader changes that followed
+// it (docs/NATURAL_LANGUAGE.md, "The notes table"). They are tuned on, so every failure is printed;
+// the floors keep what was reached (a little under it, rounded down). Main's reader before them:
+// 69/83, 38/46, 18/27.
+struct DevBatch {
+  const char* file;
+  double floor;  // percent
+};
+constexpr DevBatch kDevBatches[] = {
+    {"notes_dev_helper22.tsv", 90},   // measured 77/83 = 92.8%
+    {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
+    {"notes_dev_helper22c.tsv", 70},  // measured 20/27 = 74.1%
+};
 
 TEST(Paraphrases, DevNotes) {
   const std::string dir = MEO_PARAPHRASE_DIR;
-  // The first batch, then a second one written after the first changes, before the next.
-  for (const char* file : {"notes_dev_helper22.tsv", "notes_dev_helper22b.tsv", "notes_dev_helper22c.tsv"}) {
-    const auto rows = read_rows(dir + "/" + file);
-    ASSERT_GE(rows.size(), 25u) << file;
+  for (const DevBatch& batch : kDevBatches) {
+    const auto rows = read_rows(dir + "/" + batch.file);
+    ASSERT_GE(rows.size(), 25u) << batch.file;
     ASSERT_TRUE(rows_are_usable(rows));
-    std::printf("dev notes %s failures:\n", file);
+    std::printf("dev notes %s failures:\n", batch.file);
     const auto by = score(rows, true);
-    std::printf("dev notes %s %-20s %16s\n", file, "category", "accuracy");
+    std::printf("dev notes %s %-20s %16s\n", batch.file, "category", "accuracy");
     for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
     const Score fid = fidelity(rows, true);
-    std::printf("dev notes %s Fidelity-Auto end to end: %d/%d = %.1f%%\n", file, fid.right, fid.total, pct(fid));
-    EXPECT_GE(pct(by.at("ALL")), kDevNotesAccuracyFloor) << file << ": dev notes accuracy fell";
+    std::printf("dev notes %s Fidelity-Auto end to end: %d/%d = %.1f%%\n", batch.file, fid.right, fid.total, pct(fid));
+    EXPECT_GE(pct(by.at("ALL")), batch.floor) << batch.file << ": dev notes accuracy fell";
   }
 }
 
