@@ -299,7 +299,8 @@ std::string comparative_of(const std::string& y) {
 
 }  // namespace
 
-std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
+std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
+                                     const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
   const std::vector<std::string> words = body_phrases(words_in);
   std::vector<std::string> out;
@@ -359,7 +360,9 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     }
     // A common English word the grammar skips on purpose keeps its meaning unless it names a prop
     // or a body part ("sword", "chin").
-    const nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+    nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+    if (m.reads.empty() && i > 0 && is_one_of(words[i - 1], {"the", "a", "his", "her", "your", "their"}))
+      m = nlp::meaning_in_context(x, context);
     if (m.reads.empty()) {
       out.push_back(x);
       continue;

@@ -12,7 +12,10 @@ namespace meo::llm::detail {
 // "shoulder"), or WordNet's concept for an unseen word ("fold" -> "bend", "sword" -> "hand"). Every
 // replacement other than an inflection is appended to `notes` as an assumption ("read "fold" as
 // "bend" (WordNet: a sense of "bend")"). At most 64 words are looked up; the others stay.
-std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes);
+// A noun with no meaning of its own here is tried in the sense the `context` words name
+// ("the blade" in swordplay: the sword, the hand).
+std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes,
+                                     const std::vector<std::string>& context = {});
 
 // Whether `x` is a function word, filler or a movement the MEOs cannot express ("twist", "spin"):
 // words no library turns into something else.

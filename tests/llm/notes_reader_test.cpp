@@ -49,6 +49,9 @@ TEST(NotesReader, WordNetMapsUnseenWordsOntoConcepts) {
   EXPECT_EQ(meaning_of("jaw").reads, "head");
   EXPECT_EQ(meaning_of("thigh").reads, "leg");
   EXPECT_EQ(meaning_of("hoist").reads, "raise");
+  // A less frequent sense the context names: the blade of swordplay is a sword, held in the hand.
+  EXPECT_EQ(llm::nlp::meaning_in_context("blade", {"a", "person", "does", "swordplay"}).reads, "hand");
+  EXPECT_EQ(llm::nlp::meaning_in_context("blade", {"a", "person", "walks"}).reads, "");
   // Words with no road to a concept stay unmapped.
   EXPECT_EQ(meaning_of("spaghetti").reads, "");
   EXPECT_EQ(meaning_of("democracy").reads, "");

@@ -24,5 +24,9 @@ struct Meaning {
 };
 // `nouns_only`: only the body-part and prop concepts (for common words the grammar skips).
 Meaning meaning_of(const std::string& word, bool nouns_only = false);
+// A noun's meaning through a less frequent sense that the context names: a sense with a lemma that
+// starts one of the `context` words ("blade" in "a person does swordplay" is the sword, a prop held
+// in the hand); empty when no such sense leads to a body part or prop concept.
+Meaning meaning_in_context(const std::string& word, const std::vector<std::string>& context);
 
 }  // namespace meo::llm::nlp

@@ -115,4 +115,52 @@ Meaning meaning_of(const std::string& word, bool nouns_only) {
   return out;
 }
 
+namespace {
+
+Meaning context_sense(const std::string& word, const std::vector<std::string>& context) {
+  Meaning out;
+  // A lemma of the sense that starts a context word of 4+ letters: "sword" in "swordplay".
+  const auto named = [&](const Synset& s) {
+    for (const std::string& l : s.words) {
+      if (l.size() < 4 || l == word) continue;
+      for (const std::string& c : context)
+        if (c.size() >= l.size() && c.compare(0, l.size(), l) == 0) return true;
+    }
+    return false;
+  };
+  for (const std::string& base : base_forms(word, Pos::kNoun)) {
+    std::vector<Synset> picked;
+    for (const Synset& s : synsets(base, Pos::kNoun, 8))
+      if (named(s)) picked.push_back(s);
+    if (picked.empty()) continue;
+    const Hit h = search(picked);
+    if (h.concept == SIZE_MAX || h.opposite) continue;
+    const Concept& c = concepts()[h.concept];
+    if (c.pos != Pos::kNoun) continue;
+    out.reads = c.reads;
+    out.why = "WordNet: the sense of \"" + h.via + "\" that the context names";
+    return out;
+  }
+  return out;
+}
+
+}  // namespace
+
+Meaning meaning_in_context(const std::string& word, const std::vector<std::string>& context) {
+  if (!wordnet_ready() || word.size() < 4 || word.size() > 24 || context.empty() || context.size() > 64) return {};
+  static std::mutex mu;
+  static std::map<std::string, Meaning> cache;
+  std::string key = word;
+  for (const std::string& c : context) key += " " + c;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  const Meaning out = context_sense(word, context);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[key] = out;
+  return out;
+}
+
 }  // namespace meo::llm::nlp
