@@ -78,7 +78,11 @@ Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
   for (size_t b = 0; b <= w.size(); ++b) {
     if (b < w.size() && !is_one_of(w[b], {",", "and", "but", "then"})) continue;
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
-    const bool noun = has_word(clause, {"speed", "pace", "tempo"});
+    // The noun, not the verb "speed up" (which the grammar reads itself).
+    bool noun = false;
+    for (size_t i = 0; i < clause.size(); ++i)
+      noun = noun || (is_one_of(clause[i], {"speed", "pace", "tempo"}) &&
+                      !(i + 1 < clause.size() && is_one_of(clause[i + 1], {"up", "it", "things"})));
     int dir = 0;
     size_t at = clause.size();
     for (size_t i = 0; i < clause.size() && dir == 0; ++i) {

@@ -139,7 +139,7 @@ int fit(const std::string& x, const std::string& low) {
 }
 
 // hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else
-// the best fitting of its first ten suggestions (a word, or words: "alittle" -> "a little"); ""
+// the best fitting of its first sixteen suggestions (a word, or words: "alittle" -> "a little"); ""
 // when hunspell knows the word or has nothing that fits.
 std::string corrected_uncached(const std::string& x) {
   if (nlp::spelled_right(x) || known_word(x)) return "";
@@ -149,7 +149,7 @@ std::string corrected_uncached(const std::string& x) {
   }
   std::string best;
   int best_fit = 0;
-  for (const std::string& s : nlp::suggestions(x, 10)) {
+  for (const std::string& s : nlp::suggestions(x, 16)) {
     std::string low;
     bool ok = true;
     for (char c : s) {
@@ -363,6 +363,13 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     nlp::Meaning m = nlp::meaning_of(x, known_word(x));
     if (m.reads.empty() && i > 0 && is_one_of(words[i - 1], {"the", "a", "his", "her", "your", "their"}))
       m = nlp::meaning_in_context(x, context);
+    // "lean into the dash more" on "a person dashes forward": the context's own movement is the
+    // motion, not a speed ("dash" is "rush" in WordNet).
+    const auto contexts_move = [&] {
+      const std::string st = nlp::stem(x);
+      return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
+    };
+    if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
     if (m.reads.empty()) {
       out.push_back(x);
       continue;
