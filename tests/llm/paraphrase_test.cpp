@@ -685,7 +685,7 @@ int unusable_rows(const std::vector<Row>& rows) {
 // Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
 // With the second round of families (docs/NATURAL_LANGUAGE.md, "The notes table"): train 158/166 =
 // 95.2%, held-out 121/174 = 69.5%; Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
-// With the parse stage and the lexicon readings: train 159/166 = 95.8%, held-out 123/174 = 70.7%;
+// With the parse stage and the lexicon readings: train 159/166 = 95.8%, held-out 124/174 = 71.3%;
 // Fidelity-Auto train 151/159 = 95.0%, held-out 148/163 = 90.8%.
 constexpr double kNotesHeldOutAccuracyFloor = 70;
 constexpr double kNotesHeldOutFidelityFloor = 90;
@@ -769,7 +769,7 @@ namespace {
 // notes reader, in the notes table's families, each batch before the reader changes that followed
 // it (docs/NATURAL_LANGUAGE.md, "The notes table"). They are tuned on, so every failure is printed;
 // the floors keep what was reached (a little under it, rounded down). Main's reader before them:
-// 69/83, 38/46, 18/27.
+// 69/83, 38/46, 18/27, 25/30.
 struct DevBatch {
   const char* file;
   double floor;  // percent
@@ -778,6 +778,7 @@ constexpr DevBatch kDevBatches[] = {
     {"notes_dev_helper22.tsv", 90},   // measured 77/83 = 92.8%
     {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
     {"notes_dev_helper22c.tsv", 70},  // measured 21/27 = 77.8%
+    {"notes_dev_helper22d.tsv", 85},  // measured 28/30 = 93.3%
 };
 
 TEST(Paraphrases, DevNotes) {
