@@ -161,6 +161,30 @@ void posture_time(Words* clause) {
   }
 }
 
+// "bend deeper at the waist", "fold further": a comparative right after a verb that bends the body
+// is the bend's degree ("bend at the waist more"), not a direction of the part after it; "bend
+// further forward" keeps its words; "from the hips" after such a verb is at the waist.
+void bend_degree(Words* clause) {
+  Words& c = *clause;
+  // "bend from the hips": where the trunk bends, the waist (a hip of its own flexes the leg).
+  const bool bends = !c.empty() && is_one_of(c[0], {"bend", "fold", "hinge"});
+  for (size_t i = 1; bends && i + 2 < c.size(); ++i)
+    if (is_one_of(c[i], {"from", "at"}) && c[i + 1] == "the" && is_one_of(c[i + 2], {"hips", "waist"})) {
+      c[i] = "at";
+      c[i + 2] = "waist";
+    }
+  for (size_t i = 0; i + 1 < c.size(); ++i) {
+    if (!is_one_of(c[i], {"bend", "fold", "straighten", "arch", "curl", "hunch", "tuck"})) continue;
+    if (!is_one_of(c[i + 1], {"deeper", "further", "farther", "lower", "harder"})) continue;
+    const bool direction = i + 2 < c.size() && is_one_of(c[i + 2], {"forward", "forwards", "back", "backward",
+                                                                    "backwards", "down", "up", "over", "in", "out"});
+    if (direction) continue;
+    c.erase(c.begin() + static_cast<long>(i + 1));  // the degree goes last: "bend at the waist more"
+    c.push_back("more");
+    return;
+  }
+}
+
 }  // namespace
 
 Words read_parse(const Words& words, std::vector<std::string>* said) {
@@ -174,6 +198,7 @@ Words read_parse(const Words& words, std::vector<std::string>* said) {
     read_clause(words, a, i, &out, said);
     Words clause(out.begin() + static_cast<long>(from), out.end());
     posture_time(&clause);
+    bend_degree(&clause);
     std::copy(clause.begin(), clause.end(), out.begin() + static_cast<long>(from));
     if (i < words.size()) out.push_back(words[i]);
     a = i + 1;

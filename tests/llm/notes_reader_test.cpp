@@ -213,6 +213,9 @@ TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
   // "also" starting a change of its own joins clauses; before a part it stays.
   EXPECT_EQ(read_parse(tokenize("arm higher, also slower"), nullptr), tokenize("arm higher, slower"));
   EXPECT_EQ(read_parse(tokenize("raise it, also the left hand"), nullptr), tokenize("raise it, also the left hand"));
+  // A comparative after a bend is its degree; the trunk bends at the waist, not at a hip.
+  EXPECT_EQ(read_parse(tokenize("bend deeper from the hips"), nullptr), tokenize("bend at the waist more"));
+  EXPECT_EQ(read_parse(tokenize("bend further forward"), nullptr), tokenize("bend further forward"));
   // Long notes are not parsed.
   std::string long_note;
   for (int i = 0; i < 70; ++i) long_note += "very ";

@@ -777,7 +777,7 @@ struct DevBatch {
 constexpr DevBatch kDevBatches[] = {
     {"notes_dev_helper22.tsv", 90},   // measured 77/83 = 92.8%
     {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
-    {"notes_dev_helper22c.tsv", 70},  // measured 21/27 = 77.8%
+    {"notes_dev_helper22c.tsv", 75},  // measured 22/27 = 81.5%
     {"notes_dev_helper22d.tsv", 85},  // measured 28/30 = 93.3%
 };
 
