@@ -79,11 +79,13 @@ endfunction()
 # covers src/llm/nlp/dl.cpp: notes_reader_test
 # covers src/llm/nlp/hunspell_lib.cpp: notes_reader_test rule_translator_test
 # covers src/llm/nlp/lexicon.cpp: notes_reader_test
+# covers src/llm/nlp/link_grammar_lib.cpp: notes_reader_test
 # covers src/llm/nlp/stemmer_lib.cpp: notes_reader_test
 # covers src/llm/nlp/wordnet.cpp: notes_reader_test
 # covers src/llm/notes_clauses.cpp: paraphrase_test
 # covers src/llm/notes_duration.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
+# covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_props.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test
 # covers src/llm/notes_tokens.cpp: notes_reader_test
