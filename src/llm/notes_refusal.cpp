@@ -1,10 +1,12 @@
 // Bad input and refusals with a suggested phrasing (docs/NATURAL_LANGUAGE.md, "Bad input and refusals").
 #include "notes_refusal.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -32,6 +34,10 @@ std::string change_word(const std::string& x) {
     return m.reads;
   if (m.reads == "raise") return "higher";
   if (m.reads == "bend" || m.reads == "straighten") return m.reads;
+  // A description the reader rewrites into a bend ("stiff", "rigid" -> bend).
+  for (const PhraseRewrite& r : note_rewrites())
+    if (x == r.phrase && (r.canonical == std::string("bend") || r.canonical == std::string("straighten")))
+      return r.canonical;
   return "";
 }
 
@@ -99,14 +105,22 @@ void suggest_phrasing(const std::string& note, Translation* refusal) {
 }
 
 std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) {
-  const std::string limb = main_limb(req.context);
+  std::string limb = main_limb(req.context);
   const Words w = tokenize(req.instruction);
-  if (limb.empty() || !find_parts(w).empty() || req.instruction.size() > 200) return std::nullopt;
-  bool change = false;
-  for (const std::string& x : w) change = change || !change_word(x).empty();
-  if (!change) return std::nullopt;
+  if (!find_parts(w).empty() || req.instruction.size() > 200) return std::nullopt;
+  bool change = false, joint_change = false;
+  for (const std::string& x : w) {
+    const std::string c = change_word(x);
+    change = change || !c.empty();
+    joint_change = joint_change || c == "bend" || c == "straighten";
+  }
+  // A gait is carried by the legs: "too stiff", "bend more" with no part there are the knees.
+  if (limb.empty() && joint_change && gait_context(req.context)) limb = "knees";
+  // A bow bends at the back: "don't bend so far" there straightens the back, not the bow.
+  if (limb == "bow" && joint_change) limb = "back";
+  if (limb.empty() || !change) return std::nullopt;
   TranslationRequest r = req;
-  r.instruction += " with the " + limb;
+  r.instruction += limb == "back" ? std::string(" the back") : " with the " + limb;
   Reader reader(r);
   auto t = reader.read();
   if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
@@ -114,6 +128,37 @@ std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) 
       "the note names no body part: the " + limb + " of what the motion does (\"" + req.context + "\")";
   t->assumptions.push_back(note);
   t->message += "; " + note;
+  return *t;
+}
+
+std::optional<Translation> read_with_concepts(const TranslationRequest& req) {
+  Words w = tokenize(req.instruction);
+  if (find_parts(w).empty() || w.size() > 24) return std::nullopt;
+  std::vector<std::string> said;
+  for (std::string& x : w) {
+    // The grammar's general verbs ("move", "fix") have their own readings; they are not changes.
+    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) || action_of(x) != Action::kNone ||
+        is_one_of(x, {"move", "fix", "bring", "place", "keep", "hold", "push", "pull"}))
+      continue;
+    // Nor are the descriptions the reader reads on its own ("sliding": keep the foot planted).
+    const auto described = [&](const std::vector<PhraseRewrite>& table) {
+      return std::any_of(table.begin(), table.end(), [&](const PhraseRewrite& p) { return x == p.phrase; });
+    };
+    if (described(note_rewrites()) || described(state_rewrites())) continue;
+    const nlp::Meaning m = nlp::meaning_of(x);
+    if (m.reads == x || !is_one_of(m.reads, {"bend", "straighten", "raise", "lower", "higher", "hunch"})) continue;
+    said.push_back("read \"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
+    x = m.reads;
+  }
+  if (said.empty()) return std::nullopt;
+  TranslationRequest r = req;
+  r.instruction.clear();
+  for (const std::string& x : w) r.instruction += (r.instruction.empty() ? "" : " ") + x;
+  Reader reader(r);
+  auto t = reader.read();
+  if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
+  t->assumptions.insert(t->assumptions.begin(), said.begin(), said.end());
+  for (const std::string& n : said) t->message += "; " + n;
   return *t;
 }
 

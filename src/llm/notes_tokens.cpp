@@ -119,7 +119,8 @@ bool dropped_letters(const std::string& x, const std::string& s) {
 
 // How well a hunspell suggestion fits: 0 not at all; else 2 when the grammar reads every word of it
 // (1 when they are only common English or WordNet lemmas), plus 2 when the note only left letters
-// out ("fastr" for "faster", "hed" for "head"); the first of equals wins.
+// out ("fastr" for "faster", "hed" for "head"), plus 1 when it only ran words together ("alot");
+// the first of equals wins.
 int fit(const std::string& x, const std::string& low) {
   bool grammar = true, known = true;
   for (const std::string& p : split_words(low)) {
@@ -130,11 +131,15 @@ int fit(const std::string& x, const std::string& low) {
   }
   if (!known) return 0;
   const bool dropped = dropped_letters(x, low) && (grammar || x.size() >= 4);  // not "teh" -> "teth"
-  return (dropped ? 2 : 0) + (grammar ? 2 : 1);
+  // Words run together ("alot" -> "a lot", not "allot"): the suggestion is the note's own letters.
+  std::string letters = low;
+  letters.erase(std::remove(letters.begin(), letters.end(), ' '), letters.end());
+  const bool joined = letters == x && low.find(' ') != std::string::npos;
+  return (dropped ? 2 : 0) + (grammar ? 2 : 1) + (joined ? 1 : 0);
 }
 
 // hunspell's correction of a misspelt word: a doubled last letter dropped ("lesss", "bendd"), else
-// the best fitting of its first ten suggestions (a word, or words: "alittle" -> "a little"); ""
+// the best fitting of its first sixteen suggestions (a word, or words: "alittle" -> "a little"); ""
 // when hunspell knows the word or has nothing that fits.
 std::string corrected_uncached(const std::string& x) {
   if (nlp::spelled_right(x) || known_word(x)) return "";
@@ -144,7 +149,7 @@ std::string corrected_uncached(const std::string& x) {
   }
   std::string best;
   int best_fit = 0;
-  for (const std::string& s : nlp::suggestions(x, 10)) {
+  for (const std::string& s : nlp::suggestions(x, 16)) {
     std::string low;
     bool ok = true;
     for (char c : s) {
@@ -294,7 +299,8 @@ std::string comparative_of(const std::string& y) {
 
 }  // namespace
 
-std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes) {
+std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
+                                     const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
   const std::vector<std::string> words = body_phrases(words_in);
   std::vector<std::string> out;
@@ -354,7 +360,16 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     }
     // A common English word the grammar skips on purpose keeps its meaning unless it names a prop
     // or a body part ("sword", "chin").
-    const nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+    nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+    if (m.reads.empty() && i > 0 && is_one_of(words[i - 1], {"the", "a", "his", "her", "your", "their"}))
+      m = nlp::meaning_in_context(x, context);
+    // "lean into the dash more" on "a person dashes forward": the context's own movement is the
+    // motion, not a speed ("dash" is "rush" in WordNet).
+    const auto contexts_move = [&] {
+      const std::string st = nlp::stem(x);
+      return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
+    };
+    if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
     if (m.reads.empty()) {
       out.push_back(x);
       continue;
@@ -372,5 +387,7 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   }
   return out;
 }
+
+bool keeps_its_word(const std::string& x) { return keep_as_is(x); }
 
 }  // namespace meo::llm::detail

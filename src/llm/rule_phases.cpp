@@ -6,6 +6,7 @@
 
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "notes_negation.hpp"
 #include "rule_reader.hpp"
 
 namespace meo::llm::detail {
@@ -185,6 +186,9 @@ bool Reader::read_phase_time(Words* w, When* wh) {
         continue;
       }
     }
+    // "on the way back up": the way up.
+    if (x[i] == "way" && i + 2 < x.size() && x[i + 1] == "back" && is_any(x[i + 2], {"up", "down"}))
+      x.erase(x.begin() + static_cast<long>(i + 1));
     const bool way =
         x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
@@ -242,7 +246,10 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
                        "taller", "farther", "wider", "shallow", "deep"});
   };
   // The frame's own words, or the note's as said ("straighter" reads as "straighten").
-  const bool degree = degree_in(m) || (degree_in(raw_) && f.parts.size() <= 2) || f.amount != "normal";
+  // "don't bend so far", "bend less": a negated degree asks for less of how far the motion goes.
+  const Words said = tokenize(req_.instruction);
+  const bool less_of = says_no(said) && has_any(said, {"far", "much", "less", "deep", "high", "low"});
+  const bool degree = degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal";
   if (has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
   if (!degree) {
     // "deeper bow, head down too": a change joined to one placed at a phase happens there too.

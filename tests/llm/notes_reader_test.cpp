@@ -4,6 +4,7 @@
 // notes that are too long, in another language, emoji, control characters or only punctuation.
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <string>
 
 #include "clips.hpp"
@@ -12,6 +13,7 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_tokens.hpp"
 #include "rule_words.hpp"
@@ -47,6 +49,9 @@ TEST(NotesReader, WordNetMapsUnseenWordsOntoConcepts) {
   EXPECT_EQ(meaning_of("jaw").reads, "head");
   EXPECT_EQ(meaning_of("thigh").reads, "leg");
   EXPECT_EQ(meaning_of("hoist").reads, "raise");
+  // A less frequent sense the context names: the blade of swordplay is a sword, held in the hand.
+  EXPECT_EQ(llm::nlp::meaning_in_context("blade", {"a", "person", "does", "swordplay"}).reads, "hand");
+  EXPECT_EQ(llm::nlp::meaning_in_context("blade", {"a", "person", "walks"}).reads, "");
   // Words with no road to a concept stay unmapped.
   EXPECT_EQ(meaning_of("spaghetti").reads, "");
   EXPECT_EQ(meaning_of("democracy").reads, "");
@@ -183,6 +188,51 @@ std::vector<program::Op> ops_of(const test::Clip& c, const std::string& note, co
 // reader"): an elliptic comparative after the spelling step, too little of a change ("barely", "not
 // enough") as more of it, "too" before a WordNet adjective, a problem said with its degree, a lean
 // too far, both shoulders as the spine, and a WordNet noun for a step.
+// The parse stage (docs/NATURAL_LANGUAGE.md, "The language libraries", link-grammar): a linking
+// verb the parse links to a predicate leaves the description; a verb with no predicate keeps it.
+TEST(NotesReader, ParseStageReadsDescriptionsThroughTheirParse) {
+  const std::string host_locale = std::setlocale(LC_ALL, nullptr);
+  if (!llm::nlp::parser_ready())
+    GTEST_SKIP() << "link-grammar (liblink-grammar5, link-grammar-dictionaries-en) missing";
+  using llm::detail::read_parse;
+  using llm::detail::tokenize;
+  std::vector<std::string> said;
+  EXPECT_EQ(read_parse(tokenize("he looks too stiff"), &said), tokenize("too stiff"));
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("link-grammar"), std::string::npos) << said[0];
+  EXPECT_EQ(read_parse(tokenize("he's hunched over too much"), nullptr), tokenize("hunched over too much"));
+  // A progressive keeps its subject, the mark of a description.
+  EXPECT_EQ(read_parse(tokenize("he is leaning back too far"), nullptr), tokenize("he leaning back too far"));
+  // "looks down": no predicate, the head's verb stays.
+  said.clear();
+  EXPECT_EQ(read_parse(tokenize("he looks down too much"), &said), tokenize("he looks down too much"));
+  EXPECT_TRUE(said.empty());
+  // An order has no subject; it comes back as it was, clause by clause.
+  EXPECT_EQ(read_parse(tokenize("kick higher, and keep the hands up"), nullptr),
+            tokenize("kick higher, and keep the hands up"));
+  // "also" starting a change of its own joins clauses; before a part it stays.
+  EXPECT_EQ(read_parse(tokenize("arm higher, also slower"), nullptr), tokenize("arm higher, slower"));
+  EXPECT_EQ(read_parse(tokenize("raise it, also the left hand"), nullptr), tokenize("raise it, also the left hand"));
+  // A comparative after a bend is its degree; the trunk bends at the waist, not at a hip.
+  EXPECT_EQ(read_parse(tokenize("bend deeper from the hips"), nullptr), tokenize("bend at the waist more"));
+  EXPECT_EQ(read_parse(tokenize("bend further forward"), nullptr), tokenize("bend further forward"));
+  // Long notes are not parsed.
+  std::string long_note;
+  for (int i = 0; i < 70; ++i) long_note += "very ";
+  const auto many = tokenize(long_note + "he looks too stiff");
+  EXPECT_EQ(read_parse(many, nullptr), many);
+  EXPECT_EQ(std::setlocale(LC_ALL, nullptr), host_locale) << "opening link-grammar changed the process's locale";
+}
+
+// A parse is bounded: a clause over 12 words is not parsed at all; the host's locale is kept.
+TEST(NotesReader, ParserTakesShortSentencesOnly) {
+  if (!llm::nlp::parser_ready()) GTEST_SKIP() << "link-grammar missing";
+  const std::string locale = std::setlocale(LC_ALL, nullptr);
+  EXPECT_TRUE(llm::nlp::parse_sentence("he looks too stiff").has_value());
+  EXPECT_EQ(std::setlocale(LC_ALL, nullptr), locale) << "the parser changed the process's locale";
+  EXPECT_FALSE(llm::nlp::parse_sentence("one two three four five six seven eight nine ten eleven twelve thirteen"));
+}
+
 TEST(NotesReader, WordingsReadByGeneralMeans) {
   const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
   const auto both = ops_of(kick, "make the kick fastr and highr", "a martial artist kicks");
@@ -212,6 +262,51 @@ TEST(NotesReader, WordingsReadByGeneralMeans) {
   const auto strides = ops_of(walk, "longer strides", "a person walks");
   ASSERT_EQ(strides.size(), 1u);
   EXPECT_EQ(strides[0].direction, "forward");
+}
+
+// The parse stage's neighbours, each a general reading: WordNet's change concept for a verb the
+// grammar does not read with a part, the speed as a noun, a part "too" after an edit, a bend with
+// no part in a gait, and "also" starting a change of its own.
+TEST(NotesReader, LexiconReadingsOfTheNotesReader) {
+  const test::Clip jump = test::load_clip("jump", "cmu-cc/001_01.bvh", 2.4, 5.0);
+  const auto tuck = ops_of(jump, "tuck the legs in the air", "a person does a forward jump");
+  ASSERT_EQ(tuck.size(), 2u);
+  EXPECT_EQ(tuck[0].joint, "left_knee");
+  EXPECT_EQ(tuck[0].direction, "flex");
+  EXPECT_EQ(tuck[0].time.moment, "highest");
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  const auto speed = ops_of(walk, "less speed at the end", "a person walks");
+  ASSERT_EQ(speed.size(), 1u);
+  EXPECT_EQ(speed[0].speed, "slow");
+  EXPECT_EQ(speed[0].time.moment, "middle_of_motion");  // "at the end": the second half
+  const auto stiff = ops_of(walk, "he looks too stiff", "a person walks");
+  ASSERT_EQ(stiff.size(), 2u);
+  EXPECT_EQ(stiff[0].joint, "left_knee");
+  EXPECT_EQ(stiff[0].direction, "flex");
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  const auto two = ops_of(raise, "arm higher, also slower", "a person raises the right hand");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NE(two[0].joint.find("right"), std::string::npos) << two[0].joint;  // "also" is no other side
+  EXPECT_EQ(two[1].kind, program::OpKind::kChangeSpeed);
+  {
+    llm::RuleTranslator rules;
+    auto s = Session::from_canonical(walk.canonical, walk.body_height);
+    ASSERT_TRUE(s.ok());
+    ASSERT_TRUE(s->edit("bend the knees", rules, "a person walks").ok());
+    auto t = rules.translate(TranslationRequest{"now the elbows too", "a person walks", &*s});
+    ASSERT_TRUE(t.ok() && t->kind == Translation::Kind::kProgram) << (t.ok() ? t->message : t.status().message());
+    ASSERT_EQ(t->program.ops.size(), 2u);
+    EXPECT_EQ(t->program.ops[0].joint, "left_elbow");
+    EXPECT_EQ(t->program.ops[0].direction, "flex");
+    EXPECT_EQ(t->program.load, "motion_1");  // on top of the knees, not in their place
+  }
+  // A movement the MEOs cannot express is still refused by name, not read through WordNet.
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(walk.canonical, walk.body_height);
+  ASSERT_TRUE(s.ok());
+  auto twist = rules.translate(TranslationRequest{"twist the torso to the left", "", &*s});
+  ASSERT_TRUE(twist.ok());
+  EXPECT_EQ(twist->kind, Translation::Kind::kNotUnderstood);
 }
 
 // What a review found read backwards, each fixed by a general rule: a verb concept's opposite is

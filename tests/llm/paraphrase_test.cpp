@@ -685,8 +685,10 @@ int unusable_rows(const std::vector<Row>& rows) {
 // Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
 // With the second round of families (docs/NATURAL_LANGUAGE.md, "The notes table"): train 158/166 =
 // 95.2%, held-out 121/174 = 69.5%; Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
-constexpr double kNotesHeldOutAccuracyFloor = 69;
-constexpr double kNotesHeldOutFidelityFloor = 89;
+// With the parse stage and the lexicon readings: train 159/166 = 95.8%, held-out 124/174 = 71.3%;
+// Fidelity-Auto train 151/159 = 95.0%, held-out 148/163 = 90.8%.
+constexpr double kNotesHeldOutAccuracyFloor = 70;
+constexpr double kNotesHeldOutFidelityFloor = 90;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
 // notes written blind, split 50/50 by the FNV-1a hash of the row id. Only the train half may be
@@ -747,6 +749,51 @@ TEST(Paraphrases, Probe) {
     std::string got;
     const bool ok = run_row(r, got);
     std::printf("%s \"%s\"\n    %s\n", ok ? "OK  " : "MISS", r.instruction.c_str(), got.c_str());
+    // The reading and its assumptions, to see which stage read what.
+    std::string why;
+    if (auto s = session_after_history(r, why)) {
+      llm::RuleTranslator rules;
+      auto t = rules.translate(TranslationRequest{r.instruction, r.context, &*s});
+      if (t.ok()) std::printf("    reading: %s\n", t->message.c_str());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// The dev notes (tests/llm/data/notes_dev_*.tsv): notes written by the people who work on the
+// notes reader, in the notes table's families, each batch before the reader changes that followed
+// it (docs/NATURAL_LANGUAGE.md, "The notes table"). They are tuned on, so every failure is printed;
+// the floors keep what was reached (a little under it, rounded down). Main's reader before them:
+// 69/83, 38/46, 18/27, 25/30.
+struct DevBatch {
+  const char* file;
+  double floor;  // percent
+};
+constexpr DevBatch kDevBatches[] = {
+    {"notes_dev_helper22.tsv", 90},   // measured 77/83 = 92.8%
+    {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
+    {"notes_dev_helper22c.tsv", 75},  // measured 22/27 = 81.5%
+    {"notes_dev_helper22d.tsv", 85},  // measured 28/30 = 93.3%
+};
+
+TEST(Paraphrases, DevNotes) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  for (const DevBatch& batch : kDevBatches) {
+    const auto rows = read_rows(dir + "/" + batch.file);
+    ASSERT_GE(rows.size(), 25u) << batch.file;
+    ASSERT_TRUE(rows_are_usable(rows));
+    std::printf("dev notes %s failures:\n", batch.file);
+    const auto by = score(rows, true);
+    std::printf("dev notes %s %-20s %16s\n", batch.file, "category", "accuracy");
+    for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
+    const Score fid = fidelity(rows, true);
+    std::printf("dev notes %s Fidelity-Auto end to end: %d/%d = %.1f%%\n", batch.file, fid.right, fid.total, pct(fid));
+    EXPECT_GE(pct(by.at("ALL")), batch.floor) << batch.file << ": dev notes accuracy fell";
   }
 }
 
