@@ -62,6 +62,11 @@ meo_headers_hash(MEO_MODULE_ABI_HASH "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPI
                  ${PROJECT_SOURCE_DIR}/include/meo/*.hpp)
 # The FBX module (src/fbx) and its loader in the core (src/core/io/fbx_reader.cpp) share this string.
 set(MEO_FBX_MODULE_ABI "meo-fbx-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+set(MEO_LLM_MODULE_ABI "meo-llm-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+set(MEO_DIFFUSION_MODULE_ABI "meo-diffusion-module/2 meo-${PROJECT_VERSION} ${MEO_MODULE_ABI_HASH}")
+# The three in one generated header (<meo_module_abi.h>, on meo_core_headers' include path): written
+# only when a string changes, and every file that includes it is recompiled then.
+configure_file(cmake/module_abi.h.in ${PROJECT_BINARY_DIR}/generated/meo_module_abi.h @ONLY)
 
 add_subdirectory(src/core)
 if(MEO_WITH_ASSIMP)

@@ -2,7 +2,8 @@
 # and its modules link, so one copy of the core runs in a process (docs/ARCHITECTURE.md, "Modules").
 # meo_core_headers: what compiling against the core needs.
 add_library(meo_core_headers INTERFACE)
-target_include_directories(meo_core_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_include_directories(meo_core_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(meo_core_headers INTERFACE Eigen3::Eigen)
 
 add_library(meo_core_objects OBJECT
@@ -67,8 +68,6 @@ meo_warnings(meo_core_objects)
 
 # The FBX module's loader (docs/FORMATS.md, "FBX"): the ABI string it checks, and whether this
 # build makes the module (else its message says Assimp was missing).
-set(meo_fbx_defs "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")
 if(MEO_WITH_ASSIMP)
-  list(APPEND meo_fbx_defs MEO_FBX_MODULE_BUILT=1)
+  set_source_files_properties(io/fbx_reader.cpp PROPERTIES COMPILE_DEFINITIONS MEO_FBX_MODULE_BUILT=1)
 endif()
-set_source_files_properties(io/fbx_reader.cpp PROPERTIES COMPILE_DEFINITIONS "${meo_fbx_defs}")

@@ -14,6 +14,7 @@
 
 #include "meo/diffusion/diffusion_infiller.hpp"
 #include "meo/diffusion/residual_infiller.hpp"
+#include "meo_module_abi.h"
 
 namespace meo::diffusion {
 namespace {

@@ -2,6 +2,7 @@
 #include "meo/core/log.hpp"
 #include "meo/core/module_loader.hpp"
 #include "meo/diffusion/diffusion_module.hpp"
+#include "meo_module_abi.h"
 
 namespace meo::diffusion {
 const char* diffusion_module_abi() { return MEO_DIFFUSION_MODULE_ABI; }

@@ -11,7 +11,6 @@ target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp Thre
 meo_warnings(meo_fbx_reader)
 
 add_library(meo_fbx_module MODULE fbx_module.cpp)
-target_compile_definitions(meo_fbx_module PRIVATE "MEO_FBX_MODULE_ABI=\"${MEO_FBX_MODULE_ABI}\"")
 target_link_libraries(meo_fbx_module PRIVATE meo_fbx_reader assimp::assimp)
 set_target_properties(meo_fbx_module PROPERTIES
   OUTPUT_NAME meo_fbx PREFIX lib

@@ -3,6 +3,7 @@
 #include "meo/core/io/fbx_module.hpp"
 
 #include "meo/fbx/assimp_reader.hpp"
+#include "meo_module_abi.h"
 
 namespace meo::fbx {
 namespace {

@@ -3,6 +3,7 @@
 #include "meo/llm/llm_module.hpp"
 
 #include "meo/llm/llm_translator.hpp"
+#include "meo_module_abi.h"
 
 namespace meo::llm {
 namespace {

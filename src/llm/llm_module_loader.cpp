@@ -1,6 +1,7 @@
 // Loads libmeo_llm.so (meo/llm/llm_module.hpp) for the host: libmeo or the CLI.
 #include "meo/core/module_loader.hpp"
 #include "meo/llm/llm_module.hpp"
+#include "meo_module_abi.h"
 
 namespace meo::llm {
 Expected<const LlmModule*> llm_module() {

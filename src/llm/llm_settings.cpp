@@ -60,8 +60,11 @@ Expected<ChatOptions> llm_chat_options(const LlmSettings& s, const LlmSettingNam
                            " or MEO_LLM_BASE_URL (for example http://127.0.0.1:8080/v1)");
   }
   if (!http_url(c.base_url)) {
-    return InvalidArgument(std::string(n.base_url) + " must start with http:// or https://, got \"" + c.base_url +
-                           "\"" + (s.base_url ? "" : " (from MEO_LLM_BASE_URL)"));
+    // The scheme only: the rest of a URL may hold a user name or a password.
+    const auto colon = c.base_url.find(':');
+    const std::string scheme = colon == std::string::npos ? "no scheme" : "\"" + c.base_url.substr(0, colon) + ":\"";
+    return InvalidArgument(std::string(n.base_url) + " must be an http:// or https:// URL, got " + scheme +
+                           (s.base_url ? "" : " (from MEO_LLM_BASE_URL)"));
   }
   if (c.model.empty()) return InvalidArgument(std::string("no LLM model: set ") + n.model + " or MEO_LLM_MODEL");
   return c;

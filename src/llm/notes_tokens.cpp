@@ -297,6 +297,98 @@ std::string comparative_of(const std::string& y) {
   return std::find(bases.begin(), bases.end(), y) != bases.end() ? c : "";
 }
 
+// "more high" -> "higher": the comparative of the next word, which it takes too (*i moves on).
+bool read_more_comparative(const std::vector<std::string>& words, size_t* i, std::vector<std::string>* notes,
+                           std::vector<std::string>* out) {
+  if (words[*i] != "more" || *i + 1 >= words.size()) return false;
+  const std::string c = comparative_of(words[*i + 1]);
+  if (c.empty()) return false;
+  if (notes) notes->push_back("read \"more " + words[*i + 1] + "\" as \"" + c + "\"");
+  out->push_back(c);
+  ++*i;
+  return true;
+}
+
+// "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
+bool read_guard_noun(const std::vector<std::string>& words, size_t i, std::vector<std::string>* notes,
+                     std::vector<std::string>* out) {
+  const bool guard_noun = (i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") ||
+                          (i + 1 < words.size() && (words[i + 1] == "up" || words[i + 1] == "higher" ||
+                                                    words[i + 1] == "down" || words[i + 1] == "lower"));
+  if (words[i] != "guard" || !guard_noun) return false;
+  if (notes) notes->push_back("read \"guard\" as the hands");
+  out->push_back("hands");
+  return true;
+}
+
+// An inflection of a grammar word (Snowball) or a misspelling (hunspell); false when it is neither.
+bool read_inflection_or_spelling(const std::string& x, std::vector<std::string>* notes, std::vector<std::string>* out) {
+  // Words of three letters ("arm", "low", "hip") are only spell-checked: "teh", "kik", "hed".
+  // Snowball is for inflections of the grammar's words ("hunching"); a word that is itself a base
+  // form in WordNet ("droop", "slump") goes to WordNet instead.
+  const bool base = !nlp::base_forms(x, nlp::Pos::kVerb).empty() && nlp::base_forms(x, nlp::Pos::kVerb)[0] == x;
+  const auto st =
+      x.size() < 4 || known_word(x) || base ? stems_of_grammar().end() : stems_of_grammar().find(nlp::stem(x));
+  if (st != stems_of_grammar().end()) {
+    out->push_back(st->second);
+    return true;
+  }
+  const std::string fix = corrected(x);
+  if (fix.empty()) return false;
+  if (notes) notes->push_back("read \"" + x + "\" as \"" + fix + "\"");
+  for (const std::string& f : split_words(fix)) out->push_back(f);
+  return true;
+}
+
+bool after_determiner(const std::vector<std::string>& words, size_t i) {
+  return i > 0 && is_one_of(words[i - 1], {"the", "a", "his", "her", "your", "their"});
+}
+
+// Three-letter props after a determiner ("the bat", "his cup", not "cup the hand") are held in a
+// hand; other short words stay.
+void read_short_word(const std::vector<std::string>& words, size_t i, std::vector<std::string>* notes,
+                     std::vector<std::string>* out) {
+  const std::string& x = words[i];
+  const nlp::Meaning prop = nlp::meaning_of(x, true);
+  if (prop.reads == "hand" && after_determiner(words, i) && !(i + 1 < words.size() && is_limb_word(words[i + 1]))) {
+    if (notes) notes->push_back("read \"" + x + "\" as \"hand\" (" + prop.why + ")");
+    out->push_back("hand");
+  } else {
+    out->push_back(x);
+  }
+}
+
+// A word outside the grammar by its WordNet meaning: a prop, a body part, an action, a speed. A
+// common English word the grammar skips on purpose keeps its meaning unless it names a prop or a
+// body part ("sword", "chin").
+void read_by_meaning(const std::vector<std::string>& words, size_t i, const std::vector<std::string>& context,
+                     std::vector<std::string>* notes, std::vector<std::string>* out) {
+  const std::string& x = words[i];
+  nlp::Meaning m = nlp::meaning_of(x, known_word(x));
+  if (m.reads.empty() && after_determiner(words, i)) m = nlp::meaning_in_context(x, context);
+  // "lean into the dash more" on "a person dashes forward": the context's own movement is the
+  // motion, not a speed ("dash" is "rush" in WordNet).
+  const auto contexts_move = [&] {
+    const std::string st = nlp::stem(x);
+    return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
+  };
+  if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
+  if (m.reads.empty()) {
+    out->push_back(x);
+    return;
+  }
+  // "the sword arm", "the ball hand": the prop only says which limb; the limb word is said.
+  if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) return;
+  std::string reads = m.reads;
+  // "the thrusts" -> "the punches": an action noun keeps its plural.
+  const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick" || reads == "step";
+  if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
+      nlp::base_forms(x, nlp::Pos::kNoun)[0] != x)
+    reads += reads.back() == 'h' ? "es" : "s";
+  if (notes) notes->push_back("read \"" + x + "\" as \"" + reads + "\" (" + m.why + ")");
+  for (const std::string& r : split_words(reads)) out->push_back(r);
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
@@ -306,84 +398,18 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   std::vector<std::string> out;
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
-    std::string x = words[i];
-    if (x == "more" && i + 1 < words.size()) {
-      if (const std::string c = comparative_of(words[i + 1]); !c.empty()) {
-        if (notes) notes->push_back("read \"more " + words[i + 1] + "\" as \"" + c + "\"");
-        out.push_back(c);
-        ++i;
-        continue;
-      }
-    }
-    // "the guard", "his guard": the hands held up before the face (a noun; "guard your face" is the verb).
-    const bool guard_noun = (i > 0 && keep_as_is(words[i - 1]) && words[i - 1] != "to") ||
-                            (i + 1 < words.size() && (words[i + 1] == "up" || words[i + 1] == "higher" ||
-                                                      words[i + 1] == "down" || words[i + 1] == "lower"));
-    if (x == "guard" && guard_noun) {
-      if (notes) notes->push_back("read \"guard\" as the hands");
-      out.push_back("hands");
-      continue;
-    }
+    const std::string& x = words[i];
+    if (read_more_comparative(words, &i, notes, &out) || read_guard_noun(words, i, notes, &out)) continue;
     if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
       out.push_back(x);
       continue;
     }
-    // Words of three letters ("arm", "low", "hip") are only spell-checked: "teh", "kik", "hed".
-    // Snowball is for inflections of the grammar's words ("hunching"); a word that is itself a base
-    // form in WordNet ("droop", "slump") goes to WordNet instead.
-    const bool base = !nlp::base_forms(x, nlp::Pos::kVerb).empty() && nlp::base_forms(x, nlp::Pos::kVerb)[0] == x;
-    const auto st =
-        x.size() < 4 || known_word(x) || base ? stems_of_grammar().end() : stems_of_grammar().find(nlp::stem(x));
-    if (st != stems_of_grammar().end()) {
-      out.push_back(st->second);
-      continue;
-    }
-    const std::string fix = corrected(x);
-    if (!fix.empty()) {
-      if (notes) notes->push_back("read \"" + x + "\" as \"" + fix + "\"");
-      for (const std::string& f : split_words(fix)) out.push_back(f);
-      continue;
-    }
+    if (read_inflection_or_spelling(x, notes, &out)) continue;
     if (x.size() < 4) {
-      // Three-letter props after a determiner ("the bat", "his cup", not "cup the hand") are held in a
-      // hand; other short words stay.
-      const nlp::Meaning prop = nlp::meaning_of(x, true);
-      const bool noun = i > 0 && (words[i - 1] == "the" || words[i - 1] == "a" || words[i - 1] == "his" ||
-                                  words[i - 1] == "her" || words[i - 1] == "your" || words[i - 1] == "their");
-      if (prop.reads == "hand" && noun && !(i + 1 < words.size() && is_limb_word(words[i + 1]))) {
-        if (notes) notes->push_back("read \"" + x + "\" as \"hand\" (" + prop.why + ")");
-        out.push_back("hand");
-      } else {
-        out.push_back(x);
-      }
+      read_short_word(words, i, notes, &out);
       continue;
     }
-    // A common English word the grammar skips on purpose keeps its meaning unless it names a prop
-    // or a body part ("sword", "chin").
-    nlp::Meaning m = nlp::meaning_of(x, known_word(x));
-    if (m.reads.empty() && i > 0 && is_one_of(words[i - 1], {"the", "a", "his", "her", "your", "their"}))
-      m = nlp::meaning_in_context(x, context);
-    // "lean into the dash more" on "a person dashes forward": the context's own movement is the
-    // motion, not a speed ("dash" is "rush" in WordNet).
-    const auto contexts_move = [&] {
-      const std::string st = nlp::stem(x);
-      return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
-    };
-    if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
-    if (m.reads.empty()) {
-      out.push_back(x);
-      continue;
-    }
-    // "the sword arm", "the ball hand": the prop only says which limb; the limb word is said.
-    if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) continue;
-    std::string reads = m.reads;
-    // "the thrusts" -> "the punches": an action noun keeps its plural.
-    const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick" || reads == "step";
-    if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
-        nlp::base_forms(x, nlp::Pos::kNoun)[0] != x)
-      reads += reads.back() == 'h' ? "es" : "s";
-    if (notes) notes->push_back("read \"" + x + "\" as \"" + reads + "\" (" + m.why + ")");
-    for (const std::string& r : split_words(reads)) out.push_back(r);
+    read_by_meaning(words, i, context, notes, &out);
   }
   return out;
 }

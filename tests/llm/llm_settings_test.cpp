@@ -72,7 +72,12 @@ TEST(LlmSettings, TheEnvironmentUnderWhatTheFrontEndSet) {
   EXPECT_DOUBLE_EQ(*c->temperature, 0.0);
   EXPECT_EQ(c->max_tries, 5);
   s.base_url = "ftp://example.org/v1";
-  expect_refused(s, {}, "llm_base_url must start with http:// or https://");
+  expect_refused(s, {}, "llm_base_url must be an http:// or https:// URL");
+  s.base_url = "ftp://user:secret@example.org/v1";  // the refusal names the scheme, never the rest
+  auto shown = llm_chat_options(s);
+  ASSERT_FALSE(shown.ok());
+  EXPECT_NE(shown.status().message().find("\"ftp:\""), std::string::npos) << shown.status().message();
+  EXPECT_EQ(shown.status().message().find("secret"), std::string::npos) << shown.status().message();
   ::setenv("MEO_LLM_BASE_URL", "file:///etc", 1);
   s.base_url.reset();
   expect_refused(s, {}, "(from MEO_LLM_BASE_URL)");

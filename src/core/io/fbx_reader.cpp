@@ -4,6 +4,7 @@
 
 #include "meo/core/io/fbx_module.hpp"
 #include "meo/core/module_loader.hpp"
+#include "meo_module_abi.h"
 
 namespace meo {
 namespace fbx {

@@ -238,7 +238,7 @@ int contact_frames(const MotionAnalysis& a, int ankle) {
   return n;
 }
 
-// The hip rule (docs/MEO_LANGUAGE.md, "Planted legs"), over a walk: a hip flexed or extended over the
+// The hip rule (docs/ENGINE.md, "Planted legs"), over a walk: a hip flexed or extended over the
 // whole walk keeps its foot on every frame the source plants it (the feet take turns, so that leg
 // carries the body) and the plausibility report counts that foot; the pelvis and trunk tilt about the
 // hip instead, the head moving forward for a flex and back for an extend.

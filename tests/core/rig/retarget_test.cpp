@@ -203,8 +203,9 @@ TEST(Retarget, CanonicalBodyWritesAndReadsBack) {
   EXPECT_LT(err, 1e-4);
 }
 
-// A canonical motion is recognised by its skeleton alone (a retargeted clip saved as BVH and read
-// back), and a source rig, or the canonical names in another order, is not.
+// A canonical motion is recognised by its skeleton alone: the retargeted body's 22 joints in their
+// own (SMPL) order. A source rig is not, nor are the same names in another order (a canonical body
+// written as BVH reads back depth-first).
 TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
   for (const char* file : {"cmu-cc/002_01.bvh", "cmu-daz/martial/03.bvh"}) {
     SCOPED_TRACE(file);
@@ -216,15 +217,13 @@ TEST(Retarget, ACanonicalSkeletonIsRecognisedByItsJointsAlone) {
     EXPECT_TRUE(canonical::is_canonical_skeleton(r->motion.skeleton()));
     auto back = read_bvh_string(write_bvh_string(r->motion));
     ASSERT_TRUE(back.ok()) << back.status().message();
-    EXPECT_TRUE(canonical::is_canonical_skeleton(back->skeleton()));
-    std::string text = write_bvh_string(r->motion);
-    // Rename one joint: no longer the canonical body.
-    const auto at = text.find("left_wrist");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, 10, "left_wristX");
-    auto renamed = read_bvh_string(text);
-    ASSERT_TRUE(renamed.ok()) << renamed.status().message();
-    EXPECT_FALSE(canonical::is_canonical_skeleton(renamed->skeleton()));
+    ASSERT_EQ(back->joint_count(), kJointCount);
+    bool reordered = false;
+    for (int j = 0; j < kJointCount; ++j) {
+      reordered = reordered || back->skeleton().joint(j).name != kNames[static_cast<size_t>(j)];
+    }
+    ASSERT_TRUE(reordered) << "the BVH kept SMPL order; this case needs another reordering";
+    EXPECT_FALSE(canonical::is_canonical_skeleton(back->skeleton()));
   }
 }
 

@@ -38,7 +38,7 @@ struct StanceOutcome {
   double reached = 0;    // the joint's measure after (degrees)
 };
 
-// The hip rule (docs/MEO_LANGUAGE.md, "Planted legs"), per frame of a hip op on `side` (0 left, 1
+// The hip rule (docs/ENGINE.md, "Planted legs"), per frame of a hip op on `side` (0 left, 1
 // right) with `pins` per frame: whether its foot stays (the body moves) rather than the leg lifting.
 // It stays where `partner` (per frame: the same program flexes or extends the other hip the same
 // way, the waist the same way, or a knee when the hip flexes, within 0.25 s: a bow, a squat, a
