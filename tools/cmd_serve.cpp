@@ -366,6 +366,10 @@ int cmd_serve(int argc, char** argv) {
   // The learned infill (--infiller diffusion) loads its model on first use (seconds): load it now, on
   // a copy of the session and with the offline rules (never the LLM), so the first edit from the page
   // is as fast as the others. The spline (the default) has nothing to load. A failure changes nothing.
+  // The notes reader's language libraries (hunspell, Snowball, WordNet; docs/NATURAL_LANGUAGE.md,
+  // "The language libraries") are opened by the first note that needs them: open them now, for the
+  // same reason. What they hold is the process's, not the session's (outside its memory budget).
+  (void)llm::probe_language_libraries();
   if (args.get("infiller") == "diffusion") {
     Session warm = *session;
     std::fprintf(stderr, "meo serve: loading the diffusion model...\n");
