@@ -85,7 +85,9 @@ Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
                       !(i + 1 < clause.size() && is_one_of(clause[i + 1], {"up", "it", "things"})));
     int dir = 0;
     size_t at = clause.size();
-    for (size_t i = 0; i < clause.size() && dir == 0; ++i) {
+    // Only a clause with the noun is read for its change word (WordNet opens on first use: not for
+    // every note).
+    for (size_t i = 0; noun && i < clause.size() && dir == 0; ++i) {
       dir = more_or_less(clause[i]);
       at = i;
     }
