@@ -105,8 +105,9 @@ grep -qF "$work/none" "$work/none.log" || fail "the error does not name MEO_MODE
 # finding its modules beside it and the model in Q/share/meo/models.
 if [[ -x $Q/bin/meo ]]; then
   linked=$(ldd "$Q/bin/meo")
-  grep -qF "libmeo.so.0 => $libdir/libmeo.so" <<<"$linked" ||
-    fail "the moved meo does not load $libdir/libmeo.so: $(grep meo <<<"$linked" || echo 'no libmeo')"
+  loaded=$(awk '$1 == "libmeo.so.0" {print $3}' <<<"$linked")
+  [[ -n $loaded && $(realpath "$loaded") == $(realpath "$libdir/libmeo.so.0") ]] ||
+    fail "the moved meo does not load $libdir/libmeo.so.0: $(grep meo <<<"$linked" || echo 'no libmeo')"
   "$Q/bin/meo" doctor >"$work/doctor.txt" 2>&1 || true
   for want in "$libdir/libmeo_diffusion.so" "diffusion model   $models "; do
     grep -qF "$want" "$work/doctor.txt" || fail "meo doctor from the moved prefix does not report $want: $(cat "$work/doctor.txt")"
