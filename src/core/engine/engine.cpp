@@ -98,8 +98,33 @@ struct Edits {
   std::vector<int> left_judged, right_judged, flight;
 };
 
-// Steps 1-2: resolves each op's times and applies the spatial ones to `keyed`; speed ops are only
-// resolved here (retimed in step 5).
+// A pin or a contact: fix_joint, or relative_translate "contact" (a hand on the hip, on a table).
+bool holds_contact(const TypedOp& op) {
+  return op.kind == OpKind::kFixJoint ||
+         (op.kind == OpKind::kRelativeTranslate && op.direction == program::Direction::kContact);
+}
+
+// Contacts hold (docs/ENGINE.md, "Contacts"): a pin or contact whose frames a later op moved (the
+// waist bent while a hand is on the hip) is applied again after it, so the joint is back on its
+// target. Its outcome in the report stays the first one; Fidelity-Auto judges the result.
+Status reapply_contacts(const TypedProgram& program, const SpatialContext& ctx, const std::vector<OpOutcome>& ops,
+                        Motion* keyed) {
+  for (size_t k = 0; k < ops.size(); ++k) {
+    const TypedOp& op = program.ops[static_cast<size_t>(ops[k].index)];
+    if (!holds_contact(op)) continue;
+    const bool moved_later = std::any_of(ops.begin() + static_cast<long>(k) + 1, ops.end(), [&](const OpOutcome& o) {
+      return program.ops[static_cast<size_t>(o.index)].kind != OpKind::kChangeSpeed && o.first <= ops[k].last &&
+             o.last >= ops[k].first;
+    });
+    if (!moved_later) continue;
+    OpOutcome again;
+    if (Status s = apply_spatial_op(op, ctx, keyed, &again); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+// Steps 1-2: resolves each op's times and applies the spatial ones to `keyed` (then the contacts
+// again where a later op moved them); speed ops are only resolved here (retimed in step 5).
 Status edit_keyframes(const TypedProgram& program, const EditInput& in, const MotionAnalysis& before, Motion* keyed,
                       Edits* edits, EditReport* report) {
   Status s;
@@ -154,7 +179,7 @@ Status edit_keyframes(const TypedProgram& program, const EditInput& in, const Mo
     }
     report->ops.push_back(std::move(out));
   }
-  return Status::Ok();
+  return reapply_contacts(program, ctx, report->ops, keyed);
 }
 
 // Step 5: the speed ops in program order; each segment is found through the earlier warps.

@@ -3,6 +3,7 @@
 // window seams, planted feet stay planted; retiming changes exactly the segment asked for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "clips.hpp"
@@ -272,6 +273,39 @@ TEST_F(Guarantees, NumericFrameStringRunsWithAWarningInTheReport) {
   EXPECT_EQ(r.report.ops.at(0).first, 40);
   ASSERT_EQ(r.report.warnings.size(), 1u);
   EXPECT_NE(r.report.warnings[0].find("read as the number 40"), std::string::npos) << r.report.warnings[0];
+}
+
+// Contacts hold (docs/ENGINE.md, "Contacts"): a hand pinned in place, or held on the other hip, stays
+// there while a later op bends the waist over its frames; before, the bend carried the pinned hand
+// 0.74 m away on the walk (and the pin's own check still passed).
+TEST(EngineGuarantees, AHandInContactStaysWhileTheWaistBends) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
+  for (const test::Clip* c : {&walk, &kick}) {
+    SCOPED_TRACE(c->name);
+    const std::string pin = "    do_fix_joint(\"left_hand\", \"in_place\", at_frame(20), at_frame(100))\n";
+    const std::string bend = "    do_rotate(\"waist\", \"flex\", at_frame(60))\n";
+    const EditResult r = run(*c, pin + bend);
+    WorldPose start, p;
+    compute_world_pose(r.motion, 20, &start);
+    double worst = 0;
+    for (int f = 20; f <= 100; ++f) {
+      compute_world_pose(r.motion, f, &p);
+      worst = std::max(worst, (p.positions[kLeftWrist] - start.positions[kLeftWrist]).norm());
+    }
+    EXPECT_LT(worst, 0.02) << "the pinned hand moved " << worst << " m";
+    // On the hip: the hand is where the contact alone puts it, bend or no bend.
+    const std::string on_hip = "    do_fix_joint(\"right_hand\", \"left_hip\", at_frame(20), at_frame(100))\n";
+    const EditResult alone = run(*c, on_hip);
+    const EditResult bent = run(*c, on_hip + bend);
+    WorldPose a, b;
+    compute_world_pose(alone.motion, 60, &a);
+    compute_world_pose(bent.motion, 60, &b);
+    const double gap_alone = (a.positions[kRightWrist] - a.positions[kLeftHip]).norm();
+    const double gap_bent = (b.positions[kRightWrist] - b.positions[kLeftHip]).norm();
+    EXPECT_LT(std::abs(gap_bent - gap_alone), 0.02)
+        << "hand to hip " << gap_alone << " m alone, " << gap_bent << " m with the waist bent";
+  }
 }
 
 }  // namespace
