@@ -27,9 +27,9 @@ struct EngineOptions {
   bool foot_cleanup = true;
   bool preserve_extrema = true;  // pin significant hand/foot extrema outside the edit
   // Fold the plausibility report into Fidelity-Auto: a lost planted foot or a foot through the floor
-  // fails the ops' checks (docs/ENGINE.md, "Plausibility"). Off by default for now: the report
-  // always carries `plausibility`, and the tables print both rates.
-  bool plausibility_rule = false;
+  // fails the ops' checks, unless an op moved that foot on purpose (docs/ENGINE.md, "Plausibility").
+  // On by default; false gives the ops' own checks alone (the tables print both rates).
+  bool plausibility_rule = true;
   Infiller* infiller = nullptr;  // nullptr: SplineInfiller
 };
 
