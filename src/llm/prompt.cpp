@@ -101,7 +101,11 @@ std::string phrase_notes() {
 // Each example's comments follow one template (the paper's reasoning, docs/NATURAL_LANGUAGE.md):
 // restate the motion and the edit, list the joints, note the timing, say whether it is a verb.
 // Together they use every operator and time function.
-std::string examples() {
+
+namespace {
+
+// Examples 1-5: the conversation: an edit, refining it, correcting it, undo, branching.
+std::string conversation_examples() {
   return R"(# Example 1. Context: a person steps forward and waves with the left hand. Instruction: "wave higher"
 def edit():
     # motion and edit: a step and a left-hand wave; the wave reaches higher
@@ -150,7 +154,12 @@ def edit():
     do_fix_joint("left_hand", "left_hip", after_joint("left_foot", "touches_ground"), at_global_moment("end_of_motion"))
     save_motion("motion_1")
 
-# Example 6. Context: a person kicks with the right leg. Instruction: "bring your knee to your chest as you kick"
+)";
+}
+
+// Examples 6-10: the body and time: joints together, a verb, repeated moments and the playhead.
+std::string body_and_time_examples() {
+  return R"(# Example 6. Context: a person kicks with the right leg. Instruction: "bring your knee to your chest as you kick"
 def edit():
     # motion and edit: a right-leg kick; the knee comes up to the chest
     # joints: right_hip (flex lifts the knee), right_knee (flex folds the shin under it)
@@ -198,6 +207,10 @@ def edit():
     save_motion("motion_1")
 )";
 }
+
+}  // namespace
+
+std::string examples() { return conversation_examples() + body_and_time_examples(); }
 
 std::string motion_summary(const Motion& m, double body_height) {
   const MotionAnalysis a(m, body_height);

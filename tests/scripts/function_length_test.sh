@@ -11,7 +11,6 @@ fail() { echo "function length test: FAILED: $*"; exit 1; }
 # file function: why it is one long function (a table, read top to bottom).
 allowed="
 src/core/rig/rig_map.cpp make_builtins: the built-in rig maps, one entry per rig and joint
-src/llm/prompt.cpp examples: the prompt's worked examples, one instruction and program each
 "
 
 if ! command -v ctags >/dev/null 2>&1 || ! ctags --version 2>/dev/null | grep -q "Universal Ctags"; then
