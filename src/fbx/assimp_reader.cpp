@@ -403,16 +403,25 @@ Expected<std::vector<Node>> scene_nodes(const aiScene* scene, const std::string&
 // Assimp's "$AssimpFbx$" pivot helpers are never bones.
 bool is_helper(const Node& n) { return std::string(n.node->mName.C_Str()).find("$AssimpFbx$") != std::string::npos; }
 
-// Every key of a channel is finite, and every rotation key a rotation.
-Status check_channel_keys(const aiNodeAnim* ch, const std::string& path, const std::string& anim_label) {
-  for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
-    const auto& key = ch->mPositionKeys[k];
+// Every key of a translation or scaling track (`what`) is finite.
+Status check_vector_keys(const aiVectorKey* keys, unsigned count, const char* what, const aiNodeAnim* ch,
+                         const std::string& path, const std::string& anim_label) {
+  for (unsigned k = 0; k < count; ++k) {
+    const auto& key = keys[k];
     if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
         !std::isfinite(key.mValue.z)) {
-      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": translation key " +
+      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": " + what + " key " +
                         std::to_string(k) + " is not finite");
     }
   }
+  return Status::Ok();
+}
+
+// Every key of a channel is finite, and every rotation key a rotation.
+Status check_channel_keys(const aiNodeAnim* ch, const std::string& path, const std::string& anim_label) {
+  if (Status s = check_vector_keys(ch->mPositionKeys, ch->mNumPositionKeys, "translation", ch, path, anim_label);
+      !s.ok())
+    return s;
   for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
     const auto& key = ch->mRotationKeys[k];
     const auto& q = key.mValue;
@@ -422,14 +431,8 @@ Status check_channel_keys(const aiNodeAnim* ch, const std::string& path, const s
                         std::to_string(k) + " is not a finite rotation");
     }
   }
-  for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
-    const auto& key = ch->mScalingKeys[k];
-    if (!std::isfinite(key.mTime) || !std::isfinite(key.mValue.x) || !std::isfinite(key.mValue.y) ||
-        !std::isfinite(key.mValue.z)) {
-      return ParseError(path + ": " + anim_label + ", node \"" + ch->mNodeName.C_Str() + "\": scaling key " +
-                        std::to_string(k) + " is not finite");
-    }
-  }
+  if (Status s = check_vector_keys(ch->mScalingKeys, ch->mNumScalingKeys, "scaling", ch, path, anim_label); !s.ok())
+    return s;
   return Status::Ok();
 }
 
