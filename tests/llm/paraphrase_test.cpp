@@ -797,5 +797,54 @@ TEST(Paraphrases, DevNotes) {
   }
 }
 
+
+// Dev batches 5 and 6 (tests/llm/data/notes_dev5.tsv, notes_dev6.tsv): written by two helpers who
+// saw only docs/MEO_LANGUAGE.md and the clip list, committed before the reader changes that
+// followed them, and split 50/50 by the FNV-1a hash of the row id as the notes table is. The dev
+// half (an even hash) is tuned on and its failures printed; the sealed half is printed only as
+// counts, by category and overall: it measures what generalizes to notes nobody looked at.
+// Main's reader before them (595e061): see docs/NATURAL_LANGUAGE.md, "The notes table".
+struct SealedBatch {
+  const char* file;
+  double dev_floor, sealed_floor;  // percent
+};
+constexpr SealedBatch kSealedBatches[] = {
+    {"notes_dev5.tsv", 0, 0},
+    {"notes_dev6.tsv", 0, 0},
+};
+
+TEST(Paraphrases, DevNotesSealed) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  for (const SealedBatch& batch : kSealedBatches) {
+    const auto rows = read_rows(dir + "/" + batch.file);
+    ASSERT_GE(rows.size(), 100u) << batch.file;
+    std::vector<Row> dev, sealed;
+    for (const Row& r : rows) (is_notes_train(r) ? dev : sealed).push_back(r);
+    ASSERT_TRUE(rows_are_usable(dev));
+    const int bad = unusable_rows(sealed);
+    EXPECT_EQ(bad, 0) << bad << " sealed rows of " << batch.file << " are malformed or have a clip that does not load";
+    std::printf("dev notes %s, dev half failures:\n", batch.file);
+    const auto d = score(dev, true);
+    const auto h = score(sealed, false);  // never print a sealed row
+    std::printf("dev notes %s %-14s %16s %16s\n", batch.file, "category", "dev", "sealed");
+    std::map<std::string, bool> cats;
+    for (const auto& [cat, s] : d) cats[cat] = true;
+    for (const auto& [cat, s] : h) cats[cat] = true;
+    for (const auto& [cat, unused] : cats) {
+      const Score a = d.count(cat) ? d.at(cat) : Score{};
+      const Score b = h.count(cat) ? h.at(cat) : Score{};
+      std::printf("%-30s %4d/%-4d %5.1f%% %4d/%-4d %5.1f%%\n", cat.c_str(), a.right, a.total, pct(a), b.right, b.total,
+                  pct(b));
+    }
+    const Score fd = fidelity(dev, true);
+    const Score fs = fidelity(sealed, false);
+    std::printf("dev notes %s Fidelity-Auto end to end: dev %d/%d = %.1f%%, sealed %d/%d = %.1f%%\n", batch.file,
+                fd.right, fd.total, pct(fd), fs.right, fs.total, pct(fs));
+    ASSERT_TRUE(d.count("ALL") && h.count("ALL"));
+    EXPECT_GE(pct(d.at("ALL")), batch.dev_floor) << batch.file << ": dev half accuracy fell";
+    EXPECT_GE(pct(h.at("ALL")), batch.sealed_floor) << batch.file << ": sealed half accuracy fell";
+  }
+}
+
 }  // namespace
 }  // namespace meo
