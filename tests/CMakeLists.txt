@@ -91,11 +91,20 @@ endfunction()
 # covers src/llm/notes_tokens.cpp: notes_reader_test
 # covers src/llm/program_schema.cpp: reply_reader_test
 # covers src/llm/prompt.cpp: notes_reader_test llm_translator_test
+# covers src/llm/rule_actions.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_clauses.cpp: rule_translator_test paraphrase_test
 # covers src/llm/rule_emit.cpp: rule_translator_test
 # covers src/llm/rule_explain.cpp: rule_translator_test paraphrase_test
 # covers src/llm/rule_followups.cpp: paraphrase_test rule_translator_test
+# covers src/llm/rule_frames.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_history.cpp: rule_translator_test paraphrase_test
 # covers src/llm/rule_motion_times.cpp: notes_reader_test paraphrase_test
 # covers src/llm/rule_phases.cpp: rule_translator_test notes_reader_test
+# covers src/llm/rule_phrase_tables.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_relations.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_rewrites.cpp: paraphrase_test rule_translator_test
+# covers src/llm/rule_sides.cpp: rule_translator_test paraphrase_test
+# covers src/llm/rule_text.cpp: rule_translator_test paraphrase_test
 # covers src/llm/rule_words.cpp: notes_reader_test rule_translator_test
 
 meo_add_test(rotation_test LABELS unit SOURCES core/math/rotation_test.cpp)

@@ -6,8 +6,17 @@
 # The rule translator's objects are part of the core (cmake/Core.cmake); meo_llm names it.
 add_library(meo_llm_objects OBJECT
   rule_words.cpp
+  rule_phrase_tables.cpp
+  rule_actions.cpp
   rule_translator.cpp
+  rule_text.cpp
+  rule_rewrites.cpp
+  rule_clauses.cpp
+  rule_frames.cpp
+  rule_history.cpp
+  rule_sides.cpp
   rule_emit.cpp
+  rule_relations.cpp
   rule_explain.cpp
   rule_phases.cpp
   rule_followups.cpp

@@ -1,10 +1,15 @@
 // The RuleTranslator's reader (docs/NATURAL_LANGUAGE.md, "How an
 // instruction is read"): a small semantic parser in named stages, each a function returning Expected:
-//   words   -> clauses  (split_clauses: "X and Y", "X, then Y"; the time clause "when the X is highest")
-//   clauses -> frames   (read_frame: action, body parts, sides, direction words, intensity, timing, scope)
+//   words   -> clauses  (split_clauses: "X and Y", "X, then Y"; the time clause "when the X is highest";
+//                        rule_clauses.cpp)
+//   clauses -> frames   (read_frame: action, body parts, sides, direction words, intensity, timing, scope;
+//                        rule_frames.cpp)
 //   frames  -> resolved (resolve: pronouns and "too" / "the other hand" from the context string and the
-//                        session's history, the side from the motion when the context names none)
-//   resolved -> ops     (emit_*: speed, posture, relation, rotation, translation)
+//                        session's history, the side from the motion when the context names none;
+//                        rule_frames.cpp, rule_history.cpp, rule_sides.cpp)
+//   resolved -> ops     (emit_*: speed, posture, relation, rotation, translation; rule_emit.cpp,
+//                        rule_relations.cpp)
+// read() runs them in order (rule_translator.cpp); the word tests they share: rule_text.hpp.
 // An error Status from a stage is "not understood": its message is the one sentence the user sees.
 // Private to src/llm.
 #pragma once
@@ -58,14 +63,16 @@ class Reader {
   Expected<Translation> read();
 
  private:
-  // Stages (rule_translator.cpp).
+  // Stages: clauses (rule_clauses.cpp), frames and their resolution (rule_frames.cpp), times shared between
+  // clauses (rule_translator.cpp), the program (rule_emit.cpp).
   Expected<When> take_time_clause(Words* w);
   Expected<std::vector<Clause>> split_clauses(const Words& w) const;
   Expected<Frame> read_frame(const Clause& c, const When& shared);
   Expected<Frame> resolve(Frame f);
   void share_times(std::vector<Frame>* frames) const;
   Expected<std::vector<program::Op>> emit(const Frame& f);
-  // Pieces of the stages.
+  // Pieces of the stages: time phrases (rule_clauses.cpp); scope, pronouns, "too", sides (rule_frames.cpp); the
+  // session's history (rule_history.cpp); make() (rule_translator.cpp).
   When read_global_time(Words* w) const;
   bool read_extreme_time(Words* w, When* wh) const;
   Expected<When> read_clause_time(const Words& clause);
@@ -88,7 +95,7 @@ class Reader {
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   program::Program last_moving_program(const program::Program& last) const;  // rule_followups.cpp
   Translation make(std::vector<program::Op> ops, int load, const std::string& reading) const;
-  // Side and moment resolution.
+  // Side and moment resolution (rule_sides.cpp; interval() too).
   Expected<std::pair<std::string, std::string>> action_moment(Action a);
   Side action_side(Action a);
   Side motion_side(Part part, const std::string& why, bool clear_only = false);
@@ -109,7 +116,8 @@ class Reader {
   bool place_in_gait(const Frame& f, std::vector<program::Op>* ops);
   bool place_in_jump(const Frame& f, std::vector<program::Op>* ops);
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;
-  // Emitters (rule_emit.cpp): each returns true when the frame was its kind of edit.
+  // Emitters (rule_emit.cpp; emit_relation: rule_relations.cpp): each returns true when the frame was its kind
+  // of edit.
   Expected<bool> emit_speed(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_posture(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_relation(const Frame& f, std::vector<program::Op>* ops);
