@@ -116,11 +116,6 @@ Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
   const Action a =
       f.action == Action::kStep || has_any(m, {"walk", "walking", "run", "running"}) ? Action::kNone : f.action;
   if (pause) {
-    if (when_.occurrence == "all") {
-      return InvalidArgument(
-          "I cannot pause at every occurrence at once: a pause is at one moment, so say which one, for example "
-          "\"the second time\".");
-    }
     if (Status s = single_time(&o.time, a); !s.ok()) return s;
     if (when_.kind == When::kNone && a == Action::kNone) {
       o.time = TimeExpr();

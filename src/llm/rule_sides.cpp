@@ -213,13 +213,12 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
       break;
     }
   }
-  if (wh.occurrence == "all") {
-    // An interval has one start and one end (docs/MEO_LANGUAGE.md, "Repeated moments").
-    return InvalidArgument(
-        "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
-        "interval, so say which one, for example \"the second kick\".");
-  }
-  if (wh.fn == TimeFn::kAfterJoint) {
+  if (wh.fn == TimeFn::kAfterJoint && wh.occurrence == "all") {
+    // "after each punch": a moment after every occurrence, each its own short interval (the rest of
+    // the clip has no one end per occurrence; docs/MEO_LANGUAGE.md, "Repeated moments").
+    *start = joint_time(TimeFn::kAfterJoint, joint, moment);
+    end->reset();
+  } else if (wh.fn == TimeFn::kAfterJoint) {
     *start = joint_time(TimeFn::kAfterJoint, joint, moment);
     *end = global_time("end_of_motion");
   } else if (wh.fn == TimeFn::kBeforeJoint) {

@@ -222,15 +222,6 @@ Expected<Translation> Reader::read() {
     }
     ops.insert(ops.end(), o->begin(), o->end());
   }
-  // "pause after each punch": every occurrence is for rotations and translations only
-  // (docs/MEO_LANGUAGE.md, "Repeated moments"); say so instead of writing a program that fails.
-  for (const Op& o : ops) {
-    const bool every = o.time.occurrence == "all" || (o.end && o.end->occurrence == "all");
-    if (every && o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate)
-      return not_understood(
-          "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
-          "interval, so say which one, for example \"the second kick\".");
-  }
   return make(ops, latest_, explain(ops));
 }
 

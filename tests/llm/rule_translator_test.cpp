@@ -478,7 +478,10 @@ TEST(RuleTranslator, OccurrenceWordsAndTheirRefusals) {
       {"every punch further", "occurrence=\"all\""},
       {"the last kick higher", "?\"last kick\""},
       {"make the final punch go further", "?\"final punch\""},
-      {"every kick slower", "?every occurrence at once"},
+      {"every kick slower",
+       "do_change_speed(\"slow\", before_joint(\"right_foot\", \"highest\", occurrence=\"all\"), "
+       "after_joint(\"right_foot\", \"highest\", occurrence=\"all\"))"},
+      {"pause after each kick", "after_joint(\"right_foot\", \"highest\", occurrence=\"all\"))"},
       {"the second kick higher at the start", "?also a time of the clip"},
   };
   for (const Case& c : cases) {

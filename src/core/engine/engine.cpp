@@ -486,7 +486,8 @@ void shift_outcome(OpOutcome* o, int by) {
 }
 
 // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
-// each reported under the program's call (`origin` maps the expanded ops back).
+// each reported under the program's call (`origin` maps the expanded ops back). An interval's k-th
+// start pairs with its k-th end (the validator has both ends at every occurrence, or no end).
 Expected<TypedProgram> expand_occurrences(const TypedProgram& program, TimeResolver* resolver,
                                           std::vector<int>* origin) {
   TypedProgram expanded;
@@ -498,11 +499,26 @@ Expected<TypedProgram> expand_occurrences(const TypedProgram& program, TimeResol
       origin->push_back(static_cast<int>(i));
       continue;
     }
-    auto frames = resolver->resolve_all(op.time, moving_joint(op.joint));
+    const int verb_joint = program::is_interval_op(op.kind) ? -1 : moving_joint(op.joint);
+    auto frames = resolver->resolve_all(op.time, verb_joint);
     if (!frames.ok()) return frames.status();
-    for (int f : *frames) {
+    std::vector<int> ends;
+    if (op.end) {
+      auto e = resolver->resolve_all(*op.end, -1);
+      if (!e.ok()) return e.status();
+      ends = *e;
+      if (ends.size() != frames->size()) {
+        return InvalidArgument(program::print_op(op.source) + ": its start happens " + std::to_string(frames->size()) +
+                               " times and its end " + std::to_string(ends.size()) +
+                               " times; give one occurrence (a number) instead of \"all\"");
+      }
+    }
+    for (size_t k = 0; k < frames->size(); ++k) {
       TypedOp one = op;
-      set_times(&one, frame_time(f, op.time.line), std::nullopt);
+      const std::optional<program::TypedTime> end =
+          op.end ? std::optional<program::TypedTime>(frame_time(std::max(ends[k], (*frames)[k]), op.end->line))
+                 : std::nullopt;
+      set_times(&one, frame_time((*frames)[k], op.time.line), end);
       expanded.ops.push_back(one);
       origin->push_back(static_cast<int>(i));
     }

@@ -53,7 +53,18 @@ void normalize_time(TimeExpr* t) {
   normalize_word(occurrences, &t->occurrence);
 }
 
-// occurrence=: only on joint functions; "all" only for the time of do_rotate / do_translate.
+// occurrence=: only on joint functions. "all" on an interval (relative_translate, fix_joint,
+// change_speed) is one interval per occurrence: its end is absent or at every occurrence as well,
+// so that the k-th start pairs with the k-th end (docs/MEO_LANGUAGE.md, "Repeated moments").
+Status check_all_interval(const TimeExpr& t, const Op& op, const std::string& where) {
+  const bool is_start = &t == &op.time;
+  const TimeExpr* other = is_start ? (op.end ? &*op.end : nullptr) : &op.time;
+  if (other == nullptr || other->occurrence == "all") return Status::Ok();
+  return InvalidArgument(where + "occurrence=\"all\" on one end of an interval needs occurrence=\"all\" on " +
+                         (is_start ? "its end (or no end)" : "its start") +
+                         ": each occurrence is one interval; use a number or \"playhead\" for one of them");
+}
+
 Status check_occurrence(const TimeExpr& t, const Op& op, const std::string& where) {
   if (t.occurrence.empty()) return Status::Ok();
   const bool joint_fn = t.fn >= TimeFn::kWhenJoint && t.fn <= TimeFn::kAfterJoint;
@@ -64,8 +75,7 @@ Status check_occurrence(const TimeExpr& t, const Op& op, const std::string& wher
   if (t.occurrence == "playhead") return Status::Ok();
   if (t.occurrence == "all") {
     if (op.kind == OpKind::kRotate || op.kind == OpKind::kTranslate) return Status::Ok();
-    return InvalidArgument(where + "occurrence=\"all\" is for do_rotate and do_translate (an interval needs one " +
-                           "start and one end); use a number or \"playhead\"");
+    return check_all_interval(t, op, where);
   }
   bool digits = t.occurrence.size() <= 4;
   for (char c : t.occurrence) digits = digits && c >= '0' && c <= '9';

@@ -75,8 +75,12 @@ TEST(Occurrence, BadUsesAreRefusedWithClearMessages) {
     const char* call;
     const char* expect;
   } bad[] = {
-      {"    do_fix_joint(\"left_hand\", \"in_place\", when_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n",
-       "is for do_rotate and do_translate"},
+      {"    do_change_speed(\"fast\", before_joint(\"right_foot\", \"highest\", occurrence=\"all\"), "
+       "at_global_moment(\"end_of_motion\"))\n",
+       "needs occurrence=\"all\" on its end"},
+      {"    do_change_speed(\"fast\", before_joint(\"right_foot\", \"highest\"), "
+       "after_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n",
+       "needs occurrence=\"all\" on its start"},
       {"    do_rotate(\"left_knee\", \"flex\", when_joint(\"right_foot\", \"highest\", occurrence=\"sometimes\"))\n",
        "is not an occurrence"},
       {"    do_rotate(\"left_knee\", \"flex\", when_joint(\"right_foot\", \"highest\", occurrence=0))\n",
@@ -145,6 +149,35 @@ void check_clip(const test::Clip& clip) {
   ASSERT_FALSE(past.ok());
   EXPECT_NE(past.status().message().find(std::to_string(occ.size()) + " times"), std::string::npos)
       << past.status().message();
+}
+
+// An interval at every occurrence: the k-th start pairs with the k-th end, one interval a kick.
+TEST(Occurrence, EveryKickFasterAndEveryKickWithTheHandsPinned) {
+  const test::Clip clip = test::load_clip("bandai kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 0, 0);
+  const std::vector<int> occ = peaks(clip, "right_foot");
+  ASSERT_GE(occ.size(), 2u);
+  auto faster = run(clip,
+                    "    do_change_speed(\"fast\", before_joint(\"right_foot\", \"highest\", occurrence=\"all\"), "
+                    "after_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n");
+  ASSERT_TRUE(faster.ok()) << faster.status().message();
+  ASSERT_EQ(faster->report.ops.size(), occ.size());
+  const int beat = static_cast<int>(0.4 * clip.canonical.fps() + 0.5);
+  for (size_t i = 0; i < occ.size(); ++i) {
+    const OpOutcome& o = faster->report.ops[i];
+    EXPECT_EQ(o.index, 0);
+    EXPECT_TRUE(o.passed) << o.check;
+    std::printf("    kick %zu: %s\n", i + 1, o.check.c_str());
+  }
+  // Each kick's 0.8 s is shorter: the clip loses about 0.4 s a kick at "fast" (twice the speed).
+  const int lost = clip.canonical.frame_count() - faster->motion.frame_count();
+  EXPECT_GT(lost, static_cast<int>(occ.size()) * beat / 2) << lost << " frames shorter";
+  // A pinned hand at every kick, no end: one op a kick, at its peak.
+  auto pinned = run(clip,
+                    "    do_fix_joint(\"left_hand\", \"in_place\", when_joint(\"right_foot\", \"highest\", "
+                    "occurrence=\"all\"))\n");
+  ASSERT_TRUE(pinned.ok()) << pinned.status().message();
+  ASSERT_EQ(pinned->report.ops.size(), occ.size());
+  for (size_t i = 0; i < occ.size(); ++i) EXPECT_EQ(pinned->report.ops[i].first, occ[i]);
 }
 
 TEST(Occurrence, EveryKickOfAKickClip) {
