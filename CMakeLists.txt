@@ -6,6 +6,9 @@ option(MEO_WITH_CURL "Build the LLM client layer (libcurl)" ON)
 option(MEO_WITH_ASSIMP "Build the FBX reader module libmeo_fbx.so (Assimp)" ON)
 option(MEO_BUILD_TESTS "Build the tests" ON)
 option(MEO_BUILD_TOOLS "Build the meo command-line tool" ON)
+# OFF: building meo (meo_cli) builds the program alone, and each module is its own target (the demo
+# builds meo_cli and meo_cli_chat only: docs/BENCHMARKS.md, "The demo's own build").
+option(MEO_CLI_BUILDS_MODULES "Building the meo program builds its modules too" ON)
 option(MEO_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(MEO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 # The core inside libmeo.so, shared by its modules and the CLI (cmake/Core.cmake); a fuzzing build
@@ -91,4 +94,5 @@ if(MEO_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
+include(cmake/Pch.cmake)
 include(cmake/Install.cmake)

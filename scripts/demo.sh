@@ -18,13 +18,15 @@ scripts/setup.sh demo >/dev/null
 # MEO_BUILD_DIR: an existing build folder to use (the README test passes its own); configured
 # here only when it has not been.
 build=${MEO_BUILD_DIR:-build}
-# The demo's own configuration compiles only what it runs, for compile time (-O1, no debug info),
-# without the tests and benchmarks; the optional modules are left out because their packages are
-# (each with a warning, and found once installed: docs/INSTALL.md, "The packages").
+# The demo's own configuration compiles only what it runs, for compile time (-O1, no debug info,
+# precompiled headers), without the tests and benchmarks: the program and the chat module, not the
+# other modules (docs/BENCHMARKS.md, "The demo's own build"). The optional modules are left out
+# because their packages are (each with a warning, and found once installed: docs/INSTALL.md).
 [ -f "$build/CMakeCache.txt" ] ||
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-    -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_BENCH=OFF >/dev/null 2>&1
-cmake --build "$build" -j"$(nproc)" --target meo_cli >/dev/null
+    -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DMEO_BUILD_TESTS=OFF -DMEO_BUILD_BENCH=OFF -DMEO_PCH=ON \
+    -DMEO_CLI_BUILDS_MODULES=OFF >/dev/null 2>&1
+cmake --build "$build" -j"$(nproc)" --target meo_cli meo_cli_chat >/dev/null
 mkdir -p "$out"
 meo=$build/bin/meo
 

@@ -39,7 +39,9 @@ function(meo_cli_module name)
   set_target_properties(meo_cli_${name} PROPERTIES OUTPUT_NAME meo_cli_${name} PREFIX lib
                                                    LIBRARY_OUTPUT_DIRECTORY ${MEO_LIBRARY_OUTPUT_DIR})
   meo_warnings(meo_cli_${name})
-  add_dependencies(meo_cli meo_cli_${name})
+  if(MEO_CLI_BUILDS_MODULES)
+    add_dependencies(meo_cli meo_cli_${name})
+  endif()
   install(TARGETS meo_cli_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
@@ -56,7 +58,7 @@ meo_cli_module(chat SOURCES cmd_chat.cpp line_reader.cpp render/filmstrip.cpp LI
 # meo links neither libtorch nor libcurl: the diffusion infill and --llm load the modules beside
 # libmeo (../lib from bin/) on first use; building meo builds them.
 foreach(m meo_diffusion_module meo_llm_module meo_fbx_module)
-  if(TARGET ${m})
+  if(TARGET ${m} AND MEO_CLI_BUILDS_MODULES)
     add_dependencies(meo_cli ${m})
   endif()
 endforeach()
