@@ -72,6 +72,7 @@ endfunction()
 # covers src/fbx/fbx_ascii_walk.cpp: fbx_hostile_test
 # covers src/fbx/fbx_binary_walk.cpp: fbx_hostile_test
 # covers src/fbx/fbx_module.cpp: fbx_reader_test fbx_hostile_test
+# covers src/fbx/assimp_assert.cpp: fbx_hostile_test
 # covers src/fbx/fbx_prescan.cpp: fbx_hostile_test fbx_reader_test
 # covers src/llm/llm_module.cpp: llm_capi_test model_capi_test
 # covers src/llm/llm_module_loader.cpp: model_capi_test model_capi_missing_module llm_capi_test

@@ -10,7 +10,8 @@ add_library(meo_fbx_reader STATIC assimp_reader.cpp big_stack.cpp fbx_prescan.cp
 target_link_libraries(meo_fbx_reader PUBLIC meo_core PRIVATE assimp::assimp Threads::Threads ZLIB::ZLIB)
 meo_warnings(meo_fbx_reader)
 
-add_library(meo_fbx_module MODULE fbx_module.cpp)
+# assimp_assert.cpp is the module's own source, not the static library's, so that it is exported.
+add_library(meo_fbx_module MODULE fbx_module.cpp assimp_assert.cpp)
 target_link_libraries(meo_fbx_module PRIVATE meo_fbx_reader assimp::assimp)
 set_target_properties(meo_fbx_module PROPERTIES
   OUTPUT_NAME meo_fbx PREFIX lib

@@ -38,7 +38,8 @@ target_link_libraries(gltf_struct_fuzz PRIVATE meo_core nlohmann_json::nlohmann_
 # The FBX reader of libmeo_fbx.so, linked directly (docs/LIMITS.md, "FBX files"); Assimp itself is the
 # system's, not instrumented, so coverage counts meo's pre-scan and scene reading.
 if(TARGET meo_fbx_reader)
-  add_executable(fbx_fuzz fbx_fuzz.cpp)
+  add_executable(fbx_fuzz fbx_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/fbx/assimp_assert.cpp)
+  set_target_properties(fbx_fuzz PROPERTIES ENABLE_EXPORTS ON)  # Assimp finds aiAssertViolation here
   target_compile_options(fbx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
   target_link_options(fbx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   target_include_directories(fbx_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/io)

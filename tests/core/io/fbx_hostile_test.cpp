@@ -135,6 +135,38 @@ TEST_F(FbxHostile, ModelsLinkedTwicePerLevelWithADamagedRootLinkAreRefused) {
   expect_refused(write("twice_damaged.fbx", text), StatusCode::kOutOfRange, "past the joints limit");
 }
 
+// Found by fbx_fuzz: a chain whose last Model is an animation stack's remains (no type, its take's
+// name, a LocalStop) trips an internal check of Debian's Assimp (built with ai_assert on), whose
+// handler aborted the process. meo's handler (src/fbx/assimp_assert.cpp) makes it a failed read.
+std::string assimp_assert_file() {
+  std::string t = "FBXHeaderExtension:  {\n\tFBXVersion: 7400\n}\nGlobalSettings:  {\n\tProperties70:  {\n\t}\n}\n";
+  t += "Objects:  {\n";
+  for (int i = 0; i < 9; ++i)
+    t += "\tModel: " + std::to_string(1000 + i) + ", \"Model::J" + std::to_string(i) +
+         "\", \"LimbNode\" {\n\t\tProperties70:  {\n\t\t}\n\t}\n";
+  t += "\tModel: 1009, \"Model::J9::Take 001\", \"\" {\n\t\tProperties70:  {\n"
+       "\t\t\tP: \"LocalStop\", \"KTime\", \"Time\", \"\", 46186158000\n}\t\t}\n";
+  t += "\tAnimationLayer: 2, \"AnimLayer::BaseLayer\", \"\" {\n\t}\n";
+  t += "\tAnimationCurveNode: 500000, \"AnimCurveNode::R\", \"\" {\n\t\tProperties70:  {\n\t\t}\n\t}\n";
+  t += "\tAnimationCurve: 700000, \"AnimCurve::\", \"\" {\n\t\tKeyTime: *2 {\n\t\t\ta: 0,46186158000\n\t\t}\n"
+       "\t\tKeyValueFloat: *2 {\n\t\t\ta: 0,90\n\t\t}\n\t\tKeyAttrFlags: *1 {\n\t\t\ta: 8452\n\t\t}\n"
+       "\t\tKeyAttrDataFloat: *4 {\n\t\t\ta: 0,0,0,0\n\t\t}\n\t\tKeyAttrRefCount: *1 {\n\t\t\ta: 2\n\t\t}\n\t}\n}\n";
+  t += "Connections:  {\n\tC: \"OO\", 1000, 0\n";
+  for (int i = 1; i < 10; ++i)
+    t += "\tC: \"OO\", " + std::to_string(1000 + i) + ", " + std::to_string(999 + i) + "\n";
+  return t + "}\n";
+}
+
+TEST_F(FbxHostile, AnInternalCheckOfAssimpIsAFailedReadNotAnAbort) {
+  const std::string path = write("assimp_assert.fbx", assimp_assert_file());
+  auto r = read_fbx_file(path);
+  ASSERT_FALSE(r.ok()) << path << " was read";
+  EXPECT_NE(r.status().message().find(path), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("internal check of Assimp failed"), std::string::npos) << r.status().message();
+  // The process goes on: a good file still reads after it.
+  EXPECT_TRUE(read_fbx_file(write("after_assert.fbx", ascii_chain(3, 1, 2))).ok());
+}
+
 TEST_F(FbxHostile, TooManyKeysAreRefusedNamingAnimationKeys) {
   ASSERT_TRUE(set_limit("animation_keys", 100).ok());
   expect_refused(write("keys.fbx", ascii_chain(4, 4, 50)), StatusCode::kOutOfRange,
