@@ -73,7 +73,8 @@ std::string api_stubs() {
   s += "def when_joint(joint, moment, is_verb=False, occurrence=None): ...   # also as_joint, before_joint, "
        "after_joint\n";
   s += "# occurrence= picks one of a repeated moment (docs/MEO_LANGUAGE.md, \"Repeated moments\"): absent = the most "
-       "extreme one, \"all\" = every one (do_rotate / do_translate only), 2 = the second in time, \"playhead\" = "
+       "extreme one, \"all\" = every one (on an interval op: on its start and its end, or no end), 2 = the second "
+       "in time, \"playhead\" = "
        "the one nearest get_current_frame().\n";
   s += "def get_current_frame(): ...   # the frame the user is looking at\n";
   s += "# is_verb=True: the edit is a movement that starts at that time and ends in a pose.\n";

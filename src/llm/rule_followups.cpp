@@ -163,8 +163,12 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
       if (op.time.fn != program::TimeFn::kWhenJoint && op.time.fn != program::TimeFn::kAsJoint &&
           op.time.fn != program::TimeFn::kBeforeJoint && op.time.fn != program::TimeFn::kAfterJoint)
         continue;
-      if (occ == "all" && program::is_interval_op(op.kind)) continue;
+      // An interval at every occurrence has both ends there, or no end (docs/MEO_LANGUAGE.md, "Repeated
+      // moments"): one that runs to a moment of the clip stays as it is.
+      const bool global_end = op.end && op.end->fn == program::TimeFn::kGlobalMoment;
+      if (occ == "all" && program::is_interval_op(op.kind) && global_end) continue;
       op.time.occurrence = occ;
+      if (op.end && !global_end) op.end->occurrence = occ;
       changed = true;
     }
     if (!changed) return std::nullopt;
