@@ -87,6 +87,8 @@ endfunction()
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_props.cpp: notes_reader_test paraphrase_test
+# covers src/llm/notes_relations.cpp: notes_reader_test paraphrase_test
+# covers src/llm/notes_verbs.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test
 # covers src/llm/notes_tokens.cpp: notes_reader_test
 # covers src/llm/program_schema.cpp: reply_reader_test

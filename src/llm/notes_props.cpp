@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "notes_relations.hpp"
+#include "notes_verbs.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -137,7 +139,9 @@ void stretch(Words* w, std::vector<std::string>* said) {
 }  // namespace
 
 Words read_props(const Words& words, std::vector<std::string>* said) {
-  Words out = words;
+  // The limbs said by what they do and the verbs first (notes_verbs.cpp), then places at the body
+  // (notes_relations.cpp): the readings below see the grammar's words for them.
+  Words out = read_relations(read_verbs(words, said), said);
   short_reach(&out, said);
   stretch(&out, said);
   ball_as_hand(&out, said);

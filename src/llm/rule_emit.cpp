@@ -2,6 +2,7 @@
 // per kind of edit, tried in order (docs/NATURAL_LANGUAGE.md lists what each understands).
 #include <algorithm>
 
+#include "notes_verbs.hpp"
 #include "rule_reader.hpp"
 
 namespace meo::llm::detail {
@@ -353,6 +354,8 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     if (!r.ok() || !has(m, "chest")) return r;
     return rotate_parts(f, Part::kKnee, "flex", ops);
   }
+  // "point the toes", "flex the ankles": the ankle itself turns (notes_verbs.cpp).
+  if (const char* turn = ankle_turn(m, f.parts)) return rotate_parts(f, Part::kFoot, turn, ops);
   auto rel = emit_relation(f, ops);
   if (!rel.ok() || *rel) return rel;
   auto torso = emit_torso_head(f, ops);

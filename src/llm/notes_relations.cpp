@@ -1,0 +1,125 @@
+// A hand or foot placed at a body part (docs/NATURAL_LANGUAGE.md, "The notes reader"): any
+// preposition of place between a moving limb and a body part says where the limb goes, which the
+// grammar reads as its relation words ("to the ear": contact with the head).
+#include "notes_relations.hpp"
+
+#include "nlp/nlp.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+bool determiner(const std::string& x) { return is_one_of(x, {"the", "a", "an", "his", "her", "their", "your", "its"}); }
+
+// A part of the body a limb can be placed at (not the ground: "at the ground" is where one looks).
+bool body_part(const std::string& x) {
+  const std::vector<PartRef> p = find_parts({x});
+  return !p.empty() && p[0].part != Part::kGround;
+}
+
+// A hand or a foot, the limbs the grammar moves to a place.
+bool mover(const std::string& x) {
+  const std::vector<PartRef> p = find_parts({x});
+  return !p.empty() && (p[0].part == Part::kHand || p[0].part == Part::kFoot);
+}
+
+std::pair<size_t, size_t> clause_of(const Words& x, size_t i) {
+  size_t a = i, b = i;
+  while (a > 0 && !is_one_of(x[a - 1], {",", "and", "then"})) --a;
+  while (b < x.size() && !is_one_of(x[b], {",", "and", "then"})) ++b;
+  return {a, b};
+}
+
+// Where on the body a worn thing is, from WordNet: a kind of it named "<part>_<thing>" among the
+// hyponyms of its first sense ("pocket" -> "hip_pocket": at the hip); "" when none is.
+std::string worn_at(const std::string& thing) {
+  if (thing.size() < 4 || !nlp::wordnet_ready()) return "";
+  for (const nlp::Synset& s : nlp::synsets(thing, nlp::Pos::kNoun, 1)) {
+    for (const auto& p : s.pointers) {
+      if (p.symbol != "~") continue;
+      for (const std::string& l : nlp::synset_at(p.pos, p.offset).words) {
+        const size_t u = l.find('_');
+        if (u == std::string::npos || l.substr(u + 1) != thing) continue;
+        if (body_part(l.substr(0, u))) return l.substr(0, u);
+      }
+    }
+  }
+  return "";
+}
+
+// The index of the body part a preposition at i names ("at the ear", "round his mouth"); 0 when the
+// words after it name none, or name a height ("at knee height") rather than the part.
+size_t target_after(const Words& x, size_t i) {
+  size_t k = i + 1;
+  if (k < x.size() && determiner(x[k])) ++k;
+  if (k < x.size() && is_one_of(x[k], {"left", "right", "other", "own"})) ++k;
+  if (k >= x.size() || !body_part(x[k])) return 0;
+  if (k + 1 < x.size() && is_one_of(x[k + 1], {"height", "level", "high", "line"})) return 0;
+  return k;
+}
+
+// "right hand at the ear", "cup the hands round his mouth", "the fist in the belly": a limb placed
+// at a body part, said with a preposition the grammar does not read as a place, goes to it.
+bool place_preposition(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!is_one_of(x[i], {"at", "around", "round", "in", "into", "inside"})) return false;
+  size_t t = target_after(x, i);
+  std::string worn;  // "in the pocket": where the pocket is worn
+  if (t == 0 && i + 2 < x.size() && determiner(x[i + 1]) && !(worn = worn_at(x[i + 2])).empty()) t = i + 2;
+  if (t == 0) return false;
+  const auto [a, b] = clause_of(x, i);
+  bool moves = false;
+  for (size_t k = a; k < i; ++k) moves = moves || mover(x[k]);
+  for (size_t k = a; k < b; ++k)  // "look at his hands", "stare at the feet": a gaze, not a place
+    if (is_one_of(x[k], {"look", "looks", "looking", "stare", "stares", "staring", "gaze", "glance", "eyes"}))
+      return false;
+  if (!moves) return false;
+  // "bend the leg at the knee", "straighten the arm at the elbow": where a limb bends, not a place.
+  const Part tp = find_parts({x[t]}).empty() ? Part::kNone : find_parts({x[t]})[0].part;
+  if (tp == Part::kKnee || tp == Part::kElbow || tp == Part::kShoulder) return false;
+  for (size_t k = a; k < b; ++k)
+    if (is_one_of(x[k], {"bend", "bent", "straighten", "straight", "flex", "extend", "fold", "lock", "rotate"}))
+      return false;
+  const std::string part = worn.empty() ? x[t] : worn;
+  if (said)
+    said->push_back("read \"" + x[i] + " the " + x[t] + "\" as \"to the " + part + "\"" +
+                    (worn.empty() ? "" : " (WordNet: a " + worn + "_" + x[t] + " is a kind of " + x[t] + ")"));
+  x[i] = "to";
+  x[t] = part;
+  return true;
+}
+
+// The relation words of the grammar (rule_emit.cpp) that a part follows.
+bool relation_word(const std::string& x) {
+  return is_one_of(x, {"to", "on", "onto", "against", "above", "over", "below", "under", "behind", "near", "by",
+                       "towards", "toward", "beside", "touch", "touching"});
+}
+
+// "both hands to the face": "both" before a plural part only says its two sides, which the plural
+// says too; dropped when the clause places the part, so that it is not read as "too".
+bool both_placed(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "both" || i + 1 >= x.size()) return false;
+  const std::vector<PartRef> p = find_parts({x[i + 1]});
+  if (p.empty() || !p[0].plural || !mover(x[i + 1])) return false;
+  const auto [a, b] = clause_of(x, i);
+  bool placed = false;
+  for (size_t k = i + 2; k < b; ++k) placed = placed || (relation_word(x[k]) && target_after(x, k) != 0);
+  if (!placed) return false;
+  if (said) said->push_back("read \"both " + x[i + 1] + "\" as \"" + x[i + 1] + "\"");
+  x.erase(x.begin() + static_cast<long>(i));
+  return true;
+}
+
+}  // namespace
+
+Words read_relations(const Words& words, std::vector<std::string>* said) {
+  Words x = words;
+  for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);
+  return x;
+}
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,194 @@
+// Verbs and the limbs they name (docs/NATURAL_LANGUAGE.md, "The notes reader"): a limb said by
+// what it does is the acting or the other limb, a movement named only as what the change replaces
+// is left out, a hand points, and a pointed or flexed foot turns at the ankle.
+#include "notes_verbs.hpp"
+
+#include <algorithm>
+
+#include "nlp/nlp.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+bool determiner(const std::string& x) { return is_one_of(x, {"the", "a", "his", "her", "their", "your", "that"}); }
+
+// A limb whose side a note can pick: a hand or arm, a foot or leg, a knee, an elbow, a shoulder, a hip.
+bool limb(const std::string& x) {
+  const std::vector<PartRef> p = find_parts({x});
+  return !p.empty() &&
+         (p[0].part == Part::kHand || p[0].part == Part::kFoot || p[0].part == Part::kKnee ||
+          p[0].part == Part::kElbow || p[0].part == Part::kShoulder || p[0].part == Part::kHip);
+}
+
+// The clause around word i: from after the last "," / "and" / "then" before it to the next one.
+std::pair<size_t, size_t> clause_of(const Words& x, size_t i) {
+  size_t a = i, b = i;
+  while (a > 0 && !is_one_of(x[a - 1], {",", "and", "then"})) --a;
+  while (b < x.size() && !is_one_of(x[b], {",", "and", "then"})) ++b;
+  return {a, b};
+}
+
+// The -ing form of a verb's base form ("wave" -> "waving", "kick" -> "kicking").
+std::string ing_form(const std::string& base) {
+  if (base.size() > 2 && base.back() == 'e' && base[base.size() - 2] != 'e') return base.substr(0, base.size() - 1) + "ing";
+  return base + "ing";
+}
+
+// A verb's base form from WordNet's morphy; "" when the word is no verb.
+std::string verb_base(const std::string& x) {
+  if (!find_parts({x}).empty() || determiner(x)) return "";
+  const std::vector<std::string> b = nlp::base_forms(x, nlp::Pos::kVerb);
+  return b.empty() ? "" : b[0];
+}
+
+// "the arm that's not waving", "the leg that isn't kicking", "the hand that waves": a limb said by
+// what it does (or does not do) is the acting limb (or the other one), which the grammar reads as
+// "the waving arm" / "the other arm" and resolves from the context and the motion.
+bool limb_by_clause(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i + 2 >= x.size() || !limb(x[i]) || !is_one_of(x[i + 1], {"that", "thats", "which", "who", "whos"})) return false;
+  size_t k = i + 2;
+  bool negated = false;
+  for (; k < x.size(); ++k) {
+    if (is_one_of(x[k], {"not", "isnt", "doesnt", "dont", "arent", "never", "wasnt"})) {
+      negated = true;
+    } else if (!is_one_of(x[k], {"is", "s", "are", "does", "do", "was"})) {
+      break;
+    }
+  }
+  if (k >= x.size()) return false;
+  const std::string base = verb_base(x[k]);
+  if (base.empty() || base == "be" || base == "do") return false;
+  // What the limb does ("waves", "is waving", "kicks"), not a state it is in ("that is bent").
+  const std::string& v = x[k];
+  const bool doing = v == base || v == base + "s" || v == base + "es" ||
+                     (v.size() > 4 && v.compare(v.size() - 3, 3, "ing") == 0);
+  if (!doing) return false;
+  std::string side = "other";
+  if (!negated) {
+    // The verb's -ing form when the grammar reads it as the acting limb ("kicking"), else "moving".
+    const std::string ing = ing_form(base);
+    const std::vector<PartRef> p = find_parts({"the", ing, x[i]});
+    side = !p.empty() && p[0].side == Side::kActing ? ing : "moving";
+  }
+  if (said) said->push_back("read \"the " + x[i] + " " + x[i + 1] + " ... " + x[k] + "\" as \"the " + side + " " + x[i] + "\"");
+  const std::string part = x[i];
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+  Words in = {side, part};
+  if (i == 0 || !determiner(x[i - 1])) in.insert(in.begin(), "the");
+  x.insert(x.begin() + static_cast<long>(i), in.begin(), in.end());
+  return true;
+}
+
+// "the non kicking leg" ("non-kicking" is two words): the limb that does not do it.
+bool non_acting(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "non" || i + 2 >= x.size() || !limb(x[i + 2]) || verb_base(x[i + 1]).empty()) return false;
+  if (said) said->push_back("read \"non " + x[i + 1] + " " + x[i + 2] + "\" as \"the other " + x[i + 2] + "\"");
+  x[i] = "other";
+  x.erase(x.begin() + static_cast<long>(i + 1));
+  return true;
+}
+
+// "squat instead of bending over", "rather than leaning, bend the knees": the movement after
+// "instead of" / "rather than" is what the change replaces, not a change asked for.
+bool replaced_movement(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  const bool instead = x[i] == "instead" && i + 1 < x.size() && x[i + 1] == "of";
+  const bool rather = x[i] == "rather" && i + 1 < x.size() && x[i + 1] == "than";
+  if (!(instead || rather) || i + 2 >= x.size()) return false;
+  const std::string& v = x[i + 2];
+  if (v.size() < 5 || v.compare(v.size() - 3, 3, "ing") != 0 || verb_base(v).empty()) return false;
+  size_t e = i + 2;
+  while (e < x.size() && x[e] != ",") ++e;
+  if (e < x.size() && i == 0) ++e;  // "instead of bending, squat": the comma goes too
+  if (said) said->push_back("left out \"" + x[i] + " " + x[i + 1] + " " + v + "\" (what the change replaces)");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(e));
+  return true;
+}
+
+// Whether word i stands where a verb does: a clause's first word, or after a subject, a modal, "to"
+// or "please" ("at the lowest point", "the high point" are nouns).
+bool verb_slot(const Words& x, size_t i) {
+  if (i == 0 || is_one_of(x[i - 1], {",", "and", "then"})) return true;
+  return is_one_of(x[i - 1], {"to", "please", "you", "he", "she", "they", "should", "must", "can", "could", "would",
+                              "will", "just", "now", "also", "always", "dont", "lets"});
+}
+
+bool foot_word(const std::string& x) { return is_one_of(x, {"toe", "toes", "foot", "feet", "ankle", "ankles"}); }
+
+bool point_word(const std::string& x) { return is_one_of(x, {"point", "points", "pointing", "pointed"}); }
+
+// "point up", "point higher to the ceiling": WordNet's first sense of the verb is to indicate a
+// direction, which a person does with the hand; with no part said, the hand moves that way.
+// "point the toes" keeps its word for ankle_turn(); "point the hand up" is "move the hand up".
+bool pointing(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!point_word(x[i]) || x[i] == "pointed" || i + 1 >= x.size() || is_one_of(x[i + 1], {"of", ","}) ||
+      !verb_slot(x, i))
+    return false;
+  const auto [a, b] = clause_of(x, i);
+  bool foot = false, hand = false;
+  for (size_t k = a; k < b; ++k) {
+    foot = foot || foot_word(x[k]);
+    const std::vector<PartRef> p = find_parts({x[k]});
+    hand = hand || (!p.empty() && p[0].part == Part::kHand) || is_one_of(x[k], {"finger", "fingers"});
+  }
+  if (foot) {
+    // "point the toes": the toes of one foot (WordNet: a toe is one of the digits of the foot), so
+    // the side is the foot's, not both.
+    for (size_t k = a; k < b; ++k)
+      if (x[k] == "toes" && (k == 0 || x[k - 1] != "both")) x[k] = "toe";
+    return false;
+  }
+  if (said) said->push_back("read \"" + x[i] + "\" as " + (hand ? "\"move\"" : "\"move the hand\" (a hand points)"));
+  x[i] = "move";
+  if (!hand) x.insert(x.begin() + static_cast<long>(i + 1), {"the", "hand"});
+  return true;
+}
+
+}  // namespace
+
+Words read_verbs(const Words& words, std::vector<std::string>* said) {
+  Words x = words;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (limb_by_clause(&x, i, said) || non_acting(&x, i, said)) continue;
+    if (replaced_movement(&x, i, said)) {
+      --i;
+      continue;
+    }
+    pointing(&x, i, said);
+  }
+  return x;
+}
+
+const char* ankle_turn(const Words& m, const std::vector<PartRef>& parts) {
+  bool toes_or_ankle = false, foot = false;
+  for (const PartRef& p : parts) {
+    if (p.part != Part::kFoot) continue;
+    foot = foot || foot_word(p.word);
+    toes_or_ankle = toes_or_ankle || is_one_of(p.word, {"toe", "toes", "ankle", "ankles"});
+  }
+  if (!foot) return nullptr;
+  // "point the toe down": a direction said is where the foot goes, which the grammar reads.
+  if (has_any(m, {"up", "down", "forward", "back", "out", "in", "higher", "lower", "outward", "inward", "sideways",
+                  "towards", "toward"}) &&
+      !has_any(m, {"flex", "flexed"}))
+    return nullptr;
+  // A pointed foot is the ankle extended (plantar flexion, docs/MEO_LANGUAGE.md: an ankle "extend"):
+  // "point the toes", "toes pointed", "pointed feet"; "the highest point" is no pointing.
+  for (size_t i = 0; i < m.size(); ++i) {
+    if (!point_word(m[i])) continue;
+    const size_t k = i + 1 < m.size() && determiner(m[i + 1]) ? i + 2 : i + 1;
+    if ((k < m.size() && foot_word(m[k])) || (i > 0 && foot_word(m[i - 1]))) return "extend";
+  }
+  if (!toes_or_ankle) return nullptr;
+  // "flex the ankles": the foot turns up (an ankle "flex"); "extend the ankle" points it.
+  if (has_any(m, {"flex", "flexed"})) return "flex";
+  if (has_any(m, {"extend", "extended"})) return "extend";
+  return nullptr;
+}
+
+}  // namespace meo::llm::detail
