@@ -69,6 +69,9 @@ bool place_preposition(Words* w, size_t i, std::vector<std::string>* said) {
   std::string worn;  // "in the pocket": where the pocket is worn
   if (t == 0 && i + 2 < x.size() && determiner(x[i + 1]) && !(worn = worn_at(x[i + 2])).empty()) t = i + 2;
   if (t == 0) return false;
+  // "a bag in his left hand": what is in a hand is held there (held_in_hand()), not placed.
+  const std::vector<PartRef> tp0 = find_parts({worn.empty() ? x[t] : worn});
+  if (x[i] != "at" && !tp0.empty() && tp0[0].part == Part::kHand) return false;
   const auto [a, b] = clause_of(x, i);
   bool moves = false;
   for (size_t k = a; k < i; ++k) moves = moves || mover(x[k]);
@@ -113,12 +116,87 @@ bool both_placed(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "a hand in his left hand" (a held thing read as the hand that holds it, "a bag in his left hand"):
+// the note says which hand holds it, so it is that hand.
+bool held_in_hand(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "hand" || i + 4 >= x.size() || x[i + 1] != "in" || !determiner(x[i + 2]) ||
+      !is_one_of(x[i + 3], {"left", "right"}) || !is_one_of(x[i + 4], {"hand", "arm", "fist"}))
+    return false;
+  if (said) said->push_back("read the thing held \"in " + x[i + 2] + " " + x[i + 3] + " hand\" as that hand");
+  size_t from = i;
+  if (from > 0 && (determiner(x[from - 1]) || x[from - 1] == "a")) --from;
+  x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i + 2));
+  return true;
+}
+
+// The first hand or foot word of the clause before word i; "" when none.
+std::string clause_mover(const Words& x, size_t i) {
+  const auto [a, b] = clause_of(x, i);
+  for (size_t k = a; k < i && k < b; ++k)
+    if (mover(x[k])) return x[k];
+  return "";
+}
+
+// After a relation word, "the right one" is the clause's limb on that side ("the left hand over the
+// right one").
+bool relation_object(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!relation_word(x[i]) || i + 1 >= x.size()) return false;
+  size_t k = i + 1;
+  if (determiner(x[k])) ++k;
+  if (k + 1 >= x.size() || !is_one_of(x[k], {"left", "right", "other"}) || !is_one_of(x[k + 1], {"one", "ones"}))
+    return false;
+  const std::string m = clause_mover(x, i);
+  if (m.empty()) return false;
+  if (said) said->push_back("read \"" + x[k] + " one\" as \"" + x[k] + " " + m + "\"");
+  x[k + 1] = m;
+  return true;
+}
+
+// "he carries a bag in his left hand, drop that shoulder": "that" before a part without a side
+// points back at the side said last.
+bool that_side(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "that" || i + 1 >= x.size() || find_parts({x[i + 1]}).empty()) return false;
+  std::string side;
+  for (size_t k = 0; k < i; ++k)
+    if (is_one_of(x[k], {"left", "right"}) && k + 1 < x.size() && !find_parts({x[k + 1]}).empty()) side = x[k];
+  if (side.empty()) return false;
+  if (said)
+    said->push_back("read \"that " + x[i + 1] + "\" as \"the " + side + " " + x[i + 1] + "\" (the side said before)");
+  x[i] = side;
+  x.insert(x.begin() + static_cast<long>(i), "the");
+  return true;
+}
+
+// "wave it above the head", "kick it over his head": "it" before a place, after a verb that is an
+// action, is the limb that does the action (a wave or a punch is a hand's, a kick or a step a foot's).
+bool action_pronoun(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i == 0 || i + 2 >= x.size() || !is_one_of(x[i], {"it", "them"})) return false;
+  const Action a = action_of(x[i - 1]);
+  if (a == Action::kNone || a == Action::kJump || a == Action::kSquat) return false;
+  const size_t at = x[i + 1] == "in" && x[i + 2] == "front" && i + 3 < x.size() ? i + 3 : i + 1;
+  if (!(relation_word(x[at]) || at != i + 1) || target_after(x, at) == 0) return false;
+  const bool hand = a == Action::kPunch || a == Action::kWave;
+  const std::string limb = hand ? (x[i] == "them" ? "hands" : "hand") : (x[i] == "them" ? "feet" : "foot");
+  if (said) said->push_back("read \"" + x[i] + "\" as \"the " + limb + "\" (the limb that does the " + x[i - 1] + ")");
+  x[i] = limb;
+  x.insert(x.begin() + static_cast<long>(i), "the");
+  return true;
+}
+
 }  // namespace
 
 Words read_relations(const Words& words, std::vector<std::string>* said) {
   Words x = words;
+  for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) relation_object(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) that_side(&x, i, said);
   return x;
 }
 

@@ -17,9 +17,8 @@ bool determiner(const std::string& x) { return is_one_of(x, {"the", "a", "his", 
 // A limb whose side a note can pick: a hand or arm, a foot or leg, a knee, an elbow, a shoulder, a hip.
 bool limb(const std::string& x) {
   const std::vector<PartRef> p = find_parts({x});
-  return !p.empty() &&
-         (p[0].part == Part::kHand || p[0].part == Part::kFoot || p[0].part == Part::kKnee ||
-          p[0].part == Part::kElbow || p[0].part == Part::kShoulder || p[0].part == Part::kHip);
+  return !p.empty() && (p[0].part == Part::kHand || p[0].part == Part::kFoot || p[0].part == Part::kKnee ||
+                        p[0].part == Part::kElbow || p[0].part == Part::kShoulder || p[0].part == Part::kHip);
 }
 
 // The clause around word i: from after the last "," / "and" / "then" before it to the next one.
@@ -32,7 +31,8 @@ std::pair<size_t, size_t> clause_of(const Words& x, size_t i) {
 
 // The -ing form of a verb's base form ("wave" -> "waving", "kick" -> "kicking").
 std::string ing_form(const std::string& base) {
-  if (base.size() > 2 && base.back() == 'e' && base[base.size() - 2] != 'e') return base.substr(0, base.size() - 1) + "ing";
+  if (base.size() > 2 && base.back() == 'e' && base[base.size() - 2] != 'e')
+    return base.substr(0, base.size() - 1) + "ing";
   return base + "ing";
 }
 
@@ -63,8 +63,8 @@ bool limb_by_clause(Words* w, size_t i, std::vector<std::string>* said) {
   if (base.empty() || base == "be" || base == "do") return false;
   // What the limb does ("waves", "is waving", "kicks"), not a state it is in ("that is bent").
   const std::string& v = x[k];
-  const bool doing = v == base || v == base + "s" || v == base + "es" ||
-                     (v.size() > 4 && v.compare(v.size() - 3, 3, "ing") == 0);
+  const bool doing =
+      v == base || v == base + "s" || v == base + "es" || (v.size() > 4 && v.compare(v.size() - 3, 3, "ing") == 0);
   if (!doing) return false;
   std::string side = "other";
   if (!negated) {
@@ -73,7 +73,8 @@ bool limb_by_clause(Words* w, size_t i, std::vector<std::string>* said) {
     const std::vector<PartRef> p = find_parts({"the", ing, x[i]});
     side = !p.empty() && p[0].side == Side::kActing ? ing : "moving";
   }
-  if (said) said->push_back("read \"the " + x[i] + " " + x[i + 1] + " ... " + x[k] + "\" as \"the " + side + " " + x[i] + "\"");
+  if (said)
+    said->push_back("read \"the " + x[i] + " " + x[i + 1] + " ... " + x[k] + "\" as \"the " + side + " " + x[i] + "\"");
   const std::string part = x[i];
   x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
   Words in = {side, part};
@@ -149,11 +150,67 @@ bool pointing(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "duck at the start, like a punch goes over his head", "as if he is tired, lean back": a clause led
+// by "like" or "as if" / "as though" says what the movement should look like, not what to change;
+// it is left out when the note says more than it.
+bool simile(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!(i == 0 || x[i - 1] == ",") || i + 2 >= x.size()) return false;
+  size_t e = i + 1;
+  while (e < x.size() && x[e] != ",") ++e;
+  // "like" leads a clause: a subject ("like he is presenting"), or a noun and its verb ("like a punch
+  // goes over"); "like a lot more" is an amount.
+  bool verb = false;
+  for (size_t k = i + 2; k < e && k < i + 4; ++k)
+    verb = verb || (x[k].size() > 3 && x[k].back() == 's' && !verb_base(x[k]).empty() && verb_base(x[k]) != x[k]);
+  const bool subject = is_one_of(x[i + 1], {"he", "she", "they", "someone", "somebody", "you", "hes", "shes"});
+  const bool like = x[i] == "like" && (subject || ((determiner(x[i + 1]) || x[i + 1] == "an") && verb));
+  const bool as_if = x[i] == "as" && is_one_of(x[i + 1], {"if", "though"});
+  if (!like && !as_if) return false;
+  // The rest must be an order of its own: a body part or an action ("deeper, like he means it" is not).
+  bool order = false;
+  for (size_t k = 0; k < x.size(); ++k)
+    if (k < i || k >= e) order = order || limb(x[k]) || !find_parts({x[k]}).empty() || action_of(x[k]) != Action::kNone;
+  if (!order) return false;
+  const size_t from = i > 0 ? i - 1 : i;                 // the comma before it goes with it
+  const size_t to = i == 0 && e < x.size() ? e + 1 : e;  // or the comma after it, when it leads
+  if (from == 0 && to >= x.size()) return false;         // the whole note: nothing else is said
+  std::string c;
+  for (size_t k = i; k < e; ++k) c += (c.empty() ? "" : " ") + x[k];
+  if (said) said->push_back("left out \"" + c + "\" (it says what the movement looks like)");
+  x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+  return true;
+}
+
+// "he looks up", "she looks to the sky": a note that says what the person does with the eyes asks
+// for that gaze ("look up"); "look to the sky" is "look at the sky".
+bool gaze(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i + 1 < x.size() && is_one_of(x[i], {"he", "she", "they"}) && is_one_of(x[i + 1], {"looks", "look"}) &&
+      i + 2 < x.size() && is_one_of(x[i + 2], {"up", "down", "at", "to", "towards", "upward", "downward"})) {
+    if (said) said->push_back("read \"" + x[i] + " " + x[i + 1] + "\" as \"look\"");
+    x.erase(x.begin() + static_cast<long>(i));
+    x[i] = "look";
+  }
+  if (x[i] == "look" && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {
+    x[i + 1] = "at";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Words read_verbs(const Words& words, std::vector<std::string>* said) {
   Words x = words;
   for (size_t i = 0; i < x.size(); ++i) {
+    if (simile(&x, i, said)) {
+      i = static_cast<size_t>(-1);  // read again from the start
+      continue;
+    }
+  }
+  for (size_t i = 0; i < x.size(); ++i) {
+    gaze(&x, i, said);
     if (limb_by_clause(&x, i, said) || non_acting(&x, i, said)) continue;
     if (replaced_movement(&x, i, said)) {
       --i;

@@ -15,7 +15,9 @@
 #include "nlp/nlp.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
+#include "notes_relations.hpp"
 #include "notes_tokens.hpp"
+#include "notes_verbs.hpp"
 #include "rule_words.hpp"
 
 namespace meo {
@@ -337,6 +339,108 @@ TEST(NotesReader, ReviewedReadings) {
   const auto barely = ops_of(kick, "barely bend the knee", "a martial artist kicks");
   ASSERT_EQ(barely.size(), 1u);
   EXPECT_NE(barely[0].amount, "a_lot");
+}
+
+// The verbs and relations stages (docs/NATURAL_LANGUAGE.md, "The notes reader"): a limb said by what
+// it does, a movement named after "instead of", a simile left out, a gaze said of the person, a hand
+// that points; a limb placed at a body part with any preposition, "both" before a placed part, "it"
+// after an action, "the right one" after a relation, a thing held in a named hand, "that" part.
+TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
+  using llm::detail::read_relations;
+  using llm::detail::read_verbs;
+  using llm::detail::tokenize;
+  std::vector<std::string> said;
+  EXPECT_EQ(read_verbs(tokenize("the arm that's not waving, rest it on her hip"), &said),
+            tokenize("the other arm, rest it on her hip"));
+  EXPECT_EQ(said.size(), 1u);
+  EXPECT_EQ(read_verbs(tokenize("the leg that kicks higher"), nullptr), tokenize("the kicking leg higher"));
+  EXPECT_EQ(read_verbs(tokenize("the non kicking knee"), nullptr), tokenize("the other knee"));
+  EXPECT_EQ(read_verbs(tokenize("the arm that is bent"), nullptr), tokenize("the arm that is bent"));  // a state
+  EXPECT_EQ(read_verbs(tokenize("squat instead of bending over"), nullptr), tokenize("squat"));
+  EXPECT_EQ(read_verbs(tokenize("use the knees instead of the back"), nullptr),
+            tokenize("use the knees instead of the back"));  // a part, not a movement: the grammar's
+  EXPECT_EQ(read_verbs(tokenize("duck, like a punch goes over his head"), nullptr), tokenize("duck"));
+  // Not when the rest says no part and no action: the simile may be all the note says of it.
+  EXPECT_EQ(read_verbs(tokenize("deeper, like he is sorry"), nullptr), tokenize("deeper, like he is sorry"));
+  EXPECT_EQ(read_verbs(tokenize("raise the arm, like he knows it"), nullptr), tokenize("raise the arm"));
+  EXPECT_EQ(read_verbs(tokenize("more height, like a lot more"), nullptr), tokenize("more height, like a lot more"));
+  EXPECT_EQ(read_verbs(tokenize("he looks up"), nullptr), tokenize("look up"));
+  EXPECT_EQ(read_verbs(tokenize("point up"), nullptr), tokenize("move the hand up"));
+  EXPECT_EQ(read_verbs(tokenize("at the lowest point, look down"), nullptr),
+            tokenize("at the lowest point, look down"));
+  EXPECT_EQ(read_verbs(tokenize("point the toes"), nullptr), tokenize("point the toe"));
+  EXPECT_EQ(read_relations(tokenize("right hand at the ear"), nullptr), tokenize("right hand to the ear"));
+  EXPECT_EQ(read_relations(tokenize("cup both hands round his mouth"), nullptr), tokenize("cup hands to his mouth"));
+  EXPECT_EQ(read_relations(tokenize("bend the leg at the knee"), nullptr), tokenize("bend the leg at the knee"));
+  EXPECT_EQ(read_relations(tokenize("look at his hands"), nullptr), tokenize("look at his hands"));
+  EXPECT_EQ(read_relations(tokenize("kick at knee height"), nullptr), tokenize("kick at knee height"));
+  EXPECT_EQ(read_relations(tokenize("keep both feet on the ground"), nullptr),
+            tokenize("keep both feet on the ground"));
+  EXPECT_EQ(read_relations(tokenize("wave it above the head"), nullptr), tokenize("wave the hand above the head"));
+  EXPECT_EQ(read_relations(tokenize("the left hand over the right one"), nullptr),
+            tokenize("the left hand over the right hand"));
+  EXPECT_EQ(read_relations(tokenize("a hand in his left hand, drop that shoulder"), nullptr),
+            tokenize("his left hand, drop the left shoulder"));
+  if (llm::nlp::wordnet_ready())  // WordNet: a hip_pocket is a kind of pocket
+    EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
+}
+
+// The same families end to end, each phrasing written before the readings: the reading's program.
+TEST(NotesReader, VerbsAndRelationsEndToEnd) {
+  const test::Clip call = test::load_clip("call", "bandai-eval/dataset-1_call_normal_001.bvh", 0, 0);
+  for (const char* note :
+       {"right hand at the ear", "put both hands around the mouth", "hold the right hand by the ear"}) {
+    const auto ops = ops_of(call, note, "a person calls out to someone");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kRelativeTranslate) << note;
+    EXPECT_EQ(ops[0].target, "head") << note;
+  }
+  const test::Clip kick = test::load_clip("kick_r", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const auto toes = ops_of(kick, "point the toes at the top of the kick", "a person kicks with the right leg");
+  ASSERT_EQ(toes.size(), 1u);
+  EXPECT_EQ(toes[0].joint, "right_foot");
+  EXPECT_EQ(toes[0].direction, "extend");
+  EXPECT_EQ(toes[0].time.moment, "highest");
+  const auto standing = ops_of(kick, "the leg that is not kicking, bend it", "a person kicks with the right leg");
+  ASSERT_EQ(standing.size(), 1u);
+  EXPECT_EQ(standing[0].joint, "left_knee");
+  const test::Clip wave = test::load_clip("wave_l", "bandai-eval/dataset-2_wave-left-hand_elderly_001.bvh", 0, 0);
+  for (const char* note :
+       {"the arm that's not waving, rest it on her hip", "the hand that isn't waving goes on the hip"}) {
+    const auto ops = ops_of(wave, note, "an elderly woman waves");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hand") << note;
+    EXPECT_EQ(ops[0].target, "right_hip") << note;
+  }
+  const auto above = ops_of(wave, "wave it above the head", "an elderly woman waves");
+  ASSERT_EQ(above.size(), 1u);
+  EXPECT_EQ(above[0].direction, "above");
+  EXPECT_EQ(above[0].target, "head");
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
+  for (const char* note : {"squat instead of bending over", "crouch down rather than bending over"}) {
+    const auto ops = ops_of(scoop, note, "a man bends over and scoops something up");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+  }
+  const test::Clip guide = test::load_clip("guide", "bandai-eval/dataset-1_guide_normal_001.bvh", 0, 0);
+  const auto point = ops_of(guide, "point higher", "a person shows the way with the right hand");
+  ASSERT_EQ(point.size(), 1u);
+  EXPECT_EQ(point[0].joint, "right_hand");
+  EXPECT_EQ(point[0].direction, "up");
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_11.bvh", 0, 0);
+  for (const char* note : {"he looks up at the end", "at the end he looks to the ceiling", "look to the sky"}) {
+    const auto ops = ops_of(walk, note, "a man walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "head") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip fight = test::load_clip("fight", "cmu-daz/martial/05.bvh", 0, 0);
+  const auto duck =
+      ops_of(fight, "duck at the start, like a punch goes over his head", "a fighter throws kicks and punches");
+  ASSERT_EQ(duck.size(), 1u);
+  EXPECT_EQ(duck[0].joint, "waist");
+  EXPECT_EQ(duck[0].direction, "down");
 }
 
 // Times and sides from the motion and the history (docs/NATURAL_LANGUAGE.md, "Phases of the
