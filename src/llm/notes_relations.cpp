@@ -36,12 +36,14 @@ std::pair<size_t, size_t> clause_of(const Words& x, size_t i) {
 // hyponyms of its first sense ("pocket" -> "hip_pocket": at the hip); "" when none is.
 std::string worn_at(const std::string& thing) {
   if (thing.size() < 4 || !nlp::wordnet_ready()) return "";
-  for (const nlp::Synset& s : nlp::synsets(thing, nlp::Pos::kNoun, 1)) {
+  const std::vector<std::string> base = nlp::base_forms(thing, nlp::Pos::kNoun);  // "pockets" -> "pocket"
+  if (base.empty()) return "";
+  for (const nlp::Synset& s : nlp::synsets(base[0], nlp::Pos::kNoun, 1)) {
     for (const auto& p : s.pointers) {
       if (p.symbol != "~") continue;
       for (const std::string& l : nlp::synset_at(p.pos, p.offset).words) {
         const size_t u = l.find('_');
-        if (u == std::string::npos || l.substr(u + 1) != thing) continue;
+        if (u == std::string::npos || l.substr(u + 1) != base[0]) continue;
         if (body_part(l.substr(0, u))) return l.substr(0, u);
       }
     }
@@ -88,7 +90,7 @@ bool place_preposition(Words* w, size_t i, std::vector<std::string>* said) {
   const std::string part = worn.empty() ? x[t] : worn;
   if (said)
     said->push_back("read \"" + x[i] + " the " + x[t] + "\" as \"to the " + part + "\"" +
-                    (worn.empty() ? "" : " (WordNet: a " + worn + "_" + x[t] + " is a kind of " + x[t] + ")"));
+                    (worn.empty() ? "" : " (WordNet: a kind of it is named after the " + worn + ")"));
   x[i] = "to";
   x[t] = part;
   return true;
@@ -187,6 +189,44 @@ bool action_pronoun(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// Whether a verb is a kind of touching in WordNet: "touch" among its first two senses or their
+// hypernyms, two steps up ("hug" -> "squeeze" -> "press" -> "touch", "pat", "stroke").
+bool touching_verb(const std::string& x) {
+  const std::vector<std::string> base = nlp::base_forms(x, nlp::Pos::kVerb);
+  if (base.empty()) return false;
+  std::vector<nlp::Synset> level = nlp::synsets(base[0], nlp::Pos::kVerb, 2);
+  for (int depth = 0; depth <= 3 && !level.empty(); ++depth) {
+    std::vector<nlp::Synset> next;
+    for (const nlp::Synset& s : level) {
+      for (const std::string& l : s.words)
+        if (l == "touch") return true;
+      for (const auto& p : s.pointers)
+        if (p.symbol == "@" && next.size() < 16) next.push_back(nlp::synset_at(p.pos, p.offset));
+    }
+    level = std::move(next);
+  }
+  return false;
+}
+
+// "hug the chest with both arms", "stroke the head with the right hand": a verb that is a kind of
+// touching, with the part it touches and the hand that does it, is "touch" for the grammar.
+bool touch_with(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i].size() < 3 || !find_parts({x[i]}).empty() || is_one_of(x[i], {"touch", "with", "the"})) return false;
+  size_t k = i + 1;
+  if (k < x.size() && determiner(x[k])) ++k;
+  if (k + 1 >= x.size() || !body_part(x[k]) || x[k + 1] != "with") return false;
+  bool hand = false;
+  for (size_t j = k + 2; j < x.size() && j < k + 6; ++j) {
+    const std::vector<PartRef> p = find_parts({x[j]});
+    hand = hand || (!p.empty() && p[0].part == Part::kHand);
+  }
+  if (!hand || !touching_verb(x[i])) return false;
+  if (said) said->push_back("read \"" + x[i] + "\" as \"touch\" (WordNet: a kind of touching)");
+  x[i] = "touch";
+  return true;
+}
+
 }  // namespace
 
 Words read_relations(const Words& words, std::vector<std::string>* said) {
@@ -197,6 +237,7 @@ Words read_relations(const Words& words, std::vector<std::string>* said) {
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) relation_object(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) that_side(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) touch_with(&x, i, said);
   return x;
 }
 

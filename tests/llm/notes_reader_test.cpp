@@ -382,7 +382,15 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   EXPECT_EQ(read_relations(tokenize("a hand in his left hand, drop that shoulder"), nullptr),
             tokenize("his left hand, drop the left shoulder"));
   if (llm::nlp::wordnet_ready())  // WordNet: a hip_pocket is a kind of pocket
+  {
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
+    EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
+    // A verb that is a kind of touching in WordNet, with the part and the hand: "touch".
+    EXPECT_EQ(read_relations(tokenize("hug the chest with both arms"), nullptr),
+              tokenize("touch the chest with both arms"));
+    EXPECT_EQ(read_relations(tokenize("lift the chest with both arms"), nullptr),
+              tokenize("lift the chest with both arms"));
+  }
 }
 
 // The same families end to end, each phrasing written before the readings: the reading's program.
