@@ -227,6 +227,30 @@ bool touch_with(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "bring the fists back to the chest after each strike": a place is held over one interval, but
+// "each" asks for every occurrence, which only a movement can take (docs/MEO_LANGUAGE.md, "Repeated
+// moments"); with a direction said, the note asks that movement ("back"), so the place is left out.
+bool every_time_direction(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!is_one_of(x[i], {"to", "towards", "toward"}) || i == 0) return false;
+  const size_t t = target_after(x, i);
+  if (t == 0) return false;
+  bool every = false, direction = false, moves = false;
+  for (size_t k = 0; k + 1 < x.size(); ++k)
+    every = every || (is_one_of(x[k], {"each", "every"}) && action_of(x[k + 1]) != Action::kNone);
+  const auto [a, b] = clause_of(x, i);
+  for (size_t k = a; k < i; ++k) {
+    direction = direction || is_one_of(x[k], {"back", "backward", "backwards", "up", "down", "forward", "out", "in"});
+    moves = moves || mover(x[k]);
+  }
+  if (!every || !direction || !moves) return false;
+  if (said)
+    said->push_back("left out \"" + x[i] + " the " + x[t] +
+                    "\": a place cannot be held at every occurrence, the direction can");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(t + 1));
+  return true;
+}
+
 }  // namespace
 
 Words read_relations(const Words& words, std::vector<std::string>* said) {
@@ -238,6 +262,7 @@ Words read_relations(const Words& words, std::vector<std::string>* said) {
   for (size_t i = 0; i < x.size(); ++i) relation_object(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) that_side(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) touch_with(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) every_time_direction(&x, i, said);
   return x;
 }
 

@@ -101,11 +101,20 @@ bool replaced_movement(Words* w, size_t i, std::vector<std::string>* said) {
   const bool rather = x[i] == "rather" && i + 1 < x.size() && x[i + 1] == "than";
   if (!(instead || rather) || i + 2 >= x.size()) return false;
   const std::string& v = x[i + 2];
-  if (v.size() < 5 || v.compare(v.size() - 3, 3, "ing") != 0 || verb_base(v).empty()) return false;
+  // Or a part, when another part was said before: "bend the knees instead of only the back".
+  size_t p = i + 2;
+  while (p < x.size() && (is_one_of(x[p], {"only", "just"}) || determiner(x[p]))) ++p;
+  bool part_before = false;
+  for (size_t k = 0; k < i; ++k) part_before = part_before || !find_parts({x[k]}).empty();
+  const bool part = p < x.size() && (!find_parts({x[p]}).empty() || x[p] == "back") && part_before;  // "the back"
+  const bool ing = v.size() >= 5 && v.compare(v.size() - 3, 3, "ing") == 0 && !verb_base(v).empty();
+  if (!ing && !part) return false;
   size_t e = i + 2;
   while (e < x.size() && x[e] != ",") ++e;
   if (e < x.size() && i == 0) ++e;  // "instead of bending, squat": the comma goes too
-  if (said) said->push_back("left out \"" + x[i] + " " + x[i + 1] + " " + v + "\" (what the change replaces)");
+  std::string c;
+  for (size_t k = i; k < e && x[k] != ","; ++k) c += (c.empty() ? "" : " ") + x[k];
+  if (said) said->push_back("left out \"" + c + "\" (what the change replaces)");
   x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(e));
   return true;
 }

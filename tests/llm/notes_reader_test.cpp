@@ -357,8 +357,9 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   EXPECT_EQ(read_verbs(tokenize("the non kicking knee"), nullptr), tokenize("the other knee"));
   EXPECT_EQ(read_verbs(tokenize("the arm that is bent"), nullptr), tokenize("the arm that is bent"));  // a state
   EXPECT_EQ(read_verbs(tokenize("squat instead of bending over"), nullptr), tokenize("squat"));
-  EXPECT_EQ(read_verbs(tokenize("use the knees instead of the back"), nullptr),
-            tokenize("use the knees instead of the back"));  // a part, not a movement: the grammar's
+  // A part after "instead of" is replaced too, when another part was said before it.
+  EXPECT_EQ(read_verbs(tokenize("bend the knees instead of only the back"), nullptr), tokenize("bend the knees"));
+  EXPECT_EQ(read_verbs(tokenize("instead of the knees"), nullptr), tokenize("instead of the knees"));
   EXPECT_EQ(read_verbs(tokenize("duck, like a punch goes over his head"), nullptr), tokenize("duck"));
   // Not when the rest says no part and no action: the simile may be all the note says of it.
   EXPECT_EQ(read_verbs(tokenize("deeper, like he is sorry"), nullptr), tokenize("deeper, like he is sorry"));
@@ -385,6 +386,11 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   {
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
     EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
+    // A place cannot be held at every occurrence; the direction said can.
+    EXPECT_EQ(read_relations(tokenize("bring the fists back to the chest after each strike"), nullptr),
+              tokenize("bring the fists back after each strike"));
+    EXPECT_EQ(read_relations(tokenize("bring the fists back to the chest after the strike"), nullptr),
+              tokenize("bring the fists back to the chest after the strike"));
     // A verb that is a kind of touching in WordNet, with the part and the hand: "touch".
     EXPECT_EQ(read_relations(tokenize("hug the chest with both arms"), nullptr),
               tokenize("touch the chest with both arms"));
