@@ -132,6 +132,23 @@ bool held_in_hand(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "she carries a cup of hot tea: the right hand stays in front": a thing held, read as "a hand",
+// is in the one hand the note names with a side.
+bool held_side(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "hand" || i == 0 || x[i - 1] != "a") return false;
+  std::string side;
+  for (size_t k = 0; k + 1 < x.size(); ++k) {
+    if (!is_one_of(x[k], {"left", "right"}) || !is_one_of(x[k + 1], {"hand", "arm", "fist"})) continue;
+    if (!side.empty() && side != x[k]) return false;  // both sides named: no one hand holds it
+    side = x[k];
+  }
+  if (side.empty()) return false;
+  if (said) said->push_back("read the thing held as the " + side + " hand (the hand the note names)");
+  x.insert(x.begin() + static_cast<long>(i), side);
+  return true;
+}
+
 // The first hand or foot word of the clause before word i; "" when none.
 std::string clause_mover(const Words& x, size_t i) {
   const auto [a, b] = clause_of(x, i);
@@ -256,6 +273,7 @@ bool every_time_direction(Words* w, size_t i, std::vector<std::string>* said) {
 Words read_relations(const Words& words, std::vector<std::string>* said) {
   Words x = words;
   for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);

@@ -386,6 +386,11 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   {
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
     EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
+    // A thing held ("a cup", read as "a hand") is in the one hand the note names with a side.
+    EXPECT_EQ(read_relations(tokenize("she carries a hand of tea, the right hand in front of the chest"), nullptr),
+              tokenize("she carries a right hand of tea, the right hand in front of the chest"));
+    EXPECT_EQ(read_relations(tokenize("a hand of tea, the right hand up, the left hand down"), nullptr),
+              tokenize("a hand of tea, the right hand up, the left hand down"));
     // A place cannot be held at every occurrence; the direction said can.
     EXPECT_EQ(read_relations(tokenize("bring the fists back to the chest after each strike"), nullptr),
               tokenize("bring the fists back after each strike"));
