@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 
 namespace meo::llm::detail {
@@ -208,6 +209,22 @@ bool gaze(Words* w, size_t i, std::vector<std::string>* said) {
   return false;
 }
 
+// "tilt the head forward", "lean the head back", "tip the chin forward": a lean of the head is its
+// rotation (WordNet: the verb's concept is "lean"), forward down and back up, which the grammar reads
+// as "tilt the head down" / "tilt the head back"; the head itself does not move like a hand.
+bool head_tilt(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i + 3 >= x.size() || !is_one_of(x[i + 2], {"head", "chin", "neck"}) || !determiner(x[i + 1])) return false;
+  const bool lean = is_one_of(x[i], {"lean", "tilt", "tip"}) || nlp::meaning_of(x[i]).reads == "lean";
+  if (!lean || !is_one_of(x[i + 3], {"forward", "forwards", "back", "backward", "backwards"})) return false;
+  const bool forward = x[i + 3].rfind("forward", 0) == 0;
+  if (said) said->push_back("read \"" + x[i] + " the " + x[i + 2] + " " + x[i + 3] + "\" as the head's tilt");
+  x[i] = "tilt";
+  x[i + 2] = "head";
+  x[i + 3] = forward ? "down" : "back";
+  return true;
+}
+
 }  // namespace
 
 Words read_verbs(const Words& words, std::vector<std::string>* said) {
@@ -220,6 +237,7 @@ Words read_verbs(const Words& words, std::vector<std::string>* said) {
   }
   for (size_t i = 0; i < x.size(); ++i) {
     gaze(&x, i, said);
+    head_tilt(&x, i, said);
     if (limb_by_clause(&x, i, said) || non_acting(&x, i, said)) continue;
     if (replaced_movement(&x, i, said)) {
       --i;
