@@ -3,6 +3,8 @@
 // grammar reads as its relation words ("to the ear": contact with the head).
 #include "notes_relations.hpp"
 
+#include <algorithm>
+
 #include "nlp/nlp.hpp"
 #include "rule_words.hpp"
 
@@ -149,6 +151,41 @@ bool held_side(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// Whether a noun's first sense is a made thing (WordNet: "artifact" among its hypernyms).
+bool made_thing(const std::string& x) {
+  if (x.size() < 4 || !find_parts({x}).empty() || !nlp::wordnet_ready()) return false;
+  const std::vector<std::string> base = nlp::base_forms(x, nlp::Pos::kNoun);
+  if (base.empty()) return false;
+  std::vector<nlp::Synset> s = nlp::synsets(base[0], nlp::Pos::kNoun, 1);
+  for (int depth = 0; depth < 12 && !s.empty(); ++depth) {
+    for (const std::string& l : s[0].words)
+      if (l == "artifact") return true;
+    const auto up = std::find_if(s[0].pointers.begin(), s[0].pointers.end(),
+                                 [](const nlp::Synset::Pointer& p) { return p.symbol == "@"; });
+    if (up == s[0].pointers.end()) return false;
+    s = {nlp::synset_at(up->pos, up->offset)};
+  }
+  return false;
+}
+
+// "bring the phone to the ear", "hold the umbrella over the head": a made thing placed at a body
+// part, in a clause that names no hand, is in the hand that carries it there.
+bool placed_thing(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i == 0 || !determiner(x[i - 1]) || i + 1 >= x.size()) return false;
+  size_t at = i + 1;
+  if (x[at] == "up" || x[at] == "closer" || x[at] == "higher") ++at;
+  if (at + 2 < x.size() && x[at] == "in" && x[at + 1] == "front" && x[at + 2] == "of") at += 2;
+  if (at >= x.size() || !(relation_word(x[at]) || x[at] == "of") || target_after(x, at) == 0) return false;
+  const auto [a, b] = clause_of(x, i);
+  for (size_t k = a; k < b; ++k)
+    if (mover(x[k])) return false;  // the note names the hand (or foot) itself
+  if (!made_thing(x[i])) return false;
+  if (said) said->push_back("read \"" + x[i - 1] + " " + x[i] + "\" as the hand that holds it (WordNet: a made thing)");
+  x[i] = "hand";
+  return true;
+}
+
 // The first hand or foot word of the clause before word i; "" when none.
 std::string clause_mover(const Words& x, size_t i) {
   const auto [a, b] = clause_of(x, i);
@@ -274,6 +311,7 @@ Words read_relations(const Words& words, std::vector<std::string>* said) {
   Words x = words;
   for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) placed_thing(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);

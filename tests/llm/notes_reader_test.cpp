@@ -389,6 +389,12 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   {
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
     EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
+    // A made thing (WordNet: an artifact) placed at a body part is in the hand; not when a hand is said.
+    EXPECT_EQ(read_relations(tokenize("bring the phone to the ear"), nullptr), tokenize("bring the hand to the ear"));
+    EXPECT_EQ(read_relations(tokenize("hold the umbrella over the head"), nullptr),
+              tokenize("hold the hand over the head"));
+    EXPECT_EQ(read_relations(tokenize("bring the phone to the ear with the left hand"), nullptr),
+              tokenize("bring the phone to the ear with the left hand"));
     // A thing held ("a cup", read as "a hand") is in the one hand the note names with a side.
     EXPECT_EQ(read_relations(tokenize("she carries a hand of tea, the right hand in front of the chest"), nullptr),
               tokenize("she carries a right hand of tea, the right hand in front of the chest"));
