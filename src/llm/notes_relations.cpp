@@ -275,7 +275,9 @@ bool touch_with(Words* w, size_t i, std::vector<std::string>* said) {
     const std::vector<PartRef> p = find_parts({x[j]});
     hand = hand || (!p.empty() && p[0].part == Part::kHand);
   }
-  if (!hand || !touching_verb(x[i])) return false;
+  // A verb the grammar reads ("cover the face with the hands" is a guard) keeps its own reading.
+  const std::vector<std::string>& g = grammar_words();
+  if (!hand || std::find(g.begin(), g.end(), x[i]) != g.end() || !touching_verb(x[i])) return false;
   if (said) said->push_back("read \"" + x[i] + "\" as \"touch\" (WordNet: a kind of touching)");
   x[i] = "touch";
   return true;
