@@ -346,6 +346,7 @@ TEST(NotesReader, ReviewedReadings) {
 // that points; a limb placed at a body part with any preposition, "both" before a placed part, "it"
 // after an action, "the right one" after a relation, a thing held in a named hand, "that" part.
 TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
+  ASSERT_TRUE(llm::nlp::wordnet_ready()) << "WordNet 3.0 (package wordnet-base) is needed for this test";
   using llm::detail::read_relations;
   using llm::detail::read_verbs;
   using llm::detail::tokenize;
@@ -385,8 +386,7 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
             tokenize("the left hand over the right hand"));
   EXPECT_EQ(read_relations(tokenize("a hand in his left hand, drop that shoulder"), nullptr),
             tokenize("his left hand, drop the left shoulder"));
-  if (llm::nlp::wordnet_ready())  // WordNet: a hip_pocket is a kind of pocket
-  {
+  {  // WordNet: a hip_pocket is a kind of pocket
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
     EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
     // A made thing (WordNet: an artifact) placed at a body part is in the hand; not when a hand is said.
@@ -415,6 +415,7 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
 
 // The same families end to end, each phrasing written before the readings: the reading's program.
 TEST(NotesReader, VerbsAndRelationsEndToEnd) {
+  ASSERT_TRUE(llm::nlp::wordnet_ready()) << "WordNet 3.0 (package wordnet-base) is needed for this test";
   const test::Clip call = test::load_clip("call", "bandai-eval/dataset-1_call_normal_001.bvh", 0, 0);
   for (const char* note :
        {"right hand at the ear", "put both hands around the mouth", "hold the right hand by the ear"}) {
