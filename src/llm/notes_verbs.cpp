@@ -44,12 +44,16 @@ std::string verb_base(const std::string& x) {
   return b.empty() ? "" : b[0];
 }
 
-// "the arm that's not waving", "the leg that isn't kicking", "the hand that waves": a limb said by
-// what it does (or does not do) is the acting limb (or the other one), which the grammar reads as
-// "the waving arm" / "the other arm" and resolves from the context and the motion.
+// "the arm that's not waving", "the leg that isn't kicking", "the hand that waves", "the leg he
+// stands on", "the hand he is not waving with": a limb said by what it does (or does not do) is the
+// acting limb (or the other one), which the grammar reads as "the waving arm" / "the standing leg" /
+// "the other arm" and resolves from the context and the motion.
 bool limb_by_clause(Words* w, size_t i, std::vector<std::string>* said) {
   Words& x = *w;
-  if (i + 2 >= x.size() || !limb(x[i]) || !is_one_of(x[i + 1], {"that", "thats", "which", "who", "whos"})) return false;
+  if (i + 2 >= x.size() || !limb(x[i])) return false;
+  const bool relative = is_one_of(x[i + 1], {"that", "thats", "which", "who", "whos"});
+  const bool subject = is_one_of(x[i + 1], {"he", "she", "they", "you", "hes", "shes"});
+  if (!relative && !subject) return false;
   size_t k = i + 2;
   bool negated = false;
   for (; k < x.size(); ++k) {
@@ -69,11 +73,13 @@ bool limb_by_clause(Words* w, size_t i, std::vector<std::string>* said) {
   if (!doing) return false;
   std::string side = "other";
   if (!negated) {
-    // The verb's -ing form when the grammar reads it as the acting limb ("kicking"), else "moving".
+    // The verb's -ing form when the grammar reads it as a side ("kicking", "standing"), else "moving".
     const std::string ing = ing_form(base);
     const std::vector<PartRef> p = find_parts({"the", ing, x[i]});
-    side = !p.empty() && p[0].side == Side::kActing ? ing : "moving";
+    side = !p.empty() && (p[0].side == Side::kActing || p[0].side == Side::kOther) ? ing : "moving";
   }
+  // "the leg he stands on", "the arm he waves with": the preposition ends the clause.
+  if (subject && k + 1 < x.size() && is_one_of(x[k + 1], {"with", "on", "by"})) ++k;
   if (said)
     said->push_back("read \"the " + x[i] + " " + x[i + 1] + " ... " + x[k] + "\" as \"the " + side + " " + x[i] + "\"");
   const std::string part = x[i];
@@ -202,7 +208,7 @@ bool gaze(Words* w, size_t i, std::vector<std::string>* said) {
     x.erase(x.begin() + static_cast<long>(i));
     x[i] = "look";
   }
-  if (x[i] == "look" && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {
+  if (is_one_of(x[i], {"look", "eyes"}) && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {
     x[i + 1] = "at";
     return true;
   }

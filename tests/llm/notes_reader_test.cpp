@@ -356,6 +356,8 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   EXPECT_EQ(said.size(), 1u);
   EXPECT_EQ(read_verbs(tokenize("the leg that kicks higher"), nullptr), tokenize("the kicking leg higher"));
   EXPECT_EQ(read_verbs(tokenize("the non kicking knee"), nullptr), tokenize("the other knee"));
+  EXPECT_EQ(read_verbs(tokenize("the leg he stands on"), nullptr), tokenize("the standing leg"));
+  EXPECT_EQ(read_verbs(tokenize("the hand he is not waving with"), nullptr), tokenize("the other hand"));
   EXPECT_EQ(read_verbs(tokenize("the arm that is bent"), nullptr), tokenize("the arm that is bent"));  // a state
   EXPECT_EQ(read_verbs(tokenize("squat instead of bending over"), nullptr), tokenize("squat"));
   // A part after "instead of" is replaced too, when another part was said before it.
