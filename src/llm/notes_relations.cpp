@@ -120,16 +120,23 @@ bool both_placed(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
-// "a hand in his left hand" (a held thing read as the hand that holds it, "a bag in his left hand"):
-// the note says which hand holds it, so it is that hand.
+// "a heavy bag in his left hand", "a coffee in his right hand" (a held thing, or the hand the props
+// stage read it as): the note says which hand holds it, so it is that hand.
 bool held_in_hand(Words* w, size_t i, std::vector<std::string>* said) {
   Words& x = *w;
-  if (x[i] != "hand" || i + 4 >= x.size() || x[i + 1] != "in" || !determiner(x[i + 2]) ||
-      !is_one_of(x[i + 3], {"left", "right"}) || !is_one_of(x[i + 4], {"hand", "arm", "fist"}))
+  if (i + 4 >= x.size() || x[i + 1] != "in" || !determiner(x[i + 2]) || !is_one_of(x[i + 3], {"left", "right"}) ||
+      !is_one_of(x[i + 4], {"hand", "arm", "fist"}))
     return false;
-  if (said) said->push_back("read the thing held \"in " + x[i + 2] + " " + x[i + 3] + " hand\" as that hand");
-  size_t from = i;
-  if (from > 0 && (determiner(x[from - 1]) || x[from - 1] == "a")) --from;
+  const bool thing = x[i] == "hand" || (find_parts({x[i]}).empty() && !nlp::base_forms(x[i], nlp::Pos::kNoun).empty());
+  if (!thing) return false;
+  size_t from = i;  // back over its adjectives to its determiner: "a heavy bag"
+  for (size_t k = i; k > 0 && i - k < 3; --k)
+    if (determiner(x[k - 1])) {
+      from = k - 1;
+      break;
+    }
+  if (said)
+    said->push_back("read \"" + x[i] + " in " + x[i + 2] + " " + x[i + 3] + " hand\" as that hand (it holds it)");
   x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i + 2));
   return true;
 }

@@ -388,6 +388,8 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
             tokenize("the left hand over the right hand"));
   EXPECT_EQ(read_relations(tokenize("a hand in his left hand, drop that shoulder"), nullptr),
             tokenize("his left hand, drop the left shoulder"));
+  EXPECT_EQ(read_relations(tokenize("he has a hot coffee in his right hand"), nullptr),
+            tokenize("he has his right hand"));
   {  // WordNet: a hip_pocket is a kind of pocket
     EXPECT_EQ(read_relations(tokenize("the hand goes in the pocket"), nullptr), tokenize("the hand goes to the hip"));
     EXPECT_EQ(read_relations(tokenize("hands in the pockets"), nullptr), tokenize("hands to the hip"));
