@@ -64,6 +64,37 @@ size_t target_after(const Words& x, size_t i) {
   return k;
 }
 
+// "at the side of the head", "on top of the head", "at the back of the head", "hands at the back":
+// a region of a part is a place beside, over or behind it; "the back" with a determiner is the body's
+// back, behind the waist (without one, "back" is a direction).
+bool region_of(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (!is_one_of(x[i], {"at", "on", "to", "by", "against", "onto"}) || i + 2 >= x.size()) return false;
+  const auto [a, b] = clause_of(x, i);
+  bool moves = false;
+  for (size_t k = a; k < i; ++k) moves = moves || mover(x[k]);
+  if (!moves) return false;
+  size_t k = i + 1;
+  if (determiner(x[k])) ++k;
+  if (k >= x.size() || !is_one_of(x[k], {"side", "top", "back"})) return false;
+  const bool of = k + 1 < x.size() && x[k + 1] == "of";
+  const size_t t = of ? target_after(x, k + 1) : 0;
+  if (of && t == 0) return false;
+  if (!of && (x[k] != "back" || k == i + 1)) return false;  // "the back" needs its determiner
+  const std::string target = of ? x[t] : "waist";
+  const bool on = is_one_of(x[i], {"on", "against", "onto"});  // "on the side of the head": touching it
+  const Words place = x[k] == "side" && !on ? Words{"next", "to"} : x[k] == "back" ? Words{"behind"} : Words{"on"};
+  if (said)
+    said->push_back("read \"" + x[i] + " the " + x[k] + (of ? " of the " + x[t] : "") + "\" as \"" + place[0] +
+                    (place.size() > 1 ? " to" : "") + " the " + target + "\"");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(of ? t + 1 : k + 1));
+  Words in = place;
+  in.push_back("the");
+  in.push_back(target);
+  x.insert(x.begin() + static_cast<long>(i), in.begin(), in.end());
+  return true;
+}
+
 // "right hand at the ear", "cup the hands round his mouth", "the fist in the belly": a limb placed
 // at a body part, said with a preposition the grammar does not read as a place, goes to it.
 bool place_preposition(Words* w, size_t i, std::vector<std::string>* said) {
@@ -322,6 +353,7 @@ Words read_relations(const Words& words, std::vector<std::string>* said) {
   for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) placed_thing(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) region_of(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) relation_object(&x, i, said);

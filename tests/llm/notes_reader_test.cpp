@@ -384,6 +384,13 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   EXPECT_EQ(read_relations(tokenize("keep both feet on the ground"), nullptr),
             tokenize("keep both feet on the ground"));
   EXPECT_EQ(read_relations(tokenize("wave it above the head"), nullptr), tokenize("wave the hand above the head"));
+  // A region of a part, and "the back" (with its determiner) as the body's back.
+  EXPECT_EQ(read_relations(tokenize("the left hand at the side of the head"), nullptr),
+            tokenize("the left hand next to the head"));
+  EXPECT_EQ(read_relations(tokenize("the right hand to the back of the head"), nullptr),
+            tokenize("the right hand behind the head"));
+  EXPECT_EQ(read_relations(tokenize("hands clasped at the back"), nullptr), tokenize("hands clasped behind the waist"));
+  EXPECT_EQ(read_relations(tokenize("bring the hands back"), nullptr), tokenize("bring the hands back"));
   EXPECT_EQ(read_relations(tokenize("the left hand over the right one"), nullptr),
             tokenize("the left hand over the right hand"));
   EXPECT_EQ(read_relations(tokenize("a hand in his left hand, drop that shoulder"), nullptr),
