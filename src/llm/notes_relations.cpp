@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "rule_words.hpp"
 
@@ -189,15 +190,15 @@ bool held_side(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
-// Whether a noun's first sense is a made thing (WordNet: "artifact" among its hypernyms).
-bool made_thing(const std::string& x) {
+// Whether a noun's first sense has `kind` among its hypernyms ("artifact", "body_part").
+bool first_sense_is(const std::string& x, const char* kind) {
   if (x.size() < 4 || !find_parts({x}).empty() || !nlp::wordnet_ready()) return false;
   const std::vector<std::string> base = nlp::base_forms(x, nlp::Pos::kNoun);
   if (base.empty()) return false;
   std::vector<nlp::Synset> s = nlp::synsets(base[0], nlp::Pos::kNoun, 1);
   for (int depth = 0; depth < 12 && !s.empty(); ++depth) {
     for (const std::string& l : s[0].words)
-      if (l == "artifact") return true;
+      if (l == kind) return true;
     const auto up = std::find_if(s[0].pointers.begin(), s[0].pointers.end(),
                                  [](const nlp::Synset::Pointer& p) { return p.symbol == "@"; });
     if (up == s[0].pointers.end()) return false;
@@ -217,8 +218,8 @@ bool placed_thing(Words* w, size_t i, std::vector<std::string>* said) {
   if (at >= x.size() || !(relation_word(x[at]) || x[at] == "of") || target_after(x, at) == 0) return false;
   const auto [a, b] = clause_of(x, i);
   for (size_t k = a; k < b; ++k)
-    if (mover(x[k])) return false;  // the note names the hand (or foot) itself
-  if (!made_thing(x[i])) return false;
+    if (mover(x[k])) return false;                      // the note names the hand (or foot) itself
+  if (!first_sense_is(x[i], "artifact")) return false;  // a made thing
   if (said) said->push_back("read \"" + x[i - 1] + " " + x[i] + "\" as the hand that holds it (WordNet: a made thing)");
   x[i] = "hand";
   return true;
@@ -300,8 +301,8 @@ bool touching_verb(const std::string& x) {
   return false;
 }
 
-// "hug the chest with both arms", "stroke the head with the right hand": a verb that is a kind of
-// touching, with the part it touches and the hand that does it, is "touch" for the grammar.
+// "hug the chest with both arms", "hide the face with the hands": a verb the grammar does not read,
+// with the part it is done to and the hand that does it, puts the hand there: "touch".
 bool touch_with(Words* w, size_t i, std::vector<std::string>* said) {
   Words& x = *w;
   if (x[i].size() < 3 || !find_parts({x[i]}).empty() || is_one_of(x[i], {"touch", "with", "the"})) return false;
@@ -315,8 +316,14 @@ bool touch_with(Words* w, size_t i, std::vector<std::string>* said) {
   }
   // A verb the grammar reads ("cover the face with the hands" is a guard) keeps its own reading.
   const std::vector<std::string>& g = grammar_words();
-  if (!hand || std::find(g.begin(), g.end(), x[i]) != g.end() || !touching_verb(x[i])) return false;
-  if (said) said->push_back("read \"" + x[i] + "\" as \"touch\" (WordNet: a kind of touching)");
+  if (!hand || std::find(g.begin(), g.end(), x[i]) != g.end() || nlp::base_forms(x[i], nlp::Pos::kVerb).empty())
+    return false;
+  // Done to a part with the hand, any verb puts the hand on it ("hide the face with the hands",
+  // "clutch the chest with the right hand"); WordNet says whether it is a kind of touching.
+  const bool touching = touching_verb(x[i]);
+  if (said)
+    said->push_back("read \"" + x[i] + "\" as \"touch\" (" +
+                    (touching ? "WordNet: a kind of touching" : "done to the " + x[k] + " with the hand") + ")");
   x[i] = "touch";
   return true;
 }
@@ -345,10 +352,30 @@ bool every_time_direction(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "shield the eyes with the right hand", "a finger to the lips": a body word the grammar does not
+// list, where a place or a hand's object is named, is the part WordNet makes it part of ("eye" ->
+// the head). Not a hand: what WordNet reads as a hand is mostly a thing held.
+bool body_noun(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i + 2 >= x.size() || !determiner(x[i + 1]) || !find_parts({x[i + 2]}).empty()) return false;
+  const bool place = relation_word(x[i]) || is_one_of(x[i], {"at", "around", "round", "in", "into", "inside"});
+  const bool object = i + 3 < x.size() && x[i + 3] == "with" && !nlp::base_forms(x[i], nlp::Pos::kVerb).empty();
+  if (!place && !object) return false;
+  const std::vector<std::string>& g = grammar_words();  // "the back" is the grammar's own word
+  if (std::binary_search(g.begin(), g.end(), x[i + 2])) return false;
+  if (!first_sense_is(x[i + 2], "body_part")) return false;  // not "the top", "the middle", "the side"
+  const nlp::Meaning m = nlp::meaning_of(x[i + 2], true);
+  if (!is_one_of(m.reads, {"head", "foot", "leg", "chest", "hips", "arm"})) return false;
+  if (said) said->push_back("read \"" + x[i + 2] + "\" as \"" + m.reads + "\" (" + m.why + ")");
+  x[i + 2] = m.reads;
+  return true;
+}
+
 }  // namespace
 
 Words read_relations(const Words& words, std::vector<std::string>* said) {
   Words x = words;
+  for (size_t i = 0; i < x.size(); ++i) body_noun(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) placed_thing(&x, i, said);

@@ -420,7 +420,12 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
     EXPECT_EQ(read_relations(tokenize("hug the chest with both arms"), nullptr),
               tokenize("touch the chest with both arms"));
     EXPECT_EQ(read_relations(tokenize("lift the chest with both arms"), nullptr),
-              tokenize("lift the chest with both arms"));
+              tokenize("lift the chest with both arms"));  // a verb the grammar reads
+    EXPECT_EQ(read_relations(tokenize("hide the face with the hands"), nullptr),
+              tokenize("touch the face with the hands"));  // done to a part with the hands
+    // A body word WordNet makes a body part, at a place: its part; "the top" is no body part.
+    EXPECT_EQ(read_relations(tokenize("a finger to the lips"), nullptr), tokenize("a finger to the head"));
+    EXPECT_EQ(read_relations(tokenize("hands up at the top"), nullptr), tokenize("hands up at the top"));
   }
 }
 
