@@ -198,14 +198,45 @@ bool simile(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// A verb whose first WordNet sense is a kind of looking ("stare", "gaze", "peer", "watch").
+bool looking_verb(const std::string& x) {
+  const std::string base = verb_base(x);
+  if (base.empty() || base == "look") return false;
+  std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kVerb, 1);
+  for (int depth = 0; depth <= 2 && !level.empty(); ++depth) {
+    std::vector<nlp::Synset> next;
+    for (const nlp::Synset& s : level) {
+      for (const std::string& l : s.words)
+        if (l == "look") return true;
+      for (const auto& p : s.pointers)
+        if (p.symbol == "@" && next.size() < 8) next.push_back(nlp::synset_at(p.pos, p.offset));
+    }
+    level = std::move(next);
+  }
+  return false;
+}
+
 // "he looks up", "she looks to the sky": a note that says what the person does with the eyes asks
 // for that gaze ("look up"); "look to the sky" is "look at the sky".
 bool gaze(Words* w, size_t i, std::vector<std::string>* said) {
   Words& x = *w;
-  if (i + 1 < x.size() && is_one_of(x[i], {"he", "she", "they"}) && is_one_of(x[i + 1], {"looks", "look"}) &&
-      i + 2 < x.size() && is_one_of(x[i + 2], {"up", "down", "at", "to", "towards", "upward", "downward"})) {
+  // "staring at his feet", "gazing up at the sky": a kind of looking, with where, is the look; not
+  // under a negation the grammar would not see through ("shouldn't be staring at his feet").
+  const bool negated = std::any_of(x.begin(), x.end(), [](const std::string& y) {
+    return is_one_of(y, {"not", "never", "stop", "no"}) || (y.size() > 3 && y.compare(y.size() - 2, 2, "nt") == 0);
+  });
+  const auto where = [&](size_t k) {
+    return k < x.size() && is_one_of(x[k], {"up", "down", "at", "to", "into", "towards", "upward", "downward"});
+  };
+  const auto looks = [&](size_t k) {
+    return k < x.size() && (is_one_of(x[k], {"looks", "look"}) || (!negated && looking_verb(x[k])));
+  };
+  if (is_one_of(x[i], {"he", "she", "they"}) && looks(i + 1) && where(i + 2)) {
     if (said) said->push_back("read \"" + x[i] + " " + x[i + 1] + "\" as \"look\"");
     x.erase(x.begin() + static_cast<long>(i));
+    x[i] = "look";
+  } else if (x[i] != "look" && looks(i) && where(i + 1)) {
+    if (said) said->push_back("read \"" + x[i] + "\" as \"look\" (WordNet: a kind of looking)");
     x[i] = "look";
   }
   if (is_one_of(x[i], {"look", "eyes"}) && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {

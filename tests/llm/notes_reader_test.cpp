@@ -369,6 +369,9 @@ TEST(NotesReader, VerbsAndRelationsStagesReadWordsAsTheGrammarsOwn) {
   EXPECT_EQ(read_verbs(tokenize("raise the arm, like he knows it"), nullptr), tokenize("raise the arm"));
   EXPECT_EQ(read_verbs(tokenize("more height, like a lot more"), nullptr), tokenize("more height, like a lot more"));
   EXPECT_EQ(read_verbs(tokenize("he looks up"), nullptr), tokenize("look up"));
+  EXPECT_EQ(read_verbs(tokenize("gazing up at the sky"), nullptr), tokenize("look up at the sky"));  // WordNet
+  EXPECT_EQ(read_verbs(tokenize("he stares at the ceiling"), nullptr), tokenize("look at the ceiling"));
+  EXPECT_EQ(read_verbs(tokenize("don't stare at the floor"), nullptr), tokenize("don't stare at the floor"));
   EXPECT_EQ(read_verbs(tokenize("lean the head forward"), nullptr), tokenize("tilt the head down"));
   EXPECT_EQ(read_verbs(tokenize("tip the chin back"), nullptr), tokenize("tilt the head back"));
   EXPECT_EQ(read_verbs(tokenize("move the head back"), nullptr), tokenize("move the head back"));  // no lean
