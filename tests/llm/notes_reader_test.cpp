@@ -326,8 +326,11 @@ TEST(NotesReader, ReviewedReadings) {
     ASSERT_TRUE(s.ok());
     auto t = rules.translate(TranslationRequest{"don't stay down longer", "a man bows", &*s});
     ASSERT_TRUE(t.ok());
-    if (t->kind == Translation::Kind::kProgram)
-      for (const auto& op : t->program.ops) EXPECT_NE(op.speed, "pause") << "don't stay down longer";
+    if (t->kind == Translation::Kind::kProgram) {
+      for (const auto& op : t->program.ops) {
+        EXPECT_NE(op.speed, "pause") << "don't stay down longer";
+      }
+    }
   }
   const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 13.5, 16.5);
   const auto alone = ops_of(kick, "make the kick much higher", "a martial artist kicks");
