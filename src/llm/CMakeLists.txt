@@ -27,6 +27,7 @@ add_library(meo_llm_objects OBJECT
   notes_refusal.cpp
   notes_negation.cpp
   notes_props.cpp
+  notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp
   notes_duration.cpp

@@ -9,6 +9,7 @@
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
 #include "notes_duration.hpp"
+#include "notes_fallback.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
@@ -240,6 +241,7 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
       if (auto foreign = detail::foreign_note(request.instruction)) return *foreign;
       if (auto limb = detail::read_with_motion_limb(request)) return *limb;
       if (auto concept_read = detail::read_with_concepts(request)) return *concept_read;
+      if (auto best = detail::read_best_guess(request)) return *best;  // notes_fallback.hpp
       detail::suggest_phrasing(request.instruction, &*t);
     }
   }

@@ -1,0 +1,174 @@
+// The notes reader's best reading of a refused note (docs/NATURAL_LANGUAGE.md, "The notes reader",
+// the fallback stage). Each reading builds the note the evidence says, reads it with the grammar and
+// names what it assumed; a reading that still refuses is dropped.
+#include "notes_fallback.hpp"
+
+#include <algorithm>
+
+#include "notes_tokens.hpp"
+#include "rule_reader.hpp"
+#include "rule_text.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+constexpr size_t kMaxWords = 24;
+
+std::optional<Translation> read_as(const TranslationRequest& req, const std::string& note, const std::string& why) {
+  TranslationRequest r = req;
+  r.instruction = note;
+  Reader reader(r);
+  auto t = reader.read();
+  if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
+  const std::string said = "read \"" + req.instruction + "\" as \"" + note + "\" (" + why + ")";
+  t->assumptions.insert(t->assumptions.begin(), said);
+  t->message += "; " + said;
+  return *t;
+}
+
+// +1 when the note asks for more, -1 for less, 0 when it says no degree. Degree words are a closed
+// class of English (more, less, too much, not enough), so they are listed, not looked up.
+int degree_sign(const Words& w) {
+  for (size_t i = 0; i < w.size(); ++i) {
+    const std::string& x = w[i];
+    const std::string next = i + 1 < w.size() ? w[i + 1] : "";
+    // "too much", "too big": the motion overdoes it; "too little", "not enough": it falls short.
+    if (x == "too" && is_any(next, {"much", "big", "large", "far", "many"})) return -1;
+    if ((x == "too" && is_any(next, {"little", "small", "tiny", "few"})) || (x == "not" && next == "enough"))
+      return 1;
+    if (is_any(x, {"less", "fewer", "smaller", "reduce", "tone"})) return -1;
+    if (is_any(x, {"more", "bigger", "larger", "extra", "hardly", "barely", "scarcely"})) return 1;
+    // A verb with the prefix over- ("overreaches", "overdoes") says it goes too far; under- too little.
+    if (x.size() >= 8 && x.compare(0, 4, "over") == 0) return -1;
+    if (x.size() >= 9 && x.compare(0, 5, "under") == 0) return 1;
+  }
+  return 0;
+}
+
+// " a bit" / " a lot" for the amount the note says, "" for a normal one.
+std::string amount_words(const Words& w) {
+  // The degree words say which way, not how much ("more hand" is no "a lot").
+  Words said;
+  for (const std::string& x : w)
+    if (!is_any(x, {"more", "less", "hardly", "barely", "scarcely", "fewer"})) said.push_back(x);
+  const std::string a = amount_of(said);
+  return a == "slightly" ? " a bit" : a == "a_lot" ? " a lot" : "";
+}
+
+// Whether a named part is the limb that does the motion's main movement (main_limb()).
+bool of_motion_limb(Part p, const std::string& limb) {
+  if (limb == "hand") return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder;
+  if (limb == "foot") return p == Part::kFoot || p == Part::kKnee || p == Part::kHip;
+  if (limb == "hips") return p == Part::kWaist || p == Part::kHip;
+  if (limb == "bow") return p == Part::kWaist || p == Part::kChest;
+  return false;
+}
+
+// The motion's own movement, more (sign > 0) or less of it, as the grammar says it.
+std::string more_of_move(Move m, int sign, const std::string& part) {
+  switch (m) {
+    case Move::kRaise:
+      return sign > 0 ? "raise the " + part + " higher" : "don't raise the " + part + " so high";
+    case Move::kKick:
+      return sign > 0 ? "kick higher" : "don't kick so high";
+    case Move::kPunch:
+      return sign > 0 ? "punch further" : "move the " + part + " back at the punch";
+    case Move::kReach:
+      return sign > 0 ? "reach further" : "don't reach so far";
+    case Move::kJump:
+      return sign > 0 ? "jump higher" : "don't jump so high";
+    case Move::kSquat:
+      return sign > 0 ? "squat deeper" : "don't squat so deep";
+    case Move::kBow:
+      return sign > 0 ? "bow deeper" : "don't bow so deep";
+    case Move::kNone:
+      break;
+  }
+  return "";
+}
+
+// "more hand", "a bit less arm on the punches, he overreaches": a part of the limb that does the
+// motion with only a degree asks for more or less of that movement at its extreme.
+std::optional<Translation> read_degree_of_move(const TranslationRequest& req, const Words& w,
+                                               const std::vector<PartRef>& parts) {
+  const int sign = degree_sign(w);
+  const Move m = main_move(req.context);
+  const std::string limb = main_limb(req.context);
+  if (sign == 0 || m == Move::kNone || has_direction(w)) return std::nullopt;
+  for (const PartRef& p : parts)
+    if (!of_motion_limb(p.part, limb)) return std::nullopt;
+  const std::string part = parts.front().plural ? "hands" : "hand";
+  const std::string note = more_of_move(m, sign, m == Move::kRaise ? parts.front().word : part) + amount_words(w);
+  return read_as(req, note,
+                 std::string(sign > 0 ? "more" : "less") + " of what the motion does with the " +
+                     parts.front().word + ", at its extreme");
+}
+
+// Which way a note takes a limb with respect to the floor: +1 away ("off", "leave", "clear"), -1
+// towards it ("touch", "reach", "down to"), 0 when it says neither.
+int floor_way(const Words& w) {
+  for (const std::string& x : w) {
+    if (is_any(x, {"off", "leave", "leaves", "leaving", "clear", "clears", "away", "above"})) return 1;
+    if (is_any(x, {"touch", "touches", "touching", "reach", "reaches", "onto", "down"})) return -1;
+  }
+  return 0;
+}
+
+// "he hardly leaves the floor", "the foot needs to be further off the ground": the floor said with a
+// limb (or the person) and a word of leaving or touching it is the limb's height, not a pin.
+std::optional<Translation> read_floor_height(const TranslationRequest& req, const Words& w,
+                                             const std::vector<PartRef>& parts) {
+  const bool floor = std::any_of(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kGround; });
+  int way = floor_way(w);
+  if (!floor || way == 0) return std::nullopt;
+  // "too far off the ground": the limb is too high already.
+  if (degree_sign(w) < 0) way = -way;
+  const auto limb = std::find_if(parts.begin(), parts.end(), [](const PartRef& p) {
+    return p.part != Part::kGround && p.part != Part::kHead;  // a gaze at the floor is another reading
+  });
+  std::string note;
+  if (limb != parts.end()) {
+    note = "move the " + limb->word + (way > 0 ? " up" : " down");
+  } else if (parts.size() == 1 && has_any(w, {"he", "she", "they", "him", "her", "person"})) {
+    // The person leaving the floor is the body going up; on a jump that is the jump's height.
+    note = main_move(req.context) == Move::kJump ? (way > 0 ? "jump higher" : "don't jump so high")
+                                                   : (way > 0 ? "move the body up" : "move the body down");
+  } else {
+    return std::nullopt;
+  }
+  return read_as(req, note + amount_words(w),
+                 std::string("the floor with a word of ") + (way > 0 ? "leaving" : "reaching") +
+                     " it is the height, not a pin");
+}
+
+// "only the arm that waves, make it go more up": a part said first and taken up by a pronoun after a
+// comma (a left-dislocated topic) is what the pronoun names.
+std::optional<Translation> read_topic(const TranslationRequest& req, const Words& w) {
+  const auto comma = std::find(w.begin(), w.end(), ",");
+  if (comma == w.end() || comma == w.begin()) return std::nullopt;
+  const Words topic(w.begin(), comma), rest(comma + 1, w.end());
+  if (find_parts(topic).empty() || is_verb(topic.front()) || has_direction(topic)) return std::nullopt;
+  const auto it = std::find_if(rest.begin(), rest.end(), [](const std::string& x) { return is_any(x, {"it", "them"}); });
+  if (it == rest.end()) return std::nullopt;
+  std::string note;
+  for (auto x = rest.begin(); x != rest.end(); ++x) note += (note.empty() ? "" : " ") + (x == it ? join(topic) : *x);
+  return read_as(req, note, "\"" + *it + "\" is \"" + join(topic) + "\", said before it");
+}
+
+}  // namespace
+
+std::optional<Translation> read_best_guess(const TranslationRequest& req) {
+  const Words w = tokenize(req.instruction);
+  if (w.empty() || w.size() > kMaxWords) return std::nullopt;
+  std::vector<PartRef> parts = find_parts(w);
+  if (parts.empty()) return std::nullopt;  // nothing of the body: the refusal stands
+  if (auto t = read_topic(req, w)) return t;
+  if (auto t = read_floor_height(req, w, parts)) return t;
+  parts.erase(std::remove_if(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kGround; }),
+              parts.end());
+  if (parts.empty()) return std::nullopt;
+  return read_degree_of_move(req, w, parts);
+}
+
+}  // namespace meo::llm::detail
