@@ -56,6 +56,20 @@ std::string amount_words(const Words& w) {
   return a == "slightly" ? " a bit" : a == "a_lot" ? " a lot" : "";
 }
 
+// " on every hop" when the note says something of the action in the plural ("the hops are tiny"): what
+// is said of all of them is said of each; "" otherwise.
+std::string every_action(const Words& w) {
+  for (size_t i = 1; i + 1 < w.size(); ++i) {
+    const std::string& x = w[i];
+    if (x.size() < 4 || x.back() != 's' || action_of(x) == Action::kNone || w[i - 1] != "the" ||
+        !is_any(w[i + 1], {"are", "look", "seem", "feel"}))
+      continue;
+    const std::string one = x.substr(0, x.size() - (x.size() > 4 && x.compare(x.size() - 3, 3, "hes") == 0 ? 2 : 1));
+    return " on every " + one;
+  }
+  return "";
+}
+
 // Whether a named part is the limb that does the motion's main movement (main_limb()).
 bool of_motion_limb(Part p, const std::string& limb) {
   if (limb == "hand") return p == Part::kHand || p == Part::kElbow || p == Part::kShoulder;
@@ -99,7 +113,7 @@ std::optional<Translation> read_degree_of_move(const TranslationRequest& req, co
   for (const PartRef& p : parts)
     if (!of_motion_limb(p.part, limb)) return std::nullopt;
   const std::string part = parts.front().plural ? "hands" : "hand";
-  const std::string note = more_of_move(m, sign, m == Move::kRaise ? parts.front().word : part) + amount_words(w);
+  const std::string note = more_of_move(m, sign, m == Move::kRaise ? parts.front().word : part) + amount_words(w) + every_action(w);
   return read_as(req, note,
                  std::string(sign > 0 ? "more" : "less") + " of what the motion does with the " +
                      parts.front().word + ", at its extreme");
@@ -137,7 +151,7 @@ std::optional<Translation> read_floor_height(const TranslationRequest& req, cons
   } else {
     return std::nullopt;
   }
-  return read_as(req, note + amount_words(w),
+  return read_as(req, note + amount_words(w) + every_action(w),
                  std::string("the floor with a word of ") + (way > 0 ? "leaving" : "reaching") +
                      " it is the height, not a pin");
 }
