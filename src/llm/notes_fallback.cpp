@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_text.hpp"
@@ -37,6 +38,11 @@ int degree_sign(const Words& w) {
     if (x == "too" && is_any(next, {"much", "big", "large", "far", "many"})) return -1;
     if ((x == "too" && is_any(next, {"little", "small", "tiny", "few"})) || (x == "not" && next == "enough"))
       return 1;
+    // "more than it should", "more than needed": more than is right is too much.
+    if (x == "more" && next == "than") {
+      for (size_t k = i + 2; k < w.size() && k < i + 5; ++k)
+        if (is_any(w[k], {"should", "needed", "necessary", "needs", "ought"})) return -1;
+    }
     if (is_any(x, {"less", "fewer", "smaller", "reduce", "tone"})) return -1;
     if (is_any(x, {"more", "bigger", "larger", "extra", "hardly", "barely", "scarcely"})) return 1;
     // A verb with the prefix over- ("overreaches", "overdoes") says it goes too far; under- too little.
@@ -119,6 +125,36 @@ std::optional<Translation> read_degree_of_move(const TranslationRequest& req, co
                      parts.front().word + ", at its extreme");
 }
 
+// The note's time phrase from its first word of time or repetition ("on each step"), or "".
+std::string time_phrase(const Words& w) {
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"})) continue;
+    Words t;
+    for (size_t k = i; k < w.size() && w[k] != ","; ++k) t.push_back(w[k]);
+    return " " + join(t);
+  }
+  return "";
+}
+
+// "the pelvis bounces too much on each step": a verb said of a part with only a degree asks for more
+// or less of that movement there ("less bounce in the pelvis on each step"); its base form is
+// WordNet's.
+std::optional<Translation> read_degree_of_verb(const TranslationRequest& req, const Words& w,
+                                               const std::vector<PartRef>& parts) {
+  const int sign = degree_sign(w);
+  if (sign == 0 || has_direction(w) || parts.size() != 1 || parts.front().index < 0) return std::nullopt;
+  for (size_t i = static_cast<size_t>(parts.front().index) + 1; i < w.size() && w[i] != ","; ++i) {
+    if (w[i].size() < 4 || !find_parts({w[i]}).empty()) continue;
+    const std::vector<std::string> base = nlp::base_forms(w[i], nlp::Pos::kVerb);
+    if (base.empty() || base.front() == w[i]) continue;
+    const std::string note = std::string(sign > 0 ? "more " : "less ") + base.front() + " in the " +
+                             parts.front().word + time_phrase(w);
+    if (auto t = read_as(req, note, std::string(sign > 0 ? "more" : "less") + " of what "" + w[i] + "" says"))
+      return t;
+  }
+  return std::nullopt;
+}
+
 // Which way a note takes a limb with respect to the floor: +1 away ("off", "leave", "clear"), -1
 // towards it ("touch", "reach", "down to"), 0 when it says neither.
 int floor_way(const Words& w) {
@@ -182,7 +218,8 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
   parts.erase(std::remove_if(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kGround; }),
               parts.end());
   if (parts.empty()) return std::nullopt;
-  return read_degree_of_move(req, w, parts);
+  if (auto t = read_degree_of_move(req, w, parts)) return t;
+  return read_degree_of_verb(req, w, parts);
 }
 
 }  // namespace meo::llm::detail
