@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
@@ -155,6 +156,38 @@ std::optional<Translation> read_degree_of_verb(const TranslationRequest& req, co
   return std::nullopt;
 }
 
+// "the arm needs to ascend": a part with a word whose less frequent WordNet sense is a change (ascend:
+// "go up", a sense of rise) is that change; the words the grammar or the other stages read keep theirs.
+std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Words w) {
+  std::vector<std::string> said;
+  std::string fix;  // the change that undoes a state the note describes
+  for (size_t i = 0; i < w.size(); ++i) {
+    std::string& x = w[i];
+    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) || known_word(x) ||
+        action_of(x) != Action::kNone)
+      continue;
+    const nlp::Meaning m = nlp::meaning_in_senses(x, 6);
+    if (!is_one_of(m.reads, {"bend", "straighten", "raise", "lower", "higher"})) continue;
+    said.push_back("\"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
+    // "his head is hanging": a state said of a part is the problem, the fix its opposite (as the
+    // descriptions the reader rewrites: "the kick is a little low" is higher).
+    if (i > 0 && is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "keep"}))
+      fix = is_one_of(m.reads, {"raise", "higher"}) ? "down" : m.reads == "lower" ? "up"
+          : m.reads == "bend" ? "straighten" : "bend";
+    x = m.reads;
+  }
+  if (said.empty()) return std::nullopt;
+  const std::vector<PartRef> parts = find_parts(w);
+  if (!fix.empty() && !parts.empty()) {
+    const std::string part = parts.front().word;
+    const std::string note = fix == "up" || fix == "down" ? "move the " + part + " " + fix : fix + " the " + part;
+    return read_as(req, note + time_phrase(w), said.front() + ", a state to undo");
+  }
+  std::string why;
+  for (const std::string& n : said) why += (why.empty() ? "" : ", ") + n;
+  return read_as(req, join(w), why);
+}
+
 // Which way a note takes a limb with respect to the floor: +1 away ("off", "leave", "clear"), -1
 // towards it ("touch", "reach", "down to"), 0 when it says neither.
 int floor_way(const Words& w) {
@@ -219,7 +252,8 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
               parts.end());
   if (parts.empty()) return std::nullopt;
   if (auto t = read_degree_of_move(req, w, parts)) return t;
-  return read_degree_of_verb(req, w, parts);
+  if (auto t = read_degree_of_verb(req, w, parts)) return t;
+  return read_rarer_senses(req, w);
 }
 
 }  // namespace meo::llm::detail

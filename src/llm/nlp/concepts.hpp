@@ -24,6 +24,10 @@ struct Meaning {
 };
 // `nouns_only`: only the body-part and prop concepts (for common words the grammar skips).
 Meaning meaning_of(const std::string& word, bool nouns_only = false);
+// A verb's, adjective's or adverb's meaning through any of its first `senses` senses, each searched
+// on its own in WordNet's order (for a note no other reading reached: notes_fallback.cpp); empty
+// when none reaches a concept of change.
+Meaning meaning_in_senses(const std::string& word, size_t senses);
 // A noun's meaning through a less frequent sense that the context names: a sense with a lemma that
 // starts one of the `context` words ("blade" in "a person does swordplay" is the sword, a prop held
 // in the hand); empty when no such sense leads to a body part or prop concept.

@@ -164,3 +164,28 @@ Meaning meaning_in_context(const std::string& word, const std::vector<std::strin
 }
 
 }  // namespace meo::llm::nlp
+
+namespace meo::llm::nlp {
+
+Meaning meaning_in_senses(const std::string& word, size_t senses) {
+  Meaning out;
+  if (!wordnet_ready() || word.size() < 3 || word.size() > 24) return out;
+  // Each sense on its own, in WordNet's order: the first sense that reaches a concept says it.
+  for (Pos pos : {Pos::kVerb, Pos::kAdj, Pos::kAdv}) {
+    for (const std::string& base : base_forms(word, pos)) {
+      for (const Synset& s : synsets(base, pos, senses)) {
+        const Hit h = search({s});
+        if (h.concept == SIZE_MAX) continue;
+        const Concept& c = concepts()[h.concept];
+        out.reads = h.opposite ? c.opposite : c.reads;
+        if (out.reads.empty() || c.pos == Pos::kNoun) continue;
+        out.why = "WordNet: a less frequent sense, " + std::string(h.opposite ? "the opposite of \"" : "of \"") +
+                  h.via + "\"";
+        return out;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace meo::llm::nlp
