@@ -129,7 +129,9 @@ std::optional<Translation> read_degree_of_move(const TranslationRequest& req, co
 // The note's time phrase from its first word of time or repetition ("on each step"), or "".
 std::string time_phrase(const Words& w) {
   for (size_t i = 0; i < w.size(); ++i) {
-    if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"})) continue;
+    const bool each = i + 1 < w.size() && is_any(w[i + 1], {"each", "every"});  // "with each step"
+    if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"}) && !(each && w[i] == "with"))
+      continue;
     Words t;
     for (size_t k = i; k < w.size() && w[k] != ","; ++k) t.push_back(w[k]);
     return " " + join(t);

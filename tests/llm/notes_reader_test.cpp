@@ -558,3 +558,79 @@ TEST(NotesReader, PromptNamesTheMotionsPhases) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// The translation the rule translator makes of `note` on a fresh session of `c`.
+Translation reading_of(const test::Clip& c, const std::string& note, const std::string& ctx) {
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  auto t = rules.translate(TranslationRequest{note, ctx, &*s});
+  EXPECT_TRUE(t.ok()) << note;
+  return t.ok() ? *t : Translation{};
+}
+
+// The fallback stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): a note every other reading
+// refused gets a best reading from what it still says, with the assumption in its message; a note
+// that names nothing of the body still refuses, and a note the grammar reads is not touched.
+TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  const test::Clip kick = test::load_clip("kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 0, 0);
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_02.bvh", 0, 0);
+  const test::Clip jump = test::load_clip("jump", "cmu-cc/001_01.bvh", 2.4, 5.0);
+  struct Case {
+    const test::Clip* clip;
+    const char* ctx;
+    const char* note;
+    program::OpKind kind;
+    const char* joint;  // the first op's joint starts with it
+    const char* dir;
+  };
+  const Case cases[] = {
+      // A degree of the motion's limb: more or less of the movement at its extreme.
+      {&raise, "a person raises the right hand", "more hand", program::OpKind::kTranslate, "right_hand", "up"},
+      {&raise, "a person raises the right hand", "bigger on the hand", program::OpKind::kTranslate, "right_hand", "up"},
+      {&kick, "a person kicks", "the foot, way more", program::OpKind::kTranslate, "right_foot", "up"},
+      {&punch, "a person punches", "the fist needs a lot more", program::OpKind::kTranslate, "right_hand", "forward"},
+      {&punch, "a person punches", "a little less arm on the jabs", program::OpKind::kTranslate, "right_hand",
+       "backward"},
+      {&bow, "a man bows", "more from the waist", program::OpKind::kRotate, "waist", "flex"},
+      // The floor with a word of leaving it: the height, not a pin.
+      {&jump, "a person does a forward jump", "he barely leaves the ground", program::OpKind::kTranslate, "waist",
+       "up"},
+      // A topic taken up by a pronoun; a verb with a degree; a rarer WordNet sense; a state undone.
+      {&kick, "a person kicks", "just the leg that kicks, bring it up more", program::OpKind::kTranslate, "right_foot",
+       "up"},
+      {&walk, "a person walks", "the belly bounces too much with each step", program::OpKind::kTranslate, "waist",
+       "down"},
+      {&raise, "a person raises the right hand", "the hand should mount to the sky", program::OpKind::kTranslate,
+       "right_hand", "up"},
+      {&walk, "a person walks", "his head is hanging", program::OpKind::kRotate, "head", "extend"},
+  };
+  for (const Case& c : cases) {
+    const Translation t = reading_of(*c.clip, c.note, c.ctx);
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << c.note << ": " << t.message;
+    ASSERT_FALSE(t.program.ops.empty()) << c.note;
+    const program::Op& op = t.program.ops.front();
+    EXPECT_EQ(op.kind, c.kind) << c.note;
+    EXPECT_EQ(op.joint.rfind(c.joint, 0), 0u) << c.note << ": " << op.joint;
+    EXPECT_EQ(op.direction, c.dir) << c.note;
+    // The assumption is said: the note was read as another one.
+    EXPECT_NE(t.message.find(std::string("read \"") + c.note + "\" as"), std::string::npos) << t.message;
+  }
+  // Nothing of the body: the refusal stands.
+  for (const char* note : {"make the render brighter", "his shirt should be red", "the sky needs more blue",
+                           "louder sound on the hit", "the costume needs more colour"}) {
+    EXPECT_EQ(reading_of(punch, note, "a person punches").kind, Translation::Kind::kNotUnderstood) << note;
+  }
+  // A note the grammar reads is not the fallback's.
+  const Translation plain = reading_of(raise, "raise the hand higher", "a person raises the right hand");
+  EXPECT_EQ(plain.message.find("as \""), std::string::npos) << plain.message;
+}
+
+}  // namespace
+}  // namespace meo
