@@ -193,6 +193,36 @@ std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Word
   return read_as(req, join(w), why);
 }
 
+// "the whole clip is dragging", "drag the feet": a word whose WordNet sense is a speed (drag: a sense
+// of slow down) said of the motion, an action or a part is that speed; said as a state ("is
+// dragging") it is the problem and the fix is the opposite. Only the motion's own words carry it, so
+// a camera or a render that is slow is no speed of the motion.
+std::optional<Translation> read_speed_sense(const TranslationRequest& req, const Words& w) {
+  const bool of_motion = !find_parts(w).empty() || first_action(w) != Action::kNone ||
+                         has_any(w, {"clip", "motion", "animation", "movement", "move", "moves", "he", "she",
+                                     "they", "everything", "it", "whole"});
+  if (!of_motion) return std::nullopt;
+  for (size_t i = 0; i < w.size(); ++i) {
+    const std::string& x = w[i];
+    // The grammar's own words too: the note was refused, so none of them was read as a change.
+    if (x.size() < 3 || !find_parts({x}).empty()) continue;
+    const nlp::Meaning m = nlp::meaning_in_senses(x, 6);
+    int faster = is_one_of(m.reads, {"faster", "speed up"}) ? 1 : is_one_of(m.reads, {"slower", "slow down"}) ? -1 : 0;
+    if (faster == 0) continue;
+    const bool state = i > 0 && is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "feels"});
+    // The speed word must be said of the motion: as its state, as the order that starts the note
+    // ("drag the feet"), or right after the motion's own word ("the whole thing drags").
+    const bool said_of = state || (i == 0 && !find_parts(w).empty()) ||
+                         (i > 0 && (is_any(w[i - 1], {"thing", "clip", "motion", "animation", "movement", "he", "she"}) ||
+                                    action_of(w[i - 1]) != Action::kNone || !find_parts({w[i - 1]}).empty()));
+    if (!said_of) continue;
+    if (state) faster = -faster;
+    return read_as(req, std::string(faster > 0 ? "faster" : "slower") + time_phrase(w),
+                   "\"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")" + (state ? ", a state to undo" : ""));
+  }
+  return std::nullopt;
+}
+
 // Which way a note takes a limb with respect to the floor: +1 away ("off", "leave", "clear"), -1
 // towards it ("touch", "reach", "down to"), 0 when it says neither.
 int floor_way(const Words& w) {
@@ -250,7 +280,7 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
   const Words w = tokenize(req.instruction);
   if (w.empty() || w.size() > kMaxWords) return std::nullopt;
   std::vector<PartRef> parts = find_parts(w);
-  if (parts.empty()) return std::nullopt;  // nothing of the body: the refusal stands
+  if (parts.empty()) return read_speed_sense(req, w);  // nothing of the body, perhaps a time
   if (auto t = read_topic(req, w)) return t;
   if (auto t = read_floor_height(req, w, parts)) return t;
   parts.erase(std::remove_if(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kGround; }),
@@ -258,7 +288,8 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
   if (parts.empty()) return std::nullopt;
   if (auto t = read_degree_of_move(req, w, parts)) return t;
   if (auto t = read_degree_of_verb(req, w, parts)) return t;
-  return read_rarer_senses(req, w);
+  if (auto t = read_rarer_senses(req, w)) return t;
+  return read_speed_sense(req, w);
 }
 
 }  // namespace meo::llm::detail

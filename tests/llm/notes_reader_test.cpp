@@ -610,6 +610,7 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
       {&raise, "a person raises the right hand", "the hand should mount to the sky", program::OpKind::kTranslate,
        "right_hand", "up"},
       {&walk, "a person walks", "his head is hanging", program::OpKind::kRotate, "head", "extend"},
+      {&walk, "a person walks", "the arms sag", program::OpKind::kRotate, "left_shoulder", "flex"},
   };
   for (const Case& c : cases) {
     const Translation t = reading_of(*c.clip, c.note, c.ctx);
@@ -627,6 +628,13 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
                            "louder sound on the hit", "the costume needs more colour"}) {
     EXPECT_EQ(reading_of(punch, note, "a person punches").kind, Translation::Kind::kNotUnderstood) << note;
   }
+  // A WordNet sense of speed said of the motion; a camera that is slow is no speed of the motion.
+  const Translation drags = reading_of(walk, "the whole thing drags on", "a person walks");
+  ASSERT_EQ(drags.kind, Translation::Kind::kProgram) << drags.message;
+  ASSERT_EQ(drags.program.ops.size(), 1u);
+  EXPECT_EQ(drags.program.ops[0].kind, program::OpKind::kChangeSpeed);
+  EXPECT_EQ(drags.program.ops[0].speed, "slow");
+  EXPECT_EQ(reading_of(walk, "the camera pans too slowly", "a person walks").kind, Translation::Kind::kNotUnderstood);
   // A note the grammar reads is not the fallback's.
   const Translation plain = reading_of(raise, "raise the hand higher", "a person raises the right hand");
   EXPECT_EQ(plain.message.find("as \""), std::string::npos) << plain.message;
