@@ -130,7 +130,9 @@ std::optional<Translation> read_degree_of_move(const TranslationRequest& req, co
 std::string time_phrase(const Words& w) {
   for (size_t i = 0; i < w.size(); ++i) {
     const bool each = i + 1 < w.size() && is_any(w[i + 1], {"each", "every"});  // "with each step"
-    if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"}) && !(each && w[i] == "with"))
+    const bool air = i + 2 < w.size() && w[i] == "in" && w[i + 2] == "air";   // "in the air": a phase
+    if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"}) &&
+        !(each && w[i] == "with") && !air)
       continue;
     Words t;
     for (size_t k = i; k < w.size() && w[k] != ","; ++k) t.push_back(w[k]);
@@ -223,6 +225,53 @@ std::optional<Translation> read_speed_sense(const TranslationRequest& req, const
   return std::nullopt;
 }
 
+// Whether WordNet says `word` (a verb or its participle) holds a thing fast to another: one of its
+// first senses, or what they are kinds of, is to attach, stick, fasten or adhere ("glued", "pinned").
+bool holds_fast(const std::string& word) {
+  if (word.size() < 4 || !nlp::wordnet_ready()) return false;
+  const auto fast = [](const nlp::Synset& s) {
+    return std::any_of(s.words.begin(), s.words.end(), [](const std::string& l) {
+      return is_one_of(l, {"attach", "stick", "fasten", "adhere", "cling", "glue"});
+    });
+  };
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
+    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 3)) {
+      if (fast(s)) return true;
+      for (const auto& ptr : s.pointers)
+        if (ptr.symbol == "@" && fast(nlp::synset_at(ptr.pos, ptr.offset))) return true;
+    }
+  }
+  return false;
+}
+
+// "his hands are glued to his sides", "his eyes are stuck to the floor": a part said to be held fast
+// to the body or the floor is the problem; the fix takes it away (the arms out from the sides, the
+// gaze up from the floor, a limb up off the floor).
+std::optional<Translation> read_held_fast(const TranslationRequest& req, const Words& w) {
+  for (size_t i = 1; i + 1 < w.size(); ++i) {
+    if (!is_any(w[i - 1], {"is", "are", "look", "looks", "seem", "seems", "stay", "stays", "remain", "remains"}) ||
+        w[i + 1] != "to" || !holds_fast(w[i]))
+      continue;
+    // The part held: a body word before it, or a noun WordNet puts in a body part ("eyes": the head).
+    std::string part;
+    for (size_t k = 0; k + 1 < i && part.empty(); ++k) {
+      if (!find_parts({w[k]}).empty()) part = w[k];
+      else if (nlp::meaning_of(w[k], true).reads == "head") part = "head";
+    }
+    if (part.empty()) return std::nullopt;
+    const Words after(w.begin() + static_cast<long>(i) + 2, w.end());
+    const auto target = find_parts(after);
+    const bool floor = !target.empty() && target.front().part == Part::kGround;
+    const bool head = !find_parts({part}).empty() && find_parts({part}).front().part == Part::kHead;
+    std::string note;
+    if (floor) note = head ? "look up" : "move the " + part + " up";
+    else if (!head) note = "move the " + part + " out";  // held to the body: away from it
+    else return std::nullopt;
+    return read_as(req, note + time_phrase(w), "\"" + w[i] + "\" holds it fast: the fix takes it away");
+  }
+  return std::nullopt;
+}
+
 // Which way a note takes a limb with respect to the floor: +1 away ("off", "leave", "clear"), -1
 // towards it ("touch", "reach", "down to"), 0 when it says neither.
 int floor_way(const Words& w) {
@@ -282,6 +331,7 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
   std::vector<PartRef> parts = find_parts(w);
   if (parts.empty()) return read_speed_sense(req, w);  // nothing of the body, perhaps a time
   if (auto t = read_topic(req, w)) return t;
+  if (auto t = read_held_fast(req, w)) return t;
   if (auto t = read_floor_height(req, w, parts)) return t;
   parts.erase(std::remove_if(parts.begin(), parts.end(), [](const PartRef& p) { return p.part == Part::kGround; }),
               parts.end());

@@ -611,6 +611,9 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
        "right_hand", "up"},
       {&walk, "a person walks", "his head is hanging", program::OpKind::kRotate, "head", "extend"},
       {&walk, "a person walks", "the arms sag", program::OpKind::kRotate, "left_shoulder", "flex"},
+      // A part held fast to the floor: the fix takes it away (the gaze up).
+      {&walk, "a person walks", "his eyes are pinned to the floor the whole walk", program::OpKind::kRotate, "head",
+       "extend"},
   };
   for (const Case& c : cases) {
     const Translation t = reading_of(*c.clip, c.note, c.ctx);
