@@ -37,8 +37,7 @@ int degree_sign(const Words& w) {
     const std::string next = i + 1 < w.size() ? w[i + 1] : "";
     // "too much", "too big": the motion overdoes it; "too little", "not enough": it falls short.
     if (x == "too" && is_any(next, {"much", "big", "large", "far", "many"})) return -1;
-    if ((x == "too" && is_any(next, {"little", "small", "tiny", "few"})) || (x == "not" && next == "enough"))
-      return 1;
+    if ((x == "too" && is_any(next, {"little", "small", "tiny", "few"})) || (x == "not" && next == "enough")) return 1;
     // "more than it should", "more than needed": more than is right is too much.
     if (x == "more" && next == "than") {
       for (size_t k = i + 2; k < w.size() && k < i + 5; ++k)
@@ -120,17 +119,18 @@ std::optional<Translation> read_degree_of_move(const TranslationRequest& req, co
   for (const PartRef& p : parts)
     if (!of_motion_limb(p.part, limb)) return std::nullopt;
   const std::string part = parts.front().plural ? "hands" : "hand";
-  const std::string note = more_of_move(m, sign, m == Move::kRaise ? parts.front().word : part) + amount_words(w) + every_action(w);
+  const std::string note =
+      more_of_move(m, sign, m == Move::kRaise ? parts.front().word : part) + amount_words(w) + every_action(w);
   return read_as(req, note,
-                 std::string(sign > 0 ? "more" : "less") + " of what the motion does with the " +
-                     parts.front().word + ", at its extreme");
+                 std::string(sign > 0 ? "more" : "less") + " of what the motion does with the " + parts.front().word +
+                     ", at its extreme");
 }
 
 // The note's time phrase from its first word of time or repetition ("on each step"), or "".
 std::string time_phrase(const Words& w) {
   for (size_t i = 0; i < w.size(); ++i) {
     const bool each = i + 1 < w.size() && is_any(w[i + 1], {"each", "every"});  // "with each step"
-    const bool air = i + 2 < w.size() && w[i] == "in" && w[i + 2] == "air";   // "in the air": a phase
+    const bool air = i + 2 < w.size() && w[i] == "in" && w[i + 2] == "air";     // "in the air": a phase
     if (!is_any(w[i], {"on", "at", "during", "when", "after", "before", "every", "each"}) &&
         !(each && w[i] == "with") && !air)
       continue;
@@ -152,9 +152,12 @@ std::optional<Translation> read_degree_of_verb(const TranslationRequest& req, co
     if (w[i].size() < 4 || !find_parts({w[i]}).empty()) continue;
     const std::vector<std::string> base = nlp::base_forms(w[i], nlp::Pos::kVerb);
     if (base.empty() || base.front() == w[i]) continue;
-    const std::string note = std::string(sign > 0 ? "more " : "less ") + base.front() + " in the " +
-                             parts.front().word + time_phrase(w);
-    if (auto t = read_as(req, note, std::string(sign > 0 ? "more" : "less") + " of what "" + w[i] + "" says"))
+    const std::string note =
+        std::string(sign > 0 ? "more " : "less ") + base.front() + " in the " + parts.front().word + time_phrase(w);
+    if (auto t = read_as(req, note,
+                         std::string(sign > 0 ? "more" : "less") + " of what "
+                                                                   " + w[i] + "
+                                                                   " says"))
       return t;
   }
   return std::nullopt;
@@ -167,8 +170,7 @@ std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Word
   std::string fix;  // the change that undoes a state the note describes
   for (size_t i = 0; i < w.size(); ++i) {
     std::string& x = w[i];
-    if (x.size() < 3 || !find_parts({x}).empty() || keeps_its_word(x) || known_word(x) ||
-        action_of(x) != Action::kNone)
+    if (x.size() < 3 || !find_parts({x}).empty() || keeps_its_word(x) || known_word(x) || action_of(x) != Action::kNone)
       continue;
     nlp::Meaning m = nlp::meaning_in_senses(x, 6);
     if (m.reads == "drop") m.reads = "lower";  // a droop or sag is the part going lower
@@ -179,8 +181,10 @@ std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Word
     // A verb right after its part ("the arms sag") describes it the same way.
     if (i > 0 && (is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "keep"}) ||
                   !find_parts({w[i - 1]}).empty()))
-      fix = is_one_of(m.reads, {"raise", "higher"}) ? "down" : m.reads == "lower" ? "up"
-          : m.reads == "bend" ? "straighten" : "bend";
+      fix = is_one_of(m.reads, {"raise", "higher"}) ? "down"
+            : m.reads == "lower"                    ? "up"
+            : m.reads == "bend"                     ? "straighten"
+                                                    : "bend";
     x = m.reads;
   }
   if (said.empty()) return std::nullopt;
@@ -201,8 +205,8 @@ std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Word
 // a camera or a render that is slow is no speed of the motion.
 std::optional<Translation> read_speed_sense(const TranslationRequest& req, const Words& w) {
   const bool of_motion = !find_parts(w).empty() || first_action(w) != Action::kNone ||
-                         has_any(w, {"clip", "motion", "animation", "movement", "move", "moves", "he", "she",
-                                     "they", "everything", "it", "whole"});
+                         has_any(w, {"clip", "motion", "animation", "movement", "move", "moves", "he", "she", "they",
+                                     "everything", "it", "whole"});
   if (!of_motion) return std::nullopt;
   for (size_t i = 0; i < w.size(); ++i) {
     const std::string& x = w[i];
@@ -214,9 +218,10 @@ std::optional<Translation> read_speed_sense(const TranslationRequest& req, const
     const bool state = i > 0 && is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "feels"});
     // The speed word must be said of the motion: as its state, as the order that starts the note
     // ("drag the feet"), or right after the motion's own word ("the whole thing drags").
-    const bool said_of = state || (i == 0 && !find_parts(w).empty()) ||
-                         (i > 0 && (is_any(w[i - 1], {"thing", "clip", "motion", "animation", "movement", "he", "she"}) ||
-                                    action_of(w[i - 1]) != Action::kNone || !find_parts({w[i - 1]}).empty()));
+    const bool said_of =
+        state || (i == 0 && !find_parts(w).empty()) ||
+        (i > 0 && (is_any(w[i - 1], {"thing", "clip", "motion", "animation", "movement", "he", "she"}) ||
+                   action_of(w[i - 1]) != Action::kNone || !find_parts({w[i - 1]}).empty()));
     if (!said_of) continue;
     if (state) faster = -faster;
     return read_as(req, std::string(faster > 0 ? "faster" : "slower") + time_phrase(w),
@@ -255,8 +260,10 @@ std::optional<Translation> read_held_fast(const TranslationRequest& req, const W
     // The part held: a body word before it, or a noun WordNet puts in a body part ("eyes": the head).
     std::string part;
     for (size_t k = 0; k + 1 < i && part.empty(); ++k) {
-      if (!find_parts({w[k]}).empty()) part = w[k];
-      else if (nlp::meaning_of(w[k], true).reads == "head") part = "head";
+      if (!find_parts({w[k]}).empty())
+        part = w[k];
+      else if (nlp::meaning_of(w[k], true).reads == "head")
+        part = "head";
     }
     if (part.empty()) return std::nullopt;
     const Words after(w.begin() + static_cast<long>(i) + 2, w.end());
@@ -264,9 +271,12 @@ std::optional<Translation> read_held_fast(const TranslationRequest& req, const W
     const bool floor = !target.empty() && target.front().part == Part::kGround;
     const bool head = !find_parts({part}).empty() && find_parts({part}).front().part == Part::kHead;
     std::string note;
-    if (floor) note = head ? "look up" : "move the " + part + " up";
-    else if (!head) note = "move the " + part + " out";  // held to the body: away from it
-    else return std::nullopt;
+    if (floor)
+      note = head ? "look up" : "move the " + part + " up";
+    else if (!head)
+      note = "move the " + part + " out";  // held to the body: away from it
+    else
+      return std::nullopt;
     return read_as(req, note + time_phrase(w), "\"" + w[i] + "\" holds it fast: the fix takes it away");
   }
   return std::nullopt;
@@ -300,13 +310,13 @@ std::optional<Translation> read_floor_height(const TranslationRequest& req, cons
   } else if (parts.size() == 1 && has_any(w, {"he", "she", "they", "him", "her", "person"})) {
     // The person leaving the floor is the body going up; on a jump that is the jump's height.
     note = main_move(req.context) == Move::kJump ? (way > 0 ? "jump higher" : "don't jump so high")
-                                                   : (way > 0 ? "move the body up" : "move the body down");
+                                                 : (way > 0 ? "move the body up" : "move the body down");
   } else {
     return std::nullopt;
   }
-  return read_as(req, note + amount_words(w) + every_action(w),
-                 std::string("the floor with a word of ") + (way > 0 ? "leaving" : "reaching") +
-                     " it is the height, not a pin");
+  return read_as(
+      req, note + amount_words(w) + every_action(w),
+      std::string("the floor with a word of ") + (way > 0 ? "leaving" : "reaching") + " it is the height, not a pin");
 }
 
 // "only the arm that waves, make it go more up": a part said first and taken up by a pronoun after a
@@ -316,7 +326,9 @@ std::optional<Translation> read_topic(const TranslationRequest& req, const Words
   if (comma == w.end() || comma == w.begin()) return std::nullopt;
   const Words topic(w.begin(), comma), rest(comma + 1, w.end());
   if (find_parts(topic).empty() || is_verb(topic.front()) || has_direction(topic)) return std::nullopt;
-  const auto it = std::find_if(rest.begin(), rest.end(), [](const std::string& x) { return is_any(x, {"it", "them"}); });
+  const auto it = std::find_if(rest.begin(), rest.end(), [](const std::string& x) {
+    return is_any(x, {"it", "them"});
+  });
   if (it == rest.end()) return std::nullopt;
   std::string note;
   for (auto x = rest.begin(); x != rest.end(); ++x) note += (note.empty() ? "" : " ") + (x == it ? join(topic) : *x);
