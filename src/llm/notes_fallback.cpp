@@ -211,17 +211,21 @@ std::optional<Translation> read_speed_sense(const TranslationRequest& req, const
   for (size_t i = 0; i < w.size(); ++i) {
     const std::string& x = w[i];
     // The grammar's own words too: the note was refused, so none of them was read as a change.
-    if (x.size() < 3 || !find_parts({x}).empty()) continue;
+    // Light verbs ("keep", "make", "hold") have senses of every kind; they name no speed.
+    if (x.size() < 3 || !find_parts({x}).empty() ||
+        is_any(x, {"keep", "keeps", "hold", "holds", "make", "makes", "get", "gets", "let", "put",  "stay",  "stays",
+                   "have", "has",   "take", "takes", "give", "gives", "go",  "goes", "do",  "does", "bring", "brings"}))
+      continue;
     const nlp::Meaning m = nlp::meaning_in_senses(x, 6);
     int faster = is_one_of(m.reads, {"faster", "speed up"}) ? 1 : is_one_of(m.reads, {"slower", "slow down"}) ? -1 : 0;
     if (faster == 0) continue;
     const bool state = i > 0 && is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "feels"});
     // The speed word must be said of the motion: as its state, as the order that starts the note
-    // ("drag the feet"), or right after the motion's own word ("the whole thing drags").
+    // ("drag the feet"), or right after the motion's own word ("the whole thing drags"), not of a part.
     const bool said_of =
         state || (i == 0 && !find_parts(w).empty()) ||
         (i > 0 && (is_any(w[i - 1], {"thing", "clip", "motion", "animation", "movement", "he", "she"}) ||
-                   action_of(w[i - 1]) != Action::kNone || !find_parts({w[i - 1]}).empty()));
+                   action_of(w[i - 1]) != Action::kNone));
     if (!said_of) continue;
     if (state) faster = -faster;
     return read_as(req, std::string(faster > 0 ? "faster" : "slower") + time_phrase(w),

@@ -638,6 +638,9 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
   EXPECT_EQ(drags.program.ops[0].kind, program::OpKind::kChangeSpeed);
   EXPECT_EQ(drags.program.ops[0].speed, "slow");
   EXPECT_EQ(reading_of(walk, "the camera pans too slowly", "a person walks").kind, Translation::Kind::kNotUnderstood);
+  // A light verb ("keep") or a word said of a part ("relaxed") is no speed of the motion.
+  const Translation relaxed = reading_of(walk, "keep the shoulders relaxed", "a person walks");
+  for (const program::Op& o : relaxed.program.ops) EXPECT_NE(o.kind, program::OpKind::kChangeSpeed) << relaxed.message;
   // A note the grammar reads is not the fallback's.
   const Translation plain = reading_of(raise, "raise the hand higher", "a person raises the right hand");
   EXPECT_EQ(plain.message.find("as \""), std::string::npos) << plain.message;
