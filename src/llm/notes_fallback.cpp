@@ -170,17 +170,14 @@ std::optional<Translation> read_rarer_senses(const TranslationRequest& req, Word
   std::string fix;  // the change that undoes a state the note describes
   for (size_t i = 0; i < w.size(); ++i) {
     std::string& x = w[i];
-    if (x.size() < 3 || !find_parts({x}).empty() || keeps_its_word(x) || known_word(x) || action_of(x) != Action::kNone)
+    if (x.size() < 4 || !find_parts({x}).empty() || keeps_its_word(x) || known_word(x) || action_of(x) != Action::kNone)
       continue;
-    nlp::Meaning m = nlp::meaning_in_senses(x, 6);
-    if (m.reads == "drop") m.reads = "lower";  // a droop or sag is the part going lower
+    const nlp::Meaning m = nlp::meaning_in_senses(x, 6);
     if (!is_one_of(m.reads, {"bend", "straighten", "raise", "lower", "higher"})) continue;
     said.push_back("\"" + x + "\" as \"" + m.reads + "\" (" + m.why + ")");
     // "his head is hanging": a state said of a part is the problem, the fix its opposite (as the
     // descriptions the reader rewrites: "the kick is a little low" is higher).
-    // A verb right after its part ("the arms sag") describes it the same way.
-    if (i > 0 && (is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "keep"}) ||
-                  !find_parts({w[i - 1]}).empty()))
+    if (i > 0 && is_any(w[i - 1], {"is", "are", "looks", "look", "seems", "seem", "keeps", "keep"}))
       fix = is_one_of(m.reads, {"raise", "higher"}) ? "down"
             : m.reads == "lower"                    ? "up"
             : m.reads == "bend"                     ? "straighten"

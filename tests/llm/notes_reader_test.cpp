@@ -610,7 +610,6 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
       {&raise, "a person raises the right hand", "the hand should mount to the sky", program::OpKind::kTranslate,
        "right_hand", "up"},
       {&walk, "a person walks", "his head is hanging", program::OpKind::kRotate, "head", "extend"},
-      {&walk, "a person walks", "the arms sag", program::OpKind::kRotate, "left_shoulder", "flex"},
       // A part held fast to the floor: the fix takes it away (the gaze up).
       {&walk, "a person walks", "his eyes are pinned to the floor the whole walk", program::OpKind::kRotate, "head",
        "extend"},
