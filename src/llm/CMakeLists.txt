@@ -17,6 +17,7 @@ add_library(meo_llm_objects OBJECT
   notes_clauses.cpp
   notes_refusal.cpp
   notes_negation.cpp
+  notes_gaze.cpp
   notes_props.cpp
   notes_duration.cpp
   notes_parse.cpp

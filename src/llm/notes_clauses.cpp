@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "meo/core/program/printer.hpp"
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
@@ -164,6 +165,7 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     for (const auto& a : t->assumptions) out.assumptions.push_back(a);
   }
   if (out.program.ops.empty()) return std::nullopt;
+  drop_repeated_ops(&out.program.ops);
   const auto said = changes(out), read_whole = changes(whole);
   // More: the whole note was refused; or the clauses say all the whole reading says and more; or,
   // every clause read and none left out, they name more changes than the whole reading does.
@@ -178,6 +180,18 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   }
   out.kind = Translation::Kind::kProgram;
   return out;
+}
+
+void drop_repeated_ops(std::vector<program::Op>* ops) {
+  std::vector<std::string> seen;
+  std::vector<program::Op> kept;
+  for (const program::Op& op : *ops) {
+    const std::string said = program::print_op(op);
+    if (std::find(seen.begin(), seen.end(), said) != seen.end()) continue;
+    seen.push_back(said);
+    kept.push_back(op);
+  }
+  *ops = std::move(kept);
 }
 
 bool hold_at_last_moment(const std::vector<std::string>& words, const std::vector<program::Op>& before,

@@ -25,4 +25,8 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
 bool hold_at_last_moment(const std::vector<std::string>& words, const std::vector<program::Op>& before,
                          std::vector<program::Op>* ops);
 
+// "eyes up, don't look at your feet": two clauses that ask for the same change are one edit, so an op
+// equal to one before it (kind, joint, target, direction, amount, speed and times) is dropped.
+void drop_repeated_ops(std::vector<program::Op>* ops);
+
 }  // namespace meo::llm::detail

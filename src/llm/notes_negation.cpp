@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "nlp/concepts.hpp"
+#include "notes_gaze.hpp"
 #include "nlp/nlp.hpp"
 #include "rule_words.hpp"
 
@@ -18,6 +19,10 @@ using Words = std::vector<std::string>;
 // Two-word changes and their opposites, tried before single words.
 const std::pair<const char*, const char*> kPhrases[] = {
     {"crouch low", "stand taller"},
+    {"crouch deep", "stand taller"},
+    {"squat deep", "stand taller"},
+    {"crouch down", "stand taller"},
+    {"squat down", "stand taller"},
     {"squat low", "stand taller"},
     {"hunch over", "straighten up"},
     {"go higher", "higher"},
@@ -66,11 +71,19 @@ bool has_any_word(const Words& w, std::initializer_list<const char*> words) {
 
 bool ends_clause(const std::string& x) { return is_one_of(x, {",", "and", "but", "then"}); }
 
+bool ing_form(const std::string& x) { return x.size() > 4 && x.compare(x.size() - 3, 3, "ing") == 0; }
+
+// "stop leaning forward", "quit staring at the floor", "no more looking down": an end to what the
+// motion does, said before its -ing form.
+bool stops_doing(const Words& w, size_t i) {
+  if (is_one_of(w[i], {"stop", "quit"}) && i + 1 < w.size()) return ing_form(w[i + 1]);
+  return w[i] == "no" && i + 2 < w.size() && w[i + 1] == "more" && ing_form(w[i + 2]);
+}
+
 bool negator(const Words& w, size_t i) {
   if (is_one_of(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
   if (w[i] == "no" && i + 1 < w.size() && w[i + 1] == "need") return true;  // "no need to bend so much"
-  if (w[i] == "stop" && i + 1 < w.size() && w[i + 1].size() > 4 && w[i + 1].compare(w[i + 1].size() - 3, 3, "ing") == 0)
-    return true;  // "stop leaning forward"
+  if (stops_doing(w, i)) return true;
   if (w[i] == "not") return true;
   return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
 }
@@ -81,8 +94,10 @@ bool negator(const Words& w, size_t i) {
 bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
                     w.begin() + static_cast<long>(b);
-  const bool leading = is_one_of(w[a], {"dont", "never"}) || (w[a] == "stop" && a + 1 < b && w[a + 1].size() > 4 &&
-                                                              w[a + 1].compare(w[a + 1].size() - 3, 3, "ing") == 0);
+  // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
+  size_t s = a;
+  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
+  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s));
   bool degree = less || leading;
   for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;
@@ -92,6 +107,15 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
                          "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
         (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
       continue;
+    // "quit staring", "no more looking", "shouldn't be leaning": the words of the negation itself.
+    if ((w[i] == "quit" || (w[i] == "more" && i > a && w[i - 1] == "no")) && i + 1 < b && ing_form(w[i + 1])) continue;
+    if (w[i] == "be" && i > a && is_one_of(w[i - 1], {"shouldnt", "dont", "never"})) continue;
+    // "i don't want it bent", "we don't want him leaning": what is not wanted is the change to undo;
+    // the one who wants and the person it is about are no part of it.
+    const bool wanter = i + 1 < b && is_one_of(w[i + 1], {"dont", "never"}) && is_one_of(w[i], {"i", "we", "you"});
+    const bool want = is_one_of(w[i], {"want", "like", "need"}) && i > a && is_one_of(w[i - 1], {"dont", "never"});
+    const bool person = is_one_of(w[i], {"him", "her", "them"}) && i > a && is_one_of(w[i - 1], {"want", "like"});
+    if (wanter || want || person) continue;
     kept.push_back(w[i]);
   }
   bool changed = false, verb_turned = false;
@@ -99,6 +123,12 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   for (size_t i = 0; i < kept.size(); ++i) {
     // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
     if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
+    std::string y = kept[i];
+    if (i == 0 && y.size() > 5 && y.compare(y.size() - 3, 3, "ing") == 0) {  // "leaning" -> "lean"
+      y = y.substr(0, y.size() - 3);
+      if (y.size() > 3 && y[y.size() - 1] == y[y.size() - 2]) y.pop_back();  // "swinging" keeps, "dipping" -> "dip"
+      kept[i] = y;
+    }
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const std::string f = from;
@@ -116,12 +146,6 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
       }
     }
     if (done) continue;
-    std::string y = kept[i];
-    if (i == 0 && y.size() > 5 && y.compare(y.size() - 3, 3, "ing") == 0) {  // "leaning" -> "lean"
-      y = y.substr(0, y.size() - 3);
-      if (y.size() > 3 && y[y.size() - 1] == y[y.size() - 2]) y.pop_back();  // "swinging" keeps, "dipping" -> "dip"
-      kept[i] = y;
-    }
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
         kept[i] == "back" && i > 0 && is_one_of(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
@@ -332,7 +356,8 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
   return out;
 }
 
-Words read_description(const Words& w, std::vector<std::string>* said) {
+Words read_description(const Words& said_words, std::vector<std::string>* said) {
+  const Words w = read_gaze(said_words, said);
   // The fix for a problem said with a verb of each concept.
   static const std::pair<const char*, const char*> kFix[] = {
       {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
@@ -348,7 +373,8 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
   read_excess(&out, said);
-  for (size_t i = 0; i + 1 < out.size(); ++i) {
+  // "not squatting so deep": the negation stage reads the degree with its verb.
+  for (size_t i = 0; i + 1 < out.size() && !says_no(out); ++i) {
     for (const auto& [adj, fix] : kTooFix) {
       if (is_one_of(out[i], {"too", "so"}) && out[i + 1] == adj) {
         if (said) said->push_back("read \"too " + out[i + 1] + "\" as \"" + fix + "\"");

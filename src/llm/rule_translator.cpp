@@ -430,6 +430,7 @@ Expected<Translation> Reader::read() {
           "I cannot change the speed of, pin or place a part at every occurrence at once: that edit spans one "
           "interval, so say which one, for example \"the second kick\".");
   }
+  drop_repeated_ops(&ops);  // one change asked twice is one edit (notes_clauses.hpp)
   return make(ops, latest_, explain(ops));
 }
 
