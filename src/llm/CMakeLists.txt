@@ -15,6 +15,7 @@ add_library(meo_llm_objects OBJECT
   llm_settings.cpp
   notes_tokens.cpp
   notes_clauses.cpp
+  notes_conversation.cpp
   notes_refusal.cpp
   notes_negation.cpp
   notes_gaze.cpp

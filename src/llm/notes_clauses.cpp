@@ -135,6 +135,12 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   if (whole.kind == Translation::Kind::kRestore || req.instruction.size() > 400) return std::nullopt;
   const auto clauses = clauses_of(req.instruction);
   if (clauses.size() < 2 || clauses.size() > 6) return std::nullopt;
+  // "not the knees, the back": the whole note read as the last edit on another part
+  // (rule_followups.cpp); its first clause only says what the note does not mean.
+  const bool corrected = std::any_of(whole.assumptions.begin(), whole.assumptions.end(), [](const std::string& a) {
+    return a.find("takes the place of the part the last edit changed") != std::string::npos;
+  });
+  if (corrected && tokenize(clauses[0])[0] == "not") return std::nullopt;
   Translation out;
   std::vector<std::string> left_out;
   // A description beside an order says why, the order says what (as in a whole sentence: rule_translator.cpp,

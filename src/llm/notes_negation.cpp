@@ -318,6 +318,14 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
       a = b + 1;
       continue;
     }
+    // "every punch, not just the one", "the whole thing slower, not only the wave": what the ask is
+    // not; the clause before it is the ask.
+    if (!out.empty() && clause.size() >= 2 && clause[0] == "not" && is_one_of(clause[1], {"just", "only", "merely"})) {
+      any = true;
+      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says what the note does not ask");
+      a = b + 1;
+      continue;
+    }
     // "not the right arm, the left one ...": a correction; the clause after it is the ask.
     if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
         is_one_of(clause[1], {"the", "that", "this", "his", "her", "your"})) {

@@ -110,12 +110,35 @@ std::optional<PartRef> only_part(const Words& w, std::initializer_list<const cha
 
 }  // namespace
 
-// "use the knees instead", "with the hips instead": the last edit on another part, the same change at
-// the same time, applied to the motion the last edit was applied to.
+namespace {
+
+// "not the knees, the back", "no, not the arms, the knees": the note as typed starts by naming what it
+// does not mean (read_negation() leaves that clause out), so the part after it takes its place.
+bool typed_correction(const std::string& instruction) {
+  const Words t = tokenize(instruction);
+  size_t i = 0;
+  while (i < t.size() && is_one_of(t[i], {"no", "nah", "nope", ",", "i", "mean"})) ++i;
+  if (i + 2 >= t.size() || t[i] != "not") return false;
+  const auto comma = std::find(t.begin() + static_cast<long>(i), t.end(), ",");
+  return comma != t.end() && !find_parts(Words(t.begin() + static_cast<long>(i), comma)).empty();
+}
+
+}  // namespace
+
+// "use the knees instead", "with the hips instead", "not the knees, the back": the last edit on another
+// part, the same change at the same time, applied to the motion the last edit was applied to.
 std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
-  if (!has_any(w_, {"instead", "rather"})) return std::nullopt;
-  const auto q =
+  if (!has_any(w_, {"instead", "rather"}) && !typed_correction(req_.instruction)) return std::nullopt;
+  auto q =
       only_part(w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of", "that"});
+  // "the back", "his spine": the body's back, which bends at the waist (not the direction "back").
+  for (size_t i = 0; !q && i + 1 < w_.size() && w_.size() <= 4; ++i) {
+    if (is_one_of(w_[i], {"the", "his", "her", "their", "your"}) && is_one_of(w_[i + 1], {"back", "spine"})) {
+      q = PartRef{};
+      q->part = Part::kWaist;
+      q->word = w_[i + 1];
+    }
+  }
   if (!q) return std::nullopt;
   const std::vector<Op> out = ops_on_part(*last, *q);
   const auto load = program::motion_index(last->load);
@@ -141,8 +164,41 @@ std::optional<Translation> Reader::read_part_too(const std::optional<program::Pr
   return make(out, latest_, "the last edit on the " + q->word + " too, on motion_" + std::to_string(latest_));
 }
 
+// "do both", "more on both", "both sides": the last edit on both sides of the body. With "more" it is
+// asked again on top of the latest motion; without, it replaces the last edit, from the motion that
+// edit was applied to.
+std::optional<Translation> Reader::read_both_sides(const std::optional<program::Program>& last) {
+  if (!has(w_, "both")) return std::nullopt;
+  const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
+    return is_one_of(x, {"more", "on",  "both", "do",  "sides", "side", "please", "now",  "the", "for",  "with", "a",
+                         "bit",  "lot", "even", "and", "it",    "them", "to",     "same", "way", "just", "ok",   ","});
+  });
+  if (!only_words) return std::nullopt;
+  std::vector<Op> ops = last->ops;
+  for (const Op& op : last->ops) {
+    Op m = op;
+    if (!mirror(&m, "")) continue;
+    if (std::none_of(ops.begin(), ops.end(), [&](const Op& x) { return x.joint == m.joint && x.kind == m.kind; }))
+      ops.push_back(m);
+  }
+  const bool more = has(w_, "more");
+  if (ops.size() == last->ops.size() && !more) return std::nullopt;
+  const auto load = program::motion_index(last->load);
+  if (!load) return std::nullopt;
+  if (more) {
+    const std::string amount = amount_of(w_);
+    for (Op& op : ops)
+      if (amount != "normal") op.amount = amount;
+    notes_.push_back("\"both\": the last edit (" + last->load + " -> " + last->save + ") on both sides, once more");
+    return make(ops, latest_, "the last edit again on both sides, on motion_" + std::to_string(latest_));
+  }
+  notes_.push_back("\"both\": the last edit on both sides, in place of it");
+  return make(ops, *load, "the last edit on both sides, applied to " + last->load);
+}
+
 std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
   if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
+  if (auto both = read_both_sides(last)) return both;
   if (auto back = read_rotation_back(last)) return back;
   if (auto part = read_part_instead(last)) return part;
   if (auto part = read_part_too(last)) return part;

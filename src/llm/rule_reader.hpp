@@ -84,6 +84,7 @@ class Reader {
   std::optional<Translation> read_rotation_back(const std::optional<program::Program>& last);
   std::optional<Translation> read_part_instead(const std::optional<program::Program>& last);
   std::optional<Translation> read_part_too(const std::optional<program::Program>& last);
+  std::optional<Translation> read_both_sides(const std::optional<program::Program>& last);  // rule_followups.cpp
   std::optional<Translation> read_less(const std::optional<program::Program>& last);
   std::optional<program::Program> last_program(const std::string* limb = nullptr) const;
   program::Program last_moving_program(const program::Program& last) const;  // rule_followups.cpp

@@ -12,6 +12,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
+#include "notes_conversation.hpp"
 #include "notes_duration.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
@@ -1610,6 +1611,15 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
   if (request.session == nullptr) return InvalidArgument("RuleTranslator: the request has no session");
   if (request.session->motion_count() == 0) return InvalidArgument("RuleTranslator: the session has no motion");
   if (auto bad = detail::bad_note(request.instruction)) return *bad;
+  // The conversation stepping back: the speed undone, or a change asked of motion_0 (notes_conversation.hpp).
+  if (auto restore = detail::restore_speed(request)) return *restore;
+  std::string branch;
+  if (auto from = detail::branch_from_original(request, &branch)) {
+    auto t = translate(*from);
+    if (t.ok()) t->assumptions.insert(t->assumptions.begin(), branch);
+    if (t.ok() && t->kind == Translation::Kind::kProgram) t->message += "; " + branch;
+    return t;
+  }
   detail::Reader reader(request);
   auto t = reader.read();
   // Two changes in one note: read clause by clause when that says more (notes_clauses.hpp).
