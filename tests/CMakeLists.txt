@@ -90,6 +90,7 @@ endfunction()
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_props.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test
+# covers src/llm/notes_spans.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_tokens.cpp: notes_reader_test
 # covers src/llm/program_schema.cpp: reply_reader_test
 # covers src/llm/prompt.cpp: notes_reader_test llm_translator_test

@@ -21,6 +21,7 @@ add_library(meo_llm_objects OBJECT
   notes_gaze.cpp
   notes_props.cpp
   notes_duration.cpp
+  notes_spans.cpp
   notes_parse.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp

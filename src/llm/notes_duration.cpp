@@ -32,15 +32,19 @@ size_t phase_at(const Words& w) {
 Words read_stay_longer(const Words& w, std::vector<std::string>* said) {
   const bool longer = has_word(w, {"longer"}) || (has_word(w, {"more"}) && has_word(w, {"time"}));
   const auto verb = std::find_if(w.begin(), w.end(), [](const std::string& x) {
-    return is_one_of(x, {"stay", "stays", "remain", "remains", "keep", "keeps", "hold", "holds", "spend"});
+    return is_one_of(x, {"stay", "stays", "remain", "remains", "keep", "keeps", "hold", "holds", "spend", "hang", "hangs",
+                         "float", "floats"});
   });
   if (!longer || verb == w.end() || w.size() > 12) return w;
-  if (has_word(w, {"higher", "lower", "further", "faster", "slower", "straighter", "wider", "and", "but", "then"}))
+  // "and hang up there longer": a leading "and" only joins the note to the last one.
+  if (has_word(Words(w.begin() + 1, w.end()), {"higher", "lower", "further", "faster", "slower", "straighter", "wider", "and", "but", "then"}))
     return w;
   Words out = {"linger"};
   const size_t at = phase_at(w);
   if (at < w.size()) {
     out.insert(out.end(), w.begin() + static_cast<long>(at), w.begin() + static_cast<long>(at + 3));
+  } else if (is_one_of(*verb, {"hang", "hangs", "float", "floats"})) {
+    out.insert(out.end(), {"in", "the", "air"});  // a body that hangs or floats is in the air
   } else if (has_word(w, {"up", "high", "raised", "aloft"})) {
     out.insert(out.end(), {"at", "the", "top"});
   } else if (has_word(w, {"down", "low", "bent", "crouched"})) {

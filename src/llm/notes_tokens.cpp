@@ -404,7 +404,9 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
       out.push_back(x);
       continue;
     }
-    if (read_inflection_or_spelling(x, notes, &out)) continue;
+    // "a turning jete": a word the context uses names what the motion does, no misspelling.
+    const bool contexts_word = std::find(context.begin(), context.end(), x) != context.end();
+    if (!contexts_word && read_inflection_or_spelling(x, notes, &out)) continue;
     if (x.size() < 4) {
       read_short_word(words, i, notes, &out);
       continue;

@@ -18,6 +18,7 @@
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
+#include "notes_spans.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 
@@ -293,7 +294,7 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   const Words described = read_description(
       read_props(read_tokens(read_parse(raw_, &notes_), &notes_, tokenize(r.context)), &notes_), &notes_);
-  raw_ = read_negation(read_speed_nouns(described, &notes_), &notes_);
+  raw_ = read_negation(read_speed_nouns(read_spans(described, tokenize(r.context), &notes_), &notes_), &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").
   if (!says_no(described)) raw_ = read_stay_longer(raw_, &notes_);
   w_ = normalize(apply_notes(raw_));
