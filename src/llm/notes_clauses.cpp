@@ -64,6 +64,15 @@ void fill_ellipsis(std::vector<Words>* parts) {
   }
 }
 
+// "punches faster kicks higher": a clause that already pairs an action or body part with a comparative
+// ends where another action or part is said with its own comparative.
+bool run_on_pair(const Words& cur, const Words& w, size_t i) {
+  const auto names = [](const std::string& x) { return action_of(x) != Action::kNone || !find_parts({x}).empty(); };
+  const auto compares = [](const std::string& x) { return !comparative(x).empty() || is_one_of(x, {"further"}); };
+  if (i + 1 >= w.size() || !names(w[i]) || !compares(w[i + 1])) return false;
+  return std::any_of(cur.begin(), cur.end(), names) && std::any_of(cur.begin(), cur.end(), compares);
+}
+
 // The clauses of a note, split at , ; : . and the words "and", "also", "plus"; each without its
 // leading joiner and a trailing "too" / "as well" (which here only says "and this as well").
 std::vector<std::string> clauses_of(const std::string& note) {
@@ -79,11 +88,12 @@ std::vector<std::string> clauses_of(const std::string& note) {
     return false;
   };
   for (size_t i = 0; i < w.size(); ++i) {
-    const std::string& x = w[i];
+    // "kick hihger adn faster": a short word the spelling stage reads as "and" joins as "and" does.
+    const std::string x = w[i].size() == 3 && w[i] != "and" && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
                         !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
-    if (run_on) parts.emplace_back();
+    if (run_on || run_on_pair(cur, w, i)) parts.emplace_back();
     if (x == "," || x == "and" || x == "also" || x == "plus") {
       if (!parts.back().empty()) parts.emplace_back();
       continue;
@@ -103,7 +113,14 @@ std::vector<std::string> clauses_of(const std::string& note) {
 }
 
 bool refers_back(const std::string& clause) {
-  return has_any(tokenize(clause), {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"});
+  const Words w = tokenize(clause);
+  for (size_t i = 0; i < w.size(); ++i) {
+    // "get that hand up": a demonstrative before a body part names the part, it refers to nothing before.
+    if (is_one_of(w[i], {"this", "that", "those", "these"}) && i + 1 < w.size() && !find_parts({w[i + 1]}).empty())
+      continue;
+    if (is_one_of(w[i], {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"})) return true;
+  }
+  return false;
 }
 
 // A clause that states a problem instead of an order ("the dancer's too upright", "the guard is
