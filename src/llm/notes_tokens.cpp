@@ -358,12 +358,48 @@ void read_short_word(const std::vector<std::string>& words, size_t i, std::vecto
   }
 }
 
+// Whether a noun's most frequent sense is a person (WordNet: a hypernym within ten steps is
+// "person"): "the client", "the director" name people, not body parts or props.
+bool names_person(const std::string& noun) {
+  const auto bases = nlp::base_forms(noun, nlp::Pos::kNoun);
+  if (bases.empty()) return false;
+  const auto senses = nlp::synsets(bases[0], nlp::Pos::kNoun, 1);
+  if (senses.empty()) return false;
+  nlp::Synset s = senses[0];
+  for (int step = 0; step < 10; ++step) {
+    if (std::find(s.words.begin(), s.words.end(), "person") != s.words.end()) return true;
+    const auto up = std::find_if(s.pointers.begin(), s.pointers.end(),
+                                 [](const nlp::Synset::Pointer& p) { return p.symbol == "@" || p.symbol == "@i"; });
+    if (up == s.pointers.end()) return false;
+    s = nlp::synset_at(nlp::Pos::kNoun, up->offset);
+  }
+  return false;
+}
+
+// "send it to the client", "show this to the director": the clause from `i` on hands something to a
+// person, which asks nothing of the body.
+bool to_a_person(const std::vector<std::string>& words, size_t i) {
+  for (size_t k = i + 1; k + 2 < words.size() + 1 && k + 1 < words.size(); ++k) {
+    if (is_one_of(words[k], {",", "and", "but", "then"})) return false;
+    if (!is_one_of(words[k], {"to", "for"})) continue;
+    size_t n = k + 1;
+    if (n < words.size() && is_one_of(words[n], {"the", "a", "my", "our", "your", "his", "her"})) ++n;
+    if (n < words.size() && names_person(words[n])) return true;
+  }
+  return false;
+}
+
 // A word outside the grammar by its WordNet meaning: a prop, a body part, an action, a speed. A
 // common English word the grammar skips on purpose keeps its meaning unless it names a prop or a
 // body part ("sword", "chin").
 void read_by_meaning(const std::vector<std::string>& words, size_t i, const std::vector<std::string>& context,
                      std::vector<std::string>* notes, std::vector<std::string>* out) {
   const std::string& x = words[i];
+  // A person ("the director") is no body part, and a verb that hands something to one no change.
+  if (names_person(x) || to_a_person(words, i)) {
+    out->push_back(x);
+    return;
+  }
   nlp::Meaning m = nlp::meaning_of(x, known_word(x));
   if (m.reads.empty() && after_determiner(words, i)) m = nlp::meaning_in_context(x, context);
   // "lean into the dash more" on "a person dashes forward": the context's own movement is the
