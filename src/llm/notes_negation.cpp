@@ -80,9 +80,16 @@ bool stops_doing(const Words& w, size_t i) {
   return w[i] == "no" && i + 2 < w.size() && w[i + 1] == "more" && ing_form(w[i + 2]);
 }
 
+// "no knee bend", "no lean": "no" before a body part or a change said as a noun asks for none of it.
+bool no_change(const Words& w, size_t i) {
+  return w[i] == "no" && i + 1 < w.size() &&
+         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}));
+}
+
 bool negator(const Words& w, size_t i) {
   if (is_one_of(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
   if (w[i] == "no" && i + 1 < w.size() && w[i + 1] == "need") return true;  // "no need to bend so much"
+  if (no_change(w, i)) return true;
   if (stops_doing(w, i)) return true;
   if (w[i] == "not") return true;
   return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
@@ -97,12 +104,17 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
   size_t s = a;
   while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
-  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s));
+  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) || no_change(w, s));
   bool degree = less || leading;
   for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;
   Words kept;
   for (size_t i = a; i < b; ++i) {
+    // "when he scoops": the subject of a time clause stays.
+    if (is_one_of(w[i], {"he", "she", "they"}) && i > a && is_one_of(w[i - 1], {"when", "as", "while", "before", "after"})) {
+      kept.push_back(w[i]);
+      continue;
+    }
     if (is_one_of(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
                          "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
         (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
@@ -142,6 +154,9 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
         }
         ++i;
         done = changed = verb_turned = true;
+        // "don't bend over the ball": what the body bends over is not the part that bends.
+        if (f.substr(sp + 1) == "over" && i + 2 < kept.size() && is_one_of(kept[i + 1], {"the", "a", "his", "her"}))
+          i += 2;
         break;
       }
     }
@@ -302,10 +317,23 @@ bool says_no(const Words& w) {
 Words read_negation(const Words& w, std::vector<std::string>* said) {
   Words out;
   bool any = false;
+  std::string refused;  // "no knee bend": the change the clause before asked none of
   size_t a = 0;
   while (a < w.size()) {
     size_t b = a;
     while (b < w.size() && !ends_clause(w[b])) ++b;
+    // "no knee bend ..., only the back": the change refused on one part is asked of the part after "only".
+    if (!refused.empty() && b - a >= 2 && w[a] == "only" && (!find_parts({w[b - 1]}).empty() || w[b - 1] == "back")) {
+      Words moved = {refused};
+      moved.insert(moved.end(), w.begin() + static_cast<long>(a + 1), w.begin() + static_cast<long>(b));
+      if (said) said->push_back("read \"" + join_words(Words(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b))) + "\" as \"" + join_words(moved) + "\"");
+      out.insert(out.end(), moved.begin(), moved.end());
+      if (b < w.size()) out.push_back(w[b]);
+      refused.clear();
+      a = b + 1;
+      continue;
+    }
+    refused = no_change(w, a) && a + 2 < b && is_one_of(w[a + 2], {"bend", "lean", "arch"}) ? w[a + 2] : "";
     bool neg = false;
     for (size_t i = a; i < b; ++i) neg = neg || negator(w, i);
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
@@ -364,12 +392,38 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
   return out;
 }
 
+namespace {
+
+// The fix for a problem said with a verb of each concept.
+const std::pair<const char*, const char*> kFix[] = {
+    {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
+    {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
+
+// "he drops the other hand every time he punches, don't": what he does, then "don't" on its own:
+// the order not to do it, which is the fix of the verb (its WordNet concept's opposite, or the
+// opposite of a word the grammar reads); std::nullopt when the note is not of that shape.
+std::optional<Words> trailing_dont(const Words& w, std::vector<std::string>* said) {
+  if (w.size() < 4 || w.back() != "dont" || w[w.size() - 2] != "," || !is_one_of(w[0], {"he", "she", "they"}))
+    return std::nullopt;
+  Words out(w.begin() + 1, w.end() - 2);
+  std::string fix;
+  for (const auto& [from, to] : kWords)
+    if (out[0] == from) fix = to;
+  const auto bases = nlp::base_forms(out[0], nlp::Pos::kVerb);
+  const std::string concept_read = fix.empty() && !bases.empty() ? nlp::meaning_of(bases[0]).reads : "";
+  for (const auto& [concept_word, to] : kFix)
+    if (fix.empty() && concept_read == concept_word) fix = to;
+  if (fix.empty()) return std::nullopt;
+  if (said) said->push_back("read \"" + join_words(w) + "\" as \"" + fix + " " + join_words(Words(out.begin() + 1, out.end())) + "\"");
+  out[0] = fix;
+  return out;
+}
+
+}  // namespace
+
 Words read_description(const Words& said_words, std::vector<std::string>* said) {
   const Words w = read_gaze(said_words, said);
-  // The fix for a problem said with a verb of each concept.
-  static const std::pair<const char*, const char*> kFix[] = {
-      {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
-      {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
+  if (auto order = trailing_dont(w, said)) return *order;
   Words out = w;
   // A description beside an order only says why ("the knee bends too much, straighten it out").
   for (size_t i = 0; i + 1 < w.size(); ++i)

@@ -427,6 +427,26 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
 
 }  // namespace
 
+namespace {
+
+// "stand up straighter", "walk straight": straight said of the whole body's posture is the back
+// straightened ("straighten up"), not the hips raised as "stand taller" is.
+void straight_posture(std::vector<std::string>* words, std::vector<std::string>* notes) {
+  std::vector<std::string>& x = *words;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"stand", "stands", "walk", "walks", "sit", "sits"})) continue;
+    size_t k = i + 1;
+    if (x[k] == "up" && k + 1 < x.size()) ++k;
+    const bool straight = is_one_of(x[k], {"straight", "straighter", "upright"}) || nlp::meaning_of(x[k]).reads == "straight";
+    if (!straight || (k + 1 < x.size() && !find_parts({x[k + 1]}).empty())) continue;
+    if (notes) notes->push_back("read \"" + x[i] + (k > i + 1 ? " up " : " ") + x[k] + "\" as \"straighten up\" (the back)");
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+    x.insert(x.begin() + static_cast<long>(i), {"straighten", "up"});
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
@@ -449,6 +469,7 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     }
     read_by_meaning(words, i, context, notes, &out);
   }
+  straight_posture(&out, notes);
   return out;
 }
 
