@@ -89,7 +89,8 @@ std::vector<std::string> clauses_of(const std::string& note) {
   };
   for (size_t i = 0; i < w.size(); ++i) {
     // "kick hihger adn faster": a short word the spelling stage reads as "and" joins as "and" does.
-    const std::string x = w[i].size() == 3 && w[i] != "and" && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
+    const std::string x =
+        w[i].size() == 3 && w[i] != "and" && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
                         !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});

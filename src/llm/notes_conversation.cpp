@@ -25,14 +25,14 @@ std::optional<Translation> restore_speed(const TranslationRequest& req) {
   const Words w = tokenize(req.instruction);
   // Only the words of such a request: an aspect (the speed), where to go (back, original) and filler.
   const bool only = std::all_of(w.begin(), w.end(), [](const std::string& x) {
-    return is_one_of(x, {"nah",    "no",    "nope",  "go",     "back",    "to",     "the",  "original", "normal",
-                         "usual",  "speed", "pace",  "tempo",  "timing",  "please", "it",   "its",      "put",
-                         "reset",  "restore", "return", "how", "was",     "as",     "before", "ok",     "okay",
-                         "actually", "i", "think", "lets", "let", "s", "just", ",", "um", "hmm", "set", "old"});
+    return is_one_of(x, {"nah",    "no",   "nope",  "go",     "back",   "to", "the",  "original", "normal", "usual",
+                         "speed",  "pace", "tempo", "timing", "please", "it", "its",  "put",      "reset",  "restore",
+                         "return", "how",  "was",   "as",     "before", "ok", "okay", "actually", "i",      "think",
+                         "lets",   "let",  "s",     "just",   ",",      "um", "hmm",  "set",      "old"});
   });
   const bool aspect = has_any(w, {"speed", "pace", "tempo", "timing"});
-  const bool back = has_any(w, {"back", "reset", "restore", "return"}) && has_any(w, {"original", "normal", "usual",
-                                                                                      "before", "was", "old", "reset"});
+  const bool back = has_any(w, {"back", "reset", "restore", "return"}) &&
+                    has_any(w, {"original", "normal", "usual", "before", "was", "old", "reset"});
   if (!only || !aspect || !back || req.session == nullptr) return std::nullopt;
   const Session& s = *req.session;
   int target = -1;

@@ -32,12 +32,13 @@ size_t phase_at(const Words& w) {
 Words read_stay_longer(const Words& w, std::vector<std::string>* said) {
   const bool longer = has_word(w, {"longer"}) || (has_word(w, {"more"}) && has_word(w, {"time"}));
   const auto verb = std::find_if(w.begin(), w.end(), [](const std::string& x) {
-    return is_one_of(x, {"stay", "stays", "remain", "remains", "keep", "keeps", "hold", "holds", "spend", "hang", "hangs",
-                         "float", "floats"});
+    return is_one_of(x, {"stay", "stays", "remain", "remains", "keep", "keeps", "hold", "holds", "spend", "hang",
+                         "hangs", "float", "floats"});
   });
   if (!longer || verb == w.end() || w.size() > 12) return w;
   // "and hang up there longer": a leading "and" only joins the note to the last one.
-  if (has_word(Words(w.begin() + 1, w.end()), {"higher", "lower", "further", "faster", "slower", "straighter", "wider", "and", "but", "then"}))
+  if (has_word(Words(w.begin() + 1, w.end()),
+               {"higher", "lower", "further", "faster", "slower", "straighter", "wider", "and", "but", "then"}))
     return w;
   Words out = {"linger"};
   const size_t at = phase_at(w);

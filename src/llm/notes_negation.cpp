@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "nlp/concepts.hpp"
-#include "notes_gaze.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_gaze.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -95,23 +95,13 @@ bool negator(const Words& w, size_t i) {
   return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
 }
 
-// The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
-// A clause that starts with its negation ("don't lean forward", "stop leaning forward") needs no
-// degree word.
-bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
-  const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
-                    w.begin() + static_cast<long>(b);
-  // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
-  size_t s = a;
-  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
-  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) || no_change(w, s));
-  bool degree = less || leading;
-  for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
-  if (!degree) return false;
+// The words of the clause [a, b) without those of its negation and its degree.
+Words without_negation(const Words& w, size_t a, size_t b) {
   Words kept;
   for (size_t i = a; i < b; ++i) {
     // "when he scoops": the subject of a time clause stays.
-    if (is_one_of(w[i], {"he", "she", "they"}) && i > a && is_one_of(w[i - 1], {"when", "as", "while", "before", "after"})) {
+    if (is_one_of(w[i], {"he", "she", "they"}) && i > a &&
+        is_one_of(w[i - 1], {"when", "as", "while", "before", "after"})) {
       kept.push_back(w[i]);
       continue;
     }
@@ -130,6 +120,24 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     if (wanter || want || person) continue;
     kept.push_back(w[i]);
   }
+  return kept;
+}
+
+// The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
+// A clause that starts with its negation ("don't lean forward", "stop leaning forward") needs no
+// degree word.
+bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
+  const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
+                    w.begin() + static_cast<long>(b);
+  // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
+  size_t s = a;
+  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
+  const bool leading =
+      s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) || no_change(w, s));
+  bool degree = less || leading;
+  for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
+  if (!degree) return false;
+  Words kept = without_negation(w, a, b);
   bool changed = false, verb_turned = false;
   Words res;
   for (size_t i = 0; i < kept.size(); ++i) {
@@ -326,7 +334,10 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
     if (!refused.empty() && b - a >= 2 && w[a] == "only" && (!find_parts({w[b - 1]}).empty() || w[b - 1] == "back")) {
       Words moved = {refused};
       moved.insert(moved.end(), w.begin() + static_cast<long>(a + 1), w.begin() + static_cast<long>(b));
-      if (said) said->push_back("read \"" + join_words(Words(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b))) + "\" as \"" + join_words(moved) + "\"");
+      if (said)
+        said->push_back("read \"" +
+                        join_words(Words(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b))) +
+                        "\" as \"" + join_words(moved) + "\"");
       out.insert(out.end(), moved.begin(), moved.end());
       if (b < w.size()) out.push_back(w[b]);
       refused.clear();
@@ -414,7 +425,9 @@ std::optional<Words> trailing_dont(const Words& w, std::vector<std::string>* sai
   for (const auto& [concept_word, to] : kFix)
     if (fix.empty() && concept_read == concept_word) fix = to;
   if (fix.empty()) return std::nullopt;
-  if (said) said->push_back("read \"" + join_words(w) + "\" as \"" + fix + " " + join_words(Words(out.begin() + 1, out.end())) + "\"");
+  if (said)
+    said->push_back("read \"" + join_words(w) + "\" as \"" + fix + " " + join_words(Words(out.begin() + 1, out.end())) +
+                    "\"");
   out[0] = fix;
   return out;
 }

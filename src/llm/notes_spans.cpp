@@ -88,7 +88,7 @@ void finish_time(Words* words, const Words& context, std::vector<std::string>* s
     size_t e = k + 1;
     if (is_one_of(x[e], {"is", "has", "gets"}) && e + 1 < x.size()) ++e;
     if (!is_one_of(x[e], {"finishes", "ends", "stops", "completes", "over", "done", "finished", "ended", "complete",
-                       "finish", "end", "stop"}))
+                          "finish", "end", "stop"}))
       continue;
     const Action a = named_action(x[k]);
     const bool contexts_move =
@@ -112,7 +112,9 @@ void peak_of_movement(Words* words, const Words& context, std::vector<std::strin
     if (is_one_of(x[k], {"the", "his", "her", "its", "that"})) ++k;
     if (k >= x.size() || named_action(x[k]) != Action::kNone || !find_parts({x[k]}).empty()) continue;
     if (std::find(context.begin(), context.end(), x[k]) == context.end()) continue;
-    if (said) said->push_back("read \"" + joined(x, i, k + 1) + "\" as \"" + x[i] + "\": the body's highest (the context's movement)");
+    if (said)
+      said->push_back("read \"" + joined(x, i, k + 1) + "\" as \"" + x[i] +
+                      "\": the body's highest (the context's movement)");
     x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(k + 1));
   }
 }

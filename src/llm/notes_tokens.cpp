@@ -437,9 +437,11 @@ void straight_posture(std::vector<std::string>* words, std::vector<std::string>*
     if (!is_one_of(x[i], {"stand", "stands", "walk", "walks", "sit", "sits"})) continue;
     size_t k = i + 1;
     if (x[k] == "up" && k + 1 < x.size()) ++k;
-    const bool straight = is_one_of(x[k], {"straight", "straighter", "upright"}) || nlp::meaning_of(x[k]).reads == "straight";
+    const bool straight =
+        is_one_of(x[k], {"straight", "straighter", "upright"}) || nlp::meaning_of(x[k]).reads == "straight";
     if (!straight || (k + 1 < x.size() && !find_parts({x[k + 1]}).empty())) continue;
-    if (notes) notes->push_back("read \"" + x[i] + (k > i + 1 ? " up " : " ") + x[k] + "\" as \"straighten up\" (the back)");
+    if (notes)
+      notes->push_back("read \"" + x[i] + (k > i + 1 ? " up " : " ") + x[k] + "\" as \"straighten up\" (the back)");
     x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
     x.insert(x.begin() + static_cast<long>(i), {"straighten", "up"});
   }

@@ -403,3 +403,130 @@ TEST(NotesReader, PromptNamesTheMotionsPhases) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// The translation of `note` on a session of `c` after `history` was edited in it (each a note); the
+// kind is checked by the caller.
+Translation after_history(const test::Clip& c, const std::vector<std::string>& history, const std::string& note,
+                          const std::string& ctx) {
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  for (const std::string& h : history) EXPECT_TRUE(s->edit(h, rules, ctx).ok()) << h;
+  auto t = rules.translate(TranslationRequest{note, ctx, &*s});
+  EXPECT_TRUE(t.ok()) << note;
+  return t.ok() ? *t : Translation{};
+}
+
+// Negation whose opposite is the fix (docs/NATURAL_LANGUAGE.md, "Two changes, negation,
+// descriptions, follow-ups"): a gaze at a place below the head is the head down, so its negation
+// is the head up, whoever leads it; "don't want it bent" straightens; "not crouching so low" stands
+// taller; "no knee bend" straightens the knees.
+TEST(NotesReader, NegatedGazesPosturesAndWants) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note :
+       {"he shouldn't be staring at his feet", "stop looking at the floor", "quit staring at the ground",
+        "don't stare at his feet", "no more looking down at the floor"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "head") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto eyes = ops_of(walk, "eyes up, don't look at your feet", "a person walks");  // one change, said twice
+  EXPECT_EQ(eyes.size(), 1u);
+  for (const char* note : {"i dont want the knees bent", "not bending the knees so much"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto lean = ops_of(walk, "we don't want him leaning forward", "a person walks");
+  ASSERT_EQ(lean.size(), 1u);
+  EXPECT_EQ(lean[0].direction, "extend");
+  for (const char* note : {"not crouching so low", "not squatting so deep"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 0);
+  const auto only = ops_of(scoop, "no knee bend when he scoops, only the back", "a person bends over and scoops");
+  ASSERT_EQ(only.size(), 3u);
+  EXPECT_EQ(only[0].direction, "extend");
+  EXPECT_EQ(only[2].joint, "waist");
+  EXPECT_EQ(only[2].direction, "flex");
+}
+
+// Follow-ups that refine or correct the last edit: the part instead ("not the knees, the back"),
+// both sides, an occurrence with what the note does not ask left out, the speed undone, and a
+// change asked of motion_0.
+TEST(NotesReader, ConversationFollowUps) {
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 0);
+  const auto back = after_history(scoop, {"bend the knees more when he scoops"}, "not the knees, the back",
+                                  "a person bends over and scoops something up");
+  ASSERT_EQ(back.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(back.program.ops.size(), 1u);
+  EXPECT_EQ(back.program.ops[0].joint, "waist");
+  EXPECT_EQ(back.program.load, "motion_0");  // in place of the last edit
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto both = after_history(walk, {"raise the left hand"}, "do both", "a person walks");
+  ASSERT_EQ(both.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(both.program.ops.size(), 2u);
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_001.bvh", 0, 0);
+  const auto every =
+      after_history(punch, {"punch further"}, "every punch please, not just the one", "a person punches");
+  ASSERT_EQ(every.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(every.program.ops[0].time.occurrence, "all");
+  const auto speed =
+      after_history(walk, {"faster", "way faster than that"}, "nah go back to the original speed", "a person walks");
+  ASSERT_EQ(speed.kind, Translation::Kind::kRestore);
+  EXPECT_EQ(speed.restore, 0);
+  // An edit of another kind after the speed change: the speed alone cannot be undone by a restore.
+  const auto mixed =
+      after_history(walk, {"faster", "raise the left hand"}, "back to the original speed", "a person walks");
+  EXPECT_NE(mixed.kind, Translation::Kind::kRestore);
+  const test::Clip jump = test::load_clip("jump", "cmu-cc/001_01.bvh", 2.4, 5.0);
+  const auto first = after_history(jump, {"jump higher", "slower in the air"},
+                                   "go back to the first one and make it slower", "a person jumps forward");
+  ASSERT_EQ(first.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(first.program.load, "motion_0");
+  ASSERT_EQ(first.program.ops.size(), 1u);
+  EXPECT_EQ(first.program.ops[0].speed, "slow");
+}
+
+// Durations said of a movement, two changes without a joiner or with a typo, and notes about
+// delivery, which name nothing of the body (docs/NATURAL_LANGUAGE.md, "The notes reader").
+TEST(NotesReader, DurationsTwoChangesAndRefusals) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note : {"take longer getting the hand up", "take more time raising the arm"}) {
+    const auto ops = ops_of(raise, note, "a person raises the right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+    EXPECT_EQ(ops[0].time.fn, program::TimeFn::kBeforeJoint) << note;  // on the way up
+  }
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 0, 0);
+  const auto drawn = ops_of(kick, "draw the kick out", "a person kicks");
+  ASSERT_EQ(drawn.size(), 1u);
+  EXPECT_EQ(drawn[0].speed, "slow");
+  const test::Clip wave = test::load_clip("wave", "bandai-eval/dataset-1_byebye_normal_001.bvh", 0, 0);
+  const auto end = ops_of(wave, "freeze for a beat when the wave finishes", "a person waves goodbye");
+  ASSERT_EQ(end.size(), 1u);
+  EXPECT_EQ(end[0].time.moment, "end_of_motion");
+  const auto two = ops_of(kick, "kick hihger adn faster", "a person kicks");
+  ASSERT_EQ(two.size(), 2u);
+  const test::Clip martial = test::load_clip("martial", "cmu-daz/martial/05.bvh", 0, 0);
+  const auto pair = ops_of(martial, "punches faster kicks higher", "a person does martial arts kicks and punches");
+  ASSERT_EQ(pair.size(), 2u);
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(kick.canonical, kick.body_height);
+  ASSERT_TRUE(s.ok());
+  for (const char* note : {"render it at 4k and send to the client", "send this to the director for approval"}) {
+    auto t = rules.translate(TranslationRequest{note, "a person kicks", &*s});
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
