@@ -29,15 +29,19 @@ Action named_action(const std::string& x) { return action_of(x); }
 void draw_out(Words* words, std::vector<std::string>* said) {
   Words& x = *words;
   for (size_t i = 0; i + 2 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"draw", "draws", "drag", "drags", "stretch", "stretches"})) continue;
+    // The particle verbs of duration: drawn out is longer, tightened up shorter.
+    const bool longer = is_one_of(x[i], {"draw", "draws", "drag", "drags", "stretch", "stretches"});
+    if (!longer && !is_one_of(x[i], {"tighten", "tightens"})) continue;
+    const std::string particle = longer ? "out" : "up";
     size_t j = i + 2;
-    while (j < x.size() && j <= i + 5 && x[j] != "out" && !ends_clause(x[j])) ++j;
-    if (j >= x.size() || x[j] != "out") continue;
+    while (j < x.size() && j <= i + 5 && x[j] != particle && !ends_clause(x[j])) ++j;
+    if (j >= x.size() || x[j] != particle) continue;
     const Words between(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(j));
     if (!find_parts(between).empty()) continue;  // "stretch the arm out": a reach
-    Words read = {"slower"};
+    const std::string speed = longer ? "slower" : "faster";
+    Words read = {speed};
     for (const std::string& b : between)
-      if (named_action(b) != Action::kNone) read = {"make", "the", b, "slower"};
+      if (named_action(b) != Action::kNone) read = {"make", "the", b, speed};
     if (said) said->push_back("read \"" + joined(x, i, j + 1) + "\" as \"" + joined(read, 0, read.size()) + "\"");
     x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(j + 1));
     x.insert(x.begin() + static_cast<long>(i), read.begin(), read.end());
@@ -123,6 +127,13 @@ void peak_of_movement(Words* words, const Words& context, std::vector<std::strin
 
 Words read_spans(const Words& w, const Words& context, std::vector<std::string>* said) {
   Words out = w;
+  // "wave for longer": "for" makes "longer" a time, the movement lasting longer, so slower.
+  for (size_t i = 0; i + 1 < out.size(); ++i) {
+    if (out[i] != "for" || out[i + 1] != "longer") continue;
+    if (said) said->push_back("read \"for longer\" as \"slower\"");
+    out.erase(out.begin() + static_cast<long>(i));
+    out[i] = "slower";
+  }
   draw_out(&out, said);
   slower_movement(&out, said);
   finish_time(&out, context, said);

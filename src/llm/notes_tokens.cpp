@@ -167,6 +167,26 @@ std::string corrected_uncached(const std::string& x) {
   return best;
 }
 
+// "lft the arm": the best-fitting suggestion that is a verb in its base form the grammar reads (an
+// order starts with its verb), or "".
+std::string corrected_as_verb(const std::string& x) {
+  if (nlp::spelled_right(x) || known_word(x)) return "";
+  std::string best;
+  int best_fit = 0;
+  for (const std::string& s : nlp::suggestions(x, 16)) {
+    std::string low;
+    for (char c : s) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto bases = nlp::base_forms(low, nlp::Pos::kVerb);
+    if (!grammar_form(low) || bases.empty() || bases[0] != low) continue;
+    const int f = 2 * fit(x, low) + (low[0] == x[0] ? 1 : 0);  // of equal fits, the one starting as said
+    if (f > best_fit) {
+      best = low;
+      best_fit = f;
+    }
+  }
+  return best;
+}
+
 // corrected(), remembered per process: hunspell's suggestion search is the slowest step of a note,
 // and a note read whole and then clause by clause asks for the same words again.
 std::string corrected(const std::string& x) {
@@ -464,6 +484,15 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
     }
     // "a turning jete": a word the context uses names what the motion does, no misspelling.
     const bool contexts_word = std::find(context.begin(), context.end(), x) != context.end();
+    // "lft the arm higher": a misspelled word that starts a clause before a determiner starts an
+    // order, so it is read as the verb it is closest to.
+    const bool opens_order = (i == 0 || is_one_of(words[i - 1], {",", "and", "then"})) && i + 1 < words.size() &&
+                             is_one_of(words[i + 1], {"the", "his", "her", "your", "their", "both", "that"});
+    if (const std::string v = opens_order && !contexts_word ? corrected_as_verb(x) : ""; !v.empty()) {
+      if (notes) notes->push_back("read \"" + x + "\" as \"" + v + "\" (a verb starts the order)");
+      out.push_back(v);
+      continue;
+    }
     if (!contexts_word && read_inflection_or_spelling(x, notes, &out)) continue;
     if (x.size() < 4) {
       read_short_word(words, i, notes, &out);
