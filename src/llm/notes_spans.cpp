@@ -123,6 +123,20 @@ void peak_of_movement(Words* words, const Words& context, std::vector<std::strin
   }
 }
 
+// "make the crouch before take off slower": the time after an action noun only says which one it is
+// (the crouch is before the take off); the speed change is the action's own.
+void which_action(Words* words, std::vector<std::string>* said) {
+  Words& x = *words;
+  for (size_t i = 0; i + 3 < x.size(); ++i) {
+    if (x[i] != "the" || named_action(x[i + 1]) == Action::kNone || !is_one_of(x[i + 2], {"before", "after"})) continue;
+    size_t e = i + 3;
+    while (e < x.size() && !is_one_of(x[e], {"slower", "faster"}) && !ends_clause(x[e]) && e < i + 7) ++e;
+    if (e >= x.size() || !is_one_of(x[e], {"slower", "faster"})) continue;
+    if (said) said->push_back("read \"" + joined(x, i, e) + "\" as \"the " + x[i + 1] + "\" (the time says which one)");
+    x.erase(x.begin() + static_cast<long>(i + 2), x.begin() + static_cast<long>(e));
+  }
+}
+
 }  // namespace
 
 Words read_spans(const Words& w, const Words& context, std::vector<std::string>* said) {
@@ -138,6 +152,7 @@ Words read_spans(const Words& w, const Words& context, std::vector<std::string>*
   slower_movement(&out, said);
   finish_time(&out, context, said);
   peak_of_movement(&out, context, said);
+  which_action(&out, said);
   return out;
 }
 

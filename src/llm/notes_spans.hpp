@@ -7,7 +7,7 @@
 
 namespace meo::llm::detail {
 
-// Four readings of a movement's span, each named in `said`:
+// Readings of a movement's span, each named in `said`:
 // - "draw the kick out", "stretch the whole walk out": a movement made to last longer is slower over
 //   it ("make the kick slower"; the whole motion when the words between name no action). Words that
 //   name a body part ("stretch the arm out") are a reach, left as they are.
@@ -19,6 +19,9 @@ namespace meo::llm::detail {
 //   when the context says the motion is that movement, else just after it ("after the kick").
 // - "at the peak of the jete": a movement the context names but the grammar has no action for peaks
 //   where the body is highest ("at the peak").
+// - "wave for longer": "for longer" is a time, slower; "tighten it up" is faster.
+// - "make the crouch before take off slower": the time after an action noun says which one; the
+//   speed change is the action's own.
 // `context` is the context's words.
 std::vector<std::string> read_spans(const std::vector<std::string>& words, const std::vector<std::string>& context,
                                     std::vector<std::string>* said);
