@@ -69,6 +69,10 @@ void fill_ellipsis(std::vector<Words>* parts) {
 bool run_on_pair(const Words& cur, const Words& w, size_t i) {
   const auto names = [](const std::string& x) { return action_of(x) != Action::kNone || !find_parts({x}).empty(); };
   const auto compares = [](const std::string& x) { return !comparative(x).empty() || is_one_of(x, {"further"}); };
+  // "kick higher faster": a speed right after a comparative of place is a change of its own.
+  const auto speed = [](const std::string& x) { return is_one_of(x, {"faster", "slower", "quicker"}); };
+  if (i > 0 && speed(w[i]) && compares(w[i - 1]) && !speed(w[i - 1]) && std::any_of(cur.begin(), cur.end(), names))
+    return true;
   if (i + 1 >= w.size() || !names(w[i]) || !compares(w[i + 1])) return false;
   return std::any_of(cur.begin(), cur.end(), names) && std::any_of(cur.begin(), cur.end(), compares);
 }
@@ -89,8 +93,8 @@ std::vector<std::string> clauses_of(const std::string& note) {
   };
   for (size_t i = 0; i < w.size(); ++i) {
     // "kick hihger adn faster": a short word the spelling stage reads as "and" joins as "and" does.
-    const std::string x =
-        w[i].size() == 3 && w[i] != "and" && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
+    const bool short_word = w[i].size() >= 3 && w[i].size() <= 4 && w[i] != "and";
+    const std::string x = short_word && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
                         !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});

@@ -47,6 +47,7 @@ Words read_gaze(const Words& w, std::vector<std::string>* said) {
     // stage may have taken "staring" back to "stare").
     const bool ing = (out[i].size() > 4 && out[i].compare(out[i].size() - 3, 3, "ing") == 0) ||
                      (i > 0 && is_one_of(out[i - 1], {"stop", "quit", "more", "be"}));
+    // (an -ing form after "should not be" too)
     // "he stares at the ground": what the motion does, said of its subject, is left to the stages
     // that read descriptions; "when he looks at his feet, ..." names a moment, no change.
     bool described = false, timed = false, negated = false;

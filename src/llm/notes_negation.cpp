@@ -111,7 +111,8 @@ Words without_negation(const Words& w, size_t a, size_t b) {
       continue;
     // "quit staring", "no more looking", "shouldn't be leaning": the words of the negation itself.
     if ((w[i] == "quit" || (w[i] == "more" && i > a && w[i - 1] == "no")) && i + 1 < b && ing_form(w[i + 1])) continue;
-    if (w[i] == "be" && i > a && is_one_of(w[i - 1], {"shouldnt", "dont", "never"})) continue;
+    if (w[i] == "be" && i > a && is_one_of(w[i - 1], {"shouldnt", "dont", "never", "not"})) continue;
+    if (w[i] == "should" && i + 1 < b && w[i + 1] == "not") continue;
     // "i don't want it bent", "we don't want him leaning": what is not wanted is the change to undo;
     // the one who wants and the person it is about are no part of it.
     const bool wanter = i + 1 < b && is_one_of(w[i + 1], {"dont", "never"}) && is_one_of(w[i], {"i", "we", "you"});
@@ -132,8 +133,8 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
   size_t s = a;
   while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
-  const bool leading =
-      s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) || no_change(w, s));
+  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) ||
+                                 no_change(w, s) || (w[s] == "should" && s + 1 < b && w[s + 1] == "not"));
   bool degree = less || leading;
   for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;

@@ -129,8 +129,8 @@ bool typed_correction(const std::string& instruction) {
 // part, the same change at the same time, applied to the motion the last edit was applied to.
 std::optional<Translation> Reader::read_part_instead(const std::optional<program::Program>& last) {
   if (!has_any(w_, {"instead", "rather"}) && !typed_correction(req_.instruction)) return std::nullopt;
-  auto q =
-      only_part(w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of", "that"});
+  auto q = only_part(
+      w_, {"use", "with", "do", "it", "instead", "rather", "no", ",", "try", "bend", "from", "of", "that", "please"});
   // "the back", "his spine": the body's back, which bends at the waist (not the direction "back").
   for (size_t i = 0; !q && i + 1 < w_.size() && w_.size() <= 4; ++i) {
     if (is_one_of(w_[i], {"the", "his", "her", "their", "your"}) && is_one_of(w_[i + 1], {"back", "spine"})) {
