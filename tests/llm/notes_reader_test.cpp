@@ -428,7 +428,7 @@ TEST(NotesReader, NegatedGazesPosturesAndWants) {
   const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
   for (const char* note :
        {"he shouldn't be staring at his feet", "stop looking at the floor", "quit staring at the ground",
-        "don't stare at his feet", "no more looking down at the floor"}) {
+        "don't stare at his feet", "no more looking down at the floor", "she should not be staring at the floor"}) {
     const auto ops = ops_of(walk, note, "a person walks");
     ASSERT_EQ(ops.size(), 1u) << note;
     EXPECT_EQ(ops[0].joint, "head") << note;
@@ -513,8 +513,10 @@ TEST(NotesReader, DurationsTwoChangesAndRefusals) {
   const auto end = ops_of(wave, "freeze for a beat when the wave finishes", "a person waves goodbye");
   ASSERT_EQ(end.size(), 1u);
   EXPECT_EQ(end[0].time.moment, "end_of_motion");
-  const auto two = ops_of(kick, "kick hihger adn faster", "a person kicks");
-  ASSERT_EQ(two.size(), 2u);
+  for (const char* note : {"kick hihger adn faster", "kik higher annd faster", "kick higher faster"}) {
+    const auto two = ops_of(kick, note, "a person kicks");
+    ASSERT_EQ(two.size(), 2u) << note;
+  }
   const test::Clip martial = test::load_clip("martial", "cmu-daz/martial/05.bvh", 0, 0);
   const auto pair = ops_of(martial, "punches faster kicks higher", "a person does martial arts kicks and punches");
   ASSERT_EQ(pair.size(), 2u);
