@@ -169,8 +169,17 @@ std::optional<Translation> Reader::read_part_too(const std::optional<program::Pr
 // edit was applied to.
 std::optional<Translation> Reader::read_both_sides(const std::optional<program::Program>& last) {
   if (!has(w_, "both")) return std::nullopt;
-  const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
-    return is_one_of(x, {"more", "on",  "both", "do",  "sides", "side", "please", "now",  "the", "for",  "with", "a",
+  // "both knees" after "bend the left knee": the part of the last edit, named with "both".
+  const auto of_last_edit = [&](const std::string& x) {
+    const auto parts = find_parts({x});
+    if (parts.size() != 1) return false;
+    const std::string left = joint_name(parts[0].part, Side::kLeft), right = joint_name(parts[0].part, Side::kRight);
+    return std::any_of(last->ops.begin(), last->ops.end(),
+                       [&](const Op& o) { return o.joint == left || o.joint == right; });
+  };
+  const bool only_words = std::all_of(w_.begin(), w_.end(), [&](const std::string& x) {
+    return of_last_edit(x) ||
+           is_one_of(x, {"more", "on",  "both", "do",  "sides", "side", "please", "now",  "the", "for",  "with", "a",
                          "bit",  "lot", "even", "and", "it",    "them", "to",     "same", "way", "just", "ok",   ","});
   });
   if (!only_words) return std::nullopt;
@@ -205,7 +214,7 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
   const bool only_words = std::all_of(w_.begin(), w_.end(), [](const std::string& x) {
     return is_one_of(x, {"the",    "one", "only", "just", "time", "times",  "no",   ",",     "instead",
                          "please", "do",  "it",   "on",   "at",   "for",    "kick", "punch", "jump",
-                         "step",   "hop", "of",   "them", "then", "rather", "ones"}) ||
+                         "step",   "hop", "of",   "them", "then", "rather", "ones", "not"}) ||
            !occurrence_word({x}).empty() || !translation_for(x).empty() || x == "backwards" || x == "forwards";
   });
   if (!only_words) return std::nullopt;
@@ -228,10 +237,14 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
                 "the last edit at " + (occ == "all" ? std::string("every time") : "time number " + occ) +
                     " only, applied to " + p.load);
   }
-  if (!has_any(w_, {"no", "instead", "rather"})) return std::nullopt;
+  if (!has_any(w_, {"no", "instead", "rather", "not"})) return std::nullopt;
+  // "not forward, back": the direction said without "not" before it.
   std::string word;
-  for (const auto& x : w_)
-    if (!translation_for(x).empty() || x == "backwards" || x == "forwards") word = x;
+  for (size_t i = 0; i < w_.size(); ++i) {
+    const std::string& x = w_[i];
+    const bool denied = i > 0 && w_[i - 1] == "not";
+    if (!denied && (!translation_for(x).empty() || x == "backwards" || x == "forwards")) word = x;
+  }
   if (word.empty()) return std::nullopt;
   bool changed = false;
   for (Op& op : p.ops) {

@@ -473,6 +473,13 @@ TEST(NotesReader, ConversationFollowUps) {
   const auto both = after_history(walk, {"raise the left hand"}, "do both", "a person walks");
   ASSERT_EQ(both.kind, Translation::Kind::kProgram);
   EXPECT_EQ(both.program.ops.size(), 2u);
+  const auto knees = after_history(walk, {"bend the left knee"}, "both knees", "a person walks");
+  ASSERT_EQ(knees.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(knees.program.ops.size(), 2u);
+  const auto way = after_history(walk, {"lean forward"}, "not forward, back", "a person walks");
+  ASSERT_EQ(way.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(way.program.ops.size(), 1u);
+  EXPECT_EQ(way.program.ops[0].direction, "extend");
   const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_001.bvh", 0, 0);
   const auto every =
       after_history(punch, {"punch further"}, "every punch please, not just the one", "a person punches");
