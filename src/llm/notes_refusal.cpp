@@ -114,6 +114,10 @@ std::optional<Translation> read_with_motion_limb(const TranslationRequest& req) 
     change = change || !c.empty();
     joint_change = joint_change || c == "bend" || c == "straighten";
   }
+  // "dribble lower" on "a player dribbles a basketball": a prop of the context (WordNet: held in the
+  // hand) is moved by the hand.
+  for (const std::string& c : tokenize(req.context))
+    if (limb.empty() && c.size() > 3 && nlp::meaning_of(c, true).reads == "hand") limb = "hand";
   // A gait is carried by the legs: "too stiff", "bend more" with no part there are the knees.
   if (limb.empty() && joint_change && gait_context(req.context)) limb = "knees";
   // A bow bends at the back: "don't bend so far" there straightens the back, not the bow.

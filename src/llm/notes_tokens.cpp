@@ -428,7 +428,9 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
     const std::string st = nlp::stem(x);
     return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
   };
-  if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
+  // "dribble lower" on "a player dribbles": nor is it a change of place ("dribble" is "drip" in WordNet).
+  const bool change = is_one_of(m.reads, {"speed up", "slow down", "faster", "slower", "raise", "lower", "drop"});
+  if (change && contexts_move()) m.reads.clear();
   if (m.reads.empty()) {
     out->push_back(x);
     return;

@@ -527,6 +527,13 @@ TEST(NotesReader, DurationsTwoChangesAndRefusals) {
   const test::Clip martial = test::load_clip("martial", "cmu-daz/martial/05.bvh", 0, 0);
   const auto pair = ops_of(martial, "punches faster kicks higher", "a person does martial arts kicks and punches");
   ASSERT_EQ(pair.size(), 2u);
+  // The context's own movement is no change of place ("dribble" is "drip" in WordNet); its prop is
+  // moved by the hand.
+  const test::Clip dribble = test::load_clip("dribble", "cmu-cc/006_02.bvh", 0, 0);
+  const auto low = ops_of(dribble, "dribble lower", "a player dribbles a basketball forward");
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_EQ(low[0].joint.substr(low[0].joint.size() - 4), "hand");
+  EXPECT_EQ(low[0].direction, "down");
   llm::RuleTranslator rules;
   auto s = Session::from_canonical(kick.canonical, kick.body_height);
   ASSERT_TRUE(s.ok());
