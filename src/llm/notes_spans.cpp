@@ -141,8 +141,13 @@ void which_action(Words* words, std::vector<std::string>* said) {
 
 Words read_spans(const Words& w, const Words& context, std::vector<std::string>* said) {
   Words out = w;
-  // "wave for longer": "for" makes "longer" a time, the movement lasting longer, so slower.
-  for (size_t i = 0; i + 1 < out.size(); ++i) {
+  // "wave for longer": "for" makes "longer" a time, the movement lasting longer, so slower; a state
+  // held for longer ("hold the pose for longer") is a pause, read_stay_longer()'s.
+  const bool holds = std::any_of(out.begin(), out.end(), [](const std::string& x) {
+    return is_one_of(x, {"hold", "holds", "stay", "stays", "remain", "remains", "keep", "keeps", "pause", "freeze",
+                         "hang", "hangs", "linger", "float", "floats"});
+  });
+  for (size_t i = 0; i + 1 < out.size() && !holds; ++i) {
     if (out[i] != "for" || out[i + 1] != "longer") continue;
     if (said) said->push_back("read \"for longer\" as \"slower\"");
     out.erase(out.begin() + static_cast<long>(i));
