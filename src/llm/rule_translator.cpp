@@ -1207,9 +1207,11 @@ std::optional<Translation> Reader::read_less(const std::optional<program::Progra
       "less",   "smaller", "a",    "bit",    "little", "slightly", "it",   "that", "thats",
       "please", "now",     "just", "much",   "so",     "not",      "make", "way",  "lot",
       "tad",    "the",     "edit", "change", "bit",    "do",       "a",    "and",  ","};
+  static const std::initializer_list<const char*> kThan = {"no", "than", "before", "last",
+                                                           "time"};  // "nah, less than that"
   if (!has_any(w_, {"less", "smaller"})) return std::nullopt;
   for (const auto& x : w_) {
-    if (!is_any(x, kWords)) return std::nullopt;
+    if (!is_any(x, kWords) && !is_any(x, kThan)) return std::nullopt;
   }
   if (!last) return std::nullopt;
   program::Program p = *last;
