@@ -93,7 +93,8 @@ std::vector<std::string> clauses_of(const std::string& note) {
   };
   for (size_t i = 0; i < w.size(); ++i) {
     // "kick hihger adn faster": a short word the spelling stage reads as "and" joins as "and" does.
-    const bool short_word = w[i].size() >= 3 && w[i].size() <= 4 && w[i] != "and";
+    const bool short_word =
+        w[i].size() >= 3 && w[i].size() <= 4 && w[i] != "and" && !known_word(w[i]) && !nlp::spelled_right(w[i]);
     const std::string x = short_word && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&

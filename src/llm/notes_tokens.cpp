@@ -380,7 +380,7 @@ void read_short_word(const std::vector<std::string>& words, size_t i, std::vecto
 
 // Whether a noun's most frequent sense is a person (WordNet: a hypernym within ten steps is
 // "person"): "the client", "the director" name people, not body parts or props.
-bool names_person(const std::string& noun) {
+bool names_person_uncached(const std::string& noun) {
   const auto bases = nlp::base_forms(noun, nlp::Pos::kNoun);
   if (bases.empty()) return false;
   const auto senses = nlp::synsets(bases[0], nlp::Pos::kNoun, 1);
@@ -394,6 +394,21 @@ bool names_person(const std::string& noun) {
     s = nlp::synset_at(nlp::Pos::kNoun, up->offset);
   }
   return false;
+}
+
+// names_person_uncached(), remembered per process (a WordNet walk per word).
+bool names_person(const std::string& noun) {
+  static std::mutex mu;
+  static std::map<std::string, bool> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find(noun);
+    if (it != cache.end()) return it->second;
+  }
+  const bool person = names_person_uncached(noun);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[noun] = person;
+  return person;
 }
 
 // "send it to the client", "show this to the director": the clause from `i` on hands something to a
