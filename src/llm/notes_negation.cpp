@@ -8,6 +8,7 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_gaze.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -18,6 +19,10 @@ using Words = std::vector<std::string>;
 // Two-word changes and their opposites, tried before single words.
 const std::pair<const char*, const char*> kPhrases[] = {
     {"crouch low", "stand taller"},
+    {"crouch deep", "stand taller"},
+    {"squat deep", "stand taller"},
+    {"crouch down", "stand taller"},
+    {"squat down", "stand taller"},
     {"squat low", "stand taller"},
     {"hunch over", "straighten up"},
     {"go higher", "higher"},
@@ -66,13 +71,57 @@ bool has_any_word(const Words& w, std::initializer_list<const char*> words) {
 
 bool ends_clause(const std::string& x) { return is_one_of(x, {",", "and", "but", "then"}); }
 
+bool ing_form(const std::string& x) { return x.size() > 4 && x.compare(x.size() - 3, 3, "ing") == 0; }
+
+// "stop leaning forward", "quit staring at the floor", "no more looking down": an end to what the
+// motion does, said before its -ing form.
+bool stops_doing(const Words& w, size_t i) {
+  if (is_one_of(w[i], {"stop", "quit"}) && i + 1 < w.size()) return ing_form(w[i + 1]);
+  return w[i] == "no" && i + 2 < w.size() && w[i + 1] == "more" && ing_form(w[i + 2]);
+}
+
+// "no knee bend", "no lean": "no" before a body part or a change said as a noun asks for none of it.
+bool no_change(const Words& w, size_t i) {
+  return w[i] == "no" && i + 1 < w.size() &&
+         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}));
+}
+
 bool negator(const Words& w, size_t i) {
   if (is_one_of(w[i], {"dont", "never", "less", "doesnt", "shouldnt", "isnt"})) return true;
   if (w[i] == "no" && i + 1 < w.size() && w[i + 1] == "need") return true;  // "no need to bend so much"
-  if (w[i] == "stop" && i + 1 < w.size() && w[i + 1].size() > 4 && w[i + 1].compare(w[i + 1].size() - 3, 3, "ing") == 0)
-    return true;  // "stop leaning forward"
+  if (no_change(w, i)) return true;
+  if (stops_doing(w, i)) return true;
   if (w[i] == "not") return true;
   return w[i] == "do" && i + 1 < w.size() && w[i + 1] == "not";
+}
+
+// The words of the clause [a, b) without those of its negation and its degree.
+Words without_negation(const Words& w, size_t a, size_t b) {
+  Words kept;
+  for (size_t i = a; i < b; ++i) {
+    // "when he scoops": the subject of a time clause stays.
+    if (is_one_of(w[i], {"he", "she", "they"}) && i > a &&
+        is_one_of(w[i - 1], {"when", "as", "while", "before", "after"})) {
+      kept.push_back(w[i]);
+      continue;
+    }
+    if (is_one_of(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
+                         "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
+        (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
+      continue;
+    // "quit staring", "no more looking", "shouldn't be leaning": the words of the negation itself.
+    if ((w[i] == "quit" || (w[i] == "more" && i > a && w[i - 1] == "no")) && i + 1 < b && ing_form(w[i + 1])) continue;
+    if (w[i] == "be" && i > a && is_one_of(w[i - 1], {"shouldnt", "dont", "never", "not"})) continue;
+    if (w[i] == "should" && i + 1 < b && w[i + 1] == "not") continue;
+    // "i don't want it bent", "we don't want him leaning": what is not wanted is the change to undo;
+    // the one who wants and the person it is about are no part of it.
+    const bool wanter = i + 1 < b && is_one_of(w[i + 1], {"dont", "never"}) && is_one_of(w[i], {"i", "we", "you"});
+    const bool want = is_one_of(w[i], {"want", "like", "need"}) && i > a && is_one_of(w[i - 1], {"dont", "never"});
+    const bool person = is_one_of(w[i], {"him", "her", "them"}) && i > a && is_one_of(w[i - 1], {"want", "like"});
+    if (wanter || want || person) continue;
+    kept.push_back(w[i]);
+  }
+  return kept;
 }
 
 // The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
@@ -81,24 +130,26 @@ bool negator(const Words& w, size_t i) {
 bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   const bool less = std::find(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b), "less") !=
                     w.begin() + static_cast<long>(b);
-  const bool leading = is_one_of(w[a], {"dont", "never"}) || (w[a] == "stop" && a + 1 < b && w[a + 1].size() > 4 &&
-                                                              w[a + 1].compare(w[a + 1].size() - 3, 3, "ing") == 0);
+  // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
+  size_t s = a;
+  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
+  const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) ||
+                                 no_change(w, s) || (w[s] == "should" && s + 1 < b && w[s + 1] == "not"));
   bool degree = less || leading;
   for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
   if (!degree) return false;
-  Words kept;
-  for (size_t i = a; i < b; ++i) {
-    if (is_one_of(w[i], {"dont",   "never",    "not",  "less", "so", "too", "as",   "that", "much", "such",
-                         "doesnt", "shouldnt", "isnt", "let",  "he", "she", "they", "need", "no",   "stop"}) ||
-        (w[i] == "to" && i > a && w[i - 1] == "need") || (w[i] == "do" && i + 1 < b && w[i + 1] == "not"))
-      continue;
-    kept.push_back(w[i]);
-  }
+  Words kept = without_negation(w, a, b);
   bool changed = false, verb_turned = false;
   Words res;
   for (size_t i = 0; i < kept.size(); ++i) {
     // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
     if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
+    std::string y = kept[i];
+    if (i == 0 && y.size() > 5 && y.compare(y.size() - 3, 3, "ing") == 0) {  // "leaning" -> "lean"
+      y = y.substr(0, y.size() - 3);
+      if (y.size() > 3 && y[y.size() - 1] == y[y.size() - 2]) y.pop_back();  // "swinging" keeps, "dipping" -> "dip"
+      kept[i] = y;
+    }
     bool done = false;
     for (const auto& [from, to] : kPhrases) {
       const std::string f = from;
@@ -112,16 +163,13 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
         }
         ++i;
         done = changed = verb_turned = true;
+        // "don't bend over the ball": what the body bends over is not the part that bends.
+        if (f.substr(sp + 1) == "over" && i + 2 < kept.size() && is_one_of(kept[i + 1], {"the", "a", "his", "her"}))
+          i += 2;
         break;
       }
     }
     if (done) continue;
-    std::string y = kept[i];
-    if (i == 0 && y.size() > 5 && y.compare(y.size() - 3, 3, "ing") == 0) {  // "leaning" -> "lean"
-      y = y.substr(0, y.size() - 3);
-      if (y.size() > 3 && y[y.size() - 1] == y[y.size() - 2]) y.pop_back();  // "swinging" keeps, "dipping" -> "dip"
-      kept[i] = y;
-    }
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
         kept[i] == "back" && i > 0 && is_one_of(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
@@ -278,10 +326,26 @@ bool says_no(const Words& w) {
 Words read_negation(const Words& w, std::vector<std::string>* said) {
   Words out;
   bool any = false;
+  std::string refused;  // "no knee bend": the change the clause before asked none of
   size_t a = 0;
   while (a < w.size()) {
     size_t b = a;
     while (b < w.size() && !ends_clause(w[b])) ++b;
+    // "no knee bend ..., only the back": the change refused on one part is asked of the part after "only".
+    if (!refused.empty() && b - a >= 2 && w[a] == "only" && (!find_parts({w[b - 1]}).empty() || w[b - 1] == "back")) {
+      Words moved = {refused};
+      moved.insert(moved.end(), w.begin() + static_cast<long>(a + 1), w.begin() + static_cast<long>(b));
+      if (said)
+        said->push_back("read \"" +
+                        join_words(Words(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b))) +
+                        "\" as \"" + join_words(moved) + "\"");
+      out.insert(out.end(), moved.begin(), moved.end());
+      if (b < w.size()) out.push_back(w[b]);
+      refused.clear();
+      a = b + 1;
+      continue;
+    }
+    refused = no_change(w, a) && a + 2 < b && is_one_of(w[a + 2], {"bend", "lean", "arch"}) ? w[a + 2] : "";
     bool neg = false;
     for (size_t i = a; i < b; ++i) neg = neg || negator(w, i);
     Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
@@ -291,6 +355,14 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
       if (said) said->push_back("read \"" + join_words(clause) + "\" as \"" + join_words(more) + "\"");
       out.insert(out.end(), more.begin(), more.end());
       if (b < w.size()) out.push_back(w[b]);
+      a = b + 1;
+      continue;
+    }
+    // "every punch, not just the one", "the whole thing slower, not only the wave": what the ask is
+    // not; the clause before it is the ask.
+    if (!out.empty() && clause.size() >= 2 && clause[0] == "not" && is_one_of(clause[1], {"just", "only", "merely"})) {
+      any = true;
+      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says what the note does not ask");
       a = b + 1;
       continue;
     }
@@ -332,11 +404,40 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
   return out;
 }
 
-Words read_description(const Words& w, std::vector<std::string>* said) {
-  // The fix for a problem said with a verb of each concept.
-  static const std::pair<const char*, const char*> kFix[] = {
-      {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
-      {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
+namespace {
+
+// The fix for a problem said with a verb of each concept.
+const std::pair<const char*, const char*> kFix[] = {
+    {"lower", "higher"},    {"drop", "higher"},     {"raise", "lower"},   {"hunch", "lean back"},
+    {"bend", "straighten"}, {"straighten", "bend"}, {"faster", "slower"}, {"slower", "faster"}};
+
+// "he drops the other hand every time he punches, don't": what he does, then "don't" on its own:
+// the order not to do it, which is the fix of the verb (its WordNet concept's opposite, or the
+// opposite of a word the grammar reads); std::nullopt when the note is not of that shape.
+std::optional<Words> trailing_dont(const Words& w, std::vector<std::string>* said) {
+  if (w.size() < 4 || w.back() != "dont" || w[w.size() - 2] != "," || !is_one_of(w[0], {"he", "she", "they"}))
+    return std::nullopt;
+  Words out(w.begin() + 1, w.end() - 2);
+  std::string fix;
+  for (const auto& [from, to] : kWords)
+    if (out[0] == from) fix = to;
+  const auto bases = nlp::base_forms(out[0], nlp::Pos::kVerb);
+  const std::string concept_read = fix.empty() && !bases.empty() ? nlp::meaning_of(bases[0]).reads : "";
+  for (const auto& [concept_word, to] : kFix)
+    if (fix.empty() && concept_read == concept_word) fix = to;
+  if (fix.empty()) return std::nullopt;
+  if (said)
+    said->push_back("read \"" + join_words(w) + "\" as \"" + fix + " " + join_words(Words(out.begin() + 1, out.end())) +
+                    "\"");
+  out[0] = fix;
+  return out;
+}
+
+}  // namespace
+
+Words read_description(const Words& said_words, std::vector<std::string>* said) {
+  const Words w = read_gaze(said_words, said);
+  if (auto order = trailing_dont(w, said)) return *order;
   Words out = w;
   // A description beside an order only says why ("the knee bends too much, straighten it out").
   for (size_t i = 0; i + 1 < w.size(); ++i)
@@ -348,7 +449,8 @@ Words read_description(const Words& w, std::vector<std::string>* said) {
   // "the bow is too shallow": the depth words the grammar's own states do not hold.
   static const std::pair<const char*, const char*> kTooFix[] = {{"shallow", "deeper"}, {"deep", "shallower"}};
   read_excess(&out, said);
-  for (size_t i = 0; i + 1 < out.size(); ++i) {
+  // "not squatting so deep": the negation stage reads the degree with its verb.
+  for (size_t i = 0; i + 1 < out.size() && !says_no(out); ++i) {
     for (const auto& [adj, fix] : kTooFix) {
       if (is_one_of(out[i], {"too", "so"}) && out[i + 1] == adj) {
         if (said) said->push_back("read \"too " + out[i + 1] + "\" as \"" + fix + "\"");
