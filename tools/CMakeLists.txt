@@ -19,6 +19,9 @@ add_executable(meo_cli main.cpp cmd_info.cpp cmd_convert.cpp cmd_run.cpp cmd_que
 set_target_properties(meo_cli PROPERTIES OUTPUT_NAME meo RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
                                          ENABLE_EXPORTS ON)
 target_compile_definitions(meo_cli PRIVATE "MEO_CLI_MODULE_ABI=\"${MEO_CLI_MODULE_ABI}\"")
+if(NOT MEO_CLI_BUILDS_MODULES)
+  target_compile_definitions(meo_cli PRIVATE MEO_CLI_MODULES_ON_REQUEST)  # meo doctor's fix says so
+endif()
 target_link_libraries(meo_cli PRIVATE meo_cli_common meo_diffusion_data)
 target_link_options(meo_cli PRIVATE "LINKER:--whole-archive" $<TARGET_FILE:meo_cli_common> "LINKER:--no-whole-archive")
 # bin/meo finds libmeo.so in ../lib (the build tree) or the install's libdir, also once moved.

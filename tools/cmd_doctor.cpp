@@ -135,8 +135,16 @@ const ModuleProbe kModules[] = {
 void check_module(Report* r, const ModuleProbe& m) {
   const std::string path = module_path(m.file);
   if (path.empty()) {
+#ifdef MEO_CLI_MODULES_ON_REQUEST
+    // A build that compiles the program alone (scripts/demo.sh): the module may just not be built yet.
+    const std::string built_alone = "this build compiles the program alone (MEO_CLI_BUILDS_MODULES=OFF, as "
+                                    "scripts/demo.sh configures it): cmake --build build builds every module whose "
+                                    "packages are present; else ";
+#else
+    const std::string built_alone;
+#endif
     missing(r, m.part, std::string(m.file) + " not in " + search_dirs_text() + "; needed for " + m.needed_for,
-            std::string("install ") + m.package + " (scripts/setup.sh), " + kRebuild +
+            built_alone + "install " + m.package + " (scripts/setup.sh), " + kRebuild +
                 "; or set MEO_MODULE_DIR to the folder holding it");
     return;
   }

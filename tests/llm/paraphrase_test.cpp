@@ -813,6 +813,8 @@ constexpr SealedBatch kSealedBatches[] = {
     {"notes_dev6.tsv", 0, 0},
 };
 
+constexpr double kSealedNotesFloor = 0;  // set after the first measurement
+
 TEST(Paraphrases, DevNotesSealed) {
   const std::string dir = MEO_PARAPHRASE_DIR;
   for (const SealedBatch& batch : kSealedBatches) {
@@ -844,6 +846,26 @@ TEST(Paraphrases, DevNotesSealed) {
     EXPECT_GE(pct(d.at("ALL")), batch.dev_floor) << batch.file << ": dev half accuracy fell";
     EXPECT_GE(pct(h.at("ALL")), batch.sealed_floor) << batch.file << ": sealed half accuracy fell";
   }
+}
+
+
+// Sealed batch 7 (tests/llm/data/notes_sealed7.tsv): written by a helper who saw only
+// docs/MEO_LANGUAGE.md and the clip list, after the readings of the first rounds on batches 5 and 6
+// and before the last ones, and never tuned on: every row is sealed, printed only as counts by
+// category and overall (docs/NATURAL_LANGUAGE.md, "The notes table").
+TEST(Paraphrases, SealedNotes) {
+  const std::string dir = MEO_PARAPHRASE_DIR;
+  const auto rows = read_rows(dir + "/notes_sealed7.tsv");
+  ASSERT_GE(rows.size(), 100u);
+  const int bad = unusable_rows(rows);
+  EXPECT_EQ(bad, 0) << bad << " sealed rows are malformed or have a clip that does not load";
+  const auto by = score(rows, false);  // never print a sealed row
+  std::printf("sealed notes %-18s %16s\n", "category", "accuracy");
+  for (const auto& [cat, sc] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), sc.right, sc.total, pct(sc));
+  const Score fid = fidelity(rows, false);
+  std::printf("sealed notes Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
+  ASSERT_TRUE(by.count("ALL"));
+  EXPECT_GE(pct(by.at("ALL")), kSealedNotesFloor) << "sealed notes accuracy fell";
 }
 
 }  // namespace
