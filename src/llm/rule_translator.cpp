@@ -12,6 +12,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
+#include "notes_describe.hpp"
 #include "notes_duration.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
@@ -290,8 +291,8 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  const Words described = read_description(
-      read_props(read_tokens(read_parse(raw_, &notes_), &notes_, tokenize(r.context)), &notes_), &notes_);
+  const Words props = read_props(read_tokens(read_parse(raw_, &notes_), &notes_, tokenize(r.context)), &notes_);
+  const Words described = read_description(read_described_motion(props, &notes_, r.context), &notes_);
   raw_ = read_negation(read_speed_nouns(described, &notes_), &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").
   if (!says_no(described)) raw_ = read_stay_longer(raw_, &notes_);

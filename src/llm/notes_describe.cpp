@@ -1,0 +1,239 @@
+// The describe stage of the notes reader (docs/NATURAL_LANGUAGE.md, "The notes reader"): a note
+// that says what the motion does wrong, or how a phase of it feels, becomes the change that fixes it.
+#include "notes_describe.hpp"
+
+#include <set>
+
+#include "nlp/concepts.hpp"
+#include "nlp/nlp.hpp"
+#include "notes_negation.hpp"
+#include "rule_reader.hpp"
+#include "rule_words.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+bool clause_end(const std::string& x) { return is_one_of(x, {",", "and", "but", "then", "."}); }
+
+std::string join_all(const Words& w, size_t a, size_t b) {
+  std::string out;
+  for (size_t i = a; i < b && i < w.size(); ++i) out += (out.empty() ? "" : " ") + w[i];
+  return out;
+}
+
+// A verb of looking: "look" itself, or a verb one of whose first senses is a kind of looking
+// (stare, gaze, peer, glance: WordNet's hypernym "look").
+bool looking_verb(const std::string& word) {
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
+    if (base == "look") return true;
+    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2))
+      for (const auto& p : s.pointers)
+        if (p.symbol == "@")
+          for (const std::string& l : nlp::synset_at(p.pos, p.offset).words)
+            if (l == "look") return true;
+  }
+  return false;
+}
+
+// A word for the head or a part of it (eyes, face, chin: the concepts table through WordNet).
+bool head_word(const std::string& word) {
+  return is_one_of(word, {"gaze", "eyes", "eye", "eyeline"}) || nlp::meaning_of(word, true).reads == "head";
+}
+
+// The end of a place below the head that a gaze rests on ("the floor", "his feet", "her chest"),
+// starting at `from`, or 0 when the words there name none.
+size_t below_head(const Words& w, size_t from) {
+  size_t k = from;
+  while (k < w.size() && k < from + 2 && is_one_of(w[k], {"the", "his", "her", "their", "its", "own", "down"})) ++k;
+  if (k >= w.size()) return 0;
+  const auto parts = find_parts(Words{w[k]});
+  if (parts.empty()) return 0;
+  const Part p = parts[0].part;
+  const bool below = p == Part::kGround || p == Part::kFoot || p == Part::kKnee || p == Part::kChest ||
+                     p == Part::kWaist || p == Part::kHip;
+  return below ? k + 1 : 0;
+}
+
+// "his eyes are glued to the floor", "she is staring at her feet", "he shouldn't look at the ground":
+// the head is down, and the fix (of the description and of the negated order alike) is "look up".
+// An order to look there ("look at the floor") keeps its words.
+bool gaze_down(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  size_t a = 0;
+  while (a < x.size()) {
+    size_t b = a;
+    while (b < x.size() && !clause_end(x[b])) ++b;
+    const Words clause(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b));
+    // An order starts with a verb's base form ("look at the floor", "keep your eyes on the ground");
+    // "stop", "quit" and "avoid" negate what follows them.
+    const auto bases = clause.empty() ? std::vector<std::string>{} : nlp::base_forms(clause[0], nlp::Pos::kVerb);
+    const bool order = !bases.empty() && bases[0] == clause[0] && !says_no(clause) &&
+                       !is_one_of(clause[0], {"stop", "quit", "avoid"});
+    for (size_t i = a; i < b && !order; ++i) {
+      if (!head_word(x[i]) && !looking_verb(x[i])) continue;
+      for (size_t p = i + 1; p < b && p <= i + 5; ++p) {
+        if (!is_one_of(x[p], {"to", "on", "at", "towards", "toward", "into"})) continue;
+        const size_t t = below_head(x, p + 1);
+        if (t == 0 || t > b) continue;
+        if (said) said->push_back("read \"" + join_all(x, a, t) + "\" as the head down: \"look up\"");
+        x.erase(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(t));
+        x.insert(x.begin() + static_cast<long>(a), {"look", "up"});
+        // A clause in the first person after it ("..., we lose his face") is the writer's reason.
+        size_t c = a + 2;
+        while (c < x.size() && !clause_end(x[c])) ++c;
+        if (c + 1 < x.size() && x[c] == "," && is_one_of(x[c + 1], {"we", "i"})) x.resize(c);
+        return true;
+      }
+    }
+    a = b + 1;
+  }
+  return false;
+}
+
+// "bigger, but not too much": the negated excess limits the amount of the change before it.
+bool hedged_amount(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 2; i + 2 < x.size(); ++i) {
+    if (x[i] != "not" || !is_one_of(x[i + 1], {"too", "so"}) || !is_one_of(x[i + 2], {"much", "far", "many"})) continue;
+    if (!is_one_of(x[i - 1], {"but", ","})) continue;
+    size_t from = i - 1;
+    if (from > 0 && x[from] == "but" && x[from - 1] == ",") --from;
+    size_t to = i + 3;
+    if (to < x.size() && x[to] == "though") ++to;
+    if (to < x.size() && !clause_end(x[to])) continue;  // "but not too much of the arm": more to read
+    const Words before(x.begin(), x.begin() + static_cast<long>(from));
+    if (said) said->push_back("read \"" + join_all(x, from, to) + "\" as a limit on the change: \"slightly\"");
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    if (amount_of(before) != "slightly") x.insert(x.begin() + static_cast<long>(from), "slightly");
+    return true;
+  }
+  return false;
+}
+
+// "beginning feels rushed": a phase of the clip that starts the note and is described is the time.
+bool phase_subject(Words* w) {
+  Words& x = *w;
+  if (x.size() < 2 || !is_one_of(x[0], {"beginning", "start", "opening", "ending", "end", "middle", "finish"}))
+    return false;
+  if (!is_one_of(x[1], {"is", "are", "feels", "looks", "seems", "was", "gets", "goes", "drags", "rushes"})) return false;
+  x.insert(x.begin(), "the");
+  return true;
+}
+
+// "the ending drags", "the start rushes": a present-tense verb after a subject whose WordNet concept
+// is a change of speed says the problem; the fix is the opposite speed.
+bool tempo_verb(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 1; i < x.size() && i <= 3; ++i) {
+    if (!is_one_of(x[0], {"the", "his", "her", "their", "its", "this", "that"})) return false;
+    const std::string& v = x[i];
+    if (v.size() < 4 || v.back() != 's') continue;
+    const auto bases = nlp::base_forms(v, nlp::Pos::kVerb);
+    if (bases.empty() || bases[0] == v) continue;
+    const nlp::Meaning m = nlp::meaning_of(bases[0]);
+    const char* fix = m.reads == "slow down" ? "faster" : m.reads == "speed up" ? "slower" : nullptr;
+    if (!fix) continue;
+    if (said) said->push_back("read \"" + v + "\" as a problem of tempo: \"" + fix + "\" (" + m.why + ")");
+    x[i] = fix;
+    return true;
+  }
+  return false;
+}
+
+// "let it stay there a moment", "keep it up there a second": a state held for a short time is a
+// pause where the motion is in that state ("linger there"); "once" the state is reached is then the
+// moment the pause starts, not a while after it.
+bool brief_stay(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!is_one_of(x[i], {"stay", "stays", "remain", "remains", "rest", "hold", "keep", "wait", "sit", "hang"}))
+      continue;
+    for (size_t j = i + 2; j < x.size() && j <= i + 5; ++j) {
+      if (clause_end(x[j - 1])) break;
+      if (!is_one_of(x[j - 1], {"a", "one", "another"}) || !short_time_noun(x[j])) continue;
+      bool there = false;
+      for (size_t k = i + 1; k < j; ++k) there = there || x[k] == "there";
+      size_t from = i;
+      if (from >= 2 && x[from - 2] == "let" && is_one_of(x[from - 1], {"it", "him", "her", "them"})) from -= 2;
+      if (said) said->push_back("read \"" + join_all(x, from, j + 1) + "\" as a pause there");
+      x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(j + 1));
+      x.insert(x.begin() + static_cast<long>(from), "linger");
+      x.insert(x.begin() + static_cast<long>(from + 1), there ? "there" : "it");
+      if (!x.empty() && x[0] == "once") x[0] = "when";
+      return true;
+    }
+  }
+  return false;
+}
+
+// "when the wave finishes", "once the bow is over": the movement the context says the clip is (its
+// only action) ends with the clip, so its finish is the clip's end.
+bool movement_finish(Words* w, std::vector<std::string>* said, const std::string& context) {
+  Words& x = *w;
+  std::set<std::string> ctx;
+  for (const std::string& c : tokenize(context)) ctx.insert(nlp::stem(c));
+  for (size_t i = 0; i + 3 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"when", "once", "after", "as"})) continue;
+    size_t k = i + 1;
+    if (is_one_of(x[k], {"the", "his", "her", "their"})) ++k;
+    if (k + 1 >= x.size() || action_of(x[k]) == Action::kNone || !ctx.count(nlp::stem(x[k]))) continue;
+    size_t e = k + 1;
+    if (is_one_of(x[e], {"finishes", "ends", "stops", "completes", "finished", "ended", "stopped"})) {
+      ++e;
+    } else if (e + 1 < x.size() && is_one_of(x[e], {"is", "has"}) &&
+               is_one_of(x[e + 1], {"over", "done", "finished", "complete", "ended"})) {
+      e += 2;
+    } else {
+      continue;
+    }
+    // Only when the context names no other action: a clip of kicks and punches has more to finish.
+    bool one = true;
+    for (const std::string& c : tokenize(context)) one = one && (action_of(c) == Action::kNone || action_of(c) == action_of(x[k]));
+    if (!one) continue;
+    if (said) said->push_back("read \"" + join_all(x, i, e) + "\" as the end: the clip is that movement");
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(e));
+    x.insert(x.begin() + static_cast<long>(i), {"at", "the", "end"});
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool short_time_noun(const std::string& word) {
+  if (word.size() < 3) return false;
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kNoun)) {
+    // The first sense only: "a bit" is an amount before it is a moment.
+    std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kNoun, 1);
+    for (int depth = 0; depth < 3 && !level.empty(); ++depth) {
+      std::vector<nlp::Synset> next;
+      for (const nlp::Synset& s : level) {
+        for (const auto& p : s.pointers) {
+          if (p.symbol != "@") continue;
+          nlp::Synset h = nlp::synset_at(p.pos, p.offset);
+          for (const std::string& l : h.words)
+            if (is_one_of(l, {"time_unit", "point_in_time", "time", "time_period"})) return true;
+          next.push_back(std::move(h));
+        }
+      }
+      level = std::move(next);
+    }
+  }
+  return false;
+}
+
+Words read_described_motion(const Words& words, std::vector<std::string>* said, const std::string& context) {
+  Words w = words;
+  if (!nlp::wordnet_ready()) return w;
+  gaze_down(&w, said);
+  hedged_amount(&w, said);
+  phase_subject(&w);
+  tempo_verb(&w, said);
+  brief_stay(&w, said);
+  movement_finish(&w, said, context);
+  return w;
+}
+
+}  // namespace meo::llm::detail

@@ -1,0 +1,26 @@
+// Descriptions of what the motion does, read as the change that fixes them (docs/NATURAL_LANGUAGE.md,
+// "The notes reader", the describe stage). Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// The describe stage, before the negation stage, one rewrite per kind of description:
+//   - a gaze resting below the head ("his eyes are glued to the floor", "he shouldn't stare at his
+//     feet") is the head down, and its fix is "look up";
+//   - "..., but not too much": a limit on the change's amount, "slightly";
+//   - a phase of the clip as the subject ("beginning feels rushed"): "the beginning", a time;
+//   - a phase's tempo said with a verb ("the ending drags"): the opposite speed;
+//   - a state kept for a short time ("let it stay there a moment"): a pause there ("linger");
+//   - "when the wave finishes", where the wave is what the context says the clip is: its end.
+// `context` is the request's context string. `said` gets one line per rewrite.
+std::vector<std::string> read_described_motion(const std::vector<std::string>& words, std::vector<std::string>* said,
+                                               const std::string& context);
+
+// Whether `word` names a short stretch of time ("moment", "second", "instant", "while"): one of its
+// first WordNet noun senses is, within three hypernym steps, a unit of time, a point in time or time.
+bool short_time_noun(const std::string& word);
+
+}  // namespace meo::llm::detail
