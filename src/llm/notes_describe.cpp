@@ -61,6 +61,12 @@ size_t below_head(const Words& w, size_t from) {
 // An order to look there ("look at the floor") keeps its words.
 bool gaze_down(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
+  // A description beside an order only says why ("his eyes are on the floor, lift his chin"); a
+  // clause in the first person ("we lose his face") is the writer's reason, no order.
+  for (size_t i = 0; i + 1 < x.size(); ++i)
+    if (clause_end(x[i]) &&
+        !is_one_of(x[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that", "we", "i"}))
+      return false;
   size_t a = 0;
   while (a < x.size()) {
     size_t b = a;
@@ -72,11 +78,24 @@ bool gaze_down(Words* w, std::vector<std::string>* said) {
     const bool order = !bases.empty() && bases[0] == clause[0] && !says_no(clause) &&
                        !is_one_of(clause[0], {"stop", "quit", "avoid"});
     for (size_t i = a; i < b && !order; ++i) {
-      if (!head_word(x[i]) && !looking_verb(x[i])) continue;
+      const bool head = head_word(x[i]), look = !head && looking_verb(x[i]);  // "eyes" is no verb here
+      if (!head && !look) continue;
+      // A verb of looking is a problem only when negated ("stop looking at the floor"): "he looks at
+      // the floor", "looking down at his feet" are as often what a director asks for.
+      const bool negated = says_no(clause) || has_any(clause, {"stop", "quit", "avoid"});
+      if (look && !negated) continue;
       for (size_t p = i + 1; p < b && p <= i + 5; ++p) {
         if (!is_one_of(x[p], {"to", "on", "at", "towards", "toward", "into"})) continue;
+        // A description says it with a predicate ("are glued to", "is fixed on", "stays on"); a bare
+        // "eyes to the floor" is a terse order to look there.
+        bool predicate = look || says_no(clause);
+        for (size_t k = a; k < p; ++k)
+          predicate = predicate || is_one_of(x[k], {"is", "are", "was", "were", "stay", "stays", "remain", "remains"}) ||
+                      (k > i && x[k].size() > 4 && x[k].compare(x[k].size() - 2, 2, "ed") == 0);
+        if (!predicate) continue;
         const size_t t = below_head(x, p + 1);
         if (t == 0 || t > b) continue;
+
         if (said) said->push_back("read \"" + join_all(x, a, t) + "\" as the head down: \"look up\"");
         x.erase(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(t));
         x.insert(x.begin() + static_cast<long>(a), {"look", "up"});
@@ -122,33 +141,14 @@ bool phase_subject(Words* w) {
   return true;
 }
 
-// "the ending drags", "the start rushes": a present-tense verb after a subject whose WordNet concept
-// is a change of speed says the problem; the fix is the opposite speed.
-bool tempo_verb(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  for (size_t i = 1; i < x.size() && i <= 3; ++i) {
-    if (!is_one_of(x[0], {"the", "his", "her", "their", "its", "this", "that"})) return false;
-    const std::string& v = x[i];
-    if (v.size() < 4 || v.back() != 's') continue;
-    const auto bases = nlp::base_forms(v, nlp::Pos::kVerb);
-    if (bases.empty() || bases[0] == v) continue;
-    const nlp::Meaning m = nlp::meaning_of(bases[0]);
-    const char* fix = m.reads == "slow down" ? "faster" : m.reads == "speed up" ? "slower" : nullptr;
-    if (!fix) continue;
-    if (said) said->push_back("read \"" + v + "\" as a problem of tempo: \"" + fix + "\" (" + m.why + ")");
-    x[i] = fix;
-    return true;
-  }
-  return false;
-}
-
 // "let it stay there a moment", "keep it up there a second": a state held for a short time is a
 // pause where the motion is in that state ("linger there"); "once" the state is reached is then the
 // moment the pause starts, not a while after it.
 bool brief_stay(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 0; i < x.size(); ++i) {
-    if (!is_one_of(x[i], {"stay", "stays", "remain", "remains", "rest", "hold", "keep", "wait", "sit", "hang"}))
+    // "hold" is itself a pause ("hold it there for a second"): the grammar reads it as one.
+    if (!is_one_of(x[i], {"stay", "stays", "remain", "remains", "rest", "keep", "wait", "sit", "hang"}))
       continue;
     for (size_t j = i + 2; j < x.size() && j <= i + 5; ++j) {
       if (clause_end(x[j - 1])) break;
@@ -230,7 +230,6 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   gaze_down(&w, said);
   hedged_amount(&w, said);
   phase_subject(&w);
-  tempo_verb(&w, said);
   brief_stay(&w, said);
   movement_finish(&w, said, context);
   return w;

@@ -12,7 +12,6 @@ namespace meo::llm::detail {
 //     feet") is the head down, and its fix is "look up";
 //   - "..., but not too much": a limit on the change's amount, "slightly";
 //   - a phase of the clip as the subject ("beginning feels rushed"): "the beginning", a time;
-//   - a phase's tempo said with a verb ("the ending drags"): the opposite speed;
 //   - a state kept for a short time ("let it stay there a moment"): a pause there ("linger");
 //   - "when the wave finishes", where the wave is what the context says the clip is: its end.
 // `context` is the request's context string. `said` gets one line per rewrite.

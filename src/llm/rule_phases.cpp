@@ -225,10 +225,76 @@ bool Reader::read_phase_time(Words* w, When* wh) {
   return false;
 }
 
+// The phase a change is placed at, then which occurrences of it the note speaks of.
+void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+  place_at_motion_phase(f, ops);
+  every_named_occurrence(ops);
+}
+
+// "the hops are tiny", "his kicks look low", "hops a bit bigger": a note whose subject is the action
+// in the plural speaks of every one of them, so a change at the action's moment is at each occurrence
+// (occurrence="all"); a change at one moment only, never an interval.
+void Reader::every_named_occurrence(std::vector<Op>* ops) {
+  Action a = Action::kNone;
+  for (size_t i = 0; i < raw_.size() && a == Action::kNone; ++i) {
+    const std::string& x = raw_[i];
+    const bool subject = i == 0 || is_any(raw_[i - 1], {"the", "his", "her", "their", "these", "those", "all"});
+    if (!subject || x.size() < 4 || x.back() != 's' || action_of(x) == Action::kNone) continue;
+    const std::string one = x.substr(0, x.size() - (x.size() > 4 && x.compare(x.size() - 2, 2, "es") == 0 &&
+                                                            action_of(x.substr(0, x.size() - 2)) != Action::kNone
+                                                        ? 2
+                                                        : 1));
+    if (action_of(one) == action_of(x)) a = action_of(x);
+  }
+  if (a == Action::kNone || ops->empty()) return;
+  auto am = action_moment(a);
+  if (!am.ok()) return;
+  bool any = false;
+  for (Op& o : *ops) {
+    if (o.end || o.time.fn != TimeFn::kWhenJoint || !o.time.occurrence.empty() || o.time.joint != am->first ||
+        o.time.moment != am->second)
+      continue;
+    o.time.occurrence = "all";
+    any = true;
+  }
+  if (any) notes_.push_back("the note speaks of every " + am->first + " " + am->second + " (each one of them)");
+}
+
+// "the leg higher in the arabesque", "raise the leg more during the rond de jambe": a change of how
+// far a limb goes, said in a movement the context names, is at that limb's highest, where the
+// movement takes it furthest.
+bool Reader::place_in_named_movement(std::vector<Op>* ops) {
+  const Words c = tokenize(req_.context), said = tokenize(req_.instruction);  // as said: "jambe" unspelt
+  bool named = false;
+  for (size_t i = 0; i + 2 < said.size() && !named; ++i) {
+    if (!is_any(said[i], {"in", "during"}) || !is_any(said[i + 1], {"the", "his", "her", "a", "an"})) continue;
+    const std::string& x = said[i + 2];
+    named = x.size() >= 4 && has(c, x) && find_parts(Words{x}).empty() && x != "air";
+  }
+  if (!named || ops->empty()) return false;
+  std::string limb;
+  for (const Op& o : *ops) {
+    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return false;
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion" || o.end) return false;
+    const size_t u = o.joint.find('_');
+    if (u == std::string::npos) return false;
+    const std::string side = o.joint.substr(0, u + 1);
+    const bool leg = o.joint.find("foot") != std::string::npos || o.joint.find("knee") != std::string::npos ||
+                     o.joint.find("hip") != std::string::npos;
+    const std::string end = side + (leg ? "foot" : "hand");
+    if (!limb.empty() && limb != end) return false;
+    limb = end;
+  }
+  for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, limb, "highest");
+  placed_ = ops->front().time;
+  notes_.push_back("the change is where the movement the note names takes the " + limb + " highest");
+  return true;
+}
+
 // "bow deeper", "arm higher", "don't lift it so high": a change of how far the motion goes, said
 // with no time, happens at the motion's apex (or lowest point) on the limb that makes it, with the
 // usual blend around it; the report names the moment.
-void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   // "lift the foot higher on each step": a foot raised higher at every step is raised at each step's top.
   for (Op& o : *ops) {
     if (o.kind == OpKind::kTranslate && o.direction == "up" && o.joint.find("foot") != std::string::npos &&
@@ -262,6 +328,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
     return;
   }
   const Move move = main_move(req_.context);
+  if (move == Move::kNone && place_in_named_movement(ops)) return;
   if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
   if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat && move != Move::kReach) return;
   if (ops->empty()) return;

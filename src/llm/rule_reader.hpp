@@ -98,6 +98,9 @@ class Reader {
   std::optional<When> motion_phase(bool top);
   bool read_phase_time(Words* w, When* wh);
   void place_at_phase(const Frame& f, std::vector<program::Op>* ops);
+  void place_at_motion_phase(const Frame& f, std::vector<program::Op>* ops);
+  bool place_in_named_movement(std::vector<program::Op>* ops);
+  void every_named_occurrence(std::vector<program::Op>* ops);
   void place_at_action(int move, std::vector<program::Op>* ops);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
