@@ -141,6 +141,67 @@ bool phase_subject(Words* w) {
   return true;
 }
 
+// Whether a noun's first sense is a made thing (WordNet: a hypernym "artifact" within eight steps):
+// "post", "board", "robot", but not "soldier" or "kangaroo".
+bool artifact(const std::string& word) {
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kNoun)) {
+    std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kNoun, 1);
+    for (int depth = 0; depth < 8 && !level.empty(); ++depth) {
+      std::vector<nlp::Synset> next;
+      for (const nlp::Synset& s : level) {
+        for (const std::string& l : s.words)
+          if (l == "artifact") return true;
+        for (const auto& p : s.pointers)
+          if (p.symbol == "@" && next.size() < 8) next.push_back(nlp::synset_at(p.pos, p.offset));
+      }
+      level = std::move(next);
+    }
+  }
+  return false;
+}
+
+bool adjective(const std::string& word) {
+  return word.size() >= 3 && !is_one_of(word, {"more", "less", "much", "very", "too", "so", "just"}) &&
+         !nlp::base_forms(word, nlp::Pos::kAdj).empty() && nlp::meaning_of(word, true).reads.empty();
+}
+
+// "running upright like a fence post", "stiff as a board": a person's state compared to a made
+// thing is the problem said strongly, read as "too" that state (an order to move "like a ninja"
+// keeps its words: it starts with its verb, and a ninja is no artifact). A later clause that only
+// compares ("reads like a nod", "looks like a robot") is the writer's reason and is dropped.
+bool simile(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  const auto vb = x.empty() ? std::vector<std::string>{} : nlp::base_forms(x[0], nlp::Pos::kVerb);
+  const bool order = !vb.empty() && vb[0] == x[0];
+  for (size_t i = 1; i + 2 < x.size(); ++i) {
+    const bool like = x[i] == "like" && is_one_of(x[i + 1], {"a", "an", "the"});
+    const bool as = x[i] == "as" && i + 3 < x.size() && x[i + 2] == "as" && is_one_of(x[i + 3], {"a", "an", "the"});
+    if (!like && !as) continue;
+    size_t a = i, b = i + 1;
+    while (a > 0 && !clause_end(x[a - 1])) --a;
+    while (b < x.size() && !clause_end(x[b])) ++b;
+    const size_t noun = like ? i + 2 : i + 4;
+    bool thing = false;
+    for (size_t k = noun; k < b && k < noun + 3; ++k) thing = thing || artifact(x[k]);
+    const std::string adj = like ? x[i - 1] : x[i + 1];
+    if (!order && thing && adjective(adj) && (i < 2 || x[i - 2] != "too")) {
+      if (said) said->push_back("read \"" + join_all(x, like ? i - 1 : i, b) + "\" as \"too " + adj + "\"");
+      const size_t from = like ? i - 1 : i;
+      x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(b));
+      x.insert(x.begin() + static_cast<long>(from), {"too", adj});
+      return true;
+    }
+    const bool seems = is_one_of(x[i - 1], {"reads", "looks", "feels", "seems", "is"});
+    const bool compares = like && a > 0 && seems && (a == i - 1 || (a == i - 2 && is_one_of(x[a], {"it", "that", "this"})));
+    if (compares && find_parts(Words(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b))).empty()) {
+      if (said) said->push_back("read \"" + join_all(x, a, b) + "\" as the writer's reason");
+      x.erase(x.begin() + static_cast<long>(a - 1), x.begin() + static_cast<long>(b));
+      return true;
+    }
+  }
+  return false;
+}
+
 // "let it stay there a moment", "keep it up there a second": a state held for a short time is a
 // pause where the motion is in that state ("linger there"); "once" the state is reached is then the
 // moment the pause starts, not a while after it.
@@ -228,6 +289,7 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   Words w = words;
   if (!nlp::wordnet_ready()) return w;
   gaze_down(&w, said);
+  simile(&w, said);
   hedged_amount(&w, said);
   phase_subject(&w);
   brief_stay(&w, said);

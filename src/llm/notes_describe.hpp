@@ -10,6 +10,8 @@ namespace meo::llm::detail {
 // The describe stage, before the negation stage, one rewrite per kind of description:
 //   - a gaze resting below the head ("his eyes are glued to the floor", "he shouldn't stare at his
 //     feet") is the head down, and its fix is "look up";
+//   - a state compared to a made thing ("upright like a fence post"): "too upright"; a later clause
+//     that only compares ("reads like a nod") is dropped;
 //   - "..., but not too much": a limit on the change's amount, "slightly";
 //   - a phase of the clip as the subject ("beginning feels rushed"): "the beginning", a time;
 //   - a state kept for a short time ("let it stay there a moment"): a pause there ("linger");

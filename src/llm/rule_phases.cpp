@@ -394,7 +394,7 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
   // "bounce the ball" is a dribble, not the body's bounce.
   const bool ball =
       has_any(raw_, {"ball", "basketball"}) || has_phrase(raw_, "bounce the") || has_phrase(raw_, "bounce it");
-  if (has_any(m, {"bounce", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) && !ball &&
+  if (has_any(m, {"bounce", "bounces", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) && !ball &&
       (!said_part || has_any(m, {"step", "steps", "walk", "stride"}))) {
     const bool less = has_any(raw_, {"too", "less", "not", "dont", "no", "flatter", "calmer", "smaller"});
     Op o = op(OpKind::kTranslate, "waist", less ? "down" : "up");
