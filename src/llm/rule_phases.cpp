@@ -394,7 +394,15 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
   // "bounce the ball" is a dribble, not the body's bounce.
   const bool ball =
       has_any(raw_, {"ball", "basketball"}) || has_phrase(raw_, "bounce the") || has_phrase(raw_, "bounce it");
-  if (has_any(m, {"bounce", "bounces", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) && !ball &&
+  // "the pelvis bounces" in a walk or run: the tokens stage reads "bounces" through WordNet as
+  // "jumps", but the hips do not jump in a gait; their bounce is the body's.
+  const auto bouncy = [](const Words& w) {
+    return has_any(w, {"bounce", "bounces", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"});
+  };
+  const bool hips = !f.parts.empty() && std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+    return p.part == Part::kHip || p.part == Part::kWaist;
+  });
+  if ((bouncy(m) || (hips && gait_context(req_.context) && bouncy(tokenize(req_.instruction)))) && !ball &&
       (!said_part || has_any(m, {"step", "steps", "walk", "stride"}))) {
     const bool less = has_any(raw_, {"too", "less", "not", "dont", "no", "flatter", "calmer", "smaller"});
     Op o = op(OpKind::kTranslate, "waist", less ? "down" : "up");
