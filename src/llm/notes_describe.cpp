@@ -239,7 +239,9 @@ bool movement_finish(Words* w, std::vector<std::string>* said, const std::string
     if (!is_one_of(x[i], {"when", "once", "after", "as"})) continue;
     size_t k = i + 1;
     if (is_one_of(x[k], {"the", "his", "her", "their"})) ++k;
-    if (k + 1 >= x.size() || action_of(x[k]) == Action::kNone || !ctx.count(nlp::stem(x[k]))) continue;
+    // The movement: an action word, or a word the context's own movement is named by ("the bow").
+    const bool movement = action_of(x[k]) != Action::kNone || main_move(x[k]) != Move::kNone;
+    if (k + 1 >= x.size() || !movement || !ctx.count(nlp::stem(x[k]))) continue;
     size_t e = k + 1;
     if (is_one_of(x[e], {"finishes", "ends", "stops", "completes", "finished", "ended", "stopped"})) {
       ++e;

@@ -13,6 +13,7 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_describe.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_tokens.hpp"
@@ -388,6 +389,79 @@ TEST(NotesReader, TimesAndSidesFromTheMotion) {
   EXPECT_EQ(t->program.ops[0].joint, "left_elbow");
   EXPECT_EQ(t->program.ops[0].direction, "flex");
   EXPECT_EQ(t->program.load, "motion_0");  // in place of the last edit, not on top of it
+}
+
+// The describe stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): a description of the problem
+// becomes its fix, read through WordNet (a gaze below the head, a comparison to a made thing, a
+// short stretch of time), and an order keeps its words.
+TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
+  ASSERT_TRUE(llm::nlp::wordnet_ready());
+  using llm::detail::read_described_motion;
+  using llm::detail::tokenize;
+  const auto read = [](const std::string& note, const std::string& ctx = "") {
+    return read_described_motion(tokenize(note), nullptr, ctx);
+  };
+  EXPECT_EQ(read("his chin is on his chest"), tokenize("look up"));
+  EXPECT_EQ(read("her eyes stay on the ground the whole time"), tokenize("look up the whole time"));
+  EXPECT_EQ(read("stop looking at the ground"), tokenize("look up"));
+  // Orders, and what a director may ask for, keep their words.
+  EXPECT_EQ(read("look at the floor"), tokenize("look at the floor"));
+  EXPECT_EQ(read("eyes to the floor"), tokenize("eyes to the floor"));
+  EXPECT_EQ(read("she keeps looking at her feet"), tokenize("she keeps looking at her feet"));
+  EXPECT_EQ(read("his eyes are on the floor, raise the chin"), tokenize("his eyes are on the floor, raise the chin"));
+  // A limit on the amount; a comparison to a made thing; a comparing clause as the reason.
+  EXPECT_EQ(read("the hops higher, but not too much"), tokenize("the hops higher slightly"));
+  EXPECT_EQ(read("he walks stiff like a robot"), tokenize("he walks too stiff"));
+  EXPECT_EQ(read("kick high like a ninja"), tokenize("kick high like a ninja"));
+  EXPECT_EQ(read("the squat is too shallow, it looks like a curtsy"), tokenize("the squat is too shallow"));
+  // A state held for a moment is a pause; the finish of the context's only movement is the end.
+  EXPECT_EQ(read("keep it up there a second at the top"), tokenize("linger there at the top"));
+  EXPECT_EQ(read("keep it up there a bit"), tokenize("keep it up there a bit"));  // "a bit" is an amount
+  EXPECT_EQ(read("pause once the bow is done", "a man bows"), tokenize("pause at the end"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter kicks and punches"),
+            tokenize("pause once the kick is done"));
+  EXPECT_TRUE(llm::detail::short_time_noun("moment"));
+  EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
+  EXPECT_FALSE(llm::detail::short_time_noun("bit"));
+  EXPECT_FALSE(llm::detail::short_time_noun("elbow"));
+}
+
+// The same readings as programs on real clips: the change at the motion's own phase, every time
+// the note speaks of the action in the plural.
+TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_02.bvh", 0, 0);
+  const auto gaze = ops_of(walk, "his gaze is fixed on the floor", "a person walks");
+  ASSERT_EQ(gaze.size(), 1u);
+  EXPECT_EQ(gaze[0].joint, "head");
+  EXPECT_EQ(gaze[0].direction, "extend");
+  const test::Clip hops = test::load_clip("hops", "cmu-mb/131_03.bvh", 0, 0);
+  const auto small = ops_of(hops, "his hops look small", "a man hops in michael jackson style");
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0].joint, "waist");
+  EXPECT_EQ(small[0].direction, "up");
+  EXPECT_EQ(small[0].time.moment, "highest");
+  EXPECT_EQ(small[0].time.occurrence, "all");
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
+  const auto stay = ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
+  ASSERT_EQ(stay.size(), 1u);
+  EXPECT_EQ(stay[0].speed, "pause");
+  EXPECT_EQ(stay[0].time.joint, "left_hand");
+  EXPECT_EQ(stay[0].time.moment, "highest");
+  const test::Clip wave = test::load_clip("byebye", "bandai-eval/dataset-1_byebye_normal_001.bvh", 0, 0);
+  const auto over = ops_of(wave, "pause when the wave is over", "a person waves goodbye");
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_EQ(over[0].time.moment, "end_of_motion");
+  const test::Clip rond = test::load_clip("rond", "cmu-cc/005_08.bvh", 0, 0);
+  const auto leg = ops_of(rond, "raise the leg more during the rond de jambe", "a dancer does a rond de jambe in the air");
+  ASSERT_EQ(leg.size(), 1u);
+  EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
+  EXPECT_EQ(leg[0].time.moment, "highest");
+  const test::Clip mj = test::load_clip("mj walk", "cmu-mb/131_02.bvh", 0, 0);
+  const auto bounce = ops_of(mj, "his hips bounce too much with every stride", "a man walks in michael jackson style");
+  ASSERT_EQ(bounce.size(), 1u);
+  EXPECT_EQ(bounce[0].joint, "waist");
+  EXPECT_EQ(bounce[0].direction, "down");
+  EXPECT_EQ(bounce[0].time.occurrence, "all");
 }
 
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
