@@ -263,6 +263,32 @@ bool movement_finish(Words* w, std::vector<std::string>* said, const std::string
   return false;
 }
 
+// "his head is hanging", "he is slouching": the progressive of a verb whose WordNet concept is a
+// sag or a hunch says the same problem as its present tense ("hangs", "slouches"), which the
+// description stage reads as its fix.
+bool progressive(Words* w) {
+  Words& x = *w;
+  for (size_t i = 1; i < x.size(); ++i) {
+    const std::string& v = x[i];
+    if (!is_one_of(x[i - 1], {"is", "are", "keeps", "keep"}) || v.size() < 6 || v.compare(v.size() - 3, 3, "ing") != 0)
+      continue;
+    const auto bases = nlp::base_forms(v, nlp::Pos::kVerb);
+    if (bases.empty() || bases[0] == v) continue;
+    // A progressive the grammar's notes read as said ("sliding": keep planted) stays.
+    bool noted = false;
+    for (const PhraseRewrite& n : note_rewrites()) noted = noted || n.phrase == v;
+    const std::string reads = nlp::meaning_of(bases[0]).reads;
+    if (noted || !is_one_of(reads, {"drop", "hunch"})) continue;
+    const std::string& b = bases[0];
+    const bool es = b.back() == 's' || b.back() == 'x' || b.back() == 'z' ||
+                    (b.size() > 1 && (b.compare(b.size() - 2, 2, "sh") == 0 || b.compare(b.size() - 2, 2, "ch") == 0));
+    x[i] = b + (es ? "es" : "s");
+    x.erase(x.begin() + static_cast<long>(i - 1));
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool short_time_noun(const std::string& word) {
@@ -294,6 +320,7 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   simile(&w, said);
   hedged_amount(&w, said);
   phase_subject(&w);
+  progressive(&w);
   brief_stay(&w, said);
   movement_finish(&w, said, context);
   return w;

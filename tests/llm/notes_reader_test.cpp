@@ -420,6 +420,9 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   EXPECT_EQ(read("pause once the bow is done", "a man bows"), tokenize("pause at the end"));
   EXPECT_EQ(read("pause once the kick is done", "a fighter kicks and punches"),
             tokenize("pause once the kick is done"));
+  // The progressive of a sag or a hunch is its present tense, which the description stage reads.
+  EXPECT_EQ(read("her shoulders are hanging"), tokenize("her shoulders hangs"));
+  EXPECT_EQ(read("his feet are sliding"), tokenize("his feet are sliding"));  // the grammar's own note
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
@@ -434,6 +437,10 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   ASSERT_EQ(gaze.size(), 1u);
   EXPECT_EQ(gaze[0].joint, "head");
   EXPECT_EQ(gaze[0].direction, "extend");
+  const auto hang = ops_of(walk, "her head is hanging the whole walk", "a person walks");
+  ASSERT_EQ(hang.size(), 1u);
+  EXPECT_EQ(hang[0].joint, "head");
+  EXPECT_EQ(hang[0].direction, "extend");
   const test::Clip hops = test::load_clip("hops", "cmu-mb/131_03.bvh", 0, 0);
   const auto small = ops_of(hops, "his hops look small", "a man hops in michael jackson style");
   ASSERT_EQ(small.size(), 1u);

@@ -14,7 +14,7 @@ const std::vector<Concept>& concepts() {
       {"bent", "bent crooked hunched curled stooped bowed", "straight", Pos::kAdj},
       {"straight", "straight stiff rigid erect upright extended unbent", "bent", Pos::kAdj},
       {"hunch", "slump slouch hunch stoop double_over", "", Pos::kVerb},
-      {"drop", "droop sag", "raise", Pos::kVerb},
+      {"drop", "droop sag hang", "raise", Pos::kVerb},
       {"lean", "lean tilt tip incline slant list", "", Pos::kVerb},
       {"spread", "spread splay widen broaden", "", Pos::kVerb},
       {"arch", "arch", "", Pos::kVerb},
