@@ -73,7 +73,9 @@ std::string phase_notes(const std::string& context) {
       top = "the top of the raise: when_joint(the raised hand, \"highest\")";
       break;
     case Move::kBow:
-      top = "the bottom of the bow: when_joint(\"head\", \"lowest\")";
+      top = has_any(tokenize(context), {"scoops", "scoop", "scooping", "picks", "pick", "picking"})
+                ? "the bottom of the scoop: when_joint(the scooping hand, \"lowest\")"
+                : "the bottom of the bow: when_joint(\"head\", \"lowest\")";
       break;
     case Move::kJump:
       top = "the top of the jump: when_joint(\"waist\", \"highest\"); the take-off: leaves_ground of the last foot";
@@ -130,7 +132,11 @@ std::optional<When> Reader::motion_phase(bool top) {
       return wh;
     case Move::kBow:
       if (top) return std::nullopt;
-      wh.joint = "head";
+      // A scoop or a pick-up is done with the hands: its bottom is the hand's lowest (the hand that
+      // moves most); a bow's is the head's.
+      wh.joint = has_any(tokenize(req_.context), {"scoops", "scoop", "scooping", "picks", "pick", "picking"})
+                     ? joint_name(Part::kHand, motion_side(Part::kHand, "the hand that scoops"))
+                     : "head";
       wh.moment = "lowest";
       return wh;
     case Move::kKick:

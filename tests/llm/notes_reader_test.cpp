@@ -463,6 +463,13 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   ASSERT_EQ(leg.size(), 1u);
   EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
   EXPECT_EQ(leg[0].time.moment, "highest");
+  // A scoop is done with the hands: its way back up is after the hand's lowest.
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
+  const auto up = ops_of(scoop, "slower on the way up", "a man bends over and scoops something up");
+  ASSERT_EQ(up.size(), 1u);
+  EXPECT_EQ(up[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_NE(up[0].time.joint.find("hand"), std::string::npos) << up[0].time.joint;
+  EXPECT_EQ(up[0].time.moment, "lowest");
   const test::Clip mj = test::load_clip("mj walk", "cmu-mb/131_02.bvh", 0, 0);
   const auto bounce = ops_of(mj, "his hips bounce too much with every stride", "a man walks in michael jackson style");
   ASSERT_EQ(bounce.size(), 1u);
