@@ -289,6 +289,43 @@ bool progressive(Words* w) {
   return false;
 }
 
+// "a bit less arm on the punches", "more leg in the kicks": a limb's share of an action is how far
+// the action takes it, its reach ("less reach on the punches": the hand less far at the punch).
+bool limb_share(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 0; i + 4 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"less", "more"}) || !is_one_of(x[i + 1], {"arm", "arms", "leg", "legs"})) continue;
+    if (!is_one_of(x[i + 2], {"on", "in", "with"}) || !is_one_of(x[i + 3], {"the", "his", "her", "each", "every"}))
+      continue;
+    if (action_of(x[i + 4]) == Action::kNone) continue;
+    if (said) said->push_back("read \"" + x[i + 1] + "\" on the " + x[i + 4] + " as its reach");
+    x[i + 1] = "reach";
+    return true;
+  }
+  return false;
+}
+
+// "he hardly leaves the floor" on a jump: the body leaving the ground is the jump itself (a time
+// clause, "when he leaves the ground", keeps its moment).
+bool leaves_ground(Words* w, const std::string& context) {
+  Words& x = *w;
+  if (main_move(context) != Move::kJump) return false;
+  for (size_t i = 1; i + 2 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"leaves", "leave"}) || x[i + 1] != "the" || !is_one_of(x[i + 2], {"floor", "ground"}))
+      continue;
+    size_t a = i;
+    while (a > 0 && !clause_end(x[a - 1])) --a;
+    bool timed = false;
+    for (size_t k = a; k < i; ++k)
+      timed = timed || is_one_of(x[k], {"when", "as", "once", "after", "before", "until", "while", "till"});
+    if (timed || !is_one_of(x[a], {"he", "she", "they", "it", "the", "his", "her"})) continue;
+    x[i] = x[i] == "leaves" ? "jumps" : "jump";
+    x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(i + 3));
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool short_time_noun(const std::string& word) {
@@ -321,6 +358,8 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   hedged_amount(&w, said);
   phase_subject(&w);
   progressive(&w);
+  limb_share(&w, said);
+  leaves_ground(&w, context);
   brief_stay(&w, said);
   movement_finish(&w, said, context);
   return w;

@@ -14,6 +14,8 @@ namespace meo::llm::detail {
 //     that only compares ("reads like a nod") is dropped;
 //   - "..., but not too much": a limit on the change's amount, "slightly";
 //   - a phase of the clip as the subject ("beginning feels rushed"): "the beginning", a time;
+//   - "less arm on the punches": the limb's reach in that action; "he hardly leaves the floor" on a
+//     jump: the jump;
 //   - a state kept for a short time ("let it stay there a moment"): a pause there ("linger");
 //   - "when the wave finishes", where the wave is what the context says the clip is: its end.
 // `context` is the request's context string. `said` gets one line per rewrite.

@@ -244,7 +244,11 @@ void Reader::every_named_occurrence(std::vector<Op>* ops) {
   Action a = Action::kNone;
   for (size_t i = 0; i < raw_.size() && a == Action::kNone; ++i) {
     const std::string& x = raw_[i];
-    const bool subject = i == 0 || is_any(raw_[i - 1], {"the", "his", "her", "their", "these", "those", "all"});
+    // What the note is about ("the hops are tiny", "make his kicks higher"), not the time of a change
+    // ("less reach on the punches": at the punch).
+    const bool subject =
+        i == 0 || (is_any(raw_[i - 1], {"the", "his", "her", "their", "these", "those", "all"}) &&
+                   (i < 2 || !is_any(raw_[i - 2], {"on", "in", "at", "during", "for", "with", "after", "before"})));
     if (!subject || x.size() < 4 || x.back() != 's' || action_of(x) == Action::kNone) continue;
     const std::string one = x.substr(0, x.size() - (x.size() > 4 && x.compare(x.size() - 2, 2, "es") == 0 &&
                                                             action_of(x.substr(0, x.size() - 2)) != Action::kNone

@@ -284,6 +284,13 @@ TEST(NotesReader, LexiconReadingsOfTheNotesReader) {
   ASSERT_EQ(stiff.size(), 2u);
   EXPECT_EQ(stiff[0].joint, "left_knee");
   EXPECT_EQ(stiff[0].direction, "flex");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
   const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
   const auto two = ops_of(raise, "arm higher, also slower", "a person raises the right hand");
   ASSERT_EQ(two.size(), 2u);
@@ -423,6 +430,11 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   // The progressive of a sag or a hunch is its present tense, which the description stage reads.
   EXPECT_EQ(read("her shoulders are hanging"), tokenize("her shoulders hangs"));
   EXPECT_EQ(read("his feet are sliding"), tokenize("his feet are sliding"));  // the grammar's own note
+  // A limb's share of an action is its reach; leaving the ground on a jump is the jump.
+  EXPECT_EQ(read("more leg in the kicks"), tokenize("more reach in the kicks"));
+  EXPECT_EQ(read("she barely leaves the ground", "a girl jumps"), tokenize("she barely jumps"));
+  EXPECT_EQ(read("when she leaves the ground, arms up", "a girl jumps"),
+            tokenize("when she leaves the ground, arms up"));  // a time keeps its moment
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
@@ -448,6 +460,13 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   EXPECT_EQ(small[0].direction, "up");
   EXPECT_EQ(small[0].time.moment, "highest");
   EXPECT_EQ(small[0].time.occurrence, "all");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
   const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
   const auto stay = ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
   ASSERT_EQ(stay.size(), 1u);
