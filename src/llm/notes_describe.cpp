@@ -326,6 +326,26 @@ bool leaves_ground(Words* w, const std::string& context) {
   return false;
 }
 
+// "the arms are too much down in this dance", "higher in the arabesque": "in" the movement the
+// context names is the motion itself, not the direction "in"; the phrase is taken out (an action,
+// "during the jump", and "in the air" keep their times; the phases read the movement from the note
+// as said).
+bool movement_scope(Words* w, const std::string& context) {
+  Words& x = *w;
+  std::set<std::string> ctx;
+  for (const std::string& c : tokenize(context)) ctx.insert(nlp::stem(c));
+  for (size_t i = 0; i + 2 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"in", "during"}) || !is_one_of(x[i + 1], {"the", "this", "that", "his", "her", "a"})) continue;
+    const std::string& m = x[i + 2];
+    if (m.size() < 4 || m == "air" || !ctx.count(nlp::stem(m)) || action_of(m) != Action::kNone ||
+        !find_parts(Words{m}).empty())
+      continue;
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(i + 3));
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool short_time_noun(const std::string& word) {
@@ -360,6 +380,7 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   progressive(&w);
   limb_share(&w, said);
   leaves_ground(&w, context);
+  movement_scope(&w, context);
   brief_stay(&w, said);
   movement_finish(&w, said, context);
   return w;

@@ -435,6 +435,9 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   EXPECT_EQ(read("she barely leaves the ground", "a girl jumps"), tokenize("she barely jumps"));
   EXPECT_EQ(read("when she leaves the ground, arms up", "a girl jumps"),
             tokenize("when she leaves the ground, arms up"));  // a time keeps its moment
+  // "in" the movement the context names is the whole motion, not the direction "in".
+  EXPECT_EQ(read("elbows higher in this routine", "a dancer does a routine"), tokenize("elbows higher"));
+  EXPECT_EQ(read("knees up during the jump", "a boy does a jump"), tokenize("knees up during the jump"));
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
