@@ -346,6 +346,50 @@ bool movement_scope(Words* w, const std::string& context) {
   return false;
 }
 
+// A verb of fastening (glue, stick, lock, nail, pin: WordNet's "attach", "fasten", "join" or
+// "immobilize" as the verb's sense or its hypernym).
+bool fastening_verb(const std::string& word) {
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
+    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2)) {
+      std::vector<nlp::Synset> level{s};
+      for (const auto& p : s.pointers)
+        if (p.symbol == "@") level.push_back(nlp::synset_at(p.pos, p.offset));
+      for (const nlp::Synset& h : level)
+        for (const std::string& l : h.words)
+          if (is_one_of(l, {"attach", "fasten", "join", "immobilize"})) return true;
+    }
+  }
+  return false;
+}
+
+// "his hands are glued to his sides", "the arms are stuck to the body": a part held fast against the
+// trunk stays too close to it; the fix is away from it, out.
+bool held_to_trunk(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 1; i + 2 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"is", "are", "stay", "stays", "seem", "seems", "look", "looks"})) continue;
+    const std::string& v = x[i + 1];
+    // A participle: an inflected form that is neither "-ing" nor "-s" ("glued", "stuck").
+    const auto vb = nlp::base_forms(v, nlp::Pos::kVerb);
+    const bool participle = !vb.empty() && vb[0] != v && v.back() != 's' &&
+                            (v.size() < 4 || v.compare(v.size() - 3, 3, "ing") != 0);
+    if (!participle || !fastening_verb(v) || x[i + 2] != "to") continue;
+    size_t k = i + 3;
+    while (k < x.size() && is_one_of(x[k], {"the", "his", "her", "their", "its"})) ++k;
+    if (k >= x.size()) continue;
+    const auto parts = find_parts(Words{x[k]});
+    const bool trunk = is_one_of(x[k], {"side", "sides", "body", "torso", "trunk"}) ||
+                       (!parts.empty() && (parts[0].part == Part::kChest || parts[0].part == Part::kWaist));
+    const auto held = find_parts(Words(x.begin(), x.begin() + static_cast<long>(i)));
+    if (!trunk || held.empty()) continue;
+    if (said) said->push_back("read \"" + join_all(x, i, k + 1) + "\" as held against the trunk: \"out\"");
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+    x.insert(x.begin() + static_cast<long>(i), "out");
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool short_time_noun(const std::string& word) {
@@ -374,6 +418,7 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   Words w = words;
   if (!nlp::wordnet_ready()) return w;
   gaze_down(&w, said);
+  held_to_trunk(&w, said);
   simile(&w, said);
   hedged_amount(&w, said);
   phase_subject(&w);

@@ -438,6 +438,10 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   // "in" the movement the context names is the whole motion, not the direction "in".
   EXPECT_EQ(read("elbows higher in this routine", "a dancer does a routine"), tokenize("elbows higher"));
   EXPECT_EQ(read("knees up during the jump", "a boy does a jump"), tokenize("knees up during the jump"));
+  // A part fastened to the trunk (WordNet: glue, stick, lock are ways to attach or fasten) goes out.
+  EXPECT_EQ(read("her elbows are stuck to her body"), tokenize("her elbows out"));
+  EXPECT_EQ(read("his arms seem locked to his sides"), tokenize("his arms out"));
+  EXPECT_EQ(read("his arms are raised to his sides"), tokenize("his arms are raised to his sides"));
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
