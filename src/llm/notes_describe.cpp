@@ -75,8 +75,8 @@ bool gaze_down(Words* w, std::vector<std::string>* said) {
     // An order starts with a verb's base form ("look at the floor", "keep your eyes on the ground");
     // "stop", "quit" and "avoid" negate what follows them.
     const auto bases = clause.empty() ? std::vector<std::string>{} : nlp::base_forms(clause[0], nlp::Pos::kVerb);
-    const bool order = !bases.empty() && bases[0] == clause[0] && !says_no(clause) &&
-                       !is_one_of(clause[0], {"stop", "quit", "avoid"});
+    const bool order =
+        !bases.empty() && bases[0] == clause[0] && !says_no(clause) && !is_one_of(clause[0], {"stop", "quit", "avoid"});
     for (size_t i = a; i < b && !order; ++i) {
       const bool head = head_word(x[i]), look = !head && looking_verb(x[i]);  // "eyes" is no verb here
       if (!head && !look) continue;
@@ -90,7 +90,8 @@ bool gaze_down(Words* w, std::vector<std::string>* said) {
         // "eyes to the floor" is a terse order to look there.
         bool predicate = look || says_no(clause);
         for (size_t k = a; k < p; ++k)
-          predicate = predicate || is_one_of(x[k], {"is", "are", "was", "were", "stay", "stays", "remain", "remains"}) ||
+          predicate = predicate ||
+                      is_one_of(x[k], {"is", "are", "was", "were", "stay", "stays", "remain", "remains"}) ||
                       (k > i && x[k].size() > 4 && x[k].compare(x[k].size() - 2, 2, "ed") == 0);
         if (!predicate) continue;
         const size_t t = below_head(x, p + 1);
@@ -136,7 +137,8 @@ bool phase_subject(Words* w) {
   Words& x = *w;
   if (x.size() < 2 || !is_one_of(x[0], {"beginning", "start", "opening", "ending", "end", "middle", "finish"}))
     return false;
-  if (!is_one_of(x[1], {"is", "are", "feels", "looks", "seems", "was", "gets", "goes", "drags", "rushes"})) return false;
+  if (!is_one_of(x[1], {"is", "are", "feels", "looks", "seems", "was", "gets", "goes", "drags", "rushes"}))
+    return false;
   x.insert(x.begin(), "the");
   return true;
 }
@@ -192,7 +194,8 @@ bool simile(Words* w, std::vector<std::string>* said) {
       return true;
     }
     const bool seems = is_one_of(x[i - 1], {"reads", "looks", "feels", "seems", "is"});
-    const bool compares = like && a > 0 && seems && (a == i - 1 || (a == i - 2 && is_one_of(x[a], {"it", "that", "this"})));
+    const bool compares =
+        like && a > 0 && seems && (a == i - 1 || (a == i - 2 && is_one_of(x[a], {"it", "that", "this"})));
     if (compares && find_parts(Words(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b))).empty()) {
       if (said) said->push_back("read \"" + join_all(x, a, b) + "\" as the writer's reason");
       x.erase(x.begin() + static_cast<long>(a - 1), x.begin() + static_cast<long>(b));
@@ -209,8 +212,7 @@ bool brief_stay(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 0; i < x.size(); ++i) {
     // "hold" is itself a pause ("hold it there for a second"): the grammar reads it as one.
-    if (!is_one_of(x[i], {"stay", "stays", "remain", "remains", "rest", "keep", "wait", "sit", "hang"}))
-      continue;
+    if (!is_one_of(x[i], {"stay", "stays", "remain", "remains", "rest", "keep", "wait", "sit", "hang"})) continue;
     for (size_t j = i + 2; j < x.size() && j <= i + 5; ++j) {
       if (clause_end(x[j - 1])) break;
       if (!is_one_of(x[j - 1], {"a", "one", "another"}) || !short_time_noun(x[j])) continue;
@@ -253,7 +255,8 @@ bool movement_finish(Words* w, std::vector<std::string>* said, const std::string
     }
     // Only when the context names no other action: a clip of kicks and punches has more to finish.
     bool one = true;
-    for (const std::string& c : tokenize(context)) one = one && (action_of(c) == Action::kNone || action_of(c) == action_of(x[k]));
+    for (const std::string& c : tokenize(context))
+      one = one && (action_of(c) == Action::kNone || action_of(c) == action_of(x[k]));
     if (!one) continue;
     if (said) said->push_back("read \"" + join_all(x, i, e) + "\" as the end: the clip is that movement");
     x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(e));
@@ -335,7 +338,8 @@ bool movement_scope(Words* w, const std::string& context) {
   std::set<std::string> ctx;
   for (const std::string& c : tokenize(context)) ctx.insert(nlp::stem(c));
   for (size_t i = 0; i + 2 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"in", "during"}) || !is_one_of(x[i + 1], {"the", "this", "that", "his", "her", "a"})) continue;
+    if (!is_one_of(x[i], {"in", "during"}) || !is_one_of(x[i + 1], {"the", "this", "that", "his", "her", "a"}))
+      continue;
     const std::string& m = x[i + 2];
     if (m.size() < 4 || m == "air" || !ctx.count(nlp::stem(m)) || action_of(m) != Action::kNone ||
         !find_parts(Words{m}).empty())
@@ -371,8 +375,8 @@ bool held_to_trunk(Words* w, std::vector<std::string>* said) {
     const std::string& v = x[i + 1];
     // A participle: an inflected form that is neither "-ing" nor "-s" ("glued", "stuck").
     const auto vb = nlp::base_forms(v, nlp::Pos::kVerb);
-    const bool participle = !vb.empty() && vb[0] != v && v.back() != 's' &&
-                            (v.size() < 4 || v.compare(v.size() - 3, 3, "ing") != 0);
+    const bool participle =
+        !vb.empty() && vb[0] != v && v.back() != 's' && (v.size() < 4 || v.compare(v.size() - 3, 3, "ing") != 0);
     if (!participle || !fastening_verb(v) || x[i + 2] != "to") continue;
     size_t k = i + 3;
     while (k < x.size() && is_one_of(x[k], {"the", "his", "her", "their", "its"})) ++k;

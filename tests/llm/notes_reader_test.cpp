@@ -475,7 +475,8 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
   EXPECT_EQ(reach[0].time.occurrence, "");
   const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
-  const auto stay = ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
+  const auto stay =
+      ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
   ASSERT_EQ(stay.size(), 1u);
   EXPECT_EQ(stay[0].speed, "pause");
   EXPECT_EQ(stay[0].time.joint, "left_hand");
@@ -485,7 +486,8 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   ASSERT_EQ(over.size(), 1u);
   EXPECT_EQ(over[0].time.moment, "end_of_motion");
   const test::Clip rond = test::load_clip("rond", "cmu-cc/005_08.bvh", 0, 0);
-  const auto leg = ops_of(rond, "raise the leg more during the rond de jambe", "a dancer does a rond de jambe in the air");
+  const auto leg =
+      ops_of(rond, "raise the leg more during the rond de jambe", "a dancer does a rond de jambe in the air");
   ASSERT_EQ(leg.size(), 1u);
   EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
   EXPECT_EQ(leg[0].time.moment, "highest");
