@@ -394,6 +394,51 @@ bool held_to_trunk(Words* w, std::vector<std::string>* said) {
   return false;
 }
 
+// "at the finish", "at the close", "at the outset": a noun that shares a WordNet sense with the end
+// (end, ending, conclusion) or the beginning (beginning, start) is that phase of the clip.
+bool phase_noun(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 0; i + 2 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"at", "by", "near", "towards", "toward"}) || x[i + 1] != "the") continue;
+    const std::string& n = x[i + 2];
+    if (n.size() < 4 || is_one_of(n, {"end", "ending", "start", "beginning", "middle", "top", "bottom"})) continue;
+    const char* phase = nullptr;
+    for (const nlp::Synset& s : nlp::synsets(n, nlp::Pos::kNoun, 4)) {
+      for (const std::string& l : s.words) {
+        if (is_one_of(l, {"end", "ending", "conclusion"})) phase = "end";
+        if (is_one_of(l, {"beginning", "start", "commencement"})) phase = "start";
+      }
+      if (phase) break;
+    }
+    if (!phase) continue;
+    if (said) said->push_back("read \"the " + n + "\" as \"the " + phase + "\" (WordNet)");
+    x[i + 2] = phase;
+    return true;
+  }
+  return false;
+}
+
+// "he looks to the sky", "eyes up at the ceiling": a gaze at what is above a standing body is the
+// head up.
+bool gaze_up(Words* w, std::vector<std::string>* said) {
+  Words& x = *w;
+  for (size_t i = 0; i + 2 < x.size(); ++i) {
+    if (!looking_verb(x[i]) && !head_word(x[i])) continue;
+    size_t p = i + 1;
+    if (p < x.size() && x[p] == "up") ++p;
+    if (p >= x.size() || !is_one_of(x[p], {"to", "at", "towards", "toward"})) continue;
+    size_t k = p + 1;
+    while (k < x.size() && is_one_of(x[k], {"the", "his", "her"})) ++k;
+    if (k >= x.size() || !is_one_of(x[k], {"sky", "ceiling", "heavens", "clouds", "stars", "sun", "moon", "roof"}))
+      continue;
+    if (said) said->push_back("read \"" + join_all(x, i, k + 1) + "\" as \"look up\"");
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+    x.insert(x.begin() + static_cast<long>(i), {"look", "up"});
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool short_time_noun(const std::string& word) {
@@ -422,6 +467,8 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   Words w = words;
   if (!nlp::wordnet_ready()) return w;
   gaze_down(&w, said);
+  gaze_up(&w, said);
+  phase_noun(&w, said);
   held_to_trunk(&w, said);
   simile(&w, said);
   hedged_amount(&w, said);

@@ -442,6 +442,10 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   EXPECT_EQ(read("her elbows are stuck to her body"), tokenize("her elbows out"));
   EXPECT_EQ(read("his arms seem locked to his sides"), tokenize("his arms out"));
   EXPECT_EQ(read("his arms are raised to his sides"), tokenize("his arms are raised to his sides"));
+  // A phase named by a WordNet sense-mate of the end or the beginning; a gaze at what is above.
+  EXPECT_EQ(read("lean back at the close"), tokenize("lean back at the end"));
+  EXPECT_EQ(read("at the outset raise the arms"), tokenize("at the start raise the arms"));
+  EXPECT_EQ(read("she gazes up at the ceiling"), tokenize("she look up"));
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
