@@ -84,6 +84,7 @@ endfunction()
 # covers src/llm/nlp/wordnet.cpp: notes_reader_test
 # covers src/llm/notes_clauses.cpp: paraphrase_test
 # covers src/llm/notes_describe.cpp: notes_reader_test paraphrase_test
+# covers src/llm/notes_movements.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_duration.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test

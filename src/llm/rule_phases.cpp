@@ -170,6 +170,7 @@ std::optional<When> Reader::motion_phase(bool top) {
 // motion's phases; the words are taken out of `w`.
 bool Reader::read_phase_time(Words* w, When* wh) {
   Words& x = *w;
+  if (named_movement_top(w, wh)) return true;
   for (size_t i = 0; i < x.size(); ++i) {
     size_t from = i, to = i + 1;
     auto prep = [&] {
@@ -235,70 +236,6 @@ bool Reader::read_phase_time(Words* w, When* wh) {
 void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
   place_at_motion_phase(f, ops);
   every_named_occurrence(ops);
-}
-
-// "the hops are tiny", "his kicks look low", "hops a bit bigger": a note whose subject is the action
-// in the plural speaks of every one of them, so a change at the action's moment is at each occurrence
-// (occurrence="all"); a change at one moment only, never an interval.
-void Reader::every_named_occurrence(std::vector<Op>* ops) {
-  Action a = Action::kNone;
-  for (size_t i = 0; i < raw_.size() && a == Action::kNone; ++i) {
-    const std::string& x = raw_[i];
-    // What the note is about ("the hops are tiny", "make his kicks higher"), not the time of a change
-    // ("less reach on the punches": at the punch).
-    const bool subject =
-        i == 0 || (is_any(raw_[i - 1], {"the", "his", "her", "their", "these", "those", "all"}) &&
-                   (i < 2 || !is_any(raw_[i - 2], {"on", "in", "at", "during", "for", "with", "after", "before"})));
-    if (!subject || x.size() < 4 || x.back() != 's' || action_of(x) == Action::kNone) continue;
-    const std::string one = x.substr(0, x.size() - (x.size() > 4 && x.compare(x.size() - 2, 2, "es") == 0 &&
-                                                            action_of(x.substr(0, x.size() - 2)) != Action::kNone
-                                                        ? 2
-                                                        : 1));
-    if (action_of(one) == action_of(x)) a = action_of(x);
-  }
-  if (a == Action::kNone || ops->empty()) return;
-  auto am = action_moment(a);
-  if (!am.ok()) return;
-  bool any = false;
-  for (Op& o : *ops) {
-    if (o.end || o.time.fn != TimeFn::kWhenJoint || !o.time.occurrence.empty() || o.time.joint != am->first ||
-        o.time.moment != am->second)
-      continue;
-    o.time.occurrence = "all";
-    any = true;
-  }
-  if (any) notes_.push_back("the note speaks of every " + am->first + " " + am->second + " (each one of them)");
-}
-
-// "the leg higher in the arabesque", "raise the leg more during the rond de jambe": a change of how
-// far a limb goes, said in a movement the context names, is at that limb's highest, where the
-// movement takes it furthest.
-bool Reader::place_in_named_movement(std::vector<Op>* ops) {
-  const Words c = tokenize(req_.context), said = tokenize(req_.instruction);  // as said: "jambe" unspelt
-  bool named = false;
-  for (size_t i = 0; i + 2 < said.size() && !named; ++i) {
-    if (!is_any(said[i], {"in", "during"}) || !is_any(said[i + 1], {"the", "his", "her", "a", "an"})) continue;
-    const std::string& x = said[i + 2];
-    named = x.size() >= 4 && has(c, x) && find_parts(Words{x}).empty() && x != "air";
-  }
-  if (!named || ops->empty()) return false;
-  std::string limb;
-  for (const Op& o : *ops) {
-    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return false;
-    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion" || o.end) return false;
-    const size_t u = o.joint.find('_');
-    if (u == std::string::npos) return false;
-    const std::string side = o.joint.substr(0, u + 1);
-    const bool leg = o.joint.find("foot") != std::string::npos || o.joint.find("knee") != std::string::npos ||
-                     o.joint.find("hip") != std::string::npos;
-    const std::string end = side + (leg ? "foot" : "hand");
-    if (!limb.empty() && limb != end) return false;
-    limb = end;
-  }
-  for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, limb, "highest");
-  placed_ = ops->front().time;
-  notes_.push_back("the change is where the movement the note names takes the " + limb + " highest");
-  return true;
 }
 
 // "bow deeper", "arm higher", "don't lift it so high": a change of how far the motion goes, said

@@ -97,6 +97,7 @@ class Reader {
   // The motion's phases (rule_phases.cpp).
   std::optional<When> motion_phase(bool top);
   bool read_phase_time(Words* w, When* wh);
+  bool named_movement_top(Words* w, When* wh);
   void place_at_phase(const Frame& f, std::vector<program::Op>* ops);
   void place_at_motion_phase(const Frame& f, std::vector<program::Op>* ops);
   bool place_in_named_movement(std::vector<program::Op>* ops);

@@ -495,6 +495,14 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   ASSERT_EQ(leg.size(), 1u);
   EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
   EXPECT_EQ(leg[0].time.moment, "highest");
+  // The top of a movement the context names, unknown to the grammar, is the body's highest point.
+  const test::Clip jete = test::load_clip("jete", "cmu-cc/005_16.bvh", 0, 0);
+  const auto peak =
+      ops_of(jete, "freeze at the height of the jete", "a dancer does a coupe dessous and a turning jete");
+  ASSERT_EQ(peak.size(), 1u);
+  EXPECT_EQ(peak[0].speed, "pause");
+  EXPECT_EQ(peak[0].time.joint, "waist");
+  EXPECT_EQ(peak[0].time.moment, "highest");
   // A scoop is done with the hands: its way back up is after the hand's lowest.
   const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
   const auto up = ops_of(scoop, "slower on the way up", "a man bends over and scoops something up");
