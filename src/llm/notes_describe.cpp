@@ -439,7 +439,54 @@ bool gaze_up(Words* w, std::vector<std::string>* said) {
   return false;
 }
 
+// The opposite of an adjective concept's reading ("higher" -> "lower"), or "".
+std::string opposite_of(const std::string& reads) {
+  for (const nlp::Concept& c : nlp::concepts())
+    if (c.pos == nlp::Pos::kAdj && reads == c.reads && *c.opposite) return c.opposite;
+  return "";
+}
+
 }  // namespace
+
+Words read_described_state(const Words& words, std::vector<std::string>* said) {
+  Words x = words;
+  if (!nlp::wordnet_ready() || x.empty() || says_no(x) || has_any(x, {"enough", "too"})) return x;
+  // An order starts with a verb's base form ("keep the bow shallow").
+  const auto vb = nlp::base_forms(x[0], nlp::Pos::kVerb);
+  if (!vb.empty() && vb[0] == x[0] && !is_one_of(x[0], {"the", "his", "her"})) return x;
+  for (size_t k = 1; k + 1 < x.size(); ++k) {
+    if (!is_one_of(x[k], {"is", "are", "was", "were", "looks", "look", "seems", "seem", "feels", "feel"})) continue;
+    size_t a = k + 1;
+    while (a < x.size() && is_one_of(x[a], {"a", "bit", "little", "slightly", "quite", "rather", "very", "really",
+                                            "kind", "of", "way", "much", "somewhat", "pretty"}))
+      ++a;
+    if (a >= x.size() || (a + 1 < x.size() && !clause_end(x[a + 1]))) continue;
+    const std::string& adj = x[a];
+    // The grammar's own states and notes ("low", "stiff") and the concepts' words read as they are.
+    bool own = false;
+    for (const PhraseRewrite& r : state_rewrites()) own = own || r.phrase == adj;
+    for (const PhraseRewrite& r : note_rewrites()) own = own || r.phrase == adj;
+    for (const nlp::Concept& c : nlp::concepts()) own = own || adj == c.reads;
+    // The adjective itself ("highest" is a moment), in a clause that is no time ("when the hips are
+    // highest").
+    const auto base = nlp::base_forms(adj, nlp::Pos::kAdj);
+    bool timed = false;
+    for (size_t t = 0; t < k; ++t)
+      timed = timed || is_one_of(x[t], {"when", "as", "while", "once", "until", "after", "before"});
+    // The subject is a movement ("the bow", "his kicks"): its state is how far it goes.
+    bool movement = false;
+    for (size_t t = 0; t < k; ++t)
+      movement = movement || action_of(x[t]) != Action::kNone || main_move(x[t]) != Move::kNone;
+    if (own || timed || !movement || base.empty() || base[0] != adj) continue;
+    const nlp::Meaning m = nlp::meaning_of(adj);
+    const std::string fix = opposite_of(m.reads);
+    if (fix.empty()) continue;
+    if (said) said->push_back("read \"" + x[k] + " " + adj + "\" as a problem: \"" + fix + "\" (" + m.why + ")");
+    x[a] = fix;
+    return x;
+  }
+  return x;
+}
 
 bool short_time_noun(const std::string& word) {
   if (word.size() < 3) return false;

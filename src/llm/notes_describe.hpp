@@ -22,6 +22,14 @@ namespace meo::llm::detail {
 std::vector<std::string> read_described_motion(const std::vector<std::string>& words, std::vector<std::string>* said,
                                                const std::string& context);
 
+// "the bow is a bit shallow", "his kicks look puny": a description of a movement whose state, at the
+// end of its clause after a linking verb, is an adjective the grammar does not hold and WordNet reads as a
+// direction ("shallow": the opposite of deep, "higher") says the problem; the fix is that
+// direction's opposite ("lower"). Read before the tokens stage, which would turn the adjective into
+// its concept as if it were asked for. A note with "too", "enough" or a negation is left to the
+// stages that read those.
+std::vector<std::string> read_described_state(const std::vector<std::string>& words, std::vector<std::string>* said);
+
 // Whether `word` names a short stretch of time ("moment", "second", "instant", "while"): one of its
 // first WordNet noun senses is, within three hypernym steps, a unit of time, a point in time or time.
 bool short_time_noun(const std::string& word);

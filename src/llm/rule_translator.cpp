@@ -291,7 +291,8 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  const Words props = read_props(read_tokens(read_parse(raw_, &notes_), &notes_, tokenize(r.context)), &notes_);
+  const Words state = read_described_state(raw_, &notes_);  // before tokens (notes_describe.cpp)
+  const Words props = read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_);
   const Words described = read_description(read_described_motion(props, &notes_, r.context), &notes_);
   raw_ = read_negation(read_speed_nouns(described, &notes_), &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").

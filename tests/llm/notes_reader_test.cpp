@@ -446,6 +446,15 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   EXPECT_EQ(read("lean back at the close"), tokenize("lean back at the end"));
   EXPECT_EQ(read("at the outset raise the arms"), tokenize("at the start raise the arms"));
   EXPECT_EQ(read("she gazes up at the ceiling"), tokenize("she look up"));
+  // A movement's state through WordNet, before the tokens stage: the problem's opposite.
+  std::vector<std::string> notes;
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("the squat is a bit shallow"), &notes),
+            tokenize("the squat is a bit lower"));
+  EXPECT_EQ(notes.size(), 1u);
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("when the hips are highest, tuck"), nullptr),
+            tokenize("when the hips are highest, tuck"));
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("keep the squat shallow"), nullptr),
+            tokenize("keep the squat shallow"));
   EXPECT_TRUE(llm::detail::short_time_noun("moment"));
   EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
   EXPECT_FALSE(llm::detail::short_time_noun("bit"));
