@@ -446,6 +446,26 @@ std::string opposite_of(const std::string& reads) {
   return "";
 }
 
+// "after the shot" on "a player ... shoots": a noun whose verb is the context's own movement names
+// that movement, not the action the grammar would read in it (a shot is no punch); on a raise (a
+// shot peaks with the hands up) it is the release, the raise's top (read_phase_time()).
+bool own_movement_noun(Words* w, const std::string& context) {
+  Words& x = *w;
+  if (main_move(context) != Move::kRaise) return false;
+  std::set<std::string> verbs;
+  for (const std::string& c : tokenize(context))
+    for (const std::string& b : nlp::base_forms(c, nlp::Pos::kVerb)) verbs.insert(b);
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] != "the" || action_of(x[i]) == Action::kNone || main_move(x[i] + " hand") == Move::kRaise) continue;
+    bool own = false;
+    for (const std::string& b : nlp::base_forms(x[i], nlp::Pos::kVerb)) own = own || (b != x[i] && verbs.count(b));
+    if (!own) continue;
+    x[i] = "release";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Words read_described_state(const Words& words, std::vector<std::string>* said) {
@@ -524,6 +544,7 @@ Words read_described_motion(const Words& words, std::vector<std::string>* said, 
   limb_share(&w, said);
   leaves_ground(&w, context);
   movement_scope(&w, context);
+  own_movement_noun(&w, context);
   brief_stay(&w, said);
   movement_finish(&w, said, context);
   return w;

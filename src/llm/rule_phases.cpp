@@ -225,6 +225,9 @@ bool Reader::read_phase_time(Words* w, When* wh) {
       *wh = *p;
       const bool up = way && x[i + 1] == "up";
       if (way) wh->fn = (up == static_cast<bool>(top)) ? TimeFn::kBeforeJoint : TimeFn::kAfterJoint;
+      // "after the release", "before the shot": after or before the raise's top.
+      if (release && from < i && is_any(x[from], {"after", "before"}))
+        wh->fn = x[from] == "after" ? TimeFn::kAfterJoint : TimeFn::kBeforeJoint;
     }
     x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return true;

@@ -512,6 +512,12 @@ TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
   EXPECT_EQ(peak[0].speed, "pause");
   EXPECT_EQ(peak[0].time.joint, "waist");
   EXPECT_EQ(peak[0].time.moment, "highest");
+  // "the shot" on a player who shoots is that movement (the raise's top), not a punch.
+  const test::Clip shot = test::load_clip("shot", "cmu-cc/006_14.bvh", 0, 0);
+  const auto after_shot = ops_of(shot, "slower after the shot", "a player does a crossover dribble and shoots");
+  ASSERT_EQ(after_shot.size(), 1u);
+  EXPECT_EQ(after_shot[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_EQ(after_shot[0].time.moment, "highest");
   // A scoop is done with the hands: its way back up is after the hand's lowest.
   const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
   const auto up = ops_of(scoop, "slower on the way up", "a man bends over and scoops something up");
