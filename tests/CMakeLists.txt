@@ -87,6 +87,7 @@ endfunction()
 # covers src/llm/notes_movements.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_duration.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
+# covers src/llm/notes_posture.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_props.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test

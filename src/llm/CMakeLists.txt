@@ -20,6 +20,7 @@ add_library(meo_llm_objects OBJECT
   notes_props.cpp
   notes_describe.cpp
   notes_movements.cpp
+  notes_posture.cpp
   notes_duration.cpp
   notes_parse.cpp
   nlp/dl.cpp

@@ -7,6 +7,7 @@
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_negation.hpp"
+#include "notes_posture.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -21,95 +22,6 @@ std::string join_all(const Words& w, size_t a, size_t b) {
   std::string out;
   for (size_t i = a; i < b && i < w.size(); ++i) out += (out.empty() ? "" : " ") + w[i];
   return out;
-}
-
-// A verb of looking: "look" itself, or a verb one of whose first senses is a kind of looking
-// (stare, gaze, peer, glance: WordNet's hypernym "look").
-bool looking_verb(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
-    if (base == "look") return true;
-    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2))
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@")
-          for (const std::string& l : nlp::synset_at(p.pos, p.offset).words)
-            if (l == "look") return true;
-  }
-  return false;
-}
-
-// A word for the head or a part of it (eyes, face, chin: the concepts table through WordNet).
-bool head_word(const std::string& word) {
-  return is_one_of(word, {"gaze", "eyes", "eye", "eyeline"}) || nlp::meaning_of(word, true).reads == "head";
-}
-
-// The end of a place below the head that a gaze rests on ("the floor", "his feet", "her chest"),
-// starting at `from`, or 0 when the words there name none.
-size_t below_head(const Words& w, size_t from) {
-  size_t k = from;
-  while (k < w.size() && k < from + 2 && is_one_of(w[k], {"the", "his", "her", "their", "its", "own", "down"})) ++k;
-  if (k >= w.size()) return 0;
-  const auto parts = find_parts(Words{w[k]});
-  if (parts.empty()) return 0;
-  const Part p = parts[0].part;
-  const bool below = p == Part::kGround || p == Part::kFoot || p == Part::kKnee || p == Part::kChest ||
-                     p == Part::kWaist || p == Part::kHip;
-  return below ? k + 1 : 0;
-}
-
-// "his eyes are glued to the floor", "she is staring at her feet", "he shouldn't look at the ground":
-// the head is down, and the fix (of the description and of the negated order alike) is "look up".
-// An order to look there ("look at the floor") keeps its words.
-bool gaze_down(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  // A description beside an order only says why ("his eyes are on the floor, lift his chin"); a
-  // clause in the first person ("we lose his face") is the writer's reason, no order.
-  for (size_t i = 0; i + 1 < x.size(); ++i)
-    if (clause_end(x[i]) &&
-        !is_one_of(x[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that", "we", "i"}))
-      return false;
-  size_t a = 0;
-  while (a < x.size()) {
-    size_t b = a;
-    while (b < x.size() && !clause_end(x[b])) ++b;
-    const Words clause(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b));
-    // An order starts with a verb's base form ("look at the floor", "keep your eyes on the ground");
-    // "stop", "quit" and "avoid" negate what follows them.
-    const auto bases = clause.empty() ? std::vector<std::string>{} : nlp::base_forms(clause[0], nlp::Pos::kVerb);
-    const bool order =
-        !bases.empty() && bases[0] == clause[0] && !says_no(clause) && !is_one_of(clause[0], {"stop", "quit", "avoid"});
-    for (size_t i = a; i < b && !order; ++i) {
-      const bool head = head_word(x[i]), look = !head && looking_verb(x[i]);  // "eyes" is no verb here
-      if (!head && !look) continue;
-      // A verb of looking is a problem only when negated ("stop looking at the floor"): "he looks at
-      // the floor", "looking down at his feet" are as often what a director asks for.
-      const bool negated = says_no(clause) || has_any(clause, {"stop", "quit", "avoid"});
-      if (look && !negated) continue;
-      for (size_t p = i + 1; p < b && p <= i + 5; ++p) {
-        if (!is_one_of(x[p], {"to", "on", "at", "towards", "toward", "into"})) continue;
-        // A description says it with a predicate ("are glued to", "is fixed on", "stays on"); a bare
-        // "eyes to the floor" is a terse order to look there.
-        bool predicate = look || says_no(clause);
-        for (size_t k = a; k < p; ++k)
-          predicate = predicate ||
-                      is_one_of(x[k], {"is", "are", "was", "were", "stay", "stays", "remain", "remains"}) ||
-                      (k > i && x[k].size() > 4 && x[k].compare(x[k].size() - 2, 2, "ed") == 0);
-        if (!predicate) continue;
-        const size_t t = below_head(x, p + 1);
-        if (t == 0 || t > b) continue;
-
-        if (said) said->push_back("read \"" + join_all(x, a, t) + "\" as the head down: \"look up\"");
-        x.erase(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(t));
-        x.insert(x.begin() + static_cast<long>(a), {"look", "up"});
-        // A clause in the first person after it ("..., we lose his face") is the writer's reason.
-        size_t c = a + 2;
-        while (c < x.size() && !clause_end(x[c])) ++c;
-        if (c + 1 < x.size() && x[c] == "," && is_one_of(x[c + 1], {"we", "i"})) x.resize(c);
-        return true;
-      }
-    }
-    a = b + 1;
-  }
-  return false;
 }
 
 // "bigger, but not too much": the negated excess limits the amount of the change before it.
@@ -141,68 +53,6 @@ bool phase_subject(Words* w) {
     return false;
   x.insert(x.begin(), "the");
   return true;
-}
-
-// Whether a noun's first sense is a made thing (WordNet: a hypernym "artifact" within eight steps):
-// "post", "board", "robot", but not "soldier" or "kangaroo".
-bool artifact(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kNoun)) {
-    std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kNoun, 1);
-    for (int depth = 0; depth < 8 && !level.empty(); ++depth) {
-      std::vector<nlp::Synset> next;
-      for (const nlp::Synset& s : level) {
-        for (const std::string& l : s.words)
-          if (l == "artifact") return true;
-        for (const auto& p : s.pointers)
-          if (p.symbol == "@" && next.size() < 8) next.push_back(nlp::synset_at(p.pos, p.offset));
-      }
-      level = std::move(next);
-    }
-  }
-  return false;
-}
-
-bool adjective(const std::string& word) {
-  return word.size() >= 3 && !is_one_of(word, {"more", "less", "much", "very", "too", "so", "just"}) &&
-         !nlp::base_forms(word, nlp::Pos::kAdj).empty() && nlp::meaning_of(word, true).reads.empty();
-}
-
-// "running upright like a fence post", "stiff as a board": a person's state compared to a made
-// thing is the problem said strongly, read as "too" that state (an order to move "like a ninja"
-// keeps its words: it starts with its verb, and a ninja is no artifact). A later clause that only
-// compares ("reads like a nod", "looks like a robot") is the writer's reason and is dropped.
-bool simile(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  const auto vb = x.empty() ? std::vector<std::string>{} : nlp::base_forms(x[0], nlp::Pos::kVerb);
-  const bool order = !vb.empty() && vb[0] == x[0];
-  for (size_t i = 1; i + 2 < x.size(); ++i) {
-    const bool like = x[i] == "like" && is_one_of(x[i + 1], {"a", "an", "the"});
-    const bool as = x[i] == "as" && i + 3 < x.size() && x[i + 2] == "as" && is_one_of(x[i + 3], {"a", "an", "the"});
-    if (!like && !as) continue;
-    size_t a = i, b = i + 1;
-    while (a > 0 && !clause_end(x[a - 1])) --a;
-    while (b < x.size() && !clause_end(x[b])) ++b;
-    const size_t noun = like ? i + 2 : i + 4;
-    bool thing = false;
-    for (size_t k = noun; k < b && k < noun + 3; ++k) thing = thing || artifact(x[k]);
-    const std::string adj = like ? x[i - 1] : x[i + 1];
-    if (!order && thing && adjective(adj) && (i < 2 || x[i - 2] != "too")) {
-      if (said) said->push_back("read \"" + join_all(x, like ? i - 1 : i, b) + "\" as \"too " + adj + "\"");
-      const size_t from = like ? i - 1 : i;
-      x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(b));
-      x.insert(x.begin() + static_cast<long>(from), {"too", adj});
-      return true;
-    }
-    const bool seems = is_one_of(x[i - 1], {"reads", "looks", "feels", "seems", "is"});
-    const bool compares =
-        like && a > 0 && seems && (a == i - 1 || (a == i - 2 && is_one_of(x[a], {"it", "that", "this"})));
-    if (compares && find_parts(Words(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b))).empty()) {
-      if (said) said->push_back("read \"" + join_all(x, a, b) + "\" as the writer's reason");
-      x.erase(x.begin() + static_cast<long>(a - 1), x.begin() + static_cast<long>(b));
-      return true;
-    }
-  }
-  return false;
 }
 
 // "let it stay there a moment", "keep it up there a second": a state held for a short time is a
@@ -266,69 +116,6 @@ bool movement_finish(Words* w, std::vector<std::string>* said, const std::string
   return false;
 }
 
-// "his head is hanging", "he is slouching": the progressive of a verb whose WordNet concept is a
-// sag or a hunch says the same problem as its present tense ("hangs", "slouches"), which the
-// description stage reads as its fix.
-bool progressive(Words* w) {
-  Words& x = *w;
-  for (size_t i = 1; i < x.size(); ++i) {
-    const std::string& v = x[i];
-    if (!is_one_of(x[i - 1], {"is", "are", "keeps", "keep"}) || v.size() < 6 || v.compare(v.size() - 3, 3, "ing") != 0)
-      continue;
-    const auto bases = nlp::base_forms(v, nlp::Pos::kVerb);
-    if (bases.empty() || bases[0] == v) continue;
-    // A progressive the grammar's notes read as said ("sliding": keep planted) stays.
-    bool noted = false;
-    for (const PhraseRewrite& n : note_rewrites()) noted = noted || n.phrase == v;
-    const std::string reads = nlp::meaning_of(bases[0]).reads;
-    if (noted || !is_one_of(reads, {"drop", "hunch"})) continue;
-    const std::string& b = bases[0];
-    const bool es = b.back() == 's' || b.back() == 'x' || b.back() == 'z' ||
-                    (b.size() > 1 && (b.compare(b.size() - 2, 2, "sh") == 0 || b.compare(b.size() - 2, 2, "ch") == 0));
-    x[i] = b + (es ? "es" : "s");
-    x.erase(x.begin() + static_cast<long>(i - 1));
-    return true;
-  }
-  return false;
-}
-
-// "a bit less arm on the punches", "more leg in the kicks": a limb's share of an action is how far
-// the action takes it, its reach ("less reach on the punches": the hand less far at the punch).
-bool limb_share(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  for (size_t i = 0; i + 4 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"less", "more"}) || !is_one_of(x[i + 1], {"arm", "arms", "leg", "legs"})) continue;
-    if (!is_one_of(x[i + 2], {"on", "in", "with"}) || !is_one_of(x[i + 3], {"the", "his", "her", "each", "every"}))
-      continue;
-    if (action_of(x[i + 4]) == Action::kNone) continue;
-    if (said) said->push_back("read \"" + x[i + 1] + "\" on the " + x[i + 4] + " as its reach");
-    x[i + 1] = "reach";
-    return true;
-  }
-  return false;
-}
-
-// "he hardly leaves the floor" on a jump: the body leaving the ground is the jump itself (a time
-// clause, "when he leaves the ground", keeps its moment).
-bool leaves_ground(Words* w, const std::string& context) {
-  Words& x = *w;
-  if (main_move(context) != Move::kJump) return false;
-  for (size_t i = 1; i + 2 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"leaves", "leave"}) || x[i + 1] != "the" || !is_one_of(x[i + 2], {"floor", "ground"}))
-      continue;
-    size_t a = i;
-    while (a > 0 && !clause_end(x[a - 1])) --a;
-    bool timed = false;
-    for (size_t k = a; k < i; ++k)
-      timed = timed || is_one_of(x[k], {"when", "as", "once", "after", "before", "until", "while", "till"});
-    if (timed || !is_one_of(x[a], {"he", "she", "they", "it", "the", "his", "her"})) continue;
-    x[i] = x[i] == "leaves" ? "jumps" : "jump";
-    x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(i + 3));
-    return true;
-  }
-  return false;
-}
-
 // "the arms are too much down in this dance", "higher in the arabesque": "in" the movement the
 // context names is the motion itself, not the direction "in"; the phrase is taken out (an action,
 // "during the jump", and "in the air" keep their times; the phases read the movement from the note
@@ -345,50 +132,6 @@ bool movement_scope(Words* w, const std::string& context) {
         !find_parts(Words{m}).empty())
       continue;
     x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(i + 3));
-    return true;
-  }
-  return false;
-}
-
-// A verb of fastening (glue, stick, lock, nail, pin: WordNet's "attach", "fasten", "join" or
-// "immobilize" as the verb's sense or its hypernym).
-bool fastening_verb(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
-    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2)) {
-      std::vector<nlp::Synset> level{s};
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@") level.push_back(nlp::synset_at(p.pos, p.offset));
-      for (const nlp::Synset& h : level)
-        for (const std::string& l : h.words)
-          if (is_one_of(l, {"attach", "fasten", "join", "immobilize"})) return true;
-    }
-  }
-  return false;
-}
-
-// "his hands are glued to his sides", "the arms are stuck to the body": a part held fast against the
-// trunk stays too close to it; the fix is away from it, out.
-bool held_to_trunk(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  for (size_t i = 1; i + 2 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"is", "are", "stay", "stays", "seem", "seems", "look", "looks"})) continue;
-    const std::string& v = x[i + 1];
-    // A participle: an inflected form that is neither "-ing" nor "-s" ("glued", "stuck").
-    const auto vb = nlp::base_forms(v, nlp::Pos::kVerb);
-    const bool participle =
-        !vb.empty() && vb[0] != v && v.back() != 's' && (v.size() < 4 || v.compare(v.size() - 3, 3, "ing") != 0);
-    if (!participle || !fastening_verb(v) || x[i + 2] != "to") continue;
-    size_t k = i + 3;
-    while (k < x.size() && is_one_of(x[k], {"the", "his", "her", "their", "its"})) ++k;
-    if (k >= x.size()) continue;
-    const auto parts = find_parts(Words{x[k]});
-    const bool trunk = is_one_of(x[k], {"side", "sides", "body", "torso", "trunk"}) ||
-                       (!parts.empty() && (parts[0].part == Part::kChest || parts[0].part == Part::kWaist));
-    const auto held = find_parts(Words(x.begin(), x.begin() + static_cast<long>(i)));
-    if (!trunk || held.empty()) continue;
-    if (said) said->push_back("read \"" + join_all(x, i, k + 1) + "\" as held against the trunk: \"out\"");
-    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
-    x.insert(x.begin() + static_cast<long>(i), "out");
     return true;
   }
   return false;
@@ -413,27 +156,6 @@ bool phase_noun(Words* w, std::vector<std::string>* said) {
     if (!phase) continue;
     if (said) said->push_back("read \"the " + n + "\" as \"the " + phase + "\" (WordNet)");
     x[i + 2] = phase;
-    return true;
-  }
-  return false;
-}
-
-// "he looks to the sky", "eyes up at the ceiling": a gaze at what is above a standing body is the
-// head up.
-bool gaze_up(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  for (size_t i = 0; i + 2 < x.size(); ++i) {
-    if (!looking_verb(x[i]) && !head_word(x[i])) continue;
-    size_t p = i + 1;
-    if (p < x.size() && x[p] == "up") ++p;
-    if (p >= x.size() || !is_one_of(x[p], {"to", "at", "towards", "toward"})) continue;
-    size_t k = p + 1;
-    while (k < x.size() && is_one_of(x[k], {"the", "his", "her"})) ++k;
-    if (k >= x.size() || !is_one_of(x[k], {"sky", "ceiling", "heavens", "clouds", "stars", "sun", "moon", "roof"}))
-      continue;
-    if (said) said->push_back("read \"" + join_all(x, i, k + 1) + "\" as \"look up\"");
-    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
-    x.insert(x.begin() + static_cast<long>(i), {"look", "up"});
     return true;
   }
   return false;
@@ -533,16 +255,10 @@ bool short_time_noun(const std::string& word) {
 Words read_described_motion(const Words& words, std::vector<std::string>* said, const std::string& context) {
   Words w = words;
   if (!nlp::wordnet_ready()) return w;
-  gaze_down(&w, said);
-  gaze_up(&w, said);
+  w = read_described_posture(w, said, context);  // notes_posture.cpp
   phase_noun(&w, said);
-  held_to_trunk(&w, said);
-  simile(&w, said);
   hedged_amount(&w, said);
   phase_subject(&w);
-  progressive(&w);
-  limb_share(&w, said);
-  leaves_ground(&w, context);
   movement_scope(&w, context);
   own_movement_noun(&w, context);
   brief_stay(&w, said);

@@ -7,15 +7,13 @@
 
 namespace meo::llm::detail {
 
-// The describe stage, before the negation stage, one rewrite per kind of description:
-//   - a gaze resting below the head ("his eyes are glued to the floor", "he shouldn't stare at his
-//     feet") is the head down, and its fix is "look up";
-//   - a state compared to a made thing ("upright like a fence post"): "too upright"; a later clause
-//     that only compares ("reads like a nod") is dropped;
+// The describe stage, before the negation stage, one rewrite per kind of description: first the
+// body's state (read_described_posture(), notes_posture.hpp), then
+//   - "at the finish", "at the outset": a noun sharing a WordNet sense with the end or the beginning;
 //   - "..., but not too much": a limit on the change's amount, "slightly";
 //   - a phase of the clip as the subject ("beginning feels rushed"): "the beginning", a time;
-//   - "less arm on the punches": the limb's reach in that action; "he hardly leaves the floor" on a
-//     jump: the jump;
+//   - "in this dance", "in the arabesque": the whole motion, not the direction "in";
+//   - on a raise, a noun whose verb is the context's own movement ("after the shot"): the release;
 //   - a state kept for a short time ("let it stay there a moment"): a pause there ("linger");
 //   - "when the wave finishes", where the wave is what the context says the clip is: its end.
 // `context` is the request's context string. `said` gets one line per rewrite.

@@ -1,0 +1,23 @@
+// The describe stage's readings of the body's state (docs/NATURAL_LANGUAGE.md, "The notes reader").
+// Private to src/llm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meo::llm::detail {
+
+// Part of read_described_motion() (notes_describe.hpp), in this order:
+//   - a gaze resting below the head, described or negated ("his eyes are glued to the floor", "stop
+//     looking at the ground"): "look up"; a gaze at what is above ("he looks to the sky"): "look up";
+//   - a part fastened to the trunk ("his hands are glued to his sides"): "out";
+//   - a state compared to a made thing ("upright like a fence post"): "too upright"; a later clause
+//     that only compares ("reads like a nod") is dropped;
+//   - the progressive of a sag or a hunch ("his head is hanging"): its present tense ("hangs");
+//   - "less arm on the punches": the limb's reach in that action;
+//   - "he hardly leaves the floor" on a jump (no time clause): "he hardly jumps".
+// `said` gets one line per rewrite.
+std::vector<std::string> read_described_posture(const std::vector<std::string>& words, std::vector<std::string>* said,
+                                                const std::string& context);
+
+}  // namespace meo::llm::detail
