@@ -103,8 +103,10 @@ bool movement_finish(Words* w, std::vector<std::string>* said, const std::string
     } else {
       continue;
     }
-    // Only when the context names no other action: a clip of kicks and punches has more to finish.
-    bool one = true;
+    // Only when the context names no other action and no count: a clip of kicks and punches, or of
+    // two kicks, has more to finish.
+    bool one = !has_any(tokenize(context), {"two", "three", "four", "five", "several", "many", "multiple", "twice",
+                                            "series", "repeatedly"});
     for (const std::string& c : tokenize(context))
       one = one && (action_of(c) == Action::kNone || action_of(c) == action_of(x[k]));
     if (!one) continue;

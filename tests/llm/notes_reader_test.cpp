@@ -427,6 +427,7 @@ TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
   EXPECT_EQ(read("pause once the bow is done", "a man bows"), tokenize("pause at the end"));
   EXPECT_EQ(read("pause once the kick is done", "a fighter kicks and punches"),
             tokenize("pause once the kick is done"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter does two kicks"), tokenize("pause once the kick is done"));
   // The progressive of a sag or a hunch is its present tense, which the description stage reads.
   EXPECT_EQ(read("her shoulders are hanging"), tokenize("her shoulders hangs"));
   EXPECT_EQ(read("his feet are sliding"), tokenize("his feet are sliding"));  // the grammar's own note
