@@ -31,6 +31,9 @@ add_library(meo_llm_objects OBJECT
   notes_props.cpp
   notes_relations.cpp
   notes_verbs.cpp
+  notes_describe.cpp
+  notes_movements.cpp
+  notes_posture.cpp
   notes_duration.cpp
   notes_spans.cpp
   notes_parse.cpp

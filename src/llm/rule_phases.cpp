@@ -73,7 +73,9 @@ std::string phase_notes(const std::string& context) {
       top = "the top of the raise: when_joint(the raised hand, \"highest\")";
       break;
     case Move::kBow:
-      top = "the bottom of the bow: when_joint(\"head\", \"lowest\")";
+      top = has_any(tokenize(context), {"scoops", "scoop", "scooping", "picks", "pick", "picking"})
+                ? "the bottom of the scoop: when_joint(the scooping hand, \"lowest\")"
+                : "the bottom of the bow: when_joint(\"head\", \"lowest\")";
       break;
     case Move::kJump:
       top = "the top of the jump: when_joint(\"waist\", \"highest\"); the take-off: leaves_ground of the last foot";
@@ -130,7 +132,11 @@ std::optional<When> Reader::motion_phase(bool top) {
       return wh;
     case Move::kBow:
       if (top) return std::nullopt;
-      wh.joint = "head";
+      // A scoop or a pick-up is done with the hands: its bottom is the hand's lowest (the hand that
+      // moves most); a bow's is the head's.
+      wh.joint = has_any(tokenize(req_.context), {"scoops", "scoop", "scooping", "picks", "pick", "picking"})
+                     ? joint_name(Part::kHand, motion_side(Part::kHand, "the hand that scoops"))
+                     : "head";
       wh.moment = "lowest";
       return wh;
     case Move::kKick:
@@ -164,6 +170,7 @@ std::optional<When> Reader::motion_phase(bool top) {
 // motion's phases; the words are taken out of `w`.
 bool Reader::read_phase_time(Words* w, When* wh) {
   Words& x = *w;
+  if (named_movement_top(w, wh)) return true;
   for (size_t i = 0; i < x.size(); ++i) {
     size_t from = i, to = i + 1;
     auto prep = [&] {
@@ -218,6 +225,9 @@ bool Reader::read_phase_time(Words* w, When* wh) {
       *wh = *p;
       const bool up = way && x[i + 1] == "up";
       if (way) wh->fn = (up == static_cast<bool>(top)) ? TimeFn::kBeforeJoint : TimeFn::kAfterJoint;
+      // "after the release", "before the shot": after or before the raise's top.
+      if (release && from < i && is_any(x[from], {"after", "before"}))
+        wh->fn = x[from] == "after" ? TimeFn::kAfterJoint : TimeFn::kBeforeJoint;
     }
     x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return true;
@@ -225,10 +235,16 @@ bool Reader::read_phase_time(Words* w, When* wh) {
   return false;
 }
 
+// The phase a change is placed at, then which occurrences of it the note speaks of.
+void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+  place_at_motion_phase(f, ops);
+  every_named_occurrence(ops);
+}
+
 // "bow deeper", "arm higher", "don't lift it so high": a change of how far the motion goes, said
 // with no time, happens at the motion's apex (or lowest point) on the limb that makes it, with the
 // usual blend around it; the report names the moment.
-void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
+void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   // "lift the foot higher on each step": a foot raised higher at every step is raised at each step's top.
   for (Op& o : *ops) {
     if (o.kind == OpKind::kTranslate && o.direction == "up" && o.joint.find("foot") != std::string::npos &&
@@ -262,6 +278,7 @@ void Reader::place_at_phase(const Frame& f, std::vector<Op>* ops) {
     return;
   }
   const Move move = main_move(req_.context);
+  if (move == Move::kNone && place_in_named_movement(ops)) return;
   if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
   if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat && move != Move::kReach) return;
   if (ops->empty()) return;
@@ -327,7 +344,15 @@ Expected<bool> Reader::emit_bounce(const Frame& f, std::vector<Op>* ops) {
   // "bounce the ball" is a dribble, not the body's bounce.
   const bool ball =
       has_any(raw_, {"ball", "basketball"}) || has_phrase(raw_, "bounce the") || has_phrase(raw_, "bounce it");
-  if (has_any(m, {"bounce", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"}) && !ball &&
+  // "the pelvis bounces" in a walk or run: the tokens stage reads "bounces" through WordNet as
+  // "jumps", but the hips do not jump in a gait; their bounce is the body's.
+  const auto bouncy = [](const Words& w) {
+    return has_any(w, {"bounce", "bounces", "bouncy", "bouncier", "bouncing", "springy", "spring", "springier"});
+  };
+  const bool hips = !f.parts.empty() && std::all_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) {
+    return p.part == Part::kHip || p.part == Part::kWaist;
+  });
+  if ((bouncy(m) || (hips && gait_context(req_.context) && bouncy(tokenize(req_.instruction)))) && !ball &&
       (!said_part || has_any(m, {"step", "steps", "walk", "stride"}))) {
     const bool less = has_any(raw_, {"too", "less", "not", "dont", "no", "flatter", "calmer", "smaller"});
     Op o = op(OpKind::kTranslate, "waist", less ? "down" : "up");

@@ -13,6 +13,7 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_describe.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_relations.hpp"
@@ -288,6 +289,13 @@ TEST(NotesReader, LexiconReadingsOfTheNotesReader) {
   ASSERT_EQ(stiff.size(), 2u);
   EXPECT_EQ(stiff[0].joint, "left_knee");
   EXPECT_EQ(stiff[0].direction, "flex");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
   const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
   const auto two = ops_of(raise, "arm higher, also slower", "a person raises the right hand");
   ASSERT_EQ(two.size(), 2u);
@@ -546,6 +554,142 @@ TEST(NotesReader, TimesAndSidesFromTheMotion) {
   EXPECT_EQ(t->program.ops[0].joint, "left_elbow");
   EXPECT_EQ(t->program.ops[0].direction, "flex");
   EXPECT_EQ(t->program.load, "motion_0");  // in place of the last edit, not on top of it
+}
+
+// The describe stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): a description of the problem
+// becomes its fix, read through WordNet (a gaze below the head, a comparison to a made thing, a
+// short stretch of time), and an order keeps its words.
+TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
+  ASSERT_TRUE(llm::nlp::wordnet_ready());
+  using llm::detail::read_described_motion;
+  using llm::detail::tokenize;
+  const auto read = [](const std::string& note, const std::string& ctx = "") {
+    return read_described_motion(tokenize(note), nullptr, ctx);
+  };
+  EXPECT_EQ(read("his chin is on his chest"), tokenize("look up"));
+  EXPECT_EQ(read("her eyes stay on the ground the whole time"), tokenize("look up the whole time"));
+  EXPECT_EQ(read("stop looking at the ground"), tokenize("look up"));
+  // Orders, and what a director may ask for, keep their words.
+  EXPECT_EQ(read("look at the floor"), tokenize("look at the floor"));
+  EXPECT_EQ(read("eyes to the floor"), tokenize("eyes to the floor"));
+  EXPECT_EQ(read("she keeps looking at her feet"), tokenize("she keeps looking at her feet"));
+  EXPECT_EQ(read("his eyes are on the floor, raise the chin"), tokenize("his eyes are on the floor, raise the chin"));
+  // A limit on the amount; a comparison to a made thing; a comparing clause as the reason.
+  EXPECT_EQ(read("the hops higher, but not too much"), tokenize("the hops higher slightly"));
+  EXPECT_EQ(read("he walks stiff like a robot"), tokenize("he walks too stiff"));
+  EXPECT_EQ(read("kick high like a ninja"), tokenize("kick high like a ninja"));
+  EXPECT_EQ(read("the squat is too shallow, it looks like a curtsy"), tokenize("the squat is too shallow"));
+  // A state held for a moment is a pause; the finish of the context's only movement is the end.
+  EXPECT_EQ(read("keep it up there a second at the top"), tokenize("linger there at the top"));
+  EXPECT_EQ(read("keep it up there a bit"), tokenize("keep it up there a bit"));  // "a bit" is an amount
+  EXPECT_EQ(read("pause once the bow is done", "a man bows"), tokenize("pause at the end"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter kicks and punches"),
+            tokenize("pause once the kick is done"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter does two kicks"), tokenize("pause once the kick is done"));
+  // The progressive of a sag or a hunch is its present tense, which the description stage reads.
+  EXPECT_EQ(read("her shoulders are hanging"), tokenize("her shoulders hangs"));
+  EXPECT_EQ(read("his feet are sliding"), tokenize("his feet are sliding"));  // the grammar's own note
+  // A limb's share of an action is its reach; leaving the ground on a jump is the jump.
+  EXPECT_EQ(read("more leg in the kicks"), tokenize("more reach in the kicks"));
+  EXPECT_EQ(read("she barely leaves the ground", "a girl jumps"), tokenize("she barely jumps"));
+  EXPECT_EQ(read("when she leaves the ground, arms up", "a girl jumps"),
+            tokenize("when she leaves the ground, arms up"));  // a time keeps its moment
+  // "in" the movement the context names is the whole motion, not the direction "in".
+  EXPECT_EQ(read("elbows higher in this routine", "a dancer does a routine"), tokenize("elbows higher"));
+  EXPECT_EQ(read("knees up during the jump", "a boy does a jump"), tokenize("knees up during the jump"));
+  // A part fastened to the trunk (WordNet: glue, stick, lock are ways to attach or fasten) goes out.
+  EXPECT_EQ(read("her elbows are stuck to her body"), tokenize("her elbows out"));
+  EXPECT_EQ(read("his arms seem locked to his sides"), tokenize("his arms out"));
+  EXPECT_EQ(read("his arms are raised to his sides"), tokenize("his arms are raised to his sides"));
+  // A phase named by a WordNet sense-mate of the end or the beginning; a gaze at what is above.
+  EXPECT_EQ(read("lean back at the close"), tokenize("lean back at the end"));
+  EXPECT_EQ(read("at the outset raise the arms"), tokenize("at the start raise the arms"));
+  EXPECT_EQ(read("she gazes up at the ceiling"), tokenize("she look up"));
+  // A movement's state through WordNet, before the tokens stage: the problem's opposite.
+  std::vector<std::string> notes;
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("the squat is a bit shallow"), &notes),
+            tokenize("the squat is a bit lower"));
+  EXPECT_EQ(notes.size(), 1u);
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("when the hips are highest, tuck"), nullptr),
+            tokenize("when the hips are highest, tuck"));
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("keep the squat shallow"), nullptr),
+            tokenize("keep the squat shallow"));
+  EXPECT_TRUE(llm::detail::short_time_noun("moment"));
+  EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
+  EXPECT_FALSE(llm::detail::short_time_noun("bit"));
+  EXPECT_FALSE(llm::detail::short_time_noun("elbow"));
+}
+
+// The same readings as programs on real clips: the change at the motion's own phase, every time
+// the note speaks of the action in the plural.
+TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_02.bvh", 0, 0);
+  const auto gaze = ops_of(walk, "his gaze is fixed on the floor", "a person walks");
+  ASSERT_EQ(gaze.size(), 1u);
+  EXPECT_EQ(gaze[0].joint, "head");
+  EXPECT_EQ(gaze[0].direction, "extend");
+  const auto hang = ops_of(walk, "her head is hanging the whole walk", "a person walks");
+  ASSERT_EQ(hang.size(), 1u);
+  EXPECT_EQ(hang[0].joint, "head");
+  EXPECT_EQ(hang[0].direction, "extend");
+  const test::Clip hops = test::load_clip("hops", "cmu-mb/131_03.bvh", 0, 0);
+  const auto small = ops_of(hops, "his hops look small", "a man hops in michael jackson style");
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0].joint, "waist");
+  EXPECT_EQ(small[0].direction, "up");
+  EXPECT_EQ(small[0].time.moment, "highest");
+  EXPECT_EQ(small[0].time.occurrence, "all");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
+  const auto stay =
+      ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
+  ASSERT_EQ(stay.size(), 1u);
+  EXPECT_EQ(stay[0].speed, "pause");
+  EXPECT_EQ(stay[0].time.joint, "left_hand");
+  EXPECT_EQ(stay[0].time.moment, "highest");
+  const test::Clip wave = test::load_clip("byebye", "bandai-eval/dataset-1_byebye_normal_001.bvh", 0, 0);
+  const auto over = ops_of(wave, "pause when the wave is over", "a person waves goodbye");
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_EQ(over[0].time.moment, "end_of_motion");
+  const test::Clip rond = test::load_clip("rond", "cmu-cc/005_08.bvh", 0, 0);
+  const auto leg =
+      ops_of(rond, "raise the leg more during the rond de jambe", "a dancer does a rond de jambe in the air");
+  ASSERT_EQ(leg.size(), 1u);
+  EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
+  EXPECT_EQ(leg[0].time.moment, "highest");
+  // The top of a movement the context names, unknown to the grammar, is the body's highest point.
+  const test::Clip jete = test::load_clip("jete", "cmu-cc/005_16.bvh", 0, 0);
+  const auto peak =
+      ops_of(jete, "freeze at the height of the jete", "a dancer does a coupe dessous and a turning jete");
+  ASSERT_EQ(peak.size(), 1u);
+  EXPECT_EQ(peak[0].speed, "pause");
+  EXPECT_EQ(peak[0].time.joint, "waist");
+  EXPECT_EQ(peak[0].time.moment, "highest");
+  // "the shot" on a player who shoots is that movement (the raise's top), not a punch.
+  const test::Clip shot = test::load_clip("shot", "cmu-cc/006_14.bvh", 0, 0);
+  const auto after_shot = ops_of(shot, "slower after the shot", "a player does a crossover dribble and shoots");
+  ASSERT_EQ(after_shot.size(), 1u);
+  EXPECT_EQ(after_shot[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_EQ(after_shot[0].time.moment, "highest");
+  // A scoop is done with the hands: its way back up is after the hand's lowest.
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
+  const auto up = ops_of(scoop, "slower on the way up", "a man bends over and scoops something up");
+  ASSERT_EQ(up.size(), 1u);
+  EXPECT_EQ(up[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_NE(up[0].time.joint.find("hand"), std::string::npos) << up[0].time.joint;
+  EXPECT_EQ(up[0].time.moment, "lowest");
+  const test::Clip mj = test::load_clip("mj walk", "cmu-mb/131_02.bvh", 0, 0);
+  const auto bounce = ops_of(mj, "his hips bounce too much with every stride", "a man walks in michael jackson style");
+  ASSERT_EQ(bounce.size(), 1u);
+  EXPECT_EQ(bounce[0].joint, "waist");
+  EXPECT_EQ(bounce[0].direction, "down");
+  EXPECT_EQ(bounce[0].time.occurrence, "all");
 }
 
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
