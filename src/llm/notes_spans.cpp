@@ -120,6 +120,7 @@ void peak_of_movement(Words* words, const Words& context, std::vector<std::strin
       said->push_back("read \"" + joined(x, i, k + 1) + "\" as \"" + x[i] +
                       "\": the body's highest (the context's movement)");
     x.erase(x.begin() + static_cast<long>(i + 1), x.begin() + static_cast<long>(k + 1));
+    if (is_one_of(x[i], {"height", "apex"})) x[i] = "peak";  // the word the grammar reads as the top
   }
 }
 
