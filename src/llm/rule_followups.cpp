@@ -206,7 +206,8 @@ std::optional<Translation> Reader::read_both_sides(const std::optional<program::
 }
 
 std::optional<Translation> Reader::read_followup(const std::optional<program::Program>& last) {
-  if (!last || last->ops.empty() || w_.size() > 6) return std::nullopt;
+  // At most eight words: "every kick, not just the one" is a follow-up, a new order is longer.
+  if (!last || last->ops.empty() || w_.size() > 8) return std::nullopt;
   if (auto both = read_both_sides(last)) return both;
   if (auto back = read_rotation_back(last)) return back;
   if (auto part = read_part_instead(last)) return part;
@@ -230,10 +231,11 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
         continue;
       // An interval at every occurrence has both ends there, or no end (docs/MEO_LANGUAGE.md, "Repeated
       // moments"): one that runs to a moment of the clip stays as it is.
-      const bool global_end = op.end && op.end->fn == program::TimeFn::kGlobalMoment;
-      if (occ == "all" && program::is_interval_op(op.kind) && global_end) continue;
+      const bool joint_end = op.end && op.end->fn >= program::TimeFn::kWhenJoint &&
+                             op.end->fn <= program::TimeFn::kAfterJoint;
+      if (occ == "all" && program::is_interval_op(op.kind) && op.end && !joint_end) continue;
       op.time.occurrence = occ;
-      if (op.end && !global_end) op.end->occurrence = occ;
+      if (joint_end) op.end->occurrence = occ;
       changed = true;
     }
     if (!changed) return std::nullopt;

@@ -739,3 +739,30 @@ TEST(RuleTranslator, MisspelledWordsReadAsTheirCorrectTwin) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// "every kick, not just the one" after an interval edit (a pin, a speed change) puts it at every
+// kick, both ends at every occurrence (docs/MEO_LANGUAGE.md, "Repeated moments"), and it runs.
+TEST(RuleTranslator, EveryKickNotJustTheOneAfterAnInterval) {
+  const char* kContext = "a person kicks with the right leg";
+  for (const char* first : {"keep the left foot planted during the kick", "slow down the second kick"}) {
+    Session s = session_on("bandai-eval/dataset-1_kick_normal_001.bvh", 0, 0);
+    llm::RuleTranslator rules;
+    ASSERT_TRUE(s.edit(first, rules, kContext).ok()) << first;
+    auto t = rules.translate({"every kick, not just the one", kContext, &s});
+    ASSERT_TRUE(t.ok());
+    ASSERT_EQ(t->kind, Translation::Kind::kProgram) << first << ": " << t->message;
+    ASSERT_EQ(t->program.ops.size(), 1u);
+    EXPECT_EQ(t->program.ops[0].time.occurrence, "all") << first;
+    ASSERT_TRUE(t->program.ops[0].end.has_value());
+    EXPECT_EQ(t->program.ops[0].end->occurrence, "all") << first;
+    auto e = s.edit("every kick, not just the one", rules, kContext);
+    ASSERT_TRUE(e.ok()) << first << ": " << e.status().message();
+    EXPECT_GE(e->ops.size(), 3u) << first << ": one op a kick";
+  }
+}
+
+}  // namespace
+}  // namespace meo

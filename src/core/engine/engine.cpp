@@ -486,8 +486,8 @@ void shift_outcome(OpOutcome* o, int by) {
 }
 
 // occurrence="all" (docs/MEO_LANGUAGE.md, "Repeated moments"): the op runs once per occurrence,
-// each reported under the program's call (`origin` maps the expanded ops back). An interval's k-th
-// start pairs with its k-th end (the validator has both ends at every occurrence, or no end).
+// each reported under the program's call (`origin` maps the expanded ops back). On an interval (the
+// validator has both ends at every occurrence, or no end) each start pairs with the next end.
 Expected<TypedProgram> expand_occurrences(const TypedProgram& program, TimeResolver* resolver,
                                           std::vector<int>* origin) {
   TypedProgram expanded;
@@ -502,23 +502,30 @@ Expected<TypedProgram> expand_occurrences(const TypedProgram& program, TimeResol
     const int verb_joint = program::is_interval_op(op.kind) ? -1 : moving_joint(op.joint);
     auto frames = resolver->resolve_all(op.time, verb_joint);
     if (!frames.ok()) return frames.status();
-    std::vector<int> ends;
+    // Each start pairs with the first end at or after it not yet taken, as one occurrence's span (an
+    // end before every start, or a start after every end, has no pair).
+    std::vector<std::pair<int, std::optional<int>>> spans;
     if (op.end) {
       auto e = resolver->resolve_all(*op.end, -1);
       if (!e.ok()) return e.status();
-      ends = *e;
-      if (ends.size() != frames->size()) {
-        return InvalidArgument(program::print_op(op.source) + ": its start happens " + std::to_string(frames->size()) +
-                               " times and its end " + std::to_string(ends.size()) +
-                               " times; give one occurrence (a number) instead of \"all\"");
+      size_t j = 0;
+      for (int f : *frames) {
+        while (j < e->size() && (*e)[j] < f) ++j;
+        if (j == e->size()) break;
+        spans.push_back({f, (*e)[j++]});
       }
+      if (spans.empty()) {
+        return InvalidArgument(program::print_op(op.source) + ": no occurrence of its end comes after an " +
+                               "occurrence of its start; give one occurrence (a number) instead of \"all\"");
+      }
+    } else {
+      for (int f : *frames) spans.push_back({f, std::nullopt});
     }
-    for (size_t k = 0; k < frames->size(); ++k) {
+    for (const auto& [first, last] : spans) {
       TypedOp one = op;
       const std::optional<program::TypedTime> end =
-          op.end ? std::optional<program::TypedTime>(frame_time(std::max(ends[k], (*frames)[k]), op.end->line))
-                 : std::nullopt;
-      set_times(&one, frame_time((*frames)[k], op.time.line), end);
+          last ? std::optional<program::TypedTime>(frame_time(*last, op.end->line)) : std::nullopt;
+      set_times(&one, frame_time(first, op.time.line), end);
       expanded.ops.push_back(one);
       origin->push_back(static_cast<int>(i));
     }

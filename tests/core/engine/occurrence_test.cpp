@@ -171,6 +171,17 @@ TEST(Occurrence, EveryKickFasterAndEveryKickWithTheHandsPinned) {
   // Each kick's 0.8 s is shorter: the clip loses about 0.4 s a kick at "fast" (twice the speed).
   const int lost = clip.canonical.frame_count() - faster->motion.frame_count();
   EXPECT_GT(lost, static_cast<int>(occ.size()) * beat / 2) << lost << " frames shorter";
+  // Between the kicks: each start (after a kick) pairs with the next end (before the next kick), so
+  // two spans for three kicks, each running forwards.
+  auto between = run(clip,
+                     "    do_change_speed(\"slow\", after_joint(\"right_foot\", \"highest\", occurrence=\"all\"), "
+                     "before_joint(\"right_foot\", \"highest\", occurrence=\"all\"))\n");
+  ASSERT_TRUE(between.ok()) << between.status().message();
+  ASSERT_EQ(between->report.ops.size(), occ.size() - 1);
+  for (size_t i = 0; i + 1 < occ.size(); ++i) {
+    EXPECT_GT(between->report.ops[i].first, occ[i]);
+    EXPECT_LT(between->report.ops[i].first, occ[i + 1]);
+  }
   // A pinned hand at every kick, no end: one op a kick, at its peak.
   auto pinned = run(clip,
                     "    do_fix_joint(\"left_hand\", \"in_place\", when_joint(\"right_foot\", \"highest\", "
