@@ -11,7 +11,7 @@ scripts/setup.sh test  # the build packages and every host the tests run meo in
 
 # Everything, also over a build folder scripts/demo.sh configured with less.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMEO_BUILD_TESTS=ON -DMEO_BUILD_BENCH=ON \
-  -DMEO_WITH_TORCH=ON -DMEO_WITH_CURL=ON -DMEO_WITH_ASSIMP=ON
+  -DMEO_WITH_TORCH=ON -DMEO_WITH_CURL=ON -DMEO_WITH_ASSIMP=ON -DMEO_CLI_BUILDS_MODULES=ON -DMEO_PCH=OFF
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)")
 tests/install/relocate_test.sh build . ../shared/data/mocap/cmu-cc/007_01.bvh  # a moved install prefix
