@@ -24,13 +24,19 @@ add_library(meo_llm_objects OBJECT
   llm_settings.cpp
   notes_tokens.cpp
   notes_clauses.cpp
+  notes_conversation.cpp
   notes_refusal.cpp
   notes_negation.cpp
+  notes_gaze.cpp
   notes_props.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp
+  notes_describe.cpp
+  notes_movements.cpp
+  notes_posture.cpp
   notes_duration.cpp
+  notes_spans.cpp
   notes_parse.cpp
   nlp/dl.cpp
   nlp/hunspell_lib.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "meo/core/program/printer.hpp"
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
@@ -63,6 +64,19 @@ void fill_ellipsis(std::vector<Words>* parts) {
   }
 }
 
+// "punches faster kicks higher": a clause that already pairs an action or body part with a comparative
+// ends where another action or part is said with its own comparative.
+bool run_on_pair(const Words& cur, const Words& w, size_t i) {
+  const auto names = [](const std::string& x) { return action_of(x) != Action::kNone || !find_parts({x}).empty(); };
+  const auto compares = [](const std::string& x) { return !comparative(x).empty() || is_one_of(x, {"further"}); };
+  // "kick higher faster": a speed right after a comparative of place is a change of its own.
+  const auto speed = [](const std::string& x) { return is_one_of(x, {"faster", "slower", "quicker"}); };
+  if (i > 0 && speed(w[i]) && compares(w[i - 1]) && !speed(w[i - 1]) && std::any_of(cur.begin(), cur.end(), names))
+    return true;
+  if (i + 1 >= w.size() || !names(w[i]) || !compares(w[i + 1])) return false;
+  return std::any_of(cur.begin(), cur.end(), names) && std::any_of(cur.begin(), cur.end(), compares);
+}
+
 // The clauses of a note, split at , ; : . and the words "and", "also", "plus"; each without its
 // leading joiner and a trailing "too" / "as well" (which here only says "and this as well").
 std::vector<std::string> clauses_of(const std::string& note) {
@@ -78,11 +92,14 @@ std::vector<std::string> clauses_of(const std::string& note) {
     return false;
   };
   for (size_t i = 0; i < w.size(); ++i) {
-    const std::string& x = w[i];
+    // "kick hihger adn faster": a short word the spelling stage reads as "and" joins as "and" does.
+    const bool short_word =
+        w[i].size() >= 3 && w[i].size() <= 4 && w[i] != "and" && !known_word(w[i]) && !nlp::spelled_right(w[i]);
+    const std::string x = short_word && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
                         !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
-    if (run_on) parts.emplace_back();
+    if (run_on || run_on_pair(cur, w, i)) parts.emplace_back();
     if (x == "," || x == "and" || x == "also" || x == "plus") {
       if (!parts.back().empty()) parts.emplace_back();
       continue;
@@ -102,7 +119,14 @@ std::vector<std::string> clauses_of(const std::string& note) {
 }
 
 bool refers_back(const std::string& clause) {
-  return has_any(tokenize(clause), {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"});
+  const Words w = tokenize(clause);
+  for (size_t i = 0; i < w.size(); ++i) {
+    // "get that hand up": a demonstrative before a body part names the part, it refers to nothing before.
+    if (is_one_of(w[i], {"this", "that", "those", "these"}) && i + 1 < w.size() && !find_parts({w[i + 1]}).empty())
+      continue;
+    if (is_one_of(w[i], {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"})) return true;
+  }
+  return false;
 }
 
 // A clause that states a problem instead of an order ("the dancer's too upright", "the guard is
@@ -134,6 +158,12 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   if (whole.kind == Translation::Kind::kRestore || req.instruction.size() > 400) return std::nullopt;
   const auto clauses = clauses_of(req.instruction);
   if (clauses.size() < 2 || clauses.size() > 6) return std::nullopt;
+  // "not the knees, the back": the whole note read as the last edit on another part
+  // (rule_followups.cpp); its first clause only says what the note does not mean.
+  const bool corrected = std::any_of(whole.assumptions.begin(), whole.assumptions.end(), [](const std::string& a) {
+    return a.find("takes the place of the part the last edit changed") != std::string::npos;
+  });
+  if (corrected && tokenize(clauses[0])[0] == "not") return std::nullopt;
   Translation out;
   std::vector<std::string> left_out;
   // A description beside an order says why, the order says what (as in a whole sentence: rule_translator.cpp,
@@ -164,6 +194,7 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     for (const auto& a : t->assumptions) out.assumptions.push_back(a);
   }
   if (out.program.ops.empty()) return std::nullopt;
+  drop_repeated_ops(&out.program.ops);
   const auto said = changes(out), read_whole = changes(whole);
   // More: the whole note was refused; or the clauses say all the whole reading says and more; or,
   // every clause read and none left out, they name more changes than the whole reading does.
@@ -178,6 +209,18 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
   }
   out.kind = Translation::Kind::kProgram;
   return out;
+}
+
+void drop_repeated_ops(std::vector<program::Op>* ops) {
+  std::vector<std::string> seen;
+  std::vector<program::Op> kept;
+  for (const program::Op& op : *ops) {
+    const std::string said = program::print_op(op);
+    if (std::find(seen.begin(), seen.end(), said) != seen.end()) continue;
+    seen.push_back(said);
+    kept.push_back(op);
+  }
+  *ops = std::move(kept);
 }
 
 bool hold_at_last_moment(const std::vector<std::string>& words, const std::vector<program::Op>& before,

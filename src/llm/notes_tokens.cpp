@@ -167,6 +167,26 @@ std::string corrected_uncached(const std::string& x) {
   return best;
 }
 
+// "lft the arm": the best-fitting suggestion that is a verb in its base form the grammar reads (an
+// order starts with its verb), or "".
+std::string corrected_as_verb(const std::string& x) {
+  if (nlp::spelled_right(x) || known_word(x)) return "";
+  std::string best;
+  int best_fit = 0;
+  for (const std::string& s : nlp::suggestions(x, 16)) {
+    std::string low;
+    for (char c : s) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto bases = nlp::base_forms(low, nlp::Pos::kVerb);
+    if (!grammar_form(low) || bases.empty() || bases[0] != low) continue;
+    const int f = 2 * fit(x, low) + (low[0] == x[0] ? 1 : 0);  // of equal fits, the one starting as said
+    if (f > best_fit) {
+      best = low;
+      best_fit = f;
+    }
+  }
+  return best;
+}
+
 // corrected(), remembered per process: hunspell's suggestion search is the slowest step of a note,
 // and a note read whole and then clause by clause asks for the same words again.
 std::string corrected(const std::string& x) {
@@ -358,12 +378,63 @@ void read_short_word(const std::vector<std::string>& words, size_t i, std::vecto
   }
 }
 
+// Whether a noun's most frequent sense is a person (WordNet: a hypernym within ten steps is
+// "person"): "the client", "the director" name people, not body parts or props.
+bool names_person_uncached(const std::string& noun) {
+  const auto bases = nlp::base_forms(noun, nlp::Pos::kNoun);
+  if (bases.empty()) return false;
+  const auto senses = nlp::synsets(bases[0], nlp::Pos::kNoun, 1);
+  if (senses.empty()) return false;
+  nlp::Synset s = senses[0];
+  for (int step = 0; step < 10; ++step) {
+    if (std::find(s.words.begin(), s.words.end(), "person") != s.words.end()) return true;
+    const auto up = std::find_if(s.pointers.begin(), s.pointers.end(),
+                                 [](const nlp::Synset::Pointer& p) { return p.symbol == "@" || p.symbol == "@i"; });
+    if (up == s.pointers.end()) return false;
+    s = nlp::synset_at(nlp::Pos::kNoun, up->offset);
+  }
+  return false;
+}
+
+// names_person_uncached(), remembered per process (a WordNet walk per word).
+bool names_person(const std::string& noun) {
+  static std::mutex mu;
+  static std::map<std::string, bool> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    const auto it = cache.find(noun);
+    if (it != cache.end()) return it->second;
+  }
+  const bool person = names_person_uncached(noun);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() < 4096) cache[noun] = person;
+  return person;
+}
+
+// "send it to the client", "show this to the director": the clause from `i` on hands something to a
+// person, which asks nothing of the body.
+bool to_a_person(const std::vector<std::string>& words, size_t i) {
+  for (size_t k = i + 1; k + 2 < words.size() + 1 && k + 1 < words.size(); ++k) {
+    if (is_one_of(words[k], {",", "and", "but", "then"})) return false;
+    if (!is_one_of(words[k], {"to", "for"})) continue;
+    size_t n = k + 1;
+    if (n < words.size() && is_one_of(words[n], {"the", "a", "my", "our", "your", "his", "her"})) ++n;
+    if (n < words.size() && names_person(words[n])) return true;
+  }
+  return false;
+}
+
 // A word outside the grammar by its WordNet meaning: a prop, a body part, an action, a speed. A
 // common English word the grammar skips on purpose keeps its meaning unless it names a prop or a
 // body part ("sword", "chin").
 void read_by_meaning(const std::vector<std::string>& words, size_t i, const std::vector<std::string>& context,
                      std::vector<std::string>* notes, std::vector<std::string>* out) {
   const std::string& x = words[i];
+  // A person ("the director") is no body part, and a verb that hands something to one no change.
+  if (names_person(x) || to_a_person(words, i)) {
+    out->push_back(x);
+    return;
+  }
   nlp::Meaning m = nlp::meaning_of(x, known_word(x));
   if (m.reads.empty() && after_determiner(words, i)) m = nlp::meaning_in_context(x, context);
   // "lean into the dash more" on "a person dashes forward": the context's own movement is the
@@ -372,7 +443,9 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
     const std::string st = nlp::stem(x);
     return std::any_of(context.begin(), context.end(), [&](const std::string& c) { return nlp::stem(c) == st; });
   };
-  if (is_one_of(m.reads, {"speed up", "slow down", "faster", "slower"}) && contexts_move()) m.reads.clear();
+  // "dribble lower" on "a player dribbles": nor is it a change of place ("dribble" is "drip" in WordNet).
+  const bool change = is_one_of(m.reads, {"speed up", "slow down", "faster", "slower", "raise", "lower", "drop"});
+  if (change && contexts_move()) m.reads.clear();
   if (m.reads.empty()) {
     out->push_back(x);
     return;
@@ -391,6 +464,28 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
 
 }  // namespace
 
+namespace {
+
+// "stand up straighter", "walk straight": straight said of the whole body's posture is the back
+// straightened ("straighten up"), not the hips raised as "stand taller" is.
+void straight_posture(std::vector<std::string>* words, std::vector<std::string>* notes) {
+  std::vector<std::string>& x = *words;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"stand", "stands", "walk", "walks", "sit", "sits"})) continue;
+    size_t k = i + 1;
+    if (x[k] == "up" && k + 1 < x.size()) ++k;
+    const bool straight =
+        is_one_of(x[k], {"straight", "straighter", "upright"}) || nlp::meaning_of(x[k]).reads == "straight";
+    if (!straight || (k + 1 < x.size() && !find_parts({x[k + 1]}).empty())) continue;
+    if (notes)
+      notes->push_back("read \"" + x[i] + (k > i + 1 ? " up " : " ") + x[k] + "\" as \"straighten up\" (the back)");
+    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+    x.insert(x.begin() + static_cast<long>(i), {"straighten", "up"});
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
@@ -404,13 +499,25 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
       out.push_back(x);
       continue;
     }
-    if (read_inflection_or_spelling(x, notes, &out)) continue;
+    // "a turning jete": a word the context uses names what the motion does, no misspelling.
+    const bool contexts_word = std::find(context.begin(), context.end(), x) != context.end();
+    // "lft the arm higher": a misspelled word that starts a clause before a determiner starts an
+    // order, so it is read as the verb it is closest to.
+    const bool opens_order = (i == 0 || is_one_of(words[i - 1], {",", "and", "then"})) && i + 1 < words.size() &&
+                             is_one_of(words[i + 1], {"the", "his", "her", "your", "their", "both", "that"});
+    if (const std::string v = opens_order && !contexts_word ? corrected_as_verb(x) : ""; !v.empty()) {
+      if (notes) notes->push_back("read \"" + x + "\" as \"" + v + "\" (a verb starts the order)");
+      out.push_back(v);
+      continue;
+    }
+    if (!contexts_word && read_inflection_or_spelling(x, notes, &out)) continue;
     if (x.size() < 4) {
       read_short_word(words, i, notes, &out);
       continue;
     }
     read_by_meaning(words, i, context, notes, &out);
   }
+  straight_posture(&out, notes);
   return out;
 }
 

@@ -8,12 +8,15 @@
 #include "meo/core/program/validator.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_clauses.hpp"
+#include "notes_conversation.hpp"
+#include "notes_describe.hpp"
 #include "notes_duration.hpp"
 #include "notes_fallback.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
+#include "notes_spans.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_text.hpp"
@@ -92,9 +95,10 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
-  const Words described = read_description(
-      read_props(read_tokens(read_parse(raw_, &notes_), &notes_, tokenize(r.context)), &notes_), &notes_);
-  raw_ = read_negation(read_speed_nouns(described, &notes_), &notes_);
+  const Words state = read_described_state(raw_, &notes_);  // before tokens (notes_describe.cpp)
+  const Words props = read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_);
+  const Words described = read_description(read_described_motion(props, &notes_, r.context), &notes_);
+  raw_ = read_negation(read_speed_nouns(read_spans(described, tokenize(r.context), &notes_), &notes_), &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").
   if (!says_no(described)) raw_ = read_stay_longer(raw_, &notes_);
   w_ = normalize(apply_notes(raw_));
@@ -223,6 +227,7 @@ Expected<Translation> Reader::read() {
     }
     ops.insert(ops.end(), o->begin(), o->end());
   }
+  drop_repeated_ops(&ops);  // one change asked twice is one edit (notes_clauses.hpp)
   return make(ops, latest_, explain(ops));
 }
 
@@ -232,6 +237,15 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
   if (request.session == nullptr) return InvalidArgument("RuleTranslator: the request has no session");
   if (request.session->motion_count() == 0) return InvalidArgument("RuleTranslator: the session has no motion");
   if (auto bad = detail::bad_note(request.instruction)) return *bad;
+  // The conversation stepping back: the speed undone, or a change asked of motion_0 (notes_conversation.hpp).
+  if (auto restore = detail::restore_speed(request)) return *restore;
+  std::string branch;
+  if (auto from = detail::branch_from_original(request, &branch)) {
+    auto t = translate(*from);
+    if (t.ok()) t->assumptions.insert(t->assumptions.begin(), branch);
+    if (t.ok() && t->kind == Translation::Kind::kProgram) t->message += "; " + branch;
+    return t;
+  }
   detail::Reader reader(request);
   auto t = reader.read();
   // Two changes in one note: read clause by clause when that says more (notes_clauses.hpp).

@@ -13,6 +13,8 @@
 #include "meo/llm/rule_translator.hpp"
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_describe.hpp"
+#include "notes_fallback.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_relations.hpp"
@@ -169,9 +171,12 @@ TEST(NotesReader, MotionTimesFromTheContextsOwnMovement) {
   ASSERT_EQ(w.kind, Translation::Kind::kProgram);
   EXPECT_EQ(w.program.ops.size(), 2u);
   const test::Clip& punch = test::load_clip("punches", "cmu-cc/002_05.bvh", 0, 0);
+  // A pause after every punch: one pause an occurrence (docs/MEO_LANGUAGE.md, "Repeated moments").
   const auto p = program_of(punch, "pause after each punch", "a person punches and strikes");
-  EXPECT_EQ(p.kind, Translation::Kind::kNotUnderstood);
-  EXPECT_NE(p.message.find("every occurrence"), std::string::npos) << p.message;
+  ASSERT_EQ(p.kind, Translation::Kind::kProgram) << p.message;
+  ASSERT_EQ(p.program.ops.size(), 1u);
+  EXPECT_EQ(p.program.ops[0].speed, "pause");
+  EXPECT_EQ(p.program.ops[0].time.occurrence, "all");
 }
 
 // The ops the rule translator makes of `note` on a fresh session of `c`; none (and a failure) when
@@ -285,6 +290,13 @@ TEST(NotesReader, LexiconReadingsOfTheNotesReader) {
   ASSERT_EQ(stiff.size(), 2u);
   EXPECT_EQ(stiff[0].joint, "left_knee");
   EXPECT_EQ(stiff[0].direction, "flex");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
   const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
   const auto two = ops_of(raise, "arm higher, also slower", "a person raises the right hand");
   ASSERT_EQ(two.size(), 2u);
@@ -545,6 +557,142 @@ TEST(NotesReader, TimesAndSidesFromTheMotion) {
   EXPECT_EQ(t->program.load, "motion_0");  // in place of the last edit, not on top of it
 }
 
+// The describe stage (docs/NATURAL_LANGUAGE.md, "The notes reader"): a description of the problem
+// becomes its fix, read through WordNet (a gaze below the head, a comparison to a made thing, a
+// short stretch of time), and an order keeps its words.
+TEST(NotesReader, DescribeStageReadsTheProblemAsItsFix) {
+  ASSERT_TRUE(llm::nlp::wordnet_ready());
+  using llm::detail::read_described_motion;
+  using llm::detail::tokenize;
+  const auto read = [](const std::string& note, const std::string& ctx = "") {
+    return read_described_motion(tokenize(note), nullptr, ctx);
+  };
+  EXPECT_EQ(read("his chin is on his chest"), tokenize("look up"));
+  EXPECT_EQ(read("her eyes stay on the ground the whole time"), tokenize("look up the whole time"));
+  EXPECT_EQ(read("stop looking at the ground"), tokenize("look up"));
+  // Orders, and what a director may ask for, keep their words.
+  EXPECT_EQ(read("look at the floor"), tokenize("look at the floor"));
+  EXPECT_EQ(read("eyes to the floor"), tokenize("eyes to the floor"));
+  EXPECT_EQ(read("she keeps looking at her feet"), tokenize("she keeps looking at her feet"));
+  EXPECT_EQ(read("his eyes are on the floor, raise the chin"), tokenize("his eyes are on the floor, raise the chin"));
+  // A limit on the amount; a comparison to a made thing; a comparing clause as the reason.
+  EXPECT_EQ(read("the hops higher, but not too much"), tokenize("the hops higher slightly"));
+  EXPECT_EQ(read("he walks stiff like a robot"), tokenize("he walks too stiff"));
+  EXPECT_EQ(read("kick high like a ninja"), tokenize("kick high like a ninja"));
+  EXPECT_EQ(read("the squat is too shallow, it looks like a curtsy"), tokenize("the squat is too shallow"));
+  // A state held for a moment is a pause; the finish of the context's only movement is the end.
+  EXPECT_EQ(read("keep it up there a second at the top"), tokenize("linger there at the top"));
+  EXPECT_EQ(read("keep it up there a bit"), tokenize("keep it up there a bit"));  // "a bit" is an amount
+  EXPECT_EQ(read("pause once the bow is done", "a man bows"), tokenize("pause at the end"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter kicks and punches"),
+            tokenize("pause once the kick is done"));
+  EXPECT_EQ(read("pause once the kick is done", "a fighter does two kicks"), tokenize("pause once the kick is done"));
+  // The progressive of a sag or a hunch is its present tense, which the description stage reads.
+  EXPECT_EQ(read("her shoulders are hanging"), tokenize("her shoulders hangs"));
+  EXPECT_EQ(read("his feet are sliding"), tokenize("his feet are sliding"));  // the grammar's own note
+  // A limb's share of an action is its reach; leaving the ground on a jump is the jump.
+  EXPECT_EQ(read("more leg in the kicks"), tokenize("more reach in the kicks"));
+  EXPECT_EQ(read("she barely leaves the ground", "a girl jumps"), tokenize("she barely jumps"));
+  EXPECT_EQ(read("when she leaves the ground, arms up", "a girl jumps"),
+            tokenize("when she leaves the ground, arms up"));  // a time keeps its moment
+  // "in" the movement the context names is the whole motion, not the direction "in".
+  EXPECT_EQ(read("elbows higher in this routine", "a dancer does a routine"), tokenize("elbows higher"));
+  EXPECT_EQ(read("knees up during the jump", "a boy does a jump"), tokenize("knees up during the jump"));
+  // A part fastened to the trunk (WordNet: glue, stick, lock are ways to attach or fasten) goes out.
+  EXPECT_EQ(read("her elbows are stuck to her body"), tokenize("her elbows out"));
+  EXPECT_EQ(read("his arms seem locked to his sides"), tokenize("his arms out"));
+  EXPECT_EQ(read("his arms are raised to his sides"), tokenize("his arms are raised to his sides"));
+  // A phase named by a WordNet sense-mate of the end or the beginning; a gaze at what is above.
+  EXPECT_EQ(read("lean back at the close"), tokenize("lean back at the end"));
+  EXPECT_EQ(read("at the outset raise the arms"), tokenize("at the start raise the arms"));
+  EXPECT_EQ(read("she gazes up at the ceiling"), tokenize("she look up"));
+  // A movement's state through WordNet, before the tokens stage: the problem's opposite.
+  std::vector<std::string> notes;
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("the squat is a bit shallow"), &notes),
+            tokenize("the squat is a bit lower"));
+  EXPECT_EQ(notes.size(), 1u);
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("when the hips are highest, tuck"), nullptr),
+            tokenize("when the hips are highest, tuck"));
+  EXPECT_EQ(llm::detail::read_described_state(tokenize("keep the squat shallow"), nullptr),
+            tokenize("keep the squat shallow"));
+  EXPECT_TRUE(llm::detail::short_time_noun("moment"));
+  EXPECT_TRUE(llm::detail::short_time_noun("seconds"));
+  EXPECT_FALSE(llm::detail::short_time_noun("bit"));
+  EXPECT_FALSE(llm::detail::short_time_noun("elbow"));
+}
+
+// The same readings as programs on real clips: the change at the motion's own phase, every time
+// the note speaks of the action in the plural.
+TEST(NotesReader, DescriptionsBecomeChangesAtTheMotionsPhases) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/007_02.bvh", 0, 0);
+  const auto gaze = ops_of(walk, "his gaze is fixed on the floor", "a person walks");
+  ASSERT_EQ(gaze.size(), 1u);
+  EXPECT_EQ(gaze[0].joint, "head");
+  EXPECT_EQ(gaze[0].direction, "extend");
+  const auto hang = ops_of(walk, "her head is hanging the whole walk", "a person walks");
+  ASSERT_EQ(hang.size(), 1u);
+  EXPECT_EQ(hang[0].joint, "head");
+  EXPECT_EQ(hang[0].direction, "extend");
+  const test::Clip hops = test::load_clip("hops", "cmu-mb/131_03.bvh", 0, 0);
+  const auto small = ops_of(hops, "his hops look small", "a man hops in michael jackson style");
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0].joint, "waist");
+  EXPECT_EQ(small[0].direction, "up");
+  EXPECT_EQ(small[0].time.moment, "highest");
+  EXPECT_EQ(small[0].time.occurrence, "all");
+  // "on the punches" is the time of the change (the punch), not every punch.
+  const test::Clip punches = test::load_clip("punches", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const auto reach = ops_of(punches, "a little less arm on the punches", "a boxer throws punches");
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].direction, "backward");
+  EXPECT_EQ(reach[0].time.moment, "furthest_from_body");
+  EXPECT_EQ(reach[0].time.occurrence, "");
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
+  const auto stay =
+      ops_of(raise, "when the hand is at the top let it stay there a moment", "a person raises the left hand");
+  ASSERT_EQ(stay.size(), 1u);
+  EXPECT_EQ(stay[0].speed, "pause");
+  EXPECT_EQ(stay[0].time.joint, "left_hand");
+  EXPECT_EQ(stay[0].time.moment, "highest");
+  const test::Clip wave = test::load_clip("byebye", "bandai-eval/dataset-1_byebye_normal_001.bvh", 0, 0);
+  const auto over = ops_of(wave, "pause when the wave is over", "a person waves goodbye");
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_EQ(over[0].time.moment, "end_of_motion");
+  const test::Clip rond = test::load_clip("rond", "cmu-cc/005_08.bvh", 0, 0);
+  const auto leg =
+      ops_of(rond, "raise the leg more during the rond de jambe", "a dancer does a rond de jambe in the air");
+  ASSERT_EQ(leg.size(), 1u);
+  EXPECT_EQ(leg[0].time.joint, leg[0].joint);  // at that foot's own highest
+  EXPECT_EQ(leg[0].time.moment, "highest");
+  // The top of a movement the context names, unknown to the grammar, is the body's highest point.
+  const test::Clip jete = test::load_clip("jete", "cmu-cc/005_16.bvh", 0, 0);
+  const auto peak =
+      ops_of(jete, "freeze at the height of the jete", "a dancer does a coupe dessous and a turning jete");
+  ASSERT_EQ(peak.size(), 1u);
+  EXPECT_EQ(peak[0].speed, "pause");
+  EXPECT_EQ(peak[0].time.joint, "waist");
+  EXPECT_EQ(peak[0].time.moment, "highest");
+  // "the shot" on a player who shoots is that movement (the raise's top), not a punch.
+  const test::Clip shot = test::load_clip("shot", "cmu-cc/006_14.bvh", 0, 0);
+  const auto after_shot = ops_of(shot, "slower after the shot", "a player does a crossover dribble and shoots");
+  ASSERT_EQ(after_shot.size(), 1u);
+  EXPECT_EQ(after_shot[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_EQ(after_shot[0].time.moment, "highest");
+  // A scoop is done with the hands: its way back up is after the hand's lowest.
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 6);
+  const auto up = ops_of(scoop, "slower on the way up", "a man bends over and scoops something up");
+  ASSERT_EQ(up.size(), 1u);
+  EXPECT_EQ(up[0].time.fn, program::TimeFn::kAfterJoint);
+  EXPECT_NE(up[0].time.joint.find("hand"), std::string::npos) << up[0].time.joint;
+  EXPECT_EQ(up[0].time.moment, "lowest");
+  const test::Clip mj = test::load_clip("mj walk", "cmu-mb/131_02.bvh", 0, 0);
+  const auto bounce = ops_of(mj, "his hips bounce too much with every stride", "a man walks in michael jackson style");
+  ASSERT_EQ(bounce.size(), 1u);
+  EXPECT_EQ(bounce[0].joint, "waist");
+  EXPECT_EQ(bounce[0].direction, "down");
+  EXPECT_EQ(bounce[0].time.occurrence, "all");
+}
+
 // The LLM prompt names the same phases the rule translator reads ("at the bottom" of a bow).
 TEST(NotesReader, PromptNamesTheMotionsPhases) {
   const test::Clip& c = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
@@ -554,6 +702,149 @@ TEST(NotesReader, PromptNamesTheMotionsPhases) {
   EXPECT_NE(bow.back().content.find("the bottom of the bow: when_joint(\"head\", \"lowest\")"), std::string::npos);
   const auto walk = llm::build_prompt(*s, "faster", "a person walks");
   EXPECT_EQ(walk.back().content.find("offline reader uses"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// The translation of `note` on a session of `c` after `history` was edited in it (each a note); the
+// kind is checked by the caller.
+Translation after_history(const test::Clip& c, const std::vector<std::string>& history, const std::string& note,
+                          const std::string& ctx) {
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  for (const std::string& h : history) EXPECT_TRUE(s->edit(h, rules, ctx).ok()) << h;
+  auto t = rules.translate(TranslationRequest{note, ctx, &*s});
+  EXPECT_TRUE(t.ok()) << note;
+  return t.ok() ? *t : Translation{};
+}
+
+// Negation whose opposite is the fix (docs/NATURAL_LANGUAGE.md, "Two changes, negation,
+// descriptions, follow-ups"): a gaze at a place below the head is the head down, so its negation
+// is the head up, whoever leads it; "don't want it bent" straightens; "not crouching so low" stands
+// taller; "no knee bend" straightens the knees.
+TEST(NotesReader, NegatedGazesPosturesAndWants) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note :
+       {"he shouldn't be staring at his feet", "stop looking at the floor", "quit staring at the ground",
+        "don't stare at his feet", "no more looking down at the floor", "she should not be staring at the floor"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "head") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto eyes = ops_of(walk, "eyes up, don't look at your feet", "a person walks");  // one change, said twice
+  EXPECT_EQ(eyes.size(), 1u);
+  for (const char* note : {"i dont want the knees bent", "not bending the knees so much"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto lean = ops_of(walk, "we don't want him leaning forward", "a person walks");
+  ASSERT_EQ(lean.size(), 1u);
+  EXPECT_EQ(lean[0].direction, "extend");
+  for (const char* note : {"not crouching so low", "not squatting so deep"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 0);
+  const auto only = ops_of(scoop, "no knee bend when he scoops, only the back", "a person bends over and scoops");
+  ASSERT_EQ(only.size(), 3u);
+  EXPECT_EQ(only[0].direction, "extend");
+  EXPECT_EQ(only[2].joint, "waist");
+  EXPECT_EQ(only[2].direction, "flex");
+}
+
+// Follow-ups that refine or correct the last edit: the part instead ("not the knees, the back"),
+// both sides, an occurrence with what the note does not ask left out, the speed undone, and a
+// change asked of motion_0.
+TEST(NotesReader, ConversationFollowUps) {
+  const test::Clip scoop = test::load_clip("scoop", "cmu-cc/002_06.bvh", 0, 0);
+  const auto back = after_history(scoop, {"bend the knees more when he scoops"}, "not the knees, the back",
+                                  "a person bends over and scoops something up");
+  ASSERT_EQ(back.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(back.program.ops.size(), 1u);
+  EXPECT_EQ(back.program.ops[0].joint, "waist");
+  EXPECT_EQ(back.program.load, "motion_0");  // in place of the last edit
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto both = after_history(walk, {"raise the left hand"}, "do both", "a person walks");
+  ASSERT_EQ(both.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(both.program.ops.size(), 2u);
+  const auto knees = after_history(walk, {"bend the left knee"}, "both knees", "a person walks");
+  ASSERT_EQ(knees.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(knees.program.ops.size(), 2u);
+  const auto way = after_history(walk, {"lean forward"}, "not forward, back", "a person walks");
+  ASSERT_EQ(way.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(way.program.ops.size(), 1u);
+  EXPECT_EQ(way.program.ops[0].direction, "extend");
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_001.bvh", 0, 0);
+  const auto every =
+      after_history(punch, {"punch further"}, "every punch please, not just the one", "a person punches");
+  ASSERT_EQ(every.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(every.program.ops[0].time.occurrence, "all");
+  const auto speed =
+      after_history(walk, {"faster", "way faster than that"}, "nah go back to the original speed", "a person walks");
+  ASSERT_EQ(speed.kind, Translation::Kind::kRestore);
+  EXPECT_EQ(speed.restore, 0);
+  // An edit of another kind after the speed change: the speed alone cannot be undone by a restore.
+  const auto mixed =
+      after_history(walk, {"faster", "raise the left hand"}, "back to the original speed", "a person walks");
+  EXPECT_NE(mixed.kind, Translation::Kind::kRestore);
+  const test::Clip jump = test::load_clip("jump", "cmu-cc/001_01.bvh", 2.4, 5.0);
+  const auto first = after_history(jump, {"jump higher", "slower in the air"},
+                                   "go back to the first one and make it slower", "a person jumps forward");
+  ASSERT_EQ(first.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(first.program.load, "motion_0");
+  ASSERT_EQ(first.program.ops.size(), 1u);
+  EXPECT_EQ(first.program.ops[0].speed, "slow");
+}
+
+// Durations said of a movement, two changes without a joiner or with a typo, and notes about
+// delivery, which name nothing of the body (docs/NATURAL_LANGUAGE.md, "The notes reader").
+TEST(NotesReader, DurationsTwoChangesAndRefusals) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note : {"take longer getting the hand up", "take more time raising the arm"}) {
+    const auto ops = ops_of(raise, note, "a person raises the right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+    EXPECT_EQ(ops[0].time.fn, program::TimeFn::kBeforeJoint) << note;  // on the way up
+  }
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 0, 0);
+  const auto drawn = ops_of(kick, "draw the kick out", "a person kicks");
+  ASSERT_EQ(drawn.size(), 1u);
+  EXPECT_EQ(drawn[0].speed, "slow");
+  const test::Clip wave = test::load_clip("wave", "bandai-eval/dataset-1_byebye_normal_001.bvh", 0, 0);
+  const auto end = ops_of(wave, "freeze for a beat when the wave finishes", "a person waves goodbye");
+  ASSERT_EQ(end.size(), 1u);
+  EXPECT_EQ(end[0].time.moment, "end_of_motion");
+  for (const char* note : {"kick hihger adn faster", "kik higher annd faster", "kick higher faster"}) {
+    const auto two = ops_of(kick, note, "a person kicks");
+    ASSERT_EQ(two.size(), 2u) << note;
+  }
+  const test::Clip martial = test::load_clip("martial", "cmu-daz/martial/05.bvh", 0, 0);
+  const auto pair = ops_of(martial, "punches faster kicks higher", "a person does martial arts kicks and punches");
+  ASSERT_EQ(pair.size(), 2u);
+  // The context's own movement is no change of place ("dribble" is "drip" in WordNet); its prop is
+  // moved by the hand.
+  const test::Clip dribble = test::load_clip("dribble", "cmu-cc/006_02.bvh", 0, 0);
+  const auto low = ops_of(dribble, "dribble lower", "a player dribbles a basketball forward");
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_EQ(low[0].joint.substr(low[0].joint.size() - 4), "hand");
+  EXPECT_EQ(low[0].direction, "down");
+  llm::RuleTranslator rules;
+  auto s = Session::from_canonical(kick.canonical, kick.body_height);
+  ASSERT_TRUE(s.ok());
+  for (const char* note : {"render it at 4k and send to the client", "send this to the director for approval"}) {
+    auto t = rules.translate(TranslationRequest{note, "a person kicks", &*s});
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << note;
+  }
 }
 
 }  // namespace
@@ -622,8 +913,19 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
     EXPECT_EQ(op.kind, c.kind) << c.note;
     EXPECT_EQ(op.joint.rfind(c.joint, 0), 0u) << c.note << ": " << op.joint;
     EXPECT_EQ(op.direction, c.dir) << c.note;
-    // The assumption is said: the note was read as another one.
-    EXPECT_NE(t.message.find(std::string("read \"") + c.note + "\" as"), std::string::npos) << t.message;
+    // The assumption is said (by this stage, or by an earlier one that now reads the note).
+    EXPECT_FALSE(t.assumptions.empty()) << c.note << ": " << t.message;
+  }
+  // The stage on its own says how it read the note.
+  {
+    auto s = Session::from_canonical(raise.canonical, raise.body_height);
+    ASSERT_TRUE(s.ok());
+    const auto best =
+        llm::detail::read_best_guess(TranslationRequest{"more hand", "a person raises the right hand", &*s});
+    ASSERT_TRUE(best.has_value());
+    EXPECT_NE(best->message.find("read \"more hand\" as \"raise the hand higher\""), std::string::npos)
+        << best->message;
+    EXPECT_FALSE(llm::detail::read_best_guess(TranslationRequest{"make the render brighter", "", &*s}).has_value());
   }
   // Nothing of the body: the refusal stands.
   for (const char* note : {"make the render brighter", "his shirt should be red", "the sky needs more blue",
