@@ -90,6 +90,7 @@ endfunction()
 # covers src/llm/notes_duration.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_fallback.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_gaze.cpp: notes_reader_test paraphrase_test
+# covers src/llm/notes_excess.cpp: paraphrase_test rule_translator_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
 # covers src/llm/notes_posture.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
@@ -98,6 +99,7 @@ endfunction()
 # covers src/llm/notes_verbs.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_refusal.cpp: notes_reader_test
 # covers src/llm/notes_spans.cpp: notes_reader_test paraphrase_test
+# covers src/llm/notes_spelling.cpp: notes_reader_test
 # covers src/llm/notes_tokens.cpp: notes_reader_test
 # covers src/llm/program_schema.cpp: reply_reader_test
 # covers src/llm/prompt.cpp: notes_reader_test llm_translator_test

@@ -23,10 +23,12 @@ add_library(meo_llm_objects OBJECT
   rule_motion_times.cpp
   llm_settings.cpp
   notes_tokens.cpp
+  notes_spelling.cpp
   notes_clauses.cpp
   notes_conversation.cpp
   notes_refusal.cpp
   notes_negation.cpp
+  notes_excess.cpp
   notes_gaze.cpp
   notes_props.cpp
   notes_fallback.cpp

@@ -687,7 +687,9 @@ int unusable_rows(const std::vector<Row>& rows) {
 // 95.2%, held-out 121/174 = 69.5%; Fidelity-Auto train 151/159 = 95.0%, held-out 146/163 = 89.6%.
 // With the parse stage and the lexicon readings: train 159/166 = 95.8%, held-out 124/174 = 71.3%;
 // Fidelity-Auto train 151/159 = 95.0%, held-out 148/163 = 90.8%.
-constexpr double kNotesHeldOutAccuracyFloor = 70;
+// With the verbs, relations, describe, gaze, spans, conversation and fallback stages: train 163/166
+// = 98.2%, held-out 132/174 = 75.9%; Fidelity-Auto train 154/159 = 96.9%, held-out 151/163 = 92.6%.
+constexpr double kNotesHeldOutAccuracyFloor = 75;
 constexpr double kNotesHeldOutFidelityFloor = 90;
 
 // The notes table (tests/llm/data/paraphrases_notes.tsv): animators', directors' and coaches'
@@ -809,11 +811,11 @@ struct SealedBatch {
   double dev_floor, sealed_floor;  // percent
 };
 constexpr SealedBatch kSealedBatches[] = {
-    {"notes_dev5.tsv", 0, 0},
-    {"notes_dev6.tsv", 0, 0},
+    {"notes_dev5.tsv", 80, 55},  // measured dev 53/66 = 80.3%, sealed 37/66 = 56.1% (before: 31/66, 33/66)
+    {"notes_dev6.tsv", 90, 65},  // measured dev 58/64 = 90.6%, sealed 44/66 = 66.7% (before: 33/64, 38/66)
 };
 
-constexpr double kSealedNotesFloor = 0;  // set after the first measurement
+constexpr double kSealedNotesFloor = 55;  // measured 75/130 = 57.7% (main's reader before the round: 71/130)
 
 TEST(Paraphrases, DevNotesSealed) {
   const std::string dir = MEO_PARAPHRASE_DIR;
