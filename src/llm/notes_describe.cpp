@@ -16,14 +16,6 @@ namespace {
 
 using Words = std::vector<std::string>;
 
-bool clause_end(const std::string& x) { return is_one_of(x, {",", "and", "but", "then", "."}); }
-
-std::string join_all(const Words& w, size_t a, size_t b) {
-  std::string out;
-  for (size_t i = a; i < b && i < w.size(); ++i) out += (out.empty() ? "" : " ") + w[i];
-  return out;
-}
-
 // "bigger, but not too much": the negated excess limits the amount of the change before it.
 bool hedged_amount(Words* w, std::vector<std::string>* said) {
   Words& x = *w;

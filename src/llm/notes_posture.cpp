@@ -10,7 +10,6 @@
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
-namespace {
 
 using Words = std::vector<std::string>;
 
@@ -21,6 +20,8 @@ std::string join_all(const Words& w, size_t a, size_t b) {
   for (size_t i = a; i < b && i < w.size(); ++i) out += (out.empty() ? "" : " ") + w[i];
   return out;
 }
+
+namespace {
 
 // A verb of looking: "look" itself, or a verb one of whose first senses is a kind of looking
 // (stare, gaze, peer, glance: WordNet's hypernym "look").

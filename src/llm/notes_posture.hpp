@@ -7,6 +7,10 @@
 
 namespace meo::llm::detail {
 
+// A word that ends a clause, and the words [a, b) joined by spaces (shared with notes_describe.cpp).
+bool clause_end(const std::string& x);
+std::string join_all(const std::vector<std::string>& w, size_t a, size_t b);
+
 // Part of read_described_motion() (notes_describe.hpp), in this order:
 //   - a gaze resting below the head, described or negated ("his eyes are glued to the floor", "stop
 //     looking at the ground"): "look up"; a gaze at what is above ("he looks to the sky"): "look up";
