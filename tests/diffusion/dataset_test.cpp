@@ -3,6 +3,7 @@
 #include "meo/diffusion/dataset.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,8 +20,9 @@ namespace {
 using namespace canonical;
 namespace fs = std::filesystem;
 
+// One folder per process, so that two runs of the suite at once (two build folders) never share one.
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("meo_dataset_test_" + name);
+  const fs::path d = fs::temp_directory_path() / ("meo_dataset_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
