@@ -4,6 +4,7 @@
 // name. The MissingModule tests run in their own ctest entries with MEO_MODULE_DIR pointing at a
 // folder without the module, or at one holding a stale module.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -94,7 +95,8 @@ TEST(ModelCApi, LoadInfoAndAFailedLoadCachesNothing) {
   if (missing_module_run()) GTEST_SKIP() << "the module is absent in this run";
   meo_model* model = reinterpret_cast<meo_model*>(1);
   // A folder without a model: MEO_ERROR_IO naming the file, *out NULL.
-  const fs::path dir = fs::temp_directory_path() / "meo_model_capi_test";
+  // One folder per process: ctest runs this program three times at once (the module variants).
+  const fs::path dir = fs::temp_directory_path() / ("meo_model_capi_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   EXPECT_EQ(meo_model_load(&model, dir.string().c_str()), MEO_ERROR_IO);
