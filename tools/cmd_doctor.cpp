@@ -137,9 +137,10 @@ void check_module(Report* r, const ModuleProbe& m) {
   if (path.empty()) {
 #ifdef MEO_CLI_MODULES_ON_REQUEST
     // A build that compiles the program alone (scripts/demo.sh): the module may just not be built yet.
-    const std::string built_alone = "this build compiles the program alone (MEO_CLI_BUILDS_MODULES=OFF, as "
-                                    "scripts/demo.sh configures it): cmake --build build builds every module whose "
-                                    "packages are present; else ";
+    const std::string built_alone =
+        "this build compiles the program alone (MEO_CLI_BUILDS_MODULES=OFF, as "
+        "scripts/demo.sh configures it): cmake --build build builds every module whose "
+        "packages are present; else ";
 #else
     const std::string built_alone;
 #endif

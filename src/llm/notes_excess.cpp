@@ -136,5 +136,4 @@ void drop_degree(Words* out, size_t i) {
     out->erase(out->begin() + static_cast<long>(i + 1), out->begin() + static_cast<long>(i + 3));
 }
 
-
 }  // namespace meo::llm::detail

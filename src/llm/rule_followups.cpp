@@ -231,8 +231,8 @@ std::optional<Translation> Reader::read_followup(const std::optional<program::Pr
         continue;
       // An interval at every occurrence has both ends there, or no end (docs/MEO_LANGUAGE.md, "Repeated
       // moments"): one that runs to a moment of the clip stays as it is.
-      const bool joint_end = op.end && op.end->fn >= program::TimeFn::kWhenJoint &&
-                             op.end->fn <= program::TimeFn::kAfterJoint;
+      const bool joint_end =
+          op.end && op.end->fn >= program::TimeFn::kWhenJoint && op.end->fn <= program::TimeFn::kAfterJoint;
       if (occ == "all" && program::is_interval_op(op.kind) && op.end && !joint_end) continue;
       op.time.occurrence = occ;
       if (joint_end) op.end->occurrence = occ;

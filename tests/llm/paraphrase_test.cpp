@@ -799,7 +799,6 @@ TEST(Paraphrases, DevNotes) {
   }
 }
 
-
 // Dev batches 5 and 6 (tests/llm/data/notes_dev5.tsv, notes_dev6.tsv): written by two helpers who
 // saw only docs/MEO_LANGUAGE.md and the clip list, committed before the reader changes that
 // followed them, and split 50/50 by the FNV-1a hash of the row id as the notes table is. The dev
@@ -849,7 +848,6 @@ TEST(Paraphrases, DevNotesSealed) {
     EXPECT_GE(pct(h.at("ALL")), batch.sealed_floor) << batch.file << ": sealed half accuracy fell";
   }
 }
-
 
 // Sealed batch 7 (tests/llm/data/notes_sealed7.tsv): written by a helper who saw only
 // docs/MEO_LANGUAGE.md and the clip list, after the readings of the first rounds on batches 5 and 6

@@ -152,8 +152,7 @@ std::string assimp_assert_file() {
        "\t\tKeyValueFloat: *2 {\n\t\t\ta: 0,90\n\t\t}\n\t\tKeyAttrFlags: *1 {\n\t\t\ta: 8452\n\t\t}\n"
        "\t\tKeyAttrDataFloat: *4 {\n\t\t\ta: 0,0,0,0\n\t\t}\n\t\tKeyAttrRefCount: *1 {\n\t\t\ta: 2\n\t\t}\n\t}\n}\n";
   t += "Connections:  {\n\tC: \"OO\", 1000, 0\n";
-  for (int i = 1; i < 10; ++i)
-    t += "\tC: \"OO\", " + std::to_string(1000 + i) + ", " + std::to_string(999 + i) + "\n";
+  for (int i = 1; i < 10; ++i) t += "\tC: \"OO\", " + std::to_string(1000 + i) + ", " + std::to_string(999 + i) + "\n";
   return t + "}\n";
 }
 
