@@ -26,14 +26,8 @@ namespace {
 // A verb of looking: "look" itself, or a verb one of whose first senses is a kind of looking
 // (stare, gaze, peer, glance: WordNet's hypernym "look").
 bool looking_verb(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
-    if (base == "look") return true;
-    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2))
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@")
-          for (const std::string& l : nlp::synset_at(p.pos, p.offset).words)
-            if (l == "look") return true;
-  }
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb))
+    if (base == "look" || nlp::reaches_hypernym(base, nlp::Pos::kVerb, "look", 2, 1, 64, 1)) return true;
   return false;
 }
 
@@ -115,19 +109,8 @@ bool gaze_down(Words* w, std::vector<std::string>* said) {
 // Whether a noun's first sense is a made thing (WordNet: a hypernym "artifact" within eight steps):
 // "post", "board", "robot", but not "soldier" or "kangaroo".
 bool artifact(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kNoun)) {
-    std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kNoun, 1);
-    for (int depth = 0; depth < 8 && !level.empty(); ++depth) {
-      std::vector<nlp::Synset> next;
-      for (const nlp::Synset& s : level) {
-        for (const std::string& l : s.words)
-          if (l == "artifact") return true;
-        for (const auto& p : s.pointers)
-          if (p.symbol == "@" && next.size() < 8) next.push_back(nlp::synset_at(p.pos, p.offset));
-      }
-      level = std::move(next);
-    }
-  }
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kNoun))
+    if (nlp::reaches_hypernym(base, nlp::Pos::kNoun, "artifact", 1, 7, 8)) return true;
   return false;
 }
 
@@ -240,16 +223,9 @@ bool leaves_ground(Words* w, const std::string& context) {
 // A verb of fastening (glue, stick, lock, nail, pin: WordNet's "attach", "fasten", "join" or
 // "immobilize" as the verb's sense or its hypernym).
 bool fastening_verb(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb)) {
-    for (const nlp::Synset& s : nlp::synsets(base, nlp::Pos::kVerb, 2)) {
-      std::vector<nlp::Synset> level{s};
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@") level.push_back(nlp::synset_at(p.pos, p.offset));
-      for (const nlp::Synset& h : level)
-        for (const std::string& l : h.words)
-          if (is_one_of(l, {"attach", "fasten", "join", "immobilize"})) return true;
-    }
-  }
+  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb))
+    for (const char* sense : {"attach", "fasten", "join", "immobilize"})
+      if (nlp::reaches_hypernym(base, nlp::Pos::kVerb, sense, 2, 1, 64)) return true;
   return false;
 }
 

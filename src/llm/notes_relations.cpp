@@ -286,19 +286,7 @@ bool action_pronoun(Words* w, size_t i, std::vector<std::string>* said) {
 // hypernyms, two steps up ("hug" -> "squeeze" -> "press" -> "touch", "pat", "stroke").
 bool touching_verb(const std::string& x) {
   const std::vector<std::string> base = nlp::base_forms(x, nlp::Pos::kVerb);
-  if (base.empty()) return false;
-  std::vector<nlp::Synset> level = nlp::synsets(base[0], nlp::Pos::kVerb, 2);
-  for (int depth = 0; depth <= 3 && !level.empty(); ++depth) {
-    std::vector<nlp::Synset> next;
-    for (const nlp::Synset& s : level) {
-      for (const std::string& l : s.words)
-        if (l == "touch") return true;
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@" && next.size() < 16) next.push_back(nlp::synset_at(p.pos, p.offset));
-    }
-    level = std::move(next);
-  }
-  return false;
+  return !base.empty() && nlp::reaches_hypernym(base[0], nlp::Pos::kVerb, "touch", 2, 3, 16);
 }
 
 // "hug the chest with both arms", "hide the face with the hands": a verb the grammar does not read,

@@ -201,19 +201,7 @@ bool simile(Words* w, size_t i, std::vector<std::string>* said) {
 // A verb whose first WordNet sense is a kind of looking ("stare", "gaze", "peer", "watch").
 bool looking_verb(const std::string& x) {
   const std::string base = verb_base(x);
-  if (base.empty() || base == "look") return false;
-  std::vector<nlp::Synset> level = nlp::synsets(base, nlp::Pos::kVerb, 1);
-  for (int depth = 0; depth <= 2 && !level.empty(); ++depth) {
-    std::vector<nlp::Synset> next;
-    for (const nlp::Synset& s : level) {
-      for (const std::string& l : s.words)
-        if (l == "look") return true;
-      for (const auto& p : s.pointers)
-        if (p.symbol == "@" && next.size() < 8) next.push_back(nlp::synset_at(p.pos, p.offset));
-    }
-    level = std::move(next);
-  }
-  return false;
+  return !base.empty() && base != "look" && nlp::reaches_hypernym(base, nlp::Pos::kVerb, "look", 1, 2, 8);
 }
 
 // "he looks up", "she looks to the sky": a note that says what the person does with the eyes asks

@@ -53,6 +53,11 @@ std::vector<std::string> base_forms(const std::string& word, Pos pos);
 std::vector<Synset> synsets(const std::string& lemma, Pos pos, size_t max = 6);
 // The synset at `offset` of `pos`' data file (an empty one when it cannot be read).
 Synset synset_at(Pos pos, long offset);
+// Whether a sense of `lemma` is a kind of `ancestor`: among its first `senses` senses and their
+// hypernyms up to `max_steps` steps (at most `breadth` synsets a step), one whose words hold
+// `ancestor`; steps below `min_step` do not count ("stare" -> "look" is one step).
+bool reaches_hypernym(const std::string& lemma, Pos pos, const std::string& ancestor, size_t senses, int max_steps,
+                      size_t breadth, int min_step = 0);
 
 // ---- link-grammar (link_grammar_lib.cpp) ----
 // One parsed word: its text without link-grammar's subscript ("looks.v" -> "looks") and the

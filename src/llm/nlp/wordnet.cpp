@@ -207,4 +207,19 @@ std::string libraries_summary() {
   return s;
 }
 
+bool reaches_hypernym(const std::string& lemma, Pos pos, const std::string& ancestor, size_t senses, int max_steps,
+                      size_t breadth, int min_step) {
+  std::vector<Synset> level = synsets(lemma, pos, senses);
+  for (int step = 0; step <= max_steps && !level.empty(); ++step) {
+    std::vector<Synset> next;
+    for (const Synset& s : level) {
+      if (step >= min_step && std::find(s.words.begin(), s.words.end(), ancestor) != s.words.end()) return true;
+      for (const auto& p : s.pointers)
+        if (p.symbol == "@" && next.size() < breadth) next.push_back(synset_at(p.pos, p.offset));
+    }
+    level = std::move(next);
+  }
+  return false;
+}
+
 }  // namespace meo::llm::nlp
