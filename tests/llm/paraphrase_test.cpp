@@ -198,6 +198,64 @@ bool matches(const std::string& expected, const Translation& t) {
   return false;
 }
 
+// What is wrong with a translation that does not match, as the closest alternative says it: one of
+// "refused", "an undo where an edit (or a refusal) was expected", "an edit where an undo (or a
+// refusal) was expected", "how many ops", "the joint, side or direction", "the time", "the amount" or "the occurrence".
+// The sealed tables print these counts and no row, to say where their failures lie.
+std::string failure_kind(const std::string& expected, const Translation& t) {
+  if (t.kind == Translation::Kind::kNotUnderstood) return "refused";
+  int best = 0;  // 1: how many ops, 2: joint or direction, 3: time, 4: amount, 5: occurrence
+  bool restore = false, edit = false;
+  for (const auto& alt_raw : split(expected, " || ")) {
+    const std::string alt = trim(alt_raw);
+    if (alt == "refuse") continue;
+    if (alt == "restore") {
+      restore = true;
+      continue;
+    }
+    edit = true;
+    if (t.kind != Translation::Kind::kProgram) continue;
+    // The expected ops keeping only the keys named (of time=, amount=, occ=).
+    const auto keeping = [&](std::vector<std::string> keys) {
+      std::vector<std::string> out;
+      for (const auto& w : split(alt, ";")) {
+        if (trim(w).empty()) continue;
+        std::string kept;
+        for (const auto& word : split(trim(w), " ")) {
+          const size_t eq = word.find('=');
+          if (eq == std::string::npos || std::find(keys.begin(), keys.end(), word.substr(0, eq)) != keys.end())
+            kept += (kept.empty() ? "" : " ") + word;
+        }
+        out.push_back(kept);
+      }
+      return out;
+    };
+    if (keeping({}).size() != t.program.ops.size()) {
+      best = std::max(best, 1);
+      continue;
+    }
+    program::Program plain = t.program;  // its ops without occurrences, for the comparisons before occ=
+    for (auto& op : plain.ops) {
+      op.time.occurrence.clear();
+      if (op.end) op.end->occurrence.clear();
+    }
+    if (!ops_match(keeping({}), plain.ops))
+      best = std::max(best, 2);
+    else if (!ops_match(keeping({"time"}), plain.ops))
+      best = std::max(best, 3);
+    else if (!ops_match(keeping({"time", "amount"}), plain.ops))
+      best = std::max(best, 4);
+    else
+      best = std::max(best, 5);
+  }
+  if (t.kind == Translation::Kind::kRestore)
+    return edit ? "an undo where an edit was expected" : "an undo where a refusal was expected";
+  if (!edit) return restore ? "an edit where an undo was expected" : "an edit where a refusal was expected";
+  static const char* const kKinds[] = {"",         "how many ops", "the joint, side or direction",
+                                       "the time", "the amount",   "the occurrence"};
+  return kKinds[best];
+}
+
 // ---- running the rows ---------------------------------------------------------------------
 
 std::string describe(const Translation& t) {
@@ -226,7 +284,8 @@ const test::Clip& clip_for(const std::string& spec) {
 
 struct Score {
   int right = 0, total = 0;
-  int at_limit = 0;  // Fidelity-Auto: passed edits with an op that passed mostly at a limit
+  std::map<std::string, int> failures;  // by failure_kind()
+  int at_limit = 0;                     // Fidelity-Auto: passed edits with an op that passed mostly at a limit
   // The plausibility report (docs/ENGINE.md, "Plausibility") over the edits that ran: planted
   // foot-frames (those an instruction moves on purpose left out) and those lost, edits with a foot
   // more than 2 cm through the floor (and the deepest), and passes that are also plausible (the
@@ -259,8 +318,10 @@ std::optional<Session> session_after_history(const Row& r, std::string& why) {
   return session;
 }
 
-// Translates `r`; returns whether it matched, and in `got` what came out.
-bool run_row(const Row& r, std::string& got) {
+// Translates `r`; returns whether it matched, and in `got` what came out (and in `kind`, when given,
+// failure_kind() of a miss).
+bool run_row(const Row& r, std::string& got, std::string* kind = nullptr) {
+  if (kind) *kind = "the history failed";
   auto made = session_after_history(r, got);
   if (!made) return false;
   Session& session = *made;
@@ -272,29 +333,40 @@ bool run_row(const Row& r, std::string& got) {
     return false;
   }
   got = describe(*t);
-  return matches(r.expected, *t);
+  const bool ok = matches(r.expected, *t);
+  if (kind) *kind = ok ? "" : failure_kind(r.expected, *t);
+  return ok;
 }
 
 std::map<std::string, Score> score(const std::vector<Row>& rows, bool print_failures) {
   std::map<std::string, Score> by;
   for (const Row& r : rows) {
-    std::string got;
-    const bool ok = run_row(r, got);
+    std::string got, kind;
+    const bool ok = run_row(r, got, &kind);
     by[r.category].total++;
     by["ALL"].total++;
     if (ok) {
       by[r.category].right++;
       by["ALL"].right++;
-    } else if (print_failures) {
-      std::printf("  FAIL %s [%s] ctx='%s' hist='%s' \"%s\"\n       want: %s\n       got:  %s\n", r.id.c_str(),
-                  r.clip.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(), r.expected.c_str(),
-                  got.c_str());
+    } else {
+      by["ALL"].failures[kind]++;
+      if (print_failures)
+        std::printf("  FAIL %s [%s] ctx='%s' hist='%s' \"%s\"\n       want: %s\n       got:  %s\n       (%s)\n",
+                    r.id.c_str(), r.clip.c_str(), r.context.c_str(), r.history.c_str(), r.instruction.c_str(),
+                    r.expected.c_str(), got.c_str(), kind.c_str());
     }
   }
   return by;
 }
 
 double pct(const Score& s) { return s.total ? 100.0 * s.right / s.total : 0; }
+
+// One line of a table's failures by kind (failure_kind()): counts only, so sealed tables print it too.
+void print_failure_kinds(const char* table, const Score& s) {
+  std::printf("%s failures by kind:", table);
+  for (const auto& [kind, n] : s.failures) std::printf(" %s %d;", kind.c_str(), n);
+  std::printf("\n");
+}
 
 // Prints a table's plausibility beside its Fidelity-Auto rate, and fails when its planted feet are
 // lost on 1% of their frames or more, or an edit puts a foot more than 2 cm through the floor.
@@ -532,6 +604,7 @@ TEST(Paraphrases, FreshTable) {
   std::printf("fresh train failures:\n");
   const auto tr = score(train, true);
   const auto ho = score(hold, false);  // never print the holdout's failures
+  print_failure_kinds("fresh holdout", ho.at("ALL"));
   std::printf("fresh table %-18s %16s %16s\n", "category", "train", "holdout");
   std::map<std::string, bool> cats;
   for (const auto& [cat, s] : tr) cats[cat] = true;
@@ -572,6 +645,7 @@ TEST(Paraphrases, BlindTable) {
   ASSERT_GE(rows.size(), 100u);
   ASSERT_TRUE(rows_are_usable(rows));
   const auto by = score(rows, false);  // never print the blind table's failures
+  print_failure_kinds("blind table", by.at("ALL"));
   std::printf("blind table %-18s %16s\n", "category", "accuracy");
   for (const auto& [cat, s] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), s.right, s.total, pct(s));
   const Score fid = fidelity(rows, false);
@@ -714,6 +788,7 @@ TEST(Paraphrases, NotesTable) {
   std::printf("notes train failures:\n");
   const auto tr = score(train, true);
   const auto ho = score(held, false);  // never print a held-out row
+  print_failure_kinds("notes held-out", ho.at("ALL"));
   std::printf("notes table %-18s %16s %16s\n", "category", "train", "held-out");
   std::map<std::string, bool> cats;
   for (const auto& [cat, s] : tr) cats[cat] = true;
@@ -829,6 +904,7 @@ TEST(Paraphrases, DevNotesSealed) {
     std::printf("dev notes %s, dev half failures:\n", batch.file);
     const auto d = score(dev, true);
     const auto h = score(sealed, false);  // never print a sealed row
+    print_failure_kinds("sealed half", h.at("ALL"));
     std::printf("dev notes %s %-14s %16s %16s\n", batch.file, "category", "dev", "sealed");
     std::map<std::string, bool> cats;
     for (const auto& [cat, s] : d) cats[cat] = true;
@@ -860,6 +936,7 @@ TEST(Paraphrases, SealedNotes) {
   const int bad = unusable_rows(rows);
   EXPECT_EQ(bad, 0) << bad << " sealed rows are malformed or have a clip that does not load";
   const auto by = score(rows, false);  // never print a sealed row
+  print_failure_kinds("sealed notes", by.at("ALL"));
   std::printf("sealed notes %-18s %16s\n", "category", "accuracy");
   for (const auto& [cat, sc] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), sc.right, sc.total, pct(sc));
   const Score fid = fidelity(rows, false);
