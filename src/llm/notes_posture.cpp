@@ -1,11 +1,12 @@
 // The describe stage's readings of the body's state (docs/NATURAL_LANGUAGE.md, "The notes reader"):
-// where the gaze rests, a part fastened to the trunk, a comparison to a made thing, a sag said in the
-// progressive, a limb's share of an action, and leaving the ground on a jump.
+// where the gaze rests (read in notes_gaze.cpp, with the other stages' gazes), a part fastened to the trunk, a
+// comparison to a made thing, a sag said in the progressive, a limb's share of an action, and leaving the ground on a
+// jump.
 #include "notes_posture.hpp"
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
-#include "notes_negation.hpp"
+#include "notes_gaze.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -22,89 +23,6 @@ std::string join_all(const Words& w, size_t a, size_t b) {
 }
 
 namespace {
-
-// A verb of looking: "look" itself, or a verb one of whose first senses is a kind of looking
-// (stare, gaze, peer, glance: WordNet's hypernym "look").
-bool looking_verb(const std::string& word) {
-  for (const std::string& base : nlp::base_forms(word, nlp::Pos::kVerb))
-    if (base == "look" || nlp::reaches_hypernym(base, nlp::Pos::kVerb, "look", 2, 1, 64, 1)) return true;
-  return false;
-}
-
-// A word for the head or a part of it (eyes, face, chin: the concepts table through WordNet).
-bool head_word(const std::string& word) {
-  return is_one_of(word, {"gaze", "eyes", "eye", "eyeline"}) || nlp::meaning_of(word, true).reads == "head";
-}
-
-// The end of a place below the head that a gaze rests on ("the floor", "his feet", "her chest"),
-// starting at `from`, or 0 when the words there name none.
-size_t below_head(const Words& w, size_t from) {
-  size_t k = from;
-  while (k < w.size() && k < from + 2 && is_one_of(w[k], {"the", "his", "her", "their", "its", "own", "down"})) ++k;
-  if (k >= w.size()) return 0;
-  const auto parts = find_parts(Words{w[k]});
-  if (parts.empty()) return 0;
-  const Part p = parts[0].part;
-  const bool below = p == Part::kGround || p == Part::kFoot || p == Part::kKnee || p == Part::kChest ||
-                     p == Part::kWaist || p == Part::kHip;
-  return below ? k + 1 : 0;
-}
-
-// "his eyes are glued to the floor", "she is staring at her feet", "he shouldn't look at the ground":
-// the head is down, and the fix (of the description and of the negated order alike) is "look up".
-// An order to look there ("look at the floor") keeps its words.
-bool gaze_down(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  // A description beside an order only says why ("his eyes are on the floor, lift his chin"); a
-  // clause in the first person ("we lose his face") is the writer's reason, no order.
-  for (size_t i = 0; i + 1 < x.size(); ++i)
-    if (clause_end(x[i]) &&
-        !is_one_of(x[i + 1], {"the", "his", "her", "their", "its", "he", "she", "it", "this", "that", "we", "i"}))
-      return false;
-  size_t a = 0;
-  while (a < x.size()) {
-    size_t b = a;
-    while (b < x.size() && !clause_end(x[b])) ++b;
-    const Words clause(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b));
-    // An order starts with a verb's base form ("look at the floor", "keep your eyes on the ground");
-    // "stop", "quit" and "avoid" negate what follows them.
-    const auto bases = clause.empty() ? std::vector<std::string>{} : nlp::base_forms(clause[0], nlp::Pos::kVerb);
-    const bool order =
-        !bases.empty() && bases[0] == clause[0] && !says_no(clause) && !is_one_of(clause[0], {"stop", "quit", "avoid"});
-    for (size_t i = a; i < b && !order; ++i) {
-      const bool head = head_word(x[i]), look = !head && looking_verb(x[i]);  // "eyes" is no verb here
-      if (!head && !look) continue;
-      // A verb of looking is a problem only when negated ("stop looking at the floor"): "he looks at
-      // the floor", "looking down at his feet" are as often what a director asks for.
-      const bool negated = says_no(clause) || has_any(clause, {"stop", "quit", "avoid"});
-      if (look && !negated) continue;
-      for (size_t p = i + 1; p < b && p <= i + 5; ++p) {
-        if (!is_one_of(x[p], {"to", "on", "at", "towards", "toward", "into"})) continue;
-        // A description says it with a predicate ("are glued to", "is fixed on", "stays on"); a bare
-        // "eyes to the floor" is a terse order to look there.
-        bool predicate = look || says_no(clause);
-        for (size_t k = a; k < p; ++k)
-          predicate = predicate ||
-                      is_one_of(x[k], {"is", "are", "was", "were", "stay", "stays", "remain", "remains"}) ||
-                      (k > i && x[k].size() > 4 && x[k].compare(x[k].size() - 2, 2, "ed") == 0);
-        if (!predicate) continue;
-        const size_t t = below_head(x, p + 1);
-        if (t == 0 || t > b) continue;
-
-        if (said) said->push_back("read \"" + join_all(x, a, t) + "\" as the head down: \"look up\"");
-        x.erase(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(t));
-        x.insert(x.begin() + static_cast<long>(a), {"look", "up"});
-        // A clause in the first person after it ("..., we lose his face") is the writer's reason.
-        size_t c = a + 2;
-        while (c < x.size() && !clause_end(x[c])) ++c;
-        if (c + 1 < x.size() && x[c] == "," && is_one_of(x[c + 1], {"we", "i"})) x.resize(c);
-        return true;
-      }
-    }
-    a = b + 1;
-  }
-  return false;
-}
 
 // Whether a noun's first sense is a made thing (WordNet: a hypernym "artifact" within eight steps):
 // "post", "board", "robot", but not "soldier" or "kangaroo".
@@ -257,33 +175,11 @@ bool held_to_trunk(Words* w, std::vector<std::string>* said) {
   return false;
 }
 
-// "he looks to the sky", "eyes up at the ceiling": a gaze at what is above a standing body is the
-// head up.
-bool gaze_up(Words* w, std::vector<std::string>* said) {
-  Words& x = *w;
-  for (size_t i = 0; i + 2 < x.size(); ++i) {
-    if (!looking_verb(x[i]) && !head_word(x[i])) continue;
-    size_t p = i + 1;
-    if (p < x.size() && x[p] == "up") ++p;
-    if (p >= x.size() || !is_one_of(x[p], {"to", "at", "towards", "toward"})) continue;
-    size_t k = p + 1;
-    while (k < x.size() && is_one_of(x[k], {"the", "his", "her"})) ++k;
-    if (k >= x.size() || !is_one_of(x[k], {"sky", "ceiling", "heavens", "clouds", "stars", "sun", "moon", "roof"}))
-      continue;
-    if (said) said->push_back("read \"" + join_all(x, i, k + 1) + "\" as \"look up\"");
-    x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
-    x.insert(x.begin() + static_cast<long>(i), {"look", "up"});
-    return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 Words read_described_posture(const Words& words, std::vector<std::string>* said, const std::string& context) {
   Words w = words;
-  gaze_down(&w, said);
-  gaze_up(&w, said);
+  read_described_gaze(&w, said);
   held_to_trunk(&w, said);
   simile(&w, said);
   progressive(&w);

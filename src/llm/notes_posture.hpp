@@ -12,8 +12,7 @@ bool clause_end(const std::string& x);
 std::string join_all(const std::vector<std::string>& w, size_t a, size_t b);
 
 // Part of read_described_motion() (notes_describe.hpp), in this order:
-//   - a gaze resting below the head, described or negated ("his eyes are glued to the floor", "stop
-//     looking at the ground"): "look up"; a gaze at what is above ("he looks to the sky"): "look up";
+//   - a gaze resting below the head or at what is above it: read_described_gaze() (notes_gaze.hpp);
 //   - a part fastened to the trunk ("his hands are glued to his sides"): "out";
 //   - a state compared to a made thing ("upright like a fence post"): "too upright"; a later clause
 //     that only compares ("reads like a nod") is dropped;

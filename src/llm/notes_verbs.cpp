@@ -1,12 +1,12 @@
 // Verbs and the limbs they name (docs/NATURAL_LANGUAGE.md, "The notes reader"): a limb said by
 // what it does is the acting or the other limb, a movement named only as what the change replaces
-// is left out, a hand points, and a pointed or flexed foot turns at the ankle.
+// is left out, a gaze is the order "look" (read in notes_gaze.cpp), a hand points, and a pointed or
+// flexed foot turns at the ankle.
 #include "notes_verbs.hpp"
-
-#include <algorithm>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_gaze.hpp"
 
 namespace meo::llm::detail {
 namespace {
@@ -198,42 +198,6 @@ bool simile(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
-// A verb whose first WordNet sense is a kind of looking ("stare", "gaze", "peer", "watch").
-bool looking_verb(const std::string& x) {
-  const std::string base = verb_base(x);
-  return !base.empty() && base != "look" && nlp::reaches_hypernym(base, nlp::Pos::kVerb, "look", 1, 2, 8);
-}
-
-// "he looks up", "she looks to the sky": a note that says what the person does with the eyes asks
-// for that gaze ("look up"); "look to the sky" is "look at the sky".
-bool gaze(Words* w, size_t i, std::vector<std::string>* said) {
-  Words& x = *w;
-  // "staring at his feet", "gazing up at the sky": a kind of looking, with where, is the look; not
-  // under a negation the grammar would not see through ("shouldn't be staring at his feet").
-  const bool negated = std::any_of(x.begin(), x.end(), [](const std::string& y) {
-    return is_one_of(y, {"not", "never", "stop", "no"}) || (y.size() > 3 && y.compare(y.size() - 2, 2, "nt") == 0);
-  });
-  const auto where = [&](size_t k) {
-    return k < x.size() && is_one_of(x[k], {"up", "down", "at", "to", "into", "towards", "upward", "downward"});
-  };
-  const auto looks = [&](size_t k) {
-    return k < x.size() && (is_one_of(x[k], {"looks", "look"}) || (!negated && looking_verb(x[k])));
-  };
-  if (is_one_of(x[i], {"he", "she", "they"}) && looks(i + 1) && where(i + 2)) {
-    if (said) said->push_back("read \"" + x[i] + " " + x[i + 1] + "\" as \"look\"");
-    x.erase(x.begin() + static_cast<long>(i));
-    x[i] = "look";
-  } else if (x[i] != "look" && looks(i) && where(i + 1)) {
-    if (said) said->push_back("read \"" + x[i] + "\" as \"look\" (WordNet: a kind of looking)");
-    x[i] = "look";
-  }
-  if (is_one_of(x[i], {"look", "eyes"}) && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {
-    x[i + 1] = "at";
-    return true;
-  }
-  return false;
-}
-
 // "tilt the head forward", "lean the head back", "tip the chin forward": a lean of the head is its
 // rotation (WordNet: the verb's concept is "lean"), forward down and back up, which the grammar reads
 // as "tilt the head down" / "tilt the head back"; the head itself does not move like a hand.
@@ -261,7 +225,7 @@ Words read_verbs(const Words& words, std::vector<std::string>* said) {
     }
   }
   for (size_t i = 0; i < x.size(); ++i) {
-    gaze(&x, i, said);
+    gaze_verb(&x, i, said);
     head_tilt(&x, i, said);
     if (limb_by_clause(&x, i, said) || non_acting(&x, i, said)) continue;
     if (replaced_movement(&x, i, said)) {
