@@ -16,6 +16,9 @@ namespace {
 
 using Words = std::vector<std::string>;
 
+// The verbs stage's determiners (notes_verbs.cpp), before the place "look to" names.
+bool determiner(const std::string& x) { return is_one_of(x, {"the", "a", "his", "her", "their", "your", "that"}); }
+
 // How widely a stage reads "a verb of looking". Each stage rewrites a different thing, so a verb
 // wrongly taken for a look costs each a different mistake:
 enum class Looking {
@@ -45,7 +48,7 @@ bool looking_verb(const std::string& word, Looking how) {
       if (base == "look" || nlp::reaches_hypernym(base, nlp::Pos::kVerb, "look", 2, 1, 64, 1)) return true;
     return false;
   }
-  if (!find_parts({word}).empty() || is_one_of(word, {"the", "a", "his", "her", "their", "your", "that"})) return false;
+  if (!find_parts({word}).empty() || determiner(word)) return false;
   const std::vector<std::string> bases = nlp::base_forms(word, nlp::Pos::kVerb);
   return !bases.empty() && bases[0] != "look" && nlp::reaches_hypernym(bases[0], nlp::Pos::kVerb, "look", 1, 2, 8);
 }
@@ -228,8 +231,7 @@ bool gaze_verb(Words* w, size_t i, std::vector<std::string>* said) {
     if (said) said->push_back("read \"" + x[i] + "\" as \"look\" (WordNet: a kind of looking)");
     x[i] = "look";
   }
-  if (is_one_of(x[i], {"look", "eyes"}) && i + 2 < x.size() && x[i + 1] == "to" &&
-      is_one_of(x[i + 2], {"the", "a", "his", "her", "their", "your", "that"})) {
+  if (is_one_of(x[i], {"look", "eyes"}) && i + 2 < x.size() && x[i + 1] == "to" && determiner(x[i + 2])) {
     x[i + 1] = "at";
     return true;
   }
