@@ -856,6 +856,7 @@ constexpr DevBatch kDevBatches[] = {
     {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
     {"notes_dev_helper22c.tsv", 75},  // measured 22/27 = 81.5%
     {"notes_dev_helper22d.tsv", 85},  // measured 28/30 = 93.3%
+    {"notes_dev8.tsv", 0},            // batch 8, by two writers who saw only docs/MEO_LANGUAGE.md and the clips
 };
 
 TEST(Paraphrases, DevNotes) {
@@ -925,24 +926,36 @@ TEST(Paraphrases, DevNotesSealed) {
   }
 }
 
-// Sealed batch 7 (tests/llm/data/notes_sealed7.tsv): written by a helper who saw only
-// docs/MEO_LANGUAGE.md and the clip list, after the readings of the first rounds on batches 5 and 6
-// and before the last ones, and never tuned on: every row is sealed, printed only as counts by
-// category and overall (docs/NATURAL_LANGUAGE.md, "The notes table").
+// Sealed batches 7 and 9 (tests/llm/data/notes_sealed7.tsv, notes_sealed9.tsv): each written by a
+// helper who saw only docs/MEO_LANGUAGE.md and the clip list, committed before the reader changes
+// that followed it, and never tuned on: every row is sealed, printed only as counts by category and
+// overall, and its failures by kind (docs/NATURAL_LANGUAGE.md, "The notes table").
+struct Sealed {
+  const char* file;
+  double floor;  // percent
+};
+constexpr Sealed kSealed[] = {
+    {"notes_sealed7.tsv", kSealedNotesFloor},
+    {"notes_sealed9.tsv", 0},  // before the reader changes that followed it: see docs/NATURAL_LANGUAGE.md
+};
+
 TEST(Paraphrases, SealedNotes) {
   const std::string dir = MEO_PARAPHRASE_DIR;
-  const auto rows = read_rows(dir + "/notes_sealed7.tsv");
-  ASSERT_GE(rows.size(), 100u);
-  const int bad = unusable_rows(rows);
-  EXPECT_EQ(bad, 0) << bad << " sealed rows are malformed or have a clip that does not load";
-  const auto by = score(rows, false);  // never print a sealed row
-  print_failure_kinds("sealed notes", by.at("ALL"));
-  std::printf("sealed notes %-18s %16s\n", "category", "accuracy");
-  for (const auto& [cat, sc] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), sc.right, sc.total, pct(sc));
-  const Score fid = fidelity(rows, false);
-  std::printf("sealed notes Fidelity-Auto end to end: %d/%d = %.1f%%\n", fid.right, fid.total, pct(fid));
-  ASSERT_TRUE(by.count("ALL"));
-  EXPECT_GE(pct(by.at("ALL")), kSealedNotesFloor) << "sealed notes accuracy fell";
+  for (const Sealed& table : kSealed) {
+    const auto rows = read_rows(dir + "/" + table.file);
+    ASSERT_GE(rows.size(), 100u) << table.file;
+    const int bad = unusable_rows(rows);
+    EXPECT_EQ(bad, 0) << bad << " sealed rows of " << table.file << " are malformed or have a clip that does not load";
+    const auto by = score(rows, false);  // never print a sealed row
+    std::printf("sealed notes %s %-18s %16s\n", table.file, "category", "accuracy");
+    for (const auto& [cat, sc] : by) std::printf("%-30s %4d/%-4d %5.1f%%\n", cat.c_str(), sc.right, sc.total, pct(sc));
+    print_failure_kinds("sealed notes", by.at("ALL"));
+    const Score fid = fidelity(rows, false);
+    std::printf("sealed notes %s Fidelity-Auto end to end: %d/%d = %.1f%%\n", table.file, fid.right, fid.total,
+                pct(fid));
+    ASSERT_TRUE(by.count("ALL"));
+    EXPECT_GE(pct(by.at("ALL")), table.floor) << table.file << ": sealed notes accuracy fell";
+  }
 }
 
 }  // namespace
