@@ -36,6 +36,7 @@ add_library(meo_llm_objects OBJECT
   notes_verbs.cpp
   notes_describe.cpp
   notes_movements.cpp
+  notes_extremes.cpp
   notes_posture.cpp
   notes_duration.cpp
   notes_spans.cpp

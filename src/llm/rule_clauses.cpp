@@ -374,11 +374,21 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
     } else {
       a = first_action(x);  // "snap the kicking leg straight at the top": the kick's top
     }
-    if (a != Action::kNone && a != Action::kSquat && top) {
+    Reader* self = const_cast<Reader*>(this);
+    const auto hand = a == Action::kPunch && top
+                          ? self->action_moment(a)
+                          : Expected<std::pair<std::string, std::string>>(InvalidArgument("no hand"));
+    if (hand.ok()) {
+      // "the top of the swing", "at the peak of the chop": a strike's top is its hand's highest, where
+      // its moment ("the punch") is the reach.
+      wh->kind = When::kJoint;
+      wh->joint = hand->first;
+      wh->moment = "highest";
+    } else if (a != Action::kNone && a != Action::kSquat && top) {
       wh->kind = When::kAction;
       wh->action = a;
-    } else if (auto p = a == Action::kNone && bare ? const_cast<Reader*>(this)->motion_phase(top) : std::nullopt) {
-      *wh = *p;  // "at the top" of what the motion does (rule_phases.cpp)
+    } else if (auto p = a == Action::kNone ? self->motion_phase(top) : std::nullopt) {
+      *wh = *p;  // "at the top", "the bottom of the bow" of what the motion does (rule_phases.cpp)
     } else {
       wh->kind = When::kJoint;
       wh->joint = "waist";

@@ -6,6 +6,7 @@
 
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "notes_extremes.hpp"
 #include "notes_negation.hpp"
 #include "rule_reader.hpp"
 
@@ -161,7 +162,7 @@ std::optional<When> Reader::motion_phase(bool top) {
       wh.moment = "furthest_from_body";
       return wh;
     case Move::kNone:
-      break;
+      return clip_phase(top);  // what the clip itself does (notes_extremes.cpp)
   }
   return std::nullopt;
 }
@@ -279,15 +280,25 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   }
   const Move move = main_move(req_.context);
   if (move == Move::kNone && place_in_named_movement(ops)) return;
-  if (move == Move::kKick || move == Move::kPunch) return place_at_action(static_cast<int>(move), ops);
-  if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat && move != Move::kReach) return;
-  if (ops->empty()) return;
+  if (place_by_context_move(static_cast<int>(move), ops)) return;
+  // No movement the context names fits the change: the clip's own extreme that way (notes_extremes.cpp).
+  if (move != Move::kJump && asks_degree(said))
+    place_at_motion_extreme(ops, says_no(said) || has_any(said, {"less", "too"}));
+}
+
+// The movement the context names, where it fits the change: a kick's top, a punch's reach, a raise's
+// top, a bow's or squat's bottom, a gesture's furthest reach.
+bool Reader::place_by_context_move(int move_id, std::vector<Op>* ops) {
+  const Move move = static_cast<Move>(move_id);
+  if (move == Move::kKick || move == Move::kPunch) return place_at_action(move_id, ops);
+  if (move != Move::kRaise && move != Move::kBow && move != Move::kSquat && move != Move::kReach) return false;
+  if (ops->empty()) return false;
   const bool arm_move = move == Move::kRaise || move == Move::kReach;
   for (const Op& o : *ops) {
-    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
-    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
-    if (arm_move && !arm_joint(o.joint)) return;
-    if (move == Move::kSquat && o.joint != "waist" && o.joint.find("knee") == std::string::npos) return;
+    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return false;
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return false;
+    if (arm_move && !arm_joint(o.joint)) return false;
+    if (move == Move::kSquat && o.joint != "waist" && o.joint.find("knee") == std::string::npos) return false;
   }
   std::optional<When> p;
   const std::string& j = ops->front().joint;
@@ -299,7 +310,7 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   } else {
     p = motion_phase(arm_move);
   }
-  if (!p || p->kind != When::kJoint || ops->empty()) return;
+  if (!p || p->kind != When::kJoint || ops->empty()) return false;
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, p->joint, p->moment);
   placed_ = ops->front().time;
   const std::string note = "the change is at the " +
@@ -309,29 +320,31 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
                                                               : "bottom of the squat") +
                            " (" + p->joint + " " + p->moment + "), where the motion already goes furthest";
   if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+  return true;
 }
 
 // "the leg higher" in a kick, "the arm further" in a punch: a change on the limb that kicks or
 // punches happens at the kick's top or the punch's furthest reach.
-void Reader::place_at_action(int move, std::vector<Op>* ops) {
+bool Reader::place_at_action(int move, std::vector<Op>* ops) {
   const Action a = move == static_cast<int>(Move::kKick) ? Action::kKick : Action::kPunch;
   const Side side = action_side(a);
   const std::string s = side == Side::kLeft ? "left_" : "right_";
   for (const Op& o : *ops) {
-    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return;
-    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return;
+    if (o.kind != OpKind::kRotate && o.kind != OpKind::kTranslate) return false;
+    if (o.time.fn != TimeFn::kGlobalMoment || o.time.moment != "entire_motion") return false;
     const bool limb = a == Action::kKick
                           ? (o.joint == s + "foot" || o.joint == s + "hip" || o.joint == s + "knee")
                           : (o.joint == s + "hand" || o.joint == s + "elbow" || o.joint == s + "shoulder");
-    if (!limb) return;
+    if (!limb) return false;
   }
   auto am = action_moment(a);
-  if (!am.ok()) return;
+  if (!am.ok()) return false;
   for (Op& o : *ops) o.time = joint_time(TimeFn::kWhenJoint, am->first, am->second);
   placed_ = ops->front().time;
   notes_.push_back(std::string("the change is at the ") +
                    (a == Action::kKick ? "top of the kick" : "punch's furthest reach") + " (" + am->first + " " +
                    am->second + ")");
+  return true;
 }
 
 // Changes that name a phase of the motion instead of a body part: "more bounce" (the body higher at

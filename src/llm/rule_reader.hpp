@@ -110,7 +110,11 @@ class Reader {
   void place_at_motion_phase(const Frame& f, std::vector<program::Op>* ops);
   bool place_in_named_movement(std::vector<program::Op>* ops);
   void every_named_occurrence(std::vector<program::Op>* ops);
-  void place_at_action(int move, std::vector<program::Op>* ops);
+  bool place_at_action(int move, std::vector<program::Op>* ops);
+  bool place_by_context_move(int move, std::vector<program::Op>* ops);
+  // The clip's own extremes (notes_extremes.cpp).
+  bool place_at_motion_extreme(std::vector<program::Op>* ops, bool less);
+  std::optional<When> clip_phase(bool top);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_arm_swing(const Frame& f, std::vector<program::Op>* ops);

@@ -562,7 +562,7 @@ TEST(RuleTranslator, FreshPhrasingFamilies) {
       {"in the middle of the clip, lower the hips more", "", tr("waist", "down", kMiddle, "a_lot")},
       {"slow the middle part down", "", speed("slow", kMiddle)},
       {"on the last frame, raise both hands", "", tr("left_hand", "up", kEnd) + "; " + tr("right_hand", "up", kEnd)},
-      {"at the bottom of the bow, drop the head further", "a bow", rot("head", "flex", at("waist", "lowest"))},
+      {"at the bottom of the bow, drop the head further", "a bow", rot("head", "flex", at("head", "lowest"))},
       {"bend over further at the lowest point", "", rot("waist", "flex", at("waist", "lowest"))},
       {"tuck the knees in the air", "",
        rot("left_knee", "flex", at("waist", "highest")) + "; " + rot("right_knee", "flex", at("waist", "highest"))},

@@ -1,0 +1,183 @@
+// The motion's own extremes (notes_extremes.hpp; docs/NATURAL_LANGUAGE.md, "Phases of the motion").
+#include "notes_extremes.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "meo/core/program/vocabulary.hpp"
+#include "meo/core/rig/canonical_body.hpp"
+#include "nlp/nlp.hpp"
+#include "rule_reader.hpp"
+
+namespace meo::llm::detail {
+namespace {
+
+bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+// How far a joint of this kind must travel for its extreme to be one the note can mean (metres at
+// a 1.75 m body): a limb's end moves much more than the trunk in any deliberate movement.
+double least_travel(const std::string& joint) {
+  if (joint == "waist") return 0.10;
+  if (joint == "head" || joint == "chest") return 0.15;
+  return 0.20;
+}
+
+// The joint's value per frame, signed so that the moment is the largest value.
+std::vector<double> series(const MotionAnalysis& an, int j, const std::string& moment) {
+  std::vector<double> v(static_cast<size_t>(an.frame_count()));
+  for (int f = 0; f < an.frame_count(); ++f) {
+    const double x = moment == "furthest_from_body" ? an.distance_from_body(f, j) : an.height_of(f, j);
+    v[static_cast<size_t>(f)] = moment == "lowest" ? -x : x;
+  }
+  return v;
+}
+
+}  // namespace
+
+bool asks_degree(const std::vector<std::string>& said) {
+  for (const std::string& x : said) {
+    if (x == "more" || x == "less" || x == "too" || x == "enough" || x == "extra" || x == "further" || x == "farther")
+      return true;  // (the irregular comparatives of "far" too)
+    // A comparative ("lower", "deeper", "wider"): WordNet's morphy reads it as another adjective.
+    if (x.size() < 5 || x.compare(x.size() - 2, 2, "er") != 0) continue;
+    for (const std::string& b : nlp::base_forms(x, nlp::Pos::kAdj))
+      if (b != x) return true;
+  }
+  return false;
+}
+
+std::optional<MotionExtreme> distinct_extreme(const MotionAnalysis& an, const std::string& joint,
+                                              const std::string& moment) {
+  const int j = program::canonical_joint(joint);
+  const int n = an.frame_count();
+  if (j < 0 || n < 10 || (moment != "highest" && moment != "lowest" && moment != "furthest_from_body"))
+    return std::nullopt;
+  const std::vector<double> v = series(an, j, moment);
+  std::vector<double> sorted = v;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double median = sorted[static_cast<size_t>(n / 2)];
+  const auto peak = std::max_element(v.begin(), v.end());
+  const int frame = static_cast<int>(peak - v.begin());
+  const double travel = *peak - median;
+  if (travel < least_travel(joint) * an.body().scale) return std::nullopt;
+  // One excursion, not a cycle: count the separate runs near the peak (within 30% of the travel),
+  // a run ending only when the joint falls back past half the travel.
+  int runs = 0;
+  bool in_run = false;
+  for (double x : v) {
+    if (!in_run && x >= *peak - 0.3 * travel) {
+      in_run = true;
+      ++runs;
+    } else if (in_run && x < *peak - 0.5 * travel) {
+      in_run = false;
+    }
+  }
+  const int edge = std::max(1, n / 25);
+  if (runs > 2 || frame < edge || frame >= n - edge) return std::nullopt;
+  // A long take (a dance, a sequence) is many movements: one of its extremes is no more the one
+  // meant than any other.
+  if (n > 8.0 * an.fps()) return std::nullopt;
+  return MotionExtreme{joint, moment, frame, travel};
+}
+
+std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const program::Op& op, bool less) {
+  using program::OpKind;
+  const std::string& j = op.joint;
+  // "less lean back", "don't lift it so high": the op undoes how far the motion goes, so the extreme
+  // it acts at is the one of the opposite direction.
+  static const std::pair<const char*, const char*> kOpposite[] = {
+      {"up", "down"}, {"forward", "backward"}, {"outward", "inward"}, {"flex", "extend"}, {"abduct", "adduct"}};
+  std::string d = op.direction;
+  for (const auto& [a, b] : kOpposite)
+    if (less && (d == a || d == b)) {
+      d = d == a ? b : a;
+      break;
+    }
+  const std::string side = starts_with(j, "left_") ? "left_" : starts_with(j, "right_") ? "right_" : "";
+  std::string joint, moment;
+  if (op.kind == OpKind::kTranslate) {
+    joint = j;
+    moment = d == "up"                            ? "highest"
+             : d == "down"                        ? "lowest"
+             : (d == "forward" || d == "outward") ? "furthest_from_body"
+                                                  : "";
+  } else if (op.kind == OpKind::kRotate) {
+    const bool raise = d == "flex" || d == "abduct";
+    if (j == side + "shoulder" && raise) joint = side + "hand", moment = "highest";
+    if (j == side + "hip" && d != "adduct") joint = side + "foot", moment = "highest";
+    if (j == side + "elbow" && d == "extend") joint = side + "hand", moment = "furthest_from_body";
+    if (j == side + "foot") joint = side + "foot", moment = "highest";
+    if (j == side + "knee" && d == "flex") joint = "waist", moment = "lowest";
+    if (j == side + "knee" && d == "extend") joint = side + "foot", moment = "highest";  // the lifted leg
+    if ((j == "waist" || j == "head") && d == "flex") joint = "head", moment = "lowest";
+  }
+  if (joint.empty() || moment.empty()) return std::nullopt;
+  auto e = distinct_extreme(an, joint, moment);
+  // The trunk folding (a bow) drops the head far more than the waist; a head that drops with the
+  // waist (a hop's landing, a crouch) is no fold to deepen.
+  if (e && joint == "head") {
+    const auto waist = distinct_extreme(an, "waist", "lowest");
+    if (waist && e->travel < 1.8 * waist->travel) return std::nullopt;
+  }
+  return e;
+}
+
+std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
+  const auto best_of = [&](std::initializer_list<const char*> joints, const std::string& moment) {
+    std::optional<MotionExtreme> best;
+    for (const char* j : joints)
+      if (auto e = distinct_extreme(an, j, moment); e && (!best || e->travel > best->travel)) best = e;
+    return best;
+  };
+  if (!top) {
+    const auto head = distinct_extreme(an, "head", "lowest"), waist = distinct_extreme(an, "waist", "lowest");
+    if (head && (!waist || head->travel >= 1.8 * waist->travel)) return head;  // a bow: the trunk folds
+    if (waist) return waist;
+    return best_of({"left_hand", "right_hand"}, "lowest");
+  }
+  // Off the ground at the waist's highest: a leap, whose top is the body's, however the limbs go.
+  auto waist = an.moment_frame(canonical::kPelvis, "highest");
+  if (waist.ok() && !an.in_contact(*waist, canonical::kLeftAnkle) && !an.in_contact(*waist, canonical::kRightAnkle))
+    return MotionExtreme{"waist", "highest", *waist, 0};
+  return best_of({"left_hand", "right_hand", "left_foot", "right_foot"}, "highest");
+}
+
+// "crouch lower", "the leg higher", "go deeper" where the context names no movement: a change of how
+// far the motion goes happens where the motion already goes furthest that way, read from the clip,
+// with the usual blend around it. Every op must have such an extreme; a pair of sides takes the one
+// that travels further.
+bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
+  if (ops->empty()) return false;
+  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  std::optional<MotionExtreme> at;
+  for (const program::Op& o : *ops) {
+    if (o.kind != program::OpKind::kRotate && o.kind != program::OpKind::kTranslate) return false;
+    if (o.time.fn != program::TimeFn::kGlobalMoment || o.time.moment != "entire_motion" || o.end) return false;
+    const auto e = extreme_of_op(an, o, less);
+    if (!e) return false;
+    if (!at || e->travel > at->travel) at = e;
+  }
+  for (program::Op& o : *ops) o.time = joint_time(program::TimeFn::kWhenJoint, at->joint, at->moment);
+  placed_ = ops->front().time;
+  notes_.push_back("the change is where motion_" + std::to_string(latest_) + " already goes furthest that way (" +
+                   at->joint + " " + at->moment + ", frame " + std::to_string(at->frame) + ")");
+  return true;
+}
+
+std::optional<When> Reader::clip_phase(bool top) {
+  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  const auto e = clip_extreme(an, top);
+  if (!e) return std::nullopt;
+  When wh;
+  wh.kind = When::kJoint;
+  wh.fn = program::TimeFn::kWhenJoint;
+  wh.joint = e->joint;
+  wh.moment = e->moment;
+  const std::string note = std::string("the ") + (top ? "top" : "bottom") + " of the motion is the " + e->joint + " " +
+                           e->moment + " (frame " + std::to_string(e->frame) + " of motion_" + std::to_string(latest_) +
+                           "; the context names no movement)";
+  if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+  return wh;
+}
+
+}  // namespace meo::llm::detail
