@@ -91,6 +91,7 @@ endfunction()
 # covers src/llm/notes_fallback.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_gaze.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_excess.cpp: paraphrase_test rule_translator_test
+# covers src/llm/notes_extremes.cpp: notes_extremes_test paraphrase_test
 # covers src/llm/notes_negation.cpp: paraphrase_test rule_translator_test
 # covers src/llm/notes_posture.cpp: notes_reader_test paraphrase_test
 # covers src/llm/notes_parse.cpp: notes_reader_test paraphrase_test
@@ -285,6 +286,11 @@ endif()
 meo_add_test(program_grammar_test LABELS unit SOURCES llm/program_grammar_test.cpp)
 if(TARGET program_grammar_test)
   target_link_libraries(program_grammar_test PRIVATE meo_llm nlohmann_json::nlohmann_json)
+endif()
+meo_add_test(notes_extremes_test LABELS data SOURCES llm/notes_extremes_test.cpp)
+if(TARGET notes_extremes_test)
+  target_link_libraries(notes_extremes_test PRIVATE meo_llm)
+  target_include_directories(notes_extremes_test PRIVATE ${PROJECT_SOURCE_DIR}/src/llm)
 endif()
 meo_add_test(notes_reader_test LABELS data SOURCES llm/notes_reader_test.cpp)
 if(TARGET notes_reader_test)

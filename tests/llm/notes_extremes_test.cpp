@@ -1,0 +1,94 @@
+// The motion's own extremes for the notes reader (src/llm/notes_extremes.cpp; docs/NATURAL_LANGUAGE.md,
+// "Phases of the motion"), on real clips: one distinct excursion is found where the clip has it and
+// not in a walk's cycle, and a change of how far the motion goes is placed there.
+#include "notes_extremes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "clips.hpp"
+#include "meo/core/program/printer.hpp"
+#include "meo/core/session/session.hpp"
+#include "meo/llm/rule_translator.hpp"
+
+namespace meo {
+namespace {
+
+Session session_on(const std::string& relative, double start, double end) {
+  const test::Clip c = test::load_clip(relative, relative, start, end);
+  auto s = Session::from_canonical(c.canonical, c.body_height);
+  EXPECT_TRUE(s.ok());
+  return std::move(s).value();
+}
+
+// The ops of the rule translator's reading of `note`, printed, or its refusal.
+std::string read(Session& s, const std::string& note, const std::string& context) {
+  llm::RuleTranslator rules;
+  auto t = rules.translate({note, context, &s});
+  if (!t.ok()) return "error: " + t.status().message();
+  if (t->kind != Translation::Kind::kProgram) return "refused: " + t->message;
+  std::string out;
+  for (const auto& op : t->program.ops) out += (out.empty() ? "" : "; ") + program::print_op(op);
+  return out;
+}
+
+TEST(NotesExtremes, OneExcursionIsFoundAndAWalksCycleIsNot) {
+  const test::Clip crouch = test::load_clip("crouch", "cmu-mb/131_01.bvh", 2.5, 4.2);
+  const MotionAnalysis c(crouch.canonical, crouch.body_height);
+  const auto low = llm::detail::distinct_extreme(c, "waist", "lowest");
+  ASSERT_TRUE(low.has_value());
+  EXPECT_GT(low->travel, 0.10);
+  const auto bottom = llm::detail::clip_extreme(c, false);
+  ASSERT_TRUE(bottom.has_value());
+  EXPECT_EQ(bottom->joint, "waist") << "a crouch's bottom is the waist's lowest: the head drops with it";
+
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const MotionAnalysis w(walk.canonical, walk.body_height);
+  EXPECT_FALSE(llm::detail::distinct_extreme(w, "left_foot", "highest").has_value()) << "every step lifts the foot";
+  EXPECT_FALSE(llm::detail::distinct_extreme(w, "waist", "lowest").has_value());
+  EXPECT_FALSE(llm::detail::clip_extreme(w, true).has_value());
+  EXPECT_FALSE(llm::detail::clip_extreme(w, false).has_value());
+
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  const MotionAnalysis b(bow.canonical, bow.body_height);
+  const auto bow_bottom = llm::detail::clip_extreme(b, false);
+  ASSERT_TRUE(bow_bottom.has_value());
+  EXPECT_EQ(bow_bottom->joint, "head") << "a bow's bottom is the head's lowest: the trunk folds";
+}
+
+TEST(NotesExtremes, HowFarTheMotionGoesIsChangedWhereItGoesFurthest) {
+  Session crouch = session_on("cmu-mb/131_01.bvh", 2.5, 4.2);
+  const std::string low = "when_joint(\"waist\", \"lowest\")";
+  EXPECT_EQ(read(crouch, "get lower", "a dancer"), "do_translate(\"waist\", \"down\", " + low + ")");
+  EXPECT_EQ(read(crouch, "sink lower, a little", ""),
+            "do_translate(\"waist\", \"down\", " + low + ", amount=\"slightly\")");
+
+  Session leg = session_on("cmu-cc/005_03.bvh", 0.5, 2.0);
+  EXPECT_EQ(read(leg, "the left leg higher", "a ballet dancer"),
+            "do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\"))");
+
+  Session arm = session_on("cmu-mb/131_01.bvh", 1.5, 2.7);
+  EXPECT_EQ(read(arm, "right arm higher", "a dancer"),
+            "do_rotate(\"right_shoulder\", \"flex\", when_joint(\"right_hand\", \"highest\"))");
+
+  Session bow = session_on("bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  EXPECT_EQ(read(bow, "bend further at the waist", "a man greets someone"),
+            "do_rotate(\"waist\", \"flex\", when_joint(\"head\", \"lowest\"), amount=\"a_lot\")");
+  EXPECT_EQ(read(bow, "pause at the bottom of the bow", ""),
+            "do_change_speed(\"pause\", when_joint(\"head\", \"lowest\"))");
+}
+
+TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
+  // A walk's knees and hips go as far at every step: the change is the whole time.
+  Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
+  const std::string entire = "at_global_moment(\"entire_motion\")";
+  EXPECT_EQ(read(walk, "lower the hips a bit", "a person walks"),
+            "do_translate(\"waist\", \"down\", " + entire + ", amount=\"slightly\")");
+  // A problem read as its fix ("the foot drags": higher) asks no degree of the kick's top.
+  Session kick = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  EXPECT_EQ(read(kick, "the left foot drags", ""), "do_translate(\"left_foot\", \"up\", " + entire + ")");
+}
+
+}  // namespace
+}  // namespace meo
