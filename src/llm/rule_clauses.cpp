@@ -304,6 +304,22 @@ bool take_frame_number(Words* w, When* wh) {
   return true;
 }
 
+// "now hold the point longer", "right now it looks low, kick higher": a "now" that words of the
+// note follow is the conversation's next step or "as it is", not the playhead; the playhead's "now"
+// ends its clause ("freeze right now", "pause now, then ...") or comes before a bare order ("now
+// leap"). Such a "now" is taken out of `w`.
+void drop_discourse_now(Words* w) {
+  for (size_t i = 0; i < w->size(); ++i) {
+    // ("now leap": a bare order after it is still done at the playhead)
+    if ((*w)[i] != "now" || i + 2 >= w->size() || is_any((*w)[i + 1], {",", "and", "then", "please", "."}) ||
+        is_any((*w)[i + 2], {",", "and", "then", "please", "."}))
+      continue;
+    const size_t from = i > 0 && (*w)[i - 1] == "right" ? i - 1 : i;
+    w->erase(w->begin() + static_cast<long>(from), w->begin() + static_cast<long>(i + 1));
+    i = from - (from > 0 ? 1 : 0);
+  }
+}
+
 }  // namespace
 
 When Reader::read_global_time(Words* w) const {
@@ -325,7 +341,7 @@ When Reader::read_global_time(Words* w) const {
                   "midway", "the middle of", "middle of", "the middle"})) {
     wh.kind = When::kGlobal;
     wh.moment = "middle_of_motion";
-  } else if (any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
+  } else if (drop_discourse_now(w), any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
     wh.kind = When::kCurrent;
   } else if (any({"in the air", "while airborne"})) {
     wh.kind = When::kJoint;  // "tuck the knees in the air": the body at its highest
