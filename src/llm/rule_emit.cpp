@@ -121,6 +121,13 @@ Expected<bool> Reader::emit_speed(const Frame& f, std::vector<Op>* ops) {
     if (when_.kind == When::kNone && a == Action::kNone) {
       o.time = TimeExpr();
       o.time.fn = TimeFn::kCurrentFrame;
+      if (auto held = held_phase()) {  // "hold the point": at the movement's extreme (rule_phases.cpp)
+        const When keep = when_;
+        when_ = *held;
+        Status st = single_time(&o.time, Action::kNone);
+        when_ = keep;
+        if (!st.ok()) return st;
+      }
     }
   } else if (Status s = interval(&o.time, &o.end, a); !s.ok()) {
     return s;

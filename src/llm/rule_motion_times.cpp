@@ -57,6 +57,33 @@ std::optional<When> Reader::take_off_time(bool before) {
   return wh;
 }
 
+// The landing of a leap: with both feet off the ground at the waist's highest, the foot that touches
+// the ground first after it. std::nullopt for a motion that never leaves the ground (a walk's steps).
+std::optional<When> Reader::landing_time() {
+  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  const auto top = an.moment_frame(canonical::kPelvis, "highest");
+  if (!top.ok() || an.in_contact(*top, canonical::kLeftAnkle) || an.in_contact(*top, canonical::kRightAnkle))
+    return std::nullopt;
+  int first = -1;
+  std::string foot;
+  for (const auto& [ankle, name] :
+       {std::pair{canonical::kLeftAnkle, "left_foot"}, {canonical::kRightAnkle, "right_foot"}})
+    for (int f = *top; f < an.frame_count(); ++f)
+      if (an.in_contact(f, ankle)) {
+        if (first < 0 || f < first) first = f, foot = name;
+        break;
+      }
+  if (first < 0) return std::nullopt;
+  When wh;
+  wh.kind = When::kJoint;
+  wh.joint = foot;
+  wh.moment = "touches_ground";
+  wh.fn = TimeFn::kWhenJoint;
+  notes_.push_back("the landing is the " + foot + " touching the ground first after the top (frame " +
+                   std::to_string(first) + ")");
+  return wh;
+}
+
 // "when he scoops", "before he jumps", "as he runs": the clause's verb is the movement the context
 // says the motion makes; its phase is the time (the bottom of a bow or squat, the top of a raise or
 // jump, the whole motion, every cycle, for a gait).

@@ -197,6 +197,26 @@ bool Reader::read_phase_time(Words* w, When* wh) {
     // "on the way back up": the way up.
     if (x[i] == "way" && i + 2 < x.size() && x[i + 1] == "back" && is_any(x[i + 2], {"up", "down"}))
       x.erase(x.begin() + static_cast<long>(i + 1));
+    // "going down", "as he comes back up": the way down or up, said with the movement's own verb.
+    if (i > 0 && is_any(x[i], {"going", "coming", "heading", "dropping", "rising"}) && i + 1 < x.size() &&
+        is_any(x[i + 1], {"up", "down"}) && !is_any(x[i - 1], {"keep", "keeps", "is", "are", "the"})) {
+      x[i] = "way";
+      x.insert(x.begin() + static_cast<long>(i), "the");
+      ++i;
+    }
+    // "on the contact", "at the plant", "more give on impact": the landing of a leap, the first foot
+    // down after both were off the ground. A strike's contact ("extended on contact" of a punch) is
+    // its reach, left to the action's moment.
+    const bool strike = first_action(raw_) == Action::kPunch || main_move(req_.context) == Move::kPunch;
+    if (!strike && is_any(x[i], {"contact", "plant", "impact", "touchdown", "settle"}) && i > 0 &&
+        is_any(x[i - 1], {"the", "on", "at", "upon"}) && (i + 1 >= x.size() || x[i + 1] != "with")) {
+      if (auto t = landing_time()) {
+        prep();
+        *wh = *t;
+        x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+        return true;
+      }
+    }
     const bool way =
         x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
@@ -410,6 +430,20 @@ Expected<bool> Reader::emit_arm_swing(const Frame& /*f*/, std::vector<Op>* ops) 
   return true;
 }
 
+// "hold the point a moment", "hold the bow longer", "freeze the jump": what is held is the named
+// movement's own extreme, the bottom of a dip and the top of anything else (the motion's phase);
+// std::nullopt when the note holds no movement ("hold the pose" is wherever the playhead is).
+std::optional<When> Reader::held_phase() {
+  for (size_t i = 0; i + 2 < raw_.size(); ++i) {
+    if (!is_any(raw_[i], {"hold", "linger", "freeze"}) || raw_[i + 1] != "the") continue;
+    const std::string& x = raw_[i + 2];
+    if (!find_parts(Words{x}).empty() || is_any(x, {"pose", "position", "frame", "shot", "camera", "moment"}))
+      return std::nullopt;
+    return motion_phase(!is_any(x, {"bow", "crouch", "squat", "dip", "plie", "bottom", "lunge"}));
+  }
+  return std::nullopt;
+}
+
 Expected<bool> Reader::emit_hold(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   const bool said_part = std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.index >= 0; });
@@ -426,13 +460,14 @@ Expected<bool> Reader::emit_hold(const Frame& f, std::vector<Op>* ops) {
              last && !last->ops.empty() && last->ops[0].time.fn != TimeFn::kGlobalMoment && !last->ops[0].end) {
     o.time = last->ops[0].time;  // "there": where the last edit was
     notes_.push_back("\"there\" is the moment of the last edit");
-  } else if (auto p = motion_phase(true)) {
+  } else if (auto p = motion_phase(!has_any(raw_, {"bow", "crouch", "squat", "dip", "plie", "bottom", "lunge"}))) {
     When keep = when_;
     when_ = *p;
     Status st = single_time(&o.time, Action::kNone);
     when_ = keep;
     if (!st.ok()) return st;
-    notes_.push_back("the pause is at the top of the motion");
+    notes_.push_back(p->moment == "lowest" ? "the pause is at the bottom of the motion"
+                                           : "the pause is at the top of the motion");
   } else {
     o.time.fn = TimeFn::kCurrentFrame;
   }

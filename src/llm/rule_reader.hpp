@@ -117,11 +117,13 @@ class Reader {
   std::optional<When> clip_phase(bool top);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
+  std::optional<When> held_phase();
   Expected<bool> emit_arm_swing(const Frame& f, std::vector<program::Op>* ops);
   Side raise_side();
   // Times named by what the motion does (rule_motion_times.cpp).
   std::optional<When> motion_clause_time(const Words& clause, program::TimeFn fn);
   std::optional<When> take_off_time(bool before);
+  std::optional<When> landing_time();
   bool place_in_gait(const Frame& f, std::vector<program::Op>* ops);
   bool place_in_jump(const Frame& f, std::vector<program::Op>* ops);
   Status interval(program::TimeExpr* start, std::optional<program::TimeExpr>* end, Action fallback) const;

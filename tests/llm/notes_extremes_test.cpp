@@ -79,6 +79,30 @@ TEST(NotesExtremes, HowFarTheMotionGoesIsChangedWhereItGoesFurthest) {
             "do_change_speed(\"pause\", when_joint(\"head\", \"lowest\"))");
 }
 
+TEST(NotesExtremes, PhasesSaidInTheirOwnWords) {
+  // The landing of a leap: the first foot down after the top, for "the contact" and "the plant".
+  Session jump = session_on("cmu-mb/01_01.bvh", 4.4, 6.0);
+  for (const char* note : {"softer knees at the contact", "bend the knees more on the plant"}) {
+    const std::string got = read(jump, note, "a jump");
+    EXPECT_NE(got.find("touches_ground"), std::string::npos) << note << ": " << got;
+  }
+  // "going down" is the way down: before the bottom.
+  Session bow = session_on("bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  EXPECT_EQ(read(bow, "bend the knees a little going down", "he bows"),
+            "do_rotate(\"left_knee\", \"flex\", before_joint(\"head\", \"lowest\"), amount=\"slightly\"); "
+            "do_rotate(\"right_knee\", \"flex\", before_joint(\"head\", \"lowest\"), amount=\"slightly\")");
+  // What is held is the movement's extreme; "hold the pose" stays at the playhead.
+  Session point = session_on("cmu-mb/131_01.bvh", 1.5, 2.7);
+  EXPECT_EQ(read(point, "hold the point a moment", "a dancer points"),
+            "do_change_speed(\"pause\", when_joint(\"right_hand\", \"furthest_from_body\"))");
+  EXPECT_EQ(read(point, "hold the pose", "a dancer points"), "do_change_speed(\"pause\", get_current_frame())");
+  // A "now" followed by the note's words is no playhead; one that ends the note is.
+  Session kick = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  EXPECT_EQ(read(kick, "now kick higher please", "a fighter kicks with the left leg"),
+            "do_translate(\"left_foot\", \"up\", when_joint(\"left_foot\", \"highest\"))");
+  EXPECT_EQ(read(kick, "freeze right now", ""), "do_change_speed(\"pause\", get_current_frame())");
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
