@@ -36,8 +36,9 @@ std::vector<double> series(const MotionAnalysis& an, int j, const std::string& m
 
 bool asks_degree(const std::vector<std::string>& said) {
   for (const std::string& x : said) {
-    if (x == "more" || x == "less" || x == "too" || x == "enough" || x == "extra" || x == "further" || x == "farther")
-      return true;  // (the irregular comparatives of "far" too)
+    if (x == "more" || x == "less" || x == "too" || x == "enough" || x == "extra" || x == "further" || x == "farther" ||
+        x == "barely" || x == "hardly")
+      return true;  // (the irregular comparatives of "far", and "barely any bend": too little of it)
     // A comparative ("lower", "deeper", "wider"): WordNet's morphy reads it as another adjective.
     if (x.size() < 5 || x.compare(x.size() - 2, 2, "er") != 0) continue;
     for (const std::string& b : nlp::base_forms(x, nlp::Pos::kAdj))
@@ -137,8 +138,13 @@ std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
   }
   // Off the ground at the waist's highest: a leap, whose top is the body's, however the limbs go.
   auto waist = an.moment_frame(canonical::kPelvis, "highest");
-  if (waist.ok() && !an.in_contact(*waist, canonical::kLeftAnkle) && !an.in_contact(*waist, canonical::kRightAnkle))
-    return MotionExtreme{"waist", "highest", *waist, 0};
+  if (waist.ok() && !an.in_contact(*waist, canonical::kLeftAnkle) && !an.in_contact(*waist, canonical::kRightAnkle)) {
+    std::vector<double> h(static_cast<size_t>(an.frame_count()));
+    for (int f = 0; f < an.frame_count(); ++f) h[static_cast<size_t>(f)] = an.height_of(f, canonical::kPelvis);
+    std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
+    const double rise = an.height_of(*waist, canonical::kPelvis) - h[h.size() / 2];
+    if (rise >= least_travel("waist") * an.body().scale) return MotionExtreme{"waist", "highest", *waist, rise};
+  }
   return best_of({"left_hand", "right_hand", "left_foot", "right_foot"}, "highest");
 }
 
@@ -161,6 +167,37 @@ bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
   placed_ = ops->front().time;
   notes_.push_back("the change is where motion_" + std::to_string(latest_) + " already goes furthest that way (" +
                    at->joint + " " + at->moment + ", frame " + std::to_string(at->frame) + ")");
+  return true;
+}
+
+// "the hand has to actually touch the ground", "get the sword down to the floor": a hand or foot sent
+// to the ground with no time reaches it where the motion already takes it lowest, for the 0.4 s
+// around it, not the whole clip.
+bool Reader::place_ground_reach(std::vector<program::Op>* ops) {
+  if (ops->empty()) return false;
+  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  std::optional<MotionExtreme> at;
+  for (const program::Op& o : *ops) {
+    if (o.kind != program::OpKind::kRelativeTranslate || o.target != "ground" ||
+        (o.direction != "contact" && o.direction != "towards") || o.time.fn != program::TimeFn::kGlobalMoment ||
+        o.time.moment != "entire_motion" || o.end)
+      return false;
+    at = distinct_extreme(an, o.joint, "lowest");
+    if (!at) return false;
+  }
+  for (program::Op& o : *ops) {
+    const When keep = when_;
+    when_ = When{};
+    when_.kind = When::kJoint;
+    when_.fn = program::TimeFn::kAsJoint;
+    when_.joint = o.joint;
+    when_.moment = "lowest";
+    const Status st = interval(&o.time, &o.end, Action::kNone);
+    when_ = keep;
+    if (!st.ok()) return false;
+  }
+  notes_.push_back("the " + at->joint + " reaches the ground where motion_" + std::to_string(latest_) +
+                   " takes it lowest (frame " + std::to_string(at->frame) + ")");
   return true;
 }
 

@@ -22,7 +22,7 @@ struct MotionExtreme {
 };
 
 // Whether the note as said asks for a degree of what the motion does: "more", "less", "too",
-// "enough", "extra" or a comparative ("lower", "wider"). A fix the describe stage made of a problem
+// "enough", "extra", "barely", "hardly" or a comparative ("lower", "wider"). A fix the describe stage made of a problem
 // ("the foot drags": the foot higher) is no deepening of the motion's extreme.
 bool asks_degree(const std::vector<std::string>& said);
 

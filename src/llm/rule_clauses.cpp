@@ -322,6 +322,31 @@ void drop_discourse_now(Words* w) {
 
 }  // namespace
 
+// "the leg in the air", "the arm up in the air": one limb said to be in the air is the one the motion
+// lifts, at its highest, not the body's top ("tuck the legs in the air" is the jump's); the limb's
+// word stays, "in the air" is taken out.
+bool Reader::limb_in_the_air(Words* words, When* wh) const {
+  Words& w = *words;
+  for (size_t i = 1; i + 2 < w.size(); ++i) {
+    if (w[i] != "in" || w[i + 1] != "the" || w[i + 2] != "air") continue;
+    const size_t p = w[i - 1] == "up" && i >= 2 ? i - 2 : i - 1;
+    const auto parts = find_parts(Words{w[p]});
+    if (parts.empty() || parts[0].plural || (parts[0].part != Part::kFoot && parts[0].part != Part::kHand)) continue;
+    const Part part = parts[0].part;
+    Reader* self = const_cast<Reader*>(this);
+    const Side side = parts[0].side == Side::kLeft || parts[0].side == Side::kRight
+                          ? parts[0].side
+                          : self->motion_side(part, "the one in the air");
+    wh->kind = When::kJoint;
+    wh->fn = TimeFn::kWhenJoint;
+    wh->joint = joint_name(part, side);
+    wh->moment = "highest";
+    w.erase(w.begin() + static_cast<long>(p + 1), w.begin() + static_cast<long>(i + 3));
+    return true;
+  }
+  return false;
+}
+
 When Reader::read_global_time(Words* w) const {
   When wh;
   auto any = [&](std::initializer_list<const char*> phrases) { return take_time_phrases(w, phrases); };
@@ -343,6 +368,8 @@ When Reader::read_global_time(Words* w) const {
     wh.moment = "middle_of_motion";
   } else if (drop_discourse_now(w), any({"right here", "right now", "this frame", "at this point", "here", "now"})) {
     wh.kind = When::kCurrent;
+  } else if (limb_in_the_air(w, &wh)) {
+    // "the leg in the air - straighten that knee": the lifted limb, at its highest
   } else if (any({"in the air", "while airborne"})) {
     wh.kind = When::kJoint;  // "tuck the knees in the air": the body at its highest
     wh.joint = "waist";
@@ -383,7 +410,11 @@ bool Reader::read_extreme_time(Words* w, When* wh) const {
       if (k >= x.size()) continue;
       a = action_of(x[k]);
       const bool dip = is_any(x[k], {"bow", "dip", "bend", "squat", "crouch", "lunge", "plie", "duck", "scoop"});
-      if (a == Action::kNone && !dip) continue;
+      // "the top of the raise", "the peak of the lift": a movement the grammar does not name is the
+      // motion's own top or bottom (rule_phases.cpp); "the top of the head" is a place.
+      const bool movement = a == Action::kNone && !dip && find_parts(Words{x[k]}).empty() && x[k].size() >= 4 &&
+                            const_cast<Reader*>(this)->motion_phase(top).has_value();
+      if (a == Action::kNone && !dip && !movement) continue;
       to = k + 1;
     } else if (x[i] == "height" || x[i] == "apex") {
       continue;

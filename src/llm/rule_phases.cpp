@@ -219,7 +219,7 @@ bool Reader::read_phase_time(Words* w, When* wh) {
     }
     const bool way =
         x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
-    const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && x[i - 1] == "the";
+    const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && is_any(x[i - 1], {"the", "at", "on"});
     if (!take_off && !hang && !way && !release) continue;
     prep();
     const bool before = from < i && x[from] == "before";
@@ -277,6 +277,7 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   }
   if (place_in_gait(f, ops) || place_in_jump(f, ops)) return;
   if (f.when.kind != When::kNone || f.own_time) return;
+  if (place_ground_reach(ops)) return;  // notes_extremes.cpp
   const Words& m = f.words;
   const auto degree_in = [](const Words& w) {
     return has_any(w, {"higher", "lower", "deeper", "further", "more", "straighter", "shallower", "bigger", "harder",
@@ -287,7 +288,16 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   const Words said = tokenize(req_.instruction);
   const bool less_of = says_no(said) && has_any(said, {"far", "much", "less", "deep", "high", "low"});
   const bool degree = degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal";
-  if (has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
+  // "keep that but also ...": the conversation keeps the last edit; no keeping of a posture.
+  const bool keeps_last = has_phrase(m, "keep that") || has_phrase(m, "keep it") || has_phrase(m, "keep this");
+  if (!keeps_last && has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
+  const Move named_move = main_move(req_.context);
+  // "point the toe", "flex the foot" in a kick: the kicking foot's own shape is shown at the kick.
+  const bool foot_shape =
+      named_move == Move::kKick && !ops->empty() && std::all_of(ops->begin(), ops->end(), [](const Op& o) {
+        return o.kind == OpKind::kRotate && o.joint.find("foot") != std::string::npos;
+      });
+  if (!degree && foot_shape && place_at_action(static_cast<int>(named_move), ops)) return;
   if (!degree) {
     // "deeper bow, head down too": a change joined to one placed at a phase happens there too.
     if (!placed_) return;

@@ -75,6 +75,7 @@ class Reader {
   // session's history (rule_history.cpp); make() (rule_translator.cpp).
   When read_global_time(Words* w) const;
   bool read_extreme_time(Words* w, When* wh) const;
+  bool limb_in_the_air(Words* w, When* wh) const;
   Expected<When> read_clause_time(const Words& clause);
   std::string read_time_count(Words* w) const;
   Expected<When> read_clause_moment(const Words& clause);
@@ -114,6 +115,7 @@ class Reader {
   bool place_by_context_move(int move, std::vector<program::Op>* ops);
   // The clip's own extremes (notes_extremes.cpp).
   bool place_at_motion_extreme(std::vector<program::Op>* ops, bool less);
+  bool place_ground_reach(std::vector<program::Op>* ops);
   std::optional<When> clip_phase(bool top);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);

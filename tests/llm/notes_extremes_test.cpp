@@ -103,6 +103,26 @@ TEST(NotesExtremes, PhasesSaidInTheirOwnWords) {
   EXPECT_EQ(read(kick, "freeze right now", ""), "do_change_speed(\"pause\", get_current_frame())");
 }
 
+TEST(NotesExtremes, ALimbAndItsMovementAreTimedWhereTheyPeak) {
+  // A hand sent to the floor reaches it where the scoop takes it lowest, around that moment.
+  Session scoop = session_on("cmu-cc/002_06.bvh", 0.0, 3.0);
+  EXPECT_EQ(read(scoop, "the right hand has to touch the ground", "a person scoops something up"),
+            "do_relative_translate(\"right_hand\", \"ground\", \"contact\", before_joint(\"right_hand\", \"lowest\"), "
+            "after_joint(\"right_hand\", \"lowest\"))");
+  // One leg in the air is the lifted one, at its highest; both legs in the air are the jump's.
+  Session balance = session_on("cmu-cc/005_03.bvh", 0.5, 2.0);
+  EXPECT_EQ(read(balance, "straighten the knee of the leg in the air", "a dancer balances on one leg"),
+            "do_rotate(\"left_knee\", \"extend\", when_joint(\"left_foot\", \"highest\"))");
+  // The kicking foot's shape is shown at the kick; the top of a movement the grammar does not
+  // name is the clip's own top.
+  Session kick = session_on("cmu-daz/martial/03.bvh", 13.5, 16.5);
+  EXPECT_EQ(read(kick, "point the toe", "a fighter kicks with the left leg"),
+            "do_rotate(\"left_foot\", \"extend\", when_joint(\"left_foot\", \"highest\"))");
+  Session chop = session_on("cmu-cc/002_07.bvh", 2.3, 4.3);
+  const std::string got = read(chop, "at the top of the lift, look up", "a person lifts a sword over the head");
+  EXPECT_NE(got.find("hand\", \"highest\")"), std::string::npos) << got;
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
