@@ -8,6 +8,7 @@
 #include "meo/core/rig/canonical_body.hpp"
 #include "nlp/nlp.hpp"
 #include "rule_reader.hpp"
+#include "rule_words.hpp"
 
 namespace meo::llm::detail {
 namespace {
@@ -146,6 +147,51 @@ std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
     if (rise >= least_travel("waist") * an.body().scale) return MotionExtreme{"waist", "highest", *waist, rise};
   }
   return best_of({"left_hand", "right_hand", "left_foot", "right_foot"}, "highest");
+}
+
+std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
+  const Words w = tokenize(req.instruction);
+  int top = -1;  // 1: the clip's top, 0: its bottom
+  Words degree;  // "a bit", "much": kept for the reading
+  for (const std::string& x : w) {
+    if (is_one_of(x, {"higher", "bigger", "taller", "up"})) {
+      if (top == 0) return std::nullopt;
+      top = 1;
+    } else if (is_one_of(x, {"deeper", "lower", "down"})) {
+      if (top == 1) return std::nullopt;
+      top = 0;
+    } else if (is_one_of(x, {"a", "bit", "little", "lot", "much", "way", "even", "slightly", "tad"})) {
+      degree.push_back(x);
+    } else if (!is_one_of(x, {"go",    "get",    "make", "it",   "the",  "motion", "movement", "whole",
+                              "thing", "please", "pls",  "more", "much", "",       "!",        ",",
+                              ".",     "and",    "lets", "try",  "can",  "you",    "we"})) {
+      return std::nullopt;  // a word that says more than a bare degree
+    }
+  }
+  if (top < 0) return std::nullopt;
+  const int from = req.from >= 0 ? req.from : req.session->motion_count() - 1;
+  const MotionAnalysis an(req.session->motion(from), req.session->body_height());
+  const auto e = clip_extreme(an, top == 1);
+  if (!e) return std::nullopt;
+  // The change that deepens that extreme, in the grammar's words.
+  const std::string limb = e->joint.find('_') == std::string::npos
+                               ? e->joint
+                               : e->joint.substr(0, e->joint.find('_')) + " " + e->joint.substr(e->joint.find('_') + 1);
+  std::string phrase = e->joint == "head"    ? "bend further at the waist"
+                       : e->joint == "waist" ? (top == 1 ? "jump higher" : "lower the hips")
+                                             : "the " + limb + (top == 1 ? " higher" : " lower");
+  for (const std::string& d : degree) phrase += " " + d;
+  TranslationRequest r = req;
+  r.instruction = phrase;
+  Reader reader(r);
+  auto t = reader.read();
+  if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
+  const std::string why = "read \"" + req.instruction + "\" as \"" + phrase + "\": the note names no part, and the " +
+                          (top == 1 ? "top" : "bottom") + " of motion_" + std::to_string(from) + " is the " + e->joint +
+                          " " + e->moment + " (frame " + std::to_string(e->frame) + ")";
+  t->assumptions.insert(t->assumptions.begin(), why);
+  t->message += "; " + why;
+  return *t;
 }
 
 // "crouch lower", "the leg higher", "go deeper" where the context names no movement: a change of how

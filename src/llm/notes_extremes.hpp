@@ -9,6 +9,7 @@
 
 #include "meo/core/program/program.hpp"
 #include "meo/core/query/motion_query.hpp"
+#include "meo/core/session/translator.hpp"
 
 namespace meo::llm::detail {
 
@@ -46,5 +47,10 @@ std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const progr
 // landing), else a hand's (a scoop); the top is the waist's highest when both feet are off the ground
 // there (a jump, a leap), else the hand or foot that rises furthest. std::nullopt for a motion with none (a walk).
 std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top);
+
+// "deeper", "go higher", "a bit lower pls" with no part, a first note the reader refused: the clip's
+// own bottom (or top) deepened, read as the grammar's words for it ("lower the hips", "bend
+// further at the waist", "the right hand higher"), with that reading in the assumptions.
+std::optional<Translation> read_bare_degree(const TranslationRequest& req);
 
 }  // namespace meo::llm::detail

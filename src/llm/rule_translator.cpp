@@ -11,6 +11,7 @@
 #include "notes_conversation.hpp"
 #include "notes_describe.hpp"
 #include "notes_duration.hpp"
+#include "notes_extremes.hpp"
 #include "notes_fallback.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
@@ -255,7 +256,8 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
       if (auto foreign = detail::foreign_note(request.instruction)) return *foreign;
       if (auto limb = detail::read_with_motion_limb(request)) return *limb;
       if (auto concept_read = detail::read_with_concepts(request)) return *concept_read;
-      if (auto best = detail::read_best_guess(request)) return *best;  // notes_fallback.hpp
+      if (auto bare = detail::read_bare_degree(request)) return *bare;  // notes_extremes.hpp
+      if (auto best = detail::read_best_guess(request)) return *best;   // notes_fallback.hpp
       detail::suggest_phrasing(request.instruction, &*t);
     }
   }

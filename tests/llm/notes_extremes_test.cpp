@@ -123,6 +123,17 @@ TEST(NotesExtremes, ALimbAndItsMovementAreTimedWhereTheyPeak) {
   EXPECT_NE(got.find("hand\", \"highest\")"), std::string::npos) << got;
 }
 
+TEST(NotesExtremes, ABareDegreeDeepensTheClipsOwnExtreme) {
+  Session crouch = session_on("cmu-mb/131_01.bvh", 2.5, 4.2);
+  EXPECT_EQ(read(crouch, "deeper", ""), "do_translate(\"waist\", \"down\", when_joint(\"waist\", \"lowest\"))");
+  Session bow = session_on("bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  EXPECT_EQ(read(bow, "go deeper", ""),
+            "do_rotate(\"waist\", \"flex\", when_joint(\"head\", \"lowest\"), amount=\"a_lot\")");
+  // A walk has no one top or bottom: a bare "deeper" names nothing to change.
+  Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
+  EXPECT_EQ(read(walk, "deeper", "").rfind("refused", 0), 0u);
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
