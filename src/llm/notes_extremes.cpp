@@ -247,6 +247,42 @@ bool Reader::place_ground_reach(std::vector<program::Op>* ops) {
   return true;
 }
 
+// "on the contact", "at the plant", "more give on impact": the landing of a leap, the first foot down
+// after both were off the ground (landing_time(), rule_motion_times.cpp), with its preposition taken
+// out. A strike's contact ("extended on contact" of a punch) is its reach, left to the action's moment.
+bool Reader::read_landing_phrase(Words* w, When* wh) {
+  Words& x = *w;
+  if (first_action(raw_) == Action::kPunch || main_move(req_.context) == Move::kPunch) return false;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (!is_one_of(x[i], {"contact", "plant", "impact", "touchdown", "settle"}) ||
+        !is_one_of(x[i - 1], {"the", "on", "at", "upon"}) || (i + 1 < x.size() && x[i + 1] == "with"))
+      continue;
+    const auto t = landing_time();
+    if (!t) return false;
+    size_t from = i;
+    if (from > 0 && x[from - 1] == "the") --from;
+    if (from > 0 && is_one_of(x[from - 1], {"on", "at", "during", "in", "for", "upon"})) --from;
+    *wh = *t;
+    x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(i + 1));
+    return true;
+  }
+  return false;
+}
+
+// "going down", "as he comes back up": the way down or up, said with the movement's own verb, is
+// rewritten as "the way down" for read_phase_time().
+void spell_the_way(Words* w) {
+  Words& x = *w;
+  for (size_t i = 1; i + 1 < x.size(); ++i) {
+    if (!is_one_of(x[i], {"going", "coming", "heading", "dropping", "rising"}) ||
+        !is_one_of(x[i + 1], {"up", "down"}) || is_one_of(x[i - 1], {"keep", "keeps", "is", "are", "the"}))
+      continue;
+    x[i] = "way";
+    x.insert(x.begin() + static_cast<long>(i), "the");
+    ++i;
+  }
+}
+
 std::optional<When> Reader::clip_phase(bool top) {
   const MotionAnalysis an(s_.motion(latest_), s_.body_height());
   const auto e = clip_extreme(an, top);

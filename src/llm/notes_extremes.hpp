@@ -48,6 +48,9 @@ std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const progr
 // there (a jump, a leap), else the hand or foot that rises furthest. std::nullopt for a motion with none (a walk).
 std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top);
 
+// "going down", "coming back up": the way down or up, rewritten as "the way down" / "the way up".
+void spell_the_way(std::vector<std::string>* words);
+
 // "deeper", "go higher", "a bit lower pls" with no part, a first note the reader refused: the clip's
 // own bottom (or top) deepened, read as the grammar's words for it ("lower the hips", "bend
 // further at the waist", "the right hand higher"), with that reading in the assumptions.

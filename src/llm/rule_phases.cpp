@@ -171,7 +171,8 @@ std::optional<When> Reader::motion_phase(bool top) {
 // motion's phases; the words are taken out of `w`.
 bool Reader::read_phase_time(Words* w, When* wh) {
   Words& x = *w;
-  if (named_movement_top(w, wh)) return true;
+  if (named_movement_top(w, wh) || read_landing_phrase(w, wh)) return true;  // (notes_extremes.cpp)
+  spell_the_way(w);
   for (size_t i = 0; i < x.size(); ++i) {
     size_t from = i, to = i + 1;
     auto prep = [&] {
@@ -197,26 +198,6 @@ bool Reader::read_phase_time(Words* w, When* wh) {
     // "on the way back up": the way up.
     if (x[i] == "way" && i + 2 < x.size() && x[i + 1] == "back" && is_any(x[i + 2], {"up", "down"}))
       x.erase(x.begin() + static_cast<long>(i + 1));
-    // "going down", "as he comes back up": the way down or up, said with the movement's own verb.
-    if (i > 0 && is_any(x[i], {"going", "coming", "heading", "dropping", "rising"}) && i + 1 < x.size() &&
-        is_any(x[i + 1], {"up", "down"}) && !is_any(x[i - 1], {"keep", "keeps", "is", "are", "the"})) {
-      x[i] = "way";
-      x.insert(x.begin() + static_cast<long>(i), "the");
-      ++i;
-    }
-    // "on the contact", "at the plant", "more give on impact": the landing of a leap, the first foot
-    // down after both were off the ground. A strike's contact ("extended on contact" of a punch) is
-    // its reach, left to the action's moment.
-    const bool strike = first_action(raw_) == Action::kPunch || main_move(req_.context) == Move::kPunch;
-    if (!strike && is_any(x[i], {"contact", "plant", "impact", "touchdown", "settle"}) && i > 0 &&
-        is_any(x[i - 1], {"the", "on", "at", "upon"}) && (i + 1 >= x.size() || x[i + 1] != "with")) {
-      if (auto t = landing_time()) {
-        prep();
-        *wh = *t;
-        x.erase(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
-        return true;
-      }
-    }
     const bool way =
         x[i] == "way" && i > 0 && x[i - 1] == "the" && i + 1 < x.size() && is_any(x[i + 1], {"up", "down"});
     const bool release = is_any(x[i], {"release", "shot"}) && i > 0 && is_any(x[i - 1], {"the", "at", "on"});

@@ -116,6 +116,7 @@ class Reader {
   // The clip's own extremes (notes_extremes.cpp).
   bool place_at_motion_extreme(std::vector<program::Op>* ops, bool less);
   bool place_ground_reach(std::vector<program::Op>* ops);
+  bool read_landing_phrase(Words* w, When* wh);
   std::optional<When> clip_phase(bool top);
   Expected<bool> emit_bounce(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_hold(const Frame& f, std::vector<program::Op>* ops);
