@@ -2,6 +2,7 @@
 #include "notes_extremes.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include "meo/core/program/vocabulary.hpp"
@@ -147,6 +148,31 @@ std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
     if (rise >= least_travel("waist") * an.body().scale) return MotionExtreme{"waist", "highest", *waist, rise};
   }
   return best_of({"left_hand", "right_hand", "left_foot", "right_foot"}, "highest");
+}
+
+std::string clip_phase_notes(const Motion& motion, double body_height) {
+  const MotionAnalysis an(motion, body_height);
+  std::string found;
+  for (const char* j : {"waist", "head", "left_hand", "right_hand", "left_foot", "right_foot"})
+    for (const char* m : {"highest", "lowest", "furthest_from_body"}) {
+      const auto e = distinct_extreme(an, j, m);
+      if (!e) continue;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s%s %s (frame %d, %.2f m past its usual place)", found.empty() ? "" : "; ", j, m,
+                    e->frame, e->travel);
+      found += buf;
+    }
+  if (found.empty())
+    return "# The motion has no one distinct extreme (a cycle such as a walk, or a long take): \"higher\" or "
+           "\"deeper\" with no time is the whole motion.\n";
+  std::string out =
+      "# The motion's distinct extremes, where \"higher\", \"deeper\", \"wider\" with no time are placed: " + found +
+      ".\n";
+  const auto top = clip_extreme(an, true), bottom = clip_extreme(an, false);
+  if (top) out += "# Its top (\"at the top\"): when_joint(\"" + top->joint + "\", \"" + top->moment + "\").\n";
+  if (bottom)
+    out += "# Its bottom (\"at the bottom\"): when_joint(\"" + bottom->joint + "\", \"" + bottom->moment + "\").\n";
+  return out;
 }
 
 std::optional<Translation> read_bare_degree(const TranslationRequest& req) {

@@ -48,6 +48,10 @@ std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const progr
 // there (a jump, a leap), else the hand or foot that rises furthest. std::nullopt for a motion with none (a walk).
 std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top);
 
+// The clip's distinct extremes and its top and bottom, as prompt comment lines for the LLM
+// translator (the same phases the rule translator places edits at), or a line saying it has none.
+std::string clip_phase_notes(const Motion& motion, double body_height);
+
 // "going down", "coming back up": the way down or up, rewritten as "the way down" / "the way up".
 void spell_the_way(std::vector<std::string>* words);
 

@@ -8,6 +8,7 @@
 #include "meo/core/program/vocabulary.hpp"
 #include "meo/core/query/motion_query.hpp"
 #include "meo/core/rig/canonical_body.hpp"
+#include "notes_extremes.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -329,8 +330,10 @@ std::vector<ChatMessage> build_prompt(const Session& s, const std::string& instr
        " frames at " + std::to_string(static_cast<int>(s.motion(0).fps() + 0.5)) + " fps, " + seconds + " s).\n";
   u += session_history(s);
   u += "\n# Motion context: " + (context.empty() ? std::string("(none given)") : context) + "\n";
-  u += detail::phase_notes(context);  // the motion's phases, as the rule translator reads them
   const int latest = from >= 0 ? from : s.motion_count() - 1;
+  // The motion's phases, as the rule translator reads them: the context's movement, else the clip's own.
+  const std::string phases = detail::phase_notes(context);
+  u += phases.empty() ? detail::clip_phase_notes(s.motion(latest), s.body_height()) : phases;
   u += "# What motion_" + std::to_string(latest) + " does (" + std::to_string(s.motion(latest).frame_count()) +
        " frames; heights in metres above the floor):\n" + motion_summary(s.motion(latest), s.body_height());
   u += "# The playhead (get_current_frame(), \"here\", \"this kick\" = occurrence=\"playhead\") is at frame " +

@@ -134,6 +134,17 @@ TEST(NotesExtremes, ABareDegreeDeepensTheClipsOwnExtreme) {
   EXPECT_EQ(read(walk, "deeper", "").rfind("refused", 0), 0u);
 }
 
+// The LLM translator's prompt gets the same phases (src/llm/prompt.cpp).
+TEST(NotesExtremes, ThePromptNamesTheClipsExtremes) {
+  const test::Clip crouch = test::load_clip("crouch", "cmu-mb/131_01.bvh", 2.5, 4.2);
+  const std::string c = llm::detail::clip_phase_notes(crouch.canonical, crouch.body_height);
+  EXPECT_NE(c.find("waist lowest (frame "), std::string::npos) << c;
+  EXPECT_NE(c.find("Its bottom (\"at the bottom\"): when_joint(\"waist\", \"lowest\")"), std::string::npos) << c;
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  EXPECT_NE(llm::detail::clip_phase_notes(walk.canonical, walk.body_height).find("no one distinct extreme"),
+            std::string::npos);
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
