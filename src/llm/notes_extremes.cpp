@@ -56,12 +56,9 @@ std::optional<MotionExtreme> distinct_extreme(const MotionAnalysis& an, const st
   if (j < 0 || n < 10 || (moment != "highest" && moment != "lowest" && moment != "furthest_from_body"))
     return std::nullopt;
   const std::vector<double> v = series(an, j, moment);
-  std::vector<double> sorted = v;
-  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-  const double median = sorted[static_cast<size_t>(n / 2)];
   const auto peak = std::max_element(v.begin(), v.end());
   const int frame = static_cast<int>(peak - v.begin());
-  const double travel = *peak - median;
+  const double travel = *peak - *std::min_element(v.begin(), v.end());
   if (travel < least_travel(joint) * an.body().scale) return std::nullopt;
   // One excursion, not a cycle: count the separate runs near the peak (within 30% of the travel),
   // a run ending only when the joint falls back past half the travel.
@@ -75,12 +72,13 @@ std::optional<MotionExtreme> distinct_extreme(const MotionAnalysis& an, const st
       in_run = false;
     }
   }
-  const int edge = std::max(1, n / 25);
-  if (runs > 2 || frame < edge || frame >= n - edge) return std::nullopt;
+  // A clip that starts at (or near) its extreme has no movement there to deepen; one that ends there
+  // (a raise held at its top) does.
+  if (runs > 2 || v.front() >= *peak - 0.3 * travel) return std::nullopt;
   // A long take (a dance, a sequence) is many movements: one of its extremes is no more the one
   // meant than any other.
   if (n > 8.0 * an.fps()) return std::nullopt;
-  return MotionExtreme{joint, moment, frame, travel};
+  return MotionExtreme{joint, moment, frame, travel, *peak - v.front()};
 }
 
 std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const program::Op& op, bool less) {
@@ -145,7 +143,9 @@ std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
     for (int f = 0; f < an.frame_count(); ++f) h[static_cast<size_t>(f)] = an.height_of(f, canonical::kPelvis);
     std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
     const double rise = an.height_of(*waist, canonical::kPelvis) - h[h.size() / 2];
-    if (rise >= least_travel("waist") * an.body().scale) return MotionExtreme{"waist", "highest", *waist, rise};
+    if (rise >= least_travel("waist") * an.body().scale)
+      return MotionExtreme{"waist", "highest", *waist, rise,
+                           an.height_of(*waist, canonical::kPelvis) - an.height_of(0, canonical::kPelvis)};
   }
   return best_of({"left_hand", "right_hand", "left_foot", "right_foot"}, "highest");
 }
@@ -197,15 +197,27 @@ std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
   if (top < 0) return std::nullopt;
   const int from = req.from >= 0 ? req.from : req.session->motion_count() - 1;
   const MotionAnalysis an(req.session->motion(from), req.session->body_height());
-  const auto e = clip_extreme(an, top == 1);
-  if (!e) return std::nullopt;
-  // The change that deepens that extreme, in the grammar's words.
+  // The clip's main excursion, its top or its bottom, whichever travels further: "deeper" in a bow
+  // deepens it, "higher" makes it less deep, "lower" on a raise is less of its top.
+  const auto up = clip_extreme(an, true), down = clip_extreme(an, false);
+  if (!up && !down) return std::nullopt;
+  // (each measured against the travel that counts for its joint: the trunk moves less than a hand)
+  const auto salience = [](const MotionExtreme& x) { return x.from_start / least_travel(x.joint); };
+  const bool main_top = up && (!down || salience(*up) >= salience(*down));
+  const auto e = main_top ? up : down;
+  const bool against = main_top != (top == 1);
+  // The change at that extreme, in the grammar's words.
   const std::string limb = e->joint.find('_') == std::string::npos
                                ? e->joint
                                : e->joint.substr(0, e->joint.find('_')) + " " + e->joint.substr(e->joint.find('_') + 1);
-  std::string phrase = e->joint == "head"    ? "bend further at the waist"
-                       : e->joint == "waist" ? (top == 1 ? "jump higher" : "lower the hips")
-                                             : "the " + limb + (top == 1 ? " higher" : " lower");
+  std::string phrase;
+  if (e->joint == "head")
+    phrase = against ? "dont lean forward so much" : "bend further at the waist";
+  else if (e->joint == "waist")
+    phrase =
+        top == 1 ? (against ? "the hips higher" : "jump higher") : (against ? "dont jump so high" : "lower the hips");
+  else
+    phrase = "the " + limb + (top == 1 ? " higher" : " lower");
   for (const std::string& d : degree) phrase += " " + d;
   TranslationRequest r = req;
   r.instruction = phrase;
@@ -213,8 +225,8 @@ std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
   auto t = reader.read();
   if (!t.ok() || t->kind != Translation::Kind::kProgram) return std::nullopt;
   const std::string why = "read \"" + req.instruction + "\" as \"" + phrase + "\": the note names no part, and the " +
-                          (top == 1 ? "top" : "bottom") + " of motion_" + std::to_string(from) + " is the " + e->joint +
-                          " " + e->moment + " (frame " + std::to_string(e->frame) + ")";
+                          ((top == 1) != against ? "top" : "bottom") + " of motion_" + std::to_string(from) +
+                          " is the " + e->joint + " " + e->moment + " (frame " + std::to_string(e->frame) + ")";
   t->assumptions.insert(t->assumptions.begin(), why);
   t->message += "; " + why;
   return *t;
@@ -222,8 +234,8 @@ std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
 
 // "crouch lower", "the leg higher", "go deeper" where the context names no movement: a change of how
 // far the motion goes happens where the motion already goes furthest that way, read from the clip,
-// with the usual blend around it. Every op must have such an extreme; a pair of sides takes the one
-// that travels further.
+// with the usual blend around it; a change against it ("the hand lower" on a raise) at that extreme too. Every op must
+// have such an extreme; a pair of sides takes the one that travels further.
 bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
   if (ops->empty()) return false;
   const MotionAnalysis an(s_.motion(latest_), s_.body_height());
@@ -231,7 +243,11 @@ bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
   for (const program::Op& o : *ops) {
     if (o.kind != program::OpKind::kRotate && o.kind != program::OpKind::kTranslate) return false;
     if (o.time.fn != program::TimeFn::kGlobalMoment || o.time.moment != "entire_motion" || o.end) return false;
-    const auto e = extreme_of_op(an, o, less);
+    // Against the motion's way ("the hand lower" on a raise, "hips higher" in a crouch): less of its
+    // excursion, at the same extreme.
+    // (a translation only: "less bend in the knees" is a posture, not a place against the motion)
+    auto e = extreme_of_op(an, o, less);
+    if (!e && o.kind == program::OpKind::kTranslate) e = extreme_of_op(an, o, !less);
     if (!e) return false;
     if (!at || e->travel > at->travel) at = e;
   }

@@ -14,12 +14,13 @@
 namespace meo::llm::detail {
 
 // A joint's one distinct excursion toward a moment: its frame and how far it goes there (metres,
-// from the joint's median over the clip).
+// the joint's range over the clip).
 struct MotionExtreme {
   std::string joint;   // MEO name: "waist", "left_hand", ...
   std::string moment;  // "highest", "lowest" or "furthest_from_body"
   int frame = 0;
   double travel = 0;
+  double from_start = 0;  // how far past the clip's first frame (metres): the way the motion goes
 };
 
 // Whether the note as said asks for a degree of what the motion does: "more", "less", "too",
@@ -27,10 +28,10 @@ struct MotionExtreme {
 // ("the foot drags": the foot higher) is no deepening of the motion's extreme.
 bool asks_degree(const std::vector<std::string>& said);
 
-// `joint`'s extreme toward `moment` when it is one distinct excursion of the motion: far enough from
-// where the joint usually is (a hand or foot 0.2 m, the head 0.15 m, the waist 0.1 m, scaled to the
-// body), reached at most twice (a walk's repeated steps are no one extreme), not at the clip's first or
-// last frames (a clip that starts high has no top to deepen), in a clip of at most 8 s. std::nullopt otherwise.
+// `joint`'s extreme toward `moment` when it is one distinct excursion of the motion: a range far
+// enough (a hand or foot 0.2 m, the head 0.15 m, the waist 0.1 m, scaled to the body), reached at most
+// twice (a walk's repeated steps are no one extreme), not where the clip starts (a clip that starts
+// high has no top to deepen), in a clip of at most 8 s. std::nullopt otherwise.
 std::optional<MotionExtreme> distinct_extreme(const MotionAnalysis& an, const std::string& joint,
                                               const std::string& moment);
 

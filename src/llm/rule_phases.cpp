@@ -293,7 +293,8 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   if (move == Move::kNone && place_in_named_movement(ops)) return;
   if (place_by_context_move(static_cast<int>(move), ops)) return;
   // No movement the context names fits the change: the clip's own extreme that way (notes_extremes.cpp).
-  if (move != Move::kJump && asks_degree(said))
+  // (a walk, run or jog is a cycle: no one of its extremes is the one meant)
+  if (move != Move::kJump && !gait_context(req_.context) && (asks_degree(said) || less_of))
     place_at_motion_extreme(ops, says_no(said) || has_any(said, {"less", "too"}));
 }
 

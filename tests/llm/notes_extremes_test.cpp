@@ -123,12 +123,28 @@ TEST(NotesExtremes, ALimbAndItsMovementAreTimedWhereTheyPeak) {
   EXPECT_NE(got.find("hand\", \"highest\")"), std::string::npos) << got;
 }
 
+TEST(NotesExtremes, AChangeAgainstTheMotionIsAtItsExtremeToo) {
+  // A raise held at its top to the end still has its top; "lower" there is less of it.
+  Session raise = session_on("bandai-eval/dataset-2_raise-up-left-hand_normal_001.bvh", 0, 0);
+  const std::string top = "when_joint(\"left_hand\", \"highest\")";
+  EXPECT_EQ(read(raise, "the left hand lower", ""), "do_translate(\"left_hand\", \"down\", " + top + ")");
+  EXPECT_EQ(read(raise, "a little lower", ""),
+            "do_translate(\"left_hand\", \"down\", " + top + ", amount=\"slightly\")");
+  Session both = session_on("bandai-eval/dataset-2_raise-up-both-hands_normal_001.bvh", 0, 0);
+  EXPECT_NE(read(both, "both arms higher", "").find("hand\", \"highest\")"), std::string::npos);
+  // "hips higher" in a crouch: less deep, at its bottom.
+  Session crouch = session_on("cmu-mb/131_01.bvh", 2.5, 4.2);
+  EXPECT_EQ(read(crouch, "hips higher", ""), "do_translate(\"waist\", \"up\", when_joint(\"waist\", \"lowest\"))");
+}
+
 TEST(NotesExtremes, ABareDegreeDeepensTheClipsOwnExtreme) {
   Session crouch = session_on("cmu-mb/131_01.bvh", 2.5, 4.2);
   EXPECT_EQ(read(crouch, "deeper", ""), "do_translate(\"waist\", \"down\", when_joint(\"waist\", \"lowest\"))");
   Session bow = session_on("bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
   EXPECT_EQ(read(bow, "go deeper", ""),
             "do_rotate(\"waist\", \"flex\", when_joint(\"head\", \"lowest\"), amount=\"a_lot\")");
+  const std::string higher = read(bow, "a bit higher", "");
+  EXPECT_EQ(higher.rfind("do_rotate(\"waist\", \"extend\", when_joint(\"head\", \"lowest\")", 0), 0u) << higher;
   // A walk has no one top or bottom: a bare "deeper" names nothing to change.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
   EXPECT_EQ(read(walk, "deeper", "").rfind("refused", 0), 0u);
