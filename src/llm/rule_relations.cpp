@@ -125,9 +125,11 @@ Expected<bool> Reader::emit_relation(const Frame& f, std::vector<Op>* ops) {
       // the chest": near the middle of the body is closer to it, not beside its own side.
       const bool near_word = is_one_of(phrase, {"by", "near", "close to"});
       const bool middle = target->part == Part::kHead || target->part == Part::kChest;
-      const char* d = has(m, "cup") && std::string(direction) == "next_to" ? "contact"
-                      : near_word && middle                                ? "towards"
-                                                                           : direction;
+      // "down near the floor": the ground has no side to be beside; near it is towards it.
+      const bool ground = target->part == Part::kGround;
+      const char* d = has(m, "cup") && std::string(direction) == "next_to"                       ? "contact"
+                      : (near_word && middle) || (ground && std::string(direction) == "next_to") ? "towards"
+                                                                                                 : direction;
       Op o = fix ? op(OpKind::kFixJoint, mj, "") : op(OpKind::kRelativeTranslate, mj, d);
       o.target = tj;
       if (fix) o.amount = "normal";

@@ -262,8 +262,16 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
     }
   }
   if (t.ok() && t->kind == Translation::Kind::kProgram) {
+    // A reading the MEO language cannot hold is no edit: the note is refused with what was wrong,
+    // and the session is untouched (a translator bug still, but never an error for the user).
     Status s = program::validate_program(t->program);
-    if (!s.ok()) return Status(StatusCode::kInternal, "RuleTranslator produced an invalid program: " + s.message());
+    if (!s.ok()) {
+      Translation refused;
+      refused.kind = Translation::Kind::kNotUnderstood;
+      refused.message = "I could not make a valid edit of this note (" + s.message() +
+                        "); say it another way, for example \"move the right hand down\".";
+      return refused;
+    }
   }
   return t;
 }

@@ -161,6 +161,14 @@ TEST(NotesExtremes, ThePromptNamesTheClipsExtremes) {
             std::string::npos);
 }
 
+// "near the floor" was once next_to the ground, which the language does not define: the reading is
+// towards it, a valid program (the translator refuses, never errs, on one it cannot make valid).
+TEST(NotesExtremes, NearTheFloorIsTowardsIt) {
+  Session slash = session_on("bandai-eval/dataset-1_slash_normal_001.bvh", 5.5, 8.5);
+  const std::string got = read(slash, "the right hand should finish down near the floor", "a sword cut");
+  EXPECT_NE(got.find("\"ground\", \"towards\""), std::string::npos) << got;
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
