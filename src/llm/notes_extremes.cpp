@@ -114,6 +114,10 @@ std::optional<MotionExtreme> extreme_of_op(const MotionAnalysis& an, const progr
   }
   if (joint.empty() || moment.empty()) return std::nullopt;
   auto e = distinct_extreme(an, joint, moment);
+  // An arm or leg raised to the side also reaches out: a gesture that shows the way peaks at its
+  // furthest reach, not its height.
+  const bool sideways = op.kind == OpKind::kRotate && d == "abduct" && (j == side + "shoulder" || j == side + "hip");
+  if (!e && sideways) e = distinct_extreme(an, joint, "furthest_from_body");
   // The trunk folding (a bow) drops the head far more than the waist; a head that drops with the
   // waist (a hop's landing, a crouch) is no fold to deepen.
   if (e && joint == "head") {
