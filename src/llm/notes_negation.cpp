@@ -47,6 +47,8 @@ const std::pair<const char*, const char*> kPhrases[] = {
     {"lean in", "lean back"},
     {"knee bend", "straighten the knees"},
     {"bend in", "straighten"},
+    {"speed up", "slow down"},
+    {"slow down", "speed up"},
 };
 
 const std::pair<const char*, const char*> kWords[] = {
@@ -77,10 +79,39 @@ bool stops_doing(const Words& w, size_t i) {
   return w[i] == "no" && i + 2 < w.size() && w[i + 1] == "more" && ing_form(w[i + 2]);
 }
 
-// "no knee bend", "no lean": "no" before a body part or a change said as a noun asks for none of it.
+// A verb the word table below does not hold, turned through its WordNet concept's opposite: the
+// negated change is undone by the opposite change ("don't drop the hand": drop is a kind of lower,
+// so raise; "no rush": rush is a kind of hurry, so slow down); "" for a body word or no concept.
+std::string concept_opposite(const std::string& x) {
+  if (x.size() < 3 || !find_parts({x}).empty() || nlp::base_forms(x, nlp::Pos::kVerb).empty()) return "";
+  const nlp::Meaning m = nlp::meaning_of(x);
+  for (const auto& c : nlp::concepts())
+    if (!m.reads.empty() && m.reads == c.reads && c.pos == nlp::Pos::kVerb && *c.opposite) return c.opposite;
+  return "";
+}
+
+// "no knee bend", "no lean", "no rush": "no" before a body part or a change said as a noun asks for
+// none of it.
 bool no_change(const Words& w, size_t i) {
   return w[i] == "no" && i + 1 < w.size() &&
-         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}));
+         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}) ||
+          !concept_opposite(w[i + 1]).empty());
+}
+
+// "its a jog, not a sprint": "not" before a noun of change says what the motion must not be; its
+// opposite is the ask, with no degree word (after the tokens stage a sprint reads "speed up").
+bool not_a_change(const Words& w, size_t i, size_t b) {
+  if (w[i] != "not" || i + 2 >= b || !is_one_of(w[i + 1], {"a", "an"})) return false;
+  return !concept_opposite(w[i + 2]).empty() || (i + 3 < b && w[i + 2] == "speed" && w[i + 3] == "up") ||
+         (i + 3 < b && w[i + 2] == "slow" && w[i + 3] == "down");
+}
+
+// A subject said before an order's negation: a pronoun or a part with its determiner and side
+// ("he shouldn't", "her head shouldnt be looking down", "the left arm shouldn't").
+bool subject_word(const std::string& x) {
+  return is_one_of(
+             x, {"he", "she", "they", "you", "i", "we", "it", "the", "his", "her", "their", "your", "left", "right"}) ||
+         !find_parts({x}).empty();
 }
 
 bool negator(const Words& w, size_t i) {
@@ -129,15 +160,23 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
                     w.begin() + static_cast<long>(b);
   // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
   size_t s = a;
-  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
+  while (s < b && subject_word(w[s])) ++s;
   const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) ||
                                  no_change(w, s) || (w[s] == "should" && s + 1 < b && w[s + 1] == "not"));
   bool degree = less || leading;
-  for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
+  for (size_t i = a; i < b; ++i)
+    degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"}) || no_change(w, i) ||
+             not_a_change(w, i, b);
   if (!degree) return false;
   Words kept = without_negation(w, a, b);
   bool changed = false, verb_turned = false;
   Words res;
+  size_t verb = 0;  // the order's verb: the first word after its subject
+  while (verb < kept.size() && subject_word(kept[verb])) ++verb;
+  Words nouns;  // the changes said after "no" / "not a" ("no rush"), negated wherever they stand
+  for (size_t i = a; i + 1 < b; ++i)
+    if (w[i] == "no" || (w[i] == "not" && is_one_of(w[i + 1], {"a", "an"}) && i + 2 < b))
+      nouns.push_back(w[i] == "no" ? w[i + 1] : w[i + 2]);
   for (size_t i = 0; i < kept.size(); ++i) {
     // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
     if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
@@ -170,13 +209,21 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
         kept[i] == "back" && i > 0 && is_one_of(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
+    bool in_table = false;
     for (const auto& [from, to] : kWords) {
       if (kept[i] == from && !body_back) {
         y = to;
-        changed = true;
+        changed = in_table = true;
         verb_turned = verb_turned || is_one_of(from, {"bend", "bending", "lift", "raise", "hunch"});
         break;
       }
+    }
+    if (const std::string opp = in_table || (i != verb && std::find(nouns.begin(), nouns.end(), kept[i]) == nouns.end())
+                                    ? ""
+                                    : concept_opposite(kept[i]);
+        !opp.empty()) {
+      y = opp;
+      changed = verb_turned = true;
     }
     for (size_t p = 0; p != std::string::npos;) {  // "straighten up": two words
       const size_t q = y.find(' ', p);

@@ -949,3 +949,36 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A negated change with no degree word is undone by its WordNet concept's opposite: a negated verb
+// the negation's own table does not hold ("drop", "droop", "dip"), "no" or "not a" before a change
+// ("no rush", "not a sprint"), and a negation after a subject that is a part ("her head shouldnt").
+TEST(NotesReader, NegatedChangesTurnThroughTheirConcept) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note : {"he's in no rush", "no hurry", "take longer, he's in no rush",
+                           "not so fast, its a jog not a sprint", "its a stroll, not a sprint"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  for (const char* note : {"don't drop the left hand", "dont let the left hand sag", "never drop the left hand"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+  for (const char* note : {"her head shouldnt be looking down", "his head shouldn't be looking down the whole time",
+                           "don't let the head droop"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "head") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
