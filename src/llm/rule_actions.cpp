@@ -53,7 +53,11 @@ Side side_from_context(const std::string& context, Action action) {
     const bool limb_leg = next == "leg" || next == "foot" || next == "kick" || next == "knee";
     const bool limb_arm = next == "hand" || next == "arm" || next == "fist" || next == "handed" || next == "punch" ||
                           next == "hook" || next == "jab";
-    if ((legs && limb_leg) || (!legs && limb_arm)) return w[i] == "left" ? Side::kLeft : Side::kRight;
+    if ((legs && limb_leg) || (!legs && limb_arm)) {
+      // "an arabesque on the right leg": the leg stood on; the other one does the movement.
+      if (legs && support_side(w, i)) return w[i] == "left" ? Side::kRight : Side::kLeft;
+      return w[i] == "left" ? Side::kLeft : Side::kRight;
+    }
   }
   return Side::kUnknown;
 }

@@ -144,9 +144,12 @@ Expected<std::string> Reader::read_scope(Words* words) const {
 
 // The side and part a context string names ("a person lifts the left arm"), if it names one like `like`.
 std::optional<PartRef> Reader::context_part(Part like) const {
-  const auto parts = find_parts(normalize(tokenize(req_.context)));
-  for (const PartRef& p : parts) {
+  const auto words = normalize(tokenize(req_.context));
+  for (PartRef p : find_parts(words)) {
     if (p.side != Side::kLeft && p.side != Side::kRight) continue;
+    // "on the right leg": the leg stood on, so the context's moving leg is the other one.
+    if (p.index > 0 && support_side(words, static_cast<size_t>(p.index) - 1))
+      p.side = p.side == Side::kLeft ? Side::kRight : Side::kLeft;
     if (like == Part::kNone || (leg_part(like) && leg_part(p.part)) || (arm_part(like) && arm_part(p.part))) return p;
   }
   return std::nullopt;

@@ -181,6 +181,17 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
   return out;
 }
 
+bool support_side(const std::vector<std::string>& w, size_t i) {
+  if (i + 1 >= w.size() || i == 0 || !is_one_of(w[i], {"left", "right"})) return false;
+  if (!is_one_of(w[i + 1], {"leg", "foot"})) return false;
+  size_t k = i - 1;
+  if (k > 0 && is_one_of(w[k], {"the", "his", "her", "their", "one's"})) --k;
+  if (w[k] != "on") return false;
+  // "lands on the left foot", "steps on the right foot": that foot does the landing or the step.
+  const Action before = k > 0 ? action_of(w[k - 1]) : Action::kNone;
+  return before != Action::kLand && before != Action::kStep;
+}
+
 // "the knee of the standing leg", "the elbow of the left arm": the part takes the limb's side, and the
 // limb is no part of its own.
 void side_from_limb(std::vector<PartRef>* parts, const std::vector<std::string>& w) {

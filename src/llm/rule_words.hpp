@@ -52,6 +52,10 @@ Action first_action(const std::vector<std::string>& w, size_t from = 0, size_t t
 // Which side performs `action` according to the context ("a person kicks with the right leg").
 Side side_from_context(const std::string& context, Action action);
 
+// Whether the side word at `i` names the leg the body stands on: "on the right leg", "balances on
+// her left foot" (the body's weight is "on" that leg, so the movement is done with the other one).
+bool support_side(const std::vector<std::string>& w, size_t i);
+
 // The shared vocabulary (docs/NATURAL_LANGUAGE.md, "How an instruction is read"): phrases people use rewritten to
 // the words the grammar reads, and how a limb word with a direction word maps to an anatomical
 // rotation. The grammar reads these tables and src/llm/prompt.cpp prints them into the LLM prompt.

@@ -982,3 +982,34 @@ TEST(NotesReader, NegatedChangesTurnThroughTheirConcept) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A context that puts the body on one leg ("an arabesque on the right leg", "balances on the left
+// foot") names the standing leg: a leg the note gives no side is the other one, the one the
+// movement raises, and "the standing knee" is the one it names.
+TEST(NotesReader, TheLegTheContextStandsOnIsTheSupport) {
+  const test::Clip arabesque = test::load_clip("arabesque", "cmu-cc/005_07.bvh", 4.8, 6.2);
+  for (const char* ctx : {"a ballet dancer goes into an arabesque on the right leg",
+                          "a dancer balances on the right foot", "she stands on her right leg and lifts the other"}) {
+    for (const char* note :
+         {"arabesque leg higher", "lift the working leg more", "the raised leg higher", "raise the leg higher"}) {
+      const auto ops = ops_of(arabesque, note, ctx);
+      ASSERT_FALSE(ops.empty()) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint.rfind("left_", 0), 0u) << note << " / " << ctx << ": " << ops[0].joint;
+    }
+    for (const char* note : {"straighten the standing knee", "bend the supporting knee a bit"}) {
+      const auto ops = ops_of(arabesque, note, ctx);
+      ASSERT_EQ(ops.size(), 1u) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint, "right_knee") << note << " / " << ctx;
+    }
+  }
+  // A kick with the right leg keeps the right leg as the acting one.
+  const auto kick = ops_of(arabesque, "the leg higher", "a front kick with the right leg");
+  ASSERT_FALSE(kick.empty());
+  EXPECT_EQ(kick[0].joint.rfind("right_", 0), 0u) << kick[0].joint;
+}
+
+}  // namespace
+}  // namespace meo
