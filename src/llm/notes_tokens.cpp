@@ -297,6 +297,21 @@ void straight_posture(std::vector<std::string>* words, std::vector<std::string>*
   }
 }
 
+// Chat spellings of one letter, which no English word is: "l" / "r" before a body part are the
+// sides' initials ("l hand", "the r knee"), "n" between two words is "and", "u" is "you"; the
+// reading, or "" when the letter is none of these there.
+std::string read_letter(const std::vector<std::string>& words, size_t i) {
+  const std::string& x = words[i];
+  const bool part_follows = i + 1 < words.size() && !find_parts({words[i + 1]}).empty();
+  if (x == "l" && part_follows) return "left";
+  if (x == "r" && part_follows) return "right";
+  if (x == "n" && i > 0 && i + 1 < words.size() && letters_only(words[i - 1]) && letters_only(words[i + 1]))
+    return "and";
+  if (x == "u") return "you";
+  if (x == "ur") return "your";
+  return "";
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
@@ -308,6 +323,11 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   for (size_t i = 0; i < words.size(); ++i) {
     const std::string& x = words[i];
     if (read_more_comparative(words, &i, notes, &out) || read_guard_noun(words, i, notes, &out)) continue;
+    if (const std::string y = x.size() <= 2 ? read_letter(words, i) : ""; !y.empty()) {
+      if (notes) notes->push_back("read \"" + x + "\" as \"" + y + "\"");
+      out.push_back(y);
+      continue;
+    }
     if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
       out.push_back(x);
       continue;

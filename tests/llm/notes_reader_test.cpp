@@ -1013,3 +1013,32 @@ TEST(NotesReader, TheLegTheContextStandsOnIsTheSupport) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// Chat spellings: a lone "l" / "r" before a body part is the side's initial ("l hand", "the r
+// knee"), a lone "n" between words is "and", "u" is "you".
+TEST(NotesReader, LoneLettersAreSidesAndJoiners) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const std::pair<const char*, const char*> cases[] = {
+      {"l hand higher", "left_hand"},     {"r foot lower", "right_foot"},  {"bend the l knee more", "left_knee"},
+      {"raise the r hand", "right_hand"}, {"lift ur l foot", "left_foot"}, {"r arm higher pls", "right_hand"}};
+  for (const auto& [note, joint] : cases) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint.find(std::string(joint).substr(0, std::string(joint).find('_'))), std::string::npos)
+        << note << ": " << ops[0].joint;
+  }
+  const auto two = ops_of(walk, "raise the r hand n bend the l knee", "a person walks");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].joint, "right_hand");
+  EXPECT_EQ(two[1].joint, "left_knee");
+  EXPECT_EQ(two[1].direction, "flex");
+  const auto you = ops_of(walk, "keep the l hand up when u step", "a person walks");
+  ASSERT_FALSE(you.empty());
+  EXPECT_EQ(you[0].joint, "left_hand");
+}
+
+}  // namespace
+}  // namespace meo
