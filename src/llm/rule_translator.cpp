@@ -14,6 +14,7 @@
 #include "notes_fallback.hpp"
 #include "notes_negation.hpp"
 #include "notes_parse.hpp"
+#include "notes_path.hpp"
 #include "notes_props.hpp"
 #include "notes_refusal.hpp"
 #include "notes_spans.hpp"
@@ -96,7 +97,9 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   const Words state = read_described_state(raw_, &notes_);  // before tokens (notes_describe.cpp)
-  const Words props = read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_);
+  const Words props =
+      read_path_speed(read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_),
+                      tokenize(r.context), &notes_);
   const Words described = read_description(read_described_motion(props, &notes_, r.context), &notes_);
   raw_ = read_negation(read_speed_nouns(read_spans(described, tokenize(r.context), &notes_), &notes_), &notes_);
   // "don't stay down longer" is no pause: read_negation() has already turned it ("stay up longer").

@@ -1042,3 +1042,43 @@ TEST(NotesReader, LoneLettersAreSidesAndJoiners) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A speed said of a limb's path ("snap the foot back quicker", "bring the hand home faster") asks
+// for the speed of that movement, not a change of place: the way back after the action's extreme,
+// the way out during it.
+TEST(NotesReader, ASpeedSaidOfALimbsPathIsTheSpeed) {
+  const test::Clip kick = test::load_clip("kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.2);
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 3.0, 4.5);
+  struct Case {
+    const test::Clip* clip;
+    const char* ctx;
+    const char* note;
+    const char* speed;
+    bool after;  // the way back: starts after the action's extreme
+  };
+  const Case cases[] = {
+      {&kick, "a right front kick from a guard", "snap the foot back quicker", "fast", true},
+      {&kick, "a right front kick from a guard", "bring the leg back down faster", "fast", true},
+      {&kick, "a right front kick from a guard", "pull the foot home faster", "fast", true},
+      {&kick, "a right front kick from a guard", "snap the leg out faster", "fast", false},
+      {&punch, "a boxer throws a right punch", "pull the hand back faster", "fast", true},
+      {&punch, "a boxer throws a right punch", "bring the fist home quicker", "fast", true},
+      {&punch, "a boxer throws a right punch", "bring the fist back slower", "slow", true},
+  };
+  for (const Case& c : cases) {
+    const auto ops = ops_of(*c.clip, c.note, c.ctx);
+    ASSERT_EQ(ops.size(), 1u) << c.note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << c.note;
+    EXPECT_EQ(ops[0].speed, c.speed) << c.note;
+    EXPECT_EQ(ops[0].time.fn == program::TimeFn::kAfterJoint, c.after) << c.note;
+  }
+  // A change of place said with its speed keeps both ("kick higher and faster").
+  const auto both = ops_of(kick, "bring the foot higher and faster", "a right front kick from a guard");
+  EXPECT_EQ(both.size(), 2u);
+}
+
+}  // namespace
+}  // namespace meo
