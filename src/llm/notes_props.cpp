@@ -115,6 +115,14 @@ void stretch(Words* w, std::vector<std::string>* said) {
   Words& x = *w;
   for (size_t i = 0; i + 1 < x.size(); ++i) {
     if (!is_one_of(x[i], {"stretch", "stretches"})) continue;
+    // "stretch up more with that hand": a stretch up done with a hand or an arm is its reach.
+    if (x[i + 1] == "up" && std::any_of(x.begin() + static_cast<long>(i + 2), x.end(), [](const std::string& y) {
+          return is_one_of(y, {"hand", "hands", "arm", "arms", "fingers", "fingertips"});
+        })) {
+      if (said) said->push_back("read \"stretch up\" with the hand as \"reach up\"");
+      x[i] = "reach";
+      continue;
+    }
     if (x[i + 1] == "up" || (x[i + 1] == "tall" || x[i + 1] == "taller")) {
       if (said) said->push_back("read \"stretch " + x[i + 1] + "\" as \"stand taller\"");
       x[i] = "stand";
@@ -124,13 +132,24 @@ void stretch(Words* w, std::vector<std::string>* said) {
     }
     size_t k = i + 1;
     if (determiner(x[k]) && k + 1 < x.size()) ++k;
-    const bool joint =
-        is_one_of(x[k], {"leg", "legs", "knee", "knees", "elbow", "elbows", "arm", "arms", "back", "spine"});
+    const auto joint_word = [](const std::string& y) {
+      return is_one_of(y, {"leg", "legs", "knee", "knees", "elbow", "elbows", "arm", "arms", "back", "spine"});
+    };
+    // "the jab arm", "the punching arm", "the kicking leg": the limb named by its action, whose own
+    // way is out, so "out" there is how far it reaches, not a new direction.
+    const bool by_action = k + 1 < x.size() && joint_word(x[k + 1]) &&
+                           (action_of(x[k]) == Action::kPunch || action_of(x[k]) == Action::kKick ||
+                            is_one_of(x[k], {"punching", "kicking", "jab", "jabbing", "striking"}));
+    if (k + 1 < x.size() && joint_word(x[k + 1]) && !joint_word(x[k])) ++k;
+    const bool joint = joint_word(x[k]);
     const bool direction = std::any_of(x.begin() + static_cast<long>(k), x.end(), [](const std::string& y) {
       return is_one_of(y,
                        {"out", "up", "down", "forward", "back", "outward", "apart", "wide", "wider", "over", "above"});
     });
-    if (!joint || (direction && x[k] != "back")) continue;
+    const bool only_out = std::none_of(x.begin() + static_cast<long>(k), x.end(), [](const std::string& y) {
+      return is_one_of(y, {"up", "down", "forward", "back", "outward", "apart", "wide", "wider", "over", "above"});
+    });
+    if (!joint || (direction && x[k] != "back" && !(by_action && only_out))) continue;
     if (said) said->push_back("read \"" + x[i] + "\" as \"straighten\"");
     x[i] = "straighten";
   }

@@ -258,7 +258,9 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
   };
   // "dribble lower" on "a player dribbles": nor is it a change of place ("dribble" is "drip" in WordNet).
   const bool change = is_one_of(m.reads, {"speed up", "slow down", "faster", "slower", "raise", "lower", "drop"});
-  if (change && contexts_move()) m.reads.clear();
+  // "chop lower" on "a person chops down with a sword": the context's movement said as the order's
+  // verb (no determiner before it) is that movement, whatever noun WordNet finds ("chop": a jaw).
+  if ((change || !after_determiner(words, i)) && contexts_move()) m.reads.clear();
   if (m.reads.empty()) {
     out->push_back(x);
     return;

@@ -256,6 +256,14 @@ const char* ankle_turn(const Words& m, const std::vector<PartRef>& parts) {
     if (!point_word(m[i])) continue;
     const size_t k = i + 1 < m.size() && determiner(m[i + 1]) ? i + 2 : i + 1;
     if ((k < m.size() && foot_word(m[k])) || (i > 0 && foot_word(m[i - 1]))) return "extend";
+    // "the kicking foot should point more", "his foot must be more pointed": the foot is the
+    // subject, and only a modal, a copula or a degree stands between it and the pointing.
+    for (size_t j = i; j > 0; --j) {
+      if (foot_word(m[j - 1])) return "extend";
+      if (!is_one_of(m[j - 1], {"should", "must", "needs", "need", "to", "be", "is", "are", "more", "could", "has",
+                                "have", "got", "a", "bit", "lot", "much", "really", "way"}))
+        break;
+    }
   }
   if (!toes_or_ankle) return nullptr;
   // "flex the ankles": the foot turns up (an ankle "flex"); "extend the ankle" points it.

@@ -1082,3 +1082,52 @@ TEST(NotesReader, ASpeedSaidOfALimbsPathIsTheSpeed) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// Verbs read the way the body does them: a stretch up done with a hand is its reach; a stretch of
+// the limb named by its action ("the jab arm") straightens it, "out" being the way it already goes;
+// a foot that is the subject of "point" turns at the ankle; the context's movement said as the
+// order's verb ("chop lower" on a chop) is that movement, done with the hands that hold the sword.
+TEST(NotesReader, VerbsReadTheWayTheBodyDoesThem) {
+  const test::Clip raise = test::load_clip("respond", "bandai-eval/dataset-1_respond_normal_001.bvh", 0, 0);
+  for (const char* note : {"stretch up more with that hand", "stretch up with the arm", "stretch up with the hand more",
+                           "stretch up higher with the hand"}) {
+    const auto ops = ops_of(raise, note, "a person raises a hand to answer a question");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "waist") << note;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+  const test::Clip jab = test::load_clip("jab", "bandai-eval/dataset-1_punch_normal_001.bvh", 2.0, 3.0);
+  for (const char* note : {"stretch the jab arm out fully", "stretch the punching arm out", "stretch the punching arm",
+                           "stretch the jab arm out more"}) {
+    const auto ops = ops_of(jab, note, "a left jab");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto wide = ops_of(jab, "stretch the arms out to the side", "a left jab");  // a direction stays
+  ASSERT_FALSE(wide.empty());
+  EXPECT_NE(wide[0].direction, "extend");
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 2.5, 4.5);
+  for (const char* note :
+       {"the kicking foot should point more", "the foot should point more at the extreme",
+        "the foot needs to point more", "his foot should be more pointed", "the toes should point more"}) {
+    const auto ops = ops_of(kick, note, "martial artist does a front kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint.substr(ops[0].joint.find('_') + 1), "foot") << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 2.3, 4.3);
+  for (const char* note : {"chop lower", "chop down lower"}) {
+    const auto ops = ops_of(chop, note, "a person chops down with a two-handed sword");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "head") << note;
+    EXPECT_NE(ops[0].joint.find("hand"), std::string::npos) << note << ": " << ops[0].joint;
+  }
+}
+
+}  // namespace
+}  // namespace meo
