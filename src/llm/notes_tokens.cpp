@@ -11,6 +11,7 @@
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_spelling.hpp"
+#include "rule_text.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -299,6 +300,19 @@ void straight_posture(std::vector<std::string>* words, std::vector<std::string>*
   }
 }
 
+// "a head kick", "the body punch": a body word before an action noun, that is no limb of the
+// action (a kick is done with a leg, a punch with an arm), names where the action lands, not the
+// part to change, and is left out; "a knee strike", "a left foot kick" keep their limb.
+bool action_target(const std::vector<std::string>& words, size_t i) {
+  if (i == 0 || i + 1 >= words.size() || !is_one_of(words[i - 1], {"a", "an", "the", "his", "her", "no"})) return false;
+  const auto parts = find_parts({words[i]});
+  if (parts.empty()) return false;
+  const Action a = action_of(words[i + 1]);
+  if (a == Action::kKick) return !leg_part(parts[0].part) && parts[0].part != Part::kGround;
+  if (a == Action::kPunch) return !arm_part(parts[0].part) && parts[0].part != Part::kGround;
+  return false;
+}
+
 // Chat spellings of one letter, which no English word is: "l" / "r" before a body part are the
 // sides' initials ("l hand", "the r knee"), "n" between two words is "and", "u" is "you"; the
 // reading, or "" when the letter is none of these there.
@@ -325,6 +339,10 @@ std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, s
   for (size_t i = 0; i < words.size(); ++i) {
     const std::string& x = words[i];
     if (read_more_comparative(words, &i, notes, &out) || read_guard_noun(words, i, notes, &out)) continue;
+    if (action_target(words, i)) {
+      if (notes) notes->push_back("left out \"" + x + "\": it says where the " + words[i + 1] + " lands");
+      continue;
+    }
     if (const std::string y = x.size() <= 2 ? read_letter(words, i) : ""; !y.empty()) {
       if (notes) notes->push_back("read \"" + x + "\" as \"" + y + "\"");
       out.push_back(y);

@@ -1131,3 +1131,27 @@ TEST(NotesReader, VerbsReadTheWayTheBodyDoesThem) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A body word before an action noun that is no limb of that action names where the action lands
+// ("a head kick", "a body kick", "a face punch"), not the part to change.
+TEST(NotesReader, ABodyWordBeforeAnActionIsItsTarget) {
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/07.bvh", 5.6, 7.3);
+  for (const char* note :
+       {"dont kick so high its a body kick not a head kick", "lower the kick, its a body kick",
+        "its a body kick so kick lower", "lower, its no head kick", "kick lower, more of a body kick"}) {
+    const auto ops = ops_of(kick, note, "a high right kick");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "head") << note;
+    EXPECT_NE(ops[0].joint, "chest") << note;
+  }
+  // A limb of the action before it still names that limb ("the knee strike", "a left foot kick").
+  const auto knee = ops_of(kick, "bend the knee more on the kick", "a high right kick");
+  ASSERT_FALSE(knee.empty());
+  EXPECT_NE(knee[0].joint.find("knee"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace meo
