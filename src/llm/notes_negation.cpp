@@ -287,6 +287,15 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
       a = b + 1;
       continue;
     }
+    // "wave over your head, not in front of your face": a place after "not" is where the note does
+    // not want the limb, no change; the clause before it (when there is one) is the ask.
+    if (clause.size() >= 3 && clause[0] == "not" &&
+        is_one_of(clause[1], {"in", "at", "by", "near", "over", "above", "below", "under", "behind", "on", "to"})) {
+      any = true;
+      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says where the note does not want it");
+      a = b + 1;
+      continue;
+    }
     // "not the right arm, the left one ...": a correction; the clause after it is the ask.
     if (b < w.size() && w[b] == "," && clause.size() >= 2 && clause.size() <= 4 && clause[0] == "not" &&
         is_one_of(clause[1], {"the", "that", "this", "his", "her", "your"})) {

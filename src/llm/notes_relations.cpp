@@ -282,6 +282,22 @@ bool action_pronoun(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "wave over your head", "punch above his head": a place said right after the action's verb, in a
+// clause that names no limb before it, places the limb that does the action, as "wave it over".
+bool action_place(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i == 0 || !is_one_of(x[i], {"over", "above", "below", "under", "behind"}) || target_after(x, i) == 0)
+    return false;
+  const Action a = action_of(x[i - 1]);
+  if (a == Action::kNone || a == Action::kJump || a == Action::kSquat || a == Action::kLand) return false;
+  for (size_t k = 0; k + 1 < i; ++k) {
+    if (is_one_of(x[k], {",", "and", "then"})) continue;
+    if (!find_parts({x[k]}).empty()) return false;
+  }
+  x.insert(x.begin() + static_cast<long>(i), "it");
+  return action_pronoun(w, i, said);
+}
+
 // Whether a verb is a kind of touching in WordNet: "touch" among its first two senses or their
 // hypernyms, two steps up ("hug" -> "squeeze" -> "press" -> "touch", "pat", "stroke").
 bool touching_verb(const std::string& x) {
@@ -367,7 +383,7 @@ Words read_relations(const Words& words, std::vector<std::string>* said) {
   for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) placed_thing(&x, i, said);
-  for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said);
+  for (size_t i = 0; i < x.size(); ++i) action_pronoun(&x, i, said) || action_place(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) region_of(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) place_preposition(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) both_placed(&x, i, said);

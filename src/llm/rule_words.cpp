@@ -153,7 +153,7 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
         if (s == "other" || s == "opposite") r.side = Side::kOther;
         // "the standing leg", "the support foot": the one not doing it.
         if (s == "standing" || s == "supporting" || s == "support" || s == "planted" || s == "grounded" ||
-            s == "base" || s == "idle" || s == "free") {
+            s == "base" || s == "idle" || s == "free" || s == "empty" || s == "spare") {
           r.side = Side::kOther;
         }
         if (s == "kicking" || s == "punching" || s == "raised" || s == "waving" || s == "moving" || s == "lifted" ||

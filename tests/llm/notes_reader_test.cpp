@@ -1155,3 +1155,32 @@ TEST(NotesReader, ABodyWordBeforeAnActionIsItsTarget) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A place said right after the action's verb, with no limb named, places the limb that does the
+// action ("wave over your head": the waving hand above the head); a place after "not" says where
+// the note does not want it and is left out; "the empty hand" is the one that holds nothing.
+TEST(NotesReader, APlaceAfterTheActionIsItsLimbs) {
+  const test::Clip wave = test::load_clip("wave", "bandai-eval/dataset-2_wave-left-hand_elderly_001.bvh", 0, 0);
+  for (const char* note : {"wave over your head", "wave over your head, not in front of your face",
+                           "wave above the head, not by the chest", "wave above his head",
+                           "wave over the head not in front of the face"}) {
+    const auto ops = ops_of(wave, note, "an old man waves with his left hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+    EXPECT_EQ(ops[0].target, "head") << note;
+    EXPECT_EQ(ops[0].direction, "above") << note;
+  }
+  const test::Clip thrust = test::load_clip("thrust", "cmu-cc/002_08.bvh", 3.2, 4.6);
+  for (const char* note : {"the empty hand should swing back", "the spare hand back more", "swing the free hand back",
+                           "move the empty hand back"}) {
+    const auto ops = ops_of(thrust, note, "a sword thrust with the right hand");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
