@@ -1184,3 +1184,28 @@ TEST(NotesReader, APlaceAfterTheActionIsItsLimbs) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A verb of lessening (WordNet: a kind of decrease, lessen or soften: "ease off", "tone down", "cut
+// back", "let up", "reduce") before a degree or a change said as a noun asks for less of it.
+TEST(NotesReader, AVerbOfLesseningAsksForLess) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note : {"ease off on how high the hand comes up", "reduce how high the hand goes",
+                           "tone down how high the hand goes", "let up on how high the hand goes"}) {
+    const auto ops = ops_of(raise, note, "someone raises their right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hand") << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note : {"ease off on the knee bend", "cut back on the knee bend", "tone down the knee bend"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
