@@ -249,6 +249,19 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
     out->push_back(x);
     return;
   }
+  // "a split second": two words that are one WordNet noun are that noun, so the first is not a
+  // prop or a body word of its own ("split": a bottle, held in the hand). "dead straight": an adverb
+  // before an adjective the grammar reads is its degree, not a concept ("dead": the opposite of gradual).
+  const bool compound = i + 1 < words.size() && letters_only(words[i + 1]) &&
+                        !nlp::synsets(x + "_" + words[i + 1], nlp::Pos::kNoun, 1).empty() &&
+                        find_parts({words[i + 1]}).empty() && !nlp::meaning_of(x, true).reads.empty();
+  const bool degree = i + 1 < words.size() && reads_as_is(words[i + 1]) &&
+                      !nlp::base_forms(words[i + 1], nlp::Pos::kAdj).empty() &&
+                      !nlp::synsets(x, nlp::Pos::kAdv, 1).empty() && find_parts({x}).empty();
+  if (compound || degree) {
+    out->push_back(x);
+    return;
+  }
   nlp::Meaning m = nlp::meaning_of(x, known_word(x));
   if (m.reads.empty() && after_determiner(words, i)) m = nlp::meaning_in_context(x, context);
   // "lean into the dash more" on "a person dashes forward": the context's own movement is the

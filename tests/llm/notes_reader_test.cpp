@@ -1209,3 +1209,32 @@ TEST(NotesReader, AVerbOfLesseningAsksForLess) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// Words WordNet reads together or as a degree keep their reading: an adverb before an adjective the
+// grammar reads is its degree ("dead straight", not "dead" as a speed), and two words that are one
+// WordNet noun ("a split second") are that noun, not each word's own sense ("split": a bottle).
+TEST(NotesReader, CompoundsAndDegreeAdverbsKeepTheirReading) {
+  const test::Clip jab = test::load_clip("jab", "bandai-eval/dataset-1_punch_normal_001.bvh", 0.5, 1.7);
+  for (const char* note : {"punching arm should be dead straight tho", "the punching arm dead straight",
+                           "keep the punching arm dead straight", "the jab arm should be perfectly straight"}) {
+    const auto ops = ops_of(jab, note, "a boxer throws a jab");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(ops[0].joint, "left_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/04.bvh", 2.5, 3.8);
+  for (const char* note : {"at full extension, freeze it a split second", "freeze for a split second at the top",
+                           "hold it a split second at the top", "pause a split second at the top"}) {
+    const auto ops = ops_of(kick, note, "a high right kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << note;
+    EXPECT_EQ(ops[0].speed, "pause") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
