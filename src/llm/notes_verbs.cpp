@@ -214,6 +214,24 @@ bool head_tilt(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "push off harder", "spring off the floor stronger": the takeoff (a verb with "off", the floor
+// after it or not) said with its force is more of the jump it starts, so the body higher.
+bool harder_takeoff(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i + 2 >= x.size() || x[i + 1] != "off" ||
+      !is_one_of(x[i], {"push", "pushes", "take", "takes", "spring", "springs", "drive", "drives", "kick"}))
+    return false;
+  size_t k = i + 2;
+  if (k + 1 < x.size() && determiner(x[k]) && is_one_of(x[k + 1], {"floor", "ground"})) k += 2;
+  if (k >= x.size() || !is_one_of(x[k], {"harder", "stronger", "more", "strongly"})) return false;
+  if (said)
+    said->push_back("read \"" + x[i] + " off " + x[k] +
+                    "\" as \"jump higher\" (the takeoff's force is the jump's height)");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+  x.insert(x.begin() + static_cast<long>(i), {"jump", "higher"});
+  return true;
+}
+
 }  // namespace
 
 Words read_verbs(const Words& words, std::vector<std::string>* said) {
@@ -233,6 +251,7 @@ Words read_verbs(const Words& words, std::vector<std::string>* said) {
       continue;
     }
     pointing(&x, i, said);
+    harder_takeoff(&x, i, said);
   }
   return x;
 }

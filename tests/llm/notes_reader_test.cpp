@@ -1238,3 +1238,22 @@ TEST(NotesReader, CompoundsAndDegreeAdverbsKeepTheirReading) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// The takeoff said with its force ("push off harder", "spring off the floor stronger") is more of
+// the jump it starts: the body higher, not a push forward.
+TEST(NotesReader, AHarderTakeoffIsAHigherJump) {
+  const test::Clip hop = test::load_clip("hop", "cmu-mb/131_03.bvh", 5.5, 8.0);
+  for (const char* note : {"push off harder into the hop", "push off harder", "push off the floor harder",
+                           "take off harder on the hop", "spring off the ground stronger"}) {
+    const auto ops = ops_of(hop, note, "dancer does a small hop in place");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
