@@ -341,12 +341,38 @@ std::string read_letter(const std::vector<std::string>& words, size_t i) {
   return "";
 }
 
+// "a slow dolly in", "a quick dolly out at the end": a speed said of a made thing (WordNet: the
+// noun's first sense is an artifact) that is no prop of the body and no word the grammar reads is
+// that thing's speed, not the motion's; it is left out with the rest of its clause.
+std::vector<std::string> without_things_speed(const std::vector<std::string>& w, std::vector<std::string>* notes) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < w.size(); ++i) {
+    const bool thing =
+        i + 2 < w.size() && is_one_of(w[i], {"a", "an"}) &&
+        is_one_of(w[i + 1], {"slow", "fast", "quick", "slower", "faster", "quicker", "rapid"}) && w[i + 2].size() > 3 &&
+        letters_only(w[i + 2]) && !reads_as_is(w[i + 2]) && find_parts({w[i + 2]}).empty() &&
+        nlp::meaning_of(w[i + 2], true).reads.empty() && !nlp::base_forms(w[i + 2], nlp::Pos::kNoun).empty() &&
+        nlp::reaches_hypernym(nlp::base_forms(w[i + 2], nlp::Pos::kNoun)[0], nlp::Pos::kNoun, "artifact", 1, 8, 8);
+    if (!thing) {
+      out.push_back(w[i]);
+      continue;
+    }
+    size_t b = i;
+    while (b < w.size() && !is_one_of(w[b], {",", ".", ";", "and", "then", "but"})) ++b;
+    if (notes)
+      notes->push_back("left out \"" + w[i + 1] + " " + w[i + 2] + "\": the speed of a " + w[i + 2] +
+                       ", not of the motion");
+    i = b - 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
-  const std::vector<std::string> words = body_phrases(words_in);
+  const std::vector<std::string> words = without_things_speed(body_phrases(words_in), notes);
   std::vector<std::string> out;
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {

@@ -1257,3 +1257,29 @@ TEST(NotesReader, AHarderTakeoffIsAHigherJump) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A speed said of a made thing that is no prop of the body ("a slow dolly in", a camera's dolly:
+// WordNet's first sense is an artifact) is that thing's speed, not the motion's: the note is
+// refused when nothing else maps, and a movement the grammar knows keeps its speed ("a slow bow").
+TEST(NotesReader, ASpeedOfAThingIsNotTheMotions) {
+  const test::Clip walk = test::load_clip("walk", "bandai-eval/dataset-1_walk_happy_001.bvh", 0, 0);
+  for (const char* note :
+       {"make it more cinematic maybe a slow dolly in", "can we get a slow dolly-in on her face here",
+        "add a slow dolly in", "a quick dolly out at the end"}) {
+    llm::RuleTranslator rules;
+    auto s = Session::from_canonical(walk.canonical, walk.body_height);
+    ASSERT_TRUE(s.ok());
+    auto t = rules.translate(TranslationRequest{note, "", &*s});
+    ASSERT_TRUE(t.ok()) << note;
+    EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << note << ": " << t->message;
+  }
+  const auto walk_slow = ops_of(walk, "make it a slow walk", "a person walks");
+  ASSERT_EQ(walk_slow.size(), 1u);
+  EXPECT_EQ(walk_slow[0].speed, "slow");
+}
+
+}  // namespace
+}  // namespace meo
