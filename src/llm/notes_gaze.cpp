@@ -238,4 +238,8 @@ bool gaze_verb(Words* w, size_t i, std::vector<std::string>* said) {
   return false;
 }
 
+bool overhead_place(const std::string& word) { return place_of(word, false) == Place::kAbove; }
+
+bool gaze_word(const std::string& word) { return looking_verb(word, Looking::kNamed) || head_word(word); }
+
 }  // namespace meo::llm::detail

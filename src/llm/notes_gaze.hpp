@@ -27,4 +27,11 @@ void read_described_gaze(std::vector<std::string>* words, std::vector<std::strin
 // "look at the sky". True when "to" was read as "at"; `said` gets one line per verb read as "look".
 bool gaze_verb(std::vector<std::string>* words, size_t i, std::vector<std::string>* said);
 
+// Whether a place lies surely over a standing body ("sky", "ceiling"): the gaze stages' reading of
+// what is above the head, for a limb sent there too (notes_relations.cpp).
+bool overhead_place(const std::string& word);
+
+// Whether a word is a verb that names a look outright ("look", "stare", "gaze") or a head word.
+bool gaze_word(const std::string& word);
+
 }  // namespace meo::llm::detail

@@ -7,6 +7,7 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_gaze.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -298,6 +299,28 @@ bool action_place(Words* w, size_t i, std::vector<std::string>* said) {
   return action_pronoun(w, i, said);
 }
 
+// "fingertips to the sky", "reach for the ceiling": a limb or a reach sent to a place over a standing
+// body goes up ("reach up", "fingertips up"); a gaze there is left to the gaze readings.
+bool overhead_goal(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (i == 0 || !is_one_of(x[i], {"to", "towards", "toward", "for"})) return false;
+  size_t k = i + 1;
+  if (k < x.size() && x[k] == "the") ++k;
+  if (k >= x.size() || !overhead_place(x[k])) return false;
+  size_t a = i;
+  while (a > 0 && !is_one_of(x[a - 1], {",", ".", "and", "then", "but"})) --a;
+  bool limb = false;
+  for (size_t j = a; j < i; ++j) {
+    if (gaze_word(x[j])) return false;
+    limb = limb || !find_parts({x[j]}).empty() || is_one_of(x[j], {"reach", "reaches", "stretch", "fingertips"});
+  }
+  if (!limb) return false;
+  if (said) said->push_back("read \"" + x[i] + " the " + x[k] + "\" as \"up\" (a place over the body)");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 1));
+  x.insert(x.begin() + static_cast<long>(i), "up");
+  return true;
+}
+
 // Whether a verb is a kind of touching in WordNet: "touch" among its first two senses or their
 // hypernyms, two steps up ("hug" -> "squeeze" -> "press" -> "touch", "pat", "stroke").
 bool touching_verb(const std::string& x) {
@@ -379,6 +402,7 @@ bool body_noun(Words* w, size_t i, std::vector<std::string>* said) {
 
 Words read_relations(const Words& words, std::vector<std::string>* said) {
   Words x = words;
+  for (size_t i = 0; i < x.size(); ++i) overhead_goal(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) body_noun(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_in_hand(&x, i, said);
   for (size_t i = 0; i < x.size(); ++i) held_side(&x, i, said);

@@ -1283,3 +1283,26 @@ TEST(NotesReader, ASpeedOfAThingIsNotTheMotions) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A limb or a reach sent to a place overhead ("fingertips to the sky", "reach for the ceiling") is
+// the limb up; a gaze there stays the head's ("look to the sky").
+TEST(NotesReader, ALimbSentOverheadGoesUp) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note :
+       {"fingertips to the sky", "hand to the ceiling", "the right hand to the sky", "arm towards the ceiling",
+        "REACH! full stretch, fingertips to the sky", "stretch the arm towards the sky"}) {
+    const auto ops = ops_of(raise, note, "someone raises their right hand");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_TRUE(ops[0].joint == "right_hand" || ops[0].joint == "right_shoulder") << note << ": " << ops[0].joint;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+  const auto gaze = ops_of(raise, "look to the sky", "someone raises their right hand");
+  ASSERT_EQ(gaze.size(), 1u);
+  EXPECT_EQ(gaze[0].joint, "head");
+}
+
+}  // namespace
+}  // namespace meo
