@@ -173,6 +173,11 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   Words res;
   size_t verb = 0;  // the order's verb: the first word after its subject
   while (verb < kept.size() && subject_word(kept[verb])) ++verb;
+  // A clause with a direction or a degree word of its own turns that word, not its verb ("dont pull
+  // the knee up so high": the knee lower, the pull kept).
+  const bool has_own = std::any_of(kept.begin(), kept.end(), [](const std::string& k) {
+    return std::any_of(std::begin(kWords), std::end(kWords), [&](const auto& p) { return k == p.first; });
+  });
   Words nouns;  // the changes said after "no" / "not a" ("no rush"), negated wherever they stand
   for (size_t i = a; i + 1 < b; ++i)
     if (w[i] == "no" || (w[i] == "not" && is_one_of(w[i + 1], {"a", "an"}) && i + 2 < b))
@@ -218,9 +223,10 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
         break;
       }
     }
-    if (const std::string opp = in_table || (i != verb && std::find(nouns.begin(), nouns.end(), kept[i]) == nouns.end())
-                                    ? ""
-                                    : concept_opposite(kept[i]);
+    if (const std::string opp =
+            in_table || has_own || (i != verb && std::find(nouns.begin(), nouns.end(), kept[i]) == nouns.end())
+                ? ""
+                : concept_opposite(kept[i]);
         !opp.empty()) {
       y = opp;
       changed = verb_turned = true;

@@ -277,6 +277,11 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     if (!r.ok() || !has(m, "chest")) return r;
     return rotate_parts(f, Part::kKnee, "flex", ops);
   }
+  // A knee lowered is the thigh lowered, the hip extending (a knee to the floor is a relation, "knee
+  // height" a height).
+  if (named(f, Part::kKnee) && has_any(m, {"down", "lower", "drop"}) &&
+      !has_any(m, {"bend", "bent", "flex", "straighten", "straight", "floor", "ground", "height", "level"}))
+    return rotate_parts(f, Part::kHip, "extend", ops);
   // "point the toes", "flex the ankles": the ankle itself turns (notes_verbs.cpp).
   if (const char* turn = ankle_turn(m, f.parts)) return rotate_parts(f, Part::kFoot, turn, ops);
   auto rel = emit_relation(f, ops);

@@ -1306,3 +1306,26 @@ TEST(NotesReader, ALimbSentOverheadGoesUp) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A knee lowered is the thigh lowered (the hip extending), as a knee raised is the hip flexing; a
+// negated verb with a direction of its own turns the direction, not the verb ("dont pull the knee
+// up so high": the knee lower).
+TEST(NotesReader, AKneeLoweredIsTheHipExtending) {
+  const test::Clip kick = test::load_clip("kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.0, 8.0);
+  for (const char* note : {"lower the knee", "knee lower", "dont lift the knee so high",
+                           "dont pull the knee up so high before the kick", "the knee should come down more"}) {
+    const auto ops = ops_of(kick, note, "fighter chambers the knee and snaps a right kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hip") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto bend = ops_of(kick, "bend the knee more", "fighter chambers the knee and snaps a right kick");
+  ASSERT_FALSE(bend.empty());
+  EXPECT_EQ(bend[0].joint, "right_knee");
+}
+
+}  // namespace
+}  // namespace meo
