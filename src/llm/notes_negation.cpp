@@ -153,6 +153,27 @@ Words without_negation(const Words& w, size_t a, size_t b) {
   return kept;
 }
 
+// Which of the kept words of the clause [a, b) may turn through their WordNet concept: the order's
+// verb (the first word after its subject) and a change said after "no" / "not a" ("no rush"), and
+// none when the clause has a direction or a degree word of its own, which turns instead ("dont pull
+// the knee up so high": the knee lower, the pull kept).
+std::vector<bool> turnable_verbs(const Words& w, size_t a, size_t b, const Words& kept) {
+  std::vector<bool> out(kept.size(), false);
+  const bool has_own = std::any_of(kept.begin(), kept.end(), [](const std::string& k) {
+    return std::any_of(std::begin(kWords), std::end(kWords), [&](const auto& p) { return k == p.first; });
+  });
+  if (has_own) return out;
+  size_t verb = 0;
+  while (verb < kept.size() && subject_word(kept[verb])) ++verb;
+  if (verb < kept.size()) out[verb] = true;
+  for (size_t i = a; i + 1 < b; ++i) {
+    if (!(w[i] == "no" || (w[i] == "not" && is_one_of(w[i + 1], {"a", "an"}) && i + 2 < b))) continue;
+    const std::string& noun = w[i] == "no" ? w[i + 1] : w[i + 2];
+    for (size_t k = 0; k < kept.size(); ++k) out[k] = out[k] || kept[k] == noun;
+  }
+  return out;
+}
+
 // The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
 // A clause that starts with its negation ("don't lean forward", "stop leaning forward") needs no
 // degree word.
@@ -172,17 +193,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   Words kept = without_negation(w, a, b);
   bool changed = false, verb_turned = false;
   Words res;
-  size_t verb = 0;  // the order's verb: the first word after its subject
-  while (verb < kept.size() && subject_word(kept[verb])) ++verb;
-  // A clause with a direction or a degree word of its own turns that word, not its verb ("dont pull
-  // the knee up so high": the knee lower, the pull kept).
-  const bool has_own = std::any_of(kept.begin(), kept.end(), [](const std::string& k) {
-    return std::any_of(std::begin(kWords), std::end(kWords), [&](const auto& p) { return k == p.first; });
-  });
-  Words nouns;  // the changes said after "no" / "not a" ("no rush"), negated wherever they stand
-  for (size_t i = a; i + 1 < b; ++i)
-    if (w[i] == "no" || (w[i] == "not" && is_one_of(w[i + 1], {"a", "an"}) && i + 2 < b))
-      nouns.push_back(w[i] == "no" ? w[i + 1] : w[i + 2]);
+  const std::vector<bool> turnable = turnable_verbs(w, a, b, kept);
   for (size_t i = 0; i < kept.size(); ++i) {
     // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
     if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
@@ -224,11 +235,7 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
         break;
       }
     }
-    if (const std::string opp =
-            in_table || has_own || (i != verb && std::find(nouns.begin(), nouns.end(), kept[i]) == nouns.end())
-                ? ""
-                : concept_opposite(kept[i]);
-        !opp.empty()) {
+    if (const std::string opp = in_table || !turnable[i] ? "" : concept_opposite(kept[i]); !opp.empty()) {
       y = opp;
       changed = verb_turned = true;
     }
@@ -241,6 +248,18 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   if (!changed) return false;
   *out = res;
   return true;
+}
+
+// What a clause that starts with "not" says instead of an ask, or "" when it asks something:
+// "every punch, not just the one" (after an ask: what the note does not ask); "wave over your head,
+// not in front of your face" (a place: where the note does not want the limb, no change).
+std::string not_asked(const Words& clause, bool after_ask) {
+  if (clause.size() < 2 || clause[0] != "not") return "";
+  if (after_ask && is_one_of(clause[1], {"just", "only", "merely"})) return "what the note does not ask";
+  if (clause.size() >= 3 &&
+      is_one_of(clause[1], {"in", "at", "by", "near", "over", "above", "below", "under", "behind", "on", "to"}))
+    return "where the note does not want it";
+  return "";
 }
 
 }  // namespace
@@ -287,20 +306,9 @@ Words read_negation(const Words& w_in, std::vector<std::string>* said) {
       a = b + 1;
       continue;
     }
-    // "every punch, not just the one", "the whole thing slower, not only the wave": what the ask is
-    // not; the clause before it is the ask.
-    if (!out.empty() && clause.size() >= 2 && clause[0] == "not" && is_one_of(clause[1], {"just", "only", "merely"})) {
+    if (const std::string why = not_asked(clause, !out.empty()); !why.empty()) {
       any = true;
-      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says what the note does not ask");
-      a = b + 1;
-      continue;
-    }
-    // "wave over your head, not in front of your face": a place after "not" is where the note does
-    // not want the limb, no change; the clause before it (when there is one) is the ask.
-    if (clause.size() >= 3 && clause[0] == "not" &&
-        is_one_of(clause[1], {"in", "at", "by", "near", "over", "above", "below", "under", "behind", "on", "to"})) {
-      any = true;
-      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says where the note does not want it");
+      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says " + why);
       a = b + 1;
       continue;
     }

@@ -267,6 +267,19 @@ Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
   return false;
 }
 
+namespace {
+
+// A knee lowered is the thigh lowered, the hip extending; a knee to the floor is a relation, "knee
+// height" a height, and a knee bent or straightened turns at the knee.
+bool knee_lowered(const Frame& f) {
+  const auto knee =
+      std::find_if(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return p.part == Part::kKnee; });
+  return knee != f.parts.end() && has_any(f.words, {"down", "lower", "drop"}) &&
+         !has_any(f.words, {"bend", "bent", "flex", "straighten", "straight", "floor", "ground", "height", "level"});
+}
+
+}  // namespace
+
 // Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
 Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
@@ -277,11 +290,7 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     if (!r.ok() || !has(m, "chest")) return r;
     return rotate_parts(f, Part::kKnee, "flex", ops);
   }
-  // A knee lowered is the thigh lowered, the hip extending (a knee to the floor is a relation, "knee
-  // height" a height).
-  if (named(f, Part::kKnee) && has_any(m, {"down", "lower", "drop"}) &&
-      !has_any(m, {"bend", "bent", "flex", "straighten", "straight", "floor", "ground", "height", "level"}))
-    return rotate_parts(f, Part::kHip, "extend", ops);
+  if (knee_lowered(f)) return rotate_parts(f, Part::kHip, "extend", ops);  // the thigh lowered
   // "point the toes", "flex the ankles": the ankle itself turns (notes_verbs.cpp).
   if (const char* turn = ankle_turn(m, f.parts)) return rotate_parts(f, Part::kFoot, turn, ops);
   auto rel = emit_relation(f, ops);
