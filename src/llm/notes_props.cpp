@@ -93,7 +93,10 @@ void short_reach(Words* w, std::vector<std::string>* said) {
     if (!is_one_of(x[i], {"never", "doesnt", "dont", "cant", "not", "wont"})) continue;
     if (!is_one_of(x[i + 1], {"gets", "get", "goes", "go", "reaches", "reach", "comes", "come", "rises", "rise"}))
       continue;
-    const bool past = is_one_of(x[i + 2], {"above", "over", "past"}) || (x[i + 1].rfind("reach", 0) == 0);
+    // "doesn't reach the head" (or "high") names a target; "is not reach enough" a degree: too little
+    // reach, which the negation stage reads as more of the movement's own way.
+    const bool target = determiner(x[i + 2]) || !find_parts({x[i + 2]}).empty() || is_one_of(x[i + 2], {"high", "up"});
+    const bool past = is_one_of(x[i + 2], {"above", "over", "past"}) || (x[i + 1].rfind("reach", 0) == 0 && target);
     if (!past) continue;
     Words subject(x.begin(), x.begin() + static_cast<long>(i));
     if (subject.empty() || !determiner(subject[0])) return;

@@ -1329,3 +1329,26 @@ TEST(NotesReader, AKneeLoweredIsTheHipExtending) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// "doesn't reach the head" names a target the part stays short of (higher at its highest); "not
+// reach enough" is too little reach, more of the punch's own way.
+TEST(NotesReader, TooLittleReachIsFurther) {
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  for (const char* note : {"the punch is not reach enough", "the punch does not reach far enough",
+                           "the punch is not reach enough, make it go more far", "the jab doesnt reach enough"}) {
+    const auto ops = ops_of(punch, note, "boxer dips and throws a right straight");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].direction, "up") << note;
+    EXPECT_TRUE(ops[0].direction == "forward" || ops[0].direction == "extend") << note << ": " << ops[0].direction;
+  }
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  const auto head = ops_of(raise, "the hand doesn't reach the head", "someone raises their right hand");
+  ASSERT_FALSE(head.empty());
+  EXPECT_EQ(head[0].direction, "up");
+}
+
+}  // namespace
+}  // namespace meo
