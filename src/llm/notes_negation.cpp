@@ -10,6 +10,7 @@
 #include "nlp/nlp.hpp"
 #include "notes_excess.hpp"
 #include "notes_gaze.hpp"
+#include "notes_lessen.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -47,6 +48,8 @@ const std::pair<const char*, const char*> kPhrases[] = {
     {"lean in", "lean back"},
     {"knee bend", "straighten the knees"},
     {"bend in", "straighten"},
+    {"speed up", "slow down"},
+    {"slow down", "speed up"},
 };
 
 const std::pair<const char*, const char*> kWords[] = {
@@ -77,10 +80,39 @@ bool stops_doing(const Words& w, size_t i) {
   return w[i] == "no" && i + 2 < w.size() && w[i + 1] == "more" && ing_form(w[i + 2]);
 }
 
-// "no knee bend", "no lean": "no" before a body part or a change said as a noun asks for none of it.
+// A verb the word table below does not hold, turned through its WordNet concept's opposite: the
+// negated change is undone by the opposite change ("don't drop the hand": drop is a kind of lower,
+// so raise; "no rush": rush is a kind of hurry, so slow down); "" for a body word or no concept.
+std::string concept_opposite(const std::string& x) {
+  if (x.size() < 3 || !find_parts({x}).empty() || nlp::base_forms(x, nlp::Pos::kVerb).empty()) return "";
+  const nlp::Meaning m = nlp::meaning_of(x);
+  for (const auto& c : nlp::concepts())
+    if (!m.reads.empty() && m.reads == c.reads && c.pos == nlp::Pos::kVerb && *c.opposite) return c.opposite;
+  return "";
+}
+
+// "no knee bend", "no lean", "no rush": "no" before a body part or a change said as a noun asks for
+// none of it.
 bool no_change(const Words& w, size_t i) {
   return w[i] == "no" && i + 1 < w.size() &&
-         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}));
+         (!find_parts({w[i + 1]}).empty() || is_one_of(w[i + 1], {"bend", "lean", "bounce", "arch", "hunch"}) ||
+          !concept_opposite(w[i + 1]).empty());
+}
+
+// "its a jog, not a sprint": "not" before a noun of change says what the motion must not be; its
+// opposite is the ask, with no degree word (after the tokens stage a sprint reads "speed up").
+bool not_a_change(const Words& w, size_t i, size_t b) {
+  if (w[i] != "not" || i + 2 >= b || !is_one_of(w[i + 1], {"a", "an"})) return false;
+  return !concept_opposite(w[i + 2]).empty() || (i + 3 < b && w[i + 2] == "speed" && w[i + 3] == "up") ||
+         (i + 3 < b && w[i + 2] == "slow" && w[i + 3] == "down");
+}
+
+// A subject said before an order's negation: a pronoun or a part with its determiner and side
+// ("he shouldn't", "her head shouldnt be looking down", "the left arm shouldn't").
+bool subject_word(const std::string& x) {
+  return is_one_of(
+             x, {"he", "she", "they", "you", "i", "we", "it", "the", "his", "her", "their", "your", "left", "right"}) ||
+         !find_parts({x}).empty();
 }
 
 bool negator(const Words& w, size_t i) {
@@ -121,6 +153,27 @@ Words without_negation(const Words& w, size_t a, size_t b) {
   return kept;
 }
 
+// Which of the kept words of the clause [a, b) may turn through their WordNet concept: the order's
+// verb (the first word after its subject) and a change said after "no" / "not a" ("no rush"), and
+// none when the clause has a direction or a degree word of its own, which turns instead ("dont pull
+// the knee up so high": the knee lower, the pull kept).
+std::vector<bool> turnable_verbs(const Words& w, size_t a, size_t b, const Words& kept) {
+  std::vector<bool> out(kept.size(), false);
+  const bool has_own = std::any_of(kept.begin(), kept.end(), [](const std::string& k) {
+    return std::any_of(std::begin(kWords), std::end(kWords), [&](const auto& p) { return k == p.first; });
+  });
+  if (has_own) return out;
+  size_t verb = 0;
+  while (verb < kept.size() && subject_word(kept[verb])) ++verb;
+  if (verb < kept.size()) out[verb] = true;
+  for (size_t i = a; i + 1 < b; ++i) {
+    if (!(w[i] == "no" || (w[i] == "not" && is_one_of(w[i + 1], {"a", "an"}) && i + 2 < b))) continue;
+    const std::string& noun = w[i] == "no" ? w[i + 1] : w[i + 2];
+    for (size_t k = 0; k < kept.size(); ++k) out[k] = out[k] || kept[k] == noun;
+  }
+  return out;
+}
+
 // The clause [a, b) read as its opposite; false when it holds no degree word or nothing to invert.
 // A clause that starts with its negation ("don't lean forward", "stop leaning forward") needs no
 // degree word.
@@ -129,15 +182,18 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
                     w.begin() + static_cast<long>(b);
   // An order's negation leads its clause, after the subject it addresses ("he shouldn't be staring").
   size_t s = a;
-  while (s < b && is_one_of(w[s], {"he", "she", "they", "you", "i", "we", "it"})) ++s;
+  while (s < b && subject_word(w[s])) ++s;
   const bool leading = s < b && (is_one_of(w[s], {"dont", "never", "shouldnt"}) || stops_doing(w, s) ||
                                  no_change(w, s) || (w[s] == "should" && s + 1 < b && w[s + 1] == "not"));
   bool degree = less || leading;
-  for (size_t i = a; i < b; ++i) degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"});
+  for (size_t i = a; i < b; ++i)
+    degree = degree || is_one_of(w[i], {"so", "too", "as", "that", "much", "such"}) || no_change(w, i) ||
+             not_a_change(w, i, b);
   if (!degree) return false;
   Words kept = without_negation(w, a, b);
   bool changed = false, verb_turned = false;
   Words res;
+  const std::vector<bool> turnable = turnable_verbs(w, a, b, kept);
   for (size_t i = 0; i < kept.size(); ++i) {
     // "don't bend so far": once the verb is turned ("straighten"), "far" is only its degree.
     if (verb_turned && is_one_of(kept[i], {"far", "much"})) continue;
@@ -170,13 +226,18 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
     // "the back", "his back": the body part, not the direction.
     const bool body_back =
         kept[i] == "back" && i > 0 && is_one_of(kept[i - 1], {"the", "his", "her", "your", "their", "lower", "upper"});
+    bool in_table = false;
     for (const auto& [from, to] : kWords) {
       if (kept[i] == from && !body_back) {
         y = to;
-        changed = true;
+        changed = in_table = true;
         verb_turned = verb_turned || is_one_of(from, {"bend", "bending", "lift", "raise", "hunch"});
         break;
       }
+    }
+    if (const std::string opp = in_table || !turnable[i] ? "" : concept_opposite(kept[i]); !opp.empty()) {
+      y = opp;
+      changed = verb_turned = true;
     }
     for (size_t p = 0; p != std::string::npos;) {  // "straighten up": two words
       const size_t q = y.find(' ', p);
@@ -189,6 +250,18 @@ bool invert_clause(const Words& w, size_t a, size_t b, Words* out) {
   return true;
 }
 
+// What a clause that starts with "not" says instead of an ask, or "" when it asks something:
+// "every punch, not just the one" (after an ask: what the note does not ask); "wave over your head,
+// not in front of your face" (a place: where the note does not want the limb, no change).
+std::string not_asked(const Words& clause, bool after_ask) {
+  if (clause.size() < 2 || clause[0] != "not") return "";
+  if (after_ask && is_one_of(clause[1], {"just", "only", "merely"})) return "what the note does not ask";
+  if (clause.size() >= 3 &&
+      is_one_of(clause[1], {"in", "at", "by", "near", "over", "above", "below", "under", "behind", "on", "to"}))
+    return "where the note does not want it";
+  return "";
+}
+
 }  // namespace
 
 bool says_no(const Words& w) {
@@ -197,7 +270,8 @@ bool says_no(const Words& w) {
   });
 }
 
-Words read_negation(const Words& w, std::vector<std::string>* said) {
+Words read_negation(const Words& w_in, std::vector<std::string>* said) {
+  const Words w = lessen_words(w_in, said);
   Words out;
   bool any = false;
   std::string refused;  // "no knee bend": the change the clause before asked none of
@@ -232,11 +306,9 @@ Words read_negation(const Words& w, std::vector<std::string>* said) {
       a = b + 1;
       continue;
     }
-    // "every punch, not just the one", "the whole thing slower, not only the wave": what the ask is
-    // not; the clause before it is the ask.
-    if (!out.empty() && clause.size() >= 2 && clause[0] == "not" && is_one_of(clause[1], {"just", "only", "merely"})) {
+    if (const std::string why = not_asked(clause, !out.empty()); !why.empty()) {
       any = true;
-      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says what the note does not ask");
+      if (said) said->push_back("left out \"" + join_words(clause) + "\": it says " + why);
       a = b + 1;
       continue;
     }

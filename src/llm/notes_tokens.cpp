@@ -11,6 +11,7 @@
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_spelling.hpp"
+#include "rule_text.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -248,6 +249,19 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
     out->push_back(x);
     return;
   }
+  // "a split second": two words that are one WordNet noun are that noun, so the first is not a
+  // prop or a body word of its own ("split": a bottle, held in the hand). "dead straight": an adverb
+  // before an adjective the grammar reads is its degree, not a concept ("dead": the opposite of gradual).
+  const bool compound = i + 1 < words.size() && letters_only(words[i + 1]) &&
+                        !nlp::synsets(x + "_" + words[i + 1], nlp::Pos::kNoun, 1).empty() &&
+                        find_parts({words[i + 1]}).empty() && !nlp::meaning_of(x, true).reads.empty();
+  const bool degree = i + 1 < words.size() && reads_as_is(words[i + 1]) &&
+                      !nlp::base_forms(words[i + 1], nlp::Pos::kAdj).empty() &&
+                      !nlp::synsets(x, nlp::Pos::kAdv, 1).empty() && find_parts({x}).empty();
+  if (compound || degree) {
+    out->push_back(x);
+    return;
+  }
   nlp::Meaning m = nlp::meaning_of(x, known_word(x));
   if (m.reads.empty() && after_determiner(words, i)) m = nlp::meaning_in_context(x, context);
   // "lean into the dash more" on "a person dashes forward": the context's own movement is the
@@ -258,7 +272,9 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
   };
   // "dribble lower" on "a player dribbles": nor is it a change of place ("dribble" is "drip" in WordNet).
   const bool change = is_one_of(m.reads, {"speed up", "slow down", "faster", "slower", "raise", "lower", "drop"});
-  if (change && contexts_move()) m.reads.clear();
+  // "chop lower" on "a person chops down with a sword": the context's movement said as the order's
+  // verb (no determiner before it) is that movement, whatever noun WordNet finds ("chop": a jaw).
+  if ((change || !after_determiner(words, i)) && contexts_move()) m.reads.clear();
   if (m.reads.empty()) {
     out->push_back(x);
     return;
@@ -297,17 +313,80 @@ void straight_posture(std::vector<std::string>* words, std::vector<std::string>*
   }
 }
 
+// "a head kick", "the body punch": a body word before an action noun, that is no limb of the
+// action (a kick is done with a leg, a punch with an arm), names where the action lands, not the
+// part to change, and is left out; "a knee strike", "a left foot kick" keep their limb.
+bool action_target(const std::vector<std::string>& words, size_t i) {
+  if (i == 0 || i + 1 >= words.size() || !is_one_of(words[i - 1], {"a", "an", "the", "his", "her", "no"})) return false;
+  const auto parts = find_parts({words[i]});
+  if (parts.empty()) return false;
+  const Action a = action_of(words[i + 1]);
+  if (a == Action::kKick) return !leg_part(parts[0].part) && parts[0].part != Part::kGround;
+  if (a == Action::kPunch) return !arm_part(parts[0].part) && parts[0].part != Part::kGround;
+  return false;
+}
+
+// Chat spellings of one letter, which no English word is: "l" / "r" before a body part are the
+// sides' initials ("l hand", "the r knee"), "n" between two words is "and", "u" is "you"; the
+// reading, or "" when the letter is none of these there.
+std::string read_letter(const std::vector<std::string>& words, size_t i) {
+  const std::string& x = words[i];
+  const bool part_follows = i + 1 < words.size() && !find_parts({words[i + 1]}).empty();
+  if (x == "l" && part_follows) return "left";
+  if (x == "r" && part_follows) return "right";
+  if (x == "n" && i > 0 && i + 1 < words.size() && letters_only(words[i - 1]) && letters_only(words[i + 1]))
+    return "and";
+  if (x == "u") return "you";
+  if (x == "ur") return "your";
+  return "";
+}
+
+// "a slow dolly in", "a quick dolly out at the end": a speed said of a made thing (WordNet: the
+// noun's first sense is an artifact) that is no prop of the body and no word the grammar reads is
+// that thing's speed, not the motion's; it is left out with the rest of its clause.
+std::vector<std::string> without_things_speed(const std::vector<std::string>& w, std::vector<std::string>* notes) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < w.size(); ++i) {
+    const bool thing =
+        i + 2 < w.size() && is_one_of(w[i], {"a", "an"}) &&
+        is_one_of(w[i + 1], {"slow", "fast", "quick", "slower", "faster", "quicker", "rapid"}) && w[i + 2].size() > 3 &&
+        letters_only(w[i + 2]) && !reads_as_is(w[i + 2]) && find_parts({w[i + 2]}).empty() &&
+        nlp::meaning_of(w[i + 2], true).reads.empty() && !nlp::base_forms(w[i + 2], nlp::Pos::kNoun).empty() &&
+        nlp::reaches_hypernym(nlp::base_forms(w[i + 2], nlp::Pos::kNoun)[0], nlp::Pos::kNoun, "artifact", 1, 8, 8);
+    if (!thing) {
+      out.push_back(w[i]);
+      continue;
+    }
+    size_t b = i;
+    while (b < w.size() && !is_one_of(w[b], {",", ".", ";", "and", "then", "but"})) ++b;
+    if (notes)
+      notes->push_back("left out \"" + w[i + 1] + " " + w[i + 2] + "\": the speed of a " + w[i + 2] +
+                       ", not of the motion");
+    i = b - 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context) {
   nlp::set_speller_vocabulary(grammar_words());  // meo's vocabulary is hunspell's second dictionary
-  const std::vector<std::string> words = body_phrases(words_in);
+  const std::vector<std::string> words = without_things_speed(body_phrases(words_in), notes);
   std::vector<std::string> out;
   int looked_up = 0;
   for (size_t i = 0; i < words.size(); ++i) {
     const std::string& x = words[i];
     if (read_more_comparative(words, &i, notes, &out) || read_guard_noun(words, i, notes, &out)) continue;
+    if (action_target(words, i)) {
+      if (notes) notes->push_back("left out \"" + x + "\": it says where the " + words[i + 1] + " lands");
+      continue;
+    }
+    if (const std::string y = x.size() <= 2 ? read_letter(words, i) : ""; !y.empty()) {
+      if (notes) notes->push_back("read \"" + x + "\" as \"" + y + "\"");
+      out.push_back(y);
+      continue;
+    }
     if (!letters_only(x) || x.size() < 3 || reads_as_is(x) || ++looked_up > 64) {
       out.push_back(x);
       continue;

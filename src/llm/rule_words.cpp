@@ -153,7 +153,7 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
         if (s == "other" || s == "opposite") r.side = Side::kOther;
         // "the standing leg", "the support foot": the one not doing it.
         if (s == "standing" || s == "supporting" || s == "support" || s == "planted" || s == "grounded" ||
-            s == "base" || s == "idle" || s == "free") {
+            s == "base" || s == "idle" || s == "free" || s == "empty" || s == "spare") {
           r.side = Side::kOther;
         }
         if (s == "kicking" || s == "punching" || s == "raised" || s == "waving" || s == "moving" || s == "lifted" ||
@@ -179,6 +179,17 @@ std::vector<PartRef> find_parts(const std::vector<std::string>& w) {
   }
   side_from_limb(&out, w);
   return out;
+}
+
+bool support_side(const std::vector<std::string>& w, size_t i) {
+  if (i + 1 >= w.size() || i == 0 || !is_one_of(w[i], {"left", "right"})) return false;
+  if (!is_one_of(w[i + 1], {"leg", "foot"})) return false;
+  size_t k = i - 1;
+  if (k > 0 && is_one_of(w[k], {"the", "his", "her", "their", "one's"})) --k;
+  if (w[k] != "on") return false;
+  // "lands on the left foot", "steps on the right foot": that foot does the landing or the step.
+  const Action before = k > 0 ? action_of(w[k - 1]) : Action::kNone;
+  return before != Action::kLand && before != Action::kStep;
 }
 
 // "the knee of the standing leg", "the elbow of the left arm": the part takes the limb's side, and the

@@ -949,3 +949,406 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// A negated change with no degree word is undone by its WordNet concept's opposite: a negated verb
+// the negation's own table does not hold ("drop", "droop", "dip"), "no" or "not a" before a change
+// ("no rush", "not a sprint"), and a negation after a subject that is a part ("her head shouldnt").
+TEST(NotesReader, NegatedChangesTurnThroughTheirConcept) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note : {"he's in no rush", "no hurry", "take longer, he's in no rush",
+                           "not so fast, its a jog not a sprint", "its a stroll, not a sprint"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  for (const char* note : {"don't drop the left hand", "dont let the left hand sag", "never drop the left hand"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+  for (const char* note : {"her head shouldnt be looking down", "his head shouldn't be looking down the whole time",
+                           "don't let the head droop"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "head") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A context that puts the body on one leg ("an arabesque on the right leg", "balances on the left
+// foot") names the standing leg: a leg the note gives no side is the other one, the one the
+// movement raises, and "the standing knee" is the one it names.
+TEST(NotesReader, TheLegTheContextStandsOnIsTheSupport) {
+  const test::Clip arabesque = test::load_clip("arabesque", "cmu-cc/005_07.bvh", 4.8, 6.2);
+  for (const char* ctx : {"a ballet dancer goes into an arabesque on the right leg",
+                          "a dancer balances on the right foot", "she stands on her right leg and lifts the other"}) {
+    for (const char* note :
+         {"arabesque leg higher", "lift the working leg more", "the raised leg higher", "raise the leg higher"}) {
+      const auto ops = ops_of(arabesque, note, ctx);
+      ASSERT_FALSE(ops.empty()) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint.rfind("left_", 0), 0u) << note << " / " << ctx << ": " << ops[0].joint;
+    }
+    for (const char* note : {"straighten the standing knee", "bend the supporting knee a bit"}) {
+      const auto ops = ops_of(arabesque, note, ctx);
+      ASSERT_EQ(ops.size(), 1u) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint, "right_knee") << note << " / " << ctx;
+    }
+  }
+  // A kick with the right leg keeps the right leg as the acting one.
+  const auto kick = ops_of(arabesque, "the leg higher", "a front kick with the right leg");
+  ASSERT_FALSE(kick.empty());
+  EXPECT_EQ(kick[0].joint.rfind("right_", 0), 0u) << kick[0].joint;
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// Chat spellings: a lone "l" / "r" before a body part is the side's initial ("l hand", "the r
+// knee"), a lone "n" between words is "and", "u" is "you".
+TEST(NotesReader, LoneLettersAreSidesAndJoiners) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const std::pair<const char*, const char*> cases[] = {
+      {"l hand higher", "left_hand"},     {"r foot lower", "right_foot"},  {"bend the l knee more", "left_knee"},
+      {"raise the r hand", "right_hand"}, {"lift ur l foot", "left_foot"}, {"r arm higher pls", "right_hand"}};
+  for (const auto& [note, joint] : cases) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint.find(std::string(joint).substr(0, std::string(joint).find('_'))), std::string::npos)
+        << note << ": " << ops[0].joint;
+  }
+  const auto two = ops_of(walk, "raise the r hand n bend the l knee", "a person walks");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].joint, "right_hand");
+  EXPECT_EQ(two[1].joint, "left_knee");
+  EXPECT_EQ(two[1].direction, "flex");
+  const auto you = ops_of(walk, "keep the l hand up when u step", "a person walks");
+  ASSERT_FALSE(you.empty());
+  EXPECT_EQ(you[0].joint, "left_hand");
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A speed said of a limb's path ("snap the foot back quicker", "bring the hand home faster") asks
+// for the speed of that movement, not a change of place: the way back after the action's extreme,
+// the way out during it.
+TEST(NotesReader, ASpeedSaidOfALimbsPathIsTheSpeed) {
+  const test::Clip kick = test::load_clip("kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.2);
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 3.0, 4.5);
+  struct Case {
+    const test::Clip* clip;
+    const char* ctx;
+    const char* note;
+    const char* speed;
+    bool after;  // the way back: starts after the action's extreme
+  };
+  const Case cases[] = {
+      {&kick, "a right front kick from a guard", "snap the foot back quicker", "fast", true},
+      {&kick, "a right front kick from a guard", "bring the leg back down faster", "fast", true},
+      {&kick, "a right front kick from a guard", "pull the foot home faster", "fast", true},
+      {&kick, "a right front kick from a guard", "snap the leg out faster", "fast", false},
+      {&punch, "a boxer throws a right punch", "pull the hand back faster", "fast", true},
+      {&punch, "a boxer throws a right punch", "bring the fist home quicker", "fast", true},
+      {&punch, "a boxer throws a right punch", "bring the fist back slower", "slow", true},
+  };
+  for (const Case& c : cases) {
+    const auto ops = ops_of(*c.clip, c.note, c.ctx);
+    ASSERT_EQ(ops.size(), 1u) << c.note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << c.note;
+    EXPECT_EQ(ops[0].speed, c.speed) << c.note;
+    EXPECT_EQ(ops[0].time.fn == program::TimeFn::kAfterJoint, c.after) << c.note;
+  }
+  // A change of place said with its speed keeps both ("kick higher and faster").
+  const auto both = ops_of(kick, "bring the foot higher and faster", "a right front kick from a guard");
+  EXPECT_EQ(both.size(), 2u);
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// Verbs read the way the body does them: a stretch up done with a hand is its reach; a stretch of
+// the limb named by its action ("the jab arm") straightens it, "out" being the way it already goes;
+// a foot that is the subject of "point" turns at the ankle; the context's movement said as the
+// order's verb ("chop lower" on a chop) is that movement, done with the hands that hold the sword.
+TEST(NotesReader, VerbsReadTheWayTheBodyDoesThem) {
+  const test::Clip raise = test::load_clip("respond", "bandai-eval/dataset-1_respond_normal_001.bvh", 0, 0);
+  for (const char* note : {"stretch up more with that hand", "stretch up with the arm", "stretch up with the hand more",
+                           "stretch up higher with the hand"}) {
+    const auto ops = ops_of(raise, note, "a person raises a hand to answer a question");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "waist") << note;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+  const test::Clip jab = test::load_clip("jab", "bandai-eval/dataset-1_punch_normal_001.bvh", 2.0, 3.0);
+  for (const char* note : {"stretch the jab arm out fully", "stretch the punching arm out", "stretch the punching arm",
+                           "stretch the jab arm out more"}) {
+    const auto ops = ops_of(jab, note, "a left jab");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto wide = ops_of(jab, "stretch the arms out to the side", "a left jab");  // a direction stays
+  ASSERT_FALSE(wide.empty());
+  EXPECT_NE(wide[0].direction, "extend");
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/03.bvh", 2.5, 4.5);
+  for (const char* note :
+       {"the kicking foot should point more", "the foot should point more at the extreme",
+        "the foot needs to point more", "his foot should be more pointed", "the toes should point more"}) {
+    const auto ops = ops_of(kick, note, "martial artist does a front kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint.substr(ops[0].joint.find('_') + 1), "foot") << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 2.3, 4.3);
+  for (const char* note : {"chop lower", "chop down lower"}) {
+    const auto ops = ops_of(chop, note, "a person chops down with a two-handed sword");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "head") << note;
+    EXPECT_NE(ops[0].joint.find("hand"), std::string::npos) << note << ": " << ops[0].joint;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A body word before an action noun that is no limb of that action names where the action lands
+// ("a head kick", "a body kick", "a face punch"), not the part to change.
+TEST(NotesReader, ABodyWordBeforeAnActionIsItsTarget) {
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/07.bvh", 5.6, 7.3);
+  for (const char* note :
+       {"dont kick so high its a body kick not a head kick", "lower the kick, its a body kick",
+        "its a body kick so kick lower", "lower, its no head kick", "kick lower, more of a body kick"}) {
+    const auto ops = ops_of(kick, note, "a high right kick");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].joint, "head") << note;
+    EXPECT_NE(ops[0].joint, "chest") << note;
+  }
+  // A limb of the action before it still names that limb ("the knee strike", "a left foot kick").
+  const auto knee = ops_of(kick, "bend the knee more on the kick", "a high right kick");
+  ASSERT_FALSE(knee.empty());
+  EXPECT_NE(knee[0].joint.find("knee"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A place said right after the action's verb, with no limb named, places the limb that does the
+// action ("wave over your head": the waving hand above the head); a place after "not" says where
+// the note does not want it and is left out; "the empty hand" is the one that holds nothing.
+TEST(NotesReader, APlaceAfterTheActionIsItsLimbs) {
+  const test::Clip wave = test::load_clip("wave", "bandai-eval/dataset-2_wave-left-hand_elderly_001.bvh", 0, 0);
+  for (const char* note : {"wave over your head", "wave over your head, not in front of your face",
+                           "wave above the head, not by the chest", "wave above his head",
+                           "wave over the head not in front of the face"}) {
+    const auto ops = ops_of(wave, note, "an old man waves with his left hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+    EXPECT_EQ(ops[0].target, "head") << note;
+    EXPECT_EQ(ops[0].direction, "above") << note;
+  }
+  const test::Clip thrust = test::load_clip("thrust", "cmu-cc/002_08.bvh", 3.2, 4.6);
+  for (const char* note : {"the empty hand should swing back", "the spare hand back more", "swing the free hand back",
+                           "move the empty hand back"}) {
+    const auto ops = ops_of(thrust, note, "a sword thrust with the right hand");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_EQ(ops[0].joint, "left_hand") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A verb of lessening (WordNet: a kind of decrease, lessen or soften: "ease off", "tone down", "cut
+// back", "let up", "reduce") before a degree or a change said as a noun asks for less of it.
+TEST(NotesReader, AVerbOfLesseningAsksForLess) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note : {"ease off on how high the hand comes up", "reduce how high the hand goes",
+                           "tone down how high the hand goes", "let up on how high the hand goes"}) {
+    const auto ops = ops_of(raise, note, "someone raises their right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hand") << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note : {"ease off on the knee bend", "cut back on the knee bend", "tone down the knee bend"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// Words WordNet reads together or as a degree keep their reading: an adverb before an adjective the
+// grammar reads is its degree ("dead straight", not "dead" as a speed), and two words that are one
+// WordNet noun ("a split second") are that noun, not each word's own sense ("split": a bottle).
+TEST(NotesReader, CompoundsAndDegreeAdverbsKeepTheirReading) {
+  const test::Clip jab = test::load_clip("jab", "bandai-eval/dataset-1_punch_normal_001.bvh", 0.5, 1.7);
+  for (const char* note : {"punching arm should be dead straight tho", "the punching arm dead straight",
+                           "keep the punching arm dead straight", "the jab arm should be perfectly straight"}) {
+    const auto ops = ops_of(jab, note, "a boxer throws a jab");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(ops[0].joint, "left_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip kick = test::load_clip("kick", "cmu-daz/martial/04.bvh", 2.5, 3.8);
+  for (const char* note : {"at full extension, freeze it a split second", "freeze for a split second at the top",
+                           "hold it a split second at the top", "pause a split second at the top"}) {
+    const auto ops = ops_of(kick, note, "a high right kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].kind, program::OpKind::kChangeSpeed) << note;
+    EXPECT_EQ(ops[0].speed, "pause") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// The takeoff said with its force ("push off harder", "spring off the floor stronger") is more of
+// the jump it starts: the body higher, not a push forward.
+TEST(NotesReader, AHarderTakeoffIsAHigherJump) {
+  const test::Clip hop = test::load_clip("hop", "cmu-mb/131_03.bvh", 5.5, 8.0);
+  for (const char* note : {"push off harder into the hop", "push off harder", "push off the floor harder",
+                           "take off harder on the hop", "spring off the ground stronger"}) {
+    const auto ops = ops_of(hop, note, "dancer does a small hop in place");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A speed said of a made thing that is no prop of the body ("a slow dolly in", a camera's dolly:
+// WordNet's first sense is an artifact) is that thing's speed, not the motion's: the note is
+// refused when nothing else maps, and a movement the grammar knows keeps its speed ("a slow bow").
+TEST(NotesReader, ASpeedOfAThingIsNotTheMotions) {
+  const test::Clip walk = test::load_clip("walk", "bandai-eval/dataset-1_walk_happy_001.bvh", 0, 0);
+  for (const char* note :
+       {"make it more cinematic maybe a slow dolly in", "can we get a slow dolly-in on her face here",
+        "add a slow dolly in", "a quick dolly out at the end"}) {
+    llm::RuleTranslator rules;
+    auto s = Session::from_canonical(walk.canonical, walk.body_height);
+    ASSERT_TRUE(s.ok());
+    auto t = rules.translate(TranslationRequest{note, "", &*s});
+    ASSERT_TRUE(t.ok()) << note;
+    EXPECT_EQ(t->kind, Translation::Kind::kNotUnderstood) << note << ": " << t->message;
+  }
+  const auto walk_slow = ops_of(walk, "make it a slow walk", "a person walks");
+  ASSERT_EQ(walk_slow.size(), 1u);
+  EXPECT_EQ(walk_slow[0].speed, "slow");
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A limb or a reach sent to a place overhead ("fingertips to the sky", "reach for the ceiling") is
+// the limb up; a gaze there stays the head's ("look to the sky").
+TEST(NotesReader, ALimbSentOverheadGoesUp) {
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  for (const char* note :
+       {"fingertips to the sky", "hand to the ceiling", "the right hand to the sky", "arm towards the ceiling",
+        "REACH! full stretch, fingertips to the sky", "stretch the arm towards the sky"}) {
+    const auto ops = ops_of(raise, note, "someone raises their right hand");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_TRUE(ops[0].joint == "right_hand" || ops[0].joint == "right_shoulder") << note << ": " << ops[0].joint;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+  const auto gaze = ops_of(raise, "look to the sky", "someone raises their right hand");
+  ASSERT_EQ(gaze.size(), 1u);
+  EXPECT_EQ(gaze[0].joint, "head");
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// A knee lowered is the thigh lowered (the hip extending), as a knee raised is the hip flexing; a
+// negated verb with a direction of its own turns the direction, not the verb ("dont pull the knee
+// up so high": the knee lower).
+TEST(NotesReader, AKneeLoweredIsTheHipExtending) {
+  const test::Clip kick = test::load_clip("kick", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.0, 8.0);
+  for (const char* note : {"lower the knee", "knee lower", "dont lift the knee so high",
+                           "dont pull the knee up so high before the kick", "the knee should come down more"}) {
+    const auto ops = ops_of(kick, note, "fighter chambers the knee and snaps a right kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hip") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto bend = ops_of(kick, "bend the knee more", "fighter chambers the knee and snaps a right kick");
+  ASSERT_FALSE(bend.empty());
+  EXPECT_EQ(bend[0].joint, "right_knee");
+}
+
+}  // namespace
+}  // namespace meo
+
+namespace meo {
+namespace {
+
+// "doesn't reach the head" names a target the part stays short of (higher at its highest); "not
+// reach enough" is too little reach, more of the punch's own way.
+TEST(NotesReader, TooLittleReachIsFurther) {
+  const test::Clip punch = test::load_clip("punch", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  for (const char* note : {"the punch is not reach enough", "the punch does not reach far enough",
+                           "the punch is not reach enough, make it go more far", "the jab doesnt reach enough"}) {
+    const auto ops = ops_of(punch, note, "boxer dips and throws a right straight");
+    ASSERT_FALSE(ops.empty()) << note;
+    EXPECT_NE(ops[0].direction, "up") << note;
+    EXPECT_TRUE(ops[0].direction == "forward" || ops[0].direction == "extend") << note << ": " << ops[0].direction;
+  }
+  const test::Clip raise = test::load_clip("raise", "bandai-eval/dataset-2_raise-up-right-hand_normal_001.bvh", 0, 0);
+  const auto head = ops_of(raise, "the hand doesn't reach the head", "someone raises their right hand");
+  ASSERT_FALSE(head.empty());
+  EXPECT_EQ(head[0].direction, "up");
+}
+
+}  // namespace
+}  // namespace meo
