@@ -31,6 +31,7 @@ add_library(meo_llm_objects OBJECT
   notes_excess.cpp
   notes_gaze.cpp
   notes_props.cpp
+  notes_undo.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

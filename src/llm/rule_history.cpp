@@ -2,6 +2,7 @@
 // read"): undo, "less", meta instructions, "no, the other hand", "again", and the last program.
 #include <algorithm>
 
+#include "notes_undo.hpp"
 #include "rule_text.hpp"
 
 namespace meo::llm::detail {
@@ -50,11 +51,20 @@ std::optional<Translation> Reader::read_undo() {
                     has_phrase(w_, "never mind") || has_phrase(w_, "put it back") || has(w_, "back") ||
                     has_phrase(w_, "ctrl z") || has_phrase(w_, "take that out") || has_phrase(w_, "take it out") ||
                     (has(w_, "before") && has_any(w_, {"better", "liked", "prefer", "preferred"}));
-  if (!said) return std::nullopt;
+  // "ditch both of those", "throw that away and start again", "return to it": a verb WordNet reads as
+  // discarding, or going back to or starting again, is an undo as well (notes_undo.hpp).
+  bool discarded = has_phrase(w_, "start again") || has_phrase(w_, "return to");
+  for (size_t i = 0; i < w_.size() && !discarded; ++i) discarded = discards(w_, i);
+  if (!said && !discarded) return std::nullopt;
   // "undo the kick change", "revert the arm": a sentence that starts with undo is one, whatever it names.
   const bool leads = is_any(w_[0], {"undo", "revert"});
   for (const auto& x : w_) {
-    if (!leads && x != "," && !is_any(x, kVerb) && !is_any(x, kFiller) && x.rfind("motion_", 0) != 0)
+    // "the raw mocap": a word that names nothing of an edit says which version, it asks no change.
+    // "i liked it more": a degree of liking, not of a change.
+    const bool liking = is_any(x, {"more", "less"}) && has_any(w_, {"liked", "like", "prefer", "preferred"});
+    const bool neutral = (said || discarded) && (names_no_edit(x) || liking);
+    if (!leads && x != "," && !is_any(x, kVerb) && !is_any(x, kFiller) && x.rfind("motion_", 0) != 0 && !neutral &&
+        !discards(w_, static_cast<size_t>(&x - w_.data())) && !(discarded && is_any(x, {"away", "out"})))
       return std::nullopt;
   }
   if (latest_ == 0) return not_understood("There is nothing to undo: no edit has been made yet.");
@@ -74,7 +84,8 @@ std::optional<Translation> Reader::read_undo() {
     return t;
   }
   const bool original = has_any(w_, {"original", "everything", "beginning", "reset", "restart"}) ||
-                        has_phrase(w_, "start over") || has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
+                        has_phrase(w_, "start over") || has_phrase(w_, "start again") ||
+                        has_phrase(w_, "from scratch") || has_phrase(w_, "all the");
   const int steps = original                                     ? 1 << 20
                     : has_any(w_, {"three", "thrice", "3"})      ? 3
                     : has_any(w_, {"two", "twice", "2", "both"}) ? 2

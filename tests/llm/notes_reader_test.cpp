@@ -949,3 +949,25 @@ TEST(NotesReader, FallbackGivesABestReadingOfARefusedNote) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// Undo in other words (docs/NATURAL_LANGUAGE.md, "The notes reader", undo): a verb WordNet reads as
+// discarding ("ditch", "throw away"), going back or starting again, with words that name no edit.
+TEST(NotesReader, UndoInOtherWords) {
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  for (const char* note : {"throw that away and start again from the raw capture",
+                           "i liked the earlier take better, return to it", "ditch both of those edits",
+                           "revert to the untouched mocap", "the previous version was nicer, go back to it",
+                           "i liked the old one more, return to it"}) {
+    const auto t = after_history(bow, {"bow deeper"}, note, "a man bows");
+    EXPECT_EQ(t.kind, Translation::Kind::kRestore) << note;
+  }
+  // A note that names a change is no undo, whatever verb it uses.
+  const auto lean = after_history(bow, {"bow deeper"}, "throw the arms out to the sides", "a man bows");
+  EXPECT_EQ(lean.kind, Translation::Kind::kProgram);
+}
+
+}  // namespace
+}  // namespace meo
