@@ -32,6 +32,7 @@ add_library(meo_llm_objects OBJECT
   notes_gaze.cpp
   notes_props.cpp
   notes_undo.cpp
+  notes_windup.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

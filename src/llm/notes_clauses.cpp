@@ -100,7 +100,13 @@ std::vector<std::string> clauses_of(const std::string& note) {
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
                         !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
     if (run_on || run_on_pair(cur, w, i)) parts.emplace_back();
-    if (x == "," || x == "and" || x == "also" || x == "plus") {
+    // "bow deeper but come up quicker": "but" joins two changes as "and" does, when the clause before
+    // it already asks one (has its own comparative or order verb); "not the knees but the back" stays.
+    const bool but = x == "but" && !cur.empty() && !is_one_of(cur.front(), {"not", "no", "dont"}) &&
+                     std::any_of(cur.begin(), cur.end(), [&](const std::string& y) {
+                       return !comparative(y).empty() || order(y) || action_of(y) != Action::kNone;
+                     });
+    if (x == "," || x == "and" || x == "also" || x == "plus" || but) {
       if (!parts.back().empty()) parts.emplace_back();
       continue;
     }

@@ -969,5 +969,35 @@ TEST(NotesReader, UndoInOtherWords) {
   EXPECT_EQ(lean.kind, Translation::Kind::kProgram);
 }
 
+// The wind-up's length is the speed before the action (notes_windup.hpp); "but" joins two changes.
+TEST(NotesReader, WindUpLengthAndButJoinedChanges) {
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 9.8, 11.89);
+  for (const char* note : {"shorten the windup", "the anticipation is too long", "less wind-up before the kick",
+                           "make the windup shorter", "trim the wind up"}) {
+    const auto ops = ops_of(kick, note, "a right kick from a guard");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "fast") << note;
+    EXPECT_EQ(ops[0].time.fn, program::TimeFn::kBeforeJoint) << note;
+  }
+  const test::Clip punch = test::load_clip("lunge", "cmu-daz/martial/09.bvh", 10.3, 12.3);
+  for (const char* note : {"give the punch more anticipation", "draw out the wind-up a bit"}) {
+    const auto ops = ops_of(punch, note, "a lunge punch with the right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  // Its own time only: the change joined to it keeps the kick's moment.
+  const auto two = ops_of(kick, "trim the wind up and kick higher", "a right kick from a guard");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].time.fn, program::TimeFn::kWhenJoint);
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  for (const char* note : {"bow lower but rise back up faster", "go deeper on the bow but make it quicker"}) {
+    const auto ops = ops_of(bow, note, "a man bows");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[1].speed, "fast") << note;
+  }
+  EXPECT_EQ(ops_of(kick, "kick higher but slower", "a right kick from a guard").size(), 2u);
+}
+
 }  // namespace
 }  // namespace meo
