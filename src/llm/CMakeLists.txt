@@ -33,6 +33,7 @@ add_library(meo_llm_objects OBJECT
   notes_props.cpp
   notes_undo.cpp
   notes_windup.cpp
+  notes_carried.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -999,5 +999,29 @@ TEST(NotesReader, WindUpLengthAndButJoinedChanges) {
   EXPECT_EQ(ops_of(kick, "kick higher but slower", "a right kick from a guard").size(), 2u);
 }
 
+// A knee moved to a place is carried there by the hip (notes_carried.hpp); a knee that is a level is
+// no part moved.
+TEST(NotesReader, KneeCarriedByTheHip) {
+  const test::Clip kick = test::load_clip("kick2", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.0, 8.0);
+  const char* ctx = "fighter chambers the knee and kicks with the right leg";
+  for (const char* note : {"the knee shouldnt come up so high", "bring the knee down a bit on the kick",
+                           "drop the knee lower after the kick", "keep the knee lower"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hip") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto out = ops_of(kick, "knee out wider on the chamber", ctx);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].direction, "abduct");
+  const auto bend = ops_of(kick, "bend the knee more", ctx);
+  ASSERT_EQ(bend.size(), 1u);
+  EXPECT_EQ(bend[0].joint, "right_knee");
+  const test::Clip dribble = test::load_clip("dribble", "cmu-cc/006_02.bvh", 0, 0);
+  const auto level = ops_of(dribble, "move the right hand down to knee height", "a player dribbles a basketball");
+  ASSERT_EQ(level.size(), 1u);
+  EXPECT_EQ(level[0].joint, "right_hand");
+}
+
 }  // namespace
 }  // namespace meo
