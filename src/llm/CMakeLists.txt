@@ -34,6 +34,7 @@ add_library(meo_llm_objects OBJECT
   notes_undo.cpp
   notes_windup.cpp
   notes_carried.cpp
+  notes_stoop.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -1023,5 +1023,27 @@ TEST(NotesReader, KneeCarriedByTheHip) {
   EXPECT_EQ(level[0].joint, "right_hand");
 }
 
+// More or less of a stoop (notes_stoop.hpp): the hunch concept's words with a degree bend or
+// straighten the spine; a crouch keeps the grammar's own reading.
+TEST(NotesReader, MoreOrLessOfAStoop) {
+  const test::Clip old = test::load_clip("old", "bandai-eval/dataset-1_walk_old_001.bvh", 0, 0);
+  const char* ctx = "an old man shuffles along";
+  for (const char* note : {"less stooped please", "he is too stooped", "less hunched", "he slouches too much",
+                           "she shouldnt slouch so much", "he shouldnt be hunched over that much"}) {
+    const auto ops = ops_of(old, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  for (const char* note : {"make him more slumped, he is exhausted", "more stooped", "hunch him over more"}) {
+    const auto ops = ops_of(old, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto crouch = ops_of(old, "more crouched", ctx);
+  ASSERT_FALSE(crouch.empty());
+  EXPECT_FALSE(crouch[0].joint == "waist" && crouch[0].direction == "flex");
+}
+
 }  // namespace
 }  // namespace meo
