@@ -35,6 +35,7 @@ add_library(meo_llm_objects OBJECT
   notes_windup.cpp
   notes_carried.cpp
   notes_stoop.cpp
+  notes_reasons.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

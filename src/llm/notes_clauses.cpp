@@ -191,7 +191,9 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
       left_out.push_back(c);
       continue;
     }
-    if (refers_back(c) && !speed_only(*t)) return std::nullopt;
+    // A clause that refers back keeps the note whole, unless the whole note was refused: then its own
+    // reading of the pronoun (named in its assumptions) is the best reading there is.
+    if (refers_back(c) && !speed_only(*t) && whole.kind != Translation::Kind::kNotUnderstood) return std::nullopt;
     if (out.program.ops.empty())
       out.program = t->program;
     else

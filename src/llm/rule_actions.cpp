@@ -39,7 +39,10 @@ Action action_of(const std::string& x) {
 Action first_action(const std::vector<std::string>& w, size_t from, size_t to) {
   for (size_t i = from; i < w.size() && i < to; ++i) {
     const Action a = action_of(w[i]);
-    if (a != Action::kNone) return a;
+    // "throws a high kick": a light verb whose object names an action is that action.
+    const bool light = is_one_of(w[i], {"throw", "throws", "throwing", "threw"}) && i + 1 < w.size() &&
+                       first_action(w, i + 1, std::min(to, i + 5)) != Action::kNone;
+    if (a != Action::kNone && !light) return a;
   }
   return Action::kNone;
 }

@@ -1045,5 +1045,36 @@ TEST(NotesReader, MoreOrLessOfAStoop) {
   EXPECT_FALSE(crouch[0].joint == "waist" && crouch[0].direction == "flex");
 }
 
+// The writer's reasons ask nothing (notes_reasons.hpp): "more" in a reason is no amount, another
+// person's sentence beside an order is dropped; "throws a kick" is a kick.
+TEST(NotesReader, ReasonsAskNothing) {
+  const test::Clip kick = test::load_clip("kick3", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const char* ctx = "fighter throws a right front kick";
+  for (const char* note : {"kick higher because the director wants more drama",
+                           "kick higher cuz the client wants way more energy", "kick higher, the director wants more"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+    EXPECT_EQ(ops[0].amount, "normal") << note;
+  }
+  const auto lower = ops_of(kick, "kick lower, nobody kicks that high in a street fight", ctx);
+  ASSERT_EQ(lower.size(), 1u);
+  EXPECT_EQ(lower[0].direction, "down");
+  const test::Clip punch = test::load_clip("punch2", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  const auto far = ops_of(punch, "punch further since the target is far away", "boxer throws a right straight");
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].amount, "normal");
+  // The reason holds the change when nothing before it asks one: it stays.
+  const test::Clip high = test::load_clip("martial7", "cmu-daz/martial/07.bvh", 0.2, 2.2);
+  for (const char* note : {"too much on that kick. nobody goes that high in a real fight, bring it down a little",
+                           "the kick is too high, bring it down a little"}) {
+    const auto ops = ops_of(high, note, "martial artist throws a very high kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
