@@ -166,6 +166,9 @@ std::optional<Translation> Reader::read_side_swap(const std::optional<program::P
       if (arm_part(part.part)) limb = "arm";
     }
     auto sided = last_program(&limb);
+    // "try bringing the other hand up instead" with no sided edit before it: a change of its own,
+    // whose "other" is the limb the motion does not move (rule_sides.cpp).
+    if (!sided && has_predicate(w_)) return std::nullopt;
     if (!sided) {
       return not_understood(last ? "No earlier edit has a left or right " +
                                        (limb.empty() ? std::string("side") : limb) + " to switch."

@@ -1076,5 +1076,21 @@ TEST(NotesReader, ReasonsAskNothing) {
   }
 }
 
+// "the other hand ... instead" with no sided edit to switch is a change of its own, its "other" the
+// hand the motion does not move; with nothing to change it still says there is no edit to switch.
+TEST(NotesReader, OtherHandWithoutAnEarlierSide) {
+  const test::Clip punch = test::load_clip("punch3", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  const char* ctx = "a right straight punch";
+  for (const char* note : {"ok try bringing the other hand up to the chin instead", "no, raise the other hand instead",
+                           "not that, lift the other hand up instead"}) {
+    const auto t = after_history(punch, {"faster punch", "undo"}, note, ctx);
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_FALSE(t.program.ops.empty()) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "left_hand") << note;
+  }
+  const auto bare = after_history(punch, {"faster punch", "undo"}, "no, the other hand", ctx);
+  EXPECT_EQ(bare.kind, Translation::Kind::kNotUnderstood);
+}
+
 }  // namespace
 }  // namespace meo
