@@ -36,6 +36,7 @@ add_library(meo_llm_objects OBJECT
   notes_carried.cpp
   notes_stoop.cpp
   notes_reasons.cpp
+  notes_balance.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -38,6 +38,17 @@ bool other_person(const Words& c) {
   return false;
 }
 
+// "look like robot", "it reads like a nod": a clause that only compares the motion to something
+// says what is wrong, beside an order that says what to do.
+bool only_compares(const Words& c) {
+  size_t i = 0;
+  if (i < c.size() && is_one_of(c[i], {"it", "that", "this", "he", "she", "hes", "shes", "its", "thats"})) ++i;
+  if (i + 1 >= c.size() || !is_one_of(c[i], {"looks", "look", "seems", "seem", "feels", "feel", "reads", "read"}) ||
+      c[i + 1] != "like")
+    return false;
+  return find_parts(c).empty() && !has_direction(c);
+}
+
 }  // namespace
 
 Words drop_reasons(const Words& w, std::vector<std::string>* said) {
@@ -63,7 +74,7 @@ Words drop_reasons(const Words& w, std::vector<std::string>* said) {
       std::fill(drop.begin() + static_cast<long>(a + i), drop.begin() + static_cast<long>(b), true);
       break;
     }
-    if (clauses.size() < 2 || !other_person(c)) continue;
+    if (clauses.size() < 2 || (!other_person(c) && !only_compares(c))) continue;
     // Another clause must still ask a change.
     const bool rest = std::any_of(clauses.begin(), clauses.end(), [&](const std::pair<size_t, size_t>& o) {
       return o.first != a &&

@@ -957,10 +957,10 @@ namespace {
 // discarding ("ditch", "throw away"), going back or starting again, with words that name no edit.
 TEST(NotesReader, UndoInOtherWords) {
   const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
-  for (const char* note : {"throw that away and start again from the raw capture",
-                           "i liked the earlier take better, return to it", "ditch both of those edits",
-                           "revert to the untouched mocap", "the previous version was nicer, go back to it",
-                           "i liked the old one more, return to it"}) {
+  for (const char* note :
+       {"throw that away and start again from the raw capture", "i liked the earlier take better, return to it",
+        "ditch both of those edits", "revert to the untouched mocap", "the previous version was nicer, go back to it",
+        "i liked the old one more, return to it"}) {
     const auto t = after_history(bow, {"bow deeper"}, note, "a man bows");
     EXPECT_EQ(t.kind, Translation::Kind::kRestore) << note;
   }
@@ -1050,8 +1050,9 @@ TEST(NotesReader, MoreOrLessOfAStoop) {
 TEST(NotesReader, ReasonsAskNothing) {
   const test::Clip kick = test::load_clip("kick3", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
   const char* ctx = "fighter throws a right front kick";
-  for (const char* note : {"kick higher because the director wants more drama",
-                           "kick higher cuz the client wants way more energy", "kick higher, the director wants more"}) {
+  for (const char* note :
+       {"kick higher because the director wants more drama", "kick higher cuz the client wants way more energy",
+        "kick higher, the director wants more"}) {
     const auto ops = ops_of(kick, note, ctx);
     ASSERT_EQ(ops.size(), 1u) << note;
     EXPECT_EQ(ops[0].joint, "right_foot") << note;
@@ -1090,6 +1091,39 @@ TEST(NotesReader, OtherHandWithoutAnEarlierSide) {
   }
   const auto bare = after_history(punch, {"faster punch", "undo"}, "no, the other hand", ctx);
   EXPECT_EQ(bare.kind, Translation::Kind::kNotUnderstood);
+}
+
+// A fall to undo, the leg the body stands on, a locked joint (notes_balance.hpp), and a clause that
+// only compares beside an order (notes_reasons.hpp).
+TEST(NotesReader, FallsStandingLegAndLockedJoints) {
+  const test::Clip back = test::load_clip("walkback", "bandai-eval/dataset-1_walk-back_normal_001.bvh", 0, 0);
+  const char* ctx = "a person walks backwards";
+  for (const char* note : {"he looks like he will fall over backwards", "looks like hes about to tip over backwards",
+                           "she seems to be tumbling backward"}) {
+    const auto ops = ops_of(back, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  for (const char* note : {"he is toppling forward", "it feels like he keeps falling forwards"}) {
+    const auto ops = ops_of(back, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip kick = test::load_clip("martial4", "cmu-daz/martial/04.bvh", 4.0, 6.0);
+  const char* kctx = "martial artist throws a head-high kick";
+  for (const char* note :
+       {"bend the leg she is standing on", "soften the knee he stands on", "the leg he stands on is locked",
+        "the leg he stand on is lock at top of kick, look like robot"}) {
+    const auto ops = ops_of(kick, note, kctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_knee") << note;  // the kick is the left leg's
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto order = ops_of(kick, "straighten the leg he stands on", kctx);  // an order keeps its way
+  ASSERT_EQ(order.size(), 1u);
+  EXPECT_EQ(order[0].joint, "right_knee");
+  EXPECT_EQ(order[0].direction, "extend");
 }
 
 }  // namespace
