@@ -8,9 +8,11 @@
 
 #include "meo/core/program/printer.hpp"
 #include "meo/llm/rule_translator.hpp"
+#include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
+#include "rule_text.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -130,6 +132,17 @@ bool refers_back(const std::string& clause) {
     // "get that hand up": a demonstrative before a body part names the part, it refers to nothing before.
     if (is_one_of(w[i], {"this", "that", "those", "these"}) && i + 1 < w.size() && !find_parts({w[i + 1]}).empty())
       continue;
+    // "keep that chin down": a word WordNet puts in a body part is a part as well.
+    const std::string next = i + 1 < w.size() ? w[i + 1] : "";
+    const bool demonstrative = is_one_of(w[i], {"this", "that"}) && !next.empty();
+    if (demonstrative && !nlp::meaning_of(next, true).reads.empty() && find_parts({next}).empty() &&
+        action_of(next) == Action::kNone)
+      continue;
+    // "not that much lean", "that high": a demonstrative before a degree is an adverb, no pronoun.
+    if (demonstrative && !is_one_of(next, {"one", "ones", "same", "other", "again"}) &&
+        (is_one_of(next, {"much", "many"}) || !nlp::base_forms(next, nlp::Pos::kAdj).empty() ||
+         !nlp::base_forms(next, nlp::Pos::kAdv).empty()))
+      continue;
     if (is_one_of(w[i], {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"})) return true;
   }
   return false;
@@ -184,6 +197,18 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     r.instruction = c;
     Reader reader(r);
     auto t = reader.read();
+    // An order to a part that the grammar alone refuses gets the later stages' reading too (WordNet's
+    // concepts, the motion's limb, the best guess), as the clause said alone would.
+    // Only a clause that orders a part ("keep that chin down"): a time clause is read with its order.
+    const Words cw = tokenize(c);
+    const bool orders_part =
+        !cw.empty() && is_verb(cw[0]) && std::any_of(cw.begin(), cw.end(), [](const std::string& x) {
+          return !find_parts({x}).empty() || !nlp::meaning_of(x, true).reads.empty();
+        });
+    if (t.ok() && t->kind == Translation::Kind::kNotUnderstood && orders_part) {
+      RuleTranslator alone;
+      if (auto a = alone.translate(r); a.ok() && a->kind == Translation::Kind::kProgram) t = std::move(a);
+    }
     if (!t.ok() || t->kind == Translation::Kind::kRestore) return std::nullopt;
     if (t->kind == Translation::Kind::kNotUnderstood) {
       // A clause that names the body is left out only when the note as a whole was not understood.

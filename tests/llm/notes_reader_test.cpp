@@ -1126,5 +1126,19 @@ TEST(NotesReader, FallsStandingLegAndLockedJoints) {
   EXPECT_EQ(order[0].direction, "extend");
 }
 
+// Two changes where one clause's part is a word WordNet maps ("that chin") and a demonstrative before
+// a degree ("that much") is no pronoun: each clause is read, none lost.
+TEST(NotesReader, ClausesWithDemonstratives) {
+  const test::Clip punch = test::load_clip("cross", "bandai-eval/dataset-1_punch_normal_002.bvh", 4.6, 6.0);
+  for (const char* note : {"sit into the stance more and keep that chin down", "sink lower, and keep that chin down",
+                           "get lower and keep that chin tucked"}) {
+    const auto ops = ops_of(punch, note, "a right cross");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[1].joint, "head") << note;
+    EXPECT_EQ(ops[1].direction, "flex") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
