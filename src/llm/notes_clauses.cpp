@@ -100,7 +100,8 @@ std::vector<std::string> clauses_of(const std::string& note) {
     const std::string x = short_word && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
-                        !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
+                        !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"}) &&
+                        (find_parts({w[i - 1]}).empty() || comparative(x).empty());  // "drop the knee lower"
     if (run_on || run_on_pair(cur, w, i)) parts.emplace_back();
     // "bow deeper but come up quicker": "but" joins two changes as "and" does, when the clause before
     // it already asks one (has its own comparative or order verb); "not the knees but the back" stays.
@@ -203,7 +204,7 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     const Words cw = tokenize(c);
     const bool orders_part =
         !cw.empty() && is_verb(cw[0]) && std::any_of(cw.begin(), cw.end(), [](const std::string& x) {
-          return !find_parts({x}).empty() || !nlp::meaning_of(x, true).reads.empty();
+          return !find_parts({x}).empty() || (action_of(x) == Action::kNone && !nlp::meaning_of(x, true).reads.empty());
         });
     if (t.ok() && t->kind == Translation::Kind::kNotUnderstood && orders_part) {
       RuleTranslator alone;
