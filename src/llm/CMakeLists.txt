@@ -37,6 +37,7 @@ add_library(meo_llm_objects OBJECT
   notes_stoop.cpp
   notes_reasons.cpp
   notes_balance.cpp
+  notes_levels.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -1140,5 +1140,20 @@ TEST(NotesReader, ClausesWithDemonstratives) {
   }
 }
 
+// A part before "level" or "height" says how high, it is no part to move (notes_levels.hpp).
+TEST(NotesReader, APartsLevelIsHowHigh) {
+  const test::Clip kick = test::load_clip("kick4", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.5, 7.5);
+  const char* ctx = "a fighter throws a right kick out of a boxing guard";
+  for (const char* note :
+       {"i want that foot up at head level", "way more height on the kick, i want that foot up at head level",
+        "get the foot up to head level", "kick up to head height", "kick higher, foot at head height",
+        "foot at shoulder height on the kick"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
