@@ -7,6 +7,7 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_tempo.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_text.hpp"
@@ -342,7 +343,10 @@ std::optional<Translation> read_best_guess(const TranslationRequest& req) {
   const Words w = tokenize(req.instruction);
   if (w.empty() || w.size() > kMaxWords) return std::nullopt;
   std::vector<PartRef> parts = find_parts(w);
-  if (parts.empty()) return read_speed_sense(req, w);  // nothing of the body, perhaps a time
+  if (parts.empty()) {  // nothing of the body, perhaps a time or a tempo
+    if (auto t = read_speed_sense(req, w)) return t;
+    return read_tempo_adjective(req);  // notes_tempo.hpp
+  }
   if (auto t = read_topic(req, w)) return t;
   if (auto t = read_held_fast(req, w)) return t;
   if (auto t = read_floor_height(req, w, parts)) return t;

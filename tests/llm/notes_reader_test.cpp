@@ -1155,5 +1155,23 @@ TEST(NotesReader, APartsLevelIsHowHigh) {
   }
 }
 
+// A tempo said with an adjective WordNet puts with agitation or haste, or with calm or slowness
+// (notes_tempo.hpp): a state is undone, a wish is followed.
+TEST(NotesReader, TempoAdjectives) {
+  const test::Clip wave = test::load_clip("wave2", "bandai-eval/dataset-2_wave-right-hand_normal_001.bvh", 0, 0);
+  const char* ctx = "a person waves hello with the right hand";
+  for (const char* note : {"the waving looks frantic", "is waving too much strong, make more calm. not so frantic",
+                           "the wave is hectic", "make the wave calmer", "the kicks feel frenzied"}) {
+    const auto ops = ops_of(wave, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  for (const char* note : {"the walk looks sluggish", "it looks too calm"}) {
+    const auto ops = ops_of(wave, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "fast") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
