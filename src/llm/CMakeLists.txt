@@ -39,6 +39,7 @@ add_library(meo_llm_objects OBJECT
   notes_balance.cpp
   notes_levels.cpp
   notes_tempo.cpp
+  notes_nominal.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -15,6 +15,7 @@
 #include "notes_fallback.hpp"
 #include "notes_levels.hpp"
 #include "notes_negation.hpp"
+#include "notes_nominal.hpp"
 #include "notes_parse.hpp"
 #include "notes_props.hpp"
 #include "notes_reasons.hpp"
@@ -101,9 +102,10 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
   // Before the verbs are read: the writer's reasons, the wind-up's length, a stoop's degree.
-  raw_ = drop_reasons(raw_, &notes_);                                                    // notes_reasons.hpp
-  raw_ = read_windup_length(raw_, tokenize(r.context), &notes_);                         // notes_windup.hpp
-  raw_ = read_levels(read_balance(read_stoop_degree(raw_, &notes_), &notes_), &notes_);  // notes_stoop.hpp
+  raw_ = drop_reasons(raw_, &notes_);                             // notes_reasons.hpp
+  raw_ = read_windup_length(raw_, tokenize(r.context), &notes_);  // notes_windup.hpp
+  raw_ = read_levels(read_balance(read_stoop_degree(raw_, &notes_), &notes_), &notes_);
+  raw_ = read_nominal_joint(raw_, &notes_);                 // notes_nominal.hpp  // notes_stoop.hpp
   const Words state = read_described_state(raw_, &notes_);  // before tokens (notes_describe.cpp)
   const Words props = read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_);
   const Words described = read_description(read_described_motion(props, &notes_, r.context), &notes_);

@@ -1173,5 +1173,28 @@ TEST(NotesReader, TempoAdjectives) {
   }
 }
 
+// A joint's movement said as a noun WordNet derives from extend or flex (notes_nominal.hpp); a word
+// that is a verb too keeps its verb.
+TEST(NotesReader, JointMovementAsANoun) {
+  const test::Clip punch = test::load_clip("dip", "bandai-eval/dataset-1_punch_normal_002.bvh", 3.0, 4.5);
+  const char* ctx = "boxer dips and throws a right";
+  for (const char* note :
+       {"full arm extension", "more extension in the arm", "full extension of the arm on the punch"}) {
+    const auto ops = ops_of(punch, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto knee = ops_of(punch, "more knee flexion on the punch", ctx);
+  ASSERT_FALSE(knee.empty());
+  EXPECT_EQ(knee[0].direction, "flex");
+  const auto two = ops_of(punch, "bigger dip on the punch and full arm extension", ctx);
+  EXPECT_EQ(two.size(), 2u);
+  const test::Clip dance = test::load_clip("indian", "cmu-daz/indian/13.bvh", 0, 0);
+  const auto out = ops_of(dance, "stretch the arms out to the sides", "a person does an indian dance");
+  ASSERT_FALSE(out.empty());
+  EXPECT_NE(out[0].joint, "left_elbow");
+}
+
 }  // namespace
 }  // namespace meo
