@@ -248,9 +248,20 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
 void drop_repeated_ops(std::vector<program::Op>* ops) {
   std::vector<std::string> seen;
   std::vector<program::Op> kept;
+  // "tuck that chin, eyes up": a joint turned both ways at the same time cannot do both, so the way
+  // said first stands (the eyes look up from under the tucked head).
+  const auto undone = [&](const program::Op& op) {
+    if (op.kind != program::OpKind::kRotate) return false;
+    return std::any_of(kept.begin(), kept.end(), [&](const program::Op& k) {
+      const bool opposite =
+          (k.direction == "flex" && op.direction == "extend") || (k.direction == "extend" && op.direction == "flex");
+      return k.kind == op.kind && k.joint == op.joint && opposite &&
+             program::print_time(k.time) == program::print_time(op.time);
+    });
+  };
   for (const program::Op& op : *ops) {
     const std::string said = program::print_op(op);
-    if (std::find(seen.begin(), seen.end(), said) != seen.end()) continue;
+    if (std::find(seen.begin(), seen.end(), said) != seen.end() || undone(op)) continue;
     seen.push_back(said);
     kept.push_back(op);
   }

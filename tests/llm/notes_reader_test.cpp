@@ -1196,5 +1196,18 @@ TEST(NotesReader, JointMovementAsANoun) {
   EXPECT_NE(out[0].joint, "left_elbow");
 }
 
+// A joint turned both ways at one time: the way said first stands; at two times both stay.
+TEST(NotesReader, OppositeTurnsAtOneTime) {
+  const test::Clip punch = test::load_clip("martial6", "cmu-daz/martial/06.bvh", 2.0, 8.0);
+  const char* ctx = "a martial artist throws punches";
+  for (const char* note : {"tuck that chin, eyes up through the brows", "chin down, eyes up"}) {
+    const auto ops = ops_of(punch, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto two = ops_of(punch, "look down at the start and look up at the end", ctx);
+  EXPECT_EQ(two.size(), 2u);
+}
+
 }  // namespace
 }  // namespace meo
