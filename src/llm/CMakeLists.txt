@@ -33,6 +33,15 @@ add_library(meo_llm_objects OBJECT
   notes_props.cpp
   notes_path.cpp
   notes_lessen.cpp
+  notes_undo.cpp
+  notes_windup.cpp
+  notes_carried.cpp
+  notes_stoop.cpp
+  notes_reasons.cpp
+  notes_balance.cpp
+  notes_levels.cpp
+  notes_tempo.cpp
+  notes_nominal.cpp
   notes_fallback.cpp
   notes_relations.cpp
   notes_verbs.cpp

@@ -8,9 +8,11 @@
 
 #include "meo/core/program/printer.hpp"
 #include "meo/llm/rule_translator.hpp"
+#include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
 #include "notes_tokens.hpp"
 #include "rule_reader.hpp"
+#include "rule_text.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -98,9 +100,16 @@ std::vector<std::string> clauses_of(const std::string& note) {
     const std::string x = short_word && read_tokens({w[i]}, nullptr) == Words{"and"} ? "and" : w[i];
     const Words& cur = parts.back();
     const bool run_on = order(x) && !cur.empty() && order(cur.front()) && !find_parts(cur).empty() && i > 0 &&
-                        !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"});
+                        !is_one_of(w[i - 1], {"to", "and", "then", "not", "dont"}) &&
+                        (find_parts({w[i - 1]}).empty() || comparative(x).empty());  // "drop the knee lower"
     if (run_on || run_on_pair(cur, w, i)) parts.emplace_back();
-    if (x == "," || x == "and" || x == "also" || x == "plus") {
+    // "bow deeper but come up quicker": "but" joins two changes as "and" does, when the clause before
+    // it already asks one (has its own comparative or order verb); "not the knees but the back" stays.
+    const bool but = x == "but" && !cur.empty() && !is_one_of(cur.front(), {"not", "no", "dont"}) &&
+                     std::any_of(cur.begin(), cur.end(), [&](const std::string& y) {
+                       return !comparative(y).empty() || order(y) || action_of(y) != Action::kNone;
+                     });
+    if (x == "," || x == "and" || x == "also" || x == "plus" || but) {
       if (!parts.back().empty()) parts.emplace_back();
       continue;
     }
@@ -123,6 +132,17 @@ bool refers_back(const std::string& clause) {
   for (size_t i = 0; i < w.size(); ++i) {
     // "get that hand up": a demonstrative before a body part names the part, it refers to nothing before.
     if (is_one_of(w[i], {"this", "that", "those", "these"}) && i + 1 < w.size() && !find_parts({w[i + 1]}).empty())
+      continue;
+    // "keep that chin down": a word WordNet puts in a body part is a part as well.
+    const std::string next = i + 1 < w.size() ? w[i + 1] : "";
+    const bool demonstrative = is_one_of(w[i], {"this", "that"}) && !next.empty();
+    if (demonstrative && !nlp::meaning_of(next, true).reads.empty() && find_parts({next}).empty() &&
+        action_of(next) == Action::kNone)
+      continue;
+    // "not that much lean", "that high": a demonstrative before a degree is an adverb, no pronoun.
+    if (demonstrative && !is_one_of(next, {"one", "ones", "same", "other", "again"}) &&
+        (is_one_of(next, {"much", "many"}) || !nlp::base_forms(next, nlp::Pos::kAdj).empty() ||
+         !nlp::base_forms(next, nlp::Pos::kAdv).empty()))
       continue;
     if (is_one_of(w[i], {"it", "them", "this", "that", "those", "one", "ones", "other", "same", "again"})) return true;
   }
@@ -178,6 +198,18 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     r.instruction = c;
     Reader reader(r);
     auto t = reader.read();
+    // An order to a part that the grammar alone refuses gets the later stages' reading too (WordNet's
+    // concepts, the motion's limb, the best guess), as the clause said alone would.
+    // Only a clause that orders a part ("keep that chin down"): a time clause is read with its order.
+    const Words cw = tokenize(c);
+    const bool orders_part =
+        !cw.empty() && is_verb(cw[0]) && std::any_of(cw.begin(), cw.end(), [](const std::string& x) {
+          return !find_parts({x}).empty() || (action_of(x) == Action::kNone && !nlp::meaning_of(x, true).reads.empty());
+        });
+    if (t.ok() && t->kind == Translation::Kind::kNotUnderstood && orders_part) {
+      RuleTranslator alone;
+      if (auto a = alone.translate(r); a.ok() && a->kind == Translation::Kind::kProgram) t = std::move(a);
+    }
     if (!t.ok() || t->kind == Translation::Kind::kRestore) return std::nullopt;
     if (t->kind == Translation::Kind::kNotUnderstood) {
       // A clause that names the body is left out only when the note as a whole was not understood.
@@ -185,7 +217,9 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
       left_out.push_back(c);
       continue;
     }
-    if (refers_back(c) && !speed_only(*t)) return std::nullopt;
+    // A clause that refers back keeps the note whole, unless the whole note was refused: then its own
+    // reading of the pronoun (named in its assumptions) is the best reading there is.
+    if (refers_back(c) && !speed_only(*t) && whole.kind != Translation::Kind::kNotUnderstood) return std::nullopt;
     if (out.program.ops.empty())
       out.program = t->program;
     else
@@ -214,9 +248,20 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
 void drop_repeated_ops(std::vector<program::Op>* ops) {
   std::vector<std::string> seen;
   std::vector<program::Op> kept;
+  // "tuck that chin, eyes up": a joint turned both ways at the same time cannot do both, so the way
+  // said first stands (the eyes look up from under the tucked head).
+  const auto undone = [&](const program::Op& op) {
+    if (op.kind != program::OpKind::kRotate) return false;
+    return std::any_of(kept.begin(), kept.end(), [&](const program::Op& k) {
+      const bool opposite =
+          (k.direction == "flex" && op.direction == "extend") || (k.direction == "extend" && op.direction == "flex");
+      return k.kind == op.kind && k.joint == op.joint && opposite &&
+             program::print_time(k.time) == program::print_time(op.time);
+    });
+  };
   for (const program::Op& op : *ops) {
     const std::string said = program::print_op(op);
-    if (std::find(seen.begin(), seen.end(), said) != seen.end()) continue;
+    if (std::find(seen.begin(), seen.end(), said) != seen.end() || undone(op)) continue;
     seen.push_back(said);
     kept.push_back(op);
   }

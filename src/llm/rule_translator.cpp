@@ -7,19 +7,25 @@
 
 #include "meo/core/program/validator.hpp"
 #include "nlp/nlp.hpp"
+#include "notes_balance.hpp"
 #include "notes_clauses.hpp"
 #include "notes_conversation.hpp"
 #include "notes_describe.hpp"
 #include "notes_duration.hpp"
 #include "notes_extremes.hpp"
 #include "notes_fallback.hpp"
+#include "notes_levels.hpp"
 #include "notes_negation.hpp"
+#include "notes_nominal.hpp"
 #include "notes_parse.hpp"
 #include "notes_path.hpp"
 #include "notes_props.hpp"
+#include "notes_reasons.hpp"
 #include "notes_refusal.hpp"
 #include "notes_spans.hpp"
+#include "notes_stoop.hpp"
 #include "notes_tokens.hpp"
+#include "notes_windup.hpp"
 #include "rule_reader.hpp"
 #include "rule_text.hpp"
 
@@ -97,6 +103,11 @@ Reader::Reader(const TranslationRequest& r) : req_(r), s_(*r.session), raw_(toke
   }
   for (const SpellingFix& f : fixes) notes_.push_back("read \"" + f.said + "\" as \"" + f.read + "\"");
   // Then the language libraries and the negation stage (docs/NATURAL_LANGUAGE.md, "The notes reader").
+  // Before the verbs are read: the writer's reasons, the wind-up's length, a stoop's degree.
+  raw_ = drop_reasons(raw_, &notes_);                             // notes_reasons.hpp
+  raw_ = read_windup_length(raw_, tokenize(r.context), &notes_);  // notes_windup.hpp
+  raw_ = read_levels(read_balance(read_stoop_degree(raw_, &notes_), &notes_), &notes_);
+  raw_ = read_nominal_joint(raw_, &notes_);                 // notes_nominal.hpp  // notes_stoop.hpp
   const Words state = read_described_state(raw_, &notes_);  // before tokens (notes_describe.cpp)
   const Words props =
       read_path_speed(read_props(read_tokens(read_parse(state, &notes_), &notes_, tokenize(r.context)), &notes_),

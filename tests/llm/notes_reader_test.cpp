@@ -1352,3 +1352,265 @@ TEST(NotesReader, TooLittleReachIsFurther) {
 
 }  // namespace
 }  // namespace meo
+
+namespace meo {
+namespace {
+
+// Undo in other words (docs/NATURAL_LANGUAGE.md, "The notes reader", undo): a verb WordNet reads as
+// discarding ("ditch", "throw away"), going back or starting again, with words that name no edit.
+TEST(NotesReader, UndoInOtherWords) {
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  for (const char* note :
+       {"throw that away and start again from the raw capture", "i liked the earlier take better, return to it",
+        "ditch both of those edits", "revert to the untouched mocap", "the previous version was nicer, go back to it",
+        "i liked the old one more, return to it"}) {
+    const auto t = after_history(bow, {"bow deeper"}, note, "a man bows");
+    EXPECT_EQ(t.kind, Translation::Kind::kRestore) << note;
+  }
+  // A note that names a change is no undo, whatever verb it uses.
+  const auto lean = after_history(bow, {"bow deeper"}, "throw the arms out to the sides", "a man bows");
+  EXPECT_EQ(lean.kind, Translation::Kind::kProgram);
+}
+
+// The wind-up's length is the speed before the action (notes_windup.hpp); "but" joins two changes.
+TEST(NotesReader, WindUpLengthAndButJoinedChanges) {
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 9.8, 11.89);
+  for (const char* note : {"shorten the windup", "the anticipation is too long", "less wind-up before the kick",
+                           "make the windup shorter", "trim the wind up"}) {
+    const auto ops = ops_of(kick, note, "a right kick from a guard");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "fast") << note;
+    EXPECT_EQ(ops[0].time.fn, program::TimeFn::kBeforeJoint) << note;
+  }
+  const test::Clip punch = test::load_clip("lunge", "cmu-daz/martial/09.bvh", 10.3, 12.3);
+  for (const char* note : {"give the punch more anticipation", "draw out the wind-up a bit"}) {
+    const auto ops = ops_of(punch, note, "a lunge punch with the right hand");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  // Its own time only: the change joined to it keeps the kick's moment.
+  const auto two = ops_of(kick, "trim the wind up and kick higher", "a right kick from a guard");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].time.fn, program::TimeFn::kWhenJoint);
+  const test::Clip bow = test::load_clip("bow", "bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  for (const char* note : {"bow lower but rise back up faster", "go deeper on the bow but make it quicker"}) {
+    const auto ops = ops_of(bow, note, "a man bows");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[1].speed, "fast") << note;
+  }
+  EXPECT_EQ(ops_of(kick, "kick higher but slower", "a right kick from a guard").size(), 2u);
+}
+
+// A knee moved to a place is carried there by the hip (notes_carried.hpp); a knee that is a level is
+// no part moved.
+TEST(NotesReader, KneeCarriedByTheHip) {
+  const test::Clip kick = test::load_clip("kick2", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.0, 8.0);
+  const char* ctx = "fighter chambers the knee and kicks with the right leg";
+  for (const char* note : {"the knee shouldnt come up so high", "bring the knee down a bit on the kick",
+                           "drop the knee lower after the kick", "keep the knee lower"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_hip") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto out = ops_of(kick, "knee out wider on the chamber", ctx);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].direction, "abduct");
+  const auto bend = ops_of(kick, "bend the knee more", ctx);
+  ASSERT_EQ(bend.size(), 1u);
+  EXPECT_EQ(bend[0].joint, "right_knee");
+  const test::Clip dribble = test::load_clip("dribble", "cmu-cc/006_02.bvh", 0, 0);
+  const auto level = ops_of(dribble, "move the right hand down to knee height", "a player dribbles a basketball");
+  ASSERT_EQ(level.size(), 1u);
+  EXPECT_EQ(level[0].joint, "right_hand");
+}
+
+// More or less of a stoop (notes_stoop.hpp): the hunch concept's words with a degree bend or
+// straighten the spine; a crouch keeps the grammar's own reading.
+TEST(NotesReader, MoreOrLessOfAStoop) {
+  const test::Clip old = test::load_clip("old", "bandai-eval/dataset-1_walk_old_001.bvh", 0, 0);
+  const char* ctx = "an old man shuffles along";
+  for (const char* note : {"less stooped please", "he is too stooped", "less hunched", "he slouches too much",
+                           "she shouldnt slouch so much", "he shouldnt be hunched over that much"}) {
+    const auto ops = ops_of(old, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  for (const char* note : {"make him more slumped, he is exhausted", "more stooped", "hunch him over more"}) {
+    const auto ops = ops_of(old, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto crouch = ops_of(old, "more crouched", ctx);
+  ASSERT_FALSE(crouch.empty());
+  EXPECT_FALSE(crouch[0].joint == "waist" && crouch[0].direction == "flex");
+}
+
+// The writer's reasons ask nothing (notes_reasons.hpp): "more" in a reason is no amount, another
+// person's sentence beside an order is dropped; "throws a kick" is a kick.
+TEST(NotesReader, ReasonsAskNothing) {
+  const test::Clip kick = test::load_clip("kick3", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const char* ctx = "fighter throws a right front kick";
+  for (const char* note :
+       {"kick higher because the director wants more drama", "kick higher cuz the client wants way more energy",
+        "kick higher, the director wants more"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+    EXPECT_EQ(ops[0].amount, "normal") << note;
+  }
+  const auto lower = ops_of(kick, "kick lower, nobody kicks that high in a street fight", ctx);
+  ASSERT_EQ(lower.size(), 1u);
+  EXPECT_EQ(lower[0].direction, "down");
+  const test::Clip punch = test::load_clip("punch2", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  const auto far = ops_of(punch, "punch further since the target is far away", "boxer throws a right straight");
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].amount, "normal");
+  // The reason holds the change when nothing before it asks one: it stays.
+  const test::Clip high = test::load_clip("martial7", "cmu-daz/martial/07.bvh", 0.2, 2.2);
+  for (const char* note : {"too much on that kick. nobody goes that high in a real fight, bring it down a little",
+                           "the kick is too high, bring it down a little"}) {
+    const auto ops = ops_of(high, note, "martial artist throws a very high kick");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+  }
+}
+
+// "the other hand ... instead" with no sided edit to switch is a change of its own, its "other" the
+// hand the motion does not move; with nothing to change it still says there is no edit to switch.
+TEST(NotesReader, OtherHandWithoutAnEarlierSide) {
+  const test::Clip punch = test::load_clip("punch3", "bandai-eval/dataset-1_punch_normal_002.bvh", 1.0, 2.6);
+  const char* ctx = "a right straight punch";
+  for (const char* note : {"ok try bringing the other hand up to the chin instead", "no, raise the other hand instead",
+                           "not that, lift the other hand up instead"}) {
+    const auto t = after_history(punch, {"faster punch", "undo"}, note, ctx);
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_FALSE(t.program.ops.empty()) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "left_hand") << note;
+  }
+  const auto bare = after_history(punch, {"faster punch", "undo"}, "no, the other hand", ctx);
+  EXPECT_EQ(bare.kind, Translation::Kind::kNotUnderstood);
+}
+
+// A fall to undo, the leg the body stands on, a locked joint (notes_balance.hpp), and a clause that
+// only compares beside an order (notes_reasons.hpp).
+TEST(NotesReader, FallsStandingLegAndLockedJoints) {
+  const test::Clip back = test::load_clip("walkback", "bandai-eval/dataset-1_walk-back_normal_001.bvh", 0, 0);
+  const char* ctx = "a person walks backwards";
+  for (const char* note : {"he looks like he will fall over backwards", "looks like hes about to tip over backwards",
+                           "she seems to be tumbling backward"}) {
+    const auto ops = ops_of(back, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  for (const char* note : {"he is toppling forward", "it feels like he keeps falling forwards"}) {
+    const auto ops = ops_of(back, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const test::Clip kick = test::load_clip("martial4", "cmu-daz/martial/04.bvh", 4.0, 6.0);
+  const char* kctx = "martial artist throws a head-high kick";
+  for (const char* note :
+       {"bend the leg she is standing on", "soften the knee he stands on", "the leg he stands on is locked",
+        "the leg he stand on is lock at top of kick, look like robot"}) {
+    const auto ops = ops_of(kick, note, kctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_knee") << note;  // the kick is the left leg's
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto order = ops_of(kick, "straighten the leg he stands on", kctx);  // an order keeps its way
+  ASSERT_EQ(order.size(), 1u);
+  EXPECT_EQ(order[0].joint, "right_knee");
+  EXPECT_EQ(order[0].direction, "extend");
+}
+
+// Two changes where one clause's part is a word WordNet maps ("that chin") and a demonstrative before
+// a degree ("that much") is no pronoun: each clause is read, none lost.
+TEST(NotesReader, ClausesWithDemonstratives) {
+  const test::Clip punch = test::load_clip("cross", "bandai-eval/dataset-1_punch_normal_002.bvh", 4.6, 6.0);
+  for (const char* note : {"sit into the stance more and keep that chin down", "sink lower, and keep that chin down",
+                           "get lower and keep that chin tucked"}) {
+    const auto ops = ops_of(punch, note, "a right cross");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[1].joint, "head") << note;
+    EXPECT_EQ(ops[1].direction, "flex") << note;
+  }
+}
+
+// A part before "level" or "height" says how high, it is no part to move (notes_levels.hpp).
+TEST(NotesReader, APartsLevelIsHowHigh) {
+  const test::Clip kick = test::load_clip("kick4", "bandai-eval/dataset-1_kick_normal_001.bvh", 5.5, 7.5);
+  const char* ctx = "a fighter throws a right kick out of a boxing guard";
+  for (const char* note :
+       {"i want that foot up at head level", "way more height on the kick, i want that foot up at head level",
+        "get the foot up to head level", "kick up to head height", "kick higher, foot at head height",
+        "foot at shoulder height on the kick"}) {
+    const auto ops = ops_of(kick, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(ops[0].direction, "up") << note;
+  }
+}
+
+// A tempo said with an adjective WordNet puts with agitation or haste, or with calm or slowness
+// (notes_tempo.hpp): a state is undone, a wish is followed.
+TEST(NotesReader, TempoAdjectives) {
+  const test::Clip wave = test::load_clip("wave2", "bandai-eval/dataset-2_wave-right-hand_normal_001.bvh", 0, 0);
+  const char* ctx = "a person waves hello with the right hand";
+  for (const char* note : {"the waving looks frantic", "is waving too much strong, make more calm. not so frantic",
+                           "the wave is hectic", "make the wave calmer", "the kicks feel frenzied"}) {
+    const auto ops = ops_of(wave, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "slow") << note;
+  }
+  for (const char* note : {"the walk looks sluggish", "it looks too calm"}) {
+    const auto ops = ops_of(wave, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "fast") << note;
+  }
+}
+
+// A joint's movement said as a noun WordNet derives from extend or flex (notes_nominal.hpp); a word
+// that is a verb too keeps its verb.
+TEST(NotesReader, JointMovementAsANoun) {
+  const test::Clip punch = test::load_clip("dip", "bandai-eval/dataset-1_punch_normal_002.bvh", 3.0, 4.5);
+  const char* ctx = "boxer dips and throws a right";
+  for (const char* note :
+       {"full arm extension", "more extension in the arm", "full extension of the arm on the punch"}) {
+    const auto ops = ops_of(punch, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "right_elbow") << note;
+    EXPECT_EQ(ops[0].direction, "extend") << note;
+  }
+  const auto knee = ops_of(punch, "more knee flexion on the punch", ctx);
+  ASSERT_FALSE(knee.empty());
+  EXPECT_EQ(knee[0].direction, "flex");
+  const auto two = ops_of(punch, "bigger dip on the punch and full arm extension", ctx);
+  EXPECT_EQ(two.size(), 2u);
+  const test::Clip dance = test::load_clip("indian", "cmu-daz/indian/13.bvh", 0, 0);
+  const auto out = ops_of(dance, "stretch the arms out to the sides", "a person does an indian dance");
+  ASSERT_FALSE(out.empty());
+  EXPECT_NE(out[0].joint, "left_elbow");
+}
+
+// A joint turned both ways at one time: the way said first stands; at two times both stay.
+TEST(NotesReader, OppositeTurnsAtOneTime) {
+  const test::Clip punch = test::load_clip("martial6", "cmu-daz/martial/06.bvh", 2.0, 8.0);
+  const char* ctx = "a martial artist throws punches";
+  for (const char* note : {"tuck that chin, eyes up through the brows", "chin down, eyes up"}) {
+    const auto ops = ops_of(punch, note, ctx);
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto two = ops_of(punch, "look down at the start and look up at the end", ctx);
+  EXPECT_EQ(two.size(), 2u);
+}
+
+}  // namespace
+}  // namespace meo
