@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "nlp/nlp.hpp"
+#include "notes_tokens.hpp"
 #include "rule_reader.hpp"
 #include "rule_words.hpp"
 
@@ -38,7 +39,7 @@ int tempo_word(const std::string& x) {
 }  // namespace
 
 std::optional<Translation> read_tempo_adjective(const TranslationRequest& req) {
-  const Words w = tokenize(req.instruction);
+  const Words w = without_things_speed(tokenize(req.instruction), nullptr);  // not "a slow dolly in"
   if (w.empty() || w.size() > 24 || !nlp::wordnet_ready() || !find_parts(w).empty()) return std::nullopt;
   const bool of_motion = first_action(w) != Action::kNone ||
                          has_any(w, {"it", "its", "he", "she", "they", "motion", "movement", "everything", "make"});

@@ -341,6 +341,8 @@ std::string read_letter(const std::vector<std::string>& words, size_t i) {
   return "";
 }
 
+}  // namespace
+
 // "a slow dolly in", "a quick dolly out at the end": a speed said of a made thing (WordNet: the
 // noun's first sense is an artifact) that is no prop of the body and no word the grammar reads is
 // that thing's speed, not the motion's; it is left out with the rest of its clause.
@@ -366,8 +368,6 @@ std::vector<std::string> without_things_speed(const std::vector<std::string>& w,
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<std::string> read_tokens(const std::vector<std::string>& words_in, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context) {

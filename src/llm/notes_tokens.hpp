@@ -14,6 +14,10 @@ namespace meo::llm::detail {
 // "bend" (WordNet: a sense of "bend")"). At most 64 words are looked up; the others stay.
 // A noun with no meaning of its own here is tried in the sense the `context` words name
 // ("the blade" in swordplay: the sword, the hand).
+// "a slow dolly in": a speed said of a made thing that is no prop of the body is that thing's, not
+// the motion's; the clause is left out (`notes` gets a line for it).
+std::vector<std::string> without_things_speed(const std::vector<std::string>& words, std::vector<std::string>* notes);
+
 std::vector<std::string> read_tokens(const std::vector<std::string>& words, std::vector<std::string>* notes,
                                      const std::vector<std::string>& context = {});
 
