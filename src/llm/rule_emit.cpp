@@ -298,9 +298,10 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
     if (!r.ok() || !has(m, "chest")) return r;
     return rotate_parts(f, Part::kKnee, "flex", ops);
   }
-  // The knee is carried by the hip: down or back is the hip extending, out or in (ab/ad)ducting it.
-  if (const char* hip = knee_by_hip(f)) return rotate_parts(f, Part::kHip, hip, ops);
-  if (knee_lowered(f)) return rotate_parts(f, Part::kHip, "extend", ops);  // the thigh lowered
+  // The knee is carried by the hip: down or back (the thigh lowered) is the hip extending, out or in
+  // (ab/ad)ducting it.
+  if (const char* hip = knee_by_hip(f); hip || knee_lowered(f))
+    return rotate_parts(f, Part::kHip, hip ? hip : "extend", ops);
   // "point the toes", "flex the ankles": the ankle itself turns (notes_verbs.cpp).
   if (const char* turn = ankle_turn(m, f.parts)) return rotate_parts(f, Part::kFoot, turn, ops);
   auto rel = emit_relation(f, ops);
