@@ -289,9 +289,10 @@ bool knee_lowered(const Frame& f) {
 }  // namespace
 
 // Bend / straighten, lean, look, and a limb word with an anatomical direction (limb_directions()).
-Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
+// The knee's readings: up (to the chest) is the hip flexing (and the knee folding), "tuck the knees"
+// folds them, and a knee carried elsewhere is the hip; std::nullopt when the frame is none of them.
+std::optional<Expected<bool>> Reader::emit_knee(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
-  // A knee up (to the chest) is the hip flexing (and the knee folding); "tuck the knees" folds them.
   if (named(f, Part::kKnee) && has(m, "tuck")) return rotate_parts(f, Part::kKnee, "flex", ops);
   if (named(f, Part::kKnee) && has_any(m, {"up", "higher", "raise", "lift", "chest"})) {
     auto r = rotate_parts(f, Part::kHip, "flex", ops);
@@ -302,6 +303,12 @@ Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
   // (ab/ad)ducting it.
   if (const char* hip = knee_by_hip(f); hip || knee_lowered(f))
     return rotate_parts(f, Part::kHip, hip ? hip : "extend", ops);
+  return std::nullopt;
+}
+
+Expected<bool> Reader::emit_rotation(const Frame& f, std::vector<Op>* ops) {
+  const Words& m = f.words;
+  if (auto knee = emit_knee(f, ops)) return *knee;
   // "point the toes", "flex the ankles": the ankle itself turns (notes_verbs.cpp).
   if (const char* turn = ankle_turn(m, f.parts)) return rotate_parts(f, Part::kFoot, turn, ops);
   auto rel = emit_relation(f, ops);

@@ -136,6 +136,7 @@ class Reader {
   Expected<bool> emit_posture(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_relation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_rotation(const Frame& f, std::vector<program::Op>* ops);
+  std::optional<Expected<bool>> emit_knee(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_torso_head(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_translation(const Frame& f, std::vector<program::Op>* ops);
   Expected<bool> emit_action_translation(const Words& m, Action action, std::string dir, std::vector<program::Op>* ops);
