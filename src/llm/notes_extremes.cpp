@@ -39,8 +39,8 @@ std::vector<double> series(const MotionAnalysis& an, int j, const std::string& m
 bool asks_degree(const std::vector<std::string>& said) {
   for (const std::string& x : said) {
     if (x == "more" || x == "less" || x == "too" || x == "enough" || x == "extra" || x == "further" || x == "farther" ||
-        x == "barely" || x == "hardly")
-      return true;  // (the irregular comparatives of "far", and "barely any bend": too little of it)
+        x == "barely" || x == "hardly" || x == "full" || x == "fully")
+      return true;  // (the irregular comparatives of "far"; "barely any bend": too little; "full stretch")
     // A comparative ("lower", "deeper", "wider"): WordNet's morphy reads it as another adjective.
     if (x.size() < 5 || x.compare(x.size() - 2, 2, "er") != 0) continue;
     for (const std::string& b : nlp::base_forms(x, nlp::Pos::kAdj))
@@ -319,9 +319,10 @@ bool Reader::read_landing_phrase(Words* w, When* wh) {
 // rewritten as "the way down" for read_phase_time().
 void spell_the_way(Words* w) {
   Words& x = *w;
-  for (size_t i = 1; i + 1 < x.size(); ++i) {
-    if (!is_one_of(x[i], {"going", "coming", "heading", "dropping", "rising"}) ||
-        !is_one_of(x[i + 1], {"up", "down"}) || is_one_of(x[i - 1], {"keep", "keeps", "is", "are", "the"}))
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    // ("come up out of it quicker": the way up, said as an order)
+    if (!is_one_of(x[i], {"going", "coming", "heading", "dropping", "rising", "come", "comes"}) ||
+        !is_one_of(x[i + 1], {"up", "down"}) || (i > 0 && is_one_of(x[i - 1], {"keep", "keeps", "is", "are", "the"})))
       continue;
     x[i] = "way";
     x.insert(x.begin() + static_cast<long>(i), "the");

@@ -24,7 +24,8 @@ struct MotionExtreme {
 };
 
 // Whether the note as said asks for a degree of what the motion does: "more", "less", "too",
-// "enough", "extra", "barely", "hardly" or a comparative ("lower", "wider"). A fix the describe stage made of a problem
+// "enough", "extra", "barely", "hardly", "full", "fully" or a comparative ("lower", "wider"). A fix the describe stage
+// made of a problem
 // ("the foot drags": the foot higher) is no deepening of the motion's extreme.
 bool asks_degree(const std::vector<std::string>& said);
 

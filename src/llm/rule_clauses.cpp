@@ -74,7 +74,7 @@ Expected<When> Reader::take_time_clause(Words* w) {
       }
       while (end > i + 1 && end < x.size() &&
              is_any(x[end], {"the", "ground", "floor", "down", "off", "out", "from", "to", "body", "of", "its", "jump",
-                             "kick"}))
+                             "kick", "left", "right"}))  // "when you throw the right"
         ++end;
       if (end > i + 1) stop = end;
     }
@@ -135,6 +135,20 @@ Expected<When> Reader::read_clause_time(const Words& clause) {
   return wh;
 }
 
+// "when you throw the right", "as the left kicks": the clause's own side names the acting limb, at
+// the action's moment; false (and `wh` as it was) for a clause with no one side or no strike.
+bool Reader::sided_action_time(const Words& c, Action a, When* wh) {
+  const bool left = has(c, "left"), right = has(c, "right");
+  if (left == right || (a != Action::kPunch && a != Action::kKick)) return false;
+  auto am = action_moment(a);
+  if (!am.ok()) return false;
+  wh->kind = When::kJoint;
+  wh->joint = std::string(left ? "left_" : "right_") + (a == Action::kKick ? "foot" : "hand");
+  wh->moment = am->second;
+  if (wh->fn == TimeFn::kAsJoint) wh->fn = TimeFn::kWhenJoint;
+  return true;
+}
+
 Expected<When> Reader::read_clause_moment(const Words& c) {
   When wh;
   const std::string& k = c[0];
@@ -171,9 +185,8 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
     if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
     return wh;
   }
-  const bool in_air = has_phrase(c, "in the air") || has_phrase(c, "airborne");
-  if (in_air && parts.empty()) {
-    wh.kind = When::kJoint;
+  if ((has_phrase(c, "in the air") || has_phrase(c, "airborne")) && parts.empty()) {
+    wh.kind = When::kJoint;  // the body at its highest
     wh.joint = "waist";
     wh.moment = "highest";
     wh.fn = TimeFn::kWhenJoint;
@@ -199,6 +212,7 @@ Expected<When> Reader::read_clause_moment(const Words& c) {
     if (wh.fn == TimeFn::kAsJoint) wh.fn = TimeFn::kWhenJoint;
     return wh;
   }
+  if (moment.empty() && sided_action_time(c, a, &wh)) return wh;
   if (a != Action::kNone) {
     wh.kind = When::kAction;
     wh.action = a;

@@ -425,7 +425,8 @@ Expected<bool> Reader::emit_translation(const Frame& f, std::vector<Op>* ops) {
       has_phrase(m, "get lower") || has_phrase(m, "go low") || has_phrase(m, "go lower") || has_phrase(m, "stay low") ||
       has_phrase(m, "stay lower") || has_phrase(m, "lower your body") || has_phrase(m, "lower your hips") ||
       has_phrase(m, "hips down") || has_phrase(m, "bend down")) {
-    return waist("down", Action::kNone);
+    // "sink deeper on the landing": a landing said beside the squat is its moment.
+    return waist("down", action == Action::kLand ? action : Action::kNone);
   }
   if (has_phrase(m, "stand taller") || has_phrase(m, "stand tall") || has_phrase(m, "stand up straight") ||
       has_phrase(m, "hips up") || has_phrase(m, "rise up")) {

@@ -268,7 +268,8 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   // "don't bend so far", "bend less": a negated degree asks for less of how far the motion goes.
   const Words said = tokenize(req_.instruction);
   const bool less_of = says_no(said) && has_any(said, {"far", "much", "less", "deep", "high", "low"});
-  const bool degree = degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal";
+  const bool degree = degree_in(m) || ((degree_in(raw_) || less_of) && f.parts.size() <= 2) || f.amount != "normal" ||
+                      asks_degree(said);
   // "keep that but also ...": the conversation keeps the last edit; no keeping of a posture.
   const bool keeps_last = has_phrase(m, "keep that") || has_phrase(m, "keep it") || has_phrase(m, "keep this");
   if (!keeps_last && has_any(m, {"keep", "always", "stay", "stays", "still"})) return;
@@ -294,8 +295,17 @@ void Reader::place_at_motion_phase(const Frame& f, std::vector<Op>* ops) {
   if (place_by_context_move(static_cast<int>(move), ops)) return;
   // No movement the context names fits the change: the clip's own extreme that way (notes_extremes.cpp).
   // (a walk, run or jog is a cycle: no one of its extremes is the one meant)
-  if (move != Move::kJump && !gait_context(req_.context) && (asks_degree(said) || less_of))
-    place_at_motion_extreme(ops, says_no(said) || has_any(said, {"less", "too"}));
+  if (move != Move::kJump && !gait_context(req_.context) && (asks_degree(said) || less_of) &&
+      place_at_motion_extreme(ops, says_no(said) || has_any(said, {"less", "too"})))
+    return;
+  // "higher leg, straighter standing knee": a change joined to one placed at a phase happens there
+  // when it has no extreme of its own.
+  const bool whole = std::all_of(ops->begin(), ops->end(), [](const Op& o) {
+    return (o.kind == OpKind::kRotate || o.kind == OpKind::kTranslate) && o.time.fn == TimeFn::kGlobalMoment &&
+           o.time.moment == "entire_motion" && !o.end;
+  });
+  if (placed_ && whole)
+    for (Op& o : *ops) o.time = *placed_;
 }
 
 // The movement the context names, where it fits the change: a kick's top, a punch's reach, a raise's

@@ -79,6 +79,7 @@ class Reader {
   Expected<When> read_clause_time(const Words& clause);
   std::string read_time_count(Words* w) const;
   Expected<When> read_clause_moment(const Words& clause);
+  bool sided_action_time(const Words& clause, Action a, When* wh);
   Expected<std::string> read_scope(Words* w) const;
   Status resolve_also(Frame* f);
   void resolve_pronoun(Frame* f);

@@ -169,6 +169,19 @@ TEST(NotesExtremes, NearTheFloorIsTowardsIt) {
   EXPECT_NE(got.find("\"ground\", \"towards\""), std::string::npos) << got;
 }
 
+TEST(NotesExtremes, TimesSaidBesideTheChange) {
+  // A landing said beside a squat verb is its moment; "come up quicker" on a bow is after its bottom.
+  Session jump = session_on("cmu-mb/01_01.bvh", 4.4, 6.0);
+  EXPECT_NE(read(jump, "sink deeper on the landing", "a jump").find("touches_ground"), std::string::npos);
+  Session bow = session_on("bandai-eval/dataset-1_bow_normal_001.bvh", 0, 0);
+  EXPECT_EQ(read(bow, "come up quicker", "a man bows"),
+            "do_change_speed(\"fast\", after_joint(\"head\", \"lowest\"), at_global_moment(\"end_of_motion\"))");
+  // The time clause's own side names the striking hand.
+  Session cross = session_on("bandai-eval/dataset-1_punch_normal_002.bvh", 3.0, 4.5);
+  EXPECT_EQ(read(cross, "keep the left hand up when you throw the right", "a boxer"),
+            "do_translate(\"left_hand\", \"up\", when_joint(\"right_hand\", \"furthest_from_body\"))");
+}
+
 TEST(NotesExtremes, NoExtremeKeepsTheWholeMotion) {
   // A walk's knees and hips go as far at every step: the change is the whole time.
   Session walk = session_on("cmu-cc/002_01.bvh", 0, 0);
