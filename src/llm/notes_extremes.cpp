@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "meo/core/program/vocabulary.hpp"
@@ -15,6 +16,10 @@ namespace meo::llm::detail {
 namespace {
 
 bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+// A take longer than this (seconds) is many movements (a dance, a sequence): no one of its extremes is
+// the one a note means.
+constexpr double kShortTake = 8.0;
 
 // How far a joint of this kind must travel for its extreme to be one the note can mean (metres at
 // a 1.75 m body): a limb's end moves much more than the trunk in any deliberate movement.
@@ -77,7 +82,7 @@ std::optional<MotionExtreme> distinct_extreme(const MotionAnalysis& an, const st
   if (runs > 2 || v.front() >= *peak - 0.3 * travel) return std::nullopt;
   // A long take (a dance, a sequence) is many movements: one of its extremes is no more the one
   // meant than any other.
-  if (n > 8.0 * an.fps()) return std::nullopt;
+  if (n > kShortTake * an.fps()) return std::nullopt;
   return MotionExtreme{joint, moment, frame, travel, *peak - v.front()};
 }
 
@@ -155,6 +160,8 @@ std::optional<MotionExtreme> clip_extreme(const MotionAnalysis& an, bool top) {
 }
 
 std::string clip_phase_notes(const Motion& motion, double body_height) {
+  if (motion.frame_count() > kShortTake * motion.fps())
+    return "# The motion is a long take: it has no one top or bottom for \"higher\" or \"deeper\" with no time.\n";
   const MotionAnalysis an(motion, body_height);
   std::string found;
   for (const char* j : {"waist", "head", "left_hand", "right_hand", "left_foot", "right_foot"})
@@ -200,7 +207,9 @@ std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
   }
   if (top < 0) return std::nullopt;
   const int from = req.from >= 0 ? req.from : req.session->motion_count() - 1;
-  const MotionAnalysis an(req.session->motion(from), req.session->body_height());
+  const Motion& motion = req.session->motion(from);
+  if (motion.frame_count() > kShortTake * motion.fps()) return std::nullopt;
+  const MotionAnalysis an(motion, req.session->body_height());
   // The clip's main excursion, its top or its bottom, whichever travels further: "deeper" in a bow
   // deepens it, "higher" makes it less deep, "lower" on a raise is less of its top.
   const auto up = clip_extreme(an, true), down = clip_extreme(an, false);
@@ -241,8 +250,8 @@ std::optional<Translation> read_bare_degree(const TranslationRequest& req) {
 // with the usual blend around it; a change against it ("the hand lower" on a raise) at that extreme too. Every op must
 // have such an extreme; a pair of sides takes the one that travels further.
 bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
-  if (ops->empty()) return false;
-  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  if (ops->empty() || !short_take()) return false;
+  const MotionAnalysis& an = analysis();
   std::optional<MotionExtreme> at;
   for (const program::Op& o : *ops) {
     if (o.kind != program::OpKind::kRotate && o.kind != program::OpKind::kTranslate) return false;
@@ -266,8 +275,8 @@ bool Reader::place_at_motion_extreme(std::vector<program::Op>* ops, bool less) {
 // to the ground with no time reaches it where the motion already takes it lowest, for the 0.4 s
 // around it, not the whole clip.
 bool Reader::place_ground_reach(std::vector<program::Op>* ops) {
-  if (ops->empty()) return false;
-  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  if (ops->empty() || !short_take()) return false;
+  const MotionAnalysis& an = analysis();
   std::optional<MotionExtreme> at;
   for (const program::Op& o : *ops) {
     if (o.kind != program::OpKind::kRelativeTranslate || o.target != "ground" ||
@@ -330,8 +339,19 @@ void spell_the_way(Words* w) {
   }
 }
 
+const MotionAnalysis& Reader::analysis() {
+  if (!analysis_) analysis_ = std::make_shared<const MotionAnalysis>(s_.motion(latest_), s_.body_height());
+  return *analysis_;
+}
+
+bool Reader::short_take() const {
+  const Motion& m = s_.motion(latest_);
+  return m.frame_count() <= kShortTake * m.fps();
+}
+
 std::optional<When> Reader::clip_phase(bool top) {
-  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  if (!short_take()) return std::nullopt;
+  const MotionAnalysis& an = analysis();
   const auto e = clip_extreme(an, top);
   if (!e) return std::nullopt;
   When wh;

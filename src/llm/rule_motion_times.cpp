@@ -44,7 +44,7 @@ bool gait_context(const std::string& context) {
 
 // The last foot to leave the ground ("the take off"), or at a short while before it.
 std::optional<When> Reader::take_off_time(bool before) {
-  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  const MotionAnalysis& an = analysis();
   const auto l = an.moment_frame(canonical::kLeftAnkle, "leaves_ground");
   const auto r = an.moment_frame(canonical::kRightAnkle, "leaves_ground");
   if (!l.ok() && !r.ok()) return std::nullopt;
@@ -60,7 +60,7 @@ std::optional<When> Reader::take_off_time(bool before) {
 // The landing of a leap: with both feet off the ground at the waist's highest, the foot that touches
 // the ground first after it. std::nullopt for a motion that never leaves the ground (a walk's steps).
 std::optional<When> Reader::landing_time() {
-  const MotionAnalysis an(s_.motion(latest_), s_.body_height());
+  const MotionAnalysis& an = analysis();
   const auto top = an.moment_frame(canonical::kPelvis, "highest");
   if (!top.ok() || an.in_contact(*top, canonical::kLeftAnkle) || an.in_contact(*top, canonical::kRightAnkle))
     return std::nullopt;

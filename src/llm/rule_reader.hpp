@@ -14,6 +14,7 @@
 // Private to src/llm.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,10 @@
 #include "meo/core/session/session.hpp"
 #include "meo/core/session/translator.hpp"
 #include "rule_words.hpp"
+
+namespace meo {
+class MotionAnalysis;
+}
 
 namespace meo::llm::detail {
 
@@ -115,6 +120,8 @@ class Reader {
   bool place_at_action(int move, std::vector<program::Op>* ops);
   bool place_by_context_move(int move, std::vector<program::Op>* ops);
   // The clip's own extremes (notes_extremes.cpp).
+  const MotionAnalysis& analysis();  // the latest motion's, built once per reading
+  bool short_take() const;           // at most 8 s: one movement, whose extremes the note can mean
   bool place_at_motion_extreme(std::vector<program::Op>* ops, bool less);
   bool place_ground_reach(std::vector<program::Op>* ops);
   bool read_landing_phrase(Words* w, When* wh);
@@ -154,8 +161,9 @@ class Reader {
   std::vector<std::string> notes_;  // assumptions, for the explanation
   std::string time_words_;
   std::optional<PartRef> previous_part_;
-  bool through_motion_ = false;              // "as he runs": the time clause is the whole motion, every cycle
-  std::optional<program::TimeExpr> placed_;  // the phase an earlier clause's change was placed at
+  bool through_motion_ = false;                     // "as he runs": the time clause is the whole motion, every cycle
+  std::optional<program::TimeExpr> placed_;         // the phase an earlier clause's change was placed at
+  std::shared_ptr<const MotionAnalysis> analysis_;  // analysis(): FK of the latest motion, once
   Side said_arm_ = Side::kUnknown, said_leg_ = Side::kUnknown;  // the sides the frame being emitted names  // the first
                                                                 // part of the previous clause ("... and lower it")
 };
