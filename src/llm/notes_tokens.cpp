@@ -238,6 +238,14 @@ bool to_a_person(const std::vector<std::string>& words, size_t i) {
   return false;
 }
 
+// Whether the context says its thing is held in both hands ("a two-handed sword", "a two-hand
+// slash", "holds the bat in both hands").
+bool held_in_both_hands(const std::vector<std::string>& context) {
+  for (size_t k = 0; k + 1 < context.size(); ++k)
+    if (is_one_of(context[k], {"two", "both"}) && is_one_of(context[k + 1], {"hand", "hands", "handed"})) return true;
+  return false;
+}
+
 // A word outside the grammar by its WordNet meaning: a prop, a body part, an action, a speed. A
 // common English word the grammar skips on purpose keeps its meaning unless it names a prop or a
 // body part ("sword", "chin").
@@ -275,6 +283,10 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
   // "chop lower" on "a person chops down with a sword": the context's movement said as the order's
   // verb (no determiner before it) is that movement, whatever noun WordNet finds ("chop": a jaw).
   if ((change || !after_determiner(words, i)) && contexts_move()) m.reads.clear();
+  // "before the chop" on "a person ... chops down": the context's movement said as a noun is that
+  // movement, not a body part WordNet finds for the noun ("chop": a jaw); a prop (read as the hand
+  // that holds it) stays, as the context names its props too ("lifts a sword").
+  if (contexts_move() && m.reads != "hand" && !find_parts({m.reads}).empty()) m.reads.clear();
   if (m.reads.empty()) {
     out->push_back(x);
     return;
@@ -282,6 +294,9 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
   // "the sword arm", "the ball hand": the prop only says which limb; the limb word is said.
   if (m.reads == "hand" && i + 1 < words.size() && is_limb_word(words[i + 1])) return;
   std::string reads = m.reads;
+  // "the sword" on "a two-handed sword", "holds an axe in both hands": a thing held in both hands
+  // moves both hands.
+  if (reads == "hand" && held_in_both_hands(context)) reads = "hands";
   // "the thrusts" -> "the punches": an action noun keeps its plural.
   const bool action = reads == "punch" || reads == "squat" || reads == "jump" || reads == "kick" || reads == "step";
   if (action && x.size() > 3 && x.back() == 's' && !nlp::base_forms(x, nlp::Pos::kNoun).empty() &&
@@ -296,7 +311,8 @@ void read_by_meaning(const std::vector<std::string>& words, size_t i, const std:
 namespace {
 
 // "stand up straighter", "walk straight": straight said of the whole body's posture is the back
-// straightened ("straighten up"), not the hips raised as "stand taller" is.
+// straightened ("straighten up"), not the hips raised as "stand taller" is. "Stand tall" (no
+// comparison of heights) is the upright posture too: at full height is with no stoop.
 void straight_posture(std::vector<std::string>* words, std::vector<std::string>* notes) {
   std::vector<std::string>& x = *words;
   for (size_t i = 0; i + 1 < x.size(); ++i) {
@@ -304,7 +320,7 @@ void straight_posture(std::vector<std::string>* words, std::vector<std::string>*
     size_t k = i + 1;
     if (x[k] == "up" && k + 1 < x.size()) ++k;
     const bool straight =
-        is_one_of(x[k], {"straight", "straighter", "upright"}) || nlp::meaning_of(x[k]).reads == "straight";
+        is_one_of(x[k], {"straight", "straighter", "upright", "tall"}) || nlp::meaning_of(x[k]).reads == "straight";
     if (!straight || (k + 1 < x.size() && !find_parts({x[k + 1]}).empty())) continue;
     if (notes)
       notes->push_back("read \"" + x[i] + (k > i + 1 ? " up " : " ") + x[k] + "\" as \"straighten up\" (the back)");

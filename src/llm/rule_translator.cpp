@@ -222,7 +222,11 @@ Expected<Translation> Reader::read() {
   std::vector<Op> ops;
   for (size_t i = 0; i < frames.size(); ++i) {
     // "the raised arm is bent, straighten it": the first clause says what "it" is, the second what to do.
-    const bool says_what = !frames[i].words.empty() && !is_verb(frames[i].words[0]) &&
+    // "waving hand is too low, ...": a verb right before a body part, in a clause that says "is", is
+    // a participle describing the part, not an order's verb.
+    const Words& fw = frames[i].words;
+    const bool participle = fw.size() > 1 && !find_parts({fw[1]}).empty();
+    const bool says_what = !fw.empty() && (!is_verb(fw[0]) || participle) &&
                            has_any(frames[i].words, {"is", "are", "looks", "seems", "feels", "was"}) &&
                            i + 1 < frames.size() && frames[i + 1].pronoun && !frames[i].parts.empty();
     auto r = resolve(std::move(frames[i]));

@@ -1612,5 +1612,50 @@ TEST(NotesReader, OppositeTurnsAtOneTime) {
   EXPECT_EQ(two.size(), 2u);
 }
 
+// A thing the context says is held in both hands moves both hands ("a two-handed sword", "in both
+// hands"); the context's movement said as a noun ("before the chop") is no body part.
+TEST(NotesReader, AThingHeldInBothHandsMovesBoth) {
+  const test::Clip& chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 0.3, 2.3);
+  for (const char* ctx : {"a person lifts a two-handed sword over the head and chops down",
+                          "a person holds a sword in both hands and chops down"}) {
+    for (const char* note : {"lift the sword higher", "raise the sword higher", "the blade should finish lower"}) {
+      const auto ops = ops_of(chop, note, ctx);
+      ASSERT_EQ(ops.size(), 2u) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint, "left_hand") << note;
+      EXPECT_EQ(ops[1].joint, "right_hand") << note;
+    }
+  }
+  const auto one = ops_of(chop, "lift the sword higher", "a person lifts a sword over the head and chops down");
+  ASSERT_EQ(one.size(), 1u);
+  for (const char* note : {"sword needs to go higher before the chop", "the hands higher before the chop"}) {
+    const auto ops = ops_of(chop, note, "a person lifts a two-handed sword over the head and chops down");
+    for (const auto& o : ops) EXPECT_NE(o.joint, "head") << note;
+  }
+}
+
+// "waving hand is too low, raise it": a verb right before a body part in a clause that says "is"
+// describes the part, and "it" in the next clause is that part.
+TEST(NotesReader, AParticipleBeforeAPartSaysWhatItIs) {
+  const test::Clip& wave = test::load_clip("wave_l", "bandai-eval/dataset-2_wave-left-hand_elderly_001.bvh", 0, 0);
+  for (const char* note : {"waving hand is too low, raise it", "waving hand is too low, lift it",
+                           "raised hand is too low, raise it higher", "waving arm is too low, raise it"}) {
+    const auto ops = ops_of(wave, note, "an elderly woman waves");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint.substr(0, 5), "left_") << note;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+}
+
+// "stand tall", "stand up tall": the upright posture (the back straightened), no raise of the hips.
+TEST(NotesReader, StandTallIsTheUprightPosture) {
+  const test::Clip& walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note :
+       {"stand up tall", "stand tall", "stand up tall, chest proud", "walk tall", "stand tall, no slouching"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_FALSE(ops.empty()) << note;
+    for (const auto& o : ops) EXPECT_EQ(o.kind, program::OpKind::kRotate) << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
