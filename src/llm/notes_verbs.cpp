@@ -234,6 +234,23 @@ bool harder_takeoff(Words* w, size_t i, std::vector<std::string>* said) {
 
 }  // namespace
 
+// "jump higher and farther", "kick higher and further out": two places joined by "and" after one
+// action's verb are both asked of that action; the verb is said again before the second, so each
+// is a change of its own ("jump higher and jump farther").
+bool shared_verb(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  static const std::initializer_list<const char*> kPlaces = {"higher", "lower",   "farther", "further", "wider",
+                                                             "deeper", "forward", "up",      "down",    "out"};
+  if (i < 2 || i + 1 >= x.size() || x[i] != "and" || !is_one_of(x[i - 1], kPlaces) || !is_one_of(x[i + 1], kPlaces))
+    return false;
+  if (x[i - 1] == x[i + 1] || action_of(x[i - 2]) == Action::kNone) return false;
+  if (said)
+    said->push_back("read \"" + x[i - 2] + " " + x[i - 1] + " and " + x[i + 1] + "\" as two changes of the " +
+                    x[i - 2]);
+  x.insert(x.begin() + static_cast<long>(i + 1), x[i - 2]);
+  return true;
+}
+
 Words read_verbs(const Words& words, std::vector<std::string>* said) {
   Words x = words;
   for (size_t i = 0; i < x.size(); ++i) {
@@ -252,6 +269,7 @@ Words read_verbs(const Words& words, std::vector<std::string>* said) {
     }
     pointing(&x, i, said);
     harder_takeoff(&x, i, said);
+    shared_verb(&x, i, said);
   }
   return x;
 }

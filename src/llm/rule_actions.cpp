@@ -1,5 +1,7 @@
 // Amounts, actions and sides (rule_words.hpp; docs/NATURAL_LANGUAGE.md, "How an instruction is read"): the
 // intensity words, the action a word names, the side the context says performs it, and joint names by side.
+#include <algorithm>
+
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -63,6 +65,31 @@ Side side_from_context(const std::string& context, Action action) {
     }
   }
   return Side::kUnknown;
+}
+
+bool context_names_both_sides(const std::string& context, Action action) {
+  const auto w = tokenize(context);
+  const bool legs = action == Action::kKick || action == Action::kStep || action == Action::kLand;
+  const std::initializer_list<const char*> limbs = legs ? std::initializer_list<const char*>{"legs", "feet"}
+                                                        : std::initializer_list<const char*>{"hands", "arms", "fists"};
+  bool left = false, right = false, acts = false;
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (w[i] == "both" && i + 1 < w.size() && is_one_of(w[i + 1], limbs)) return true;
+    left = left || w[i] == "left";
+    right = right || w[i] == "right";
+    acts = acts || action_of(w[i]) == action;
+  }
+  // Both sides said where the context names the action itself: each side does one of them.
+  return left && right && acts;
+}
+
+bool plural_action_on_both_sides(const std::vector<std::string>& w, const std::string& context, Action action) {
+  if (action == Action::kNone) return false;
+  const bool plural = std::any_of(w.begin(), w.end(), [&](const std::string& x) {
+    if (x.size() < 5 || x.back() != 's' || action_of(x) != action) return false;
+    return action_of(x.substr(0, x.size() - 1)) == action || action_of(x.substr(0, x.size() - 2)) == action;
+  });
+  return plural && context_names_both_sides(context, action);
 }
 
 std::string joint_name(Part part, Side side) {

@@ -41,6 +41,9 @@ Expected<Frame> Reader::read_frame(const Clause& c, const When& shared) {
                                  }),
                   f.parts.end());
   }
+  // "the punches are too high" on "a right then a left punch": both limbs that do them (rule_actions.cpp).
+  if (f.parts.empty() && plural_action_on_both_sides(f.words, req_.context, f.action))
+    f.parts.push_back({f.action == Action::kPunch ? Part::kHand : Part::kFoot, Side::kBoth, true, -1, "limbs"});
   // "swing your arms" is a movement of the arms, not the strike called a swing.
   if (f.action == Action::kPunch && has_any(f.words, {"swing", "throw"}) && !f.parts.empty()) f.action = Action::kNone;
   f.amount = amount_of(f.words);

@@ -176,6 +176,9 @@ std::string explain(const std::vector<program::Op>& ops);
 
 bool of_limb(const std::string& joint, const std::string& limb);
 bool mirror(program::Op* op, const std::string& limb);
+// Both limbs doing plural actions ("the punches are too high" on "a right then a left punch"): each
+// op is timed at its own limb's moment, not the other's (rule_sides.cpp).
+void own_side_times(std::vector<program::Op>* ops);
 std::string join(const Words& v);
 program::TimeExpr global_time(const std::string& moment);
 program::TimeExpr joint_time(program::TimeFn fn, const std::string& joint, const std::string& moment);

@@ -233,4 +233,19 @@ Status Reader::interval(TimeExpr* start, std::optional<TimeExpr>* end, Action fa
   return Status();
 }
 
+// A time at the same limb of the other side ("left_hand" for the right hand's op) becomes the op's
+// own side's: each of two strikes is changed at its own extreme.
+void own_side_times(std::vector<program::Op>* ops) {
+  const auto own = [](const std::string& joint, program::TimeExpr* t) {
+    const bool left = joint.rfind("left_", 0) == 0, right = joint.rfind("right_", 0) == 0;
+    if (!left && !right) return;
+    const std::string limb = joint.substr(left ? 5 : 6);
+    if (t->joint == (left ? "right_" : "left_") + limb) t->joint = joint;
+  };
+  for (program::Op& o : *ops) {
+    own(o.joint, &o.time);
+    if (o.end) own(o.joint, &*o.end);
+  }
+}
+
 }  // namespace meo::llm::detail

@@ -236,6 +236,7 @@ Expected<Translation> Reader::read() {
     auto o = emit(*r);
     if (!o.ok()) return not_understood(o.status().message());
     if (r->copied.empty()) place_at_phase(*r, &*o);
+    if (plural_action_on_both_sides(r->words, req_.context, r->action)) own_side_times(&*o);
     if (!r->own_time && r->copied.empty()) hold_at_last_moment(r->words, ops, &*o);  // "... and hold it there"
     const bool scoped = std::any_of(o->begin(), o->end(), [](const Op& x) {
       return !x.time.occurrence.empty() || (x.end && !x.end->occurrence.empty());

@@ -51,6 +51,12 @@ Action first_action(const std::vector<std::string>& w, size_t from = 0, size_t t
 
 // Which side performs `action` according to the context ("a person kicks with the right leg").
 Side side_from_context(const std::string& context, Action action);
+// Whether the context has both sides do the action ("a right then a left punch", "punches with
+// both hands", "kicks with the left and the right leg").
+bool context_names_both_sides(const std::string& context, Action action);
+// "the punches are too high" on "a right then a left punch": the action said in the plural in `w`,
+// where the context has each side do one, is both sides'.
+bool plural_action_on_both_sides(const std::vector<std::string>& w, const std::string& context, Action action);
 
 // Whether the side word at `i` names the leg the body stands on: "on the right leg", "balances on
 // her left foot" (the body's weight is "on" that leg, so the movement is done with the other one).

@@ -1657,5 +1657,34 @@ TEST(NotesReader, StandTallIsTheUprightPosture) {
   }
 }
 
+// "jump higher and farther": two places joined by "and" after one action's verb are two changes.
+TEST(NotesReader, OneVerbWithTwoPlacesIsTwoChanges) {
+  const test::Clip& jump = test::load_clip("jump_fw", "cmu-mb/01_01.bvh", 1.0, 3.0);
+  for (const char* note :
+       {"jump higher and farther", "jump farther and higher", "jump higher and further", "jmup higer and farhter"}) {
+    const auto ops = ops_of(jump, note, "a person does a standing jump forward");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_NE(ops[0].direction, ops[1].direction) << note;
+  }
+  const test::Clip& kick = test::load_clip("kick_fw", "cmu-daz/martial/03.bvh", 0.5, 2.5);
+  EXPECT_EQ(ops_of(kick, "kick higher and farther", "a front kick with the right leg").size(), 2u);
+}
+
+// "the punches are too high" where the context has each side throw one: both hands, each at its own
+// extreme; one punch said ("the punch") stays one hand.
+TEST(NotesReader, PluralStrikesOfBothSidesAreBothLimbs) {
+  const test::Clip& punch = test::load_clip("martial8", "cmu-daz/martial/08.bvh", 2.0, 6.0);
+  for (const char* ctx :
+       {"martial artist holds out a right then a left punch", "a boxer throws a left and a right punch"}) {
+    for (const char* note :
+         {"the punches are too high", "punches are too high", "lower the punches", "the punches need to be lower"}) {
+      const auto ops = ops_of(punch, note, ctx);
+      ASSERT_EQ(ops.size(), 2u) << note << " / " << ctx;
+      for (const auto& o : ops) EXPECT_EQ(o.time.joint, o.joint) << note;
+    }
+  }
+  EXPECT_EQ(ops_of(punch, "the punch is too high", "martial artist holds out a right then a left punch").size(), 1u);
+}
+
 }  // namespace
 }  // namespace meo
