@@ -251,6 +251,28 @@ bool shared_verb(Words* w, size_t i, std::vector<std::string>* said) {
   return true;
 }
 
+// "a bigger step with the front foot", "kick higher with the lead leg": the limb said after an
+// action, by its place in the action and not by its side, is the limb that does the action, which
+// the action already picks (from the context, else the motion); the phrase is left out.
+bool action_limb_phrase(Words* w, size_t i, std::vector<std::string>* said) {
+  Words& x = *w;
+  if (x[i] != "with" || i == 0 || i + 2 >= x.size()) return false;
+  Action a = Action::kNone;
+  for (size_t k = i; k > 0 && k + 3 > i && a == Action::kNone; --k) a = action_of(x[k - 1]);
+  if (a == Action::kNone || a == Action::kJump || a == Action::kSquat) return false;
+  size_t k = i + 1;
+  if (is_one_of(x[k], {"the", "his", "her", "your", "their"})) ++k;
+  if (k + 1 >= x.size() ||
+      !is_one_of(x[k], {"front", "lead", "leading", "stepping", "kicking", "punching", "striking"}))
+    return false;
+  const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
+  const bool limb = legs ? is_one_of(x[k + 1], {"foot", "leg"}) : is_one_of(x[k + 1], {"hand", "arm", "fist"});
+  if (!limb) return false;
+  if (said) said->push_back("read \"with the " + x[k] + " " + x[k + 1] + "\" as the limb that does the action");
+  x.erase(x.begin() + static_cast<long>(i), x.begin() + static_cast<long>(k + 2));
+  return true;
+}
+
 Words read_verbs(const Words& words, std::vector<std::string>* said) {
   Words x = words;
   for (size_t i = 0; i < x.size(); ++i) {
@@ -270,6 +292,7 @@ Words read_verbs(const Words& words, std::vector<std::string>* said) {
     pointing(&x, i, said);
     harder_takeoff(&x, i, said);
     shared_verb(&x, i, said);
+    if (i < x.size()) action_limb_phrase(&x, i, said);
   }
   return x;
 }

@@ -1686,5 +1686,21 @@ TEST(NotesReader, PluralStrikesOfBothSidesAreBothLimbs) {
   EXPECT_EQ(ops_of(punch, "the punch is too high", "martial artist holds out a right then a left punch").size(), 1u);
 }
 
+// "a bigger step with the front foot": the limb said after an action by its place in it ("front",
+// "lead", "stepping") is the limb the action already uses.
+TEST(NotesReader, TheLimbOfAnActionByItsPlace) {
+  const test::Clip& lunge = test::load_clip("lunge", "cmu-daz/martial/09.bvh", 7.0, 9.0);
+  const auto plain = ops_of(lunge, "take a bigger step", "a lunge punch");
+  ASSERT_EQ(plain.size(), 1u);
+  for (const char* note :
+       {"bigger step with the front foot", "a longer step with the lead leg", "bigger step with the stepping foot",
+        "a bigger step with his front foot", "step further with the leading foot"}) {
+    const auto ops = ops_of(lunge, note, "a lunge punch");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, plain[0].joint) << note;
+    EXPECT_EQ(ops[0].direction, "forward") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
