@@ -1612,5 +1612,95 @@ TEST(NotesReader, OppositeTurnsAtOneTime) {
   EXPECT_EQ(two.size(), 2u);
 }
 
+// A thing the context says is held in both hands moves both hands ("a two-handed sword", "in both
+// hands"); the context's movement said as a noun ("before the chop") is no body part.
+TEST(NotesReader, AThingHeldInBothHandsMovesBoth) {
+  const test::Clip& chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 0.3, 2.3);
+  for (const char* ctx : {"a person lifts a two-handed sword over the head and chops down",
+                          "a person holds a sword in both hands and chops down"}) {
+    for (const char* note : {"lift the sword higher", "raise the sword higher", "the blade should finish lower"}) {
+      const auto ops = ops_of(chop, note, ctx);
+      ASSERT_EQ(ops.size(), 2u) << note << " / " << ctx;
+      EXPECT_EQ(ops[0].joint, "left_hand") << note;
+      EXPECT_EQ(ops[1].joint, "right_hand") << note;
+    }
+  }
+  const auto one = ops_of(chop, "lift the sword higher", "a person lifts a sword over the head and chops down");
+  ASSERT_EQ(one.size(), 1u);
+  for (const char* note : {"sword needs to go higher before the chop", "the hands higher before the chop"}) {
+    const auto ops = ops_of(chop, note, "a person lifts a two-handed sword over the head and chops down");
+    for (const auto& o : ops) EXPECT_NE(o.joint, "head") << note;
+  }
+}
+
+// "waving hand is too low, raise it": a verb right before a body part in a clause that says "is"
+// describes the part, and "it" in the next clause is that part.
+TEST(NotesReader, AParticipleBeforeAPartSaysWhatItIs) {
+  const test::Clip& wave = test::load_clip("wave_l", "bandai-eval/dataset-2_wave-left-hand_elderly_001.bvh", 0, 0);
+  for (const char* note : {"waving hand is too low, raise it", "waving hand is too low, lift it",
+                           "raised hand is too low, raise it higher", "waving arm is too low, raise it"}) {
+    const auto ops = ops_of(wave, note, "an elderly woman waves");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint.substr(0, 5), "left_") << note;
+    EXPECT_TRUE(ops[0].direction == "up" || ops[0].direction == "flex") << note << ": " << ops[0].direction;
+  }
+}
+
+// "stand tall", "stand up tall": the upright posture (the back straightened), no raise of the hips.
+TEST(NotesReader, StandTallIsTheUprightPosture) {
+  const test::Clip& walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  for (const char* note :
+       {"stand up tall", "stand tall", "stand up tall, chest proud", "walk tall", "stand tall, no slouching"}) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_FALSE(ops.empty()) << note;
+    for (const auto& o : ops) EXPECT_EQ(o.kind, program::OpKind::kRotate) << note;
+  }
+}
+
+// "jump higher and farther": two places joined by "and" after one action's verb are two changes.
+TEST(NotesReader, OneVerbWithTwoPlacesIsTwoChanges) {
+  const test::Clip& jump = test::load_clip("jump_fw", "cmu-mb/01_01.bvh", 1.0, 3.0);
+  for (const char* note :
+       {"jump higher and farther", "jump farther and higher", "jump higher and further", "jmup higer and farhter"}) {
+    const auto ops = ops_of(jump, note, "a person does a standing jump forward");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_NE(ops[0].direction, ops[1].direction) << note;
+  }
+  const test::Clip& kick = test::load_clip("kick_fw", "cmu-daz/martial/03.bvh", 0.5, 2.5);
+  EXPECT_EQ(ops_of(kick, "kick higher and farther", "a front kick with the right leg").size(), 2u);
+}
+
+// "the punches are too high" where the context has each side throw one: both hands, each at its own
+// extreme; one punch said ("the punch") stays one hand.
+TEST(NotesReader, PluralStrikesOfBothSidesAreBothLimbs) {
+  const test::Clip& punch = test::load_clip("martial8", "cmu-daz/martial/08.bvh", 2.0, 6.0);
+  for (const char* ctx :
+       {"martial artist holds out a right then a left punch", "a boxer throws a left and a right punch"}) {
+    for (const char* note :
+         {"the punches are too high", "punches are too high", "lower the punches", "the punches need to be lower"}) {
+      const auto ops = ops_of(punch, note, ctx);
+      ASSERT_EQ(ops.size(), 2u) << note << " / " << ctx;
+      for (const auto& o : ops) EXPECT_EQ(o.time.joint, o.joint) << note;
+    }
+  }
+  EXPECT_EQ(ops_of(punch, "the punch is too high", "martial artist holds out a right then a left punch").size(), 1u);
+}
+
+// "a bigger step with the front foot": the limb said after an action by its place in it ("front",
+// "lead", "stepping") is the limb the action already uses.
+TEST(NotesReader, TheLimbOfAnActionByItsPlace) {
+  const test::Clip& lunge = test::load_clip("lunge", "cmu-daz/martial/09.bvh", 7.0, 9.0);
+  const auto plain = ops_of(lunge, "take a bigger step", "a lunge punch");
+  ASSERT_EQ(plain.size(), 1u);
+  for (const char* note :
+       {"bigger step with the front foot", "a longer step with the lead leg", "bigger step with the stepping foot",
+        "a bigger step with his front foot", "step further with the leading foot"}) {
+    const auto ops = ops_of(lunge, note, "a lunge punch");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, plain[0].joint) << note;
+    EXPECT_EQ(ops[0].direction, "forward") << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
