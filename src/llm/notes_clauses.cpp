@@ -21,6 +21,8 @@ namespace {
 // A comparative ("higher", "quicker"): a word in -er that WordNet's morphy also reads as another
 // adjective ("high"). Empty when the word is none.
 std::string comparative(const std::string& x) {
+  // "further", "farther": the comparatives of "far", which WordNet keeps as words of their own.
+  if (x == "further" || x == "farther") return x;
   if (x.size() < 5 || x.compare(x.size() - 2, 2, "er") != 0) return "";
   const auto bases = nlp::base_forms(x, nlp::Pos::kAdj);
   return std::any_of(bases.begin(), bases.end(), [&](const std::string& b) { return b != x; }) ? x : "";
@@ -164,11 +166,13 @@ bool speed_only(const Translation& t) {
   return !t.program.ops.empty();
 }
 
-// What a program changes: each op's kind and joint.
+// What a program changes: each op's kind, joint and way ("jump higher and further" moves the waist
+// two ways: two changes, where one way alone is one).
 std::set<std::string> changes(const Translation& t) {
   std::set<std::string> out;
   if (t.kind != Translation::Kind::kProgram) return out;
-  for (const auto& op : t.program.ops) out.insert(std::to_string(static_cast<int>(op.kind)) + op.joint);
+  for (const auto& op : t.program.ops)
+    out.insert(std::to_string(static_cast<int>(op.kind)) + op.joint + " " + op.direction);
   return out;
 }
 
@@ -249,12 +253,16 @@ void drop_repeated_ops(std::vector<program::Op>* ops) {
   std::vector<std::string> seen;
   std::vector<program::Op> kept;
   // "tuck that chin, eyes up": a joint turned both ways at the same time cannot do both, so the way
-  // said first stands (the eyes look up from under the tucked head).
+  // said first stands (the eyes look up from under the tucked head); so does a joint moved both ways
+  // ("kick lower, nobody kicks that high": the reason's "high" is no second change).
   const auto undone = [&](const program::Op& op) {
-    if (op.kind != program::OpKind::kRotate) return false;
+    if (op.kind != program::OpKind::kRotate && op.kind != program::OpKind::kTranslate) return false;
+    static const std::pair<const char*, const char*> kWays[] = {
+        {"flex", "extend"}, {"up", "down"}, {"forward", "backward"}, {"left", "right"}, {"inward", "outward"}};
     return std::any_of(kept.begin(), kept.end(), [&](const program::Op& k) {
-      const bool opposite =
-          (k.direction == "flex" && op.direction == "extend") || (k.direction == "extend" && op.direction == "flex");
+      bool opposite = false;
+      for (const auto& [a, b] : kWays)
+        opposite = opposite || (k.direction == a && op.direction == b) || (k.direction == b && op.direction == a);
       return k.kind == op.kind && k.joint == op.joint && opposite &&
              program::print_time(k.time) == program::print_time(op.time);
     });

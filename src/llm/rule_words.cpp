@@ -15,8 +15,8 @@ std::vector<std::string> tokenize(const std::string& text) {
     if (!cur.empty()) out.push_back(cur);
     cur.clear();
   };
-  for (char c0 : text) {
-    const unsigned char c = static_cast<unsigned char>(c0);
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
     if (std::isalnum(c) || c == '_') {
       cur += static_cast<char>(std::tolower(c));
     } else if (c == '\'') {
@@ -25,6 +25,10 @@ std::vector<std::string> tokenize(const std::string& text) {
       flush();
     } else {
       flush();
+      // "higher jump + softer plant", "knees & hips": a plus or an ampersand set apart by a space joins
+      // two changes as "and" does ("ctrl+z" is a key).
+      const bool apart = (i > 0 && text[i - 1] == ' ') || (i + 1 < text.size() && text[i + 1] == ' ');
+      if ((c == '+' || c == '&') && apart && !out.empty() && out.back() != "and") out.push_back("and");
       if (c == ',' || c == ';' || c == '.' || c == ':') {
         if (!out.empty() && out.back() != ",") out.push_back(",");
       }

@@ -1612,5 +1612,38 @@ TEST(NotesReader, OppositeTurnsAtOneTime) {
   EXPECT_EQ(two.size(), 2u);
 }
 
+// Two comparatives of place on one movement are two ways ("jump higher and further"), and a plus or
+// an ampersand set apart by spaces joins two changes as "and" does ("ctrl+z" stays a key).
+TEST(NotesReader, TwoWaysAndSignJoiners) {
+  const test::Clip jump = test::load_clip("jump12", "cmu-cc/001_01.bvh", 1.2, 2.8);
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const test::Clip punch = test::load_clip("punch2", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const std::pair<const test::Clip*, const char*> ways[] = {{&jump, "jump higher and further"},
+                                                            {&jump, "jump farther and higher"},
+                                                            {&jump, "jump higher and farther"},
+                                                            {&kick, "kick higher and farther"},
+                                                            {&punch, "punch further and higher"}};
+  for (const auto& [clip, note] : ways) {
+    const auto ops = ops_of(*clip, note, "a person moves");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, ops[1].joint) << note;
+    EXPECT_NE(ops[0].direction, ops[1].direction) << note;
+  }
+  const auto land = ops_of(jump, "higher jump + softer landing", "a person jumps forward");
+  ASSERT_GE(land.size(), 2u);
+  EXPECT_EQ(land[0].direction, "up");
+  for (const char* note : {"higher kick + faster", "kick higher & faster", "higher kick +faster"}) {
+    const auto ops = ops_of(kick, note, "a person kicks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[1].kind, program::OpKind::kChangeSpeed) << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto slower = ops_of(walk, "bend the knees more + slower", "a person walks");
+  ASSERT_EQ(slower.size(), 3u);
+  EXPECT_EQ(slower[2].speed, "slow");
+  const auto undo = after_history(walk, {"raise the left hand"}, "ctrl+z", "a person walks");
+  EXPECT_EQ(undo.kind, Translation::Kind::kRestore);
+}
+
 }  // namespace
 }  // namespace meo
