@@ -2,6 +2,7 @@
 #include "notes_duration.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
@@ -117,6 +118,62 @@ Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
     a = b + 1;
   }
   return out;
+}
+
+}  // namespace meo::llm::detail
+
+namespace meo::llm::detail {
+
+namespace {
+
+// The number of seconds said right before "second(s)" / "sec(s)" at tokens[i]: "2", "0.5" (the
+// tokenizer keeps "0 , 5"), "two", "a couple of", "half a", "a" / "one"; 0 when none is said.
+double seconds_before(const Words& t, size_t i) {
+  static const std::pair<const char*, double> kNumbers[] = {{"one", 1},    {"a", 1},      {"an", 1},     {"two", 2},
+                                                            {"three", 3},  {"four", 4},   {"five", 5},   {"few", 3},
+                                                            {"half", 0.5}, {"couple", 2}, {"several", 3}};
+  size_t j = i;
+  while (j > 0 && is_one_of(t[j - 1], {"of", "like", "about", "around", "maybe", "good", "full", "whole"})) --j;
+  if (j == 0) return 0;
+  const std::string& x = t[j - 1];
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (digits(x)) {
+    // "0.5 seconds": the tokens "0" "," "5".
+    if (j >= 3 && t[j - 2] == "," && digits(t[j - 3])) return std::stod(t[j - 3] + "." + x);
+    return std::stod(x);
+  }
+  // "half a second": the "a" is the second's own article.
+  if (is_one_of(x, {"a", "an"}) && j >= 2 && t[j - 2] == "half") return 0.5;
+  for (const auto& [word, n] : kNumbers)
+    if (x == word) return n;
+  return 0;
+}
+
+}  // namespace
+
+std::string size_pause_by_seconds(const std::string& note, std::vector<program::Op>* ops) {
+  const Words t = tokenize(note);
+  double seconds = 0;
+  for (size_t i = 0; i < t.size() && seconds == 0; ++i)
+    if (is_one_of(t[i], {"second", "seconds", "sec", "secs"})) seconds = seconds_before(t, i);
+  if (seconds <= 0) return "";
+  // The amount whose hold is nearest (0.5 s, 1 s, 2 s), measured as a ratio: 0.7 s is slightly, 1.5 s a_lot.
+  const std::string amount = seconds < 0.71 ? "slightly" : seconds < 1.42 ? "normal" : "a_lot";
+  bool sized = false;
+  for (program::Op& op : *ops) {
+    if (op.kind != program::OpKind::kChangeSpeed || op.speed != "pause" || op.end) continue;
+    op.amount = amount;
+    sized = true;
+  }
+  if (!sized) return "";
+  char said[96];
+  std::snprintf(said, sizeof said, "a pause of %.1f s is held as the %s pause (0.5 s, 1 s or 2 s)", seconds,
+                amount == "slightly" ? "short"
+                : amount == "a_lot"  ? "long"
+                                     : "usual");
+  return said;
 }
 
 }  // namespace meo::llm::detail

@@ -276,6 +276,9 @@ Expected<Translation> RuleTranslator::translate(const TranslationRequest& reques
     }
   }
   if (t.ok() && t->kind == Translation::Kind::kProgram) {
+    // "hold it for 2 seconds": the pause's length said in seconds is its amount (notes_duration.hpp).
+    if (auto said = detail::size_pause_by_seconds(request.instruction, &t->program.ops); !said.empty())
+      t->assumptions.push_back(said);
     // A reading the MEO language cannot hold is no edit: the note is refused with what was wrong,
     // and the session is untouched (a translator bug still, but never an error for the user).
     Status s = program::validate_program(t->program);

@@ -6,6 +6,7 @@
 
 #include <clocale>
 #include <string>
+#include <tuple>
 
 #include "clips.hpp"
 #include "meo/core/session/session.hpp"
@@ -1643,6 +1644,26 @@ TEST(NotesReader, TwoWaysAndSignJoiners) {
   EXPECT_EQ(slower[2].speed, "slow");
   const auto undo = after_history(walk, {"raise the left hand"}, "ctrl+z", "a person walks");
   EXPECT_EQ(undo.kind, Translation::Kind::kRestore);
+}
+
+// A pause whose length is said in seconds gets the amount whose hold is nearest (0.5 s, 1 s, 2 s).
+TEST(NotesReader, PauseLengthInSeconds) {
+  const test::Clip salsa = test::load_clip("salsa20", "cmu-daz/salsa/20.bvh", 10.0, 13.98);
+  const test::Clip jump = test::load_clip("jump12", "cmu-cc/001_01.bvh", 1.2, 2.8);
+  const std::tuple<const test::Clip*, const char*, const char*> notes[] = {
+      {&salsa, "hold the end pose for like 2 seconds", "a_lot"},
+      {&salsa, "freeze at the end for three seconds", "a_lot"},
+      {&salsa, "hold the final pose for a couple of seconds", "a_lot"},
+      {&salsa, "freeze for 0.5 seconds at the end", "slightly"},
+      {&jump, "pause for half a second at the top of the jump", "slightly"},
+      {&jump, "hang in the air for 2 seconds", "a_lot"},
+      {&salsa, "hold the last pose a second", "normal"}};
+  for (const auto& [clip, note, amount] : notes) {
+    const auto ops = ops_of(*clip, note, "a dancer");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "pause") << note;
+    EXPECT_EQ(ops[0].amount, amount) << note;
+  }
 }
 
 }  // namespace
