@@ -176,7 +176,16 @@ std::optional<Translation> Reader::read_side_swap(const std::optional<program::P
     }
     program::Program p = *sided;
     bool changed = false;
-    for (Op& op : p.ops) changed = mirror(&op, limb) || changed;
+    for (Op& op : p.ops) {
+      // "bend the knee more on the kick" then "no, the other one": the time is the kick's (another
+      // joint's event), which the correction of the part does not move; a joint's own moment moves with it.
+      // A part with no side ("the waist on the landing") has only its time to switch.
+      const std::string at = op.time.joint, end = op.end ? op.end->joint : "", joint = op.joint;
+      changed = mirror(&op, limb) || changed;
+      const bool own = at.empty() || at == joint || op.joint == joint;
+      if (!own) op.time.joint = at;
+      if (!own && op.end) op.end->joint = end;
+    }
     if (!changed) return not_understood("The last edit has no left or right side to switch.");
     // The correction replaces the last edit: start again from the motion it was applied to.
     const int load = *program::motion_index(p.load);

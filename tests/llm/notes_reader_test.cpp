@@ -1666,5 +1666,26 @@ TEST(NotesReader, PauseLengthInSeconds) {
   }
 }
 
+// "no, the other one" after a change timed by the motion's event ("on the kick"): the part switches
+// side, the event's moment stays; a joint's own moment ("the right hand at its highest") switches with it.
+TEST(NotesReader, SideCorrectionKeepsTheEventsMoment) {
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const char* ctx = "fighter throws a right kick from guard";
+  for (const char* note : {"no, the other one. the standing leg", "wrong leg", "no, the other knee",
+                           "the other leg, not that one", "no the other side"}) {
+    const auto t = after_history(kick, {"bend the knee more on the kick"}, note, ctx);
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_EQ(t.program.ops.size(), 1u) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "left_knee") << note;
+    EXPECT_EQ(t.program.ops[0].time.joint, "right_foot") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto hand = after_history(walk, {"raise the right hand higher"}, "no the other hand", "a person walks");
+  ASSERT_EQ(hand.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(hand.program.ops.size(), 1u);
+  EXPECT_EQ(hand.program.ops[0].joint, "left_hand");
+  EXPECT_NE(hand.program.ops[0].time.joint, "right_hand");  // its own moment switched, or none
+}
+
 }  // namespace
 }  // namespace meo
