@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "meo/core/session/session.hpp"
+#include "nlp/nlp.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -78,6 +79,20 @@ std::optional<TranslationRequest> branch_from_original(const TranslationRequest&
   *note = "\"" + std::string(first ? "the first one" : "the original") +
           "\" is motion_0, the motion before any edit: the change is made from it";
   return r;
+}
+
+bool orders_own_change(const std::vector<std::string>& words) {
+  size_t i = 0;
+  while (i < words.size() && is_one_of(words[i], {"ok", "okay", "and", "now", "also", "then", "please", ","})) ++i;
+  if (i + 1 >= words.size() || !is_one_of(words[i + 1], {"the", "his", "her", "their", "your", "its", "that"}))
+    return false;
+  const std::string& verb = words[i];
+  // A side or a part said first ("right hand too", "hand it over") names, it orders nothing.
+  // "do the left hand too", "try the other arm": a verb that stands for the last change orders none.
+  if (is_one_of(verb, {"left", "right", "both", "other", "do", "try", "repeat", "same", "use"}) ||
+      !find_parts({verb}).empty())
+    return false;
+  return !nlp::base_forms(verb, nlp::Pos::kVerb).empty();
 }
 
 }  // namespace meo::llm::detail

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "meo/core/session/translator.hpp"
 
@@ -20,5 +21,10 @@ std::optional<Translation> restore_speed(const TranslationRequest& req);
 // The request for the rest of the note, from motion_0, and in `note` the assumption; std::nullopt
 // when the note starts with no such phrase, has nothing after it, or the session has no edit yet.
 std::optional<TranslationRequest> branch_from_original(const TranslationRequest& req, std::string* note);
+
+// "also point the toes", "and flex the foot as well": a follow-up whose words order a change of their
+// own (a verb, in WordNet, before a determined object) is that change, no ellipsis of the last edit
+// on the named part; "the right hand too" and "left one as well" are ellipses.
+bool orders_own_change(const std::vector<std::string>& words);
 
 }  // namespace meo::llm::detail

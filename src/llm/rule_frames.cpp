@@ -2,6 +2,7 @@
 // a clause read as a frame, and the frame resolved (scope, pronouns, "too", sides).
 #include <algorithm>
 
+#include "notes_conversation.hpp"
 #include "notes_negation.hpp"
 #include "rule_text.hpp"
 
@@ -229,7 +230,8 @@ Status Reader::resolve_also(Frame* f) {
   }
   const std::string limb = leg_part(named.part) ? "leg" : arm_part(named.part) ? "arm" : "";
   auto last = last_program(limb.empty() ? nullptr : &limb);
-  const bool elliptic = !has_predicate(f->words) && f->action == Action::kNone;
+  const bool elliptic = !has_predicate(f->words) && f->action == Action::kNone &&
+                        !orders_own_change(f->words);  // "also point the toes" (notes_conversation.hpp)
   if (elliptic && last) {
     for (Op o : last->ops) {
       const PartRef was = part_of_joint(o.joint);

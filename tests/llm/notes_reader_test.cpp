@@ -1687,5 +1687,24 @@ TEST(NotesReader, SideCorrectionKeepsTheEventsMoment) {
   EXPECT_NE(hand.program.ops[0].time.joint, "right_hand");  // its own moment switched, or none
 }
 
+// "also point the toes" after "kick higher": a follow-up that orders a change of its own (a verb
+// before its object) is that change, not the last edit repeated on the part it names.
+TEST(NotesReader, AlsoWithAVerbIsAChangeOfItsOwn) {
+  const test::Clip kick = test::load_clip("martial7", "cmu-daz/martial/07.bvh", 0.2, 2.0);
+  for (const char* note : {"ok and now also point the toes", "point the toes too", "also point the toes",
+                           "and point the foot as well", "now point the toes too please"}) {
+    const auto t = after_history(kick, {"kick higher"}, note, "a high right kick");
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_EQ(t.program.ops.size(), 1u) << note;
+    EXPECT_EQ(t.program.ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(t.program.ops[0].direction, "extend") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto too = after_history(walk, {"lower your right hand"}, "do the left hand too", "a person walks");
+  ASSERT_EQ(too.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(too.program.ops[0].joint, "left_hand");
+}
+
 }  // namespace
 }  // namespace meo
