@@ -239,8 +239,10 @@ Expected<bool> Reader::rotate_parts(const Frame& f, Part part, const std::string
 Expected<bool> Reader::emit_torso_head(const Frame& f, std::vector<Op>* ops) {
   const Words& m = f.words;
   // "straighten up the torso", "keep the torso upright": the spine extends.
-  const bool torso = named(f, Part::kChest) || std::any_of(f.parts.begin(), f.parts.end(),
-                                                           [](const PartRef& p) { return is_torso_word(p.word); });
+  // The waist is the spine's hinge: "straighten at the waist" extends the spine as the torso's words do.
+  const bool torso =
+      named(f, Part::kChest) || named(f, Part::kWaist) ||
+      std::any_of(f.parts.begin(), f.parts.end(), [](const PartRef& p) { return is_torso_word(p.word); });
   if (torso && has_any(m, {"straighten", "upright", "straight", "erect", "tall", "taller"}))
     return rotate_parts(f, Part::kWaist, "extend", ops);
   // "stand more upright", "sit up straight", "straighten up": no part, the spine.

@@ -1706,5 +1706,22 @@ TEST(NotesReader, AlsoWithAVerbIsAChangeOfItsOwn) {
   EXPECT_EQ(too.program.ops[0].joint, "left_hand");
 }
 
+// The waist is the spine's hinge: less bend there straightens the spine, more bends it, whatever
+// the order of the degree and "at the waist".
+TEST(NotesReader, BendAtTheWaistByDegree) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const std::pair<const char*, const char*> notes[] = {
+      {"bend less at the waist", "extend"},  {"less bend at the waist", "extend"},
+      {"straighten at the waist", "extend"}, {"straighten the waist", "extend"},
+      {"bend more at the waist", "flex"},    {"bend a bit more at the waist", "flex"},
+      {"bend more at the hips", "flex"}};
+  for (const auto& [note, way] : notes) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, way) << note;
+  }
+}
+
 }  // namespace
 }  // namespace meo
