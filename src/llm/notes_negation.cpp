@@ -381,8 +381,28 @@ std::optional<Words> trailing_dont(const Words& w, std::vector<std::string>* sai
 
 }  // namespace
 
+namespace {
+
+// "zero knee bend", "more elbow bend": a hinge named as the first noun of a compound with its bend
+// ("knee bend") names the kind of joint, not one of them (a noun used as a modifier takes no number),
+// so both are meant unless a side or a determiner of one is said before it.
+Words hinges_of_compounds(const Words& w, std::vector<std::string>* said) {
+  Words out = w;
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    if (!is_one_of(w[i], {"knee", "elbow"}) || !is_one_of(w[i + 1], {"bend", "flex", "flexion", "extension"})) continue;
+    if (i > 0 && is_one_of(w[i - 1], {"left", "right", "the", "his", "her", "a", "that", "this", "one", "its", "front",
+                                      "back", "lead", "rear", "standing", "kicking", "other"}))
+      continue;
+    out[i] = w[i] + "s";
+    if (said) said->push_back("read \"" + w[i] + " " + w[i + 1] + "\" as the bend of both " + out[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
 Words read_description(const Words& said_words, std::vector<std::string>* said) {
-  const Words w = read_gaze(said_words, said);
+  const Words w = read_gaze(hinges_of_compounds(said_words, said), said);
   if (auto order = trailing_dont(w, said)) return *order;
   Words out = w;
   // A description beside an order only says why ("the knee bends too much, straighten it out").

@@ -1723,5 +1723,21 @@ TEST(NotesReader, BendAtTheWaistByDegree) {
   }
 }
 
+// "zero knee bend", "more elbow bend": a hinge as the first noun of a compound names the kind of
+// joint, so both of them; "the left knee bend" keeps its side.
+TEST(NotesReader, HingeInACompoundIsBoth) {
+  const test::Clip walk = test::load_clip("walk7", "cmu-cc/007_04.bvh", 0, 0);
+  for (const char* note : {"zero knee bend", "barely any knee bend", "more knee bend",
+                           "he looks stiff as a board, zero knee bend", "zero elbow bend", "a bit more elbow bend"}) {
+    const auto ops = ops_of(walk, note, "a slow walk");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_NE(ops[0].joint, ops[1].joint) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto left = ops_of(walk, "more left knee bend", "a slow walk");
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].joint, "left_knee");
+}
+
 }  // namespace
 }  // namespace meo
