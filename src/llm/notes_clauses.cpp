@@ -206,10 +206,15 @@ std::optional<Translation> read_by_clauses(const TranslationRequest& req, const 
     // concepts, the motion's limb, the best guess), as the clause said alone would.
     // Only a clause that orders a part ("keep that chin down"): a time clause is read with its order.
     const Words cw = tokenize(c);
+    // "chop lower and faster": a movement's verb (in WordNet) with a comparative orders its degree
+    // too; a lone comparative ("lower" split from "drop the hand a little lower") is no such order.
+    const bool degree = cw.size() >= 2 && cw.size() <= 4 && comparative(cw[0]).empty() &&
+                        !comparative(cw.back()).empty() && !nlp::base_forms(cw[0], nlp::Pos::kVerb).empty();
     const bool orders_part =
-        !cw.empty() && is_verb(cw[0]) && std::any_of(cw.begin(), cw.end(), [](const std::string& x) {
-          return !find_parts({x}).empty() || (action_of(x) == Action::kNone && !nlp::meaning_of(x, true).reads.empty());
-        });
+        !cw.empty() && (degree || (is_verb(cw[0]) && std::any_of(cw.begin(), cw.end(), [](const std::string& x) {
+                                     return !find_parts({x}).empty() ||
+                                            (action_of(x) == Action::kNone && !nlp::meaning_of(x, true).reads.empty());
+                                   })));
     if (t.ok() && t->kind == Translation::Kind::kNotUnderstood && orders_part) {
       RuleTranslator alone;
       if (auto a = alone.translate(r); a.ok() && a->kind == Translation::Kind::kProgram) t = std::move(a);

@@ -1739,5 +1739,24 @@ TEST(NotesReader, HingeInACompoundIsBoth) {
   EXPECT_EQ(left[0].joint, "left_knee");
 }
 
+// "chop lower and faster": a clause of a movement's verb and a comparative that the grammar alone
+// refuses gets the later stages' reading beside the speed; a lone comparative split from a clause
+// ("drop the left hand a little lower") is no clause of its own.
+TEST(NotesReader, MovementVerbWithAComparativeBesideASpeed) {
+  const test::Clip chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 2.3, 4.3);
+  const char* ctx = "a person chops down with a two-handed sword";
+  for (const char* note :
+       {"chop lower and faster", "chop lower, and faster", "swing lower and faster", "slash lower and slower"}) {
+    const auto ops = ops_of(chop, note, ctx);
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+    EXPECT_EQ(ops[1].kind, program::OpKind::kChangeSpeed) << note;
+  }
+  const test::Clip both = test::load_clip("raise2", "bandai-eval/dataset-2_raise-up-both-hands_normal_001.bvh", 0, 0);
+  const auto one = ops_of(both, "drop the left hand a little lower", "a person raises both hands");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].joint, "left_hand");
+}
+
 }  // namespace
 }  // namespace meo
