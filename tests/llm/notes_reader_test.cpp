@@ -6,6 +6,7 @@
 
 #include <clocale>
 #include <string>
+#include <tuple>
 
 #include "clips.hpp"
 #include "meo/core/session/session.hpp"
@@ -1700,6 +1701,151 @@ TEST(NotesReader, TheLimbOfAnActionByItsPlace) {
     EXPECT_EQ(ops[0].joint, plain[0].joint) << note;
     EXPECT_EQ(ops[0].direction, "forward") << note;
   }
+}
+
+// Two comparatives of place on one movement are two ways ("jump higher and further"), and a plus or
+// an ampersand set apart by spaces joins two changes as "and" does ("ctrl+z" stays a key).
+TEST(NotesReader, TwoWaysAndSignJoiners) {
+  const test::Clip jump = test::load_clip("jump12", "cmu-cc/001_01.bvh", 1.2, 2.8);
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const test::Clip punch = test::load_clip("punch2", "bandai-eval/dataset-1_punch_normal_002.bvh", 0, 0);
+  const std::pair<const test::Clip*, const char*> ways[] = {{&jump, "jump higher and further"},
+                                                            {&jump, "jump farther and higher"},
+                                                            {&jump, "jump higher and farther"},
+                                                            {&kick, "kick higher and farther"},
+                                                            {&punch, "punch further and higher"}};
+  for (const auto& [clip, note] : ways) {
+    const auto ops = ops_of(*clip, note, "a person moves");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].joint, ops[1].joint) << note;
+    EXPECT_NE(ops[0].direction, ops[1].direction) << note;
+  }
+  const auto land = ops_of(jump, "higher jump + softer landing", "a person jumps forward");
+  ASSERT_GE(land.size(), 2u);
+  EXPECT_EQ(land[0].direction, "up");
+  for (const char* note : {"higher kick + faster", "kick higher & faster", "higher kick +faster"}) {
+    const auto ops = ops_of(kick, note, "a person kicks");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[1].kind, program::OpKind::kChangeSpeed) << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto slower = ops_of(walk, "bend the knees more + slower", "a person walks");
+  ASSERT_EQ(slower.size(), 3u);
+  EXPECT_EQ(slower[2].speed, "slow");
+  const auto undo = after_history(walk, {"raise the left hand"}, "ctrl+z", "a person walks");
+  EXPECT_EQ(undo.kind, Translation::Kind::kRestore);
+}
+
+// A pause whose length is said in seconds gets the amount whose hold is nearest (0.5 s, 1 s, 2 s).
+TEST(NotesReader, PauseLengthInSeconds) {
+  const test::Clip salsa = test::load_clip("salsa20", "cmu-daz/salsa/20.bvh", 10.0, 13.98);
+  const test::Clip jump = test::load_clip("jump12", "cmu-cc/001_01.bvh", 1.2, 2.8);
+  const std::tuple<const test::Clip*, const char*, const char*> notes[] = {
+      {&salsa, "hold the end pose for like 2 seconds", "a_lot"},
+      {&salsa, "freeze at the end for three seconds", "a_lot"},
+      {&salsa, "hold the final pose for a couple of seconds", "a_lot"},
+      {&salsa, "freeze for 0.5 seconds at the end", "slightly"},
+      {&jump, "pause for half a second at the top of the jump", "slightly"},
+      {&jump, "hang in the air for 2 seconds", "a_lot"},
+      {&salsa, "hold the last pose a second", "normal"}};
+  for (const auto& [clip, note, amount] : notes) {
+    const auto ops = ops_of(*clip, note, "a dancer");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].speed, "pause") << note;
+    EXPECT_EQ(ops[0].amount, amount) << note;
+  }
+}
+
+// "no, the other one" after a change timed by the motion's event ("on the kick"): the part switches
+// side, the event's moment stays; a joint's own moment ("the right hand at its highest") switches with it.
+TEST(NotesReader, SideCorrectionKeepsTheEventsMoment) {
+  const test::Clip kick = test::load_clip("kick1", "bandai-eval/dataset-1_kick_normal_001.bvh", 1.0, 3.5);
+  const char* ctx = "fighter throws a right kick from guard";
+  for (const char* note : {"no, the other one. the standing leg", "wrong leg", "no, the other knee",
+                           "the other leg, not that one", "no the other side"}) {
+    const auto t = after_history(kick, {"bend the knee more on the kick"}, note, ctx);
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_EQ(t.program.ops.size(), 1u) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "left_knee") << note;
+    EXPECT_EQ(t.program.ops[0].time.joint, "right_foot") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto hand = after_history(walk, {"raise the right hand higher"}, "no the other hand", "a person walks");
+  ASSERT_EQ(hand.kind, Translation::Kind::kProgram);
+  ASSERT_EQ(hand.program.ops.size(), 1u);
+  EXPECT_EQ(hand.program.ops[0].joint, "left_hand");
+  EXPECT_NE(hand.program.ops[0].time.joint, "right_hand");  // its own moment switched, or none
+}
+
+// "also point the toes" after "kick higher": a follow-up that orders a change of its own (a verb
+// before its object) is that change, not the last edit repeated on the part it names.
+TEST(NotesReader, AlsoWithAVerbIsAChangeOfItsOwn) {
+  const test::Clip kick = test::load_clip("martial7", "cmu-daz/martial/07.bvh", 0.2, 2.0);
+  for (const char* note : {"ok and now also point the toes", "point the toes too", "also point the toes",
+                           "and point the foot as well", "now point the toes too please"}) {
+    const auto t = after_history(kick, {"kick higher"}, note, "a high right kick");
+    ASSERT_EQ(t.kind, Translation::Kind::kProgram) << note;
+    ASSERT_EQ(t.program.ops.size(), 1u) << note;
+    EXPECT_EQ(t.program.ops[0].kind, program::OpKind::kRotate) << note;
+    EXPECT_EQ(t.program.ops[0].joint, "right_foot") << note;
+    EXPECT_EQ(t.program.ops[0].direction, "extend") << note;
+  }
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const auto too = after_history(walk, {"lower your right hand"}, "do the left hand too", "a person walks");
+  ASSERT_EQ(too.kind, Translation::Kind::kProgram);
+  EXPECT_EQ(too.program.ops[0].joint, "left_hand");
+}
+
+// The waist is the spine's hinge: less bend there straightens the spine, more bends it, whatever
+// the order of the degree and "at the waist".
+TEST(NotesReader, BendAtTheWaistByDegree) {
+  const test::Clip walk = test::load_clip("walk", "cmu-cc/002_01.bvh", 0, 0);
+  const std::pair<const char*, const char*> notes[] = {
+      {"bend less at the waist", "extend"},  {"less bend at the waist", "extend"},
+      {"straighten at the waist", "extend"}, {"straighten the waist", "extend"},
+      {"bend more at the waist", "flex"},    {"bend a bit more at the waist", "flex"},
+      {"bend more at the hips", "flex"}};
+  for (const auto& [note, way] : notes) {
+    const auto ops = ops_of(walk, note, "a person walks");
+    ASSERT_EQ(ops.size(), 1u) << note;
+    EXPECT_EQ(ops[0].joint, "waist") << note;
+    EXPECT_EQ(ops[0].direction, way) << note;
+  }
+}
+
+// "zero knee bend", "more elbow bend": a hinge as the first noun of a compound names the kind of
+// joint, so both of them; "the left knee bend" keeps its side.
+TEST(NotesReader, HingeInACompoundIsBoth) {
+  const test::Clip walk = test::load_clip("walk7", "cmu-cc/007_04.bvh", 0, 0);
+  for (const char* note : {"zero knee bend", "barely any knee bend", "more knee bend",
+                           "he looks stiff as a board, zero knee bend", "zero elbow bend", "a bit more elbow bend"}) {
+    const auto ops = ops_of(walk, note, "a slow walk");
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_NE(ops[0].joint, ops[1].joint) << note;
+    EXPECT_EQ(ops[0].direction, "flex") << note;
+  }
+  const auto left = ops_of(walk, "more left knee bend", "a slow walk");
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].joint, "left_knee");
+}
+
+// "chop lower and faster": a clause of a movement's verb and a comparative that the grammar alone
+// refuses gets the later stages' reading beside the speed; a lone comparative split from a clause
+// ("drop the left hand a little lower") is no clause of its own.
+TEST(NotesReader, MovementVerbWithAComparativeBesideASpeed) {
+  const test::Clip chop = test::load_clip("chop", "cmu-cc/002_07.bvh", 2.3, 4.3);
+  const char* ctx = "a person chops down with a two-handed sword";
+  for (const char* note :
+       {"chop lower and faster", "chop lower, and faster", "swing lower and faster", "slash lower and slower"}) {
+    const auto ops = ops_of(chop, note, ctx);
+    ASSERT_EQ(ops.size(), 2u) << note;
+    EXPECT_EQ(ops[0].direction, "down") << note;
+    EXPECT_EQ(ops[1].kind, program::OpKind::kChangeSpeed) << note;
+  }
+  const test::Clip both = test::load_clip("raise2", "bandai-eval/dataset-2_raise-up-both-hands_normal_001.bvh", 0, 0);
+  const auto one = ops_of(both, "drop the left hand a little lower", "a person raises both hands");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].joint, "left_hand");
 }
 
 }  // namespace
