@@ -856,7 +856,8 @@ constexpr DevBatch kDevBatches[] = {
     {"notes_dev_helper22b.tsv", 85},  // measured 41/46 = 89.1%
     {"notes_dev_helper22c.tsv", 75},  // measured 22/27 = 81.5%
     {"notes_dev_helper22d.tsv", 85},  // measured 28/30 = 93.3%
-    {"notes_dev8.tsv", 0},            // batch 8, by two writers who saw only docs/MEO_LANGUAGE.md and the clips
+    {"notes_dev8.tsv", 70},           // batch 8 (two writers who saw only docs/MEO_LANGUAGE.md and the clips):
+                                      // measured 164/220 = 74.5% (96/220 = 43.6% before the round)
 };
 
 TEST(Paraphrases, DevNotes) {
@@ -936,7 +937,7 @@ struct Sealed {
 };
 constexpr Sealed kSealed[] = {
     {"notes_sealed7.tsv", kSealedNotesFloor},
-    {"notes_sealed9.tsv", 0},  // before the reader changes that followed it: see docs/NATURAL_LANGUAGE.md
+    {"notes_sealed9.tsv", 60},  // measured 89/140 = 63.6% (77/140 = 55.0% before the round)
 };
 
 TEST(Paraphrases, SealedNotes) {
