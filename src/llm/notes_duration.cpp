@@ -6,6 +6,7 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "rule_reader.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -106,9 +107,7 @@ Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
         if (i != at && !det && !is_one_of(clause[i], {"speed", "pace", "tempo"})) read.push_back(clause[i]);
       }
       if (said) {
-        std::string from, to;
-        for (const auto& x : clause) from += (from.empty() ? "" : " ") + x;
-        for (const auto& x : read) to += (to.empty() ? "" : " ") + x;
+        const std::string from = join(clause), to = join(read);
         said->push_back("read \"" + from + "\" as \"" + to + "\"");
       }
       clause = read;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "nlp/nlp.hpp"
+#include "rule_reader.hpp"
 #include "rule_text.hpp"
 #include "rule_words.hpp"
 
@@ -67,9 +68,7 @@ Words read_nominal_joint(const Words& w, std::vector<std::string>* said) {
         break;
       }
       if (said) {
-        std::string from, to;
-        for (const auto& x : c) from += (from.empty() ? "" : " ") + x;
-        for (const auto& x : read) to += (to.empty() ? "" : " ") + x;
+        const std::string from = join(c), to = join(read);
         said->push_back("read \"" + from + "\" as \"" + to + "\" (WordNet: \"" + c[at] + "\" is to " + verb + ")");
       }
       c = read;

@@ -5,6 +5,7 @@
 
 #include "nlp/concepts.hpp"
 #include "nlp/nlp.hpp"
+#include "rule_reader.hpp"
 #include "rule_words.hpp"
 
 namespace meo::llm::detail {
@@ -70,9 +71,7 @@ Words read_stoop_degree(const Words& w, std::vector<std::string>* said) {
           }))
         read.insert(read.end(), {"a", "lot"});
       if (said) {
-        std::string from, to;
-        for (const auto& x : clause) from += (from.empty() ? "" : " ") + x;
-        for (const auto& x : read) to += (to.empty() ? "" : " ") + x;
+        const std::string from = join(clause), to = join(read);
         said->push_back("read \"" + from + "\" as \"" + to + "\" (" + (sign < 0 ? "less" : "more") + " of a stoop)");
       }
       clause = read;
