@@ -70,11 +70,13 @@ Side side_from_context(const std::string& context, Action action) {
 bool context_names_both_sides(const std::string& context, Action action) {
   const auto w = tokenize(context);
   const bool legs = action == Action::kKick || action == Action::kStep || action == Action::kLand;
-  const std::initializer_list<const char*> limbs = legs ? std::initializer_list<const char*>{"legs", "feet"}
-                                                        : std::initializer_list<const char*>{"hands", "arms", "fists"};
+  // (each list is its own call: an initializer_list chosen by a conditional would outlive its array)
+  const auto limb = [&](const std::string& x) {
+    return legs ? is_one_of(x, {"legs", "feet"}) : is_one_of(x, {"hands", "arms", "fists"});
+  };
   bool left = false, right = false, acts = false;
   for (size_t i = 0; i < w.size(); ++i) {
-    if (w[i] == "both" && i + 1 < w.size() && is_one_of(w[i + 1], limbs)) return true;
+    if (w[i] == "both" && i + 1 < w.size() && limb(w[i + 1])) return true;
     left = left || w[i] == "left";
     right = right || w[i] == "right";
     acts = acts || action_of(w[i]) == action;
