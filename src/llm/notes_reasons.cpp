@@ -61,7 +61,8 @@ Words drop_reasons(const Words& w, std::vector<std::string>* said) {
     a = b + 1;
   }
   std::vector<bool> drop(w.size(), false);
-  for (const auto& [a, b] : clauses) {
+  for (const auto& span : clauses) {
+    const size_t a = span.first, b = span.second;  // (no structured binding: a lambda below uses `a`)
     const Words c(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
     // "because ...", "cuz ...", "since the target is far": from the reason word to the clause's end.
     for (size_t i = 1; i < c.size(); ++i) {
