@@ -41,8 +41,7 @@ Side Reader::action_side(Action a) {
   const bool leg_action = a == Action::kKick || a == Action::kStep || a == Action::kLand;
   // "straighten the right arm when punching": the clause's own limb is the one that punches.
   if (Side said = leg_action ? said_leg_ : said_arm_; said != Side::kUnknown) return said;
-  const Motion& m = s_.motion(latest_);
-  const MotionAnalysis an(m, s_.body_height());
+  const MotionAnalysis& an = analysis();  // one analysis per reading (notes_extremes.cpp)
   const bool legs = a == Action::kKick || a == Action::kStep || a == Action::kLand;
   const int l = legs ? canonical::kLeftAnkle : canonical::kLeftWrist;
   const int r = legs ? canonical::kRightAnkle : canonical::kRightWrist;
@@ -61,8 +60,7 @@ Side Reader::action_side(Action a) {
 
 // The hand (or foot) whose height changes most in the motion, for "the arm" when the context names none.
 Side Reader::motion_side(Part part, const std::string& why, bool clear_only) {
-  const Motion& m = s_.motion(latest_);
-  const MotionAnalysis an(m, s_.body_height());
+  const MotionAnalysis& an = analysis();  // one analysis per reading (notes_extremes.cpp)
   const bool leg = leg_part(part);
   const int l = leg ? canonical::kLeftAnkle : canonical::kLeftWrist;
   const int r = leg ? canonical::kRightAnkle : canonical::kRightWrist;
