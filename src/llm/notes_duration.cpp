@@ -80,11 +80,7 @@ int more_or_less(const std::string& x) {
 }  // namespace
 
 Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
-  Words out;
-  size_t a = 0;
-  for (size_t b = 0; b <= w.size(); ++b) {
-    if (b < w.size() && !is_one_of(w[b], {",", "and", "but", "then"})) continue;
-    Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+  return rewrite_each_clause(w, [&](Words& clause) {
     // The noun, not the verb "speed up" (which the grammar reads itself).
     bool noun = false;
     for (size_t i = 0; i < clause.size(); ++i)
@@ -112,11 +108,7 @@ Words read_speed_nouns(const Words& w, std::vector<std::string>* said) {
       }
       clause = read;
     }
-    out.insert(out.end(), clause.begin(), clause.end());
-    if (b < w.size()) out.push_back(w[b]);
-    a = b + 1;
-  }
-  return out;
+  });
 }
 
 }  // namespace meo::llm::detail

@@ -41,11 +41,7 @@ std::string verb_of_noun(const std::string& x) {
 }  // namespace
 
 Words read_nominal_joint(const Words& w, std::vector<std::string>* said) {
-  Words out;
-  size_t a = 0;
-  for (size_t b = 0; b <= w.size(); ++b) {
-    if (b < w.size() && !is_one_of(w[b], {",", "and", "but", "then"})) continue;
-    Words c(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+  return rewrite_each_clause(w, [&](Words& c) {
     const auto parts = find_parts(c);
     const bool limb = !parts.empty() && std::all_of(parts.begin(), parts.end(), [](const PartRef& p) {
       return p.part == Part::kHand || p.part == Part::kElbow || p.part == Part::kFoot || p.part == Part::kKnee;
@@ -73,11 +69,7 @@ Words read_nominal_joint(const Words& w, std::vector<std::string>* said) {
       }
       c = read;
     }
-    out.insert(out.end(), c.begin(), c.end());
-    if (b < w.size()) out.push_back(w[b]);
-    a = b + 1;
-  }
-  return out;
+  });
 }
 
 }  // namespace meo::llm::detail

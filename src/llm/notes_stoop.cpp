@@ -52,11 +52,7 @@ int degree_of(const Words& c) {
 }  // namespace
 
 Words read_stoop_degree(const Words& w, std::vector<std::string>* said) {
-  Words out;
-  size_t a = 0;
-  for (size_t b = 0; b <= w.size(); ++b) {
-    if (b < w.size() && !is_one_of(w[b], {",", "and", "but", "then"})) continue;
-    Words clause(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b));
+  return rewrite_each_clause(w, [&](Words& clause) {
     // The trunk's own words may be named ("his back is hunched"); a limb or the head is another reading.
     const auto parts = find_parts(clause);
     const bool trunk = std::all_of(parts.begin(), parts.end(), [](const PartRef& p) {
@@ -76,11 +72,7 @@ Words read_stoop_degree(const Words& w, std::vector<std::string>* said) {
       }
       clause = read;
     }
-    out.insert(out.end(), clause.begin(), clause.end());
-    if (b < w.size()) out.push_back(w[b]);
-    a = b + 1;
-  }
-  return out;
+  });
 }
 
 }  // namespace meo::llm::detail

@@ -8,6 +8,21 @@
 
 namespace meo::llm::detail {
 
+std::vector<std::string> rewrite_each_clause(const std::vector<std::string>& words,
+                                             const std::function<void(std::vector<std::string>&)>& rewrite) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  for (size_t b = 0; b <= words.size(); ++b) {
+    if (b < words.size() && !is_one_of(words[b], {",", "and", "but", "then"})) continue;
+    std::vector<std::string> clause(words.begin() + static_cast<long>(a), words.begin() + static_cast<long>(b));
+    rewrite(clause);
+    out.insert(out.end(), clause.begin(), clause.end());
+    if (b < words.size()) out.push_back(words[b]);
+    a = b + 1;
+  }
+  return out;
+}
+
 std::vector<std::string> tokenize(const std::string& text) {
   std::vector<std::string> out;
   std::string cur;

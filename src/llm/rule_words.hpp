@@ -2,6 +2,7 @@
 // context string says about which limb performs an action. Private to src/llm.
 #pragma once
 
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -11,6 +12,11 @@ namespace meo::llm::detail {
 
 // Lower-case words; commas kept as "," tokens; other punctuation dropped; "don't" -> "dont".
 std::vector<std::string> tokenize(const std::string& text);
+
+// `words` with each clause (between ",", "and", "but", "then", which are kept) passed through
+// `rewrite`, which may change it in place: the walk the stages that rewrite one clause share.
+std::vector<std::string> rewrite_each_clause(const std::vector<std::string>& words,
+                                             const std::function<void(std::vector<std::string>&)>& rewrite);
 
 // Whether the word x is one of `words`.
 inline bool is_one_of(const std::string& x, std::initializer_list<const char*> words) {
